@@ -1,0 +1,87 @@
+"""Errors and non-local exits of the plan language.
+
+``ReadError`` is a user's syntax error (file, line, column, caret snippet). ``Failure`` is a plan-language
+condition: a typed failure with arguments, as CRAM signals them. ``Retry`` and ``Return`` are the
+non-local exits of ``with-failure-handling``; they never escape to users.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from semplan.lisp.types import Symbol
+
+
+class ReadError(Exception):
+    """A syntax error located at ``file:line:column``, with the offending line and a caret."""
+
+    def __init__(self, message: str, file: str, line: int, column: int, source_line: str = "") -> None:
+        self.message = message
+        self.file = file
+        self.line = line
+        self.column = column
+        self.source_line = source_line
+        super().__init__(self.describe())
+
+    def describe(self) -> str:
+        head = f"{self.file}:{self.line}:{self.column}: {self.message}"
+        if not self.source_line:
+            return head
+        caret = " " * (self.column - 1) + "^"
+        return f"{head}\n  {self.source_line}\n  {caret}"
+
+
+class LispSignal(Exception):  # noqa: N818 - a signal, not an error
+    """Base of everything the language raises on purpose (failures and exits)."""
+
+
+class Failure(LispSignal):
+    """A typed plan failure: ``(fail TYPE ARG...)`` or a failure raised by a builtin.
+
+    ``handled_by`` lists the handlers already offered this failure at its point of signalling, so
+    ``with-failure-handling`` forms do not offer it twice while it unwinds.
+    """
+
+    def __init__(self, type_: Symbol, args: tuple = (), message: str = "") -> None:
+        self.type = type_
+        self.args_ = tuple(args)
+        self.message = message
+        self.signalled = False
+        self.task_path: tuple[str, ...] = ()
+        super().__init__(self.describe())
+
+    def describe(self) -> str:
+        from semplan.lisp.printer import to_string
+
+        parts = [self.type.name] + [to_string(a) for a in self.args_]
+        text = " ".join(parts)
+        if self.message and not self.args_:
+            text = f"{text}: {self.message}"
+        return text
+
+    def to_json(self) -> dict[str, Any]:
+        from semplan.lisp.printer import to_string
+
+        return {"type": self.type.name, "args": [to_string(a) for a in self.args_]}
+
+
+class Retry(LispSignal):  # noqa: N818
+    """``(retry)``: unwind to the ``with-failure-handling`` form identified by ``frame`` and re-run it."""
+
+    def __init__(self, frame: object) -> None:
+        self.frame = frame
+        super().__init__("retry")
+
+
+class Return(LispSignal):  # noqa: N818
+    """``(return [value])``: leave the ``with-failure-handling`` form ``frame`` with ``value``."""
+
+    def __init__(self, frame: object, value: Any) -> None:
+        self.frame = frame
+        self.value = value
+        super().__init__("return")
+
+
+def failure(type_name: str, *args: Any, message: str = "") -> Failure:
+    """Build a failure of the named type (a convenience for builtins)."""
+    return Failure(Symbol(type_name), args, message)

@@ -1,0 +1,349 @@
+"""The evaluator: a Lisp-1 that compiles each form once into Python closures ``code(ctx, env)``.
+
+Compiled code does not hold a ``Context``: the same function object (say, one built by an
+interpretation rule) runs in whichever context calls it. Special forms come from a ``Language``
+(core forms here; the plan layer adds failure handling, control forms and designators).
+"""
+
+from __future__ import annotations
+
+import io
+import sys
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Any, NoReturn, TextIO
+
+from semplan.lisp.errors import Failure, LispSignal, failure
+from semplan.lisp.functions import MISSING, Builtin, Env, Function, LambdaList, parse_lambda_list
+from semplan.lisp.printer import to_string
+from semplan.lisp.types import (
+    FUNCTION,
+    NIL,
+    QUOTE,
+    T,
+    Bracket,
+    Designator,
+    Keyword,
+    KeywordVariable,
+    Symbol,
+    Unquote,
+    Variable,
+)
+
+Code = Callable[["Context", Env | None], Any]
+SpecialForm = Callable[["Compiler", tuple], Code]
+
+
+@dataclass
+class Language:
+    """The special forms and builtins a program can reach: nothing else is reachable (the sandbox)."""
+
+    special_forms: dict[Symbol, SpecialForm] = field(default_factory=dict)
+    builtins: dict[Symbol, Any] = field(default_factory=dict)
+
+    def extend(self, special_forms: dict[Symbol, SpecialForm] | None = None,
+               builtins: dict[Symbol, Any] | None = None) -> Language:
+        """A new language with more forms and builtins (the receiver is unchanged)."""
+        return Language({**self.special_forms, **(special_forms or {})},
+                        {**self.builtins, **(builtins or {})})
+
+
+class Context:
+    """One evaluation: globals, dynamic bindings, the output stream, and limits.
+
+    The plan layer's context adds the failure-handler stack and the task tree by overriding
+    ``signal`` and ``call_function``.
+    """
+
+    def __init__(self, language: Language, output: TextIO | None = None, max_depth: int = 4000) -> None:
+        self.language = language
+        self.globals: dict[Symbol, Any] = dict(language.builtins)
+        self.dynamic: dict[Symbol, Any] = {}
+        self.output: TextIO = output if output is not None else io.StringIO()
+        self.max_depth = max_depth
+        self._compiler = Compiler(language)
+
+    # -- hooks the plan layer overrides ----------------------------------------
+    def signal(self, f: Failure) -> NoReturn:
+        """Signal a failure: offer it to handlers, then unwind."""
+        f.signalled = True
+        raise f
+
+    def call_function(self, fn: Function, args: list) -> Any:
+        entry = fn.compiled.get(id(self.language))
+        if entry is None:
+            try:
+                entry = self._compiler.compile_function(fn)
+            except Failure as f:
+                if not f.signalled:
+                    self.signal(f)
+                raise
+            fn.compiled[id(self.language)] = entry
+        return entry(self, args, fn.closure)
+
+    def call_builtin(self, fn: Builtin, args: list) -> Any:
+        try:
+            if fn.needs_context:
+                return fn.fn(self, *args)
+            return fn.fn(*args)
+        except Failure as f:
+            if f.signalled:
+                raise
+            self.signal(f)
+        except LispSignal:
+            raise
+        except ZeroDivisionError:
+            self.signal(failure("zero-division-error", message=f"{fn.name}: division by zero"))
+        except RecursionError:
+            raise
+        except TypeError as e:
+            self.signal(failure("type-error", message=f"{fn.name}: {_clean(e)}"))
+        except Exception as e:  # any Python error inside a builtin becomes a typed failure
+            self.signal(failure("lisp-error", message=f"{fn.name}: {type(e).__name__}: {_clean(e)}"))
+
+    # -- the public interface -----------------------------------------------
+    def apply(self, fn: Any, args: list) -> Any:
+        """Call a function value (function object, builtin, or a symbol naming a global function)."""
+        t = type(fn)
+        if t is Function:
+            return self.call_function(fn, args)
+        if t is Builtin:
+            return self.call_builtin(fn, args)
+        if t is Symbol:
+            target = self.globals.get(fn, MISSING)
+            if target is MISSING:
+                self.signal(failure("unknown-function", fn, message=f"unknown function {fn.name}"))
+            return self.apply(target, args)
+        self.signal(failure("not-a-function", fn, message=f"{to_string(fn)} is not a function"))
+
+    def compile(self, form: Any) -> Code:
+        return self._compiler.compile(form)
+
+    def eval(self, form: Any, env: Env | None = None) -> Any:
+        """Evaluate one form (deep recursion becomes the failure ``stack-exhausted``)."""
+        code = self._compiler.compile_toplevel(form, self)
+        old = sys.getrecursionlimit()
+        if old < self.max_depth:
+            sys.setrecursionlimit(self.max_depth)
+        try:
+            return code(self, env)
+        except RecursionError:
+            self.signal(failure("stack-exhausted", message="recursion too deep"))
+        finally:
+            sys.setrecursionlimit(old)
+
+    def lookup_global(self, sym: Symbol) -> Any:
+        return self.globals.get(sym, MISSING)
+
+
+def _clean(e: Exception) -> str:
+    return str(e).replace("<lambda>()", "function")
+
+
+# -- the compiler ----------------------------------------------------------------
+
+
+class Compiler:
+    """Turns forms into closures; ``language.special_forms`` decides which heads are special."""
+
+    def __init__(self, language: Language) -> None:
+        self.language = language
+
+    def compile_toplevel(self, form: Any, ctx: Context) -> Code:
+        try:
+            return self.compile(form)
+        except Failure as f:  # a malformed form is a failure of the program, located at its form
+            if not f.signalled:
+                ctx.signal(f)
+            raise
+
+    def compile(self, form: Any) -> Code:
+        t = type(form)
+        if t is tuple:
+            if not form:
+                return _const(NIL)
+            return self.compile_call(form)
+        if t is Symbol:
+            return self.compile_symbol(form)
+        if t is Keyword or t is str or t is int or t is float or t is Designator:
+            return _const(form)
+        if t is Variable or t is KeywordVariable:
+            raise failure("unbound-pattern-variable", form,
+                          message=f"pattern variable {to_string(form)} outside a rule")
+        if t is Unquote:
+            raise failure("syntax-error", message=f"{to_string(form)}: ',' is only allowed in consequents")
+        if t is Bracket:
+            return _const(form)
+        return _const(form)  # already a value (a semspec, a function object)
+
+    def compile_symbol(self, sym: Symbol) -> Code:
+        if sym is T:
+            return _const(T)
+        if sym.is_dynamic:
+            def dynamic_ref(ctx: Context, env: Env | None) -> Any:
+                value = ctx.dynamic.get(sym, MISSING)
+                if value is MISSING:
+                    value = ctx.globals.get(sym, MISSING)
+                    if value is MISSING:
+                        ctx.signal(failure("unbound-variable", sym, message=f"unbound variable {sym.name}"))
+                return value
+            return dynamic_ref
+
+        def ref(ctx: Context, env: Env | None) -> Any:
+            e = env
+            while e is not None:
+                value = e.vars.get(sym, MISSING)
+                if value is not MISSING:
+                    return value
+                e = e.parent
+            value = ctx.globals.get(sym, MISSING)
+            if value is MISSING:
+                ctx.signal(failure("unbound-variable", sym, message=f"unbound variable {sym.name}"))
+            return value
+        return ref
+
+    def compile_head(self, sym: Symbol) -> Code:
+        """Like a symbol reference, but an unknown name is an unknown *function*."""
+        def ref(ctx: Context, env: Env | None) -> Any:
+            e = env
+            while e is not None:
+                value = e.vars.get(sym, MISSING)
+                if value is not MISSING:
+                    return value
+                e = e.parent
+            value = ctx.globals.get(sym, MISSING)
+            if value is MISSING:
+                if sym.is_dynamic and sym in ctx.dynamic:
+                    return ctx.dynamic[sym]
+                ctx.signal(failure("unknown-function", sym, message=f"unknown function {sym.name}"))
+            return value
+        return ref
+
+    def compile_call(self, form: tuple) -> Code:
+        head = form[0]
+        if type(head) is Symbol:
+            special = self.language.special_forms.get(head)
+            if special is not None:
+                code = special(self, form)
+                if code is not None:
+                    return code
+            fcode = self.compile_head(head)
+        else:
+            fcode = self.compile(head)
+        argcodes = tuple(self.compile(a) for a in form[1:])
+        n = len(argcodes)
+        if n == 0:
+            return lambda ctx, env: ctx.apply(fcode(ctx, env), [])
+        if n == 1:
+            a0 = argcodes[0]
+            return lambda ctx, env: ctx.apply(fcode(ctx, env), [a0(ctx, env)])
+        if n == 2:
+            a0, a1 = argcodes
+            return lambda ctx, env: ctx.apply(fcode(ctx, env), [a0(ctx, env), a1(ctx, env)])
+        return lambda ctx, env: ctx.apply(fcode(ctx, env), [a(ctx, env) for a in argcodes])
+
+    def compile_body(self, forms: tuple) -> Code:
+        codes = tuple(self.compile(f) for f in forms)
+        if not codes:
+            return _const(NIL)
+        if len(codes) == 1:
+            return codes[0]
+
+        def body(ctx: Context, env: Env | None) -> Any:
+            value = NIL
+            for c in codes:
+                value = c(ctx, env)
+            return value
+        return body
+
+    def compile_function(self, fn: Function) -> Entry:
+        """The entry point of a function object: bind the arguments, run the body."""
+        return make_entry(self, fn.params, fn.body, fn.label)
+
+
+Entry = Callable[[Context, list, Env | None], Any]
+
+
+def make_entry(compiler: Compiler, params: LambdaList, body: tuple, label: str) -> Entry:
+    """Compile ``body`` under ``params``; the entry binds a call's arguments in ``closure`` and runs it."""
+    body_code = compiler.compile_body(body)
+    required = params.required
+    nreq = len(required)
+    opt = tuple((n, compiler.compile(d)) for n, d in params.optional)
+    keys = tuple((Keyword(n.name), n, compiler.compile(d)) for n, d in params.keys)
+    rest = params.rest
+    dynamic = [n for n in params.names if n.is_dynamic]
+    simple = not opt and not keys and rest is None and not dynamic
+
+    if simple:
+        def entry_simple(ctx: Context, args: list, closure: Env | None) -> Any:
+            if len(args) != nreq:
+                ctx.signal(failure("wrong-number-of-arguments", Symbol(label), len(args),
+                                   message=f"{label} expects {nreq} argument(s), got {len(args)}"))
+            return body_code(ctx, Env(dict(zip(required, args)), closure))
+        return entry_simple
+
+    def entry(ctx: Context, args: list, closure: Env | None) -> Any:
+        if len(args) < nreq:
+            ctx.signal(failure("wrong-number-of-arguments", Symbol(label), len(args),
+                               message=f"{label} expects at least {nreq} argument(s), got {len(args)}"))
+        env = Env(dict(zip(required, args)), closure)
+        i = nreq
+        for name, default in opt:
+            if i < len(args):
+                env.vars[name] = args[i]
+                i += 1
+            else:
+                env.vars[name] = default(ctx, env)
+        remaining = args[i:]
+        if rest is not None:
+            env.vars[rest] = tuple(remaining)
+        if keys:
+            given: dict[Keyword, Any] = {}
+            if len(remaining) % 2:
+                ctx.signal(failure("wrong-number-of-arguments", Symbol(label),
+                                   message=f"{label}: odd number of keyword arguments"))
+            for k in range(0, len(remaining), 2):
+                key = remaining[k]
+                if type(key) is not Keyword or all(key is not kw for kw, _, _ in keys):
+                    known = " ".join(":" + n.name for _, n, _ in keys)
+                    ctx.signal(failure("unknown-keyword-argument", key,
+                                       message=f"{label}: unknown keyword {to_string(key)} (known: {known})"))
+                given.setdefault(key, remaining[k + 1])
+            for kw, name, default in keys:
+                value = given.get(kw, MISSING)
+                env.vars[name] = default(ctx, env) if value is MISSING else value
+        elif remaining and rest is None:
+            ctx.signal(failure("wrong-number-of-arguments", Symbol(label), len(args),
+                               message=f"{label} expects at most {nreq + len(opt)} argument(s), got {len(args)}"))
+        if not dynamic:
+            return body_code(ctx, env)
+        saved = [(n, ctx.dynamic.get(n, MISSING)) for n in dynamic]
+        for n in dynamic:
+            ctx.dynamic[n] = env.vars.pop(n)
+        try:
+            return body_code(ctx, env)
+        finally:
+            restore_dynamic(ctx, saved)
+    return entry
+
+
+def restore_dynamic(ctx: Context, saved: list[tuple[Symbol, Any]]) -> None:
+    for sym, old in reversed(saved):
+        if old is MISSING:
+            ctx.dynamic.pop(sym, None)
+        else:
+            ctx.dynamic[sym] = old
+
+
+def _const(value: Any) -> Code:
+    return lambda ctx, env: value
+
+
+def syntax_error(form: Any, expected: str) -> Failure:
+    """A malformed special form, reported with the form and what was expected."""
+    return failure("syntax-error", message=f"{to_string(form)}: expected {expected}")
+
+
+__all__ = ["Code", "Compiler", "Entry", "Context", "Language", "SpecialForm", "make_entry", "restore_dynamic",
+           "syntax_error", "QUOTE", "FUNCTION"]

@@ -1,0 +1,181 @@
+"""The printer: values back to the paper's notation, so that ``read(to_string(x)) == x``.
+
+``to_string`` writes one line; ``pretty`` indents programs the way Lisp code is indented. Objects of
+other layers (semspecs, function objects) print by offering ``to_lisp()``: the data they print as.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+from semplan.lisp.types import (
+    FUNCTION,
+    QUOTE,
+    Bracket,
+    Designator,
+    DottedList,
+    Keyword,
+    KeywordVariable,
+    Symbol,
+    Unquote,
+    Variable,
+)
+
+_ESCAPE_OUT = {"\\": "\\\\", '"': '\\"', "\n": "\\n", "\t": "\\t", "\r": "\\r", "\0": "\\0"}
+
+
+def _string(text: str) -> str:
+    return '"' + "".join(_ESCAPE_OUT.get(c, c) for c in text) + '"'
+
+
+def _number(value: int | float) -> str:
+    if isinstance(value, float):
+        if math.isnan(value) or math.isinf(value):
+            return repr(value)  # not readable: there is no literal for these
+        text = repr(value)
+        return text if any(c in text for c in ".en") else text + ".0"
+    return str(value)
+
+
+def _symbol(sym: Symbol) -> str:
+    if type(sym) is Keyword:
+        return ":" + sym.name
+    if type(sym) is Variable:
+        return "?" + sym.name
+    if type(sym) is KeywordVariable:
+        return ":?" + sym.name
+    return sym.name
+
+
+def to_string(value: Any, readably: bool = True) -> str:
+    """One-line printed form; with ``readably=False`` strings print without quotes (``princ``)."""
+    parts: list[str] = []
+    _write(value, readably, parts)
+    return "".join(parts)
+
+
+def _write(value: Any, readably: bool, out: list[str]) -> None:
+    t = type(value)
+    if t is tuple:
+        if not value:
+            out.append("nil")
+            return
+        if len(value) == 2 and value[0] is QUOTE:
+            out.append("'")
+            _write(value[1], readably, out)
+            return
+        if len(value) == 2 and value[0] is FUNCTION:
+            out.append("#'")
+            _write(value[1], readably, out)
+            return
+        out.append("(")
+        for i, item in enumerate(value):
+            if i:
+                out.append(" ")
+            _write(item, readably, out)
+        out.append(")")
+    elif t is str:
+        out.append(_string(value) if readably else value)
+    elif t is bool:
+        out.append("t" if value else "nil")
+    elif t is int or t is float:
+        out.append(_number(value))
+    elif isinstance(value, Symbol):
+        out.append(_symbol(value))
+    elif t is DottedList:
+        out.append("(")
+        for item in value.items:
+            _write(item, readably, out)
+            out.append(" ")
+        out.append(". ")
+        _write(value.tail, readably, out)
+        out.append(")")
+    elif t is Bracket:
+        out.append("[")
+        for i, item in enumerate(value.items):
+            if i:
+                out.append(" ")
+            _write(item, readably, out)
+        out.append("]")
+    elif t is Unquote:
+        out.append(",")
+        _write(value.expr, readably, out)
+    elif t is Designator:
+        _write(designator_form(value), readably, out)
+    elif hasattr(value, "to_lisp"):
+        _write(value.to_lisp(), readably, out)
+    elif value is None:
+        out.append("nil")
+    else:
+        out.append(f"#<{type(value).__name__}>")
+
+
+def designator_form(desig: Designator) -> tuple:
+    """The list a designator prints as: ``(an object (type cup))``."""
+    return (Symbol(desig.article), desig.kind) + tuple(desig.properties)
+
+
+# -- pretty printing ----------------------------------------------------------
+
+# How many arguments stay on the head's line before the indented body, as Emacs indents Lisp.
+_BODY_FORMS = {
+    "defun": 2, "lambda": 1, "let": 1, "let*": 1, "when": 1, "unless": 1, "progn": 0, "seq": 0,
+    "par": 0, "pursue": 0, "try-in-order": 0, "try-all": 0, "with-failure-handling": 1,
+    "with-retry-counters": 1, "do-retry": 1, "dolist": 1, "if": 1, "defrule": 1, ":-": 0,
+}
+
+
+def pretty(value: Any, width: int = 78) -> str:
+    """Multi-line printed form, indented like Lisp code, each line at most ``width`` where possible."""
+    return _pretty(value, 0, width)
+
+
+def _pretty(value: Any, indent: int, width: int) -> str:
+    flat = to_string(value)
+    if len(flat) + indent <= width:
+        return flat
+    if hasattr(value, "to_lisp") and not isinstance(value, (tuple, Symbol)):
+        return _pretty(value.to_lisp(), indent, width)
+    if type(value) is Designator:
+        return _pretty(designator_form(value), indent, width)
+    if type(value) is Bracket:
+        inner = indent + 1
+        lines = [_pretty(item, inner, width) for item in value.items]
+        return "[" + ("\n" + " " * inner).join(lines) + "]"
+    if type(value) is DottedList and len(value.items) == 1:
+        head = to_string(value.items[0])
+        if len(head) + indent + 4 <= width:
+            tail = _pretty(value.tail, indent + 1 + len(head) + 3, width)
+            if "\n" not in tail or type(value.tail) is not tuple:
+                return f"({head} . {tail})"
+        return f"({head} .\n{' ' * (indent + 2)}{_pretty(value.tail, indent + 2, width)})"
+    if type(value) is tuple and value and value[0] is not QUOTE:
+        head = value[0]
+        if isinstance(head, Symbol) and type(head) is Symbol:
+            name = head.name
+            if name in _BODY_FORMS:
+                return _body_form(value, _BODY_FORMS[name], indent, width)
+            head_text = name
+            if len(value) > 1 and indent + len(head_text) + 2 < width * 0.6:
+                inner = indent + len(head_text) + 2
+                rest = [_pretty(v, inner, width) for v in value[1:]]
+                return f"({head_text} " + ("\n" + " " * inner).join(rest) + ")"
+        inner = indent + 1
+        parts = [_pretty(v, inner, width) for v in value]
+        return "(" + ("\n" + " " * inner).join(parts) + ")"
+    return flat
+
+
+def _body_form(form: tuple, distinguished: int, indent: int, width: int) -> str:
+    head = to_string(form[0])
+    first = [head]
+    for arg in form[1:1 + distinguished]:
+        first.append(_pretty(arg, indent + len(" ".join(first)) + 2, width))
+    line = "(" + " ".join(first)
+    body = form[1 + distinguished:]
+    if not body:
+        return line + ")"
+    inner = indent + 2
+    lines = [_pretty(v, inner, width) for v in body]
+    return line + "\n" + " " * inner + ("\n" + " " * inner).join(lines) + ")"

@@ -1,0 +1,60 @@
+"""Designator forms: ``(an object (type cup))``, ``(a location (near loc))`` evaluate to designators.
+
+Each property value is evaluated, but a symbol bound to nothing but a builtin or function stands for
+itself: ``cup`` is a literal and ``loc`` the parameter, as the paper's code assumes. A list whose head is
+not a symbol (``(pose (1.0 2.0 0.8))``) is data whose elements are evaluated one by one.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from semplan.lisp.evaluator import Code, Compiler, Context
+from semplan.lisp.functions import MISSING, Env, is_function
+from semplan.lisp.types import Designator, Keyword, Symbol
+
+ARTICLES = {"a", "an"}
+
+
+def is_designator_form(form: Any) -> bool:
+    """``(a KIND (PROP VALUE...) ...)`` with a bare symbol kind and list properties."""
+    return (type(form) is tuple and len(form) >= 2 and type(form[0]) is Symbol and form[0].name in ARTICLES
+            and type(form[1]) is Symbol and all(type(p) is tuple and p and isinstance(p[0], Symbol)
+                                                 for p in form[2:]))
+
+
+def _value_code(c: Compiler, form: Any) -> Code:
+    if type(form) is Symbol and not form.is_dynamic and form.name != "t":
+        def symbol_or_self(ctx: Context, env: Env | None) -> Any:
+            e = env
+            while e is not None:
+                value = e.vars.get(form, MISSING)
+                if value is not MISSING:
+                    return value
+                e = e.parent
+            value = ctx.globals.get(form, MISSING)
+            if value is MISSING or is_function(value):
+                return form
+            return value
+        return symbol_or_self
+    if type(form) is tuple and form and not (type(form[0]) is Symbol):
+        parts = tuple(_value_code(c, x) for x in form)
+        return lambda ctx, env: tuple(p(ctx, env) for p in parts)
+    return c.compile(form)
+
+
+def _designator(c: Compiler, form: tuple) -> Code | None:
+    if not is_designator_form(form):
+        return None  # an ordinary call of something named a / an
+    article, kind = form[0].name, form[1]
+    props = []
+    for p in form[2:]:
+        key = p[0] if type(p[0]) is not Keyword else Symbol(p[0].name)
+        props.append((key, tuple(_value_code(c, v) for v in p[1:])))
+
+    def run(ctx: Context, env: Env | None) -> Any:
+        return Designator(article, kind, tuple((key, *(v(ctx, env) for v in vals)) for key, vals in props))
+    return run
+
+
+DESIGNATOR_FORMS = {Symbol("a"): _designator, Symbol("an"): _designator}

@@ -1,0 +1,69 @@
+"""Running a plan-language program: the full language, a fresh context, and the result of a run."""
+
+from __future__ import annotations
+
+import io
+from dataclasses import dataclass
+from typing import Any
+
+from semplan.lisp import core_language
+from semplan.lisp.errors import Failure, LispSignal, failure
+from semplan.lisp.evaluator import Language
+from semplan.lisp.printer import to_string
+from semplan.lisp.reader import read_all
+from semplan.lisp.types import NIL
+from semplan.plan.context import PlanContext
+from semplan.plan.control import CONTROL_FORMS
+from semplan.plan.designators import DESIGNATOR_FORMS
+from semplan.plan.handling import HANDLING_FORMS
+from semplan.plan.tasks import TaskTree
+
+
+def plan_language(extra_builtins: dict | None = None) -> Language:
+    """The whole plan language: core Lisp, failure handling, control forms and designators."""
+    forms = {**HANDLING_FORMS, **CONTROL_FORMS, **DESIGNATOR_FORMS}
+    return core_language().extend(forms, extra_builtins)
+
+
+@dataclass
+class EvalResult:
+    """What a program run produced: its last value, captured output, escaping failure, task tree."""
+
+    value: Any
+    output: str
+    failure: Failure | None
+    tasks: TaskTree
+
+    @property
+    def ok(self) -> bool:
+        return self.failure is None
+
+    def to_json(self) -> dict[str, Any]:
+        return {
+            "value": to_string(self.value) if self.failure is None else None,
+            "output": self.output,
+            "failure": self.failure.to_json() if self.failure is not None else None,
+            "tasks": self.tasks.root.to_json(),
+        }
+
+
+def run_forms(forms: list, ctx: PlanContext) -> EvalResult:
+    """Evaluate ``forms`` in order; a failure that escapes ends the run and is returned, not raised."""
+    value: Any = NIL
+    escaped: Failure | None = None
+    try:
+        for form in forms:
+            value = ctx.eval(form)
+    except Failure as f:
+        escaped = f
+    except LispSignal as s:  # a (retry)/(return) whose handler form has already exited
+        escaped = failure("control-error", message=f"({s}) escaped its with-failure-handling form")
+    ctx.tasks.finish("failed" if escaped else "succeeded", escaped)
+    out = ctx.output.getvalue() if isinstance(ctx.output, io.StringIO) else ""
+    return EvalResult(value, out, escaped, ctx.tasks)
+
+
+def evaluate(text: str, file: str = "<input>", ctx: PlanContext | None = None) -> EvalResult:
+    """Read and run a program text (``ReadError`` propagates: it is the caller's to report)."""
+    forms = read_all(text, file)
+    return run_forms(forms, ctx if ctx is not None else PlanContext(plan_language()))
