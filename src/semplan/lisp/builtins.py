@@ -15,7 +15,7 @@ from semplan.lisp.errors import failure
 from semplan.lisp.evaluator import Context
 from semplan.lisp.functions import Builtin, Function, is_function
 from semplan.lisp.printer import to_string
-from semplan.lisp.types import NIL, T, DottedList, Keyword, Symbol, is_true, lisp_bool
+from semplan.lisp.types import NIL, DottedList, Keyword, Symbol, T, is_true, lisp_bool
 
 
 def _num(x: Any, name: str) -> int | float:

@@ -14,18 +14,18 @@ from dataclasses import dataclass, field
 from typing import Any, NoReturn, TextIO
 
 from semplan.lisp.errors import Failure, LispSignal, failure
-from semplan.lisp.functions import MISSING, Builtin, Env, Function, LambdaList, parse_lambda_list
+from semplan.lisp.functions import MISSING, Builtin, Env, Function, LambdaList
 from semplan.lisp.printer import to_string
 from semplan.lisp.types import (
     FUNCTION,
     NIL,
     QUOTE,
-    T,
     Bracket,
     Designator,
     Keyword,
     KeywordVariable,
     Symbol,
+    T,
     Unquote,
     Variable,
 )

@@ -15,12 +15,12 @@ from semplan.lisp.types import (
     FUNCTION,
     NIL,
     QUOTE,
-    T,
     Bracket,
     DottedList,
     Keyword,
     KeywordVariable,
     Symbol,
+    T,
     Unquote,
     Variable,
 )

@@ -37,7 +37,7 @@ def _value_code(c: Compiler, form: Any) -> Code:
                 return form
             return value
         return symbol_or_self
-    if type(form) is tuple and form and not (type(form[0]) is Symbol):
+    if type(form) is tuple and form and type(form[0]) is not Symbol:
         parts = tuple(_value_code(c, x) for x in form)
         return lambda ctx, env: tuple(p(ctx, env) for p in parts)
     return c.compile(form)

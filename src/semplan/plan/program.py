@@ -58,7 +58,7 @@ def run_forms(forms: list, ctx: PlanContext) -> EvalResult:
         escaped = f
     except LispSignal as s:  # a (retry)/(return) whose handler form has already exited
         escaped = failure("control-error", message=f"({s}) escaped its with-failure-handling form")
-    ctx.tasks.finish("failed" if escaped else "succeeded", escaped)
+    ctx.tasks.finish("failed" if escaped else "succeeded", escaped, value)
     out = ctx.output.getvalue() if isinstance(ctx.output, io.StringIO) else ""
     return EvalResult(value, out, escaped, ctx.tasks)
 

@@ -104,9 +104,10 @@ class TaskTree:
             resume = node.parent if node.parent is not None else self.root
         self.current = resume
 
-    def finish(self, status: str, fail: Any = None) -> None:
+    def finish(self, status: str, fail: Any = None, result: Any = None) -> None:
         """Close the root when the whole program is done."""
         self.seq += 1
+        self.root.result = result
         self.root.end = self.seq
         self.root.status = status
         self.root.failure = fail
