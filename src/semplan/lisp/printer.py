@@ -167,11 +167,42 @@ def _pretty(value: Any, indent: int, width: int) -> str:
     return flat
 
 
+def _params(params: Any) -> str:
+    """A lambda list; an empty one prints as ``()`` (the same value as ``nil``)."""
+    return "()" if params == () else to_string(params)
+
+
+def _handler_clauses(clauses: Any, indent: int, width: int) -> str:
+    if type(clauses) is not tuple or not clauses:
+        return _pretty(clauses, indent, width)
+    lines = []
+    for clause in clauses:
+        if type(clause) is tuple and len(clause) >= 2:
+            head = f"({to_string(clause[0])} {_params(clause[1])}"
+            flat = head + "".join(" " + to_string(b) for b in clause[2:]) + ")"
+            if indent + 1 + len(flat) <= width or len(clause) == 2:
+                lines.append(flat)
+            else:
+                inner = indent + 3
+                body = [_pretty(b, inner, width) for b in clause[2:]]
+                lines.append(head + "\n" + " " * inner + ("\n" + " " * inner).join(body) + ")")
+        else:
+            lines.append(_pretty(clause, indent + 1, width))
+    return "(" + ("\n" + " " * (indent + 1)).join(lines) + ")"
+
+
 def _body_form(form: tuple, distinguished: int, indent: int, width: int) -> str:
     head = to_string(form[0])
+    name = form[0].name
     first = [head]
-    for arg in form[1:1 + distinguished]:
-        first.append(_pretty(arg, indent + len(" ".join(first)) + 2, width))
+    for k, arg in enumerate(form[1:1 + distinguished]):
+        column = indent + len(" ".join(first)) + 2
+        if name in ("defun", "lambda") and k == distinguished - 1:
+            first.append(_params(arg))
+        elif name == "with-failure-handling":
+            first.append(_handler_clauses(arg, column, width))
+        else:
+            first.append(_pretty(arg, column, width))
     line = "(" + " ".join(first)
     body = form[1 + distinguished:]
     if not body:
