@@ -34,7 +34,7 @@ Code = Callable[["Context", Env | None], Any]
 SpecialForm = Callable[["Compiler", tuple], Code]
 
 
-@dataclass
+@dataclass(eq=False)
 class Language:
     """The special forms and builtins a program can reach: nothing else is reachable (the sandbox)."""
 
@@ -70,7 +70,7 @@ class Context:
         raise f
 
     def call_function(self, fn: Function, args: list) -> Any:
-        entry = fn.compiled.get(id(self.language))
+        entry = fn.compiled.get(self.language)
         if entry is None:
             try:
                 entry = self._compiler.compile_function(fn)
@@ -78,7 +78,7 @@ class Context:
                 if not f.signalled:
                     self.signal(f)
                 raise
-            fn.compiled[id(self.language)] = entry
+            fn.compiled[self.language] = entry
         return entry(self, args, fn.closure)
 
     def call_builtin(self, fn: Builtin, args: list) -> Any:

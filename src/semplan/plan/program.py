@@ -16,13 +16,14 @@ from semplan.plan.context import PlanContext
 from semplan.plan.control import CONTROL_FORMS
 from semplan.plan.designators import DESIGNATOR_FORMS
 from semplan.plan.handling import HANDLING_FORMS
+from semplan.plan.robot import plan_builtins
 from semplan.plan.tasks import TaskTree
 
 
 def plan_language(extra_builtins: dict | None = None) -> Language:
-    """The whole plan language: core Lisp, failure handling, control forms and designators."""
+    """The whole plan language: core Lisp, failure handling, control forms, designators, basic plans."""
     forms = {**HANDLING_FORMS, **CONTROL_FORMS, **DESIGNATOR_FORMS}
-    return core_language().extend(forms, extra_builtins)
+    return core_language().extend(forms, {**plan_builtins(), **(extra_builtins or {})})
 
 
 @dataclass

@@ -1,0 +1,80 @@
+"""The robot interface the basic plans run on (CRAM's process modules), and those plans.
+
+``go-to``, ``perceive``, ``pick``, ``place``, ``holding`` and ``robot-pose`` are task-tree nodes that
+delegate to ``ctx.robot``: any backend implementing ``Robot`` (the PyBullet projection, a real robot).
+With no robot they fail with ``no-world``.
+"""
+
+from __future__ import annotations
+
+from typing import Any, Protocol, runtime_checkable
+
+from semplan.lisp.errors import failure
+from semplan.lisp.functions import Builtin
+from semplan.lisp.types import Designator, Symbol
+
+
+@runtime_checkable
+class Robot(Protocol):
+    """What a backend provides; each method signals plan failures (``semplan.lisp.Failure``)."""
+
+    def go_to(self, ctx: Any, location: Designator) -> Any: ...
+
+    def perceive(self, ctx: Any, obj: Designator) -> Designator: ...
+
+    def pick(self, ctx: Any, obj: Designator) -> Any: ...
+
+    def place(self, ctx: Any, obj: Designator, location: Designator) -> Any: ...
+
+    def holding(self, ctx: Any) -> Any: ...
+
+    def robot_pose(self, ctx: Any) -> Any: ...
+
+
+def _robot(ctx: Any, plan: str) -> Robot:
+    robot = getattr(ctx, "robot", None)
+    if robot is None:
+        raise failure("no-world", Symbol(plan), message=f"{plan}: no world to act in (run with a scene)")
+    return robot
+
+
+def _designator(value: Any, plan: str, kind: str) -> Designator:
+    if type(value) is not Designator:
+        raise failure("designator-error", value,
+                      message=f"{plan}: expected {kind} designator such as (an {kind} ...)")
+    return value
+
+
+def _go_to(ctx: Any, location: Any) -> Any:
+    robot = _robot(ctx, "go-to")
+    return robot.go_to(ctx, _designator(location, "go-to", "location"))
+
+
+def _perceive(ctx: Any, obj: Any) -> Any:
+    robot = _robot(ctx, "perceive")
+    return robot.perceive(ctx, _designator(obj, "perceive", "object"))
+
+
+def _pick(ctx: Any, obj: Any) -> Any:
+    robot = _robot(ctx, "pick")
+    return robot.pick(ctx, _designator(obj, "pick", "object"))
+
+
+def _place(ctx: Any, obj: Any, location: Any) -> Any:
+    robot = _robot(ctx, "place")
+    return robot.place(ctx, _designator(obj, "place", "object"), _designator(location, "place", "location"))
+
+
+def _holding(ctx: Any) -> Any:
+    return _robot(ctx, "holding").holding(ctx)
+
+
+def _robot_pose(ctx: Any) -> Any:
+    return _robot(ctx, "robot-pose").robot_pose(ctx)
+
+
+def plan_builtins() -> dict[Symbol, Builtin]:
+    """The basic plans, bound into the language as task-tree nodes."""
+    table = {"go-to": _go_to, "perceive": _perceive, "pick": _pick, "place": _place,
+             "holding": _holding, "robot-pose": _robot_pose}
+    return {Symbol(name): Builtin(name, fn, needs_context=True, task=True) for name, fn in table.items()}

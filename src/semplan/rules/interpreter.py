@@ -1,0 +1,216 @@
+"""The interpreter: rewrite a semspec phase by phase until it is executable (section 3.2, 3.3).
+
+Idiom rules run to fixpoint, then fusion rules, then execution-preparation rules until the top-level
+semspec has ``:fn`` and ``:args``. At each step the innermost semspec some rule applies to is rewritten
+(children before the semspecs that contain them), by the preferred applicable rule.
+"""
+
+from __future__ import annotations
+
+import io
+from collections import Counter
+from dataclasses import dataclass, field
+from typing import Any
+
+from semplan.lisp.errors import Failure
+from semplan.lisp.printer import pretty, to_string
+from semplan.lisp.types import QUOTE, Keyword, Symbol
+from semplan.plan.context import PlanContext
+from semplan.plan.program import plan_language, run_forms
+from semplan.rules.rule import CATEGORIES, Rule
+from semplan.rules.rulebase import RuleBase
+from semplan.semspec.consequent import ConsequentError, instantiate
+from semplan.semspec.semspec import Semspec
+from semplan.semspec.unify import Match, match
+
+Locator = tuple[Any, ...]  # keys and list indices from the top-level semspec
+
+
+class InterpretationError(Exception):
+    """No executable semspec could be reached, or the rules did not terminate."""
+
+    def __init__(self, message: str, reached: Semspec | None = None, parts: list[str] | None = None,
+                 steps: list[Step] | None = None) -> None:
+        self.message = message
+        self.reached = reached
+        self.parts = parts or []
+        self.steps = steps or []
+        super().__init__(self.describe())
+
+    def describe(self) -> str:
+        out = [self.message]
+        if self.reached is not None:
+            out.append("semspec reached:")
+            out.append("  " + pretty(self.reached, 76).replace("\n", "\n  "))
+        if self.parts:
+            out.append("no rule could interpret:")
+            out.extend(f"  {p}" for p in self.parts)
+        return "\n".join(out)
+
+
+@dataclass
+class Step:
+    """One rewrite: phase, rule, where (path of keys), bindings, and the whole semspec after it."""
+
+    phase: str
+    rule: str
+    path: tuple[str, ...]
+    bindings: dict[str, str]
+    after: Semspec
+
+    def to_json(self, with_semspec: bool = False) -> dict[str, Any]:
+        out: dict[str, Any] = {"phase": self.phase, "rule": self.rule, "path": list(self.path),
+                               "bindings": self.bindings}
+        if with_semspec:
+            out["semspec"] = to_string(self.after)
+        return out
+
+
+@dataclass
+class Interpretation:
+    """The executable program semspec and the trace of rewrites that built it."""
+
+    program: Semspec
+    steps: list[Step] = field(default_factory=list)
+    rules_used: list[str] = field(default_factory=list)
+
+    def to_json(self) -> dict[str, Any]:
+        return {"program": to_string(self.program), "steps": [s.to_json() for s in self.steps]}
+
+
+def knowledge_context(rules: RuleBase, output: Any = None, robot: Any = None) -> PlanContext:
+    """A plan context holding the rule base's knowledge (its functions and Python auxiliaries)."""
+    ctx = PlanContext(plan_language(rules.aux_builtins()), output=output if output is not None else io.StringIO(),
+                      robot=robot)
+    if rules.knowledge:
+        result = run_forms(rules.knowledge, ctx)
+        if result.failure is not None:
+            raise InterpretationError(f"loading the rules' knowledge failed: {result.failure.describe()}")
+    return ctx
+
+
+def interpret(semspec: Semspec, rules: RuleBase, max_steps: int = 1000,
+              ctx: PlanContext | None = None) -> Interpretation:
+    """Rewrite ``semspec`` with ``rules`` into an executable semspec (one with ``:fn`` and ``:args``)."""
+    ctx = ctx if ctx is not None else knowledge_context(rules)
+    evaluate = _evaluator(ctx)
+    steps: list[Step] = []
+    used: list[str] = []
+    current = semspec
+    for phase in CATEGORIES:
+        if not rules.by_category(phase):
+            continue
+        while not (phase == "execution" and current.executable):
+            found = _find(current, phase, rules)
+            if found is None:
+                break
+            locator, path, rule, m, target = found
+            try:
+                replacement = instantiate(rule.consequent, m, evaluate)
+            except (ConsequentError, Failure) as e:
+                raise InterpretationError(f"rule {rule.name} ({rule.where}) could not build its consequent: "
+                                          f"{getattr(e, 'message', '') or e}", current, steps=steps) from None
+            current = _replace(current, locator, replacement)
+            steps.append(Step(phase, rule.name, tuple(k.name for k in path),
+                              {f"?{v.name}": to_string(x) for v, x in m.vars.items()}, current))
+            used.append(rule.name)
+            if len(steps) >= max_steps:
+                counts = Counter(s.rule for s in steps[-100:])
+                names = ", ".join(f"{n} ({c}x)" for n, c in counts.most_common(5))
+                raise InterpretationError(f"no executable semspec after {max_steps} steps; the rules kept "
+                                          f"firing: {names}", current, steps=steps)
+    if not current.executable:
+        raise InterpretationError("no rule sequence produced an executable semspec (one with :fn and :args)",
+                                  current, _uninterpreted(current, rules), steps)
+    return Interpretation(current, steps, used)
+
+
+def _evaluator(ctx: PlanContext) -> Any:
+    def evaluate(form: Any) -> Any:
+        form = _literal_symbols(form, ctx)
+        return ctx.eval(form)
+    return evaluate
+
+
+def _literal_symbols(form: Any, ctx: PlanContext) -> Any:
+    """In ``,(get-obj tableset ?n)`` a symbol bound to nothing (``tableset``) stands for itself."""
+    if type(form) is tuple and form and form[0] is not QUOTE:
+        head = form[0]
+        if isinstance(head, Symbol) and head in ctx.language.special_forms:
+            return form
+        return (head,) + tuple(_literal_arg(a, ctx) for a in form[1:])
+    return form
+
+
+def _literal_arg(a: Any, ctx: PlanContext) -> Any:
+    if type(a) is Symbol and a.name != "t" and not a.is_dynamic and a not in ctx.globals:
+        return (QUOTE, a)
+    return _literal_symbols(a, ctx)
+
+
+def subsemspecs(s: Semspec, locator: Locator = (), path: tuple[Keyword, ...] = ()) -> list[tuple]:
+    """Every semspec inside ``s`` (children first, then ``s``) with its locator and key path."""
+    out: list[tuple] = []
+    for k, v in s.items():
+        _inner(v, locator + (k,), path + (k,), out)
+    out.append((locator, path, s))
+    return out
+
+
+def _inner(v: Any, locator: Locator, path: tuple[Keyword, ...], out: list[tuple]) -> None:
+    if type(v) is Semspec:
+        out.extend(subsemspecs(v, locator, path))
+    elif type(v) is tuple:
+        for i, x in enumerate(v):
+            _inner(x, locator + (i,), path, out)
+
+
+def applicable(s: Semspec, path: tuple[Keyword, ...], category: str, rules: RuleBase) -> list[tuple[Rule, Match]]:
+    """The rules of ``category`` that apply to ``s`` at ``path``, in preference order, with their matches."""
+    found = []
+    for rule in rules.candidates(s, category):
+        if not rule.scope.matches(path, rules.ontology):
+            continue
+        m = match(rule.antecedent, s, rules.ontology)
+        if m is not None:
+            found.append((rule, m))
+    if len(found) > 1:
+        order = rules.best([r for r, _ in found])
+        by_rule = {id(r): (r, m) for r, m in found}
+        found = [by_rule[id(r)] for r in order]
+    return found
+
+
+def _find(current: Semspec, phase: str, rules: RuleBase) -> tuple | None:
+    for locator, path, s in subsemspecs(current):
+        options = applicable(s, path, phase, rules)
+        if options:
+            rule, m = options[0]
+            return locator, path, rule, m, s
+    return None
+
+
+def _replace(s: Any, locator: Locator, new: Semspec) -> Any:
+    if not locator:
+        return new
+    head, rest = locator[0], locator[1:]
+    if type(s) is Semspec:
+        return s.set(head, _replace(s[head], rest, new))
+    items = list(s)
+    items[head] = _replace(items[head], rest, new)
+    return tuple(items)
+
+
+def _uninterpreted(current: Semspec, rules: RuleBase) -> list[str]:
+    parts = []
+    for _, path, s in subsemspecs(current):
+        if s.executable or all(type(v) is Semspec or hasattr(v, "params") for v in s.values()):
+            continue  # executable, or already made of function objects (a fused manner)
+        if not any(applicable(s, path, c, rules) for c in CATEGORIES):
+            where = " ".join(":" + k.name for k in path) or "top level"
+            parts.append(f"{where}: {to_string(s)}")
+    return parts
+
+
+__all__ = ["Interpretation", "InterpretationError", "Step", "applicable", "interpret", "knowledge_context",
+           "subsemspecs"]

@@ -1,0 +1,165 @@
+"""A rule base: rules in file order, indexed by their antecedents' literal keys and values, plus the
+knowledge (plan-language functions and Python auxiliary functions) consequents and programs use.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Iterable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from semplan.lisp.errors import ReadError
+from semplan.lisp.functions import Builtin
+from semplan.lisp.reader import read_all
+from semplan.lisp.types import NIL, Keyword, Symbol, Variable
+from semplan.rules.loader import load_rule_text, rule_paths
+from semplan.rules.rule import Rule, compare_scopes
+from semplan.semspec.ontology import Ontology, default_ontology
+from semplan.semspec.semspec import FunctionPattern, Semspec
+from semplan.semspec.unify import subsumes
+
+_LITERALS = (Symbol, int, float, str)
+
+
+def _literal(value: Any) -> bool:
+    return (isinstance(value, _LITERALS) and type(value) is not Variable and type(value) is not bool) \
+        and not (isinstance(value, Symbol) and value.name == "...")
+
+
+@dataclass(eq=False)
+class RuleBase:
+    """Rules plus what they need: the ontology, knowledge forms, Python auxiliary functions, learned scores."""
+
+    rules: list[Rule] = field(default_factory=list)
+    ontology: Ontology = field(default_factory=default_ontology)
+    knowledge: list[Any] = field(default_factory=list)
+    aux: dict[str, Callable[..., Any]] = field(default_factory=dict)
+    score_adjustments: dict[str, float] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        self._index: dict[str, dict[Any, list[Rule]]] = {}
+        self._subsumes: dict[tuple[int, int], bool] = {}
+        self.reindex()
+
+    # -- building ----------------------------------------------------------------
+    def add(self, rules: Iterable[Rule]) -> None:
+        for r in rules:
+            r.index = len(self.rules)
+            self.rules.append(r)
+        self.reindex()
+
+    def reindex(self) -> None:
+        """Index each rule under one literal (key, value) of its antecedent, else one key, else 'any'."""
+        self._index = {}
+        for rule in self.rules:
+            slot = self._index.setdefault(rule.category, {})
+            slot.setdefault(_index_key(rule.antecedent), []).append(rule)
+
+    def by_category(self, category: str) -> list[Rule]:
+        return [r for r in self.rules if r.category == category]
+
+    # -- lookup -------------------------------------------------------------------
+    def candidates(self, s: Semspec, category: str) -> list[Rule]:
+        """Rules of ``category`` whose index entry fits ``s`` (a superset of the applicable ones)."""
+        slot = self._index.get(category)
+        if not slot:
+            return []
+        found: dict[int, Rule] = {}
+        for r in slot.get(("any",), ()):
+            found[r.index] = r
+        onto = self.ontology
+        for k, v in s.items():
+            for name in onto.ancestors(k):
+                for r in slot.get(("key", name), ()):
+                    found[r.index] = r
+                if _literal(v):
+                    for r in slot.get(("kv", name, v), ()):
+                        found[r.index] = r
+        # rules whose only indexable pair is "key absent" match semspecs without that key
+        for r in slot.get(("absent",), ()):
+            found[r.index] = r
+        return [found[i] for i in sorted(found)]
+
+    def score(self, rule: Rule) -> float:
+        return rule.score + self.score_adjustments.get(rule.name, 0.0)
+
+    def more_specific(self, a: Rule, b: Rule) -> bool:
+        """Section 3.3: ``a`` is preferred to ``b`` by scope, then by antecedent subsumption."""
+        c = compare_scopes(a.scope, b.scope, self.ontology)
+        if c:
+            return c > 0
+        return self._subsumed(b, a) and not self._subsumed(a, b)
+
+    def _subsumed(self, general: Rule, specific: Rule) -> bool:
+        key = (id(general), id(specific))
+        found = self._subsumes.get(key)
+        if found is None:
+            found = subsumes(general.antecedent, specific.antecedent, self.ontology)
+            self._subsumes[key] = found
+        return found
+
+    def best(self, rules: list[Rule]) -> list[Rule]:
+        """The applicable rules in preference order: the most specific first (rules no other rule is
+        more specific than), ties broken by score, then file order."""
+        remaining = list(rules)
+        ordered: list[Rule] = []
+        while remaining:
+            top = [r for r in remaining if not any(self.more_specific(o, r) for o in remaining if o is not r)]
+            if not top:  # a preference cycle cannot arise from the orders above; stay safe
+                top = remaining
+            top.sort(key=lambda r: (-self.score(r), r.index))
+            ordered.extend(top)
+            remaining = [r for r in remaining if r not in top]
+        return ordered
+
+    # -- knowledge --------------------------------------------------------------------
+    def aux_builtins(self) -> dict[Symbol, Builtin]:
+        return {Symbol(name): Builtin(name, fn) for name, fn in self.aux.items()}
+
+
+def _index_key(antecedent: Semspec) -> tuple:
+    present = [(k, v) for k, v in antecedent.items() if v != NIL]
+    for k, v in present:
+        if _literal(v):
+            return ("kv", k.name, v)
+    for k, v in present:
+        if type(v) in (Semspec, FunctionPattern) or v is not None:
+            return ("key", k.name)
+    if antecedent.items():
+        return ("absent",)
+    return ("any",)
+
+
+def load_rules(paths: Iterable[str | Path], ontology: Ontology | None = None,
+               aux: dict[str, Callable[..., Any]] | None = None) -> RuleBase:
+    """Load ``.rules`` and ``.lisp`` files (directories expand to their files, sorted) into a rule base.
+
+    Errors are ``ReadError``/``RuleError`` naming file, line and column.
+    """
+    base = RuleBase(ontology=ontology or default_ontology(), aux=dict(aux or {}))
+    rules: list[Rule] = []
+    for path in rule_paths(list(paths)):
+        try:
+            text = path.read_text(encoding="utf-8")
+        except OSError as e:
+            raise ReadError(f"cannot read rules: {e.strerror}", str(path), 1, 1) from None
+        if path.suffix == ".lisp":
+            base.knowledge.extend(read_all(text, str(path)))
+            continue
+        loaded = load_rule_text(text, str(path), len(rules))
+        rules.extend(loaded.rules)
+        base.knowledge.extend(loaded.knowledge)
+    base.add(rules)
+    return base
+
+
+def rules_from_text(text: str, file: str = "<rules>", ontology: Ontology | None = None) -> RuleBase:
+    """A rule base from one rule text (handy in tests and notebooks)."""
+    loaded = load_rule_text(text, file)
+    base = RuleBase(ontology=ontology or default_ontology(), knowledge=list(loaded.knowledge))
+    base.add(loaded.rules)
+    return base
+
+
+__all__ = ["Keyword", "RuleBase", "load_rules", "rules_from_text"]

@@ -1,0 +1,41 @@
+"""Reading semspec files (``.semspec``): one ``[ ... ]`` literal, located errors."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from semplan.lisp.errors import ReadError
+from semplan.lisp.reader import iter_read
+from semplan.semspec.semspec import DATA, Semspec, SemspecError, to_semspec
+
+
+def read_semspec(text: str, file: str = "<semspec>") -> Semspec:
+    """Read one semspec from ``text``; errors are ``ReadError`` with file, line and column."""
+    forms = list(iter_read(text, file))
+    if len(forms) != 1:
+        line, col = (forms[1][1], forms[1][2]) if len(forms) > 1 else (1, 1)
+        what = "found more than one expression" if forms else "found nothing"
+        raise ReadError(f"expected exactly one semspec [(:key . value) ...], {what}", file, line, col,
+                        _line(text, line))
+    form, line, col = forms[0]
+    try:
+        return to_semspec(form, DATA)
+    except (SemspecError, Exception) as e:
+        if not isinstance(e, SemspecError | ValueError) and not hasattr(e, "type"):
+            raise
+        message = getattr(e, "message", None) or str(e)
+        raise ReadError(message, file, line, col, _line(text, line)) from None
+
+
+def read_semspec_file(path: str | Path) -> Semspec:
+    p = Path(path)
+    try:
+        text = p.read_text(encoding="utf-8")
+    except OSError as e:
+        raise ReadError(f"cannot read: {e.strerror}", str(p), 1, 1) from None
+    return read_semspec(text, str(p))
+
+
+def _line(text: str, line: int) -> str:
+    lines = text.split("\n")
+    return lines[line - 1] if 0 < line <= len(lines) else ""
