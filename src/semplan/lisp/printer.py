@@ -145,10 +145,8 @@ def _pretty(value: Any, indent: int, width: int) -> str:
         return "[" + ("\n" + " " * inner).join(lines) + "]"
     if type(value) is DottedList and len(value.items) == 1:
         head = to_string(value.items[0])
-        if len(head) + indent + 4 <= width:
-            tail = _pretty(value.tail, indent + 1 + len(head) + 3, width)
-            if "\n" not in tail or type(value.tail) is not tuple:
-                return f"({head} . {tail})"
+        if len(head) <= 12 or type(value.tail) not in (tuple, Bracket) and not hasattr(value.tail, "to_lisp"):
+            return f"({head} . {_pretty(value.tail, indent + len(head) + 4, width)})"
         return f"({head} .\n{' ' * (indent + 2)}{_pretty(value.tail, indent + 2, width)})"
     if type(value) is tuple and value and value[0] is not QUOTE:
         head = value[0]
@@ -156,11 +154,7 @@ def _pretty(value: Any, indent: int, width: int) -> str:
             name = head.name
             if name in _BODY_FORMS:
                 return _body_form(value, _BODY_FORMS[name], indent, width)
-            head_text = name
-            if len(value) > 1 and indent + len(head_text) + 2 < width * 0.6:
-                inner = indent + len(head_text) + 2
-                rest = [_pretty(v, inner, width) for v in value[1:]]
-                return f"({head_text} " + ("\n" + " " * inner).join(rest) + ")"
+            return _call(name, _groups(value[1:]), indent, width)
         inner = indent + 1
         parts = [_pretty(v, inner, width) for v in value]
         return "(" + ("\n" + " " * inner).join(parts) + ")"
@@ -189,6 +183,44 @@ def _handler_clauses(clauses: Any, indent: int, width: int) -> str:
         else:
             lines.append(_pretty(clause, indent + 1, width))
     return "(" + ("\n" + " " * (indent + 1)).join(lines) + ")"
+
+
+def _groups(args: tuple) -> list[tuple]:
+    """Arguments grouped for printing: a keyword stays on the line of its value."""
+    out: list[tuple] = []
+    i = 0
+    while i < len(args):
+        if type(args[i]) is Keyword and i + 1 < len(args):
+            out.append((args[i], args[i + 1]))
+            i += 2
+        else:
+            out.append((args[i],))
+            i += 1
+    return out
+
+
+def _group(group: tuple, indent: int, width: int) -> str:
+    flat = " ".join(to_string(x) for x in group)
+    if indent + len(flat) <= width or len(group) == 1:
+        return flat if indent + len(flat) <= width else _pretty(group[0], indent, width)
+    kw = to_string(group[0])
+    return f"{kw} {_pretty(group[1], indent + len(kw) + 1, width)}"
+
+
+def _call(name: str, groups: list[tuple], indent: int, width: int) -> str:
+    """A call that does not fit on one line: arguments under the first, or indented by two."""
+    if not groups:
+        return f"({name})"
+    aligned = indent + len(name) + 2
+    flats = [" ".join(to_string(x) for x in g) for g in groups]
+    if aligned <= width // 2 and all(aligned + len(f) <= width for f in flats):
+        return f"({name} " + ("\n" + " " * aligned).join(flats) + ")"
+    inner = indent + 2
+    first = _group(groups[0], aligned, width) if aligned + len(flats[0]) <= width else None
+    rest = groups[1:] if first is not None else groups
+    lines = [f"({name} {first}" if first is not None else f"({name}"]
+    lines.extend(" " * inner + _group(g, inner, width) for g in rest)
+    return "\n".join(lines) + ")"
 
 
 def _body_form(form: tuple, distinguished: int, indent: int, width: int) -> str:

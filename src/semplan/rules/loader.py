@@ -1,7 +1,7 @@
 """Loading rule files (``.rules``) and knowledge files (``.lisp``).
 
-A rule file holds, in any order: the paper's forms verbatim, ``((:- A C) (:@ KEY...))`` and
-``(:- A C)`` (also several ``(:- ...)`` in one list, as section 3.1 prints the arithmetic rules);
+A rule file holds, in any order: the paper's forms verbatim, ``((:- A C) (:@ KEY...))``,
+``(:- A C (:@ KEY...))`` and ``(:- A C)`` (also several ``(:- ...)`` in one list, as section 3.1 prints the arithmetic rules);
 ``(defrule NAME :category idiom|fusion|execution :score N [:alternative t] (:- A C) [(:@ ...)])``;
 and knowledge forms (``defun``, ``defvar``, ``defparameter``, ``define-failure``) that consequents'
 ``,expr`` and the programs can call. Every error names file, line and column.
@@ -74,6 +74,8 @@ def _is_scope(x: Any) -> bool:
 
 def _rule_specs(form: Any, error: Any) -> list[dict]:
     if _is_rule(form):
+        if len(form) == 4 and _is_scope(form[3]):  # (:- A C (:@ ...)), as section 4.1 prints use-tray
+            return [{"rule": form[:3], "scope": form[3]}]
         return [{"rule": form}]
     if type(form) is tuple and form and type(form[0]) is Symbol and form[0].name == "defrule":
         return [_defrule(form, error)]

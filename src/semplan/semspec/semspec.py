@@ -180,11 +180,14 @@ def split_pair(item: Any) -> tuple[Keyword, Any] | None:
     return None
 
 
+def _is_pair(x: Any) -> bool:
+    return ((type(x) is DottedList and type(x.items[0]) is Keyword)
+            or (type(x) is tuple and len(x) >= 2 and type(x[0]) is Keyword))
+
+
 def is_pair_list(value: Any) -> bool:
     """A list of ``(:k . v)`` pairs (the paper writes manners that way) is a semspec."""
-    return (type(value) is tuple and bool(value)
-            and all(x is ELLIPSIS or (type(x) is DottedList and len(x.items) == 1 and type(x.items[0]) is Keyword)
-                    for x in value)
+    return (type(value) is tuple and bool(value) and all(x is ELLIPSIS or _is_pair(x) for x in value)
             and any(x is not ELLIPSIS for x in value))
 
 
