@@ -1,0 +1,12 @@
+"""The ``semplan`` command line."""
+
+from semplan.cli import lang, rules  # noqa: F401  (register the commands)
+from semplan.cli.app import app
+
+
+def main() -> None:
+    """Console-script entry point."""
+    app()
+
+
+__all__ = ["app", "main"]
