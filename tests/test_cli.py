@@ -73,3 +73,95 @@ def test_demo_runs_every_example():
     assert "trip: (cup-1 cup-2 cup-3) -> (goal-1 goal-2 goal-3)" in result.stdout
     assert "grasping cup-1 with strength 10.0" in result.stdout
     assert "value: (cup 12)" in result.stdout
+
+
+# -- semspecs and rules through the CLI (issue 3) ----------------------------------------------
+
+EXAMPLES = __import__("pathlib").Path(__file__).parent.parent / "examples"
+FIXTURES = __import__("pathlib").Path(__file__).parent / "fixtures"
+
+
+def test_interpret_prints_the_program():
+    result = runner.invoke(app, ["interpret", "-f", str(EXAMPLES / "divide.semspec"),
+                                 "--rules", str(EXAMPLES / "arithmetic.rules")])
+    assert result.exit_code == 0, result.stderr
+    assert result.stdout.startswith("(defun op (a b &key (f +)) (f a b))\n\n(defun div (a b)")
+    assert "(op a b :f /)" in result.stdout and result.stdout.rstrip().endswith("(div 12 4)")
+
+
+def test_interpret_json_and_trace():
+    result = runner.invoke(app, ["interpret", "-f", str(EXAMPLES / "divide.semspec"),
+                                 "--rules", str(EXAMPLES / "arithmetic.rules"), "--json"])
+    data = json.loads(result.stdout)
+    assert set(data) == {"program", "steps", "listing"}
+    assert [s["phase"] for s in data["steps"]] == ["fusion", "fusion", "execution"]
+    assert data["steps"][1] == {"phase": "fusion", "rule": "arithmetic.rules:11", "path": [],
+                                "bindings": {"?a": "a", "?b": "b", "?f": "f"}}
+    traced = runner.invoke(app, ["interpret", "-f", str(EXAMPLES / "divide.semspec"),
+                                 "--rules", str(EXAMPLES / "arithmetic.rules"), "--trace"])
+    assert "arithmetic.rules:11" in traced.stderr and "execution" in traced.stderr
+
+
+def test_run_without_a_world_executes_the_program():
+    result = runner.invoke(app, ["run", "-f", str(EXAMPLES / "divide-by-zero.semspec"),
+                                 "--rules", str(EXAMPLES / "arithmetic.rules"), "--scene", "none", "--json"])
+    assert result.exit_code == 0
+    data = json.loads(result.stdout)
+    assert set(data) == {"program", "value", "output", "failure", "tasks"}
+    assert data["output"] == '"Zero divisor!"\n' and data["value"] == "nil"
+
+
+def test_run_robot_plans_fail_with_no_world(tmp_path):
+    spec = tmp_path / "two.semspec"
+    spec.write_text("[(:dispositivematerialaction . set) (:actee . table) (:client . [(:quantity . 2)])]")
+    result = runner.invoke(app, ["run", "-f", str(spec), "--rules", str(FIXTURES), "--scene", "none", "--json"])
+    assert result.exit_code == 1
+    data = json.loads(result.stdout)
+    assert data["failure"]["type"] == "no-world"
+    assert data["program"].startswith("[(:fn . (defun perform (objects places) (transport* objects places)))")
+
+
+def test_uninterpretable_semspec_exits_2(tmp_path):
+    spec = tmp_path / "juggle.semspec"
+    spec.write_text("[(:dispositivematerialaction . juggle) (:actee . cup)]")
+    result = runner.invoke(app, ["interpret", "-f", str(spec), "--rules", str(FIXTURES)])
+    assert result.exit_code == 2
+    assert "no rule could interpret" in result.stderr
+    assert "[(:dispositivematerialaction . juggle) (:actee . cup)]" in result.stderr
+
+
+def test_bad_rule_file_exits_2_with_location(tmp_path):
+    rules = tmp_path / "bad.rules"
+    rules.write_text("; ok\n(:- [(:a . ?x)] [(:b . ?y)])\n")
+    result = runner.invoke(app, ["interpret", "-f", str(EXAMPLES / "add.semspec"), "--rules", str(rules)])
+    assert result.exit_code == 2
+    assert f"{rules}:2:1: rule bad.rules:2: consequent variable(s) ?y unbound in the antecedent" in result.stderr
+
+
+def test_bad_semspec_file_exits_2(tmp_path):
+    spec = tmp_path / "bad.semspec"
+    spec.write_text("[(:a . 1)\n")
+    result = runner.invoke(app, ["interpret", "-f", str(spec), "--rules", str(EXAMPLES / "arithmetic.rules")])
+    assert result.exit_code == 2 and f"{spec}:1:1: unclosed '['" in result.stderr
+
+
+def test_rules_check_reports_unknown_keys_and_ties(tmp_path):
+    rules = tmp_path / "tie.rules"
+    rules.write_text("(:- [(:actee . ?x) ...] [(:actee . 1) ...])\n(:- [(:actee . ?y) ...] [(:actee . 2) ...])\n"
+                     "(:- [(:colour-of-sky . ?z)] [(:actee . ?z)])\n")
+    result = runner.invoke(app, ["rules", "check", str(rules)])
+    assert result.exit_code == 1
+    assert "tie.rules:2:1: rule tie.rules:2 ties with tie.rules:1" in result.stdout
+    assert "keys not in the ontology: :colourofsky" in result.stdout
+    clean = runner.invoke(app, ["rules", "check", str(FIXTURES / "transport.rules")])
+    assert clean.exit_code == 0, clean.stdout
+
+
+def test_user_ontology_option(tmp_path):
+    from test_ontology import OWL
+    owl = tmp_path / "k.owl"
+    owl.write_text(OWL)
+    rules = tmp_path / "pour.rules"
+    rules.write_text("(:- [(:pouringvessel . ?v) ...] [(:fn . list) (:args (?v))])\n")
+    result = runner.invoke(app, ["rules", "check", str(rules), "--ontology", str(owl)])
+    assert result.exit_code == 0, result.stdout

@@ -12,8 +12,16 @@ from rich.table import Table
 from semplan.cli.app import app
 from semplan.cli.common import bad_input, err, out, print_json, report
 from semplan.lisp.errors import ReadError
-from semplan.lisp.printer import pretty, to_string
-from semplan.rules import InterpretationError, RuleBase, compare_scopes, execute, interpret, load_rules
+from semplan.lisp.printer import to_string
+from semplan.rules import (
+    InterpretationError,
+    RuleBase,
+    compare_scopes,
+    execute,
+    interpret,
+    load_rules,
+    print_listing,
+)
 from semplan.semspec import Semspec, default_ontology, load_owl, read_semspec_file, subsumes
 
 rules_app = typer.Typer(no_args_is_help=True, help="Work with rule files.")
@@ -84,18 +92,20 @@ def interpret_command(
     as_json: Annotated[bool, typer.Option("--json", help="Print {program, steps} as JSON.")] = False,
     max_steps: Annotated[int, typer.Option(help="Give up after this many rewrites.")] = 1000,
 ) -> None:
-    """Rewrite a semspec with interpretation rules into an executable program and print it."""
+    """Rewrite a semspec with interpretation rules into an executable program and print its listing
+    (the rules' knowledge, every function the program reaches, then the call)."""
     base = load_rule_base(rules, ontology)
     result = interpret_or_exit(read_semspec_arg(file), base, max_steps)
     if as_json:
         data = result.to_json()
+        data["listing"] = print_listing(result.program, base.knowledge)
         if trace:
             data["steps"] = [s.to_json(with_semspec=True) for s in result.steps]
         print_json(data)
         return
     if trace:
         print_trace(result.steps)
-    out.print(pretty(result.program), markup=False)
+    out.print(print_listing(result.program, base.knowledge), markup=False)
 
 
 @app.command("run")
@@ -118,7 +128,8 @@ def run_command(
         print_trace(result.steps)
     run = execute(result.program, base)
     if not as_json:
-        out.print(pretty(result.program), markup=False)
+        out.print(print_listing(result.program, base.knowledge), markup=False)
+        out.print()
     report(run, as_json, streamed=False, extra={"program": to_string(result.program)})
 
 

@@ -70,10 +70,14 @@ def _write(value: Any, readably: bool, out: list[str]) -> None:
             _write(value[1], readably, out)
             return
         out.append("(")
+        params_at = _lambda_list_position(value)
         for i, item in enumerate(value):
             if i:
                 out.append(" ")
-            _write(item, readably, out)
+            if i == params_at and item == ():
+                out.append("()")
+            else:
+                _write(item, readably, out)
         out.append(")")
     elif t is str:
         out.append(_string(value) if readably else value)
@@ -109,6 +113,17 @@ def _write(value: Any, readably: bool, out: list[str]) -> None:
         out.append("nil")
     else:
         out.append(f"#<{type(value).__name__}>")
+
+
+def _lambda_list_position(form: tuple) -> int:
+    """Where a defun's or lambda's parameter list is (an empty one prints as ``()``), else -1."""
+    head = form[0]
+    if type(head) is Symbol:
+        if head.name == "defun" and len(form) >= 3:
+            return 2
+        if head.name == "lambda" and len(form) >= 2:
+            return 1
+    return -1
 
 
 def designator_form(desig: Designator) -> tuple:

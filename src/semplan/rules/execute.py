@@ -16,8 +16,8 @@ from semplan.semspec.semspec import Semspec
 def program_call(program: Semspec) -> tuple[Any, list]:
     """The function and argument list of an executable semspec (a single argument may stand alone)."""
     if not program.executable:
-        raise ValueError("not an executable semspec: it needs :fn and :args")
-    args = program["args"]
+        raise ValueError("not an executable semspec: it needs :fn (and :args)")
+    args = program.get("args", ())
     return program["fn"], list(args) if type(args) is tuple else [args]
 
 

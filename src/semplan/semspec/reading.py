@@ -4,8 +4,10 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from semplan.lisp.errors import ReadError
+from semplan.lisp.errors import Failure, ReadError
+from semplan.lisp.printer import to_string
 from semplan.lisp.reader import iter_read
+from semplan.lisp.types import Bracket
 from semplan.semspec.semspec import DATA, Semspec, SemspecError, to_semspec
 
 
@@ -18,11 +20,12 @@ def read_semspec(text: str, file: str = "<semspec>") -> Semspec:
         raise ReadError(f"expected exactly one semspec [(:key . value) ...], {what}", file, line, col,
                         _line(text, line))
     form, line, col = forms[0]
+    if type(form) is not Bracket:
+        raise ReadError(f"expected a semspec [(:key . value) ...], got {to_string(form)[:40]}", file, line, col,
+                        _line(text, line))
     try:
         return to_semspec(form, DATA)
-    except (SemspecError, Exception) as e:
-        if not isinstance(e, SemspecError | ValueError) and not hasattr(e, "type"):
-            raise
+    except (SemspecError, Failure) as e:  # Failure: a malformed (defun ...) value
         message = getattr(e, "message", None) or str(e)
         raise ReadError(message, file, line, col, _line(text, line)) from None
 

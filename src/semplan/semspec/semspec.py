@@ -91,8 +91,9 @@ class Semspec:
 
     @property
     def executable(self) -> bool:
-        """True for a final semspec: one with the non-GUM keys ``:fn`` and ``:args``."""
-        return "fn" in self and "args" in self
+        """True for a final semspec: one with the non-GUM key ``:fn`` (and ``:args``; as every nil value,
+        an empty argument list is absent)."""
+        return "fn" in self
 
     # -- equality and printing ---------------------------------------------------
     def __eq__(self, other: object) -> bool:

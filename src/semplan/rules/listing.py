@@ -1,0 +1,79 @@
+"""A program's listing: the function objects an executable semspec reaches, as runnable code.
+
+An executable semspec prints as ``[(:fn . (defun perform ...)) (:args . ...)]``, but ``perform`` calls
+functions it only holds in its closure (``transport*``, ``use-tray``, ...). The listing writes every
+function object reachable through closures as a ``defun`` (callees first) and ends with the call, so
+the listing read back and evaluated runs the same program.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from semplan.lisp.functions import Env, Function
+from semplan.lisp.printer import pretty
+from semplan.lisp.types import QUOTE, Designator, Keyword, Symbol
+from semplan.semspec.semspec import Semspec
+
+LIST = Symbol("list")
+
+
+def reachable_functions(fn: Any) -> list[Function]:
+    """Function objects reachable from ``fn`` through closures, callees before callers, ``fn`` last."""
+    order: list[Function] = []
+    seen: set[int] = set()
+
+    def visit(f: Function) -> None:
+        if id(f) in seen:
+            return
+        seen.add(id(f))
+        env: Env | None = f.closure
+        while env is not None:
+            for value in env.vars.values():
+                if type(value) is Function and value.name is not None:
+                    visit(value)
+            env = env.parent
+        order.append(f)
+
+    if type(fn) is Function:
+        visit(fn)
+    return order
+
+
+def as_expression(value: Any) -> Any:
+    """A form that evaluates to ``value`` (designators as designator forms, lists via ``list``)."""
+    t = type(value)
+    if t is tuple:
+        return (LIST,) + tuple(as_expression(v) for v in value) if value else value
+    if t is Designator:
+        return value
+    if t is Function:
+        return value.name if value.name is not None else value.to_lisp()
+    if isinstance(value, Symbol) and t is not Keyword:
+        return (QUOTE, value)
+    if t is Semspec:
+        return value.to_lisp()
+    return value
+
+
+def listing_forms(program: Semspec) -> list[Any]:
+    """The ``defun`` forms and the final call of an executable semspec."""
+    fn = program["fn"]
+    functions = reachable_functions(fn)
+    names = [f.name for f in functions]
+    if len(set(names)) != len(names):
+        raise ValueError("two different functions share a name; the program has no flat listing")
+    args = program.get("args", ())
+    args = args if type(args) is tuple else (args,)
+    head = fn.name if type(fn) is Function and fn.name is not None else as_expression(fn)
+    return [f.to_lisp() for f in functions] + [(head,) + tuple(as_expression(a) for a in args)]
+
+
+def print_listing(program: Semspec, knowledge: list[Any] | tuple = (), width: int = 100) -> str:
+    """The listing as text, after the rule base's ``knowledge`` forms (falls back to the executable
+    semspec when two functions share a name)."""
+    try:
+        forms = list(knowledge) + listing_forms(program)
+    except ValueError:
+        return pretty(program, width)
+    return "\n\n".join(pretty(f, width) for f in forms)
