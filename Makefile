@@ -19,6 +19,7 @@ test: $(BIN)/.installed
 
 bench: $(BIN)/.installed
 	$(BIN)/python benchmarks/bench_lisp.py
+	$(BIN)/python benchmarks/bench_interpret.py
 
 clean:
 	rm -rf $(VENV) build src/*.egg-info

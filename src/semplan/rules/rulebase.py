@@ -16,7 +16,7 @@ from semplan.lisp.types import NIL, Keyword, Symbol, Variable
 from semplan.rules.loader import load_rule_text, rule_paths
 from semplan.rules.rule import Rule, compare_scopes
 from semplan.semspec.ontology import Ontology, default_ontology
-from semplan.semspec.semspec import FunctionPattern, Semspec
+from semplan.semspec.semspec import Semspec
 from semplan.semspec.unify import subsumes
 
 _LITERALS = (Symbol, int, float, str)
@@ -52,9 +52,14 @@ class RuleBase:
     def reindex(self) -> None:
         """Index each rule under one literal (key, value) of its antecedent, else one key, else 'any'."""
         self._index = {}
+        frequency: dict[str, int] = {}
+        for rule in self.rules:
+            for k, v in rule.antecedent.items():
+                if v != NIL:
+                    frequency[k.name] = frequency.get(k.name, 0) + 1
         for rule in self.rules:
             slot = self._index.setdefault(rule.category, {})
-            slot.setdefault(_index_key(rule.antecedent), []).append(rule)
+            slot.setdefault(_index_key(rule.antecedent, frequency), []).append(rule)
 
     def by_category(self, category: str) -> list[Rule]:
         return [r for r in self.rules if r.category == category]
@@ -118,14 +123,15 @@ class RuleBase:
         return {Symbol(name): Builtin(name, fn) for name, fn in self.aux.items()}
 
 
-def _index_key(antecedent: Semspec) -> tuple:
+def _index_key(antecedent: Semspec, frequency: dict[str, int]) -> tuple:
+    """A literal (key, value) of the antecedent if it has one, else its rarest key."""
     present = [(k, v) for k, v in antecedent.items() if v != NIL]
     for k, v in present:
         if _literal(v):
             return ("kv", k.name, v)
-    for k, v in present:
-        if type(v) in (Semspec, FunctionPattern) or v is not None:
-            return ("key", k.name)
+    if present:
+        k = min((k for k, _ in present), key=lambda k: frequency.get(k.name, 0))
+        return ("key", k.name)
     if antecedent.items():
         return ("absent",)
     return ("any",)

@@ -1,0 +1,72 @@
+"""Interpretation speed: "set the table for two using the tray" with the transport rules, alone and
+with 1,000 distractor rules loaded. Targets: under 5 ms; with distractors under 10x the plain time.
+Run: .venv/bin/python benchmarks/bench_interpret.py [--json]
+"""
+
+from __future__ import annotations
+
+import json
+import statistics
+import sys
+import time
+from pathlib import Path
+
+from semplan.rules import interpret, load_rule_text, load_rules
+from semplan.semspec import read_semspec
+
+ROOT = Path(__file__).parent.parent
+RULES = [ROOT / "tests" / "fixtures" / "transport.rules", ROOT / "tests" / "fixtures" / "tableset.lisp"]
+SENTENCE = ("[(:dispositivematerialaction . set) (:actee . table) (:client . [(:quantity . 2)]) "
+            "(:manner . [(:affectingspatialaction . use) (:actee . tray)])]")
+
+
+def distractors(n: int) -> str:
+    """Rules that look like real ones but never apply here: other verbs, other keys, other scopes."""
+    out = []
+    for i in range(n):
+        kind = i % 5
+        if kind == 0:
+            out.append(f"(:- [(:dispositivematerialaction . verb{i}) (:actee . ?x) ...] "
+                       f"[(:affectingspatialaction . transport) (:actee . ?x) ...])")
+        elif kind == 1:
+            out.append(f"(:- [(:affectingspatialaction . (defun motion{i} (?a ?b) ...)) ...] "
+                       f"[(:affectingspatialaction . (defun m{i} (?a ?b) (list ?a ?b))) ...])")
+        elif kind == 2:
+            out.append(f"(:- [(:actee . ?x) (:quality{i} . ?q) ...] [(:actee . ?x) ...])")
+        elif kind == 3:
+            out.append(f"((:- [(:dispositivematerialaction . tool{i}) (:actee . ?t)] "
+                       f"[(:precede . (defun p{i} (o) (perceive o)))]) (:@ :thing* :manner))")
+        else:
+            out.append(f"(:- [(:affectingspatialaction . ?f) (:colour . hue{i}) ...] [(:fn . ?f) (:args . nil)])")
+    return "\n".join(out)
+
+
+def time_interpret(base, semspec, repeat: int = 200) -> list[float]:
+    interpret(semspec, base)  # warm caches (compiled knowledge, subsumption pairs)
+    times = []
+    for _ in range(repeat):
+        start = time.perf_counter()
+        interpret(semspec, base)
+        times.append(time.perf_counter() - start)
+    return times
+
+
+def main() -> None:
+    semspec = read_semspec(SENTENCE)
+    plain = load_rules(RULES)
+    loaded = load_rules(RULES)
+    loaded.add(load_rule_text(distractors(1000), "distractors.rules").rules)
+    t_plain = statistics.median(time_interpret(plain, semspec))
+    t_loaded = statistics.median(time_interpret(loaded, semspec))
+    result = {"plain_ms": t_plain * 1000, "with_1000_distractors_ms": t_loaded * 1000,
+              "ratio": t_loaded / t_plain, "rules": len(plain.rules), "rules_with_distractors": len(loaded.rules)}
+    if "--json" in sys.argv:
+        print(json.dumps(result, indent=2))
+        return
+    print(f"interpret, {result['rules']} rules:              median {result['plain_ms']:.2f} ms (target < 5 ms)")
+    print(f"interpret, {result['rules_with_distractors']} rules (1,000 distractors): median "
+          f"{result['with_1000_distractors_ms']:.2f} ms, {result['ratio']:.2f}x (target < 10x)")
+
+
+if __name__ == "__main__":
+    main()
