@@ -271,3 +271,12 @@ def test_interpret_many_distractor_rules_same_result():
     a = run_rules(plain, "[(:q . 1)]")
     b = run_rules(distractors + plain, "[(:q . 1)]")
     assert a.program == b.program and [s.rule.split(":")[0] for s in b.steps] == ["t.rules", "t.rules"]
+
+
+def test_python_auxiliary_functions(tmp_path):
+    from semplan.rules import load_rules
+    rules = tmp_path / "aux.rules"
+    rules.write_text("(:- [(:n . ?n)] [(:fn . list) (:args . ,(places-for ?n))])\n")
+    base = load_rules([rules], aux={"places-for": lambda n: tuple(f"goal-{i}" for i in range(1, n + 1))})
+    result = interpret(read_semspec("[(:n . 3)]"), base)
+    assert to_string(result.program["args"]) == '("goal-1" "goal-2" "goal-3")'
