@@ -73,8 +73,17 @@ def _robot_pose(ctx: Any) -> Any:
     return _robot(ctx, "robot-pose").robot_pose(ctx)
 
 
+def _next_solution(ctx: Any, desig: Any) -> Any:
+    robot = _robot(ctx, "next-solution")
+    if not hasattr(robot, "next_solution"):
+        raise failure("designator-error", desig, message="next-solution: this robot has no designator generators")
+    return robot.next_solution(ctx, _designator(desig, "next-solution", "location"))
+
+
 def plan_builtins() -> dict[Symbol, Builtin]:
-    """The basic plans, bound into the language as task-tree nodes."""
+    """The basic plans, bound into the language as task-tree nodes, and ``next-solution``."""
     table = {"go-to": _go_to, "perceive": _perceive, "pick": _pick, "place": _place,
              "holding": _holding, "robot-pose": _robot_pose}
-    return {Symbol(name): Builtin(name, fn, needs_context=True, task=True) for name, fn in table.items()}
+    out = {Symbol(name): Builtin(name, fn, needs_context=True, task=True) for name, fn in table.items()}
+    out[Symbol("next-solution")] = Builtin("next-solution", _next_solution, needs_context=True)
+    return out

@@ -1,0 +1,48 @@
+# The paper's Figure 3: cups and a tray on a source table, four goal places on a destination table,
+# two on each long side, so that a robot carrying a third cup must drive around the table.
+name: kitchen
+parameters:
+  cups: 4                 # scale the task: 8, 16 cups get as many goal places
+room:
+  x: [-4.0, 4.0]
+  y: [-3.0, 3.0]
+furniture:
+  - name: source-table
+    type: table
+    model: table/table.urdf
+    pose: [-1.6, 0.0, 0.0]
+  - name: destination-table
+    type: table
+    model: table/table.urdf
+    pose: [1.6, 0.0, 0.0]
+objects:
+  - name: tray
+    type: tray
+    model: tray/traybox.urdf
+    scale: 0.5
+    on: source-table
+    region: [[-0.55, 0.55], [-0.3, 0.3]]   # x and y ranges around the table's centre
+  - repeat: cups
+    name: cup-{i}
+    type: cup
+    model: objects/mug.urdf
+    colors: [red, green, blue, yellow]
+    on: source-table
+    region: [[-0.65, 0.65], [-0.4, 0.4]]
+    yaw: [0.0, 6.283]
+robot:
+  model: franka_panda/panda.urdf
+  start: [-1.6, -1.4, 1.5708]             # x, y, yaw: in front of the source table
+  footprint: [0.5, 0.5]
+  arm-height: 0.35
+locations:
+  - repeat: cups
+    name: cup-goal-{i}
+    along: destination-table                # the first half on the -y side, the rest on the +y side
+    inset: 0.15
+    spacing: 0.3
+goal:
+  - repeat: cups
+    object: cup-{i}
+    location: cup-goal-{i}
+    tolerance: 0.03

@@ -1,0 +1,102 @@
+"""The robot's body: a mobile base that teleports and a Franka Panda arm mounted on it.
+
+Arm joints are set instantly from iterated inverse kinematics; a target counts as reached when the
+gripper ends within 5 mm of it. What the gripper holds follows it, and so does what rests on that.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import TYPE_CHECKING
+
+import pybullet as pb
+
+from semplan.world.scene import RobotSpec
+
+if TYPE_CHECKING:
+    from semplan.world.world import World
+
+EE_LINK = 11            # panda_grasptarget
+ARM_JOINTS = tuple(range(7))
+FINGERS = (9, 10)
+HOME = (0.0, -0.6, 0.0, -2.4, 0.0, 1.9, 0.785)
+REACH_TOLERANCE = 0.005
+DOWN = (math.pi, 0.0)    # roll, pitch of a gripper pointing down
+
+
+class RobotBody:
+    """Base + arm; ``pose`` is the base (x, y, yaw)."""
+
+    def __init__(self, world: World, spec: RobotSpec) -> None:
+        self.world = world
+        self.spec = spec
+        cid = world.cid
+        hx, hy = spec.footprint[0] / 2, spec.footprint[1] / 2
+        h = spec.arm_height / 2
+        shape = pb.createCollisionShape(pb.GEOM_BOX, halfExtents=(hx, hy, h), **cid)
+        visual = pb.createVisualShape(pb.GEOM_BOX, halfExtents=(hx, hy, h), rgbaColor=(0.3, 0.3, 0.35, 1), **cid)
+        self.base = pb.createMultiBody(0, shape, visual, (0, 0, h), **cid)
+        try:
+            self.arm = pb.loadURDF(spec.model, (0, 0, spec.arm_height), useFixedBase=True, **cid)
+        except pb.error:
+            raise ValueError(f"robot.model: cannot load {spec.model!r}") from None
+        self.mount = hx * 0.4   # the arm sits forward of the base's centre
+        self.pose = spec.start
+        self.joints = HOME
+
+    # -- the base ---------------------------------------------------------------------------
+    def reset(self) -> None:
+        self.teleport(self.spec.start)
+        self.set_joints(HOME)
+
+    def teleport(self, pose: tuple[float, float, float]) -> None:
+        """Put the base at (x, y, yaw) and the arm on it; carried objects follow."""
+        x, y, yaw = pose
+        w = self.world
+        q = (0.0, 0.0, math.sin(yaw / 2), math.cos(yaw / 2))
+        pb.resetBasePositionAndOrientation(self.base, (x, y, self.spec.arm_height / 2), q, **w.cid)
+        ax, ay = x + self.mount * math.cos(yaw), y + self.mount * math.sin(yaw)
+        pb.resetBasePositionAndOrientation(self.arm, (ax, ay, self.spec.arm_height), q, **w.cid)
+        self.pose = (x, y, yaw)
+
+    def base_collides(self, ignore: set[int] = frozenset()) -> int | None:
+        return self.world.collides(self.base, ignore | {self.arm}, margin=0.02)
+
+    # -- the arm ------------------------------------------------------------------------------
+    def set_joints(self, q: tuple[float, ...]) -> None:
+        pb.resetJointStatesMultiDof(self.arm, list(ARM_JOINTS), [[v] for v in q[:7]], **self.world.cid)
+        self.joints = tuple(q[:7])
+
+    def gripper(self) -> tuple[tuple[float, float, float], tuple[float, float, float, float]]:
+        state = pb.getLinkState(self.arm, EE_LINK, computeForwardKinematics=True, **self.world.cid)
+        return state[4], state[5]
+
+    def reach(self, target: tuple[float, float, float], yaw: float = 0.0, iterations: int = 8) -> bool:
+        """Set the arm so the gripper points down at ``target``; False (arm unchanged) if not within 5 mm."""
+        x, y, z = target
+        bx, by, _ = self.pose
+        ax, ay = bx + self.mount * math.cos(self.pose[2]), by + self.mount * math.sin(self.pose[2])
+        horizontal = math.hypot(x - ax, y - ay)
+        if horizontal > 0.85 or horizontal < 0.15 or not (self.spec.arm_height - 0.2 < z < self.spec.arm_height + 1.0):
+            return False  # clearly out of the arm's workspace: skip IK
+        cid = self.world.cid
+        orn = pb.getQuaternionFromEuler((DOWN[0], DOWN[1], yaw))
+        before = self.joints
+        for _ in range(iterations):
+            q = pb.calculateInverseKinematics(self.arm, EE_LINK, target, orn, maxNumIterations=30,
+                                              residualThreshold=1e-4, **cid)
+            self.set_joints(q)
+            pos, _ = self.gripper()
+            if math.dist(pos, target) <= REACH_TOLERANCE:
+                return True
+        self.set_joints(before)
+        return False
+
+    def reachable_from(self, base: tuple[float, float, float], target: tuple[float, float, float]) -> bool:
+        """Could the arm reach ``target`` with the base at ``base``? (The robot does not move.)"""
+        saved_pose, saved_joints = self.pose, self.joints
+        self.teleport(base)
+        ok = self.reach(target)
+        self.teleport(saved_pose)
+        self.set_joints(saved_joints)
+        return ok

@@ -1,0 +1,110 @@
+"""Navigation distance: the shortest collision-free path of the base between two poses.
+
+The robot teleports, but the distance it would have driven is the length of the shortest path for its
+footprint around the furniture: obstacles are the furniture's floor rectangles grown by half the
+footprint's width, and the shortest path among such rectangles runs through their corners (a
+visibility graph searched with Dijkstra).
+"""
+
+from __future__ import annotations
+
+import heapq
+import math
+from dataclasses import dataclass
+
+Point = tuple[float, float]
+EPS = 1e-6
+
+
+@dataclass(frozen=True)
+class Rect:
+    """An axis-aligned rectangle on the floor."""
+
+    x0: float
+    y0: float
+    x1: float
+    y1: float
+
+    def grown(self, r: float) -> Rect:
+        return Rect(self.x0 - r, self.y0 - r, self.x1 + r, self.y1 + r)
+
+    def contains(self, p: Point, eps: float = EPS) -> bool:
+        """Strictly inside (points on the boundary are outside)."""
+        return self.x0 + eps < p[0] < self.x1 - eps and self.y0 + eps < p[1] < self.y1 - eps
+
+    def corners(self, out: float = 1e-4) -> list[Point]:
+        return [(self.x0 - out, self.y0 - out), (self.x1 + out, self.y0 - out),
+                (self.x1 + out, self.y1 + out), (self.x0 - out, self.y1 + out)]
+
+    def crosses(self, a: Point, b: Point) -> bool:
+        """Does segment a-b pass through the rectangle's interior? (Liang-Barsky clipping)"""
+        x0, y0, x1, y1 = self.x0 + EPS, self.y0 + EPS, self.x1 - EPS, self.y1 - EPS
+        dx, dy = b[0] - a[0], b[1] - a[1]
+        t0, t1 = 0.0, 1.0
+        for p, q in ((-dx, a[0] - x0), (dx, x1 - a[0]), (-dy, a[1] - y0), (dy, y1 - a[1])):
+            if abs(p) < 1e-12:
+                if q < 0:
+                    return False
+                continue
+            t = q / p
+            if p < 0:
+                t0 = max(t0, t)
+            else:
+                t1 = min(t1, t)
+            if t0 > t1:
+                return False
+        return t1 - t0 > 1e-9
+
+
+def _free(a: Point, b: Point, obstacles: list[Rect]) -> bool:
+    return not any(r.crosses(a, b) for r in obstacles)
+
+
+def shortest_path(start: Point, goal: Point, obstacles: list[Rect],
+                  bounds: Rect | None = None) -> list[Point] | None:
+    """The shortest path from ``start`` to ``goal`` avoiding the rectangles' interiors, or ``None``."""
+    if any(r.contains(start) or r.contains(goal) for r in obstacles):
+        return None
+    if _free(start, goal, obstacles):
+        return [start, goal]
+    nodes = [start, goal]
+    for r in obstacles:
+        for c in r.corners():
+            if any(o.contains(c) for o in obstacles):
+                continue
+            if bounds is not None and not (bounds.x0 <= c[0] <= bounds.x1 and bounds.y0 <= c[1] <= bounds.y1):
+                continue
+            nodes.append(c)
+    dist = {0: 0.0}
+    prev: dict[int, int] = {}
+    heap = [(0.0, 0)]
+    done: set[int] = set()
+    while heap:
+        d, i = heapq.heappop(heap)
+        if i in done:
+            continue
+        done.add(i)
+        if i == 1:
+            break
+        for j in range(len(nodes)):
+            if j in done or j == i:
+                continue
+            if not _free(nodes[i], nodes[j], obstacles):
+                continue
+            nd = d + math.dist(nodes[i], nodes[j])
+            if nd < dist.get(j, math.inf):
+                dist[j] = nd
+                prev[j] = i
+                heapq.heappush(heap, (nd, j))
+    if 1 not in dist:
+        return None
+    path = [goal]
+    k = 1
+    while k != 0:
+        k = prev[k]
+        path.append(nodes[k])
+    return path[::-1]
+
+
+def path_length(path: list[Point]) -> float:
+    return sum(math.dist(a, b) for a, b in zip(path, path[1:]))

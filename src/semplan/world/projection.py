@@ -1,0 +1,361 @@
+"""Projection: the light-weight simulation backend of the robot interface (section 2.3).
+
+The base teleports (the distance it would have driven is the collision-free path length), the arm snaps
+to IK solutions, physics runs only to check that a placed object is stable, and designators are
+resolved against what the robot perceives. One ``Projection`` is one run on a restored ``World``.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Any
+
+import pybullet as pb
+
+from semplan.lisp.errors import failure
+from semplan.lisp.printer import to_string
+from semplan.lisp.types import Designator, Symbol
+from semplan.world.body import HOME
+from semplan.world.locations import Solutions, base_generator, kind_of, placement_generator
+from semplan.world.navigation import Rect, path_length, shortest_path
+from semplan.world.scene import NamedLocation
+from semplan.world.world import Body, RunState, World, yaw_quat
+
+UNSTABLE_MOVE = 0.005   # m
+UNSTABLE_TILT = 0.15    # rad
+CLEARANCE = 0.015       # m between placed objects
+FOV = math.radians(60)
+
+
+@dataclass
+class Metrics:
+    """What a run measured."""
+
+    distance: float = 0.0
+    navigations: int = 0
+    picks: int = 0
+    places: int = 0
+    tray_loads: list[int] = field(default_factory=list)
+    path: list[tuple[float, float]] = field(default_factory=list)
+    perceptions: list[tuple[str, str]] = field(default_factory=list)
+
+
+class Projection:
+    """Implements ``semplan.plan.robot.Robot`` in a ``World``, for one seeded run."""
+
+    def __init__(self, world: World, seed: int, max_rejections: int = 30) -> None:
+        self.world = world
+        self.state: RunState = world.reset(seed)
+        self.max_rejections = max_rejections
+        self.metrics = Metrics(path=[world.robot.pose[:2]])
+        self.solutions: dict[int, tuple[Designator, Solutions, int]] = {}
+        self.grasp: tuple[Any, Any] | None = None
+        self.relative: dict[str, tuple[Any, Any]] = {}
+        self.tray_picked_at: tuple[float, float] | None = None
+
+    # -- designators ----------------------------------------------------------------------------
+    def resolve_object(self, desig: Any, visible_only: bool = False) -> Body:
+        """The body an object designator denotes; equal designators get different objects when they can."""
+        if type(desig) is not Designator or desig.kind.name != "object":
+            raise failure("designator-error", desig, message=f"expected an object designator, got {to_string(desig)}")
+        bound = self.state.bindings.get(id(desig))
+        if bound is not None:
+            return self.world.bodies[bound[1]]
+        wanted = {}
+        for prop in desig.properties:
+            key = prop[0].name
+            if key not in ("type", "name", "color", "colour"):
+                raise failure("designator-error", desig, message=f"unknown object property {key} "
+                                                                 f"(known: type, name, color)")
+            wanted["color" if key == "colour" else key] = to_string(prop[1], readably=False)
+        matches = [b for b in self.world.bodies.values()
+                   if all((b.name if k == "name" else b.type if k == "type" else b.color) == v for k, v in wanted.items())]
+        if visible_only:
+            matches = [b for b in matches if self.visible(b)]
+        if not matches:
+            raise failure("perception-object-not-found", desig,
+                          message=f"no {'visible ' if visible_only else ''}object matches {to_string(desig)}")
+        taken = {name for _, name in self.state.bindings.values()}
+        body = next((b for b in matches if b.name not in taken), matches[0])
+        self.state.bindings[id(desig)] = (desig, body.name)
+        return body
+
+    def named_location(self, value: Any, plan: str) -> NamedLocation:
+        name = to_string(value, readably=False)
+        loc = self.world.locations.get(name)
+        if loc is None:
+            raise failure("designator-error", value, message=f"{plan}: no location named {name} "
+                                                             f"(known: {', '.join(sorted(self.world.locations))})")
+        return loc
+
+    def _solutions(self, desig: Designator, make: Any) -> tuple[Solutions, int]:
+        entry = self.solutions.get(id(desig))
+        if entry is None:
+            entry = (desig, Solutions(make()), 0)
+            self.solutions[id(desig)] = entry
+        return entry[1], entry[2]
+
+    def next_solution(self, ctx: Any, desig: Any) -> Designator:
+        """A new designator for the next sample of ``desig``'s generator."""
+        entry = self.solutions.get(id(desig))
+        if entry is None:
+            raise failure("designator-error", desig, message="next-solution: the designator has not been resolved yet")
+        _, sols, index = entry
+        if sols.get(index + 1) is None:
+            raise failure("desig-not-resolved", desig, message="no further solution")
+        new = Designator(desig.article, desig.kind, desig.properties)
+        self.solutions[id(new)] = (new, sols, index + 1)
+        return new
+
+    # -- geometry helpers --------------------------------------------------------------------------
+    def carried_ids(self) -> set[int]:
+        held = self.state.held
+        if held is None:
+            return set()
+        names = [held] + self.world.children(self.state, held)
+        return {self.world.bodies[n].id for n in names}
+
+    def object_yaw(self, body: Body) -> float:
+        _, (x, y, z, w) = self.world.pose(body.id)
+        return math.atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
+
+    def placement_free(self, body: Body, s: tuple[float, float, float, float], support: int | None) -> bool:
+        """Would ``body`` at sample ``s`` rest on ``support`` without touching anything else?"""
+        x, y, z, yaw = s
+        world = self.world
+        if math.isnan(z):
+            return False
+        if support is not None:
+            surface = world.surface_z(support, x, y)
+            if surface is None or abs(surface - z) > 0.01:
+                return False
+        pos = (x, y, z + world.rest_offset.get(body.model, 0.0))
+        saved = world.pose(body.id)
+        world.set_pose(body.id, pos, yaw_quat(yaw))
+        ignore = {world.robot.arm, world.robot.base} | (self.carried_ids() - {body.id})
+        ok = True
+        lo, hi = world.aabb(body.id)
+        for other, _ in pb.getOverlappingObjects([v - CLEARANCE for v in lo], [v + CLEARANCE for v in hi],
+                                                 **world.cid) or []:
+            if other == body.id or other in ignore:
+                continue
+            limit = -0.004 if other == support else CLEARANCE
+            points = pb.getClosestPoints(body.id, other, max(limit, 0.0), **world.cid)
+            if any(p[8] < limit for p in points):
+                ok = False
+                break
+        world.set_pose(body.id, *saved)
+        return ok
+
+    def reserved_places(self, support: str, targets: tuple) -> list[tuple[float, float]]:
+        """Named places on ``support`` that no object occupies (objects may be put there later)."""
+        out = []
+        for loc in self.world.locations.values():
+            if loc.support != support:
+                continue
+            if any(math.dist(loc.pose[:2], self.world.pose(b.id)[0][:2]) < 0.05
+                   for b in self.world.bodies.values() if b.movable):
+                continue
+            out.append(loc.pose[:2])
+        return out
+
+    def visible(self, body: Body) -> bool:
+        """Can the robot's camera (on the base, 1.1 m up, looking ahead) see ``body``'s centre?"""
+        if body.name == self.state.held or self.world.bodies[body.name].id in self.carried_ids():
+            return True
+        x, y, yaw = self.world.robot.pose
+        (ox, oy, oz), _ = self.world.pose(body.id)
+        lo, hi = self.world.aabb(body.id)
+        centre = ((lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2)
+        bearing = math.atan2(centre[1] - y, centre[0] - x)
+        if abs((bearing - yaw + math.pi) % (2 * math.pi) - math.pi) > FOV:
+            return False
+        camera = (x, y, 1.1)
+        hit = pb.rayTest(camera, centre, **self.world.cid)[0]
+        return hit[0] in (body.id, -1) or hit[0] in (self.world.robot.arm, self.world.robot.base)
+
+    # -- carrying ---------------------------------------------------------------------------------
+    def _follow(self) -> None:
+        """Move what the gripper holds, and what rests on it, to where the gripper is now."""
+        held = self.state.held
+        if held is None or self.grasp is None:
+            return
+        world = self.world
+        gpos, gorn = world.robot.gripper()
+        pos, orn = pb.multiplyTransforms(gpos, gorn, *self.grasp)
+        world.set_pose(world.bodies[held].id, pos, orn)
+        for child in world.children(self.state, held):
+            parent = self.state.attached[child]
+            ppos, porn = world.pose(world.bodies[parent].id)
+            cpos, corn = pb.multiplyTransforms(ppos, porn, *self.relative[child])
+            world.set_pose(world.bodies[child].id, cpos, corn)
+
+    def _remember_children(self, name: str) -> None:
+        world = self.world
+        for child in world.children(self.state, name):
+            parent = self.state.attached[child]
+            ppos, porn = world.pose(world.bodies[parent].id)
+            inv = pb.invertTransform(ppos, porn)
+            self.relative[child] = pb.multiplyTransforms(*inv, *world.pose(world.bodies[child].id))
+
+    # -- the robot interface ---------------------------------------------------------------------------
+    def go_to(self, ctx: Any, location: Designator) -> Any:
+        sols, index = self._solutions(location, lambda: base_generator(self, location))
+        sample = sols.get(index)
+        if sample is None:
+            if kind_of(location, "go-to")[0] in ("name", "pose"):
+                raise failure("navigation-pose-unreachable", location,
+                              message="go-to: the base does not fit there")
+            raise failure("desig-not-resolved", location,
+                          message=f"go-to: no base pose found ({self.max_rejections} samples rejected)")
+        x, y, _, yaw = sample
+        r = min(self.world.scene.robot.footprint) / 2
+        obstacles = [o.grown(r) for o in self.world.obstacles]
+        room = self.world.room
+        start = self.world.robot.pose[:2]
+        path = shortest_path(start, (x, y), obstacles, Rect(room.x0 + r, room.y0 + r, room.x1 - r, room.y1 - r))
+        if path is None:
+            raise failure("navigation-pose-unreachable", location, message="go-to: no collision-free path")
+        self.metrics.distance += path_length(path)
+        self.metrics.path.extend(path[1:])
+        self.metrics.navigations += 1
+        self.world.robot.teleport((x, y, yaw))
+        self._follow()
+        return (Symbol("pose"), round(x, 4), round(y, 4), round(yaw, 4))
+
+    def perceive(self, ctx: Any, obj: Designator) -> Designator:
+        body = self.resolve_object(obj, visible_only=True)
+        if not self.visible(body):
+            raise failure("perception-object-not-found", obj, message=f"perceive: {body.name} is not in view")
+        self.metrics.perceptions.append((body.name, to_string(obj)))
+        return obj
+
+    def pick(self, ctx: Any, obj: Designator) -> Any:
+        body = self.resolve_object(obj)
+        world, robot = self.world, self.world.robot
+        if self.state.held is not None:
+            raise failure("gripping-failed", obj, message=f"pick: the gripper already holds {self.state.held}")
+        if not body.movable:
+            raise failure("gripping-failed", obj, message=f"pick: {body.name} cannot be lifted")
+        (ox, oy, _), _ = world.pose(body.id)
+        lo, hi = world.aabb(body.id)
+        target = ((lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, hi[2] - 0.01)
+        if not robot.reach(target):
+            raise failure("manipulation-pose-unreachable", obj, message=f"pick: {body.name} is out of reach")
+        gpos, gorn = robot.gripper()
+        inv = pb.invertTransform(gpos, gorn)
+        self.grasp = pb.multiplyTransforms(*inv, *world.pose(body.id))
+        self.state.attached.pop(body.name, None)
+        self._remember_children(body.name)
+        self.state.held = body.name
+        if body.type == "tray":
+            self.tray_picked_at = (ox, oy)
+        robot.set_joints(HOME)
+        self._follow()
+        self.metrics.picks += 1
+        return obj
+
+    def place(self, ctx: Any, obj: Designator, location: Designator) -> Any:
+        body = self.resolve_object(obj)
+        world, robot = self.world, self.world.robot
+        if self.state.held != body.name:
+            raise failure("manipulation-failure", obj, message=f"place: not holding {body.name}")
+        sols, index = self._solutions(location, lambda: placement_generator(self, location, body))
+        unreachable = 0
+        while True:
+            sample = sols.get(index)
+            if sample is None:
+                if unreachable:
+                    raise failure("manipulation-pose-unreachable", location,
+                                  message=f"place: every place found for {body.name} is out of reach")
+                raise failure("desig-not-resolved", location, message=f"place: no free place for {body.name}")
+            pos = self._rest_pose(body, sample)
+            grip = self._grip_for(body, pos, sample[3])
+            if robot.reach(grip):
+                break
+            unreachable += 1
+            index += 1
+            if unreachable >= self.max_rejections:
+                raise failure("manipulation-pose-unreachable", location,
+                              message=f"place: {location} is out of reach from here")
+        self.solutions[id(location)] = (location, sols, index)
+        self._remember_children(body.name)
+        world.set_pose(body.id, pos, yaw_quat(sample[3]))
+        support = self._support_at(body, location)
+        if support is not None:
+            self.state.attached[body.name] = support
+        self.state.held = None
+        self.grasp = None
+        children = world.children(self.state, body.name)
+        for child in children:  # what rested on it comes along to the new place
+            parent = self.state.attached[child]
+            ppos, porn = world.pose(world.bodies[parent].id)
+            cpos, corn = pb.multiplyTransforms(ppos, porn, *self.relative[child])
+            world.set_pose(world.bodies[child].id, cpos, corn)
+        if body.type == "tray" and children and self.tray_picked_at is not None \
+                and math.dist(self.tray_picked_at, pos[:2]) > 0.5:
+            self.metrics.tray_loads.append(len(children))
+        robot.set_joints(HOME)
+        self.metrics.places += 1
+        self._check_stable(body, children)
+        return location
+
+    def _rest_pose(self, body: Body, sample: tuple[float, float, float, float]) -> tuple[float, float, float]:
+        x, y, z, _ = sample
+        return (x, y, z + self.world.rest_offset.get(body.model, 0.0))
+
+    def _grip_for(self, body: Body, pos: tuple, yaw: float) -> tuple[float, float, float]:
+        """Where the gripper must be for ``body`` to end at ``pos`` (the grasp's offset kept)."""
+        assert self.grasp is not None
+        inv = pb.invertTransform(*self.grasp)
+        gpos, _ = pb.multiplyTransforms(pos, yaw_quat(yaw), *inv)
+        return gpos
+
+    def _support_at(self, body: Body, location: Designator) -> str | None:
+        """The movable object ``body`` now rests on (cups on the tray), if any."""
+        (x, y, z), _ = self.world.pose(body.id)
+        lo, _ = self.world.aabb(body.id)
+        hits = pb.rayTest((x, y, lo[2] + 0.02), (x, y, lo[2] - 0.05), **self.world.cid)
+        for hit in hits:
+            other = self.world.by_id.get(hit[0])
+            if other is not None and other.movable and other.name != body.name:
+                return other.name
+        return None
+
+    def _check_stable(self, body: Body, children: list[str]) -> None:
+        """Switch physics on briefly: the placed object (or, if it is static, what it carries) must stay put."""
+        world = self.world
+
+        def dynamic(b: Body) -> bool:
+            return pb.getDynamicsInfo(b.id, -1, **world.cid)[0] > 0
+
+        checked = [body] if dynamic(body) else [b for b in (world.bodies[n] for n in children) if dynamic(b)]
+        for b in checked:
+            moved, tilted = world.settle(b.id)
+            if moved > UNSTABLE_MOVE or tilted > UNSTABLE_TILT:
+                raise failure("object-unstable", Symbol(b.name),
+                              message=f"place: {b.name} moved {moved * 1000:.0f} mm, tilted {tilted:.2f} rad")
+
+    def holding(self, ctx: Any) -> Any:
+        if self.state.held is None:
+            return ()
+        return Designator("an", Symbol("object"), ((Symbol("name"), Symbol(self.state.held)),))
+
+    def robot_pose(self, ctx: Any) -> Any:
+        x, y, yaw = self.world.robot.pose
+        return (round(x, 4), round(y, 4), round(yaw, 4))
+
+    # -- the goal -------------------------------------------------------------------------------
+    def goal(self) -> tuple[int, int]:
+        """How many goal items hold: (satisfied, total)."""
+        done = 0
+        for item in self.world.scene.goal:
+            body = self.world.bodies[item.object]
+            loc = self.world.locations[item.location]
+            (x, y, z), _ = self.world.pose(body.id)
+            if self.state.held == body.name:
+                continue
+            if math.dist((x, y), loc.pose[:2]) <= item.tolerance and abs(z - loc.pose[2]) < 0.1:
+                done += 1
+        return done, len(self.world.scene.goal)

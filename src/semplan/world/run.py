@@ -1,0 +1,71 @@
+"""One projected run: a program, a scene, a seed → the program's result and the run's figures."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+from semplan.lisp.reader import read_all
+from semplan.plan.context import PlanContext
+from semplan.plan.program import EvalResult, plan_language, run_forms
+from semplan.world.projection import Metrics, Projection
+from semplan.world.world import World
+
+
+@dataclass
+class RunResult:
+    """A run's outcome: ``success`` means no failure escaped and every goal item holds."""
+
+    seed: int
+    result: EvalResult
+    metrics: Metrics
+    goal: tuple[int, int]
+    extra: dict[str, Any] = field(default_factory=dict)
+
+    @property
+    def success(self) -> bool:
+        return self.result.failure is None and self.goal[0] == self.goal[1]
+
+    @property
+    def failure(self) -> Any:
+        return self.result.failure
+
+    def to_json(self) -> dict[str, Any]:
+        m = self.metrics
+        return {
+            **self.extra,
+            "success": self.success,
+            "failure": self.result.failure.to_json() if self.result.failure is not None else None,
+            "distance": round(m.distance, 4),
+            "navigations": m.navigations,
+            "picks": m.picks,
+            "places": m.places,
+            "tray_loads": list(m.tray_loads),
+            "goal": {"satisfied": self.goal[0], "total": self.goal[1]},
+            "seed": self.seed,
+            "output": self.result.output,
+            "tasks": self.result.tasks.root.to_json(),
+        }
+
+
+def project_forms(forms: list, world: World, seed: int, params: dict | None = None,
+                  language: Any = None, prelude: list | None = None) -> tuple[RunResult, Projection]:
+    """Run program ``forms`` in ``world`` restored for ``seed``; ``params`` bind dynamic variables."""
+    projection = Projection(world, seed)
+    ctx = PlanContext(language or plan_language(), robot=projection)
+    from semplan.lisp.types import Symbol
+
+    for name, value in (params or {}).items():
+        ctx.dynamic[Symbol(name)] = value
+    if prelude:
+        head = run_forms(prelude, ctx)
+        if head.failure is not None:
+            return RunResult(seed, head, projection.metrics, projection.goal()), projection
+        ctx.tasks.root.status = "running"
+    result = run_forms(forms, ctx)
+    return RunResult(seed, result, projection.metrics, projection.goal()), projection
+
+
+def project_program(text: str, world: World, seed: int = 0, file: str = "<program>") -> RunResult:
+    """Read and run a plan-language program in ``world`` (``ReadError`` propagates)."""
+    return project_forms(read_all(text, file), world, seed)[0]

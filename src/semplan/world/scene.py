@@ -1,0 +1,364 @@
+"""Scene files (YAML): room, furniture, objects, the robot, named locations, the goal, randomization.
+
+``load_scene`` validates everything and names the field of a bad value with its file, line and column
+(``kitchen.yaml:21:11: objects[2].pose: expected 3 numbers``). Entries with ``repeat: PARAM`` expand
+once per ``i`` in 1..PARAM, with ``{i}`` in names replaced; parameters scale a scene (``cups: 8``).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from importlib import resources
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+
+class SceneError(ValueError):
+    """A scene file that does not describe a scene; the message names the field."""
+
+
+@dataclass(frozen=True)
+class Furniture:
+    name: str
+    type: str
+    model: str
+    pose: tuple[float, float, float]
+    yaw: float = 0.0
+    scale: float = 1.0
+
+
+@dataclass(frozen=True)
+class SceneObject:
+    name: str
+    type: str
+    model: str
+    on: str
+    region: tuple[tuple[float, float], tuple[float, float]]
+    yaw: tuple[float, float] = (0.0, 0.0)
+    scale: float = 1.0
+    color: str | None = None
+
+
+@dataclass(frozen=True)
+class RobotSpec:
+    model: str
+    start: tuple[float, float, float]
+    footprint: tuple[float, float] = (0.5, 0.5)
+    arm_height: float = 0.35
+
+
+@dataclass(frozen=True)
+class NamedLocation:
+    """A fixed place: a pose (x, y, z) on a support, or a base pose."""
+
+    name: str
+    pose: tuple[float, float, float]
+    support: str | None = None
+    yaw: float = 0.0
+
+
+@dataclass(frozen=True)
+class PlacesAlong:
+    """Places spread along a table's two long sides (the first half on one side, the rest on the
+    other); their poses come from the table's real extent once it is loaded."""
+
+    names: tuple[str, ...]
+    table: str
+    inset: float = 0.15
+    spacing: float = 0.3
+
+
+@dataclass(frozen=True)
+class GoalItem:
+    object: str
+    location: str
+    tolerance: float = 0.03
+
+
+@dataclass
+class Scene:
+    name: str
+    room: tuple[tuple[float, float], tuple[float, float]]
+    furniture: list[Furniture]
+    objects: list[SceneObject]
+    robot: RobotSpec
+    locations: list[NamedLocation | PlacesAlong]
+    goal: list[GoalItem]
+    parameters: dict[str, Any] = field(default_factory=dict)
+    source: str = "<scene>"
+
+    def furniture_named(self, name: str) -> Furniture | None:
+        return next((f for f in self.furniture if f.name == name), None)
+
+
+# -- reading with positions ----------------------------------------------------------------------
+
+
+class _Node:
+    """A YAML value with where it was written."""
+
+    def __init__(self, value: Any, line: int, col: int) -> None:
+        self.value = value
+        self.line = line
+        self.col = col
+
+
+def _compose(node: yaml.Node) -> _Node:
+    line, col = node.start_mark.line + 1, node.start_mark.column + 1
+    if isinstance(node, yaml.MappingNode):
+        return _Node({str(k.value): _compose(v) for k, v in node.value}, line, col)
+    if isinstance(node, yaml.SequenceNode):
+        return _Node([_compose(v) for v in node.value], line, col)
+    value = yaml.SafeLoader.construct_scalar(yaml.SafeLoader(""), node)  # type: ignore[arg-type]
+    resolved = yaml.safe_load(value) if node.tag != "tag:yaml.org,2002:str" or node.style is None else value
+    if isinstance(node, yaml.ScalarNode) and node.style in ("'", '"'):
+        resolved = value
+    return _Node(resolved, line, col)
+
+
+class _Reader:
+    def __init__(self, source: str, params: dict[str, Any]) -> None:
+        self.source = source
+        self.params = params
+
+    def fail(self, node: _Node | None, path: str, message: str) -> SceneError:
+        where = f"{self.source}:{node.line}:{node.col}: " if node is not None else f"{self.source}: "
+        return SceneError(f"{where}{path}: {message}")
+
+    def mapping(self, node: _Node, path: str) -> dict[str, _Node]:
+        if not isinstance(node.value, dict):
+            raise self.fail(node, path, "expected a mapping of fields")
+        return node.value
+
+    def get(self, m: dict[str, _Node], key: str, path: str, parent: _Node, required: bool = True) -> _Node | None:
+        found = m.get(key)
+        if found is None and required:
+            raise self.fail(parent, f"{path}.{key}" if path else key, "missing")
+        return found
+
+    def number(self, node: _Node, path: str) -> float:
+        if isinstance(node.value, bool) or not isinstance(node.value, int | float):
+            raise self.fail(node, path, f"expected a number, got {node.value!r}")
+        return float(node.value)
+
+    def numbers(self, node: _Node, path: str, n: int) -> tuple[float, ...]:
+        if not isinstance(node.value, list) or len(node.value) != n:
+            raise self.fail(node, path, f"expected {n} numbers")
+        return tuple(self.number(x, f"{path}[{i}]") for i, x in enumerate(node.value))
+
+    def text(self, node: _Node, path: str) -> str:
+        if not isinstance(node.value, str | int) or isinstance(node.value, bool):
+            raise self.fail(node, path, f"expected a name, got {node.value!r}")
+        return str(node.value)
+
+    def range2(self, node: _Node, path: str) -> tuple[float, float]:
+        lo, hi = self.numbers(node, path, 2)
+        if lo > hi:
+            raise self.fail(node, path, f"expected [low, high] with low <= high, got [{lo}, {hi}]")
+        return (lo, hi)
+
+    def expand(self, node: _Node, path: str) -> list[tuple[str, dict[str, _Node], int, _Node]]:
+        """The entries of a list, with ``repeat: PARAM`` entries expanded: (path, fields, i, node)."""
+        if not isinstance(node.value, list):
+            raise self.fail(node, path, "expected a list")
+        out = []
+        for k, item in enumerate(node.value):
+            p = f"{path}[{k}]"
+            m = self.mapping(item, p)
+            rep = m.get("repeat")
+            if rep is None:
+                out.append((p, m, 0, item))
+                continue
+            count = self.params.get(str(rep.value)) if isinstance(rep.value, str) else rep.value
+            if isinstance(count, bool) or not isinstance(count, int) or count < 0:
+                raise self.fail(rep, f"{p}.repeat", f"expected a scene parameter or a count, got {rep.value!r}")
+            for i in range(1, count + 1):
+                out.append((p, m, i, item))
+        return out
+
+
+def _name(text: str, i: int) -> str:
+    return text.replace("{i}", str(i)) if i else text
+
+
+def parse_scene(text: str, source: str = "<scene>", overrides: dict[str, Any] | None = None) -> Scene:
+    """Build a scene from YAML text; ``overrides`` replace its ``parameters`` (``{"cups": 8}``)."""
+    try:
+        root_yaml = yaml.compose(text)
+    except yaml.YAMLError as e:
+        mark = getattr(e, "problem_mark", None)
+        where = f"{source}:{mark.line + 1}:{mark.column + 1}" if mark else source
+        raise SceneError(f"{where}: not valid YAML: {getattr(e, 'problem', e)}") from None
+    if root_yaml is None:
+        raise SceneError(f"{source}: empty scene file")
+    root = _compose(root_yaml)
+    r0 = _Reader(source, {})
+    top = r0.mapping(root, "scene")
+    params: dict[str, Any] = {}
+    if "parameters" in top:
+        for k, v in r0.mapping(top["parameters"], "parameters").items():
+            params[k] = v.value
+    for k, v in (overrides or {}).items():
+        if k not in params:
+            known = ", ".join(sorted(params)) or "none"
+            raise SceneError(f"{source}: parameters.{k}: unknown scene parameter (known: {known})")
+        params[k] = type(params[k])(v) if isinstance(params[k], int | float) and not isinstance(v, bool) else v
+    r = _Reader(source, params)
+
+    room_m = r.mapping(r.get(top, "room", "", root), "room")
+    room = (r.range2(r.get(room_m, "x", "room", top["room"]), "room.x"),
+            r.range2(r.get(room_m, "y", "room", top["room"]), "room.y"))
+
+    furniture = []
+    for p, m, i, node in r.expand(r.get(top, "furniture", "", root), "furniture"):
+        pose = r.numbers(r.get(m, "pose", p, node), f"{p}.pose", 3)
+        furniture.append(Furniture(
+            name=_name(r.text(r.get(m, "name", p, node), f"{p}.name"), i),
+            type=r.text(m["type"], f"{p}.type") if "type" in m else "furniture",
+            model=r.text(r.get(m, "model", p, node), f"{p}.model"),
+            pose=(pose[0], pose[1], pose[2]),
+            yaw=r.number(m["yaw"], f"{p}.yaw") if "yaw" in m else 0.0,
+            scale=r.number(m["scale"], f"{p}.scale") if "scale" in m else 1.0))
+    names = {f.name for f in furniture}
+
+    objects = []
+    for p, m, i, node in r.expand(r.get(top, "objects", "", root), "objects"):
+        on_node = r.get(m, "on", p, node)
+        on = r.text(on_node, f"{p}.on")
+        if on not in names:
+            raise r.fail(on_node, f"{p}.on", f"unknown furniture {on!r} (known: {', '.join(sorted(names))})")
+        region_node = r.get(m, "region", p, node)
+        if not isinstance(region_node.value, list) or len(region_node.value) != 2:
+            raise r.fail(region_node, f"{p}.region", "expected [[x-low, x-high], [y-low, y-high]]")
+        region = (r.range2(region_node.value[0], f"{p}.region[0]"), r.range2(region_node.value[1], f"{p}.region[1]"))
+        colors = m.get("colors")
+        color = None
+        if colors is not None:
+            if not isinstance(colors.value, list) or not colors.value:
+                raise r.fail(colors, f"{p}.colors", "expected a list of colour names")
+            color = r.text(colors.value[(max(i, 1) - 1) % len(colors.value)], f"{p}.colors")
+        elif "color" in m:
+            color = r.text(m["color"], f"{p}.color")
+        objects.append(SceneObject(
+            name=_name(r.text(r.get(m, "name", p, node), f"{p}.name"), i),
+            type=r.text(r.get(m, "type", p, node), f"{p}.type"),
+            model=r.text(r.get(m, "model", p, node), f"{p}.model"),
+            on=on, region=region,
+            yaw=r.range2(m["yaw"], f"{p}.yaw") if "yaw" in m else (0.0, 0.0),
+            scale=r.number(m["scale"], f"{p}.scale") if "scale" in m else 1.0,
+            color=color))
+    _unique([o.name for o in objects] + list(names), "objects", source)
+
+    robot_node = r.get(top, "robot", "", root)
+    rm = r.mapping(robot_node, "robot")
+    start = r.numbers(r.get(rm, "start", "robot", robot_node), "robot.start", 3)
+    fp = r.numbers(rm["footprint"], "robot.footprint", 2) if "footprint" in rm else (0.5, 0.5)
+    robot = RobotSpec(model=r.text(r.get(rm, "model", "robot", robot_node), "robot.model"),
+                      start=(start[0], start[1], start[2]), footprint=(fp[0], fp[1]),
+                      arm_height=r.number(rm["arm-height"], "robot.arm-height") if "arm-height" in rm else 0.35)
+
+    furniture_by_name = {f.name: f for f in furniture}
+    locations = _locations(r, top, root, furniture_by_name)
+    location_names = {n for loc in locations for n in (loc.names if isinstance(loc, PlacesAlong) else [loc.name])}
+    object_names = {o.name for o in objects}
+    goal = []
+    if "goal" in top:
+        for p, m, i, node in r.expand(top["goal"], "goal"):
+            obj = _name(r.text(r.get(m, "object", p, node), f"{p}.object"), i)
+            loc = _name(r.text(r.get(m, "location", p, node), f"{p}.location"), i)
+            if obj not in object_names:
+                raise r.fail(m["object"], f"{p}.object", f"unknown object {obj!r}")
+            if loc not in location_names:
+                raise r.fail(m["location"], f"{p}.location", f"unknown location {loc!r}")
+            tol = r.number(m["tolerance"], f"{p}.tolerance") if "tolerance" in m else 0.03
+            goal.append(GoalItem(obj, loc, tol))
+    unknown = set(top) - {"name", "parameters", "room", "furniture", "objects", "robot", "locations", "goal"}
+    if unknown:
+        k = sorted(unknown)[0]
+        raise r.fail(top[k], k, "unknown field (expected name, parameters, room, furniture, objects, robot, "
+                                "locations, goal)")
+    return Scene(name=str(top["name"].value) if "name" in top else Path(source).stem, room=room,
+                 furniture=furniture, objects=objects, robot=robot, locations=locations, goal=goal,
+                 parameters=params, source=source)
+
+
+def _locations(r: _Reader, top: dict, root: _Node, furniture: dict[str, Furniture]
+               ) -> list[NamedLocation | PlacesAlong]:
+    if "locations" not in top:
+        return []
+    entries = r.expand(top["locations"], "locations")
+    out: list[NamedLocation | PlacesAlong] = []
+    groups: dict[int, list[tuple[str, dict, int, _Node]]] = {}
+    for entry in entries:
+        groups.setdefault(id(entry[3]), []).append(entry)
+    for group in groups.values():
+        p, m, _, node = group[0]
+        if "along" in m:
+            table = r.text(m["along"], f"{p}.along")
+            if table not in furniture:
+                raise r.fail(m["along"], f"{p}.along", f"unknown furniture {table!r}")
+            inset = r.number(m["inset"], f"{p}.inset") if "inset" in m else 0.15
+            spacing = r.number(m["spacing"], f"{p}.spacing") if "spacing" in m else 0.3
+            names = [_name(r.text(r.get(mm, "name", pp, nn), f"{pp}.name"), i) for pp, mm, i, nn in group]
+            out.append(PlacesAlong(tuple(names), table, inset, spacing))
+            continue
+        for pp, mm, i, nn in group:
+            pose = r.numbers(r.get(mm, "pose", pp, nn), f"{pp}.pose", 3)
+            support = r.text(mm["support"], f"{pp}.support") if "support" in mm else None
+            if support is not None and support not in furniture:
+                raise r.fail(mm["support"], f"{pp}.support", f"unknown furniture {support!r}")
+            out.append(NamedLocation(_name(r.text(r.get(mm, "name", pp, nn), f"{pp}.name"), i),
+                                     (pose[0], pose[1], pose[2]), support,
+                                     r.number(mm["yaw"], f"{pp}.yaw") if "yaw" in mm else 0.0))
+    return out
+
+
+def places_along(spec: PlacesAlong, center: tuple[float, float], half: tuple[float, float], top: float,
+                 yaw: float) -> list[NamedLocation]:
+    """Poses for ``spec`` on a table top of half extents ``half`` (local x the long side) at ``center``."""
+    n = len(spec.names)
+    first = (n + 1) // 2
+    out = []
+    hx, hy = half
+    cos, sin = math.cos(yaw), math.sin(yaw)
+    for k, name in enumerate(spec.names):
+        side, j, count = (-1.0, k, first) if k < first else (1.0, k - first, n - first)
+        step = min(spec.spacing, (2 * hx - 0.2) / max(count, 1))
+        lx = (j - (count - 1) / 2) * step
+        ly = side * (hy - spec.inset)
+        x = center[0] + cos * lx - sin * ly
+        y = center[1] + sin * lx + cos * ly
+        out.append(NamedLocation(name, (x, y, top), spec.table, yaw + (math.pi / 2 if side < 0 else -math.pi / 2)))
+    return out
+
+
+def _unique(names: list[str], what: str, source: str) -> None:
+    seen = set()
+    for n in names:
+        if n in seen:
+            raise SceneError(f"{source}: {what}: the name {n!r} is used twice")
+        seen.add(n)
+
+
+def load_scene(name_or_path: str | Path, overrides: dict[str, Any] | None = None) -> Scene:
+    """A shipped scene by name (``kitchen``) or a scene file by path."""
+    path = Path(name_or_path)
+    if path.suffix in (".yaml", ".yml") or path.exists():
+        try:
+            text = path.read_text(encoding="utf-8")
+        except OSError as e:
+            raise SceneError(f"{path}: cannot read: {e.strerror}") from None
+        return parse_scene(text, str(path), overrides)
+    shipped = resources.files("semplan") / "data" / "scenes" / f"{name_or_path}.yaml"
+    if not shipped.is_file():
+        raise SceneError(f"unknown scene {str(name_or_path)!r}: give a shipped scene name "
+                         f"({', '.join(shipped_scenes())}) or a .yaml file")
+    return parse_scene(shipped.read_text(encoding="utf-8"), f"{name_or_path}.yaml", overrides)
+
+
+def shipped_scenes() -> list[str]:
+    folder = resources.files("semplan") / "data" / "scenes"
+    return sorted(p.name[:-5] for p in folder.iterdir() if p.name.endswith(".yaml"))

@@ -1,0 +1,246 @@
+"""The projection world: a scene loaded once into a PyBullet client, restored (never rebuilt) per run.
+
+``World`` owns the bodies and the reasoning queries the simulator answers: collision (AABB prefilter,
+then exact), surface heights, stability (physics switched on briefly, stopping once the object rests),
+and what rests on what, so that carried objects take what stands on them along.
+"""
+
+from __future__ import annotations
+
+import math
+import random
+from dataclasses import dataclass, field
+
+import pybullet as pb
+import pybullet_data
+
+from semplan.world.navigation import Rect
+from semplan.world.scene import NamedLocation, PlacesAlong, Scene, SceneError, places_along
+
+Pose = tuple[tuple[float, float, float], tuple[float, float, float, float]]
+
+
+@dataclass
+class Body:
+    """A loaded scene body: furniture or a movable object."""
+
+    name: str
+    id: int
+    type: str
+    movable: bool
+    color: str | None = None
+    support: str | None = None        # what it rests on (a furniture or object name)
+    model: str = ""
+
+
+@dataclass
+class RunState:
+    """What changes during one run (reset by ``World.reset``)."""
+
+    rng: random.Random
+    attached: dict[str, str] = field(default_factory=dict)    # child -> the object it rests on
+    held: str | None = None
+    bindings: dict[int, tuple[object, str]] = field(default_factory=dict)
+
+
+def yaw_quat(yaw: float) -> tuple[float, float, float, float]:
+    return (0.0, 0.0, math.sin(yaw / 2), math.cos(yaw / 2))
+
+
+class World:
+    """A scene in its own PyBullet client (DIRECT: no window)."""
+
+    def __init__(self, scene: Scene) -> None:
+        self.scene = scene
+        self.client = pb.connect(pb.DIRECT)
+        self.cid = {"physicsClientId": self.client}
+        pb.setAdditionalSearchPath(pybullet_data.getDataPath(), **self.cid)
+        pb.setGravity(0, 0, -9.81, **self.cid)
+        self.bodies: dict[str, Body] = {}
+        self.by_id: dict[int, Body] = {}
+        for f in scene.furniture:
+            bid = self._load(f.model, f.pose, f.yaw, f.scale, fixed=True, what=f"furniture {f.name}")
+            self._register(Body(f.name, bid, f.type, False, model=f.model))
+        for o in scene.objects:
+            table = self.bodies[o.on]
+            lo, hi = self.aabb(table.id)
+            start = ((lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, hi[2] + 0.2)
+            bid = self._load(o.model, start, 0.0, o.scale, fixed=False, what=f"object {o.name}")
+            self._register(Body(o.name, bid, o.type, True, o.color, o.on, o.model))
+        self.rest_offset: dict[str, float] = {}
+        self.locations: dict[str, NamedLocation] = {}
+        for loc in scene.locations:
+            for named in self._expand_location(loc):
+                self.locations[named.name] = named
+        self.obstacles = [self.footprint(b.id) for b in self.bodies.values() if not b.movable]
+        (x0, x1), (y0, y1) = scene.room
+        self.room = Rect(x0, y0, x1, y1)
+        from semplan.world.body import RobotBody  # the robot needs the loaded world
+
+        self.robot = RobotBody(self, scene.robot)
+        self._calibrate()
+        self._saved = pb.saveState(**self.cid)
+
+    # -- building ---------------------------------------------------------------------------
+    def _load(self, model: str, pos: tuple, yaw: float, scale: float, fixed: bool, what: str) -> int:
+        try:
+            return pb.loadURDF(model, pos, yaw_quat(yaw), useFixedBase=fixed, globalScaling=scale, **self.cid)
+        except pb.error:
+            raise SceneError(f"{self.scene.source}: {what}: cannot load model {model!r} "
+                             f"(a pybullet_data model or a URDF path)") from None
+
+    def _register(self, body: Body) -> None:
+        self.bodies[body.name] = body
+        self.by_id[body.id] = body
+
+    def _expand_location(self, loc: NamedLocation | PlacesAlong) -> list[NamedLocation]:
+        if isinstance(loc, NamedLocation):
+            return [loc]
+        table = self.bodies[loc.table]
+        lo, hi = self.aabb(table.id)
+        half = ((hi[0] - lo[0]) / 2, (hi[1] - lo[1]) / 2)
+        yaw = 0.0
+        if half[1] > half[0]:  # the long side runs along y
+            half, yaw = (half[1], half[0]), math.pi / 2
+        return places_along(loc, ((lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2), half, hi[2], yaw)
+
+    def _calibrate(self) -> None:
+        """How far above a surface each movable model's origin rests: dropped once onto a plane in a
+        client of its own (so nothing else in the scene can disturb the measurement)."""
+        models = {(b.model, self._scale(b)): b for b in self.bodies.values() if b.movable}
+        client = pb.connect(pb.DIRECT)
+        cid = {"physicsClientId": client}
+        try:
+            pb.setAdditionalSearchPath(pybullet_data.getDataPath(), **cid)
+            pb.setGravity(0, 0, -9.81, **cid)
+            pb.loadURDF("plane.urdf", (0, 0, 0), **cid)
+            for (model, scale), body in models.items():
+                bid = pb.loadURDF(model, (0, 0, 1), globalScaling=scale, **cid)
+                lo, _ = pb.getAABB(bid, -1, **cid)
+                pos, _ = pb.getBasePositionAndOrientation(bid, **cid)
+                pb.resetBasePositionAndOrientation(bid, (0, 0, pos[2] - lo[2] + 0.002), (0, 0, 0, 1), **cid)
+                if pb.getDynamicsInfo(bid, -1, **cid)[0] > 0:
+                    for _ in range(240):
+                        pb.stepSimulation(**cid)
+                self.rest_offset[body.model] = pb.getBasePositionAndOrientation(bid, **cid)[0][2]
+                pb.removeBody(bid, **cid)
+        finally:
+            pb.disconnect(client)
+
+    def _scale(self, body: Body) -> float:
+        return next((o.scale for o in self.scene.objects if o.name == body.name), 1.0)
+
+    # -- runs -----------------------------------------------------------------------------------
+    def reset(self, seed: int) -> RunState:
+        """Restore the built scene and randomize the objects' poses for ``seed``."""
+        pb.restoreState(self._saved, **self.cid)
+        state = RunState(random.Random(seed))
+        placed: dict[str, list[tuple[float, float, float]]] = {}
+        for o in self.scene.objects:
+            body = self.bodies[o.name]
+            table = self.bodies[o.on]
+            lo, hi = self.aabb(table.id)
+            cx, cy = (lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2
+            radius = self.radius(body.id)
+            others = placed.setdefault(o.on, [])
+            for _ in range(500):
+                x = cx + state.rng.uniform(*o.region[0])
+                y = cy + state.rng.uniform(*o.region[1])
+                if lo[0] + radius <= x <= hi[0] - radius and lo[1] + radius <= y <= hi[1] - radius and \
+                        all(math.dist((x, y), (px, py)) > radius + pr + 0.01 for px, py, pr in others):
+                    break
+            else:
+                raise SceneError(f"{self.scene.source}: objects: no room for {o.name} on {o.on}")
+            others.append((x, y, radius))
+            yaw = state.rng.uniform(*o.yaw) if o.yaw[1] > o.yaw[0] else o.yaw[0]
+            self.set_pose(body.id, (x, y, hi[2] + self.rest_offset[body.model]), yaw_quat(yaw))
+        self.robot.reset()
+        return state
+
+    # -- queries ------------------------------------------------------------------------------------
+    def aabb(self, bid: int) -> tuple[tuple[float, float, float], tuple[float, float, float]]:
+        lo, hi = pb.getAABB(bid, -1, **self.cid)
+        n = pb.getNumJoints(bid, **self.cid)
+        for j in range(n):
+            a, b = pb.getAABB(bid, j, **self.cid)
+            lo = tuple(min(u, v) for u, v in zip(lo, a))
+            hi = tuple(max(u, v) for u, v in zip(hi, b))
+        return lo, hi  # type: ignore[return-value]
+
+    def footprint(self, bid: int) -> Rect:
+        lo, hi = self.aabb(bid)
+        return Rect(lo[0], lo[1], hi[0], hi[1])
+
+    def radius(self, bid: int) -> float:
+        """Half the larger horizontal extent (a circle that holds the body in any yaw)."""
+        lo, hi = self.aabb(bid)
+        return math.hypot(hi[0] - lo[0], hi[1] - lo[1]) / 2
+
+    def pose(self, bid: int) -> Pose:
+        return pb.getBasePositionAndOrientation(bid, **self.cid)  # type: ignore[return-value]
+
+    def set_pose(self, bid: int, pos: tuple, orn: tuple) -> None:
+        pb.resetBasePositionAndOrientation(bid, pos, orn, **self.cid)
+        pb.resetBaseVelocity(bid, (0, 0, 0), (0, 0, 0), **self.cid)
+
+    def top(self, bid: int) -> float:
+        return self.aabb(bid)[1][2]
+
+    def surface_z(self, support: int, x: float, y: float) -> float | None:
+        """The height of ``support``'s top surface at (x, y) (a downward ray), or ``None`` if off it."""
+        top = self.top(support)
+        hits = pb.rayTestBatch([(x, y, top + 0.05)], [(x, y, top - 0.6)], **self.cid)
+        for hit in hits:
+            if hit[0] == support:
+                return hit[3][2]
+        return None
+
+    def collides(self, bid: int, ignore: set[int] = frozenset(), margin: float = 0.0) -> int | None:
+        """The first body ``bid`` touches (within ``margin``), else ``None``: AABB prefilter, then exact."""
+        lo, hi = self.aabb(bid)
+        lo = tuple(v - margin for v in lo)
+        hi = tuple(v + margin for v in hi)
+        overlapping = pb.getOverlappingObjects(lo, hi, **self.cid) or []
+        for other, _ in overlapping:
+            if other == bid or other in ignore:
+                continue
+            if pb.getClosestPoints(bid, other, margin, **self.cid):
+                return other
+        return None
+
+    def children(self, state: RunState, name: str) -> list[str]:
+        """What rests on ``name``, transitively."""
+        out = []
+        for child, parent in state.attached.items():
+            if parent == name:
+                out.append(child)
+                out.extend(self.children(state, child))
+        return out
+
+    def settle(self, bid: int, max_steps: int = 120) -> tuple[float, float]:
+        """Simulate until ``bid`` is at rest; return how far it moved (m) and tilted (rad)."""
+        (p0, o0) = self.pose(bid)
+        rest = 0
+        for _ in range(max_steps):
+            pb.stepSimulation(**self.cid)
+            v, w = pb.getBaseVelocity(bid, **self.cid)
+            if math.hypot(*v) < 0.005 and math.hypot(*w) < 0.05:
+                rest += 1
+                if rest >= 3:
+                    break
+            else:
+                rest = 0
+        (p1, o1) = self.pose(bid)
+        tilt = _tilt(o1)
+        return math.dist(p0, p1), max(0.0, tilt - _tilt(o0))
+
+    def close(self) -> None:
+        if pb.isConnected(self.client):
+            pb.disconnect(self.client)
+
+
+def _tilt(orn: tuple[float, float, float, float]) -> float:
+    """The angle between the body's up axis and the world's."""
+    x, y, z, w = orn
+    up_z = 1 - 2 * (x * x + y * y)
+    return math.acos(max(-1.0, min(1.0, up_z)))
