@@ -80,10 +80,32 @@ def _next_solution(ctx: Any, desig: Any) -> Any:
     return robot.next_solution(ctx, _designator(desig, "next-solution", "location"))
 
 
+def _optional(method: str, name: str) -> Any:
+    def call(ctx: Any, *args: Any) -> Any:
+        robot = _robot(ctx, name)
+        if not hasattr(robot, method):
+            raise failure("designator-error", message=f"{name}: this robot does not answer it")
+        return getattr(robot, method)(ctx, *args)
+    return call
+
+
+def _reference(ctx: Any, desig: Any, obj: Any = None) -> Any:
+    """Resolve a location designator now (for placing ``obj`` when given, else for the base)."""
+    robot = _robot(ctx, "reference")
+    if not hasattr(robot, "reference"):
+        raise failure("designator-error", desig, message="reference: this robot has no designator generators")
+    return robot.reference(ctx, _designator(desig, "reference", "location"),
+                           None if obj is None else _designator(obj, "reference", "object"))
+
+
 def plan_builtins() -> dict[Symbol, Builtin]:
-    """The basic plans, bound into the language as task-tree nodes, and ``next-solution``."""
+    """The basic plans (task-tree nodes), designator resolution, and the world's knowledge."""
     table = {"go-to": _go_to, "perceive": _perceive, "pick": _pick, "place": _place,
              "holding": _holding, "robot-pose": _robot_pose}
     out = {Symbol(name): Builtin(name, fn, needs_context=True, task=True) for name, fn in table.items()}
     out[Symbol("next-solution")] = Builtin("next-solution", _next_solution, needs_context=True)
+    out[Symbol("reference")] = Builtin("reference", _reference, needs_context=True)
+    for name, method in (("scene-objects", "scene_objects"), ("goal-objects", "goal_objects"),
+                         ("goal-locations", "goal_locations")):
+        out[Symbol(name)] = Builtin(name, _optional(method, name), needs_context=True)
     return out

@@ -40,7 +40,7 @@ class RobotBody:
             self.arm = pb.loadURDF(spec.model, (0, 0, spec.arm_height), useFixedBase=True, **cid)
         except pb.error:
             raise ValueError(f"robot.model: cannot load {spec.model!r}") from None
-        self.mount = hx * 0.4   # the arm sits forward of the base's centre
+        self.mount = hx * 0.8   # the arm sits at the front of the base
         self.pose = spec.start
         self.joints = HOME
 
@@ -92,6 +92,10 @@ class RobotBody:
         self.set_joints(before)
         return False
 
+    def stowed(self) -> _Stowed:
+        """A context in which the arm is out of the scene (while physics checks a placed object)."""
+        return _Stowed(self)
+
     def reachable_from(self, base: tuple[float, float, float], target: tuple[float, float, float]) -> bool:
         """Could the arm reach ``target`` with the base at ``base``? (The robot does not move.)"""
         saved_pose, saved_joints = self.pose, self.joints
@@ -100,3 +104,14 @@ class RobotBody:
         self.teleport(saved_pose)
         self.set_joints(saved_joints)
         return ok
+
+
+class _Stowed:
+    def __init__(self, body: RobotBody) -> None:
+        self.body = body
+
+    def __enter__(self) -> None:
+        pb.resetBasePositionAndOrientation(self.body.arm, (0, 0, -30), (0, 0, 0, 1), **self.body.world.cid)
+
+    def __exit__(self, *exc: object) -> None:
+        self.body.teleport(self.body.pose)

@@ -84,6 +84,9 @@ def target_point(proj: Projection, target: Any, plan: str) -> tuple[tuple[float,
         (x, y, z), _ = proj.world.pose(body.id)
         return (x, y, proj.world.top(body.id)), body.support if body.movable else body.name
     if type(target) is Designator and target.kind.name == "location":
+        resolved = proj.resolved(target)
+        if resolved is not None:  # near a location already resolved: near where it resolved to
+            return resolved
         kind, value = kind_of(target, plan)
         if kind == "name":
             loc = proj.named_location(value, plan)
@@ -91,9 +94,7 @@ def target_point(proj: Projection, target: Any, plan: str) -> tuple[tuple[float,
         if kind == "pose":
             xyz = _xyz(value, plan)
             return xyz, None
-        if kind == "on":
-            return target_point(proj, value, plan)
-        raise failure("designator-error", target, message=f"{plan}: near a near-location is not supported")
+        return target_point(proj, value, plan)  # on X, near X: where X is
     if isinstance(target, Symbol):
         if target.name in proj.world.bodies:
             body = proj.world.bodies[target.name]
@@ -141,17 +142,24 @@ def base_generator(proj: Projection, desig: Designator) -> Iterator[Sample]:
     if kind == "on":
         raise failure("designator-error", desig, message="go-to: the base cannot stand on something; use near")
     (tx, ty, tz), _ = target_point(proj, value, "go-to")
-    # the arm must reach both a grasp at the target's top and a place just above it
-    heights = (tz - 0.01, tz + 0.12)
+    first = value[0] if type(value) is tuple and value else value
+    # the arm must reach a grasp at an object's top, or a place just above a location
+    reach_z = tz - 0.01 if type(first) is Designator and first.kind.name == "object" else tz + 0.1
+    clearance = min(world.scene.robot.footprint) / 2 + 0.03
+    grown = [o.grown(clearance) for o in world.obstacles]
 
     def propose() -> Sample:
+        # like a costmap: a direction, then a distance beyond the furniture along it, within arm's reach
         theta = rng.uniform(0.0, 2 * math.pi)
-        radius = rng.uniform(0.35, 0.95)
-        x, y = tx + radius * math.cos(theta), ty + radius * math.sin(theta)
+        dx, dy = math.cos(theta), math.sin(theta)
+        clear = max((_exit_distance(rect, tx, ty, dx, dy) for rect in grown), default=0.0)
+        lo, hi = max(clear, robot.mount + 0.3), robot.mount + 0.8
+        radius = rng.uniform(lo, hi) if lo < hi else hi + 1.0  # beyond reach: the validator rejects it
+        x, y = tx + radius * dx, ty + radius * dy
         return (x, y, 0.0, math.atan2(ty - y, tx - x))
 
     def valid(s: Sample) -> bool:
-        return base_ok(s) and all(robot.reachable_from((s[0], s[1], s[3]), (tx, ty, z)) for z in heights)
+        return base_ok(s) and robot.reachable_from((s[0], s[1], s[3]), (tx, ty, reach_z))
 
     return sampler(propose, valid, limit)
 
@@ -171,9 +179,13 @@ def placement_generator(proj: Projection, desig: Designator, obj: Any) -> Iterat
     if kind == "on":
         support_body = _support_body(proj, value)
         lo, hi = world.aabb(support_body.id)
+        olo, ohi = world.aabb(obj.id)
+        hx, hy = (ohi[0] - olo[0]) / 2, (ohi[1] - olo[1]) / 2   # keep the object's footprint over the support
+        x0, x1 = (lo[0] + hx, hi[0] - hx) if hi[0] - lo[0] > 2 * hx else ((lo[0] + hi[0]) / 2,) * 2
+        y0, y1 = (lo[1] + hy, hi[1] - hy) if hi[1] - lo[1] > 2 * hy else ((lo[1] + hi[1]) / 2,) * 2
 
         def propose_on() -> Sample:
-            return on_surface(world, support_body.id, rng.uniform(lo[0], hi[0]), rng.uniform(lo[1], hi[1]), yaw)
+            return on_surface(world, support_body.id, rng.uniform(x0, x1), rng.uniform(y0, y1), yaw)
 
         return sampler(propose_on, lambda s: proj.placement_free(obj, s, support_body.id), limit)
     (tx, ty, _), support_name = target_point(proj, value, "place")
@@ -183,18 +195,46 @@ def placement_generator(proj: Projection, desig: Designator, obj: Any) -> Iterat
     others = value if type(value) is tuple else (value,)
     reserved = proj.reserved_places(support_name, others)
 
-    def propose_near() -> Sample:
-        theta = rng.uniform(0.0, 2 * math.pi)
-        radius = rng.uniform(0.1, 0.45)
-        return on_surface(world, support, tx + radius * math.cos(theta), ty + radius * math.sin(theta), yaw)
+    olo, ohi = world.aabb(obj.id)
+    hx, hy = (ohi[0] - olo[0]) / 2, (ohi[1] - olo[1]) / 2
+    slo, shi = world.aabb(support)
+    # within 0.5 m of the target, with the object's footprint over the support
+    x0, x1 = max(tx - 0.5, slo[0] + hx), min(tx + 0.5, shi[0] - hx)
+    y0, y1 = max(ty - 0.5, slo[1] + hy), min(ty + 0.5, shi[1] - hy)
+
+    def propose_near() -> Sample | None:
+        if x0 > x1 or y0 > y1:
+            return None
+        return on_surface(world, support, rng.uniform(x0, x1), rng.uniform(y0, y1), yaw)
 
     def valid_near(s: Sample) -> bool:
-        r = world.radius(obj.id) / 2 + 0.06
-        if any(math.dist((s[0], s[1]), p) < r for p in reserved):
+        # keep room for an object (a cup with its handle, ~10 cm) at every free place on this support
+        if any(_rect_distance(px, py, s[0] - hx, s[1] - hy, s[0] + hx, s[1] + hy) < 0.1 for px, py in reserved):
             return False
         return proj.placement_free(obj, s, support)
 
     return sampler(propose_near, valid_near, limit)
+
+
+def _rect_distance(px: float, py: float, x0: float, y0: float, x1: float, y1: float) -> float:
+    """Distance from a point to a rectangle (0 inside)."""
+    return math.hypot(max(x0 - px, 0.0, px - x1), max(y0 - py, 0.0, py - y1))
+
+
+def _exit_distance(rect: Any, x: float, y: float, dx: float, dy: float) -> float:
+    """How far from (x, y) along (dx, dy) a ray leaves ``rect`` (0 if (x, y) is outside it)."""
+    if not rect.contains((x, y), eps=0.0):
+        return 0.0
+    ts = []
+    if dx > 1e-9:
+        ts.append((rect.x1 - x) / dx)
+    elif dx < -1e-9:
+        ts.append((rect.x0 - x) / dx)
+    if dy > 1e-9:
+        ts.append((rect.y1 - y) / dy)
+    elif dy < -1e-9:
+        ts.append((rect.y0 - y) / dy)
+    return min(ts) + 0.01 if ts else 0.0
 
 
 def on_surface(world: Any, support: int, x: float, y: float, yaw: float) -> Sample:

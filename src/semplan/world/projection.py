@@ -24,7 +24,7 @@ from semplan.world.world import Body, RunState, World, yaw_quat
 
 UNSTABLE_MOVE = 0.005   # m
 UNSTABLE_TILT = 0.15    # rad
-CLEARANCE = 0.015       # m between placed objects
+CLEARANCE = 0.01        # m between placed objects
 FOV = math.radians(60)
 
 
@@ -53,6 +53,7 @@ class Projection:
         self.grasp: tuple[Any, Any] | None = None
         self.relative: dict[str, tuple[Any, Any]] = {}
         self.tray_picked_at: tuple[float, float] | None = None
+        self.picked_yaw: dict[str, float] = {}   # objects are put down the way they were picked up
 
     # -- designators ----------------------------------------------------------------------------
     def resolve_object(self, desig: Any, visible_only: bool = False) -> Body:
@@ -96,6 +97,14 @@ class Projection:
             self.solutions[id(desig)] = entry
         return entry[1], entry[2]
 
+    def resolved(self, desig: Designator) -> tuple[tuple[float, float, float], str | None] | None:
+        """Where a location designator resolved to (its current solution), if it has been resolved."""
+        entry = self.solutions.get(id(desig))
+        if entry is None or not entry[1].found or len(entry[1].found) <= entry[2]:
+            return None
+        x, y, z, _ = entry[1].found[entry[2]]
+        return (x, y, z), None
+
     def next_solution(self, ctx: Any, desig: Any) -> Designator:
         """A new designator for the next sample of ``desig``'s generator."""
         entry = self.solutions.get(id(desig))
@@ -117,6 +126,8 @@ class Projection:
         return {self.world.bodies[n].id for n in names}
 
     def object_yaw(self, body: Body) -> float:
+        if body.name in self.picked_yaw and self.state.held == body.name:
+            return self.picked_yaw[body.name]
         _, (x, y, z, w) = self.world.pose(body.id)
         return math.atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
 
@@ -133,32 +144,57 @@ class Projection:
         pos = (x, y, z + world.rest_offset.get(body.model, 0.0))
         saved = world.pose(body.id)
         world.set_pose(body.id, pos, yaw_quat(yaw))
-        ignore = {world.robot.arm, world.robot.base} | (self.carried_ids() - {body.id})
-        ok = True
-        lo, hi = world.aabb(body.id)
-        for other, _ in pb.getOverlappingObjects([v - CLEARANCE for v in lo], [v + CLEARANCE for v in hi],
-                                                 **world.cid) or []:
-            if other == body.id or other in ignore:
-                continue
-            limit = -0.004 if other == support else CLEARANCE
-            points = pb.getClosestPoints(body.id, other, max(limit, 0.0), **world.cid)
-            if any(p[8] < limit for p in points):
-                ok = False
-                break
-        world.set_pose(body.id, *saved)
-        return ok
+        try:
+            lo, hi = world.aabb(body.id)
+            if support is not None and not self._rests_flat(body, lo, hi, support, z):
+                return False
+            world.set_pose(body.id, pos, yaw_quat(yaw))
+            ignore = {world.robot.arm, world.robot.base} | (self.carried_ids() - {body.id})
+            for other, _ in pb.getOverlappingObjects([v - CLEARANCE for v in lo], [v + CLEARANCE for v in hi],
+                                                     **world.cid) or []:
+                if other == body.id or other in ignore:
+                    continue
+                if other == support:
+                    # standing on it is fine; pressing into a wall or rim of it is not
+                    if any(p[8] < -0.002 and abs(p[7][2]) < 0.9
+                           for p in pb.getClosestPoints(body.id, other, 0.0, **world.cid)):
+                        return False
+                    continue
+                if pb.getClosestPoints(body.id, other, CLEARANCE, **world.cid):
+                    return False
+            return True
+        finally:
+            world.set_pose(body.id, *saved)
+
+    def _rests_flat(self, body: Body, lo: tuple, hi: tuple, support: int, z: float) -> bool:
+        """Does the object's whole footprint stand on ``support``'s surface at height ``z`` (not over an
+        edge, not on a rim or wall)? Rays straight down at the footprint's corners and centre."""
+        world = self.world
+        world.set_pose(body.id, (0.0, 0.0, -20.0), (0, 0, 0, 1))  # out of the rays' way
+        inset = 0.003
+        xs, ys = (lo[0] + inset, hi[0] - inset), (lo[1] + inset, hi[1] - inset)
+        points = [(xs[i], ys[j]) for i in (0, 1) for j in (0, 1)] + [((lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2)]
+        top = hi[2] + 0.05
+        with world.robot.stowed():  # the arm (and what it holds) must not shade the rays
+            hits = pb.rayTestBatch([(px, py, top) for px, py in points], [(px, py, z - 0.05) for px, py in points],
+                                   **world.cid)
+        return all(h[0] == support and abs(h[3][2] - z) < 0.005 for h in hits)
 
     def reserved_places(self, support: str, targets: tuple) -> list[tuple[float, float]]:
         """Named places on ``support`` that no object occupies (objects may be put there later)."""
         out = []
+        carried = self.carried_ids()
         for loc in self.world.locations.values():
             if loc.support != support:
                 continue
-            if any(math.dist(loc.pose[:2], self.world.pose(b.id)[0][:2]) < 0.05
-                   for b in self.world.bodies.values() if b.movable):
+            if any(self._rests_at(b, loc) for b in self.world.bodies.values() if b.movable and b.id not in carried):
                 continue
             out.append(loc.pose[:2])
         return out
+
+    def _rests_at(self, body: Body, loc: NamedLocation) -> bool:
+        (x, y, z), _ = self.world.pose(body.id)
+        return math.dist((x, y), loc.pose[:2]) < 0.05 and abs(z - loc.pose[2]) < 0.05
 
     def visible(self, body: Body) -> bool:
         """Can the robot's camera (on the base, 1.1 m up, looking ahead) see ``body``'s centre?"""
@@ -246,6 +282,7 @@ class Projection:
         gpos, gorn = robot.gripper()
         inv = pb.invertTransform(gpos, gorn)
         self.grasp = pb.multiplyTransforms(*inv, *world.pose(body.id))
+        self.picked_yaw[body.name] = self.object_yaw(body)
         self.state.attached.pop(body.name, None)
         self._remember_children(body.name)
         self.state.held = body.name
@@ -332,7 +369,8 @@ class Projection:
 
         checked = [body] if dynamic(body) else [b for b in (world.bodies[n] for n in children) if dynamic(b)]
         for b in checked:
-            moved, tilted = world.settle(b.id)
+            with world.robot.stowed():
+                moved, tilted = world.settle(b.id)
             if moved > UNSTABLE_MOVE or tilted > UNSTABLE_TILT:
                 raise failure("object-unstable", Symbol(b.name),
                               message=f"place: {b.name} moved {moved * 1000:.0f} mm, tilted {tilted:.2f} rad")
@@ -345,6 +383,33 @@ class Projection:
     def robot_pose(self, ctx: Any) -> Any:
         x, y, yaw = self.world.robot.pose
         return (round(x, 4), round(y, 4), round(yaw, 4))
+
+    # -- designator resolution and knowledge as builtins ---------------------------------------------
+    def reference(self, ctx: Any, location: Designator, obj: Designator | None) -> Any:
+        """Resolve ``location`` now: a place for ``obj``, or (without ``obj``) a base pose."""
+        if obj is None:
+            sols, index = self._solutions(location, lambda: base_generator(self, location))
+        else:
+            body = self.resolve_object(obj)
+            sols, index = self._solutions(location, lambda: placement_generator(self, location, body))
+        sample = sols.get(index)
+        if sample is None:
+            raise failure("desig-not-resolved", location,
+                          message=f"reference: no solution ({self.max_rejections} samples rejected)")
+        return tuple(round(v, 4) for v in sample)
+
+    def scene_objects(self, ctx: Any, type_: Any = None) -> tuple:
+        """Designators for the scene's movable objects (of a type), in scene order."""
+        want = None if type_ is None else to_string(type_, readably=False)
+        return tuple(_named_object(b) for b in self.world.bodies.values()
+                     if b.movable and (want is None or b.type == want))
+
+    def goal_objects(self, ctx: Any) -> tuple:
+        return tuple(_named_object(self.world.bodies[g.object]) for g in self.world.scene.goal)
+
+    def goal_locations(self, ctx: Any) -> tuple:
+        return tuple(Designator("a", Symbol("location"), ((Symbol("name"), Symbol(g.location)),))
+                     for g in self.world.scene.goal)
 
     # -- the goal -------------------------------------------------------------------------------
     def goal(self) -> tuple[int, int]:
@@ -359,3 +424,7 @@ class Projection:
             if math.dist((x, y), loc.pose[:2]) <= item.tolerance and abs(z - loc.pose[2]) < 0.1:
                 done += 1
         return done, len(self.world.scene.goal)
+
+
+def _named_object(body: Body) -> Designator:
+    return Designator("an", Symbol("object"), ((Symbol("type"), Symbol(body.type)), (Symbol("name"), Symbol(body.name))))

@@ -19,7 +19,7 @@ objects:
   - name: tray
     type: tray
     model: tray/traybox.urdf
-    scale: 0.5
+    scale: 0.7
     on: source-table
     region: [[-0.55, 0.55], [-0.3, 0.3]]   # x and y ranges around the table's centre
   - repeat: cups
@@ -34,12 +34,12 @@ robot:
   model: franka_panda/panda.urdf
   start: [-1.6, -1.4, 1.5708]             # x, y, yaw: in front of the source table
   footprint: [0.5, 0.5]
-  arm-height: 0.35
+  arm-height: 0.45
 locations:
   - repeat: cups
     name: cup-goal-{i}
     along: destination-table                # the first half on the -y side, the rest on the +y side
-    inset: 0.15
+    inset: 0.1
     spacing: 0.3
 goal:
   - repeat: cups
