@@ -10,14 +10,13 @@ import typer
 from rich.table import Table
 
 from semplan.cli.app import app
-from semplan.cli.common import bad_input, err, out, print_json, report
+from semplan.cli.common import bad_input, err, out, print_json
 from semplan.lisp.errors import ReadError
 from semplan.lisp.printer import to_string
 from semplan.rules import (
     InterpretationError,
     RuleBase,
     compare_scopes,
-    execute,
     interpret,
     load_rules,
     print_listing,
@@ -106,31 +105,6 @@ def interpret_command(
     if trace:
         print_trace(result.steps)
     out.print(print_listing(result.program, base.knowledge), markup=False)
-
-
-@app.command("run")
-def run_command(
-    file: Annotated[Path | None, typer.Option("-f", "--file", help="The semspec to interpret and run.")] = None,
-    rules: RulesOption = None,
-    ontology: OntologyOption = None,
-    scene: Annotated[str, typer.Option(help="Where to run: 'none' runs without a world "
-                                            "(the robot plans fail with no-world).")] = "none",
-    trace: Annotated[bool, typer.Option("--trace", help="Show every rewrite step.")] = False,
-    as_json: Annotated[bool, typer.Option("--json", help="Print program, value, output, failure, tasks.")] = False,
-    max_steps: Annotated[int, typer.Option(help="Give up interpreting after this many rewrites.")] = 1000,
-) -> None:
-    """Interpret a semspec into a program, then execute it."""
-    if scene != "none":
-        raise bad_input(f"--scene {scene}: only 'none' is available in this version (no projection world yet)")
-    base = load_rule_base(rules, ontology)
-    result = interpret_or_exit(read_semspec_arg(file), base, max_steps)
-    if trace and not as_json:
-        print_trace(result.steps)
-    run = execute(result.program, base)
-    if not as_json:
-        out.print(print_listing(result.program, base.knowledge), markup=False)
-        out.print()
-    report(run, as_json, streamed=False, extra={"program": to_string(result.program)})
 
 
 @rules_app.command("check")

@@ -9,8 +9,7 @@ from __future__ import annotations
 import math
 from typing import TYPE_CHECKING
 
-import pybullet as pb
-
+from semplan.world.bullet import pb
 from semplan.world.scene import RobotSpec
 
 if TYPE_CHECKING:
@@ -82,13 +81,16 @@ class RobotBody:
         cid = self.world.cid
         orn = pb.getQuaternionFromEuler((DOWN[0], DOWN[1], yaw))
         before = self.joints
-        for _ in range(iterations):
-            q = pb.calculateInverseKinematics(self.arm, EE_LINK, target, orn, maxNumIterations=30,
+        for k in range(iterations):
+            q = pb.calculateInverseKinematics(self.arm, EE_LINK, target, orn, maxNumIterations=20,
                                               residualThreshold=1e-4, **cid)
             self.set_joints(q)
             pos, _ = self.gripper()
-            if math.dist(pos, target) <= REACH_TOLERANCE:
+            error = math.dist(pos, target)
+            if error <= REACH_TOLERANCE:
                 return True
+            if k >= 2 and error > 0.03:
+                break  # not converging: out of reach
         self.set_joints(before)
         return False
 

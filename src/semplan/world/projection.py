@@ -11,12 +11,11 @@ import math
 from dataclasses import dataclass, field
 from typing import Any
 
-import pybullet as pb
-
 from semplan.lisp.errors import failure
 from semplan.lisp.printer import to_string
 from semplan.lisp.types import Designator, Symbol
 from semplan.world.body import HOME
+from semplan.world.bullet import pb
 from semplan.world.locations import Solutions, base_generator, kind_of, placement_generator
 from semplan.world.navigation import Rect, path_length, shortest_path
 from semplan.world.scene import NamedLocation
@@ -168,16 +167,16 @@ class Projection:
 
     def _rests_flat(self, body: Body, lo: tuple, hi: tuple, support: int, z: float) -> bool:
         """Does the object's whole footprint stand on ``support``'s surface at height ``z`` (not over an
-        edge, not on a rim or wall)? Rays straight down at the footprint's corners and centre."""
+        edge or a rim)? Rays straight down at the footprint's corners and centre; walls it would press
+        into are found by the contact check."""
         world = self.world
         world.set_pose(body.id, (0.0, 0.0, -20.0), (0, 0, 0, 1))  # out of the rays' way
         inset = 0.003
         xs, ys = (lo[0] + inset, hi[0] - inset), (lo[1] + inset, hi[1] - inset)
         points = [(xs[i], ys[j]) for i in (0, 1) for j in (0, 1)] + [((lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2)]
-        top = hi[2] + 0.05
-        with world.robot.stowed():  # the arm (and what it holds) must not shade the rays
-            hits = pb.rayTestBatch([(px, py, top) for px, py in points], [(px, py, z - 0.05) for px, py in points],
-                                   **world.cid)
+        top = z + 0.03  # from just above the surface: the arm never reaches that low over it
+        hits = pb.rayTestBatch([(px, py, top) for px, py in points], [(px, py, z - 0.05) for px, py in points],
+                               **world.cid)
         return all(h[0] == support and abs(h[3][2] - z) < 0.005 for h in hits)
 
     def reserved_places(self, support: str, targets: tuple) -> list[tuple[float, float]]:

@@ -49,9 +49,16 @@ class RunResult:
 
 
 def project_forms(forms: list, world: World, seed: int, params: dict | None = None,
-                  language: Any = None, prelude: list | None = None) -> tuple[RunResult, Projection]:
-    """Run program ``forms`` in ``world`` restored for ``seed``; ``params`` bind dynamic variables."""
+                  language: Any = None, prelude: list | None = None,
+                  render: str | None = None) -> tuple[RunResult, Projection]:
+    """Run program ``forms`` in ``world`` restored for ``seed``; ``params`` bind dynamic variables;
+    ``render`` is a file prefix for PREFIX-start.png, PREFIX-end.png and PREFIX-top.png."""
     projection = Projection(world, seed)
+    if render:
+        from semplan.world.render import color_objects, view
+
+        color_objects(world)
+        view(world, f"{render}-start.png")
     ctx = PlanContext(language or plan_language(), robot=projection)
     from semplan.lisp.types import Symbol
 
@@ -63,7 +70,14 @@ def project_forms(forms: list, world: World, seed: int, params: dict | None = No
             return RunResult(seed, head, projection.metrics, projection.goal()), projection
         ctx.tasks.root.status = "running"
     result = run_forms(forms, ctx)
-    return RunResult(seed, result, projection.metrics, projection.goal()), projection
+    run = RunResult(seed, result, projection.metrics, projection.goal())
+    if render:
+        from semplan.world.render import top_map, view
+
+        view(world, f"{render}-end.png")
+        top_map(world, projection.metrics.path, f"{render}-top.png",
+                f"seed {seed}: {projection.metrics.distance:.1f} m, goal {run.goal[0]}/{run.goal[1]}")
+    return run, projection
 
 
 def project_program(text: str, world: World, seed: int = 0, file: str = "<program>") -> RunResult:

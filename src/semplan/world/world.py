@@ -11,9 +11,7 @@ import math
 import random
 from dataclasses import dataclass, field
 
-import pybullet as pb
-import pybullet_data
-
+from semplan.world.bullet import connect, pb, pybullet_data
 from semplan.world.navigation import Rect
 from semplan.world.scene import NamedLocation, PlacesAlong, Scene, SceneError, places_along
 
@@ -52,7 +50,7 @@ class World:
 
     def __init__(self, scene: Scene) -> None:
         self.scene = scene
-        self.client = pb.connect(pb.DIRECT)
+        self.client = connect()
         self.cid = {"physicsClientId": self.client}
         pb.setAdditionalSearchPath(pybullet_data.getDataPath(), **self.cid)
         pb.setGravity(0, 0, -9.81, **self.cid)
@@ -108,7 +106,7 @@ class World:
         """How far above a surface each movable model's origin rests: dropped once onto a plane in a
         client of its own (so nothing else in the scene can disturb the measurement)."""
         models = {(b.model, self._scale(b)): b for b in self.bodies.values() if b.movable}
-        client = pb.connect(pb.DIRECT)
+        client = connect()
         cid = {"physicsClientId": client}
         try:
             pb.setAdditionalSearchPath(pybullet_data.getDataPath(), **cid)

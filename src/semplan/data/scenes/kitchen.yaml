@@ -19,7 +19,7 @@ objects:
   - name: tray
     type: tray
     model: tray/traybox.urdf
-    scale: 0.7
+    scale: 0.65
     on: source-table
     region: [[-0.55, 0.55], [-0.3, 0.3]]   # x and y ranges around the table's centre
   - repeat: cups

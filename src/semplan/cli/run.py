@@ -1,0 +1,133 @@
+"""``semplan run``: a plan-language program, or a semspec through the rules, run in a scene."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated, Any
+
+import typer
+from rich.text import Text
+
+from semplan.cli.app import app
+from semplan.cli.common import bad_input, err, failure_path, out, print_json, read_text, report
+from semplan.cli.rules import (
+    OntologyOption,
+    RulesOption,
+    interpret_or_exit,
+    load_rule_base,
+    print_trace,
+    read_semspec_arg,
+)
+from semplan.lisp.errors import ReadError
+from semplan.lisp.printer import to_string
+from semplan.lisp.reader import read_all
+from semplan.rules import execute, print_listing
+from semplan.rules.listing import as_expression
+from semplan.world import RunResult, SceneError, World, load_scene, project_forms
+
+
+def parse_assignments(items: list[str] | None, what: str) -> dict[str, Any]:
+    """``NAME=VALUE`` pairs; values read as plan-language data (numbers, symbols, strings, lists)."""
+    from semplan.lisp.reader import read
+
+    out_: dict[str, Any] = {}
+    for item in items or []:
+        name, sep, value = item.partition("=")
+        if not sep or not name:
+            raise bad_input(f"{what} {item!r}: expected NAME=VALUE")
+        try:
+            out_[name.strip()] = read(value, f"{what} {name}")
+        except ReadError as e:
+            raise bad_input(e.describe()) from None
+    return out_
+
+
+def build_world(scene: str, scene_params: dict[str, Any]) -> World:
+    try:
+        return World(load_scene(scene, scene_params))
+    except SceneError as e:
+        raise bad_input(str(e)) from None
+
+
+def print_run(run: RunResult) -> None:
+    data = run.to_json()
+    if run.result.output:
+        out.print(run.result.output, end="", markup=False)
+    goal = data["goal"]
+    loads = "+".join(map(str, data["tray_loads"])) or "-"
+    line = (f"seed {run.seed}: {'success' if run.success else 'FAILED'}  distance {data['distance']:.2f} m  "
+            f"navigations {data['navigations']}  picks {data['picks']}  places {data['places']}  "
+            f"tray loads {loads}  goal {goal['satisfied']}/{goal['total']}")
+    out.print(Text(line, style="bold green" if run.success else "bold red"))
+    if run.failure is not None:
+        err.print(f"failure: {run.failure.describe()}", markup=False)
+        err.print(f"    at: {failure_path(run.result)}", markup=False)
+
+
+@app.command("run")
+def run_command(
+    file: Annotated[Path | None, typer.Option("-f", "--file", help="A semspec to interpret and run.")] = None,
+    program: Annotated[Path | None, typer.Option("--program", help="A plan-language program (.lisp) to run.")] = None,
+    rules: RulesOption = None,
+    ontology: OntologyOption = None,
+    scene: Annotated[str, typer.Option(help="A shipped scene (kitchen), a scene .yaml file, or 'none' "
+                                            "(no world: robot plans fail with no-world).")] = "kitchen",
+    scene_param: Annotated[list[str] | None, typer.Option(
+        "--scene-param", help="Set a scene parameter, e.g. cups=8 (repeatable).")] = None,
+    seed: Annotated[int, typer.Option(help="Seed of the randomized scene and of every sampler.")] = 0,
+    render: Annotated[str | None, typer.Option(help="Write PREFIX-start.png, PREFIX-end.png, PREFIX-top.png.")] = None,
+    trace: Annotated[bool, typer.Option("--trace", help="Show every rewrite step.")] = False,
+    as_json: Annotated[bool, typer.Option("--json", help="Print the run's figures and task tree as JSON.")] = False,
+    max_steps: Annotated[int, typer.Option(help="Give up interpreting after this many rewrites.")] = 1000,
+) -> None:
+    """Run a program (--program) or a semspec (-f, interpreted by the rules) in a scene."""
+    if (file is None) == (program is None):
+        raise bad_input("give a semspec with -f FILE.semspec or a program with --program FILE.lisp")
+    extra: dict[str, Any] = {}
+    prelude: list = []
+    if program is not None:
+        try:
+            forms = read_all(read_text(program), str(program))
+        except ReadError as e:
+            raise bad_input(e.describe()) from None
+        base = None
+    else:
+        base = load_rule_base(rules, ontology)
+        result = interpret_or_exit(read_semspec_arg(file), base, max_steps)
+        if trace and not as_json:
+            print_trace(result.steps)
+        if not as_json:
+            out.print(print_listing(result.program, base.knowledge), markup=False)
+            out.print()
+        extra["program"] = to_string(result.program)
+        fn, args = result.program["fn"], result.program.get("args", ())
+        forms = [(fn, *(as_expression(a) for a in (args if type(args) is tuple else (args,))))]
+        prelude = list(base.knowledge)
+    if scene == "none":
+        if base is None:
+            from semplan.plan import PlanContext, plan_language, run_forms
+            run = run_forms(forms, PlanContext(plan_language()))
+        else:
+            run = execute(result.program, base)
+        report(run, as_json, streamed=False, extra=extra)
+        return
+    world = build_world(scene, parse_assignments(scene_param, "--scene-param"))
+    try:
+        projected, _ = project_forms(forms, world, seed, prelude=prelude, render=render,
+                                     language=None if base is None else _language(base))
+    finally:
+        world.close()
+    if as_json:
+        print_json({**extra, **projected.to_json()})
+    else:
+        print_run(projected)
+        if render:
+            out.print(f"wrote {render}-start.png, {render}-end.png, {render}-top.png", markup=False)
+    if not projected.success:
+        raise typer.Exit(1)
+
+
+def _language(base: Any) -> Any:
+    from semplan.plan import plan_language
+
+    return plan_language(base.aux_builtins())

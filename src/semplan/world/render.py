@@ -1,0 +1,76 @@
+"""Pictures of a run: 3-D views of the scene (like the paper's Figure 3) and a top-down map with the
+path the base drove.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+from matplotlib.patches import Rectangle  # noqa: E402
+
+from semplan.world.bullet import pb  # noqa: E402
+from semplan.world.world import World  # noqa: E402
+
+COLORS = {"red": (0.85, 0.2, 0.2, 1), "green": (0.2, 0.7, 0.3, 1), "blue": (0.2, 0.4, 0.9, 1),
+          "yellow": (0.95, 0.8, 0.2, 1), "white": (0.95, 0.95, 0.95, 1), "black": (0.1, 0.1, 0.1, 1)}
+
+
+def color_objects(world: World) -> None:
+    """Give objects with a scene colour that colour in pictures."""
+    for body in world.bodies.values():
+        rgba = COLORS.get(body.color or "")
+        if rgba is not None:
+            pb.changeVisualShape(body.id, -1, rgbaColor=rgba, **world.cid)
+
+
+def view(world: World, path: str | Path, width: int = 640, height: int = 480) -> None:
+    """A 3-D picture of the scene from above one corner of the room."""
+    (x0, x1), (y0, y1) = world.scene.room
+    target = ((x0 + x1) / 2, (y0 + y1) / 2, 0.5)
+    view_m = pb.computeViewMatrixFromYawPitchRoll(target, max(x1 - x0, y1 - y0) * 0.55, 20, -40, 0, 2, **world.cid)
+    proj = pb.computeProjectionMatrixFOV(60, width / height, 0.1, 30, **world.cid)
+    _, _, rgba, _, _ = pb.getCameraImage(width, height, view_m, proj, renderer=pb.ER_TINY_RENDERER, **world.cid)
+    image = np.reshape(np.asarray(rgba, dtype=np.uint8), (height, width, 4))[:, :, :3]
+    plt.imsave(str(path), image)
+
+
+def top_map(world: World, base_path: list[tuple[float, float]], path: str | Path, title: str = "") -> None:
+    """A top-down map: furniture, objects, named places and the base's path."""
+    fig, ax = plt.subplots(figsize=(8, 6), dpi=100)
+    (x0, x1), (y0, y1) = world.scene.room
+    ax.add_patch(Rectangle((x0, y0), x1 - x0, y1 - y0, fill=False, edgecolor="black"))
+    for body in world.bodies.values():
+        r = world.footprint(body.id)
+        if not body.movable:
+            ax.add_patch(Rectangle((r.x0, r.y0), r.x1 - r.x0, r.y1 - r.y0, facecolor="#d9c7a7", edgecolor="#8b7355"))
+            ax.text((r.x0 + r.x1) / 2, r.y1 + 0.05, body.name, ha="center", fontsize=8)
+    for loc in world.locations.values():
+        ax.plot(loc.pose[0], loc.pose[1], marker="x", color="gray")
+    for body in world.bodies.values():
+        if body.movable:
+            (x, y, _), _ = world.pose(body.id)
+            rgba = COLORS.get(body.color or "", (0.4, 0.4, 0.4, 1))
+            if body.type == "tray":
+                r = world.footprint(body.id)
+                ax.add_patch(Rectangle((r.x0, r.y0), r.x1 - r.x0, r.y1 - r.y0, fill=False, edgecolor="black"))
+            else:
+                ax.plot(x, y, marker="o", color=rgba[:3], markersize=6)
+    if base_path:
+        xs, ys = zip(*base_path)
+        ax.plot(xs, ys, color="tab:blue", linewidth=1.2, alpha=0.8)
+        ax.plot(xs[0], ys[0], marker="s", color="tab:blue")
+    x, y, yaw = world.robot.pose
+    ax.arrow(x, y, 0.3 * math.cos(yaw), 0.3 * math.sin(yaw), width=0.03, color="tab:blue")
+    ax.set_aspect("equal")
+    ax.set_xlim(x0 - 0.2, x1 + 0.2)
+    ax.set_ylim(y0 - 0.2, y1 + 0.2)
+    ax.set_title(title)
+    fig.tight_layout()
+    fig.savefig(str(path))
+    plt.close(fig)
