@@ -165,3 +165,38 @@ def test_user_ontology_option(tmp_path):
     rules.write_text("(:- [(:pouringvessel . ?v) ...] [(:fn . list) (:args (?v))])\n")
     result = runner.invoke(app, ["rules", "check", str(rules), "--ontology", str(owl)])
     assert result.exit_code == 0, result.stdout
+
+
+# -- projection through the CLI (issue 4) ---------------------------------------------------------
+
+def test_run_program_in_the_kitchen_json(tmp_path):
+    result = runner.invoke(app, ["run", "--program", str(EXAMPLES / "set-table-tray.lisp"), "--seed", "3",
+                                 "--json", "--render", str(tmp_path / "r")])
+    assert result.exit_code == 0, result.stdout + result.stderr
+    data = json.loads(result.stdout)
+    for key in ("success", "failure", "distance", "navigations", "picks", "places", "tray_loads", "goal", "seed",
+                "tasks"):
+        assert key in data
+    assert data["success"] is True and data["goal"] == {"satisfied": 4, "total": 4} and data["seed"] == 3
+    assert sum(data["tray_loads"]) == 4
+    for part in ("start", "end", "top"):
+        assert (tmp_path / f"r-{part}.png").stat().st_size > 1000
+
+
+def test_run_program_text_output_and_failure_exit(tmp_path):
+    prog = tmp_path / "p.lisp"
+    prog.write_text("(go-to (a location (pose (-1.6 0.0 0.0))))")
+    result = runner.invoke(app, ["run", "--program", str(prog)])
+    assert result.exit_code == 1
+    assert "FAILED" in result.stdout and "navigation-pose-unreachable" in result.stderr
+
+
+def test_run_bad_scene_exits_2(tmp_path):
+    scene = tmp_path / "s.yaml"
+    scene.write_text("room: {x: [0, 1]}\n")
+    prog = tmp_path / "p.lisp"
+    prog.write_text("(robot-pose)")
+    result = runner.invoke(app, ["run", "--program", str(prog), "--scene", str(scene)])
+    assert result.exit_code == 2 and "room.y: missing" in result.stderr
+    result = runner.invoke(app, ["run", "--program", str(prog), "--scene-param", "cups"])
+    assert result.exit_code == 2 and "expected NAME=VALUE" in result.stderr

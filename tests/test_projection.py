@@ -1,0 +1,208 @@
+"""The PyBullet projection: designators, plans, reasoning queries, carrying, determinism."""
+
+import json
+import math
+from pathlib import Path
+
+import pytest
+
+from semplan.lisp import read_all, to_string
+from semplan.world import World, load_scene, project_forms, project_program
+from semplan.world.navigation import Rect, path_length, shortest_path
+
+ROOT = Path(__file__).parent.parent
+TRAY_PROGRAM = (ROOT / "examples" / "set-table-tray.lisp").read_text()
+
+
+@pytest.fixture(scope="module")
+def world():
+    w = World(load_scene("kitchen"))
+    yield w
+    w.close()
+
+
+def run(world, text, seed=0):
+    result, projection = project_forms(read_all(text), world, seed)
+    return result, projection
+
+
+def failure_of(world, text, seed=0):
+    result, _ = run(world, text, seed)
+    assert result.failure is not None, "expected a failure"
+    return result.failure.type.name
+
+
+# -- navigation ----------------------------------------------------------------------------
+
+def test_path_around_a_table_matches_the_hand_computed_length():
+    table = Rect(-0.75, -0.5, 0.75, 0.5).grown(0.25)           # 1.5 m x 1.0 m, robot half-width 0.25
+    path = shortest_path((0.0, -1.0), (0.0, 1.0), [table])
+    # (0,-1) -> corner (1.0,-0.75) -> corner (1.0,0.75) -> (0,1)
+    expected = 2 * math.hypot(1.0, 0.25) + 1.5
+    assert path_length(path) == pytest.approx(expected, abs=1e-3)
+    assert shortest_path((0.0, -2.0), (3.0, -2.0), [table]) == [(0.0, -2.0), (3.0, -2.0)]
+    assert shortest_path((0.0, 0.0), (3.0, 0.0), [table]) is None   # starting inside the table
+
+
+def test_go_to_distance_is_the_path_around_the_tables(world):
+    result, projection = run(world, "(go-to (a location (pose (1.6 1.4 0.0))))")
+    assert result.failure is None
+    # from (-1.6,-1.4) to (1.6,1.4): the straight line cuts both tables (grown by the base's half width
+    # 0.25 m: x up to -0.599 and from 0.599, y within +-0.751), so the path bends at those two corners
+    a, b = (-0.599, -0.751), (0.599, 0.751)
+    expected = math.dist((-1.6, -1.4), a) + math.dist(a, b) + math.dist(b, (1.6, 1.4))
+    assert result.metrics.distance == pytest.approx(expected, abs=2e-3)
+    assert result.metrics.distance > math.hypot(3.2, 2.8)
+    result, _ = run(world, "(go-to (a location (pose (-1.6 1.4 0.0))))")
+    assert result.metrics.distance > 2.8 + 1e-3   # around the source table, not through it
+
+
+def test_go_to_into_furniture_fails(world):
+    assert failure_of(world, "(go-to (a location (pose (-1.6 0.0 0.0))))") == "navigation-pose-unreachable"
+    assert failure_of(world, "(go-to (a location (name cup-goal-1)))") == "navigation-pose-unreachable"
+
+
+# -- object designators ------------------------------------------------------------------------
+
+def test_object_designators_resolve_by_type_name_and_colour(world):
+    result, projection = run(world, """
+      (list (an object (type cup)) (an object (type cup) (name cup-2)) (an object (color yellow)) (an object (type tray)))""")
+    bodies = [projection.resolve_object(d).name for d in result.result.value]
+    assert bodies == ["cup-1", "cup-2", "cup-4", "tray"]
+
+
+def test_equal_designators_resolve_to_different_objects(world):
+    result, projection = run(world, "(list (an object (type cup)) (an object (type cup)) "
+                                    "(an object (type cup)) (an object (type cup)))")
+    names = [projection.resolve_object(d).name for d in result.result.value]
+    assert sorted(names) == ["cup-1", "cup-2", "cup-3", "cup-4"]
+
+
+def test_object_designator_failures(world):
+    assert failure_of(world, "(perceive (an object (type spoon)))") == "perception-object-not-found"
+    assert failure_of(world, "(perceive (an object (type cup) (size big)))") == "designator-error"
+    assert failure_of(world, "(pick 'cup-1)") == "designator-error"
+
+
+def test_perceive_needs_the_object_in_view(world):
+    # from the start pose the robot faces the source table: the cups are in view
+    assert run(world, "(perceive (an object (type cup) (name cup-1)))")[0].failure is None
+    facing_away = "(go-to (a location (pose (-1.6 -1.4 -1.5708)))) (perceive (an object (name cup-1)))"
+    assert failure_of(world, facing_away) == "perception-object-not-found"
+
+
+# -- location designators ------------------------------------------------------------------------
+
+def test_near_and_on_locations_resolve_and_are_valid(world):
+    result, projection = run(world, """
+      (defvar *cup* (an object (name cup-1)))
+      (go-to (a location (near *cup*)))
+      (pick *cup*)
+      (list (robot-pose) (reference (a location (on (an object (type tray)))) *cup*))""")
+    assert result.failure is None, result.failure
+    (x, y, yaw), (px, py, pz, _) = result.result.value
+    tray = world.bodies["tray"]
+    lo, hi = world.aabb(tray.id)
+    assert lo[0] <= px <= hi[0] and lo[1] <= py <= hi[1]          # on the tray
+    assert not any(r.grown(0.25).contains((x, y)) for r in world.obstacles)   # base clear of furniture
+
+
+def test_next_solution_gives_another_sample(world):
+    result, _ = run(world, """
+      (let* ((spot (a location (on source-table))) (cup (an object (name cup-1))))
+        (list (reference spot cup) (reference (next-solution spot) cup)))""")
+    first, second = result.result.value
+    assert first != second
+
+
+def test_on_a_full_tray_is_not_resolved(world):
+    """Four cups rarely fit on the tray: placing them one by one ends in desig-not-resolved."""
+    fill = """
+      (defun load (cup)
+        (go-to (a location (near cup))) (pick cup)
+        (go-to (a location (near (an object (type tray)))))
+        (place cup (a location (on (an object (type tray))))))
+      (mapcar #'load (list (an object (name cup-1)) (an object (name cup-2)) (an object (name cup-3))
+                           (an object (name cup-4))))"""
+    failures = [run(world, fill, seed)[0].failure for seed in range(6)]
+    assert "desig-not-resolved" in {f.type.name for f in failures if f is not None}
+
+
+def test_fixed_locations(world):
+    result, projection = run(world, """
+      (defvar *cup* (an object (name cup-1)))
+      (go-to (a location (near *cup*))) (pick *cup*)
+      (go-to (a location (near (a location (name cup-goal-1)))))
+      (place *cup* (a location (name cup-goal-1)))""")
+    assert result.failure is None, result.failure
+    assert result.goal == (1, 4)
+    assert failure_of(world, "(go-to (a location (name nowhere)))") == "designator-error"
+
+
+# -- manipulation -----------------------------------------------------------------------------------
+
+def test_pick_out_of_reach(world):
+    # from the start pose, cups on the far side of the source table are out of the arm's reach
+    assert failure_of(world, "(go-to (a location (pose (-1.6 -2.5 1.5708)))) (pick (an object (name cup-1)))") \
+        == "manipulation-pose-unreachable"
+
+
+def test_pick_with_a_full_hand(world):
+    program = """(defvar *a* (an object (name cup-1))) (defvar *b* (an object (name cup-2)))
+                 (go-to (a location (near *a*))) (pick *a*) (pick *b*)"""
+    assert failure_of(world, program) == "gripping-failed"
+
+
+def test_an_unstable_place_is_detected(world):
+    program = """
+      (defvar *cup* (an object (name cup-1)))
+      (go-to (a location (near *cup*))) (pick *cup*)
+      (let ((here (reference (a location (near *cup*)) *cup*)))
+        (place *cup* (a location (pose ((first here) (second here) (+ (third here) 0.08))))))"""
+    assert failure_of(world, program) == "object-unstable"
+
+
+def test_cups_move_with_the_carried_tray(world):
+    program = """
+      (defvar *cup* (an object (name cup-1)))
+      (defvar *tray* (an object (type tray)))
+      (go-to (a location (near *cup*))) (pick *cup*)
+      (go-to (a location (near *tray*)))
+      (place *cup* (a location (on *tray*)))
+      (pick *tray*)
+      (go-to (a location (near (a location (name cup-goal-2)))))"""
+    result, projection = run(world, program)
+    assert result.failure is None, result.failure
+    cup = world.pose(world.bodies["cup-1"].id)[0]
+    tray = world.pose(world.bodies["tray"].id)[0]
+    assert math.dist(cup[:2], tray[:2]) < 0.25           # still on the tray
+    assert cup[0] > 0.5 and tray[0] > 0.5                # both came to the destination side
+
+
+# -- runs -----------------------------------------------------------------------------------------------
+
+def test_the_same_seed_gives_the_same_run(world):
+    a = project_program(TRAY_PROGRAM, world, 11).to_json()
+    b = project_program(TRAY_PROGRAM, world, 11).to_json()
+    assert json.dumps(a, sort_keys=True) == json.dumps(b, sort_keys=True)
+    c = project_program(TRAY_PROGRAM, world, 12).to_json()
+    assert c["distance"] != a["distance"]
+
+
+def test_the_hand_written_tray_program_reaches_the_goal(world):
+    results = [project_program(TRAY_PROGRAM, world, seed) for seed in range(100)]
+    succeeded = [r for r in results if r.success]
+    assert len(succeeded) >= 95, [r.failure.describe() for r in results if not r.success]
+    for r in succeeded:
+        assert sum(r.metrics.tray_loads) == 4
+        assert r.goal == (4, 4)
+    patterns = {"+".join(map(str, r.metrics.tray_loads)) for r in succeeded}
+    assert {"2+2", "3+1"} <= patterns
+
+
+def test_task_tree_records_the_plans_with_resolved_arguments(world):
+    result = project_program(TRAY_PROGRAM, world, 2)
+    names = [n.name for n in result.result.tasks.root.walk() if n.kind == "plan"]
+    assert {"go-to", "perceive", "pick", "place"} <= set(names)
+    goto = next(n for n in result.result.tasks.root.walk() if n.name == "go-to")
+    assert to_string(goto.result).startswith("(pose ")
