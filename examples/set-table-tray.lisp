@@ -33,14 +33,16 @@
     (pick-place tray spot)))
 
 (defun bring-tray-near (obj)
-  "Put the tray near OBJ, or anywhere on the table if there is no room next to OBJ."
+  "Put the tray near OBJ, or anywhere on the table if there is no room next to OBJ; if the table
+has no room at all, leave the tray where it stands."
   (let ((tray (an object (type tray)))
         (spot (a location (near obj))))
-    (try-in-order
-      (reference spot tray)
-      (progn (setf spot (a location (on source-table)))
-             (reference spot tray)))
-    (put-tray spot)))
+    (when (try-in-order
+            (reference spot tray)
+            (progn (setf spot (a location (on source-table)))
+                   (reference spot tray))
+            nil)
+      (put-tray spot))))
 
 (defun load-tray (objects)
   "Put OBJECTS on the tray; when no place is left, fail with container-full and how many fit."
