@@ -76,8 +76,11 @@ class RobotBody:
         bx, by, _ = self.pose
         ax, ay = bx + self.mount * math.cos(self.pose[2]), by + self.mount * math.sin(self.pose[2])
         horizontal = math.hypot(x - ax, y - ay)
-        if horizontal > 0.85 or horizontal < 0.15 or not (self.spec.arm_height - 0.2 < z < self.spec.arm_height + 1.0):
-            return False  # clearly out of the arm's workspace: skip IK
+        # the Panda's shoulder is 0.333 m above its base and its wrist reaches about 0.85 m from there;
+        # with the hand pointing down the wrist sits 0.107 m above the grasp point
+        wrist = math.hypot(horizontal, z + 0.107 - (self.spec.arm_height + 0.333))
+        if wrist > 0.85 or horizontal < 0.15:
+            return False  # out of the arm's workspace: no IK needed
         cid = self.world.cid
         orn = pb.getQuaternionFromEuler((DOWN[0], DOWN[1], yaw))
         before = self.joints
