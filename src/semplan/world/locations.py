@@ -81,8 +81,8 @@ def target_point(proj: Projection, target: Any, plan: str) -> tuple[tuple[float,
         return target_point(proj, target[0], plan)
     if type(target) is Designator and target.kind.name == "object":
         body = proj.resolve_object(target)
-        (x, y, z), _ = proj.world.pose(body.id)
-        return (x, y, proj.world.top(body.id)), body.support if body.movable else body.name
+        x, y, z = proj.world.grasp_point(body.id)
+        return (x, y, z + 0.01), body.support if body.movable else body.name
     if type(target) is Designator and target.kind.name == "location":
         resolved = proj.resolved(target)
         if resolved is not None:  # near a location already resolved: near where it resolved to
@@ -158,8 +158,15 @@ def base_generator(proj: Projection, desig: Designator) -> Iterator[Sample]:
         x, y = tx + radius * dx, ty + radius * dy
         return (x, y, 0.0, math.atan2(ty - y, tx - x))
 
+    # a place is validated 3 cm beyond its centre: what is put there sticks out of it by that much
+    beyond = 0.0 if type(first) is Designator and first.kind.name == "object" else 0.03
+
     def valid(s: Sample) -> bool:
-        return base_ok(s) and robot.reachable_from((s[0], s[1], s[3]), (tx, ty, reach_z))
+        if not base_ok(s):
+            return False
+        d = math.hypot(tx - s[0], ty - s[1]) or 1.0
+        target = (tx + beyond * (tx - s[0]) / d, ty + beyond * (ty - s[1]) / d, reach_z)
+        return robot.reachable_from((s[0], s[1], s[3]), target)
 
     return sampler(propose, valid, limit)
 

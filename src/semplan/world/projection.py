@@ -16,6 +16,7 @@ from semplan.lisp.printer import to_string
 from semplan.lisp.types import Designator, Symbol
 from semplan.world.body import HOME
 from semplan.world.bullet import pb
+from semplan.world.knowledge import SceneKnowledge
 from semplan.world.locations import Solutions, base_generator, kind_of, placement_generator
 from semplan.world.navigation import Rect, path_length, shortest_path
 from semplan.world.scene import NamedLocation
@@ -53,6 +54,7 @@ class Projection:
         self.relative: dict[str, tuple[Any, Any]] = {}
         self.tray_picked_at: tuple[float, float] | None = None
         self.picked_yaw: dict[str, float] = {}   # objects are put down the way they were picked up
+        self.knowledge = SceneKnowledge(world.scene)
 
     # -- designators ----------------------------------------------------------------------------
     def resolve_object(self, desig: Any, visible_only: bool = False) -> Body:
@@ -274,8 +276,7 @@ class Projection:
         if not body.movable:
             raise failure("gripping-failed", obj, message=f"pick: {body.name} cannot be lifted")
         (ox, oy, _), _ = world.pose(body.id)
-        lo, hi = world.aabb(body.id)
-        target = ((lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, hi[2] - 0.01)
+        target = world.grasp_point(body.id)
         if not robot.reach(target):
             raise failure("manipulation-pose-unreachable", obj, message=f"pick: {body.name} is out of reach")
         gpos, gorn = robot.gripper()
@@ -398,17 +399,22 @@ class Projection:
         return tuple(round(v, 4) for v in sample)
 
     def scene_objects(self, ctx: Any, type_: Any = None) -> tuple:
-        """Designators for the scene's movable objects (of a type), in scene order."""
-        want = None if type_ is None else to_string(type_, readably=False)
-        return tuple(_named_object(b) for b in self.world.bodies.values()
-                     if b.movable and (want is None or b.type == want))
+        return self.knowledge.scene_objects(ctx, type_)
 
     def goal_objects(self, ctx: Any) -> tuple:
-        return tuple(_named_object(self.world.bodies[g.object]) for g in self.world.scene.goal)
+        return self.knowledge.goal_objects(ctx)
 
     def goal_locations(self, ctx: Any) -> tuple:
-        return tuple(Designator("a", Symbol("location"), ((Symbol("name"), Symbol(g.location)),))
-                     for g in self.world.scene.goal)
+        return self.knowledge.goal_locations(ctx)
+
+    def support_of(self, ctx: Any, obj: Any) -> Symbol:
+        """What an object stands on now (the furniture under it)."""
+        body = self.resolve_object(obj)
+        (x, y, _), _ = self.world.pose(body.id)
+        for b in self.world.bodies.values():
+            if not b.movable and self.world.footprint(b.id).contains((x, y)):
+                return Symbol(b.name)
+        return Symbol(body.support) if body.support else self.knowledge.support_of(ctx, obj)
 
     # -- the goal -------------------------------------------------------------------------------
     def goal(self) -> tuple[int, int]:
@@ -423,7 +429,3 @@ class Projection:
             if math.dist((x, y), loc.pose[:2]) <= item.tolerance and abs(z - loc.pose[2]) < 0.1:
                 done += 1
         return done, len(self.world.scene.goal)
-
-
-def _named_object(body: Body) -> Designator:
-    return Designator("an", Symbol("object"), ((Symbol("type"), Symbol(body.type)), (Symbol("name"), Symbol(body.name))))

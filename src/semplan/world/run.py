@@ -14,7 +14,8 @@ from semplan.world.world import World
 
 @dataclass
 class RunResult:
-    """A run's outcome: ``success`` means no failure escaped and every goal item holds."""
+    """A run's outcome: ``success`` means no failure escaped the plan; ``goal`` says how many of the
+    scene's goal items hold at the end (a plan for two cups succeeds with 2 of 4)."""
 
     seed: int
     result: EvalResult
@@ -24,7 +25,11 @@ class RunResult:
 
     @property
     def success(self) -> bool:
-        return self.result.failure is None and self.goal[0] == self.goal[1]
+        return self.result.failure is None
+
+    @property
+    def goal_reached(self) -> bool:
+        return self.goal[0] == self.goal[1]
 
     @property
     def failure(self) -> Any:
@@ -62,13 +67,13 @@ def project_forms(forms: list, world: World, seed: int, params: dict | None = No
     ctx = PlanContext(language or plan_language(), robot=projection)
     from semplan.lisp.types import Symbol
 
-    for name, value in (params or {}).items():
-        ctx.dynamic[Symbol(name)] = value
     if prelude:
         head = run_forms(prelude, ctx)
         if head.failure is not None:
             return RunResult(seed, head, projection.metrics, projection.goal()), projection
         ctx.tasks.root.status = "running"
+    for name, value in (params or {}).items():  # after the prelude's defvars, so they win
+        ctx.dynamic[Symbol(name)] = value
     result = run_forms(forms, ctx)
     run = RunResult(seed, result, projection.metrics, projection.goal())
     if render:

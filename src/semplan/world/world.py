@@ -181,6 +181,11 @@ class World:
         pb.resetBasePositionAndOrientation(bid, pos, orn, **self.cid)
         pb.resetBaseVelocity(bid, (0, 0, 0), (0, 0, 0), **self.cid)
 
+    def grasp_point(self, bid: int) -> tuple[float, float, float]:
+        """Where the gripper takes a body: above the middle of its extent, 1 cm below its top."""
+        lo, hi = self.aabb(bid)
+        return ((lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, hi[2] - 0.01)
+
     def top(self, bid: int) -> float:
         return self.aabb(bid)[1][2]
 

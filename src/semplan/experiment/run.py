@@ -1,0 +1,125 @@
+"""One run, end to end: a semspec (interpreted by the rules) or a program, projected in a scene.
+
+``prepare`` does everything that does not depend on the seed (interpretation included), so many
+seeds reuse one prepared program; ``run`` is the Python API behind ``semplan run``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from importlib import resources
+from pathlib import Path
+from typing import Any
+
+from semplan.lisp.evaluator import Language
+from semplan.lisp.functions import Function
+from semplan.lisp.reader import read, read_all
+from semplan.lisp.types import Symbol
+from semplan.plan.program import plan_language
+from semplan.rules.interpreter import Interpretation, interpret, knowledge_context
+from semplan.rules.listing import as_expression, reachable_functions
+from semplan.rules.rulebase import RuleBase, load_rules
+from semplan.semspec.reading import read_semspec
+from semplan.semspec.semspec import Semspec
+from semplan.world.knowledge import SceneKnowledge
+from semplan.world.run import RunResult, project_forms
+from semplan.world.scene import Scene, load_scene
+from semplan.world.world import World
+
+
+class ProgramError(ValueError):
+    """A run that cannot start: an unknown parameter, a source that is neither semspec nor program."""
+
+
+def shipped_rule_paths() -> list[Path]:
+    return [Path(str(resources.files("semplan") / "data" / "rules"))]
+
+
+@dataclass
+class Prepared:
+    """A program ready to project: its forms, the knowledge to load first, and what it may be given."""
+
+    forms: list
+    prelude: list = field(default_factory=list)
+    language: Language | None = None
+    interpretation: Interpretation | None = None
+    parameters: set[str] = field(default_factory=set)
+
+    @property
+    def program(self) -> Semspec | None:
+        return self.interpretation.program if self.interpretation is not None else None
+
+
+def prepare(source: Semspec | str | Path | list, scene: Scene, rules: RuleBase | None = None) -> Prepared:
+    """Interpret a semspec (or read a program) for ``scene``; ``rules`` default to the shipped ones."""
+    if isinstance(source, Path):
+        text = source.read_text(encoding="utf-8")
+        source = read_semspec(text, str(source)) if source.suffix == ".semspec" else read_all(text, str(source))
+    elif isinstance(source, str):
+        source = read_semspec(source) if source.lstrip().startswith("[") else read_all(source)
+    if isinstance(source, list):
+        return Prepared(source, parameters=_dynamic_names(source))
+    if not isinstance(source, Semspec):
+        raise ProgramError(f"run: expected a semspec or a program, got {type(source).__name__}")
+    base = rules if rules is not None else load_rules(shipped_rule_paths())
+    ctx = knowledge_context(base, robot=SceneKnowledge(scene))
+    interpretation = interpret(source, base, ctx=ctx)
+    program = interpretation.program
+    fn, args = program["fn"], program.get("args", ())
+    call = (fn, *(as_expression(a) for a in (args if type(args) is tuple else (args,))))
+    functions = reachable_functions(fn)
+    names = _dynamic_names(list(base.knowledge) + [f.body for f in functions])
+    return Prepared([call], list(base.knowledge), plan_language(base.aux_builtins()), interpretation, names)
+
+
+def _dynamic_names(forms: Any) -> set[str]:
+    """The ``*name*`` variables a program mentions."""
+    found: set[str] = set()
+    stack = [forms]
+    while stack:
+        x = stack.pop()
+        if type(x) is Symbol and x.is_dynamic:
+            found.add(x.name[1:-1])
+        elif type(x) in (tuple, list):
+            stack.extend(x)
+        elif type(x) is Function:
+            stack.append(x.body)
+    return found
+
+
+def parameter_bindings(params: dict[str, Any], allowed: set[str]) -> dict[str, Any]:
+    """``{"max-tray-load": 2}`` → ``{"*max-tray-load*": 2}``; a name the program never reads is an error."""
+    out = {}
+    for name, value in params.items():
+        bare = name.strip("*")
+        if bare not in allowed:
+            known = ", ".join(sorted(allowed)) or "none"
+            raise ProgramError(f"--param {bare}: the program reads no *{bare}* (it reads: {known})")
+        out[f"*{bare}*"] = read(value) if isinstance(value, str) else value
+    return out
+
+
+def run(source: Semspec | str | Path | list, scene: str | Scene = "kitchen", seed: int = 0,
+        params: dict[str, Any] | None = None, rules: RuleBase | None = None, world: World | None = None,
+        render: str | None = None, prepared: Prepared | None = None) -> RunResult:
+    """Interpret (if a semspec) and project ``source`` in ``scene`` for ``seed``.
+
+    ``params`` bind the program's dynamic variables (``{"max-tray-load": 2}``); pass ``world`` (and
+    ``prepared``) to reuse a loaded scene and an interpreted program across seeds.
+    """
+    own_world = world is None
+    if world is None:
+        world = World(scene if isinstance(scene, Scene) else load_scene(scene))
+    try:
+        prepared = prepared or prepare(source, world.scene, rules)
+        bindings = parameter_bindings(params or {}, prepared.parameters)
+        result, _ = project_forms(prepared.forms, world, seed, bindings, prepared.language, prepared.prelude,
+                                  render)
+    finally:
+        if own_world:
+            world.close()
+    if prepared.program is not None:
+        from semplan.lisp.printer import to_string
+
+        result.extra["program"] = to_string(prepared.program)
+    return result
