@@ -66,8 +66,8 @@ def test_max_retries_option():
     assert result.exit_code == 1 and "retry-limit-exceeded 4" in result.stderr
 
 
-def test_demo_runs_every_example():
-    result = runner.invoke(app, ["demo"])
+def test_demo_runs_every_plan_language_example():
+    result = runner.invoke(app, ["demo", "--plan-language"])
     assert result.exit_code == 0, result.stdout
     assert "Zero divisor!" in result.stdout
     assert "trip: (cup-1 cup-2 cup-3) -> (goal-1 goal-2 goal-3)" in result.stdout
@@ -200,3 +200,47 @@ def test_run_bad_scene_exits_2(tmp_path):
     assert result.exit_code == 2 and "room.y: missing" in result.stderr
     result = runner.invoke(app, ["run", "--program", str(prog), "--scene-param", "cups"])
     assert result.exit_code == 2 and "expected NAME=VALUE" in result.stderr
+
+
+# -- end to end through the CLI (issue 5) -------------------------------------------------------------
+
+def test_run_semspec_with_the_shipped_rules_json():
+    result = runner.invoke(app, ["run", "-f", str(EXAMPLES / "set-table-for-four-tray.semspec"), "--seed", "5",
+                                 "--param", "max-tray-load=2", "--json"])
+    assert result.exit_code == 0, result.stderr
+    data = json.loads(result.stdout)
+    assert data["program"].startswith("[(:fn . (defun perform")
+    assert data["success"] and data["goal"]["satisfied"] == 4 and max(data["tray_loads"]) <= 2
+
+
+def test_run_semspec_text_prints_program_and_run():
+    result = runner.invoke(app, ["run", "-f", str(EXAMPLES / "set-table-for-four.semspec"), "--seed", "1"])
+    assert result.exit_code == 0
+    assert "(defun for-all (&key actee placement action) (map action actee placement))" in result.stdout
+    assert "seed 1: success" in result.stdout
+
+
+def test_run_unknown_param_and_uninterpretable_semspec_exit_2(tmp_path):
+    result = runner.invoke(app, ["run", "-f", str(EXAMPLES / "set-table-for-four-tray.semspec"),
+                                 "--param", "colour=red"])
+    assert result.exit_code == 2 and "reads no *colour*" in result.stderr
+    spec = tmp_path / "juggle.semspec"
+    spec.write_text("[(:dispositivematerialaction . juggle) (:actee . cup)]")
+    result = runner.invoke(app, ["run", "-f", str(spec)])
+    assert result.exit_code == 2 and "no rule could interpret" in result.stderr
+
+
+def test_run_whose_plan_fails_exits_1_with_the_failure():
+    result = runner.invoke(app, ["run", "-f", str(EXAMPLES / "set-table-for-four-tray.semspec"),
+                                 "--param", "max-tray-load=0", "--trace"])
+    assert result.exit_code == 1
+    assert "failure: manipulation-failure nothing-fits-on-the-tray" in result.stderr
+    assert "at: top-level > perform > transport* > use-tray > handle container-full" in result.stderr
+    assert "interpretation" in result.stderr
+
+
+def test_demo_interprets_runs_and_renders(tmp_path):
+    result = runner.invoke(app, ["demo", "--render", str(tmp_path / "d")])
+    assert result.exit_code == 0, result.stdout
+    assert "(defun transport* (obj loc)" in result.stdout and "seed 0: success" in result.stdout
+    assert all((tmp_path / f"d-{k}.png").exists() for k in ("start", "end", "top"))

@@ -69,8 +69,7 @@ def example_programs() -> list[tuple[str, str]]:
     return sorted(items)
 
 
-@app.command()
-def demo() -> None:
+def plan_language_demo() -> None:
     """Run the shipped example programs of the plan language and show what each printed and returned."""
     failed = 0
     for name, text in example_programs():

@@ -18,12 +18,12 @@ from semplan.cli.rules import (
     print_trace,
     read_semspec_arg,
 )
+from semplan.experiment.run import ProgramError, parameter_bindings, prepare, run
 from semplan.lisp.errors import ReadError
 from semplan.lisp.printer import to_string
 from semplan.lisp.reader import read_all
-from semplan.rules import execute, print_listing
-from semplan.rules.listing import as_expression
-from semplan.world import RunResult, SceneError, World, load_scene, project_forms
+from semplan.rules import InterpretationError, execute, print_listing
+from semplan.world import RunResult, SceneError, World, load_scene
 
 
 def parse_assignments(items: list[str] | None, what: str) -> dict[str, Any]:
@@ -74,6 +74,9 @@ def run_command(
                                             "(no world: robot plans fail with no-world).")] = "kitchen",
     scene_param: Annotated[list[str] | None, typer.Option(
         "--scene-param", help="Set a scene parameter, e.g. cups=8 (repeatable).")] = None,
+    param: Annotated[list[str] | None, typer.Option(
+        "--param", help="Bind a dynamic variable the program reads: max-tray-load=2 sets *max-tray-load* "
+                        "(repeatable).")] = None,
     seed: Annotated[int, typer.Option(help="Seed of the randomized scene and of every sampler.")] = 0,
     render: Annotated[str | None, typer.Option(help="Write PREFIX-start.png, PREFIX-end.png, PREFIX-top.png.")] = None,
     trace: Annotated[bool, typer.Option("--trace", help="Show every rewrite step.")] = False,
@@ -83,42 +86,38 @@ def run_command(
     """Run a program (--program) or a semspec (-f, interpreted by the rules) in a scene."""
     if (file is None) == (program is None):
         raise bad_input("give a semspec with -f FILE.semspec or a program with --program FILE.lisp")
-    extra: dict[str, Any] = {}
-    prelude: list = []
-    if program is not None:
-        try:
-            forms = read_all(read_text(program), str(program))
-        except ReadError as e:
-            raise bad_input(e.describe()) from None
-        base = None
-    else:
-        base = load_rule_base(rules, ontology)
-        result = interpret_or_exit(read_semspec_arg(file), base, max_steps)
-        if trace and not as_json:
-            print_trace(result.steps)
-        if not as_json:
-            out.print(print_listing(result.program, base.knowledge), markup=False)
-            out.print()
-        extra["program"] = to_string(result.program)
-        fn, args = result.program["fn"], result.program.get("args", ())
-        forms = [(fn, *(as_expression(a) for a in (args if type(args) is tuple else (args,))))]
-        prelude = list(base.knowledge)
+    params = parse_assignments(param, "--param")
     if scene == "none":
-        if base is None:
-            from semplan.plan import PlanContext, plan_language, run_forms
-            run = run_forms(forms, PlanContext(plan_language()))
-        else:
-            run = execute(result.program, base)
-        report(run, as_json, streamed=False, extra=extra)
+        _run_without_world(file, program, rules, ontology, trace, as_json, max_steps)
         return
     world = build_world(scene, parse_assignments(scene_param, "--scene-param"))
     try:
-        projected, _ = project_forms(forms, world, seed, prelude=prelude, render=render,
-                                     language=None if base is None else _language(base))
+        if program is not None:
+            try:
+                prepared = prepare(read_all(read_text(program), str(program)), world.scene)
+            except ReadError as e:
+                raise bad_input(e.describe()) from None
+        else:
+            base = load_rule_base(rules, ontology) if rules or ontology else None
+            semspec = read_semspec_arg(file)
+            try:
+                prepared = prepare(semspec, world.scene, base)
+            except InterpretationError as e:
+                raise bad_input(e.describe()) from None
+        try:
+            parameter_bindings(params, prepared.parameters)
+        except ProgramError as e:
+            raise bad_input(str(e)) from None
+        if prepared.interpretation is not None and not as_json:
+            if trace:
+                print_trace(prepared.interpretation.steps)
+            out.print(print_listing(prepared.program, prepared.prelude), markup=False)
+            out.print()
+        projected = run(None, world=world, prepared=prepared, seed=seed, params=params, render=render)
     finally:
         world.close()
     if as_json:
-        print_json({**extra, **projected.to_json()})
+        print_json(projected.to_json())
     else:
         print_run(projected)
         if render:
@@ -127,7 +126,23 @@ def run_command(
         raise typer.Exit(1)
 
 
-def _language(base: Any) -> Any:
-    from semplan.plan import plan_language
+def _run_without_world(file: Path | None, program: Path | None, rules: Any, ontology: Any, trace: bool,
+                       as_json: bool, max_steps: int) -> None:
+    """``--scene none``: interpret and execute with no robot (its plans fail with no-world)."""
+    if program is not None:
+        from semplan.plan import PlanContext, plan_language, run_forms
 
-    return plan_language(base.aux_builtins())
+        try:
+            forms = read_all(read_text(program), str(program))
+        except ReadError as e:
+            raise bad_input(e.describe()) from None
+        report(run_forms(forms, PlanContext(plan_language())), as_json, streamed=False)
+        return
+    base = load_rule_base(rules, ontology)
+    result = interpret_or_exit(read_semspec_arg(file), base, max_steps)
+    if trace and not as_json:
+        print_trace(result.steps)
+    if not as_json:
+        out.print(print_listing(result.program, base.knowledge), markup=False)
+        out.print()
+    report(execute(result.program, base), as_json, streamed=False, extra={"program": to_string(result.program)})

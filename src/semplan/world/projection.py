@@ -39,6 +39,7 @@ class Metrics:
     tray_loads: list[int] = field(default_factory=list)
     path: list[tuple[float, float]] = field(default_factory=list)
     perceptions: list[tuple[str, str]] = field(default_factory=list)
+    grasps: list[tuple[str, float]] = field(default_factory=list)   # (object, *grasp-strength* used)
 
 
 class Projection:
@@ -291,6 +292,8 @@ class Projection:
         robot.set_joints(HOME)
         self._follow()
         self.metrics.picks += 1
+        strength = ctx.dynamic.get(Symbol("*grasp-strength*"), 1.0) if ctx is not None else 1.0
+        self.metrics.grasps.append((body.name, strength))
         return obj
 
     def place(self, ctx: Any, obj: Designator, location: Designator) -> Any:

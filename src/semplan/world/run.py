@@ -46,6 +46,7 @@ class RunResult:
             "picks": m.picks,
             "places": m.places,
             "tray_loads": list(m.tray_loads),
+            "grasps": [{"object": o, "strength": s} for o, s in m.grasps],
             "goal": {"satisfied": self.goal[0], "total": self.goal[1]},
             "seed": self.seed,
             "output": self.result.output,
