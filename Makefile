@@ -20,6 +20,8 @@ test: $(BIN)/.installed
 bench: $(BIN)/.installed
 	$(BIN)/python benchmarks/bench_lisp.py
 	$(BIN)/python benchmarks/bench_interpret.py
+	$(BIN)/python benchmarks/bench_projection.py
+	$(BIN)/python benchmarks/bench_pipeline.py
 
 clean:
 	rm -rf $(VENV) build src/*.egg-info

@@ -1,5 +1,5 @@
-"""Interpretation speed: "set the table for two using the tray" with the transport rules, alone and
-with 1,000 distractor rules loaded. Targets: under 5 ms; with distractors under 10x the plain time.
+"""Interpretation speed: "set the table for two using the tray" with the shipped transport rules,
+alone and with 1,000 distractor rules loaded (the rules' knowledge is loaded once, outside the timing). Targets: under 5 ms; with distractors under 10x the plain time.
 Run: .venv/bin/python benchmarks/bench_interpret.py [--json]
 """
 
@@ -9,13 +9,15 @@ import json
 import statistics
 import sys
 import time
-from pathlib import Path
 
-from semplan.rules import interpret, load_rule_text, load_rules
+from semplan.experiment.run import shipped_rule_paths
+from semplan.rules import interpret, knowledge_context, load_rule_text, load_rules
 from semplan.semspec import read_semspec
+from semplan.world.knowledge import SceneKnowledge
+from semplan.world.scene import load_scene
 
-ROOT = Path(__file__).parent.parent
-RULES = [ROOT / "tests" / "fixtures" / "transport.rules", ROOT / "tests" / "fixtures" / "tableset.lisp"]
+RULES = shipped_rule_paths()
+KNOWLEDGE = SceneKnowledge(load_scene("kitchen"))  # get-obj / get-loc answer from the scene
 SENTENCE = ("[(:dispositivematerialaction . set) (:actee . table) (:client . [(:quantity . 2)]) "
             "(:manner . [(:affectingspatialaction . use) (:actee . tray)])]")
 
@@ -42,11 +44,12 @@ def distractors(n: int) -> str:
 
 
 def time_interpret(base, semspec, repeat: int = 200) -> list[float]:
-    interpret(semspec, base)  # warm caches (compiled knowledge, subsumption pairs)
+    ctx = knowledge_context(base, robot=KNOWLEDGE)    # the rules' knowledge, loaded once
+    interpret(semspec, base, ctx=ctx)  # warm caches (compiled knowledge, subsumption pairs)
     times = []
     for _ in range(repeat):
         start = time.perf_counter()
-        interpret(semspec, base)
+        interpret(semspec, base, ctx=ctx)
         times.append(time.perf_counter() - start)
     return times
 

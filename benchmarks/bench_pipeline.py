@@ -1,0 +1,49 @@
+"""Pipeline speed: "set the table for four using the tray" as a semspec → the shipped rules → a
+program → 100 projected seeds, against the hand-written program (examples/set-table-tray.lisp) on
+the same seeds, one process. The program is interpreted once and reused across seeds.
+Target: the pipeline at most 1.2x the hand-written program's total time.
+Run: .venv/bin/python benchmarks/bench_pipeline.py [--json] [--runs N]
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+import time
+from pathlib import Path
+
+from semplan.experiment.run import prepare, run
+from semplan.lisp import read_all
+from semplan.semspec import read_semspec_file
+from semplan.world import World, load_scene
+
+EXAMPLES = Path(__file__).parent.parent / "examples"
+
+
+def main() -> None:
+    runs = int(sys.argv[sys.argv.index("--runs") + 1]) if "--runs" in sys.argv else 100
+    world = World(load_scene("kitchen"))
+    start = time.perf_counter()
+    hand = prepare(read_all((EXAMPLES / "set-table-tray.lisp").read_text()), world.scene)
+    hand_ok = sum(run(None, world=world, prepared=hand, seed=s).goal_reached for s in range(runs))
+    t_hand = time.perf_counter() - start
+    start = time.perf_counter()
+    t0 = time.perf_counter()
+    pipeline = prepare(read_semspec_file(EXAMPLES / "set-table-for-four-tray.semspec"), world.scene)
+    t_interpret = time.perf_counter() - t0
+    pipe_ok = sum(run(None, world=world, prepared=pipeline, seed=s).goal_reached for s in range(runs))
+    t_pipe = time.perf_counter() - start
+    world.close()
+    result = {"runs": runs, "hand_written_s": t_hand, "hand_written_goal": hand_ok, "pipeline_s": t_pipe,
+              "pipeline_goal": pipe_ok, "interpret_ms": t_interpret * 1000, "ratio": t_pipe / t_hand}
+    if "--json" in sys.argv:
+        print(json.dumps(result, indent=2))
+        return
+    print(f"hand-written program: {runs} runs in {t_hand:.2f} s ({hand_ok} reached the goal)")
+    print(f"semspec -> rules -> program: {runs} runs in {t_pipe:.2f} s ({pipe_ok} reached the goal), "
+          f"interpretation {t_interpret * 1000:.1f} ms once")
+    print(f"ratio {result['ratio']:.2f}x (target <= 1.2x)")
+
+
+if __name__ == "__main__":
+    main()
