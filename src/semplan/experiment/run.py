@@ -51,7 +51,12 @@ class Prepared:
 
 
 def prepare(source: Semspec | str | Path | list, scene: Scene, rules: RuleBase | None = None) -> Prepared:
-    """Interpret a semspec (or read a program) for ``scene``; ``rules`` default to the shipped ones."""
+    """Interpret a semspec (or read a program) for ``scene``; ``rules`` default to the shipped ones.
+
+    ``source``: a ``Semspec``, a path to a ``.semspec`` or ``.lisp`` file, semspec text, program text,
+    or read forms."""
+    if isinstance(source, str) and source.endswith((".semspec", ".lisp")) and Path(source).is_file():
+        source = Path(source)
     if isinstance(source, Path):
         text = source.read_text(encoding="utf-8")
         source = read_semspec(text, str(source)) if source.suffix == ".semspec" else read_all(text, str(source))
