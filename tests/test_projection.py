@@ -206,3 +206,15 @@ def test_task_tree_records_the_plans_with_resolved_arguments(world):
     assert {"go-to", "perceive", "pick", "place"} <= set(names)
     goto = next(n for n in result.result.tasks.root.walk() if n.name == "go-to")
     assert to_string(goto.result).startswith("(pose ")
+
+
+def test_max_rejections_is_configurable(world):
+    program = "(reference (a location (on (an object (type tray)))) (an object (name cup-1)))"
+    assert project_forms(read_all(program), world, 0, max_rejections=30)[0].failure is None
+    result, _ = project_forms(read_all(program), world, 0, max_rejections=0)
+    assert result.failure.type.name == "desig-not-resolved"
+
+
+def test_perceive_returns_the_resolved_designator(world):
+    result, _ = run(world, "(perceive (an object (type cup) (color green)))")
+    assert to_string(result.result.value).startswith("(an object (type cup) (color green) (name cup-2) (pose (")

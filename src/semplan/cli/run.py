@@ -82,6 +82,8 @@ def run_command(
     trace: Annotated[bool, typer.Option("--trace", help="Show every rewrite step.")] = False,
     as_json: Annotated[bool, typer.Option("--json", help="Print the run's figures and task tree as JSON.")] = False,
     max_steps: Annotated[int, typer.Option(help="Give up interpreting after this many rewrites.")] = 1000,
+    max_rejections: Annotated[int, typer.Option(
+        help="Consecutive rejected samples after which a location designator is not resolved.")] = 30,
 ) -> None:
     """Run a program (--program) or a semspec (-f, interpreted by the rules) in a scene."""
     if (file is None) == (program is None):
@@ -113,7 +115,8 @@ def run_command(
                 print_trace(prepared.interpretation.steps)
             out.print(print_listing(prepared.program, prepared.prelude), markup=False)
             out.print()
-        projected = run(None, world=world, prepared=prepared, seed=seed, params=params, render=render)
+        projected = run(None, world=world, prepared=prepared, seed=seed, params=params, render=render,
+                        max_rejections=max_rejections)
     finally:
         world.close()
     if as_json:

@@ -106,7 +106,7 @@ def parameter_bindings(params: dict[str, Any], allowed: set[str]) -> dict[str, A
 
 def run(source: Semspec | str | Path | list, scene: str | Scene = "kitchen", seed: int = 0,
         params: dict[str, Any] | None = None, rules: RuleBase | None = None, world: World | None = None,
-        render: str | None = None, prepared: Prepared | None = None) -> RunResult:
+        render: str | None = None, prepared: Prepared | None = None, max_rejections: int = 30) -> RunResult:
     """Interpret (if a semspec) and project ``source`` in ``scene`` for ``seed``.
 
     ``params`` bind the program's dynamic variables (``{"max-tray-load": 2}``); pass ``world`` (and
@@ -119,7 +119,7 @@ def run(source: Semspec | str | Path | list, scene: str | Scene = "kitchen", see
         prepared = prepared or prepare(source, world.scene, rules)
         bindings = parameter_bindings(params or {}, prepared.parameters)
         result, _ = project_forms(prepared.forms, world, seed, bindings, prepared.language, prepared.prelude,
-                                  render)
+                                  render, max_rejections)
     finally:
         if own_world:
             world.close()

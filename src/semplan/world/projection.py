@@ -267,7 +267,16 @@ class Projection:
         if not self.visible(body):
             raise failure("perception-object-not-found", obj, message=f"perceive: {body.name} is not in view")
         self.metrics.perceptions.append((body.name, to_string(obj)))
-        return obj
+        return self._resolved(obj, body)
+
+    def _resolved(self, desig: Designator, body: Body) -> Designator:
+        """``desig`` with what resolution found: the object's name and pose (bound to the same object)."""
+        (x, y, z), _ = self.world.pose(body.id)
+        props = tuple(p for p in desig.properties if p[0].name not in ("name", "pose"))
+        out = Designator(desig.article, desig.kind, props + ((Symbol("name"), Symbol(body.name)),
+                                                            (Symbol("pose"), (round(x, 3), round(y, 3), round(z, 3)))))
+        self.state.bindings[id(out)] = (out, body.name)
+        return out
 
     def pick(self, ctx: Any, obj: Designator) -> Any:
         body = self.resolve_object(obj)
@@ -294,7 +303,7 @@ class Projection:
         self.metrics.picks += 1
         strength = ctx.dynamic.get(Symbol("*grasp-strength*"), 1.0) if ctx is not None else 1.0
         self.metrics.grasps.append((body.name, strength))
-        return obj
+        return self._resolved(obj, body)
 
     def place(self, ctx: Any, obj: Designator, location: Designator) -> Any:
         body = self.resolve_object(obj)
@@ -339,7 +348,8 @@ class Projection:
         robot.set_joints(HOME)
         self.metrics.places += 1
         self._check_stable(body, children)
-        return location
+        (x, y, z), _ = world.pose(body.id)
+        return Designator("a", Symbol("location"), ((Symbol("pose"), (round(x, 3), round(y, 3), round(z, 3))),))
 
     def _rest_pose(self, body: Body, sample: tuple[float, float, float, float]) -> tuple[float, float, float]:
         x, y, z, _ = sample
