@@ -106,11 +106,13 @@ def parameter_bindings(params: dict[str, Any], allowed: set[str]) -> dict[str, A
 
 def run(source: Semspec | str | Path | list, scene: str | Scene = "kitchen", seed: int = 0,
         params: dict[str, Any] | None = None, rules: RuleBase | None = None, world: World | None = None,
-        render: str | None = None, prepared: Prepared | None = None, max_rejections: int = 30) -> RunResult:
+        render: str | None = None, prepared: Prepared | None = None, max_rejections: int = 30,
+        preferred: dict | None = None) -> RunResult:
     """Interpret (if a semspec) and project ``source`` in ``scene`` for ``seed``.
 
     ``params`` bind the program's dynamic variables (``{"max-tray-load": 2}``); pass ``world`` (and
-    ``prepared``) to reuse a loaded scene and an interpreted program across seeds.
+    ``prepared``) to reuse a loaded scene and an interpreted program across seeds; ``preferred`` maps a
+    support type to poses to try first when placing on it (``{"tray": [(dx, dy, dyaw), ...]}``).
     """
     own_world = world is None
     if world is None:
@@ -119,7 +121,7 @@ def run(source: Semspec | str | Path | list, scene: str | Scene = "kitchen", see
         prepared = prepared or prepare(source, world.scene, rules)
         bindings = parameter_bindings(params or {}, prepared.parameters)
         result, _ = project_forms(prepared.forms, world, seed, bindings, prepared.language, prepared.prelude,
-                                  render, max_rejections)
+                                  render, max_rejections, preferred)
     finally:
         if own_world:
             world.close()

@@ -191,7 +191,15 @@ def placement_generator(proj: Projection, desig: Designator, obj: Any) -> Iterat
         x0, x1 = (lo[0] + hx, hi[0] - hx) if hi[0] - lo[0] > 2 * hx else ((lo[0] + hi[0]) / 2,) * 2
         y0, y1 = (lo[1] + hy, hi[1] - hy) if hi[1] - lo[1] > 2 * hy else ((lo[1] + hi[1]) / 2,) * 2
 
+        preferred = list(proj.preferred.get(support_body.type, ()))
+        (sx, sy, _), _ = world.pose(support_body.id)
+        syaw = proj.object_yaw(support_body)
+
         def propose_on() -> Sample:
+            if preferred:  # poses a parameter store found good (section 4.2) come first
+                dx, dy, dyaw = preferred.pop(0)
+                c, s = math.cos(syaw), math.sin(syaw)
+                return on_surface(world, support_body.id, sx + c * dx - s * dy, sy + s * dx + c * dy, syaw + dyaw)
             return on_surface(world, support_body.id, rng.uniform(x0, x1), rng.uniform(y0, y1), yaw)
 
         return sampler(propose_on, lambda s: proj.placement_free(obj, s, support_body.id), limit)

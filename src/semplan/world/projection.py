@@ -40,12 +40,14 @@ class Metrics:
     path: list[tuple[float, float]] = field(default_factory=list)
     perceptions: list[tuple[str, str]] = field(default_factory=list)
     grasps: list[tuple[str, float]] = field(default_factory=list)   # (object, *grasp-strength* used)
+    tray_poses: list[list[tuple[str, tuple[float, float, float]]]] = field(default_factory=list)  # per trip
 
 
 class Projection:
     """Implements ``semplan.plan.robot.Robot`` in a ``World``, for one seeded run."""
 
-    def __init__(self, world: World, seed: int, max_rejections: int = 30) -> None:
+    def __init__(self, world: World, seed: int, max_rejections: int = 30,
+                 preferred: dict[str, list[tuple[float, float, float]]] | None = None) -> None:
         self.world = world
         self.state: RunState = world.reset(seed)
         self.max_rejections = max_rejections
@@ -56,6 +58,9 @@ class Projection:
         self.tray_picked_at: tuple[float, float] | None = None
         self.picked_yaw: dict[str, float] = {}   # objects are put down the way they were picked up
         self.knowledge = SceneKnowledge(world.scene)
+        # poses (x, y, yaw in the support's frame) to try first when placing on a support of a type
+        self.preferred = preferred or {}
+        self._loading: list[tuple[str, tuple[float, float, float]]] = []
 
     # -- designators ----------------------------------------------------------------------------
     def resolve_object(self, desig: Any, visible_only: bool = False) -> Body:
@@ -332,10 +337,12 @@ class Projection:
         self._remember_children(body.name)
         world.set_pose(body.id, pos, yaw_quat(sample[3]))
         support = self._support_at(body, location)
-        if support is not None:
-            self.state.attached[body.name] = support
         self.state.held = None
         self.grasp = None
+        if support is not None:
+            self.state.attached[body.name] = support
+            if world.bodies[support].type == "tray":
+                self._loading.append((body.name, self.relative_pose(body, world.bodies[support])))
         children = world.children(self.state, body.name)
         for child in children:  # what rested on it comes along to the new place
             parent = self.state.attached[child]
@@ -345,11 +352,22 @@ class Projection:
         if body.type == "tray" and children and self.tray_picked_at is not None \
                 and math.dist(self.tray_picked_at, pos[:2]) > 0.5:
             self.metrics.tray_loads.append(len(children))
+            self.metrics.tray_poses.append(self._loading)
+            self._loading = []
         robot.set_joints(HOME)
         self.metrics.places += 1
         self._check_stable(body, children)
         (x, y, z), _ = world.pose(body.id)
         return Designator("a", Symbol("location"), ((Symbol("pose"), (round(x, 3), round(y, 3), round(z, 3))),))
+
+    def relative_pose(self, body: Body, support: Body) -> tuple[float, float, float]:
+        """``body``'s (x, y, yaw) in ``support``'s frame."""
+        (sx, sy, _), _ = self.world.pose(support.id)
+        (x, y, _), _ = self.world.pose(body.id)
+        syaw, yaw = self.object_yaw(support), self.object_yaw(body)
+        c, s = math.cos(-syaw), math.sin(-syaw)
+        dx, dy = x - sx, y - sy
+        return (round(c * dx - s * dy, 4), round(s * dx + c * dy, 4), round(yaw - syaw, 4))
 
     def _rest_pose(self, body: Body, sample: tuple[float, float, float, float]) -> tuple[float, float, float]:
         x, y, z, _ = sample

@@ -56,11 +56,12 @@ class RunResult:
 
 def project_forms(forms: list, world: World, seed: int, params: dict | None = None,
                   language: Any = None, prelude: list | None = None,
-                  render: str | None = None, max_rejections: int = 30) -> tuple[RunResult, Projection]:
+                  render: str | None = None, max_rejections: int = 30,
+                  preferred: dict | None = None) -> tuple[RunResult, Projection]:
     """Run program ``forms`` in ``world`` restored for ``seed``; ``params`` bind dynamic variables;
     ``render`` is a file prefix for PREFIX-start.png, PREFIX-end.png and PREFIX-top.png;
     ``max_rejections`` consecutive rejected samples exhaust a location generator."""
-    projection = Projection(world, seed, max_rejections)
+    projection = Projection(world, seed, max_rejections, preferred)
     if render:
         from semplan.world.render import color_objects, view
 

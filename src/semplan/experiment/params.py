@@ -1,0 +1,69 @@
+"""The parameter store: the best parameter values an exploration found, and the on-tray poses of its
+best run (section 4.2: "use the cup-on-tray locations found in one of the simulation runs"), written
+to a YAML file that later runs and explorations read with ``--params``.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+
+class ParamsError(ValueError):
+    """A parameter file that cannot be used (the message names the file and field)."""
+
+
+def best_tray_poses(rows: list[dict[str, Any]], value: Any = None) -> tuple[dict[str, Any] | None, list]:
+    """The run (of ``value``, if given) that carried the most cups in one trip, the shortest of those,
+    and the poses (x, y, yaw on the tray) of that trip's cups."""
+    best, best_key, poses = None, None, []
+    for r in rows:
+        if not r.get("goal_reached") or (value is not None and str(r.get("value")) != str(value)):
+            continue
+        trips = json.loads(r.get("tray_poses") or "[]")
+        if not trips:
+            continue
+        trip = max(trips, key=len)
+        key = (-len(trip), r["distance"], r["seed"])
+        if best_key is None or key < best_key:
+            best, best_key, poses = r, key, [pose for _, pose in trip]
+    return best, poses
+
+
+def save_params(path: str | Path, summary: dict[str, Any], rows: list[dict[str, Any]]) -> dict[str, Any]:
+    """Write the best values and tray poses; returns what was written."""
+    best = summary.get("best")
+    params = {best["param"]: best["value"]} if best else {}
+    run, poses = best_tray_poses(rows, best["value"] if best else None)
+    data = {
+        "params": params,
+        "tray_poses": [[float(v) for v in p] for p in poses],
+        "from_run": {"seed": run["seed"], "value": run["value"], "distance": run["distance"],
+                     "tray_loads": json.loads(run["tray_loads"])} if run else None,
+    }
+    Path(path).write_text(yaml.safe_dump(data, sort_keys=False), encoding="utf-8")
+    return data
+
+
+def load_params(path: str | Path) -> tuple[dict[str, Any], dict[str, list[tuple[float, float, float]]]]:
+    """The parameters and the preferred placements (``{"tray": [(dx, dy, dyaw), ...]}``) of a file."""
+    p = Path(path)
+    try:
+        data = yaml.safe_load(p.read_text(encoding="utf-8")) or {}
+    except OSError as e:
+        raise ParamsError(f"{p}: cannot read: {e.strerror}") from None
+    except yaml.YAMLError as e:
+        raise ParamsError(f"{p}: not valid YAML: {e}") from None
+    if not isinstance(data, dict):
+        raise ParamsError(f"{p}: expected a mapping with params and tray_poses")
+    params = data.get("params") or {}
+    if not isinstance(params, dict):
+        raise ParamsError(f"{p}: params: expected a mapping NAME: VALUE")
+    poses = data.get("tray_poses") or []
+    if not isinstance(poses, list) or not all(isinstance(q, list) and len(q) == 3 for q in poses):
+        raise ParamsError(f"{p}: tray_poses: expected a list of [x, y, yaw]")
+    out_params = {str(k): (str(v) if not isinstance(v, str) else v) for k, v in params.items()}
+    return out_params, ({"tray": [tuple(float(v) for v in q) for q in poses]} if poses else {})

@@ -1,0 +1,79 @@
+"""Statistics over runs: the paper's Table 1 (distance by tray-load pattern) and the comparison of
+parameter values (success rate, distance, Welch's t-test of the best value against each other)."""
+
+from __future__ import annotations
+
+import math
+import statistics
+from typing import Any
+
+
+def summary(distances: list[float]) -> dict[str, Any]:
+    """Count, mean, sample standard deviation, min and max (None where undefined)."""
+    n = len(distances)
+    return {
+        "count": n,
+        "mean": statistics.fmean(distances) if n else None,
+        "stdev": statistics.stdev(distances) if n > 1 else None,
+        "min": min(distances) if n else None,
+        "max": max(distances) if n else None,
+    }
+
+
+def by_pattern(rows: list[dict[str, Any]]) -> list[dict[str, Any]]:
+    """Table 1: distance per tray-load pattern ("2+2"), over runs that reached the goal; most runs first."""
+    groups: dict[str, list[float]] = {}
+    for r in rows:
+        if r.get("goal_reached") and r.get("distance") is not None:
+            groups.setdefault(r.get("pattern") or "-", []).append(r["distance"])
+    table = [{"pattern": p, **summary(d)} for p, d in groups.items()]
+    return sorted(table, key=lambda t: (-t["count"], t["pattern"]))
+
+
+def welch(a: list[float], b: list[float]) -> dict[str, float | None]:
+    """Welch's t-test (unequal variances) of a against b: t and the two-sided p-value."""
+    if len(a) < 2 or len(b) < 2:
+        return {"t": None, "p": None}
+    from scipy import stats
+
+    t, p = stats.ttest_ind(a, b, equal_var=False)
+    return {"t": None if math.isnan(t) else float(t), "p": None if math.isnan(p) else float(p)}
+
+
+def by_param(rows: list[dict[str, Any]], param: str) -> tuple[list[dict[str, Any]], dict[str, Any] | None]:
+    """One line per value of ``param``: runs, goal rate, distance summary, Welch's test against the best.
+
+    The best value is the one with the lowest mean distance among those whose goal rate is within 5
+    points of the highest goal rate (a value that often fails does not win by driving little).
+    """
+    values: dict[str, list[dict]] = {}
+    for r in rows:
+        if r.get("param") == param:
+            values.setdefault(r["value"], []).append(r)
+    table = []
+    for value, rs in values.items():
+        ok = [r["distance"] for r in rs if r.get("goal_reached")]
+        table.append({"param": param, "value": _number(value), "runs": len(rs), "succeeded": len(ok),
+                      "success_rate": len(ok) / len(rs) if rs else 0.0, **summary(ok), "_d": ok})
+    if not table:
+        return [], None
+    top_rate = max(t["success_rate"] for t in table)
+    eligible = [t for t in table if t["success_rate"] >= top_rate - 0.05 and t["mean"] is not None]
+    best = min(eligible, key=lambda t: t["mean"]) if eligible else None
+    for t in table:
+        t["welch_vs_best"] = welch(best["_d"], t["_d"]) if best is not None and t is not best else None
+    for t in table:
+        del t["_d"]
+    table.sort(key=lambda t: (isinstance(t["value"], str), t["value"] if not isinstance(t["value"], str) else 0,
+                              str(t["value"])))
+    return table, ({k: v for k, v in best.items() if k != "welch_vs_best"} if best else None)
+
+
+def _number(text: str) -> Any:
+    try:
+        return int(text)
+    except ValueError:
+        try:
+            return float(text)
+        except ValueError:
+            return text

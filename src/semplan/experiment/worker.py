@@ -1,0 +1,112 @@
+"""What a worker does: load the scene and prepare the program once, then project one seed at a time.
+
+Everything here is plain data in and out (picklable), so the same code runs in-process, in a process
+pool and on Ray actors, and the same seed gives the same record whichever ran it.
+"""
+
+from __future__ import annotations
+
+import json
+import time
+import traceback
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from semplan.lisp.printer import to_string
+from semplan.lisp.reader import read_all
+from semplan.traces.store import flatten_tasks, store_events
+
+
+@dataclass(frozen=True)
+class Spec:
+    """What to run: the source (semspec or program text), the scene, rules, fixed parameters."""
+
+    source: str
+    kind: str                       # "semspec" or "program"
+    scene: str = "kitchen"
+    scene_params: tuple = ()
+    rules: tuple[str, ...] = ()     # rule files or directories; () = the shipped rules
+    params: tuple = ()              # fixed dynamic variables: (("max-tray-load", 2), ...)
+    preferred: tuple = ()           # (("tray", ((dx, dy, dyaw), ...)), ...)
+    max_rejections: int = 30
+
+
+@dataclass(frozen=True)
+class Job:
+    seed: int
+    param: str = ""
+    value: str = ""                 # the printed value of ``param`` for this job
+
+
+@dataclass
+class Worker:
+    """A loaded scene and a prepared program, reused for every job."""
+
+    spec: Spec
+    world: Any = None
+    prepared: Any = None
+    prepare_s: float = 0.0
+    runs: int = field(default=0)
+
+    def __post_init__(self) -> None:
+        from semplan.experiment.run import prepare
+        from semplan.rules import load_rules
+        from semplan.semspec import read_semspec
+        from semplan.world import World, load_scene
+
+        start = time.perf_counter()
+        self.world = World(load_scene(self.spec.scene, dict(self.spec.scene_params)))
+        source: Any = read_semspec(self.spec.source) if self.spec.kind == "semspec" else read_all(self.spec.source)
+        rules = load_rules([Path(p) for p in self.spec.rules]) if self.spec.rules else None
+        self.prepared = prepare(source, self.world.scene, rules)
+        self.prepare_s = time.perf_counter() - start
+
+    def run(self, job: Job) -> dict[str, Any]:
+        """One run as a store record; an unexpected error becomes a record with status "error"."""
+        from semplan.experiment.run import run
+
+        params = dict(self.spec.params)
+        if job.param:
+            params[job.param] = job.value
+        base = {"seed": job.seed, "param": job.param, "value": job.value,
+                "params": json.dumps({k: _plain(v) for k, v in params.items()}, sort_keys=True)}
+        start = time.perf_counter()
+        try:
+            result = run(None, world=self.world, prepared=self.prepared, seed=job.seed, params=params,
+                         max_rejections=self.spec.max_rejections, preferred=_preferred(self.spec.preferred))
+        except Exception as e:  # recorded, and the exploration goes on
+            return {**base, "status": "error", "success": False, "goal_reached": False,
+                    "error": f"{type(e).__name__}: {e}\n{traceback.format_exc(limit=3)}",
+                    "duration_ms": (time.perf_counter() - start) * 1000, "tasks": [], "events": []}
+        self.runs += 1
+        m = result.metrics
+        failure = result.failure
+        return {
+            **base,
+            "status": "ok" if result.success else "failed",
+            "success": result.success, "goal_reached": result.success and result.goal_reached,
+            "failure_type": failure.type.name if failure is not None else None,
+            "failure_args": json.dumps(failure.to_json()["args"]) if failure is not None else None,
+            "error": None,
+            "distance": round(m.distance, 6), "navigations": m.navigations, "picks": m.picks, "places": m.places,
+            "tray_loads": json.dumps(m.tray_loads), "pattern": "+".join(map(str, m.tray_loads)),
+            "goal_satisfied": result.goal[0], "goal_total": result.goal[1],
+            "tray_poses": json.dumps(m.tray_poses),
+            "program": result.extra.get("program"),
+            "duration_ms": (time.perf_counter() - start) * 1000,
+            "tasks": flatten_tasks(result.result.tasks.root.to_json()),
+            "events": store_events(m.perceptions, m.grasps, m.tray_poses),
+        }
+
+    def close(self) -> None:
+        if self.world is not None:
+            self.world.close()
+
+
+def _preferred(pairs: tuple) -> dict | None:
+    return {k: [tuple(p) for p in v] for k, v in pairs} or None
+
+
+def _plain(v: Any) -> Any:
+    return v if isinstance(v, int | float | str) else to_string(v)

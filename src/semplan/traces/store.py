@@ -1,0 +1,167 @@
+"""The trace store: every run, its parameters, program, figures, whole task tree and events, in a
+database through SQLAlchemy (SQLite by default; any SQLAlchemy URL, e.g. PostgreSQL, works).
+
+Runs are committed one by one as they finish, so an interrupted exploration loses only the runs in
+flight, and ``done`` tells a resumed one which seeds are already there.
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Iterable
+from datetime import UTC, datetime
+from typing import Any
+
+from sqlalchemy import (
+    Boolean,
+    Column,
+    DateTime,
+    Float,
+    ForeignKey,
+    Integer,
+    MetaData,
+    String,
+    Table,
+    Text,
+    UniqueConstraint,
+    create_engine,
+    delete,
+    select,
+    text,
+)
+from sqlalchemy.engine import Engine
+
+DEFAULT_URL = "sqlite:///semplan-runs.sqlite"
+
+metadata = MetaData()
+
+explorations = Table(
+    "explorations", metadata,
+    Column("key", String(64), primary_key=True),
+    Column("source", Text), Column("scene", String(200)), Column("params", Text),
+    Column("vary", String(200)), Column("created", DateTime),
+)
+
+runs = Table(
+    "runs", metadata,
+    Column("id", Integer, primary_key=True, autoincrement=True),
+    Column("exploration", String(64), ForeignKey("explorations.key"), index=True),
+    Column("seed", Integer, nullable=False),
+    Column("param", String(100), nullable=False, default=""),
+    Column("value", String(200), nullable=False, default=""),
+    Column("params", Text),
+    Column("status", String(20)),                 # ok | failed | error
+    Column("success", Boolean), Column("goal_reached", Boolean),
+    Column("failure_type", String(100)), Column("failure_args", Text), Column("error", Text),
+    Column("distance", Float), Column("navigations", Integer), Column("picks", Integer), Column("places", Integer),
+    Column("tray_loads", String(200)), Column("pattern", String(200)),
+    Column("goal_satisfied", Integer), Column("goal_total", Integer),
+    Column("tray_poses", Text), Column("program", Text), Column("duration_ms", Float),
+    Column("finished", DateTime),
+    UniqueConstraint("exploration", "seed", "param", "value", name="one_run_per_seed"),
+)
+
+tasks = Table(
+    "tasks", metadata,
+    Column("run_id", Integer, ForeignKey("runs.id", ondelete="CASCADE"), index=True),
+    Column("node", Integer), Column("parent", Integer), Column("name", String(200)), Column("kind", String(20)),
+    Column("args", Text), Column("status", String(20)), Column("failure", String(100)), Column("failure_args", Text),
+    Column("start", Integer), Column("end", Integer),
+)
+
+events = Table(
+    "events", metadata,
+    Column("run_id", Integer, ForeignKey("runs.id", ondelete="CASCADE"), index=True),
+    Column("seq", Integer), Column("kind", String(40)), Column("object", String(200)), Column("detail", Text),
+)
+
+
+class TraceStore:
+    """One database of runs."""
+
+    def __init__(self, url: str = DEFAULT_URL) -> None:
+        self.url = url
+        self.engine: Engine = create_engine(url)
+        metadata.create_all(self.engine)
+
+    def open_exploration(self, key: str, source: str, scene: str, params: dict, vary: str, fresh: bool) -> None:
+        """Register an exploration; ``fresh`` drops the runs an earlier exploration with this key stored."""
+        with self.engine.begin() as conn:
+            if fresh:
+                ids = select(runs.c.id).where(runs.c.exploration == key)
+                conn.execute(delete(tasks).where(tasks.c.run_id.in_(ids)))
+                conn.execute(delete(events).where(events.c.run_id.in_(ids)))
+                conn.execute(delete(runs).where(runs.c.exploration == key))
+            found = conn.execute(select(explorations.c.key).where(explorations.c.key == key)).first()
+            if found is None:
+                conn.execute(explorations.insert().values(key=key, source=source, scene=scene,
+                                                          params=json.dumps(params, sort_keys=True), vary=vary,
+                                                          created=datetime.now(UTC)))
+
+    def save(self, record: dict[str, Any]) -> int:
+        """Commit one run record (as ``run_record`` makes it) with its task rows and events."""
+        row = {k: v for k, v in record.items() if k not in ("tasks", "events")}
+        row["finished"] = datetime.now(UTC)
+        with self.engine.begin() as conn:
+            run_id = conn.execute(runs.insert().values(**row)).inserted_primary_key[0]
+            if record.get("tasks"):
+                conn.execute(tasks.insert(), [{**t, "run_id": run_id} for t in record["tasks"]])
+            if record.get("events"):
+                conn.execute(events.insert(), [{**e, "run_id": run_id} for e in record["events"]])
+        return int(run_id)
+
+    def done(self, key: str) -> set[tuple[str, str, int]]:
+        """(param, value, seed) of the runs stored for exploration ``key``."""
+        with self.engine.connect() as conn:
+            rows = conn.execute(select(runs.c.param, runs.c.value, runs.c.seed).where(runs.c.exploration == key))
+            return {(p, v, s) for p, v, s in rows}
+
+    def rows(self, key: str) -> list[dict[str, Any]]:
+        with self.engine.connect() as conn:
+            result = conn.execute(select(runs).where(runs.c.exploration == key).order_by(runs.c.param, runs.c.value,
+                                                                                       runs.c.seed))
+            return [dict(r._mapping) for r in result]
+
+    def task_rows(self, run_id: int) -> list[dict[str, Any]]:
+        with self.engine.connect() as conn:
+            result = conn.execute(select(tasks).where(tasks.c.run_id == run_id).order_by(tasks.c.node))
+            return [dict(r._mapping) for r in result]
+
+    def query(self, sql: str, limit: int | None = None) -> tuple[list[str], list[tuple]]:
+        """Run a SELECT; returns the column names and the rows."""
+        with self.engine.connect() as conn:
+            result = conn.execute(text(sql))
+            columns = list(result.keys())
+            rows = [tuple(r) for r in (result.fetchmany(limit) if limit else result.fetchall())]
+            return columns, rows
+
+    def close(self) -> None:
+        self.engine.dispose()
+
+
+def flatten_tasks(tree: dict[str, Any], parent: int | None = None, out: list | None = None) -> list[dict]:
+    """One row per task node of a task tree's JSON form."""
+    out = [] if out is None else out
+    failure = tree.get("failure")
+    out.append({"node": tree["id"], "parent": parent, "name": tree["name"], "kind": tree["kind"],
+                "args": json.dumps(tree["args"]), "status": tree["status"],
+                "failure": failure["type"] if failure else None,
+                "failure_args": json.dumps(failure["args"]) if failure else None,
+                "start": tree["start"], "end": tree["end"]})
+    for child in tree.get("children", ()):
+        flatten_tasks(child, tree["id"], out)
+    return out
+
+
+def store_events(perceptions: Iterable, grasps: Iterable, tray_poses: Iterable) -> list[dict]:
+    """The run's perception, grasp and on-tray events as rows."""
+    out: list[dict] = []
+    for obj, desig in perceptions:
+        out.append({"seq": len(out), "kind": "perceived", "object": obj, "detail": desig})
+    for obj, strength in grasps:
+        out.append({"seq": len(out), "kind": "grasped", "object": obj, "detail": json.dumps({"strength": strength})})
+    for trip, poses in enumerate(tray_poses):
+        for obj, pose in poses:
+            out.append({"seq": len(out), "kind": "on-tray", "object": obj,
+                        "detail": json.dumps({"trip": trip, "pose": pose})})
+    return out
