@@ -47,7 +47,7 @@ class Exploration:
             by_param, best = stats.by_param(self.rows, self.vary[0])
         else:
             by_param, best = [], None
-        natural = self._natural_rows()
+        natural = self.natural_rows()
         return {
             "runs": len(self.rows),
             "succeeded": sum(1 for r in self.rows if r.get("goal_reached")),
@@ -58,7 +58,7 @@ class Exploration:
             "interrupted": self.interrupted,
         }
 
-    def _natural_rows(self) -> list[dict[str, Any]]:
+    def natural_rows(self) -> list[dict[str, Any]]:
         """Table 1's runs: all of them, or, with --vary, those of the value that does not cap anything
         (``nil``) if there is one, else the last value."""
         if not self.vary:

@@ -11,13 +11,16 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 
-def plot_exploration(rows: list[dict[str, Any]], param: str | None, path: str | Path, title: str = "") -> None:
-    """Box plots of distance by pattern (runs that reached the goal) and, with a parameter, by value."""
+def plot_exploration(rows: list[dict[str, Any]], param: str | None, path: str | Path, title: str = "",
+                     natural: list[dict[str, Any]] | None = None) -> None:
+    """Box plots of distance by pattern (over ``natural`` runs, default all, that reached the goal) and,
+    with a parameter, by value."""
     ok = [r for r in rows if r.get("goal_reached") and r.get("distance") is not None]
+    natural_ok = ok if natural is None else [r for r in natural if r.get("goal_reached") and r.get("distance") is not None]
     panels = 2 if param else 1
     fig, axes = plt.subplots(1, panels, figsize=(6 * panels, 4.5), dpi=100, squeeze=False)
     groups: dict[str, list[float]] = {}
-    for r in ok:
+    for r in natural_ok:
         groups.setdefault(r.get("pattern") or "-", []).append(r["distance"])
     names = sorted(groups, key=lambda g: -len(groups[g]))
     ax = axes[0][0]

@@ -1,0 +1,263 @@
+"""``semplan explore`` and ``semplan query``: many projected runs, stored and asked about."""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+from typing import Annotated, Any
+
+import typer
+from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
+from rich.table import Table
+
+from semplan.cli.app import app
+from semplan.cli.common import bad_input, err, out, print_json, read_text
+from semplan.experiment.explore import Exploration, explore
+from semplan.experiment.params import ParamsError, load_params, save_params
+from semplan.experiment.worker import Spec
+from semplan.lisp.errors import ReadError
+from semplan.traces.store import DEFAULT_URL, TraceStore
+
+QUESTIONS = {
+    "cups-on-tray": ("How many cups each run put on the tray, per trip and in all",
+                     "SELECT seed, param, value, tray_loads, pattern, goal_satisfied, goal_total FROM runs "
+                     "ORDER BY param, value, seed"),
+    "failures": ("Failure types handled during the runs, by count",
+                 "SELECT substr(name, 8) AS handled_failure, COUNT(*) AS handled, COUNT(DISTINCT run_id) AS runs "
+                 "FROM tasks WHERE kind = 'handler' GROUP BY handled_failure ORDER BY handled DESC"),
+    "escaped": ("Failures that ended runs, by type",
+                "SELECT failure_type, COUNT(*) AS runs FROM runs WHERE failure_type IS NOT NULL "
+                "GROUP BY failure_type ORDER BY runs DESC"),
+    "patterns": ("Distance by tray-load pattern over runs that reached the goal (the paper's Table 1)",
+                 "SELECT pattern, COUNT(*) AS count, AVG(distance) AS avg, MIN(distance) AS min, "
+                 "MAX(distance) AS max FROM runs WHERE goal_reached GROUP BY pattern ORDER BY count DESC"),
+}
+
+
+def parse_vary(vary: str | None) -> tuple[str, tuple[str, ...]] | None:
+    if vary is None:
+        return None
+    name, sep, values = vary.partition("=")
+    parts = tuple(v.strip() for v in values.split(",") if v.strip())
+    if not sep or not name.strip() or not parts:
+        raise bad_input(f"--vary {vary!r}: expected NAME=V1,V2,...")
+    return name.strip().strip("*"), parts
+
+
+def spec_from_options(source: Path | None, program: Path | None, scene: str, scene_params: dict[str, Any],
+                      rules: list[Path] | None, params: dict[str, Any], preferred: dict) -> Spec:
+    if (source is None) == (program is None):
+        raise bad_input("give a semspec file (SENTENCE_FILE.semspec) or --program FILE.lisp")
+    path = source if source is not None else program
+    assert path is not None
+    text = read_text(path)
+    kind = "semspec" if source is not None else "program"
+    try:  # check it reads here, with its file name, before workers start
+        if kind == "semspec":
+            from semplan.semspec import read_semspec
+
+            read_semspec(text, str(path))
+        else:
+            from semplan.lisp.reader import read_all
+
+            read_all(text, str(path))
+    except ReadError as e:
+        raise bad_input(e.describe()) from None
+    return Spec(text, kind, scene, tuple(sorted(scene_params.items())), tuple(str(r) for r in rules or ()),
+                tuple(sorted(params.items())), tuple((k, tuple(tuple(p) for p in v)) for k, v in preferred.items()))
+
+
+def _fmt(v: Any, digits: int = 2) -> str:
+    if v is None:
+        return "-"
+    if isinstance(v, float):
+        return f"{v:.{digits}f}"
+    return str(v)
+
+
+def print_tables(summary: dict[str, Any], param: str | None) -> None:
+    table = Table(title="Distance travelled by the robot base vs. cups per tray transfer (runs reaching the goal)")
+    for col in ("pattern", "Avg", "Stdev", "Min", "Max", "Count"):
+        table.add_column(col, justify="right")
+    for row in summary["by_pattern"]:
+        table.add_row(row["pattern"], _fmt(row["mean"], 1), _fmt(row["stdev"], 1), _fmt(row["min"], 1),
+                      _fmt(row["max"], 1), str(row["count"]))
+    out.print(table)
+    if param and summary["by_param"]:
+        table = Table(title=f"By {param} (* best)")
+        for col in ("value", "runs", "goal", "rate", "mean", "stdev", "min", "max", "Welch t vs best", "p"):
+            table.add_column(col, justify="right")
+        best = summary["best"]
+        for row in summary["by_param"]:
+            w = row["welch_vs_best"] or {}
+            mark = " *" if best and row["value"] == best["value"] else ""
+            table.add_row(f"{row['value']}{mark}", str(row["runs"]), str(row["succeeded"]),
+                          f"{row['success_rate']:.0%}", _fmt(row["mean"]), _fmt(row["stdev"]), _fmt(row["min"]),
+                          _fmt(row["max"]), _fmt(w.get("t")), _fmt(w.get("p"), 4))
+        out.print(table)
+    out.print(f"{summary['runs']} runs, {summary['succeeded']} reached the goal, {summary['errors']} errors",
+              markup=False)
+    if summary.get("best"):
+        b = summary["best"]
+        out.print(f"best: {b['param']} = {b['value']} (mean distance {_fmt(b['mean'])} m over {b['succeeded']} runs)",
+                  markup=False)
+
+
+def run_exploration(spec: Spec, runs: int, seed: int, vary: Any, workers: int, executor: str,
+                    ray_address: str | None, db: str, resume: bool, quiet: bool) -> Exploration:
+    if quiet:
+        return explore(spec, runs, seed, vary, workers, executor, ray_address, db, resume)
+    columns = (TextColumn("[progress.description]{task.description}"), BarColumn(), MofNCompleteColumn(),
+               TextColumn("{task.fields[rate]} runs/s"), TimeRemainingColumn())
+    with Progress(*columns, console=err, transient=False) as bar:
+        task = bar.add_task("runs", total=None, rate="-")
+        start = time.perf_counter()
+
+        def progress(done: int, total: int) -> None:
+            elapsed = time.perf_counter() - start
+            bar.update(task, completed=done, total=total, rate=f"{done / elapsed:.1f}" if elapsed > 0 else "-")
+
+        return explore(spec, runs, seed, vary, workers, executor, ray_address, db, resume, progress)
+
+
+@app.command("explore")
+def explore_command(
+    source: Annotated[Path | None, typer.Argument(help="A semspec file to interpret and explore.")] = None,
+    program: Annotated[Path | None, typer.Option("--program", help="Explore a plan-language program instead.")] = None,
+    runs: Annotated[int, typer.Option(help="Seeds per parameter value.")] = 20,
+    seed: Annotated[int, typer.Option(help="Run i uses seed SEED+i.")] = 0,
+    workers: Annotated[int, typer.Option(help="Worker processes (or Ray actors).")] = 1,
+    executor: Annotated[str, typer.Option(help="local or ray.")] = "local",
+    ray_address: Annotated[str | None, typer.Option(help="A Ray cluster's address (default: start a local one).")] = None,
+    vary: Annotated[str | None, typer.Option(help="Run every seed for each value: NAME=V1,V2,...")] = None,
+    db: Annotated[str, typer.Option(help="SQLAlchemy URL of the trace store.")] = DEFAULT_URL,
+    resume: Annotated[bool, typer.Option("--resume", help="Run only the seeds missing from the store.")] = False,
+    scene: Annotated[str, typer.Option(help="A shipped scene or a scene .yaml file.")] = "kitchen",
+    scene_param: Annotated[list[str] | None, typer.Option("--scene-param", help="cups=8 (repeatable).")] = None,
+    param: Annotated[list[str] | None, typer.Option("--param", help="Fix a dynamic variable: NAME=VALUE.")] = None,
+    params_file: Annotated[Path | None, typer.Option("--params", help="Parameters saved by --save-params.")] = None,
+    save_params_file: Annotated[Path | None, typer.Option("--save-params", help="Write the best values here.")] = None,
+    rules: Annotated[list[Path] | None, typer.Option("--rules", "-r", help="Rule files or directories.")] = None,
+    plot: Annotated[Path | None, typer.Option(help="Draw the distance distributions to this PNG.")] = None,
+    as_json: Annotated[bool, typer.Option("--json", help="Print the summary as JSON.")] = False,
+) -> None:
+    """Project many seeded runs (and parameter values), store every trace, and summarize them."""
+    from semplan.cli.run import parse_assignments
+
+    if executor not in ("local", "ray"):
+        raise bad_input(f"--executor {executor}: expected local or ray")
+    if runs < 1 or workers < 1:
+        raise bad_input("--runs and --workers must be at least 1")
+    vary_spec = parse_vary(vary)
+    fixed: dict[str, Any] = {}
+    preferred: dict = {}
+    if params_file is not None:
+        try:
+            fixed, preferred = load_params(params_file)
+        except ParamsError as e:
+            raise bad_input(str(e)) from None
+    fixed.update({k: str(v) for k, v in parse_assignments(param, "--param").items()})
+    scene_params = parse_assignments(scene_param, "--scene-param")
+    spec = spec_from_options(source, program, scene, scene_params, rules, fixed, preferred)
+    _check_start(spec, vary_spec)
+    exploration = run_exploration(spec, runs, seed, vary_spec, workers, executor, ray_address, db, resume, as_json)
+    summary = exploration.summary()
+    if save_params_file is not None:
+        written = save_params(save_params_file, summary, exploration.rows)
+        if not as_json:
+            out.print(f"wrote {save_params_file}: params {written['params']}, "
+                      f"{len(written['tray_poses'])} tray poses", markup=False)
+    if plot is not None:
+        from semplan.experiment.plot import plot_exploration
+
+        plot_exploration(exploration.rows, vary_spec[0] if vary_spec else None, plot,
+                         f"{summary['runs']} runs, {summary['succeeded']} reached the goal",
+                         natural=exploration.natural_rows())
+    if as_json:
+        print_json(summary)
+    else:
+        print_tables(summary, vary_spec[0] if vary_spec else None)
+        for e in exploration.errors[:5]:
+            err.print(f"error: {e}", markup=False)
+        if plot is not None:
+            out.print(f"wrote {plot}", markup=False)
+    if exploration.interrupted:
+        err.print(f"interrupted: {exploration.ran} runs of this session saved in {db}; --resume continues",
+                  markup=False)
+        raise typer.Exit(130)
+
+
+def _check_start(spec: Spec, vary: Any) -> None:
+    """Bad scenes, semspecs no rule finishes and unknown parameters exit 2 before any worker starts."""
+    from semplan.experiment.run import ProgramError, parameter_bindings, prepare
+    from semplan.rules import InterpretationError, load_rules
+    from semplan.semspec import read_semspec
+    from semplan.world import SceneError, load_scene
+
+    try:
+        scene = load_scene(spec.scene, dict(spec.scene_params))
+        source: Any = read_semspec(spec.source) if spec.kind == "semspec" else None
+        if source is None:
+            from semplan.lisp.reader import read_all
+
+            source = read_all(spec.source)
+        base = load_rules([Path(p) for p in spec.rules]) if spec.rules else None
+        prepared = prepare(source, scene, base)
+        names = dict(spec.params)
+        if vary:
+            names[vary[0]] = vary[1][0]
+        parameter_bindings(names, prepared.parameters)
+    except ReadError as e:
+        raise bad_input(e.describe()) from None
+    except (SceneError, ProgramError) as e:
+        raise bad_input(str(e)) from None
+    except InterpretationError as e:
+        raise bad_input(e.describe()) from None
+
+
+@app.command("query")
+def query_command(
+    sql: Annotated[str | None, typer.Argument(help="A SELECT over the tables runs, tasks, events, explorations.")] = None,
+    db: Annotated[str, typer.Option(help="SQLAlchemy URL of the trace store.")] = DEFAULT_URL,
+    question: Annotated[str | None, typer.Option(help=f"One of: {', '.join(QUESTIONS)}.")] = None,
+    as_json: Annotated[bool, typer.Option("--json", help="Print rows as JSON.")] = False,
+    limit: Annotated[int, typer.Option(help="At most this many rows.")] = 1000,
+) -> None:
+    """Ask the trace store: SQL, or a named question (cups-on-tray, failures, escaped, patterns)."""
+    if (sql is None) == (question is None):
+        raise bad_input("give a SELECT statement or --question NAME")
+    if question is not None:
+        if question not in QUESTIONS:
+            raise bad_input(f"--question {question}: expected one of {', '.join(QUESTIONS)}")
+        title, sql = QUESTIONS[question]
+    else:
+        title = sql
+        if not sql.lstrip().lower().startswith(("select", "with")):
+            raise bad_input("only SELECT (or WITH ... SELECT) queries are allowed")
+    if db.startswith("sqlite:///") and not Path(db[len("sqlite:///"):]).exists():
+        raise bad_input(f"{db}: no such database (run semplan explore first)")
+    store = TraceStore(db)
+    try:
+        columns, rows = store.query(sql, limit)
+    except Exception as e:  # the database's own message names the problem
+        raise bad_input(f"query failed: {str(e).splitlines()[0]}") from None
+    finally:
+        store.close()
+    if as_json:
+        print_json([dict(zip(columns, [_jsonable(v) for v in row])) for row in rows])
+        return
+    table = Table(title=title)
+    for c in columns:
+        table.add_column(str(c))
+    for row in rows:
+        table.add_row(*[_fmt(v) for v in row])
+    out.print(table)
+
+
+def _jsonable(v: Any) -> Any:
+    if isinstance(v, int | float | str | bool) or v is None:
+        return v
+    return str(v)
+
+
+
