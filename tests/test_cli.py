@@ -240,7 +240,7 @@ def test_run_whose_plan_fails_exits_1_with_the_failure():
 
 
 def test_demo_interprets_runs_and_renders(tmp_path):
-    result = runner.invoke(app, ["demo", "--render", str(tmp_path / "d")])
+    result = runner.invoke(app, ["demo", "--single", "--render", str(tmp_path / "d")])
     assert result.exit_code == 0, result.stdout
     assert "(defun transport* (obj loc)" in result.stdout and "seed 0: success" in result.stdout
     assert all((tmp_path / f"d-{k}.png").exists() for k in ("start", "end", "top"))
