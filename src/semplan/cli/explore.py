@@ -261,3 +261,37 @@ def _jsonable(v: Any) -> Any:
 
 
 
+
+
+@app.command("bench")
+def bench_command(
+    runs: Annotated[int, typer.Option(help="Runs of the 2-worker wall-time measurement.")] = 340,
+    as_json: Annotated[bool, typer.Option("--json", help="Print the figures as JSON.")] = False,
+) -> None:
+    """Measure: per-run median, interpretation, DB writes, 2-worker throughput and the 340-run wall time."""
+    from semplan.experiment.bench import bench
+
+    figures = bench(runs)
+    if as_json:
+        print_json(figures)
+        return
+    table = Table(title="semplan bench (set the table for four using the tray, kitchen)")
+    table.add_column("figure")
+    table.add_column("value", justify="right")
+    table.add_column("target")
+    rows = [
+        ("per-run median, one process", f"{figures['run_median_ms']:.1f} ms", "<= 60 ms"),
+        ("load rules + interpret (semspec -> program)", f"{figures['interpret_ms']:.1f} ms", "once per exploration"),
+        ("parse (English -> semspec)", "n/a", "<= 10 ms"),
+        ("database write per run", f"{figures['db_write_median_ms']:.1f} ms ({figures['db_write_share']:.0%})",
+         "<= 10% of a run"),
+        ("runs/s, 1 worker", f"{figures['runs_per_s_1_worker']:.1f}", ""),
+        ("runs/s, 2 workers", f"{figures['runs_per_s_2_workers']:.1f}", ""),
+        ("speed-up 1 -> 2 workers", f"{figures['speedup_1_to_2']:.2f}x", ">= 1.8x"),
+        (f"{figures['runs']} runs, 2 workers, with start-up", f"{figures['wall_s_340_runs_2_workers']:.1f} s "
+         f"(340: {figures['wall_s_340_runs_2_workers']:.1f} s)" if figures["runs"] != 340 else
+         f"{figures['wall_s_340_runs_2_workers']:.1f} s", "<= 15 s for 340"),
+    ]
+    for r in rows:
+        table.add_row(*r)
+    out.print(table)

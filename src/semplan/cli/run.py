@@ -77,6 +77,8 @@ def run_command(
     param: Annotated[list[str] | None, typer.Option(
         "--param", help="Bind a dynamic variable the program reads: max-tray-load=2 sets *max-tray-load* "
                         "(repeatable).")] = None,
+    params_file: Annotated[Path | None, typer.Option(
+        "--params", help="Parameters and on-tray poses saved by semplan explore --save-params.")] = None,
     seed: Annotated[int, typer.Option(help="Seed of the randomized scene and of every sampler.")] = 0,
     render: Annotated[str | None, typer.Option(help="Write PREFIX-start.png, PREFIX-end.png, PREFIX-top.png.")] = None,
     trace: Annotated[bool, typer.Option("--trace", help="Show every rewrite step.")] = False,
@@ -88,7 +90,16 @@ def run_command(
     """Run a program (--program) or a semspec (-f, interpreted by the rules) in a scene."""
     if (file is None) == (program is None):
         raise bad_input("give a semspec with -f FILE.semspec or a program with --program FILE.lisp")
-    params = parse_assignments(param, "--param")
+    preferred: dict = {}
+    params: dict[str, Any] = {}
+    if params_file is not None:
+        from semplan.experiment.params import ParamsError, load_params
+
+        try:
+            params, preferred = load_params(params_file)
+        except ParamsError as e:
+            raise bad_input(str(e)) from None
+    params.update(parse_assignments(param, "--param"))
     if scene == "none":
         _run_without_world(file, program, rules, ontology, trace, as_json, max_steps)
         return
@@ -116,7 +127,7 @@ def run_command(
             out.print(print_listing(prepared.program, prepared.prelude), markup=False)
             out.print()
         projected = run(None, world=world, prepared=prepared, seed=seed, params=params, render=render,
-                        max_rejections=max_rejections)
+                        max_rejections=max_rejections, preferred=preferred or None)
     finally:
         world.close()
     if as_json:
