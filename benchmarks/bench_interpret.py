@@ -10,7 +10,7 @@ import statistics
 import sys
 import time
 
-from semplan.experiment.run import shipped_rule_paths
+from semplan.experiment.single import shipped_rule_paths
 from semplan.rules import interpret, knowledge_context, load_rule_text, load_rules
 from semplan.semspec import read_semspec
 from semplan.world.knowledge import SceneKnowledge

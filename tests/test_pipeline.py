@@ -5,7 +5,7 @@ from pathlib import Path
 import pytest
 
 import semplan
-from semplan.experiment.run import ProgramError, prepare, run
+from semplan.experiment.single import ProgramError, prepare, run
 from semplan.lisp import to_string
 from semplan.rules import print_listing
 from semplan.semspec import read_semspec_file

@@ -11,7 +11,7 @@ from semplan.cli.app import app
 from semplan.cli.common import out
 from semplan.cli.lang import plan_language_demo
 from semplan.cli.run import print_run
-from semplan.experiment.run import prepare, run
+from semplan.experiment.single import prepare, run
 from semplan.lisp.printer import pretty
 from semplan.rules import print_listing
 from semplan.semspec import read_semspec

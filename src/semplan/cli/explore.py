@@ -189,7 +189,7 @@ def explore_command(
 
 def _check_start(spec: Spec, vary: Any) -> None:
     """Bad scenes, semspecs no rule finishes and unknown parameters exit 2 before any worker starts."""
-    from semplan.experiment.run import ProgramError, parameter_bindings, prepare
+    from semplan.experiment.single import ProgramError, parameter_bindings, prepare
     from semplan.rules import InterpretationError, load_rules
     from semplan.semspec import read_semspec
     from semplan.world import SceneError, load_scene

@@ -18,7 +18,7 @@ from semplan.cli.rules import (
     print_trace,
     read_semspec_arg,
 )
-from semplan.experiment.run import ProgramError, parameter_bindings, prepare, run
+from semplan.experiment.single import ProgramError, parameter_bindings, prepare, run
 from semplan.lisp.errors import ReadError
 from semplan.lisp.printer import to_string
 from semplan.lisp.reader import read_all

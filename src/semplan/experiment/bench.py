@@ -33,7 +33,7 @@ def bench(runs: int = 340, single_runs: int = 60, workers: int = 2) -> dict[str,
             store.save({**record, "exploration": "bench"})
             writes.append(time.perf_counter() - start)
         store.close()
-        from semplan.experiment.run import prepare
+        from semplan.experiment.single import prepare
 
         interp = []
         for _ in range(20):

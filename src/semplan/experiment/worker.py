@@ -50,7 +50,7 @@ class Worker:
     runs: int = field(default=0)
 
     def __post_init__(self) -> None:
-        from semplan.experiment.run import prepare
+        from semplan.experiment.single import prepare
         from semplan.rules import load_rules
         from semplan.semspec import read_semspec
         from semplan.world import World, load_scene
@@ -64,7 +64,7 @@ class Worker:
 
     def run(self, job: Job) -> dict[str, Any]:
         """One run as a store record; an unexpected error becomes a record with status "error"."""
-        from semplan.experiment.run import run
+        from semplan.experiment.single import run
 
         params = dict(self.spec.params)
         if job.param:

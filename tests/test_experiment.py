@@ -1,0 +1,255 @@
+"""Explorations (issue 6): statistics, the trace store, resume, workers, executors, parameters."""
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+from typer.testing import CliRunner
+
+from semplan.cli import app
+from semplan.experiment import Spec, explore, stats
+from semplan.experiment.worker import Job, Worker
+from semplan.traces import TraceStore
+
+EXAMPLES = Path(__file__).parent.parent / "examples"
+TRAY = (EXAMPLES / "set-table-for-four-tray.semspec").read_text()
+runner = CliRunner()
+
+
+def spec():
+    return Spec(TRAY, "semspec")
+
+
+# -- statistics against hand-computed values --------------------------------------------------------
+
+def test_table_1_grouping_and_statistics():
+    rows = [{"pattern": "2+2", "distance": d, "goal_reached": True} for d in (17.0, 18.0, 19.0)]
+    rows += [{"pattern": "3+1", "distance": d, "goal_reached": True} for d in (20.0, 22.0)]
+    rows += [{"pattern": "3+1", "distance": 99.0, "goal_reached": False}]   # not counted
+    table = {r["pattern"]: r for r in stats.by_pattern(rows)}
+    assert table["2+2"] == {"pattern": "2+2", "count": 3, "mean": 18.0, "stdev": 1.0, "min": 17.0, "max": 19.0}
+    assert table["3+1"]["count"] == 2 and table["3+1"]["mean"] == 21.0
+    assert table["3+1"]["stdev"] == pytest.approx(2 ** 0.5)
+    assert [r["pattern"] for r in stats.by_pattern(rows)] == ["2+2", "3+1"]
+
+
+def test_welch_t_test_against_a_hand_computed_value():
+    a, b = [17.0, 18.0, 19.0], [20.0, 22.0]
+    # t = (18 - 21) / sqrt(1/3 + 2/2) = -3 / sqrt(4/3)
+    w = stats.welch(a, b)
+    assert w["t"] == pytest.approx(-3 / (4 / 3) ** 0.5)
+    assert 0 < w["p"] < 1
+    assert stats.welch([1.0], b) == {"t": None, "p": None}
+
+
+def test_by_param_picks_the_best_reliable_value():
+    rows = [{"param": "k", "value": "1", "distance": d, "goal_reached": True} for d in (10.0, 11.0, 12.0)]
+    rows += [{"param": "k", "value": "2", "distance": d, "goal_reached": True} for d in (20.0, 21.0, 22.0)]
+    rows += [{"param": "k", "value": "3", "distance": 5.0, "goal_reached": ok} for ok in (True, False, False)]
+    table, best = stats.by_param(rows, "k")
+    assert best["value"] == 1   # 3 drives least, but reaches the goal only a third of the time
+    two = next(t for t in table if t["value"] == 2)
+    assert two["welch_vs_best"]["t"] == pytest.approx((11.0 - 21.0) / (2 / 3) ** 0.5)
+    assert next(t for t in table if t["value"] == 3)["success_rate"] == pytest.approx(1 / 3)
+
+
+# -- the store ------------------------------------------------------------------------------------------
+
+def test_task_rows_match_the_runs_task_tree(tmp_path):
+    worker = Worker(spec())
+    try:
+        record = worker.run(Job(3))
+    finally:
+        worker.close()
+    store = TraceStore(f"sqlite:///{tmp_path / 'r.sqlite'}")
+    store.open_exploration("x", TRAY, "kitchen", {}, "null", fresh=True)
+    run_id = store.save({**record, "exploration": "x"})
+    rows = store.task_rows(run_id)
+    assert len(rows) == len(record["tasks"]) > 50
+    by_node = {r["node"]: r for r in rows}
+    assert by_node[0]["name"] == "top-level" and by_node[0]["parent"] is None
+    handler = next(r for r in rows if r["name"] == "handle container-full" or r["kind"] == "handler")
+    assert by_node[handler["parent"]]["node"] == handler["parent"]
+    for r in rows:
+        if r["parent"] is not None:
+            parent = by_node[r["parent"]]
+            assert parent["start"] < r["start"] and (r["end"] < parent["end"] or parent["end"] == -1)
+    columns, data = store.query("SELECT COUNT(*) FROM events WHERE kind = 'on-tray'")
+    assert data[0][0] == 4   # every cup went on the tray once
+    store.close()
+
+
+def test_same_results_with_one_and_two_workers(tmp_path):
+    one = explore(spec(), 6, seed=10, workers=1, db=f"sqlite:///{tmp_path / 'one.sqlite'}")
+    two = explore(spec(), 6, seed=10, workers=2, db=f"sqlite:///{tmp_path / 'two.sqlite'}")
+    key = ["seed", "distance", "pattern", "navigations", "picks", "places", "goal_satisfied", "failure_type"]
+    assert [[r[k] for k in key] for r in one.rows] == [[r[k] for k in key] for r in two.rows]
+    assert [r["seed"] for r in one.rows] == list(range(10, 16))
+
+
+def test_an_unexpected_error_is_recorded_and_the_exploration_goes_on(tmp_path, monkeypatch):
+    import semplan.experiment.single as run_module
+
+    real = run_module.run
+
+    def flaky(*args, **kwargs):
+        if kwargs.get("seed") == 2:
+            raise RuntimeError("the simulator broke")
+        return real(*args, **kwargs)
+
+    monkeypatch.setattr(run_module, "run", flaky)
+    e = explore(spec(), 4, workers=1, db=f"sqlite:///{tmp_path / 'e.sqlite'}")
+    status = {r["seed"]: r["status"] for r in e.rows}
+    assert status[2] == "error" and all(status[s] != "error" for s in (0, 1, 3))
+    assert "the simulator broke" in next(r["error"] for r in e.rows if r["seed"] == 2)
+    assert e.summary()["errors"] == 1
+
+
+def test_a_worker_that_dies_is_replaced(tmp_path, monkeypatch):
+    marker = tmp_path / "died"
+    real = Worker.run
+
+    def dying(self, job):
+        if job.seed == 3 and not marker.exists():
+            marker.write_text("x")
+            os._exit(1)
+        return real(self, job)
+
+    monkeypatch.setattr(Worker, "run", dying)   # inherited by the forked workers
+    e = explore(spec(), 6, workers=2, db=f"sqlite:///{tmp_path / 'd.sqlite'}")
+    assert marker.exists()
+    assert sorted(r["seed"] for r in e.rows) == list(range(6))
+    assert all(r["status"] != "error" for r in e.rows)
+
+
+# -- through the CLI -----------------------------------------------------------------------------------
+
+def _semplan(*args):
+    return [sys.executable, "-m", "semplan.cli", *args] if False else \
+        [str(Path(sys.executable).parent / "semplan"), *args]
+
+
+def test_resume_after_a_killed_exploration_gives_the_uninterrupted_results(tmp_path):
+    db = f"sqlite:///{tmp_path / 'k.sqlite'}"
+    args = ["explore", str(EXAMPLES / "set-table-for-four-tray.semspec"), "--runs", "14", "--db", db, "--json"]
+    proc = subprocess.Popen(_semplan(*args), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                            start_new_session=True)
+    deadline = time.time() + 120
+    saved = 0
+    while time.time() < deadline and proc.poll() is None:
+        time.sleep(0.3)
+        try:
+            saved = TraceStore(db).query("SELECT COUNT(*) FROM runs")[1][0][0]
+        except Exception:
+            saved = 0
+        if saved >= 3:
+            break
+    os.killpg(proc.pid, signal.SIGKILL)
+    proc.wait()
+    assert 3 <= saved < 14
+    resumed = runner.invoke(app, args + ["--resume"])
+    assert resumed.exit_code == 0, resumed.stderr
+    full_db = f"sqlite:///{tmp_path / 'full.sqlite'}"
+    full = runner.invoke(app, ["explore", str(EXAMPLES / "set-table-for-four-tray.semspec"), "--runs", "14",
+                               "--db", full_db, "--json"])
+    assert json.loads(resumed.stdout) == json.loads(full.stdout)
+    assert json.loads(resumed.stdout)["runs"] == 14
+
+
+def test_ctrl_c_stops_cleanly_with_what_finished_saved(tmp_path):
+    db = f"sqlite:///{tmp_path / 'c.sqlite'}"
+    proc = subprocess.Popen(_semplan("explore", str(EXAMPLES / "set-table-for-four-tray.semspec"), "--runs", "200",
+                                     "--db", db, "--json"), stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    deadline = time.time() + 120
+    while time.time() < deadline:
+        time.sleep(0.3)
+        try:
+            if TraceStore(db).query("SELECT COUNT(*) FROM runs")[1][0][0] >= 2:
+                break
+        except Exception:
+            pass
+    proc.send_signal(signal.SIGINT)
+    out, err = proc.communicate(timeout=60)
+    assert proc.returncode == 130, err
+    data = json.loads(out)
+    assert data["interrupted"] is True and 2 <= data["runs"] < 200
+    assert b"--resume continues" in err
+
+
+def test_vary_save_params_and_params_round_trip(tmp_path):
+    db = f"sqlite:///{tmp_path / 'v.sqlite'}"
+    saved = tmp_path / "best.yaml"
+    result = runner.invoke(app, ["explore", str(EXAMPLES / "set-table-for-four-tray.semspec"), "--runs", "4",
+                                 "--vary", "max-tray-load=1,4", "--db", db, "--json", "--save-params", str(saved),
+                                 "--plot", str(tmp_path / "p.png")])
+    assert result.exit_code == 0, result.stderr
+    data = json.loads(result.stdout)
+    assert data["runs"] == 8 and [row["value"] for row in data["by_param"]] == [1, 4]
+    ones = next(row for row in data["by_param"] if row["value"] == 1)
+    assert ones["runs"] == 4
+    assert data["best"]["param"] == "max-tray-load"
+    assert (tmp_path / "p.png").stat().st_size > 1000
+    import yaml
+    stored = yaml.safe_load(saved.read_text())
+    assert stored["params"] == {"max-tray-load": data["best"]["value"]}
+    assert len(stored["tray_poses"]) == max(stored["from_run"]["tray_loads"])
+    # a later run places cups on the tray at those poses first
+    run = runner.invoke(app, ["run", "-f", str(EXAMPLES / "set-table-for-four-tray.semspec"), "--params", str(saved),
+                              "--seed", "20", "--json"])
+    assert run.exit_code == 0, run.stderr
+    first = stored["tray_poses"][0]
+    from semplan.experiment import run as run_api
+    r = run_api(EXAMPLES / "set-table-for-four-tray.semspec", seed=20,
+                preferred={"tray": [tuple(p) for p in stored["tray_poses"]]})
+    placed = [pose for trip in r.metrics.tray_poses for _, pose in trip]
+    assert any(abs(p[0] - first[0]) < 1e-3 and abs(p[1] - first[1]) < 1e-3 for p in placed)
+
+
+def test_query_questions_and_sql(tmp_path):
+    db = f"sqlite:///{tmp_path / 'q.sqlite'}"
+    explore(spec(), 3, db=db)
+    result = runner.invoke(app, ["query", "--db", db, "--question", "cups-on-tray", "--json"])
+    assert result.exit_code == 0
+    rows = json.loads(result.stdout)
+    assert len(rows) == 3 and all(sum(json.loads(r["tray_loads"])) == 4 for r in rows)
+    result = runner.invoke(app, ["query", "--db", db, "--question", "failures", "--json"])
+    handled = {r["handled_failure"] for r in json.loads(result.stdout)}
+    assert "desig-not-resolved" in handled or "container-full" in handled
+    result = runner.invoke(app, ["query", "--db", db, "SELECT COUNT(*) AS n FROM runs", "--json"])
+    assert json.loads(result.stdout) == [{"n": 3}]
+    assert runner.invoke(app, ["query", "--db", db, "DELETE FROM runs"]).exit_code == 2
+    assert runner.invoke(app, ["query", "--db", db, "SELECT nope FROM runs"]).exit_code == 2
+    assert runner.invoke(app, ["query", "--db", db, "--question", "weather"]).exit_code == 2
+    assert runner.invoke(app, ["query", "--db", f"sqlite:///{tmp_path / 'none.sqlite'}", "--question",
+                               "failures"]).exit_code == 2
+
+
+def test_explore_bad_input_exits_2(tmp_path):
+    semspec = str(EXAMPLES / "set-table-for-four-tray.semspec")
+    assert runner.invoke(app, ["explore", semspec, "--vary", "max-tray-load"]).exit_code == 2
+    assert runner.invoke(app, ["explore", semspec, "--param", "colour=2"]).exit_code == 2
+    assert runner.invoke(app, ["explore", semspec, "--executor", "slurm"]).exit_code == 2
+    bad = tmp_path / "bad.semspec"
+    bad.write_text("[(:a . 1)")
+    result = runner.invoke(app, ["explore", str(bad)])
+    assert result.exit_code == 2 and "bad.semspec:1:1" in result.stderr
+
+
+def test_ray_gives_the_same_results_as_the_local_pool(tmp_path):
+    pytest.importorskip("ray")
+    local = explore(spec(), 4, seed=30, workers=2, db=f"sqlite:///{tmp_path / 'l.sqlite'}")
+    ray_run = explore(spec(), 4, seed=30, workers=2, executor="ray", db=f"sqlite:///{tmp_path / 'r.sqlite'}")
+    key = ["seed", "distance", "pattern", "goal_satisfied"]
+    assert [[r[k] for k in key] for r in local.rows] == [[r[k] for k in key] for r in ray_run.rows]
+
+
+@pytest.mark.skipif(not os.environ.get("SEMPLAN_TEST_POSTGRES"), reason="set SEMPLAN_TEST_POSTGRES to a URL")
+def test_postgresql_store():
+    url = os.environ["SEMPLAN_TEST_POSTGRES"]
+    e = explore(spec(), 2, db=url)
+    assert len(e.rows) == 2
