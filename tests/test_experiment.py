@@ -253,3 +253,13 @@ def test_postgresql_store():
     url = os.environ["SEMPLAN_TEST_POSTGRES"]
     e = explore(spec(), 2, db=url)
     assert len(e.rows) == 2
+
+
+def test_bench_reports_every_figure():
+    result = runner.invoke(app, ["bench", "--runs", "12", "--json"])
+    assert result.exit_code == 0, result.stderr
+    figures = json.loads(result.stdout)
+    for key in ("run_median_ms", "interpret_ms", "db_write_share", "runs_per_s_1_worker", "runs_per_s_2_workers",
+                "speedup_1_to_2", "wall_s_340_runs_2_workers"):
+        assert figures[key] is not None and figures[key] > 0
+    assert figures["reached_goal"] >= 10
