@@ -106,6 +106,7 @@ def plan_builtins() -> dict[Symbol, Builtin]:
     out[Symbol("next-solution")] = Builtin("next-solution", _next_solution, needs_context=True)
     out[Symbol("reference")] = Builtin("reference", _reference, needs_context=True)
     for name, method in (("scene-objects", "scene_objects"), ("goal-objects", "goal_objects"),
-                         ("goal-locations", "goal_locations"), ("support-of", "support_of")):
+                         ("goal-locations", "goal_locations"), ("support-of", "support_of"),
+                         ("objects-for", "objects_for"), ("places-for", "places_for")):
         out[Symbol(name)] = Builtin(name, _optional(method, name), needs_context=True)
     return out

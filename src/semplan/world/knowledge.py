@@ -18,10 +18,18 @@ def object_designator(name: str, type_: str) -> Designator:
 
 
 class SceneKnowledge:
-    """Answers the knowledge builtins (scene-objects, goal-objects, goal-locations) from a scene."""
+    """Answers the knowledge builtins (scene-objects, goal-objects, goal-locations, objects-for,
+    places-for) from a scene."""
 
     def __init__(self, scene: Scene) -> None:
         self.scene = scene
+        self.describing = Describing(scene)
+
+    def objects_for(self, ctx: Any, desig: Any) -> tuple:
+        return self.describing.objects_for(ctx, desig)
+
+    def places_for(self, ctx: Any, location: Any, what: Any) -> tuple:
+        return self.describing.places_for(ctx, location, what)
 
     def scene_objects(self, ctx: Any, type_: Any = None) -> tuple:
         want = None if type_ is None else to_string(type_, readably=False)
@@ -43,3 +51,108 @@ class SceneKnowledge:
         from semplan.lisp.errors import failure
 
         raise failure("designator-error", obj, message=f"support-of: {name} stands on nothing the scene knows")
+
+
+def _prop(desig: Designator, key: str) -> Any:
+    for p in desig.properties:
+        if p[0].name == key:
+            return p[1] if len(p) == 2 else p[1:]
+    return None
+
+
+def _fail(desig: Any, message: str) -> Any:
+    from semplan.lisp.errors import failure
+
+    raise failure("designator-error", desig, message=message)
+
+
+class Describing:
+    """What the English front end's noun phrases denote in a scene (``objects-for``, ``places-for``)."""
+
+    def __init__(self, scene: Scene) -> None:
+        self.scene = scene
+
+    def _things(self, desig: Designator) -> list[tuple[str, str, str | None]]:
+        """(name, type, where it stands) of the scene's objects and furniture a designator describes."""
+        kind = _prop(desig, "type")
+        name = _prop(desig, "name")
+        colour = _prop(desig, "color")
+        out = []
+        for o in self.scene.objects:
+            if (kind is None or o.type == kind.name) and (name is None or o.name == name.name) and \
+                    (colour is None or o.color == colour.name):
+                out.append((o.name, o.type, o.on))
+        if colour is None:
+            for f in self.scene.furniture:
+                if (kind is None or f.type == kind.name) and (name is None or f.name == name.name):
+                    out.append((f.name, f.type, None))
+        for relation in ("on", "in", "with"):
+            where = _prop(desig, relation)
+            if isinstance(where, Designator):
+                if relation == "with":   # the table with the tray: what the tray stands on
+                    holders = {t[2] for t in self._things(where)}
+                    out = [t for t in out if t[0] in holders]
+                else:
+                    places = {t[0] for t in self._things(where)}
+                    out = [t for t in out if t[2] in places]
+        return out
+
+    def objects_for(self, ctx: Any, desig: Any) -> tuple:
+        if not isinstance(desig, Designator):
+            return _fail(desig, f"objects-for: expected an object designator, got {to_string(desig)}")
+        things = [t for t in self._things(desig) if any(o.name == t[0] for o in self.scene.objects)]
+        quantity = _prop(desig, "quantity")
+        if not things:
+            return _fail(desig, f"nothing in the scene is {to_string(desig)}")
+        if isinstance(quantity, int):
+            if len(things) < quantity:
+                return _fail(desig, f"only {len(things)} things are {to_string(desig)}, not {quantity}")
+            things = things[:quantity]
+        elif quantity is None:
+            things = things[:1]
+        return tuple(object_designator(n, t) for n, t, _ in things)
+
+    def places_for(self, ctx: Any, location: Any, what: Any) -> tuple:
+        """A location for each object ``what`` describes: the goal's place for it on the table meant, or
+        a place on (or near) what the location names."""
+        objects = self.objects_for(ctx, what)
+        if not isinstance(location, Designator) or not location.properties:
+            return _fail(location, f"places-for: expected a location designator, got {to_string(location)}")
+        relation, target = location.properties[0][0], location.properties[0][1]
+        if not isinstance(target, Designator):
+            return _fail(location, f"places-for: near what? {to_string(location)}")
+        things = self._things(target)
+        furniture = {f.name for f in self.scene.furniture}
+        tables = [t for t in things if t[0] in furniture]
+        if not things:
+            return _fail(location, f"nothing in the scene is {to_string(target)}")
+        if relation.name == "on" and tables:
+            goal_tables = [g_loc for g_loc in self.scene.goal]
+            chosen = tables[0][0]
+            if len(tables) > 1:  # "the table": the one the goal sets
+                wanted = {self._support_of_location(g.location) for g in goal_tables}
+                chosen = next((t[0] for t in tables if t[0] in wanted), chosen)
+            goals = {g.object: g.location for g in self.scene.goal}
+            out = []
+            for o in objects:
+                name = to_string(_prop(o, "name"), readably=False)
+                place = goals.get(name)
+                if place is not None and self._support_of_location(place) == chosen:
+                    out.append(Designator("a", Symbol("location"), ((Symbol("name"), Symbol(place)),)))
+                else:
+                    out.append(Designator("a", Symbol("location"), ((Symbol("on"), Symbol(chosen)),)))
+            return tuple(out)
+        name, type_, _ = things[0]
+        thing = object_designator(name, type_)
+        modality = "on" if relation.name == "on" else "near"
+        return tuple(Designator("a", Symbol("location"), ((Symbol(modality), thing),)) for _ in objects)
+
+    def _support_of_location(self, name: str) -> str | None:
+        from semplan.world.scene import NamedLocation, PlacesAlong
+
+        for loc in self.scene.locations:
+            if isinstance(loc, PlacesAlong) and name in loc.names:
+                return loc.table
+            if isinstance(loc, NamedLocation) and loc.name == name:
+                return loc.support
+        return None

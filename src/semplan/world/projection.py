@@ -286,6 +286,8 @@ class Projection:
     def pick(self, ctx: Any, obj: Designator) -> Any:
         body = self.resolve_object(obj)
         world, robot = self.world, self.world.robot
+        if self.state.held == body.name:   # already in the hand: nothing to do
+            return self._resolved(obj, body)
         if self.state.held is not None:
             raise failure("gripping-failed", obj, message=f"pick: the gripper already holds {self.state.held}")
         if not body.movable:
@@ -437,6 +439,12 @@ class Projection:
 
     def goal_locations(self, ctx: Any) -> tuple:
         return self.knowledge.goal_locations(ctx)
+
+    def objects_for(self, ctx: Any, desig: Any) -> tuple:
+        return self.knowledge.objects_for(ctx, desig)
+
+    def places_for(self, ctx: Any, location: Any, what: Any) -> tuple:
+        return self.knowledge.places_for(ctx, location, what)
 
     def support_of(self, ctx: Any, obj: Any) -> Symbol:
         """What an object stands on now (the furniture under it)."""

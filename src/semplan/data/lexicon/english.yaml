@@ -1,0 +1,66 @@
+# semplan's English lexicon: words (and multi-word phrases) with their categories and meanings.
+# A user lexicon (--lexicon FILE) has the same sections and extends or overrides these entries.
+verbs:                     # word: [process type (a GUM key), value in the semspec]
+  set: [dispositivematerialaction, set]
+  move: [affectingspatialaction, move]
+  bring: [affectingspatialaction, bring]
+  carry: [affectingspatialaction, carry]
+  take: [affectingspatialaction, take]
+  transport: [affectingspatialaction, transport]
+  put: [affectingspatialaction, put]
+  place: [affectingspatialaction, place]
+  pick up: [dispositivematerialaction, pick]
+  grasp: [dispositivematerialaction, grasp]
+  grab: [dispositivematerialaction, grasp]
+  go to: [nonaffectingdirectedmotion, go]
+  go: [nonaffectingdirectedmotion, go]
+nouns:                     # word: the object type it names (plural forms are derived: cups, mugs)
+  cup: cup
+  mug: cup
+  tray: tray
+  table: table
+names:                     # phrases naming one thing in the scene: [type, scene name]
+  the other table: [table, destination-table]
+  the dining table: [table, destination-table]
+  the destination table: [table, destination-table]
+  the source table: [table, source-table]
+  the kitchen table: [table, source-table]
+determiners:               # word: definite | indefinite | all
+  the: definite
+  a: indefinite
+  an: indefinite
+  all: all
+  all the: all
+  every: all
+  both: [all, 2]
+numbers:
+  one: 1
+  two: 2
+  three: 3
+  four: 4
+  five: 5
+  six: 6
+  seven: 7
+  eight: 8
+colours: [red, green, blue, yellow, white, black]
+directions:                # where to: only the action's placement (not "the cups to the table")
+  to: "on"                 # quoted: YAML would read a bare on as true
+  onto: "on"
+  into: in
+prepositions:              # where: a placement, or where a thing is ("the cup on the tray")
+  "on": "on"
+  in: in
+  near: near
+  next to: near
+  in front of: infront
+  behind: behind
+  left of: leftof
+  right of: rightof
+  to the left of: leftof
+  to the right of: rightof
+instruments: [using, with]   # "using the tray", "with the tray": a manner using it
+manners:                   # adverbs: the manner they give
+  gently: gently
+  carefully: gently
+pronouns: [it, them]
+ignored: [please, then]

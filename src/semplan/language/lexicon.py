@@ -1,0 +1,176 @@
+"""The lexicon: words and multi-word phrases with their grammatical category and meaning, read from
+data files (the shipped ``english.yaml`` and a user's ``--lexicon FILE``), and the tokenizer that
+turns a sentence into categorized tokens (longest phrase first).
+"""
+
+from __future__ import annotations
+
+import difflib
+import re
+from dataclasses import dataclass, field
+from importlib import resources
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+
+class SentenceError(ValueError):
+    """A sentence semplan cannot read: names the word or position and suggests what was meant."""
+
+    def __init__(self, message: str, sentence: str = "", position: int | None = None) -> None:
+        self.message = message
+        self.sentence = sentence
+        self.position = position
+        super().__init__(self.describe())
+
+    def describe(self) -> str:
+        if self.position is None or not self.sentence:
+            return self.message
+        return f"{self.message}\n  {self.sentence}\n  {' ' * self.position}^"
+
+
+@dataclass(frozen=True)
+class Token:
+    """A word or phrase of the sentence: its category (a grammar terminal), text, meaning, position."""
+
+    category: str
+    text: str
+    meaning: Any
+    position: int
+
+
+@dataclass
+class Lexicon:
+    """Phrases by category; ``entries`` maps a lower-case phrase to (category, meaning)."""
+
+    entries: dict[str, tuple[str, Any]] = field(default_factory=dict)
+    nouns: dict[str, str] = field(default_factory=dict)
+
+    def add_yaml(self, text: str, source: str) -> None:
+        try:
+            data = yaml.safe_load(text) or {}
+        except yaml.YAMLError as e:
+            raise SentenceError(f"{source}: not valid YAML: {e}") from None
+        if not isinstance(data, dict):
+            raise SentenceError(f"{source}: expected sections verbs, nouns, names, ...")
+        known = {"verbs", "nouns", "names", "determiners", "numbers", "colours", "colors", "prepositions", "directions",
+                 "instruments", "manners", "pronouns", "ignored"}
+        for section in data:
+            if section not in known:
+                raise SentenceError(f"{source}: unknown section {section!r} (expected {', '.join(sorted(known))})")
+
+        def mapping(name: str) -> dict:
+            value = data.get(name) or {}
+            if not isinstance(value, dict):
+                raise SentenceError(f"{source}: {name}: expected a mapping")
+            return value
+
+        def listing(name: str) -> list:
+            value = data.get(name) or []
+            if not isinstance(value, list):
+                raise SentenceError(f"{source}: {name}: expected a list")
+            return value
+
+        for word, meaning in mapping("verbs").items():
+            if not (isinstance(meaning, list) and len(meaning) == 2):
+                raise SentenceError(f"{source}: verbs.{word}: expected [process type, value]")
+            process = str(meaning[0])
+            category = {"dispositivematerialaction": "VERB_DMA", "affectingspatialaction": "VERB_MOVE",
+                        "nonaffectingdirectedmotion": "VERB_GO"}.get(process, "VERB_DMA")
+            if str(meaning[1]) == "set":
+                category = "VERB_SET"
+            self.entries[str(word).lower()] = (category, (process, str(meaning[1])))
+        for word, kind in mapping("nouns").items():
+            self.nouns[str(word).lower()] = str(kind)
+            self.entries[str(word).lower()] = ("NOUN", (str(kind), False))
+            self.entries[_plural(str(word).lower())] = ("NOUN", (str(kind), True))
+        for phrase, meaning in mapping("names").items():
+            if not (isinstance(meaning, list) and len(meaning) == 2):
+                raise SentenceError(f"{source}: names.{phrase}: expected [type, scene name]")
+            self.entries[str(phrase).lower()] = ("NAME", (str(meaning[0]), str(meaning[1])))
+        for word, meaning in mapping("determiners").items():
+            self.entries[str(word).lower()] = ("DET", meaning if not isinstance(meaning, list) else tuple(meaning))
+        for word, n in mapping("numbers").items():
+            self.entries[str(word).lower()] = ("NUM", int(n))
+        for colour in listing("colours") + listing("colors"):
+            self.entries[str(colour).lower()] = ("COLOUR", str(colour).lower())
+        for phrase, modality in mapping("prepositions").items():
+            category = "ON" if str(modality) == "on" else "PREP"
+            self.entries[str(phrase).lower()] = (category, str(modality))
+        for phrase, modality in mapping("directions").items():
+            self.entries[str(phrase).lower()] = ("PREP_DIR", str(modality))
+        for word in listing("instruments"):
+            self.entries[str(word).lower()] = ("INSTR", str(word).lower())
+        for word, manner in mapping("manners").items():
+            self.entries[str(word).lower()] = ("MANNER", str(manner))
+        for word in listing("pronouns"):
+            self.entries[str(word).lower()] = ("PRON", str(word).lower())
+        for word in listing("ignored"):
+            self.entries[str(word).lower()] = ("IGNORED", None)
+        self.entries.setdefault("for", ("FOR", None))
+        self.entries.setdefault("and", ("AND", None))
+        self.entries.setdefault("at a time", ("AT_A_TIME", None))
+
+    @property
+    def longest(self) -> int:
+        return max((len(p.split()) for p in self.entries), default=1)
+
+    def tokenize(self, sentence: str) -> list[Token]:
+        """Categorized tokens, longest phrase first; an unknown word is a ``SentenceError``."""
+        words = [(m.group(0).lower(), m.start()) for m in re.finditer(r"[A-Za-z0-9'-]+|[^\sA-Za-z0-9'-]", sentence)]
+        while words and words[-1][0] in (".", "!"):
+            words.pop()
+        tokens: list[Token] = []
+        i = 0
+        while i < len(words):
+            word, pos = words[i]
+            if word == ",":
+                i += 1
+                continue
+            for n in range(min(self.longest, len(words) - i), 0, -1):
+                phrase = " ".join(w for w, _ in words[i:i + n])
+                entry = self.entries.get(phrase)
+                if entry is not None:
+                    category, meaning = entry
+                    if category != "IGNORED":
+                        tokens.append(Token(category, phrase, meaning, pos))
+                    i += n
+                    break
+            else:
+                if word.isdigit():
+                    tokens.append(Token("NUM", word, int(word), pos))
+                    i += 1
+                    continue
+                raise SentenceError(self._unknown(word), sentence, pos)
+        if not tokens:
+            raise SentenceError("empty instruction: say what to do, e.g. \"set the table\"", sentence, 0)
+        return tokens
+
+    def _unknown(self, word: str) -> str:
+        vocabulary = sorted({w for phrase in self.entries for w in phrase.split()})
+        close = difflib.get_close_matches(word, vocabulary, n=3, cutoff=0.6)
+        if close:
+            return f"unknown word {word!r} — did you mean {' or '.join(repr(c) for c in close)}?"
+        return f"unknown word {word!r} (not in the lexicon; add it with --lexicon FILE)"
+
+
+def _plural(word: str) -> str:
+    if word.endswith(("s", "x", "ch", "sh")):
+        return word + "es"
+    return word + "s"
+
+
+def load_lexicon(extra: str | Path | None = None) -> Lexicon:
+    """The shipped English lexicon, extended by a user's lexicon file."""
+    lexicon = Lexicon()
+    shipped = resources.files("semplan") / "data" / "lexicon" / "english.yaml"
+    lexicon.add_yaml(shipped.read_text(encoding="utf-8"), "english.yaml")
+    if extra is not None:
+        path = Path(extra)
+        try:
+            text = path.read_text(encoding="utf-8")
+        except OSError as e:
+            raise SentenceError(f"{path}: cannot read: {e.strerror}") from None
+        lexicon.add_yaml(text, str(path))
+    return lexicon

@@ -1,0 +1,112 @@
+"""English instructions to GUM semspecs: a Lark Earley grammar over the lexicon's categories, with
+explicit ambiguity, so a sentence with several readings gives every one of them.
+
+``parse("set the table for two using the tray")`` gives
+``[(:dispositivematerialaction . set) (:actee . table) (:client . [(:quantity . 2)])
+(:manner . [(:affectingspatialaction . use) (:actee . tray)])]``.
+"""
+
+from __future__ import annotations
+
+import functools
+from pathlib import Path
+from typing import Any
+
+from lark import Lark, Tree
+from lark.exceptions import UnexpectedInput
+from lark.visitors import CollapseAmbiguities
+
+from semplan.language.lexicon import Lexicon, SentenceError, Token, load_lexicon
+from semplan.language.semantics import Meaning, reading_semspec
+from semplan.semspec.semspec import Semspec
+
+CATEGORIES = ("VERB_SET", "VERB_MOVE", "VERB_DMA", "VERB_GO", "NOUN", "NAME", "DET", "NUM", "COLOUR", "PREP", "PREP_DIR",
+              "ON", "INSTR", "WITH", "MANNER", "PRON", "FOR", "AND", "AT_A_TIME")
+
+GRAMMAR = r"""
+start: command (AND command)*
+?command: set_vp | move_vp | dma_vp | go_vp
+set_vp: VERB_SET np mod*
+move_vp: VERB_MOVE np mod*
+dma_vp: VERB_DMA np mod*
+go_vp: VERB_GO np mod* | VERB_GO place mod*
+mod: place | manner | client | extent
+place: (PREP | ON | PREP_DIR) np
+manner: MANNER | INSTR np | WITH np | ON np
+client: FOR NUM
+extent: NUM AT_A_TIME
+np: DET? NUM? COLOUR* NOUN np_mod? | DET? NUM? COLOUR* NAME np_mod? | PRON
+np_mod: (PREP | ON | WITH) np
+""" + "\n".join(f'{c}: "{c.lower()}"' for c in CATEGORIES) + '\n%ignore " "\n'
+
+@functools.lru_cache(maxsize=1)
+def _parser() -> Lark:
+    """The grammar, compiled once (it is fixed; the lexicon is data passed per parse)."""
+    return Lark(GRAMMAR, parser="earley", lexer="basic", ambiguity="explicit")
+
+
+def _category_of(token: Token) -> str:
+    if token.category == "INSTR" and token.meaning == "with":
+        return "WITH"
+    return token.category
+
+
+def parse_trees(tokens: list[Token], sentence: str) -> list[Tree]:
+    """Every parse tree of the tokens (the leaves' values index the tokens)."""
+    cats = [_category_of(t) for t in tokens]
+    text = " ".join(c.lower() for c in cats)
+    offsets = {}
+    pos = 0
+    for i, c in enumerate(cats):
+        offsets[pos] = i
+        pos += len(c) + 1
+    try:
+        tree = _parser().parse(text)
+    except UnexpectedInput as e:
+        index = offsets.get(e.pos_in_stream, None) if e.pos_in_stream is not None else None
+        if index is None:
+            raise SentenceError("the instruction ends too early: expected more words", sentence,
+                                len(sentence.rstrip(". "))) from None
+        tok = tokens[index]
+        raise SentenceError(f"unexpected {tok.text!r} here: semplan does not understand the sentence from "
+                            f"this word on", sentence, tok.position) from None
+    trees = CollapseAmbiguities().transform(tree)
+    unique, seen = [], set()
+    for t in trees:
+        key = t.pretty()
+        if key not in seen:
+            seen.add(key)
+            unique.append(_index_leaves(t, offsets))
+    return unique
+
+
+def _index_leaves(tree: Tree, offsets: dict[int, int]) -> Tree:
+    children = []
+    for c in tree.children:
+        if isinstance(c, Tree):
+            children.append(_index_leaves(c, offsets))
+        else:
+            children.append((c.type, offsets[c.start_pos]))
+    return Tree(tree.data, children)
+
+
+def parse(sentence: str, lexicon: Lexicon | None = None, lexicon_file: str | Path | None = None) -> list[Semspec]:
+    """Every reading of ``sentence`` as a semspec (distinct readings only, in a stable order)."""
+    lexicon = lexicon or load_lexicon(lexicon_file)
+    tokens = lexicon.tokenize(sentence)
+    readings: list[Semspec] = []
+    problems: list[SentenceError] = []
+    for tree in parse_trees(tokens, sentence):
+        try:  # a tree the semantics rejects (two places for one action) is not a reading
+            semspec = reading_semspec(tree, tokens, Meaning(sentence))
+        except SentenceError as e:
+            problems.append(e)
+            continue
+        if semspec not in readings:
+            readings.append(semspec)
+    if not readings and problems:
+        raise problems[0]
+    return readings
+
+
+__all__ = ["GRAMMAR", "Any", "parse", "parse_trees"]
