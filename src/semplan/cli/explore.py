@@ -122,7 +122,7 @@ def run_exploration(spec: Spec, runs: int, seed: int, vary: Any, workers: int, e
 
 @app.command("explore")
 def explore_command(
-    source: Annotated[Path | None, typer.Argument(help="A semspec file to interpret and explore.")] = None,
+    source: Annotated[str | None, typer.Argument(help="A semspec file, or an English instruction.")] = None,
     program: Annotated[Path | None, typer.Option("--program", help="Explore a plan-language program instead.")] = None,
     runs: Annotated[int, typer.Option(help="Seeds per parameter value.")] = 20,
     seed: Annotated[int, typer.Option(help="Run i uses seed SEED+i.")] = 0,
@@ -158,7 +158,14 @@ def explore_command(
             raise bad_input(str(e)) from None
     fixed.update({k: str(v) for k, v in parse_assignments(param, "--param").items()})
     scene_params = parse_assignments(scene_param, "--scene-param")
-    spec = spec_from_options(source, program, scene, scene_params, rules, fixed, preferred)
+    source_path = None
+    if source is not None:
+        path = Path(source)
+        if path.exists() or path.suffix == ".semspec":
+            source_path = path
+        else:  # an instruction: its best reading (projected for a few seeds) is explored
+            source_path = _sentence_semspec(source, scene, scene_params, rules)
+    spec = spec_from_options(source_path, program, scene, scene_params, rules, fixed, preferred)
     _check_start(spec, vary_spec)
     exploration = run_exploration(spec, runs, seed, vary_spec, workers, executor, ray_address, db, resume, as_json)
     summary = exploration.summary()
@@ -185,6 +192,30 @@ def explore_command(
         err.print(f"interrupted: {exploration.ran} runs of this session saved in {db}; --resume continues",
                   markup=False)
         raise typer.Exit(130)
+
+
+def _sentence_semspec(sentence: str, scene: str, scene_params: dict, rules: Any) -> Path:
+    """Choose the reading of ``sentence`` to explore; it is written to a temporary .semspec file."""
+    import tempfile
+
+    from semplan.cli.language import choose_or_exit, rules_with_scores
+    from semplan.cli.rules import load_rule_base
+    from semplan.cli.run import build_world
+    from semplan.lisp.printer import to_string
+
+    base = rules_with_scores(load_rule_base(rules, None) if rules else None, None)
+    world = build_world(scene, scene_params)
+    try:
+        choice = choose_or_exit(sentence, None, world, base, 5)
+    finally:
+        world.close()
+    if choice.chosen is None:
+        raise bad_input(f"no reading of {sentence!r} works: " +
+                        "; ".join(f"reading {c.reading}: {c.rejected}" for c in choice.candidates))
+    handle = tempfile.NamedTemporaryFile("w", suffix=".semspec", delete=False)
+    handle.write(f"; {sentence}\n{to_string(choice.chosen.semspec)}\n")
+    handle.close()
+    return Path(handle.name)
 
 
 def _check_start(spec: Spec, vary: Any) -> None:

@@ -66,6 +66,7 @@ def print_run(run: RunResult) -> None:
 
 @app.command("run")
 def run_command(
+    sentence: Annotated[str | None, typer.Argument(help="An English instruction (instead of -f or --program).")] = None,
     file: Annotated[Path | None, typer.Option("-f", "--file", help="A semspec to interpret and run.")] = None,
     program: Annotated[Path | None, typer.Option("--program", help="A plan-language program (.lisp) to run.")] = None,
     rules: RulesOption = None,
@@ -86,10 +87,19 @@ def run_command(
     max_steps: Annotated[int, typer.Option(help="Give up interpreting after this many rewrites.")] = 1000,
     max_rejections: Annotated[int, typer.Option(
         help="Consecutive rejected samples after which a location designator is not resolved.")] = 30,
+    explain: Annotated[bool, typer.Option("--explain", help="Show every reading, its program, goal rate and "
+                                                            "distance, and why one was chosen.")] = False,
+    seeds: Annotated[int, typer.Option(help="Projections per candidate when choosing among readings.")] = 5,
+    scores: Annotated[Path | None, typer.Option(help="Rule score adjustments from semplan learn.")] = None,
+    lexicon: Annotated[Path | None, typer.Option(help="A lexicon file extending the shipped one.")] = None,
 ) -> None:
-    """Run a program (--program) or a semspec (-f, interpreted by the rules) in a scene."""
-    if (file is None) == (program is None):
-        raise bad_input("give a semspec with -f FILE.semspec or a program with --program FILE.lisp")
+    """Run a sentence, a semspec (-f, interpreted by the rules) or a program (--program) in a scene."""
+    if sum(x is not None for x in (sentence, file, program)) != 1:
+        raise bad_input("give an instruction, a semspec with -f FILE.semspec or a program with --program FILE.lisp")
+    if sentence is not None:
+        _run_sentence(sentence, rules, ontology, scene, scene_param, param, params_file, seed, render, as_json,
+                      explain, seeds, scores, lexicon, max_rejections)
+        return
     preferred: dict = {}
     params: dict[str, Any] = {}
     if params_file is not None:
@@ -160,3 +170,53 @@ def _run_without_world(file: Path | None, program: Path | None, rules: Any, onto
         out.print(print_listing(result.program, base.knowledge), markup=False)
         out.print()
     report(execute(result.program, base), as_json, streamed=False, extra={"program": to_string(result.program)})
+
+
+def _run_sentence(sentence: str, rules: Any, ontology: Any, scene: str, scene_param: Any, param: Any,
+                  params_file: Any, seed: int, render: Any, as_json: bool, explain: bool, seeds: int,
+                  scores: Any, lexicon: Any, max_rejections: int) -> None:
+    """Parse, choose among the readings by projecting each, and run the chosen one."""
+    from semplan.cli.language import choose_or_exit, print_choice, rules_with_scores
+
+    if scene == "none":
+        raise bad_input("a sentence needs a scene to be understood in (not --scene none)")
+    params: dict[str, Any] = parse_assignments(param, "--param")
+    preferred: dict = {}
+    if params_file is not None:
+        from semplan.experiment.params import ParamsError, load_params
+
+        try:
+            loaded, preferred = load_params(params_file)
+        except ParamsError as e:
+            raise bad_input(str(e)) from None
+        params = {**loaded, **params}
+    base = rules_with_scores(load_rule_base(rules, ontology) if rules or ontology else None, scores)
+    world = build_world(scene, parse_assignments(scene_param, "--scene-param"))
+    try:
+        choice = choose_or_exit(sentence, lexicon, world, base, seeds)
+        if explain and not as_json:
+            print_choice(choice)
+        if choice.chosen is None:
+            reasons = "; ".join(f"reading {c.reading}: {c.rejected}" for c in choice.candidates)
+            if all(c.program is None for c in choice.candidates):
+                raise bad_input(f"no reading of {sentence!r} could be made a program: {reasons}")
+            err.print(f"every reading failed: {reasons}", markup=False)
+            raise typer.Exit(1)
+        prepared = choice.chosen.program
+        try:
+            parameter_bindings(params, prepared.parameters)
+        except ProgramError as e:
+            raise bad_input(str(e)) from None
+        if not as_json and not explain:
+            out.print(print_listing(prepared.program, prepared.prelude), markup=False)
+            out.print()
+        projected = run(None, world=world, prepared=prepared, seed=seed, params=params, render=render,
+                        max_rejections=max_rejections, preferred=preferred or None)
+    finally:
+        world.close()
+    if as_json:
+        print_json({"sentence": sentence, "choice": choice.to_json(), **projected.to_json()})
+    else:
+        print_run(projected)
+    if not projected.success:
+        raise typer.Exit(1)

@@ -92,28 +92,63 @@ def knowledge_context(rules: RuleBase, output: Any = None, robot: Any = None) ->
 def interpret(semspec: Semspec, rules: RuleBase, max_steps: int = 1000,
               ctx: PlanContext | None = None) -> Interpretation:
     """Rewrite ``semspec`` with ``rules`` into an executable semspec (one with ``:fn`` and ``:args``)."""
+    return interpret_all(semspec, rules, max_steps, ctx, limit=1)[0]
+
+
+def interpret_all(semspec: Semspec, rules: RuleBase, max_steps: int = 1000, ctx: PlanContext | None = None,
+                  limit: int = 8) -> list[Interpretation]:
+    """Every program the rules allow: where applicable rules of equal rank (specificity and score) are
+    marked ``:alternative``, each of them is followed. At most ``limit`` interpretations; the first is
+    what ``interpret`` returns. Raises ``InterpretationError`` when none is executable."""
     ctx = ctx if ctx is not None else knowledge_context(rules)
     evaluate = _evaluator(ctx)
-    steps: list[Step] = []
-    used: list[str] = []
-    current = semspec
-    for phase in CATEGORIES:
+    results: list[Interpretation] = []
+    errors: list[InterpretationError] = []
+    stack: list[tuple[Semspec, list[Step], int]] = [(semspec, [], 0)]
+    while stack and len(results) < limit:
+        current, steps, phase_index = stack.pop()
+        try:
+            outcome = _run_phases(current, steps, phase_index, rules, evaluate, max_steps)
+        except InterpretationError as e:
+            errors.append(e)
+            continue
+        if isinstance(outcome, Interpretation):
+            results.append(outcome)
+            continue
+        branches = outcome  # a choice among alternatives: continue each (the first on top of the stack)
+        stack.extend(reversed(branches))
+    if not results:
+        raise errors[0]
+    return results
+
+
+def _run_phases(current: Semspec, steps: list[Step], phase_index: int, rules: RuleBase, evaluate: Any,
+                max_steps: int) -> Interpretation | list[tuple[Semspec, list[Step], int]]:
+    for index in range(phase_index, len(CATEGORIES)):
+        phase = CATEGORIES[index]
         if not rules.by_category(phase):
             continue
         while not (phase == "execution" and current.executable):
             found = _find(current, phase, rules)
             if found is None:
                 break
-            locator, path, rule, m, target = found
-            try:
-                replacement = instantiate(rule.consequent, m, evaluate)
-            except (ConsequentError, Failure) as e:
-                raise InterpretationError(f"rule {rule.name} ({rule.where}) could not build its consequent: "
-                                          f"{getattr(e, 'message', '') or e}", current, steps=steps) from None
-            current = _replace(current, locator, replacement)
-            steps.append(Step(phase, rule.name, tuple(k.name for k in path),
-                              {f"?{v.name}": to_string(x) for v, x in m.vars.items()}, current))
-            used.append(rule.name)
+            locator, path, options = found
+            chosen = _alternatives(options, rules)
+            if len(chosen) > 1:
+                branches, failed = [], []
+                for rule, m in chosen:
+                    branch_steps = list(steps)
+                    try:
+                        after = _apply(current, locator, path, rule, m, phase, branch_steps, evaluate)
+                    except InterpretationError as e:
+                        failed.append(e)
+                        continue
+                    branches.append((after, branch_steps, index))
+                if not branches:
+                    raise failed[0]
+                return branches
+            rule, m = chosen[0]
+            current = _apply(current, locator, path, rule, m, phase, steps, evaluate)
             if len(steps) >= max_steps:
                 counts = Counter(s.rule for s in steps[-100:])
                 names = ", ".join(f"{n} ({c}x)" for n, c in counts.most_common(5))
@@ -122,7 +157,32 @@ def interpret(semspec: Semspec, rules: RuleBase, max_steps: int = 1000,
     if not current.executable:
         raise InterpretationError("no rule sequence produced an executable semspec (one with :fn and :args)",
                                   current, _uninterpreted(current, rules), steps)
-    return Interpretation(current, steps, used)
+    return Interpretation(current, steps, [s.rule for s in steps])
+
+
+def _alternatives(options: list[tuple[Rule, Match]], rules: RuleBase) -> list[tuple[Rule, Match]]:
+    """The preferred option, or every option of its rank when one of them is marked ``:alternative``."""
+    top = options[0][0]
+    tied = [(r, m) for r, m in options
+            if r is top or (not rules.more_specific(top, r) and not rules.more_specific(r, top)
+                            and rules.score(r) == rules.score(top))]
+    if len(tied) > 1 and any(r.alternative for r, _ in tied):
+        return tied
+    return options[:1]
+
+
+def _apply(current: Semspec, locator: Locator, path: tuple, rule: Rule, m: Match, phase: str, steps: list[Step],
+           evaluate: Any) -> Semspec:
+    """Rewrite the semspec at ``locator`` with ``rule``; the step is appended to ``steps``."""
+    try:
+        replacement = instantiate(rule.consequent, m, evaluate)
+    except (ConsequentError, Failure) as e:
+        raise InterpretationError(f"rule {rule.name} ({rule.where}) could not build its consequent: "
+                                  f"{getattr(e, 'message', '') or e}", current, steps=steps) from None
+    after = _replace(current, locator, replacement)
+    steps.append(Step(phase, rule.name, tuple(k.name for k in path),
+                      {f"?{v.name}": to_string(x) for v, x in m.vars.items()}, after))
+    return after
 
 
 def _evaluator(ctx: PlanContext) -> Any:
@@ -182,11 +242,11 @@ def applicable(s: Semspec, path: tuple[Keyword, ...], category: str, rules: Rule
 
 
 def _find(current: Semspec, phase: str, rules: RuleBase) -> tuple | None:
+    """The innermost semspec some rule of ``phase`` applies to: its locator, path and ranked options."""
     for locator, path, s in subsemspecs(current):
         options = applicable(s, path, phase, rules)
         if options:
-            rule, m = options[0]
-            return locator, path, rule, m, s
+            return locator, path, options
     return None
 
 
@@ -212,5 +272,6 @@ def _uninterpreted(current: Semspec, rules: RuleBase) -> list[str]:
     return parts
 
 
-__all__ = ["Interpretation", "InterpretationError", "Step", "applicable", "interpret", "knowledge_context",
+__all__ = ["Interpretation", "InterpretationError", "Step", "applicable", "interpret", "interpret_all",
+           "knowledge_context",
            "subsemspecs"]

@@ -1,0 +1,121 @@
+"""``semplan parse`` and ``semplan learn``, and the sentence handling ``run`` and ``explore`` share."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated, Any
+
+import typer
+from rich.table import Table
+from rich.text import Text
+
+from semplan.cli.app import app
+from semplan.cli.common import bad_input, out, print_json
+from semplan.language.choose import Choice, choose, learn, load_scores, save_scores
+from semplan.language.lexicon import SentenceError, load_lexicon
+from semplan.language.parser import parse
+from semplan.lisp.printer import pretty, to_string
+
+LexiconOption = Annotated[Path | None, typer.Option("--lexicon", help="A lexicon YAML file extending the shipped one.")]
+
+
+def readings_or_exit(sentence: str, lexicon_file: Path | None) -> list:
+    try:
+        return parse(sentence, load_lexicon(lexicon_file))
+    except SentenceError as e:
+        raise bad_input(e.describe()) from None
+
+
+def rules_with_scores(rules: Any, scores: Path | None) -> Any:
+    """The rule base (shipped when ``rules`` is None) with learned score adjustments applied."""
+    from semplan.experiment.single import shipped_rule_paths
+    from semplan.rules import load_rules
+
+    base = rules if rules is not None else load_rules(shipped_rule_paths())
+    if scores is not None:
+        try:
+            base.score_adjustments = load_scores(scores)
+        except ValueError as e:
+            raise bad_input(str(e)) from None
+    return base
+
+
+def choose_or_exit(sentence: str, lexicon_file: Path | None, world: Any, rules: Any, seeds: int) -> Choice:
+    try:
+        return choose(sentence, seeds=seeds, rules=rules, lexicon=load_lexicon(lexicon_file), world=world)
+    except SentenceError as e:
+        raise bad_input(e.describe()) from None
+
+
+def print_choice(choice: Choice) -> None:
+    """The candidates, best first: semspec, program, goal rate and distance, or why rejected."""
+    out.print(Text(f'{len(choice.candidates)} candidate(s) for "{choice.sentence}":', style="bold"))
+    for c in choice.candidates:
+        mark = "  (chosen)" if c is choice.chosen else ""
+        out.print(Text(f"reading {c.reading}{mark}: ", style="bold green" if mark else "bold").append(
+            to_string(c.semspec), style=""))
+        if c.program is not None:
+            out.print(f"    program: {c.summary}", markup=False)
+        if c.runs:
+            dist = f"{c.mean_distance:.1f} m" if c.mean_distance is not None else "-"
+            out.print(f"    {len(c.runs)} projections: goal {c.goal_rate:.0%}, success {c.success_rate:.0%}, "
+                      f"distance {dist}", markup=False)
+        if c.rejected:
+            out.print(f"    rejected: {c.rejected}", markup=False)
+    if choice.chosen is not None:
+        out.print(f"chosen: reading {choice.chosen.reading}, {choice.reason}", markup=False)
+    else:
+        out.print(f"no candidate: {choice.reason}", markup=False)
+
+
+@app.command("parse")
+def parse_command(
+    sentence: Annotated[str, typer.Argument(help="An English instruction, e.g. \"set the table for two\".")],
+    lexicon: LexiconOption = None,
+    as_json: Annotated[bool, typer.Option("--json", help="Print the readings as a JSON list.")] = False,
+) -> None:
+    """Parse an English instruction into GUM semspecs: every reading of it."""
+    readings = readings_or_exit(sentence, lexicon)
+    if as_json:
+        print_json([to_string(r) for r in readings])
+        return
+    for i, r in enumerate(readings, 1):
+        if len(readings) > 1:
+            out.print(f"reading {i}:", markup=False)
+        out.print(pretty(r), markup=False)
+
+
+@app.command("learn")
+def learn_command(
+    sentences: Annotated[list[str], typer.Argument(help="Instructions to learn from.")],
+    runs: Annotated[int, typer.Option(help="Projections per candidate.")] = 5,
+    save_scores_file: Annotated[Path, typer.Option("--save-scores", help="Where to write the scores.")] = Path(
+        "semplan-scores.yaml"),
+    rules: Annotated[list[Path] | None, typer.Option("--rules", "-r", help="Rule files or directories.")] = None,
+    scene: Annotated[str, typer.Option(help="A shipped scene or a scene .yaml file.")] = "kitchen",
+    lexicon: LexiconOption = None,
+    as_json: Annotated[bool, typer.Option("--json", help="Print the scores as JSON.")] = False,
+) -> None:
+    """Project every candidate program of the sentences and learn rule score adjustments from them."""
+    from semplan.cli.rules import load_rule_base
+    from semplan.cli.run import build_world
+
+    base = load_rule_base(rules, None) if rules else rules_with_scores(None, None)
+    world = build_world(scene, {})
+    try:
+        choices = [choose_or_exit(s, lexicon, world, base, runs) for s in sentences]
+    finally:
+        world.close()
+    scores = learn(choices)
+    save_scores(save_scores_file, scores)
+    if as_json:
+        print_json({"scores": scores, "choices": [c.to_json() for c in choices]})
+        return
+    for c in choices:
+        print_choice(c)
+    table = Table(title=f"score adjustments (written to {save_scores_file})")
+    table.add_column("rule")
+    table.add_column("adjustment", justify="right")
+    for rule, value in scores.items():
+        table.add_row(rule, f"{value:+.3f}")
+    out.print(table)

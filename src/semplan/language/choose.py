@@ -1,0 +1,202 @@
+"""Simulation as the filter of interpretation (sections 1, 3.3, 6): every reading of a sentence (and
+every program the rules allow for it) is projected for a few seeds, and the candidates are ranked by
+goal rate, then mean distance. A reading whose program cannot be built, or that fails in every
+projection, is rejected with its reason. ``learn`` turns such outcomes into rule score adjustments.
+"""
+
+from __future__ import annotations
+
+import statistics
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from semplan.language.lexicon import Lexicon
+from semplan.language.parser import parse
+from semplan.lisp.printer import to_string
+from semplan.rules.interpreter import InterpretationError, interpret_all, knowledge_context
+from semplan.rules.listing import reachable_functions
+from semplan.rules.rulebase import RuleBase, load_rules
+from semplan.semspec.semspec import Semspec
+from semplan.world.knowledge import SceneKnowledge
+from semplan.world.run import RunResult
+from semplan.world.world import World
+
+
+@dataclass
+class Candidate:
+    """One reading (and one of its programs) with how its projections went."""
+
+    reading: int
+    semspec: Semspec
+    program: Any = None                 # the Prepared program, when it could be built
+    rules_used: list[str] = field(default_factory=list)
+    runs: list[RunResult] = field(default_factory=list)
+    rejected: str | None = None
+
+    @property
+    def goal_rate(self) -> float:
+        """Mean share of the scene's goal reached per run (a failed run reaches none)."""
+        if not self.runs:
+            return 0.0
+        return statistics.fmean(r.goal[0] / r.goal[1] if r.success and r.goal[1] else 0.0 for r in self.runs)
+
+    @property
+    def success_rate(self) -> float:
+        return statistics.fmean(1.0 if r.success else 0.0 for r in self.runs) if self.runs else 0.0
+
+    @property
+    def mean_distance(self) -> float | None:
+        ok = [r.metrics.distance for r in self.runs if r.success]
+        return statistics.fmean(ok) if ok else None
+
+    @property
+    def summary(self) -> str:
+        """The program in a line: the function it calls and the functions that one reaches."""
+        if self.program is None:
+            return "-"
+        fn = self.program.program["fn"]
+        names = [f.name.name for f in reversed(reachable_functions(fn)) if f.name is not None]
+        return " -> ".join(names[:6]) + (" ..." if len(names) > 6 else "")
+
+    def to_json(self) -> dict[str, Any]:
+        return {"reading": self.reading, "semspec": to_string(self.semspec), "program": self.summary,
+                "rules": self.rules_used, "rejected": self.rejected, "goal_rate": self.goal_rate,
+                "success_rate": self.success_rate, "mean_distance": self.mean_distance, "runs": len(self.runs)}
+
+
+@dataclass
+class Choice:
+    """The candidates of a sentence, ranked, and the one chosen (with why)."""
+
+    sentence: str
+    candidates: list[Candidate]
+    chosen: Candidate | None
+    reason: str
+
+    def to_json(self) -> dict[str, Any]:
+        return {"sentence": self.sentence, "chosen": self.chosen.reading if self.chosen else None,
+                "reason": self.reason, "candidates": [c.to_json() for c in self.candidates]}
+
+
+def candidates_for(readings: list[Semspec], world: World, rules: RuleBase, limit: int = 8) -> list[Candidate]:
+    """A candidate per reading and per program the rules allow for it (``:alternative`` rules)."""
+    from semplan.experiment.single import Prepared, _dynamic_names
+    from semplan.plan.program import plan_language
+    from semplan.rules.listing import as_expression
+
+    out: list[Candidate] = []
+    ctx = knowledge_context(rules, robot=SceneKnowledge(world.scene))
+    language = plan_language(rules.aux_builtins())
+    for i, semspec in enumerate(readings, 1):
+        try:
+            interpretations = interpret_all(semspec, rules, ctx=ctx, limit=limit)
+        except InterpretationError as e:
+            out.append(Candidate(i, semspec, rejected=f"no program: {e.message}"))
+            continue
+        for interpretation in interpretations:
+            program = interpretation.program
+            fn, args = program["fn"], program.get("args", ())
+            call = (fn, *(as_expression(a) for a in (args if type(args) is tuple else (args,))))
+            names = _dynamic_names(list(rules.knowledge) + [f.body for f in reachable_functions(fn)])
+            prepared = Prepared([call], list(rules.knowledge), language, interpretation, names)
+            out.append(Candidate(i, semspec, prepared, interpretation.rules_used))
+    return out
+
+
+def project_candidates(candidates: list[Candidate], world: World, seeds: int, first_seed: int = 0) -> None:
+    from semplan.experiment.single import run
+
+    for c in candidates:
+        if c.program is None:
+            continue
+        c.runs = [run(None, world=world, prepared=c.program, seed=first_seed + s) for s in range(seeds)]
+        if not any(r.success for r in c.runs):
+            first = next(r for r in c.runs if not r.success)
+            c.rejected = f"fails in every projection ({first.failure.describe()})"
+
+
+def rank(candidates: list[Candidate]) -> list[Candidate]:
+    """Goal rate first, then mean distance (shorter first); rejected candidates last."""
+    return sorted(candidates, key=lambda c: (c.rejected is not None, -c.goal_rate,
+                                             c.mean_distance if c.mean_distance is not None else float("inf"),
+                                             c.reading))
+
+
+def choose(sentence: str, scene: str | Any = "kitchen", seeds: int = 5, rules: RuleBase | None = None,
+           lexicon: Lexicon | None = None, world: World | None = None, first_seed: int = 0) -> Choice:
+    """Parse ``sentence``, build and project every candidate, and choose the best one."""
+    from semplan.experiment.single import shipped_rule_paths
+    from semplan.world.scene import load_scene
+
+    readings = parse(sentence, lexicon)
+    own = world is None
+    if world is None:
+        world = World(scene if not isinstance(scene, str) else load_scene(scene))
+    try:
+        base = rules if rules is not None else load_rules(shipped_rule_paths())
+        candidates = candidates_for(readings, world, base)
+        if len(candidates) > 1:
+            project_candidates(candidates, world, seeds, first_seed)
+    finally:
+        if own:
+            world.close()
+    ranked = rank(candidates)
+    viable = [c for c in ranked if c.rejected is None]
+    if not viable:
+        return Choice(sentence, ranked, None, "every reading was rejected")
+    chosen = viable[0]
+    if len(candidates) == 1:
+        reason = "the only reading"
+    elif len(viable) == 1:
+        reason = "the only candidate not rejected"
+    else:
+        other = viable[1]
+        if chosen.goal_rate > other.goal_rate:
+            reason = f"highest goal rate ({chosen.goal_rate:.0%} against {other.goal_rate:.0%})"
+        else:
+            reason = (f"same goal rate ({chosen.goal_rate:.0%}), shorter drive "
+                      f"({chosen.mean_distance or 0:.1f} m against {other.mean_distance or 0:.1f} m)")
+    return Choice(sentence, ranked, chosen, reason)
+
+
+def learn(choices: list[Choice]) -> dict[str, float]:
+    """Score adjustments from how the candidates a rule took part in fared: the difference of goal rates
+    with and without the rule (distance breaks even rates, a metre costing 0.001)."""
+    adjustments: dict[str, list[float]] = {}
+    for choice in choices:
+        built = [c for c in choice.candidates if c.program is not None]
+        if len(built) < 2:
+            continue
+        rules = {r for c in built for r in c.rules_used}
+        for rule in rules:
+            with_r = [c for c in built if rule in c.rules_used]
+            without = [c for c in built if rule not in c.rules_used]
+            if not with_r or not without:
+                continue
+            delta = statistics.fmean(c.goal_rate for c in with_r) - statistics.fmean(c.goal_rate for c in without)
+            d_with = [c.mean_distance for c in with_r if c.mean_distance is not None]
+            d_without = [c.mean_distance for c in without if c.mean_distance is not None]
+            if d_with and d_without:
+                delta -= 0.001 * (statistics.fmean(d_with) - statistics.fmean(d_without))
+            adjustments.setdefault(rule, []).append(delta)
+    return {rule: round(statistics.fmean(v), 4) for rule, v in sorted(adjustments.items())}
+
+
+def save_scores(path: str | Path, scores: dict[str, float]) -> None:
+    Path(path).write_text(yaml.safe_dump({"scores": scores}, sort_keys=True), encoding="utf-8")
+
+
+def load_scores(path: str | Path) -> dict[str, float]:
+    """Rule score adjustments saved by ``semplan learn``."""
+    p = Path(path)
+    try:
+        data = yaml.safe_load(p.read_text(encoding="utf-8")) or {}
+    except (OSError, yaml.YAMLError) as e:
+        raise ValueError(f"{p}: cannot read scores: {e}") from None
+    scores = data.get("scores") if isinstance(data, dict) else None
+    if not isinstance(scores, dict) or not all(isinstance(v, int | float) for v in scores.values()):
+        raise ValueError(f"{p}: expected scores: {{rule name: number}}")
+    return {str(k): float(v) for k, v in scores.items()}
