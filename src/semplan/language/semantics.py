@@ -76,6 +76,9 @@ def _command(tree: Tree, tokens: list[Token], m: Meaning) -> Semspec:
     keys = [k for k, _ in pairs]
     if len(set(keys)) != len(keys):
         raise SentenceError("a phrase of the same kind twice for one action", m.sentence)
+    if tree.data == "move_vp" and K("placement") not in keys:
+        raise SentenceError(f"{verb.text!r} needs a place: say where to (\"{verb.text} ... on the tray\")",
+                            m.sentence, verb.position)
     return Semspec(pairs)
 
 

@@ -1,0 +1,166 @@
+"""The English front end (issue 7): every construction, with its expected semspec."""
+
+import pytest
+
+from semplan.language import parse
+from semplan.lisp import to_string
+
+SINGLE = [
+    ('set the table',
+     '[(:dispositivematerialaction . set) (:actee . table)]'),
+    ('set the table for two',
+     '[(:dispositivematerialaction . set) (:actee . table) (:client . [(:quantity . 2)])]'),
+    ('set the table for four using the tray',
+     '[(:dispositivematerialaction . set) (:actee . table) (:client . [(:quantity . 4)]) (:manner . [(:affectingspatialaction . use) (:actee . tray)])]'),
+    ('please set the table for two with the tray.',
+     '[(:dispositivematerialaction . set) (:actee . table) (:client . [(:quantity . 2)]) (:manner . [(:affectingspatialaction . use) (:actee . tray)])]'),
+    ('set the table carefully',
+     '[(:dispositivematerialaction . set) (:actee . table) (:manner . gently)]'),
+    ('set the table for four using the tray two at a time',
+     '[(:dispositivematerialaction . set) (:actee . table) (:client . [(:quantity . 4)]) (:extent . [(:quantity . 2)]) (:manner . [(:affectingspatialaction . use) (:actee . tray)])]'),
+    ('move the cup to the other table',
+     '[(:affectingspatialaction . move) (:actee . (an object (type cup))) (:placement . (a location (on (an object (type table) (name destination-table)))))]'),
+    ('move the red cup onto the dining table',
+     '[(:affectingspatialaction . move) (:actee . (an object (type cup) (color red))) (:placement . (a location (on (an object (type table) (name destination-table)))))]'),
+    ('bring a mug to the table',
+     '[(:affectingspatialaction . bring) (:actee . (an object (type cup))) (:placement . (a location (on (an object (type table)))))]'),
+    ('carry all the cups to the other table',
+     '[(:affectingspatialaction . carry) (:actee . (an object (type cup) (quantity all))) (:placement . (a location (on (an object (type table) (name destination-table)))))]'),
+    ('take two cups to the other table',
+     '[(:affectingspatialaction . take) (:actee . (an object (type cup) (quantity 2))) (:placement . (a location (on (an object (type table) (name destination-table)))))]'),
+    ('transport the blue cup to the dining table',
+     '[(:affectingspatialaction . transport) (:actee . (an object (type cup) (color blue))) (:placement . (a location (on (an object (type table) (name destination-table)))))]'),
+    ('put the cup on the tray',
+     '[(:affectingspatialaction . put) (:actee . (an object (type cup))) (:placement . (a location (on (an object (type tray)))))]'),
+    ('place the green mug on the tray',
+     '[(:affectingspatialaction . place) (:actee . (an object (type cup) (color green))) (:placement . (a location (on (an object (type tray)))))]'),
+    ('put the cup into the tray',
+     '[(:affectingspatialaction . put) (:actee . (an object (type cup))) (:placement . (a location (on (an object (type tray)))))]'),
+    ('put the cup near the tray',
+     '[(:affectingspatialaction . put) (:actee . (an object (type cup))) (:placement . (a location (near (an object (type tray)))))]'),
+    ('put the cup next to the tray',
+     '[(:affectingspatialaction . put) (:actee . (an object (type cup))) (:placement . (a location (near (an object (type tray)))))]'),
+    ('put the cup in front of the tray',
+     '[(:affectingspatialaction . put) (:actee . (an object (type cup))) (:placement . (a location (infront (an object (type tray)))))]'),
+    ('put the cup behind the tray',
+     '[(:affectingspatialaction . put) (:actee . (an object (type cup))) (:placement . (a location (behind (an object (type tray)))))]'),
+    ('put the cup left of the tray',
+     '[(:affectingspatialaction . put) (:actee . (an object (type cup))) (:placement . (a location (leftof (an object (type tray)))))]'),
+    ('put the cup right of the tray',
+     '[(:affectingspatialaction . put) (:actee . (an object (type cup))) (:placement . (a location (rightof (an object (type tray)))))]'),
+    ('bring both cups to the other table',
+     '[(:affectingspatialaction . bring) (:actee . (an object (type cup) (quantity 2))) (:placement . (a location (on (an object (type table) (name destination-table)))))]'),
+    ('carry four cups to the dining table using the tray',
+     '[(:affectingspatialaction . carry) (:actee . (an object (type cup) (quantity 4))) (:placement . (a location (on (an object (type table) (name destination-table))))) (:manner . [(:affectingspatialaction . use) (:actee . tray)])]'),
+    ('bring the cups to the other table gently',
+     '[(:affectingspatialaction . bring) (:actee . (an object (type cup) (quantity all))) (:placement . (a location (on (an object (type table) (name destination-table))))) (:manner . gently)]'),
+    ('pick up the cup',
+     '[(:dispositivematerialaction . pick) (:actee . (an object (type cup)))]'),
+    ('pick up the yellow cup gently',
+     '[(:dispositivematerialaction . pick) (:actee . (an object (type cup) (color yellow))) (:manner . gently)]'),
+    ('grasp the mug',
+     '[(:dispositivematerialaction . grasp) (:actee . (an object (type cup)))]'),
+    ('go to the tray',
+     '[(:nonaffectingdirectedmotion . go) (:destination . (a location (near (an object (type tray)))))]'),
+    ('go to the other table',
+     '[(:nonaffectingdirectedmotion . go) (:destination . (a location (near (an object (type table) (name destination-table)))))]'),
+    ('pick up the cup and put it on the tray',
+     '[(:conjunction . and) (:first . [(:dispositivematerialaction . pick) (:actee . (an object (type cup)))]) (:then . [(:affectingspatialaction . put) (:actee . (an object (type cup))) (:placement . (a location (on (an object (type tray)))))])]'),
+    ('grasp the cup and move it to the other table',
+     '[(:conjunction . and) (:first . [(:dispositivematerialaction . grasp) (:actee . (an object (type cup)))]) (:then . [(:affectingspatialaction . move) (:actee . (an object (type cup))) (:placement . (a location (on (an object (type table) (name destination-table)))))])]'),
+    ('Put the red cup on the tray.',
+     '[(:affectingspatialaction . put) (:actee . (an object (type cup) (color red))) (:placement . (a location (on (an object (type tray)))))]'),
+    ('bring 2 cups to the other table',
+     '[(:affectingspatialaction . bring) (:actee . (an object (type cup) (quantity 2))) (:placement . (a location (on (an object (type table) (name destination-table)))))]'),
+    ('set the table for two using the tray',
+     '[(:dispositivematerialaction . set) (:actee . table) (:client . [(:quantity . 2)]) (:manner . [(:affectingspatialaction . use) (:actee . tray)])]'),
+    ('go near the other table',
+     '[(:nonaffectingdirectedmotion . go) (:destination . (a location (near (an object (type table) (name destination-table)))))]'),
+    ('take the cup to the source table',
+     '[(:affectingspatialaction . take) (:actee . (an object (type cup))) (:placement . (a location (on (an object (type table) (name source-table)))))]'),
+    ('put the mugs onto the tray',
+     '[(:affectingspatialaction . put) (:actee . (an object (type cup) (quantity all))) (:placement . (a location (on (an object (type tray)))))]'),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", SINGLE)
+def test_sentences_give_their_semspec(sentence, expected):
+    readings = parse(sentence)
+    assert [to_string(r) for r in readings] == [expected]
+
+
+def test_the_issues_example_reading():
+    (reading,) = parse("set the table for two using the tray")
+    assert to_string(reading) == ("[(:dispositivematerialaction . set) (:actee . table) (:client . [(:quantity . 2)]) "
+                                  "(:manner . [(:affectingspatialaction . use) (:actee . tray)])]")
+
+
+def test_put_the_cup_on_the_tray_on_the_table_has_every_reading():
+    readings = {to_string(r) for r in parse("put the cup on the tray on the table")}
+    assert readings == {
+        # on the tray that is on the table
+        "[(:affectingspatialaction . put) (:actee . (an object (type cup))) "
+        "(:placement . (a location (on (an object (type tray) (on (an object (type table)))))))]",
+        # on the tray, using the table
+        "[(:affectingspatialaction . put) (:actee . (an object (type cup))) "
+        "(:placement . (a location (on (an object (type tray))))) "
+        "(:manner . [(:affectingspatialaction . use) (:actee . table)])]",
+        # on the table, carried on the tray
+        "[(:affectingspatialaction . put) (:actee . (an object (type cup))) "
+        "(:placement . (a location (on (an object (type table))))) "
+        "(:manner . [(:affectingspatialaction . use) (:actee . tray)])]",
+        # the cup that is on the tray, on the table
+        "[(:affectingspatialaction . put) (:actee . (an object (type cup) (on (an object (type tray))))) "
+        "(:placement . (a location (on (an object (type table)))))]",
+    }
+
+
+def test_carry_the_cups_to_the_table_with_the_tray_has_two_readings():
+    readings = {to_string(r) for r in parse("carry the cups to the table with the tray")}
+    assert readings == {
+        "[(:affectingspatialaction . carry) (:actee . (an object (type cup) (quantity all))) "
+        "(:placement . (a location (on (an object (type table) (with (an object (type tray)))))))]",
+        "[(:affectingspatialaction . carry) (:actee . (an object (type cup) (quantity all))) "
+        "(:placement . (a location (on (an object (type table))))) "
+        "(:manner . [(:affectingspatialaction . use) (:actee . tray)])]",
+    }
+
+
+def test_it_is_the_last_object_named():
+    (reading,) = parse("grasp the red cup and put it on the tray")
+    assert to_string(reading["first"]["actee"]) == to_string(reading["then"]["actee"]) == \
+        "(an object (type cup) (color red))"
+
+
+@pytest.mark.parametrize("sentence, words", [
+    ("set the tabel", "unknown word 'tabel' — did you mean 'table'"),
+    ("bring the cup to the kitchn table", "unknown word 'kitchn'"),
+    ("set the table the", "unexpected 'the' here"),
+    ("put the cup", "'put' needs a place"),
+    ("set the table for", "ends too early"),
+    ("put it on the tray", "refers to nothing named before it"),
+    ("", "empty instruction"),
+    ("juggle the cups", "unknown word 'juggle'"),
+])
+def test_bad_sentences_are_errors_with_the_word_or_position(sentence, words):
+    from semplan.language import SentenceError
+
+    with pytest.raises(SentenceError) as info:
+        parse(sentence)
+    assert words in info.value.describe()
+
+
+def test_a_user_lexicon_extends_the_shipped_one(tmp_path):
+    from semplan.language import load_lexicon
+
+    extra = tmp_path / "extra.yaml"
+    extra.write_text("verbs:\n  fetch: [affectingspatialaction, bring]\nnouns:\n  beaker: cup\n"
+                     "colours: [purple]\n")
+    (reading,) = parse("fetch the purple beaker to the other table", load_lexicon(extra))
+    assert to_string(reading).startswith("[(:affectingspatialaction . bring) (:actee . (an object (type cup) "
+                                         "(color purple)))")
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("adjectives: [big]\n")
+    from semplan.language import SentenceError
+    with pytest.raises(SentenceError, match="unknown section 'adjectives'"):
+        load_lexicon(bad)
