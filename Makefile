@@ -22,6 +22,7 @@ bench: $(BIN)/.installed
 	$(BIN)/python benchmarks/bench_interpret.py
 	$(BIN)/python benchmarks/bench_projection.py
 	$(BIN)/python benchmarks/bench_pipeline.py
+	$(BIN)/python benchmarks/bench_language.py
 
 clean:
 	rm -rf $(VENV) build src/*.egg-info

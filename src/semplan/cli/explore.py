@@ -313,7 +313,7 @@ def bench_command(
     rows = [
         ("per-run median, one process", f"{figures['run_median_ms']:.1f} ms", "<= 60 ms"),
         ("load rules + interpret (semspec -> program)", f"{figures['interpret_ms']:.1f} ms", "once per exploration"),
-        ("parse (English -> semspec)", "n/a", "<= 10 ms"),
+        ("parse (English -> semspec)", f"{figures['parse_ms']:.1f} ms", "<= 10 ms"),
         ("database write per run", f"{figures['db_write_median_ms']:.1f} ms ({figures['db_write_share']:.0%})",
          "<= 10% of a run"),
         ("runs/s, 1 worker", f"{figures['runs_per_s_1_worker']:.1f}", ""),

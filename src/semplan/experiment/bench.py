@@ -56,7 +56,7 @@ def bench(runs: int = 340, single_runs: int = 60, workers: int = 2) -> dict[str,
     return {
         "run_median_ms": per_run * 1000,
         "interpret_ms": statistics.median(interp) * 1000,
-        "parse_ms": None,  # the English front end does not exist yet
+        "parse_ms": _parse_ms(),
         "db_write_median_ms": statistics.median(writes) * 1000,
         "db_write_share": statistics.median(writes) / per_run,
         "runs_per_s_2_workers": n / wall_two,
@@ -65,3 +65,17 @@ def bench(runs: int = 340, single_runs: int = 60, workers: int = 2) -> dict[str,
         "wall_s_340_runs_2_workers": wall * 340 / runs,
         "runs": runs, "reached_goal": sum(1 for r in exploration.rows if r["goal_reached"]),
     }
+
+
+def _parse_ms() -> float:
+    """Median time to parse the paper's sentence (the grammar compiled beforehand)."""
+    from semplan.language import load_lexicon, parse
+
+    lexicon = load_lexicon()
+    parse("set the table for four using the tray", lexicon)
+    times = []
+    for _ in range(20):
+        start = time.perf_counter()
+        parse("set the table for four using the tray", lexicon)
+        times.append(time.perf_counter() - start)
+    return statistics.median(times) * 1000
