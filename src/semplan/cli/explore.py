@@ -13,7 +13,7 @@ from rich.table import Table
 from semplan.cli.app import app
 from semplan.cli.common import bad_input, err, out, print_json, read_text
 from semplan.experiment.explore import Exploration, explore
-from semplan.experiment.params import ParamsError, load_params, save_params
+from semplan.experiment.params import save_params
 from semplan.experiment.worker import Spec
 from semplan.lisp.errors import ReadError
 from semplan.traces.store import DEFAULT_URL, TraceStore
@@ -142,21 +142,16 @@ def explore_command(
     as_json: Annotated[bool, typer.Option("--json", help="Print the summary as JSON.")] = False,
 ) -> None:
     """Project many seeded runs (and parameter values), store every trace, and summarize them."""
-    from semplan.cli.run import parse_assignments
+    from semplan.cli.run import parse_assignments, run_parameters
+    from semplan.lisp.printer import to_string
 
     if executor not in ("local", "ray"):
         raise bad_input(f"--executor {executor}: expected local or ray")
     if runs < 1 or workers < 1:
         raise bad_input("--runs and --workers must be at least 1")
     vary_spec = parse_vary(vary)
-    fixed: dict[str, Any] = {}
-    preferred: dict = {}
-    if params_file is not None:
-        try:
-            fixed, preferred = load_params(params_file)
-        except ParamsError as e:
-            raise bad_input(str(e)) from None
-    fixed.update({k: str(v) for k, v in parse_assignments(param, "--param").items()})
+    fixed, preferred = run_parameters(params_file, param)
+    fixed = {k: v if isinstance(v, str) else to_string(v) for k, v in fixed.items()}
     scene_params = parse_assignments(scene_param, "--scene-param")
     source_path = None
     if source is not None:

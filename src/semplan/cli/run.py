@@ -42,6 +42,35 @@ def parse_assignments(items: list[str] | None, what: str) -> dict[str, Any]:
     return out_
 
 
+def run_parameters(params_file: Path | None, param: list[str] | None) -> tuple[dict[str, Any], dict]:
+    """The parameters (a --params file, then --param NAME=VALUE) and the preferred on-tray poses."""
+    params: dict[str, Any] = {}
+    preferred: dict = {}
+    if params_file is not None:
+        from semplan.experiment.params import ParamsError, load_params
+
+        try:
+            params, preferred = load_params(params_file)
+        except ParamsError as e:
+            raise bad_input(str(e)) from None
+    params.update(parse_assignments(param, "--param"))
+    return params, preferred
+
+
+def project_prepared(world: World, prepared: Any, params: dict, show_listing: bool, seed: int, render: Any,
+                     max_rejections: int, preferred: dict) -> RunResult:
+    """Check the parameters, print the program's listing if asked, and project one run."""
+    try:
+        parameter_bindings(params, prepared.parameters)
+    except ProgramError as e:
+        raise bad_input(str(e)) from None
+    if show_listing:
+        out.print(print_listing(prepared.program, prepared.prelude), markup=False)
+        out.print()
+    return run(None, world=world, prepared=prepared, seed=seed, params=params, render=render,
+               max_rejections=max_rejections, preferred=preferred or None)
+
+
 def build_world(scene: str, scene_params: dict[str, Any]) -> World:
     try:
         return World(load_scene(scene, scene_params))
@@ -100,16 +129,7 @@ def run_command(
         _run_sentence(sentence, rules, ontology, scene, scene_param, param, params_file, seed, render, as_json,
                       explain, seeds, scores, lexicon, max_rejections)
         return
-    preferred: dict = {}
-    params: dict[str, Any] = {}
-    if params_file is not None:
-        from semplan.experiment.params import ParamsError, load_params
-
-        try:
-            params, preferred = load_params(params_file)
-        except ParamsError as e:
-            raise bad_input(str(e)) from None
-    params.update(parse_assignments(param, "--param"))
+    params, preferred = run_parameters(params_file, param)
     if scene == "none":
         _run_without_world(file, program, rules, ontology, trace, as_json, max_steps)
         return
@@ -127,17 +147,10 @@ def run_command(
                 prepared = prepare(semspec, world.scene, base)
             except InterpretationError as e:
                 raise bad_input(e.describe()) from None
-        try:
-            parameter_bindings(params, prepared.parameters)
-        except ProgramError as e:
-            raise bad_input(str(e)) from None
-        if prepared.interpretation is not None and not as_json:
-            if trace:
-                print_trace(prepared.interpretation.steps)
-            out.print(print_listing(prepared.program, prepared.prelude), markup=False)
-            out.print()
-        projected = run(None, world=world, prepared=prepared, seed=seed, params=params, render=render,
-                        max_rejections=max_rejections, preferred=preferred or None)
+        if trace and prepared.interpretation is not None and not as_json:
+            print_trace(prepared.interpretation.steps)
+        projected = project_prepared(world, prepared, params, prepared.interpretation is not None and not as_json,
+                                     seed, render, max_rejections, preferred)
     finally:
         world.close()
     if as_json:
@@ -180,16 +193,7 @@ def _run_sentence(sentence: str, rules: Any, ontology: Any, scene: str, scene_pa
 
     if scene == "none":
         raise bad_input("a sentence needs a scene to be understood in (not --scene none)")
-    params: dict[str, Any] = parse_assignments(param, "--param")
-    preferred: dict = {}
-    if params_file is not None:
-        from semplan.experiment.params import ParamsError, load_params
-
-        try:
-            loaded, preferred = load_params(params_file)
-        except ParamsError as e:
-            raise bad_input(str(e)) from None
-        params = {**loaded, **params}
+    params, preferred = run_parameters(params_file, param)
     base = rules_with_scores(load_rule_base(rules, ontology) if rules or ontology else None, scores)
     world = build_world(scene, parse_assignments(scene_param, "--scene-param"))
     try:
@@ -202,16 +206,8 @@ def _run_sentence(sentence: str, rules: Any, ontology: Any, scene: str, scene_pa
                 raise bad_input(f"no reading of {sentence!r} could be made a program: {reasons}")
             err.print(f"every reading failed: {reasons}", markup=False)
             raise typer.Exit(1)
-        prepared = choice.chosen.program
-        try:
-            parameter_bindings(params, prepared.parameters)
-        except ProgramError as e:
-            raise bad_input(str(e)) from None
-        if not as_json and not explain:
-            out.print(print_listing(prepared.program, prepared.prelude), markup=False)
-            out.print()
-        projected = run(None, world=world, prepared=prepared, seed=seed, params=params, render=render,
-                        max_rejections=max_rejections, preferred=preferred or None)
+        projected = project_prepared(world, choice.chosen.program, params, not as_json and not explain, seed,
+                                     render, max_rejections, preferred)
     finally:
         world.close()
     if as_json:
