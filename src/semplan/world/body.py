@@ -86,7 +86,7 @@ class RobotBody:
         before = self.joints
         for k in range(iterations):
             q = pb.calculateInverseKinematics(self.arm, EE_LINK, target, orn, maxNumIterations=20,
-                                              residualThreshold=1e-4, **cid)
+                                              residualThreshold=1e-3, **cid)
             self.set_joints(q)
             pos, _ = self.gripper()
             error = math.dist(pos, target)
@@ -104,7 +104,11 @@ class RobotBody:
     def reachable_from(self, base: tuple[float, float, float], target: tuple[float, float, float]) -> bool:
         """Could the arm reach ``target`` with the base at ``base``? (The robot does not move.)"""
         saved_pose, saved_joints = self.pose, self.joints
-        self.teleport(base)
+        x, y, yaw = base
+        q = (0.0, 0.0, math.sin(yaw / 2), math.cos(yaw / 2))
+        mount = (x + self.mount * math.cos(yaw), y + self.mount * math.sin(yaw), self.spec.arm_height)
+        pb.resetBasePositionAndOrientation(self.arm, mount, q, **self.world.cid)  # only the arm: IK needs no more
+        self.pose = base
         ok = self.reach(target)
         self.teleport(saved_pose)
         self.set_joints(saved_joints)
