@@ -244,3 +244,9 @@ def test_demo_interprets_runs_and_renders(tmp_path):
     assert result.exit_code == 0, result.stdout
     assert "(defun transport* (obj loc)" in result.stdout and "seed 0: success" in result.stdout
     assert all((tmp_path / f"d-{k}.png").exists() for k in ("start", "end", "top"))
+
+
+def test_the_shipped_rules_check_clean():
+    from semplan.experiment.single import shipped_rule_paths
+    result = runner.invoke(app, ["rules", "check", str(shipped_rule_paths()[0])])
+    assert result.exit_code == 0, result.stdout

@@ -72,3 +72,7 @@ program:
   precede: [thing]
   follow: [thing]
   circumstance: [thing]
+  extent: [thing]          # "two at a time" (semplan.language)
+  conjunction: [thing]     # "do this and that": the two commands are :first and :then
+  first: [thing]
+  then: [thing]
