@@ -249,10 +249,16 @@ def test_ray_gives_the_same_results_as_the_local_pool(tmp_path):
 
 
 @pytest.mark.skipif(not os.environ.get("SEMPLAN_TEST_POSTGRES"), reason="set SEMPLAN_TEST_POSTGRES to a URL")
-def test_postgresql_store():
+def test_postgresql_store(tmp_path):
     url = os.environ["SEMPLAN_TEST_POSTGRES"]
-    e = explore(spec(), 2, db=url)
-    assert len(e.rows) == 2
+    first = explore(spec(), 2, seed=40, db=url)
+    resumed = explore(spec(), 3, seed=40, db=url, resume=True)     # runs only seed 42
+    assert [r["seed"] for r in resumed.rows] == [40, 41, 42] and resumed.ran == 1
+    local = explore(spec(), 3, seed=40, db=f"sqlite:///{tmp_path / 'same.sqlite'}")
+    assert [r["distance"] for r in resumed.rows] == [r["distance"] for r in local.rows]
+    assert len(first.rows) == 2
+    result = runner.invoke(app, ["query", "--db", url, "--question", "failures", "--json"])
+    assert result.exit_code == 0 and json.loads(result.stdout)
 
 
 def test_bench_reports_every_figure():
