@@ -164,3 +164,25 @@ def test_a_user_lexicon_extends_the_shipped_one(tmp_path):
     from semplan.language import SentenceError
     with pytest.raises(SentenceError, match="unknown section 'adjectives'"):
         load_lexicon(bad)
+
+
+def test_the_scene_adds_its_names_aliases_and_types(tmp_path):
+    scene = tmp_path / "mini.yaml"
+    scene.write_text("""
+room: {x: [-3, 3], y: [-3, 3]}
+furniture:
+  - {name: counter, type: table, model: table/table.urdf, pose: [0.0, 1.2, 0.0], aliases: [the worktop]}
+  - {name: dining, type: table, model: table/table.urdf, pose: [0.0, -1.4, 0.0]}
+objects:
+  - {name: bowl-1, type: bowl, model: objects/mug.urdf, on: counter, region: [[-0.3, 0.3], [-0.3, 0.3]]}
+robot: {model: franka_panda/panda.urdf, start: [1.5, 0.0, 3.14]}
+""")
+    (reading,) = parse("bring the bowl to the dining", scene=scene)
+    assert to_string(reading) == ("[(:affectingspatialaction . bring) (:actee . (an object (type bowl))) "
+                                  "(:placement . (a location (on (an object (type table) (name dining)))))]")
+    (reading,) = parse("put bowl-1 near the worktop", scene=scene)
+    assert to_string(reading["actee"]) == "(an object (type bowl) (name bowl-1))"
+    assert to_string(reading["placement"]) == "(a location (near (an object (type table) (name counter))))"
+    from semplan.language import SentenceError
+    with pytest.raises(SentenceError, match="unknown word 'dining'"):
+        parse("move the cup to the dining table", scene=None)   # the kitchen's aliases come with the kitchen

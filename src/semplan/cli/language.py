@@ -19,11 +19,15 @@ from semplan.lisp.printer import pretty, to_string
 LexiconOption = Annotated[Path | None, typer.Option("--lexicon", help="A lexicon YAML file extending the shipped one.")]
 
 
-def readings_or_exit(sentence: str, lexicon_file: Path | None) -> list:
+def readings_or_exit(sentence: str, lexicon_file: Path | None, scene: str = "kitchen") -> list:
+    from semplan.world.scene import SceneError
+
     try:
-        return parse(sentence, load_lexicon(lexicon_file))
+        return parse(sentence, load_lexicon(lexicon_file), scene=scene)
     except SentenceError as e:
         raise bad_input(e.describe()) from None
+    except SceneError as e:
+        raise bad_input(str(e)) from None
 
 
 def rules_with_scores(rules: Any, scores: Path | None) -> Any:
@@ -72,10 +76,12 @@ def print_choice(choice: Choice) -> None:
 def parse_command(
     sentence: Annotated[str, typer.Argument(help="An English instruction, e.g. \"set the table for two\".")],
     lexicon: LexiconOption = None,
+    scene: Annotated[str, typer.Option(help="The scene whose things' names and aliases the sentence may use.")] = (
+        "kitchen"),
     as_json: Annotated[bool, typer.Option("--json", help="Print the readings as a JSON list.")] = False,
 ) -> None:
     """Parse an English instruction into GUM semspecs: every reading of it."""
-    readings = readings_or_exit(sentence, lexicon)
+    readings = readings_or_exit(sentence, lexicon, scene)
     if as_json:
         print_json([to_string(r) for r in readings])
         return

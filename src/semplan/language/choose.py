@@ -131,10 +131,15 @@ def choose(sentence: str, scene: str | Any = "kitchen", seeds: int = 5, rules: R
     from semplan.experiment.single import shipped_rule_paths
     from semplan.world.scene import load_scene
 
-    readings = parse(sentence, lexicon)
     own = world is None
     if world is None:
         world = World(scene if not isinstance(scene, str) else load_scene(scene))
+    try:
+        readings = parse(sentence, lexicon, scene=world.scene)
+    except BaseException:
+        if own:
+            world.close()
+        raise
     try:
         base = rules if rules is not None else load_rules(shipped_rule_paths())
         candidates = candidates_for(readings, world, base)

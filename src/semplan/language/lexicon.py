@@ -112,6 +112,23 @@ class Lexicon:
         self.entries.setdefault("and", ("AND", None))
         self.entries.setdefault("at a time", ("AT_A_TIME", None))
 
+    def for_scene(self, scene: Any) -> Lexicon:
+        """This lexicon with the scene's words: its object types as nouns, and its things' names and
+        aliases as names ("cup-2", "the counter", "the dining table")."""
+        out = Lexicon(dict(self.entries), dict(self.nouns))
+        things = [(f.name, f.type, f.aliases) for f in scene.furniture] + \
+                 [(o.name, o.type, o.aliases) for o in scene.objects]
+        for name, type_, aliases in things:
+            if type_.lower() not in out.nouns and type_.lower() not in out.entries:
+                out.nouns[type_.lower()] = type_
+                out.entries[type_.lower()] = ("NOUN", (type_, False))
+                out.entries.setdefault(_plural(type_.lower()), ("NOUN", (type_, True)))
+            # a name that is also a word ("tray" the object is a tray) stays that word
+            names = () if name.lower() in out.entries else (name.lower(), f"the {name.lower()}")
+            for phrase in (*names, *aliases):
+                out.entries.setdefault(phrase, ("NAME", (type_, name)))
+        return out
+
     @property
     def longest(self) -> int:
         return max((len(p.split()) for p in self.entries), default=1)

@@ -90,9 +90,17 @@ def _index_leaves(tree: Tree, offsets: dict[int, int]) -> Tree:
     return Tree(tree.data, children)
 
 
-def parse(sentence: str, lexicon: Lexicon | None = None, lexicon_file: str | Path | None = None) -> list[Semspec]:
-    """Every reading of ``sentence`` as a semspec (distinct readings only, in a stable order)."""
+def parse(sentence: str, lexicon: Lexicon | None = None, lexicon_file: str | Path | None = None,
+          scene: Any = "kitchen") -> list[Semspec]:
+    """Every reading of ``sentence`` as a semspec (distinct readings only, in a stable order), with the
+    words of ``scene`` (a Scene, a scene name or file, or None for the lexicon alone)."""
     lexicon = lexicon or load_lexicon(lexicon_file)
+    if scene is not None:
+        if isinstance(scene, str | Path):
+            from semplan.world.scene import load_scene
+
+            scene = load_scene(scene)
+        lexicon = lexicon.for_scene(scene)
     tokens = lexicon.tokenize(sentence)
     readings: list[Semspec] = []
     problems: list[SentenceError] = []

@@ -28,6 +28,7 @@ class Furniture:
     pose: tuple[float, float, float]
     yaw: float = 0.0
     scale: float = 1.0
+    aliases: tuple[str, ...] = ()   # how instructions may name it: "the dining table"
 
 
 @dataclass(frozen=True)
@@ -40,6 +41,7 @@ class SceneObject:
     yaw: tuple[float, float] = (0.0, 0.0)
     scale: float = 1.0
     color: str | None = None
+    aliases: tuple[str, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -160,6 +162,14 @@ class _Reader:
             raise self.fail(node, path, f"expected [low, high] with low <= high, got [{lo}, {hi}]")
         return (lo, hi)
 
+    def aliases(self, m: dict[str, _Node], path: str, i: int) -> tuple[str, ...]:
+        node = m.get("aliases")
+        if node is None:
+            return ()
+        if not isinstance(node.value, list):
+            raise self.fail(node, f"{path}.aliases", "expected a list of phrases")
+        return tuple(_name(self.text(a, f"{path}.aliases"), i).lower() for a in node.value)
+
     def expand(self, node: _Node, path: str) -> list[tuple[str, dict[str, _Node], int, _Node]]:
         """The entries of a list, with ``repeat: PARAM`` entries expanded: (path, fields, i, node)."""
         if not isinstance(node.value, list):
@@ -221,7 +231,8 @@ def parse_scene(text: str, source: str = "<scene>", overrides: dict[str, Any] | 
             model=r.text(r.get(m, "model", p, node), f"{p}.model"),
             pose=(pose[0], pose[1], pose[2]),
             yaw=r.number(m["yaw"], f"{p}.yaw") if "yaw" in m else 0.0,
-            scale=r.number(m["scale"], f"{p}.scale") if "scale" in m else 1.0))
+            scale=r.number(m["scale"], f"{p}.scale") if "scale" in m else 1.0,
+            aliases=r.aliases(m, p, i)))
     names = {f.name for f in furniture}
 
     objects = []
@@ -249,7 +260,7 @@ def parse_scene(text: str, source: str = "<scene>", overrides: dict[str, Any] | 
             on=on, region=region,
             yaw=r.range2(m["yaw"], f"{p}.yaw") if "yaw" in m else (0.0, 0.0),
             scale=r.number(m["scale"], f"{p}.scale") if "scale" in m else 1.0,
-            color=color))
+            color=color, aliases=r.aliases(m, p, i)))
     _unique([o.name for o in objects] + list(names), "objects", source)
 
     robot_node = r.get(top, "robot", "", root)

@@ -19,12 +19,8 @@ nouns:                     # word: the object type it names (plural forms are de
   mug: cup
   tray: tray
   table: table
-names:                     # phrases naming one thing in the scene: [type, scene name]
-  the other table: [table, destination-table]
-  the dining table: [table, destination-table]
-  the destination table: [table, destination-table]
-  the source table: [table, source-table]
-  the kitchen table: [table, source-table]
+names: {}                  # phrases naming one thing: [type, scene name]; a scene adds its own names
+                           # and aliases ("the dining table") when an instruction is read for it
 determiners:               # word: definite | indefinite | all
   the: definite
   a: indefinite

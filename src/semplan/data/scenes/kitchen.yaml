@@ -11,10 +11,12 @@ furniture:
     type: table
     model: table/table.urdf
     pose: [-1.6, 0.0, 0.0]
+    aliases: [the source table, the kitchen table]          # how instructions may name it
   - name: destination-table
     type: table
     model: table/table.urdf
     pose: [1.6, 0.0, 0.0]
+    aliases: [the other table, the dining table, the destination table]
 objects:
   - name: tray
     type: tray
