@@ -206,6 +206,11 @@ def test_task_tree_records_the_plans_with_resolved_arguments(world):
     assert {"go-to", "perceive", "pick", "place"} <= set(names)
     goto = next(n for n in result.result.tasks.root.walk() if n.name == "go-to")
     assert to_string(goto.result).startswith("(pose ")
+    assert to_string(goto.args[0]).startswith("(a location (pose (")          # the base pose it resolved to
+    pick = next(n for n in result.result.tasks.root.walk() if n.name == "pick" and n.status == "succeeded")
+    assert "(name " in to_string(pick.args[0]) and "(pose (" in to_string(pick.args[0])
+    place = next(n for n in result.result.tasks.root.walk() if n.name == "place" and n.status == "succeeded")
+    assert to_string(place.args[1]).startswith("(a location (pose (")
 
 
 def test_max_rejections_is_configurable(world):

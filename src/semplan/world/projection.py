@@ -243,6 +243,13 @@ class Projection:
             self.relative[child] = pb.multiplyTransforms(*inv, *world.pose(world.bodies[child].id))
 
     # -- the robot interface ---------------------------------------------------------------------------
+    @staticmethod
+    def _record(ctx: Any, *resolved: Any) -> None:
+        """Show the plan's task node with its arguments as resolved (names and poses found)."""
+        tasks = getattr(ctx, "tasks", None)
+        if tasks is not None and tasks.current.kind == "plan":
+            tasks.current.args = resolved
+
     def go_to(self, ctx: Any, location: Designator) -> Any:
         sols, index = self._solutions(location, lambda: base_generator(self, location))
         sample = sols.get(index)
@@ -265,14 +272,18 @@ class Projection:
         self.metrics.navigations += 1
         self.world.robot.teleport((x, y, yaw))
         self._follow()
-        return (Symbol("pose"), round(x, 4), round(y, 4), round(yaw, 4))
+        pose = (round(x, 4), round(y, 4), round(yaw, 4))
+        self._record(ctx, Designator("a", Symbol("location"), ((Symbol("pose"), pose),)))
+        return (Symbol("pose"), *pose)
 
     def perceive(self, ctx: Any, obj: Designator) -> Designator:
         body = self.resolve_object(obj, visible_only=True)
         if not self.visible(body):
             raise failure("perception-object-not-found", obj, message=f"perceive: {body.name} is not in view")
         self.metrics.perceptions.append((body.name, to_string(obj)))
-        return self._resolved(obj, body)
+        resolved = self._resolved(obj, body)
+        self._record(ctx, resolved)
+        return resolved
 
     def _resolved(self, desig: Designator, body: Body) -> Designator:
         """``desig`` with what resolution found: the object's name and pose (bound to the same object)."""
@@ -310,7 +321,9 @@ class Projection:
         self.metrics.picks += 1
         strength = ctx.dynamic.get(Symbol("*grasp-strength*"), 1.0) if ctx is not None else 1.0
         self.metrics.grasps.append((body.name, strength))
-        return self._resolved(obj, body)
+        resolved = self._resolved(obj, body)
+        self._record(ctx, resolved)
+        return resolved
 
     def place(self, ctx: Any, obj: Designator, location: Designator) -> Any:
         body = self.resolve_object(obj)
@@ -360,7 +373,9 @@ class Projection:
         self.metrics.places += 1
         self._check_stable(body, children)
         (x, y, z), _ = world.pose(body.id)
-        return Designator("a", Symbol("location"), ((Symbol("pose"), (round(x, 3), round(y, 3), round(z, 3))),))
+        where = Designator("a", Symbol("location"), ((Symbol("pose"), (round(x, 3), round(y, 3), round(z, 3))),))
+        self._record(ctx, self._resolved(obj, body), where)
+        return where
 
     def relative_pose(self, body: Body, support: Body) -> tuple[float, float, float]:
         """``body``'s (x, y, yaw) in ``support``'s frame."""
