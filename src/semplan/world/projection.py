@@ -139,23 +139,19 @@ class Projection:
         return math.atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
 
     def placement_free(self, body: Body, s: tuple[float, float, float, float], support: int | None) -> bool:
-        """Would ``body`` at sample ``s`` rest on ``support`` without touching anything else?"""
+        """Would ``body`` at sample ``s`` rest on ``support`` without touching anything else?
+
+        Contacts are checked first (they reject most samples on a crowded support), then whether the
+        whole footprint stands on the support's surface at the sample's height."""
         x, y, z, yaw = s
         world = self.world
         if math.isnan(z):
             return False
-        if support is not None:
-            surface = world.surface_z(support, x, y)
-            if surface is None or abs(surface - z) > 0.01:
-                return False
         pos = (x, y, z + world.rest_offset.get(body.model, 0.0))
         saved = world.pose(body.id)
         world.set_pose(body.id, pos, yaw_quat(yaw))
         try:
             lo, hi = world.aabb(body.id)
-            if support is not None and not self._rests_flat(body, lo, hi, support, z):
-                return False
-            world.set_pose(body.id, pos, yaw_quat(yaw))
             ignore = {world.robot.arm, world.robot.base} | (self.carried_ids() - {body.id})
             for other, _ in pb.getOverlappingObjects([v - CLEARANCE for v in lo], [v + CLEARANCE for v in hi],
                                                      **world.cid) or []:
@@ -169,7 +165,7 @@ class Projection:
                     continue
                 if pb.getClosestPoints(body.id, other, CLEARANCE, **world.cid):
                     return False
-            return True
+            return support is None or self._rests_flat(body, lo, hi, support, z)
         finally:
             world.set_pose(body.id, *saved)
 
