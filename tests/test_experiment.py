@@ -130,8 +130,8 @@ def test_a_worker_that_dies_is_replaced(tmp_path, monkeypatch):
 # -- through the CLI -----------------------------------------------------------------------------------
 
 def _semplan(*args):
-    return [sys.executable, "-m", "semplan.cli", *args] if False else \
-        [str(Path(sys.executable).parent / "semplan"), *args]
+    """The installed console script of this environment."""
+    return [str(Path(sys.executable).parent / "semplan"), *args]
 
 
 def test_resume_after_a_killed_exploration_gives_the_uninterrupted_results(tmp_path):

@@ -314,9 +314,9 @@ def bench_command(
         ("runs/s, 1 worker", f"{figures['runs_per_s_1_worker']:.1f}", ""),
         ("runs/s, 2 workers", f"{figures['runs_per_s_2_workers']:.1f}", ""),
         ("speed-up 1 -> 2 workers", f"{figures['speedup_1_to_2']:.2f}x", ">= 1.8x"),
-        (f"{figures['runs']} runs, 2 workers, with start-up", f"{figures['wall_s_340_runs_2_workers']:.1f} s "
-         f"(340: {figures['wall_s_340_runs_2_workers']:.1f} s)" if figures["runs"] != 340 else
-         f"{figures['wall_s_340_runs_2_workers']:.1f} s", "<= 15 s for 340"),
+        ("340 runs, 2 workers, with start-up" + ("" if figures["runs"] == 340 else
+                                                  f" (scaled from {figures['runs']})"),
+         f"{figures['wall_s_340_runs_2_workers']:.1f} s", "<= 15 s"),
     ]
     for r in rows:
         table.add_row(*r)

@@ -10,6 +10,7 @@ from typing import Any
 
 from semplan.experiment.explore import explore
 from semplan.experiment.worker import Job, Spec, Worker
+from semplan.semspec import read_semspec
 from semplan.traces.store import TraceStore
 
 SEMSPEC = ("[(:dispositivematerialaction . set) (:actee . table) (:client . [(:quantity . 4)]) "
@@ -38,7 +39,7 @@ def bench(runs: int = 340, single_runs: int = 60, workers: int = 2) -> dict[str,
         interp = []
         for _ in range(20):
             start = time.perf_counter()
-            prepare(__import__("semplan.semspec", fromlist=["read_semspec"]).read_semspec(SEMSPEC), worker.world.scene)
+            prepare(read_semspec(SEMSPEC), worker.world.scene)
             interp.append(time.perf_counter() - start)
         worker.close()
         start = time.perf_counter()

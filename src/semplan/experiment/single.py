@@ -68,13 +68,18 @@ def prepare(source: Semspec | str | Path | list, scene: Scene, rules: RuleBase |
         raise ProgramError(f"run: expected a semspec or a program, got {type(source).__name__}")
     base = rules if rules is not None else load_rules(shipped_rule_paths())
     ctx = knowledge_context(base, robot=SceneKnowledge(scene))
-    interpretation = interpret(source, base, ctx=ctx)
+    return prepared_from(interpret(source, base, ctx=ctx), base)
+
+
+def prepared_from(interpretation: Interpretation, rules: RuleBase, language: Language | None = None) -> Prepared:
+    """An interpreted program ready to project: the call of its ``:fn`` on its ``:args``, after the
+    rules' knowledge, with the dynamic variables it reads."""
     program = interpretation.program
     fn, args = program["fn"], program.get("args", ())
     call = (fn, *(as_expression(a) for a in (args if type(args) is tuple else (args,))))
-    functions = reachable_functions(fn)
-    names = _dynamic_names(list(base.knowledge) + [f.body for f in functions])
-    return Prepared([call], list(base.knowledge), plan_language(base.aux_builtins()), interpretation, names)
+    names = _dynamic_names(list(rules.knowledge) + [f.body for f in reachable_functions(fn)])
+    return Prepared([call], list(rules.knowledge), language or plan_language(rules.aux_builtins()),
+                    interpretation, names)
 
 
 def _dynamic_names(forms: Any) -> set[str]:

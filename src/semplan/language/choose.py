@@ -83,9 +83,8 @@ class Choice:
 
 def candidates_for(readings: list[Semspec], world: World, rules: RuleBase, limit: int = 8) -> list[Candidate]:
     """A candidate per reading and per program the rules allow for it (``:alternative`` rules)."""
-    from semplan.experiment.single import Prepared, _dynamic_names
+    from semplan.experiment.single import prepared_from
     from semplan.plan.program import plan_language
-    from semplan.rules.listing import as_expression
 
     out: list[Candidate] = []
     ctx = knowledge_context(rules, robot=SceneKnowledge(world.scene))
@@ -97,12 +96,8 @@ def candidates_for(readings: list[Semspec], world: World, rules: RuleBase, limit
             out.append(Candidate(i, semspec, rejected=f"no program: {e.message}"))
             continue
         for interpretation in interpretations:
-            program = interpretation.program
-            fn, args = program["fn"], program.get("args", ())
-            call = (fn, *(as_expression(a) for a in (args if type(args) is tuple else (args,))))
-            names = _dynamic_names(list(rules.knowledge) + [f.body for f in reachable_functions(fn)])
-            prepared = Prepared([call], list(rules.knowledge), language, interpretation, names)
-            out.append(Candidate(i, semspec, prepared, interpretation.rules_used))
+            out.append(Candidate(i, semspec, prepared_from(interpretation, rules, language),
+                                 interpretation.rules_used))
     return out
 
 

@@ -117,4 +117,4 @@ def parse(sentence: str, lexicon: Lexicon | None = None, lexicon_file: str | Pat
     return readings
 
 
-__all__ = ["GRAMMAR", "Any", "parse", "parse_trees"]
+__all__ = ["GRAMMAR", "parse", "parse_trees"]

@@ -4,7 +4,7 @@ spatial prepositions to GUM-Space placements, manners, the client and coordinati
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Any
 
 from lark import Tree
@@ -22,7 +22,6 @@ class Meaning:
 
     sentence: str
     last_object: Any = None
-    notes: list[str] = field(default_factory=list)
 
 
 def _tok(leaf: tuple, tokens: list[Token]) -> Token:

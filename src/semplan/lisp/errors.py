@@ -38,8 +38,8 @@ class LispSignal(Exception):  # noqa: N818 - a signal, not an error
 class Failure(LispSignal):
     """A typed plan failure: ``(fail TYPE ARG...)`` or a failure raised by a builtin.
 
-    ``handled_by`` lists the handlers already offered this failure at its point of signalling, so
-    ``with-failure-handling`` forms do not offer it twice while it unwinds.
+    ``signalled`` is set once the failure has been offered to the handlers at its point of failure, so
+    ``with-failure-handling`` forms do not offer it again while it unwinds; ``task_path`` is where.
     """
 
     def __init__(self, type_: Symbol, args: tuple = (), message: str = "") -> None:

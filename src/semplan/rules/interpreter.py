@@ -72,7 +72,10 @@ class Interpretation:
 
     program: Semspec
     steps: list[Step] = field(default_factory=list)
-    rules_used: list[str] = field(default_factory=list)
+
+    @property
+    def rules_used(self) -> list[str]:
+        return [s.rule for s in self.steps]
 
     def to_json(self) -> dict[str, Any]:
         return {"program": to_string(self.program), "steps": [s.to_json() for s in self.steps]}
@@ -157,7 +160,7 @@ def _run_phases(current: Semspec, steps: list[Step], phase_index: int, rules: Ru
     if not current.executable:
         raise InterpretationError("no rule sequence produced an executable semspec (one with :fn and :args)",
                                   current, _uninterpreted(current, rules), steps)
-    return Interpretation(current, steps, [s.rule for s in steps])
+    return Interpretation(current, steps)
 
 
 def _alternatives(options: list[tuple[Rule, Match]], rules: RuleBase) -> list[tuple[Rule, Match]]:

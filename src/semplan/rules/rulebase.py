@@ -12,7 +12,7 @@ from typing import Any
 from semplan.lisp.errors import ReadError
 from semplan.lisp.functions import Builtin
 from semplan.lisp.reader import read_all
-from semplan.lisp.types import NIL, Keyword, Symbol, Variable
+from semplan.lisp.types import NIL, Symbol, Variable
 from semplan.rules.loader import load_rule_text, rule_paths
 from semplan.rules.rule import Rule, compare_scopes
 from semplan.semspec.ontology import Ontology, default_ontology
@@ -168,4 +168,4 @@ def rules_from_text(text: str, file: str = "<rules>", ontology: Ontology | None 
     return base
 
 
-__all__ = ["Keyword", "RuleBase", "load_rules", "rules_from_text"]
+__all__ = ["RuleBase", "load_rules", "rules_from_text"]

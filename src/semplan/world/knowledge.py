@@ -127,10 +127,9 @@ class Describing:
         if not things:
             return _fail(location, f"nothing in the scene is {to_string(target)}")
         if relation.name == "on" and tables:
-            goal_tables = [g_loc for g_loc in self.scene.goal]
             chosen = tables[0][0]
             if len(tables) > 1:  # "the table": the one the goal sets
-                wanted = {self._support_of_location(g.location) for g in goal_tables}
+                wanted = {self._support_of_location(g.location) for g in self.scene.goal}
                 chosen = next((t[0] for t in tables if t[0] in wanted), chosen)
             goals = {g.object: g.location for g in self.scene.goal}
             out = []

@@ -207,8 +207,7 @@ def placement_generator(proj: Projection, desig: Designator, obj: Any) -> Iterat
     if support_name is None or support_name not in world.bodies:
         raise failure("designator-error", desig, message="place: near a target that stands on nothing")
     support = world.bodies[support_name].id
-    others = value if type(value) is tuple else (value,)
-    reserved = proj.reserved_places(support_name, others)
+    reserved = proj.reserved_places(support_name)
 
     olo, ohi = world.aabb(obj.id)
     hx, hy = (ohi[0] - olo[0]) / 2, (ohi[1] - olo[1]) / 2

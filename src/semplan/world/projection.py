@@ -183,7 +183,7 @@ class Projection:
                                **world.cid)
         return all(h[0] == support and abs(h[3][2] - z) < 0.005 for h in hits)
 
-    def reserved_places(self, support: str, targets: tuple) -> list[tuple[float, float]]:
+    def reserved_places(self, support: str) -> list[tuple[float, float]]:
         """Named places on ``support`` that no object occupies (objects may be put there later)."""
         out = []
         carried = self.carried_ids()
@@ -336,7 +336,7 @@ class Projection:
                                   message=f"place: every place found for {body.name} is out of reach")
                 raise failure("desig-not-resolved", location, message=f"place: no free place for {body.name}")
             pos = self._rest_pose(body, sample)
-            grip = self._grip_for(body, pos, sample[3])
+            grip = self._grip_for(pos, sample[3])
             if robot.reach(grip):
                 break
             unreachable += 1
@@ -347,7 +347,7 @@ class Projection:
         self.solutions[id(location)] = (location, sols, index)
         self._remember_children(body.name)
         world.set_pose(body.id, pos, yaw_quat(sample[3]))
-        support = self._support_at(body, location)
+        support = self._support_at(body)
         self.state.held = None
         self.grasp = None
         if support is not None:
@@ -386,14 +386,14 @@ class Projection:
         x, y, z, _ = sample
         return (x, y, z + self.world.rest_offset.get(body.model, 0.0))
 
-    def _grip_for(self, body: Body, pos: tuple, yaw: float) -> tuple[float, float, float]:
+    def _grip_for(self, pos: tuple, yaw: float) -> tuple[float, float, float]:
         """Where the gripper must be for ``body`` to end at ``pos`` (the grasp's offset kept)."""
         assert self.grasp is not None
         inv = pb.invertTransform(*self.grasp)
         gpos, _ = pb.multiplyTransforms(pos, yaw_quat(yaw), *inv)
         return gpos
 
-    def _support_at(self, body: Body, location: Designator) -> str | None:
+    def _support_at(self, body: Body) -> str | None:
         """The movable object ``body`` now rests on (cups on the tray), if any."""
         (x, y, z), _ = self.world.pose(body.id)
         lo, _ = self.world.aabb(body.id)

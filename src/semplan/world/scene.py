@@ -272,7 +272,7 @@ def parse_scene(text: str, source: str = "<scene>", overrides: dict[str, Any] | 
                       arm_height=r.number(rm["arm-height"], "robot.arm-height") if "arm-height" in rm else 0.35)
 
     furniture_by_name = {f.name: f for f in furniture}
-    locations = _locations(r, top, root, furniture_by_name)
+    locations = _locations(r, top, furniture_by_name)
     location_names = {n for loc in locations for n in (loc.names if isinstance(loc, PlacesAlong) else [loc.name])}
     object_names = {o.name for o in objects}
     goal = []
@@ -296,7 +296,7 @@ def parse_scene(text: str, source: str = "<scene>", overrides: dict[str, Any] | 
                  parameters=params, source=source)
 
 
-def _locations(r: _Reader, top: dict, root: _Node, furniture: dict[str, Furniture]
+def _locations(r: _Reader, top: dict, furniture: dict[str, Furniture]
                ) -> list[NamedLocation | PlacesAlong]:
     if "locations" not in top:
         return []
