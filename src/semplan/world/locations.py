@@ -1,10 +1,12 @@
-"""Location designators, resolved as CRAM does: generators propose samples, validators reject them.
+"""Location designators for placing, resolved as CRAM does: generators propose samples, validators reject them.
 
 ``(a location (on X))`` samples uniformly over X's top surface and rejects poses where the object would
-collide with what is there; ``(a location (near X))`` samples around the first target (base poses for
-``go-to``, surface positions for ``place``) and rejects those in collision, or (for the base) from which
-the target is out of reach; ``(a location (name N))`` and ``(a location (pose (x y z)))`` are fixed.
-After ``max_rejections`` consecutive rejected samples a generator is exhausted (``desig-not-resolved``).
+collide with what is there (section 4.2: the first valid sample is taken, as the paper says);
+``(a location (near T1 T2 ...))`` samples around the first target on the surface it stands on, rejects
+poses in collision or on free named places, and ranks the valid ones: reachable from where the robot
+stands (when it holds the object), then nearest to all the targets on average; ``(a location (name N))``
+and ``(a location (pose (x y z)))`` are fixed. After ``max_rejections`` consecutive rejected samples a
+generator is exhausted (``desig-not-resolved``). Base poses for ``go-to`` are in ``costmap``.
 """
 
 from __future__ import annotations
@@ -92,8 +94,7 @@ def target_point(proj: Projection, target: Any, plan: str) -> tuple[tuple[float,
             loc = proj.named_location(value, plan)
             return loc.pose, loc.support
         if kind == "pose":
-            xyz = _xyz(value, plan)
-            return xyz, None
+            return xyz(value, plan), None
         return target_point(proj, value, plan)  # on X, near X: where X is
     if isinstance(target, Symbol):
         if target.name in proj.world.bodies:
@@ -106,73 +107,15 @@ def target_point(proj: Projection, target: Any, plan: str) -> tuple[tuple[float,
     raise failure("designator-error", target, message=f"{plan}: cannot locate {to_string(target)}")
 
 
-def _xyz(value: Any, plan: str) -> tuple[float, float, float]:
+def xyz(value: Any, plan: str) -> tuple[float, float, float]:
     if type(value) is tuple and len(value) in (2, 3) and all(type(v) in (int, float) for v in value):
         return (float(value[0]), float(value[1]), float(value[2]) if len(value) == 3 else 0.0)
     raise failure("designator-error", value, message=f"{plan}: a pose is (x y z), got {to_string(value)}")
 
 
-def base_generator(proj: Projection, desig: Designator) -> Iterator[Sample]:
-    """Base poses (x, y, 0, yaw) for ``go-to``."""
-    kind, value = kind_of(desig, "go-to")
-    world, rng, limit = proj.world, proj.state.rng, proj.max_rejections
-    robot = world.robot
-
-    def base_ok(s: Sample) -> bool:
-        x, y, _, yaw = s
-        r = min(world.scene.robot.footprint) / 2
-        if not (world.room.x0 + r <= x <= world.room.x1 - r and world.room.y0 + r <= y <= world.room.y1 - r):
-            return False
-        if any(o.grown(r + 0.02).contains((x, y)) for o in world.obstacles):
-            return False  # furniture footprints (a base cannot drive under a table top)
-        saved = robot.pose
-        robot.teleport((x, y, yaw))
-        hit = robot.base_collides(proj.carried_ids())
-        robot.teleport(saved)
-        return hit is None
-
-    if kind in ("name", "pose"):
-        if kind == "name":
-            loc = proj.named_location(value, "go-to")
-            sample = (loc.pose[0], loc.pose[1], 0.0, loc.yaw)
-        else:
-            x, y, z = _xyz(value, "go-to")
-            sample = (x, y, 0.0, 0.0)
-        return fixed(sample, base_ok)
-    if kind == "on":
-        raise failure("designator-error", desig, message="go-to: the base cannot stand on something; use near")
-    (tx, ty, tz), _ = target_point(proj, value, "go-to")
-    first = value[0] if type(value) is tuple and value else value
-    # the arm must reach a grasp at an object's top, or a place just above a location
-    reach_z = tz - 0.01 if type(first) is Designator and first.kind.name == "object" else tz + 0.1
-    clearance = min(world.scene.robot.footprint) / 2 + 0.03
-    grown = [o.grown(clearance) for o in world.obstacles]
-
-    def propose() -> Sample:
-        # like a costmap: a direction, then a distance beyond the furniture along it, within arm's reach
-        theta = rng.uniform(0.0, 2 * math.pi)
-        dx, dy = math.cos(theta), math.sin(theta)
-        clear = max((_exit_distance(rect, tx, ty, dx, dy) for rect in grown), default=0.0)
-        lo, hi = max(clear, robot.mount + 0.3), robot.mount + 0.8
-        radius = rng.uniform(lo, hi) if lo < hi else hi + 1.0  # beyond reach: the validator rejects it
-        x, y = tx + radius * dx, ty + radius * dy
-        return (x, y, 0.0, math.atan2(ty - y, tx - x))
-
-    # a place is validated 3 cm beyond its centre: what is put there sticks out of it by that much
-    beyond = 0.0 if type(first) is Designator and first.kind.name == "object" else 0.03
-
-    def valid(s: Sample) -> bool:
-        if not base_ok(s):
-            return False
-        d = math.hypot(tx - s[0], ty - s[1]) or 1.0
-        target = (tx + beyond * (tx - s[0]) / d, ty + beyond * (ty - s[1]) / d, reach_z)
-        return robot.reachable_from((s[0], s[1], s[3]), target)
-
-    return sampler(propose, valid, limit)
-
-
-def placement_generator(proj: Projection, desig: Designator, obj: Any) -> Iterator[Sample]:
-    """Object poses (x, y, z, yaw) for placing the body ``obj`` at ``desig``."""
+def placement_generator(proj: Projection, desig: Designator, obj: Any, candidates: int = 10) -> Iterator[Sample]:
+    """Object poses (x, y, z, yaw) for placing the body ``obj`` at ``desig``; ``candidates`` valid
+    "near" poses are ranked at a time."""
     kind, value = kind_of(desig, "place")
     world, rng, limit = proj.world, proj.state.rng, proj.max_rejections
     yaw = proj.object_yaw(obj)
@@ -181,7 +124,7 @@ def placement_generator(proj: Projection, desig: Designator, obj: Any) -> Iterat
         support = world.bodies[loc.support].id if loc.support else None
         return fixed((loc.pose[0], loc.pose[1], loc.pose[2], yaw), lambda s: proj.placement_free(obj, s, support))
     if kind == "pose":
-        x, y, z = _xyz(value, "place")
+        x, y, z = xyz(value, "place")
         return fixed((x, y, z, yaw), lambda s: proj.placement_free(obj, s, None))
     if kind == "on":
         support_body = _support_body(proj, value)
@@ -208,11 +151,12 @@ def placement_generator(proj: Projection, desig: Designator, obj: Any) -> Iterat
         raise failure("designator-error", desig, message="place: near a target that stands on nothing")
     support = world.bodies[support_name].id
     reserved = proj.reserved_places(support_name)
+    others = [target_point(proj, t, "place")[0] for t in (value if type(value) is tuple else (value,))]
 
     olo, ohi = world.aabb(obj.id)
     hx, hy = (ohi[0] - olo[0]) / 2, (ohi[1] - olo[1]) / 2
     slo, shi = world.aabb(support)
-    # within 0.5 m of the target, with the object's footprint over the support
+    # within 0.5 m of the first target, with the object's footprint over the support
     x0, x1 = max(tx - 0.5, slo[0] + hx), min(tx + 0.5, shi[0] - hx)
     y0, y1 = max(ty - 0.5, slo[1] + hy), min(ty + 0.5, shi[1] - hy)
 
@@ -227,7 +171,24 @@ def placement_generator(proj: Projection, desig: Designator, obj: Any) -> Iterat
             return False
         return proj.placement_free(obj, s, support)
 
-    return sampler(propose_near, valid_near, limit)
+    held = proj.state.held == obj.name
+
+    def rank(s: Sample) -> tuple[bool, float]:
+        # what the arm can put down from here first (no drive), then the pose nearest all the targets
+        # (a tray put down among its cups' places stays reachable from where they are unloaded)
+        here = not held or proj.reachable_place(obj, s)
+        return (not here, sum(math.dist(s[:2], t[:2]) for t in others) / len(others))
+
+    return ranked(sampler(propose_near, valid_near, limit), candidates, rank)
+
+
+def ranked(samples: Iterator[Sample], k: int, key: Callable[[Sample], Any]) -> Iterator[Sample]:
+    """``samples`` in batches of ``k``, each batch best first by ``key`` (ties: sampling order)."""
+    while True:
+        batch = [s for _, s in zip(range(k), samples)]
+        if not batch:
+            return
+        yield from sorted(batch, key=key)
 
 
 def _rect_distance(px: float, py: float, x0: float, y0: float, x1: float, y1: float) -> float:
@@ -235,7 +196,7 @@ def _rect_distance(px: float, py: float, x0: float, y0: float, x1: float, y1: fl
     return math.hypot(max(x0 - px, 0.0, px - x1), max(y0 - py, 0.0, py - y1))
 
 
-def _exit_distance(rect: Any, x: float, y: float, dx: float, dy: float) -> float:
+def exit_distance(rect: Any, x: float, y: float, dx: float, dy: float) -> float:
     """How far from (x, y) along (dx, dy) a ray leaves ``rect`` (0 if (x, y) is outside it)."""
     if not rect.contains((x, y), eps=0.0):
         return 0.0

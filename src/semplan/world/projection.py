@@ -16,8 +16,9 @@ from semplan.lisp.printer import to_string
 from semplan.lisp.types import Designator, Symbol
 from semplan.world.body import HOME
 from semplan.world.bullet import pb
+from semplan.world.costmap import BaseCosts, base_generator
 from semplan.world.knowledge import SceneKnowledge
-from semplan.world.locations import Solutions, base_generator, kind_of, placement_generator
+from semplan.world.locations import Solutions, kind_of, placement_generator
 from semplan.world.navigation import Rect, path_length, shortest_path
 from semplan.world.scene import NamedLocation
 from semplan.world.world import Body, RunState, World, yaw_quat
@@ -61,6 +62,7 @@ class Projection:
         # poses (x, y, yaw in the support's frame) to try first when placing on a support of a type
         self.preferred = preferred or {}
         self._loading: list[tuple[str, tuple[float, float, float]]] = []
+        self._grown: dict[float, list[Rect]] = {}
 
     # -- designators ----------------------------------------------------------------------------
     def resolve_object(self, desig: Any, visible_only: bool = False) -> Body:
@@ -165,19 +167,25 @@ class Projection:
                     continue
                 if pb.getClosestPoints(body.id, other, CLEARANCE, **world.cid):
                     return False
-            return support is None or self._rests_flat(body, lo, hi, support, z)
+            return support is None or self._rests_flat(body, lo, hi, support, s)
         finally:
             world.set_pose(body.id, *saved)
 
-    def _rests_flat(self, body: Body, lo: tuple, hi: tuple, support: int, z: float) -> bool:
-        """Does the object's whole footprint stand on ``support``'s surface at height ``z`` (not over an
-        edge or a rim)? Rays straight down at the footprint's corners and centre; walls it would press
-        into are found by the contact check."""
+    def _rests_flat(self, body: Body, lo: tuple, hi: tuple, support: int, s: tuple) -> bool:
+        """Does the object's sole (where it touches the ground, measured once per model) stand on
+        ``support``'s surface at the sample's height (not over an edge or a rim)? Rays straight down at
+        the sole's points; walls it would press into are found by the contact check."""
         world = self.world
+        x, y, z, yaw = s
         world.set_pose(body.id, (0.0, 0.0, -20.0), (0, 0, 0, 1))  # out of the rays' way
-        inset = 0.003
-        xs, ys = (lo[0] + inset, hi[0] - inset), (lo[1] + inset, hi[1] - inset)
-        points = [(xs[i], ys[j]) for i in (0, 1) for j in (0, 1)] + [((lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2)]
+        sole = world.soles.get(body.model)
+        if sole:
+            c, n = math.cos(yaw), math.sin(yaw)
+            points = [(x + c * px - n * py, y + n * px + c * py) for px, py in sole]
+        else:
+            inset = 0.003
+            xs, ys = (lo[0] + inset, hi[0] - inset), (lo[1] + inset, hi[1] - inset)
+            points = [(xs[i], ys[j]) for i in (0, 1) for j in (0, 1)] + [((lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2)]
         top = z + 0.03  # from just above the surface: the arm never reaches that low over it
         hits = pb.rayTestBatch([(px, py, top) for px, py in points], [(px, py, z - 0.05) for px, py in points],
                                **world.cid)
@@ -203,16 +211,31 @@ class Projection:
         """Can the robot's camera (on the base, 1.1 m up, looking ahead) see ``body``'s centre?"""
         if body.name == self.state.held or self.world.bodies[body.name].id in self.carried_ids():
             return True
-        x, y, yaw = self.world.robot.pose
-        (ox, oy, oz), _ = self.world.pose(body.id)
+        return self.visible_from(self.world.robot.pose, body)
+
+    def visible_from(self, base: tuple[float, float, float], body: Body) -> bool:
+        """Would the camera see ``body``'s centre with the base at ``base`` (x, y, yaw)?"""
+        if body.name == self.state.held or body.id in self.carried_ids():
+            return True
+        x, y, yaw = base
         lo, hi = self.world.aabb(body.id)
         centre = ((lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2)
         bearing = math.atan2(centre[1] - y, centre[0] - x)
         if abs((bearing - yaw + math.pi) % (2 * math.pi) - math.pi) > FOV:
             return False
-        camera = (x, y, 1.1)
-        hit = pb.rayTest(camera, centre, **self.world.cid)[0]
-        return hit[0] in (body.id, -1) or hit[0] in (self.world.robot.arm, self.world.robot.base)
+        hit = pb.rayTest((x, y, 1.1), centre, **self.world.cid)[0][0]
+        if hit in (body.id, -1, self.world.robot.arm, self.world.robot.base):
+            return True
+        # what stands on it (cups on the tray) is part of what is seen
+        return any(self.world.bodies[c].id == hit for c in self.world.children(self.state, body.name))
+
+    def reachable_place(self, body: Body, s: tuple[float, float, float, float]) -> bool:
+        """Could the arm, from where the base stands, put the held ``body`` down at sample ``s``?"""
+        if self.grasp is None or self.state.held != body.name:
+            return False
+        grip = self._grip_for(self._rest_pose(body, s), s[3])
+        robot = self.world.robot
+        return robot.reachable_from(robot.pose, grip)
 
     # -- carrying ---------------------------------------------------------------------------------
     def _follow(self) -> None:
@@ -247,7 +270,8 @@ class Projection:
             tasks.current.args = resolved
 
     def go_to(self, ctx: Any, location: Designator) -> Any:
-        sols, index = self._solutions(location, lambda: base_generator(self, location))
+        costs = self.costs(ctx)
+        sols, index = self._solutions(location, lambda: base_generator(self, location, costs))
         sample = sols.get(index)
         if sample is None:
             if kind_of(location, "go-to")[0] in ("name", "pose"):
@@ -256,21 +280,37 @@ class Projection:
             raise failure("desig-not-resolved", location,
                           message=f"go-to: no base pose found ({self.max_rejections} samples rejected)")
         x, y, _, yaw = sample
-        r = min(self.world.scene.robot.footprint) / 2
-        obstacles = [o.grown(r) for o in self.world.obstacles]
-        room = self.world.room
-        start = self.world.robot.pose[:2]
-        path = shortest_path(start, (x, y), obstacles, Rect(room.x0 + r, room.y0 + r, room.x1 - r, room.y1 - r))
-        if path is None:
-            raise failure("navigation-pose-unreachable", location, message="go-to: no collision-free path")
-        self.metrics.distance += path_length(path)
-        self.metrics.path.extend(path[1:])
-        self.metrics.navigations += 1
-        self.world.robot.teleport((x, y, yaw))
-        self._follow()
+        start = self.world.robot.pose
+        if (x, y, yaw) != start:   # a location the robot already satisfies: it does not move
+            path = self.drive_path(start[:2], (x, y))
+            if path is None:
+                raise failure("navigation-pose-unreachable", location, message="go-to: no collision-free path")
+            self.metrics.distance += path_length(path)
+            self.metrics.path.extend(path[1:])
+            self.metrics.navigations += 1
+            self.world.robot.teleport((x, y, yaw))
+            self._follow()
         pose = (round(x, 4), round(y, 4), round(yaw, 4))
         self._record(ctx, Designator("a", Symbol("location"), ((Symbol("pose"), pose),)))
         return (Symbol("pose"), *pose)
+
+    def costs(self, ctx: Any) -> BaseCosts:
+        """The base-pose costs bound in the running program (``*base-candidates*`` ...), else defaults."""
+        dynamic = getattr(ctx, "dynamic", None)
+        return BaseCosts.read(dynamic) if dynamic is not None else BaseCosts()
+
+    def drive_path(self, start: tuple[float, float], goal: tuple[float, float]) -> list | None:
+        """The shortest path the base's footprint can drive around the furniture, or ``None``."""
+        r = min(self.world.scene.robot.footprint) / 2
+        obstacles = self._grown.get(r)
+        if obstacles is None:
+            obstacles = self._grown[r] = [o.grown(r) for o in self.world.obstacles]
+        room = self.world.room
+        return shortest_path(start, goal, obstacles, Rect(room.x0 + r, room.y0 + r, room.x1 - r, room.y1 - r))
+
+    def drive_distance(self, start: tuple[float, float], goal: tuple[float, float]) -> float | None:
+        path = self.drive_path(start, goal)
+        return None if path is None else path_length(path)
 
     def perceive(self, ctx: Any, obj: Designator) -> Designator:
         body = self.resolve_object(obj, visible_only=True)
@@ -326,7 +366,8 @@ class Projection:
         world, robot = self.world, self.world.robot
         if self.state.held != body.name:
             raise failure("manipulation-failure", obj, message=f"place: not holding {body.name}")
-        sols, index = self._solutions(location, lambda: placement_generator(self, location, body))
+        candidates = self.costs(ctx).candidates
+        sols, index = self._solutions(location, lambda: placement_generator(self, location, body, candidates))
         unreachable = 0
         while True:
             sample = sols.get(index)
@@ -431,11 +472,13 @@ class Projection:
     # -- designator resolution and knowledge as builtins ---------------------------------------------
     def reference(self, ctx: Any, location: Designator, obj: Designator | None) -> Any:
         """Resolve ``location`` now: a place for ``obj``, or (without ``obj``) a base pose."""
+        costs = self.costs(ctx)
         if obj is None:
-            sols, index = self._solutions(location, lambda: base_generator(self, location))
+            sols, index = self._solutions(location, lambda: base_generator(self, location, costs))
         else:
             body = self.resolve_object(obj)
-            sols, index = self._solutions(location, lambda: placement_generator(self, location, body))
+            sols, index = self._solutions(location,
+                                          lambda: placement_generator(self, location, body, costs.candidates))
         sample = sols.get(index)
         if sample is None:
             raise failure("desig-not-resolved", location,

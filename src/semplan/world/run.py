@@ -68,14 +68,17 @@ def project_forms(forms: list, world: World, seed: int, params: dict | None = No
         color_objects(world)
         view(world, f"{render}-start.png")
     ctx = PlanContext(language or plan_language(), robot=projection)
-    from semplan.lisp.types import Symbol
+    from semplan.lisp.types import Symbol, lisp_bool
 
     if prelude:
         head = run_forms(prelude, ctx)
         if head.failure is not None:
             return RunResult(seed, head, projection.metrics, projection.goal()), projection
         ctx.tasks.root.status = "running"
-    for name, value in (params or {}).items():  # after the prelude's defvars, so they win
+    for name, value in world.scene.settings.items():  # the scene's settings, after the prelude's defvars
+        ctx.dynamic[Symbol(f"*{name}*")] = (lisp_bool(value) if isinstance(value, bool) else
+                                            Symbol(value) if isinstance(value, str) else value)
+    for name, value in (params or {}).items():  # --param wins over both
         ctx.dynamic[Symbol(name)] = value
     result = run_forms(forms, ctx)
     run = RunResult(seed, result, projection.metrics, projection.goal())

@@ -91,6 +91,17 @@ class Scene:
     goal: list[GoalItem]
     parameters: dict[str, Any] = field(default_factory=dict)
     source: str = "<scene>"
+    settings: dict[str, Any] = field(default_factory=dict)   # the program's parameters in this scene
+    folder: str | None = None        # where relative model paths are looked up first
+
+    def model_path(self, model: str) -> str:
+        """A model path as PyBullet should load it: next to the scene file if it is there, else as
+        given (a pybullet_data model or a path)."""
+        if self.folder is not None and not Path(model).is_absolute():
+            local = Path(self.folder) / model
+            if local.is_file():
+                return str(local)
+        return model
 
     def furniture_named(self, name: str) -> Furniture | None:
         return next((f for f in self.furniture if f.name == name), None)
@@ -142,9 +153,12 @@ class _Reader:
         return found
 
     def number(self, node: _Node, path: str) -> float:
-        if isinstance(node.value, bool) or not isinstance(node.value, int | float):
-            raise self.fail(node, path, f"expected a number, got {node.value!r}")
-        return float(node.value)
+        value = node.value
+        if isinstance(value, str) and value in self.params:   # a scene parameter's name: its value
+            value = self.params[value]
+        if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(value):
+            raise self.fail(node, path, f"expected a number (or a scene parameter's name), got {node.value!r}")
+        return float(value)
 
     def numbers(self, node: _Node, path: str, n: int) -> tuple[float, ...]:
         if not isinstance(node.value, list) or len(node.value) != n:
@@ -194,8 +208,10 @@ def _name(text: str, i: int) -> str:
     return text.replace("{i}", str(i)) if i else text
 
 
-def parse_scene(text: str, source: str = "<scene>", overrides: dict[str, Any] | None = None) -> Scene:
-    """Build a scene from YAML text; ``overrides`` replace its ``parameters`` (``{"cups": 8}``)."""
+def parse_scene(text: str, source: str = "<scene>", overrides: dict[str, Any] | None = None,
+                folder: str | None = None) -> Scene:
+    """Build a scene from YAML text; ``overrides`` replace its ``parameters`` (``{"cups": 8}``);
+    relative model paths are looked up in ``folder`` first."""
     try:
         root_yaml = yaml.compose(text)
     except yaml.YAMLError as e:
@@ -215,7 +231,11 @@ def parse_scene(text: str, source: str = "<scene>", overrides: dict[str, Any] | 
         if k not in params:
             known = ", ".join(sorted(params)) or "none"
             raise SceneError(f"{source}: parameters.{k}: unknown scene parameter (known: {known})")
-        params[k] = type(params[k])(v) if isinstance(params[k], int | float) and not isinstance(v, bool) else v
+        try:
+            params[k] = type(params[k])(v) if isinstance(params[k], int | float) and not isinstance(v, bool) else v
+        except ValueError:
+            raise SceneError(f"{source}: parameters.{k}: expected a {type(params[k]).__name__}, "
+                             f"got {v!r}") from None
     r = _Reader(source, params)
 
     room_m = r.mapping(r.get(top, "room", "", root), "room")
@@ -286,14 +306,33 @@ def parse_scene(text: str, source: str = "<scene>", overrides: dict[str, Any] | 
                 raise r.fail(m["location"], f"{p}.location", f"unknown location {loc!r}")
             tol = r.number(m["tolerance"], f"{p}.tolerance") if "tolerance" in m else 0.03
             goal.append(GoalItem(obj, loc, tol))
-    unknown = set(top) - {"name", "parameters", "room", "furniture", "objects", "robot", "locations", "goal"}
+    unknown = set(top) - {"name", "parameters", "settings", "room", "furniture", "objects", "robot",
+                          "locations", "goal"}
     if unknown:
         k = sorted(unknown)[0]
-        raise r.fail(top[k], k, "unknown field (expected name, parameters, room, furniture, objects, robot, "
-                                "locations, goal)")
+        raise r.fail(top[k], k, "unknown field (expected name, parameters, settings, room, furniture, objects, "
+                                "robot, locations, goal)")
     return Scene(name=str(top["name"].value) if "name" in top else Path(source).stem, room=room,
                  furniture=furniture, objects=objects, robot=robot, locations=locations, goal=goal,
-                 parameters=params, source=source)
+                 parameters=params, source=source, settings=_settings(r, top), folder=folder)
+
+
+def _settings(r: _Reader, top: dict) -> dict[str, Any]:
+    """``settings: {base-candidates: 10, ...}``: values the program's dynamic variables take in this
+    scene (numbers, names or booleans; ``--param`` overrides them)."""
+    if "settings" not in top:
+        return {}
+    out = {}
+    for k, v in r.mapping(top["settings"], "settings").items():
+        value = v.value
+        if isinstance(value, str) and value in r.params:
+            value = r.params[value]
+        if value is not None and not isinstance(value, int | float | str | bool):
+            raise r.fail(v, f"settings.{k}", f"expected a number, a name or true/false, got {value!r}")
+        if isinstance(value, float) and not math.isfinite(value):
+            raise r.fail(v, f"settings.{k}", f"expected a finite number, got {value!r}")
+        out[k.strip("*")] = value
+    return out
 
 
 def _locations(r: _Reader, top: dict, furniture: dict[str, Furniture]
@@ -362,12 +401,13 @@ def load_scene(name_or_path: str | Path, overrides: dict[str, Any] | None = None
             text = path.read_text(encoding="utf-8")
         except OSError as e:
             raise SceneError(f"{path}: cannot read: {e.strerror}") from None
-        return parse_scene(text, str(path), overrides)
+        return parse_scene(text, str(path), overrides, str(path.parent))
     shipped = resources.files("semplan") / "data" / "scenes" / f"{name_or_path}.yaml"
     if not shipped.is_file():
         raise SceneError(f"unknown scene {str(name_or_path)!r}: give a shipped scene name "
                          f"({', '.join(shipped_scenes())}) or a .yaml file")
-    return parse_scene(shipped.read_text(encoding="utf-8"), f"{name_or_path}.yaml", overrides)
+    return parse_scene(shipped.read_text(encoding="utf-8"), f"{name_or_path}.yaml", overrides,
+                       str(resources.files("semplan") / "data" / "scenes"))
 
 
 def shipped_scenes() -> list[str]:

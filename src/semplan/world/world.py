@@ -66,6 +66,7 @@ class World:
             bid = self._load(o.model, start, 0.0, o.scale, fixed=False, what=f"object {o.name}")
             self._register(Body(o.name, bid, o.type, True, o.color, o.on, o.model))
         self.rest_offset: dict[str, float] = {}
+        self.soles: dict[str, list[tuple[float, float]]] = {}   # where each model touches the ground
         self.locations: dict[str, NamedLocation] = {}
         for loc in scene.locations:
             for named in self._expand_location(loc):
@@ -82,7 +83,8 @@ class World:
     # -- building ---------------------------------------------------------------------------
     def _load(self, model: str, pos: tuple, yaw: float, scale: float, fixed: bool, what: str) -> int:
         try:
-            return pb.loadURDF(model, pos, yaw_quat(yaw), useFixedBase=fixed, globalScaling=scale, **self.cid)
+            return pb.loadURDF(self.scene.model_path(model), pos, yaw_quat(yaw), useFixedBase=fixed,
+                               globalScaling=scale, **self.cid)
         except pb.error:
             raise SceneError(f"{self.scene.source}: {what}: cannot load model {model!r} "
                              f"(a pybullet_data model or a URDF path)") from None
@@ -111,16 +113,18 @@ class World:
         try:
             pb.setAdditionalSearchPath(pybullet_data.getDataPath(), **cid)
             pb.setGravity(0, 0, -9.81, **cid)
-            pb.loadURDF("plane.urdf", (0, 0, 0), **cid)
+            plane = pb.loadURDF("plane.urdf", (0, 0, 0), **cid)
             for (model, scale), body in models.items():
-                bid = pb.loadURDF(model, (0, 0, 1), globalScaling=scale, **cid)
+                bid = pb.loadURDF(self.scene.model_path(model), (0, 0, 1), globalScaling=scale, **cid)
                 lo, _ = pb.getAABB(bid, -1, **cid)
                 pos, _ = pb.getBasePositionAndOrientation(bid, **cid)
                 pb.resetBasePositionAndOrientation(bid, (0, 0, pos[2] - lo[2] + 0.002), (0, 0, 0, 1), **cid)
                 if pb.getDynamicsInfo(bid, -1, **cid)[0] > 0:
                     for _ in range(240):
                         pb.stepSimulation(**cid)
-                self.rest_offset[body.model] = pb.getBasePositionAndOrientation(bid, **cid)[0][2]
+                pos, orn = pb.getBasePositionAndOrientation(bid, **cid)
+                self.rest_offset[body.model] = pos[2]
+                self.soles[body.model] = _sole(bid, plane, pos, orn, cid)
                 pb.removeBody(bid, **cid)
         finally:
             pb.disconnect(client)
@@ -240,6 +244,40 @@ class World:
     def close(self) -> None:
         if pb.isConnected(self.client):
             pb.disconnect(self.client)
+
+
+def _sole(bid: int, plane: int, pos: tuple, orn: tuple, cid: dict) -> list[tuple[float, float]]:
+    """Where a resting body touches the ground, as (x, y) points in its own frame (a mug's round bottom,
+    not the corners of its bounding box): rays cast upwards on a grid under it, the hits within 3 mm of
+    its lowest point; returned are the centre and the extreme points in eight directions, 3 mm inwards."""
+    lo, hi = pb.getAABB(bid, -1, **cid)
+    pb.resetBasePositionAndOrientation(plane, (0, 0, -5), (0, 0, 0, 1), **cid)  # out of the rays' way
+    n = 21
+    starts, ends = [], []
+    for i in range(n):
+        for j in range(n):
+            x = lo[0] + (hi[0] - lo[0]) * (i + 0.5) / n
+            y = lo[1] + (hi[1] - lo[1]) * (j + 0.5) / n
+            starts.append((x, y, lo[2] - 0.05))
+            ends.append((x, y, lo[2] + 0.02))
+    hits = [h for h in pb.rayTestBatch(starts, ends, **cid) if h[0] == bid]
+    pb.resetBasePositionAndOrientation(plane, (0, 0, 0), (0, 0, 0, 1), **cid)
+    if not hits:
+        return []
+    bottom = min(h[3][2] for h in hits)
+    inv_pos, inv_orn = pb.invertTransform(pos, orn)
+    local = [pb.multiplyTransforms(inv_pos, inv_orn, h[3], (0, 0, 0, 1))[0][:2]
+             for h in hits if h[3][2] <= bottom + 0.003]
+    cx = sum(p[0] for p in local) / len(local)
+    cy = sum(p[1] for p in local) / len(local)
+    out = [(cx, cy)]
+    for k in range(8):
+        a = k * math.pi / 4
+        x, y = max(local, key=lambda p: (p[0] - cx) * math.cos(a) + (p[1] - cy) * math.sin(a))
+        d = math.hypot(x - cx, y - cy)
+        f = max(0.0, d - 0.003) / d if d > 1e-9 else 0.0
+        out.append((cx + (x - cx) * f, cy + (y - cy) * f))
+    return out
 
 
 def _tilt(orn: tuple[float, float, float, float]) -> float:

@@ -2,10 +2,18 @@
 ;;; get-loc), and the steps section 4.1 elides ("pick-place tray near objects, then"), written out.
 
 (define-failure container-full high-level-failure)
+;; the tray had room, but OBJ could not be put on it (no base pose, no reachable spot): not "tray full"
+(define-failure object-not-loaded manipulation-failure)
 
 (defvar *max-tray-load* nil)   ; stop loading the tray after this many objects, as if it were full
 (defvar *grasp-strength* 1.0)  ; the gripper's force, scaled by manners such as gently (section 3.4)
 (defvar *softness* 0.5)        ; how much gently scales it
+
+;; Where the base stands (a location (near T1 T2 ...)): valid poses ranked as CRAM's costmaps rank
+;; them; the scene's `settings`, --param and explore --vary may set these (README: "Where the base stands").
+(defvar *base-candidates* 10)  ; valid poses ranked per resolution (1: the first valid sample wins)
+(defvar *drive-weight* 1.0)    ; cost per metre driven from where the robot stands
+(defvar *target-weight* 0.5)   ; cost per metre between the pose and the targets it serves
 
 ;; Section 3.1: (get-obj tableset N) and (get-loc tableset N) answer from the scene's knowledge:
 ;; the first N objects the scene's goal mentions and their places (all of them for `all`).
@@ -17,54 +25,75 @@
   (let ((places (goal-locations)))
     (if (numberp n) (subseq places 0 (min n (length places))) places)))
 
-(defun pick-place (obj loc)
-  "Place OBJ at LOC; if LOC is out of reach from here, drive near it and try again."
+;; The paper's plans name one target per step; a robot that drives as a robot would looks one step
+;; ahead: a base pose for a step serves the step after it too, where one pose can do both.
+(defun targets (this next)
+  "THIS, or THIS and then NEXT when there is a next step."
+  (if next (list this next) this))
+
+(defun pick-place (obj loc &optional next)
+  "Place OBJ at LOC; if LOC is out of reach from here, drive near it (and NEXT) and try again."
   (with-retry-counters ((moves 2))
     (with-failure-handling
         ((manipulation-pose-unreachable (e)
            (do-retry moves
-             (go-to (a location (near loc)))
+             (go-to (a location (near (targets loc next))))
              (retry))))
       (place obj loc))))
 
-(defun fetch (obj)
-  "Pick OBJ up; if it is out of reach from here, drive near it and try again."
+(defun fetch (obj &optional next)
+  "Pick OBJ up; if it is out of reach from here, drive near it (and NEXT) and try again."
   (with-retry-counters ((moves 2))
     (with-failure-handling
         ((manipulation-pose-unreachable (e)
            (do-retry moves
-             (go-to (a location (near obj)))
+             (go-to (a location (near (targets obj next))))
              (retry))))
       (pick obj))))
 
 (defun tray ()
   (an object (type tray)))
 
-(defun bring-tray-near (obj)
-  "Pick-place the tray near OBJ, else anywhere on OBJ's table; with no room at all, leave it."
-  (let ((spot (a location (near obj))))
+(defun bring-tray-near (objects)
+  "Pick-place the tray near OBJECTS (the first of them first), else anywhere on their table; with no
+   room at all, leave it where it is."
+  (let ((spot (a location (near objects))))
     (when (try-in-order
             (reference spot (tray))
-            (progn (setf spot (a location (on (support-of obj))))
+            (progn (setf spot (a location (on (support-of (car objects)))))
                    (reference spot (tray)))
             nil)
-      (go-to (a location (near (tray))))
-      (fetch (tray))
+      (go-to (a location (near (list (tray) spot))))
+      (fetch (tray) spot)
       (go-to (a location (near spot)))
       (pick-place (tray) spot))))
 
 (defun put-on-tray (obj)
-  "Pick-place OBJ on the tray; desig-not-resolved (before OBJ is picked) when no place is left."
+  "Pick-place OBJ on the tray, from a pose that reaches both OBJ and its spot on the tray.
+   The spot is resolved first, before OBJ is picked: desig-not-resolved there is the one failure that
+   means the tray is full (section 4.1). Any later failure to resolve a location is not about the
+   tray's room, so it is signalled as object-not-loaded."
   (let ((spot (a location (on (tray)))))
     (reference spot obj)
-    (go-to (a location (near obj)))
-    (perceive obj)
-    (fetch obj)
-    (pick-place obj spot)))
+    (with-failure-handling
+        ((desig-not-resolved (d)
+           (fail object-not-loaded obj)))
+      (go-to (a location (near (list obj spot))))
+      (perceive obj)
+      (fetch obj spot)
+      (pick-place obj spot))))
 
 (defun put-tray-near (places)
-  "Put the tray the robot holds down near PLACES, where the arm reaches it."
+  "Put the tray the robot holds down among PLACES: where the arm reaches from here if it can, as near
+   all the places as it can, so the cups on it stay reachable from where the robot unloads them."
   (let ((spot (a location (near places))))
     (reference spot (tray))
     (go-to (a location (near spot)))
     (pick-place (tray) spot)))
+
+(defun unload-tray (objects places)
+  "Take each of OBJECTS from the tray to its place; a drive to a place serves the next object too."
+  (when objects
+    (fetch (car objects) (car places))
+    (pick-place (car objects) (car places) (second objects))
+    (unload-tray (cdr objects) (cdr places))))

@@ -3,6 +3,11 @@
 name: kitchen
 parameters:
   cups: 4                 # scale the task: 8, 16 cups get as many goal places
+  tray-scale: 1.0         # the tray's size (1.0: a 0.33 x 0.15 m floor, three cups at most)
+settings:                 # how the base chooses where to stand (README: "Where the base stands")
+  base-candidates: 10     # valid base poses ranked per go-to (1: the first valid sample)
+  drive-weight: 1.0       # cost per metre driven
+  target-weight: 0.5      # cost per metre from the targets
 room:
   x: [-4.0, 4.0]
   y: [-3.0, 3.0]
@@ -20,8 +25,8 @@ furniture:
 objects:
   - name: tray
     type: tray
-    model: tray/traybox.urdf
-    scale: 0.65
+    model: models/serving-tray.urdf        # next to this file
+    scale: tray-scale
     on: source-table
     region: [[-0.55, 0.55], [-0.3, 0.3]]   # x and y ranges around the table's centre
   - repeat: cups

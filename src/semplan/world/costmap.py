@@ -1,0 +1,202 @@
+"""Base poses for ``go-to``, resolved as CRAM's location costmaps resolve them: constraints, costs, best first.
+
+A ``(a location (near T1 T2 ...))`` designator for the base combines
+- hard constraints (validators): the base fits (inside the room, off the furniture, touching nothing);
+  the arm reaches the first target from there; an object target is visible from there (perception
+  follows ``go-to`` in the plans);
+- a soft constraint: as many of the other targets as possible are reachable too (it ranks first);
+- costs: ``drive-weight`` x the length of the furniture-aware path from where the robot stands, plus
+  ``target-weight`` x the mean distance to the targets it serves.
+
+Candidates are proposed as CRAM proposes them, uniformly around the first target (a direction, then a
+distance beyond the furniture, within arm's reach); ``base-candidates`` valid ones are ranked and given
+best first, so the choice among valid poses is never "the first sample". Where the robot already stands
+is a candidate that drives nothing: a ``go-to`` it already satisfies does not move. CRAM stops a
+generator after 30 consecutive rejections; so does this one (``max_rejections``).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Iterator, Mapping
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any
+
+from semplan.lisp.errors import failure
+from semplan.lisp.printer import to_string
+from semplan.lisp.types import Designator, Symbol
+from semplan.world.locations import Sample, exit_distance, fixed, kind_of, target_point, xyz
+
+if TYPE_CHECKING:
+    from semplan.world.projection import Projection
+
+
+@dataclass(frozen=True)
+class BaseCosts:
+    """The named parameters of base-pose resolution (dynamic variables of the same names)."""
+
+    candidates: int = 10          # *base-candidates*: valid poses ranked per resolution
+    drive_weight: float = 1.0     # *drive-weight*: cost per metre the base drives to the pose
+    target_weight: float = 0.5    # *target-weight*: cost per metre between the pose and the targets
+
+    NAMES = {"base-candidates": "candidates", "drive-weight": "drive_weight", "target-weight": "target_weight"}
+
+    @classmethod
+    def read(cls, dynamic: Mapping[Any, Any]) -> BaseCosts:
+        """The values bound to ``*base-candidates*``, ``*drive-weight*``, ``*target-weight*`` (defaults
+        where unbound); a bad value is a ``type-error`` failure naming the variable."""
+        values: dict[str, Any] = {}
+        for name, attr in cls.NAMES.items():
+            v = dynamic.get(Symbol(f"*{name}*"))
+            if v is None:
+                continue
+            if attr == "candidates":
+                if type(v) is not int or v < 1:
+                    raise failure("type-error", v, message=f"*{name}* must be an integer >= 1, got {to_string(v)}")
+            elif type(v) not in (int, float) or v < 0 or not math.isfinite(v):
+                raise failure("type-error", v, message=f"*{name}* must be a number >= 0, got {to_string(v)}")
+            values[attr] = v
+        return cls(**values)
+
+
+@dataclass(frozen=True)
+class Target:
+    """A point the arm must reach from the base pose, and the body to see there (object targets)."""
+
+    point: tuple[float, float, float]
+    body: Any = None
+
+
+def targets_of(proj: Projection, value: Any) -> list[Target]:
+    """The targets of ``(near VALUE)``: one, or each element of a list, in order."""
+    items = value if type(value) is tuple else (value,)
+    if not items:
+        raise failure("designator-error", value, message="go-to: near an empty list")
+    out = []
+    for item in items:
+        (tx, ty, tz), _ = target_point(proj, item, "go-to")
+        if type(item) is Designator and item.kind.name == "object":
+            # the arm reaches for a grasp at the object's top
+            out.append(Target((tx, ty, tz - 0.01), proj.resolve_object(item)))
+        else:
+            out.append(Target((tx, ty, tz + 0.1)))  # a place: the hand goes just above it
+    return out
+
+
+def _reach_point(t: Target, x: float, y: float) -> tuple[float, float, float]:
+    """A place is validated 3 cm beyond its centre (what is put there sticks out by that much)."""
+    if t.body is not None:
+        return t.point
+    tx, ty, tz = t.point
+    d = math.hypot(tx - x, ty - y) or 1.0
+    return (tx + 0.03 * (tx - x) / d, ty + 0.03 * (ty - y) / d, tz)
+
+
+@dataclass
+class Candidate:
+    """A valid base pose with what it serves and costs."""
+
+    sample: Sample
+    served: int
+    cost: float
+    order: int
+
+    def key(self) -> tuple[int, float, int]:
+        return (-self.served, self.cost, self.order)
+
+
+def base_ok(proj: Projection) -> Callable[[Sample], bool]:
+    """The base fits at a sample: inside the room, off the furniture, touching nothing."""
+    world = proj.world
+    robot = world.robot
+    r = min(world.scene.robot.footprint) / 2
+    room = world.room
+
+    def ok(s: Sample) -> bool:
+        x, y, _, yaw = s
+        if not (room.x0 + r <= x <= room.x1 - r and room.y0 + r <= y <= room.y1 - r):
+            return False
+        if any(o.grown(r + 0.02).contains((x, y)) for o in world.obstacles):
+            return False  # furniture footprints (a base cannot drive under a table top)
+        saved = robot.pose
+        robot.teleport((x, y, yaw))
+        hit = robot.base_collides(proj.carried_ids())
+        robot.teleport(saved)
+        return hit is None
+    return ok
+
+
+def base_generator(proj: Projection, desig: Designator, costs: BaseCosts) -> Iterator[Sample]:
+    """Base poses (x, y, 0, yaw) for ``go-to``, best first."""
+    kind, value = kind_of(desig, "go-to")
+    fits = base_ok(proj)
+    if kind in ("name", "pose"):
+        if kind == "name":
+            loc = proj.named_location(value, "go-to")
+            sample = (loc.pose[0], loc.pose[1], 0.0, loc.yaw)
+        else:
+            x, y, _ = xyz(value, "go-to")
+            sample = (x, y, 0.0, 0.0)
+        return fixed(sample, fits)
+    if kind == "on":
+        raise failure("designator-error", desig, message="go-to: the base cannot stand on something; use near")
+    return _ranked(proj, targets_of(proj, value), costs, fits)
+
+
+def _ranked(proj: Projection, targets: list[Target], costs: BaseCosts,
+            fits: Callable[[Sample], bool]) -> Iterator[Sample]:
+    world, rng, robot = proj.world, proj.state.rng, proj.world.robot
+    first, rest = targets[0], targets[1:]
+    tx, ty, _ = first.point
+    clearance = min(world.scene.robot.footprint) / 2 + 0.03
+    grown = [o.grown(clearance) for o in world.obstacles]
+    start = robot.pose[:2]
+
+    def propose() -> Sample:
+        # uniform around the first target: a direction, then a distance beyond the furniture along it
+        theta = rng.uniform(0.0, 2 * math.pi)
+        dx, dy = math.cos(theta), math.sin(theta)
+        clear = max((exit_distance(rect, tx, ty, dx, dy) for rect in grown), default=0.0)
+        lo, hi = max(clear, robot.mount + 0.3), robot.mount + 0.8
+        radius = rng.uniform(lo, hi) if lo < hi else hi + 1.0  # beyond reach: the validator rejects it
+        x, y = tx + radius * dx, ty + radius * dy
+        return (x, y, 0.0, math.atan2(ty - y, tx - x))
+
+    def serves(s: Sample, t: Target) -> bool:
+        return robot.reachable_from((s[0], s[1], s[3]), _reach_point(t, s[0], s[1]))
+
+    def valid(s: Sample) -> bool:
+        if not fits(s) or not serves(s, first):
+            return False
+        return first.body is None or proj.visible_from((s[0], s[1], s[3]), first.body)
+
+    def candidate(s: Sample, drive: float, order: int) -> Candidate:
+        served = [first] + [t for t in rest if serves(s, t)]
+        near = sum(math.dist(s[:2], t.point[:2]) for t in served) / len(served)
+        return Candidate(s, len(served) - 1, costs.drive_weight * drive + costs.target_weight * near, order)
+
+    here = robot.pose
+    current = (here[0], here[1], 0.0, here[2])
+    batch: list[Candidate] = []
+    if serves(current, first) and (first.body is None or proj.visible_from(here, first.body)):
+        stay = candidate(current, 0.0, -1)
+        if stay.served == len(rest):
+            yield current  # nothing serves more targets, and nothing drives less
+        else:
+            batch.append(stay)  # it competes with the samples: one may serve more
+    rejected, order = 0, 0
+    while rejected < proj.max_rejections:
+        sampled = 0
+        while sampled < costs.candidates and rejected < proj.max_rejections:
+            s = propose()
+            drive = proj.drive_distance(start, s[:2]) if valid(s) else None
+            if drive is None:
+                rejected += 1
+                continue
+            rejected = 0
+            sampled += 1
+            order += 1
+            batch.append(candidate(s, drive, order))
+        batch.sort(key=Candidate.key)
+        yield from (c.sample for c in batch)
+        batch = []
