@@ -95,6 +95,16 @@ def print_tables(summary: dict[str, Any], param: str | None) -> None:
                           f"{row['success_rate']:.0%}", _fmt(row["mean"]), _fmt(row["stdev"]), _fmt(row["min"]),
                           _fmt(row["max"]), _fmt(w.get("t")), _fmt(w.get("p"), 4))
         out.print(table)
+    contrasts = [c for c in summary.get("contrast_by_param") or [] if c["a_summary"]["count"] or c["b_summary"]["count"]]
+    if param and contrasts:
+        table = Table(title=f"2+2 against 3+1 by {param} (the paper: 18.0 vs 20.4 m)")
+        for col in ("value", "2+2 mean", "n", "3+1 mean", "n", "3+1 - 2+2", "Welch t", "p"):
+            table.add_column(col, justify="right")
+        for c in contrasts:
+            sa, sb, w = c["a_summary"], c["b_summary"], c["welch"]
+            table.add_row(str(c["value"]), _fmt(sa["mean"]), str(sa["count"]), _fmt(sb["mean"]), str(sb["count"]),
+                          _fmt(c["difference"]), _fmt(w["t"]), _fmt(w["p"], 4))
+        out.print(table)
     out.print(f"{summary['runs']} runs, {summary['succeeded']} reached the goal, {summary['errors']} errors",
               markup=False)
     if summary.get("best"):
@@ -230,7 +240,10 @@ def _check_start(spec: Spec, vary: Any) -> None:
         base = load_rules([Path(p) for p in spec.rules]) if spec.rules else None
         prepared = prepare(source, scene, base)
         names = dict(spec.params)
-        if vary:
+        if vary and vary[0] in scene.parameters:   # a scene parameter: every value must give a scene
+            for value in vary[1]:
+                load_scene(spec.scene, {**dict(spec.scene_params), vary[0]: value})
+        elif vary:
             names[vary[0]] = vary[1][0]
         parameter_bindings(names, prepared.parameters)
     except ReadError as e:

@@ -45,8 +45,9 @@ class Exploration:
         """``{"runs", "succeeded", "by_pattern", "by_param", "best"}`` (the ``--json`` output)."""
         if self.vary:
             by_param, best = stats.by_param(self.rows, self.vary[0])
+            contrasts = stats.contrast_by_param(self.rows, self.vary[0])
         else:
-            by_param, best = [], None
+            by_param, best, contrasts = [], None, []
         natural = self.natural_rows()
         return {
             "runs": len(self.rows),
@@ -55,6 +56,8 @@ class Exploration:
             "by_pattern": stats.by_pattern(natural),
             "by_param": by_param,
             "best": best,
+            "contrast": stats.contrast(natural),
+            "contrast_by_param": contrasts,
             "interrupted": self.interrupted,
         }
 

@@ -77,3 +77,22 @@ def _number(text: str) -> Any:
             return float(text)
         except ValueError:
             return text
+
+
+def contrast(rows: list[dict[str, Any]], a: str = "2+2", b: str = "3+1") -> dict[str, Any]:
+    """The paper's comparison: distance of runs with tray pattern ``a`` against pattern ``b`` (runs that
+    reached the goal): both summaries, the difference of means (b - a) and Welch's test."""
+    da = [r["distance"] for r in rows if r.get("goal_reached") and r.get("pattern") == a]
+    db = [r["distance"] for r in rows if r.get("goal_reached") and r.get("pattern") == b]
+    sa, sb = summary(da), summary(db)
+    diff = sb["mean"] - sa["mean"] if sa["mean"] is not None and sb["mean"] is not None else None
+    return {"a": a, "b": b, "a_summary": sa, "b_summary": sb, "difference": diff, "welch": welch(da, db)}
+
+
+def contrast_by_param(rows: list[dict[str, Any]], param: str, a: str = "2+2", b: str = "3+1") -> list[dict]:
+    """``contrast`` for each value of ``param`` (how the paper's finding depends on it)."""
+    values: dict[str, list[dict]] = {}
+    for r in rows:
+        if r.get("param") == param:
+            values.setdefault(r["value"], []).append(r)
+    return [{"value": _number(v), **contrast(rs, a, b)} for v, rs in values.items()]

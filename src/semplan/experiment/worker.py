@@ -50,17 +50,29 @@ class Worker:
     runs: int = field(default=0)
 
     def __post_init__(self) -> None:
+        start = time.perf_counter()
+        self.world, self.prepared = self._load(dict(self.spec.scene_params))
+        self.scenes: dict[str, tuple[Any, Any]] = {}   # a varied scene parameter's value -> world, program
+        self.prepare_s = time.perf_counter() - start
+
+    def _load(self, scene_params: dict[str, Any]) -> tuple[Any, Any]:
         from semplan.experiment.single import prepare
         from semplan.rules import load_rules
         from semplan.semspec import read_semspec
         from semplan.world import World, load_scene
 
-        start = time.perf_counter()
-        self.world = World(load_scene(self.spec.scene, dict(self.spec.scene_params)))
+        world = World(load_scene(self.spec.scene, scene_params))
         source: Any = read_semspec(self.spec.source) if self.spec.kind == "semspec" else read_all(self.spec.source)
         rules = load_rules([Path(p) for p in self.spec.rules]) if self.spec.rules else None
-        self.prepared = prepare(source, self.world.scene, rules)
-        self.prepare_s = time.perf_counter() - start
+        return world, prepare(source, world.scene, rules)
+
+    def _world_for(self, job: Job) -> tuple[Any, Any]:
+        """The loaded scene and program for a job: another scene when the job varies a scene parameter."""
+        if not job.param or job.param not in self.world.scene.parameters:
+            return self.world, self.prepared
+        if job.value not in self.scenes:
+            self.scenes[job.value] = self._load({**dict(self.spec.scene_params), job.param: job.value})
+        return self.scenes[job.value]
 
     def run(self, job: Job) -> dict[str, Any]:
         """One run as a store record; an unexpected error becomes a record with status "error"."""
@@ -73,7 +85,10 @@ class Worker:
                 "params": json.dumps({k: _plain(v) for k, v in params.items()}, sort_keys=True)}
         start = time.perf_counter()
         try:
-            result = run(None, world=self.world, prepared=self.prepared, seed=job.seed, params=params,
+            world, prepared = self._world_for(job)
+            if job.param in world.scene.parameters:
+                params.pop(job.param)
+            result = run(None, world=world, prepared=prepared, seed=job.seed, params=params,
                          max_rejections=self.spec.max_rejections, preferred=_preferred(self.spec.preferred))
         except Exception as e:  # recorded, and the exploration goes on
             return {**base, "status": "error", "success": False, "goal_reached": False,
@@ -96,12 +111,13 @@ class Worker:
             "program": result.extra.get("program"),
             "duration_ms": (time.perf_counter() - start) * 1000,
             "tasks": flatten_tasks(result.result.tasks.root.to_json()),
-            "events": store_events(m.perceptions, m.grasps, m.tray_poses),
+            "events": store_events(m.perceptions, m.grasps, m.tray_poses, m.go_arounds, m.path),
         }
 
     def close(self) -> None:
-        if self.world is not None:
-            self.world.close()
+        for world, _ in [(self.world, None), *self.scenes.values()]:
+            if world is not None:
+                world.close()
 
 
 def _preferred(pairs: tuple) -> dict | None:

@@ -153,8 +153,10 @@ def flatten_tasks(tree: dict[str, Any], parent: int | None = None, out: list | N
     return out
 
 
-def store_events(perceptions: Iterable, grasps: Iterable, tray_poses: Iterable) -> list[dict]:
-    """The run's perception, grasp and on-tray events as rows."""
+def store_events(perceptions: Iterable, grasps: Iterable, tray_poses: Iterable,
+                 go_arounds: dict[str, int] | None = None, path: Iterable = ()) -> list[dict]:
+    """The run's perception, grasp and on-tray events as rows, how often the base went around each
+    piece of furniture ("go-around", detail: the count) and the base's path ("path", detail: JSON)."""
     out: list[dict] = []
     for obj, desig in perceptions:
         out.append({"seq": len(out), "kind": "perceived", "object": obj, "detail": desig})
@@ -164,4 +166,9 @@ def store_events(perceptions: Iterable, grasps: Iterable, tray_poses: Iterable) 
         for obj, pose in poses:
             out.append({"seq": len(out), "kind": "on-tray", "object": obj,
                         "detail": json.dumps({"trip": trip, "pose": pose})})
+    for name, count in (go_arounds or {}).items():
+        out.append({"seq": len(out), "kind": "go-around", "object": name, "detail": str(count)})
+    points = [[round(x, 3), round(y, 3)] for x, y in path]
+    if points:
+        out.append({"seq": len(out), "kind": "path", "object": "base", "detail": json.dumps(points)})
     return out

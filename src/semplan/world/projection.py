@@ -42,6 +42,7 @@ class Metrics:
     perceptions: list[tuple[str, str]] = field(default_factory=list)
     grasps: list[tuple[str, float]] = field(default_factory=list)   # (object, *grasp-strength* used)
     tray_poses: list[list[tuple[str, tuple[float, float, float]]]] = field(default_factory=list)  # per trip
+    go_arounds: dict[str, int] = field(default_factory=dict)   # furniture -> times the base went around it
 
 
 class Projection:

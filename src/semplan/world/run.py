@@ -8,6 +8,7 @@ from typing import Any
 from semplan.lisp.reader import read_all
 from semplan.plan.context import PlanContext
 from semplan.plan.program import EvalResult, plan_language, run_forms
+from semplan.world.paths import go_arounds
 from semplan.world.projection import Metrics, Projection
 from semplan.world.world import World
 
@@ -46,6 +47,8 @@ class RunResult:
             "picks": m.picks,
             "places": m.places,
             "tray_loads": list(m.tray_loads),
+            "go_arounds": dict(m.go_arounds),
+            "path": [[round(x, 3), round(y, 3)] for x, y in m.path],
             "grasps": [{"object": o, "strength": s} for o, s in m.grasps],
             "goal": {"satisfied": self.goal[0], "total": self.goal[1]},
             "seed": self.seed,
@@ -81,7 +84,10 @@ def project_forms(forms: list, world: World, seed: int, params: dict | None = No
     for name, value in (params or {}).items():  # --param wins over both
         ctx.dynamic[Symbol(name)] = value
     result = run_forms(forms, ctx)
-    run = RunResult(seed, result, projection.metrics, projection.goal())
+    metrics = projection.metrics
+    metrics.go_arounds = {b.name: go_arounds(metrics.path, world.footprint(b.id))
+                          for b in world.bodies.values() if not b.movable}
+    run = RunResult(seed, result, metrics, projection.goal())
     if render:
         from semplan.world.render import top_map, view
 
