@@ -8,7 +8,7 @@ import typer
 from rich.rule import Rule
 
 from semplan.cli.app import app
-from semplan.cli.common import out
+from semplan.cli.common import bad_input, out
 from semplan.cli.lang import plan_language_demo
 from semplan.cli.run import print_run
 from semplan.experiment.single import prepare, run
@@ -25,7 +25,9 @@ SEMSPEC = ("[(:dispositivematerialaction . set) (:actee . table) (:client . [(:q
 
 @app.command()
 def demo(
-    runs: Annotated[int, typer.Option(help="Seeds per max-tray-load value (the paper ran 340).")] = 340,
+    runs: Annotated[int, typer.Option(help="Natural runs (the paper ran 340).")] = 340,
+    follow_up: Annotated[int, typer.Option(help="Runs of each follow-up plan (stored tray poses, max-tray-load 2); "
+                                                "0: none.")] = 100,
     workers: Annotated[int, typer.Option(help="Worker processes.")] = 2,
     db: Annotated[str, typer.Option(help="SQLAlchemy URL of the trace store.")] = DEFAULT_URL,
     plot: Annotated[str, typer.Option(help="Where to draw the distributions.")] = "semplan-demo.png",
@@ -36,13 +38,15 @@ def demo(
     plan_language: Annotated[bool, typer.Option("--plan-language",
                                                 help="Instead, run the plan language's example programs.")] = False,
 ) -> None:
-    """The paper's experiment (section 4.2): "set the table for four using the tray", RUNS seeded runs for
-    max-tray-load 2, 3 and 4, Table 1, the per-value table, the verdict, a plot and the trace database."""
+    """The paper's experiment (section 4.2): RUNS natural runs of "set the table for four using the tray",
+    Table 1 beside the paper's, 2+2 against 3+1 with its test, the no-tray baseline, and the follow-up."""
     if plan_language:
         plan_language_demo()
         return
     if not single:
-        experiment_demo(runs, workers, db, plot, seed)
+        if runs < 1 or workers < 1 or follow_up < 0:
+            raise bad_input("--runs and --workers must be at least 1, --follow-up at least 0")
+        experiment_demo(runs, workers, db, plot, seed, follow_up)
         return
     semspec = read_semspec(SEMSPEC)
     out.print(Rule(f'"{SENTENCE}"'))
@@ -66,35 +70,164 @@ def demo(
         raise typer.Exit(1)
 
 
-def experiment_demo(runs: int, workers: int, db: str, plot: str, seed: int) -> None:
-    from semplan.cli.explore import print_tables, run_exploration
+# The paper's Table 1 (section 4.2, 340 runs): pattern -> (avg, stdev, min, max, count)
+PAPER_TABLE_1 = {"3+1": (20.4, 1.3, 18.4, 23.7, 41), "2+2": (18.0, 1.5, 14.3, 21.3, 211),
+                 "2+1+1": (20.9, 2.7, 14.9, 25.7, 88)}
+NO_TRAY = "[(:dispositivematerialaction . set) (:actee . table) (:client . [(:quantity . 4)])]"
+
+
+def experiment_demo(runs: int, workers: int, db: str, plot: str, seed: int, follow_up: int = 100) -> None:
+    """Section 4.2: RUNS natural runs of the tray program, Table 1 beside the paper's, 2+2 against 3+1,
+    the no-tray baseline over the same seeds, and the follow-up: parameters explored to do better."""
+    from semplan.cli.explore import run_exploration
+    from semplan.experiment.params import best_tray_poses
     from semplan.experiment.plot import plot_exploration
+    from semplan.experiment.stats import contrast, summary, welch
     from semplan.experiment.worker import Spec
 
-    out.print(Rule(f'"{SENTENCE}": {runs} runs for each max-tray-load 2, 3, 4'))
-    out.print("max-tray-load 4 never stops a load of four cups, so its runs are the natural ones (Table 1).",
-              markup=False)
-    vary = ("max-tray-load", ("2", "3", "4"))
-    exploration = run_exploration(Spec(SEMSPEC, "semspec"), runs, seed, vary, workers, "local", None, db,
-                                  False, quiet=False)
-    summary = exploration.summary()
-    print_tables(summary, "max-tray-load")
-    plot_exploration(exploration.rows, "max-tray-load", plot, f"{summary['runs']} runs of \"{SENTENCE}\"",
-                     natural=exploration.natural_rows())
-    common = sorted((r for r in summary["by_pattern"] if r["count"] >= 5), key=lambda r: r["mean"])
-    best = summary["best"]
-    out.print(Rule("verdict"))
-    if common:
-        order = ", then ".join(f"{r['pattern']} ({r['mean']:.1f} m, {r['count']} runs)" for r in common)
-        out.print(f"Natural runs, by cups per trip (patterns with at least 5 runs): {order}.", markup=False)
-    if best:
-        out.print(f"Capping the load: max-tray-load {best['value']} drives least "
-                  f"({best['mean']:.1f} m on average over {best['succeeded']} runs).", markup=False)
-        for row in summary["by_param"]:
-            w = row["welch_vs_best"]
-            if w and w["p"] is not None:
-                verdict = "significant" if w["p"] < 0.05 else "not significant"
-                out.print(f"  against {row['value']}: Welch t = {w['t']:.2f}, p = {w['p']:.4f} ({verdict} at 5%)",
-                          markup=False)
+    out.print(Rule(f'"{SENTENCE}": {runs} natural runs (seeds {seed}..{seed + runs - 1}, no max-tray-load)'))
+    natural = run_exploration(Spec(SEMSPEC, "semspec"), runs, seed, None, workers, "local", None, db, False,
+                              quiet=False)
+    rows = natural.rows
+    table_1(rows)
+    goal_tables = destination_tables()
+    arounds = go_arounds_by_pattern(db, natural.key, goal_tables)
+    c = contrast(rows)
+    sa, sb, w = c["a_summary"], c["b_summary"], c["welch"]
+    loads = [int(n) for r in rows if r.get("goal_reached") for n in (r.get("pattern") or "").split("+") if n]
+    out.print(f"cups on one load: at most {max(loads, default=0)}; loads of four: {loads.count(4)}", markup=False)
+    if arounds:
+        out.print("times the base went around " + ", ".join(goal_tables) + ", per run: " +
+                  ", ".join(f"{p} {m:.2f}" for p, m in arounds.items()), markup=False)
+    out.print(Rule("the paper's comparison: 2+2 against 3+1"))
+    if sa["count"] and sb["count"]:
+        out.print(f"2+2: {sa['mean']:.1f} m (n={sa['count']}), 3+1: {sb['mean']:.1f} m (n={sb['count']}); "
+                  f"3+1 - 2+2 = {c['difference']:+.1f} m (the paper: +2.4 m, 18.0 vs 20.4)", markup=False)
+        if w["p"] is not None:
+            holds = c["difference"] > 0 and w["p"] < 0.05
+            out.print(f"Welch's t-test: t = {w['t']:.2f}, p = {w['p']:.4f}. The paper's finding (two then two "
+                      f"drives less than three then one) {'HOLDS' if holds else 'DOES NOT HOLD'} here at 5%.",
+                      markup=False)
+        else:
+            out.print("too few runs of a pattern for a test: the finding is not decided", markup=False)
+    else:
+        out.print("2+2 or 3+1 never happened: the paper's comparison cannot be made in this scene", markup=False)
+
+    out.print(Rule(f"the no-tray baseline: \"set the table for four\" over the same {runs} seeds"))
+    no_tray = run_exploration(Spec(NO_TRAY, "semspec"), runs, seed, None, workers, "local", None, db, False,
+                              quiet=False)
+    tray_d = [r["distance"] for r in rows if r.get("goal_reached")]
+    plain_d = [r["distance"] for r in no_tray.rows if r.get("goal_reached")]
+    options = [("the tray, natural", tray_d), ("no tray (one cup at a time)", plain_d)]
+    if tray_d and plain_d:
+        w2 = welch(tray_d, plain_d)
+        better = summary(tray_d)["mean"] < summary(plain_d)["mean"]
+        p = f", Welch p = {w2['p']:.4g}" if w2["p"] is not None else ""
+        out.print(f"with the tray {summary(tray_d)['mean']:.1f} m, without {summary(plain_d)['mean']:.1f} m{p}: "
+                  f"the tray {'beats' if better else 'does not beat'} carrying the cups one by one.", markup=False)
+
+    if follow_up > 0:
+        out.print(Rule(f"follow-up (section 4.2): parameters explored to do better, {follow_up} runs each"))
+        run3, poses = best_tray_poses(rows)
+        if run3 is not None and len(poses) >= 3:
+            out.print(f"stored on-tray poses of seed {run3['seed']} ({len(poses)} cups on one load, "
+                      f"{run3['distance']:.1f} m), tried first on every load:", markup=False)
+            stored = run_exploration(Spec(SEMSPEC, "semspec", preferred=(("tray", tuple(map(tuple, poses))),)),
+                                     follow_up, seed, None, workers, "local", None, db, False, quiet=False)
+            table_1(stored.rows, paper=False)
+            options.append((f"the tray, seed {run3['seed']}'s on-tray poses", _ok(stored.rows)))
+        else:
+            out.print("no natural run put three cups on one load: no three-cup poses to store", markup=False)
+        capped = run_exploration(Spec(SEMSPEC, "semspec", params=(("max-tray-load", "2"),)), follow_up, seed, None,
+                                 workers, "local", None, db, False, quiet=False)
+        options.append(("the tray, max-tray-load 2", _ok(capped.rows)))
+        options_table(options, {"the tray, natural": len(rows), "no tray (one cup at a time)": len(no_tray.rows)},
+                      follow_up)
+    plot_exploration(rows, None, plot, f"{len(rows)} natural runs of \"{SENTENCE}\"", natural=rows)
     out.print(f"wrote {plot}; every run's trace is in {db} (semplan query --db {db} --question failures)",
               markup=False)
+
+
+def _ok(rows: list[dict]) -> list[float]:
+    return [r["distance"] for r in rows if r.get("goal_reached")]
+
+
+def table_1(rows: list[dict], paper: bool = True) -> None:
+    """Distance by tray-load pattern, semplan's runs beside the paper's Table 1."""
+    from rich.table import Table
+
+    from semplan.experiment.stats import by_pattern
+
+    table = Table(title="Table 1: distance travelled by the robot base (m) vs. cups per tray transfer"
+                        + (" — semplan | the paper" if paper else ""))
+    table.add_column("pattern", justify="right", no_wrap=True)
+    for col in ("Avg", "SD", "Min", "Max", "n") + (("paper: Avg SD Min-Max n",) if paper else ()):
+        table.add_column(col, justify="right", no_wrap=True)
+    seen = by_pattern(rows)
+    patterns = [r["pattern"] for r in seen] + ([p for p in PAPER_TABLE_1 if p not in {r["pattern"] for r in seen}]
+                                               if paper else [])
+    by = {r["pattern"]: r for r in seen}
+
+    def f(v: float | None) -> str:
+        return "-" if v is None else f"{v:.1f}"
+
+    for p in patterns:
+        r = by.get(p)
+        mine = [f(r["mean"]), f(r["stdev"]), f(r["min"]), f(r["max"]), str(r["count"])] if r else ["-"] * 4 + ["0"]
+        paper_row = PAPER_TABLE_1.get(p)
+        theirs = [f"{paper_row[0]:.1f} {paper_row[1]:.1f} {paper_row[2]:.1f}-{paper_row[3]:.1f} {paper_row[4]}"
+                  if paper_row else "-"]
+        table.add_row(p, *mine, *(theirs if paper else []))
+    out.print(table)
+    failed = sum(1 for r in rows if not r.get("goal_reached"))
+    out.print(f"{len(rows)} runs, {len(rows) - failed} reached the goal, {failed} did not", markup=False)
+
+
+def options_table(options: list[tuple[str, list[float]]], counts: dict[str, int], follow_up: int) -> None:
+    from rich.table import Table
+
+    from semplan.experiment.stats import summary
+
+    table = Table(title="ways to set the table (runs reaching the goal)")
+    for col in ("plan", "runs", "goal", "mean (m)", "stdev"):
+        table.add_column(col, justify="right")
+    scored = []
+    for name, d in options:
+        s = summary(d)
+        n = counts.get(name, follow_up)
+        table.add_row(name, str(n), str(s["count"]), "-" if s["mean"] is None else f"{s['mean']:.1f}",
+                      "-" if s["stdev"] is None else f"{s['stdev']:.1f}")
+        if s["mean"] is not None and s["count"] >= 0.9 * n:
+            scored.append((s["mean"], name))
+    out.print(table)
+    if scored:
+        mean, name = min(scored)
+        out.print(f"best found (goal in at least 90% of its runs, least driving): {name}, {mean:.1f} m", markup=False)
+
+
+def destination_tables() -> list[str]:
+    """The furniture the kitchen's goal places stand on."""
+    scene = load_scene("kitchen")
+    world = World(scene)
+    try:
+        return sorted({world.locations[g.location].support for g in scene.goal if world.locations[g.location].support})
+    finally:
+        world.close()
+
+
+def go_arounds_by_pattern(db: str, key: str, tables: list[str]) -> dict[str, float]:
+    """Mean number of go-arounds of ``tables`` per run, by tray pattern (from the stored events)."""
+    from semplan.traces.store import TraceStore
+
+    if not tables:
+        return {}
+    store = TraceStore(db)
+    try:
+        names = ", ".join("'" + t.replace("'", "''") + "'" for t in tables)
+        _, rows = store.query(
+            "SELECT r.pattern, AVG(CAST(e.detail AS FLOAT)) FROM runs r JOIN events e ON e.run_id = r.id "
+            f"WHERE e.kind = 'go-around' AND e.object IN ({names}) AND r.goal_reached "
+            f"AND r.exploration = '{key}' GROUP BY r.pattern ORDER BY COUNT(*) DESC")
+    finally:
+        store.close()
+    return {p: float(m) for p, m in rows}

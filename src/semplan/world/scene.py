@@ -328,7 +328,8 @@ def _settings(r: _Reader, top: dict) -> dict[str, Any]:
         if isinstance(value, str) and value in r.params:
             value = r.params[value]
         if value is not None and not isinstance(value, int | float | str | bool):
-            raise r.fail(v, f"settings.{k}", f"expected a number, a name or true/false, got {value!r}")
+            got = "a list" if isinstance(value, list) else "a mapping" if isinstance(value, dict) else repr(value)
+            raise r.fail(v, f"settings.{k}", f"expected a number, a name or true/false, got {got}")
         if isinstance(value, float) and not math.isfinite(value):
             raise r.fail(v, f"settings.{k}", f"expected a finite number, got {value!r}")
         out[k.strip("*")] = value
