@@ -1,5 +1,10 @@
 # The paper's Figure 3: cups and a tray on a source table, four goal places on a destination table,
-# two on each long side, so that a robot carrying a third cup must drive around the table.
+# two on each long side, so that a robot carrying a third cup must usually drive around the table.
+# What semplan measures here (semplan demo, 340 natural runs of "set the table for four using the tray"):
+# the tray holds at most three cups and three only sometimes; 2+2 is the common pattern and drives less
+# than 3+1 (14.6 vs 17.7 m, Welch p = 0.016; the paper: 18.0 vs 20.4), because a 3+1 run usually goes
+# around the destination table once more. Goal places near the table's ends can be reached from its end,
+# so some 3+1 runs need no go-around: the size of the difference depends on that (README: Sensitivity).
 name: kitchen
 parameters:
   cups: 4                 # scale the task: 8, 16 cups get as many goal places
