@@ -95,4 +95,6 @@ def contrast_by_param(rows: list[dict[str, Any]], param: str, a: str = "2+2", b:
     for r in rows:
         if r.get("param") == param:
             values.setdefault(r["value"], []).append(r)
-    return [{"value": _number(v), **contrast(rs, a, b)} for v, rs in values.items()]
+    table = [{"value": _number(v), **contrast(rs, a, b)} for v, rs in values.items()]
+    return sorted(table, key=lambda t: (isinstance(t["value"], str), t["value"] if not isinstance(t["value"], str)
+                                        else 0, str(t["value"])))
