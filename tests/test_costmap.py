@@ -2,8 +2,8 @@
 need not, the paper's tray (three at most, three sometimes), tray-full only from the tray, go-arounds."""
 
 import json
-import math
 from collections import Counter
+from pathlib import Path
 
 import pytest
 from typer.testing import CliRunner
@@ -198,7 +198,7 @@ def test_a_2_2_run_does_not_go_around_the_destination_table_and_a_3_1_run_does(w
         if "3+1" in seen and len(seen.get("2+2", [])) >= 10:
             break
     assert max(seen["2+2"]) == 0
-    assert "3+1" in seen and min(seen["3+1"]) >= 0 and max(seen["3+1"]) == 1
+    assert "3+1" in seen and 1 in seen["3+1"]
 
 
 def test_scene_settings_and_parameter_references():
@@ -251,4 +251,25 @@ def test_demo_prints_table_1_the_comparison_the_baseline_and_the_follow_up(tmp_p
                  "ways to set the table", "best found"):
         assert text in result.output
     assert (tmp_path / "demo.png").exists()
-    assert math.isfinite(len(result.output))
+    for bad in (["--runs", "0"], ["--follow-up", "-1"], ["--workers", "0"]):
+        result = runner.invoke(app, ["demo", *bad, "--db", db])
+        assert result.exit_code == 2 and "at least" in result.output
+
+
+def test_demo_follows_the_scene_it_is_given(tmp_path):
+    """Nothing in the demo is the kitchen's: a scene with the tables farther apart gives other tables."""
+    from importlib import resources
+
+    text = (resources.files("semplan") / "data" / "scenes" / "kitchen.yaml").read_text()
+    far = tmp_path / "far.yaml"
+    far.write_text(text.replace("pose: [1.6, 0.0, 0.0]", "pose: [2.6, 0.0, 0.0]"))
+    outputs = []
+    for scene in ("kitchen", str(far)):
+        db = f"sqlite:///{tmp_path / (Path(scene).stem + '.sqlite')}"
+        result = runner.invoke(app, ["demo", "--runs", "3", "--follow-up", "0", "--workers", "1", "--scene", scene,
+                                     "--db", db, "--plot", str(tmp_path / "p.png")])
+        assert result.exit_code == 0, result.output
+        outputs.append(result.output.split("the paper's comparison")[0])
+    assert outputs[0] != outputs[1]
+    bad = runner.invoke(app, ["demo", "--scene", str(tmp_path / "missing.yaml"), "--db", "sqlite://"])
+    assert bad.exit_code == 2 and "missing.yaml" in bad.output

@@ -16,7 +16,7 @@ from semplan.lisp.printer import pretty
 from semplan.rules import print_listing
 from semplan.semspec import read_semspec
 from semplan.traces.store import DEFAULT_URL
-from semplan.world import World, load_scene
+from semplan.world import Scene, SceneError, World, load_scene
 
 SENTENCE = "set the table for four using the tray"
 SEMSPEC = ("[(:dispositivematerialaction . set) (:actee . table) (:client . [(:quantity . 4)]) "
@@ -26,6 +26,8 @@ SEMSPEC = ("[(:dispositivematerialaction . set) (:actee . table) (:client . [(:q
 @app.command()
 def demo(
     runs: Annotated[int, typer.Option(help="Natural runs (the paper ran 340).")] = 340,
+    scene: Annotated[str, typer.Option(help="A shipped scene or a scene .yaml file (its goal is the table set).")]
+    = "kitchen",
     follow_up: Annotated[int, typer.Option(help="Runs of each follow-up plan (stored tray poses, max-tray-load 2); "
                                                 "0: none.")] = 100,
     workers: Annotated[int, typer.Option(help="Worker processes.")] = 2,
@@ -46,7 +48,11 @@ def demo(
     if not single:
         if runs < 1 or workers < 1 or follow_up < 0:
             raise bad_input("--runs and --workers must be at least 1, --follow-up at least 0")
-        experiment_demo(runs, workers, db, plot, seed, follow_up)
+        try:
+            load_scene(scene)
+        except SceneError as e:
+            raise bad_input(str(e)) from None
+        experiment_demo(runs, workers, db, plot, seed, follow_up, scene)
         return
     semspec = read_semspec(SEMSPEC)
     out.print(Rule(f'"{SENTENCE}"'))
@@ -76,7 +82,8 @@ PAPER_TABLE_1 = {"3+1": (20.4, 1.3, 18.4, 23.7, 41), "2+2": (18.0, 1.5, 14.3, 21
 NO_TRAY = "[(:dispositivematerialaction . set) (:actee . table) (:client . [(:quantity . 4)])]"
 
 
-def experiment_demo(runs: int, workers: int, db: str, plot: str, seed: int, follow_up: int = 100) -> None:
+def experiment_demo(runs: int, workers: int, db: str, plot: str, seed: int, follow_up: int = 100,
+                    scene: str = "kitchen") -> None:
     """Section 4.2: RUNS natural runs of the tray program, Table 1 beside the paper's, 2+2 against 3+1,
     the no-tray baseline over the same seeds, and the follow-up: parameters explored to do better."""
     from semplan.cli.explore import run_exploration
@@ -86,11 +93,11 @@ def experiment_demo(runs: int, workers: int, db: str, plot: str, seed: int, foll
     from semplan.experiment.worker import Spec
 
     out.print(Rule(f'"{SENTENCE}": {runs} natural runs (seeds {seed}..{seed + runs - 1}, no max-tray-load)'))
-    natural = run_exploration(Spec(SEMSPEC, "semspec"), runs, seed, None, workers, "local", None, db, False,
+    natural = run_exploration(Spec(SEMSPEC, "semspec", scene), runs, seed, None, workers, "local", None, db, False,
                               quiet=False)
     rows = natural.rows
     table_1(rows)
-    goal_tables = destination_tables()
+    goal_tables = destination_tables(load_scene(scene))
     arounds = go_arounds_by_pattern(db, natural.key, goal_tables)
     c = contrast(rows)
     sa, sb, w = c["a_summary"], c["b_summary"], c["welch"]
@@ -114,7 +121,7 @@ def experiment_demo(runs: int, workers: int, db: str, plot: str, seed: int, foll
         out.print("2+2 or 3+1 never happened: the paper's comparison cannot be made in this scene", markup=False)
 
     out.print(Rule(f"the no-tray baseline: \"set the table for four\" over the same {runs} seeds"))
-    no_tray = run_exploration(Spec(NO_TRAY, "semspec"), runs, seed, None, workers, "local", None, db, False,
+    no_tray = run_exploration(Spec(NO_TRAY, "semspec", scene), runs, seed, None, workers, "local", None, db, False,
                               quiet=False)
     tray_d = [r["distance"] for r in rows if r.get("goal_reached")]
     plain_d = [r["distance"] for r in no_tray.rows if r.get("goal_reached")]
@@ -132,13 +139,13 @@ def experiment_demo(runs: int, workers: int, db: str, plot: str, seed: int, foll
         if run3 is not None and len(poses) >= 3:
             out.print(f"stored on-tray poses of seed {run3['seed']} ({len(poses)} cups on one load, "
                       f"{run3['distance']:.1f} m), tried first on every load:", markup=False)
-            stored = run_exploration(Spec(SEMSPEC, "semspec", preferred=(("tray", tuple(map(tuple, poses))),)),
+            stored = run_exploration(Spec(SEMSPEC, "semspec", scene, preferred=(("tray", tuple(map(tuple, poses))),)),
                                      follow_up, seed, None, workers, "local", None, db, False, quiet=False)
             table_1(stored.rows, paper=False)
             options.append((f"the tray, seed {run3['seed']}'s on-tray poses", _ok(stored.rows)))
         else:
             out.print("no natural run put three cups on one load: no three-cup poses to store", markup=False)
-        capped = run_exploration(Spec(SEMSPEC, "semspec", params=(("max-tray-load", "2"),)), follow_up, seed, None,
+        capped = run_exploration(Spec(SEMSPEC, "semspec", scene, params=(("max-tray-load", "2"),)), follow_up, seed, None,
                                  workers, "local", None, db, False, quiet=False)
         options.append(("the tray, max-tray-load 2", _ok(capped.rows)))
         options_table(options, {"the tray, natural": len(rows), "no tray (one cup at a time)": len(no_tray.rows)},
@@ -205,14 +212,9 @@ def options_table(options: list[tuple[str, list[float]]], counts: dict[str, int]
         out.print(f"best found (goal in at least 90% of its runs, least driving): {name}, {mean:.1f} m", markup=False)
 
 
-def destination_tables() -> list[str]:
-    """The furniture the kitchen's goal places stand on."""
-    scene = load_scene("kitchen")
-    world = World(scene)
-    try:
-        return sorted({world.locations[g.location].support for g in scene.goal if world.locations[g.location].support})
-    finally:
-        world.close()
+def destination_tables(scene: Scene) -> list[str]:
+    """The furniture the scene's goal places stand on."""
+    return sorted({t for t in (scene.location_support(g.location) for g in scene.goal) if t is not None})
 
 
 def go_arounds_by_pattern(db: str, key: str, tables: list[str]) -> dict[str, float]:

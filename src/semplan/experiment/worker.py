@@ -86,9 +86,8 @@ class Worker:
         start = time.perf_counter()
         try:
             world, prepared = self._world_for(job)
-            if job.param in world.scene.parameters:
-                params.pop(job.param)
-            result = run(None, world=world, prepared=prepared, seed=job.seed, params=params,
+            bound = {k: v for k, v in params.items() if k not in world.scene.parameters}  # scene ones are built in
+            result = run(None, world=world, prepared=prepared, seed=job.seed, params=bound,
                          max_rejections=self.spec.max_rejections, preferred=_preferred(self.spec.preferred))
         except Exception as e:  # recorded, and the exploration goes on
             return {**base, "status": "error", "success": False, "goal_reached": False,

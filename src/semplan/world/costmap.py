@@ -31,6 +31,9 @@ if TYPE_CHECKING:
     from semplan.world.projection import Projection
 
 
+PARAMETERS = (("base-candidates", "candidates"), ("drive-weight", "drive_weight"), ("target-weight", "target_weight"))
+
+
 @dataclass(frozen=True)
 class BaseCosts:
     """The named parameters of base-pose resolution (dynamic variables of the same names)."""
@@ -39,14 +42,12 @@ class BaseCosts:
     drive_weight: float = 1.0     # *drive-weight*: cost per metre the base drives to the pose
     target_weight: float = 0.5    # *target-weight*: cost per metre between the pose and the targets
 
-    NAMES = {"base-candidates": "candidates", "drive-weight": "drive_weight", "target-weight": "target_weight"}
-
     @classmethod
     def read(cls, dynamic: Mapping[Any, Any]) -> BaseCosts:
         """The values bound to ``*base-candidates*``, ``*drive-weight*``, ``*target-weight*`` (defaults
         where unbound); a bad value is a ``type-error`` failure naming the variable."""
         values: dict[str, Any] = {}
-        for name, attr in cls.NAMES.items():
+        for name, attr in PARAMETERS:
             v = dynamic.get(Symbol(f"*{name}*"))
             if v is None:
                 continue

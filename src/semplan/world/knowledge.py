@@ -129,14 +129,14 @@ class Describing:
         if relation.name == "on" and tables:
             chosen = tables[0][0]
             if len(tables) > 1:  # "the table": the one the goal sets
-                wanted = {self._support_of_location(g.location) for g in self.scene.goal}
+                wanted = {self.scene.location_support(g.location) for g in self.scene.goal}
                 chosen = next((t[0] for t in tables if t[0] in wanted), chosen)
             goals = {g.object: g.location for g in self.scene.goal}
             out = []
             for o in objects:
                 name = to_string(_prop(o, "name"), readably=False)
                 place = goals.get(name)
-                if place is not None and self._support_of_location(place) == chosen:
+                if place is not None and self.scene.location_support(place) == chosen:
                     out.append(Designator("a", Symbol("location"), ((Symbol("name"), Symbol(place)),)))
                 else:
                     out.append(Designator("a", Symbol("location"), ((Symbol("on"), Symbol(chosen)),)))
@@ -145,13 +145,3 @@ class Describing:
         thing = object_designator(name, type_)
         modality = "on" if relation.name == "on" else "near"
         return tuple(Designator("a", Symbol("location"), ((Symbol(modality), thing),)) for _ in objects)
-
-    def _support_of_location(self, name: str) -> str | None:
-        from semplan.world.scene import NamedLocation, PlacesAlong
-
-        for loc in self.scene.locations:
-            if isinstance(loc, PlacesAlong) and name in loc.names:
-                return loc.table
-            if isinstance(loc, NamedLocation) and loc.name == name:
-                return loc.support
-        return None

@@ -63,7 +63,9 @@ class Projection:
         # poses (x, y, yaw in the support's frame) to try first when placing on a support of a type
         self.preferred = preferred or {}
         self._loading: list[tuple[str, tuple[float, float, float]]] = []
-        self._grown: dict[float, list[Rect]] = {}
+        r = min(world.scene.robot.footprint) / 2   # the footprint's half width: what paths keep clear
+        self._drive_obstacles = [o.grown(r) for o in world.obstacles]
+        self._drive_bounds = Rect(world.room.x0 + r, world.room.y0 + r, world.room.x1 - r, world.room.y1 - r)
 
     # -- designators ----------------------------------------------------------------------------
     def resolve_object(self, desig: Any, visible_only: bool = False) -> Body:
@@ -210,8 +212,6 @@ class Projection:
 
     def visible(self, body: Body) -> bool:
         """Can the robot's camera (on the base, 1.1 m up, looking ahead) see ``body``'s centre?"""
-        if body.name == self.state.held or self.world.bodies[body.name].id in self.carried_ids():
-            return True
         return self.visible_from(self.world.robot.pose, body)
 
     def visible_from(self, base: tuple[float, float, float], body: Body) -> bool:
@@ -302,12 +302,7 @@ class Projection:
 
     def drive_path(self, start: tuple[float, float], goal: tuple[float, float]) -> list | None:
         """The shortest path the base's footprint can drive around the furniture, or ``None``."""
-        r = min(self.world.scene.robot.footprint) / 2
-        obstacles = self._grown.get(r)
-        if obstacles is None:
-            obstacles = self._grown[r] = [o.grown(r) for o in self.world.obstacles]
-        room = self.world.room
-        return shortest_path(start, goal, obstacles, Rect(room.x0 + r, room.y0 + r, room.x1 - r, room.y1 - r))
+        return shortest_path(start, goal, self._drive_obstacles, self._drive_bounds)
 
     def drive_distance(self, start: tuple[float, float], goal: tuple[float, float]) -> float | None:
         path = self.drive_path(start, goal)

@@ -95,16 +95,26 @@ class Scene:
     folder: str | None = None        # where relative model paths are looked up first
 
     def model_path(self, model: str) -> str:
-        """A model path as PyBullet should load it: next to the scene file if it is there, else as
-        given (a pybullet_data model or a path)."""
-        if self.folder is not None and not Path(model).is_absolute():
-            local = Path(self.folder) / model
-            if local.is_file():
-                return str(local)
+        """A model path as PyBullet should load it: next to the scene file, else among the shipped
+        scenes' models (a copy of ``kitchen.yaml`` finds its tray), else as given (a pybullet_data model
+        or a path)."""
+        if not Path(model).is_absolute():
+            for folder in (self.folder, str(resources.files("semplan") / "data" / "scenes")):
+                if folder is not None and (Path(folder) / model).is_file():
+                    return str(Path(folder) / model)
         return model
 
     def furniture_named(self, name: str) -> Furniture | None:
         return next((f for f in self.furniture if f.name == name), None)
+
+    def location_support(self, name: str) -> str | None:
+        """The furniture a named location is on (``None``: unknown, or on nothing)."""
+        for loc in self.locations:
+            if isinstance(loc, PlacesAlong) and name in loc.names:
+                return loc.table
+            if isinstance(loc, NamedLocation) and loc.name == name:
+                return loc.support
+        return None
 
 
 # -- reading with positions ----------------------------------------------------------------------
