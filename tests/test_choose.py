@@ -128,11 +128,11 @@ def test_learn_cli_and_scores_option(tmp_path):
         (alt / p.name).write_text(p.read_text())
     scores = tmp_path / "s.yaml"
     result = runner.invoke(app, ["learn", "set the table for two", "--runs", "2", "--rules", str(alt),
-                                 "--save-scores", str(scores), "--json"])
+                                 "--no-shipped-rules", "--save-scores", str(scores), "--json"])
     assert result.exit_code == 0, result.stderr
     assert json.loads(result.stdout)["scores"]["clumsy-manner"] < 0
     run = runner.invoke(app, ["run", "-f", str(Path(__file__).parent.parent / "examples" / "set-table.semspec"),
-                              "--rules", str(alt), "--json"])
+                              "--rules", str(alt), "--no-shipped-rules", "--json"])
     assert run.exit_code == 1   # without the scores the clumsy manner wins the tie and fails
-    result = runner.invoke(app, ["run", "set the table", "--rules", str(alt), "--scores", str(scores), "--json"])
+    result = runner.invoke(app, ["run", "set the table", "--rules", str(alt), "--no-shipped-rules", "--scores", str(scores), "--json"])
     assert result.exit_code == 0, result.stderr

@@ -96,7 +96,9 @@ def test_interpret_json_and_trace():
     assert set(data) == {"program", "steps", "listing"}
     assert [s["phase"] for s in data["steps"]] == ["fusion", "fusion", "execution"]
     assert data["steps"][1] == {"phase": "fusion", "rule": "arithmetic.rules:11", "path": [],
-                                "bindings": {"?a": "a", "?b": "b", "?f": "f"}}
+                                "bindings": {"?a": "a", "?b": "b", "?f": "f"},
+                                "rule_id": data["steps"][1]["rule_id"]}
+    assert data["steps"][1]["rule_id"].startswith("rule-")
     traced = runner.invoke(app, ["interpret", "-f", str(EXAMPLES / "divide.semspec"),
                                  "--rules", str(EXAMPLES / "arithmetic.rules"), "--trace"])
     assert "arithmetic.rules:11" in traced.stderr and "execution" in traced.stderr
@@ -151,9 +153,11 @@ def test_rules_check_reports_unknown_keys_and_ties(tmp_path):
                      "(:- [(:colour-of-sky . ?z)] [(:actee . ?z)])\n")
     result = runner.invoke(app, ["rules", "check", str(rules)])
     assert result.exit_code == 1
-    assert "tie.rules:2:1: rule tie.rules:2 ties with tie.rules:1" in result.stdout
-    assert "keys not in the ontology: :colourofsky" in result.stdout
-    clean = runner.invoke(app, ["rules", "check", str(FIXTURES / "transport.rules")])
+    assert "tie.rules:2:1: rule tie.rules:2 can never fire: rule tie.rules:1" in result.stdout
+    assert "by file order only" in result.stdout
+    assert "tie.rules:3:6: rule tie.rules:3: key :colour-of-sky is neither in the ontology nor declared" in result.stdout
+    assert "tie.rules:1:1: idiom rule tie.rules:1 rewrites a semspec into one it matches again" in result.stdout
+    clean = runner.invoke(app, ["rules", "check", str(FIXTURES / "transport.rules"), "--no-shipped-rules"])
     assert clean.exit_code == 0, clean.stdout
 
 

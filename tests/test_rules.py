@@ -202,7 +202,8 @@ def test_trace_records_phase_rule_path_bindings_and_semspec():
     step = result.steps[0]
     assert (step.phase, step.rule, step.path, step.bindings) == ("idiom", "r", (), {"?n": "4"})
     assert to_string(step.after) == "[(:x . 4) (:z . 1)]"
-    assert result.to_json()["steps"][0] == {"phase": "idiom", "rule": "r", "path": [], "bindings": {"?n": "4"}}
+    assert result.to_json()["steps"][0] == {"phase": "idiom", "rule": "r", "rule_id": "r", "path": [],
+                                            "bindings": {"?n": "4"}}
 
 
 def test_uninterpretable_semspec_reports_what_was_reached():

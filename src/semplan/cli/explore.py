@@ -12,10 +12,12 @@ from rich.table import Table
 
 from semplan.cli.app import app
 from semplan.cli.common import bad_input, err, out, print_json, read_text
+from semplan.cli.rules import NoShippedRulesOption, RulesOption, load_rule_base
 from semplan.experiment.explore import Exploration, explore
 from semplan.experiment.params import save_params
 from semplan.experiment.worker import Spec
 from semplan.lisp.errors import ReadError
+from semplan.rules import shipped_rule_paths
 from semplan.traces.store import DEFAULT_URL, TraceStore
 
 QUESTIONS = {
@@ -147,7 +149,8 @@ def explore_command(
     param: Annotated[list[str] | None, typer.Option("--param", help="Fix a dynamic variable: NAME=VALUE.")] = None,
     params_file: Annotated[Path | None, typer.Option("--params", help="Parameters saved by --save-params.")] = None,
     save_params_file: Annotated[Path | None, typer.Option("--save-params", help="Write the best values here.")] = None,
-    rules: Annotated[list[Path] | None, typer.Option("--rules", "-r", help="Rule files or directories.")] = None,
+    rules: RulesOption = None,
+    no_shipped_rules: NoShippedRulesOption = False,
     plot: Annotated[Path | None, typer.Option(help="Draw the distance distributions to this PNG.")] = None,
     as_json: Annotated[bool, typer.Option("--json", help="Print the summary as JSON.")] = False,
 ) -> None:
@@ -160,6 +163,9 @@ def explore_command(
     if runs < 1 or workers < 1:
         raise bad_input("--runs and --workers must be at least 1")
     vary_spec = parse_vary(vary)
+    if rules or no_shipped_rules:   # read errors exit 2 and the checks' findings are shown before any run
+        load_rule_base(rules, None, shipped=not no_shipped_rules)
+        rules = ([] if no_shipped_rules else shipped_rule_paths()) + list(rules or [])
     fixed, preferred = run_parameters(params_file, param)
     fixed = {k: v if isinstance(v, str) else to_string(v) for k, v in fixed.items()}
     scene_params = parse_assignments(scene_param, "--scene-param")
@@ -204,11 +210,11 @@ def _sentence_semspec(sentence: str, scene: str, scene_params: dict, rules: Any)
     import tempfile
 
     from semplan.cli.language import choose_or_exit, rules_with_scores
-    from semplan.cli.rules import load_rule_base
     from semplan.cli.run import build_world
     from semplan.lisp.printer import to_string
+    from semplan.rules import load_rules
 
-    base = rules_with_scores(load_rule_base(rules, None) if rules else None, None)
+    base = rules_with_scores(load_rules(rules) if rules else None, None)
     world = build_world(scene, scene_params)
     try:
         choice = choose_or_exit(sentence, None, world, base, 5)

@@ -10,20 +10,33 @@ from rich.table import Table
 from rich.text import Text
 
 from semplan.cli.app import app
-from semplan.cli.common import bad_input, out, print_json
+from semplan.cli.common import bad_input, err, out, print_json
+from semplan.cli.rules import NoShippedRulesOption, RulesOption, load_rule_base
 from semplan.language.choose import Choice, choose, learn, load_scores, save_scores
-from semplan.language.lexicon import SentenceError, load_lexicon
+from semplan.language.lexicon import Lexicon, SentenceError, load_lexicon
 from semplan.language.parser import parse
 from semplan.lisp.printer import pretty, to_string
 
 LexiconOption = Annotated[Path | None, typer.Option("--lexicon", help="A lexicon YAML file extending the shipped one.")]
+NoShippedLexiconOption = Annotated[bool, typer.Option(
+    "--no-shipped-lexicon", help="Use only the --lexicon file's words, not the shipped English lexicon.")]
 
 
-def readings_or_exit(sentence: str, lexicon_file: Path | None, scene: str = "kitchen") -> list:
+def lexicon_or_exit(lexicon_file: Path | None, shipped: bool = True) -> Lexicon:
+    """The shipped lexicon extended by (or, ``shipped=False``, replaced with) a lexicon file."""
+    if lexicon_file is None and not shipped:
+        raise bad_input("--no-shipped-lexicon needs --lexicon FILE.yaml")
+    try:
+        return load_lexicon(lexicon_file, shipped=shipped)
+    except SentenceError as e:
+        raise bad_input(e.describe()) from None
+
+
+def readings_or_exit(sentence: str, lexicon: Lexicon, scene: str = "kitchen") -> list:
     from semplan.world.scene import SceneError
 
     try:
-        return parse(sentence, load_lexicon(lexicon_file), scene=scene)
+        return parse(sentence, lexicon, scene=scene)
     except SentenceError as e:
         raise bad_input(e.describe()) from None
     except SceneError as e:
@@ -31,9 +44,9 @@ def readings_or_exit(sentence: str, lexicon_file: Path | None, scene: str = "kit
 
 
 def rules_with_scores(rules: Any, scores: Path | None) -> Any:
-    """The rule base (shipped when ``rules`` is None) with learned score adjustments applied."""
-    from semplan.experiment.single import shipped_rule_paths
-    from semplan.rules import load_rules
+    """The rule base (shipped when ``rules`` is None) with learned score adjustments applied; scores
+    that name no rule are reported (their rule was removed or changed since they were learned)."""
+    from semplan.rules import load_rules, shipped_rule_paths
 
     base = rules if rules is not None else load_rules(shipped_rule_paths())
     if scores is not None:
@@ -41,12 +54,15 @@ def rules_with_scores(rules: Any, scores: Path | None) -> Any:
             base.score_adjustments = load_scores(scores)
         except ValueError as e:
             raise bad_input(str(e)) from None
+        for rule_id in base.unmatched_scores():
+            err.print(f"warning: {scores}: the score for {rule_id} matches no rule (was it changed or removed?)",
+                      markup=False)
     return base
 
 
-def choose_or_exit(sentence: str, lexicon_file: Path | None, world: Any, rules: Any, seeds: int) -> Choice:
+def choose_or_exit(sentence: str, lexicon: Lexicon | None, world: Any, rules: Any, seeds: int) -> Choice:
     try:
-        return choose(sentence, seeds=seeds, rules=rules, lexicon=load_lexicon(lexicon_file), world=world)
+        return choose(sentence, seeds=seeds, rules=rules, lexicon=lexicon or load_lexicon(), world=world)
     except SentenceError as e:
         raise bad_input(e.describe()) from None
 
@@ -76,12 +92,13 @@ def print_choice(choice: Choice) -> None:
 def parse_command(
     sentence: Annotated[str, typer.Argument(help="An English instruction, e.g. \"set the table for two\".")],
     lexicon: LexiconOption = None,
+    no_shipped_lexicon: NoShippedLexiconOption = False,
     scene: Annotated[str, typer.Option(help="The scene whose things' names and aliases the sentence may use.")] = (
         "kitchen"),
     as_json: Annotated[bool, typer.Option("--json", help="Print the readings as a JSON list.")] = False,
 ) -> None:
     """Parse an English instruction into GUM semspecs: every reading of it."""
-    readings = readings_or_exit(sentence, lexicon, scene)
+    readings = readings_or_exit(sentence, lexicon_or_exit(lexicon, not no_shipped_lexicon), scene)
     if as_json:
         print_json([to_string(r) for r in readings])
         return
@@ -97,19 +114,22 @@ def learn_command(
     runs: Annotated[int, typer.Option(help="Projections per candidate.")] = 5,
     save_scores_file: Annotated[Path, typer.Option("--save-scores", help="Where to write the scores.")] = Path(
         "semplan-scores.yaml"),
-    rules: Annotated[list[Path] | None, typer.Option("--rules", "-r", help="Rule files or directories.")] = None,
+    rules: RulesOption = None,
+    no_shipped_rules: NoShippedRulesOption = False,
     scene: Annotated[str, typer.Option(help="A shipped scene or a scene .yaml file.")] = "kitchen",
     lexicon: LexiconOption = None,
+    no_shipped_lexicon: NoShippedLexiconOption = False,
     as_json: Annotated[bool, typer.Option("--json", help="Print the scores as JSON.")] = False,
 ) -> None:
-    """Project every candidate program of the sentences and learn rule score adjustments from them."""
-    from semplan.cli.rules import load_rule_base
+    """Project every candidate program of the sentences and learn rule score adjustments from them
+    (keyed by each rule's stable id: its defrule name, or a hash of its text)."""
     from semplan.cli.run import build_world
 
-    base = load_rule_base(rules, None) if rules else rules_with_scores(None, None)
+    base = load_rule_base(rules, None, shipped=not no_shipped_rules)
+    words = lexicon_or_exit(lexicon, not no_shipped_lexicon)
     world = build_world(scene, {})
     try:
-        choices = [choose_or_exit(s, lexicon, world, base, runs) for s in sentences]
+        choices = [choose_or_exit(s, words, world, base, runs) for s in sentences]
     finally:
         world.close()
     scores = learn(choices)

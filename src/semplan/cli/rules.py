@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-from importlib import resources
 from pathlib import Path
 from typing import Annotated
 
@@ -12,48 +11,64 @@ from rich.table import Table
 from semplan.cli.app import app
 from semplan.cli.common import bad_input, err, out, print_json
 from semplan.lisp.errors import ReadError
-from semplan.lisp.printer import to_string
 from semplan.rules import (
     InterpretationError,
     RuleBase,
-    compare_scopes,
     interpret,
     load_rules,
     print_listing,
 )
-from semplan.semspec import Semspec, default_ontology, load_owl, read_semspec_file, subsumes
+from semplan.rules.check import check_rules
+from semplan.rules.loader import rule_paths
+from semplan.semspec import Semspec, default_ontology, load_owl, read_semspec_file
+from semplan.semspec.ontology import Ontology
 
 rules_app = typer.Typer(no_args_is_help=True, help="Work with rule files.")
 app.add_typer(rules_app, name="rules")
 
 RulesOption = Annotated[list[Path] | None, typer.Option(
-    "--rules", "-r", help="A .rules/.lisp file or a directory of them (repeatable). Default: the shipped rules.")]
+    "--rules", "-r", help="A .rules/.lisp file or a directory of them, added to the shipped rules (repeatable).")]
+NoShippedRulesOption = Annotated[bool, typer.Option(
+    "--no-shipped-rules", help="Use only the --rules files: the shipped rules are not loaded.")]
 OntologyOption = Annotated[Path | None, typer.Option(
-    "--ontology", help="An OWL file whose classes and properties extend the GUM ontology.")]
+    "--ontology", help="An OWL file whose classes and properties extend the shipped GUM ontology.")]
+NoShippedOntologyOption = Annotated[bool, typer.Option(
+    "--no-shipped-ontology", help="Use only the --ontology file's classes and properties, not the shipped GUM.")]
 
 
-def shipped_rules() -> list[Path]:
-    """The rule directory shipped in the package (empty until rules are shipped)."""
-    folder = Path(str(resources.files("semplan") / "data" / "rules"))
-    return [folder] if folder.is_dir() and any(folder.iterdir()) else []
+def load_ontology(ontology: Path | None, shipped: bool = True) -> Ontology:
+    """The shipped GUM ontology, extended by (or, ``shipped=False``, replaced with) an OWL file."""
+    if ontology is None:
+        if not shipped:
+            raise bad_input("--no-shipped-ontology needs --ontology FILE.owl")
+        return default_ontology()
+    if not ontology.is_file():
+        raise bad_input(f"{ontology}: no such OWL file")
+    try:
+        return load_owl(ontology, default_ontology() if shipped else None)
+    except Exception as e:  # rdflib's parse errors come in many types
+        raise bad_input(f"{ontology}: cannot read the OWL file: {e}") from None
 
 
-def load_rule_base(paths: list[Path] | None, ontology: Path | None) -> RuleBase:
-    """Rules from ``paths`` (or the shipped ones); errors exit 2 with file, line and column."""
-    chosen = list(paths) if paths else shipped_rules()
-    if not chosen:
-        raise bad_input("no rules: give --rules FILE_OR_DIR")
+def load_rule_base(paths: list[Path] | None, ontology: Path | None, *, shipped: bool = True,
+                   shipped_ontology: bool = True, warn: bool = True) -> RuleBase:
+    """The shipped rules plus ``paths`` (only ``paths`` when ``shipped`` is false); read errors exit 2
+    with file, line and column; the checks' findings are printed as warnings (``warn``)."""
+    chosen = list(paths or [])
+    if not chosen and not shipped:
+        raise bad_input("--no-shipped-rules needs --rules FILE_OR_DIR")
     for p in chosen:
         if not p.exists():
             raise bad_input(f"{p}: no such rules file or directory")
+    onto = load_ontology(ontology, shipped_ontology)
     try:
-        onto = load_owl(ontology, default_ontology()) if ontology else default_ontology()
-    except Exception as e:  # rdflib's parse errors come in many types
-        raise bad_input(f"{ontology}: cannot read the OWL file: {e}") from None
-    try:
-        return load_rules(chosen, onto)
+        base = load_rules(chosen, onto, shipped=shipped)
     except ReadError as e:
         raise bad_input(e.describe()) from None
+    if warn:
+        for problem in check_rules(base):
+            err.print(f"warning: {problem}", markup=False)
+    return base
 
 
 def read_semspec_arg(file: Path | None) -> Semspec:
@@ -86,14 +101,16 @@ def print_trace(steps: list) -> None:
 def interpret_command(
     file: Annotated[Path | None, typer.Option("-f", "--file", help="The semspec to interpret (.semspec).")] = None,
     rules: RulesOption = None,
+    no_shipped_rules: NoShippedRulesOption = False,
     ontology: OntologyOption = None,
+    no_shipped_ontology: NoShippedOntologyOption = False,
     trace: Annotated[bool, typer.Option("--trace", help="Show every rewrite step.")] = False,
     as_json: Annotated[bool, typer.Option("--json", help="Print {program, steps} as JSON.")] = False,
     max_steps: Annotated[int, typer.Option(help="Give up after this many rewrites.")] = 1000,
 ) -> None:
     """Rewrite a semspec with interpretation rules into an executable program and print its listing
     (the rules' knowledge, every function the program reaches, then the call)."""
-    base = load_rule_base(rules, ontology)
+    base = load_rule_base(rules, ontology, shipped=not no_shipped_rules, shipped_ontology=not no_shipped_ontology)
     result = interpret_or_exit(read_semspec_arg(file), base, max_steps)
     if as_json:
         data = result.to_json()
@@ -109,48 +126,28 @@ def interpret_command(
 
 @rules_app.command("check")
 def rules_check(
-    files: Annotated[list[Path], typer.Argument(help="Rule files or directories to check.")],
+    files: Annotated[list[Path] | None, typer.Argument(
+        help="Rule files or directories to check (default: the shipped rules).")] = None,
     ontology: OntologyOption = None,
+    no_shipped_rules: NoShippedRulesOption = False,
+    no_shipped_ontology: NoShippedOntologyOption = False,
+    as_json: Annotated[bool, typer.Option("--json", help="Print the problems as JSON.")] = False,
 ) -> None:
-    """Load rule files and report problems: read errors (exit 2), unknown keys and ties (exit 1)."""
-    base = load_rule_base(files, ontology)
-    problems = rule_problems(base)
-    for p in problems:
-        out.print(p, markup=False)
-    out.print(f"{len(base.rules)} rules, {len(problems)} problem(s)", markup=False)
+    """Load rule files beside the shipped ones and report, with file:line:column, unknown keys, unknown
+    functions, unbound variables, rules that can never fire and idiom rewrite cycles. Exit 2 on a read
+    error, 1 on any problem."""
+    base = load_rule_base(files, ontology, shipped=not no_shipped_rules or not files,
+                          shipped_ontology=not no_shipped_ontology, warn=False)
+    only = None
+    if files:
+        only = {str(p) for p in rule_paths(list(files))}
+    problems = check_rules(base, only)
+    if as_json:
+        print_json({"rules": len(base.rules), "problems": [
+            {"where": p.where, "kind": p.kind, "message": p.message} for p in problems]})
+    else:
+        for p in problems:
+            out.print(str(p), markup=False)
+        out.print(f"{len(base.rules)} rules, {len(problems)} problem(s)", markup=False)
     if problems:
         raise typer.Exit(1)
-
-
-def rule_problems(base: RuleBase) -> list[str]:
-    """Unknown keys (not in the ontology) and pairs of rules only file order can separate."""
-    problems = []
-    for rule in base.rules:
-        unknown = sorted({k.name for k in _keys(rule.antecedent) | _keys(rule.consequent)
-                          if not base.ontology.knows(k)})
-        if unknown:
-            problems.append(f"{rule.where}: rule {rule.name}: keys not in the ontology: "
-                            + ", ".join(":" + k for k in unknown))
-        for k in rule.scope.keys:
-            if not base.ontology.knows(k.key):
-                problems.append(f"{rule.where}: rule {rule.name}: scope key :{k.key.name} is not in the ontology")
-    for i, a in enumerate(base.rules):
-        for b in base.rules[i + 1:]:
-            if a.category != b.category or compare_scopes(a.scope, b.scope, base.ontology):
-                continue
-            if base.score(a) != base.score(b):
-                continue
-            if subsumes(a.antecedent, b.antecedent, base.ontology) and \
-                    subsumes(b.antecedent, a.antecedent, base.ontology):
-                problems.append(f"{b.where}: rule {b.name} ties with {a.name} ({a.where}) on specificity and "
-                                f"score; only file order decides (antecedent {to_string(a.antecedent)})")
-    return problems
-
-
-def _keys(s: Semspec) -> set:
-    out_keys = set()
-    for k, v in s.items():
-        out_keys.add(k)
-        if type(v) is Semspec:
-            out_keys |= _keys(v)
-    return out_keys

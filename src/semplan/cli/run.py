@@ -10,7 +10,10 @@ from rich.text import Text
 
 from semplan.cli.app import app
 from semplan.cli.common import bad_input, err, failure_path, out, print_json, read_text, report
+from semplan.cli.language import LexiconOption, NoShippedLexiconOption, lexicon_or_exit
 from semplan.cli.rules import (
+    NoShippedOntologyOption,
+    NoShippedRulesOption,
     OntologyOption,
     RulesOption,
     interpret_or_exit,
@@ -21,7 +24,8 @@ from semplan.cli.rules import (
 from semplan.experiment.single import ProgramError, parameter_bindings, prepare, run
 from semplan.lisp.errors import ReadError
 from semplan.lisp.printer import to_string
-from semplan.lisp.reader import read_all
+from semplan.lisp.reader import read_located
+from semplan.lisp.source import SourceMap
 from semplan.rules import InterpretationError, execute, print_listing
 from semplan.world import RunResult, SceneError, World, load_scene
 
@@ -99,7 +103,9 @@ def run_command(
     file: Annotated[Path | None, typer.Option("-f", "--file", help="A semspec to interpret and run.")] = None,
     program: Annotated[Path | None, typer.Option("--program", help="A plan-language program (.lisp) to run.")] = None,
     rules: RulesOption = None,
+    no_shipped_rules: NoShippedRulesOption = False,
     ontology: OntologyOption = None,
+    no_shipped_ontology: NoShippedOntologyOption = False,
     scene: Annotated[str, typer.Option(help="A shipped scene (kitchen), a scene .yaml file, or 'none' "
                                             "(no world: robot plans fail with no-world).")] = "kitchen",
     scene_param: Annotated[list[str] | None, typer.Option(
@@ -120,28 +126,35 @@ def run_command(
                                                             "distance, and why one was chosen.")] = False,
     seeds: Annotated[int, typer.Option(help="Projections per candidate when choosing among readings.")] = 5,
     scores: Annotated[Path | None, typer.Option(help="Rule score adjustments from semplan learn.")] = None,
-    lexicon: Annotated[Path | None, typer.Option(help="A lexicon file extending the shipped one.")] = None,
+    lexicon: LexiconOption = None,
+    no_shipped_lexicon: NoShippedLexiconOption = False,
 ) -> None:
     """Run a sentence, a semspec (-f, interpreted by the rules) or a program (--program) in a scene."""
     if sum(x is not None for x in (sentence, file, program)) != 1:
         raise bad_input("give an instruction, a semspec with -f FILE.semspec or a program with --program FILE.lisp")
+
+    def rule_base() -> Any:
+        return load_rule_base(rules, ontology, shipped=not no_shipped_rules,
+                              shipped_ontology=not no_shipped_ontology)
+
     if sentence is not None:
-        _run_sentence(sentence, rules, ontology, scene, scene_param, param, params_file, seed, render, as_json,
-                      explain, seeds, scores, lexicon, max_rejections)
+        _run_sentence(sentence, rule_base(), scene, scene_param, param, params_file, seed, render, as_json,
+                      explain, seeds, scores, lexicon_or_exit(lexicon, not no_shipped_lexicon), max_rejections)
         return
     params, preferred = run_parameters(params_file, param)
     if scene == "none":
-        _run_without_world(file, program, rules, ontology, trace, as_json, max_steps)
+        _run_without_world(file, program, rule_base, trace, as_json, max_steps)
         return
     world = build_world(scene, parse_assignments(scene_param, "--scene-param"))
     try:
         if program is not None:
+            read_text(program)  # unreadable: exit 2 here
             try:
-                prepared = prepare(read_all(read_text(program), str(program)), world.scene)
+                prepared = prepare(program, world.scene)
             except ReadError as e:
                 raise bad_input(e.describe()) from None
         else:
-            base = load_rule_base(rules, ontology) if rules or ontology else None
+            base = rule_base()
             semspec = read_semspec_arg(file)
             try:
                 prepared = prepare(semspec, world.scene, base)
@@ -163,19 +176,20 @@ def run_command(
         raise typer.Exit(1)
 
 
-def _run_without_world(file: Path | None, program: Path | None, rules: Any, ontology: Any, trace: bool,
+def _run_without_world(file: Path | None, program: Path | None, rule_base: Any, trace: bool,
                        as_json: bool, max_steps: int) -> None:
     """``--scene none``: interpret and execute with no robot (its plans fail with no-world)."""
     if program is not None:
         from semplan.plan import PlanContext, plan_language, run_forms
 
+        sources = SourceMap()
         try:
-            forms = read_all(read_text(program), str(program))
+            forms = read_located(read_text(program), str(program), sources)
         except ReadError as e:
             raise bad_input(e.describe()) from None
-        report(run_forms(forms, PlanContext(plan_language())), as_json, streamed=False)
+        report(run_forms(forms, PlanContext(plan_language(), sources=sources)), as_json, streamed=False)
         return
-    base = load_rule_base(rules, ontology)
+    base = rule_base()
     result = interpret_or_exit(read_semspec_arg(file), base, max_steps)
     if trace and not as_json:
         print_trace(result.steps)
@@ -185,7 +199,7 @@ def _run_without_world(file: Path | None, program: Path | None, rules: Any, onto
     report(execute(result.program, base), as_json, streamed=False, extra={"program": to_string(result.program)})
 
 
-def _run_sentence(sentence: str, rules: Any, ontology: Any, scene: str, scene_param: Any, param: Any,
+def _run_sentence(sentence: str, rules: Any, scene: str, scene_param: Any, param: Any,
                   params_file: Any, seed: int, render: Any, as_json: bool, explain: bool, seeds: int,
                   scores: Any, lexicon: Any, max_rejections: int) -> None:
     """Parse, choose among the readings by projecting each, and run the chosen one."""
@@ -194,7 +208,7 @@ def _run_sentence(sentence: str, rules: Any, ontology: Any, scene: str, scene_pa
     if scene == "none":
         raise bad_input("a sentence needs a scene to be understood in (not --scene none)")
     params, preferred = run_parameters(params_file, param)
-    base = rules_with_scores(load_rule_base(rules, ontology) if rules or ontology else None, scores)
+    base = rules_with_scores(rules, scores)
     world = build_world(scene, parse_assignments(scene_param, "--scene-param"))
     try:
         choice = choose_or_exit(sentence, lexicon, world, base, seeds)

@@ -7,18 +7,18 @@ seeds reuse one prepared program; ``run`` is the Python API behind ``semplan run
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from importlib import resources
 from pathlib import Path
 from typing import Any
 
 from semplan.lisp.evaluator import Language
 from semplan.lisp.functions import Function
-from semplan.lisp.reader import read, read_all
+from semplan.lisp.reader import read, read_located
+from semplan.lisp.source import SourceMap
 from semplan.lisp.types import Symbol
 from semplan.plan.program import plan_language
 from semplan.rules.interpreter import Interpretation, interpret, knowledge_context
 from semplan.rules.listing import as_expression, reachable_functions
-from semplan.rules.rulebase import RuleBase, load_rules
+from semplan.rules.rulebase import RuleBase, load_rules, shipped_rule_paths
 from semplan.semspec.reading import read_semspec
 from semplan.semspec.semspec import Semspec
 from semplan.world.knowledge import SceneKnowledge
@@ -31,10 +31,6 @@ class ProgramError(ValueError):
     """A run that cannot start: an unknown parameter, a source that is neither semspec nor program."""
 
 
-def shipped_rule_paths() -> list[Path]:
-    return [Path(str(resources.files("semplan") / "data" / "rules"))]
-
-
 @dataclass
 class Prepared:
     """A program ready to project: its forms, the knowledge to load first, and what it may be given."""
@@ -44,6 +40,7 @@ class Prepared:
     language: Language | None = None
     interpretation: Interpretation | None = None
     parameters: set[str] = field(default_factory=set)
+    sources: SourceMap | None = None   # where the program's and rules' code was written
 
     @property
     def program(self) -> Semspec | None:
@@ -57,13 +54,15 @@ def prepare(source: Semspec | str | Path | list, scene: Scene, rules: RuleBase |
     or read forms."""
     if isinstance(source, str) and source.endswith((".semspec", ".lisp")) and Path(source).is_file():
         source = Path(source)
+    sources = SourceMap()
     if isinstance(source, Path):
         text = source.read_text(encoding="utf-8")
-        source = read_semspec(text, str(source)) if source.suffix == ".semspec" else read_all(text, str(source))
+        source = (read_semspec(text, str(source)) if source.suffix == ".semspec"
+                  else read_located(text, str(source), sources))
     elif isinstance(source, str):
-        source = read_semspec(source) if source.lstrip().startswith("[") else read_all(source)
+        source = read_semspec(source) if source.lstrip().startswith("[") else read_located(source, "<program>", sources)
     if isinstance(source, list):
-        return Prepared(source, parameters=_dynamic_names(source))
+        return Prepared(source, parameters=_dynamic_names(source), sources=sources)
     if not isinstance(source, Semspec):
         raise ProgramError(f"run: expected a semspec or a program, got {type(source).__name__}")
     base = rules if rules is not None else load_rules(shipped_rule_paths())
@@ -79,7 +78,7 @@ def prepared_from(interpretation: Interpretation, rules: RuleBase, language: Lan
     call = (fn, *(as_expression(a) for a in (args if type(args) is tuple else (args,))))
     names = _dynamic_names(list(rules.knowledge) + [f.body for f in reachable_functions(fn)])
     return Prepared([call], list(rules.knowledge), language or plan_language(rules.aux_builtins()),
-                    interpretation, names)
+                    interpretation, names, rules.sources)
 
 
 def _dynamic_names(forms: Any) -> set[str]:
@@ -126,7 +125,7 @@ def run(source: Semspec | str | Path | list, scene: str | Scene = "kitchen", see
         prepared = prepared or prepare(source, world.scene, rules)
         bindings = parameter_bindings(params or {}, prepared.parameters)
         result, _ = project_forms(prepared.forms, world, seed, bindings, prepared.language, prepared.prelude,
-                                  render, max_rejections, preferred)
+                                  render, max_rejections, preferred, prepared.sources)
     finally:
         if own_world:
             world.close()

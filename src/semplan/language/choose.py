@@ -123,7 +123,7 @@ def rank(candidates: list[Candidate]) -> list[Candidate]:
 def choose(sentence: str, scene: str | Any = "kitchen", seeds: int = 5, rules: RuleBase | None = None,
            lexicon: Lexicon | None = None, world: World | None = None, first_seed: int = 0) -> Choice:
     """Parse ``sentence``, build and project every candidate, and choose the best one."""
-    from semplan.experiment.single import shipped_rule_paths
+    from semplan.rules import shipped_rule_paths
     from semplan.world.scene import load_scene
 
     own = world is None

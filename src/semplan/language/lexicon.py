@@ -178,11 +178,12 @@ def _plural(word: str) -> str:
     return word + "s"
 
 
-def load_lexicon(extra: str | Path | None = None) -> Lexicon:
-    """The shipped English lexicon, extended by a user's lexicon file."""
+def load_lexicon(extra: str | Path | None = None, shipped: bool = True) -> Lexicon:
+    """The shipped English lexicon, extended by a user's lexicon file (``shipped=False``: that file alone)."""
     lexicon = Lexicon()
-    shipped = resources.files("semplan") / "data" / "lexicon" / "english.yaml"
-    lexicon.add_yaml(shipped.read_text(encoding="utf-8"), "english.yaml")
+    if shipped:
+        text = (resources.files("semplan") / "data" / "lexicon" / "english.yaml").read_text(encoding="utf-8")
+        lexicon.add_yaml(text, "english.yaml")
     if extra is not None:
         path = Path(extra)
         try:

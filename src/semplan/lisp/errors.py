@@ -40,12 +40,14 @@ class Failure(LispSignal):
 
     ``signalled`` is set once the failure has been offered to the handlers at its point of failure, so
     ``with-failure-handling`` forms do not offer it again while it unwinds; ``task_path`` is where.
+    ``detail`` is for the person reading it (where the failing call was written, near names).
     """
 
-    def __init__(self, type_: Symbol, args: tuple = (), message: str = "") -> None:
+    def __init__(self, type_: Symbol, args: tuple = (), message: str = "", detail: str = "") -> None:
         self.type = type_
         self.args_ = tuple(args)
         self.message = message
+        self.detail = detail
         self.signalled = False
         self.task_path: tuple[str, ...] = ()
         super().__init__(self.describe())
@@ -57,12 +59,17 @@ class Failure(LispSignal):
         text = " ".join(parts)
         if self.message and not self.args_:
             text = f"{text}: {self.message}"
+        if self.detail:
+            text = f"{text} ({self.detail})"
         return text
 
     def to_json(self) -> dict[str, Any]:
         from semplan.lisp.printer import to_string
 
-        return {"type": self.type.name, "args": [to_string(a) for a in self.args_]}
+        out: dict[str, Any] = {"type": self.type.name, "args": [to_string(a) for a in self.args_]}
+        if self.detail:
+            out["detail"] = self.detail
+        return out
 
 
 class Retry(LispSignal):  # noqa: N818
@@ -82,6 +89,6 @@ class Return(LispSignal):  # noqa: N818
         super().__init__("return")
 
 
-def failure(type_name: str, *args: Any, message: str = "") -> Failure:
+def failure(type_name: str, *args: Any, message: str = "", detail: str = "") -> Failure:
     """Build a failure of the named type (a convenience for builtins)."""
-    return Failure(Symbol(type_name), args, message)
+    return Failure(Symbol(type_name), args, message, detail)

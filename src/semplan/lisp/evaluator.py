@@ -7,6 +7,7 @@ interpretation rule) runs in whichever context calls it. Special forms come from
 
 from __future__ import annotations
 
+import difflib
 import io
 import sys
 from collections.abc import Callable
@@ -14,8 +15,9 @@ from dataclasses import dataclass, field
 from typing import Any, NoReturn, TextIO
 
 from semplan.lisp.errors import Failure, LispSignal, failure
-from semplan.lisp.functions import MISSING, Builtin, Env, Function, LambdaList
+from semplan.lisp.functions import MISSING, Builtin, Env, Function, LambdaList, is_function
 from semplan.lisp.printer import to_string
+from semplan.lisp.source import SourceMap
 from semplan.lisp.types import (
     FUNCTION,
     NIL,
@@ -55,8 +57,10 @@ class Context:
     ``signal`` and ``call_function``.
     """
 
-    def __init__(self, language: Language, output: TextIO | None = None, max_depth: int = 4000) -> None:
+    def __init__(self, language: Language, output: TextIO | None = None, max_depth: int = 4000,
+                 sources: SourceMap | None = None) -> None:
         self.language = language
+        self.sources = sources  # where the running code was written, for located messages
         self.globals: dict[Symbol, Any] = dict(language.builtins)
         self.dynamic: dict[Symbol, Any] = {}
         self.output: TextIO = output if output is not None else io.StringIO()
@@ -112,7 +116,7 @@ class Context:
         if t is Symbol:
             target = self.globals.get(fn, MISSING)
             if target is MISSING:
-                self.signal(failure("unknown-function", fn, message=f"unknown function {fn.name}"))
+                self.signal(unknown_function(self, fn, None, None))
             return self.apply(target, args)
         self.signal(failure("not-a-function", fn, message=f"{to_string(fn)} is not a function"))
 
@@ -134,6 +138,28 @@ class Context:
 
     def lookup_global(self, sym: Symbol) -> Any:
         return self.globals.get(sym, MISSING)
+
+
+def unknown_function(ctx: Context, sym: Symbol, form: Any, env: Env | None) -> Failure:
+    """The failure for calling ``sym``, which names no function: where the call was written (the
+    form's own position, else every call of that name the sources know) and the nearest names."""
+    where = None
+    if ctx.sources is not None:
+        where = ctx.sources.where(form) if form is not None else None
+        if where is None:
+            sites = ctx.sources.calls(sym.name)
+            where = ", ".join(sites[:3]) + (f" and {len(sites) - 3} more" if len(sites) > 3 else "") or None
+    names = {k.name for k, v in ctx.globals.items() if isinstance(k, Symbol) and is_function(v)}
+    e = env
+    while e is not None:
+        names.update(k.name for k, v in e.vars.items() if isinstance(k, Symbol) and is_function(v))
+        e = e.parent
+    names.discard(sym.name)
+    near = difflib.get_close_matches(sym.name, sorted(names), n=3, cutoff=0.75)
+    detail = [f"called at {where}"] if where else []
+    if near:
+        detail.append(f"did you mean {' or '.join(near)}?")
+    return failure("unknown-function", sym, message=f"unknown function {sym.name}", detail="; ".join(detail))
 
 
 def _clean(e: Exception) -> str:
@@ -202,8 +228,8 @@ class Compiler:
             return value
         return ref
 
-    def compile_head(self, sym: Symbol) -> Code:
-        """Like a symbol reference, but an unknown name is an unknown *function*."""
+    def compile_head(self, sym: Symbol, form: Any = None) -> Code:
+        """Like a symbol reference, but an unknown name is an unknown *function* (called in ``form``)."""
         def ref(ctx: Context, env: Env | None) -> Any:
             e = env
             while e is not None:
@@ -215,7 +241,7 @@ class Compiler:
             if value is MISSING:
                 if sym.is_dynamic and sym in ctx.dynamic:
                     return ctx.dynamic[sym]
-                ctx.signal(failure("unknown-function", sym, message=f"unknown function {sym.name}"))
+                ctx.signal(unknown_function(ctx, sym, form, env))
             return value
         return ref
 
@@ -227,7 +253,7 @@ class Compiler:
                 code = special(self, form)
                 if code is not None:
                     return code
-            fcode = self.compile_head(head)
+            fcode = self.compile_head(head, form)
         else:
             fcode = self.compile(head)
         argcodes = tuple(self.compile(a) for a in form[1:])

@@ -10,6 +10,7 @@ from collections.abc import Iterator
 from typing import Any
 
 from semplan.lisp.errors import ReadError
+from semplan.lisp.source import SourceMap
 from semplan.lisp.types import (
     ELLIPSIS,
     FUNCTION,
@@ -34,9 +35,10 @@ _CLOSERS = {"(": ")", "[": "]"}
 
 
 class _Reader:
-    def __init__(self, text: str, file: str) -> None:
+    def __init__(self, text: str, file: str, sources: SourceMap | None = None) -> None:
         self.text = text
         self.file = file
+        self.sources = sources
         self.pos = 0
         self.lines = text.split("\n")
         self.line_starts = [0]
@@ -83,7 +85,11 @@ class _Reader:
         start = self.pos
         c = self.text[start]
         if c in "([":
-            return self.read_sequence(c)
+            value = self.read_sequence(c)
+            if self.sources is not None:
+                line, col = self.where(start)
+                self.sources.record(value, self.file, line, col)
+            return value
         if c in ")]":
             raise self.error(f"unexpected '{c}': no list is open here", start)
         if c == "'":
@@ -233,9 +239,20 @@ def read_all(text: str, file: str = "<input>") -> list[Any]:
     return out
 
 
-def iter_read(text: str, file: str = "<input>") -> Iterator[tuple[Any, int, int]]:
-    """Yield each top-level expression with the line and column where it starts."""
-    reader = _Reader(text, file)
+def read_located(text: str, file: str, sources: SourceMap) -> list[Any]:
+    """Like ``read_all``, recording in ``sources`` where every list was written."""
+    reader = _Reader(text, file, sources)
+    out: list[Any] = []
+    while not reader.at_end():
+        out.append(reader.read())
+    return out
+
+
+def iter_read(text: str, file: str = "<input>", sources: SourceMap | None = None
+              ) -> Iterator[tuple[Any, int, int]]:
+    """Yield each top-level expression with the line and column where it starts (every list's
+    position goes into ``sources`` when given)."""
+    reader = _Reader(text, file, sources)
     while not reader.at_end():
         line, col = reader.where(reader.pos)
         yield reader.read(), line, col

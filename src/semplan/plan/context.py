@@ -14,6 +14,7 @@ from typing import Any, NoReturn, TextIO
 from semplan.lisp.errors import Failure, LispSignal
 from semplan.lisp.evaluator import Context, Entry, Language
 from semplan.lisp.functions import Builtin, Env, Function
+from semplan.lisp.source import SourceMap
 from semplan.lisp.types import NIL, Symbol
 from semplan.plan.failures import FailureTypes
 from semplan.plan.tasks import TaskNode, TaskTree
@@ -65,8 +66,8 @@ class PlanContext(Context):
 
     def __init__(self, language: Language, output: TextIO | None = None,
                  failure_types: FailureTypes | None = None, max_retries: int = 100,
-                 robot: Any = None) -> None:
-        super().__init__(language, output)
+                 robot: Any = None, sources: SourceMap | None = None) -> None:
+        super().__init__(language, output, sources=sources)
         self.failure_types = (failure_types or FailureTypes()).copy()
         self.handlers: list[HandlerFrame | Barrier] = []
         self.tasks = TaskTree()

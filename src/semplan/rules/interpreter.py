@@ -50,17 +50,19 @@ class InterpretationError(Exception):
 
 @dataclass
 class Step:
-    """One rewrite: phase, rule, where (path of keys), bindings, and the whole semspec after it."""
+    """One rewrite: phase, rule (its display name and its stable id), where (path of keys), bindings,
+    and the whole semspec after it."""
 
     phase: str
     rule: str
     path: tuple[str, ...]
     bindings: dict[str, str]
     after: Semspec
+    rule_id: str = ""
 
     def to_json(self, with_semspec: bool = False) -> dict[str, Any]:
-        out: dict[str, Any] = {"phase": self.phase, "rule": self.rule, "path": list(self.path),
-                               "bindings": self.bindings}
+        out: dict[str, Any] = {"phase": self.phase, "rule": self.rule, "rule_id": self.rule_id or self.rule,
+                               "path": list(self.path), "bindings": self.bindings}
         if with_semspec:
             out["semspec"] = to_string(self.after)
         return out
@@ -75,7 +77,8 @@ class Interpretation:
 
     @property
     def rules_used(self) -> list[str]:
-        return [s.rule for s in self.steps]
+        """The stable ids of the rules applied, in order (what learned scores are keyed by)."""
+        return [s.rule_id or s.rule for s in self.steps]
 
     def to_json(self) -> dict[str, Any]:
         return {"program": to_string(self.program), "steps": [s.to_json() for s in self.steps]}
@@ -84,7 +87,7 @@ class Interpretation:
 def knowledge_context(rules: RuleBase, output: Any = None, robot: Any = None) -> PlanContext:
     """A plan context holding the rule base's knowledge (its functions and Python auxiliaries)."""
     ctx = PlanContext(plan_language(rules.aux_builtins()), output=output if output is not None else io.StringIO(),
-                      robot=robot)
+                      robot=robot, sources=rules.sources)
     if rules.knowledge:
         result = run_forms(rules.knowledge, ctx)
         if result.failure is not None:
@@ -184,7 +187,7 @@ def _apply(current: Semspec, locator: Locator, path: tuple, rule: Rule, m: Match
                                   f"{getattr(e, 'message', '') or e}", current, steps=steps) from None
     after = _replace(current, locator, replacement)
     steps.append(Step(phase, rule.name, tuple(k.name for k in path),
-                      {f"?{v.name}": to_string(x) for v, x in m.vars.items()}, after))
+                      {f"?{v.name}": to_string(x) for v, x in m.vars.items()}, after, rule.id))
     return after
 
 

@@ -12,7 +12,7 @@ from typing import Any
 
 from semplan.lisp.functions import Env, Function
 from semplan.lisp.printer import pretty
-from semplan.lisp.types import QUOTE, Designator, Keyword, Symbol
+from semplan.lisp.types import QUOTE, Bracket, Designator, DottedList, Keyword, Symbol
 from semplan.semspec.semspec import Semspec
 
 LIST = Symbol("list")
@@ -70,10 +70,63 @@ def listing_forms(program: Semspec) -> list[Any]:
 
 
 def print_listing(program: Semspec, knowledge: list[Any] | tuple = (), width: int = 100) -> str:
-    """The listing as text, after the rule base's ``knowledge`` forms (falls back to the executable
-    semspec when two functions share a name)."""
+    """The listing as text, after the ``knowledge`` forms the program reaches (falls back to the
+    executable semspec when two functions share a name)."""
     try:
-        forms = list(knowledge) + listing_forms(program)
+        calls = listing_forms(program)
     except ValueError:
         return pretty(program, width)
-    return "\n\n".join(pretty(f, width) for f in forms)
+    return "\n\n".join(pretty(f, width) for f in reached_knowledge(knowledge, calls) + calls)
+
+
+_DEFINERS = ("defun", "defvar", "defparameter", "define-failure")
+
+
+def reached_knowledge(knowledge: list[Any] | tuple, code: list[Any]) -> list[Any]:
+    """The knowledge forms ``code`` needs, in their order: definitions of the names it mentions (and of
+    the names those mention), and every form that defines nothing (it runs for its effect)."""
+    defined: dict[str, list[int]] = {}
+    for i, form in enumerate(knowledge):
+        name = _defined_name(form)
+        if name is not None:
+            defined.setdefault(name, []).append(i)
+    keep = {i for i, form in enumerate(knowledge) if _defined_name(form) is None}
+    pending = [code] + [knowledge[i] for i in keep]
+    seen: set[str] = set()
+    while pending:
+        for name in _symbols(pending.pop()) - seen:
+            seen.add(name)
+            for i in defined.get(name, ()):
+                if i not in keep:
+                    keep.add(i)
+                    pending.append(knowledge[i])
+    return [form for i, form in enumerate(knowledge) if i in keep]
+
+
+def _defined_name(form: Any) -> str | None:
+    if (type(form) is tuple and len(form) >= 2 and type(form[0]) is Symbol and form[0].name in _DEFINERS
+            and type(form[1]) is Symbol):
+        return form[1].name
+    return None
+
+
+def _symbols(x: Any) -> set[str]:
+    found: set[str] = set()
+    stack = [x]
+    while stack:
+        y = stack.pop()
+        t = type(y)
+        if t is Symbol:
+            found.add(y.name)
+        elif t in (tuple, list):
+            stack.extend(y)
+        elif t is Designator:
+            stack.extend(p[1:] for p in y.properties)
+        elif t is DottedList:
+            stack.extend(y.items)
+            stack.append(y.tail)
+        elif t is Bracket:
+            stack.extend(y.items)
+        elif hasattr(y, "to_lisp"):
+            stack.append(y.to_lisp())
+    return found

@@ -9,16 +9,20 @@ and knowledge forms (``defun``, ``defvar``, ``defparameter``, ``define-failure``
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+import hashlib
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 from semplan.lisp.errors import Failure, ReadError
 from semplan.lisp.printer import to_string
 from semplan.lisp.reader import iter_read
+from semplan.lisp.source import SourceMap
 from semplan.lisp.types import Keyword, Symbol
 from semplan.rules.rule import CATEGORIES, Rule, Scope, ScopeKey
 from semplan.semspec.consequent import open_paths, variables
+from semplan.semspec.ontology import key as canonical
+from semplan.semspec.ontology import normalize
 from semplan.semspec.semspec import (
     ANTECEDENT,
     CONSEQUENT,
@@ -39,18 +43,35 @@ class RuleError(ReadError):
 
 @dataclass
 class RuleFile:
-    """What one file contributed: its rules and its knowledge forms."""
+    """What one file contributed: its rules, its knowledge forms and the non-GUM keys it declares."""
 
     rules: list[Rule]
     knowledge: list[Any]
+    declared: set[str] = field(default_factory=set)
 
 
-def load_rule_text(text: str, file: str = "<rules>", first_index: int = 0) -> RuleFile:
-    """Parse a rule file's text into rules (numbered from ``first_index``, in file order) and knowledge."""
+DECLARE_KEYS = "declare-keys"
+
+
+def declared_keys(form: Any, error: Any) -> set[str] | None:
+    """``(declare-keys :a :operands)``: the keys a file introduces beside the ontology's (else ``None``)."""
+    if not (type(form) is tuple and form and type(form[0]) is Symbol and form[0].name == DECLARE_KEYS):
+        return None
+    bad = [x for x in form[1:] if type(x) is not Keyword]
+    if bad:
+        raise error(f"(declare-keys :KEY ...) lists keys such as :operands, got {to_string(bad[0])}")
+    return {normalize(k.name) for k in form[1:]}
+
+
+def load_rule_text(text: str, file: str = "<rules>", first_index: int = 0,
+                   sources: SourceMap | None = None) -> RuleFile:
+    """Parse a rule file's text into rules (numbered from ``first_index``, in file order) and knowledge;
+    where each list was written goes into ``sources`` when given."""
     lines = text.split("\n")
     rules: list[Rule] = []
     knowledge: list[Any] = []
-    for form, line, col in iter_read(text, file):
+    declared: set[str] = set()
+    for form, line, col in iter_read(text, file, sources):
         src = lines[line - 1] if line - 1 < len(lines) else ""
 
         def error(message: str, line: int = line, col: int = col, src: str = src) -> RuleError:
@@ -59,9 +80,13 @@ def load_rule_text(text: str, file: str = "<rules>", first_index: int = 0) -> Ru
         if type(form) is tuple and form and type(form[0]) is Symbol and form[0].name in KNOWLEDGE_HEADS:
             knowledge.append(form)
             continue
+        keys = declared_keys(form, error)
+        if keys is not None:
+            declared |= keys
+            continue
         for spec in _rule_specs(form, error):
             rules.append(_make_rule(spec, file, line, col, first_index + len(rules), error))
-    return RuleFile(rules, knowledge)
+    return RuleFile(rules, knowledge, declared)
 
 
 def _is_rule(x: Any) -> bool:
@@ -133,8 +158,6 @@ def _scope(form: Any, error: Any) -> Scope:
         if type(k) is not Keyword:
             raise error(f"a scope restriction lists keys like :manner or :thing*, got {to_string(k)}")
         starred = k.name.endswith("*") and len(k.name) > 1
-        from semplan.semspec.ontology import key as canonical
-
         keys.append(ScopeKey(canonical(k.name[:-1] if starred else k.name), starred))
     return Scope(tuple(keys))
 
@@ -177,10 +200,18 @@ def _make_rule(spec: dict, file: str, line: int, col: int, index: int, error: An
     if missing:
         where = " ".join(":" + k.name for k in missing[0]) or "the top level"
         raise error(f"rule {name}: '...' in the consequent at {where} has no '...' in the antecedent there")
+    scope = _scope(spec.get("scope"), error)
     return Rule(name=name, category=spec.get("category") or infer_category(consequent), antecedent=antecedent,
-                consequent=consequent, scope=_scope(spec.get("scope"), error), score=spec.get("score", 0.0),
+                consequent=consequent, scope=scope, score=spec.get("score", 0.0),
                 file=file, line=line, column=col, index=index, alternative=spec.get("alternative", False),
-                source=form)
+                source=form, id=spec.get("name") or text_id(form, scope))
+
+
+def text_id(form: Any, scope: Scope) -> str:
+    """The identity of an anonymous rule: a hash of its text as read (layout and comments do not count),
+    so that it survives edits elsewhere in its file."""
+    digest = hashlib.sha256(f"{to_string(form)} {scope}".encode()).hexdigest()
+    return f"rule-{digest[:10]}"
 
 
 def _message(e: Exception) -> str:
@@ -193,11 +224,15 @@ def _short(form: Any) -> str:
 
 
 def rule_paths(paths: list[str | Path]) -> list[Path]:
-    """Expand directories to their ``.rules`` and ``.lisp`` files (sorted); keep files as given."""
+    """Expand directories to their ``.rules`` and ``.lisp`` files (sorted); keep files as given; a file
+    reached twice (named, or inside a named directory) is kept the first time only."""
     out: list[Path] = []
+    seen: set[Path] = set()
     for p in map(Path, paths):
-        if p.is_dir():
-            out.extend(sorted(q for q in p.iterdir() if q.suffix in (".rules", ".lisp")))
-        else:
-            out.append(p)
+        found = sorted(q for q in p.iterdir() if q.suffix in (".rules", ".lisp")) if p.is_dir() else [p]
+        for q in found:
+            key = q.resolve()
+            if key not in seen:
+                seen.add(key)
+                out.append(q)
     return out

@@ -91,7 +91,9 @@ def compare_scopes(a: Scope, b: Scope, onto: Ontology) -> int:
 
 @dataclass(eq=False)
 class Rule:
-    """One interpretation rule, with where it was written."""
+    """One interpretation rule, with where it was written. ``id`` is its stable identity (learned
+    scores, traces): the ``defrule`` name, or a hash of the rule's text for an anonymous rule, whose
+    ``name`` (``file:line``) is only for display."""
 
     name: str
     category: str
@@ -105,6 +107,11 @@ class Rule:
     index: int = 0
     alternative: bool = False
     source: Any = None
+    id: str = ""
+
+    def __post_init__(self) -> None:
+        if not self.id:
+            self.id = self.name
 
     @property
     def where(self) -> str:

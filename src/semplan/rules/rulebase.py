@@ -6,12 +6,14 @@ from __future__ import annotations
 
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
+from importlib import resources
 from pathlib import Path
 from typing import Any
 
 from semplan.lisp.errors import ReadError
 from semplan.lisp.functions import Builtin
-from semplan.lisp.reader import read_all
+from semplan.lisp.reader import read_located
+from semplan.lisp.source import SourceMap
 from semplan.lisp.types import NIL, Symbol, Variable
 from semplan.rules.loader import load_rule_text, rule_paths
 from semplan.rules.rule import Rule, compare_scopes
@@ -36,6 +38,8 @@ class RuleBase:
     knowledge: list[Any] = field(default_factory=list)
     aux: dict[str, Callable[..., Any]] = field(default_factory=dict)
     score_adjustments: dict[str, float] = field(default_factory=dict)
+    sources: SourceMap = field(default_factory=SourceMap)   # where the rules' and knowledge's code was written
+    declared_keys: set[str] = field(default_factory=set)    # non-GUM keys rule files declare
 
     def __post_init__(self) -> None:
         self._index: dict[str, dict[Any, list[Rule]]] = {}
@@ -87,7 +91,12 @@ class RuleBase:
         return [found[i] for i in sorted(found)]
 
     def score(self, rule: Rule) -> float:
-        return rule.score + self.score_adjustments.get(rule.name, 0.0)
+        return rule.score + self.score_adjustments.get(rule.id, 0.0)
+
+    def unmatched_scores(self) -> list[str]:
+        """Learned score adjustments that name no rule of this base (their rule was removed or changed)."""
+        ids = {r.id for r in self.rules}
+        return sorted(k for k in self.score_adjustments if k not in ids)
 
     def more_specific(self, a: Rule, b: Rule) -> bool:
         """Section 3.3: ``a`` is preferred to ``b`` by scope, then by antecedent subsumption."""
@@ -137,35 +146,46 @@ def _index_key(antecedent: Semspec, frequency: dict[str, int]) -> tuple:
     return ("any",)
 
 
+def shipped_rule_paths() -> list[Path]:
+    """The rule directory shipped in the package: the paper's knowledge, transport and language rules."""
+    return [Path(str(resources.files("semplan") / "data" / "rules"))]
+
+
 def load_rules(paths: Iterable[str | Path], ontology: Ontology | None = None,
-               aux: dict[str, Callable[..., Any]] | None = None) -> RuleBase:
-    """Load ``.rules`` and ``.lisp`` files (directories expand to their files, sorted) into a rule base.
+               aux: dict[str, Callable[..., Any]] | None = None, *, shipped: bool = False) -> RuleBase:
+    """Load ``.rules`` and ``.lisp`` files (directories expand to their files, sorted) into a rule base;
+    ``shipped=True`` loads the shipped rules first, so that ``paths`` add to them. A file named twice
+    loads once.
 
     Errors are ``ReadError``/``RuleError`` naming file, line and column.
     """
     base = RuleBase(ontology=ontology or default_ontology(), aux=dict(aux or {}))
     rules: list[Rule] = []
-    for path in rule_paths(list(paths)):
+    chosen = (shipped_rule_paths() if shipped else []) + list(paths)
+    for path in rule_paths(chosen):
         try:
             text = path.read_text(encoding="utf-8")
         except OSError as e:
             raise ReadError(f"cannot read rules: {e.strerror}", str(path), 1, 1) from None
         if path.suffix == ".lisp":
-            base.knowledge.extend(read_all(text, str(path)))
+            base.knowledge.extend(read_located(text, str(path), base.sources))
             continue
-        loaded = load_rule_text(text, str(path), len(rules))
+        loaded = load_rule_text(text, str(path), len(rules), base.sources)
         rules.extend(loaded.rules)
         base.knowledge.extend(loaded.knowledge)
+        base.declared_keys |= loaded.declared
     base.add(rules)
     return base
 
 
 def rules_from_text(text: str, file: str = "<rules>", ontology: Ontology | None = None) -> RuleBase:
     """A rule base from one rule text (handy in tests and notebooks)."""
-    loaded = load_rule_text(text, file)
-    base = RuleBase(ontology=ontology or default_ontology(), knowledge=list(loaded.knowledge))
+    sources = SourceMap()
+    loaded = load_rule_text(text, file, sources=sources)
+    base = RuleBase(ontology=ontology or default_ontology(), knowledge=list(loaded.knowledge), sources=sources,
+                    declared_keys=set(loaded.declared))
     base.add(loaded.rules)
     return base
 
 
-__all__ = ["RuleBase", "load_rules", "rules_from_text"]
+__all__ = ["RuleBase", "load_rules", "rules_from_text", "shipped_rule_paths"]

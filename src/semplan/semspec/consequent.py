@@ -3,8 +3,10 @@
 Variables are substituted everywhere, also inside function bodies and in keyword-variables (``:?p``
 with ``?p`` bound to ``precede`` is ``:precede``); ``...`` brings back the keys the antecedent's ``...``
 matched at the same path; ``,expr`` is evaluated now, by a caller-supplied evaluator; each
-``(defun ...)`` becomes a function object whose closure sees the function objects the antecedent
-matched (by name) and the other functions built by the same consequent.
+``(defun ...)`` and each ``(lambda ...)`` becomes a function object whose closure sees the bindings,
+the function objects the antecedent matched (by name) and the other functions built by the same
+consequent; ``(function NAME)`` is the function object of that name (matched, built by the same
+consequent, or a knowledge or builtin function); a ``,expr`` whose value is a closure is one as it is.
 """
 
 from __future__ import annotations
@@ -25,7 +27,7 @@ from semplan.lisp.types import (
     Unquote,
     Variable,
 )
-from semplan.semspec.semspec import FunctionTemplate, Semspec, to_semspec
+from semplan.semspec.semspec import FunctionReference, FunctionTemplate, Semspec, to_semspec
 from semplan.semspec.unify import Match, Path
 
 Evaluate = Callable[[Any], Any]
@@ -40,8 +42,33 @@ def instantiate(template: Semspec, m: Match, evaluate: Evaluate) -> Semspec:
     siblings = Env({}, None)
     closure = Env(dict(m.functions), siblings)  # matched functions win over new ones of the same name
     result = _value(template, m, evaluate, (), closure, siblings)
+    result = _resolve_references(result, closure, evaluate)
     assert type(result) is Semspec
     return result
+
+
+class _Reference:
+    """A ``(function NAME)`` waiting for the whole consequent to be built (its target may come later)."""
+
+    def __init__(self, name: Symbol) -> None:
+        self.name = name
+
+
+def _resolve_references(x: Any, closure: Env, evaluate: Evaluate) -> Any:
+    t = type(x)
+    if t is _Reference:
+        frame = closure.find(x.name)
+        if frame is not None and type(frame.vars[x.name]) is Function:
+            return frame.vars[x.name]
+        return evaluate((Symbol("function"), x.name))
+    if t is Semspec:
+        return Semspec([(k, _resolve_references(v, closure, evaluate)) for k, v in x.items()], x.open)
+    if t is tuple:
+        return tuple(_resolve_references(v, closure, evaluate) for v in x)
+    if t is DottedList:
+        return DottedList(tuple(_resolve_references(v, closure, evaluate) for v in x.items),
+                          _resolve_references(x.tail, closure, evaluate))
+    return x
 
 
 def _value(t: Any, m: Match, evaluate: Evaluate, path: Path, closure: Env, siblings: Env) -> Any:
@@ -64,13 +91,21 @@ def _value(t: Any, m: Match, evaluate: Evaluate, path: Path, closure: Env, sibli
             pairs.extend((k, v) for k, v in rest if k not in present)
         return Semspec(pairs)
     if tt is FunctionTemplate:
+        body = tuple(_code(b, m, evaluate) for b in t.body)
+        if t.name is None:
+            return Function(None, parse_lambda_list(_code(t.params, m, evaluate), "lambda"), body, closure)
         name = _code(t.name, m, evaluate)
         if type(name) is not Symbol:
             raise ConsequentError(f"a function name must be a symbol, got {_show(name)}")
         params = parse_lambda_list(_code(t.params, m, evaluate), f"defun {name.name}")
-        fn = Function(name, params, tuple(_code(b, m, evaluate) for b in t.body), closure)
+        fn = Function(name, params, body, closure)
         siblings.vars[name] = fn
         return fn
+    if tt is FunctionReference:
+        name = _code(t.name, m, evaluate)
+        if type(name) is not Symbol:
+            raise ConsequentError(f"(function NAME) needs a symbol, got {_show(name)}")
+        return _Reference(name)
     if tt is Unquote:
         value = evaluate(_for_eval(t.expr, m))
         return to_semspec(value) if type(value) is Bracket else value
@@ -151,6 +186,8 @@ def _collect(x: Any, out: set[Variable]) -> None:
     elif t is Semspec:
         for v in x.values():
             _collect(v, out)
+    elif t is FunctionReference:
+        _collect(x.name, out)
     elif t is FunctionTemplate:
         _collect(x.name, out)
         _collect(x.params, out)

@@ -144,14 +144,28 @@ class FunctionPattern:
 
 @dataclass(frozen=True)
 class FunctionTemplate:
-    """``(defun NAME (PARAMS) BODY...)`` in a consequent: instantiated into a new function object."""
+    """``(defun NAME (PARAMS) BODY...)`` or ``(lambda (PARAMS) BODY...)`` (``name`` is ``None``) in a
+    consequent: instantiated into a new function object that closes over the rule's bindings."""
 
     name: Any
     params: Any
     body: tuple
 
     def to_lisp(self) -> tuple:
+        if self.name is None:
+            return (Symbol("lambda"), self.params) + self.body
         return (Symbol("defun"), self.name, self.params) + self.body
+
+
+@dataclass(frozen=True)
+class FunctionReference:
+    """``(function NAME)`` in a consequent: the function object of that name (one the antecedent
+    matched, one the same consequent builds, or a knowledge or builtin function)."""
+
+    name: Any
+
+    def to_lisp(self) -> tuple:
+        return (Symbol("function"), self.name)
 
 
 def _show(x: Any) -> str:
@@ -164,6 +178,8 @@ def _show(x: Any) -> str:
 
 DATA, ANTECEDENT, CONSEQUENT = "data", "antecedent", "consequent"
 _DEFUN = Symbol("defun")
+_LAMBDA = Symbol("lambda")
+_FUNCTION = Symbol("function")
 
 
 def split_pair(item: Any) -> tuple[Keyword, Any] | None:
@@ -234,6 +250,12 @@ def convert_value(v: Any, mode: str) -> Any:
     if t is tuple and v:
         if v[0] is _DEFUN:
             return _function_value(v, mode)
+        if v[0] is _LAMBDA and mode != ANTECEDENT:
+            return _lambda_value(v, mode)
+        if v[0] is _FUNCTION and mode == CONSEQUENT:
+            if len(v) != 2:
+                raise SemspecError(f"expected (function NAME), got {_show(v)}")
+            return FunctionReference(v[1])
         designator = as_designator(v)
         if designator is not None:
             return designator
@@ -252,6 +274,14 @@ def _function_value(form: tuple, mode: str) -> Any:
     if mode == CONSEQUENT:
         return FunctionTemplate(form[1], form[2], tuple(form[3:]))
     return Function(form[1], parse_lambda_list(form[2], f"defun {_show(form[1])}"), tuple(form[3:]))
+
+
+def _lambda_value(form: tuple, mode: str) -> Any:
+    if len(form) < 2:
+        raise SemspecError(f"expected (lambda (PARAMS) BODY...), got {_show(form)}")
+    if mode == CONSEQUENT:
+        return FunctionTemplate(None, form[1], tuple(form[2:]))
+    return Function(None, parse_lambda_list(form[1], "lambda"), tuple(form[2:]))
 
 
 _ARTICLES = ("a", "an")

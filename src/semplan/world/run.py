@@ -6,6 +6,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from semplan.lisp.reader import read_all
+from semplan.lisp.source import SourceMap
 from semplan.plan.context import PlanContext
 from semplan.plan.program import EvalResult, plan_language, run_forms
 from semplan.world.paths import go_arounds
@@ -60,17 +61,19 @@ class RunResult:
 def project_forms(forms: list, world: World, seed: int, params: dict | None = None,
                   language: Any = None, prelude: list | None = None,
                   render: str | None = None, max_rejections: int = 30,
-                  preferred: dict | None = None) -> tuple[RunResult, Projection]:
+                  preferred: dict | None = None, sources: SourceMap | None = None
+                  ) -> tuple[RunResult, Projection]:
     """Run program ``forms`` in ``world`` restored for ``seed``; ``params`` bind dynamic variables;
     ``render`` is a file prefix for PREFIX-start.png, PREFIX-end.png and PREFIX-top.png;
-    ``max_rejections`` consecutive rejected samples exhaust a location generator."""
+    ``max_rejections`` consecutive rejected samples exhaust a location generator; ``sources`` say where
+    the code was written (for located messages)."""
     projection = Projection(world, seed, max_rejections, preferred)
     if render:
         from semplan.world.render import color_objects, view
 
         color_objects(world)
         view(world, f"{render}-start.png")
-    ctx = PlanContext(language or plan_language(), robot=projection)
+    ctx = PlanContext(language or plan_language(), robot=projection, sources=sources)
     from semplan.lisp.types import Symbol, lisp_bool
 
     if prelude:

@@ -1,0 +1,597 @@
+"""Checking a rule base before anything runs: every problem a typo or a rule conflict causes, located.
+
+``check_rules`` reports keys that are neither in the ontology nor declared (``(declare-keys :a ...)``),
+calls of functions no rule, builtin or knowledge file defines (with "did you mean"), variables used
+but never bound, rules that can never fire because another rule always wins, and idiom rules whose
+results re-trigger each other (a rewrite cycle). ``semplan rules check`` exits 1 on any of them;
+``run``, ``interpret`` and ``explore`` print them as warnings and go on.
+"""
+
+from __future__ import annotations
+
+import difflib
+from collections.abc import Iterable
+from dataclasses import dataclass
+from typing import Any
+
+from semplan.lisp.functions import Function, parse_lambda_list
+from semplan.lisp.printer import to_string
+from semplan.lisp.types import (
+    NIL,
+    QUOTE,
+    Bracket,
+    Designator,
+    DottedList,
+    Keyword,
+    KeywordVariable,
+    Symbol,
+    T,
+    Unquote,
+    Variable,
+)
+from semplan.plan.designators import is_designator_form
+from semplan.plan.program import plan_language
+from semplan.rules.rule import Rule, Scope, compare_scopes
+from semplan.rules.rulebase import RuleBase
+from semplan.semspec.ontology import Ontology, normalize
+from semplan.semspec.semspec import FunctionPattern, FunctionReference, FunctionTemplate, Semspec
+from semplan.semspec.unify import subsumes
+
+
+@dataclass(frozen=True)
+class Problem:
+    """One finding: where (``file:line:col``), what kind, and a sentence saying what is wrong."""
+
+    where: str
+    kind: str
+    message: str
+
+    def __str__(self) -> str:
+        return f"{self.where}: {self.message}"
+
+
+KINDS = ("unknown-key", "unknown-function", "unbound-variable", "never-fires", "rewrite-cycle")
+
+
+def check_rules(base: RuleBase, only: Iterable[str] | None = None) -> list[Problem]:
+    """Every problem of ``base``, sorted by place; ``only``: report just those in these files."""
+    problems = (_key_problems(base) + _code_problems(base) + _shadow_problems(base) + _cycle_problems(base))
+    if only is not None:
+        files = set(only)
+        problems = [p for p in problems if _file_of(p.where) in files]
+    return sorted(set(problems), key=lambda p: (_file_of(p.where), *_line_col(p.where), p.message))
+
+
+def _file_of(where: str) -> str:
+    return where.rsplit(":", 2)[0]
+
+
+def _line_col(where: str) -> tuple[int, int]:
+    parts = where.rsplit(":", 2)
+    try:
+        return int(parts[1]), int(parts[2])
+    except (IndexError, ValueError):
+        return 0, 0
+
+
+# -- keys -------------------------------------------------------------------------------------------
+
+
+def _key_problems(base: RuleBase) -> list[Problem]:
+    onto = base.ontology
+    known = set(onto.parents) | base.declared_keys
+    out = []
+    for rule in base.rules:
+        sites = _key_sites(rule.source, base)
+        for k in sorted(_keys(rule.antecedent) | _keys(rule.consequent), key=lambda k: k.name):
+            if onto.knows(k) or normalize(k.name) in base.declared_keys:
+                continue
+            where, written = sites.get(k.name, (rule.where, k.name))
+            out.append(Problem(where, "unknown-key",
+                               f"rule {rule.name}: key :{written} is neither in the ontology nor declared "
+                               f"(declare it with (declare-keys :{written})){_near(k.name, known)}"))
+        for sk in rule.scope.keys:
+            if not onto.knows(sk.key) and normalize(sk.key.name) not in base.declared_keys:
+                out.append(Problem(rule.where, "unknown-key", f"rule {rule.name}: scope key :{sk.key.name} "
+                                   f"is neither in the ontology nor declared{_near(sk.key.name, known)}"))
+    return out
+
+
+def _keys(s: Any) -> set[Keyword]:
+    found: set[Keyword] = set()
+    if type(s) is Semspec:
+        for k, v in s.items():
+            found.add(k)
+            found |= _keys(v)
+    elif type(s) is tuple:
+        for v in s:
+            found |= _keys(v)
+    return found
+
+
+def _key_sites(form: Any, base: RuleBase) -> dict[str, tuple[str, str]]:
+    """Where each key (by canonical name) of a rule's text is first written, and how it was spelt."""
+    out: dict[str, tuple[str, str]] = {}
+    stack = [form]
+    while stack:
+        x = stack.pop()
+        items = x.items if type(x) in (Bracket, DottedList) else x if type(x) is tuple else None
+        if items is None:
+            continue
+        if items and type(items[0]) is Keyword:
+            where = base.sources.where(x)
+            name = normalize(items[0].name)
+            if where is not None and name not in out:
+                out[name] = (where, items[0].name)
+        stack.extend(reversed(items))
+        if type(x) is DottedList:
+            stack.append(x.tail)
+    return out
+
+
+def _near(name: str, known: Iterable[str]) -> str:
+    near = difflib.get_close_matches(name, sorted(set(known) - {name}), n=2, cutoff=0.75)
+    return f"; did you mean {' or '.join(near)}?" if near else ""
+
+
+# -- code: unknown functions and unbound variables ---------------------------------------------------
+
+
+@dataclass
+class _Known:
+    """The names code may use: functions and global variables."""
+
+    functions: set[str]
+    variables: set[str]
+    special: set[str]
+
+
+def _known_names(base: RuleBase) -> _Known:
+    language = plan_language(base.aux_builtins())
+    functions = {s.name for s in language.builtins}
+    variables = {s.name for s in language.builtins} | {"t", "nil"}
+    for form in base.knowledge:
+        if type(form) is tuple and len(form) >= 2 and type(form[0]) is Symbol and type(form[1]) is Symbol:
+            head = form[0].name
+            if head == "defun":
+                functions.add(form[1].name)
+                variables.add(form[1].name)
+            elif head in ("defvar", "defparameter"):
+                variables.add(form[1].name)
+    for rule in base.rules:
+        for fn in _function_templates(rule.consequent) + _function_patterns(rule.antecedent):
+            if type(fn.name) is Symbol:
+                functions.add(fn.name.name)
+                variables.add(fn.name.name)
+    _defuns_inside(base, functions, variables)
+    return _Known(functions, variables, {s.name for s in language.special_forms})
+
+
+def _defuns_inside(base: RuleBase, functions: set[str], variables: set[str]) -> None:
+    """``defun`` and ``defvar`` forms nested in code define global names too."""
+    stack: list[Any] = list(base.knowledge)
+    for rule in base.rules:
+        stack.extend(t.body for t in _function_templates(rule.consequent))
+    while stack:
+        x = stack.pop()
+        if type(x) is tuple and x:
+            if len(x) >= 2 and type(x[0]) is Symbol and type(x[1]) is Symbol and x[0].name in (
+                    "defun", "defvar", "defparameter"):
+                variables.add(x[1].name)
+                if x[0].name == "defun":
+                    functions.add(x[1].name)
+            stack.extend(x)
+
+
+def _function_templates(x: Any) -> list[FunctionTemplate]:
+    out: list[FunctionTemplate] = []
+    if type(x) is FunctionTemplate:
+        out.append(x)
+    elif type(x) is Semspec:
+        for v in x.values():
+            out.extend(_function_templates(v))
+    elif type(x) is tuple:
+        for v in x:
+            out.extend(_function_templates(v))
+    return out
+
+
+def _function_patterns(x: Any) -> list[FunctionPattern]:
+    out: list[FunctionPattern] = []
+    if type(x) is FunctionPattern:
+        out.append(x)
+    elif type(x) is Semspec:
+        for v in x.values():
+            out.extend(_function_patterns(v))
+    elif type(x) is tuple:
+        for v in x:
+            out.extend(_function_patterns(v))
+    return out
+
+
+def _code_problems(base: RuleBase) -> list[Problem]:
+    known = _known_names(base)
+    out: list[Problem] = []
+    for form in base.knowledge:
+        _Walk(known, base, None, out).form(form, frozenset(), base.sources.where(form) or "<knowledge>")
+    for rule in base.rules:
+        walk = _Walk(known, base, rule, out)
+        walk.consequent(rule.consequent)
+    return out
+
+
+class _Walk:
+    """A walk over code that knows which names each form binds (the plan language's binding forms)."""
+
+    def __init__(self, known: _Known, base: RuleBase, rule: Rule | None, out: list[Problem]) -> None:
+        self.known = known
+        self.base = base
+        self.rule = rule
+        self.out = out
+        self.where_fallback = rule.where if rule is not None else "<knowledge>"
+
+    def report(self, form: Any, kind: str, message: str, name: str, near_pool: Iterable[str], where: str) -> None:
+        located = self.base.sources.where(form) or where
+        owner = f"rule {self.rule.name}: " if self.rule is not None else ""
+        self.out.append(Problem(located, kind, f"{owner}{message}{_near(name, near_pool)}"))
+
+    # -- consequents: the code inside function objects and ,expr
+    def consequent(self, x: Any) -> None:
+        t = type(x)
+        if t is FunctionTemplate:
+            params = self.params(x.params)
+            self.body(x.body, frozenset(params), self.base.sources.where(x.body) or self.where_fallback)
+        elif t is FunctionReference:
+            if type(x.name) is Symbol and x.name.name not in self.known.functions:
+                self.report(None, "unknown-function", f"(function {x.name.name}) names no function",
+                            x.name.name, self.known.functions, self.where_fallback)
+        elif t is Unquote:
+            self.unquoted(x.expr, self.where_fallback)
+        elif t is Semspec:
+            for v in x.values():
+                self.consequent(v)
+        elif t is tuple:
+            for v in x:
+                self.consequent(v)
+        elif t is Designator:
+            for p in x.properties:
+                for v in p[1:]:
+                    self.consequent(v)
+
+    def unquoted(self, form: Any, where: str) -> None:
+        """``,expr``: a call whose bare-symbol arguments stand for themselves (``tableset``)."""
+        if type(form) is tuple and form and form[0] is not QUOTE:
+            head = form[0]
+            if type(head) is Symbol and head.name in self.known.special:
+                self.form(form, frozenset(), where)
+                return
+            self.call_head(form, head, frozenset(), where)
+            for a in form[1:]:
+                if type(a) is tuple:
+                    self.unquoted(a, where)
+
+    def params(self, source: Any) -> list[str]:
+        if type(source) is not tuple:
+            return []
+        try:
+            ll = parse_lambda_list(source, "check")
+        except Exception:  # noqa: BLE001 - a bad lambda list is reported when the rule is used
+            return []
+        names = list(ll.required) + [o[0] for o in ll.optional] + [k[0] for k in ll.keys]
+        if ll.rest is not None:
+            names.append(ll.rest)
+        return [n.name for n in names if isinstance(n, Symbol)]
+
+    def defaults(self, source: Any, scope: frozenset[str], where: str) -> None:
+        if type(source) is tuple:
+            for p in source:
+                if type(p) is tuple and len(p) >= 2:
+                    self.form(p[1], scope, where)
+
+    def body(self, forms: tuple, scope: frozenset[str], where: str) -> None:
+        for f in forms:
+            self.form(f, scope, where)
+
+    # -- plan-language code
+    def form(self, x: Any, scope: frozenset[str], where: str) -> None:
+        t = type(x)
+        if t is Symbol:
+            self.symbol(x, scope, where)
+            return
+        if t is not tuple or not x:
+            return
+        here = self.base.sources.where(x) or where
+        head = x[0]
+        if type(head) is not Symbol:
+            if type(head) in (tuple,):
+                self.form(head, scope, here)
+            for a in x[1:]:
+                self.form(a, scope, here)
+            return
+        name = head.name
+        if name in scope or name not in self.known.special:
+            self.call_head(x, head, scope, here)
+            for a in x[1:]:
+                self.form(a, scope, here)
+            return
+        self.special(name, x, scope, here)
+
+    def special(self, name: str, x: tuple, scope: frozenset[str], here: str) -> None:
+        args = x[1:]
+        if name == "quote" or name in ("define-failure", "declare-keys"):
+            return
+        if name == "function":
+            if args and type(args[0]) is Symbol:
+                if args[0].name not in scope and args[0].name not in self.known.functions:
+                    self.report(x, "unknown-function", f"#'{args[0].name} names no function",
+                                args[0].name, self.known.functions | scope, here)
+            elif args:
+                self.form(args[0], scope, here)
+            return
+        if name in ("lambda", "defun"):
+            params = args[0] if name == "lambda" else (args[1] if len(args) > 1 else ())
+            body = args[1:] if name == "lambda" else args[2:]
+            self.defaults(params, scope, here)
+            self.body(body, scope | set(self.params(params)), here)
+            return
+        if name in ("let", "let*", "with-retry-counters"):
+            bindings = args[0] if args and type(args[0]) is tuple else ()
+            inner = set(scope)
+            for b in bindings:
+                if type(b) is Symbol:
+                    inner.add(b.name)
+                elif type(b) is tuple and b and type(b[0]) is Symbol:
+                    for v in b[1:]:
+                        self.form(v, frozenset(inner) if name != "let" else scope, here)
+                    inner.add(b[0].name)
+            self.body(args[1:], frozenset(inner), here)
+            return
+        if name == "dolist":
+            spec = args[0] if args and type(args[0]) is tuple else ()
+            if spec and type(spec[0]) is Symbol:
+                for v in spec[1:]:
+                    self.form(v, scope, here)
+                self.body(args[1:], scope | {spec[0].name}, here)
+            return
+        if name in ("setf", "setq"):
+            for i, a in enumerate(args):
+                if i % 2 == 1 or type(a) is not Symbol:
+                    self.form(a, scope, here)
+            return
+        if name in ("defvar", "defparameter"):
+            self.body(args[1:2], scope, here)
+            return
+        if name == "with-failure-handling":
+            clauses = args[0] if args and type(args[0]) is tuple else ()
+            for c in clauses:
+                if type(c) is tuple and len(c) >= 2:
+                    bound = {p.name for p in c[1] if type(p) is Symbol} if type(c[1]) is tuple else set()
+                    self.body(c[2:], scope | bound, here)
+            self.body(args[1:], scope, here)
+            return
+        if name == "fail":
+            self.body(args[1:], scope, here)
+            return
+        if name == "do-retry":
+            self.body(args[1:], scope, here)
+            return
+        if name in ("a", "an") and is_designator_form(x):
+            for prop in args[1:]:
+                for v in prop[1:]:
+                    self.property_value(v, scope, here)
+            return
+        if name == "cond":
+            for clause in args:
+                if type(clause) is tuple:
+                    self.body(clause, scope, here)
+            return
+        self.body(args, scope, here)
+
+    def property_value(self, v: Any, scope: frozenset[str], where: str) -> None:
+        """A designator property: a bare symbol stands for itself; a list with a symbol head is a call."""
+        if type(v) is tuple and v:
+            if type(v[0]) is Symbol:
+                self.form(v, scope, where)
+            else:
+                for x in v:
+                    self.property_value(x, scope, where)
+
+    def call_head(self, form: tuple, head: Any, scope: frozenset[str], where: str) -> None:
+        if type(head) is not Symbol or head.name in scope or head.name in self.known.functions:
+            return
+        if head.is_dynamic or head.name in self.known.variables:
+            return
+        self.report(form, "unknown-function", f"calls {head.name}, which no rule, builtin or knowledge file "
+                    f"defines", head.name, self.known.functions | scope, where)
+
+    def symbol(self, sym: Symbol, scope: frozenset[str], where: str) -> None:
+        if sym is T or sym.name in scope or sym.name in self.known.variables or type(sym) is Keyword:
+            return
+        if sym.name in ("nil", "t", "...") or isinstance(sym, Variable | KeywordVariable):
+            return
+        if sym.is_dynamic:
+            message = f"reads {sym.name}, which no defvar or defparameter defines"
+        else:
+            message = f"uses the variable {sym.name}, which nothing binds"
+        self.report(None, "unbound-variable", message, sym.name, self.known.variables | scope, where)
+
+
+# -- rules that can never fire ----------------------------------------------------------------------
+
+
+def _shadow_problems(base: RuleBase) -> list[Problem]:
+    out = []
+    onto = base.ontology
+    for r in base.rules:
+        for s in base.rules:
+            if s is r or s.category != r.category:
+                continue
+            if not subsumes(s.antecedent, r.antecedent, onto) or not scope_covers(s.scope, r.scope, onto):
+                continue
+            why = _preferred(base, s, r)
+            if why is None:
+                continue
+            out.append(Problem(r.where, "never-fires", f"rule {r.name} can never fire: rule {s.name} ({s.where}) "
+                               f"applies wherever it does and is preferred {why}"))
+            break
+    return out
+
+
+def _preferred(base: RuleBase, s: Rule, r: Rule) -> str | None:
+    """Why ``s`` always wins over ``r`` when both apply, or ``None`` if it does not always."""
+    c = compare_scopes(s.scope, r.scope, base.ontology)
+    if c > 0:
+        return "by its more specific scope"
+    if c < 0:
+        return None
+    if base.more_specific(s, r):
+        return "by its more specific antecedent"
+    if base.more_specific(r, s):
+        return None
+    if s.alternative or r.alternative:
+        return None  # equal rank and an alternative: both are followed
+    if base.score(s) > base.score(r):
+        return f"by its higher score ({base.score(s):g} against {base.score(r):g})"
+    if base.score(s) == base.score(r) and s.index < r.index:
+        return f"by file order only (same specificity and score; antecedent {to_string(s.antecedent)})"
+    return None
+
+
+def scope_covers(big: Scope, small: Scope, onto: Ontology) -> bool:
+    """Does every path ``small`` matches lie in ``big``? (A subset test of the two key patterns, with a
+    path key standing for any of its sub-keys: the most general path key is the hardest case.)"""
+    if not big.keys:
+        return True
+    if not small.keys:
+        return _accepts_everything(big)
+    # states: (position in small, frozenset of positions in big), each closed over starred keys
+    start = (_closure_one(0, small), _closure_set({0}, big))
+    seen = set()
+    stack = [start]
+    while stack:
+        s_states, b_states = stack.pop()
+        if (s_states, b_states) in seen:
+            continue
+        seen.add((s_states, b_states))
+        if len(small.keys) in s_states and len(big.keys) not in b_states:
+            return False
+        for j in s_states:
+            if j >= len(small.keys):
+                continue
+            key = small.keys[j].key
+            nxt_s = _closure_set({j if small.keys[j].starred else j + 1}, small)
+            nxt_b = _closure_set({i if big.keys[i].starred else i + 1 for i in b_states
+                                  if i < len(big.keys) and onto.is_sub(key, big.keys[i].key)}, big)
+            stack.append((nxt_s, nxt_b))
+    return True
+
+
+def _accepts_everything(scope: Scope) -> bool:
+    return all(k.starred and k.key.name == "thing" for k in scope.keys)
+
+
+def _closure_one(j: int, scope: Scope) -> frozenset[int]:
+    return _closure_set({j}, scope)
+
+
+def _closure_set(states: set[int], scope: Scope) -> frozenset[int]:
+    out = set(states)
+    stack = list(states)
+    while stack:
+        j = stack.pop()
+        if j < len(scope.keys) and scope.keys[j].starred and j + 1 not in out:
+            out.add(j + 1)
+            stack.append(j + 1)
+    return frozenset(out)
+
+
+# -- idiom rules that undo each other ---------------------------------------------------------------
+
+
+def _cycle_problems(base: RuleBase) -> list[Problem]:
+    idioms = base.by_category("idiom")
+    onto = base.ontology
+    edges = {id(a): [b for b in idioms if may_match(b.antecedent, a.consequent, onto)] for a in idioms}
+    out = []
+    reported: set[frozenset[int]] = set()
+    for a in idioms:
+        cycle = _cycle_from(a, edges)
+        if cycle is None:
+            continue
+        key = frozenset(id(r) for r in cycle)
+        if key in reported:
+            continue
+        reported.add(key)
+        if len(cycle) == 1:
+            message = (f"idiom rule {a.name} rewrites a semspec into one it matches again: it can fire "
+                       f"forever (the interpreter stops at --max-steps)")
+        else:
+            chain = " -> ".join(f"{r.name} ({r.where})" for r in cycle + [cycle[0]])
+            message = f"idiom rules undo each other, each result matching the next rule: {chain}"
+        out.append(Problem(cycle[0].where, "rewrite-cycle", message))
+    return out
+
+
+def _cycle_from(start: Rule, edges: dict[int, list[Rule]]) -> list[Rule] | None:
+    """A shortest cycle through ``start`` (breadth first), or ``None``."""
+    paths: list[list[Rule]] = [[start]]
+    seen = {id(start)}
+    while paths:
+        nxt = []
+        for path in paths:
+            for b in edges[id(path[-1])]:
+                if b is start:
+                    return path
+                if id(b) not in seen:
+                    seen.add(id(b))
+                    nxt.append(path + [b])
+        paths = nxt
+    return None
+
+
+_WILD = (Variable, KeywordVariable, Unquote, FunctionTemplate, FunctionReference)
+
+
+def may_match(pattern: Any, template: Any, onto: Ontology) -> bool:
+    """Could some instance of consequent ``template`` match antecedent ``pattern``? Variables,
+    ``,expr`` and built functions in the template may be anything; ``...`` may bring any keys."""
+    tp, tt = type(pattern), type(template)
+    if tp is Variable or tt in _WILD:
+        return True
+    if tp is KeywordVariable:
+        return tt is Keyword
+    if tp is FunctionPattern:
+        return tt is Function
+    if tp is Semspec:
+        return tt is Semspec and _may_match_semspec(pattern, template, onto)
+    if tp is Designator:
+        return tt is Designator and pattern.kind is template.kind
+    if tp is tuple:
+        return tt is tuple and len(pattern) == len(template) and all(
+            may_match(a, b, onto) for a, b in zip(pattern, template))
+    if tp is DottedList:
+        return tt is DottedList and len(pattern.items) == len(template.items)
+    return pattern == template
+
+
+def _may_match_semspec(p: Semspec, t: Semspec, onto: Ontology) -> bool:
+    taken: set[Keyword] = set()
+    for k, pv in p.items():
+        found = next((tk for tk in t.keys() if tk not in taken and onto.is_sub(tk, k)), None)
+        if pv == NIL:
+            if found is not None and t[found] != NIL:
+                return False
+            continue
+        if found is None:
+            if not t.open:
+                return False
+            continue
+        taken.add(found)
+        if not may_match(pv, t[found], onto):
+            return False
+    if not p.open and not t.open and any(tk not in taken for tk in t.keys()):
+        return False
+    return True
+
+
+__all__ = ["KINDS", "Problem", "check_rules", "may_match", "scope_covers"]
