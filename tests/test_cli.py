@@ -157,7 +157,7 @@ def test_rules_check_reports_unknown_keys_and_ties(tmp_path):
     assert "by file order only" in result.stdout
     assert "tie.rules:3:6: rule tie.rules:3: key :colour-of-sky is neither in the ontology nor declared" in result.stdout
     assert "tie.rules:1:1: idiom rule tie.rules:1 rewrites a semspec into one it matches again" in result.stdout
-    clean = runner.invoke(app, ["rules", "check", str(FIXTURES / "transport.rules"), "--no-shipped-rules"])
+    clean = runner.invoke(app, ["rules", "check", str(EXAMPLES / "arithmetic.rules")])  # the paper's example
     assert clean.exit_code == 0, clean.stdout
 
 
