@@ -37,7 +37,20 @@ def test_cups_parameter_scales_the_task(cups):
     ("start: [-1.6, -1.4, 1.5708]", "start: [-1.6, -1.4]", "robot.start: expected 3 numbers"),
     ("    location: cup-goal-{i}", "    location: cup-place-{i}", "goal[0].location: unknown location 'cup-place-1'"),
     ("  - repeat: cups\n    name: cup-{i}", "  - repeat: mugs\n    name: cup-{i}", "objects[1].repeat: expected a scene parameter"),
-    ("room:", "rooms:", "room: missing"),
+    ("room:", "rooms:", "rooms: unknown field (did you mean 'room'?"),
+    ("arm-height: 0.45", "arm-hieght: 0.45", "robot.arm-hieght: unknown field (did you mean 'arm-height'?"),
+    ("colors: [red", "colours: [red", "objects[1].colours: unknown field (did you mean 'colors'?"),
+    ("    tolerance: 0.03", "    tolerence: 0.03", "goal[0].tolerence: unknown field (did you mean 'tolerance'?"),
+    ("  x: [-4.0, 4.0]", "  x: [-4.0, 4.0]\n  z: [0, 3]", "room.z: unknown field (expected one of: x, y)"),
+    ("    inset: 0.1", "    inset: -0.1", "locations[0].inset: expected a number >= 0, got -0.1"),
+    ("    spacing: 0.3", "    spacing: [1]", "locations[0].spacing: expected a number (or a scene parameter's name), "
+                                            "got [1]"),
+    ("  footprint: [0.5, 0.5]", "  footprint: [0.5, 0]", "robot.footprint: expected two sizes > 0"),
+    ("  arm-height: 0.45", "  arm-height: 45", "robot.arm-height: expected a height in metres (0-3), got 45"),
+    ("    scale: tray-scale", "    scale: 0", "objects[0].scale: expected a number > 0, got 0"),
+    ("  cups: 4 ", "  cups: [4] ", "parameters.cups: expected a number, a name or true/false, got [4]"),
+    ("  y: [-3.0, 3.0]", "  y: [3.0, 3.0]", "room.y: expected [low, high] with low < high, got [3, 3]"),
+    ("    name: cup-goal-{i}", "    name: cup-goal-{i}\n    sides: 2", "locations[0].sides: unknown field"),
 ])
 def test_bad_scene_fields_are_named_with_line_and_column(old, new, words):
     assert old in KITCHEN

@@ -18,7 +18,7 @@ from semplan.rules import (
     load_rules,
     print_listing,
 )
-from semplan.rules.check import check_rules
+from semplan.rules.check import check_rules, semspec_problems
 from semplan.rules.loader import rule_paths
 from semplan.semspec import Semspec, default_ontology, load_owl, read_semspec_file
 from semplan.semspec.ontology import Ontology
@@ -80,6 +80,12 @@ def read_semspec_arg(file: Path | None) -> Semspec:
         raise bad_input(e.describe()) from None
 
 
+def warn_semspec(semspec: Semspec, rules: RuleBase, where: str) -> None:
+    """Print, as warnings, the semspec's keys no ontology or rule file knows."""
+    for problem in semspec_problems(semspec, rules, where):
+        err.print(f"warning: {problem}", markup=False)
+
+
 def interpret_or_exit(semspec: Semspec, rules: RuleBase, max_steps: int):  # noqa: ANN201
     try:
         return interpret(semspec, rules, max_steps=max_steps)
@@ -111,7 +117,9 @@ def interpret_command(
     """Rewrite a semspec with interpretation rules into an executable program and print its listing
     (the rules' knowledge, every function the program reaches, then the call)."""
     base = load_rule_base(rules, ontology, shipped=not no_shipped_rules, shipped_ontology=not no_shipped_ontology)
-    result = interpret_or_exit(read_semspec_arg(file), base, max_steps)
+    semspec = read_semspec_arg(file)
+    warn_semspec(semspec, base, str(file))
+    result = interpret_or_exit(semspec, base, max_steps)
     if as_json:
         data = result.to_json()
         data["listing"] = print_listing(result.program, base.knowledge)

@@ -20,6 +20,7 @@ from semplan.cli.rules import (
     load_rule_base,
     print_trace,
     read_semspec_arg,
+    warn_semspec,
 )
 from semplan.experiment.single import ProgramError, parameter_bindings, prepare, run
 from semplan.lisp.errors import ReadError
@@ -156,6 +157,7 @@ def run_command(
         else:
             base = rule_base()
             semspec = read_semspec_arg(file)
+            warn_semspec(semspec, base, str(file))
             try:
                 prepared = prepare(semspec, world.scene, base)
             except InterpretationError as e:
@@ -190,7 +192,9 @@ def _run_without_world(file: Path | None, program: Path | None, rule_base: Any, 
         report(run_forms(forms, PlanContext(plan_language(), sources=sources)), as_json, streamed=False)
         return
     base = rule_base()
-    result = interpret_or_exit(read_semspec_arg(file), base, max_steps)
+    semspec = read_semspec_arg(file)
+    warn_semspec(semspec, base, str(file))
+    result = interpret_or_exit(semspec, base, max_steps)
     if trace and not as_json:
         print_trace(result.steps)
     if not as_json:

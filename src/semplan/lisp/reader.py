@@ -39,6 +39,8 @@ class _Reader:
         self.text = text
         self.file = file
         self.sources = sources
+        if sources is not None:
+            sources.add_text(file, text)
         self.pos = 0
         self.lines = text.split("\n")
         self.line_starts = [0]

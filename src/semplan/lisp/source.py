@@ -4,9 +4,12 @@ point at a call (``my.rules:12:20``) long after reading.
 
 from __future__ import annotations
 
+import re
 from typing import Any
 
 from semplan.lisp.types import Symbol
+
+_DELIMITERS = r"\s()\[\]'`,;\""
 
 
 class SourceMap:
@@ -16,6 +19,28 @@ class SourceMap:
     def __init__(self) -> None:
         self._at: dict[int, tuple[Any, str]] = {}
         self._calls: dict[str, list[str]] = {}
+        self._texts: dict[str, str] = {}
+
+    def add_text(self, file: str, text: str) -> None:
+        """Keep a file's text, so that atoms (which are not recorded) can be found in it."""
+        self._texts[file] = text
+
+    def find(self, token: str, after: str) -> str:
+        """Where ``token`` is first written at or after the place ``after`` (``file:line:col``) in the same
+        file, as a whole word; ``after`` itself when the text is not known or has no such word."""
+        file, line, col = _split(after)
+        text = self._texts.get(file)
+        if text is None or line < 1:
+            return after
+        lines = text.split("\n")
+        start = sum(len(x) + 1 for x in lines[:line - 1]) + col - 1
+        found = re.compile(rf"(?<![^{_DELIMITERS}]){re.escape(token)}(?![^{_DELIMITERS}])",
+                           re.IGNORECASE).search(text, start)
+        if found is None:
+            return after
+        at = found.start()
+        line = text.count("\n", 0, at) + 1
+        return f"{file}:{line}:{at - (text.rfind(chr(10), 0, at) + 1) + 1}"
 
     def record(self, form: Any, file: str, line: int, col: int) -> None:
         where = f"{file}:{line}:{col}"
@@ -35,8 +60,17 @@ class SourceMap:
     def update(self, other: SourceMap) -> None:
         """Add what ``other`` recorded."""
         self._at.update(other._at)
+        self._texts.update(other._texts)
         for name, sites in other._calls.items():
             self._calls.setdefault(name, []).extend(sites)
+
+
+def _split(where: str) -> tuple[str, int, int]:
+    parts = where.rsplit(":", 2)
+    try:
+        return parts[0], int(parts[1]), int(parts[2])
+    except (IndexError, ValueError):
+        return where, 0, 0
 
 
 __all__ = ["SourceMap"]

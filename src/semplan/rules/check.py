@@ -2,7 +2,7 @@
 
 ``check_rules`` reports keys that are neither in the ontology nor declared (``(declare-keys :a ...)``),
 calls of functions no rule, builtin or knowledge file defines (with "did you mean"), variables used
-but never bound, rules that can never fire because another rule always wins, and idiom rules whose
+but never bound, knowledge functions another file defines again, rules that can never fire because another rule always wins, and idiom rules whose
 results re-trigger each other (a rewrite cycle). ``semplan rules check`` exits 1 on any of them;
 ``run``, ``interpret`` and ``explore`` print them as warnings and go on.
 """
@@ -50,12 +50,13 @@ class Problem:
         return f"{self.where}: {self.message}"
 
 
-KINDS = ("unknown-key", "unknown-function", "unbound-variable", "never-fires", "rewrite-cycle")
+KINDS = ("unknown-key", "unknown-function", "unbound-variable", "redefinition", "never-fires", "rewrite-cycle")
 
 
 def check_rules(base: RuleBase, only: Iterable[str] | None = None) -> list[Problem]:
     """Every problem of ``base``, sorted by place; ``only``: report just those in these files."""
-    problems = (_key_problems(base) + _code_problems(base) + _shadow_problems(base) + _cycle_problems(base))
+    problems = (_key_problems(base) + _code_problems(base) + _redefinitions(base) + _shadow_problems(base)
+                + _cycle_problems(base))
     if only is not None:
         files = set(only)
         problems = [p for p in problems if _file_of(p.where) in files]
@@ -132,6 +133,16 @@ def _key_sites(form: Any, base: RuleBase) -> dict[str, tuple[str, str]]:
 def _near(name: str, known: Iterable[str]) -> str:
     near = difflib.get_close_matches(name, sorted(set(known) - {name}), n=2, cutoff=0.75)
     return f"; did you mean {' or '.join(near)}?" if near else ""
+
+
+def semspec_problems(semspec: Semspec, base: RuleBase, where: str = "<semspec>") -> list[Problem]:
+    """Keys of a semspec to interpret that neither the ontology nor a rule file declares (a typo there
+    otherwise shows only as "no rule sequence produced an executable semspec")."""
+    known = set(base.ontology.parents) | base.declared_keys
+    return [Problem(where, "unknown-key", f"key :{k.name} is neither in the ontology nor declared by a rule file"
+                                          f"{_near(k.name, known)}")
+            for k in sorted(_keys(semspec), key=lambda k: k.name)
+            if not base.ontology.knows(k) and normalize(k.name) not in base.declared_keys]
 
 
 # -- code: unknown functions and unbound variables ---------------------------------------------------
@@ -240,11 +251,11 @@ class _Walk:
         t = type(x)
         if t is FunctionTemplate:
             params = self.params(x.params)
-            self.body(x.body, frozenset(params), self.base.sources.where(x.body) or self.where_fallback)
+            self.body(x.body, frozenset(params), self.base.sources.where(x.form) or self.where_fallback)
         elif t is FunctionReference:
             if type(x.name) is Symbol and x.name.name not in self.known.functions:
                 self.report(None, "unknown-function", f"(function {x.name.name}) names no function",
-                            x.name.name, self.known.functions, self.where_fallback)
+                            x.name.name, self.known.functions, self.base.sources.find(x.name.name, self.where_fallback))
         elif t is Unquote:
             self.unquoted(x.expr, self.where_fallback)
         elif t is Semspec:
@@ -413,7 +424,25 @@ class _Walk:
             message = f"reads {sym.name}, which no defvar or defparameter defines"
         else:
             message = f"uses the variable {sym.name}, which nothing binds"
-        self.report(None, "unbound-variable", message, sym.name, self.known.variables | scope, where)
+        self.report(None, "unbound-variable", message, sym.name, self.known.variables | scope,
+                    self.base.sources.find(sym.name, where))
+
+
+def _redefinitions(base: RuleBase) -> list[Problem]:
+    """A knowledge function defined again in another file replaces the first one for every rule."""
+    first: dict[str, str] = {}
+    out = []
+    for form in base.knowledge:
+        if not (type(form) is tuple and len(form) >= 3 and form[0] == Symbol("defun") and type(form[1]) is Symbol):
+            continue
+        where = base.sources.where(form) or "<knowledge>"
+        earlier = first.get(form[1].name)
+        if earlier is None:
+            first[form[1].name] = where
+        elif _file_of(earlier) != _file_of(where):
+            out.append(Problem(where, "redefinition", f"defun {form[1].name} replaces the one at {earlier} for "
+                               f"every rule and program that calls it"))
+    return out
 
 
 # -- rules that can never fire ----------------------------------------------------------------------
@@ -594,4 +623,4 @@ def _may_match_semspec(p: Semspec, t: Semspec, onto: Ontology) -> bool:
     return True
 
 
-__all__ = ["KINDS", "Problem", "check_rules", "may_match", "scope_covers"]
+__all__ = ["KINDS", "Problem", "check_rules", "may_match", "scope_covers", "semspec_problems"]

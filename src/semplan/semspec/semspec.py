@@ -11,7 +11,7 @@ in an antecedent, and values may be ``FunctionPattern`` / ``FunctionTemplate`` /
 from __future__ import annotations
 
 from collections.abc import Iterator
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 from semplan.lisp.functions import Function, LambdaList, parse_lambda_list
@@ -150,6 +150,7 @@ class FunctionTemplate:
     name: Any
     params: Any
     body: tuple
+    form: Any = field(default=None, compare=False, repr=False)   # the form as read (where it was written)
 
     def to_lisp(self) -> tuple:
         if self.name is None:
@@ -272,7 +273,7 @@ def _function_value(form: tuple, mode: str) -> Any:
                                f"{_show(form[2])} ...)")
         return FunctionPattern(form[1], parse_lambda_list(form[2], f"function pattern {_show(form[1])}"))
     if mode == CONSEQUENT:
-        return FunctionTemplate(form[1], form[2], tuple(form[3:]))
+        return FunctionTemplate(form[1], form[2], tuple(form[3:]), form)
     return Function(form[1], parse_lambda_list(form[2], f"defun {_show(form[1])}"), tuple(form[3:]))
 
 
@@ -280,7 +281,7 @@ def _lambda_value(form: tuple, mode: str) -> Any:
     if len(form) < 2:
         raise SemspecError(f"expected (lambda (PARAMS) BODY...), got {_show(form)}")
     if mode == CONSEQUENT:
-        return FunctionTemplate(None, form[1], tuple(form[2:]))
+        return FunctionTemplate(None, form[1], tuple(form[2:]), form)
     return Function(None, parse_lambda_list(form[1], "lambda"), tuple(form[2:]))
 
 

@@ -7,6 +7,7 @@ once per ``i`` in 1..PARAM, with ``{i}`` in names replaced; parameters scale a s
 
 from __future__ import annotations
 
+import difflib
 import math
 from dataclasses import dataclass, field
 from importlib import resources
@@ -142,10 +143,48 @@ def _compose(node: yaml.Node) -> _Node:
     return _Node(resolved, line, col)
 
 
+# The fields each mapping of a scene file may have (README: "Scene files, field by field").
+TOP_FIELDS = ("name", "parameters", "settings", "room", "furniture", "objects", "robot", "locations", "goal")
+ROOM_FIELDS = ("x", "y")
+FURNITURE_FIELDS = ("name", "type", "model", "pose", "yaw", "scale", "aliases", "repeat")
+OBJECT_FIELDS = ("name", "type", "model", "on", "region", "yaw", "scale", "color", "colors", "aliases", "repeat")
+ROBOT_FIELDS = ("model", "start", "footprint", "arm-height")
+ALONG_FIELDS = ("name", "along", "inset", "spacing", "repeat")
+PLACE_FIELDS = ("name", "pose", "support", "yaw", "repeat")
+GOAL_FIELDS = ("object", "location", "tolerance", "repeat")
+
+
+def _plain(value: Any) -> Any:
+    """A composed YAML value without positions, for messages."""
+    if isinstance(value, _Node):
+        return _plain(value.value)
+    if isinstance(value, list):
+        return [_plain(v) for v in value]
+    if isinstance(value, dict):
+        return {k: _plain(v) for k, v in value.items()}
+    return value
+
+
 class _Reader:
     def __init__(self, source: str, params: dict[str, Any]) -> None:
         self.source = source
         self.params = params
+
+    def fields(self, m: dict[str, _Node], allowed: tuple[str, ...], path: str) -> None:
+        """Every key of ``m`` is one of ``allowed``; a typo is named with the nearest field."""
+        for key, node in m.items():
+            if key in allowed:
+                continue
+            near = difflib.get_close_matches(key, allowed, n=1, cutoff=0.6)
+            hint = f"did you mean {near[0]!r}? " if near else ""
+            where = f"{path}.{key}" if path else key
+            raise self.fail(node, where, f"unknown field ({hint}expected one of: {', '.join(allowed)})")
+
+    def positive(self, node: _Node, path: str, allow_zero: bool = False) -> float:
+        value = self.number(node, path)
+        if value < 0 or (value == 0 and not allow_zero):
+            raise self.fail(node, path, f"expected a number {'>= 0' if allow_zero else '> 0'}, got {value:g}")
+        return value
 
     def fail(self, node: _Node | None, path: str, message: str) -> SceneError:
         where = f"{self.source}:{node.line}:{node.col}: " if node is not None else f"{self.source}: "
@@ -167,7 +206,7 @@ class _Reader:
         if isinstance(value, str) and value in self.params:   # a scene parameter's name: its value
             value = self.params[value]
         if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(value):
-            raise self.fail(node, path, f"expected a number (or a scene parameter's name), got {node.value!r}")
+            raise self.fail(node, path, f"expected a number (or a scene parameter's name), got {_plain(node)!r}")
         return float(value)
 
     def numbers(self, node: _Node, path: str, n: int) -> tuple[float, ...]:
@@ -177,13 +216,14 @@ class _Reader:
 
     def text(self, node: _Node, path: str) -> str:
         if not isinstance(node.value, str | int) or isinstance(node.value, bool):
-            raise self.fail(node, path, f"expected a name, got {node.value!r}")
+            raise self.fail(node, path, f"expected a name, got {_plain(node)!r}")
         return str(node.value)
 
-    def range2(self, node: _Node, path: str) -> tuple[float, float]:
+    def range2(self, node: _Node, path: str, strict: bool = False) -> tuple[float, float]:
         lo, hi = self.numbers(node, path, 2)
-        if lo > hi:
-            raise self.fail(node, path, f"expected [low, high] with low <= high, got [{lo}, {hi}]")
+        if lo > hi or (strict and lo == hi):
+            raise self.fail(node, path, f"expected [low, high] with low {'<' if strict else '<='} high, "
+                                        f"got [{lo:g}, {hi:g}]")
         return (lo, hi)
 
     def aliases(self, m: dict[str, _Node], path: str, i: int) -> tuple[str, ...]:
@@ -208,7 +248,7 @@ class _Reader:
                 continue
             count = self.params.get(str(rep.value)) if isinstance(rep.value, str) else rep.value
             if isinstance(count, bool) or not isinstance(count, int) or count < 0:
-                raise self.fail(rep, f"{p}.repeat", f"expected a scene parameter or a count, got {rep.value!r}")
+                raise self.fail(rep, f"{p}.repeat", f"expected a scene parameter or a count, got {_plain(rep)!r}")
             for i in range(1, count + 1):
                 out.append((p, m, i, item))
         return out
@@ -236,6 +276,8 @@ def parse_scene(text: str, source: str = "<scene>", overrides: dict[str, Any] | 
     params: dict[str, Any] = {}
     if "parameters" in top:
         for k, v in r0.mapping(top["parameters"], "parameters").items():
+            if isinstance(v.value, list | dict) or v.value is None:
+                raise r0.fail(v, f"parameters.{k}", f"expected a number, a name or true/false, got {_plain(v)!r}")
             params[k] = v.value
     for k, v in (overrides or {}).items():
         if k not in params:
@@ -248,12 +290,17 @@ def parse_scene(text: str, source: str = "<scene>", overrides: dict[str, Any] | 
                              f"got {v!r}") from None
     r = _Reader(source, params)
 
+    r.fields(top, TOP_FIELDS, "")
+    if "name" in top:
+        r.text(top["name"], "name")
     room_m = r.mapping(r.get(top, "room", "", root), "room")
-    room = (r.range2(r.get(room_m, "x", "room", top["room"]), "room.x"),
-            r.range2(r.get(room_m, "y", "room", top["room"]), "room.y"))
+    r.fields(room_m, ROOM_FIELDS, "room")
+    room = (r.range2(r.get(room_m, "x", "room", top["room"]), "room.x", strict=True),
+            r.range2(r.get(room_m, "y", "room", top["room"]), "room.y", strict=True))
 
     furniture = []
     for p, m, i, node in r.expand(r.get(top, "furniture", "", root), "furniture"):
+        r.fields(m, FURNITURE_FIELDS, p)
         pose = r.numbers(r.get(m, "pose", p, node), f"{p}.pose", 3)
         furniture.append(Furniture(
             name=_name(r.text(r.get(m, "name", p, node), f"{p}.name"), i),
@@ -261,12 +308,15 @@ def parse_scene(text: str, source: str = "<scene>", overrides: dict[str, Any] | 
             model=r.text(r.get(m, "model", p, node), f"{p}.model"),
             pose=(pose[0], pose[1], pose[2]),
             yaw=r.number(m["yaw"], f"{p}.yaw") if "yaw" in m else 0.0,
-            scale=r.number(m["scale"], f"{p}.scale") if "scale" in m else 1.0,
+            scale=r.positive(m["scale"], f"{p}.scale") if "scale" in m else 1.0,
             aliases=r.aliases(m, p, i)))
     names = {f.name for f in furniture}
 
     objects = []
     for p, m, i, node in r.expand(r.get(top, "objects", "", root), "objects"):
+        r.fields(m, OBJECT_FIELDS, p)
+        if "color" in m and "colors" in m:
+            raise r.fail(m["colors"], f"{p}.colors", "give either color or colors, not both")
         on_node = r.get(m, "on", p, node)
         on = r.text(on_node, f"{p}.on")
         if on not in names:
@@ -289,39 +339,41 @@ def parse_scene(text: str, source: str = "<scene>", overrides: dict[str, Any] | 
             model=r.text(r.get(m, "model", p, node), f"{p}.model"),
             on=on, region=region,
             yaw=r.range2(m["yaw"], f"{p}.yaw") if "yaw" in m else (0.0, 0.0),
-            scale=r.number(m["scale"], f"{p}.scale") if "scale" in m else 1.0,
+            scale=r.positive(m["scale"], f"{p}.scale") if "scale" in m else 1.0,
             color=color, aliases=r.aliases(m, p, i)))
     _unique([o.name for o in objects] + list(names), "objects", source)
 
     robot_node = r.get(top, "robot", "", root)
     rm = r.mapping(robot_node, "robot")
+    r.fields(rm, ROBOT_FIELDS, "robot")
     start = r.numbers(r.get(rm, "start", "robot", robot_node), "robot.start", 3)
     fp = r.numbers(rm["footprint"], "robot.footprint", 2) if "footprint" in rm else (0.5, 0.5)
+    if min(fp) <= 0:
+        raise r.fail(rm["footprint"], "robot.footprint", f"expected two sizes > 0 (metres), got {list(fp)}")
+    arm_height = r.positive(rm["arm-height"], "robot.arm-height") if "arm-height" in rm else 0.35
+    if arm_height > 3:
+        raise r.fail(rm["arm-height"], "robot.arm-height", f"expected a height in metres (0-3), got {arm_height:g}")
     robot = RobotSpec(model=r.text(r.get(rm, "model", "robot", robot_node), "robot.model"),
-                      start=(start[0], start[1], start[2]), footprint=(fp[0], fp[1]),
-                      arm_height=r.number(rm["arm-height"], "robot.arm-height") if "arm-height" in rm else 0.35)
+                      start=(start[0], start[1], start[2]), footprint=(fp[0], fp[1]), arm_height=arm_height)
 
     furniture_by_name = {f.name: f for f in furniture}
     locations = _locations(r, top, furniture_by_name)
-    location_names = {n for loc in locations for n in (loc.names if isinstance(loc, PlacesAlong) else [loc.name])}
+    all_location_names = [n for loc in locations for n in (loc.names if isinstance(loc, PlacesAlong) else [loc.name])]
+    _unique(all_location_names, "locations", source)
+    location_names = set(all_location_names)
     object_names = {o.name for o in objects}
     goal = []
     if "goal" in top:
         for p, m, i, node in r.expand(top["goal"], "goal"):
+            r.fields(m, GOAL_FIELDS, p)
             obj = _name(r.text(r.get(m, "object", p, node), f"{p}.object"), i)
             loc = _name(r.text(r.get(m, "location", p, node), f"{p}.location"), i)
             if obj not in object_names:
                 raise r.fail(m["object"], f"{p}.object", f"unknown object {obj!r}")
             if loc not in location_names:
                 raise r.fail(m["location"], f"{p}.location", f"unknown location {loc!r}")
-            tol = r.number(m["tolerance"], f"{p}.tolerance") if "tolerance" in m else 0.03
+            tol = r.positive(m["tolerance"], f"{p}.tolerance") if "tolerance" in m else 0.03
             goal.append(GoalItem(obj, loc, tol))
-    unknown = set(top) - {"name", "parameters", "settings", "room", "furniture", "objects", "robot",
-                          "locations", "goal"}
-    if unknown:
-        k = sorted(unknown)[0]
-        raise r.fail(top[k], k, "unknown field (expected name, parameters, settings, room, furniture, objects, "
-                                "robot, locations, goal)")
     return Scene(name=str(top["name"].value) if "name" in top else Path(source).stem, room=room,
                  furniture=furniture, objects=objects, robot=robot, locations=locations, goal=goal,
                  parameters=params, source=source, settings=_settings(r, top), folder=folder)
@@ -357,12 +409,13 @@ def _locations(r: _Reader, top: dict, furniture: dict[str, Furniture]
         groups.setdefault(id(entry[3]), []).append(entry)
     for group in groups.values():
         p, m, _, node = group[0]
+        r.fields(m, ALONG_FIELDS if "along" in m else PLACE_FIELDS, p)
         if "along" in m:
             table = r.text(m["along"], f"{p}.along")
             if table not in furniture:
                 raise r.fail(m["along"], f"{p}.along", f"unknown furniture {table!r}")
-            inset = r.number(m["inset"], f"{p}.inset") if "inset" in m else 0.15
-            spacing = r.number(m["spacing"], f"{p}.spacing") if "spacing" in m else 0.3
+            inset = r.positive(m["inset"], f"{p}.inset", allow_zero=True) if "inset" in m else 0.15
+            spacing = r.positive(m["spacing"], f"{p}.spacing") if "spacing" in m else 0.3
             names = [_name(r.text(r.get(mm, "name", pp, nn), f"{pp}.name"), i) for pp, mm, i, nn in group]
             out.append(PlacesAlong(tuple(names), table, inset, spacing))
             continue

@@ -1,0 +1,286 @@
+"""Rules and scenes as users write them (issue 16): function objects, layering over the shipped rules,
+located checks, call sites of unknown functions, stable rule identities."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+from typer.testing import CliRunner
+
+from semplan.cli import app
+from semplan.rules import execute, interpret, load_rules, rules_from_text
+from semplan.rules.check import check_rules, may_match, scope_covers
+from semplan.rules.loader import load_rule_text
+from semplan.rules.rule import Scope, ScopeKey
+from semplan.semspec import default_ontology, read_semspec
+from semplan.semspec.ontology import key
+
+runner = CliRunner()
+ROOT = Path(__file__).parent.parent
+
+
+def run_value(rules_text: str, semspec: str):
+    base = rules_from_text(rules_text)
+    program = interpret(read_semspec(semspec), base).program
+    return execute(program, base).value
+
+
+# -- 1. function objects ------------------------------------------------------------------------
+
+def test_a_lambda_consequent_is_a_function_object_closing_over_the_bindings():
+    rules = "(:- [(:action . add) (:by . ?n)] [(:fn . (lambda (x) (+ x ?n))) (:args . (7))])"
+    assert run_value(rules, "[(:action . add) (:by . 5)]") == 12
+
+
+def test_function_names_a_knowledge_a_builtin_or_a_sibling_function():
+    rules = """
+    (defun tenfold (x) (* 10 x))
+    (:- [(:action . k)] [(:fn . (function tenfold)) (:args . (7))])
+    (:- [(:action . b)] [(:fn . #'list) (:args . (1 2))])
+    (:- [(:action . s)] [(:fn . (function twice)) (:helper . (defun twice (x) (* 2 x))) (:args . (7))])
+    """
+    assert run_value(rules, "[(:action . k)]") == 70
+    assert run_value(rules, "[(:action . b)]") == (1, 2)
+    assert run_value(rules, "[(:action . s)]") == 14
+
+
+def test_a_closure_built_by_an_unquoted_expression_is_a_function_object():
+    rules = """
+    (defun adder (n) (lambda (x) (+ x n)))
+    (:- [(:action . add) (:by . ?n)] [(:fn . ,(adder ?n)) (:args . (7))])
+    """
+    assert run_value(rules, "[(:action . add) (:by . 3)]") == 10
+
+
+def test_lambdas_defuns_and_closures_see_the_same_bindings():
+    rules = """
+    (defun make (n) (lambda (x) (* x n)))
+    (:- [(:how . lambda) (:n . ?n)] [(:fn . (lambda (x) (* x ?n))) (:args . (6))])
+    (:- [(:how . defun) (:n . ?n)] [(:fn . (defun times (x) (* x ?n))) (:args . (6))])
+    (:- [(:how . closure) (:n . ?n)] [(:fn . ,(make ?n)) (:args . (6))])
+    """
+    values = {how: run_value(rules, f"[(:how . {how}) (:n . 4)]") for how in ("lambda", "defun", "closure")}
+    assert values == {"lambda": 24, "defun": 24, "closure": 24}
+
+
+def test_a_lambda_in_a_consequent_can_be_run_from_the_cli(tmp_path):
+    rules = tmp_path / "inc.rules"
+    rules.write_text("(declare-keys :action :by)\n"
+                     "(:- [(:action . inc) (:by . ?n)] [(:fn . (lambda (x) (+ x ?n))) (:args . (1))])\n")
+    spec = tmp_path / "inc.semspec"
+    spec.write_text("[(:action . inc) (:by . 41)]\n")
+    result = runner.invoke(app, ["run", "-f", str(spec), "--rules", str(rules), "--scene", "none", "--json"])
+    assert result.exit_code == 0, result.stderr
+    assert json.loads(result.stdout)["value"] == "42"
+
+
+# -- 2. --rules adds to the shipped rules ---------------------------------------------------------
+
+WAVE = """;; a new action beside the shipped ones: wave at a place, using the shipped knowledge
+(defrule wave :category execution
+  (:- [(:dispositivematerialaction . wave) (:actee . ?where)]
+      [(:fn . (defun wave-at (place)
+                (go-to (a location (near place)))
+                *grasp-strength*))
+       (:args . (?where))]))
+"""
+
+
+def test_a_user_rule_file_adds_an_action_to_the_shipped_rules(tmp_path):
+    rules = tmp_path / "wave.rules"
+    rules.write_text(WAVE)
+    spec = tmp_path / "wave.semspec"
+    spec.write_text("[(:dispositivematerialaction . wave) (:actee . (a location (on destination-table)))]\n")
+    result = runner.invoke(app, ["run", "-f", str(spec), "--rules", str(rules), "--json"])
+    assert result.exit_code == 0, result.stderr
+    data = json.loads(result.stdout)
+    assert data["success"] and data["navigations"] == 1
+    shipped = runner.invoke(app, ["run", "-f", str(ROOT / "examples" / "set-table.semspec"), "--rules", str(rules),
+                                  "--json"])
+    assert shipped.exit_code == 0, shipped.stderr   # the shipped actions still work beside it
+    assert json.loads(shipped.stdout)["goal"] == {"satisfied": 4, "total": 4}
+
+
+def test_no_shipped_rules_replaces_them_and_the_checks_say_what_is_missing(tmp_path):
+    rules = tmp_path / "wave.rules"
+    rules.write_text(WAVE)
+    result = runner.invoke(app, ["rules", "check", str(rules), "--no-shipped-rules"])
+    assert result.exit_code == 1
+    assert f"{rules}:6:17: rule wave: reads *grasp-strength*, which no defvar or defparameter defines" \
+        in result.stdout
+    assert runner.invoke(app, ["rules", "check", str(rules)]).exit_code == 0
+    assert runner.invoke(app, ["interpret", "--no-shipped-rules", "-f", "x.semspec"]).exit_code == 2
+
+
+def test_load_rules_shipped_loads_a_file_once(tmp_path):
+    from semplan.rules import shipped_rule_paths
+
+    twice = load_rules([*shipped_rule_paths(), *shipped_rule_paths()[0].iterdir()], shipped=True)
+    once = load_rules([], shipped=True)
+    assert len(twice.rules) == len(once.rules) and len(twice.knowledge) == len(once.knowledge)
+
+
+def test_no_shipped_lexicon_and_ontology(tmp_path):
+    import yaml
+
+    shipped = yaml.safe_load((ROOT / "src" / "semplan" / "data" / "lexicon" / "english.yaml").read_text())
+    shipped["verbs"] = {"shift": ["affectingspatialaction", "move"]}
+    words = tmp_path / "words.yaml"
+    words.write_text(yaml.safe_dump(shipped))
+    sentence = "{} the red cup to the other table"
+    only = runner.invoke(app, ["parse", sentence.format("shift"), "--lexicon", str(words), "--no-shipped-lexicon"])
+    assert only.exit_code == 0, only.stderr
+    gone = runner.invoke(app, ["parse", sentence.format("move"), "--lexicon", str(words), "--no-shipped-lexicon"])
+    assert gone.exit_code == 2 and "move" in gone.stderr
+    both = runner.invoke(app, ["parse", sentence.format("move"), "--lexicon", str(words)])
+    assert both.exit_code == 0, both.stderr   # added to the shipped words, not replacing them
+    assert runner.invoke(app, ["parse", "move the cup", "--no-shipped-lexicon"]).exit_code == 2
+    from test_ontology import OWL
+    owl = tmp_path / "k.owl"
+    owl.write_text(OWL)
+    rules = tmp_path / "pour.rules"
+    rules.write_text("(:- [(:pouringvessel . ?v) (:actee . ?v)] [(:fn . list) (:args (?v))])\n")
+    mixed = runner.invoke(app, ["rules", "check", str(rules), "--ontology", str(owl)])
+    assert mixed.exit_code == 0, mixed.stdout
+    alone = runner.invoke(app, ["rules", "check", str(rules), "--ontology", str(owl), "--no-shipped-ontology",
+                                "--no-shipped-rules"])
+    assert alone.exit_code == 1 and "key :actee is neither in the ontology" in alone.stdout
+    assert runner.invoke(app, ["rules", "check", str(rules), "--no-shipped-ontology"]).exit_code == 2
+
+
+# -- 3. checks, located ---------------------------------------------------------------------------
+
+TYPOS = """(defun find-place (x) x)
+(:- [(:dispositive-materal-action . set) (:actee . ?x)]
+    [(:fn . (defun go (o) (find-plac o) (print stray))) (:args . (?x))])
+(:- [(:actee . ?y) (:dispositivematerialaction . lay)] [(:fn . (defun lay (o) (list o))) (:args . (?y))])
+(:- [(:dispositivematerialaction . lay) (:actee . ?z)] [(:fn . (defun lay2 (o) o)) (:args . (?z))])
+(:- [(:affectingspatialaction . fly) ...] [(:affectingspatialaction . soar) ...])
+(:- [(:affectingspatialaction . soar) ...] [(:affectingspatialaction . fly) ...])
+(:- [(:affectingspatialaction . spin) ...] [(:affectingspatialaction . spin) (:manner . fast) ...])
+"""
+
+
+@pytest.fixture()
+def typos(tmp_path):
+    path = tmp_path / "typos.rules"
+    path.write_text(TYPOS)
+    return path
+
+
+def test_every_kind_of_problem_is_found_with_its_place(typos):
+    problems = check_rules(load_rules([typos], shipped=True))
+    found = {(p.kind, p.where.rsplit("/", 1)[-1]) for p in problems}
+    assert found == {("unknown-key", "typos.rules:2:6"), ("unknown-function", "typos.rules:3:27"),
+                     ("unbound-variable", "typos.rules:3:48"), ("never-fires", "typos.rules:5:1"),
+                     ("rewrite-cycle", "typos.rules:6:1"), ("rewrite-cycle", "typos.rules:8:1")}
+    text = "\n".join(map(str, problems))
+    assert "did you mean dispositivematerialaction?" in text
+    assert "calls find-plac, which no rule, builtin or knowledge file defines; did you mean find-place" in text
+    assert "uses the variable stray, which nothing binds" in text
+    assert "rule typos.rules:5 can never fire: rule typos.rules:4" in text
+
+
+def test_rules_check_exits_1_and_run_warns_and_goes_on(typos, tmp_path):
+    checked = runner.invoke(app, ["rules", "check", str(typos), "--json"])
+    assert checked.exit_code == 1
+    assert len(json.loads(checked.stdout)["problems"]) == 6
+    result = runner.invoke(app, ["run", "-f", str(ROOT / "examples" / "set-table.semspec"), "--rules", str(typos),
+                                 "--json"])
+    assert result.exit_code == 0
+    assert result.stderr.count("warning: ") == 6 and f"warning: {typos}:3:27: rule typos.rules:2" in result.stderr
+
+
+def test_a_misspelled_key_in_a_semspec_is_named_before_the_rules_give_up(tmp_path):
+    spec = tmp_path / "typo.semspec"
+    spec.write_text("[(:dispositive-materal-action . set) (:actee . table)]\n")
+    result = runner.invoke(app, ["run", "-f", str(spec)])
+    assert result.exit_code == 2
+    assert "key :dispositivemateralaction is neither in the ontology" in result.stderr
+    assert "did you mean dispositivematerialaction?" in result.stderr
+
+
+def test_clean_rule_sets_check_clean():
+    assert check_rules(load_rules([], shipped=True)) == []
+    assert check_rules(load_rules([ROOT / "examples" / "arithmetic.rules"])) == []
+
+
+def test_declared_keys_and_what_they_cover(tmp_path):
+    text = "(:- [(:a . arithmetic-op) ...] [(:a . (defun op (a b) (+ a b))) ...])\n"
+    assert [p.kind for p in check_rules(rules_from_text(text))] == ["unknown-key"]
+    assert check_rules(rules_from_text("(declare-keys :a)\n" + text)) == []
+    with pytest.raises(Exception, match="declare-keys :KEY"):
+        load_rule_text("(declare-keys a)", "bad.rules")
+
+
+def test_higher_score_and_more_specific_scope_shadow_but_alternatives_do_not():
+    onto = default_ontology()
+    scored = rules_from_text("(defrule low :score 1 (:- [(:actee . ?x)] [(:fn . list) (:args (?x))]))\n"
+                             "(defrule high :score 2 (:- [(:actee . ?y)] [(:fn . list) (:args (?y))]))\n")
+    assert [(p.kind, p.message.split(" can")[0]) for p in check_rules(scored)] == [("never-fires", "rule low")]
+    alternatives = rules_from_text(
+        "(defrule a :alternative t (:- [(:actee . ?x)] [(:fn . list) (:args (?x))]))\n"
+        "(defrule b :alternative t (:- [(:actee . ?y)] [(:fn . list) (:args (?y))]))\n")
+    assert check_rules(alternatives) == []
+    anywhere = Scope()
+    every = Scope((ScopeKey(key("thing"), True),))
+    manner = Scope((ScopeKey(key("thing"), True), ScopeKey(key("manner"), False)))
+    assert scope_covers(every, anywhere, onto) and scope_covers(anywhere, manner, onto)
+    assert not scope_covers(manner, every, onto) and scope_covers(every, manner, onto)
+
+
+def test_may_match_treats_variables_and_expressions_as_anything():
+    onto = default_ontology()
+    pattern = read_semspec("[(:actee . cup)]")
+    from semplan.semspec.semspec import CONSEQUENT, to_semspec
+    from semplan.lisp.reader import read
+
+    template = to_semspec(read("[(:actee . ,(f ?x))]"), CONSEQUENT)
+    assert may_match(pattern, template, onto)
+    assert not may_match(pattern, to_semspec(read("[(:actee . tray)]"), CONSEQUENT), onto)
+    assert not may_match(pattern, to_semspec(read("[(:actee . cup) (:manner . x)]"), CONSEQUENT), onto)
+
+
+# -- 4. unknown functions at run time -------------------------------------------------------------
+
+def test_an_unknown_function_at_run_time_names_the_rule_line_and_near_names(tmp_path):
+    rules = tmp_path / "lok.rules"
+    rules.write_text("(declare-keys :action)\n(defun get-loc (x) x)\n"
+                     "(:- [(:action . find) (:actee . ?x)]\n"
+                     "    [(:fn . (defun finder (o) (get-lok o))) (:args . (?x))])\n")
+    spec = tmp_path / "find.semspec"
+    spec.write_text("[(:action . find) (:actee . 3)]\n")
+    result = runner.invoke(app, ["run", "-f", str(spec), "--rules", str(rules), "--scene", "none"])
+    assert result.exit_code == 1
+    assert f"unknown-function get-lok (called at {rules}:4:31; did you mean get-loc?)" in result.stderr
+
+
+def test_an_unknown_function_in_a_program_names_its_form(tmp_path):
+    program = tmp_path / "p.lisp"
+    program.write_text("(defun pick-cup (x) x)\n(defun go (c)\n  (pick-cpu c))\n(go 1)\n")
+    result = runner.invoke(app, ["run", "--program", str(program), "--scene", "none", "--json"])
+    failure = json.loads(result.stdout)["failure"]
+    assert failure["type"] == "unknown-function"
+    assert failure["detail"] == f"called at {program}:3:3; did you mean pick-cup?"
+
+
+# -- 5. stable rule identities --------------------------------------------------------------------
+
+def test_rule_ids_survive_edits_elsewhere_and_follow_the_rule_text():
+    rule = "(:- [(:actee . ?x)] [(:fn . list) (:args (?x))])"
+    first = load_rule_text(rule, "a.rules").rules[0]
+    moved = load_rule_text(";; a comment\n\n(defun f () 1)\n" + rule.replace(" ", "   "), "a.rules").rules[0]
+    changed = load_rule_text(rule.replace("list", "vector"), "a.rules").rules[0]
+    named = load_rule_text(f"(defrule listing {rule})", "a.rules").rules[0]
+    assert first.id == moved.id and first.name != moved.name and first.id.startswith("rule-")
+    assert changed.id != first.id and named.id == "listing"
+
+
+def test_scores_that_match_no_rule_are_reported(tmp_path):
+    scores = tmp_path / "s.yaml"
+    scores.write_text("scores:\n  no-such-rule: 0.5\n")
+    result = runner.invoke(app, ["run", "set the table for two", "--scores", str(scores), "--seeds", "1", "--json"])
+    assert result.exit_code == 0, result.stderr
+    assert "the score for no-such-rule matches no rule" in result.stderr
