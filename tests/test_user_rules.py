@@ -7,15 +7,18 @@ import json
 from pathlib import Path
 
 import pytest
+import yaml
 from typer.testing import CliRunner
 
 from semplan.cli import app
+from semplan.lisp.reader import read
 from semplan.rules import execute, interpret, load_rules, rules_from_text
 from semplan.rules.check import check_rules, may_match, scope_covers
 from semplan.rules.loader import load_rule_text
 from semplan.rules.rule import Scope, ScopeKey
 from semplan.semspec import default_ontology, read_semspec
 from semplan.semspec.ontology import key
+from semplan.semspec.semspec import CONSEQUENT, to_semspec
 
 runner = CliRunner()
 ROOT = Path(__file__).parent.parent
@@ -123,8 +126,6 @@ def test_load_rules_shipped_loads_a_file_once(tmp_path):
 
 
 def test_no_shipped_lexicon_and_ontology(tmp_path):
-    import yaml
-
     shipped = yaml.safe_load((ROOT / "src" / "semplan" / "data" / "lexicon" / "english.yaml").read_text())
     shipped["verbs"] = {"shift": ["affectingspatialaction", "move"]}
     words = tmp_path / "words.yaml"
@@ -234,9 +235,6 @@ def test_higher_score_and_more_specific_scope_shadow_but_alternatives_do_not():
 def test_may_match_treats_variables_and_expressions_as_anything():
     onto = default_ontology()
     pattern = read_semspec("[(:actee . cup)]")
-    from semplan.semspec.semspec import CONSEQUENT, to_semspec
-    from semplan.lisp.reader import read
-
     template = to_semspec(read("[(:actee . ,(f ?x))]"), CONSEQUENT)
     assert may_match(pattern, template, onto)
     assert not may_match(pattern, to_semspec(read("[(:actee . tray)]"), CONSEQUENT), onto)

@@ -66,7 +66,8 @@ def listing_forms(program: Semspec) -> list[Any]:
     args = program.get("args", ())
     args = args if type(args) is tuple else (args,)
     head = fn.name if type(fn) is Function and fn.name is not None else as_expression(fn)
-    return [f.to_lisp() for f in functions] + [(head,) + tuple(as_expression(a) for a in args)]
+    defined = [f.to_lisp() for f in functions if f.name is not None]  # a lambda is written at its call
+    return defined + [(head,) + tuple(as_expression(a) for a in args)]
 
 
 def print_listing(program: Semspec, knowledge: list[Any] | tuple = (), width: int = 100) -> str:

@@ -124,16 +124,18 @@ class Scene:
 class _Node:
     """A YAML value with where it was written."""
 
-    def __init__(self, value: Any, line: int, col: int) -> None:
+    def __init__(self, value: Any, line: int, col: int, keys: dict[str, _Node] | None = None) -> None:
         self.value = value
         self.line = line
         self.col = col
+        self.keys = keys or {}   # for a mapping: where each key was written
 
 
 def _compose(node: yaml.Node) -> _Node:
     line, col = node.start_mark.line + 1, node.start_mark.column + 1
     if isinstance(node, yaml.MappingNode):
-        return _Node({str(k.value): _compose(v) for k, v in node.value}, line, col)
+        keys = {str(k.value): _Node(k.value, k.start_mark.line + 1, k.start_mark.column + 1) for k, _ in node.value}
+        return _Node({str(k.value): _compose(v) for k, v in node.value}, line, col, keys)
     if isinstance(node, yaml.SequenceNode):
         return _Node([_compose(v) for v in node.value], line, col)
     value = yaml.SafeLoader.construct_scalar(yaml.SafeLoader(""), node)  # type: ignore[arg-type]
@@ -170,9 +172,10 @@ class _Reader:
         self.source = source
         self.params = params
 
-    def fields(self, m: dict[str, _Node], allowed: tuple[str, ...], path: str) -> None:
-        """Every key of ``m`` is one of ``allowed``; a typo is named with the nearest field."""
-        for key, node in m.items():
+    def fields(self, owner: _Node, allowed: tuple[str, ...], path: str) -> None:
+        """Every key of the mapping ``owner`` is one of ``allowed``; a typo is named with the nearest field."""
+        for key, node in owner.value.items():
+            node = owner.keys.get(key, node)
             if key in allowed:
                 continue
             near = difflib.get_close_matches(key, allowed, n=1, cutoff=0.6)
@@ -290,17 +293,17 @@ def parse_scene(text: str, source: str = "<scene>", overrides: dict[str, Any] | 
                              f"got {v!r}") from None
     r = _Reader(source, params)
 
-    r.fields(top, TOP_FIELDS, "")
+    r.fields(root, TOP_FIELDS, "")
     if "name" in top:
         r.text(top["name"], "name")
     room_m = r.mapping(r.get(top, "room", "", root), "room")
-    r.fields(room_m, ROOM_FIELDS, "room")
+    r.fields(top["room"], ROOM_FIELDS, "room")
     room = (r.range2(r.get(room_m, "x", "room", top["room"]), "room.x", strict=True),
             r.range2(r.get(room_m, "y", "room", top["room"]), "room.y", strict=True))
 
     furniture = []
     for p, m, i, node in r.expand(r.get(top, "furniture", "", root), "furniture"):
-        r.fields(m, FURNITURE_FIELDS, p)
+        r.fields(node, FURNITURE_FIELDS, p)
         pose = r.numbers(r.get(m, "pose", p, node), f"{p}.pose", 3)
         furniture.append(Furniture(
             name=_name(r.text(r.get(m, "name", p, node), f"{p}.name"), i),
@@ -314,7 +317,7 @@ def parse_scene(text: str, source: str = "<scene>", overrides: dict[str, Any] | 
 
     objects = []
     for p, m, i, node in r.expand(r.get(top, "objects", "", root), "objects"):
-        r.fields(m, OBJECT_FIELDS, p)
+        r.fields(node, OBJECT_FIELDS, p)
         if "color" in m and "colors" in m:
             raise r.fail(m["colors"], f"{p}.colors", "give either color or colors, not both")
         on_node = r.get(m, "on", p, node)
@@ -345,7 +348,7 @@ def parse_scene(text: str, source: str = "<scene>", overrides: dict[str, Any] | 
 
     robot_node = r.get(top, "robot", "", root)
     rm = r.mapping(robot_node, "robot")
-    r.fields(rm, ROBOT_FIELDS, "robot")
+    r.fields(robot_node, ROBOT_FIELDS, "robot")
     start = r.numbers(r.get(rm, "start", "robot", robot_node), "robot.start", 3)
     fp = r.numbers(rm["footprint"], "robot.footprint", 2) if "footprint" in rm else (0.5, 0.5)
     if min(fp) <= 0:
@@ -365,7 +368,7 @@ def parse_scene(text: str, source: str = "<scene>", overrides: dict[str, Any] | 
     goal = []
     if "goal" in top:
         for p, m, i, node in r.expand(top["goal"], "goal"):
-            r.fields(m, GOAL_FIELDS, p)
+            r.fields(node, GOAL_FIELDS, p)
             obj = _name(r.text(r.get(m, "object", p, node), f"{p}.object"), i)
             loc = _name(r.text(r.get(m, "location", p, node), f"{p}.location"), i)
             if obj not in object_names:
@@ -409,7 +412,7 @@ def _locations(r: _Reader, top: dict, furniture: dict[str, Furniture]
         groups.setdefault(id(entry[3]), []).append(entry)
     for group in groups.values():
         p, m, _, node = group[0]
-        r.fields(m, ALONG_FIELDS if "along" in m else PLACE_FIELDS, p)
+        r.fields(node, ALONG_FIELDS if "along" in m else PLACE_FIELDS, p)
         if "along" in m:
             table = r.text(m["along"], f"{p}.along")
             if table not in furniture:
