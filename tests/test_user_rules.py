@@ -184,6 +184,17 @@ def test_every_kind_of_problem_is_found_with_its_place(typos):
     assert "rule typos.rules:5 can never fire: rule typos.rules:4" in text
 
 
+def test_failure_types_in_fail_and_handlers_must_be_declared():
+    base = rules_from_text("(define-failure tray-full plan-failure)\n"
+                           "(:- [(:actee . ?x)] [(:fn . (defun j (o) (with-failure-handling ((tray-ful (e) (return 1))\n"
+                           "  (plan-failure () (return 2))) (fail tray-full o) (fail trayfull o)))) (:args . (?x))])\n",
+                           "f.rules")
+    problems = check_rules(base)
+    assert [(p.kind, p.where) for p in problems] == [("unknown-failure-type", "f.rules:2:66"),
+                                                     ("unknown-failure-type", "f.rules:3:52")]
+    assert "did you mean tray-full?" in problems[0].message
+
+
 def test_rules_check_exits_1_and_run_warns_and_goes_on(typos, tmp_path):
     checked = runner.invoke(app, ["rules", "check", str(typos), "--json"])
     assert checked.exit_code == 1

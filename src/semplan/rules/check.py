@@ -2,7 +2,8 @@
 
 ``check_rules`` reports keys that are neither in the ontology nor declared (``(declare-keys :a ...)``),
 calls of functions no rule, builtin or knowledge file defines (with "did you mean"), variables used
-but never bound, knowledge functions another file defines again, rules that can never fire because another rule always wins, and idiom rules whose
+but never bound, failure types no ``define-failure`` declares, knowledge functions another file defines
+again, rules that can never fire because another rule always wins, and idiom rules whose
 results re-trigger each other (a rewrite cycle). ``semplan rules check`` exits 1 on any of them;
 ``run``, ``interpret`` and ``explore`` print them as warnings and go on.
 """
@@ -30,6 +31,7 @@ from semplan.lisp.types import (
     Variable,
 )
 from semplan.plan.designators import is_designator_form
+from semplan.plan.failures import DEFAULT_HIERARCHY
 from semplan.plan.program import plan_language
 from semplan.rules.rule import Rule, Scope, compare_scopes
 from semplan.rules.rulebase import RuleBase
@@ -50,7 +52,8 @@ class Problem:
         return f"{self.where}: {self.message}"
 
 
-KINDS = ("unknown-key", "unknown-function", "unbound-variable", "redefinition", "never-fires", "rewrite-cycle")
+KINDS = ("unknown-key", "unknown-function", "unbound-variable", "unknown-failure-type", "redefinition",
+         "never-fires", "rewrite-cycle")
 
 
 def check_rules(base: RuleBase, only: Iterable[str] | None = None) -> list[Problem]:
@@ -150,11 +153,12 @@ def semspec_problems(semspec: Semspec, base: RuleBase, where: str = "<semspec>")
 
 @dataclass
 class _Known:
-    """The names code may use: functions and global variables."""
+    """The names code may use: functions, global variables, failure types."""
 
     functions: set[str]
     variables: set[str]
     special: set[str]
+    failures: set[str]
 
 
 def _known_names(base: RuleBase) -> _Known:
@@ -175,7 +179,17 @@ def _known_names(base: RuleBase) -> _Known:
                 functions.add(fn.name.name)
                 variables.add(fn.name.name)
     _defuns_inside(base, functions, variables)
-    return _Known(functions, variables, {s.name for s in language.special_forms})
+    failures = {name for name, _ in DEFAULT_HIERARCHY}
+    stack: list[Any] = list(base.knowledge)
+    for rule in base.rules:
+        stack.extend(t.body for t in _function_templates(rule.consequent))
+    while stack:
+        x = stack.pop()
+        if type(x) is tuple and x:
+            if len(x) >= 2 and x[0] == Symbol("define-failure") and type(x[1]) is Symbol:
+                failures.add(x[1].name)
+            stack.extend(x)
+    return _Known(functions, variables, {s.name for s in language.special_forms}, failures)
 
 
 def _defuns_inside(base: RuleBase, functions: set[str], variables: set[str]) -> None:
@@ -375,12 +389,16 @@ class _Walk:
         if name == "with-failure-handling":
             clauses = args[0] if args and type(args[0]) is tuple else ()
             for c in clauses:
+                if type(c) is tuple and c and type(c[0]) is Symbol:
+                    self.failure_type(c, c[0], here)
                 if type(c) is tuple and len(c) >= 2:
                     bound = {p.name for p in c[1] if type(p) is Symbol} if type(c[1]) is tuple else set()
                     self.body(c[2:], scope | bound, here)
             self.body(args[1:], scope, here)
             return
         if name == "fail":
+            if args and type(args[0]) is Symbol:
+                self.failure_type(x, args[0], here)
             self.body(args[1:], scope, here)
             return
         if name == "do-retry":
@@ -397,6 +415,11 @@ class _Walk:
                     self.body(clause, scope, here)
             return
         self.body(args, scope, here)
+
+    def failure_type(self, form: Any, name: Symbol, where: str) -> None:
+        if name.name not in self.known.failures:
+            self.report(form, "unknown-failure-type", f"names the failure type {name.name}, which no "
+                        f"define-failure declares", name.name, self.known.failures, where)
 
     def property_value(self, v: Any, scope: frozenset[str], where: str) -> None:
         """A designator property: a bare symbol stands for itself; a list with a symbol head is a call."""
@@ -421,7 +444,8 @@ class _Walk:
         if sym.name in ("nil", "t", "...") or isinstance(sym, Variable | KeywordVariable):
             return
         if sym.is_dynamic:
-            message = f"reads {sym.name}, which no defvar or defparameter defines"
+            message = (f"reads {sym.name}, which no defvar or defparameter defines (give it a default with "
+                       f"defvar; --param and a scene's settings override it)")
         else:
             message = f"uses the variable {sym.name}, which nothing binds"
         self.report(None, "unbound-variable", message, sym.name, self.known.variables | scope,
