@@ -116,3 +116,26 @@ def test_empty_input():
 @given(values)
 def test_print_read_round_trip(value):
     assert read(to_string(value)) == value
+
+
+@given(values)
+def test_located_reading_reads_the_same_and_points_at_each_list(value):
+    from semplan.lisp.reader import read_located
+    from semplan.lisp.source import SourceMap
+
+    text = "; a comment\n  " + to_string(value)
+    sources = SourceMap()
+    (form,) = read_located(text, "v.lisp", sources)
+    assert form == value
+    lines = text.split("\n")
+    stack = [form]
+    while stack:
+        x = stack.pop()
+        items = x.items if type(x) in (Bracket, DottedList) else x if type(x) is tuple else None
+        if items is None:
+            continue
+        where = sources.where(x)
+        if where is not None:   # lists read from text (not those quote or #' built) know where they start
+            _, line, col = where.rsplit(":", 2)
+            assert lines[int(line) - 1][int(col) - 1] in "(['#"
+        stack.extend(items)
