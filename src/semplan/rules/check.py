@@ -165,72 +165,41 @@ def _known_names(base: RuleBase) -> _Known:
     language = plan_language(base.aux_builtins())
     functions = {s.name for s in language.builtins}
     variables = {s.name for s in language.builtins} | {"t", "nil"}
-    for form in base.knowledge:
-        if type(form) is tuple and len(form) >= 2 and type(form[0]) is Symbol and type(form[1]) is Symbol:
-            head = form[0].name
-            if head == "defun":
-                functions.add(form[1].name)
-                variables.add(form[1].name)
-            elif head in ("defvar", "defparameter"):
-                variables.add(form[1].name)
+    failures = {name for name, _ in DEFAULT_HIERARCHY}
     for rule in base.rules:
-        for fn in _function_templates(rule.consequent) + _function_patterns(rule.antecedent):
+        for fn in _parts(rule.consequent, FunctionTemplate) + _parts(rule.antecedent, FunctionPattern):
             if type(fn.name) is Symbol:
                 functions.add(fn.name.name)
                 variables.add(fn.name.name)
-    _defuns_inside(base, functions, variables)
-    failures = {name for name, _ in DEFAULT_HIERARCHY}
-    stack: list[Any] = list(base.knowledge)
-    for rule in base.rules:
-        stack.extend(t.body for t in _function_templates(rule.consequent))
+    # definitions anywhere in code (top-level knowledge or nested) define global names
+    stack: list[Any] = list(base.knowledge) + [t.body for r in base.rules for t in _parts(r.consequent, FunctionTemplate)]
     while stack:
         x = stack.pop()
-        if type(x) is tuple and x:
-            if len(x) >= 2 and x[0] == Symbol("define-failure") and type(x[1]) is Symbol:
-                failures.add(x[1].name)
-            stack.extend(x)
+        if type(x) is not tuple or not x:
+            continue
+        if len(x) >= 2 and type(x[0]) is Symbol and type(x[1]) is Symbol:
+            head, name = x[0].name, x[1].name
+            if head in ("defun", "defvar", "defparameter"):
+                variables.add(name)
+            if head == "defun":
+                functions.add(name)
+            elif head == "define-failure":
+                failures.add(name)
+        stack.extend(x)
     return _Known(functions, variables, {s.name for s in language.special_forms}, failures)
 
 
-def _defuns_inside(base: RuleBase, functions: set[str], variables: set[str]) -> None:
-    """``defun`` and ``defvar`` forms nested in code define global names too."""
-    stack: list[Any] = list(base.knowledge)
-    for rule in base.rules:
-        stack.extend(t.body for t in _function_templates(rule.consequent))
-    while stack:
-        x = stack.pop()
-        if type(x) is tuple and x:
-            if len(x) >= 2 and type(x[0]) is Symbol and type(x[1]) is Symbol and x[0].name in (
-                    "defun", "defvar", "defparameter"):
-                variables.add(x[1].name)
-                if x[0].name == "defun":
-                    functions.add(x[1].name)
-            stack.extend(x)
-
-
-def _function_templates(x: Any) -> list[FunctionTemplate]:
-    out: list[FunctionTemplate] = []
-    if type(x) is FunctionTemplate:
+def _parts(x: Any, kind: type) -> list[Any]:
+    """The values of type ``kind`` inside a pattern or template (through semspecs and lists)."""
+    out: list[Any] = []
+    if type(x) is kind:
         out.append(x)
     elif type(x) is Semspec:
         for v in x.values():
-            out.extend(_function_templates(v))
+            out.extend(_parts(v, kind))
     elif type(x) is tuple:
         for v in x:
-            out.extend(_function_templates(v))
-    return out
-
-
-def _function_patterns(x: Any) -> list[FunctionPattern]:
-    out: list[FunctionPattern] = []
-    if type(x) is FunctionPattern:
-        out.append(x)
-    elif type(x) is Semspec:
-        for v in x.values():
-            out.extend(_function_patterns(v))
-    elif type(x) is tuple:
-        for v in x:
-            out.extend(_function_patterns(v))
+            out.extend(_parts(v, kind))
     return out
 
 
