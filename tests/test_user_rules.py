@@ -293,3 +293,17 @@ def test_scores_that_match_no_rule_are_reported(tmp_path):
     result = runner.invoke(app, ["run", "set the table for two", "--scores", str(scores), "--seeds", "1", "--json"])
     assert result.exit_code == 0, result.stderr
     assert "the score for no-such-rule matches no rule" in result.stderr
+
+
+def test_a_learned_score_follows_an_anonymous_rule_through_an_edit_of_its_file():
+    rule = "(:- [(:actee . ?x)] [(:fn . list) (:args (?x))])\n"
+    before = rules_from_text(rule, "a.rules")
+    scores = {before.rules[0].id: 0.75}
+    after = rules_from_text(";; a new first rule moves this one down\n(:- [(:manner . ?m)] [(:fn . list) (:args (?m))])\n"
+                            + rule, "a.rules")
+    after.score_adjustments = dict(scores)
+    moved = next(r for r in after.rules if r.id == before.rules[0].id)
+    assert moved.line == 3 and after.score(moved) == 0.75 and after.unmatched_scores() == []
+    edited = rules_from_text(rule.replace("list", "vector"), "a.rules")
+    edited.score_adjustments = dict(scores)
+    assert edited.unmatched_scores() == [before.rules[0].id] and edited.score(edited.rules[0]) == 0.0
