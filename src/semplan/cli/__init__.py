@@ -1,6 +1,6 @@
 """The ``semplan`` command line."""
 
-from semplan.cli import demo, explore, lang, language, rules, run  # noqa: F401  (register the commands)
+from semplan.cli import demo, explore, lang, language, report, rules, run, tree  # noqa: F401  (register the commands)
 from semplan.cli.app import app
 
 

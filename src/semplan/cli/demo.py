@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from pathlib import Path
 from typing import Annotated
 
 import typer
@@ -12,6 +13,7 @@ from semplan.cli.common import bad_input, out
 from semplan.cli.lang import plan_language_demo
 from semplan.cli.run import print_run
 from semplan.experiment.single import prepare, run
+from semplan.experiment.stats import PAPER_TABLE_1
 from semplan.lisp.printer import pretty
 from semplan.rules import print_listing
 from semplan.semspec import read_semspec
@@ -33,6 +35,7 @@ def demo(
     workers: Annotated[int, typer.Option(help="Worker processes.")] = 2,
     db: Annotated[str, typer.Option(help="SQLAlchemy URL of the trace store.")] = DEFAULT_URL,
     plot: Annotated[str, typer.Option(help="Where to draw the distributions.")] = "semplan-demo.png",
+    report: Annotated[str, typer.Option(help="Where to write the natural runs' HTML report.")] = "semplan-demo.html",
     single: Annotated[bool, typer.Option("--single", help="Instead: interpret, print the program, project one "
                                                           "seeded run and render it.")] = False,
     seed: Annotated[int, typer.Option(help="First seed (with --single: the run's seed).")] = 0,
@@ -52,7 +55,9 @@ def demo(
             load_scene(scene)
         except SceneError as e:
             raise bad_input(str(e)) from None
-        experiment_demo(runs, workers, db, plot, seed, follow_up, scene)
+        if not Path(report).parent.is_dir() or not Path(plot).parent.is_dir():
+            raise bad_input(f"--report {report} / --plot {plot}: the folder does not exist")
+        experiment_demo(runs, workers, db, plot, seed, follow_up, scene, report)
         return
     semspec = read_semspec(SEMSPEC)
     out.print(Rule(f'"{SENTENCE}"'))
@@ -76,16 +81,14 @@ def demo(
         raise typer.Exit(1)
 
 
-# The paper's Table 1 (section 4.2, 340 runs): pattern -> (avg, stdev, min, max, count)
-PAPER_TABLE_1 = {"3+1": (20.4, 1.3, 18.4, 23.7, 41), "2+2": (18.0, 1.5, 14.3, 21.3, 211),
-                 "2+1+1": (20.9, 2.7, 14.9, 25.7, 88)}
 NO_TRAY = "[(:dispositivematerialaction . set) (:actee . table) (:client . [(:quantity . 4)])]"
 
 
 def experiment_demo(runs: int, workers: int, db: str, plot: str, seed: int, follow_up: int = 100,
-                    scene: str = "kitchen") -> None:
+                    scene: str = "kitchen", report: str | None = None) -> None:
     """Section 4.2: RUNS natural runs of the tray program, Table 1 beside the paper's, 2+2 against 3+1,
-    the no-tray baseline over the same seeds, and the follow-up: parameters explored to do better."""
+    the no-tray baseline over the same seeds, and the follow-up: parameters explored to do better;
+    ``report``: where to write the natural runs' HTML page."""
     from semplan.cli.explore import run_exploration
     from semplan.experiment.params import best_tray_poses
     from semplan.experiment.plot import plot_exploration
@@ -153,6 +156,12 @@ def experiment_demo(runs: int, workers: int, db: str, plot: str, seed: int, foll
     plot_exploration(rows, None, plot, f"{len(rows)} natural runs of \"{SENTENCE}\"", natural=rows)
     out.print(f"wrote {plot}; every run's trace is in {db} (semplan query --db {db} --question failures)",
               markup=False)
+    if report:
+        from semplan.experiment.report import write_report
+
+        written = write_report(natural.key, report, db, f'semplan demo: {len(rows)} natural runs of "{SENTENCE}"')
+        out.print(f"wrote {written}: the natural runs as a web page (semplan report {natural.key} --db {db})",
+                  markup=False)
 
 
 def _ok(rows: list[dict]) -> list[float]:

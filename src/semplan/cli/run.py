@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+import sys
 from pathlib import Path
 from typing import Annotated, Any
 
@@ -22,6 +24,7 @@ from semplan.cli.rules import (
     read_semspec_arg,
     warn_semspec,
 )
+from semplan.cli.tree import task_tree
 from semplan.experiment.single import ProgramError, parameter_bindings, prepare, run
 from semplan.lisp.errors import ReadError
 from semplan.lisp.printer import to_string
@@ -29,6 +32,7 @@ from semplan.lisp.reader import read_located
 from semplan.lisp.source import SourceMap
 from semplan.rules import InterpretationError, execute, print_listing
 from semplan.world import RunResult, SceneError, World, load_scene
+from semplan.world.live import DisplayError, display_problem
 
 
 def parse_assignments(items: list[str] | None, what: str) -> dict[str, Any]:
@@ -63,8 +67,9 @@ def run_parameters(params_file: Path | None, param: list[str] | None) -> tuple[d
 
 
 def project_prepared(world: World, prepared: Any, params: dict, show_listing: bool, seed: int, render: Any,
-                     max_rejections: int, preferred: dict) -> RunResult:
-    """Check the parameters, print the program's listing if asked, and project one run."""
+                     max_rejections: int, preferred: dict, live: tuple[float, float] | None = None) -> RunResult:
+    """Check the parameters, print the program's listing if asked, and project one run (``live``:
+    shown in the GUI at that speed, held open that many seconds afterwards)."""
     try:
         parameter_bindings(params, prepared.parameters)
     except ProgramError as e:
@@ -73,18 +78,23 @@ def project_prepared(world: World, prepared: Any, params: dict, show_listing: bo
         out.print(print_listing(prepared.program, prepared.prelude), markup=False)
         out.print()
     return run(None, world=world, prepared=prepared, seed=seed, params=params, render=render,
-               max_rejections=max_rejections, preferred=preferred or None)
+               max_rejections=max_rejections, preferred=preferred or None, gui=live is not None,
+               speed=live[0] if live else 1.0, hold=live[1] if live else 0.0)
 
 
-def build_world(scene: str, scene_params: dict[str, Any]) -> World:
+def build_world(scene: str, scene_params: dict[str, Any], gui: bool = False) -> World:
     try:
-        return World(load_scene(scene, scene_params))
+        return World(load_scene(scene, scene_params), gui=gui)
     except SceneError as e:
+        raise bad_input(str(e)) from None
+    except DisplayError as e:
         raise bad_input(str(e)) from None
 
 
-def print_run(run: RunResult) -> None:
+def print_run(run: RunResult, tree: bool = False) -> None:
     data = run.to_json()
+    if tree:
+        out.print(task_tree(data["tasks"]), soft_wrap=False)
     if run.result.output:
         out.print(run.result.output, end="", markup=False)
     goal = data["goal"]
@@ -119,6 +129,8 @@ def run_command(
     seed: Annotated[int, typer.Option(help="Seed of the randomized scene and of every sampler.")] = 0,
     render: Annotated[str | None, typer.Option(help="Write PREFIX-start.png, PREFIX-end.png, PREFIX-top.png.")] = None,
     trace: Annotated[bool, typer.Option("--trace", help="Show every rewrite step.")] = False,
+    tree: Annotated[bool, typer.Option("--tree", help="Print the run's task tree: each task's arguments, "
+                                                      "status, steps, failures and handlers.")] = False,
     as_json: Annotated[bool, typer.Option("--json", help="Print the run's figures and task tree as JSON.")] = False,
     max_steps: Annotated[int, typer.Option(help="Give up interpreting after this many rewrites.")] = 1000,
     max_rejections: Annotated[int, typer.Option(
@@ -129,10 +141,25 @@ def run_command(
     scores: Annotated[Path | None, typer.Option(help="Rule score adjustments from semplan learn.")] = None,
     lexicon: LexiconOption = None,
     no_shipped_lexicon: NoShippedLexiconOption = False,
+    gui: Annotated[bool, typer.Option("--gui", help="Watch the run in the PyBullet window (needs a display; "
+                                                    "without one: xvfb-run -a semplan run ... --gui).")] = False,
+    speed: Annotated[float, typer.Option(help="With --gui: 1.0 is real time, 2.0 twice as fast, 0 as fast as "
+                                              "it goes.")] = 1.0,
+    hold: Annotated[float | None, typer.Option(help="With --gui: seconds the window stays open after the run "
+                                                    "(default: until Enter, when run from a terminal).")] = None,
 ) -> None:
     """Run a sentence, a semspec (-f, interpreted by the rules) or a program (--program) in a scene."""
     if sum(x is not None for x in (sentence, file, program)) != 1:
         raise bad_input("give an instruction, a semspec with -f FILE.semspec or a program with --program FILE.lisp")
+    if speed < 0 or not math.isfinite(speed):
+        raise bad_input(f"--speed {speed}: expected a number >= 0")
+    if gui and scene == "none":
+        raise bad_input("--gui needs a scene to show (not --scene none)")
+    if gui:
+        problem = display_problem()
+        if problem is not None:
+            raise bad_input(problem)
+    live = (speed, hold if hold is not None else (-1.0 if sys.stdin.isatty() else 0.0)) if gui else None
 
     def rule_base() -> Any:
         return load_rule_base(rules, ontology, shipped=not no_shipped_rules,
@@ -140,13 +167,14 @@ def run_command(
 
     if sentence is not None:
         _run_sentence(sentence, rule_base(), scene, scene_param, param, params_file, seed, render, as_json,
-                      explain, seeds, scores, lexicon_or_exit(lexicon, not no_shipped_lexicon), max_rejections)
+                      explain, seeds, scores, lexicon_or_exit(lexicon, not no_shipped_lexicon), max_rejections, tree,
+                      live)
         return
     params, preferred = run_parameters(params_file, param)
     if scene == "none":
-        _run_without_world(file, program, rule_base, trace, as_json, max_steps)
+        _run_without_world(file, program, rule_base, trace, as_json, max_steps, tree)
         return
-    world = build_world(scene, parse_assignments(scene_param, "--scene-param"))
+    world = build_world(scene, parse_assignments(scene_param, "--scene-param"), gui)
     try:
         if program is not None:
             read_text(program)  # unreadable: exit 2 here
@@ -165,13 +193,13 @@ def run_command(
         if trace and prepared.interpretation is not None and not as_json:
             print_trace(prepared.interpretation.steps)
         projected = project_prepared(world, prepared, params, prepared.interpretation is not None and not as_json,
-                                     seed, render, max_rejections, preferred)
+                                     seed, render, max_rejections, preferred, live)
     finally:
         world.close()
     if as_json:
         print_json(projected.to_json())
     else:
-        print_run(projected)
+        print_run(projected, tree)
         if render:
             out.print(f"wrote {render}-start.png, {render}-end.png, {render}-top.png", markup=False)
     if not projected.success:
@@ -179,7 +207,7 @@ def run_command(
 
 
 def _run_without_world(file: Path | None, program: Path | None, rule_base: Any, trace: bool,
-                       as_json: bool, max_steps: int) -> None:
+                       as_json: bool, max_steps: int, tree: bool = False) -> None:
     """``--scene none``: interpret and execute with no robot (its plans fail with no-world)."""
     if program is not None:
         from semplan.plan import PlanContext, plan_language, run_forms
@@ -189,7 +217,10 @@ def _run_without_world(file: Path | None, program: Path | None, rule_base: Any, 
             forms = read_located(read_text(program), str(program), sources)
         except ReadError as e:
             raise bad_input(e.describe()) from None
-        report(run_forms(forms, PlanContext(plan_language(), sources=sources)), as_json, streamed=False)
+        result = run_forms(forms, PlanContext(plan_language(), sources=sources))
+        if tree and not as_json:
+            out.print(task_tree(result.tasks.root.to_json()), soft_wrap=False)
+        report(result, as_json, streamed=False)
         return
     base = rule_base()
     semspec = read_semspec_arg(file)
@@ -200,12 +231,16 @@ def _run_without_world(file: Path | None, program: Path | None, rule_base: Any, 
     if not as_json:
         out.print(print_listing(result.program, base.knowledge), markup=False)
         out.print()
-    report(execute(result.program, base), as_json, streamed=False, extra={"program": to_string(result.program)})
+    executed = execute(result.program, base)
+    if tree and not as_json:
+        out.print(task_tree(executed.tasks.root.to_json()), soft_wrap=False)
+    report(executed, as_json, streamed=False, extra={"program": to_string(result.program)})
 
 
 def _run_sentence(sentence: str, rules: Any, scene: str, scene_param: Any, param: Any,
                   params_file: Any, seed: int, render: Any, as_json: bool, explain: bool, seeds: int,
-                  scores: Any, lexicon: Any, max_rejections: int) -> None:
+                  scores: Any, lexicon: Any, max_rejections: int, tree: bool = False,
+                  live: tuple[float, float] | None = None) -> None:
     """Parse, choose among the readings by projecting each, and run the chosen one."""
     from semplan.cli.language import choose_or_exit, print_choice, rules_with_scores
 
@@ -213,7 +248,7 @@ def _run_sentence(sentence: str, rules: Any, scene: str, scene_param: Any, param
         raise bad_input("a sentence needs a scene to be understood in (not --scene none)")
     params, preferred = run_parameters(params_file, param)
     base = rules_with_scores(rules, scores)
-    world = build_world(scene, parse_assignments(scene_param, "--scene-param"))
+    world = build_world(scene, parse_assignments(scene_param, "--scene-param"), live is not None)
     try:
         choice = choose_or_exit(sentence, lexicon, world, base, seeds)
         if explain and not as_json:
@@ -225,12 +260,12 @@ def _run_sentence(sentence: str, rules: Any, scene: str, scene_param: Any, param
             err.print(f"every reading failed: {reasons}", markup=False)
             raise typer.Exit(1)
         projected = project_prepared(world, choice.chosen.program, params, not as_json and not explain, seed,
-                                     render, max_rejections, preferred)
+                                     render, max_rejections, preferred, live)
     finally:
         world.close()
     if as_json:
         print_json({"sentence": sentence, "choice": choice.to_json(), **projected.to_json()})
     else:
-        print_run(projected)
+        print_run(projected, tree)
     if not projected.success:
         raise typer.Exit(1)

@@ -22,6 +22,7 @@ from semplan.rules.rulebase import RuleBase, load_rules, shipped_rule_paths
 from semplan.semspec.reading import read_semspec
 from semplan.semspec.semspec import Semspec
 from semplan.world.knowledge import SceneKnowledge
+from semplan.world.live import LiveView, color_objects
 from semplan.world.run import RunResult, project_forms
 from semplan.world.scene import Scene, load_scene
 from semplan.world.world import World
@@ -111,21 +112,31 @@ def parameter_bindings(params: dict[str, Any], allowed: set[str]) -> dict[str, A
 def run(source: Semspec | str | Path | list, scene: str | Scene = "kitchen", seed: int = 0,
         params: dict[str, Any] | None = None, rules: RuleBase | None = None, world: World | None = None,
         render: str | None = None, prepared: Prepared | None = None, max_rejections: int = 30,
-        preferred: dict | None = None) -> RunResult:
+        preferred: dict | None = None, gui: bool = False, speed: float = 1.0, hold: float = 0.0) -> RunResult:
     """Interpret (if a semspec) and project ``source`` in ``scene`` for ``seed``.
 
     ``params`` bind the program's dynamic variables (``{"max-tray-load": 2}``); pass ``world`` (and
     ``prepared``) to reuse a loaded scene and an interpreted program across seeds; ``preferred`` maps a
     support type to poses to try first when placing on it (``{"tray": [(dx, dy, dyaw), ...]}``).
+    ``gui`` shows the run in the PyBullet window (``speed`` 1.0: real time, 0: as fast as it goes) and
+    keeps it open ``hold`` seconds afterwards (< 0: until Enter); the run is the same as without it.
     """
     own_world = world is None
     if world is None:
-        world = World(scene if isinstance(scene, Scene) else load_scene(scene))
+        world = World(scene if isinstance(scene, Scene) else load_scene(scene), gui=gui)
+    elif gui and not world.gui:
+        raise ProgramError("run: gui=True needs a world opened with World(scene, gui=True)")
     try:
         prepared = prepared or prepare(source, world.scene, rules)
         bindings = parameter_bindings(params or {}, prepared.parameters)
+        view = None
+        if gui:
+            color_objects(world)   # the scene's colours, as in pictures (the looks only)
+            view = LiveView(world, speed)
         result, _ = project_forms(prepared.forms, world, seed, bindings, prepared.language, prepared.prelude,
-                                  render, max_rejections, preferred, prepared.sources)
+                                  render, max_rejections, preferred, prepared.sources, view)
+        if view is not None and hold:
+            view.hold(hold)
     finally:
         if own_world:
             world.close()

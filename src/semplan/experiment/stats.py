@@ -7,6 +7,10 @@ import math
 import statistics
 from typing import Any
 
+# The paper's Table 1 (section 4.2, 340 runs): pattern -> (avg, stdev, min, max, count)
+PAPER_TABLE_1 = {"3+1": (20.4, 1.3, 18.4, 23.7, 41), "2+2": (18.0, 1.5, 14.3, 21.3, 211),
+                 "2+1+1": (20.9, 2.7, 14.9, 25.7, 88)}
+
 
 def summary(distances: list[float]) -> dict[str, Any]:
     """Count, mean, sample standard deviation, min and max (None where undefined)."""

@@ -11,7 +11,7 @@ from __future__ import annotations
 from collections.abc import Callable
 from typing import Any, NoReturn, TextIO
 
-from semplan.lisp.errors import Failure, LispSignal
+from semplan.lisp.errors import Failure, LispSignal, Retry, Return
 from semplan.lisp.evaluator import Context, Entry, Language
 from semplan.lisp.functions import Builtin, Env, Function
 from semplan.lisp.source import SourceMap
@@ -115,14 +115,19 @@ class PlanContext(Context):
         except Failure as f:
             tree.close(node, "failed", fail=f, resume=resume)
             raise
-        except LispSignal:
+        except LispSignal as signal:
             # (retry)/(return) unwinding: a handler ends that way normally; other tasks are cut short
             status = "failed" if node.failure is not None else ("succeeded" if kind == "handler" else "evaporated")
+            if kind == "handler":
+                node.outcome = "retry" if isinstance(signal, Retry) else "return" if isinstance(signal, Return) \
+                    else None
             tree.close(node, status, resume=resume)
             raise
         except BaseException:
             tree.close(node, "failed", resume=resume)
             raise
+        if kind == "handler":
+            node.outcome = "fall-through"   # the handler ended: the failure goes on to the handlers outside
         tree.close(node, "succeeded", result, resume=resume)
         return result
 

@@ -1,23 +1,54 @@
 """The task tree: one node per call of a named function or plan, as CRAM logs execution.
 
 A node has a name, its arguments, a status (``running``, ``succeeded``, ``failed``, ``evaporated``),
-the failure it ended with, its result, its children and sequence numbers at start and end. Control
-forms and failure handlers get nodes of their own (``kind``) so a trace shows what was handled.
+the failure it ended with, its result, its children, sequence numbers at start and end, and the
+simulated steps (the robot's clock: physics steps) at start and end. Control forms and failure handlers
+get nodes of their own (``kind``) so a trace shows what was handled; a handler's ``outcome`` says how
+it ended: ``retry``, ``return`` or ``fall-through`` (the failure went on to the handlers outside).
 """
 
 from __future__ import annotations
 
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from typing import Any
 
+from semplan.lisp.functions import Builtin, Function
 from semplan.lisp.printer import to_string
+from semplan.lisp.types import Designator, DottedList, Keyword, Symbol, T
+
+
+def to_data(value: Any) -> Any:
+    """A value as plain JSON data, for tools that do not read Lisp: numbers, strings and booleans as
+    they are, symbols as their names, ``nil`` as ``null``, lists as lists, designators as
+    ``{"designator": KIND, "properties": {KEY: VALUE}}``, function objects as ``{"function": NAME}``."""
+    t = type(value)
+    if t is bool or t is int or t is float or t is str:
+        return value
+    if value is T:
+        return True
+    if t is tuple:
+        return None if not value else [to_data(v) for v in value]
+    if t is Symbol or t is Keyword:
+        return value.name if t is Symbol else ":" + value.name
+    if t is Designator:
+        props: dict[str, Any] = {}
+        for prop in value.properties:
+            props[prop[0].name] = to_data(prop[1]) if len(prop) == 2 else [to_data(v) for v in prop[1:]]
+        return {"designator": value.kind.name, "properties": props}
+    if t is Function or t is Builtin:
+        return {"function": value.label if t is Function else value.name}
+    if t is DottedList:
+        return [to_data(v) for v in value.items] + [to_data(value.tail)]
+    if hasattr(value, "items") and callable(value.items):   # a semspec
+        return {":" + k.name: to_data(v) for k, v in value.items()}
+    return to_string(value)
 
 
 class TaskNode:
     """One task: a call, a handler run, or a branch of a concurrent form."""
 
     __slots__ = ("id", "name", "args", "kind", "status", "failure", "result", "children", "parent",
-                 "start", "end", "concurrent")
+                 "start", "end", "concurrent", "outcome", "steps_start", "steps_end")
 
     def __init__(self, id: int, name: str, args: tuple, kind: str, parent: TaskNode | None, start: int) -> None:
         self.id = id
@@ -32,6 +63,9 @@ class TaskNode:
         self.start = start
         self.end = -1
         self.concurrent = False
+        self.outcome: str | None = None
+        self.steps_start = 0
+        self.steps_end = 0
 
     def walk(self) -> Iterator[TaskNode]:
         """This node and all its descendants, depth first, in start order."""
@@ -52,19 +86,29 @@ class TaskNode:
             node = node.parent
         return tuple(reversed(names))
 
+    @property
+    def steps(self) -> int:
+        """How many simulated steps the task took."""
+        return max(0, self.steps_end - self.steps_start)
+
     def to_json(self) -> dict[str, Any]:
-        """The node and its subtree as plain JSON data (arguments and result printed)."""
+        """The node and its subtree as plain JSON data: arguments and result printed (``args``,
+        ``result``) and as data (``values``)."""
         out: dict[str, Any] = {
             "id": self.id,
             "name": self.name,
             "kind": self.kind,
             "args": [to_string(a) for a in self.args],
+            "values": [to_data(a) for a in self.args],
             "status": self.status,
             "failure": self.failure.to_json() if self.failure is not None else None,
             "result": to_string(self.result) if self.status == "succeeded" else None,
             "start": self.start,
             "end": self.end,
+            "steps": self.steps,
         }
+        if self.outcome is not None:
+            out["outcome"] = self.outcome
         if self.concurrent:
             out["concurrent"] = True
         out["children"] = [c.to_json() for c in self.children]
@@ -79,14 +123,19 @@ class TaskTree:
         self.count = 1
         self.root = TaskNode(0, root_name, (), "root", None, 0)
         self.current = self.root
+        self.clock: Callable[[], int] = _no_clock      # the robot's simulated steps so far
+        self.on_open: Callable[[TaskNode], None] | None = None   # an observer (a live view)
 
     def open(self, name: str, args: tuple, kind: str = "call", parent: TaskNode | None = None) -> TaskNode:
         self.seq += 1
         p = parent if parent is not None else self.current
         node = TaskNode(self.count, name, args, kind, p, self.seq)
+        node.steps_start = self.clock()
         self.count += 1
         p.children.append(node)
         self.current = node
+        if self.on_open is not None:
+            self.on_open(node)
         return node
 
     def close(self, node: TaskNode, status: str, result: Any = None, fail: Any = None,
@@ -94,6 +143,7 @@ class TaskTree:
         """End ``node``; the running node becomes ``resume`` (default: the node's parent)."""
         self.seq += 1
         node.end = self.seq
+        node.steps_end = self.clock()
         node.status = status
         node.result = result
         if fail is not None:
@@ -109,5 +159,10 @@ class TaskTree:
         self.seq += 1
         self.root.result = result
         self.root.end = self.seq
+        self.root.steps_end = self.clock()
         self.root.status = status
         self.root.failure = fail
+
+
+def _no_clock() -> int:
+    return 0

@@ -26,6 +26,7 @@ from sqlalchemy import (
     UniqueConstraint,
     create_engine,
     delete,
+    inspect,
     select,
     text,
 )
@@ -67,6 +68,9 @@ tasks = Table(
     Column("node", Integer), Column("parent", Integer), Column("name", String(200)), Column("kind", String(20)),
     Column("args", Text), Column("status", String(20)), Column("failure", String(100)), Column("failure_args", Text),
     Column("start", Integer), Column("end", Integer),
+    Column("arg_values", Text),      # the arguments as JSON data (designators as objects), beside the printed args
+    Column("outcome", String(20)),   # a handler's: retry | return | fall-through
+    Column("steps", Integer),        # simulated steps the task took
 )
 
 events = Table(
@@ -83,6 +87,7 @@ class TraceStore:
         self.url = url
         self.engine: Engine = create_engine(url)
         metadata.create_all(self.engine)
+        _add_missing_columns(self.engine)
 
     def open_exploration(self, key: str, source: str, scene: str, params: dict, vary: str, fresh: bool) -> None:
         """Register an exploration; ``fresh`` drops the runs an earlier exploration with this key stored."""
@@ -122,6 +127,44 @@ class TraceStore:
                                                                                        runs.c.seed))
             return [dict(r._mapping) for r in result]
 
+    def run_row(self, run_id: int) -> dict[str, Any] | None:
+        """One run's row, or ``None``."""
+        with self.engine.connect() as conn:
+            found = conn.execute(select(runs).where(runs.c.id == run_id)).first()
+            return dict(found._mapping) if found is not None else None
+
+    def exploration_row(self, key: str) -> dict[str, Any] | None:
+        """The exploration whose key is ``key`` or starts with it (``latest``: the newest); ``None`` if
+        none or several match."""
+        with self.engine.connect() as conn:
+            if key == "latest":
+                query = select(explorations).order_by(explorations.c.created.desc()).limit(1)
+            else:
+                query = select(explorations).where(explorations.c.key.startswith(key)).limit(2)
+            found = [dict(r._mapping) for r in conn.execute(query)]
+            return found[0] if len(found) == 1 else None
+
+    def exploration_tasks(self, key: str) -> dict[int, list[dict[str, Any]]]:
+        """Every task row of an exploration's runs, by run id."""
+        ids = select(runs.c.id).where(runs.c.exploration == key)
+        out: dict[int, list[dict[str, Any]]] = {}
+        with self.engine.connect() as conn:
+            for r in conn.execute(select(tasks).where(tasks.c.run_id.in_(ids)).order_by(tasks.c.run_id, tasks.c.node)):
+                row = dict(r._mapping)
+                out.setdefault(row["run_id"], []).append(row)
+        return out
+
+    def exploration_events(self, key: str, kind: str) -> dict[int, list[dict[str, Any]]]:
+        """An exploration's events of one kind (``path``, ``go-around``, ...), by run id."""
+        ids = select(runs.c.id).where(runs.c.exploration == key)
+        out: dict[int, list[dict[str, Any]]] = {}
+        with self.engine.connect() as conn:
+            query = select(events).where(events.c.run_id.in_(ids), events.c.kind == kind).order_by(events.c.seq)
+            for r in conn.execute(query):
+                row = dict(r._mapping)
+                out.setdefault(row["run_id"], []).append(row)
+        return out
+
     def task_rows(self, run_id: int) -> list[dict[str, Any]]:
         with self.engine.connect() as conn:
             result = conn.execute(select(tasks).where(tasks.c.run_id == run_id).order_by(tasks.c.node))
@@ -139,6 +182,18 @@ class TraceStore:
         self.engine.dispose()
 
 
+def _add_missing_columns(engine: Engine) -> None:
+    """A store written by an older semplan gets the columns added since (they stay empty for old runs)."""
+    found = inspect(engine)
+    for table in metadata.sorted_tables:
+        have = {c["name"] for c in found.get_columns(table.name)}
+        for column in table.columns:
+            if column.name not in have:
+                kind = column.type.compile(engine.dialect)
+                with engine.begin() as conn:
+                    conn.execute(text(f'ALTER TABLE {table.name} ADD COLUMN "{column.name}" {kind}'))
+
+
 def flatten_tasks(tree: dict[str, Any], parent: int | None = None, out: list | None = None) -> list[dict]:
     """One row per task node of a task tree's JSON form."""
     out = [] if out is None else out
@@ -147,7 +202,8 @@ def flatten_tasks(tree: dict[str, Any], parent: int | None = None, out: list | N
                 "args": json.dumps(tree["args"]), "status": tree["status"],
                 "failure": failure["type"] if failure else None,
                 "failure_args": json.dumps(failure["args"]) if failure else None,
-                "start": tree["start"], "end": tree["end"]})
+                "start": tree["start"], "end": tree["end"], "arg_values": json.dumps(tree.get("values", [])),
+                "outcome": tree.get("outcome"), "steps": tree.get("steps", 0)})
     for child in tree.get("children", ()):
         flatten_tasks(child, tree["id"], out)
     return out
@@ -172,3 +228,25 @@ def store_events(perceptions: Iterable, grasps: Iterable, tray_poses: Iterable,
     if points:
         out.append({"seq": len(out), "kind": "path", "object": "base", "detail": json.dumps(points)})
     return out
+
+
+def tree_from_rows(rows: list[dict[str, Any]]) -> dict[str, Any] | None:
+    """A task tree's JSON form rebuilt from its rows in the trace store."""
+    nodes: dict[int, dict[str, Any]] = {}
+    root = None
+    for r in sorted(rows, key=lambda r: r["node"]):
+        failure = None
+        if r.get("failure"):
+            failure = {"type": r["failure"], "args": json.loads(r["failure_args"] or "[]")}
+        node = {"id": r["node"], "name": r["name"], "kind": r["kind"], "args": json.loads(r["args"] or "[]"),
+                "values": json.loads(r["arg_values"]) if r.get("arg_values") else None, "status": r["status"],
+                "failure": failure, "start": r["start"], "end": r["end"], "steps": r.get("steps") or 0,
+                "outcome": r.get("outcome"), "children": []}
+        nodes[r["node"]] = node
+        if r["parent"] is None:
+            root = node
+        elif r["parent"] in nodes:
+            nodes[r["parent"]]["children"].append(node)
+    for node in nodes.values():
+        node["children"].sort(key=lambda c: c["start"])
+    return root

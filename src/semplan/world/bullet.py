@@ -2,6 +2,7 @@
 output of every command. ``connect()`` opens a DIRECT client with the banner silenced."""
 
 import contextlib
+import io
 import os
 import sys
 
@@ -35,10 +36,28 @@ with _silenced_stdout():
     import pybullet_data
 
 
-def connect() -> int:
-    """A new DIRECT (windowless) physics client."""
+def connect(gui: bool = False) -> int:
+    """A new DIRECT (windowless) physics client, or (``gui``) one with the PyBullet window, whose threads
+    keep printing from C: their output goes to stderr, so that stdout stays the command's."""
+    if gui:
+        _c_output_to_stderr()
     with _silenced_stdout():
+        if gui:
+            return pb.connect(pb.GUI, options="--width=1024 --height=768")
         return pb.connect(pb.DIRECT)
+
+
+def _c_output_to_stderr() -> None:
+    """Point file descriptor 1 at stderr and give Python's ``sys.stdout`` a descriptor of its own."""
+    try:
+        if sys.stdout.fileno() != 1:
+            return
+    except (AttributeError, OSError, ValueError):
+        return   # stdout is captured (tests): nothing to protect
+    sys.stdout.flush()
+    own = os.dup(1)
+    os.dup2(2, 1)
+    sys.stdout = io.TextIOWrapper(io.FileIO(own, "w"), encoding=sys.stdout.encoding, line_buffering=True)
 
 
 __all__ = ["connect", "pb", "pybullet_data"]

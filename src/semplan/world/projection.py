@@ -18,6 +18,7 @@ from semplan.world.body import HOME
 from semplan.world.bullet import pb
 from semplan.world.costmap import BaseCosts, base_generator
 from semplan.world.knowledge import SceneKnowledge
+from semplan.world.live import LiveView
 from semplan.world.locations import Solutions, kind_of, placement_generator
 from semplan.world.navigation import Rect, path_length, shortest_path
 from semplan.world.scene import NamedLocation
@@ -49,8 +50,10 @@ class Projection:
     """Implements ``semplan.plan.robot.Robot`` in a ``World``, for one seeded run."""
 
     def __init__(self, world: World, seed: int, max_rejections: int = 30,
-                 preferred: dict[str, list[tuple[float, float, float]]] | None = None) -> None:
+                 preferred: dict[str, list[tuple[float, float, float]]] | None = None,
+                 view: LiveView | None = None) -> None:
         self.world = world
+        self.view = view   # the GUI following the run, or None
         self.state: RunState = world.reset(seed)
         self.max_rejections = max_rejections
         self.metrics = Metrics(path=[world.robot.pose[:2]])
@@ -239,6 +242,26 @@ class Projection:
         return robot.reachable_from(robot.pose, grip)
 
     # -- carrying ---------------------------------------------------------------------------------
+    def _carry_to(self, pose: tuple[float, float, float]) -> None:
+        """Put the base at ``pose``, with what it carries."""
+        self.world.robot.teleport(pose)
+        self._follow()
+
+    def _moving(self, name: str) -> dict[int, tuple]:
+        """The poses of ``name`` and of what rests on it (what a pick or place moves)."""
+        world = self.world
+        return {world.bodies[n].id: world.pose(world.bodies[n].id)
+                for n in [name, *world.children(self.state, name)]}
+
+    def _bring_children(self, name: str) -> None:
+        """Put what rests on ``name`` (transitively) where it rests relative to it."""
+        world = self.world
+        for child in world.children(self.state, name):
+            parent = self.state.attached[child]
+            ppos, porn = world.pose(world.bodies[parent].id)
+            cpos, corn = pb.multiplyTransforms(ppos, porn, *self.relative[child])
+            world.set_pose(world.bodies[child].id, cpos, corn)
+
     def _follow(self) -> None:
         """Move what the gripper holds, and what rests on it, to where the gripper is now."""
         held = self.state.held
@@ -248,11 +271,7 @@ class Projection:
         gpos, gorn = world.robot.gripper()
         pos, orn = pb.multiplyTransforms(gpos, gorn, *self.grasp)
         world.set_pose(world.bodies[held].id, pos, orn)
-        for child in world.children(self.state, held):
-            parent = self.state.attached[child]
-            ppos, porn = world.pose(world.bodies[parent].id)
-            cpos, corn = pb.multiplyTransforms(ppos, porn, *self.relative[child])
-            world.set_pose(world.bodies[child].id, cpos, corn)
+        self._bring_children(held)
 
     def _remember_children(self, name: str) -> None:
         world = self.world
@@ -289,8 +308,9 @@ class Projection:
             self.metrics.distance += path_length(path)
             self.metrics.path.extend(path[1:])
             self.metrics.navigations += 1
-            self.world.robot.teleport((x, y, yaw))
-            self._follow()
+            if self.view is not None:
+                self.view.drive(path, start, (x, y, yaw), self._carry_to)
+            self._carry_to((x, y, yaw))
         pose = (round(x, 4), round(y, 4), round(yaw, 4))
         self._record(ctx, Designator("a", Symbol("location"), ((Symbol("pose"), pose),)))
         return (Symbol("pose"), *pose)
@@ -348,8 +368,12 @@ class Projection:
         self.state.held = body.name
         if body.type == "tray":
             self.tray_picked_at = (ox, oy)
+        before = self._moving(body.name) if self.view is not None else {}
         robot.set_joints(HOME)
         self._follow()
+        if self.view is not None:   # shown gliding into the gripper, then put exactly where it was put
+            self.view.glide(before, self._moving(body.name))
+            self._follow()
         self.metrics.picks += 1
         strength = ctx.dynamic.get(Symbol("*grasp-strength*"), 1.0) if ctx is not None else 1.0
         self.metrics.grasps.append((body.name, strength))
@@ -383,6 +407,7 @@ class Projection:
                               message=f"place: {location} is out of reach from here")
         self.solutions[id(location)] = (location, sols, index)
         self._remember_children(body.name)
+        before = self._moving(body.name) if self.view is not None else {}
         world.set_pose(body.id, pos, yaw_quat(sample[3]))
         support = self._support_at(body)
         self.state.held = None
@@ -392,17 +417,18 @@ class Projection:
             if world.bodies[support].type == "tray":
                 self._loading.append((body.name, self.relative_pose(body, world.bodies[support])))
         children = world.children(self.state, body.name)
-        for child in children:  # what rested on it comes along to the new place
-            parent = self.state.attached[child]
-            ppos, porn = world.pose(world.bodies[parent].id)
-            cpos, corn = pb.multiplyTransforms(ppos, porn, *self.relative[child])
-            world.set_pose(world.bodies[child].id, cpos, corn)
+        self._bring_children(body.name)   # what rested on it comes along to the new place
         if body.type == "tray" and children and self.tray_picked_at is not None \
                 and math.dist(self.tray_picked_at, pos[:2]) > 0.5:
             self.metrics.tray_loads.append(len(children))
             self.metrics.tray_poses.append(self._loading)
             self._loading = []
         robot.set_joints(HOME)
+        if self.view is not None:   # shown gliding there, then put exactly where it was put
+            after = self._moving(body.name)
+            self.view.glide({b: p for b, p in before.items() if b in after}, after)
+            world.set_pose(body.id, pos, yaw_quat(sample[3]))
+            self._bring_children(body.name)
         self.metrics.places += 1
         self._check_stable(body, children)
         (x, y, z), _ = world.pose(body.id)

@@ -15,18 +15,8 @@ import numpy as np  # noqa: E402
 from matplotlib.patches import Rectangle  # noqa: E402
 
 from semplan.world.bullet import pb  # noqa: E402
+from semplan.world.live import COLORS, color_objects  # noqa: E402, F401  (pictures colour the objects too)
 from semplan.world.world import World  # noqa: E402
-
-COLORS = {"red": (0.85, 0.2, 0.2, 1), "green": (0.2, 0.7, 0.3, 1), "blue": (0.2, 0.4, 0.9, 1),
-          "yellow": (0.95, 0.8, 0.2, 1), "white": (0.95, 0.95, 0.95, 1), "black": (0.1, 0.1, 0.1, 1)}
-
-
-def color_objects(world: World) -> None:
-    """Give objects with a scene colour that colour in pictures."""
-    for body in world.bodies.values():
-        rgba = COLORS.get(body.color or "")
-        if rgba is not None:
-            pb.changeVisualShape(body.id, -1, rgbaColor=rgba, **world.cid)
 
 
 def view(world: World, path: str | Path, width: int = 640, height: int = 480) -> None:

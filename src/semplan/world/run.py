@@ -9,6 +9,7 @@ from semplan.lisp.reader import read_all
 from semplan.lisp.source import SourceMap
 from semplan.plan.context import PlanContext
 from semplan.plan.program import EvalResult, plan_language, run_forms
+from semplan.world.live import LiveView
 from semplan.world.paths import go_arounds
 from semplan.world.projection import Metrics, Projection
 from semplan.world.world import World
@@ -61,19 +62,23 @@ class RunResult:
 def project_forms(forms: list, world: World, seed: int, params: dict | None = None,
                   language: Any = None, prelude: list | None = None,
                   render: str | None = None, max_rejections: int = 30,
-                  preferred: dict | None = None, sources: SourceMap | None = None
-                  ) -> tuple[RunResult, Projection]:
+                  preferred: dict | None = None, sources: SourceMap | None = None,
+                  view: LiveView | None = None) -> tuple[RunResult, Projection]:
     """Run program ``forms`` in ``world`` restored for ``seed``; ``params`` bind dynamic variables;
     ``render`` is a file prefix for PREFIX-start.png, PREFIX-end.png and PREFIX-top.png;
     ``max_rejections`` consecutive rejected samples exhaust a location generator; ``sources`` say where
-    the code was written (for located messages)."""
-    projection = Projection(world, seed, max_rejections, preferred)
+    the code was written (for located messages); ``view`` shows the run in the GUI as it goes."""
+    projection = Projection(world, seed, max_rejections, preferred, view)
     if render:
-        from semplan.world.render import color_objects, view
+        from semplan.world.render import color_objects
+        from semplan.world.render import view as picture
 
         color_objects(world)
-        view(world, f"{render}-start.png")
+        picture(world, f"{render}-start.png")
     ctx = PlanContext(language or plan_language(), robot=projection, sources=sources)
+    ctx.tasks.clock = lambda: world.steps
+    if view is not None:
+        ctx.tasks.on_open = lambda node: view.task(node.name)
     from semplan.lisp.types import Symbol, lisp_bool
 
     if prelude:
@@ -92,9 +97,10 @@ def project_forms(forms: list, world: World, seed: int, params: dict | None = No
                           for b in world.bodies.values() if not b.movable}
     run = RunResult(seed, result, metrics, projection.goal())
     if render:
-        from semplan.world.render import top_map, view
+        from semplan.world.render import top_map
+        from semplan.world.render import view as picture
 
-        view(world, f"{render}-end.png")
+        picture(world, f"{render}-end.png")
         top_map(world, projection.metrics.path, f"{render}-top.png",
                 f"seed {seed}: {projection.metrics.distance:.1f} m, goal {run.goal[0]}/{run.goal[1]}")
     return run, projection

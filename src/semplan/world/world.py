@@ -12,6 +12,7 @@ import random
 from dataclasses import dataclass, field
 
 from semplan.world.bullet import connect, pb, pybullet_data
+from semplan.world.live import DisplayError, display_problem
 from semplan.world.navigation import Rect
 from semplan.world.scene import NamedLocation, PlacesAlong, Scene, SceneError, places_along
 
@@ -46,12 +47,19 @@ def yaw_quat(yaw: float) -> tuple[float, float, float, float]:
 
 
 class World:
-    """A scene in its own PyBullet client (DIRECT: no window)."""
+    """A scene in its own PyBullet client: DIRECT (no window), or with ``gui`` the PyBullet window
+    (``DisplayError`` when there is no display to open it on)."""
 
-    def __init__(self, scene: Scene) -> None:
+    def __init__(self, scene: Scene, gui: bool = False) -> None:
+        if gui:
+            problem = display_problem()
+            if problem is not None:
+                raise DisplayError(problem)
         self.scene = scene
-        self.client = connect()
+        self.gui = gui
+        self.client = connect(gui)
         self.cid = {"physicsClientId": self.client}
+        self.steps = 0   # physics steps simulated since the last reset: the task tree's clock
         pb.setAdditionalSearchPath(pybullet_data.getDataPath(), **self.cid)
         pb.setGravity(0, 0, -9.81, **self.cid)
         self.bodies: dict[str, Body] = {}
@@ -136,6 +144,7 @@ class World:
     def reset(self, seed: int) -> RunState:
         """Restore the built scene and randomize the objects' poses for ``seed``."""
         pb.restoreState(self._saved, **self.cid)
+        self.steps = 0
         state = RunState(random.Random(seed))
         placed: dict[str, list[tuple[float, float, float]]] = {}
         for o in self.scene.objects:
@@ -230,6 +239,7 @@ class World:
         rest = 0
         for _ in range(max_steps):
             pb.stepSimulation(**self.cid)
+            self.steps += 1
             v, w = pb.getBaseVelocity(bid, **self.cid)
             if math.hypot(*v) < 0.005 and math.hypot(*w) < 0.05:
                 rest += 1

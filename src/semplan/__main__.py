@@ -1,0 +1,5 @@
+"""``python -m semplan``: the command line."""
+
+from semplan.cli import main
+
+main()

@@ -1,0 +1,33 @@
+"""``semplan report EXPLORATION -o report.html``: an exploration as one self-contained web page."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+from semplan.cli.app import app
+from semplan.cli.common import bad_input, out
+from semplan.experiment.report import ReportError, write_report
+from semplan.traces.store import DEFAULT_URL
+
+
+@app.command("report")
+def report_command(
+    exploration: Annotated[str, typer.Argument(help="An exploration's key, a prefix of it, or 'latest' "
+                                                    "(semplan query \"SELECT key, created FROM explorations\").")]
+    = "latest",
+    db: Annotated[str, typer.Option(help="SQLAlchemy URL of the trace store.")] = DEFAULT_URL,
+    output: Annotated[Path, typer.Option("-o", "--output", help="Where to write the page.")] = Path("report.html"),
+) -> None:
+    """Write one self-contained HTML page (no network needed to view it): the instruction and program,
+    Table 1 beside the paper's, distance distributions per tray pattern and per varied value, the
+    statistics with their test, every run with its base path and task tree, and the failures ranked."""
+    if output.parent and not output.parent.exists():
+        raise bad_input(f"{output}: the folder {output.parent} does not exist")
+    try:
+        written = write_report(exploration, output, db)
+    except ReportError as e:
+        raise bad_input(str(e)) from None
+    out.print(f"wrote {written}", markup=False)
