@@ -28,7 +28,10 @@ def node_label(node: dict[str, Any]) -> Text:
     """One line for a task: ``name(args)  status  N steps  failure  -> outcome``."""
     label = Text(overflow="fold")
     label.append(node["name"], style="bold")
-    args = " ".join(node.get("args") or [])
+    shown = list(node.get("args") or [])
+    if node.get("kind") == "handler" and shown:
+        shown = shown[1:]   # the failure's type is in the name already
+    args = " ".join(shown)
     if args:
         label.append(" " + _short(args, 90), style="")
     status = node.get("status", "")

@@ -153,7 +153,8 @@ Table 1 (section 4.2, 340 runs).</p>
 <table id="table1"><thead><tr><th>pattern</th><th>n</th><th>mean</th><th>SD</th><th>min</th><th>max</th>
 <th>paper n</th><th>paper mean</th><th>paper SD</th><th>paper min–max</th></tr></thead><tbody></tbody></table>
 <h2>Statistics</h2><div id="stats"></div>
-<h2>Distance per tray pattern</h2><p class="note">Each point is a run: hover for it, click to choose it.</p>
+<h2>Distance per tray pattern</h2><p class="note">Each point is a run that reached the goal (the line: the
+mean): hover for it, click to choose it. Every run, the others too, is in the table at the end.</p>
 <div id="by-pattern" class="chart"></div>
 <div id="param-section"><h2>Distance per varied value</h2><div id="by-param" class="chart"></div>
 <table id="param-table"><thead><tr><th>value</th><th>runs</th><th>goal rate</th><th>mean</th><th>SD</th>
@@ -275,10 +276,11 @@ function grouped(runs, key, order) {
   const keys = order ? order.filter(k => m.has(k)) : [...m.keys()].sort((a, b) => m.get(b).length - m.get(a).length);
   return keys.map(k => ({label: k, runs: m.get(k)}));
 }
-const naturalRuns = D.vary ? D.runs.filter(r => r.value === D.natural) : D.runs;
+const reached = D.runs.filter(r => r.goal);   // as in Table 1: the runs that set the table
+const naturalRuns = D.vary ? reached.filter(r => r.value === D.natural) : reached;
 strip(document.getElementById('by-pattern'), grouped(naturalRuns, 'pattern'));
 if (D.vary) {
-  strip(document.getElementById('by-param'), grouped(D.runs, 'value', D.vary[1]));
+  strip(document.getElementById('by-param'), grouped(reached, 'value', D.vary[1]));
   const tb = document.querySelector('#param-table tbody');
   const cbp = Object.fromEntries((D.contrast_by_param || []).map(c => [String(c.value), c]));
   for (const p of D.by_param) {
@@ -348,7 +350,7 @@ function treeNode(n, depth) {
   if (fail) label.appendChild(el('span', {class: 'fail'}, ' ✗ ' + fail));
   if (outcome) label.appendChild(el('span', {class: 'outcome'}, ' → ' + outcome));
   if (!children.length) { const d = el('div', {class: 'leaf'}); d.appendChild(label); return d; }
-  const det = el('details', {}); if (depth < 3 || status === 'failed') det.open = true;
+  const det = el('details', {}); if (depth < 6 || status === 'failed') det.open = true;
   const sum = el('summary'); sum.appendChild(label); det.appendChild(sum);
   for (const c of children) det.appendChild(treeNode(c, depth + 1));
   return det;
