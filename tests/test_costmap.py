@@ -245,12 +245,14 @@ def test_explore_varies_a_scene_parameter(tmp_path):
 def test_demo_prints_table_1_the_comparison_the_baseline_and_the_follow_up(tmp_path):
     db = f"sqlite:///{tmp_path / 'demo.sqlite'}"
     result = runner.invoke(app, ["demo", "--runs", "4", "--follow-up", "2", "--workers", "1", "--db", db,
-                                 "--plot", str(tmp_path / "demo.png")])
+                                 "--plot", str(tmp_path / "demo.png"), "--report", str(tmp_path / "demo.html")])
     assert result.exit_code == 0, result.output
     for text in ("Table 1", "paper", "2+2 against 3+1", "no-tray baseline", "loads of four: 0",
-                 "ways to set the table", "best found"):
+                 "ways to set the table", "best found", f"wrote {tmp_path / 'demo.html'}: the natural runs"):
         assert text in result.output
-    assert (tmp_path / "demo.png").exists()
+    assert (tmp_path / "demo.png").exists() and "Table 1" in (tmp_path / "demo.html").read_text()
+    bad_report = runner.invoke(app, ["demo", "--runs", "2", "--db", db, "--report", str(tmp_path / "no" / "r.html")])
+    assert bad_report.exit_code == 2 and "does not exist" in bad_report.output
     for bad in (["--runs", "0"], ["--follow-up", "-1"], ["--workers", "0"]):
         result = runner.invoke(app, ["demo", *bad, "--db", db])
         assert result.exit_code == 2 and "at least" in result.output
@@ -267,7 +269,7 @@ def test_demo_follows_the_scene_it_is_given(tmp_path):
     for scene in ("kitchen", str(far)):
         db = f"sqlite:///{tmp_path / (Path(scene).stem + '.sqlite')}"
         result = runner.invoke(app, ["demo", "--runs", "3", "--follow-up", "0", "--workers", "1", "--scene", scene,
-                                     "--db", db, "--plot", str(tmp_path / "p.png")])
+                                     "--db", db, "--plot", str(tmp_path / "p.png"), "--report", str(tmp_path / "r.html")])
         assert result.exit_code == 0, result.output
         outputs.append(result.output.split("the paper's comparison")[0])
     assert outputs[0] != outputs[1]
