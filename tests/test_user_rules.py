@@ -307,3 +307,14 @@ def test_a_learned_score_follows_an_anonymous_rule_through_an_edit_of_its_file()
     edited = rules_from_text(rule.replace("list", "vector"), "a.rules")
     edited.score_adjustments = dict(scores)
     assert edited.unmatched_scores() == [before.rules[0].id] and edited.score(edited.rules[0]) == 0.0
+
+
+def test_code_users_write_checks_clean(tmp_path):
+    """Rest parameters, apply and #', let* chains, dolist, cond, handler variables, keyword defaults,
+    dynamic variables bound by a let and read elsewhere, an ,expr result that only might re-match."""
+    fixture = Path(__file__).parent / "fixtures" / "idioms-users-write.rules"
+    assert [str(p) for p in check_rules(load_rules([fixture], shipped=True))] == []
+    knowledge = tmp_path / "k.lisp"
+    knowledge.write_text("(declare-keys :job)\n(defun f () 1)\n")
+    base = load_rules([knowledge])
+    assert "job" in base.declared_keys and len(base.knowledge) == 1

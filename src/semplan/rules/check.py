@@ -179,12 +179,17 @@ def _known_names(base: RuleBase) -> _Known:
             continue
         if len(x) >= 2 and type(x[0]) is Symbol and type(x[1]) is Symbol:
             head, name = x[0].name, x[1].name
-            if head in ("defun", "defvar", "defparameter"):
-                variables.add(name)
+            if head in ("defun", "defvar", "defparameter", "setf", "setq"):
+                variables.add(name)   # a global (setf of an unbound name makes one)
             if head == "defun":
                 functions.add(name)
             elif head == "define-failure":
                 failures.add(name)
+        if len(x) >= 2 and x[0] in (Symbol("let"), Symbol("let*")) and type(x[1]) is tuple:
+            for b in x[1]:   # a special variable bound by a let anywhere is meant to be read elsewhere
+                name_sym = b if type(b) is Symbol else b[0] if type(b) is tuple and b else None
+                if type(name_sym) is Symbol and name_sym.is_dynamic:
+                    variables.add(name_sym.name)
         stack.extend(x)
     return _Known(functions, variables, {s.name for s in language.special_forms}, failures)
 
@@ -571,15 +576,19 @@ def _cycle_from(start: Rule, edges: dict[int, list[Rule]]) -> list[Rule] | None:
     return None
 
 
-_WILD = (Variable, KeywordVariable, Unquote, FunctionTemplate, FunctionReference)
+_WILD = (Variable, KeywordVariable)
 
 
 def may_match(pattern: Any, template: Any, onto: Ontology) -> bool:
-    """Could some instance of consequent ``template`` match antecedent ``pattern``? Variables,
-    ``,expr`` and built functions in the template may be anything; ``...`` may bring any keys."""
+    """Could some instance of consequent ``template`` match antecedent ``pattern``? A variable in the
+    template (a value copied from the semspec) may be anything and ``...`` may bring any keys; a value
+    computed by ``,expr`` or a built function is not assumed to equal a literal the pattern asks for
+    (so that only cycles that must happen are reported)."""
     tp, tt = type(pattern), type(template)
     if tp is Variable or tt in _WILD:
         return True
+    if tt in (Unquote, FunctionTemplate, FunctionReference):
+        return tp is FunctionPattern and tt is FunctionTemplate
     if tp is KeywordVariable:
         return tt is Keyword
     if tp is FunctionPattern:

@@ -15,7 +15,7 @@ from semplan.lisp.functions import Builtin
 from semplan.lisp.reader import read_located
 from semplan.lisp.source import SourceMap
 from semplan.lisp.types import NIL, Symbol, Variable
-from semplan.rules.loader import load_rule_text, rule_paths
+from semplan.rules.loader import declared_keys, load_rule_text, rule_paths
 from semplan.rules.rule import Rule, compare_scopes
 from semplan.semspec.ontology import Ontology, default_ontology
 from semplan.semspec.semspec import Semspec
@@ -168,7 +168,12 @@ def load_rules(paths: Iterable[str | Path], ontology: Ontology | None = None,
         except OSError as e:
             raise ReadError(f"cannot read rules: {e.strerror}", str(path), 1, 1) from None
         if path.suffix == ".lisp":
-            base.knowledge.extend(read_located(text, str(path), base.sources))
+            for form in read_located(text, str(path), base.sources):
+                keys = declared_keys(form, lambda message, file=str(path): ReadError(message, file, 1, 1))
+                if keys is None:
+                    base.knowledge.append(form)
+                else:
+                    base.declared_keys |= keys
             continue
         loaded = load_rule_text(text, str(path), len(rules), base.sources)
         rules.extend(loaded.rules)
