@@ -176,7 +176,7 @@ def test_every_kind_of_problem_is_found_with_its_place(typos):
     found = {(p.kind, p.where.rsplit("/", 1)[-1]) for p in problems}
     assert found == {("unknown-key", "typos.rules:2:6"), ("unknown-function", "typos.rules:3:27"),
                      ("unbound-variable", "typos.rules:3:48"), ("never-fires", "typos.rules:5:1"),
-                     ("rewrite-cycle", "typos.rules:6:1"), ("rewrite-cycle", "typos.rules:8:1")}
+                     ("rewrite-cycle", "typos.rules:7:1"), ("rewrite-cycle", "typos.rules:8:1")}
     text = "\n".join(map(str, problems))
     assert "did you mean dispositivematerialaction?" in text
     assert "calls find-plac, which no rule, builtin or knowledge file defines; did you mean find-place" in text
@@ -243,11 +243,12 @@ def test_higher_score_and_more_specific_scope_shadow_but_alternatives_do_not():
     assert not scope_covers(manner, every, onto) and scope_covers(every, manner, onto)
 
 
-def test_may_match_treats_variables_and_expressions_as_anything():
+def test_may_match_treats_copied_values_as_anything_but_computed_ones_as_unknown():
     onto = default_ontology()
     pattern = read_semspec("[(:actee . cup)]")
-    template = to_semspec(read("[(:actee . ,(f ?x))]"), CONSEQUENT)
-    assert may_match(pattern, template, onto)
+    assert may_match(pattern, to_semspec(read("[(:actee . ?x)]"), CONSEQUENT), onto)
+    assert not may_match(pattern, to_semspec(read("[(:actee . ,(f ?x))]"), CONSEQUENT), onto)  # only might
+    assert not may_match(pattern, to_semspec(read("[(:manner . x) ...]"), CONSEQUENT), onto)
     assert not may_match(pattern, to_semspec(read("[(:actee . tray)]"), CONSEQUENT), onto)
     assert not may_match(pattern, to_semspec(read("[(:actee . cup) (:manner . x)]"), CONSEQUENT), onto)
 
@@ -318,3 +319,11 @@ def test_code_users_write_checks_clean(tmp_path):
     knowledge.write_text("(declare-keys :job)\n(defun f () 1)\n")
     base = load_rules([knowledge])
     assert "job" in base.declared_keys and len(base.knowledge) == 1
+
+
+def test_a_user_rule_that_undoes_a_shipped_one_is_reported_in_the_users_file(tmp_path):
+    undo = tmp_path / "undo.rules"
+    undo.write_text("(:- [(:affectingspatialaction . move) ...] [(:affectingspatialaction . bring) ...])\n")
+    result = runner.invoke(app, ["rules", "check", str(undo)])
+    assert result.exit_code == 1
+    assert f"{undo}:1:1: idiom rules undo each other" in result.stdout and "3-language.rules:5" in result.stdout

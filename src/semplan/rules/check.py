@@ -47,6 +47,7 @@ class Problem:
     where: str
     kind: str
     message: str
+    related: tuple[str, ...] = ()   # the other rules involved (a shadowing rule, the rest of a cycle)
 
     def __str__(self) -> str:
         return f"{self.where}: {self.message}"
@@ -62,7 +63,7 @@ def check_rules(base: RuleBase, only: Iterable[str] | None = None) -> list[Probl
                 + _cycle_problems(base))
     if only is not None:
         files = set(only)
-        problems = [p for p in problems if _file_of(p.where) in files]
+        problems = [p for p in problems if any(_file_of(w) in files for w in (p.where, *p.related))]
     return sorted(set(problems), key=lambda p: (_file_of(p.where), *_line_col(p.where), p.message))
 
 
@@ -459,7 +460,7 @@ def _shadow_problems(base: RuleBase) -> list[Problem]:
             if why is None:
                 continue
             out.append(Problem(r.where, "never-fires", f"rule {r.name} can never fire: rule {s.name} ({s.where}) "
-                               f"applies wherever it does and is preferred {why}"))
+                               f"applies wherever it does and is preferred {why}", (s.where,)))
             break
     return out
 
@@ -549,13 +550,15 @@ def _cycle_problems(base: RuleBase) -> list[Problem]:
         if key in reported:
             continue
         reported.add(key)
+        last = max(range(len(cycle)), key=lambda i: cycle[i].index)   # start at the rule loaded last (yours)
+        cycle = cycle[last:] + cycle[:last]
         if len(cycle) == 1:
             message = (f"idiom rule {a.name} rewrites a semspec into one it matches again: it can fire "
                        f"forever (the interpreter stops at --max-steps)")
         else:
             chain = " -> ".join(f"{r.name} ({r.where})" for r in cycle + [cycle[0]])
             message = f"idiom rules undo each other, each result matching the next rule: {chain}"
-        out.append(Problem(cycle[0].where, "rewrite-cycle", message))
+        out.append(Problem(cycle[0].where, "rewrite-cycle", message, tuple(r.where for r in cycle[1:])))
     return out
 
 
@@ -581,7 +584,8 @@ _WILD = (Variable, KeywordVariable)
 
 def may_match(pattern: Any, template: Any, onto: Ontology) -> bool:
     """Could some instance of consequent ``template`` match antecedent ``pattern``? A variable in the
-    template (a value copied from the semspec) may be anything and ``...`` may bring any keys; a value
+    template (a value copied from the semspec) may be anything; a key the pattern asks for must be written
+    in the template (its ``...`` brings back only what the rule's own antecedent left alone); a value
     computed by ``,expr`` or a built function is not assumed to equal a literal the pattern asks for
     (so that only cycles that must happen are reported)."""
     tp, tt = type(pattern), type(template)
@@ -614,9 +618,7 @@ def _may_match_semspec(p: Semspec, t: Semspec, onto: Ontology) -> bool:
                 return False
             continue
         if found is None:
-            if not t.open:
-                return False
-            continue
+            return False   # a template's '...' brings back only keys its own antecedent left alone
         taken.add(found)
         if not may_match(pv, t[found], onto):
             return False
