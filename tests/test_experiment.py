@@ -269,3 +269,28 @@ def test_bench_reports_every_figure():
                 "speedup_1_to_2", "wall_s_340_runs_2_workers"):
         assert figures[key] is not None and figures[key] > 0
     assert figures["reached_goal"] >= 10
+    assert 0 < figures["floor_ms"] < figures["floor_run_median_ms"] and figures["floor_ratio"] > 1
+    assert figures["pybullet_calls_per_run"]["calculateInverseKinematics"] > 0
+    assert set(figures["targets"]) >= {"run_median_ms", "wall_s_340_runs_2_workers", "speedup_1_to_2",
+                                       "ratio_16_to_4"}
+    assert all(isinstance(t["met"], bool) for t in figures["targets"].values())
+    table = runner.invoke(app, ["bench", "--runs", "4"])
+    assert table.exit_code == 0 and "PyBullet floor" in table.stdout and "met" in table.stdout
+    assert runner.invoke(app, ["bench", "--runs", "0"]).exit_code == 2
+
+
+def test_the_floor_replays_exactly_the_calls_a_run_makes():
+    from semplan.experiment.floor import record_calls, replay_seconds
+    from semplan.world import World, load_scene
+
+    world = World(load_scene("kitchen"))
+    try:
+        _, calls = record_calls(lambda: world.reset(3))
+        cup = world.bodies["cup-1"].id
+        recorded = world.pose(cup)
+        world.reset(4)
+        assert world.pose(cup) != recorded
+        assert calls[0][0] == "restoreState" and replay_seconds(calls) > 0
+        assert world.pose(cup) == recorded        # the replay made the same calls: the same state
+    finally:
+        world.close()

@@ -5,10 +5,13 @@ from __future__ import annotations
 import statistics
 import tempfile
 import time
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
 from semplan.experiment.explore import explore
+from semplan.experiment.floor import floor
+from semplan.experiment.single import prepare
 from semplan.experiment.worker import Job, Spec, Worker
 from semplan.semspec import read_semspec
 from semplan.traces.store import TraceStore
@@ -17,9 +20,26 @@ SEMSPEC = ("[(:dispositivematerialaction . set) (:actee . table) (:client . [(:q
            "(:manner . [(:affectingspatialaction . use) (:actee . tray)])]")
 
 
-def bench(runs: int = 340, single_runs: int = 60, workers: int = 2) -> dict[str, Any]:
-    """Per-run median (one process, record included), preparation time (rules loaded and the semspec
-    interpreted), DB write overhead, throughput on 1 and 2 workers, and the wall time of ``runs`` runs."""
+Stage = Callable[[str, int, int], None]   # (what, done, total)
+
+# issue 12's targets: figure -> (test, as written)
+TARGETS: dict[str, tuple[Callable[[dict[str, Any]], bool], str]] = {
+    "run_median_ms": (lambda f: f["run_median_ms"] <= 1.5 * f["floor_ms"], "<= 1.5x the PyBullet floor"),
+    "wall_s_340_runs_2_workers": (lambda f: f["wall_s_340_runs_2_workers"] <= 12.0, "<= 12 s"),
+    "speedup_1_to_2": (lambda f: f["speedup_1_to_2"] >= 1.8, ">= 1.8x"),
+    "ratio_16_to_4": (lambda f: f["ratio_16_to_4"] <= 4.0, "<= 4x"),
+    "parse_ms": (lambda f: f["parse_ms"] <= 10.0, "<= 10 ms"),
+    "db_write_share": (lambda f: f["db_write_share"] <= 0.10, "<= 10% of a run"),
+}
+
+
+def bench(runs: int = 340, single_runs: int = 60, workers: int = 2, progress: Stage | None = None
+          ) -> dict[str, Any]:
+    """Per-run median (one process, record included) beside the PyBullet floor of the same runs,
+    preparation time (rules loaded and the semspec interpreted), DB write overhead, the 16-cup run
+    against the 4-cup one, throughput on 1 and 2 workers, and the wall time of ``runs`` runs.
+    ``progress(stage, done, total)`` is told how far each stage is."""
+    say = progress or (lambda stage, done, total: None)
     spec = Spec(SEMSPEC, "semspec")
     worker = Worker(spec)
     times, writes = [], []
@@ -27,6 +47,7 @@ def bench(runs: int = 340, single_runs: int = 60, workers: int = 2) -> dict[str,
         store = TraceStore(f"sqlite:///{Path(tmp) / 'bench.sqlite'}")
         store.open_exploration("bench", SEMSPEC, "kitchen", {}, "null", fresh=True)
         for seed in range(single_runs):
+            say("one process: runs and database writes", seed, single_runs)
             start = time.perf_counter()
             record = worker.run(Job(seed))
             times.append(time.perf_counter() - start)
@@ -34,38 +55,59 @@ def bench(runs: int = 340, single_runs: int = 60, workers: int = 2) -> dict[str,
             store.save({**record, "exploration": "bench"})
             writes.append(time.perf_counter() - start)
         store.close()
-        from semplan.experiment.single import prepare
-
+        say("the PyBullet floor (the same runs' calls replayed)", 0, 1)
+        floor_figures = floor(lambda seed: worker.run(Job(seed)), list(range(5)))
         interp = []
-        for _ in range(20):
+        for i in range(20):
+            say("load rules + interpret", i, 20)
             start = time.perf_counter()
             prepare(read_semspec(SEMSPEC), worker.world.scene)
             interp.append(time.perf_counter() - start)
         worker.close()
+        big = Worker(Spec(SEMSPEC, "semspec", scene_params=(("cups", 16),)))
+        big_times = []
+        for seed in range(6):
+            say("16-cup kitchen", seed, 6)
+            start = time.perf_counter()
+            big.run(Job(seed))
+            big_times.append(time.perf_counter() - start)
+        big.close()
+        say(f"{runs} runs on {workers} workers", 0, runs)
         start = time.perf_counter()
         exploration = explore(spec, runs, 0, None, workers, "local", None,
-                              f"sqlite:///{Path(tmp) / 'wall.sqlite'}", False)
+                              f"sqlite:///{Path(tmp) / 'wall.sqlite'}", False,
+                              progress=lambda done, total: say(f"{runs} runs on {workers} workers", done, total))
         wall = time.perf_counter() - start
         n = max(20, runs // 3)   # the speed-up: the same n runs on 1 and on 2 workers, start-up included
         start = time.perf_counter()
-        explore(spec, n, 0, None, 1, "local", None, f"sqlite:///{Path(tmp) / 'one.sqlite'}", False)
+        explore(spec, n, 0, None, 1, "local", None, f"sqlite:///{Path(tmp) / 'one.sqlite'}", False,
+                progress=lambda done, total: say(f"{n} runs on 1 worker", done, total))
         wall_one = time.perf_counter() - start
         start = time.perf_counter()
-        explore(spec, n, 0, None, workers, "local", None, f"sqlite:///{Path(tmp) / 'two.sqlite'}", False)
+        explore(spec, n, 0, None, workers, "local", None, f"sqlite:///{Path(tmp) / 'two.sqlite'}", False,
+                progress=lambda done, total: say(f"{n} runs on {workers} workers", done, total))
         wall_two = time.perf_counter() - start
     per_run = statistics.median(times)
-    return {
+    figures = {
         "run_median_ms": per_run * 1000,
+        "floor_ms": floor_figures["floor_ms"],
+        "floor_run_median_ms": floor_figures["run_median_ms"],
+        "floor_ratio": floor_figures["ratio"],
+        "pybullet_calls_per_run": floor_figures["calls_per_run"],
         "interpret_ms": statistics.median(interp) * 1000,
         "parse_ms": _parse_ms(),
         "db_write_median_ms": statistics.median(writes) * 1000,
         "db_write_share": statistics.median(writes) / per_run,
+        "run_16_cups_median_ms": statistics.median(big_times) * 1000,
+        "ratio_16_to_4": statistics.median(big_times) / per_run,
         "runs_per_s_2_workers": n / wall_two,
         "runs_per_s_1_worker": n / wall_one,
         "speedup_1_to_2": wall_one / wall_two,
         "wall_s_340_runs_2_workers": wall * 340 / runs,
         "runs": runs, "reached_goal": sum(1 for r in exploration.rows if r["goal_reached"]),
     }
+    figures["targets"] = {name: {"target": text, "met": test(figures)} for name, (test, text) in TARGETS.items()}
+    return figures
 
 
 def _parse_ms() -> float:
