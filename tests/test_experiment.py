@@ -261,7 +261,7 @@ def test_postgresql_store(tmp_path):
     assert result.exit_code == 0 and json.loads(result.stdout)
 
 
-def test_bench_reports_every_figure():
+def test_bench_reports_every_figure(monkeypatch):
     result = runner.invoke(app, ["bench", "--runs", "12", "--json"])
     assert result.exit_code == 0, result.stderr
     figures = json.loads(result.stdout)
@@ -271,11 +271,15 @@ def test_bench_reports_every_figure():
     assert figures["reached_goal"] >= 10
     assert 0 < figures["floor_ms"] < figures["floor_run_median_ms"] and figures["floor_ratio"] > 1
     assert figures["pybullet_calls_per_run"]["calculateInverseKinematics"] > 0
-    assert set(figures["targets"]) >= {"run_median_ms", "wall_s_340_runs_2_workers", "speedup_1_to_2",
+    assert set(figures["targets"]) >= {"floor_ratio", "wall_s_340_runs_2_workers", "speedup_1_to_2",
                                        "ratio_16_to_4"}
     assert all(isinstance(t["met"], bool) for t in figures["targets"].values())
-    table = runner.invoke(app, ["bench", "--runs", "4"])
+    import semplan.experiment.bench as bench_module
+
+    monkeypatch.setattr(bench_module, "bench", lambda runs, progress=None: figures)  # the table of those figures
+    table = runner.invoke(app, ["bench", "--runs", "12"])
     assert table.exit_code == 0 and "PyBullet floor" in table.stdout and "met" in table.stdout
+    assert f"{figures['floor_ratio']:.2f}x" in table.stdout
     assert runner.invoke(app, ["bench", "--runs", "0"]).exit_code == 2
 
 

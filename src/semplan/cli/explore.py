@@ -340,9 +340,10 @@ def bench_command(
         return (t["target"], "yes" if t["met"] else "NO") if t else ("", "")
 
     rows = [
-        ("per-run median, one process", f"{figures['run_median_ms']:.1f} ms", *met("run_median_ms")),
-        ("PyBullet floor (the same runs' calls replayed)", f"{figures['floor_ms']:.1f} ms", "", ""),
-        ("run / floor (5 seeds)", f"{figures['floor_ratio']:.2f}x", "", ""),
+        ("per-run median, one process (60 seeds)", f"{figures['run_median_ms']:.1f} ms", "", ""),
+        ("the same, seeds 0-9", f"{figures['floor_run_median_ms']:.1f} ms", "", ""),
+        ("PyBullet floor: their calls replayed", f"{figures['floor_ms']:.1f} ms", "", ""),
+        ("run / floor", f"{figures['floor_ratio']:.2f}x", *met("floor_ratio")),
         ("load rules + interpret (semspec -> program)", f"{figures['interpret_ms']:.1f} ms", "once per exploration", ""),
         ("parse (English -> semspec)", f"{figures['parse_ms']:.1f} ms", *met("parse_ms")),
         ("database write per run", f"{figures['db_write_median_ms']:.1f} ms ({figures['db_write_share']:.0%})",

@@ -24,7 +24,7 @@ Stage = Callable[[str, int, int], None]   # (what, done, total)
 
 # issue 12's targets: figure -> (test, as written)
 TARGETS: dict[str, tuple[Callable[[dict[str, Any]], bool], str]] = {
-    "run_median_ms": (lambda f: f["run_median_ms"] <= 1.5 * f["floor_ms"], "<= 1.5x the PyBullet floor"),
+    "floor_ratio": (lambda f: f["floor_ratio"] <= 1.5, "<= 1.5x the PyBullet floor"),
     "wall_s_340_runs_2_workers": (lambda f: f["wall_s_340_runs_2_workers"] <= 12.0, "<= 12 s"),
     "speedup_1_to_2": (lambda f: f["speedup_1_to_2"] >= 1.8, ">= 1.8x"),
     "ratio_16_to_4": (lambda f: f["ratio_16_to_4"] <= 4.0, "<= 4x"),
@@ -56,7 +56,7 @@ def bench(runs: int = 340, single_runs: int = 60, workers: int = 2, progress: St
             writes.append(time.perf_counter() - start)
         store.close()
         say("the PyBullet floor (the same runs' calls replayed)", 0, 1)
-        floor_figures = floor(lambda seed: worker.run(Job(seed)), list(range(5)))
+        floor_figures = floor(lambda seed: worker.run(Job(seed)), list(range(10)))
         interp = []
         for i in range(20):
             say("load rules + interpret", i, 20)
@@ -64,7 +64,8 @@ def bench(runs: int = 340, single_runs: int = 60, workers: int = 2, progress: St
             prepare(read_semspec(SEMSPEC), worker.world.scene)
             interp.append(time.perf_counter() - start)
         worker.close()
-        big = Worker(Spec(SEMSPEC, "semspec", scene_params=(("cups", 16),)))
+        big = Worker(Spec(SEMSPEC.replace("(:quantity . 4)", "(:quantity . 16)"), "semspec",
+                          scene_params=(("cups", 16),)))
         big_times = []
         for seed in range(6):
             say("16-cup kitchen", seed, 6)
