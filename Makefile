@@ -21,6 +21,7 @@ bench: $(BIN)/.installed
 	$(BIN)/python benchmarks/bench_lisp.py
 	$(BIN)/python benchmarks/bench_interpret.py
 	$(BIN)/python benchmarks/bench_projection.py
+	$(BIN)/python benchmarks/bench_floor.py
 	$(BIN)/python benchmarks/bench_pipeline.py
 	$(BIN)/python benchmarks/bench_language.py
 
