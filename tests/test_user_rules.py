@@ -327,3 +327,10 @@ def test_a_user_rule_that_undoes_a_shipped_one_is_reported_in_the_users_file(tmp
     result = runner.invoke(app, ["rules", "check", str(undo)])
     assert result.exit_code == 1
     assert f"{undo}:1:1: idiom rules undo each other" in result.stdout and "3-language.rules:5" in result.stdout
+
+
+def test_two_rules_with_one_name_are_reported():
+    base = rules_from_text("(defrule dup (:- [(:actee . ?x)] [(:fn . list) (:args (?x))]))\n"
+                           "(defrule dup (:- [(:manner . ?x)] [(:fn . list) (:args (?x))]))\n", "d.rules")
+    (problem,) = check_rules(base)
+    assert problem.kind == "redefinition" and problem.where == "d.rules:2:1" and "first at d.rules:1:1" in str(problem)

@@ -43,6 +43,8 @@ class SourceMap:
         return f"{file}:{line}:{at - (text.rfind(chr(10), 0, at) + 1) + 1}"
 
     def record(self, form: Any, file: str, line: int, col: int) -> None:
+        if not form:
+            return   # the empty list is one shared object: it has no one place
         where = f"{file}:{line}:{col}"
         self._at[id(form)] = (form, where)
         if type(form) is tuple and form and type(form[0]) is Symbol:
@@ -56,13 +58,6 @@ class SourceMap:
     def calls(self, name: str) -> list[str]:
         """Every place a list headed by ``name`` was written, in reading order."""
         return list(self._calls.get(name, ()))
-
-    def update(self, other: SourceMap) -> None:
-        """Add what ``other`` recorded."""
-        self._at.update(other._at)
-        self._texts.update(other._texts)
-        for name, sites in other._calls.items():
-            self._calls.setdefault(name, []).extend(sites)
 
 
 def _split(where: str) -> tuple[str, int, int]:

@@ -440,7 +440,14 @@ def _redefinitions(base: RuleBase) -> list[Problem]:
             first[form[1].name] = where
         elif _file_of(earlier) != _file_of(where):
             out.append(Problem(where, "redefinition", f"defun {form[1].name} replaces the one at {earlier} for "
-                               f"every rule and program that calls it"))
+                               f"every rule and program that calls it", (earlier,)))
+    named: dict[str, Rule] = {}
+    for rule in base.rules:   # a rule's id keys learned scores: two rules must not share one
+        other = named.setdefault(rule.id, rule)
+        if other is not rule and rule.id == rule.name:
+            out.append(Problem(rule.where, "redefinition", f"defrule {rule.name} is defined again (first at "
+                               f"{other.where}): learned scores and traces could not tell them apart",
+                               (other.where,)))
     return out
 
 

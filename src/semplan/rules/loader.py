@@ -3,8 +3,9 @@
 A rule file holds, in any order: the paper's forms verbatim, ``((:- A C) (:@ KEY...))``,
 ``(:- A C (:@ KEY...))`` and ``(:- A C)`` (also several ``(:- ...)`` in one list, as section 3.1 prints the arithmetic rules);
 ``(defrule NAME :category idiom|fusion|execution :score N [:alternative t] (:- A C) [(:@ ...)])``;
-and knowledge forms (``defun``, ``defvar``, ``defparameter``, ``define-failure``) that consequents'
-``,expr`` and the programs can call. Every error names file, line and column.
+knowledge forms (``defun``, ``defvar``, ``defparameter``, ``define-failure``) that consequents'
+``,expr`` and the programs can call; and ``(declare-keys :k ...)``, the keys the file uses beside the
+ontology's. An anonymous rule's id is a hash of its text. Every error names file, line and column.
 """
 
 from __future__ import annotations
