@@ -104,7 +104,7 @@ def scene_map(scene: str) -> dict[str, Any] | None:
     cannot be loaded any more."""
     try:
         world = World(load_scene(scene))
-    except (SceneError, OSError):
+    except (SceneError, OSError, ValueError):   # moved, edited, or a model that no longer loads
         return None
     try:
         rect = world.room
