@@ -5,6 +5,8 @@ import math
 from pathlib import Path
 
 import pytest
+from hypothesis import given
+from hypothesis import strategies as st
 
 from semplan.lisp import read_all, to_string
 from semplan.world import World, load_scene, project_forms, project_program
@@ -223,3 +225,52 @@ def test_max_rejections_is_configurable(world):
 def test_perceive_returns_the_resolved_designator(world):
     result, _ = run(world, "(perceive (an object (type cup) (color green)))")
     assert to_string(result.result.value).startswith("(an object (type cup) (color green) (name cup-2) (pose (")
+
+
+def _reference_path(start, goal, obstacles, bounds):
+    """The visibility-graph search as it was written before the corner graph was precomputed."""
+    import heapq
+
+    from semplan.world.navigation import _free
+
+    if any(r.contains(start) or r.contains(goal) for r in obstacles):
+        return None
+    if _free(start, goal, obstacles):
+        return [start, goal]
+    nodes = [start, goal] + [c for r in obstacles for c in r.corners()
+                             if not any(o.contains(c) for o in obstacles)
+                             and bounds.x0 <= c[0] <= bounds.x1 and bounds.y0 <= c[1] <= bounds.y1]
+    dist, prev, heap, done = {0: 0.0}, {}, [(0.0, 0)], set()
+    while heap:
+        d, i = heapq.heappop(heap)
+        if i in done:
+            continue
+        done.add(i)
+        if i == 1:
+            break
+        for j in range(len(nodes)):
+            if j in done or j == i or not _free(nodes[i], nodes[j], obstacles):
+                continue
+            nd = d + math.dist(nodes[i], nodes[j])
+            if nd < dist.get(j, math.inf):
+                dist[j], prev[j] = nd, i
+                heapq.heappush(heap, (nd, j))
+    if 1 not in dist:
+        return None
+    path, k = [goal], 1
+    while k != 0:
+        k = prev[k]
+        path.append(nodes[k])
+    return path[::-1]
+
+
+@given(st.lists(st.tuples(st.floats(-3, 3), st.floats(-2, 2), st.floats(0.2, 1.5), st.floats(0.2, 1.5)),
+                min_size=1, max_size=4),
+       st.tuples(st.floats(-3.9, 3.9), st.floats(-2.9, 2.9)), st.tuples(st.floats(-3.9, 3.9), st.floats(-2.9, 2.9)))
+def test_paths_with_the_precomputed_corner_graph_are_the_same_paths(boxes, start, goal):
+    from semplan.world.navigation import corner_graph
+
+    obstacles = [Rect(x, y, x + w, y + h) for x, y, w, h in boxes]
+    bounds = Rect(-4, -3, 4, 3)
+    graph = corner_graph(obstacles, bounds)
+    assert shortest_path(start, goal, obstacles, bounds, graph) == _reference_path(start, goal, obstacles, bounds)

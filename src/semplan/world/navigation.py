@@ -60,21 +60,41 @@ def _free(a: Point, b: Point, obstacles: list[Rect]) -> bool:
     return not any(r.crosses(a, b) for r in obstacles)
 
 
-def shortest_path(start: Point, goal: Point, obstacles: list[Rect],
-                  bounds: Rect | None = None) -> list[Point] | None:
-    """The shortest path from ``start`` to ``goal`` avoiding the rectangles' interiors, or ``None``."""
-    if any(r.contains(start) or r.contains(goal) for r in obstacles):
-        return None
-    if _free(start, goal, obstacles):
-        return [start, goal]
-    nodes = [start, goal]
+@dataclass(frozen=True)
+class CornerGraph:
+    """The obstacles' usable corners and which pairs of them see each other: the part of the visibility
+    graph that does not depend on where a path starts and ends (computed once per set of obstacles)."""
+
+    corners: tuple[Point, ...]
+    sees: tuple[tuple[bool, ...], ...]
+
+
+def corner_graph(obstacles: list[Rect], bounds: Rect | None = None) -> CornerGraph:
+    """The corners a path may turn at (outside every obstacle, inside ``bounds``) and their visibility."""
+    corners = []
     for r in obstacles:
         for c in r.corners():
             if any(o.contains(c) for o in obstacles):
                 continue
             if bounds is not None and not (bounds.x0 <= c[0] <= bounds.x1 and bounds.y0 <= c[1] <= bounds.y1):
                 continue
-            nodes.append(c)
+            corners.append(c)
+    sees = tuple(tuple(i != j and _free(a, b, obstacles) for j, b in enumerate(corners))
+                 for i, a in enumerate(corners))
+    return CornerGraph(tuple(corners), sees)
+
+
+def shortest_path(start: Point, goal: Point, obstacles: list[Rect],
+                  bounds: Rect | None = None, graph: CornerGraph | None = None) -> list[Point] | None:
+    """The shortest path from ``start`` to ``goal`` avoiding the rectangles' interiors, or ``None``;
+    ``graph`` (``corner_graph`` of the same obstacles and bounds) saves recomputing the corners' edges."""
+    if any(r.contains(start) or r.contains(goal) for r in obstacles):
+        return None
+    if _free(start, goal, obstacles):
+        return [start, goal]
+    graph = graph if graph is not None else corner_graph(obstacles, bounds)
+    nodes = [start, goal, *graph.corners]
+    sees = graph.sees
     dist = {0: 0.0}
     prev: dict[int, int] = {}
     heap = [(0.0, 0)]
@@ -89,7 +109,10 @@ def shortest_path(start: Point, goal: Point, obstacles: list[Rect],
         for j in range(len(nodes)):
             if j in done or j == i:
                 continue
-            if not _free(nodes[i], nodes[j], obstacles):
+            if i >= 2 and j >= 2:
+                if not sees[i - 2][j - 2]:
+                    continue
+            elif not _free(nodes[i], nodes[j], obstacles):
                 continue
             nd = d + math.dist(nodes[i], nodes[j])
             if nd < dist.get(j, math.inf):
