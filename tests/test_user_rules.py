@@ -13,9 +13,9 @@ from typer.testing import CliRunner
 from semplan.cli import app
 from semplan.lisp.reader import read
 from semplan.rules import execute, interpret, load_rules, rules_from_text
-from semplan.rules.check import check_rules, may_match, scope_covers
+from semplan.rules.check import check_rules, may_match
 from semplan.rules.loader import load_rule_text
-from semplan.rules.rule import Scope, ScopeKey
+from semplan.rules.rule import Scope, ScopeKey, scope_covers
 from semplan.semspec import default_ontology, read_semspec
 from semplan.semspec.ontology import key
 from semplan.semspec.semspec import CONSEQUENT, to_semspec
@@ -334,3 +334,10 @@ def test_two_rules_with_one_name_are_reported():
                            "(defrule dup (:- [(:manner . ?x)] [(:fn . list) (:args (?x))]))\n", "d.rules")
     (problem,) = check_rules(base)
     assert problem.kind == "redefinition" and problem.where == "d.rules:2:1" and "first at d.rules:1:1" in str(problem)
+
+
+def test_a_cycle_through_a_copied_value_is_found():
+    """The rule swaps two values: its result matches it again through the variable it copied."""
+    base = rules_from_text("(:- [(:affectingspatialaction . fly) (:actee . ?x) ...]"
+                           " [(:affectingspatialaction . ?x) (:actee . fly) ...])\n", "w.rules")
+    assert [p.kind for p in check_rules(base)] == ["rewrite-cycle"]

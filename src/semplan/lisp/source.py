@@ -28,7 +28,7 @@ class SourceMap:
     def find(self, token: str, after: str) -> str:
         """Where ``token`` is first written at or after the place ``after`` (``file:line:col``) in the same
         file, as a whole word; ``after`` itself when the text is not known or has no such word."""
-        file, line, col = _split(after)
+        file, line, col = split_where(after)
         text = self._texts.get(file)
         if text is None or line < 1:
             return after
@@ -60,7 +60,8 @@ class SourceMap:
         return list(self._calls.get(name, ()))
 
 
-def _split(where: str) -> tuple[str, int, int]:
+def split_where(where: str) -> tuple[str, int, int]:
+    """``file:line:col`` as its parts (line and column 0 when it names no place in a file)."""
     parts = where.rsplit(":", 2)
     try:
         return parts[0], int(parts[1]), int(parts[2])
@@ -68,4 +69,4 @@ def _split(where: str) -> tuple[str, int, int]:
         return where, 0, 0
 
 
-__all__ = ["SourceMap"]
+__all__ = ["SourceMap", "split_where"]

@@ -17,6 +17,7 @@ from typing import Any
 
 from semplan.lisp.functions import Function, parse_lambda_list
 from semplan.lisp.printer import to_string
+from semplan.lisp.source import split_where
 from semplan.lisp.types import (
     NIL,
     QUOTE,
@@ -33,8 +34,8 @@ from semplan.lisp.types import (
 from semplan.plan.designators import is_designator_form
 from semplan.plan.failures import DEFAULT_HIERARCHY
 from semplan.plan.program import plan_language
-from semplan.rules.rule import Rule, Scope, compare_scopes
-from semplan.rules.rulebase import RuleBase
+from semplan.rules.rule import Rule, compare_scopes, scope_covers
+from semplan.rules.rulebase import RuleBase, is_literal
 from semplan.semspec.ontology import Ontology, normalize
 from semplan.semspec.semspec import FunctionPattern, FunctionReference, FunctionTemplate, Semspec
 from semplan.semspec.unify import subsumes
@@ -68,15 +69,11 @@ def check_rules(base: RuleBase, only: Iterable[str] | None = None) -> list[Probl
 
 
 def _file_of(where: str) -> str:
-    return where.rsplit(":", 2)[0]
+    return split_where(where)[0]
 
 
 def _line_col(where: str) -> tuple[int, int]:
-    parts = where.rsplit(":", 2)
-    try:
-        return int(parts[1]), int(parts[2])
-    except (IndexError, ValueError):
-        return 0, 0
+    return split_where(where)[1:]
 
 
 # -- keys -------------------------------------------------------------------------------------------
@@ -303,7 +300,7 @@ class _Walk:
         here = self.base.sources.where(x) or where
         head = x[0]
         if type(head) is not Symbol:
-            if type(head) in (tuple,):
+            if type(head) is tuple:
                 self.form(head, scope, here)
             for a in x[1:]:
                 self.form(a, scope, here)
@@ -414,9 +411,7 @@ class _Walk:
                     f"defines", head.name, self.known.functions | scope, where)
 
     def symbol(self, sym: Symbol, scope: frozenset[str], where: str) -> None:
-        if sym is T or sym.name in scope or sym.name in self.known.variables or type(sym) is Keyword:
-            return
-        if sym.name in ("nil", "t", "...") or isinstance(sym, Variable | KeywordVariable):
+        if sym is T or sym.name in scope or sym.name in self.known.variables or sym.name == "...":
             return
         if sym.is_dynamic:
             message = (f"reads {sym.name}, which no defvar or defparameter defines (give it a default with "
@@ -454,11 +449,51 @@ def _redefinitions(base: RuleBase) -> list[Problem]:
 # -- rules that can never fire ----------------------------------------------------------------------
 
 
+def _literal_pairs(s: Semspec) -> list[tuple[str, Any]]:
+    """The top-level (key, literal value) pairs of a pattern or template."""
+    return [(k.name, v) for k, v in s.items() if is_literal(v)]
+
+
+def _could_meet(rules: list[Rule], onto: Ontology) -> Any:
+    """``candidates(semspec)``: the rules whose antecedent the semspec could meet as far as its keys
+    say: each rule is indexed by one literal pair it asks for (else by one key it needs), and a semspec
+    meets it only with that pair or key (or a sub-key). A necessary condition of matching, looked up so
+    that a check of many rules is not quadratic in subsumption tests."""
+    anywhere: list[Rule] = []
+    by_pair: dict[str, dict[Any, list[Rule]]] = {}   # key -> literal value -> rules
+    by_key: dict[str, list[Rule]] = {}
+    for rule in rules:
+        pairs = _literal_pairs(rule.antecedent)
+        needed = [k.name for k, v in rule.antecedent.items() if v != NIL]
+        if pairs:
+            by_pair.setdefault(pairs[0][0], {}).setdefault(pairs[0][1], []).append(rule)
+        elif needed:
+            by_key.setdefault(needed[0], []).append(rule)
+        else:
+            anywhere.append(rule)
+
+    def candidates(s: Semspec) -> list[Rule]:
+        found = set(anywhere)
+        for k, v in s.items():
+            wild = type(v) in (Variable, KeywordVariable)   # a copied value may be any literal
+            for name in onto.ancestors(k):
+                found.update(by_key.get(name, ()))
+                values = by_pair.get(name, {})
+                if wild:
+                    for group in values.values():
+                        found.update(group)
+                elif is_literal(v):
+                    found.update(values.get(v, ()))
+        return sorted(found, key=lambda r: r.index)
+    return candidates
+
+
 def _shadow_problems(base: RuleBase) -> list[Problem]:
     out = []
     onto = base.ontology
+    candidates = _could_meet(base.rules, onto)
     for r in base.rules:
-        for s in base.rules:
+        for s in candidates(r.antecedent):
             if s is r or s.category != r.category:
                 continue
             if not subsumes(s.antecedent, r.antecedent, onto) or not scope_covers(s.scope, r.scope, onto):
@@ -492,61 +527,15 @@ def _preferred(base: RuleBase, s: Rule, r: Rule) -> str | None:
     return None
 
 
-def scope_covers(big: Scope, small: Scope, onto: Ontology) -> bool:
-    """Does every path ``small`` matches lie in ``big``? (A subset test of the two key patterns, with a
-    path key standing for any of its sub-keys: the most general path key is the hardest case.)"""
-    if not big.keys:
-        return True
-    if not small.keys:
-        return _accepts_everything(big)
-    # states: (position in small, frozenset of positions in big), each closed over starred keys
-    start = (_closure_one(0, small), _closure_set({0}, big))
-    seen = set()
-    stack = [start]
-    while stack:
-        s_states, b_states = stack.pop()
-        if (s_states, b_states) in seen:
-            continue
-        seen.add((s_states, b_states))
-        if len(small.keys) in s_states and len(big.keys) not in b_states:
-            return False
-        for j in s_states:
-            if j >= len(small.keys):
-                continue
-            key = small.keys[j].key
-            nxt_s = _closure_set({j if small.keys[j].starred else j + 1}, small)
-            nxt_b = _closure_set({i if big.keys[i].starred else i + 1 for i in b_states
-                                  if i < len(big.keys) and onto.is_sub(key, big.keys[i].key)}, big)
-            stack.append((nxt_s, nxt_b))
-    return True
-
-
-def _accepts_everything(scope: Scope) -> bool:
-    return all(k.starred and k.key.name == "thing" for k in scope.keys)
-
-
-def _closure_one(j: int, scope: Scope) -> frozenset[int]:
-    return _closure_set({j}, scope)
-
-
-def _closure_set(states: set[int], scope: Scope) -> frozenset[int]:
-    out = set(states)
-    stack = list(states)
-    while stack:
-        j = stack.pop()
-        if j < len(scope.keys) and scope.keys[j].starred and j + 1 not in out:
-            out.add(j + 1)
-            stack.append(j + 1)
-    return frozenset(out)
-
-
 # -- idiom rules that undo each other ---------------------------------------------------------------
 
 
 def _cycle_problems(base: RuleBase) -> list[Problem]:
     idioms = base.by_category("idiom")
     onto = base.ontology
-    edges = {id(a): [b for b in idioms if may_match(b.antecedent, a.consequent, onto)] for a in idioms}
+    candidates = _could_meet(idioms, onto)
+    edges = {id(a): [b for b in candidates(a.consequent) if may_match(b.antecedent, a.consequent, onto)]
+             for a in idioms}
     out = []
     reported: set[frozenset[int]] = set()
     for a in idioms:
@@ -634,4 +623,4 @@ def _may_match_semspec(p: Semspec, t: Semspec, onto: Ontology) -> bool:
     return True
 
 
-__all__ = ["KINDS", "Problem", "check_rules", "may_match", "scope_covers", "semspec_problems"]
+__all__ = ["KINDS", "Problem", "check_rules", "may_match", "semspec_problems"]

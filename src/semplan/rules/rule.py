@@ -64,6 +64,35 @@ def _closure(states: set[int], keys: tuple[ScopeKey, ...]) -> set[int]:
     return out
 
 
+def scope_covers(big: Scope, small: Scope, onto: Ontology) -> bool:
+    """Does every path ``small`` matches lie in ``big``? (A subset test of the two key patterns; a path
+    key stands for any of its sub-keys, so the most general key is the hardest case to cover.)"""
+    if not big.keys:
+        return True
+    if not small.keys:
+        return all(k.starred and k.key.name == "thing" for k in big.keys)
+    start = (frozenset(_closure({0}, small.keys)), frozenset(_closure({0}, big.keys)))
+    seen = set()
+    stack = [start]
+    while stack:
+        state = stack.pop()
+        if state in seen:
+            continue
+        seen.add(state)
+        in_small, in_big = state
+        if len(small.keys) in in_small and len(big.keys) not in in_big:
+            return False
+        for j in in_small:
+            if j >= len(small.keys):
+                continue
+            key = small.keys[j]
+            nxt_big = {i if big.keys[i].starred else i + 1 for i in in_big
+                       if i < len(big.keys) and onto.is_sub(key.key, big.keys[i].key)}
+            stack.append((frozenset(_closure({j if key.starred else j + 1}, small.keys)),
+                          frozenset(_closure(nxt_big, big.keys))))
+    return True
+
+
 def compare_scopes(a: Scope, b: Scope, onto: Ontology) -> int:
     """+1 if ``a`` is more specific, -1 if ``b`` is, 0 if equally specific (or incomparable).
 

@@ -24,7 +24,8 @@ from semplan.semspec.unify import subsumes
 _LITERALS = (Symbol, int, float, str)
 
 
-def _literal(value: Any) -> bool:
+def is_literal(value: Any) -> bool:
+    """A value a pattern can be indexed by: a symbol, number or string (not a variable or ``...``)."""
     return (isinstance(value, _LITERALS) and type(value) is not Variable and type(value) is not bool) \
         and not (isinstance(value, Symbol) and value.name == "...")
 
@@ -82,7 +83,7 @@ class RuleBase:
             for name in onto.ancestors(k):
                 for r in slot.get(("key", name), ()):
                     found[r.index] = r
-                if _literal(v):
+                if is_literal(v):
                     for r in slot.get(("kv", name, v), ()):
                         found[r.index] = r
         # rules whose only indexable pair is "key absent" match semspecs without that key
@@ -136,7 +137,7 @@ def _index_key(antecedent: Semspec, frequency: dict[str, int]) -> tuple:
     """A literal (key, value) of the antecedent if it has one, else its rarest key."""
     present = [(k, v) for k, v in antecedent.items() if v != NIL]
     for k, v in present:
-        if _literal(v):
+        if is_literal(v):
             return ("kv", k.name, v)
     if present:
         k = min((k for k, _ in present), key=lambda k: frequency.get(k.name, 0))
