@@ -159,6 +159,8 @@ def test_gui_without_a_display_exits_2_and_says_how(tmp_path, monkeypatch):
     result = runner.invoke(app, ["run", "--program", str(program), "--gui"])
     assert result.exit_code == 2 and "no X server" in result.stderr
     assert runner.invoke(app, ["run", "--program", str(program), "--gui", "--speed", "-1"]).exit_code == 2
+    forever = runner.invoke(app, ["run", "--program", str(program), "--gui", "--hold", "inf"])
+    assert forever.exit_code == 2 and "--hold inf" in forever.stderr
 
 
 @pytest.mark.skipif(XVFB is None, reason="no Xvfb here (Debian: apt-get install xvfb); .ci/run installs it")

@@ -24,7 +24,7 @@ from semplan.cli.rules import (
     read_semspec_arg,
     warn_semspec,
 )
-from semplan.cli.tree import task_tree
+from semplan.cli.tree import print_tree
 from semplan.experiment.single import ProgramError, parameter_bindings, prepare, run
 from semplan.lisp.errors import ReadError
 from semplan.lisp.printer import to_string
@@ -94,7 +94,7 @@ def build_world(scene: str, scene_params: dict[str, Any], gui: bool = False) -> 
 def print_run(run: RunResult, tree: bool = False) -> None:
     data = run.to_json()
     if tree:
-        out.print(task_tree(data["tasks"]), soft_wrap=False)
+        print_tree(data["tasks"])
     if run.result.output:
         out.print(run.result.output, end="", markup=False)
     goal = data["goal"]
@@ -153,6 +153,8 @@ def run_command(
         raise bad_input("give an instruction, a semspec with -f FILE.semspec or a program with --program FILE.lisp")
     if speed < 0 or not math.isfinite(speed):
         raise bad_input(f"--speed {speed}: expected a number >= 0")
+    if hold is not None and not math.isfinite(hold):
+        raise bad_input(f"--hold {hold}: expected seconds (a negative number: until Enter)")
     if gui and scene == "none":
         raise bad_input("--gui needs a scene to show (not --scene none)")
     if gui:
@@ -219,7 +221,7 @@ def _run_without_world(file: Path | None, program: Path | None, rule_base: Any, 
             raise bad_input(e.describe()) from None
         result = run_forms(forms, PlanContext(plan_language(), sources=sources))
         if tree and not as_json:
-            out.print(task_tree(result.tasks.root.to_json()), soft_wrap=False)
+            print_tree(result.tasks.root.to_json())
         report(result, as_json, streamed=False)
         return
     base = rule_base()
@@ -233,7 +235,7 @@ def _run_without_world(file: Path | None, program: Path | None, rule_base: Any, 
         out.print()
     executed = execute(result.program, base)
     if tree and not as_json:
-        out.print(task_tree(executed.tasks.root.to_json()), soft_wrap=False)
+        print_tree(executed.tasks.root.to_json())
     report(executed, as_json, streamed=False, extra={"program": to_string(result.program)})
 
 

@@ -61,6 +61,11 @@ def task_tree(root: dict[str, Any], title: str | None = None) -> Tree:
     return tree
 
 
+def print_tree(root: dict[str, Any], title: str | None = None) -> None:
+    """Print a task tree (its JSON form), wrapping long lines instead of cutting them."""
+    out.print(task_tree(root, title), soft_wrap=False)
+
+
 @app.command("show")
 def show_command(
     run_id: Annotated[int, typer.Argument(help="A run's id in the trace store (semplan query "
@@ -85,4 +90,4 @@ def show_command(
         return
     title = (f"run {run_id}: seed {run['seed']}, {run['status']}, {run['distance'] or 0:.1f} m, "
              f"tray loads {run['pattern'] or '-'}")
-    out.print(task_tree(root, title), soft_wrap=False)
+    print_tree(root, title)
