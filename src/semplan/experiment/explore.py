@@ -61,14 +61,19 @@ class Exploration:
             "interrupted": self.interrupted,
         }
 
+    @property
+    def natural_value(self) -> str | None:
+        """With --vary, the value Table 1 is made of: the one that caps nothing (``nil``) if there is
+        one, else the last; ``None`` without --vary."""
+        if not self.vary:
+            return None
+        return "nil" if "nil" in self.vary[1] else self.vary[1][-1]
+
     def natural_rows(self) -> list[dict[str, Any]]:
-        """Table 1's runs: all of them, or, with --vary, those of the value that does not cap anything
-        (``nil``) if there is one, else the last value."""
+        """Table 1's runs: all of them, or, with --vary, those of the natural value."""
         if not self.vary:
             return self.rows
-        values = self.vary[1]
-        natural = "nil" if "nil" in values else values[-1]
-        return [r for r in self.rows if r["value"] == natural]
+        return [r for r in self.rows if r["value"] == self.natural_value]
 
 
 def jobs_for(runs: int, seed: int, vary: tuple[str, tuple[str, ...]] | None) -> list[Job]:

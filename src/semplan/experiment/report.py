@@ -57,7 +57,7 @@ def report_data(store: TraceStore, key: str) -> dict[str, Any]:
         "scene": found["scene"],
         "params": json.loads(found["params"] or "{}"),
         "vary": [vary[0], list(vary[1])] if vary else None,
-        "natural": natural_value(vary),
+        "natural": exploration.natural_value,
         "runs": [_run(r) for r in rows],
         "table1": summary["by_pattern"],
         "paper": stats.PAPER_TABLE_1,
@@ -72,19 +72,11 @@ def report_data(store: TraceStore, key: str) -> dict[str, Any]:
     }
 
 
-def natural_value(vary: tuple[str, tuple[str, ...]] | None) -> str | None:
-    """Which varied value Table 1 is made of (as ``Exploration.natural_rows`` chooses it)."""
-    if not vary:
-        return None
-    return "nil" if "nil" in vary[1] else vary[1][-1]
-
-
 def _run(r: dict[str, Any]) -> dict[str, Any]:
-    return {"id": r["id"], "seed": r["seed"], "param": r["param"], "value": r["value"], "status": r["status"],
+    return {"id": r["id"], "seed": r["seed"], "value": r["value"], "status": r["status"],
             "goal": bool(r["goal_reached"]), "goal_satisfied": r["goal_satisfied"], "goal_total": r["goal_total"],
             "distance": round(r["distance"], 3) if r["distance"] is not None else None,
-            "pattern": r["pattern"] or "", "failure": r["failure_type"] or "",
-            "failure_args": json.loads(r["failure_args"] or "[]") if r["failure_args"] else []}
+            "pattern": r["pattern"] or "", "failure": r["failure_type"] or ""}
 
 
 def _compact(node: dict[str, Any] | None) -> list | None:
@@ -113,8 +105,7 @@ def scene_map(scene: str) -> dict[str, Any] | None:
             if not body.movable:
                 f = world.footprint(body.id)
                 furniture.append([body.name, round(f.x0, 3), round(f.y0, 3), round(f.x1, 3), round(f.y1, 3)])
-        start = world.scene.robot.start
-        return {"room": [rect.x0, rect.y0, rect.x1, rect.y1], "furniture": furniture, "start": list(start[:2])}
+        return {"room": [rect.x0, rect.y0, rect.x1, rect.y1], "furniture": furniture}
     finally:
         world.close()
 

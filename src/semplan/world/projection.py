@@ -20,7 +20,7 @@ from semplan.world.costmap import BaseCosts, base_generator
 from semplan.world.knowledge import SceneKnowledge
 from semplan.world.live import LiveView
 from semplan.world.locations import Solutions, kind_of, placement_generator
-from semplan.world.navigation import Rect, corner_graph, path_length, shortest_path
+from semplan.world.navigation import path_length, shortest_path
 from semplan.world.scene import NamedLocation
 from semplan.world.world import Body, RunState, World, yaw_quat
 
@@ -66,10 +66,6 @@ class Projection:
         # poses (x, y, yaw in the support's frame) to try first when placing on a support of a type
         self.preferred = preferred or {}
         self._loading: list[tuple[str, tuple[float, float, float]]] = []
-        r = min(world.scene.robot.footprint) / 2   # the footprint's half width: what paths keep clear
-        self._drive_obstacles = [o.grown(r) for o in world.obstacles]
-        self._drive_bounds = Rect(world.room.x0 + r, world.room.y0 + r, world.room.x1 - r, world.room.y1 - r)
-        self._drive_graph = corner_graph(self._drive_obstacles, self._drive_bounds)
 
     # -- designators ----------------------------------------------------------------------------
     def resolve_object(self, desig: Any, visible_only: bool = False) -> Body:
@@ -323,7 +319,8 @@ class Projection:
 
     def drive_path(self, start: tuple[float, float], goal: tuple[float, float]) -> list | None:
         """The shortest path the base's footprint can drive around the furniture, or ``None``."""
-        return shortest_path(start, goal, self._drive_obstacles, self._drive_bounds, self._drive_graph)
+        drive = self.world.drive
+        return shortest_path(start, goal, drive.obstacles, drive.bounds, drive.graph)
 
     def drive_distance(self, start: tuple[float, float], goal: tuple[float, float]) -> float | None:
         path = self.drive_path(start, goal)

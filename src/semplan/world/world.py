@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 
 from semplan.world.bullet import connect, pb, pybullet_data
 from semplan.world.live import DisplayError, display_problem
-from semplan.world.navigation import Rect
+from semplan.world.navigation import CornerGraph, Rect, corner_graph
 from semplan.world.scene import NamedLocation, PlacesAlong, Scene, SceneError, places_along
 
 Pose = tuple[tuple[float, float, float], tuple[float, float, float, float]]
@@ -44,6 +44,22 @@ class RunState:
 
 def yaw_quat(yaw: float) -> tuple[float, float, float, float]:
     return (0.0, 0.0, math.sin(yaw / 2), math.cos(yaw / 2))
+
+
+@dataclass(frozen=True)
+class DriveMap:
+    """Where the base's centre may drive: the furniture grown by half the footprint's width, the room
+    shrunk by it, and the corners' visibility among them (the furniture never moves: built once)."""
+
+    obstacles: list[Rect]
+    bounds: Rect
+    graph: CornerGraph
+
+
+def drive_map(obstacles: list[Rect], room: Rect, half_width: float) -> DriveMap:
+    grown = [o.grown(half_width) for o in obstacles]
+    bounds = Rect(room.x0 + half_width, room.y0 + half_width, room.x1 - half_width, room.y1 - half_width)
+    return DriveMap(grown, bounds, corner_graph(grown, bounds))
 
 
 class World:
@@ -82,6 +98,7 @@ class World:
         self.obstacles = [self.footprint(b.id) for b in self.bodies.values() if not b.movable]
         (x0, x1), (y0, y1) = scene.room
         self.room = Rect(x0, y0, x1, y1)
+        self.drive = drive_map(self.obstacles, self.room, min(scene.robot.footprint) / 2)
         from semplan.world.body import RobotBody  # the robot needs the loaded world
 
         self.robot = RobotBody(self, scene.robot)

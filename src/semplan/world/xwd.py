@@ -66,14 +66,16 @@ def shoot_gui_run(argv: list[str], png: str | Path, settle: float = 1.5, timeout
                                    stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
             assert run.stderr is not None
             start = time.monotonic()
+            said: list[str] = []
             for line in run.stderr:
-                if "the window stays open" in line:
-                    break
-                if time.monotonic() - start > timeout:
+                said.append(line)
+                if "the window stays open" in line or time.monotonic() - start > timeout:
                     break
             time.sleep(settle)
             image = read_xwd(Path(fbdir) / "Xvfb_screen0")
-            run.communicate(timeout=timeout)
+            rest = run.communicate(timeout=timeout)[1] or ""
+            if run.returncode != 0:
+                raise RuntimeError(f"semplan {' '.join(argv)} --gui failed: {(''.join(said) + rest)[-1000:]}")
         finally:
             server.terminate()
             server.wait(timeout=10)
