@@ -115,6 +115,8 @@ def test_no_shipped_rules_replaces_them_and_the_checks_say_what_is_missing(tmp_p
         in result.stdout
     assert runner.invoke(app, ["rules", "check", str(rules)]).exit_code == 0
     assert runner.invoke(app, ["interpret", "--no-shipped-rules", "-f", "x.semspec"]).exit_code == 2
+    nothing = runner.invoke(app, ["rules", "check", "--no-shipped-rules"])
+    assert nothing.exit_code == 2 and "needs the rule files" in nothing.stderr
 
 
 def test_load_rules_shipped_loads_a_file_once(tmp_path):

@@ -56,9 +56,10 @@ def test_arguments_are_stored_as_data_beside_their_printed_form():
     d = Designator("a", Symbol("location"), ((Symbol("near"), (Symbol("cup-1"), 2.5)), (Symbol("on"), Symbol("t1"))))
     assert to_data(d) == {"designator": "location", "properties": {"near": ["cup-1", 2.5], "on": "t1"}}
     assert to_data(()) is None and to_data("s") == "s" and to_data(3) == 3
-    tree = handled("(list (an object (type cup)) 3)")
-    call = tree["children"][0] if tree["children"] else None
-    assert call is None or "values" in call
+    tree = handled("(defun keep (x n) x) (keep (an object (type cup)) 3)")
+    (call,) = [c for c in tree["children"] if c["name"] == "keep"]
+    assert call["args"] == ["(an object (type cup))", "3"]
+    assert call["values"] == [{"designator": "object", "properties": {"type": "cup"}}, 3]
 
 
 def test_run_tree_prints_tasks_with_arguments_status_steps_and_handlers(tmp_path):
@@ -137,7 +138,8 @@ def test_the_report_renders_in_a_real_browser(store, tmp_path):
                          timeout=120).stdout
     assert dom.count('<tr data-run="') == 6                          # every run in the table
     assert re.search(r'<circle[^>]*class="run"', dom)               # the distributions drawn
-    assert 'id="table1"' in dom and "<td>2+2</td>" in dom or "<td>1+2+1</td>" in dom
+    table1 = re.search(r'<table id="table1">.*?<tbody>(.*?)</tbody>', dom, re.S).group(1)
+    assert table1.count("<tr>") >= 1 and "<td>2+2</td>" in table1    # Table 1 filled, the paper's rows too
     assert 'data-chosen="' in dom and "<details" in dom              # a click chose a run: its tree is shown
     assert re.search(r'<polyline[^>]*points="', dom)                # and its path on the map
     shot = tmp_path / "report.png"

@@ -144,7 +144,9 @@ def rules_check(
     """Load rule files beside the shipped ones and report, with file:line:column, unknown keys, unknown
     functions, unbound variables, rules that can never fire and idiom rewrite cycles. Exit 2 on a read
     error, 1 on any problem."""
-    base = load_rule_base(files, ontology, shipped=not no_shipped_rules or not files,
+    if no_shipped_rules and not files:
+        raise bad_input("rules check --no-shipped-rules needs the rule files to check")
+    base = load_rule_base(files, ontology, shipped=not no_shipped_rules,
                           shipped_ontology=not no_shipped_ontology, warn=False)
     only = None
     if files:
