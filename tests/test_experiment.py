@@ -67,8 +67,8 @@ def test_task_rows_match_the_runs_task_tree(tmp_path):
     finally:
         worker.close()
     store = TraceStore(f"sqlite:///{tmp_path / 'r.sqlite'}")
-    store.open_exploration("x", TRAY, "kitchen", {}, "null", fresh=True)
-    run_id = store.save({**record, "exploration": "x"})
+    key = store.create_exploration("spec", TRAY, "kitchen", {}, "null", 0, 1)
+    run_id = store.save({**record, "exploration": key})
     rows = store.task_rows(run_id)
     assert len(rows) == len(record["tasks"]) > 50
     by_node = {r["node"]: r for r in rows}
@@ -137,7 +137,8 @@ def _semplan(*args):
 def test_resume_after_a_killed_exploration_gives_the_uninterrupted_results(tmp_path):
     db = f"sqlite:///{tmp_path / 'k.sqlite'}"
     args = ["explore", str(EXAMPLES / "set-table-for-four-tray.semspec"), "--runs", "14", "--db", db, "--json"]
-    proc = subprocess.Popen(_semplan(*args), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+    started = args + ["--name", "killed"]
+    proc = subprocess.Popen(_semplan(*started), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
                             start_new_session=True)
     deadline = time.time() + 120
     saved = 0
@@ -152,13 +153,15 @@ def test_resume_after_a_killed_exploration_gives_the_uninterrupted_results(tmp_p
     os.killpg(proc.pid, signal.SIGKILL)
     proc.wait()
     assert 3 <= saved < 14
-    resumed = runner.invoke(app, args + ["--resume"])
+    resumed = runner.invoke(app, args + ["--resume", "killed"])
     assert resumed.exit_code == 0, resumed.stderr
     full_db = f"sqlite:///{tmp_path / 'full.sqlite'}"
     full = runner.invoke(app, ["explore", str(EXAMPLES / "set-table-for-four-tray.semspec"), "--runs", "14",
                                "--db", full_db, "--json"])
-    assert json.loads(resumed.stdout) == json.loads(full.stdout)
-    assert json.loads(resumed.stdout)["runs"] == 14
+    ignore = ("exploration", "name")
+    assert ({k: v for k, v in json.loads(resumed.stdout).items() if k not in ignore}
+            == {k: v for k, v in json.loads(full.stdout).items() if k not in ignore})
+    assert json.loads(resumed.stdout)["runs"] == 14 and json.loads(resumed.stdout)["name"] == "killed"
 
 
 def test_ctrl_c_stops_cleanly_with_what_finished_saved(tmp_path):
@@ -178,7 +181,7 @@ def test_ctrl_c_stops_cleanly_with_what_finished_saved(tmp_path):
     assert proc.returncode == 130, err
     data = json.loads(out)
     assert data["interrupted"] is True and 2 <= data["runs"] < 200
-    assert b"--resume continues" in err
+    assert f"--resume {data['exploration']} continues".encode() in err
 
 
 def test_vary_save_params_and_params_round_trip(tmp_path):
@@ -252,7 +255,7 @@ def test_ray_gives_the_same_results_as_the_local_pool(tmp_path):
 def test_postgresql_store(tmp_path):
     url = os.environ["SEMPLAN_TEST_POSTGRES"]
     first = explore(spec(), 2, seed=40, db=url)
-    resumed = explore(spec(), 3, seed=40, db=url, resume=True)     # runs only seed 42
+    resumed = explore(spec(), 3, seed=40, db=url, resume=first.key)     # runs only seed 42
     assert [r["seed"] for r in resumed.rows] == [40, 41, 42] and resumed.ran == 1
     local = explore(spec(), 3, seed=40, db=f"sqlite:///{tmp_path / 'same.sqlite'}")
     assert [r["distance"] for r in resumed.rows] == [r["distance"] for r in local.rows]

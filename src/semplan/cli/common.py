@@ -6,15 +6,20 @@ Exit status: 0 success, 1 a plan failure escaped to the top, 2 bad input (read, 
 from __future__ import annotations
 
 import json
+import os
 from pathlib import Path
 
+import click
 import typer
 from rich.console import Console
 from rich.text import Text
 
+from semplan.limits import DEFAULT_LIMITS, Limits, deep_stack
 from semplan.lisp.printer import to_string
 from semplan.plan.program import EvalResult
 from semplan.plan.tasks import TaskNode
+
+MAX_SEED = 2**31 - 1   # seeds are stored as 32-bit integers (PostgreSQL's INTEGER)
 
 out = Console(highlight=False, soft_wrap=True)
 err = Console(stderr=True, highlight=False, soft_wrap=True)
@@ -26,18 +31,65 @@ def bad_input(message: str) -> typer.Exit:
     return typer.Exit(2)
 
 
-def read_text(path: Path) -> str:
+def current_limits() -> Limits:
+    """The bounds the command runs under (``semplan --limit NAME=VALUE ...``)."""
+    ctx = click.get_current_context(silent=True)
+    while ctx is not None:
+        if isinstance(ctx.obj, Limits):
+            return ctx.obj
+        ctx = ctx.parent
+    return DEFAULT_LIMITS
+
+
+def read_text(path: Path, max_bytes: int | None = None) -> str:
+    """A user's input file as text; unreadable, too large or not UTF-8 exits 2 naming the file (and the
+    line and column of the first bad byte). A UTF-8 byte-order mark is dropped."""
+    limit = max_bytes if max_bytes is not None else current_limits().file_bytes
     try:
-        return path.read_text(encoding="utf-8")
+        with path.open("rb") as handle:
+            data = handle.read(limit + 1)
     except OSError as e:
-        raise bad_input(f"{path}: cannot read: {e.strerror}") from None
+        raise bad_input(f"{path}: cannot read: {e.strerror or e}") from None
+    if len(data) > limit:
+        raise bad_input(f"{path}: larger than {limit} bytes (--limit file_bytes=N raises it)")
+    try:
+        return decode(data, str(path))
+    except ValueError as e:
+        raise bad_input(str(e)) from None
+
+
+def decode(data: bytes, name: str) -> str:
+    """UTF-8 text (a byte-order mark dropped); a ``ValueError`` at ``name:line:column`` otherwise."""
+    try:
+        return data.decode("utf-8-sig")
+    except UnicodeDecodeError as e:
+        before = data[:e.start]
+        line = before.count(b"\n") + 1
+        column = len(before) - (before.rfind(b"\n") + 1) + 1
+        raise ValueError(f"{name}:{line}:{column}: not UTF-8 text (byte 0x{data[e.start]:02x}); "
+                         f"save the file as UTF-8") from None
+
+
+def check_writable(path: Path | None, option: str) -> None:
+    """Exit 2 now, before any work, if ``path`` (an output file) could not be written later."""
+    if path is None:
+        return
+    folder = path.parent if str(path.parent) else Path(".")
+    if path.is_dir():
+        raise bad_input(f"{option} {path}: is a folder, expected a file name")
+    if not folder.is_dir():
+        raise bad_input(f"{option} {path}: the folder {folder} does not exist")
+    if not os.access(folder, os.W_OK) or (path.exists() and not os.access(path, os.W_OK)):
+        raise bad_input(f"{option} {path}: cannot be written (permission denied)")
 
 
 def failure_path(result: EvalResult) -> str:
     """The task-tree path where the escaping failure was signalled."""
     if result.failure is None:
         return ""
-    path = result.failure.task_path or _deepest_failed(result.tasks.root).path()
+    path = list(result.failure.task_path or _deepest_failed(result.tasks.root).path())
+    if len(path) > 12:   # a deep recursion: its two ends
+        path = [*path[:5], f"... {len(path) - 10} more ...", *path[-5:]]
     return " > ".join(path)
 
 
@@ -49,7 +101,9 @@ def _deepest_failed(node: TaskNode) -> TaskNode:
 
 
 def print_json(data: object) -> None:
-    out.print(json.dumps(data, indent=2), markup=False)
+    with deep_stack():   # a task tree as deep as --limit depth allows
+        text = json.dumps(data, indent=2)
+    out.print(text, markup=False, highlight=False)
 
 
 def report(result: EvalResult, as_json: bool, streamed: bool, extra: dict | None = None) -> None:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 from typing import Annotated
 
@@ -9,7 +10,7 @@ import typer
 from rich.rule import Rule
 
 from semplan.cli.app import app
-from semplan.cli.common import bad_input, out
+from semplan.cli.common import MAX_SEED, bad_input, check_writable, out
 from semplan.cli.lang import plan_language_demo
 from semplan.cli.run import print_run
 from semplan.experiment.single import prepare, run
@@ -27,18 +28,18 @@ SEMSPEC = ("[(:dispositivematerialaction . set) (:actee . table) (:client . [(:q
 
 @app.command()
 def demo(
-    runs: Annotated[int, typer.Option(help="Natural runs (the paper ran 340).")] = 340,
+    runs: Annotated[int, typer.Option(min=1, max=1_000_000, help="Natural runs (the paper ran 340).")] = 340,
     scene: Annotated[str, typer.Option(help="A shipped scene or a scene .yaml file (its goal is the table set).")]
     = "kitchen",
     follow_up: Annotated[int, typer.Option(help="Runs of each follow-up plan (stored tray poses, max-tray-load 2); "
                                                 "0: none.")] = 100,
-    workers: Annotated[int, typer.Option(help="Worker processes.")] = 2,
+    workers: Annotated[int, typer.Option(min=1, help="Worker processes (at most the cores).")] = 2,
     db: Annotated[str, typer.Option(help="SQLAlchemy URL of the trace store.")] = DEFAULT_URL,
     plot: Annotated[str, typer.Option(help="Where to draw the distributions.")] = "semplan-demo.png",
     report: Annotated[str, typer.Option(help="Where to write the natural runs' HTML report.")] = "semplan-demo.html",
     single: Annotated[bool, typer.Option("--single", help="Instead: interpret, print the program, project one "
                                                           "seeded run and render it.")] = False,
-    seed: Annotated[int, typer.Option(help="First seed (with --single: the run's seed).")] = 0,
+    seed: Annotated[int, typer.Option(min=0, max=MAX_SEED, help="First seed (with --single: the run's seed).")] = 0,
     render: Annotated[str, typer.Option(help="With --single: prefix of the three pictures.")] = "semplan-demo",
     plan_language: Annotated[bool, typer.Option("--plan-language",
                                                 help="Instead, run the plan language's example programs.")] = False,
@@ -55,8 +56,12 @@ def demo(
             load_scene(scene)
         except SceneError as e:
             raise bad_input(str(e)) from None
-        if not Path(report).parent.is_dir() or not Path(plot).parent.is_dir():
-            raise bad_input(f"--report {report} / --plot {plot}: the folder does not exist")
+        check_writable(Path(report), "--report")
+        check_writable(Path(plot), "--plot")
+        cores = os.cpu_count() or 1
+        if workers > cores:
+            out.print(f"note: this machine has {cores} core(s): running {cores} worker(s), not {workers}", markup=False)
+            workers = cores
         experiment_demo(runs, workers, db, plot, seed, follow_up, scene, report)
         return
     semspec = read_semspec(SEMSPEC)
@@ -96,7 +101,7 @@ def experiment_demo(runs: int, workers: int, db: str, plot: str, seed: int, foll
     from semplan.experiment.worker import Spec
 
     out.print(Rule(f'"{SENTENCE}": {runs} natural runs (seeds {seed}..{seed + runs - 1}, no max-tray-load)'))
-    natural = run_exploration(Spec(SEMSPEC, "semspec", scene), runs, seed, None, workers, "local", None, db, False,
+    natural = run_exploration(Spec(SEMSPEC, "semspec", scene), runs, seed, None, workers, "local", None, db, None,
                               quiet=False)
     rows = natural.rows
     table_1(rows)
@@ -124,7 +129,7 @@ def experiment_demo(runs: int, workers: int, db: str, plot: str, seed: int, foll
         out.print("2+2 or 3+1 never happened: the paper's comparison cannot be made in this scene", markup=False)
 
     out.print(Rule(f"the no-tray baseline: \"set the table for four\" over the same {runs} seeds"))
-    no_tray = run_exploration(Spec(NO_TRAY, "semspec", scene), runs, seed, None, workers, "local", None, db, False,
+    no_tray = run_exploration(Spec(NO_TRAY, "semspec", scene), runs, seed, None, workers, "local", None, db, None,
                               quiet=False)
     tray_d = [r["distance"] for r in rows if r.get("goal_reached")]
     plain_d = [r["distance"] for r in no_tray.rows if r.get("goal_reached")]
@@ -143,13 +148,13 @@ def experiment_demo(runs: int, workers: int, db: str, plot: str, seed: int, foll
             out.print(f"stored on-tray poses of seed {run3['seed']} ({len(poses)} cups on one load, "
                       f"{run3['distance']:.1f} m), tried first on every load:", markup=False)
             stored = run_exploration(Spec(SEMSPEC, "semspec", scene, preferred=(("tray", tuple(map(tuple, poses))),)),
-                                     follow_up, seed, None, workers, "local", None, db, False, quiet=False)
+                                     follow_up, seed, None, workers, "local", None, db, None, quiet=False)
             table_1(stored.rows, paper=False)
             options.append((f"the tray, seed {run3['seed']}'s on-tray poses", _ok(stored.rows)))
         else:
             out.print("no natural run put three cups on one load: no three-cup poses to store", markup=False)
         capped = run_exploration(Spec(SEMSPEC, "semspec", scene, params=(("max-tray-load", "2"),)), follow_up, seed, None,
-                                 workers, "local", None, db, False, quiet=False)
+                                 workers, "local", None, db, None, quiet=False)
         options.append(("the tray, max-tray-load 2", _ok(capped.rows)))
         options_table(options, {"the tray, natural": len(rows), "no tray (one cup at a time)": len(no_tray.rows)},
                       follow_up)

@@ -2,37 +2,48 @@
 
 from __future__ import annotations
 
+import json
+import math
 import time
+from datetime import datetime
+from decimal import Decimal
 from pathlib import Path
 from typing import Annotated, Any
 
 import typer
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
 from rich.table import Table
+from rich.text import Text
 
-from semplan.cli.app import app
-from semplan.cli.common import bad_input, err, out, print_json, read_text
+from semplan.cli.app import app, current_limits
+from semplan.cli.common import MAX_SEED, bad_input, check_writable, err, out, print_json, read_text
 from semplan.cli.rules import NoShippedRulesOption, RulesOption, load_rule_base
-from semplan.experiment.explore import Exploration, explore
+from semplan.experiment.explore import Exploration, ExploreError, explore
 from semplan.experiment.params import save_params
 from semplan.experiment.worker import Spec
 from semplan.lisp.errors import ReadError
+from semplan.lisp.reader import read_all
 from semplan.rules import shipped_rule_paths
-from semplan.traces.store import DEFAULT_URL, TraceStore
+from semplan.semspec import read_semspec
+from semplan.traces.store import DEFAULT_URL, StoreError, TraceStore
 
 QUESTIONS = {
     "cups-on-tray": ("How many cups each run put on the tray, per trip and in all",
                      "SELECT seed, param, value, tray_loads, pattern, goal_satisfied, goal_total FROM runs "
-                     "ORDER BY param, value, seed"),
-    "failures": ("Failure types handled during the runs, by count",
-                 "SELECT substr(name, 8) AS handled_failure, COUNT(*) AS handled, COUNT(DISTINCT run_id) AS runs "
-                 "FROM tasks WHERE kind = 'handler' GROUP BY handled_failure ORDER BY handled DESC"),
-    "escaped": ("Failures that ended runs, by type",
-                "SELECT failure_type, COUNT(*) AS runs FROM runs WHERE failure_type IS NOT NULL "
-                "GROUP BY failure_type ORDER BY runs DESC"),
-    "patterns": ("Distance by tray-load pattern over runs that reached the goal (the paper's Table 1)",
+                     "WHERE exploration = :exploration ORDER BY param, value, seed"),
+    "failures": ("Failure types handled during the runs, by varied value and count",
+                 "SELECT r.param, r.value, substr(t.name, 8) AS handled_failure, COUNT(*) AS handled, "
+                 "COUNT(DISTINCT t.run_id) AS runs FROM tasks t JOIN runs r ON r.id = t.run_id "
+                 "WHERE t.kind = 'handler' AND r.exploration = :exploration "
+                 "GROUP BY r.param, r.value, handled_failure ORDER BY r.param, r.value, handled DESC"),
+    "escaped": ("Failures that ended runs, by varied value and type",
+                "SELECT param, value, failure_type, COUNT(*) AS runs FROM runs "
+                "WHERE failure_type IS NOT NULL AND exploration = :exploration "
+                "GROUP BY param, value, failure_type ORDER BY param, value, runs DESC"),
+    "patterns": ("Distance by tray-load pattern over the natural runs that reached the goal (the paper's Table 1)",
                  "SELECT pattern, COUNT(*) AS count, AVG(distance) AS avg, MIN(distance) AS min, "
-                 "MAX(distance) AS max FROM runs WHERE goal_reached GROUP BY pattern ORDER BY count DESC"),
+                 "MAX(distance) AS max FROM runs WHERE goal_reached AND exploration = :exploration "
+                 "AND value = :natural GROUP BY pattern ORDER BY count DESC"),
 }
 
 
@@ -47,22 +58,25 @@ def parse_vary(vary: str | None) -> tuple[str, tuple[str, ...]] | None:
 
 
 def spec_from_options(source: Path | None, program: Path | None, scene: str, scene_params: dict[str, Any],
-                      rules: list[Path] | None, params: dict[str, Any], preferred: dict) -> Spec:
-    if (source is None) == (program is None):
-        raise bad_input("give a semspec file (SENTENCE_FILE.semspec) or --program FILE.lisp")
-    path = source if source is not None else program
-    assert path is not None
-    text = read_text(path)
-    kind = "semspec" if source is not None else "program"
-    try:  # check it reads here, with its file name, before workers start
+                      rules: list[Path] | None, params: dict[str, Any], preferred: dict,
+                      text: str | None = None) -> Spec:
+    """What to explore, checked here (read errors exit 2 with the file's name) before workers start;
+    ``text`` is the semspec's text when it was not read from ``source`` (an instruction's reading)."""
+    if text is None:
+        if (source is None) == (program is None):
+            raise bad_input("give a semspec file (SENTENCE_FILE.semspec) or --program FILE.lisp")
+        path = source if source is not None else program
+        assert path is not None
+        text = read_text(path)
+        name = str(path)
+    else:
+        name = "<reading>"
+    kind = "semspec" if program is None else "program"
+    try:
         if kind == "semspec":
-            from semplan.semspec import read_semspec
-
-            read_semspec(text, str(path))
+            read_semspec(text, name)
         else:
-            from semplan.lisp.reader import read_all
-
-            read_all(text, str(path))
+            read_all(text, name)
     except ReadError as e:
         raise bad_input(e.describe()) from None
     return Spec(text, kind, scene, tuple(sorted(scene_params.items())), tuple(str(r) for r in rules or ()),
@@ -116,34 +130,46 @@ def print_tables(summary: dict[str, Any], param: str | None) -> None:
 
 
 def run_exploration(spec: Spec, runs: int, seed: int, vary: Any, workers: int, executor: str,
-                    ray_address: str | None, db: str, resume: bool, quiet: bool) -> Exploration:
-    if quiet:
-        return explore(spec, runs, seed, vary, workers, executor, ray_address, db, resume)
-    columns = (TextColumn("[progress.description]{task.description}"), BarColumn(), MofNCompleteColumn(),
-               TextColumn("{task.fields[rate]} runs/s"), TimeRemainingColumn())
-    with Progress(*columns, console=err, transient=False) as bar:
-        task = bar.add_task("runs", total=None, rate="-")
-        start = time.perf_counter()
+                    ray_address: str | None, db: str, resume: str | None, quiet: bool, *, name: str | None = None,
+                    overwrite: bool = False, force_workers: bool = False) -> Exploration:
+    """``explore`` with a progress bar (unless ``quiet``); a request that cannot start exits 2."""
+    options = dict(workers=workers, executor=executor, ray_address=ray_address, db=db, resume=resume, name=name,
+                   overwrite=overwrite, force_workers=force_workers, limits=current_limits())
+    try:
+        if quiet:
+            return explore(spec, runs, seed, vary, **options)
+        columns = (TextColumn("[progress.description]{task.description}"), BarColumn(), MofNCompleteColumn(),
+                   TextColumn("{task.fields[rate]} runs/s"), TimeRemainingColumn())
+        with Progress(*columns, console=err, transient=False) as bar:
+            task = bar.add_task("runs", total=None, rate="-")
+            start = time.perf_counter()
 
-        def progress(done: int, total: int) -> None:
-            elapsed = time.perf_counter() - start
-            bar.update(task, completed=done, total=total, rate=f"{done / elapsed:.1f}" if elapsed > 0 else "-")
+            def progress(done: int, total: int) -> None:
+                elapsed = time.perf_counter() - start
+                bar.update(task, completed=done, total=total, rate=f"{done / elapsed:.1f}" if elapsed > 0 else "-")
 
-        return explore(spec, runs, seed, vary, workers, executor, ray_address, db, resume, progress)
+            return explore(spec, runs, seed, vary, progress=progress, **options)
+    except (ExploreError, StoreError) as e:
+        raise bad_input(e.describe()) from None
 
 
 @app.command("explore")
 def explore_command(
     source: Annotated[str | None, typer.Argument(help="A semspec file, or an English instruction.")] = None,
     program: Annotated[Path | None, typer.Option("--program", help="Explore a plan-language program instead.")] = None,
-    runs: Annotated[int, typer.Option(help="Seeds per parameter value.")] = 20,
-    seed: Annotated[int, typer.Option(help="Run i uses seed SEED+i.")] = 0,
-    workers: Annotated[int, typer.Option(help="Worker processes (or Ray actors).")] = 1,
+    runs: Annotated[int, typer.Option(min=1, max=1_000_000, help="Seeds per parameter value.")] = 20,
+    seed: Annotated[int, typer.Option(min=0, max=MAX_SEED, help="Run i uses seed SEED+i.")] = 0,
+    workers: Annotated[int, typer.Option(min=1, help="Worker processes (or Ray actors); at most the cores "
+                                                     "unless --force-workers.")] = 1,
+    force_workers: Annotated[bool, typer.Option("--force-workers", help="Allow more workers than cores.")] = False,
     executor: Annotated[str, typer.Option(help="local or ray.")] = "local",
     ray_address: Annotated[str | None, typer.Option(help="A Ray cluster's address (default: start a local one).")] = None,
     vary: Annotated[str | None, typer.Option(help="Run every seed for each value: NAME=V1,V2,...")] = None,
     db: Annotated[str, typer.Option(help="SQLAlchemy URL of the trace store.")] = DEFAULT_URL,
-    resume: Annotated[bool, typer.Option("--resume", help="Run only the seeds missing from the store.")] = False,
+    name: Annotated[str | None, typer.Option(help="Name the new exploration (unique in the store).")] = None,
+    resume: Annotated[str | None, typer.Option(
+        "--resume", metavar="ID|NAME", help="Continue that exploration: run only its seeds missing from the store.")] = None,
+    overwrite: Annotated[bool, typer.Option("--overwrite", help="Replace the exploration called --name.")] = False,
     scene: Annotated[str, typer.Option(help="A shipped scene or a scene .yaml file.")] = "kitchen",
     scene_param: Annotated[list[str] | None, typer.Option("--scene-param", help="cups=8 (repeatable).")] = None,
     param: Annotated[list[str] | None, typer.Option("--param", help="Fix a dynamic variable: NAME=VALUE.")] = None,
@@ -160,8 +186,10 @@ def explore_command(
 
     if executor not in ("local", "ray"):
         raise bad_input(f"--executor {executor}: expected local or ray")
-    if runs < 1 or workers < 1:
-        raise bad_input("--runs and --workers must be at least 1")
+    if seed + runs - 1 > MAX_SEED:
+        raise bad_input(f"--seed {seed} --runs {runs}: the last seed would pass {MAX_SEED}")
+    check_writable(plot, "--plot")
+    check_writable(save_params_file, "--save-params")
     vary_spec = parse_vary(vary)
     if rules or no_shipped_rules:   # read errors exit 2 and the checks' findings are shown before any run
         load_rule_base(rules, None, shipped=not no_shipped_rules)
@@ -169,16 +197,17 @@ def explore_command(
     fixed, preferred = run_parameters(params_file, param)
     fixed = {k: v if isinstance(v, str) else to_string(v) for k, v in fixed.items()}
     scene_params = parse_assignments(scene_param, "--scene-param")
-    source_path = None
+    source_path, text = None, None
     if source is not None:
         path = Path(source)
         if path.exists() or path.suffix == ".semspec":
             source_path = path
         else:  # an instruction: its best reading (projected for a few seeds) is explored
-            source_path = _sentence_semspec(source, scene, scene_params, rules)
-    spec = spec_from_options(source_path, program, scene, scene_params, rules, fixed, preferred)
+            text = _sentence_semspec(source, scene, scene_params, rules)
+    spec = spec_from_options(source_path, program, scene, scene_params, rules, fixed, preferred, text)
     _check_start(spec, vary_spec)
-    exploration = run_exploration(spec, runs, seed, vary_spec, workers, executor, ray_address, db, resume, as_json)
+    exploration = run_exploration(spec, runs, seed, vary_spec, workers, executor, ray_address, db, resume, as_json,
+                                  name=name, overwrite=overwrite, force_workers=force_workers)
     summary = exploration.summary()
     if save_params_file is not None:
         written = save_params(save_params_file, summary, exploration.rows)
@@ -200,15 +229,13 @@ def explore_command(
         if plot is not None:
             out.print(f"wrote {plot}", markup=False)
     if exploration.interrupted:
-        err.print(f"interrupted: {exploration.ran} runs of this session saved in {db}; --resume continues",
-                  markup=False)
+        err.print(f"interrupted: {exploration.ran} runs of this session saved in {db}; "
+                  f"--resume {exploration.name or exploration.key} continues", markup=False)
         raise typer.Exit(130)
 
 
-def _sentence_semspec(sentence: str, scene: str, scene_params: dict, rules: Any) -> Path:
-    """Choose the reading of ``sentence`` to explore; it is written to a temporary .semspec file."""
-    import tempfile
-
+def _sentence_semspec(sentence: str, scene: str, scene_params: dict, rules: Any) -> str:
+    """Choose the reading of ``sentence`` to explore; its semspec text."""
     from semplan.cli.language import choose_or_exit, rules_with_scores
     from semplan.cli.run import build_world
     from semplan.lisp.printer import to_string
@@ -223,10 +250,7 @@ def _sentence_semspec(sentence: str, scene: str, scene_params: dict, rules: Any)
     if choice.chosen is None:
         raise bad_input(f"no reading of {sentence!r} works: " +
                         "; ".join(f"reading {c.reading}: {c.rejected}" for c in choice.candidates))
-    handle = tempfile.NamedTemporaryFile("w", suffix=".semspec", delete=False)
-    handle.write(f"; {sentence}\n{to_string(choice.chosen.semspec)}\n")
-    handle.close()
-    return Path(handle.name)
+    return f"; {sentence}\n{to_string(choice.chosen.semspec)}\n"
 
 
 def _check_start(spec: Spec, vary: Any) -> None:
@@ -262,13 +286,17 @@ def _check_start(spec: Spec, vary: Any) -> None:
 
 @app.command("query")
 def query_command(
-    sql: Annotated[str | None, typer.Argument(help="A SELECT over the tables runs, tasks, events, explorations.")] = None,
+    sql: Annotated[str | None, typer.Argument(help="A SELECT over the tables runs, tasks, events, explorations; "
+                                                   ":exploration stands for the chosen exploration's id.")] = None,
     db: Annotated[str, typer.Option(help="SQLAlchemy URL of the trace store.")] = DEFAULT_URL,
     question: Annotated[str | None, typer.Option(help=f"One of: {', '.join(QUESTIONS)}.")] = None,
+    exploration: Annotated[str, typer.Option(help="The exploration (id, id prefix or name) that --question and "
+                                                  ":exploration mean.")] = "latest",
     as_json: Annotated[bool, typer.Option("--json", help="Print rows as JSON.")] = False,
-    limit: Annotated[int, typer.Option(help="At most this many rows.")] = 1000,
+    limit: Annotated[int, typer.Option(min=1, help="At most this many rows (more are announced).")] = 1000,
+    timeout: Annotated[float, typer.Option(min=0.001, help="Stop the statement after this many seconds.")] = 30.0,
 ) -> None:
-    """Ask the trace store: SQL, or a named question (cups-on-tray, failures, escaped, patterns)."""
+    """Ask the trace store (opened read-only): SQL, or a named question about one exploration."""
     if (sql is None) == (question is None):
         raise bad_input("give a SELECT statement or --question NAME")
     if question is not None:
@@ -279,38 +307,73 @@ def query_command(
         title = sql
         if not sql.lstrip().lower().startswith(("select", "with")):
             raise bad_input("only SELECT (or WITH ... SELECT) queries are allowed")
-    if db.startswith("sqlite:///") and not Path(db[len("sqlite:///"):]).exists():
-        raise bad_input(f"{db}: no such database (run semplan explore first)")
-    store = TraceStore(db)
+    store = open_store_or_exit(db)
     try:
-        columns, rows = store.query(sql, limit)
-    except Exception as e:  # the database's own message names the problem
-        raise bad_input(f"query failed: {str(e).splitlines()[0]}") from None
+        params: dict[str, Any] = {}
+        if ":exploration" in sql or ":natural" in sql:
+            row = store.exploration_row(exploration)
+            if row is None:
+                raise bad_input(f"--exploration {exploration}: no such exploration in {db} (or several match)")
+            params = {"exploration": row["key"], "natural": natural_value(row)}
+            if question is not None:
+                title = f"{title}: exploration {row['name'] or row['key']}"
+        try:
+            columns, rows = store.query(sql, limit + 1, params, seconds=timeout)
+        except StoreError as e:
+            raise bad_input(e.describe()) from None
+        except Exception as e:  # the database's own message names the problem (a write is refused here)
+            raise bad_input(f"query failed: {str(getattr(e, 'orig', e)).splitlines()[0]}") from None
     finally:
         store.close()
+    if len(rows) > limit:
+        rows = rows[:limit]
+        err.print(f"showing the first {limit} rows; there are more (--limit N shows more, semplan export "
+                  f"writes them all)", markup=False)
     if as_json:
-        print_json([dict(zip(columns, [_jsonable(v) for v in row])) for row in rows])
+        print_json([dict(zip(columns, [jsonable(v) for v in row])) for row in rows])
         return
-    table = Table(title=title)
+    table = Table(title=Text(title))
     for c in columns:
-        table.add_column(str(c))
+        table.add_column(Text(str(c)))
     for row in rows:
-        table.add_row(*[_fmt(v) for v in row])
+        table.add_row(*[Text(_fmt(v)) for v in row])
     out.print(table)
 
 
-def _jsonable(v: Any) -> Any:
-    if isinstance(v, int | float | str | bool) or v is None:
+def natural_value(row: dict[str, Any]) -> str:
+    """The varied value an exploration's Table 1 is made of ("" when nothing was varied)."""
+    vary = json.loads(row.get("vary") or "null")
+    if not vary:
+        return ""
+    return "nil" if "nil" in vary[1] else vary[1][-1]
+
+
+def open_store_or_exit(db: str) -> TraceStore:
+    """The trace store at ``db``, read-only; exit 2 when there is none."""
+    try:
+        return TraceStore(db, readonly=True)
+    except StoreError as e:
+        raise bad_input(e.describe()) from None
+
+
+def jsonable(v: Any) -> Any:
+    """A database value as JSON: numbers stay numbers, dates become ISO text."""
+    if isinstance(v, bool | int | str) or v is None:
         return v
+    if isinstance(v, float):
+        return v if math.isfinite(v) else None
+    if isinstance(v, Decimal):
+        return float(v)
+    if isinstance(v, datetime):
+        return v.isoformat()
+    if isinstance(v, bytes):
+        return v.hex()
     return str(v)
-
-
-
 
 
 @app.command("bench")
 def bench_command(
-    runs: Annotated[int, typer.Option(help="Runs of the 2-worker wall-time measurement.")] = 340,
+    runs: Annotated[int, typer.Option(min=1, max=100_000, help="Runs of the 2-worker wall-time measurement.")] = 340,
     as_json: Annotated[bool, typer.Option("--json", help="Print the figures as JSON.")] = False,
 ) -> None:
     """Measure, against issue 12's targets: the per-run median beside the PyBullet floor of the same runs,

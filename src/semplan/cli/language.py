@@ -111,7 +111,7 @@ def parse_command(
 @app.command("learn")
 def learn_command(
     sentences: Annotated[list[str], typer.Argument(help="Instructions to learn from.")],
-    runs: Annotated[int, typer.Option(help="Projections per candidate.")] = 5,
+    runs: Annotated[int, typer.Option(min=1, max=10_000, help="Projections per candidate.")] = 5,
     save_scores_file: Annotated[Path, typer.Option("--save-scores", help="Where to write the scores.")] = Path(
         "semplan-scores.yaml"),
     rules: RulesOption = None,

@@ -46,7 +46,7 @@ def load_ontology(ontology: Path | None, shipped: bool = True) -> Ontology:
         raise bad_input(f"{ontology}: no such OWL file")
     try:
         return load_owl(ontology, default_ontology() if shipped else None)
-    except Exception as e:  # rdflib's parse errors come in many types
+    except Exception as e:  # rdflib's parse errors come in many types (and OntologyError)
         raise bad_input(f"{ontology}: cannot read the OWL file: {e}") from None
 
 
@@ -112,7 +112,7 @@ def interpret_command(
     no_shipped_ontology: NoShippedOntologyOption = False,
     trace: Annotated[bool, typer.Option("--trace", help="Show every rewrite step.")] = False,
     as_json: Annotated[bool, typer.Option("--json", help="Print {program, steps} as JSON.")] = False,
-    max_steps: Annotated[int, typer.Option(help="Give up after this many rewrites.")] = 1000,
+    max_steps: Annotated[int, typer.Option(min=1, help="Give up after this many rewrites.")] = 1000,
 ) -> None:
     """Rewrite a semspec with interpretation rules into an executable program and print its listing
     (the rules' knowledge, every function the program reaches, then the call)."""

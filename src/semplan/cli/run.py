@@ -10,8 +10,18 @@ from typing import Annotated, Any
 import typer
 from rich.text import Text
 
-from semplan.cli.app import app
-from semplan.cli.common import bad_input, err, failure_path, out, print_json, read_text, report
+from semplan.cli.app import app, current_limits
+from semplan.cli.common import (
+    MAX_SEED,
+    bad_input,
+    check_writable,
+    err,
+    failure_path,
+    out,
+    print_json,
+    read_text,
+    report,
+)
 from semplan.cli.language import LexiconOption, NoShippedLexiconOption, lexicon_or_exit
 from semplan.cli.rules import (
     NoShippedOntologyOption,
@@ -79,7 +89,7 @@ def project_prepared(world: World, prepared: Any, params: dict, show_listing: bo
         out.print()
     return run(None, world=world, prepared=prepared, seed=seed, params=params, render=render,
                max_rejections=max_rejections, preferred=preferred or None, gui=live is not None,
-               speed=live[0] if live else 1.0, hold=live[1] if live else 0.0)
+               speed=live[0] if live else 1.0, hold=live[1] if live else 0.0, limits=current_limits())
 
 
 def build_world(scene: str, scene_params: dict[str, Any], gui: bool = False) -> World:
@@ -126,18 +136,18 @@ def run_command(
                         "(repeatable).")] = None,
     params_file: Annotated[Path | None, typer.Option(
         "--params", help="Parameters and on-tray poses saved by semplan explore --save-params.")] = None,
-    seed: Annotated[int, typer.Option(help="Seed of the randomized scene and of every sampler.")] = 0,
+    seed: Annotated[int, typer.Option(min=0, max=MAX_SEED, help="Seed of the randomized scene and of every sampler.")] = 0,
     render: Annotated[str | None, typer.Option(help="Write PREFIX-start.png, PREFIX-end.png, PREFIX-top.png.")] = None,
     trace: Annotated[bool, typer.Option("--trace", help="Show every rewrite step.")] = False,
     tree: Annotated[bool, typer.Option("--tree", help="Print the run's task tree: each task's arguments, "
                                                       "status, steps, failures and handlers.")] = False,
     as_json: Annotated[bool, typer.Option("--json", help="Print the run's figures and task tree as JSON.")] = False,
-    max_steps: Annotated[int, typer.Option(help="Give up interpreting after this many rewrites.")] = 1000,
+    max_steps: Annotated[int, typer.Option(min=1, help="Give up interpreting after this many rewrites.")] = 1000,
     max_rejections: Annotated[int, typer.Option(
-        help="Consecutive rejected samples after which a location designator is not resolved.")] = 30,
+        min=1, help="Consecutive rejected samples after which a location designator is not resolved.")] = 30,
     explain: Annotated[bool, typer.Option("--explain", help="Show every reading, its program, goal rate and "
                                                             "distance, and why one was chosen.")] = False,
-    seeds: Annotated[int, typer.Option(help="Projections per candidate when choosing among readings.")] = 5,
+    seeds: Annotated[int, typer.Option(min=1, max=10_000, help="Projections per candidate when choosing among readings.")] = 5,
     scores: Annotated[Path | None, typer.Option(help="Rule score adjustments from semplan learn.")] = None,
     lexicon: LexiconOption = None,
     no_shipped_lexicon: NoShippedLexiconOption = False,
@@ -155,6 +165,8 @@ def run_command(
         raise bad_input(f"--speed {speed}: expected a number >= 0")
     if hold is not None and not math.isfinite(hold):
         raise bad_input(f"--hold {hold}: expected seconds (a negative number: until Enter)")
+    if render is not None:
+        check_writable(Path(f"{render}-start.png"), "--render")
     if gui and scene == "none":
         raise bad_input("--gui needs a scene to show (not --scene none)")
     if gui:
@@ -219,7 +231,7 @@ def _run_without_world(file: Path | None, program: Path | None, rule_base: Any, 
             forms = read_located(read_text(program), str(program), sources)
         except ReadError as e:
             raise bad_input(e.describe()) from None
-        result = run_forms(forms, PlanContext(plan_language(), sources=sources))
+        result = run_forms(forms, PlanContext(plan_language(), sources=sources, limits=current_limits()))
         if tree and not as_json:
             print_tree(result.tasks.root.to_json())
         report(result, as_json, streamed=False)
@@ -233,7 +245,9 @@ def _run_without_world(file: Path | None, program: Path | None, rule_base: Any, 
     if not as_json:
         out.print(print_listing(result.program, base.knowledge), markup=False)
         out.print()
-    executed = execute(result.program, base)
+    from semplan.rules.interpreter import knowledge_context
+
+    executed = execute(result.program, base, ctx=knowledge_context(base, limits=current_limits()))
     if tree and not as_json:
         print_tree(executed.tasks.root.to_json())
     report(executed, as_json, streamed=False, extra={"program": to_string(result.program)})

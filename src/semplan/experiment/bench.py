@@ -45,14 +45,14 @@ def bench(runs: int = 340, single_runs: int = 60, workers: int = 2, progress: St
     times, writes = [], []
     with tempfile.TemporaryDirectory() as tmp:
         store = TraceStore(f"sqlite:///{Path(tmp) / 'bench.sqlite'}")
-        store.open_exploration("bench", SEMSPEC, "kitchen", {}, "null", fresh=True)
+        bench_key = store.create_exploration("bench", SEMSPEC, "kitchen", {}, "null", 0, single_runs)
         for seed in range(single_runs):
             say("one process: runs and database writes", seed, single_runs)
             start = time.perf_counter()
             record = worker.run(Job(seed))
             times.append(time.perf_counter() - start)
             start = time.perf_counter()
-            store.save({**record, "exploration": "bench"})
+            store.save({**record, "exploration": bench_key})
             writes.append(time.perf_counter() - start)
         store.close()
         say("the PyBullet floor (the same runs' calls replayed)", 0, 1)
@@ -75,17 +75,16 @@ def bench(runs: int = 340, single_runs: int = 60, workers: int = 2, progress: St
         big.close()
         say(f"{runs} runs on {workers} workers", 0, runs)
         start = time.perf_counter()
-        exploration = explore(spec, runs, 0, None, workers, "local", None,
-                              f"sqlite:///{Path(tmp) / 'wall.sqlite'}", False,
+        exploration = explore(spec, runs, 0, None, workers=workers, db=f"sqlite:///{Path(tmp) / 'wall.sqlite'}",
                               progress=lambda done, total: say(f"{runs} runs on {workers} workers", done, total))
         wall = time.perf_counter() - start
         n = max(20, runs // 3)   # the speed-up: the same n runs on 1 and on 2 workers, start-up included
         start = time.perf_counter()
-        explore(spec, n, 0, None, 1, "local", None, f"sqlite:///{Path(tmp) / 'one.sqlite'}", False,
+        explore(spec, n, 0, None, workers=1, db=f"sqlite:///{Path(tmp) / 'one.sqlite'}",
                 progress=lambda done, total: say(f"{n} runs on 1 worker", done, total))
         wall_one = time.perf_counter() - start
         start = time.perf_counter()
-        explore(spec, n, 0, None, workers, "local", None, f"sqlite:///{Path(tmp) / 'two.sqlite'}", False,
+        explore(spec, n, 0, None, workers=workers, db=f"sqlite:///{Path(tmp) / 'two.sqlite'}",
                 progress=lambda done, total: say(f"{n} runs on {workers} workers", done, total))
         wall_two = time.perf_counter() - start
     per_run = statistics.median(times)

@@ -2,30 +2,45 @@
 each run committed to the trace store as it finishes.
 
 Run i of an exploration uses seed S+i. Workers keep one loaded scene each and restore it per run, so
-the records do not depend on which worker ran which seed. ``resume`` runs only the seeds missing from
-the store; a run that raises is recorded as an error; a worker process that dies is replaced; Ctrl-C
-stops cleanly with what finished saved.
+the records do not depend on which worker ran which seed. Every exploration is new in the store
+(an id, and a name if given); ``resume`` runs only the seeds missing from an earlier one; nothing
+deletes another exploration's runs except ``overwrite`` of a named one. A run that raises is
+recorded as an error, one past its time limit as a timeout; a worker process that dies is replaced;
+Ctrl-C or SIGTERM stops the workers with what finished saved.
 """
 
 from __future__ import annotations
 
 import hashlib
 import json
-from collections.abc import Callable
+import os
+import signal
+from collections.abc import Callable, Iterator
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
+from contextlib import contextmanager
 from dataclasses import asdict, dataclass, field
 from typing import Any
 
 from semplan.experiment import stats
 from semplan.experiment.worker import Job, Spec, Worker
+from semplan.limits import DEFAULT_LIMITS, Limits
 from semplan.traces.store import DEFAULT_URL, TraceStore
 
 Progress = Callable[[int, int], None]
 
 
+class ExploreError(ValueError):
+    """An exploration that cannot start as asked: an unknown or different one to resume, a name taken,
+    more workers than cores."""
+
+    def describe(self) -> str:
+        return str(self)
+
+
 def exploration_key(spec: Spec, vary: tuple[str, tuple[str, ...]] | None) -> str:
-    """The identity of an exploration in the store: what runs, where, with which parameters."""
+    """What an exploration runs (source, scene, parameters, varied values), as a hash: a resumed
+    exploration must run the same."""
     data = {**asdict(spec), "vary": [vary[0], list(vary[1])] if vary else None}
     return hashlib.sha1(json.dumps(data, sort_keys=True, default=str).encode()).hexdigest()[:16]
 
@@ -37,6 +52,7 @@ class Exploration:
     key: str
     rows: list[dict[str, Any]]
     vary: tuple[str, tuple[str, ...]] | None = None
+    name: str | None = None
     interrupted: bool = False
     ran: int = 0
     errors: list[str] = field(default_factory=list)
@@ -50,9 +66,12 @@ class Exploration:
             by_param, best, contrasts = [], None, []
         natural = self.natural_rows()
         return {
+            "exploration": self.key,
+            "name": self.name,
             "runs": len(self.rows),
             "succeeded": sum(1 for r in self.rows if r.get("goal_reached")),
             "errors": sum(1 for r in self.rows if r.get("status") == "error"),
+            "timeouts": sum(1 for r in self.rows if r.get("status") == "timeout"),
             "by_pattern": stats.by_pattern(natural),
             "by_param": by_param,
             "best": best,
@@ -82,48 +101,102 @@ def jobs_for(runs: int, seed: int, vary: tuple[str, tuple[str, ...]] | None) -> 
     return [Job(seed + i, name, value) for value in values for i in range(runs)]
 
 
-def explore(spec: Spec, runs: int, seed: int = 0, vary: tuple[str, tuple[str, ...]] | None = None,
+def explore(spec: Spec, runs: int, seed: int = 0, vary: tuple[str, tuple[str, ...]] | None = None, *,
             workers: int = 1, executor: str = "local", ray_address: str | None = None, db: str = DEFAULT_URL,
-            resume: bool = False, progress: Progress | None = None) -> Exploration:
-    """Run ``runs`` seeds (for every ``vary`` value) and store each run; returns what the store holds."""
+            name: str | None = None, resume: str | None = None, overwrite: bool = False,
+            limits: Limits | None = None, force_workers: bool = False,
+            progress: Progress | None = None) -> Exploration:
+    """Run ``runs`` seeds (for every ``vary`` value) as a new exploration and store each run; returns
+    what the store holds for it. ``resume`` (an id or name) continues an earlier exploration of the
+    same spec instead; ``overwrite`` replaces the exploration called ``name``."""
+    if runs < 1 or workers < 1:
+        raise ExploreError("runs and workers must be at least 1")
+    cores = os.cpu_count() or 1
+    if executor == "local" and workers > cores and not force_workers:
+        raise ExploreError(f"--workers {workers}: this machine has {cores} cores (--force-workers allows more)")
+    if overwrite and not name:
+        raise ExploreError("--overwrite needs the --name of the exploration to replace")
+    if resume and (name or overwrite):
+        raise ExploreError("--resume continues an exploration; it takes no --name or --overwrite")
+    limits = limits or DEFAULT_LIMITS
     store = TraceStore(db)
-    key = exploration_key(spec, vary)
-    store.open_exploration(key, spec.source, spec.scene, dict(spec.params), json.dumps(vary), fresh=not resume)
-    done = store.done(key) if resume else set()
-    todo = [j for j in jobs_for(runs, seed, vary) if (j.param, j.value, j.seed) not in done]
-    exploration = Exploration(key, [], vary)
-    total = len(todo)
-    count = 0
-
-    def finished(record: dict[str, Any]) -> None:
-        nonlocal count
-        store.save({**record, "exploration": key})
-        count += 1
-        if record.get("status") == "error":
-            exploration.errors.append(f"seed {record['seed']}: {record['error'].splitlines()[0]}")
-        if progress is not None:
-            progress(count, total)
-
-    if progress is not None:
-        progress(0, total)
     try:
-        if executor == "ray":
-            _run_ray(spec, todo, workers, ray_address, finished)
-        elif workers <= 1:
-            worker = Worker(spec)
-            try:
-                for job in todo:
-                    finished(worker.run(job))
-            finally:
-                worker.close()
-        else:
-            _run_pool(spec, todo, workers, finished)
-    except KeyboardInterrupt:
-        exploration.interrupted = True
-    exploration.ran = count
-    exploration.rows = store.rows(key)
-    store.close()
+        key, name = _open(store, spec, runs, seed, vary, name, resume, overwrite)
+        done = store.done(key) if resume else set()
+        todo = [j for j in jobs_for(runs, seed, vary) if (j.param, j.value, j.seed) not in done]
+        exploration = Exploration(key, [], vary, name)
+        total = len(todo)
+        count = 0
+
+        def finished(record: dict[str, Any]) -> None:
+            nonlocal count
+            store.save({**record, "exploration": key})
+            count += 1
+            if record.get("status") in ("error", "timeout"):
+                exploration.errors.append(f"seed {record['seed']}: {record['error'].splitlines()[0]}")
+            if progress is not None:
+                progress(count, total)
+
+        if progress is not None:
+            progress(0, total)
+        try:
+            with _sigterm_interrupts():
+                if executor == "ray":
+                    _run_ray(spec, todo, workers, ray_address, finished, limits)
+                elif workers <= 1:
+                    worker = Worker(spec, limits=limits)
+                    try:
+                        for job in todo:
+                            finished(worker.run(job))
+                    finally:
+                        worker.close()
+                else:
+                    _run_pool(spec, todo, workers, finished, limits)
+        except KeyboardInterrupt:
+            exploration.interrupted = True
+        exploration.ran = count
+        exploration.rows = store.rows(key)
+    finally:
+        store.close()
     return exploration
+
+
+def _open(store: TraceStore, spec: Spec, runs: int, seed: int, vary: tuple[str, tuple[str, ...]] | None,
+          name: str | None, resume: str | None, overwrite: bool) -> tuple[str, str | None]:
+    """The exploration's id and name: a new one, the resumed one, or a named one made anew."""
+    what = exploration_key(spec, vary)
+    if resume:
+        row = store.exploration_row(resume)
+        if row is None:
+            raise ExploreError(f"--resume {resume}: no exploration with this id or name in {store.url}")
+        if (row.get("spec") or row["key"]) != what:
+            raise ExploreError(f"--resume {resume}: that exploration ran another source, scene, parameters or "
+                               f"--vary; resume it with the command that started it")
+        store.set_runs(row["key"], max(runs, row.get("runs") or 0))
+        return row["key"], row.get("name")
+    if overwrite:
+        old = store.exploration_row(name) if name else None
+        if old is not None and old.get("name") == name:
+            store.delete_exploration(old["key"])
+    key = store.create_exploration(what, spec.source, spec.scene, dict(spec.params), json.dumps(vary), seed, runs,
+                                   name)
+    return key, name
+
+
+@contextmanager
+def _sigterm_interrupts() -> Iterator[None]:
+    """SIGTERM stops an exploration the way Ctrl-C does (workers stopped, finished runs kept)."""
+    def interrupt(signum: int, frame: Any) -> None:
+        raise KeyboardInterrupt
+    try:
+        old = signal.signal(signal.SIGTERM, interrupt)
+    except ValueError:   # not the main thread: leave signals alone
+        yield
+        return
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, old)
 
 
 # -- the local process pool ---------------------------------------------------------------------------
@@ -131,9 +204,11 @@ def explore(spec: Spec, runs: int, seed: int = 0, vary: tuple[str, tuple[str, ..
 _WORKER: Worker | None = None  # one per worker process (set by the pool's initializer), never in the parent
 
 
-def _init_worker(spec: Spec) -> None:
+def _init_worker(spec: Spec, limits: Limits) -> None:
     global _WORKER
-    _WORKER = Worker(spec)
+    signal.signal(signal.SIGINT, signal.SIG_IGN)    # the parent stops the workers; Ctrl-C reaches it alone
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
+    _WORKER = Worker(spec, limits=limits)
 
 
 def _pool_job(job: Job) -> dict[str, Any]:
@@ -141,11 +216,12 @@ def _pool_job(job: Job) -> dict[str, Any]:
     return _WORKER.run(job)
 
 
-def _run_pool(spec: Spec, todo: list[Job], workers: int, finished: Callable[[dict], None]) -> None:
+def _run_pool(spec: Spec, todo: list[Job], workers: int, finished: Callable[[dict], None],
+              limits: Limits) -> None:
     pending = list(todo)
     deaths: dict[Job, int] = {}
     while pending:
-        pool = ProcessPoolExecutor(max_workers=workers, initializer=_init_worker, initargs=(spec,))
+        pool = ProcessPoolExecutor(max_workers=workers, initializer=_init_worker, initargs=(spec, limits))
         futures: dict[Future, Job] = {}
         try:
             queue = list(pending)
@@ -168,16 +244,29 @@ def _run_pool(spec: Spec, todo: list[Job], workers: int, finished: Callable[[dic
                               "error": "the worker process running this seed died twice", "tasks": [], "events": []})
                     pending.remove(job)
         except KeyboardInterrupt:
-            pool.shutdown(wait=False, cancel_futures=True)
+            _stop(pool)
             raise
         finally:
             pool.shutdown(wait=True, cancel_futures=True)
 
 
+def _stop(pool: ProcessPoolExecutor) -> None:
+    """Cancel what has not started and end the worker processes now (none is left running)."""
+    processes = list(getattr(pool, "_processes", {}).values())
+    pool.shutdown(wait=False, cancel_futures=True)
+    for process in processes:
+        if process.is_alive():
+            process.terminate()
+    for process in processes:
+        process.join(timeout=10)
+        if process.is_alive():
+            process.kill()
+
+
 # -- Ray -----------------------------------------------------------------------------------------------
 
 def _run_ray(spec: Spec, todo: list[Job], workers: int, address: str | None,
-             finished: Callable[[dict], None]) -> None:
+             finished: Callable[[dict], None], limits: Limits) -> None:
     try:
         import ray
     except ImportError:
@@ -190,7 +279,7 @@ def _run_ray(spec: Spec, todo: list[Job], workers: int, address: str | None,
             ray.init(num_cpus=max(1, workers), include_dashboard=False, log_to_driver=False)
     try:
         actor_cls = ray.remote(num_cpus=1)(_RayWorker)
-        actors = [actor_cls.remote(spec) for _ in range(max(1, workers))]
+        actors = [actor_cls.remote(spec, limits) for _ in range(max(1, workers))]
         queue = list(todo)
         busy: dict[Any, Any] = {}
         for actor in actors:
@@ -211,8 +300,8 @@ def _run_ray(spec: Spec, todo: list[Job], workers: int, address: str | None,
 class _RayWorker:
     """A ``Worker`` living in a Ray actor."""
 
-    def __init__(self, spec: Spec) -> None:
-        self.worker = Worker(spec)
+    def __init__(self, spec: Spec, limits: Limits) -> None:
+        self.worker = Worker(spec, limits=limits)
 
     def run(self, job: Job) -> dict[str, Any]:
         return self.worker.run(job)

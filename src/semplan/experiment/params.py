@@ -6,10 +6,13 @@ to a YAML file that later runs and explorations read with ``--params``.
 from __future__ import annotations
 
 import json
+import math
 from pathlib import Path
 from typing import Any
 
 import yaml
+
+from semplan.inputs import InputError, load_yaml, read_input
 
 
 class ParamsError(ValueError):
@@ -52,11 +55,9 @@ def load_params(path: str | Path) -> tuple[dict[str, Any], dict[str, list[tuple[
     """The parameters and the preferred placements (``{"tray": [(dx, dy, dyaw), ...]}``) of a file."""
     p = Path(path)
     try:
-        data = yaml.safe_load(p.read_text(encoding="utf-8")) or {}
-    except OSError as e:
-        raise ParamsError(f"{p}: cannot read: {e.strerror}") from None
-    except yaml.YAMLError as e:
-        raise ParamsError(f"{p}: not valid YAML: {e}") from None
+        data = load_yaml(read_input(p), str(p)) or {}
+    except InputError as e:
+        raise ParamsError(str(e)) from None
     if not isinstance(data, dict):
         raise ParamsError(f"{p}: expected a mapping with params and tray_poses")
     params = data.get("params") or {}
@@ -65,5 +66,11 @@ def load_params(path: str | Path) -> tuple[dict[str, Any], dict[str, list[tuple[
     poses = data.get("tray_poses") or []
     if not isinstance(poses, list) or not all(isinstance(q, list) and len(q) == 3 for q in poses):
         raise ParamsError(f"{p}: tray_poses: expected a list of [x, y, yaw]")
+    for i, q in enumerate(poses):
+        if not all(isinstance(v, int | float) and not isinstance(v, bool) and math.isfinite(v) for v in q):
+            raise ParamsError(f"{p}: tray_poses[{i}]: expected three finite numbers [x, y, yaw], got {q}")
+    for k, v in params.items():
+        if not isinstance(v, str | int | float | bool) or v is None:
+            raise ParamsError(f"{p}: params: {k}: expected a number, a word or true/false, got {v!r}")
     out_params = {str(k): (str(v) if not isinstance(v, str) else v) for k, v in params.items()}
     return out_params, ({"tray": [tuple(float(v) for v in q) for q in poses]} if poses else {})

@@ -10,6 +10,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from semplan.limits import DEFAULT_LIMITS, Limits
 from semplan.lisp.evaluator import Language
 from semplan.lisp.functions import Function
 from semplan.lisp.reader import read, read_located
@@ -112,7 +113,8 @@ def parameter_bindings(params: dict[str, Any], allowed: set[str]) -> dict[str, A
 def run(source: Semspec | str | Path | list, scene: str | Scene = "kitchen", seed: int = 0,
         params: dict[str, Any] | None = None, rules: RuleBase | None = None, world: World | None = None,
         render: str | None = None, prepared: Prepared | None = None, max_rejections: int = 30,
-        preferred: dict | None = None, gui: bool = False, speed: float = 1.0, hold: float = 0.0) -> RunResult:
+        preferred: dict | None = None, gui: bool = False, speed: float = 1.0, hold: float = 0.0,
+        limits: Limits = DEFAULT_LIMITS) -> RunResult:
     """Interpret (if a semspec) and project ``source`` in ``scene`` for ``seed``.
 
     ``params`` bind the program's dynamic variables (``{"max-tray-load": 2}``); pass ``world`` (and
@@ -120,6 +122,7 @@ def run(source: Semspec | str | Path | list, scene: str | Scene = "kitchen", see
     support type to poses to try first when placing on it (``{"tray": [(dx, dy, dyaw), ...]}``).
     ``gui`` shows the run in the PyBullet window (``speed`` 1.0: real time, 0: as fast as it goes) and
     keeps it open ``hold`` seconds afterwards (< 0: until Enter); the run is the same as without it.
+    ``limits`` bound the run (evaluation steps, wall time, call depth: see ``semplan.limits``).
     """
     own_world = world is None
     if world is None:
@@ -134,7 +137,7 @@ def run(source: Semspec | str | Path | list, scene: str | Scene = "kitchen", see
             color_objects(world)   # the scene's colours, as in pictures (the looks only)
             view = LiveView(world, speed)
         result, _ = project_forms(prepared.forms, world, seed, bindings, prepared.language, prepared.prelude,
-                                  render, max_rejections, preferred, prepared.sources, view)
+                                  render, max_rejections, preferred, prepared.sources, view, limits)
         if view is not None and hold:
             view.hold(hold)
     finally:

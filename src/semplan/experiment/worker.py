@@ -13,6 +13,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from semplan.limits import DEFAULT_LIMITS, Limits, deep_stack
 from semplan.lisp.printer import to_string
 from semplan.lisp.reader import read_all
 from semplan.traces.store import flatten_tasks, store_events
@@ -44,6 +45,7 @@ class Worker:
     """A loaded scene and a prepared program, reused for every job."""
 
     spec: Spec
+    limits: Limits = DEFAULT_LIMITS
     world: Any = None
     prepared: Any = None
     prepare_s: float = 0.0
@@ -88,7 +90,8 @@ class Worker:
             world, prepared = self._world_for(job)
             bound = {k: v for k, v in params.items() if k not in world.scene.parameters}  # scene ones are built in
             result = run(None, world=world, prepared=prepared, seed=job.seed, params=bound,
-                         max_rejections=self.spec.max_rejections, preferred=_preferred(self.spec.preferred))
+                         max_rejections=self.spec.max_rejections, preferred=_preferred(self.spec.preferred),
+                         limits=self.limits)
         except Exception as e:  # recorded, and the exploration goes on
             return {**base, "status": "error", "success": False, "goal_reached": False,
                     "error": f"{type(e).__name__}: {e}\n{traceback.format_exc(limit=3)}",
@@ -96,20 +99,21 @@ class Worker:
         self.runs += 1
         m = result.metrics
         failure = result.failure
+        timed_out = failure is not None and failure.type.name == "resource-exhausted"
         return {
             **base,
-            "status": "ok" if result.success else "failed",
+            "status": "timeout" if timed_out else "ok" if result.success else "failed",
             "success": result.success, "goal_reached": result.success and result.goal_reached,
             "failure_type": failure.type.name if failure is not None else None,
             "failure_args": json.dumps(failure.to_json()["args"]) if failure is not None else None,
-            "error": None,
+            "error": failure.describe() if timed_out else None,
             "distance": round(m.distance, 6), "navigations": m.navigations, "picks": m.picks, "places": m.places,
             "tray_loads": json.dumps(m.tray_loads), "pattern": "+".join(map(str, m.tray_loads)),
             "goal_satisfied": result.goal[0], "goal_total": result.goal[1],
             "tray_poses": json.dumps(m.tray_poses),
             "program": result.extra.get("program"),
             "duration_ms": (time.perf_counter() - start) * 1000,
-            "tasks": flatten_tasks(result.result.tasks.root.to_json()),
+            "tasks": _task_rows(result.result.tasks.root),
             "events": store_events(m.perceptions, m.grasps, m.tray_poses, m.go_arounds, m.path),
         }
 
@@ -117,6 +121,11 @@ class Worker:
         for world, _ in [(self.world, None), *self.scenes.values()]:
             if world is not None:
                 world.close()
+
+
+def _task_rows(root: Any) -> list[dict[str, Any]]:
+    with deep_stack():   # a tree as deep as --limit depth allows
+        return flatten_tasks(root.to_json())
 
 
 def _preferred(pairs: tuple) -> dict | None:

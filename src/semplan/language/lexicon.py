@@ -12,7 +12,7 @@ from importlib import resources
 from pathlib import Path
 from typing import Any
 
-import yaml
+from semplan.inputs import InputError, load_yaml, read_input
 
 
 class SentenceError(ValueError):
@@ -49,9 +49,9 @@ class Lexicon:
 
     def add_yaml(self, text: str, source: str) -> None:
         try:
-            data = yaml.safe_load(text) or {}
-        except yaml.YAMLError as e:
-            raise SentenceError(f"{source}: not valid YAML: {e}") from None
+            data = load_yaml(text, source) or {}
+        except InputError as e:
+            raise SentenceError(str(e)) from None
         if not isinstance(data, dict):
             raise SentenceError(f"{source}: expected sections verbs, nouns, names, ...")
         known = {"verbs", "nouns", "names", "determiners", "numbers", "colours", "colors", "prepositions", "directions",
@@ -92,7 +92,9 @@ class Lexicon:
         for word, meaning in mapping("determiners").items():
             self.entries[str(word).lower()] = ("DET", meaning if not isinstance(meaning, list) else tuple(meaning))
         for word, n in mapping("numbers").items():
-            self.entries[str(word).lower()] = ("NUM", int(n))
+            if type(n) is not int or not 0 <= n <= 1000:
+                raise SentenceError(f"{source}: numbers.{word}: expected a whole number from 0 to 1000, got {n!r}")
+            self.entries[str(word).lower()] = ("NUM", n)
         for colour in listing("colours") + listing("colors"):
             self.entries[str(colour).lower()] = ("COLOUR", str(colour).lower())
         for phrase, modality in mapping("prepositions").items():
@@ -187,8 +189,8 @@ def load_lexicon(extra: str | Path | None = None, shipped: bool = True) -> Lexic
     if extra is not None:
         path = Path(extra)
         try:
-            text = path.read_text(encoding="utf-8")
-        except OSError as e:
-            raise SentenceError(f"{path}: cannot read: {e.strerror}") from None
+            text = read_input(path)
+        except InputError as e:
+            raise SentenceError(str(e)) from None
         lexicon.add_yaml(text, str(path))
     return lexicon

@@ -9,15 +9,16 @@ explicit ambiguity, so a sentence with several readings gives every one of them.
 from __future__ import annotations
 
 import functools
+import itertools
 from pathlib import Path
 from typing import Any
 
 from lark import Lark, Tree
 from lark.exceptions import UnexpectedInput
-from lark.visitors import CollapseAmbiguities
 
 from semplan.language.lexicon import Lexicon, SentenceError, Token, load_lexicon
 from semplan.language.semantics import Meaning, reading_semspec
+from semplan.limits import DEFAULT_LIMITS
 from semplan.semspec.semspec import Semspec
 
 CATEGORIES = ("VERB_SET", "VERB_MOVE", "VERB_DMA", "VERB_GO", "NOUN", "NAME", "DET", "NUM", "COLOUR", "PREP", "PREP_DIR",
@@ -51,8 +52,15 @@ def _category_of(token: Token) -> str:
     return token.category
 
 
-def parse_trees(tokens: list[Token], sentence: str) -> list[Tree]:
-    """Every parse tree of the tokens (the leaves' values index the tokens)."""
+MAX_WORDS = 80   # a longer instruction is refused before parsing
+
+
+def parse_trees(tokens: list[Token], sentence: str, limit: int = 4 * DEFAULT_LIMITS.readings) -> list[Tree]:
+    """The parse trees of the tokens, at most ``limit`` of them (the leaves' values index the tokens);
+    the forest is unfolded lazily, so a very ambiguous sentence costs ``limit`` trees, not all."""
+    if len(tokens) > MAX_WORDS:
+        raise SentenceError(f"the instruction has {len(tokens)} words; semplan reads at most {MAX_WORDS} "
+                            f"(split it into several)", sentence, tokens[MAX_WORDS].position)
     cats = [_category_of(t) for t in tokens]
     text = " ".join(c.lower() for c in cats)
     offsets = {}
@@ -70,7 +78,7 @@ def parse_trees(tokens: list[Token], sentence: str) -> list[Tree]:
         tok = tokens[index]
         raise SentenceError(f"unexpected {tok.text!r} here: semplan does not understand the sentence from "
                             f"this word on", sentence, tok.position) from None
-    trees = CollapseAmbiguities().transform(tree)
+    trees = unfold(tree, limit)
     unique, seen = [], set()
     for t in trees:
         key = t.pretty()
@@ -78,6 +86,28 @@ def parse_trees(tokens: list[Token], sentence: str) -> list[Tree]:
             seen.add(key)
             unique.append(_index_leaves(t, offsets))
     return unique
+
+
+def unfold(tree: Any, limit: int, memo: dict[int, list] | None = None) -> list:
+    """At most ``limit`` unambiguous trees of a forest with ``_ambig`` nodes, in the parser's order."""
+    memo = {} if memo is None else memo
+    if not isinstance(tree, Tree):
+        return [tree]
+    found = memo.get(id(tree))
+    if found is not None:
+        return found
+    out: list = []
+    if tree.data == "_ambig":
+        for alternative in tree.children:
+            out.extend(unfold(alternative, limit - len(out), memo))
+            if len(out) >= limit:
+                break
+    else:
+        options = [unfold(c, limit, memo) for c in tree.children]
+        for combination in itertools.islice(itertools.product(*options), limit):
+            out.append(Tree(tree.data, list(combination)))
+    memo[id(tree)] = out
+    return out
 
 
 def _index_leaves(tree: Tree, offsets: dict[int, int]) -> Tree:
@@ -91,7 +121,7 @@ def _index_leaves(tree: Tree, offsets: dict[int, int]) -> Tree:
 
 
 def parse(sentence: str, lexicon: Lexicon | None = None, lexicon_file: str | Path | None = None,
-          scene: Any = "kitchen") -> list[Semspec]:
+          scene: Any = "kitchen", max_readings: int = DEFAULT_LIMITS.readings) -> list[Semspec]:
     """Every reading of ``sentence`` as a semspec (distinct readings only, in a stable order), with the
     words of ``scene`` (a Scene, a scene name or file, or None for the lexicon alone)."""
     lexicon = lexicon or load_lexicon(lexicon_file)
@@ -104,7 +134,9 @@ def parse(sentence: str, lexicon: Lexicon | None = None, lexicon_file: str | Pat
     tokens = lexicon.tokenize(sentence)
     readings: list[Semspec] = []
     problems: list[SentenceError] = []
-    for tree in parse_trees(tokens, sentence):
+    for tree in parse_trees(tokens, sentence, 4 * max_readings):
+        if len(readings) >= max_readings:
+            break
         try:  # a tree the semantics rejects (two places for one action) is not a reading
             semspec = reading_semspec(tree, tokens, Meaning(sentence))
         except SentenceError as e:

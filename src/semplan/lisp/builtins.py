@@ -11,6 +11,7 @@ from collections.abc import Callable
 from functools import reduce as _reduce
 from typing import Any
 
+from semplan.limits import INTEGER_BITS, INTEGER_DIGITS, LIST_LENGTH, OUTPUT_CHARS
 from semplan.lisp.errors import failure
 from semplan.lisp.evaluator import Context
 from semplan.lisp.functions import Builtin, Function, is_function
@@ -46,8 +47,36 @@ def _add(*xs: Any) -> Any:
 def _mul(*xs: Any) -> Any:
     total: int | float = 1
     for x in xs:
-        total *= _num(x, "*")
+        x = _num(x, "*")
+        if type(total) is int and type(x) is int and total.bit_length() + x.bit_length() > INTEGER_BITS:
+            raise _too_big("*")
+        total *= x
     return total
+
+
+def _expt(a: Any, b: Any) -> Any:
+    a, b = _num(a, "expt"), _num(b, "expt")
+    if type(a) is int and type(b) is int and b > 0 and abs(a) > 1 and (abs(a).bit_length() - 1) * b > INTEGER_BITS:
+        raise _too_big("expt")
+    return a ** b
+
+
+def _too_big(name: str) -> Exception:
+    return failure("resource-exhausted", message=f"{name}: the result would have more than {INTEGER_DIGITS} digits")
+
+
+def _check_length(out: Any, name: str) -> Any:
+    if len(out) > LIST_LENGTH:
+        raise failure("resource-exhausted", message=f"{name}: a result longer than {LIST_LENGTH} elements")
+    return out
+
+
+def _write(ctx: Context, text: str) -> None:
+    """Print to the run's output, which holds at most ``OUTPUT_CHARS`` characters."""
+    ctx.printed += len(text)
+    if ctx.printed > OUTPUT_CHARS:
+        raise failure("resource-exhausted", message=f"the program printed more than {OUTPUT_CHARS} characters")
+    ctx.output.write(text)
 
 
 def _sub(x: Any, *xs: Any) -> Any:
@@ -132,9 +161,11 @@ def _length(xs: Any) -> int:
 
 
 def _append(*xs: Any) -> tuple:
+    if sum(len(_list(x, "append")) for x in xs) > LIST_LENGTH:
+        _check_length(range(LIST_LENGTH + 1), "append")
     out: tuple = ()
     for x in xs:
-        out += _list(x, "append")
+        out += x
     return out
 
 
@@ -215,17 +246,17 @@ def _find_if(ctx: Context, f: Any, xs: Any) -> Any:
 
 
 def _print(ctx: Context, x: Any) -> Any:
-    ctx.output.write(to_string(x) + "\n")
+    _write(ctx, to_string(x) + "\n")
     return x
 
 
 def _princ(ctx: Context, x: Any) -> Any:
-    ctx.output.write(to_string(x, readably=False))
+    _write(ctx, to_string(x, readably=False))
     return x
 
 
 def _terpri(ctx: Context) -> Any:
-    ctx.output.write("\n")
+    _write(ctx, "\n")
     return NIL
 
 
@@ -266,10 +297,12 @@ def _format(ctx: Context, dest: Any, control: Any, *args: Any) -> Any:
     if type(control) is not str:
         raise failure("type-error", control, message="format: the control argument must be a string")
     text = format_text(control, args)
+    if len(text) > OUTPUT_CHARS:
+        raise failure("resource-exhausted", message=f"format: a string longer than {OUTPUT_CHARS} characters")
     if dest == NIL:
         return text
     if dest is T:
-        ctx.output.write(text)
+        _write(ctx, text)
         return NIL
     raise failure("type-error", dest, message="format: destination must be t or nil")
 
@@ -314,7 +347,7 @@ def core_builtins() -> dict[Symbol, Builtin]:
         _plain("max", lambda x, *xs: max(_num(v, "max") for v in (x, *xs))),
         _plain("abs", lambda x: abs(_num(x, "abs"))),
         _plain("mod", _mod), _plain("sqrt", lambda x: math.sqrt(_num(x, "sqrt"))),
-        _plain("expt", lambda a, b: _num(a, "expt") ** _num(b, "expt")),
+        _plain("expt", _expt),
         _plain("floor", _round("floor", math.floor)), _plain("ceiling", _round("ceiling", math.ceil)),
         _plain("round", _round("round", round)), _plain("truncate", _round("truncate", math.trunc)),
         _plain("list", lambda *xs: tuple(xs)), _plain("cons", _cons),

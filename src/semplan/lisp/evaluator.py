@@ -10,10 +10,12 @@ from __future__ import annotations
 import difflib
 import io
 import sys
+import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any, NoReturn, TextIO
 
+from semplan.limits import DEFAULT_LIMITS, Limits
 from semplan.lisp.errors import Failure, LispSignal, failure
 from semplan.lisp.functions import MISSING, Builtin, Env, Function, LambdaList, is_function
 from semplan.lisp.printer import to_string
@@ -50,22 +52,58 @@ class Language:
                         {**self.builtins, **(builtins or {})})
 
 
+PYTHON_FRAMES_PER_CALL = 16   # Python frames one plan-language call level takes, at most (measured: 9-12)
+CHECK_EVERY = 1024            # steps between looks at the clock
+
+
 class Context:
     """One evaluation: globals, dynamic bindings, the output stream, and limits.
 
-    The plan layer's context adds the failure-handler stack and the task tree by overriding
-    ``signal`` and ``call_function``.
+    Every call is a step; past ``limits.steps`` steps or ``limits.seconds`` of wall time the
+    evaluation signals ``resource-exhausted`` (a handler may catch it; a tenth more and it ends the
+    evaluation whatever the handlers do), and past ``limits.depth`` nested calls ``stack-exhausted``
+    at the call. The plan layer's context adds the failure-handler stack and the task tree by
+    overriding ``signal`` and ``call_function``.
     """
 
-    def __init__(self, language: Language, output: TextIO | None = None, max_depth: int = 4000,
+    def __init__(self, language: Language, output: TextIO | None = None, limits: Limits = DEFAULT_LIMITS,
                  sources: SourceMap | None = None) -> None:
         self.language = language
         self.sources = sources  # where the running code was written, for located messages
         self.globals: dict[Symbol, Any] = dict(language.builtins)
         self.dynamic: dict[Symbol, Any] = {}
         self.output: TextIO = output if output is not None else io.StringIO()
-        self.max_depth = max_depth
+        self.limits = limits
+        self.printed = 0   # characters written to ``output``
+        self.steps = 0
+        self.depth = 0
+        self._next_check = min(CHECK_EVERY, limits.steps)
+        self._deadline = time.monotonic() + limits.seconds
+        self._exhausted: str | None = None
         self._compiler = Compiler(language)
+
+    # -- limits ------------------------------------------------------------------
+    def _check_budget(self) -> None:
+        """Called every ``CHECK_EVERY`` steps (and every step once a limit is reached)."""
+        limits = self.limits
+        now = time.monotonic()
+        if self._exhausted is None:
+            if self.steps > limits.steps:
+                self._exhausted = f"more than {limits.steps} evaluation steps (--limit steps=N raises it)"
+            elif now > self._deadline:
+                self._exhausted = f"more than {limits.seconds:g} s (--limit seconds=S raises it)"
+            else:
+                self._next_check = min(self.steps + CHECK_EVERY, limits.steps + 1)
+                return
+            self._hard_steps = self.steps + limits.steps // 10 + 1000
+            self._hard_deadline = now + limits.seconds / 10 + 0.5
+        self._next_check = self.steps + 1
+        f = failure("resource-exhausted", message=self._exhausted)
+        if self.steps > self._hard_steps or now > self._hard_deadline:
+            f.signalled = True   # past the margin handlers had: the evaluation ends here
+            f.detail = "the handlers did not stop"
+            raise f
+        self.signal(f)
 
     # -- hooks the plan layer overrides ----------------------------------------
     def signal(self, f: Failure) -> NoReturn:
@@ -83,7 +121,14 @@ class Context:
                     self.signal(f)
                 raise
             fn.compiled[self.language] = entry
-        return entry(self, args, fn.closure)
+        if self.depth >= self.limits.depth:
+            self.signal(failure("stack-exhausted", message=f"more than {self.limits.depth} nested calls "
+                                                          f"(--limit depth=N raises it)"))
+        self.depth += 1
+        try:
+            return entry(self, args, fn.closure)
+        finally:
+            self.depth -= 1
 
     def call_builtin(self, fn: Builtin, args: list) -> Any:
         try:
@@ -108,6 +153,9 @@ class Context:
     # -- the public interface -----------------------------------------------
     def apply(self, fn: Any, args: list) -> Any:
         """Call a function value (function object, builtin, or a symbol naming a global function)."""
+        self.steps += 1
+        if self.steps >= self._next_check:
+            self._check_budget()
         t = type(fn)
         if t is Function:
             return self.call_function(fn, args)
@@ -124,20 +172,22 @@ class Context:
         return self._compiler.compile(form)
 
     def eval(self, form: Any, env: Env | None = None) -> Any:
-        """Evaluate one form (deep recursion becomes the failure ``stack-exhausted``)."""
-        code = self._compiler.compile_toplevel(form, self)
+        """Evaluate one form (a form nested too deeply to compile is the failure ``stack-exhausted``)."""
+        return self.guarded(lambda: self._compiler.compile_toplevel(form, self)(self, env))
+
+    def guarded(self, thunk: Callable[[], Any]) -> Any:
+        """Run ``thunk`` (evaluation) with a Python stack deep enough for ``limits.depth`` calls; should
+        Python's stack still run out, that is the failure ``stack-exhausted``, never a ``RecursionError``."""
         old = sys.getrecursionlimit()
-        if old < self.max_depth:
-            sys.setrecursionlimit(self.max_depth)
+        needed = self.limits.depth * PYTHON_FRAMES_PER_CALL + 4 * self.limits.nesting + 2000
+        if old < needed:
+            sys.setrecursionlimit(needed)
         try:
-            return code(self, env)
+            return thunk()
         except RecursionError:
-            self.signal(failure("stack-exhausted", message="recursion too deep"))
+            self.signal(failure("stack-exhausted", message="recursion too deep for Python's stack"))
         finally:
             sys.setrecursionlimit(old)
-
-    def lookup_global(self, sym: Symbol) -> Any:
-        return self.globals.get(sym, MISSING)
 
 
 def unknown_function(ctx: Context, sym: Symbol, form: Any, env: Env | None) -> Failure:

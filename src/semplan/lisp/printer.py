@@ -9,6 +9,7 @@ from __future__ import annotations
 import math
 from typing import Any
 
+from semplan.limits import deep_stack
 from semplan.lisp.types import (
     FUNCTION,
     QUOTE,
@@ -48,26 +49,34 @@ def _symbol(sym: Symbol) -> str:
     return sym.name
 
 
+PRINT_DEPTH = 1000   # deeper data prints as #<deeper> (the reader reads at most --limit nesting levels)
+
+
 def to_string(value: Any, readably: bool = True) -> str:
     """One-line printed form; with ``readably=False`` strings print without quotes (``princ``)."""
     parts: list[str] = []
-    _write(value, readably, parts)
+    with deep_stack(3 * PRINT_DEPTH + 3000):
+        _write(value, readably, parts, 0)
     return "".join(parts)
 
 
-def _write(value: Any, readably: bool, out: list[str]) -> None:
+def _write(value: Any, readably: bool, out: list[str], depth: int) -> None:
     t = type(value)
+    if depth > PRINT_DEPTH and (t is tuple or t is DottedList or t is Bracket or t is Unquote):
+        out.append("#<deeper>")
+        return
+    depth += 1
     if t is tuple:
         if not value:
             out.append("nil")
             return
         if len(value) == 2 and value[0] is QUOTE:
             out.append("'")
-            _write(value[1], readably, out)
+            _write(value[1], readably, out, depth)
             return
         if len(value) == 2 and value[0] is FUNCTION:
             out.append("#'")
-            _write(value[1], readably, out)
+            _write(value[1], readably, out, depth)
             return
         out.append("(")
         params_at = _lambda_list_position(value)
@@ -77,7 +86,7 @@ def _write(value: Any, readably: bool, out: list[str]) -> None:
             if i == params_at and item == ():
                 out.append("()")
             else:
-                _write(item, readably, out)
+                _write(item, readably, out, depth)
         out.append(")")
     elif t is str:
         out.append(_string(value) if readably else value)
@@ -90,25 +99,25 @@ def _write(value: Any, readably: bool, out: list[str]) -> None:
     elif t is DottedList:
         out.append("(")
         for item in value.items:
-            _write(item, readably, out)
+            _write(item, readably, out, depth)
             out.append(" ")
         out.append(". ")
-        _write(value.tail, readably, out)
+        _write(value.tail, readably, out, depth)
         out.append(")")
     elif t is Bracket:
         out.append("[")
         for i, item in enumerate(value.items):
             if i:
                 out.append(" ")
-            _write(item, readably, out)
+            _write(item, readably, out, depth)
         out.append("]")
     elif t is Unquote:
         out.append(",")
-        _write(value.expr, readably, out)
+        _write(value.expr, readably, out, depth)
     elif t is Designator:
-        _write(designator_form(value), readably, out)
+        _write(designator_form(value), readably, out, depth)
     elif hasattr(value, "to_lisp"):
-        _write(value.to_lisp(), readably, out)
+        _write(value.to_lisp(), readably, out, depth)
     elif value is None:
         out.append("nil")
     else:

@@ -9,6 +9,7 @@ import re
 from collections.abc import Iterator
 from typing import Any
 
+from semplan.limits import DEFAULT_LIMITS, INTEGER_DIGITS, deep_stack
 from semplan.lisp.errors import ReadError
 from semplan.lisp.source import SourceMap
 from semplan.lisp.types import (
@@ -35,9 +36,14 @@ _CLOSERS = {"(": ")", "[": "]"}
 
 
 class _Reader:
-    def __init__(self, text: str, file: str, sources: SourceMap | None = None) -> None:
+    def __init__(self, text: str, file: str, sources: SourceMap | None = None,
+                 nesting: int = DEFAULT_LIMITS.nesting) -> None:
+        if text.startswith("\ufeff"):   # a byte-order mark is not part of the text
+            text = text[1:]
         self.text = text
         self.file = file
+        self.nesting = nesting
+        self.depth = 0
         self.sources = sources
         if sources is not None:
             sources.add_text(file, text)
@@ -86,30 +92,40 @@ class _Reader:
             raise self.error("unexpected end of input: expected an expression", self.pos)
         start = self.pos
         c = self.text[start]
+        if c in "([,'#":
+            self.depth += 1
+            if self.depth > self.nesting:
+                raise self.error(f"nested more than {self.nesting} levels deep (--limit nesting=N raises it)", start)
+            try:
+                return self.read_nested(c, start)
+            finally:
+                self.depth -= 1
+        if c in ")]":
+            raise self.error(f"unexpected '{c}': no list is open here", start)
+        if c == "`":
+            raise self.error("backquote is not supported: use ,expr inside a consequent", start)
+        if c == '"':
+            return self.read_string()
+        return self.read_atom()
+
+    def read_nested(self, c: str, start: int) -> Any:
+        """A list, a bracket, or a prefixed expression (``'x``, ``,x``, ``#'x``): one level deeper."""
         if c in "([":
             value = self.read_sequence(c)
             if self.sources is not None:
                 line, col = self.where(start)
                 self.sources.record(value, self.file, line, col)
             return value
-        if c in ")]":
-            raise self.error(f"unexpected '{c}': no list is open here", start)
         if c == "'":
             self.pos += 1
             return (QUOTE, self.read_after(start, "'"))
         if c == ",":
             self.pos += 1
             return Unquote(self.read_after(start, ","))
-        if c == "`":
-            raise self.error("backquote is not supported: use ,expr inside a consequent", start)
-        if c == '"':
-            return self.read_string()
-        if c == "#":
-            if self.text.startswith("#'", start):
-                self.pos += 2
-                return (FUNCTION, self.read_after(start, "#'"))
-            raise self.error("unexpected '#': only #'name is supported", start)
-        return self.read_atom()
+        if self.text.startswith("#'", start):
+            self.pos += 2
+            return (FUNCTION, self.read_after(start, "#'"))
+        raise self.error("unexpected '#': only #'name is supported", start)
 
     def read_after(self, start: int, prefix: str) -> Any:
         self.skip()
@@ -199,6 +215,8 @@ class _Reader:
             self.pos += 1
         token = text[start:self.pos]
         if _INT.match(token):
+            if len(token.lstrip("+-")) > INTEGER_DIGITS:
+                raise self.error(f"an integer of more than {INTEGER_DIGITS} digits", start)
             return int(token)
         if _FLOAT.match(token):
             return float(token)
@@ -232,38 +250,34 @@ class _Reader:
         return cls(name)
 
 
-def read_all(text: str, file: str = "<input>") -> list[Any]:
-    """Read every top-level expression of ``text``; ``file`` names the source in errors."""
-    reader = _Reader(text, file)
-    out: list[Any] = []
-    while not reader.at_end():
-        out.append(reader.read())
-    return out
+def read_all(text: str, file: str = "<input>", nesting: int = DEFAULT_LIMITS.nesting) -> list[Any]:
+    """Read every top-level expression of ``text``; ``file`` names the source in errors; lists nested
+    deeper than ``nesting`` are a ``ReadError``."""
+    return [value for value, _, _ in iter_read(text, file, None, nesting)]
 
 
-def read_located(text: str, file: str, sources: SourceMap) -> list[Any]:
+def read_located(text: str, file: str, sources: SourceMap, nesting: int = DEFAULT_LIMITS.nesting) -> list[Any]:
     """Like ``read_all``, recording in ``sources`` where every list was written."""
-    reader = _Reader(text, file, sources)
-    out: list[Any] = []
-    while not reader.at_end():
-        out.append(reader.read())
-    return out
+    return [value for value, _, _ in iter_read(text, file, sources, nesting)]
 
 
-def iter_read(text: str, file: str = "<input>", sources: SourceMap | None = None
-              ) -> Iterator[tuple[Any, int, int]]:
+def iter_read(text: str, file: str = "<input>", sources: SourceMap | None = None,
+              nesting: int = DEFAULT_LIMITS.nesting) -> Iterator[tuple[Any, int, int]]:
     """Yield each top-level expression with the line and column where it starts (every list's
     position goes into ``sources`` when given)."""
-    reader = _Reader(text, file, sources)
+    reader = _Reader(text, file, sources, nesting)
     while not reader.at_end():
         line, col = reader.where(reader.pos)
-        yield reader.read(), line, col
+        with deep_stack(4 * nesting + 2000):
+            value = reader.read()
+        yield value, line, col
 
 
-def read(text: str, file: str = "<input>") -> Any:
+def read(text: str, file: str = "<input>", nesting: int = DEFAULT_LIMITS.nesting) -> Any:
     """Read exactly one expression; trailing text is an error."""
-    reader = _Reader(text, file)
-    value = reader.read()
+    reader = _Reader(text, file, nesting=nesting)
+    with deep_stack(4 * nesting + 2000):
+        value = reader.read()
     if not reader.at_end():
         raise reader.error("unexpected text after the expression", reader.pos)
     return value
@@ -271,5 +285,5 @@ def read(text: str, file: str = "<input>") -> Any:
 
 def read_file(path: str) -> list[Any]:
     """Read every expression of the file at ``path``."""
-    with open(path, encoding="utf-8") as fh:
+    with open(path, encoding="utf-8-sig") as fh:
         return read_all(fh.read(), str(path))

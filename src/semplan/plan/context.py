@@ -11,7 +11,8 @@ from __future__ import annotations
 from collections.abc import Callable
 from typing import Any, NoReturn, TextIO
 
-from semplan.lisp.errors import Failure, LispSignal, Retry, Return
+from semplan.limits import DEFAULT_LIMITS, Limits
+from semplan.lisp.errors import Failure, LispSignal, Retry, Return, failure
 from semplan.lisp.evaluator import Context, Entry, Language
 from semplan.lisp.functions import Builtin, Env, Function
 from semplan.lisp.source import SourceMap
@@ -66,13 +67,14 @@ class PlanContext(Context):
 
     def __init__(self, language: Language, output: TextIO | None = None,
                  failure_types: FailureTypes | None = None, max_retries: int = 100,
-                 robot: Any = None, sources: SourceMap | None = None) -> None:
-        super().__init__(language, output, sources=sources)
+                 robot: Any = None, sources: SourceMap | None = None, limits: Limits = DEFAULT_LIMITS) -> None:
+        super().__init__(language, output, limits=limits, sources=sources)
         self.failure_types = (failure_types or FailureTypes()).copy()
         self.handlers: list[HandlerFrame | Barrier] = []
         self.tasks = TaskTree()
         self.max_retries = max_retries
         self.robot = robot
+        self.task_count = 0
 
     def signal(self, f: Failure) -> NoReturn:
         if not f.signalled:
@@ -108,6 +110,11 @@ class PlanContext(Context):
                  parent: TaskNode | None = None) -> Any:
         """Run ``thunk`` as a task-tree node; its status follows how it ends."""
         tree = self.tasks
+        self.task_count += 1
+        if self.task_count > self.limits.tasks:
+            self.task_count -= 1
+            self.signal(failure("resource-exhausted", message=f"more than {self.limits.tasks} tasks in one run "
+                                                             f"(--limit tasks=N raises it)"))
         resume = tree.current
         node = tree.open(name, args, kind, parent)
         try:

@@ -44,6 +44,8 @@ DEFAULT_HIERARCHY: tuple[tuple[str, str | None], ...] = (
     ("unknown-failure-type", "lisp-error"),
     ("control-error", "lisp-error"),
     ("stack-exhausted", "lisp-error"),
+    # a bound of semplan.limits reached (evaluation steps, wall time, data sizes)
+    ("resource-exhausted", "failure"),
 )
 
 

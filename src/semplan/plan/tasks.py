@@ -12,35 +12,39 @@ from __future__ import annotations
 from collections.abc import Callable, Iterator
 from typing import Any
 
+from semplan.limits import deep_stack
 from semplan.lisp.functions import Builtin, Function
-from semplan.lisp.printer import to_string
+from semplan.lisp.printer import PRINT_DEPTH, to_string
 from semplan.lisp.types import Designator, DottedList, Keyword, Symbol, T
 
 
-def to_data(value: Any) -> Any:
+def to_data(value: Any, depth: int = 0) -> Any:
     """A value as plain JSON data, for tools that do not read Lisp: numbers, strings and booleans as
     they are, symbols as their names, ``nil`` as ``null``, lists as lists, designators as
     ``{"designator": KIND, "properties": {KEY: VALUE}}``, function objects as ``{"function": NAME}``."""
     t = type(value)
+    if depth > PRINT_DEPTH:
+        return "#<deeper>"
+    depth += 1
     if t is bool or t is int or t is float or t is str:
         return value
     if value is T:
         return True
     if t is tuple:
-        return None if not value else [to_data(v) for v in value]
+        return None if not value else [to_data(v, depth) for v in value]
     if t is Symbol or t is Keyword:
         return value.name if t is Symbol else ":" + value.name
     if t is Designator:
         props: dict[str, Any] = {}
         for prop in value.properties:
-            props[prop[0].name] = to_data(prop[1]) if len(prop) == 2 else [to_data(v) for v in prop[1:]]
+            props[prop[0].name] = to_data(prop[1], depth) if len(prop) == 2 else [to_data(v, depth) for v in prop[1:]]
         return {"designator": value.kind.name, "properties": props}
     if t is Function or t is Builtin:
         return {"function": value.label if t is Function else value.name}
     if t is DottedList:
-        return [to_data(v) for v in value.items] + [to_data(value.tail)]
+        return [to_data(v, depth) for v in value.items] + [to_data(value.tail, depth)]
     if hasattr(value, "items") and callable(value.items):   # a semspec
-        return {":" + k.name: to_data(v) for k, v in value.items()}
+        return {":" + k.name: to_data(v, depth) for k, v in value.items()}
     return to_string(value)
 
 
@@ -94,6 +98,10 @@ class TaskNode:
     def to_json(self) -> dict[str, Any]:
         """The node and its subtree as plain JSON data: arguments and result printed (``args``,
         ``result``) and as data (``values``)."""
+        with deep_stack():
+            return self._json()
+
+    def _json(self) -> dict[str, Any]:
         out: dict[str, Any] = {
             "id": self.id,
             "name": self.name,
@@ -111,7 +119,7 @@ class TaskNode:
             out["outcome"] = self.outcome
         if self.concurrent:
             out["concurrent"] = True
-        out["children"] = [c.to_json() for c in self.children]
+        out["children"] = [c._json() for c in self.children]
         return out
 
 

@@ -29,7 +29,7 @@ def execute(program: Semspec, rules: RuleBase, robot: Any = None, ctx: PlanConte
     value: Any = NIL
     escaped: Failure | None = None
     try:
-        value = ctx.run_task("program", (), "root-call", lambda: ctx.apply(fn, args))
+        value = ctx.guarded(lambda: ctx.run_task("program", (), "root-call", lambda: ctx.apply(fn, args)))
     except Failure as f:
         escaped = f
     except LispSignal as s:

@@ -12,6 +12,7 @@ from collections import Counter
 from dataclasses import dataclass, field
 from typing import Any
 
+from semplan.limits import DEFAULT_LIMITS, Limits
 from semplan.lisp.errors import Failure
 from semplan.lisp.printer import pretty, to_string
 from semplan.lisp.types import QUOTE, Keyword, Symbol
@@ -20,10 +21,13 @@ from semplan.plan.program import plan_language, run_forms
 from semplan.rules.rule import CATEGORIES, Rule
 from semplan.rules.rulebase import RuleBase
 from semplan.semspec.consequent import ConsequentError, instantiate
-from semplan.semspec.semspec import Semspec
+from semplan.semspec.semspec import Semspec, semspec_size
 from semplan.semspec.unify import Match, match
 
 Locator = tuple[Any, ...]  # keys and list indices from the top-level semspec
+
+
+SHOWN_VALUES = 2000   # a semspec reached that is larger prints as its beginning
 
 
 class InterpretationError(Exception):
@@ -40,8 +44,13 @@ class InterpretationError(Exception):
     def describe(self) -> str:
         out = [self.message]
         if self.reached is not None:
-            out.append("semspec reached:")
-            out.append("  " + pretty(self.reached, 76).replace("\n", "\n  "))
+            size = semspec_size(self.reached, SHOWN_VALUES)
+            if size > SHOWN_VALUES:   # too big to read: its beginning only
+                out.append(f"semspec reached (more than {SHOWN_VALUES} values; its beginning):")
+                out.append("  " + to_string(self.reached)[:1500] + " ...")
+            else:
+                out.append("semspec reached:")
+                out.append("  " + pretty(self.reached, 76).replace("\n", "\n  "))
         if self.parts:
             out.append("no rule could interpret:")
             out.extend(f"  {p}" for p in self.parts)
@@ -84,10 +93,11 @@ class Interpretation:
         return {"program": to_string(self.program), "steps": [s.to_json() for s in self.steps]}
 
 
-def knowledge_context(rules: RuleBase, output: Any = None, robot: Any = None) -> PlanContext:
+def knowledge_context(rules: RuleBase, output: Any = None, robot: Any = None,
+                      limits: Limits = DEFAULT_LIMITS) -> PlanContext:
     """A plan context holding the rule base's knowledge (its functions and Python auxiliaries)."""
     ctx = PlanContext(plan_language(rules.aux_builtins()), output=output if output is not None else io.StringIO(),
-                      robot=robot, sources=rules.sources)
+                      robot=robot, sources=rules.sources, limits=limits)
     if rules.knowledge:
         result = run_forms(rules.knowledge, ctx)
         if result.failure is not None:
@@ -96,13 +106,15 @@ def knowledge_context(rules: RuleBase, output: Any = None, robot: Any = None) ->
 
 
 def interpret(semspec: Semspec, rules: RuleBase, max_steps: int = 1000,
-              ctx: PlanContext | None = None) -> Interpretation:
-    """Rewrite ``semspec`` with ``rules`` into an executable semspec (one with ``:fn`` and ``:args``)."""
-    return interpret_all(semspec, rules, max_steps, ctx, limit=1)[0]
+              ctx: PlanContext | None = None, max_nodes: int = DEFAULT_LIMITS.semspec_nodes) -> Interpretation:
+    """Rewrite ``semspec`` with ``rules`` into an executable semspec (one with ``:fn`` and ``:args``);
+    more than ``max_steps`` rewrites, or a semspec grown past ``max_nodes`` values, is an
+    ``InterpretationError``."""
+    return interpret_all(semspec, rules, max_steps, ctx, limit=1, max_nodes=max_nodes)[0]
 
 
 def interpret_all(semspec: Semspec, rules: RuleBase, max_steps: int = 1000, ctx: PlanContext | None = None,
-                  limit: int = 8) -> list[Interpretation]:
+                  limit: int = 8, max_nodes: int = DEFAULT_LIMITS.semspec_nodes) -> list[Interpretation]:
     """Every program the rules allow: where applicable rules of equal rank (specificity and score) are
     marked ``:alternative``, each of them is followed. At most ``limit`` interpretations; the first is
     what ``interpret`` returns. Raises ``InterpretationError`` when none is executable."""
@@ -114,7 +126,7 @@ def interpret_all(semspec: Semspec, rules: RuleBase, max_steps: int = 1000, ctx:
     while stack and len(results) < limit:
         current, steps, phase_index = stack.pop()
         try:
-            outcome = _run_phases(current, steps, phase_index, rules, evaluate, max_steps)
+            outcome = _run_phases(current, steps, phase_index, rules, evaluate, max_steps, max_nodes)
         except InterpretationError as e:
             errors.append(e)
             continue
@@ -129,7 +141,7 @@ def interpret_all(semspec: Semspec, rules: RuleBase, max_steps: int = 1000, ctx:
 
 
 def _run_phases(current: Semspec, steps: list[Step], phase_index: int, rules: RuleBase, evaluate: Any,
-                max_steps: int) -> Interpretation | list[tuple[Semspec, list[Step], int]]:
+                max_steps: int, max_nodes: int) -> Interpretation | list[tuple[Semspec, list[Step], int]]:
     for index in range(phase_index, len(CATEGORIES)):
         phase = CATEGORIES[index]
         if not rules.by_category(phase):
@@ -145,7 +157,7 @@ def _run_phases(current: Semspec, steps: list[Step], phase_index: int, rules: Ru
                 for rule, m in chosen:
                     branch_steps = list(steps)
                     try:
-                        after = _apply(current, locator, path, rule, m, phase, branch_steps, evaluate)
+                        after = _apply(current, locator, path, rule, m, phase, branch_steps, evaluate, max_nodes)
                     except InterpretationError as e:
                         failed.append(e)
                         continue
@@ -154,7 +166,7 @@ def _run_phases(current: Semspec, steps: list[Step], phase_index: int, rules: Ru
                     raise failed[0]
                 return branches
             rule, m = chosen[0]
-            current = _apply(current, locator, path, rule, m, phase, steps, evaluate)
+            current = _apply(current, locator, path, rule, m, phase, steps, evaluate, max_nodes)
             if len(steps) >= max_steps:
                 counts = Counter(s.rule for s in steps[-100:])
                 names = ", ".join(f"{n} ({c}x)" for n, c in counts.most_common(5))
@@ -178,7 +190,7 @@ def _alternatives(options: list[tuple[Rule, Match]], rules: RuleBase) -> list[tu
 
 
 def _apply(current: Semspec, locator: Locator, path: tuple, rule: Rule, m: Match, phase: str, steps: list[Step],
-           evaluate: Any) -> Semspec:
+           evaluate: Any, max_nodes: int) -> Semspec:
     """Rewrite the semspec at ``locator`` with ``rule``; the step is appended to ``steps``."""
     try:
         replacement = instantiate(rule.consequent, m, evaluate)
@@ -186,6 +198,9 @@ def _apply(current: Semspec, locator: Locator, path: tuple, rule: Rule, m: Match
         raise InterpretationError(f"rule {rule.name} ({rule.where}) could not build its consequent: "
                                   f"{getattr(e, 'message', '') or e}", current, steps=steps) from None
     after = _replace(current, locator, replacement)
+    if semspec_size(after, max_nodes) > max_nodes:
+        raise InterpretationError(f"rule {rule.name} ({rule.where}) grew the semspec past {max_nodes} values "
+                                  f"(--limit semspec_nodes=N raises it)", current, steps=steps)
     steps.append(Step(phase, rule.name, tuple(k.name for k in path),
                       {f"?{v.name}": to_string(x) for v, x in m.vars.items()}, after, rule.id))
     return after

@@ -15,6 +15,8 @@ from pathlib import Path
 
 import yaml
 
+from semplan.inputs import InputError, read_input
+from semplan.limits import DEFAULT_LIMITS
 from semplan.lisp.types import Keyword
 
 TOP = "thing"
@@ -107,13 +109,32 @@ def default_ontology() -> Ontology:
     return from_yaml(text, "gum.yaml")
 
 
-def load_owl(path: str | Path, base: Ontology | None = None) -> Ontology:
-    """Add the classes and properties of an OWL file (rdfs:subClassOf, rdfs:subPropertyOf) to ``base``."""
+class OntologyError(ValueError):
+    """An OWL file semplan will not read (too large, not UTF-8, declaring XML entities)."""
+
+
+def load_owl(path: str | Path, base: Ontology | None = None, max_bytes: int = DEFAULT_LIMITS.file_bytes) -> Ontology:
+    """Add the classes and properties of an OWL file (rdfs:subClassOf, rdfs:subPropertyOf) to ``base``.
+
+    The file is read here, within ``max_bytes``; XML entity declarations are refused (they can expand
+    without bound or pull in other files), and nothing is fetched from the network."""
     import rdflib
     from rdflib.namespace import OWL, RDF, RDFS
 
+    try:
+        text = read_input(path, max_bytes)
+    except InputError as e:
+        raise OntologyError(str(e)) from None
+    entity = re.search(r"<!ENTITY", text, re.IGNORECASE)
+    if entity is not None:
+        line = text.count("\n", 0, entity.start()) + 1
+        column = entity.start() - (text.rfind("\n", 0, entity.start()) + 1) + 1
+        raise OntologyError(f"{path}:{line}:{column}: XML entity declarations are not allowed in an OWL file "
+                            f"(write the names out)")
+    suffix = Path(path).suffix.lower()
+    fmt = {".ttl": "turtle", ".n3": "n3", ".nt": "nt", ".jsonld": "json-ld"}.get(suffix, "xml")
     graph = rdflib.Graph()
-    graph.parse(str(path))
+    graph.parse(data=text, format=fmt, publicID=Path(path).resolve().as_uri())
     onto = Ontology(dict(base.parents), dict(base.kinds)) if base is not None else Ontology()
     onto.add(TOP, [])
 

@@ -306,3 +306,19 @@ def _designator_value(x: Any) -> Any:
     if type(x) is Bracket:
         raise SemspecError(f"no value in a designator is a semspec (section 2.2): {_show(x)}")
     return x
+
+
+def semspec_size(value: Any, cap: int) -> int:
+    """How many values ``value`` is made of (semspecs, pairs, list elements, atoms), counted up to just
+    past ``cap`` (a bound on the work, whatever the size)."""
+    count = 0
+    stack = [value]
+    while stack and count <= cap:
+        x = stack.pop()
+        count += 1
+        if type(x) is Semspec:
+            stack.extend(x._map.values())
+            count += len(x._map)
+        elif type(x) is tuple:
+            stack.extend(x)
+    return count

@@ -1,15 +1,22 @@
 """The trace store: every run, its parameters, program, figures, whole task tree and events, in a
 database through SQLAlchemy (SQLite by default; any SQLAlchemy URL, e.g. PostgreSQL, works).
 
+Explorations are append-only: each gets its own id (and an optional unique name) and nothing ever
+deletes another's rows, except ``delete_exploration`` when a user asks to overwrite a named one.
 Runs are committed one by one as they finish, so an interrupted exploration loses only the runs in
-flight, and ``done`` tells a resumed one which seeds are already there.
+flight, and ``done`` tells a resumed one which seeds are already there. ``readonly=True`` opens a
+store for questions: it never creates a file or a schema and every statement runs read-only.
 """
 
 from __future__ import annotations
 
 import json
+import sqlite3
+import time
+import uuid
 from collections.abc import Iterable
 from datetime import UTC, datetime
+from pathlib import Path
 from typing import Any
 
 from sqlalchemy import (
@@ -26,21 +33,34 @@ from sqlalchemy import (
     UniqueConstraint,
     create_engine,
     delete,
+    event,
     inspect,
     select,
     text,
 )
-from sqlalchemy.engine import Engine
+from sqlalchemy.engine import Engine, make_url
+from sqlalchemy.exc import ArgumentError, IntegrityError, SQLAlchemyError
 
 DEFAULT_URL = "sqlite:///semplan-runs.sqlite"
+QUERY_SECONDS = 30.0   # the default statement time limit of a read-only query
+
+
+class StoreError(Exception):
+    """A trace store that cannot be opened or used as asked (bad URL, not a store, a name taken)."""
+
+    def describe(self) -> str:
+        return str(self)
+
 
 metadata = MetaData()
 
 explorations = Table(
     "explorations", metadata,
-    Column("key", String(64), primary_key=True),
+    Column("key", String(64), primary_key=True),     # the exploration's id
+    Column("name", String(200), unique=True),        # optional, chosen by the user
+    Column("spec", String(16), index=True),          # what runs: the hash of source, scene, params, vary
     Column("source", Text), Column("scene", String(200)), Column("params", Text),
-    Column("vary", String(200)), Column("created", DateTime),
+    Column("vary", String(200)), Column("seed", Integer), Column("runs", Integer), Column("created", DateTime),
 )
 
 runs = Table(
@@ -51,7 +71,7 @@ runs = Table(
     Column("param", String(100), nullable=False, default=""),
     Column("value", String(200), nullable=False, default=""),
     Column("params", Text),
-    Column("status", String(20)),                 # ok | failed | error
+    Column("status", String(20)),                 # ok | failed | error | timeout
     Column("success", Boolean), Column("goal_reached", Boolean),
     Column("failure_type", String(100)), Column("failure_args", Text), Column("error", Text),
     Column("distance", Float), Column("navigations", Integer), Column("picks", Integer), Column("places", Integer),
@@ -81,27 +101,55 @@ events = Table(
 
 
 class TraceStore:
-    """One database of runs."""
+    """One database of runs (``readonly``: for questions, never written)."""
 
-    def __init__(self, url: str = DEFAULT_URL) -> None:
+    def __init__(self, url: str = DEFAULT_URL, *, readonly: bool = False) -> None:
         self.url = url
-        self.engine: Engine = create_engine(url)
-        metadata.create_all(self.engine)
-        _add_missing_columns(self.engine)
+        self.readonly = readonly
+        try:
+            self.engine: Engine = readonly_engine(url) if readonly else writable_engine(url)
+            if readonly:
+                if not inspect(self.engine).has_table("runs"):
+                    raise StoreError(f"{url}: not a semplan trace store (it has no runs table)")
+            else:
+                metadata.create_all(self.engine)
+                _add_missing_columns(self.engine)
+        except SQLAlchemyError as e:
+            raise StoreError(f"{url}: cannot open the trace store: {_first_line(e)}") from None
 
-    def open_exploration(self, key: str, source: str, scene: str, params: dict, vary: str, fresh: bool) -> None:
-        """Register an exploration; ``fresh`` drops the runs an earlier exploration with this key stored."""
+    # -- explorations ------------------------------------------------------------------------------
+    def create_exploration(self, spec: str, source: str, scene: str, params: dict, vary: str, seed: int,
+                           runs: int, name: str | None = None) -> str:
+        """Register a new exploration and return its id; a ``name`` already taken is a ``StoreError``."""
+        key = uuid.uuid4().hex[:12]
+        try:
+            with self.engine.begin() as conn:
+                if name is not None:
+                    taken = conn.execute(select(explorations.c.key).where(explorations.c.name == name)).first()
+                    if taken is not None:
+                        raise StoreError(f"an exploration named {name!r} exists ({taken[0]}): --resume {name} "
+                                         f"continues it, --overwrite replaces it")
+                conn.execute(explorations.insert().values(
+                    key=key, name=name, spec=spec, source=source, scene=scene,
+                    params=json.dumps(params, sort_keys=True), vary=vary, seed=seed, runs=runs,
+                    created=datetime.now(UTC)))
+        except IntegrityError:
+            raise StoreError(f"an exploration named {name!r} was just created by another process") from None
+        return key
+
+    def delete_exploration(self, key: str) -> None:
+        """Remove one exploration with its runs, tasks and events (only ``--overwrite`` asks for this)."""
         with self.engine.begin() as conn:
-            if fresh:
-                ids = select(runs.c.id).where(runs.c.exploration == key)
-                conn.execute(delete(tasks).where(tasks.c.run_id.in_(ids)))
-                conn.execute(delete(events).where(events.c.run_id.in_(ids)))
-                conn.execute(delete(runs).where(runs.c.exploration == key))
-            found = conn.execute(select(explorations.c.key).where(explorations.c.key == key)).first()
-            if found is None:
-                conn.execute(explorations.insert().values(key=key, source=source, scene=scene,
-                                                          params=json.dumps(params, sort_keys=True), vary=vary,
-                                                          created=datetime.now(UTC)))
+            ids = select(runs.c.id).where(runs.c.exploration == key)
+            conn.execute(delete(tasks).where(tasks.c.run_id.in_(ids)))
+            conn.execute(delete(events).where(events.c.run_id.in_(ids)))
+            conn.execute(delete(runs).where(runs.c.exploration == key))
+            conn.execute(delete(explorations).where(explorations.c.key == key))
+
+    def set_runs(self, key: str, runs_per_value: int) -> None:
+        """Record that exploration ``key`` now asks for ``runs_per_value`` seeds (a resume may extend it)."""
+        with self.engine.begin() as conn:
+            conn.execute(explorations.update().where(explorations.c.key == key).values(runs=runs_per_value))
 
     def save(self, record: dict[str, Any]) -> int:
         """Commit one run record (as ``run_record`` makes it) with its task rows and events."""
@@ -133,16 +181,25 @@ class TraceStore:
             found = conn.execute(select(runs).where(runs.c.id == run_id)).first()
             return dict(found._mapping) if found is not None else None
 
-    def exploration_row(self, key: str) -> dict[str, Any] | None:
-        """The exploration whose key is ``key`` or starts with it (``latest``: the newest); ``None`` if
-        none or several match."""
+    def exploration_row(self, ref: str) -> dict[str, Any] | None:
+        """The exploration named ``ref``, or whose id is ``ref`` or starts with it (``latest``: the
+        newest); ``None`` if none or several match."""
         with self.engine.connect() as conn:
-            if key == "latest":
+            if ref == "latest":
                 query = select(explorations).order_by(explorations.c.created.desc()).limit(1)
             else:
-                query = select(explorations).where(explorations.c.key.startswith(key)).limit(2)
+                named = conn.execute(select(explorations).where(explorations.c.name == ref)).first()
+                if named is not None:
+                    return dict(named._mapping)
+                query = select(explorations).where(explorations.c.key.startswith(ref)).limit(2)
             found = [dict(r._mapping) for r in conn.execute(query)]
             return found[0] if len(found) == 1 else None
+
+    def explorations(self) -> list[dict[str, Any]]:
+        """Every exploration, newest first."""
+        with self.engine.connect() as conn:
+            return [dict(r._mapping) for r in conn.execute(select(explorations)
+                                                           .order_by(explorations.c.created.desc()))]
 
     def exploration_tasks(self, key: str) -> dict[int, list[dict[str, Any]]]:
         """Every task row of an exploration's runs, by run id."""
@@ -154,13 +211,15 @@ class TraceStore:
                 out.setdefault(row["run_id"], []).append(row)
         return out
 
-    def exploration_events(self, key: str, kind: str) -> dict[int, list[dict[str, Any]]]:
-        """An exploration's events of one kind (``path``, ``go-around``, ...), by run id."""
+    def exploration_events(self, key: str, kind: str | None = None) -> dict[int, list[dict[str, Any]]]:
+        """An exploration's events (of one kind: ``path``, ``go-around``, ...), by run id."""
         ids = select(runs.c.id).where(runs.c.exploration == key)
         out: dict[int, list[dict[str, Any]]] = {}
         with self.engine.connect() as conn:
-            query = select(events).where(events.c.run_id.in_(ids), events.c.kind == kind).order_by(events.c.seq)
-            for r in conn.execute(query):
+            query = select(events).where(events.c.run_id.in_(ids))
+            if kind is not None:
+                query = query.where(events.c.kind == kind)
+            for r in conn.execute(query.order_by(events.c.run_id, events.c.seq)):
                 row = dict(r._mapping)
                 out.setdefault(row["run_id"], []).append(row)
         return out
@@ -170,16 +229,88 @@ class TraceStore:
             result = conn.execute(select(tasks).where(tasks.c.run_id == run_id).order_by(tasks.c.node))
             return [dict(r._mapping) for r in result]
 
-    def query(self, sql: str, limit: int | None = None) -> tuple[list[str], list[tuple]]:
-        """Run a SELECT; returns the column names and the rows."""
+    def query(self, sql: str, limit: int | None = None, params: dict[str, Any] | None = None,
+              seconds: float = QUERY_SECONDS) -> tuple[list[str], list[tuple]]:
+        """Run one statement (read-only when the store is); the column names and at most ``limit``
+        rows. A statement running past ``seconds`` is stopped with a ``StoreError``."""
+        deadline = time.monotonic() + seconds
         with self.engine.connect() as conn:
-            result = conn.execute(text(sql))
-            columns = list(result.keys())
-            rows = [tuple(r) for r in (result.fetchmany(limit) if limit else result.fetchall())]
+            if conn.dialect.name == "postgresql":   # read-only transactions: see readonly_engine
+                conn.execute(text(f"SET LOCAL statement_timeout = {max(1, int(seconds * 1000))}"))
+            elif conn.dialect.name == "sqlite":
+                raw = conn.connection.dbapi_connection
+                raw.set_progress_handler(lambda: 1 if time.monotonic() > deadline else 0, 20000)
+            try:
+                result = conn.execute(text(sql), params or {})
+                columns = list(result.keys())
+                rows = [tuple(r) for r in (result.fetchmany(limit) if limit else result.fetchall())]
+            except SQLAlchemyError as e:
+                if time.monotonic() > deadline or "canceling statement due to statement timeout" in str(e):
+                    raise StoreError(f"the query ran past its time limit of {seconds:g} s "
+                                     f"(--timeout raises it)") from None
+                raise
+            finally:
+                if conn.dialect.name == "sqlite":
+                    conn.connection.dbapi_connection.set_progress_handler(None, 0)
+                conn.rollback()
             return columns, rows
 
     def close(self) -> None:
         self.engine.dispose()
+
+
+def writable_engine(url: str) -> Engine:
+    """An engine for writing runs; SQLite waits up to 60 s for another process's transaction."""
+    try:
+        parsed = make_url(url)
+        if parsed.get_backend_name() == "sqlite":
+            database = parsed.database
+            if database and database != ":memory:" and not database.startswith("file:"):
+                folder = Path(database).expanduser().resolve().parent
+                if not folder.is_dir():
+                    raise StoreError(f"{url}: the folder {folder} does not exist")
+            return create_engine(url, connect_args={"timeout": 60})
+        return create_engine(url)
+    except (ArgumentError, ValueError) as e:
+        raise StoreError(f"{url}: not a database URL the store understands: {_first_line(e)}") from None
+    except ImportError as e:
+        raise StoreError(f"{url}: no driver for this database: {_first_line(e)}") from None
+
+
+def readonly_engine(url: str) -> Engine:
+    """An engine that cannot write: SQLite opened with ``mode=ro`` (a missing file is an error, not a
+    new store); other databases through read-only transactions (see ``TraceStore.query``)."""
+    try:
+        parsed = make_url(url)
+    except ArgumentError as e:
+        raise StoreError(f"{url}: not a database URL the store understands: {_first_line(e)}") from None
+    if parsed.get_backend_name() != "sqlite":
+        try:
+            engine = create_engine(url)
+        except ImportError as e:
+            raise StoreError(f"{url}: no driver for this database: {_first_line(e)}") from None
+
+        @event.listens_for(engine, "begin")
+        def _read_only(conn: Any) -> None:
+            if conn.dialect.name == "postgresql":
+                conn.exec_driver_sql("SET TRANSACTION READ ONLY")
+        return engine
+    database = parsed.database
+    if not database or database == ":memory:":
+        raise StoreError(f"{url}: an in-memory database holds no runs")
+    path = Path(database).expanduser()
+    if not path.is_file():
+        raise StoreError(f"{url}: no such database (run semplan explore first)")
+    uri = f"{path.resolve().as_uri()}?mode=ro"
+
+    def connect() -> sqlite3.Connection:
+        return sqlite3.connect(uri, uri=True, timeout=60, check_same_thread=False)
+    return create_engine("sqlite://", creator=connect)
+
+
+def _first_line(e: BaseException) -> str:
+    text_ = str(getattr(e, "orig", None) or e)
+    return text_.splitlines()[0] if text_ else type(e).__name__
 
 
 def _add_missing_columns(engine: Engine) -> None:

@@ -5,6 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any
 
+from semplan.limits import DEFAULT_LIMITS, Limits
 from semplan.lisp.reader import read_all
 from semplan.lisp.source import SourceMap
 from semplan.plan.context import PlanContext
@@ -63,11 +64,12 @@ def project_forms(forms: list, world: World, seed: int, params: dict | None = No
                   language: Any = None, prelude: list | None = None,
                   render: str | None = None, max_rejections: int = 30,
                   preferred: dict | None = None, sources: SourceMap | None = None,
-                  view: LiveView | None = None) -> tuple[RunResult, Projection]:
+                  view: LiveView | None = None, limits: Limits = DEFAULT_LIMITS) -> tuple[RunResult, Projection]:
     """Run program ``forms`` in ``world`` restored for ``seed``; ``params`` bind dynamic variables;
     ``render`` is a file prefix for PREFIX-start.png, PREFIX-end.png and PREFIX-top.png;
     ``max_rejections`` consecutive rejected samples exhaust a location generator; ``sources`` say where
-    the code was written (for located messages); ``view`` shows the run in the GUI as it goes."""
+    the code was written (for located messages); ``view`` shows the run in the GUI as it goes; ``limits``
+    bound its evaluation steps, time and call depth."""
     projection = Projection(world, seed, max_rejections, preferred, view)
     if render:
         from semplan.world.render import color_objects
@@ -75,7 +77,7 @@ def project_forms(forms: list, world: World, seed: int, params: dict | None = No
 
         color_objects(world)
         picture(world, f"{render}-start.png")
-    ctx = PlanContext(language or plan_language(), robot=projection, sources=sources)
+    ctx = PlanContext(language or plan_language(), robot=projection, sources=sources, limits=limits)
     ctx.tasks.clock = lambda: world.steps
     if view is not None:
         ctx.tasks.on_open = lambda node: view.task(node.name)

@@ -16,6 +16,9 @@ from typing import Any
 
 import yaml
 
+from semplan.inputs import InputError, compose_yaml, read_input
+from semplan.limits import DEFAULT_LIMITS
+
 
 class SceneError(ValueError):
     """A scene file that does not describe a scene; the message names the field."""
@@ -252,8 +255,14 @@ class _Reader:
             count = self.params.get(str(rep.value)) if isinstance(rep.value, str) else rep.value
             if isinstance(count, bool) or not isinstance(count, int) or count < 0:
                 raise self.fail(rep, f"{p}.repeat", f"expected a scene parameter or a count, got {_plain(rep)!r}")
+            if len(out) + count > DEFAULT_LIMITS.scene_objects:
+                raise self.fail(rep, f"{p}.repeat", f"{count} entries: a scene holds at most "
+                                                    f"{DEFAULT_LIMITS.scene_objects} entries per list")
             for i in range(1, count + 1):
                 out.append((p, m, i, item))
+        if len(out) > DEFAULT_LIMITS.scene_objects:
+            raise self.fail(node, path, f"{len(out)} entries: a scene holds at most "
+                                        f"{DEFAULT_LIMITS.scene_objects} entries per list")
         return out
 
 
@@ -266,11 +275,9 @@ def parse_scene(text: str, source: str = "<scene>", overrides: dict[str, Any] | 
     """Build a scene from YAML text; ``overrides`` replace its ``parameters`` (``{"cups": 8}``);
     relative model paths are looked up in ``folder`` first."""
     try:
-        root_yaml = yaml.compose(text)
-    except yaml.YAMLError as e:
-        mark = getattr(e, "problem_mark", None)
-        where = f"{source}:{mark.line + 1}:{mark.column + 1}" if mark else source
-        raise SceneError(f"{where}: not valid YAML: {getattr(e, 'problem', e)}") from None
+        root_yaml = compose_yaml(text, source)
+    except InputError as e:
+        raise SceneError(str(e)) from None
     if root_yaml is None:
         raise SceneError(f"{source}: empty scene file")
     root = _compose(root_yaml)
@@ -287,10 +294,17 @@ def parse_scene(text: str, source: str = "<scene>", overrides: dict[str, Any] | 
             known = ", ".join(sorted(params)) or "none"
             raise SceneError(f"{source}: parameters.{k}: unknown scene parameter (known: {known})")
         try:
-            params[k] = type(params[k])(v) if isinstance(params[k], int | float) and not isinstance(v, bool) else v
-        except ValueError:
-            raise SceneError(f"{source}: parameters.{k}: expected a {type(params[k]).__name__}, "
-                             f"got {v!r}") from None
+            if isinstance(params[k], int | float) and not isinstance(params[k], bool):
+                if isinstance(v, bool) or not isinstance(v, int | float | str):
+                    raise ValueError(v)
+                if isinstance(params[k], int) and isinstance(v, float) and not v.is_integer():
+                    raise ValueError(v)
+                params[k] = type(params[k])(v)
+            else:
+                params[k] = v
+        except (ValueError, OverflowError):
+            kind = "a whole number" if isinstance(params[k], int) else "a number"
+            raise SceneError(f"{source}: parameters.{k}: expected {kind}, got {getattr(v, 'name', v)!s}") from None
     r = _Reader(source, params)
 
     r.fields(root, TOP_FIELDS, "")
@@ -465,9 +479,9 @@ def load_scene(name_or_path: str | Path, overrides: dict[str, Any] | None = None
     path = Path(name_or_path)
     if path.suffix in (".yaml", ".yml") or path.exists():
         try:
-            text = path.read_text(encoding="utf-8")
-        except OSError as e:
-            raise SceneError(f"{path}: cannot read: {e.strerror}") from None
+            text = read_input(path)
+        except InputError as e:
+            raise SceneError(str(e)) from None
         return parse_scene(text, str(path), overrides, str(path.parent))
     shipped = resources.files("semplan") / "data" / "scenes" / f"{name_or_path}.yaml"
     if not shipped.is_file():

@@ -1,0 +1,123 @@
+"""Reading a user's files within bounds: at most so many bytes, UTF-8 (a byte-order mark dropped),
+and YAML whose aliases cannot expand into more than so many nodes or refer to themselves.
+
+Every problem is an ``InputError`` naming the file, and the line and column where they are known.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from semplan.limits import DEFAULT_LIMITS
+
+
+class InputError(ValueError):
+    """A file that cannot be read as asked, located at ``file[:line:column]``."""
+
+    def describe(self) -> str:
+        return str(self)
+
+
+def read_input(path: str | Path, max_bytes: int = DEFAULT_LIMITS.file_bytes) -> str:
+    """The text of the file at ``path``: unreadable, larger than ``max_bytes`` or not UTF-8 is an
+    ``InputError``."""
+    path = Path(path)
+    try:
+        with path.open("rb") as handle:
+            data = handle.read(max_bytes + 1)
+    except OSError as e:
+        raise InputError(f"{path}: cannot read: {e.strerror or e}") from None
+    if len(data) > max_bytes:
+        raise InputError(f"{path}: larger than {max_bytes} bytes (--limit file_bytes=N raises it)")
+    return decode(data, str(path))
+
+
+def decode(data: bytes, name: str) -> str:
+    """UTF-8 text (a byte-order mark dropped); an ``InputError`` at ``name:line:column`` otherwise."""
+    try:
+        return data.decode("utf-8-sig")
+    except UnicodeDecodeError as e:
+        before = data[:e.start]
+        line = before.count(b"\n") + 1
+        column = len(before) - (before.rfind(b"\n") + 1) + 1
+        raise InputError(f"{name}:{line}:{column}: not UTF-8 text (byte 0x{data[e.start]:02x}); "
+                         f"save the file as UTF-8") from None
+
+
+def compose_yaml(text: str, source: str, max_nodes: int = DEFAULT_LIMITS.yaml_nodes) -> yaml.Node | None:
+    """The YAML node graph of ``text``; invalid YAML, an alias inside its own anchor, or more than
+    ``max_nodes`` nodes once aliases are expanded is an ``InputError``."""
+    try:
+        root = yaml.compose(text, Loader=yaml.SafeLoader)
+    except RecursionError:
+        raise InputError(f"{source}: nested too deeply to read") from None
+    except yaml.YAMLError as e:
+        mark = getattr(e, "problem_mark", None)
+        where = f"{source}:{mark.line + 1}:{mark.column + 1}" if mark else source
+        raise InputError(f"{where}: not valid YAML: {getattr(e, 'problem', None) or e}") from None
+    if root is not None:
+        _check_expansion(root, source, max_nodes)
+    return root
+
+
+def load_yaml(text: str, source: str, max_nodes: int = DEFAULT_LIMITS.yaml_nodes) -> Any:
+    """``yaml.safe_load`` within the bounds of ``compose_yaml``."""
+    root = compose_yaml(text, source, max_nodes)
+    if root is None:
+        return None
+    loader = yaml.SafeLoader("")
+    try:
+        return loader.construct_document(root)
+    except yaml.YAMLError as e:
+        mark = getattr(e, "problem_mark", None)
+        where = f"{source}:{mark.line + 1}:{mark.column + 1}" if mark else source
+        raise InputError(f"{where}: {getattr(e, 'problem', None) or e}") from None
+    finally:
+        loader.dispose()
+
+
+def _check_expansion(root: yaml.Node, source: str, max_nodes: int) -> None:
+    """Count the nodes the graph expands to (each shared node once per use), without expanding it."""
+    sizes: dict[int, int] = {}
+    active: set[int] = set()
+    # an explicit stack: (node, children done?) so a deep file cannot exhaust Python's stack
+    stack: list[tuple[yaml.Node, bool]] = [(root, False)]
+    while stack:
+        node, done = stack.pop()
+        key = id(node)
+        children = _children(node)
+        if done:
+            active.discard(key)
+            total = 1 + sum(sizes[id(c)] for c in children)
+            if total > max_nodes:
+                mark = node.start_mark
+                raise InputError(f"{source}:{mark.line + 1}:{mark.column + 1}: this value expands to more than "
+                                 f"{max_nodes} values through its aliases (--limit yaml_nodes=N raises it)")
+            sizes[key] = total
+            continue
+        if key in sizes:
+            continue
+        if key in active:
+            mark = node.start_mark
+            raise InputError(f"{source}:{mark.line + 1}:{mark.column + 1}: an alias refers to the value that "
+                             f"contains it (a recursive YAML alias)")
+        active.add(key)
+        stack.append((node, True))
+        for child in children:
+            if id(child) in active:
+                mark = child.start_mark
+                raise InputError(f"{source}:{mark.line + 1}:{mark.column + 1}: an alias refers to the value "
+                                 f"that contains it (a recursive YAML alias)")
+            if id(child) not in sizes:
+                stack.append((child, False))
+
+
+def _children(node: yaml.Node) -> list[yaml.Node]:
+    if isinstance(node, yaml.MappingNode):
+        return [n for pair in node.value for n in pair]
+    if isinstance(node, yaml.SequenceNode):
+        return list(node.value)
+    return []
