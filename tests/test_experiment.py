@@ -260,8 +260,10 @@ def test_postgresql_store(tmp_path):
     local = explore(spec(), 3, seed=40, db=f"sqlite:///{tmp_path / 'same.sqlite'}")
     assert [r["distance"] for r in resumed.rows] == [r["distance"] for r in local.rows]
     assert len(first.rows) == 2
+    written = runner.invoke(app, ["query", "--db", url, "WITH x AS (SELECT 1) DELETE FROM runs"])
+    assert written.exit_code == 2 and len(explore(spec(), 3, seed=40, db=url, resume=first.key).rows) == 3
     result = runner.invoke(app, ["query", "--db", url, "--question", "failures", "--json"])
-    assert result.exit_code == 0 and json.loads(result.stdout)
+    assert result.exit_code == 0 and isinstance(json.loads(result.stdout), list)
 
 
 def test_bench_reports_every_figure(monkeypatch):

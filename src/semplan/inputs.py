@@ -17,6 +17,11 @@ from semplan.limits import DEFAULT_LIMITS
 class InputError(ValueError):
     """A file that cannot be read as asked, located at ``file[:line:column]``."""
 
+    def __init__(self, message: str, file: str = "", line: int = 0, column: int = 0) -> None:
+        self.message, self.file, self.line, self.column = message, file, line, column
+        where = ":".join(str(x) for x in (file, line, column) if x) if line else file
+        super().__init__(f"{where}: {message}" if where else message)
+
     def describe(self) -> str:
         return str(self)
 
@@ -29,9 +34,9 @@ def read_input(path: str | Path, max_bytes: int = DEFAULT_LIMITS.file_bytes) -> 
         with path.open("rb") as handle:
             data = handle.read(max_bytes + 1)
     except OSError as e:
-        raise InputError(f"{path}: cannot read: {e.strerror or e}") from None
+        raise InputError(f"cannot read: {e.strerror or e}", str(path)) from None
     if len(data) > max_bytes:
-        raise InputError(f"{path}: larger than {max_bytes} bytes (--limit file_bytes=N raises it)")
+        raise InputError(f"larger than {max_bytes} bytes (--limit file_bytes=N raises it)", str(path))
     return decode(data, str(path))
 
 
@@ -43,8 +48,8 @@ def decode(data: bytes, name: str) -> str:
         before = data[:e.start]
         line = before.count(b"\n") + 1
         column = len(before) - (before.rfind(b"\n") + 1) + 1
-        raise InputError(f"{name}:{line}:{column}: not UTF-8 text (byte 0x{data[e.start]:02x}); "
-                         f"save the file as UTF-8") from None
+        raise InputError(f"not UTF-8 text (byte 0x{data[e.start]:02x}); save the file as UTF-8",
+                         name, line, column) from None
 
 
 def compose_yaml(text: str, source: str, max_nodes: int = DEFAULT_LIMITS.yaml_nodes) -> yaml.Node | None:
@@ -53,11 +58,9 @@ def compose_yaml(text: str, source: str, max_nodes: int = DEFAULT_LIMITS.yaml_no
     try:
         root = yaml.compose(text, Loader=yaml.SafeLoader)
     except RecursionError:
-        raise InputError(f"{source}: nested too deeply to read") from None
+        raise InputError("nested too deeply to read", source) from None
     except yaml.YAMLError as e:
-        mark = getattr(e, "problem_mark", None)
-        where = f"{source}:{mark.line + 1}:{mark.column + 1}" if mark else source
-        raise InputError(f"{where}: not valid YAML: {getattr(e, 'problem', None) or e}") from None
+        raise _yaml_error(e, source, "not valid YAML: ") from None
     if root is not None:
         _check_expansion(root, source, max_nodes)
     return root
@@ -72,11 +75,19 @@ def load_yaml(text: str, source: str, max_nodes: int = DEFAULT_LIMITS.yaml_nodes
     try:
         return loader.construct_document(root)
     except yaml.YAMLError as e:
-        mark = getattr(e, "problem_mark", None)
-        where = f"{source}:{mark.line + 1}:{mark.column + 1}" if mark else source
-        raise InputError(f"{where}: {getattr(e, 'problem', None) or e}") from None
+        raise _yaml_error(e, source, "") from None
     finally:
         loader.dispose()
+
+
+def _yaml_error(e: yaml.YAMLError, source: str, prefix: str) -> InputError:
+    mark = getattr(e, "problem_mark", None)
+    message = f"{prefix}{getattr(e, 'problem', None) or e}"
+    return InputError(message, source, mark.line + 1, mark.column + 1) if mark else InputError(message, source)
+
+
+def _at(node: yaml.Node, source: str, message: str) -> InputError:
+    return InputError(message, source, node.start_mark.line + 1, node.start_mark.column + 1)
 
 
 def _check_expansion(root: yaml.Node, source: str, max_nodes: int) -> None:
@@ -93,24 +104,19 @@ def _check_expansion(root: yaml.Node, source: str, max_nodes: int) -> None:
             active.discard(key)
             total = 1 + sum(sizes[id(c)] for c in children)
             if total > max_nodes:
-                mark = node.start_mark
-                raise InputError(f"{source}:{mark.line + 1}:{mark.column + 1}: this value expands to more than "
-                                 f"{max_nodes} values through its aliases (--limit yaml_nodes=N raises it)")
+                raise _at(node, source, f"this value expands to more than {max_nodes} values through its aliases "
+                                        f"(--limit yaml_nodes=N raises it)")
             sizes[key] = total
             continue
         if key in sizes:
             continue
         if key in active:
-            mark = node.start_mark
-            raise InputError(f"{source}:{mark.line + 1}:{mark.column + 1}: an alias refers to the value that "
-                             f"contains it (a recursive YAML alias)")
+            raise _at(node, source, "an alias refers to the value that contains it (a recursive YAML alias)")
         active.add(key)
         stack.append((node, True))
         for child in children:
             if id(child) in active:
-                mark = child.start_mark
-                raise InputError(f"{source}:{mark.line + 1}:{mark.column + 1}: an alias refers to the value "
-                                 f"that contains it (a recursive YAML alias)")
+                raise _at(child, source, "an alias refers to the value that contains it (a recursive YAML alias)")
             if id(child) not in sizes:
                 stack.append((child, False))
 

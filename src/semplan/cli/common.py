@@ -9,11 +9,11 @@ import json
 import os
 from pathlib import Path
 
-import click
 import typer
 from rich.console import Console
 from rich.text import Text
 
+from semplan.inputs import InputError, read_input
 from semplan.limits import DEFAULT_LIMITS, Limits, deep_stack
 from semplan.lisp.printer import to_string
 from semplan.plan.program import EvalResult
@@ -31,9 +31,9 @@ def bad_input(message: str) -> typer.Exit:
     return typer.Exit(2)
 
 
-def current_limits() -> Limits:
-    """The bounds the command runs under (``semplan --limit NAME=VALUE ...``)."""
-    ctx = click.get_current_context(silent=True)
+def current_limits(ctx: typer.Context | None) -> Limits:
+    """The bounds a command runs under (``semplan --limit NAME=VALUE COMMAND ...``): the global
+    options' value, which every command's context carries."""
     while ctx is not None:
         if isinstance(ctx.obj, Limits):
             return ctx.obj
@@ -44,30 +44,10 @@ def current_limits() -> Limits:
 def read_text(path: Path, max_bytes: int | None = None) -> str:
     """A user's input file as text; unreadable, too large or not UTF-8 exits 2 naming the file (and the
     line and column of the first bad byte). A UTF-8 byte-order mark is dropped."""
-    limit = max_bytes if max_bytes is not None else current_limits().file_bytes
     try:
-        with path.open("rb") as handle:
-            data = handle.read(limit + 1)
-    except OSError as e:
-        raise bad_input(f"{path}: cannot read: {e.strerror or e}") from None
-    if len(data) > limit:
-        raise bad_input(f"{path}: larger than {limit} bytes (--limit file_bytes=N raises it)")
-    try:
-        return decode(data, str(path))
-    except ValueError as e:
-        raise bad_input(str(e)) from None
-
-
-def decode(data: bytes, name: str) -> str:
-    """UTF-8 text (a byte-order mark dropped); a ``ValueError`` at ``name:line:column`` otherwise."""
-    try:
-        return data.decode("utf-8-sig")
-    except UnicodeDecodeError as e:
-        before = data[:e.start]
-        line = before.count(b"\n") + 1
-        column = len(before) - (before.rfind(b"\n") + 1) + 1
-        raise ValueError(f"{name}:{line}:{column}: not UTF-8 text (byte 0x{data[e.start]:02x}); "
-                         f"save the file as UTF-8") from None
+        return read_input(path, max_bytes if max_bytes is not None else DEFAULT_LIMITS.file_bytes)
+    except InputError as e:
+        raise bad_input(e.describe()) from None
 
 
 def check_writable(path: Path | None, option: str) -> None:
@@ -101,9 +81,26 @@ def _deepest_failed(node: TaskNode) -> TaskNode:
 
 
 def print_json(data: object) -> None:
+    """Indented JSON; very deep data (whose indentation would grow quadratically) on one line."""
     with deep_stack():   # a task tree as deep as --limit depth allows
-        text = json.dumps(data, indent=2)
-    out.print(text, markup=False, highlight=False)
+        text = json.dumps(data, separators=(",", ":"))
+        if len(text) < 2_000_000 and _depth(data) <= 100:
+            text = json.dumps(data, indent=2)
+    out.file.write(text + "\n")
+    out.file.flush()
+
+
+def _depth(data: object) -> int:
+    """How deeply ``data`` nests (lists and objects), counted iteratively."""
+    deepest, stack = 0, [(data, 1)]
+    while stack:
+        x, d = stack.pop()
+        if isinstance(x, dict):
+            x = list(x.values())
+        if isinstance(x, list):
+            deepest = max(deepest, d)
+            stack.extend((v, d + 1) for v in x)
+    return deepest
 
 
 def report(result: EvalResult, as_json: bool, streamed: bool, extra: dict | None = None) -> None:

@@ -11,6 +11,7 @@ from rich.rule import Rule
 
 from semplan.cli.app import app
 from semplan.cli.common import MAX_SEED, bad_input, check_writable, out
+from semplan.cli.explore import check_store
 from semplan.cli.lang import plan_language_demo
 from semplan.cli.run import print_run
 from semplan.experiment.single import prepare, run
@@ -57,6 +58,7 @@ def demo(
         except SceneError as e:
             raise bad_input(str(e)) from None
         check_writable(Path(report), "--report")
+        check_store(db)
         check_writable(Path(plot), "--plot")
         cores = os.cpu_count() or 1
         if workers > cores:

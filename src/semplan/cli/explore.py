@@ -18,9 +18,10 @@ from rich.text import Text
 from semplan.cli.app import app, current_limits
 from semplan.cli.common import MAX_SEED, bad_input, check_writable, err, out, print_json, read_text
 from semplan.cli.rules import NoShippedRulesOption, RulesOption, load_rule_base
-from semplan.experiment.explore import Exploration, ExploreError, explore
+from semplan.experiment.explore import Exploration, ExploreError, check_workers, explore
 from semplan.experiment.params import save_params
 from semplan.experiment.worker import Spec
+from semplan.limits import DEFAULT_LIMITS, Limits
 from semplan.lisp.errors import ReadError
 from semplan.lisp.reader import read_all
 from semplan.rules import shipped_rule_paths
@@ -131,10 +132,11 @@ def print_tables(summary: dict[str, Any], param: str | None) -> None:
 
 def run_exploration(spec: Spec, runs: int, seed: int, vary: Any, workers: int, executor: str,
                     ray_address: str | None, db: str, resume: str | None, quiet: bool, *, name: str | None = None,
-                    overwrite: bool = False, force_workers: bool = False) -> Exploration:
+                    overwrite: bool = False, force_workers: bool = False,
+                    limits: Limits = DEFAULT_LIMITS) -> Exploration:
     """``explore`` with a progress bar (unless ``quiet``); a request that cannot start exits 2."""
     options = dict(workers=workers, executor=executor, ray_address=ray_address, db=db, resume=resume, name=name,
-                   overwrite=overwrite, force_workers=force_workers, limits=current_limits())
+                   overwrite=overwrite, force_workers=force_workers, limits=limits)
     try:
         if quiet:
             return explore(spec, runs, seed, vary, **options)
@@ -155,6 +157,7 @@ def run_exploration(spec: Spec, runs: int, seed: int, vary: Any, workers: int, e
 
 @app.command("explore")
 def explore_command(
+    ctx: typer.Context,
     source: Annotated[str | None, typer.Argument(help="A semspec file, or an English instruction.")] = None,
     program: Annotated[Path | None, typer.Option("--program", help="Explore a plan-language program instead.")] = None,
     runs: Annotated[int, typer.Option(min=1, max=1_000_000, help="Seeds per parameter value.")] = 20,
@@ -190,6 +193,11 @@ def explore_command(
         raise bad_input(f"--seed {seed} --runs {runs}: the last seed would pass {MAX_SEED}")
     check_writable(plot, "--plot")
     check_writable(save_params_file, "--save-params")
+    check_store(db, name, overwrite)
+    try:
+        check_workers(workers, executor, force_workers)
+    except ExploreError as e:
+        raise bad_input(e.describe()) from None
     vary_spec = parse_vary(vary)
     if rules or no_shipped_rules:   # read errors exit 2 and the checks' findings are shown before any run
         load_rule_base(rules, None, shipped=not no_shipped_rules)
@@ -207,7 +215,8 @@ def explore_command(
     spec = spec_from_options(source_path, program, scene, scene_params, rules, fixed, preferred, text)
     _check_start(spec, vary_spec)
     exploration = run_exploration(spec, runs, seed, vary_spec, workers, executor, ray_address, db, resume, as_json,
-                                  name=name, overwrite=overwrite, force_workers=force_workers)
+                                  name=name, overwrite=overwrite, force_workers=force_workers,
+                                  limits=current_limits(ctx))
     summary = exploration.summary()
     if save_params_file is not None:
         written = save_params(save_params_file, summary, exploration.rows)
@@ -346,6 +355,22 @@ def natural_value(row: dict[str, Any]) -> str:
     if not vary:
         return ""
     return "nil" if "nil" in vary[1] else vary[1][-1]
+
+
+def check_store(db: str, name: str | None = None, overwrite: bool = False) -> None:
+    """Exit 2 now, before any work, if the trace store at ``db`` cannot be opened for writing, or
+    already holds an exploration called ``name`` (and it is not to be overwritten)."""
+    try:
+        store = TraceStore(db)
+    except StoreError as e:
+        raise bad_input(e.describe()) from None
+    try:
+        found = store.exploration_row(name) if name and not overwrite else None
+    finally:
+        store.close()
+    if found is not None and found.get("name") == name:
+        raise bad_input(f"an exploration named {name!r} exists ({found['key']}): --resume {name} continues it, "
+                        f"--overwrite replaces it")
 
 
 def open_store_or_exit(db: str) -> TraceStore:

@@ -44,6 +44,8 @@ def export_command(
         store.close()
     try:
         write_export(records, fmt, output if output is not None else sys.stdout)
+    except BrokenPipeError:
+        raise   # the reader of standard output went away (| head): the guard ends quietly
     except (ExportError, OSError) as e:
         raise bad_input(str(e)) from None
     if output is not None:

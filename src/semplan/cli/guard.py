@@ -45,9 +45,12 @@ def write_log(error: BaseException) -> Path:
 
 def guarded(command: Callable[[], object]) -> None:
     """Run ``command`` (the typer app); exit 3 with a short message on an unexpected exception, 130 on
-    Ctrl-C."""
+    Ctrl-C, 0 quietly when standard output is closed early."""
     try:
         command()
+    except BrokenPipeError:   # standard output was closed by its reader (semplan ... | head): not an error
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        sys.exit(0)
     except KeyboardInterrupt:
         Console(stderr=True).print("interrupted")
         sys.exit(130)

@@ -10,7 +10,7 @@ from rich.table import Table
 from rich.text import Text
 
 from semplan.cli.app import app
-from semplan.cli.common import bad_input, err, out, print_json
+from semplan.cli.common import bad_input, check_writable, err, out, print_json
 from semplan.cli.rules import NoShippedRulesOption, RulesOption, load_rule_base
 from semplan.language.choose import Choice, choose, learn, load_scores, save_scores
 from semplan.language.lexicon import Lexicon, SentenceError, load_lexicon
@@ -125,6 +125,7 @@ def learn_command(
     (keyed by each rule's stable id: its defrule name, or a hash of its text)."""
     from semplan.cli.run import build_world
 
+    check_writable(save_scores_file, "--save-scores")
     base = load_rule_base(rules, None, shipped=not no_shipped_rules)
     words = lexicon_or_exit(lexicon, not no_shipped_lexicon)
     world = build_world(scene, {})

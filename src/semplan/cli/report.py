@@ -8,7 +8,7 @@ from typing import Annotated
 import typer
 
 from semplan.cli.app import app
-from semplan.cli.common import bad_input, out
+from semplan.cli.common import bad_input, check_writable, out
 from semplan.experiment.report import ReportError, write_report
 from semplan.traces.store import DEFAULT_URL
 
@@ -24,10 +24,9 @@ def report_command(
     """Write one self-contained HTML page (no network needed to view it): the instruction and program,
     Table 1 beside the paper's, distance distributions per tray pattern and per varied value, the
     statistics with their test, every run with its base path and task tree, and the failures ranked."""
-    if output.parent and not output.parent.exists():
-        raise bad_input(f"{output}: the folder {output.parent} does not exist")
+    check_writable(output, "--output")
     try:
         written = write_report(exploration, output, db)
-    except ReportError as e:
+    except (ReportError, OSError) as e:
         raise bad_input(str(e)) from None
     out.print(f"wrote {written}", markup=False)

@@ -36,6 +36,7 @@ from semplan.cli.rules import (
 )
 from semplan.cli.tree import print_tree
 from semplan.experiment.single import ProgramError, parameter_bindings, prepare, run
+from semplan.limits import DEFAULT_LIMITS, Limits
 from semplan.lisp.errors import ReadError
 from semplan.lisp.printer import to_string
 from semplan.lisp.reader import read_located
@@ -77,7 +78,8 @@ def run_parameters(params_file: Path | None, param: list[str] | None) -> tuple[d
 
 
 def project_prepared(world: World, prepared: Any, params: dict, show_listing: bool, seed: int, render: Any,
-                     max_rejections: int, preferred: dict, live: tuple[float, float] | None = None) -> RunResult:
+                     max_rejections: int, preferred: dict, live: tuple[float, float] | None = None,
+                     limits: Limits = DEFAULT_LIMITS) -> RunResult:
     """Check the parameters, print the program's listing if asked, and project one run (``live``:
     shown in the GUI at that speed, held open that many seconds afterwards)."""
     try:
@@ -89,7 +91,7 @@ def project_prepared(world: World, prepared: Any, params: dict, show_listing: bo
         out.print()
     return run(None, world=world, prepared=prepared, seed=seed, params=params, render=render,
                max_rejections=max_rejections, preferred=preferred or None, gui=live is not None,
-               speed=live[0] if live else 1.0, hold=live[1] if live else 0.0, limits=current_limits())
+               speed=live[0] if live else 1.0, hold=live[1] if live else 0.0, limits=limits)
 
 
 def build_world(scene: str, scene_params: dict[str, Any], gui: bool = False) -> World:
@@ -120,6 +122,7 @@ def print_run(run: RunResult, tree: bool = False) -> None:
 
 @app.command("run")
 def run_command(
+    ctx: typer.Context,
     sentence: Annotated[str | None, typer.Argument(help="An English instruction (instead of -f or --program).")] = None,
     file: Annotated[Path | None, typer.Option("-f", "--file", help="A semspec to interpret and run.")] = None,
     program: Annotated[Path | None, typer.Option("--program", help="A plan-language program (.lisp) to run.")] = None,
@@ -174,6 +177,7 @@ def run_command(
         if problem is not None:
             raise bad_input(problem)
     live = (speed, hold if hold is not None else (-1.0 if sys.stdin.isatty() else 0.0)) if gui else None
+    limits = current_limits(ctx)
 
     def rule_base() -> Any:
         return load_rule_base(rules, ontology, shipped=not no_shipped_rules,
@@ -182,16 +186,16 @@ def run_command(
     if sentence is not None:
         _run_sentence(sentence, rule_base(), scene, scene_param, param, params_file, seed, render, as_json,
                       explain, seeds, scores, lexicon_or_exit(lexicon, not no_shipped_lexicon), max_rejections, tree,
-                      live)
+                      live, limits)
         return
     params, preferred = run_parameters(params_file, param)
     if scene == "none":
-        _run_without_world(file, program, rule_base, trace, as_json, max_steps, tree)
+        _run_without_world(file, program, rule_base, trace, as_json, max_steps, tree, limits)
         return
     world = build_world(scene, parse_assignments(scene_param, "--scene-param"), gui)
     try:
         if program is not None:
-            read_text(program)  # unreadable: exit 2 here
+            read_text(program, limits.file_bytes)  # unreadable: exit 2 here
             try:
                 prepared = prepare(program, world.scene)
             except ReadError as e:
@@ -207,7 +211,7 @@ def run_command(
         if trace and prepared.interpretation is not None and not as_json:
             print_trace(prepared.interpretation.steps)
         projected = project_prepared(world, prepared, params, prepared.interpretation is not None and not as_json,
-                                     seed, render, max_rejections, preferred, live)
+                                     seed, render, max_rejections, preferred, live, limits)
     finally:
         world.close()
     if as_json:
@@ -221,17 +225,17 @@ def run_command(
 
 
 def _run_without_world(file: Path | None, program: Path | None, rule_base: Any, trace: bool,
-                       as_json: bool, max_steps: int, tree: bool = False) -> None:
+                       as_json: bool, max_steps: int, tree: bool = False, limits: Limits = DEFAULT_LIMITS) -> None:
     """``--scene none``: interpret and execute with no robot (its plans fail with no-world)."""
     if program is not None:
         from semplan.plan import PlanContext, plan_language, run_forms
 
         sources = SourceMap()
         try:
-            forms = read_located(read_text(program), str(program), sources)
+            forms = read_located(read_text(program, limits.file_bytes), str(program), sources, limits.nesting)
         except ReadError as e:
             raise bad_input(e.describe()) from None
-        result = run_forms(forms, PlanContext(plan_language(), sources=sources, limits=current_limits()))
+        result = run_forms(forms, PlanContext(plan_language(), sources=sources, limits=limits))
         if tree and not as_json:
             print_tree(result.tasks.root.to_json())
         report(result, as_json, streamed=False)
@@ -247,7 +251,7 @@ def _run_without_world(file: Path | None, program: Path | None, rule_base: Any, 
         out.print()
     from semplan.rules.interpreter import knowledge_context
 
-    executed = execute(result.program, base, ctx=knowledge_context(base, limits=current_limits()))
+    executed = execute(result.program, base, ctx=knowledge_context(base, limits=limits))
     if tree and not as_json:
         print_tree(executed.tasks.root.to_json())
     report(executed, as_json, streamed=False, extra={"program": to_string(result.program)})
@@ -256,7 +260,7 @@ def _run_without_world(file: Path | None, program: Path | None, rule_base: Any, 
 def _run_sentence(sentence: str, rules: Any, scene: str, scene_param: Any, param: Any,
                   params_file: Any, seed: int, render: Any, as_json: bool, explain: bool, seeds: int,
                   scores: Any, lexicon: Any, max_rejections: int, tree: bool = False,
-                  live: tuple[float, float] | None = None) -> None:
+                  live: tuple[float, float] | None = None, limits: Limits = DEFAULT_LIMITS) -> None:
     """Parse, choose among the readings by projecting each, and run the chosen one."""
     from semplan.cli.language import choose_or_exit, print_choice, rules_with_scores
 
@@ -276,7 +280,7 @@ def _run_sentence(sentence: str, rules: Any, scene: str, scene_param: Any, param
             err.print(f"every reading failed: {reasons}", markup=False)
             raise typer.Exit(1)
         projected = project_prepared(world, choice.chosen.program, params, not as_json and not explain, seed,
-                                     render, max_rejections, preferred, live)
+                                     render, max_rejections, preferred, live, limits)
     finally:
         world.close()
     if as_json:

@@ -15,7 +15,7 @@ from rich.tree import Tree
 
 from semplan.cli.app import app
 from semplan.cli.common import bad_input, out, print_json
-from semplan.traces.store import DEFAULT_URL, TraceStore, tree_from_rows
+from semplan.traces.store import DEFAULT_URL, StoreError, TraceStore, tree_from_rows
 
 STYLES = {"succeeded": "green", "failed": "bold red", "evaporated": "yellow", "running": "cyan"}
 
@@ -75,7 +75,10 @@ def show_command(
 ) -> None:
     """Print a stored run's task tree: each task's arguments, status, simulated steps, failures and
     which handler took them."""
-    store = TraceStore(db)
+    try:
+        store = TraceStore(db, readonly=True)
+    except StoreError as e:
+        raise bad_input(e.describe()) from None
     try:
         run = store.run_row(run_id)
         if run is None:

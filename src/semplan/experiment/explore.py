@@ -109,11 +109,9 @@ def explore(spec: Spec, runs: int, seed: int = 0, vary: tuple[str, tuple[str, ..
     """Run ``runs`` seeds (for every ``vary`` value) as a new exploration and store each run; returns
     what the store holds for it. ``resume`` (an id or name) continues an earlier exploration of the
     same spec instead; ``overwrite`` replaces the exploration called ``name``."""
-    if runs < 1 or workers < 1:
-        raise ExploreError("runs and workers must be at least 1")
-    cores = os.cpu_count() or 1
-    if executor == "local" and workers > cores and not force_workers:
-        raise ExploreError(f"--workers {workers}: this machine has {cores} cores (--force-workers allows more)")
+    if runs < 1:
+        raise ExploreError("runs must be at least 1")
+    check_workers(workers, executor, force_workers)
     if overwrite and not name:
         raise ExploreError("--overwrite needs the --name of the exploration to replace")
     if resume and (name or overwrite):
@@ -159,6 +157,17 @@ def explore(spec: Spec, runs: int, seed: int = 0, vary: tuple[str, tuple[str, ..
     finally:
         store.close()
     return exploration
+
+
+def check_workers(workers: int, executor: str = "local", force: bool = False) -> None:
+    """At least one worker, and (for local processes) no more than the machine's cores unless ``force``."""
+    if workers < 1:
+        raise ExploreError("workers must be at least 1")
+    cores = os.cpu_count() or 1
+    if executor == "local" and workers > cores and not force:
+        raise ExploreError(f"--workers {workers}: this machine has {cores} cores (--force-workers allows more)")
+    if workers > 4096:
+        raise ExploreError(f"--workers {workers}: at most 4096")
 
 
 def _open(store: TraceStore, spec: Spec, runs: int, seed: int, vary: tuple[str, tuple[str, ...]] | None,
@@ -220,6 +229,7 @@ def _run_pool(spec: Spec, todo: list[Job], workers: int, finished: Callable[[dic
               limits: Limits) -> None:
     pending = list(todo)
     deaths: dict[Job, int] = {}
+    watchdog = 2 * limits.seconds + 60   # a run ends itself after limits.seconds; this is for hangs outside it
     while pending:
         pool = ProcessPoolExecutor(max_workers=workers, initializer=_init_worker, initargs=(spec, limits))
         futures: dict[Future, Job] = {}
@@ -230,7 +240,10 @@ def _run_pool(spec: Spec, todo: list[Job], workers: int, finished: Callable[[dic
                 while queue and len(futures) < workers * 2:
                     job = queue.pop(0)
                     futures[pool.submit(_pool_job, job)] = job
-                done, _ = wait(futures, return_when=FIRST_COMPLETED)
+                done, _ = wait(futures, timeout=watchdog, return_when=FIRST_COMPLETED)
+                if not done:   # no run finished for far longer than a run may take: a worker hangs
+                    _stop(pool)
+                    raise BrokenProcessPool("a worker stopped answering")
                 for f in done:
                     job = futures.pop(f)
                     finished(f.result())
@@ -241,7 +254,8 @@ def _run_pool(spec: Spec, todo: list[Job], workers: int, finished: Callable[[dic
                 if deaths[job] > 1:
                     finished({"seed": job.seed, "param": job.param, "value": job.value, "status": "error",
                               "success": False, "goal_reached": False, "params": "{}",
-                              "error": "the worker process running this seed died twice", "tasks": [], "events": []})
+                              "error": "the worker process running this seed died or hung twice", "tasks": [],
+                              "events": []})
                     pending.remove(job)
         except KeyboardInterrupt:
             _stop(pool)

@@ -19,7 +19,7 @@ from typing import Any
 
 from semplan.experiment import stats
 from semplan.experiment.explore import Exploration
-from semplan.traces.store import DEFAULT_URL, TraceStore, tree_from_rows
+from semplan.traces.store import DEFAULT_URL, StoreError, TraceStore, tree_from_rows
 from semplan.world.scene import SceneError, load_scene
 from semplan.world.world import World
 
@@ -121,7 +121,10 @@ def render_report(data: dict[str, Any], title: str = "semplan exploration") -> s
 
 def write_report(key: str, path: str | Path, db: str = DEFAULT_URL, title: str | None = None) -> Path:
     """Write the page for exploration ``key`` of the store at ``db`` to ``path``."""
-    store = TraceStore(db)
+    try:
+        store = TraceStore(db, readonly=True)
+    except StoreError as e:
+        raise ReportError(e.describe()) from None
     try:
         data = report_data(store, key)
     finally:

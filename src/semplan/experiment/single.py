@@ -10,7 +10,9 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from semplan.inputs import InputError, read_input
 from semplan.limits import DEFAULT_LIMITS, Limits
+from semplan.lisp.errors import ReadError
 from semplan.lisp.evaluator import Language
 from semplan.lisp.functions import Function
 from semplan.lisp.reader import read, read_located
@@ -58,7 +60,10 @@ def prepare(source: Semspec | str | Path | list, scene: Scene, rules: RuleBase |
         source = Path(source)
     sources = SourceMap()
     if isinstance(source, Path):
-        text = source.read_text(encoding="utf-8")
+        try:
+            text = read_input(source)
+        except InputError as e:
+            raise ReadError(e.message, e.file, e.line or 1, e.column or 1) from None
         source = (read_semspec(text, str(source)) if source.suffix == ".semspec"
                   else read_located(text, str(source), sources))
     elif isinstance(source, str):

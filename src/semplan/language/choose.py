@@ -6,6 +6,7 @@ projection, is rejected with its reason. ``learn`` turns such outcomes into rule
 
 from __future__ import annotations
 
+import math
 import statistics
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -13,6 +14,7 @@ from typing import Any
 
 import yaml
 
+from semplan.inputs import InputError, load_yaml, read_input
 from semplan.language.lexicon import Lexicon
 from semplan.language.parser import parse
 from semplan.lisp.printer import to_string
@@ -193,10 +195,11 @@ def load_scores(path: str | Path) -> dict[str, float]:
     """Rule score adjustments saved by ``semplan learn``."""
     p = Path(path)
     try:
-        data = yaml.safe_load(p.read_text(encoding="utf-8")) or {}
-    except (OSError, yaml.YAMLError) as e:
-        raise ValueError(f"{p}: cannot read scores: {e}") from None
+        data = load_yaml(read_input(p), str(p)) or {}
+    except InputError as e:
+        raise ValueError(f"cannot read scores: {e}") from None
     scores = data.get("scores") if isinstance(data, dict) else None
-    if not isinstance(scores, dict) or not all(isinstance(v, int | float) for v in scores.values()):
+    if not isinstance(scores, dict) or not all(isinstance(v, int | float) and not isinstance(v, bool)
+                                               and math.isfinite(v) for v in scores.values()):
         raise ValueError(f"{p}: expected scores: {{rule name: number}}")
     return {str(k): float(v) for k, v in scores.items()}

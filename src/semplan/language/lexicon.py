@@ -157,7 +157,9 @@ class Lexicon:
                     i += n
                     break
             else:
-                if word.isdigit():
+                if word.isascii() and word.isdigit():
+                    if len(word) > 4 or int(word) > 1000:
+                        raise SentenceError(f"{word}: semplan counts up to 1000", sentence, pos)
                     tokens.append(Token("NUM", word, int(word), pos))
                     i += 1
                     continue

@@ -15,10 +15,11 @@ from typing import Any
 
 from lark import Lark, Tree
 from lark.exceptions import UnexpectedInput
+from lark.parsers.earley_forest import PackedNode, SymbolNode
 
 from semplan.language.lexicon import Lexicon, SentenceError, Token, load_lexicon
 from semplan.language.semantics import Meaning, reading_semspec
-from semplan.limits import DEFAULT_LIMITS
+from semplan.limits import DEFAULT_LIMITS, deep_stack
 from semplan.semspec.semspec import Semspec
 
 CATEGORIES = ("VERB_SET", "VERB_MOVE", "VERB_DMA", "VERB_GO", "NOUN", "NAME", "DET", "NUM", "COLOUR", "PREP", "PREP_DIR",
@@ -40,10 +41,33 @@ np: DET? NUM? COLOUR* NOUN np_mod? | DET? NUM? COLOUR* NAME np_mod? | PRON
 np_mod: (PREP | ON | WITH) np
 """ + "\n".join(f'{c}: "{c.lower()}"' for c in CATEGORIES) + '\n%ignore " "\n'
 
-@functools.lru_cache(maxsize=1)
-def _parser() -> Lark:
-    """The grammar, compiled once (it is fixed; the lexicon is data passed per parse)."""
-    return Lark(GRAMMAR, parser="earley", lexer="basic", ambiguity="explicit")
+@functools.lru_cache(maxsize=3)
+def _parser(ambiguity: str = "explicit") -> Lark:
+    """The grammar, compiled once per way of treating ambiguity (it is fixed; the lexicon is data
+    passed per parse): ``forest`` (the shared forest, to count the trees), ``explicit`` (every tree),
+    ``resolve`` (the parser's preferred tree)."""
+    return Lark(GRAMMAR, parser="earley", lexer="basic", ambiguity=ambiguity)
+
+
+def count_trees(forest: Any) -> int:
+    """How many parse trees a shared forest holds, counted without unfolding it (each node once)."""
+    memo: dict[int, int] = {}
+
+    def count(node: Any) -> int:
+        if not isinstance(node, SymbolNode | PackedNode):
+            return 1
+        key = id(node)
+        if key not in memo:
+            if isinstance(node, SymbolNode):
+                memo[key] = sum(count(packed) for packed in node.children)
+            else:
+                total = 1
+                for child in node.children:
+                    total *= count(child)
+                memo[key] = total
+        return memo[key]
+    with deep_stack():
+        return count(forest)
 
 
 def _category_of(token: Token) -> str:
@@ -56,8 +80,9 @@ MAX_WORDS = 80   # a longer instruction is refused before parsing
 
 
 def parse_trees(tokens: list[Token], sentence: str, limit: int = 4 * DEFAULT_LIMITS.readings) -> list[Tree]:
-    """The parse trees of the tokens, at most ``limit`` of them (the leaves' values index the tokens);
-    the forest is unfolded lazily, so a very ambiguous sentence costs ``limit`` trees, not all."""
+    """The parse trees of the tokens, at most ``limit`` of them (the leaves' values index the tokens).
+    The shared forest's trees are counted first: past ``limit`` the parser's preferred tree alone is
+    taken, so a very ambiguous sentence never costs all its (exponentially many) trees."""
     if len(tokens) > MAX_WORDS:
         raise SentenceError(f"the instruction has {len(tokens)} words; semplan reads at most {MAX_WORDS} "
                             f"(split it into several)", sentence, tokens[MAX_WORDS].position)
@@ -69,7 +94,10 @@ def parse_trees(tokens: list[Token], sentence: str, limit: int = 4 * DEFAULT_LIM
         offsets[pos] = i
         pos += len(c) + 1
     try:
-        tree = _parser().parse(text)
+        if count_trees(_parser("forest").parse(text)) <= limit:
+            tree = _parser("explicit").parse(text)
+        else:   # too ambiguous to unfold: the parser's preferred tree alone
+            tree = _parser("resolve").parse(text)
     except UnexpectedInput as e:
         index = offsets.get(e.pos_in_stream, None) if e.pos_in_stream is not None else None
         if index is None:

@@ -10,6 +10,7 @@ from importlib import resources
 from pathlib import Path
 from typing import Any
 
+from semplan.inputs import InputError, read_input
 from semplan.lisp.errors import ReadError
 from semplan.lisp.functions import Builtin
 from semplan.lisp.reader import read_located
@@ -165,9 +166,9 @@ def load_rules(paths: Iterable[str | Path], ontology: Ontology | None = None,
     chosen = (shipped_rule_paths() if shipped else []) + list(paths)
     for path in rule_paths(chosen):
         try:
-            text = path.read_text(encoding="utf-8")
-        except OSError as e:
-            raise ReadError(f"cannot read rules: {e.strerror}", str(path), 1, 1) from None
+            text = read_input(path)
+        except InputError as e:
+            raise ReadError(e.message, e.file, e.line or 1, e.column or 1) from None
         if path.suffix == ".lisp":
             for form in read_located(text, str(path), base.sources):
                 keys = declared_keys(form, lambda message, file=str(path): ReadError(message, file, 1, 1))

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from semplan.inputs import InputError, read_input
 from semplan.lisp.errors import Failure, ReadError
 from semplan.lisp.printer import to_string
 from semplan.lisp.reader import iter_read
@@ -33,9 +34,9 @@ def read_semspec(text: str, file: str = "<semspec>") -> Semspec:
 def read_semspec_file(path: str | Path) -> Semspec:
     p = Path(path)
     try:
-        text = p.read_text(encoding="utf-8")
-    except OSError as e:
-        raise ReadError(f"cannot read: {e.strerror}", str(p), 1, 1) from None
+        text = read_input(p)
+    except InputError as e:
+        raise ReadError(e.message, e.file, e.line or 1, e.column or 1) from None
     return read_semspec(text, str(p))
 
 

@@ -11,6 +11,7 @@ store for questions: it never creates a file or a schema and every statement run
 from __future__ import annotations
 
 import json
+import os
 import sqlite3
 import time
 import uuid
@@ -266,9 +267,11 @@ def writable_engine(url: str) -> Engine:
         if parsed.get_backend_name() == "sqlite":
             database = parsed.database
             if database and database != ":memory:" and not database.startswith("file:"):
-                folder = Path(database).expanduser().resolve().parent
-                if not folder.is_dir():
-                    raise StoreError(f"{url}: the folder {folder} does not exist")
+                path = Path(database).expanduser().resolve()
+                if not path.parent.is_dir():
+                    raise StoreError(f"{url}: the folder {path.parent} does not exist")
+                if not os.access(path if path.exists() else path.parent, os.W_OK):
+                    raise StoreError(f"{url}: cannot be written (permission denied)")
             return create_engine(url, connect_args={"timeout": 60})
         return create_engine(url)
     except (ArgumentError, ValueError) as e:

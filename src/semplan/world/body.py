@@ -10,7 +10,7 @@ import math
 from typing import TYPE_CHECKING
 
 from semplan.world.bullet import pb
-from semplan.world.scene import RobotSpec
+from semplan.world.scene import RobotSpec, SceneError
 
 if TYPE_CHECKING:
     from semplan.world.world import World
@@ -38,7 +38,8 @@ class RobotBody:
         try:
             self.arm = pb.loadURDF(spec.model, (0, 0, spec.arm_height), useFixedBase=True, **cid)
         except pb.error:
-            raise ValueError(f"robot.model: cannot load {spec.model!r}") from None
+            raise SceneError(f"{world.scene.source}: robot.model: cannot load {spec.model!r} (a pybullet_data "
+                             f"model or a URDF path)") from None
         self.mount = hx * 0.8   # the arm sits at the front of the base
         self.pose = spec.start
         self.joints = HOME

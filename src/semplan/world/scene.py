@@ -142,7 +142,10 @@ def _compose(node: yaml.Node) -> _Node:
     if isinstance(node, yaml.SequenceNode):
         return _Node([_compose(v) for v in node.value], line, col)
     value = yaml.SafeLoader.construct_scalar(yaml.SafeLoader(""), node)  # type: ignore[arg-type]
-    resolved = yaml.safe_load(value) if node.tag != "tag:yaml.org,2002:str" or node.style is None else value
+    try:
+        resolved = yaml.safe_load(value) if node.tag != "tag:yaml.org,2002:str" or node.style is None else value
+    except yaml.YAMLError:   # a scalar YAML cannot type ("="): its text, which the checks then judge
+        resolved = value
     if isinstance(node, yaml.ScalarNode) and node.style in ("'", '"'):
         resolved = value
     return _Node(resolved, line, col)
