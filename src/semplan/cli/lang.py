@@ -14,33 +14,36 @@ from rich.syntax import Syntax
 from rich.text import Text
 
 from semplan.cli.app import app
-from semplan.cli.common import bad_input, failure_path, out, read_text, report
+from semplan.cli.common import bad_input, current_limits, failure_path, out, read_text, report
 from semplan.lisp.errors import ReadError
 from semplan.lisp.printer import to_string
 from semplan.plan import PlanContext, evaluate, plan_language
 
 
-def _read_source(file: Path | None, expr: str | None) -> tuple[str, str]:
+def _read_source(file: Path | None, expr: str | None, max_bytes: int | None = None) -> tuple[str, str]:
     if (file is None) == (expr is None):
         raise bad_input("give a program FILE or -e EXPR (exactly one)")
     if expr is not None:
         return expr, "<expr>"
     assert file is not None
-    return read_text(file), str(file)
+    return read_text(file, max_bytes), str(file)
 
 
 @app.command("eval")
 def eval_command(
+    ctx: typer.Context,
     file: Annotated[Path | None, typer.Argument(help="A plan-language program (.lisp).")] = None,
     expr: Annotated[str | None, typer.Option("-e", "--expr", help="Evaluate this expression instead.")] = None,
     as_json: Annotated[bool, typer.Option("--json", help="Print value, output, failure and task tree as JSON.")] = False,
-    max_retries: Annotated[int, typer.Option(help="Retries allowed per with-failure-handling form.")] = 100,
+    max_retries: Annotated[int, typer.Option(min=0, help="Retries allowed per with-failure-handling form.")] = 100,
 ) -> None:
     """Evaluate a plan-language program and print its value (or its failure and where it happened)."""
-    text, name = _read_source(file, expr)
-    ctx = PlanContext(plan_language(), output=None if as_json else _Tee(), max_retries=max_retries)
+    limits = current_limits(ctx)
+    text, name = _read_source(file, expr, limits.file_bytes)
+    plan_ctx = PlanContext(plan_language(), output=None if as_json else _Tee(), max_retries=max_retries,
+                           limits=limits)
     try:
-        result = evaluate(text, name, ctx)
+        result = evaluate(text, name, plan_ctx)
     except ReadError as e:
         raise bad_input(e.describe()) from None
     report(result, as_json, streamed=not as_json)

@@ -10,7 +10,7 @@ from rich.table import Table
 from rich.text import Text
 
 from semplan.cli.app import app
-from semplan.cli.common import bad_input, check_writable, err, out, print_json
+from semplan.cli.common import bad_input, check_writable, current_limits, err, out, print_json
 from semplan.cli.rules import NoShippedRulesOption, RulesOption, load_rule_base
 from semplan.language.choose import Choice, choose, learn, load_scores, save_scores
 from semplan.language.lexicon import Lexicon, SentenceError, load_lexicon
@@ -32,11 +32,11 @@ def lexicon_or_exit(lexicon_file: Path | None, shipped: bool = True) -> Lexicon:
         raise bad_input(e.describe()) from None
 
 
-def readings_or_exit(sentence: str, lexicon: Lexicon, scene: str = "kitchen") -> list:
+def readings_or_exit(sentence: str, lexicon: Lexicon, scene: str = "kitchen", max_readings: int = 64) -> list:
     from semplan.world.scene import SceneError
 
     try:
-        return parse(sentence, lexicon, scene=scene)
+        return parse(sentence, lexicon, scene=scene, max_readings=max_readings)
     except SentenceError as e:
         raise bad_input(e.describe()) from None
     except SceneError as e:
@@ -90,6 +90,7 @@ def print_choice(choice: Choice) -> None:
 
 @app.command("parse")
 def parse_command(
+    ctx: typer.Context,
     sentence: Annotated[str, typer.Argument(help="An English instruction, e.g. \"set the table for two\".")],
     lexicon: LexiconOption = None,
     no_shipped_lexicon: NoShippedLexiconOption = False,
@@ -98,7 +99,8 @@ def parse_command(
     as_json: Annotated[bool, typer.Option("--json", help="Print the readings as a JSON list.")] = False,
 ) -> None:
     """Parse an English instruction into GUM semspecs: every reading of it."""
-    readings = readings_or_exit(sentence, lexicon_or_exit(lexicon, not no_shipped_lexicon), scene)
+    readings = readings_or_exit(sentence, lexicon_or_exit(lexicon, not no_shipped_lexicon), scene,
+                                current_limits(ctx).readings)
     if as_json:
         print_json([to_string(r) for r in readings])
         return

@@ -9,7 +9,8 @@ import typer
 from rich.table import Table
 
 from semplan.cli.app import app
-from semplan.cli.common import bad_input, err, out, print_json
+from semplan.cli.common import bad_input, current_limits, err, out, print_json
+from semplan.limits import DEFAULT_LIMITS, Limits
 from semplan.lisp.errors import ReadError
 from semplan.rules import (
     InterpretationError,
@@ -19,6 +20,7 @@ from semplan.rules import (
     print_listing,
 )
 from semplan.rules.check import check_rules, semspec_problems
+from semplan.rules.interpreter import knowledge_context
 from semplan.rules.loader import rule_paths
 from semplan.semspec import Semspec, default_ontology, load_owl, read_semspec_file
 from semplan.semspec.ontology import Ontology
@@ -86,9 +88,11 @@ def warn_semspec(semspec: Semspec, rules: RuleBase, where: str) -> None:
         err.print(f"warning: {problem}", markup=False)
 
 
-def interpret_or_exit(semspec: Semspec, rules: RuleBase, max_steps: int):  # noqa: ANN201
+def interpret_or_exit(semspec: Semspec, rules: RuleBase, max_steps: int,  # noqa: ANN201
+                      limits: Limits = DEFAULT_LIMITS):
     try:
-        return interpret(semspec, rules, max_steps=max_steps)
+        ctx = knowledge_context(rules, limits=limits)
+        return interpret(semspec, rules, max_steps=max_steps, ctx=ctx, max_nodes=limits.semspec_nodes)
     except InterpretationError as e:
         raise bad_input(e.describe()) from None
 
@@ -105,6 +109,7 @@ def print_trace(steps: list) -> None:
 
 @app.command("interpret")
 def interpret_command(
+    ctx: typer.Context,
     file: Annotated[Path | None, typer.Option("-f", "--file", help="The semspec to interpret (.semspec).")] = None,
     rules: RulesOption = None,
     no_shipped_rules: NoShippedRulesOption = False,
@@ -119,7 +124,7 @@ def interpret_command(
     base = load_rule_base(rules, ontology, shipped=not no_shipped_rules, shipped_ontology=not no_shipped_ontology)
     semspec = read_semspec_arg(file)
     warn_semspec(semspec, base, str(file))
-    result = interpret_or_exit(semspec, base, max_steps)
+    result = interpret_or_exit(semspec, base, max_steps, current_limits(ctx))
     if as_json:
         data = result.to_json()
         data["listing"] = print_listing(result.program, base.knowledge)

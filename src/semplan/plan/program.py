@@ -66,5 +66,5 @@ def run_forms(forms: list, ctx: PlanContext) -> EvalResult:
 
 def evaluate(text: str, file: str = "<input>", ctx: PlanContext | None = None) -> EvalResult:
     """Read and run a program text (``ReadError`` propagates: it is the caller's to report)."""
-    forms = read_all(text, file)
-    return run_forms(forms, ctx if ctx is not None else PlanContext(plan_language()))
+    ctx = ctx if ctx is not None else PlanContext(plan_language())
+    return run_forms(read_all(text, file, ctx.limits.nesting), ctx)
