@@ -203,6 +203,10 @@ def test_yaml_bombs_and_recursive_aliases_are_refused(tmp_path):
         assert semplan("parse", "move the cup", "--lexicon", str(f)).exit_code == 2
         assert semplan("run", "-f", str(TRAY_FILE), "--params", str(f)).exit_code == 2
     assert "expands to more than" in semplan("parse", "x", "--lexicon", str(lol)).stderr
+    wide = tmp_path / "wide.yaml"
+    wide.write_text("name: x\nroom: {x: [" + ", ".join(["1"] * 5000) + "]}\n")
+    result = semplan("--limit", "yaml_nodes=1000", "run", "-f", str(TRAY_FILE), "--scene", str(wide))
+    assert result.exit_code == 2 and "more than 1000 values" in result.stderr
     assert "recursive YAML alias" in semplan("parse", "x", "--lexicon", str(rec)).stderr
 
 

@@ -55,12 +55,15 @@ def decode(data: bytes, name: str) -> str:
 def compose_yaml(text: str, source: str, max_nodes: int = DEFAULT_LIMITS.yaml_nodes) -> yaml.Node | None:
     """The YAML node graph of ``text``; invalid YAML, an alias inside its own anchor, or more than
     ``max_nodes`` nodes once aliases are expanded is an ``InputError``."""
+    loader = _CountingLoader(text, source, max_nodes)
     try:
-        root = yaml.compose(text, Loader=yaml.SafeLoader)
+        root = loader.get_single_node()
     except RecursionError:
         raise InputError("nested too deeply to read", source) from None
     except yaml.YAMLError as e:
         raise _yaml_error(e, source, "not valid YAML: ") from None
+    finally:
+        loader.dispose()
     if root is not None:
         _check_expansion(root, source, max_nodes)
     return root
@@ -78,6 +81,22 @@ def load_yaml(text: str, source: str, max_nodes: int = DEFAULT_LIMITS.yaml_nodes
         raise _yaml_error(e, source, "") from None
     finally:
         loader.dispose()
+
+
+class _CountingLoader(yaml.SafeLoader):
+    """A safe loader that stops composing after ``max_nodes`` nodes (before the rest is even parsed)."""
+
+    def __init__(self, text: str, source: str, max_nodes: int) -> None:
+        super().__init__(text)
+        self.source, self.max_nodes, self.nodes = source, max_nodes, 0
+
+    def compose_node(self, parent: yaml.Node | None, index: object) -> yaml.Node | None:
+        self.nodes += 1
+        if self.nodes > self.max_nodes:
+            mark = self.peek_event().start_mark
+            raise InputError(f"more than {self.max_nodes} values (--limit yaml_nodes=N raises it)", self.source,
+                             mark.line + 1, mark.column + 1)
+        return super().compose_node(parent, index)  # type: ignore[no-any-return]
 
 
 def _yaml_error(e: yaml.YAMLError, source: str, prefix: str) -> InputError:

@@ -30,7 +30,7 @@ class Limits:
     depth: int = 1000               # nested function calls (deeper: stack-exhausted, which a handler can catch)
     nesting: int = 400              # nested lists in a file the reader reads
     tasks: int = 200_000            # task-tree nodes of one run
-    file_bytes: int = 20_000_000    # size of one input file
+    file_bytes: int = 10_000_000    # size of one input file
     semspec_nodes: int = 200_000    # size of a semspec while rules rewrite it
     readings: int = 64              # readings of one sentence
     yaml_nodes: int = 200_000       # nodes of a YAML file with its aliases expanded

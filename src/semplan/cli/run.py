@@ -94,9 +94,10 @@ def project_prepared(world: World, prepared: Any, params: dict, show_listing: bo
                speed=live[0] if live else 1.0, hold=live[1] if live else 0.0, limits=limits)
 
 
-def build_world(scene: str, scene_params: dict[str, Any], gui: bool = False) -> World:
+def build_world(scene: str, scene_params: dict[str, Any], gui: bool = False,
+                limits: Limits = DEFAULT_LIMITS) -> World:
     try:
-        return World(load_scene(scene, scene_params), gui=gui)
+        return World(load_scene(scene, scene_params, limits), gui=gui)
     except SceneError as e:
         raise bad_input(str(e)) from None
     except DisplayError as e:
@@ -192,7 +193,7 @@ def run_command(
     if scene == "none":
         _run_without_world(file, program, rule_base, trace, as_json, max_steps, tree, limits)
         return
-    world = build_world(scene, parse_assignments(scene_param, "--scene-param"), gui)
+    world = build_world(scene, parse_assignments(scene_param, "--scene-param"), gui, limits)
     try:
         if program is not None:
             read_text(program, limits.file_bytes)  # unreadable: exit 2 here
@@ -268,7 +269,7 @@ def _run_sentence(sentence: str, rules: Any, scene: str, scene_param: Any, param
         raise bad_input("a sentence needs a scene to be understood in (not --scene none)")
     params, preferred = run_parameters(params_file, param)
     base = rules_with_scores(rules, scores)
-    world = build_world(scene, parse_assignments(scene_param, "--scene-param"), live is not None)
+    world = build_world(scene, parse_assignments(scene_param, "--scene-param"), live is not None, limits)
     try:
         choice = choose_or_exit(sentence, lexicon, world, base, seeds)
         if explain and not as_json:

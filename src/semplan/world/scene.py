@@ -17,7 +17,7 @@ from typing import Any
 import yaml
 
 from semplan.inputs import InputError, compose_yaml, read_input
-from semplan.limits import DEFAULT_LIMITS
+from semplan.limits import DEFAULT_LIMITS, Limits
 
 
 class SceneError(ValueError):
@@ -174,9 +174,10 @@ def _plain(value: Any) -> Any:
 
 
 class _Reader:
-    def __init__(self, source: str, params: dict[str, Any]) -> None:
+    def __init__(self, source: str, params: dict[str, Any], max_entries: int = DEFAULT_LIMITS.scene_objects) -> None:
         self.source = source
         self.params = params
+        self.max_entries = max_entries
 
     def fields(self, owner: _Node, allowed: tuple[str, ...], path: str) -> None:
         """Every key of the mapping ``owner`` is one of ``allowed``; a typo is named with the nearest field."""
@@ -258,14 +259,14 @@ class _Reader:
             count = self.params.get(str(rep.value)) if isinstance(rep.value, str) else rep.value
             if isinstance(count, bool) or not isinstance(count, int) or count < 0:
                 raise self.fail(rep, f"{p}.repeat", f"expected a scene parameter or a count, got {_plain(rep)!r}")
-            if len(out) + count > DEFAULT_LIMITS.scene_objects:
-                raise self.fail(rep, f"{p}.repeat", f"{count} entries: a scene holds at most "
-                                                    f"{DEFAULT_LIMITS.scene_objects} entries per list")
+            if len(out) + count > self.max_entries:
+                raise self.fail(rep, f"{p}.repeat", f"{count} entries: a scene holds at most {self.max_entries} "
+                                                    f"entries per list (--limit scene_objects=N raises it)")
             for i in range(1, count + 1):
                 out.append((p, m, i, item))
-        if len(out) > DEFAULT_LIMITS.scene_objects:
-            raise self.fail(node, path, f"{len(out)} entries: a scene holds at most "
-                                        f"{DEFAULT_LIMITS.scene_objects} entries per list")
+        if len(out) > self.max_entries:
+            raise self.fail(node, path, f"{len(out)} entries: a scene holds at most {self.max_entries} entries "
+                                        f"per list (--limit scene_objects=N raises it)")
         return out
 
 
@@ -274,11 +275,11 @@ def _name(text: str, i: int) -> str:
 
 
 def parse_scene(text: str, source: str = "<scene>", overrides: dict[str, Any] | None = None,
-                folder: str | None = None) -> Scene:
+                folder: str | None = None, limits: Limits = DEFAULT_LIMITS) -> Scene:
     """Build a scene from YAML text; ``overrides`` replace its ``parameters`` (``{"cups": 8}``);
     relative model paths are looked up in ``folder`` first."""
     try:
-        root_yaml = compose_yaml(text, source)
+        root_yaml = compose_yaml(text, source, limits.yaml_nodes)
     except InputError as e:
         raise SceneError(str(e)) from None
     if root_yaml is None:
@@ -308,7 +309,10 @@ def parse_scene(text: str, source: str = "<scene>", overrides: dict[str, Any] | 
         except (ValueError, OverflowError):
             kind = "a whole number" if isinstance(params[k], int) else "a number"
             raise SceneError(f"{source}: parameters.{k}: expected {kind}, got {getattr(v, 'name', v)!s}") from None
-    r = _Reader(source, params)
+    if isinstance(params.get("cups"), int) and params["cups"] > limits.cups:
+        raise SceneError(f"{source}: parameters.cups: {params['cups']} cups; at most {limits.cups} "
+                         f"(--limit cups=N raises it)")
+    r = _Reader(source, params, limits.scene_objects)
 
     r.fields(root, TOP_FIELDS, "")
     if "name" in top:
@@ -477,21 +481,22 @@ def _unique(names: list[str], what: str, source: str) -> None:
         seen.add(n)
 
 
-def load_scene(name_or_path: str | Path, overrides: dict[str, Any] | None = None) -> Scene:
-    """A shipped scene by name (``kitchen``) or a scene file by path."""
+def load_scene(name_or_path: str | Path, overrides: dict[str, Any] | None = None,
+               limits: Limits = DEFAULT_LIMITS) -> Scene:
+    """A shipped scene by name (``kitchen``) or a scene file by path, read within ``limits``."""
     path = Path(name_or_path)
     if path.suffix in (".yaml", ".yml") or path.exists():
         try:
-            text = read_input(path)
+            text = read_input(path, limits.file_bytes)
         except InputError as e:
             raise SceneError(str(e)) from None
-        return parse_scene(text, str(path), overrides, str(path.parent))
+        return parse_scene(text, str(path), overrides, str(path.parent), limits)
     shipped = resources.files("semplan") / "data" / "scenes" / f"{name_or_path}.yaml"
     if not shipped.is_file():
         raise SceneError(f"unknown scene {str(name_or_path)!r}: give a shipped scene name "
                          f"({', '.join(shipped_scenes())}) or a .yaml file")
     return parse_scene(shipped.read_text(encoding="utf-8"), f"{name_or_path}.yaml", overrides,
-                       str(resources.files("semplan") / "data" / "scenes"))
+                       str(resources.files("semplan") / "data" / "scenes"), limits)
 
 
 def shipped_scenes() -> list[str]:
