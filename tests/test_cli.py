@@ -254,3 +254,41 @@ def test_the_shipped_rules_check_clean():
     from semplan.experiment.single import shipped_rule_paths
     result = runner.invoke(app, ["rules", "check", str(shipped_rule_paths()[0])])
     assert result.exit_code == 0, result.stdout
+
+
+# -- the command table (issue 12: a CLI that starts fast) -----------------------------------------------
+
+def test_every_command_in_the_table_is_defined_by_its_module_and_none_is_missing():
+    import importlib
+
+    import typer.main
+
+    from semplan.cli.app import COMMANDS, LazyCommands
+    from semplan.cli.app import app as root
+
+    for module, summary in COMMANDS.values():
+        importlib.import_module(module)
+        assert summary.endswith(".")
+    registered = ({info.name or typer.main.get_command_name(info.callback.__name__) for info in root.registered_commands}
+                  | {g.name for g in root.registered_groups})
+    assert registered == set(COMMANDS)
+    group = LazyCommands(name="semplan")
+    for name in COMMANDS:
+        result = runner.invoke(app, [name, "--help"])
+        assert result.exit_code == 0 and "Usage:" in result.output, name
+    assert group.get_command(None, "no-such-command") is None
+
+
+def test_help_and_parse_load_no_simulator_database_or_plotting():
+    import subprocess
+    import sys
+
+    probe = ("import sys\nfrom typer.testing import CliRunner\nfrom semplan.cli import app\n"
+             "for args in (['--help'], ['parse', 'set the table for two using the tray'], ['eval', '-e', '(+ 1 2)']):\n"
+             "    assert CliRunner().invoke(app, args).exit_code == 0, args\n"
+             "print(sorted(m for m in ('pybullet', 'sqlalchemy', 'matplotlib', 'scipy', 'pyarrow') if m in sys.modules))")
+    done = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.strip() == "[]"
+    listing = runner.invoke(app, ["--help"]).output
+    assert all(name in listing for name in ("run", "explore", "query", "export", "demo", "rules"))

@@ -55,7 +55,13 @@ def decode(data: bytes, name: str) -> str:
 def compose_yaml(text: str, source: str, max_nodes: int = DEFAULT_LIMITS.yaml_nodes) -> yaml.Node | None:
     """The YAML node graph of ``text``; invalid YAML, an alias inside its own anchor, or more than
     ``max_nodes`` nodes once aliases are expanded is an ``InputError``."""
-    loader = _CountingLoader(text, source, max_nodes)
+    try:
+        loader = _CountingLoader(text, source, max_nodes)   # the reader checks the characters here
+    except yaml.reader.ReaderError as e:
+        before = text[:e.position]
+        char = f"U+{e.character:04X}" if isinstance(e.character, int) else repr(e.character)
+        raise InputError(f"not valid YAML: the control character {char} is not allowed", source,
+                         before.count("\n") + 1, e.position - (before.rfind("\n") + 1) + 1) from None
     try:
         root = loader.get_single_node()
     except RecursionError:

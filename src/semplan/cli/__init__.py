@@ -1,6 +1,5 @@
-"""The ``semplan`` command line."""
+"""The ``semplan`` command line (each command's module is loaded when that command runs)."""
 
-from semplan.cli import demo, explore, export, lang, language, report, rules, run, tree  # noqa: F401  (register the commands)
 from semplan.cli.app import app
 from semplan.cli.guard import guarded
 

@@ -1,13 +1,90 @@
-"""The typer application every command module registers on, and its global options."""
+"""The typer application every command module registers on, its global options, and the table of
+commands: a command's module is imported only when that command runs (or shows its own help), so
+``semplan --help`` and the light commands do not load PyBullet, SQLAlchemy or matplotlib."""
 
-from typing import Annotated
+import importlib
+from typing import Annotated, Any
 
 import typer
+import typer.main
+from typer.core import TyperCommand, TyperGroup
 
 from semplan.cli.common import bad_input, current_limits
 from semplan.limits import limit_names, parse_limits
 
-app = typer.Typer(add_completion=False, no_args_is_help=True,
+# name -> (the module that defines it, its one-line help for ``semplan --help``)
+COMMANDS: dict[str, tuple[str, str]] = {
+    "run": ("semplan.cli.run", "Run a sentence, a semspec (-f, interpreted by the rules) or a program "
+                               "(--program) in a scene."),
+    "parse": ("semplan.cli.parse", "Parse an English instruction into GUM semspecs: every reading of it."),
+    "interpret": ("semplan.cli.rules", "Rewrite a semspec with interpretation rules into an executable program "
+                                       "and print its listing."),
+    "rules": ("semplan.cli.rules", "Work with rule files."),
+    "eval": ("semplan.cli.lang", "Evaluate a plan-language program and print its value (or its failure and "
+                                 "where it happened)."),
+    "explore": ("semplan.cli.explore", "Project many seeded runs (and parameter values), store every trace, and "
+                                       "summarize them."),
+    "query": ("semplan.cli.explore", "Ask the trace store (opened read-only): SQL, or a named question about one "
+                                     "exploration."),
+    "export": ("semplan.cli.export", "Write all rows of an exploration's runs (or tasks, events), typed, as "
+                                     "CSV, JSON lines or Parquet."),
+    "show": ("semplan.cli.tree", "Print a stored run's task tree: arguments, status, simulated steps, "
+                                 "failures and handlers."),
+    "report": ("semplan.cli.report", "Write one self-contained HTML page of an exploration (no network "
+                                     "needed to view it)."),
+    "learn": ("semplan.cli.language", "Project every candidate program of the sentences and learn rule score "
+                                      "adjustments from them."),
+    "demo": ("semplan.cli.demo", "The paper's experiment (section 4.2): Table 1, the 2+2 against 3+1 test, "
+                                 "the no-tray baseline and the follow-up."),
+    "bench": ("semplan.cli.explore", "Measure the performance figures beside their targets (met / not met), "
+                                     "with the PyBullet floor."),
+}
+
+
+class LazyCommands(TyperGroup):
+    """The ``semplan`` group: lists every command from ``COMMANDS`` and builds a command from its module
+    only when it is asked for (the listing in ``--help`` uses the one-line helps)."""
+
+    listing = False
+
+    def list_commands(self, ctx: Any) -> list[str]:
+        return list(COMMANDS)
+
+    def get_command(self, ctx: Any, cmd_name: str) -> Any:
+        if cmd_name in self.commands:
+            return self.commands[cmd_name]
+        if cmd_name not in COMMANDS:
+            return None
+        module, summary = COMMANDS[cmd_name]
+        if self.listing:
+            return TyperCommand(name=cmd_name, help=summary)
+        importlib.import_module(module)   # its decorators register the command on ``app``
+        command = _command(cmd_name, self.rich_markup_mode)
+        self.commands[cmd_name] = command
+        return command
+
+    def format_help(self, ctx: Any, formatter: Any) -> None:
+        self.listing = True
+        try:
+            super().format_help(ctx, formatter)
+        finally:
+            self.listing = False
+
+
+def _command(name: str, markup: Any) -> Any:
+    """The click command (or group) ``name`` that a command module registered on ``app``."""
+    for info in app.registered_commands:
+        if (info.name or typer.main.get_command_name(info.callback.__name__)) == name:
+            return typer.main.get_command_from_info(info, pretty_exceptions_short=app.pretty_exceptions_short,
+                                                    rich_markup_mode=markup)
+    for group in app.registered_groups:
+        if group.name == name:
+            return typer.main.get_group_from_info(group, pretty_exceptions_short=app.pretty_exceptions_short,
+                                                  suggest_commands=True, rich_markup_mode=markup)
+    raise LookupError(f"{COMMANDS[name][0]} defines no command {name!r}")
+
+
+app = typer.Typer(cls=LazyCommands, add_completion=False, no_args_is_help=True,
                   help="semplan: robot programs from semantic specifications, rules and projection.")
 
 
@@ -25,4 +102,4 @@ def options(
         raise bad_input(str(e)) from None
 
 
-__all__ = ["app", "current_limits"]
+__all__ = ["COMMANDS", "app", "current_limits"]

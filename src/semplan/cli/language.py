@@ -1,4 +1,4 @@
-"""``semplan parse`` and ``semplan learn``, and the sentence handling ``run`` and ``explore`` share."""
+"""``semplan learn``, and the choosing among readings that ``run`` and ``explore`` share."""
 
 from __future__ import annotations
 
@@ -10,37 +10,12 @@ from rich.table import Table
 from rich.text import Text
 
 from semplan.cli.app import app
-from semplan.cli.common import bad_input, check_writable, current_limits, err, out, print_json
+from semplan.cli.common import bad_input, check_writable, err, out, print_json
+from semplan.cli.parse import LexiconOption, NoShippedLexiconOption, lexicon_or_exit
 from semplan.cli.rules import NoShippedRulesOption, RulesOption, load_rule_base
 from semplan.language.choose import Choice, choose, learn, load_scores, save_scores
 from semplan.language.lexicon import Lexicon, SentenceError, load_lexicon
-from semplan.language.parser import parse
-from semplan.lisp.printer import pretty, to_string
-
-LexiconOption = Annotated[Path | None, typer.Option("--lexicon", help="A lexicon YAML file extending the shipped one.")]
-NoShippedLexiconOption = Annotated[bool, typer.Option(
-    "--no-shipped-lexicon", help="Use only the --lexicon file's words, not the shipped English lexicon.")]
-
-
-def lexicon_or_exit(lexicon_file: Path | None, shipped: bool = True) -> Lexicon:
-    """The shipped lexicon extended by (or, ``shipped=False``, replaced with) a lexicon file."""
-    if lexicon_file is None and not shipped:
-        raise bad_input("--no-shipped-lexicon needs --lexicon FILE.yaml")
-    try:
-        return load_lexicon(lexicon_file, shipped=shipped)
-    except SentenceError as e:
-        raise bad_input(e.describe()) from None
-
-
-def readings_or_exit(sentence: str, lexicon: Lexicon, scene: str = "kitchen", max_readings: int = 64) -> list:
-    from semplan.world.scene import SceneError
-
-    try:
-        return parse(sentence, lexicon, scene=scene, max_readings=max_readings)
-    except SentenceError as e:
-        raise bad_input(e.describe()) from None
-    except SceneError as e:
-        raise bad_input(str(e)) from None
+from semplan.lisp.printer import to_string
 
 
 def rules_with_scores(rules: Any, scores: Path | None) -> Any:
@@ -86,28 +61,6 @@ def print_choice(choice: Choice) -> None:
         out.print(f"chosen: reading {choice.chosen.reading}, {choice.reason}", markup=False)
     else:
         out.print(f"no candidate: {choice.reason}", markup=False)
-
-
-@app.command("parse")
-def parse_command(
-    ctx: typer.Context,
-    sentence: Annotated[str, typer.Argument(help="An English instruction, e.g. \"set the table for two\".")],
-    lexicon: LexiconOption = None,
-    no_shipped_lexicon: NoShippedLexiconOption = False,
-    scene: Annotated[str, typer.Option(help="The scene whose things' names and aliases the sentence may use.")] = (
-        "kitchen"),
-    as_json: Annotated[bool, typer.Option("--json", help="Print the readings as a JSON list.")] = False,
-) -> None:
-    """Parse an English instruction into GUM semspecs: every reading of it."""
-    readings = readings_or_exit(sentence, lexicon_or_exit(lexicon, not no_shipped_lexicon), scene,
-                                current_limits(ctx).readings)
-    if as_json:
-        print_json([to_string(r) for r in readings])
-        return
-    for i, r in enumerate(readings, 1):
-        if len(readings) > 1:
-            out.print(f"reading {i}:", markup=False)
-        out.print(pretty(r), markup=False)
 
 
 @app.command("learn")

@@ -22,7 +22,7 @@ from semplan.cli.common import (
     read_text,
     report,
 )
-from semplan.cli.language import LexiconOption, NoShippedLexiconOption, lexicon_or_exit
+from semplan.cli.parse import LexiconOption, NoShippedLexiconOption, lexicon_or_exit
 from semplan.cli.rules import (
     NoShippedOntologyOption,
     NoShippedRulesOption,

@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import statistics
+import subprocess
+import sys
 import tempfile
 import time
 from collections.abc import Callable
@@ -30,6 +32,8 @@ TARGETS: dict[str, tuple[Callable[[dict[str, Any]], bool], str]] = {
     "ratio_16_to_4": (lambda f: f["ratio_16_to_4"] <= 4.0, "<= 4x"),
     "parse_ms": (lambda f: f["parse_ms"] <= 10.0, "<= 10 ms"),
     "db_write_share": (lambda f: f["db_write_share"] <= 0.10, "<= 10% of a run"),
+    "cli_help_s": (lambda f: f["cli_help_s"] <= 0.3, "<= 0.3 s"),
+    "cli_parse_s": (lambda f: f["cli_parse_s"] <= 0.3, "<= 0.3 s"),
 }
 
 
@@ -105,9 +109,22 @@ def bench(runs: int = 340, single_runs: int = 60, workers: int = 2, progress: St
         "speedup_1_to_2": wall_one / wall_two,
         "wall_s_340_runs_2_workers": wall * 340 / runs,
         "runs": runs, "reached_goal": sum(1 for r in exploration.rows if r["goal_reached"]),
+        "cli_help_s": _command_s(["--help"]),
+        "cli_parse_s": _command_s(["parse", "set the table for four using the tray"]),
     }
     figures["targets"] = {name: {"target": text, "met": test(figures)} for name, (test, text) in TARGETS.items()}
     return figures
+
+
+def _command_s(args: list[str], repeat: int = 5) -> float:
+    """Median wall time of ``semplan ARGS`` as a new process (start-up and imports included)."""
+    command = [sys.executable, "-m", "semplan", *args]
+    times = []
+    for _ in range(repeat):
+        start = time.perf_counter()
+        subprocess.run(command, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=False)
+        times.append(time.perf_counter() - start)
+    return statistics.median(times)
 
 
 def _parse_ms() -> float:
