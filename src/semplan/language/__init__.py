@@ -17,7 +17,7 @@ _CHOOSING = ("Candidate", "Choice", "choose", "learn", "load_scores", "save_scor
 def __getattr__(name: str) -> Any:
     if name not in _CHOOSING:
         raise AttributeError(f"module 'semplan.language' has no attribute {name!r}")
-    return getattr(importlib.import_module("semplan.language.choose"), name)
+    return getattr(importlib.import_module("semplan.language.choice"), name)
 
 
 __all__ = ["Candidate", "Choice", "Lexicon", "SentenceError", "choose", "learn", "load_lexicon", "load_scores",
