@@ -161,8 +161,8 @@ def experiment_demo(runs: int, workers: int, db: str, plot: str, seed: int, foll
         options_table(options, {"the tray, natural": len(rows), "no tray (one cup at a time)": len(no_tray.rows)},
                       follow_up)
     plot_exploration(rows, None, plot, f"{len(rows)} natural runs of \"{SENTENCE}\"", natural=rows)
-    out.print(f"wrote {plot}; every run's trace is in {db} (semplan query --db {db} --question failures)",
-              markup=False)
+    out.print(f"wrote {plot}; every run's trace is in {db} (semplan query --db {db} --question failures "
+              f"--exploration {natural.key})", markup=False)
     if report:
         from semplan.experiment.report import write_report
 
