@@ -28,8 +28,8 @@ SINGLE = [
      '[(:affectingspatialaction . carry) (:actee . (an object (type cup) (quantity all))) (:placement . (a location (on (an object (type table) (name destination-table)))))]'),
     ('take two cups to the other table',
      '[(:affectingspatialaction . take) (:actee . (an object (type cup) (quantity 2))) (:placement . (a location (on (an object (type table) (name destination-table)))))]'),
-    ('transport the blue cup to the dining table',
-     '[(:affectingspatialaction . transport) (:actee . (an object (type cup) (color blue))) (:placement . (a location (on (an object (type table) (name destination-table)))))]'),
+    ('transport the blue cup to the dining table',   # the English verb means moving (issue 10)
+     '[(:affectingspatialaction . move) (:actee . (an object (type cup) (color blue))) (:placement . (a location (on (an object (type table) (name destination-table)))))]'),
     ('put the cup on the tray',
      '[(:affectingspatialaction . put) (:actee . (an object (type cup))) (:placement . (a location (on (an object (type tray)))))]'),
     ('place the green mug on the tray',
@@ -141,6 +141,7 @@ def test_it_is_the_last_object_named():
     ("put it on the tray", "refers to nothing named before it"),
     ("", "empty instruction"),
     ("juggle the cups", "unknown word 'juggle'"),
+    ("move the cup to the dining", "'dining' is understood only as part of 'the dining table'"),
 ])
 def test_bad_sentences_are_errors_with_the_word_or_position(sentence, words):
     from semplan.language import SentenceError
@@ -186,3 +187,65 @@ robot: {model: franka_panda/panda.urdf, start: [1.5, 0.0, 3.14]}
     from semplan.language import SentenceError
     with pytest.raises(SentenceError, match="unknown word 'dining'"):
         parse("move the cup to the dining table", scene=None)   # the kitchen's aliases come with the kitchen
+
+
+# -- everyday forms (issue 10, in part): requests, chaining, more verbs, "take" with no place -----------
+
+EVERYDAY = [
+    ("could you please move the cup to the dining table?", "move the cup to the dining table"),
+    ("can you bring the cup to the dining table", "bring the cup to the dining table"),
+    ("robot, please bring the cup to the dining table!", "bring the cup to the dining table"),
+    ("would you put the cup on the tray", "put the cup on the tray"),
+    ("fetch the cup to the dining table", "bring the cup to the dining table"),
+    ("get the cup to the dining table", "bring the cup to the dining table"),
+    ("deliver two cups to the dining table", "bring two cups to the dining table"),
+    ("pick the red cup", "pick up the red cup"),
+    ("lift the cup", "pick up the cup"),
+    ("take the cup", "pick up the cup"),
+    ("transport two cups to the other table", "move two cups to the other table"),
+    ("move the cup to the dining table, then move the cup to the kitchen table",
+     "move the cup to the dining table and move the cup to the kitchen table"),
+    ("move the cup to the dining table and then move the cup to the kitchen table",
+     "move the cup to the dining table and move the cup to the kitchen table"),
+    ("bring the cup to the dining table. After that, pick up the cup",
+     "bring the cup to the dining table and pick up the cup"),
+    ("pick up the cup. then put it on the dining table", "pick up the cup and put it on the dining table"),
+]
+
+
+@pytest.mark.parametrize("sentence, same_as", EVERYDAY)
+def test_everyday_forms_read_as_their_plain_sentence(sentence, same_as):
+    assert [to_string(r) for r in parse(sentence)] == [to_string(r) for r in parse(same_as)]
+
+
+def test_three_commands_in_a_row_and_a_suggestion_never_offers_the_typed_word():
+    (reading,) = parse("move the cup to the dining table, then move the cup to the kitchen table, and then "
+                       "move the cup to the dining table")
+    assert to_string(reading).count("(:affectingspatialaction . move)") == 3
+    from semplan.language import SentenceError, load_lexicon
+
+    lexicon = load_lexicon()
+    lexicon.entries.pop("pick")    # "pick" only inside "pick up": the hint names the phrase, not "pick"
+    with pytest.raises(SentenceError) as info:
+        parse("pick the cup", lexicon)
+    assert "'pick' is understood only as part of 'pick up'" in info.value.describe()
+    assert "did you mean 'pick'" not in info.value.describe()
+
+
+@pytest.mark.parametrize("sentence, picks, places", [
+    ("could you please move the cup to the dining table?", 1, 1),
+    ("transport two cups to the other table", 2, 2),
+    ("take the cup", 1, 0),
+    ("bring the cup to the dining table. After that, pick up the cup", 2, 1),
+])
+def test_everyday_forms_run_end_to_end(sentence, picks, places):
+    import json
+
+    from typer.testing import CliRunner
+
+    from semplan.cli import app
+
+    result = CliRunner().invoke(app, ["run", sentence, "--json", "--seeds", "1"])
+    assert result.exit_code == 0, result.stderr
+    data = json.loads(result.stdout)
+    assert data["success"] and (data["picks"], data["places"]) == (picks, places)

@@ -55,7 +55,7 @@ class Lexicon:
         if not isinstance(data, dict):
             raise SentenceError(f"{source}: expected sections verbs, nouns, names, ...")
         known = {"verbs", "nouns", "names", "determiners", "numbers", "colours", "colors", "prepositions", "directions",
-                 "instruments", "manners", "pronouns", "ignored"}
+                 "instruments", "manners", "pronouns", "conjunctions", "ignored"}
         for section in data:
             if section not in known:
                 raise SentenceError(f"{source}: unknown section {section!r} (expected {', '.join(sorted(known))})")
@@ -73,14 +73,20 @@ class Lexicon:
             return value
 
         for word, meaning in mapping("verbs").items():
-            if not (isinstance(meaning, list) and len(meaning) == 2):
-                raise SentenceError(f"{source}: verbs.{word}: expected [process type, value]")
+            alone = meaning[2] if isinstance(meaning, list) and len(meaning) == 3 else None
+            if not (isinstance(meaning, list) and len(meaning) in (2, 3)) or (
+                    alone is not None and not (isinstance(alone, list) and len(alone) == 2)):
+                raise SentenceError(f"{source}: verbs.{word}: expected [process type, value] or [process type, "
+                                    f"value, [process type, value without a place]]")
             process = str(meaning[0])
             category = {"dispositivematerialaction": "VERB_DMA", "affectingspatialaction": "VERB_MOVE",
                         "nonaffectingdirectedmotion": "VERB_GO"}.get(process, "VERB_DMA")
             if str(meaning[1]) == "set":
                 category = "VERB_SET"
-            self.entries[str(word).lower()] = (category, (process, str(meaning[1])))
+            sense: tuple = (process, str(meaning[1]))
+            if alone is not None:
+                sense += ((str(alone[0]), str(alone[1])),)
+            self.entries[str(word).lower()] = (category, sense)
         for word, kind in mapping("nouns").items():
             self.nouns[str(word).lower()] = str(kind)
             self.entries[str(word).lower()] = ("NOUN", (str(kind), False))
@@ -108,6 +114,8 @@ class Lexicon:
             self.entries[str(word).lower()] = ("MANNER", str(manner))
         for word in listing("pronouns"):
             self.entries[str(word).lower()] = ("PRON", str(word).lower())
+        for word in listing("conjunctions"):
+            self.entries[str(word).lower()] = ("AND", None)
         for word in listing("ignored"):
             self.entries[str(word).lower()] = ("IGNORED", None)
         self.entries.setdefault("for", ("FOR", None))
@@ -138,7 +146,7 @@ class Lexicon:
     def tokenize(self, sentence: str) -> list[Token]:
         """Categorized tokens, longest phrase first; an unknown word is a ``SentenceError``."""
         words = [(m.group(0).lower(), m.start()) for m in re.finditer(r"[A-Za-z0-9'-]+|[^\sA-Za-z0-9'-]", sentence)]
-        while words and words[-1][0] in (".", "!"):
+        while words and words[-1][0] in (".", "!", "?"):
             words.pop()
         tokens: list[Token] = []
         i = 0
@@ -147,12 +155,17 @@ class Lexicon:
             if word == ",":
                 i += 1
                 continue
+            if word in (".", ";", "!", "?") and tokens and tokens[-1].category != "AND":
+                tokens.append(Token("AND", word, None, pos))   # a sentence ends: the next command follows
+                i += 1
+                continue
             for n in range(min(self.longest, len(words) - i), 0, -1):
                 phrase = " ".join(w for w, _ in words[i:i + n])
                 entry = self.entries.get(phrase)
                 if entry is not None:
                     category, meaning = entry
-                    if category != "IGNORED":
+                    repeated = category == "AND" and bool(tokens) and tokens[-1].category == "AND"
+                    if category != "IGNORED" and not repeated:   # ". Then ...": one step to the next command
                         tokens.append(Token(category, phrase, meaning, pos))
                     i += n
                     break
@@ -169,7 +182,13 @@ class Lexicon:
         return tokens
 
     def _unknown(self, word: str) -> str:
-        vocabulary = sorted({w for phrase in self.entries for w in phrase.split()})
+        """Why ``word`` is not understood: the phrases it belongs to when it is only part of some
+        ("dining" is part of "the dining table"), else the nearest words (never ``word`` itself)."""
+        inside = sorted(p for p in self.entries if " " in p and word in p.split())
+        if inside:
+            shown = " or ".join(repr(p) for p in inside[:3])
+            return f"{word!r} is understood only as part of {shown}"
+        vocabulary = sorted({w for phrase in self.entries for w in phrase.split()} - {word})
         close = difflib.get_close_matches(word, vocabulary, n=3, cutoff=0.6)
         if close:
             return f"unknown word {word!r} — did you mean {' or '.join(repr(c) for c in close)}?"

@@ -39,7 +39,7 @@ def reading_semspec(tree: Tree, tokens: list[Token], meaning: Meaning) -> Semspe
 
 def _command(tree: Tree, tokens: list[Token], m: Meaning) -> Semspec:
     verb = _tok(tree.children[0], tokens)
-    process, value = verb.meaning
+    process, value = verb.meaning[:2]
     pairs: list[tuple[Keyword, Any]] = [(K(process), Symbol(value))]
     rest = tree.children[1:]
     mods = [c for c in rest if isinstance(c, Tree) and c.data == "mod"]
@@ -76,8 +76,11 @@ def _command(tree: Tree, tokens: list[Token], m: Meaning) -> Semspec:
     if len(set(keys)) != len(keys):
         raise SentenceError("a phrase of the same kind twice for one action", m.sentence)
     if tree.data == "move_vp" and K("placement") not in keys:
-        raise SentenceError(f"{verb.text!r} needs a place: say where to (\"{verb.text} ... on the tray\")",
-                            m.sentence, verb.position)
+        alone = verb.meaning[2] if len(verb.meaning) > 2 else None
+        if alone is None:
+            raise SentenceError(f"{verb.text!r} needs a place: say where to (\"{verb.text} ... on the tray\")",
+                                m.sentence, verb.position)
+        pairs[0] = (K(alone[0]), Symbol(alone[1]))   # "take the cup": what the verb means with no place
     return Semspec(pairs)
 
 

@@ -1,15 +1,21 @@
 # semplan's English lexicon: words (and multi-word phrases) with their categories and meanings.
 # A user lexicon (--lexicon FILE) has the same sections and extends or overrides these entries.
-verbs:                     # word: [process type (a GUM key), value in the semspec]
+verbs:                     # word: [process type (a GUM key), value in the semspec (, its meaning with no place)]
   set: [dispositivematerialaction, set]
   move: [affectingspatialaction, move]
   bring: [affectingspatialaction, bring]
+  fetch: [affectingspatialaction, bring]
+  get: [affectingspatialaction, bring]
+  deliver: [affectingspatialaction, bring]
   carry: [affectingspatialaction, carry]
-  take: [affectingspatialaction, take]
-  transport: [affectingspatialaction, transport]
+  take: [affectingspatialaction, take, [dispositivematerialaction, pick]]   # "take the cup": pick it up
+  transport: [affectingspatialaction, move]   # the English verb means moving (not the plan of that name)
   put: [affectingspatialaction, put]
   place: [affectingspatialaction, place]
   pick up: [dispositivematerialaction, pick]
+  pick: [dispositivematerialaction, pick]
+  lift: [dispositivematerialaction, pick]
+  lift up: [dispositivematerialaction, pick]
   grasp: [dispositivematerialaction, grasp]
   grab: [dispositivematerialaction, grasp]
   go to: [nonaffectingdirectedmotion, go]
@@ -59,4 +65,7 @@ manners:                   # adverbs: the manner they give
   gently: gently
   carefully: gently
 pronouns: [it, them]
-ignored: [please, then]
+conjunctions: [and, then, and then, after that, and after that]   # chain commands, in order
+ignored:                   # requests and politeness carry no meaning for the plan
+  [please, robot, could you, can you, would you, will you, could you please, can you please,
+   would you please, i want you to, i would like you to]
