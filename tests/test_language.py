@@ -210,6 +210,11 @@ EVERYDAY = [
     ("bring the cup to the dining table. After that, pick up the cup",
      "bring the cup to the dining table and pick up the cup"),
     ("pick up the cup. then put it on the dining table", "pick up the cup and put it on the dining table"),
+    ("gently move the cup to the dining table", "move the cup to the dining table gently"),
+    ("carefully carry two cups to the dining table", "carry two cups to the dining table carefully"),
+    ("put the cup on top of the tray", "put the cup on the tray"),
+    ("put the cup on the left of the tray", "put the cup to the left of the tray"),
+    ("move any cup to the dining table", "move a cup to the dining table"),
 ]
 
 
@@ -236,6 +241,7 @@ def test_three_commands_in_a_row_and_a_suggestion_never_offers_the_typed_word():
     ("could you please move the cup to the dining table?", 1, 1),
     ("transport two cups to the other table", 2, 2),
     ("take the cup", 1, 0),
+    ("pick up the red cup on the table", 1, 0),
     ("bring the cup to the dining table. After that, pick up the cup", 2, 1),
 ])
 def test_everyday_forms_run_end_to_end(sentence, picks, places):
@@ -249,3 +255,12 @@ def test_everyday_forms_run_end_to_end(sentence, picks, places):
     assert result.exit_code == 0, result.stderr
     data = json.loads(result.stdout)
     assert data["success"] and (data["picks"], data["places"]) == (picks, places)
+
+
+def test_picking_up_resolves_the_object_before_the_plan_runs_and_several_are_refused():
+    from typer.testing import CliRunner
+
+    from semplan.cli import app
+
+    result = CliRunner().invoke(app, ["run", "pick up two cups", "--seeds", "1"])
+    assert result.exit_code == 2 and "denotes 2 objects; the gripper holds one at a time" in result.stderr

@@ -28,10 +28,11 @@ CATEGORIES = ("VERB_SET", "VERB_MOVE", "VERB_DMA", "VERB_GO", "NOUN", "NAME", "D
 GRAMMAR = r"""
 start: command (AND command)*
 ?command: set_vp | move_vp | dma_vp | go_vp
-set_vp: VERB_SET np mod*
-move_vp: VERB_MOVE np mod*
-dma_vp: VERB_DMA np mod*
-go_vp: VERB_GO np mod* | VERB_GO place mod*
+set_vp: lead? VERB_SET np mod*
+move_vp: lead? VERB_MOVE np mod*
+dma_vp: lead? VERB_DMA np mod*
+go_vp: lead? VERB_GO np mod* | lead? VERB_GO place mod*
+lead: MANNER
 mod: place | manner | client | extent
 place: (PREP | ON | PREP_DIR) np
 manner: MANNER | INSTR np | WITH np | ON np

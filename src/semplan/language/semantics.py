@@ -38,10 +38,12 @@ def reading_semspec(tree: Tree, tokens: list[Token], meaning: Meaning) -> Semspe
 
 
 def _command(tree: Tree, tokens: list[Token], m: Meaning) -> Semspec:
-    verb = _tok(tree.children[0], tokens)
+    children = list(tree.children)
+    lead = children.pop(0) if isinstance(children[0], Tree) and children[0].data == "lead" else None
+    verb = _tok(children[0], tokens)
     process, value = verb.meaning[:2]
     pairs: list[tuple[Keyword, Any]] = [(K(process), Symbol(value))]
-    rest = tree.children[1:]
+    rest = children[1:]
     mods = [c for c in rest if isinstance(c, Tree) and c.data == "mod"]
     head = next((c for c in rest if isinstance(c, Tree) and c.data in ("np", "place")), None)
     if tree.data == "go_vp":
@@ -55,7 +57,7 @@ def _command(tree: Tree, tokens: list[Token], m: Meaning) -> Semspec:
             pairs.append((K("actee"), _set_object(head, tokens, m)))
         else:
             pairs.append((K("actee"), _np(head, tokens, m)))
-    manners: list[Any] = []
+    manners: list[Any] = [] if lead is None else [_manner(lead, tokens, m)]   # "gently move ..."
     for mod in mods:
         inner = mod.children[0]
         if inner.data == "place":

@@ -31,6 +31,8 @@ determiners:               # word: definite | indefinite | all
   the: definite
   a: indefinite
   an: indefinite
+  some: indefinite
+  any: indefinite
   all: all
   all the: all
   every: all
@@ -51,6 +53,8 @@ directions:                # where to: only the action's placement (not "the cup
   into: in
 prepositions:              # where: a placement, or where a thing is ("the cup on the tray")
   "on": "on"
+  on top of: "on"
+  inside: in
   in: in
   near: near
   next to: near
@@ -60,6 +64,8 @@ prepositions:              # where: a placement, or where a thing is ("the cup o
   right of: rightof
   to the left of: leftof
   to the right of: rightof
+  on the left of: leftof
+  on the right of: rightof
 instruments: [using, with]   # "using the tray", "with the tray": a manner using it
 manners:                   # adverbs: the manner they give
   gently: gently

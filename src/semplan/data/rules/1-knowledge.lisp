@@ -15,6 +15,14 @@
 (defvar *drive-weight* 1.0)    ; cost per metre driven from where the robot stands
 (defvar *target-weight* 0.5)   ; cost per metre between the pose and the targets it serves
 
+;; "pick up the red cup on the table": the one object the phrase denotes in the scene (objects-for
+;; answers which); the gripper holds one thing, so a phrase that denotes several is an error.
+(defun one-object (objects phrase)
+  (if (= (length objects) 1)
+      (first objects)
+      (fail designator-error
+            (format nil "~a denotes ~a objects; the gripper holds one at a time" phrase (length objects)))))
+
 ;; Section 3.1: (get-obj tableset N) and (get-loc tableset N) answer from the scene's knowledge:
 ;; the first N objects the scene's goal mentions and their places (all of them for `all`).
 (defun get-obj (what n)
