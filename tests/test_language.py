@@ -215,6 +215,9 @@ EVERYDAY = [
     ("put the cup on top of the tray", "put the cup on the tray"),
     ("put the cup on the left of the tray", "put the cup to the left of the tray"),
     ("move any cup to the dining table", "move a cup to the dining table"),
+    ("look for the blue cup", "find the blue cup"),
+    ("locate the cup", "find the cup"),
+    ("navigate to the dining table", "go to the dining table"),
 ]
 
 
@@ -264,3 +267,23 @@ def test_picking_up_resolves_the_object_before_the_plan_runs_and_several_are_ref
 
     result = CliRunner().invoke(app, ["run", "pick up two cups", "--seeds", "1"])
     assert result.exit_code == 2 and "denotes 2 objects; the gripper holds one at a time" in result.stderr
+
+
+def test_finding_drives_near_the_object_and_perceives_it():
+    import json
+
+    from typer.testing import CliRunner
+
+    from semplan.cli import app
+
+    result = CliRunner().invoke(app, ["run", "look for the blue cup", "--json", "--seeds", "1"])
+    assert result.exit_code == 0, result.stderr
+    data = json.loads(result.stdout)
+    names = []
+
+    def walk(node):
+        names.append(node["name"])
+        for child in node["children"]:
+            walk(child)
+    walk(data["tasks"])
+    assert data["success"] and data["picks"] == 0 and {"go-to", "perceive"} <= set(names)

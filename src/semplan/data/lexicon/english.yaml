@@ -18,7 +18,12 @@ verbs:                     # word: [process type (a GUM key), value in the semsp
   lift up: [dispositivematerialaction, pick]
   grasp: [dispositivematerialaction, grasp]
   grab: [dispositivematerialaction, grasp]
+  find: [dispositivematerialaction, find]
+  locate: [dispositivematerialaction, find]
+  look for: [dispositivematerialaction, find]
   go to: [nonaffectingdirectedmotion, go]
+  navigate to: [nonaffectingdirectedmotion, go]
+  drive to: [nonaffectingdirectedmotion, go]
   go: [nonaffectingdirectedmotion, go]
 nouns:                     # word: the object type it names (plural forms are derived: cups, mugs)
   cup: cup
