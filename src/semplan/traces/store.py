@@ -113,8 +113,7 @@ class TraceStore:
                 if not inspect(self.engine).has_table("runs"):
                     raise StoreError(f"{url}: not a semplan trace store (it has no runs table)")
             else:
-                metadata.create_all(self.engine)
-                _add_missing_columns(self.engine)
+                _create_schema(self.engine)
         except SQLAlchemyError as e:
             raise StoreError(f"{url}: cannot open the trace store: {_first_line(e)}") from None
 
@@ -314,6 +313,21 @@ def readonly_engine(url: str) -> Engine:
 def _first_line(e: BaseException) -> str:
     text_ = str(getattr(e, "orig", None) or e)
     return text_.splitlines()[0] if text_ else type(e).__name__
+
+
+def _create_schema(engine: Engine, attempts: int = 5) -> None:
+    """Create the tables a new store lacks. Two processes may open one new store at once: the one that
+    loses the race sees "already exists" and looks again."""
+    for attempt in range(attempts):
+        try:
+            metadata.create_all(engine)
+            _add_missing_columns(engine)
+            return
+        except SQLAlchemyError as e:
+            racing = "already exists" in str(e) or "duplicate key" in str(e) or "duplicate column" in str(e)
+            if not racing or attempt == attempts - 1:
+                raise
+            time.sleep(0.05 * (attempt + 1))
 
 
 def _add_missing_columns(engine: Engine) -> None:
