@@ -119,6 +119,10 @@ def test_queries_are_read_only_scoped_and_announce_truncation(tmp_path):
     scoped = runner.invoke(app, ["query", "--db", db, "SELECT COUNT(*) AS n FROM runs WHERE exploration = "
                                  ":exploration", "--exploration", first.key, "--json"])
     assert json.loads(scoped.stdout) == [{"n": 6}]
+    unknown = runner.invoke(app, ["query", "--db", db, "--question", "patterns", "--exploration", "nothing-so"])
+    assert unknown.exit_code == 2 and "--exploration nothing-so: no such exploration" in unknown.stderr
+    assert runner.invoke(app, ["query", "--db", db, "SELECT 1", "--timeout", "0"]).exit_code == 2
+    assert runner.invoke(app, ["query", "--db", db, "SELECT 1", "--limit", "0"]).exit_code == 2
     truncated = runner.invoke(app, ["query", "--db", db, "SELECT seed, distance FROM runs", "--limit", "5", "--json"])
     data = json.loads(truncated.stdout)
     assert len(data) == 5 and "there are more" in truncated.stderr
@@ -171,6 +175,8 @@ def test_export_writes_every_row_typed(tmp_path):
     assert runner.invoke(app, ["export", "ex", "--db", db, "--format", "xls"]).exit_code == 2
     assert runner.invoke(app, ["export", "ex", "--db", db, "--format", "parquet"]).exit_code == 2
     assert runner.invoke(app, ["export", "nope", "--db", db]).exit_code == 2
+    bad_table = runner.invoke(app, ["export", "ex", "--db", db, "--table", "nope"])
+    assert bad_table.exit_code == 2 and "--table nope: expected one of runs, tasks, events" in bad_table.stderr
     assert runner.invoke(app, ["export", "ex", "--db", db, "-o", str(tmp_path / "no" / "x.csv")]).exit_code == 2
 
 

@@ -35,7 +35,6 @@ class Limits:
     readings: int = 64              # readings of one sentence
     yaml_nodes: int = 200_000       # nodes of a YAML file with its aliases expanded
     scene_objects: int = 400        # objects of one scene
-    cups: int = 64                  # the cups scene parameter
 
 
 DEFAULT_LIMITS = Limits()

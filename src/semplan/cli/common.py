@@ -83,9 +83,7 @@ def _deepest_failed(node: TaskNode) -> TaskNode:
 def print_json(data: object) -> None:
     """Indented JSON; very deep data (whose indentation would grow quadratically) on one line."""
     with deep_stack():   # a task tree as deep as --limit depth allows
-        text = json.dumps(data, separators=(",", ":"))
-        if len(text) < 2_000_000 and _depth(data) <= 100:
-            text = json.dumps(data, indent=2)
+        text = json.dumps(data, indent=2) if _depth(data) <= 100 else json.dumps(data, separators=(",", ":"))
     out.file.write(text + "\n")
     out.file.flush()
 

@@ -26,7 +26,7 @@ from semplan.lisp.errors import ReadError
 from semplan.lisp.reader import read_all
 from semplan.rules import shipped_rule_paths
 from semplan.semspec import read_semspec
-from semplan.traces.store import DEFAULT_URL, StoreError, TraceStore
+from semplan.traces.store import DEFAULT_URL, StoreError, TraceStore, name_taken
 
 QUESTIONS = {
     "cups-on-tray": ("How many cups each run put on the tray, per trip and in all",
@@ -369,8 +369,7 @@ def check_store(db: str, name: str | None = None, overwrite: bool = False) -> No
     finally:
         store.close()
     if found is not None and found.get("name") == name:
-        raise bad_input(f"an exploration named {name!r} exists ({found['key']}): --resume {name} continues it, "
-                        f"--overwrite replaces it")
+        raise bad_input(name_taken(name, found["key"]).describe())
 
 
 def open_store_or_exit(db: str) -> TraceStore:

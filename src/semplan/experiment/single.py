@@ -63,7 +63,7 @@ def prepare(source: Semspec | str | Path | list, scene: Scene, rules: RuleBase |
         try:
             text = read_input(source)
         except InputError as e:
-            raise ReadError(e.message, e.file, e.line or 1, e.column or 1) from None
+            raise ReadError.from_input(e) from None
         source = (read_semspec(text, str(source)) if source.suffix == ".semspec"
                   else read_located(text, str(source), sources))
     elif isinstance(source, str):

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 from typing import Any
 
+from semplan.inputs import InputError
 from semplan.lisp.types import Symbol
 
 
@@ -22,6 +23,11 @@ class ReadError(Exception):
         self.column = column
         self.source_line = source_line
         super().__init__(self.describe())
+
+    @classmethod
+    def from_input(cls, e: InputError) -> ReadError:
+        """The same problem as a file that could not be read at all (too large, not UTF-8, unreadable)."""
+        return cls(e.message, e.file, e.line or 1, e.column or 1)
 
     def describe(self) -> str:
         head = f"{self.file}:{self.line}:{self.column}: {self.message}"

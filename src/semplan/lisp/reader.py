@@ -9,6 +9,7 @@ import re
 from collections.abc import Iterator
 from typing import Any
 
+from semplan.inputs import InputError, read_input
 from semplan.limits import DEFAULT_LIMITS, INTEGER_DIGITS, deep_stack
 from semplan.lisp.errors import ReadError
 from semplan.lisp.source import SourceMap
@@ -284,6 +285,10 @@ def read(text: str, file: str = "<input>", nesting: int = DEFAULT_LIMITS.nesting
 
 
 def read_file(path: str) -> list[Any]:
-    """Read every expression of the file at ``path``."""
-    with open(path, encoding="utf-8-sig") as fh:
-        return read_all(fh.read(), str(path))
+    """Read every expression of the file at ``path`` (within the file-size limit; not UTF-8, or
+    unreadable, is a ``ReadError`` at the file)."""
+    try:
+        text = read_input(path)
+    except InputError as e:
+        raise ReadError.from_input(e) from None
+    return read_all(text, str(path))

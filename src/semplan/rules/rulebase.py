@@ -168,7 +168,7 @@ def load_rules(paths: Iterable[str | Path], ontology: Ontology | None = None,
         try:
             text = read_input(path)
         except InputError as e:
-            raise ReadError(e.message, e.file, e.line or 1, e.column or 1) from None
+            raise ReadError.from_input(e) from None
         if path.suffix == ".lisp":
             for form in read_located(text, str(path), base.sources):
                 keys = declared_keys(form, lambda message, file=str(path): ReadError(message, file, 1, 1))

@@ -36,7 +36,7 @@ def read_semspec_file(path: str | Path) -> Semspec:
     try:
         text = read_input(p)
     except InputError as e:
-        raise ReadError(e.message, e.file, e.line or 1, e.column or 1) from None
+        raise ReadError.from_input(e) from None
     return read_semspec(text, str(p))
 
 

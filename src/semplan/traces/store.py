@@ -53,6 +53,12 @@ class StoreError(Exception):
         return str(self)
 
 
+def name_taken(name: str, key: str) -> StoreError:
+    """The error for a new exploration whose name exploration ``key`` already has."""
+    return StoreError(f"an exploration named {name!r} exists ({key}): --resume {name} continues it, "
+                      f"--overwrite replaces it")
+
+
 metadata = MetaData()
 
 explorations = Table(
@@ -127,8 +133,7 @@ class TraceStore:
                 if name is not None:
                     taken = conn.execute(select(explorations.c.key).where(explorations.c.name == name)).first()
                     if taken is not None:
-                        raise StoreError(f"an exploration named {name!r} exists ({taken[0]}): --resume {name} "
-                                         f"continues it, --overwrite replaces it")
+                        raise name_taken(name, taken[0])
                 conn.execute(explorations.insert().values(
                     key=key, name=name, spec=spec, source=source, scene=scene,
                     params=json.dumps(params, sort_keys=True), vary=vary, seed=seed, runs=runs,

@@ -309,9 +309,6 @@ def parse_scene(text: str, source: str = "<scene>", overrides: dict[str, Any] | 
         except (ValueError, OverflowError):
             kind = "a whole number" if isinstance(params[k], int) else "a number"
             raise SceneError(f"{source}: parameters.{k}: expected {kind}, got {getattr(v, 'name', v)!s}") from None
-    if isinstance(params.get("cups"), int) and params["cups"] > limits.cups:
-        raise SceneError(f"{source}: parameters.cups: {params['cups']} cups; at most {limits.cups} "
-                         f"(--limit cups=N raises it)")
     r = _Reader(source, params, limits.scene_objects)
 
     r.fields(root, TOP_FIELDS, "")
