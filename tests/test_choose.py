@@ -49,7 +49,7 @@ def test_the_filter_chooses_the_reading_that_works(world):
         "(:manner . [(:affectingspatialaction . use) (:actee . tray)])]")
     assert choice.chosen.goal_rate > 0
     rejected = {c.reading: c.rejected for c in choice.candidates if c.rejected}
-    assert any("nothing in the scene is (an object (type cup) (on (an object (type tray))))" in r
+    assert any("refused: the scene has no cup on the tray" in r
                for r in rejected.values())
     assert "highest goal rate" in choice.reason
 
@@ -110,7 +110,7 @@ def test_run_a_sentence_with_explain():
 def test_run_a_sentence_no_reading_works_exits_2():
     result = runner.invoke(app, ["run", "move the white cup to the other table"])
     assert result.exit_code == 2
-    assert "nothing in the scene is (an object (type cup) (color white))" in result.stderr
+    assert "the scene has no white cup (its cups are blue, green, red, yellow)" in result.stderr
 
 
 def test_explore_a_sentence():

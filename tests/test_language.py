@@ -141,7 +141,7 @@ def test_it_is_the_last_object_named():
     ("put it on the tray", "refers to nothing named before it"),
     ("", "empty instruction"),
     ("juggle the cups", "unknown word 'juggle'"),
-    ("move the cup to the dining", "'dining' is understood only as part of 'the dining table'"),
+    ("move the cup to the dining", "'dining' is understood only as part of 'dining table'"),
 ])
 def test_bad_sentences_are_errors_with_the_word_or_position(sentence, words):
     from semplan.language import SentenceError
@@ -266,7 +266,7 @@ def test_picking_up_resolves_the_object_before_the_plan_runs_and_several_are_ref
     from semplan.cli import app
 
     result = CliRunner().invoke(app, ["run", "pick up two cups", "--seeds", "1"])
-    assert result.exit_code == 2 and "denotes 2 objects; the gripper holds one at a time" in result.stderr
+    assert result.exit_code == 2 and "the gripper holds one thing at a time, not 2" in result.stderr
 
 
 def test_finding_drives_near_the_object_and_perceives_it():

@@ -51,10 +51,15 @@ def print_choice(choice: Choice) -> None:
             to_string(c.semspec), style=""))
         if c.program is not None:
             out.print(f"    program: {c.summary}", markup=False)
+        if c.request is not None:
+            out.print(f"    asks: {'; '.join(x.phrase for x in c.request.conditions) or 'nothing'}", markup=False)
         if c.runs:
             dist = f"{c.mean_distance:.1f} m" if c.mean_distance is not None else "-"
-            out.print(f"    {len(c.runs)} projections: goal {c.goal_rate:.0%}, success {c.success_rate:.0%}, "
-                      f"distance {dist}", markup=False)
+            asked = f"asked {c.instruction_rate:.0%}, " if c.instruction_rate is not None else ""
+            out.print(f"    {len(c.runs)} projections: {asked}scene goal {c.goal_rate:.0%}, "
+                      f"success {c.success_rate:.0%}, distance {dist}", markup=False)
+            if c.success_rate and c.unmet:
+                out.print(f"    the program succeeds but leaves undone: {'; '.join(c.unmet)}", markup=False)
         if c.rejected:
             out.print(f"    rejected: {c.rejected}", markup=False)
     if choice.chosen is not None:

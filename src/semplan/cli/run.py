@@ -44,6 +44,7 @@ from semplan.lisp.source import SourceMap
 from semplan.rules import InterpretationError, execute, print_listing
 from semplan.world import RunResult, SceneError, World, load_scene
 from semplan.world.live import DisplayError, display_problem
+from semplan.world.request import RequestError
 
 
 def parse_assignments(items: list[str] | None, what: str) -> dict[str, Any]:
@@ -89,9 +90,12 @@ def project_prepared(world: World, prepared: Any, params: dict, show_listing: bo
     if show_listing:
         out.print(print_listing(prepared.program, prepared.prelude), markup=False)
         out.print()
-    return run(None, world=world, prepared=prepared, seed=seed, params=params, render=render,
-               max_rejections=max_rejections, preferred=preferred or None, gui=live is not None,
-               speed=live[0] if live else 1.0, hold=live[1] if live else 0.0, limits=limits)
+    try:
+        return run(None, world=world, prepared=prepared, seed=seed, params=params, render=render,
+                   max_rejections=max_rejections, preferred=preferred or None, gui=live is not None,
+                   speed=live[0] if live else 1.0, hold=live[1] if live else 0.0, limits=limits)
+    except RequestError as e:
+        raise bad_input(f"refused: {e}") from None
 
 
 def build_world(scene: str, scene_params: dict[str, Any], gui: bool = False,
@@ -115,7 +119,12 @@ def print_run(run: RunResult, tree: bool = False) -> None:
     line = (f"seed {run.seed}: {'success' if run.success else 'FAILED'}  distance {data['distance']:.2f} m  "
             f"navigations {data['navigations']}  picks {data['picks']}  places {data['places']}  "
             f"tray loads {loads}  goal {goal['satisfied']}/{goal['total']}")
+    asked = data["instruction_goal"]
+    if asked is not None:
+        line += f"  asked {asked['satisfied']}/{asked['total']}"
     out.print(Text(line, style="bold green" if run.success else "bold red"))
+    if asked is not None and asked["unmet"]:
+        err.print(f"not done of what was asked: {'; '.join(asked['unmet'])}", markup=False)
     if run.failure is not None:
         err.print(f"failure: {run.failure.describe()}", markup=False)
         err.print(f"    at: {failure_path(run.result)}", markup=False)
@@ -274,6 +283,9 @@ def _run_sentence(sentence: str, rules: Any, scene: str, scene_param: Any, param
         choice = choose_or_exit(sentence, lexicon, world, base, seeds)
         if explain and not as_json:
             print_choice(choice)
+        if choice.chosen is None and all(c.refused for c in choice.candidates):
+            raise bad_input(f"cannot do {sentence!r}: " + "; ".join(
+                dict.fromkeys(str(c.rejected).removeprefix("refused: ") for c in choice.candidates)))
         if choice.chosen is None:
             reasons = "; ".join(f"reading {c.reading}: {c.rejected}" for c in choice.candidates)
             if all(c.program is None for c in choice.candidates):

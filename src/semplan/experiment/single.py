@@ -26,6 +26,7 @@ from semplan.semspec.reading import read_semspec
 from semplan.semspec.semspec import Semspec
 from semplan.world.knowledge import SceneKnowledge
 from semplan.world.live import LiveView, color_objects
+from semplan.world.request import request_for
 from semplan.world.run import RunResult, project_forms
 from semplan.world.scene import Scene, load_scene
 from semplan.world.world import World
@@ -45,6 +46,7 @@ class Prepared:
     interpretation: Interpretation | None = None
     parameters: set[str] = field(default_factory=set)
     sources: SourceMap | None = None   # where the program's and rules' code was written
+    semspec: Semspec | None = None      # what was interpreted (the instruction's own goal comes from it)
 
     @property
     def program(self) -> Semspec | None:
@@ -74,10 +76,11 @@ def prepare(source: Semspec | str | Path | list, scene: Scene, rules: RuleBase |
         raise ProgramError(f"run: expected a semspec or a program, got {type(source).__name__}")
     base = rules if rules is not None else load_rules(shipped_rule_paths())
     ctx = knowledge_context(base, robot=SceneKnowledge(scene))
-    return prepared_from(interpret(source, base, ctx=ctx), base)
+    return prepared_from(interpret(source, base, ctx=ctx), base, semspec=source)
 
 
-def prepared_from(interpretation: Interpretation, rules: RuleBase, language: Language | None = None) -> Prepared:
+def prepared_from(interpretation: Interpretation, rules: RuleBase, language: Language | None = None,
+                  semspec: Semspec | None = None) -> Prepared:
     """An interpreted program ready to project: the call of its ``:fn`` on its ``:args``, after the
     rules' knowledge, with the dynamic variables it reads."""
     program = interpretation.program
@@ -85,7 +88,7 @@ def prepared_from(interpretation: Interpretation, rules: RuleBase, language: Lan
     call = (fn, *(as_expression(a) for a in (args if type(args) is tuple else (args,))))
     names = _dynamic_names(list(rules.knowledge) + [f.body for f in reachable_functions(fn)])
     return Prepared([call], list(rules.knowledge), language or plan_language(rules.aux_builtins()),
-                    interpretation, names, rules.sources)
+                    interpretation, names, rules.sources, semspec)
 
 
 def _dynamic_names(forms: Any) -> set[str]:
@@ -128,6 +131,8 @@ def run(source: Semspec | str | Path | list, scene: str | Scene = "kitchen", see
     ``gui`` shows the run in the PyBullet window (``speed`` 1.0: real time, 0: as fast as it goes) and
     keeps it open ``hold`` seconds afterwards (< 0: until Enter); the run is the same as without it.
     ``limits`` bound the run (evaluation steps, wall time, call depth: see ``semplan.limits``).
+    A semspec's own goal (what it asks for) is checked at the end (``RunResult.instruction``); a
+    request the scene cannot give raises ``RequestError`` before the run.
     """
     own_world = world is None
     if world is None:
@@ -141,8 +146,9 @@ def run(source: Semspec | str | Path | list, scene: str | Scene = "kitchen", see
         if gui:
             color_objects(world)   # the scene's colours, as in pictures (the looks only)
             view = LiveView(world, speed)
+        request = request_for(prepared.semspec, world) if prepared.semspec is not None else None
         result, _ = project_forms(prepared.forms, world, seed, bindings, prepared.language, prepared.prelude,
-                                  render, max_rejections, preferred, prepared.sources, view, limits)
+                                  render, max_rejections, preferred, prepared.sources, view, limits, request)
         if view is not None and hold:
             view.hold(hold)
     finally:

@@ -23,6 +23,7 @@ from semplan.rules.listing import reachable_functions
 from semplan.rules.rulebase import RuleBase, load_rules
 from semplan.semspec.semspec import Semspec
 from semplan.world.knowledge import SceneKnowledge
+from semplan.world.request import Request, RequestError, request_for
 from semplan.world.run import RunResult
 from semplan.world.world import World
 
@@ -37,6 +38,26 @@ class Candidate:
     rules_used: list[str] = field(default_factory=list)
     runs: list[RunResult] = field(default_factory=list)
     rejected: str | None = None
+    request: Request | None = None      # what the reading asks for (None: nothing semplan can check)
+    refused: bool = False               # rejected because the scene cannot give what it asks
+
+    @property
+    def instruction_rate(self) -> float | None:
+        """Mean share of the reading's own goal met per run (a run whose plan failed meets none);
+        ``None`` when the reading asks for nothing semplan can check."""
+        rates = [r.instruction_rate if r.success else 0.0 for r in self.runs if r.instruction is not None]
+        return statistics.fmean(rates) if rates else None
+
+    @property
+    def score(self) -> float:
+        """What ranks candidates: the instruction's own goal where there is one, else the scene's."""
+        rate = self.instruction_rate
+        return rate if rate is not None else self.goal_rate
+
+    @property
+    def unmet(self) -> list[str]:
+        """What successful runs left undone of what the reading asked (empty: every run did it)."""
+        return sorted({u for r in self.runs if r.success and r.instruction is not None for u in r.instruction.unmet})
 
     @property
     def goal_rate(self) -> float:
@@ -65,7 +86,9 @@ class Candidate:
 
     def to_json(self) -> dict[str, Any]:
         return {"reading": self.reading, "semspec": to_string(self.semspec), "program": self.summary,
-                "rules": self.rules_used, "rejected": self.rejected, "goal_rate": self.goal_rate,
+                "rules": self.rules_used, "rejected": self.rejected, "refused": self.refused,
+                "request": self.request.to_json() if self.request is not None else None,
+                "instruction_rate": self.instruction_rate, "unmet": self.unmet, "goal_rate": self.goal_rate,
                 "success_rate": self.success_rate, "mean_distance": self.mean_distance, "runs": len(self.runs)}
 
 
@@ -93,13 +116,18 @@ def candidates_for(readings: list[Semspec], world: World, rules: RuleBase, limit
     language = plan_language(rules.aux_builtins())
     for i, semspec in enumerate(readings, 1):
         try:
+            request = request_for(semspec, world)
+        except RequestError as e:   # asks for what the scene does not have: refused before any projection
+            out.append(Candidate(i, semspec, rejected=f"refused: {e}", refused=True))
+            continue
+        try:
             interpretations = interpret_all(semspec, rules, ctx=ctx, limit=limit)
         except InterpretationError as e:
-            out.append(Candidate(i, semspec, rejected=f"no program: {e.message}"))
+            out.append(Candidate(i, semspec, rejected=f"no program: {e.message}", request=request))
             continue
         for interpretation in interpretations:
-            out.append(Candidate(i, semspec, prepared_from(interpretation, rules, language),
-                                 interpretation.rules_used))
+            out.append(Candidate(i, semspec, prepared_from(interpretation, rules, language, semspec),
+                                 interpretation.rules_used, request=request))
     return out
 
 
@@ -116,8 +144,9 @@ def project_candidates(candidates: list[Candidate], world: World, seeds: int, fi
 
 
 def rank(candidates: list[Candidate]) -> list[Candidate]:
-    """Goal rate first, then mean distance (shorter first); rejected candidates last."""
-    return sorted(candidates, key=lambda c: (c.rejected is not None, -c.goal_rate,
+    """What the instruction asked first (its own goal met; the scene's goal where it asks for nothing
+    semplan can check), then the scene's goal, then mean distance (shorter first); rejected last."""
+    return sorted(candidates, key=lambda c: (c.rejected is not None, -c.score, -c.goal_rate,
                                              c.mean_distance if c.mean_distance is not None else float("inf"),
                                              c.reading))
 
@@ -156,8 +185,16 @@ def choose(sentence: str, scene: str | Any = "kitchen", seeds: int = 5, rules: R
         reason = "the only candidate not rejected"
     else:
         other = viable[1]
-        if chosen.goal_rate > other.goal_rate:
-            reason = f"highest goal rate ({chosen.goal_rate:.0%} against {other.goal_rate:.0%})"
+        asked = chosen.instruction_rate is not None
+        if chosen.score > other.score:
+            reason = (f"does more of what was asked ({chosen.score:.0%} against {other.score:.0%})" if asked else
+                      f"highest goal rate ({chosen.goal_rate:.0%} against {other.goal_rate:.0%})")
+        elif chosen.goal_rate > other.goal_rate:
+            reason = f"as much of what was asked, higher scene goal rate ({chosen.goal_rate:.0%} against " \
+                     f"{other.goal_rate:.0%})"
+        elif asked:
+            reason = (f"as much of what was asked ({chosen.score:.0%}), shorter drive "
+                      f"({chosen.mean_distance or 0:.1f} m against {other.mean_distance or 0:.1f} m)")
         else:
             reason = (f"same goal rate ({chosen.goal_rate:.0%}), shorter drive "
                       f"({chosen.mean_distance or 0:.1f} m against {other.mean_distance or 0:.1f} m)")
@@ -165,8 +202,10 @@ def choose(sentence: str, scene: str | Any = "kitchen", seeds: int = 5, rules: R
 
 
 def learn(choices: list[Choice]) -> dict[str, float]:
-    """Score adjustments from how the candidates a rule took part in fared: the difference of goal rates
-    with and without the rule (distance breaks even rates, a metre costing 0.001)."""
+    """Score adjustments from how the candidates a rule took part in fared: the difference of their
+    scores (the share of what the instruction asked that was met, or the scene's goal rate where it asks
+    for nothing semplan can check) with and without the rule (distance breaks even scores, a metre
+    costing 0.001)."""
     adjustments: dict[str, list[float]] = {}
     for choice in choices:
         built = [c for c in choice.candidates if c.program is not None]
@@ -178,7 +217,7 @@ def learn(choices: list[Choice]) -> dict[str, float]:
             without = [c for c in built if rule not in c.rules_used]
             if not with_r or not without:
                 continue
-            delta = statistics.fmean(c.goal_rate for c in with_r) - statistics.fmean(c.goal_rate for c in without)
+            delta = statistics.fmean(c.score for c in with_r) - statistics.fmean(c.score for c in without)
             d_with = [c.mean_distance for c in with_r if c.mean_distance is not None]
             d_without = [c.mean_distance for c in without if c.mean_distance is not None]
             if d_with and d_without:

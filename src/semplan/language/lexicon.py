@@ -55,7 +55,8 @@ class Lexicon:
         if not isinstance(data, dict):
             raise SentenceError(f"{source}: expected sections verbs, nouns, names, ...")
         known = {"verbs", "nouns", "names", "determiners", "numbers", "colours", "colors", "prepositions", "directions",
-                 "instruments", "manners", "pronouns", "conjunctions", "ignored"}
+                 "instruments", "manners", "pronouns", "conjunctions", "ignored", "sources", "people",
+                 "partitives"}
         for section in data:
             if section not in known:
                 raise SentenceError(f"{source}: unknown section {section!r} (expected {', '.join(sorted(known))})")
@@ -112,6 +113,12 @@ class Lexicon:
             self.entries[str(word).lower()] = ("INSTR", str(word).lower())
         for word, manner in mapping("manners").items():
             self.entries[str(word).lower()] = ("MANNER", str(manner))
+        for word in listing("sources"):
+            self.entries[str(word).lower()] = ("FROM", "on")
+        for word in listing("people"):
+            self.entries[str(word).lower()] = ("PERSON", str(word).lower())
+        for word in listing("partitives"):
+            self.entries[str(word).lower()] = ("OF", None)
         for word in listing("pronouns"):
             self.entries[str(word).lower()] = ("PRON", str(word).lower())
         for word in listing("conjunctions"):
@@ -137,6 +144,15 @@ class Lexicon:
             names = () if name.lower() in out.entries else (name.lower(), f"the {name.lower()}")
             for phrase in (*names, *aliases):
                 out.entries.setdefault(phrase, ("NAME", (type_, name)))
+        # "on dining table": an alias without its article, where only one thing has it
+        bare: dict[str, set] = {}
+        for name, type_, aliases in things:
+            for phrase in aliases:
+                if phrase.startswith("the "):
+                    bare.setdefault(phrase[4:], set()).add((type_, name))
+        for phrase, meant in bare.items():
+            if len(meant) == 1 and phrase not in out.entries:
+                out.entries[phrase] = ("NAME", next(iter(meant)))
         return out
 
     @property

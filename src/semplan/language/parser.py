@@ -23,22 +23,25 @@ from semplan.limits import DEFAULT_LIMITS, deep_stack
 from semplan.semspec.semspec import Semspec
 
 CATEGORIES = ("VERB_SET", "VERB_MOVE", "VERB_DMA", "VERB_GO", "NOUN", "NAME", "DET", "NUM", "COLOUR", "PREP", "PREP_DIR",
-              "ON", "INSTR", "WITH", "MANNER", "PRON", "FOR", "AND", "AT_A_TIME")
+              "ON", "INSTR", "WITH", "MANNER", "PRON", "FOR", "AND", "AT_A_TIME", "FROM", "OF", "PERSON")
 
 GRAMMAR = r"""
 start: command (AND command)*
 ?command: set_vp | move_vp | dma_vp | go_vp
 set_vp: lead? VERB_SET np mod*
-move_vp: lead? VERB_MOVE np mod*
-dma_vp: lead? VERB_DMA np mod*
+move_vp: lead? VERB_MOVE recipient? nps mod*
+dma_vp: lead? VERB_DMA nps mod*
 go_vp: lead? VERB_GO np mod* | lead? VERB_GO place mod*
 lead: MANNER
-mod: place | manner | client | extent
-place: (PREP | ON | PREP_DIR) np
+mod: place | manner | client | extent | source
+place: (PREP | ON | PREP_DIR) np | PREP_DIR PERSON
+recipient: PERSON
+source: FROM np
 manner: MANNER | INSTR np | WITH np | ON np
 client: FOR NUM
 extent: NUM AT_A_TIME
-np: DET? NUM? COLOUR* NOUN np_mod? | DET? NUM? COLOUR* NAME np_mod? | PRON
+nps: np | DET? np (AND np)+
+np: DET? NUM? (OF DET)? COLOUR* NOUN np_mod? | DET? NUM? COLOUR* NAME np_mod? | PRON
 np_mod: (PREP | ON | WITH) np
 """ + "\n".join(f'{c}: "{c.lower()}"' for c in CATEGORIES) + '\n%ignore " "\n'
 

@@ -45,7 +45,8 @@ def _command(tree: Tree, tokens: list[Token], m: Meaning) -> Semspec:
     pairs: list[tuple[Keyword, Any]] = [(K(process), Symbol(value))]
     rest = children[1:]
     mods = [c for c in rest if isinstance(c, Tree) and c.data == "mod"]
-    head = next((c for c in rest if isinstance(c, Tree) and c.data in ("np", "place")), None)
+    head = next((c for c in rest if isinstance(c, Tree) and c.data in ("np", "nps", "place")), None)
+    recipient = next((c for c in rest if isinstance(c, Tree) and c.data == "recipient"), None)
     if tree.data == "go_vp":
         if head is not None and head.data == "place":
             pairs.append((K("destination"), _place(head, tokens, m)))
@@ -56,19 +57,31 @@ def _command(tree: Tree, tokens: list[Token], m: Meaning) -> Semspec:
         if tree.data == "set_vp":
             pairs.append((K("actee"), _set_object(head, tokens, m)))
         else:
-            pairs.append((K("actee"), _np(head, tokens, m)))
+            pairs.append((K("actee"), _nps(head, tokens, m)))
+    if recipient is not None:   # "bring me the cup": the person it is for (GUM's recipient)
+        pairs.append((K("recipient"), Symbol(_tok(recipient.children[0], tokens).meaning)))
     manners: list[Any] = [] if lead is None else [_manner(lead, tokens, m)]   # "gently move ..."
     for mod in mods:
         inner = mod.children[0]
-        if inner.data == "place":
+        if inner.data == "place" and tree.data == "dma_vp":
+            raise SentenceError(f"{verb.text!r} takes no place to put things", m.sentence)
+        if inner.data == "place" and _to_person(inner):
+            pairs.append((K("recipient"), Symbol(_tok(inner.children[-1], tokens).meaning)))   # "... to me"
+        elif inner.data == "place":
             if any(k is K("placement") for k, _ in pairs):
                 raise SentenceError("two places for one action", m.sentence)
             pairs.append((K("placement"), _place(inner, tokens, m)))
+        elif inner.data == "source":   # GUM-Space's source: where the thing is taken from
+            where = _np(inner.children[1], tokens, m, remember=False)
+            pairs.append((K("source"), Designator("a", Symbol("location"), ((Symbol("on"), where),))))
+            pairs = _taken_from(pairs, where, m)
         elif inner.data == "client":
             pairs.append((K("client"), Semspec([(K("quantity"), _tok(inner.children[1], tokens).meaning)])))
         elif inner.data == "extent":
             pairs.append((K("extent"), Semspec([(K("quantity"), _tok(inner.children[0], tokens).meaning)])))
         else:
+            if tree.data == "dma_vp" and _tok(inner.children[0], tokens).category == "ON":
+                raise SentenceError(f"{verb.text!r} ... on: a place, not a manner", m.sentence)
             manners.append(_manner(inner, tokens, m))
     if len(manners) > 1:
         raise SentenceError("more than one manner for one action", m.sentence)
@@ -77,13 +90,46 @@ def _command(tree: Tree, tokens: list[Token], m: Meaning) -> Semspec:
     keys = [k for k, _ in pairs]
     if len(set(keys)) != len(keys):
         raise SentenceError("a phrase of the same kind twice for one action", m.sentence)
-    if tree.data == "move_vp" and K("placement") not in keys:
+    if tree.data == "move_vp" and K("placement") not in keys and K("recipient") not in keys:
         alone = verb.meaning[2] if len(verb.meaning) > 2 else None
         if alone is None:
             raise SentenceError(f"{verb.text!r} needs a place: say where to (\"{verb.text} ... on the tray\")",
                                 m.sentence, verb.position)
         pairs[0] = (K(alone[0]), Symbol(alone[1]))   # "take the cup": what the verb means with no place
     return Semspec(pairs)
+
+
+def _to_person(place: Tree) -> bool:
+    last = place.children[-1]
+    return not isinstance(last, Tree) and last[0] == "PERSON"
+
+
+def _taken_from(pairs: list, where: Designator, m: Meaning) -> list:
+    """The actee "from" a place is what is there: ``(on WHERE)`` joins each object designator."""
+    def located(d: Any) -> Any:
+        if isinstance(d, tuple):
+            return tuple(located(x) for x in d)
+        if not isinstance(d, Designator) or any(p[0].name in ("on", "in") for p in d.properties):
+            return d
+        return Designator(d.article, d.kind, (*d.properties, (Symbol("on"), where)))
+
+    out = [(k, located(v)) if k is K("actee") else (k, v) for k, v in pairs]
+    actee = dict(out).get(K("actee"))
+    if actee is not None:
+        m.last_object = actee   # "take a mug from the table and put it ...": it is that mug
+    return out
+
+
+def _nps(tree: Tree, tokens: list[Token], m: Meaning) -> Any:
+    """One noun phrase, or several ("both the red mug and the blue mug"): a list of designators."""
+    if tree.data == "np":
+        return _np(tree, tokens, m)
+    phrases = [c for c in tree.children if isinstance(c, Tree)]
+    if len(phrases) == 1:
+        return _np(phrases[0], tokens, m)
+    out = tuple(_np(p, tokens, m) for p in phrases)
+    m.last_object = out
+    return out
 
 
 def _manner(tree: Tree, tokens: list[Token], m: Meaning) -> Any:

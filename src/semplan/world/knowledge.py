@@ -10,6 +10,7 @@ from typing import Any
 
 from semplan.lisp.printer import to_string
 from semplan.lisp.types import Designator, Symbol
+from semplan.world.locations import SIDES
 from semplan.world.scene import Scene
 
 
@@ -72,7 +73,7 @@ class Describing:
     def __init__(self, scene: Scene) -> None:
         self.scene = scene
 
-    def _things(self, desig: Designator) -> list[tuple[str, str, str | None]]:
+    def things(self, desig: Designator) -> list[tuple[str, str, str | None]]:
         """(name, type, where it stands) of the scene's objects and furniture a designator describes."""
         kind = _prop(desig, "type")
         name = _prop(desig, "name")
@@ -90,17 +91,20 @@ class Describing:
             where = _prop(desig, relation)
             if isinstance(where, Designator):
                 if relation == "with":   # the table with the tray: what the tray stands on
-                    holders = {t[2] for t in self._things(where)}
+                    holders = {t[2] for t in self.things(where)}
                     out = [t for t in out if t[0] in holders]
                 else:
-                    places = {t[0] for t in self._things(where)}
+                    places = {t[0] for t in self.things(where)}
                     out = [t for t in out if t[2] in places]
         return out
 
     def objects_for(self, ctx: Any, desig: Any) -> tuple:
+        if type(desig) is tuple and desig:   # "both the red mug and the blue mug": each one's objects
+            found = [o for d in desig for o in self.objects_for(ctx, d)]
+            return tuple(dict.fromkeys(found))
         if not isinstance(desig, Designator):
             return _fail(desig, f"objects-for: expected an object designator, got {to_string(desig)}")
-        things = [t for t in self._things(desig) if any(o.name == t[0] for o in self.scene.objects)]
+        things = [t for t in self.things(desig) if any(o.name == t[0] for o in self.scene.objects)]
         quantity = _prop(desig, "quantity")
         if not things:
             return _fail(desig, f"nothing in the scene is {to_string(desig)}")
@@ -112,6 +116,13 @@ class Describing:
             things = things[:1]
         return tuple(object_designator(n, t) for n, t, _ in things)
 
+    def support_meant(self, names: tuple[str, ...]) -> str:
+        """Of several tables, "the table" is the one the scene's goal sets."""
+        if len(names) > 1:
+            wanted = {self.scene.location_support(g.location) for g in self.scene.goal}
+            return next((n for n in names if n in wanted), names[0])
+        return names[0]
+
     def places_for(self, ctx: Any, location: Any, what: Any) -> tuple:
         """A location for each object ``what`` describes: the goal's place for it on the table meant, or
         a place on (or near) what the location names."""
@@ -121,16 +132,13 @@ class Describing:
         relation, target = location.properties[0][0], location.properties[0][1]
         if not isinstance(target, Designator):
             return _fail(location, f"places-for: near what? {to_string(location)}")
-        things = self._things(target)
+        things = self.things(target)
         furniture = {f.name for f in self.scene.furniture}
         tables = [t for t in things if t[0] in furniture]
         if not things:
             return _fail(location, f"nothing in the scene is {to_string(target)}")
         if relation.name == "on" and tables:
-            chosen = tables[0][0]
-            if len(tables) > 1:  # "the table": the one the goal sets
-                wanted = {self.scene.location_support(g.location) for g in self.scene.goal}
-                chosen = next((t[0] for t in tables if t[0] in wanted), chosen)
+            chosen = self.support_meant(tuple(t[0] for t in tables))
             goals = {g.object: g.location for g in self.scene.goal}
             out = []
             for o in objects:
@@ -143,5 +151,5 @@ class Describing:
             return tuple(out)
         name, type_, _ = things[0]
         thing = object_designator(name, type_)
-        modality = "on" if relation.name == "on" else "near"
+        modality = relation.name if relation.name in ("on", *SIDES) else "near"
         return tuple(Designator("a", Symbol("location"), ((Symbol(modality), thing),)) for _ in objects)

@@ -5,7 +5,8 @@ collide with what is there (section 4.2: the first valid sample is taken, as the
 ``(a location (near T1 T2 ...))`` samples around the first target on the surface it stands on, rejects
 poses in collision or on free named places, and ranks the valid ones: reachable from where the robot
 stands (when it holds the object), then nearest to all the targets on average; ``(a location (name N))``
-and ``(a location (pose (x y z)))`` are fixed. After ``max_rejections`` consecutive rejected samples a
+and ``(a location (pose (x y z)))`` are fixed. ``(a location (leftof X))`` (rightof, infront, behind) is
+near X on that side, seen from where the robot stood when it was given the instruction. After ``max_rejections`` consecutive rejected samples a
 generator is exhausted (``desig-not-resolved``). Base poses for ``go-to`` are in ``costmap``.
 """
 
@@ -24,6 +25,23 @@ if TYPE_CHECKING:
     from semplan.world.projection import Projection
 
 Sample = tuple[float, float, float, float]  # x, y, z, yaw
+SIDES = ("leftof", "rightof", "infront", "behind")
+SIDE_STEP = 0.25   # m: where a base looks for "left of X" before the place is chosen
+
+
+def on_side(side: str, dx: float, dy: float, yaw: float) -> bool:
+    """Whether the offset (dx, dy) from a thing lies on ``side`` of it for a viewer facing ``yaw``:
+    within the 90-degree wedge around that direction (left of, right of, in front of: towards the
+    viewer, behind: away from it)."""
+    ux, uy = side_vector(side, yaw)
+    along, across = dx * ux + dy * uy, -dx * uy + dy * ux
+    return along > 0.0 and abs(across) < along
+
+
+def side_vector(side: str, yaw: float) -> tuple[float, float]:
+    """The unit direction of ``side`` for a viewer facing ``yaw``."""
+    turn = {"leftof": math.pi / 2, "rightof": -math.pi / 2, "infront": math.pi, "behind": 0.0}[side]
+    return math.cos(yaw + turn), math.sin(yaw + turn)
 
 
 @dataclass
@@ -66,10 +84,10 @@ def kind_of(desig: Any, plan: str) -> tuple[str, Any]:
     if type(desig) is not Designator or desig.kind.name != "location":
         raise failure("designator-error", desig, message=f"{plan}: expected a location designator, "
                                                           f"got {to_string(desig)}")
-    relations = [p for p in desig.properties if p[0].name in ("on", "near", "name", "pose")]
+    relations = [p for p in desig.properties if p[0].name in ("on", "near", "name", "pose", *SIDES)]
     if len(relations) != 1:
         raise failure("designator-error", desig, message=f"{plan}: a location needs exactly one of on, near, "
-                                                          f"name, pose: {to_string(desig)}")
+                                                          f"{', '.join(SIDES)}, name, pose: {to_string(desig)}")
     prop = relations[0]
     value = prop[1] if len(prop) == 2 else tuple(prop[1:])
     return prop[0].name, value
@@ -95,7 +113,11 @@ def target_point(proj: Projection, target: Any, plan: str) -> tuple[tuple[float,
             return loc.pose, loc.support
         if kind == "pose":
             return xyz(value, plan), None
-        return target_point(proj, value, plan)  # on X, near X: where X is
+        (x, y, z), support = target_point(proj, value, plan)  # on X, near X: where X is
+        if kind in SIDES:   # left of X (not yet resolved): a little way to that side of X
+            ux, uy = side_vector(kind, proj.world.scene.robot.start[2])
+            return (x + SIDE_STEP * ux, y + SIDE_STEP * uy, z), support
+        return (x, y, z), support
     if isinstance(target, Symbol):
         if target.name in proj.world.bodies:
             body = proj.world.bodies[target.name]
@@ -146,6 +168,8 @@ def placement_generator(proj: Projection, desig: Designator, obj: Any, candidate
             return on_surface(world, support_body.id, rng.uniform(x0, x1), rng.uniform(y0, y1), yaw)
 
         return sampler(propose_on, lambda s: proj.placement_free(obj, s, support_body.id), limit)
+    side = kind if kind in SIDES else None
+    viewer = proj.world.scene.robot.start[2]
     (tx, ty, _), support_name = target_point(proj, value, "place")
     if support_name is None or support_name not in world.bodies:
         raise failure("designator-error", desig, message="place: near a target that stands on nothing")
@@ -166,6 +190,8 @@ def placement_generator(proj: Projection, desig: Designator, obj: Any, candidate
         return on_surface(world, support, rng.uniform(x0, x1), rng.uniform(y0, y1), yaw)
 
     def valid_near(s: Sample) -> bool:
+        if side is not None and not on_side(side, s[0] - tx, s[1] - ty, viewer):
+            return False
         # keep room for an object (a cup with its handle, ~10 cm) at every free place on this support
         if any(_rect_distance(px, py, s[0] - hx, s[1] - hy, s[0] + hx, s[1] + hy) < 0.1 for px, py in reserved):
             return False

@@ -13,6 +13,7 @@ from semplan.plan.program import EvalResult, plan_language, run_forms
 from semplan.world.live import LiveView
 from semplan.world.paths import go_arounds
 from semplan.world.projection import Metrics, Projection
+from semplan.world.request import Request, RequestCheck, check_request
 from semplan.world.world import World
 
 
@@ -26,6 +27,12 @@ class RunResult:
     metrics: Metrics
     goal: tuple[int, int]
     extra: dict[str, Any] = field(default_factory=dict)
+    instruction: RequestCheck | None = None   # what the instruction asked, checked at the end
+
+    @property
+    def instruction_rate(self) -> float | None:
+        """The share of the instruction's own goal met (a run whose plan failed: what held anyway)."""
+        return self.instruction.rate if self.instruction is not None else None
 
     @property
     def success(self) -> bool:
@@ -54,6 +61,7 @@ class RunResult:
             "path": [[round(x, 3), round(y, 3)] for x, y in m.path],
             "grasps": [{"object": o, "strength": s} for o, s in m.grasps],
             "goal": {"satisfied": self.goal[0], "total": self.goal[1]},
+            "instruction_goal": self.instruction.to_json() if self.instruction is not None else None,
             "seed": self.seed,
             "output": self.result.output,
             "tasks": self.result.tasks.root.to_json(),
@@ -64,12 +72,14 @@ def project_forms(forms: list, world: World, seed: int, params: dict | None = No
                   language: Any = None, prelude: list | None = None,
                   render: str | None = None, max_rejections: int = 30,
                   preferred: dict | None = None, sources: SourceMap | None = None,
-                  view: LiveView | None = None, limits: Limits = DEFAULT_LIMITS) -> tuple[RunResult, Projection]:
+                  view: LiveView | None = None, limits: Limits = DEFAULT_LIMITS,
+                  request: Request | None = None) -> tuple[RunResult, Projection]:
     """Run program ``forms`` in ``world`` restored for ``seed``; ``params`` bind dynamic variables;
     ``render`` is a file prefix for PREFIX-start.png, PREFIX-end.png and PREFIX-top.png;
     ``max_rejections`` consecutive rejected samples exhaust a location generator; ``sources`` say where
     the code was written (for located messages); ``view`` shows the run in the GUI as it goes; ``limits``
-    bound its evaluation steps, time and call depth."""
+    bound its evaluation steps, time and call depth; ``request`` is what the instruction asked, checked
+    at the end of the run."""
     projection = Projection(world, seed, max_rejections, preferred, view)
     if render:
         from semplan.world.render import color_objects
@@ -97,7 +107,8 @@ def project_forms(forms: list, world: World, seed: int, params: dict | None = No
     metrics = projection.metrics
     metrics.go_arounds = {b.name: go_arounds(metrics.path, world.footprint(b.id))
                           for b in world.bodies.values() if not b.movable}
-    run = RunResult(seed, result, metrics, projection.goal())
+    run = RunResult(seed, result, metrics, projection.goal(),
+                    instruction=check_request(request, projection) if request is not None else None)
     if render:
         from semplan.world.render import top_map
         from semplan.world.render import view as picture

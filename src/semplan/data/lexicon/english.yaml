@@ -2,15 +2,22 @@
 # A user lexicon (--lexicon FILE) has the same sections and extends or overrides these entries.
 verbs:                     # word: [process type (a GUM key), value in the semspec (, its meaning with no place)]
   set: [dispositivematerialaction, set]
+  set up: [dispositivematerialaction, set]
+  lay: [dispositivematerialaction, set]
   move: [affectingspatialaction, move]
   bring: [affectingspatialaction, bring]
-  fetch: [affectingspatialaction, bring]
-  get: [affectingspatialaction, bring]
+  fetch: [affectingspatialaction, bring, [dispositivematerialaction, pick]]   # "fetch the cup": get hold of it
+  get: [affectingspatialaction, bring, [dispositivematerialaction, pick]]
   deliver: [affectingspatialaction, bring]
+  give: [affectingspatialaction, bring]
+  hand: [affectingspatialaction, bring]
   carry: [affectingspatialaction, carry]
   take: [affectingspatialaction, take, [dispositivematerialaction, pick]]   # "take the cup": pick it up
   transport: [affectingspatialaction, move]   # the English verb means moving (not the plan of that name)
   put: [affectingspatialaction, put]
+  put down: [affectingspatialaction, put]
+  set down: [affectingspatialaction, put]
+  relocate: [affectingspatialaction, move]
   place: [affectingspatialaction, place]
   pick up: [dispositivematerialaction, pick]
   pick: [dispositivematerialaction, pick]
@@ -18,12 +25,19 @@ verbs:                     # word: [process type (a GUM key), value in the semsp
   lift up: [dispositivematerialaction, pick]
   grasp: [dispositivematerialaction, grasp]
   grab: [dispositivematerialaction, grasp]
+  take hold of: [dispositivematerialaction, grasp]
   find: [dispositivematerialaction, find]
   locate: [dispositivematerialaction, find]
   look for: [dispositivematerialaction, find]
+  search for: [dispositivematerialaction, find]
+  look at: [dispositivematerialaction, find]
   go to: [nonaffectingdirectedmotion, go]
   navigate to: [nonaffectingdirectedmotion, go]
   drive to: [nonaffectingdirectedmotion, go]
+  move to: [nonaffectingdirectedmotion, go]
+  come to: [nonaffectingdirectedmotion, go]
+  head to: [nonaffectingdirectedmotion, go]
+  approach: [nonaffectingdirectedmotion, go]
   go: [nonaffectingdirectedmotion, go]
 nouns:                     # word: the object type it names (plural forms are derived: cups, mugs)
   cup: cup
@@ -63,6 +77,8 @@ prepositions:              # where: a placement, or where a thing is ("the cup o
   in: in
   near: near
   next to: near
+  beside: near
+  close to: near
   in front of: infront
   behind: behind
   left of: leftof
@@ -76,7 +92,11 @@ manners:                   # adverbs: the manner they give
   gently: gently
   carefully: gently
 pronouns: [it, them]
+sources: [from, "off", off of, out of]   # quoted: YAML would read a bare off as false   # where a thing is taken from (GUM-Space's source)
+people: [me, us]           # who a thing is for: a recipient (the shipped scenes have nobody to give it to)
+partitives: [of]           # "one of the cups", "all of the mugs"
 conjunctions: [and, then, and then, after that, and after that]   # chain commands, in order
 ignored:                   # requests and politeness carry no meaning for the plan
   [please, robot, could you, can you, would you, will you, could you please, can you please,
-   would you please, i want you to, i would like you to]
+   would you please, i want you to, i would like you to, kindly, go ahead and, that is, which is,
+   that are, which are, people, persons, guests, first, finally]

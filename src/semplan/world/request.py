@@ -1,0 +1,350 @@
+"""What an instruction asks for: the conditions its semspec says must hold when the robot is done
+(which objects end where, what the robot holds, where it stands), derived before any projection and
+checked after each one, so a reading is judged by what the sentence asked and not by the scene's goal.
+
+A request the scene cannot give (an object it does not have, nobody to bring a thing to, a tray put on
+itself) is refused with ``RequestError`` before anything runs.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any
+
+from semplan.lisp.printer import to_string
+from semplan.lisp.types import Designator, Symbol
+from semplan.semspec.semspec import Semspec
+from semplan.world.knowledge import Describing
+from semplan.world.locations import SIDES, on_side
+from semplan.world.navigation import Rect
+from semplan.world.world import World
+
+PLACED = ("on", "in", "near", *SIDES)   # relations of an object to where it was put
+NEAR = 0.5        # m between footprints: an object put "near" something (the sampler's own radius)
+ROBOT_NEAR = 1.2  # m from the base's centre to a thing's footprint: the robot is "at" it
+HOLDS_AREA = 2.0  # a movable thing holds another whose footprint is at most this much smaller
+WORDS = {"leftof": "left of", "rightof": "right of", "infront": "in front of"}
+MOVING = ("move", "bring", "carry", "take", "put", "place", "transport")
+
+
+class RequestError(ValueError):
+    """An instruction that asks for what the scene does not have: names what is missing."""
+
+
+@dataclass(frozen=True)
+class Condition:
+    """``count`` of the ``candidates`` (object names) must stand in ``relation`` to ``target`` at the
+    end; ``phrase`` is how the instruction said it. Robot conditions have no candidates."""
+
+    relation: str          # on in near leftof rightof infront behind at holds perceived robot-near at-a-time
+    candidates: tuple[str, ...]
+    count: int
+    target: str | int | None
+    phrase: str
+
+    @property
+    def slot(self) -> tuple:
+        """What a later command about the same thing replaces ("pick up the cup, then put it ...")."""
+        if self.relation in ("holds", "robot-near", "at-a-time"):
+            return (self.relation,)
+        if self.relation == "perceived":
+            return ("perceived", self.candidates)
+        return ("where", self.candidates)
+
+    def to_json(self) -> dict[str, Any]:
+        return {"relation": self.relation, "objects": list(self.candidates), "count": self.count,
+                "target": self.target, "phrase": self.phrase}
+
+
+@dataclass(frozen=True)
+class Request:
+    """The conditions an instruction asks for, in the order it asked."""
+
+    conditions: tuple[Condition, ...]
+
+    @property
+    def total(self) -> int:
+        return sum(c.count for c in self.conditions)
+
+    def to_json(self) -> list[dict[str, Any]]:
+        return [c.to_json() for c in self.conditions]
+
+
+@dataclass(frozen=True)
+class RequestCheck:
+    """How much of a request holds at the end of one run."""
+
+    satisfied: int
+    total: int
+    unmet: tuple[str, ...]
+
+    @property
+    def met(self) -> bool:
+        return self.satisfied == self.total
+
+    @property
+    def rate(self) -> float:
+        return self.satisfied / self.total if self.total else 1.0
+
+    def to_json(self) -> dict[str, Any]:
+        return {"satisfied": self.satisfied, "total": self.total, "unmet": list(self.unmet)}
+
+
+# -- words for messages ---------------------------------------------------------------------------
+def _prop(desig: Designator, key: str) -> Any:
+    for p in desig.properties:
+        if p[0].name == key:
+            return p[1] if len(p) == 2 else p[1:]
+    return None
+
+
+def phrase(desig: Any) -> str:
+    """A designator in words: ``(an object (type cup) (color red) (on ...))`` is "the red cup on ..."."""
+    if type(desig) is tuple and desig:
+        return " and ".join(phrase(d) for d in desig)
+    if not isinstance(desig, Designator):
+        return to_string(desig, readably=False)
+    name = _prop(desig, "name")
+    kind = _prop(desig, "type")
+    colour = _prop(desig, "color")
+    quantity = _prop(desig, "quantity")
+    noun = to_string(kind, readably=False) if kind is not None else "thing"
+    if name is not None and kind is not None and colour is None:
+        words = [to_string(name, readably=False)]
+    else:
+        det = {None: "the"}.get(quantity, "all the" if quantity == Symbol("all") else str(quantity))
+        plural = quantity == Symbol("all") or (isinstance(quantity, int) and quantity != 1)
+        words = [det, *([to_string(colour, readably=False)] if colour is not None else []),
+                 noun + ("s" if plural else "")]
+    for relation in ("on", "in", "with"):
+        where = _prop(desig, relation)
+        if isinstance(where, Designator):
+            words += [relation, phrase(where)]
+    return " ".join(words)
+
+
+# -- deriving ---------------------------------------------------------------------------------
+def request_for(semspec: Any, world: World) -> Request | None:
+    """The conditions ``semspec`` asks for in ``world``'s scene, or ``None`` when its form says nothing
+    semplan can check (a rule author's own keys). Raises ``RequestError`` for what the scene lacks."""
+    if not isinstance(semspec, Semspec):
+        return None
+    conditions = _conditions(semspec, world)
+    if conditions is None:
+        return None
+    kept: list[Condition] = []
+    for c in conditions:   # a later command about the same thing replaces the earlier one
+        kept = [k for k in kept if not _replaces(c, k)]
+        kept.append(c)
+    return Request(tuple(kept))
+
+
+def _replaces(later: Condition, earlier: Condition) -> bool:
+    """Whether ``later`` says what becomes of what ``earlier`` was about: the same slot, or an object
+    held and then put somewhere (or put somewhere and then picked up again)."""
+    if later.slot == earlier.slot:
+        return True
+    objects = {"holds", "at", *PLACED}
+    return (later.relation in objects and earlier.relation in objects
+            and bool(set(later.candidates) & set(earlier.candidates)))
+
+
+def _conditions(s: Semspec, world: World) -> list[Condition] | None:
+    if s.get("conjunction") is not None:
+        first, then = s.get("first"), s.get("then")
+        if not isinstance(first, Semspec) or not isinstance(then, Semspec):
+            return None
+        a, b = _conditions(first, world), _conditions(then, world)
+        return None if a is None or b is None else a + b
+    if s.get("recipient") is not None:
+        who = to_string(s.get("recipient"), readably=False)
+        raise RequestError(f"nobody in the scene to bring things to ({who!r}): the scene has no person; "
+                           f"say where to put it instead (\"... on the dining table\")")
+    process = s.keys()[0].name if len(s) else ""
+    verb = s.get(process)
+    verb = verb.name if isinstance(verb, Symbol) else None
+    actee, placement = s.get("actee"), s.get("placement")
+    if process == "affectingspatialaction" and verb in MOVING and placement is not None:
+        _check_manner(s.get("manner"), world)
+        out = [_placed(actee, placement, world)]
+        extent = s.get("extent")
+        if isinstance(extent, Semspec) and isinstance(extent.get("quantity"), int):
+            n = extent.get("quantity")
+            out.append(Condition("at-a-time", (), 1, n, f"at most {n} carried at a time"))
+        return out
+    if process == "dispositivematerialaction" and verb in ("pick", "grasp"):
+        names, count = _denoted(actee, world, "pick up")
+        if count > 1:
+            raise RequestError(f"{phrase(actee)}: the gripper holds one thing at a time, not {count}")
+        return [Condition("holds", names, 1, None, f"holding {phrase(actee)}")]
+    if process == "dispositivematerialaction" and verb == "find":
+        names, count = _denoted(actee, world, "find")
+        return [Condition("perceived", names, count, None, f"{phrase(actee)} seen")]
+    if process == "nonaffectingdirectedmotion" and verb == "go":
+        where = s.get("destination")
+        if isinstance(where, Designator) and where.properties:
+            target = where.properties[0][1]
+            names, _ = _denoted(target, world, "go to", movable=None)
+            return [Condition("robot-near", (), 1, names[0], f"the robot at {phrase(target)}")]
+        return None
+    if process == "dispositivematerialaction" and verb == "set" and actee == Symbol("table"):
+        goal = world.scene.goal
+        client = s.get("client")
+        n = client.get("quantity") if isinstance(client, Semspec) else len(goal)
+        if not isinstance(n, int):
+            return None
+        if n > len(goal):
+            raise RequestError(f"the table can be set for {len(goal)} here (the scene has {len(goal)} places), "
+                               f"not for {n}")
+        return [Condition("at", (g.object,), 1, g.location, f"{g.object} at {g.location}") for g in goal[:n]]
+    return None
+
+
+def _check_manner(manner: Any, world: World) -> None:
+    """A manner "using X" needs an X the robot can carry things with, not furniture."""
+    if not isinstance(manner, Semspec) or manner.get("affectingspatialaction") != Symbol("use"):
+        return
+    tool = manner.get("actee")
+    if isinstance(tool, Symbol):
+        kinds = {o.type for o in world.scene.objects}
+        if tool.name not in kinds and any(f.type == tool.name for f in world.scene.furniture):
+            raise RequestError(f"the {tool.name} is furniture: it cannot carry things for the robot")
+        if tool.name not in kinds:
+            raise RequestError(f"the scene has no {tool.name} to use")
+    elif isinstance(tool, Designator):
+        _denoted(tool, world, "use")
+
+
+def _denoted(desig: Any, world: World, doing: str, movable: bool | None = True) -> tuple[tuple[str, ...], int]:
+    """The scene things a phrase may mean and how many of them it asks for."""
+    if type(desig) is tuple and desig and movable is True:   # the red mug and the blue mug: each of them
+        parts = [_denoted(d, world, doing, movable) for d in desig]
+        if any(len(names) != count for names, count in parts):
+            return tuple(dict.fromkeys(n for names, _ in parts for n in names)), sum(c for _, c in parts)
+        return tuple(dict.fromkeys(n for names, _ in parts for n in names)), len({n for names, _ in parts
+                                                                                   for n in names})
+    if not isinstance(desig, Designator):
+        raise RequestError(f"{doing}: {to_string(desig)} is not a thing")
+    things = Describing(world.scene).things(desig)
+    if not things:
+        raise RequestError(f"the scene has no {phrase(desig).removeprefix('the ')}"
+                           f"{_what_there_is(desig, world)}")
+    furniture = {f.name for f in world.scene.furniture}
+    if movable is True:
+        things = [t for t in things if t[0] not in furniture]
+        if not things:
+            raise RequestError(f"{doing}: {phrase(desig)} is furniture; it cannot be moved")
+    quantity = _prop(desig, "quantity")
+    names = tuple(t[0] for t in things)
+    if quantity == Symbol("all"):
+        return names, len(names)
+    count = quantity if isinstance(quantity, int) else 1
+    if count > len(names):
+        raise RequestError(f"the scene has {len(names)} {phrase(desig).split(' ', 1)[-1]}, not {count}")
+    return names, count
+
+
+def _what_there_is(desig: Designator, world: World) -> str:
+    kind = _prop(desig, "type")
+    same = [o for o in world.scene.objects if kind is None or o.type == kind.name]
+    colours = sorted({o.color for o in same if o.color})
+    if colours and _prop(desig, "color") is not None:
+        return f" (its {kind.name if kind else 'thing'}s are {', '.join(colours)})"
+    return ""
+
+
+def _placed(actee: Any, placement: Any, world: World) -> Condition:
+    names, count = _denoted(actee, world, "move")
+    if not isinstance(placement, Designator) or not placement.properties:
+        raise RequestError(f"where to? {to_string(placement)} is not a place")
+    relation = placement.properties[0][0].name
+    target_desig = placement.properties[0][1]
+    if relation not in PLACED:
+        raise RequestError(f"semplan cannot put things {relation} something")
+    targets, _ = _denoted(target_desig, world, "put on", movable=None)
+    target = Describing(world.scene).support_meant(targets) if relation in ("on", "in") else targets[0]
+    if target in names and count >= len(names):
+        raise RequestError(f"{phrase(actee)} cannot be put {relation} itself")
+    if relation in ("on", "in") and target in world.bodies and world.bodies[target].movable:
+        small = [n for n in names if _area(world, target) < HOLDS_AREA * _area(world, n)]
+        if small:
+            raise RequestError(f"{phrase(target_desig)} is too small to hold {phrase(actee)}")
+    text = f"{phrase(actee)} {WORDS.get(relation, relation)} {phrase(target_desig)}"
+    return Condition(relation, tuple(n for n in names if n != target), count, target, text)
+
+
+def _area(world: World, name: str) -> float:
+    lo, hi = world.aabb(world.bodies[name].id)
+    return (hi[0] - lo[0]) * (hi[1] - lo[1])
+
+
+# -- checking ---------------------------------------------------------------------------------
+def check_request(request: Request, projection: Any) -> RequestCheck:
+    """Which of ``request``'s conditions hold in ``projection``'s world now (after the run)."""
+    satisfied, unmet = 0, []
+    for c in request.conditions:
+        met = min(c.count, _met(c, projection))
+        satisfied += met
+        if met < c.count:
+            unmet.append(c.phrase if c.count == 1 else f"{c.phrase} ({met} of {c.count})")
+    return RequestCheck(satisfied, request.total, tuple(unmet))
+
+
+def _met(c: Condition, proj: Any) -> int:
+    world, state = proj.world, proj.state
+    if c.relation == "holds":
+        return int(state.held in c.candidates)
+    if c.relation == "perceived":
+        seen = {name for name, _ in proj.metrics.perceptions}
+        return sum(n in seen for n in c.candidates)
+    if c.relation == "robot-near":
+        x, y, _ = world.robot.pose
+        return int(_gap(world.footprint(world.bodies[str(c.target)].id), Rect(x, y, x, y)) <= ROBOT_NEAR)
+    if c.relation == "at-a-time":
+        return int(all(load <= int(c.target or 0) for load in proj.metrics.tray_loads))
+    placed = [n for n in c.candidates if state.held != n]
+    if c.relation == "at":
+        loc = world.locations[str(c.target)]
+        return sum(_at(world, n, loc) for n in placed)
+    if c.relation in ("on", "in"):
+        return sum(str(c.target) in resting_on(world, n) for n in placed)
+    target = world.bodies[str(c.target)]
+    yaw = world.scene.robot.start[2]
+    out = 0
+    for n in placed:
+        body = world.bodies[n]
+        if _gap(world.footprint(target.id), world.footprint(body.id)) > NEAR:
+            continue
+        (tx, ty, _), _ = world.pose(target.id)
+        (x, y, _), _ = world.pose(body.id)
+        out += c.relation == "near" or on_side(c.relation, x - tx, y - ty, yaw)
+    return out
+
+
+def _at(world: World, name: str, loc: Any) -> bool:
+    tolerance = next((g.tolerance for g in world.scene.goal if g.location == loc.name), 0.03)
+    (x, y, z), _ = world.pose(world.bodies[name].id)
+    return math.dist((x, y), loc.pose[:2]) <= tolerance and abs(z - loc.pose[2]) < 0.1
+
+
+def _gap(a: Rect, b: Rect) -> float:
+    """The horizontal distance between two footprints (0 when they overlap)."""
+    return math.hypot(max(a.x0 - b.x1, b.x0 - a.x1, 0.0), max(a.y0 - b.y1, b.y0 - a.y1, 0.0))
+
+
+def resting_on(world: World, name: str) -> set[str]:
+    """Everything ``name`` stands on, directly or through what carries it (a cup on the tray on the
+    table is on both): the bodies under its centre whose top is at its bottom (a tray's rim may be up
+    to 6 cm above the floor a cup stands on)."""
+    body = world.bodies[name]
+    (x, y, _), _ = world.pose(body.id)
+    bottom = world.aabb(body.id)[0][2]
+    out = set()
+    for other in world.bodies.values():
+        if other.id == body.id:
+            continue
+        lo, hi = world.aabb(other.id)
+        if lo[0] <= x <= hi[0] and lo[1] <= y <= hi[1] and hi[2] - 0.06 <= bottom <= hi[2] + 0.03:
+            out.add(other.name)
+    return out
