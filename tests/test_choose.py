@@ -51,7 +51,7 @@ def test_the_filter_chooses_the_reading_that_works(world):
     rejected = {c.reading: c.rejected for c in choice.candidates if c.rejected}
     assert any("refused: the scene has no cup on the tray" in r
                for r in rejected.values())
-    assert "highest goal rate" in choice.reason
+    assert "higher scene goal rate" in choice.reason
 
 
 def test_the_filter_prefers_carrying_with_the_tray(world):

@@ -168,11 +168,9 @@ class Lexicon:
         i = 0
         while i < len(words):
             word, pos = words[i]
-            if word == ",":
-                i += 1
-                continue
-            if word in (".", ";", "!", "?") and tokens and tokens[-1].category != "AND":
-                tokens.append(Token("AND", word, None, pos))   # a sentence ends: the next command follows
+            if word in (",", ".", ";", "!", "?"):   # a clause ends: the next command (or phrase) follows
+                if tokens and tokens[-1].category != "AND":
+                    tokens.append(Token("AND", word, None, pos))
                 i += 1
                 continue
             for n in range(min(self.longest, len(words) - i), 0, -1):
@@ -193,6 +191,8 @@ class Lexicon:
                     i += 1
                     continue
                 raise SentenceError(self._unknown(word), sentence, pos)
+        while tokens and tokens[-1].category == "AND" and tokens[-1].text in (",", ".", ";", "!", "?"):
+            tokens.pop()   # "..., please?": nothing follows
         if not tokens:
             raise SentenceError("empty instruction: say what to do, e.g. \"set the table\"", sentence, 0)
         return tokens

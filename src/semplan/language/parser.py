@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import functools
 import itertools
+import os
 from pathlib import Path
 from typing import Any
 
@@ -21,6 +22,7 @@ from semplan.language.lexicon import Lexicon, SentenceError, Token, load_lexicon
 from semplan.language.semantics import Meaning, reading_semspec
 from semplan.limits import DEFAULT_LIMITS, deep_stack
 from semplan.semspec.semspec import Semspec
+from semplan.world.scene import Scene, load_scene
 
 CATEGORIES = ("VERB_SET", "VERB_MOVE", "VERB_DMA", "VERB_GO", "NOUN", "NAME", "DET", "NUM", "COLOUR", "PREP", "PREP_DIR",
               "ON", "INSTR", "WITH", "MANNER", "PRON", "FOR", "AND", "AT_A_TIME", "FROM", "OF", "PERSON")
@@ -152,6 +154,21 @@ def _index_leaves(tree: Tree, offsets: dict[int, int]) -> Tree:
     return Tree(tree.data, children)
 
 
+def _stamp(scene: str | Path) -> tuple:
+    """What says a scene file changed (its size and time), so a scene is read once and not per parse."""
+    try:
+        st = os.stat(scene)
+    except OSError:
+        return ()
+    return (st.st_size, st.st_mtime_ns)
+
+
+@functools.lru_cache(maxsize=8)
+def _scene_words(scene: str, stamp: tuple) -> Scene:
+    """A scene read for its words (names, aliases, types), kept while its file is unchanged."""
+    return load_scene(scene)
+
+
 def parse(sentence: str, lexicon: Lexicon | None = None, lexicon_file: str | Path | None = None,
           scene: Any = "kitchen", max_readings: int = DEFAULT_LIMITS.readings) -> list[Semspec]:
     """Every reading of ``sentence`` as a semspec (distinct readings only, in a stable order), with the
@@ -159,9 +176,7 @@ def parse(sentence: str, lexicon: Lexicon | None = None, lexicon_file: str | Pat
     lexicon = lexicon or load_lexicon(lexicon_file)
     if scene is not None:
         if isinstance(scene, str | Path):
-            from semplan.world.scene import load_scene
-
-            scene = load_scene(scene)
+            scene = _scene_words(str(scene), _stamp(scene))
         lexicon = lexicon.for_scene(scene)
     tokens = lexicon.tokenize(sentence)
     readings: list[Semspec] = []

@@ -249,7 +249,8 @@ def _what_there_is(desig: Designator, world: World) -> str:
     kind = _prop(desig, "type")
     same = [o for o in world.scene.objects if kind is None or o.type == kind.name]
     colours = sorted({o.color for o in same if o.color})
-    if colours and _prop(desig, "color") is not None:
+    colour = _prop(desig, "color")
+    if colours and colour is not None and colour.name not in colours:
         return f" (its {kind.name if kind else 'thing'}s are {', '.join(colours)})"
     return ""
 

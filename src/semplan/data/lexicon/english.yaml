@@ -65,6 +65,10 @@ numbers:
   six: 6
   seven: 7
   eight: 8
+  nine: 9
+  ten: 10
+  eleven: 11
+  twelve: 12
 colours: [red, green, blue, yellow, white, black]
 directions:                # where to: only the action's placement (not "the cups to the table")
   to: "on"                 # quoted: YAML would read a bare on as true
@@ -99,4 +103,4 @@ conjunctions: [and, then, and then, after that, and after that]   # chain comman
 ignored:                   # requests and politeness carry no meaning for the plan
   [please, robot, could you, can you, would you, will you, could you please, can you please,
    would you please, i want you to, i would like you to, kindly, go ahead and, that is, which is,
-   that are, which are, people, persons, guests, first, finally]
+   that are, which are, people, persons, guests, first, finally, up, down]   # "pick it up": the particle after the object

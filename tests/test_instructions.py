@@ -1,0 +1,167 @@
+"""Instructions as people write them (tests/fixtures/instructions.yaml): the semspec each is read as,
+the refusal each impossible request gets, and a third of them run end to end, judged by what the
+sentence asked (the instruction's own goal), not by the scene's goal."""
+
+import json
+from pathlib import Path
+
+import pytest
+import yaml
+from typer.testing import CliRunner
+
+from semplan.cli import app
+from semplan.language import SentenceError, parse
+from semplan.language.choice import choose, learn
+from semplan.lisp.printer import to_string
+from semplan.world import World, load_scene
+from semplan.world.request import RequestError, check_request, request_for
+
+TABLE = yaml.safe_load((Path(__file__).parent / "fixtures" / "instructions.yaml").read_text(encoding="utf-8"))
+INSTRUCTIONS = TABLE["instructions"]
+REFUSALS = TABLE["refusals"]
+runner = CliRunner()
+
+
+@pytest.fixture(scope="module")
+def kitchen():
+    world = World(load_scene("kitchen"))
+    yield world
+    world.close()
+
+
+def _not_refused(readings, world):
+    out = []
+    for r in readings:
+        try:
+            request_for(r, world)
+        except RequestError:
+            continue
+        out.append(r)
+    return out
+
+
+def test_the_table_covers_at_least_80_instructions_and_a_third_run_end_to_end():
+    assert len(INSTRUCTIONS) + len(REFUSALS) >= 80
+    assert sum(bool(e.get("run")) for e in INSTRUCTIONS + REFUSALS) * 3 >= len(INSTRUCTIONS + REFUSALS)
+
+
+@pytest.mark.parametrize("entry", INSTRUCTIONS, ids=[e["say"] for e in INSTRUCTIONS])
+def test_each_instruction_reads_as_its_semspec(entry, kitchen):
+    readings = parse(entry["say"], scene=kitchen.scene)
+    assert len(readings) == entry.get("readings", 1)
+    kept = _not_refused(readings, kitchen)
+    assert kept and to_string(kept[0]) == entry["semspec"]
+
+
+@pytest.mark.parametrize("entry", REFUSALS, ids=[e["say"] for e in REFUSALS])
+def test_each_impossible_request_is_refused_naming_what_is_missing(entry, kitchen):
+    try:
+        readings = parse(entry["say"], scene=kitchen.scene)
+    except SentenceError as e:
+        assert entry["refused"] in e.message
+        return
+    messages = []
+    for r in readings:
+        with pytest.raises(RequestError) as info:
+            request_for(r, kitchen)
+        messages.append(str(info.value))
+    assert entry["refused"] in messages[0]
+
+
+RUN = [e for e in INSTRUCTIONS if e.get("run")]
+
+
+@pytest.mark.parametrize("entry", RUN, ids=[e["say"] for e in RUN])
+def test_a_third_run_through_the_cli_and_do_what_they_ask(entry):
+    result = runner.invoke(app, ["run", entry["say"], "--json", "--seeds", "2"])
+    assert result.exit_code == 0, result.output
+    data = json.loads(result.stdout)
+    asked = data["instruction_goal"]
+    assert asked["total"] >= 1 and asked["satisfied"] == asked["total"] and asked["unmet"] == []
+
+
+REFUSED_RUN = [e for e in REFUSALS if e.get("run")]
+
+
+@pytest.mark.parametrize("entry", REFUSED_RUN, ids=[e["say"] for e in REFUSED_RUN])
+def test_impossible_requests_exit_2_through_the_cli_before_any_projection(entry):
+    result = runner.invoke(app, ["run", entry["say"]])
+    assert result.exit_code == 2
+    assert entry["refused"] in " ".join(result.stderr.split()) and "Traceback" not in result.output
+    assert "seed 0" not in result.stdout   # nothing was run
+
+
+def test_the_instructions_goal_is_what_it_asked_not_the_scenes_goal():
+    result = runner.invoke(app, ["run", "put the red cup on the dining table", "--json"])
+    data = json.loads(result.stdout)
+    assert data["goal"] == {"satisfied": 1, "total": 4}       # one of the scene's four goal items
+    assert data["instruction_goal"] == {"satisfied": 1, "total": 1, "unmet": []}
+
+
+def test_a_plan_that_succeeds_but_leaves_the_request_unmet_is_reported(tmp_path):
+    rules = tmp_path / "lazy.rules"
+    rules.write_text(
+        "(defrule look-without-looking :score 5 :alternative t\n"
+        "  (:- [(:dispositivematerialaction . find) (:actee . ?what)]\n"
+        "      [(:fn . (defun drive-only (o) (go-to (a location (near o)))))\n"
+        "       (:args (,(one-object (objects-for ?what) ?what)))]))\n"
+        "(defrule find-by-looking :score 5 :alternative t\n"
+        "  (:- [(:dispositivematerialaction . find) (:actee . ?what)]\n"
+        "      [(:fn . (defun look (o) (go-to (a location (near o))) (perceive o)))\n"
+        "       (:args (,(one-object (objects-for ?what) ?what)))]))\n", encoding="utf-8")
+    result = runner.invoke(app, ["run", "find the red cup", "-r", str(rules), "--explain", "--seeds", "2"])
+    assert result.exit_code == 0, result.output
+    assert "the program succeeds but leaves undone: the red cup seen" in result.stdout
+    assert "does more of what was asked (100% against 0%)" in result.stdout
+
+
+def test_later_commands_replace_what_earlier_ones_asked_of_the_same_thing(kitchen):
+    (first,) = parse("pick up the red cup, then put it on the tray", scene=kitchen.scene)
+    request = request_for(first, kitchen)
+    assert [c.relation for c in request.conditions] == ["on"]
+    (both,) = parse("pick up the red cup and then go to the dining table", scene=kitchen.scene)
+    assert [c.relation for c in request_for(both, kitchen).conditions] == ["holds", "robot-near"]
+
+
+def test_coordinated_and_counted_objects_are_all_asked_for(kitchen):
+    (s,) = parse("move both the red mug and the blue mug to the dining table", scene=kitchen.scene)
+    (c,) = request_for(s, kitchen).conditions
+    assert set(c.candidates) == {"cup-1", "cup-3"} and c.count == 2 and c.target == "destination-table"
+    (s,) = parse("put two cups on the tray", scene=kitchen.scene)
+    (c,) = request_for(s, kitchen).conditions
+    assert len(c.candidates) == 4 and c.count == 2     # any two of the four cups
+
+
+def test_the_check_counts_only_what_holds_at_the_end(kitchen):
+    from semplan.world.projection import Projection
+
+    (s,) = parse("put the red cup on the tray", scene=kitchen.scene)
+    request = request_for(s, kitchen)
+    before = check_request(request, Projection(kitchen, 0))
+    assert (before.satisfied, before.total) == (0, 1) and before.unmet == ("the red cup on the tray",)
+
+
+def test_a_source_names_where_the_object_is_and_nothing_there_is_refused(kitchen):
+    (s,) = parse("bring the cup from the kitchen table to the dining table", scene=kitchen.scene)
+    assert "(on (an object (type table) (name source-table)))" in to_string(s.get("actee"))
+    assert to_string(s.get("source")) == "(a location (on (an object (type table) (name source-table))))"
+    (s,) = parse("take the red cup from the dining table", scene=kitchen.scene)
+    with pytest.raises(RequestError, match="no red cup on destination-table"):
+        request_for(s, kitchen)
+
+
+def test_ranking_and_learning_use_the_instructions_goal(kitchen):
+    choice = choose("put the cup on the tray on the table", world=kitchen, seeds=2)
+    assert choice.chosen.instruction_rate == 1.0
+    assert all(c.refused for c in choice.candidates if c.rejected and c.rejected.startswith("refused"))
+    scores = learn([choice])
+    assert all(isinstance(v, float) for v in scores.values())
+
+
+def test_sides_are_seen_from_where_the_robot_stood():
+    from semplan.world.locations import on_side
+
+    facing_y = 1.5708   # the kitchen robot's start: its left is -x
+    assert on_side("leftof", -0.3, 0.0, facing_y) and not on_side("leftof", 0.3, 0.0, facing_y)
+    assert on_side("infront", 0.0, -0.3, facing_y) and on_side("behind", 0.0, 0.3, facing_y)
+    assert not on_side("rightof", 0.1, 0.3, facing_y)   # more behind than right of it
