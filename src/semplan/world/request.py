@@ -220,10 +220,8 @@ def _denoted(desig: Any, world: World, doing: str, movable: bool | None = True) 
     """The scene things a phrase may mean and how many of them it asks for."""
     if type(desig) is tuple and desig and movable is True:   # the red mug and the blue mug: each of them
         parts = [_denoted(d, world, doing, movable) for d in desig]
-        if any(len(names) != count for names, count in parts):
-            return tuple(dict.fromkeys(n for names, _ in parts for n in names)), sum(c for _, c in parts)
-        return tuple(dict.fromkeys(n for names, _ in parts for n in names)), len({n for names, _ in parts
-                                                                                   for n in names})
+        names = tuple(dict.fromkeys(n for found, _ in parts for n in found))
+        return names, min(len(names), sum(count for _, count in parts))
     if not isinstance(desig, Designator):
         raise RequestError(f"{doing}: {to_string(desig)} is not a thing")
     things = Describing(world.scene).things(desig)
