@@ -165,3 +165,21 @@ def test_sides_are_seen_from_where_the_robot_stood():
     assert on_side("leftof", -0.3, 0.0, facing_y) and not on_side("leftof", 0.3, 0.0, facing_y)
     assert on_side("infront", 0.0, -0.3, facing_y) and on_side("behind", 0.0, 0.3, facing_y)
     assert not on_side("rightof", 0.1, 0.3, facing_y)   # more behind than right of it
+
+
+def test_a_user_lexicon_adds_sources_people_and_partitives_and_bad_sections_exit_2(tmp_path):
+    from semplan.language import load_lexicon
+
+    extra = tmp_path / "extra.yaml"
+    extra.write_text("sources: [away from]\npeople: [the guest]\npartitives: [out of]\n", encoding="utf-8")
+    (s,) = parse("take two out of the cups away from the kitchen table", load_lexicon(extra))
+    assert to_string(s.get("source")) == "(a location (on (an object (type table) (name source-table))))"
+    (s,) = parse("bring the guest the red cup", load_lexicon(extra))
+    assert s.get("recipient").name == "the guest"
+    for section in ("sources", "people", "partitives"):
+        bad = tmp_path / f"bad-{section}.yaml"
+        bad.write_text(f"{section}: nope\n", encoding="utf-8")
+        with pytest.raises(SentenceError, match=f"{section}: expected a list"):
+            load_lexicon(bad)
+        result = runner.invoke(app, ["parse", "take the cup", "--lexicon", str(bad)])
+        assert result.exit_code == 2 and f"{section}: expected a list" in result.stderr

@@ -162,8 +162,6 @@ class Lexicon:
     def tokenize(self, sentence: str) -> list[Token]:
         """Categorized tokens, longest phrase first; an unknown word is a ``SentenceError``."""
         words = [(m.group(0).lower(), m.start()) for m in re.finditer(r"[A-Za-z0-9'-]+|[^\sA-Za-z0-9'-]", sentence)]
-        while words and words[-1][0] in (".", "!", "?"):
-            words.pop()
         tokens: list[Token] = []
         i = 0
         while i < len(words):
@@ -192,7 +190,7 @@ class Lexicon:
                     continue
                 raise SentenceError(self._unknown(word), sentence, pos)
         while tokens and tokens[-1].category == "AND" and tokens[-1].text in (",", ".", ";", "!", "?"):
-            tokens.pop()   # "..., please?": nothing follows
+            tokens.pop()   # a final "?", or "..., please.": nothing follows
         if not tokens:
             raise SentenceError("empty instruction: say what to do, e.g. \"set the table\"", sentence, 0)
         return tokens

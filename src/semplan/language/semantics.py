@@ -72,9 +72,10 @@ def _command(tree: Tree, tokens: list[Token], m: Meaning) -> Semspec:
                 raise SentenceError("two places for one action", m.sentence)
             pairs.append((K("placement"), _place(inner, tokens, m)))
         elif inner.data == "source":   # GUM-Space's source: where the thing is taken from
+            relation = Symbol(_tok(inner.children[0], tokens).meaning)   # from X: it is on X
             where = _np(inner.children[1], tokens, m, remember=False)
-            pairs.append((K("source"), Designator("a", Symbol("location"), ((Symbol("on"), where),))))
-            pairs = _taken_from(pairs, where, m)
+            pairs.append((K("source"), Designator("a", Symbol("location"), ((relation, where),))))
+            pairs = _taken_from(pairs, relation, where, m)
         elif inner.data == "client":
             pairs.append((K("client"), Semspec([(K("quantity"), _tok(inner.children[1], tokens).meaning)])))
         elif inner.data == "extent":
@@ -104,14 +105,14 @@ def _to_person(place: Tree) -> bool:
     return not isinstance(last, Tree) and last[0] == "PERSON"
 
 
-def _taken_from(pairs: list, where: Designator, m: Meaning) -> list:
+def _taken_from(pairs: list, relation: Symbol, where: Designator, m: Meaning) -> list:
     """The actee "from" a place is what is there: ``(on WHERE)`` joins each object designator."""
     def located(d: Any) -> Any:
         if isinstance(d, tuple):
             return tuple(located(x) for x in d)
         if not isinstance(d, Designator) or any(p[0].name in ("on", "in") for p in d.properties):
             return d
-        return Designator(d.article, d.kind, (*d.properties, (Symbol("on"), where)))
+        return Designator(d.article, d.kind, (*d.properties, (relation, where)))
 
     out = [(k, located(v)) if k is K("actee") else (k, v) for k, v in pairs]
     actee = dict(out).get(K("actee"))
@@ -122,8 +123,6 @@ def _taken_from(pairs: list, where: Designator, m: Meaning) -> list:
 
 def _nps(tree: Tree, tokens: list[Token], m: Meaning) -> Any:
     """One noun phrase, or several ("both the red mug and the blue mug"): a list of designators."""
-    if tree.data == "np":
-        return _np(tree, tokens, m)
     phrases = [c for c in tree.children if isinstance(c, Tree)]
     if len(phrases) == 1:
         return _np(phrases[0], tokens, m)

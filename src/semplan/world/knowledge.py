@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from typing import Any
 
+from semplan.lisp.errors import failure
 from semplan.lisp.printer import to_string
 from semplan.lisp.types import Designator, Symbol
 from semplan.world.locations import SIDES
@@ -49,8 +50,6 @@ class SceneKnowledge:
         for o in self.scene.objects:
             if o.name == name:
                 return Symbol(o.on)
-        from semplan.lisp.errors import failure
-
         raise failure("designator-error", obj, message=f"support-of: {name} stands on nothing the scene knows")
 
 
@@ -62,9 +61,35 @@ def _prop(desig: Designator, key: str) -> Any:
 
 
 def _fail(desig: Any, message: str) -> Any:
-    from semplan.lisp.errors import failure
-
     raise failure("designator-error", desig, message=message)
+
+
+class DescriptionError(ValueError):
+    """A phrase that denotes nothing the scene has, fewer things than it asks for, or furniture
+    where something movable is meant."""
+
+
+def phrase(desig: Any) -> str:
+    """A designator in words: ``(an object (type cup) (color red) (on ...))`` is "the red cup on ..."."""
+    if type(desig) is tuple and desig:
+        return " and ".join(phrase(d) for d in desig)
+    if not isinstance(desig, Designator):
+        return to_string(desig, readably=False)
+    name, kind = _prop(desig, "name"), _prop(desig, "type")
+    colour, quantity = _prop(desig, "color"), _prop(desig, "quantity")
+    noun = to_string(kind, readably=False) if kind is not None else "thing"
+    if name is not None and kind is not None and colour is None:
+        words = [to_string(name, readably=False)]
+    else:
+        det = "the" if quantity is None else "all the" if quantity == Symbol("all") else str(quantity)
+        plural = quantity == Symbol("all") or (isinstance(quantity, int) and quantity != 1)
+        words = [det, *([to_string(colour, readably=False)] if colour is not None else []),
+                 noun + ("s" if plural else "")]
+    for relation in ("on", "in", "with"):
+        where = _prop(desig, relation)
+        if isinstance(where, Designator):
+            words += [relation, phrase(where)]
+    return " ".join(words)
 
 
 class Describing:
@@ -98,23 +123,52 @@ class Describing:
                     out = [t for t in out if t[2] in places]
         return out
 
-    def objects_for(self, ctx: Any, desig: Any) -> tuple:
-        if type(desig) is tuple and desig:   # "both the red mug and the blue mug": each one's objects
-            found = [o for d in desig for o in self.objects_for(ctx, d)]
-            return tuple(dict.fromkeys(found))
+    def denoted(self, desig: Any, movable: bool = True) -> tuple[tuple[str, ...], int]:
+        """The names of the scene things a phrase may mean and how many of them it asks for (``all``:
+        every one; a number: that many of them; none: one); several phrases ("the red mug and the blue
+        mug") ask for what each asks for. ``movable``: only objects, not furniture."""
+        if type(desig) is tuple and desig:
+            parts = [self.denoted(d, movable) for d in desig]
+            names = tuple(dict.fromkeys(n for found, _ in parts for n in found))
+            return names, min(len(names), sum(count for _, count in parts))
         if not isinstance(desig, Designator):
-            return _fail(desig, f"objects-for: expected an object designator, got {to_string(desig)}")
-        things = [t for t in self.things(desig) if any(o.name == t[0] for o in self.scene.objects)]
-        quantity = _prop(desig, "quantity")
+            raise DescriptionError(f"{to_string(desig)} is not a thing")
+        things = self.things(desig)
         if not things:
-            return _fail(desig, f"nothing in the scene is {to_string(desig)}")
-        if isinstance(quantity, int):
-            if len(things) < quantity:
-                return _fail(desig, f"only {len(things)} things are {to_string(desig)}, not {quantity}")
-            things = things[:quantity]
-        elif quantity is None:
-            things = things[:1]
-        return tuple(object_designator(n, t) for n, t, _ in things)
+            raise DescriptionError(f"the scene has no {phrase(desig).removeprefix('the ')}"
+                                   f"{self._what_there_is(desig)}")
+        if movable:
+            furniture = {f.name for f in self.scene.furniture}
+            things = [t for t in things if t[0] not in furniture]
+            if not things:
+                raise DescriptionError(f"{phrase(desig)} is furniture: it cannot be picked up or moved")
+        names = tuple(t[0] for t in things)
+        quantity = _prop(desig, "quantity")
+        if quantity == Symbol("all"):
+            return names, len(names)
+        count = quantity if isinstance(quantity, int) else 1
+        if count > len(names):
+            raise DescriptionError(f"the scene has {len(names)} {phrase(desig).split(' ', 1)[-1]}, not {count}")
+        return names, count
+
+    def _what_there_is(self, desig: Designator) -> str:
+        """The colours there are, when a phrase asks for one the scene's things of that type lack."""
+        kind, colour = _prop(desig, "type"), _prop(desig, "color")
+        colours = sorted({o.color for o in self.scene.objects if o.color and (kind is None or o.type == kind.name)})
+        if colours and colour is not None and colour.name not in colours:
+            return f" (its {kind.name if kind else 'thing'}s are {', '.join(colours)})"
+        return ""
+
+    def objects_for(self, ctx: Any, desig: Any) -> tuple:
+        """Object designators, by name, for what a phrase asks for (the first of those it may mean)."""
+        if not isinstance(desig, Designator) and not (type(desig) is tuple and desig):
+            return _fail(desig, f"objects-for: expected an object designator, got {to_string(desig)}")
+        try:
+            names, count = self.denoted(desig)
+        except DescriptionError as e:
+            return _fail(desig, str(e))
+        types = {o.name: o.type for o in self.scene.objects}
+        return tuple(object_designator(n, types[n]) for n in names[:count])
 
     def support_meant(self, names: tuple[str, ...]) -> str:
         """Of several tables, "the table" is the one the scene's goal sets."""

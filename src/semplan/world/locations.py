@@ -5,9 +5,10 @@ collide with what is there (section 4.2: the first valid sample is taken, as the
 ``(a location (near T1 T2 ...))`` samples around the first target on the surface it stands on, rejects
 poses in collision or on free named places, and ranks the valid ones: reachable from where the robot
 stands (when it holds the object), then nearest to all the targets on average; ``(a location (name N))``
-and ``(a location (pose (x y z)))`` are fixed. ``(a location (leftof X))`` (rightof, infront, behind) is
-near X on that side, seen from where the robot stood when it was given the instruction. After ``max_rejections`` consecutive rejected samples a
-generator is exhausted (``desig-not-resolved``). Base poses for ``go-to`` are in ``costmap``.
+and ``(a location (pose (x y z)))`` are fixed; ``(a location (leftof X))`` (rightof, infront, behind) is
+near X on that side, seen from where the robot stood when it was given the instruction. After
+``max_rejections`` consecutive rejected samples a generator is exhausted (``desig-not-resolved``). Base
+poses for ``go-to`` are in ``costmap``.
 """
 
 from __future__ import annotations

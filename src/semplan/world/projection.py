@@ -21,7 +21,7 @@ from semplan.world.knowledge import SceneKnowledge
 from semplan.world.live import LiveView
 from semplan.world.locations import Solutions, kind_of, placement_generator
 from semplan.world.navigation import path_length, shortest_path
-from semplan.world.scene import NamedLocation
+from semplan.world.scene import GoalItem, NamedLocation
 from semplan.world.world import Body, RunState, World, yaw_quat
 
 UNSTABLE_MOVE = 0.005   # m
@@ -532,13 +532,12 @@ class Projection:
     # -- the goal -------------------------------------------------------------------------------
     def goal(self) -> tuple[int, int]:
         """How many goal items hold: (satisfied, total)."""
-        done = 0
-        for item in self.world.scene.goal:
-            body = self.world.bodies[item.object]
-            loc = self.world.locations[item.location]
-            (x, y, z), _ = self.world.pose(body.id)
-            if self.state.held == body.name:
-                continue
-            if math.dist((x, y), loc.pose[:2]) <= item.tolerance and abs(z - loc.pose[2]) < 0.1:
-                done += 1
-        return done, len(self.world.scene.goal)
+        return sum(map(self.item_holds, self.world.scene.goal)), len(self.world.scene.goal)
+
+    def item_holds(self, item: GoalItem) -> bool:
+        """Whether a goal item's object stands at its place (within its tolerance), not in the gripper."""
+        if self.state.held == item.object:
+            return False
+        loc = self.world.locations[item.location]
+        (x, y, z), _ = self.world.pose(self.world.bodies[item.object].id)
+        return math.dist((x, y), loc.pose[:2]) <= item.tolerance and abs(z - loc.pose[2]) < 0.1

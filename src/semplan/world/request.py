@@ -15,7 +15,7 @@ from typing import Any
 from semplan.lisp.printer import to_string
 from semplan.lisp.types import Designator, Symbol
 from semplan.semspec.semspec import Semspec
-from semplan.world.knowledge import Describing
+from semplan.world.knowledge import Describing, DescriptionError, phrase
 from semplan.world.locations import SIDES, on_side
 from semplan.world.navigation import Rect
 from semplan.world.world import World
@@ -91,39 +91,6 @@ class RequestCheck:
         return {"satisfied": self.satisfied, "total": self.total, "unmet": list(self.unmet)}
 
 
-# -- words for messages ---------------------------------------------------------------------------
-def _prop(desig: Designator, key: str) -> Any:
-    for p in desig.properties:
-        if p[0].name == key:
-            return p[1] if len(p) == 2 else p[1:]
-    return None
-
-
-def phrase(desig: Any) -> str:
-    """A designator in words: ``(an object (type cup) (color red) (on ...))`` is "the red cup on ..."."""
-    if type(desig) is tuple and desig:
-        return " and ".join(phrase(d) for d in desig)
-    if not isinstance(desig, Designator):
-        return to_string(desig, readably=False)
-    name = _prop(desig, "name")
-    kind = _prop(desig, "type")
-    colour = _prop(desig, "color")
-    quantity = _prop(desig, "quantity")
-    noun = to_string(kind, readably=False) if kind is not None else "thing"
-    if name is not None and kind is not None and colour is None:
-        words = [to_string(name, readably=False)]
-    else:
-        det = {None: "the"}.get(quantity, "all the" if quantity == Symbol("all") else str(quantity))
-        plural = quantity == Symbol("all") or (isinstance(quantity, int) and quantity != 1)
-        words = [det, *([to_string(colour, readably=False)] if colour is not None else []),
-                 noun + ("s" if plural else "")]
-    for relation in ("on", "in", "with"):
-        where = _prop(desig, relation)
-        if isinstance(where, Designator):
-            words += [relation, phrase(where)]
-    return " ".join(words)
-
-
 # -- deriving ---------------------------------------------------------------------------------
 def request_for(semspec: Any, world: World) -> Request | None:
     """The conditions ``semspec`` asks for in ``world``'s scene, or ``None`` when its form says nothing
@@ -174,18 +141,18 @@ def _conditions(s: Semspec, world: World) -> list[Condition] | None:
             out.append(Condition("at-a-time", (), 1, n, f"at most {n} carried at a time"))
         return out
     if process == "dispositivematerialaction" and verb in ("pick", "grasp"):
-        names, count = _denoted(actee, world, "pick up")
+        names, count = _denoted(actee, world)
         if count > 1:
             raise RequestError(f"{phrase(actee)}: the gripper holds one thing at a time, not {count}")
         return [Condition("holds", names, 1, None, f"holding {phrase(actee)}")]
     if process == "dispositivematerialaction" and verb == "find":
-        names, count = _denoted(actee, world, "find")
+        names, count = _denoted(actee, world)
         return [Condition("perceived", names, count, None, f"{phrase(actee)} seen")]
     if process == "nonaffectingdirectedmotion" and verb == "go":
         where = s.get("destination")
         if isinstance(where, Designator) and where.properties:
             target = where.properties[0][1]
-            names, _ = _denoted(target, world, "go to", movable=None)
+            names, _ = _denoted(target, world, movable=False)
             return [Condition("robot-near", (), 1, names[0], f"the robot at {phrase(target)}")]
         return None
     if process == "dispositivematerialaction" and verb == "set" and actee == Symbol("table"):
@@ -213,55 +180,26 @@ def _check_manner(manner: Any, world: World) -> None:
         if tool.name not in kinds:
             raise RequestError(f"the scene has no {tool.name} to use")
     elif isinstance(tool, Designator):
-        _denoted(tool, world, "use")
+        _denoted(tool, world)
 
 
-def _denoted(desig: Any, world: World, doing: str, movable: bool | None = True) -> tuple[tuple[str, ...], int]:
-    """The scene things a phrase may mean and how many of them it asks for."""
-    if type(desig) is tuple and desig and movable is True:   # the red mug and the blue mug: each of them
-        parts = [_denoted(d, world, doing, movable) for d in desig]
-        names = tuple(dict.fromkeys(n for found, _ in parts for n in found))
-        return names, min(len(names), sum(count for _, count in parts))
-    if not isinstance(desig, Designator):
-        raise RequestError(f"{doing}: {to_string(desig)} is not a thing")
-    things = Describing(world.scene).things(desig)
-    if not things:
-        raise RequestError(f"the scene has no {phrase(desig).removeprefix('the ')}"
-                           f"{_what_there_is(desig, world)}")
-    furniture = {f.name for f in world.scene.furniture}
-    if movable is True:
-        things = [t for t in things if t[0] not in furniture]
-        if not things:
-            raise RequestError(f"{doing}: {phrase(desig)} is furniture; it cannot be moved")
-    quantity = _prop(desig, "quantity")
-    names = tuple(t[0] for t in things)
-    if quantity == Symbol("all"):
-        return names, len(names)
-    count = quantity if isinstance(quantity, int) else 1
-    if count > len(names):
-        raise RequestError(f"the scene has {len(names)} {phrase(desig).split(' ', 1)[-1]}, not {count}")
-    return names, count
-
-
-def _what_there_is(desig: Designator, world: World) -> str:
-    kind = _prop(desig, "type")
-    same = [o for o in world.scene.objects if kind is None or o.type == kind.name]
-    colours = sorted({o.color for o in same if o.color})
-    colour = _prop(desig, "color")
-    if colours and colour is not None and colour.name not in colours:
-        return f" (its {kind.name if kind else 'thing'}s are {', '.join(colours)})"
-    return ""
+def _denoted(desig: Any, world: World, movable: bool = True) -> tuple[tuple[str, ...], int]:
+    """The scene things a phrase may mean and how many it asks for; what it lacks is a refusal."""
+    try:
+        return Describing(world.scene).denoted(desig, movable)
+    except DescriptionError as e:
+        raise RequestError(str(e)) from None
 
 
 def _placed(actee: Any, placement: Any, world: World) -> Condition:
-    names, count = _denoted(actee, world, "move")
+    names, count = _denoted(actee, world)
     if not isinstance(placement, Designator) or not placement.properties:
         raise RequestError(f"where to? {to_string(placement)} is not a place")
     relation = placement.properties[0][0].name
     target_desig = placement.properties[0][1]
     if relation not in PLACED:
         raise RequestError(f"semplan cannot put things {relation} something")
-    targets, _ = _denoted(target_desig, world, "put on", movable=None)
+    targets, _ = _denoted(target_desig, world, movable=False)
     target = Describing(world.scene).support_meant(targets) if relation in ("on", "in") else targets[0]
     if target in names and count >= len(names):
         raise RequestError(f"{phrase(actee)} cannot be put {relation} itself")
@@ -274,8 +212,8 @@ def _placed(actee: Any, placement: Any, world: World) -> Condition:
 
 
 def _area(world: World, name: str) -> float:
-    lo, hi = world.aabb(world.bodies[name].id)
-    return (hi[0] - lo[0]) * (hi[1] - lo[1])
+    f = world.footprint(world.bodies[name].id)
+    return (f.x1 - f.x0) * (f.y1 - f.y0)
 
 
 # -- checking ---------------------------------------------------------------------------------
@@ -304,8 +242,7 @@ def _met(c: Condition, proj: Any) -> int:
         return int(all(load <= int(c.target or 0) for load in proj.metrics.tray_loads))
     placed = [n for n in c.candidates if state.held != n]
     if c.relation == "at":
-        loc = world.locations[str(c.target)]
-        return sum(_at(world, n, loc) for n in placed)
+        return sum(proj.item_holds(g) for g in world.scene.goal if g.object in c.candidates and g.location == c.target)
     if c.relation in ("on", "in"):
         return sum(str(c.target) in resting_on(world, n) for n in placed)
     target = world.bodies[str(c.target)]
@@ -319,12 +256,6 @@ def _met(c: Condition, proj: Any) -> int:
         (x, y, _), _ = world.pose(body.id)
         out += c.relation == "near" or on_side(c.relation, x - tx, y - ty, yaw)
     return out
-
-
-def _at(world: World, name: str, loc: Any) -> bool:
-    tolerance = next((g.tolerance for g in world.scene.goal if g.location == loc.name), 0.03)
-    (x, y, z), _ = world.pose(world.bodies[name].id)
-    return math.dist((x, y), loc.pose[:2]) <= tolerance and abs(z - loc.pose[2]) < 0.1
 
 
 def _gap(a: Rect, b: Rect) -> float:

@@ -96,7 +96,7 @@ manners:                   # adverbs: the manner they give
   gently: gently
   carefully: gently
 pronouns: [it, them]
-sources: [from, "off", off of, out of]   # quoted: YAML would read a bare off as false   # where a thing is taken from (GUM-Space's source)
+sources: [from, "off", off of, out of]   # where a thing is taken from (GUM-Space's source); quoted: a bare off is false
 people: [me, us]           # who a thing is for: a recipient (the shipped scenes have nobody to give it to)
 partitives: [of]           # "one of the cups", "all of the mugs"
 conjunctions: [and, then, and then, after that, and after that]   # chain commands, in order
