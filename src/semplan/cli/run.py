@@ -285,7 +285,7 @@ def _run_sentence(sentence: str, rules: Any, scene: str, scene_param: Any, param
             print_choice(choice)
         if choice.chosen is None and all(c.refused for c in choice.candidates):
             raise bad_input(f"cannot do {sentence!r}: " + "; ".join(
-                dict.fromkeys(str(c.rejected).removeprefix("refused: ") for c in choice.candidates)))
+                dict.fromkeys(str(c.refusal) for c in choice.candidates)))
         if choice.chosen is None:
             reasons = "; ".join(f"reading {c.reading}: {c.rejected}" for c in choice.candidates)
             if all(c.program is None for c in choice.candidates):

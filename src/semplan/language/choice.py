@@ -39,7 +39,11 @@ class Candidate:
     runs: list[RunResult] = field(default_factory=list)
     rejected: str | None = None
     request: Request | None = None      # what the reading asks for (None: nothing semplan can check)
-    refused: bool = False               # rejected because the scene cannot give what it asks
+    refusal: str | None = None          # what the scene lacks, when it cannot give what the reading asks
+
+    @property
+    def refused(self) -> bool:
+        return self.refusal is not None
 
     @property
     def instruction_rate(self) -> float | None:
@@ -118,7 +122,7 @@ def candidates_for(readings: list[Semspec], world: World, rules: RuleBase, limit
         try:
             request = request_for(semspec, world)
         except RequestError as e:   # asks for what the scene does not have: refused before any projection
-            out.append(Candidate(i, semspec, rejected=f"refused: {e}", refused=True))
+            out.append(Candidate(i, semspec, rejected=f"refused: {e}", refusal=str(e)))
             continue
         try:
             interpretations = interpret_all(semspec, rules, ctx=ctx, limit=limit)
