@@ -190,12 +190,12 @@ def test_go_arounds_are_counted_from_the_path():
 
 def test_a_2_2_run_does_not_go_around_the_destination_table_and_a_3_1_run_does(world):
     seen = {}
-    for seed in range(60):
+    for seed in range(100):
         result = run_semspec(TRAY, world=world, seed=seed)
         if result.goal_reached:
             pattern = "+".join(map(str, result.metrics.tray_loads))
             seen.setdefault(pattern, []).append(result.metrics.go_arounds["destination-table"])
-        if "3+1" in seen and len(seen.get("2+2", [])) >= 10:
+        if 1 in seen.get("3+1", []) and len(seen.get("2+2", [])) >= 10:
             break
     assert max(seen["2+2"]) == 0
     assert "3+1" in seen and 1 in seen["3+1"]

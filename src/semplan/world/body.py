@@ -1,7 +1,10 @@
 """The robot's body: a mobile base that teleports and a Franka Panda arm mounted on it.
 
 Arm joints are set instantly from iterated inverse kinematics; a target counts as reached when the
-gripper ends within 5 mm of it. What the gripper holds follows it, and so does what rests on that.
+gripper ends within 5 mm of it. Whether a target *could* be reached is answered from the arm's
+reachability map (``reachability.py``), with IK only where the map is unsure; IK for a pose the arm is
+put in starts from the map's joints for that point. What the gripper holds follows it, and so does what
+rests on that.
 """
 
 from __future__ import annotations
@@ -9,7 +12,10 @@ from __future__ import annotations
 import math
 from typing import TYPE_CHECKING
 
+from pathlib import Path
+
 from semplan.world.bullet import pb
+from semplan.world.reachability import ArmModel, ReachMap, kinematics_of, reach_map, shoulder_frame
 from semplan.world.scene import RobotSpec, SceneError
 
 if TYPE_CHECKING:
@@ -26,7 +32,7 @@ DOWN = (math.pi, 0.0)    # roll, pitch of a gripper pointing down
 class RobotBody:
     """Base + arm; ``pose`` is the base (x, y, yaw)."""
 
-    def __init__(self, world: World, spec: RobotSpec) -> None:
+    def __init__(self, world: World, spec: RobotSpec, cache: Path | None = None) -> None:
         self.world = world
         self.spec = spec
         cid = world.cid
@@ -43,6 +49,12 @@ class RobotBody:
         self.mount = hx * 0.8   # the arm sits at the front of the base
         self.pose = spec.start
         self.joints = HOME
+        arm = ArmModel(spec.model, EE_LINK, ARM_JOINTS, HOME, REACH_TOLERANCE, self.mount, spec.arm_height)
+        self.map: ReachMap = reach_map(arm, kinematics_of(self.arm, cid), cache)
+        self.teleport((0.0, 0.0, 0.0))
+        self.set_joints(HOME)
+        self.shoulder = shoulder_frame(self.arm, ARM_JOINTS, cid)   # in the base's frame
+        self.teleport(spec.start)
 
     # -- the base ---------------------------------------------------------------------------
     def reset(self) -> None:
@@ -71,30 +83,50 @@ class RobotBody:
         state = pb.getLinkState(self.arm, EE_LINK, computeForwardKinematics=True, **self.world.cid)
         return state[4], state[5]
 
-    def reach(self, target: tuple[float, float, float], yaw: float = 0.0, iterations: int = 8) -> bool:
-        """Set the arm so the gripper points down at ``target``; False (arm unchanged) if not within 5 mm."""
-        x, y, z = target
-        bx, by, _ = self.pose
-        ax, ay = bx + self.mount * math.cos(self.pose[2]), by + self.mount * math.sin(self.pose[2])
-        horizontal = math.hypot(x - ax, y - ay)
-        # the Panda's shoulder is 0.333 m above its base and its wrist reaches about 0.85 m from there;
-        # with the hand pointing down the wrist sits 0.107 m above the grasp point
-        wrist = math.hypot(horizontal, z + 0.107 - (self.spec.arm_height + 0.333))
-        if wrist > 0.85 or horizontal < 0.15:
+    def _arm_frame(self, base: tuple[float, float, float],
+                   target: tuple[float, float, float]) -> tuple[float, float, float]:
+        """``target`` in the arm's shoulder frame with the robot's base at ``base``: (r, dz, bearing)."""
+        bx, by, yaw = base
+        sx, sy, sz, syaw = self.shoulder
+        c, n = math.cos(yaw), math.sin(yaw)
+        dx, dy = target[0] - (bx + c * sx - n * sy), target[1] - (by + n * sx + c * sy)
+        return math.hypot(dx, dy), target[2] - sz, math.atan2(dy, dx) - yaw - syaw
+
+    def _verdict(self, base: tuple[float, float, float], target: tuple[float, float, float]) -> bool | None:
+        """Reachable from ``base`` (True / False), or unsure (None): the workspace bound, then the map."""
+        r, dz, _ = self._arm_frame(base, target)
+        # the Panda's wrist reaches about 0.85 m from its shoulder; with the hand pointing down the wrist
+        # sits 0.107 m above the grasp point; the hand does not work over the arm's own base
+        if math.hypot(r, dz + 0.107) > 0.85 or r < 0.15:
             return False  # out of the arm's workspace: no IK needed
+        return self.map.verdict(r, dz)
+
+    def reach(self, target: tuple[float, float, float], yaw: float = 0.0, iterations: int = 8,
+              only_seed: bool = False) -> bool:
+        """Set the arm so the gripper points down at ``target``; False (arm unchanged) if not within 5 mm.
+        IK starts from the map's joints for the point, then (unless ``only_seed``) from the arm's joints
+        now."""
+        if self._verdict(self.pose, target) is False:
+            return False
+        r, dz, bearing = self._arm_frame(self.pose, target)
+        seed = self.map.seed(r, dz, bearing, yaw - self.pose[2] - self.shoulder[3])
         cid = self.world.cid
         orn = pb.getQuaternionFromEuler((DOWN[0], DOWN[1], yaw))
         before = self.joints
-        for k in range(iterations):
-            q = pb.calculateInverseKinematics(self.arm, EE_LINK, target, orn, maxNumIterations=20,
-                                              residualThreshold=1e-3, **cid)
-            self.set_joints(q)
-            pos, _ = self.gripper()
-            error = math.dist(pos, target)
-            if error <= REACH_TOLERANCE:
-                return True
-            if k >= 2 and error > 0.03:
-                break  # not converging: out of reach
+        for start in ((seed,) if only_seed else (seed, before)):
+            if start is None:
+                continue
+            self.set_joints(start)
+            for k in range(iterations):
+                q = pb.calculateInverseKinematics(self.arm, EE_LINK, target, orn, maxNumIterations=20,
+                                                  residualThreshold=1e-3, **cid)
+                self.set_joints(q)
+                pos, _ = self.gripper()
+                error = math.dist(pos, target)
+                if error <= REACH_TOLERANCE:
+                    return True
+                if k >= 2 and error > 0.03:
+                    break  # not converging from this start
         self.set_joints(before)
         return False
 
@@ -103,14 +135,18 @@ class RobotBody:
         return _Stowed(self)
 
     def reachable_from(self, base: tuple[float, float, float], target: tuple[float, float, float]) -> bool:
-        """Could the arm reach ``target`` with the base at ``base``? (The robot does not move.)"""
+        """Could the arm reach ``target`` with the base at ``base``? The map answers; where it is unsure,
+        IK is tried with the arm moved there (and put back: the robot does not move)."""
+        verdict = self._verdict(base, target)
+        if verdict is not None:
+            return verdict
         saved_pose, saved_joints = self.pose, self.joints
         x, y, yaw = base
         q = (0.0, 0.0, math.sin(yaw / 2), math.cos(yaw / 2))
         mount = (x + self.mount * math.cos(yaw), y + self.mount * math.sin(yaw), self.spec.arm_height)
         pb.resetBasePositionAndOrientation(self.arm, mount, q, **self.world.cid)  # only the arm: IK needs no more
         self.pose = base
-        ok = self.reach(target)
+        ok = self.reach(target, only_seed=True)   # the nearest solved node is the best start there is
         self.teleport(saved_pose)
         self.set_joints(saved_joints)
         return ok

@@ -167,7 +167,7 @@ def _ranked(proj: Projection, targets: list[Target], costs: BaseCosts,
         return robot.reachable_from((s[0], s[1], s[3]), _reach_point(t, s[0], s[1]))
 
     def valid(s: Sample) -> bool:
-        if not fits(s) or not serves(s, first):
+        if not serves(s, first) or not fits(s):   # the reachability map first: it is the cheaper test
             return False
         return first.body is None or proj.visible_from((s[0], s[1], s[3]), first.body)
 
@@ -186,11 +186,12 @@ def _ranked(proj: Projection, targets: list[Target], costs: BaseCosts,
         else:
             batch.append(stay)  # it competes with the samples: one may serve more
     rejected, order = 0, 0
+    drive_to = proj.drive_distances(start)
     while rejected < proj.max_rejections:
         sampled = 0
         while sampled < costs.candidates and rejected < proj.max_rejections:
             s = propose()
-            drive = proj.drive_distance(start, s[:2]) if valid(s) else None
+            drive = drive_to(s[:2]) if valid(s) else None
             if drive is None:
                 rejected += 1
                 continue

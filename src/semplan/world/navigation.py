@@ -39,6 +39,8 @@ class Rect:
     def crosses(self, a: Point, b: Point) -> bool:
         """Does segment a-b pass through the rectangle's interior? (Liang-Barsky clipping)"""
         x0, y0, x1, y1 = self.x0 + EPS, self.y0 + EPS, self.x1 - EPS, self.y1 - EPS
+        if max(a[0], b[0]) <= x0 or min(a[0], b[0]) >= x1 or max(a[1], b[1]) <= y0 or min(a[1], b[1]) >= y1:
+            return False  # the segment's box misses the rectangle
         dx, dy = b[0] - a[0], b[1] - a[1]
         t0, t1 = 0.0, 1.0
         for p, q in ((-dx, a[0] - x0), (dx, x1 - a[0]), (-dy, a[1] - y0), (dy, y1 - a[1])):
@@ -127,6 +129,57 @@ def shortest_path(start: Point, goal: Point, obstacles: list[Rect],
         k = prev[k]
         path.append(nodes[k])
     return path[::-1]
+
+
+@dataclass(frozen=True)
+class DistanceTree:
+    """Shortest distances from one start to every corner of a ``CornerGraph`` (Dijkstra run once), so
+    that the driving distance to many goals from the same start costs a visibility test per corner."""
+
+    start: Point
+    corners: tuple[Point, ...]
+    dist: tuple[float, ...]      # per corner; inf where no path reaches it
+
+
+def distance_tree(start: Point, obstacles: list[Rect], graph: CornerGraph) -> DistanceTree | None:
+    """The distances from ``start`` to the corners of ``graph``, or ``None`` if ``start`` is inside an
+    obstacle."""
+    if any(r.contains(start) for r in obstacles):
+        return None
+    corners = graph.corners
+    dist = [math.inf] * len(corners)
+    heap = []
+    for j, c in enumerate(corners):
+        if _free(start, c, obstacles):
+            dist[j] = 0.0 + math.dist(start, c)
+            heapq.heappush(heap, (dist[j], j))
+    done: set[int] = set()
+    while heap:
+        d, i = heapq.heappop(heap)
+        if i in done:
+            continue
+        done.add(i)
+        for j, seen in enumerate(graph.sees[i]):
+            if seen and j not in done:
+                nd = d + math.dist(corners[i], corners[j])
+                if nd < dist[j]:
+                    dist[j] = nd
+                    heapq.heappush(heap, (nd, j))
+    return DistanceTree(start, corners, tuple(dist))
+
+
+def tree_distance(tree: DistanceTree, goal: Point, obstacles: list[Rect]) -> float | None:
+    """The length of the shortest path from the tree's start to ``goal``, or ``None``: the same value
+    as ``path_length(shortest_path(start, goal, ...))``, summed in the same order."""
+    if any(r.contains(goal) for r in obstacles):
+        return None
+    if _free(tree.start, goal, obstacles):
+        return 0.0 + math.dist(tree.start, goal)
+    best = math.inf
+    for c, d in zip(tree.corners, tree.dist):
+        if d < best and _free(c, goal, obstacles):
+            best = min(best, d + math.dist(c, goal))
+    return None if best == math.inf else best
 
 
 def path_length(path: list[Point]) -> float:

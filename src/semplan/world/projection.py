@@ -8,6 +8,7 @@ resolved against what the robot perceives. One ``Projection`` is one run on a re
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -20,7 +21,7 @@ from semplan.world.costmap import BaseCosts, base_generator
 from semplan.world.knowledge import SceneKnowledge
 from semplan.world.live import LiveView
 from semplan.world.locations import Solutions, kind_of, placement_generator
-from semplan.world.navigation import path_length, shortest_path
+from semplan.world.navigation import DistanceTree, distance_tree, path_length, shortest_path, tree_distance
 from semplan.world.scene import GoalItem, NamedLocation
 from semplan.world.world import Body, RunState, World, yaw_quat
 
@@ -323,8 +324,15 @@ class Projection:
         return shortest_path(start, goal, drive.obstacles, drive.bounds, drive.graph)
 
     def drive_distance(self, start: tuple[float, float], goal: tuple[float, float]) -> float | None:
+        """How far the base drives from ``start`` to ``goal`` (``None``: no path)."""
         path = self.drive_path(start, goal)
         return None if path is None else path_length(path)
+
+    def drive_distances(self, start: tuple[float, float]) -> Callable[[tuple[float, float]], float | None]:
+        """``drive_distance`` from one ``start`` to many goals (the corners' distances found once)."""
+        drive = self.world.drive
+        tree: DistanceTree | None = distance_tree(start, drive.obstacles, drive.graph)
+        return lambda goal: None if tree is None else tree_distance(tree, goal, drive.obstacles)
 
     def perceive(self, ctx: Any, obj: Designator) -> Designator:
         body = self.resolve_object(obj, visible_only=True)

@@ -161,6 +161,7 @@ class World:
     def reset(self, seed: int) -> RunState:
         """Restore the built scene and randomize the objects' poses for ``seed``."""
         pb.restoreState(self._saved, **self.cid)
+        self._forget_contacts()
         self.steps = 0
         state = RunState(random.Random(seed))
         placed: dict[str, list[tuple[float, float, float]]] = {}
@@ -184,6 +185,18 @@ class World:
             self.set_pose(body.id, (x, y, hi[2] + self.rest_offset[body.model]), yaw_quat(yaw))
         self.robot.reset()
         return state
+
+    def _forget_contacts(self) -> None:
+        """Drop the contact points Bullet keeps from step to step (they warm-start its solver and survive
+        ``restoreState``): with every movable body far from everything, a collision pass forgets them,
+        so that a run depends on its seed alone, not on the runs this client made before it."""
+        movable = [b.id for b in self.bodies.values() if b.movable]
+        poses = [self.pose(i) for i in movable]
+        for k, i in enumerate(movable):
+            pb.resetBasePositionAndOrientation(i, (1000.0 + 10.0 * k, 1000.0, 1000.0), (0, 0, 0, 1), **self.cid)
+        pb.performCollisionDetection(**self.cid)
+        for i, (pos, orn) in zip(movable, poses):
+            pb.resetBasePositionAndOrientation(i, pos, orn, **self.cid)
 
     # -- queries ------------------------------------------------------------------------------------
     def aabb(self, bid: int) -> tuple[tuple[float, float, float], tuple[float, float, float]]:

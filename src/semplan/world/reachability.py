@@ -1,0 +1,239 @@
+"""The arm's reachability map: where the gripper, pointing down, can be put relative to the arm's base.
+
+With the hand pointing down, what the arm reaches depends only on the target's horizontal distance
+``r`` from the arm's first joint axis and its height ``dz`` above the first joint (the shoulder frame,
+``shoulder_frame``): turning the first joint turns the
+target around the axis, and turning the last one turns the hand about its own (pointing-down) axis.
+So the map is a grid over (r, dz), solved once per arm model and mount by iterated IK from the arm's
+home pose (as a pose is solved at run time: no joint limits, the same iterations and tolerance), in a
+PyBullet client of its own; it is cached on disk (``$SEMPLAN_CACHE_DIR``,
+else ``$XDG_CACHE_HOME/semplan``, i.e. ``~/.cache/semplan``) under a key made from the arm's
+kinematics, the end-effector link, the mount and the grid.
+
+A query answers from the four grid nodes around the point: all reached means reachable, none reached
+means unreachable, a mix (the workspace's edge) means unsure, and the caller runs IK there. A reached
+node's joints, turned to the target's bearing and the hand's yaw, seed the IK of a pose the arm is then
+really put in, so it converges in a call or two.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+import os
+import tempfile
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+from semplan.world.bullet import connect, pb, pybullet_data
+
+VERSION = 2
+STEP = 0.01                 # grid spacing (m) in r and dz
+R_MAX = 0.96                # the grid covers 0 <= r <= R_MAX ...
+DZ_MIN, DZ_MAX = -1.20, 0.80  # ... and DZ_MIN <= dz <= DZ_MAX above the shoulder
+DOWN = (math.pi, 0.0)       # roll, pitch of a gripper pointing down
+
+Joints = tuple[float, ...]
+
+
+@dataclass(frozen=True)
+class ArmModel:
+    """What the map is computed for: the arm's URDF, its end-effector link, the IK tolerance and where
+    the arm is mounted on the base (its offset ahead of the base's centre and its height)."""
+
+    model: str
+    ee_link: int
+    joints: tuple[int, ...]
+    home: Joints
+    tolerance: float
+    mount: float
+    height: float
+
+
+@dataclass(frozen=True)
+class ReachMap:
+    """Solved grid nodes over (r, dz): ``solutions[i * nz + j]`` is the joints that put the gripper,
+    pointing down with yaw 0, at ``(r_i, 0, dz_j)`` in the shoulder frame, or ``None``."""
+
+    key: str
+    step: float
+    dz_min: float
+    nr: int
+    nz: int
+    wrist_sign: float       # d(hand yaw) / d(last joint): +1 or -1
+    solutions: tuple[Joints | None, ...]
+
+    def _corners(self, r: float, dz: float) -> list[tuple[int, int]] | None:
+        fi, fj = r / self.step, (dz - self.dz_min) / self.step
+        i, j = math.floor(fi), math.floor(fj)
+        if not (0 <= i < self.nr - 1 and 0 <= j < self.nz - 1):
+            return None
+        return [(i, j), (i + 1, j), (i, j + 1), (i + 1, j + 1)]
+
+    def verdict(self, r: float, dz: float) -> bool | None:
+        """True: the gripper reaches (r, dz); False: it does not; None: unsure (run IK)."""
+        corners = self._corners(r, dz)
+        if corners is None:
+            return None
+        reached = [self.solutions[i * self.nz + j] is not None for i, j in corners]
+        if all(reached):
+            return True
+        return False if not any(reached) else None
+
+    def seed(self, r: float, dz: float, bearing: float, hand_yaw: float) -> Joints | None:
+        """Joints near a solution for a target at (r, dz), ``bearing`` radians round the arm's axis, the
+        hand turned to ``hand_yaw`` (both in the shoulder frame): the nearest reached node, turned."""
+        corners = self._corners(r, dz)
+        if corners is None:
+            return None
+        fi, fj = r / self.step, (dz - self.dz_min) / self.step
+        corners.sort(key=lambda c: ((c[0] - fi) ** 2 + (c[1] - fj) ** 2, c))
+        for i, j in corners:
+            q = self.solutions[i * self.nz + j]
+            if q is not None:
+                turn = (hand_yaw - bearing + math.pi) % (2 * math.pi) - math.pi
+                return (q[0] + bearing, *q[1:6], q[6] + self.wrist_sign * turn)
+        return None
+
+
+def cache_folder() -> Path:
+    """Where maps are cached: ``$SEMPLAN_CACHE_DIR``, else ``$XDG_CACHE_HOME/semplan``."""
+    given = os.environ.get("SEMPLAN_CACHE_DIR")
+    if given:
+        return Path(given)
+    return Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache") / "semplan"
+
+
+def shoulder_frame(body: int, joints: Sequence[int], cid: dict) -> tuple[float, float, float, float]:
+    """The arm's shoulder frame in the world, (x, y, z, yaw): where its first joint's axis meets the
+    first link's frame, turned as that frame is with the first joint at zero. (It is measured, not
+    taken from the URDF: PyBullet places a base by its centre of mass, not by its link frame.)"""
+    first = joints[0]
+    saved = pb.getJointState(body, first, **cid)[0]
+    pb.resetJointState(body, first, 0.0, **cid)
+    state = pb.getLinkState(body, first, computeForwardKinematics=True, **cid)
+    pb.resetJointState(body, first, saved, **cid)
+    (x, y, z), orn = state[4], state[5]
+    return x, y, z, pb.getEulerFromQuaternion(orn)[2]
+
+
+def map_key(arm: ArmModel, kinematics: Sequence[object]) -> str:
+    """The cache key: the arm's joints as PyBullet reads them from the model, the end-effector link,
+    the tolerance, the mount, the grid and this module's version."""
+    text = repr((VERSION, STEP, R_MAX, DZ_MIN, DZ_MAX, arm.ee_link, arm.joints, arm.home, arm.tolerance,
+                 round(arm.mount, 6), round(arm.height, 6), tuple(kinematics)))
+    return hashlib.sha256(text.encode()).hexdigest()[:24]
+
+
+def kinematics_of(body: int, cid: dict) -> list[object]:
+    """The arm's joints as loaded (names, types, limits, axes, frames): what the map depends on."""
+    out: list[object] = []
+    for k in range(pb.getNumJoints(body, **cid)):
+        info = pb.getJointInfo(body, k, **cid)
+        out.append((info[1], info[2], info[8], info[9], info[13], info[14], info[15], info[16]))
+    return out
+
+
+def reach_map(arm: ArmModel, kinematics: Sequence[object], folder: Path | None = None) -> ReachMap:
+    """The map for ``arm``: read from the cache folder, else solved and written there (a folder that
+    cannot be written only costs the solving again next time)."""
+    key = map_key(arm, kinematics)
+    folder = cache_folder() if folder is None else folder
+    path = folder / f"reach-{key}.json"
+    loaded = _read(path, key)
+    if loaded is not None:
+        return loaded
+    solved = solve_map(arm, key)
+    _write(path, solved)
+    return solved
+
+
+def solve_map(arm: ArmModel, key: str = "") -> ReachMap:
+    """Solve every grid node by IK from the arm's home pose, in a client of its own. (Seeding a node from
+    its solved neighbour reaches further, but into folded arm poses no robot would take.)"""
+    nr = int(round(R_MAX / STEP)) + 1
+    nz = int(round((DZ_MAX - DZ_MIN) / STEP)) + 1
+    client = connect()
+    cid = {"physicsClientId": client}
+    try:
+        pb.setAdditionalSearchPath(pybullet_data.getDataPath(), **cid)
+        body = pb.loadURDF(arm.model, (0, 0, 0), useFixedBase=True, **cid)
+        _set(body, arm, arm.home, cid)
+        sx, sy, sz, syaw = shoulder_frame(body, arm.joints, cid)
+        c, n = math.cos(syaw), math.sin(syaw)
+        orn = pb.getQuaternionFromEuler((DOWN[0], DOWN[1], syaw))
+        solutions: list[Joints | None] = [None] * (nr * nz)
+        for i in range(nr):
+            for j in range(nz):
+                target = (sx + c * i * STEP, sy + n * i * STEP, sz + DZ_MIN + j * STEP)
+                solutions[i * nz + j] = _solve(body, arm, target, orn, arm.home, cid)
+        sign = _wrist_sign(body, arm, solutions, cid)
+    finally:
+        pb.disconnect(client)
+    return ReachMap(key, STEP, DZ_MIN, nr, nz, sign, tuple(solutions))
+
+
+def _set(body: int, arm: ArmModel, q: Sequence[float], cid: dict) -> None:
+    pb.resetJointStatesMultiDof(body, list(arm.joints), [[v] for v in q[:len(arm.joints)]], **cid)
+
+
+def _solve(body: int, arm: ArmModel, target: tuple, orn: tuple, seed: Joints, cid: dict) -> Joints | None:
+    _set(body, arm, seed, cid)
+    for k in range(8):
+        q = pb.calculateInverseKinematics(body, arm.ee_link, target, orn, maxNumIterations=20,
+                                          residualThreshold=1e-3, **cid)
+        _set(body, arm, q, cid)
+        pos = pb.getLinkState(body, arm.ee_link, computeForwardKinematics=True, **cid)[4]
+        error = math.dist(pos, target)
+        if error <= arm.tolerance:
+            return tuple(float(v) for v in q[:len(arm.joints)])
+        if k >= 2 and error > 0.03:
+            return None
+    return None
+
+
+def _wrist_sign(body: int, arm: ArmModel, solutions: list[Joints | None], cid: dict) -> float:
+    """Which way the hand turns when the last joint does (measured at the first solved node)."""
+    q = next((s for s in solutions if s is not None), None)
+    if q is None:
+        return 1.0
+    yaws = []
+    for dq in (0.0, 0.3):
+        _set(body, arm, (*q[:-1], q[-1] + dq), cid)
+        orn = pb.getLinkState(body, arm.ee_link, computeForwardKinematics=True, **cid)[5]
+        yaws.append(pb.getEulerFromQuaternion(orn)[2])
+    turn = (yaws[1] - yaws[0] + math.pi) % (2 * math.pi) - math.pi
+    return 1.0 if turn > 0 else -1.0
+
+
+def _read(path: Path, key: str) -> ReachMap | None:
+    try:
+        data = json.loads(path.read_text(encoding="utf-8"))
+        if data.get("key") != key:
+            return None
+        solutions = tuple(None if q is None else tuple(float(v) for v in q) for q in data["solutions"])
+        made = ReachMap(key, float(data["step"]), float(data["dz_min"]), int(data["nr"]), int(data["nz"]),
+                        float(data["wrist_sign"]), solutions)
+    except (OSError, ValueError, KeyError, TypeError):
+        return None   # absent or damaged: solved again
+    return made if len(made.solutions) == made.nr * made.nz else None
+
+
+def _write(path: Path, m: ReachMap) -> None:
+    data = {"key": m.key, "step": m.step, "dz_min": m.dz_min, "nr": m.nr, "nz": m.nz,
+            "wrist_sign": m.wrist_sign, "solutions": [None if q is None else list(q) for q in m.solutions]}
+    tmp = None
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(prefix=path.name, dir=path.parent)
+        with os.fdopen(fd, "w", encoding="utf-8") as f:
+            json.dump(data, f)
+        os.replace(tmp, path)   # whole or not at all, also when two workers write it at once
+    except OSError:
+        if tmp is not None:
+            Path(tmp).unlink(missing_ok=True)
+
+
+__all__ = ["ArmModel", "ReachMap", "cache_folder", "kinematics_of", "map_key", "reach_map", "solve_map"]
