@@ -10,12 +10,18 @@ rests on that.
 from __future__ import annotations
 
 import math
+from pathlib import Path
 from typing import TYPE_CHECKING
 
-from pathlib import Path
-
 from semplan.world.bullet import pb
-from semplan.world.reachability import ArmModel, ReachMap, kinematics_of, reach_map, shoulder_frame
+from semplan.world.reachability import (
+    ArmModel,
+    Reachability,
+    ReachMap,
+    kinematics_of,
+    reach_map,
+    shoulder_frame,
+)
 from semplan.world.scene import RobotSpec, SceneError
 
 if TYPE_CHECKING:
@@ -30,9 +36,12 @@ DOWN = (math.pi, 0.0)    # roll, pitch of a gripper pointing down
 
 
 class RobotBody:
-    """Base + arm; ``pose`` is the base (x, y, yaw)."""
+    """Base + arm; ``pose`` is the base (x, y, yaw). ``reachability`` says how "could the arm reach
+    this from there?" is answered: from the reachability map (``"map"``, the default, cached in
+    ``cache``), or by IK from the arm's joints each time (``"ik"``: slower, for comparison)."""
 
-    def __init__(self, world: World, spec: RobotSpec, cache: Path | None = None) -> None:
+    def __init__(self, world: World, spec: RobotSpec, reachability: Reachability = "map",
+                 cache: Path | None = None) -> None:
         self.world = world
         self.spec = spec
         cid = world.cid
@@ -50,7 +59,8 @@ class RobotBody:
         self.pose = spec.start
         self.joints = HOME
         arm = ArmModel(spec.model, EE_LINK, ARM_JOINTS, HOME, REACH_TOLERANCE, self.mount, spec.arm_height)
-        self.map: ReachMap = reach_map(arm, kinematics_of(self.arm, cid), cache)
+        self.map: ReachMap | None = reach_map(arm, kinematics_of(self.arm, cid), cache) \
+            if reachability == "map" else None
         self.teleport((0.0, 0.0, 0.0))
         self.set_joints(HOME)
         self.shoulder = shoulder_frame(self.arm, ARM_JOINTS, cid)   # in the base's frame
@@ -99,7 +109,7 @@ class RobotBody:
         # sits 0.107 m above the grasp point; the hand does not work over the arm's own base
         if math.hypot(r, dz + 0.107) > 0.85 or r < 0.15:
             return False  # out of the arm's workspace: no IK needed
-        return self.map.verdict(r, dz)
+        return self.map.verdict(r, dz) if self.map is not None else None
 
     def reach(self, target: tuple[float, float, float], yaw: float = 0.0, iterations: int = 8,
               only_seed: bool = False) -> bool:
@@ -109,11 +119,11 @@ class RobotBody:
         if self._verdict(self.pose, target) is False:
             return False
         r, dz, bearing = self._arm_frame(self.pose, target)
-        seed = self.map.seed(r, dz, bearing, yaw - self.pose[2] - self.shoulder[3])
+        seed = self.map.seed(r, dz, bearing, yaw - self.pose[2] - self.shoulder[3]) if self.map is not None else None
         cid = self.world.cid
         orn = pb.getQuaternionFromEuler((DOWN[0], DOWN[1], yaw))
         before = self.joints
-        for start in ((seed,) if only_seed else (seed, before)):
+        for start in ((seed,) if only_seed and seed is not None else (seed, before)):
             if start is None:
                 continue
             self.set_joints(start)

@@ -14,6 +14,12 @@ A query answers from the four grid nodes around the point: all reached means rea
 means unreachable, a mix (the workspace's edge) means unsure, and the caller runs IK there. A reached
 node's joints, turned to the target's bearing and the hand's yaw, seed the IK of a pose the arm is then
 really put in, so it converges in a call or two.
+
+Measured against IK from the home pose at 2,000 random points around the arm: where the map says
+reachable, IK from its seed always reaches; IK from home at the target's bearing fails at over a quarter of
+those (it does not converge: what the map corrects). Where the map says unreachable, IK from home
+reaches about 4% of the points, all within 0.3 m of the arm's axis and 0.3-0.7 m below its shoulder
+(near the floor beside the robot's own base, where convergence depends on the bearing).
 """
 
 from __future__ import annotations
@@ -26,6 +32,7 @@ import tempfile
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Literal
 
 from semplan.world.bullet import connect, pb, pybullet_data
 
@@ -36,6 +43,7 @@ DZ_MIN, DZ_MAX = -1.20, 0.80  # ... and DZ_MIN <= dz <= DZ_MAX above the shoulde
 DOWN = (math.pi, 0.0)       # roll, pitch of a gripper pointing down
 
 Joints = tuple[float, ...]
+Reachability = Literal["map", "ik"]   # answered from the map, or by IK each time (for comparison)
 
 
 @dataclass(frozen=True)
@@ -236,4 +244,4 @@ def _write(path: Path, m: ReachMap) -> None:
             Path(tmp).unlink(missing_ok=True)
 
 
-__all__ = ["ArmModel", "ReachMap", "cache_folder", "kinematics_of", "map_key", "reach_map", "solve_map"]
+__all__ = ["ArmModel", "ReachMap", "Reachability", "cache_folder", "kinematics_of", "map_key", "reach_map", "solve_map"]

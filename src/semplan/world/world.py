@@ -10,10 +10,12 @@ from __future__ import annotations
 import math
 import random
 from dataclasses import dataclass, field
+from pathlib import Path
 
 from semplan.world.bullet import connect, pb, pybullet_data
 from semplan.world.live import DisplayError, display_problem
 from semplan.world.navigation import CornerGraph, Rect, corner_graph
+from semplan.world.reachability import Reachability
 from semplan.world.scene import NamedLocation, PlacesAlong, Scene, SceneError, places_along
 
 Pose = tuple[tuple[float, float, float], tuple[float, float, float, float]]
@@ -64,9 +66,11 @@ def drive_map(obstacles: list[Rect], room: Rect, half_width: float) -> DriveMap:
 
 class World:
     """A scene in its own PyBullet client: DIRECT (no window), or with ``gui`` the PyBullet window
-    (``DisplayError`` when there is no display to open it on)."""
+    (``DisplayError`` when there is no display to open it on). ``reachability`` and ``reach_cache``
+    say how the arm's reach is answered and where its map is cached (``body.RobotBody``)."""
 
-    def __init__(self, scene: Scene, gui: bool = False) -> None:
+    def __init__(self, scene: Scene, gui: bool = False, *, reachability: Reachability = "map",
+                 reach_cache: Path | None = None) -> None:
         if gui:
             problem = display_problem()
             if problem is not None:
@@ -101,7 +105,7 @@ class World:
         self.drive = drive_map(self.obstacles, self.room, min(scene.robot.footprint) / 2)
         from semplan.world.body import RobotBody  # the robot needs the loaded world
 
-        self.robot = RobotBody(self, scene.robot)
+        self.robot = RobotBody(self, scene.robot, reachability, reach_cache)
         self._calibrate()
         self._saved = pb.saveState(**self.cid)
 
