@@ -8,6 +8,7 @@ explicit ambiguity, so a sentence with several readings gives every one of them.
 
 from __future__ import annotations
 
+import copy
 import functools
 import itertools
 import os
@@ -47,12 +48,29 @@ np: DET? NUM? (OF DET)? COLOUR* NOUN np_mod? | DET? NUM? COLOUR* NAME np_mod? | 
 np_mod: (PREP | ON | WITH) np
 """ + "\n".join(f'{c}: "{c.lower()}"' for c in CATEGORIES) + '\n%ignore " "\n'
 
+@functools.lru_cache(maxsize=1)
+def _grammar() -> Lark:
+    """The grammar, compiled once (it is fixed; the lexicon is data passed per parse)."""
+    return Lark(GRAMMAR, parser="earley", lexer="basic", ambiguity="explicit")
+
+
 @functools.lru_cache(maxsize=3)
-def _parser(ambiguity: str = "explicit") -> Lark:
-    """The grammar, compiled once per way of treating ambiguity (it is fixed; the lexicon is data
-    passed per parse): ``forest`` (the shared forest, to count the trees), ``explicit`` (every tree),
-    ``resolve`` (the parser's preferred tree)."""
-    return Lark(GRAMMAR, parser="earley", lexer="basic", ambiguity=ambiguity)
+def _parser(ambiguity: str = "explicit") -> Any:
+    """A parser of the grammar per way of treating ambiguity: ``forest`` (the shared forest, to count
+    the trees), ``explicit`` (every tree), ``resolve`` (the parser's preferred tree). The three share
+    one compiled grammar (compiling it is most of a ``semplan parse`` call): the others are copies of
+    the explicit Earley parser that stop at the forest, or resolve it."""
+    compiled = _grammar()
+    if ambiguity == "explicit":
+        return compiled
+    frontend = copy.copy(compiled.parser)
+    earley = copy.copy(frontend.parser)
+    if ambiguity == "forest":
+        earley.Tree = None
+    else:
+        earley.resolve_ambiguity = True
+    frontend.parser = earley
+    return frontend
 
 
 def count_trees(forest: Any) -> int:

@@ -97,20 +97,21 @@ class TaskNode:
 
     def to_json(self) -> dict[str, Any]:
         """The node and its subtree as plain JSON data: arguments and result printed (``args``,
-        ``result``) and as data (``values``)."""
+        ``result``) and as data (``values``). A value passed down many calls (the list of cups a plan
+        works through) is printed once."""
         with deep_stack():
-            return self._json()
+            return self._json(_Printed())
 
-    def _json(self) -> dict[str, Any]:
+    def _json(self, printed: _Printed) -> dict[str, Any]:
         out: dict[str, Any] = {
             "id": self.id,
             "name": self.name,
             "kind": self.kind,
-            "args": [to_string(a) for a in self.args],
-            "values": [to_data(a) for a in self.args],
+            "args": [printed.text(a) for a in self.args],
+            "values": [printed.data(a) for a in self.args],
             "status": self.status,
             "failure": self.failure.to_json() if self.failure is not None else None,
-            "result": to_string(self.result) if self.status == "succeeded" else None,
+            "result": printed.text(self.result) if self.status == "succeeded" else None,
             "start": self.start,
             "end": self.end,
             "steps": self.steps,
@@ -119,8 +120,35 @@ class TaskNode:
             out["outcome"] = self.outcome
         if self.concurrent:
             out["concurrent"] = True
-        out["children"] = [c._json() for c in self.children]
+        out["children"] = [c._json(printed) for c in self.children]
         return out
+
+
+class _Printed:
+    """The printed text and data of the values one tree holds, by identity: lists and designators
+    are immutable, and the tree keeps them alive while it is written."""
+
+    __slots__ = ("texts", "datas")
+
+    def __init__(self) -> None:
+        self.texts: dict[int, str] = {}
+        self.datas: dict[int, Any] = {}
+
+    def text(self, value: Any) -> str:
+        if type(value) is not tuple and type(value) is not Designator:
+            return to_string(value)
+        key = id(value)
+        if key not in self.texts:
+            self.texts[key] = to_string(value)
+        return self.texts[key]
+
+    def data(self, value: Any) -> Any:
+        if type(value) is not tuple and type(value) is not Designator:
+            return to_data(value)
+        key = id(value)
+        if key not in self.datas:
+            self.datas[key] = to_data(value)
+        return self.datas[key]
 
 
 class TaskTree:
