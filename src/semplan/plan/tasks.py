@@ -135,20 +135,19 @@ class _Printed:
         self.datas: dict[int, Any] = {}
 
     def text(self, value: Any) -> str:
-        if type(value) is not tuple and type(value) is not Designator:
-            return to_string(value)
-        key = id(value)
-        if key not in self.texts:
-            self.texts[key] = to_string(value)
-        return self.texts[key]
+        return self._once(value, self.texts, to_string)
 
     def data(self, value: Any) -> Any:
+        return self._once(value, self.datas, to_data)
+
+    @staticmethod
+    def _once(value: Any, made: dict[int, Any], make: Callable[[Any], Any]) -> Any:
         if type(value) is not tuple and type(value) is not Designator:
-            return to_data(value)
+            return make(value)
         key = id(value)
-        if key not in self.datas:
-            self.datas[key] = to_data(value)
-        return self.datas[key]
+        if key not in made:
+            made[key] = make(value)
+        return made[key]
 
 
 class TaskTree:

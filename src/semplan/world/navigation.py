@@ -94,41 +94,8 @@ def shortest_path(start: Point, goal: Point, obstacles: list[Rect],
         return None
     if _free(start, goal, obstacles):
         return [start, goal]
-    graph = graph if graph is not None else corner_graph(obstacles, bounds)
-    nodes = [start, goal, *graph.corners]
-    sees = graph.sees
-    dist = {0: 0.0}
-    prev: dict[int, int] = {}
-    heap = [(0.0, 0)]
-    done: set[int] = set()
-    while heap:
-        d, i = heapq.heappop(heap)
-        if i in done:
-            continue
-        done.add(i)
-        if i == 1:
-            break
-        for j in range(len(nodes)):
-            if j in done or j == i:
-                continue
-            if i >= 2 and j >= 2:
-                if not sees[i - 2][j - 2]:
-                    continue
-            elif not _free(nodes[i], nodes[j], obstacles):
-                continue
-            nd = d + math.dist(nodes[i], nodes[j])
-            if nd < dist.get(j, math.inf):
-                dist[j] = nd
-                prev[j] = i
-                heapq.heappush(heap, (nd, j))
-    if 1 not in dist:
-        return None
-    path = [goal]
-    k = 1
-    while k != 0:
-        k = prev[k]
-        path.append(nodes[k])
-    return path[::-1]
+    tree = distance_tree(start, obstacles, graph if graph is not None else corner_graph(obstacles, bounds))
+    return None if tree is None else tree_path(tree, goal, obstacles)
 
 
 @dataclass(frozen=True)
@@ -139,6 +106,7 @@ class DistanceTree:
     start: Point
     corners: tuple[Point, ...]
     dist: tuple[float, ...]      # per corner; inf where no path reaches it
+    prev: tuple[int, ...]        # per corner: the corner before it on its path (-1: the start)
 
 
 def distance_tree(start: Point, obstacles: list[Rect], graph: CornerGraph) -> DistanceTree | None:
@@ -148,6 +116,7 @@ def distance_tree(start: Point, obstacles: list[Rect], graph: CornerGraph) -> Di
         return None
     corners = graph.corners
     dist = [math.inf] * len(corners)
+    prev = [-1] * len(corners)
     heap = []
     for j, c in enumerate(corners):
         if _free(start, c, obstacles):
@@ -164,22 +133,48 @@ def distance_tree(start: Point, obstacles: list[Rect], graph: CornerGraph) -> Di
                 nd = d + math.dist(corners[i], corners[j])
                 if nd < dist[j]:
                     dist[j] = nd
+                    prev[j] = i
                     heapq.heappush(heap, (nd, j))
-    return DistanceTree(start, corners, tuple(dist))
+    return DistanceTree(start, corners, tuple(dist), tuple(prev))
+
+
+def _last_corner(tree: DistanceTree, goal: Point, obstacles: list[Rect]) -> tuple[int, float]:
+    """The corner a shortest path to ``goal`` turns at last (-1: none reaches it) and the path's length."""
+    best, last = math.inf, -1
+    for k, (c, d) in enumerate(zip(tree.corners, tree.dist)):
+        if d < best and _free(c, goal, obstacles):
+            length = d + math.dist(c, goal)
+            if length < best:
+                best, last = length, k
+    return last, best
 
 
 def tree_distance(tree: DistanceTree, goal: Point, obstacles: list[Rect]) -> float | None:
-    """The length of the shortest path from the tree's start to ``goal``, or ``None``: the same value
-    as ``path_length(shortest_path(start, goal, ...))``, summed in the same order."""
+    """The length of the shortest path from the tree's start to ``goal``, or ``None`` (summed as
+    ``path_length`` sums it)."""
     if any(r.contains(goal) for r in obstacles):
         return None
     if _free(tree.start, goal, obstacles):
         return 0.0 + math.dist(tree.start, goal)
-    best = math.inf
-    for c, d in zip(tree.corners, tree.dist):
-        if d < best and _free(c, goal, obstacles):
-            best = min(best, d + math.dist(c, goal))
-    return None if best == math.inf else best
+    last, length = _last_corner(tree, goal, obstacles)
+    return None if last < 0 else length
+
+
+def tree_path(tree: DistanceTree, goal: Point, obstacles: list[Rect]) -> list[Point] | None:
+    """The shortest path from the tree's start to ``goal`` (start, the corners it turns at, goal)."""
+    if any(r.contains(goal) for r in obstacles):
+        return None
+    if _free(tree.start, goal, obstacles):
+        return [tree.start, goal]
+    k, _ = _last_corner(tree, goal, obstacles)
+    if k < 0:
+        return None
+    path = [goal]
+    while k >= 0:
+        path.append(tree.corners[k])
+        k = tree.prev[k]
+    path.append(tree.start)
+    return path[::-1]
 
 
 def path_length(path: list[Point]) -> float:
