@@ -16,12 +16,12 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).parent.parent / "tests"))
 
-import yaml  # noqa: E402
+import yaml
 
-from semplan.experiment.single import run  # noqa: E402
-from semplan.language import SentenceError, choose, load_lexicon, parse  # noqa: E402
-from semplan.world import World, load_scene  # noqa: E402
-from test_language import SINGLE  # noqa: E402
+from semplan.experiment.single import run
+from semplan.language import SentenceError, choose, load_lexicon, parse
+from semplan.world import World, load_scene
+from test_language import SINGLE
 
 TABLE = yaml.safe_load((Path(__file__).parent.parent / "tests" / "fixtures" / "instructions.yaml").read_text())
 

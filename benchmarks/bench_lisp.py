@@ -26,7 +26,7 @@ PROGRAMS = {
 class CountingContext(PlanContext):
     calls = 0
 
-    def apply(self, fn, args):  # noqa: ANN001, ANN201
+    def apply(self, fn, args):
         self.calls += 1
         return super().apply(fn, args)
 

@@ -279,7 +279,7 @@ def test_bench_reports_every_figure(monkeypatch):
     assert set(figures["targets"]) >= {"floor_ratio", "wall_s_340_runs_2_workers", "speedup_1_to_2",
                                        "ratio_16_to_4"}
     assert all(isinstance(t["met"], bool) for t in figures["targets"].values())
-    import semplan.experiment.bench as bench_module
+    import semplan.pipeline.bench as bench_module
 
     monkeypatch.setattr(bench_module, "bench", lambda runs, progress=None: figures)  # the table of those figures
     table = runner.invoke(app, ["bench", "--runs", "12"])

@@ -1,10 +1,16 @@
-"""semplan: robot programs from GUM semantic specifications, interpretation rules and projection."""
+"""semplan: robot programs from GUM semantic specifications, interpretation rules and projection.
+
+``semplan.run`` is ``semplan.experiment.single.run`` (interpret a semspec or read a program, and project
+it), loaded on first use (PEP 562), so that ``import semplan`` does not start a simulator.
+"""
+
+import importlib
+from typing import Any
 
 __version__ = "0.1.0"
 
 
-def run(source, scene="kitchen", seed=0, params=None, **kwargs):  # noqa: ANN001, ANN201
-    """Interpret (a semspec) or read (a program) and project it: see ``semplan.experiment.single``."""
-    from semplan.experiment.single import run as _run
-
-    return _run(source, scene, seed, params, **kwargs)
+def __getattr__(name: str) -> Any:
+    if name != "run":
+        raise AttributeError(f"module 'semplan' has no attribute {name!r}")
+    return importlib.import_module("semplan.experiment.single").run

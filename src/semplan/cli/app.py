@@ -24,7 +24,7 @@ COMMANDS: dict[str, tuple[str, str]] = {
                                  "where it happened)."),
     "explore": ("semplan.cli.explore", "Project many seeded runs (and parameter values), store every trace, and "
                                        "summarize them."),
-    "query": ("semplan.cli.explore", "Ask the trace store (opened read-only): SQL, or a named question about one "
+    "query": ("semplan.cli.query", "Ask the trace store (opened read-only): SQL, or a named question about one "
                                      "exploration."),
     "export": ("semplan.cli.export", "Write all rows of an exploration's runs (or tasks, events), typed, as "
                                      "CSV, JSON lines or Parquet."),
@@ -36,7 +36,7 @@ COMMANDS: dict[str, tuple[str, str]] = {
                                       "adjustments from them."),
     "demo": ("semplan.cli.demo", "The paper's experiment (section 4.2): Table 1, the 2+2 against 3+1 test, "
                                  "the no-tray baseline and the follow-up."),
-    "bench": ("semplan.cli.explore", "Measure the performance figures beside their targets (met / not met), "
+    "bench": ("semplan.cli.bench", "Measure the performance figures beside their targets (met / not met), "
                                      "with the PyBullet floor."),
 }
 

@@ -8,18 +8,24 @@ from typing import Annotated
 
 import typer
 from rich.rule import Rule
+from rich.table import Table
 
 from semplan.cli.app import app
 from semplan.cli.common import MAX_SEED, bad_input, check_writable, out
-from semplan.cli.explore import check_store
+from semplan.cli.explore import run_exploration
 from semplan.cli.lang import plan_language_demo
 from semplan.cli.run import print_run
+from semplan.cli.store import check_store
+from semplan.experiment.params import best_tray_poses
+from semplan.experiment.plot import plot_exploration
+from semplan.experiment.report import write_report
 from semplan.experiment.single import prepare, run
-from semplan.experiment.stats import PAPER_TABLE_1
+from semplan.experiment.stats import PAPER_TABLE_1, by_pattern, contrast, summary, welch
+from semplan.experiment.worker import Spec
 from semplan.lisp.printer import pretty
 from semplan.rules import print_listing
 from semplan.semspec import read_semspec
-from semplan.traces.store import DEFAULT_URL
+from semplan.traces.store import DEFAULT_URL, TraceStore
 from semplan.world import Scene, SceneError, World, load_scene
 
 SENTENCE = "set the table for four using the tray"
@@ -96,11 +102,6 @@ def experiment_demo(runs: int, workers: int, db: str, plot: str, seed: int, foll
     """Section 4.2: RUNS natural runs of the tray program, Table 1 beside the paper's, 2+2 against 3+1,
     the no-tray baseline over the same seeds, and the follow-up: parameters explored to do better;
     ``report``: where to write the natural runs' HTML page."""
-    from semplan.cli.explore import run_exploration
-    from semplan.experiment.params import best_tray_poses
-    from semplan.experiment.plot import plot_exploration
-    from semplan.experiment.stats import contrast, summary, welch
-    from semplan.experiment.worker import Spec
 
     out.print(Rule(f'"{SENTENCE}": {runs} natural runs (seeds {seed}..{seed + runs - 1}, no max-tray-load)'))
     natural = run_exploration(Spec(SEMSPEC, "semspec", scene), runs, seed, None, workers, "local", None, db, None,
@@ -164,8 +165,6 @@ def experiment_demo(runs: int, workers: int, db: str, plot: str, seed: int, foll
     out.print(f"wrote {plot}; every run's trace is in {db} (semplan query --db {db} --question failures "
               f"--exploration {natural.key})", markup=False)
     if report:
-        from semplan.experiment.report import write_report
-
         written = write_report(natural.key, report, db, f'semplan demo: {len(rows)} natural runs of "{SENTENCE}"')
         out.print(f"wrote {written}: the natural runs as a web page (semplan report {natural.key} --db {db})",
                   markup=False)
@@ -177,9 +176,6 @@ def _ok(rows: list[dict]) -> list[float]:
 
 def table_1(rows: list[dict], paper: bool = True) -> None:
     """Distance by tray-load pattern, semplan's runs beside the paper's Table 1."""
-    from rich.table import Table
-
-    from semplan.experiment.stats import by_pattern
 
     table = Table(title="Table 1: distance travelled by the robot base (m) vs. cups per tray transfer"
                         + (" — semplan | the paper" if paper else ""))
@@ -207,10 +203,6 @@ def table_1(rows: list[dict], paper: bool = True) -> None:
 
 
 def options_table(options: list[tuple[str, list[float]]], counts: dict[str, int], follow_up: int) -> None:
-    from rich.table import Table
-
-    from semplan.experiment.stats import summary
-
     table = Table(title="ways to set the table (runs reaching the goal)")
     for col in ("plan", "runs", "goal", "mean (m)", "stdev"):
         table.add_column(col, justify="right")
@@ -235,7 +227,6 @@ def destination_tables(scene: Scene) -> list[str]:
 
 def go_arounds_by_pattern(db: str, key: str, tables: list[str]) -> dict[str, float]:
     """Mean number of go-arounds of ``tables`` per run, by tray pattern (from the stored events)."""
-    from semplan.traces.store import TraceStore
 
     if not tables:
         return {}

@@ -10,7 +10,7 @@ import typer
 
 from semplan.cli.app import app
 from semplan.cli.common import bad_input, check_writable, err
-from semplan.cli.explore import open_store_or_exit
+from semplan.cli.store import open_store_or_exit
 from semplan.traces.export import FORMATS, TABLES, ExportError, exploration_records, write_export
 from semplan.traces.store import DEFAULT_URL
 

@@ -11,18 +11,18 @@ from rich.text import Text
 
 from semplan.cli.app import app
 from semplan.cli.common import bad_input, check_writable, err, out, print_json
+from semplan.cli.inputs import build_world
 from semplan.cli.parse import LexiconOption, NoShippedLexiconOption, lexicon_or_exit
 from semplan.cli.rules import NoShippedRulesOption, RulesOption, load_rule_base
 from semplan.language.choice import Choice, choose, learn, load_scores, save_scores
 from semplan.language.lexicon import Lexicon, SentenceError, load_lexicon
 from semplan.lisp.printer import to_string
+from semplan.rules import load_rules, shipped_rule_paths
 
 
 def rules_with_scores(rules: Any, scores: Path | None) -> Any:
     """The rule base (shipped when ``rules`` is None) with learned score adjustments applied; scores
     that name no rule are reported (their rule was removed or changed since they were learned)."""
-    from semplan.rules import load_rules, shipped_rule_paths
-
     base = rules if rules is not None else load_rules(shipped_rule_paths())
     if scores is not None:
         try:
@@ -83,8 +83,6 @@ def learn_command(
 ) -> None:
     """Project every candidate program of the sentences and learn rule score adjustments from them
     (keyed by each rule's stable id: its defrule name, or a hash of its text)."""
-    from semplan.cli.run import build_world
-
     check_writable(save_scores_file, "--save-scores")
     base = load_rule_base(rules, None, shipped=not no_shipped_rules)
     words = lexicon_or_exit(lexicon, not no_shipped_lexicon)

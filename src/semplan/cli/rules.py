@@ -88,7 +88,7 @@ def warn_semspec(semspec: Semspec, rules: RuleBase, where: str) -> None:
         err.print(f"warning: {problem}", markup=False)
 
 
-def interpret_or_exit(semspec: Semspec, rules: RuleBase, max_steps: int,  # noqa: ANN201
+def interpret_or_exit(semspec: Semspec, rules: RuleBase, max_steps: int,
                       limits: Limits = DEFAULT_LIMITS):
     try:
         ctx = knowledge_context(rules, limits=limits)

@@ -22,6 +22,8 @@ from semplan.cli.common import (
     read_text,
     report,
 )
+from semplan.cli.inputs import build_world, parse_assignments, run_parameters
+from semplan.cli.language import choose_or_exit, print_choice, rules_with_scores
 from semplan.cli.parse import LexiconOption, NoShippedLexiconOption, lexicon_or_exit
 from semplan.cli.rules import (
     NoShippedOntologyOption,
@@ -41,41 +43,12 @@ from semplan.lisp.errors import ReadError
 from semplan.lisp.printer import to_string
 from semplan.lisp.reader import read_located
 from semplan.lisp.source import SourceMap
+from semplan.plan import PlanContext, plan_language, run_forms
 from semplan.rules import InterpretationError, execute, print_listing
-from semplan.world import RunResult, SceneError, World, load_scene
-from semplan.world.live import DisplayError, display_problem
+from semplan.rules.interpreter import knowledge_context
+from semplan.world import RunResult, World
+from semplan.world.live import display_problem
 from semplan.world.request import RequestError
-
-
-def parse_assignments(items: list[str] | None, what: str) -> dict[str, Any]:
-    """``NAME=VALUE`` pairs; values read as plan-language data (numbers, symbols, strings, lists)."""
-    from semplan.lisp.reader import read
-
-    out_: dict[str, Any] = {}
-    for item in items or []:
-        name, sep, value = item.partition("=")
-        if not sep or not name:
-            raise bad_input(f"{what} {item!r}: expected NAME=VALUE")
-        try:
-            out_[name.strip()] = read(value, f"{what} {name}")
-        except ReadError as e:
-            raise bad_input(e.describe()) from None
-    return out_
-
-
-def run_parameters(params_file: Path | None, param: list[str] | None) -> tuple[dict[str, Any], dict]:
-    """The parameters (a --params file, then --param NAME=VALUE) and the preferred on-tray poses."""
-    params: dict[str, Any] = {}
-    preferred: dict = {}
-    if params_file is not None:
-        from semplan.experiment.params import ParamsError, load_params
-
-        try:
-            params, preferred = load_params(params_file)
-        except ParamsError as e:
-            raise bad_input(str(e)) from None
-    params.update(parse_assignments(param, "--param"))
-    return params, preferred
 
 
 def project_prepared(world: World, prepared: Any, params: dict, show_listing: bool, seed: int, render: Any,
@@ -98,14 +71,6 @@ def project_prepared(world: World, prepared: Any, params: dict, show_listing: bo
         raise bad_input(f"refused: {e}") from None
 
 
-def build_world(scene: str, scene_params: dict[str, Any], gui: bool = False,
-                limits: Limits = DEFAULT_LIMITS) -> World:
-    try:
-        return World(load_scene(scene, scene_params, limits), gui=gui)
-    except SceneError as e:
-        raise bad_input(str(e)) from None
-    except DisplayError as e:
-        raise bad_input(str(e)) from None
 
 
 def print_run(run: RunResult, tree: bool = False) -> None:
@@ -238,8 +203,6 @@ def _run_without_world(file: Path | None, program: Path | None, rule_base: Any, 
                        as_json: bool, max_steps: int, tree: bool = False, limits: Limits = DEFAULT_LIMITS) -> None:
     """``--scene none``: interpret and execute with no robot (its plans fail with no-world)."""
     if program is not None:
-        from semplan.plan import PlanContext, plan_language, run_forms
-
         sources = SourceMap()
         try:
             forms = read_located(read_text(program, limits.file_bytes), str(program), sources, limits.nesting)
@@ -259,8 +222,6 @@ def _run_without_world(file: Path | None, program: Path | None, rule_base: Any, 
     if not as_json:
         out.print(print_listing(result.program, base.knowledge), markup=False)
         out.print()
-    from semplan.rules.interpreter import knowledge_context
-
     executed = execute(result.program, base, ctx=knowledge_context(base, limits=limits))
     if tree and not as_json:
         print_tree(executed.tasks.root.to_json())
@@ -272,8 +233,6 @@ def _run_sentence(sentence: str, rules: Any, scene: str, scene_param: Any, param
                   scores: Any, lexicon: Any, max_rejections: int, tree: bool = False,
                   live: tuple[float, float] | None = None, limits: Limits = DEFAULT_LIMITS) -> None:
     """Parse, choose among the readings by projecting each, and run the chosen one."""
-    from semplan.cli.language import choose_or_exit, print_choice, rules_with_scores
-
     if scene == "none":
         raise bad_input("a sentence needs a scene to be understood in (not --scene none)")
     params, preferred = run_parameters(params_file, param)

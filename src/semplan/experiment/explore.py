@@ -282,7 +282,7 @@ def _stop(pool: ProcessPoolExecutor) -> None:
 def _run_ray(spec: Spec, todo: list[Job], workers: int, address: str | None,
              finished: Callable[[dict], None], limits: Limits) -> None:
     try:
-        import ray
+        import ray  # noqa: PLC0415 - an optional dependency (semplan[ray])
     except ImportError:
         raise RuntimeError("the ray executor needs Ray: pip install 'semplan[ray]'") from None
     started_here = not ray.is_initialized()

@@ -5,10 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+from semplan.world.render import pyplot
 
 
 def plot_exploration(rows: list[dict[str, Any]], param: str | None, path: str | Path, title: str = "",
@@ -18,6 +15,7 @@ def plot_exploration(rows: list[dict[str, Any]], param: str | None, path: str | 
     ok = [r for r in rows if r.get("goal_reached") and r.get("distance") is not None]
     natural_ok = ok if natural is None else [r for r in natural if r.get("goal_reached") and r.get("distance") is not None]
     panels = 2 if param else 1
+    plt = pyplot()
     fig, axes = plt.subplots(1, panels, figsize=(6 * panels, 4.5), dpi=100, squeeze=False)
     groups: dict[str, list[float]] = {}
     for r in natural_ok:

@@ -15,6 +15,7 @@ from semplan.limits import DEFAULT_LIMITS, Limits
 from semplan.lisp.errors import ReadError
 from semplan.lisp.evaluator import Language
 from semplan.lisp.functions import Function
+from semplan.lisp.printer import to_string
 from semplan.lisp.reader import read, read_located
 from semplan.lisp.source import SourceMap
 from semplan.lisp.types import Symbol
@@ -155,7 +156,5 @@ def run(source: Semspec | str | Path | list, scene: str | Scene = "kitchen", see
         if own_world:
             world.close()
     if prepared.program is not None:
-        from semplan.lisp.printer import to_string
-
         result.extra["program"] = to_string(prepared.program)
     return result

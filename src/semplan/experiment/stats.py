@@ -38,7 +38,7 @@ def welch(a: list[float], b: list[float]) -> dict[str, float | None]:
     """Welch's t-test (unequal variances) of a against b: t and the two-sided p-value."""
     if len(a) < 2 or len(b) < 2:
         return {"t": None, "p": None}
-    from scipy import stats
+    from scipy import stats  # noqa: PLC0415 - scipy takes half a second to load: only when a test is asked for
 
     t, p = stats.ttest_ind(a, b, equal_var=False)
     return {"t": None if math.isnan(t) else float(t), "p": None if math.isnan(p) else float(p)}

@@ -13,10 +13,14 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from semplan.experiment import single
 from semplan.limits import DEFAULT_LIMITS, Limits, deep_stack
 from semplan.lisp.printer import to_string
 from semplan.lisp.reader import read_all
+from semplan.rules import load_rules
+from semplan.semspec import read_semspec
 from semplan.traces.store import flatten_tasks, store_events
+from semplan.world import World, load_scene
 
 
 @dataclass(frozen=True)
@@ -58,15 +62,10 @@ class Worker:
         self.prepare_s = time.perf_counter() - start
 
     def _load(self, scene_params: dict[str, Any]) -> tuple[Any, Any]:
-        from semplan.experiment.single import prepare
-        from semplan.rules import load_rules
-        from semplan.semspec import read_semspec
-        from semplan.world import World, load_scene
-
         world = World(load_scene(self.spec.scene, scene_params))
         source: Any = read_semspec(self.spec.source) if self.spec.kind == "semspec" else read_all(self.spec.source)
         rules = load_rules([Path(p) for p in self.spec.rules]) if self.spec.rules else None
-        return world, prepare(source, world.scene, rules)
+        return world, single.prepare(source, world.scene, rules)
 
     def _world_for(self, job: Job) -> tuple[Any, Any]:
         """The loaded scene and program for a job: another scene when the job varies a scene parameter."""
@@ -78,8 +77,6 @@ class Worker:
 
     def run(self, job: Job) -> dict[str, Any]:
         """One run as a store record; an unexpected error becomes a record with status "error"."""
-        from semplan.experiment.single import run
-
         params = dict(self.spec.params)
         if job.param:
             params[job.param] = job.value
@@ -89,7 +86,7 @@ class Worker:
         try:
             world, prepared = self._world_for(job)
             bound = {k: v for k, v in params.items() if k not in world.scene.parameters}  # scene ones are built in
-            result = run(None, world=world, prepared=prepared, seed=job.seed, params=bound,
+            result = single.run(None, world=world, prepared=prepared, seed=job.seed, params=bound,
                          max_rejections=self.spec.max_rejections, preferred=_preferred(self.spec.preferred),
                          limits=self.limits)
         except Exception as e:  # recorded, and the exploration goes on

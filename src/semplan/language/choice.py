@@ -14,17 +14,20 @@ from typing import Any
 
 import yaml
 
+from semplan.experiment.single import prepared_from, run
 from semplan.inputs import InputError, load_yaml, read_input
 from semplan.language.lexicon import Lexicon
 from semplan.language.parser import parse
 from semplan.lisp.printer import to_string
+from semplan.plan.program import plan_language
 from semplan.rules.interpreter import InterpretationError, interpret_all, knowledge_context
 from semplan.rules.listing import reachable_functions
-from semplan.rules.rulebase import RuleBase, load_rules
+from semplan.rules.rulebase import RuleBase, load_rules, shipped_rule_paths
 from semplan.semspec.semspec import Semspec
 from semplan.world.knowledge import SceneKnowledge
 from semplan.world.request import Request, RequestError, request_for
 from semplan.world.run import RunResult
+from semplan.world.scene import load_scene
 from semplan.world.world import World
 
 
@@ -112,8 +115,6 @@ class Choice:
 
 def candidates_for(readings: list[Semspec], world: World, rules: RuleBase, limit: int = 8) -> list[Candidate]:
     """A candidate per reading and per program the rules allow for it (``:alternative`` rules)."""
-    from semplan.experiment.single import prepared_from
-    from semplan.plan.program import plan_language
 
     out: list[Candidate] = []
     ctx = knowledge_context(rules, robot=SceneKnowledge(world.scene))
@@ -136,8 +137,6 @@ def candidates_for(readings: list[Semspec], world: World, rules: RuleBase, limit
 
 
 def project_candidates(candidates: list[Candidate], world: World, seeds: int, first_seed: int = 0) -> None:
-    from semplan.experiment.single import run
-
     for c in candidates:
         if c.program is None:
             continue
@@ -158,8 +157,6 @@ def rank(candidates: list[Candidate]) -> list[Candidate]:
 def choose(sentence: str, scene: str | Any = "kitchen", seeds: int = 5, rules: RuleBase | None = None,
            lexicon: Lexicon | None = None, world: World | None = None, first_seed: int = 0) -> Choice:
     """Parse ``sentence``, build and project every candidate, and choose the best one."""
-    from semplan.rules import shipped_rule_paths
-    from semplan.world.scene import load_scene
 
     own = world is None
     if world is None:

@@ -10,6 +10,7 @@ from __future__ import annotations
 from typing import Any
 
 from semplan.inputs import InputError
+from semplan.lisp.printer import to_string
 from semplan.lisp.types import Symbol
 
 
@@ -37,7 +38,7 @@ class ReadError(Exception):
         return f"{head}\n  {self.source_line}\n  {caret}"
 
 
-class LispSignal(Exception):  # noqa: N818 - a signal, not an error
+class LispSignal(Exception):
     """Base of everything the language raises on purpose (failures and exits)."""
 
 
@@ -59,8 +60,6 @@ class Failure(LispSignal):
         super().__init__(self.describe())
 
     def describe(self) -> str:
-        from semplan.lisp.printer import to_string
-
         parts = [self.type.name] + [to_string(a) for a in self.args_]
         text = " ".join(parts)
         if self.message and not self.args_:
@@ -70,15 +69,13 @@ class Failure(LispSignal):
         return text
 
     def to_json(self) -> dict[str, Any]:
-        from semplan.lisp.printer import to_string
-
         out: dict[str, Any] = {"type": self.type.name, "args": [to_string(a) for a in self.args_]}
         if self.detail:
             out["detail"] = self.detail
         return out
 
 
-class Retry(LispSignal):  # noqa: N818
+class Retry(LispSignal):
     """``(retry)``: unwind to the ``with-failure-handling`` form identified by ``frame`` and re-run it."""
 
     def __init__(self, frame: object) -> None:
@@ -86,7 +83,7 @@ class Retry(LispSignal):  # noqa: N818
         super().__init__("retry")
 
 
-class Return(LispSignal):  # noqa: N818
+class Return(LispSignal):
     """``(return [value])``: leave the ``with-failure-handling`` form ``frame`` with ``value``."""
 
     def __init__(self, frame: object, value: Any) -> None:

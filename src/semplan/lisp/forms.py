@@ -6,6 +6,7 @@ from __future__ import annotations
 
 from typing import Any
 
+from semplan.lisp.errors import failure
 from semplan.lisp.evaluator import Code, Compiler, Context, restore_dynamic, syntax_error
 from semplan.lisp.functions import MISSING, Env, Function, parse_lambda_list
 from semplan.lisp.types import NIL, Keyword, Symbol, is_true
@@ -223,7 +224,6 @@ def _dolist(c: Compiler, form: tuple) -> Code:
     def run(ctx: Context, env: Env | None) -> Any:
         items = lst(ctx, env)
         if type(items) is not tuple:
-            from semplan.lisp.errors import failure
             ctx.signal(failure("type-error", items, message="dolist: expected a list"))
         frame = Env({}, env)
         for item in items:

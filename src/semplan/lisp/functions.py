@@ -12,6 +12,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from semplan.lisp.errors import failure
+from semplan.lisp.printer import to_string
 from semplan.lisp.types import NIL, Keyword, Symbol
 
 MISSING = object()
@@ -109,8 +110,6 @@ def _param_name(p: Any, where: str) -> Any:
 
 
 def _show(x: Any) -> str:
-    from semplan.lisp.printer import to_string
-
     return to_string(x)
 
 

@@ -272,7 +272,7 @@ class _Walk:
             return []
         try:
             ll = parse_lambda_list(source, "check")
-        except Exception:  # noqa: BLE001 - a bad lambda list is reported when the rule is used
+        except Exception:
             return []
         names = list(ll.required) + [o[0] for o in ll.optional] + [k[0] for k in ll.keys]
         if ll.rest is not None:

@@ -15,6 +15,7 @@ from collections.abc import Callable
 from typing import Any
 
 from semplan.lisp.functions import Env, Function, parse_lambda_list
+from semplan.lisp.printer import to_string
 from semplan.lisp.types import (
     NIL,
     QUOTE,
@@ -222,8 +223,6 @@ def _path(path: Path) -> str:
 
 
 def _show(x: Any) -> str:
-    from semplan.lisp.printer import to_string
-
     return to_string(x)
 
 

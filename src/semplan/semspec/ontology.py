@@ -118,8 +118,8 @@ def load_owl(path: str | Path, base: Ontology | None = None, max_bytes: int = DE
 
     The file is read here, within ``max_bytes``; XML entity declarations are refused (they can expand
     without bound or pull in other files), and nothing is fetched from the network."""
-    import rdflib
-    from rdflib.namespace import OWL, RDF, RDFS
+    import rdflib  # noqa: PLC0415 - rdflib is slow to load: only for --ontology files
+    from rdflib.namespace import OWL, RDF, RDFS  # noqa: PLC0415 - as above
 
     try:
         text = read_input(path, max_bytes)

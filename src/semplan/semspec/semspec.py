@@ -15,6 +15,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from semplan.lisp.functions import Function, LambdaList, parse_lambda_list
+from semplan.lisp.printer import to_string
 from semplan.lisp.types import (
     ELLIPSIS,
     NIL,
@@ -107,8 +108,6 @@ class Semspec:
         return self._hash
 
     def __repr__(self) -> str:
-        from semplan.lisp.printer import to_string
-
         return f"Semspec({to_string(self)})"
 
     def to_lisp(self) -> Bracket:
@@ -170,8 +169,6 @@ class FunctionReference:
 
 
 def _show(x: Any) -> str:
-    from semplan.lisp.printer import to_string
-
     return to_string(x)
 
 

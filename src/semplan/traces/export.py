@@ -92,8 +92,8 @@ def _cell(value: Any) -> Any:
 
 def _write_parquet(records: list[dict[str, Any]], path: Path) -> None:
     """Parquet with lists as list columns; nested objects (task arguments, parameters) as JSON text."""
-    import pyarrow as pa  # loaded only for parquet (it is large)
-    import pyarrow.parquet as pq
+    import pyarrow as pa  # noqa: PLC0415 - large: loaded only for parquet
+    import pyarrow.parquet as pq  # noqa: PLC0415 - as above
 
     columns = list(records[0]) if records else []
     data: dict[str, list] = {c: [] for c in columns}

@@ -8,7 +8,7 @@ import sys
 
 
 @contextlib.contextmanager
-def _silenced_stdout():  # noqa: ANN202
+def _silenced_stdout():
     sys.stdout.flush()
     sys.stderr.flush()
     saved = [os.dup(1), os.dup(2)]
@@ -18,7 +18,7 @@ def _silenced_stdout():  # noqa: ANN202
         os.dup2(devnull, 2)
         yield
         try:  # anything left in C's buffers goes nowhere too
-            import ctypes
+            import ctypes  # noqa: PLC0415 - only where a C library buffered output
 
             ctypes.CDLL(None).fflush(None)
         except (OSError, AttributeError):

@@ -1,22 +1,31 @@
 """Pictures of a run: 3-D views of the scene (like the paper's Figure 3) and a top-down map with the
-path the base drove.
+path the base drove. matplotlib is loaded when a picture is drawn, not when a run starts.
 """
 
 from __future__ import annotations
 
 import math
 from pathlib import Path
+from typing import Any
 
-import matplotlib
+import numpy as np
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-from matplotlib.patches import Rectangle  # noqa: E402
+from semplan.world.bullet import pb
+from semplan.world.live import COLORS, color_objects
+from semplan.world.world import World
 
-from semplan.world.bullet import pb  # noqa: E402
-from semplan.world.live import COLORS, color_objects  # noqa: E402, F401  (pictures colour the objects too)
-from semplan.world.world import World  # noqa: E402
+__all__ = ["color_objects", "pyplot", "top_map", "view"]
+
+
+def pyplot() -> Any:
+    """matplotlib's pyplot, drawing to files (it takes a third of a second to load: runs that draw
+    nothing never load it)."""
+    import matplotlib  # noqa: PLC0415 - heavy, and only for pictures
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt  # noqa: PLC0415 - as above
+
+    return plt
 
 
 def view(world: World, path: str | Path, width: int = 640, height: int = 480) -> None:
@@ -27,11 +36,14 @@ def view(world: World, path: str | Path, width: int = 640, height: int = 480) ->
     proj = pb.computeProjectionMatrixFOV(60, width / height, 0.1, 30, **world.cid)
     _, _, rgba, _, _ = pb.getCameraImage(width, height, view_m, proj, renderer=pb.ER_TINY_RENDERER, **world.cid)
     image = np.reshape(np.asarray(rgba, dtype=np.uint8), (height, width, 4))[:, :, :3]
-    plt.imsave(str(path), image)
+    pyplot().imsave(str(path), image)
 
 
 def top_map(world: World, base_path: list[tuple[float, float]], path: str | Path, title: str = "") -> None:
     """A top-down map: furniture, objects, named places and the base's path."""
+    plt = pyplot()
+    from matplotlib.patches import Rectangle  # noqa: PLC0415 - loaded with pyplot
+
     fig, ax = plt.subplots(figsize=(8, 6), dpi=100)
     (x0, x1), (y0, y1) = world.scene.room
     ax.add_patch(Rectangle((x0, y0), x1 - x0, y1 - y0, fill=False, edgecolor="black"))

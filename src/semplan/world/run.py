@@ -8,11 +8,14 @@ from typing import Any
 from semplan.limits import DEFAULT_LIMITS, Limits
 from semplan.lisp.reader import read_all
 from semplan.lisp.source import SourceMap
+from semplan.lisp.types import Symbol, lisp_bool
 from semplan.plan.context import PlanContext
 from semplan.plan.program import EvalResult, plan_language, run_forms
 from semplan.world.live import LiveView
 from semplan.world.paths import go_arounds
 from semplan.world.projection import Metrics, Projection
+from semplan.world.render import color_objects, top_map
+from semplan.world.render import view as picture
 from semplan.world.request import Request, RequestCheck, check_request
 from semplan.world.world import World
 
@@ -82,17 +85,12 @@ def project_forms(forms: list, world: World, seed: int, params: dict | None = No
     at the end of the run."""
     projection = Projection(world, seed, max_rejections, preferred, view)
     if render:
-        from semplan.world.render import color_objects
-        from semplan.world.render import view as picture
-
         color_objects(world)
         picture(world, f"{render}-start.png")
     ctx = PlanContext(language or plan_language(), robot=projection, sources=sources, limits=limits)
     ctx.tasks.clock = lambda: world.steps
     if view is not None:
         ctx.tasks.on_open = lambda node: view.task(node.name)
-    from semplan.lisp.types import Symbol, lisp_bool
-
     if prelude:
         head = run_forms(prelude, ctx)
         if head.failure is not None:
@@ -110,9 +108,6 @@ def project_forms(forms: list, world: World, seed: int, params: dict | None = No
     run = RunResult(seed, result, metrics, projection.goal(),
                     instruction=check_request(request, projection) if request is not None else None)
     if render:
-        from semplan.world.render import top_map
-        from semplan.world.render import view as picture
-
         picture(world, f"{render}-end.png")
         top_map(world, projection.metrics.path, f"{render}-top.png",
                 f"seed {seed}: {projection.metrics.distance:.1f} m, goal {run.goal[0]}/{run.goal[1]}")

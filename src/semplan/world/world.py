@@ -12,6 +12,7 @@ import random
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from semplan.world.body import RobotBody
 from semplan.world.bullet import connect, pb, pybullet_data
 from semplan.world.live import DisplayError, display_problem
 from semplan.world.navigation import CornerGraph, Rect, corner_graph
@@ -103,8 +104,6 @@ class World:
         (x0, x1), (y0, y1) = scene.room
         self.room = Rect(x0, y0, x1, y1)
         self.drive = drive_map(self.obstacles, self.room, min(scene.robot.footprint) / 2)
-        from semplan.world.body import RobotBody  # the robot needs the loaded world
-
         self.robot = RobotBody(self, scene.robot, reachability, reach_cache)
         self._calibrate()
         self._saved = pb.saveState(**self.cid)

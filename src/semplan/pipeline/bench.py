@@ -15,6 +15,7 @@ from semplan.experiment.explore import explore
 from semplan.experiment.floor import floor
 from semplan.experiment.single import prepare
 from semplan.experiment.worker import Job, Spec, Worker
+from semplan.language import load_lexicon, parse
 from semplan.semspec import read_semspec
 from semplan.traces.store import TraceStore
 
@@ -129,8 +130,6 @@ def _command_s(args: list[str], repeat: int = 5) -> float:
 
 def _parse_ms() -> float:
     """Median time to parse the paper's sentence (the grammar compiled beforehand)."""
-    from semplan.language import load_lexicon, parse
-
     lexicon = load_lexicon()
     parse("set the table for four using the tray", lexicon)
     times = []

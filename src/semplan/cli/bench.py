@@ -1,0 +1,69 @@
+"""``semplan bench``: the performance figures beside issue 12's targets, met or not."""
+
+from __future__ import annotations
+
+from typing import Annotated
+
+import typer
+from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn
+from rich.table import Table
+
+from semplan.cli.app import app
+from semplan.cli.common import bad_input, err, out, print_json
+from semplan.pipeline import bench as pipeline_bench
+
+
+@app.command("bench")
+def bench_command(
+    runs: Annotated[int, typer.Option(min=1, max=100_000, help="Runs of the 2-worker wall-time measurement.")] = 340,
+    as_json: Annotated[bool, typer.Option("--json", help="Print the figures as JSON.")] = False,
+) -> None:
+    """Measure, against issue 12's targets: the per-run median beside the PyBullet floor of the same runs,
+    interpretation, parsing, DB writes, the 16-cup run, 1 -> 2 workers and the 340-run wall time."""
+    if runs < 1:
+        raise bad_input("--runs must be at least 1")
+    with Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), console=err,
+                  disable=as_json, transient=True) as bar:
+        task = bar.add_task("starting", total=1)
+
+        def stage(what: str, done: int, total: int) -> None:
+            bar.update(task, description=what, completed=done, total=max(total, 1))
+
+        figures = pipeline_bench.bench(runs, progress=stage)
+    if as_json:
+        print_json(figures)
+        return
+    table = Table(title="semplan bench (set the table for four using the tray, kitchen)")
+    for col in ("figure", "value", "target", "met"):
+        table.add_column(col, justify="right" if col == "value" else "left")
+    targets = figures["targets"]
+
+    def met(name: str) -> tuple[str, str]:
+        t = targets.get(name)
+        return (t["target"], "yes" if t["met"] else "NO") if t else ("", "")
+
+    rows = [
+        ("per-run median, one process (60 seeds)", f"{figures['run_median_ms']:.1f} ms", "", ""),
+        ("the same, seeds 0-9", f"{figures['floor_run_median_ms']:.1f} ms", "", ""),
+        ("PyBullet floor: their calls replayed", f"{figures['floor_ms']:.1f} ms", "", ""),
+        ("run / floor", f"{figures['floor_ratio']:.2f}x", *met("floor_ratio")),
+        ("load rules + interpret (semspec -> program)", f"{figures['interpret_ms']:.1f} ms", "once per exploration", ""),
+        ("parse (English -> semspec)", f"{figures['parse_ms']:.1f} ms", *met("parse_ms")),
+        ("database write per run", f"{figures['db_write_median_ms']:.1f} ms ({figures['db_write_share']:.0%})",
+         *met("db_write_share")),
+        ("16-cup kitchen, per run", f"{figures['run_16_cups_median_ms']:.0f} ms ({figures['ratio_16_to_4']:.2f}x)",
+         *met("ratio_16_to_4")),
+        ("runs/s, 1 worker", f"{figures['runs_per_s_1_worker']:.1f}", "", ""),
+        ("runs/s, 2 workers", f"{figures['runs_per_s_2_workers']:.1f}", "", ""),
+        ("speed-up 1 -> 2 workers", f"{figures['speedup_1_to_2']:.2f}x", *met("speedup_1_to_2")),
+        ("semplan --help, a new process", f"{figures['cli_help_s']:.2f} s", *met("cli_help_s")),
+        ("semplan parse SENTENCE, a new process", f"{figures['cli_parse_s']:.2f} s", *met("cli_parse_s")),
+        ("340 runs, 2 workers, with start-up" + ("" if figures["runs"] == 340 else
+                                                  f" (scaled from {figures['runs']})"),
+         f"{figures['wall_s_340_runs_2_workers']:.1f} s", *met("wall_s_340_runs_2_workers")),
+    ]
+    for r in rows:
+        table.add_row(*r)
+    out.print(table)
+    calls = list(figures["pybullet_calls_per_run"].items())[:6]
+    out.print("PyBullet calls per run: " + ", ".join(f"{k} {v:g}" for k, v in calls), markup=False)

@@ -1,0 +1,90 @@
+"""``semplan query``: SQL, or a named question about one exploration, over the trace store opened
+read-only."""
+
+from __future__ import annotations
+
+from typing import Annotated, Any
+
+import typer
+from rich.table import Table
+from rich.text import Text
+
+from semplan.cli.app import app
+from semplan.cli.common import bad_input, err, out, print_json
+from semplan.cli.store import cell, jsonable, natural_value, open_store_or_exit
+from semplan.traces.store import DEFAULT_URL, StoreError
+
+QUESTIONS = {
+    "cups-on-tray": ("How many cups each run put on the tray, per trip and in all",
+                     "SELECT seed, param, value, tray_loads, pattern, goal_satisfied, goal_total FROM runs "
+                     "WHERE exploration = :exploration ORDER BY param, value, seed"),
+    "failures": ("Failure types handled during the runs, by varied value and count",
+                 "SELECT r.param, r.value, substr(t.name, 8) AS handled_failure, COUNT(*) AS handled, "
+                 "COUNT(DISTINCT t.run_id) AS runs FROM tasks t JOIN runs r ON r.id = t.run_id "
+                 "WHERE t.kind = 'handler' AND r.exploration = :exploration "
+                 "GROUP BY r.param, r.value, handled_failure ORDER BY r.param, r.value, handled DESC"),
+    "escaped": ("Failures that ended runs, by varied value and type",
+                "SELECT param, value, failure_type, COUNT(*) AS runs FROM runs "
+                "WHERE failure_type IS NOT NULL AND exploration = :exploration "
+                "GROUP BY param, value, failure_type ORDER BY param, value, runs DESC"),
+    "patterns": ("Distance by tray-load pattern over the natural runs that reached the goal (the paper's Table 1)",
+                 "SELECT pattern, COUNT(*) AS count, AVG(distance) AS avg, MIN(distance) AS min, "
+                 "MAX(distance) AS max FROM runs WHERE goal_reached AND exploration = :exploration "
+                 "AND value = :natural GROUP BY pattern ORDER BY count DESC"),
+}
+
+
+@app.command("query")
+def query_command(
+    sql: Annotated[str | None, typer.Argument(help="A SELECT over the tables runs, tasks, events, explorations; "
+                                                   ":exploration stands for the chosen exploration's id.")] = None,
+    db: Annotated[str, typer.Option(help="SQLAlchemy URL of the trace store.")] = DEFAULT_URL,
+    question: Annotated[str | None, typer.Option(help=f"One of: {', '.join(QUESTIONS)}.")] = None,
+    exploration: Annotated[str, typer.Option(help="The exploration (id, id prefix or name) that --question and "
+                                                  ":exploration mean.")] = "latest",
+    as_json: Annotated[bool, typer.Option("--json", help="Print rows as JSON.")] = False,
+    limit: Annotated[int, typer.Option(min=1, help="At most this many rows (more are announced).")] = 1000,
+    timeout: Annotated[float, typer.Option(min=0.001, help="Stop the statement after this many seconds.")] = 30.0,
+) -> None:
+    """Ask the trace store (opened read-only): SQL, or a named question about one exploration."""
+    if (sql is None) == (question is None):
+        raise bad_input("give a SELECT statement or --question NAME")
+    if question is not None:
+        if question not in QUESTIONS:
+            raise bad_input(f"--question {question}: expected one of {', '.join(QUESTIONS)}")
+        title, sql = QUESTIONS[question]
+    else:
+        title = sql
+        if not sql.lstrip().lower().startswith(("select", "with")):
+            raise bad_input("only SELECT (or WITH ... SELECT) queries are allowed")
+    store = open_store_or_exit(db)
+    try:
+        params: dict[str, Any] = {}
+        if ":exploration" in sql or ":natural" in sql:
+            row = store.exploration_row(exploration)
+            if row is None:
+                raise bad_input(f"--exploration {exploration}: no such exploration in {db} (or several match)")
+            params = {"exploration": row["key"], "natural": natural_value(row)}
+            if question is not None:
+                title = f"{title}: exploration {row['name'] or row['key']}"
+        try:
+            columns, rows = store.query(sql, limit + 1, params, seconds=timeout)
+        except StoreError as e:
+            raise bad_input(e.describe()) from None
+        except Exception as e:  # the database's own message names the problem (a write is refused here)
+            raise bad_input(f"query failed: {str(getattr(e, 'orig', e)).splitlines()[0]}") from None
+    finally:
+        store.close()
+    if len(rows) > limit:
+        rows = rows[:limit]
+        err.print(f"showing the first {limit} rows; there are more (--limit N shows more, semplan export "
+                  f"writes them all)", markup=False)
+    if as_json:
+        print_json([dict(zip(columns, [jsonable(v) for v in row])) for row in rows])
+        return
+    table = Table(title=Text(title))
+    for c in columns:
+        table.add_column(Text(str(c)))
+    for row in rows:
+        table.add_row(*[Text(cell(v)) for v in row])
+    out.print(table)

@@ -1,0 +1,67 @@
+"""The trace store from the command line: open it for writing or reading (exit 2 when it cannot be),
+and its values as JSON and as table cells."""
+
+from __future__ import annotations
+
+import json
+import math
+from datetime import datetime
+from decimal import Decimal
+from typing import Any
+
+from semplan.cli.common import bad_input
+from semplan.traces.store import StoreError, TraceStore, name_taken
+
+
+def natural_value(row: dict[str, Any]) -> str:
+    """The varied value an exploration's Table 1 is made of ("" when nothing was varied)."""
+    vary = json.loads(row.get("vary") or "null")
+    if not vary:
+        return ""
+    return "nil" if "nil" in vary[1] else vary[1][-1]
+
+
+def check_store(db: str, name: str | None = None, overwrite: bool = False) -> None:
+    """Exit 2 now, before any work, if the trace store at ``db`` cannot be opened for writing, or
+    already holds an exploration called ``name`` (and it is not to be overwritten)."""
+    try:
+        store = TraceStore(db)
+    except StoreError as e:
+        raise bad_input(e.describe()) from None
+    try:
+        found = store.exploration_row(name) if name and not overwrite else None
+    finally:
+        store.close()
+    if found is not None and found.get("name") == name:
+        raise bad_input(name_taken(name, found["key"]).describe())
+
+
+def open_store_or_exit(db: str) -> TraceStore:
+    """The trace store at ``db``, read-only; exit 2 when there is none."""
+    try:
+        return TraceStore(db, readonly=True)
+    except StoreError as e:
+        raise bad_input(e.describe()) from None
+
+
+def jsonable(v: Any) -> Any:
+    """A database value as JSON: numbers stay numbers, dates become ISO text."""
+    if isinstance(v, bool | int | str) or v is None:
+        return v
+    if isinstance(v, float):
+        return v if math.isfinite(v) else None
+    if isinstance(v, Decimal):
+        return float(v)
+    if isinstance(v, datetime):
+        return v.isoformat()
+    if isinstance(v, bytes):
+        return v.hex()
+    return str(v)
+
+
+def cell(v: Any, digits: int = 2) -> str:
+    if v is None:
+        return "-"
+    if isinstance(v, float):
+        return f"{v:.{digits}f}"
+    return str(v)

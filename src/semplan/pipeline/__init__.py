@@ -1,0 +1,1 @@
+"""The whole pipeline, English to projected runs, as one thing to measure: ``bench``."""
