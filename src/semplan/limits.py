@@ -14,6 +14,7 @@ import sys
 from collections.abc import Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass
+from typing import Any
 
 INTEGER_DIGITS = 4300        # the longest integer a program may build or read (Python's printing limit)
 INTEGER_BITS = 14_000        # ... as bits (a little under 4300 digits)
@@ -48,7 +49,7 @@ def limit_names() -> list[str]:
 def parse_limits(assignments: list[str], base: Limits = DEFAULT_LIMITS) -> Limits:
     """``["steps=1e7", "seconds=60"]`` → a ``Limits``; a ``ValueError`` names a bad one."""
     kinds = {f.name: f.type for f in dataclasses.fields(Limits)}
-    changes: dict[str, int | float] = {}
+    changes: dict[str, Any] = {}   # each value checked against its field's kind below
     for item in assignments:
         name, sep, value = item.partition("=")
         name = name.strip().replace("-", "_")

@@ -74,7 +74,7 @@ class LazyCommands(TyperGroup):
 def _command(name: str, markup: Any) -> Any:
     """The click command (or group) ``name`` that a command module registered on ``app``."""
     for info in app.registered_commands:
-        if (info.name or typer.main.get_command_name(info.callback.__name__)) == name:
+        if (info.name or (info.callback and typer.main.get_command_name(info.callback.__name__))) == name:
             return typer.main.get_command_from_info(info, pretty_exceptions_short=app.pretty_exceptions_short,
                                                     rich_markup_mode=markup)
     for group in app.registered_groups:

@@ -8,6 +8,7 @@ from __future__ import annotations
 import json
 import os
 from pathlib import Path
+from typing import Any
 
 import typer
 from rich.console import Console
@@ -34,10 +35,11 @@ def bad_input(message: str) -> typer.Exit:
 def current_limits(ctx: typer.Context | None) -> Limits:
     """The bounds a command runs under (``semplan --limit NAME=VALUE COMMAND ...``): the global
     options' value, which every command's context carries."""
-    while ctx is not None:
-        if isinstance(ctx.obj, Limits):
-            return ctx.obj
-        ctx = ctx.parent
+    node: Any = ctx   # typer's context, then click's parents
+    while node is not None:
+        if isinstance(node.obj, Limits):
+            return node.obj
+        node = node.parent
     return DEFAULT_LIMITS
 
 

@@ -78,6 +78,7 @@ def demo(
     world = World(load_scene("kitchen"))
     try:
         prepared = prepare(semspec, world.scene)
+        assert prepared.interpretation is not None and prepared.program is not None   # a semspec was interpreted
         out.print(Rule("interpretation"))
         for i, step in enumerate(prepared.interpretation.steps, 1):
             where = " ".join(":" + p for p in step.path) or "top"

@@ -112,7 +112,7 @@ def run_exploration(spec: Spec, runs: int, seed: int, vary: Any, workers: int, e
                     overwrite: bool = False, force_workers: bool = False,
                     limits: Limits = DEFAULT_LIMITS) -> Exploration:
     """``explore`` with a progress bar (unless ``quiet``); a request that cannot start exits 2."""
-    options = dict(workers=workers, executor=executor, ray_address=ray_address, db=db, resume=resume, name=name,
+    options: dict[str, Any] = dict(workers=workers, executor=executor, ray_address=ray_address, db=db, resume=resume, name=name,
                    overwrite=overwrite, force_workers=force_workers, limits=limits)
     try:
         if quiet:
@@ -206,8 +206,8 @@ def explore_command(
         print_json(summary)
     else:
         print_tables(summary, vary_spec[0] if vary_spec else None)
-        for e in exploration.errors[:5]:
-            err.print(f"error: {e}", markup=False)
+        for problem in exploration.errors[:5]:
+            err.print(f"error: {problem}", markup=False)
         if plot is not None:
             out.print(f"wrote {plot}", markup=False)
     if exploration.interrupted:

@@ -49,20 +49,13 @@ def eval_command(
     report(result, as_json, streamed=not as_json)
 
 
-class _Tee:
+class _Tee(io.StringIO):
     """An output stream that writes through to stdout as the program runs and keeps a copy."""
 
-    def __init__(self) -> None:
-        self.parts: list[str] = []
-
     def write(self, text: str) -> int:
-        self.parts.append(text)
         sys.stdout.write(text)
         sys.stdout.flush()
-        return len(text)
-
-    def getvalue(self) -> str:
-        return "".join(self.parts)
+        return super().write(text)
 
 
 def example_programs() -> list[tuple[str, str]]:

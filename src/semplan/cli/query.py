@@ -54,6 +54,7 @@ def query_command(
             raise bad_input(f"--question {question}: expected one of {', '.join(QUESTIONS)}")
         title, sql = QUESTIONS[question]
     else:
+        assert sql is not None   # one of the two is given (checked above)
         title = sql
         if not sql.lstrip().lower().startswith(("select", "with")):
             raise bad_input("only SELECT (or WITH ... SELECT) queries are allowed")
@@ -85,6 +86,6 @@ def query_command(
     table = Table(title=Text(title))
     for c in columns:
         table.add_column(Text(str(c)))
-    for row in rows:
-        table.add_row(*[Text(cell(v)) for v in row])
+    for values in rows:
+        table.add_row(*[Text(cell(v)) for v in values])
     out.print(table)

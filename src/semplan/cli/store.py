@@ -32,7 +32,7 @@ def check_store(db: str, name: str | None = None, overwrite: bool = False) -> No
         found = store.exploration_row(name) if name and not overwrite else None
     finally:
         store.close()
-    if found is not None and found.get("name") == name:
+    if name is not None and found is not None and found.get("name") == name:
         raise bad_input(name_taken(name, found["key"]).describe())
 
 

@@ -298,7 +298,7 @@ def _run_ray(spec: Spec, todo: list[Job], workers: int, address: str | None,
         busy: dict[Any, Any] = {}
         for actor in actors:
             if queue:
-                busy[actor.run.remote(queue.pop(0))] = actor
+                busy[actor.run.remote(queue.pop(0))] = actor  # type: ignore[attr-defined]  # Ray's actor method
         while busy:
             ready, _ = ray.wait(list(busy), num_returns=1)
             ref = ready[0]

@@ -5,6 +5,7 @@ its physics; the counts say which calls the run makes how often.
 
 from __future__ import annotations
 
+import functools
 import statistics
 import time
 from collections import Counter
@@ -60,7 +61,7 @@ def floor(run: Callable[[int], Any], seeds: list[int], repeats: int = 3) -> dict
             start = time.perf_counter()
             run(seed)
             times.append(time.perf_counter() - start)
-        _, calls = record_calls(lambda seed=seed: run(seed))
+        _, calls = record_calls(functools.partial(run, seed))
         counts.update(name for name, _, _ in calls)
         replays = [replay_seconds(calls) for _ in range(repeats)]
         run_ms.append(statistics.median(times) * 1000)

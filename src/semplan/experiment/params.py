@@ -73,4 +73,4 @@ def load_params(path: str | Path) -> tuple[dict[str, Any], dict[str, list[tuple[
         if not isinstance(v, str | int | float | bool) or v is None:
             raise ParamsError(f"{p}: params: {k}: expected a number, a word or true/false, got {v!r}")
     out_params = {str(k): (str(v) if not isinstance(v, str) else v) for k, v in params.items()}
-    return out_params, ({"tray": [tuple(float(v) for v in q) for q in poses]} if poses else {})
+    return out_params, ({"tray": [(float(q[0]), float(q[1]), float(q[2])) for q in poses]} if poses else {})

@@ -119,7 +119,7 @@ def parameter_bindings(params: dict[str, Any], allowed: set[str]) -> dict[str, A
     return out
 
 
-def run(source: Semspec | str | Path | list, scene: str | Scene = "kitchen", seed: int = 0,
+def run(source: Semspec | str | Path | list | None, scene: str | Scene = "kitchen", seed: int = 0,
         params: dict[str, Any] | None = None, rules: RuleBase | None = None, world: World | None = None,
         render: str | None = None, prepared: Prepared | None = None, max_rejections: int = 30,
         preferred: dict | None = None, gui: bool = False, speed: float = 1.0, hold: float = 0.0,
@@ -141,7 +141,10 @@ def run(source: Semspec | str | Path | list, scene: str | Scene = "kitchen", see
     elif gui and not world.gui:
         raise ProgramError("run: gui=True needs a world opened with World(scene, gui=True)")
     try:
-        prepared = prepared or prepare(source, world.scene, rules)
+        if prepared is None:
+            if source is None:
+                raise ProgramError("run: give a source (a semspec, a program) or a prepared program")
+            prepared = prepare(source, world.scene, rules)
         bindings = parameter_bindings(params or {}, prepared.parameters)
         view = None
         if gui:

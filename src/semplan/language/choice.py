@@ -52,7 +52,7 @@ class Candidate:
     def instruction_rate(self) -> float | None:
         """Mean share of the reading's own goal met per run (a run whose plan failed meets none);
         ``None`` when the reading asks for nothing semplan can check."""
-        rates = [r.instruction_rate if r.success else 0.0 for r in self.runs if r.instruction is not None]
+        rates = [(r.instruction_rate or 0.0) if r.success else 0.0 for r in self.runs if r.instruction is not None]
         return statistics.fmean(rates) if rates else None
 
     @property

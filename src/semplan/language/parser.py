@@ -163,7 +163,7 @@ def unfold(tree: Any, limit: int, memo: dict[int, list] | None = None) -> list:
 
 
 def _index_leaves(tree: Tree, offsets: dict[int, int]) -> Tree:
-    children = []
+    children: list[Any] = []
     for c in tree.children:
         if isinstance(c, Tree):
             children.append(_index_leaves(c, offsets))

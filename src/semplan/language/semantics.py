@@ -24,7 +24,8 @@ class Meaning:
     last_object: Any = None
 
 
-def _tok(leaf: tuple, tokens: list[Token]) -> Token:
+def _tok(leaf: Any, tokens: list[Token]) -> Token:
+    """The token a parse-tree leaf stands for (a leaf is ``(category, token index)``)."""
     return tokens[leaf[1]]
 
 

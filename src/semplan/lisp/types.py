@@ -17,6 +17,7 @@ class Symbol:
     """An interned, case-insensitive name (``cup``, ``go-to``, ``*grasp-strength*``)."""
 
     __slots__ = ("name",)
+    name: str
     _table: dict[str, Symbol] = {}
 
     def __new__(cls, name: str) -> Symbol:

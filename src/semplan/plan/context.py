@@ -9,11 +9,11 @@ next handler outward is tried, and finally the failure unwinds).
 from __future__ import annotations
 
 from collections.abc import Callable
-from typing import Any, NoReturn, TextIO
+from typing import Any, NoReturn, TextIO, cast
 
 from semplan.limits import DEFAULT_LIMITS, Limits
 from semplan.lisp.errors import Failure, LispSignal, Retry, Return, failure
-from semplan.lisp.evaluator import Context, Entry, Language
+from semplan.lisp.evaluator import Code, Context, Entry, Language
 from semplan.lisp.functions import Builtin, Env, Function
 from semplan.lisp.source import SourceMap
 from semplan.lisp.types import NIL, Symbol
@@ -147,3 +147,9 @@ class PlanContext(Context):
         if not fn.task:
             return super().call_builtin(fn, args)
         return self.run_task(fn.name, tuple(args), "plan", lambda: Context.call_builtin(self, fn, args))
+
+
+def plan_code(run: Callable[[PlanContext, Env | None], Any]) -> Code:
+    """A plan form's compiled code: it runs only in a ``PlanContext`` (the plan language's), so it may
+    use the task tree and the failure handlers the plain evaluator does not have."""
+    return cast(Code, run)

@@ -13,12 +13,12 @@ from semplan.lisp.errors import Failure
 from semplan.lisp.evaluator import Code, Compiler
 from semplan.lisp.functions import Env
 from semplan.lisp.types import NIL, Symbol
-from semplan.plan.context import BARRIER, PlanContext
+from semplan.plan.context import BARRIER, PlanContext, plan_code
 
 
 def _seq(c: Compiler, form: tuple) -> Code:
     body = c.compile_body(form[1:])
-    return lambda ctx, env: ctx.run_task("seq", (), "control", lambda: body(ctx, env))
+    return plan_code(lambda ctx, env: ctx.run_task("seq", (), "control", lambda: body(ctx, env)))
 
 
 def _branch(ctx: PlanContext, i: int, code: Code, env: Env | None, catch: bool) -> Any:
@@ -48,7 +48,7 @@ def _concurrent(name: str, runner: Any) -> Any:
                 ctx.tasks.current.concurrent = name != "try-in-order"
                 return runner(ctx, env, branches)
             return ctx.run_task(name, (), "control", body)
-        return run
+        return plan_code(run)
     return compile_form
 
 

@@ -11,7 +11,7 @@ from semplan.lisp.evaluator import Code, Compiler, make_entry, syntax_error
 from semplan.lisp.functions import Env, parse_lambda_list
 from semplan.lisp.printer import to_string
 from semplan.lisp.types import NIL, QUOTE, Keyword, Symbol
-from semplan.plan.context import FRAME, HandlerClause, HandlerFrame, PlanContext
+from semplan.plan.context import FRAME, HandlerClause, HandlerFrame, PlanContext, plan_code
 
 
 def _type_name(form: tuple, spec: Any) -> Symbol:
@@ -34,7 +34,7 @@ def _fail(c: Compiler, form: tuple) -> Code:
             ctx.signal(failure("unknown-failure-type", type_,
                                message=f"fail: unknown failure type {type_.name} (declare it with define-failure)"))
         ctx.signal(Failure(type_, args))
-    return run
+    return plan_code(run)
 
 
 def _define_failure(c: Compiler, form: tuple) -> Code:
@@ -52,7 +52,7 @@ def _define_failure(c: Compiler, form: tuple) -> Code:
         except ValueError as e:
             ctx.signal(failure("syntax-error", name, message=f"define-failure: {e}"))
         return name
-    return run
+    return plan_code(run)
 
 
 def _clauses(c: Compiler, form: tuple) -> tuple[HandlerClause, ...]:
@@ -104,7 +104,7 @@ def _with_failure_handling(c: Compiler, form: tuple) -> Code:
                 ctx.signal(failure("retry-limit-exceeded", retries,
                                    message=f"with-failure-handling retried {retries - 1} times "
                                            f"(limit {ctx.max_retries})"))
-    return run
+    return plan_code(run)
 
 
 def _frame(ctx: PlanContext, env: Env | None, what: str) -> HandlerFrame:
@@ -123,7 +123,7 @@ def _retry(c: Compiler, form: tuple) -> Code:
 
     def run(ctx: PlanContext, env: Env | None) -> Any:
         raise Retry(_frame(ctx, env, "retry"))
-    return run
+    return plan_code(run)
 
 
 def _return(c: Compiler, form: tuple) -> Code:
@@ -134,7 +134,7 @@ def _return(c: Compiler, form: tuple) -> Code:
     def run(ctx: PlanContext, env: Env | None) -> Any:
         frame = _frame(ctx, env, "return")
         raise Return(frame, value(ctx, env) if value is not None else NIL)
-    return run
+    return plan_code(run)
 
 
 class RetryCounter:
@@ -169,7 +169,7 @@ def _with_retry_counters(c: Compiler, form: tuple) -> Code:
                                                             f"got {to_string(n)}"))
             counters[name] = RetryCounter(name, n)
         return body(ctx, Env(counters, env))
-    return run
+    return plan_code(run)
 
 
 def _do_retry(c: Compiler, form: tuple) -> Code:
@@ -187,7 +187,7 @@ def _do_retry(c: Compiler, form: tuple) -> Code:
             return NIL
         counter.remaining -= 1
         return body(ctx, env)
-    return run
+    return plan_code(run)
 
 
 HANDLING_FORMS = {

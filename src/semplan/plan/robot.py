@@ -7,6 +7,7 @@ With no robot they fail with ``no-world``.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from typing import Any, Protocol, runtime_checkable
 
 from semplan.lisp.errors import failure
@@ -100,7 +101,7 @@ def _reference(ctx: Any, desig: Any, obj: Any = None) -> Any:
 
 def plan_builtins() -> dict[Symbol, Builtin]:
     """The basic plans (task-tree nodes), designator resolution, and the world's knowledge."""
-    table = {"go-to": _go_to, "perceive": _perceive, "pick": _pick, "place": _place,
+    table: dict[str, Callable[..., Any]] = {"go-to": _go_to, "perceive": _perceive, "pick": _pick, "place": _place,
              "holding": _holding, "robot-pose": _robot_pose}
     out = {Symbol(name): Builtin(name, fn, needs_context=True, task=True) for name, fn in table.items()}
     out[Symbol("next-solution")] = Builtin("next-solution", _next_solution, needs_context=True)

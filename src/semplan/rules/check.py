@@ -546,7 +546,8 @@ def _cycle_problems(base: RuleBase) -> list[Problem]:
         if key in reported:
             continue
         reported.add(key)
-        last = max(range(len(cycle)), key=lambda i: cycle[i].index)   # start at the rule loaded last (yours)
+        found = cycle
+        last = max(range(len(found)), key=lambda i: found[i].index)   # start at the rule loaded last (yours)
         cycle = cycle[last:] + cycle[:last]
         if len(cycle) == 1:
             message = (f"idiom rule {a.name} rewrites a semspec into one it matches again: it can fire "

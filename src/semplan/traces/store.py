@@ -161,7 +161,9 @@ class TraceStore:
         row = {k: v for k, v in record.items() if k not in ("tasks", "events")}
         row["finished"] = datetime.now(UTC)
         with self.engine.begin() as conn:
-            run_id = conn.execute(runs.insert().values(**row)).inserted_primary_key[0]
+            inserted = conn.execute(runs.insert().values(**row)).inserted_primary_key
+            assert inserted is not None   # runs has an integer primary key
+            run_id = inserted[0]
             if record.get("tasks"):
                 conn.execute(tasks.insert(), [{**t, "run_id": run_id} for t in record["tasks"]])
             if record.get("events"):
@@ -243,7 +245,7 @@ class TraceStore:
             if conn.dialect.name == "postgresql":   # read-only transactions: see readonly_engine
                 conn.execute(text(f"SET LOCAL statement_timeout = {max(1, int(seconds * 1000))}"))
             elif conn.dialect.name == "sqlite":
-                raw = conn.connection.dbapi_connection
+                raw: Any = conn.connection.dbapi_connection   # sqlite3's connection
                 raw.set_progress_handler(lambda: 1 if time.monotonic() > deadline else 0, 20000)
             try:
                 result = conn.execute(text(sql), params or {})
@@ -256,7 +258,7 @@ class TraceStore:
                 raise
             finally:
                 if conn.dialect.name == "sqlite":
-                    conn.connection.dbapi_connection.set_progress_handler(None, 0)
+                    raw.set_progress_handler(None, 0)
                 conn.rollback()
             return columns, rows
 

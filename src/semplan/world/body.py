@@ -57,7 +57,7 @@ class RobotBody:
                              f"model or a URDF path)") from None
         self.mount = hx * 0.8   # the arm sits at the front of the base
         self.pose = spec.start
-        self.joints = HOME
+        self.joints: tuple[float, ...] = HOME
         arm = ArmModel(spec.model, EE_LINK, ARM_JOINTS, HOME, REACH_TOLERANCE, self.mount, spec.arm_height)
         self.map: ReachMap | None = reach_map(arm, kinematics_of(self.arm, cid), cache) \
             if reachability == "map" else None
@@ -81,7 +81,7 @@ class RobotBody:
         pb.resetBasePositionAndOrientation(self.arm, (ax, ay, self.spec.arm_height), q, **w.cid)
         self.pose = (x, y, yaw)
 
-    def base_collides(self, ignore: set[int] = frozenset()) -> int | None:
+    def base_collides(self, ignore: frozenset[int] | set[int] = frozenset()) -> int | None:
         return self.world.collides(self.base, ignore | {self.arm}, margin=0.02)
 
     # -- the arm ------------------------------------------------------------------------------

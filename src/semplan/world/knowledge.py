@@ -103,7 +103,7 @@ class Describing:
         kind = _prop(desig, "type")
         name = _prop(desig, "name")
         colour = _prop(desig, "color")
-        out = []
+        out: list[tuple[str, str, str | None]] = []
         for o in self.scene.objects:
             if (kind is None or o.type == kind.name) and (name is None or o.name == name.name) and \
                     (colour is None or o.color == colour.name):

@@ -117,7 +117,7 @@ def distance_tree(start: Point, obstacles: list[Rect], graph: CornerGraph) -> Di
     corners = graph.corners
     dist = [math.inf] * len(corners)
     prev = [-1] * len(corners)
-    heap = []
+    heap: list[tuple[float, int]] = []
     for j, c in enumerate(corners):
         if _free(start, c, obstacles):
             dist[j] = 0.0 + math.dist(start, c)

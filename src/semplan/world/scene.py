@@ -205,9 +205,10 @@ class _Reader:
             raise self.fail(node, path, "expected a mapping of fields")
         return node.value
 
-    def get(self, m: dict[str, _Node], key: str, path: str, parent: _Node, required: bool = True) -> _Node | None:
+    def get(self, m: dict[str, _Node], key: str, path: str, parent: _Node) -> _Node:
+        """The required field ``key`` of mapping ``m`` (a located "missing" error without it)."""
         found = m.get(key)
-        if found is None and required:
+        if found is None:
             raise self.fail(parent, f"{path}.{key}" if path else key, "missing")
         return found
 

@@ -244,12 +244,10 @@ class World:
                 return hit[3][2]
         return None
 
-    def collides(self, bid: int, ignore: set[int] = frozenset(), margin: float = 0.0) -> int | None:
+    def collides(self, bid: int, ignore: frozenset[int] | set[int] = frozenset(), margin: float = 0.0) -> int | None:
         """The first body ``bid`` touches (within ``margin``), else ``None``: AABB prefilter, then exact."""
         lo, hi = self.aabb(bid)
-        lo = tuple(v - margin for v in lo)
-        hi = tuple(v + margin for v in hi)
-        overlapping = pb.getOverlappingObjects(lo, hi, **self.cid) or []
+        overlapping = pb.getOverlappingObjects([v - margin for v in lo], [v + margin for v in hi], **self.cid) or []
         for other, _ in overlapping:
             if other == bid or other in ignore:
                 continue
