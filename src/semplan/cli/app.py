@@ -17,10 +17,10 @@ COMMANDS: dict[str, tuple[str, str]] = {
     "run": ("semplan.cli.run", "Run a sentence, a semspec (-f, interpreted by the rules) or a program "
                                "(--program) in a scene."),
     "parse": ("semplan.cli.parse", "Parse an English instruction into GUM semspecs: every reading of it."),
-    "interpret": ("semplan.cli.rules", "Rewrite a semspec with interpretation rules into an executable program "
+    "interpret": ("semplan.cli.interpret", "Rewrite a semspec with interpretation rules into an executable program "
                                        "and print its listing."),
-    "rules": ("semplan.cli.rules", "Work with rule files."),
-    "eval": ("semplan.cli.lang", "Evaluate a plan-language program and print its value (or its failure and "
+    "rules": ("semplan.cli.interpret", "Work with rule files."),
+    "eval": ("semplan.cli.eval", "Evaluate a plan-language program and print its value (or its failure and "
                                  "where it happened)."),
     "explore": ("semplan.cli.explore", "Project many seeded runs (and parameter values), store every trace, and "
                                        "summarize them."),
@@ -28,11 +28,11 @@ COMMANDS: dict[str, tuple[str, str]] = {
                                      "exploration."),
     "export": ("semplan.cli.export", "Write all rows of an exploration's runs (or tasks, events), typed, as "
                                      "CSV, JSON lines or Parquet."),
-    "show": ("semplan.cli.tree", "Print a stored run's task tree: arguments, status, simulated steps, "
+    "show": ("semplan.cli.show", "Print a stored run's task tree: arguments, status, simulated steps, "
                                  "failures and handlers."),
     "report": ("semplan.cli.report", "Write one self-contained HTML page of an exploration (no network "
                                      "needed to view it)."),
-    "learn": ("semplan.cli.language", "Project every candidate program of the sentences and learn rule score "
+    "learn": ("semplan.cli.learn", "Project every candidate program of the sentences and learn rule score "
                                       "adjustments from them."),
     "demo": ("semplan.cli.demo", "The paper's experiment (section 4.2): Table 1, the 2+2 against 3+1 test, "
                                  "the no-tray baseline and the follow-up."),

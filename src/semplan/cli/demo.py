@@ -12,8 +12,8 @@ from rich.table import Table
 
 from semplan.cli.app import app
 from semplan.cli.common import MAX_SEED, bad_input, check_writable, out
+from semplan.cli.eval import plan_language_demo
 from semplan.cli.explore import run_exploration
-from semplan.cli.lang import plan_language_demo
 from semplan.cli.run import print_run
 from semplan.cli.store import check_store
 from semplan.experiment.params import best_tray_poses

@@ -13,8 +13,8 @@ from rich.table import Table
 from semplan.cli.app import app, current_limits
 from semplan.cli.common import MAX_SEED, bad_input, check_writable, err, out, print_json, read_text
 from semplan.cli.inputs import build_world, parse_assignments, run_parameters
-from semplan.cli.language import choose_or_exit, rules_with_scores
-from semplan.cli.rules import NoShippedRulesOption, RulesOption, load_rule_base
+from semplan.cli.interpret import NoShippedRulesOption, RulesOption, load_rule_base
+from semplan.cli.learn import choose_or_exit, rules_with_scores
 from semplan.cli.store import cell, check_store
 from semplan.experiment.explore import Exploration, ExploreError, check_workers, explore
 from semplan.experiment.params import save_params

@@ -23,9 +23,7 @@ from semplan.cli.common import (
     report,
 )
 from semplan.cli.inputs import build_world, parse_assignments, run_parameters
-from semplan.cli.language import choose_or_exit, print_choice, rules_with_scores
-from semplan.cli.parse import LexiconOption, NoShippedLexiconOption, lexicon_or_exit
-from semplan.cli.rules import (
+from semplan.cli.interpret import (
     NoShippedOntologyOption,
     NoShippedRulesOption,
     OntologyOption,
@@ -36,7 +34,9 @@ from semplan.cli.rules import (
     read_semspec_arg,
     warn_semspec,
 )
-from semplan.cli.tree import print_tree
+from semplan.cli.learn import choose_or_exit, print_choice, rules_with_scores
+from semplan.cli.parse import LexiconOption, NoShippedLexiconOption, lexicon_or_exit
+from semplan.cli.show import print_tree
 from semplan.experiment.single import ProgramError, parameter_bindings, prepare, run
 from semplan.limits import DEFAULT_LIMITS, Limits
 from semplan.lisp.errors import ReadError

@@ -36,18 +36,6 @@ class Env:
             e = e.parent
         return None
 
-    def flatten(self) -> dict:
-        """All visible bindings, innermost winning (for printing closures and tests)."""
-        chain = []
-        e: Env | None = self
-        while e is not None:
-            chain.append(e.vars)
-            e = e.parent
-        out: dict = {}
-        for frame in reversed(chain):
-            out.update(frame)
-        return out
-
 
 _AMP = {"&optional", "&rest", "&key", "&body"}
 

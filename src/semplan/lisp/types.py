@@ -129,5 +129,3 @@ def lisp_bool(flag: bool) -> Any:
     return T if flag else NIL
 
 
-def is_list(value: Any) -> bool:
-    return type(value) is tuple

@@ -80,11 +80,3 @@ class FailureTypes:
                 return True
             node = self.parent.get(node)
         return False
-
-    def ancestors(self, name: Symbol) -> list[Symbol]:
-        out = []
-        node = self.parent.get(name)
-        while node is not None:
-            out.append(node)
-            node = self.parent.get(node)
-        return out

@@ -74,12 +74,6 @@ class Ontology:
         """True when ``sub`` is ``sup`` or below it; every key is below ``thing``."""
         return _name(sup) in self.ancestors(sub)
 
-    def merged(self, other: Ontology) -> Ontology:
-        new = Ontology(dict(self.parents), dict(self.kinds))
-        for name, parents in other.parents.items():
-            new.add(name, parents, other.kinds.get(name, "concept"))
-        return new
-
 
 def _name(name: str | Keyword) -> str:
     return name.name if isinstance(name, Keyword) else normalize(name)

@@ -108,9 +108,6 @@ class Scene:
                     return str(Path(folder) / model)
         return model
 
-    def furniture_named(self, name: str) -> Furniture | None:
-        return next((f for f in self.furniture if f.name == name), None)
-
     def location_support(self, name: str) -> str | None:
         """The furniture a named location is on (``None``: unknown, or on nothing)."""
         for loc in self.locations:

@@ -1,4 +1,5 @@
-"""``semplan interpret``, ``semplan run`` and ``semplan rules check``: semspecs through the rules."""
+"""``semplan interpret`` and ``semplan rules check``: semspecs through the rules, and the rule options
+other commands share (``--rules``, ``--no-shipped-rules``)."""
 
 from __future__ import annotations
 

@@ -12,8 +12,8 @@ from rich.text import Text
 from semplan.cli.app import app
 from semplan.cli.common import bad_input, check_writable, err, out, print_json
 from semplan.cli.inputs import build_world
+from semplan.cli.interpret import NoShippedRulesOption, RulesOption, load_rule_base
 from semplan.cli.parse import LexiconOption, NoShippedLexiconOption, lexicon_or_exit
-from semplan.cli.rules import NoShippedRulesOption, RulesOption, load_rule_base
 from semplan.language.choice import Choice, choose, learn, load_scores, save_scores
 from semplan.language.lexicon import Lexicon, SentenceError, load_lexicon
 from semplan.lisp.printer import to_string

@@ -1,4 +1,4 @@
-"""``semplan eval`` and ``semplan demo``: running plan-language programs."""
+"""``semplan eval``: running a plan-language program (and the plan-language part of ``semplan demo``)."""
 
 from __future__ import annotations
 
