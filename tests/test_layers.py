@@ -10,7 +10,7 @@ SRC = Path(semplan.__file__).parent
 
 # lowest first; a module may import its own layer and any layer before it
 LAYERS = [
-    {"inputs", "limits"},   # reading a user's file within bounds; the bounds
+    {"errors", "inputs", "limits"},   # the root of user errors; reading a file within bounds; the bounds
     {"lisp"},               # the plan language: reader, printer, evaluator, failures
     {"plan"},               # plans: failure handling, task tree, designators, the robot interface
     {"semspec"},            # semspecs, ontology, unification

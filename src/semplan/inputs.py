@@ -11,10 +11,11 @@ from typing import Any
 
 import yaml
 
+from semplan.errors import SemplanError
 from semplan.limits import DEFAULT_LIMITS
 
 
-class InputError(ValueError):
+class InputError(SemplanError, ValueError):
     """A file that cannot be read as asked, located at ``file[:line:column]``."""
 
     def __init__(self, message: str, file: str = "", line: int = 0, column: int = 0) -> None:

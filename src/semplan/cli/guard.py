@@ -14,6 +14,8 @@ from pathlib import Path
 from rich.console import Console
 from rich.text import Text
 
+from semplan.errors import SemplanError
+
 ISSUES = "https://github.com/semplan/semplan/issues"
 
 
@@ -44,10 +46,14 @@ def write_log(error: BaseException) -> Path:
 
 
 def guarded(command: Callable[[], object]) -> None:
-    """Run ``command`` (the typer app); exit 3 with a short message on an unexpected exception, 130 on
+    """Run ``command`` (the typer app); exit 2 with its message on a ``SemplanError`` no command caught
+    (bad input, however deep it was found), 3 with a short message on an unexpected exception, 130 on
     Ctrl-C, 0 quietly when standard output is closed early."""
     try:
         command()
+    except SemplanError as e:
+        Console(stderr=True, highlight=False, soft_wrap=True).print(Text(f"error: {e.describe()}"))
+        sys.exit(2)
     except BrokenPipeError:   # standard output was closed by its reader (semplan ... | head): not an error
         os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
         sys.exit(0)

@@ -22,6 +22,7 @@ from contextlib import contextmanager
 from dataclasses import asdict, dataclass, field
 from typing import Any
 
+from semplan.errors import SemplanError
 from semplan.experiment import stats
 from semplan.experiment.worker import Job, Spec, Worker
 from semplan.limits import DEFAULT_LIMITS, Limits
@@ -30,7 +31,7 @@ from semplan.traces.store import DEFAULT_URL, TraceStore
 Progress = Callable[[int, int], None]
 
 
-class ExploreError(ValueError):
+class ExploreError(SemplanError, ValueError):
     """An exploration that cannot start as asked: an unknown or different one to resume, a name taken,
     more workers than cores."""
 

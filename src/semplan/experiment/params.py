@@ -12,10 +12,11 @@ from typing import Any
 
 import yaml
 
+from semplan.errors import SemplanError
 from semplan.inputs import InputError, load_yaml, read_input
 
 
-class ParamsError(ValueError):
+class ParamsError(SemplanError, ValueError):
     """A parameter file that cannot be used (the message names the file and field)."""
 
 

@@ -17,6 +17,7 @@ from collections import Counter
 from pathlib import Path
 from typing import Any
 
+from semplan.errors import SemplanError
 from semplan.experiment import stats
 from semplan.experiment.explore import Exploration
 from semplan.traces.store import DEFAULT_URL, StoreError, TraceStore, tree_from_rows
@@ -24,7 +25,7 @@ from semplan.world.scene import SceneError, load_scene
 from semplan.world.world import World
 
 
-class ReportError(ValueError):
+class ReportError(SemplanError, ValueError):
     """No such exploration, or nothing to report."""
 
 

@@ -10,6 +10,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from semplan.errors import SemplanError
 from semplan.inputs import InputError, read_input
 from semplan.limits import DEFAULT_LIMITS, Limits
 from semplan.lisp.errors import ReadError
@@ -33,7 +34,7 @@ from semplan.world.scene import Scene, load_scene
 from semplan.world.world import World
 
 
-class ProgramError(ValueError):
+class ProgramError(SemplanError, ValueError):
     """A run that cannot start: an unknown parameter, a source that is neither semspec nor program."""
 
 

@@ -12,10 +12,11 @@ from importlib import resources
 from pathlib import Path
 from typing import Any
 
+from semplan.errors import SemplanError
 from semplan.inputs import InputError, load_yaml, read_input
 
 
-class SentenceError(ValueError):
+class SentenceError(SemplanError, ValueError):
     """A sentence semplan cannot read: names the word or position and suggests what was meant."""
 
     def __init__(self, message: str, sentence: str = "", position: int | None = None) -> None:

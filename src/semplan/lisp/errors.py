@@ -9,12 +9,13 @@ from __future__ import annotations
 
 from typing import Any
 
+from semplan.errors import SemplanError
 from semplan.inputs import InputError
 from semplan.lisp.printer import to_string
 from semplan.lisp.types import Symbol
 
 
-class ReadError(Exception):
+class ReadError(SemplanError):
     """A syntax error located at ``file:line:column``, with the offending line and a caret."""
 
     def __init__(self, message: str, file: str, line: int, column: int, source_line: str = "") -> None:

@@ -141,14 +141,12 @@ class Context:
             self.signal(f)
         except LispSignal:
             raise
-        except ZeroDivisionError:
-            self.signal(failure("zero-division-error", message=f"{fn.name}: division by zero"))
         except RecursionError:
             raise
-        except TypeError as e:
-            self.signal(failure("type-error", message=f"{fn.name}: {_clean(e)}"))
-        except Exception as e:  # any Python error inside a builtin becomes a typed failure
-            self.signal(failure("lisp-error", message=f"{fn.name}: {type(e).__name__}: {_clean(e)}"))
+        except Exception as e:
+            if fn.simulator and e.__traceback__ is not None and e.__traceback__.tb_next is not None:
+                raise   # raised inside the robot or the world: a bug in semplan, not the program's failure
+            self.signal(_as_failure(fn, e))   # the program's: bad arguments, or a builtin it misused
 
     # -- the public interface -----------------------------------------------
     def apply(self, fn: Any, args: list) -> Any:
@@ -423,3 +421,12 @@ def syntax_error(form: Any, expected: str) -> Failure:
 
 __all__ = ["Code", "Compiler", "Entry", "Context", "Language", "SpecialForm", "make_entry", "restore_dynamic",
            "syntax_error", "QUOTE", "FUNCTION"]
+
+
+def _as_failure(fn: Builtin, e: Exception) -> Failure:
+    """A Python error inside a builtin (or in calling it) as the plan language's typed failure."""
+    if isinstance(e, ZeroDivisionError):
+        return failure("zero-division-error", message=f"{fn.name}: division by zero")
+    if isinstance(e, TypeError):
+        return failure("type-error", message=f"{fn.name}: {_clean(e)}")
+    return failure("lisp-error", message=f"{fn.name}: {type(e).__name__}: {_clean(e)}")

@@ -132,13 +132,16 @@ class Function:
 class Builtin:
     """A Python function registered in the language. ``needs_context`` builtins get the Context first.
 
-    ``task`` marks a plan (go-to, pick, ...): its calls appear in the task tree.
+    ``task`` marks a plan (go-to, pick, ...): its calls appear in the task tree. ``simulator`` marks one
+    that calls into the robot or the world: a Python error raised inside it is a bug in semplan and
+    propagates as one; in any other builtin it is the program's failure (``(+ 1 'a)``: type-error).
     """
 
     name: str
     fn: Callable[..., Any]
     needs_context: bool = False
     task: bool = False
+    simulator: bool = False
 
     def to_lisp(self) -> Any:
         return Symbol(self.name)

@@ -7,6 +7,7 @@ With no robot they fail with ``no-world``.
 
 from __future__ import annotations
 
+import inspect
 from collections.abc import Callable
 from typing import Any, Protocol, runtime_checkable
 
@@ -86,7 +87,12 @@ def _optional(method: str, name: str) -> Any:
         robot = _robot(ctx, name)
         if not hasattr(robot, method):
             raise failure("designator-error", message=f"{name}: this robot does not answer it")
-        return getattr(robot, method)(ctx, *args)
+        answer = getattr(robot, method)
+        try:
+            inspect.signature(answer).bind(ctx, *args)   # wrong arguments are the program's failure
+        except TypeError as e:
+            raise failure("type-error", message=f"{name}: {e}") from None
+        return answer(ctx, *args)
     return call
 
 
@@ -103,11 +109,12 @@ def plan_builtins() -> dict[Symbol, Builtin]:
     """The basic plans (task-tree nodes), designator resolution, and the world's knowledge."""
     table: dict[str, Callable[..., Any]] = {"go-to": _go_to, "perceive": _perceive, "pick": _pick, "place": _place,
              "holding": _holding, "robot-pose": _robot_pose}
-    out = {Symbol(name): Builtin(name, fn, needs_context=True, task=True) for name, fn in table.items()}
-    out[Symbol("next-solution")] = Builtin("next-solution", _next_solution, needs_context=True)
-    out[Symbol("reference")] = Builtin("reference", _reference, needs_context=True)
+    out = {Symbol(name): Builtin(name, fn, needs_context=True, task=True, simulator=True)
+           for name, fn in table.items()}
+    out[Symbol("next-solution")] = Builtin("next-solution", _next_solution, needs_context=True, simulator=True)
+    out[Symbol("reference")] = Builtin("reference", _reference, needs_context=True, simulator=True)
     for name, method in (("scene-objects", "scene_objects"), ("goal-objects", "goal_objects"),
                          ("goal-locations", "goal_locations"), ("support-of", "support_of"),
                          ("objects-for", "objects_for"), ("places-for", "places_for")):
-        out[Symbol(name)] = Builtin(name, _optional(method, name), needs_context=True)
+        out[Symbol(name)] = Builtin(name, _optional(method, name), needs_context=True, simulator=True)
     return out

@@ -12,6 +12,7 @@ from collections import Counter
 from dataclasses import dataclass, field
 from typing import Any
 
+from semplan.errors import SemplanError
 from semplan.limits import DEFAULT_LIMITS, Limits
 from semplan.lisp.errors import Failure
 from semplan.lisp.printer import pretty, to_string
@@ -30,7 +31,7 @@ Locator = tuple[Any, ...]  # keys and list indices from the top-level semspec
 SHOWN_VALUES = 2000   # a semspec reached that is larger prints as its beginning
 
 
-class InterpretationError(Exception):
+class InterpretationError(SemplanError):
     """No executable semspec could be reached, or the rules did not terminate."""
 
     def __init__(self, message: str, reached: Semspec | None = None, parts: list[str] | None = None,

@@ -14,6 +14,7 @@ from __future__ import annotations
 from collections.abc import Callable
 from typing import Any
 
+from semplan.errors import SemplanError
 from semplan.lisp.functions import Env, Function, parse_lambda_list
 from semplan.lisp.printer import to_string
 from semplan.lisp.types import (
@@ -34,7 +35,7 @@ from semplan.semspec.unify import Match, Path
 Evaluate = Callable[[Any], Any]
 
 
-class ConsequentError(ValueError):
+class ConsequentError(SemplanError, ValueError):
     """A consequent that cannot be instantiated (unbound variable, bad function name, failing ,expr)."""
 
 

@@ -15,6 +15,7 @@ from pathlib import Path
 
 import yaml
 
+from semplan.errors import SemplanError
 from semplan.inputs import InputError, read_input
 from semplan.limits import DEFAULT_LIMITS
 from semplan.lisp.types import Keyword
@@ -103,7 +104,7 @@ def default_ontology() -> Ontology:
     return from_yaml(text, "gum.yaml")
 
 
-class OntologyError(ValueError):
+class OntologyError(SemplanError, ValueError):
     """An OWL file semplan will not read (too large, not UTF-8, declaring XML entities)."""
 
 

@@ -14,6 +14,7 @@ from collections.abc import Iterator
 from dataclasses import dataclass, field
 from typing import Any
 
+from semplan.errors import SemplanError
 from semplan.lisp.functions import Function, LambdaList, parse_lambda_list
 from semplan.lisp.printer import to_string
 from semplan.lisp.types import (
@@ -28,7 +29,7 @@ from semplan.lisp.types import (
 from semplan.semspec.ontology import key as canonical_key
 
 
-class SemspecError(ValueError):
+class SemspecError(SemplanError, ValueError):
     """A malformed semspec literal (the caller adds file and line)."""
 
 

@@ -11,6 +11,7 @@ from datetime import datetime
 from pathlib import Path
 from typing import Any, TextIO
 
+from semplan.errors import SemplanError
 from semplan.traces.store import TraceStore
 
 FORMATS = ("csv", "jsonl", "parquet")
@@ -24,7 +25,7 @@ JSON_COLUMNS = {
 }
 
 
-class ExportError(ValueError):
+class ExportError(SemplanError, ValueError):
     """An export that cannot be made (an unknown exploration, format or table)."""
 
 

@@ -42,11 +42,13 @@ from sqlalchemy import (
 from sqlalchemy.engine import Engine, make_url
 from sqlalchemy.exc import ArgumentError, IntegrityError, SQLAlchemyError
 
+from semplan.errors import SemplanError
+
 DEFAULT_URL = "sqlite:///semplan-runs.sqlite"
 QUERY_SECONDS = 30.0   # the default statement time limit of a read-only query
 
 
-class StoreError(Exception):
+class StoreError(SemplanError):
     """A trace store that cannot be opened or used as asked (bad URL, not a store, a name taken)."""
 
     def describe(self) -> str:

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from typing import Any
 
+from semplan.errors import SemplanError
 from semplan.lisp.errors import failure
 from semplan.lisp.printer import to_string
 from semplan.lisp.types import Designator, Symbol
@@ -64,7 +65,7 @@ def _fail(desig: Any, message: str) -> Any:
     raise failure("designator-error", desig, message=message)
 
 
-class DescriptionError(ValueError):
+class DescriptionError(SemplanError, ValueError):
     """A phrase that denotes nothing the scene has, fewer things than it asks for, or furniture
     where something movable is meant."""
 

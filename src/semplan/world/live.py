@@ -15,6 +15,7 @@ import time
 from pathlib import Path
 from typing import Any
 
+from semplan.errors import SemplanError
 from semplan.world.bullet import pb
 
 BASE_SPEED = 0.5      # m/s: how fast the base is shown driving at --speed 1
@@ -35,7 +36,7 @@ def color_objects(world: Any) -> None:
             pb.changeVisualShape(body.id, -1, rgbaColor=rgba, **world.cid)
 
 
-class DisplayError(RuntimeError):
+class DisplayError(SemplanError, RuntimeError):
     """The GUI cannot open: no X display to draw on."""
 
 

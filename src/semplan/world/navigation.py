@@ -107,6 +107,7 @@ class DistanceTree:
     corners: tuple[Point, ...]
     dist: tuple[float, ...]      # per corner; inf where no path reaches it
     prev: tuple[int, ...]        # per corner: the corner before it on its path (-1: the start)
+    order: tuple[int, ...]       # the corners nearest the start first (Dijkstra's order: ties by index)
 
 
 def distance_tree(start: Point, obstacles: list[Rect], graph: CornerGraph) -> DistanceTree | None:
@@ -135,14 +136,20 @@ def distance_tree(start: Point, obstacles: list[Rect], graph: CornerGraph) -> Di
                     dist[j] = nd
                     prev[j] = i
                     heapq.heappush(heap, (nd, j))
-    return DistanceTree(start, corners, tuple(dist), tuple(prev))
+    order = tuple(sorted(range(len(corners)), key=lambda k: (dist[k], k)))
+    return DistanceTree(start, corners, tuple(dist), tuple(prev), order)
 
 
 def _last_corner(tree: DistanceTree, goal: Point, obstacles: list[Rect]) -> tuple[int, float]:
-    """The corner a shortest path to ``goal`` turns at last (-1: none reaches it) and the path's length."""
+    """The corner a shortest path to ``goal`` turns at last (-1: none reaches it) and the path's length;
+    of equally short paths, the one through the corner nearest the start (as Dijkstra would find it)."""
     best, last = math.inf, -1
-    for k, (c, d) in enumerate(zip(tree.corners, tree.dist)):
-        if d < best and _free(c, goal, obstacles):
+    for k in tree.order:
+        d = tree.dist[k]
+        if d >= best:
+            break
+        c = tree.corners[k]
+        if _free(c, goal, obstacles):
             length = d + math.dist(c, goal)
             if length < best:
                 best, last = length, k

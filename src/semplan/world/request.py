@@ -12,6 +12,7 @@ import math
 from dataclasses import dataclass
 from typing import Any
 
+from semplan.errors import SemplanError
 from semplan.lisp.printer import to_string
 from semplan.lisp.types import Designator, Symbol
 from semplan.semspec.semspec import Semspec
@@ -28,7 +29,7 @@ WORDS = {"leftof": "left of", "rightof": "right of", "infront": "in front of"}
 MOVING = ("move", "bring", "carry", "take", "put", "place", "transport")
 
 
-class RequestError(ValueError):
+class RequestError(SemplanError, ValueError):
     """An instruction that asks for what the scene does not have: names what is missing."""
 
 

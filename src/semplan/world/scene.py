@@ -16,11 +16,12 @@ from typing import Any
 
 import yaml
 
+from semplan.errors import SemplanError
 from semplan.inputs import InputError, compose_yaml, read_input
 from semplan.limits import DEFAULT_LIMITS, Limits
 
 
-class SceneError(ValueError):
+class SceneError(SemplanError, ValueError):
     """A scene file that does not describe a scene; the message names the field."""
 
 
