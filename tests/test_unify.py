@@ -177,3 +177,15 @@ def test_a_pattern_subsumes_its_instances(case):
     text, values, _ = case
     instance = pat(_instantiate(text, values))
     assert subsumes(pat(text), instance, ONTO)
+
+
+def test_a_key_tries_each_of_its_sub_keys_until_the_rest_matches():
+    # :beneficiary has two sub-relations here, :client and :recipient; the first (:client) does not
+    # match the pattern's value, the second does: the search goes on to it
+    assert bindings("[(:beneficiary . [(:quantity . ?n)]) ...]",
+                    "[(:client . me) (:recipient . [(:quantity . 2)])]") == {"n": "2"}
+    # and when the first sub-key is taken by a later key's choice, the second is still available
+    assert bindings("[(:beneficiary . ?b) (:client . me) ...]",
+                    "[(:client . me) (:recipient . you)]") == {"b": "you"}
+    assert subsumes(pat("[(:beneficiary . [(:quantity . ?n)]) ...]"),
+                    pat("[(:client . me) (:recipient . [(:quantity . 2)]) ...]"), ONTO)

@@ -1,6 +1,6 @@
 """The plan language's core: reader, printer, data types and a sandboxed Lisp-1 evaluator."""
 
-from semplan.lisp.builtins import core_builtins, equal
+from semplan.lisp.builtins import core_builtins
 from semplan.lisp.errors import Failure, ReadError, Retry, Return, failure
 from semplan.lisp.evaluator import Compiler, Context, Language
 from semplan.lisp.forms import CORE_FORMS
@@ -19,6 +19,7 @@ from semplan.lisp.types import (
     T,
     Unquote,
     Variable,
+    equal,
     is_true,
 )
 

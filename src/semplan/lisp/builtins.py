@@ -16,7 +16,7 @@ from semplan.lisp.errors import failure
 from semplan.lisp.evaluator import Context
 from semplan.lisp.functions import Builtin, Function, is_function
 from semplan.lisp.printer import to_string
-from semplan.lisp.types import NIL, DottedList, Keyword, Symbol, T, is_true, lisp_bool
+from semplan.lisp.types import NIL, DottedList, Keyword, Symbol, T, equal, is_true, lisp_bool
 
 
 def _num(x: Any, name: str) -> int | float:
@@ -175,11 +175,6 @@ def _member(item: Any, xs: Any) -> Any:
         if equal(item, x):
             return xs[i:]
     return NIL
-
-
-def equal(a: Any, b: Any) -> bool:
-    """Structural equality (``equal``); numbers compare by value and type family."""
-    return type(a) is type(b) and a == b or (type(a) in (int, float) and type(b) in (int, float) and a == b)
 
 
 def _eq(a: Any, b: Any) -> Any:

@@ -129,3 +129,8 @@ def lisp_bool(flag: bool) -> Any:
     return T if flag else NIL
 
 
+def equal(a: Any, b: Any) -> bool:
+    """Structural equality (``equal``); numbers compare by value and type family."""
+    return type(a) is type(b) and a == b or (type(a) in (int, float) and type(b) in (int, float) and a == b)
+
+

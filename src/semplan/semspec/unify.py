@@ -2,18 +2,24 @@
 
 A ``?variable`` binds the whole value at its place. A semspec pattern without ``...`` matches only
 semspecs with exactly its keys; with ``...`` the other keys are kept (per path) for the consequent.
-``(k nil)`` means "k absent". A key matches the same key or a GUM sub-concept / sub-relation of it
-(exact keys are preferred). A function pattern matches a function object by name and signature only.
+``(k nil)`` means "k absent". A key matches the same key or, when the semspec has no such key, a GUM
+sub-concept / sub-relation of it that no other key of the pattern names. A function pattern matches a
+function object by name and signature only.
+
+``match`` (a pattern against a semspec) and ``subsumes`` (a pattern against a pattern: is the first the
+less specific?) are two walks. Both search: each step yields every way it can succeed, with bindings
+copied, never changed in place, so that when a key has several GUM sub-keys in the semspec and the
+first one chosen fails further on, the next is tried.
 """
 
 from __future__ import annotations
 
+from collections.abc import Iterator
 from dataclasses import dataclass, field
 from typing import Any
 
-from semplan.lisp.builtins import equal
 from semplan.lisp.functions import Function, LambdaList
-from semplan.lisp.types import NIL, Designator, DottedList, Keyword, KeywordVariable, Symbol, Variable
+from semplan.lisp.types import NIL, Designator, DottedList, Keyword, KeywordVariable, Symbol, Variable, equal
 from semplan.semspec.ontology import Ontology
 from semplan.semspec.semspec import FunctionPattern, Semspec
 
@@ -29,27 +35,52 @@ class Match:
     rests: dict[Path, tuple[tuple[Keyword, Any], ...]] = field(default_factory=dict)
     functions: dict[Symbol, Function] = field(default_factory=dict)
 
+    def bound(self, var: Variable, value: Any) -> Match | None:
+        """This match with ``var`` bound to ``value`` (a copy), itself if it already is, else ``None``."""
+        old = self.vars.get(var, _UNBOUND)
+        if old is _UNBOUND:
+            return Match({**self.vars, var: value}, self.rests, self.functions)
+        return self if _same(old, value) else None
+
+    def with_rest(self, path: Path, rest: tuple[tuple[Keyword, Any], ...]) -> Match:
+        return Match(self.vars, {**self.rests, path: rest}, self.functions)
+
+    def with_function(self, fn: Function) -> Match:
+        assert fn.name is not None
+        return Match(self.vars, self.rests, {**self.functions, fn.name: fn})
+
+
+_UNBOUND = object()
+_ATOMS = frozenset({Symbol, Keyword, int, float, str, bool})   # (a Variable is not: it binds)
+
 
 def match(pattern: Semspec, value: Semspec, ontology: Ontology | None = None) -> Match | None:
-    """Unify antecedent ``pattern`` with semspec ``value``; ``None`` if they do not unify."""
-    m = Match()
-    return m if _match(pattern, value, m, (), ontology, general=False) else None
+    """Unify antecedent ``pattern`` with semspec ``value``: the first way they unify, else ``None``."""
+    if type(pattern) is not Semspec or type(value) is not Semspec:
+        return next(_unify(pattern, value, Match(), (), ontology), None)
+    if not _has_keys(pattern, value, ontology):
+        return None   # most rules fail here, before any search
+    return next(_unify_semspec(pattern, value, Match(), (), ontology), None)
+
+
+def _is_nil(x: Any) -> bool:
+    return type(x) is tuple and not x
+
+
+def _has_keys(p: Semspec, v: Semspec, onto: Ontology | None) -> bool:
+    """Does ``v`` have, for every key ``p`` needs, a key it could match?"""
+    explicit = p._map.keys()
+    for k, pv in p._pairs:
+        if _is_nil(pv) or k in v._map:
+            continue
+        if onto is None or not any(vk not in explicit and onto.is_sub(vk, k) for vk in v._map):
+            return False
+    return True
 
 
 def subsumes(general: Semspec, specific: Semspec, ontology: Ontology | None = None) -> bool:
     """True when every semspec ``specific`` matches is matched by ``general`` (``general`` is less specific)."""
-    return _match(general, specific, Match(), (), ontology, general=True)
-
-
-def _bind(var: Variable, value: Any, m: Match) -> bool:
-    old = m.vars.get(var, _UNBOUND)
-    if old is _UNBOUND:
-        m.vars[var] = value
-        return True
-    return _same(old, value)
-
-
-_UNBOUND = object()
+    return next(_subsume(general, specific, Match(), ontology), None) is not None
 
 
 def _same(a: Any, b: Any) -> bool:
@@ -58,113 +89,213 @@ def _same(a: Any, b: Any) -> bool:
     return equal(a, b)
 
 
-def _match(p: Any, v: Any, m: Match, path: Path, onto: Ontology | None, general: bool) -> bool:
+def candidate_keys(k: Keyword, v: Semspec, taken: frozenset[Keyword], explicit: set[Keyword],
+                   onto: Ontology | None) -> list[Keyword]:
+    """The keys of ``v`` that pattern key ``k`` may match: ``k`` itself if ``v`` has it (and it is not
+    taken), else every GUM sub-key of ``k`` in ``v`` (in ``v``'s order) that no other pattern key names
+    and none has taken."""
+    if k in v._map and k not in taken:
+        return [k]
+    if onto is None:
+        return []
+    return [vk for vk in v._map if vk not in taken and vk not in explicit and onto.is_sub(vk, k)]
+
+
+# -- matching: a pattern against a semspec ----------------------------------------------------------
+
+def _unify(p: Any, v: Any, m: Match, path: Path, onto: Ontology | None) -> Iterator[Match]:
+    """Every extension of ``m`` under which pattern ``p`` matches value ``v``."""
     tp = type(p)
     if tp is Variable:
-        return _bind(p, v, m)
-    if general and type(v) is Variable:
-        return False  # the specific side is more general here
-    if tp is KeywordVariable:
-        return type(v) is Keyword and _bind(p.variable, Symbol(v.name), m)
-    if tp is Semspec:
-        return type(v) is Semspec and _match_semspec(p, v, m, path, onto, general)
-    if tp is FunctionPattern:
-        if general:
-            return type(v) is FunctionPattern and _match_signature(p, v.name, v.params, m)
-        if type(v) is not Function or v.name is None:
-            return False
-        if not _match_signature(p, v.name, v.params, m):
-            return False
-        m.functions[v.name] = v
-        return True
-    if tp is Designator:
-        return type(v) is Designator and _match_designator(p, v, m, path, onto, general)
-    if tp is tuple:
-        return (type(v) is tuple and len(v) == len(p)
-                and all(_match(a, b, m, path, onto, general) for a, b in zip(p, v)))
-    if tp is DottedList:
-        return (type(v) is DottedList and len(v.items) == len(p.items)
-                and all(_match(a, b, m, path, onto, general) for a, b in zip(p.items, v.items))
-                and _match(p.tail, v.tail, m, path, onto, general))
-    return _same(p, v)
+        bound = m.bound(p, v)
+        if bound is not None:
+            yield bound
+    elif tp is KeywordVariable:
+        if type(v) is Keyword:
+            bound = m.bound(p.variable, Symbol(v.name))
+            if bound is not None:
+                yield bound
+    elif tp is Semspec:
+        if type(v) is Semspec:
+            yield from _unify_semspec(p, v, m, path, onto)
+    elif tp is FunctionPattern:
+        if type(v) is Function and v.name is not None:
+            signed = _signature(p, v.name, v.params, m)
+            if signed is not None:
+                yield signed.with_function(v)
+    elif tp is Designator:
+        if type(v) is Designator:
+            yield from _unify_designator(p, v, m, path, onto)
+    elif tp is tuple:
+        if type(v) is tuple and len(v) == len(p):
+            yield from _unify_all(p, v, m, path, onto)
+    elif tp is DottedList:
+        if type(v) is DottedList and len(v.items) == len(p.items):
+            yield from _unify_all((*p.items, p.tail), (*v.items, v.tail), m, path, onto)
+    elif _same(p, v):
+        yield m
 
 
-def _match_signature(p: FunctionPattern, name: Any, params: LambdaList, m: Match) -> bool:
-    if not _match_name(p.name, name, m):
-        return False
-    pp = p.params
-    if (len(pp.required) != len(params.required) or len(pp.optional) != len(params.optional)
-            or len(pp.keys) != len(params.keys) or (pp.rest is None) != (params.rest is None)):
-        return False
-    pairs = list(zip(pp.required, params.required)) + [(a[0], b[0]) for a, b in zip(pp.optional, params.optional)]
-    pairs += [(a[0], b[0]) for a, b in zip(pp.keys, params.keys)]
-    if pp.rest is not None:
-        pairs.append((pp.rest, params.rest))
-    return all(_match_name(a, b, m) for a, b in pairs)
+def _unify_all(ps: tuple, vs: tuple, m: Match, path: Path, onto: Ontology | None) -> Iterator[Match]:
+    """Every way the patterns ``ps`` match the values ``vs``, pairwise, in order."""
+    if not ps:
+        yield m
+        return
+    for m1 in _unify(ps[0], vs[0], m, path, onto):
+        yield from _unify_all(ps[1:], vs[1:], m1, path, onto)
 
 
-def _match_name(p: Any, v: Any, m: Match) -> bool:
-    if type(p) is Variable:
-        return _bind(p, v, m)
-    return p is v
-
-
-def _match_designator(p: Designator, v: Designator, m: Match, path: Path, onto: Ontology | None,
-                      general: bool) -> bool:
+def _unify_designator(p: Designator, v: Designator, m: Match, path: Path, onto: Ontology | None
+                      ) -> Iterator[Match]:
     if p.kind is not v.kind or len(p.properties) != len(v.properties):
-        return False
+        return
     by_key = {prop[0]: prop for prop in v.properties}
+    ps: list[Any] = []
+    vs: list[Any] = []
     for prop in p.properties:
         other = by_key.get(prop[0])
         if other is None or len(other) != len(prop):
-            return False
-        if not all(_match(a, b, m, path, onto, general) for a, b in zip(prop[1:], other[1:])):
-            return False
-    return True
+            return
+        ps.extend(prop[1:])
+        vs.extend(other[1:])
+    yield from _unify_all(tuple(ps), tuple(vs), m, path, onto)
 
 
-def find_key(k: Keyword, v: Semspec, taken: set[Keyword], explicit: set[Keyword], onto: Ontology | None
-             ) -> Keyword | None:
-    """The key of ``v`` that pattern key ``k`` matches: ``k`` itself, else the first GUM sub-key of ``k``
-    that no other pattern key names explicitly."""
-    if k in v._map and k not in taken:
-        return k
-    if onto is None:
-        return None
-    for vk in v._map:
-        if vk not in taken and vk not in explicit and onto.is_sub(vk, k):
-            return vk
-    return None
-
-
-def _match_semspec(p: Semspec, v: Semspec, m: Match, path: Path, onto: Ontology | None, general: bool) -> bool:
+def _unify_semspec(p: Semspec, v: Semspec, m: Match, path: Path, onto: Ontology | None) -> Iterator[Match]:
     explicit = set(p._map)
-    taken: set[Keyword] = set()
-    for k, pv in p._pairs:
-        if pv == NIL:  # "k absent"
-            if general:
-                other = v._map.get(k, _UNBOUND)
-                if other is not _UNBOUND and other == NIL:
-                    taken.add(k)
-                    continue
-                if v.open or find_key(k, v, taken, explicit, onto) is not None:
-                    return False
+
+    def pairs_from(i: int, m: Match, taken: frozenset[Keyword]) -> Iterator[Match]:
+        if i == len(p._pairs):
+            rest = tuple((k, x) for k, x in v._pairs if k not in taken)
+            if not p.open:
+                if not rest:
+                    yield m
+            else:
+                yield m.with_rest(path, rest)
+            return
+        k, pv = p._pairs[i]
+        keys = candidate_keys(k, v, taken, explicit, onto)
+        if _is_nil(pv):   # "k absent"
+            if not keys:
+                yield from pairs_from(i + 1, m, taken)
+            return
+        for vk in keys:
+            value = v._map[vk]
+            if type(pv) in _ATOMS:   # the common case, decided without a search
+                if _same(pv, value):
+                    yield from pairs_from(i + 1, m, taken | {vk})
                 continue
-            if find_key(k, v, taken, explicit, onto) is not None:
-                return False
-            continue
-        vk = find_key(k, v, taken, explicit, onto)
-        if vk is None:
-            return False
-        vv = v._map[vk]
-        if general and vv == NIL:
-            return False
-        taken.add(vk)
-        if not _match(pv, vv, m, path + (k,), onto, general):
-            return False
-    rest = tuple((k, x) for k, x in v._pairs if k not in taken and not (general and x == NIL))
-    if not p.open:
-        return not rest and not (general and v.open)
-    if not general:
-        m.rests[path] = rest
-    return True
+            for m1 in _unify(pv, value, m, path + (k,), onto):
+                yield from pairs_from(i + 1, m1, taken | {vk})
+
+    yield from pairs_from(0, m, frozenset())
+
+
+def _signature(p: FunctionPattern, name: Any, params: LambdaList, m: Match) -> Match | None:
+    """``m`` extended so that pattern ``p`` names a function ``name`` with ``params``, else ``None``."""
+    pp = p.params
+    if (len(pp.required) != len(params.required) or len(pp.optional) != len(params.optional)
+            or len(pp.keys) != len(params.keys) or (pp.rest is None) != (params.rest is None)):
+        return None
+    pairs = [(p.name, name), *zip(pp.required, params.required)]
+    pairs += [(a[0], b[0]) for a, b in zip(pp.optional, params.optional)]
+    pairs += [(a[0], b[0]) for a, b in zip(pp.keys, params.keys)]
+    if pp.rest is not None:
+        pairs.append((pp.rest, params.rest))
+    out: Match | None = m
+    for a, b in pairs:
+        if out is None:
+            return None
+        out = out.bound(a, b) if type(a) is Variable else (out if a is b else None)
+    return out
+
+
+# -- subsumption: a pattern against a pattern --------------------------------------------------------
+
+def _subsume(g: Any, s: Any, m: Match, onto: Ontology | None) -> Iterator[Match]:
+    """Every extension of ``m`` under which pattern ``g`` matches all that pattern ``s`` matches."""
+    tg = type(g)
+    if tg is Variable:
+        bound = m.bound(g, s)
+        if bound is not None:
+            yield bound
+    elif type(s) is Variable:
+        return   # the specific side is more general here
+    elif tg is KeywordVariable:
+        if type(s) is Keyword:
+            bound = m.bound(g.variable, Symbol(s.name))
+            if bound is not None:
+                yield bound
+    elif tg is Semspec:
+        if type(s) is Semspec:
+            yield from _subsume_semspec(g, s, m, onto)
+    elif tg is FunctionPattern:
+        if type(s) is FunctionPattern:
+            signed = _signature(g, s.name, s.params, m)
+            if signed is not None:
+                yield signed
+    elif tg is Designator:
+        if type(s) is Designator:
+            yield from _subsume_designator(g, s, m, onto)
+    elif tg is tuple:
+        if type(s) is tuple and len(s) == len(g):
+            yield from _subsume_all(g, s, m, onto)
+    elif tg is DottedList:
+        if type(s) is DottedList and len(s.items) == len(g.items):
+            yield from _subsume_all((*g.items, g.tail), (*s.items, s.tail), m, onto)
+    elif _same(g, s):
+        yield m
+
+
+def _subsume_all(gs: tuple, ss: tuple, m: Match, onto: Ontology | None) -> Iterator[Match]:
+    if not gs:
+        yield m
+        return
+    for m1 in _subsume(gs[0], ss[0], m, onto):
+        yield from _subsume_all(gs[1:], ss[1:], m1, onto)
+
+
+def _subsume_designator(g: Designator, s: Designator, m: Match, onto: Ontology | None) -> Iterator[Match]:
+    if g.kind is not s.kind or len(g.properties) != len(s.properties):
+        return
+    by_key = {prop[0]: prop for prop in s.properties}
+    gs: list[Any] = []
+    ss: list[Any] = []
+    for prop in g.properties:
+        other = by_key.get(prop[0])
+        if other is None or len(other) != len(prop):
+            return
+        gs.extend(prop[1:])
+        ss.extend(other[1:])
+    yield from _subsume_all(tuple(gs), tuple(ss), m, onto)
+
+
+def _subsume_semspec(g: Semspec, s: Semspec, m: Match, onto: Ontology | None) -> Iterator[Match]:
+    """``g`` subsumes ``s`` key by key: what ``g`` requires, ``s`` requires (no less specifically); what
+    ``g`` says is absent, ``s`` says is absent too (or cannot have); a closed ``g`` allows nothing more."""
+    explicit = set(g._map)
+
+    def pairs_from(i: int, m: Match, taken: frozenset[Keyword]) -> Iterator[Match]:
+        if i == len(g._pairs):
+            rest = tuple((k, x) for k, x in s._pairs if k not in taken and x != NIL)
+            if g.open or (not rest and not s.open):
+                yield m
+            return
+        k, gv = g._pairs[i]
+        if gv == NIL:   # g: "k absent"
+            if s._map.get(k, _UNBOUND) == NIL:   # s says so too
+                yield from pairs_from(i + 1, m, taken | {k})
+            elif not s.open and not candidate_keys(k, s, taken, explicit, onto):
+                yield from pairs_from(i + 1, m, taken)
+            return
+        for sk in candidate_keys(k, s, taken, explicit, onto):
+            sv = s._map[sk]
+            if sv == NIL:   # s says absent what g requires
+                continue
+            for m1 in _subsume(gv, sv, m, onto):
+                yield from pairs_from(i + 1, m1, taken | {sk})
+
+    yield from pairs_from(0, m, frozenset())
+
+
+__all__ = ["Match", "Path", "candidate_keys", "match", "subsumes"]
