@@ -44,7 +44,7 @@ def distractors(n: int) -> str:
 
 
 def time_interpret(base, semspec, repeat: int = 200) -> list[float]:
-    ctx = knowledge_context(base, robot=KNOWLEDGE)    # the rules' knowledge, loaded once
+    ctx = knowledge_context(base, knowledge=KNOWLEDGE)    # the rules' knowledge, loaded once
     interpret(semspec, base, ctx=ctx)  # warm caches (compiled knowledge, subsumption pairs)
     times = []
     for _ in range(repeat):

@@ -59,3 +59,9 @@ class FakeRobot:
 
     def robot_pose(self, ctx):
         return (0.0, 0.0, 0.0)
+
+    def reference(self, ctx, location, obj=None):
+        raise failure("designator-error", location, message="reference: this robot has no designator generators")
+
+    def next_solution(self, ctx, location):
+        raise failure("designator-error", location, message="next-solution: this robot has no designator generators")

@@ -71,7 +71,7 @@ def test_alternative_rules_give_several_programs_and_learned_scores_break_the_ti
     alt.write_text(CLUMSY)
     rules = load_rules([alt, *shipped_rule_paths()])
     semspec = read_semspec("[(:dispositivematerialaction . set) (:actee . table) (:client . [(:quantity . 2)])]")
-    ctx = knowledge_context(rules, robot=SceneKnowledge(world.scene))
+    ctx = knowledge_context(rules, knowledge=SceneKnowledge(world.scene))
     programs = interpret_all(semspec, rules, ctx=ctx)
     assert len(programs) == 2
     assert "clumsy-manner" in interpret(semspec, rules, ctx=ctx).rules_used     # file order decides the tie

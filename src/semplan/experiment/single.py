@@ -77,7 +77,7 @@ def prepare(source: Semspec | str | Path | list, scene: Scene, rules: RuleBase |
     if not isinstance(source, Semspec):
         raise ProgramError(f"run: expected a semspec or a program, got {type(source).__name__}")
     base = rules if rules is not None else load_rules(shipped_rule_paths())
-    ctx = knowledge_context(base, robot=SceneKnowledge(scene))
+    ctx = knowledge_context(base, knowledge=SceneKnowledge(scene))
     return prepared_from(interpret(source, base, ctx=ctx), base, semspec=source)
 
 

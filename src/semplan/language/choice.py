@@ -117,7 +117,7 @@ def candidates_for(readings: list[Semspec], world: World, rules: RuleBase, limit
     """A candidate per reading and per program the rules allow for it (``:alternative`` rules)."""
 
     out: list[Candidate] = []
-    ctx = knowledge_context(rules, robot=SceneKnowledge(world.scene))
+    ctx = knowledge_context(rules, knowledge=SceneKnowledge(world.scene))
     language = plan_language(rules.aux_builtins())
     for i, semspec in enumerate(readings, 1):
         try:

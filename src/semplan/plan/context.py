@@ -18,6 +18,7 @@ from semplan.lisp.functions import Builtin, Env, Function
 from semplan.lisp.source import SourceMap
 from semplan.lisp.types import NIL, Symbol
 from semplan.plan.failures import FailureTypes
+from semplan.plan.robot import Robot, WorldKnowledge
 from semplan.plan.tasks import TaskNode, TaskTree
 
 # The hidden lexical variable through which (retry) and (return) find their handler frame.
@@ -63,17 +64,20 @@ BARRIER = Barrier()
 
 
 class PlanContext(Context):
-    """Everything one program run needs: language, failure types, handler stack, task tree, robot."""
+    """Everything one program run needs: language, failure types, handler stack, task tree, the robot
+    its plans act with and the knowledge of the world its rules ask (``plan.robot``)."""
 
     def __init__(self, language: Language, output: TextIO | None = None,
                  failure_types: FailureTypes | None = None, max_retries: int = 100,
-                 robot: Any = None, sources: SourceMap | None = None, limits: Limits = DEFAULT_LIMITS) -> None:
+                 robot: Robot | None = None, sources: SourceMap | None = None, limits: Limits = DEFAULT_LIMITS,
+                 knowledge: WorldKnowledge | None = None) -> None:
         super().__init__(language, output, limits=limits, sources=sources)
         self.failure_types = (failure_types or FailureTypes()).copy()
         self.handlers: list[HandlerFrame | Barrier] = []
         self.tasks = TaskTree()
         self.max_retries = max_retries
         self.robot = robot
+        self.knowledge = knowledge
         self.task_count = 0
 
     def signal(self, f: Failure) -> NoReturn:

@@ -1,8 +1,11 @@
-"""The robot interface the basic plans run on (CRAM's process modules), and those plans.
+"""The two interfaces plans run on, and the builtins that reach them.
 
-``go-to``, ``perceive``, ``pick``, ``place``, ``holding`` and ``robot-pose`` are task-tree nodes that
-delegate to ``ctx.robot``: any backend implementing ``Robot`` (the PyBullet projection, a real robot).
-With no robot they fail with ``no-world``.
+``Robot`` (CRAM's process modules): ``go-to``, ``perceive``, ``pick``, ``place``, ``holding`` and
+``robot-pose`` are task-tree nodes that delegate to ``ctx.robot`` (the PyBullet projection, a real
+robot), and so do ``reference`` and ``next-solution`` (designator resolution). ``WorldKnowledge``: what
+the rules may ask about the scene (``scene-objects``, ``goal-objects``, ``goal-locations``,
+``support-of``, ``objects-for``, ``places-for``), answered by ``ctx.knowledge`` (the scene's
+description while interpreting, the projection while running). Without them, they fail with ``no-world``.
 """
 
 from __future__ import annotations
@@ -31,6 +34,27 @@ class Robot(Protocol):
     def holding(self, ctx: Any) -> Any: ...
 
     def robot_pose(self, ctx: Any) -> Any: ...
+
+    def reference(self, ctx: Any, location: Designator, obj: Designator | None) -> Any: ...
+
+    def next_solution(self, ctx: Any, location: Designator) -> Designator: ...
+
+
+@runtime_checkable
+class WorldKnowledge(Protocol):
+    """What the rules may ask about the scene; each method signals plan failures when it cannot answer."""
+
+    def scene_objects(self, ctx: Any, type_: Any = None) -> tuple: ...
+
+    def goal_objects(self, ctx: Any) -> tuple: ...
+
+    def goal_locations(self, ctx: Any) -> tuple: ...
+
+    def support_of(self, ctx: Any, obj: Any) -> Symbol: ...
+
+    def objects_for(self, ctx: Any, desig: Any) -> tuple: ...
+
+    def places_for(self, ctx: Any, location: Any, what: Any) -> tuple: ...
 
 
 def _robot(ctx: Any, plan: str) -> Robot:
@@ -77,17 +101,16 @@ def _robot_pose(ctx: Any) -> Any:
 
 def _next_solution(ctx: Any, desig: Any) -> Any:
     robot = _robot(ctx, "next-solution")
-    if not hasattr(robot, "next_solution"):
-        raise failure("designator-error", desig, message="next-solution: this robot has no designator generators")
     return robot.next_solution(ctx, _designator(desig, "next-solution", "location"))
 
 
-def _optional(method: str, name: str) -> Any:
+def _asking(method: str, name: str) -> Any:
+    """The builtin ``name``: ``ctx.knowledge``'s answer to ``method``."""
     def call(ctx: Any, *args: Any) -> Any:
-        robot = _robot(ctx, name)
-        if not hasattr(robot, method):
-            raise failure("designator-error", message=f"{name}: this robot does not answer it")
-        answer = getattr(robot, method)
+        knowledge = getattr(ctx, "knowledge", None)
+        if knowledge is None:
+            raise failure("no-world", Symbol(name), message=f"{name}: no world to know about (run with a scene)")
+        answer = getattr(knowledge, method)
         try:
             inspect.signature(answer).bind(ctx, *args)   # wrong arguments are the program's failure
         except TypeError as e:
@@ -99,8 +122,6 @@ def _optional(method: str, name: str) -> Any:
 def _reference(ctx: Any, desig: Any, obj: Any = None) -> Any:
     """Resolve a location designator now (for placing ``obj`` when given, else for the base)."""
     robot = _robot(ctx, "reference")
-    if not hasattr(robot, "reference"):
-        raise failure("designator-error", desig, message="reference: this robot has no designator generators")
     return robot.reference(ctx, _designator(desig, "reference", "location"),
                            None if obj is None else _designator(obj, "reference", "object"))
 
@@ -116,5 +137,5 @@ def plan_builtins() -> dict[Symbol, Builtin]:
     for name, method in (("scene-objects", "scene_objects"), ("goal-objects", "goal_objects"),
                          ("goal-locations", "goal_locations"), ("support-of", "support_of"),
                          ("objects-for", "objects_for"), ("places-for", "places_for")):
-        out[Symbol(name)] = Builtin(name, _optional(method, name), needs_context=True, simulator=True)
+        out[Symbol(name)] = Builtin(name, _asking(method, name), needs_context=True, simulator=True)
     return out

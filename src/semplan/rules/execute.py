@@ -21,10 +21,12 @@ def program_call(program: Semspec) -> tuple[Any, list]:
     return program["fn"], list(args) if type(args) is tuple else [args]
 
 
-def execute(program: Semspec, rules: RuleBase, robot: Any = None, ctx: PlanContext | None = None) -> EvalResult:
-    """Run ``program`` (with the rule base's knowledge loaded); failures are results, not exceptions."""
+def execute(program: Semspec, rules: RuleBase, robot: Any = None, ctx: PlanContext | None = None,
+            knowledge: Any = None) -> EvalResult:
+    """Run ``program`` (with the rule base's knowledge loaded) with ``robot`` and ``knowledge`` of the
+    world; failures are results, not exceptions."""
     if ctx is None:
-        ctx = knowledge_context(rules, robot=robot)
+        ctx = knowledge_context(rules, robot=robot, knowledge=knowledge)
     fn, args = program_call(program)
     value: Any = NIL
     escaped: Failure | None = None

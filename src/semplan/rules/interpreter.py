@@ -95,10 +95,11 @@ class Interpretation:
 
 
 def knowledge_context(rules: RuleBase, output: Any = None, robot: Any = None,
-                      limits: Limits = DEFAULT_LIMITS) -> PlanContext:
-    """A plan context holding the rule base's knowledge (its functions and Python auxiliaries)."""
+                      limits: Limits = DEFAULT_LIMITS, knowledge: Any = None) -> PlanContext:
+    """A plan context holding the rule base's knowledge (its functions and Python auxiliaries), with
+    ``robot`` to act with and ``knowledge`` of the world to ask (``plan.robot``)."""
     ctx = PlanContext(plan_language(rules.aux_builtins()), output=output if output is not None else io.StringIO(),
-                      robot=robot, sources=rules.sources, limits=limits)
+                      robot=robot, sources=rules.sources, limits=limits, knowledge=knowledge)
     if rules.knowledge:
         result = run_forms(rules.knowledge, ctx)
         if result.failure is not None:

@@ -87,7 +87,8 @@ def project_forms(forms: list, world: World, seed: int, params: dict | None = No
     if render:
         color_objects(world)
         picture(world, f"{render}-start.png")
-    ctx = PlanContext(language or plan_language(), robot=projection, sources=sources, limits=limits)
+    ctx = PlanContext(language or plan_language(), robot=projection, sources=sources, limits=limits,
+                      knowledge=projection)
     ctx.tasks.clock = lambda: world.steps
     if view is not None:
         ctx.tasks.on_open = lambda node: view.task(node.name)
