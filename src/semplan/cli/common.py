@@ -18,7 +18,7 @@ from semplan.inputs import InputError, read_input
 from semplan.limits import DEFAULT_LIMITS, Limits, deep_stack
 from semplan.lisp.printer import to_string
 from semplan.plan.program import EvalResult
-from semplan.plan.tasks import TaskNode
+from semplan.plan.tasks import Status, TaskNode
 
 MAX_SEED = 2**31 - 1   # seeds are stored as 32-bit integers (PostgreSQL's INTEGER)
 
@@ -77,7 +77,7 @@ def failure_path(result: EvalResult) -> str:
 
 def _deepest_failed(node: TaskNode) -> TaskNode:
     for child in reversed(node.children):
-        if child.status == "failed":
+        if child.status == Status.FAILED:
             return _deepest_failed(child)
     return node
 

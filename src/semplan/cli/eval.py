@@ -18,6 +18,7 @@ from semplan.cli.common import bad_input, current_limits, failure_path, out, rea
 from semplan.lisp.errors import ReadError
 from semplan.lisp.printer import to_string
 from semplan.plan import PlanContext, evaluate, plan_language
+from semplan.plan.tasks import Kind
 
 
 def _read_source(file: Path | None, expr: str | None, max_bytes: int | None = None) -> tuple[str, str]:
@@ -80,7 +81,7 @@ def plan_language_demo() -> None:
             failed += 1
             out.print(Text.assemble(("failure: ", "bold red"), f"{result.failure.describe()} at {failure_path(result)}"))
         tasks = sum(1 for _ in result.tasks.root.walk()) - 1
-        handled = sum(1 for n in result.tasks.root.walk() if n.kind == "handler")
+        handled = sum(1 for n in result.tasks.root.walk() if n.kind == Kind.HANDLER)
         out.print(f"[dim]{tasks} task-tree nodes, {handled} failures handled[/]\n")
     if failed:
         raise typer.Exit(1)

@@ -15,9 +15,10 @@ from rich.tree import Tree
 
 from semplan.cli.app import app
 from semplan.cli.common import bad_input, out, print_json
+from semplan.plan.tasks import Status
 from semplan.traces.store import DEFAULT_URL, StoreError, TraceStore, tree_from_rows
 
-STYLES = {"succeeded": "green", "failed": "bold red", "evaporated": "yellow", "running": "cyan"}
+STYLES = {Status.SUCCEEDED: "green", Status.FAILED: "bold red", Status.EVAPORATED: "yellow", Status.RUNNING: "cyan"}
 
 
 def _short(text: str, width: int = 70) -> str:

@@ -24,7 +24,7 @@ from typing import Any
 
 from semplan.errors import SemplanError
 from semplan.experiment import stats
-from semplan.experiment.worker import Job, Spec, Worker
+from semplan.experiment.worker import Job, RunStatus, Spec, Worker
 from semplan.limits import DEFAULT_LIMITS, Limits
 from semplan.traces.store import DEFAULT_URL, TraceStore
 
@@ -71,8 +71,8 @@ class Exploration:
             "name": self.name,
             "runs": len(self.rows),
             "succeeded": sum(1 for r in self.rows if r.get("goal_reached")),
-            "errors": sum(1 for r in self.rows if r.get("status") == "error"),
-            "timeouts": sum(1 for r in self.rows if r.get("status") == "timeout"),
+            "errors": sum(1 for r in self.rows if r.get("status") == RunStatus.ERROR),
+            "timeouts": sum(1 for r in self.rows if r.get("status") == RunStatus.TIMEOUT),
             "by_pattern": stats.by_pattern(natural),
             "by_param": by_param,
             "best": best,
@@ -131,7 +131,7 @@ def explore(spec: Spec, runs: int, seed: int = 0, vary: tuple[str, tuple[str, ..
             nonlocal count
             store.save({**record, "exploration": key})
             count += 1
-            if record.get("status") in ("error", "timeout"):
+            if record.get("status") in (RunStatus.ERROR, RunStatus.TIMEOUT):
                 exploration.errors.append(f"seed {record['seed']}: {record['error'].splitlines()[0]}")
             if progress is not None:
                 progress(count, total)
@@ -253,7 +253,7 @@ def _run_pool(spec: Spec, todo: list[Job], workers: int, finished: Callable[[dic
             for job in list(futures.values()):  # in flight when a worker died: run again, once
                 deaths[job] = deaths.get(job, 0) + 1
                 if deaths[job] > 1:
-                    finished({"seed": job.seed, "param": job.param, "value": job.value, "status": "error",
+                    finished({"seed": job.seed, "param": job.param, "value": job.value, "status": RunStatus.ERROR,
                               "success": False, "goal_reached": False, "params": "{}",
                               "error": "the worker process running this seed died or hung twice", "tasks": [],
                               "events": []})

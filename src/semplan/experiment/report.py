@@ -20,6 +20,7 @@ from typing import Any
 from semplan.errors import SemplanError
 from semplan.experiment import stats
 from semplan.experiment.explore import Exploration
+from semplan.plan.tasks import Kind
 from semplan.traces.store import DEFAULT_URL, StoreError, TraceStore, tree_from_rows
 from semplan.world.scene import SceneError, load_scene
 from semplan.world.world import World
@@ -47,8 +48,8 @@ def report_data(store: TraceStore, key: str) -> dict[str, Any]:
     handled_by_handler: Counter[str] = Counter()   # failures a handler took, by type
     for task_rows in trees.values():
         for t in task_rows:
-            if t["kind"] == "handler":
-                handled_by_handler[t["name"].removeprefix("handle ")] += 1
+            if t["kind"] == Kind.HANDLER:   # its first argument is the failure type it handled
+                handled_by_handler[str(json.loads(t["arg_values"] or "[null]")[0])] += 1
     escaped = Counter(r["failure_type"] for r in rows if r["failure_type"])
     compact = {str(rid): _compact(tree_from_rows(task_rows)) for rid, task_rows in trees.items()}
     return {

@@ -10,6 +10,7 @@ import json
 import time
 import traceback
 from dataclasses import dataclass, field
+from enum import StrEnum
 from pathlib import Path
 from typing import Any
 
@@ -35,6 +36,16 @@ class Spec:
     params: tuple = ()              # fixed dynamic variables: (("max-tray-load", 2), ...)
     preferred: tuple = ()           # (("tray", ((dx, dy, dyaw), ...)), ...)
     max_rejections: int = 30
+
+
+class RunStatus(StrEnum):
+    """How a run ended, as its record says: the plan succeeded, failed (a failure escaped it), ran past
+    its time, or semplan itself broke (an error, recorded so that the exploration goes on)."""
+
+    OK = "ok"
+    FAILED = "failed"
+    TIMEOUT = "timeout"
+    ERROR = "error"
 
 
 @dataclass(frozen=True)
@@ -90,7 +101,7 @@ class Worker:
                          max_rejections=self.spec.max_rejections, preferred=_preferred(self.spec.preferred),
                          limits=self.limits)
         except Exception as e:  # recorded, and the exploration goes on
-            return {**base, "status": "error", "success": False, "goal_reached": False,
+            return {**base, "status": RunStatus.ERROR, "success": False, "goal_reached": False,
                     "error": f"{type(e).__name__}: {e}\n{traceback.format_exc(limit=3)}",
                     "duration_ms": (time.perf_counter() - start) * 1000, "tasks": [], "events": []}
         self.runs += 1
@@ -99,7 +110,7 @@ class Worker:
         timed_out = failure is not None and failure.type.name == "resource-exhausted"
         return {
             **base,
-            "status": "timeout" if timed_out else "ok" if result.success else "failed",
+            "status": RunStatus.TIMEOUT if timed_out else RunStatus.OK if result.success else RunStatus.FAILED,
             "success": result.success, "goal_reached": result.success and result.goal_reached,
             "failure_type": failure.type.name if failure is not None else None,
             "failure_args": json.dumps(failure.to_json()["args"]) if failure is not None else None,

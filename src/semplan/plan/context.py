@@ -19,7 +19,7 @@ from semplan.lisp.source import SourceMap
 from semplan.lisp.types import NIL, Symbol
 from semplan.plan.failures import FailureTypes
 from semplan.plan.robot import Robot, WorldKnowledge
-from semplan.plan.tasks import TaskNode, TaskTree
+from semplan.plan.tasks import Kind, Outcome, Status, TaskNode, TaskTree
 
 # The hidden lexical variable through which (retry) and (return) find their handler frame.
 FRAME = Symbol("%handler-frame")
@@ -107,10 +107,10 @@ class PlanContext(Context):
         if clause.only_required:
             args = (args + [NIL] * clause.nparams)[:clause.nparams]
         env = Env({FRAME: frame}, frame.env)
-        self.run_task(f"handle {f.type.name}", (f.type, *f.args_), "handler",
+        self.run_task(f"handle {f.type.name}", (f.type, *f.args_), Kind.HANDLER,
                       lambda: clause.entry(self, args, env), parent=frame.node)
 
-    def run_task(self, name: str, args: tuple, kind: str, thunk: Callable[[], Any],
+    def run_task(self, name: str, args: tuple, kind: Kind, thunk: Callable[[], Any],
                  parent: TaskNode | None = None) -> Any:
         """Run ``thunk`` as a task-tree node; its status follows how it ends."""
         tree = self.tasks
@@ -124,33 +124,34 @@ class PlanContext(Context):
         try:
             result = thunk()
         except Failure as f:
-            tree.close(node, "failed", fail=f, resume=resume)
+            tree.close(node, Status.FAILED, fail=f, resume=resume)
             raise
         except LispSignal as signal:
             # (retry)/(return) unwinding: a handler ends that way normally; other tasks are cut short
-            status = "failed" if node.failure is not None else ("succeeded" if kind == "handler" else "evaporated")
-            if kind == "handler":
-                node.outcome = "retry" if isinstance(signal, Retry) else "return" if isinstance(signal, Return) \
-                    else None
+            status = (Status.FAILED if node.failure is not None
+                      else Status.SUCCEEDED if kind == Kind.HANDLER else Status.EVAPORATED)
+            if kind == Kind.HANDLER:
+                node.outcome = (Outcome.RETRY if isinstance(signal, Retry)
+                                else Outcome.RETURN if isinstance(signal, Return) else None)
             tree.close(node, status, resume=resume)
             raise
         except BaseException:
-            tree.close(node, "failed", resume=resume)
+            tree.close(node, Status.FAILED, resume=resume)
             raise
-        if kind == "handler":
-            node.outcome = "fall-through"   # the handler ended: the failure goes on to the handlers outside
-        tree.close(node, "succeeded", result, resume=resume)
+        if kind == Kind.HANDLER:
+            node.outcome = Outcome.FALL_THROUGH   # the handler ended: the failure goes on to the handlers outside
+        tree.close(node, Status.SUCCEEDED, result, resume=resume)
         return result
 
     def call_function(self, fn: Function, args: list) -> Any:
         if fn.name is None:
             return super().call_function(fn, args)
-        return self.run_task(fn.name.name, tuple(args), "call", lambda: Context.call_function(self, fn, args))
+        return self.run_task(fn.name.name, tuple(args), Kind.CALL, lambda: Context.call_function(self, fn, args))
 
     def call_builtin(self, fn: Builtin, args: list) -> Any:
         if not fn.task:
             return super().call_builtin(fn, args)
-        return self.run_task(fn.name, tuple(args), "plan", lambda: Context.call_builtin(self, fn, args))
+        return self.run_task(fn.name, tuple(args), Kind.PLAN, lambda: Context.call_builtin(self, fn, args))
 
 
 def plan_code(run: Callable[[PlanContext, Env | None], Any]) -> Code:

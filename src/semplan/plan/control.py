@@ -14,20 +14,21 @@ from semplan.lisp.evaluator import Code, Compiler
 from semplan.lisp.functions import Env
 from semplan.lisp.types import NIL, Symbol
 from semplan.plan.context import BARRIER, PlanContext, plan_code
+from semplan.plan.tasks import Kind, Status
 
 
 def _seq(c: Compiler, form: tuple) -> Code:
     body = c.compile_body(form[1:])
-    return plan_code(lambda ctx, env: ctx.run_task("seq", (), "control", lambda: body(ctx, env)))
+    return plan_code(lambda ctx, env: ctx.run_task("seq", (), Kind.CONTROL, lambda: body(ctx, env)))
 
 
 def _branch(ctx: PlanContext, i: int, code: Code, env: Env | None, catch: bool) -> Any:
     """Run branch ``i``; with ``catch`` its failures stop here (the caller decides)."""
     if not catch:
-        return ctx.run_task(f"branch-{i}", (), "branch", lambda: code(ctx, env))
+        return ctx.run_task(f"branch-{i}", (), Kind.BRANCH, lambda: code(ctx, env))
     ctx.handlers.append(BARRIER)
     try:
-        return ctx.run_task(f"branch-{i}", (), "branch", lambda: code(ctx, env))
+        return ctx.run_task(f"branch-{i}", (), Kind.BRANCH, lambda: code(ctx, env))
     finally:
         ctx.handlers.pop()
 
@@ -35,8 +36,8 @@ def _branch(ctx: PlanContext, i: int, code: Code, env: Env | None, catch: bool) 
 def _evaporate(ctx: PlanContext, first: int, count: int) -> None:
     """Record branches that never ran."""
     for i in range(first, count + 1):
-        node = ctx.tasks.open(f"branch-{i}", (), "branch")
-        ctx.tasks.close(node, "evaporated")
+        node = ctx.tasks.open(f"branch-{i}", (), Kind.BRANCH)
+        ctx.tasks.close(node, Status.EVAPORATED)
 
 
 def _concurrent(name: str, runner: Any) -> Any:
@@ -47,7 +48,7 @@ def _concurrent(name: str, runner: Any) -> Any:
             def body() -> Any:
                 ctx.tasks.current.concurrent = name != "try-in-order"
                 return runner(ctx, env, branches)
-            return ctx.run_task(name, (), "control", body)
+            return ctx.run_task(name, (), Kind.CONTROL, body)
         return plan_code(run)
     return compile_form
 

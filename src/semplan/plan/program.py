@@ -17,7 +17,7 @@ from semplan.plan.control import CONTROL_FORMS
 from semplan.plan.designators import DESIGNATOR_FORMS
 from semplan.plan.handling import HANDLING_FORMS
 from semplan.plan.robot import plan_builtins
-from semplan.plan.tasks import TaskTree
+from semplan.plan.tasks import Status, TaskTree
 
 
 def plan_language(extra_builtins: dict | None = None) -> Language:
@@ -59,7 +59,7 @@ def run_forms(forms: list, ctx: PlanContext) -> EvalResult:
         escaped = f
     except LispSignal as s:  # a (retry)/(return) whose handler form has already exited
         escaped = failure("control-error", message=f"({s}) escaped its with-failure-handling form")
-    ctx.tasks.finish("failed" if escaped else "succeeded", escaped, value)
+    ctx.tasks.finish(Status.FAILED if escaped else Status.SUCCEEDED, escaped, value)
     out = ctx.output.getvalue() if isinstance(ctx.output, io.StringIO) else ""
     return EvalResult(value, out, escaped, ctx.tasks)
 

@@ -10,12 +10,44 @@ it ended: ``retry``, ``return`` or ``fall-through`` (the failure went on to the 
 from __future__ import annotations
 
 from collections.abc import Callable, Iterator
+from enum import StrEnum
 from typing import Any
 
 from semplan.limits import deep_stack
 from semplan.lisp.functions import Builtin, Function
 from semplan.lisp.printer import PRINT_DEPTH, to_string
 from semplan.lisp.types import Designator, DottedList, Keyword, Symbol, T
+
+
+class Status(StrEnum):
+    """How a task is, or ended."""
+
+    RUNNING = "running"
+    SUCCEEDED = "succeeded"
+    FAILED = "failed"
+    EVAPORATED = "evaporated"   # cut short: a sibling branch decided, or a handler retried or returned
+
+
+class Kind(StrEnum):
+    """What made a task: a plan (go-to, pick, ...), a function call, a control form, a handler run, a
+    branch of a concurrent form, the run's root and the program's own call."""
+
+    ROOT = "root"
+    ROOT_CALL = "root-call"
+    PLAN = "plan"
+    CALL = "call"
+    CONTROL = "control"
+    HANDLER = "handler"
+    BRANCH = "branch"
+
+
+class Outcome(StrEnum):
+    """How a handler ended: it retried the failed form, returned a value for it, or let the failure go
+    on to the handlers outside."""
+
+    RETRY = "retry"
+    RETURN = "return"
+    FALL_THROUGH = "fall-through"
 
 
 def to_data(value: Any, depth: int = 0) -> Any:
@@ -54,12 +86,12 @@ class TaskNode:
     __slots__ = ("id", "name", "args", "kind", "status", "failure", "result", "children", "parent",
                  "start", "end", "concurrent", "outcome", "steps_start", "steps_end")
 
-    def __init__(self, id: int, name: str, args: tuple, kind: str, parent: TaskNode | None, start: int) -> None:
+    def __init__(self, id: int, name: str, args: tuple, kind: Kind, parent: TaskNode | None, start: int) -> None:
         self.id = id
         self.name = name
         self.args = args
         self.kind = kind
-        self.status = "running"
+        self.status = Status.RUNNING
         self.failure: Any = None
         self.result: Any = None
         self.children: list[TaskNode] = []
@@ -67,7 +99,7 @@ class TaskNode:
         self.start = start
         self.end = -1
         self.concurrent = False
-        self.outcome: str | None = None
+        self.outcome: Outcome | None = None
         self.steps_start = 0
         self.steps_end = 0
 
@@ -111,7 +143,7 @@ class TaskNode:
             "values": [printed.data(a) for a in self.args],
             "status": self.status,
             "failure": self.failure.to_json() if self.failure is not None else None,
-            "result": printed.text(self.result) if self.status == "succeeded" else None,
+            "result": printed.text(self.result) if self.status == Status.SUCCEEDED else None,
             "start": self.start,
             "end": self.end,
             "steps": self.steps,
@@ -156,12 +188,12 @@ class TaskTree:
     def __init__(self, root_name: str = "top-level") -> None:
         self.seq = 0
         self.count = 1
-        self.root = TaskNode(0, root_name, (), "root", None, 0)
+        self.root = TaskNode(0, root_name, (), Kind.ROOT, None, 0)
         self.current = self.root
         self.clock: Callable[[], int] = _no_clock      # the robot's simulated steps so far
         self.on_open: Callable[[TaskNode], None] | None = None   # an observer (a live view)
 
-    def open(self, name: str, args: tuple, kind: str = "call", parent: TaskNode | None = None) -> TaskNode:
+    def open(self, name: str, args: tuple, kind: Kind = Kind.CALL, parent: TaskNode | None = None) -> TaskNode:
         self.seq += 1
         p = parent if parent is not None else self.current
         node = TaskNode(self.count, name, args, kind, p, self.seq)
@@ -173,7 +205,7 @@ class TaskTree:
             self.on_open(node)
         return node
 
-    def close(self, node: TaskNode, status: str, result: Any = None, fail: Any = None,
+    def close(self, node: TaskNode, status: Status, result: Any = None, fail: Any = None,
               resume: TaskNode | None = None) -> None:
         """End ``node``; the running node becomes ``resume`` (default: the node's parent)."""
         self.seq += 1
@@ -183,13 +215,13 @@ class TaskTree:
         node.result = result
         if fail is not None:
             node.failure = fail
-        elif status == "succeeded":
+        elif status == Status.SUCCEEDED:
             node.failure = None  # a failure inside it was handled (its handler node records it)
         if resume is None:
             resume = node.parent if node.parent is not None else self.root
         self.current = resume
 
-    def finish(self, status: str, fail: Any = None, result: Any = None) -> None:
+    def finish(self, status: Status, fail: Any = None, result: Any = None) -> None:
         """Close the root when the whole program is done."""
         self.seq += 1
         self.root.result = result

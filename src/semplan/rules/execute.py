@@ -8,6 +8,7 @@ from semplan.lisp.errors import Failure, LispSignal, failure
 from semplan.lisp.types import NIL
 from semplan.plan.context import PlanContext
 from semplan.plan.program import EvalResult
+from semplan.plan.tasks import Kind, Status
 from semplan.rules.interpreter import knowledge_context
 from semplan.rules.rulebase import RuleBase
 from semplan.semspec.semspec import Semspec
@@ -31,11 +32,11 @@ def execute(program: Semspec, rules: RuleBase, robot: Any = None, ctx: PlanConte
     value: Any = NIL
     escaped: Failure | None = None
     try:
-        value = ctx.guarded(lambda: ctx.run_task("program", (), "root-call", lambda: ctx.apply(fn, args)))
+        value = ctx.guarded(lambda: ctx.run_task("program", (), Kind.ROOT_CALL, lambda: ctx.apply(fn, args)))
     except Failure as f:
         escaped = f
     except LispSignal as s:
         escaped = failure("control-error", message=f"({s}) escaped its with-failure-handling form")
-    ctx.tasks.finish("failed" if escaped else "succeeded", escaped, value)
+    ctx.tasks.finish(Status.FAILED if escaped else Status.SUCCEEDED, escaped, value)
     output = ctx.output.getvalue() if hasattr(ctx.output, "getvalue") else ""
     return EvalResult(value, output, escaped, ctx.tasks)

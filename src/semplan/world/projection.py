@@ -15,6 +15,7 @@ from typing import Any
 from semplan.lisp.errors import failure
 from semplan.lisp.printer import to_string
 from semplan.lisp.types import Designator, Symbol
+from semplan.plan.tasks import Kind
 from semplan.world.body import HOME
 from semplan.world.bullet import pb
 from semplan.world.costmap import BaseCosts, base_generator
@@ -284,7 +285,7 @@ class Projection:
     def _record(ctx: Any, *resolved: Any) -> None:
         """Show the plan's task node with its arguments as resolved (names and poses found)."""
         tasks = getattr(ctx, "tasks", None)
-        if tasks is not None and tasks.current.kind == "plan":
+        if tasks is not None and tasks.current.kind == Kind.PLAN:
             tasks.current.args = resolved
 
     def go_to(self, ctx: Any, location: Designator) -> Any:

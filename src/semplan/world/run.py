@@ -11,6 +11,7 @@ from semplan.lisp.source import SourceMap
 from semplan.lisp.types import Symbol, lisp_bool
 from semplan.plan.context import PlanContext
 from semplan.plan.program import EvalResult, plan_language, run_forms
+from semplan.plan.tasks import Status
 from semplan.world.live import LiveView
 from semplan.world.paths import go_arounds
 from semplan.world.projection import Metrics, Projection
@@ -96,7 +97,7 @@ def project_forms(forms: list, world: World, seed: int, params: dict | None = No
         head = run_forms(prelude, ctx)
         if head.failure is not None:
             return RunResult(seed, head, projection.metrics, projection.goal()), projection
-        ctx.tasks.root.status = "running"
+        ctx.tasks.root.status = Status.RUNNING
     for name, value in world.scene.settings.items():  # the scene's settings, after the prelude's defvars
         ctx.dynamic[Symbol(f"*{name}*")] = (lisp_bool(value) if isinstance(value, bool) else
                                             Symbol(value) if isinstance(value, str) else value)
