@@ -17,13 +17,13 @@ from semplan.cli.parse import LexiconOption, NoShippedLexiconOption, lexicon_or_
 from semplan.language.choice import Choice, choose, learn, load_scores, save_scores
 from semplan.language.lexicon import Lexicon, SentenceError, load_lexicon
 from semplan.lisp.printer import to_string
-from semplan.rules import load_rules, shipped_rule_paths
+from semplan.rules import rules_or_shipped
 
 
 def rules_with_scores(rules: Any, scores: Path | None) -> Any:
     """The rule base (shipped when ``rules`` is None) with learned score adjustments applied; scores
     that name no rule are reported (their rule was removed or changed since they were learned)."""
-    base = rules if rules is not None else load_rules(shipped_rule_paths())
+    base = rules_or_shipped(rules)
     if scores is not None:
         try:
             base.score_adjustments = load_scores(scores)

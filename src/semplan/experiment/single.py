@@ -23,7 +23,10 @@ from semplan.lisp.types import Symbol
 from semplan.plan.program import plan_language
 from semplan.rules.interpreter import Interpretation, interpret, knowledge_context
 from semplan.rules.listing import as_expression, reachable_functions
-from semplan.rules.rulebase import RuleBase, load_rules, shipped_rule_paths
+from semplan.rules.rulebase import RuleBase, rules_or_shipped
+from semplan.rules.rulebase import (
+    shipped_rule_paths as shipped_rule_paths,  # re-exported: the shipped rules, beside run
+)
 from semplan.semspec.reading import read_semspec
 from semplan.semspec.semspec import Semspec
 from semplan.world.knowledge import SceneKnowledge
@@ -76,7 +79,7 @@ def prepare(source: Semspec | str | Path | list, scene: Scene, rules: RuleBase |
         return Prepared(source, parameters=_dynamic_names(source), sources=sources)
     if not isinstance(source, Semspec):
         raise ProgramError(f"run: expected a semspec or a program, got {type(source).__name__}")
-    base = rules if rules is not None else load_rules(shipped_rule_paths())
+    base = rules_or_shipped(rules)
     ctx = knowledge_context(base, knowledge=SceneKnowledge(scene))
     return prepared_from(interpret(source, base, ctx=ctx), base, semspec=source)
 

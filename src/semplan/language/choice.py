@@ -22,7 +22,7 @@ from semplan.lisp.printer import to_string
 from semplan.plan.program import plan_language
 from semplan.rules.interpreter import InterpretationError, interpret_all, knowledge_context
 from semplan.rules.listing import reachable_functions
-from semplan.rules.rulebase import RuleBase, load_rules, shipped_rule_paths
+from semplan.rules.rulebase import RuleBase, rules_or_shipped
 from semplan.semspec.semspec import Semspec
 from semplan.world.knowledge import SceneKnowledge
 from semplan.world.request import Request, RequestError, request_for
@@ -168,7 +168,7 @@ def choose(sentence: str, scene: str | Any = "kitchen", seeds: int = 5, rules: R
             world.close()
         raise
     try:
-        base = rules if rules is not None else load_rules(shipped_rule_paths())
+        base = rules_or_shipped(rules)
         candidates = candidates_for(readings, world, base)
         if len(candidates) > 1:
             project_candidates(candidates, world, seeds, first_seed)

@@ -148,6 +148,11 @@ def _index_key(antecedent: Semspec, frequency: dict[str, int]) -> tuple:
     return ("any",)
 
 
+def rules_or_shipped(rules: RuleBase | None) -> RuleBase:
+    """``rules``, or (when none are given) the shipped rules, loaded."""
+    return rules if rules is not None else load_rules(shipped_rule_paths())
+
+
 def shipped_rule_paths() -> list[Path]:
     """The rule directory shipped in the package: the paper's knowledge, transport and language rules."""
     return [Path(str(resources.files("semplan") / "data" / "rules"))]

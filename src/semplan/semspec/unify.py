@@ -14,7 +14,7 @@ first one chosen fails further on, the next is tried.
 
 from __future__ import annotations
 
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -136,29 +136,43 @@ def _unify(p: Any, v: Any, m: Match, path: Path, onto: Ontology | None) -> Itera
         yield m
 
 
-def _unify_all(ps: tuple, vs: tuple, m: Match, path: Path, onto: Ontology | None) -> Iterator[Match]:
-    """Every way the patterns ``ps`` match the values ``vs``, pairwise, in order."""
+Walk = Callable[[Any, Any, Match, Path, "Ontology | None"], Iterator[Match]]
+
+
+def _each(walk: Walk, ps: tuple, vs: tuple, m: Match, path: Path, onto: Ontology | None) -> Iterator[Match]:
+    """Every way ``walk`` takes the patterns ``ps`` to the values ``vs``, pairwise, in order."""
     if not ps:
         yield m
         return
-    for m1 in _unify(ps[0], vs[0], m, path, onto):
-        yield from _unify_all(ps[1:], vs[1:], m1, path, onto)
+    for m1 in walk(ps[0], vs[0], m, path, onto):
+        yield from _each(walk, ps[1:], vs[1:], m1, path, onto)
 
 
-def _unify_designator(p: Designator, v: Designator, m: Match, path: Path, onto: Ontology | None
-                      ) -> Iterator[Match]:
+def _unify_all(ps: tuple, vs: tuple, m: Match, path: Path, onto: Ontology | None) -> Iterator[Match]:
+    return _each(_unify, ps, vs, m, path, onto)
+
+
+def _designator_values(p: Designator, v: Designator) -> tuple[tuple, tuple] | None:
+    """The property values of ``p`` and of ``v``, key by key, when they have the same kind and keys."""
     if p.kind is not v.kind or len(p.properties) != len(v.properties):
-        return
+        return None
     by_key = {prop[0]: prop for prop in v.properties}
     ps: list[Any] = []
     vs: list[Any] = []
     for prop in p.properties:
         other = by_key.get(prop[0])
         if other is None or len(other) != len(prop):
-            return
+            return None
         ps.extend(prop[1:])
         vs.extend(other[1:])
-    yield from _unify_all(tuple(ps), tuple(vs), m, path, onto)
+    return tuple(ps), tuple(vs)
+
+
+def _unify_designator(p: Designator, v: Designator, m: Match, path: Path, onto: Ontology | None
+                      ) -> Iterator[Match]:
+    values = _designator_values(p, v)
+    if values is not None:
+        yield from _unify_all(*values, m, path, onto)
 
 
 def _unify_semspec(p: Semspec, v: Semspec, m: Match, path: Path, onto: Ontology | None) -> Iterator[Match]:
@@ -248,26 +262,13 @@ def _subsume(g: Any, s: Any, m: Match, onto: Ontology | None) -> Iterator[Match]
 
 
 def _subsume_all(gs: tuple, ss: tuple, m: Match, onto: Ontology | None) -> Iterator[Match]:
-    if not gs:
-        yield m
-        return
-    for m1 in _subsume(gs[0], ss[0], m, onto):
-        yield from _subsume_all(gs[1:], ss[1:], m1, onto)
+    return _each(lambda g, s, m, _, onto: _subsume(g, s, m, onto), gs, ss, m, (), onto)
 
 
 def _subsume_designator(g: Designator, s: Designator, m: Match, onto: Ontology | None) -> Iterator[Match]:
-    if g.kind is not s.kind or len(g.properties) != len(s.properties):
-        return
-    by_key = {prop[0]: prop for prop in s.properties}
-    gs: list[Any] = []
-    ss: list[Any] = []
-    for prop in g.properties:
-        other = by_key.get(prop[0])
-        if other is None or len(other) != len(prop):
-            return
-        gs.extend(prop[1:])
-        ss.extend(other[1:])
-    yield from _subsume_all(tuple(gs), tuple(ss), m, onto)
+    values = _designator_values(g, s)
+    if values is not None:
+        yield from _subsume_all(*values, m, onto)
 
 
 def _subsume_semspec(g: Semspec, s: Semspec, m: Match, onto: Ontology | None) -> Iterator[Match]:
