@@ -116,7 +116,7 @@ def run_exploration(spec: Spec, runs: int, seed: int, vary: Any, workers: int, e
                    overwrite=overwrite, force_workers=force_workers, limits=limits)
     try:
         if quiet:
-            return explore(spec, runs, seed, vary, **options)
+            return explore(spec, runs, seed=seed, vary=vary, **options)
         columns = (TextColumn("[progress.description]{task.description}"), BarColumn(), MofNCompleteColumn(),
                    TextColumn("{task.fields[rate]} runs/s"), TimeRemainingColumn())
         with Progress(*columns, console=err, transient=False) as bar:
@@ -127,7 +127,7 @@ def run_exploration(spec: Spec, runs: int, seed: int, vary: Any, workers: int, e
                 elapsed = time.perf_counter() - start
                 bar.update(task, completed=done, total=total, rate=f"{done / elapsed:.1f}" if elapsed > 0 else "-")
 
-            return explore(spec, runs, seed, vary, progress=progress, **options)
+            return explore(spec, runs, seed=seed, vary=vary, progress=progress, **options)
     except (ExploreError, StoreError) as e:
         raise bad_input(e.describe()) from None
 

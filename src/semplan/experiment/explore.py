@@ -102,7 +102,7 @@ def jobs_for(runs: int, seed: int, vary: tuple[str, tuple[str, ...]] | None) -> 
     return [Job(seed + i, name, value) for value in values for i in range(runs)]
 
 
-def explore(spec: Spec, runs: int, seed: int = 0, vary: tuple[str, tuple[str, ...]] | None = None, *,
+def explore(spec: Spec, runs: int, *, seed: int = 0, vary: tuple[str, tuple[str, ...]] | None = None,
             workers: int = 1, executor: str = "local", ray_address: str | None = None, db: str = DEFAULT_URL,
             name: str | None = None, resume: str | None = None, overwrite: bool = False,
             limits: Limits | None = None, force_workers: bool = False,

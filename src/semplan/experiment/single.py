@@ -123,7 +123,7 @@ def parameter_bindings(params: dict[str, Any], allowed: set[str]) -> dict[str, A
     return out
 
 
-def run(source: Semspec | str | Path | list | None, scene: str | Scene = "kitchen", seed: int = 0,
+def run(source: Semspec | str | Path | list | None, *, scene: str | Scene = "kitchen", seed: int = 0,
         params: dict[str, Any] | None = None, rules: RuleBase | None = None, world: World | None = None,
         render: str | None = None, prepared: Prepared | None = None, max_rejections: int = 30,
         preferred: dict | None = None, gui: bool = False, speed: float = 1.0, hold: float = 0.0,
@@ -155,8 +155,10 @@ def run(source: Semspec | str | Path | list | None, scene: str | Scene = "kitche
             color_objects(world)   # the scene's colours, as in pictures (the looks only)
             view = LiveView(world, speed)
         request = request_for(prepared.semspec, world) if prepared.semspec is not None else None
-        result, _ = project_forms(prepared.forms, world, seed, bindings, prepared.language, prepared.prelude,
-                                  render, max_rejections, preferred, prepared.sources, view, limits, request)
+        result, _ = project_forms(prepared.forms, world, seed, params=bindings, language=prepared.language,
+                                  prelude=prepared.prelude, render=render, max_rejections=max_rejections,
+                                  preferred=preferred, sources=prepared.sources, view=view, limits=limits,
+                                  request=request)
         if view is not None and hold:
             view.hold(hold)
     finally:

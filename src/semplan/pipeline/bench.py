@@ -80,16 +80,16 @@ def bench(runs: int = 340, single_runs: int = 60, workers: int = 2, progress: St
         big.close()
         say(f"{runs} runs on {workers} workers", 0, runs)
         start = time.perf_counter()
-        exploration = explore(spec, runs, 0, None, workers=workers, db=f"sqlite:///{Path(tmp) / 'wall.sqlite'}",
+        exploration = explore(spec, runs, workers=workers, db=f"sqlite:///{Path(tmp) / 'wall.sqlite'}",
                               progress=lambda done, total: say(f"{runs} runs on {workers} workers", done, total))
         wall = time.perf_counter() - start
         n = max(20, runs // 3)   # the speed-up: the same n runs on 1 and on 2 workers, start-up included
         start = time.perf_counter()
-        explore(spec, n, 0, None, workers=1, db=f"sqlite:///{Path(tmp) / 'one.sqlite'}",
+        explore(spec, n, workers=1, db=f"sqlite:///{Path(tmp) / 'one.sqlite'}",
                 progress=lambda done, total: say(f"{n} runs on 1 worker", done, total))
         wall_one = time.perf_counter() - start
         start = time.perf_counter()
-        explore(spec, n, 0, None, workers=workers, db=f"sqlite:///{Path(tmp) / 'two.sqlite'}",
+        explore(spec, n, workers=workers, db=f"sqlite:///{Path(tmp) / 'two.sqlite'}",
                 progress=lambda done, total: say(f"{n} runs on {workers} workers", done, total))
         wall_two = time.perf_counter() - start
     per_run = statistics.median(times)

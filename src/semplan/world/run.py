@@ -72,7 +72,7 @@ class RunResult:
         }
 
 
-def project_forms(forms: list, world: World, seed: int, params: dict | None = None,
+def project_forms(forms: list, world: World, seed: int, *, params: dict | None = None,
                   language: Any = None, prelude: list | None = None,
                   render: str | None = None, max_rejections: int = 30,
                   preferred: dict | None = None, sources: SourceMap | None = None,
