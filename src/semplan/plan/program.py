@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import io
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
@@ -50,11 +51,21 @@ class EvalResult:
 
 def run_forms(forms: list, ctx: PlanContext) -> EvalResult:
     """Evaluate ``forms`` in order; a failure that escapes ends the run and is returned, not raised."""
+    def forms_in_order() -> Any:
+        value: Any = NIL
+        for form in forms:
+            value = ctx.eval(form)
+        return value
+    return run_to_end(forms_in_order, ctx)
+
+
+def run_to_end(thunk: Callable[[], Any], ctx: PlanContext) -> EvalResult:
+    """Run ``thunk`` (a program, or its call) in ``ctx`` and close the task tree: a failure that escapes
+    is the result, not raised; so is a (retry)/(return) whose handler form has already exited."""
     value: Any = NIL
     escaped: Failure | None = None
     try:
-        for form in forms:
-            value = ctx.eval(form)
+        value = thunk()
     except Failure as f:
         escaped = f
     except LispSignal as s:  # a (retry)/(return) whose handler form has already exited

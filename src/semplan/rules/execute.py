@@ -4,11 +4,9 @@ from __future__ import annotations
 
 from typing import Any
 
-from semplan.lisp.errors import Failure, LispSignal, failure
-from semplan.lisp.types import NIL
 from semplan.plan.context import PlanContext
-from semplan.plan.program import EvalResult
-from semplan.plan.tasks import Kind, Status
+from semplan.plan.program import EvalResult, run_to_end
+from semplan.plan.tasks import Kind
 from semplan.rules.interpreter import knowledge_context
 from semplan.rules.rulebase import RuleBase
 from semplan.semspec.semspec import Semspec
@@ -26,17 +24,9 @@ def execute(program: Semspec, rules: RuleBase, robot: Any = None, ctx: PlanConte
             knowledge: Any = None) -> EvalResult:
     """Run ``program`` (with the rule base's knowledge loaded) with ``robot`` and ``knowledge`` of the
     world; failures are results, not exceptions."""
-    if ctx is None:
-        ctx = knowledge_context(rules, robot=robot, knowledge=knowledge)
+    run = ctx if ctx is not None else knowledge_context(rules, robot=robot, knowledge=knowledge)
     fn, args = program_call(program)
-    value: Any = NIL
-    escaped: Failure | None = None
-    try:
-        value = ctx.guarded(lambda: ctx.run_task("program", (), Kind.ROOT_CALL, lambda: ctx.apply(fn, args)))
-    except Failure as f:
-        escaped = f
-    except LispSignal as s:
-        escaped = failure("control-error", message=f"({s}) escaped its with-failure-handling form")
-    ctx.tasks.finish(Status.FAILED if escaped else Status.SUCCEEDED, escaped, value)
-    output = ctx.output.getvalue() if hasattr(ctx.output, "getvalue") else ""
-    return EvalResult(value, output, escaped, ctx.tasks)
+
+    def call() -> Any:
+        return run.run_task("program", (), Kind.ROOT_CALL, lambda: run.apply(fn, args))
+    return run_to_end(lambda: run.guarded(call), run)
