@@ -165,3 +165,14 @@ def test_distances_from_one_start_equal_the_shortest_paths(obstacles, start, goa
         expected = None if path is None else path_length(path)
         got = None if tree is None else tree_distance(tree, goal, obstacles)
         assert got == expected
+
+
+def test_a_cache_folder_that_cannot_be_written_only_costs_solving_again(world, tmp_path):
+    blocked = tmp_path / "a-file"
+    blocked.write_text("not a folder")
+    w = World(load_scene("kitchen"), reach_cache=blocked / "reach")   # under a file: nothing can be written
+    try:
+        assert w.robot.map == world.robot.map
+        assert blocked.read_text() == "not a folder"
+    finally:
+        w.close()
