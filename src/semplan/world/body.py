@@ -21,6 +21,7 @@ from semplan.world.reachability import (
     kinematics_of,
     reach_map,
     shoulder_frame,
+    solve_pose,
 )
 from semplan.world.scene import RobotSpec, SceneError
 
@@ -59,6 +60,7 @@ class RobotBody:
         self.pose = spec.start
         self.joints: tuple[float, ...] = HOME
         arm = ArmModel(spec.model, EE_LINK, ARM_JOINTS, HOME, REACH_TOLERANCE, self.mount, spec.arm_height)
+        self.model = arm
         self.map: ReachMap | None = reach_map(arm, kinematics_of(self.arm, cid), cache) \
             if reachability == "map" else None
         self.teleport((0.0, 0.0, 0.0))
@@ -120,23 +122,15 @@ class RobotBody:
             return False
         r, dz, bearing = self._arm_frame(self.pose, target)
         seed = self.map.seed(r, dz, bearing, yaw - self.pose[2] - self.shoulder[3]) if self.map is not None else None
-        cid = self.world.cid
         orn = pb.getQuaternionFromEuler((DOWN[0], DOWN[1], yaw))
         before = self.joints
         for start in ((seed,) if only_seed and seed is not None else (seed, before)):
             if start is None:
                 continue
-            self.set_joints(start)
-            for k in range(iterations):
-                q = pb.calculateInverseKinematics(self.arm, EE_LINK, target, orn, maxNumIterations=20,
-                                                  residualThreshold=1e-3, **cid)
-                self.set_joints(q)
-                pos, _ = self.gripper()
-                error = math.dist(pos, target)
-                if error <= REACH_TOLERANCE:
-                    return True
-                if k >= 2 and error > 0.03:
-                    break  # not converging from this start
+            q = solve_pose(self.arm, self.model, target, orn, start, self.world.cid, iterations)
+            if q is not None:
+                self.joints = q
+                return True
         self.set_joints(before)
         return False
 

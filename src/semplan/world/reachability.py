@@ -176,7 +176,7 @@ def solve_map(arm: ArmModel, key: str = "") -> ReachMap:
         for i in range(nr):
             for j in range(nz):
                 target = (sx + c * i * STEP, sy + n * i * STEP, sz + DZ_MIN + j * STEP)
-                solutions[i * nz + j] = _solve(body, arm, target, orn, arm.home, cid)
+                solutions[i * nz + j] = solve_pose(body, arm, target, orn, arm.home, cid)
         sign = _wrist_sign(body, arm, solutions, cid)
     finally:
         pb.disconnect(client)
@@ -187,9 +187,12 @@ def _set(body: int, arm: ArmModel, q: Sequence[float], cid: dict) -> None:
     pb.resetJointStatesMultiDof(body, list(arm.joints), [[v] for v in q[:len(arm.joints)]], **cid)
 
 
-def _solve(body: int, arm: ArmModel, target: tuple, orn: tuple, seed: Joints, cid: dict) -> Joints | None:
+def solve_pose(body: int, arm: ArmModel, target: Sequence[float], orn: Sequence[float], seed: Sequence[float],
+               cid: dict, iterations: int = 8) -> Joints | None:
+    """Iterated IK from ``seed``: the joints that put the gripper within the tolerance of ``target``
+    (the arm is left there), else ``None`` (the arm is left wherever IK stopped)."""
     _set(body, arm, seed, cid)
-    for k in range(8):
+    for k in range(iterations):
         q = pb.calculateInverseKinematics(body, arm.ee_link, target, orn, maxNumIterations=20,
                                           residualThreshold=1e-3, **cid)
         _set(body, arm, q, cid)
@@ -198,7 +201,7 @@ def _solve(body: int, arm: ArmModel, target: tuple, orn: tuple, seed: Joints, ci
         if error <= arm.tolerance:
             return tuple(float(v) for v in q[:len(arm.joints)])
         if k >= 2 and error > 0.03:
-            return None
+            return None   # not converging from this start
     return None
 
 
@@ -244,4 +247,5 @@ def _write(path: Path, m: ReachMap) -> None:
             Path(tmp).unlink(missing_ok=True)
 
 
-__all__ = ["ArmModel", "ReachMap", "Reachability", "cache_folder", "kinematics_of", "map_key", "reach_map", "solve_map"]
+__all__ = ["ArmModel", "ReachMap", "Reachability", "cache_folder", "kinematics_of", "map_key", "reach_map",
+           "shoulder_frame", "solve_map", "solve_pose"]
