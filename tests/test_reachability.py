@@ -176,3 +176,8 @@ def test_a_cache_folder_that_cannot_be_written_only_costs_solving_again(world, t
         assert blocked.read_text() == "not a folder"
     finally:
         w.close()
+
+
+def test_an_unknown_way_of_answering_reach_is_refused():
+    with pytest.raises(ValueError, match="reachability: expected 'map' or 'ik'"):
+        World(load_scene("kitchen"), reachability="guess")

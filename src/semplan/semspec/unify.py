@@ -106,15 +106,10 @@ def candidate_keys(k: Keyword, v: Semspec, taken: frozenset[Keyword], explicit: 
 def _unify(p: Any, v: Any, m: Match, path: Path, onto: Ontology | None) -> Iterator[Match]:
     """Every extension of ``m`` under which pattern ``p`` matches value ``v``."""
     tp = type(p)
-    if tp is Variable:
-        bound = m.bound(p, v)
+    if tp is Variable or tp is KeywordVariable:
+        bound = _variable(p, v, m)
         if bound is not None:
             yield bound
-    elif tp is KeywordVariable:
-        if type(v) is Keyword:
-            bound = m.bound(p.variable, Symbol(v.name))
-            if bound is not None:
-                yield bound
     elif tp is Semspec:
         if type(v) is Semspec:
             yield from _unify_semspec(p, v, m, path, onto)
@@ -146,6 +141,13 @@ def _each(walk: Walk, ps: tuple, vs: tuple, m: Match, path: Path, onto: Ontology
         return
     for m1 in walk(ps[0], vs[0], m, path, onto):
         yield from _each(walk, ps[1:], vs[1:], m1, path, onto)
+
+
+def _variable(p: Variable | KeywordVariable, v: Any, m: Match) -> Match | None:
+    """``m`` with ``?x`` bound to ``v``, or ``:?x``'s ``?x`` bound to keyword ``v``'s name; ``None`` if not."""
+    if isinstance(p, KeywordVariable):
+        return m.bound(p.variable, Symbol(v.name)) if type(v) is Keyword else None
+    return m.bound(p, v)
 
 
 def _unify_all(ps: tuple, vs: tuple, m: Match, path: Path, onto: Ontology | None) -> Iterator[Match]:
@@ -229,17 +231,12 @@ def _signature(p: FunctionPattern, name: Any, params: LambdaList, m: Match) -> M
 def _subsume(g: Any, s: Any, m: Match, onto: Ontology | None) -> Iterator[Match]:
     """Every extension of ``m`` under which pattern ``g`` matches all that pattern ``s`` matches."""
     tg = type(g)
-    if tg is Variable:
-        bound = m.bound(g, s)
+    if tg is not Variable and type(s) is Variable:
+        return   # the specific side is more general here
+    if tg is Variable or tg is KeywordVariable:
+        bound = _variable(g, s, m)
         if bound is not None:
             yield bound
-    elif type(s) is Variable:
-        return   # the specific side is more general here
-    elif tg is KeywordVariable:
-        if type(s) is Keyword:
-            bound = m.bound(g.variable, Symbol(s.name))
-            if bound is not None:
-                yield bound
     elif tg is Semspec:
         if type(s) is Semspec:
             yield from _subsume_semspec(g, s, m, onto)

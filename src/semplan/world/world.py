@@ -72,6 +72,8 @@ class World:
 
     def __init__(self, scene: Scene, gui: bool = False, *, reachability: Reachability = "map",
                  reach_cache: Path | None = None) -> None:
+        if reachability not in ("map", "ik"):
+            raise ValueError(f"reachability: expected 'map' or 'ik', got {reachability!r}")
         if gui:
             problem = display_problem()
             if problem is not None:
