@@ -23,15 +23,15 @@ class FakeRobot:
         self.delivered: dict[str, str] = {}
         self.held = None
 
-    def go_to(self, ctx, location):
+    def go_to(self, location, manner=None):
         self.log.append(("go-to", to_string(location)))
         return location
 
-    def perceive(self, ctx, obj):
+    def perceive(self, obj):
         self.log.append(("perceive", to_string(obj)))
         return obj
 
-    def pick(self, ctx, obj):
+    def pick(self, obj, manner=None):
         self.log.append(("pick", to_string(obj)))
         name = to_string(obj.get("name") or obj.get("type"))
         if name in self.on_tray:
@@ -39,7 +39,7 @@ class FakeRobot:
         self.held = name
         return obj
 
-    def place(self, ctx, obj, location):
+    def place(self, obj, location, manner=None):
         self.log.append(("place", to_string(obj), to_string(location)))
         name = to_string(obj.get("name") or obj.get("type"))
         if _is_on_tray(location):
@@ -54,14 +54,14 @@ class FakeRobot:
         self.held = None
         return location
 
-    def holding(self, ctx):
+    def holding(self):
         return self.held or NIL
 
-    def robot_pose(self, ctx):
+    def robot_pose(self):
         return (0.0, 0.0, 0.0)
 
-    def reference(self, ctx, location, obj=None):
+    def reference(self, location, obj=None, manner=None):
         raise failure("designator-error", location, message="reference: this robot has no designator generators")
 
-    def next_solution(self, ctx, location):
+    def next_solution(self, location):
         raise failure("designator-error", location, message="next-solution: this robot has no designator generators")

@@ -9,9 +9,10 @@ import pytest
 from typer.testing import CliRunner
 
 from semplan.cli import app
+from semplan.experiment.projecting import project_forms
 from semplan.experiment.single import run as run_semspec
 from semplan.lisp import Designator, Symbol, failure, read_all
-from semplan.world import World, load_scene, project_forms
+from semplan.world import World, load_scene
 from semplan.world.costmap import BaseCosts, base_generator
 from semplan.world.locations import placement_generator
 from semplan.world.navigation import Rect
@@ -50,20 +51,20 @@ def test_go_to_a_location_already_satisfied_does_not_move(world):
     result, proj = project_forms(read_all("(go-to (a location (near (an object (name cup-1)))))"
                                           "(go-to (a location (near (an object (name cup-1)))))"), world, 3)
     assert result.failure is None
-    assert proj.metrics.navigations == 1        # the second go-to is satisfied where the robot stands
-    assert len(proj.metrics.path) >= 2
-    moved = proj.metrics.distance
+    assert result.metrics.navigations == 1        # the second go-to is satisfied where the robot stands
+    assert len(result.metrics.path) >= 2
+    moved = result.metrics.distance
     result, proj = project_forms(read_all("(go-to (a location (near (an object (name cup-1)))))"), world, 3)
-    assert proj.metrics.distance == pytest.approx(moved)
+    assert result.metrics.distance == pytest.approx(moved)
 
 
 def test_base_poses_come_best_first_by_driving_distance(world):
     for seed in range(4):
-        proj = Projection(world, seed)
+        proj = Projection(world, seed).resolution
         start = world.robot.pose[:2]
         costs = BaseCosts(candidates=8, drive_weight=100.0, target_weight=0.0)
         poses = [s for _, s in zip(range(8), base_generator(proj, near(cup("cup-2")), costs))]
-        drives = [proj.drive_distance(start, s[:2]) for s in poses]
+        drives = [world.drive.distance(start, s[:2]) for s in poses]
         assert len(poses) >= 2
         assert drives[0] == pytest.approx(min(drives))   # the batch is ranked, not "the first sample"
 
@@ -72,31 +73,31 @@ def test_more_candidates_drive_less_than_the_first_valid_sample(world):
     def drive(candidates):
         total = 0.0
         for seed in range(6):
-            proj = Projection(world, seed)
+            proj = Projection(world, seed).resolution
             start = world.robot.pose[:2]
             s = next(base_generator(proj, near(cup("cup-3")), BaseCosts(candidates=candidates)))
-            total += proj.drive_distance(start, s[:2])
+            total += world.drive.distance(start, s[:2])
         return total
     assert drive(10) < drive(1)
 
 
 def test_resolution_is_deterministic_for_a_seed(world):
     def poses(seed):
-        proj = Projection(world, seed)
+        proj = Projection(world, seed).resolution
         return [s for _, s in zip(range(5), base_generator(proj, near(cup("cup-1"), cup("cup-2")), BaseCosts()))]
     assert poses(7) == poses(7)
     assert poses(7) != poses(8)
 
 
 def test_a_pose_serving_more_targets_ranks_first(world):
-    proj = Projection(world, 2)
+    proj = Projection(world, 2).resolution
     first = next(base_generator(proj, near(cup("cup-1"), cup("cup-2")), BaseCosts()))
     robot = world.robot
     both = [robot.reachable_from((first[0], first[1], first[3]), world.grasp_point(world.bodies[n].id))
             for n in ("cup-1", "cup-2")]
     assert both[0]
     # whenever some candidate of the batch reaches both cups, the chosen one does
-    proj = Projection(world, 2)
+    proj = Projection(world, 2).resolution
     batch = [s for _, s in zip(range(10), base_generator(proj, near(cup("cup-1"), cup("cup-2")), BaseCosts()))]
     any_both = any(robot.reachable_from((s[0], s[1], s[3]), world.grasp_point(world.bodies["cup-2"].id))
                    for s in batch)
@@ -121,14 +122,14 @@ def test_base_parameters_come_from_the_scene_and_param_overrides_them(world):
 
 
 def _capacity(world, seed):
-    proj = Projection(world, seed)
+    proj = Projection(world, seed).resolution
     n = 0
     for name in ("cup-1", "cup-2", "cup-3", "cup-4"):
         body = world.bodies[name]
         s = next(placement_generator(proj, on_tray(), body), None)
         if s is None:
             break
-        world.set_pose(body.id, proj._rest_pose(body, s), yaw_quat(s[3]))
+        world.set_pose(body.id, proj.carrying.rest_pose(body, s), yaw_quat(s[3]))
         proj.state.attached[name] = "tray"
         n += 1
     return n
@@ -156,17 +157,17 @@ def test_a_failed_drive_while_holding_a_cup_is_not_tray_full(world, monkeypatch)
     original_go_to, original_place = Projection.go_to, Projection.place
     placed = {"n": 0}
 
-    def go_to(self, ctx, location):
+    def go_to(self, location, manner):
         if self.state.held is not None and self.state.held.startswith("cup"):
             raise failure("desig-not-resolved", location, message="test: no base pose")
-        return original_go_to(self, ctx, location)
+        return original_go_to(self, location, manner)
 
-    def place(self, ctx, obj, location):
+    def place(self, obj, location, manner):
         target = location.get("on")
         if isinstance(target, Designator) and placed["n"] == 0:
             placed["n"] += 1   # the first on-tray place is out of reach: pick-place drives
             raise failure("manipulation-pose-unreachable", location, message="test: out of reach")
-        return original_place(self, ctx, obj, location)
+        return original_place(self, obj, location, manner)
 
     monkeypatch.setattr(Projection, "go_to", go_to)
     monkeypatch.setattr(Projection, "place", place)

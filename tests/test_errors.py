@@ -48,11 +48,11 @@ def test_a_semplan_error_that_escapes_a_command_is_a_message_and_exit_2(capsys):
 class _BrokenRobot:
     """A robot whose code has a bug: a KeyError inside ``go_to``, an arity mistake inside ``pick``."""
 
-    def go_to(self, ctx, location):
+    def go_to(self, location, manner):
         return {}["no such key"]
 
-    def pick(self, ctx, obj):
-        return self.go_to(ctx)   # called with too few arguments: a TypeError inside the simulator
+    def pick(self, obj, manner):
+        return self.go_to(obj)   # called with too few arguments: a TypeError inside the simulator
 
 
 def _run(program: str, robot):

@@ -133,11 +133,9 @@ def test_coordinated_and_counted_objects_are_all_asked_for(kitchen):
 
 
 def test_the_check_counts_only_what_holds_at_the_end(kitchen):
-    from semplan.world.projection import Projection
-
     (s,) = parse("put the red cup on the tray", scene=kitchen.scene)
     request = request_for(s, kitchen)
-    before = check_request(request, Projection(kitchen, 0))
+    before = check_request(request, kitchen, kitchen.reset(0))
     assert (before.satisfied, before.total) == (0, 1) and before.unmet == ("the red cup on the tray",)
 
 

@@ -8,8 +8,9 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
+from semplan.experiment.projecting import project_forms, project_program
 from semplan.lisp import read_all, to_string
-from semplan.world import World, load_scene, project_forms, project_program
+from semplan.world import World, load_scene
 from semplan.world.navigation import Rect, path_length, shortest_path
 
 ROOT = Path(__file__).parent.parent
@@ -69,14 +70,14 @@ def test_go_to_into_furniture_fails(world):
 def test_object_designators_resolve_by_type_name_and_colour(world):
     result, projection = run(world, """
       (list (an object (type cup)) (an object (type cup) (name cup-2)) (an object (color yellow)) (an object (type tray)))""")
-    bodies = [projection.resolve_object(d).name for d in result.result.value]
+    bodies = [projection.resolution.resolve_object(d).name for d in result.result.value]
     assert bodies == ["cup-1", "cup-2", "cup-4", "tray"]
 
 
 def test_equal_designators_resolve_to_different_objects(world):
     result, projection = run(world, "(list (an object (type cup)) (an object (type cup)) "
                                     "(an object (type cup)) (an object (type cup)))")
-    names = [projection.resolve_object(d).name for d in result.result.value]
+    names = [projection.resolution.resolve_object(d).name for d in result.result.value]
     assert sorted(names) == ["cup-1", "cup-2", "cup-3", "cup-4"]
 
 

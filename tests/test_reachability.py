@@ -11,8 +11,9 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from semplan.experiment.projecting import project_forms
 from semplan.lisp import read_all
-from semplan.world import World, load_scene, project_forms
+from semplan.world import World, load_scene
 from semplan.world.body import HOME
 from semplan.world.navigation import (
     Rect,

@@ -37,6 +37,7 @@ from semplan.cli.interpret import (
 from semplan.cli.learn import choose_or_exit, print_choice, rules_with_scores
 from semplan.cli.parse import LexiconOption, NoShippedLexiconOption, lexicon_or_exit
 from semplan.cli.show import print_tree
+from semplan.experiment.projecting import RunResult
 from semplan.experiment.single import ProgramError, parameter_bindings, prepare, run
 from semplan.limits import DEFAULT_LIMITS, Limits
 from semplan.lisp.errors import ReadError
@@ -46,7 +47,7 @@ from semplan.lisp.source import SourceMap
 from semplan.plan import PlanContext, plan_language, run_forms
 from semplan.rules import InterpretationError, execute, print_listing
 from semplan.rules.interpreter import knowledge_context
-from semplan.world import RunResult, World
+from semplan.world import World
 from semplan.world.live import display_problem
 from semplan.world.request import RequestError
 

@@ -11,6 +11,7 @@ from pathlib import Path
 from typing import Any
 
 from semplan.errors import SemplanError
+from semplan.experiment.projecting import RunResult, project_forms
 from semplan.inputs import InputError, read_input
 from semplan.limits import DEFAULT_LIMITS, Limits
 from semplan.lisp.errors import ReadError
@@ -32,7 +33,6 @@ from semplan.semspec.semspec import Semspec
 from semplan.world.knowledge import SceneKnowledge
 from semplan.world.live import LiveView, color_objects
 from semplan.world.request import request_for
-from semplan.world.run import RunResult, project_forms
 from semplan.world.scene import Scene, load_scene
 from semplan.world.world import World
 

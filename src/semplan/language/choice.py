@@ -14,6 +14,7 @@ from typing import Any
 
 import yaml
 
+from semplan.experiment.projecting import RunResult
 from semplan.experiment.single import prepared_from, run
 from semplan.inputs import InputError, load_yaml, read_input
 from semplan.language.lexicon import Lexicon
@@ -26,7 +27,6 @@ from semplan.rules.rulebase import RuleBase, rules_or_shipped
 from semplan.semspec.semspec import Semspec
 from semplan.world.knowledge import SceneKnowledge
 from semplan.world.request import Request, RequestError, request_for
-from semplan.world.run import RunResult
 from semplan.world.scene import load_scene
 from semplan.world.world import World
 

@@ -6,38 +6,54 @@ robot), and so do ``reference`` and ``next-solution`` (designator resolution). `
 the rules may ask about the scene (``scene-objects``, ``goal-objects``, ``goal-locations``,
 ``support-of``, ``objects-for``, ``places-for``), answered by ``ctx.knowledge`` (the scene's
 description while interpreting, the projection while running). Without them, they fail with ``no-world``.
+
+The plans hand the robot the ``Manner`` the program binds (``semplan.plan.manner``); a robot that
+resolved its arguments (an object's name and pose, the base pose chosen) returns them in ``Acted``,
+and the plan layer shows them on the plan's task node.
 """
 
 from __future__ import annotations
 
 import inspect
 from collections.abc import Callable
+from dataclasses import dataclass
 from typing import Any, Protocol, runtime_checkable
 
 from semplan.lisp.errors import failure
 from semplan.lisp.functions import Builtin
 from semplan.lisp.types import Designator, Symbol
+from semplan.plan.manner import Manner, manner_of
+from semplan.plan.tasks import Kind
+
+
+@dataclass(frozen=True)
+class Acted:
+    """What a basic plan returns (``value``) and its arguments as the robot resolved them (``resolved``)."""
+
+    value: Any
+    resolved: tuple
 
 
 @runtime_checkable
 class Robot(Protocol):
-    """What a backend provides; each method signals plan failures (``semplan.lisp.Failure``)."""
+    """What a backend provides; each method signals plan failures (``semplan.lisp.Failure``). The
+    acting ones may return ``Acted`` (the value and the resolved arguments) or the value alone."""
 
-    def go_to(self, ctx: Any, location: Designator) -> Any: ...
+    def go_to(self, location: Designator, manner: Manner) -> Any: ...
 
-    def perceive(self, ctx: Any, obj: Designator) -> Designator: ...
+    def perceive(self, obj: Designator) -> Any: ...
 
-    def pick(self, ctx: Any, obj: Designator) -> Any: ...
+    def pick(self, obj: Designator, manner: Manner) -> Any: ...
 
-    def place(self, ctx: Any, obj: Designator, location: Designator) -> Any: ...
+    def place(self, obj: Designator, location: Designator, manner: Manner) -> Any: ...
 
-    def holding(self, ctx: Any) -> Any: ...
+    def holding(self) -> Any: ...
 
-    def robot_pose(self, ctx: Any) -> Any: ...
+    def robot_pose(self) -> Any: ...
 
-    def reference(self, ctx: Any, location: Designator, obj: Designator | None) -> Any: ...
+    def reference(self, location: Designator, obj: Designator | None, manner: Manner) -> Any: ...
 
-    def next_solution(self, ctx: Any, location: Designator) -> Designator: ...
+    def next_solution(self, location: Designator) -> Designator: ...
 
 
 @runtime_checkable
@@ -71,37 +87,48 @@ def _designator(value: Any, plan: str, kind: str) -> Designator:
     return value
 
 
+def _done(ctx: Any, outcome: Any) -> Any:
+    """The plan's value; resolved arguments are shown on the plan's task node."""
+    if type(outcome) is not Acted:
+        return outcome
+    tasks = getattr(ctx, "tasks", None)
+    if tasks is not None and tasks.current.kind == Kind.PLAN:
+        tasks.current.args = outcome.resolved
+    return outcome.value
+
+
 def _go_to(ctx: Any, location: Any) -> Any:
     robot = _robot(ctx, "go-to")
-    return robot.go_to(ctx, _designator(location, "go-to", "location"))
+    return _done(ctx, robot.go_to(_designator(location, "go-to", "location"), manner_of(ctx)))
 
 
 def _perceive(ctx: Any, obj: Any) -> Any:
     robot = _robot(ctx, "perceive")
-    return robot.perceive(ctx, _designator(obj, "perceive", "object"))
+    return _done(ctx, robot.perceive(_designator(obj, "perceive", "object")))
 
 
 def _pick(ctx: Any, obj: Any) -> Any:
     robot = _robot(ctx, "pick")
-    return robot.pick(ctx, _designator(obj, "pick", "object"))
+    return _done(ctx, robot.pick(_designator(obj, "pick", "object"), manner_of(ctx)))
 
 
 def _place(ctx: Any, obj: Any, location: Any) -> Any:
     robot = _robot(ctx, "place")
-    return robot.place(ctx, _designator(obj, "place", "object"), _designator(location, "place", "location"))
+    return _done(ctx, robot.place(_designator(obj, "place", "object"), _designator(location, "place", "location"),
+                                  manner_of(ctx)))
 
 
 def _holding(ctx: Any) -> Any:
-    return _robot(ctx, "holding").holding(ctx)
+    return _robot(ctx, "holding").holding()
 
 
 def _robot_pose(ctx: Any) -> Any:
-    return _robot(ctx, "robot-pose").robot_pose(ctx)
+    return _robot(ctx, "robot-pose").robot_pose()
 
 
 def _next_solution(ctx: Any, desig: Any) -> Any:
     robot = _robot(ctx, "next-solution")
-    return robot.next_solution(ctx, _designator(desig, "next-solution", "location"))
+    return robot.next_solution(_designator(desig, "next-solution", "location"))
 
 
 def _asking(method: str, name: str) -> Any:
@@ -122,8 +149,8 @@ def _asking(method: str, name: str) -> Any:
 def _reference(ctx: Any, desig: Any, obj: Any = None) -> Any:
     """Resolve a location designator now (for placing ``obj`` when given, else for the base)."""
     robot = _robot(ctx, "reference")
-    return robot.reference(ctx, _designator(desig, "reference", "location"),
-                           None if obj is None else _designator(obj, "reference", "object"))
+    return robot.reference(_designator(desig, "reference", "location"),
+                           None if obj is None else _designator(obj, "reference", "object"), manner_of(ctx))
 
 
 def plan_builtins() -> dict[Symbol, Builtin]:

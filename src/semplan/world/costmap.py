@@ -23,41 +23,31 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
 from semplan.lisp.errors import failure
-from semplan.lisp.printer import to_string
-from semplan.lisp.types import Designator, Symbol
+from semplan.lisp.types import Designator
+from semplan.plan.manner import Manner
 from semplan.world.locations import Sample, exit_distance, fixed, kind_of, target_point, xyz
 
 if TYPE_CHECKING:
-    from semplan.world.projection import Projection
-
-
-PARAMETERS = (("base-candidates", "candidates"), ("drive-weight", "drive_weight"), ("target-weight", "target_weight"))
+    from semplan.world.resolution import Resolution
 
 
 @dataclass(frozen=True)
 class BaseCosts:
-    """The named parameters of base-pose resolution (dynamic variables of the same names)."""
+    """The parameters of base-pose resolution (the manner's ``base-candidates``, ``drive-weight`` and
+    ``target-weight``)."""
 
-    candidates: int = 10          # *base-candidates*: valid poses ranked per resolution
-    drive_weight: float = 1.0     # *drive-weight*: cost per metre the base drives to the pose
-    target_weight: float = 0.5    # *target-weight*: cost per metre between the pose and the targets
+    candidates: int = 10          # valid poses ranked per resolution
+    drive_weight: float = 1.0     # cost per metre the base drives to the pose
+    target_weight: float = 0.5    # cost per metre between the pose and the targets
+
+    @classmethod
+    def of(cls, manner: Manner) -> BaseCosts:
+        return cls(manner.base_candidates, manner.drive_weight, manner.target_weight)
 
     @classmethod
     def read(cls, dynamic: Mapping[Any, Any]) -> BaseCosts:
-        """The values bound to ``*base-candidates*``, ``*drive-weight*``, ``*target-weight*`` (defaults
-        where unbound); a bad value is a ``type-error`` failure naming the variable."""
-        values: dict[str, Any] = {}
-        for name, attr in PARAMETERS:
-            v = dynamic.get(Symbol(f"*{name}*"))
-            if v is None:
-                continue
-            if attr == "candidates":
-                if type(v) is not int or v < 1:
-                    raise failure("type-error", v, message=f"*{name}* must be an integer >= 1, got {to_string(v)}")
-            elif type(v) not in (int, float) or v < 0 or not math.isfinite(v):
-                raise failure("type-error", v, message=f"*{name}* must be a number >= 0, got {to_string(v)}")
-            values[attr] = v
-        return cls(**values)
+        """The costs a program's dynamic bindings give (``Manner.read``: a bad value is a ``type-error``)."""
+        return cls.of(Manner.read(dynamic))
 
 
 @dataclass(frozen=True)
@@ -68,17 +58,17 @@ class Target:
     body: Any = None
 
 
-def targets_of(proj: Projection, value: Any) -> list[Target]:
+def targets_of(res: Resolution, value: Any) -> list[Target]:
     """The targets of ``(near VALUE)``: one, or each element of a list, in order."""
     items = value if type(value) is tuple else (value,)
     if not items:
         raise failure("designator-error", value, message="go-to: near an empty list")
     out = []
     for item in items:
-        (tx, ty, tz), _ = target_point(proj, item, "go-to")
+        (tx, ty, tz), _ = target_point(res, item, "go-to")
         if type(item) is Designator and item.kind.name == "object":
             # the arm reaches for a grasp at the object's top
-            out.append(Target((tx, ty, tz - 0.01), proj.resolve_object(item)))
+            out.append(Target((tx, ty, tz - 0.01), res.resolve_object(item)))
         else:
             out.append(Target((tx, ty, tz + 0.1)))  # a place: the hand goes just above it
     return out
@@ -106,9 +96,9 @@ class Candidate:
         return (-self.served, self.cost, self.order)
 
 
-def base_ok(proj: Projection) -> Callable[[Sample], bool]:
+def base_ok(res: Resolution) -> Callable[[Sample], bool]:
     """The base fits at a sample: inside the room, off the furniture, touching nothing."""
-    world = proj.world
+    world = res.world
     robot = world.robot
     r = min(world.scene.robot.footprint) / 2
     room = world.room
@@ -121,19 +111,19 @@ def base_ok(proj: Projection) -> Callable[[Sample], bool]:
             return False  # furniture footprints (a base cannot drive under a table top)
         saved = robot.pose
         robot.teleport((x, y, yaw))
-        hit = robot.base_collides(proj.carried_ids())
+        hit = robot.base_collides(res.carrying.carried_ids())
         robot.teleport(saved)
         return hit is None
     return ok
 
 
-def base_generator(proj: Projection, desig: Designator, costs: BaseCosts) -> Iterator[Sample]:
+def base_generator(res: Resolution, desig: Designator, costs: BaseCosts) -> Iterator[Sample]:
     """Base poses (x, y, 0, yaw) for ``go-to``, best first."""
     kind, value = kind_of(desig, "go-to")
-    fits = base_ok(proj)
+    fits = base_ok(res)
     if kind in ("name", "pose"):
         if kind == "name":
-            loc = proj.named_location(value, "go-to")
+            loc = res.named_location(value, "go-to")
             sample = (loc.pose[0], loc.pose[1], 0.0, loc.yaw)
         else:
             x, y, _ = xyz(value, "go-to")
@@ -141,12 +131,12 @@ def base_generator(proj: Projection, desig: Designator, costs: BaseCosts) -> Ite
         return fixed(sample, fits)
     if kind == "on":
         raise failure("designator-error", desig, message="go-to: the base cannot stand on something; use near")
-    return _ranked(proj, targets_of(proj, value), costs, fits)
+    return _ranked(res, targets_of(res, value), costs, fits)
 
 
-def _ranked(proj: Projection, targets: list[Target], costs: BaseCosts,
+def _ranked(res: Resolution, targets: list[Target], costs: BaseCosts,
             fits: Callable[[Sample], bool]) -> Iterator[Sample]:
-    world, rng, robot = proj.world, proj.state.rng, proj.world.robot
+    world, rng, robot = res.world, res.state.rng, res.world.robot
     first, rest = targets[0], targets[1:]
     tx, ty, _ = first.point
     clearance = min(world.scene.robot.footprint) / 2 + 0.03
@@ -169,7 +159,7 @@ def _ranked(proj: Projection, targets: list[Target], costs: BaseCosts,
     def valid(s: Sample) -> bool:
         if not serves(s, first) or not fits(s):   # the reachability map first: it is the cheaper test
             return False
-        return first.body is None or proj.visible_from((s[0], s[1], s[3]), first.body)
+        return first.body is None or res.visible_from((s[0], s[1], s[3]), first.body)
 
     def candidate(s: Sample, drive: float, order: int) -> Candidate:
         served = [first] + [t for t in rest if serves(s, t)]
@@ -179,17 +169,17 @@ def _ranked(proj: Projection, targets: list[Target], costs: BaseCosts,
     here = robot.pose
     current = (here[0], here[1], 0.0, here[2])
     batch: list[Candidate] = []
-    if serves(current, first) and (first.body is None or proj.visible_from(here, first.body)):
+    if serves(current, first) and (first.body is None or res.visible_from(here, first.body)):
         stay = candidate(current, 0.0, -1)
         if stay.served == len(rest):
             yield current  # nothing serves more targets, and nothing drives less
         else:
             batch.append(stay)  # it competes with the samples: one may serve more
     rejected, order = 0, 0
-    drive_to = proj.drive_distances(start)
-    while rejected < proj.max_rejections:
+    drive_to = res.world.drive.distances(start)
+    while rejected < res.max_rejections:
         sampled = 0
-        while sampled < costs.candidates and rejected < proj.max_rejections:
+        while sampled < costs.candidates and rejected < res.max_rejections:
             s = propose()
             drive = drive_to(s[:2]) if valid(s) else None
             if drive is None:

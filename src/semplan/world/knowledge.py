@@ -6,7 +6,7 @@ projection, so both answer alike.
 
 from __future__ import annotations
 
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from semplan.errors import SemplanError
 from semplan.lisp.errors import failure
@@ -14,6 +14,9 @@ from semplan.lisp.printer import to_string
 from semplan.lisp.types import Designator, Symbol
 from semplan.world.locations import SIDES
 from semplan.world.scene import Scene
+
+if TYPE_CHECKING:
+    from semplan.world.resolution import Resolution
 
 
 def object_designator(name: str, type_: str) -> Designator:
@@ -53,6 +56,24 @@ class SceneKnowledge:
                 return Symbol(o.on)
         raise failure("designator-error", obj, message=f"support-of: {name} stands on nothing the scene knows")
 
+
+
+class ProjectedKnowledge(SceneKnowledge):
+    """The scene's knowledge during a run: what an object stands on now is read from the world."""
+
+    def __init__(self, resolution: Resolution) -> None:
+        super().__init__(resolution.world.scene)
+        self.resolution = resolution
+
+    def support_of(self, ctx: Any, obj: Any) -> Symbol:
+        """The furniture under the object now (else what the scene says it stands on)."""
+        world = self.resolution.world
+        body = self.resolution.resolve_object(obj)
+        (x, y, _), _ = world.pose(body.id)
+        for b in world.bodies.values():
+            if not b.movable and world.footprint(b.id).contains((x, y)):
+                return Symbol(b.name)
+        return Symbol(body.support) if body.support else super().support_of(ctx, obj)
 
 def _prop(desig: Designator, key: str) -> Any:
     for p in desig.properties:

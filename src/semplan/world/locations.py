@@ -23,7 +23,7 @@ from semplan.lisp.printer import to_string
 from semplan.lisp.types import Designator, Symbol
 
 if TYPE_CHECKING:
-    from semplan.world.projection import Projection
+    from semplan.world.resolution import Resolution
 
 Sample = tuple[float, float, float, float]  # x, y, z, yaw
 SIDES = ("leftof", "rightof", "infront", "behind")
@@ -94,38 +94,38 @@ def kind_of(desig: Any, plan: str) -> tuple[str, Any]:
     return prop[0].name, value
 
 
-def target_point(proj: Projection, target: Any, plan: str) -> tuple[tuple[float, float, float], str | None]:
+def target_point(res: Resolution, target: Any, plan: str) -> tuple[tuple[float, float, float], str | None]:
     """Where a near/on target is (x, y, z) and the furniture or object it stands on."""
     if type(target) is tuple:
         if not target:
             raise failure("designator-error", target, message=f"{plan}: near an empty list")
-        return target_point(proj, target[0], plan)
+        return target_point(res, target[0], plan)
     if type(target) is Designator and target.kind.name == "object":
-        body = proj.resolve_object(target)
-        x, y, z = proj.world.grasp_point(body.id)
+        body = res.resolve_object(target)
+        x, y, z = res.world.grasp_point(body.id)
         return (x, y, z + 0.01), body.support if body.movable else body.name
     if type(target) is Designator and target.kind.name == "location":
-        resolved = proj.resolved(target)
+        resolved = res.resolved(target)
         if resolved is not None:  # near a location already resolved: near where it resolved to
             return resolved
         kind, value = kind_of(target, plan)
         if kind == "name":
-            loc = proj.named_location(value, plan)
+            loc = res.named_location(value, plan)
             return loc.pose, loc.support
         if kind == "pose":
             return xyz(value, plan), None
-        (x, y, z), support = target_point(proj, value, plan)  # on X, near X: where X is
+        (x, y, z), support = target_point(res, value, plan)  # on X, near X: where X is
         if kind in SIDES:   # left of X (not yet resolved): a little way to that side of X
-            ux, uy = side_vector(kind, proj.world.scene.robot.start[2])
+            ux, uy = side_vector(kind, res.world.scene.robot.start[2])
             return (x + SIDE_STEP * ux, y + SIDE_STEP * uy, z), support
         return (x, y, z), support
     if isinstance(target, Symbol):
-        if target.name in proj.world.bodies:
-            body = proj.world.bodies[target.name]
-            (x, y, _), _ = proj.world.pose(body.id)
-            return (x, y, proj.world.top(body.id)), body.support if body.movable else body.name
-        if target.name in proj.world.locations:
-            loc = proj.world.locations[target.name]
+        if target.name in res.world.bodies:
+            body = res.world.bodies[target.name]
+            (x, y, _), _ = res.world.pose(body.id)
+            return (x, y, res.world.top(body.id)), body.support if body.movable else body.name
+        if target.name in res.world.locations:
+            loc = res.world.locations[target.name]
             return loc.pose, loc.support
     raise failure("designator-error", target, message=f"{plan}: cannot locate {to_string(target)}")
 
@@ -136,30 +136,30 @@ def xyz(value: Any, plan: str) -> tuple[float, float, float]:
     raise failure("designator-error", value, message=f"{plan}: a pose is (x y z), got {to_string(value)}")
 
 
-def placement_generator(proj: Projection, desig: Designator, obj: Any, candidates: int = 10) -> Iterator[Sample]:
+def placement_generator(res: Resolution, desig: Designator, obj: Any, candidates: int = 10) -> Iterator[Sample]:
     """Object poses (x, y, z, yaw) for placing the body ``obj`` at ``desig``; ``candidates`` valid
     "near" poses are ranked at a time."""
     kind, value = kind_of(desig, "place")
-    world, rng, limit = proj.world, proj.state.rng, proj.max_rejections
-    yaw = proj.object_yaw(obj)
+    world, rng, limit = res.world, res.state.rng, res.max_rejections
+    yaw = res.carrying.object_yaw(obj)
     if kind == "name":
-        loc = proj.named_location(value, "place")
+        loc = res.named_location(value, "place")
         support = world.bodies[loc.support].id if loc.support else None
-        return fixed((loc.pose[0], loc.pose[1], loc.pose[2], yaw), lambda s: proj.placement_free(obj, s, support))
+        return fixed((loc.pose[0], loc.pose[1], loc.pose[2], yaw), lambda s: res.placement_free(obj, s, support))
     if kind == "pose":
         x, y, z = xyz(value, "place")
-        return fixed((x, y, z, yaw), lambda s: proj.placement_free(obj, s, None))
+        return fixed((x, y, z, yaw), lambda s: res.placement_free(obj, s, None))
     if kind == "on":
-        support_body = _support_body(proj, value)
+        support_body = _support_body(res, value)
         lo, hi = world.aabb(support_body.id)
         olo, ohi = world.aabb(obj.id)
         hx, hy = (ohi[0] - olo[0]) / 2, (ohi[1] - olo[1]) / 2   # keep the object's footprint over the support
         x0, x1 = (lo[0] + hx, hi[0] - hx) if hi[0] - lo[0] > 2 * hx else ((lo[0] + hi[0]) / 2,) * 2
         y0, y1 = (lo[1] + hy, hi[1] - hy) if hi[1] - lo[1] > 2 * hy else ((lo[1] + hi[1]) / 2,) * 2
 
-        preferred = list(proj.preferred.get(support_body.type, ()))
+        preferred = list(res.preferred.get(support_body.type, ()))
         (sx, sy, _), _ = world.pose(support_body.id)
-        syaw = proj.object_yaw(support_body)
+        syaw = res.carrying.object_yaw(support_body)
 
         def propose_on() -> Sample:
             if preferred:  # poses a parameter store found good (section 4.2) come first
@@ -168,15 +168,15 @@ def placement_generator(proj: Projection, desig: Designator, obj: Any, candidate
                 return on_surface(world, support_body.id, sx + c * dx - s * dy, sy + s * dx + c * dy, syaw + dyaw)
             return on_surface(world, support_body.id, rng.uniform(x0, x1), rng.uniform(y0, y1), yaw)
 
-        return sampler(propose_on, lambda s: proj.placement_free(obj, s, support_body.id), limit)
+        return sampler(propose_on, lambda s: res.placement_free(obj, s, support_body.id), limit)
     side = kind if kind in SIDES else None
-    viewer = proj.world.scene.robot.start[2]
-    (tx, ty, _), support_name = target_point(proj, value, "place")
+    viewer = res.world.scene.robot.start[2]
+    (tx, ty, _), support_name = target_point(res, value, "place")
     if support_name is None or support_name not in world.bodies:
         raise failure("designator-error", desig, message="place: near a target that stands on nothing")
     support = world.bodies[support_name].id
-    reserved = proj.reserved_places(support_name)
-    others = [target_point(proj, t, "place")[0] for t in (value if type(value) is tuple else (value,))]
+    reserved = res.reserved_places(support_name)
+    others = [target_point(res, t, "place")[0] for t in (value if type(value) is tuple else (value,))]
 
     olo, ohi = world.aabb(obj.id)
     hx, hy = (ohi[0] - olo[0]) / 2, (ohi[1] - olo[1]) / 2
@@ -196,14 +196,14 @@ def placement_generator(proj: Projection, desig: Designator, obj: Any, candidate
         # keep room for an object (a cup with its handle, ~10 cm) at every free place on this support
         if any(_rect_distance(px, py, s[0] - hx, s[1] - hy, s[0] + hx, s[1] + hy) < 0.1 for px, py in reserved):
             return False
-        return proj.placement_free(obj, s, support)
+        return res.placement_free(obj, s, support)
 
-    held = proj.state.held == obj.name
+    held = res.state.held == obj.name
 
     def rank(s: Sample) -> tuple[bool, float]:
         # what the arm can put down from here first (no drive), then the pose nearest all the targets
         # (a tray put down among its cups' places stays reachable from where they are unloaded)
-        here = not held or proj.reachable_place(obj, s)
+        here = not held or res.reachable_place(obj, s)
         return (not here, sum(math.dist(s[:2], t[:2]) for t in others) / len(others))
 
     return ranked(sampler(propose_near, valid_near, limit), candidates, rank)
@@ -245,9 +245,9 @@ def on_surface(world: Any, support: int, x: float, y: float, yaw: float) -> Samp
     return (x, y, math.nan if z is None else z, yaw)
 
 
-def _support_body(proj: Projection, value: Any) -> Any:
+def _support_body(res: Resolution, value: Any) -> Any:
     if type(value) is Designator and value.kind.name == "object":
-        return proj.resolve_object(value)
-    if isinstance(value, Symbol) and value.name in proj.world.bodies:
-        return proj.world.bodies[value.name]
+        return res.resolve_object(value)
+    if isinstance(value, Symbol) and value.name in res.world.bodies:
+        return res.world.bodies[value.name]
     raise failure("designator-error", value, message=f"place: on what? {to_string(value)}")

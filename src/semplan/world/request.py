@@ -9,6 +9,7 @@ itself) is refused with ``RequestError`` before anything runs.
 from __future__ import annotations
 
 import math
+from collections.abc import Collection, Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -16,10 +17,11 @@ from semplan.errors import SemplanError
 from semplan.lisp.printer import to_string
 from semplan.lisp.types import Designator, Symbol
 from semplan.semspec.semspec import Semspec
+from semplan.world.goals import item_holds
 from semplan.world.knowledge import Describing, DescriptionError, phrase
 from semplan.world.locations import SIDES, on_side
 from semplan.world.navigation import Rect
-from semplan.world.world import World
+from semplan.world.world import RunState, World
 
 PLACED = ("on", "in", "near", *SIDES)   # relations of an object to where it was put
 NEAR = 0.5        # m between footprints: an object put "near" something (the sampler's own radius)
@@ -218,32 +220,33 @@ def _area(world: World, name: str) -> float:
 
 
 # -- checking ---------------------------------------------------------------------------------
-def check_request(request: Request, projection: Any) -> RequestCheck:
-    """Which of ``request``'s conditions hold in ``projection``'s world now (after the run)."""
+def check_request(request: Request, world: World, state: RunState, *, perceived: Collection[str] = (),
+                  loads: Sequence[int] = ()) -> RequestCheck:
+    """Which of ``request``'s conditions hold in ``world`` now (after the run): ``state`` says what the
+    gripper holds, ``perceived`` names the objects the camera found, ``loads`` what each tray trip carried."""
     satisfied, unmet = 0, []
     for c in request.conditions:
-        met = min(c.count, _met(c, projection))
+        met = min(c.count, _met(c, world, state, perceived, loads))
         satisfied += met
         if met < c.count:
             unmet.append(c.phrase if c.count == 1 else f"{c.phrase} ({met} of {c.count})")
     return RequestCheck(satisfied, request.total, tuple(unmet))
 
 
-def _met(c: Condition, proj: Any) -> int:
-    world, state = proj.world, proj.state
+def _met(c: Condition, world: World, state: RunState, perceived: Collection[str], loads: Sequence[int]) -> int:
     if c.relation == "holds":
         return int(state.held in c.candidates)
     if c.relation == "perceived":
-        seen = {name for name, _ in proj.metrics.perceptions}
-        return sum(n in seen for n in c.candidates)
+        return sum(n in perceived for n in c.candidates)
     if c.relation == "robot-near":
         x, y, _ = world.robot.pose
         return int(_gap(world.footprint(world.bodies[str(c.target)].id), Rect(x, y, x, y)) <= ROBOT_NEAR)
     if c.relation == "at-a-time":
-        return int(all(load <= int(c.target or 0) for load in proj.metrics.tray_loads))
+        return int(all(load <= int(c.target or 0) for load in loads))
     placed = [n for n in c.candidates if state.held != n]
     if c.relation == "at":
-        return sum(proj.item_holds(g) for g in world.scene.goal if g.object in c.candidates and g.location == c.target)
+        return sum(item_holds(world, state, g) for g in world.scene.goal
+                   if g.object in c.candidates and g.location == c.target)
     if c.relation in ("on", "in"):
         return sum(str(c.target) in resting_on(world, n) for n in placed)
     target = world.bodies[str(c.target)]

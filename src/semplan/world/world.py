@@ -9,13 +9,23 @@ from __future__ import annotations
 
 import math
 import random
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
 from semplan.world.body import RobotBody
 from semplan.world.bullet import connect, pb, pybullet_data
 from semplan.world.live import DisplayError, display_problem
-from semplan.world.navigation import CornerGraph, Rect, corner_graph
+from semplan.world.navigation import (
+    CornerGraph,
+    Point,
+    Rect,
+    corner_graph,
+    distance_tree,
+    path_length,
+    shortest_path,
+    tree_distance,
+)
 from semplan.world.reachability import Reachability
 from semplan.world.scene import NamedLocation, PlacesAlong, Scene, SceneError, places_along
 
@@ -57,6 +67,20 @@ class DriveMap:
     obstacles: list[Rect]
     bounds: Rect
     graph: CornerGraph
+
+    def path(self, start: Point, goal: Point) -> list[Point] | None:
+        """The shortest path the base's footprint can drive around the furniture, or ``None``."""
+        return shortest_path(start, goal, self.obstacles, self.bounds, self.graph)
+
+    def distance(self, start: Point, goal: Point) -> float | None:
+        """How far the base drives from ``start`` to ``goal`` (``None``: no path)."""
+        path = self.path(start, goal)
+        return None if path is None else path_length(path)
+
+    def distances(self, start: Point) -> Callable[[Point], float | None]:
+        """``distance`` from one ``start`` to many goals (the corners' distances found once)."""
+        tree = distance_tree(start, self.obstacles, self.graph)
+        return lambda goal: None if tree is None else tree_distance(tree, goal, self.obstacles)
 
 
 def drive_map(obstacles: list[Rect], room: Rect, half_width: float) -> DriveMap:

@@ -1,10 +1,12 @@
-"""One projected run: a program, a scene, a seed → the program's result and the run's figures."""
+"""One projected run: a program, a scene, a seed → the program's result and the run's figures (the
+projection's events, observed as ``Metrics``)."""
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
 from typing import Any
 
+from semplan.experiment.metrics import Metrics
 from semplan.limits import DEFAULT_LIMITS, Limits
 from semplan.lisp.reader import read_all
 from semplan.lisp.source import SourceMap
@@ -12,9 +14,11 @@ from semplan.lisp.types import Symbol, lisp_bool
 from semplan.plan.context import PlanContext
 from semplan.plan.program import EvalResult, plan_language, run_forms
 from semplan.plan.tasks import Status
+from semplan.world.goals import goal_count
+from semplan.world.knowledge import ProjectedKnowledge
 from semplan.world.live import LiveView
 from semplan.world.paths import go_arounds
-from semplan.world.projection import Metrics, Projection
+from semplan.world.projection import Projection
 from semplan.world.render import color_objects, top_map
 from semplan.world.render import view as picture
 from semplan.world.request import Request, RequestCheck, check_request
@@ -84,19 +88,20 @@ def project_forms(forms: list, world: World, seed: int, *, params: dict | None =
     the code was written (for located messages); ``view`` shows the run in the GUI as it goes; ``limits``
     bound its evaluation steps, time and call depth; ``request`` is what the instruction asked, checked
     at the end of the run."""
-    projection = Projection(world, seed, max_rejections, preferred, view)
+    metrics = Metrics()
+    projection = Projection(world, seed, max_rejections, preferred, view, observers=(metrics,))
     if render:
         color_objects(world)
         picture(world, f"{render}-start.png")
     ctx = PlanContext(language or plan_language(), robot=projection, sources=sources, limits=limits,
-                      knowledge=projection)
+                      knowledge=ProjectedKnowledge(projection.resolution))
     ctx.tasks.clock = lambda: world.steps
     if view is not None:
         ctx.tasks.on_open = lambda node: view.task(node.name)
     if prelude:
         head = run_forms(prelude, ctx)
         if head.failure is not None:
-            return RunResult(seed, head, projection.metrics, projection.goal()), projection
+            return RunResult(seed, head, metrics, goal_count(world, projection.state)), projection
         ctx.tasks.root.status = Status.RUNNING
     for name, value in world.scene.settings.items():  # the scene's settings, after the prelude's defvars
         ctx.dynamic[Symbol(f"*{name}*")] = (lisp_bool(value) if isinstance(value, bool) else
@@ -104,15 +109,16 @@ def project_forms(forms: list, world: World, seed: int, *, params: dict | None =
     for name, value in (params or {}).items():  # --param wins over both
         ctx.dynamic[Symbol(name)] = value
     result = run_forms(forms, ctx)
-    metrics = projection.metrics
     metrics.go_arounds = {b.name: go_arounds(metrics.path, world.footprint(b.id))
                           for b in world.bodies.values() if not b.movable}
-    run = RunResult(seed, result, metrics, projection.goal(),
-                    instruction=check_request(request, projection) if request is not None else None)
+    checked = None if request is None else check_request(
+        request, world, projection.state, perceived={name for name, _ in metrics.perceptions},
+        loads=metrics.tray_loads)
+    run = RunResult(seed, result, metrics, goal_count(world, projection.state), instruction=checked)
     if render:
         picture(world, f"{render}-end.png")
-        top_map(world, projection.metrics.path, f"{render}-top.png",
-                f"seed {seed}: {projection.metrics.distance:.1f} m, goal {run.goal[0]}/{run.goal[1]}")
+        top_map(world, metrics.path, f"{render}-top.png",
+                f"seed {seed}: {metrics.distance:.1f} m, goal {run.goal[0]}/{run.goal[1]}")
     return run, projection
 
 

@@ -1,0 +1,214 @@
+"""Designator resolution against the world: which body an object designator denotes, what the camera
+sees, where an object may be put, and each location designator's solutions.
+
+The location generators (``costmap.base_generator``, ``locations.placement_generator``) ask a
+``Resolution`` these questions; the robot interface (``projection.Projection``) acts on the answers.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from typing import Any
+
+from semplan.lisp.errors import failure
+from semplan.lisp.printer import to_string
+from semplan.lisp.types import Designator, Symbol
+from semplan.world.bullet import pb
+from semplan.world.carrying import Carrying
+from semplan.world.locations import Sample, Solutions
+from semplan.world.scene import NamedLocation
+from semplan.world.world import Body, RunState, World, yaw_quat
+
+CLEARANCE = 0.01        # m between placed objects
+FOV = math.radians(60)
+
+
+class Resolution:
+    """Resolves designators in ``world`` for one run; ``max_rejections`` consecutive rejected samples
+    exhaust a generator; ``preferred`` maps a support type to poses (x, y, yaw in its frame) to try
+    first when placing on it."""
+
+    def __init__(self, world: World, state: RunState, carrying: Carrying, max_rejections: int = 30,
+                 preferred: dict[str, list[tuple[float, float, float]]] | None = None) -> None:
+        self.world = world
+        self.state = state
+        self.carrying = carrying
+        self.max_rejections = max_rejections
+        self.preferred = preferred or {}
+        self.solutions: dict[int, tuple[Designator, Solutions, int]] = {}
+
+    # -- objects ----------------------------------------------------------------------------------
+    def resolve_object(self, desig: Any, visible_only: bool = False) -> Body:
+        """The body an object designator denotes; equal designators get different objects when they can."""
+        if type(desig) is not Designator or desig.kind.name != "object":
+            raise failure("designator-error", desig, message=f"expected an object designator, got {to_string(desig)}")
+        bound = self.state.bindings.get(id(desig))
+        if bound is not None:
+            return self.world.bodies[bound[1]]
+        wanted = {}
+        for prop in desig.properties:
+            key = prop[0].name
+            if key not in ("type", "name", "color", "colour"):
+                raise failure("designator-error", desig, message=f"unknown object property {key} "
+                                                                 f"(known: type, name, color)")
+            wanted["color" if key == "colour" else key] = to_string(prop[1], readably=False)
+        matches = [b for b in self.world.bodies.values()
+                   if all((b.name if k == "name" else b.type if k == "type" else b.color) == v for k, v in wanted.items())]
+        if visible_only:
+            matches = [b for b in matches if self.visible(b)]
+        if not matches:
+            raise failure("perception-object-not-found", desig,
+                          message=f"no {'visible ' if visible_only else ''}object matches {to_string(desig)}")
+        taken = {name for _, name in self.state.bindings.values()}
+        body = next((b for b in matches if b.name not in taken), matches[0])
+        self.state.bindings[id(desig)] = (desig, body.name)
+        return body
+
+    def resolved_object(self, desig: Designator, body: Body) -> Designator:
+        """``desig`` with what resolution found: the object's name and pose (bound to the same object)."""
+        (x, y, z), _ = self.world.pose(body.id)
+        props = tuple(p for p in desig.properties if p[0].name not in ("name", "pose"))
+        out = Designator(desig.article, desig.kind, props + ((Symbol("name"), Symbol(body.name)),
+                                                            (Symbol("pose"), (round(x, 3), round(y, 3), round(z, 3)))))
+        self.state.bindings[id(out)] = (out, body.name)
+        return out
+
+    def visible(self, body: Body) -> bool:
+        """Can the robot's camera (on the base, 1.1 m up, looking ahead) see ``body``'s centre?"""
+        return self.visible_from(self.world.robot.pose, body)
+
+    def visible_from(self, base: tuple[float, float, float], body: Body) -> bool:
+        """Would the camera see ``body``'s centre with the base at ``base`` (x, y, yaw)?"""
+        if body.name == self.state.held or body.id in self.carrying.carried_ids():
+            return True
+        x, y, yaw = base
+        lo, hi = self.world.aabb(body.id)
+        centre = ((lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2)
+        bearing = math.atan2(centre[1] - y, centre[0] - x)
+        if abs((bearing - yaw + math.pi) % (2 * math.pi) - math.pi) > FOV:
+            return False
+        hit = pb.rayTest((x, y, 1.1), centre, **self.world.cid)[0][0]
+        if hit in (body.id, -1, self.world.robot.arm, self.world.robot.base):
+            return True
+        # what stands on it (cups on the tray) is part of what is seen
+        return any(self.world.bodies[c].id == hit for c in self.world.children(self.state, body.name))
+
+    # -- locations ----------------------------------------------------------------------------------
+    def named_location(self, value: Any, plan: str) -> NamedLocation:
+        """The scene's location named ``value`` (a ``designator-error`` naming the known ones if none)."""
+        name = to_string(value, readably=False)
+        loc = self.world.locations.get(name)
+        if loc is None:
+            raise failure("designator-error", value, message=f"{plan}: no location named {name} "
+                                                             f"(known: {', '.join(sorted(self.world.locations))})")
+        return loc
+
+    def solutions_of(self, desig: Designator, make: Callable[[], Any]) -> tuple[Solutions, int]:
+        """``desig``'s solutions (its generator made by ``make`` on first use) and the current index."""
+        entry = self.solutions.get(id(desig))
+        if entry is None:
+            entry = (desig, Solutions(make()), 0)
+            self.solutions[id(desig)] = entry
+        return entry[1], entry[2]
+
+    def settle_on(self, desig: Designator, sols: Solutions, index: int) -> None:
+        """``desig`` now stands for its solution ``index``."""
+        self.solutions[id(desig)] = (desig, sols, index)
+
+    def resolved(self, desig: Designator) -> tuple[tuple[float, float, float], str | None] | None:
+        """Where a location designator resolved to (its current solution), if it has been resolved."""
+        entry = self.solutions.get(id(desig))
+        if entry is None or not entry[1].found or len(entry[1].found) <= entry[2]:
+            return None
+        x, y, z, _ = entry[1].found[entry[2]]
+        return (x, y, z), None
+
+    def next_solution(self, desig: Designator) -> Designator:
+        """A new designator for the next sample of ``desig``'s generator."""
+        entry = self.solutions.get(id(desig))
+        if entry is None:
+            raise failure("designator-error", desig, message="next-solution: the designator has not been resolved yet")
+        _, sols, index = entry
+        if sols.get(index + 1) is None:
+            raise failure("desig-not-resolved", desig, message="no further solution")
+        new = Designator(desig.article, desig.kind, desig.properties)
+        self.solutions[id(new)] = (new, sols, index + 1)
+        return new
+
+    # -- places for objects -----------------------------------------------------------------------------
+    def placement_free(self, body: Body, s: Sample, support: int | None) -> bool:
+        """Would ``body`` at sample ``s`` rest on ``support`` without touching anything else?
+
+        Contacts are checked first (they reject most samples on a crowded support), then whether the
+        whole footprint stands on the support's surface at the sample's height."""
+        x, y, z, yaw = s
+        world = self.world
+        if math.isnan(z):
+            return False
+        pos = (x, y, z + world.rest_offset.get(body.model, 0.0))
+        saved = world.pose(body.id)
+        world.set_pose(body.id, pos, yaw_quat(yaw))
+        try:
+            lo, hi = world.aabb(body.id)
+            ignore = {world.robot.arm, world.robot.base} | (self.carrying.carried_ids() - {body.id})
+            for other, _ in pb.getOverlappingObjects([v - CLEARANCE for v in lo], [v + CLEARANCE for v in hi],
+                                                     **world.cid) or []:
+                if other == body.id or other in ignore:
+                    continue
+                if other == support:
+                    # standing on it is fine; pressing into a wall or rim of it is not
+                    if any(p[8] < -0.002 and abs(p[7][2]) < 0.9
+                           for p in pb.getClosestPoints(body.id, other, 0.0, **world.cid)):
+                        return False
+                    continue
+                if pb.getClosestPoints(body.id, other, CLEARANCE, **world.cid):
+                    return False
+            return support is None or self._rests_flat(body, lo, hi, support, s)
+        finally:
+            world.set_pose(body.id, *saved)
+
+    def _rests_flat(self, body: Body, lo: tuple, hi: tuple, support: int, s: Sample) -> bool:
+        """Does the object's sole (where it touches the ground, measured once per model) stand on
+        ``support``'s surface at the sample's height (not over an edge or a rim)? Rays straight down at
+        the sole's points; walls it would press into are found by the contact check."""
+        world = self.world
+        x, y, z, yaw = s
+        world.set_pose(body.id, (0.0, 0.0, -20.0), (0, 0, 0, 1))  # out of the rays' way
+        sole = world.soles.get(body.model)
+        if sole:
+            c, n = math.cos(yaw), math.sin(yaw)
+            points = [(x + c * px - n * py, y + n * px + c * py) for px, py in sole]
+        else:
+            inset = 0.003
+            xs, ys = (lo[0] + inset, hi[0] - inset), (lo[1] + inset, hi[1] - inset)
+            points = [(xs[i], ys[j]) for i in (0, 1) for j in (0, 1)] + [((lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2)]
+        top = z + 0.03  # from just above the surface: the arm never reaches that low over it
+        hits = pb.rayTestBatch([(px, py, top) for px, py in points], [(px, py, z - 0.05) for px, py in points],
+                               **world.cid)
+        return all(h[0] == support and abs(h[3][2] - z) < 0.005 for h in hits)
+
+    def reserved_places(self, support: str) -> list[tuple[float, float]]:
+        """Named places on ``support`` that no object occupies (objects may be put there later)."""
+        out = []
+        carried = self.carrying.carried_ids()
+        for loc in self.world.locations.values():
+            if loc.support != support:
+                continue
+            if any(self._rests_at(b, loc) for b in self.world.bodies.values() if b.movable and b.id not in carried):
+                continue
+            out.append(loc.pose[:2])
+        return out
+
+    def _rests_at(self, body: Body, loc: NamedLocation) -> bool:
+        (x, y, z), _ = self.world.pose(body.id)
+        return math.dist((x, y), loc.pose[:2]) < 0.05 and abs(z - loc.pose[2]) < 0.05
+
+    def reachable_place(self, body: Body, s: Sample) -> bool:
+        """Could the arm, from where the base stands, put the held ``body`` down at sample ``s``?"""
+        carrying = self.carrying
+        if carrying.grasp is None or self.state.held != body.name:
+            return False
+        grip = carrying.grip_for(carrying.rest_pose(body, s), s[3])
+        robot = self.world.robot
+        return robot.reachable_from(robot.pose, grip)
