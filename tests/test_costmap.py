@@ -219,7 +219,7 @@ robot: {model: franka_panda/panda.urdf, start: [0, -1.2, 1.57]}
         parse_scene(text.replace("settings: {base-candidates: 4, drive-weight: size}",
                                  "settings: {base-candidates: 4, x: [1, 2]}"), "s.yaml")
     with pytest.raises(SceneError, match="parameters.size: expected a number, got big"):
-        parse_scene(text, "s.yaml", {"size": "big"})
+        parse_scene(text, "s.yaml", overrides={"size": "big"})
     with pytest.raises(SceneError, match=r"furniture\[0\].scale"):
         parse_scene(text.replace("scale: size", "scale: sizes"), "s.yaml")
 

@@ -29,7 +29,7 @@ def bench_command(
         def stage(what: str, done: int, total: int) -> None:
             bar.update(task, description=what, completed=done, total=max(total, 1))
 
-        figures = pipeline_bench.bench(runs, progress=stage)
+        figures = pipeline_bench.bench(runs=runs, progress=stage)
     if as_json:
         print_json(figures)
         return

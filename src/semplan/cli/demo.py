@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+from dataclasses import replace
 from pathlib import Path
 from typing import Annotated
 
@@ -13,7 +14,7 @@ from rich.table import Table
 from semplan.cli.app import app
 from semplan.cli.common import MAX_SEED, bad_input, check_writable, out
 from semplan.cli.eval import plan_language_demo
-from semplan.cli.explore import run_exploration
+from semplan.cli.explore import ExploreOptions, run_exploration
 from semplan.cli.run import print_run
 from semplan.cli.store import check_store
 from semplan.experiment.params import best_tray_poses
@@ -70,7 +71,8 @@ def demo(
         if workers > cores:
             out.print(f"note: this machine has {cores} core(s): running {cores} worker(s), not {workers}", markup=False)
             workers = cores
-        experiment_demo(runs, workers, db, plot, seed, follow_up, scene, report)
+        experiment_demo(ExploreOptions(runs, seed, workers=workers, db=db), plot=plot, follow_up=follow_up,
+                        scene=scene, report=report)
         return
     semspec = read_semspec(SEMSPEC)
     out.print(Rule(f'"{SENTENCE}"'))
@@ -98,15 +100,15 @@ def demo(
 NO_TRAY = "[(:dispositivematerialaction . set) (:actee . table) (:client . [(:quantity . 4)])]"
 
 
-def experiment_demo(runs: int, workers: int, db: str, plot: str, seed: int, follow_up: int = 100,
-                    scene: str = "kitchen", report: str | None = None) -> None:
-    """Section 4.2: RUNS natural runs of the tray program, Table 1 beside the paper's, 2+2 against 3+1,
+def experiment_demo(options: ExploreOptions, *, plot: str, follow_up: int = 100, scene: str = "kitchen",
+                    report: str | None = None) -> None:
+    """Section 4.2: ``options.runs`` natural runs of the tray program, Table 1 beside the paper's, 2+2 against 3+1,
     the no-tray baseline over the same seeds, and the follow-up: parameters explored to do better;
     ``report``: where to write the natural runs' HTML page."""
+    runs, seed, db = options.runs, options.seed, options.db
 
     out.print(Rule(f'"{SENTENCE}": {runs} natural runs (seeds {seed}..{seed + runs - 1}, no max-tray-load)'))
-    natural = run_exploration(Spec(SEMSPEC, "semspec", scene), runs, seed, None, workers, "local", None, db, None,
-                              quiet=False)
+    natural = run_exploration(Spec(SEMSPEC, "semspec", scene), options)
     rows = natural.rows
     table_1(rows)
     goal_tables = destination_tables(load_scene(scene))
@@ -133,11 +135,10 @@ def experiment_demo(runs: int, workers: int, db: str, plot: str, seed: int, foll
         out.print("2+2 or 3+1 never happened: the paper's comparison cannot be made in this scene", markup=False)
 
     out.print(Rule(f"the no-tray baseline: \"set the table for four\" over the same {runs} seeds"))
-    no_tray = run_exploration(Spec(NO_TRAY, "semspec", scene), runs, seed, None, workers, "local", None, db, None,
-                              quiet=False)
+    no_tray = run_exploration(Spec(NO_TRAY, "semspec", scene), options)
     tray_d = [r["distance"] for r in rows if r.get("goal_reached")]
     plain_d = [r["distance"] for r in no_tray.rows if r.get("goal_reached")]
-    options = [("the tray, natural", tray_d), ("no tray (one cup at a time)", plain_d)]
+    ways = [("the tray, natural", tray_d), ("no tray (one cup at a time)", plain_d)]
     if tray_d and plain_d:
         w2 = welch(tray_d, plain_d)
         better = summary(tray_d)["mean"] < summary(plain_d)["mean"]
@@ -147,26 +148,26 @@ def experiment_demo(runs: int, workers: int, db: str, plot: str, seed: int, foll
 
     if follow_up > 0:
         out.print(Rule(f"follow-up (section 4.2): parameters explored to do better, {follow_up} runs each"))
+        follow = replace(options, runs=follow_up)
         run3, poses = best_tray_poses(rows)
         if run3 is not None and len(poses) >= 3:
             out.print(f"stored on-tray poses of seed {run3['seed']} ({len(poses)} cups on one load, "
                       f"{run3['distance']:.1f} m), tried first on every load:", markup=False)
             stored = run_exploration(Spec(SEMSPEC, "semspec", scene, preferred=(("tray", tuple(map(tuple, poses))),)),
-                                     follow_up, seed, None, workers, "local", None, db, None, quiet=False)
+                                     follow)
             table_1(stored.rows, paper=False)
-            options.append((f"the tray, seed {run3['seed']}'s on-tray poses", _ok(stored.rows)))
+            ways.append((f"the tray, seed {run3['seed']}'s on-tray poses", _ok(stored.rows)))
         else:
             out.print("no natural run put three cups on one load: no three-cup poses to store", markup=False)
-        capped = run_exploration(Spec(SEMSPEC, "semspec", scene, params=(("max-tray-load", "2"),)), follow_up, seed, None,
-                                 workers, "local", None, db, None, quiet=False)
-        options.append(("the tray, max-tray-load 2", _ok(capped.rows)))
-        options_table(options, {"the tray, natural": len(rows), "no tray (one cup at a time)": len(no_tray.rows)},
+        capped = run_exploration(Spec(SEMSPEC, "semspec", scene, params=(("max-tray-load", "2"),)), follow)
+        ways.append(("the tray, max-tray-load 2", _ok(capped.rows)))
+        options_table(ways, {"the tray, natural": len(rows), "no tray (one cup at a time)": len(no_tray.rows)},
                       follow_up)
-    plot_exploration(rows, None, plot, f"{len(rows)} natural runs of \"{SENTENCE}\"", natural=rows)
+    plot_exploration(rows, None, plot, title=f"{len(rows)} natural runs of \"{SENTENCE}\"", natural=rows)
     out.print(f"wrote {plot}; every run's trace is in {db} (semplan query --db {db} --question failures "
               f"--exploration {natural.key})", markup=False)
     if report:
-        written = write_report(natural.key, report, db, f'semplan demo: {len(rows)} natural runs of "{SENTENCE}"')
+        written = write_report(natural.key, report, db=db, title=f'semplan demo: {len(rows)} natural runs of "{SENTENCE}"')
         out.print(f"wrote {written}: the natural runs as a web page (semplan report {natural.key} --db {db})",
                   markup=False)
 

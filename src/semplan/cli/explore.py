@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import time
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Annotated, Any
 
@@ -19,8 +20,8 @@ from semplan.cli.store import cell, check_store
 from semplan.experiment.explore import Exploration, ExploreError, check_workers, explore
 from semplan.experiment.params import save_params
 from semplan.experiment.plot import plot_exploration
-from semplan.experiment.single import ProgramError, parameter_bindings, prepare
-from semplan.experiment.worker import Spec
+from semplan.experiment.single import ProgramError, parameter_bindings
+from semplan.experiment.worker import Spec, prepare_spec
 from semplan.limits import DEFAULT_LIMITS, Limits
 from semplan.lisp.errors import ReadError
 from semplan.lisp.printer import to_string
@@ -41,7 +42,7 @@ def parse_vary(vary: str | None) -> tuple[str, tuple[str, ...]] | None:
     return name.strip().strip("*"), parts
 
 
-def spec_from_options(source: Path | None, program: Path | None, scene: str, scene_params: dict[str, Any],
+def spec_from_options(source: Path | None, *, program: Path | None, scene: str, scene_params: dict[str, Any],
                       rules: list[Path] | None, params: dict[str, Any], preferred: dict,
                       text: str | None = None) -> Spec:
     """What to explore, checked here (read errors exit 2 with the file's name) before workers start;
@@ -107,16 +108,35 @@ def print_tables(summary: dict[str, Any], param: str | None) -> None:
                   markup=False)
 
 
-def run_exploration(spec: Spec, runs: int, seed: int, vary: Any, workers: int, executor: str,
-                    ray_address: str | None, db: str, resume: str | None, quiet: bool, *, name: str | None = None,
-                    overwrite: bool = False, force_workers: bool = False,
-                    limits: Limits = DEFAULT_LIMITS) -> Exploration:
-    """``explore`` with a progress bar (unless ``quiet``); a request that cannot start exits 2."""
-    options: dict[str, Any] = dict(workers=workers, executor=executor, ray_address=ray_address, db=db, resume=resume, name=name,
-                   overwrite=overwrite, force_workers=force_workers, limits=limits)
+@dataclass(frozen=True)
+class ExploreOptions:
+    """How an exploration runs and where it is kept (``semplan explore``'s options, read once; the demo
+    builds its own)."""
+
+    runs: int
+    seed: int = 0
+    vary: tuple[str, tuple[str, ...]] | None = None
+    workers: int = 1
+    executor: str = "local"
+    ray_address: str | None = None
+    db: str = DEFAULT_URL
+    name: str | None = None
+    resume: str | None = None
+    overwrite: bool = False
+    force_workers: bool = False
+    limits: Limits = DEFAULT_LIMITS
+    quiet: bool = False     # no progress bar
+
+
+def run_exploration(spec: Spec, options: ExploreOptions) -> Exploration:
+    """``explore`` with a progress bar (unless ``options.quiet``); a request that cannot start exits 2."""
+    o = options
+    kwargs: dict[str, Any] = dict(seed=o.seed, vary=o.vary, workers=o.workers, executor=o.executor,
+                                  ray_address=o.ray_address, db=o.db, resume=o.resume, name=o.name,
+                                  overwrite=o.overwrite, force_workers=o.force_workers, limits=o.limits)
     try:
-        if quiet:
-            return explore(spec, runs, seed=seed, vary=vary, **options)
+        if o.quiet:
+            return explore(spec, o.runs, **kwargs)
         columns = (TextColumn("[progress.description]{task.description}"), BarColumn(), MofNCompleteColumn(),
                    TextColumn("{task.fields[rate]} runs/s"), TimeRemainingColumn())
         with Progress(*columns, console=err, transient=False) as bar:
@@ -127,7 +147,7 @@ def run_exploration(spec: Spec, runs: int, seed: int, vary: Any, workers: int, e
                 elapsed = time.perf_counter() - start
                 bar.update(task, completed=done, total=total, rate=f"{done / elapsed:.1f}" if elapsed > 0 else "-")
 
-            return explore(spec, runs, seed=seed, vary=vary, progress=progress, **options)
+            return explore(spec, o.runs, progress=progress, **kwargs)
     except (ExploreError, StoreError) as e:
         raise bad_input(e.describe()) from None
 
@@ -187,11 +207,12 @@ def explore_command(
             source_path = path
         else:  # an instruction: its best reading (projected for a few seeds) is explored
             text = _sentence_semspec(source, scene, scene_params, rules)
-    spec = spec_from_options(source_path, program, scene, scene_params, rules, fixed, preferred, text)
+    spec = spec_from_options(source_path, program=program, scene=scene, scene_params=scene_params, rules=rules,
+                             params=fixed, preferred=preferred, text=text)
     _check_start(spec, vary_spec)
-    exploration = run_exploration(spec, runs, seed, vary_spec, workers, executor, ray_address, db, resume, as_json,
-                                  name=name, overwrite=overwrite, force_workers=force_workers,
-                                  limits=current_limits(ctx))
+    options = ExploreOptions(runs, seed, vary_spec, workers, executor, ray_address, db, name, resume, overwrite,
+                             force_workers, current_limits(ctx), quiet=as_json)
+    exploration = run_exploration(spec, options)
     summary = exploration.summary()
     if save_params_file is not None:
         written = save_params(save_params_file, summary, exploration.rows)
@@ -200,7 +221,7 @@ def explore_command(
                       f"{len(written['tray_poses'])} tray poses", markup=False)
     if plot is not None:
         plot_exploration(exploration.rows, vary_spec[0] if vary_spec else None, plot,
-                         f"{summary['runs']} runs, {summary['succeeded']} reached the goal",
+                         title=f"{summary['runs']} runs, {summary['succeeded']} reached the goal",
                          natural=exploration.natural_rows())
     if as_json:
         print_json(summary)
@@ -235,11 +256,7 @@ def _check_start(spec: Spec, vary: Any) -> None:
 
     try:
         scene = load_scene(spec.scene, dict(spec.scene_params))
-        source: Any = read_semspec(spec.source) if spec.kind == "semspec" else None
-        if source is None:
-            source = read_all(spec.source)
-        base = load_rules([Path(p) for p in spec.rules]) if spec.rules else None
-        prepared = prepare(source, scene, base)
+        prepared = prepare_spec(spec, scene)
         names = dict(spec.params)
         if vary and vary[0] in scene.parameters:   # a scene parameter: every value must give a scene
             for value in vary[1]:

@@ -32,7 +32,7 @@ def lexicon_or_exit(lexicon_file: Path | None, shipped: bool = True) -> Lexicon:
 
 def readings_or_exit(sentence: str, lexicon: Lexicon, scene: str = "kitchen", max_readings: int = 64) -> list:
     try:
-        return parse(sentence, lexicon, scene=scene, max_readings=max_readings)
+        return parse(sentence, lexicon=lexicon, scene=scene, max_readings=max_readings)
     except SentenceError as e:
         raise bad_input(e.describe()) from None
     except SceneError as e:

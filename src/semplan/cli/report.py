@@ -26,7 +26,7 @@ def report_command(
     statistics with their test, every run with its base path and task tree, and the failures ranked."""
     check_writable(output, "--output")
     try:
-        written = write_report(exploration, output, db)
+        written = write_report(exploration, output, db=db)
     except (ReportError, OSError) as e:
         raise bad_input(str(e)) from None
     out.print(f"wrote {written}", markup=False)

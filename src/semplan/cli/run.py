@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import math
 import sys
+from collections.abc import Callable
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Annotated, Any
 
@@ -39,7 +41,7 @@ from semplan.cli.parse import LexiconOption, NoShippedLexiconOption, lexicon_or_
 from semplan.cli.show import print_tree
 from semplan.experiment.projecting import RunResult
 from semplan.experiment.single import ProgramError, parameter_bindings, prepare, run
-from semplan.limits import DEFAULT_LIMITS, Limits
+from semplan.limits import Limits
 from semplan.lisp.errors import ReadError
 from semplan.lisp.printer import to_string
 from semplan.lisp.reader import read_located
@@ -52,26 +54,46 @@ from semplan.world.live import display_problem
 from semplan.world.request import RequestError
 
 
-def project_prepared(world: World, prepared: Any, params: dict, show_listing: bool, seed: int, render: Any,
-                     max_rejections: int, preferred: dict, live: tuple[float, float] | None = None,
-                     limits: Limits = DEFAULT_LIMITS) -> RunResult:
-    """Check the parameters, print the program's listing if asked, and project one run (``live``:
-    shown in the GUI at that speed, held open that many seconds afterwards)."""
+@dataclass(frozen=True)
+class RunOptions:
+    """``semplan run``'s options, read and checked once: where to run, with which parameters, how the
+    run is projected and what is shown of it."""
+
+    scene: str
+    scene_params: dict[str, Any]
+    params: dict[str, Any]
+    preferred: dict
+    seed: int
+    render: str | None
+    max_rejections: int
+    max_steps: int
+    limits: Limits
+    live: tuple[float, float] | None = None     # with --gui: (speed, seconds held open afterwards)
+    trace: bool = False
+    tree: bool = False
+    as_json: bool = False
+    explain: bool = False
+    seeds: int = 5
+
+
+def project_prepared(world: World, prepared: Any, options: RunOptions, show_listing: bool) -> RunResult:
+    """Check the parameters, print the program's listing if asked, and project one run (shown in the
+    GUI when ``options.live``)."""
     try:
-        parameter_bindings(params, prepared.parameters)
+        parameter_bindings(options.params, prepared.parameters)
     except ProgramError as e:
         raise bad_input(str(e)) from None
     if show_listing:
         out.print(print_listing(prepared.program, prepared.prelude), markup=False)
         out.print()
+    live = options.live
     try:
-        return run(None, world=world, prepared=prepared, seed=seed, params=params, render=render,
-                   max_rejections=max_rejections, preferred=preferred or None, gui=live is not None,
-                   speed=live[0] if live else 1.0, hold=live[1] if live else 0.0, limits=limits)
+        return run(None, world=world, prepared=prepared, seed=options.seed, params=options.params,
+                   render=options.render, max_rejections=options.max_rejections,
+                   preferred=options.preferred or None, gui=live is not None, speed=live[0] if live else 1.0,
+                   hold=live[1] if live else 0.0, limits=options.limits)
     except RequestError as e:
         raise bad_input(f"refused: {e}") from None
-
-
 
 
 def print_run(run: RunResult, tree: bool = False) -> None:
@@ -153,25 +175,31 @@ def run_command(
         if problem is not None:
             raise bad_input(problem)
     live = (speed, hold if hold is not None else (-1.0 if sys.stdin.isatty() else 0.0)) if gui else None
-    limits = current_limits(ctx)
+    if sentence is not None and scene == "none":
+        raise bad_input("a sentence needs a scene to be understood in (not --scene none)")
+    params, preferred = run_parameters(params_file, param)
+    options = RunOptions(scene, parse_assignments(scene_param, "--scene-param"), params, preferred, seed, render,
+                         max_rejections, max_steps, current_limits(ctx), live, trace, tree, as_json, explain, seeds)
 
     def rule_base() -> Any:
         return load_rule_base(rules, ontology, shipped=not no_shipped_rules,
                               shipped_ontology=not no_shipped_ontology)
 
     if sentence is not None:
-        _run_sentence(sentence, rule_base(), scene, scene_param, param, params_file, seed, render, as_json,
-                      explain, seeds, scores, lexicon_or_exit(lexicon, not no_shipped_lexicon), max_rejections, tree,
-                      live, limits)
-        return
-    params, preferred = run_parameters(params_file, param)
-    if scene == "none":
-        _run_without_world(file, program, rule_base, trace, as_json, max_steps, tree, limits)
-        return
-    world = build_world(scene, parse_assignments(scene_param, "--scene-param"), gui, limits)
+        _run_sentence(sentence, rules_with_scores(rule_base(), scores),
+                      lexicon_or_exit(lexicon, not no_shipped_lexicon), options)
+    elif scene == "none":
+        _run_without_world(file, program, rule_base, options)
+    else:
+        _run_in_scene(file, program, rule_base, options)
+
+
+def _run_in_scene(file: Path | None, program: Path | None, rule_base: Callable[[], Any], options: RunOptions) -> None:
+    """A semspec (interpreted) or a program, projected in the scene."""
+    world = build_world(options.scene, options.scene_params, options.live is not None, options.limits)
     try:
         if program is not None:
-            read_text(program, limits.file_bytes)  # unreadable: exit 2 here
+            read_text(program, options.limits.file_bytes)  # unreadable: exit 2 here
             try:
                 prepared = prepare(program, world.scene)
             except ReadError as e:
@@ -184,25 +212,27 @@ def run_command(
                 prepared = prepare(semspec, world.scene, base)
             except InterpretationError as e:
                 raise bad_input(e.describe()) from None
-        if trace and prepared.interpretation is not None and not as_json:
+        if options.trace and prepared.interpretation is not None and not options.as_json:
             print_trace(prepared.interpretation.steps)
-        projected = project_prepared(world, prepared, params, prepared.interpretation is not None and not as_json,
-                                     seed, render, max_rejections, preferred, live, limits)
+        projected = project_prepared(world, prepared, options,
+                                     show_listing=prepared.interpretation is not None and not options.as_json)
     finally:
         world.close()
-    if as_json:
+    if options.as_json:
         print_json(projected.to_json())
     else:
-        print_run(projected, tree)
-        if render:
-            out.print(f"wrote {render}-start.png, {render}-end.png, {render}-top.png", markup=False)
+        print_run(projected, options.tree)
+        if options.render:
+            r = options.render
+            out.print(f"wrote {r}-start.png, {r}-end.png, {r}-top.png", markup=False)
     if not projected.success:
         raise typer.Exit(1)
 
 
-def _run_without_world(file: Path | None, program: Path | None, rule_base: Any, trace: bool,
-                       as_json: bool, max_steps: int, tree: bool = False, limits: Limits = DEFAULT_LIMITS) -> None:
+def _run_without_world(file: Path | None, program: Path | None, rule_base: Callable[[], Any],
+                       options: RunOptions) -> None:
     """``--scene none``: interpret and execute with no robot (its plans fail with no-world)."""
+    trace, as_json, tree, limits = options.trace, options.as_json, options.tree, options.limits
     if program is not None:
         sources = SourceMap()
         try:
@@ -217,7 +247,7 @@ def _run_without_world(file: Path | None, program: Path | None, rule_base: Any, 
     base = rule_base()
     semspec = read_semspec_arg(file)
     warn_semspec(semspec, base, str(file))
-    result = interpret_or_exit(semspec, base, max_steps)
+    result = interpret_or_exit(semspec, base, options.max_steps)
     if trace and not as_json:
         print_trace(result.steps)
     if not as_json:
@@ -229,19 +259,12 @@ def _run_without_world(file: Path | None, program: Path | None, rule_base: Any, 
     report(executed, as_json, streamed=False, extra={"program": to_string(result.program)})
 
 
-def _run_sentence(sentence: str, rules: Any, scene: str, scene_param: Any, param: Any,
-                  params_file: Any, seed: int, render: Any, as_json: bool, explain: bool, seeds: int,
-                  scores: Any, lexicon: Any, max_rejections: int, tree: bool = False,
-                  live: tuple[float, float] | None = None, limits: Limits = DEFAULT_LIMITS) -> None:
+def _run_sentence(sentence: str, rules: Any, lexicon: Any, options: RunOptions) -> None:
     """Parse, choose among the readings by projecting each, and run the chosen one."""
-    if scene == "none":
-        raise bad_input("a sentence needs a scene to be understood in (not --scene none)")
-    params, preferred = run_parameters(params_file, param)
-    base = rules_with_scores(rules, scores)
-    world = build_world(scene, parse_assignments(scene_param, "--scene-param"), live is not None, limits)
+    world = build_world(options.scene, options.scene_params, options.live is not None, options.limits)
     try:
-        choice = choose_or_exit(sentence, lexicon, world, base, seeds)
-        if explain and not as_json:
+        choice = choose_or_exit(sentence, lexicon, world, rules, options.seeds)
+        if options.explain and not options.as_json:
             print_choice(choice)
         if choice.chosen is None and all(c.refused for c in choice.candidates):
             raise bad_input(f"cannot do {sentence!r}: " + "; ".join(
@@ -252,13 +275,13 @@ def _run_sentence(sentence: str, rules: Any, scene: str, scene_param: Any, param
                 raise bad_input(f"no reading of {sentence!r} could be made a program: {reasons}")
             err.print(f"every reading failed: {reasons}", markup=False)
             raise typer.Exit(1)
-        projected = project_prepared(world, choice.chosen.program, params, not as_json and not explain, seed,
-                                     render, max_rejections, preferred, live, limits)
+        projected = project_prepared(world, choice.chosen.program, options,
+                                     show_listing=not options.as_json and not options.explain)
     finally:
         world.close()
-    if as_json:
+    if options.as_json:
         print_json({"sentence": sentence, "choice": choice.to_json(), **projected.to_json()})
     else:
-        print_run(projected, tree)
+        print_run(projected, options.tree)
     if not projected.success:
         raise typer.Exit(1)

@@ -8,7 +8,7 @@ from typing import Any
 from semplan.world.render import pyplot
 
 
-def plot_exploration(rows: list[dict[str, Any]], param: str | None, path: str | Path, title: str = "",
+def plot_exploration(rows: list[dict[str, Any]], param: str | None, path: str | Path, *, title: str = "",
                      natural: list[dict[str, Any]] | None = None) -> None:
     """Box plots of distance by pattern (over ``natural`` runs, default all, that reached the goal) and,
     with a parameter, by value."""

@@ -121,7 +121,7 @@ def render_report(data: dict[str, Any], title: str = "semplan exploration") -> s
                  .replace("%SCRIPT%", _SCRIPT))
 
 
-def write_report(key: str, path: str | Path, db: str = DEFAULT_URL, title: str | None = None) -> Path:
+def write_report(key: str, path: str | Path, *, db: str = DEFAULT_URL, title: str | None = None) -> Path:
     """Write the page for exploration ``key`` of the store at ``db`` to ``path``."""
     try:
         store = TraceStore(db, readonly=True)

@@ -21,7 +21,7 @@ from semplan.lisp.reader import read_all
 from semplan.rules import load_rules
 from semplan.semspec import read_semspec
 from semplan.traces.store import flatten_tasks, store_events
-from semplan.world import World, load_scene
+from semplan.world import Scene, World, load_scene
 
 
 @dataclass(frozen=True)
@@ -36,6 +36,14 @@ class Spec:
     params: tuple = ()              # fixed dynamic variables: (("max-tray-load", 2), ...)
     preferred: tuple = ()           # (("tray", ((dx, dy, dyaw), ...)), ...)
     max_rejections: int = 30
+
+
+def prepare_spec(spec: Spec, scene: Scene) -> single.Prepared:
+    """``spec``'s program ready to project in ``scene``: its source read and (a semspec) interpreted by
+    its rules (``ReadError``, ``InterpretationError``, ``ProgramError`` propagate)."""
+    source: Any = read_semspec(spec.source) if spec.kind == "semspec" else read_all(spec.source)
+    rules = load_rules([Path(p) for p in spec.rules]) if spec.rules else None
+    return single.prepare(source, scene, rules)
 
 
 class RunStatus(StrEnum):
@@ -74,9 +82,7 @@ class Worker:
 
     def _load(self, scene_params: dict[str, Any]) -> tuple[Any, Any]:
         world = World(load_scene(self.spec.scene, scene_params))
-        source: Any = read_semspec(self.spec.source) if self.spec.kind == "semspec" else read_all(self.spec.source)
-        rules = load_rules([Path(p) for p in self.spec.rules]) if self.spec.rules else None
-        return world, single.prepare(source, world.scene, rules)
+        return world, prepare_spec(self.spec, world.scene)
 
     def _world_for(self, job: Job) -> tuple[Any, Any]:
         """The loaded scene and program for a job: another scene when the job varies a scene parameter."""

@@ -154,7 +154,7 @@ def rank(candidates: list[Candidate]) -> list[Candidate]:
                                              c.reading))
 
 
-def choose(sentence: str, scene: str | Any = "kitchen", seeds: int = 5, rules: RuleBase | None = None,
+def choose(sentence: str, *, scene: str | Any = "kitchen", seeds: int = 5, rules: RuleBase | None = None,
            lexicon: Lexicon | None = None, world: World | None = None, first_seed: int = 0) -> Choice:
     """Parse ``sentence``, build and project every candidate, and choose the best one."""
 
@@ -162,7 +162,7 @@ def choose(sentence: str, scene: str | Any = "kitchen", seeds: int = 5, rules: R
     if world is None:
         world = World(scene if not isinstance(scene, str) else load_scene(scene))
     try:
-        readings = parse(sentence, lexicon, scene=world.scene)
+        readings = parse(sentence, lexicon=lexicon, scene=world.scene)
     except BaseException:
         if own:
             world.close()

@@ -187,7 +187,7 @@ def _scene_words(scene: str, stamp: tuple) -> Scene:
     return load_scene(scene)
 
 
-def parse(sentence: str, lexicon: Lexicon | None = None, lexicon_file: str | Path | None = None,
+def parse(sentence: str, lexicon: Lexicon | None = None, *, lexicon_file: str | Path | None = None,
           scene: Any = "kitchen", max_readings: int = DEFAULT_LIMITS.readings) -> list[Semspec]:
     """Every reading of ``sentence`` as a semspec (distinct readings only, in a stable order), with the
     words of ``scene`` (a Scene, a scene name or file, or None for the lexicon alone)."""

@@ -38,7 +38,7 @@ TARGETS: dict[str, tuple[Callable[[dict[str, Any]], bool], str]] = {
 }
 
 
-def bench(runs: int = 340, single_runs: int = 60, workers: int = 2, progress: Stage | None = None
+def bench(*, runs: int = 340, single_runs: int = 60, workers: int = 2, progress: Stage | None = None
           ) -> dict[str, Any]:
     """Per-run median (one process, record included) beside the PyBullet floor of the same runs,
     preparation time (rules loaded and the semspec interpreted), DB write overhead, the 16-cup run
@@ -131,10 +131,10 @@ def _command_s(args: list[str], repeat: int = 5) -> float:
 def _parse_ms() -> float:
     """Median time to parse the paper's sentence (the grammar compiled beforehand)."""
     lexicon = load_lexicon()
-    parse("set the table for four using the tray", lexicon)
+    parse("set the table for four using the tray", lexicon=lexicon)
     times = []
     for _ in range(20):
         start = time.perf_counter()
-        parse("set the table for four using the tray", lexicon)
+        parse("set the table for four using the tray", lexicon=lexicon)
         times.append(time.perf_counter() - start)
     return statistics.median(times) * 1000

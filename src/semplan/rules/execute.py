@@ -20,7 +20,7 @@ def program_call(program: Semspec) -> tuple[Any, list]:
     return program["fn"], list(args) if type(args) is tuple else [args]
 
 
-def execute(program: Semspec, rules: RuleBase, robot: Any = None, ctx: PlanContext | None = None,
+def execute(program: Semspec, rules: RuleBase, *, robot: Any = None, ctx: PlanContext | None = None,
             knowledge: Any = None) -> EvalResult:
     """Run ``program`` (with the rule base's knowledge loaded) with ``robot`` and ``knowledge`` of the
     world; failures are results, not exceptions."""

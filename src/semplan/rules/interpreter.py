@@ -94,7 +94,7 @@ class Interpretation:
         return {"program": to_string(self.program), "steps": [s.to_json() for s in self.steps]}
 
 
-def knowledge_context(rules: RuleBase, output: Any = None, robot: Any = None,
+def knowledge_context(rules: RuleBase, *, output: Any = None, robot: Any = None,
                       limits: Limits = DEFAULT_LIMITS, knowledge: Any = None) -> PlanContext:
     """A plan context holding the rule base's knowledge (its functions and Python auxiliaries), with
     ``robot`` to act with and ``knowledge`` of the world to ask (``plan.robot``)."""
@@ -107,15 +107,15 @@ def knowledge_context(rules: RuleBase, output: Any = None, robot: Any = None,
     return ctx
 
 
-def interpret(semspec: Semspec, rules: RuleBase, max_steps: int = 1000,
+def interpret(semspec: Semspec, rules: RuleBase, *, max_steps: int = 1000,
               ctx: PlanContext | None = None, max_nodes: int = DEFAULT_LIMITS.semspec_nodes) -> Interpretation:
     """Rewrite ``semspec`` with ``rules`` into an executable semspec (one with ``:fn`` and ``:args``);
     more than ``max_steps`` rewrites, or a semspec grown past ``max_nodes`` values, is an
     ``InterpretationError``."""
-    return interpret_all(semspec, rules, max_steps, ctx, limit=1, max_nodes=max_nodes)[0]
+    return interpret_all(semspec, rules, max_steps=max_steps, ctx=ctx, limit=1, max_nodes=max_nodes)[0]
 
 
-def interpret_all(semspec: Semspec, rules: RuleBase, max_steps: int = 1000, ctx: PlanContext | None = None,
+def interpret_all(semspec: Semspec, rules: RuleBase, *, max_steps: int = 1000, ctx: PlanContext | None = None,
                   limit: int = 8, max_nodes: int = DEFAULT_LIMITS.semspec_nodes) -> list[Interpretation]:
     """Every program the rules allow: where applicable rules of equal rank (specificity and score) are
     marked ``:alternative``, each of them is followed. At most ``limit`` interpretations; the first is

@@ -273,7 +273,7 @@ def _name(text: str, i: int) -> str:
     return text.replace("{i}", str(i)) if i else text
 
 
-def parse_scene(text: str, source: str = "<scene>", overrides: dict[str, Any] | None = None,
+def parse_scene(text: str, source: str = "<scene>", *, overrides: dict[str, Any] | None = None,
                 folder: str | None = None, limits: Limits = DEFAULT_LIMITS) -> Scene:
     """Build a scene from YAML text; ``overrides`` replace its ``parameters`` (``{"cups": 8}``);
     relative model paths are looked up in ``folder`` first."""
@@ -486,13 +486,13 @@ def load_scene(name_or_path: str | Path, overrides: dict[str, Any] | None = None
             text = read_input(path, limits.file_bytes)
         except InputError as e:
             raise SceneError(str(e)) from None
-        return parse_scene(text, str(path), overrides, str(path.parent), limits)
+        return parse_scene(text, str(path), overrides=overrides, folder=str(path.parent), limits=limits)
     shipped = resources.files("semplan") / "data" / "scenes" / f"{name_or_path}.yaml"
     if not shipped.is_file():
         raise SceneError(f"unknown scene {str(name_or_path)!r}: give a shipped scene name "
                          f"({', '.join(shipped_scenes())}) or a .yaml file")
-    return parse_scene(shipped.read_text(encoding="utf-8"), f"{name_or_path}.yaml", overrides,
-                       str(resources.files("semplan") / "data" / "scenes"), limits)
+    return parse_scene(shipped.read_text(encoding="utf-8"), f"{name_or_path}.yaml", overrides=overrides,
+                       folder=str(resources.files("semplan") / "data" / "scenes"), limits=limits)
 
 
 def shipped_scenes() -> list[str]:
