@@ -32,12 +32,12 @@ def main() -> None:
     lexicon = load_lexicon()
     table = [e["say"] for e in TABLE["instructions"]]
     sentences = [s for s, _ in SINGLE] + AMBIGUOUS + table
-    parse(sentences[0], lexicon)  # compile the grammar once
+    parse(sentences[0], lexicon, scene="kitchen")  # compile the grammar once
     times = []
     for s in sentences:
         for _ in range(5):
             start = time.perf_counter()
-            parse(s, lexicon)   # the kitchen's words: its scene file is read once, not per call
+            parse(s, lexicon, scene="kitchen")   # the kitchen's words: its scene file is read once, not per call
             times.append(time.perf_counter() - start)
     start = time.perf_counter()
     choice = choose(AMBIGUOUS[0], seeds=5, lexicon=lexicon)

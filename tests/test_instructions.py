@@ -170,9 +170,9 @@ def test_a_user_lexicon_adds_sources_people_and_partitives_and_bad_sections_exit
 
     extra = tmp_path / "extra.yaml"
     extra.write_text("sources: [away from]\npeople: [the guest]\npartitives: [out of]\n", encoding="utf-8")
-    (s,) = parse("take two out of the cups away from the kitchen table", load_lexicon(extra))
+    (s,) = parse("take two out of the cups away from the kitchen table", load_lexicon(extra), scene="kitchen")
     assert to_string(s.get("source")) == "(a location (on (an object (type table) (name source-table))))"
-    (s,) = parse("bring the guest the red cup", load_lexicon(extra))
+    (s,) = parse("bring the guest the red cup", load_lexicon(extra), scene="kitchen")
     assert s.get("recipient").name == "the guest"
     for section in ("sources", "people", "partitives"):
         bad = tmp_path / f"bad-{section}.yaml"

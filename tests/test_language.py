@@ -85,18 +85,18 @@ SINGLE = [
 
 @pytest.mark.parametrize("sentence, expected", SINGLE)
 def test_sentences_give_their_semspec(sentence, expected):
-    readings = parse(sentence)
+    readings = parse(sentence, scene="kitchen")
     assert [to_string(r) for r in readings] == [expected]
 
 
 def test_the_issues_example_reading():
-    (reading,) = parse("set the table for two using the tray")
+    (reading,) = parse("set the table for two using the tray", scene="kitchen")
     assert to_string(reading) == ("[(:dispositivematerialaction . set) (:actee . table) (:client . [(:quantity . 2)]) "
                                   "(:manner . [(:affectingspatialaction . use) (:actee . tray)])]")
 
 
 def test_put_the_cup_on_the_tray_on_the_table_has_every_reading():
-    readings = {to_string(r) for r in parse("put the cup on the tray on the table")}
+    readings = {to_string(r) for r in parse("put the cup on the tray on the table", scene="kitchen")}
     assert readings == {
         # on the tray that is on the table
         "[(:affectingspatialaction . put) (:actee . (an object (type cup))) "
@@ -116,7 +116,7 @@ def test_put_the_cup_on_the_tray_on_the_table_has_every_reading():
 
 
 def test_carry_the_cups_to_the_table_with_the_tray_has_two_readings():
-    readings = {to_string(r) for r in parse("carry the cups to the table with the tray")}
+    readings = {to_string(r) for r in parse("carry the cups to the table with the tray", scene="kitchen")}
     assert readings == {
         "[(:affectingspatialaction . carry) (:actee . (an object (type cup) (quantity all))) "
         "(:placement . (a location (on (an object (type table) (with (an object (type tray)))))))]",
@@ -127,7 +127,7 @@ def test_carry_the_cups_to_the_table_with_the_tray_has_two_readings():
 
 
 def test_it_is_the_last_object_named():
-    (reading,) = parse("grasp the red cup and put it on the tray")
+    (reading,) = parse("grasp the red cup and put it on the tray", scene="kitchen")
     assert to_string(reading["first"]["actee"]) == to_string(reading["then"]["actee"]) == \
         "(an object (type cup) (color red))"
 
@@ -147,7 +147,7 @@ def test_bad_sentences_are_errors_with_the_word_or_position(sentence, words):
     from semplan.language import SentenceError
 
     with pytest.raises(SentenceError) as info:
-        parse(sentence)
+        parse(sentence, scene="kitchen")
     assert words in info.value.describe()
 
 
@@ -157,7 +157,7 @@ def test_a_user_lexicon_extends_the_shipped_one(tmp_path):
     extra = tmp_path / "extra.yaml"
     extra.write_text("verbs:\n  fetch: [affectingspatialaction, bring]\nnouns:\n  beaker: cup\n"
                      "colours: [purple]\n")
-    (reading,) = parse("fetch the purple beaker to the other table", load_lexicon(extra))
+    (reading,) = parse("fetch the purple beaker to the other table", load_lexicon(extra), scene="kitchen")
     assert to_string(reading).startswith("[(:affectingspatialaction . bring) (:actee . (an object (type cup) "
                                          "(color purple)))")
     bad = tmp_path / "bad.yaml"
@@ -223,19 +223,19 @@ EVERYDAY = [
 
 @pytest.mark.parametrize("sentence, same_as", EVERYDAY)
 def test_everyday_forms_read_as_their_plain_sentence(sentence, same_as):
-    assert [to_string(r) for r in parse(sentence)] == [to_string(r) for r in parse(same_as)]
+    assert [to_string(r) for r in parse(sentence, scene="kitchen")] == [to_string(r) for r in parse(same_as, scene="kitchen")]
 
 
 def test_three_commands_in_a_row_and_a_suggestion_never_offers_the_typed_word():
     (reading,) = parse("move the cup to the dining table, then move the cup to the kitchen table, and then "
-                       "move the cup to the dining table")
+                       "move the cup to the dining table", scene="kitchen")
     assert to_string(reading).count("(:affectingspatialaction . move)") == 3
     from semplan.language import SentenceError, load_lexicon
 
     lexicon = load_lexicon()
     lexicon.entries.pop("pick")    # "pick" only inside "pick up": the hint names the phrase, not "pick"
     with pytest.raises(SentenceError) as info:
-        parse("pick the cup", lexicon)
+        parse("pick the cup", lexicon, scene="kitchen")
     assert "'pick' is understood only as part of 'pick up'" in info.value.describe()
     assert "did you mean 'pick'" not in info.value.describe()
 

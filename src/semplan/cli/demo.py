@@ -24,6 +24,7 @@ from semplan.experiment.single import prepare, run
 from semplan.experiment.stats import PAPER_TABLE_1, by_pattern, contrast, summary, welch
 from semplan.experiment.worker import Spec
 from semplan.lisp.printer import pretty
+from semplan.plan.printing import PLAN_LAYOUT
 from semplan.rules import print_listing
 from semplan.semspec import read_semspec
 from semplan.traces.store import DEFAULT_URL, TraceStore
@@ -76,7 +77,7 @@ def demo(
         return
     semspec = read_semspec(SEMSPEC)
     out.print(Rule(f'"{SENTENCE}"'))
-    out.print(pretty(semspec), markup=False)
+    out.print(pretty(semspec, layout=PLAN_LAYOUT), markup=False)
     world = World(load_scene("kitchen"))
     try:
         prepared = prepare(semspec, world.scene)

@@ -13,6 +13,7 @@ from semplan.cli.common import bad_input, current_limits, out, print_json
 from semplan.language.lexicon import Lexicon, SentenceError, load_lexicon
 from semplan.language.parser import parse
 from semplan.lisp.printer import pretty, to_string
+from semplan.plan.printing import PLAN_LAYOUT
 from semplan.world.scene import SceneError
 
 LexiconOption = Annotated[Path | None, typer.Option("--lexicon", help="A lexicon YAML file extending the shipped one.")]
@@ -59,4 +60,4 @@ def parse_command(
     for i, r in enumerate(readings, 1):
         if len(readings) > 1:
             out.print(f"reading {i}:", markup=False)
-        out.print(pretty(r), markup=False)
+        out.print(pretty(r, layout=PLAN_LAYOUT), markup=False)

@@ -188,9 +188,9 @@ def _scene_words(scene: str, stamp: tuple) -> Scene:
 
 
 def parse(sentence: str, lexicon: Lexicon | None = None, *, lexicon_file: str | Path | None = None,
-          scene: Any = "kitchen", max_readings: int = DEFAULT_LIMITS.readings) -> list[Semspec]:
+          scene: Any = None, max_readings: int = DEFAULT_LIMITS.readings) -> list[Semspec]:
     """Every reading of ``sentence`` as a semspec (distinct readings only, in a stable order), with the
-    words of ``scene`` (a Scene, a scene name or file, or None for the lexicon alone)."""
+    words of ``scene`` (a Scene, a scene name or file; None, the default: the lexicon alone)."""
     lexicon = lexicon or load_lexicon(lexicon_file)
     if scene is not None:
         if isinstance(scene, str | Path):

@@ -17,7 +17,7 @@ from typing import Any, NoReturn, TextIO
 
 from semplan.limits import DEFAULT_LIMITS, Limits
 from semplan.lisp.errors import Failure, LispSignal, failure
-from semplan.lisp.functions import MISSING, Builtin, Env, Function, LambdaList, is_function
+from semplan.lisp.functions import MISSING, Builtin, Env, Function, LambdaList, frames, is_function, lookup
 from semplan.lisp.printer import to_string
 from semplan.lisp.source import SourceMap
 from semplan.lisp.types import (
@@ -198,10 +198,8 @@ def unknown_function(ctx: Context, sym: Symbol, form: Any, env: Env | None) -> F
             sites = ctx.sources.calls(sym.name)
             where = ", ".join(sites[:3]) + (f" and {len(sites) - 3} more" if len(sites) > 3 else "") or None
     names = {k.name for k, v in ctx.globals.items() if isinstance(k, Symbol) and is_function(v)}
-    e = env
-    while e is not None:
+    for e in frames(env):
         names.update(k.name for k, v in e.vars.items() if isinstance(k, Symbol) and is_function(v))
-        e = e.parent
     names.discard(sym.name)
     near = difflib.get_close_matches(sym.name, sorted(names), n=3, cutoff=0.75)
     detail = [f"called at {where}"] if where else []
@@ -264,32 +262,24 @@ class Compiler:
             return dynamic_ref
 
         def ref(ctx: Context, env: Env | None) -> Any:
-            e = env
-            while e is not None:
-                value = e.vars.get(sym, MISSING)
-                if value is not MISSING:
-                    return value
-                e = e.parent
-            value = ctx.globals.get(sym, MISSING)
+            value = lookup(env, sym)
             if value is MISSING:
-                ctx.signal(failure("unbound-variable", sym, message=f"unbound variable {sym.name}"))
+                value = ctx.globals.get(sym, MISSING)
+                if value is MISSING:
+                    ctx.signal(failure("unbound-variable", sym, message=f"unbound variable {sym.name}"))
             return value
         return ref
 
     def compile_head(self, sym: Symbol, form: Any = None) -> Code:
         """Like a symbol reference, but an unknown name is an unknown *function* (called in ``form``)."""
         def ref(ctx: Context, env: Env | None) -> Any:
-            e = env
-            while e is not None:
-                value = e.vars.get(sym, MISSING)
-                if value is not MISSING:
-                    return value
-                e = e.parent
-            value = ctx.globals.get(sym, MISSING)
+            value = lookup(env, sym)
             if value is MISSING:
-                if sym.is_dynamic and sym in ctx.dynamic:
-                    return ctx.dynamic[sym]
-                ctx.signal(unknown_function(ctx, sym, form, env))
+                value = ctx.globals.get(sym, MISSING)
+                if value is MISSING:
+                    if sym.is_dynamic and sym in ctx.dynamic:
+                        return ctx.dynamic[sym]
+                    ctx.signal(unknown_function(ctx, sym, form, env))
             return value
         return ref
 

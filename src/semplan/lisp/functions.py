@@ -7,7 +7,7 @@ Function objects are values — they go into semspecs and print as their ``defun
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -29,12 +29,25 @@ class Env:
 
     def find(self, sym: Symbol) -> Env | None:
         """The frame that binds ``sym``, or ``None``."""
-        e: Env | None = self
-        while e is not None:
-            if sym in e.vars:
-                return e
-            e = e.parent
-        return None
+        return next((e for e in frames(self) if sym in e.vars), None)
+
+
+def frames(env: Env | None) -> Iterator[Env]:
+    """``env`` and the frames enclosing it, innermost first."""
+    while env is not None:
+        yield env
+        env = env.parent
+
+
+def lookup(env: Env | None, sym: Symbol) -> Any:
+    """The value the innermost frame binding ``sym`` gives it, or ``MISSING`` (the hot path of every
+    variable reference: a loop, not ``frames``)."""
+    while env is not None:
+        value = env.vars.get(sym, MISSING)
+        if value is not MISSING:
+            return value
+        env = env.parent
+    return MISSING
 
 
 _AMP = {"&optional", "&rest", "&key", "&body"}

@@ -1,12 +1,16 @@
 """The printer: values back to the paper's notation, so that ``read(to_string(x)) == x``.
 
-``to_string`` writes one line; ``pretty`` indents programs the way Lisp code is indented. Objects of
-other layers (semspecs, function objects) print by offering ``to_lisp()``: the data they print as.
+``to_string`` writes one line; ``pretty`` indents programs the way Lisp code is indented, by a
+``Layout`` each layer extends with its own forms. Objects of other layers (semspecs, function objects)
+print by offering ``to_lisp()``: the data they print as.
 """
 
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
+from dataclasses import dataclass
+from types import MappingProxyType
 from typing import Any
 
 from semplan.limits import deep_stack
@@ -142,45 +146,60 @@ def designator_form(desig: Designator) -> tuple:
 
 # -- pretty printing ----------------------------------------------------------
 
-# How many arguments stay on the head's line before the indented body, as Emacs indents Lisp.
-_BODY_FORMS = {
-    "defun": 2, "lambda": 1, "let": 1, "let*": 1, "when": 1, "unless": 1, "progn": 0, "seq": 0,
-    "par": 0, "pursue": 0, "try-in-order": 0, "try-all": 0, "with-failure-handling": 1,
-    "with-retry-counters": 1, "do-retry": 1, "dolist": 1, "if": 1, "defrule": 1, ":-": 0,
-}
+@dataclass(frozen=True)
+class BodyForm:
+    """How a form with a body is indented, as Emacs indents Lisp: ``head`` arguments stay on the head's
+    line, the body goes below, indented by two. ``lambda_list``: the last head argument is a parameter
+    list (``()`` when empty); ``clauses``: the head argument is a list of ``(name (params) body...)``
+    clauses, one per line."""
+
+    head: int
+    lambda_list: bool = False
+    clauses: bool = False
 
 
-def pretty(value: Any, width: int = 78) -> str:
-    """Multi-line printed form, indented like Lisp code, each line at most ``width`` where possible."""
-    return _pretty(value, 0, width)
+Layout = Mapping[str, BodyForm]
+
+# The lisp layer's own forms; the layers above add theirs (``semplan.plan.printing.PLAN_LAYOUT``).
+LISP_LAYOUT: Layout = MappingProxyType({
+    "defun": BodyForm(2, lambda_list=True), "lambda": BodyForm(1, lambda_list=True), "let": BodyForm(1),
+    "let*": BodyForm(1), "when": BodyForm(1), "unless": BodyForm(1), "progn": BodyForm(0), "if": BodyForm(1),
+    "dolist": BodyForm(1),
+})
 
 
-def _pretty(value: Any, indent: int, width: int) -> str:
+def pretty(value: Any, width: int = 78, layout: Layout = LISP_LAYOUT) -> str:
+    """Multi-line printed form, indented like Lisp code (the forms of ``layout`` with their bodies
+    indented), each line at most ``width`` where possible."""
+    return _pretty(value, 0, width, layout)
+
+
+def _pretty(value: Any, indent: int, width: int, layout: Layout) -> str:
     flat = to_string(value)
     if len(flat) + indent <= width:
         return flat
     if hasattr(value, "to_lisp") and not isinstance(value, (tuple, Symbol)):
-        return _pretty(value.to_lisp(), indent, width)
+        return _pretty(value.to_lisp(), indent, width, layout)
     if type(value) is Designator:
-        return _pretty(designator_form(value), indent, width)
+        return _pretty(designator_form(value), indent, width, layout)
     if type(value) is Bracket:
         inner = indent + 1
-        lines = [_pretty(item, inner, width) for item in value.items]
+        lines = [_pretty(item, inner, width, layout) for item in value.items]
         return "[" + ("\n" + " " * inner).join(lines) + "]"
     if type(value) is DottedList and len(value.items) == 1:
         head = to_string(value.items[0])
         if len(head) <= 12 or type(value.tail) not in (tuple, Bracket) and not hasattr(value.tail, "to_lisp"):
-            return f"({head} . {_pretty(value.tail, indent + len(head) + 4, width)})"
-        return f"({head} .\n{' ' * (indent + 2)}{_pretty(value.tail, indent + 2, width)})"
+            return f"({head} . {_pretty(value.tail, indent + len(head) + 4, width, layout)})"
+        return f"({head} .\n{' ' * (indent + 2)}{_pretty(value.tail, indent + 2, width, layout)})"
     if type(value) is tuple and value and value[0] is not QUOTE:
         head = value[0]
         if isinstance(head, Symbol) and type(head) is Symbol:
             name = head.name
-            if name in _BODY_FORMS:
-                return _body_form(value, _BODY_FORMS[name], indent, width)
-            return _call(name, _groups(value[1:]), indent, width)
+            if name in layout:
+                return _body_form(value, layout[name], indent, width, layout)
+            return _call(name, _groups(value[1:]), indent, width, layout)
         inner = indent + 1
-        parts = [_pretty(v, inner, width) for v in value]
+        parts = [_pretty(v, inner, width, layout) for v in value]
         return "(" + ("\n" + " " * inner).join(parts) + ")"
     return flat
 
@@ -190,9 +209,9 @@ def _params(params: Any) -> str:
     return "()" if params == () else to_string(params)
 
 
-def _handler_clauses(clauses: Any, indent: int, width: int) -> str:
+def _clauses(clauses: Any, indent: int, width: int, layout: Layout) -> str:
     if type(clauses) is not tuple or not clauses:
-        return _pretty(clauses, indent, width)
+        return _pretty(clauses, indent, width, layout)
     lines = []
     for clause in clauses:
         if type(clause) is tuple and len(clause) >= 2:
@@ -202,10 +221,10 @@ def _handler_clauses(clauses: Any, indent: int, width: int) -> str:
                 lines.append(flat)
             else:
                 inner = indent + 3
-                body = [_pretty(b, inner, width) for b in clause[2:]]
+                body = [_pretty(b, inner, width, layout) for b in clause[2:]]
                 lines.append(head + "\n" + " " * inner + ("\n" + " " * inner).join(body) + ")")
         else:
-            lines.append(_pretty(clause, indent + 1, width))
+            lines.append(_pretty(clause, indent + 1, width, layout))
     return "(" + ("\n" + " " * (indent + 1)).join(lines) + ")"
 
 
@@ -223,15 +242,15 @@ def _groups(args: tuple) -> list[tuple]:
     return out
 
 
-def _group(group: tuple, indent: int, width: int) -> str:
+def _group(group: tuple, indent: int, width: int, layout: Layout) -> str:
     flat = " ".join(to_string(x) for x in group)
     if indent + len(flat) <= width or len(group) == 1:
-        return flat if indent + len(flat) <= width else _pretty(group[0], indent, width)
+        return flat if indent + len(flat) <= width else _pretty(group[0], indent, width, layout)
     kw = to_string(group[0])
-    return f"{kw} {_pretty(group[1], indent + len(kw) + 1, width)}"
+    return f"{kw} {_pretty(group[1], indent + len(kw) + 1, width, layout)}"
 
 
-def _call(name: str, groups: list[tuple], indent: int, width: int) -> str:
+def _call(name: str, groups: list[tuple], indent: int, width: int, layout: Layout) -> str:
     """A call that does not fit on one line: arguments under the first, or indented by two."""
     if not groups:
         return f"({name})"
@@ -240,29 +259,27 @@ def _call(name: str, groups: list[tuple], indent: int, width: int) -> str:
     if aligned <= width // 2 and all(aligned + len(f) <= width for f in flats):
         return f"({name} " + ("\n" + " " * aligned).join(flats) + ")"
     inner = indent + 2
-    first = _group(groups[0], aligned, width) if aligned + len(flats[0]) <= width else None
+    first = _group(groups[0], aligned, width, layout) if aligned + len(flats[0]) <= width else None
     rest = groups[1:] if first is not None else groups
     lines = [f"({name} {first}" if first is not None else f"({name}"]
-    lines.extend(" " * inner + _group(g, inner, width) for g in rest)
+    lines.extend(" " * inner + _group(g, inner, width, layout) for g in rest)
     return "\n".join(lines) + ")"
 
 
-def _body_form(form: tuple, distinguished: int, indent: int, width: int) -> str:
-    head = to_string(form[0])
-    name = form[0].name
-    first = [head]
-    for k, arg in enumerate(form[1:1 + distinguished]):
+def _body_form(form: tuple, shape: BodyForm, indent: int, width: int, layout: Layout) -> str:
+    first = [to_string(form[0])]
+    for k, arg in enumerate(form[1:1 + shape.head]):
         column = indent + len(" ".join(first)) + 2
-        if name in ("defun", "lambda") and k == distinguished - 1:
+        if shape.lambda_list and k == shape.head - 1:
             first.append(_params(arg))
-        elif name == "with-failure-handling":
-            first.append(_handler_clauses(arg, column, width))
+        elif shape.clauses:
+            first.append(_clauses(arg, column, width, layout))
         else:
-            first.append(_pretty(arg, column, width))
+            first.append(_pretty(arg, column, width, layout))
     line = "(" + " ".join(first)
-    body = form[1 + distinguished:]
+    body = form[1 + shape.head:]
     if not body:
         return line + ")"
     inner = indent + 2
-    lines = [_pretty(v, inner, width) for v in body]
+    lines = [_pretty(v, inner, width, layout) for v in body]
     return line + "\n" + " " * inner + ("\n" + " " * inner).join(lines) + ")"

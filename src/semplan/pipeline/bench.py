@@ -131,10 +131,10 @@ def _command_s(args: list[str], repeat: int = 5) -> float:
 def _parse_ms() -> float:
     """Median time to parse the paper's sentence (the grammar compiled beforehand)."""
     lexicon = load_lexicon()
-    parse("set the table for four using the tray", lexicon=lexicon)
+    parse("set the table for four using the tray", lexicon=lexicon, scene="kitchen")
     times = []
     for _ in range(20):
         start = time.perf_counter()
-        parse("set the table for four using the tray", lexicon=lexicon)
+        parse("set the table for four using the tray", lexicon=lexicon, scene="kitchen")
         times.append(time.perf_counter() - start)
     return statistics.median(times) * 1000

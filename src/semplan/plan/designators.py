@@ -10,28 +10,29 @@ from __future__ import annotations
 from typing import Any
 
 from semplan.lisp.evaluator import Code, Compiler, Context
-from semplan.lisp.functions import MISSING, Env, is_function
+from semplan.lisp.functions import MISSING, Env, is_function, lookup
 from semplan.lisp.types import Designator, Keyword, Symbol
 
 ARTICLES = {"a", "an"}
 
 
-def is_designator_form(form: Any) -> bool:
-    """``(a KIND (PROP VALUE...) ...)`` with a bare symbol kind and list properties."""
-    return (type(form) is tuple and len(form) >= 2 and type(form[0]) is Symbol and form[0].name in ARTICLES
-            and type(form[1]) is Symbol and all(type(p) is tuple and p and isinstance(p[0], Symbol)
-                                                 for p in form[2:]))
+def is_designator_form(form: Any, *, plain_keys: bool = False) -> bool:
+    """``(a KIND (PROP VALUE...) ...)`` with a bare symbol kind and list properties, each headed by a
+    symbol (with ``plain_keys``, as designators are data in a semspec: not a keyword or a variable)."""
+    if not (type(form) is tuple and len(form) >= 2 and type(form[0]) is Symbol and form[0].name in ARTICLES
+            and type(form[1]) is Symbol):
+        return False
+    if plain_keys:
+        return all(type(p) is tuple and p and type(p[0]) is Symbol for p in form[2:])
+    return all(type(p) is tuple and p and isinstance(p[0], Symbol) for p in form[2:])
 
 
 def _value_code(c: Compiler, form: Any) -> Code:
     if type(form) is Symbol and not form.is_dynamic and form.name != "t":
         def symbol_or_self(ctx: Context, env: Env | None) -> Any:
-            e = env
-            while e is not None:
-                value = e.vars.get(form, MISSING)
-                if value is not MISSING:
-                    return value
-                e = e.parent
+            value = lookup(env, form)
+            if value is not MISSING:
+                return value
             value = ctx.globals.get(form, MISSING)
             if value is MISSING or is_function(value):
                 return form

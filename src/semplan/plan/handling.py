@@ -8,7 +8,7 @@ from typing import Any
 
 from semplan.lisp.errors import Failure, Retry, Return, failure
 from semplan.lisp.evaluator import Code, Compiler, make_entry, syntax_error
-from semplan.lisp.functions import Env, parse_lambda_list
+from semplan.lisp.functions import MISSING, Env, lookup, parse_lambda_list
 from semplan.lisp.printer import to_string
 from semplan.lisp.types import NIL, QUOTE, Keyword, Symbol
 from semplan.plan.context import FRAME, HandlerClause, HandlerFrame, PlanContext, plan_code
@@ -108,12 +108,9 @@ def _with_failure_handling(c: Compiler, form: tuple) -> Code:
 
 
 def _frame(ctx: PlanContext, env: Env | None, what: str) -> HandlerFrame:
-    e = env
-    while e is not None:
-        frame = e.vars.get(FRAME)
-        if frame is not None:
-            return frame
-        e = e.parent
+    frame = lookup(env, FRAME)
+    if frame is not MISSING:
+        return frame
     ctx.signal(failure("control-error", message=f"({what}) outside a failure handler"))
 
 

@@ -18,6 +18,7 @@ from semplan.lisp.errors import Failure
 from semplan.lisp.printer import pretty, to_string
 from semplan.lisp.types import QUOTE, Keyword, Symbol
 from semplan.plan.context import PlanContext
+from semplan.plan.printing import PLAN_LAYOUT
 from semplan.plan.program import plan_language, run_forms
 from semplan.rules.rule import CATEGORIES, Rule
 from semplan.rules.rulebase import RuleBase
@@ -51,7 +52,7 @@ class InterpretationError(SemplanError):
                 out.append("  " + to_string(self.reached)[:1500] + " ...")
             else:
                 out.append("semspec reached:")
-                out.append("  " + pretty(self.reached, 76).replace("\n", "\n  "))
+                out.append("  " + pretty(self.reached, 76, PLAN_LAYOUT).replace("\n", "\n  "))
         if self.parts:
             out.append("no rule could interpret:")
             out.extend(f"  {p}" for p in self.parts)

@@ -10,9 +10,10 @@ from __future__ import annotations
 
 from typing import Any
 
-from semplan.lisp.functions import Env, Function
+from semplan.lisp.functions import Function, frames
 from semplan.lisp.printer import pretty
 from semplan.lisp.types import QUOTE, Bracket, Designator, DottedList, Keyword, Symbol
+from semplan.plan.printing import PLAN_LAYOUT
 from semplan.semspec.semspec import Semspec
 
 LIST = Symbol("list")
@@ -27,12 +28,10 @@ def reachable_functions(fn: Any) -> list[Function]:
         if id(f) in seen:
             return
         seen.add(id(f))
-        env: Env | None = f.closure
-        while env is not None:
+        for env in frames(f.closure):
             for value in env.vars.values():
                 if type(value) is Function and value.name is not None:
                     visit(value)
-            env = env.parent
         order.append(f)
 
     if type(fn) is Function:
@@ -76,8 +75,8 @@ def print_listing(program: Semspec, knowledge: list[Any] | tuple = (), width: in
     try:
         calls = listing_forms(program)
     except ValueError:
-        return pretty(program, width)
-    return "\n\n".join(pretty(f, width) for f in reached_knowledge(knowledge, calls) + calls)
+        return pretty(program, width, PLAN_LAYOUT)
+    return "\n\n".join(pretty(f, width, PLAN_LAYOUT) for f in reached_knowledge(knowledge, calls) + calls)
 
 
 _DEFINERS = ("defun", "defvar", "defparameter", "define-failure")

@@ -26,6 +26,7 @@ from semplan.lisp.types import (
     Keyword,
     Symbol,
 )
+from semplan.plan.designators import is_designator_form
 from semplan.semspec.ontology import key as canonical_key
 
 
@@ -283,13 +284,9 @@ def _lambda_value(form: tuple, mode: str) -> Any:
     return Function(None, parse_lambda_list(form[1], "lambda"), tuple(form[2:]))
 
 
-_ARTICLES = ("a", "an")
-
-
 def as_designator(form: Any) -> Designator | None:
     """``(an object (type cup))`` as data; property values stay data, nested designators convert."""
-    if not (type(form) is tuple and len(form) >= 2 and type(form[0]) is Symbol and form[0].name in _ARTICLES
-            and type(form[1]) is Symbol and all(type(p) is tuple and p and type(p[0]) is Symbol for p in form[2:])):
+    if not is_designator_form(form, plain_keys=True):
         return None
     props = []
     for p in form[2:]:
