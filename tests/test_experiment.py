@@ -303,3 +303,16 @@ def test_the_floor_replays_exactly_the_calls_a_run_makes():
         assert world.pose(cup) == recorded        # the replay made the same calls: the same state
     finally:
         world.close()
+
+
+def test_kinds_and_executors_are_named_values_and_an_unknown_one_is_refused(tmp_path):
+    from semplan.experiment.explore import Executor, ExploreError
+    from semplan.experiment.worker import SourceKind
+
+    assert Spec("(+ 1 2)", "program").kind is SourceKind.PROGRAM
+    with pytest.raises(ValueError):
+        Spec("(+ 1 2)", "sentence")
+    with pytest.raises(ExploreError, match="expected local or ray"):
+        explore(Spec("(+ 1 2)", "program"), 1, executor="threads", db=f"sqlite:///{tmp_path / 'x.sqlite'}")
+    assert not (tmp_path / "x.sqlite").exists()   # refused before the store is opened
+    assert Executor("ray") is Executor.RAY

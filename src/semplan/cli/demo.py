@@ -22,7 +22,7 @@ from semplan.experiment.plot import plot_exploration
 from semplan.experiment.report import write_report
 from semplan.experiment.single import prepare, run
 from semplan.experiment.stats import PAPER_TABLE_1, by_pattern, contrast, summary, welch
-from semplan.experiment.worker import Spec
+from semplan.experiment.worker import SourceKind, Spec
 from semplan.lisp.printer import pretty
 from semplan.plan.printing import PLAN_LAYOUT
 from semplan.rules import print_listing
@@ -109,7 +109,7 @@ def experiment_demo(options: ExploreOptions, *, plot: str, follow_up: int = 100,
     runs, seed, db = options.runs, options.seed, options.db
 
     out.print(Rule(f'"{SENTENCE}": {runs} natural runs (seeds {seed}..{seed + runs - 1}, no max-tray-load)'))
-    natural = run_exploration(Spec(SEMSPEC, "semspec", scene), options)
+    natural = run_exploration(Spec(SEMSPEC, SourceKind.SEMSPEC, scene), options)
     rows = natural.rows
     table_1(rows)
     goal_tables = destination_tables(load_scene(scene))
@@ -136,7 +136,7 @@ def experiment_demo(options: ExploreOptions, *, plot: str, follow_up: int = 100,
         out.print("2+2 or 3+1 never happened: the paper's comparison cannot be made in this scene", markup=False)
 
     out.print(Rule(f"the no-tray baseline: \"set the table for four\" over the same {runs} seeds"))
-    no_tray = run_exploration(Spec(NO_TRAY, "semspec", scene), options)
+    no_tray = run_exploration(Spec(NO_TRAY, SourceKind.SEMSPEC, scene), options)
     tray_d = [r["distance"] for r in rows if r.get("goal_reached")]
     plain_d = [r["distance"] for r in no_tray.rows if r.get("goal_reached")]
     ways = [("the tray, natural", tray_d), ("no tray (one cup at a time)", plain_d)]
@@ -154,13 +154,13 @@ def experiment_demo(options: ExploreOptions, *, plot: str, follow_up: int = 100,
         if run3 is not None and len(poses) >= 3:
             out.print(f"stored on-tray poses of seed {run3['seed']} ({len(poses)} cups on one load, "
                       f"{run3['distance']:.1f} m), tried first on every load:", markup=False)
-            stored = run_exploration(Spec(SEMSPEC, "semspec", scene, preferred=(("tray", tuple(map(tuple, poses))),)),
+            stored = run_exploration(Spec(SEMSPEC, SourceKind.SEMSPEC, scene, preferred=(("tray", tuple(map(tuple, poses))),)),
                                      follow)
             table_1(stored.rows, paper=False)
             ways.append((f"the tray, seed {run3['seed']}'s on-tray poses", _ok(stored.rows)))
         else:
             out.print("no natural run put three cups on one load: no three-cup poses to store", markup=False)
-        capped = run_exploration(Spec(SEMSPEC, "semspec", scene, params=(("max-tray-load", "2"),)), follow)
+        capped = run_exploration(Spec(SEMSPEC, SourceKind.SEMSPEC, scene, params=(("max-tray-load", "2"),)), follow)
         ways.append(("the tray, max-tray-load 2", _ok(capped.rows)))
         options_table(ways, {"the tray, natural": len(rows), "no tray (one cup at a time)": len(no_tray.rows)},
                       follow_up)

@@ -17,11 +17,11 @@ from semplan.cli.inputs import build_world, parse_assignments, run_parameters
 from semplan.cli.interpret import NoShippedRulesOption, RulesOption, load_rule_base
 from semplan.cli.learn import choose_or_exit, rules_with_scores
 from semplan.cli.store import cell, check_store
-from semplan.experiment.explore import Exploration, ExploreError, check_workers, explore
+from semplan.experiment.explore import Executor, Exploration, ExploreError, check_workers, explore
 from semplan.experiment.params import save_params
 from semplan.experiment.plot import plot_exploration
 from semplan.experiment.single import ProgramError, parameter_bindings
-from semplan.experiment.worker import Spec, prepare_spec
+from semplan.experiment.worker import SourceKind, Spec, prepare_spec
 from semplan.limits import DEFAULT_LIMITS, Limits
 from semplan.lisp.errors import ReadError
 from semplan.lisp.printer import to_string
@@ -56,9 +56,9 @@ def spec_from_options(source: Path | None, *, program: Path | None, scene: str, 
         name = str(path)
     else:
         name = "<reading>"
-    kind = "semspec" if program is None else "program"
+    kind = SourceKind.SEMSPEC if program is None else SourceKind.PROGRAM
     try:
-        if kind == "semspec":
+        if kind == SourceKind.SEMSPEC:
             read_semspec(text, name)
         else:
             read_all(text, name)
@@ -117,7 +117,7 @@ class ExploreOptions:
     seed: int = 0
     vary: tuple[str, tuple[str, ...]] | None = None
     workers: int = 1
-    executor: str = "local"
+    executor: Executor = Executor.LOCAL
     ray_address: str | None = None
     db: str = DEFAULT_URL
     name: str | None = None
@@ -182,7 +182,7 @@ def explore_command(
 ) -> None:
     """Project many seeded runs (and parameter values), store every trace, and summarize them."""
 
-    if executor not in ("local", "ray"):
+    if executor not in tuple(Executor):
         raise bad_input(f"--executor {executor}: expected local or ray")
     if seed + runs - 1 > MAX_SEED:
         raise bad_input(f"--seed {seed} --runs {runs}: the last seed would pass {MAX_SEED}")
@@ -210,7 +210,7 @@ def explore_command(
     spec = spec_from_options(source_path, program=program, scene=scene, scene_params=scene_params, rules=rules,
                              params=fixed, preferred=preferred, text=text)
     _check_start(spec, vary_spec)
-    options = ExploreOptions(runs, seed, vary_spec, workers, executor, ray_address, db, name, resume, overwrite,
+    options = ExploreOptions(runs, seed, vary_spec, workers, Executor(executor), ray_address, db, name, resume, overwrite,
                              force_workers, current_limits(ctx), quiet=as_json)
     exploration = run_exploration(spec, options)
     summary = exploration.summary()

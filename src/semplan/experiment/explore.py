@@ -20,6 +20,7 @@ from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wai
 from concurrent.futures.process import BrokenProcessPool
 from contextlib import contextmanager
 from dataclasses import asdict, dataclass, field
+from enum import StrEnum
 from typing import Any
 
 from semplan.errors import SemplanError
@@ -29,6 +30,13 @@ from semplan.limits import DEFAULT_LIMITS, Limits
 from semplan.traces.store import DEFAULT_URL, TraceStore
 
 Progress = Callable[[int, int], None]
+
+
+class Executor(StrEnum):
+    """Where an exploration's runs go: worker processes on this machine, or Ray actors."""
+
+    LOCAL = "local"
+    RAY = "ray"
 
 
 class ExploreError(SemplanError, ValueError):
@@ -103,7 +111,7 @@ def jobs_for(runs: int, seed: int, vary: tuple[str, tuple[str, ...]] | None) -> 
 
 
 def explore(spec: Spec, runs: int, *, seed: int = 0, vary: tuple[str, tuple[str, ...]] | None = None,
-            workers: int = 1, executor: str = "local", ray_address: str | None = None, db: str = DEFAULT_URL,
+            workers: int = 1, executor: Executor | str = Executor.LOCAL, ray_address: str | None = None, db: str = DEFAULT_URL,
             name: str | None = None, resume: str | None = None, overwrite: bool = False,
             limits: Limits | None = None, force_workers: bool = False,
             progress: Progress | None = None) -> Exploration:
@@ -140,7 +148,7 @@ def explore(spec: Spec, runs: int, *, seed: int = 0, vary: tuple[str, tuple[str,
             progress(0, total)
         try:
             with _sigterm_interrupts():
-                if executor == "ray":
+                if executor == Executor.RAY:
                     _run_ray(spec, todo, workers, ray_address, finished, limits)
                 elif workers <= 1:
                     worker = Worker(spec, limits=limits)
@@ -160,12 +168,14 @@ def explore(spec: Spec, runs: int, *, seed: int = 0, vary: tuple[str, tuple[str,
     return exploration
 
 
-def check_workers(workers: int, executor: str = "local", force: bool = False) -> None:
+def check_workers(workers: int, executor: Executor | str = Executor.LOCAL, force: bool = False) -> None:
     """At least one worker, and (for local processes) no more than the machine's cores unless ``force``."""
+    if executor not in tuple(Executor):
+        raise ExploreError(f"executor {executor!r}: expected local or ray")
     if workers < 1:
         raise ExploreError("workers must be at least 1")
     cores = os.cpu_count() or 1
-    if executor == "local" and workers > cores and not force:
+    if executor == Executor.LOCAL and workers > cores and not force:
         raise ExploreError(f"--workers {workers}: this machine has {cores} cores (--force-workers allows more)")
     if workers > 4096:
         raise ExploreError(f"--workers {workers}: at most 4096")

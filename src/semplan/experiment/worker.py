@@ -24,12 +24,19 @@ from semplan.traces.store import flatten_tasks, store_events
 from semplan.world import Scene, World, load_scene
 
 
+class SourceKind(StrEnum):
+    """What a spec's source text is."""
+
+    SEMSPEC = "semspec"
+    PROGRAM = "program"
+
+
 @dataclass(frozen=True)
 class Spec:
     """What to run: the source (semspec or program text), the scene, rules, fixed parameters."""
 
     source: str
-    kind: str                       # "semspec" or "program"
+    kind: SourceKind                # "semspec" or "program" (a string is taken as its kind)
     scene: str = "kitchen"
     scene_params: tuple = ()
     rules: tuple[str, ...] = ()     # rule files or directories; () = the shipped rules
@@ -37,11 +44,14 @@ class Spec:
     preferred: tuple = ()           # (("tray", ((dx, dy, dyaw), ...)), ...)
     max_rejections: int = 30
 
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "kind", SourceKind(self.kind))   # ValueError: neither kind
+
 
 def prepare_spec(spec: Spec, scene: Scene) -> single.Prepared:
     """``spec``'s program ready to project in ``scene``: its source read and (a semspec) interpreted by
     its rules (``ReadError``, ``InterpretationError``, ``ProgramError`` propagate)."""
-    source: Any = read_semspec(spec.source) if spec.kind == "semspec" else read_all(spec.source)
+    source: Any = read_semspec(spec.source) if spec.kind == SourceKind.SEMSPEC else read_all(spec.source)
     rules = load_rules([Path(p) for p in spec.rules]) if spec.rules else None
     return single.prepare(source, scene, rules)
 

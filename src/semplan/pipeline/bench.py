@@ -14,7 +14,7 @@ from typing import Any
 from semplan.experiment.explore import explore
 from semplan.experiment.floor import floor
 from semplan.experiment.single import prepare
-from semplan.experiment.worker import Job, Spec, Worker
+from semplan.experiment.worker import Job, SourceKind, Spec, Worker
 from semplan.language import load_lexicon, parse
 from semplan.semspec import read_semspec
 from semplan.traces.store import TraceStore
@@ -45,7 +45,7 @@ def bench(*, runs: int = 340, single_runs: int = 60, workers: int = 2, progress:
     against the 4-cup one, throughput on 1 and 2 workers, and the wall time of ``runs`` runs.
     ``progress(stage, done, total)`` is told how far each stage is."""
     say = progress or (lambda stage, done, total: None)
-    spec = Spec(SEMSPEC, "semspec")
+    spec = Spec(SEMSPEC, SourceKind.SEMSPEC)
     worker = Worker(spec)
     times, writes = [], []
     with tempfile.TemporaryDirectory() as tmp:
@@ -69,7 +69,7 @@ def bench(*, runs: int = 340, single_runs: int = 60, workers: int = 2, progress:
             prepare(read_semspec(SEMSPEC), worker.world.scene)
             interp.append(time.perf_counter() - start)
         worker.close()
-        big = Worker(Spec(SEMSPEC.replace("(:quantity . 4)", "(:quantity . 16)"), "semspec",
+        big = Worker(Spec(SEMSPEC.replace("(:quantity . 4)", "(:quantity . 16)"), SourceKind.SEMSPEC,
                           scene_params=(("cups", 16),)))
         big_times = []
         for seed in range(6):

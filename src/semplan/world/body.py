@@ -41,7 +41,7 @@ class RobotBody:
     this from there?" is answered: from the reachability map (``"map"``, the default, cached in
     ``cache``), or by IK from the arm's joints each time (``"ik"``: slower, for comparison)."""
 
-    def __init__(self, world: World, spec: RobotSpec, reachability: Reachability = "map",
+    def __init__(self, world: World, spec: RobotSpec, reachability: Reachability = Reachability.MAP,
                  cache: Path | None = None) -> None:
         self.world = world
         self.spec = spec
@@ -62,7 +62,7 @@ class RobotBody:
         arm = ArmModel(spec.model, EE_LINK, ARM_JOINTS, HOME, REACH_TOLERANCE, self.mount, spec.arm_height)
         self.model = arm
         self.map: ReachMap | None = reach_map(arm, kinematics_of(self.arm, cid), cache) \
-            if reachability == "map" else None
+            if reachability == Reachability.MAP else None
         self.teleport((0.0, 0.0, 0.0))
         self.set_joints(HOME)
         self.shoulder = shoulder_frame(self.arm, ARM_JOINTS, cid)   # in the base's frame

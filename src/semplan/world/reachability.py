@@ -31,8 +31,8 @@ import os
 import tempfile
 from collections.abc import Sequence
 from dataclasses import dataclass
+from enum import StrEnum
 from pathlib import Path
-from typing import Literal
 
 from semplan.world.bullet import connect, pb, pybullet_data
 
@@ -43,7 +43,14 @@ DZ_MIN, DZ_MAX = -1.20, 0.80  # ... and DZ_MIN <= dz <= DZ_MAX above the shoulde
 DOWN = (math.pi, 0.0)       # roll, pitch of a gripper pointing down
 
 Joints = tuple[float, ...]
-Reachability = Literal["map", "ik"]   # answered from the map, or by IK each time (for comparison)
+
+
+class Reachability(StrEnum):
+    """How "could the arm reach this from there?" is answered: from the map, or by IK each time
+    (slower, for comparison)."""
+
+    MAP = "map"
+    IK = "ik"
 
 
 @dataclass(frozen=True)

@@ -94,10 +94,11 @@ class World:
     (``DisplayError`` when there is no display to open it on). ``reachability`` and ``reach_cache``
     say how the arm's reach is answered and where its map is cached (``body.RobotBody``)."""
 
-    def __init__(self, scene: Scene, gui: bool = False, *, reachability: Reachability = "map",
+    def __init__(self, scene: Scene, gui: bool = False, *, reachability: Reachability | str = Reachability.MAP,
                  reach_cache: Path | None = None) -> None:
-        if reachability not in ("map", "ik"):
+        if reachability not in tuple(Reachability):
             raise ValueError(f"reachability: expected 'map' or 'ik', got {reachability!r}")
+        reachability = Reachability(reachability)
         if gui:
             problem = display_problem()
             if problem is not None:
