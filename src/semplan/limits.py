@@ -11,8 +11,6 @@ from __future__ import annotations
 
 import dataclasses
 import sys
-from collections.abc import Iterator
-from contextlib import contextmanager
 from dataclasses import dataclass
 from typing import Any
 
@@ -70,15 +68,22 @@ def parse_limits(assignments: list[str], base: Limits = DEFAULT_LIMITS) -> Limit
     return dataclasses.replace(base, **changes)
 
 
-@contextmanager
-def deep_stack(frames: int = 20_000) -> Iterator[None]:
+class deep_stack:
     """Let Python recurse ``frames`` deep inside the block (reading, printing, JSON of data as deep as
-    the limits allow), restoring the previous bound afterwards."""
-    old = sys.getrecursionlimit()
-    if old < frames:
-        sys.setrecursionlimit(frames)
-    try:
-        yield
-    finally:
-        if old < frames:
-            sys.setrecursionlimit(old)
+    the limits allow), restoring the previous bound afterwards. A class, not a generator: it wraps
+    every printed value, so entering it must cost next to nothing."""
+
+    __slots__ = ("frames", "old")
+
+    def __init__(self, frames: int = 20_000) -> None:
+        self.frames = frames
+        self.old = 0
+
+    def __enter__(self) -> None:
+        self.old = sys.getrecursionlimit()
+        if self.old < self.frames:
+            sys.setrecursionlimit(self.frames)
+
+    def __exit__(self, *exc: object) -> None:
+        if self.old < self.frames:
+            sys.setrecursionlimit(self.old)

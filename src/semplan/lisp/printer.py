@@ -39,7 +39,7 @@ def _number(value: int | float) -> str:
         if math.isnan(value) or math.isinf(value):
             return repr(value)  # not readable: there is no literal for these
         text = repr(value)
-        return text if any(c in text for c in ".en") else text + ".0"
+        return text if "." in text or "e" in text or "n" in text else text + ".0"
     return str(value)
 
 
@@ -58,6 +58,13 @@ PRINT_DEPTH = 1000   # deeper data prints as #<deeper> (the reader reads at most
 
 def to_string(value: Any, readably: bool = True) -> str:
     """One-line printed form; with ``readably=False`` strings print without quotes (``princ``)."""
+    t = type(value)
+    if t is Symbol:   # the common atoms directly: printing is on the path of every recorded task
+        return value.name
+    if t is int or t is float:
+        return _number(value)
+    if t is str:
+        return _string(value) if readably else value
     parts: list[str] = []
     with deep_stack(3 * PRINT_DEPTH + 3000):
         _write(value, readably, parts, 0)
@@ -66,6 +73,12 @@ def to_string(value: Any, readably: bool = True) -> str:
 
 def _write(value: Any, readably: bool, out: list[str], depth: int) -> None:
     t = type(value)
+    if t is Symbol:   # the commonest first
+        out.append(value.name)
+        return
+    if t is float or t is int:
+        out.append(_number(value))
+        return
     if depth > PRINT_DEPTH and (t is tuple or t is DottedList or t is Bracket or t is Unquote):
         out.append("#<deeper>")
         return
@@ -118,8 +131,16 @@ def _write(value: Any, readably: bool, out: list[str], depth: int) -> None:
     elif t is Unquote:
         out.append(",")
         _write(value.expr, readably, out, depth)
-    elif t is Designator:
-        _write(designator_form(value), readably, out, depth)
+    elif t is Designator:   # as its list, ``designator_form``, prints (without making it)
+        if depth > PRINT_DEPTH:
+            out.append("#<deeper>")
+            return
+        out.append("(" + value.article + " ")
+        _write(value.kind, readably, out, depth + 1)
+        for prop in value.properties:
+            out.append(" ")
+            _write(prop, readably, out, depth + 1)
+        out.append(")")
     elif hasattr(value, "to_lisp"):
         _write(value.to_lisp(), readably, out, depth)
     elif value is None:

@@ -8,6 +8,7 @@ file's variable up by name.
 
 from __future__ import annotations
 
+import functools
 import math
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
@@ -75,7 +76,22 @@ class Manner:
         return cls(**values)
 
 
+_VARIABLES = tuple(Symbol(f"*{p.name}*") for p in PARAMETERS)
+
+
 def manner_of(ctx: Any) -> Manner:
     """The manner the running program's dynamic bindings give (the defaults without a program)."""
     dynamic = getattr(ctx, "dynamic", None)
-    return Manner.read(dynamic) if dynamic is not None else Manner()
+    if dynamic is None:
+        return Manner()
+    bound = tuple(dynamic.get(v) for v in _VARIABLES)
+    try:
+        return _manner(tuple((type(v), v) for v in bound))   # asked at every basic plan: read once per binding
+    except TypeError:   # a value that cannot be a key (it is also not a valid one: read says why)
+        return Manner.read(dynamic)
+
+
+@functools.lru_cache(maxsize=64)
+def _manner(bound: tuple[tuple[type, Any], ...]) -> Manner:
+    return Manner.read({v: value for v, (_, value) in zip(_VARIABLES, bound, strict=True)
+                        if value is not None})

@@ -102,12 +102,13 @@ def base_ok(res: Resolution) -> Callable[[Sample], bool]:
     robot = world.robot
     r = min(world.scene.robot.footprint) / 2
     room = world.room
+    under = [o.grown(r + 0.02) for o in world.obstacles]
 
     def ok(s: Sample) -> bool:
         x, y, _, yaw = s
         if not (room.x0 + r <= x <= room.x1 - r and room.y0 + r <= y <= room.y1 - r):
             return False
-        if any(o.grown(r + 0.02).contains((x, y)) for o in world.obstacles):
+        if any(o.contains((x, y)) for o in under):
             return False  # furniture footprints (a base cannot drive under a table top)
         saved = robot.pose
         robot.teleport((x, y, yaw))

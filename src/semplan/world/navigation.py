@@ -59,7 +59,18 @@ class Rect:
 
 
 def _free(a: Point, b: Point, obstacles: list[Rect]) -> bool:
-    return not any(r.crosses(a, b) for r in obstacles)
+    """Does segment a-b miss every obstacle's interior? (The segment's box is tested here, inline:
+    most obstacles are rejected by it, and this runs for every candidate pose's distance.)"""
+    ax, ay = a
+    bx, by = b
+    lox, hix = (ax, bx) if ax < bx else (bx, ax)
+    loy, hiy = (ay, by) if ay < by else (by, ay)
+    for r in obstacles:
+        if hix <= r.x0 + EPS or lox >= r.x1 - EPS or hiy <= r.y0 + EPS or loy >= r.y1 - EPS:
+            continue
+        if r.crosses(a, b):
+            return False
+    return True
 
 
 @dataclass(frozen=True)
@@ -69,6 +80,7 @@ class CornerGraph:
 
     corners: tuple[Point, ...]
     sees: tuple[tuple[bool, ...], ...]
+    edges: tuple[tuple[tuple[int, float], ...], ...]   # per corner: (corner it sees, distance), by index
 
 
 def corner_graph(obstacles: list[Rect], bounds: Rect | None = None) -> CornerGraph:
@@ -83,7 +95,9 @@ def corner_graph(obstacles: list[Rect], bounds: Rect | None = None) -> CornerGra
             corners.append(c)
     sees = tuple(tuple(i != j and _free(a, b, obstacles) for j, b in enumerate(corners))
                  for i, a in enumerate(corners))
-    return CornerGraph(tuple(corners), sees)
+    edges = tuple(tuple((j, math.dist(a, corners[j])) for j, seen in enumerate(row) if seen)
+                  for a, row in zip(corners, sees, strict=True))
+    return CornerGraph(tuple(corners), sees, edges)
 
 
 def shortest_path(start: Point, goal: Point, obstacles: list[Rect],
@@ -123,15 +137,16 @@ def distance_tree(start: Point, obstacles: list[Rect], graph: CornerGraph) -> Di
         if _free(start, c, obstacles):
             dist[j] = 0.0 + math.dist(start, c)
             heapq.heappush(heap, (dist[j], j))
-    done: set[int] = set()
+    done = [False] * len(corners)
+    edges = graph.edges
     while heap:
         d, i = heapq.heappop(heap)
-        if i in done:
+        if done[i]:
             continue
-        done.add(i)
-        for j, seen in enumerate(graph.sees[i]):
-            if seen and j not in done:
-                nd = d + math.dist(corners[i], corners[j])
+        done[i] = True
+        for j, length in edges[i]:
+            if not done[j]:
+                nd = d + length
                 if nd < dist[j]:
                     dist[j] = nd
                     prev[j] = i

@@ -52,7 +52,9 @@ class Resolution:
             if key not in ("type", "name", "color", "colour"):
                 raise failure("designator-error", desig, message=f"unknown object property {key} "
                                                                  f"(known: type, name, color)")
-            wanted["color" if key == "colour" else key] = to_string(prop[1], readably=False)
+            value = prop[1]
+            wanted["color" if key == "colour" else key] = value.name if type(value) is Symbol else \
+                to_string(value, readably=False)
         matches = [b for b in self.world.bodies.values()
                    if all((b.name if k == "name" else b.type if k == "type" else b.color) == v for k, v in wanted.items())]
         if visible_only:
