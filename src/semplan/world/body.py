@@ -11,9 +11,9 @@ from __future__ import annotations
 
 import math
 from pathlib import Path
-from typing import TYPE_CHECKING
 
 from semplan.world.bullet import pb
+from semplan.world.contacts import first_contact
 from semplan.world.reachability import (
     ArmModel,
     Reachability,
@@ -24,9 +24,6 @@ from semplan.world.reachability import (
     solve_pose,
 )
 from semplan.world.scene import RobotSpec, SceneError
-
-if TYPE_CHECKING:
-    from semplan.world.world import World
 
 EE_LINK = 11            # panda_grasptarget
 ARM_JOINTS = tuple(range(7))
@@ -41,11 +38,10 @@ class RobotBody:
     this from there?" is answered: from the reachability map (``"map"``, the default, cached in
     ``cache``), or by IK from the arm's joints each time (``"ik"``: slower, for comparison)."""
 
-    def __init__(self, world: World, spec: RobotSpec, reachability: Reachability = Reachability.MAP,
-                 cache: Path | None = None) -> None:
-        self.world = world
+    def __init__(self, cid: dict, spec: RobotSpec, *, source: str = "<scene>",
+                 reachability: Reachability = Reachability.MAP, cache: Path | None = None) -> None:
+        self.cid = cid
         self.spec = spec
-        cid = world.cid
         hx, hy = spec.footprint[0] / 2, spec.footprint[1] / 2
         h = spec.arm_height / 2
         shape = pb.createCollisionShape(pb.GEOM_BOX, halfExtents=(hx, hy, h), **cid)
@@ -54,7 +50,7 @@ class RobotBody:
         try:
             self.arm = pb.loadURDF(spec.model, (0, 0, spec.arm_height), useFixedBase=True, **cid)
         except pb.error:
-            raise SceneError(f"{world.scene.source}: robot.model: cannot load {spec.model!r} (a pybullet_data "
+            raise SceneError(f"{source}: robot.model: cannot load {spec.model!r} (a pybullet_data "
                              f"model or a URDF path)") from None
         self.mount = hx * 0.8   # the arm sits at the front of the base
         self.pose = spec.start
@@ -76,23 +72,22 @@ class RobotBody:
     def teleport(self, pose: tuple[float, float, float]) -> None:
         """Put the base at (x, y, yaw) and the arm on it; carried objects follow."""
         x, y, yaw = pose
-        w = self.world
         q = (0.0, 0.0, math.sin(yaw / 2), math.cos(yaw / 2))
-        pb.resetBasePositionAndOrientation(self.base, (x, y, self.spec.arm_height / 2), q, **w.cid)
+        pb.resetBasePositionAndOrientation(self.base, (x, y, self.spec.arm_height / 2), q, **self.cid)
         ax, ay = x + self.mount * math.cos(yaw), y + self.mount * math.sin(yaw)
-        pb.resetBasePositionAndOrientation(self.arm, (ax, ay, self.spec.arm_height), q, **w.cid)
+        pb.resetBasePositionAndOrientation(self.arm, (ax, ay, self.spec.arm_height), q, **self.cid)
         self.pose = (x, y, yaw)
 
     def base_collides(self, ignore: frozenset[int] | set[int] = frozenset()) -> int | None:
-        return self.world.collides(self.base, ignore | {self.arm}, margin=0.02)
+        return first_contact(self.base, self.cid, ignore | {self.arm}, margin=0.02)
 
     # -- the arm ------------------------------------------------------------------------------
     def set_joints(self, q: tuple[float, ...]) -> None:
-        pb.resetJointStatesMultiDof(self.arm, list(ARM_JOINTS), [[v] for v in q[:7]], **self.world.cid)
+        pb.resetJointStatesMultiDof(self.arm, list(ARM_JOINTS), [[v] for v in q[:7]], **self.cid)
         self.joints = tuple(q[:7])
 
     def gripper(self) -> tuple[tuple[float, float, float], tuple[float, float, float, float]]:
-        state = pb.getLinkState(self.arm, EE_LINK, computeForwardKinematics=True, **self.world.cid)
+        state = pb.getLinkState(self.arm, EE_LINK, computeForwardKinematics=True, **self.cid)
         return state[4], state[5]
 
     def _arm_frame(self, base: tuple[float, float, float],
@@ -127,7 +122,7 @@ class RobotBody:
         for start in ((seed,) if only_seed and seed is not None else (seed, before)):
             if start is None:
                 continue
-            q = solve_pose(self.arm, self.model, target, orn, start, self.world.cid, iterations)
+            q = solve_pose(self.arm, self.model, target, orn, start, self.cid, iterations)
             if q is not None:
                 self.joints = q
                 return True
@@ -148,7 +143,7 @@ class RobotBody:
         x, y, yaw = base
         q = (0.0, 0.0, math.sin(yaw / 2), math.cos(yaw / 2))
         mount = (x + self.mount * math.cos(yaw), y + self.mount * math.sin(yaw), self.spec.arm_height)
-        pb.resetBasePositionAndOrientation(self.arm, mount, q, **self.world.cid)  # only the arm: IK needs no more
+        pb.resetBasePositionAndOrientation(self.arm, mount, q, **self.cid)  # only the arm: IK needs no more
         self.pose = base
         ok = self.reach(target, only_seed=True)   # the nearest solved node is the best start there is
         self.teleport(saved_pose)
@@ -161,7 +156,7 @@ class _Stowed:
         self.body = body
 
     def __enter__(self) -> None:
-        pb.resetBasePositionAndOrientation(self.body.arm, (0, 0, -30), (0, 0, 0, 1), **self.body.world.cid)
+        pb.resetBasePositionAndOrientation(self.body.arm, (0, 0, -30), (0, 0, 0, 1), **self.body.cid)
 
     def __exit__(self, *exc: object) -> None:
         self.body.teleport(self.body.pose)

@@ -15,17 +15,16 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Iterator
-from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
 
 from semplan.lisp.errors import failure
 from semplan.lisp.printer import to_string
 from semplan.lisp.types import Designator, Symbol
+from semplan.world.samples import Sample, fixed, sampler
 
 if TYPE_CHECKING:
     from semplan.world.resolution import Resolution
 
-Sample = tuple[float, float, float, float]  # x, y, z, yaw
 SIDES = ("leftof", "rightof", "infront", "behind")
 SIDE_STEP = 0.25   # m: where a base looks for "left of X" before the place is chosen
 
@@ -43,41 +42,6 @@ def side_vector(side: str, yaw: float) -> tuple[float, float]:
     """The unit direction of ``side`` for a viewer facing ``yaw``."""
     turn = {"leftof": math.pi / 2, "rightof": -math.pi / 2, "infront": math.pi, "behind": 0.0}[side]
     return math.cos(yaw + turn), math.sin(yaw + turn)
-
-
-@dataclass
-class Solutions:
-    """The valid samples a generator produced so far (shared by a designator and its next-solutions)."""
-
-    generator: Iterator[Sample]
-    found: list[Sample] = field(default_factory=list)
-
-    def get(self, index: int) -> Sample | None:
-        while len(self.found) <= index:
-            nxt = next(self.generator, None)
-            if nxt is None:
-                return None
-            self.found.append(nxt)
-        return self.found[index]
-
-
-def sampler(propose: Callable[[], Sample | None], valid: Callable[[Sample], bool], limit: int) -> Iterator[Sample]:
-    """Yield valid proposals; stop after ``limit`` consecutive rejections (or when ``propose`` gives None)."""
-    rejected = 0
-    while rejected < limit:
-        s = propose()
-        if s is None:
-            return
-        if valid(s):
-            rejected = 0
-            yield s
-        else:
-            rejected += 1
-
-
-def fixed(sample: Sample, valid: Callable[[Sample], bool]) -> Iterator[Sample]:
-    if valid(sample):
-        yield sample
 
 
 def kind_of(desig: Any, plan: str) -> tuple[str, Any]:

@@ -16,7 +16,7 @@ from semplan.lisp.printer import to_string
 from semplan.lisp.types import Designator, Symbol
 from semplan.world.bullet import pb
 from semplan.world.carrying import Carrying
-from semplan.world.locations import Sample, Solutions
+from semplan.world.samples import Sample, Solutions
 from semplan.world.scene import NamedLocation
 from semplan.world.world import Body, RunState, World, yaw_quat
 

@@ -15,6 +15,7 @@ from pathlib import Path
 
 from semplan.world.body import RobotBody
 from semplan.world.bullet import connect, pb, pybullet_data
+from semplan.world.contacts import Box, aabb, first_contact
 from semplan.world.live import DisplayError, display_problem
 from semplan.world.navigation import (
     CornerGraph,
@@ -131,7 +132,8 @@ class World:
         (x0, x1), (y0, y1) = scene.room
         self.room = Rect(x0, y0, x1, y1)
         self.drive = drive_map(self.obstacles, self.room, min(scene.robot.footprint) / 2)
-        self.robot = RobotBody(self, scene.robot, reachability, reach_cache)
+        self.robot = RobotBody(self.cid, scene.robot, source=scene.source, reachability=reachability,
+                               cache=reach_cache)
         self._calibrate()
         self._saved = pb.saveState(**self.cid)
 
@@ -229,14 +231,8 @@ class World:
             pb.resetBasePositionAndOrientation(i, pos, orn, **self.cid)
 
     # -- queries ------------------------------------------------------------------------------------
-    def aabb(self, bid: int) -> tuple[tuple[float, float, float], tuple[float, float, float]]:
-        lo, hi = pb.getAABB(bid, -1, **self.cid)
-        n = pb.getNumJoints(bid, **self.cid)
-        for j in range(n):
-            a, b = pb.getAABB(bid, j, **self.cid)
-            lo = tuple(min(u, v) for u, v in zip(lo, a))
-            hi = tuple(max(u, v) for u, v in zip(hi, b))
-        return lo, hi  # type: ignore[return-value]
+    def aabb(self, bid: int) -> Box:
+        return aabb(bid, self.cid)
 
     def footprint(self, bid: int) -> Rect:
         lo, hi = self.aabb(bid)
@@ -272,15 +268,8 @@ class World:
         return None
 
     def collides(self, bid: int, ignore: frozenset[int] | set[int] = frozenset(), margin: float = 0.0) -> int | None:
-        """The first body ``bid`` touches (within ``margin``), else ``None``: AABB prefilter, then exact."""
-        lo, hi = self.aabb(bid)
-        overlapping = pb.getOverlappingObjects([v - margin for v in lo], [v + margin for v in hi], **self.cid) or []
-        for other, _ in overlapping:
-            if other == bid or other in ignore:
-                continue
-            if pb.getClosestPoints(bid, other, margin, **self.cid):
-                return other
-        return None
+        """The first body ``bid`` touches (within ``margin``), else ``None``."""
+        return first_contact(bid, self.cid, ignore, margin)
 
     def children(self, state: RunState, name: str) -> list[str]:
         """What rests on ``name``, transitively."""

@@ -1,0 +1,30 @@
+"""Contacts in a PyBullet client: a body's bounding box (all its links) and the first body it touches."""
+
+from __future__ import annotations
+
+from semplan.world.bullet import pb
+
+Box = tuple[tuple[float, float, float], tuple[float, float, float]]
+
+
+def aabb(bid: int, cid: dict) -> Box:
+    """The axis-aligned box around every link of body ``bid``."""
+    lo, hi = pb.getAABB(bid, -1, **cid)
+    for j in range(pb.getNumJoints(bid, **cid)):
+        a, b = pb.getAABB(bid, j, **cid)
+        lo = tuple(min(u, v) for u, v in zip(lo, a, strict=True))
+        hi = tuple(max(u, v) for u, v in zip(hi, b, strict=True))
+    return lo, hi  # type: ignore[return-value]
+
+
+def first_contact(bid: int, cid: dict, ignore: frozenset[int] | set[int] = frozenset(),
+                  margin: float = 0.0) -> int | None:
+    """The first body ``bid`` touches (within ``margin``), else ``None``: AABB prefilter, then exact."""
+    lo, hi = aabb(bid, cid)
+    overlapping = pb.getOverlappingObjects([v - margin for v in lo], [v + margin for v in hi], **cid) or []
+    for other, _ in overlapping:
+        if other == bid or other in ignore:
+            continue
+        if pb.getClosestPoints(bid, other, margin, **cid):
+            return other
+    return None
