@@ -324,3 +324,17 @@ def test_the_console_script_runs_behind_the_guard(tmp_path):
     done = subprocess.run([script, "--limit", "steps=0", "run", "--program", "x.lisp"], capture_output=True,
                           text=True, env=env, timeout=60)
     assert done.returncode == 2 and "Traceback" not in done.stderr
+
+
+def test_libyaml_and_pyyaml_compose_the_shipped_files_alike():
+    import yaml
+
+    from semplan import inputs
+
+    data = Path(__file__).parent.parent / "src" / "semplan" / "data"
+    for path in (data / "scenes" / "kitchen.yaml", data / "lexicon" / "english.yaml"):
+        text = path.read_text()
+        fast = inputs.load_yaml(text, str(path))
+        assert fast == yaml.safe_load(text)    # PyYAML's own loader, libyaml or not
+    with pytest.raises(inputs.InputError, match=r"deep.yaml:1:\d+: "):   # too deep: located, not a crash
+        inputs.load_yaml("x: " + "[" * 5000 + "]" * 5000, "deep.yaml")

@@ -11,6 +11,11 @@ from typing import Any
 
 import yaml
 
+try:
+    from yaml.cyaml import CParser
+except ImportError:   # PyYAML built without libyaml: its own parser is used
+    CParser = object
+
 from semplan.errors import SemplanError
 from semplan.limits import DEFAULT_LIMITS
 
@@ -57,12 +62,13 @@ def compose_yaml(text: str, source: str, max_nodes: int = DEFAULT_LIMITS.yaml_no
     """The YAML node graph of ``text``; invalid YAML, an alias inside its own anchor, or more than
     ``max_nodes`` nodes once aliases are expanded is an ``InputError``."""
     try:
-        loader = _CountingLoader(text, source, max_nodes)   # the reader checks the characters here
+        yaml.reader.Reader(text)   # checks the characters (and says where the first bad one is)
     except yaml.reader.ReaderError as e:
         before = text[:e.position]
         char = f"U+{e.character:04X}" if isinstance(e.character, int) else repr(e.character)
         raise InputError(f"not valid YAML: the control character {char} is not allowed", source,
                          before.count("\n") + 1, e.position - (before.rfind("\n") + 1) + 1) from None
+    loader = _CountingLoader(text, source, max_nodes)
     try:
         root = loader.get_single_node()
     except RecursionError:
@@ -90,7 +96,19 @@ def load_yaml(text: str, source: str, max_nodes: int = DEFAULT_LIMITS.yaml_nodes
         loader.dispose()
 
 
-class _CountingLoader(yaml.SafeLoader):
+class _FastLoader(yaml.composer.Composer, CParser, yaml.constructor.SafeConstructor,  # type: ignore[misc]
+                  yaml.resolver.Resolver):
+    """libyaml's parser (several times faster than PyYAML's: a scene and a lexicon are read by most
+    commands) under PyYAML's own composer, so that nodes can be counted as they are composed."""
+
+    def __init__(self, text: str) -> None:
+        CParser.__init__(self, text)
+        yaml.composer.Composer.__init__(self)
+        yaml.constructor.SafeConstructor.__init__(self)
+        yaml.resolver.Resolver.__init__(self)
+
+
+class _CountingLoader(_FastLoader if yaml.__with_libyaml__ else yaml.SafeLoader):  # type: ignore[misc]
     """A safe loader that stops composing after ``max_nodes`` nodes (before the rest is even parsed)."""
 
     def __init__(self, text: str, source: str, max_nodes: int) -> None:

@@ -89,7 +89,8 @@ def project_forms(forms: list, world: World, seed: int, *, params: dict | None =
     bound its evaluation steps, time and call depth; ``request`` is what the instruction asked, checked
     at the end of the run."""
     metrics = Metrics()
-    projection = Projection(world, seed, max_rejections, preferred, view, observers=(metrics,))
+    projection = Projection(world, seed, max_rejections=max_rejections, preferred=preferred, view=view,
+                            observers=(metrics,))
     if render:
         color_objects(world)
         picture(world, f"{render}-start.png")

@@ -36,7 +36,7 @@ class Projection:
     """Implements ``semplan.plan.robot.Robot`` in a ``World``, for one seeded run; ``observers`` are
     told each event (``semplan.world.events.RunObserver``); ``view`` is the GUI following the run."""
 
-    def __init__(self, world: World, seed: int, max_rejections: int = 30,
+    def __init__(self, world: World, seed: int, *, max_rejections: int = 30,
                  preferred: dict[str, list[tuple[float, float, float]]] | None = None,
                  view: LiveView | None = None, observers: Sequence[RunObserver] = ()) -> None:
         self.world = world
