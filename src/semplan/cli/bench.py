@@ -51,7 +51,8 @@ def bench_command(
         ("parse (English -> semspec)", f"{figures['parse_ms']:.1f} ms", *met("parse_ms")),
         ("database write per run", f"{figures['db_write_median_ms']:.1f} ms ({figures['db_write_share']:.0%})",
          *met("db_write_share")),
-        ("16-cup kitchen, per run", f"{figures['run_16_cups_median_ms']:.0f} ms ({figures['ratio_16_to_4']:.2f}x)",
+        ("16 against 4 cups, same seeds in turn", f"{figures['run_16_cups_median_ms']:.0f} ms / "
+         f"{figures['run_4_cups_paired_median_ms']:.0f} ms ({figures['ratio_16_to_4']:.2f}x)",
          *met("ratio_16_to_4")),
         ("runs/s, 1 worker", f"{figures['runs_per_s_1_worker']:.1f}", "", ""),
         ("runs/s, 2 workers", f"{figures['runs_per_s_2_workers']:.1f}", "", ""),

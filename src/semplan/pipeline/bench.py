@@ -68,16 +68,19 @@ def bench(*, runs: int = 340, single_runs: int = 60, workers: int = 2, progress:
             start = time.perf_counter()
             prepare(read_semspec(SEMSPEC), worker.world.scene)
             interp.append(time.perf_counter() - start)
-        worker.close()
         big = Worker(Spec(SEMSPEC.replace("(:quantity . 4)", "(:quantity . 16)"), SourceKind.SEMSPEC,
                           scene_params=(("cups", 16),)))
-        big_times = []
-        for seed in range(6):
-            say("16-cup kitchen", seed, 6)
+        big_times, paired = [], []   # the same seeds, 4 then 16 cups in turn (the machine's drift cancels)
+        for seed in range(8):
+            say("16-cup kitchen against 4 cups", seed, 8)
+            start = time.perf_counter()
+            worker.run(Job(seed))
+            paired.append(time.perf_counter() - start)
             start = time.perf_counter()
             big.run(Job(seed))
             big_times.append(time.perf_counter() - start)
         big.close()
+        worker.close()
         say(f"{runs} runs on {workers} workers", 0, runs)
         start = time.perf_counter()
         exploration = explore(spec, runs, workers=workers, db=f"sqlite:///{Path(tmp) / 'wall.sqlite'}",
@@ -104,7 +107,8 @@ def bench(*, runs: int = 340, single_runs: int = 60, workers: int = 2, progress:
         "db_write_median_ms": statistics.median(writes) * 1000,
         "db_write_share": statistics.median(writes) / per_run,
         "run_16_cups_median_ms": statistics.median(big_times) * 1000,
-        "ratio_16_to_4": statistics.median(big_times) / per_run,
+        "run_4_cups_paired_median_ms": statistics.median(paired) * 1000,
+        "ratio_16_to_4": sum(big_times) / sum(paired),
         "runs_per_s_2_workers": n / wall_two,
         "runs_per_s_1_worker": n / wall_one,
         "speedup_1_to_2": wall_one / wall_two,
