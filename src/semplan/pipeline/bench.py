@@ -108,7 +108,7 @@ def bench(*, runs: int = 340, single_runs: int = 60, workers: int = 2, progress:
         "db_write_share": statistics.median(writes) / per_run,
         "run_16_cups_median_ms": statistics.median(big_times) * 1000,
         "run_4_cups_paired_median_ms": statistics.median(paired) * 1000,
-        "ratio_16_to_4": sum(big_times) / sum(paired),
+        "ratio_16_to_4": statistics.median(big_times) / statistics.median(paired),
         "runs_per_s_2_workers": n / wall_two,
         "runs_per_s_1_worker": n / wall_one,
         "speedup_1_to_2": wall_one / wall_two,
