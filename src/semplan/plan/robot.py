@@ -5,7 +5,8 @@
 robot), and so do ``reference`` and ``next-solution`` (designator resolution). ``WorldKnowledge``: what
 the rules may ask about the scene (``scene-objects``, ``goal-objects``, ``goal-locations``,
 ``support-of``, ``objects-for``, ``places-for``), answered by ``ctx.knowledge`` (the scene's
-description while interpreting, the projection while running). Without them, they fail with ``no-world``.
+description while interpreting; while a run is projected, that description with what an object
+stands on read from the world). Without them, they fail with ``no-world``.
 
 The plans hand the robot the ``Manner`` the program binds (``semplan.plan.manner``); a robot that
 resolved its arguments (an object's name and pose, the base pose chosen) returns them in ``Acted``,
