@@ -37,9 +37,9 @@ class BaseCosts:
     """The parameters of base-pose resolution (the manner's ``base-candidates``, ``drive-weight`` and
     ``target-weight``)."""
 
-    candidates: int = 10          # valid poses ranked per resolution
-    drive_weight: float = 1.0     # cost per metre the base drives to the pose
-    target_weight: float = 0.5    # cost per metre between the pose and the targets
+    candidates: int = Manner.base_candidates        # valid poses ranked per resolution
+    drive_weight: float = Manner.drive_weight       # cost per metre the base drives to the pose
+    target_weight: float = Manner.target_weight     # cost per metre between the pose and the targets
 
     @classmethod
     def of(cls, manner: Manner) -> BaseCosts:
