@@ -37,19 +37,19 @@ class Parameter:
     plans: tuple[str, ...]
     valid: Callable[[Any], bool]
     expected: str
-    doc: str
 
 
 PARAMETERS: tuple[Parameter, ...] = (
-    Parameter("grasp-strength", "grasp_strength", ("pick",), _amount, "a number >= 0",
-              "the gripper's force (manners such as gently scale it)"),
-    Parameter("base-candidates", "base_candidates", ("go-to", "place", "reference"), _count, "an integer >= 1",
-              "valid base poses (or places) ranked per resolution"),
-    Parameter("drive-weight", "drive_weight", ("go-to", "reference"), _amount, "a number >= 0",
-              "cost per metre the base drives to a pose"),
-    Parameter("target-weight", "target_weight", ("go-to", "reference"), _amount, "a number >= 0",
-              "cost per metre between a base pose and the targets it serves"),
+    # the gripper's force (manners such as gently scale it)
+    Parameter("grasp-strength", "grasp_strength", ("pick",), _amount, "a number >= 0"),
+    # valid base poses (or places) ranked per resolution
+    Parameter("base-candidates", "base_candidates", ("go-to", "place", "reference"), _count, "an integer >= 1"),
+    # cost per metre the base drives to a pose
+    Parameter("drive-weight", "drive_weight", ("go-to", "reference"), _amount, "a number >= 0"),
+    # cost per metre between a base pose and the targets it serves
+    Parameter("target-weight", "target_weight", ("go-to", "reference"), _amount, "a number >= 0"),
 )
+_VARIABLES = tuple(Symbol(f"*{p.name}*") for p in PARAMETERS)
 
 
 @dataclass(frozen=True)
@@ -66,8 +66,8 @@ class Manner:
         """The values bound to the declared parameters' variables (defaults where unbound); a bad value
         is a ``type-error`` failure naming the variable."""
         values: dict[str, Any] = {}
-        for p in PARAMETERS:
-            v = dynamic.get(Symbol(f"*{p.name}*"))
+        for p, variable in zip(PARAMETERS, _VARIABLES, strict=True):
+            v = dynamic.get(variable)
             if v is None:
                 continue
             if not p.valid(v):
@@ -76,19 +76,17 @@ class Manner:
         return cls(**values)
 
 
-_VARIABLES = tuple(Symbol(f"*{p.name}*") for p in PARAMETERS)
-
-
 def manner_of(ctx: Any) -> Manner:
     """The manner the running program's dynamic bindings give (the defaults without a program)."""
     dynamic = getattr(ctx, "dynamic", None)
     if dynamic is None:
         return Manner()
-    bound = tuple(dynamic.get(v) for v in _VARIABLES)
+    key = tuple((type(v), v) for v in (dynamic.get(variable) for variable in _VARIABLES))
     try:
-        return _manner(tuple((type(v), v) for v in bound))   # asked at every basic plan: read once per binding
-    except TypeError:   # a value that cannot be a key (it is also not a valid one: read says why)
+        hash(key)
+    except TypeError:   # a value that cannot be a key (it is not a valid one either: read says why)
         return Manner.read(dynamic)
+    return _manner(key)   # asked at every basic plan: read once per binding
 
 
 @functools.lru_cache(maxsize=64)

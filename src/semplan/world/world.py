@@ -15,7 +15,7 @@ from pathlib import Path
 
 from semplan.world.body import RobotBody
 from semplan.world.bullet import connect, pb, pybullet_data
-from semplan.world.contacts import Box, aabb, first_contact
+from semplan.world.contacts import Box, aabb
 from semplan.world.live import DisplayError, display_problem
 from semplan.world.navigation import (
     CornerGraph,
@@ -266,10 +266,6 @@ class World:
             if hit[0] == support:
                 return hit[3][2]
         return None
-
-    def collides(self, bid: int, ignore: frozenset[int] | set[int] = frozenset(), margin: float = 0.0) -> int | None:
-        """The first body ``bid`` touches (within ``margin``), else ``None``."""
-        return first_contact(bid, self.cid, ignore, margin)
 
     def children(self, state: RunState, name: str) -> list[str]:
         """What rests on ``name``, transitively."""
