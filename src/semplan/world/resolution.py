@@ -192,19 +192,12 @@ class Resolution:
 
     def reserved_places(self, support: str) -> list[tuple[float, float]]:
         """Named places on ``support`` that no object occupies (objects may be put there later)."""
-        out = []
+        places = [loc for loc in self.world.locations.values() if loc.support == support]
+        if not places:
+            return []
         carried = self.carrying.carried_ids()
-        for loc in self.world.locations.values():
-            if loc.support != support:
-                continue
-            if any(self._rests_at(b, loc) for b in self.world.bodies.values() if b.movable and b.id not in carried):
-                continue
-            out.append(loc.pose[:2])
-        return out
-
-    def _rests_at(self, body: Body, loc: NamedLocation) -> bool:
-        (x, y, z), _ = self.world.pose(body.id)
-        return math.dist((x, y), loc.pose[:2]) < 0.05 and abs(z - loc.pose[2]) < 0.05
+        resting = [self.world.pose(b.id)[0] for b in self.world.bodies.values() if b.movable and b.id not in carried]
+        return [loc.pose[:2] for loc in places if not any(_rests_at(p, loc) for p in resting)]
 
     def reachable_place(self, body: Body, s: Sample) -> bool:
         """Could the arm, from where the base stands, put the held ``body`` down at sample ``s``?"""
@@ -214,3 +207,9 @@ class Resolution:
         grip = carrying.grip_for(carrying.rest_pose(body, s), s[3])
         robot = self.world.robot
         return robot.reachable_from(robot.pose, grip)
+
+
+def _rests_at(position: tuple[float, float, float], loc: NamedLocation) -> bool:
+    """Does an object at ``position`` stand on the named place ``loc``?"""
+    x, y, z = position
+    return math.dist((x, y), loc.pose[:2]) < 0.05 and abs(z - loc.pose[2]) < 0.05

@@ -116,6 +116,8 @@ class World:
         for f in scene.furniture:
             bid = self._load(f.model, f.pose, f.yaw, f.scale, fixed=True, what=f"furniture {f.name}")
             self._register(Body(f.name, bid, f.type, False, model=f.model))
+        # furniture has a fixed base and nothing moves it: its boxes are read once
+        self.fixed_boxes: dict[int, Box] = {b.id: aabb(b.id, self.cid) for b in self.bodies.values()}
         for o in scene.objects:
             table = self.bodies[o.on]
             lo, hi = self.aabb(table.id)
@@ -232,7 +234,8 @@ class World:
 
     # -- queries ------------------------------------------------------------------------------------
     def aabb(self, bid: int) -> Box:
-        return aabb(bid, self.cid)
+        box = self.fixed_boxes.get(bid)
+        return box if box is not None else aabb(bid, self.cid)
 
     def footprint(self, bid: int) -> Rect:
         lo, hi = self.aabb(bid)
