@@ -9,7 +9,9 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from semplan.experiment.projecting import project_forms, project_program
+from semplan.experiment.worker import Job, SourceKind, Spec, Worker
 from semplan.lisp import read_all, to_string
+from semplan.pipeline.bench import SEMSPEC
 from semplan.world import World, load_scene
 from semplan.world.navigation import Rect, path_length, shortest_path
 
@@ -190,6 +192,24 @@ def test_the_same_seed_gives_the_same_run(world):
     assert json.dumps(a, sort_keys=True) == json.dumps(b, sort_keys=True)
     c = project_program(TRAY_PROGRAM, world, 12).to_json()
     assert c["distance"] != a["distance"]
+
+
+def test_a_crowded_run_does_not_depend_on_the_runs_before_it():
+    """With 16 cups, the order Bullet kept its contact pairs in came from the client's earlier runs, and
+    the physics clock of a run differed by a few steps with it; the pairs are now sorted every step."""
+    spec = Spec(SEMSPEC.replace("(:quantity . 4)", "(:quantity . 16)"), SourceKind.SEMSPEC,
+                scene_params=(("cups", 16),))
+    fresh, used = Worker(spec), Worker(spec)
+    try:
+        alone = fresh.run(Job(0))
+        used.run(Job(2))
+        after = used.run(Job(0))
+    finally:
+        fresh.close()
+        used.close()
+    for record in (alone, after):
+        record.pop("duration_ms")
+    assert json.dumps(after, sort_keys=True, default=str) == json.dumps(alone, sort_keys=True, default=str)
 
 
 def test_the_hand_written_tray_program_reaches_the_goal(world):

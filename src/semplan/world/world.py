@@ -111,6 +111,9 @@ class World:
         self.steps = 0   # physics steps simulated since the last reset: the task tree's clock
         pb.setAdditionalSearchPath(pybullet_data.getDataPath(), **self.cid)
         pb.setGravity(0, 0, -9.81, **self.cid)
+        # contact pairs sorted every step: in the order Bullet keeps them otherwise, which comes from the
+        # runs this client made before, the solver gave a crowded run a few steps more or fewer
+        pb.setPhysicsEngineParameter(deterministicOverlappingPairs=1, **self.cid)
         self.bodies: dict[str, Body] = {}
         self.by_id: dict[int, Body] = {}
         for f in scene.furniture:
