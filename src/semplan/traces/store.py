@@ -39,7 +39,7 @@ from sqlalchemy import (
     select,
     text,
 )
-from sqlalchemy.engine import Engine, make_url
+from sqlalchemy.engine import Connection, Engine, make_url
 from sqlalchemy.exc import ArgumentError, IntegrityError, SQLAlchemyError
 
 from semplan.errors import SemplanError
@@ -163,13 +163,13 @@ class TraceStore:
         row = {k: v for k, v in record.items() if k not in ("tasks", "events")}
         row["finished"] = datetime.now(UTC)
         with self.engine.begin() as conn:
-            inserted = conn.execute(runs.insert().values(**row)).inserted_primary_key
+            inserted = conn.execute(runs.insert(), row).inserted_primary_key
             assert inserted is not None   # runs has an integer primary key
             run_id = inserted[0]
             if record.get("tasks"):
-                conn.execute(tasks.insert(), [{**t, "run_id": run_id} for t in record["tasks"]])
+                _insert_rows(conn, tasks, run_id, record["tasks"])
             if record.get("events"):
-                conn.execute(events.insert(), [{**e, "run_id": run_id} for e in record["events"]])
+                _insert_rows(conn, events, run_id, record["events"])
         return int(run_id)
 
     def done(self, key: str) -> set[tuple[str, str, int]]:
@@ -266,6 +266,20 @@ class TraceStore:
 
     def close(self) -> None:
         self.engine.dispose()
+
+
+def _insert_rows(conn: Connection, table: Table, run_id: int, rows: list[dict[str, Any]]) -> None:
+    """Insert one run's ``rows`` (task or event rows) into ``table``. On SQLite they go to the driver as
+    tuples: SQLAlchemy's processing of each row's parameters was most of the time a run took to save, and
+    these tables hold only numbers and text. Other databases get SQLAlchemy's batched inserts."""
+    if conn.dialect.name != "sqlite":
+        conn.execute(table.insert(), [{**r, "run_id": run_id} for r in rows])
+        return
+    names = [c.name for c in table.columns]
+    quote = conn.dialect.identifier_preparer.quote
+    sql = (f"INSERT INTO {quote(table.name)} ({', '.join(quote(n) for n in names)}) "
+           f"VALUES ({', '.join('?' * len(names))})")
+    conn.exec_driver_sql(sql, [tuple(run_id if n == "run_id" else r.get(n) for n in names) for r in rows])
 
 
 def writable_engine(url: str) -> Engine:
