@@ -79,7 +79,21 @@ class RobotBody:
         self.pose = (x, y, yaw)
 
     def base_collides(self, ignore: frozenset[int] | set[int] = frozenset()) -> int | None:
-        return first_contact(self.base, self.cid, ignore | {self.arm}, margin=0.02)
+        return first_contact(self.base, self.cid, ignore | {self.arm}, margin=0.02, links=0)
+
+    def base_collides_at(self, pose: tuple[float, float, float],
+                         ignore: frozenset[int] | set[int] = frozenset()) -> int | None:
+        """What the base would touch at ``pose`` (x, y, yaw); the robot stays where it is. Only the base
+        is put there and back: the arm is no part of the test."""
+        x, y, yaw = pose
+        pb.resetBasePositionAndOrientation(self.base, (x, y, self.spec.arm_height / 2),
+                                           (0.0, 0.0, math.sin(yaw / 2), math.cos(yaw / 2)), **self.cid)
+        try:
+            return self.base_collides(ignore)
+        finally:
+            x, y, yaw = self.pose
+            pb.resetBasePositionAndOrientation(self.base, (x, y, self.spec.arm_height / 2),
+                                               (0.0, 0.0, math.sin(yaw / 2), math.cos(yaw / 2)), **self.cid)
 
     # -- the arm ------------------------------------------------------------------------------
     def set_joints(self, q: tuple[float, ...]) -> None:

@@ -7,10 +7,11 @@ from semplan.world.bullet import pb
 Box = tuple[tuple[float, float, float], tuple[float, float, float]]
 
 
-def aabb(bid: int, cid: dict) -> Box:
-    """The axis-aligned box around every link of body ``bid``."""
+def aabb(bid: int, cid: dict, links: int | None = None) -> Box:
+    """The axis-aligned box around every link of body ``bid``; ``links``: how many it has besides its
+    base (asked of PyBullet when not given)."""
     lo, hi = pb.getAABB(bid, -1, **cid)
-    for j in range(pb.getNumJoints(bid, **cid)):
+    for j in range(pb.getNumJoints(bid, **cid) if links is None else links):
         a, b = pb.getAABB(bid, j, **cid)
         lo = tuple(min(u, v) for u, v in zip(lo, a, strict=True))
         hi = tuple(max(u, v) for u, v in zip(hi, b, strict=True))
@@ -18,9 +19,10 @@ def aabb(bid: int, cid: dict) -> Box:
 
 
 def first_contact(bid: int, cid: dict, ignore: frozenset[int] | set[int] = frozenset(),
-                  margin: float = 0.0) -> int | None:
-    """The first body ``bid`` touches (within ``margin``), else ``None``: AABB prefilter, then exact."""
-    lo, hi = aabb(bid, cid)
+                  margin: float = 0.0, links: int | None = None) -> int | None:
+    """The first body ``bid`` (with ``links`` links besides its base) touches (within ``margin``), else
+    ``None``: AABB prefilter, then exact."""
+    lo, hi = aabb(bid, cid, links)
     overlapping = pb.getOverlappingObjects([v - margin for v in lo], [v + margin for v in hi], **cid) or []
     for other, _ in overlapping:
         if other == bid or other in ignore:

@@ -111,11 +111,7 @@ def base_ok(res: Resolution) -> Callable[[Sample], bool]:
             return False
         if any(o.contains((x, y)) for o in under):
             return False  # furniture footprints (a base cannot drive under a table top)
-        saved = robot.pose
-        robot.teleport((x, y, yaw))
-        hit = robot.base_collides(res.carrying.carried_ids())
-        robot.teleport(saved)
-        return hit is None
+        return robot.base_collides_at((x, y, yaw), res.carrying.carried_ids()) is None
     return ok
 
 

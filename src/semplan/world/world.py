@@ -127,6 +127,7 @@ class World:
             start = ((lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, hi[2] + 0.2)
             bid = self._load(o.model, start, 0.0, o.scale, fixed=False, what=f"object {o.name}")
             self._register(Body(o.name, bid, o.type, True, o.color, o.on, o.model))
+        self.links = {b.id: pb.getNumJoints(b.id, **self.cid) for b in self.bodies.values()}  # besides the base
         self.rest_offset: dict[str, float] = {}
         self.soles: dict[str, list[tuple[float, float]]] = {}   # where each model touches the ground
         self.locations: dict[str, NamedLocation] = {}
@@ -238,7 +239,7 @@ class World:
     # -- queries ------------------------------------------------------------------------------------
     def aabb(self, bid: int) -> Box:
         box = self.fixed_boxes.get(bid)
-        return box if box is not None else aabb(bid, self.cid)
+        return box if box is not None else aabb(bid, self.cid, self.links.get(bid))
 
     def footprint(self, bid: int) -> Rect:
         lo, hi = self.aabb(bid)
