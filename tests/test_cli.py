@@ -279,14 +279,14 @@ def test_every_command_in_the_table_is_defined_by_its_module_and_none_is_missing
     assert group.get_command(None, "no-such-command") is None
 
 
-def test_help_and_parse_load_no_simulator_database_or_plotting():
+def test_help_and_parse_load_no_simulator_database_plotting_or_pydantic():
     import subprocess
     import sys
 
     probe = ("import sys\nfrom typer.testing import CliRunner\nfrom semplan.cli import app\n"
              "for args in (['--help'], ['parse', 'set the table for two using the tray'], ['eval', '-e', '(+ 1 2)']):\n"
              "    assert CliRunner().invoke(app, args).exit_code == 0, args\n"
-             "print(sorted(m for m in ('pybullet', 'sqlalchemy', 'matplotlib', 'scipy', 'pyarrow') if m in sys.modules))")
+             "print(sorted(m for m in ('pybullet', 'sqlalchemy', 'matplotlib', 'scipy', 'pyarrow', 'pydantic') if m in sys.modules))")
     done = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, timeout=120)
     assert done.returncode == 0, done.stderr
     assert done.stdout.strip() == "[]"
