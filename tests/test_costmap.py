@@ -256,7 +256,9 @@ def test_demo_prints_table_1_the_comparison_the_baseline_and_the_follow_up(tmp_p
     assert bad_report.exit_code == 2 and "does not exist" in bad_report.output
     for bad in (["--runs", "0"], ["--follow-up", "-1"], ["--workers", "0"]):
         result = runner.invoke(app, ["demo", *bad, "--db", db])
-        assert result.exit_code == 2 and ("at least" in result.output or "greater than or equal" in result.output)
+        # click's wording ("0 is not in the range x>=1"); typer 0.29 said "greater than or equal"
+        assert result.exit_code == 2 and any(w in result.output for w in ("at least", "greater than or equal",
+                                                                          "not in the range"))
 
 
 def test_demo_follows_the_scene_it_is_given(tmp_path):

@@ -231,7 +231,7 @@ def _read(path: Path, key: str) -> ReachMap | None:
         data = json.loads(path.read_text(encoding="utf-8"))
         if data.get("key") != key:
             return None
-        solutions = tuple(None if q is None else tuple(float(v) for v in q) for q in data["solutions"])
+        solutions = tuple(None if q is None else tuple(map(float, q)) for q in data["solutions"])
         made = ReachMap(key, float(data["step"]), float(data["dz_min"]), int(data["nr"]), int(data["nz"]),
                         float(data["wrist_sign"]), solutions)
     except (OSError, ValueError, KeyError, TypeError):
