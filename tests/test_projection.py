@@ -13,6 +13,7 @@ from semplan.experiment.worker import Job, SourceKind, Spec, Worker
 from semplan.lisp import read_all, to_string
 from semplan.pipeline.bench import SEMSPEC
 from semplan.world import World, load_scene
+from semplan.world.bullet import pb
 from semplan.world.navigation import Rect, path_length, shortest_path
 
 ROOT = Path(__file__).parent.parent
@@ -165,6 +166,21 @@ def test_an_unstable_place_is_detected(world):
       (let ((here (reference (a location (near *cup*)) *cup*)))
         (place *cup* (a location (pose ((first here) (second here) (+ (third here) 0.08))))))"""
     assert failure_of(world, program) == "object-unstable"
+
+
+def test_settling_simulates_what_the_object_may_touch_and_leaves_the_rest_where_it_is(world):
+    world.reset(0)
+    cup1, cup2, cup3 = (world.bodies[f"cup-{i}"].id for i in (1, 2, 3))
+    (x, y, z), orn = world.pose(cup1)
+    far = world.pose(cup3)
+    world.set_pose(cup2, (x + 0.06, y, z), orn)   # 6 cm apart: their boxes overlap (in contact, pushed apart)
+    moved, _ = world.settle(cup1)
+    assert moved > 0.001   # pushed: cup-2 took part in the simulation
+    assert math.dist(world.pose(cup2)[0], (x + 0.06, y, z)) > 0.001
+    # away from both: where it was (to the last bits of a quaternion Bullet normalizes), and at rest
+    (pos, q), (pos0, q0) = world.pose(cup3), far
+    assert math.dist(pos, pos0) < 1e-12 and math.dist(q, q0) < 1e-12
+    assert pb.getBaseVelocity(cup3, **world.cid) == ((0.0, 0.0, 0.0), (0.0, 0.0, 0.0))
 
 
 def test_cups_move_with_the_carried_tray(world):

@@ -32,6 +32,8 @@ from semplan.world.scene import NamedLocation, PlacesAlong, Scene, SceneError, p
 
 Pose = tuple[tuple[float, float, float], tuple[float, float, float, float]]
 
+NEAR = 0.05   # m: the objects whose boxes come this close to a settling one are simulated with it
+
 
 @dataclass
 class Body:
@@ -128,6 +130,8 @@ class World:
             bid = self._load(o.model, start, 0.0, o.scale, fixed=False, what=f"object {o.name}")
             self._register(Body(o.name, bid, o.type, True, o.color, o.on, o.model))
         self.links = {b.id: pb.getNumJoints(b.id, **self.cid) for b in self.bodies.values()}  # besides the base
+        self.dynamic_ids = [b.id for b in self.bodies.values()
+                            if b.movable and pb.getDynamicsInfo(b.id, -1, **self.cid)[0] > 0]
         self.rest_offset: dict[str, float] = {}
         self.soles: dict[str, list[tuple[float, float]]] = {}   # where each model touches the ground
         self.locations: dict[str, NamedLocation] = {}
@@ -284,22 +288,47 @@ class World:
         return out
 
     def settle(self, bid: int, max_steps: int = 120) -> tuple[float, float]:
-        """Simulate until ``bid`` is at rest; return how far it moved (m) and tilted (rad)."""
+        """Simulate until ``bid`` is at rest; return how far it moved (m) and tilted (rad).
+
+        Only ``bid`` and the objects it may touch are simulated: those whose boxes come within ``NEAR``
+        of its box, or of one of theirs. The others rest where they are: they wait far apart, out of
+        every contact, and are put back afterwards (contacts of resting objects were most of the cost
+        of a step on a crowded table, for nothing)."""
         (p0, o0) = self.pose(bid)
+        near = self._near(bid)
+        resting = [(i, self.pose(i)) for i in self.dynamic_ids if i not in near]
+        for k, (i, _) in enumerate(resting):
+            pb.resetBasePositionAndOrientation(i, (1000.0 + 10.0 * k, 1000.0, 1000.0), (0, 0, 0, 1), **self.cid)
         rest = 0
-        for _ in range(max_steps):
-            pb.stepSimulation(**self.cid)
-            self.steps += 1
-            v, w = pb.getBaseVelocity(bid, **self.cid)
-            if math.hypot(*v) < 0.005 and math.hypot(*w) < 0.05:
-                rest += 1
-                if rest >= 3:
-                    break
-            else:
-                rest = 0
+        try:
+            for _ in range(max_steps):
+                pb.stepSimulation(**self.cid)
+                self.steps += 1
+                v, w = pb.getBaseVelocity(bid, **self.cid)
+                if math.hypot(*v) < 0.005 and math.hypot(*w) < 0.05:
+                    rest += 1
+                    if rest >= 3:
+                        break
+                else:
+                    rest = 0
+        finally:
+            for i, (pos, orn) in resting:
+                self.set_pose(i, pos, orn)
         (p1, o1) = self.pose(bid)
         tilt = _tilt(o1)
         return math.dist(p0, p1), max(0.0, tilt - _tilt(o0))
+
+    def _near(self, bid: int) -> set[int]:
+        """``bid`` and the objects whose boxes come within ``NEAR`` of its box, or of one of theirs."""
+        boxes = {i: self.aabb(i) for i in self.dynamic_ids if i != bid}
+        near, todo = {bid}, [self.aabb(bid)]
+        while todo:
+            lo, hi = todo.pop()
+            for other, (olo, ohi) in list(boxes.items()):
+                if all(olo[k] - NEAR <= hi[k] and lo[k] - NEAR <= ohi[k] for k in range(3)):
+                    near.add(other)
+                    todo.append(boxes.pop(other))
+        return near
 
     def close(self) -> None:
         if pb.isConnected(self.client):
