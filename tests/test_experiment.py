@@ -81,6 +81,11 @@ def test_task_rows_match_the_runs_task_tree(tmp_path):
             assert parent["start"] < r["start"] and (r["end"] < parent["end"] or parent["end"] == -1)
     columns, data = store.query("SELECT COUNT(*) FROM events WHERE kind = 'on-tray'")
     assert data[0][0] == 4   # every cup went on the tray once
+    # on SQLite the rows go straight through the driver: every column comes back as given
+    for name in ("tasks", "events"):
+        head, stored = store.query(f"SELECT * FROM {name} WHERE run_id = {run_id}")
+        given = record[name]
+        assert [{c: dict(zip(head, row, strict=True))[c] for c in given[0]} for row in stored] == given
     store.close()
 
 

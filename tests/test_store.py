@@ -17,7 +17,6 @@ from typer.testing import CliRunner
 from semplan.cli import app
 from semplan.experiment import Spec, explore
 from semplan.experiment.explore import ExploreError
-from semplan.experiment.worker import Job, Worker
 from semplan.traces import TraceStore
 from semplan.traces.store import StoreError
 
@@ -37,29 +36,6 @@ def _count(db: str, sql: str = "SELECT COUNT(*) FROM runs") -> int:
         return store.query(sql)[1][0][0]
     finally:
         store.close()
-
-
-def test_a_saved_run_reads_back_row_for_row(tmp_path):
-    """Task and event rows go to SQLite straight through the driver: every column comes back as given."""
-    worker = Worker(spec())
-    try:
-        record = worker.run(Job(3))
-    finally:
-        worker.close()
-    store = TraceStore(f"sqlite:///{tmp_path / 'r.sqlite'}")
-    try:
-        key = store.create_exploration("k", TRAY, "kitchen", {}, "null", 0, 1)
-        run_id = store.save({**record, "exploration": key})
-        stored = {name: store.query(f"SELECT * FROM {name} WHERE run_id = {run_id}") for name in ("tasks", "events")}
-    finally:
-        store.close()
-    for name, columns in (("tasks", [*record["tasks"][0]]), ("events", [*record["events"][0]])):
-        head, rows = stored[name]
-        assert len(rows) == len(record[name]) > 0
-        for given, row in zip(record[name], rows, strict=True):
-            back = dict(zip(head, row, strict=True))
-            assert back["run_id"] == run_id
-            assert {c: back[c] for c in columns} == {c: given[c] for c in columns}
 
 
 def test_explorations_are_append_only_and_each_has_its_own_id(tmp_path):
