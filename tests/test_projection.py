@@ -168,6 +168,16 @@ def test_an_unstable_place_is_detected(world):
     assert failure_of(world, program) == "object-unstable"
 
 
+def test_objects_start_resting_on_their_supports(world):
+    """Put on the support's surface (not on its box, a collision margin above it), nothing sinks."""
+    for seed in (0, 7):
+        world.reset(seed)
+        before = {i: world.pose(i)[0] for i in world.dynamic_ids}
+        for _ in range(60):
+            pb.stepSimulation(**world.cid)
+        assert max(math.dist(world.pose(i)[0], p) for i, p in before.items()) < 1e-4
+
+
 def test_settling_simulates_what_the_object_may_touch_and_leaves_the_rest_where_it_is(world):
     world.reset(0)
     cup1, cup2, cup3 = (world.bodies[f"cup-{i}"].id for i in (1, 2, 3))

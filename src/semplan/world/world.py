@@ -224,7 +224,11 @@ class World:
                 raise SceneError(f"{self.scene.source}: objects: no room for {o.name} on {o.on}")
             others.append((x, y, radius))
             yaw = state.rng.uniform(*o.yaw) if o.yaw[1] > o.yaw[0] else o.yaw[0]
-            self.set_pose(body.id, (x, y, hi[2] + self.rest_offset[body.model]), yaw_quat(yaw))
+            # on the support's surface where it is (a ray), as a placed object is put: its box's top
+            # lies a collision margin above it, and an object put there would hang a millimetre high
+            surface = self.surface_z(table.id, x, y)
+            z = (hi[2] if surface is None else surface) + self.rest_offset[body.model]
+            self.set_pose(body.id, (x, y, z), yaw_quat(yaw))
         self.robot.reset()
         return state
 
