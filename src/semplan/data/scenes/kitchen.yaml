@@ -2,7 +2,7 @@
 # two on each long side, so that a robot carrying a third cup must usually drive around the table.
 # What semplan measures here (semplan demo, 340 natural runs of "set the table for four using the tray"):
 # the tray holds at most three cups and three only sometimes; 2+2 is the common pattern and drives less
-# than 3+1 (14.6 vs 17.7 m, Welch p = 0.016; the paper: 18.0 vs 20.4), because a 3+1 run usually goes
+# than 3+1 (14.3 vs 17.8 m, Welch p = 0.0014; the paper: 18.0 vs 20.4), because a 3+1 run usually goes
 # around the destination table once more. Goal places near the table's ends can be reached from its end,
 # so some 3+1 runs need no go-around: the size of the difference depends on that (README: Sensitivity).
 name: kitchen
