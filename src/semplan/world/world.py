@@ -301,6 +301,9 @@ class World:
         (p0, o0) = self.pose(bid)
         near = self._near(bid)
         resting = [(i, self.pose(i)) for i in self.dynamic_ids if i not in near]
+        hide = self.gui and bool(resting)   # a window is not to show them leave and come back
+        if hide:
+            pb.configureDebugVisualizer(pb.COV_ENABLE_RENDERING, 0, **self.cid)
         for k, (i, _) in enumerate(resting):
             pb.resetBasePositionAndOrientation(i, (1000.0 + 10.0 * k, 1000.0, 1000.0), (0, 0, 0, 1), **self.cid)
         rest = 0
@@ -318,6 +321,8 @@ class World:
         finally:
             for i, (pos, orn) in resting:
                 self.set_pose(i, pos, orn)
+            if hide:
+                pb.configureDebugVisualizer(pb.COV_ENABLE_RENDERING, 1, **self.cid)
         (p1, o1) = self.pose(bid)
         tilt = _tilt(o1)
         return math.dist(p0, p1), max(0.0, tilt - _tilt(o0))
