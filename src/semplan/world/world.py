@@ -238,11 +238,15 @@ class World:
         so that a run depends on its seed alone, not on the runs this client made before it."""
         movable = [b.id for b in self.bodies.values() if b.movable]
         poses = [self.pose(i) for i in movable]
-        for k, i in enumerate(movable):
-            pb.resetBasePositionAndOrientation(i, (1000.0 + 10.0 * k, 1000.0, 1000.0), (0, 0, 0, 1), **self.cid)
+        self._park(movable)
         pb.performCollisionDetection(**self.cid)
         for i, (pos, orn) in zip(movable, poses):
             pb.resetBasePositionAndOrientation(i, pos, orn, **self.cid)
+
+    def _park(self, ids: list[int]) -> None:
+        """Put bodies far from everything and from each other: out of every contact."""
+        for k, i in enumerate(ids):
+            pb.resetBasePositionAndOrientation(i, (1000.0 + 10.0 * k, 1000.0, 1000.0), (0, 0, 0, 1), **self.cid)
 
     # -- queries ------------------------------------------------------------------------------------
     def aabb(self, bid: int) -> Box:
@@ -304,8 +308,7 @@ class World:
         hide = self.gui and bool(resting)   # a window is not to show them leave and come back
         if hide:
             pb.configureDebugVisualizer(pb.COV_ENABLE_RENDERING, 0, **self.cid)
-        for k, (i, _) in enumerate(resting):
-            pb.resetBasePositionAndOrientation(i, (1000.0 + 10.0 * k, 1000.0, 1000.0), (0, 0, 0, 1), **self.cid)
+        self._park([i for i, _ in resting])
         rest = 0
         try:
             for _ in range(max_steps):
