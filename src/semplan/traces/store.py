@@ -279,7 +279,7 @@ def _insert_rows(conn: Connection, table: Table, run_id: int, rows: list[dict[st
     quote = conn.dialect.identifier_preparer.quote
     sql = (f"INSERT INTO {quote(table.name)} ({', '.join(quote(n) for n in names)}) "
            f"VALUES ({', '.join('?' * len(names))})")
-    conn.exec_driver_sql(sql, [tuple(run_id if n == "run_id" else r.get(n) for n in names) for r in rows])
+    conn.exec_driver_sql(sql, [tuple(run_id if n == "run_id" else r[n] for n in names) for r in rows])
 
 
 def writable_engine(url: str) -> Engine:

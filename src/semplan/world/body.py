@@ -70,10 +70,9 @@ class RobotBody:
         self.set_joints(HOME)
 
     def teleport(self, pose: tuple[float, float, float]) -> None:
-        """Put the base at (x, y, yaw) and the arm on it; carried objects follow."""
+        """Put the base at (x, y, yaw) and the arm on it (what it carries: `Carrying.carry_to`)."""
         x, y, yaw = pose
-        q = (0.0, 0.0, math.sin(yaw / 2), math.cos(yaw / 2))
-        pb.resetBasePositionAndOrientation(self.base, (x, y, self.spec.arm_height / 2), q, **self.cid)
+        q = self._put_base(pose)
         ax, ay = x + self.mount * math.cos(yaw), y + self.mount * math.sin(yaw)
         pb.resetBasePositionAndOrientation(self.arm, (ax, ay, self.spec.arm_height), q, **self.cid)
         self.pose = (x, y, yaw)
@@ -85,15 +84,18 @@ class RobotBody:
                          ignore: frozenset[int] | set[int] = frozenset()) -> int | None:
         """What the base would touch at ``pose`` (x, y, yaw); the robot stays where it is. Only the base
         is put there and back: the arm is no part of the test."""
-        x, y, yaw = pose
-        pb.resetBasePositionAndOrientation(self.base, (x, y, self.spec.arm_height / 2),
-                                           (0.0, 0.0, math.sin(yaw / 2), math.cos(yaw / 2)), **self.cid)
+        self._put_base(pose)
         try:
             return self.base_collides(ignore)
         finally:
-            x, y, yaw = self.pose
-            pb.resetBasePositionAndOrientation(self.base, (x, y, self.spec.arm_height / 2),
-                                               (0.0, 0.0, math.sin(yaw / 2), math.cos(yaw / 2)), **self.cid)
+            self._put_base(self.pose)
+
+    def _put_base(self, pose: tuple[float, float, float]) -> tuple[float, float, float, float]:
+        """Put the base alone at (x, y, yaw); returns its orientation."""
+        x, y, yaw = pose
+        q = (0.0, 0.0, math.sin(yaw / 2), math.cos(yaw / 2))
+        pb.resetBasePositionAndOrientation(self.base, (x, y, self.spec.arm_height / 2), q, **self.cid)
+        return q
 
     # -- the arm ------------------------------------------------------------------------------
     def set_joints(self, q: tuple[float, ...]) -> None:

@@ -18,7 +18,6 @@ from semplan.lisp.types import Designator, Symbol
 from semplan.plan.manner import Manner
 from semplan.plan.robot import Acted
 from semplan.world.body import HOME
-from semplan.world.bullet import pb
 from semplan.world.carrying import Carrying
 from semplan.world.costmap import BaseCosts, base_generator
 from semplan.world.events import RunObserver
@@ -193,10 +192,8 @@ class Projection:
 
 def _check_stable(world: World, body: Body, children: list[str]) -> None:
     """Switch physics on briefly: the placed object (or, if it is static, what it carries) must stay put."""
-    def dynamic(b: Body) -> bool:
-        return pb.getDynamicsInfo(b.id, -1, **world.cid)[0] > 0
-
-    checked = [body] if dynamic(body) else [b for b in (world.bodies[n] for n in children) if dynamic(b)]
+    dynamic = world.dynamic_ids
+    checked = [body] if body.id in dynamic else [b for b in (world.bodies[n] for n in children) if b.id in dynamic]
     for b in checked:
         with world.robot.stowed():
             moved, tilted = world.settle(b.id)
