@@ -158,3 +158,34 @@ def test_function_objects_run_in_another_context():
     from semplan.plan import PlanContext, plan_language
     ctx = PlanContext(plan_language())
     assert ctx.apply(fn, [7]) == 49
+
+
+def test_a_program_run_in_many_contexts_is_compiled_once_and_its_closures_stay_apart():
+    """Seeds reuse one language: a program's forms, and the functions its defuns and lambdas make,
+    are compiled once; each closure still sees its own variables, and each context its own globals."""
+    from semplan.lisp import read_all
+    from semplan.plan import PlanContext, plan_language
+    from semplan.plan.program import run_forms
+    language = plan_language()
+    forms = read_all("(defun adder (n) (lambda (x) (+ x n))) (mapcar (lambda (n) (funcall (adder n) 100)) '(1 2 3))")
+    contexts = [PlanContext(language) for _ in range(2)]
+    results = [run_forms(forms, ctx) for ctx in contexts]
+    assert [to_string(r.value) for r in results] == ["(101 102 103)", "(101 102 103)"]
+    first, second = (ctx.globals[Symbol("adder")] for ctx in contexts)
+    assert first is not second   # each run defines its own function ...
+    assert first.compiled is second.compiled and len(first.compiled) == 1   # ... compiled once for both
+    made = [run_forms(read_all("(adder 5)"), ctx).value for ctx in contexts]
+    assert made[0].compiled is made[1].compiled and made[0].closure is not made[1].closure
+    assert contexts[0].apply(made[0], [1]) == 6
+
+
+def test_a_language_keeps_a_bounded_number_of_compiled_program_forms():
+    from semplan.lisp import read_all
+    from semplan.lisp.evaluator import KEPT_FORMS
+    from semplan.plan import PlanContext, plan_language
+    from semplan.plan.program import run_forms
+    language = plan_language()
+    ctx = PlanContext(language)
+    result = run_forms(read_all(" ".join(f"(+ {i} 1)" for i in range(KEPT_FORMS + 50))), ctx)
+    assert result.value == KEPT_FORMS + 50
+    assert len(language.compiler._kept) == KEPT_FORMS

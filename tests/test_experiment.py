@@ -12,9 +12,10 @@ import pytest
 from typer.testing import CliRunner
 
 from semplan.cli import app
-from semplan.experiment import Spec, explore, stats
+from semplan.experiment import Spec, explore, single, stats
 from semplan.experiment.worker import Job, Worker
 from semplan.traces import TraceStore
+from semplan.traces.store import flatten_tasks, task_rows
 
 EXAMPLES = Path(__file__).parent.parent / "examples"
 TRAY = (EXAMPLES / "set-table-for-four-tray.semspec").read_text()
@@ -64,8 +65,11 @@ def test_task_rows_match_the_runs_task_tree(tmp_path):
     worker = Worker(spec())
     try:
         record = worker.run(Job(3))
+        result = single.run(None, world=worker.world, prepared=worker.prepared, seed=3)
     finally:
         worker.close()
+    # the rows made from the tree itself are the rows of its JSON form
+    assert task_rows(result.result.tasks.root) == flatten_tasks(result.result.tasks.root.to_json())
     store = TraceStore(f"sqlite:///{tmp_path / 'r.sqlite'}")
     key = store.create_exploration("spec", TRAY, "kitchen", {}, "null", 0, 1)
     run_id = store.save({**record, "exploration": key})

@@ -15,12 +15,12 @@ from pathlib import Path
 from typing import Any
 
 from semplan.experiment import single
-from semplan.limits import DEFAULT_LIMITS, Limits, deep_stack
+from semplan.limits import DEFAULT_LIMITS, Limits
 from semplan.lisp.printer import to_string
 from semplan.lisp.reader import read_all
 from semplan.rules import load_rules
 from semplan.semspec import read_semspec
-from semplan.traces.store import flatten_tasks, store_events
+from semplan.traces.store import store_events, task_rows
 from semplan.world import Scene, World, load_scene
 
 
@@ -137,7 +137,7 @@ class Worker:
             "tray_poses": json.dumps(m.tray_poses),
             "program": result.extra.get("program"),
             "duration_ms": (time.perf_counter() - start) * 1000,
-            "tasks": _task_rows(result.result.tasks.root),
+            "tasks": task_rows(result.result.tasks.root),
             "events": store_events(m.perceptions, m.grasps, m.tray_poses, m.go_arounds, m.path),
         }
 
@@ -145,11 +145,6 @@ class Worker:
         for world, _ in [(self.world, None), *self.scenes.values()]:
             if world is not None:
                 world.close()
-
-
-def _task_rows(root: Any) -> list[dict[str, Any]]:
-    with deep_stack():   # a tree as deep as --limit depth allows
-        return flatten_tasks(root.to_json())
 
 
 def _preferred(pairs: tuple) -> dict | None:

@@ -44,6 +44,15 @@ class Language:
 
     special_forms: dict[Symbol, SpecialForm] = field(default_factory=dict)
     builtins: dict[Symbol, Any] = field(default_factory=dict)
+    _compiler: Compiler | None = field(default=None, init=False, repr=False)
+
+    @property
+    def compiler(self) -> Compiler:
+        """The language's compiler, shared by every context that runs it (compiled code holds no
+        context, so a program run for many seeds is compiled once)."""
+        if self._compiler is None:
+            self._compiler = Compiler(self)
+        return self._compiler
 
     def extend(self, special_forms: dict[Symbol, SpecialForm] | None = None,
                builtins: dict[Symbol, Any] | None = None) -> Language:
@@ -54,6 +63,7 @@ class Language:
 
 PYTHON_FRAMES_PER_CALL = 16   # Python frames one plan-language call level takes, at most (measured: 9-12)
 CHECK_EVERY = 1024            # steps between looks at the clock
+KEPT_FORMS = 256              # programs' top-level forms a language keeps compiled
 
 
 class Context:
@@ -80,7 +90,7 @@ class Context:
         self._next_check = min(CHECK_EVERY, limits.steps)
         self._deadline = time.monotonic() + limits.seconds
         self._exhausted: str | None = None
-        self._compiler = Compiler(language)
+        self._compiler = language.compiler
 
     # -- limits ------------------------------------------------------------------
     def _check_budget(self) -> None:
@@ -169,9 +179,10 @@ class Context:
     def compile(self, form: Any) -> Code:
         return self._compiler.compile(form)
 
-    def eval(self, form: Any, env: Env | None = None) -> Any:
-        """Evaluate one form (a form nested too deeply to compile is the failure ``stack-exhausted``)."""
-        return self.guarded(lambda: self._compiler.compile_toplevel(form, self)(self, env))
+    def eval(self, form: Any, env: Env | None = None, *, keep: bool = False) -> Any:
+        """Evaluate one form (a form nested too deeply to compile is the failure ``stack-exhausted``);
+        ``keep``: the form is a program's, run again in other contexts, so its compiled code is kept."""
+        return self.guarded(lambda: self._compiler.compile_toplevel(form, self, keep=keep)(self, env))
 
     def guarded(self, thunk: Callable[[], Any]) -> Any:
         """Run ``thunk`` (evaluation) with a Python stack deep enough for ``limits.depth`` calls; should
@@ -220,14 +231,23 @@ class Compiler:
 
     def __init__(self, language: Language) -> None:
         self.language = language
+        self._kept: dict[int, tuple[Any, Code]] = {}   # id(form) -> (form, its code): programs' forms
 
-    def compile_toplevel(self, form: Any, ctx: Context) -> Code:
+    def compile_toplevel(self, form: Any, ctx: Context, *, keep: bool = False) -> Code:
+        """``form`` compiled (``keep``: and kept for the next context that runs the same form object,
+        up to ``KEPT_FORMS`` forms)."""
+        kept = self._kept.get(id(form)) if keep else None
+        if kept is not None and kept[0] is form:
+            return kept[1]
         try:
-            return self.compile(form)
+            code = self.compile(form)
         except Failure as f:  # a malformed form is a failure of the program, located at its form
             if not f.signalled:
                 ctx.signal(f)
             raise
+        if keep and len(self._kept) < KEPT_FORMS:
+            self._kept[id(form)] = (form, code)
+        return code
 
     def compile(self, form: Any) -> Code:
         t = type(form)

@@ -158,9 +158,10 @@ def _defun(c: Compiler, form: tuple) -> Code:
     if len(form) < 3 or type(form[1]) is not Symbol:
         raise syntax_error(form, "(defun name (params...) body...)")
     name, params, body = form[1], parse_lambda_list(form[2], f"defun {form[1].name}"), form[3:]
+    compiled: dict = {}   # the body compiled once for every function this form makes
 
     def run(ctx: Context, env: Env | None) -> Any:
-        fn = Function(name, params, body, env)
+        fn = Function(name, params, body, env, compiled)
         ctx.globals[name] = fn
         return fn
     return run
@@ -170,7 +171,8 @@ def _lambda(c: Compiler, form: tuple) -> Code:
     if len(form) < 2:
         raise syntax_error(form, "(lambda (params...) body...)")
     params, body = parse_lambda_list(form[1], "lambda"), form[2:]
-    return lambda ctx, env: Function(None, params, body, env)
+    compiled: dict = {}   # the body compiled once for every closure this form makes
+    return lambda ctx, env: Function(None, params, body, env, compiled)
 
 
 def _and(c: Compiler, form: tuple) -> Code:

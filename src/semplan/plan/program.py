@@ -54,7 +54,7 @@ def run_forms(forms: list, ctx: PlanContext) -> EvalResult:
     def forms_in_order() -> Any:
         value: Any = NIL
         for form in forms:
-            value = ctx.eval(form)
+            value = ctx.eval(form, keep=True)
         return value
     return run_to_end(forms_in_order, ctx)
 

@@ -43,6 +43,10 @@ from sqlalchemy.engine import Connection, Engine, make_url
 from sqlalchemy.exc import ArgumentError, IntegrityError, SQLAlchemyError
 
 from semplan.errors import SemplanError
+from semplan.limits import deep_stack
+from semplan.lisp.printer import to_string
+from semplan.lisp.types import Designator
+from semplan.plan.tasks import TaskNode, to_data
 
 DEFAULT_URL = "sqlite:///semplan-runs.sqlite"
 QUERY_SECONDS = 30.0   # the default statement time limit of a read-only query
@@ -363,6 +367,35 @@ def _add_missing_columns(engine: Engine) -> None:
                 kind = column.type.compile(engine.dialect)
                 with engine.begin() as conn:
                     conn.execute(text(f'ALTER TABLE {table.name} ADD COLUMN "{column.name}" {kind}'))
+
+
+def task_rows(root: TaskNode) -> list[dict]:
+    """One row per node of a task tree, the rows ``flatten_tasks`` makes of its JSON form, made from
+    the tree itself: each list or designator the tree passes down many calls is printed once."""
+    texts: dict[int, str] = {}
+    datas: dict[int, str] = {}
+
+    def once(value: Any, made: dict[int, str], make: Any) -> str:
+        if type(value) is not tuple and type(value) is not Designator:
+            return json.dumps(make(value))
+        key = id(value)   # lists and designators are immutable, and the tree keeps them alive
+        if key not in made:
+            made[key] = json.dumps(make(value))
+        return made[key]
+
+    out = []
+    with deep_stack():   # values as deeply nested as the printer allows
+        for node in root.walk():
+            fail = node.failure.to_json() if node.failure is not None else None
+            out.append({"node": node.id, "parent": node.parent.id if node.parent is not None else None,
+                        "name": node.name, "kind": node.kind,
+                        "args": "[" + ", ".join(once(a, texts, to_string) for a in node.args) + "]",
+                        "status": node.status, "failure": fail["type"] if fail else None,
+                        "failure_args": json.dumps(fail["args"]) if fail else None,
+                        "start": node.start, "end": node.end,
+                        "arg_values": "[" + ", ".join(once(a, datas, to_data) for a in node.args) + "]",
+                        "outcome": node.outcome, "steps": node.steps})
+    return out
 
 
 def flatten_tasks(tree: dict[str, Any], parent: int | None = None, out: list | None = None) -> list[dict]:
