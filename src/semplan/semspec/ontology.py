@@ -13,10 +13,8 @@ from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
 
-import yaml
-
 from semplan.errors import SemplanError
-from semplan.inputs import InputError, read_input
+from semplan.inputs import InputError, load_yaml, read_input
 from semplan.limits import DEFAULT_LIMITS
 from semplan.lisp.types import Keyword
 
@@ -82,7 +80,7 @@ def _name(name: str | Keyword) -> str:
 
 def from_yaml(text: str, source: str = "<ontology>") -> Ontology:
     """Read the ``concepts:`` / ``relations:`` / ``program:`` sections of an ontology YAML file."""
-    data = yaml.safe_load(text) or {}
+    data = load_yaml(text, source) or {}   # libyaml's parser, within the YAML bounds
     if not isinstance(data, dict):
         raise ValueError(f"{source}: expected sections concepts/relations/program")
     onto = Ontology()

@@ -11,6 +11,7 @@ store for questions: it never creates a file or a schema and every statement run
 from __future__ import annotations
 
 import json
+import operator
 import os
 import sqlite3
 import time
@@ -279,11 +280,12 @@ def _insert_rows(conn: Connection, table: Table, run_id: int, rows: list[dict[st
     if conn.dialect.name != "sqlite":
         conn.execute(table.insert(), [{**r, "run_id": run_id} for r in rows])
         return
-    names = [c.name for c in table.columns]
+    names = [c.name for c in table.columns if c.name != "run_id"]
     quote = conn.dialect.identifier_preparer.quote
-    sql = (f"INSERT INTO {quote(table.name)} ({', '.join(quote(n) for n in names)}) "
-           f"VALUES ({', '.join('?' * len(names))})")
-    conn.exec_driver_sql(sql, [tuple(run_id if n == "run_id" else r[n] for n in names) for r in rows])
+    sql = (f"INSERT INTO {quote(table.name)} (run_id, {', '.join(quote(n) for n in names)}) "
+           f"VALUES ({', '.join('?' * (len(names) + 1))})")
+    values = operator.itemgetter(*names)   # every column, or KeyError (as SQLAlchemy requires them)
+    conn.exec_driver_sql(sql, [(run_id, *values(r)) for r in rows])
 
 
 def writable_engine(url: str) -> Engine:
