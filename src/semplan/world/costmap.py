@@ -138,15 +138,17 @@ def _ranked(res: Resolution, targets: list[Target], costs: BaseCosts,
     first, rest = targets[0], targets[1:]
     tx, ty, _ = first.point
     clearance = min(world.scene.robot.footprint) / 2 + 0.03
-    grown = [o.grown(clearance) for o in world.obstacles]
+    # the furniture the target is over (a ray from it leaves no other): the base stands beyond it
+    over = [r for r in (o.grown(clearance) for o in world.obstacles) if r.contains((tx, ty), eps=0.0)]
     start = robot.pose[:2]
+    near, far = robot.mount + 0.3, robot.mount + 0.8
 
     def propose() -> Sample:
         # uniform around the first target: a direction, then a distance beyond the furniture along it
         theta = rng.uniform(0.0, 2 * math.pi)
         dx, dy = math.cos(theta), math.sin(theta)
-        clear = max((exit_distance(rect, tx, ty, dx, dy) for rect in grown), default=0.0)
-        lo, hi = max(clear, robot.mount + 0.3), robot.mount + 0.8
+        clear = max((exit_distance(rect, tx, ty, dx, dy) for rect in over), default=0.0)
+        lo, hi = max(clear, near), far
         radius = rng.uniform(lo, hi) if lo < hi else hi + 1.0  # beyond reach: the validator rejects it
         x, y = tx + radius * dx, ty + radius * dy
         return (x, y, 0.0, math.atan2(ty - y, tx - x))

@@ -89,13 +89,13 @@ class ReachMap:
 
     def verdict(self, r: float, dz: float) -> bool | None:
         """True: the gripper reaches (r, dz); False: it does not; None: unsure (run IK)."""
-        corners = self._corners(r, dz)
-        if corners is None:
+        i, j = math.floor(r / self.step), math.floor((dz - self.dz_min) / self.step)
+        nz = self.nz
+        if not (0 <= i < self.nr - 1 and 0 <= j < nz - 1):
             return None
-        reached = [self.solutions[i * self.nz + j] is not None for i, j in corners]
-        if all(reached):
-            return True
-        return False if not any(reached) else None
+        s, k = self.solutions, i * nz + j   # the four nodes around (r, dz), as _corners lists them
+        reached = (s[k] is not None) + (s[k + nz] is not None) + (s[k + 1] is not None) + (s[k + nz + 1] is not None)
+        return True if reached == 4 else False if reached == 0 else None
 
     def seed(self, r: float, dz: float, bearing: float, hand_yaw: float) -> Joints | None:
         """Joints near a solution for a target at (r, dz), ``bearing`` radians round the arm's axis, the

@@ -37,6 +37,7 @@ class Resolution:
         self.max_rejections = max_rejections
         self.preferred = preferred or {}
         self.solutions: dict[int, tuple[Designator, Solutions, int]] = {}
+        self._matching: dict[tuple, list[Body]] = {}   # object properties -> the bodies that have them
 
     # -- objects ----------------------------------------------------------------------------------
     def resolve_object(self, desig: Any, visible_only: bool = False) -> Body:
@@ -55,8 +56,12 @@ class Resolution:
             value = prop[1]
             wanted["color" if key == "colour" else key] = value.name if type(value) is Symbol else \
                 to_string(value, readably=False)
-        matches = [b for b in self.world.bodies.values()
-                   if all((b.name if k == "name" else b.type if k == "type" else b.color) == v for k, v in wanted.items())]
+        asked = tuple(wanted.items())
+        matches = self._matching.get(asked)
+        if matches is None:   # the scene's bodies and what they are do not change in a run
+            matches = self._matching[asked] = [
+                b for b in self.world.bodies.values()
+                if all((b.name if k == "name" else b.type if k == "type" else b.color) == v for k, v in wanted.items())]
         if visible_only:
             matches = [b for b in matches if self.visible(b)]
         if not matches:
