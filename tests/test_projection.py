@@ -193,6 +193,28 @@ def test_settling_simulates_what_the_object_may_touch_and_leaves_the_rest_where_
     assert pb.getBaseVelocity(cup3, **world.cid) == ((0.0, 0.0, 0.0), (0.0, 0.0, 0.0))
 
 
+def test_a_place_is_free_where_only_the_object_itself_stands(world):
+    """Checking a place casts rays down at the object's sole; where the object itself now stands in
+    their way it is taken out of it: its own place is free, a place another cup stands on is not, and
+    the check leaves it where it was."""
+    from semplan.world.projection import Projection
+    projection = Projection(world, 0)
+    res = projection.resolution
+    cup1, cup2 = world.bodies["cup-1"], world.bodies["cup-2"]
+    table = world.bodies[cup1.support].id
+    (x, y, z), orn = world.pose(cup1.id)
+    yaw = math.atan2(2 * orn[3] * orn[2], 1 - 2 * orn[2] ** 2)
+    def unmoved() -> bool:   # to the last bits of a quaternion Bullet normalizes
+        (p, q), p0, q0 = world.pose(cup1.id), (x, y, z), orn
+        return math.dist(p, p0) < 1e-12 and math.dist(q, q0) < 1e-12
+
+    assert res.placement_free(cup1, (x, y, z - world.rest_offset.get(cup1.model, 0.0), yaw), table)
+    assert unmoved()
+    (x2, y2, z2), _ = world.pose(cup2.id)
+    assert not res.placement_free(cup1, (x2, y2, z2 - world.rest_offset.get(cup2.model, 0.0), yaw), table)
+    assert unmoved()
+
+
 def test_cups_move_with_the_carried_tray(world):
     program = """
       (defvar *cup* (an object (name cup-1)))

@@ -171,9 +171,9 @@ class Resolution:
                     continue
                 if pb.getClosestPoints(body.id, other, CLEARANCE, **world.cid):
                     return False
-            return support is None or self._rests_flat(body, lo, hi, support, s)
         finally:
             world.set_pose(body.id, *saved)
+        return support is None or self._rests_flat(body, lo, hi, support, s)
 
     def _rests_flat(self, body: Body, lo: tuple, hi: tuple, support: int, s: Sample) -> bool:
         """Does the object's sole (where it touches the ground, measured once per model) stand on
@@ -181,7 +181,6 @@ class Resolution:
         the sole's points; walls it would press into are found by the contact check."""
         world = self.world
         x, y, z, yaw = s
-        world.set_pose(body.id, (0.0, 0.0, -20.0), (0, 0, 0, 1))  # out of the rays' way
         sole = world.soles.get(body.model)
         if sole:
             c, n = math.cos(yaw), math.sin(yaw)
@@ -191,8 +190,15 @@ class Resolution:
             xs, ys = (lo[0] + inset, hi[0] - inset), (lo[1] + inset, hi[1] - inset)
             points = [(xs[i], ys[j]) for i in (0, 1) for j in (0, 1)] + [((lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2)]
         top = z + 0.03  # from just above the surface: the arm never reaches that low over it
-        hits = pb.rayTestBatch([(px, py, top) for px, py in points], [(px, py, z - 0.05) for px, py in points],
-                               **world.cid)
+        starts, ends = [(px, py, top) for px, py in points], [(px, py, z - 0.05) for px, py in points]
+        hits = pb.rayTestBatch(starts, ends, **world.cid)
+        if any(h[0] == body.id for h in hits):   # the object itself, where it is now, is in the rays' way
+            saved = world.pose(body.id)
+            world.set_pose(body.id, (0.0, 0.0, -20.0), (0, 0, 0, 1))
+            try:
+                hits = pb.rayTestBatch(starts, ends, **world.cid)
+            finally:
+                world.set_pose(body.id, *saved)
         return all(h[0] == support and abs(h[3][2] - z) < 0.005 for h in hits)
 
     def reserved_places(self, support: str) -> list[tuple[float, float]]:
