@@ -63,6 +63,17 @@ def test_go_to_distance_is_the_path_around_the_tables(world):
     assert result.metrics.distance > 2.8 + 1e-3   # around the source table, not through it
 
 
+@given(st.lists(st.tuples(st.floats(-2.0, 2.0), st.floats(-2.0, 2.0)), min_size=2, max_size=40))
+def test_a_drive_map_keeps_distances_from_recent_starts_and_finds_the_same_paths(points):
+    from semplan.world.world import KEPT_TREES, drive_map
+    room = Rect(-2.5, -2.5, 2.5, 2.5)
+    tables = [Rect(-1.0, -0.6, 0.2, 0.4), Rect(0.6, -1.5, 1.4, 1.5)]
+    drive = drive_map(tables, room, 0.25)
+    for start, goal in zip(points, points[1:]):
+        assert drive.path(start, goal) == shortest_path(start, goal, drive.obstacles, drive.bounds)
+        assert len(drive.trees) <= KEPT_TREES
+
+
 def test_go_to_into_furniture_fails(world):
     assert failure_of(world, "(go-to (a location (pose (-1.6 0.0 0.0))))") == "navigation-pose-unreachable"
     assert failure_of(world, "(go-to (a location (name cup-goal-1)))") == "navigation-pose-unreachable"

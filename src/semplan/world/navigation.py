@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import heapq
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 
 Point = tuple[float, float]
@@ -101,14 +102,19 @@ def corner_graph(obstacles: list[Rect], bounds: Rect | None = None) -> CornerGra
 
 
 def shortest_path(start: Point, goal: Point, obstacles: list[Rect],
-                  bounds: Rect | None = None, graph: CornerGraph | None = None) -> list[Point] | None:
+                  bounds: Rect | None = None, graph: CornerGraph | None = None, *,
+                  tree_of: Callable[[Point], DistanceTree | None] | None = None) -> list[Point] | None:
     """The shortest path from ``start`` to ``goal`` avoiding the rectangles' interiors, or ``None``;
-    ``graph`` (``corner_graph`` of the same obstacles and bounds) saves recomputing the corners' edges."""
+    ``graph`` (``corner_graph`` of the same obstacles and bounds) saves recomputing the corners' edges,
+    ``tree_of`` (``distance_tree`` of a start in that graph, kept) their distances from the start."""
     if any(r.contains(start) or r.contains(goal) for r in obstacles):
         return None
     if _free(start, goal, obstacles):
         return [start, goal]
-    tree = distance_tree(start, obstacles, graph if graph is not None else corner_graph(obstacles, bounds))
+    if tree_of is not None:
+        tree = tree_of(start)
+    else:
+        tree = distance_tree(start, obstacles, graph if graph is not None else corner_graph(obstacles, bounds))
     return None if tree is None else tree_path(tree, goal, obstacles)
 
 

@@ -19,6 +19,7 @@ from semplan.world.contacts import Box, aabb
 from semplan.world.live import DisplayError, display_problem
 from semplan.world.navigation import (
     CornerGraph,
+    DistanceTree,
     Point,
     Rect,
     corner_graph,
@@ -62,6 +63,9 @@ def yaw_quat(yaw: float) -> tuple[float, float, float, float]:
     return (0.0, 0.0, math.sin(yaw / 2), math.cos(yaw / 2))
 
 
+KEPT_TREES = 16   # start points a drive map keeps the corners' distances from
+
+
 @dataclass(frozen=True)
 class DriveMap:
     """Where the base's centre may drive: the furniture grown by half the footprint's width, the room
@@ -70,10 +74,20 @@ class DriveMap:
     obstacles: list[Rect]
     bounds: Rect
     graph: CornerGraph
+    trees: dict[Point, DistanceTree | None] = field(default_factory=dict, compare=False, repr=False)
+
+    def tree(self, start: Point) -> DistanceTree | None:
+        """The corners' distances from ``start`` (the last ``KEPT_TREES`` starts' are kept: a go-to
+        ranks its candidates, then drives, from the same start)."""
+        if start not in self.trees:
+            if len(self.trees) >= KEPT_TREES:
+                del self.trees[next(iter(self.trees))]
+            self.trees[start] = distance_tree(start, self.obstacles, self.graph)
+        return self.trees[start]
 
     def path(self, start: Point, goal: Point) -> list[Point] | None:
         """The shortest path the base's footprint can drive around the furniture, or ``None``."""
-        return shortest_path(start, goal, self.obstacles, self.bounds, self.graph)
+        return shortest_path(start, goal, self.obstacles, self.bounds, self.graph, tree_of=self.tree)
 
     def distance(self, start: Point, goal: Point) -> float | None:
         """How far the base drives from ``start`` to ``goal`` (``None``: no path)."""
@@ -82,7 +96,7 @@ class DriveMap:
 
     def distances(self, start: Point) -> Callable[[Point], float | None]:
         """``distance`` from one ``start`` to many goals (the corners' distances found once)."""
-        tree = distance_tree(start, self.obstacles, self.graph)
+        tree = self.tree(start)
         return lambda goal: None if tree is None else tree_distance(tree, goal, self.obstacles)
 
 
