@@ -93,6 +93,24 @@ def test_task_rows_match_the_runs_task_tree(tmp_path):
     store.close()
 
 
+def test_runs_are_made_with_what_they_reuse_out_of_the_collectors_way(tmp_path, monkeypatch):
+    import gc
+
+    from semplan.experiment.worker import frozen_heap
+    assert gc.get_freeze_count() == 0
+    with frozen_heap():
+        frozen = gc.get_freeze_count()
+        assert frozen > 0
+        with frozen_heap():   # nested: the outer one decides
+            assert gc.get_freeze_count() == frozen
+        assert gc.get_freeze_count() == frozen
+    assert gc.get_freeze_count() == 0   # the collector has it all back
+    seen = []
+    monkeypatch.setattr(Worker, "run", lambda self, job, run=Worker.run: seen.append(gc.get_freeze_count()) or run(self, job))
+    explore(spec(), 2, workers=1, db=f"sqlite:///{tmp_path / 'f.sqlite'}")
+    assert len(seen) == 2 and all(n > 0 for n in seen) and gc.get_freeze_count() == 0
+
+
 def test_same_results_with_one_and_two_workers(tmp_path):
     one = explore(spec(), 6, seed=10, workers=1, db=f"sqlite:///{tmp_path / 'one.sqlite'}")
     two = explore(spec(), 6, seed=10, workers=2, db=f"sqlite:///{tmp_path / 'two.sqlite'}")

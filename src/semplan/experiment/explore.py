@@ -11,6 +11,7 @@ Ctrl-C or SIGTERM stops the workers with what finished saved.
 
 from __future__ import annotations
 
+import gc
 import hashlib
 import json
 import os
@@ -25,7 +26,7 @@ from typing import Any
 
 from semplan.errors import SemplanError
 from semplan.experiment import stats
-from semplan.experiment.worker import Job, RunStatus, Spec, Worker
+from semplan.experiment.worker import Job, RunStatus, Spec, Worker, frozen_heap
 from semplan.limits import DEFAULT_LIMITS, Limits
 from semplan.traces.store import DEFAULT_URL, TraceStore
 
@@ -153,8 +154,9 @@ def explore(spec: Spec, runs: int, *, seed: int = 0, vary: tuple[str, tuple[str,
                 elif workers <= 1:
                     worker = Worker(spec, limits=limits)
                     try:
-                        for job in todo:
-                            finished(worker.run(job))
+                        with frozen_heap():
+                            for job in todo:
+                                finished(worker.run(job))
                     finally:
                         worker.close()
                 else:
@@ -229,6 +231,8 @@ def _init_worker(spec: Spec, limits: Limits) -> None:
     signal.signal(signal.SIGINT, signal.SIG_IGN)    # the parent stops the workers; Ctrl-C reaches it alone
     signal.signal(signal.SIGTERM, signal.SIG_DFL)
     _WORKER = Worker(spec, limits=limits)
+    gc.collect()
+    gc.freeze()   # a process that only makes runs: what they all reuse stays out of the collector's way
 
 
 def _pool_job(job: Job) -> dict[str, Any]:
@@ -327,6 +331,8 @@ class _RayWorker:
 
     def __init__(self, spec: Spec, limits: Limits) -> None:
         self.worker = Worker(spec, limits=limits)
+        gc.collect()
+        gc.freeze()   # as in a pool worker
 
     def run(self, job: Job) -> dict[str, Any]:
         return self.worker.run(job)

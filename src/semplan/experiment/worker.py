@@ -6,9 +6,12 @@ pool and on Ray actors, and the same seed gives the same record whichever ran it
 
 from __future__ import annotations
 
+import gc
 import json
 import time
 import traceback
+from collections.abc import Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from enum import StrEnum
 from pathlib import Path
@@ -145,6 +148,23 @@ class Worker:
         for world, _ in [(self.world, None), *self.scenes.values()]:
             if world is not None:
                 world.close()
+
+
+@contextmanager
+def frozen_heap() -> Iterator[None]:
+    """While runs are made: what is alive now (modules, scenes, prepared programs, everything each run
+    reuses) is kept out of the garbage collector's passes, which would otherwise go through all of it
+    again and again for the little each run leaves; afterwards the collector has it back. (Nested, the
+    outermost one decides.)"""
+    if gc.get_freeze_count():
+        yield
+        return
+    gc.collect()   # nothing dead is kept
+    gc.freeze()
+    try:
+        yield
+    finally:
+        gc.unfreeze()
 
 
 def _preferred(pairs: tuple) -> dict | None:

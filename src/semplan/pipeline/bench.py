@@ -14,7 +14,7 @@ from typing import Any
 from semplan.experiment.explore import explore
 from semplan.experiment.floor import floor
 from semplan.experiment.single import prepare
-from semplan.experiment.worker import Job, SourceKind, Spec, Worker
+from semplan.experiment.worker import Job, SourceKind, Spec, Worker, frozen_heap
 from semplan.language import load_lexicon, parse
 from semplan.semspec import read_semspec
 from semplan.traces.store import TraceStore
@@ -40,45 +40,47 @@ TARGETS: dict[str, tuple[Callable[[dict[str, Any]], bool], str]] = {
 
 def bench(*, runs: int = 340, single_runs: int = 60, workers: int = 2, progress: Stage | None = None
           ) -> dict[str, Any]:
-    """Per-run median (one process, record included) beside the PyBullet floor of the same runs,
+    """Per-run median (one process, record included, the heap frozen as an exploration freezes it:
+    ``frozen_heap``) beside the PyBullet floor of the same runs,
     preparation time (rules loaded and the semspec interpreted), DB write overhead, the 16-cup run
     against the 4-cup one, throughput on 1 and 2 workers, and the wall time of ``runs`` runs.
     ``progress(stage, done, total)`` is told how far each stage is."""
     say = progress or (lambda stage, done, total: None)
     spec = Spec(SEMSPEC, SourceKind.SEMSPEC)
     worker = Worker(spec)
+    big = Worker(Spec(SEMSPEC.replace("(:quantity . 4)", "(:quantity . 16)"), SourceKind.SEMSPEC,
+                      scene_params=(("cups", 16),)))
     times, writes = [], []
     with tempfile.TemporaryDirectory() as tmp:
-        store = TraceStore(f"sqlite:///{Path(tmp) / 'bench.sqlite'}")
-        bench_key = store.create_exploration("bench", SEMSPEC, "kitchen", {}, "null", 0, single_runs)
-        for seed in range(single_runs):
-            say("one process: runs and database writes", seed, single_runs)
-            start = time.perf_counter()
-            record = worker.run(Job(seed))
-            times.append(time.perf_counter() - start)
-            start = time.perf_counter()
-            store.save({**record, "exploration": bench_key})
-            writes.append(time.perf_counter() - start)
-        store.close()
-        say("the PyBullet floor (the same runs' calls replayed)", 0, 1)
-        floor_figures = floor(lambda seed: worker.run(Job(seed)), list(range(10)))
-        interp = []
-        for i in range(20):
-            say("load rules + interpret", i, 20)
-            start = time.perf_counter()
-            prepare(read_semspec(SEMSPEC), worker.world.scene)
-            interp.append(time.perf_counter() - start)
-        big = Worker(Spec(SEMSPEC.replace("(:quantity . 4)", "(:quantity . 16)"), SourceKind.SEMSPEC,
-                          scene_params=(("cups", 16),)))
-        big_times, paired = [], []   # the same seeds, 4 then 16 cups in turn (the machine's drift cancels)
-        for seed in range(8):
-            say("16-cup kitchen against 4 cups", seed, 8)
-            start = time.perf_counter()
-            worker.run(Job(seed))
-            paired.append(time.perf_counter() - start)
-            start = time.perf_counter()
-            big.run(Job(seed))
-            big_times.append(time.perf_counter() - start)
+        with frozen_heap():   # as an exploration's runs are made
+            store = TraceStore(f"sqlite:///{Path(tmp) / 'bench.sqlite'}")
+            bench_key = store.create_exploration("bench", SEMSPEC, "kitchen", {}, "null", 0, single_runs)
+            for seed in range(single_runs):
+                say("one process: runs and database writes", seed, single_runs)
+                start = time.perf_counter()
+                record = worker.run(Job(seed))
+                times.append(time.perf_counter() - start)
+                start = time.perf_counter()
+                store.save({**record, "exploration": bench_key})
+                writes.append(time.perf_counter() - start)
+            store.close()
+            say("the PyBullet floor (the same runs' calls replayed)", 0, 1)
+            floor_figures = floor(lambda seed: worker.run(Job(seed)), list(range(10)))
+            interp = []
+            for i in range(20):
+                say("load rules + interpret", i, 20)
+                start = time.perf_counter()
+                prepare(read_semspec(SEMSPEC), worker.world.scene)
+                interp.append(time.perf_counter() - start)
+            big_times, paired = [], []   # the same seeds, 4 then 16 cups in turn (the machine's drift cancels)
+            for seed in range(8):
+                say("16-cup kitchen against 4 cups", seed, 8)
+                start = time.perf_counter()
+                worker.run(Job(seed))
+                paired.append(time.perf_counter() - start)
+                start = time.perf_counter()
+                big.run(Job(seed))
+                big_times.append(time.perf_counter() - start)
         big.close()
         worker.close()
         say(f"{runs} runs on {workers} workers", 0, runs)
