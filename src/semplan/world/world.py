@@ -351,7 +351,8 @@ class World:
         while todo:
             lo, hi = todo.pop()
             for other, (olo, ohi) in list(boxes.items()):
-                if all(olo[k] - NEAR <= hi[k] and lo[k] - NEAR <= ohi[k] for k in range(3)):
+                if (olo[0] - NEAR <= hi[0] and lo[0] - NEAR <= ohi[0] and olo[1] - NEAR <= hi[1]
+                        and lo[1] - NEAR <= ohi[1] and olo[2] - NEAR <= hi[2] and lo[2] - NEAR <= ohi[2]):
                     near.add(other)
                     todo.append(boxes.pop(other))
         return near
