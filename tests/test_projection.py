@@ -124,6 +124,46 @@ def test_near_and_on_locations_resolve_and_are_valid(world):
     assert not any(r.grown(0.25).contains((x, y)) for r in world.obstacles)   # base clear of furniture
 
 
+def test_contacts_found_in_a_run_of_rejections_reject_only_what_pybullet_would():
+    """A place is rejected without PyBullet when a contact found while nothing moved is that near:
+    over random places among crowded cups (91 of 300 are rejected so), every such rejection is one the
+    full check makes too; the contacts are forgotten once a sample is taken."""
+    import random as rnd
+
+    from semplan.world.projection import Projection
+    from semplan.world.resolution import Contacts
+    from semplan.world.samples import sampler
+    w = World(load_scene("kitchen", {"cups": 16}))
+    try:
+        res = Projection(w, 3).resolution
+        cup = w.bodies["cup-1"]
+        table = w.bodies[cup.support].id
+        (cx, cy, _), _ = w.pose(w.bodies["cup-2"].id)
+        rng, contacts, reused, agreed = rnd.Random(5), Contacts(), 0, 0
+        for _ in range(300):   # among the cups around cup-2
+            x, y = cx + rng.uniform(-0.2, 0.2), cy + rng.uniform(-0.2, 0.2)
+            z = w.surface_z(table, x, y)
+            sample = (x, y, math.nan if z is None else z, 0.0)
+            full = res.placement_free(cup, sample, table)
+            if not math.isnan(sample[2]) and contacts.certain(
+                    cup.id, (x, y, sample[2] + w.rest_offset.get(cup.model, 0.0)), 0.0):
+                reused += 1
+            assert res.placement_free(cup, sample, table, contacts) == full
+            agreed += 1
+        assert agreed == 300 and reused > 30
+    finally:
+        w.close()
+    forgotten = Contacts()
+    forgotten.add(1, (0.0, 0.0, 0.0), 0.0, -0.02)
+    assert forgotten.certain(1, (0.01, 0.0, 0.0), 0.0) and not forgotten.certain(1, (0.01, 0.0, 0.0), 0.5)
+    assert not forgotten.certain(2, (0.01, 0.0, 0.0), 0.0) and not forgotten.certain(1, (0.03, 0.0, 0.0), 0.0)
+    samples = sampler(lambda: (0.0, 0.0, 0.0, 0.0), lambda s: True, 5, resumed=forgotten.clear)
+    next(samples)
+    assert forgotten.found
+    next(samples)   # going on after a yield: what the sample was used for may have moved things
+    assert not forgotten.found
+
+
 def test_next_solution_gives_another_sample(world):
     result, _ = run(world, """
       (let* ((spot (a location (on source-table))) (cup (an object (name cup-1))))

@@ -7,23 +7,22 @@ poses in collision or on free named places, and ranks the valid ones: reachable 
 stands (when it holds the object), then nearest to all the targets on average; ``(a location (name N))``
 and ``(a location (pose (x y z)))`` are fixed; ``(a location (leftof X))`` (rightof, infront, behind) is
 near X on that side, seen from where the robot stood when it was given the instruction. After
-``max_rejections`` consecutive rejected samples a generator is exhausted (``desig-not-resolved``). Base
-poses for ``go-to`` are in ``costmap``.
+``max_rejections`` consecutive rejected samples a generator is exhausted (``desig-not-resolved``); within
+such a run of rejections nothing moves, so the contacts found so far reject samples near them without
+asking PyBullet again (``resolution.Contacts``). Base poses for ``go-to`` are in ``costmap``.
 """
 
 from __future__ import annotations
 
 import math
 from collections.abc import Callable, Iterator
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 from semplan.lisp.errors import failure
 from semplan.lisp.printer import to_string
 from semplan.lisp.types import Designator, Symbol
+from semplan.world.resolution import Contacts, Resolution
 from semplan.world.samples import Sample, fixed, sampler
-
-if TYPE_CHECKING:
-    from semplan.world.resolution import Resolution
 
 SIDES = ("leftof", "rightof", "infront", "behind")
 SIDE_STEP = 0.25   # m: where a base looks for "left of X" before the place is chosen
@@ -132,7 +131,9 @@ def placement_generator(res: Resolution, desig: Designator, obj: Any, candidates
                 return on_surface(world, support_body.id, sx + c * dx - s * dy, sy + s * dx + c * dy, syaw + dyaw)
             return on_surface(world, support_body.id, rng.uniform(x0, x1), rng.uniform(y0, y1), yaw)
 
-        return sampler(propose_on, lambda s: res.placement_free(obj, s, support_body.id), limit)
+        contacts = Contacts()   # within a run of rejected samples nothing moves: what they touched stays
+        return sampler(propose_on, lambda s: res.placement_free(obj, s, support_body.id, contacts), limit,
+                       resumed=contacts.clear)
     side = kind if kind in SIDES else None
     viewer = res.world.scene.robot.start[2]
     (tx, ty, _), support_name = target_point(res, value, "place")
@@ -160,8 +161,9 @@ def placement_generator(res: Resolution, desig: Designator, obj: Any, candidates
         # keep room for an object (a cup with its handle, ~10 cm) at every free place on this support
         if any(_rect_distance(px, py, s[0] - hx, s[1] - hy, s[0] + hx, s[1] + hy) < 0.1 for px, py in reserved):
             return False
-        return res.placement_free(obj, s, support)
+        return res.placement_free(obj, s, support, contacts)
 
+    contacts = Contacts()
     held = res.state.held == obj.name
 
     def rank(s: Sample) -> tuple[bool, float]:
@@ -170,7 +172,7 @@ def placement_generator(res: Resolution, desig: Designator, obj: Any, candidates
         here = not held or res.reachable_place(obj, s)
         return (not here, sum(math.dist(s[:2], t[:2]) for t in others) / len(others))
 
-    return ranked(sampler(propose_near, valid_near, limit), candidates, rank)
+    return ranked(sampler(propose_near, valid_near, limit, resumed=contacts.clear), candidates, rank)
 
 
 def ranked(samples: Iterator[Sample], k: int, key: Callable[[Sample], Any]) -> Iterator[Sample]:

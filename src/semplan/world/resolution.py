@@ -144,16 +144,19 @@ class Resolution:
         return new
 
     # -- places for objects -----------------------------------------------------------------------------
-    def placement_free(self, body: Body, s: Sample, support: int | None) -> bool:
+    def placement_free(self, body: Body, s: Sample, support: int | None, contacts: Contacts | None = None) -> bool:
         """Would ``body`` at sample ``s`` rest on ``support`` without touching anything else?
 
         Contacts are checked first (they reject most samples on a crowded support), then whether the
-        whole footprint stands on the support's surface at the sample's height."""
+        whole footprint stands on the support's surface at the sample's height. ``contacts``: the
+        contacts found since the world last changed (a generator's run of rejections), used and added to."""
         x, y, z, yaw = s
         world = self.world
         if math.isnan(z):
             return False
         pos = (x, y, z + world.rest_offset.get(body.model, 0.0))
+        if contacts is not None and contacts.certain(body.id, pos, yaw):
+            return False
         saved = world.pose(body.id)
         world.set_pose(body.id, pos, yaw_quat(yaw))
         try:
@@ -169,7 +172,10 @@ class Resolution:
                            for p in pb.getClosestPoints(body.id, other, 0.0, **world.cid)):
                         return False
                     continue
-                if pb.getClosestPoints(body.id, other, CLEARANCE, **world.cid):
+                points = pb.getClosestPoints(body.id, other, CLEARANCE, **world.cid)
+                if points:
+                    if contacts is not None:
+                        contacts.add(body.id, pos, yaw, min(p[8] for p in points))
                     return False
         finally:
             world.set_pose(body.id, *saved)
@@ -218,6 +224,35 @@ class Resolution:
         grip = carrying.grip_for(carrying.rest_pose(body, s), s[3])
         robot = self.world.robot
         return robot.reachable_from(robot.pose, grip)
+
+
+class Contacts:
+    """Contacts found between an object put at a sample and another object, while nothing else moves
+    (one generator's run of rejected samples). A body's signed distance to another changes no faster
+    than the body is moved: at a sample found ``depth`` closer than ``CLEARANCE`` (or in contact that
+    deep), the same body turned the same way is certainly too close anywhere within ``CLEARANCE -
+    distance`` of it (less a margin for the solver's error, and at most ``REUSE_RADIUS``), and is
+    rejected without asking PyBullet again. Forget them (``clear``) when anything moves."""
+
+    SAFETY = 0.005        # m: what PyBullet's distances may be off by, and then some
+    REUSE_RADIUS = 0.05   # m: the farthest a found contact is reused
+
+    def __init__(self) -> None:
+        self.found: list[tuple[int, float, float, float, float, float]] = []   # body, x, y, z, yaw, radius
+
+    def add(self, body: int, pos: tuple[float, float, float], yaw: float, distance: float) -> None:
+        radius = min(CLEARANCE - distance - self.SAFETY, self.REUSE_RADIUS)
+        if radius > 0:
+            self.found.append((body, pos[0], pos[1], pos[2], yaw, radius))
+
+    def certain(self, body: int, pos: tuple[float, float, float], yaw: float) -> bool:
+        """Is ``body`` at ``pos``, turned to ``yaw``, certainly too close to something found before?"""
+        x, y, z = pos
+        return any(b == body and w == yaw and (x - cx) ** 2 + (y - cy) ** 2 + (z - cz) ** 2 < r * r
+                   for b, cx, cy, cz, w, r in self.found)
+
+    def clear(self) -> None:
+        self.found.clear()
 
 
 def _rests_at(position: tuple[float, float, float], loc: NamedLocation) -> bool:

@@ -25,8 +25,11 @@ class Solutions:
         return self.found[index]
 
 
-def sampler(propose: Callable[[], Sample | None], valid: Callable[[Sample], bool], limit: int) -> Iterator[Sample]:
-    """Yield valid proposals; stop after ``limit`` consecutive rejections (or when ``propose`` gives None)."""
+def sampler(propose: Callable[[], Sample | None], valid: Callable[[Sample], bool], limit: int,
+            resumed: Callable[[], None] | None = None) -> Iterator[Sample]:
+    """Yield valid proposals; stop after ``limit`` consecutive rejections (or when ``propose`` gives None).
+    ``resumed`` is called when the generator goes on after a yield (what the sample was used for may
+    have changed the world the validator saw)."""
     rejected = 0
     while rejected < limit:
         s = propose()
@@ -35,6 +38,8 @@ def sampler(propose: Callable[[], Sample | None], valid: Callable[[Sample], bool
         if valid(s):
             rejected = 0
             yield s
+            if resumed is not None:
+                resumed()
         else:
             rejected += 1
 
