@@ -266,6 +266,22 @@ def test_a_place_is_free_where_only_the_object_itself_stands(world):
     assert unmoved()
 
 
+def test_the_arm_hangs_limp_out_of_the_scene_while_physics_runs_and_comes_back_as_it_was(world):
+    """The arm has no joint motors (it is put where IK says, never driven: motors were most of a
+    physics step); stowed while an object settles, it comes back with its joints exactly as before."""
+    world.reset(0)
+    robot = world.robot
+    robot.set_joints((0.1, -0.5, 0.2, -2.2, 0.1, 1.8, 0.7))
+    before = pb.getJointStates(robot.arm, robot.movable, **world.cid)
+    gripper = robot.gripper()
+    with robot.stowed():
+        for _ in range(30):
+            pb.stepSimulation(**world.cid)
+        assert pb.getJointStates(robot.arm, robot.movable, **world.cid) != before   # limp: no motor held it
+    assert pb.getJointStates(robot.arm, robot.movable, **world.cid) == before
+    assert robot.gripper() == gripper
+
+
 def test_cups_move_with_the_carried_tray(world):
     program = """
       (defvar *cup* (an object (name cup-1)))

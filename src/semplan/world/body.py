@@ -52,6 +52,11 @@ class RobotBody:
         except pb.error:
             raise SceneError(f"{source}: robot.model: cannot load {spec.model!r} (a pybullet_data "
                              f"model or a URDF path)") from None
+        # the arm is put where IK says, never driven: no joint motors for a physics step to solve
+        self.movable = [j for j in range(pb.getNumJoints(self.arm, **cid))
+                        if pb.getJointInfo(self.arm, j, **cid)[2] != pb.JOINT_FIXED]
+        pb.setJointMotorControlArray(self.arm, self.movable, pb.VELOCITY_CONTROL, forces=[0.0] * len(self.movable),
+                                     **cid)
         self.mount = hx * 0.8   # the arm sits at the front of the base
         self.pose = spec.start
         self.joints: tuple[float, ...] = HOME
@@ -168,11 +173,20 @@ class RobotBody:
 
 
 class _Stowed:
+    """The arm out of the scene while physics runs: it has no motors (``RobotBody`` switches them off),
+    so it hangs limp down there, and comes back with its joints exactly as they were."""
+
     def __init__(self, body: RobotBody) -> None:
         self.body = body
+        self.joints: list[tuple[float, float]] = []
 
     def __enter__(self) -> None:
-        pb.resetBasePositionAndOrientation(self.body.arm, (0, 0, -30), (0, 0, 0, 1), **self.body.cid)
+        body = self.body
+        self.joints = [(s[0], s[1]) for s in pb.getJointStates(body.arm, body.movable, **body.cid)]
+        pb.resetBasePositionAndOrientation(body.arm, (0, 0, -30), (0, 0, 0, 1), **body.cid)
 
     def __exit__(self, *exc: object) -> None:
-        self.body.teleport(self.body.pose)
+        body = self.body
+        pb.resetJointStatesMultiDof(body.arm, body.movable, [[q] for q, _ in self.joints],
+                                    targetVelocities=[[v] for _, v in self.joints], **body.cid)
+        body.teleport(body.pose)
