@@ -282,6 +282,27 @@ def test_the_arm_hangs_limp_out_of_the_scene_while_physics_runs_and_comes_back_a
     assert robot.gripper() == gripper
 
 
+def test_a_world_without_its_visuals_simulates_the_same_and_says_it_cannot_be_pictured(world, tmp_path):
+    from semplan.experiment import single
+    from semplan.experiment.single import ProgramError
+    from semplan.world.render import view
+    bare = World(load_scene("kitchen"), visuals=False)
+    try:
+        prepared = single.prepare(SEMSPEC, bare.scene)
+        for seed in (0, 5):
+            seen = single.run(None, world=world, prepared=prepared, seed=seed).to_json()
+            unseen = single.run(None, world=bare, prepared=prepared, seed=seed).to_json()
+            assert unseen == seen
+        with pytest.raises(ValueError, match="cannot be pictured"):
+            view(bare, tmp_path / "x.png")
+        with pytest.raises(ProgramError, match="render needs a world with its visuals"):
+            single.run(None, world=bare, prepared=prepared, render=str(tmp_path / "r"))
+    finally:
+        bare.close()
+    with pytest.raises(ValueError, match="needs its visuals"):
+        World(load_scene("kitchen"), gui=True, visuals=False)
+
+
 def test_cups_move_with_the_carried_tray(world):
     program = """
       (defvar *cup* (an object (name cup-1)))

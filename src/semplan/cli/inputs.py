@@ -43,10 +43,11 @@ def run_parameters(params_file: Path | None, param: list[str] | None) -> tuple[d
 
 
 def build_world(scene: str, scene_params: dict[str, Any], gui: bool = False,
-                limits: Limits = DEFAULT_LIMITS) -> World:
-    """The scene loaded into a new world (with the PyBullet window if ``gui``), or exit 2 saying why."""
+                limits: Limits = DEFAULT_LIMITS, pictured: bool = False) -> World:
+    """The scene loaded into a new world (with the PyBullet window if ``gui``; with the models' looks
+    only if it is shown or ``pictured``), or exit 2 saying why."""
     try:
-        return World(load_scene(scene, scene_params, limits), gui=gui)
+        return World(load_scene(scene, scene_params, limits), gui=gui, visuals=gui or pictured)
     except SceneError as e:
         raise bad_input(str(e)) from None
     except DisplayError as e:

@@ -196,7 +196,8 @@ def run_command(
 
 def _run_in_scene(file: Path | None, program: Path | None, rule_base: Callable[[], Any], options: RunOptions) -> None:
     """A semspec (interpreted) or a program, projected in the scene."""
-    world = build_world(options.scene, options.scene_params, options.live is not None, options.limits)
+    world = build_world(options.scene, options.scene_params, options.live is not None, options.limits,
+                        pictured=options.render is not None)
     try:
         if program is not None:
             read_text(program, options.limits.file_bytes)  # unreadable: exit 2 here
@@ -261,7 +262,8 @@ def _run_without_world(file: Path | None, program: Path | None, rule_base: Calla
 
 def _run_sentence(sentence: str, rules: Any, lexicon: Any, options: RunOptions) -> None:
     """Parse, choose among the readings by projecting each, and run the chosen one."""
-    world = build_world(options.scene, options.scene_params, options.live is not None, options.limits)
+    world = build_world(options.scene, options.scene_params, options.live is not None, options.limits,
+                        pictured=options.render is not None)
     try:
         choice = choose_or_exit(sentence, lexicon, world, rules, options.seeds)
         if options.explain and not options.as_json:

@@ -231,7 +231,6 @@ def _init_worker(spec: Spec, limits: Limits) -> None:
     signal.signal(signal.SIGINT, signal.SIG_IGN)    # the parent stops the workers; Ctrl-C reaches it alone
     signal.signal(signal.SIGTERM, signal.SIG_DFL)
     _WORKER = Worker(spec, limits=limits)
-    gc.collect()
     gc.freeze()   # a process that only makes runs: what they all reuse stays out of the collector's way
 
 
@@ -331,7 +330,6 @@ class _RayWorker:
 
     def __init__(self, spec: Spec, limits: Limits) -> None:
         self.worker = Worker(spec, limits=limits)
-        gc.collect()
         gc.freeze()   # as in a pool worker
 
     def run(self, job: Job) -> dict[str, Any]:

@@ -97,7 +97,7 @@ def scene_map(scene: str) -> dict[str, Any] | None:
     """The room and the furniture's footprints (as loaded), for drawing paths; ``None`` if the scene
     cannot be loaded any more."""
     try:
-        world = World(load_scene(scene))
+        world = World(load_scene(scene), visuals=False)
     except (SceneError, OSError, ValueError):   # moved, edited, or a model that no longer loads
         return None
     try:

@@ -141,9 +141,12 @@ def run(source: Semspec | str | Path | list | None, *, scene: str | Scene = "kit
     """
     own_world = world is None
     if world is None:
-        world = World(scene if isinstance(scene, Scene) else load_scene(scene), gui=gui)
+        world = World(scene if isinstance(scene, Scene) else load_scene(scene), gui=gui,
+                      visuals=gui or render is not None)
     elif gui and not world.gui:
         raise ProgramError("run: gui=True needs a world opened with World(scene, gui=True)")
+    elif render and not world.visuals:
+        raise ProgramError("run: render needs a world with its visuals (opened without visuals=False)")
     try:
         if prepared is None:
             if source is None:

@@ -94,7 +94,7 @@ class Worker:
         self.prepare_s = time.perf_counter() - start
 
     def _load(self, scene_params: dict[str, Any]) -> tuple[Any, Any]:
-        world = World(load_scene(self.spec.scene, scene_params))
+        world = World(load_scene(self.spec.scene, scene_params), visuals=False)   # runs are never pictured
         return world, prepare_spec(self.spec, world.scene)
 
     def _world_for(self, job: Job) -> tuple[Any, Any]:
@@ -159,8 +159,7 @@ def frozen_heap() -> Iterator[None]:
     if gc.get_freeze_count():
         yield
         return
-    gc.collect()   # nothing dead is kept
-    gc.freeze()
+    gc.freeze()   # (the little garbage there is waits until then)
     try:
         yield
     finally:

@@ -160,7 +160,7 @@ def choose(sentence: str, *, scene: str | Any = "kitchen", seeds: int = 5, rules
 
     own = world is None
     if world is None:
-        world = World(scene if not isinstance(scene, str) else load_scene(scene))
+        world = World(scene if not isinstance(scene, str) else load_scene(scene), visuals=False)
     try:
         readings = parse(sentence, lexicon=lexicon, scene=world.scene)
     except BaseException:

@@ -39,16 +39,19 @@ class RobotBody:
     ``cache``), or by IK from the arm's joints each time (``"ik"``: slower, for comparison)."""
 
     def __init__(self, cid: dict, spec: RobotSpec, *, source: str = "<scene>",
-                 reachability: Reachability = Reachability.MAP, cache: Path | None = None) -> None:
+                 reachability: Reachability = Reachability.MAP, cache: Path | None = None,
+                 visuals: bool = True) -> None:
         self.cid = cid
         self.spec = spec
         hx, hy = spec.footprint[0] / 2, spec.footprint[1] / 2
         h = spec.arm_height / 2
         shape = pb.createCollisionShape(pb.GEOM_BOX, halfExtents=(hx, hy, h), **cid)
-        visual = pb.createVisualShape(pb.GEOM_BOX, halfExtents=(hx, hy, h), rgbaColor=(0.3, 0.3, 0.35, 1), **cid)
+        visual = pb.createVisualShape(pb.GEOM_BOX, halfExtents=(hx, hy, h), rgbaColor=(0.3, 0.3, 0.35, 1),
+                                      **cid) if visuals else -1
         self.base = pb.createMultiBody(0, shape, visual, (0, 0, h), **cid)
         try:
-            self.arm = pb.loadURDF(spec.model, (0, 0, spec.arm_height), useFixedBase=True, **cid)
+            self.arm = pb.loadURDF(spec.model, (0, 0, spec.arm_height), useFixedBase=True,
+                                   flags=0 if visuals else pb.URDF_IGNORE_VISUAL_SHAPES, **cid)
         except pb.error:
             raise SceneError(f"{source}: robot.model: cannot load {spec.model!r} (a pybullet_data "
                              f"model or a URDF path)") from None

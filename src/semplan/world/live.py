@@ -29,7 +29,9 @@ COLORS = {"red": (0.85, 0.2, 0.2, 1), "green": (0.2, 0.7, 0.3, 1), "blue": (0.2,
 
 
 def color_objects(world: Any) -> None:
-    """Give objects with a scene colour that colour in pictures."""
+    """Give objects with a scene colour that colour in pictures (a world without visuals has none)."""
+    if not world.visuals:
+        return
     for body in world.bodies.values():
         rgba = COLORS.get(body.color or "")
         if rgba is not None:

@@ -174,7 +174,7 @@ def solve_map(arm: ArmModel, key: str = "") -> ReachMap:
     cid = {"physicsClientId": client}
     try:
         pb.setAdditionalSearchPath(pybullet_data.getDataPath(), **cid)
-        body = pb.loadURDF(arm.model, (0, 0, 0), useFixedBase=True, **cid)
+        body = pb.loadURDF(arm.model, (0, 0, 0), useFixedBase=True, flags=pb.URDF_IGNORE_VISUAL_SHAPES, **cid)
         _set(body, arm, arm.home, cid)
         sx, sy, sz, syaw = shoulder_frame(body, arm.joints, cid)
         c, n = math.cos(syaw), math.sin(syaw)

@@ -30,6 +30,8 @@ def pyplot() -> Any:
 
 def view(world: World, path: str | Path, width: int = 640, height: int = 480) -> None:
     """A 3-D picture of the scene from above one corner of the room."""
+    if not world.visuals:
+        raise ValueError("a world loaded without its visuals (World(..., visuals=False)) cannot be pictured")
     (x0, x1), (y0, y1) = world.scene.room
     target = ((x0 + x1) / 2, (y0 + y1) / 2, 0.5)
     view_m = pb.computeViewMatrixFromYawPitchRoll(target, max(x1 - x0, y1 - y0) * 0.55, 20, -40, 0, 2, **world.cid)

@@ -109,13 +109,18 @@ def drive_map(obstacles: list[Rect], room: Rect, half_width: float) -> DriveMap:
 class World:
     """A scene in its own PyBullet client: DIRECT (no window), or with ``gui`` the PyBullet window
     (``DisplayError`` when there is no display to open it on). ``reachability`` and ``reach_cache``
-    say how the arm's reach is answered and where its map is cached (``body.RobotBody``)."""
+    say how the arm's reach is answered and where its map is cached (``body.RobotBody``). Without
+    ``visuals`` the models' looks are not loaded (a third of the time a world takes to load, the first in
+    a process): the world simulates the same, but cannot be pictured or shown."""
 
     def __init__(self, scene: Scene, gui: bool = False, *, reachability: Reachability | str = Reachability.MAP,
-                 reach_cache: Path | None = None) -> None:
+                 reach_cache: Path | None = None, visuals: bool = True) -> None:
         if reachability not in tuple(Reachability):
             raise ValueError(f"reachability: expected 'map' or 'ik', got {reachability!r}")
         reachability = Reachability(reachability)
+        if gui and not visuals:
+            raise ValueError("a world shown in a window needs its visuals")
+        self.visuals = visuals
         if gui:
             problem = display_problem()
             if problem is not None:
@@ -157,7 +162,7 @@ class World:
         self.room = Rect(x0, y0, x1, y1)
         self.drive = drive_map(self.obstacles, self.room, min(scene.robot.footprint) / 2)
         self.robot = RobotBody(self.cid, scene.robot, source=scene.source, reachability=reachability,
-                               cache=reach_cache)
+                               cache=reach_cache, visuals=visuals)
         self._calibrate()
         self._saved = pb.saveState(**self.cid)
 
@@ -165,7 +170,8 @@ class World:
     def _load(self, model: str, pos: tuple, yaw: float, scale: float, fixed: bool, what: str) -> int:
         try:
             return pb.loadURDF(self.scene.model_path(model), pos, yaw_quat(yaw), useFixedBase=fixed,
-                               globalScaling=scale, **self.cid)
+                               globalScaling=scale, flags=0 if self.visuals else pb.URDF_IGNORE_VISUAL_SHAPES,
+                               **self.cid)
         except pb.error:
             raise SceneError(f"{self.scene.source}: {what}: cannot load model {model!r} "
                              f"(a pybullet_data model or a URDF path)") from None
@@ -194,9 +200,10 @@ class World:
         try:
             pb.setAdditionalSearchPath(pybullet_data.getDataPath(), **cid)
             pb.setGravity(0, 0, -9.81, **cid)
-            plane = pb.loadURDF("plane.urdf", (0, 0, 0), **cid)
+            unseen = pb.URDF_IGNORE_VISUAL_SHAPES   # a client nobody looks at
+            plane = pb.loadURDF("plane.urdf", (0, 0, 0), flags=unseen, **cid)
             for (model, scale), body in models.items():
-                bid = pb.loadURDF(self.scene.model_path(model), (0, 0, 1), globalScaling=scale, **cid)
+                bid = pb.loadURDF(self.scene.model_path(model), (0, 0, 1), globalScaling=scale, flags=unseen, **cid)
                 lo, _ = pb.getAABB(bid, -1, **cid)
                 pos, _ = pb.getBasePositionAndOrientation(bid, **cid)
                 pb.resetBasePositionAndOrientation(bid, (0, 0, pos[2] - lo[2] + 0.002), (0, 0, 0, 1), **cid)
