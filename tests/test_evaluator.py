@@ -186,6 +186,8 @@ def test_a_language_keeps_a_bounded_number_of_compiled_program_forms():
     from semplan.plan.program import run_forms
     language = plan_language()
     ctx = PlanContext(language)
-    result = run_forms(read_all(" ".join(f"(+ {i} 1)" for i in range(KEPT_FORMS + 50))), ctx)
+    forms = read_all(" ".join(f"(+ {i} 1)" for i in range(KEPT_FORMS + 50)))
+    result = run_forms(forms, ctx)
     assert result.value == KEPT_FORMS + 50
-    assert len(language.compiler._kept) == KEPT_FORMS
+    kept = language.compiler._kept
+    assert len(kept) == KEPT_FORMS and id(forms[-1]) in kept and id(forms[0]) not in kept   # the last ones

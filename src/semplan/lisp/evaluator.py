@@ -234,8 +234,8 @@ class Compiler:
         self._kept: dict[int, tuple[Any, Code]] = {}   # id(form) -> (form, its code): programs' forms
 
     def compile_toplevel(self, form: Any, ctx: Context, *, keep: bool = False) -> Code:
-        """``form`` compiled (``keep``: and kept for the next context that runs the same form object,
-        up to ``KEPT_FORMS`` forms)."""
+        """``form`` compiled (``keep``: and kept for the next context that runs the same form object;
+        the last ``KEPT_FORMS`` such forms are kept)."""
         kept = self._kept.get(id(form)) if keep else None
         if kept is not None and kept[0] is form:
             return kept[1]
@@ -245,7 +245,9 @@ class Compiler:
             if not f.signalled:
                 ctx.signal(f)
             raise
-        if keep and len(self._kept) < KEPT_FORMS:
+        if keep:
+            if len(self._kept) >= KEPT_FORMS:   # the oldest goes: programs run many times come back soon
+                del self._kept[next(iter(self._kept))]
             self._kept[id(form)] = (form, code)
         return code
 
