@@ -117,15 +117,21 @@ class RobotBody:
     def _arm_frame(self, base: tuple[float, float, float],
                    target: tuple[float, float, float]) -> tuple[float, float, float]:
         """``target`` in the arm's shoulder frame with the robot's base at ``base``: (r, dz, bearing)."""
+        dx, dy = self._from_shoulder(base, target)
+        return math.hypot(dx, dy), target[2] - self.shoulder[2], math.atan2(dy, dx) - base[2] - self.shoulder[3]
+
+    def _from_shoulder(self, base: tuple[float, float, float],
+                       target: tuple[float, float, float]) -> tuple[float, float]:
+        """How far ``target`` lies from the shoulder in x and y, with the robot's base at ``base``."""
         bx, by, yaw = base
-        sx, sy, sz, syaw = self.shoulder
+        sx, sy = self.shoulder[0], self.shoulder[1]
         c, n = math.cos(yaw), math.sin(yaw)
-        dx, dy = target[0] - (bx + c * sx - n * sy), target[1] - (by + n * sx + c * sy)
-        return math.hypot(dx, dy), target[2] - sz, math.atan2(dy, dx) - yaw - syaw
+        return target[0] - (bx + c * sx - n * sy), target[1] - (by + n * sx + c * sy)
 
     def _verdict(self, base: tuple[float, float, float], target: tuple[float, float, float]) -> bool | None:
         """Reachable from ``base`` (True / False), or unsure (None): the workspace bound, then the map."""
-        r, dz, _ = self._arm_frame(base, target)
+        dx, dy = self._from_shoulder(base, target)   # (r, dz) as _arm_frame has them: no bearing needed
+        r, dz = math.hypot(dx, dy), target[2] - self.shoulder[2]
         # the Panda's wrist reaches about 0.85 m from its shoulder; with the hand pointing down the wrist
         # sits 0.107 m above the grasp point; the hand does not work over the arm's own base
         if math.hypot(r, dz + 0.107) > 0.85 or r < 0.15:

@@ -147,7 +147,9 @@ def _ranked(res: Resolution, targets: list[Target], costs: BaseCosts,
         # uniform around the first target: a direction, then a distance beyond the furniture along it
         theta = rng.uniform(0.0, 2 * math.pi)
         dx, dy = math.cos(theta), math.sin(theta)
-        clear = max((exit_distance(rect, tx, ty, dx, dy) for rect in over), default=0.0)
+        clear = 0.0
+        for rect in over:
+            clear = max(clear, exit_distance(rect, tx, ty, dx, dy))
         lo, hi = max(clear, near), far
         radius = rng.uniform(lo, hi) if lo < hi else hi + 1.0  # beyond reach: the validator rejects it
         x, y = tx + radius * dx, ty + radius * dy

@@ -248,8 +248,11 @@ class Contacts:
     def certain(self, body: int, pos: tuple[float, float, float], yaw: float) -> bool:
         """Is ``body`` at ``pos``, turned to ``yaw``, certainly too close to something found before?"""
         x, y, z = pos
-        return any(b == body and w == yaw and (x - cx) ** 2 + (y - cy) ** 2 + (z - cz) ** 2 < r * r
-                   for b, cx, cy, cz, w, r in self.found)
+        for b, cx, cy, cz, w, r in self.found:
+            dx = x - cx
+            if -r < dx < r and b == body and w == yaw and dx * dx + (y - cy) ** 2 + (z - cz) ** 2 < r * r:
+                return True
+        return False
 
     def clear(self) -> None:
         self.found.clear()
