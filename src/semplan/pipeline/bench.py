@@ -24,6 +24,7 @@ SEMSPEC = ("[(:dispositivematerialaction . set) (:actee . table) (:client . [(:q
 
 
 Stage = Callable[[str, int, int], None]   # (what, done, total)
+SPEEDUP_PAIRS = 2   # explorations on 1 and on 2 workers, in turn, for the speed-up
 
 # issue 12's targets: figure -> (test, as written)
 TARGETS: dict[str, tuple[Callable[[dict[str, Any]], bool], str]] = {
@@ -88,15 +89,19 @@ def bench(*, runs: int = 340, single_runs: int = 60, workers: int = 2, progress:
         exploration = explore(spec, runs, workers=workers, db=f"sqlite:///{Path(tmp) / 'wall.sqlite'}",
                               progress=lambda done, total: say(f"{runs} runs on {workers} workers", done, total))
         wall = time.perf_counter() - start
-        n = max(20, runs // 3)   # the speed-up: the same n runs on 1 and on 2 workers, start-up included
-        start = time.perf_counter()
-        explore(spec, n, workers=1, db=f"sqlite:///{Path(tmp) / 'one.sqlite'}",
-                progress=lambda done, total: say(f"{n} runs on 1 worker", done, total))
-        wall_one = time.perf_counter() - start
-        start = time.perf_counter()
-        explore(spec, n, workers=workers, db=f"sqlite:///{Path(tmp) / 'two.sqlite'}",
-                progress=lambda done, total: say(f"{n} runs on {workers} workers", done, total))
-        wall_two = time.perf_counter() - start
+        # the speed-up: the same n runs on 1 and on 2 workers, start-up included, each twice and in turn
+        # (one pair takes a few seconds: the machine's drift between them was up to 10%)
+        n = max(20, runs // 3)
+        wall_one = wall_two = 0.0
+        for rep in range(SPEEDUP_PAIRS):
+            start = time.perf_counter()
+            explore(spec, n, workers=1, db=f"sqlite:///{Path(tmp) / f'one-{rep}.sqlite'}",
+                    progress=lambda done, total: say(f"{n} runs on 1 worker", done, total))
+            wall_one += time.perf_counter() - start
+            start = time.perf_counter()
+            explore(spec, n, workers=workers, db=f"sqlite:///{Path(tmp) / f'two-{rep}.sqlite'}",
+                    progress=lambda done, total: say(f"{n} runs on {workers} workers", done, total))
+            wall_two += time.perf_counter() - start
     per_run = statistics.median(times)
     figures = {
         "run_median_ms": per_run * 1000,
@@ -111,8 +116,8 @@ def bench(*, runs: int = 340, single_runs: int = 60, workers: int = 2, progress:
         "run_16_cups_median_ms": statistics.median(big_times) * 1000,
         "run_4_cups_paired_median_ms": statistics.median(paired) * 1000,
         "ratio_16_to_4": statistics.median(big_times) / statistics.median(paired),
-        "runs_per_s_2_workers": n / wall_two,
-        "runs_per_s_1_worker": n / wall_one,
+        "runs_per_s_2_workers": SPEEDUP_PAIRS * n / wall_two,
+        "runs_per_s_1_worker": SPEEDUP_PAIRS * n / wall_one,
         "speedup_1_to_2": wall_one / wall_two,
         "wall_s_340_runs_2_workers": wall * 340 / runs,
         "runs": runs, "reached_goal": sum(1 for r in exploration.rows if r["goal_reached"]),
