@@ -229,10 +229,11 @@ class Resolution:
 class Contacts:
     """Contacts found between an object put at a sample and another object, while nothing else moves
     (one generator's run of rejected samples). A body's signed distance to another changes no faster
-    than the body is moved: at a sample found ``depth`` closer than ``CLEARANCE`` (or in contact that
-    deep), the same body turned the same way is certainly too close anywhere within ``CLEARANCE -
-    distance`` of it (less a margin for the solver's error, and at most ``REUSE_RADIUS``), and is
-    rejected without asking PyBullet again. Forget them (``clear``) when anything moves."""
+    than the body is moved: where PyBullet found it at distance ``d`` (less than ``CLEARANCE``; below
+    zero, in contact that deep), the same body turned the same way is closer than ``CLEARANCE`` anywhere
+    within ``CLEARANCE - d`` of that sample (less ``SAFETY`` for the solver's error, at most
+    ``REUSE_RADIUS``), and is rejected without asking PyBullet again. Forget them (``clear``) when
+    anything moves."""
 
     SAFETY = 0.005        # m: what PyBullet's distances may be off by, and then some
     REUSE_RADIUS = 0.05   # m: the farthest a found contact is reused
