@@ -182,3 +182,21 @@ def test_a_cache_folder_that_cannot_be_written_only_costs_solving_again(world, t
 def test_an_unknown_way_of_answering_reach_is_refused():
     with pytest.raises(ValueError, match="reachability: expected 'map' or 'ik'"):
         World(load_scene("kitchen"), reachability="guess")
+
+
+def test_a_seed_is_the_nearest_reached_node_turned_to_the_target():
+    """Around (r, dz) the four grid nodes; the nearest one that was reached seeds IK (ties: the first
+    in grid order), its first joint turned to the target's bearing and its last to the hand's yaw."""
+    from semplan.world.reachability import ReachMap
+    q = tuple(float(k) for k in range(7))
+    # 3 x 3 nodes over r and dz, 0.1 apart; only (1, 0) and (0, 1) reached
+    solutions = [None] * 9
+    solutions[1 * 3 + 0], solutions[0 * 3 + 1] = q, tuple(v + 10 for v in q)
+    m = ReachMap("k", 0.1, 0.0, 3, 3, 1.0, tuple(solutions))
+    assert m.verdict(0.05, 0.05) is None          # two of the four reached: unsure
+    assert m.seed(0.08, 0.01, 0.0, 0.0) == q       # (1, 0) is nearer than (0, 1)
+    assert m.seed(0.01, 0.08, 0.0, 0.0)[0] == 10.0   # (0, 1) is nearer
+    assert m.seed(0.05, 0.05, 0.0, 0.0)[0] == 10.0   # equally near: (0, 1) comes first in grid order
+    turned = m.seed(0.08, 0.01, 0.3, 0.5)   # bearing 0.3, the hand 0.2 further round
+    assert turned[0] == pytest.approx(0.3) and turned[1:6] == q[1:6] and turned[6] == pytest.approx(6.2)
+    assert ReachMap("k", 0.1, 0.0, 3, 3, 1.0, (None,) * 9).seed(0.05, 0.05, 0.0, 0.0) is None

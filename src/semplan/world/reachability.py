@@ -104,13 +104,19 @@ class ReachMap:
         if corners is None:
             return None
         fi, fj = r / self.step, (dz - self.dz_min) / self.step
-        corners.sort(key=lambda c: ((c[0] - fi) ** 2 + (c[1] - fj) ** 2, c))
-        for i, j in corners:
-            q = self.solutions[i * self.nz + j]
-            if q is not None:
-                turn = (hand_yaw - bearing + math.pi) % (2 * math.pi) - math.pi
-                return (q[0] + bearing, *q[1:6], q[6] + self.wrist_sign * turn)
-        return None
+        # the reached node nearest (r, dz); of equally near ones, the first in (i, j) order
+        best: tuple[float, tuple[int, int]] | None = None
+        q: Joints | None = None
+        for c in corners:
+            node = self.solutions[c[0] * self.nz + c[1]]
+            if node is not None:
+                key = ((c[0] - fi) ** 2 + (c[1] - fj) ** 2, c)
+                if best is None or key < best:
+                    best, q = key, node
+        if q is None:
+            return None
+        turn = (hand_yaw - bearing + math.pi) % (2 * math.pi) - math.pi
+        return (q[0] + bearing, *q[1:6], q[6] + self.wrist_sign * turn)
 
 
 def cache_folder() -> Path:
