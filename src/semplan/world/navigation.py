@@ -44,18 +44,23 @@ class Rect:
             return False  # the segment's box misses the rectangle
         dx, dy = b[0] - a[0], b[1] - a[1]
         t0, t1 = 0.0, 1.0
+        # max and min written out: this runs for every segment a path or a distance tests
         for p, q in ((-dx, a[0] - x0), (dx, x1 - a[0]), (-dy, a[1] - y0), (dy, y1 - a[1])):
-            if abs(p) < 1e-12:
+            if -1e-12 < p < 1e-12:
                 if q < 0:
                     return False
-                continue
-            t = q / p
-            if p < 0:
-                t0 = max(t0, t)
+            elif p < 0:
+                t = q / p
+                if t > t0:
+                    t0 = t
+                if t0 > t1:
+                    return False
             else:
-                t1 = min(t1, t)
-            if t0 > t1:
-                return False
+                t = q / p
+                if t < t1:
+                    t1 = t
+                if t0 > t1:
+                    return False
         return t1 - t0 > 1e-9
 
 
