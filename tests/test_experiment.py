@@ -14,8 +14,10 @@ from typer.testing import CliRunner
 from semplan.cli import app
 from semplan.experiment import Spec, explore, single, stats
 from semplan.experiment.worker import Job, Worker
+from semplan.lisp import to_string
+from semplan.plan.tasks import to_data
 from semplan.traces import TraceStore
-from semplan.traces.store import flatten_tasks, task_rows
+from semplan.traces.store import task_rows
 
 EXAMPLES = Path(__file__).parent.parent / "examples"
 TRAY = (EXAMPLES / "set-table-for-four-tray.semspec").read_text()
@@ -68,8 +70,19 @@ def test_task_rows_match_the_runs_task_tree(tmp_path):
         result = single.run(None, world=worker.world, prepared=worker.prepared, seed=3)
     finally:
         worker.close()
-    # the rows made from the tree itself are the rows of its JSON form
-    assert task_rows(result.result.tasks.root) == flatten_tasks(result.result.tasks.root.to_json())
+    # one row per node, in the tree's order, with what the node holds
+    nodes = list(result.result.tasks.root.walk())
+    made = task_rows(result.result.tasks.root)
+    assert len(made) == len(nodes) and any(n.failure is not None for n in nodes)
+    for node, row in zip(nodes, made, strict=True):
+        failure = node.failure.to_json() if node.failure is not None else None
+        assert row == {"node": node.id, "parent": node.parent.id if node.parent else None, "name": node.name,
+                       "kind": node.kind, "args": json.dumps([to_string(a) for a in node.args]),
+                       "status": node.status, "failure": failure["type"] if failure else None,
+                       "failure_args": json.dumps(failure["args"]) if failure else None,
+                       "start": node.start, "end": node.end,
+                       "arg_values": json.dumps([to_data(a) for a in node.args]),
+                       "outcome": node.outcome, "steps": node.steps}
     store = TraceStore(f"sqlite:///{tmp_path / 'r.sqlite'}")
     key = store.create_exploration("spec", TRAY, "kitchen", {}, "null", 0, 1)
     run_id = store.save({**record, "exploration": key})

@@ -272,13 +272,13 @@ def test_the_arm_hangs_limp_out_of_the_scene_while_physics_runs_and_comes_back_a
     world.reset(0)
     robot = world.robot
     robot.set_joints((0.1, -0.5, 0.2, -2.2, 0.1, 1.8, 0.7))
-    before = pb.getJointStates(robot.arm, robot.movable, **world.cid)
+    before = pb.getJointStates(robot.arm, robot.free_joints, **world.cid)
     gripper = robot.gripper()
     with robot.stowed():
         for _ in range(30):
             pb.stepSimulation(**world.cid)
-        assert pb.getJointStates(robot.arm, robot.movable, **world.cid) != before   # limp: no motor held it
-    assert pb.getJointStates(robot.arm, robot.movable, **world.cid) == before
+        assert pb.getJointStates(robot.arm, robot.free_joints, **world.cid) != before   # limp: no motor held it
+    assert pb.getJointStates(robot.arm, robot.free_joints, **world.cid) == before
     assert robot.gripper() == gripper
 
 

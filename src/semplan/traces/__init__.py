@@ -1,5 +1,5 @@
 """The trace store: runs, task trees and events in a database (SQLAlchemy), and questions about them."""
 
-from semplan.traces.store import DEFAULT_URL, TraceStore, flatten_tasks
+from semplan.traces.store import DEFAULT_URL, TraceStore, task_rows
 
-__all__ = ["DEFAULT_URL", "TraceStore", "flatten_tasks"]
+__all__ = ["DEFAULT_URL", "TraceStore", "task_rows"]

@@ -372,8 +372,9 @@ def _add_missing_columns(engine: Engine) -> None:
 
 
 def task_rows(root: TaskNode) -> list[dict]:
-    """One row per node of a task tree, the rows ``flatten_tasks`` makes of its JSON form, made from
-    the tree itself: each list or designator the tree passes down many calls is printed once."""
+    """One row per node of a task tree (``tree_from_rows`` makes its JSON form of them again): its
+    arguments printed and as JSON data; each list or designator the tree passes down many calls is
+    printed once."""
     texts: dict[int, str] = {}
     datas: dict[int, str] = {}
 
@@ -397,21 +398,6 @@ def task_rows(root: TaskNode) -> list[dict]:
                         "start": node.start, "end": node.end,
                         "arg_values": "[" + ", ".join(once(a, datas, to_data) for a in node.args) + "]",
                         "outcome": node.outcome, "steps": node.steps})
-    return out
-
-
-def flatten_tasks(tree: dict[str, Any], parent: int | None = None, out: list | None = None) -> list[dict]:
-    """One row per task node of a task tree's JSON form."""
-    out = [] if out is None else out
-    failure = tree.get("failure")
-    out.append({"node": tree["id"], "parent": parent, "name": tree["name"], "kind": tree["kind"],
-                "args": json.dumps(tree["args"]), "status": tree["status"],
-                "failure": failure["type"] if failure else None,
-                "failure_args": json.dumps(failure["args"]) if failure else None,
-                "start": tree["start"], "end": tree["end"], "arg_values": json.dumps(tree.get("values", [])),
-                "outcome": tree.get("outcome"), "steps": tree.get("steps", 0)})
-    for child in tree.get("children", ()):
-        flatten_tasks(child, tree["id"], out)
     return out
 
 

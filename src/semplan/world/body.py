@@ -56,10 +56,10 @@ class RobotBody:
             raise SceneError(f"{source}: robot.model: cannot load {spec.model!r} (a pybullet_data "
                              f"model or a URDF path)") from None
         # the arm is put where IK says, never driven: no joint motors for a physics step to solve
-        self.movable = [j for j in range(pb.getNumJoints(self.arm, **cid))
-                        if pb.getJointInfo(self.arm, j, **cid)[2] != pb.JOINT_FIXED]
-        pb.setJointMotorControlArray(self.arm, self.movable, pb.VELOCITY_CONTROL, forces=[0.0] * len(self.movable),
-                                     **cid)
+        self.free_joints = [j for j in range(pb.getNumJoints(self.arm, **cid))
+                            if pb.getJointInfo(self.arm, j, **cid)[2] != pb.JOINT_FIXED]
+        pb.setJointMotorControlArray(self.arm, self.free_joints, pb.VELOCITY_CONTROL,
+                                     forces=[0.0] * len(self.free_joints), **cid)
         self.mount = hx * 0.8   # the arm sits at the front of the base
         self.pose = spec.start
         self.joints: tuple[float, ...] = HOME
@@ -191,11 +191,11 @@ class _Stowed:
 
     def __enter__(self) -> None:
         body = self.body
-        self.joints = [(s[0], s[1]) for s in pb.getJointStates(body.arm, body.movable, **body.cid)]
+        self.joints = [(s[0], s[1]) for s in pb.getJointStates(body.arm, body.free_joints, **body.cid)]
         pb.resetBasePositionAndOrientation(body.arm, (0, 0, -30), (0, 0, 0, 1), **body.cid)
 
     def __exit__(self, *exc: object) -> None:
         body = self.body
-        pb.resetJointStatesMultiDof(body.arm, body.movable, [[q] for q, _ in self.joints],
+        pb.resetJointStatesMultiDof(body.arm, body.free_joints, [[q] for q, _ in self.joints],
                                     targetVelocities=[[v] for _, v in self.joints], **body.cid)
         body.teleport(body.pose)

@@ -80,29 +80,29 @@ class ReachMap:
     wrist_sign: float       # d(hand yaw) / d(last joint): +1 or -1
     solutions: tuple[Joints | None, ...]
 
-    def _corners(self, r: float, dz: float) -> list[tuple[int, int]] | None:
-        fi, fj = r / self.step, (dz - self.dz_min) / self.step
-        i, j = math.floor(fi), math.floor(fj)
-        if not (0 <= i < self.nr - 1 and 0 <= j < self.nz - 1):
-            return None
-        return [(i, j), (i + 1, j), (i, j + 1), (i + 1, j + 1)]
+    def _cell(self, r: float, dz: float) -> tuple[int, int] | None:
+        """The grid cell (r, dz) lies in, by its lowest node (i, j); ``None`` outside the grid."""
+        i, j = math.floor(r / self.step), math.floor((dz - self.dz_min) / self.step)
+        return (i, j) if 0 <= i < self.nr - 1 and 0 <= j < self.nz - 1 else None
 
     def verdict(self, r: float, dz: float) -> bool | None:
         """True: the gripper reaches (r, dz); False: it does not; None: unsure (run IK)."""
-        i, j = math.floor(r / self.step), math.floor((dz - self.dz_min) / self.step)
-        nz = self.nz
-        if not (0 <= i < self.nr - 1 and 0 <= j < nz - 1):
+        cell = self._cell(r, dz)
+        if cell is None:
             return None
-        s, k = self.solutions, i * nz + j   # the four nodes around (r, dz), as _corners lists them
+        nz, s = self.nz, self.solutions
+        k = cell[0] * nz + cell[1]   # the cell's four nodes: k, the next in r, the next in dz, both
         reached = (s[k] is not None) + (s[k + nz] is not None) + (s[k + 1] is not None) + (s[k + nz + 1] is not None)
         return True if reached == 4 else False if reached == 0 else None
 
     def seed(self, r: float, dz: float, bearing: float, hand_yaw: float) -> Joints | None:
         """Joints near a solution for a target at (r, dz), ``bearing`` radians round the arm's axis, the
         hand turned to ``hand_yaw`` (both in the shoulder frame): the nearest reached node, turned."""
-        corners = self._corners(r, dz)
-        if corners is None:
+        cell = self._cell(r, dz)
+        if cell is None:
             return None
+        i, j = cell
+        corners = ((i, j), (i + 1, j), (i, j + 1), (i + 1, j + 1))
         fi, fj = r / self.step, (dz - self.dz_min) / self.step
         # the reached node nearest (r, dz); of equally near ones, the first in (i, j) order
         best: tuple[float, tuple[int, int]] | None = None
