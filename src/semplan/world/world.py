@@ -110,8 +110,8 @@ class World:
     """A scene in its own PyBullet client: DIRECT (no window), or with ``gui`` the PyBullet window
     (``DisplayError`` when there is no display to open it on). ``reachability`` and ``reach_cache``
     say how the arm's reach is answered and where its map is cached (``body.RobotBody``). Without
-    ``visuals`` the models' looks are not loaded (a third of the time a world takes to load, the first in
-    a process): the world simulates the same, but cannot be pictured or shown."""
+    ``visuals`` the models' looks are not loaded (two thirds of the time the first world in a process
+    takes to load): the world simulates the same, but cannot be pictured or shown."""
 
     def __init__(self, scene: Scene, gui: bool = False, *, reachability: Reachability | str = Reachability.MAP,
                  reach_cache: Path | None = None, visuals: bool = True) -> None:
