@@ -266,20 +266,28 @@ def test_a_place_is_free_where_only_the_object_itself_stands(world):
     assert unmoved()
 
 
-def test_the_arm_hangs_limp_out_of_the_scene_while_physics_runs_and_comes_back_as_it_was(world):
+def test_the_arm_sleeps_out_of_the_scene_while_physics_runs_and_comes_back_as_it_was(world):
     """The arm has no joint motors (it is put where IK says, never driven: motors were most of a
-    physics step); stowed while an object settles, it comes back with its joints exactly as before."""
+    physics step); stowed while an object settles, it sleeps out of the scene (physics leaves it out
+    after the first step) and comes back with its joints exactly as before, simulated again."""
     world.reset(0)
     robot = world.robot
     robot.set_joints((0.1, -0.5, 0.2, -2.2, 0.1, 1.8, 0.7))
     before = pb.getJointStates(robot.arm, robot.free_joints, **world.cid)
     gripper = robot.gripper()
     with robot.stowed():
+        pb.stepSimulation(**world.cid)
+        first = pb.getJointStates(robot.arm, robot.free_joints, **world.cid)
+        assert first != before   # limp: no motor held it
         for _ in range(30):
             pb.stepSimulation(**world.cid)
-        assert pb.getJointStates(robot.arm, robot.free_joints, **world.cid) != before   # limp: no motor held it
+        assert [s[0] for s in pb.getJointStates(robot.arm, robot.free_joints, **world.cid)] == [s[0] for s in first]
     assert pb.getJointStates(robot.arm, robot.free_joints, **world.cid) == before
     assert robot.gripper() == gripper
+    for _ in range(2):   # Bullet wakes a body at the step after it is told to
+        pb.stepSimulation(**world.cid)
+    assert pb.getJointStates(robot.arm, robot.free_joints, **world.cid) != before   # awake again
+    robot.set_joints((0.1, -0.5, 0.2, -2.2, 0.1, 1.8, 0.7))
 
 
 def test_a_world_without_its_visuals_simulates_the_same_and_says_it_cannot_be_pictured(world, tmp_path):

@@ -181,9 +181,15 @@ class RobotBody:
         return ok
 
 
+# asleep, Bullet leaves a body out of its steps; awake is its default (it never falls asleep by itself)
+_KEEP_ASLEEP = pb.ACTIVATION_STATE_ENABLE_SLEEPING | pb.ACTIVATION_STATE_DISABLE_WAKEUP
+_AWAKE = pb.ACTIVATION_STATE_WAKE_UP | pb.ACTIVATION_STATE_ENABLE_WAKEUP | pb.ACTIVATION_STATE_DISABLE_SLEEPING
+
+
 class _Stowed:
-    """The arm out of the scene while physics runs: it has no motors (``RobotBody`` switches them off),
-    so it hangs limp down there, and comes back with its joints exactly as they were."""
+    """The arm out of the scene while physics runs, asleep: it touches nothing down there, and its limp
+    links (it has no motors) made a settling step with one cup take 52 µs instead of 38. It comes back
+    with its joints exactly as they were."""
 
     def __init__(self, body: RobotBody) -> None:
         self.body = body
@@ -193,9 +199,12 @@ class _Stowed:
         body = self.body
         self.joints = [(s[0], s[1]) for s in pb.getJointStates(body.arm, body.free_joints, **body.cid)]
         pb.resetBasePositionAndOrientation(body.arm, (0, 0, -30), (0, 0, 0, 1), **body.cid)
+        pb.changeDynamics(body.arm, -1, activationState=_KEEP_ASLEEP, **body.cid)
+        pb.changeDynamics(body.arm, -1, activationState=pb.ACTIVATION_STATE_SLEEP, **body.cid)
 
     def __exit__(self, *exc: object) -> None:
         body = self.body
+        pb.changeDynamics(body.arm, -1, activationState=_AWAKE, **body.cid)
         pb.resetJointStatesMultiDof(body.arm, body.free_joints, [[q] for q, _ in self.joints],
                                     targetVelocities=[[v] for _, v in self.joints], **body.cid)
         body.teleport(body.pose)
