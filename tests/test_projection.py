@@ -229,6 +229,16 @@ def test_objects_start_resting_on_their_supports(world):
         assert max(math.dist(world.pose(i)[0], p) for i, p in before.items()) < 1e-4
 
 
+def test_a_body_put_at_a_pose_is_at_rest(world):
+    """``set_pose`` is one reset: Bullet zeroes a multibody's base velocity with it (every body a scene
+    loads is one). Should a PyBullet version stop doing so, this fails."""
+    world.reset(0)
+    for body in world.bodies.values():
+        pb.resetBaseVelocity(body.id, (0.3, -0.2, 0.1), (1.0, 2.0, -3.0), **world.cid)
+        world.set_pose(body.id, *world.pose(body.id))
+        assert pb.getBaseVelocity(body.id, **world.cid) == ((0.0, 0.0, 0.0), (0.0, 0.0, 0.0)), body.name
+
+
 def test_settling_simulates_what_the_object_may_touch_and_leaves_the_rest_where_it_is(world):
     world.reset(0)
     cup1, cup2, cup3 = (world.bodies[f"cup-{i}"].id for i in (1, 2, 3))

@@ -287,8 +287,9 @@ class World:
         return pb.getBasePositionAndOrientation(bid, **self.cid)  # type: ignore[return-value]
 
     def set_pose(self, bid: int, pos: tuple, orn: tuple) -> None:
+        """Put a body at a pose, at rest (Bullet zeroes a multibody's base velocity as it resets the pose;
+        every body here is one, and a test checks it)."""
         pb.resetBasePositionAndOrientation(bid, pos, orn, **self.cid)
-        pb.resetBaseVelocity(bid, (0, 0, 0), (0, 0, 0), **self.cid)
 
     def grasp_point(self, bid: int) -> tuple[float, float, float]:
         """Where the gripper takes a body: above the middle of its extent, 1 cm below its top."""
