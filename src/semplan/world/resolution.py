@@ -67,9 +67,9 @@ class Resolution:
         if not matches:
             raise failure("perception-object-not-found", desig,
                           message=f"no {'visible ' if visible_only else ''}object matches {to_string(desig)}")
-        taken = {name for _, name in self.state.bindings.values()}
+        taken = self.state.bound
         body = next((b for b in matches if b.name not in taken), matches[0])
-        self.state.bindings[id(desig)] = (desig, body.name)
+        self.state.bind(desig, body.name)
         return body
 
     def resolved_object(self, desig: Designator, body: Body) -> Designator:
@@ -78,7 +78,7 @@ class Resolution:
         props = tuple(p for p in desig.properties if p[0].name not in ("name", "pose"))
         out = Designator(desig.article, desig.kind, props + ((Symbol("name"), Symbol(body.name)),
                                                             (Symbol("pose"), (round(x, 3), round(y, 3), round(z, 3)))))
-        self.state.bindings[id(out)] = (out, body.name)
+        self.state.bind(out, body.name)
         return out
 
     def visible(self, body: Body) -> bool:

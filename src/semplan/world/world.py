@@ -56,7 +56,13 @@ class RunState:
     rng: random.Random
     attached: dict[str, str] = field(default_factory=dict)    # child -> the object it rests on
     held: str | None = None
-    bindings: dict[int, tuple[object, str]] = field(default_factory=dict)
+    bindings: dict[int, tuple[object, str]] = field(default_factory=dict)   # id(designator) -> it, its object
+    bound: set[str] = field(default_factory=set)   # the objects some designator is bound to
+
+    def bind(self, desig: object, name: str) -> None:
+        """``desig`` stands for the object ``name`` from now on (a binding is never undone in a run)."""
+        self.bindings[id(desig)] = (desig, name)
+        self.bound.add(name)
 
 
 def yaw_quat(yaw: float) -> tuple[float, float, float, float]:
