@@ -315,6 +315,7 @@ def test_bench_reports_every_figure(monkeypatch):
         assert figures[key] is not None and figures[key] > 0
     assert figures["reached_goal"] >= 10
     assert 0 < figures["floor_ms"] < figures["floor_run_median_ms"] and figures["floor_ratio"] > 1
+    assert figures["floor_16_cups_ms"] > figures["floor_ms"] and figures["floor_16_to_4"] > 1   # more calls
     assert figures["pybullet_calls_per_run"]["calculateInverseKinematics"] > 0
     assert set(figures["targets"]) >= {"floor_ratio", "wall_s_340_runs_2_workers", "speedup_1_to_2",
                                        "ratio_16_to_4"}
@@ -325,6 +326,7 @@ def test_bench_reports_every_figure(monkeypatch):
     table = runner.invoke(app, ["bench", "--runs", "12"])
     assert table.exit_code == 0 and "PyBullet floor" in table.stdout and "met" in table.stdout
     assert f"{figures['floor_ratio']:.2f}x" in table.stdout
+    assert f"{figures['floor_16_to_4']:.2f}x" in table.stdout
     assert runner.invoke(app, ["bench", "--runs", "0"]).exit_code == 2
 
 

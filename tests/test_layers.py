@@ -10,7 +10,8 @@ SRC = Path(semplan.__file__).parent
 
 # lowest first; a module may import its own layer and any layer before it
 LAYERS = [
-    {"errors", "inputs", "limits"},   # the root of user errors; reading a file within bounds; the bounds
+    {"errors", "inputs", "limits", "framestack"},   # user errors; reading a file within bounds; the bounds;
+                                                    # room on Python's frame stack
     {"lisp"},               # the plan language: reader, printer, evaluator, failures
     {"plan"},               # plans: failure handling, task tree, designators, the robot interface
     {"semspec"},            # semspecs, ontology, unification

@@ -54,6 +54,8 @@ def bench_command(
         ("16 against 4 cups, same seeds in turn", f"{figures['run_16_cups_median_ms']:.0f} ms / "
          f"{figures['run_4_cups_paired_median_ms']:.0f} ms ({figures['ratio_16_to_4']:.2f}x)",
          *met("ratio_16_to_4")),
+        ("the same, PyBullet floors only (seeds 0-3)", f"{figures['floor_16_cups_ms']:.0f} ms "
+         f"({figures['floor_16_to_4']:.2f}x)", "", ""),
         ("runs/s, 1 worker", f"{figures['runs_per_s_1_worker']:.1f}", "", ""),
         ("runs/s, 2 workers", f"{figures['runs_per_s_2_workers']:.1f}", "", ""),
         ("speed-up 1 -> 2 workers", f"{figures['speedup_1_to_2']:.2f}x", *met("speedup_1_to_2")),

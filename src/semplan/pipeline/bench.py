@@ -25,6 +25,7 @@ SEMSPEC = ("[(:dispositivematerialaction . set) (:actee . table) (:client . [(:q
 
 Stage = Callable[[str, int, int], None]   # (what, done, total)
 SPEEDUP_PAIRS = 2   # explorations on 1 and on 2 workers, in turn, for the speed-up
+FLOOR_16_SEEDS = 4  # the 16-cup floor's seeds (0..3; the 4-cup floor's first ones)
 
 # issue 12's targets: figure -> (test, as written)
 TARGETS: dict[str, tuple[Callable[[dict[str, Any]], bool], str]] = {
@@ -82,6 +83,10 @@ def bench(*, runs: int = 340, single_runs: int = 60, workers: int = 2, progress:
                 start = time.perf_counter()
                 big.run(Job(seed))
                 big_times.append(time.perf_counter() - start)
+            # the PyBullet calls alone of the 16-cup runs against those of the 4-cup ones: how far the
+            # 16-cup ratio can fall by semplan's own work getting cheaper, the calls staying the same
+            say("the PyBullet floor of 16 cups", 0, 1)
+            big_floor = floor(lambda seed: big.run(Job(seed)), list(range(FLOOR_16_SEEDS)), repeats=1)
         big.close()
         worker.close()
         say(f"{runs} runs on {workers} workers", 0, runs)
@@ -116,6 +121,9 @@ def bench(*, runs: int = 340, single_runs: int = 60, workers: int = 2, progress:
         "run_16_cups_median_ms": statistics.median(big_times) * 1000,
         "run_4_cups_paired_median_ms": statistics.median(paired) * 1000,
         "ratio_16_to_4": statistics.median(big_times) / statistics.median(paired),
+        "floor_16_cups_ms": statistics.median(big_floor["floor_ms_by_seed"]),
+        "floor_16_to_4": statistics.median(big_floor["floor_ms_by_seed"])
+        / statistics.median(floor_figures["floor_ms_by_seed"][:FLOOR_16_SEEDS]),
         "runs_per_s_2_workers": SPEEDUP_PAIRS * n / wall_two,
         "runs_per_s_1_worker": SPEEDUP_PAIRS * n / wall_one,
         "speedup_1_to_2": wall_one / wall_two,

@@ -7,6 +7,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
+from semplan.framestack import with_room
 from semplan.lisp import core_language
 from semplan.lisp.errors import Failure, LispSignal, failure
 from semplan.lisp.evaluator import Language
@@ -65,7 +66,7 @@ def run_to_end(thunk: Callable[[], Any], ctx: PlanContext) -> EvalResult:
     value: Any = NIL
     escaped: Failure | None = None
     try:
-        value = thunk()
+        value = with_room(thunk)   # the evaluation's frames, up and down, in one chunk of memory
     except Failure as f:
         escaped = f
     except LispSignal as s:  # a (retry)/(return) whose handler form has already exited
