@@ -3,8 +3,8 @@ down does not map and unmap memory at every turn.
 
 CPython 3.11 keeps Python frames in chunks of 16 KiB and unmaps a chunk as soon as the stack shrinks
 below it. A projected run's stack goes back and forth across a chunk's edge all the time: on this machine
-that was ~300 mmap/munmap pairs and ~450 page faults per run, 3 ms of system time in a 38 ms run.
-``with_room`` calls its function from a frame for which CPython maps one large chunk, and the rest of
+that was ~300 mmap/munmap pairs and 300-480 page faults per run, 2.4-3.2 ms of system time in a
+36-38 ms run. ``with_room`` calls its function from a frame for which CPython maps one large chunk, and the rest of
 that chunk holds the frames of the call: it is mapped once per call.
 """
 
