@@ -45,7 +45,8 @@ def bench(*, runs: int = 340, single_runs: int = 60, workers: int = 2, progress:
     """Per-run median (one process, record included, the heap frozen as an exploration freezes it:
     ``frozen_heap``) beside the PyBullet floor of the same runs,
     preparation time (rules loaded and the semspec interpreted), DB write overhead, the 16-cup run
-    against the 4-cup one, throughput on 1 and 2 workers, and the wall time of ``runs`` runs.
+    against the 4-cup one (and their PyBullet floors), throughput on 1 and 2 workers (with their start-up,
+    and from the first run saved to the last), and the wall time of ``runs`` runs.
     ``progress(stage, done, total)`` is told how far each stage is."""
     say = progress or (lambda stage, done, total: None)
     spec = Spec(SEMSPEC, SourceKind.SEMSPEC)
@@ -98,15 +99,25 @@ def bench(*, runs: int = 340, single_runs: int = 60, workers: int = 2, progress:
         # (one pair takes a few seconds: the machine's drift between them was up to 10%)
         n = max(20, runs // 3)
         wall_one = wall_two = 0.0
+        steady_one = steady_two = 0.0   # from the first run saved to the last: the start-up left out
         for rep in range(SPEEDUP_PAIRS):
-            start = time.perf_counter()
-            explore(spec, n, workers=1, db=f"sqlite:///{Path(tmp) / f'one-{rep}.sqlite'}",
-                    progress=lambda done, total: say(f"{n} runs on 1 worker", done, total))
-            wall_one += time.perf_counter() - start
-            start = time.perf_counter()
-            explore(spec, n, workers=workers, db=f"sqlite:///{Path(tmp) / f'two-{rep}.sqlite'}",
-                    progress=lambda done, total: say(f"{n} runs on {workers} workers", done, total))
-            wall_two += time.perf_counter() - start
+            for count in (1, workers):
+                saved: list[float] = []
+
+                def saving(done: int, total: int, count: int = count, saved: list[float] = saved) -> None:
+                    if done:
+                        saved.append(time.perf_counter())
+                    say(f"{n} runs on {count} worker{'s' if count > 1 else ''}", done, total)
+
+                start = time.perf_counter()
+                explore(spec, n, workers=count, db=f"sqlite:///{Path(tmp) / f'{count}-{rep}.sqlite'}",
+                        progress=saving)
+                elapsed = time.perf_counter() - start
+                steady = saved[-1] - saved[0]
+                if count == 1:
+                    wall_one, steady_one = wall_one + elapsed, steady_one + steady
+                else:
+                    wall_two, steady_two = wall_two + elapsed, steady_two + steady
     per_run = statistics.median(times)
     figures = {
         "run_median_ms": per_run * 1000,
@@ -127,6 +138,7 @@ def bench(*, runs: int = 340, single_runs: int = 60, workers: int = 2, progress:
         "runs_per_s_2_workers": SPEEDUP_PAIRS * n / wall_two,
         "runs_per_s_1_worker": SPEEDUP_PAIRS * n / wall_one,
         "speedup_1_to_2": wall_one / wall_two,
+        "speedup_1_to_2_after_start": steady_one / steady_two,
         "wall_s_340_runs_2_workers": wall * 340 / runs,
         "runs": runs, "reached_goal": sum(1 for r in exploration.rows if r["goal_reached"]),
         "cli_help_s": _command_s(["--help"]),
