@@ -311,7 +311,8 @@ def test_bench_reports_every_figure(monkeypatch):
     assert result.exit_code == 0, result.stderr
     figures = json.loads(result.stdout)
     for key in ("run_median_ms", "interpret_ms", "db_write_share", "runs_per_s_1_worker", "runs_per_s_2_workers",
-                "speedup_1_to_2", "speedup_1_to_2_after_start", "wall_s_340_runs_2_workers", "cli_help_s",
+                "speedup_1_to_2", "speedup_1_to_2_after_start", "speedup_1_to_2_all_runs", "wall_s_340_runs_2_workers",
+                "cli_help_s",
                 "cli_parse_s"):
         assert figures[key] is not None and figures[key] > 0
     assert figures["reached_goal"] >= 10

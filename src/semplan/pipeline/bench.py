@@ -46,7 +46,7 @@ def bench(*, runs: int = 340, single_runs: int = 60, workers: int = 2, progress:
     ``frozen_heap``) beside the PyBullet floor of the same runs,
     preparation time (rules loaded and the semspec interpreted), DB write overhead, the 16-cup run
     against the 4-cup one (and their PyBullet floors), throughput on 1 and 2 workers (with their start-up,
-    and from the first run saved to the last), and the wall time of ``runs`` runs.
+    and from the first run saved to the last), and the wall time of ``runs`` runs on 2 workers and on 1.
     ``progress(stage, done, total)`` is told how far each stage is."""
     say = progress or (lambda stage, done, total: None)
     spec = Spec(SEMSPEC, SourceKind.SEMSPEC)
@@ -95,6 +95,11 @@ def bench(*, runs: int = 340, single_runs: int = 60, workers: int = 2, progress:
         exploration = explore(spec, runs, workers=workers, db=f"sqlite:///{Path(tmp) / 'wall.sqlite'}",
                               progress=lambda done, total: say(f"{runs} runs on {workers} workers", done, total))
         wall = time.perf_counter() - start
+        # the same runs on one worker: the speed-up of the whole exploration (its start-up weighs less)
+        start = time.perf_counter()
+        explore(spec, runs, workers=1, db=f"sqlite:///{Path(tmp) / 'wall-one.sqlite'}",
+                progress=lambda done, total: say(f"{runs} runs on 1 worker", done, total))
+        wall_all_one = time.perf_counter() - start
         # the speed-up: the same n runs on 1 and on 2 workers, start-up included, each twice and in turn
         # (one pair takes a few seconds: the machine's drift between them was up to 10%)
         n = max(20, runs // 3)
@@ -139,6 +144,7 @@ def bench(*, runs: int = 340, single_runs: int = 60, workers: int = 2, progress:
         "runs_per_s_1_worker": SPEEDUP_PAIRS * n / wall_one,
         "speedup_1_to_2": wall_one / wall_two,
         "speedup_1_to_2_after_start": steady_one / steady_two,
+        "speedup_1_to_2_all_runs": wall_all_one / wall,
         "wall_s_340_runs_2_workers": wall * 340 / runs,
         "runs": runs, "reached_goal": sum(1 for r in exploration.rows if r["goal_reached"]),
         "cli_help_s": _command_s(["--help"]),
