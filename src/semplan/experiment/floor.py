@@ -68,7 +68,7 @@ def floor(run: Callable[[int], Any], seeds: list[int], repeats: int = 3) -> dict
         floor_ms.append(statistics.median(replays) * 1000)
     n = len(seeds)
     return {"seeds": seeds, "run_median_ms": statistics.median(run_ms), "floor_ms": statistics.median(floor_ms),
-            "ratio": sum(run_ms) / sum(floor_ms), "run_ms_by_seed": run_ms, "floor_ms_by_seed": floor_ms,
+            "ratio": sum(run_ms) / sum(floor_ms), "floor_ms_by_seed": floor_ms,
             "calls_per_run": {k: round(v / n, 1) for k, v in counts.most_common()}}
 
 
