@@ -41,12 +41,16 @@ def world(cache):
 
 
 def test_the_map_is_solved_once_and_written_to_the_cache(world, cache):
-    files = list(cache.glob("reach-*.json"))
+    files = list(cache.glob("reach-*"))
     assert len(files) == 1 and world.robot.map.key in files[0].name
-    data = json.loads(files[0].read_text())
-    assert data["nr"] * data["nz"] == len(data["solutions"])
-    reached = sum(q is not None for q in data["solutions"])
-    assert 0 < reached < len(data["solutions"])     # some of the grid is out of reach
+    head, _, body = files[0].read_bytes().partition(b"\n")
+    meta = json.loads(head)
+    n = meta["nr"] * meta["nz"]
+    assert meta["key"] == world.robot.map.key and len(body) == n + 8 * n * meta["width"]
+    m = world.robot.map
+    reached = sum(m.node(k) is not None for k in range(n))
+    assert 0 < reached < n     # some of the grid is out of reach
+    assert all(len(m.node(k)) == 7 for k in range(n) if m.reached[k])
 
 
 def test_a_second_world_reads_the_same_map(world, cache):
@@ -57,13 +61,18 @@ def test_a_second_world_reads_the_same_map(world, cache):
         again.close()
 
 
-def test_a_damaged_cache_file_is_solved_again(world, tmp_path):
+@pytest.mark.parametrize("damage", ["not json", "cut short", "bad flags"])
+def test_a_damaged_cache_file_is_solved_again(world, cache, tmp_path, damage):
     key = world.robot.map.key
-    (tmp_path / f"reach-{key}.json").write_text("{not json")
+    good = (cache / f"reach-{key}.bin").read_bytes()
+    head, _, body = good.partition(b"\n")
+    bad = {"not json": b"{not json\n" + body, "cut short": good[:-8],
+           "bad flags": head + b"\n" + b"\x02" + body[1:]}[damage]
+    (tmp_path / f"reach-{key}.bin").write_bytes(bad)
     w = World(load_scene("kitchen"), reach_cache=tmp_path)
     try:
         assert w.robot.map == world.robot.map       # the same map, solved again
-        json.loads((tmp_path / f"reach-{key}.json").read_text())  # and written whole
+        assert (tmp_path / f"reach-{key}.bin").read_bytes() == good  # and written whole
     finally:
         w.close()
 
@@ -187,16 +196,16 @@ def test_an_unknown_way_of_answering_reach_is_refused():
 def test_a_seed_is_the_nearest_reached_node_turned_to_the_target():
     """Around (r, dz) the four grid nodes; the nearest one that was reached seeds IK (ties: the first
     in grid order), its first joint turned to the target's bearing and its last to the hand's yaw."""
-    from semplan.world.reachability import ReachMap
+    from semplan.world.reachability import from_solutions
     q = tuple(float(k) for k in range(7))
     # 3 x 3 nodes over r and dz, 0.1 apart; only (1, 0) and (0, 1) reached
     solutions = [None] * 9
     solutions[1 * 3 + 0], solutions[0 * 3 + 1] = q, tuple(v + 10 for v in q)
-    m = ReachMap("k", 0.1, 0.0, 3, 3, 1.0, tuple(solutions))
+    m = from_solutions("k", 0.1, 0.0, 3, 3, 1.0, solutions, 7)
     assert m.verdict(0.05, 0.05) is None          # two of the four reached: unsure
     assert m.seed(0.08, 0.01, 0.0, 0.0) == q       # (1, 0) is nearer than (0, 1)
     assert m.seed(0.01, 0.08, 0.0, 0.0)[0] == 10.0   # (0, 1) is nearer
     assert m.seed(0.05, 0.05, 0.0, 0.0)[0] == 10.0   # equally near: (0, 1) comes first in grid order
     turned = m.seed(0.08, 0.01, 0.3, 0.5)   # bearing 0.3, the hand 0.2 further round
     assert turned[0] == pytest.approx(0.3) and turned[1:6] == q[1:6] and turned[6] == pytest.approx(6.2)
-    assert ReachMap("k", 0.1, 0.0, 3, 3, 1.0, (None,) * 9).seed(0.05, 0.05, 0.0, 0.0) is None
+    assert from_solutions("k", 0.1, 0.0, 3, 3, 1.0, (None,) * 9, 7).seed(0.05, 0.05, 0.0, 0.0) is None

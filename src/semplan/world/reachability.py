@@ -27,14 +27,15 @@ from __future__ import annotations
 import hashlib
 import json
 import math
-import os
-import tempfile
+import sys
+from array import array
 from collections.abc import Sequence
 from dataclasses import dataclass
 from enum import StrEnum
 from pathlib import Path
 
 from semplan.world.bullet import connect, pb, pybullet_data
+from semplan.world.cache import cache_folder, write_whole
 
 VERSION = 2
 STEP = 0.01                 # grid spacing (m) in r and dz
@@ -69,8 +70,9 @@ class ArmModel:
 
 @dataclass(frozen=True)
 class ReachMap:
-    """Solved grid nodes over (r, dz): ``solutions[i * nz + j]`` is the joints that put the gripper,
-    pointing down with yaw 0, at ``(r_i, 0, dz_j)`` in the shoulder frame, or ``None``."""
+    """Solved grid nodes over (r, dz): node ``k = i * nz + j`` is the gripper, pointing down with yaw 0,
+    at ``(r_i, 0, dz_j)`` in the shoulder frame; ``reached[k]`` says whether IK put it there, and then
+    ``node(k)`` is the joints that did (``width`` of them, stored flat in ``joints``)."""
 
     key: str
     step: float
@@ -78,7 +80,16 @@ class ReachMap:
     nr: int
     nz: int
     wrist_sign: float       # d(hand yaw) / d(last joint): +1 or -1
-    solutions: tuple[Joints | None, ...]
+    width: int
+    reached: bytes          # 1 or 0 for every node
+    joints: array           # node k's joints at [k * width, (k + 1) * width); zeros where not reached
+
+    def node(self, k: int) -> Joints | None:
+        """The joints solved for node ``k``, or ``None`` where IK did not reach it."""
+        if not self.reached[k]:
+            return None
+        w = self.width
+        return tuple(self.joints[k * w:(k + 1) * w])
 
     def _cell(self, r: float, dz: float) -> tuple[int, int] | None:
         """The grid cell (r, dz) lies in, by its lowest node (i, j); ``None`` outside the grid."""
@@ -90,9 +101,9 @@ class ReachMap:
         cell = self._cell(r, dz)
         if cell is None:
             return None
-        nz, s = self.nz, self.solutions
+        nz, s = self.nz, self.reached
         k = cell[0] * nz + cell[1]   # the cell's four nodes: k, the next in r, the next in dz, both
-        reached = (s[k] is not None) + (s[k + nz] is not None) + (s[k + 1] is not None) + (s[k + nz + 1] is not None)
+        reached = s[k] + s[k + nz] + s[k + 1] + s[k + nz + 1]
         return True if reached == 4 else False if reached == 0 else None
 
     def seed(self, r: float, dz: float, bearing: float, hand_yaw: float) -> Joints | None:
@@ -106,25 +117,25 @@ class ReachMap:
         fi, fj = r / self.step, (dz - self.dz_min) / self.step
         # the reached node nearest (r, dz); of equally near ones, the first in (i, j) order
         best: tuple[float, tuple[int, int]] | None = None
-        q: Joints | None = None
         for c in corners:
-            node = self.solutions[c[0] * self.nz + c[1]]
-            if node is not None:
+            if self.reached[c[0] * self.nz + c[1]]:
                 key = ((c[0] - fi) ** 2 + (c[1] - fj) ** 2, c)
                 if best is None or key < best:
-                    best, q = key, node
-        if q is None:
+                    best = key
+        if best is None:
             return None
+        q = self.node(best[1][0] * self.nz + best[1][1])
+        assert q is not None
         turn = (hand_yaw - bearing + math.pi) % (2 * math.pi) - math.pi
         return (q[0] + bearing, *q[1:6], q[6] + self.wrist_sign * turn)
 
 
-def cache_folder() -> Path:
-    """Where maps are cached: ``$SEMPLAN_CACHE_DIR``, else ``$XDG_CACHE_HOME/semplan``."""
-    given = os.environ.get("SEMPLAN_CACHE_DIR")
-    if given:
-        return Path(given)
-    return Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache") / "semplan"
+def from_solutions(key: str, step: float, dz_min: float, nr: int, nz: int, wrist_sign: float,
+                   solutions: Sequence[Joints | None], width: int) -> ReachMap:
+    """A map from each node's solved joints (``None``: not reached)."""
+    zeros = (0.0,) * width
+    return ReachMap(key, step, dz_min, nr, nz, wrist_sign, width, bytes(q is not None for q in solutions),
+                    array("d", [v for q in solutions for v in (zeros if q is None else q)]))
 
 
 def shoulder_frame(body: int, joints: Sequence[int], cid: dict) -> tuple[float, float, float, float]:
@@ -158,11 +169,11 @@ def kinematics_of(body: int, cid: dict) -> list[object]:
 
 
 def reach_map(arm: ArmModel, kinematics: Sequence[object], folder: Path | None = None) -> ReachMap:
-    """The map for ``arm``: read from the cache folder, else solved and written there (a folder that
-    cannot be written only costs the solving again next time)."""
+    """The map for ``arm``: read from the cache folder (``cache.cache_folder``), else solved and written
+    there (a folder that cannot be written only costs the solving again next time)."""
     key = map_key(arm, kinematics)
     folder = cache_folder() if folder is None else folder
-    path = folder / f"reach-{key}.json"
+    path = folder / f"reach-{key}.bin"
     loaded = _read(path, key)
     if loaded is not None:
         return loaded
@@ -193,7 +204,7 @@ def solve_map(arm: ArmModel, key: str = "") -> ReachMap:
         sign = _wrist_sign(body, arm, solutions, cid)
     finally:
         pb.disconnect(client)
-    return ReachMap(key, STEP, DZ_MIN, nr, nz, sign, tuple(solutions))
+    return from_solutions(key, STEP, DZ_MIN, nr, nz, sign, solutions, len(arm.joints))
 
 
 def _set(body: int, arm: ArmModel, q: Sequence[float], cid: dict) -> None:
@@ -233,32 +244,30 @@ def _wrist_sign(body: int, arm: ArmModel, solutions: list[Joints | None], cid: d
 
 
 def _read(path: Path, key: str) -> ReachMap | None:
+    """The map cached at ``path`` (a line of JSON saying what it is, then every node's reached flag and
+    its joints as doubles), or ``None`` when it is absent, damaged or another map."""
     try:
-        data = json.loads(path.read_text(encoding="utf-8"))
-        if data.get("key") != key:
+        head, _, body = path.read_bytes().partition(b"\n")
+        meta = json.loads(head)
+        if meta.get("key") != key or meta.get("byteorder") != sys.byteorder:
             return None
-        solutions = tuple(None if q is None else tuple(map(float, q)) for q in data["solutions"])
-        made = ReachMap(key, float(data["step"]), float(data["dz_min"]), int(data["nr"]), int(data["nz"]),
-                        float(data["wrist_sign"]), solutions)
+        nr, nz, width = int(meta["nr"]), int(meta["nz"]), int(meta["width"])
+        n = nr * nz
+        reached, joints = body[:n], array("d")
+        joints.frombytes(body[n:])
     except (OSError, ValueError, KeyError, TypeError):
         return None   # absent or damaged: solved again
-    return made if len(made.solutions) == made.nr * made.nz else None
+    if len(reached) != n or reached.translate(None, b"\x00\x01") or len(joints) != n * width:
+        return None
+    return ReachMap(key, float(meta["step"]), float(meta["dz_min"]), nr, nz, float(meta["wrist_sign"]), width,
+                    reached, joints)
 
 
 def _write(path: Path, m: ReachMap) -> None:
-    data = {"key": m.key, "step": m.step, "dz_min": m.dz_min, "nr": m.nr, "nz": m.nz,
-            "wrist_sign": m.wrist_sign, "solutions": [None if q is None else list(q) for q in m.solutions]}
-    tmp = None
-    try:
-        path.parent.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(prefix=path.name, dir=path.parent)
-        with os.fdopen(fd, "w", encoding="utf-8") as f:
-            json.dump(data, f)
-        os.replace(tmp, path)   # whole or not at all, also when two workers write it at once
-    except OSError:
-        if tmp is not None:
-            Path(tmp).unlink(missing_ok=True)
+    head = {"key": m.key, "step": m.step, "dz_min": m.dz_min, "nr": m.nr, "nz": m.nz, "width": m.width,
+            "wrist_sign": m.wrist_sign, "byteorder": sys.byteorder}
+    write_whole(path, json.dumps(head).encode() + b"\n" + m.reached + m.joints.tobytes())
 
 
-__all__ = ["ArmModel", "ReachMap", "Reachability", "cache_folder", "kinematics_of", "map_key", "reach_map",
+__all__ = ["ArmModel", "ReachMap", "Reachability", "from_solutions", "kinematics_of", "map_key", "reach_map",
            "shoulder_frame", "solve_map", "solve_pose"]

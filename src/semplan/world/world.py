@@ -15,6 +15,7 @@ from pathlib import Path
 
 from semplan.world.body import RobotBody
 from semplan.world.bullet import connect, pb, pybullet_data
+from semplan.world.calibration import rests
 from semplan.world.contacts import Box, aabb
 from semplan.world.live import DisplayError, display_problem
 from semplan.world.navigation import (
@@ -114,8 +115,9 @@ def drive_map(obstacles: list[Rect], room: Rect, half_width: float) -> DriveMap:
 
 class World:
     """A scene in its own PyBullet client: DIRECT (no window), or with ``gui`` the PyBullet window
-    (``DisplayError`` when there is no display to open it on). ``reachability`` and ``reach_cache``
-    say how the arm's reach is answered and where its map is cached (``body.RobotBody``). Without
+    (``DisplayError`` when there is no display to open it on). ``reachability`` says how the arm's
+    reach is answered (``body.RobotBody``); ``reach_cache`` is the folder where its map and how each
+    model rests (``calibration``) are cached (default ``cache.cache_folder()``). Without
     ``visuals`` the models' looks are not loaded (two thirds of the time the first world in a process
     takes to load): the world simulates the same, but cannot be pictured or shown."""
 
@@ -169,7 +171,7 @@ class World:
         self.drive = drive_map(self.obstacles, self.room, min(scene.robot.footprint) / 2)
         self.robot = RobotBody(self.cid, scene.robot, source=scene.source, reachability=reachability,
                                cache=reach_cache, visuals=visuals)
-        self._calibrate()
+        self._calibrate(reach_cache)
         self._saved = pb.saveState(**self.cid)
 
     # -- building ---------------------------------------------------------------------------
@@ -197,31 +199,13 @@ class World:
             half, yaw = (half[1], half[0]), math.pi / 2
         return places_along(loc, ((lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2), half, hi[2], yaw)
 
-    def _calibrate(self) -> None:
-        """How far above a surface each movable model's origin rests: dropped once onto a plane in a
-        client of its own (so nothing else in the scene can disturb the measurement)."""
+    def _calibrate(self, cache: Path | None) -> None:
+        """How far above a surface each movable model's origin rests, and its sole (``calibration``)."""
         models = {(b.model, self._scale(b)): b for b in self.bodies.values() if b.movable}
-        client = connect()
-        cid = {"physicsClientId": client}
-        try:
-            pb.setAdditionalSearchPath(pybullet_data.getDataPath(), **cid)
-            pb.setGravity(0, 0, -9.81, **cid)
-            unseen = pb.URDF_IGNORE_VISUAL_SHAPES   # a client nobody looks at
-            plane = pb.loadURDF("plane.urdf", (0, 0, 0), flags=unseen, **cid)
-            for (model, scale), body in models.items():
-                bid = pb.loadURDF(self.scene.model_path(model), (0, 0, 1), globalScaling=scale, flags=unseen, **cid)
-                lo, _ = pb.getAABB(bid, -1, **cid)
-                pos, _ = pb.getBasePositionAndOrientation(bid, **cid)
-                pb.resetBasePositionAndOrientation(bid, (0, 0, pos[2] - lo[2] + 0.002), (0, 0, 0, 1), **cid)
-                if pb.getDynamicsInfo(bid, -1, **cid)[0] > 0:
-                    for _ in range(240):
-                        pb.stepSimulation(**cid)
-                pos, orn = pb.getBasePositionAndOrientation(bid, **cid)
-                self.rest_offset[body.model] = pos[2]
-                self.soles[body.model] = _sole(bid, plane, pos, orn, cid)
-                pb.removeBody(bid, **cid)
-        finally:
-            pb.disconnect(client)
+        found = rests({m: (self.scene.model_path(m[0]), b.id) for m, b in models.items()}, self.cid, cache)
+        for (model, _), rest in found.items():
+            self.rest_offset[model] = rest.offset
+            self.soles[model] = list(rest.sole)
 
     def _scale(self, body: Body) -> float:
         return next((o.scale for o in self.scene.objects if o.name == body.name), 1.0)
@@ -374,40 +358,6 @@ class World:
     def close(self) -> None:
         if pb.isConnected(self.client):
             pb.disconnect(self.client)
-
-
-def _sole(bid: int, plane: int, pos: tuple, orn: tuple, cid: dict) -> list[tuple[float, float]]:
-    """Where a resting body touches the ground, as (x, y) points in its own frame (a mug's round bottom,
-    not the corners of its bounding box): rays cast upwards on a grid under it, the hits within 3 mm of
-    its lowest point; returned are the centre and the extreme points in eight directions, 3 mm inwards."""
-    lo, hi = pb.getAABB(bid, -1, **cid)
-    pb.resetBasePositionAndOrientation(plane, (0, 0, -5), (0, 0, 0, 1), **cid)  # out of the rays' way
-    n = 21
-    starts, ends = [], []
-    for i in range(n):
-        for j in range(n):
-            x = lo[0] + (hi[0] - lo[0]) * (i + 0.5) / n
-            y = lo[1] + (hi[1] - lo[1]) * (j + 0.5) / n
-            starts.append((x, y, lo[2] - 0.05))
-            ends.append((x, y, lo[2] + 0.02))
-    hits = [h for h in pb.rayTestBatch(starts, ends, **cid) if h[0] == bid]
-    pb.resetBasePositionAndOrientation(plane, (0, 0, 0), (0, 0, 0, 1), **cid)
-    if not hits:
-        return []
-    bottom = min(h[3][2] for h in hits)
-    inv_pos, inv_orn = pb.invertTransform(pos, orn)
-    local = [pb.multiplyTransforms(inv_pos, inv_orn, h[3], (0, 0, 0, 1))[0][:2]
-             for h in hits if h[3][2] <= bottom + 0.003]
-    cx = sum(p[0] for p in local) / len(local)
-    cy = sum(p[1] for p in local) / len(local)
-    out = [(cx, cy)]
-    for k in range(8):
-        a = k * math.pi / 4
-        x, y = max(local, key=lambda p: (p[0] - cx) * math.cos(a) + (p[1] - cy) * math.sin(a))
-        d = math.hypot(x - cx, y - cy)
-        f = max(0.0, d - 0.003) / d if d > 1e-9 else 0.0
-        out.append((cx + (x - cx) * f, cy + (y - cy) * f))
-    return out
 
 
 def _tilt(orn: tuple[float, float, float, float]) -> float:
