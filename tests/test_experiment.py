@@ -132,6 +132,25 @@ def test_same_results_with_one_and_two_workers(tmp_path):
     assert [r["seed"] for r in one.rows] == list(range(10, 16))
 
 
+def test_pool_workers_start_from_the_scene_the_parent_loaded(tmp_path, monkeypatch):
+    """Forked workers get a copy of the parent's loaded scene and prepared program: one world is
+    loaded in all (in the parent), and the records are those of one worker."""
+    import semplan.experiment.worker as worker_module
+
+    log = tmp_path / "loads"
+    real = worker_module.World
+
+    def logged(*args, **kwargs):
+        with open(log, "a") as f:
+            f.write(f"{os.getpid()}\n")
+        return real(*args, **kwargs)
+
+    monkeypatch.setattr(worker_module, "World", logged)   # inherited by the forked workers
+    e = explore(spec(), 4, seed=3, workers=2, db=f"sqlite:///{tmp_path / 'p.sqlite'}")
+    assert log.read_text().split() == [str(os.getpid())]
+    assert sorted(r["seed"] for r in e.rows) == [3, 4, 5, 6] and all(r["status"] == "ok" for r in e.rows)
+
+
 def test_an_unexpected_error_is_recorded_and_the_exploration_goes_on(tmp_path, monkeypatch):
     import semplan.experiment.single as run_module
 

@@ -2,7 +2,8 @@
 each run committed to the trace store as it finishes.
 
 Run i of an exploration uses seed S+i. Workers keep one loaded scene each and restore it per run, so
-the records do not depend on which worker ran which seed. Every exploration is new in the store
+the records do not depend on which worker ran which seed (local worker processes are forked with a
+copy of the scene the parent loaded once). Every exploration is new in the store
 (an id, and a name if given); ``resume`` runs only the seeds missing from an earlier one; nothing
 deletes another exploration's runs except ``overwrite`` of a named one. A run that raises is
 recorded as an error, one past its time limit as a timeout; a worker process that dies is replaced;
@@ -14,6 +15,7 @@ from __future__ import annotations
 import gc
 import hashlib
 import json
+import multiprocessing as mp
 import os
 import signal
 from collections.abc import Callable, Iterator
@@ -22,6 +24,7 @@ from concurrent.futures.process import BrokenProcessPool
 from contextlib import contextmanager
 from dataclasses import asdict, dataclass, field
 from enum import StrEnum
+from multiprocessing.context import BaseContext
 from typing import Any
 
 from semplan.errors import SemplanError
@@ -226,11 +229,12 @@ def _sigterm_interrupts() -> Iterator[None]:
 _WORKER: Worker | None = None  # one per worker process (set by the pool's initializer), never in the parent
 
 
-def _init_worker(spec: Spec, limits: Limits) -> None:
+def _init_worker(spec: Spec, limits: Limits, loaded: Worker | None) -> None:
+    """A pool process's start: its worker is ``loaded`` (the parent's, copied by fork), else made here."""
     global _WORKER
     signal.signal(signal.SIGINT, signal.SIG_IGN)    # the parent stops the workers; Ctrl-C reaches it alone
     signal.signal(signal.SIGTERM, signal.SIG_DFL)
-    _WORKER = Worker(spec, limits=limits)
+    _WORKER = loaded if loaded is not None else Worker(spec, limits=limits)
     gc.freeze()   # a process that only makes runs: what they all reuse stays out of the collector's way
 
 
@@ -241,11 +245,27 @@ def _pool_job(job: Job) -> dict[str, Any]:
 
 def _run_pool(spec: Spec, todo: list[Job], workers: int, finished: Callable[[dict], None],
               limits: Limits) -> None:
+    """Run ``todo`` on ``workers`` processes. Where processes are forked, the scene is loaded and the
+    program prepared once, here, and every worker starts with a copy (PyBullet's DIRECT client lives in
+    the process's memory); elsewhere each worker loads its own."""
+    forks = "fork" in mp.get_all_start_methods()
+    loaded = Worker(spec, limits=limits) if forks else None
+    try:
+        _run_processes(spec, todo, workers, finished, limits, loaded,
+                       mp.get_context("fork") if forks else mp.get_context())
+    finally:
+        if loaded is not None:
+            loaded.close()
+
+
+def _run_processes(spec: Spec, todo: list[Job], workers: int, finished: Callable[[dict], None], limits: Limits,
+                   loaded: Worker | None, context: BaseContext) -> None:
     pending = list(todo)
     deaths: dict[Job, int] = {}
     watchdog = 2 * limits.seconds + 60   # a run ends itself after limits.seconds; this is for hangs outside it
     while pending:
-        pool = ProcessPoolExecutor(max_workers=workers, initializer=_init_worker, initargs=(spec, limits))
+        pool = ProcessPoolExecutor(max_workers=workers, mp_context=context, initializer=_init_worker,
+                                   initargs=(spec, limits, loaded))
         futures: dict[Future, Job] = {}
         try:
             queue = list(pending)
