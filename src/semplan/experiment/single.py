@@ -7,6 +7,7 @@ seeds reuse one prepared program; ``run`` is the Python API behind ``semplan run
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import cached_property
 from pathlib import Path
 from typing import Any
 
@@ -56,6 +57,11 @@ class Prepared:
     @property
     def program(self) -> Semspec | None:
         return self.interpretation.program if self.interpretation is not None else None
+
+    @cached_property
+    def program_text(self) -> str | None:
+        """The interpreted program, printed (once: every run of it records the same text)."""
+        return to_string(self.program) if self.program is not None else None
 
 
 def prepare(source: Semspec | str | Path | list, scene: Scene, rules: RuleBase | None = None) -> Prepared:
@@ -167,6 +173,6 @@ def run(source: Semspec | str | Path | list | None, *, scene: str | Scene = "kit
     finally:
         if own_world:
             world.close()
-    if prepared.program is not None:
-        result.extra["program"] = to_string(prepared.program)
+    if prepared.program_text is not None:
+        result.extra["program"] = prepared.program_text
     return result
