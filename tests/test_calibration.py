@@ -47,10 +47,11 @@ def test_a_second_world_reads_what_the_first_measured(world, cache):
     assert 0.0 < world.rest_offset["objects/mug.urdf"] < 0.01
 
 
-@pytest.mark.parametrize("damage", ["{not json", '{"key": "another"}', '{"offset": 1}'])
+@pytest.mark.parametrize("damage", ["{not json", '{"key": "another"}', '{"offset": 1}', "[1, 2]", "too large"])
 def test_a_damaged_cache_file_is_measured_again(world, cache, tmp_path, damage):
     for f in cache.glob("rest-*.json"):
-        (tmp_path / f.name).write_text(damage)
+        # too large: the right content after more spaces than a cache file may hold (it is not read)
+        (tmp_path / f.name).write_text(" " * (1 << 20) + f.read_text() if damage == "too large" else damage)
     for f in cache.glob("reach-*"):
         shutil.copy(f, tmp_path / f.name)   # (the arm's map is not solved again)
     w = World(load_scene("kitchen"), reach_cache=tmp_path, visuals=False)

@@ -154,7 +154,7 @@ def test_ik_for_every_candidate_is_still_there_to_compare_with(tmp_path):
     forms = read_all(TRAY_PROGRAM.read_text(), str(TRAY_PROGRAM))
     w = World(load_scene("kitchen"), reachability="ik", reach_cache=tmp_path)
     try:
-        assert w.robot.map is None and not list(tmp_path.iterdir())
+        assert w.robot.map is None and not list(tmp_path.glob("reach-*"))   # no map solved
         assert project_forms(forms, w, 1)[0].goal == (4, 4)
     finally:
         w.close()

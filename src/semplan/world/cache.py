@@ -16,6 +16,17 @@ def cache_folder() -> Path:
     return Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache") / "semplan"
 
 
+def read_small(path: Path, limit: int) -> bytes | None:
+    """``path``'s bytes, or ``None`` if it is absent, unreadable or larger than ``limit`` bytes (what a
+    cache holds is small; anything else there is not read into memory)."""
+    try:
+        if path.stat().st_size > limit:
+            return None
+        return path.read_bytes()
+    except OSError:
+        return None
+
+
 def write_whole(path: Path, data: bytes) -> None:
     """Write ``data`` to ``path`` whole or not at all (also when two processes write it at once); a
     folder that cannot be written is left alone (what was to be cached is measured again next time)."""

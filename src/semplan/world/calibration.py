@@ -16,7 +16,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from semplan.world.bullet import connect, pb, pybullet_data
-from semplan.world.cache import cache_folder, write_whole
+from semplan.world.cache import cache_folder, read_small, write_whole
 
 VERSION = 1
 DROP_STEPS = 240   # simulated steps (1 s) a model with mass settles on the plane
@@ -141,12 +141,15 @@ def _file_hash(name: str) -> str:
 
 
 def _read(path: Path, key: str) -> Rest | None:
+    raw = read_small(path, 1 << 20)
+    if raw is None:
+        return None
     try:
-        data = json.loads(path.read_text(encoding="utf-8"))
+        data = json.loads(raw)
         if data.get("key") != key:
             return None
         return Rest(float(data["offset"]), tuple((float(x), float(y)) for x, y in data["sole"]))
-    except (OSError, ValueError, KeyError, TypeError):
+    except (OSError, ValueError, KeyError, TypeError, AttributeError):
         return None   # absent or damaged: measured again
 
 

@@ -35,7 +35,7 @@ from enum import StrEnum
 from pathlib import Path
 
 from semplan.world.bullet import connect, pb, pybullet_data
-from semplan.world.cache import cache_folder, write_whole
+from semplan.world.cache import cache_folder, read_small, write_whole
 
 VERSION = 2
 STEP = 0.01                 # grid spacing (m) in r and dz
@@ -246,8 +246,11 @@ def _wrist_sign(body: int, arm: ArmModel, solutions: list[Joints | None], cid: d
 def _read(path: Path, key: str) -> ReachMap | None:
     """The map cached at ``path`` (a line of JSON saying what it is, then every node's reached flag and
     its joints as doubles), or ``None`` when it is absent, damaged or another map."""
+    data = read_small(path, 64 << 20)
+    if data is None:
+        return None
     try:
-        head, _, body = path.read_bytes().partition(b"\n")
+        head, _, body = data.partition(b"\n")
         meta = json.loads(head)
         if meta.get("key") != key or meta.get("byteorder") != sys.byteorder:
             return None
@@ -255,7 +258,7 @@ def _read(path: Path, key: str) -> ReachMap | None:
         n = nr * nz
         reached, joints = body[:n], array("d")
         joints.frombytes(body[n:])
-    except (OSError, ValueError, KeyError, TypeError):
+    except (OSError, ValueError, KeyError, TypeError, AttributeError):
         return None   # absent or damaged: solved again
     if len(reached) != n or reached.translate(None, b"\x00\x01") or len(joints) != n * width:
         return None
