@@ -4,11 +4,12 @@ damaged."""
 
 import json
 import shutil
+from pathlib import Path
 
 import pybullet_data
 import pytest
 
-from semplan.world import World, load_scene
+from semplan.world import World, load_scene, parse_scene
 from semplan.world.bullet import connect, pb
 from semplan.world.calibration import measure, rest_key, rests
 
@@ -29,6 +30,8 @@ def test_each_movable_model_is_measured_once_and_cached(world, cache):
     files = sorted(cache.glob("rest-*.json"))
     models = {b.model for b in world.bodies.values() if b.movable}
     assert len(files) == len(models) == 2          # the mug and the tray, whatever the number of cups
+    assert {f.name for f in files} == {f"rest-{rest_key(b.id, 1.0, world.cid)}.json"
+                                       for b in world.bodies.values() if b.movable}
     for f in files:
         data = json.loads(f.read_text())
         assert f.name == f"rest-{data['key']}.json" and len(data["sole"]) == 9
@@ -42,14 +45,42 @@ def test_a_second_world_reads_what_the_first_measured(world, cache):
         again.close()
     paths = {(b.model, 1.0): world.scene.model_path(b.model) for b in world.bodies.values() if b.movable}
     fresh = measure(paths)
-    for (model, _), rest in fresh.items():   # what is read is exactly what is measured
-        assert rest.offset == world.rest_offset[model] and list(rest.sole) == world.soles[model]
-    assert 0.0 < world.rest_offset["objects/mug.urdf"] < 0.01
+    for b in world.bodies.values():   # what is read is exactly what is measured
+        if b.movable:
+            rest = fresh[(b.model, 1.0)]
+            assert rest.offset == world.rest_offset[b.name] and list(rest.sole) == world.soles[b.name]
+    assert 0.0 < world.rest_offset["cup-1"] < 0.01
+
+
+def test_the_same_model_at_another_scale_rests_as_it_does(world, cache, tmp_path):
+    """Each body rests as its model at its own scale does (a mug half again as large has a sole half
+    again as wide), not as the last-measured scale of its model."""
+    kitchen = (Path(__file__).parent.parent / "src" / "semplan" / "data" / "scenes" / "kitchen.yaml").read_text()
+    text = kitchen.replace("    model: objects/mug.urdf\n", "    model: objects/mug.urdf\n    scale: 1.0\n", 1)
+    text = text.replace("robot:\n", """  - name: big-cup
+    type: cup
+    model: objects/mug.urdf
+    scale: 1.5
+    on: destination-table
+    region: [[-0.1, 0.1], [-0.05, 0.05]]
+robot:
+""", 1)
+    for f in cache.glob("reach-*"):
+        shutil.copy(f, tmp_path / f.name)   # (the arm's map is not solved again)
+    w = World(parse_scene(text, "two-mugs.yaml"), reach_cache=tmp_path, visuals=False)
+    try:
+        width = {n: max(x for x, _ in w.soles[n]) - min(x for x, _ in w.soles[n]) for n in ("cup-1", "big-cup")}
+        assert width["big-cup"] == pytest.approx(1.5 * width["cup-1"], rel=0.15)
+        assert w.rest_offset["big-cup"] != w.rest_offset["cup-1"]
+        assert len(list(tmp_path.glob("rest-*.json"))) == 3   # the tray, the mug, the mug at 1.5
+    finally:
+        w.close()
 
 
 @pytest.mark.parametrize("damage", ["{not json", '{"key": "another"}', '{"offset": 1}', "[1, 2]", "too large"])
 def test_a_damaged_cache_file_is_measured_again(world, cache, tmp_path, damage):
-    for f in cache.glob("rest-*.json"):
+    used = [cache / f"rest-{rest_key(b.id, 1.0, world.cid)}.json" for b in world.bodies.values() if b.movable]
+    for f in used:
         # too large: the right content after more spaces than a cache file may hold (it is not read)
         (tmp_path / f.name).write_text(" " * (1 << 20) + f.read_text() if damage == "too large" else damage)
     for f in cache.glob("reach-*"):
@@ -57,7 +88,7 @@ def test_a_damaged_cache_file_is_measured_again(world, cache, tmp_path, damage):
     w = World(load_scene("kitchen"), reach_cache=tmp_path, visuals=False)
     try:
         assert w.rest_offset == world.rest_offset and w.soles == world.soles
-        for f in cache.glob("rest-*.json"):
+        for f in used:
             assert (tmp_path / f.name).read_text() == f.read_text()   # and written whole
     finally:
         w.close()
@@ -91,4 +122,4 @@ def test_a_folder_that_cannot_be_written_only_costs_measuring_again(world, tmp_p
     blocked.write_text("")
     paths = {(b.model, 1.0): (world.scene.model_path(b.model), b.id) for b in world.bodies.values() if b.movable}
     found = rests(paths, world.cid, blocked / "cache")
-    assert {m: r.offset for (m, _), r in found.items()} == world.rest_offset
+    assert all(found[(b.model, 1.0)].offset == world.rest_offset[b.name] for b in world.bodies.values() if b.movable)

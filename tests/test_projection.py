@@ -146,7 +146,7 @@ def test_contacts_found_in_a_run_of_rejections_reject_only_what_pybullet_would()
             sample = (x, y, math.nan if z is None else z, 0.0)
             full = res.placement_free(cup, sample, table)
             if not math.isnan(sample[2]) and contacts.certain(
-                    cup.id, (x, y, sample[2] + w.rest_offset.get(cup.model, 0.0)), 0.0):
+                    cup.id, (x, y, sample[2] + w.rest_offset[cup.name]), 0.0):
                 reused += 1
             assert res.placement_free(cup, sample, table, contacts) == full
             agreed += 1
@@ -269,10 +269,10 @@ def test_a_place_is_free_where_only_the_object_itself_stands(world):
         (p, q), p0, q0 = world.pose(cup1.id), (x, y, z), orn
         return math.dist(p, p0) < 1e-12 and math.dist(q, q0) < 1e-12
 
-    assert res.placement_free(cup1, (x, y, z - world.rest_offset.get(cup1.model, 0.0), yaw), table)
+    assert res.placement_free(cup1, (x, y, z - world.rest_offset[cup1.name], yaw), table)
     assert unmoved()
     (x2, y2, z2), _ = world.pose(cup2.id)
-    assert not res.placement_free(cup1, (x2, y2, z2 - world.rest_offset.get(cup2.model, 0.0), yaw), table)
+    assert not res.placement_free(cup1, (x2, y2, z2 - world.rest_offset[cup2.name], yaw), table)
     assert unmoved()
 
 

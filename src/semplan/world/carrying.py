@@ -105,7 +105,7 @@ class Carrying:
     def rest_pose(self, body: Body, sample: tuple[float, float, float, float]) -> tuple[float, float, float]:
         """Where ``body``'s base frame is when it stands at place sample ``sample``."""
         x, y, z, _ = sample
-        return (x, y, z + self.world.rest_offset.get(body.model, 0.0))
+        return (x, y, z + self.world.rest_offset.get(body.name, 0.0))
 
     def grip_for(self, pos: tuple, yaw: float) -> tuple[float, float, float]:
         """Where the gripper must be for the held object to end at ``pos`` (the grasp's offset kept)."""

@@ -154,7 +154,7 @@ class Resolution:
         world = self.world
         if math.isnan(z):
             return False
-        pos = (x, y, z + world.rest_offset.get(body.model, 0.0))
+        pos = (x, y, z + world.rest_offset.get(body.name, 0.0))
         if contacts is not None and contacts.certain(body.id, pos, yaw):
             return False
         saved = world.pose(body.id)
@@ -187,7 +187,7 @@ class Resolution:
         the sole's points; walls it would press into are found by the contact check."""
         world = self.world
         x, y, z, yaw = s
-        sole = world.soles.get(body.model)
+        sole = world.soles.get(body.name)
         if sole:
             c, n = math.cos(yaw), math.sin(yaw)
             points = [(x + c * px - n * py, y + n * px + c * py) for px, py in sole]

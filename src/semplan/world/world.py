@@ -159,8 +159,8 @@ class World:
         self.links = {b.id: pb.getNumJoints(b.id, **self.cid) for b in self.bodies.values()}  # besides the base
         self.dynamic_ids = [b.id for b in self.bodies.values()
                             if b.movable and pb.getDynamicsInfo(b.id, -1, **self.cid)[0] > 0]
-        self.rest_offset: dict[str, float] = {}
-        self.soles: dict[str, list[tuple[float, float]]] = {}   # where each model touches the ground
+        self.rest_offset: dict[str, float] = {}   # a movable body's name -> how far above a surface it rests
+        self.soles: dict[str, list[tuple[float, float]]] = {}   # ... and where it touches the ground
         self.locations: dict[str, NamedLocation] = {}
         for loc in scene.locations:
             for named in self._expand_location(loc):
@@ -200,12 +200,15 @@ class World:
         return places_along(loc, ((lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2), half, hi[2], yaw)
 
     def _calibrate(self, cache: Path | None) -> None:
-        """How far above a surface each movable model's origin rests, and its sole (``calibration``)."""
-        models = {(b.model, self._scale(b)): b for b in self.bodies.values() if b.movable}
+        """How far above a surface each movable body's origin rests, and its sole, as its model at its
+        scale rests (``calibration``: measured once per model and scale)."""
+        movable = [b for b in self.bodies.values() if b.movable]
+        models = {(b.model, self._scale(b)): b for b in movable}
         found = rests({m: (self.scene.model_path(m[0]), b.id) for m, b in models.items()}, self.cid, cache)
-        for (model, _), rest in found.items():
-            self.rest_offset[model] = rest.offset
-            self.soles[model] = list(rest.sole)
+        for b in movable:
+            rest = found[(b.model, self._scale(b))]
+            self.rest_offset[b.name] = rest.offset
+            self.soles[b.name] = list(rest.sole)
 
     def _scale(self, body: Body) -> float:
         return next((o.scale for o in self.scene.objects if o.name == body.name), 1.0)
@@ -238,7 +241,7 @@ class World:
             # on the support's surface where it is (a ray), as a placed object is put: its box's top
             # lies a collision margin above it, and an object put there would hang a millimetre high
             surface = self.surface_z(table.id, x, y)
-            z = (hi[2] if surface is None else surface) + self.rest_offset[body.model]
+            z = (hi[2] if surface is None else surface) + self.rest_offset[body.name]
             self.set_pose(body.id, (x, y, z), yaw_quat(yaw))
         self.robot.reset()
         return state
