@@ -331,7 +331,7 @@ def test_bench_reports_every_figure(monkeypatch):
     figures = json.loads(result.stdout)
     for key in ("run_median_ms", "interpret_ms", "db_write_share", "runs_per_s_1_worker", "runs_per_s_2_workers",
                 "speedup_1_to_2", "speedup_1_to_2_after_start", "speedup_1_to_2_all_runs", "wall_s_340_runs_2_workers",
-                "cli_help_s",
+                "first_run_saved_s_1_worker", "first_run_saved_s_2_workers", "cli_help_s",
                 "cli_parse_s"):
         assert figures[key] is not None and figures[key] > 0
     assert figures["reached_goal"] >= 10
@@ -348,6 +348,7 @@ def test_bench_reports_every_figure(monkeypatch):
     assert table.exit_code == 0 and "PyBullet floor" in table.stdout and "met" in table.stdout
     assert f"{figures['floor_ratio']:.2f}x" in table.stdout
     assert f"{figures['floor_16_to_4']:.2f}x" in table.stdout
+    assert f"{figures['first_run_saved_s_2_workers']:.2f} s" in table.stdout
     assert runner.invoke(app, ["bench", "--runs", "0"]).exit_code == 2
 
 

@@ -61,6 +61,8 @@ def bench_command(
         ("speed-up 1 -> 2 workers", f"{figures['speedup_1_to_2']:.2f}x", *met("speedup_1_to_2")),
         ("the same from the first run saved to the last", f"{figures['speedup_1_to_2_after_start']:.2f}x", "", ""),
         (f"the same over all {figures['runs']} runs (one pair)", f"{figures['speedup_1_to_2_all_runs']:.2f}x", "", ""),
+        ("start-up: the first run saved after (1 / 2 workers)", f"{figures['first_run_saved_s_1_worker']:.2f} s / "
+         f"{figures['first_run_saved_s_2_workers']:.2f} s", "", ""),
         ("semplan --help, a new process", f"{figures['cli_help_s']:.2f} s", *met("cli_help_s")),
         ("semplan parse SENTENCE, a new process", f"{figures['cli_parse_s']:.2f} s", *met("cli_parse_s")),
         ("340 runs, 2 workers, with start-up" + ("" if figures["runs"] == 340 else

@@ -46,7 +46,7 @@ def bench(*, runs: int = 340, single_runs: int = 60, workers: int = 2, progress:
     ``frozen_heap``) beside the PyBullet floor of the same runs,
     preparation time (rules loaded and the semspec interpreted), DB write overhead, the 16-cup run
     against the 4-cup one (and their PyBullet floors), throughput on 1 and 2 workers (with their start-up,
-    and from the first run saved to the last), and the wall time of ``runs`` runs on 2 workers and on 1.
+    and from the first run saved to the last; the start-up: when the first run is saved), and the wall time of ``runs`` runs on 2 workers and on 1.
     ``progress(stage, done, total)`` is told how far each stage is."""
     say = progress or (lambda stage, done, total: None)
     spec = Spec(SEMSPEC, SourceKind.SEMSPEC)
@@ -105,6 +105,7 @@ def bench(*, runs: int = 340, single_runs: int = 60, workers: int = 2, progress:
         n = max(20, runs // 3)
         wall_one = wall_two = 0.0
         steady_one = steady_two = 0.0   # from the first run saved to the last: the start-up left out
+        first_saved: dict[int, list[float]] = {1: [], workers: []}   # the start-up: when the first run was saved
         for rep in range(SPEEDUP_PAIRS):
             for count in (1, workers):
                 saved: list[float] = []
@@ -119,6 +120,7 @@ def bench(*, runs: int = 340, single_runs: int = 60, workers: int = 2, progress:
                         progress=saving)
                 elapsed = time.perf_counter() - start
                 steady = saved[-1] - saved[0]
+                first_saved[count].append(saved[0] - start)
                 if count == 1:
                     wall_one, steady_one = wall_one + elapsed, steady_one + steady
                 else:
@@ -145,6 +147,8 @@ def bench(*, runs: int = 340, single_runs: int = 60, workers: int = 2, progress:
         "speedup_1_to_2": wall_one / wall_two,
         "speedup_1_to_2_after_start": steady_one / steady_two,
         "speedup_1_to_2_all_runs": wall_all_one / wall,
+        "first_run_saved_s_1_worker": statistics.median(first_saved[1]),
+        "first_run_saved_s_2_workers": statistics.median(first_saved[workers]),
         "wall_s_340_runs_2_workers": wall * 340 / runs,
         "runs": runs, "reached_goal": sum(1 for r in exploration.rows if r["goal_reached"]),
         "cli_help_s": _command_s(["--help"]),
