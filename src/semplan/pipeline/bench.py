@@ -46,7 +46,8 @@ def bench(*, runs: int = 340, single_runs: int = 60, workers: int = 2, progress:
     ``frozen_heap``) beside the PyBullet floor of the same runs,
     preparation time (rules loaded and the semspec interpreted), DB write overhead, the 16-cup run
     against the 4-cup one (and their PyBullet floors), throughput on 1 and 2 workers (with their start-up,
-    and from the first run saved to the last; the start-up: when the first run is saved), and the wall time of ``runs`` runs on 2 workers and on 1.
+    and from the first run saved to the last), their start-up (when the first run is saved), and the
+    wall time of ``runs`` runs on 2 workers and on 1.
     ``progress(stage, done, total)`` is told how far each stage is."""
     say = progress or (lambda stage, done, total: None)
     spec = Spec(SEMSPEC, SourceKind.SEMSPEC)
