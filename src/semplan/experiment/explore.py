@@ -18,6 +18,7 @@ import json
 import multiprocessing as mp
 import os
 import signal
+import sys
 from collections.abc import Callable, Iterator
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
@@ -245,10 +246,11 @@ def _pool_job(job: Job) -> dict[str, Any]:
 
 def _run_pool(spec: Spec, todo: list[Job], workers: int, finished: Callable[[dict], None],
               limits: Limits) -> None:
-    """Run ``todo`` on ``workers`` processes. Where processes are forked, the scene is loaded and the
-    program prepared once, here, and every worker starts with a copy (PyBullet's DIRECT client lives in
-    the process's memory); elsewhere each worker loads its own."""
-    forks = "fork" in mp.get_all_start_methods()
+    """Run ``todo`` on ``workers`` processes. On Linux the processes are forked: the scene is loaded and
+    the program prepared once, here, and every worker starts with a copy (PyBullet's DIRECT client lives
+    in the process's memory). Elsewhere (where forking a process that has loaded libraries is not safe)
+    each worker loads its own."""
+    forks = sys.platform.startswith("linux")
     loaded = Worker(spec, limits=limits) if forks else None
     try:
         _run_processes(spec, todo, workers, finished, limits, loaded,
