@@ -132,6 +132,7 @@ def test_same_results_with_one_and_two_workers(tmp_path):
     assert [r["seed"] for r in one.rows] == list(range(10, 16))
 
 
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="workers are forked from the loaded scene on Linux only")
 def test_pool_workers_start_from_the_scene_the_parent_loaded(tmp_path, monkeypatch):
     """Forked workers get a copy of the parent's loaded scene and prepared program: one world is
     loaded in all (in the parent), and the records are those of one worker."""
