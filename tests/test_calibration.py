@@ -77,12 +77,16 @@ robot:
         w.close()
 
 
-@pytest.mark.parametrize("damage", ["{not json", '{"key": "another"}', '{"offset": 1}', "[1, 2]", "too large"])
+@pytest.mark.parametrize("damage", ["{not json", '{"key": "another"}', '{"offset": 1}', "[1, 2]", "too large",
+                                    "not a number"])
 def test_a_damaged_cache_file_is_measured_again(world, cache, tmp_path, damage):
     used = [cache / f"rest-{rest_key(b.id, 1.0, world.cid)}.json" for b in world.bodies.values() if b.movable]
     for f in used:
         # too large: the right content after more spaces than a cache file may hold (it is not read)
-        (tmp_path / f.name).write_text(" " * (1 << 20) + f.read_text() if damage == "too large" else damage)
+        text = f.read_text()
+        text = {"too large": " " * (1 << 20) + text,
+                "not a number": text.replace('"offset": ', '"offset": NaN, "was": ')}.get(damage, damage)
+        (tmp_path / f.name).write_text(text)
     for f in cache.glob("reach-*"):
         shutil.copy(f, tmp_path / f.name)   # (the arm's map is not solved again)
     w = World(load_scene("kitchen"), reach_cache=tmp_path, visuals=False)

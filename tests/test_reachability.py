@@ -61,13 +61,23 @@ def test_a_second_world_reads_the_same_map(world, cache):
         again.close()
 
 
-@pytest.mark.parametrize("damage", ["not json", "cut short", "bad flags"])
+@pytest.mark.parametrize("damage", ["not json", "cut short", "bad flags", "no joints", "another grid", "a list"])
 def test_a_damaged_cache_file_is_solved_again(world, cache, tmp_path, damage):
     key = world.robot.map.key
     good = (cache / f"reach-{key}.bin").read_bytes()
     head, _, body = good.partition(b"\n")
+    meta = json.loads(head)
+    n, nr = meta["nr"] * meta["nz"], meta["nr"]
+
+    def told(**change):
+        return json.dumps({**meta, **change}).encode() + b"\n"
+
     bad = {"not json": b"{not json\n" + body, "cut short": good[:-8],
-           "bad flags": head + b"\n" + b"\x02" + body[1:]}[damage]
+           "bad flags": head + b"\n" + b"\x02" + body[1:],
+           # consistent in itself, but not what the arm needs: no joints to seed IK with, a smaller grid
+           "no joints": told(width=0) + body[:n],
+           "another grid": told(nz=meta["nz"] - 1) + body[:n - nr] + body[n:n + 8 * 7 * (n - nr)],
+           "a list": b"[1, 2]\n" + body}[damage]
     (tmp_path / f"reach-{key}.bin").write_bytes(bad)
     w = World(load_scene("kitchen"), reach_cache=tmp_path)
     try:

@@ -148,9 +148,12 @@ def _read(path: Path, key: str) -> Rest | None:
         data = json.loads(raw)
         if data.get("key") != key:
             return None
-        return Rest(float(data["offset"]), tuple((float(x), float(y)) for x, y in data["sole"]))
+        rest = Rest(float(data["offset"]), tuple((float(x), float(y)) for x, y in data["sole"]))
     except (OSError, ValueError, KeyError, TypeError, AttributeError):
-        return None   # absent or damaged: measured again
+        return None   # damaged: measured again
+    if not all(math.isfinite(v) for v in (rest.offset, *(c for p in rest.sole for c in p))):
+        return None   # (JSON may say NaN or Infinity)
+    return rest
 
 
 def _write(path: Path, key: str, rest: Rest) -> None:

@@ -174,7 +174,7 @@ def reach_map(arm: ArmModel, kinematics: Sequence[object], folder: Path | None =
     key = map_key(arm, kinematics)
     folder = cache_folder() if folder is None else folder
     path = folder / f"reach-{key}.bin"
-    loaded = _read(path, key)
+    loaded = _read(path, key, len(arm.joints))
     if loaded is not None:
         return loaded
     solved = solve_map(arm, key)
@@ -185,8 +185,7 @@ def reach_map(arm: ArmModel, kinematics: Sequence[object], folder: Path | None =
 def solve_map(arm: ArmModel, key: str = "") -> ReachMap:
     """Solve every grid node by IK from the arm's home pose, in a client of its own. (Seeding a node from
     its solved neighbour reaches further, but into folded arm poses no robot would take.)"""
-    nr = int(round(R_MAX / STEP)) + 1
-    nz = int(round((DZ_MAX - DZ_MIN) / STEP)) + 1
+    nr, nz = _grid()
     client = connect()
     cid = {"physicsClientId": client}
     try:
@@ -243,27 +242,33 @@ def _wrist_sign(body: int, arm: ArmModel, solutions: list[Joints | None], cid: d
     return 1.0 if turn > 0 else -1.0
 
 
-def _read(path: Path, key: str) -> ReachMap | None:
+def _grid() -> tuple[int, int]:
+    """The grid's node counts in r and in dz."""
+    return int(round(R_MAX / STEP)) + 1, int(round((DZ_MAX - DZ_MIN) / STEP)) + 1
+
+
+def _read(path: Path, key: str, width: int) -> ReachMap | None:
     """The map cached at ``path`` (a line of JSON saying what it is, then every node's reached flag and
-    its joints as doubles), or ``None`` when it is absent, damaged or another map."""
+    its ``width`` joints as doubles), or ``None`` when it is absent, damaged or another map."""
     data = read_small(path, 64 << 20)
     if data is None:
         return None
+    nr, nz = _grid()
+    n = nr * nz
     try:
         head, _, body = data.partition(b"\n")
         meta = json.loads(head)
-        if meta.get("key") != key or meta.get("byteorder") != sys.byteorder:
+        if (meta.get("key"), meta.get("byteorder"), meta.get("nr"), meta.get("nz"), meta.get("width"),
+                meta.get("step"), meta.get("dz_min")) != (key, sys.byteorder, nr, nz, width, STEP, DZ_MIN) \
+                or meta.get("wrist_sign") not in (1.0, -1.0):
             return None
-        nr, nz, width = int(meta["nr"]), int(meta["nz"]), int(meta["width"])
-        n = nr * nz
         reached, joints = body[:n], array("d")
         joints.frombytes(body[n:])
-    except (OSError, ValueError, KeyError, TypeError, AttributeError):
-        return None   # absent or damaged: solved again
+    except (OSError, ValueError, TypeError, AttributeError):
+        return None   # damaged: solved again
     if len(reached) != n or reached.translate(None, b"\x00\x01") or len(joints) != n * width:
         return None
-    return ReachMap(key, float(meta["step"]), float(meta["dz_min"]), nr, nz, float(meta["wrist_sign"]), width,
-                    reached, joints)
+    return ReachMap(key, STEP, DZ_MIN, nr, nz, float(meta["wrist_sign"]), width, reached, joints)
 
 
 def _write(path: Path, m: ReachMap) -> None:
