@@ -333,8 +333,9 @@ def test_bench_reports_every_figure(monkeypatch):
     for key in ("run_median_ms", "interpret_ms", "db_write_share", "runs_per_s_1_worker", "runs_per_s_2_workers",
                 "speedup_1_to_2", "speedup_1_to_2_after_start", "speedup_1_to_2_all_runs", "wall_s_340_runs_2_workers",
                 "first_run_saved_s_1_worker", "first_run_saved_s_2_workers", "cli_help_s",
-                "cli_parse_s"):
+                "cli_parse_s", "corunning_alone_ms", "corunning_together_ms", "corunning_slowdown"):
         assert figures[key] is not None and figures[key] > 0
+    assert figures["speedup_ceiling_1_to_2"] == pytest.approx(2 / figures["corunning_slowdown"])
     assert figures["reached_goal"] >= 10
     assert 0 < figures["floor_ms"] < figures["floor_run_median_ms"] and figures["floor_ratio"] > 1
     assert figures["floor_16_cups_ms"] > figures["floor_ms"] and figures["floor_16_to_4"] > 1   # more calls
@@ -350,7 +351,36 @@ def test_bench_reports_every_figure(monkeypatch):
     assert f"{figures['floor_ratio']:.2f}x" in table.stdout
     assert f"{figures['floor_16_to_4']:.2f}x" in table.stdout
     assert f"{figures['first_run_saved_s_2_workers']:.2f} s" in table.stdout
+    assert f"{figures['speedup_ceiling_1_to_2']:.2f}x" in table.stdout
     assert runner.invoke(app, ["bench", "--runs", "0"]).exit_code == 2
+
+
+def test_corunning_times_the_same_runs_alone_and_in_two_processes_at_once(monkeypatch):
+    """The slowdown is the two processes' time per run over this one's, and the ceiling 2 / slowdown;
+    each process makes every run (one to warm up, then the timed ones)."""
+    from semplan.experiment import corunning as module
+
+    worker = Worker(spec())
+    try:
+        figures = module.corunning(worker, [0, 1], rounds=2)
+        assert figures["seeds"] == [0, 1]
+        assert figures["alone_ms"] > 0 and figures["together_ms"] > 0
+        assert figures["slowdown"] == pytest.approx(figures["together_ms"] / figures["alone_ms"])
+        assert figures["speedup_ceiling"] == pytest.approx(2 / figures["slowdown"])
+        with pytest.raises(ValueError):
+            module.corunning(worker, [])
+        # a process that breaks says so in the parent, and the other one does not wait for it forever
+        parent, real = os.getpid(), module.run_seconds
+        monkeypatch.setattr(module, "run_seconds", lambda w, seeds: real(w, seeds) if os.getpid() == parent else 1 / 0)
+        with pytest.raises(RuntimeError, match="ZeroDivisionError"):
+            module.corunning(worker, [0])
+        monkeypatch.setattr(Worker, "run", lambda self, job: os._exit(3) if os.getpid() != parent else {})
+        start = time.perf_counter()
+        with pytest.raises(RuntimeError, match="without an answer"):
+            module.corunning(worker, [0])
+        assert time.perf_counter() - start < 30
+    finally:
+        worker.close()
 
 
 def test_the_floor_replays_exactly_the_calls_a_run_makes():

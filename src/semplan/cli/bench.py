@@ -58,6 +58,9 @@ def bench_command(
          f"({figures['floor_16_to_4']:.2f}x)", "", ""),
         ("runs/s, 1 worker", f"{figures['runs_per_s_1_worker']:.1f}", "", ""),
         ("runs/s, 2 workers", f"{figures['runs_per_s_2_workers']:.1f}", "", ""),
+        ("two processes' runs at once, each (one alone)", f"{figures['corunning_together_ms']:.1f} ms "
+         f"({figures['corunning_alone_ms']:.1f} ms)", "", ""),
+        ("so 1 -> 2 workers reach at most (2 / their ratio)", f"{figures['speedup_ceiling_1_to_2']:.2f}x", "", ""),
         ("speed-up 1 -> 2 workers", f"{figures['speedup_1_to_2']:.2f}x", *met("speedup_1_to_2")),
         ("the same from the first run saved to the last", f"{figures['speedup_1_to_2_after_start']:.2f}x", "", ""),
         (f"the same over all {figures['runs']} runs (one pair)", f"{figures['speedup_1_to_2_all_runs']:.2f}x", "", ""),

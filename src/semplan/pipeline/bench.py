@@ -11,6 +11,7 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
+from semplan.experiment.corunning import corunning
 from semplan.experiment.explore import explore
 from semplan.experiment.floor import floor
 from semplan.experiment.single import prepare
@@ -26,6 +27,7 @@ SEMSPEC = ("[(:dispositivematerialaction . set) (:actee . table) (:client . [(:q
 Stage = Callable[[str, int, int], None]   # (what, done, total)
 SPEEDUP_PAIRS = 2   # explorations on 1 and on 2 workers, in turn, for the speed-up
 FLOOR_16_SEEDS = 4  # the 16-cup floor's seeds (0..3; the 4-cup floor's first ones)
+CORUNNING_SEEDS = 20  # the runs timed alone and in two processes at once (seeds 0..19)
 
 # issue 12's targets: figure -> (test, as written)
 TARGETS: dict[str, tuple[Callable[[dict[str, Any]], bool], str]] = {
@@ -45,9 +47,10 @@ def bench(*, runs: int = 340, single_runs: int = 60, workers: int = 2, progress:
     """Per-run median (one process, record included, the heap frozen as an exploration freezes it:
     ``frozen_heap``) beside the PyBullet floor of the same runs,
     preparation time (rules loaded and the semspec interpreted), DB write overhead, the 16-cup run
-    against the 4-cup one (and their PyBullet floors), throughput on 1 and 2 workers (with their start-up,
-    and from the first run saved to the last), their start-up (when the first run is saved), and the
-    wall time of ``runs`` runs on 2 workers and on 1.
+    against the 4-cup one (and their PyBullet floors), how much two processes making runs at once slow
+    each other (the ceiling of a second worker's speed-up on this machine), throughput on 1 and 2 workers
+    (with their start-up, and from the first run saved to the last), their start-up (when the first run
+    is saved), and the wall time of ``runs`` runs on 2 workers and on 1.
     ``progress(stage, done, total)`` is told how far each stage is."""
     say = progress or (lambda stage, done, total: None)
     spec = Spec(SEMSPEC, SourceKind.SEMSPEC)
@@ -70,6 +73,8 @@ def bench(*, runs: int = 340, single_runs: int = 60, workers: int = 2, progress:
             store.close()
             say("the PyBullet floor (the same runs' calls replayed)", 0, 1)
             floor_figures = floor(lambda seed: worker.run(Job(seed)), list(range(10)))
+            say("two processes making runs at once, against one alone", 0, 1)
+            shared = corunning(worker, list(range(CORUNNING_SEEDS)))
             interp = []
             for i in range(20):
                 say("load rules + interpret", i, 20)
@@ -143,6 +148,10 @@ def bench(*, runs: int = 340, single_runs: int = 60, workers: int = 2, progress:
         "floor_16_cups_ms": statistics.median(big_floor["floor_ms_by_seed"]),
         "floor_16_to_4": statistics.median(big_floor["floor_ms_by_seed"])
         / statistics.median(floor_figures["floor_ms_by_seed"][:FLOOR_16_SEEDS]),
+        "corunning_alone_ms": shared["alone_ms"],
+        "corunning_together_ms": shared["together_ms"],
+        "corunning_slowdown": shared["slowdown"],
+        "speedup_ceiling_1_to_2": shared["speedup_ceiling"],
         "runs_per_s_2_workers": SPEEDUP_PAIRS * n / wall_two,
         "runs_per_s_1_worker": SPEEDUP_PAIRS * n / wall_one,
         "speedup_1_to_2": wall_one / wall_two,
