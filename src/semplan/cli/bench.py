@@ -19,7 +19,8 @@ def bench_command(
     as_json: Annotated[bool, typer.Option("--json", help="Print the figures as JSON.")] = False,
 ) -> None:
     """Measure, against issue 12's targets: the per-run median beside the PyBullet floor of the same runs,
-    interpretation, parsing, DB writes, the 16-cup run, 1 -> 2 workers and the 340-run wall time."""
+    interpretation, parsing, DB writes, the 16-cup run, how much two processes making runs at once slow
+    each other (what that leaves a second worker), 1 -> 2 workers and the 340-run wall time."""
     if runs < 1:
         raise bad_input("--runs must be at least 1")
     with Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), console=err,
