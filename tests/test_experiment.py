@@ -362,15 +362,19 @@ def test_corunning_times_the_same_runs_alone_and_in_two_processes_at_once(monkey
 
     worker = Worker(spec())
     try:
+        timed = []
+        real = module.run_seconds
+        monkeypatch.setattr(module, "run_seconds", lambda w, seeds: timed.append(os.getpid()) or real(w, seeds))
         figures = module.corunning(worker, [0, 1], rounds=2)
-        assert figures["seeds"] == [0, 1]
-        assert figures["alone_ms"] > 0 and figures["together_ms"] > 0
-        assert figures["slowdown"] == pytest.approx(figures["together_ms"] / figures["alone_ms"])
+        assert figures["seeds"] == [0, 1] and figures["rounds"] == 2
+        assert timed == [os.getpid()] * 3   # alone, (together), alone, (together), alone: here
+        assert figures["alone_ms"] > 0 and figures["together_ms"] > 0 and figures["slowdown"] > 0
         assert figures["speedup_ceiling"] == pytest.approx(2 / figures["slowdown"])
-        with pytest.raises(ValueError):
-            module.corunning(worker, [])
+        for seeds, rounds in (([], 1), ([0], 0)):
+            with pytest.raises(ValueError):
+                module.corunning(worker, seeds, rounds=rounds)
         # a process that breaks says so in the parent, and the other one does not wait for it forever
-        parent, real = os.getpid(), module.run_seconds
+        parent = os.getpid()
         monkeypatch.setattr(module, "run_seconds", lambda w, seeds: real(w, seeds) if os.getpid() == parent else 1 / 0)
         with pytest.raises(RuntimeError, match="ZeroDivisionError"):
             module.corunning(worker, [0])

@@ -12,12 +12,12 @@ import statistics
 import sys
 import time
 from multiprocessing.connection import Connection
-from multiprocessing.synchronize import Barrier
 from typing import Any
 
 from semplan.experiment.worker import Job, Spec, Worker
 
-START_TIMEOUT_S = 120.0   # the longest a process may take to start (and load its scene where it must)
+ANSWER_TIMEOUT_S = 600.0   # the longest a process may take to start (loading its scene where it must) or to
+                           # make its runs, before the measurement gives up on it
 
 
 def run_seconds(worker: Worker, seeds: list[int]) -> float:
@@ -28,69 +28,84 @@ def run_seconds(worker: Worker, seeds: list[int]) -> float:
     return time.perf_counter() - start
 
 
-def corunning(loaded: Worker, seeds: list[int], rounds: int = 2) -> dict[str, Any]:
-    """The runs of ``seeds`` alone in this process (``rounds`` times, around the rest), and in two
-    processes started together (on Linux forked from ``loaded``; elsewhere each loads ``loaded.spec``).
-    Each process makes one run before it is timed, as ``loaded`` has: its first run also pays for
-    its start. Returns the per-run means, the slowdown (together / alone) and the ceiling it sets."""
+def corunning(loaded: Worker, seeds: list[int], rounds: int = 3) -> dict[str, Any]:
+    """The runs of ``seeds`` alone in this process and in two processes started together (on Linux
+    forked from ``loaded``; elsewhere each loads ``loaded.spec``), in turn: alone, together, alone, ...
+    ``rounds`` times, and alone once more. Each round's slowdown is its time together over the mean of
+    the times alone just before and after it (so that the machine's drift cancels); the slowdown is
+    their median. Each process makes one run before it is timed, as ``loaded`` has. Returns the per-run
+    means, the slowdown and the ceiling it sets (2 / slowdown)."""
     if not seeds:
         raise ValueError("corunning needs at least one seed")
+    if rounds < 1:
+        raise ValueError("corunning needs at least one round")
     forks = sys.platform.startswith("linux")
     context = mp.get_context("fork") if forks else mp.get_context("spawn")
-    alone = [run_seconds(loaded, seeds)]
-    barrier = context.Barrier(2)
-    pipes = [context.Pipe(duplex=False) for _ in range(2)]
+    pipes = [context.Pipe() for _ in range(2)]
     processes = [context.Process(target=_timed_child, daemon=True,
-                                 args=(loaded if forks else None, loaded.spec, seeds, barrier, send))
-                 for _, send in pipes]
+                                 args=(loaded if forks else None, loaded.spec, seeds, theirs))
+                 for _, theirs in pipes]
     for p in processes:
         p.start()
-    for _, send in pipes:
-        send.close()   # the children hold them now: a child that dies is an end of its pipe
+    for _, theirs in pipes:
+        theirs.close()   # the children hold them now: a child that dies is an end of its pipe
+    mine = [ours for ours, _ in pipes]
+    alone: list[float] = []
+    together: list[float] = []
     try:
-        together = [_answer(receive) for receive, _ in pipes]
+        for ours in mine:
+            _answer(ours, "ready")
+        for _ in range(rounds):
+            alone.append(run_seconds(loaded, seeds))
+            for ours in mine:
+                ours.send("go")
+            together.append(statistics.mean(_answer(ours, float) for ours in mine))
+        alone.append(run_seconds(loaded, seeds))
+        for ours in mine:
+            ours.send("stop")
     finally:
+        for ours in mine:
+            ours.close()
         for p in processes:
             p.join(timeout=10)
             if p.is_alive():
                 p.kill()
-    alone += [run_seconds(loaded, seeds) for _ in range(rounds - 1)]
+    slowdown = statistics.median(t / ((a + b) / 2) for t, a, b in zip(together, alone, alone[1:], strict=False))
     n = len(seeds)
-    alone_ms = statistics.mean(alone) / n * 1000
-    together_ms = statistics.mean(together) / n * 1000
-    slowdown = together_ms / alone_ms
-    return {"seeds": seeds, "alone_ms": alone_ms, "together_ms": together_ms, "slowdown": slowdown,
+    return {"seeds": seeds, "rounds": rounds, "alone_ms": statistics.mean(alone) / n * 1000,
+            "together_ms": statistics.mean(together) / n * 1000, "slowdown": slowdown,
             "speedup_ceiling": 2 / slowdown}
 
 
-def _timed_child(loaded: Worker | None, spec: Spec, seeds: list[int], barrier: Barrier,
-                 send: Connection) -> None:
-    """One of the two processes: warm up, wait for the other, time the runs, send the seconds."""
+def _timed_child(loaded: Worker | None, spec: Spec, seeds: list[int], pipe: Connection) -> None:
+    """One of the two processes: warm up, say so, then time the runs each time it is told to go."""
     try:
         worker = loaded if loaded is not None else Worker(spec)
         gc.freeze()   # as a pool worker does
         worker.run(Job(seeds[0]))
-        barrier.wait(timeout=START_TIMEOUT_S)
-        send.send(run_seconds(worker, seeds))
-    except BaseException as e:  # the other process stops waiting; the parent is told, and says what broke
-        barrier.abort()
-        send.send(f"{type(e).__name__}: {e}")
+        pipe.send("ready")
+        while pipe.recv() == "go":
+            pipe.send(run_seconds(worker, seeds))
+    except EOFError:   # the parent has gone
+        pass
+    except BaseException as e:  # the parent is told, and says what broke
+        pipe.send(f"{type(e).__name__}: {e}")
     finally:
-        send.close()
+        pipe.close()
 
 
-def _answer(receive: Connection) -> float:
-    """What a timed process sent: its seconds (else the error it reported, raised here)."""
-    wait = START_TIMEOUT_S + 600.0
-    if not receive.poll(wait):
-        raise RuntimeError(f"a co-running process sent nothing in {wait:.0f} s")
+def _answer(pipe: Connection, expected: Any) -> Any:
+    """What a timed process sent: ``expected`` (a value, or a type it is), else the error it reported,
+    raised here."""
+    if not pipe.poll(ANSWER_TIMEOUT_S):
+        raise RuntimeError(f"a co-running process sent nothing in {ANSWER_TIMEOUT_S:.0f} s")
     try:
-        answer = receive.recv()
+        answer = pipe.recv()
     except EOFError:
         raise RuntimeError("a co-running process ended without an answer") from None
-    if not isinstance(answer, float):
-        raise RuntimeError(f"a co-running process failed: {answer}")
-    return answer
+    if answer == expected or (isinstance(expected, type) and isinstance(answer, expected)):
+        return answer
+    raise RuntimeError(f"a co-running process failed: {answer}")
 
 
 __all__ = ["corunning", "run_seconds"]

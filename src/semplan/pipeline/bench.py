@@ -27,7 +27,7 @@ SEMSPEC = ("[(:dispositivematerialaction . set) (:actee . table) (:client . [(:q
 Stage = Callable[[str, int, int], None]   # (what, done, total)
 SPEEDUP_PAIRS = 2   # explorations on 1 and on 2 workers, in turn, for the speed-up
 FLOOR_16_SEEDS = 4  # the 16-cup floor's seeds (0..3; the 4-cup floor's first ones)
-CORUNNING_SEEDS = 20  # the runs timed alone and in two processes at once (seeds 0..19)
+CORUNNING_SEEDS = 10  # the runs timed alone and in two processes at once, in turn (seeds 0..9)
 
 # issue 12's targets: figure -> (test, as written)
 TARGETS: dict[str, tuple[Callable[[dict[str, Any]], bool], str]] = {
