@@ -1,11 +1,13 @@
 """Two processes making runs at the same time, against one alone: how much they slow each other down on
 this machine (the cores share caches, memory and, on a virtual machine, a host). What is lost that
-way bounds the speed-up of a second worker: 1 -> 2 workers cannot beat 2 / slowdown, whatever semplan
-does around its runs.
+way bounds the speed-up of a second worker: while it holds, 1 -> 2 workers cannot beat 2 / slowdown,
+whatever semplan does around its runs (it changes with the machine's load, so both are best measured
+in the same minutes, as ``semplan bench`` does).
 """
 
 from __future__ import annotations
 
+import contextlib
 import gc
 import multiprocessing as mp
 import statistics
@@ -89,7 +91,8 @@ def _timed_child(loaded: Worker | None, spec: Spec, seeds: list[int], pipe: Conn
     except EOFError:   # the parent has gone
         pass
     except BaseException as e:  # the parent is told, and says what broke
-        pipe.send(f"{type(e).__name__}: {e}")
+        with contextlib.suppress(OSError):   # unless it has gone
+            pipe.send(f"{type(e).__name__}: {e}")
     finally:
         pipe.close()
 
