@@ -2,6 +2,7 @@
 
 import json
 
+import pytest
 from typer.testing import CliRunner
 
 from semplan.cli import app
@@ -292,3 +293,33 @@ def test_help_and_parse_load_no_simulator_database_plotting_or_pydantic():
     assert done.stdout.strip() == "[]"
     listing = runner.invoke(app, ["--help"]).output
     assert all(name in listing for name in ("run", "explore", "query", "export", "demo", "rules"))
+
+
+def test_one_run_loads_no_database_plotting_or_worker_pool():
+    """``semplan run`` needs the simulator, not the explorations' trace store (SQLAlchemy), plots or
+    process pools; nor does ``learn`` to start."""
+    import subprocess
+    import sys
+
+    probe = ("import sys\nfrom typer.testing import CliRunner\nfrom semplan.cli import app\n"
+             "for args in (['run', 'set the table for two using the tray', '--tree'], ['learn', '--help']):\n"
+             "    assert CliRunner().invoke(app, args).exit_code == 0, args\n"
+             "print(sorted(m for m in ('pybullet', 'sqlalchemy', 'matplotlib', 'scipy', 'pyarrow', 'pydantic',"
+             " 'multiprocessing', 'concurrent.futures') if m in sys.modules))")
+    done = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.strip() == "['pybullet']"
+
+
+def test_the_experiment_package_gives_its_names_when_asked():
+    """``semplan.experiment`` loads a name's module when the name is first asked for: the names are
+    the functions and classes (``explore`` is the function), and an unknown one is an AttributeError."""
+    import semplan.experiment as experiment
+    from semplan.experiment import Spec, exploration, explore, prepare, run
+
+    assert callable(explore) and explore is exploration.explore and explore.__module__.endswith("exploration")
+    assert run.__module__.endswith("single") and prepare.__module__.endswith("single")
+    assert Spec.__module__.endswith("worker")
+    assert set(experiment.__all__) <= set(dir(experiment))
+    with pytest.raises(AttributeError):
+        experiment.no_such_name  # noqa: B018

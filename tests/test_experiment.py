@@ -405,7 +405,7 @@ def test_the_floor_replays_exactly_the_calls_a_run_makes():
 
 
 def test_kinds_and_executors_are_named_values_and_an_unknown_one_is_refused(tmp_path):
-    from semplan.experiment.explore import Executor, ExploreError
+    from semplan.experiment.exploration import Executor, ExploreError
     from semplan.experiment.worker import SourceKind
 
     assert Spec("(+ 1 2)", "program").kind is SourceKind.PROGRAM

@@ -16,7 +16,7 @@ from typer.testing import CliRunner
 
 from semplan.cli import app
 from semplan.experiment import Spec, explore
-from semplan.experiment.explore import ExploreError
+from semplan.experiment.exploration import ExploreError
 from semplan.traces import TraceStore
 from semplan.traces.store import StoreError
 

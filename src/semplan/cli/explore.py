@@ -17,7 +17,7 @@ from semplan.cli.inputs import build_world, parse_assignments, run_parameters
 from semplan.cli.interpret import NoShippedRulesOption, RulesOption, load_rule_base
 from semplan.cli.learn import choose_or_exit, rules_with_scores
 from semplan.cli.store import cell, check_store
-from semplan.experiment.explore import Executor, Exploration, ExploreError, check_workers, explore
+from semplan.experiment.exploration import Executor, Exploration, ExploreError, check_workers, explore
 from semplan.experiment.params import save_params
 from semplan.experiment.plot import plot_exploration
 from semplan.experiment.single import ProgramError, parameter_bindings

@@ -38,7 +38,7 @@ from semplan.cli.interpret import (
 )
 from semplan.cli.learn import choose_or_exit, print_choice, rules_with_scores
 from semplan.cli.parse import LexiconOption, NoShippedLexiconOption, lexicon_or_exit
-from semplan.cli.show import print_tree
+from semplan.cli.tree import print_tree
 from semplan.experiment.projecting import RunResult
 from semplan.experiment.single import ProgramError, parameter_bindings, prepare, run
 from semplan.limits import Limits

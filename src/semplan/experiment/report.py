@@ -19,7 +19,7 @@ from typing import Any
 
 from semplan.errors import SemplanError
 from semplan.experiment import stats
-from semplan.experiment.explore import Exploration
+from semplan.experiment.exploration import Exploration
 from semplan.plan.tasks import Kind
 from semplan.traces.store import DEFAULT_URL, StoreError, TraceStore, tree_from_rows
 from semplan.world.scene import SceneError, load_scene

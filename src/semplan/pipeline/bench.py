@@ -12,7 +12,7 @@ from pathlib import Path
 from typing import Any
 
 from semplan.experiment.corunning import corunning
-from semplan.experiment.explore import explore
+from semplan.experiment.exploration import explore
 from semplan.experiment.floor import floor
 from semplan.experiment.single import prepare
 from semplan.experiment.worker import Job, SourceKind, Spec, Worker, frozen_heap
