@@ -280,17 +280,27 @@ def test_every_command_in_the_table_is_defined_by_its_module_and_none_is_missing
     assert group.get_command(None, "no-such-command") is None
 
 
-def test_help_and_parse_load_no_simulator_database_plotting_or_pydantic():
+HEAVY = ("pybullet", "sqlalchemy", "matplotlib", "scipy", "pyarrow", "pydantic", "multiprocessing",
+         "concurrent.futures")
+
+
+def _heavy_modules_loaded_by(*commands: list[str]) -> list[str]:
+    """Which of ``HEAVY`` a new Python process has loaded after running ``commands`` (each must succeed)."""
     import subprocess
     import sys
 
     probe = ("import sys\nfrom typer.testing import CliRunner\nfrom semplan.cli import app\n"
-             "for args in (['--help'], ['parse', 'set the table for two using the tray'], ['eval', '-e', '(+ 1 2)']):\n"
+             f"for args in {list(commands)!r}:\n"
              "    assert CliRunner().invoke(app, args).exit_code == 0, args\n"
-             "print(sorted(m for m in ('pybullet', 'sqlalchemy', 'matplotlib', 'scipy', 'pyarrow', 'pydantic') if m in sys.modules))")
+             f"print(sorted(m for m in {HEAVY!r} if m in sys.modules))")
     done = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, timeout=120)
     assert done.returncode == 0, done.stderr
-    assert done.stdout.strip() == "[]"
+    return json.loads(done.stdout.strip().replace("'", '"'))
+
+
+def test_help_and_parse_load_no_simulator_database_plotting_or_pydantic():
+    assert _heavy_modules_loaded_by(["--help"], ["parse", "set the table for two using the tray"],
+                                    ["eval", "-e", "(+ 1 2)"]) == []
     listing = runner.invoke(app, ["--help"]).output
     assert all(name in listing for name in ("run", "explore", "query", "export", "demo", "rules"))
 
@@ -298,17 +308,8 @@ def test_help_and_parse_load_no_simulator_database_plotting_or_pydantic():
 def test_one_run_loads_no_database_plotting_or_worker_pool():
     """``semplan run`` needs the simulator, not the explorations' trace store (SQLAlchemy), plots or
     process pools; nor does ``learn`` to start."""
-    import subprocess
-    import sys
-
-    probe = ("import sys\nfrom typer.testing import CliRunner\nfrom semplan.cli import app\n"
-             "for args in (['run', 'set the table for two using the tray', '--tree'], ['learn', '--help']):\n"
-             "    assert CliRunner().invoke(app, args).exit_code == 0, args\n"
-             "print(sorted(m for m in ('pybullet', 'sqlalchemy', 'matplotlib', 'scipy', 'pyarrow', 'pydantic',"
-             " 'multiprocessing', 'concurrent.futures') if m in sys.modules))")
-    done = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, timeout=120)
-    assert done.returncode == 0, done.stderr
-    assert done.stdout.strip() == "['pybullet']"
+    assert _heavy_modules_loaded_by(["run", "set the table for two using the tray", "--tree"],
+                                    ["learn", "--help"]) == ["pybullet"]
 
 
 def test_the_experiment_package_gives_its_names_when_asked():
