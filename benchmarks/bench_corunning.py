@@ -6,17 +6,28 @@ Run: .venv/bin/python benchmarks/bench_corunning.py [--json] [--seeds N] [--roun
 
 from __future__ import annotations
 
+import argparse
 import json
-import sys
 
 from semplan.experiment.corunning import corunning
 from semplan.experiment.worker import Job, Spec, Worker, frozen_heap
 from semplan.pipeline.bench import SEMSPEC
 
 
+def count(text: str) -> int:
+    """A whole number of at least 1 (else argparse says so, and exits with status 2)."""
+    if not text.isdigit() or int(text) < 1:
+        raise argparse.ArgumentTypeError(f"expected a whole number of at least 1, not {text!r}")
+    return int(text)
+
+
 def main() -> None:
-    n = int(sys.argv[sys.argv.index("--seeds") + 1]) if "--seeds" in sys.argv else 10
-    rounds = int(sys.argv[sys.argv.index("--rounds") + 1]) if "--rounds" in sys.argv else 5
+    options = argparse.ArgumentParser(description="Two processes making runs at once against one alone.")
+    options.add_argument("--seeds", type=count, default=10, help="runs per round (seeds 0..N-1)")
+    options.add_argument("--rounds", type=count, default=5, help="rounds of runs together")
+    options.add_argument("--json", action="store_true", help="print the figures as JSON")
+    args = options.parse_args()   # a bad value: a usage message and exit status 2
+    n, rounds = args.seeds, args.rounds
     worker = Worker(Spec(SEMSPEC, "semspec"))
     worker.run(Job(0))   # load and interpret once, outside the timing
     try:
@@ -24,7 +35,7 @@ def main() -> None:
             result = corunning(worker, list(range(n)), rounds=rounds)
     finally:
         worker.close()
-    if "--json" in sys.argv:
+    if args.json:
         print(json.dumps(result, indent=2))
         return
     print(f"a run alone {result['alone_ms']:.1f} ms, two at once {result['together_ms']:.1f} ms each "

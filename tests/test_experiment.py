@@ -387,6 +387,20 @@ def test_corunning_times_the_same_runs_alone_and_in_two_processes_at_once(monkey
         worker.close()
 
 
+def test_the_corunning_benchmark_prints_its_figures_and_refuses_bad_counts():
+    script = Path(__file__).parent.parent / "benchmarks" / "bench_corunning.py"
+    done = subprocess.run([sys.executable, str(script), "--seeds", "1", "--rounds", "1", "--json"],
+                          capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stderr
+    figures = json.loads(done.stdout)
+    assert figures["rounds"] == 1 and figures["seeds"] == [0]
+    assert figures["speedup_ceiling"] == pytest.approx(2 / figures["slowdown"])
+    for bad in (["--seeds", "0"], ["--rounds", "x"], ["--seeds", "-2"]):
+        refused = subprocess.run([sys.executable, str(script), *bad], capture_output=True, text=True, timeout=60)
+        assert refused.returncode == 2 and "expected a whole number of at least 1" in refused.stderr, bad
+        assert "Traceback" not in refused.stderr
+
+
 def test_the_floor_replays_exactly_the_calls_a_run_makes():
     from semplan.experiment.floor import record_calls, replay_seconds
     from semplan.world import World, load_scene
