@@ -289,13 +289,13 @@ def _heavy_modules_loaded_by(*commands: list[str]) -> list[str]:
     import subprocess
     import sys
 
-    probe = ("import sys\nfrom typer.testing import CliRunner\nfrom semplan.cli import app\n"
-             f"for args in {list(commands)!r}:\n"
+    probe = ("import json, sys\nfrom typer.testing import CliRunner\nfrom semplan.cli import app\n"
+             f"for args in {json.dumps(list(commands))}:\n"
              "    assert CliRunner().invoke(app, args).exit_code == 0, args\n"
-             f"print(sorted(m for m in {HEAVY!r} if m in sys.modules))")
+             f"print(json.dumps(sorted(m for m in {json.dumps(HEAVY)} if m in sys.modules)))")
     done = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, timeout=120)
     assert done.returncode == 0, done.stderr
-    return json.loads(done.stdout.strip().replace("'", '"'))
+    return json.loads(done.stdout.splitlines()[-1])
 
 
 def test_help_and_parse_load_no_simulator_database_plotting_or_pydantic():
