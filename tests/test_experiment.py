@@ -170,6 +170,51 @@ def test_an_unexpected_error_is_recorded_and_the_exploration_goes_on(tmp_path, m
     assert e.summary()["errors"] == 1
 
 
+_POOL = None   # the pool of the test below, for its forked worker to find
+
+
+def _send_half_a_result_and_die() -> None:
+    """In a pool worker: start a result message on the pool's result pipe, then end mid-message."""
+    import struct
+
+    writer = _POOL._result_queue._writer
+    os.write(writer.fileno(), struct.pack("!i", 1000) + b"x" * 10)   # 10 of the 1,000 bytes announced
+    os._exit(1)
+
+
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="the worker finds the pool through fork")
+def test_stopping_a_pool_whose_worker_died_mid_result_ends_its_manager_thread():
+    """A worker ended while sending a result left the pool's manager thread waiting for the rest of the
+    message, and the process hung at exit after the exploration was saved (SIGTERM, 1 stop in 15)."""
+    import multiprocessing as mp
+    from concurrent.futures import ProcessPoolExecutor
+
+    from semplan.experiment import exploration
+
+    global _POOL
+    pool = ProcessPoolExecutor(max_workers=1, mp_context=mp.get_context("fork"))
+    _POOL = pool
+    manager_writer = None
+    try:
+        future = pool.submit(_send_half_a_result_and_die)
+        manager = pool._executor_manager_thread
+        manager_writer = pool._result_queue._writer
+        deadline = time.time() + 30
+        while any(p.is_alive() for p in pool._processes.values()) and time.time() < deadline:
+            time.sleep(0.05)
+        time.sleep(0.2)   # the manager thread is in the half message now
+        start = time.perf_counter()
+        exploration._stop(pool)
+        assert time.perf_counter() - start < 15
+        manager.join(timeout=5)
+        assert not manager.is_alive()
+        assert future.done()
+    finally:
+        _POOL = None
+        if manager_writer is not None and not manager_writer.closed:
+            manager_writer.close()   # should the thread still wait, let it go: pytest must exit
+
+
 def test_a_worker_that_dies_is_replaced(tmp_path, monkeypatch):
     marker = tmp_path / "died"
     real = Worker.run

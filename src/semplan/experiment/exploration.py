@@ -301,8 +301,16 @@ def _run_processes(spec: Spec, todo: list[Job], workers: int, finished: Callable
 
 
 def _stop(pool: ProcessPoolExecutor) -> None:
-    """Cancel what has not started and end the worker processes now (none is left running)."""
+    """Cancel what has not started and end the worker processes now (none is left running), and the
+    pool's manager thread with them.
+
+    A worker ended while it was sending a result leaves the manager thread waiting for the rest of
+    that message, and Python waits for the thread when the process exits: the exploration was saved and
+    printed, and the process never ended (1 stop in 15, under load). The parent holds a copy of the
+    pipe's writing end; once the workers are gone, closing it lets the thread read the pipe's end."""
     processes = list(getattr(pool, "_processes", {}).values())
+    manager = getattr(pool, "_executor_manager_thread", None)
+    results = getattr(pool, "_result_queue", None)
     pool.shutdown(wait=False, cancel_futures=True)
     for process in processes:
         if process.is_alive():
@@ -311,6 +319,12 @@ def _stop(pool: ProcessPoolExecutor) -> None:
         process.join(timeout=10)
         if process.is_alive():
             process.kill()
+            process.join(timeout=10)
+    writer = getattr(results, "_writer", None)
+    if writer is not None:
+        writer.close()
+    if manager is not None:
+        manager.join(timeout=10)
 
 
 # -- Ray -----------------------------------------------------------------------------------------------
