@@ -202,11 +202,11 @@ class World:
     def _calibrate(self, cache: Path | None) -> None:
         """How far above a surface each movable body's origin rests, and its sole, as its model at its
         scale rests (``calibration``: measured once per model and scale)."""
-        movable = [b for b in self.bodies.values() if b.movable]
-        models = {(b.model, self._scale(b)): b for b in movable}
+        movable = [(b, (b.model, self._scale(b))) for b in self.bodies.values() if b.movable]
+        models = {m: b for b, m in movable}
         found = rests({m: (self.scene.model_path(m[0]), b.id) for m, b in models.items()}, self.cid, cache)
-        for b in movable:
-            rest = found[(b.model, self._scale(b))]
+        for b, m in movable:
+            rest = found[m]
             self.rest_offset[b.name] = rest.offset
             self.soles[b.name] = list(rest.sole)
 
