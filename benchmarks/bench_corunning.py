@@ -9,9 +9,9 @@ from __future__ import annotations
 import argparse
 import json
 
-from semplan.experiment.corunning import corunning
+from semplan.bench.corunning import corunning
+from semplan.bench.figures import SEMSPEC
 from semplan.experiment.worker import Job, Spec, Worker, frozen_heap
-from semplan.pipeline.bench import SEMSPEC
 
 
 def count(text: str) -> int:

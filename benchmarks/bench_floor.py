@@ -9,9 +9,9 @@ from __future__ import annotations
 import json
 import sys
 
-from semplan.experiment.floor import floor
+from semplan.bench.figures import SEMSPEC
+from semplan.bench.floor import floor
 from semplan.experiment.worker import Job, Spec, Worker
-from semplan.pipeline.bench import SEMSPEC
 
 
 def main() -> None:

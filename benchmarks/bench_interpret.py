@@ -10,11 +10,11 @@ import statistics
 import sys
 import time
 
-from semplan.experiment.single import shipped_rule_paths
+from semplan.pipeline.single import shipped_rule_paths
 from semplan.rules import interpret, knowledge_context, load_rule_text, load_rules
 from semplan.semspec import read_semspec
-from semplan.world.knowledge import SceneKnowledge
 from semplan.world.scene import load_scene
+from semplan.world.spatial.knowledge import SceneKnowledge
 
 RULES = shipped_rule_paths()
 KNOWLEDGE = SceneKnowledge(load_scene("kitchen"))  # get-obj / get-loc answer from the scene

@@ -18,8 +18,9 @@ sys.path.insert(0, str(Path(__file__).parent.parent / "tests"))
 
 import yaml
 
-from semplan.experiment.single import run
-from semplan.language import SentenceError, choose, load_lexicon, parse
+from semplan.language import SentenceError, load_lexicon, parse
+from semplan.pipeline import choose
+from semplan.pipeline.single import run
 from semplan.world import World, load_scene
 from test_language import SINGLE
 

@@ -12,8 +12,8 @@ import sys
 import time
 from pathlib import Path
 
-from semplan.experiment.single import prepare, run
 from semplan.lisp import read_all
+from semplan.pipeline.single import prepare, run
 from semplan.semspec import read_semspec_file
 from semplan.world import World, load_scene
 

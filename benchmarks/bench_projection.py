@@ -12,8 +12,8 @@ import sys
 import time
 from pathlib import Path
 
-from semplan.experiment.projecting import project_forms
 from semplan.lisp import read_all
+from semplan.pipeline.projecting import project_forms
 from semplan.world import World, load_scene
 
 PROGRAM = Path(__file__).parent.parent / "examples" / "set-table-tray.lisp"

@@ -15,7 +15,7 @@ import sys
 import time
 from pathlib import Path
 
-from semplan.experiment.single import prepare, run
+from semplan.pipeline.single import prepare, run
 from semplan.semspec import read_semspec_file
 from semplan.world import World, load_scene
 

@@ -1,4 +1,4 @@
-"""How each model rests (``semplan.world.calibration``): measured once, cached under a key that
+"""How each model rests (``semplan.world.simulation.calibration``): measured once, cached under a key that
 changes with what the measurement depends on, read back the same, measured again when the cache is
 damaged."""
 
@@ -10,8 +10,8 @@ import pybullet_data
 import pytest
 
 from semplan.world import World, load_scene, parse_scene
-from semplan.world.bullet import connect, pb
-from semplan.world.calibration import measure, rest_key, rests
+from semplan.world.simulation.bullet import connect, pb
+from semplan.world.simulation.calibration import measure, rest_key, rests
 
 
 @pytest.fixture(scope="module")

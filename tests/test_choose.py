@@ -7,13 +7,13 @@ import pytest
 from typer.testing import CliRunner
 
 from semplan.cli import app
-from semplan.experiment.single import shipped_rule_paths
-from semplan.language import choose, learn, load_scores, save_scores
 from semplan.lisp import to_string
+from semplan.pipeline import choose, learn, load_scores, save_scores
+from semplan.pipeline.single import shipped_rule_paths
 from semplan.rules import interpret, interpret_all, knowledge_context, load_rules
 from semplan.semspec import read_semspec
 from semplan.world import World, load_scene
-from semplan.world.knowledge import SceneKnowledge
+from semplan.world.spatial.knowledge import SceneKnowledge
 
 runner = CliRunner()
 

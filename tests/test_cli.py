@@ -252,7 +252,7 @@ def test_demo_interprets_runs_and_renders(tmp_path):
 
 
 def test_the_shipped_rules_check_clean():
-    from semplan.experiment.single import shipped_rule_paths
+    from semplan.pipeline.single import shipped_rule_paths
     result = runner.invoke(app, ["rules", "check", str(shipped_rule_paths()[0])])
     assert result.exit_code == 0, result.stdout
 
@@ -316,7 +316,8 @@ def test_the_experiment_package_gives_its_names_when_asked():
     """``semplan.experiment`` loads a name's module when the name is first asked for: the names are
     the functions and classes (``explore`` is the function), and an unknown one is an AttributeError."""
     import semplan.experiment as experiment
-    from semplan.experiment import Spec, exploration, explore, prepare, run
+    from semplan.experiment import Spec, exploration, explore
+    from semplan.pipeline import prepare, run
 
     assert callable(explore) and explore is exploration.explore and explore.__module__.endswith("exploration")
     assert run.__module__.endswith("single") and prepare.__module__.endswith("single")

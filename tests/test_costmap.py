@@ -9,17 +9,17 @@ import pytest
 from typer.testing import CliRunner
 
 from semplan.cli import app
-from semplan.experiment.projecting import project_forms
-from semplan.experiment.single import run as run_semspec
 from semplan.lisp import Designator, Symbol, failure, read_all
+from semplan.pipeline.projecting import project_forms
+from semplan.pipeline.single import run as run_semspec
 from semplan.world import World, load_scene
-from semplan.world.costmap import BaseCosts, base_generator
-from semplan.world.locations import placement_generator
-from semplan.world.navigation import Rect
-from semplan.world.paths import go_arounds, side_of
-from semplan.world.projection import Projection
 from semplan.world.scene import SceneError, parse_scene
-from semplan.world.world import yaw_quat
+from semplan.world.simulation.projection import Projection
+from semplan.world.simulation.world import yaw_quat
+from semplan.world.spatial.costmap import BaseCosts, base_generator
+from semplan.world.spatial.locations import placement_generator
+from semplan.world.spatial.navigation import Rect
+from semplan.world.spatial.paths import go_arounds, side_of
 
 runner = CliRunner()
 TRAY = ("[(:dispositivematerialaction . set) (:actee . table) (:client . [(:quantity . 4)]) "

@@ -12,9 +12,10 @@ import pytest
 from typer.testing import CliRunner
 
 from semplan.cli import app
-from semplan.experiment import Spec, explore, single, stats
+from semplan.experiment import Spec, explore, stats
 from semplan.experiment.worker import Job, Worker
 from semplan.lisp import to_string
+from semplan.pipeline import single
 from semplan.plan.tasks import to_data
 from semplan.traces import TraceStore
 from semplan.traces.store import task_rows
@@ -153,7 +154,7 @@ def test_pool_workers_start_from_the_scene_the_parent_loaded(tmp_path, monkeypat
 
 
 def test_an_unexpected_error_is_recorded_and_the_exploration_goes_on(tmp_path, monkeypatch):
-    import semplan.experiment.single as run_module
+    import semplan.pipeline.single as run_module
 
     real = run_module.run
 
@@ -311,7 +312,7 @@ def test_vary_save_params_and_params_round_trip(tmp_path):
                               "--seed", "20", "--json"])
     assert run.exit_code == 0, run.stderr
     first = stored["tray_poses"][0]
-    from semplan.experiment import run as run_api
+    from semplan.pipeline import run as run_api
     r = run_api(EXAMPLES / "set-table-for-four-tray.semspec", seed=20,
                 preferred={"tray": [tuple(p) for p in stored["tray_poses"]]})
     placed = [pose for trip in r.metrics.tray_poses for _, pose in trip]
@@ -388,7 +389,7 @@ def test_bench_reports_every_figure(monkeypatch):
     assert set(figures["targets"]) >= {"floor_ratio", "wall_s_340_runs_2_workers", "speedup_1_to_2",
                                        "ratio_16_to_4"}
     assert all(isinstance(t["met"], bool) for t in figures["targets"].values())
-    import semplan.pipeline.bench as bench_module
+    import semplan.bench.figures as bench_module
 
     monkeypatch.setattr(bench_module, "bench", lambda runs, progress=None: figures)  # the table of those figures
     table = runner.invoke(app, ["bench", "--runs", "12"])
@@ -403,7 +404,7 @@ def test_bench_reports_every_figure(monkeypatch):
 def test_corunning_times_the_same_runs_alone_and_in_two_processes_at_once(monkeypatch):
     """The slowdown is the two processes' time per run over this one's, and the ceiling 2 / slowdown;
     each process makes every run (one to warm up, then the timed ones)."""
-    from semplan.experiment import corunning as module
+    from semplan.bench import corunning as module
 
     worker = Worker(spec())
     try:
@@ -447,7 +448,7 @@ def test_the_corunning_benchmark_prints_its_figures_and_refuses_bad_counts():
 
 
 def test_the_floor_replays_exactly_the_calls_a_run_makes():
-    from semplan.experiment.floor import record_calls, replay_seconds
+    from semplan.bench.floor import record_calls, replay_seconds
     from semplan.world import World, load_scene
 
     world = World(load_scene("kitchen"))

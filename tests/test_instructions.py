@@ -10,11 +10,11 @@ import yaml
 from typer.testing import CliRunner
 
 from semplan.cli import app
+from semplan.goals.request import RequestError, check_request, request_for
 from semplan.language import SentenceError, parse
-from semplan.language.choice import choose, learn
 from semplan.lisp.printer import to_string
+from semplan.pipeline.choice import choose, learn
 from semplan.world import World, load_scene
-from semplan.world.request import RequestError, check_request, request_for
 
 TABLE = yaml.safe_load((Path(__file__).parent / "fixtures" / "instructions.yaml").read_text(encoding="utf-8"))
 INSTRUCTIONS = TABLE["instructions"]
@@ -157,7 +157,7 @@ def test_ranking_and_learning_use_the_instructions_goal(kitchen):
 
 
 def test_sides_are_seen_from_where_the_robot_stood():
-    from semplan.world.locations import on_side
+    from semplan.world.spatial.locations import on_side
 
     facing_y = 1.5708   # the kitchen robot's start: its left is -x
     assert on_side("leftof", -0.3, 0.0, facing_y) and not on_side("leftof", 0.3, 0.0, facing_y)

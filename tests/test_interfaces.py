@@ -10,8 +10,8 @@ from semplan.plan import PlanContext, plan_language, run_forms
 from semplan.plan.manner import PARAMETERS, Manner
 from semplan.plan.robot import Acted, Robot, WorldKnowledge
 from semplan.world import World, load_scene
-from semplan.world.knowledge import ProjectedKnowledge, SceneKnowledge
-from semplan.world.projection import Projection
+from semplan.world.simulation.projection import Projection
+from semplan.world.spatial.knowledge import ProjectedKnowledge, SceneKnowledge
 
 
 def _run(program: str, **fields):

@@ -10,17 +10,19 @@ SRC = Path(semplan.__file__).parent
 
 # lowest first; a module may import its own layer and any layer before it
 LAYERS = [
-    {"errors", "inputs", "limits", "framestack"},   # user errors; reading a file within bounds; the bounds;
-                                                    # room on Python's frame stack
+    {"errors", "inputs", "limits", "framestack", "lazy"},   # user errors; reading a file within bounds; the
+                                                    # bounds; room on Python's frame stack; lazy names
     {"lisp"},               # the plan language: reader, printer, evaluator, failures
     {"plan"},               # plans: failure handling, task tree, designators, the robot interface
     {"semspec"},            # semspecs, ontology, unification
     {"rules"},              # interpretation rules and the interpreter
-    {"world"},              # projection in PyBullet: scenes, robot, reasoning, runs
+    {"world"},              # projection in PyBullet: scenes, simulation, spatial reasoning, views
+    {"goals"},              # what must hold at the end: the scene's goal, the instruction's own
     {"traces"},             # the trace store
-    {"experiment"},         # one run, many runs, statistics, parameters, plots
-    {"language"},           # English to semspecs, and choosing among readings by projecting them
-    {"pipeline"},           # the whole pipeline measured
+    {"language"},           # English to semspecs: lexicon, grammar, semantics
+    {"pipeline"},           # one run, and choosing among readings by projecting them
+    {"experiment"},         # many runs, statistics, parameters, plots, report, the paper's replication
+    {"bench"},              # the benchmarks' shared code
     {"cli", "__init__", "__main__"},  # the command line, and the package's own entry points
 ]
 RANK = {name: i for i, layer in enumerate(LAYERS) for name in layer}

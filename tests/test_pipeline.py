@@ -5,8 +5,8 @@ from pathlib import Path
 import pytest
 
 import semplan
-from semplan.experiment.single import ProgramError, prepare, run
 from semplan.lisp import to_string
+from semplan.pipeline.single import ProgramError, prepare, run
 from semplan.rules import print_listing
 from semplan.semspec import read_semspec_file
 from semplan.world import World, load_scene

@@ -8,13 +8,13 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from semplan.experiment.projecting import project_forms, project_program
+from semplan.bench.figures import SEMSPEC
 from semplan.experiment.worker import Job, SourceKind, Spec, Worker
 from semplan.lisp import read_all, to_string
-from semplan.pipeline.bench import SEMSPEC
+from semplan.pipeline.projecting import project_forms, project_program
 from semplan.world import World, load_scene
-from semplan.world.bullet import pb
-from semplan.world.navigation import Rect, path_length, shortest_path
+from semplan.world.simulation.bullet import pb
+from semplan.world.spatial.navigation import Rect, path_length, shortest_path
 
 ROOT = Path(__file__).parent.parent
 TRAY_PROGRAM = (ROOT / "examples" / "set-table-tray.lisp").read_text()
@@ -65,7 +65,7 @@ def test_go_to_distance_is_the_path_around_the_tables(world):
 
 @given(st.lists(st.tuples(st.floats(-2.0, 2.0), st.floats(-2.0, 2.0)), min_size=2, max_size=40))
 def test_a_drive_map_keeps_distances_from_recent_starts_and_finds_the_same_paths(points):
-    from semplan.world.world import KEPT_TREES, drive_map
+    from semplan.world.simulation.world import KEPT_TREES, drive_map
     room = Rect(-2.5, -2.5, 2.5, 2.5)
     tables = [Rect(-1.0, -0.6, 0.2, 0.4), Rect(0.6, -1.5, 1.4, 1.5)]
     drive = drive_map(tables, room, 0.25)
@@ -130,9 +130,9 @@ def test_contacts_found_in_a_run_of_rejections_reject_only_what_pybullet_would()
     full check makes too; the contacts are forgotten once a sample is taken."""
     import random as rnd
 
-    from semplan.world.projection import Projection
-    from semplan.world.resolution import Contacts
-    from semplan.world.samples import sampler
+    from semplan.world.simulation.projection import Projection
+    from semplan.world.spatial.resolution import Contacts
+    from semplan.world.spatial.samples import sampler
     w = World(load_scene("kitchen", {"cups": 16}))
     try:
         res = Projection(w, 3).resolution
@@ -258,7 +258,7 @@ def test_a_place_is_free_where_only_the_object_itself_stands(world):
     """Checking a place casts rays down at the object's sole; where the object itself now stands in
     their way it is taken out of it: its own place is free, a place another cup stands on is not, and
     the check leaves it where it was."""
-    from semplan.world.projection import Projection
+    from semplan.world.simulation.projection import Projection
     projection = Projection(world, 0)
     res = projection.resolution
     cup1, cup2 = world.bodies["cup-1"], world.bodies["cup-2"]
@@ -301,9 +301,9 @@ def test_the_arm_sleeps_out_of_the_scene_while_physics_runs_and_comes_back_as_it
 
 
 def test_a_world_without_its_visuals_simulates_the_same_and_says_it_cannot_be_pictured(world, tmp_path):
-    from semplan.experiment import single
-    from semplan.experiment.single import ProgramError
-    from semplan.world.render import view
+    from semplan.pipeline import single
+    from semplan.pipeline.single import ProgramError
+    from semplan.world.views.render import view
     bare = World(load_scene("kitchen"), visuals=False)
     try:
         prepared = single.prepare(SEMSPEC, bare.scene)
@@ -406,7 +406,7 @@ def _reference_path(start, goal, obstacles, bounds):
     """The visibility-graph search as it was written before the corner graph was precomputed."""
     import heapq
 
-    from semplan.world.navigation import _free
+    from semplan.world.spatial.navigation import _free
 
     if any(r.contains(start) or r.contains(goal) for r in obstacles):
         return None
@@ -443,7 +443,7 @@ def _reference_path(start, goal, obstacles, bounds):
                 min_size=1, max_size=4),
        st.tuples(st.floats(-3.9, 3.9), st.floats(-2.9, 2.9)), st.tuples(st.floats(-3.9, 3.9), st.floats(-2.9, 2.9)))
 def test_paths_with_the_precomputed_corner_graph_are_the_same_paths(boxes, start, goal):
-    from semplan.world.navigation import corner_graph
+    from semplan.world.spatial.navigation import corner_graph
 
     obstacles = [Rect(x, y, x + w, y + h) for x, y, w, h in boxes]
     bounds = Rect(-4, -3, 4, 3)

@@ -11,11 +11,11 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from semplan.experiment.projecting import project_forms
 from semplan.lisp import read_all
+from semplan.pipeline.projecting import project_forms
 from semplan.world import World, load_scene
-from semplan.world.body import HOME
-from semplan.world.navigation import (
+from semplan.world.simulation.body import HOME
+from semplan.world.spatial.navigation import (
     Rect,
     corner_graph,
     distance_tree,
@@ -23,7 +23,7 @@ from semplan.world.navigation import (
     shortest_path,
     tree_distance,
 )
-from semplan.world.reachability import ArmModel, map_key
+from semplan.world.spatial.reachability import ArmModel, map_key
 
 TRAY_PROGRAM = Path(__file__).parent.parent / "examples" / "set-table-tray.lisp"
 
@@ -206,7 +206,7 @@ def test_an_unknown_way_of_answering_reach_is_refused():
 def test_a_seed_is_the_nearest_reached_node_turned_to_the_target():
     """Around (r, dz) the four grid nodes; the nearest one that was reached seeds IK (ties: the first
     in grid order), its first joint turned to the target's bearing and its last to the hand's yaw."""
-    from semplan.world.reachability import from_solutions
+    from semplan.world.spatial.reachability import from_solutions
     q = tuple(float(k) for k in range(7))
     # 3 x 3 nodes over r and dz, 0.1 apart; only (1, 0) and (0, 1) reached
     solutions = [None] * 9

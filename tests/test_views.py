@@ -20,8 +20,8 @@ from semplan.lisp.types import Designator, Symbol
 from semplan.plan import PlanContext, evaluate, plan_language
 from semplan.plan.tasks import to_data
 from semplan.traces.store import TraceStore, tree_from_rows
-from semplan.world.live import display_problem
-from semplan.world.xwd import read_xwd, shoot_gui_run
+from semplan.world.simulation.display import display_problem
+from xwd import read_xwd, shoot_gui_run
 
 runner = CliRunner()
 ROOT = Path(__file__).parent.parent

@@ -8,9 +8,9 @@ import typer
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn
 from rich.table import Table
 
+from semplan.bench import figures as bench_figures
 from semplan.cli.app import app
 from semplan.cli.common import bad_input, err, out, print_json
-from semplan.pipeline import bench as pipeline_bench
 
 
 @app.command("bench")
@@ -30,7 +30,7 @@ def bench_command(
         def stage(what: str, done: int, total: int) -> None:
             bar.update(task, description=what, completed=done, total=max(total, 1))
 
-        figures = pipeline_bench.bench(runs=runs, progress=stage)
+        figures = bench_figures.bench(runs=runs, progress=stage)
     if as_json:
         print_json(figures)
         return

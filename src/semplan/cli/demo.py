@@ -20,10 +20,10 @@ from semplan.cli.store import check_store
 from semplan.experiment.params import best_tray_poses
 from semplan.experiment.plot import plot_exploration
 from semplan.experiment.report import write_report
-from semplan.experiment.single import prepare, run
 from semplan.experiment.stats import PAPER_TABLE_1, by_pattern, contrast, summary, welch
 from semplan.experiment.worker import SourceKind, Spec
 from semplan.lisp.printer import pretty
+from semplan.pipeline.single import prepare, run
 from semplan.plan.printing import PLAN_LAYOUT
 from semplan.rules import print_listing
 from semplan.semspec import read_semspec

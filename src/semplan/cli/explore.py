@@ -20,12 +20,12 @@ from semplan.cli.store import cell, check_store
 from semplan.experiment.exploration import Executor, Exploration, ExploreError, check_workers, explore
 from semplan.experiment.params import save_params
 from semplan.experiment.plot import plot_exploration
-from semplan.experiment.single import ProgramError, parameter_bindings
 from semplan.experiment.worker import SourceKind, Spec, prepare_spec
 from semplan.limits import DEFAULT_LIMITS, Limits
 from semplan.lisp.errors import ReadError
 from semplan.lisp.printer import to_string
 from semplan.lisp.reader import read_all
+from semplan.pipeline.single import ProgramError, parameter_bindings
 from semplan.rules import InterpretationError, load_rules, shipped_rule_paths
 from semplan.semspec import read_semspec
 from semplan.traces.store import DEFAULT_URL, StoreError

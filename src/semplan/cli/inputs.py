@@ -12,7 +12,7 @@ from semplan.limits import DEFAULT_LIMITS, Limits
 from semplan.lisp.errors import ReadError
 from semplan.lisp.reader import read
 from semplan.world import SceneError, World, load_scene
-from semplan.world.live import DisplayError
+from semplan.world.simulation.display import DisplayError
 
 
 def parse_assignments(items: list[str] | None, what: str) -> dict[str, Any]:

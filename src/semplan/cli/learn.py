@@ -14,9 +14,9 @@ from semplan.cli.common import bad_input, check_writable, err, out, print_json
 from semplan.cli.inputs import build_world
 from semplan.cli.interpret import NoShippedRulesOption, RulesOption, load_rule_base
 from semplan.cli.parse import LexiconOption, NoShippedLexiconOption, lexicon_or_exit
-from semplan.language.choice import Choice, choose, learn, load_scores, save_scores
 from semplan.language.lexicon import Lexicon, SentenceError, load_lexicon
 from semplan.lisp.printer import to_string
+from semplan.pipeline.choice import Choice, choose, learn, load_scores, save_scores
 from semplan.rules import rules_or_shipped
 
 

@@ -39,19 +39,19 @@ from semplan.cli.interpret import (
 from semplan.cli.learn import choose_or_exit, print_choice, rules_with_scores
 from semplan.cli.parse import LexiconOption, NoShippedLexiconOption, lexicon_or_exit
 from semplan.cli.tree import print_tree
-from semplan.experiment.projecting import RunResult
-from semplan.experiment.single import ProgramError, parameter_bindings, prepare, run
+from semplan.goals.request import RequestError
 from semplan.limits import Limits
 from semplan.lisp.errors import ReadError
 from semplan.lisp.printer import to_string
 from semplan.lisp.reader import read_located
 from semplan.lisp.source import SourceMap
+from semplan.pipeline.projecting import RunResult
+from semplan.pipeline.single import ProgramError, parameter_bindings, prepare, run
 from semplan.plan import PlanContext, plan_language, run_forms
 from semplan.rules import InterpretationError, execute, print_listing
 from semplan.rules.interpreter import knowledge_context
 from semplan.world import World
-from semplan.world.live import display_problem
-from semplan.world.request import RequestError
+from semplan.world.simulation.display import display_problem
 
 
 @dataclass(frozen=True)

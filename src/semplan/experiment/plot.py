@@ -5,7 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-from semplan.world.render import pyplot
+from semplan.world.views.render import pyplot
 
 
 def plot_exploration(rows: list[dict[str, Any]], param: str | None, path: str | Path, *, title: str = "",

@@ -23,7 +23,7 @@ from semplan.experiment.exploration import Exploration
 from semplan.plan.tasks import Kind
 from semplan.traces.store import DEFAULT_URL, StoreError, TraceStore, tree_from_rows
 from semplan.world.scene import SceneError, load_scene
-from semplan.world.world import World
+from semplan.world.simulation.world import World
 
 
 class ReportError(SemplanError, ValueError):

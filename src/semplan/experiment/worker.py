@@ -17,10 +17,10 @@ from enum import StrEnum
 from pathlib import Path
 from typing import Any
 
-from semplan.experiment import single
 from semplan.limits import DEFAULT_LIMITS, Limits
 from semplan.lisp.printer import to_string
 from semplan.lisp.reader import read_all
+from semplan.pipeline import single
 from semplan.rules import load_rules
 from semplan.semspec import read_semspec
 from semplan.traces.store import store_events, task_rows

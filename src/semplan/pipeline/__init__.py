@@ -1,1 +1,20 @@
-"""The whole pipeline, English to projected runs, as one thing to measure: ``bench``."""
+"""The pipeline: a sentence, semspec or program → readings → programs → projections → the chosen run.
+
+``single`` prepares and projects one run, ``projecting`` is one projection of a program in a world,
+``choice`` projects every reading of a sentence and chooses among them. Names load on first use, so
+``import semplan.pipeline`` does not start a simulator.
+"""
+
+from semplan.lazy import lazy_names
+
+__getattr__, __dir__ = lazy_names(__name__, {
+    "Candidate": "semplan.pipeline.choice", "Choice": "semplan.pipeline.choice",
+    "choose": "semplan.pipeline.choice", "learn": "semplan.pipeline.choice",
+    "load_scores": "semplan.pipeline.choice", "save_scores": "semplan.pipeline.choice",
+    "Prepared": "semplan.pipeline.single", "ProgramError": "semplan.pipeline.single",
+    "prepare": "semplan.pipeline.single", "run": "semplan.pipeline.single",
+    "RunResult": "semplan.pipeline.projecting",
+})
+
+__all__ = ["Candidate", "Choice", "Prepared", "ProgramError", "RunResult", "choose", "learn", "load_scores",
+           "prepare", "run", "save_scores"]

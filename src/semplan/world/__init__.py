@@ -1,24 +1,15 @@
-"""Light-weight projection in PyBullet: scenes, the world, the robot's body, designator resolution,
-carrying, navigation distance, and the robot interface a run acts through.
+"""Light-weight projection in PyBullet, in three parts by job: ``simulation`` (the world, the robot's
+body, carrying, the projection backend), ``spatial`` (designator resolution, costmaps, navigation,
+reachability) and ``views`` (pictures and the live GUI).
 
-Scenes (``load_scene``, ``Scene``) are plain data and load at once; the names that need PyBullet
-(``World``, ``Projection``) load PyBullet on first use (PEP 562), so reading a
-scene, as ``semplan parse`` does, does not start a simulator.
+Scenes (``load_scene``, ``Scene``) are plain data and load at once; ``World`` and ``Projection`` load
+PyBullet on first use, so reading a scene, as ``semplan parse`` does, does not start a simulator.
 """
 
-import importlib
-from typing import Any
-
+from semplan.lazy import lazy_names
 from semplan.world.scene import Scene, SceneError, load_scene, parse_scene, shipped_scenes
 
-_SIMULATOR = {"Projection": "semplan.world.projection", "World": "semplan.world.world"}
-
-
-def __getattr__(name: str) -> Any:
-    module = _SIMULATOR.get(name)
-    if module is None:
-        raise AttributeError(f"module 'semplan.world' has no attribute {name!r}")
-    return getattr(importlib.import_module(module), name)
-
+__getattr__, __dir__ = lazy_names(__name__, {"Projection": "semplan.world.simulation.projection",
+                                             "World": "semplan.world.simulation.world"})
 
 __all__ = ["Projection", "Scene", "SceneError", "World", "load_scene", "parse_scene", "shipped_scenes"]

@@ -12,7 +12,7 @@ from collections import Counter
 from collections.abc import Callable
 from typing import Any
 
-from semplan.world import bullet
+from semplan.world.simulation import bullet
 
 Call = tuple[str, tuple, dict]
 

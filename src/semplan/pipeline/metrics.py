@@ -7,7 +7,7 @@ from dataclasses import dataclass, field
 from semplan.lisp.printer import to_string
 from semplan.lisp.types import Designator
 from semplan.plan.manner import Manner
-from semplan.world.navigation import path_length
+from semplan.world.spatial.navigation import path_length
 
 
 @dataclass

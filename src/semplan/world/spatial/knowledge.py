@@ -12,11 +12,11 @@ from semplan.errors import SemplanError
 from semplan.lisp.errors import failure
 from semplan.lisp.printer import to_string
 from semplan.lisp.types import Designator, Symbol
-from semplan.world.locations import SIDES
 from semplan.world.scene import Scene
+from semplan.world.spatial.locations import SIDES
 
 if TYPE_CHECKING:
-    from semplan.world.resolution import Resolution
+    from semplan.world.spatial.resolution import Resolution
 
 
 def object_designator(name: str, type_: str) -> Designator:

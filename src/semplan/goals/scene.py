@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 
 from semplan.world.scene import GoalItem
-from semplan.world.world import RunState, World
+from semplan.world.simulation.world import RunState, World
 
 
 def item_holds(world: World, state: RunState, item: GoalItem) -> bool:

@@ -17,14 +17,14 @@ from semplan.lisp.errors import failure
 from semplan.lisp.types import Designator, Symbol
 from semplan.plan.manner import Manner
 from semplan.plan.robot import Acted
-from semplan.world.body import HOME
-from semplan.world.carrying import Carrying
-from semplan.world.costmap import BaseCosts, base_generator
-from semplan.world.events import RunObserver
-from semplan.world.live import LiveView
-from semplan.world.locations import kind_of, placement_generator
-from semplan.world.resolution import Resolution
-from semplan.world.world import Body, RunState, World, yaw_quat
+from semplan.world.simulation.body import HOME
+from semplan.world.simulation.carrying import Carrying
+from semplan.world.simulation.events import RunObserver
+from semplan.world.simulation.world import Body, RunState, World, yaw_quat
+from semplan.world.spatial.costmap import BaseCosts, base_generator
+from semplan.world.spatial.locations import kind_of, placement_generator
+from semplan.world.spatial.resolution import Resolution
+from semplan.world.views.live import LiveView
 
 UNSTABLE_MOVE = 0.005   # m
 UNSTABLE_TILT = 0.15    # rad
@@ -33,7 +33,7 @@ TRAY_TRIP = 0.5         # m a tray moves for a trip to count
 
 class Projection:
     """Implements ``semplan.plan.robot.Robot`` in a ``World``, for one seeded run; ``observers`` are
-    told each event (``semplan.world.events.RunObserver``); ``view`` is the GUI following the run."""
+    told each event (``semplan.world.simulation.events.RunObserver``); ``view`` is the GUI following the run."""
 
     def __init__(self, world: World, seed: int, *, max_rejections: int = 30,
                  preferred: dict[str, list[tuple[float, float, float]]] | None = None,

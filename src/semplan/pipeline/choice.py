@@ -14,21 +14,21 @@ from typing import Any
 
 import yaml
 
-from semplan.experiment.projecting import RunResult
-from semplan.experiment.single import prepared_from, run
+from semplan.goals.request import Request, RequestError, request_for
 from semplan.inputs import InputError, load_yaml, read_input
 from semplan.language.lexicon import Lexicon
 from semplan.language.parser import parse
 from semplan.lisp.printer import to_string
+from semplan.pipeline.projecting import RunResult
+from semplan.pipeline.single import prepared_from, run
 from semplan.plan.program import plan_language
 from semplan.rules.interpreter import InterpretationError, interpret_all, knowledge_context
 from semplan.rules.listing import reachable_functions
 from semplan.rules.rulebase import RuleBase, rules_or_shipped
 from semplan.semspec.semspec import Semspec
-from semplan.world.knowledge import SceneKnowledge
-from semplan.world.request import Request, RequestError, request_for
 from semplan.world.scene import load_scene
-from semplan.world.world import World
+from semplan.world.simulation.world import World
+from semplan.world.spatial.knowledge import SceneKnowledge
 
 
 @dataclass

@@ -12,9 +12,10 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
-from semplan.world.bullet import pb
-from semplan.world.contacts import first_contact
-from semplan.world.reachability import (
+from semplan.world.scene import RobotSpec, SceneError
+from semplan.world.simulation.bullet import pb
+from semplan.world.simulation.contacts import first_contact
+from semplan.world.spatial.reachability import (
     ArmModel,
     Reachability,
     ReachMap,
@@ -23,7 +24,6 @@ from semplan.world.reachability import (
     shoulder_frame,
     solve_pose,
 )
-from semplan.world.scene import RobotSpec, SceneError
 
 EE_LINK = 11            # panda_grasptarget
 ARM_JOINTS = tuple(range(7))

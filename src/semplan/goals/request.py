@@ -14,14 +14,14 @@ from dataclasses import dataclass
 from typing import Any
 
 from semplan.errors import SemplanError
+from semplan.goals.scene import item_holds
 from semplan.lisp.printer import to_string
 from semplan.lisp.types import Designator, Symbol
 from semplan.semspec.semspec import Semspec
-from semplan.world.goals import item_holds
-from semplan.world.knowledge import Describing, DescriptionError, phrase
-from semplan.world.locations import SIDES, on_side
-from semplan.world.navigation import Rect
-from semplan.world.world import RunState, World
+from semplan.world.simulation.world import RunState, World
+from semplan.world.spatial.knowledge import Describing, DescriptionError, phrase
+from semplan.world.spatial.locations import SIDES, on_side
+from semplan.world.spatial.navigation import Rect
 
 PLACED = ("on", "in", "near", *SIDES)   # relations of an object to where it was put
 NEAR = 0.5        # m between footprints: an object put "near" something (the sampler's own radius)

@@ -1,5 +1,5 @@
 """What a projected run tells its observers as it goes: where the base drove, what was seen, picked up,
-put down and carried on the tray. Metrics (``semplan.experiment.metrics``) are one observer."""
+put down and carried on the tray. Metrics (``semplan.pipeline.metrics``) are one observer."""
 
 from __future__ import annotations
 

@@ -11,12 +11,12 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
-from semplan.experiment.corunning import corunning
+from semplan.bench.corunning import corunning
+from semplan.bench.floor import floor
 from semplan.experiment.exploration import explore
-from semplan.experiment.floor import floor
-from semplan.experiment.single import prepare
 from semplan.experiment.worker import Job, SourceKind, Spec, Worker, frozen_heap
 from semplan.language import load_lexicon, parse
+from semplan.pipeline.single import prepare
 from semplan.semspec import read_semspec
 from semplan.traces.store import TraceStore
 

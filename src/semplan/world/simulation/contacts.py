@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from semplan.world.bullet import pb
+from semplan.world.simulation.bullet import pb
 
 Box = tuple[tuple[float, float, float], tuple[float, float, float]]
 

@@ -12,7 +12,7 @@ from pathlib import Path
 from typing import Any
 
 from semplan.errors import SemplanError
-from semplan.experiment.projecting import RunResult, project_forms
+from semplan.goals.request import request_for
 from semplan.inputs import InputError, read_input
 from semplan.limits import DEFAULT_LIMITS, Limits
 from semplan.lisp.errors import ReadError
@@ -22,6 +22,7 @@ from semplan.lisp.printer import to_string
 from semplan.lisp.reader import read, read_located
 from semplan.lisp.source import SourceMap
 from semplan.lisp.types import Symbol
+from semplan.pipeline.projecting import RunResult, project_forms
 from semplan.plan.program import plan_language
 from semplan.rules.interpreter import Interpretation, interpret, knowledge_context
 from semplan.rules.listing import as_expression, reachable_functions
@@ -31,11 +32,10 @@ from semplan.rules.rulebase import (
 )
 from semplan.semspec.reading import read_semspec
 from semplan.semspec.semspec import Semspec
-from semplan.world.knowledge import SceneKnowledge
-from semplan.world.live import LiveView, color_objects
-from semplan.world.request import request_for
 from semplan.world.scene import Scene, load_scene
-from semplan.world.world import World
+from semplan.world.simulation.world import World
+from semplan.world.spatial.knowledge import SceneKnowledge
+from semplan.world.views.live import LiveView, color_objects
 
 
 class ProgramError(SemplanError, ValueError):

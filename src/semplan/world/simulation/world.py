@@ -13,12 +13,13 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from semplan.world.body import RobotBody
-from semplan.world.bullet import connect, pb, pybullet_data
-from semplan.world.calibration import rests
-from semplan.world.contacts import Box, aabb
-from semplan.world.live import DisplayError, display_problem
-from semplan.world.navigation import (
+from semplan.world.scene import NamedLocation, PlacesAlong, Scene, SceneError, places_along
+from semplan.world.simulation.body import RobotBody
+from semplan.world.simulation.bullet import connect, pb, pybullet_data
+from semplan.world.simulation.calibration import rests
+from semplan.world.simulation.contacts import Box, aabb
+from semplan.world.simulation.display import DisplayError, display_problem
+from semplan.world.spatial.navigation import (
     CornerGraph,
     DistanceTree,
     Point,
@@ -29,8 +30,7 @@ from semplan.world.navigation import (
     shortest_path,
     tree_distance,
 )
-from semplan.world.reachability import Reachability
-from semplan.world.scene import NamedLocation, PlacesAlong, Scene, SceneError, places_along
+from semplan.world.spatial.reachability import Reachability
 
 Pose = tuple[tuple[float, float, float], tuple[float, float, float, float]]
 

@@ -10,8 +10,8 @@ from __future__ import annotations
 import math
 from typing import Any
 
-from semplan.world.bullet import pb
-from semplan.world.world import Body, RunState, World, yaw_quat
+from semplan.world.simulation.bullet import pb
+from semplan.world.simulation.world import Body, RunState, World, yaw_quat
 
 
 class Carrying:

@@ -34,8 +34,8 @@ from dataclasses import dataclass
 from enum import StrEnum
 from pathlib import Path
 
-from semplan.world.bullet import connect, pb, pybullet_data
-from semplan.world.cache import cache_folder, read_small, write_whole
+from semplan.world.simulation.bullet import connect, pb, pybullet_data
+from semplan.world.simulation.cache import cache_folder, read_small, write_whole
 
 VERSION = 2
 STEP = 0.01                 # grid spacing (m) in r and dz

@@ -6,23 +6,23 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any
 
-from semplan.experiment.metrics import Metrics
+from semplan.goals.request import Request, RequestCheck, check_request
+from semplan.goals.scene import goal_count
 from semplan.limits import DEFAULT_LIMITS, Limits
 from semplan.lisp.reader import read_all
 from semplan.lisp.source import SourceMap
 from semplan.lisp.types import Symbol, lisp_bool
+from semplan.pipeline.metrics import Metrics
 from semplan.plan.context import PlanContext
 from semplan.plan.program import EvalResult, plan_language, run_forms
 from semplan.plan.tasks import Status
-from semplan.world.goals import goal_count
-from semplan.world.knowledge import ProjectedKnowledge
-from semplan.world.live import LiveView
-from semplan.world.paths import go_arounds
-from semplan.world.projection import Projection
-from semplan.world.render import color_objects, top_map
-from semplan.world.render import view as picture
-from semplan.world.request import Request, RequestCheck, check_request
-from semplan.world.world import World
+from semplan.world.simulation.projection import Projection
+from semplan.world.simulation.world import World
+from semplan.world.spatial.knowledge import ProjectedKnowledge
+from semplan.world.spatial.paths import go_arounds
+from semplan.world.views.live import LiveView
+from semplan.world.views.render import color_objects, top_map
+from semplan.world.views.render import view as picture
 
 
 @dataclass

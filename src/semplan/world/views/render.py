@@ -10,9 +10,9 @@ from typing import Any
 
 import numpy as np
 
-from semplan.world.bullet import pb
-from semplan.world.live import COLORS, color_objects
-from semplan.world.world import World
+from semplan.world.simulation.bullet import pb
+from semplan.world.simulation.world import World
+from semplan.world.views.live import COLORS, color_objects
 
 __all__ = ["color_objects", "pyplot", "top_map", "view"]
 

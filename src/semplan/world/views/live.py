@@ -9,14 +9,11 @@ physics: a run with the view gives the same trace and figures as one without.
 from __future__ import annotations
 
 import math
-import os
 import sys
 import time
-from pathlib import Path
 from typing import Any
 
-from semplan.errors import SemplanError
-from semplan.world.bullet import pb
+from semplan.world.simulation.bullet import pb
 
 BASE_SPEED = 0.5      # m/s: how fast the base is shown driving at --speed 1
 TURN_SPEED = 1.5      # rad/s
@@ -36,26 +33,6 @@ def color_objects(world: Any) -> None:
         rgba = COLORS.get(body.color or "")
         if rgba is not None:
             pb.changeVisualShape(body.id, -1, rgbaColor=rgba, **world.cid)
-
-
-class DisplayError(SemplanError, RuntimeError):
-    """The GUI cannot open: no X display to draw on."""
-
-
-def display_problem() -> str | None:
-    """Why the GUI cannot open here (``None``: it can). PyBullet would end the whole process if it
-    tried, so this is checked first."""
-    display = os.environ.get("DISPLAY", "")
-    if not display:
-        return ("--gui needs a display, and DISPLAY is not set. Without a screen, run it under a virtual "
-                "one: xvfb-run -a semplan run ... --gui")
-    host, _, number = display.partition(":")
-    if not host and number:
-        n = number.split(".")[0]
-        if n.isdigit() and not Path(f"/tmp/.X11-unix/X{n}").exists():
-            return (f"--gui: no X server answers on DISPLAY={display} (/tmp/.X11-unix/X{n} is missing). "
-                    f"Without a screen, run it under a virtual one: xvfb-run -a semplan run ... --gui")
-    return None
 
 
 class LiveView:
@@ -148,4 +125,4 @@ class LiveView:
             time.sleep(1.0 / FPS / self.speed)
 
 
-__all__ = ["COLORS", "DisplayError", "LiveView", "color_objects", "display_problem"]
+__all__ = ["COLORS", "LiveView", "color_objects"]

@@ -25,11 +25,11 @@ from typing import TYPE_CHECKING, Any
 from semplan.lisp.errors import failure
 from semplan.lisp.types import Designator
 from semplan.plan.manner import Manner
-from semplan.world.locations import exit_distance, kind_of, target_point, xyz
-from semplan.world.samples import Sample, fixed
+from semplan.world.spatial.locations import exit_distance, kind_of, target_point, xyz
+from semplan.world.spatial.samples import Sample, fixed
 
 if TYPE_CHECKING:
-    from semplan.world.resolution import Resolution
+    from semplan.world.spatial.resolution import Resolution
 
 
 @dataclass(frozen=True)

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
-from semplan.world.navigation import Rect
+from semplan.world.spatial.navigation import Rect
 
 Point = tuple[float, float]
 

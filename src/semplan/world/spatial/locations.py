@@ -21,8 +21,8 @@ from typing import Any
 from semplan.lisp.errors import failure
 from semplan.lisp.printer import to_string
 from semplan.lisp.types import Designator, Symbol
-from semplan.world.resolution import Contacts, Resolution
-from semplan.world.samples import Sample, fixed, sampler
+from semplan.world.spatial.resolution import Contacts, Resolution
+from semplan.world.spatial.samples import Sample, fixed, sampler
 
 SIDES = ("leftof", "rightof", "infront", "behind")
 SIDE_STEP = 0.25   # m: where a base looks for "left of X" before the place is chosen

@@ -15,8 +15,8 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
 
-from semplan.world.bullet import connect, pb, pybullet_data
-from semplan.world.cache import cache_folder, read_small, write_whole
+from semplan.world.simulation.bullet import connect, pb, pybullet_data
+from semplan.world.simulation.cache import cache_folder, read_small, write_whole
 
 VERSION = 1
 DROP_STEPS = 240   # simulated steps (1 s) a model with mass settles on the plane

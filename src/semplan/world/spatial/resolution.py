@@ -14,11 +14,11 @@ from typing import Any
 from semplan.lisp.errors import failure
 from semplan.lisp.printer import to_string
 from semplan.lisp.types import Designator, Symbol
-from semplan.world.bullet import pb
-from semplan.world.carrying import Carrying
-from semplan.world.samples import Sample, Solutions
 from semplan.world.scene import NamedLocation
-from semplan.world.world import Body, RunState, World, yaw_quat
+from semplan.world.simulation.bullet import pb
+from semplan.world.simulation.carrying import Carrying
+from semplan.world.simulation.world import Body, RunState, World, yaw_quat
+from semplan.world.spatial.samples import Sample, Solutions
 
 CLEARANCE = 0.01        # m between placed objects
 FOV = math.radians(60)
