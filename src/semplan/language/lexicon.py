@@ -5,8 +5,9 @@ turns a sentence into categorized tokens (longest phrase first).
 
 from __future__ import annotations
 
+import copy
 import difflib
-import re
+import functools
 from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
@@ -14,6 +15,10 @@ from typing import Any
 
 from semplan.errors import SemplanError
 from semplan.inputs import InputError, load_yaml, read_input
+from semplan.language.morphology import plurals, verb_forms
+from semplan.language.normalise import Word, drop_vocative, expand, nearest, split_run_together, words_of
+from semplan.language.scenewords import SceneFacts, scene_facts
+from semplan.language.verbclasses import VerbSense, VerbTableError, sense_of_entry, senses_of_classes
 
 
 class SentenceError(SemplanError, ValueError):
@@ -41,12 +46,63 @@ class Token:
     position: int
 
 
+SECTIONS = ("verbs", "classes", "nouns", "plurals", "clients", "generic", "modifiers", "sizes", "sides", "parts",
+            "names", "determiners", "numbers", "colours", "colors", "prepositions", "directions", "instruments",
+            "manners", "pronouns", "sources", "people", "here", "partitives", "conjunctions", "times",
+            "goal-verbs", "wishes", "assurances", "existentials", "copulas", "contractions", "ignored")
+# categories whose words are corrected when misspelt: a wrong guess of such a word is plain to see in the
+# reading's note; a content word (a verb, a noun, a name, a colour) is never guessed, its nearest words are
+# offered instead
+CLOSED = ("DET", "PREP", "PREP_DIR", "ON", "FROM", "OF", "AND", "IGNORED", "INSTR", "PRON", "FOR", "TIME", "GOES",
+          "WANT", "ENSURE", "EXIST", "BE", "HERE", "PERSON", "AT_A_TIME")
+PUNCTUATION = (",", ".", ";", "!", "?", ":")
+NP_WORDS = ("NOUN", "NAME", "COLOUR", "ADJ", "MOD", "NUM", "OF")   # what may follow a determiner in a noun phrase
+
+
+@dataclass(frozen=True)
+class Reading:
+    """A sentence read into tokens, with what the reader did to it on the way ("read 'fro' as 'from'")."""
+
+    tokens: list[Token]
+    notes: tuple[str, ...] = ()
+
+
 @dataclass
 class Lexicon:
-    """Phrases by category; ``entries`` maps a lower-case phrase to (category, meaning)."""
+    """Phrases by category; ``entries`` maps a lower-case phrase to (category, meaning). ``derived``
+    holds the phrases made by morphology (an explicit entry always wins over a derived one);
+    ``furniture`` the types of the scene's furniture and ``facts`` what adjectives mean in it."""
 
     entries: dict[str, tuple[str, Any]] = field(default_factory=dict)
     nouns: dict[str, str] = field(default_factory=dict)
+    derived: set[str] = field(default_factory=set)
+    contractions: dict[str, str] = field(default_factory=dict)
+    irregular: dict[str, list[str]] = field(default_factory=dict)
+    furniture: frozenset[str] = frozenset()
+    facts: SceneFacts | None = None
+
+    def put(self, phrase: str, category: str, meaning: Any, derived: bool = False) -> None:
+        """Add a phrase; a derived form never replaces an entry of its own."""
+        phrase = " ".join(phrase.lower().split())
+        if derived:
+            if phrase in self.entries and phrase not in self.derived:
+                return
+            self.derived.add(phrase)
+        else:
+            self.derived.discard(phrase)
+        self.entries[phrase] = (category, meaning)
+
+    def put_verb(self, word: str, sense: VerbSense) -> None:
+        """A verb and its inflected forms ("picks up", "picked up", "picking up")."""
+        self.put(word, sense.category, sense)
+        for form in verb_forms(word):
+            self.put(form, sense.category, sense, derived=True)
+
+    def put_noun(self, word: str, category: str, kind: Any) -> None:
+        """A noun, singular and plural (the library's plurals and the lexicon's irregular ones)."""
+        self.put(word, category, (kind, False) if category == "NOUN" else None)
+        for plural in (*plurals(word), *self.irregular.get(word, ())):
+            self.put(plural, category, (kind, True) if category == "NOUN" else None, derived=True)
 
     def add_yaml(self, text: str, source: str) -> None:
         try:
@@ -55,12 +111,9 @@ class Lexicon:
             raise SentenceError(str(e)) from None
         if not isinstance(data, dict):
             raise SentenceError(f"{source}: expected sections verbs, nouns, names, ...")
-        known = {"verbs", "nouns", "names", "determiners", "numbers", "colours", "colors", "prepositions", "directions",
-                 "instruments", "manners", "pronouns", "conjunctions", "ignored", "sources", "people",
-                 "partitives"}
         for section in data:
-            if section not in known:
-                raise SentenceError(f"{source}: unknown section {section!r} (expected {', '.join(sorted(known))})")
+            if section not in SECTIONS:
+                raise SentenceError(f"{source}: unknown section {section!r} (expected {', '.join(sorted(SECTIONS))})")
 
         def mapping(name: str) -> dict:
             value = data.get(name) or {}
@@ -74,73 +127,83 @@ class Lexicon:
                 raise SentenceError(f"{source}: {name}: expected a list")
             return value
 
-        for word, meaning in mapping("verbs").items():
-            alone = meaning[2] if isinstance(meaning, list) and len(meaning) == 3 else None
-            if not (isinstance(meaning, list) and len(meaning) in (2, 3)) or (
-                    alone is not None and not (isinstance(alone, list) and len(alone) == 2)):
-                raise SentenceError(f"{source}: verbs.{word}: expected [process type, value] or [process type, "
-                                    f"value, [process type, value without a place]]")
-            process = str(meaning[0])
-            category = {"dispositivematerialaction": "VERB_DMA", "affectingspatialaction": "VERB_MOVE",
-                        "nonaffectingdirectedmotion": "VERB_GO"}.get(process, "VERB_DMA")
-            if str(meaning[1]) == "set":
-                category = "VERB_SET"
-            sense: tuple = (process, str(meaning[1]))
-            if alone is not None:
-                sense += ((str(alone[0]), str(alone[1])),)
-            self.entries[str(word).lower()] = (category, sense)
+        try:
+            if data.get("classes") is not None:
+                for word, sense in senses_of_classes(data["classes"], source).items():
+                    self.put_verb(word, sense)
+            for word, meaning in mapping("verbs").items():
+                self.put_verb(str(word).lower(), sense_of_entry(str(word), meaning, source))
+        except VerbTableError as e:
+            raise SentenceError(str(e)) from None
+        for word, plural in mapping("plurals").items():
+            self.irregular.setdefault(str(word).lower(), []).extend(
+                str(p).lower() for p in (plural if isinstance(plural, list) else [plural]))
         for word, kind in mapping("nouns").items():
             self.nouns[str(word).lower()] = str(kind)
-            self.entries[str(word).lower()] = ("NOUN", (str(kind), False))
-            self.entries[_plural(str(word).lower())] = ("NOUN", (str(kind), True))
+            self.put_noun(str(word).lower(), "NOUN", str(kind))
+        for word in listing("generic"):
+            self.put_noun(str(word).lower(), "NOUN", None)
+        for word in listing("clients"):
+            self.put_noun(str(word).lower(), "IGNORED", None)
+        for word in listing("modifiers"):
+            self.put(str(word), "MOD", None)
+        for section, dimension in (("sizes", "size"), ("sides", "side")):
+            for word, pole in mapping(section).items():
+                self.put(str(word), "ADJ", (dimension, str(pole)))
+        for word in listing("parts"):
+            for phrase in (f"{word} of", f"the {word} of", f"a {word} of"):
+                self.put(phrase, "PART", str(word))
         for phrase, meaning in mapping("names").items():
             if not (isinstance(meaning, list) and len(meaning) == 2):
                 raise SentenceError(f"{source}: names.{phrase}: expected [type, scene name]")
-            self.entries[str(phrase).lower()] = ("NAME", (str(meaning[0]), str(meaning[1])))
+            self.put(str(phrase), "NAME", (str(meaning[0]), str(meaning[1])))
         for word, meaning in mapping("determiners").items():
-            self.entries[str(word).lower()] = ("DET", meaning if not isinstance(meaning, list) else tuple(meaning))
+            self.put(str(word), "DET", meaning if not isinstance(meaning, list) else tuple(meaning))
         for word, n in mapping("numbers").items():
             if type(n) is not int or not 0 <= n <= 1000:
                 raise SentenceError(f"{source}: numbers.{word}: expected a whole number from 0 to 1000, got {n!r}")
-            self.entries[str(word).lower()] = ("NUM", n)
+            self.put(str(word), "NUM", n)
         for colour in listing("colours") + listing("colors"):
-            self.entries[str(colour).lower()] = ("COLOUR", str(colour).lower())
+            self.put(str(colour), "COLOUR", str(colour).lower())
         for phrase, modality in mapping("prepositions").items():
-            category = "ON" if str(modality) == "on" else "PREP"
-            self.entries[str(phrase).lower()] = (category, str(modality))
+            self.put(str(phrase), "ON" if str(modality) == "on" and str(phrase) == "on" else "PREP", str(modality))
         for phrase, modality in mapping("directions").items():
-            self.entries[str(phrase).lower()] = ("PREP_DIR", str(modality))
+            self.put(str(phrase), "PREP_DIR", str(modality))
         for word in listing("instruments"):
-            self.entries[str(word).lower()] = ("INSTR", str(word).lower())
+            self.put(str(word), "INSTR", str(word).lower())
         for word, manner in mapping("manners").items():
-            self.entries[str(word).lower()] = ("MANNER", str(manner))
-        for word in listing("sources"):
-            self.entries[str(word).lower()] = ("FROM", "on")
-        for word in listing("people"):
-            self.entries[str(word).lower()] = ("PERSON", str(word).lower())
-        for word in listing("partitives"):
-            self.entries[str(word).lower()] = ("OF", None)
-        for word in listing("pronouns"):
-            self.entries[str(word).lower()] = ("PRON", str(word).lower())
-        for word in listing("conjunctions"):
-            self.entries[str(word).lower()] = ("AND", None)
-        for word in listing("ignored"):
-            self.entries[str(word).lower()] = ("IGNORED", None)
+            self.put(str(word), "MANNER", str(manner))
+        for word, when in mapping("times").items():
+            self.put(str(word), "TIME", str(when))
+        for section, category in (("sources", "FROM"), ("people", "PERSON"), ("here", "HERE"), ("partitives", "OF"),
+                                  ("pronouns", "PRON"), ("conjunctions", "AND"), ("goal-verbs", "GOES"),
+                                  ("wishes", "WANT"), ("assurances", "ENSURE"), ("existentials", "EXIST"),
+                                  ("copulas", "BE"), ("ignored", "IGNORED")):
+            meaning_of = {"FROM": lambda w: "on", "PERSON": str.lower, "HERE": lambda w: "me",
+                          "PRON": str.lower}.get(category, lambda w: None)
+            for word in listing(section):
+                self.put(str(word), category, meaning_of(str(word)))
+        for word, full in mapping("contractions").items():
+            self.contractions[str(word).lower()] = " ".join(str(full).lower().split())
         self.entries.setdefault("for", ("FOR", None))
         self.entries.setdefault("and", ("AND", None))
         self.entries.setdefault("at a time", ("AT_A_TIME", None))
 
     def for_scene(self, scene: Any) -> Lexicon:
-        """This lexicon with the scene's words: its object types as nouns, and its things' names and
-        aliases as names ("cup-2", "the counter", "the dining table")."""
-        out = Lexicon(dict(self.entries), dict(self.nouns))
+        """This lexicon with the scene's words: its object types as nouns (singular and plural), its
+        colours, and its things' names and aliases as names ("cup-2", "the counter", "the dining table")."""
+        out = Lexicon(dict(self.entries), dict(self.nouns), set(self.derived), self.contractions, self.irregular,
+                      frozenset(f.type for f in scene.furniture), scene_facts(scene))
         things = [(f.name, f.type, f.aliases) for f in scene.furniture] + \
                  [(o.name, o.type, o.aliases) for o in scene.objects]
         for name, type_, aliases in things:
-            if type_.lower() not in out.nouns and type_.lower() not in out.entries:
+            if type_.lower() not in out.nouns and (type_.lower() not in out.entries or type_.lower() in out.derived):
                 out.nouns[type_.lower()] = type_
-                out.entries[type_.lower()] = ("NOUN", (type_, False))
-                out.entries.setdefault(_plural(type_.lower()), ("NOUN", (type_, True)))
+                out.put_noun(type_.lower(), "NOUN", type_)
+        for o in scene.objects:   # the scene's own colours are words ("the orange duck")
+            if o.color and o.color.lower() not in out.entries:
+                out.put(o.color, "COLOUR", o.color.lower())
+        for name, type_, aliases in things:
             # a name that is also a word ("tray" the object is a tray) stays that word
             names = () if name.lower() in out.entries else (name.lower(), f"the {name.lower()}")
             for phrase in (*names, *aliases):
@@ -162,23 +225,34 @@ class Lexicon:
 
     def tokenize(self, sentence: str) -> list[Token]:
         """Categorized tokens, longest phrase first; an unknown word is a ``SentenceError``."""
-        words = [(m.group(0).lower(), m.start()) for m in re.finditer(r"[A-Za-z0-9'-]+|[^\sA-Za-z0-9'-]", sentence)]
+        return self.read(sentence).tokens
+
+    def read(self, sentence: str) -> Reading:
+        """The sentence as tokens (longest phrase first) after the normalising pass, with its notes: an
+        unknown content word is a ``SentenceError`` naming it."""
+        words, notes = expand(words_of(sentence), self.contractions)
+        words = drop_vocative(words, self._vocabulary())
+        notes = list(notes)
         tokens: list[Token] = []
+        longest = self.longest
         i = 0
         while i < len(words):
-            word, pos = words[i]
-            if word in (",", ".", ";", "!", "?"):   # a clause ends: the next command (or phrase) follows
+            word, pos = words[i].text, words[i].position
+            if word in PUNCTUATION:   # a clause ends: the next command (or phrase) follows
                 if tokens and tokens[-1].category != "AND":
                     tokens.append(Token("AND", word, None, pos))
                 i += 1
                 continue
-            for n in range(min(self.longest, len(words) - i), 0, -1):
-                phrase = " ".join(w for w, _ in words[i:i + n])
+            for n in range(min(longest, len(words) - i), 0, -1):
+                phrase = " ".join(w.text for w in words[i:i + n])
                 entry = self.entries.get(phrase)
                 if entry is not None:
                     category, meaning = entry
                     repeated = category == "AND" and bool(tokens) and tokens[-1].category == "AND"
-                    if category != "IGNORED" and not repeated:   # ". Then ...": one step to the next command
+                    if category == "PART":
+                        notes.append(f"read {phrase!r} as the place itself (semplan places things on a "
+                                     f"table as a whole)")
+                    elif category != "IGNORED" and not repeated:   # ". Then ...": one step to the next command
                         tokens.append(Token(category, phrase, meaning, pos))
                     i += n
                     break
@@ -189,39 +263,99 @@ class Lexicon:
                     tokens.append(Token("NUM", word, int(word), pos))
                     i += 1
                     continue
-                raise SentenceError(self._unknown(word), sentence, pos)
-        while tokens and tokens[-1].category == "AND" and tokens[-1].text in (",", ".", ";", "!", "?"):
+                fixed = self._correction(word)
+                if fixed is None:
+                    raise SentenceError(self._unknown(word), sentence, pos)
+                notes.append(f"read {words[i].typed!r} as {fixed!r}")
+                words[i:i + 1] = [Word(part, part, pos) for part in fixed.split()]
+        while tokens and tokens[-1].category == "AND" and tokens[-1].text in PUNCTUATION:
             tokens.pop()   # a final "?", or "..., please.": nothing follows
+        while tokens and tokens[0].category == "AND":
+            tokens.pop(0)  # "and then ..." after a dropped greeting
+        tokens = _demonstratives(_serial_verbs(tokens))
         if not tokens:
             raise SentenceError("empty instruction: say what to do, e.g. \"set the table\"", sentence, 0)
-        return tokens
+        return Reading(tokens, tuple(dict.fromkeys(notes)))
+
+    def _vocabulary(self) -> set[str]:
+        return {w for phrase in self.entries for w in phrase.split()}
+
+    def _correction(self, word: str) -> str | None:
+        """What a word not in the lexicon was meant to be, where that is clear: a known phrase run
+        together ("pickup"), or the one nearest word when that is a function word ("fro" -> "from")."""
+        split = split_run_together(word, (p for p in self.entries if self.entries[p][0] not in ("NAME",)))
+        if split is not None:
+            return split
+        inside = any(" " in p and word in p.split() for p in self.entries)
+        if inside:
+            return None
+        vocabulary = self._vocabulary()
+        best, _ = nearest(word, vocabulary)
+        if best is None or self.entries.get(best, ("",))[0] not in CLOSED:
+            return None
+        return best
 
     def _unknown(self, word: str) -> str:
         """Why ``word`` is not understood: the phrases it belongs to when it is only part of some
         ("dining" is part of "the dining table"), else the nearest words (never ``word`` itself)."""
-        inside = sorted(p for p in self.entries if " " in p and word in p.split())
+        order = {p: i for i, p in enumerate(self.entries)}   # shorter phrases first, then as the lexicon lists them
+        inside = sorted((p for p in self.entries if " " in p and word in p.split()
+                         and self.entries[p][0] not in ("IGNORED", "PART") and p not in self.derived),
+                        key=lambda p: (len(p.split()), order[p]))
         if inside:
             shown = " or ".join(repr(p) for p in inside[:3])
             return f"{word!r} is understood only as part of {shown}"
-        vocabulary = sorted({w for phrase in self.entries for w in phrase.split()} - {word})
-        close = difflib.get_close_matches(word, vocabulary, n=3, cutoff=0.6)
+        # suggestions from the lexicon's own words (not derived forms: "lugged" for "juggle" helps nobody),
+        # and only close ones: the lexicon is large enough that loose matches are noise
+        vocabulary = sorted({w for p in self.entries if p not in self.derived for w in p.split()} - {word})
+        close = difflib.get_close_matches(word, vocabulary, n=3, cutoff=0.7)
         if close:
             return f"unknown word {word!r} — did you mean {' or '.join(repr(c) for c in close)}?"
         return f"unknown word {word!r} (not in the lexicon; add it with --lexicon FILE)"
 
 
-def _plural(word: str) -> str:
-    if word.endswith(("s", "x", "ch", "sh")):
-        return word + "es"
-    return word + "s"
+def _serial_verbs(tokens: list[Token]) -> list[Token]:
+    """"go get the cup", "come and pick it up": a bare go or come before another verb adds nothing."""
+    out: list[Token] = []
+    skip = 0
+    for i, t in enumerate(tokens):
+        if skip:
+            skip -= 1
+            continue
+        if t.category == "VERB_GO" and t.text in ("go", "come", "run", "hurry"):
+            rest = tokens[i + 1:i + 3]
+            if rest and rest[0].category.startswith("VERB_"):
+                continue
+            if len(rest) == 2 and rest[0].category == "AND" and rest[1].category.startswith("VERB_"):
+                skip = 1
+                continue
+        out.append(t)
+    return out
+
+
+def _demonstratives(tokens: list[Token]) -> list[Token]:
+    """"this cup" is the cup; "this" or "that" alone is what was named before ("put that on the tray")."""
+    out: list[Token] = []
+    for i, t in enumerate(tokens):
+        if t.category == "DET" and t.meaning == "demonstrative":
+            nxt = tokens[i + 1].category if i + 1 < len(tokens) else None
+            if nxt in NP_WORDS:
+                out.append(Token("DET", t.text, "definite", t.position))
+            else:
+                out.append(Token("PRON", t.text, "it", t.position))
+            continue
+        if t.category == "NUM" and t.text == "one" and out and out[-1].category in ("COLOUR", "ADJ", "DET", "MOD") \
+                and (i + 1 == len(tokens) or tokens[i + 1].category not in NP_WORDS):
+            out.append(Token("NOUN", t.text, (None, False), t.position))   # "the red one": a thing
+            continue
+        out.append(t)
+    return out
 
 
 def load_lexicon(extra: str | Path | None = None, shipped: bool = True) -> Lexicon:
-    """The shipped English lexicon, extended by a user's lexicon file (``shipped=False``: that file alone)."""
-    lexicon = Lexicon()
-    if shipped:
-        text = (resources.files("semplan") / "data" / "lexicon" / "english.yaml").read_text(encoding="utf-8")
-        lexicon.add_yaml(text, "english.yaml")
+    """The shipped English lexicon (its verb classes, then its words), extended by a user's lexicon file
+    (``shipped=False``: that file alone)."""
+    lexicon = copy.deepcopy(_shipped_lexicon()) if shipped else Lexicon()
     if extra is not None:
         path = Path(extra)
         try:
@@ -229,4 +363,14 @@ def load_lexicon(extra: str | Path | None = None, shipped: bool = True) -> Lexic
         except InputError as e:
             raise SentenceError(str(e)) from None
         lexicon.add_yaml(text, str(path))
+    return lexicon
+
+
+@functools.lru_cache(maxsize=1)
+def _shipped_lexicon() -> Lexicon:
+    """The shipped lexicon, read once (callers get a copy: a lexicon is extended in place)."""
+    lexicon = Lexicon()
+    folder = resources.files("semplan") / "data" / "lexicon"
+    lexicon.add_yaml((folder / "verbs.yaml").read_text(encoding="utf-8"), "verbs.yaml")
+    lexicon.add_yaml((folder / "english.yaml").read_text(encoding="utf-8"), "english.yaml")
     return lexicon

@@ -12,6 +12,7 @@ import copy
 import functools
 import itertools
 import os
+from importlib import resources
 from pathlib import Path
 from typing import Any
 
@@ -25,33 +26,21 @@ from semplan.limits import DEFAULT_LIMITS, deep_stack
 from semplan.semspec.semspec import Semspec
 from semplan.world.scene import Scene, load_scene
 
-CATEGORIES = ("VERB_SET", "VERB_MOVE", "VERB_DMA", "VERB_GO", "NOUN", "NAME", "DET", "NUM", "COLOUR", "PREP", "PREP_DIR",
-              "ON", "INSTR", "WITH", "MANNER", "PRON", "FOR", "AND", "AT_A_TIME", "FROM", "OF", "PERSON")
+CATEGORIES = ("VERB_SET", "VERB_MOVE", "VERB_DMA", "VERB_GO", "NOUN", "NAME", "DET", "NUM", "COLOUR", "ADJ", "MOD",
+              "PREP", "PREP_DIR", "ON", "INSTR", "WITH", "MANNER", "PRON", "FOR", "AND", "AT_A_TIME", "FROM", "OF",
+              "PERSON", "HERE", "TIME", "GOES", "WANT", "ENSURE", "EXIST", "BE")
 
-GRAMMAR = r"""
-start: command (AND command)*
-?command: set_vp | move_vp | dma_vp | go_vp
-set_vp: lead? VERB_SET np mod*
-move_vp: lead? VERB_MOVE recipient? nps mod*
-dma_vp: lead? VERB_DMA nps mod*
-go_vp: lead? VERB_GO np mod* | lead? VERB_GO place mod*
-lead: MANNER
-mod: place | manner | client | extent | source
-place: (PREP | ON | PREP_DIR) np | PREP_DIR PERSON
-recipient: PERSON
-source: FROM np
-manner: MANNER | INSTR np | WITH np | ON np
-client: FOR NUM
-extent: NUM AT_A_TIME
-nps: np | DET? np (AND np)+
-np: DET? NUM? (OF DET)? COLOUR* NOUN np_mod? | DET? NUM? COLOUR* NAME np_mod? | PRON
-np_mod: (PREP | ON | WITH) np
-""" + "\n".join(f'{c}: "{c.lower()}"' for c in CATEGORIES) + '\n%ignore " "\n'
+
+def grammar_text() -> str:
+    """The grammar file (``grammar.lark`` beside this module) with a terminal per token category."""
+    rules = (resources.files("semplan.language") / "grammar.lark").read_text(encoding="utf-8")
+    return rules + "\n".join(f'{c}: "{c.lower()}"' for c in CATEGORIES) + '\n%ignore " "\n'
+
 
 @functools.lru_cache(maxsize=1)
 def _grammar() -> Lark:
     """The grammar, compiled once (it is fixed; the lexicon is data passed per parse)."""
-    return Lark(GRAMMAR, parser="earley", lexer="basic", ambiguity="explicit")
+    return Lark(grammar_text(), parser="earley", lexer="basic", ambiguity="explicit")
 
 
 @functools.lru_cache(maxsize=3)
@@ -196,14 +185,16 @@ def parse(sentence: str, lexicon: Lexicon | None = None, *, lexicon_file: str | 
         if isinstance(scene, str | Path):
             scene = _scene_words(str(scene), _stamp(scene))
         lexicon = lexicon.for_scene(scene)
-    tokens = lexicon.tokenize(sentence)
+    reading = lexicon.read(sentence)
+    tokens = reading.tokens
     readings: list[Semspec] = []
     problems: list[SentenceError] = []
     for tree in parse_trees(tokens, sentence, 4 * max_readings):
         if len(readings) >= max_readings:
             break
         try:  # a tree the semantics rejects (two places for one action) is not a reading
-            semspec = reading_semspec(tree, tokens, Meaning(sentence))
+            semspec = reading_semspec(tree, tokens, Meaning(sentence, facts=lexicon.facts,
+                                                            furniture=lexicon.furniture), reading.notes)
         except SentenceError as e:
             problems.append(e)
             continue
@@ -214,4 +205,4 @@ def parse(sentence: str, lexicon: Lexicon | None = None, *, lexicon_file: str | 
     return readings
 
 
-__all__ = ["GRAMMAR", "parse", "parse_trees"]
+__all__ = ["CATEGORIES", "grammar_text", "parse", "parse_trees"]

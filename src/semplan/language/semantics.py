@@ -1,27 +1,40 @@
-"""From a parse tree to a semspec: verbs to GUM process types, noun phrases to object designators,
-spatial prepositions to GUM-Space placements, manners, the client and coordination.
+"""From a parse tree to a semspec: verbs (by their class's sense) to GUM process types, noun phrases to
+object designators, spatial prepositions to GUM-Space placements, manners, the client, declaratives
+that state a goal, clauses of time and coordination.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 from lark import Tree
 
 from semplan.language.lexicon import SentenceError, Token
+from semplan.language.scenewords import AdjectiveError, SceneFacts
+from semplan.language.verbclasses import VerbSense
 from semplan.lisp.types import Designator, Keyword, Symbol
 from semplan.semspec.semspec import Semspec
 
 K = Keyword
+GRASPING = ("pick", "grasp")
+MOVING = ("move", "bring", "carry", "take", "put", "place")
+DIRECTIONAL = ("PREP_DIR",)   # the prepositions that give a "to"-verb its place
 
 
 @dataclass
 class Meaning:
-    """What a reading carries along: the sentence (for errors) and the last object named (for "it")."""
+    """What a reading carries along: the sentence (for errors), the things named so far (for "it"),
+    and what the scene lets words mean (adjectives, which types are furniture)."""
 
     sentence: str
     last_object: Any = None
+    facts: SceneFacts | None = None
+    furniture: frozenset[str] = frozenset()
+    mentions: list[Any] = field(default_factory=list)
+
+    def mention(self, thing: Any) -> None:
+        self.mentions.append(thing)
 
 
 def _tok(leaf: Any, tokens: list[Token]) -> Token:
@@ -29,49 +42,144 @@ def _tok(leaf: Any, tokens: list[Token]) -> Token:
     return tokens[leaf[1]]
 
 
-def reading_semspec(tree: Tree, tokens: list[Token], meaning: Meaning) -> Semspec:
-    commands = [c for c in tree.children if isinstance(c, Tree)]
-    semspecs = [_command(c, tokens, meaning) for c in commands]
-    out = semspecs[-1]
-    for s in reversed(semspecs[:-1]):
+def reading_semspec(tree: Tree, tokens: list[Token], meaning: Meaning, notes: tuple[str, ...] = ()) -> Semspec:
+    """The semspec of one parse tree: its commands in the order they are to happen, joined by
+    ``:conjunction and``; the reader's notes ("read 'fro' as 'from'") under ``:note``."""
+    steps: list[tuple[str | None, Semspec | None]] = []
+    for clause in (c for c in tree.children if isinstance(c, Tree)):
+        if clause.data == "timed":
+            when = _tok(clause.children[0], tokens).meaning
+            steps.append((when, _command(clause.children[1], tokens, meaning)))
+        elif clause.data == "exist":
+            _exist(clause, tokens, meaning)
+            steps.append((None, None))
+        else:
+            try:
+                steps.append((None, _command(clause, tokens, meaning)))
+            except _NoCommand:   # "the cup is on the kitchen table": it names the cup
+                steps.append((None, None))
+    ordered = [s for s in _in_time_order(steps) if s is not None]
+    if not ordered:
+        raise SentenceError("the sentence says where things are but asks for nothing to be done", meaning.sentence)
+    ordered = _merged_transports(ordered)
+    out = ordered[-1]
+    for s in reversed(ordered[:-1]):
         out = Semspec([(K("conjunction"), Symbol("and")), (K("first"), s), (K("then"), out)])
+    if notes:
+        out = Semspec([*out.items(), (K("note"), "; ".join(notes))])
     return out
 
 
+def _in_time_order(steps: list[tuple[str | None, Semspec | None]]) -> list[Semspec | None]:
+    """Clauses in the order they happen: "after you X, Y" and "Y after you X" are X then Y; "before you
+    X, Y" and "Y before you X" are Y then X. A clause of time that only says the robot has what the
+    command it joins moves ("bring it to the table once you have it") adds nothing and is dropped."""
+    out: list[Semspec | None] = [s for _, s in steps]
+    for i, (when, s) in enumerate(steps):
+        if when is None or s is None:
+            continue
+        j = i + 1 if i + 1 < len(steps) and steps[i + 1][0] is None else i - 1
+        if not 0 <= j < len(steps) or steps[j][1] is None:
+            continue
+        other = steps[j][1]
+        if _verb(s) in GRASPING and _verb(other) in MOVING and s.get("actee") == other.get("actee"):
+            out[i] = None
+            continue
+        first, then = (s, other) if when == "after" else (other, s)
+        lo, hi = min(i, j), max(i, j)
+        out[lo], out[hi] = first, then
+    return out
+
+
+def _verb(s: Semspec) -> str | None:
+    value = s.items()[0][1] if len(s) else None
+    return value.name if isinstance(value, Symbol) else None
+
+
+def _plural(actee: Any) -> bool:
+    if type(actee) is tuple:
+        return len(actee) > 1
+    if not isinstance(actee, Designator):
+        return False
+    quantity = next((p[1] for p in actee.properties if p[0].name == "quantity"), None)
+    return quantity == Symbol("all") or (isinstance(quantity, int) and quantity > 1)
+
+
+def _merged_transports(steps: list[Semspec]) -> list[Semspec]:
+    """"take the cups from the kitchen table and put them on the dining table": picking up several
+    things and then moving them is one transport of them, one after another (the gripper holds one)."""
+    out: list[Semspec] = []
+    for s in steps:
+        before = out[-1] if out else None
+        if before is not None and _verb(before) in GRASPING and _verb(s) in MOVING and _plural(before.get("actee")) \
+                and s.get("actee") == before.get("actee") and s.get("placement") is not None:
+            pairs = [(k, v) for k, v in s.items()]
+            source = before.get("source")
+            if source is not None and s.get("source") is None:
+                pairs.insert(2, (K("source"), source))
+            out[-1] = Semspec(pairs)
+            continue
+        out.append(s)
+    return out
+
+
+def _exist(tree: Tree, tokens: list[Token], m: Meaning) -> None:
+    """"there is a cup on the kitchen table": names what later clauses call "it"."""
+    _nps(tree.children[1], tokens, m)
+
+
 def _command(tree: Tree, tokens: list[Token], m: Meaning) -> Semspec:
+    if tree.data == "declare":
+        return _declare(tree, tokens, m)
     children = list(tree.children)
     lead = children.pop(0) if isinstance(children[0], Tree) and children[0].data == "lead" else None
     verb = _tok(children[0], tokens)
-    process, value = verb.meaning[:2]
-    pairs: list[tuple[Keyword, Any]] = [(K(process), Symbol(value))]
+    sense: VerbSense = verb.meaning
+    if sense.refuse is not None:
+        raise SentenceError(f"{verb.text!r}: {sense.refuse}", m.sentence, verb.position)
+    pairs: list[tuple[Keyword, Any]] = [(K(sense.process), Symbol(sense.value))]
     rest = children[1:]
     mods = [c for c in rest if isinstance(c, Tree) and c.data == "mod"]
-    head = next((c for c in rest if isinstance(c, Tree) and c.data in ("np", "nps", "place")), None)
+    early = [c for c in rest if isinstance(c, Tree) and c.data == "place"]   # the place before the object
+    head = next((c for c in rest if isinstance(c, Tree) and c.data in ("np", "nps")), None)
+    if head is None and tree.data == "go_vp":
+        head = next((c for c in rest if isinstance(c, Tree) and c.data == "place"), None)
+        early = []
     recipient = next((c for c in rest if isinstance(c, Tree) and c.data == "recipient"), None)
     if tree.data == "go_vp":
-        if head is not None and head.data == "place":
-            pairs.append((K("destination"), _place(head, tokens, m)))
-        elif head is not None:
-            target = _np(head, tokens, m)
-            pairs.append((K("destination"), Designator("a", Symbol("location"), ((Symbol("near"), target),))))
-    elif head is not None:
-        if tree.data == "set_vp":
+        return _go(verb, head, mods, lead, tokens, m)
+    if tree.data == "set_vp" and any(c.children[0].data == "place" for c in mods):
+        pairs[0] = (K("affectingspatialaction"), Symbol("put"))   # "set the cup on the tray": put it there
+        tree = Tree("move_vp", tree.children)
+    if head is not None:
+        if sense.object_is_source:
+            pairs.extend(_everything_on(head, tokens, m))
+        elif tree.data == "set_vp":
             pairs.append((K("actee"), _set_object(head, tokens, m)))
+        elif head.data == "np":
+            pairs.append((K("actee"), _np(head, tokens, m)))
         else:
             pairs.append((K("actee"), _nps(head, tokens, m)))
+    if tree.data == "dma_vp" and sense.value == "find" and head is not None:
+        furniture = _furniture_goal(pairs, m)
+        if furniture is not None:   # "find the dining table": drive to it
+            return furniture
     if recipient is not None:   # "bring me the cup": the person it is for (GUM's recipient)
         pairs.append((K("recipient"), Symbol(_tok(recipient.children[0], tokens).meaning)))
     manners: list[Any] = [] if lead is None else [_manner(lead, tokens, m)]   # "gently move ..."
-    for mod in mods:
-        inner = mod.children[0]
+    on_manner = False
+    for inner in [*early, *(mod.children[0] for mod in mods)]:
         if inner.data == "place" and tree.data == "dma_vp":
             raise SentenceError(f"{verb.text!r} takes no place to put things", m.sentence)
         if inner.data == "place" and _to_person(inner):
-            pairs.append((K("recipient"), Symbol(_tok(inner.children[-1], tokens).meaning)))   # "... to me"
+            pairs.append((K("recipient"), Symbol(_person(inner, tokens))))   # "... to me", "... here"
         elif inner.data == "place":
             if any(k is K("placement") for k, _ in pairs):
                 raise SentenceError("two places for one action", m.sentence)
-            pairs.append((K("placement"), _place(inner, tokens, m)))
+            if sense.directional and _tok(inner.children[0], tokens).category not in DIRECTIONAL:
+                raise SentenceError(f"{verb.text!r} takes its place with 'to' (\"{verb.text} ... to the table\")",
+                                    m.sentence)
+            pairs.append((K("placement"), _place(inner, tokens, m, _actee(pairs))))
         elif inner.data == "source":   # GUM-Space's source: where the thing is taken from
             relation = Symbol(_tok(inner.children[0], tokens).meaning)   # from X: it is on X
             where = _np(inner.children[1], tokens, m, remember=False)
@@ -82,7 +190,8 @@ def _command(tree: Tree, tokens: list[Token], m: Meaning) -> Semspec:
         elif inner.data == "extent":
             pairs.append((K("extent"), Semspec([(K("quantity"), _tok(inner.children[0], tokens).meaning)])))
         else:
-            if tree.data == "dma_vp" and _tok(inner.children[0], tokens).category == "ON":
+            on_manner = on_manner or _tok(inner.children[0], tokens).category == "ON"
+            if tree.data == "dma_vp" and on_manner:
                 raise SentenceError(f"{verb.text!r} ... on: a place, not a manner", m.sentence)
             manners.append(_manner(inner, tokens, m))
     if len(manners) > 1:
@@ -93,17 +202,126 @@ def _command(tree: Tree, tokens: list[Token], m: Meaning) -> Semspec:
     if len(set(keys)) != len(keys):
         raise SentenceError("a phrase of the same kind twice for one action", m.sentence)
     if tree.data == "move_vp" and K("placement") not in keys and K("recipient") not in keys:
-        alone = verb.meaning[2] if len(verb.meaning) > 2 else None
-        if alone is None:
+        if sense.alone is None:
             raise SentenceError(f"{verb.text!r} needs a place: say where to (\"{verb.text} ... on the tray\")",
                                 m.sentence, verb.position)
-        pairs[0] = (K(alone[0]), Symbol(alone[1]))   # "take the cup": what the verb means with no place
+        if on_manner:
+            raise SentenceError(f"{verb.text!r} ... on: where the thing is, not a manner", m.sentence)
+        pairs[0] = (K(sense.alone[0]), Symbol(sense.alone[1]))   # "take the cup": what the verb means with no place
     return Semspec(pairs)
+
+
+def _actee(pairs: list[tuple[Keyword, Any]]) -> Any:
+    return next((v for k, v in pairs if k is K("actee")), None)
+
+
+def _declare(tree: Tree, tokens: list[Token], m: Meaning) -> Semspec:
+    """A declarative that states a goal: "the mug goes on the table", "I want the cup on the tray",
+    "make sure the cup is on the tray" are put commands; "the cup is on the kitchen table" only says
+    where a thing is (it names it for "it")."""
+    leaves = [c for c in tree.children if not isinstance(c, Tree)]
+    frame = [_tok(c, tokens) for c in leaves]
+    head = next(c for c in tree.children if isinstance(c, Tree) and c.data in ("np", "nps"))
+    place = next((c for c in tree.children if isinstance(c, Tree) and c.data == "place"), None)
+    mods = [c for c in tree.children if isinstance(c, Tree) and c.data == "mod"]
+    opener = frame[0] if frame and frame[0].category in ("ENSURE", "WANT") else None
+    copula = next((t for t in frame if t.category == "BE"), None)
+    if opener is None and copula is not None:   # where a thing is: a fact, no command
+        actee = _nps(head, tokens, m)
+        if place is not None and isinstance(actee, Designator):
+            where = _place(place, tokens, m, actee)
+            relation, target = where.properties[0]
+            m.last_object = Designator(actee.article, actee.kind, (*actee.properties, (relation, target)))
+        raise _NoCommand()
+    actee = _nps(head, tokens, m)
+    pairs: list[tuple[Keyword, Any]] = [(K("affectingspatialaction"), Symbol("put")), (K("actee"), actee)]
+    if place is None:   # "I want the red cup": bring it to the speaker
+        pairs.append((K("recipient"), Symbol("me")))
+    elif _to_person(place):
+        pairs.append((K("recipient"), Symbol(_person(place, tokens))))
+    else:
+        pairs.append((K("placement"), _place(place, tokens, m, actee)))
+    for mod in mods:
+        inner = mod.children[0]
+        if inner.data == "manner":
+            pairs.append((K("manner"), _manner(inner, tokens, m)))
+        elif inner.data == "extent":
+            pairs.append((K("extent"), Semspec([(K("quantity"), _tok(inner.children[0], tokens).meaning)])))
+        else:
+            raise SentenceError("a goal stated with more than one place", m.sentence)
+    keys = [k for k, _ in pairs]
+    if len(set(keys)) != len(keys):
+        raise SentenceError("a phrase of the same kind twice for one action", m.sentence)
+    return Semspec(pairs)
+
+
+class _NoCommand(SentenceError):
+    """A clause that states a fact and asks for nothing."""
+
+    def __init__(self) -> None:
+        super().__init__("the sentence says where things are but asks for nothing to be done")
+
+
+def _go(verb: Token, head: Tree | None, mods: list[Tree], lead: Tree | None, tokens: list[Token],
+        m: Meaning) -> Semspec:
+    """Going somewhere: the destination is near what is named (the base stands beside a table, never
+    on it); "come here" is going to the speaker."""
+    sense: VerbSense = verb.meaning
+    if sense.refuse is not None:
+        raise SentenceError(f"{verb.text!r}: {sense.refuse}", m.sentence, verb.position)
+    pairs: list[tuple[Keyword, Any]] = [(K(sense.process), Symbol(sense.value))]
+    if head is None:
+        raise SentenceError(f"{verb.text!r} where? say where to go (\"go to the kitchen table\")", m.sentence,
+                            verb.position)
+    if head.data == "place" and _to_person(head):
+        pairs.append((K("recipient"), Symbol(_person(head, tokens))))
+        return Semspec(pairs)
+    target = _np(head.children[1], tokens, m, remember=False, place=True) if head.data == "place" else \
+        _np(head, tokens, m, remember=False, place=True)
+    m.mention(target)
+    pairs.append((K("destination"), Designator("a", Symbol("location"), ((Symbol("near"), target),))))
+    manners = [] if lead is None else [_manner(lead, tokens, m)]
+    for mod in mods:
+        inner = mod.children[0]
+        if inner.data == "manner" and _tok(inner.children[0], tokens).category == "MANNER":
+            manners.append(_manner(inner, tokens, m))
+        else:
+            raise SentenceError(f"{verb.text!r} takes one place to go to", m.sentence)
+    if len(manners) > 1:
+        raise SentenceError("more than one manner for one action", m.sentence)
+    if manners:
+        pairs.append((K("manner"), manners[0]))
+    return Semspec(pairs)
+
+
+def _furniture_goal(pairs: list[tuple[Keyword, Any]], m: Meaning) -> Semspec | None:
+    """"find the dining table": furniture is found by driving to it (it cannot be picked up)."""
+    actee = _actee(pairs)
+    if not isinstance(actee, Designator):
+        return None
+    kind = next((p[1] for p in actee.properties if p[0].name == "type"), None)
+    if not isinstance(kind, Symbol) or kind.name not in m.furniture:
+        return None
+    return Semspec([(K("nonaffectingdirectedmotion"), Symbol("go")),
+                    (K("destination"), Designator("a", Symbol("location"), ((Symbol("near"), actee),)))])
+
+
+def _everything_on(head: Tree, tokens: list[Token], m: Meaning) -> list[tuple[Keyword, Any]]:
+    """"clear the kitchen table": the actee is everything on it, the source the place itself."""
+    where = _np(head.children[0] if head.data == "nps" else head, tokens, m, remember=False, place=True)
+    actee = Designator("an", Symbol("object"), ((Symbol("quantity"), Symbol("all")), (Symbol("on"), where)))
+    m.last_object = actee
+    m.mention(actee)
+    return [(K("actee"), actee), (K("source"), Designator("a", Symbol("location"), ((Symbol("on"), where),)))]
 
 
 def _to_person(place: Tree) -> bool:
     last = place.children[-1]
-    return not isinstance(last, Tree) and last[0] == "PERSON"
+    return not isinstance(last, Tree) and last[0] in ("PERSON", "HERE")
+
+
+def _person(place: Tree, tokens: list[Token]) -> str:
+    return str(_tok(place.children[-1], tokens).meaning)
 
 
 def _taken_from(pairs: list, relation: Symbol, where: Designator, m: Meaning) -> list:
@@ -150,7 +368,7 @@ def _plain_noun(np: Tree, tokens: list[Token]) -> Symbol | None:
         return None
     noun = leaves[-1]
     det = leaves[0].meaning if leaves[0].category == "DET" else None
-    if noun.category != "NOUN" or noun.meaning[1] or det not in (None, "definite"):
+    if noun.category != "NOUN" or noun.meaning[0] is None or noun.meaning[1] or det not in (None, "definite"):
         return None
     return Symbol(noun.meaning[0])
 
@@ -160,41 +378,56 @@ def _set_object(np: Tree, tokens: list[Token], m: Meaning) -> Any:
     return plain if plain is not None else _np(np, tokens, m)
 
 
-def _np(tree: Tree, tokens: list[Token], m: Meaning, remember: bool = True) -> Designator:
-    """A noun phrase as an object designator: type, colour, name, quantity, and where it is."""
+def _np(tree: Tree, tokens: list[Token], m: Meaning, remember: bool = True, place: bool = False,
+        actee: Any = None) -> Any:
+    """A noun phrase as an object designator: type, colour, name, quantity, and where it is. ``it`` is
+    the last object named, or (as a place, ``place``) the last thing named that is not the actee."""
     props: list[tuple] = []
     quantity: Any = None
     located = None
+    adjectives: list[Token] = []
+    partitive = False
+    plural_number = None
+    plural = False
     for c in tree.children:
         if isinstance(c, Tree):  # np_mod: the cup on the tray
             prep = _tok(c.children[0], tokens)
             relation = "with" if prep.category == "WITH" else prep.meaning
-            located = (Symbol(relation), _np(c.children[1], tokens, m, remember=False))
+            located = (Symbol("on" if relation == "at" else relation), _np(c.children[1], tokens, m, remember=False))
             continue
         t = _tok(c, tokens)
         if t.category == "PRON":
-            if m.last_object is None:
-                raise SentenceError(f"{t.text!r} refers to nothing named before it", m.sentence, t.position)
-            return m.last_object
+            return _pronoun(t, m, place, actee)
         if t.category == "DET":
             det = t.meaning
-            if isinstance(det, tuple):  # both: all of two
+            if isinstance(det, tuple) and det[0] == "plural":   # "some of the cups": a few, not all
+                plural_number = det[1]
+            elif isinstance(det, tuple):  # both: all of two
                 quantity = det[1]
             elif det == "all":
                 quantity = Symbol("all")
+        elif t.category == "OF":
+            partitive = True
         elif t.category == "NUM":
             quantity = t.meaning
         elif t.category == "COLOUR":
             props.append((Symbol("color"), Symbol(t.meaning)))
+        elif t.category == "ADJ":
+            adjectives.append(t)
         elif t.category == "NOUN":
             kind, plural = t.meaning
-            props.insert(0, (Symbol("type"), Symbol(kind)))
+            if kind is not None:
+                props.insert(0, (Symbol("type"), Symbol(kind)))
             if plural and quantity is None:
-                quantity = Symbol("all")
+                quantity = plural_number if plural_number is not None else Symbol("all")
         elif t.category == "NAME":
             kind, name = t.meaning
             props.insert(0, (Symbol("type"), Symbol(kind)))
             props.append((Symbol("name"), Symbol(name)))
+    if plural_number is not None and quantity is None and partitive:
+        quantity = plural_number
+    if adjectives:
+        props = _by_adjectives(adjectives, props, plural or quantity is not None, m)
     if quantity is not None:
         props.append((Symbol("quantity"), quantity))
     if located is not None:
@@ -202,11 +435,42 @@ def _np(tree: Tree, tokens: list[Token], m: Meaning, remember: bool = True) -> D
     desig = Designator("an", Symbol("object"), tuple(props))
     if remember:
         m.last_object = desig
+    m.mention(desig)
     return desig
 
 
-def _place(tree: Tree, tokens: list[Token], m: Meaning) -> Designator:
+def _pronoun(t: Token, m: Meaning, place: bool, actee: Any) -> Any:
+    """What "it" / "them" / "that" refers to: as a place, the last thing named other than what is being
+    moved ("go to the table and put the cup on it"); else the last object named."""
+    if place:
+        for thing in reversed(m.mentions):
+            if thing != actee:
+                return thing
+    if m.last_object is None:
+        raise SentenceError(f"{t.text!r} refers to nothing named before it", m.sentence, t.position)
+    return m.last_object
+
+
+def _by_adjectives(adjectives: list[Token], props: list[tuple], plural: bool, m: Meaning) -> list[tuple]:
+    """Size and side adjectives, resolved in the scene to the things they pick out (by name)."""
+    kind = next((p[1].name for p in props if p[0].name == "type"), None)
+    colour = next((p[1].name for p in props if p[0].name == "color"), None)
+    if any(p[0].name == "name" for p in props) or m.facts is None:
+        return props
+    for adjective in adjectives:
+        try:
+            things = m.facts.pick(adjective.meaning, adjective.text, kind, colour, plural)
+        except AdjectiveError as e:
+            raise SentenceError(str(e), m.sentence, adjective.position) from None
+        if len(things) == 1:
+            kind = things[0].type
+            rest = [p for p in props if p[0].name != "type"]
+            return [(Symbol("type"), Symbol(kind)), *rest, (Symbol("name"), Symbol(things[0].name))]
+    return props
+
+
+def _place(tree: Tree, tokens: list[Token], m: Meaning, actee: Any = None) -> Designator:
     prep = _tok(tree.children[0], tokens)
-    target = _np(tree.children[1], tokens, m, remember=False)
-    modality = "on" if prep.meaning in ("to", "in") else prep.meaning  # into a tray is onto it, here
+    target = _np(tree.children[1], tokens, m, remember=False, place=True, actee=actee)
+    modality = "on" if prep.meaning in ("to", "in", "at") else prep.meaning  # into a tray is onto it, here
     return Designator("a", Symbol("location"), ((Symbol(modality), target),))

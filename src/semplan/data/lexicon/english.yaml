@@ -1,49 +1,28 @@
 # semplan's English lexicon: words (and multi-word phrases) with their categories and meanings.
 # A user lexicon (--lexicon FILE) has the same sections and extends or overrides these entries.
-verbs:                     # word: [process type (a GUM key), value in the semspec (, its meaning with no place)]
-  set: [dispositivematerialaction, set]
-  set up: [dispositivematerialaction, set]
-  lay: [dispositivematerialaction, set]
-  move: [affectingspatialaction, move]
-  bring: [affectingspatialaction, bring]
-  fetch: [affectingspatialaction, bring, [dispositivematerialaction, pick]]   # "fetch the cup": get hold of it
-  get: [affectingspatialaction, bring, [dispositivematerialaction, pick]]
-  deliver: [affectingspatialaction, bring]
-  give: [affectingspatialaction, bring]
-  hand: [affectingspatialaction, bring]
-  carry: [affectingspatialaction, carry]
-  take: [affectingspatialaction, take, [dispositivematerialaction, pick]]   # "take the cup": pick it up
-  transport: [affectingspatialaction, move]   # the English verb means moving (not the plan of that name)
-  put: [affectingspatialaction, put]
-  put down: [affectingspatialaction, put]
-  set down: [affectingspatialaction, put]
-  relocate: [affectingspatialaction, move]
-  place: [affectingspatialaction, place]
-  pick up: [dispositivematerialaction, pick]
-  pick: [dispositivematerialaction, pick]
-  lift: [dispositivematerialaction, pick]
-  lift up: [dispositivematerialaction, pick]
-  grasp: [dispositivematerialaction, grasp]
-  grab: [dispositivematerialaction, grasp]
-  take hold of: [dispositivematerialaction, grasp]
-  find: [dispositivematerialaction, find]
-  locate: [dispositivematerialaction, find]
-  look for: [dispositivematerialaction, find]
-  search for: [dispositivematerialaction, find]
-  look at: [dispositivematerialaction, find]
-  go to: [nonaffectingdirectedmotion, go]
-  navigate to: [nonaffectingdirectedmotion, go]
-  drive to: [nonaffectingdirectedmotion, go]
-  move to: [nonaffectingdirectedmotion, go]
-  come to: [nonaffectingdirectedmotion, go]
-  head to: [nonaffectingdirectedmotion, go]
-  approach: [nonaffectingdirectedmotion, go]
-  go: [nonaffectingdirectedmotion, go]
-nouns:                     # word: the object type it names (plural forms are derived: cups, mugs)
+verbs: {}                  # single verbs: word: [process type (a GUM key), value in the semspec (, its
+                           # meaning with no place)]; the shipped verbs are classes (verbs.yaml)
+nouns:                     # word: the object type it names (singular and plural forms are derived: cups, mugs)
   cup: cup
   mug: cup
+  teacup: cup
   tray: tray
   table: table
+plurals: {person: people}  # plurals the morphology library does not give (it gives the regular ones)
+clients: [person, guest, diner, visitor]   # whom a table is set for: "for two people" (their plurals derived)
+generic: [thing, object, item]   # nouns that name any movable thing: "the thing on the tray"
+modifiers:                 # nouns and adjectives before a noun that say nothing semplan can tell apart
+  [coffee, tea, drinking, ceramic, porcelain, plastic, serving, little old]
+sizes:                     # size adjectives: measured from the models' sizes against others of their type
+  {small: small, little: small, tiny: small, smaller: small, smallest: small, big: big, large: big,
+   bigger: big, larger: big, biggest: big, largest: big, huge: big}
+sides:                     # where a thing is seen from the robot: "the right table", "the far table"
+  {left: left, leftmost: left, left-hand: left, right: right, rightmost: right, right-hand: right,
+   far: far, farther: far, farthest: far, further: far, furthest: far, nearest: near, closest: near,
+   nearer: near, closer: near}
+parts:                     # parts of places: read as the place itself (semplan places on a table as a whole)
+  [side, end, head, foot, middle, centre, center, edge, corner, far end, near end, other end, other side,
+   far side, near side, surface, top]
 names: {}                  # phrases naming one thing: [type, scene name]; a scene adds its own names
                            # and aliases ("the dining table") when an instruction is read for it
 determiners:               # word: definite | indefinite | all
@@ -56,6 +35,25 @@ determiners:               # word: definite | indefinite | all
   all the: all
   every: all
   both: [all, 2]
+  some of the: [plural, 2]   # a number only when the noun is plural ("some of the cups"; "some cup" is one)
+  a few: [plural, 2]
+  a few of the: [plural, 2]
+  a couple of: [plural, 2]
+  a couple of the: [plural, 2]
+  several: [plural, 2]
+  several of the: [plural, 2]
+  this: demonstrative        # definite before a noun ("this cup"); alone, what was named last ("put this ...")
+  that: demonstrative
+  these: demonstrative
+  those: demonstrative
+  my: definite               # possessives: definite reference (the shipped scenes say nobody owns anything)
+  your: definite
+  our: definite
+  his: definite
+  her: definite
+  their: definite
+  its: definite
+  the same: definite
 numbers:
   one: 1
   two: 2
@@ -72,6 +70,9 @@ numbers:
 colours: [red, green, blue, yellow, white, black]
 directions:                # where to: only the action's placement (not "the cups to the table")
   to: "on"                 # quoted: YAML would read a bare on as true
+  over to: "on"
+  towards: near
+  toward: near
   onto: "on"
   into: in
 prepositions:              # where: a placement, or where a thing is ("the cup on the tray")
@@ -80,6 +81,9 @@ prepositions:              # where: a placement, or where a thing is ("the cup o
   inside: in
   in: in
   near: near
+  by: near
+  at: "on"                 # "leave the cup at the dining table"; going "at" a place is going near it
+  nearby: near
   next to: near
   beside: near
   close to: near
@@ -91,16 +95,60 @@ prepositions:              # where: a placement, or where a thing is ("the cup o
   to the right of: rightof
   on the left of: leftof
   on the right of: rightof
+  on the left side of: leftof
+  on the right side of: rightof
+  to the left side of: leftof
+  to the right side of: rightof
 instruments: [using, with]   # "using the tray", "with the tray": a manner using it
 manners:                   # adverbs: the manner they give
   gently: gently
   carefully: gently
-pronouns: [it, them]
+pronouns: [it, them, that one, this one, the one, the ones, both of them, all of them]
 sources: [from, "off", off of, out of]   # where a thing is taken from (GUM-Space's source); quoted: a bare off is false
 people: [me, us]           # who a thing is for: a recipient (the shipped scenes have nobody to give it to)
+here: [here, over here, right here, back here]   # where the speaker is: a recipient, as "to me"
 partitives: [of]           # "one of the cups", "all of the mugs"
-conjunctions: [and, then, and then, after that, and after that]   # chain commands, in order
-ignored:                   # requests and politeness carry no meaning for the plan
-  [please, robot, could you, can you, would you, will you, could you please, can you please,
-   would you please, i want you to, i would like you to, kindly, go ahead and, that is, which is,
-   that are, which are, people, persons, guests, first, finally, up, down]   # "pick it up": the particle after the object
+conjunctions: [and, then, and then, after that, and after that, afterwards, next, and next, later, also,
+               and also, followed by, plus, as well as]   # chain commands, in order
+times:                     # subordinate clauses of time: when the clause they join happens, as to it
+  {after: after, after you: after, after you have: after, once: after, once you: after,
+   once you have: after, when: after, when you: after, when you have: after, as soon as: after,
+   as soon as you: after, as soon as you have: after, then once you: after, before: before,
+   before you: before}
+goal-verbs:                # a declarative stating where a thing should end up: "the mug goes on the table"
+  [goes, belongs, belong, should go, should be, must go, must be, needs to go, need to go,
+   needs to be, need to be, has to go, have to go, has to be, have to be, is to go, are to go,
+   should end up, should stay, ends up, end up, will go, can go, gets to go, is going to go,
+   would go, should sit, needs to sit]
+wishes: [i want, i need, i would like, we want, we need, we would like, i wish, i would love, i prefer,
+         i would prefer]   # "I want the red cup on the dining table": a goal the speaker states
+assurances: [make sure, make sure that, ensure, ensure that, see that, see to it that]   # "make sure the cup is on ..."
+existentials: [there is, there are, here is, here are, you will find, there should be]
+copulas: [is, are, is now, are now, is still, are still]   # "the cup is on the kitchen table": where it is
+contractions:              # read before any word is looked up (an apostrophe-less spelling too, where
+                           # it is not itself a word): the reading says so
+  {"that's": that is, thats: that is, "let's": let us, "i'd": i would, "i'm": i am, im: i am,
+   "you're": you are, youre: you are, "it's": it is, "there's": there is, theres: there is,
+   "here's": here is, heres: here is, "what's": what is, whats: what is, "don't": do not, dont: do not,
+   "can't": cannot, cant: cannot, "won't": will not, wont: will not, wanna: want to, gonna: going to,
+   gotta: have to, gimme: give me, lemme: let me, goto: go to, ontop: on top, infront: in front,
+   "you've": you have, youve: you have, "i've": i have, ive: i have, "we'd": we would, "we're": we are,
+   "they're": they are, "you'll": you will, "it'll": it will, "i'll": i will, "cup's": cup is,
+   "mug's": mug is, "tray's": tray is, pickup: pick up, putdown: put down}
+ignored:                   # requests, greetings, hesitations and politeness carry no meaning for the plan
+  [please, pls, plz, robot, could you, can you, would you, will you, could you please, can you please,
+   would you please, would you kindly, i want you to, i would like you to, i would like for you to,
+   i need you to, i would love for you to, i would love it if you could, kindly,
+   go ahead and, that is, which is, that are, which are, that is sitting, that are sitting, that sits,
+   sitting, standing, lying, which sits, you see, you can see, first, firstly,
+   first of all, finally, lastly, up, down, back, over, away, again, as well, too, now, right now, just,
+   quickly, real quick, hey, hi, hello, yo, ok, okay, alright, all right, so, okay so, ok so, um, umm,
+   uh, uhh, er, erm, uhm, hmm, well, oh, ah, thanks, thank you, thank you very much, thx, cheers,
+   if you can, if you could, if possible, when you can, when you get a chance, at some point, let us,
+   let me see, you can, you should, you need to, you have to, you must, you will, try to, be sure to,
+   make sure to, remember to, do not forget to, would you mind, do you mind, could you maybe, maybe,
+   perhaps, for a second, for a moment, buddy, pal, mate, friend, dear, sweetie, honey, actually,
+   basically, like, i think, i guess, you know, in here, i am asking you to,
+   it would be great if you could, would it be possible to, is it possible to, could i ask you to,
+   can i ask you to, i would appreciate it if you could, the robot, your job is to, your task is to,
+   the task is to, we need you to, go and, come and]   # "pick it up": the particle after the object

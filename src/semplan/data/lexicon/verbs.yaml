@@ -1,0 +1,92 @@
+# semplan's verbs by meaning (after VerbNet's classes): each class names the GUM process type and the
+# value its semspecs carry, and lists its members (base forms: "picks", "picked", "picking" are derived;
+# a member may be a phrase, "pick up"). Optional per class:
+#   alone:   [process type, value] the verb means with no place ("take the cup": pick it up)
+#   places:  directional: only "to / onto / into / towards ..." give it a place ("take the cup on the
+#            table" is the cup that is on the table); any (the default): every spatial preposition
+#   object:  source: the verb's object is where things are taken from ("clear the table": all on it)
+#   refuse:  the verb is understood but no plan does it: the refusal says why
+# A user lexicon may add a `classes` section of the same form, or single `verbs` entries.
+classes:
+  set-table:                     # preparing the table for people (the paper's "set the table")
+    process: dispositivematerialaction
+    value: set
+    members: [set, set up, lay, prepare, ready, get ready]
+  put-9.1:                       # putting a thing somewhere
+    process: affectingspatialaction
+    value: put
+    members: [put, put down, set down, lay down, sit, stand, leave, drop, drop off, rest, pop, stick, stash,
+              store, stow, keep, deposit, dump, throw, toss, load, unload, return, put back, bring back,
+              take back]
+  place-9.1:
+    process: affectingspatialaction
+    value: place
+    members: [place, position, arrange, line up]
+  slide-11.2:                    # moving a thing to another place
+    process: affectingspatialaction
+    value: move
+    members: [move, transport, relocate, transfer, shift, slide, push, switch, swap, rearrange]
+  bring-11.3:                    # bringing a thing to a place or a person
+    process: affectingspatialaction
+    value: bring
+    places: directional
+    members: [bring, deliver, give, hand, hand over, pass, serve, bring over]
+  fetch-13.5.1:                  # getting a thing (and bringing it, when a place is said)
+    process: affectingspatialaction
+    value: bring
+    alone: [dispositivematerialaction, pick]
+    places: directional
+    members: [fetch, get, retrieve, collect, obtain, go get, go fetch, go grab]
+  carry-11.4:
+    process: affectingspatialaction
+    value: carry
+    places: directional
+    members: [carry, haul, lug, cart, ferry, convey]
+  take-11.3:
+    process: affectingspatialaction
+    value: take
+    alone: [dispositivematerialaction, pick]
+    places: directional
+    members: [take]
+  pick-10.5:                     # picking a thing up (its own grasp, found in the scene first)
+    process: dispositivematerialaction
+    value: pick
+    members: [pick up, pick, lift, lift up, raise, take out, grab up, scoop up, pick out]
+  hold-15.1:                     # getting hold of a thing
+    process: dispositivematerialaction
+    value: grasp
+    members: [grasp, grab, take hold of, get hold of, hold, hold onto, hold on to, seize, grip, clutch,
+              catch, snatch, have]
+  clear-10.3:                    # taking everything off a place: its object is where they are
+    process: affectingspatialaction
+    value: move
+    object: source
+    members: [clear, clear off, empty, unload everything from]
+  search-35.2:                   # looking for a thing: drive near it and perceive it
+    process: dispositivematerialaction
+    value: find
+    members: [find, locate, look for, search for, look at, spot, seek, look around for, search around for,
+              check on, inspect, detect, identify, scan for, look over, examine, hunt for, track down,
+              see]
+  run-51.3.2:                    # going somewhere (the destination is near what is named)
+    process: nonaffectingdirectedmotion
+    value: go
+    members: [go to, navigate to, drive to, move to, come to, head to, approach, go, walk, walk to, drive,
+              navigate, head, travel, proceed, roll, wander, come, move towards, move toward, move over to,
+              move near, move close to, move next to, move up to, go towards, go toward, head towards,
+              head over to, go over to, come over to, park, park near, park by, park next to, visit,
+              turn to, turn towards, face, reach, get to, make your way to, return to, go back to,
+              come back to, head back to, stop at, stop by, stop near, wait at, wait by, wait near,
+              position yourself near, position yourself at, get over to, get near, get close to]
+  return-51.1:                   # going back: the scene does not say where the robot belongs
+    process: nonaffectingdirectedmotion
+    value: go
+    refuse: "the scene does not say where 'back' is for the robot; say where to go (\"go to the kitchen table\")"
+    members: [come back, go back, head back, get back, come back here, go back home]
+  refused-actions:               # actions of a kitchen that no plan of semplan's robot does
+    process: dispositivematerialaction
+    value: unsupported
+    refuse: "semplan's robot can move, bring, carry, pick up, find and go to things, not this"
+    members: [wash, clean, wipe, pour, fill, refill, restock, cook, heat, open, close, stack, throw away,
+              dispose of, break, cut, drink, eat, fold, shake, stir, rinse, dry, empty out, spin, rotate,
+              flip, turn over, tidy, tidy up, sort, count, wait, stop, follow, push over, knock over]

@@ -1,0 +1,90 @@
+"""What a scene lets adjectives mean before anything runs: sizes measured from the models (the same model
+at a larger scale is bigger), and left/right/near/far seen from where the robot starts, for things whose
+place the scene fixes (furniture; an object's place is random until the robot looks)."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any
+
+SAME = 0.01   # m (or scale): measures closer than this do not tell things apart
+
+
+class AdjectiveError(ValueError):
+    """An adjective that does not pick out a thing in the scene: says why."""
+
+
+@dataclass(frozen=True)
+class Thing:
+    """A scene thing as adjectives see it: its model and scale (its size), and its place where fixed."""
+
+    name: str
+    type: str
+    color: str | None
+    furniture: bool
+    model: str
+    scale: float
+    position: tuple[float, float] | None
+
+
+@dataclass(frozen=True)
+class SceneFacts:
+    """The things of a scene and where the robot starts (x, y, yaw)."""
+
+    things: tuple[Thing, ...]
+    robot: tuple[float, float, float]
+
+    def candidates(self, kind: str | None, colour: str | None) -> list[Thing]:
+        return [t for t in self.things if (kind is None or t.type == kind) and (colour is None or t.color == colour)
+                and (kind is not None or not t.furniture)]
+
+    def pick(self, adjective: tuple[str, str], word: str, kind: str | None, colour: str | None,
+             plural: bool) -> tuple[Thing, ...]:
+        """The things of ``kind`` (and ``colour``) the adjective picks out: the smallest or biggest, the
+        leftmost, rightmost, nearest or farthest; an ``AdjectiveError`` where it does not tell them apart."""
+        things = self.candidates(kind, colour)
+        noun = (kind or "thing") + "s"
+        if len(things) <= 1:
+            return tuple(things)
+        dimension, pole = adjective
+        if dimension == "size":
+            models = {t.model for t in things}
+            if len(models) > 1:
+                raise AdjectiveError(f"{word!r}: the {noun} are of different models, whose sizes semplan "
+                                     f"does not compare; name the one meant")
+            measures = [t.scale for t in things]
+            if max(measures) - min(measures) < SAME:
+                raise AdjectiveError(f"{word!r} does not tell the {noun} apart: they are all the same size")
+            best = min(measures) if pole == "small" else max(measures)
+        else:
+            if any(t.position is None for t in things):
+                raise AdjectiveError(f"{word!r} does not tell the {noun} apart: where each stands is known "
+                                     f"only once the robot looks; name the one meant (by colour or place)")
+            measures = [self._seen(t, pole) for t in things]
+            if max(measures) - min(measures) < SAME:
+                raise AdjectiveError(f"{word!r} does not tell the {noun} apart from where the robot starts")
+            best = max(measures)
+        chosen = tuple(t for t, m in zip(things, measures) if abs(m - best) < SAME)
+        if not plural and len(chosen) > 1:
+            raise AdjectiveError(f"{word!r} leaves {len(chosen)} {noun}: name the one meant")
+        return chosen
+
+    def _seen(self, thing: Thing, pole: str) -> float:
+        """How far ``thing`` is toward ``pole`` as the robot sees it from its start (larger: more so)."""
+        assert thing.position is not None
+        x, y, yaw = self.robot
+        dx, dy = thing.position[0] - x, thing.position[1] - y
+        lateral = -math.sin(yaw) * dx + math.cos(yaw) * dy   # positive: to the robot's left
+        distance = math.hypot(dx, dy)
+        return {"left": lateral, "right": -lateral, "far": distance, "near": -distance}[pole]
+
+
+def scene_facts(scene: Any) -> SceneFacts:
+    """The facts adjectives need from a ``Scene``."""
+    things = [Thing(f.name, f.type, None, True, f.model, f.scale, (f.pose[0], f.pose[1])) for f in scene.furniture]
+    things += [Thing(o.name, o.type, o.color, False, o.model, o.scale, None) for o in scene.objects]
+    return SceneFacts(tuple(things), tuple(scene.robot.start))
+
+
+__all__ = ["AdjectiveError", "SceneFacts", "Thing", "scene_facts"]
