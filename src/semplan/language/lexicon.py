@@ -49,22 +49,21 @@ class Token:
 SECTIONS = ("verbs", "classes", "nouns", "plurals", "clients", "generic", "modifiers", "sizes", "sides", "parts",
             "names", "determiners", "numbers", "colours", "colors", "prepositions", "directions", "instruments",
             "manners", "pronouns", "sources", "people", "here", "partitives", "conjunctions", "times",
-            "goal-verbs", "wishes", "assurances", "existentials", "copulas", "contractions", "ignored")
-# categories whose words are corrected when misspelt: a wrong guess of such a word is plain to see in the
-# reading's note; a content word (a verb, a noun, a name, a colour) is never guessed, its nearest words are
-# offered instead
-CLOSED = ("DET", "PREP", "PREP_DIR", "ON", "FROM", "OF", "AND", "IGNORED", "INSTR", "PRON", "FOR", "TIME", "GOES",
-          "WANT", "ENSURE", "EXIST", "BE", "HERE", "PERSON", "AT_A_TIME")
+            "goal-verbs", "wishes", "assurances", "existentials", "copulas", "contractions", "ignored", "everything",
+            "exceptions", "needs")
 PUNCTUATION = (",", ".", ";", "!", "?", ":")
 NP_WORDS = ("NOUN", "NAME", "COLOUR", "ADJ", "MOD", "NUM", "OF")   # what may follow a determiner in a noun phrase
 
 
 @dataclass(frozen=True)
 class Reading:
-    """A sentence read into tokens, with what the reader did to it on the way ("read 'fro' as 'from'")."""
+    """A sentence read into tokens, with what the reader did to it on the way ("read 'fro' as 'from'"),
+    and the misspellings it corrected (word as typed, its position): if the corrected sentence cannot
+    be read, the first of them is named as the unknown word instead."""
 
     tokens: list[Token]
     notes: tuple[str, ...] = ()
+    corrected: tuple[tuple[str, int], ...] = ()
 
 
 @dataclass
@@ -143,6 +142,8 @@ class Lexicon:
             self.put_noun(str(word).lower(), "NOUN", str(kind))
         for word in listing("generic"):
             self.put_noun(str(word).lower(), "NOUN", None)
+        for word in listing("everything"):
+            self.put(str(word), "NOUN", (None, True))
         for word in listing("clients"):
             self.put_noun(str(word).lower(), "IGNORED", None)
         for word in listing("modifiers"):
@@ -178,7 +179,8 @@ class Lexicon:
         for section, category in (("sources", "FROM"), ("people", "PERSON"), ("here", "HERE"), ("partitives", "OF"),
                                   ("pronouns", "PRON"), ("conjunctions", "AND"), ("goal-verbs", "GOES"),
                                   ("wishes", "WANT"), ("assurances", "ENSURE"), ("existentials", "EXIST"),
-                                  ("copulas", "BE"), ("ignored", "IGNORED")):
+                                  ("copulas", "BE"), ("exceptions", "EXCEPT"), ("needs", "HAS"),
+                                  ("ignored", "IGNORED")):
             meaning_of = {"FROM": lambda w: "on", "PERSON": str.lower, "HERE": lambda w: "me",
                           "PRON": str.lower}.get(category, lambda w: None)
             for word in listing(section):
@@ -233,6 +235,7 @@ class Lexicon:
         words, notes = expand(words_of(sentence), self.contractions)
         words = drop_vocative(words, self._vocabulary())
         notes = list(notes)
+        corrected: list[tuple[str, int]] = []
         tokens: list[Token] = []
         longest = self.longest
         i = 0
@@ -265,34 +268,47 @@ class Lexicon:
                     continue
                 fixed = self._correction(word)
                 if fixed is None:
-                    raise SentenceError(self._unknown(word), sentence, pos)
+                    raise SentenceError(self.unknown_words(words, i), sentence, pos)
                 notes.append(f"read {words[i].typed!r} as {fixed!r}")
+                if " " not in fixed:
+                    corrected.append((word, pos))
                 words[i:i + 1] = [Word(part, part, pos) for part in fixed.split()]
         while tokens and tokens[-1].category == "AND" and tokens[-1].text in PUNCTUATION:
             tokens.pop()   # a final "?", or "..., please.": nothing follows
         while tokens and tokens[0].category == "AND":
             tokens.pop(0)  # "and then ..." after a dropped greeting
-        tokens = _demonstratives(_serial_verbs(tokens))
+        tokens = _demonstratives(_serial_verbs(_particles(tokens)))
         if not tokens:
             raise SentenceError("empty instruction: say what to do, e.g. \"set the table\"", sentence, 0)
-        return Reading(tokens, tuple(dict.fromkeys(notes)))
+        return Reading(tokens, tuple(dict.fromkeys(notes)), tuple(corrected))
+
+    def unknown_words(self, words: list[Word], i: int) -> str:
+        """Why the word at ``i`` is not understood; with the unknown words right after it, named
+        together ("the living room", "the kitchen counter": the thing the lexicon lacks)."""
+        j = i + 1
+        while j < len(words) and j - i < 3 and words[j].text not in PUNCTUATION and words[j].text not in self.entries \
+                and self._correction(words[j].text) is None:
+            j += 1
+        if j == i + 1:
+            return self._unknown(words[i].text)
+        span = " ".join(w.text for w in words[i:j])
+        return f"unknown words {span!r} (not in the lexicon; add them with --lexicon FILE)"
 
     def _vocabulary(self) -> set[str]:
         return {w for phrase in self.entries for w in phrase.split()}
 
     def _correction(self, word: str) -> str | None:
         """What a word not in the lexicon was meant to be, where that is clear: a known phrase run
-        together ("pickup"), or the one nearest word when that is a function word ("fro" -> "from")."""
+        together ("pickup"), or the one word one edit away ("fro" -> "from", "grren" -> "green"): a word of
+        its own or of a name ("dinning" -> "dining", of "dining table"), never a derived form."""
         split = split_run_together(word, (p for p in self.entries if self.entries[p][0] not in ("NAME",)))
         if split is not None:
             return split
-        inside = any(" " in p and word in p.split() for p in self.entries)
-        if inside:
+        if any(" " in p and word in p.split() for p in self.entries):
             return None
-        vocabulary = self._vocabulary()
-        best, _ = nearest(word, vocabulary)
-        if best is None or self.entries.get(best, ("",))[0] not in CLOSED:
-            return None
+        words = {p for p in self.entries if " " not in p and p not in self.derived}
+        words |= {w for p, (category, _) in self.entries.items() if category == "NAME" for w in p.split()}
+        best, _ = nearest(word, words)
         return best
 
     def _unknown(self, word: str) -> str:
@@ -312,6 +328,14 @@ class Lexicon:
         if close:
             return f"unknown word {word!r} — did you mean {' or '.join(repr(c) for c in close)}?"
         return f"unknown word {word!r} (not in the lexicon; add it with --lexicon FILE)"
+
+
+def _particles(tokens: list[Token]) -> list[Token]:
+    """"drop the mug off at the table": "off" before a place (or at the end) is the verb's particle,
+    not where the thing is taken from."""
+    ends = ("PREP", "PREP_DIR", "ON", "AND", "HERE")
+    return [t for i, t in enumerate(tokens)
+            if not (t.category == "FROM" and t.text == "off" and (i + 1 == len(tokens) or tokens[i + 1].category in ends))]
 
 
 def _serial_verbs(tokens: list[Token]) -> list[Token]:

@@ -95,11 +95,11 @@ def levenshtein(a: str, b: str, bound: int = 3) -> int:
 
 
 def nearest(word: str, vocabulary: Iterable[str]) -> tuple[str | None, int]:
-    """The one word nearest ``word`` (distance 1, or 2 for words of six letters or more) and its
-    distance; ``None`` when none is that near or two are equally near."""
+    """The one word one edit from ``word`` and its distance; ``None`` when none is that near or two
+    are (a word two edits away is as likely another word: "purple" is not "people")."""
     if len(word) < 3 or not word.isalpha():
         return None, 0
-    bound = 3 if len(word) >= 6 else 2
+    bound = 2
     best: list[str] = []
     distance = bound
     for v in vocabulary:

@@ -20,7 +20,8 @@ from lark import Lark, Tree
 from lark.exceptions import UnexpectedInput
 from lark.parsers.earley_forest import PackedNode, SymbolNode
 
-from semplan.language.lexicon import Lexicon, SentenceError, Token, load_lexicon
+from semplan.language.lexicon import Lexicon, Reading, SentenceError, Token, load_lexicon
+from semplan.language.normalise import Word
 from semplan.language.semantics import Meaning, reading_semspec
 from semplan.limits import DEFAULT_LIMITS, deep_stack
 from semplan.semspec.semspec import Semspec
@@ -28,7 +29,7 @@ from semplan.world.scene import Scene, load_scene
 
 CATEGORIES = ("VERB_SET", "VERB_MOVE", "VERB_DMA", "VERB_GO", "NOUN", "NAME", "DET", "NUM", "COLOUR", "ADJ", "MOD",
               "PREP", "PREP_DIR", "ON", "INSTR", "WITH", "MANNER", "PRON", "FOR", "AND", "AT_A_TIME", "FROM", "OF",
-              "PERSON", "HERE", "TIME", "GOES", "WANT", "ENSURE", "EXIST", "BE")
+              "PERSON", "HERE", "TIME", "GOES", "WANT", "ENSURE", "EXIST", "BE", "HAS", "EXCEPT")
 
 
 def grammar_text() -> str:
@@ -186,6 +187,17 @@ def parse(sentence: str, lexicon: Lexicon | None = None, *, lexicon_file: str | 
             scene = _scene_words(str(scene), _stamp(scene))
         lexicon = lexicon.for_scene(scene)
     reading = lexicon.read(sentence)
+    try:
+        return _readings(sentence, reading, lexicon, max_readings)
+    except SentenceError:
+        if not reading.corrected:
+            raise
+        # a correction that leaves no reading was a guess: the word as typed is what is not understood
+        word, position = reading.corrected[0]
+        raise SentenceError(lexicon.unknown_words([Word(word, word, position)], 0), sentence, position) from None
+
+
+def _readings(sentence: str, reading: Reading, lexicon: Lexicon, max_readings: int) -> list[Semspec]:
     tokens = reading.tokens
     readings: list[Semspec] = []
     problems: list[SentenceError] = []

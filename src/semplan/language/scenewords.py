@@ -70,6 +70,14 @@ class SceneFacts:
             raise AdjectiveError(f"{word!r} leaves {len(chosen)} {noun}: name the one meant")
         return chosen
 
+    def start_furniture(self) -> Thing | None:
+        """The furniture nearest where the robot starts: where "come back" returns to."""
+        x, y, _ = self.robot
+        furniture = [t for t in self.things if t.furniture and t.position is not None]
+        if not furniture:
+            return None
+        return min(furniture, key=lambda t: math.hypot(t.position[0] - x, t.position[1] - y))  # type: ignore[index]
+
     def _seen(self, thing: Thing, pole: str) -> float:
         """How far ``thing`` is toward ``pole`` as the robot sees it from its start (larger: more so)."""
         assert thing.position is not None

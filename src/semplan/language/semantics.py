@@ -32,6 +32,7 @@ class Meaning:
     facts: SceneFacts | None = None
     furniture: frozenset[str] = frozenset()
     mentions: list[Any] = field(default_factory=list)
+    notes: list[str] = field(default_factory=list)
 
     def mention(self, thing: Any) -> None:
         self.mentions.append(thing)
@@ -65,8 +66,9 @@ def reading_semspec(tree: Tree, tokens: list[Token], meaning: Meaning, notes: tu
     out = ordered[-1]
     for s in reversed(ordered[:-1]):
         out = Semspec([(K("conjunction"), Symbol("and")), (K("first"), s), (K("then"), out)])
+    notes = (*notes, *meaning.notes)
     if notes:
-        out = Semspec([*out.items(), (K("note"), "; ".join(notes))])
+        out = Semspec([*out.items(), (K("note"), "; ".join(dict.fromkeys(notes)))])
     return out
 
 
@@ -131,7 +133,10 @@ def _exist(tree: Tree, tokens: list[Token], m: Meaning) -> None:
 def _command(tree: Tree, tokens: list[Token], m: Meaning) -> Semspec:
     if tree.data == "declare":
         return _declare(tree, tokens, m)
-    children = list(tree.children)
+    children = [c for c in tree.children if isinstance(c, Tree) or c[0] != "AND"]
+    fronted = []   # "on the dining table, put the blue cup": the place before the verb
+    while isinstance(children[0], Tree) and children[0].data == "place":
+        fronted.append(children.pop(0))
     lead = children.pop(0) if isinstance(children[0], Tree) and children[0].data == "lead" else None
     verb = _tok(children[0], tokens)
     sense: VerbSense = verb.meaning
@@ -140,7 +145,7 @@ def _command(tree: Tree, tokens: list[Token], m: Meaning) -> Semspec:
     pairs: list[tuple[Keyword, Any]] = [(K(sense.process), Symbol(sense.value))]
     rest = children[1:]
     mods = [c for c in rest if isinstance(c, Tree) and c.data == "mod"]
-    early = [c for c in rest if isinstance(c, Tree) and c.data == "place"]   # the place before the object
+    early = fronted + [c for c in rest if isinstance(c, Tree) and c.data == "place"]   # the place before the object
     head = next((c for c in rest if isinstance(c, Tree) and c.data in ("np", "nps")), None)
     if head is None and tree.data == "go_vp":
         head = next((c for c in rest if isinstance(c, Tree) and c.data == "place"), None)
@@ -224,6 +229,11 @@ def _declare(tree: Tree, tokens: list[Token], m: Meaning) -> Semspec:
     head = next(c for c in tree.children if isinstance(c, Tree) and c.data in ("np", "nps"))
     place = next((c for c in tree.children if isinstance(c, Tree) and c.data == "place"), None)
     mods = [c for c in tree.children if isinstance(c, Tree) and c.data == "mod"]
+    if any(t.category == "HAS" for t in frame):   # "the dining table needs the red cup": put it there
+        where, wanted = [c for c in tree.children if isinstance(c, Tree) and c.data in ("np", "nps")]
+        target = _np(where, tokens, m, remember=False, place=True)
+        return Semspec([(K("affectingspatialaction"), Symbol("put")), (K("actee"), _nps(wanted, tokens, m)),
+                        (K("placement"), Designator("a", Symbol("location"), ((Symbol("on"), target),)))])
     opener = frame[0] if frame and frame[0].category in ("ENSURE", "WANT") else None
     copula = next((t for t in frame if t.category == "BE"), None)
     if opener is None and copula is not None:   # where a thing is: a fact, no command
@@ -270,6 +280,14 @@ def _go(verb: Token, head: Tree | None, mods: list[Tree], lead: Tree | None, tok
     if sense.refuse is not None:
         raise SentenceError(f"{verb.text!r}: {sense.refuse}", m.sentence, verb.position)
     pairs: list[tuple[Keyword, Any]] = [(K(sense.process), Symbol(sense.value))]
+    if head is None and sense.to_start and m.facts is not None:   # "come back": to where the robot started
+        start = m.facts.start_furniture()
+        if start is not None:
+            m.notes.append(f"read {verb.text!r} as going back to {start.name}, the furniture nearest where "
+                           f"the robot started")
+            target = Designator("an", Symbol("object"), ((Symbol("type"), Symbol(start.type)),
+                                                         (Symbol("name"), Symbol(start.name))))
+            return Semspec([*pairs, (K("destination"), Designator("a", Symbol("location"), ((Symbol("near"), target),)))])
     if head is None:
         raise SentenceError(f"{verb.text!r} where? say where to go (\"go to the kitchen table\")", m.sentence,
                             verb.position)
@@ -345,7 +363,50 @@ def _nps(tree: Tree, tokens: list[Token], m: Meaning) -> Any:
     phrases = [c for c in tree.children if isinstance(c, Tree)]
     if len(phrases) == 1:
         return _np(phrases[0], tokens, m)
-    out = tuple(_np(p, tokens, m) for p in phrases)
+    if any(not isinstance(c, Tree) and c[0] == "EXCEPT" for c in tree.children):
+        return _except(_np(phrases[0], tokens, m, remember=False), _np(phrases[1], tokens, m, remember=False), m)
+    designators = [_np(p, tokens, m) for p in phrases]
+    kinds = [_prop(d, "type") for d in designators]
+    for i, d in enumerate(designators):   # "the red and the blue cup": the red one is a cup too
+        if kinds[i] is None and isinstance(d, Designator):
+            kind = next((k for k in kinds[i + 1:] if k is not None), None)
+            if kind is not None:
+                designators[i] = Designator(d.article, d.kind, ((Symbol("type"), kind), *d.properties))
+    out = tuple(designators)
+    m.last_object = out
+    return out
+
+
+def _prop(d: Any, key: str) -> Any:
+    if not isinstance(d, Designator):
+        return None
+    return next((p[1] for p in d.properties if p[0].name == key), None)
+
+
+def _except(whole: Any, but: Any, m: Meaning) -> Any:
+    """"all the cups except the red one": the scene's things the first phrase names that the second does
+    not, by name (the scene says which they are)."""
+    if m.facts is None or not isinstance(whole, Designator) or not isinstance(but, Designator):
+        raise SentenceError("'except' needs the scene's things to tell which are meant", m.sentence)
+    kind = _prop(whole, "type")
+    kind_name = kind.name if isinstance(kind, Symbol) else None
+    colour = _prop(whole, "color")
+
+    def matching(d: Designator, kind_name: str | None) -> list:
+        c = _prop(d, "color")
+        name = _prop(d, "name")
+        return [t for t in m.facts.candidates(kind_name, c.name if isinstance(c, Symbol) else None)  # type: ignore[union-attr]
+                if name is None or t.name == name.name]
+
+    everything = matching(whole, kind_name)
+    but_kind = _prop(but, "type")
+    left_out = {t.name for t in matching(but, but_kind.name if isinstance(but_kind, Symbol) else kind_name)}
+    kept = [t for t in everything if t.name not in left_out]
+    if not kept:
+        raise SentenceError("nothing is left once the exception is taken out", m.sentence)
+    named = tuple(Designator("an", Symbol("object"), ((Symbol("type"), Symbol(t.type)), (Symbol("name"), Symbol(t.name))))
+                  for t in kept)
+    out = named[0] if len(named) == 1 else named
     m.last_object = out
     return out
 

@@ -9,7 +9,7 @@ from typing import Any
 
 PROCESSES = {"dispositivematerialaction": "VERB_DMA", "affectingspatialaction": "VERB_MOVE",
              "nonaffectingdirectedmotion": "VERB_GO"}
-CLASS_FIELDS = {"process", "value", "alone", "places", "object", "refuse", "members"}
+CLASS_FIELDS = {"process", "value", "alone", "places", "object", "destination", "refuse", "members"}
 
 
 class VerbTableError(ValueError):
@@ -20,7 +20,8 @@ class VerbTableError(ValueError):
 class VerbSense:
     """What a verb means: its process type and value; ``alone``, the (process, value) it means with no
     place; ``directional``: only "to"-like phrases give it a place; ``object_is_source``: its object is
-    where things are taken from; ``refuse``: understood, but no plan does it (why)."""
+    where things are taken from; ``refuse``: understood, but no plan does it (why); ``to_start``: the
+    destination is where the robot started ("come back")."""
 
     process: str
     value: str
@@ -29,6 +30,7 @@ class VerbSense:
     object_is_source: bool = False
     refuse: str | None = None
     verb_class: str | None = None
+    to_start: bool = False
 
     @property
     def category(self) -> str:
@@ -74,10 +76,13 @@ def senses_of_classes(classes: Any, source: str) -> dict[str, VerbSense]:
         obj = spec.get("object")
         if obj not in (None, "source"):
             raise VerbTableError(f"{where}.object: expected source, got {obj!r}")
+        if spec.get("destination") not in (None, "start"):
+            raise VerbTableError(f"{where}.destination: expected start, got {spec.get('destination')!r}")
         sense = VerbSense(str(spec["process"]), str(spec["value"]),
                           (str(alone[0]), str(alone[1])) if alone is not None else None,
                           places == "directional", obj == "source",
-                          str(spec["refuse"]) if spec.get("refuse") is not None else None, str(name))
+                          str(spec["refuse"]) if spec.get("refuse") is not None else None, str(name),
+                          spec.get("destination") == "start")
         for member in members:
             word = " ".join(str(member).lower().split())
             if word in out:

@@ -10,7 +10,9 @@ nouns:                     # word: the object type it names (singular and plural
   table: table
 plurals: {person: people}  # plurals the morphology library does not give (it gives the regular ones)
 clients: [person, guest, diner, visitor]   # whom a table is set for: "for two people" (their plurals derived)
-generic: [thing, object, item]   # nouns that name any movable thing: "the thing on the tray"
+generic: [thing, object, item, something, anything]   # nouns that name any movable thing: "the thing on the tray"
+everything: [everything, all of it, all the things, all the stuff, all things]   # every movable thing
+exceptions: [except, except for, but, but not, other than, apart from, besides, excluding, not]   # "all the cups except the red one"
 modifiers:                 # nouns and adjectives before a noun that say nothing semplan can tell apart
   [coffee, tea, drinking, ceramic, porcelain, plastic, serving, little old]
 sizes:                     # size adjectives: measured from the models' sizes against others of their type
@@ -111,15 +113,15 @@ partitives: [of]           # "one of the cups", "all of the mugs"
 conjunctions: [and, then, and then, after that, and after that, afterwards, next, and next, later, also,
                and also, followed by, plus, as well as]   # chain commands, in order
 times:                     # subordinate clauses of time: when the clause they join happens, as to it
-  {after: after, after you: after, after you have: after, once: after, once you: after,
-   once you have: after, when: after, when you: after, when you have: after, as soon as: after,
-   as soon as you: after, as soon as you have: after, then once you: after, before: before,
-   before you: before}
+  {after: after, after you: after, once: after, once you: after, when: after, when you: after,
+   as soon as: after, as soon as you: after, then once you: after, before: before, before you: before}
 goal-verbs:                # a declarative stating where a thing should end up: "the mug goes on the table"
   [goes, belongs, belong, should go, should be, must go, must be, needs to go, need to go,
    needs to be, need to be, has to go, have to go, has to be, have to be, is to go, are to go,
    should end up, should stay, ends up, end up, will go, can go, gets to go, is going to go,
    would go, should sit, needs to sit]
+needs:                     # a place that needs things: "the dining table needs the red cup"
+  [needs, need, should have, must have, needs to have, has to have, wants, is missing, is waiting for]
 wishes: [i want, i need, i would like, we want, we need, we would like, i wish, i would love, i prefer,
          i would prefer]   # "I want the red cup on the dining table": a goal the speaker states
 assurances: [make sure, make sure that, ensure, ensure that, see that, see to it that]   # "make sure the cup is on ..."
@@ -134,7 +136,8 @@ contractions:              # read before any word is looked up (an apostrophe-le
    gotta: have to, gimme: give me, lemme: let me, goto: go to, ontop: on top, infront: in front,
    "you've": you have, youve: you have, "i've": i have, ive: i have, "we'd": we would, "we're": we are,
    "they're": they are, "you'll": you will, "it'll": it will, "i'll": i will, "cup's": cup is,
-   "mug's": mug is, "tray's": tray is, pickup: pick up, putdown: put down}
+   "mug's": mug is, "tray's": tray is, pickup: pick up, putdown: put down, u: you, ur: your, ya: you,
+   lets: let us, pleas: please, plse: please}
 ignored:                   # requests, greetings, hesitations and politeness carry no meaning for the plan
   [please, pls, plz, robot, could you, can you, would you, will you, could you please, can you please,
    would you please, would you kindly, i want you to, i would like you to, i would like for you to,

@@ -78,10 +78,10 @@ classes:
               turn to, turn towards, face, reach, get to, make your way to, return to, go back to,
               come back to, head back to, stop at, stop by, stop near, wait at, wait by, wait near,
               position yourself near, position yourself at, get over to, get near, get close to]
-  return-51.1:                   # going back: the scene does not say where the robot belongs
+  return-51.1:                   # going back to where the robot started (near the furniture nearest its start)
     process: nonaffectingdirectedmotion
     value: go
-    refuse: "the scene does not say where 'back' is for the robot; say where to go (\"go to the kitchen table\")"
+    destination: start
     members: [come back, go back, head back, get back, come back here, go back home]
   refused-actions:               # actions of a kitchen that no plan of semplan's robot does
     process: dispositivematerialaction
@@ -89,4 +89,5 @@ classes:
     refuse: "semplan's robot can move, bring, carry, pick up, find and go to things, not this"
     members: [wash, clean, wipe, pour, fill, refill, restock, cook, heat, open, close, stack, throw away,
               dispose of, break, cut, drink, eat, fold, shake, stir, rinse, dry, empty out, spin, rotate,
-              flip, turn over, tidy, tidy up, sort, count, wait, stop, follow, push over, knock over]
+              flip, turn over, tidy, tidy up, sort, count, wait, stop, follow, push over, knock over, turn on,
+              turn off, switch on, switch off, plug in, unplug, water, feed]
