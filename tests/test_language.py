@@ -134,7 +134,7 @@ def test_it_is_the_last_object_named():
 
 @pytest.mark.parametrize("sentence, words", [
     ("set the tabel", "unknown word 'tabel' — did you mean 'table'"),
-    ("bring the cup to the kitchn table", "unknown word 'kitchn'"),
+    ("bring the cup to the kichn table", "unknown word 'kichn'"),   # two edits from "kitchen": not guessed
     ("set the table the", "unexpected 'the' here"),
     ("put the cup", "'put' needs a place"),
     ("set the table for", "ends too early"),

@@ -18,7 +18,7 @@ from typing import Any
 
 from lark import Lark, Tree
 from lark.exceptions import UnexpectedInput
-from lark.parsers.earley_forest import PackedNode, SymbolNode
+from lark.parsers.earley_forest import ForestToParseTree, PackedNode, SymbolNode
 
 from semplan.language.lexicon import Lexicon, Reading, SentenceError, Token, load_lexicon
 from semplan.language.normalise import Word
@@ -32,6 +32,11 @@ CATEGORIES = ("VERB_SET", "VERB_MOVE", "VERB_DMA", "VERB_GO", "NOUN", "NAME", "D
               "PERSON", "HERE", "TIME", "GOES", "WANT", "ENSURE", "EXIST", "BE", "HAS", "EXCEPT")
 
 
+# where a command may begin, by its first word: parsing from that rule alone predicts far less
+STARTS = {"start": None, "set_vp": "VERB_SET", "move_vp": "VERB_MOVE", "dma_vp": "VERB_DMA", "go_vp": "VERB_GO",
+          "timed": "TIME"}
+
+
 def grammar_text() -> str:
     """The grammar file (``grammar.lark`` beside this module) with a terminal per token category."""
     rules = (resources.files("semplan.language") / "grammar.lark").read_text(encoding="utf-8")
@@ -41,24 +46,17 @@ def grammar_text() -> str:
 @functools.lru_cache(maxsize=1)
 def _grammar() -> Lark:
     """The grammar, compiled once (it is fixed; the lexicon is data passed per parse)."""
-    return Lark(grammar_text(), parser="earley", lexer="basic", ambiguity="explicit")
+    return Lark(grammar_text(), parser="earley", lexer="basic", ambiguity="explicit", start=list(STARTS))
 
 
-@functools.lru_cache(maxsize=3)
-def _parser(ambiguity: str = "explicit") -> Any:
-    """A parser of the grammar per way of treating ambiguity: ``forest`` (the shared forest, to count
-    the trees), ``explicit`` (every tree), ``resolve`` (the parser's preferred tree). The three share
-    one compiled grammar (compiling it is most of a ``semplan parse`` call): the others are copies of
-    the explicit Earley parser that stop at the forest, or resolve it."""
-    compiled = _grammar()
-    if ambiguity == "explicit":
-        return compiled
-    frontend = copy.copy(compiled.parser)
+@functools.lru_cache(maxsize=1)
+def _forest_parser() -> Any:
+    """The grammar's Earley parser stopping at the shared forest (its trees are counted, then built from
+    that same forest, so a sentence is parsed once): a copy of the compiled parser (compiling it is most
+    of a ``semplan parse`` call)."""
+    frontend = copy.copy(_grammar().parser)
     earley = copy.copy(frontend.parser)
-    if ambiguity == "forest":
-        earley.Tree = None
-    else:
-        earley.resolve_ambiguity = True
+    earley.Tree = None
     frontend.parser = earley
     return frontend
 
@@ -95,32 +93,102 @@ MAX_WORDS = 80   # a longer instruction is refused before parsing
 
 def parse_trees(tokens: list[Token], sentence: str, limit: int = 4 * DEFAULT_LIMITS.readings) -> list[Tree]:
     """The parse trees of the tokens, at most ``limit`` of them (the leaves' values index the tokens).
-    The shared forest's trees are counted first: past ``limit`` the parser's preferred tree alone is
-    taken, so a very ambiguous sentence never costs all its (exponentially many) trees."""
+    A sentence of several commands is parsed command by command (each begins at its verb), which is
+    much cheaper than one Earley parse of the whole; where that split does not parse, the whole is."""
     if len(tokens) > MAX_WORDS:
         raise SentenceError(f"the instruction has {len(tokens)} words; semplan reads at most {MAX_WORDS} "
                             f"(split it into several)", sentence, tokens[MAX_WORDS].position)
-    cats = [_category_of(t) for t in tokens]
+    pieces = clauses(tokens)
+    if len(pieces) > 1:
+        try:
+            per_piece = [_trees(tokens, lo, hi, sentence, limit) for lo, hi in pieces]
+        except SentenceError:
+            per_piece = []
+        if per_piece:
+            out = []
+            for combination in itertools.islice(itertools.product(*per_piece), limit):
+                out.append(Tree("start", [c for t in combination for c in t.children]))
+            return out
+    return _trees(tokens, 0, len(tokens), sentence, limit)
+
+
+def clauses(tokens: list[Token]) -> list[tuple[int, int]]:
+    """Where the commands of a sentence begin and end (token index ranges, a joining "and" left out):
+    a new command begins at a verb or a "when"-word that follows a command's words (not at the verb of
+    a declarative, "the mugs go on the table", nor after a place said first, "on the table, put ...")."""
+    out: list[tuple[int, int]] = []
+    start = 0
+    has_verb = False
+    for i, t in enumerate(tokens):
+        begins = t.category.startswith("VERB_") or t.category == "TIME"
+        if begins and i > start and has_verb:
+            end = i
+            while end > start and tokens[end - 1].category == "AND":
+                end -= 1
+            lead = end > start and tokens[end - 1].category == "MANNER" and end - 1 > start and \
+                tokens[end - 2].category == "AND"   # ", gently move ...": the manner leads the next command
+            if lead:
+                end -= 1
+                while end > start and tokens[end - 1].category == "AND":
+                    end -= 1
+            out.append((start, end))
+            start = end
+            while tokens[start].category == "AND":
+                start += 1
+            has_verb = False
+        if begins and t.category != "TIME":
+            has_verb = True
+    out.append((start, len(tokens)))
+    return out
+
+
+def _forest_trees(forest: Any, resolve: bool) -> Any:
+    """The trees of a shared forest, as the explicit parser gives them (``_ambig`` nodes where several
+    parses share a span), or the parser's preferred tree alone (``resolve``: a sentence too ambiguous to
+    unfold). Built from the one forest, so a sentence is parsed once."""
+    earley = _forest_parser().parser
+    visitor = earley.forest_sum_visitor() if earley.forest_sum_visitor else None
+    return ForestToParseTree(Tree, earley.callbacks, visitor, resolve, not resolve).transform(forest)
+
+
+def _trees(tokens: list[Token], lo: int, hi: int, sentence: str, limit: int) -> list[Tree]:
+    """The parse trees of ``tokens[lo:hi]``, at most ``limit`` of them. The shared forest's trees are
+    counted first: past ``limit`` the parser's preferred tree alone is taken, so a very ambiguous
+    sentence never costs all its (exponentially many) trees."""
+    cats = [_category_of(t) for t in tokens[lo:hi]]
     text = " ".join(c.lower() for c in cats)
     offsets = {}
     pos = 0
     for i, c in enumerate(cats):
-        offsets[pos] = i
+        offsets[pos] = lo + i
         pos += len(c) + 1
+    first = next((c for c in cats if c != "MANNER"), None)
+    rule = next((r for r, c in STARTS.items() if c is not None and c == first), None)
+    if rule is not None:   # one command: parsed from its own rule (else, or if that fails, the whole grammar)
+        try:
+            forest = _forest_parser().parse(text, rule)
+            tree = _forest_trees(forest, resolve=count_trees(forest) > limit)
+            return _unique([Tree("start", [t]) for t in unfold(tree, limit)], offsets)
+        except UnexpectedInput:
+            pass
     try:
-        if count_trees(_parser("forest").parse(text)) <= limit:
-            tree = _parser("explicit").parse(text)
-        else:   # too ambiguous to unfold: the parser's preferred tree alone
-            tree = _parser("resolve").parse(text)
+        forest = _forest_parser().parse(text, "start")
     except UnexpectedInput as e:
         index = offsets.get(e.pos_in_stream, None) if e.pos_in_stream is not None else None
         if index is None:
+            if hi < len(tokens):
+                raise SentenceError(f"unexpected {tokens[hi].text!r} here: semplan does not understand the "
+                                    f"sentence from this word on", sentence, tokens[hi].position) from None
             raise SentenceError("the instruction ends too early: expected more words", sentence,
                                 len(sentence.rstrip(". "))) from None
         tok = tokens[index]
         raise SentenceError(f"unexpected {tok.text!r} here: semplan does not understand the sentence from "
                             f"this word on", sentence, tok.position) from None
-    trees = unfold(tree, limit)
+    return _unique(unfold(_forest_trees(forest, resolve=count_trees(forest) > limit), limit), offsets)
+
+
+def _unique(trees: list, offsets: dict[int, int]) -> list[Tree]:
+    """Distinct trees, their leaves made (category, token index)."""
     unique, seen = [], set()
     for t in trees:
         key = t.pretty()

@@ -199,7 +199,16 @@ def choose(sentence: str, *, scene: str | Any = "kitchen", seeds: int = 5, rules
         else:
             reason = (f"same goal rate ({chosen.goal_rate:.0%}), shorter drive "
                       f"({chosen.mean_distance or 0:.1f} m against {other.mean_distance or 0:.1f} m)")
-    return Choice(sentence, ranked, chosen, reason)
+    return Choice(sentence, ranked, chosen, reason + swapped(chosen, ranked))
+
+
+def swapped(chosen: Candidate, ranked: list[Candidate]) -> str:
+    """Why the sentence was not done as it first reads, when another reading was chosen because the
+    first (the literal one: its phrases attached where they stand) was rejected; empty otherwise."""
+    literal = next((c for c in ranked if c.reading == 1), None)
+    if literal is None or chosen.reading == 1 or literal.rejected is None:
+        return ""
+    return f"; not reading 1, the sentence as it first reads ({to_string(literal.semspec)}): {literal.rejected}"
 
 
 def learn(choices: list[Choice]) -> dict[str, float]:
