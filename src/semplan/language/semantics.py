@@ -165,6 +165,9 @@ def _command(tree: Tree, tokens: list[Token], m: Meaning) -> Semspec:
             pairs.append((K("actee"), _np(head, tokens, m)))
         else:
             pairs.append((K("actee"), _nps(head, tokens, m)))
+    if tree.data == "set_vp" and not isinstance(_actee(pairs), Symbol):   # "set the cup": set is for tables
+        raise SentenceError(f"{verb.text!r} sets a table; say where to put other things (\"{verb.text} the cup "
+                            f"on the tray\")", m.sentence, verb.position)
     if tree.data == "dma_vp" and sense.value == "find" and head is not None:
         furniture = _furniture_goal(pairs, m)
         if furniture is not None:   # "find the dining table": drive to it
