@@ -253,3 +253,12 @@ def test_a_swap_away_from_the_literal_reading_is_explained():
 
 def test_find_furniture_drives_to_it():
     assert read("find the dining table") == read("go to the dining table")
+
+
+def test_the_shipped_forms_file_is_what_lemminflect_gives_the_shipped_lexicon():
+    from importlib import resources
+
+    from semplan.language.formstable import forms_text, shipped_words
+
+    shipped = (resources.files("semplan") / "data" / "lexicon" / "forms.yaml").read_text(encoding="utf-8")
+    assert shipped == forms_text(*shipped_words()), "run: python -m semplan.language.formstable"

@@ -5,7 +5,6 @@ turns a sentence into categorized tokens (longest phrase first).
 
 from __future__ import annotations
 
-import copy
 import difflib
 import functools
 from dataclasses import dataclass, field
@@ -79,6 +78,14 @@ class Lexicon:
     irregular: dict[str, list[str]] = field(default_factory=dict)
     furniture: frozenset[str] = frozenset()
     facts: SceneFacts | None = None
+    base_nouns: set[str] = field(default_factory=set)
+    base_verbs: set[str] = field(default_factory=set)
+
+    def copy(self) -> Lexicon:
+        """A copy to extend (the entries' meanings are immutable and shared)."""
+        return Lexicon(dict(self.entries), dict(self.nouns), set(self.derived), dict(self.contractions),
+                       {k: list(v) for k, v in self.irregular.items()}, self.furniture, self.facts,
+                       set(self.base_nouns), set(self.base_verbs))
 
     def put(self, phrase: str, category: str, meaning: Any, derived: bool = False) -> None:
         """Add a phrase; a derived form never replaces an entry of its own."""
@@ -94,12 +101,14 @@ class Lexicon:
     def put_verb(self, word: str, sense: VerbSense) -> None:
         """A verb and its inflected forms ("picks up", "picked up", "picking up")."""
         self.put(word, sense.category, sense)
+        self.base_verbs.add(word)
         for form in verb_forms(word):
             self.put(form, sense.category, sense, derived=True)
 
     def put_noun(self, word: str, category: str, kind: Any) -> None:
         """A noun, singular and plural (the library's plurals and the lexicon's irregular ones)."""
         self.put(word, category, (kind, False) if category == "NOUN" else None)
+        self.base_nouns.add(word)
         for plural in (*plurals(word), *self.irregular.get(word, ())):
             self.put(plural, category, (kind, True) if category == "NOUN" else None, derived=True)
 
@@ -194,11 +203,12 @@ class Lexicon:
     def for_scene(self, scene: Any) -> Lexicon:
         """This lexicon with the scene's words: its object types as nouns (singular and plural), its
         colours, and its things' names and aliases as names ("cup-2", "the counter", "the dining table")."""
-        out = Lexicon(dict(self.entries), dict(self.nouns), set(self.derived), self.contractions, self.irregular,
-                      frozenset(f.type for f in scene.furniture), scene_facts(scene))
+        out = self.copy()
+        out.furniture = frozenset(f.type for f in scene.furniture)
+        out.facts = scene_facts(scene)
         things = [(f.name, f.type, f.aliases) for f in scene.furniture] + \
                  [(o.name, o.type, o.aliases) for o in scene.objects]
-        for name, type_, aliases in things:
+        for _name, type_, _aliases in things:
             if type_.lower() not in out.nouns and (type_.lower() not in out.entries or type_.lower() in out.derived):
                 out.nouns[type_.lower()] = type_
                 out.put_noun(type_.lower(), "NOUN", type_)
@@ -379,7 +389,7 @@ def _demonstratives(tokens: list[Token]) -> list[Token]:
 def load_lexicon(extra: str | Path | None = None, shipped: bool = True) -> Lexicon:
     """The shipped English lexicon (its verb classes, then its words), extended by a user's lexicon file
     (``shipped=False``: that file alone)."""
-    lexicon = copy.deepcopy(_shipped_lexicon()) if shipped else Lexicon()
+    lexicon = _shipped_lexicon().copy() if shipped else Lexicon()
     if extra is not None:
         path = Path(extra)
         try:

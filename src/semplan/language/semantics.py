@@ -84,6 +84,7 @@ def _in_time_order(steps: list[tuple[str | None, Semspec | None]]) -> list[Semsp
         if not 0 <= j < len(steps) or steps[j][1] is None:
             continue
         other = steps[j][1]
+        assert other is not None
         if _verb(s) in GRASPING and _verb(other) in MOVING and s.get("actee") == other.get("actee"):
             out[i] = None
             continue
@@ -93,7 +94,9 @@ def _in_time_order(steps: list[tuple[str | None, Semspec | None]]) -> list[Semsp
     return out
 
 
-def _verb(s: Semspec) -> str | None:
+def _verb(s: Semspec | None) -> str | None:
+    if s is None:
+        return None
     value = s.items()[0][1] if len(s) else None
     return value.name if isinstance(value, Symbol) else None
 
@@ -242,8 +245,7 @@ def _declare(tree: Tree, tokens: list[Token], m: Meaning) -> Semspec:
     if opener is None and copula is not None:   # where a thing is: a fact, no command
         actee = _nps(head, tokens, m)
         if place is not None and isinstance(actee, Designator):
-            where = _place(place, tokens, m, actee)
-            relation, target = where.properties[0]
+            relation, target = _place(place, tokens, m, actee).properties[0]
             m.last_object = Designator(actee.article, actee.kind, (*actee.properties, (relation, target)))
         raise _NoCommand()
     actee = _nps(head, tokens, m)
@@ -393,7 +395,6 @@ def _except(whole: Any, but: Any, m: Meaning) -> Any:
         raise SentenceError("'except' needs the scene's things to tell which are meant", m.sentence)
     kind = _prop(whole, "type")
     kind_name = kind.name if isinstance(kind, Symbol) else None
-    colour = _prop(whole, "color")
 
     def matching(d: Designator, kind_name: str | None) -> list:
         c = _prop(d, "color")
