@@ -33,6 +33,7 @@ class Meaning:
     furniture: frozenset[str] = frozenset()
     mentions: list[Any] = field(default_factory=list)
     notes: list[str] = field(default_factory=list)
+    destination: Any = None   # where the robot last went ("go to the table and put it down")
 
     def mention(self, thing: Any) -> None:
         self.mentions.append(thing)
@@ -156,7 +157,8 @@ def _command(tree: Tree, tokens: list[Token], m: Meaning) -> Semspec:
     recipient = next((c for c in rest if isinstance(c, Tree) and c.data == "recipient"), None)
     if tree.data == "go_vp":
         return _go(verb, head, mods, lead, tokens, m)
-    if tree.data == "set_vp" and any(c.children[0].data == "place" for c in mods):
+    if tree.data == "set_vp" and (any(c.children[0].data == "place" for c in mods) or _plain_noun(children[1], tokens)
+                                  is None and not _named_furniture(children[1], tokens, m)):
         pairs[0] = (K("affectingspatialaction"), Symbol("put"))   # "set the cup on the tray": put it there
         tree = Tree("move_vp", tree.children)
     if head is not None:
@@ -175,10 +177,13 @@ def _command(tree: Tree, tokens: list[Token], m: Meaning) -> Semspec:
         furniture = _furniture_goal(pairs, m)
         if furniture is not None:   # "find the dining table": drive to it
             return furniture
+    if recipient is not None and tree.data == "dma_vp":   # "find me the cup": done for the speaker
+        recipient = None
     if recipient is not None:   # "bring me the cup": the person it is for (GUM's recipient)
         pairs.append((K("recipient"), Symbol(_tok(recipient.children[0], tokens).meaning)))
     manners: list[Any] = [] if lead is None else [_manner(lead, tokens, m)]   # "gently move ..."
     on_manner = False
+    benefactive = None
     for inner in [*early, *(mod.children[0] for mod in mods)]:
         if inner.data == "place" and tree.data == "dma_vp":
             raise SentenceError(f"{verb.text!r} takes no place to put things", m.sentence)
@@ -199,7 +204,10 @@ def _command(tree: Tree, tokens: list[Token], m: Meaning) -> Semspec:
         elif inner.data == "client":
             pairs.append((K("client"), Semspec([(K("quantity"), _tok(inner.children[1], tokens).meaning)])))
         elif inner.data == "extent":
-            pairs.append((K("extent"), Semspec([(K("quantity"), _tok(inner.children[0], tokens).meaning)])))
+            pairs, n = _extent(inner, pairs, tokens, m)
+            pairs.append((K("extent"), Semspec([(K("quantity"), n)])))
+        elif inner.data == "benefactive":   # "... for me": the recipient, unless a place is said
+            benefactive = Symbol(_tok(inner.children[1], tokens).meaning)
         else:
             on_manner = on_manner or _tok(inner.children[0], tokens).category == "ON"
             if tree.data == "dma_vp" and on_manner:
@@ -210,6 +218,15 @@ def _command(tree: Tree, tokens: list[Token], m: Meaning) -> Semspec:
     if manners:
         pairs.append((K("manner"), manners[0]))
     keys = [k for k, _ in pairs]
+    if benefactive is not None and K("placement") not in keys and K("recipient") not in keys \
+            and tree.data == "move_vp":
+        pairs.append((K("recipient"), benefactive))
+        keys.append(K("recipient"))
+    if tree.data == "move_vp" and K("placement") not in keys and K("recipient") not in keys \
+            and sense.alone is None and m.destination is not None and not on_manner:   # "go to the table, put it down"
+        m.notes.append(f"read {verb.text!r} with no place as on {_phrase(m.destination)}, where the robot went")
+        pairs.append((K("placement"), Designator("a", Symbol("location"), ((Symbol("on"), m.destination),))))
+        keys.append(K("placement"))
     if len(set(keys)) != len(keys):
         raise SentenceError("a phrase of the same kind twice for one action", m.sentence)
     if tree.data == "move_vp" and K("placement") not in keys and K("recipient") not in keys:
@@ -219,7 +236,41 @@ def _command(tree: Tree, tokens: list[Token], m: Meaning) -> Semspec:
         if on_manner:
             raise SentenceError(f"{verb.text!r} ... on: where the thing is, not a manner", m.sentence)
         pairs[0] = (K(sense.alone[0]), Symbol(sense.alone[1]))   # "take the cup": what the verb means with no place
-    return Semspec(pairs)
+    return Semspec(_grasp_found(pairs))
+
+
+def _grasp_found(pairs: list[tuple[Keyword, Any]]) -> list[tuple[Keyword, Any]]:
+    """A grasp of a thing described by where it is or by no type ("grab something from the table") is
+    picking it up: the plan finds the one thing meant in the scene first."""
+    if pairs[0] != (K("dispositivematerialaction"), Symbol("grasp")):
+        return pairs
+    actee = _actee(pairs)
+    if isinstance(actee, Designator) and (_prop(actee, "type") is None or
+                                          any(p[0].name in ("on", "in", "with") for p in actee.properties)):
+        return [(K("dispositivematerialaction"), Symbol("pick")), *pairs[1:]]
+    return pairs
+
+
+def _phrase(d: Any) -> str:
+    name = _prop(d, "name")
+    kind = _prop(d, "type")
+    return str(name.name if isinstance(name, Symbol) else f"the {kind.name if isinstance(kind, Symbol) else 'place'}")
+
+
+def _extent(tree: Tree, pairs: list[tuple[Keyword, Any]], tokens: list[Token],
+            m: Meaning) -> tuple[list[tuple[Keyword, Any]], int]:
+    """"two at a time"; "two cups at a time": all of them, two per trip (the count is the extent)."""
+    first = _tok(tree.children[0], tokens)
+    if first.category == "NUM":
+        return pairs, first.meaning
+    actee = _actee(pairs)
+    n = _prop(actee, "quantity")
+    if not isinstance(n, int):
+        raise SentenceError("'at a time' needs a number: say how many (\"two at a time\")", m.sentence, first.position)
+    props = tuple((Symbol("quantity"), Symbol("all")) if p[0].name == "quantity" else p for p in actee.properties)
+    every = Designator(actee.article, actee.kind, props)
+    m.last_object = every
+    return [(k, every if k is K("actee") else v) for k, v in pairs], n
 
 
 def _actee(pairs: list[tuple[Keyword, Any]]) -> Any:
@@ -234,12 +285,16 @@ def _declare(tree: Tree, tokens: list[Token], m: Meaning) -> Semspec:
     frame = [_tok(c, tokens) for c in leaves]
     head = next(c for c in tree.children if isinstance(c, Tree) and c.data in ("np", "nps"))
     place = next((c for c in tree.children if isinstance(c, Tree) and c.data == "place"), None)
+    after_verb = [c for c in tree.children if isinstance(c, Tree) and c.data in ("np", "nps")][1:]
+    if place is None and after_verb and any(_tok(c, tokens).category == "VERB_GO" for c in leaves):
+        place = Tree("place", [("PREP_DIR", -1), after_verb[0]])   # "moved to" took the "to" along
     mods = [c for c in tree.children if isinstance(c, Tree) and c.data == "mod"]
     if any(t.category == "HAS" for t in frame):   # "the dining table needs the red cup": put it there
         where, wanted = [c for c in tree.children if isinstance(c, Tree) and c.data in ("np", "nps")]
         target = _np(where, tokens, m, remember=False, place=True)
         return Semspec([(K("affectingspatialaction"), Symbol("put")), (K("actee"), _nps(wanted, tokens, m)),
                         (K("placement"), Designator("a", Symbol("location"), ((Symbol("on"), target),)))])
+    frame = [t for t in frame if not t.category.startswith("VERB_") or t.category == "VERB_GO"]
     opener = frame[0] if frame and frame[0].category in ("ENSURE", "WANT") else None
     copula = next((t for t in frame if t.category == "BE"), None)
     if opener is None and copula is not None:   # where a thing is: a fact, no command
@@ -302,6 +357,7 @@ def _go(verb: Token, head: Tree | None, mods: list[Tree], lead: Tree | None, tok
     target = _np(head.children[1], tokens, m, remember=False, place=True) if head.data == "place" else \
         _np(head, tokens, m, remember=False, place=True)
     m.mention(target)
+    m.destination = target
     pairs.append((K("destination"), Designator("a", Symbol("location"), ((Symbol("near"), target),))))
     manners = [] if lead is None else [_manner(lead, tokens, m)]
     for mod in mods:
@@ -372,11 +428,16 @@ def _nps(tree: Tree, tokens: list[Token], m: Meaning) -> Any:
         return _except(_np(phrases[0], tokens, m, remember=False), _np(phrases[1], tokens, m, remember=False), m)
     designators = [_np(p, tokens, m) for p in phrases]
     kinds = [_prop(d, "type") for d in designators]
+    shared = False
     for i, d in enumerate(designators):   # "the red and the blue cup": the red one is a cup too
         if kinds[i] is None and isinstance(d, Designator):
             kind = next((k for k in kinds[i + 1:] if k is not None), None)
             if kind is not None:
                 designators[i] = Designator(d.article, d.kind, ((Symbol("type"), kind), *d.properties))
+                shared = True
+    if shared:   # "the red and the blue cups": one of each, the plural is the two together
+        designators = [Designator(d.article, d.kind, tuple(p for p in d.properties if p != (Symbol("quantity"), Symbol("all"))))
+                       if isinstance(d, Designator) else d for d in designators]
     out = tuple(designators)
     m.last_object = out
     return out
@@ -438,9 +499,22 @@ def _plain_noun(np: Tree, tokens: list[Token]) -> Symbol | None:
     return Symbol(noun.meaning[0])
 
 
+def _named_furniture(np: Tree, tokens: list[Token], m: Meaning) -> bool:
+    """Whether a noun phrase names furniture ("the dining table"): what "set" sets."""
+    leaves = [_tok(c, tokens) for c in np.children if not isinstance(c, Tree)]
+    return any(t.category == "NAME" and t.meaning[0] in m.furniture for t in leaves)
+
+
 def _set_object(np: Tree, tokens: list[Token], m: Meaning) -> Any:
+    """What is set: a table, as the paper writes it (``table``), also when named ("the dining table")."""
     plain = _plain_noun(np, tokens)
-    return plain if plain is not None else _np(np, tokens, m)
+    if plain is not None:
+        return plain
+    desig = _np(np, tokens, m)
+    kind = _prop(desig, "type")
+    if isinstance(kind, Symbol) and kind.name in m.furniture and len(desig.properties) <= 2:
+        return kind
+    return desig
 
 
 def _np(tree: Tree, tokens: list[Token], m: Meaning, remember: bool = True, place: bool = False,
@@ -535,7 +609,8 @@ def _by_adjectives(adjectives: list[Token], props: list[tuple], plural: bool, m:
 
 
 def _place(tree: Tree, tokens: list[Token], m: Meaning, actee: Any = None) -> Designator:
-    prep = _tok(tree.children[0], tokens)
+    said = tree.children[0][1] >= 0   # a place whose "to" a verb took along has none of its own
+    relation = _tok(tree.children[0], tokens).meaning if said else "on"
     target = _np(tree.children[1], tokens, m, remember=False, place=True, actee=actee)
-    modality = "on" if prep.meaning in ("to", "in", "at") else prep.meaning  # into a tray is onto it, here
+    modality = "on" if relation in ("to", "in", "at") else relation  # into a tray is onto it, here
     return Designator("a", Symbol("location"), ((Symbol(modality), target),))

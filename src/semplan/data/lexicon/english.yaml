@@ -149,7 +149,7 @@ ignored:                   # requests, greetings, hesitations and politeness car
    uh, uhh, er, erm, uhm, hmm, well, oh, ah, thanks, thank you, thank you very much, thx, cheers,
    if you can, if you could, if possible, when you can, when you get a chance, at some point, let us,
    let me see, you can, you should, you need to, you have to, you must, you will, try to, be sure to,
-   make sure to, remember to, do not forget to, would you mind, do you mind, could you maybe, maybe,
+   make sure to, remember to, do not forget to, would you mind, do you mind, could you maybe, maybe, possibly, one by one, one after another, one after the other,
    perhaps, for a second, for a moment, buddy, pal, mate, friend, dear, sweetie, honey, actually,
    basically, like, i think, i guess, you know, in here, i am asking you to,
    it would be great if you could, would it be possible to, is it possible to, could i ask you to,
