@@ -609,7 +609,8 @@ def _by_adjectives(adjectives: list[Token], props: list[tuple], plural: bool, m:
 
 
 def _place(tree: Tree, tokens: list[Token], m: Meaning, actee: Any = None) -> Designator:
-    said = tree.children[0][1] >= 0   # a place whose "to" a verb took along has none of its own
+    leaf: Any = tree.children[0]
+    said = leaf[1] >= 0   # a place whose "to" a verb took along has none of its own
     relation = _tok(tree.children[0], tokens).meaning if said else "on"
     target = _np(tree.children[1], tokens, m, remember=False, place=True, actee=actee)
     modality = "on" if relation in ("to", "in", "at") else relation  # into a tray is onto it, here
