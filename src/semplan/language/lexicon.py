@@ -80,6 +80,7 @@ class Lexicon:
     facts: SceneFacts | None = None
     base_nouns: set[str] = field(default_factory=set)
     base_verbs: set[str] = field(default_factory=set)
+    _cache: tuple[int, Any] | None = field(default=None, repr=False, compare=False)
 
     def copy(self) -> Lexicon:
         """A copy to extend (the entries' meanings are immutable and shared)."""
@@ -233,7 +234,20 @@ class Lexicon:
 
     @property
     def longest(self) -> int:
-        return max((len(p.split()) for p in self.entries), default=1)
+        return self._index()[0]
+
+    def _index(self) -> tuple[int, frozenset[str], frozenset[str], tuple[str, ...]]:
+        """What reading looks up in the entries as a whole (the longest phrase's length, every word, the
+        words a misspelling may be corrected to, the phrases of several words), kept while the entries
+        keep their number (they are a plain mapping that callers may change)."""
+        if self._cache is None or self._cache[0] != len(self.entries):
+            words = frozenset(w for phrase in self.entries for w in phrase.split())
+            targets = {p for p in self.entries if " " not in p and p not in self.derived}
+            targets |= {w for p, (category, _) in self.entries.items() if category == "NAME" for w in p.split()}
+            phrases = tuple(p for p, (category, _) in self.entries.items() if " " in p and category != "NAME")
+            longest = max((len(p.split()) for p in self.entries), default=1)
+            self._cache = (len(self.entries), (longest, words, frozenset(targets), phrases))
+        return self._cache[1]
 
     def tokenize(self, sentence: str) -> list[Token]:
         """Categorized tokens, longest phrase first; an unknown word is a ``SentenceError``."""
@@ -304,21 +318,20 @@ class Lexicon:
         span = " ".join(w.text for w in words[i:j])
         return f"unknown words {span!r} (not in the lexicon; add them with --lexicon FILE)"
 
-    def _vocabulary(self) -> set[str]:
-        return {w for phrase in self.entries for w in phrase.split()}
+    def _vocabulary(self) -> frozenset[str]:
+        return self._index()[1]
 
     def _correction(self, word: str) -> str | None:
         """What a word not in the lexicon was meant to be, where that is clear: a known phrase run
         together ("pickup"), or the one word one edit away ("fro" -> "from", "grren" -> "green"): a word of
         its own or of a name ("dinning" -> "dining", of "dining table"), never a derived form."""
-        split = split_run_together(word, (p for p in self.entries if self.entries[p][0] not in ("NAME",)))
+        _, vocabulary, targets, phrases = self._index()
+        split = split_run_together(word, phrases)
         if split is not None:
             return split
-        if any(" " in p and word in p.split() for p in self.entries):
+        if word in vocabulary:   # a word known only inside phrases ("dining"): not a typo
             return None
-        words = {p for p in self.entries if " " not in p and p not in self.derived}
-        words |= {w for p, (category, _) in self.entries.items() if category == "NAME" for w in p.split()}
-        best, _ = nearest(word, words)
+        best, _ = nearest(word, (t for t in targets if abs(len(t) - len(word)) <= 1))
         return best
 
     def _unknown(self, word: str) -> str:
@@ -333,7 +346,9 @@ class Lexicon:
             return f"{word!r} is understood only as part of {shown}"
         # suggestions from the lexicon's own words (not derived forms: "lugged" for "juggle" helps nobody),
         # and only close ones: the lexicon is large enough that loose matches are noise
-        vocabulary = sorted({w for p in self.entries if p not in self.derived for w in p.split()} - {word})
+        # (only words long enough to reach the cutoff are compared: the same matches, much faster)
+        vocabulary = sorted(w for w in {w for p in self.entries if p not in self.derived for w in p.split()} - {word}
+                            if 2 * min(len(w), len(word)) >= 0.7 * (len(w) + len(word)))
         close = difflib.get_close_matches(word, vocabulary, n=3, cutoff=0.7)
         if close:
             return f"unknown word {word!r} — did you mean {' or '.join(repr(c) for c in close)}?"

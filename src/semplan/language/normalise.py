@@ -103,6 +103,8 @@ def nearest(word: str, vocabulary: Iterable[str]) -> tuple[str | None, int]:
     best: list[str] = []
     distance = bound
     for v in vocabulary:
+        if v == word:
+            continue
         d = levenshtein(word, v, distance + 1)
         if d < distance:
             best, distance = [v], d

@@ -33,8 +33,9 @@ CATEGORIES = ("VERB_SET", "VERB_MOVE", "VERB_DMA", "VERB_GO", "NOUN", "NAME", "D
 
 
 # where a command may begin, by its first word: parsing from that rule alone predicts far less
-STARTS = {"start": None, "set_vp": "VERB_SET", "move_vp": "VERB_MOVE", "dma_vp": "VERB_DMA", "go_vp": "VERB_GO",
-          "timed": "TIME"}
+STARTS = {"start": (), "set_vp": ("VERB_SET",), "move_vp": ("VERB_MOVE", "PREP", "ON", "PREP_DIR"),
+          "dma_vp": ("VERB_DMA",), "go_vp": ("VERB_GO",), "timed": ("TIME",), "exist": ("EXIST",),
+          "declare": ("WANT", "ENSURE", "DET", "NUM", "NOUN", "NAME", "PRON", "COLOUR", "ADJ")}
 
 
 def grammar_text() -> str:
@@ -163,7 +164,7 @@ def _trees(tokens: list[Token], lo: int, hi: int, sentence: str, limit: int) -> 
         offsets[pos] = lo + i
         pos += len(c) + 1
     first = next((c for c in cats if c != "MANNER"), None)
-    rule = next((r for r, c in STARTS.items() if c is not None and c == first), None)
+    rule = next((r for r, firsts in STARTS.items() if first in firsts), None)
     if rule is not None:   # one command: parsed from its own rule (else, or if that fails, the whole grammar)
         try:
             forest = _forest_parser().parse(text, rule)
