@@ -13,6 +13,7 @@
 #     - at: FURNITURE           the robot's base ends near it
 #     - holding: DESCRIPTION    the gripper holds such an object at the end
 #     - perceived: DESCRIPTION  the robot looked at such an object during the run
+#     (a YAML 1.1 reader such as PyYAML reads the bare key on as true: the benchmark reads it as on)
 #     DESCRIPTION: {type: cup|tray, color: red|green|blue|yellow}, any key may be left out ({} = anything)
 #     PLACE: source-table (the kitchen table), destination-table (the dining table, the other table), tray
 #   lacks:    (impossible ones) what the kitchen lacks, one word or a list of alternatives; a refusal
