@@ -79,8 +79,11 @@ def main() -> None:
         result.update(_table(lexicon))
     if commands is not None:
         verdicts = judge_commands(commands, lexicon)
-        result["commands"] = commands_report(verdicts, str(args.commands), _parse_times(
-            [c["say"] for c in commands], lexicon), misses=args.list)
+        shown = args.commands.resolve()
+        root = Path(__file__).resolve().parent.parent
+        result["commands"] = commands_report(
+            verdicts, str(shown.relative_to(root) if shown.is_relative_to(root) else args.commands),
+            _parse_times([c["say"] for c in commands], lexicon, refusals=True), misses=args.list)
     if args.json:
         print(json.dumps(result, indent=2))
         return
@@ -104,8 +107,9 @@ def _arguments() -> argparse.Namespace:
     return p.parse_args()
 
 
-def _parse_times(sentences: list[str], lexicon: Any) -> list[float]:
-    """Seconds per parse, 5 times each sentence (a sentence the reader refuses is timed as well)."""
+def _parse_times(sentences: list[str], lexicon: Any, refusals: bool = False) -> list[float]:
+    """Seconds per parse, 5 times each sentence; with ``refusals`` a sentence the reader refuses is
+    timed as well (without, its ``SentenceError`` propagates: the test sentences must all parse)."""
     times = []
     for s in sentences:
         for _ in range(5):
@@ -113,7 +117,8 @@ def _parse_times(sentences: list[str], lexicon: Any) -> list[float]:
             try:
                 parse(s, lexicon, scene="kitchen")   # the kitchen's words: its scene file is read once, not per call
             except SentenceError:
-                pass
+                if not refusals:
+                    raise
             times.append(time.perf_counter() - start)
     return times
 
@@ -262,7 +267,8 @@ def _place_object(scene: Scene, place: str) -> str | None:
 @dataclass(frozen=True)
 class Verdict:
     """How one command fared: ``outcome`` is done / refused for a success, else what went wrong
-    (parse error, refused wrongly, no program, failed run, expectation unmet, not refused);
+    (parse error, refused wrongly, no program, failed run, expectation unmet, not refused; error
+    and crash: an exception other than a refusal);
     ``named`` says whether a refusal named what the kitchen lacks (impossible commands only)."""
 
     say: str
@@ -304,6 +310,8 @@ def judge_possible(entry: dict[str, Any], world: World, lexicon: Any) -> Verdict
         return verdict("parse error", _first_line(e))
     except SemplanError as e:
         return verdict("error", f"{type(e).__name__}: {e}")
+    except Exception as e:   # a bug on one command is a miss that says so, not the end of the report
+        return verdict("crash", f"{type(e).__name__}: {e}")
     if choice.chosen is None:
         refusals = [c.refusal for c in choice.candidates if c.refusal is not None]
         if refusals:
@@ -316,6 +324,8 @@ def judge_possible(entry: dict[str, Any], world: World, lexicon: Any) -> Verdict
             result = run(None, world=world, prepared=choice.chosen.program, seed=seed)
         except SemplanError as e:
             return verdict("error", f"seed {seed}: {type(e).__name__}: {e}")
+        except Exception as e:
+            return verdict("crash", f"seed {seed}: {type(e).__name__}: {e}")
         if not result.success:
             return verdict("failed run", f"seed {seed}: {failure_text(result)}")
         unmet = unmet_expectations(entry["expect"], world, result)
@@ -334,6 +344,8 @@ def judge_impossible(entry: dict[str, Any], world: World, lexicon: Any) -> Verdi
         return Verdict(say, style, False, "refused", _first_line(e), lack_named(entry["lacks"], [_first_line(e)]))
     except SemplanError as e:
         return Verdict(say, style, False, "error", f"{type(e).__name__}: {e}")
+    except Exception as e:
+        return Verdict(say, style, False, "crash", f"{type(e).__name__}: {e}")
     refusals = [c.refusal for c in choice.candidates if c.refusal is not None]
     if choice.chosen is None and choice.candidates and len(refusals) == len(choice.candidates):
         return Verdict(say, style, False, "refused", refusals[0], lack_named(entry["lacks"], refusals))
