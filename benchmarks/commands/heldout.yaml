@@ -1132,15 +1132,15 @@ commands:
   - say: "take the fifth cup to the other table"
     style: human
     possible: false
-    lacks: fifth
+    lacks: [fifth, "5"]
   - say: "pick up the second tray"
     style: human
     possible: false
-    lacks: second
+    lacks: [second, "2"]
   - say: "put the red cup on the third table"
     style: human
     possible: false
-    lacks: third
+    lacks: [third, "3"]
   - say: "go to the garage and get the toolbox"
     style: human
     possible: false
