@@ -1,4 +1,4 @@
-"""Several readings, simulation as the filter, and learned rule preferences (issue 7)."""
+"""Several readings, simulation as the filter, and learned rule preferences."""
 
 import json
 from pathlib import Path

@@ -76,7 +76,7 @@ def test_demo_runs_every_plan_language_example():
     assert "value: (cup 12)" in result.stdout
 
 
-# -- semspecs and rules through the CLI (issue 3) ----------------------------------------------
+# -- semspecs and rules through the CLI ----------------------------------------------
 
 EXAMPLES = __import__("pathlib").Path(__file__).parent.parent / "examples"
 FIXTURES = __import__("pathlib").Path(__file__).parent / "fixtures"
@@ -172,7 +172,7 @@ def test_user_ontology_option(tmp_path):
     assert result.exit_code == 0, result.stdout
 
 
-# -- projection through the CLI (issue 4) ---------------------------------------------------------
+# -- projection through the CLI ---------------------------------------------------------
 
 def test_run_program_in_the_kitchen_json(tmp_path):
     result = runner.invoke(app, ["run", "--program", str(EXAMPLES / "set-table-tray.lisp"), "--seed", "3",
@@ -207,7 +207,7 @@ def test_run_bad_scene_exits_2(tmp_path):
     assert result.exit_code == 2 and "expected NAME=VALUE" in result.stderr
 
 
-# -- end to end through the CLI (issue 5) -------------------------------------------------------------
+# -- end to end through the CLI -------------------------------------------------------------
 
 def test_run_semspec_with_the_shipped_rules_json():
     result = runner.invoke(app, ["run", "-f", str(EXAMPLES / "set-table-for-four-tray.semspec"), "--seed", "5",
@@ -257,7 +257,7 @@ def test_the_shipped_rules_check_clean():
     assert result.exit_code == 0, result.stdout
 
 
-# -- the command table (issue 12: a CLI that starts fast) -----------------------------------------------
+# -- the command table (a CLI that starts fast) -----------------------------------------------
 
 def test_every_command_in_the_table_is_defined_by_its_module_and_none_is_missing():
     import importlib

@@ -1,4 +1,4 @@
-"""Issue 15: base poses resolved as costmaps (best first, deterministic), go-to that does not drive when it
+"""Base poses resolved as costmaps (best first, deterministic), go-to that does not drive when it
 need not, the paper's tray (three at most, three sometimes), tray-full only from the tray, go-arounds."""
 
 import json
@@ -152,7 +152,7 @@ def test_natural_tray_runs_never_carry_four(world):
 
 
 def test_a_failed_drive_while_holding_a_cup_is_not_tray_full(world, monkeypatch):
-    """Seeds 102 and 115 (issue 15): pick-place's fallback found no base pose while a cup was held; the
+    """Seeds 102 and 115: pick-place's fallback found no base pose while a cup was held; the
     plan read that as "tray full" and tried to fetch the tray with a full gripper."""
     original_go_to, original_place = Projection.go_to, Projection.place
     placed = {"n": 0}

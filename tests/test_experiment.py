@@ -1,4 +1,4 @@
-"""Explorations (issue 6): statistics, the trace store, resume, workers, executors, parameters."""
+"""Explorations: statistics, the trace store, resume, workers, executors, parameters."""
 
 import json
 import os

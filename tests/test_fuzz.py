@@ -1,4 +1,4 @@
-"""The fuzz suite (issue 11): the reader, semspec reader, rule loader, scene loader, lexicon loader and
+"""The fuzz suite: the reader, semspec reader, rule loader, scene loader, lexicon loader and
 sentence parser get arbitrary bytes and structured garbage. The property: a result or a located
 error of the loader's own kind, within a time bound; never a Python exception of another kind.
 

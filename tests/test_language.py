@@ -1,4 +1,4 @@
-"""The English front end (issue 7): every construction, with its expected semspec."""
+"""The English front end: every construction, with its expected semspec."""
 
 import pytest
 
@@ -28,7 +28,7 @@ SINGLE = [
      '[(:affectingspatialaction . carry) (:actee . (an object (type cup) (quantity all))) (:placement . (a location (on (an object (type table) (name destination-table)))))]'),
     ('take two cups to the other table',
      '[(:affectingspatialaction . take) (:actee . (an object (type cup) (quantity 2))) (:placement . (a location (on (an object (type table) (name destination-table)))))]'),
-    ('transport the blue cup to the dining table',   # the English verb means moving (issue 10)
+    ('transport the blue cup to the dining table',   # the English verb means moving
      '[(:affectingspatialaction . move) (:actee . (an object (type cup) (color blue))) (:placement . (a location (on (an object (type table) (name destination-table)))))]'),
     ('put the cup on the tray',
      '[(:affectingspatialaction . put) (:actee . (an object (type cup))) (:placement . (a location (on (an object (type tray)))))]'),
@@ -189,7 +189,7 @@ robot: {model: franka_panda/panda.urdf, start: [1.5, 0.0, 3.14]}
         parse("move the cup to the dining table", scene=None)   # the kitchen's aliases come with the kitchen
 
 
-# -- everyday forms (issue 10, in part): requests, chaining, more verbs, "take" with no place -----------
+# -- everyday forms: requests, chaining, more verbs, "take" with no place -----------
 
 EVERYDAY = [
     ("could you please move the cup to the dining table?", "move the cup to the dining table"),

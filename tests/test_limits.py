@@ -1,4 +1,4 @@
-"""Every input bounded, every bad input a located error (issue 11): runaway programs, rules, sentences
+"""Every input bounded, every bad input a located error: runaway programs, rules, sentences
 and data files stop with a named failure or exit 2 within the default limits; no traceback anywhere."""
 
 import json

@@ -1,4 +1,4 @@
-"""End to end (issue 5): the shipped rules turn the paper's semspecs into programs that run."""
+"""End to end: the shipped rules turn the paper's semspecs into programs that run."""
 
 from pathlib import Path
 

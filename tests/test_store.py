@@ -1,4 +1,4 @@
-"""The trace store as a user relies on it (issue 11): append-only named explorations, resume,
+"""The trace store as a user relies on it: append-only named explorations, resume,
 overwrite, concurrent writers, read-only questions, export with typed columns, bad URLs."""
 
 import csv

@@ -1,4 +1,4 @@
-"""Rules and scenes as users write them (issue 16): function objects, layering over the shipped rules,
+"""Rules and scenes as users write them: function objects, layering over the shipped rules,
 located checks, call sites of unknown functions, stable rule identities."""
 
 from __future__ import annotations

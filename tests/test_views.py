@@ -1,4 +1,4 @@
-"""Seeing what the robot did (issue 13): readable task trees, the HTML report in a real browser, and
+"""Seeing what the robot did: readable task trees, the HTML report in a real browser, and
 the live PyBullet view under a virtual display."""
 
 from __future__ import annotations
