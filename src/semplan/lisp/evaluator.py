@@ -11,14 +11,16 @@ import difflib
 import io
 import sys
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
+from types import MappingProxyType
 from typing import Any, NoReturn, TextIO
 
 from semplan.limits import DEFAULT_LIMITS, Limits
 from semplan.lisp.errors import Failure, LispSignal, failure
 from semplan.lisp.functions import MISSING, Builtin, Env, Function, LambdaList, frames, is_function, lookup
 from semplan.lisp.printer import to_string
+from semplan.lisp.scoping import CODE_ONLY, Scoping
 from semplan.lisp.source import SourceMap
 from semplan.lisp.types import (
     FUNCTION,
@@ -35,14 +37,27 @@ from semplan.lisp.types import (
 )
 
 Code = Callable[["Context", Env | None], Any]
-SpecialForm = Callable[["Compiler", tuple], Code]
+FormCompiler = Callable[["Compiler", tuple], Code | None]   # None: not this form after all (an ordinary call)
+
+
+@dataclass(frozen=True)
+class SpecialForm:
+    """A special form: its compiler, and how it reads its sub-forms (what the rule checker walks by)."""
+
+    compile: FormCompiler
+    scoping: Scoping = CODE_ONLY
+
+
+def declare_forms(declared: dict[str, tuple[FormCompiler, Scoping]]) -> Mapping[Symbol, SpecialForm]:
+    """A module's special forms, name -> (compiler, scoping), as the read-only table a ``Language`` takes."""
+    return MappingProxyType({Symbol(name): SpecialForm(fn, scoping) for name, (fn, scoping) in declared.items()})
 
 
 @dataclass(eq=False)
 class Language:
     """The special forms and builtins a program can reach: nothing else is reachable (the sandbox)."""
 
-    special_forms: dict[Symbol, SpecialForm] = field(default_factory=dict)
+    special_forms: Mapping[Symbol, SpecialForm] = field(default_factory=dict)
     builtins: dict[Symbol, Any] = field(default_factory=dict)
     _compiler: Compiler | None = field(default=None, init=False, repr=False)
 
@@ -54,7 +69,7 @@ class Language:
             self._compiler = Compiler(self)
         return self._compiler
 
-    def extend(self, special_forms: dict[Symbol, SpecialForm] | None = None,
+    def extend(self, special_forms: Mapping[Symbol, SpecialForm] | None = None,
                builtins: dict[Symbol, Any] | None = None) -> Language:
         """A new language with more forms and builtins (the receiver is unchanged)."""
         return Language({**self.special_forms, **(special_forms or {})},
@@ -310,7 +325,7 @@ class Compiler:
         if type(head) is Symbol:
             special = self.language.special_forms.get(head)
             if special is not None:
-                code = special(self, form)
+                code = special.compile(self, form)
                 if code is not None:
                     return code
             fcode = self.compile_head(head, form)
@@ -431,8 +446,8 @@ def syntax_error(form: Any, expected: str) -> Failure:
     return failure("syntax-error", message=f"{to_string(form)}: expected {expected}")
 
 
-__all__ = ["Code", "Compiler", "Entry", "Context", "Language", "SpecialForm", "make_entry", "restore_dynamic",
-           "syntax_error", "QUOTE", "FUNCTION"]
+__all__ = ["Code", "Compiler", "Entry", "Context", "FormCompiler", "Language", "SpecialForm", "make_entry",
+           "restore_dynamic", "declare_forms", "syntax_error", "QUOTE", "FUNCTION"]
 
 
 def _as_failure(fn: Builtin, e: Exception) -> Failure:

@@ -1,5 +1,6 @@
 """The core special forms: quote, if, when, unless, cond, progn, let, let*, setf/setq, defun, lambda,
-and, or, defvar/defparameter, dolist, function.
+and, or, defvar/defparameter, dolist, function; each declares beside its compiler how it reads its
+sub-forms (``Scoping``), which is what the rule checker walks by.
 """
 
 from __future__ import annotations
@@ -7,8 +8,9 @@ from __future__ import annotations
 from typing import Any
 
 from semplan.lisp.errors import failure
-from semplan.lisp.evaluator import Code, Compiler, Context, restore_dynamic, syntax_error
+from semplan.lisp.evaluator import Code, Compiler, Context, declare_forms, restore_dynamic, syntax_error
 from semplan.lisp.functions import MISSING, Env, Function, parse_lambda_list
+from semplan.lisp.scoping import CODE_ONLY, Part, Scoping
 from semplan.lisp.types import NIL, Keyword, Symbol, is_true
 
 
@@ -235,23 +237,26 @@ def _dolist(c: Compiler, form: tuple) -> Code:
     return run
 
 
-CORE_FORMS = {
-    Symbol("quote"): _quote,
-    Symbol("function"): _function,
-    Symbol("if"): _if,
-    Symbol("when"): _when,
-    Symbol("unless"): lambda c, f: _when(c, f, negate=True),
-    Symbol("cond"): _cond,
-    Symbol("progn"): _progn,
-    Symbol("let"): _let,
-    Symbol("let*"): lambda c, f: _let(c, f, sequential=True),
-    Symbol("setf"): _setf,
-    Symbol("setq"): _setf,
-    Symbol("defun"): _defun,
-    Symbol("lambda"): _lambda,
-    Symbol("and"): _and,
-    Symbol("or"): _or,
-    Symbol("defvar"): _defvar,
-    Symbol("defparameter"): lambda c, f: _defvar(c, f, always=True),
-    Symbol("dolist"): _dolist,
-}
+_CODE = Part.CODE
+
+CORE_FORMS = declare_forms({
+    "quote": (_quote, Scoping(rest=(Part.DATA,))),
+    "function": (_function, Scoping((Part.FUNCTION,))),
+    "if": (_if, CODE_ONLY),
+    "when": (_when, CODE_ONLY),
+    "unless": (lambda c, f: _when(c, f, negate=True), CODE_ONLY),
+    "cond": (_cond, Scoping(rest=(Part.CLAUSE,))),
+    "progn": (_progn, CODE_ONLY),
+    "let": (_let, Scoping((Part.BINDINGS,))),
+    "let*": (lambda c, f: _let(c, f, sequential=True), Scoping((Part.SEQUENTIAL_BINDINGS,))),
+    "setf": (_setf, Scoping(rest=(Part.VARIABLE_NAME, _CODE))),
+    "setq": (_setf, Scoping(rest=(Part.VARIABLE_NAME, _CODE))),
+    "defun": (_defun, Scoping((Part.FUNCTION_NAME, Part.PARAMS))),
+    "lambda": (_lambda, Scoping((Part.PARAMS,))),
+    "and": (_and, CODE_ONLY),
+    "or": (_or, CODE_ONLY),
+    "defvar": (_defvar, Scoping((Part.VARIABLE_NAME, _CODE), rest=(Part.DATA,))),
+    "defparameter": (lambda c, f: _defvar(c, f, always=True), Scoping((Part.VARIABLE_NAME, _CODE), rest=(Part.DATA,))),
+    "dolist": (_dolist, Scoping((Part.LOOP,))),
+})
+"""The core special forms, each with how it reads its sub-forms."""

@@ -10,8 +10,9 @@ from __future__ import annotations
 from typing import Any
 
 from semplan.lisp.errors import Failure
-from semplan.lisp.evaluator import Code, Compiler
+from semplan.lisp.evaluator import Code, Compiler, declare_forms
 from semplan.lisp.functions import Env
+from semplan.lisp.scoping import CODE_ONLY
 from semplan.lisp.types import NIL, Symbol
 from semplan.plan.context import BARRIER, PlanContext, plan_code
 from semplan.plan.tasks import Kind, Status
@@ -102,10 +103,11 @@ def _run_try_all(ctx: PlanContext, env: Env | None, branches: tuple) -> Any:
     _composite(ctx, failures, "try-all")
 
 
-CONTROL_FORMS = {
-    Symbol("seq"): _seq,
-    Symbol("par"): _concurrent("par", _run_par),
-    Symbol("pursue"): _concurrent("pursue", _run_pursue),
-    Symbol("try-in-order"): _concurrent("try-in-order", _run_try_in_order),
-    Symbol("try-all"): _concurrent("try-all", _run_try_all),
-}
+CONTROL_FORMS = declare_forms({
+    "seq": (_seq, CODE_ONLY),
+    "par": (_concurrent("par", _run_par), CODE_ONLY),
+    "pursue": (_concurrent("pursue", _run_pursue), CODE_ONLY),
+    "try-in-order": (_concurrent("try-in-order", _run_try_in_order), CODE_ONLY),
+    "try-all": (_concurrent("try-all", _run_try_all), CODE_ONLY),
+})
+"""The control forms: every sub-form is a branch (code)."""

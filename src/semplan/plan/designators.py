@@ -9,8 +9,9 @@ from __future__ import annotations
 
 from typing import Any
 
-from semplan.lisp.evaluator import Code, Compiler, Context
+from semplan.lisp.evaluator import Code, Compiler, Context, declare_forms
 from semplan.lisp.functions import MISSING, Env, is_function, lookup
+from semplan.lisp.scoping import Part, Scoping
 from semplan.lisp.types import Designator, Keyword, Symbol
 
 ARTICLES = {"a", "an"}
@@ -58,4 +59,6 @@ def _designator(c: Compiler, form: tuple) -> Code | None:
     return run
 
 
-DESIGNATOR_FORMS = {Symbol("a"): _designator, Symbol("an"): _designator}
+_SCOPING = Scoping((Part.DATA,), rest=(Part.PROPERTY,), applies=is_designator_form)
+DESIGNATOR_FORMS = declare_forms({"a": (_designator, _SCOPING), "an": (_designator, _SCOPING)})
+"""``a`` and ``an``: a kind, then properties (any other ``(a ...)`` is an ordinary call)."""

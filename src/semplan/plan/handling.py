@@ -7,9 +7,10 @@ from __future__ import annotations
 from typing import Any
 
 from semplan.lisp.errors import Failure, Retry, Return, failure
-from semplan.lisp.evaluator import Code, Compiler, make_entry, syntax_error
+from semplan.lisp.evaluator import Code, Compiler, declare_forms, make_entry, syntax_error
 from semplan.lisp.functions import MISSING, Env, lookup, parse_lambda_list
 from semplan.lisp.printer import to_string
+from semplan.lisp.scoping import CODE_ONLY, Part, Scoping
 from semplan.lisp.types import NIL, QUOTE, Keyword, Symbol
 from semplan.plan.context import FRAME, HandlerClause, HandlerFrame, PlanContext, plan_code
 
@@ -187,12 +188,13 @@ def _do_retry(c: Compiler, form: tuple) -> Code:
     return plan_code(run)
 
 
-HANDLING_FORMS = {
-    Symbol("fail"): _fail,
-    Symbol("define-failure"): _define_failure,
-    Symbol("with-failure-handling"): _with_failure_handling,
-    Symbol("retry"): _retry,
-    Symbol("return"): _return,
-    Symbol("with-retry-counters"): _with_retry_counters,
-    Symbol("do-retry"): _do_retry,
-}
+HANDLING_FORMS = declare_forms({
+    "fail": (_fail, Scoping((Part.FAILURE_TYPE,))),
+    "define-failure": (_define_failure, Scoping((Part.FAILURE_NAME, Part.FAILURE_TYPE))),
+    "with-failure-handling": (_with_failure_handling, Scoping((Part.HANDLERS,))),
+    "retry": (_retry, CODE_ONLY),
+    "return": (_return, CODE_ONLY),
+    "with-retry-counters": (_with_retry_counters, Scoping((Part.BINDINGS,))),
+    "do-retry": (_do_retry, CODE_ONLY),
+})
+"""Failure handling's special forms, each with how it reads its sub-forms."""

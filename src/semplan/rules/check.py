@@ -15,8 +15,11 @@ from collections.abc import Iterable
 from dataclasses import dataclass
 from typing import Any
 
-from semplan.lisp.functions import Function, parse_lambda_list
+from semplan.lisp.errors import Failure
+from semplan.lisp.evaluator import Language
+from semplan.lisp.functions import Function, LambdaList, parse_lambda_list
 from semplan.lisp.printer import to_string
+from semplan.lisp.scoping import Part, Scoping, sub_forms
 from semplan.lisp.source import split_where
 from semplan.lisp.types import (
     NIL,
@@ -31,7 +34,6 @@ from semplan.lisp.types import (
     Unquote,
     Variable,
 )
-from semplan.plan.designators import is_designator_form
 from semplan.plan.failures import DEFAULT_HIERARCHY
 from semplan.plan.program import plan_language
 from semplan.rules.rule import Rule, compare_scopes, scope_covers
@@ -58,9 +60,11 @@ KINDS = ("unknown-key", "unknown-function", "unbound-variable", "unknown-failure
          "never-fires", "rewrite-cycle")
 
 
-def check_rules(base: RuleBase, only: Iterable[str] | None = None) -> list[Problem]:
-    """Every problem of ``base``, sorted by place; ``only``: report just those in these files."""
-    problems = (_key_problems(base) + _code_problems(base) + _redefinitions(base) + _shadow_problems(base)
+def check_rules(base: RuleBase, only: Iterable[str] | None = None, *, language: Language | None = None) -> list[Problem]:
+    """Every problem of ``base``, sorted by place; ``only``: report just those in these files.
+    ``language``: the one the rules' code runs in (default: the plan language with the base's Python
+    auxiliaries); its special forms' declared scoping is what the code is walked by."""
+    problems = (_key_problems(base) + _code_problems(base, language) + _redefinitions(base) + _shadow_problems(base)
                 + _cycle_problems(base))
     if only is not None:
         files = set(only)
@@ -151,45 +155,57 @@ def semspec_problems(semspec: Semspec, base: RuleBase, where: str = "<semspec>")
 
 @dataclass
 class _Known:
-    """The names code may use: functions, global variables, failure types."""
+    """The names code may use: functions, global variables, failure types; and the special forms, by
+    how each reads its sub-forms."""
 
     functions: set[str]
     variables: set[str]
-    special: set[str]
+    special: dict[str, Scoping]
     failures: set[str]
 
 
-def _known_names(base: RuleBase) -> _Known:
-    language = plan_language(base.aux_builtins())
-    functions = {s.name for s in language.builtins}
-    variables = {s.name for s in language.builtins} | {"t", "nil"}
-    failures = {name for name, _ in DEFAULT_HIERARCHY}
+_DEFINED_BY = {Part.FUNCTION_NAME: ("functions", "variables"), Part.VARIABLE_NAME: ("variables",),
+               Part.FAILURE_NAME: ("failures",)}   # a global the named part defines, by kind of name
+_BINDERS = (Part.BINDINGS, Part.SEQUENTIAL_BINDINGS)
+
+
+def _known_names(base: RuleBase, language: Language) -> _Known:
+    special = {s.name: form.scoping for s, form in language.special_forms.items()}
+    known = _Known({s.name for s in language.builtins}, {s.name for s in language.builtins} | {"t", "nil"},
+                   special, {name for name, _ in DEFAULT_HIERARCHY})
     for rule in base.rules:
         for fn in _parts(rule.consequent, FunctionTemplate) + _parts(rule.antecedent, FunctionPattern):
             if type(fn.name) is Symbol:
-                functions.add(fn.name.name)
-                variables.add(fn.name.name)
+                known.functions.add(fn.name.name)
+                known.variables.add(fn.name.name)
     # definitions anywhere in code (top-level knowledge or nested) define global names
     stack: list[Any] = list(base.knowledge) + [t.body for r in base.rules for t in _parts(r.consequent, FunctionTemplate)]
     while stack:
         x = stack.pop()
         if type(x) is not tuple or not x:
             continue
-        if len(x) >= 2 and type(x[0]) is Symbol and type(x[1]) is Symbol:
-            head, name = x[0].name, x[1].name
-            if head in ("defun", "defvar", "defparameter", "setf", "setq"):
-                variables.add(name)   # a global (setf of an unbound name makes one)
-            if head == "defun":
-                functions.add(name)
-            elif head == "define-failure":
-                failures.add(name)
-        if len(x) >= 2 and x[0] in (Symbol("let"), Symbol("let*")) and type(x[1]) is tuple:
-            for b in x[1]:   # a special variable bound by a let anywhere is meant to be read elsewhere
-                name_sym = b if type(b) is Symbol else b[0] if type(b) is tuple and b else None
-                if type(name_sym) is Symbol and name_sym.is_dynamic:
-                    variables.add(name_sym.name)
+        scoping = special.get(x[0].name) if type(x[0]) is Symbol else None
+        if scoping is not None and scoping.applies(x):
+            for part, sub in sub_forms(scoping, x):
+                if part in _DEFINED_BY and type(sub) is Symbol:
+                    for kind in _DEFINED_BY[part]:   # a global (setf of an unbound name makes one)
+                        getattr(known, kind).add(sub.name)
+                elif part in _BINDERS and type(sub) is tuple:
+                    for name in _bound_names(sub):   # a special variable bound anywhere is read elsewhere
+                        if name.is_dynamic:
+                            known.variables.add(name.name)
         stack.extend(x)
-    return _Known(functions, variables, {s.name for s in language.special_forms}, failures)
+    return known
+
+
+def _bound_names(bindings: tuple) -> list[Symbol]:
+    """The names a ``((name value) ...)`` list binds (a bare ``name`` too)."""
+    out = []
+    for b in bindings:
+        name = b if type(b) is Symbol else b[0] if type(b) is tuple and b else None
+        if type(name) is Symbol:
+            out.append(name)
+    return out
 
 
 def _parts(x: Any, kind: type) -> list[Any]:
@@ -206,8 +222,8 @@ def _parts(x: Any, kind: type) -> list[Any]:
     return out
 
 
-def _code_problems(base: RuleBase) -> list[Problem]:
-    known = _known_names(base)
+def _code_problems(base: RuleBase, language: Language | None) -> list[Problem]:
+    known = _known_names(base, language if language is not None else plan_language(base.aux_builtins()))
     out: list[Problem] = []
     for form in base.knowledge:
         _Walk(known, base, None, out).form(form, frozenset(), base.sources.where(form) or "<knowledge>")
@@ -215,6 +231,16 @@ def _code_problems(base: RuleBase) -> list[Problem]:
         walk = _Walk(known, base, rule, out)
         walk.consequent(rule.consequent)
     return out
+
+
+def _lambda_list(source: Any) -> LambdaList | None:
+    """``source`` parsed as a lambda list, or ``None`` when it is not one (the evaluator reports that)."""
+    if type(source) is not tuple:
+        return None
+    try:
+        return parse_lambda_list(source, "check")
+    except Failure:
+        return None
 
 
 class _Walk:
@@ -268,22 +294,27 @@ class _Walk:
                     self.unquoted(a, where)
 
     def params(self, source: Any) -> list[str]:
-        if type(source) is not tuple:
+        ll = _lambda_list(source)
+        if ll is None:
             return []
-        try:
-            ll = parse_lambda_list(source, "check")
-        except Exception:
-            return []
-        names = list(ll.required) + [o[0] for o in ll.optional] + [k[0] for k in ll.keys]
-        if ll.rest is not None:
-            names.append(ll.rest)
-        return [n.name for n in names if isinstance(n, Symbol)]
+        return [n.name for n in ll.names if isinstance(n, Symbol)]
 
-    def defaults(self, source: Any, scope: frozenset[str], where: str) -> None:
-        if type(source) is tuple:
-            for p in source:
-                if type(p) is tuple and len(p) >= 2:
-                    self.form(p[1], scope, where)
+    def lambda_list(self, source: Any, scope: frozenset[str], where: str) -> frozenset[str]:
+        """A lambda list's defaults checked as a call binds them (each sees the parameters before it:
+        required, optional, rest, then keys); the scope with every parameter bound."""
+        ll = _lambda_list(source)
+        if ll is None:
+            return scope
+        inner = set(scope) | {n.name for n in ll.required if isinstance(n, Symbol)}
+        for name, default in ll.optional:
+            self.form(default, frozenset(inner), where)
+            inner.add(name.name)
+        if ll.rest is not None:
+            inner.add(ll.rest.name)
+        for name, default in ll.keys:
+            self.form(default, frozenset(inner), where)
+            inner.add(name.name)
+        return frozenset(inner)
 
     def body(self, forms: tuple, scope: frozenset[str], where: str) -> None:
         for f in forms:
@@ -305,88 +336,69 @@ class _Walk:
             for a in x[1:]:
                 self.form(a, scope, here)
             return
-        name = head.name
-        if name in scope or name not in self.known.special:
+        scoping = self.known.special.get(head.name) if head.name not in scope else None
+        if scoping is None or not scoping.applies(x):
             self.call_head(x, head, scope, here)
             for a in x[1:]:
                 self.form(a, scope, here)
             return
-        self.special(name, x, scope, here)
+        self.special(scoping, x, scope, here)
 
-    def special(self, name: str, x: tuple, scope: frozenset[str], here: str) -> None:
-        args = x[1:]
-        if name == "quote" or name in ("define-failure", "declare-keys"):
-            return
-        if name == "function":
-            if args and type(args[0]) is Symbol:
-                if args[0].name not in scope and args[0].name not in self.known.functions:
-                    self.report(x, "unknown-function", f"#'{args[0].name} names no function",
-                                args[0].name, self.known.functions | scope, here)
-            elif args:
-                self.form(args[0], scope, here)
-            return
-        if name in ("lambda", "defun"):
-            params = args[0] if name == "lambda" else (args[1] if len(args) > 1 else ())
-            body = args[1:] if name == "lambda" else args[2:]
-            self.defaults(params, scope, here)
-            self.body(body, scope | set(self.params(params)), here)
-            return
-        if name in ("let", "let*", "with-retry-counters"):
-            bindings = args[0] if args and type(args[0]) is tuple else ()
-            inner = set(scope)
-            for b in bindings:
-                if type(b) is Symbol:
-                    inner.add(b.name)
-                elif type(b) is tuple and b and type(b[0]) is Symbol:
-                    for v in b[1:]:
-                        self.form(v, frozenset(inner) if name != "let" else scope, here)
-                    inner.add(b[0].name)
-            self.body(args[1:], frozenset(inner), here)
-            return
-        if name == "dolist":
-            spec = args[0] if args and type(args[0]) is tuple else ()
-            if spec and type(spec[0]) is Symbol:
-                for v in spec[1:]:
-                    self.form(v, scope, here)
-                self.body(args[1:], scope | {spec[0].name}, here)
-            return
-        if name in ("setf", "setq"):
-            for i, a in enumerate(args):
-                if i % 2 == 1 or type(a) is not Symbol:
-                    self.form(a, scope, here)
-            return
-        if name in ("defvar", "defparameter"):
-            self.body(args[1:2], scope, here)
-            return
-        if name == "with-failure-handling":
-            clauses = args[0] if args and type(args[0]) is tuple else ()
-            for c in clauses:
-                if type(c) is tuple and c and type(c[0]) is Symbol:
-                    self.failure_type(c, c[0], here)
-                if type(c) is tuple and len(c) >= 2:
-                    bound = {p.name for p in c[1] if type(p) is Symbol} if type(c[1]) is tuple else set()
-                    self.body(c[2:], scope | bound, here)
-            self.body(args[1:], scope, here)
-            return
-        if name == "fail":
-            if args and type(args[0]) is Symbol:
-                self.failure_type(x, args[0], here)
-            self.body(args[1:], scope, here)
-            return
-        if name == "do-retry":
-            self.body(args[1:], scope, here)
-            return
-        if name in ("a", "an") and is_designator_form(x):
-            for prop in args[1:]:
-                for v in prop[1:]:
-                    self.property_value(v, scope, here)
-            return
-        if name == "cond":
-            for clause in args:
-                if type(clause) is tuple:
-                    self.body(clause, scope, here)
-            return
-        self.body(args, scope, here)
+    def special(self, scoping: Scoping, x: tuple, scope: frozenset[str], here: str) -> None:
+        """A special form, walked by the roles its declaration gives its sub-forms: a binding part
+        (parameters, bindings, a loop variable) binds its names in the sub-forms after it."""
+        for part, sub in sub_forms(scoping, x):
+            scope = self.part(part, sub, x, scope, here)
+
+    def part(self, part: Part, sub: Any, x: tuple, scope: frozenset[str], here: str) -> frozenset[str]:
+        """Check one sub-form ``sub`` of the special form ``x`` by its role; the scope after it."""
+        if part is Part.CODE:
+            self.form(sub, scope, here)
+        elif part is Part.FUNCTION:
+            if type(sub) is not Symbol:
+                self.form(sub, scope, here)
+            elif sub.name not in scope and sub.name not in self.known.functions:
+                self.report(x, "unknown-function", f"#'{sub.name} names no function",
+                            sub.name, self.known.functions | scope, here)
+        elif part is Part.FAILURE_TYPE:
+            if type(sub) is Symbol:
+                self.failure_type(x, sub, here)
+        elif part is Part.PARAMS:
+            return self.lambda_list(sub, scope, here)
+        elif part in _BINDERS:
+            return self.bindings(sub, scope, here, sequential=part is Part.SEQUENTIAL_BINDINGS)
+        elif part is Part.LOOP:
+            if type(sub) is tuple and sub and type(sub[0]) is Symbol:
+                self.body(sub[1:2], scope, here)
+                inner = scope | {sub[0].name}
+                self.body(sub[2:], inner, here)
+                return inner
+        elif part is Part.HANDLERS:
+            for clause in sub if type(sub) is tuple else ():
+                if type(clause) is tuple and clause and type(clause[0]) is Symbol:
+                    self.failure_type(clause, clause[0], here)
+                if type(clause) is tuple and len(clause) >= 2:
+                    self.body(clause[2:], self.lambda_list(clause[1], scope, here), here)
+        elif part is Part.CLAUSE:
+            if type(sub) is tuple:
+                self.body(sub, scope, here)
+        elif part is Part.PROPERTY:
+            for v in sub[1:] if type(sub) is tuple else ():
+                self.property_value(v, scope, here)
+        return scope   # DATA and the names a form defines: nothing read
+
+    def bindings(self, source: Any, scope: frozenset[str], where: str, *, sequential: bool) -> frozenset[str]:
+        """``((name value) ...)``: each value checked (seeing the names before it when ``sequential``);
+        the scope with every name bound."""
+        inner = set(scope)
+        for b in source if type(source) is tuple else ():
+            if type(b) is Symbol:
+                inner.add(b.name)
+            elif type(b) is tuple and b and type(b[0]) is Symbol:
+                for v in b[1:]:
+                    self.form(v, frozenset(inner) if sequential else scope, where)
+                inner.add(b[0].name)
+        return frozenset(inner)
 
     def failure_type(self, form: Any, name: Symbol, where: str) -> None:
         if name.name not in self.known.failures:

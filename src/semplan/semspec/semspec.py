@@ -10,7 +10,7 @@ in an antecedent, and values may be ``FunctionPattern`` / ``FunctionTemplate`` /
 
 from __future__ import annotations
 
-from collections.abc import Iterator
+from collections.abc import Iterator, Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -78,6 +78,12 @@ class Semspec:
 
     def values(self) -> tuple[Any, ...]:
         return tuple(v for _, v in self._pairs)
+
+    @property
+    def by_key(self) -> Mapping[Keyword, Any]:
+        """The values by canonical key, read-only: lookups by a key already canonical (as unification
+        does for every pair) without re-canonicalizing it."""
+        return self._map
 
     # -- functional updates ----------------------------------------------------
     def set(self, k: Keyword | str, value: Any) -> Semspec:

@@ -69,11 +69,12 @@ def _is_nil(x: Any) -> bool:
 
 def _has_keys(p: Semspec, v: Semspec, onto: Ontology | None) -> bool:
     """Does ``v`` have, for every key ``p`` needs, a key it could match?"""
-    explicit = p._map.keys()
-    for k, pv in p._pairs:
-        if _is_nil(pv) or k in v._map:
+    explicit = p.by_key.keys()
+    values = v.by_key
+    for k, pv in p.items():
+        if _is_nil(pv) or k in values:
             continue
-        if onto is None or not any(vk not in explicit and onto.is_sub(vk, k) for vk in v._map):
+        if onto is None or not any(vk not in explicit and onto.is_sub(vk, k) for vk in values):
             return False
     return True
 
@@ -94,11 +95,12 @@ def candidate_keys(k: Keyword, v: Semspec, taken: frozenset[Keyword], explicit: 
     """The keys of ``v`` that pattern key ``k`` may match: ``k`` itself if ``v`` has it (and it is not
     taken), else every GUM sub-key of ``k`` in ``v`` (in ``v``'s order) that no other pattern key names
     and none has taken."""
-    if k in v._map and k not in taken:
+    values = v.by_key
+    if k in values and k not in taken:
         return [k]
     if onto is None:
         return []
-    return [vk for vk in v._map if vk not in taken and vk not in explicit and onto.is_sub(vk, k)]
+    return [vk for vk in values if vk not in taken and vk not in explicit and onto.is_sub(vk, k)]
 
 
 # -- matching: a pattern against a semspec ----------------------------------------------------------
@@ -178,25 +180,26 @@ def _unify_designator(p: Designator, v: Designator, m: Match, path: Path, onto: 
 
 
 def _unify_semspec(p: Semspec, v: Semspec, m: Match, path: Path, onto: Ontology | None) -> Iterator[Match]:
-    explicit = set(p._map)
+    explicit = set(p.by_key)
+    pattern_pairs, value_pairs, values = p.items(), v.items(), v.by_key
 
     def pairs_from(i: int, m: Match, taken: frozenset[Keyword]) -> Iterator[Match]:
-        if i == len(p._pairs):
-            rest = tuple((k, x) for k, x in v._pairs if k not in taken)
+        if i == len(pattern_pairs):
+            rest = tuple((k, x) for k, x in value_pairs if k not in taken)
             if not p.open:
                 if not rest:
                     yield m
             else:
                 yield m.with_rest(path, rest)
             return
-        k, pv = p._pairs[i]
+        k, pv = pattern_pairs[i]
         keys = candidate_keys(k, v, taken, explicit, onto)
         if _is_nil(pv):   # "k absent"
             if not keys:
                 yield from pairs_from(i + 1, m, taken)
             return
         for vk in keys:
-            value = v._map[vk]
+            value = values[vk]
             if type(pv) in _ATOMS:   # the common case, decided without a search
                 if _same(pv, value):
                     yield from pairs_from(i + 1, m, taken | {vk})
@@ -271,23 +274,24 @@ def _subsume_designator(g: Designator, s: Designator, m: Match, onto: Ontology |
 def _subsume_semspec(g: Semspec, s: Semspec, m: Match, onto: Ontology | None) -> Iterator[Match]:
     """``g`` subsumes ``s`` key by key: what ``g`` requires, ``s`` requires (no less specifically); what
     ``g`` says is absent, ``s`` says is absent too (or cannot have); a closed ``g`` allows nothing more."""
-    explicit = set(g._map)
+    explicit = set(g.by_key)
+    general_pairs, specific_pairs, specific = g.items(), s.items(), s.by_key
 
     def pairs_from(i: int, m: Match, taken: frozenset[Keyword]) -> Iterator[Match]:
-        if i == len(g._pairs):
-            rest = tuple((k, x) for k, x in s._pairs if k not in taken and x != NIL)
+        if i == len(general_pairs):
+            rest = tuple((k, x) for k, x in specific_pairs if k not in taken and x != NIL)
             if g.open or (not rest and not s.open):
                 yield m
             return
-        k, gv = g._pairs[i]
+        k, gv = general_pairs[i]
         if gv == NIL:   # g: "k absent"
-            if s._map.get(k, _UNBOUND) == NIL:   # s says so too
+            if specific.get(k, _UNBOUND) == NIL:   # s says so too
                 yield from pairs_from(i + 1, m, taken | {k})
             elif not s.open and not candidate_keys(k, s, taken, explicit, onto):
                 yield from pairs_from(i + 1, m, taken)
             return
         for sk in candidate_keys(k, s, taken, explicit, onto):
-            sv = s._map[sk]
+            sv = specific[sk]
             if sv == NIL:   # s says absent what g requires
                 continue
             for m1 in _subsume(gv, sv, m, onto):
