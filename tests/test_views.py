@@ -129,6 +129,28 @@ def test_report_cli_and_its_bad_input(store, tmp_path):
     assert bad_dir.exit_code == 2 and "does not exist" in bad_dir.stderr
 
 
+def test_strings_in_the_data_cannot_end_or_escape_the_data_script():
+    hostile = {"key": "k</script><script>alert(1)</script>", "source": "<!--<script>", "runs": ["</SCRIPT >&<b>"]}
+    page = render_report(hostile, title="%DATA% </title><b>")
+    data_script = re.search(r'<script id="data" type="application/json">(.*?)</script>', page, re.S).group(1)
+    assert "<" not in data_script and ">" not in data_script and "&" not in data_script
+    assert json.loads(data_script) == hostile                                # the browser reads back the same data
+    assert page.count("<script") == 2 and page.count("</script>") == 2 and "<!--" not in page
+    assert "<title>%DATA% &lt;/title&gt;&lt;b&gt;</title>" in page           # the title escaped and filled once
+
+
+def test_the_page_styles_and_script_are_package_files_that_cannot_end_their_elements():
+    from importlib import resources
+
+    assets = resources.files("semplan") / "data" / "report"
+    script, style = (assets / "report.js").read_text(encoding="utf-8"), (assets / "report.css").read_text(encoding="utf-8")
+    assert "</script" not in script.lower() and "<!--" not in script and "</style" not in style.lower()
+    page = render_report({"key": "k"})
+    assert f"<script>\n{script}</script>" in page and f"<style>\n{style}</style>" in page
+    assert "%" not in (assets / "page.html").read_text(encoding="utf-8").replace("%TITLE%", "").replace(
+        "%STYLE%", "").replace("%DATA%", "").replace("%SCRIPT%", "")
+
+
 @pytest.mark.skipif(CHROMIUM is None, reason="no Chromium here (Debian: apt-get install chromium); .ci/run installs it")
 def test_the_report_renders_in_a_real_browser(store, tmp_path):
     page = tmp_path / "report.html"

@@ -13,7 +13,9 @@ import base64
 import gzip
 import html
 import json
+import re
 from collections import Counter
+from importlib import resources
 from pathlib import Path
 from typing import Any
 
@@ -113,12 +115,29 @@ def scene_map(scene: str) -> dict[str, Any] | None:
 
 
 def render_report(data: dict[str, Any], title: str = "semplan exploration") -> str:
-    """The page: data and scripts inline."""
-    payload = json.dumps(data, separators=(",", ":")).replace("</", "<\\/")
-    return (_PAGE.replace("%TITLE%", html.escape(title))
-                 .replace("%STYLE%", _STYLE)
-                 .replace("%DATA%", payload)
-                 .replace("%SCRIPT%", _SCRIPT))
+    """The page: data and scripts inline. The page, its styles and its script are the files of
+    ``semplan/data/report``; each ``%NAME%`` of the page is filled once (what is filled in is not
+    searched again), the title HTML-escaped, the data as JSON inside its ``<script>`` element."""
+    values = {"TITLE": html.escape(title), "STYLE": _asset("report.css"), "DATA": script_json(data),
+              "SCRIPT": _asset("report.js")}
+    return _SLOT.sub(lambda m: values[m.group(1)], _asset("page.html"))
+
+
+_SLOT = re.compile(r"%(TITLE|STYLE|DATA|SCRIPT)%")
+
+
+def script_json(data: Any) -> str:
+    """``data`` as JSON that can stand inside a ``<script>`` element whatever its strings hold: every
+    ``<``, ``>`` and ``&`` is written as a ``\\u`` escape (a JSON string may say ``\\u003c``), so that
+    neither ``</script>`` nor ``<!--<script>`` (which would make the browser look past the next
+    ``</script>``) can appear in the element."""
+    text = json.dumps(data, separators=(",", ":"))
+    return text.replace("<", "\\u003c").replace(">", "\\u003e").replace("&", "\\u0026")
+
+
+def _asset(name: str) -> str:
+    """One of the report's files, shipped in the package."""
+    return (resources.files("semplan") / "data" / "report" / name).read_text(encoding="utf-8")
 
 
 def write_report(key: str, path: str | Path, *, db: str = DEFAULT_URL, title: str | None = None) -> Path:
@@ -136,239 +155,4 @@ def write_report(key: str, path: str | Path, *, db: str = DEFAULT_URL, title: st
     return out
 
 
-_PAGE = """<!DOCTYPE html>
-<html lang="en"><head><meta charset="utf-8"><title>%TITLE%</title>
-<style>%STYLE%</style></head>
-<body>
-<h1>%TITLE%</h1>
-<p id="meta"></p>
-<h2>Instruction / program</h2><pre id="source"></pre>
-<h2>Table 1: distance by tray-load pattern</h2>
-<p class="note">Natural runs only (with a varied parameter: its uncapped value). semplan beside the paper's
-Table 1 (section 4.2, 340 runs).</p>
-<table id="table1"><thead><tr><th>pattern</th><th>n</th><th>mean</th><th>SD</th><th>min</th><th>max</th>
-<th>paper n</th><th>paper mean</th><th>paper SD</th><th>paper min–max</th></tr></thead><tbody></tbody></table>
-<h2>Statistics</h2><div id="stats"></div>
-<h2>Distance per tray pattern</h2><p class="note">Each point is a run that reached the goal (the line: the
-mean): hover for it, click to choose it. Every run, the others too, is in the table at the end.</p>
-<div id="by-pattern" class="chart"></div>
-<div id="param-section"><h2>Distance per varied value</h2><div id="by-param" class="chart"></div>
-<table id="param-table"><thead><tr><th>value</th><th>runs</th><th>goal rate</th><th>mean</th><th>SD</th>
-<th>Welch vs best (p)</th><th>2+2 vs 3+1 (p)</th></tr></thead><tbody></tbody></table></div>
-<h2>The chosen run</h2><div id="run-detail"><p id="run-title">Choose a run in a chart or in the table below.</p>
-<div class="detail"><div id="map"></div><div id="tree"></div></div></div>
-<h2>Failures, ranked</h2>
-<table id="failures"><thead><tr><th>failure</th><th>where</th><th>count</th></tr></thead><tbody></tbody></table>
-<h2>Every run</h2>
-<table id="runs"><thead><tr><th>run</th><th>seed</th><th>value</th><th>pattern</th><th>distance (m)</th>
-<th>goal</th><th>failure</th></tr></thead><tbody></tbody></table>
-<script id="data" type="application/json">%DATA%</script>
-<script>%SCRIPT%</script>
-</body></html>
-"""
-
-_STYLE = """
-body{font-family:system-ui,sans-serif;margin:1.5em 2em;color:#222;max-width:1200px}
-h1{font-size:1.4em}h2{font-size:1.1em;margin-top:1.6em;border-bottom:1px solid #ccc}
-table{border-collapse:collapse;font-size:.9em}td,th{padding:2px 8px;border-bottom:1px solid #eee;text-align:right}
-th{background:#f4f4f4}td:first-child,th:first-child{text-align:left}
-#runs tbody tr{cursor:pointer}#runs tbody tr:hover{background:#eef}#runs tr.chosen{background:#dde}
-pre{background:#f7f7f7;padding:.6em;white-space:pre-wrap;font-size:.85em}
-.note{color:#666;font-size:.85em}.chart svg{background:#fcfcfc;border:1px solid #ddd}
-.detail{display:flex;gap:1em;align-items:flex-start}#map svg{border:1px solid #ddd;background:#fff}
-#tree{font-family:monospace;font-size:.8em;max-height:520px;overflow:auto;flex:1}
-#tree details{margin-left:1em}#tree summary{cursor:pointer}
-.succeeded{color:#1a7f37}.failed{color:#c62828;font-weight:bold}.evaporated{color:#b8860b}
-.outcome{color:#8e24aa}.fail{color:#c62828}
-circle.run{cursor:pointer}circle.run:hover{stroke:#000;stroke-width:2}
-"""
-
-_SCRIPT = r"""
-const D = JSON.parse(document.getElementById('data').textContent);
-const runsById = new Map(D.runs.map(r => [r.id, r]));
-const svgNS = 'http://www.w3.org/2000/svg';
-function el(tag, attrs, text) { const e = document.createElement(tag); for (const k in attrs || {}) e.setAttribute(k, attrs[k]); if (text !== undefined) e.textContent = text; return e; }
-function sv(tag, attrs) { const e = document.createElementNS(svgNS, tag); for (const k in attrs || {}) e.setAttribute(k, attrs[k]); return e; }
-function f1(x) { return x === null || x === undefined ? '-' : Number(x).toFixed(1); }
-function fp(x) { return x === null || x === undefined ? '-' : Number(x).toPrecision(3); }
-function row(tbody, cells) { const tr = el('tr'); cells.forEach(c => tr.appendChild(el('td', {}, c))); tbody.appendChild(tr); return tr; }
-
-document.getElementById('meta').textContent = `exploration ${D.key}, created ${D.created}, scene ${D.scene}, ` +
-  `${D.runs.length} runs` + (D.vary ? `, varying ${D.vary[0]} over ${D.vary[1].join(', ')}` : '') +
-  (Object.keys(D.params).length ? `, parameters ${JSON.stringify(D.params)}` : '');
-document.getElementById('source').textContent = D.source;
-
-// Table 1 beside the paper's
-(function () {
-  const tb = document.querySelector('#table1 tbody');
-  const seen = new Set(D.table1.map(r => r.pattern));
-  const pats = D.table1.map(r => r.pattern).concat(Object.keys(D.paper).filter(p => !seen.has(p)));
-  const by = Object.fromEntries(D.table1.map(r => [r.pattern, r]));
-  for (const p of pats) {
-    const r = by[p], q = D.paper[p];
-    row(tb, [p, r ? String(r.count) : '0', r ? f1(r.mean) : '-', r ? f1(r.stdev) : '-', r ? f1(r.min) : '-',
-             r ? f1(r.max) : '-', q ? String(q[4]) : '-', q ? f1(q[0]) : '-', q ? f1(q[1]) : '-',
-             q ? `${f1(q[2])}–${f1(q[3])}` : '-']);
-  }
-})();
-
-// statistics
-(function () {
-  const s = document.getElementById('stats'), c = D.contrast;
-  const goal = D.runs.filter(r => r.goal).length;
-  s.appendChild(el('p', {}, `${goal} of ${D.runs.length} runs reached the goal.`));
-  if (c && c.a_summary && c.b_summary && c.welch && c.welch.p !== null && c.welch.p !== undefined) {
-    s.appendChild(el('p', {id: 'contrast'}, `${c.b} − ${c.a} = ${c.difference >= 0 ? '+' : ''}${f1(c.difference)} m ` +
-      `(${c.a}: ${f1(c.a_summary.mean)} m, n = ${c.a_summary.count}; ${c.b}: ${f1(c.b_summary.mean)} m, n = ${c.b_summary.count}). ` +
-      `Test: Welch's two-sample t-test (unequal variances), t = ${Number(c.welch.t).toFixed(2)}, p = ${fp(c.welch.p)}. ` +
-      `The paper: 3+1 − 2+2 = +2.4 m.`));
-  } else {
-    s.appendChild(el('p', {id: 'contrast'}, 'The 2+2 against 3+1 comparison needs runs of both patterns (Welch\'s t-test).'));
-  }
-  if (D.best) s.appendChild(el('p', {}, `Best value of ${D.vary[0]}: ${D.best.value} (mean ${f1(D.best.mean)} m); ` +
-      'each value is compared with it by Welch\'s t-test.'));
-})();
-
-// strip charts: groups of runs by a label, distance up
-function strip(target, groups) {
-  const W = 760, H = 300, L = 50, B = 40, T = 10;
-  const all = groups.flatMap(g => g.runs.map(r => r.distance)).filter(x => x !== null);
-  if (!all.length) { target.textContent = 'no distances'; return; }
-  const lo = Math.floor(Math.min(...all)), hi = Math.ceil(Math.max(...all)) + 1;
-  const y = v => T + (H - T - B) * (1 - (v - lo) / (hi - lo));
-  const svg = sv('svg', {width: W, height: H, viewBox: `0 0 ${W} ${H}`});
-  for (let k = 0; k <= 5; k++) {
-    const v = lo + (hi - lo) * k / 5;
-    svg.appendChild(sv('line', {x1: L, x2: W - 5, y1: y(v), y2: y(v), stroke: '#eee'}));
-    const t = sv('text', {x: L - 6, y: y(v) + 4, 'text-anchor': 'end', 'font-size': 11}); t.textContent = v.toFixed(0); svg.appendChild(t);
-  }
-  const yl = sv('text', {x: 12, y: H / 2, 'font-size': 11, transform: `rotate(-90 12 ${H / 2})`, 'text-anchor': 'middle'}); yl.textContent = 'distance (m)'; svg.appendChild(yl);
-  const band = (W - L - 10) / Math.max(groups.length, 1);
-  groups.forEach((g, i) => {
-    const cx = L + band * (i + 0.5);
-    const ds = g.runs.map(r => r.distance).filter(x => x !== null);
-    if (ds.length) {
-      const m = ds.reduce((a, b) => a + b, 0) / ds.length;
-      svg.appendChild(sv('line', {x1: cx - band * 0.35, x2: cx + band * 0.35, y1: y(m), y2: y(m), stroke: '#333', 'stroke-width': 2}));
-    }
-    g.runs.forEach((r, j) => {
-      if (r.distance === null) return;
-      const jitter = ((r.seed * 7919 + j * 104729) % 1000) / 1000 - 0.5;
-      const c = sv('circle', {cx: cx + jitter * band * 0.6, cy: y(r.distance), r: 3.2, class: 'run', 'data-run': r.id,
-                                fill: r.goal ? '#3b73b9' : '#d9534f', 'fill-opacity': 0.6});
-      const tt = sv('title'); tt.textContent = `run ${r.id}, seed ${r.seed}: ${r.distance.toFixed(2)} m, ${r.pattern || '-'}` +
-        (r.value ? `, ${D.vary ? D.vary[0] : ''}=${r.value}` : '') + (r.goal ? '' : ', goal not reached'); c.appendChild(tt);
-      c.addEventListener('click', () => choose(r.id));
-      svg.appendChild(c);
-    });
-    const t = sv('text', {x: cx, y: H - B + 16, 'text-anchor': 'middle', 'font-size': 12}); t.textContent = g.label; svg.appendChild(t);
-    const n = sv('text', {x: cx, y: H - B + 30, 'text-anchor': 'middle', 'font-size': 10, fill: '#666'}); n.textContent = `n=${g.runs.length}`; svg.appendChild(n);
-  });
-  target.appendChild(svg);
-}
-function grouped(runs, key, order) {
-  const m = new Map();
-  for (const r of runs) { const k = r[key] || '-'; if (!m.has(k)) m.set(k, []); m.get(k).push(r); }
-  const keys = order ? order.filter(k => m.has(k)) : [...m.keys()].sort((a, b) => m.get(b).length - m.get(a).length);
-  return keys.map(k => ({label: k, runs: m.get(k)}));
-}
-const reached = D.runs.filter(r => r.goal);   // as in Table 1: the runs that set the table
-const naturalRuns = D.vary ? reached.filter(r => r.value === D.natural) : reached;
-strip(document.getElementById('by-pattern'), grouped(naturalRuns, 'pattern'));
-if (D.vary) {
-  strip(document.getElementById('by-param'), grouped(reached, 'value', D.vary[1]));
-  const tb = document.querySelector('#param-table tbody');
-  const cbp = Object.fromEntries((D.contrast_by_param || []).map(c => [String(c.value), c]));
-  for (const p of D.by_param) {
-    const c = cbp[String(p.value)];
-    row(tb, [String(p.value), String(p.runs), `${Math.round(100 * p.success_rate)}%`, f1(p.mean), f1(p.stdev),
-             p.welch_vs_best ? fp(p.welch_vs_best.p) : '-', c && c.welch ? fp(c.welch.p) : '-']);
-  }
-} else {
-  document.getElementById('param-section').style.display = 'none';
-}
-
-// failures, ranked
-(function () {
-  const tb = document.querySelector('#failures tbody');
-  const rowsF = D.failures.escaped.map(([t, n]) => [t, 'escaped the plan', n])
-    .concat(D.failures.handled.map(([t, n]) => [t, 'handled inside', n]))
-    .sort((a, b) => b[2] - a[2]);
-  if (!rowsF.length) row(tb, ['none', '', '0']);
-  for (const [t, where, n] of rowsF) row(tb, [t, where, String(n)]);
-})();
-
-// every run
-(function () {
-  const tb = document.querySelector('#runs tbody');
-  for (const r of D.runs) {
-    const tr = row(tb, [String(r.id), String(r.seed), r.value || '-', r.pattern || '-', r.distance === null ? '-' : r.distance.toFixed(2),
-                        r.goal ? 'yes' : `${r.goal_satisfied}/${r.goal_total}`, r.failure || '']);
-    tr.dataset.run = r.id;
-    tr.addEventListener('click', () => choose(r.id));
-  }
-})();
-
-// the chosen run: its path on the map, its task tree
-let treesCache = null;
-async function trees() {
-  if (treesCache) return treesCache;
-  const bytes = Uint8Array.from(atob(D.trees), c => c.charCodeAt(0));
-  const stream = new Blob([bytes]).stream().pipeThrough(new DecompressionStream('gzip'));
-  treesCache = await new Response(stream).json();
-  return treesCache;
-}
-function drawMap(run) {
-  const box = document.getElementById('map'); box.innerHTML = '';
-  const M = D.map, path = D.paths[String(run.id)] || [];
-  if (!M) { box.textContent = 'the scene could not be loaded to draw the map'; return; }
-  const [x0, y0, x1, y1] = M.room, S = 55, W = (x1 - x0) * S, H = (y1 - y0) * S;
-  const X = x => (x - x0) * S, Y = y => (y1 - y) * S;
-  const svg = sv('svg', {width: W, height: H, viewBox: `0 0 ${W} ${H}`, id: 'map-svg'});
-  for (const [name, a, b, c, d] of M.furniture) {
-    svg.appendChild(sv('rect', {x: X(a), y: Y(d), width: (c - a) * S, height: (d - b) * S, fill: '#c8a97e', stroke: '#8d6e4f'}));
-    const t = sv('text', {x: X((a + c) / 2), y: Y((b + d) / 2) + 4, 'text-anchor': 'middle', 'font-size': 10}); t.textContent = name; svg.appendChild(t);
-  }
-  if (path.length) {
-    svg.appendChild(sv('polyline', {points: path.map(([x, y]) => `${X(x)},${Y(y)}`).join(' '), fill: 'none', stroke: '#1f5fbf', 'stroke-width': 2}));
-    svg.appendChild(sv('circle', {cx: X(path[0][0]), cy: Y(path[0][1]), r: 5, fill: '#2e7d32'}));
-    const e = path[path.length - 1]; svg.appendChild(sv('circle', {cx: X(e[0]), cy: Y(e[1]), r: 5, fill: '#c62828'}));
-  }
-  box.appendChild(svg);
-}
-function treeNode(n, depth) {
-  const [name, status, args, fail, outcome, steps, kind, children] = n;
-  const label = document.createDocumentFragment();
-  label.appendChild(el('b', {}, name));
-  if (args) label.appendChild(document.createTextNode(' ' + args));
-  label.appendChild(el('span', {class: status}, ' ' + status));
-  if (steps) label.appendChild(el('span', {}, ` ${steps} steps`));
-  if (fail) label.appendChild(el('span', {class: 'fail'}, ' ✗ ' + fail));
-  if (outcome) label.appendChild(el('span', {class: 'outcome'}, ' → ' + outcome));
-  if (!children.length) { const d = el('div', {class: 'leaf'}); d.appendChild(label); return d; }
-  const det = el('details', {}); if (depth < 6 || status === 'failed') det.open = true;
-  const sum = el('summary'); sum.appendChild(label); det.appendChild(sum);
-  for (const c of children) det.appendChild(treeNode(c, depth + 1));
-  return det;
-}
-async function choose(id) {
-  const run = runsById.get(id);
-  if (!run) return;
-  document.querySelectorAll('#runs tr.chosen').forEach(tr => tr.classList.remove('chosen'));
-  const tr = document.querySelector(`#runs tr[data-run="${id}"]`); if (tr) tr.classList.add('chosen');
-  document.getElementById('run-title').textContent = `run ${run.id}, seed ${run.seed}: ${run.distance === null ? '-' : run.distance.toFixed(2) + ' m'}, ` +
-    `tray loads ${run.pattern || '-'}, goal ${run.goal_satisfied}/${run.goal_total}` + (run.failure ? `, failed: ${run.failure}` : '');
-  drawMap(run);
-  const box = document.getElementById('tree'); box.textContent = 'unpacking the task tree...';
-  const t = (await trees())[String(id)];
-  box.innerHTML = '';
-  if (t) box.appendChild(treeNode(t, 0)); else box.textContent = 'no task tree stored for this run';
-  document.body.dataset.chosen = String(id);
-}
-if (location.hash === '#selftest') {
-  const first = document.querySelector('#runs tbody tr');
-  if (first) first.dispatchEvent(new MouseEvent('click', {bubbles: true}));
-}
-"""
-
-__all__ = ["ReportError", "render_report", "report_data", "scene_map", "write_report"]
+__all__ = ["ReportError", "render_report", "report_data", "scene_map", "script_json", "write_report"]
