@@ -119,6 +119,63 @@ def test_no_shipped_rules_replaces_them_and_the_checks_say_what_is_missing(tmp_p
     assert nothing.exit_code == 2 and "needs the rule files" in nothing.stderr
 
 
+MY_GRASP = """;; My grasp: it says so, then does what the shipped one does.
+(:- [(:dispositivematerialaction . grasp) ...]
+    [(:dispositivematerialaction .
+      (defun grasp (o) (print 'mine) (go-to (a location (near o))) (perceive o) (pick o))) ...])
+"""
+GRASP = "[(:dispositivematerialaction . grasp) (:actee . (an object (type cup)))]\n"
+
+
+@pytest.fixture()
+def my_grasp(tmp_path):
+    """A user's rule tying the shipped grasp rule (same antecedent, scope and score), and a semspec for it."""
+    (tmp_path / "mine.rules").write_text(MY_GRASP)
+    (tmp_path / "grasp.semspec").write_text(GRASP)
+    return tmp_path / "mine.rules", tmp_path / "grasp.semspec"
+
+
+def test_a_user_rule_tying_a_shipped_one_overrides_it(my_grasp):
+    from semplan import run
+    from semplan.rules import shipped_rule_paths
+
+    mine, spec = my_grasp
+    interpreted = runner.invoke(app, ["interpret", "-f", str(spec), "--rules", str(mine), "--json"])
+    assert interpreted.exit_code == 0, interpreted.stderr
+    assert [s["rule"] for s in json.loads(interpreted.stdout)["steps"]][0] == "mine.rules:2"
+    ran = runner.invoke(app, ["run", "-f", str(spec), "--rules", str(mine), "--json"])
+    assert ran.exit_code == 0, ran.stderr
+    assert json.loads(ran.stdout)["output"] == "mine\n" and json.loads(ran.stdout)["picks"] == 1
+    shipped = json.loads(runner.invoke(app, ["run", "-f", str(spec), "--json"]).stdout)
+    assert shipped["output"] == "" and shipped["picks"] == 1                    # the shipped grasp says nothing
+    semspec = read_semspec(GRASP)
+    for base in (load_rules([mine], shipped=True), load_rules([mine, *shipped_rule_paths()])):   # in any order
+        assert interpret(semspec, base).steps[0].rule == "mine.rules:2"
+    assert run(semspec, rules=load_rules([mine], shipped=True), seed=0).result.output == "mine\n"
+
+
+def test_rules_check_says_a_user_rule_overrides_a_shipped_one(my_grasp):
+    mine, _ = my_grasp
+    checked = runner.invoke(app, ["rules", "check", str(mine)])
+    assert f"{mine}:2:1: rule mine.rules:2 overrides the shipped rule 2-transport.rules:152 (" in checked.stdout
+    assert "2-transport.rules:152)" in checked.stdout and "can never fire" not in checked.stdout
+    (problem,) = check_rules(load_rules([mine], shipped=True))
+    assert problem.kind == "overrides" and problem.related[0].endswith("2-transport.rules:152:1")
+
+
+def test_between_user_files_the_later_one_wins_a_tie_and_the_earlier_rule_can_never_fire(my_grasp, tmp_path):
+    mine, spec = my_grasp
+    theirs = tmp_path / "theirs.rules"
+    theirs.write_text(MY_GRASP.replace("'mine", "'theirs"))
+    base = load_rules([mine, theirs], shipped=True)
+    assert interpret(read_semspec(GRASP), base).steps[0].rule == "theirs.rules:2"
+    problems = {(p.kind, p.where.rsplit("/", 1)[-1]): p.message for p in check_rules(base)}
+    assert set(problems) == {("never-fires", "mine.rules:2:1"), ("overrides", "theirs.rules:2:1")}
+    assert problems[("never-fires", "mine.rules:2:1")].startswith(
+        "rule mine.rules:2 can never fire: rule theirs.rules:2 (")
+    assert "by file order only (a later file overrides an earlier one;" in problems[("never-fires", "mine.rules:2:1")]
+
+
 def test_load_rules_shipped_loads_a_file_once(tmp_path):
     from semplan.rules import shipped_rule_paths
 

@@ -3,8 +3,9 @@
 ``check_rules`` reports keys that are neither in the ontology nor declared (``(declare-keys :a ...)``),
 calls of functions no rule, builtin or knowledge file defines (with "did you mean"), variables used
 but never bound, failure types no ``define-failure`` declares, knowledge functions another file defines
-again, rules that can never fire because another rule always wins, and idiom rules whose
-results re-trigger each other (a rewrite cycle). ``semplan rules check`` exits 1 on any of them;
+again, rules that can never fire because another rule always wins, a user's rule that overrides a
+shipped one (it ties it, and a later file wins a tie), and idiom rules whose results re-trigger each
+other (a rewrite cycle). ``semplan rules check`` exits 1 on any of them;
 ``run``, ``interpret`` and ``explore`` print them as warnings and go on.
 """
 
@@ -57,7 +58,7 @@ class Problem:
 
 
 KINDS = ("unknown-key", "unknown-function", "unbound-variable", "unknown-failure-type", "redefinition",
-         "never-fires", "rewrite-cycle")
+         "never-fires", "overrides", "rewrite-cycle")
 
 
 def check_rules(base: RuleBase, only: Iterable[str] | None = None, *, language: Language | None = None) -> list[Problem]:
@@ -501,26 +502,42 @@ def _could_meet(rules: list[Rule], onto: Ontology) -> Any:
 
 
 def _shadow_problems(base: RuleBase) -> list[Problem]:
+    """Rules another rule always wins over; a user's rule that wins a tie with a shipped one is reported
+    in the user's file as overriding it."""
     out = []
     onto = base.ontology
     candidates = _could_meet(base.rules, onto)
     for r in base.rules:
-        for s in candidates(r.antecedent):
-            if s is r or s.category != r.category:
-                continue
-            if not subsumes(s.antecedent, r.antecedent, onto) or not scope_covers(s.scope, r.scope, onto):
-                continue
-            why = _preferred(base, s, r)
-            if why is None:
-                continue
-            out.append(Problem(r.where, "never-fires", f"rule {r.name} can never fire: rule {s.name} ({s.where}) "
-                               f"applies wherever it does and is preferred {why}", (s.where,)))
-            break
+        found = [(s, why) for s in candidates(r.antecedent) if s is not r and s.category == r.category
+                 and subsumes(s.antecedent, r.antecedent, onto) and scope_covers(s.scope, r.scope, onto)
+                 and (why := _preferred(base, s, r)) is not None]
+        if not found:
+            continue
+        overriding = [s for s, why in found if why is _LATER_FILE and base.shipped(r) and not base.shipped(s)]
+        if overriding:   # the user's rule that wins: of the last file
+            s = max(overriding, key=base.file_rank)
+            out.append(Problem(s.where, "overrides", f"rule {s.name} overrides the shipped rule {r.name} "
+                               f"({r.file}:{r.line}): it applies wherever that one does, with the same "
+                               f"specificity and score, and at a tie a user's file wins", (r.where,)))
+            continue
+        s, why = found[0]
+        if why is _LATER_FILE:
+            why = f"by file order only (a later file overrides an earlier one; {_tie(s)})"
+        out.append(Problem(r.where, "never-fires", f"rule {r.name} can never fire: rule {s.name} ({s.where}) "
+                           f"applies wherever it does and is preferred {why}", (s.where,)))
     return out
 
 
+_LATER_FILE = "later file"
+
+
+def _tie(s: Rule) -> str:
+    return f"same specificity and score; antecedent {to_string(s.antecedent)}"
+
+
 def _preferred(base: RuleBase, s: Rule, r: Rule) -> str | None:
-    """Why ``s`` always wins over ``r`` when both apply, or ``None`` if it does not always."""
+    """Why ``s`` always wins over ``r`` when both apply, or ``None`` if it does not always;
+    ``_LATER_FILE`` when it wins a tie by its file coming later (``RuleBase.best``)."""
     c = compare_scopes(s.scope, r.scope, base.ontology)
     if c > 0:
         return "by its more specific scope"
@@ -534,8 +551,12 @@ def _preferred(base: RuleBase, s: Rule, r: Rule) -> str | None:
         return None  # equal rank and an alternative: both are followed
     if base.score(s) > base.score(r):
         return f"by its higher score ({base.score(s):g} against {base.score(r):g})"
-    if base.score(s) == base.score(r) and s.index < r.index:
-        return f"by file order only (same specificity and score; antecedent {to_string(s.antecedent)})"
+    if base.score(s) != base.score(r):
+        return None
+    if base.overrides(s, r):
+        return _LATER_FILE
+    if s.file == r.file and s.index < r.index:
+        return f"by file order only ({_tie(s)})"
     return None
 
 

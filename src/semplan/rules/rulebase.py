@@ -7,6 +7,7 @@ from __future__ import annotations
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
 from importlib import resources
+from itertools import groupby
 from pathlib import Path
 from typing import Any
 
@@ -46,6 +47,7 @@ class RuleBase:
     def __post_init__(self) -> None:
         self._index: dict[str, dict[Any, list[Rule]]] = {}
         self._subsumes: dict[tuple[int, int], bool] = {}
+        self._file_rank: dict[str, tuple[bool, int]] = {}
         self.reindex()
 
     # -- building ----------------------------------------------------------------
@@ -56,7 +58,9 @@ class RuleBase:
         self.reindex()
 
     def reindex(self) -> None:
-        """Index each rule under one literal (key, value) of its antecedent, else one key, else 'any'."""
+        """Index each rule under one literal (key, value) of its antecedent, else one key, else 'any';
+        rank the rules' files (``file_rank``)."""
+        self._file_rank = _file_ranks(self.rules)
         self._index = {}
         frequency: dict[str, int] = {}
         for rule in self.rules:
@@ -117,7 +121,16 @@ class RuleBase:
 
     def best(self, rules: list[Rule]) -> list[Rule]:
         """The applicable rules in preference order: the most specific first (rules no other rule is
-        more specific than), ties broken by score, then file order."""
+        more specific than), ties broken by score, then by file: a rule of a later file overrides one
+        of an earlier file (a user's files count as later than the shipped ones, whatever order they
+        were given in: ``file_rank``), and within one file the rule written first wins.
+
+        Within a file the first written keeps winning, as before: overriding is what a later file is
+        for (a user overrides a shipped rule by writing it in a file of their own), and turning the
+        order inside a file around would change which of a file's own tied rules fires, the shipped
+        files' included. Tied rules of which one is ``:alternative`` are all followed (the readings
+        to choose among), so none overrides another: they keep load order.
+        """
         remaining = list(rules)
         ordered: list[Rule] = []
         while remaining:
@@ -125,13 +138,42 @@ class RuleBase:
             if not top:  # a preference cycle cannot arise from the orders above; stay safe
                 top = remaining
             top.sort(key=lambda r: (-self.score(r), r.index))
-            ordered.extend(top)
+            for _, group in groupby(top, key=self.score):
+                tied = list(group)
+                if len(tied) > 1 and not any(r.alternative for r in tied):
+                    tied.sort(key=self.file_rank, reverse=True)   # stable: within a file, written order
+                ordered.extend(tied)
             remaining = [r for r in remaining if r not in top]
         return ordered
+
+    def file_rank(self, rule: Rule) -> tuple[bool, int]:
+        """Where ``rule``'s file stands in the load order, the shipped files before every user file:
+        at a tie, a rule of a higher-ranked file overrides one of a lower-ranked file."""
+        return self._file_rank.get(rule.file, (True, len(self._file_rank)))
+
+    def overrides(self, a: Rule, b: Rule) -> bool:
+        """Does ``a`` win a tie with ``b`` (same specificity and score, neither ``:alternative``) by
+        its file coming later (not merely by being written first in the same file)?"""
+        return a.file != b.file and self.file_rank(a) > self.file_rank(b)
+
+    def shipped(self, rule: Rule) -> bool:
+        """Was ``rule`` loaded from the rules shipped in the package?"""
+        return not self.file_rank(rule)[0]
 
     # -- knowledge --------------------------------------------------------------------
     def aux_builtins(self) -> dict[Symbol, Builtin]:
         return {Symbol(name): Builtin(name, fn) for name, fn in self.aux.items()}
+
+
+def _file_ranks(rules: list[Rule]) -> dict[str, tuple[bool, int]]:
+    """Each rule file's rank: (a user's file, its position among the files in load order)."""
+    shipped_dirs = [p.resolve() for p in shipped_rule_paths()]
+    ranks: dict[str, tuple[bool, int]] = {}
+    for rule in rules:
+        if rule.file not in ranks:
+            resolved = Path(rule.file).resolve()
+            ranks[rule.file] = (not any(resolved.is_relative_to(d) for d in shipped_dirs), len(ranks))
+    return ranks
 
 
 def _index_key(antecedent: Semspec, frequency: dict[str, int]) -> tuple:
