@@ -164,9 +164,17 @@ class _Known:
     special: dict[str, Scoping]
     failures: set[str]
 
+    def define(self, part: Part, name: str) -> None:
+        """``name``, written where a form defines a global (``part``), is known from now on."""
+        if part is Part.FUNCTION_NAME:
+            self.functions.add(name)
+        if part in (Part.FUNCTION_NAME, Part.VARIABLE_NAME):
+            self.variables.add(name)   # a global (setf of an unbound name makes one)
+        elif part is Part.FAILURE_NAME:
+            self.failures.add(name)
 
-_DEFINED_BY = {Part.FUNCTION_NAME: ("functions", "variables"), Part.VARIABLE_NAME: ("variables",),
-               Part.FAILURE_NAME: ("failures",)}   # a global the named part defines, by kind of name
+
+_DEFINERS = (Part.FUNCTION_NAME, Part.VARIABLE_NAME, Part.FAILURE_NAME)
 _BINDERS = (Part.BINDINGS, Part.SEQUENTIAL_BINDINGS)
 
 
@@ -188,9 +196,8 @@ def _known_names(base: RuleBase, language: Language) -> _Known:
         scoping = special.get(x[0].name) if type(x[0]) is Symbol else None
         if scoping is not None and scoping.applies(x):
             for part, sub in sub_forms(scoping, x):
-                if part in _DEFINED_BY and type(sub) is Symbol:
-                    for kind in _DEFINED_BY[part]:   # a global (setf of an unbound name makes one)
-                        getattr(known, kind).add(sub.name)
+                if part in _DEFINERS and type(sub) is Symbol:
+                    known.define(part, sub.name)
                 elif part in _BINDERS and type(sub) is tuple:
                     for name in _bound_names(sub):   # a special variable bound anywhere is read elsewhere
                         if name.is_dynamic:
