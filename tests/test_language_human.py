@@ -262,3 +262,22 @@ def test_the_shipped_forms_file_is_what_lemminflect_gives_the_shipped_lexicon():
 
     shipped = (resources.files("semplan") / "data" / "lexicon" / "forms.yaml").read_text(encoding="utf-8")
     assert shipped == forms_text(*shipped_words()), "run: python -m semplan.language.formstable"
+
+
+@pytest.mark.parametrize("sentence, plain", [
+    ("go to the dining table and put the blue cup there", "go to the dining table and put the blue cup on it"),
+    ("red cup on the tray please", "put the red cup on the tray"),
+    ("the red cup, put it on the tray", "put the red cup on the tray"),
+    ("take the red cup, walk to the dining table and put the cup down",
+     "take the red cup, walk to the dining table and put the red cup on the dining table"),
+    ("carry two cups at a time to the dining table", "carry the cups two at a time to the dining table"),
+    ("put the cups on the dining table for me", "put the cups on the dining table"),
+    ("find me the green cup", "find the green cup"),
+    ("could you bring both the red and the blue cups to the dining table",
+     "bring the red cup and the blue cup to the dining table"),
+    ("set up the dining table for two", "set the table for two"),
+])
+def test_more_everyday_structures_read_as_their_plain_sentence(sentence, plain):
+    def bare(r):
+        return r.split(' (:note . ')[0].rstrip("]")
+    assert bare(read(plain)[0]) in {bare(r) for r in read(sentence)}

@@ -49,7 +49,7 @@ SECTIONS = ("verbs", "classes", "nouns", "plurals", "clients", "generic", "modif
             "names", "determiners", "numbers", "colours", "colors", "prepositions", "directions", "instruments",
             "manners", "pronouns", "sources", "people", "here", "partitives", "conjunctions", "times",
             "goal-verbs", "wishes", "assurances", "existentials", "copulas", "contractions", "ignored", "everything",
-            "exceptions", "needs")
+            "exceptions", "needs", "there")
 PUNCTUATION = (",", ".", ";", "!", "?", ":")
 NP_WORDS = ("NOUN", "NAME", "COLOUR", "ADJ", "MOD", "NUM", "OF")   # what may follow a determiner in a noun phrase
 
@@ -186,7 +186,7 @@ class Lexicon:
             self.put(str(word), "MANNER", str(manner))
         for word, when in mapping("times").items():
             self.put(str(word), "TIME", str(when))
-        for section, category in (("sources", "FROM"), ("people", "PERSON"), ("here", "HERE"), ("partitives", "OF"),
+        for section, category in (("sources", "FROM"), ("people", "PERSON"), ("here", "HERE"), ("there", "THERE"), ("partitives", "OF"),
                                   ("pronouns", "PRON"), ("conjunctions", "AND"), ("goal-verbs", "GOES"),
                                   ("wishes", "WANT"), ("assurances", "ENSURE"), ("existentials", "EXIST"),
                                   ("copulas", "BE"), ("exceptions", "EXCEPT"), ("needs", "HAS"),

@@ -52,7 +52,7 @@ def reading_semspec(tree: Tree, tokens: list[Token], meaning: Meaning, notes: tu
         if clause.data == "timed":
             when = _tok(clause.children[0], tokens).meaning
             steps.append((when, _command(clause.children[1], tokens, meaning)))
-        elif clause.data == "exist":
+        elif clause.data in ("exist", "topic"):
             _exist(clause, tokens, meaning)
             steps.append((None, None))
         else:
@@ -130,8 +130,8 @@ def _merged_transports(steps: list[Semspec]) -> list[Semspec]:
 
 
 def _exist(tree: Tree, tokens: list[Token], m: Meaning) -> None:
-    """"there is a cup on the kitchen table": names what later clauses call "it"."""
-    _nps(tree.children[1], tokens, m)
+    """"there is a cup on the kitchen table", "the red cup, ...": names what later clauses call "it"."""
+    _nps(tree.children[-1], tokens, m)
 
 
 def _command(tree: Tree, tokens: list[Token], m: Meaning) -> Semspec:
@@ -528,6 +528,7 @@ def _np(tree: Tree, tokens: list[Token], m: Meaning, remember: bool = True, plac
     partitive = False
     plural_number = None
     plural = False
+    definite = False
     for c in tree.children:
         if isinstance(c, Tree):  # np_mod: the cup on the tray
             prep = _tok(c.children[0], tokens)
@@ -539,6 +540,7 @@ def _np(tree: Tree, tokens: list[Token], m: Meaning, remember: bool = True, plac
             return _pronoun(t, m, place, actee)
         if t.category == "DET":
             det = t.meaning
+            definite = det == "definite"
             if isinstance(det, tuple) and det[0] == "plural":   # "some of the cups": a few, not all
                 plural_number = det[1]
             elif isinstance(det, tuple):  # both: all of two
@@ -571,6 +573,10 @@ def _np(tree: Tree, tokens: list[Token], m: Meaning, remember: bool = True, plac
         props.append((Symbol("quantity"), quantity))
     if located is not None:
         props.append(located)
+    earlier = m.last_object
+    if definite and len(props) == 1 and props[0][0].name == "type" and isinstance(earlier, Designator) \
+            and _prop(earlier, "type") == props[0][1] and _prop(earlier, "quantity") is None:
+        return earlier   # "take the red cup, ... put the cup down": the cup named before
     desig = Designator("an", Symbol("object"), tuple(props))
     if remember:
         m.last_object = desig
@@ -610,6 +616,9 @@ def _by_adjectives(adjectives: list[Token], props: list[tuple], plural: bool, m:
 
 def _place(tree: Tree, tokens: list[Token], m: Meaning, actee: Any = None) -> Designator:
     leaf: Any = tree.children[0]
+    if leaf[0] == "THERE":   # "put it there": on the place named last
+        target = _pronoun(_tok(leaf, tokens), m, True, actee)
+        return Designator("a", Symbol("location"), ((Symbol("on"), target),))
     said = leaf[1] >= 0   # a place whose "to" a verb took along has none of its own
     relation = _tok(tree.children[0], tokens).meaning if said else "on"
     target = _np(tree.children[1], tokens, m, remember=False, place=True, actee=actee)

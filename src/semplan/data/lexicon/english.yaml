@@ -109,6 +109,7 @@ pronouns: [it, them, that one, this one, the one, the ones, both of them, all of
 sources: [from, "off", off of, out of]   # where a thing is taken from (GUM-Space's source); quoted: a bare off is false
 people: [me, us]           # who a thing is for: a recipient (the shipped scenes have nobody to give it to)
 here: [here, over here, right here, back here]   # where the speaker is: a recipient, as "to me"
+there: [there, over there, right there, in there, on there, onto there]   # the place named last ("put it there")
 partitives: [of]           # "one of the cups", "all of the mugs"
 conjunctions: [and, then, and then, after that, and after that, afterwards, next, and next, later, also,
                and also, followed by, plus, as well as]   # chain commands, in order
@@ -149,7 +150,7 @@ ignored:                   # requests, greetings, hesitations and politeness car
    uh, uhh, er, erm, uhm, hmm, well, oh, ah, thanks, thank you, thank you very much, thx, cheers,
    if you can, if you could, if possible, when you can, when you get a chance, at some point, let us,
    let me see, you can, you should, you need to, you have to, you must, you will, try to, be sure to,
-   make sure to, remember to, do not forget to, would you mind, do you mind, could you maybe, maybe, possibly, one by one, one after another, one after the other,
+   make sure to, remember to, do not forget to, would you mind, do you mind, could you maybe, maybe, possibly, would you be so kind as to, turn around and, turn around, one by one, one after another, one after the other,
    perhaps, for a second, for a moment, buddy, pal, mate, friend, dear, sweetie, honey, actually,
    basically, like, i think, i guess, you know, in here, i am asking you to,
    it would be great if you could, would it be possible to, is it possible to, could i ask you to,
