@@ -49,7 +49,7 @@ SECTIONS = ("verbs", "classes", "nouns", "plurals", "clients", "generic", "modif
             "names", "determiners", "numbers", "colours", "colors", "prepositions", "directions", "instruments",
             "manners", "pronouns", "sources", "people", "here", "partitives", "conjunctions", "times",
             "goal-verbs", "wishes", "assurances", "existentials", "copulas", "contractions", "ignored", "everything",
-            "exceptions", "needs", "there")
+            "exceptions", "needs", "there", "ordinals")
 PUNCTUATION = (",", ".", ";", "!", "?", ":")
 NP_WORDS = ("NOUN", "NAME", "COLOUR", "ADJ", "MOD", "NUM", "OF")   # what may follow a determiner in a noun phrase
 
@@ -161,6 +161,10 @@ class Lexicon:
         for section, dimension in (("sizes", "size"), ("sides", "side")):
             for word, pole in mapping(section).items():
                 self.put(str(word), "ADJ", (dimension, str(pole)))
+        for word, n in mapping("ordinals").items():
+            if type(n) is not int:
+                raise SentenceError(f"{source}: ordinals.{word}: expected a whole number, got {n!r}")
+            self.put(str(word), "ADJ", ("ordinal", n))
         for word in listing("parts"):
             for phrase in (f"{word} of", f"the {word} of", f"a {word} of"):
                 self.put(phrase, "PART", str(word))
@@ -302,6 +306,8 @@ class Lexicon:
         while tokens and tokens[0].category == "AND":
             tokens.pop(0)  # "and then ..." after a dropped greeting
         tokens = _demonstratives(_serial_verbs(_particles(tokens)))
+        while tokens and tokens[0].category == "AND":
+            tokens.pop(0)  # "first, ...": what the step word left
         if not tokens:
             raise SentenceError("empty instruction: say what to do, e.g. \"set the table\"", sentence, 0)
         return Reading(tokens, tuple(dict.fromkeys(notes)), tuple(corrected))
@@ -393,7 +399,11 @@ def _demonstratives(tokens: list[Token]) -> list[Token]:
             else:
                 out.append(Token("PRON", t.text, "it", t.position))
             continue
-        if t.category == "NUM" and t.text == "one" and out and out[-1].category in ("COLOUR", "ADJ", "DET", "MOD") \
+        if t.category == "ADJ" and t.meaning[0] == "ordinal" and (i + 1 == len(tokens) or tokens[i + 1].category
+                                                                 not in (*NP_WORDS, "ADJ")):
+            continue   # "first, pick up the cup": a step, not an ordinal
+        if t.category == "NUM" and t.text == "one" and out and (out[-1].category in ("COLOUR", "ADJ", "DET", "MOD")
+                                                               or out[-1].category.startswith("VERB_")) \
                 and (i + 1 == len(tokens) or tokens[i + 1].category not in NP_WORDS):
             out.append(Token("NOUN", t.text, (None, False), t.position))   # "the red one": a thing
             continue

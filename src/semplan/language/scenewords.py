@@ -8,10 +8,12 @@ import math
 from dataclasses import dataclass
 from typing import Any
 
+from semplan.errors import SemplanError
+
 SAME = 0.01   # m (or scale): measures closer than this do not tell things apart
 
 
-class AdjectiveError(ValueError):
+class AdjectiveError(SemplanError, ValueError):
     """An adjective that does not pick out a thing in the scene: says why."""
 
 
@@ -39,15 +41,20 @@ class SceneFacts:
         return [t for t in self.things if (kind is None or t.type == kind) and (colour is None or t.color == colour)
                 and (kind is not None or not t.furniture)]
 
-    def pick(self, adjective: tuple[str, str], word: str, kind: str | None, colour: str | None,
+    def pick(self, adjective: tuple[str, Any], word: str, kind: str | None, colour: str | None,
              plural: bool) -> tuple[Thing, ...]:
         """The things of ``kind`` (and ``colour``) the adjective picks out: the smallest or biggest, the
         leftmost, rightmost, nearest or farthest; an ``AdjectiveError`` where it does not tell them apart."""
         things = self.candidates(kind, colour)
         noun = (kind or "thing") + "s"
-        if len(things) <= 1:
+        if len(things) <= 1 and adjective[0] != "ordinal":
             return tuple(things)
         dimension, pole = adjective
+        if dimension == "ordinal":
+            n = int(pole)
+            if n > len(things):
+                raise AdjectiveError(f"{word!r}: the scene has {len(things)} {noun}, not {n}")
+            return (things[n - 1 if n > 0 else -1],)
         if dimension == "size":
             models = {t.model for t in things}
             if len(models) > 1:

@@ -118,7 +118,7 @@ def _merged_transports(steps: list[Semspec]) -> list[Semspec]:
     for s in steps:
         before = out[-1] if out else None
         if before is not None and _verb(before) in GRASPING and _verb(s) in MOVING and _plural(before.get("actee")) \
-                and s.get("actee") == before.get("actee") and s.get("placement") is not None:
+                and _uncounted(s.get("actee")) == _uncounted(before.get("actee")) and s.get("placement") is not None:
             pairs = [(k, v) for k, v in s.items()]
             source = before.get("source")
             if source is not None and s.get("source") is None:
@@ -127,6 +127,13 @@ def _merged_transports(steps: list[Semspec]) -> list[Semspec]:
             continue
         out.append(s)
     return out
+
+
+def _uncounted(d: Any) -> Any:
+    """A designator without its quantity ("one of them" is of the same things as "them")."""
+    if not isinstance(d, Designator):
+        return d
+    return Designator(d.article, d.kind, tuple(p for p in d.properties if p[0].name != "quantity"))
 
 
 def _exist(tree: Tree, tokens: list[Token], m: Meaning) -> None:
@@ -537,7 +544,12 @@ def _np(tree: Tree, tokens: list[Token], m: Meaning, remember: bool = True, plac
             continue
         t = _tok(c, tokens)
         if t.category == "PRON":
-            return _pronoun(t, m, place, actee)
+            them = _pronoun(t, m, place, actee)
+            if quantity is None or not isinstance(them, Designator):
+                return them
+            # "one of them": that many of what was named
+            props = [p for p in them.properties if p[0].name != "quantity"]
+            return Designator(them.article, them.kind, (*props, (Symbol("quantity"), quantity)))
         if t.category == "DET":
             det = t.meaning
             definite = det == "definite"

@@ -7,12 +7,14 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any
 
+from semplan.errors import SemplanError
+
 PROCESSES = {"dispositivematerialaction": "VERB_DMA", "affectingspatialaction": "VERB_MOVE",
              "nonaffectingdirectedmotion": "VERB_GO"}
 CLASS_FIELDS = {"process", "value", "alone", "places", "object", "destination", "refuse", "members"}
 
 
-class VerbTableError(ValueError):
+class VerbTableError(SemplanError, ValueError):
     """A verb class or verb entry that does not say what the verb means."""
 
 

@@ -22,6 +22,10 @@ sides:                     # where a thing is seen from the robot: "the right ta
   {left: left, leftmost: left, left-hand: left, right: right, rightmost: right, right-hand: right,
    far: far, farther: far, farthest: far, further: far, furthest: far, nearest: near, closest: near,
    nearer: near, closer: near}
+ordinals:                  # "the second cup": the scene's things of a type in the scene's order ("first"
+                           # and "last" before anything but a noun phrase are steps: "first, pick up ...")
+  {first: 1, second: 2, third: 3, fourth: 4, fifth: 5, sixth: 6, seventh: 7, eighth: 8, ninth: 9, tenth: 10,
+   1st: 1, 2nd: 2, 3rd: 3, 4th: 4, 5th: 5, 6th: 6, last: -1}
 parts:                     # parts of places: read as the place itself (semplan places on a table as a whole)
   [side, end, head, foot, middle, centre, center, edge, corner, far end, near end, other end, other side,
    far side, near side, surface, top]
@@ -144,7 +148,7 @@ ignored:                   # requests, greetings, hesitations and politeness car
    would you please, would you kindly, i want you to, i would like you to, i would like for you to,
    i need you to, i would love for you to, i would love it if you could, kindly,
    go ahead and, that is, which is, that are, which are, that is sitting, that are sitting, that sits,
-   sitting, standing, lying, which sits, you see, you can see, first, firstly,
+   sitting, standing, lying, which sits, you see, you can see, firstly,
    first of all, finally, lastly, up, down, back, over, away, again, as well, too, now, right now, just,
    quickly, real quick, hey, hi, hello, yo, ok, okay, alright, all right, so, okay so, ok so, um, umm,
    uh, uhh, er, erm, uhm, hmm, well, oh, ah, thanks, thank you, thank you very much, thx, cheers,
