@@ -281,3 +281,24 @@ def test_more_everyday_structures_read_as_their_plain_sentence(sentence, plain):
     def bare(r):
         return r.split(' (:note . ')[0].rstrip("]")
     assert bare(read(plain)[0]) in {bare(r) for r in read(sentence)}
+
+
+def test_ordinals_count_in_the_scene_s_order_and_past_its_end_are_refused():
+    assert "(name cup-2)" in read("pick up the second cup")[0]
+    assert "(name cup-4)" in read("put the last cup on the tray")[0]
+    with pytest.raises(SentenceError, match="'fifth': the scene has 4 cups, not 5"):
+        parse("pick up the fifth cup", scene="kitchen")
+    same("first, pick up the red cup and then put it on the tray", "pick up the red cup and then put it on the tray")
+
+
+def test_some_of_what_was_picked_up_is_moved_by_itself():
+    (reading,) = parse("take the cups from the kitchen table and put one of them on the tray", scene="kitchen")
+    assert to_string(reading["actee"]) == \
+        "(an object (type cup) (on (an object (type table) (name source-table))) (quantity 1))"
+    assert to_string(reading["placement"]) == "(a location (on (an object (type tray))))"
+
+
+def test_a_thing_described_by_what_it_stands_beside_is_refused_not_guessed():
+    with pytest.raises(SentenceError, match="'next to' cannot tell which thing is meant"):
+        parse("pick up the cup next to the tray", scene="kitchen")
+    assert "(near (an object (type tray)))" in read("put the cup next to the tray")[0]   # a place: fine

@@ -281,8 +281,8 @@ def _readings(sentence: str, reading: Reading, lexicon: Lexicon, max_readings: i
             continue
         if semspec not in readings:
             readings.append(semspec)
-    if not readings and problems:
-        raise problems[0]
+    if not readings and problems:   # the problem that points at a word says most
+        raise next((p for p in problems if p.position is not None), problems[0])
     return readings
 
 

@@ -540,6 +540,9 @@ def _np(tree: Tree, tokens: list[Token], m: Meaning, remember: bool = True, plac
         if isinstance(c, Tree):  # np_mod: the cup on the tray
             prep = _tok(c.children[0], tokens)
             relation = "with" if prep.category == "WITH" else prep.meaning
+            if relation not in ("on", "in", "at", "with"):   # the scene says what stands on what, not what is near
+                raise SentenceError(f"{prep.text!r} cannot tell which thing is meant: where things stand beside "
+                                    f"each other is known only once the robot looks", m.sentence, prep.position)
             located = (Symbol("on" if relation == "at" else relation), _np(c.children[1], tokens, m, remember=False))
             continue
         t = _tok(c, tokens)
