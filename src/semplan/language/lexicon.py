@@ -296,7 +296,7 @@ class Lexicon:
                     continue
                 fixed = self._correction(word)
                 if fixed is None:
-                    raise SentenceError(self.unknown_words(words, i), sentence, pos)
+                    raise SentenceError(self.unknown_words(words, i) + self._also_unknown(words, i), sentence, pos)
                 notes.append(f"read {words[i].typed!r} as {fixed!r}")
                 if " " not in fixed:
                     corrected.append((word, pos))
@@ -323,6 +323,17 @@ class Lexicon:
             return self._unknown(words[i].text)
         span = " ".join(w.text for w in words[i:j])
         return f"unknown words {span!r} (not in the lexicon; add them with --lexicon FILE)"
+
+    def _also_unknown(self, words: list[Word], i: int) -> str:
+        """The other words of the sentence the lexicon lacks, after the first ("... a sponge": the
+        refusal names every thing the scene or the lexicon lacks, not only the first)."""
+        vocabulary = self._vocabulary()
+        first = {w.text for w in words[i:i + 3]}
+        rest = [w.text for w in words[i + 1:] if w.text not in vocabulary and w.text not in PUNCTUATION
+                and w.text not in first and not w.text.isdigit() and w.text not in self.contractions
+                and self._correction(w.text) is None]
+        rest = list(dict.fromkeys(rest))[:4]
+        return f"; also unknown: {', '.join(repr(w) for w in rest)}" if rest else ""
 
     def _vocabulary(self) -> frozenset[str]:
         return self._index()[1]
