@@ -302,3 +302,22 @@ def test_a_thing_described_by_what_it_stands_beside_is_refused_not_guessed():
     with pytest.raises(SentenceError, match="'next to' cannot tell which thing is meant"):
         parse("pick up the cup next to the tray", scene="kitchen")
     assert "(near (an object (type tray)))" in read("put the cup next to the tray")[0]   # a place: fine
+
+
+@pytest.mark.parametrize("sentence, plain", [
+    ("put the red cup on the tray, then the blue cup", "put the red cup on the tray, then put the blue cup on the tray"),
+    ("take the red cup to the dining table and the blue cup too",
+     "take the red cup to the dining table and take the blue cup to the dining table"),
+    ("find the green cup in the kitchen", "find the green cup"),   # the scene itself: no place within it
+    ("can the red cup go on the tray", "put the red cup on the tray"),
+    ("please be careful and put the red cup on the tray", "put the red cup on the tray gently"),
+    ("stand next to the dining table", "go to the dining table"),
+    ("move yourself to the dining table", "go to the dining table"),
+])
+def test_gapping_the_scene_itself_and_more_frames(sentence, plain):
+    assert read(sentence) == read(plain)
+
+
+def test_the_scene_s_name_as_a_destination_is_still_refused():
+    with pytest.raises(SentenceError, match="'kitchen' is understood only as part of 'kitchen table'"):
+        parse("bring the cup to the kitchen", scene="kitchen")

@@ -81,6 +81,7 @@ class Lexicon:
     base_nouns: set[str] = field(default_factory=set)
     base_verbs: set[str] = field(default_factory=set)
     _cache: tuple[int, Any] | None = field(default=None, repr=False, compare=False)
+    scene_name: str = ""   # "the cup in the kitchen": the scene itself, no place within it
 
     def copy(self) -> Lexicon:
         """A copy to extend (the entries' meanings are immutable and shared)."""
@@ -217,6 +218,7 @@ class Lexicon:
             if type_.lower() not in out.nouns and (type_.lower() not in out.entries or type_.lower() in out.derived):
                 out.nouns[type_.lower()] = type_
                 out.put_noun(type_.lower(), "NOUN", type_)
+        out.scene_name = str(getattr(scene, "name", "") or "").lower()
         for o in scene.objects:   # the scene's own colours are words ("the orange duck")
             if o.color and o.color.lower() not in out.entries:
                 out.put(o.color, "COLOUR", o.color.lower())
@@ -292,6 +294,11 @@ class Lexicon:
                     if len(word) > 4 or int(word) > 1000:
                         raise SentenceError(f"{word}: semplan counts up to 1000", sentence, pos)
                     tokens.append(Token("NUM", word, int(word), pos))
+                    i += 1
+                    continue
+                if word == self.scene_name and len(tokens) >= 2 and tokens[-1].category == "DET" \
+                        and tokens[-2].category in ("PREP", "ON", "FROM"):
+                    del tokens[-2:]   # "find the cup in the kitchen": where everything is
                     i += 1
                     continue
                 fixed = self._correction(word)

@@ -92,13 +92,17 @@ def _category_of(token: Token) -> str:
 MAX_WORDS = 80   # a longer instruction is refused before parsing
 
 
-def parse_trees(tokens: list[Token], sentence: str, limit: int = 4 * DEFAULT_LIMITS.readings) -> list[Tree]:
+def parse_trees(tokens: list[Token], sentence: str, limit: int = 4 * DEFAULT_LIMITS.readings,
+                whole: bool = False) -> list[Tree]:
     """The parse trees of the tokens, at most ``limit`` of them (the leaves' values index the tokens).
     A sentence of several commands is parsed command by command (each begins at its verb), which is
-    much cheaper than one Earley parse of the whole; where that split does not parse, the whole is."""
+    much cheaper than one Earley parse of the whole; where that split does not parse, the whole is
+    (``whole``: at once, from the grammar's start alone)."""
     if len(tokens) > MAX_WORDS:
         raise SentenceError(f"the instruction has {len(tokens)} words; semplan reads at most {MAX_WORDS} "
                             f"(split it into several)", sentence, tokens[MAX_WORDS].position)
+    if whole:
+        return _trees(tokens, 0, len(tokens), sentence, limit, specific=False)
     pieces = clauses(tokens)
     if len(pieces) > 1:
         try:
@@ -152,7 +156,7 @@ def _forest_trees(forest: Any, resolve: bool) -> Any:
     return ForestToParseTree(Tree, earley.callbacks, visitor, resolve, not resolve).transform(forest)
 
 
-def _trees(tokens: list[Token], lo: int, hi: int, sentence: str, limit: int) -> list[Tree]:
+def _trees(tokens: list[Token], lo: int, hi: int, sentence: str, limit: int, specific: bool = True) -> list[Tree]:
     """The parse trees of ``tokens[lo:hi]``, at most ``limit`` of them. The shared forest's trees are
     counted first: past ``limit`` the parser's preferred tree alone is taken, so a very ambiguous
     sentence never costs all its (exponentially many) trees."""
@@ -165,7 +169,7 @@ def _trees(tokens: list[Token], lo: int, hi: int, sentence: str, limit: int) -> 
         pos += len(c) + 1
     first = next((c for c in cats if c != "MANNER"), None)
     rule = next((r for r, firsts in STARTS.items() if first in firsts), None)
-    if rule is not None:   # one command: parsed from its own rule (else, or if that fails, the whole grammar)
+    if rule is not None and specific:   # one command: parsed from its own rule (else, or if that fails, the whole grammar)
         try:
             forest = _forest_parser().parse(text, rule)
             tree = _forest_trees(forest, resolve=count_trees(forest) > limit)
@@ -270,17 +274,20 @@ def _readings(sentence: str, reading: Reading, lexicon: Lexicon, max_readings: i
     tokens = reading.tokens
     readings: list[Semspec] = []
     problems: list[SentenceError] = []
-    for tree in parse_trees(tokens, sentence, 4 * max_readings):
-        if len(readings) >= max_readings:
+    for whole in (False, True):   # the fast way first; if its trees make no reading, the whole grammar's
+        for tree in parse_trees(tokens, sentence, 4 * max_readings, whole=whole):
+            if len(readings) >= max_readings:
+                break
+            try:  # a tree the semantics rejects (two places for one action) is not a reading
+                semspec = reading_semspec(tree, tokens, Meaning(sentence, facts=lexicon.facts,
+                                                                furniture=lexicon.furniture), reading.notes)
+            except SentenceError as e:
+                problems.append(e)
+                continue
+            if semspec not in readings:
+                readings.append(semspec)
+        if readings or not problems:
             break
-        try:  # a tree the semantics rejects (two places for one action) is not a reading
-            semspec = reading_semspec(tree, tokens, Meaning(sentence, facts=lexicon.facts,
-                                                            furniture=lexicon.furniture), reading.notes)
-        except SentenceError as e:
-            problems.append(e)
-            continue
-        if semspec not in readings:
-            readings.append(semspec)
     if not readings and problems:   # the problem that points at a word says most
         raise next((p for p in problems if p.position is not None), problems[0])
     return readings

@@ -52,6 +52,11 @@ def reading_semspec(tree: Tree, tokens: list[Token], meaning: Meaning, notes: tu
         if clause.data == "timed":
             when = _tok(clause.children[0], tokens).meaning
             steps.append((when, _command(clause.children[1], tokens, meaning)))
+        elif clause.data == "topic" and steps and steps[-1][1] is not None and steps[-1][1].get("actee") is not None:
+            # "put the red cup on the tray, then the blue cup": the same again, for this thing
+            before = steps[-1][1]
+            thing = _nps(clause.children[-1], tokens, meaning)
+            steps.append((None, Semspec([(k, thing if k is K("actee") else v) for k, v in before.items()])))
         elif clause.data in ("exist", "topic"):
             _exist(clause, tokens, meaning)
             steps.append((None, None))

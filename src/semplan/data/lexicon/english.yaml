@@ -109,6 +109,14 @@ instruments: [using, with]   # "using the tray", "with the tray": a manner using
 manners:                   # adverbs: the manner they give
   gently: gently
   carefully: gently
+  slowly: gently
+  softly: gently
+  with care: gently
+  careful: gently
+  be careful and: gently
+  be careful: gently
+  be gentle and: gently
+  be gentle: gently
 pronouns: [it, them, that one, this one, the one, the ones, both of them, all of them]
 sources: [from, "off", off of, out of]   # where a thing is taken from (GUM-Space's source); quoted: a bare off is false
 people: [me, us]           # who a thing is for: a recipient (the shipped scenes have nobody to give it to)
@@ -129,7 +137,7 @@ needs:                     # a place that needs things: "the dining table needs 
   [needs, need, should have, must have, needs to have, has to have, wants, is missing, is waiting for]
 wishes: [i want, i need, i would like, we want, we need, we would like, i wish, i would love, i prefer,
          i would prefer]   # "I want the red cup on the dining table": a goal the speaker states
-assurances: [make sure, make sure that, ensure, ensure that, see that, see to it that]   # "make sure the cup is on ..."
+assurances: [make sure, make sure that, ensure, ensure that, see that, see to it that, can, could]   # "make sure the cup is on ..."
 existentials: [there is, there are, here is, here are, you will find, there should be]
 copulas: [is, are, is now, are now, is still, are still]   # "the cup is on the kitchen table": where it is
 contractions:              # read before any word is looked up (an apostrophe-less spelling too, where
@@ -155,7 +163,8 @@ ignored:                   # requests, greetings, hesitations and politeness car
    if you can, if you could, if possible, when you can, when you get a chance, at some point, let us,
    let me see, you can, you should, you need to, you have to, you must, you will, try to, be sure to,
    make sure to, remember to, do not forget to, would you mind, do you mind, could you maybe, maybe, possibly, would you be so kind as to, turn around and, turn around,
-   turn right and, turn left and, forward, forwards, straight, help me, help me to, help us, can you help me, one by one, one after another, one after the other,
+   turn right and, turn left and, forward, forwards, straight, help me, help me to, help us, can you help me,
+   really, definitely, as quickly as possible, as fast as you can, asap, as soon as possible, one by one, one after another, one after the other,
    perhaps, for a second, for a moment, buddy, pal, mate, friend, dear, sweetie, honey, actually,
    basically, like, i think, i guess, you know, in here, i am asking you to,
    it would be great if you could, would it be possible to, is it possible to, could i ask you to,

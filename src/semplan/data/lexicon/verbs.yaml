@@ -77,7 +77,9 @@ classes:
               head over to, go over to, come over to, park, park near, park by, park next to, visit,
               turn to, turn towards, face, reach, get to, make your way to, return to, go back to,
               come back to, head back to, stop at, stop by, stop near, wait at, wait by, wait near,
-              position yourself near, position yourself at, get over to, get near, get close to]
+              position yourself near, position yourself at, get over to, get near, get close to, stand next to,
+              stand near, stand by, stand at, stand beside, wait next to, go stand by, go stand next to,
+              move yourself to, get yourself to, take yourself to]
   return-51.1:                   # going back to where the robot started (near the furniture nearest its start)
     process: nonaffectingdirectedmotion
     value: go
