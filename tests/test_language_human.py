@@ -321,3 +321,19 @@ def test_gapping_the_scene_itself_and_more_frames(sentence, plain):
 def test_the_scene_s_name_as_a_destination_is_still_refused():
     with pytest.raises(SentenceError, match="'kitchen' is understood only as part of 'kitchen table'"):
         parse("bring the cup to the kitchen", scene="kitchen")
+
+
+@pytest.mark.parametrize("sentence, plain", [
+    ("take all the cups to the dining table using the tray, two at a time",
+     "take all the cups to the dining table using the tray two at a time"),
+    ("hey there robot, grab the blue cup for me, would you?", "grab the blue cup"),
+    ("could you do me a favor and bring the red cup to the dining table", "bring the red cup to the dining table"),
+    ("im gonna need the red cup on the dining table", "put the red cup on the dining table"),
+    ("move the cup right next to the tray", "move the cup next to the tray"),
+    ("take the red cup to the dining table, then bring the blue cup there",
+     "take the red cup to the dining table, then bring the blue cup to the dining table"),
+])
+def test_spoken_frames_and_phrases_set_off_by_commas(sentence, plain):
+    def bare(r):
+        return r.split(' (:note . ')[0].rstrip("]")
+    assert bare(read(sentence)[0]) == bare(read(plain)[0])

@@ -312,7 +312,7 @@ class Lexicon:
             tokens.pop()   # a final "?", or "..., please.": nothing follows
         while tokens and tokens[0].category == "AND":
             tokens.pop(0)  # "and then ..." after a dropped greeting
-        tokens = _demonstratives(_serial_verbs(_particles(tokens)))
+        tokens = _demonstratives(_serial_verbs(_particles(_trailing_phrases(tokens))))
         while tokens and tokens[0].category == "AND":
             tokens.pop(0)  # "first, ...": what the step word left
         if not tokens:
@@ -377,6 +377,21 @@ class Lexicon:
         if close:
             return f"unknown word {word!r} — did you mean {' or '.join(repr(c) for c in close)}?"
         return f"unknown word {word!r} (not in the lexicon; add it with --lexicon FILE)"
+
+
+def _trailing_phrases(tokens: list[Token]) -> list[Token]:
+    """"..., two at a time", "..., using the tray", "..., for two": a comma before a phrase that cannot
+    begin a command only sets it off; the phrase belongs to the command before it."""
+    out: list[Token] = []
+    for i, t in enumerate(tokens):
+        nxt = tokens[i + 1:i + 3]
+        if t.category == "AND" and t.text in PUNCTUATION and out and nxt and (
+                nxt[0].category in ("INSTR", "FOR", "AT_A_TIME")
+                or (nxt[0].category == "NUM" and len(nxt) > 1 and nxt[1].category == "AT_A_TIME")
+                or (nxt[0].category == "MANNER" and (len(nxt) == 1 or not nxt[1].category.startswith("VERB_")))):
+            continue
+        out.append(t)
+    return out
 
 
 def _particles(tokens: list[Token]) -> list[Token]:

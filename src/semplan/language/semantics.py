@@ -19,7 +19,7 @@ from semplan.semspec.semspec import Semspec
 K = Keyword
 GRASPING = ("pick", "grasp")
 MOVING = ("move", "bring", "carry", "take", "put", "place")
-DIRECTIONAL = ("PREP_DIR",)   # the prepositions that give a "to"-verb its place
+DIRECTIONAL = ("PREP_DIR", "THERE")   # what gives a "to"-verb its place ("to the table", "there")
 
 
 @dataclass

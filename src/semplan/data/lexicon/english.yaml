@@ -91,6 +91,11 @@ prepositions:              # where: a placement, or where a thing is ("the cup o
   at: "on"                 # "leave the cup at the dining table"; going "at" a place is going near it
   nearby: near
   next to: near
+  right next to: near
+  right by: near
+  right beside: near
+  right in front of: infront
+  right behind: behind
   beside: near
   close to: near
   in front of: infront
@@ -136,7 +141,8 @@ goal-verbs:                # a declarative stating where a thing should end up: 
 needs:                     # a place that needs things: "the dining table needs the red cup"
   [needs, need, should have, must have, needs to have, has to have, wants, is missing, is waiting for]
 wishes: [i want, i need, i would like, we want, we need, we would like, i wish, i would love, i prefer,
-         i would prefer]   # "I want the red cup on the dining table": a goal the speaker states
+         i would prefer, i am going to need, i will need, we will need, i would really like, i really want,
+         i really need]   # "I want the red cup on the dining table": a goal the speaker states
 assurances: [make sure, make sure that, ensure, ensure that, see that, see to it that, can, could]   # "make sure the cup is on ..."
 existentials: [there is, there are, here is, here are, you will find, there should be]
 copulas: [is, are, is now, are now, is still, are still]   # "the cup is on the kitchen table": where it is
@@ -164,6 +170,9 @@ ignored:                   # requests, greetings, hesitations and politeness car
    let me see, you can, you should, you need to, you have to, you must, you will, try to, be sure to,
    make sure to, remember to, do not forget to, would you mind, do you mind, could you maybe, maybe, possibly, would you be so kind as to, turn around and, turn around,
    turn right and, turn left and, forward, forwards, straight, help me, help me to, help us, can you help me,
+   right so, right then, thanks a lot, thank you so much, thanks so much, many thanks, much appreciated,
+   hey there, hi there, hello there, mind, do me a favor and, do me a favour and, could you do me a favor and,
+   shall we, how about you, how about we, why do not you, why not, can we, could we, we should, you could,
    really, definitely, as quickly as possible, as fast as you can, asap, as soon as possible, one by one, one after another, one after the other,
    perhaps, for a second, for a moment, buddy, pal, mate, friend, dear, sweetie, honey, actually,
    basically, like, i think, i guess, you know, in here, i am asking you to,
