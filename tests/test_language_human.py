@@ -337,3 +337,12 @@ def test_spoken_frames_and_phrases_set_off_by_commas(sentence, plain):
     def bare(r):
         return r.split(' (:note . ')[0].rstrip("]")
     assert bare(read(sentence)[0]) == bare(read(plain)[0])
+
+
+def test_sides_said_after_the_noun_and_there_with_nothing_named():
+    assert read("go to the table on your right") == read("go to the dining table")
+    assert read("go to the table in front of you") == read("go to the kitchen table")   # straight ahead at the start
+    with pytest.raises(SentenceError, match="'over there' refers to nothing named before it"):
+        parse("go over there and get the red cup", scene="kitchen")
+    (reading,) = parse("take the green cup and carry it over to the other table, then put it down", scene="kitchen")
+    assert "(on (an object (type table) (name destination-table)))" in to_string(reading["then"]["then"])

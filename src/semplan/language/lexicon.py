@@ -49,7 +49,7 @@ SECTIONS = ("verbs", "classes", "nouns", "plurals", "clients", "generic", "modif
             "names", "determiners", "numbers", "colours", "colors", "prepositions", "directions", "instruments",
             "manners", "pronouns", "sources", "people", "here", "partitives", "conjunctions", "times",
             "goal-verbs", "wishes", "assurances", "existentials", "copulas", "contractions", "ignored", "everything",
-            "exceptions", "needs", "there", "ordinals")
+            "exceptions", "needs", "there", "ordinals", "sides-after")
 PUNCTUATION = (",", ".", ";", "!", "?", ":")
 NP_WORDS = ("NOUN", "NAME", "COLOUR", "ADJ", "MOD", "NUM", "OF")   # what may follow a determiner in a noun phrase
 
@@ -162,6 +162,8 @@ class Lexicon:
         for section, dimension in (("sizes", "size"), ("sides", "side")):
             for word, pole in mapping(section).items():
                 self.put(str(word), "ADJ", (dimension, str(pole)))
+        for phrase, pole in mapping("sides-after").items():
+            self.put(str(phrase), "ADJ_AFTER", ("side", str(pole)))
         for word, n in mapping("ordinals").items():
             if type(n) is not int:
                 raise SentenceError(f"{source}: ordinals.{word}: expected a whole number, got {n!r}")
@@ -312,7 +314,7 @@ class Lexicon:
             tokens.pop()   # a final "?", or "..., please.": nothing follows
         while tokens and tokens[0].category == "AND":
             tokens.pop(0)  # "and then ..." after a dropped greeting
-        tokens = _demonstratives(_serial_verbs(_particles(_trailing_phrases(tokens))))
+        tokens = _demonstratives(_serial_verbs(_particles(_trailing_phrases(_sides_after(tokens)))))
         while tokens and tokens[0].category == "AND":
             tokens.pop(0)  # "first, ...": what the step word left
         if not tokens:
@@ -377,6 +379,20 @@ class Lexicon:
         if close:
             return f"unknown word {word!r} — did you mean {' or '.join(repr(c) for c in close)}?"
         return f"unknown word {word!r} (not in the lexicon; add it with --lexicon FILE)"
+
+
+def _sides_after(tokens: list[Token]) -> list[Token]:
+    """"the table on your right": a side said right after a noun is an adjective of it ("the right
+    table"); anywhere else it is an adjective the grammar will not take there (and says so)."""
+    out: list[Token] = []
+    for t in tokens:
+        if t.category == "ADJ_AFTER" and out and out[-1].category == "NOUN":
+            out.insert(len(out) - 1, Token("ADJ", t.text, t.meaning, t.position))
+        elif t.category == "ADJ_AFTER":
+            out.append(Token("ADJ", t.text, t.meaning, t.position))
+        else:
+            out.append(t)
+    return out
 
 
 def _trailing_phrases(tokens: list[Token]) -> list[Token]:

@@ -91,8 +91,11 @@ class SceneFacts:
         x, y, yaw = self.robot
         dx, dy = thing.position[0] - x, thing.position[1] - y
         lateral = -math.sin(yaw) * dx + math.cos(yaw) * dy   # positive: to the robot's left
+        ahead = math.cos(yaw) * dx + math.sin(yaw) * dy       # positive: in front of the robot
         distance = math.hypot(dx, dy)
-        return {"left": lateral, "right": -lateral, "far": distance, "near": -distance}[pole]
+        facing = ahead / distance if distance else 1.0             # 1: straight ahead, -1: straight behind
+        return {"left": lateral, "right": -lateral, "far": distance, "near": -distance, "front": facing,
+                "back": -facing}[pole]
 
 
 def scene_facts(scene: Any) -> SceneFacts:

@@ -207,7 +207,9 @@ def _command(tree: Tree, tokens: list[Token], m: Meaning) -> Semspec:
             if sense.directional and _tok(inner.children[0], tokens).category not in DIRECTIONAL:
                 raise SentenceError(f"{verb.text!r} takes its place with 'to' (\"{verb.text} ... to the table\")",
                                     m.sentence)
-            pairs.append((K("placement"), _place(inner, tokens, m, _actee(pairs))))
+            placement = _place(inner, tokens, m, _actee(pairs))
+            pairs.append((K("placement"), placement))
+            m.destination = placement.properties[0][1]   # where the robot is once it has put the thing there
         elif inner.data == "source":   # GUM-Space's source: where the thing is taken from
             relation = Symbol(_tok(inner.children[0], tokens).meaning)   # from X: it is on X
             where = _np(inner.children[1], tokens, m, remember=False)
@@ -366,8 +368,12 @@ def _go(verb: Token, head: Tree | None, mods: list[Tree], lead: Tree | None, tok
     if head.data == "place" and _to_person(head):
         pairs.append((K("recipient"), Symbol(_person(head, tokens))))
         return Semspec(pairs)
-    target = _np(head.children[1], tokens, m, remember=False, place=True) if head.data == "place" else \
-        _np(head, tokens, m, remember=False, place=True)
+    if head.data == "place" and len(head.children) < 2:   # "go over there": the place named last
+        target = _pronoun(_tok(head.children[0], tokens), m, True, None)
+    elif head.data == "place":
+        target = _np(head.children[1], tokens, m, remember=False, place=True)
+    else:
+        target = _np(head, tokens, m, remember=False, place=True)
     m.mention(target)
     m.destination = target
     pairs.append((K("destination"), Designator("a", Symbol("location"), ((Symbol("near"), target),))))

@@ -26,6 +26,10 @@ ordinals:                  # "the second cup": the scene's things of a type in t
                            # and "last" before anything but a noun phrase are steps: "first, pick up ...")
   {first: 1, second: 2, third: 3, fourth: 4, fifth: 5, sixth: 6, seventh: 7, eighth: 8, ninth: 9, tenth: 10,
    1st: 1, 2nd: 2, 3rd: 3, 4th: 4, 5th: 5, 6th: 6, last: -1}
+sides-after:               # a side said after the noun: "the table on your right" is the right table
+  {on your right: right, on the right: right, to your right: right, on your left: left, on the left: left,
+   to your left: left, on the right-hand side: right, on the left-hand side: left, in front of you: front,
+   ahead of you: front, behind you: back}
 parts:                     # parts of places: read as the place itself (semplan places on a table as a whole)
   [side, end, head, foot, middle, centre, center, edge, corner, far end, near end, other end, other side,
    far side, near side, surface, top]
@@ -169,7 +173,7 @@ ignored:                   # requests, greetings, hesitations and politeness car
    if you can, if you could, if possible, when you can, when you get a chance, at some point, let us,
    let me see, you can, you should, you need to, you have to, you must, you will, try to, be sure to,
    make sure to, remember to, do not forget to, would you mind, do you mind, could you maybe, maybe, possibly, would you be so kind as to, turn around and, turn around,
-   turn right and, turn left and, forward, forwards, straight, help me, help me to, help us, can you help me,
+   turn right and, turn left and, turn right, turn left, forward, forwards, straight, help me, help me to, help us, can you help me,
    right so, right then, thanks a lot, thank you so much, thanks so much, many thanks, much appreciated,
    hey there, hi there, hello there, mind, do me a favor and, do me a favour and, could you do me a favor and,
    shall we, how about you, how about we, why do not you, why not, can we, could we, we should, you could,
