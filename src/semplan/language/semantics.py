@@ -237,7 +237,9 @@ def _command(tree: Tree, tokens: list[Token], m: Meaning) -> Semspec:
         pairs.append((K("recipient"), benefactive))
         keys.append(K("recipient"))
     if tree.data == "move_vp" and K("placement") not in keys and K("recipient") not in keys \
-            and sense.alone is None and m.destination is not None and not on_manner:   # "go to the table, put it down"
+            and sense.alone is None and m.destination is not None and not on_manner \
+            and not (head is not None and any(t.data == "np_mod" for t in head.iter_subtrees())):
+        # "go to the table and put it down": no place said at all (not even one read as where the thing is)
         m.notes.append(f"read {verb.text!r} with no place as on {_phrase(m.destination)}, where the robot went")
         pairs.append((K("placement"), Designator("a", Symbol("location"), ((Symbol("on"), m.destination),))))
         keys.append(K("placement"))
