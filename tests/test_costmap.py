@@ -11,6 +11,7 @@ from typer.testing import CliRunner
 from semplan.cli import app
 from semplan.lisp import Designator, Symbol, failure, read_all
 from semplan.pipeline.projecting import project_forms
+from semplan.pipeline.settings import RunSettings
 from semplan.pipeline.single import run as run_semspec
 from semplan.world import World, load_scene
 from semplan.world.scene import SceneError, parse_scene
@@ -49,12 +50,12 @@ def on_tray():
 
 def test_go_to_a_location_already_satisfied_does_not_move(world):
     result, proj = project_forms(read_all("(go-to (a location (near (an object (name cup-1)))))"
-                                          "(go-to (a location (near (an object (name cup-1)))))"), world, 3)
+                                          "(go-to (a location (near (an object (name cup-1)))))"), world, RunSettings(seed=3))
     assert result.failure is None
     assert result.metrics.navigations == 1        # the second go-to is satisfied where the robot stands
     assert len(result.metrics.path) >= 2
     moved = result.metrics.distance
-    result, proj = project_forms(read_all("(go-to (a location (near (an object (name cup-1)))))"), world, 3)
+    result, proj = project_forms(read_all("(go-to (a location (near (an object (name cup-1)))))"), world, RunSettings(seed=3))
     assert result.metrics.distance == pytest.approx(moved)
 
 

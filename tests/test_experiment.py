@@ -16,6 +16,7 @@ from semplan.experiment import Spec, explore, stats
 from semplan.experiment.worker import Job, Worker
 from semplan.lisp import to_string
 from semplan.pipeline import single
+from semplan.pipeline.settings import RunSettings
 from semplan.plan.tasks import to_data
 from semplan.traces import TraceStore
 from semplan.traces.store import task_rows
@@ -68,7 +69,7 @@ def test_task_rows_match_the_runs_task_tree(tmp_path):
     worker = Worker(spec())
     try:
         record = worker.run(Job(3))
-        result = single.run(None, world=worker.world, prepared=worker.prepared, seed=3)
+        result = single.project(worker.prepared, worker.world, RunSettings(seed=3))
     finally:
         worker.close()
     # one row per node, in the tree's order, with what the node holds

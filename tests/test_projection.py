@@ -12,6 +12,7 @@ from semplan.bench.figures import SEMSPEC
 from semplan.experiment.worker import Job, SourceKind, Spec, Worker
 from semplan.lisp import read_all, to_string
 from semplan.pipeline.projecting import project_forms, project_program
+from semplan.pipeline.settings import RunSettings
 from semplan.world import World, load_scene
 from semplan.world.simulation.bullet import pb
 from semplan.world.spatial.navigation import Rect, path_length, shortest_path
@@ -28,7 +29,7 @@ def world():
 
 
 def run(world, text, seed=0):
-    result, projection = project_forms(read_all(text), world, seed)
+    result, projection = project_forms(read_all(text), world, RunSettings(seed=seed))
     return result, projection
 
 
@@ -308,13 +309,13 @@ def test_a_world_without_its_visuals_simulates_the_same_and_says_it_cannot_be_pi
     try:
         prepared = single.prepare(SEMSPEC, bare.scene)
         for seed in (0, 5):
-            seen = single.run(None, world=world, prepared=prepared, seed=seed).to_json()
-            unseen = single.run(None, world=bare, prepared=prepared, seed=seed).to_json()
+            seen = single.project(prepared, world, RunSettings(seed=seed)).to_json()
+            unseen = single.project(prepared, bare, RunSettings(seed=seed)).to_json()
             assert unseen == seen
         with pytest.raises(ValueError, match="cannot be pictured"):
             view(bare, tmp_path / "x.png")
         with pytest.raises(ProgramError, match="render needs a world with its visuals"):
-            single.run(None, world=bare, prepared=prepared, render=str(tmp_path / "r"))
+            single.project(prepared, bare, RunSettings(render=str(tmp_path / "r")))
     finally:
         bare.close()
     with pytest.raises(ValueError, match="needs its visuals"):
@@ -392,8 +393,8 @@ def test_task_tree_records_the_plans_with_resolved_arguments(world):
 
 def test_max_rejections_is_configurable(world):
     program = "(reference (a location (on (an object (type tray)))) (an object (name cup-1)))"
-    assert project_forms(read_all(program), world, 0, max_rejections=30)[0].failure is None
-    result, _ = project_forms(read_all(program), world, 0, max_rejections=0)
+    assert project_forms(read_all(program), world, RunSettings(max_rejections=30))[0].failure is None
+    result, _ = project_forms(read_all(program), world, RunSettings(max_rejections=0))
     assert result.failure.type.name == "desig-not-resolved"
 
 

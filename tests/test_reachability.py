@@ -13,6 +13,7 @@ from hypothesis import strategies as st
 
 from semplan.lisp import read_all
 from semplan.pipeline.projecting import project_forms
+from semplan.pipeline.settings import RunSettings
 from semplan.world import World, load_scene
 from semplan.world.simulation.body import HOME
 from semplan.world.spatial.navigation import (
@@ -143,21 +144,21 @@ def test_a_run_is_the_same_with_a_map_just_solved_or_read(world, tmp_path):
     forms = read_all(TRAY_PROGRAM.read_text(), str(TRAY_PROGRAM))
     fresh = World(load_scene("kitchen"), reach_cache=tmp_path)   # solves its map
     try:
-        a = project_forms(forms, fresh, 5)[0].to_json()
+        a = project_forms(forms, fresh, RunSettings(seed=5))[0].to_json()
     finally:
         fresh.close()
-    b = project_forms(forms, world, 5)[0].to_json()            # read from the cache
+    b = project_forms(forms, world, RunSettings(seed=5))[0].to_json()            # read from the cache
     assert json.dumps(a, sort_keys=True) == json.dumps(b, sort_keys=True)
 
 
 def test_a_run_does_not_depend_on_the_runs_before_it(world):
     forms = read_all(TRAY_PROGRAM.read_text(), str(TRAY_PROGRAM))
-    first = json.dumps(project_forms(forms, world, 11)[0].to_json(), sort_keys=True)
+    first = json.dumps(project_forms(forms, world, RunSettings(seed=11))[0].to_json(), sort_keys=True)
     other = read_all("""(defvar *cup* (an object (name cup-1))) (defvar *tray* (an object (type tray)))
       (go-to (a location (near *cup*))) (pick *cup*) (go-to (a location (near *tray*)))
       (place *cup* (a location (on *tray*))) (pick *tray*)""", "other")
-    project_forms(other, world, 0)
-    assert json.dumps(project_forms(forms, world, 11)[0].to_json(), sort_keys=True) == first
+    project_forms(other, world, RunSettings())
+    assert json.dumps(project_forms(forms, world, RunSettings(seed=11))[0].to_json(), sort_keys=True) == first
 
 
 def test_ik_for_every_candidate_is_still_there_to_compare_with(tmp_path):
@@ -165,7 +166,7 @@ def test_ik_for_every_candidate_is_still_there_to_compare_with(tmp_path):
     w = World(load_scene("kitchen"), reachability="ik", reach_cache=tmp_path)
     try:
         assert w.robot.map is None and not list(tmp_path.glob("reach-*"))   # no map solved
-        assert project_forms(forms, w, 1)[0].goal == (4, 4)
+        assert project_forms(forms, w, RunSettings(seed=1))[0].goal == (4, 4)
     finally:
         w.close()
 

@@ -10,6 +10,7 @@ import typer.main
 from typer.core import TyperCommand, TyperGroup
 
 from semplan.cli.common import bad_input, current_limits
+from semplan.errors import SemplanError
 from semplan.limits import limit_names, parse_limits
 
 # name -> (the module that defines it, its one-line help for ``semplan --help``)
@@ -62,6 +63,14 @@ class LazyCommands(TyperGroup):
         command = _command(cmd_name, self.rich_markup_mode)
         self.commands[cmd_name] = command
         return command
+
+    def invoke(self, ctx: Any) -> Any:
+        """Run the command; bad input found however deep (a ``SemplanError``) is its message and exit 2,
+        as the guard would make it, also when the app is called in-process (tests, scripts)."""
+        try:
+            return super().invoke(ctx)
+        except SemplanError as e:
+            raise bad_input(e.describe()) from None
 
     def format_help(self, ctx: Any, formatter: Any) -> None:
         self.listing = True

@@ -1,4 +1,5 @@
-"""What every ``semplan`` command shares: the consoles, bad-input exits, printing a run's result.
+"""What every ``semplan`` command shares: the consoles, bad-input exits, the bounds it runs under, a
+user's input file read, an output file checked, JSON printed.
 
 Exit status: 0 success, 1 a plan failure escaped to the top, 2 bad input (read, rule, semspec errors).
 """
@@ -14,13 +15,8 @@ import typer
 from rich.console import Console
 from rich.text import Text
 
-from semplan.inputs import InputError, read_input
+from semplan.inputs import read_input
 from semplan.limits import DEFAULT_LIMITS, Limits, deep_stack
-from semplan.lisp.printer import to_string
-from semplan.plan.program import EvalResult
-from semplan.plan.tasks import Status, TaskNode
-
-MAX_SEED = 2**31 - 1   # seeds are stored as 32-bit integers (PostgreSQL's INTEGER)
 
 out = Console(highlight=False, soft_wrap=True)
 err = Console(stderr=True, highlight=False, soft_wrap=True)
@@ -44,12 +40,9 @@ def current_limits(ctx: typer.Context | None) -> Limits:
 
 
 def read_text(path: Path, max_bytes: int | None = None) -> str:
-    """A user's input file as text; unreadable, too large or not UTF-8 exits 2 naming the file (and the
-    line and column of the first bad byte). A UTF-8 byte-order mark is dropped."""
-    try:
-        return read_input(path, max_bytes if max_bytes is not None else DEFAULT_LIMITS.file_bytes)
-    except InputError as e:
-        raise bad_input(e.describe()) from None
+    """A user's input file as text; unreadable, too large or not UTF-8 is an ``InputError`` naming the file
+    (and the line and column of the first bad byte): the app exits 2. A UTF-8 byte-order mark is dropped."""
+    return read_input(path, max_bytes if max_bytes is not None else DEFAULT_LIMITS.file_bytes)
 
 
 def check_writable(path: Path | None, option: str) -> None:
@@ -63,23 +56,6 @@ def check_writable(path: Path | None, option: str) -> None:
         raise bad_input(f"{option} {path}: the folder {folder} does not exist")
     if not os.access(folder, os.W_OK) or (path.exists() and not os.access(path, os.W_OK)):
         raise bad_input(f"{option} {path}: cannot be written (permission denied)")
-
-
-def failure_path(result: EvalResult) -> str:
-    """The task-tree path where the escaping failure was signalled."""
-    if result.failure is None:
-        return ""
-    path = list(result.failure.task_path or _deepest_failed(result.tasks.root).path())
-    if len(path) > 12:   # a deep recursion: its two ends
-        path = [*path[:5], f"... {len(path) - 10} more ...", *path[-5:]]
-    return " > ".join(path)
-
-
-def _deepest_failed(node: TaskNode) -> TaskNode:
-    for child in reversed(node.children):
-        if child.status == Status.FAILED:
-            return _deepest_failed(child)
-    return node
 
 
 def print_json(data: object) -> None:
@@ -101,19 +77,3 @@ def _depth(data: object) -> int:
             deepest = max(deepest, d)
             stack.extend((v, d + 1) for v in x)
     return deepest
-
-
-def report(result: EvalResult, as_json: bool, streamed: bool, extra: dict | None = None) -> None:
-    """Print a run's result (``extra`` fields go first in the JSON); exits 1 when a failure escaped."""
-    if as_json:
-        print_json({**(extra or {}), **result.to_json()})
-    else:
-        if not streamed and result.output:
-            out.print(result.output, end="", markup=False)
-        if result.failure is None:
-            out.print(to_string(result.value), markup=False)
-        else:
-            err.print(f"failure: {result.failure.describe()}", markup=False)
-            err.print(f"    at: {failure_path(result)}", markup=False)
-    if result.failure is not None:
-        raise typer.Exit(1)

@@ -1,24 +1,18 @@
-"""``semplan eval``: running a plan-language program (and the plan-language part of ``semplan demo``)."""
+"""``semplan eval``: a plan-language program evaluated, its value (or its failure and where) printed."""
 
 from __future__ import annotations
 
 import io
 import sys
-from importlib import resources
 from pathlib import Path
 from typing import Annotated
 
 import typer
-from rich.panel import Panel
-from rich.syntax import Syntax
-from rich.text import Text
 
 from semplan.cli.app import app
-from semplan.cli.common import bad_input, current_limits, failure_path, out, read_text, report
-from semplan.lisp.errors import ReadError
-from semplan.lisp.printer import to_string
+from semplan.cli.common import bad_input, current_limits, read_text
+from semplan.cli.printing import print_result
 from semplan.plan import PlanContext, evaluate, plan_language
-from semplan.plan.tasks import Kind
 
 
 def _read_source(file: Path | None, expr: str | None, max_bytes: int | None = None) -> tuple[str, str]:
@@ -43,11 +37,7 @@ def eval_command(
     text, name = _read_source(file, expr, limits.file_bytes)
     plan_ctx = PlanContext(plan_language(), output=None if as_json else _Tee(), max_retries=max_retries,
                            limits=limits)
-    try:
-        result = evaluate(text, name, plan_ctx)
-    except ReadError as e:
-        raise bad_input(e.describe()) from None
-    report(result, as_json, streamed=not as_json)
+    print_result(evaluate(text, name, plan_ctx), as_json, streamed=not as_json)
 
 
 class _Tee(io.StringIO):
@@ -57,31 +47,3 @@ class _Tee(io.StringIO):
         sys.stdout.write(text)
         sys.stdout.flush()
         return super().write(text)
-
-
-def example_programs() -> list[tuple[str, str]]:
-    """The example programs shipped in the package: (name, text), sorted by name."""
-    folder = resources.files("semplan") / "data" / "examples"
-    items = [(p.name, p.read_text(encoding="utf-8")) for p in folder.iterdir() if p.name.endswith(".lisp")]
-    return sorted(items)
-
-
-def plan_language_demo() -> None:
-    """Run the shipped example programs of the plan language and show what each printed and returned."""
-    failed = 0
-    for name, text in example_programs():
-        out.print(Panel(Syntax(text.strip(), "lisp", theme="ansi_dark", word_wrap=True), title=name))
-        result = evaluate(text, name, PlanContext(plan_language(), output=io.StringIO()))
-        if result.output:
-            out.print("[bold]output:[/]")
-            out.print(result.output.rstrip("\n"), markup=False)
-        if result.failure is None:
-            out.print(Text.assemble(("value: ", "bold green"), to_string(result.value)))
-        else:
-            failed += 1
-            out.print(Text.assemble(("failure: ", "bold red"), f"{result.failure.describe()} at {failure_path(result)}"))
-        tasks = sum(1 for _ in result.tasks.root.walk()) - 1
-        handled = sum(1 for n in result.tasks.root.walk() if n.kind == Kind.HANDLER)
-        out.print(f"[dim]{tasks} task-tree nodes, {handled} failures handled[/]\n")
-    if failed:
-        raise typer.Exit(1)

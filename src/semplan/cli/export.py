@@ -10,8 +10,9 @@ import typer
 
 from semplan.cli.app import app
 from semplan.cli.common import bad_input, check_writable, err
+from semplan.cli.options import DbOption
 from semplan.cli.store import open_store_or_exit
-from semplan.traces.export import FORMATS, TABLES, ExportError, exploration_records, write_export
+from semplan.traces.export import FORMATS, TABLES, exploration_records, write_export
 from semplan.traces.store import DEFAULT_URL
 
 
@@ -23,7 +24,7 @@ def export_command(
     table: Annotated[str, typer.Option(help=f"Which rows: {', '.join(TABLES)}.")] = "runs",
     output: Annotated[Path | None, typer.Option("-o", "--output", help="Write here (csv and jsonl: default "
                                                                        "standard output).")] = None,
-    db: Annotated[str, typer.Option(help="SQLAlchemy URL of the trace store.")] = DEFAULT_URL,
+    db: DbOption = DEFAULT_URL,
 ) -> None:
     """Write all rows of an exploration's runs (or tasks, events), typed: numbers as numbers, tray loads
     as lists, task arguments as JSON."""
@@ -46,7 +47,7 @@ def export_command(
         write_export(records, fmt, output if output is not None else sys.stdout)
     except BrokenPipeError:
         raise   # the reader of standard output went away (| head): the guard ends quietly
-    except (ExportError, OSError) as e:
+    except OSError as e:   # the file system's message, with the path
         raise bad_input(str(e)) from None
     if output is not None:
         err.print(f"wrote {len(records)} {table} rows of exploration {row['name'] or row['key']} to {output}",

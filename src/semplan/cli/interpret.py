@@ -1,5 +1,4 @@
-"""``semplan interpret`` and ``semplan rules check``: semspecs through the rules, and the rule options
-other commands share (``--rules``, ``--no-shipped-rules``)."""
+"""``semplan interpret`` and ``semplan rules check``: a semspec through the rules, and rule files checked."""
 
 from __future__ import annotations
 
@@ -7,111 +6,31 @@ from pathlib import Path
 from typing import Annotated
 
 import typer
-from rich.table import Table
 
 from semplan.cli.app import app
-from semplan.cli.common import bad_input, current_limits, err, out, print_json
-from semplan.limits import DEFAULT_LIMITS, Limits
-from semplan.lisp.errors import ReadError
-from semplan.rules import (
-    InterpretationError,
-    RuleBase,
-    interpret,
-    load_rules,
-    print_listing,
+from semplan.cli.common import bad_input, current_limits, out, print_json
+from semplan.cli.loading import load_rule_base, semspec_from
+from semplan.cli.options import (
+    NoShippedOntologyOption,
+    NoShippedRulesOption,
+    OntologyOption,
+    RulesOption,
+    SemspecFileOption,
 )
-from semplan.rules.check import check_rules, semspec_problems
+from semplan.cli.printing import print_trace
+from semplan.rules import interpret, print_listing
+from semplan.rules.check import check_rules
 from semplan.rules.interpreter import knowledge_context
 from semplan.rules.loader import rule_paths
-from semplan.semspec import Semspec, default_ontology, load_owl, read_semspec_file
-from semplan.semspec.ontology import Ontology
 
 rules_app = typer.Typer(no_args_is_help=True, help="Work with rule files.")
 app.add_typer(rules_app, name="rules")
-
-RulesOption = Annotated[list[Path] | None, typer.Option(
-    "--rules", "-r", help="A .rules/.lisp file or a directory of them, added to the shipped rules (repeatable).")]
-NoShippedRulesOption = Annotated[bool, typer.Option(
-    "--no-shipped-rules", help="Use only the --rules files: the shipped rules are not loaded.")]
-OntologyOption = Annotated[Path | None, typer.Option(
-    "--ontology", help="An OWL file whose classes and properties extend the shipped GUM ontology.")]
-NoShippedOntologyOption = Annotated[bool, typer.Option(
-    "--no-shipped-ontology", help="Use only the --ontology file's classes and properties, not the shipped GUM.")]
-
-
-def load_ontology(ontology: Path | None, shipped: bool = True) -> Ontology:
-    """The shipped GUM ontology, extended by (or, ``shipped=False``, replaced with) an OWL file."""
-    if ontology is None:
-        if not shipped:
-            raise bad_input("--no-shipped-ontology needs --ontology FILE.owl")
-        return default_ontology()
-    if not ontology.is_file():
-        raise bad_input(f"{ontology}: no such OWL file")
-    try:
-        return load_owl(ontology, default_ontology() if shipped else None)
-    except Exception as e:  # rdflib's parse errors come in many types (and OntologyError)
-        raise bad_input(f"{ontology}: cannot read the OWL file: {e}") from None
-
-
-def load_rule_base(paths: list[Path] | None, ontology: Path | None, *, shipped: bool = True,
-                   shipped_ontology: bool = True, warn: bool = True) -> RuleBase:
-    """The shipped rules plus ``paths`` (only ``paths`` when ``shipped`` is false); read errors exit 2
-    with file, line and column; the checks' findings are printed as warnings (``warn``)."""
-    chosen = list(paths or [])
-    if not chosen and not shipped:
-        raise bad_input("--no-shipped-rules needs --rules FILE_OR_DIR")
-    for p in chosen:
-        if not p.exists():
-            raise bad_input(f"{p}: no such rules file or directory")
-    onto = load_ontology(ontology, shipped_ontology)
-    try:
-        base = load_rules(chosen, onto, shipped=shipped)
-    except ReadError as e:
-        raise bad_input(e.describe()) from None
-    if warn:
-        for problem in check_rules(base):
-            err.print(f"warning: {problem}", markup=False)
-    return base
-
-
-def read_semspec_arg(file: Path | None) -> Semspec:
-    if file is None:
-        raise bad_input("give a semspec file with -f FILE.semspec")
-    try:
-        return read_semspec_file(file)
-    except ReadError as e:
-        raise bad_input(e.describe()) from None
-
-
-def warn_semspec(semspec: Semspec, rules: RuleBase, where: str) -> None:
-    """Print, as warnings, the semspec's keys no ontology or rule file knows."""
-    for problem in semspec_problems(semspec, rules, where):
-        err.print(f"warning: {problem}", markup=False)
-
-
-def interpret_or_exit(semspec: Semspec, rules: RuleBase, max_steps: int,
-                      limits: Limits = DEFAULT_LIMITS):
-    try:
-        ctx = knowledge_context(rules, limits=limits)
-        return interpret(semspec, rules, max_steps=max_steps, ctx=ctx, max_nodes=limits.semspec_nodes)
-    except InterpretationError as e:
-        raise bad_input(e.describe()) from None
-
-
-def print_trace(steps: list) -> None:
-    table = Table(title="interpretation", show_lines=False)
-    for col in ("#", "phase", "rule", "path", "bindings"):
-        table.add_column(col, overflow="fold")
-    for i, s in enumerate(steps, 1):
-        bindings = " ".join(f"{k}={v if len(v) < 40 else v[:37] + '...'}" for k, v in s.bindings.items())
-        table.add_row(str(i), s.phase, s.rule, " ".join(":" + p for p in s.path) or "top", bindings)
-    err.print(table)
 
 
 @app.command("interpret")
 def interpret_command(
     ctx: typer.Context,
-    file: Annotated[Path | None, typer.Option("-f", "--file", help="The semspec to interpret (.semspec).")] = None,
+    file: SemspecFileOption = None,
     rules: RulesOption = None,
     no_shipped_rules: NoShippedRulesOption = False,
     ontology: OntologyOption = None,
@@ -123,9 +42,10 @@ def interpret_command(
     """Rewrite a semspec with interpretation rules into an executable program and print its listing
     (the rules' knowledge, every function the program reaches, then the call)."""
     base = load_rule_base(rules, ontology, shipped=not no_shipped_rules, shipped_ontology=not no_shipped_ontology)
-    semspec = read_semspec_arg(file)
-    warn_semspec(semspec, base, str(file))
-    result = interpret_or_exit(semspec, base, max_steps, current_limits(ctx))
+    semspec = semspec_from(file, base)
+    limits = current_limits(ctx)
+    result = interpret(semspec, base, max_steps=max_steps, ctx=knowledge_context(base, limits=limits),
+                       max_nodes=limits.semspec_nodes)
     if as_json:
         data = result.to_json()
         data["listing"] = print_listing(result.program, base.knowledge)

@@ -11,7 +11,9 @@ from rich.text import Text
 
 from semplan.cli.app import app
 from semplan.cli.common import bad_input, err, out, print_json
-from semplan.cli.store import cell, jsonable, natural_value, open_store_or_exit
+from semplan.cli.options import DbOption
+from semplan.cli.printing import cell
+from semplan.cli.store import jsonable, natural_value, open_store_or_exit
 from semplan.traces.store import DEFAULT_URL, StoreError
 
 QUESTIONS = {
@@ -38,7 +40,7 @@ QUESTIONS = {
 def query_command(
     sql: Annotated[str | None, typer.Argument(help="A SELECT over the tables runs, tasks, events, explorations; "
                                                    ":exploration stands for the chosen exploration's id.")] = None,
-    db: Annotated[str, typer.Option(help="SQLAlchemy URL of the trace store.")] = DEFAULT_URL,
+    db: DbOption = DEFAULT_URL,
     question: Annotated[str | None, typer.Option(help=f"One of: {', '.join(QUESTIONS)}.")] = None,
     exploration: Annotated[str, typer.Option(help="The exploration (id, id prefix or name) that --question and "
                                                   ":exploration mean.")] = "latest",
@@ -70,8 +72,8 @@ def query_command(
                 title = f"{title}: exploration {row['name'] or row['key']}"
         try:
             columns, rows = store.query(sql, limit + 1, params, seconds=timeout)
-        except StoreError as e:
-            raise bad_input(e.describe()) from None
+        except StoreError:
+            raise   # the app prints it
         except Exception as e:  # the database's own message names the problem (a write is refused here)
             raise bad_input(f"query failed: {str(getattr(e, 'orig', e)).splitlines()[0]}") from None
     finally:

@@ -9,7 +9,8 @@ import typer
 
 from semplan.cli.app import app
 from semplan.cli.common import bad_input, check_writable, out
-from semplan.experiment.report import ReportError, write_report
+from semplan.cli.options import DbOption
+from semplan.experiment.report import write_report
 from semplan.traces.store import DEFAULT_URL
 
 
@@ -18,7 +19,7 @@ def report_command(
     exploration: Annotated[str, typer.Argument(help="An exploration's key, a prefix of it, or 'latest' "
                                                     "(semplan query \"SELECT key, created FROM explorations\").")]
     = "latest",
-    db: Annotated[str, typer.Option(help="SQLAlchemy URL of the trace store.")] = DEFAULT_URL,
+    db: DbOption = DEFAULT_URL,
     output: Annotated[Path, typer.Option("-o", "--output", help="Where to write the page.")] = Path("report.html"),
 ) -> None:
     """Write one self-contained HTML page (no network needed to view it): the instruction and program,
@@ -27,6 +28,6 @@ def report_command(
     check_writable(output, "--output")
     try:
         written = write_report(exploration, output, db=db)
-    except (ReportError, OSError) as e:
+    except OSError as e:   # the file system's message, with the path
         raise bad_input(str(e)) from None
     out.print(f"wrote {written}", markup=False)

@@ -8,23 +8,22 @@ import typer
 
 from semplan.cli.app import app
 from semplan.cli.common import bad_input, print_json
+from semplan.cli.options import DbOption
+from semplan.cli.store import open_store_or_exit
 from semplan.cli.tree import print_tree
-from semplan.traces.store import DEFAULT_URL, StoreError, TraceStore, tree_from_rows
+from semplan.traces.store import DEFAULT_URL, tree_from_rows
 
 
 @app.command("show")
 def show_command(
     run_id: Annotated[int, typer.Argument(help="A run's id in the trace store (semplan query "
                                                 "\"SELECT id, seed, pattern FROM runs\").")],
-    db: Annotated[str, typer.Option(help="SQLAlchemy URL of the trace store.")] = DEFAULT_URL,
+    db: DbOption = DEFAULT_URL,
     as_json: Annotated[bool, typer.Option("--json", help="Print the task tree as JSON.")] = False,
 ) -> None:
     """Print a stored run's task tree: each task's arguments, status, simulated steps, failures and
     which handler took them."""
-    try:
-        store = TraceStore(db, readonly=True)
-    except StoreError as e:
-        raise bad_input(e.describe()) from None
+    store = open_store_or_exit(db)
     try:
         run = store.run_row(run_id)
         if run is None:

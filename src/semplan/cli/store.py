@@ -1,5 +1,5 @@
 """The trace store from the command line: open it for writing or reading (exit 2 when it cannot be),
-and its values as JSON and as table cells."""
+and its values as JSON."""
 
 from __future__ import annotations
 
@@ -9,8 +9,7 @@ from datetime import datetime
 from decimal import Decimal
 from typing import Any
 
-from semplan.cli.common import bad_input
-from semplan.traces.store import StoreError, TraceStore, name_taken
+from semplan.traces.store import TraceStore, name_taken
 
 
 def natural_value(row: dict[str, Any]) -> str:
@@ -24,24 +23,18 @@ def natural_value(row: dict[str, Any]) -> str:
 def check_store(db: str, name: str | None = None, overwrite: bool = False) -> None:
     """Exit 2 now, before any work, if the trace store at ``db`` cannot be opened for writing, or
     already holds an exploration called ``name`` (and it is not to be overwritten)."""
-    try:
-        store = TraceStore(db)
-    except StoreError as e:
-        raise bad_input(e.describe()) from None
+    store = TraceStore(db)
     try:
         found = store.exploration_row(name) if name and not overwrite else None
     finally:
         store.close()
     if name is not None and found is not None and found.get("name") == name:
-        raise bad_input(name_taken(name, found["key"]).describe())
+        raise name_taken(name, found["key"])
 
 
 def open_store_or_exit(db: str) -> TraceStore:
-    """The trace store at ``db``, read-only; exit 2 when there is none."""
-    try:
-        return TraceStore(db, readonly=True)
-    except StoreError as e:
-        raise bad_input(e.describe()) from None
+    """The trace store at ``db``, read-only (a ``StoreError`` when there is none: the app exits 2)."""
+    return TraceStore(db, readonly=True)
 
 
 def jsonable(v: Any) -> Any:
@@ -56,12 +49,4 @@ def jsonable(v: Any) -> Any:
         return v.isoformat()
     if isinstance(v, bytes):
         return v.hex()
-    return str(v)
-
-
-def cell(v: Any, digits: int = 2) -> str:
-    if v is None:
-        return "-"
-    if isinstance(v, float):
-        return f"{v:.{digits}f}"
     return str(v)

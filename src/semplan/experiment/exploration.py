@@ -174,6 +174,32 @@ def explore(spec: Spec, runs: int, *, seed: int = 0, vary: tuple[str, tuple[str,
     return exploration
 
 
+@dataclass(frozen=True)
+class ExploreOptions:
+    """How an exploration runs and where it is kept, as one value (``semplan explore``'s options, read
+    once; the paper's replication makes its own): ``runs`` seeds from ``seed`` for every ``vary`` value."""
+
+    runs: int
+    seed: int = 0
+    vary: tuple[str, tuple[str, ...]] | None = None
+    workers: int = 1
+    executor: Executor = Executor.LOCAL
+    ray_address: str | None = None
+    db: str = DEFAULT_URL
+    name: str | None = None
+    resume: str | None = None
+    overwrite: bool = False
+    force_workers: bool = False
+    limits: Limits = DEFAULT_LIMITS
+
+    def explore(self, spec: Spec, progress: Progress | None = None) -> Exploration:
+        """``explore`` of ``spec`` with these options (``progress(done, total)`` as runs finish)."""
+        return explore(spec, self.runs, seed=self.seed, vary=self.vary, workers=self.workers,
+                       executor=self.executor, ray_address=self.ray_address, db=self.db, name=self.name,
+                       resume=self.resume, overwrite=self.overwrite, limits=self.limits,
+                       force_workers=self.force_workers, progress=progress)
+
+
 def check_workers(workers: int, executor: Executor | str = Executor.LOCAL, force: bool = False) -> None:
     """At least one worker, and (for local processes) no more than the machine's cores unless ``force``."""
     if executor not in tuple(Executor):

@@ -11,8 +11,8 @@ import json
 import time
 import traceback
 from collections.abc import Iterator
-from contextlib import contextmanager
-from dataclasses import dataclass, field
+from contextlib import ExitStack, contextmanager
+from dataclasses import dataclass, field, replace
 from enum import StrEnum
 from pathlib import Path
 from typing import Any
@@ -21,10 +21,12 @@ from semplan.limits import DEFAULT_LIMITS, Limits
 from semplan.lisp.printer import to_string
 from semplan.lisp.reader import read_all
 from semplan.pipeline import single
+from semplan.pipeline.settings import RunSettings
+from semplan.pipeline.worlds import opened_world
 from semplan.rules import load_rules
 from semplan.semspec import read_semspec
 from semplan.traces.store import store_events, task_rows
-from semplan.world import Scene, World, load_scene
+from semplan.world import Scene
 
 
 class SourceKind(StrEnum):
@@ -89,12 +91,19 @@ class Worker:
 
     def __post_init__(self) -> None:
         start = time.perf_counter()
-        self.world, self.prepared = self._load(dict(self.spec.scene_params))
+        self.worlds = ExitStack()   # every world this worker opened, closed by ``close``
+        self.settings = RunSettings(max_rejections=self.spec.max_rejections, preferred=_preferred(self.spec.preferred),
+                                    limits=self.limits)
+        try:
+            self.world, self.prepared = self._load(dict(self.spec.scene_params))
+        except BaseException:
+            self.worlds.close()
+            raise
         self.scenes: dict[str, tuple[Any, Any]] = {}   # a varied scene parameter's value -> world, program
         self.prepare_s = time.perf_counter() - start
 
     def _load(self, scene_params: dict[str, Any]) -> tuple[Any, Any]:
-        world = World(load_scene(self.spec.scene, scene_params), visuals=False)   # runs are never pictured
+        world = self.worlds.enter_context(opened_world(self.spec.scene, scene_params))   # never pictured
         return world, prepare_spec(self.spec, world.scene)
 
     def _world_for(self, job: Job) -> tuple[Any, Any]:
@@ -116,9 +125,7 @@ class Worker:
         try:
             world, prepared = self._world_for(job)
             bound = {k: v for k, v in params.items() if k not in world.scene.parameters}  # scene ones are built in
-            result = single.run(None, world=world, prepared=prepared, seed=job.seed, params=bound,
-                         max_rejections=self.spec.max_rejections, preferred=_preferred(self.spec.preferred),
-                         limits=self.limits)
+            result = single.project(prepared, world, replace(self.settings, seed=job.seed, params=bound))
         except Exception as e:  # recorded, and the exploration goes on
             return {**base, "status": RunStatus.ERROR, "success": False, "goal_reached": False,
                     "error": f"{type(e).__name__}: {e}\n{traceback.format_exc(limit=3)}",
@@ -145,9 +152,7 @@ class Worker:
         }
 
     def close(self) -> None:
-        for world, _ in [(self.world, None), *self.scenes.values()]:
-            if world is not None:
-                world.close()
+        self.worlds.close()
 
 
 @contextmanager

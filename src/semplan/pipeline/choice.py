@@ -20,13 +20,14 @@ from semplan.language.lexicon import Lexicon
 from semplan.language.parser import parse
 from semplan.lisp.printer import to_string
 from semplan.pipeline.projecting import RunResult
-from semplan.pipeline.single import prepared_from, run
+from semplan.pipeline.settings import RunSettings
+from semplan.pipeline.single import prepared_from, project
+from semplan.pipeline.worlds import opened_world
 from semplan.plan.program import plan_language
 from semplan.rules.interpreter import InterpretationError, interpret_all, knowledge_context
 from semplan.rules.listing import reachable_functions
 from semplan.rules.rulebase import RuleBase, rules_or_shipped
 from semplan.semspec.semspec import Semspec
-from semplan.world.scene import load_scene
 from semplan.world.simulation.world import World
 from semplan.world.spatial.knowledge import SceneKnowledge
 
@@ -140,7 +141,7 @@ def project_candidates(candidates: list[Candidate], world: World, seeds: int, fi
     for c in candidates:
         if c.program is None:
             continue
-        c.runs = [run(None, world=world, prepared=c.program, seed=first_seed + s) for s in range(seeds)]
+        c.runs = [project(c.program, world, RunSettings(seed=first_seed + s)) for s in range(seeds)]
         if not any(r.success for r in c.runs):
             first = next(r for r in c.runs if not r.success)
             c.rejected = f"fails in every projection ({first.failure.describe()})"
@@ -158,23 +159,13 @@ def choose(sentence: str, *, scene: str | Any = "kitchen", seeds: int = 5, rules
            lexicon: Lexicon | None = None, world: World | None = None, first_seed: int = 0) -> Choice:
     """Parse ``sentence``, build and project every candidate, and choose the best one."""
 
-    own = world is None
     if world is None:
-        world = World(scene if not isinstance(scene, str) else load_scene(scene), visuals=False)
-    try:
-        readings = parse(sentence, lexicon=lexicon, scene=world.scene)
-    except BaseException:
-        if own:
-            world.close()
-        raise
-    try:
-        base = rules_or_shipped(rules)
-        candidates = candidates_for(readings, world, base)
-        if len(candidates) > 1:
-            project_candidates(candidates, world, seeds, first_seed)
-    finally:
-        if own:
-            world.close()
+        with opened_world(scene) as own:
+            return choose(sentence, seeds=seeds, rules=rules, lexicon=lexicon, world=own, first_seed=first_seed)
+    readings = parse(sentence, lexicon=lexicon, scene=world.scene)
+    candidates = candidates_for(readings, world, rules_or_shipped(rules))
+    if len(candidates) > 1:
+        project_candidates(candidates, world, seeds, first_seed)
     ranked = rank(candidates)
     viable = [c for c in ranked if c.rejected is None]
     if not viable:

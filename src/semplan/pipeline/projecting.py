@@ -8,11 +8,11 @@ from typing import Any
 
 from semplan.goals.request import Request, RequestCheck, check_request
 from semplan.goals.scene import goal_count
-from semplan.limits import DEFAULT_LIMITS, Limits
 from semplan.lisp.reader import read_all
 from semplan.lisp.source import SourceMap
 from semplan.lisp.types import Symbol, lisp_bool
 from semplan.pipeline.metrics import Metrics
+from semplan.pipeline.settings import RunSettings
 from semplan.plan.context import PlanContext
 from semplan.plan.program import EvalResult, plan_language, run_forms
 from semplan.plan.tasks import Status
@@ -76,25 +76,21 @@ class RunResult:
         }
 
 
-def project_forms(forms: list, world: World, seed: int, *, params: dict | None = None,
-                  language: Any = None, prelude: list | None = None,
-                  render: str | None = None, max_rejections: int = 30,
-                  preferred: dict | None = None, sources: SourceMap | None = None,
-                  view: LiveView | None = None, limits: Limits = DEFAULT_LIMITS,
-                  request: Request | None = None) -> tuple[RunResult, Projection]:
-    """Run program ``forms`` in ``world`` restored for ``seed``; ``params`` bind dynamic variables;
-    ``render`` is a file prefix for PREFIX-start.png, PREFIX-end.png and PREFIX-top.png;
-    ``max_rejections`` consecutive rejected samples exhaust a location generator; ``sources`` say where
-    the code was written (for located messages); ``view`` shows the run in the GUI as it goes; ``limits``
-    bound its evaluation steps, time and call depth; ``request`` is what the instruction asked, checked
-    at the end of the run."""
+def project_forms(forms: list, world: World, settings: RunSettings, *, params: dict | None = None,
+                  language: Any = None, prelude: list | None = None, sources: SourceMap | None = None,
+                  view: LiveView | None = None, request: Request | None = None) -> tuple[RunResult, Projection]:
+    """Run program ``forms`` in ``world`` restored for ``settings.seed`` (with its rejections, preferred
+    poses, limits and pictures: see ``RunSettings``); ``params`` bind dynamic variables (their names
+    with the stars); ``sources`` say where the code was written (for located messages); ``view`` shows
+    the run in the GUI as it goes; ``request`` is what the instruction asked, checked at the end."""
+    seed, render = settings.seed, settings.render
     metrics = Metrics()
-    projection = Projection(world, seed, max_rejections=max_rejections, preferred=preferred, view=view,
-                            observers=(metrics,))
+    projection = Projection(world, seed, max_rejections=settings.max_rejections, preferred=settings.preferred,
+                            view=view, observers=(metrics,))
     if render:
         color_objects(world)
         picture(world, f"{render}-start.png")
-    ctx = PlanContext(language or plan_language(), robot=projection, sources=sources, limits=limits,
+    ctx = PlanContext(language or plan_language(), robot=projection, sources=sources, limits=settings.limits,
                       knowledge=ProjectedKnowledge(projection.resolution))
     ctx.tasks.clock = lambda: world.steps
     if view is not None:
@@ -125,4 +121,4 @@ def project_forms(forms: list, world: World, seed: int, *, params: dict | None =
 
 def project_program(text: str, world: World, seed: int = 0, file: str = "<program>") -> RunResult:
     """Read and run a plan-language program in ``world`` (``ReadError`` propagates)."""
-    return project_forms(read_all(text, file), world, seed)[0]
+    return project_forms(read_all(text, file), world, RunSettings(seed=seed))[0]

@@ -1,7 +1,8 @@
 """One run, end to end: a semspec (interpreted by the rules) or a program, projected in a scene.
 
 ``prepare`` does everything that does not depend on the seed (interpretation included), so many
-seeds reuse one prepared program; ``run`` is the Python API behind ``semplan run``.
+seeds reuse one prepared program; ``project`` projects a prepared program in a world with a run's
+``RunSettings``; ``run`` is the Python API behind ``semplan run`` (keyword-only settings).
 """
 
 from __future__ import annotations
@@ -23,6 +24,8 @@ from semplan.lisp.reader import read, read_located
 from semplan.lisp.source import SourceMap
 from semplan.lisp.types import Symbol
 from semplan.pipeline.projecting import RunResult, project_forms
+from semplan.pipeline.settings import RunSettings
+from semplan.pipeline.worlds import opened_world
 from semplan.plan.program import plan_language
 from semplan.rules.interpreter import Interpretation, interpret, knowledge_context
 from semplan.rules.listing import as_expression, reachable_functions
@@ -32,7 +35,7 @@ from semplan.rules.rulebase import (
 )
 from semplan.semspec.reading import read_semspec
 from semplan.semspec.semspec import Semspec
-from semplan.world.scene import Scene, load_scene
+from semplan.world.scene import Scene
 from semplan.world.simulation.world import World
 from semplan.world.spatial.knowledge import SceneKnowledge
 from semplan.world.views.live import LiveView, color_objects
@@ -129,50 +132,48 @@ def parameter_bindings(params: dict[str, Any], allowed: set[str]) -> dict[str, A
     return out
 
 
-def run(source: Semspec | str | Path | list | None, *, scene: str | Scene = "kitchen", seed: int = 0,
-        params: dict[str, Any] | None = None, rules: RuleBase | None = None, world: World | None = None,
-        render: str | None = None, prepared: Prepared | None = None, max_rejections: int = 30,
-        preferred: dict | None = None, gui: bool = False, speed: float = 1.0, hold: float = 0.0,
-        limits: Limits = DEFAULT_LIMITS) -> RunResult:
-    """Interpret (if a semspec) and project ``source`` in ``scene`` for ``seed``.
+def project(prepared: Prepared, world: World, settings: RunSettings) -> RunResult:
+    """Project ``prepared`` in ``world`` with ``settings``: the core of every run (``run``, the choice
+    among readings and the explorations' workers come here).
 
-    ``params`` bind the program's dynamic variables (``{"max-tray-load": 2}``); pass ``world`` (and
-    ``prepared``) to reuse a loaded scene and an interpreted program across seeds; ``preferred`` maps a
-    support type to poses to try first when placing on it (``{"tray": [(dx, dy, dyaw), ...]}``).
-    ``gui`` shows the run in the PyBullet window (``speed`` 1.0: real time, 0: as fast as it goes) and
-    keeps it open ``hold`` seconds afterwards (< 0: until Enter); the run is the same as without it.
-    ``limits`` bound the run (evaluation steps, wall time, call depth: see ``semplan.limits``).
     A semspec's own goal (what it asks for) is checked at the end (``RunResult.instruction``); a
-    request the scene cannot give raises ``RequestError`` before the run.
-    """
-    own_world = world is None
-    if world is None:
-        world = World(scene if isinstance(scene, Scene) else load_scene(scene), gui=gui,
-                      visuals=gui or render is not None)
-    elif gui and not world.gui:
+    request the scene cannot give raises ``RequestError`` before the run; a parameter the program
+    never reads, or a GUI or pictures the world was not opened for, raise ``ProgramError``."""
+    if settings.gui and not world.gui:
         raise ProgramError("run: gui=True needs a world opened with World(scene, gui=True)")
-    elif render and not world.visuals:
+    if settings.render and not world.visuals:
         raise ProgramError("run: render needs a world with its visuals (opened without visuals=False)")
-    try:
-        if prepared is None:
-            if source is None:
-                raise ProgramError("run: give a source (a semspec, a program) or a prepared program")
-            prepared = prepare(source, world.scene, rules)
-        bindings = parameter_bindings(params or {}, prepared.parameters)
-        view = None
-        if gui:
-            color_objects(world)   # the scene's colours, as in pictures (the looks only)
-            view = LiveView(world, speed)
-        request = request_for(prepared.semspec, world) if prepared.semspec is not None else None
-        result, _ = project_forms(prepared.forms, world, seed, params=bindings, language=prepared.language,
-                                  prelude=prepared.prelude, render=render, max_rejections=max_rejections,
-                                  preferred=preferred, sources=prepared.sources, view=view, limits=limits,
-                                  request=request)
-        if view is not None and hold:
-            view.hold(hold)
-    finally:
-        if own_world:
-            world.close()
+    bindings = parameter_bindings(settings.params, prepared.parameters)
+    view = None
+    if settings.gui:
+        color_objects(world)   # the scene's colours, as in pictures (the looks only)
+        view = LiveView(world, settings.speed)
+    request = request_for(prepared.semspec, world) if prepared.semspec is not None else None
+    result, _ = project_forms(prepared.forms, world, settings, params=bindings, language=prepared.language,
+                              prelude=prepared.prelude, sources=prepared.sources, view=view, request=request)
+    if view is not None and settings.hold:
+        view.hold(settings.hold)
     if prepared.program_text is not None:
         result.extra["program"] = prepared.program_text
     return result
+
+
+def run(source: Semspec | str | Path | list, *, scene: str | Scene = "kitchen", seed: int = 0,
+        params: dict[str, Any] | None = None, rules: RuleBase | None = None, world: World | None = None,
+        render: str | None = None, max_rejections: int = 30, preferred: dict | None = None,
+        gui: bool = False, speed: float = 1.0, hold: float = 0.0, limits: Limits = DEFAULT_LIMITS) -> RunResult:
+    """Interpret (if a semspec) and project ``source`` in ``scene`` for ``seed``: the Python API behind
+    ``semplan run`` (``prepare`` then ``project``, with the settings as keywords).
+
+    ``source``: a ``Semspec``, a path to a ``.semspec`` or ``.lisp`` file, semspec text, program text,
+    or read forms. Pass ``world`` to reuse a loaded scene (it is not closed); else ``scene`` is opened
+    for this run. The other keywords are ``RunSettings``' fields. To project one prepared program for
+    many seeds, call ``prepare`` once and ``project`` per seed.
+    """
+    settings = RunSettings(seed=seed, params=dict(params or {}), preferred=preferred,
+                           max_rejections=max_rejections, limits=limits, render=render, gui=gui, speed=speed,
+                           hold=hold)
+    if world is not None:
+        return project(prepare(source, world.scene, rules), world, settings)
+    with opened_world(scene, gui=gui, visuals=render is not None) as own:
+        return project(prepare(source, own.scene, rules), own, settings)

@@ -250,7 +250,9 @@ class TraceStore:
         deadline = time.monotonic() + seconds
         with self.engine.connect() as conn:
             if conn.dialect.name == "postgresql":   # read-only transactions: see readonly_engine
-                conn.execute(text(f"SET LOCAL statement_timeout = {max(1, int(seconds * 1000))}"))
+                # SET LOCAL takes no bound parameter; set_config(..., true) is the same, bound
+                conn.execute(text("SELECT set_config('statement_timeout', :ms, true)"),
+                             {"ms": str(max(1, int(seconds * 1000)))})
             elif conn.dialect.name == "sqlite":
                 raw: Any = conn.connection.dbapi_connection   # sqlite3's connection
                 raw.set_progress_handler(lambda: 1 if time.monotonic() > deadline else 0, 20000)
