@@ -325,3 +325,84 @@ def test_the_experiment_package_gives_its_names_when_asked():
     assert set(experiment.__all__) <= set(dir(experiment))
     with pytest.raises(AttributeError):
         experiment.no_such_name  # noqa: B018
+
+
+def test_run_prints_a_failures_message_beside_its_type_and_arguments(tmp_path):
+    """A failure that carries a sentence explaining it (beyond its type and arguments) shows it."""
+    program = tmp_path / "lost.lisp"
+    program.write_text("(go-to (a location (near (an object (name no-such-thing)))))")
+    result = runner.invoke(app, ["run", "--program", str(program)])
+    assert result.exit_code == 1
+    assert "failure: perception-object-not-found (an object (name no-such-thing))" in result.stderr
+    assert "why: no object matches (an object (name no-such-thing))" in result.stderr
+    assert "at: top-level > go-to" in result.stderr
+
+
+def test_run_a_sentence_with_render_writes_the_pictures_and_says_so(tmp_path):
+    prefix = tmp_path / "s"
+    result = runner.invoke(app, ["run", "set the table for two using the tray", "--render", str(prefix)])
+    assert result.exit_code == 0, result.stderr
+    assert f"wrote {prefix}-start.png, {prefix}-end.png, {prefix}-top.png" in result.stdout
+    assert all((tmp_path / f"s-{k}.png").stat().st_size > 0 for k in ("start", "end", "top"))
+
+
+def test_explore_says_what_to_run_as_run_does(tmp_path):
+    """``-f FILE.semspec`` and ``--program FILE.lisp`` as in ``run`` (the positional semspec file still
+    works); a sentence is explored with the words of ``--lexicon``."""
+    from pathlib import Path
+
+    examples = Path(__file__).parent.parent / "examples"
+    db = f"sqlite:///{tmp_path / 'e.sqlite'}"
+    by_option = runner.invoke(app, ["explore", "-f", str(examples / "set-table-for-four-tray.semspec"), "--runs", "1",
+                                    "--db", db, "--json"])
+    assert by_option.exit_code == 0, by_option.stderr
+    by_position = runner.invoke(app, ["explore", str(examples / "set-table-for-four-tray.semspec"), "--runs", "1",
+                                      "--db", db, "--json"])
+    assert by_position.exit_code == 0, by_position.stderr
+    assert json.loads(by_option.stdout)["by_pattern"] == json.loads(by_position.stdout)["by_pattern"]
+    program = runner.invoke(app, ["explore", "--program", str(examples / "set-table-tray.lisp"), "--runs", "1",
+                                  "--db", db, "--json"])
+    assert program.exit_code == 0, program.stderr
+    assert json.loads(program.stdout)["runs"] == 1
+    both = runner.invoke(app, ["explore", "set the table", "-f", str(examples / "set-table.semspec"), "--db", db])
+    assert both.exit_code == 2 and "give an instruction, a semspec with -f" in both.stderr
+
+    words = tmp_path / "words.yaml"
+    words.write_text("verbs:\n  furnish: [dispositivematerialaction, set]\n")
+    unknown = runner.invoke(app, ["explore", "furnish the table for two using the tray", "--runs", "1", "--db", db])
+    assert unknown.exit_code == 2 and "unknown word 'furnish'" in unknown.stderr
+    known = runner.invoke(app, ["explore", "furnish the table for two using the tray", "--lexicon", str(words),
+                                "--runs", "1", "--db", db, "--json"])
+    assert known.exit_code == 0, known.stderr
+    assert json.loads(known.stdout)["runs"] == 1
+    alone = runner.invoke(app, ["explore", "furnish the table", "--no-shipped-lexicon", "--db", db])
+    assert alone.exit_code == 2 and "--no-shipped-lexicon needs --lexicon" in alone.stderr
+
+
+def test_no_command_module_imports_another():
+    """The commands declare options and print: what several share (options, loading, printing) is in
+    modules of its own, never in another command's module."""
+    import ast
+    from pathlib import Path
+
+    from semplan.cli.app import COMMANDS
+
+    commands = {module for module, _ in COMMANDS.values()}
+    folder = Path(__file__).parent.parent / "src" / "semplan" / "cli"
+    for module in commands:
+        tree = ast.parse((folder / (module.rsplit(".", 1)[1] + ".py")).read_text())
+        imported = {node.module for node in ast.walk(tree) if isinstance(node, ast.ImportFrom) and node.module}
+        assert not (imported & (commands - {module})), (module, imported & commands)
+
+
+def test_the_replication_returns_its_figures_and_prints_nothing(tmp_path, capsys):
+    from semplan.experiment.exploration import ExploreOptions
+    from semplan.experiment.replication import Replication, replicate
+
+    db = f"sqlite:///{tmp_path / 'r.sqlite'}"
+    found = replicate(ExploreOptions(2, seed=0, db=db), follow_up=0, plot=str(tmp_path / "p.png"))
+    assert isinstance(found, Replication) and found.runs == 2 and len(found.natural.rows) == 2
+    assert len(found.no_tray.rows) == 2 and [w.runs for w in found.ways] == [2, 2]
+    assert found.stored is None and found.capped is None and found.report is None
+    assert (tmp_path / "p.png").exists()
+    assert capsys.readouterr().out == ""

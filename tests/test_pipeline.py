@@ -6,7 +6,8 @@ import pytest
 
 import semplan
 from semplan.lisp import to_string
-from semplan.pipeline.single import ProgramError, prepare, run
+from semplan.pipeline.settings import RunSettings
+from semplan.pipeline.single import ProgramError, prepare, project
 from semplan.rules import print_listing
 from semplan.semspec import read_semspec_file
 from semplan.world import World, load_scene
@@ -37,7 +38,7 @@ def test_tray_program_has_the_papers_failure_handling(world):
 
 def test_tray_reaches_the_goal_for_95_of_100_seeds(world):
     p = prepared(world, "set-table-for-four-tray.semspec")
-    results = [run(None, world=world, prepared=p, seed=s) for s in range(100)]
+    results = [project(p, world, RunSettings(seed=s)) for s in range(100)]
     reached = [r for r in results if r.success and r.goal_reached]
     assert len(reached) >= 95, [r.failure.describe() for r in results if not r.success]
     assert all(sum(r.metrics.tray_loads) == 4 for r in reached)
@@ -50,13 +51,13 @@ def test_tray_reaches_the_goal_for_95_of_100_seeds(world):
 def test_without_the_tray_one_pick_and_one_place_per_cup(world):
     p = prepared(world, "set-table-for-four.semspec")
     for seed in range(5):
-        r = run(None, world=world, prepared=p, seed=seed)
+        r = project(p, world, RunSettings(seed=seed))
         assert r.success and r.goal_reached
         assert (r.metrics.picks, r.metrics.places, r.metrics.tray_loads) == (4, 4, [])
 
 
 def test_for_two_moves_two_cups(world):
-    r = run(None, world=world, prepared=prepared(world, "set-table-for-two-tray.semspec"), seed=1)
+    r = project(prepared(world, "set-table-for-two-tray.semspec"), world, RunSettings(seed=1))
     assert r.success and r.goal == (2, 4)
     assert sum(r.metrics.tray_loads) == 2
     placed = {o for o, _ in r.metrics.grasps if o.startswith("cup")}
@@ -64,13 +65,13 @@ def test_for_two_moves_two_cups(world):
 
 
 def test_set_the_table_means_the_whole_table_set(world):
-    r = run(None, world=world, prepared=prepared(world, "set-table.semspec"), seed=2)
+    r = project(prepared(world, "set-table.semspec"), world, RunSettings(seed=2))
     assert r.success and r.goal == (4, 4)
 
 
 def test_gently_rebinds_grasp_strength(world):
-    gentle = run(None, world=world, prepared=prepared(world, "set-table-for-four-gently.semspec"), seed=3)
-    plain = run(None, world=world, prepared=prepared(world, "set-table-for-four.semspec"), seed=3)
+    gentle = project(prepared(world, "set-table-for-four-gently.semspec"), world, RunSettings(seed=3))
+    plain = project(prepared(world, "set-table-for-four.semspec"), world, RunSettings(seed=3))
     assert gentle.success and plain.success
     assert {s for _, s in gentle.metrics.grasps} == {0.5}
     assert {s for _, s in plain.metrics.grasps} == {1.0}
@@ -79,11 +80,11 @@ def test_gently_rebinds_grasp_strength(world):
 def test_max_tray_load_parameter(world):
     p = prepared(world, "set-table-for-four-tray.semspec")
     for seed in range(4):
-        r = run(None, world=world, prepared=p, seed=seed, params={"max-tray-load": 1})
+        r = project(p, world, RunSettings(seed=seed, params={"max-tray-load": 1}))
         assert r.success and r.metrics.tray_loads == [1, 1, 1, 1]
     with pytest.raises(ProgramError, match="reads no \\*colour\\*"):
-        run(None, world=world, prepared=p, seed=0, params={"colour": 2})
-    stuck = run(None, world=world, prepared=p, seed=0, params={"max-tray-load": 0})
+        project(p, world, RunSettings(seed=0, params={"colour": 2}))
+    stuck = project(p, world, RunSettings(seed=0, params={"max-tray-load": 0}))
     assert stuck.failure.type.name == "manipulation-failure"
 
 
