@@ -138,7 +138,7 @@ def test_same_results_with_one_and_two_workers(tmp_path):
 def test_pool_workers_start_from_the_scene_the_parent_loaded(tmp_path, monkeypatch):
     """Forked workers get a copy of the parent's loaded scene and prepared program: one world is
     loaded in all (in the parent), and the records are those of one worker."""
-    import semplan.experiment.worker as worker_module
+    import semplan.pipeline.worlds as worker_module   # the one place worlds are opened
 
     log = tmp_path / "loads"
     real = worker_module.World
@@ -157,14 +157,14 @@ def test_pool_workers_start_from_the_scene_the_parent_loaded(tmp_path, monkeypat
 def test_an_unexpected_error_is_recorded_and_the_exploration_goes_on(tmp_path, monkeypatch):
     import semplan.pipeline.single as run_module
 
-    real = run_module.run
+    real = run_module.project
 
-    def flaky(*args, **kwargs):
-        if kwargs.get("seed") == 2:
+    def flaky(prepared, world, settings):
+        if settings.seed == 2:
             raise RuntimeError("the simulator broke")
-        return real(*args, **kwargs)
+        return real(prepared, world, settings)
 
-    monkeypatch.setattr(run_module, "run", flaky)
+    monkeypatch.setattr(run_module, "project", flaky)
     e = explore(spec(), 4, workers=1, db=f"sqlite:///{tmp_path / 'e.sqlite'}")
     status = {r["seed"]: r["status"] for r in e.rows}
     assert status[2] == "error" and all(status[s] != "error" for s in (0, 1, 3))

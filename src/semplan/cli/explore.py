@@ -74,7 +74,8 @@ def spec_from(text: str, name: str, kind: SourceKind, *, scene: str, scene_param
 def explore_command(
     ctx: typer.Context,
     sentence: Annotated[str | None, typer.Argument(
-        help="An English instruction (instead of -f or --program; a path to a .semspec file is taken as -f).")] = None,
+        help="An English instruction (instead of -f or --program; a path to a .semspec file is taken as -f, "
+             "to a .lisp file as --program).")] = None,
     file: SemspecFileOption = None,
     program: ProgramOption = None,
     runs: Annotated[int, typer.Option(min=1, max=1_000_000, help="Seeds per parameter value.")] = 20,

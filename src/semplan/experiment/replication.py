@@ -144,7 +144,7 @@ def go_arounds_by_pattern(db: str, key: str, tables: list[str]) -> dict[str, flo
     """Mean number of go-arounds of ``tables`` per run, by tray pattern (from the stored events)."""
     if not tables:
         return {}
-    names = {f"table_{i}": t for i, t in enumerate(tables)}
+    names = {f"table_{i}": t for i, t in enumerate(tables)}   # one bound parameter per table
     store = TraceStore(db)
     try:
         _, rows = store.query(
