@@ -138,7 +138,7 @@ def test_same_results_with_one_and_two_workers(tmp_path):
 def test_pool_workers_start_from_the_scene_the_parent_loaded(tmp_path, monkeypatch):
     """Forked workers get a copy of the parent's loaded scene and prepared program: one world is
     loaded in all (in the parent), and the records are those of one worker."""
-    import semplan.pipeline.worlds as worker_module   # the one place worlds are opened
+    import semplan.pipeline.worlds as worker_module  # the one place worlds are opened
 
     log = tmp_path / "loads"
     real = worker_module.World
