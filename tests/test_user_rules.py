@@ -157,6 +157,7 @@ def test_a_user_rule_tying_a_shipped_one_overrides_it(my_grasp):
 def test_rules_check_says_a_user_rule_overrides_a_shipped_one(my_grasp):
     mine, _ = my_grasp
     checked = runner.invoke(app, ["rules", "check", str(mine)])
+    assert checked.exit_code == 0 and "0 problem(s), 1 override(s) of shipped rules" in checked.stdout
     assert f"{mine}:2:1: rule mine.rules:2 overrides the shipped rule 2-transport.rules:152 (" in checked.stdout
     assert "2-transport.rules:152)" in checked.stdout and "can never fire" not in checked.stdout
     (problem,) = check_rules(load_rules([mine], shipped=True))

@@ -68,8 +68,8 @@ def rules_check(
     as_json: Annotated[bool, typer.Option("--json", help="Print the problems as JSON.")] = False,
 ) -> None:
     """Load rule files beside the shipped ones and report, with file:line:column, unknown keys, unknown
-    functions, unbound variables, rules that can never fire and idiom rewrite cycles. Exit 2 on a read
-    error, 1 on any problem."""
+    functions, unbound variables, rules that can never fire, idiom rewrite cycles, and (as notes) user rules that override shipped
+    ones. Exit 2 on a read error, 1 on any problem (an override is not one)."""
     if no_shipped_rules and not files:
         raise bad_input("rules check --no-shipped-rules needs the rule files to check")
     base = load_rule_base(files, ontology, shipped=not no_shipped_rules,
@@ -84,6 +84,8 @@ def rules_check(
     else:
         for p in problems:
             out.print(str(p), markup=False)
-        out.print(f"{len(base.rules)} rules, {len(problems)} problem(s)", markup=False)
-    if problems:
+        notes = sum(p.is_note for p in problems)
+        out.print(f"{len(base.rules)} rules, {len(problems) - notes} problem(s)"
+                  + (f", {notes} override(s) of shipped rules" if notes else ""), markup=False)
+    if any(not p.is_note for p in problems):
         raise typer.Exit(1)

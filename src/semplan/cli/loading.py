@@ -46,7 +46,7 @@ def load_rule_base(paths: list[Path] | None, ontology: Path | None, *, shipped: 
     base = load_rules(chosen, load_ontology(ontology, shipped_ontology), shipped=shipped)
     if warn:
         for problem in check_rules(base):
-            err.print(f"warning: {problem}", markup=False)
+            err.print(f"{'note' if problem.is_note else 'warning'}: {problem}", markup=False)
     return base
 
 

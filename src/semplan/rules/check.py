@@ -56,9 +56,15 @@ class Problem:
     def __str__(self) -> str:
         return f"{self.where}: {self.message}"
 
+    @property
+    def is_note(self) -> bool:
+        """Worth saying but not wrong: a user's rule overriding a shipped one is what user files are for."""
+        return self.kind in NOTES
+
 
 KINDS = ("unknown-key", "unknown-function", "unbound-variable", "unknown-failure-type", "redefinition",
          "never-fires", "overrides", "rewrite-cycle")
+NOTES = frozenset({"overrides"})   # kinds that are said but make no check fail
 
 
 def check_rules(base: RuleBase, only: Iterable[str] | None = None, *, language: Language | None = None) -> list[Problem]:
