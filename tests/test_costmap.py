@@ -104,6 +104,27 @@ def test_a_pose_serving_more_targets_ranks_first(world):
     assert both[1] or not any_both
 
 
+def test_a_base_location_near_an_object_described_by_where_it_stands_is_near_that_object(world):
+    described = ("(go-to (a location (near (an object (type cup) (color blue) "
+                 "(on (an object (type table) (name source-table)))))))")
+    result, proj = project_forms(read_all(described), world, 5)
+    assert result.failure is None, result.failure
+    pose = proj.world.robot.pose
+    named, proj = project_forms(read_all("(go-to (a location (near (an object (name cup-3)))))"), world, 5)
+    assert named.failure is None and proj.world.robot.pose == pose    # the blue cup's base pose
+    # only a location's own (on ...) is standing on something
+    on = project_forms(read_all("(go-to (a location (on (an object (name source-table)))))"), world, 5)[0]
+    assert on.failure.type.name == "designator-error" and "cannot stand on" in on.failure.message
+
+
+def test_grasping_an_object_described_by_where_it_stands_holds_it():
+    result = runner.invoke(app, ["run", "grasp the blue cup on the kitchen table", "--json", "--seeds", "2"])
+    assert result.exit_code == 0, result.output
+    data = json.loads(result.stdout)
+    assert data["success"] and data["grasps"][0]["object"] == "cup-3"
+    assert data["instruction_goal"] == {"satisfied": 1, "total": 1, "unmet": []}
+
+
 def test_bad_base_cost_parameters_are_named_failures():
     for value in (0, -1, "x"):
         with pytest.raises(Exception) as e:

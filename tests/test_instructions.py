@@ -181,3 +181,21 @@ def test_a_user_lexicon_adds_sources_people_and_partitives_and_bad_sections_exit
             load_lexicon(bad)
         result = runner.invoke(app, ["parse", "take the cup", "--lexicon", str(bad)])
         assert result.exit_code == 2 and f"{section}: expected a list" in result.stderr
+
+
+def test_finding_furniture_is_driving_to_it_and_seeing_it(kitchen):
+    (s,) = parse("find the dining table", scene=kitchen.scene)
+    near, seen = request_for(s, kitchen).conditions
+    assert (near.relation, near.target) == ("robot-near", "destination-table")
+    assert (seen.relation, seen.candidates) == ("perceived", ("destination-table",))
+    (s,) = parse("find the red cup", scene=kitchen.scene)
+    assert [c.relation for c in request_for(s, kitchen).conditions] == ["perceived"]
+    result = runner.invoke(app, ["run", "find the dining table", "--json", "--seeds", "2"])
+    assert result.exit_code == 0, result.output
+    data = json.loads(result.stdout)
+    assert data["success"] and data["navigations"] == 1 and data["picks"] == 0
+    assert data["instruction_goal"] == {"satisfied": 2, "total": 2, "unmet": []}
+    # furniture is still not something to pick up or move
+    (s,) = parse("pick up the dining table", scene=kitchen.scene)
+    with pytest.raises(RequestError, match="furniture"):
+        request_for(s, kitchen)

@@ -449,3 +449,26 @@ def test_paths_with_the_precomputed_corner_graph_are_the_same_paths(boxes, start
     bounds = Rect(-4, -3, 4, 3)
     graph = corner_graph(obstacles, bounds)
     assert shortest_path(start, goal, obstacles, bounds, graph) == _reference_path(start, goal, obstacles, bounds)
+
+
+# -- objects described by where they stand ----------------------------------------------------------------
+
+def test_an_object_described_by_where_it_stands_is_what_stands_there_now(world):
+    program = """
+      (defvar *cup* (an object (name cup-2)))
+      (defvar *tray* (an object (type tray)))
+      (go-to (a location (near *cup*))) (pick *cup*)
+      (go-to (a location (near *tray*)))
+      (place *cup* (a location (on *tray*)))
+      (list (an object (type cup) (on (an object (type tray))))
+            (an object (type cup) (color yellow) (on (an object (type table) (name source-table))))
+            (an object (type table) (with (an object (type tray)))))"""
+    result, projection = run(world, program)
+    assert result.failure is None, result.failure
+    names = [projection.resolution.resolve_object(d).name for d in result.result.value]
+    assert names == ["cup-2", "cup-4", "source-table"]   # the cup put on the tray; the tray's table
+    # on the table through the tray that carries it, and not on a table it does not stand on
+    assert {"tray", "source-table"} <= world.resting_on("cup-2")
+    gone = run(world, "(perceive (an object (type cup) (on (an object (name destination-table)))))")[0]
+    assert gone.failure is not None and gone.failure.type.name == "perception-object-not-found"
+    assert "no visible object matches" in gone.failure.message

@@ -149,8 +149,7 @@ def _conditions(s: Semspec, world: World) -> list[Condition] | None:
             raise RequestError(f"{phrase(actee)}: the gripper holds one thing at a time, not {count}")
         return [Condition("holds", names, 1, None, f"holding {phrase(actee)}")]
     if process == "dispositivematerialaction" and verb == "find":
-        names, count = _denoted(actee, world)
-        return [Condition("perceived", names, count, None, f"{phrase(actee)} seen")]
+        return _found(actee, world)
     if process == "nonaffectingdirectedmotion" and verb == "go":
         where = s.get("destination")
         if isinstance(where, Designator) and where.properties:
@@ -169,6 +168,19 @@ def _conditions(s: Semspec, world: World) -> list[Condition] | None:
                                f"not for {n}")
         return [Condition("at", (g.object,), 1, g.location, f"{g.object} at {g.location}") for g in goal[:n]]
     return None
+
+
+def _found(actee: Any, world: World) -> list[Condition]:
+    """Finding a thing is seeing it; finding furniture (which does not come to the robot) is driving to
+    it and seeing it. Objects come first where a phrase may mean either."""
+    names, count = _denoted(actee, world, movable=False)
+    furniture = {f.name for f in world.scene.furniture}
+    seen = f"{phrase(actee)} seen"
+    if not furniture.issuperset(names):
+        names, count = _denoted(actee, world)
+        return [Condition("perceived", names, count, None, seen)]
+    return [Condition("robot-near", (), 1, names[0], f"the robot at {phrase(actee)}"),
+            Condition("perceived", names, count, None, seen)]
 
 
 def _check_manner(manner: Any, world: World) -> None:
@@ -248,7 +260,7 @@ def _met(c: Condition, world: World, state: RunState, perceived: Collection[str]
         return sum(item_holds(world, state, g) for g in world.scene.goal
                    if g.object in c.candidates and g.location == c.target)
     if c.relation in ("on", "in"):
-        return sum(str(c.target) in resting_on(world, n) for n in placed)
+        return sum(str(c.target) in world.resting_on(n) for n in placed)
     target = world.bodies[str(c.target)]
     yaw = world.scene.robot.start[2]
     out = 0
@@ -265,20 +277,3 @@ def _met(c: Condition, world: World, state: RunState, perceived: Collection[str]
 def _gap(a: Rect, b: Rect) -> float:
     """The horizontal distance between two footprints (0 when they overlap)."""
     return math.hypot(max(a.x0 - b.x1, b.x0 - a.x1, 0.0), max(a.y0 - b.y1, b.y0 - a.y1, 0.0))
-
-
-def resting_on(world: World, name: str) -> set[str]:
-    """Everything ``name`` stands on, directly or through what carries it (a cup on the tray on the
-    table is on both): the bodies under its centre whose top is at its bottom (a tray's rim may be up
-    to 6 cm above the floor a cup stands on)."""
-    body = world.bodies[name]
-    (x, y, _), _ = world.pose(body.id)
-    bottom = world.aabb(body.id)[0][2]
-    out = set()
-    for other in world.bodies.values():
-        if other.id == body.id:
-            continue
-        lo, hi = world.aabb(other.id)
-        if lo[0] <= x <= hi[0] and lo[1] <= y <= hi[1] and hi[2] - 0.06 <= bottom <= hi[2] + 0.03:
-            out.add(other.name)
-    return out

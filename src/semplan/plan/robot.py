@@ -4,7 +4,7 @@
 ``robot-pose`` are task-tree nodes that delegate to ``ctx.robot`` (the PyBullet projection, a real
 robot), and so do ``reference`` and ``next-solution`` (designator resolution). ``WorldKnowledge``: what
 the rules may ask about the scene (``scene-objects``, ``goal-objects``, ``goal-locations``,
-``support-of``, ``objects-for``, ``places-for``), answered by ``ctx.knowledge`` (the scene's
+``support-of``, ``objects-for``, ``things-for``, ``places-for``), answered by ``ctx.knowledge`` (the scene's
 description while interpreting; while a run is projected, that description with what an object
 stands on read from the world). Without them, they fail with ``no-world``.
 
@@ -70,6 +70,8 @@ class WorldKnowledge(Protocol):
     def support_of(self, ctx: Any, obj: Any) -> Symbol: ...
 
     def objects_for(self, ctx: Any, desig: Any) -> tuple: ...
+
+    def things_for(self, ctx: Any, desig: Any) -> tuple: ...
 
     def places_for(self, ctx: Any, location: Any, what: Any) -> tuple: ...
 
@@ -164,6 +166,7 @@ def plan_builtins() -> dict[Symbol, Builtin]:
     out[Symbol("reference")] = Builtin("reference", _reference, needs_context=True, simulator=True)
     for name, method in (("scene-objects", "scene_objects"), ("goal-objects", "goal_objects"),
                          ("goal-locations", "goal_locations"), ("support-of", "support_of"),
-                         ("objects-for", "objects_for"), ("places-for", "places_for")):
+                         ("objects-for", "objects_for"), ("things-for", "things_for"),
+                         ("places-for", "places_for")):
         out[Symbol(name)] = Builtin(name, _asking(method, name), needs_context=True, simulator=True)
     return out

@@ -310,6 +310,22 @@ class World:
                 out.extend(self.children(state, child))
         return out
 
+    def resting_on(self, name: str) -> set[str]:
+        """Everything ``name`` stands on now, directly or through what carries it (a cup on the tray on
+        the table is on both): the bodies under its centre whose top is at its bottom (a tray's rim may
+        be up to 6 cm above the floor a cup stands on)."""
+        body = self.bodies[name]
+        (x, y, _), _ = self.pose(body.id)
+        bottom = self.aabb(body.id)[0][2]
+        out = set()
+        for other in self.bodies.values():
+            if other.id == body.id:
+                continue
+            lo, hi = self.aabb(other.id)
+            if lo[0] <= x <= hi[0] and lo[1] <= y <= hi[1] and hi[2] - 0.06 <= bottom <= hi[2] + 0.03:
+                out.add(other.name)
+        return out
+
     def settle(self, bid: int, max_steps: int = 120) -> tuple[float, float]:
         """Simulate until ``bid`` is at rest; return how far it moved (m) and tilted (rad).
 

@@ -25,7 +25,7 @@ def object_designator(name: str, type_: str) -> Designator:
 
 class SceneKnowledge:
     """Answers the knowledge builtins (scene-objects, goal-objects, goal-locations, objects-for,
-    places-for) from a scene."""
+    things-for, places-for) from a scene."""
 
     def __init__(self, scene: Scene) -> None:
         self.scene = scene
@@ -33,6 +33,9 @@ class SceneKnowledge:
 
     def objects_for(self, ctx: Any, desig: Any) -> tuple:
         return self.describing.objects_for(ctx, desig)
+
+    def things_for(self, ctx: Any, desig: Any) -> tuple:
+        return self.describing.things_for(ctx, desig)
 
     def places_for(self, ctx: Any, location: Any, what: Any) -> tuple:
         return self.describing.places_for(ctx, location, what)
@@ -190,6 +193,22 @@ class Describing:
         except DescriptionError as e:
             return _fail(desig, str(e))
         types = {o.name: o.type for o in self.scene.objects}
+        return tuple(object_designator(n, types[n]) for n in names[:count])
+
+    def things_for(self, ctx: Any, desig: Any) -> tuple:
+        """Designators, by name, for the objects or the furniture a phrase asks for: what the robot may
+        look for (finding a table is driving to it and seeing it), where ``objects-for`` is what it may
+        move. Objects come first: "the thing on the tray" is an object when one is there."""
+        if not isinstance(desig, Designator) and not (type(desig) is tuple and desig):
+            return _fail(desig, f"things-for: expected an object designator, got {to_string(desig)}")
+        try:
+            names, count = self.denoted(desig, movable=False)
+            furniture = {f.name for f in self.scene.furniture}
+            if not furniture.issuperset(names):
+                names, count = self.denoted(desig)
+        except DescriptionError as e:
+            return _fail(desig, str(e))
+        types = {o.name: o.type for o in (*self.scene.objects, *self.scene.furniture)}
         return tuple(object_designator(n, types[n]) for n in names[:count])
 
     def support_meant(self, names: tuple[str, ...]) -> str:

@@ -21,6 +21,7 @@ from semplan.world.simulation.world import Body, RunState, World, yaw_quat
 from semplan.world.spatial.samples import Sample, Solutions
 
 CLEARANCE = 0.01        # m between placed objects
+RELATIONS = ("on", "in", "with")   # an object described by where it stands, or by what stands on it
 FOV = math.radians(60)
 
 
@@ -47,21 +48,7 @@ class Resolution:
         bound = self.state.bindings.get(id(desig))
         if bound is not None:
             return self.world.bodies[bound[1]]
-        wanted = {}
-        for prop in desig.properties:
-            key = prop[0].name
-            if key not in ("type", "name", "color", "colour"):
-                raise failure("designator-error", desig, message=f"unknown object property {key} "
-                                                                 f"(known: type, name, color)")
-            value = prop[1]
-            wanted["color" if key == "colour" else key] = value.name if type(value) is Symbol else \
-                to_string(value, readably=False)
-        asked = tuple(wanted.items())
-        matches = self._matching.get(asked)
-        if matches is None:   # the scene's bodies and what they are do not change in a run
-            matches = self._matching[asked] = [
-                b for b in self.world.bodies.values()
-                if all((b.name if k == "name" else b.type if k == "type" else b.color) == v for k, v in wanted.items())]
+        matches = self.matching(desig)
         if visible_only:
             matches = [b for b in matches if self.visible(b)]
         if not matches:
@@ -71,6 +58,46 @@ class Resolution:
         body = next((b for b in matches if b.name not in taken), matches[0])
         self.state.bind(desig, body.name)
         return body
+
+    def matching(self, desig: Designator) -> list[Body]:
+        """The bodies an object designator describes now, without binding it: its type, name and colour,
+        and where it stands (``(on X)``, ``(in X)``: on what X describes, directly or on what carries
+        it; ``(with X)``: what X stands on), as the world is at this moment."""
+        wanted, where = {}, []
+        for prop in desig.properties:
+            key = prop[0].name
+            if key in RELATIONS:
+                where.append((key, prop[1]))
+                continue
+            if key not in ("type", "name", "color", "colour"):
+                raise failure("designator-error", desig, message=f"unknown object property {key} "
+                                                                 f"(known: type, name, color, {', '.join(RELATIONS)})")
+            value = prop[1]
+            wanted["color" if key == "colour" else key] = value.name if type(value) is Symbol else \
+                to_string(value, readably=False)
+        asked = tuple(wanted.items())
+        matches = self._matching.get(asked)
+        if matches is None:   # the scene's bodies and what they are do not change in a run
+            matches = self._matching[asked] = [
+                b for b in self.world.bodies.values()
+                if all((b.name if k == "name" else b.type if k == "type" else b.color) == v for k, v in wanted.items())]
+        for relation, value in where:
+            places = {b.name for b in self._related(value, desig)}
+            if relation == "with":   # the table with the tray: what the tray stands on
+                holders = set().union(*(self.world.resting_on(p) for p in places))
+                matches = [b for b in matches if b.name in holders]
+            else:
+                matches = [b for b in matches if places & self.world.resting_on(b.name)]
+        return matches
+
+    def _related(self, value: Any, desig: Designator) -> list[Body]:
+        """The bodies a relation's value names: an object designator's matches, or a body's name."""
+        if type(value) is Designator and value.kind.name == "object":
+            return self.matching(value)
+        if type(value) is Symbol and value.name in self.world.bodies:
+            return [self.world.bodies[value.name]]
+        raise failure("designator-error", desig, message=f"where it stands: expected an object designator or "
+                                                         f"a body's name, got {to_string(value)}")
 
     def resolved_object(self, desig: Designator, body: Body) -> Designator:
         """``desig`` with what resolution found: the object's name and pose (bound to the same object)."""
