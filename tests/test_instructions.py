@@ -199,3 +199,43 @@ def test_finding_furniture_is_driving_to_it_and_seeing_it(kitchen):
     (s,) = parse("pick up the dining table", scene=kitchen.scene)
     with pytest.raises(RequestError, match="furniture"):
         request_for(s, kitchen)
+
+
+def test_each_step_of_a_chain_is_checked_when_that_step_ends(kitchen):
+    said = "go to the kitchen table, find the cup and put it on the dining table"
+    (s,) = parse(said, scene=kitchen.scene)
+    request = request_for(s, kitchen)
+    assert request.shape == (0, (1, 2)) and request.steps == 3
+    assert [(c.relation, c.step) for c in request.conditions] == [("robot-near", 0), ("perceived", 1), ("on", 2)]
+    result = runner.invoke(app, ["run", said, "--json", "--seeds", "2"])
+    assert result.exit_code == 0, result.output
+    data = json.loads(result.stdout)
+    assert data["success"] and data["instruction_goal"] == {"satisfied": 3, "total": 3, "unmet": []}
+    x, _ = data["path"][-1]
+    assert x > 0.0        # it did end at the dining table: the kitchen table was asked of the first step
+
+
+def test_a_steps_task_is_found_by_the_chains_shape_and_checked_when_it_closes():
+    from semplan.goals.request import Condition, Request
+    from semplan.goals.steps import StepEnds
+    from semplan.plan.tasks import Kind, Status, TaskTree
+
+    request = Request(tuple(Condition("robot-near", (), 1, "t", f"step {i}", step=i) for i in range(3)), (0, (1, 2)))
+    tree, clock = TaskTree(), iter(range(100))
+    steps = StepEnds(request, lambda c: next(clock))
+    tree.on_close = steps.closed
+
+    def call(name, inner=()):
+        node = tree.open(name, ())
+        for make in inner:
+            make()
+        tree.close(node, Status.SUCCEEDED)
+
+    def plan():
+        tree.close(tree.open("go-to", (), Kind.PLAN), Status.SUCCEEDED)
+
+    call("in-order", [lambda: call("go-there", [plan]),
+                      lambda: call("in-order", [lambda: call("find-object", [plan, lambda: call("helper")]),
+                                                lambda: call("perform", [lambda: call("transport", [plan])])])])
+    # measured once per step, in the order the steps ended: never for a task inside a step or the chain
+    assert steps.met == {0: 0, 1: 1, 2: 2}

@@ -1,6 +1,8 @@
 """What an instruction asks for: the conditions its semspec says must hold when the robot is done
 (which objects end where, what the robot holds, where it stands), derived before any projection and
 checked after each one, so a reading is judged by what the sentence asked and not by the scene's goal.
+A chain of commands asks each step's conditions of the moment that step is done (``steps.StepEnds``
+checks them then; what ended no step is checked at the end of the run).
 
 A request the scene cannot give (an object it does not have, nobody to bring a thing to, a tray put on
 itself) is refused with ``RequestError`` before anything runs.
@@ -9,9 +11,9 @@ itself) is refused with ``RequestError`` before anything runs.
 from __future__ import annotations
 
 import math
-from collections.abc import Collection, Sequence
-from dataclasses import dataclass
-from typing import Any
+from collections.abc import Collection, Mapping, Sequence
+from dataclasses import dataclass, replace
+from typing import Any, TypeAlias
 
 from semplan.errors import SemplanError
 from semplan.goals.scene import item_holds
@@ -31,20 +33,25 @@ WORDS = {"leftof": "left of", "rightof": "right of", "infront": "in front of"}
 MOVING = ("move", "bring", "carry", "take", "put", "place", "transport")
 
 
+Shape: TypeAlias = "int | tuple[Shape, Shape]"   # a chain's steps: a step's number, or (first, then)
+
+
 class RequestError(SemplanError, ValueError):
     """An instruction that asks for what the scene does not have: names what is missing."""
 
 
 @dataclass(frozen=True)
 class Condition:
-    """``count`` of the ``candidates`` (object names) must stand in ``relation`` to ``target`` at the
-    end; ``phrase`` is how the instruction said it. Robot conditions have no candidates."""
+    """``count`` of the ``candidates`` (object names) must stand in ``relation`` to ``target`` when
+    step ``step`` of the instruction is done; ``phrase`` is how the instruction said it. Robot
+    conditions have no candidates."""
 
     relation: str          # on in near leftof rightof infront behind at holds perceived robot-near at-a-time
     candidates: tuple[str, ...]
     count: int
     target: str | int | None
     phrase: str
+    step: int = 0          # which command of a chain asked for it (in the order said)
 
     @property
     def slot(self) -> tuple:
@@ -62,9 +69,16 @@ class Condition:
 
 @dataclass(frozen=True)
 class Request:
-    """The conditions an instruction asks for, in the order it asked."""
+    """The conditions an instruction asks for, in the order it asked; ``shape`` is how its commands
+    are chained (a single command: step 0)."""
 
     conditions: tuple[Condition, ...]
+    shape: Shape = 0
+
+    @property
+    def steps(self) -> int:
+        """How many commands the instruction chains."""
+        return _count_steps(self.shape)
 
     @property
     def total(self) -> int:
@@ -100,14 +114,36 @@ def request_for(semspec: Any, world: World) -> Request | None:
     semplan can check (a rule author's own keys). Raises ``RequestError`` for what the scene lacks."""
     if not isinstance(semspec, Semspec):
         return None
-    conditions = _conditions(semspec, world)
-    if conditions is None:
+    found = _chained(semspec, world, [0])
+    if found is None:
         return None
+    conditions, shape = found
     kept: list[Condition] = []
     for c in conditions:   # a later command about the same thing replaces the earlier one
         kept = [k for k in kept if not _replaces(c, k)]
         kept.append(c)
-    return Request(tuple(kept))
+    return Request(tuple(kept), shape)
+
+
+def _count_steps(shape: Shape) -> int:
+    return 1 if isinstance(shape, int) else _count_steps(shape[0]) + _count_steps(shape[1])
+
+
+def _chained(s: Semspec, world: World, counter: list[int]) -> tuple[list[Condition], Shape] | None:
+    """The conditions of a command or a chain of them, each marked with its step, and the chain's
+    shape; ``counter`` numbers the steps in the order said."""
+    if s.get("conjunction") is not None:
+        first, then = s.get("first"), s.get("then")
+        if not isinstance(first, Semspec) or not isinstance(then, Semspec):
+            return None
+        a, b = _chained(first, world, counter), _chained(then, world, counter)
+        return None if a is None or b is None else (a[0] + b[0], (a[1], b[1]))
+    step = counter[0]
+    counter[0] += 1
+    conditions = _conditions(s, world)
+    if conditions is None:
+        return None
+    return [replace(c, step=step) for c in conditions], step
 
 
 def _replaces(later: Condition, earlier: Condition) -> bool:
@@ -121,12 +157,7 @@ def _replaces(later: Condition, earlier: Condition) -> bool:
 
 
 def _conditions(s: Semspec, world: World) -> list[Condition] | None:
-    if s.get("conjunction") is not None:
-        first, then = s.get("first"), s.get("then")
-        if not isinstance(first, Semspec) or not isinstance(then, Semspec):
-            return None
-        a, b = _conditions(first, world), _conditions(then, world)
-        return None if a is None or b is None else a + b
+    """The conditions of one command."""
     if s.get("recipient") is not None:
         who = to_string(s.get("recipient"), readably=False)
         raise RequestError(f"nobody in the scene to bring things to ({who!r}): the scene has no person; "
@@ -233,19 +264,24 @@ def _area(world: World, name: str) -> float:
 
 # -- checking ---------------------------------------------------------------------------------
 def check_request(request: Request, world: World, state: RunState, *, perceived: Collection[str] = (),
-                  loads: Sequence[int] = ()) -> RequestCheck:
-    """Which of ``request``'s conditions hold in ``world`` now (after the run): ``state`` says what the
-    gripper holds, ``perceived`` names the objects the camera found, ``loads`` what each tray trip carried."""
+                  loads: Sequence[int] = (), ended: Mapping[int, int] | None = None) -> RequestCheck:
+    """Which of ``request``'s conditions hold: ``ended`` maps a condition's index to how many of its
+    objects held when its step ended (``steps.StepEnds``); the others are checked in ``world`` now
+    (after the run): ``state`` says what the gripper holds, ``perceived`` names the objects the camera
+    found, ``loads`` what each tray trip carried."""
     satisfied, unmet = 0, []
-    for c in request.conditions:
-        met = min(c.count, _met(c, world, state, perceived, loads))
+    for i, c in enumerate(request.conditions):
+        met = ended[i] if ended is not None and i in ended else condition_met(c, world, state, perceived, loads)
+        met = min(c.count, met)
         satisfied += met
         if met < c.count:
             unmet.append(c.phrase if c.count == 1 else f"{c.phrase} ({met} of {c.count})")
     return RequestCheck(satisfied, request.total, tuple(unmet))
 
 
-def _met(c: Condition, world: World, state: RunState, perceived: Collection[str], loads: Sequence[int]) -> int:
+def condition_met(c: Condition, world: World, state: RunState, perceived: Collection[str],
+                  loads: Sequence[int]) -> int:
+    """How many of ``c``'s objects stand as it asks in ``world`` now (1 or 0 for the robot's own)."""
     if c.relation == "holds":
         return int(state.held in c.candidates)
     if c.relation == "perceived":

@@ -6,8 +6,9 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any
 
-from semplan.goals.request import Request, RequestCheck, check_request
+from semplan.goals.request import Condition, Request, RequestCheck, check_request, condition_met
 from semplan.goals.scene import goal_count
+from semplan.goals.steps import StepEnds
 from semplan.limits import DEFAULT_LIMITS, Limits
 from semplan.lisp.reader import read_all
 from semplan.lisp.source import SourceMap
@@ -109,12 +110,20 @@ def project_forms(forms: list, world: World, seed: int, *, params: dict | None =
                                             Symbol(value) if isinstance(value, str) else value)
     for name, value in (params or {}).items():  # --param wins over both
         ctx.dynamic[Symbol(name)] = value
+    steps = None
+    if request is not None and request.steps > 1:   # a chain: each step's conditions when it ends
+
+        def measure(c: Condition) -> int:
+            return condition_met(c, world, projection.state, {name for name, _ in metrics.perceptions},
+                                 metrics.tray_loads)
+        steps = StepEnds(request, measure)
+        ctx.tasks.on_close = steps.closed
     result = run_forms(forms, ctx)
     metrics.go_arounds = {b.name: go_arounds(metrics.path, world.footprint(b.id))
                           for b in world.bodies.values() if not b.movable}
     checked = None if request is None else check_request(
         request, world, projection.state, perceived={name for name, _ in metrics.perceptions},
-        loads=metrics.tray_loads)
+        loads=metrics.tray_loads, ended=steps.met if steps is not None else None)
     run = RunResult(seed, result, metrics, goal_count(world, projection.state), instruction=checked)
     if render:
         picture(world, f"{render}-end.png")

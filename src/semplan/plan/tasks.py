@@ -192,6 +192,7 @@ class TaskTree:
         self.current = self.root
         self.clock: Callable[[], int] = _no_clock      # the robot's simulated steps so far
         self.on_open: Callable[[TaskNode], None] | None = None   # an observer (a live view)
+        self.on_close: Callable[[TaskNode], None] | None = None  # an observer (when a step of a chain ends)
 
     def open(self, name: str, args: tuple, kind: Kind = Kind.CALL, parent: TaskNode | None = None) -> TaskNode:
         self.seq += 1
@@ -220,6 +221,8 @@ class TaskTree:
         if resume is None:
             resume = node.parent if node.parent is not None else self.root
         self.current = resume
+        if self.on_close is not None:
+            self.on_close(node)
 
     def finish(self, status: Status, fail: Any = None, result: Any = None) -> None:
         """Close the root when the whole program is done."""

@@ -208,7 +208,7 @@ class Describing:
                 names, count = self.denoted(desig)
         except DescriptionError as e:
             return _fail(desig, str(e))
-        types = {o.name: o.type for o in (*self.scene.objects, *self.scene.furniture)}
+        types = {o.name: o.type for o in self.scene.objects} | {f.name: f.type for f in self.scene.furniture}
         return tuple(object_designator(n, types[n]) for n in names[:count])
 
     def support_meant(self, names: tuple[str, ...]) -> str:
