@@ -239,3 +239,44 @@ def test_a_steps_task_is_found_by_the_chains_shape_and_checked_when_it_closes():
                                                 lambda: call("perform", [lambda: call("transport", [plan])])])])
     # measured once per step, in the order the steps ended: never for a task inside a step or the chain
     assert steps.met == {0: 0, 1: 1, 2: 2}
+
+
+def test_what_an_earlier_step_puts_somewhere_is_there_for_the_later_steps(kitchen):
+    said = "put the red cup on the dining table, then pick up the cup on the dining table"
+    (s,) = parse(said, scene=kitchen.scene)
+    assert [c.relation for c in request_for(s, kitchen).conditions] == ["holds"]
+    result = runner.invoke(app, ["run", said, "--json", "--seeds", "2"])
+    assert result.exit_code == 0, result.output
+    data = json.loads(result.stdout)
+    assert data["success"] and [g["object"] for g in data["grasps"]] == ["cup-1", "cup-1"]   # the red cup, twice
+    assert data["instruction_goal"] == {"satisfied": 1, "total": 1, "unmet": []}
+    # through what carries it: the cup put on the tray is on the dining table once the tray is
+    (s,) = parse("move the red cup to the tray, then move the tray to the dining table, then find the cup "
+                 "on the dining table", scene=kitchen.scene)
+    assert request_for(s, kitchen).conditions[-1].candidates == ("cup-1",)
+    # with no earlier step to put one there, it is still refused
+    for alone in ("pick up the cup on the dining table", "put the red cup on the tray, then find the cup "
+                  "on the dining table"):
+        (s,) = parse(alone, scene=kitchen.scene)
+        with pytest.raises(RequestError, match="no cup on destination-table"):
+            request_for(s, kitchen)
+
+
+def test_objects_for_describes_what_only_a_later_moment_may_have_there(kitchen):
+    from semplan.lisp import Designator, Failure, Symbol
+    from semplan.world.spatial.knowledge import Describing
+
+    def thing(*props):
+        return Designator("an", Symbol("object"), tuple((Symbol(k), Symbol(v) if isinstance(v, str) else v)
+                                                        for k, v in props))
+
+    describing = Describing(kitchen.scene)
+    dining, tray = thing(("name", "destination-table")), thing(("type", "tray"))
+    (found,) = describing.objects_for(None, thing(("type", "cup"), ("on", dining)))
+    assert to_string(found) == "(an object (type cup) (on (an object (name destination-table))))"
+    assert len(describing.objects_for(None, thing(("type", "cup"), ("quantity", 2), ("on", tray)))) == 2
+    for missing in (thing(("type", "cup"), ("color", "white"), ("on", tray)),   # no white cup at all
+                    thing(("type", "cup"), ("quantity", "all"), ("on", tray)),  # how many is unknown
+                    thing(("type", "cup"), ("quantity", 5), ("on", tray))):     # more than there are
+        with pytest.raises(Failure):
+            describing.objects_for(None, missing)

@@ -114,7 +114,7 @@ def request_for(semspec: Any, world: World) -> Request | None:
     semplan can check (a rule author's own keys). Raises ``RequestError`` for what the scene lacks."""
     if not isinstance(semspec, Semspec):
         return None
-    found = _chained(semspec, world, [0])
+    found = _chained(semspec, world, Describing(world.scene), [0])
     if found is None:
         return None
     conditions, shape = found
@@ -129,21 +129,41 @@ def _count_steps(shape: Shape) -> int:
     return 1 if isinstance(shape, int) else _count_steps(shape[0]) + _count_steps(shape[1])
 
 
-def _chained(s: Semspec, world: World, counter: list[int]) -> tuple[list[Condition], Shape] | None:
+def _chained(s: Semspec, world: World, describing: Describing,
+             counter: list[int]) -> tuple[list[Condition], Shape] | None:
     """The conditions of a command or a chain of them, each marked with its step, and the chain's
-    shape; ``counter`` numbers the steps in the order said."""
+    shape; ``describing`` knows where earlier commands may have put things by now (a later command's
+    "the cup on the dining table" may be the one an earlier one put there); ``counter`` numbers the
+    steps in the order said."""
     if s.get("conjunction") is not None:
         first, then = s.get("first"), s.get("then")
         if not isinstance(first, Semspec) or not isinstance(then, Semspec):
             return None
-        a, b = _chained(first, world, counter), _chained(then, world, counter)
+        a = _chained(first, world, describing, counter)
+        b = _chained(then, world, describing, counter)
         return None if a is None or b is None else (a[0] + b[0], (a[1], b[1]))
     step = counter[0]
     counter[0] += 1
-    conditions = _conditions(s, world)
+    conditions = _conditions(s, world, describing)
     if conditions is None:
         return None
+    _moved_by(conditions, world, describing)
     return [replace(c, step=step) for c in conditions], step
+
+
+def _moved_by(conditions: list[Condition], world: World, describing: Describing) -> None:
+    """What a command puts somewhere may stand there for the commands after it."""
+    for c in conditions:
+        if c.relation in ("on", "in"):
+            where = frozenset((str(c.target),))
+        elif c.relation == "at":
+            where = frozenset(s for s in (world.scene.location_support(str(c.target)),) if s)
+        elif c.relation in PLACED:    # near something, or beside it: on what that stands on
+            where = describing.supports(str(c.target))
+        else:
+            continue
+        for name in c.candidates:
+            describing.may_stand(name, where)
 
 
 def _replaces(later: Condition, earlier: Condition) -> bool:
@@ -156,7 +176,7 @@ def _replaces(later: Condition, earlier: Condition) -> bool:
             and bool(set(later.candidates) & set(earlier.candidates)))
 
 
-def _conditions(s: Semspec, world: World) -> list[Condition] | None:
+def _conditions(s: Semspec, world: World, describing: Describing) -> list[Condition] | None:
     """The conditions of one command."""
     if s.get("recipient") is not None:
         who = to_string(s.get("recipient"), readably=False)
@@ -167,25 +187,25 @@ def _conditions(s: Semspec, world: World) -> list[Condition] | None:
     verb = verb.name if isinstance(verb, Symbol) else None
     actee, placement = s.get("actee"), s.get("placement")
     if process == "affectingspatialaction" and verb in MOVING and placement is not None:
-        _check_manner(s.get("manner"), world)
-        out = [_placed(actee, placement, world)]
+        _check_manner(s.get("manner"), world, describing)
+        out = [_placed(actee, placement, world, describing)]
         extent = s.get("extent")
         if isinstance(extent, Semspec) and isinstance(extent.get("quantity"), int):
             n = extent.get("quantity")
             out.append(Condition("at-a-time", (), 1, n, f"at most {n} carried at a time"))
         return out
     if process == "dispositivematerialaction" and verb in ("pick", "grasp"):
-        names, count = _denoted(actee, world)
+        names, count = _denoted(actee, describing)
         if count > 1:
             raise RequestError(f"{phrase(actee)}: the gripper holds one thing at a time, not {count}")
         return [Condition("holds", names, 1, None, f"holding {phrase(actee)}")]
     if process == "dispositivematerialaction" and verb == "find":
-        return _found(actee, world)
+        return _found(actee, world, describing)
     if process == "nonaffectingdirectedmotion" and verb == "go":
         where = s.get("destination")
         if isinstance(where, Designator) and where.properties:
             target = where.properties[0][1]
-            names, _ = _denoted(target, world, movable=False)
+            names, _ = _denoted(target, describing, movable=False)
             return [Condition("robot-near", (), 1, names[0], f"the robot at {phrase(target)}")]
         return None
     if process == "dispositivematerialaction" and verb == "set" and actee == Symbol("table"):
@@ -201,20 +221,20 @@ def _conditions(s: Semspec, world: World) -> list[Condition] | None:
     return None
 
 
-def _found(actee: Any, world: World) -> list[Condition]:
+def _found(actee: Any, world: World, describing: Describing) -> list[Condition]:
     """Finding a thing is seeing it; finding furniture (which does not come to the robot) is driving to
     it and seeing it. Objects come first where a phrase may mean either."""
-    names, count = _denoted(actee, world, movable=False)
+    names, count = _denoted(actee, describing, movable=False)
     furniture = {f.name for f in world.scene.furniture}
     seen = f"{phrase(actee)} seen"
     if not furniture.issuperset(names):
-        names, count = _denoted(actee, world)
+        names, count = _denoted(actee, describing)
         return [Condition("perceived", names, count, None, seen)]
     return [Condition("robot-near", (), 1, names[0], f"the robot at {phrase(actee)}"),
             Condition("perceived", names, count, None, seen)]
 
 
-def _check_manner(manner: Any, world: World) -> None:
+def _check_manner(manner: Any, world: World, describing: Describing) -> None:
     """A manner "using X" needs an X the robot can carry things with, not furniture."""
     if not isinstance(manner, Semspec) or manner.get("affectingspatialaction") != Symbol("use"):
         return
@@ -226,27 +246,27 @@ def _check_manner(manner: Any, world: World) -> None:
         if tool.name not in kinds:
             raise RequestError(f"the scene has no {tool.name} to use")
     elif isinstance(tool, Designator):
-        _denoted(tool, world)
+        _denoted(tool, describing)
 
 
-def _denoted(desig: Any, world: World, movable: bool = True) -> tuple[tuple[str, ...], int]:
+def _denoted(desig: Any, describing: Describing, movable: bool = True) -> tuple[tuple[str, ...], int]:
     """The scene things a phrase may mean and how many it asks for; what it lacks is a refusal."""
     try:
-        return Describing(world.scene).denoted(desig, movable)
+        return describing.denoted(desig, movable)
     except DescriptionError as e:
         raise RequestError(str(e)) from None
 
 
-def _placed(actee: Any, placement: Any, world: World) -> Condition:
-    names, count = _denoted(actee, world)
+def _placed(actee: Any, placement: Any, world: World, describing: Describing) -> Condition:
+    names, count = _denoted(actee, describing)
     if not isinstance(placement, Designator) or not placement.properties:
         raise RequestError(f"where to? {to_string(placement)} is not a place")
     relation = placement.properties[0][0].name
     target_desig = placement.properties[0][1]
     if relation not in PLACED:
         raise RequestError(f"semplan cannot put things {relation} something")
-    targets, _ = _denoted(target_desig, world, movable=False)
-    target = Describing(world.scene).support_meant(targets) if relation in ("on", "in") else targets[0]
+    targets, _ = _denoted(target_desig, describing, movable=False)
+    target = describing.support_meant(targets) if relation in ("on", "in") else targets[0]
     if target in names and count >= len(names):
         raise RequestError(f"{phrase(actee)} cannot be put {relation} itself")
     if relation in ("on", "in") and target in world.bodies and world.bodies[target].movable:

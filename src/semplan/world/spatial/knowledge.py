@@ -6,6 +6,7 @@ projection, so both answer alike.
 
 from __future__ import annotations
 
+from collections.abc import Collection, Mapping
 from typing import TYPE_CHECKING, Any
 
 from semplan.errors import SemplanError
@@ -78,6 +79,9 @@ class ProjectedKnowledge(SceneKnowledge):
                 return Symbol(b.name)
         return Symbol(body.support) if body.support else super().support_of(ctx, obj)
 
+PLACES = ("on", "in", "with")   # where an object stands, as a phrase describes it
+
+
 def _prop(desig: Designator, key: str) -> Any:
     for p in desig.properties:
         if p[0].name == key:
@@ -118,34 +122,61 @@ def phrase(desig: Any) -> str:
 
 
 class Describing:
-    """What the English front end's noun phrases denote in a scene (``objects-for``, ``places-for``)."""
+    """What the English front end's noun phrases denote in a scene (``objects-for``, ``places-for``).
+    ``moved`` names, for an object, what else it may stand on by now: an earlier command of the same
+    instruction may have put it there ("put the red cup on the dining table, then pick up the cup on
+    the dining table"); ``may_stand`` adds to it."""
 
-    def __init__(self, scene: Scene) -> None:
+    def __init__(self, scene: Scene, moved: Mapping[str, frozenset[str]] | None = None) -> None:
         self.scene = scene
+        self.moved: dict[str, frozenset[str]] = dict(moved or {})
+        self._on = {o.name: o.on for o in scene.objects}   # where each object stands at the start
 
-    def things(self, desig: Designator) -> list[tuple[str, str, str | None]]:
-        """(name, type, where it stands) of the scene's objects and furniture a designator describes."""
+    def may_stand(self, name: str, supports: Collection[str]) -> None:
+        """``name`` may stand on any of ``supports`` now, as well as where it stood before."""
+        self.moved[name] = self.moved.get(name, frozenset()) | frozenset(supports)
+
+    def supports(self, name: str) -> frozenset[str]:
+        """What a scene object may stand on, directly or on what carries it (a cup put on the tray is on
+        the tray's table too); furniture: itself, where what is put near it stands."""
+        ons = self._on
+        if name not in ons:
+            return frozenset((name,))
+        out: set[str] = set()
+        todo = [name]
+        while todo:
+            thing = todo.pop()
+            for under in {ons[thing]} | self.moved.get(thing, frozenset()):
+                if under not in out:
+                    out.add(under)
+                    if under in ons:
+                        todo.append(under)
+        return frozenset(out)
+
+    def things(self, desig: Designator) -> list[tuple[str, str, frozenset[str]]]:
+        """(name, type, what it may stand on) of the scene's objects and furniture a designator
+        describes."""
         kind = _prop(desig, "type")
         name = _prop(desig, "name")
         colour = _prop(desig, "color")
-        out: list[tuple[str, str, str | None]] = []
+        out: list[tuple[str, str, frozenset[str]]] = []
         for o in self.scene.objects:
             if (kind is None or o.type == kind.name) and (name is None or o.name == name.name) and \
                     (colour is None or o.color == colour.name):
-                out.append((o.name, o.type, o.on))
+                out.append((o.name, o.type, self.supports(o.name)))
         if colour is None:
             for f in self.scene.furniture:
                 if (kind is None or f.type == kind.name) and (name is None or f.name == name.name):
-                    out.append((f.name, f.type, None))
-        for relation in ("on", "in", "with"):
+                    out.append((f.name, f.type, frozenset()))
+        for relation in PLACES:
             where = _prop(desig, relation)
             if isinstance(where, Designator):
                 if relation == "with":   # the table with the tray: what the tray stands on
-                    holders = {t[2] for t in self.things(where)}
+                    holders = frozenset().union(*(t[2] for t in self.things(where)))
                     out = [t for t in out if t[0] in holders]
                 else:
                     places = {t[0] for t in self.things(where)}
-                    out = [t for t in out if t[2] in places]
+                    out = [t for t in out if t[2] & places]
         return out
 
     def denoted(self, desig: Any, movable: bool = True) -> tuple[tuple[str, ...], int]:
@@ -185,15 +216,37 @@ class Describing:
         return ""
 
     def objects_for(self, ctx: Any, desig: Any) -> tuple:
-        """Object designators, by name, for what a phrase asks for (the first of those it may mean)."""
+        """Object designators, by name, for what a phrase asks for (the first of those it may mean);
+        for an object described by where nothing like it stands yet, ``stood_later``."""
         if not isinstance(desig, Designator) and not (type(desig) is tuple and desig):
             return _fail(desig, f"objects-for: expected an object designator, got {to_string(desig)}")
         try:
             names, count = self.denoted(desig)
         except DescriptionError as e:
-            return _fail(desig, str(e))
+            return self.stood_later(desig) or _fail(desig, str(e))
         types = {o.name: o.type for o in self.scene.objects}
         return tuple(object_designator(n, types[n]) for n in names[:count])
+
+    def stood_later(self, desig: Any) -> tuple:
+        """"The cup on the dining table" when no cup stands there at the start: an earlier command of
+        the instruction may put one there (the instruction's request refuses it when none does), so
+        the object is described, not named, and found where it stands when the robot acts. The
+        phrase's count of such objects (one, or a number; not ``all``, which the scene cannot count
+        before), or nothing when something other than where it stands is missing."""
+        if not isinstance(desig, Designator) or not any(_prop(desig, r) is not None for r in PLACES):
+            return ()
+        quantity = _prop(desig, "quantity")
+        if quantity == Symbol("all"):
+            return ()
+        kept = tuple(p for p in desig.properties if p[0].name in ("type", "name", "color", *PLACES))
+        anywhere = Designator(desig.article, desig.kind, tuple(p for p in kept if p[0].name not in PLACES)
+                              + tuple(p for p in desig.properties if p[0].name == "quantity"))
+        try:
+            self.denoted(anywhere)
+        except DescriptionError:
+            return ()
+        count = quantity if isinstance(quantity, int) else 1
+        return tuple(Designator(desig.article, desig.kind, kept) for _ in range(count))
 
     def things_for(self, ctx: Any, desig: Any) -> tuple:
         """Designators, by name, for the objects or the furniture a phrase asks for: what the robot may
@@ -207,7 +260,7 @@ class Describing:
             if not furniture.issuperset(names):
                 names, count = self.denoted(desig)
         except DescriptionError as e:
-            return _fail(desig, str(e))
+            return self.stood_later(desig) or _fail(desig, str(e))
         types = {o.name: o.type for o in self.scene.objects} | {f.name: f.type for f in self.scene.furniture}
         return tuple(object_designator(n, types[n]) for n in names[:count])
 
@@ -237,8 +290,8 @@ class Describing:
             goals = {g.object: g.location for g in self.scene.goal}
             out = []
             for o in objects:
-                name = to_string(_prop(o, "name"), readably=False)
-                place = goals.get(name)
+                name = _prop(o, "name")   # none: an object found where it stands later (stood_later)
+                place = goals.get(name.name) if isinstance(name, Symbol) else None
                 if place is not None and self.scene.location_support(place) == chosen:
                     out.append(Designator("a", Symbol("location"), ((Symbol("name"), Symbol(place)),)))
                 else:
