@@ -14,6 +14,8 @@ from semplan.goals.request import RequestError, check_request, request_for
 from semplan.language import SentenceError, parse
 from semplan.lisp.printer import to_string
 from semplan.pipeline.choice import choose, learn
+from semplan.pipeline.single import prepare
+from semplan.pipeline.single import run as single_run
 from semplan.world import World, load_scene
 
 TABLE = yaml.safe_load((Path(__file__).parent / "fixtures" / "instructions.yaml").read_text(encoding="utf-8"))
@@ -280,3 +282,28 @@ def test_objects_for_describes_what_only_a_later_moment_may_have_there(kitchen):
                     thing(("type", "cup"), ("quantity", 5), ("on", tray))):     # more than there are
         with pytest.raises(Failure):
             describing.objects_for(None, missing)
+
+
+def test_a_place_near_an_object_an_earlier_step_moved_is_beside_it_where_it_stands_now(kitchen):
+    said = "put the red cup on the dining table, then put the blue cup next to the red cup"
+    result = runner.invoke(app, ["run", said, "--json", "--seeds", "2"])
+    assert result.exit_code == 0, result.output
+    data = json.loads(result.stdout)
+    assert data["success"] and data["instruction_goal"] == {"satisfied": 2, "total": 2, "unmet": []}
+    # "near the red cup on the dining table": the cup is described, to be found there when it is
+    (s,) = [r for r in parse("put the red cup on the dining table, then put the blue cup near the red cup on "
+                             "the dining table", scene=kitchen.scene)
+            if "(near (an object (type cup) (color red) (on" in to_string(r)]
+    program = prepare(s, kitchen.scene).program_text
+    assert "(a location (near (an object (type cup) (color red) (on (an object (type table) " \
+           "(name destination-table))))))" in program
+    run = single_run(s, world=kitchen, seed=0)
+    assert run.success and run.instruction.met
+
+
+def test_finding_several_things_looks_at_each():
+    result = runner.invoke(app, ["run", "find all the cups", "--json", "--seeds", "2"])
+    assert result.exit_code == 0, result.output
+    data = json.loads(result.stdout)
+    assert data["success"] and data["picks"] == 0
+    assert data["instruction_goal"] == {"satisfied": 4, "total": 4, "unmet": []}

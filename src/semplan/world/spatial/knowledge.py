@@ -283,7 +283,8 @@ class Describing:
         things = self.things(target)
         furniture = {f.name for f in self.scene.furniture}
         tables = [t for t in things if t[0] in furniture]
-        if not things:
+        later = () if things else self.stood_later(target)
+        if not things and not later:
             return _fail(location, f"nothing in the scene is {to_string(target)}")
         if relation.name == "on" and tables:
             chosen = self.support_meant(tuple(t[0] for t in tables))
@@ -297,7 +298,7 @@ class Describing:
                 else:
                     out.append(Designator("a", Symbol("location"), ((Symbol("on"), Symbol(chosen)),)))
             return tuple(out)
-        name, type_, _ = things[0]
-        thing = object_designator(name, type_)
+        # near the red cup on the dining table, put there earlier: found where it stands then
+        thing = later[0] if later else object_designator(things[0][0], things[0][1])
         modality = relation.name if relation.name in ("on", *SIDES) else "near"
         return tuple(Designator("a", Symbol("location"), ((Symbol(modality), thing),)) for _ in objects)

@@ -66,7 +66,7 @@ def target_point(res: Resolution, target: Any, plan: str) -> tuple[tuple[float, 
     if type(target) is Designator and target.kind.name == "object":
         body = res.resolve_object(target)
         x, y, z = res.world.grasp_point(body.id)
-        return (x, y, z + 0.01), body.support if body.movable else body.name
+        return (x, y, z + 0.01), standing_on(res, body)
     if type(target) is Designator and target.kind.name == "location":
         resolved = res.resolved(target)
         if resolved is not None:  # near a location already resolved: near where it resolved to
@@ -86,11 +86,20 @@ def target_point(res: Resolution, target: Any, plan: str) -> tuple[tuple[float, 
         if target.name in res.world.bodies:
             body = res.world.bodies[target.name]
             (x, y, _), _ = res.world.pose(body.id)
-            return (x, y, res.world.top(body.id)), body.support if body.movable else body.name
+            return (x, y, res.world.top(body.id)), standing_on(res, body)
         if target.name in res.world.locations:
             loc = res.world.locations[target.name]
             return loc.pose, loc.support
     raise failure("designator-error", target, message=f"{plan}: cannot locate {to_string(target)}")
+
+
+def standing_on(res: Resolution, body: Any) -> str | None:
+    """The furniture a body stands on now (furniture: itself), directly or on what carries it: what is
+    put near it goes there. An object in the gripper: what it stood on in the scene."""
+    if not body.movable:
+        return str(body.name)
+    under = res.world.resting_on(body.name)
+    return next((b.name for b in res.world.bodies.values() if b.name in under and not b.movable), body.support)
 
 
 def xyz(value: Any, plan: str) -> tuple[float, float, float]:
