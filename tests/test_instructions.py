@@ -256,6 +256,13 @@ def test_what_an_earlier_step_puts_somewhere_is_there_for_the_later_steps(kitche
     (s,) = parse("move the red cup to the tray, then move the tray to the dining table, then find the cup "
                  "on the dining table", scene=kitchen.scene)
     assert request_for(s, kitchen).conditions[-1].candidates == ("cup-1",)
+    # the table with the tray, once the tray may have gone to the dining table: either table may be meant
+    said = "move the tray to the dining table, then go to the table with the tray"
+    (s,) = [r for r in parse(said, scene=kitchen.scene) if "(with" in to_string(r)]
+    near = request_for(s, kitchen).conditions[-1]
+    assert near.relation == "robot-near" and set(near.candidates) == {"source-table", "destination-table"}
+    run = single_run(s, world=kitchen, seed=0)
+    assert run.success and run.instruction.met and kitchen.robot.pose[0] > 0.0   # at the dining table
     # with no earlier step to put one there, it is still refused
     for alone in ("pick up the cup on the dining table", "put the red cup on the tray, then find the cup "
                   "on the dining table"):

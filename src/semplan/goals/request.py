@@ -44,7 +44,8 @@ class RequestError(SemplanError, ValueError):
 class Condition:
     """``count`` of the ``candidates`` (object names) must stand in ``relation`` to ``target`` when
     step ``step`` of the instruction is done; ``phrase`` is how the instruction said it. Robot
-    conditions have no candidates."""
+    conditions have no candidates, but ``robot-near`` may have the things the phrase may mean ("the
+    table with the tray", when an earlier step may have moved the tray): near any of them will do."""
 
     relation: str          # on in near leftof rightof infront behind at holds perceived robot-near at-a-time
     candidates: tuple[str, ...]
@@ -206,7 +207,7 @@ def _conditions(s: Semspec, world: World, describing: Describing) -> list[Condit
         if isinstance(where, Designator) and where.properties:
             target = where.properties[0][1]
             names, _ = _denoted(target, describing, movable=False)
-            return [Condition("robot-near", (), 1, names[0], f"the robot at {phrase(target)}")]
+            return [_robot_near(names, f"the robot at {phrase(target)}")]
         return None
     if process == "dispositivematerialaction" and verb == "set" and actee == Symbol("table"):
         goal = world.scene.goal
@@ -230,8 +231,13 @@ def _found(actee: Any, world: World, describing: Describing) -> list[Condition]:
     if not furniture.issuperset(names):
         names, count = _denoted(actee, describing)
         return [Condition("perceived", names, count, None, seen)]
-    return [Condition("robot-near", (), 1, names[0], f"the robot at {phrase(actee)}"),
+    return [_robot_near(names, f"the robot at {phrase(actee)}"),
             Condition("perceived", names, count, None, seen)]
+
+
+def _robot_near(names: tuple[str, ...], said: str) -> Condition:
+    """The robot at the thing a phrase means (at any of them when it may mean several)."""
+    return Condition("robot-near", names if len(names) > 1 else (), 1, names[0], said)
 
 
 def _check_manner(manner: Any, world: World, describing: Describing) -> None:
@@ -308,7 +314,8 @@ def condition_met(c: Condition, world: World, state: RunState, perceived: Collec
         return sum(n in perceived for n in c.candidates)
     if c.relation == "robot-near":
         x, y, _ = world.robot.pose
-        return int(_gap(world.footprint(world.bodies[str(c.target)].id), Rect(x, y, x, y)) <= ROBOT_NEAR)
+        return int(any(_gap(world.footprint(world.bodies[n].id), Rect(x, y, x, y)) <= ROBOT_NEAR
+                       for n in c.candidates or (str(c.target),)))
     if c.relation == "at-a-time":
         return int(all(load <= int(c.target or 0) for load in loads))
     placed = [n for n in c.candidates if state.held != n]
