@@ -472,3 +472,49 @@ def test_an_object_described_by_where_it_stands_is_what_stands_there_now(world):
     gone = run(world, "(perceive (an object (type cup) (on (an object (name destination-table)))))")[0]
     assert gone.failure is not None and gone.failure.type.name == "perception-object-not-found"
     assert "no visible object matches" in gone.failure.message
+
+
+def test_a_place_beside_something_is_drawn_from_that_side_only(world):
+    from semplan.lisp import Designator, Symbol
+    from semplan.world.simulation.projection import Projection
+    from semplan.world.spatial.locations import on_side, placement_generator
+
+    tray = Designator("an", Symbol("object"), ((Symbol("type"), Symbol("tray")),))
+    viewer = world.scene.robot.start[2]
+    for side in ("leftof", "rightof", "infront", "behind"):
+        res = Projection(world, 0).resolution
+        (tx, ty, _), _ = world.pose(world.bodies["tray"].id)
+        where = Designator("a", Symbol("location"), ((Symbol(side), tray),))
+        samples = [s for _, s in zip(range(5), placement_generator(res, where, world.bodies["cup-1"]))]
+        assert samples and all(on_side(side, x - tx, y - ty, viewer) for x, y, _, _ in samples), side
+    # seed 0 leaves a strip 0.2 m wide right of the tray, which 30 draws over the whole table missed
+    result = run_semspec_sentence(world, "put the red cup to the right of the tray", seed=0)
+    assert result.success and result.instruction.met
+
+
+def run_semspec_sentence(world, said, seed):
+    from semplan.language import parse
+    from semplan.pipeline.single import run as run_semspec
+
+    (s,) = parse(said, scene=world.scene)
+    return run_semspec(s, world=world, seed=seed)
+
+
+def test_an_object_taken_from_somewhere_is_still_the_one_from_there_while_held(world):
+    program = """
+      (defvar *cup* (an object (name cup-1)))
+      (defvar *tray* (an object (type tray)))
+      (go-to (a location (near *cup*))) (pick *cup*)
+      (go-to (a location (near *tray*)))
+      (place *cup* (a location (on *tray*)))
+      (pick *cup*)
+      (list (an object (type cup) (color red) (on *tray*))
+            (an object (type cup) (color red) (on (an object (type table) (name destination-table)))))"""
+    result, projection = run(world, program)
+    assert result.failure is None, result.failure
+    taken, elsewhere = result.result.value
+    assert projection.resolution.resolve_object(taken).name == "cup-1"      # in the hand, from the tray
+    assert projection.resolution.matching(elsewhere) == []                  # it was not taken from there
+    said = "put the red cup on the tray, then take the red cup from the tray and put it on the dining table"
+    run_ = run_semspec_sentence(world, said, seed=0)
+    assert run_.success and run_.instruction.met

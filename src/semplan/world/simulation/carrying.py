@@ -46,6 +46,7 @@ class Carrying:
         inv = pb.invertTransform(gpos, gorn)
         self.grasp = pb.multiplyTransforms(*inv, *world.pose(body.id))
         self.picked_yaw[body.name] = self.object_yaw(body)
+        self.state.taken_from[body.name] = frozenset(world.resting_on(body.name))
         self.state.attached.pop(body.name, None)
         self.remember_children(body.name)
         self.state.held = body.name

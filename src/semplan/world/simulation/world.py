@@ -59,6 +59,7 @@ class RunState:
     held: str | None = None
     bindings: dict[int, tuple[object, str]] = field(default_factory=dict)   # id(designator) -> it, its object
     bound: set[str] = field(default_factory=set)   # the objects some designator is bound to
+    taken_from: dict[str, frozenset[str]] = field(default_factory=dict)   # object -> what it stood on when picked
 
     def bind(self, desig: object, name: str) -> None:
         """``desig`` stands for the object ``name`` from now on (a binding is never undone in a run)."""

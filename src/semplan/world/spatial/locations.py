@@ -26,6 +26,7 @@ from semplan.world.spatial.samples import Sample, fixed, sampler
 
 SIDES = ("leftof", "rightof", "infront", "behind")
 SIDE_STEP = 0.25   # m: where a base looks for "left of X" before the place is chosen
+SIDE_DRAWS = 64    # draws for a sample on the asked side of X, before the validators see one
 
 
 def on_side(side: str, dx: float, dy: float, yaw: float) -> bool:
@@ -162,7 +163,14 @@ def placement_generator(res: Resolution, desig: Designator, obj: Any, candidates
     def propose_near() -> Sample | None:
         if x0 > x1 or y0 > y1:
             return None
-        return on_surface(world, support, rng.uniform(x0, x1), rng.uniform(y0, y1), yaw)
+        x, y = rng.uniform(x0, x1), rng.uniform(y0, y1)
+        # "left of X": drawn from that side of X only, as a costmap for it would (a sample off the
+        # side is not a rejection: the side's costmap has nothing there)
+        for _ in range(SIDE_DRAWS if side is not None else 0):
+            if side is None or on_side(side, x - tx, y - ty, viewer):
+                break
+            x, y = rng.uniform(x0, x1), rng.uniform(y0, y1)
+        return on_surface(world, support, x, y, yaw)
 
     def valid_near(s: Sample) -> bool:
         if side is not None and not on_side(side, s[0] - tx, s[1] - ty, viewer):

@@ -62,7 +62,9 @@ class Resolution:
     def matching(self, desig: Designator) -> list[Body]:
         """The bodies an object designator describes now, without binding it: its type, name and colour,
         and where it stands (``(on X)``, ``(in X)``: on what X describes, directly or on what carries
-        it; ``(with X)``: what X stands on), as the world is at this moment."""
+        it, or in the gripper, taken from there; ``(with X)``: what X stands on), as the world is at
+        this moment. (The red cup taken from the tray is still "the red cup on the tray" a phrase
+        said before: "take the red cup from the tray and put it on the table".)"""
         wanted, where = {}, []
         for prop in desig.properties:
             key = prop[0].name
@@ -87,8 +89,14 @@ class Resolution:
                 holders = set().union(*(self.world.resting_on(p) for p in places))
                 matches = [b for b in matches if b.name in holders]
             else:
-                matches = [b for b in matches if places & self.world.resting_on(b.name)]
+                matches = [b for b in matches if places & self._stood_on(b)]
         return matches
+
+    def _stood_on(self, body: Body) -> frozenset[str]:
+        """What ``body`` stands on now; held, what it stood on when the gripper took it."""
+        if body.name == self.state.held:
+            return self.state.taken_from.get(body.name, frozenset())
+        return frozenset(self.world.resting_on(body.name))
 
     def _related(self, value: Any, desig: Designator) -> list[Body]:
         """The bodies a relation's value names: an object designator's matches, or a body's name."""
