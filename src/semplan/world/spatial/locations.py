@@ -96,10 +96,11 @@ def target_point(res: Resolution, target: Any, plan: str) -> tuple[tuple[float, 
 
 def standing_on(res: Resolution, body: Any) -> str | None:
     """The furniture a body stands on now (furniture: itself), directly or on what carries it: what is
-    put near it goes there. An object in the gripper: what it stood on in the scene."""
+    put near it goes there. An object in the gripper: what it was taken from."""
     if not body.movable:
         return str(body.name)
-    under = res.world.resting_on(body.name)
+    held = body.name == res.state.held
+    under = res.state.taken_from.get(body.name, frozenset()) if held else res.world.resting_on(body.name)
     return next((b.name for b in res.world.bodies.values() if b.name in under and not b.movable), body.support)
 
 
