@@ -323,7 +323,7 @@ def condition_met(c: Condition, world: World, state: RunState, perceived: Collec
         return sum(item_holds(world, state, g) for g in world.scene.goal
                    if g.object in c.candidates and g.location == c.target)
     if c.relation in ("on", "in"):
-        return sum(str(c.target) in world.resting_on(n) for n in placed)
+        return sum(str(c.target) in resting_on(world, n) for n in placed)
     target = world.bodies[str(c.target)]
     yaw = world.scene.robot.start[2]
     out = 0
@@ -340,3 +340,9 @@ def condition_met(c: Condition, world: World, state: RunState, perceived: Collec
 def _gap(a: Rect, b: Rect) -> float:
     """The horizontal distance between two footprints (0 when they overlap)."""
     return math.hypot(max(a.x0 - b.x1, b.x0 - a.x1, 0.0), max(a.y0 - b.y1, b.y0 - a.y1, 0.0))
+
+
+def resting_on(world: World, name: str) -> set[str]:
+    """Everything ``name`` stands on now, directly or through what carries it (``World.resting_on``):
+    what an "on" condition asks of a placed object."""
+    return world.resting_on(name)
