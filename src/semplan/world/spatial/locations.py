@@ -26,6 +26,7 @@ from semplan.world.spatial.samples import Sample, fixed, sampler
 
 SIDES = ("leftof", "rightof", "infront", "behind")
 SIDE_STEP = 0.25   # m: where a base looks for "left of X" before the place is chosen
+SIDE_DRAWS = 64    # draws for a sample on the asked side of X, before the validators see one
 
 
 def on_side(side: str, dx: float, dy: float, yaw: float) -> bool:
@@ -66,7 +67,7 @@ def target_point(res: Resolution, target: Any, plan: str) -> tuple[tuple[float, 
     if type(target) is Designator and target.kind.name == "object":
         body = res.resolve_object(target)
         x, y, z = res.world.grasp_point(body.id)
-        return (x, y, z + 0.01), body.support if body.movable else body.name
+        return (x, y, z + 0.01), standing_on(res, body)
     if type(target) is Designator and target.kind.name == "location":
         resolved = res.resolved(target)
         if resolved is not None:  # near a location already resolved: near where it resolved to
@@ -86,11 +87,21 @@ def target_point(res: Resolution, target: Any, plan: str) -> tuple[tuple[float, 
         if target.name in res.world.bodies:
             body = res.world.bodies[target.name]
             (x, y, _), _ = res.world.pose(body.id)
-            return (x, y, res.world.top(body.id)), body.support if body.movable else body.name
+            return (x, y, res.world.top(body.id)), standing_on(res, body)
         if target.name in res.world.locations:
             loc = res.world.locations[target.name]
             return loc.pose, loc.support
     raise failure("designator-error", target, message=f"{plan}: cannot locate {to_string(target)}")
+
+
+def standing_on(res: Resolution, body: Any) -> str | None:
+    """The furniture a body stands on now (furniture: itself), directly or on what carries it: what is
+    put near it goes there. An object in the gripper: what it was taken from."""
+    if not body.movable:
+        return str(body.name)
+    held = body.name == res.state.held
+    under = res.state.taken_from.get(body.name, frozenset()) if held else res.world.resting_on(body.name)
+    return next((b.name for b in res.world.bodies.values() if b.name in under and not b.movable), body.support)
 
 
 def xyz(value: Any, plan: str) -> tuple[float, float, float]:
@@ -153,7 +164,14 @@ def placement_generator(res: Resolution, desig: Designator, obj: Any, candidates
     def propose_near() -> Sample | None:
         if x0 > x1 or y0 > y1:
             return None
-        return on_surface(world, support, rng.uniform(x0, x1), rng.uniform(y0, y1), yaw)
+        x, y = rng.uniform(x0, x1), rng.uniform(y0, y1)
+        # "left of X": drawn from that side of X only, as a costmap for it would (a sample off the
+        # side is not a rejection: the side's costmap has nothing there)
+        for _ in range(SIDE_DRAWS if side is not None else 0):
+            if side is None or on_side(side, x - tx, y - ty, viewer):
+                break
+            x, y = rng.uniform(x0, x1), rng.uniform(y0, y1)
+        return on_surface(world, support, x, y, yaw)
 
     def valid_near(s: Sample) -> bool:
         if side is not None and not on_side(side, s[0] - tx, s[1] - ty, viewer):
