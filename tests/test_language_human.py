@@ -251,8 +251,9 @@ def test_a_swap_away_from_the_literal_reading_is_explained():
     assert "not reading 1, the sentence as it first reads" in choice.reason and "refused" in choice.reason
 
 
-def test_find_furniture_drives_to_it():
-    assert read("find the dining table") == read("go to the dining table")
+def test_find_furniture_is_read_as_finding_it():   # the plan drives to it and perceives it
+    assert read("find the dining table") == [
+        "[(:dispositivematerialaction . find) (:actee . (an object (type table) (name destination-table)))]"]
 
 
 def test_the_shipped_forms_file_is_what_lemminflect_gives_the_shipped_lexicon():

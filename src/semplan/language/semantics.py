@@ -185,10 +185,6 @@ def _command(tree: Tree, tokens: list[Token], m: Meaning) -> Semspec:
     if tree.data == "set_vp" and not isinstance(_actee(pairs), Symbol):   # "set the cup": set is for tables
         raise SentenceError(f"{verb.text!r} sets a table; say where to put other things (\"{verb.text} the cup "
                             f"on the tray\")", m.sentence, verb.position)
-    if tree.data == "dma_vp" and sense.value == "find" and head is not None:
-        furniture = _furniture_goal(pairs, m)
-        if furniture is not None:   # "find the dining table": drive to it
-            return furniture
     if recipient is not None and tree.data == "dma_vp":   # "find me the cup": done for the speaker
         recipient = None
     if recipient is not None:   # "bring me the cup": the person it is for (GUM's recipient)
@@ -391,18 +387,6 @@ def _go(verb: Token, head: Tree | None, mods: list[Tree], lead: Tree | None, tok
     if manners:
         pairs.append((K("manner"), manners[0]))
     return Semspec(pairs)
-
-
-def _furniture_goal(pairs: list[tuple[Keyword, Any]], m: Meaning) -> Semspec | None:
-    """"find the dining table": furniture is found by driving to it (it cannot be picked up)."""
-    actee = _actee(pairs)
-    if not isinstance(actee, Designator):
-        return None
-    kind = next((p[1] for p in actee.properties if p[0].name == "type"), None)
-    if not isinstance(kind, Symbol) or kind.name not in m.furniture:
-        return None
-    return Semspec([(K("nonaffectingdirectedmotion"), Symbol("go")),
-                    (K("destination"), Designator("a", Symbol("location"), ((Symbol("near"), actee),)))])
 
 
 def _everything_on(head: Tree, tokens: list[Token], m: Meaning) -> list[tuple[Keyword, Any]]:
