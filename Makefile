@@ -24,6 +24,8 @@ bench: $(BIN)/.installed
 	$(BIN)/python benchmarks/bench_projection.py
 	$(BIN)/python benchmarks/bench_floor.py
 	$(BIN)/python benchmarks/bench_corunning.py
+	$(BIN)/python benchmarks/bench_speedup.py
+	$(BIN)/python benchmarks/bench_cups.py
 	$(BIN)/python benchmarks/bench_pipeline.py
 	$(BIN)/python benchmarks/bench_language.py
 	$(BIN)/python benchmarks/bench_reach.py

@@ -1,32 +1,24 @@
 """Two processes making runs at once against one alone ("set the table for four using the tray", the
-kitchen): how much this machine's cores slow each other down, and so the most a second worker can add.
-Target (issue 12): 1 -> 2 workers >= 1.8x; this figure says whether the machine allows it.
+kitchen): how much this machine's cores slow each other down, and so the most a second worker can add
+(the ceiling). It has no target of its own: the 1 -> 2 worker speed-up is judged as a share of it,
+measured in the same call (benchmarks/bench_speedup.py, semplan bench).
 Run: .venv/bin/python benchmarks/bench_corunning.py [--json] [--seeds N] [--rounds N]
 """
 
 from __future__ import annotations
 
-import argparse
 import json
 
+from semplan.bench.arguments import options
 from semplan.bench.corunning import corunning
 from semplan.bench.figures import SEMSPEC
 from semplan.experiment.worker import Job, Spec, Worker, frozen_heap
 
 
-def count(text: str) -> int:
-    """A whole number of at least 1 (else argparse says so, and exits with status 2)."""
-    if not text.isdigit() or int(text) < 1:
-        raise argparse.ArgumentTypeError(f"expected a whole number of at least 1, not {text!r}")
-    return int(text)
-
-
 def main() -> None:
-    options = argparse.ArgumentParser(description="Two processes making runs at once against one alone.")
-    options.add_argument("--seeds", type=count, default=10, help="runs per round (seeds 0..N-1)")
-    options.add_argument("--rounds", type=count, default=5, help="rounds of runs together")
-    options.add_argument("--json", action="store_true", help="print the figures as JSON")
-    args = options.parse_args()   # a bad value: a usage message and exit status 2
+    args = options("Two processes making runs at once against one alone.",
+                   seeds=(10, "runs per round (seeds 0..N-1)"),
+                   rounds=(5, "rounds of runs together")).parse_args()   # a bad value: usage, exit status 2
     n, rounds = args.seeds, args.rounds
     worker = Worker(Spec(SEMSPEC, "semspec"))
     worker.run(Job(0))   # load and interpret once, outside the timing

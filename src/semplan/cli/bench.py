@@ -1,4 +1,4 @@
-"""``semplan bench``: the performance figures beside issue 12's targets, met or not."""
+"""``semplan bench``: the performance figures beside their targets, met or not."""
 
 from __future__ import annotations
 
@@ -9,6 +9,7 @@ from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn
 from rich.table import Table
 
 from semplan.bench import figures as bench_figures
+from semplan.bench.targets import verdict
 from semplan.cli.app import app
 from semplan.cli.common import bad_input, err, out, print_json
 
@@ -18,9 +19,10 @@ def bench_command(
     runs: Annotated[int, typer.Option(min=1, max=100_000, help="Runs of the 2-worker wall-time measurement.")] = 340,
     as_json: Annotated[bool, typer.Option("--json", help="Print the figures as JSON.")] = False,
 ) -> None:
-    """Measure, against issue 12's targets: the per-run median beside the PyBullet floor of the same runs,
-    interpretation, parsing, DB writes, the 16-cup run, how much two processes making runs at once slow
-    each other (what that leaves a second worker), 1 -> 2 workers and the 340-run wall time."""
+    """Measure, against their targets: the per-run median beside the PyBullet floor of the same runs,
+    interpretation, parsing, DB writes, 16 cups against 4 (tables grown with the cups, and crowded),
+    the 340-run wall time, and how much two processes making runs at once slow each other (the ceiling
+    of a second worker) beside the 1 -> 2 worker speed-up as a share of it."""
     if runs < 1:
         raise bad_input("--runs must be at least 1")
     with Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), console=err,
@@ -41,7 +43,7 @@ def bench_command(
 
     def met(name: str) -> tuple[str, str]:
         t = targets.get(name)
-        return (t["target"], "yes" if t["met"] else "NO") if t else ("", "")
+        return (t["target"], verdict(t["met"])) if t else ("", "")
 
     rows = [
         ("per-run median, one process (60 seeds)", f"{figures['run_median_ms']:.1f} ms", "", ""),
@@ -52,18 +54,28 @@ def bench_command(
         ("parse (English -> semspec)", f"{figures['parse_ms']:.1f} ms", *met("parse_ms")),
         ("database write per run", f"{figures['db_write_median_ms']:.1f} ms ({figures['db_write_share']:.0%})",
          *met("db_write_share")),
-        ("16 against 4 cups, same seeds in turn", f"{figures['run_16_cups_median_ms']:.0f} ms / "
+        ("16 against 4 cups, tables grown with the cups", f"{figures['run_16_cups_median_ms']:.0f} ms / "
          f"{figures['run_4_cups_paired_median_ms']:.0f} ms ({figures['ratio_16_to_4']:.2f}x)",
          *met("ratio_16_to_4")),
         ("the same, PyBullet floors only (seeds 0-3)", f"{figures['floor_16_cups_ms']:.0f} ms "
          f"({figures['floor_16_to_4']:.2f}x)", "", ""),
-        ("runs/s, 1 worker", f"{figures['runs_per_s_1_worker']:.1f}", "", ""),
-        ("runs/s, 2 workers", f"{figures['runs_per_s_2_workers']:.1f}", "", ""),
+        ("16 cups crowded on the 4-cup tables", f"{figures['run_16_cups_crowded_median_ms']:.0f} ms "
+         f"({figures['ratio_16_to_4_crowded']:.2f}x)", "", ""),
+        ("the same, PyBullet floors only (seeds 0-3)", f"{figures['floor_16_cups_crowded_ms']:.0f} ms "
+         f"({figures['floor_16_to_4_crowded']:.2f}x)", "", ""),
+        ("navigations per cup (4 / grown 16 / crowded 16)",
+         " / ".join(f"{figures['navigations_per_cup'][k]:.2f}" for k in ("four", "grown", "crowded")), "", ""),
         ("two processes' runs at once, each (one alone)", f"{figures['corunning_together_ms']:.1f} ms "
          f"({figures['corunning_alone_ms']:.1f} ms)", "", ""),
         ("so 1 -> 2 workers reach at most (2 / their ratio)", f"{figures['speedup_ceiling_1_to_2']:.2f}x", "", ""),
-        ("speed-up 1 -> 2 workers", f"{figures['speedup_1_to_2']:.2f}x", *met("speedup_1_to_2")),
-        ("the same from the first run saved to the last", f"{figures['speedup_1_to_2_after_start']:.2f}x", "", ""),
+        ("runs/s, 1 worker", f"{figures['runs_per_s_1_worker']:.1f}", "", ""),
+        ("runs/s, 2 workers", f"{figures['runs_per_s_2_workers']:.1f}", "", ""),
+        (f"speed-up 1 -> 2 workers ({figures['speedup_runs']} runs, start-up included)",
+         f"{figures['speedup_1_to_2']:.2f}x", "", ""),
+        ("the same, as a share of the ceiling", f"{figures['speedup_share_of_ceiling']:.2f}",
+         *met("speedup_1_to_2")),
+        ("from the first run saved to the last (share)", f"{figures['speedup_1_to_2_after_start']:.2f}x "
+         f"({figures['speedup_share_of_ceiling_after_start']:.2f})", "", ""),
         (f"the same over all {figures['runs']} runs (one pair)", f"{figures['speedup_1_to_2_all_runs']:.2f}x", "", ""),
         ("start-up: the first run saved after (1 / 2 workers)", f"{figures['first_run_saved_s_1_worker']:.2f} s / "
          f"{figures['first_run_saved_s_2_workers']:.2f} s", "", ""),
