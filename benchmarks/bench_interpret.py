@@ -7,9 +7,10 @@ from __future__ import annotations
 
 import json
 import statistics
-import sys
 import time
 
+from semplan.bench.arguments import options
+from semplan.bench.targets import below, judge, verdict
 from semplan.pipeline.single import shipped_rule_paths
 from semplan.rules import interpret, knowledge_context, load_rule_text, load_rules
 from semplan.semspec import read_semspec
@@ -54,7 +55,12 @@ def time_interpret(base, semspec, repeat: int = 200) -> list[float]:
     return times
 
 
+TARGETS = {"plain_ms": below("plain_ms", 5.0, "< 5 ms"),
+           "ratio": below("ratio", 10.0, "< 10x the plain time")}
+
+
 def main() -> None:
+    args = options("Interpretation speed, alone and with 1,000 distractor rules.").parse_args()
     semspec = read_semspec(SENTENCE)
     plain = load_rules(RULES)
     loaded = load_rules(RULES)
@@ -63,12 +69,15 @@ def main() -> None:
     t_loaded = statistics.median(time_interpret(loaded, semspec))
     result = {"plain_ms": t_plain * 1000, "with_1000_distractors_ms": t_loaded * 1000,
               "ratio": t_loaded / t_plain, "rules": len(plain.rules), "rules_with_distractors": len(loaded.rules)}
-    if "--json" in sys.argv:
+    result["targets"] = t = judge(result, TARGETS)
+    if args.json:
         print(json.dumps(result, indent=2))
         return
-    print(f"interpret, {result['rules']} rules:              median {result['plain_ms']:.2f} ms (target < 5 ms)")
+    print(f"interpret, {result['rules']} rules:              median {result['plain_ms']:.2f} ms "
+          f"(target {t['plain_ms']['target']}: {verdict(t['plain_ms']['met'])})")
     print(f"interpret, {result['rules_with_distractors']} rules (1,000 distractors): median "
-          f"{result['with_1000_distractors_ms']:.2f} ms, {result['ratio']:.2f}x (target < 10x)")
+          f"{result['with_1000_distractors_ms']:.2f} ms, {result['ratio']:.2f}x "
+          f"(target {t['ratio']['target']}: {verdict(t['ratio']['met'])})")
 
 
 if __name__ == "__main__":

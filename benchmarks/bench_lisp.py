@@ -9,9 +9,10 @@ from __future__ import annotations
 
 import json
 import statistics
-import sys
 import time
 
+from semplan.bench.arguments import options
+from semplan.bench.targets import at_least, judge, verdict
 from semplan.lisp import read_all
 from semplan.plan import PlanContext, plan_language, run_forms
 
@@ -47,14 +48,20 @@ def measure(text: str, repeat: int = 5) -> dict:
             "calls_per_s": counting.calls / statistics.median(times)}
 
 
+TARGET = at_least("calls_per_s", 100_000, ">= 100,000 calls/s")
+
+
 def main() -> None:
+    args = options("Plan-language speed in function calls per second.").parse_args()
     results = {name: measure(text) for name, text in PROGRAMS.items()}
-    if "--json" in sys.argv:
+    for r in results.values():
+        r["targets"] = judge(r, {"calls_per_s": TARGET})
+    if args.json:
         print(json.dumps(results, indent=2))
         return
     for name, r in results.items():
         print(f"{name:14s} {r['calls']:8d} calls  median {r['median_s'] * 1000:7.1f} ms  "
-              f"{r['calls_per_s']:10,.0f} calls/s  (target >= 100,000)")
+              f"{r['calls_per_s']:10,.0f} calls/s  (target {TARGET.text}: {verdict(r['targets']['calls_per_s']['met'])})")
 
 
 if __name__ == "__main__":

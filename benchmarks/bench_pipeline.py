@@ -8,20 +8,24 @@ Run: .venv/bin/python benchmarks/bench_pipeline.py [--json] [--runs N]
 from __future__ import annotations
 
 import json
-import sys
 import time
 from pathlib import Path
 
+from semplan.bench.arguments import options
+from semplan.bench.targets import at_most, judge, verdict
 from semplan.lisp import read_all
 from semplan.pipeline.single import prepare, run
 from semplan.semspec import read_semspec_file
 from semplan.world import World, load_scene
 
 EXAMPLES = Path(__file__).parent.parent / "examples"
+TARGET = at_most("ratio", 1.2, "<= 1.2x the hand-written program")
 
 
 def main() -> None:
-    runs = int(sys.argv[sys.argv.index("--runs") + 1]) if "--runs" in sys.argv else 100
+    args = options("The interpreted tray plan against the hand-written one.",
+                   runs=(100, "seeds 0..N-1 for each")).parse_args()   # a bad count: usage, exit status 2
+    runs = args.runs
     world = World(load_scene("kitchen"))
     start = time.perf_counter()
     hand = prepare(read_all((EXAMPLES / "set-table-tray.lisp").read_text()), world.scene)
@@ -36,13 +40,14 @@ def main() -> None:
     world.close()
     result = {"runs": runs, "hand_written_s": t_hand, "hand_written_goal": hand_ok, "pipeline_s": t_pipe,
               "pipeline_goal": pipe_ok, "interpret_ms": t_interpret * 1000, "ratio": t_pipe / t_hand}
-    if "--json" in sys.argv:
+    result["targets"] = judge(result, {"ratio": TARGET})
+    if args.json:
         print(json.dumps(result, indent=2))
         return
     print(f"hand-written program: {runs} runs in {t_hand:.2f} s ({hand_ok} reached the goal)")
     print(f"semspec -> rules -> program: {runs} runs in {t_pipe:.2f} s ({pipe_ok} reached the goal), "
           f"interpretation {t_interpret * 1000:.1f} ms once")
-    print(f"ratio {result['ratio']:.2f}x (target <= 1.2x)")
+    print(f"ratio {result['ratio']:.2f}x (target {TARGET.text}: {verdict(result['targets']['ratio']['met'])})")
 
 
 if __name__ == "__main__":

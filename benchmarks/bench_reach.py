@@ -11,10 +11,10 @@ from __future__ import annotations
 import json
 import math
 import statistics
-import sys
 import time
 from pathlib import Path
 
+from semplan.bench.arguments import options
 from semplan.pipeline.single import prepare, run
 from semplan.semspec import read_semspec_file
 from semplan.world import World, load_scene
@@ -62,11 +62,13 @@ def compare(ik: dict, mapped: dict) -> dict:
 
 
 def main() -> None:
-    runs = int(sys.argv[sys.argv.index("--runs") + 1]) if "--runs" in sys.argv else 100
+    args = options("The reachability map against IK for every candidate.",
+                   runs=(100, "seeds 0..N-1")).parse_args()   # a bad count: usage, exit status 2
+    runs = args.runs
     ik, mapped = measure("ik", runs), measure("map", runs)
     result = {"ik": ik, "map": mapped, "difference": compare(ik, mapped),
               "speed_up": ik["median_ms"] / mapped["median_ms"]}
-    if "--json" in sys.argv:
+    if args.json:
         print(json.dumps(result, indent=2))
         return
     print(f"{runs} seeds, interpreted tray plan, kitchen")

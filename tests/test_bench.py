@@ -28,6 +28,7 @@ def test_a_target_names_the_figure_it_judges_and_says_met_or_not_met():
     assert judged["ratio_16_to_4"]["met"] is True                          # the bound itself is within it
     assert not TARGETS["floor_ratio"].met({"floor_ratio": 2.01})
     assert TARGETS["speedup_1_to_2"].met({"speedup_share_of_ceiling": 0.95})
+    assert not targets.below("x", 5.0, "< 5").met({"x": 5.0}) and targets.below("x", 5.0, "< 5").met({"x": 4.9})
     assert (targets.verdict(True), targets.verdict(False)) == ("met", "not met")
 
 
@@ -115,12 +116,13 @@ def test_the_grown_kitchen_holds_16_cups_as_the_kitchen_holds_4():
     ("bench_floor.py", ["--seeds", "0"]), ("bench_cups.py", ["--floor-seeds", "x"]),
     ("bench_speedup.py", ["--runs", "1"]), ("bench_speedup.py", ["--pairs", "-2"]),
     ("bench_projection.py", ["--runs", "0"]), ("bench_corunning.py", ["--rounds", "1.5"]),
+    ("bench_pipeline.py", ["--runs"]), ("bench_reach.py", ["--runs", "-1"]), ("bench_lisp.py", ["--seeds", "3"]),
 ])
 def test_a_benchmark_refuses_a_bad_count_with_exit_status_2(script, args):
     done = subprocess.run([sys.executable, str(BENCHMARKS / script), *args], capture_output=True, text=True,
                           timeout=120)
     assert done.returncode == 2, done.stderr
-    assert "error: argument" in done.stderr and "Traceback" not in done.stderr
+    assert f"{script}: error: " in done.stderr and "Traceback" not in done.stderr
 
 
 def test_the_floor_benchmark_says_whether_its_ratio_is_within_the_bound():

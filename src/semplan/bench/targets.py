@@ -28,6 +28,11 @@ def at_most(figure: str, limit: float, text: str) -> Target:
     return Target(figure, limit, operator.le, text)
 
 
+def below(figure: str, limit: float, text: str) -> Target:
+    """``figure < limit``."""
+    return Target(figure, limit, operator.lt, text)
+
+
 def at_least(figure: str, limit: float, text: str) -> Target:
     """``figure >= limit``."""
     return Target(figure, limit, operator.ge, text)
@@ -45,4 +50,4 @@ def verdict(met: bool) -> str:
     return "met" if met else "not met"
 
 
-__all__ = ["Target", "at_least", "at_most", "judge", "verdict"]
+__all__ = ["Target", "at_least", "at_most", "below", "judge", "verdict"]
