@@ -11,6 +11,7 @@ from typer.testing import CliRunner
 from semplan.cli import app
 from semplan.lisp import Designator, Symbol, failure, read_all
 from semplan.pipeline.projecting import project_forms
+from semplan.pipeline.settings import RunSettings
 from semplan.pipeline.single import run as run_semspec
 from semplan.world import World, load_scene
 from semplan.world.scene import SceneError, parse_scene
@@ -49,12 +50,12 @@ def on_tray():
 
 def test_go_to_a_location_already_satisfied_does_not_move(world):
     result, proj = project_forms(read_all("(go-to (a location (near (an object (name cup-1)))))"
-                                          "(go-to (a location (near (an object (name cup-1)))))"), world, 3)
+                                          "(go-to (a location (near (an object (name cup-1)))))"), world, RunSettings(seed=3))
     assert result.failure is None
     assert result.metrics.navigations == 1        # the second go-to is satisfied where the robot stands
     assert len(result.metrics.path) >= 2
     moved = result.metrics.distance
-    result, proj = project_forms(read_all("(go-to (a location (near (an object (name cup-1)))))"), world, 3)
+    result, proj = project_forms(read_all("(go-to (a location (near (an object (name cup-1)))))"), world, RunSettings(seed=3))
     assert result.metrics.distance == pytest.approx(moved)
 
 
@@ -102,6 +103,27 @@ def test_a_pose_serving_more_targets_ranks_first(world):
     any_both = any(robot.reachable_from((s[0], s[1], s[3]), world.grasp_point(world.bodies["cup-2"].id))
                    for s in batch)
     assert both[1] or not any_both
+
+
+def test_a_base_location_near_an_object_described_by_where_it_stands_is_near_that_object(world):
+    described = ("(go-to (a location (near (an object (type cup) (color blue) "
+                 "(on (an object (type table) (name source-table)))))))")
+    result, proj = project_forms(read_all(described), world, 5)
+    assert result.failure is None, result.failure
+    pose = proj.world.robot.pose
+    named, proj = project_forms(read_all("(go-to (a location (near (an object (name cup-3)))))"), world, 5)
+    assert named.failure is None and proj.world.robot.pose == pose    # the blue cup's base pose
+    # only a location's own (on ...) is standing on something
+    on = project_forms(read_all("(go-to (a location (on (an object (name source-table)))))"), world, 5)[0]
+    assert on.failure.type.name == "designator-error" and "cannot stand on" in on.failure.message
+
+
+def test_grasping_an_object_described_by_where_it_stands_holds_it():
+    result = runner.invoke(app, ["run", "grasp the blue cup on the kitchen table", "--json", "--seeds", "2"])
+    assert result.exit_code == 0, result.output
+    data = json.loads(result.stdout)
+    assert data["success"] and data["grasps"][0]["object"] == "cup-3"
+    assert data["instruction_goal"] == {"satisfied": 1, "total": 1, "unmet": []}
 
 
 def test_bad_base_cost_parameters_are_named_failures():

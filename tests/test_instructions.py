@@ -14,6 +14,8 @@ from semplan.goals.request import RequestError, check_request, request_for
 from semplan.language import SentenceError, parse
 from semplan.lisp.printer import to_string
 from semplan.pipeline.choice import choose, learn
+from semplan.pipeline.single import prepare
+from semplan.pipeline.single import run as single_run
 from semplan.world import World, load_scene
 
 TABLE = yaml.safe_load((Path(__file__).parent / "fixtures" / "instructions.yaml").read_text(encoding="utf-8"))
@@ -181,3 +183,134 @@ def test_a_user_lexicon_adds_sources_people_and_partitives_and_bad_sections_exit
             load_lexicon(bad)
         result = runner.invoke(app, ["parse", "take the cup", "--lexicon", str(bad)])
         assert result.exit_code == 2 and f"{section}: expected a list" in result.stderr
+
+
+def test_finding_furniture_is_driving_to_it_and_seeing_it(kitchen):
+    (s,) = parse("find the dining table", scene=kitchen.scene)
+    near, seen = request_for(s, kitchen).conditions
+    assert (near.relation, near.target) == ("robot-near", "destination-table")
+    assert (seen.relation, seen.candidates) == ("perceived", ("destination-table",))
+    (s,) = parse("find the red cup", scene=kitchen.scene)
+    assert [c.relation for c in request_for(s, kitchen).conditions] == ["perceived"]
+    result = runner.invoke(app, ["run", "find the dining table", "--json", "--seeds", "2"])
+    assert result.exit_code == 0, result.output
+    data = json.loads(result.stdout)
+    assert data["success"] and data["navigations"] == 1 and data["picks"] == 0
+    assert data["instruction_goal"] == {"satisfied": 2, "total": 2, "unmet": []}
+    # furniture is still not something to pick up or move
+    (s,) = parse("pick up the dining table", scene=kitchen.scene)
+    with pytest.raises(RequestError, match="furniture"):
+        request_for(s, kitchen)
+
+
+def test_each_step_of_a_chain_is_checked_when_that_step_ends(kitchen):
+    said = "go to the kitchen table, find the cup and put it on the dining table"
+    (s,) = parse(said, scene=kitchen.scene)
+    request = request_for(s, kitchen)
+    assert request.shape == (0, (1, 2)) and request.steps == 3
+    assert [(c.relation, c.step) for c in request.conditions] == [("robot-near", 0), ("perceived", 1), ("on", 2)]
+    result = runner.invoke(app, ["run", said, "--json", "--seeds", "2"])
+    assert result.exit_code == 0, result.output
+    data = json.loads(result.stdout)
+    assert data["success"] and data["instruction_goal"] == {"satisfied": 3, "total": 3, "unmet": []}
+    x, _ = data["path"][-1]
+    assert x > 0.0        # it did end at the dining table: the kitchen table was asked of the first step
+
+
+def test_a_steps_task_is_found_by_the_chains_shape_and_checked_when_it_closes():
+    from semplan.goals.request import Condition, Request
+    from semplan.goals.steps import StepEnds
+    from semplan.plan.tasks import Kind, Status, TaskTree
+
+    request = Request(tuple(Condition("robot-near", (), 1, "t", f"step {i}", step=i) for i in range(3)), (0, (1, 2)))
+    tree, clock = TaskTree(), iter(range(100))
+    steps = StepEnds(request, lambda c: next(clock))
+    tree.on_close = steps.closed
+
+    def call(name, inner=()):
+        node = tree.open(name, ())
+        for make in inner:
+            make()
+        tree.close(node, Status.SUCCEEDED)
+
+    def plan():
+        tree.close(tree.open("go-to", (), Kind.PLAN), Status.SUCCEEDED)
+
+    call("in-order", [lambda: call("go-there", [plan]),
+                      lambda: call("in-order", [lambda: call("find-object", [plan, lambda: call("helper")]),
+                                                lambda: call("perform", [lambda: call("transport", [plan])])])])
+    # measured once per step, in the order the steps ended: never for a task inside a step or the chain
+    assert steps.met == {0: 0, 1: 1, 2: 2}
+
+
+def test_what_an_earlier_step_puts_somewhere_is_there_for_the_later_steps(kitchen):
+    said = "put the red cup on the dining table, then pick up the cup on the dining table"
+    (s,) = parse(said, scene=kitchen.scene)
+    assert [c.relation for c in request_for(s, kitchen).conditions] == ["holds"]
+    result = runner.invoke(app, ["run", said, "--json", "--seeds", "2"])
+    assert result.exit_code == 0, result.output
+    data = json.loads(result.stdout)
+    assert data["success"] and [g["object"] for g in data["grasps"]] == ["cup-1", "cup-1"]   # the red cup, twice
+    assert data["instruction_goal"] == {"satisfied": 1, "total": 1, "unmet": []}
+    # through what carries it: the cup put on the tray is on the dining table once the tray is
+    (s,) = parse("move the red cup to the tray, then move the tray to the dining table, then find the cup "
+                 "on the dining table", scene=kitchen.scene)
+    assert request_for(s, kitchen).conditions[-1].candidates == ("cup-1",)
+    # the table with the tray, once the tray may have gone to the dining table: either table may be meant
+    said = "move the tray to the dining table, then go to the table with the tray"
+    (s,) = [r for r in parse(said, scene=kitchen.scene) if "(with" in to_string(r)]
+    near = request_for(s, kitchen).conditions[-1]
+    assert near.relation == "robot-near" and set(near.candidates) == {"source-table", "destination-table"}
+    run = single_run(s, world=kitchen, seed=0)
+    assert run.success and run.instruction.met and kitchen.robot.pose[0] > 0.0   # at the dining table
+    # with no earlier step to put one there, it is still refused
+    for alone in ("pick up the cup on the dining table", "put the red cup on the tray, then find the cup "
+                  "on the dining table"):
+        (s,) = parse(alone, scene=kitchen.scene)
+        with pytest.raises(RequestError, match="no cup on destination-table"):
+            request_for(s, kitchen)
+
+
+def test_objects_for_describes_what_only_a_later_moment_may_have_there(kitchen):
+    from semplan.lisp import Designator, Failure, Symbol
+    from semplan.world.spatial.knowledge import Describing
+
+    def thing(*props):
+        return Designator("an", Symbol("object"), tuple((Symbol(k), Symbol(v) if isinstance(v, str) else v)
+                                                        for k, v in props))
+
+    describing = Describing(kitchen.scene)
+    dining, tray = thing(("name", "destination-table")), thing(("type", "tray"))
+    (found,) = describing.objects_for(None, thing(("type", "cup"), ("on", dining)))
+    assert to_string(found) == "(an object (type cup) (on (an object (name destination-table))))"
+    assert len(describing.objects_for(None, thing(("type", "cup"), ("quantity", 2), ("on", tray)))) == 2
+    for missing in (thing(("type", "cup"), ("color", "white"), ("on", tray)),   # no white cup at all
+                    thing(("type", "cup"), ("quantity", "all"), ("on", tray)),  # how many is unknown
+                    thing(("type", "cup"), ("quantity", 5), ("on", tray))):     # more than there are
+        with pytest.raises(Failure):
+            describing.objects_for(None, missing)
+
+
+def test_a_place_near_an_object_an_earlier_step_moved_is_beside_it_where_it_stands_now(kitchen):
+    said = "put the red cup on the dining table, then put the blue cup next to the red cup"
+    result = runner.invoke(app, ["run", said, "--json", "--seeds", "2"])
+    assert result.exit_code == 0, result.output
+    data = json.loads(result.stdout)
+    assert data["success"] and data["instruction_goal"] == {"satisfied": 2, "total": 2, "unmet": []}
+    # "near the red cup on the dining table": the cup is described, to be found there when it is
+    (s,) = [r for r in parse("put the red cup on the dining table, then put the blue cup near the red cup on "
+                             "the dining table", scene=kitchen.scene)
+            if "(near (an object (type cup) (color red) (on" in to_string(r)]
+    program = prepare(s, kitchen.scene).program_text
+    assert "(a location (near (an object (type cup) (color red) (on (an object (type table) " \
+           "(name destination-table))))))" in program
+    run = single_run(s, world=kitchen, seed=0)
+    assert run.success and run.instruction.met
+
+
+def test_finding_several_things_looks_at_each():
+    result = runner.invoke(app, ["run", "find all the cups", "--json", "--seeds", "2"])
+    assert result.exit_code == 0, result.output
+    data = json.loads(result.stdout)
+    assert data["success"] and data["picks"] == 0
+    assert data["instruction_goal"] == {"satisfied": 4, "total": 4, "unmet": []}

@@ -1,6 +1,8 @@
 """What an instruction asks for: the conditions its semspec says must hold when the robot is done
 (which objects end where, what the robot holds, where it stands), derived before any projection and
 checked after each one, so a reading is judged by what the sentence asked and not by the scene's goal.
+A chain of commands asks each step's conditions of the moment that step is done (``steps.StepEnds``
+checks them then; what ended no step is checked at the end of the run).
 
 A request the scene cannot give (an object it does not have, nobody to bring a thing to, a tray put on
 itself) is refused with ``RequestError`` before anything runs.
@@ -9,9 +11,9 @@ itself) is refused with ``RequestError`` before anything runs.
 from __future__ import annotations
 
 import math
-from collections.abc import Collection, Sequence
-from dataclasses import dataclass
-from typing import Any
+from collections.abc import Collection, Mapping, Sequence
+from dataclasses import dataclass, replace
+from typing import Any, TypeAlias
 
 from semplan.errors import SemplanError
 from semplan.goals.scene import item_holds
@@ -31,20 +33,26 @@ WORDS = {"leftof": "left of", "rightof": "right of", "infront": "in front of"}
 MOVING = ("move", "bring", "carry", "take", "put", "place", "transport")
 
 
+Shape: TypeAlias = "int | tuple[Shape, Shape]"   # a chain's steps: a step's number, or (first, then)
+
+
 class RequestError(SemplanError, ValueError):
     """An instruction that asks for what the scene does not have: names what is missing."""
 
 
 @dataclass(frozen=True)
 class Condition:
-    """``count`` of the ``candidates`` (object names) must stand in ``relation`` to ``target`` at the
-    end; ``phrase`` is how the instruction said it. Robot conditions have no candidates."""
+    """``count`` of the ``candidates`` (object names) must stand in ``relation`` to ``target`` when
+    step ``step`` of the instruction is done; ``phrase`` is how the instruction said it. Robot
+    conditions have no candidates, but ``robot-near`` may have the things the phrase may mean ("the
+    table with the tray", when an earlier step may have moved the tray): near any of them will do."""
 
     relation: str          # on in near leftof rightof infront behind at holds perceived robot-near at-a-time
     candidates: tuple[str, ...]
     count: int
     target: str | int | None
     phrase: str
+    step: int = 0          # which command of a chain asked for it (in the order said)
 
     @property
     def slot(self) -> tuple:
@@ -62,9 +70,16 @@ class Condition:
 
 @dataclass(frozen=True)
 class Request:
-    """The conditions an instruction asks for, in the order it asked."""
+    """The conditions an instruction asks for, in the order it asked; ``shape`` is how its commands
+    are chained (a single command: step 0)."""
 
     conditions: tuple[Condition, ...]
+    shape: Shape = 0
+
+    @property
+    def steps(self) -> int:
+        """How many commands the instruction chains."""
+        return _count_steps(self.shape)
 
     @property
     def total(self) -> int:
@@ -100,14 +115,56 @@ def request_for(semspec: Any, world: World) -> Request | None:
     semplan can check (a rule author's own keys). Raises ``RequestError`` for what the scene lacks."""
     if not isinstance(semspec, Semspec):
         return None
-    conditions = _conditions(semspec, world)
-    if conditions is None:
+    found = _chained(semspec, world, Describing(world.scene), [0])
+    if found is None:
         return None
+    conditions, shape = found
     kept: list[Condition] = []
     for c in conditions:   # a later command about the same thing replaces the earlier one
         kept = [k for k in kept if not _replaces(c, k)]
         kept.append(c)
-    return Request(tuple(kept))
+    return Request(tuple(kept), shape)
+
+
+def _count_steps(shape: Shape) -> int:
+    return 1 if isinstance(shape, int) else _count_steps(shape[0]) + _count_steps(shape[1])
+
+
+def _chained(s: Semspec, world: World, describing: Describing,
+             counter: list[int]) -> tuple[list[Condition], Shape] | None:
+    """The conditions of a command or a chain of them, each marked with its step, and the chain's
+    shape; ``describing`` knows where earlier commands may have put things by now (a later command's
+    "the cup on the dining table" may be the one an earlier one put there); ``counter`` numbers the
+    steps in the order said."""
+    if s.get("conjunction") is not None:
+        first, then = s.get("first"), s.get("then")
+        if not isinstance(first, Semspec) or not isinstance(then, Semspec):
+            return None
+        a = _chained(first, world, describing, counter)
+        b = _chained(then, world, describing, counter)
+        return None if a is None or b is None else (a[0] + b[0], (a[1], b[1]))
+    step = counter[0]
+    counter[0] += 1
+    conditions = _conditions(s, world, describing)
+    if conditions is None:
+        return None
+    _moved_by(conditions, world, describing)
+    return [replace(c, step=step) for c in conditions], step
+
+
+def _moved_by(conditions: list[Condition], world: World, describing: Describing) -> None:
+    """What a command puts somewhere may stand there for the commands after it."""
+    for c in conditions:
+        if c.relation in ("on", "in"):
+            where = frozenset((str(c.target),))
+        elif c.relation == "at":
+            where = frozenset(s for s in (world.scene.location_support(str(c.target)),) if s)
+        elif c.relation in PLACED:    # near something, or beside it: on what that stands on
+            where = describing.supports(str(c.target))
+        else:
+            continue
+        for name in c.candidates:
+            describing.may_stand(name, where)
 
 
 def _replaces(later: Condition, earlier: Condition) -> bool:
@@ -120,13 +177,8 @@ def _replaces(later: Condition, earlier: Condition) -> bool:
             and bool(set(later.candidates) & set(earlier.candidates)))
 
 
-def _conditions(s: Semspec, world: World) -> list[Condition] | None:
-    if s.get("conjunction") is not None:
-        first, then = s.get("first"), s.get("then")
-        if not isinstance(first, Semspec) or not isinstance(then, Semspec):
-            return None
-        a, b = _conditions(first, world), _conditions(then, world)
-        return None if a is None or b is None else a + b
+def _conditions(s: Semspec, world: World, describing: Describing) -> list[Condition] | None:
+    """The conditions of one command."""
     if s.get("recipient") is not None:
         who = to_string(s.get("recipient"), readably=False)
         raise RequestError(f"nobody in the scene to bring things to ({who!r}): the scene has no person; "
@@ -136,27 +188,26 @@ def _conditions(s: Semspec, world: World) -> list[Condition] | None:
     verb = verb.name if isinstance(verb, Symbol) else None
     actee, placement = s.get("actee"), s.get("placement")
     if process == "affectingspatialaction" and verb in MOVING and placement is not None:
-        _check_manner(s.get("manner"), world)
-        out = [_placed(actee, placement, world)]
+        _check_manner(s.get("manner"), world, describing)
+        out = [_placed(actee, placement, world, describing)]
         extent = s.get("extent")
         if isinstance(extent, Semspec) and isinstance(extent.get("quantity"), int):
             n = extent.get("quantity")
             out.append(Condition("at-a-time", (), 1, n, f"at most {n} carried at a time"))
         return out
     if process == "dispositivematerialaction" and verb in ("pick", "grasp"):
-        names, count = _denoted(actee, world)
+        names, count = _denoted(actee, describing)
         if count > 1:
             raise RequestError(f"{phrase(actee)}: the gripper holds one thing at a time, not {count}")
         return [Condition("holds", names, 1, None, f"holding {phrase(actee)}")]
     if process == "dispositivematerialaction" and verb == "find":
-        names, count = _denoted(actee, world)
-        return [Condition("perceived", names, count, None, f"{phrase(actee)} seen")]
+        return _found(actee, world, describing)
     if process == "nonaffectingdirectedmotion" and verb == "go":
         where = s.get("destination")
         if isinstance(where, Designator) and where.properties:
             target = where.properties[0][1]
-            names, _ = _denoted(target, world, movable=False)
-            return [Condition("robot-near", (), 1, names[0], f"the robot at {phrase(target)}")]
+            names, _ = _denoted(target, describing, movable=False)
+            return [_robot_near(names, f"the robot at {phrase(target)}")]
         return None
     if process == "dispositivematerialaction" and verb == "set" and actee == Symbol("table"):
         goal = world.scene.goal
@@ -171,7 +222,25 @@ def _conditions(s: Semspec, world: World) -> list[Condition] | None:
     return None
 
 
-def _check_manner(manner: Any, world: World) -> None:
+def _found(actee: Any, world: World, describing: Describing) -> list[Condition]:
+    """Finding a thing is seeing it; finding furniture (which does not come to the robot) is driving to
+    it and seeing it. Objects come first where a phrase may mean either."""
+    names, count = _denoted(actee, describing, movable=False)
+    furniture = {f.name for f in world.scene.furniture}
+    seen = f"{phrase(actee)} seen"
+    if not furniture.issuperset(names):
+        names, count = _denoted(actee, describing)
+        return [Condition("perceived", names, count, None, seen)]
+    return [_robot_near(names, f"the robot at {phrase(actee)}"),
+            Condition("perceived", names, count, None, seen)]
+
+
+def _robot_near(names: tuple[str, ...], said: str) -> Condition:
+    """The robot at the thing a phrase means (at any of them when it may mean several)."""
+    return Condition("robot-near", names if len(names) > 1 else (), 1, names[0], said)
+
+
+def _check_manner(manner: Any, world: World, describing: Describing) -> None:
     """A manner "using X" needs an X the robot can carry things with, not furniture."""
     if not isinstance(manner, Semspec) or manner.get("affectingspatialaction") != Symbol("use"):
         return
@@ -183,27 +252,27 @@ def _check_manner(manner: Any, world: World) -> None:
         if tool.name not in kinds:
             raise RequestError(f"the scene has no {tool.name} to use")
     elif isinstance(tool, Designator):
-        _denoted(tool, world)
+        _denoted(tool, describing)
 
 
-def _denoted(desig: Any, world: World, movable: bool = True) -> tuple[tuple[str, ...], int]:
+def _denoted(desig: Any, describing: Describing, movable: bool = True) -> tuple[tuple[str, ...], int]:
     """The scene things a phrase may mean and how many it asks for; what it lacks is a refusal."""
     try:
-        return Describing(world.scene).denoted(desig, movable)
+        return describing.denoted(desig, movable)
     except DescriptionError as e:
         raise RequestError(str(e)) from None
 
 
-def _placed(actee: Any, placement: Any, world: World) -> Condition:
-    names, count = _denoted(actee, world)
+def _placed(actee: Any, placement: Any, world: World, describing: Describing) -> Condition:
+    names, count = _denoted(actee, describing)
     if not isinstance(placement, Designator) or not placement.properties:
         raise RequestError(f"where to? {to_string(placement)} is not a place")
     relation = placement.properties[0][0].name
     target_desig = placement.properties[0][1]
     if relation not in PLACED:
         raise RequestError(f"semplan cannot put things {relation} something")
-    targets, _ = _denoted(target_desig, world, movable=False)
-    target = Describing(world.scene).support_meant(targets) if relation in ("on", "in") else targets[0]
+    targets, _ = _denoted(target_desig, describing, movable=False)
+    target = describing.support_meant(targets) if relation in ("on", "in") else targets[0]
     if target in names and count >= len(names):
         raise RequestError(f"{phrase(actee)} cannot be put {relation} itself")
     if relation in ("on", "in") and target in world.bodies and world.bodies[target].movable:
@@ -221,26 +290,32 @@ def _area(world: World, name: str) -> float:
 
 # -- checking ---------------------------------------------------------------------------------
 def check_request(request: Request, world: World, state: RunState, *, perceived: Collection[str] = (),
-                  loads: Sequence[int] = ()) -> RequestCheck:
-    """Which of ``request``'s conditions hold in ``world`` now (after the run): ``state`` says what the
-    gripper holds, ``perceived`` names the objects the camera found, ``loads`` what each tray trip carried."""
+                  loads: Sequence[int] = (), ended: Mapping[int, int] | None = None) -> RequestCheck:
+    """Which of ``request``'s conditions hold: ``ended`` maps a condition's index to how many of its
+    objects held when its step ended (``steps.StepEnds``); the others are checked in ``world`` now
+    (after the run): ``state`` says what the gripper holds, ``perceived`` names the objects the camera
+    found, ``loads`` what each tray trip carried."""
     satisfied, unmet = 0, []
-    for c in request.conditions:
-        met = min(c.count, _met(c, world, state, perceived, loads))
+    for i, c in enumerate(request.conditions):
+        met = ended[i] if ended is not None and i in ended else condition_met(c, world, state, perceived, loads)
+        met = min(c.count, met)
         satisfied += met
         if met < c.count:
             unmet.append(c.phrase if c.count == 1 else f"{c.phrase} ({met} of {c.count})")
     return RequestCheck(satisfied, request.total, tuple(unmet))
 
 
-def _met(c: Condition, world: World, state: RunState, perceived: Collection[str], loads: Sequence[int]) -> int:
+def condition_met(c: Condition, world: World, state: RunState, perceived: Collection[str],
+                  loads: Sequence[int]) -> int:
+    """How many of ``c``'s objects stand as it asks in ``world`` now (1 or 0 for the robot's own)."""
     if c.relation == "holds":
         return int(state.held in c.candidates)
     if c.relation == "perceived":
         return sum(n in perceived for n in c.candidates)
     if c.relation == "robot-near":
         x, y, _ = world.robot.pose
-        return int(_gap(world.footprint(world.bodies[str(c.target)].id), Rect(x, y, x, y)) <= ROBOT_NEAR)
+        return int(any(_gap(world.footprint(world.bodies[n].id), Rect(x, y, x, y)) <= ROBOT_NEAR
+                       for n in c.candidates or (str(c.target),)))
     if c.relation == "at-a-time":
         return int(all(load <= int(c.target or 0) for load in loads))
     placed = [n for n in c.candidates if state.held != n]
@@ -268,17 +343,6 @@ def _gap(a: Rect, b: Rect) -> float:
 
 
 def resting_on(world: World, name: str) -> set[str]:
-    """Everything ``name`` stands on, directly or through what carries it (a cup on the tray on the
-    table is on both): the bodies under its centre whose top is at its bottom (a tray's rim may be up
-    to 6 cm above the floor a cup stands on)."""
-    body = world.bodies[name]
-    (x, y, _), _ = world.pose(body.id)
-    bottom = world.aabb(body.id)[0][2]
-    out = set()
-    for other in world.bodies.values():
-        if other.id == body.id:
-            continue
-        lo, hi = world.aabb(other.id)
-        if lo[0] <= x <= hi[0] and lo[1] <= y <= hi[1] and hi[2] - 0.06 <= bottom <= hi[2] + 0.03:
-            out.add(other.name)
-    return out
+    """Everything ``name`` stands on now, directly or through what carries it (``World.resting_on``):
+    what an "on" condition asks of a placed object."""
+    return world.resting_on(name)
