@@ -37,7 +37,8 @@ from semplan.inputs import InputError, load_yaml, read_input
 from semplan.language import SentenceError, load_lexicon, parse
 from semplan.pipeline import choose
 from semplan.pipeline.projecting import RunResult
-from semplan.pipeline.single import run
+from semplan.pipeline.settings import RunSettings
+from semplan.pipeline.single import project
 from semplan.world import World, load_scene
 from semplan.world.scene import Scene
 from semplan.world.simulation.world import RunState
@@ -133,7 +134,7 @@ def _table(lexicon: object) -> dict:
             choice = choose(e["say"], world=world, lexicon=lexicon, seeds=3)
             if choice.chosen is None:
                 continue
-            runs = [run(None, world=world, prepared=choice.chosen.program, seed=k) for k in range(3)]
+            runs = [project(choice.chosen.program, world, RunSettings(seed=k)) for k in range(3)]
             done += all(r.success and r.instruction is not None and r.instruction.met for r in runs)
         for e in TABLE["refusals"]:
             try:
@@ -321,7 +322,7 @@ def judge_possible(entry: dict[str, Any], world: World, lexicon: Any) -> Verdict
         return verdict(kind, reasons[0].removeprefix("no program: ") if reasons else "no reading")
     for seed in range(SEEDS):
         try:
-            result = run(None, world=world, prepared=choice.chosen.program, seed=seed)
+            result = project(choice.chosen.program, world, RunSettings(seed=seed))
         except SemplanError as e:
             return verdict("error", f"seed {seed}: {type(e).__name__}: {e}")
         except Exception as e:

@@ -14,7 +14,8 @@ from pathlib import Path
 from semplan.bench.arguments import options
 from semplan.bench.targets import at_most, judge, verdict
 from semplan.lisp import read_all
-from semplan.pipeline.single import prepare, run
+from semplan.pipeline.settings import RunSettings
+from semplan.pipeline.single import prepare, project
 from semplan.semspec import read_semspec_file
 from semplan.world import World, load_scene
 
@@ -29,13 +30,13 @@ def main() -> None:
     world = World(load_scene("kitchen"))
     start = time.perf_counter()
     hand = prepare(read_all((EXAMPLES / "set-table-tray.lisp").read_text()), world.scene)
-    hand_ok = sum(run(None, world=world, prepared=hand, seed=s).goal_reached for s in range(runs))
+    hand_ok = sum(project(hand, world, RunSettings(seed=s)).goal_reached for s in range(runs))
     t_hand = time.perf_counter() - start
     start = time.perf_counter()
     t0 = time.perf_counter()
     pipeline = prepare(read_semspec_file(EXAMPLES / "set-table-for-four-tray.semspec"), world.scene)
     t_interpret = time.perf_counter() - t0
-    pipe_ok = sum(run(None, world=world, prepared=pipeline, seed=s).goal_reached for s in range(runs))
+    pipe_ok = sum(project(pipeline, world, RunSettings(seed=s)).goal_reached for s in range(runs))
     t_pipe = time.perf_counter() - start
     world.close()
     result = {"runs": runs, "hand_written_s": t_hand, "hand_written_goal": hand_ok, "pipeline_s": t_pipe,

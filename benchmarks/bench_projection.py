@@ -17,6 +17,7 @@ from semplan.bench.cups import GROWN_SCENE
 from semplan.bench.targets import at_most, judge, verdict
 from semplan.lisp import read_all
 from semplan.pipeline.projecting import project_forms
+from semplan.pipeline.settings import RunSettings
 from semplan.world import World, load_scene
 
 PROGRAM = Path(__file__).parent.parent / "examples" / "set-table-tray.lisp"
@@ -31,7 +32,7 @@ def measure(scene: str, cups: int, runs: int) -> dict:
     times, ok = [], 0
     for seed in range(runs):
         start = time.perf_counter()
-        result, _ = project_forms(forms, world, seed)
+        result, _ = project_forms(forms, world, RunSettings(seed=seed))
         times.append(time.perf_counter() - start)
         ok += result.success
     world.close()

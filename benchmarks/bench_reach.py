@@ -15,7 +15,8 @@ import time
 from pathlib import Path
 
 from semplan.bench.arguments import options
-from semplan.pipeline.single import prepare, run
+from semplan.pipeline.settings import RunSettings
+from semplan.pipeline.single import prepare, project
 from semplan.semspec import read_semspec_file
 from semplan.world import World, load_scene
 
@@ -36,7 +37,7 @@ def measure(reachability: str, runs: int) -> dict:
     times, results = [], []
     for seed in range(runs):
         start = time.perf_counter()
-        results.append(run(None, world=world, prepared=prepared, seed=seed))
+        results.append(project(prepared, world, RunSettings(seed=seed)))
         times.append(time.perf_counter() - start)
     world.close()
     figures = {

@@ -108,13 +108,13 @@ def test_a_pose_serving_more_targets_ranks_first(world):
 def test_a_base_location_near_an_object_described_by_where_it_stands_is_near_that_object(world):
     described = ("(go-to (a location (near (an object (type cup) (color blue) "
                  "(on (an object (type table) (name source-table)))))))")
-    result, proj = project_forms(read_all(described), world, 5)
+    result, proj = project_forms(read_all(described), world, RunSettings(seed=5))
     assert result.failure is None, result.failure
     pose = proj.world.robot.pose
-    named, proj = project_forms(read_all("(go-to (a location (near (an object (name cup-3)))))"), world, 5)
+    named, proj = project_forms(read_all("(go-to (a location (near (an object (name cup-3)))))"), world, RunSettings(seed=5))
     assert named.failure is None and proj.world.robot.pose == pose    # the blue cup's base pose
     # only a location's own (on ...) is standing on something
-    on = project_forms(read_all("(go-to (a location (on (an object (name source-table)))))"), world, 5)[0]
+    on = project_forms(read_all("(go-to (a location (on (an object (name source-table)))))"), world, RunSettings(seed=5))[0]
     assert on.failure.type.name == "designator-error" and "cannot stand on" in on.failure.message
 
 

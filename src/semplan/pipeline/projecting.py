@@ -77,16 +77,13 @@ class RunResult:
         }
 
 
-def project_forms(forms: list, world: World, settings: RunSettings | int, *, params: dict | None = None,
+def project_forms(forms: list, world: World, settings: RunSettings, *, params: dict | None = None,
                   language: Any = None, prelude: list | None = None, sources: SourceMap | None = None,
                   view: LiveView | None = None, request: Request | None = None) -> tuple[RunResult, Projection]:
     """Run program ``forms`` in ``world`` restored for ``settings.seed`` (with its rejections, preferred
     poses, limits and pictures: see ``RunSettings``); ``params`` bind dynamic variables (their names
     with the stars); ``sources`` say where the code was written (for located messages); ``view`` shows
-    the run in the GUI as it goes; ``request`` is what the instruction asked, checked at the end.
-    (A bare seed for ``settings``, the older form, is ``RunSettings(seed=...)``.)"""
-    if isinstance(settings, int):
-        settings = RunSettings(seed=settings)
+    the run in the GUI as it goes; ``request`` is what the instruction asked, checked at the end."""
     seed, render = settings.seed, settings.render
     metrics = Metrics()
     projection = Projection(world, seed, max_rejections=settings.max_rejections, preferred=settings.preferred,

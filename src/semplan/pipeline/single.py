@@ -158,30 +158,23 @@ def project(prepared: Prepared, world: World, settings: RunSettings) -> RunResul
     return result
 
 
-def run(source: Semspec | str | Path | list | None, *, scene: str | Scene = "kitchen", seed: int = 0,
+def run(source: Semspec | str | Path | list, *, scene: str | Scene = "kitchen", seed: int = 0,
         params: dict[str, Any] | None = None, rules: RuleBase | None = None, world: World | None = None,
         render: str | None = None, max_rejections: int = 30, preferred: dict | None = None,
-        gui: bool = False, speed: float = 1.0, hold: float = 0.0, limits: Limits = DEFAULT_LIMITS,
-        prepared: Prepared | None = None) -> RunResult:
+        gui: bool = False, speed: float = 1.0, hold: float = 0.0, limits: Limits = DEFAULT_LIMITS) -> RunResult:
     """Interpret (if a semspec) and project ``source`` in ``scene`` for ``seed``: the Python API behind
     ``semplan run`` (``prepare`` then ``project``, with the settings as keywords).
 
     ``source``: a ``Semspec``, a path to a ``.semspec`` or ``.lisp`` file, semspec text, program text,
     or read forms. Pass ``world`` to reuse a loaded scene (it is not closed); else ``scene`` is opened
     for this run. The other keywords are ``RunSettings``' fields. To project one prepared program for
-    many seeds, call ``prepare`` once and ``project`` per seed. (``run(None, prepared=...)``, the older
-    way of doing that, still works for the callers written before ``project``.)
+    many seeds, call ``prepare`` once and ``project`` per seed.
     """
     settings = RunSettings(seed=seed, params=dict(params or {}), preferred=preferred,
                            max_rejections=max_rejections, limits=limits, render=render, gui=gui, speed=speed,
                            hold=hold)
-    if (source is None) == (prepared is None):
-        raise ProgramError("run: give a source (a semspec, a program) or, the older form, a prepared program")
 
     def ready(loaded: Scene) -> Prepared:
-        if prepared is not None:
-            return prepared
-        assert source is not None   # exactly one of the two (checked above)
         return prepare(source, loaded, rules)
 
     if world is not None:
