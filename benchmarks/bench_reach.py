@@ -11,11 +11,12 @@ from __future__ import annotations
 import json
 import math
 import statistics
-import sys
 import time
 from pathlib import Path
 
-from semplan.pipeline.single import prepare, run
+from semplan.bench.arguments import options
+from semplan.pipeline.settings import RunSettings
+from semplan.pipeline.single import prepare, project
 from semplan.semspec import read_semspec_file
 from semplan.world import World, load_scene
 
@@ -36,7 +37,7 @@ def measure(reachability: str, runs: int) -> dict:
     times, results = [], []
     for seed in range(runs):
         start = time.perf_counter()
-        results.append(run(None, world=world, prepared=prepared, seed=seed))
+        results.append(project(prepared, world, RunSettings(seed=seed)))
         times.append(time.perf_counter() - start)
     world.close()
     figures = {
@@ -62,11 +63,13 @@ def compare(ik: dict, mapped: dict) -> dict:
 
 
 def main() -> None:
-    runs = int(sys.argv[sys.argv.index("--runs") + 1]) if "--runs" in sys.argv else 100
+    args = options("The reachability map against IK for every candidate.",
+                   runs=(100, "seeds 0..N-1")).parse_args()   # a bad count: usage, exit status 2
+    runs = args.runs
     ik, mapped = measure("ik", runs), measure("map", runs)
     result = {"ik": ik, "map": mapped, "difference": compare(ik, mapped),
               "speed_up": ik["median_ms"] / mapped["median_ms"]}
-    if "--json" in sys.argv:
+    if args.json:
         print(json.dumps(result, indent=2))
         return
     print(f"{runs} seeds, interpreted tray plan, kitchen")
