@@ -347,3 +347,13 @@ def test_sides_said_after_the_noun_and_there_with_nothing_named():
         parse("go over there and get the red cup", scene="kitchen")
     (reading,) = parse("take the green cup and carry it over to the other table, then put it down", scene="kitchen")
     assert "(on (an object (type table) (name destination-table)))" in to_string(reading["then"]["then"])
+
+
+@pytest.mark.parametrize("sentence, plain", [
+    ("search the kitchen table for the red cup", "find the red cup on the kitchen table"),
+    ("can i have the red cup on the dining table", "put the red cup on the dining table"),
+    ("could the blue cup be moved to the dining table", "put the blue cup on the dining table"),
+    ("let the red cup be on the tray", "put the red cup on the tray"),
+])
+def test_searching_a_place_for_a_thing_and_goals_said_as_wishes(sentence, plain):
+    assert read(sentence)[0] == read(plain)[0]

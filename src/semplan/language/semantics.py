@@ -218,6 +218,14 @@ def _command(tree: Tree, tokens: list[Token], m: Meaning) -> Semspec:
             pairs.append((K("extent"), Semspec([(K("quantity"), n)])))
         elif inner.data == "benefactive":   # "... for me": the recipient, unless a place is said
             benefactive = Symbol(_tok(inner.children[1], tokens).meaning)
+        elif inner.data == "sought":   # "search the kitchen table for the red cup": the cup on that table
+            where = _actee(pairs)
+            if sense.value != "find" or not isinstance(where, Designator):
+                raise SentenceError(f"{verb.text!r} ... for: only what one looks for", m.sentence, verb.position)
+            thing = _np(inner.children[1], tokens, m)
+            located_thing = Designator(thing.article, thing.kind, (*thing.properties, (Symbol("on"), where)))
+            m.last_object = located_thing
+            pairs = [(k, located_thing if k is K("actee") else v) for k, v in pairs]
         else:
             on_manner = on_manner or _tok(inner.children[0], tokens).category == "ON"
             if tree.data == "dma_vp" and on_manner:

@@ -141,15 +141,16 @@ goal-verbs:                # a declarative stating where a thing should end up: 
   [goes, belongs, belong, should go, should be, must go, must be, needs to go, need to go,
    needs to be, need to be, has to go, have to go, has to be, have to be, is to go, are to go,
    should end up, should stay, ends up, end up, will go, can go, gets to go, is going to go,
-   would go, should sit, needs to sit]
+   would go, should sit, needs to sit, be moved, be put, be placed, be taken, be brought, be carried,
+   get moved, get put]
 needs:                     # a place that needs things: "the dining table needs the red cup"
   [needs, need, should have, must have, needs to have, has to have, wants, is missing, is waiting for]
 wishes: [i want, i need, i would like, we want, we need, we would like, i wish, i would love, i prefer,
          i would prefer, i am going to need, i will need, we will need, i would really like, i really want,
-         i really need]   # "I want the red cup on the dining table": a goal the speaker states
-assurances: [make sure, make sure that, ensure, ensure that, see that, see to it that, can, could]   # "make sure the cup is on ..."
+         i really need, can i have, could i have, may i have, can i get, could i get, can we have, could we have]   # "I want the red cup on the dining table": a goal the speaker states
+assurances: [make sure, make sure that, ensure, ensure that, see that, see to it that, can, could, let]   # "make sure the cup is on ..."
 existentials: [there is, there are, here is, here are, you will find, there should be]
-copulas: [is, are, is now, are now, is still, are still]   # "the cup is on the kitchen table": where it is
+copulas: [is, are, is now, are now, is still, are still, be]   # "the cup is on the kitchen table": where it is
 contractions:              # read before any word is looked up (an apostrophe-less spelling too, where
                            # it is not itself a word): the reading says so
   {"that's": that is, thats: that is, "let's": let us, "i'd": i would, "i'm": i am, im: i am,

@@ -67,7 +67,7 @@ classes:
     value: find
     members: [find, locate, look for, search for, look at, spot, seek, look around for, search around for,
               check on, inspect, detect, identify, scan for, look over, examine, hunt for, track down,
-              see]
+              see, search, check, search around, look around, look through]
   run-51.3.2:                    # going somewhere (the destination is near what is named)
     process: nonaffectingdirectedmotion
     value: go
