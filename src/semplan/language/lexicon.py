@@ -18,6 +18,7 @@ from semplan.language.morphology import plurals, verb_forms
 from semplan.language.normalise import Word, drop_vocative, expand, nearest, split_run_together, words_of
 from semplan.language.scenewords import SceneFacts, scene_facts
 from semplan.language.verbclasses import VerbSense, VerbTableError, sense_of_entry, senses_of_classes
+from semplan.world.spatial.parts import PARTS
 
 
 class SentenceError(SemplanError, ValueError):
@@ -168,9 +169,13 @@ class Lexicon:
             if type(n) is not int:
                 raise SentenceError(f"{source}: ordinals.{word}: expected a whole number, got {n!r}")
             self.put(str(word), "ADJ", ("ordinal", n))
-        for word in listing("parts"):
+        parts = data.get("parts") or {}
+        for word, part in (parts.items() if isinstance(parts, dict) else ((w, "whole") for w in listing("parts"))):
+            if str(part) not in (*PARTS, "whole"):
+                raise SentenceError(f"{source}: parts.{word}: expected one of {', '.join((*PARTS, 'whole'))}, "
+                                    f"got {part!r}")
             for phrase in (f"{word} of", f"the {word} of", f"a {word} of"):
-                self.put(phrase, "PART", str(word))
+                self.put(phrase, "PART", str(part))
         for phrase, meaning in mapping("names").items():
             if not (isinstance(meaning, list) and len(meaning) == 2):
                 raise SentenceError(f"{source}: names.{phrase}: expected [type, scene name]")
@@ -284,9 +289,8 @@ class Lexicon:
                 if entry is not None:
                     category, meaning = entry
                     repeated = category == "AND" and bool(tokens) and tokens[-1].category == "AND"
-                    if category == "PART":
-                        notes.append(f"read {phrase!r} as the place itself (semplan places things on a "
-                                     f"table as a whole)")
+                    if category == "PART" and meaning == "whole":
+                        pass   # "the top of the table": the table's top is where things are put on it
                     elif category != "IGNORED" and not repeated:   # ". Then ...": one step to the next command
                         tokens.append(Token(category, phrase, meaning, pos))
                     i += n

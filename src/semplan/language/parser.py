@@ -29,7 +29,7 @@ from semplan.world.scene import Scene, load_scene
 
 CATEGORIES = ("VERB_SET", "VERB_MOVE", "VERB_DMA", "VERB_GO", "NOUN", "NAME", "DET", "NUM", "COLOUR", "ADJ", "MOD",
               "PREP", "PREP_DIR", "ON", "INSTR", "WITH", "MANNER", "PRON", "FOR", "AND", "AT_A_TIME", "FROM", "OF",
-              "PERSON", "HERE", "TIME", "GOES", "WANT", "ENSURE", "EXIST", "BE", "HAS", "EXCEPT", "THERE")
+              "PERSON", "HERE", "TIME", "GOES", "WANT", "ENSURE", "EXIST", "BE", "HAS", "EXCEPT", "THERE", "PART")
 
 
 # where a command may begin, by its first word: parsing from that rule alone predicts far less

@@ -168,7 +168,8 @@ def _command(tree: Tree, tokens: list[Token], m: Meaning) -> Semspec:
         early = []
     recipient = next((c for c in rest if isinstance(c, Tree) and c.data == "recipient"), None)
     if tree.data == "go_vp":
-        return _go(verb, head, mods, lead, tokens, m)
+        part = next((c for c in rest if not isinstance(c, Tree) and c[0] == "PART"), None)
+        return _go(verb, head, mods, lead, tokens, m, part)
     if tree.data == "set_vp" and (any(c.children[0].data == "place" for c in mods) or _plain_noun(children[1], tokens)
                                   is None and not _named_furniture(children[1], tokens, m)):
         pairs[0] = (K("affectingspatialaction"), Symbol("put"))   # "set the cup on the tray": put it there
@@ -208,7 +209,8 @@ def _command(tree: Tree, tokens: list[Token], m: Meaning) -> Semspec:
             m.destination = placement.properties[0][1]   # where the robot is once it has put the thing there
         elif inner.data == "source":   # GUM-Space's source: where the thing is taken from
             relation = Symbol(_tok(inner.children[0], tokens).meaning)   # from X: it is on X
-            where = _np(inner.children[1], tokens, m, remember=False)
+            where = _np(inner.children[-1], tokens, m, remember=False)
+            _described_part(inner, where, tokens, m)
             pairs.append((K("source"), Designator("a", Symbol("location"), ((relation, where),))))
             pairs = _taken_from(pairs, relation, where, m)
         elif inner.data == "client":
@@ -353,9 +355,10 @@ class _NoCommand(SentenceError):
 
 
 def _go(verb: Token, head: Tree | None, mods: list[Tree], lead: Tree | None, tokens: list[Token],
-        m: Meaning) -> Semspec:
+        m: Meaning, part_leaf: Any = None) -> Semspec:
     """Going somewhere: the destination is near what is named (the base stands beside a table, never
-    on it); "come here" is going to the speaker."""
+    on it), by a part of it where one is said ("go to the end of the table", "move to the left of the
+    table"); "come here" is going to the speaker."""
     sense: VerbSense = verb.meaning
     if sense.refuse is not None:
         raise SentenceError(f"{verb.text!r}: {sense.refuse}", m.sentence, verb.position)
@@ -377,12 +380,19 @@ def _go(verb: Token, head: Tree | None, mods: list[Tree], lead: Tree | None, tok
     if head.data == "place" and len(head.children) < 2:   # "go over there": the place named last
         target = _pronoun(_tok(head.children[0], tokens), m, True, None)
     elif head.data == "place":
-        target = _np(head.children[1], tokens, m, remember=False, place=True)
+        target = _np(head.children[-1], tokens, m, remember=False, place=True)
+        part_leaf = _part_leaf(head) or part_leaf
     else:
         target = _np(head, tokens, m, remember=False, place=True)
     m.mention(target)
     m.destination = target
-    pairs.append((K("destination"), Designator("a", Symbol("location"), ((Symbol("near"), target),))))
+    where: tuple[tuple, ...] = ((Symbol("near"), target),)
+    part = _part(part_leaf, target, tokens, m) if part_leaf is not None else None
+    if part is None and head.data == "place":
+        part = _side_part(_tok(head.children[0], tokens), target, m)
+    if part is not None:
+        where = (*where, (Symbol("part"), Symbol(part)))
+    pairs.append((K("destination"), Designator("a", Symbol("location"), where)))
     manners = [] if lead is None else [_manner(lead, tokens, m)]
     for mod in mods:
         inner = mod.children[0]
@@ -548,7 +558,8 @@ def _np(tree: Tree, tokens: list[Token], m: Meaning, remember: bool = True, plac
             if relation not in ("on", "in", "at", "with"):   # the scene says what stands on what, not what is near
                 raise SentenceError(f"{prep.text!r} cannot tell which thing is meant: where things stand beside "
                                     f"each other is known only once the robot looks", m.sentence, prep.position)
-            located = (Symbol("on" if relation == "at" else relation), _np(c.children[1], tokens, m, remember=False))
+            located = (Symbol("on" if relation == "at" else relation), _np(c.children[-1], tokens, m, remember=False))
+            _described_part(c, located[1], tokens, m)
             continue
         t = _tok(c, tokens)
         if t.category == "PRON":
@@ -641,6 +652,59 @@ def _place(tree: Tree, tokens: list[Token], m: Meaning, actee: Any = None) -> De
         return Designator("a", Symbol("location"), ((Symbol("on"), target),))
     said = leaf[1] >= 0   # a place whose "to" a verb took along has none of its own
     relation = _tok(tree.children[0], tokens).meaning if said else "on"
-    target = _np(tree.children[1], tokens, m, remember=False, place=True, actee=actee)
+    target = _np(tree.children[-1], tokens, m, remember=False, place=True, actee=actee)
     modality = "on" if relation in ("to", "in", "at") else relation  # into a tray is onto it, here
+    part_leaf = _part_leaf(tree)
+    part = _part(part_leaf, target, tokens, m) if part_leaf is not None else None
+    if part is None and said:
+        part = _side_part(_tok(leaf, tokens), target, m)
+    if part is not None:   # "on the end of the table": a region of its top
+        if modality not in ("on", "near", "leftof", "rightof"):
+            raise SentenceError(f"{_tok(part_leaf or leaf, tokens).text!r}: a part of a place is where things are "
+                                f"put on it (\"on the end of the table\")", m.sentence, _tok(leaf, tokens).position)
+        return Designator("a", Symbol("location"), ((Symbol("on"), target), (Symbol("part"), Symbol(part))))
     return Designator("a", Symbol("location"), ((Symbol(modality), target),))
+
+
+def _part_leaf(tree: Tree) -> Any:
+    """The PART word of a place or a where-phrase ("on the end of the table"), if it has one."""
+    return next((c for c in tree.children if not isinstance(c, Tree) and c[0] == "PART"), None)
+
+
+def _part(leaf: Any, target: Any, tokens: list[Token], m: Meaning) -> str | None:
+    """The part a PART word names of ``target`` ("the end of the table": ``end``): only furniture has
+    parts that are places (a refusal naming the word otherwise); "the head of" is read as either end."""
+    word = _tok(leaf, tokens)
+    part = str(word.meaning)
+    kind = _prop(target, "type")
+    if m.furniture and not (isinstance(kind, Symbol) and kind.name in m.furniture):
+        what = f"the {kind.name}" if isinstance(kind, Symbol) else "that"
+        raise SentenceError(f"{word.text!r}: {what} is not furniture; only furniture has parts that are places "
+                            f"(\"the end of the table\")", m.sentence, word.position)
+    name = word.text.split()[-2]
+    if part == "end" and name in ("head", "foot"):
+        m.notes.append(f"read {word.text!r} as either end of {_phrase(target)} (the scene does not say which is "
+                       f"the {name})")
+    elif name == "other" or word.text.split()[-3:-2] == ["other"]:
+        m.notes.append(f"read {word.text!r} as the {part.replace('-', ' ')}, seen from where the robot starts")
+    return part
+
+
+def _side_part(prep: Token, target: Any, m: Meaning) -> str | None:
+    """"put the cup on the right side of the table", "go to the left of the table": left or right of
+    furniture is that side of its top, seen from where the robot starts (beside a thing on a table, it
+    stays ``leftof`` / ``rightof`` that thing)."""
+    side = {"leftof": "left", "rightof": "right"}.get(str(prep.meaning))
+    kind = _prop(target, "type")
+    if side is None or not (isinstance(kind, Symbol) and kind.name in m.furniture):
+        return None
+    return side
+
+
+def _described_part(tree: Tree, where: Any, tokens: list[Token], m: Meaning) -> None:
+    """"the cup at the end of the table": which thing is meant is told by the table it stands on (the
+    scene says what stands on what, not where on it); a note says so."""
+    leaf = _part_leaf(tree)
+    if leaf is not None:
+        _part(leaf, where, tokens, m)
+        m.notes.append(f"read {_tok(leaf, tokens).text!r} in where a thing stands as all of {_phrase(where)}")

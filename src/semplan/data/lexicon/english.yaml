@@ -30,9 +30,11 @@ sides-after:               # a side said after the noun: "the table on your righ
   {on your right: right, on the right: right, to your right: right, on your left: left, on the left: left,
    to your left: left, on the right-hand side: right, on the left-hand side: left, in front of you: front,
    ahead of you: front, behind you: back}
-parts:                     # parts of places: read as the place itself (semplan places on a table as a whole)
-  [side, end, head, foot, middle, centre, center, edge, corner, far end, near end, other end, other side,
-   far side, near side, surface, top]
+parts:                     # parts of places, as location regions of a furniture's top (whole: the top itself)
+  {side: side, end: end, head: end, foot: end, middle: middle, centre: middle, center: middle, edge: edge,
+   corner: corner, far end: far-end, near end: near-end, other end: far-end, other side: far-side,
+   far side: far-side, near side: near-side, left: left, right: right, left side: left, right side: right,
+   left-hand side: left, right-hand side: right, surface: whole, top: whole}
 names: {}                  # phrases naming one thing: [type, scene name]; a scene adds its own names
                            # and aliases ("the dining table") when an instruction is read for it
 determiners:               # word: definite | indefinite | all

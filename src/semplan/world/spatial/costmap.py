@@ -25,7 +25,16 @@ from typing import TYPE_CHECKING, Any
 from semplan.lisp.errors import failure
 from semplan.lisp.types import Designator
 from semplan.plan.manner import Manner
-from semplan.world.spatial.locations import exit_distance, kind_of, target_point, xyz
+from semplan.world.spatial.locations import (
+    exit_distance,
+    kind_of,
+    part_boxes,
+    support_body,
+    target_point,
+    xyz,
+)
+from semplan.world.spatial.parts import part_of
+from semplan.world.spatial.regions import stands_by
 from semplan.world.spatial.samples import Sample, fixed
 
 if TYPE_CHECKING:
@@ -129,22 +138,46 @@ def base_generator(res: Resolution, desig: Designator, costs: BaseCosts) -> Iter
         return fixed(sample, fits)
     if kind == "on":
         raise failure("designator-error", desig, message="go-to: the base cannot stand on something; use near")
+    part = part_of(desig)
+    if part is not None:
+        return _by_part(res, desig, value, part, costs, fits)
     return _ranked(res, targets_of(res, value), costs, fits)
 
 
+def _by_part(res: Resolution, desig: Designator, value: Any, part: str, costs: BaseCosts,
+             fits: Callable[[Sample], bool]) -> Iterator[Sample]:
+    """Base poses by a part of a furniture ("go to the end of the table"): the arm reaches the middle of
+    one of the part's boxes, and the nearest point of the top to the base lies in that part."""
+    if type(value) is tuple:
+        raise failure("designator-error", desig, message="go-to: a part of one thing, not of several")
+    body = support_body(res, value)
+    top, boxes = part_boxes(res, body, part)
+    firsts = [Target((*top.world(*b.centre), top.z + 0.1)) for b in boxes]
+
+    def by(s: Sample) -> bool:
+        return fits(s) and stands_by(top, boxes, s[0], s[1])
+    return _ranked(res, firsts[:1], costs, by, alternatives=firsts)
+
+
 def _ranked(res: Resolution, targets: list[Target], costs: BaseCosts,
-            fits: Callable[[Sample], bool]) -> Iterator[Sample]:
+            fits: Callable[[Sample], bool], alternatives: list[Target] | None = None) -> Iterator[Sample]:
+    """Valid base poses, best first; ``alternatives``: first targets any of which will do (a part of
+    a table with two ends), one drawn per proposal."""
     world, rng, robot = res.world, res.state.rng, res.world.robot
     first, rest = targets[0], targets[1:]
-    tx, ty, _ = first.point
+    firsts = alternatives or [first]
     clearance = min(world.scene.robot.footprint) / 2 + 0.03
-    # the furniture the target is over (a ray from it leaves no other): the base stands beyond it
-    over = [r for r in (o.grown(clearance) for o in world.obstacles) if r.contains((tx, ty), eps=0.0)]
+    # the furniture each target is over (a ray from it leaves no other): the base stands beyond it
+    overs = [[r for r in (o.grown(clearance) for o in world.obstacles) if r.contains(f.point[:2], eps=0.0)]
+             for f in firsts]
     start = robot.pose[:2]
     near, far = robot.mount + 0.3, robot.mount + 0.8
 
     def propose() -> Sample:
         # uniform around the first target: a direction, then a distance beyond the furniture along it
+        k = rng.randrange(len(firsts)) if len(firsts) > 1 else 0
+        tx, ty, _ = firsts[k].point
+        over = overs[k]
         theta = rng.uniform(0.0, 2 * math.pi)
         dx, dy = math.cos(theta), math.sin(theta)
         clear = 0.0
@@ -159,19 +192,22 @@ def _ranked(res: Resolution, targets: list[Target], costs: BaseCosts,
         return robot.reachable_from((s[0], s[1], s[3]), _reach_point(t, s[0], s[1]))
 
     def valid(s: Sample) -> bool:
-        if not serves(s, first) or not fits(s):   # the reachability map first: it is the cheaper test
+        if not any(serves(s, f) for f in firsts) or not fits(s):   # the reachability map first: it is cheaper
             return False
         return first.body is None or res.visible_from((s[0], s[1], s[3]), first.body)
 
     def candidate(s: Sample, drive: float, order: int) -> Candidate:
-        served = [first] + [t for t in rest if serves(s, t)]
+        head = first if alternatives is None else \
+            min((f for f in firsts if serves(s, f)), key=lambda f: math.dist(s[:2], f.point[:2]), default=first)
+        served = [head] + [t for t in rest if serves(s, t)]
         near = sum(math.dist(s[:2], t.point[:2]) for t in served) / len(served)
         return Candidate(s, len(served) - 1, costs.drive_weight * drive + costs.target_weight * near, order)
 
     here = robot.pose
     current = (here[0], here[1], 0.0, here[2])
     batch: list[Candidate] = []
-    if serves(current, first) and (first.body is None or res.visible_from(here, first.body)):
+    if any(serves(current, f) for f in firsts) and (first.body is None or res.visible_from(here, first.body)) \
+            and (alternatives is None or fits(current)):
         stay = candidate(current, 0.0, -1)
         if stay.served == len(rest):
             yield current  # nothing serves more targets, and nothing drives less

@@ -21,6 +21,8 @@ from typing import Any
 from semplan.lisp.errors import failure
 from semplan.lisp.printer import to_string
 from semplan.lisp.types import Designator, Symbol
+from semplan.world.spatial.parts import part_of
+from semplan.world.spatial.regions import Box2, Top, regions, top_of, within
 from semplan.world.spatial.resolution import Contacts, Resolution
 from semplan.world.spatial.samples import Sample, fixed, sampler
 
@@ -78,6 +80,9 @@ def target_point(res: Resolution, target: Any, plan: str) -> tuple[tuple[float, 
             return loc.pose, loc.support
         if kind == "pose":
             return xyz(value, plan), None
+        part = part_of(target)
+        if part is not None:   # a part of X: the middle of the part nearest the robot
+            return part_point(res, target, value, part, plan)
         (x, y, z), support = target_point(res, value, plan)  # on X, near X: where X is
         if kind in SIDES:   # left of X (not yet resolved): a little way to that side of X
             ux, uy = side_vector(kind, res.world.scene.robot.start[2])
@@ -123,27 +128,30 @@ def placement_generator(res: Resolution, desig: Designator, obj: Any, candidates
     if kind == "pose":
         x, y, z = xyz(value, "place")
         return fixed((x, y, z, yaw), lambda s: res.placement_free(obj, s, None))
+    part = part_of(desig)
+    if kind == "on" and part is not None:
+        return _on_part(res, obj, support_body(res, value), part, yaw)
     if kind == "on":
-        support_body = _support_body(res, value)
-        lo, hi = world.aabb(support_body.id)
+        on_body = support_body(res, value)
+        lo, hi = world.aabb(on_body.id)
         olo, ohi = world.aabb(obj.id)
         hx, hy = (ohi[0] - olo[0]) / 2, (ohi[1] - olo[1]) / 2   # keep the object's footprint over the support
         x0, x1 = (lo[0] + hx, hi[0] - hx) if hi[0] - lo[0] > 2 * hx else ((lo[0] + hi[0]) / 2,) * 2
         y0, y1 = (lo[1] + hy, hi[1] - hy) if hi[1] - lo[1] > 2 * hy else ((lo[1] + hi[1]) / 2,) * 2
 
-        preferred = list(res.preferred.get(support_body.type, ()))
-        (sx, sy, _), _ = world.pose(support_body.id)
-        syaw = res.carrying.object_yaw(support_body)
+        preferred = list(res.preferred.get(on_body.type, ()))
+        (sx, sy, _), _ = world.pose(on_body.id)
+        syaw = res.carrying.object_yaw(on_body)
 
         def propose_on() -> Sample:
             if preferred:  # poses a parameter store found good (section 4.2) come first
                 dx, dy, dyaw = preferred.pop(0)
                 c, s = math.cos(syaw), math.sin(syaw)
-                return on_surface(world, support_body.id, sx + c * dx - s * dy, sy + s * dx + c * dy, syaw + dyaw)
-            return on_surface(world, support_body.id, rng.uniform(x0, x1), rng.uniform(y0, y1), yaw)
+                return on_surface(world, on_body.id, sx + c * dx - s * dy, sy + s * dx + c * dy, syaw + dyaw)
+            return on_surface(world, on_body.id, rng.uniform(x0, x1), rng.uniform(y0, y1), yaw)
 
         contacts = Contacts()   # within a run of rejected samples nothing moves: what they touched stays
-        return sampler(propose_on, lambda s: res.placement_free(obj, s, support_body.id, contacts), limit,
+        return sampler(propose_on, lambda s: res.placement_free(obj, s, on_body.id, contacts), limit,
                        resumed=contacts.clear)
     side = kind if kind in SIDES else None
     viewer = res.world.scene.robot.start[2]
@@ -193,6 +201,59 @@ def placement_generator(res: Resolution, desig: Designator, obj: Any, candidates
     return ranked(sampler(propose_near, valid_near, limit, resumed=contacts.clear), candidates, rank)
 
 
+def part_boxes(res: Resolution, body: Any, part: str) -> tuple[Top, tuple[Box2, ...]]:
+    """The top of furniture ``body`` and the boxes of its ``part``, as the robot sees it from where it
+    started (a part of what is not furniture is a ``designator-error``)."""
+    if body.movable:
+        raise failure("designator-error", Symbol(body.name),
+                      message=f"a part ({part}) of {body.name}: only furniture has parts to put things on")
+    top = top_of(res.world, body)
+    try:
+        return top, regions(top, part, res.world.scene.robot.start)
+    except ValueError as e:
+        raise failure("designator-error", Symbol(part), message=str(e)) from None
+
+
+def part_point(res: Resolution, desig: Any, value: Any, part: str, plan: str) -> tuple[tuple[float, float, float], str]:
+    """Where a part of a furniture is: the centre of its box nearest the robot now."""
+    body = support_body(res, value) if not (type(value) is Designator and value.kind.name == "location") else None
+    if body is None:
+        raise failure("designator-error", desig, message=f"{plan}: a part of a location: {to_string(desig)}")
+    top, boxes = part_boxes(res, body, part)
+    rx, ry, _ = res.world.robot.pose
+    points = [top.world(*b.centre) for b in boxes]
+    x, y = min(points, key=lambda p: math.dist(p, (rx, ry)))
+    return (x, y, top.z), str(body.name)
+
+
+def _on_part(res: Resolution, obj: Any, support_body: Any, part: str, yaw: float) -> Iterator[Sample]:
+    """Object poses within a part of a furniture's top: uniform over the part's boxes (by area), in the
+    furniture's own frame, the object's footprint kept on the top; validated as any place on it."""
+    world, rng = res.world, res.state.rng
+    top, boxes = part_boxes(res, support_body, part)
+    olo, ohi = world.aabb(obj.id)
+    margin = max(ohi[0] - olo[0], ohi[1] - olo[1]) / 2
+    kept = within(boxes, margin, top)
+    total = sum(b.area for b in kept)
+
+    def propose() -> Sample | None:
+        if not kept:
+            return None
+        pick = rng.uniform(0.0, total)
+        box = kept[-1]
+        for b in kept:
+            if pick <= b.area:
+                box = b
+                break
+            pick -= b.area
+        x, y = top.world(rng.uniform(box.u0, box.u1), rng.uniform(box.v0, box.v1))
+        return on_surface(world, support_body.id, x, y, yaw)
+
+    contacts = Contacts()
+    return sampler(propose, lambda s: res.placement_free(obj, s, support_body.id, contacts), res.max_rejections,
+                   resumed=contacts.clear)
+
+
 def ranked(samples: Iterator[Sample], k: int, key: Callable[[Sample], Any]) -> Iterator[Sample]:
     """``samples`` in batches of ``k``, each batch best first by ``key`` (ties: sampling order)."""
     while True:
@@ -229,7 +290,8 @@ def on_surface(world: Any, support: int, x: float, y: float, yaw: float) -> Samp
     return (x, y, math.nan if z is None else z, yaw)
 
 
-def _support_body(res: Resolution, value: Any) -> Any:
+def support_body(res: Resolution, value: Any) -> Any:
+    """The body an ``on`` target names: an object designator's, or a body's name."""
     if type(value) is Designator and value.kind.name == "object":
         return res.resolve_object(value)
     if isinstance(value, Symbol) and value.name in res.world.bodies:
