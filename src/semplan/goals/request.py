@@ -24,6 +24,8 @@ from semplan.world.simulation.world import RunState, World
 from semplan.world.spatial.knowledge import Describing, DescriptionError, phrase
 from semplan.world.spatial.locations import SIDES, on_side
 from semplan.world.spatial.navigation import Rect
+from semplan.world.spatial.parts import part_of, part_words
+from semplan.world.spatial.regions import inside, regions, stands_by
 
 PLACED = ("on", "in", "near", *SIDES)   # relations of an object to where it was put
 NEAR = 0.5        # m between footprints: an object put "near" something (the sampler's own radius)
@@ -53,6 +55,7 @@ class Condition:
     target: str | int | None
     phrase: str
     step: int = 0          # which command of a chain asked for it (in the order said)
+    part: str | None = None   # on (robot-near): in (by) that part of the target's top ("the end of the table")
 
     @property
     def slot(self) -> tuple:
@@ -64,8 +67,9 @@ class Condition:
         return ("where", self.candidates)
 
     def to_json(self) -> dict[str, Any]:
-        return {"relation": self.relation, "objects": list(self.candidates), "count": self.count,
-                "target": self.target, "phrase": self.phrase}
+        out = {"relation": self.relation, "objects": list(self.candidates), "count": self.count,
+               "target": self.target, "phrase": self.phrase}
+        return out if self.part is None else {**out, "part": self.part}
 
 
 @dataclass(frozen=True)
@@ -207,6 +211,9 @@ def _conditions(s: Semspec, world: World, describing: Describing) -> list[Condit
         if isinstance(where, Designator) and where.properties:
             target = where.properties[0][1]
             names, _ = _denoted(target, describing, movable=False)
+            part = part_of(where)
+            if part is not None:
+                return [_robot_by(names, part, target, world)]
             return [_robot_near(names, f"the robot at {phrase(target)}")]
         return None
     if process == "dispositivematerialaction" and verb == "set" and actee == Symbol("table"):
@@ -238,6 +245,15 @@ def _found(actee: Any, world: World, describing: Describing) -> list[Condition]:
 def _robot_near(names: tuple[str, ...], said: str) -> Condition:
     """The robot at the thing a phrase means (at any of them when it may mean several)."""
     return Condition("robot-near", names if len(names) > 1 else (), 1, names[0], said)
+
+
+def _robot_by(names: tuple[str, ...], part: str, target: Any, world: World) -> Condition:
+    """The robot standing by a part of one piece of furniture ("go to the end of the table")."""
+    furniture = [n for n in names if not world.bodies[n].movable]
+    if not furniture:
+        raise RequestError(f"{phrase(target)} is not furniture: it has no {part} to stand by")
+    said = f"the robot by {part_words(part)} of {phrase(target)}"
+    return Condition("robot-near", tuple(furniture) if len(furniture) > 1 else (), 1, furniture[0], said, part=part)
 
 
 def _check_manner(manner: Any, world: World, describing: Describing) -> None:
@@ -275,6 +291,12 @@ def _placed(actee: Any, placement: Any, world: World, describing: Describing) ->
     target = describing.support_meant(targets) if relation in ("on", "in") else targets[0]
     if target in names and count >= len(names):
         raise RequestError(f"{phrase(actee)} cannot be put {relation} itself")
+    part = part_of(placement)
+    if part is not None:   # "on the end of the table": on it, within that region of its top
+        if target not in world.bodies or world.bodies[target].movable:
+            raise RequestError(f"{phrase(target_desig)} is not furniture: it has no {part} to put things on")
+        text = f"{phrase(actee)} on {part_words(part)} of {phrase(target_desig)}"
+        return Condition("on", tuple(n for n in names if n != target), count, target, text, part=part)
     if relation in ("on", "in") and target in world.bodies and world.bodies[target].movable:
         small = [n for n in names if _area(world, target) < HOLDS_AREA * _area(world, n)]
         if small:
@@ -315,6 +337,7 @@ def condition_met(c: Condition, world: World, state: RunState, perceived: Collec
     if c.relation == "robot-near":
         x, y, _ = world.robot.pose
         return int(any(_gap(world.footprint(world.bodies[n].id), Rect(x, y, x, y)) <= ROBOT_NEAR
+                       and (c.part is None or _by_part(world, n, c.part, x, y))
                        for n in c.candidates or (str(c.target),)))
     if c.relation == "at-a-time":
         return int(all(load <= int(c.target or 0) for load in loads))
@@ -322,6 +345,9 @@ def condition_met(c: Condition, world: World, state: RunState, perceived: Collec
     if c.relation == "at":
         return sum(item_holds(world, state, g) for g in world.scene.goal
                    if g.object in c.candidates and g.location == c.target)
+    if c.relation in ("on", "in") and c.part is not None:
+        return sum(str(c.target) in resting_on(world, n) and _in_part(world, str(c.target), c.part, n)
+                   for n in placed)
     if c.relation in ("on", "in"):
         return sum(str(c.target) in resting_on(world, n) for n in placed)
     target = world.bodies[str(c.target)]
@@ -335,6 +361,19 @@ def condition_met(c: Condition, world: World, state: RunState, perceived: Collec
         (x, y, _), _ = world.pose(body.id)
         out += c.relation == "near" or on_side(c.relation, x - tx, y - ty, yaw)
     return out
+
+
+def _in_part(world: World, furniture: str, part: str, name: str) -> bool:
+    """Whether object ``name`` stands (its centre) in ``part`` of the furniture's top."""
+    top = world.tops[furniture]
+    (x, y, _), _ = world.pose(world.bodies[name].id)
+    return inside(top, regions(top, part, world.scene.robot.start), x, y)
+
+
+def _by_part(world: World, furniture: str, part: str, x: float, y: float) -> bool:
+    """Whether a base at (x, y) stands by ``part`` of the furniture."""
+    top = world.tops[furniture]
+    return stands_by(top, regions(top, part, world.scene.robot.start), x, y)
 
 
 def _gap(a: Rect, b: Rect) -> float:

@@ -31,6 +31,7 @@ from semplan.world.spatial.navigation import (
     tree_distance,
 )
 from semplan.world.spatial.reachability import Reachability
+from semplan.world.spatial.regions import Top, top_of
 
 Pose = tuple[tuple[float, float, float], tuple[float, float, float, float]]
 
@@ -151,6 +152,8 @@ class World:
             self._register(Body(f.name, bid, f.type, False, model=f.model))
         # furniture has a fixed base and nothing moves it: its boxes are read once
         self.fixed_boxes: dict[int, Box] = {b.id: aabb(b.id, self.cid) for b in self.bodies.values()}
+        # ... and their tops in their own frames, measured before anything stands on them (parts of places)
+        self.tops: dict[str, Top] = {b.name: top_of(self, b) for b in self.bodies.values()}
         for o in scene.objects:
             table = self.bodies[o.on]
             lo, hi = self.aabb(table.id)

@@ -286,6 +286,11 @@ class Describing:
         later = () if things else self.stood_later(target)
         if not things and not later:
             return _fail(location, f"nothing in the scene is {to_string(target)}")
+        part = _prop(location, "part")
+        if relation.name == "on" and tables and part is not None:   # a part of the table: a region of its top
+            chosen = self.support_meant(tuple(t[0] for t in tables))
+            return tuple(Designator("a", Symbol("location"), ((Symbol("on"), Symbol(chosen)), (Symbol("part"), part)))
+                         for _ in objects)
         if relation.name == "on" and tables:
             chosen = self.support_meant(tuple(t[0] for t in tables))
             goals = {g.object: g.location for g in self.scene.goal}

@@ -22,7 +22,7 @@ from semplan.lisp.errors import failure
 from semplan.lisp.printer import to_string
 from semplan.lisp.types import Designator, Symbol
 from semplan.world.spatial.parts import part_of
-from semplan.world.spatial.regions import Box2, Top, regions, top_of, within
+from semplan.world.spatial.regions import Box2, Top, regions, within
 from semplan.world.spatial.resolution import Contacts, Resolution
 from semplan.world.spatial.samples import Sample, fixed, sampler
 
@@ -207,7 +207,7 @@ def part_boxes(res: Resolution, body: Any, part: str) -> tuple[Top, tuple[Box2, 
     if body.movable:
         raise failure("designator-error", Symbol(body.name),
                       message=f"a part ({part}) of {body.name}: only furniture has parts to put things on")
-    top = top_of(res.world, body)
+    top = res.world.tops[body.name]
     try:
         return top, regions(top, part, res.world.scene.robot.start)
     except ValueError as e:

@@ -88,15 +88,19 @@ def top_of(world: Any, body: Any) -> Top:
     n = int(reach / STEP) + 1
     top = hi[2]
     extents = []
+    def last_hit(dx: float, dy: float, first: float, step: float, count: int) -> float:
+        """How far along (dx, dy) from the centre the top goes, in ``count`` rays ``step`` apart from ``first``."""
+        starts = [(cx + (first + k * step) * dx, cy + (first + k * step) * dy, top + 0.05) for k in range(count)]
+        hits = pb.rayTestBatch(starts, [(x, y, top - 0.6) for x, y, _ in starts], **world.cid)
+        k = 0
+        while k < count and hits[k][0] == body.id:
+            k += 1
+        return first + max(k - 1, 0) * step
+
     for angle in (0.0, math.pi, math.pi / 2, -math.pi / 2):
         dx, dy = math.cos(yaw + angle), math.sin(yaw + angle)
-        starts = [(cx + k * STEP * dx, cy + k * STEP * dy, top + 0.05) for k in range(n)]
-        ends = [(x, y, top - 0.6) for x, y, _ in starts]
-        hits = pb.rayTestBatch(starts, ends, **world.cid)
-        k = 0
-        while k < n and hits[k][0] == body.id:
-            k += 1
-        extents.append(max(k - 1, 0) * STEP)
+        coarse = last_hit(dx, dy, 0.0, STEP, n)
+        extents.append(last_hit(dx, dy, coarse, STEP / 10, 11))   # to the millimetre
     plus_u, minus_u, plus_v, minus_v = extents
     c, s = math.cos(yaw), math.sin(yaw)
     du, dv = (plus_u - minus_u) / 2, (plus_v - minus_v) / 2   # the top's own centre
