@@ -153,16 +153,28 @@ def _by_part(res: Resolution, desig: Designator, value: Any, part: str, costs: B
     body = support_body(res, value)
     top, boxes = part_boxes(res, body, part)
     firsts = [Target((*top.world(*b.centre), top.z + 0.1)) for b in boxes]
+    robot = res.world.robot
+
+    def reaches(s: Sample) -> bool:   # some point of the part, 5 cm in from its side nearest the base
+        u, v = top.local(s[0], s[1])
+        for b in boxes:
+            inset_u, inset_v = min(0.05, (b.u1 - b.u0) / 2), min(0.05, (b.v1 - b.v0) / 2)
+            point = top.world(min(max(u, b.u0 + inset_u), b.u1 - inset_u), min(max(v, b.v0 + inset_v), b.v1 - inset_v))
+            if robot.reachable_from((s[0], s[1], s[3]), (*point, top.z + 0.1)):
+                return True
+        return False
 
     def by(s: Sample) -> bool:
         return fits(s) and stands_by(top, boxes, s[0], s[1])
-    return _ranked(res, firsts[:1], costs, by, alternatives=firsts)
+    return _ranked(res, firsts[:1], costs, by, alternatives=firsts, reaches=reaches)
 
 
 def _ranked(res: Resolution, targets: list[Target], costs: BaseCosts,
-            fits: Callable[[Sample], bool], alternatives: list[Target] | None = None) -> Iterator[Sample]:
+            fits: Callable[[Sample], bool], alternatives: list[Target] | None = None,
+            reaches: Callable[[Sample], bool] | None = None) -> Iterator[Sample]:
     """Valid base poses, best first; ``alternatives``: first targets any of which will do (a part of
-    a table with two ends), one drawn per proposal."""
+    a table with two ends), one drawn per proposal; ``reaches``: whether the arm reaches what it must
+    from a pose (default: the first target)."""
     world, rng, robot = res.world, res.state.rng, res.world.robot
     first, rest = targets[0], targets[1:]
     firsts = alternatives or [first]
@@ -191,14 +203,16 @@ def _ranked(res: Resolution, targets: list[Target], costs: BaseCosts,
     def serves(s: Sample, t: Target) -> bool:
         return robot.reachable_from((s[0], s[1], s[3]), _reach_point(t, s[0], s[1]))
 
+    def serves_first(s: Sample) -> bool:
+        return reaches(s) if reaches is not None else serves(s, first)
+
     def valid(s: Sample) -> bool:
-        if not any(serves(s, f) for f in firsts) or not fits(s):   # the reachability map first: it is cheaper
+        if not serves_first(s) or not fits(s):   # the reachability map first: it is the cheaper test
             return False
         return first.body is None or res.visible_from((s[0], s[1], s[3]), first.body)
 
     def candidate(s: Sample, drive: float, order: int) -> Candidate:
-        head = first if alternatives is None else \
-            min((f for f in firsts if serves(s, f)), key=lambda f: math.dist(s[:2], f.point[:2]), default=first)
+        head = first if alternatives is None else min(firsts, key=lambda f: math.dist(s[:2], f.point[:2]))
         served = [head] + [t for t in rest if serves(s, t)]
         near = sum(math.dist(s[:2], t.point[:2]) for t in served) / len(served)
         return Candidate(s, len(served) - 1, costs.drive_weight * drive + costs.target_weight * near, order)
@@ -206,7 +220,7 @@ def _ranked(res: Resolution, targets: list[Target], costs: BaseCosts,
     here = robot.pose
     current = (here[0], here[1], 0.0, here[2])
     batch: list[Candidate] = []
-    if any(serves(current, f) for f in firsts) and (first.body is None or res.visible_from(here, first.body)) \
+    if serves_first(current) and (first.body is None or res.visible_from(here, first.body)) \
             and (alternatives is None or fits(current)):
         stay = candidate(current, 0.0, -1)
         if stay.served == len(rest):
