@@ -181,9 +181,9 @@ def test_left_and_right_are_seen_from_the_robot():
 
 def test_noun_modifiers_parts_of_places_and_generic_nouns():
     same("move the blue coffee mug to the other table", "move the blue cup to the other table")
+    # a part of a place is a region of it now (it was read as the whole table, with a note)
     (reading,) = parse("put the red cup at the end of the dining table", scene="kitchen")
-    assert to_string(reading.without("note")) == read("put the red cup on the dining table")[0]
-    assert "'the end of'" in reading["note"]
+    assert to_string(reading) == read("put the red cup on the dining table")[0][:-3] + " (part end)))]"
     assert "(an object (on (an object (type tray))))" in read("pick up the thing on the tray")[0]
     assert "(an object (color red))" in read("put the red one on the tray")[0]
 

@@ -8,6 +8,9 @@ A ``(a location (near T1 T2 ...))`` designator for the base combines
 - costs: ``drive-weight`` x the length of the furniture-aware path from where the robot stands, plus
   ``target-weight`` x the mean distance to the targets it serves.
 
+``(a location (near TABLE) (part P))`` stands the base by that part of the table's top (``regions``):
+the nearest point of the top to the base lies in the part, and the arm reaches the part from there.
+
 Candidates are proposed as CRAM proposes them, uniformly around the first target (a direction, then a
 distance beyond the furniture, within arm's reach); ``base-candidates`` valid ones are ranked and given
 best first, so the choice among valid poses is never "the first sample". Where the robot already stands

@@ -6,7 +6,9 @@ collide with what is there (section 4.2: the first valid sample is taken, as the
 poses in collision or on free named places, and ranks the valid ones: reachable from where the robot
 stands (when it holds the object), then nearest to all the targets on average; ``(a location (name N))``
 and ``(a location (pose (x y z)))`` are fixed; ``(a location (leftof X))`` (rightof, infront, behind) is
-near X on that side, seen from where the robot stood when it was given the instruction. After
+near X on that side, seen from where the robot stood when it was given the instruction;
+``(a location (on TABLE) (part P))`` samples within that part of the table's top (``regions``: in
+the furniture's own frame), and as a target it is the middle of the part nearest the robot. After
 ``max_rejections`` consecutive rejected samples a generator is exhausted (``desig-not-resolved``); within
 such a run of rejections nothing moves, so the contacts found so far reject samples near them without
 asking PyBullet again (``resolution.Contacts``). Base poses for ``go-to`` are in ``costmap``.
