@@ -3,7 +3,8 @@
 at any yaw), measured from its top surface; placing samples within them, a base stands by them, and
 the instruction's goal checks that a thing ended in them.
 
-The parts: ``end`` (either short end), ``side`` (either long side), ``middle`` (the central third of
+The parts: ``end`` (either short end: a thing put "on the end" may stand at either, and the robot
+drives to the one nearer it), ``side`` (either long side), ``middle`` (the central third of
 the length, half the width), ``corner`` (any of the four), ``edge`` (the border: ends and sides),
 ``near-end`` / ``far-end`` and ``near-side`` / ``far-side`` (the end or side nearer or farther from
 where the robot starts), and ``left`` / ``right``: the end or side whose outward direction is most to
