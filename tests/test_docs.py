@@ -1,0 +1,261 @@
+"""Every example in the README and docs/ runs and prints what the page says it prints.
+
+How a page's examples are read:
+
+- A fenced ```console block holds commands and what they print. A line starting with ``$ `` is a
+  command; a command line ending in ``\\`` goes on on the next line. The lines after a command, up to
+  the next command or the end of the block, are what it prints: standard output and standard error
+  together, as a terminal shows them.
+- A line that is exactly ``...`` stands for any number of lines (none too): that is how a page leaves
+  out what it does not need to show (a long listing, a progress bar's speed). Blanks at the ends of
+  lines and blank lines at the end of an output are ignored.
+- The commands run through bash with the installed ``semplan`` first on ``PATH``, in a scratch
+  directory that holds the repository's ``examples/`` (as ``./examples``), with a terminal 100 columns
+  wide. A page's commands run in order in one scratch directory, so a page may ask about the
+  exploration an earlier command of the page stored.
+- A ```python block of ``>>>`` lines is a doctest, run in the page's scratch directory.
+
+To see what a page's commands print now (to update an example after a change):
+``.venv/bin/python tests/test_docs.py docs/experiments.md``.
+"""
+
+from __future__ import annotations
+
+import ast
+import doctest
+import importlib.util
+import os
+import re
+import shutil
+import subprocess
+import sys
+from dataclasses import dataclass
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parent.parent
+DOCS = ROOT / "docs"
+PAGES = [ROOT / "README.md", *sorted(DOCS.glob("*.md"))]
+ELISION = "..."
+COMMAND_SECONDS = 120   # no example may take long; this only stops one that hangs
+
+
+@dataclass(frozen=True)
+class Example:
+    """One command of a console block and what the page says it prints."""
+
+    line: int          # where the command is written (1-based)
+    command: str
+    expected: tuple[str, ...]
+
+
+def fenced_blocks(text: str, language: str) -> list[tuple[int, list[str]]]:
+    """(line of the first content line, its lines) of every fenced block of ``language``."""
+    blocks: list[tuple[int, list[str]]] = []
+    lines = text.splitlines()
+    i = 0
+    while i < len(lines):
+        if lines[i].strip() == f"```{language}":
+            start = i + 1
+            end = start
+            while end < len(lines) and lines[end].strip() != "```":
+                end += 1
+            blocks.append((start + 1, lines[start:end]))
+            i = end
+        i += 1
+    return blocks
+
+
+def console_examples(text: str) -> list[Example]:
+    """The commands of every console block, in page order."""
+    examples = []
+    for first, lines in fenced_blocks(text, "console"):
+        current: list[str] | None = None
+        at, output = 0, list[str]()
+        command_lines: list[str] = []
+
+        def close() -> None:
+            if command_lines:
+                examples.append(Example(at, "\n".join(command_lines), tuple(output)))
+
+        i = 0
+        while i < len(lines):
+            line = lines[i]
+            if line.startswith("$ "):
+                close()
+                at, output, command_lines = first + i, [], [line[2:]]
+                while command_lines[-1].endswith("\\") and i + 1 < len(lines):
+                    i += 1
+                    command_lines.append(lines[i])
+                current = output
+            elif current is not None:
+                current.append(line)
+            else:
+                raise AssertionError(f"line {first + i}: a console block starts with a '$ ' command")
+            i += 1
+        close()
+    return examples
+
+
+def matches(expected: tuple[str, ...], actual: str) -> bool:
+    """Whether ``actual`` is what ``expected`` shows, an ``...`` line standing for any lines."""
+    def lines(text_lines: list[str]) -> list[str]:
+        out = [line.rstrip() for line in text_lines]
+        while out and not out[-1]:
+            out.pop()
+        return out
+
+    pattern = "".join(r"(?:[^\n]*\n)*?" if line == ELISION else re.escape(line) + r"\n"
+                      for line in lines(list(expected)))
+    return re.fullmatch(pattern, "".join(line + "\n" for line in lines(actual.split("\n")))) is not None
+
+
+def scratch_directory(tmp: Path) -> Path:
+    """A directory to run a page's commands in, with the shipped examples beside them."""
+    (tmp / "examples").symlink_to(ROOT / "examples", target_is_directory=True)
+    return tmp
+
+
+def environment() -> dict[str, str]:
+    """The environment the commands see: the installed CLI first, a fixed terminal width, no colours."""
+    env = dict(os.environ)
+    env["PATH"] = f"{Path(sys.executable).parent}{os.pathsep}{env.get('PATH', '')}"
+    env["COLUMNS"] = "100"
+    env["NO_COLOR"] = "1"
+    env.pop("FORCE_COLOR", None)
+    return env
+
+
+def run_command(command: str, cwd: Path) -> tuple[int, str]:
+    """Run one command as a user would type it; its exit status and what it printed."""
+    done = subprocess.run(["bash", "-c", command], cwd=cwd, env=environment(), stdout=subprocess.PIPE,
+                          stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL, text=True,
+                          timeout=COMMAND_SECONDS)
+    return done.returncode, done.stdout
+
+
+def page_id(page: Path) -> str:
+    return str(page.relative_to(ROOT))
+
+
+@pytest.mark.parametrize("page", [p for p in PAGES if console_examples(p.read_text(encoding="utf-8"))],
+                         ids=page_id)
+def test_console_examples_print_what_the_page_shows(page, tmp_path):
+    cwd = scratch_directory(tmp_path)
+    wrong = []
+    for example in console_examples(page.read_text(encoding="utf-8")):
+        status, out = run_command(example.command, cwd)
+        if "Traceback" in out or status == 3:
+            wrong.append(f"{page_id(page)}:{example.line}: $ {example.command}\ncrashed:\n{out}")
+        elif not matches(example.expected, out):
+            wrong.append(f"{page_id(page)}:{example.line}: $ {example.command}\nthe page shows:\n"
+                         + "\n".join(example.expected) + f"\nit prints (exit {status}):\n{out}")
+    assert not wrong, "\n\n".join(wrong)
+
+
+@pytest.mark.parametrize("page", [p for p in PAGES if ">>>" in p.read_text(encoding="utf-8")], ids=page_id)
+def test_python_examples_run_as_doctests(page, tmp_path, monkeypatch):
+    monkeypatch.chdir(scratch_directory(tmp_path))
+    parser, globs = doctest.DocTestParser(), {"__name__": "__docs__"}
+    runner = doctest.DocTestRunner(optionflags=doctest.ELLIPSIS | doctest.NORMALIZE_WHITESPACE)
+    for first, lines in fenced_blocks(page.read_text(encoding="utf-8"), "python"):
+        test = parser.get_doctest("\n".join(lines), globs, page_id(page), str(page), first - 1)
+        runner.run(test)
+    assert runner.failures == 0, f"{runner.failures} Python example(s) of {page_id(page)} failed (above)"
+
+
+# -- the rules of the examples themselves ----------------------------------------------------------
+
+def test_the_matcher_reads_elisions():
+    assert matches(("a", "...", "d"), "a\nb\nc\nd\n")
+    assert matches(("a", "...", "b"), "a\nb")
+    assert matches(("a   ", ""), "a\n\n\n")
+    assert not matches(("a", "d"), "a\nb\nd")
+    assert not matches(("a", "...", "d"), "a\nb\nc")
+    assert not matches(("a.b",), "axb")
+
+
+def test_console_blocks_are_read_command_by_command():
+    text = "```console\n$ semplan a \\\n  --b\nout 1\n...\n$ semplan c\n```\n"
+    assert console_examples(text) == [Example(2, "semplan a \\\n  --b", ("out 1", "...")),
+                                      Example(6, "semplan c", ())]
+
+
+def test_every_file_an_example_names_is_shipped():
+    missing = []
+    for page in PAGES:
+        for example in console_examples(page.read_text(encoding="utf-8")):
+            for name in re.findall(r"examples/[\w./-]+", example.command):
+                if not (ROOT / name).exists():
+                    missing.append(f"{page_id(page)}:{example.line}: {name}")
+    assert not missing, missing
+
+
+# -- what the pages say about the code ------------------------------------------------------------
+
+def test_the_readme_is_short():
+    assert len((ROOT / "README.md").read_text(encoding="utf-8").splitlines()) <= 250
+
+
+def test_every_page_is_in_the_site_navigation():
+    nav = (ROOT / "mkdocs.yml").read_text(encoding="utf-8")
+    assert [p.name for p in sorted(DOCS.glob("*.md")) if p.name not in nav] == []
+
+
+def _schema_hook():
+    spec = importlib.util.spec_from_file_location("docs_schema_hook", DOCS / "hooks" / "schema.py")
+    assert spec is not None and spec.loader is not None
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_the_store_page_is_generated_from_the_tables():
+    from semplan.traces.store import metadata
+
+    hook = _schema_hook()
+    page = (DOCS / "store.md").read_text(encoding="utf-8")
+    assert hook.MARKER in page
+    built = hook.on_page_markdown(page, None, None, None)
+    for table in metadata.sorted_tables:
+        for column in table.columns:
+            assert f"| `{column.name}` | {column.type} |" in built, f"{table.name}.{column.name}"
+
+
+def test_columns_the_pages_name_exist():
+    from semplan.traces.store import metadata
+
+    columns = {f"{t.name}.{c.name}" for t in metadata.sorted_tables for c in t.columns}
+    wrong = []
+    for page in PAGES:
+        for table, column in re.findall(r"`(runs|tasks|events|explorations)\.(\w+)`",
+                                        page.read_text(encoding="utf-8")):
+            if f"{table}.{column}" not in columns:
+                wrong.append(f"{page_id(page)}: {table}.{column}")
+    assert not wrong, wrong
+
+
+def test_the_architecture_page_lists_the_layers_in_order():
+    """The layer diagram is the order ``tests/test_layers.py`` enforces, lowest at the bottom."""
+    tree = ast.parse((ROOT / "tests" / "test_layers.py").read_text(encoding="utf-8"))
+    layers = next(ast.literal_eval(node.value) for node in tree.body
+                  if isinstance(node, ast.Assign) and getattr(node.targets[0], "id", "") == "LAYERS")
+    page = (DOCS / "architecture.md").read_text(encoding="utf-8")
+    diagram = next(lines for _, lines in fenced_blocks(page, "text") if any("layer" in s for s in lines[:1]))
+    shown = [set(re.findall(r"\b([a-z_]+)/?(?=[\s,]|$)", line.split("│")[1] if "│" in line else ""))
+             for line in diagram if "│" in line]
+    shown = [names for names in shown if names]
+    assert shown == [set(layer) - {"__init__", "__main__"} for layer in reversed(layers)]
+
+
+if __name__ == "__main__":
+    # print what every command of the pages named prints now, to update their examples
+    import tempfile
+
+    for name in sys.argv[1:]:
+        with tempfile.TemporaryDirectory() as tmp:
+            cwd = scratch_directory(Path(tmp))
+            for example in console_examples(Path(name).read_text(encoding="utf-8")):
+                status, out = run_command(example.command, cwd)
+                print(f"--- {name}:{example.line} (exit {status})\n$ {example.command}\n{out}")
