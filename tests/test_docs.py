@@ -7,10 +7,11 @@ How a page's examples are read:
   the next command or the end of the block, are what it prints: standard output and standard error
   together, as a terminal shows them.
 - A line that is exactly ``...`` stands for any number of lines (none too): that is how a page leaves
-  out what it does not need to show (a long listing, a progress bar's speed). Blanks at the ends of
+  out what it does not need to show (a long listing, a progress bar's speed). Inside a line, ``...``
+  stands for any text on that line (an exploration's id, new with every run). Blanks at the ends of
   lines and blank lines at the end of an output are ignored.
 - The commands run through bash with the installed ``semplan`` first on ``PATH``, in a scratch
-  directory that holds the repository's ``examples/`` (as ``./examples``), with a terminal 100 columns
+  directory that holds the repository's ``examples/`` (as ``./examples``), with a terminal 120 columns
   wide. A page's commands run in order in one scratch directory, so a page may ask about the
   exploration an earlier command of the page stored.
 - A ```python block of ``>>>`` lines is a doctest, run in the page's scratch directory.
@@ -99,14 +100,16 @@ def console_examples(text: str) -> list[Example]:
 
 
 def matches(expected: tuple[str, ...], actual: str) -> bool:
-    """Whether ``actual`` is what ``expected`` shows, an ``...`` line standing for any lines."""
+    """Whether ``actual`` is what ``expected`` shows: an ``...`` line stands for any lines, an ``...``
+    inside a line for any text on it."""
     def lines(text_lines: list[str]) -> list[str]:
         out = [line.rstrip() for line in text_lines]
         while out and not out[-1]:
             out.pop()
         return out
 
-    pattern = "".join(r"(?:[^\n]*\n)*?" if line == ELISION else re.escape(line) + r"\n"
+    pattern = "".join(r"(?:[^\n]*\n)*?" if line == ELISION
+                      else r"[^\n]*?".join(re.escape(part) for part in line.split(ELISION)) + r"\n"
                       for line in lines(list(expected)))
     return re.fullmatch(pattern, "".join(line + "\n" for line in lines(actual.split("\n")))) is not None
 
@@ -121,7 +124,8 @@ def environment() -> dict[str, str]:
     """The environment the commands see: the installed CLI first, a fixed terminal width, no colours."""
     env = dict(os.environ)
     env["PATH"] = f"{Path(sys.executable).parent}{os.pathsep}{env.get('PATH', '')}"
-    env["COLUMNS"] = "100"
+    env["COLUMNS"] = "120"
+    env["PYTHONUNBUFFERED"] = "1"   # standard output and error interleaved as a terminal shows them
     env["NO_COLOR"] = "1"
     env.pop("FORCE_COLOR", None)
     return env
@@ -174,6 +178,8 @@ def test_the_matcher_reads_elisions():
     assert not matches(("a", "d"), "a\nb\nd")
     assert not matches(("a", "...", "d"), "a\nb\nc")
     assert not matches(("a.b",), "axb")
+    assert matches(("id (...): x",), "id (12c8aa6c1359): x")
+    assert not matches(("id (...): x",), "id (1)\n: x")
 
 
 def test_console_blocks_are_read_command_by_command():
