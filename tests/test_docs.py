@@ -23,11 +23,11 @@ To see what a page's commands print now (to update an example after a change):
 from __future__ import annotations
 
 import ast
+import dataclasses
 import doctest
 import importlib.util
 import os
 import re
-import shutil
 import subprocess
 import sys
 from dataclasses import dataclass
@@ -68,35 +68,29 @@ def fenced_blocks(text: str, language: str) -> list[tuple[int, list[str]]]:
     return blocks
 
 
+def block_examples(first: int, lines: list[str]) -> list[Example]:
+    """The commands of one console block (its first line is line ``first`` of the page)."""
+    examples: list[Example] = []
+    i = 0
+    while i < len(lines):
+        if not lines[i].startswith("$ "):
+            raise AssertionError(f"line {first + i}: a console block starts with a '$ ' command")
+        at, command = first + i, [lines[i][2:]]
+        while command[-1].endswith("\\") and i + 1 < len(lines):
+            i += 1
+            command.append(lines[i])
+        i += 1
+        output = []
+        while i < len(lines) and not lines[i].startswith("$ "):
+            output.append(lines[i])
+            i += 1
+        examples.append(Example(at, "\n".join(command), tuple(output)))
+    return examples
+
+
 def console_examples(text: str) -> list[Example]:
     """The commands of every console block, in page order."""
-    examples = []
-    for first, lines in fenced_blocks(text, "console"):
-        current: list[str] | None = None
-        at, output = 0, list[str]()
-        command_lines: list[str] = []
-
-        def close() -> None:
-            if command_lines:
-                examples.append(Example(at, "\n".join(command_lines), tuple(output)))
-
-        i = 0
-        while i < len(lines):
-            line = lines[i]
-            if line.startswith("$ "):
-                close()
-                at, output, command_lines = first + i, [], [line[2:]]
-                while command_lines[-1].endswith("\\") and i + 1 < len(lines):
-                    i += 1
-                    command_lines.append(lines[i])
-                current = output
-            elif current is not None:
-                current.append(line)
-            else:
-                raise AssertionError(f"line {first + i}: a console block starts with a '$ ' command")
-            i += 1
-        close()
-    return examples
+    return [example for first, lines in fenced_blocks(text, "console") for example in block_examples(first, lines)]
 
 
 def matches(expected: tuple[str, ...], actual: str) -> bool:
@@ -243,16 +237,38 @@ def test_columns_the_pages_name_exist():
 
 
 def test_the_architecture_page_lists_the_layers_in_order():
-    """The layer diagram is the order ``tests/test_layers.py`` enforces, lowest at the bottom."""
+    """The layer diagram is the order ``tests/test_layers.py`` enforces, highest first."""
     tree = ast.parse((ROOT / "tests" / "test_layers.py").read_text(encoding="utf-8"))
     layers = next(ast.literal_eval(node.value) for node in tree.body
                   if isinstance(node, ast.Assign) and getattr(node.targets[0], "id", "") == "LAYERS")
     page = (DOCS / "architecture.md").read_text(encoding="utf-8")
-    diagram = next(lines for _, lines in fenced_blocks(page, "text") if any("layer" in s for s in lines[:1]))
-    shown = [set(re.findall(r"\b([a-z_]+)/?(?=[\s,]|$)", line.split("│")[1] if "│" in line else ""))
-             for line in diagram if "│" in line]
-    shown = [names for names in shown if names]
+    diagram = next(lines for _, lines in fenced_blocks(page, "text") if lines[0].startswith("layers"))
+    shown = [set(re.split(r"\s{2,}", line.removeprefix("│ "))[0].split(", ")) for line in diagram[1:]]
     assert shown == [set(layer) - {"__init__", "__main__"} for layer in reversed(layers)]
+
+
+def test_the_limits_table_gives_the_defaults_of_the_code():
+    from semplan.limits import Limits
+
+    page = (DOCS / "plan-language.md").read_text(encoding="utf-8")
+    rows = dict(re.findall(r"^\| `(\w+)` \| ([\d.]+) \|", page, flags=re.MULTILINE))
+    defaults = {f.name: str(getattr(Limits(), f.name)) for f in dataclasses.fields(Limits)}
+    assert rows == defaults
+
+
+def test_the_scenes_page_names_every_field_a_scene_may_have():
+    from semplan.world import scene
+
+    page = (DOCS / "scenes.md").read_text(encoding="utf-8")
+    fields = {f for name in dir(scene) if name.endswith("_FIELDS") for f in getattr(scene, name)}
+    assert sorted(f for f in fields if f"`{f}`" not in page) == []
+
+
+def test_the_scene_shown_is_the_example_shipped():
+    page = (DOCS / "scenes.md").read_text(encoding="utf-8")
+    shown = ["\n".join(lines) for _, lines in fenced_blocks(page, "yaml")]
+    shipped = (ROOT / "examples" / "breakfast.yaml").read_text(encoding="utf-8")
+    assert "\n".join(line for line in shipped.splitlines() if not line.startswith("#")) in shown
 
 
 if __name__ == "__main__":
