@@ -13,7 +13,8 @@ How a page's examples are read:
 - The commands run through bash with the installed ``semplan`` first on ``PATH``, in a scratch
   directory that holds the repository's ``examples/`` (as ``./examples``), with a terminal 120 columns
   wide. A page's commands run in order in one scratch directory, so a page may ask about the
-  exploration an earlier command of the page stored.
+  exploration an earlier command of the page stored. A command may exit non-zero (a refusal exits 2,
+  a failed plan 1), but one that crashes (exit 3, or a traceback) fails the test whatever it printed.
 - A ```python block of ``>>>`` lines is a doctest, run in the page's scratch directory.
 
 To see what a page's commands print now (to update an example after a change):
