@@ -12,6 +12,7 @@ from semplan.bench.figures import SEMSPEC
 from semplan.experiment.worker import Job, SourceKind, Spec, Worker
 from semplan.lisp import read_all, to_string
 from semplan.pipeline.projecting import project_forms, project_program
+from semplan.pipeline.settings import RunSettings
 from semplan.world import World, load_scene
 from semplan.world.simulation.bullet import pb
 from semplan.world.spatial.navigation import Rect, path_length, shortest_path
@@ -28,7 +29,7 @@ def world():
 
 
 def run(world, text, seed=0):
-    result, projection = project_forms(read_all(text), world, seed)
+    result, projection = project_forms(read_all(text), world, RunSettings(seed=seed))
     return result, projection
 
 
@@ -308,13 +309,13 @@ def test_a_world_without_its_visuals_simulates_the_same_and_says_it_cannot_be_pi
     try:
         prepared = single.prepare(SEMSPEC, bare.scene)
         for seed in (0, 5):
-            seen = single.run(None, world=world, prepared=prepared, seed=seed).to_json()
-            unseen = single.run(None, world=bare, prepared=prepared, seed=seed).to_json()
+            seen = single.project(prepared, world, RunSettings(seed=seed)).to_json()
+            unseen = single.project(prepared, bare, RunSettings(seed=seed)).to_json()
             assert unseen == seen
         with pytest.raises(ValueError, match="cannot be pictured"):
             view(bare, tmp_path / "x.png")
         with pytest.raises(ProgramError, match="render needs a world with its visuals"):
-            single.run(None, world=bare, prepared=prepared, render=str(tmp_path / "r"))
+            single.project(prepared, bare, RunSettings(render=str(tmp_path / "r")))
     finally:
         bare.close()
     with pytest.raises(ValueError, match="needs its visuals"):
@@ -392,8 +393,8 @@ def test_task_tree_records_the_plans_with_resolved_arguments(world):
 
 def test_max_rejections_is_configurable(world):
     program = "(reference (a location (on (an object (type tray)))) (an object (name cup-1)))"
-    assert project_forms(read_all(program), world, 0, max_rejections=30)[0].failure is None
-    result, _ = project_forms(read_all(program), world, 0, max_rejections=0)
+    assert project_forms(read_all(program), world, RunSettings(max_rejections=30))[0].failure is None
+    result, _ = project_forms(read_all(program), world, RunSettings(max_rejections=0))
     assert result.failure.type.name == "desig-not-resolved"
 
 
@@ -449,3 +450,72 @@ def test_paths_with_the_precomputed_corner_graph_are_the_same_paths(boxes, start
     bounds = Rect(-4, -3, 4, 3)
     graph = corner_graph(obstacles, bounds)
     assert shortest_path(start, goal, obstacles, bounds, graph) == _reference_path(start, goal, obstacles, bounds)
+
+
+# -- objects described by where they stand ----------------------------------------------------------------
+
+def test_an_object_described_by_where_it_stands_is_what_stands_there_now(world):
+    program = """
+      (defvar *cup* (an object (name cup-2)))
+      (defvar *tray* (an object (type tray)))
+      (go-to (a location (near *cup*))) (pick *cup*)
+      (go-to (a location (near *tray*)))
+      (place *cup* (a location (on *tray*)))
+      (list (an object (type cup) (on (an object (type tray))))
+            (an object (type cup) (color yellow) (on (an object (type table) (name source-table))))
+            (an object (type table) (with (an object (type tray)))))"""
+    result, projection = run(world, program)
+    assert result.failure is None, result.failure
+    names = [projection.resolution.resolve_object(d).name for d in result.result.value]
+    assert names == ["cup-2", "cup-4", "source-table"]   # the cup put on the tray; the tray's table
+    # on the table through the tray that carries it, and not on a table it does not stand on
+    assert {"tray", "source-table"} <= world.resting_on("cup-2")
+    gone = run(world, "(perceive (an object (type cup) (on (an object (name destination-table)))))")[0]
+    assert gone.failure is not None and gone.failure.type.name == "perception-object-not-found"
+    assert "no visible object matches" in gone.failure.message
+
+
+def test_a_place_beside_something_is_drawn_from_that_side_only(world):
+    from semplan.lisp import Designator, Symbol
+    from semplan.world.simulation.projection import Projection
+    from semplan.world.spatial.locations import on_side, placement_generator
+
+    tray = Designator("an", Symbol("object"), ((Symbol("type"), Symbol("tray")),))
+    viewer = world.scene.robot.start[2]
+    for side in ("leftof", "rightof", "infront", "behind"):
+        res = Projection(world, 0).resolution
+        (tx, ty, _), _ = world.pose(world.bodies["tray"].id)
+        where = Designator("a", Symbol("location"), ((Symbol(side), tray),))
+        samples = [s for _, s in zip(range(5), placement_generator(res, where, world.bodies["cup-1"]))]
+        assert samples and all(on_side(side, x - tx, y - ty, viewer) for x, y, _, _ in samples), side
+    # seed 0 leaves a strip 0.2 m wide right of the tray, which 30 draws over the whole table missed
+    result = run_semspec_sentence(world, "put the red cup to the right of the tray", seed=0)
+    assert result.success and result.instruction.met
+
+
+def run_semspec_sentence(world, said, seed):
+    from semplan.language import parse
+    from semplan.pipeline.single import run as run_semspec
+
+    (s,) = parse(said, scene=world.scene)
+    return run_semspec(s, world=world, seed=seed)
+
+
+def test_an_object_taken_from_somewhere_is_still_the_one_from_there_while_held(world):
+    program = """
+      (defvar *cup* (an object (name cup-1)))
+      (defvar *tray* (an object (type tray)))
+      (go-to (a location (near *cup*))) (pick *cup*)
+      (go-to (a location (near *tray*)))
+      (place *cup* (a location (on *tray*)))
+      (pick *cup*)
+      (list (an object (type cup) (color red) (on *tray*))
+            (an object (type cup) (color red) (on (an object (type table) (name destination-table)))))"""
+    result, projection = run(world, program)
+    assert result.failure is None, result.failure
+    taken, elsewhere = result.result.value
+    assert projection.resolution.resolve_object(taken).name == "cup-1"      # in the hand, from the tray
+    assert projection.resolution.matching(elsewhere) == []                  # it was not taken from there
+    said = "put the red cup on the tray, then take the red cup from the tray and put it on the dining table"
+    run_ = run_semspec_sentence(world, said, seed=0)
+    assert run_.success and run_.instruction.met

@@ -59,6 +59,7 @@ class RunState:
     held: str | None = None
     bindings: dict[int, tuple[object, str]] = field(default_factory=dict)   # id(designator) -> it, its object
     bound: set[str] = field(default_factory=set)   # the objects some designator is bound to
+    taken_from: dict[str, frozenset[str]] = field(default_factory=dict)   # object -> what it stood on when picked
 
     def bind(self, desig: object, name: str) -> None:
         """``desig`` stands for the object ``name`` from now on (a binding is never undone in a run)."""
@@ -308,6 +309,22 @@ class World:
             if parent == name:
                 out.append(child)
                 out.extend(self.children(state, child))
+        return out
+
+    def resting_on(self, name: str) -> set[str]:
+        """Everything ``name`` stands on now, directly or through what carries it (a cup on the tray on
+        the table is on both): the bodies under its centre whose top is at its bottom (a tray's rim may
+        be up to 6 cm above the floor a cup stands on)."""
+        body = self.bodies[name]
+        (x, y, _), _ = self.pose(body.id)
+        bottom = self.aabb(body.id)[0][2]
+        out = set()
+        for other in self.bodies.values():
+            if other.id == body.id:
+                continue
+            lo, hi = self.aabb(other.id)
+            if lo[0] <= x <= hi[0] and lo[1] <= y <= hi[1] and hi[2] - 0.06 <= bottom <= hi[2] + 0.03:
+                out.add(other.name)
         return out
 
     def settle(self, bid: int, max_steps: int = 120) -> tuple[float, float]:
