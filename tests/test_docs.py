@@ -161,7 +161,8 @@ def test_python_examples_run_as_doctests(page, tmp_path, monkeypatch):
     for first, lines in fenced_blocks(page.read_text(encoding="utf-8"), "python"):
         test = parser.get_doctest("\n".join(lines), globs, page_id(page), str(page), first - 1)
         runner.run(test)
-    assert runner.failures == 0, f"{runner.failures} Python example(s) of {page_id(page)} failed (above)"
+    assert runner.tries > 0 and runner.failures == 0, \
+        f"{runner.failures} of {runner.tries} Python example(s) of {page_id(page)} failed (above)"
 
 
 # -- the rules of the examples themselves ----------------------------------------------------------
