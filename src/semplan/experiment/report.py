@@ -22,10 +22,10 @@ from typing import Any
 from semplan.errors import SemplanError
 from semplan.experiment import stats
 from semplan.experiment.exploration import Exploration
+from semplan.pipeline.worlds import opened_world
 from semplan.plan.tasks import Kind
 from semplan.traces.store import DEFAULT_URL, StoreError, TraceStore, tree_from_rows
-from semplan.world.scene import SceneError, load_scene
-from semplan.world.simulation.world import World
+from semplan.world.scene import SceneError
 
 
 class ReportError(SemplanError, ValueError):
@@ -99,19 +99,16 @@ def scene_map(scene: str) -> dict[str, Any] | None:
     """The room and the furniture's footprints (as loaded), for drawing paths; ``None`` if the scene
     cannot be loaded any more."""
     try:
-        world = World(load_scene(scene), visuals=False)
+        with opened_world(scene) as world:
+            rect = world.room
+            furniture = []
+            for body in world.bodies.values():
+                if not body.movable:
+                    f = world.footprint(body.id)
+                    furniture.append([body.name, round(f.x0, 3), round(f.y0, 3), round(f.x1, 3), round(f.y1, 3)])
+            return {"room": [rect.x0, rect.y0, rect.x1, rect.y1], "furniture": furniture}
     except (SceneError, OSError, ValueError):   # moved, edited, or a model that no longer loads
         return None
-    try:
-        rect = world.room
-        furniture = []
-        for body in world.bodies.values():
-            if not body.movable:
-                f = world.footprint(body.id)
-                furniture.append([body.name, round(f.x0, 3), round(f.y0, 3), round(f.x1, 3), round(f.y1, 3)])
-        return {"room": [rect.x0, rect.y0, rect.x1, rect.y1], "furniture": furniture}
-    finally:
-        world.close()
 
 
 def render_report(data: dict[str, Any], title: str = "semplan exploration") -> str:
