@@ -13,7 +13,6 @@ from semplan.cli.common import bad_input, check_writable, err, out, print_json, 
 from semplan.cli.loading import (
     Source,
     load_rule_base,
-    load_words,
     parse_assignments,
     rules_with_scores,
     run_parameters,
@@ -32,6 +31,7 @@ from semplan.cli.options import (
 )
 from semplan.cli.printing import explored, print_summary
 from semplan.cli.store import check_store
+from semplan.cli.words import load_words
 from semplan.experiment.exploration import Executor, ExploreOptions, check_workers
 from semplan.experiment.params import save_params
 from semplan.experiment.plot import plot_exploration

@@ -11,7 +11,7 @@ from rich.table import Table
 
 from semplan.cli.app import app
 from semplan.cli.common import check_writable, out, print_json
-from semplan.cli.loading import load_rule_base, load_words
+from semplan.cli.loading import load_rule_base
 from semplan.cli.options import (
     LexiconOption,
     NoShippedLexiconOption,
@@ -20,6 +20,7 @@ from semplan.cli.options import (
     SceneOption,
 )
 from semplan.cli.printing import print_choice
+from semplan.cli.words import load_words
 from semplan.pipeline.choice import choose, learn, save_scores
 from semplan.pipeline.worlds import opened_world
 

@@ -11,7 +11,6 @@ from typing import Any
 from semplan import pipeline  # its names load when used: the light commands load no simulator
 from semplan.cli.common import bad_input, err
 from semplan.experiment.params import load_params
-from semplan.language.lexicon import Lexicon, load_lexicon
 from semplan.lisp.reader import read
 from semplan.rules import RuleBase, load_rules, rules_or_shipped
 from semplan.rules.check import check_rules, semspec_problems
@@ -63,13 +62,6 @@ def rules_with_scores(rules: RuleBase | None, scores: Path | None) -> RuleBase:
             err.print(f"warning: {scores}: the score for {rule_id} matches no rule (was it changed or removed?)",
                       markup=False)
     return base
-
-
-def load_words(lexicon_file: Path | None, shipped: bool = True) -> Lexicon:
-    """The shipped lexicon extended by (or, ``shipped=False``, replaced with) a lexicon file."""
-    if lexicon_file is None and not shipped:
-        raise bad_input("--no-shipped-lexicon needs --lexicon FILE.yaml")
-    return load_lexicon(lexicon_file, shipped=shipped)
 
 
 def semspec_from(file: Path | None, rules: RuleBase) -> Semspec:

@@ -9,8 +9,8 @@ import typer
 
 from semplan.cli.app import app
 from semplan.cli.common import current_limits, out, print_json
-from semplan.cli.loading import load_words
 from semplan.cli.options import LexiconOption, NoShippedLexiconOption
+from semplan.cli.words import load_words
 from semplan.language.parser import parse
 from semplan.lisp.printer import pretty, to_string
 from semplan.plan.printing import PLAN_LAYOUT

@@ -16,7 +16,6 @@ from semplan.cli.common import bad_input, check_writable, err, out, print_json, 
 from semplan.cli.loading import (
     Source,
     load_rule_base,
-    load_words,
     parse_assignments,
     rules_with_scores,
     run_parameters,
@@ -40,6 +39,7 @@ from semplan.cli.options import (
 )
 from semplan.cli.printing import print_choice, print_pictures, print_result, print_run, print_trace
 from semplan.cli.tree import print_tree
+from semplan.cli.words import load_words
 from semplan.goals.request import RequestError
 from semplan.language.lexicon import Lexicon
 from semplan.lisp.printer import to_string
