@@ -149,7 +149,7 @@ def _compose(node: yaml.Node) -> _Node:
     return _Node(resolved, line, col)
 
 
-# The fields each mapping of a scene file may have (README: "Scene files, field by field").
+# The fields each mapping of a scene file may have (docs/scenes.md: fields).
 TOP_FIELDS = ("name", "parameters", "settings", "room", "furniture", "objects", "robot", "locations", "goal")
 ROOM_FIELDS = ("x", "y")
 FURNITURE_FIELDS = ("name", "type", "model", "pose", "yaw", "scale", "aliases", "repeat")

@@ -10,7 +10,7 @@
 (defvar *softness* 0.5)        ; how much gently scales it
 
 ;; Where the base stands (a location (near T1 T2 ...)): valid poses ranked as CRAM's costmaps rank
-;; them; the scene's `settings`, --param and explore --vary may set these (README: "Where the base stands").
+;; them; the scene's `settings`, --param and explore --vary may set these (docs/scenes.md).
 (defvar *base-candidates* 10)  ; valid poses ranked per resolution (1: the first valid sample wins)
 (defvar *drive-weight* 1.0)    ; cost per metre driven from where the robot stands
 (defvar *target-weight* 0.5)   ; cost per metre between the pose and the targets it serves

@@ -4,12 +4,12 @@
 # the tray holds at most three cups and three only sometimes; 2+2 is the common pattern and drives less
 # than 3+1 (14.3 vs 17.8 m, Welch p = 0.0014; the paper: 18.0 vs 20.4), because a 3+1 run usually goes
 # around the destination table once more. Goal places near the table's ends can be reached from its end,
-# so some 3+1 runs need no go-around: the size of the difference depends on that (README: Sensitivity).
+# so some 3+1 runs need no go-around: the size of the difference depends on that (benchmarks/RESULTS.md: how sensitive it is).
 name: kitchen
 parameters:
   cups: 4                 # scale the task: 8, 16 cups get as many goal places
   tray-scale: 1.0         # the tray's size (1.0: a 0.33 x 0.15 m floor, three cups at most)
-settings:                 # how the base chooses where to stand (README: "Where the base stands")
+settings:                 # how the base chooses where to stand (docs/scenes.md: parameters and settings)
   base-candidates: 10     # valid base poses ranked per go-to (1: the first valid sample)
   drive-weight: 1.0       # cost per metre driven
   target-weight: 0.5      # cost per metre from the targets
