@@ -33,6 +33,8 @@ COMMANDS: dict[str, tuple[str, str]] = {
                                  "failures and handlers."),
     "report": ("semplan.cli.report", "Write one self-contained HTML page of an exploration (no network "
                                      "needed to view it)."),
+    "optimize": ("semplan.cli.optimize", "Search parameter values with Optuna (each trial projects many seeds), "
+                                         "write the best and confirm them on fresh seeds."),
     "learn": ("semplan.cli.learn", "Project every candidate program of the sentences and learn rule score "
                                       "adjustments from them."),
     "demo": ("semplan.cli.demo", "The paper's experiment (section 4.2): Table 1, the 2+2 against 3+1 test, "

@@ -9,13 +9,11 @@ from typing import Annotated, Any
 import typer
 
 from semplan.cli.app import app, current_limits
-from semplan.cli.common import bad_input, check_writable, err, out, print_json, read_text
+from semplan.cli.common import bad_input, check_writable, err, out, print_json
 from semplan.cli.loading import (
-    Source,
     load_rule_base,
-    parse_assignments,
-    rules_with_scores,
     run_parameters,
+    scene_parameters,
     source_from,
 )
 from semplan.cli.options import (
@@ -29,21 +27,16 @@ from semplan.cli.options import (
     SceneOption,
     SemspecFileOption,
 )
-from semplan.cli.printing import explored, print_summary
+from semplan.cli.printing import explored, judged, print_summary
+from semplan.cli.specs import source_spec
 from semplan.cli.store import check_store
-from semplan.cli.words import load_words
 from semplan.experiment.exploration import Executor, ExploreOptions, check_workers
 from semplan.experiment.params import save_params
 from semplan.experiment.plot import plot_exploration
-from semplan.experiment.worker import SourceKind, Spec, prepare_spec
-from semplan.language.lexicon import Lexicon
+from semplan.experiment.worker import Spec, prepare_spec
 from semplan.lisp.printer import to_string
-from semplan.lisp.reader import read_all
-from semplan.pipeline.choice import choose
 from semplan.pipeline.single import parameter_bindings
-from semplan.pipeline.worlds import opened_world
-from semplan.rules import load_rules, shipped_rule_paths
-from semplan.semspec import read_semspec
+from semplan.rules import shipped_rule_paths
 from semplan.traces.store import DEFAULT_URL
 from semplan.world import load_scene
 
@@ -57,17 +50,6 @@ def parse_vary(vary: str | None) -> tuple[str, tuple[str, ...]] | None:
     if not sep or not name.strip() or not parts:
         raise bad_input(f"--vary {vary!r}: expected NAME=V1,V2,...")
     return name.strip().strip("*"), parts
-
-
-def spec_from(text: str, name: str, kind: SourceKind, *, scene: str, scene_params: dict[str, Any],
-              rules: list[Path] | None, params: dict[str, Any], preferred: dict) -> Spec:
-    """What to explore, read here (a read error names ``name``, the file) before any worker starts."""
-    if kind == SourceKind.SEMSPEC:
-        read_semspec(text, name)
-    else:
-        read_all(text, name)
-    return Spec(text, kind, scene, tuple(sorted(scene_params.items())), tuple(str(r) for r in rules or ()),
-                tuple(sorted(params.items())), tuple((k, tuple(tuple(p) for p in v)) for k, v in preferred.items()))
 
 
 @app.command("explore")
@@ -119,17 +101,9 @@ def explore_command(
         rules = ([] if no_shipped_rules else shipped_rule_paths()) + list(rules or [])
     fixed, preferred = run_parameters(params_file, param)
     fixed = {k: v if isinstance(v, str) else to_string(v) for k, v in fixed.items()}
-    scene_params = parse_assignments(scene_param, "--scene-param")
-    if source.sentence is not None:   # an instruction: its best reading (projected for a few seeds) is explored
-        text = _sentence_semspec(source.sentence, load_words(lexicon, not no_shipped_lexicon), scene, scene_params,
-                                 rules)
-        what, kind = "<reading>", SourceKind.SEMSPEC
-    else:
-        path = _file_of(source)
-        text, what = read_text(path), str(path)
-        kind = SourceKind.SEMSPEC if source.file is not None else SourceKind.PROGRAM
-    spec = spec_from(text, what, kind, scene=scene, scene_params=scene_params, rules=rules, params=fixed,
-                     preferred=preferred)
+    scene_params = scene_parameters(params_file, scene_param)
+    spec = source_spec(source, lexicon=lexicon, shipped_lexicon=not no_shipped_lexicon, scene=scene,
+                       scene_params=scene_params, rules=rules, params=fixed, preferred=preferred)
     _check_start(spec, vary_spec)
     options = ExploreOptions(runs, seed, vary_spec, workers, Executor(executor), ray_address, db, name, resume,
                              overwrite, force_workers, current_limits(ctx))
@@ -142,7 +116,7 @@ def explore_command(
                       f"{len(written['tray_poses'])} tray poses", markup=False)
     if plot is not None:
         plot_exploration(exploration.rows, vary_spec[0] if vary_spec else None, plot,
-                         title=f"{summary['runs']} runs, {summary['succeeded']} reached the goal",
+                         title=f"{summary['runs']} runs, {judged(summary)}",
                          natural=exploration.natural_rows())
     if as_json:
         print_json(summary)
@@ -156,23 +130,6 @@ def explore_command(
         err.print(f"interrupted: {exploration.ran} runs of this session saved in {db}; "
                   f"--resume {exploration.name or exploration.key} continues", markup=False)
         raise typer.Exit(130)
-
-
-def _file_of(source: Source) -> Path:
-    path = source.file if source.file is not None else source.program
-    assert path is not None   # source_from gives exactly one of the three
-    return path
-
-
-def _sentence_semspec(sentence: str, words: Lexicon, scene: str, scene_params: dict, rules: Any) -> str:
-    """Choose the reading of ``sentence`` to explore; its semspec text."""
-    base = rules_with_scores(load_rules(rules) if rules else None, None)
-    with opened_world(scene, scene_params) as world:
-        choice = choose(sentence, seeds=5, rules=base, lexicon=words, world=world)
-    if choice.chosen is None:
-        raise bad_input(f"no reading of {sentence!r} works: " +
-                        "; ".join(f"reading {c.reading}: {c.rejected}" for c in choice.candidates))
-    return f"; {sentence}\n{to_string(choice.chosen.semspec)}\n"
 
 
 def _check_start(spec: Spec, vary: Any) -> None:

@@ -10,7 +10,7 @@ from typing import Any
 
 from semplan import pipeline  # its names load when used: the light commands load no simulator
 from semplan.cli.common import bad_input, err
-from semplan.experiment.params import load_params
+from semplan.experiment.params import load_params, load_scene_params
 from semplan.lisp.reader import read
 from semplan.rules import RuleBase, load_rules, rules_or_shipped
 from semplan.rules.check import check_rules, semspec_problems
@@ -98,6 +98,12 @@ def source_from(sentence: str | None, file: Path | None, program: Path | None, *
     if sum(x is not None for x in (sentence, file, program)) != 1:
         raise bad_input("give an instruction, a semspec with -f FILE.semspec or a program with --program FILE.lisp")
     return Source(sentence, file, program)
+
+
+def scene_parameters(params_file: Path | None, scene_param: list[str] | None) -> dict[str, Any]:
+    """The scene parameters: a --params file's ``scene_params``, then --scene-param NAME=VALUE."""
+    found = load_scene_params(params_file) if params_file is not None else {}
+    return {**found, **parse_assignments(scene_param, "--scene-param")}
 
 
 def parse_assignments(items: list[str] | None, what: str) -> dict[str, Any]:

@@ -168,12 +168,19 @@ def print_summary(summary: dict[str, Any], param: str | None) -> None:
             table.add_row(str(c["value"]), cell(sa["mean"]), str(sa["count"]), cell(sb["mean"]), str(sb["count"]),
                           cell(c["difference"]), cell(w["t"]), cell(w["p"], 4))
         out.print(table)
-    out.print(f"{summary['runs']} runs, {summary['succeeded']} reached the goal, {summary['errors']} errors",
-              markup=False)
+    out.print(f"{summary['runs']} runs, {judged(summary)}, {summary['errors']} errors", markup=False)
     if summary.get("best"):
         b = summary["best"]
         out.print(f"best: {b['param']} = {b['value']} (mean distance {cell(b['mean'])} m over {b['succeeded']} runs)",
                   markup=False)
+
+
+def judged(summary: dict[str, Any]) -> str:
+    """How many runs did what was asked, and (judged by the instruction's own goal) how many reached the
+    scene's goal beside it."""
+    if summary.get("judged_by") == "request":
+        return f"{summary['succeeded']} did what was asked ({summary['scene_goal_reached']} reached the scene's goal)"
+    return f"{summary['succeeded']} reached the goal"
 
 
 def cell(v: Any, digits: int = 2) -> str:

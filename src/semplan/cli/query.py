@@ -18,7 +18,8 @@ from semplan.traces.store import DEFAULT_URL, StoreError
 
 QUESTIONS = {
     "cups-on-tray": ("How many cups each run put on the tray, per trip and in all",
-                     "SELECT seed, param, value, tray_loads, pattern, goal_satisfied, goal_total FROM runs "
+                     "SELECT seed, param, value, tray_loads, pattern, {asked} AS asked, goal_satisfied, goal_total "
+                     "FROM runs "
                      "WHERE exploration = :exploration ORDER BY param, value, seed"),
     "failures": ("Failure types handled during the runs, by varied value and count",
                  "SELECT r.param, r.value, substr(t.name, 8) AS handled_failure, COUNT(*) AS handled, "
@@ -29,9 +30,9 @@ QUESTIONS = {
                 "SELECT param, value, failure_type, COUNT(*) AS runs FROM runs "
                 "WHERE failure_type IS NOT NULL AND exploration = :exploration "
                 "GROUP BY param, value, failure_type ORDER BY param, value, runs DESC"),
-    "patterns": ("Distance by tray-load pattern over the natural runs that reached the goal (the paper's Table 1)",
+    "patterns": ("Distance by tray-load pattern over the natural runs that did what was asked (the paper's Table 1)",
                  "SELECT pattern, COUNT(*) AS count, AVG(distance) AS avg, MIN(distance) AS min, "
-                 "MAX(distance) AS max FROM runs WHERE goal_reached AND exploration = :exploration "
+                 "MAX(distance) AS max FROM runs WHERE {asked} AND exploration = :exploration "
                  "AND value = :natural GROUP BY pattern ORDER BY count DESC"),
 }
 
@@ -62,6 +63,8 @@ def query_command(
             raise bad_input("only SELECT (or WITH ... SELECT) queries are allowed")
     store = open_store_or_exit(db)
     try:
+        if question is not None:   # did what was asked: the instruction's goal, else the scene's
+            sql = sql.replace("{asked}", store.asked_sql())
         params: dict[str, Any] = {}
         if ":exploration" in sql or ":natural" in sql:
             row = store.exploration_row(exploration)

@@ -16,9 +16,9 @@ from semplan.cli.common import bad_input, check_writable, err, out, print_json, 
 from semplan.cli.loading import (
     Source,
     load_rule_base,
-    parse_assignments,
     rules_with_scores,
     run_parameters,
+    scene_parameters,
     semspec_from,
     source_from,
 )
@@ -126,7 +126,7 @@ def run_command(
                            limits=current_limits(ctx), render=render, gui=gui, speed=speed if gui else 1.0,
                            hold=(hold if hold is not None else -1.0 if sys.stdin.isatty() else 0.0) if gui else 0.0)
     shown = Shown(trace, tree, as_json, explain)
-    scene_params = parse_assignments(scene_param, "--scene-param")
+    scene_params = scene_parameters(params_file, scene_param)
 
     def rule_base() -> RuleBase:
         return load_rule_base(rules, ontology, shipped=not no_shipped_rules, shipped_ontology=not no_shipped_ontology)

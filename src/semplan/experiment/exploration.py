@@ -72,7 +72,9 @@ class Exploration:
     errors: list[str] = field(default_factory=list)
 
     def summary(self) -> dict[str, Any]:
-        """``{"runs", "succeeded", "by_pattern", "by_param", "best"}`` (the ``--json`` output)."""
+        """``{"runs", "succeeded", "scene_goal_reached", "by_pattern", "by_param", "best", ...}`` (the
+        ``--json`` output): ``succeeded`` counts the runs that did what was asked (the instruction's own
+        goal where it has one, ``judged_by`` "request"; else the scene's, "scene")."""
         if self.vary:
             by_param, best = stats.by_param(self.rows, self.vary[0])
             contrasts = stats.contrast_by_param(self.rows, self.vary[0])
@@ -83,7 +85,9 @@ class Exploration:
             "exploration": self.key,
             "name": self.name,
             "runs": len(self.rows),
-            "succeeded": sum(1 for r in self.rows if r.get("goal_reached")),
+            "succeeded": sum(1 for r in self.rows if stats.asked(r)),
+            "scene_goal_reached": sum(1 for r in self.rows if r.get("goal_reached")),
+            "judged_by": "request" if any(r.get("request_met") is not None for r in self.rows) else "scene",
             "errors": sum(1 for r in self.rows if r.get("status") == RunStatus.ERROR),
             "timeouts": sum(1 for r in self.rows if r.get("status") == RunStatus.TIMEOUT),
             "by_pattern": stats.by_pattern(natural),

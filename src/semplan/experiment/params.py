@@ -13,6 +13,7 @@ from typing import Any
 import yaml
 
 from semplan.errors import SemplanError
+from semplan.experiment.stats import asked
 from semplan.inputs import InputError, load_yaml, read_input
 
 
@@ -25,7 +26,7 @@ def best_tray_poses(rows: list[dict[str, Any]], value: Any = None) -> tuple[dict
     and the poses (x, y, yaw on the tray) of that trip's cups."""
     best, best_key, poses = None, None, []
     for r in rows:
-        if not r.get("goal_reached") or (value is not None and str(r.get("value")) != str(value)):
+        if not asked(r) or (value is not None and str(r.get("value")) != str(value)):
             continue
         trips = json.loads(r.get("tray_poses") or "[]")
         if not trips:
@@ -50,6 +51,22 @@ def save_params(path: str | Path, summary: dict[str, Any], rows: list[dict[str, 
     }
     Path(path).write_text(yaml.safe_dump(data, sort_keys=False), encoding="utf-8")
     return data
+
+
+def load_scene_params(path: str | Path) -> dict[str, Any]:
+    """The scene parameters of a file (``scene_params``, as ``semplan optimize`` writes them)."""
+    p = Path(path)
+    try:
+        data = load_yaml(read_input(p), str(p)) or {}
+    except InputError as e:
+        raise ParamsError(str(e)) from None
+    found = data.get("scene_params") or {} if isinstance(data, dict) else {}
+    if not isinstance(found, dict):
+        raise ParamsError(f"{p}: scene_params: expected a mapping NAME: VALUE")
+    for k, v in found.items():
+        if not isinstance(v, str | int | float | bool) or v is None:
+            raise ParamsError(f"{p}: scene_params: {k}: expected a number, a word or true/false, got {v!r}")
+    return {str(k): v for k, v in found.items()}
 
 
 def load_params(path: str | Path) -> tuple[dict[str, Any], dict[str, list[tuple[float, float, float]]]]:

@@ -5,15 +5,16 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
+from semplan.experiment.stats import asked
 from semplan.world.views.render import pyplot
 
 
 def plot_exploration(rows: list[dict[str, Any]], param: str | None, path: str | Path, *, title: str = "",
                      natural: list[dict[str, Any]] | None = None) -> None:
-    """Box plots of distance by pattern (over ``natural`` runs, default all, that reached the goal) and,
+    """Box plots of distance by pattern (over ``natural`` runs, default all, that did what was asked) and,
     with a parameter, by value."""
-    ok = [r for r in rows if r.get("goal_reached") and r.get("distance") is not None]
-    natural_ok = ok if natural is None else [r for r in natural if r.get("goal_reached") and r.get("distance") is not None]
+    ok = [r for r in rows if asked(r) and r.get("distance") is not None]
+    natural_ok = ok if natural is None else [r for r in natural if asked(r) and r.get("distance") is not None]
     panels = 2 if param else 1
     plt = pyplot()
     fig, axes = plt.subplots(1, panels, figsize=(6 * panels, 4.5), dpi=100, squeeze=False)
@@ -38,6 +39,39 @@ def plot_exploration(rows: list[dict[str, Any]], param: str | None, path: str | 
             ax.boxplot([by_value[v] for v in values])
             ax.set_xticks(range(1, len(values) + 1), [f"{v}\n({len(by_value[v])})" for v in values])
         ax.set_title(f"distance by {param}")
+    if title:
+        fig.suptitle(title)
+    fig.tight_layout()
+    fig.savefig(str(path))
+    plt.close(fig)
+
+
+def plot_study(history: list[dict[str, Any]], path: str | Path, *, title: str = "") -> None:
+    """A study's history: each finished trial's mean metric over the runs that did what was asked
+    (pruned trials hollow) with the best so far, and the share of runs that did what was asked."""
+    plt = pyplot()
+    fig, (left, right) = plt.subplots(1, 2, figsize=(11, 4), dpi=100)
+    best, line = None, []
+    for t in history:
+        if t.get("mean") is None or t["state"] not in ("complete", "pruned"):
+            continue
+        pruned = t["state"] == "pruned"
+        left.scatter([t["number"]], [t["mean"]], facecolors="none" if pruned else "#3b73b9",
+                     edgecolors="#3b73b9", s=24)
+        if not pruned and (best is None or (t["value"] is not None and t["value"] < best[0])):
+            best = (t["value"], t["mean"])
+        if best is not None:
+            line.append((t["number"], best[1]))
+    if line:
+        left.step([n for n, _ in line], [m for _, m in line], where="post", color="#d9534f", label="best so far")
+        left.legend()
+    left.set_xlabel("trial")
+    left.set_ylabel("mean over the runs that did what was asked")
+    rated = [t for t in history if t.get("rate") is not None]
+    right.plot([t["number"] for t in rated], [t["rate"] for t in rated], "o", color="#5cb85c")
+    right.set_ylim(-0.05, 1.05)
+    right.set_xlabel("trial")
+    right.set_ylabel("share of runs that did what was asked")
     if title:
         fig.suptitle(title)
     fig.tight_layout()

@@ -78,7 +78,9 @@ def report_data(store: TraceStore, key: str) -> dict[str, Any]:
 
 def _run(r: dict[str, Any]) -> dict[str, Any]:
     return {"id": r["id"], "seed": r["seed"], "value": r["value"], "status": r["status"],
-            "goal": bool(r["goal_reached"]), "goal_satisfied": r["goal_satisfied"], "goal_total": r["goal_total"],
+            "goal": stats.asked(r), "scene_goal": bool(r["goal_reached"]),
+            "request_satisfied": r.get("request_satisfied"), "request_total": r.get("request_total"),
+            "goal_satisfied": r["goal_satisfied"], "goal_total": r["goal_total"],
             "distance": round(r["distance"], 3) if r["distance"] is not None else None,
             "pattern": r["pattern"] or "", "failure": r["failure_type"] or ""}
 

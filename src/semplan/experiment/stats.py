@@ -12,6 +12,13 @@ PAPER_TABLE_1 = {"3+1": (20.4, 1.3, 18.4, 23.7, 41), "2+2": (18.0, 1.5, 14.3, 21
                  "2+1+1": (20.9, 2.7, 14.9, 25.7, 88)}
 
 
+def asked(row: dict[str, Any]) -> bool:
+    """Whether a run did what was asked: the instruction's own goal where it has one (``request_met``),
+    else (a program, a semspec with no goal semplan can check, an older store) the scene's goal."""
+    met = row.get("request_met")
+    return bool(row.get("goal_reached") if met is None else met)
+
+
 def summary(distances: list[float]) -> dict[str, Any]:
     """Count, mean, sample standard deviation, min and max (None where undefined)."""
     n = len(distances)
@@ -25,10 +32,11 @@ def summary(distances: list[float]) -> dict[str, Any]:
 
 
 def by_pattern(rows: list[dict[str, Any]]) -> list[dict[str, Any]]:
-    """Table 1: distance per tray-load pattern ("2+2"), over runs that reached the goal; most runs first."""
+    """Table 1: distance per tray-load pattern ("2+2"), over runs that did what was asked (``asked``);
+    most runs first."""
     groups: dict[str, list[float]] = {}
     for r in rows:
-        if r.get("goal_reached") and r.get("distance") is not None:
+        if asked(r) and r.get("distance") is not None:
             groups.setdefault(r.get("pattern") or "-", []).append(r["distance"])
     table = [{"pattern": p, **summary(d)} for p, d in groups.items()]
     return sorted(table, key=lambda t: (-t["count"], t["pattern"]))
@@ -56,7 +64,7 @@ def by_param(rows: list[dict[str, Any]], param: str) -> tuple[list[dict[str, Any
             values.setdefault(r["value"], []).append(r)
     table = []
     for value, rs in values.items():
-        ok = [r["distance"] for r in rs if r.get("goal_reached")]
+        ok = [r["distance"] for r in rs if asked(r)]
         table.append({"param": param, "value": _number(value), "runs": len(rs), "succeeded": len(ok),
                       "success_rate": len(ok) / len(rs) if rs else 0.0, **summary(ok), "_d": ok})
     if not table:
@@ -85,9 +93,9 @@ def _number(text: str) -> Any:
 
 def contrast(rows: list[dict[str, Any]], a: str = "2+2", b: str = "3+1") -> dict[str, Any]:
     """The paper's comparison: distance of runs with tray pattern ``a`` against pattern ``b`` (runs that
-    reached the goal): both summaries, the difference of means (b - a) and Welch's test."""
-    da = [r["distance"] for r in rows if r.get("goal_reached") and r.get("pattern") == a]
-    db = [r["distance"] for r in rows if r.get("goal_reached") and r.get("pattern") == b]
+    did what was asked): both summaries, the difference of means (b - a) and Welch's test."""
+    da = [r["distance"] for r in rows if asked(r) and r.get("pattern") == a]
+    db = [r["distance"] for r in rows if asked(r) and r.get("pattern") == b]
     sa, sb = summary(da), summary(db)
     diff = sb["mean"] - sa["mean"] if sa["mean"] is not None and sb["mean"] is not None else None
     return {"a": a, "b": b, "a_summary": sa, "b_summary": sb, "difference": diff, "welch": welch(da, db)}
@@ -102,3 +110,29 @@ def contrast_by_param(rows: list[dict[str, Any]], param: str, a: str = "2+2", b:
     table = [{"value": _number(v), **contrast(rs, a, b)} for v, rs in values.items()]
     return sorted(table, key=lambda t: (isinstance(t["value"], str), t["value"] if not isinstance(t["value"], str)
                                         else 0, str(t["value"])))
+
+
+def compare(a: list[float], b: list[float], confidence: float = 0.95) -> dict[str, Any]:
+    """``a`` against ``b``: both summaries, the difference of means (a - b) with its ``confidence``
+    interval (Welch-Satterthwaite degrees of freedom), Welch's t and p, and the effect size as Hedges' g
+    (Cohen's d with the small-sample correction); ``None`` where there are too few values."""
+    sa, sb = summary(a), summary(b)
+    out: dict[str, Any] = {"a": sa, "b": sb, "difference": None, "ci": None, "confidence": confidence,
+                           "hedges_g": None, **welch(a, b)}
+    if sa["mean"] is None or sb["mean"] is None:
+        return out
+    out["difference"] = sa["mean"] - sb["mean"]
+    if len(a) < 2 or len(b) < 2:
+        return out
+    va, vb = sa["stdev"] ** 2 / len(a), sb["stdev"] ** 2 / len(b)
+    pooled = math.sqrt(((len(a) - 1) * sa["stdev"] ** 2 + (len(b) - 1) * sb["stdev"] ** 2) / (len(a) + len(b) - 2))
+    if pooled > 0:
+        correction = 1 - 3 / (4 * (len(a) + len(b)) - 9)
+        out["hedges_g"] = out["difference"] / pooled * correction
+    if va + vb > 0:
+        from scipy import stats  # noqa: PLC0415 - as in welch: only when a test is asked for
+
+        df = (va + vb) ** 2 / (va ** 2 / (len(a) - 1) + vb ** 2 / (len(b) - 1))
+        half = float(stats.t.ppf(0.5 + confidence / 2, df)) * math.sqrt(va + vb)
+        out["ci"] = [out["difference"] - half, out["difference"] + half]
+    return out

@@ -144,6 +144,7 @@ class Worker:
             "distance": round(m.distance, 6), "navigations": m.navigations, "picks": m.picks, "places": m.places,
             "tray_loads": json.dumps(m.tray_loads), "pattern": "+".join(map(str, m.tray_loads)),
             "goal_satisfied": result.goal[0], "goal_total": result.goal[1],
+            **_asked(result),
             "tray_poses": json.dumps(m.tray_poses),
             "program": result.extra.get("program"),
             "duration_ms": (time.perf_counter() - start) * 1000,
@@ -169,6 +170,16 @@ def frozen_heap() -> Iterator[None]:
         yield
     finally:
         gc.unfreeze()
+
+
+def _asked(result: Any) -> dict[str, Any]:
+    """What the instruction asked, as the record's columns: ``request_met`` (the plan succeeded and
+    everything asked holds), and how much of it held; all ``None`` when the source has no goal of its own."""
+    asked = result.instruction
+    if asked is None:
+        return {"request_met": None, "request_satisfied": None, "request_total": None}
+    return {"request_met": result.success and asked.met, "request_satisfied": asked.satisfied,
+            "request_total": asked.total}
 
 
 def _preferred(pairs: tuple) -> dict | None:

@@ -91,6 +91,8 @@ runs = Table(
     Column("distance", Float), Column("navigations", Integer), Column("picks", Integer), Column("places", Integer),
     Column("tray_loads", String(200)), Column("pattern", String(200)),
     Column("goal_satisfied", Integer), Column("goal_total", Integer),
+    # what the instruction itself asked (NULL: the source has no goal of its own, or an older store)
+    Column("request_met", Boolean), Column("request_satisfied", Integer), Column("request_total", Integer),
     Column("tray_poses", Text), Column("program", Text), Column("duration_ms", Float),
     Column("finished", DateTime),
     UniqueConstraint("exploration", "seed", "param", "value", name="one_run_per_seed"),
@@ -120,6 +122,7 @@ class TraceStore:
     def __init__(self, url: str = DEFAULT_URL, *, readonly: bool = False) -> None:
         self.url = url
         self.readonly = readonly
+        self._run_columns: list[Column] | None = None
         try:
             self.engine: Engine = readonly_engine(url) if readonly else writable_engine(url)
             if readonly:
@@ -183,17 +186,33 @@ class TraceStore:
             rows = conn.execute(select(runs.c.param, runs.c.value, runs.c.seed).where(runs.c.exploration == key))
             return {(p, v, s) for p, v, s in rows}
 
+    def run_columns(self) -> list[Column]:
+        """The runs table's columns this store has (one written by an older semplan and opened read-only
+        may lack the newer ones: they read as unknown, ``None``)."""
+        if self._run_columns is None:
+            have = {c["name"] for c in inspect(self.engine).get_columns("runs")}
+            self._run_columns = [c for c in runs.columns if c.name in have]
+        return self._run_columns
+
+    def asked_sql(self) -> str:
+        """The SQL for "the run did what was asked": the instruction's own goal where the run has one,
+        else the scene's goal (an older store, without the column: the scene's goal)."""
+        if any(c.name == "request_met" for c in self.run_columns()):
+            return "COALESCE(request_met, goal_reached)"
+        return "goal_reached"
+
     def rows(self, key: str) -> list[dict[str, Any]]:
+        missing = {c.name: None for c in runs.columns if c not in self.run_columns()}
         with self.engine.connect() as conn:
-            result = conn.execute(select(runs).where(runs.c.exploration == key).order_by(runs.c.param, runs.c.value,
+            result = conn.execute(select(*self.run_columns()).where(runs.c.exploration == key).order_by(runs.c.param, runs.c.value,
                                                                                        runs.c.seed))
-            return [dict(r._mapping) for r in result]
+            return [{**missing, **r._mapping} for r in result]
 
     def run_row(self, run_id: int) -> dict[str, Any] | None:
         """One run's row, or ``None``."""
         with self.engine.connect() as conn:
-            found = conn.execute(select(runs).where(runs.c.id == run_id)).first()
-            return dict(found._mapping) if found is not None else None
+            found = conn.execute(select(*self.run_columns()).where(runs.c.id == run_id)).first()
+            return {**{c.name: None for c in runs.columns}, **found._mapping} if found is not None else None
 
     def exploration_row(self, ref: str) -> dict[str, Any] | None:
         """The exploration named ``ref``, or whose id is ``ref`` or starts with it (``latest``: the

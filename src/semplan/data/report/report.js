@@ -30,7 +30,9 @@ document.getElementById('source').textContent = D.source;
 (function () {
   const s = document.getElementById('stats'), c = D.contrast;
   const goal = D.runs.filter(r => r.goal).length;
-  s.appendChild(el('p', {}, `${goal} of ${D.runs.length} runs reached the goal.`));
+  const scene = D.runs.filter(r => r.scene_goal).length, asked = D.runs.some(r => r.request_total !== null && r.request_total !== undefined);
+  s.appendChild(el('p', {}, asked ? `${goal} of ${D.runs.length} runs did what was asked; ${scene} reached the scene's goal.`
+                                  : `${goal} of ${D.runs.length} runs reached the goal.`));
   if (c && c.a_summary && c.b_summary && c.welch && c.welch.p !== null && c.welch.p !== undefined) {
     s.appendChild(el('p', {id: 'contrast'}, `${c.b} − ${c.a} = ${c.difference >= 0 ? '+' : ''}${f1(c.difference)} m ` +
       `(${c.a}: ${f1(c.a_summary.mean)} m, n = ${c.a_summary.count}; ${c.b}: ${f1(c.b_summary.mean)} m, n = ${c.b_summary.count}). ` +
@@ -171,7 +173,8 @@ async function choose(id) {
   document.querySelectorAll('#runs tr.chosen').forEach(tr => tr.classList.remove('chosen'));
   const tr = document.querySelector(`#runs tr[data-run="${id}"]`); if (tr) tr.classList.add('chosen');
   document.getElementById('run-title').textContent = `run ${run.id}, seed ${run.seed}: ${run.distance === null ? '-' : run.distance.toFixed(2) + ' m'}, ` +
-    `tray loads ${run.pattern || '-'}, goal ${run.goal_satisfied}/${run.goal_total}` + (run.failure ? `, failed: ${run.failure}` : '');
+    `tray loads ${run.pattern || '-'}, goal ${run.goal_satisfied}/${run.goal_total}` +
+    (run.request_total !== null && run.request_total !== undefined ? `, asked ${run.request_satisfied}/${run.request_total}` : '') + (run.failure ? `, failed: ${run.failure}` : '');
   drawMap(run);
   const box = document.getElementById('tree'); box.textContent = 'unpacking the task tree...';
   const t = (await trees())[String(id)];
