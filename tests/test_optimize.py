@@ -2,12 +2,17 @@
 held-out seeds, and how close the demo is to the paper (issue 32)."""
 
 import json
+import os
 import sqlite3
+import subprocess
+import sys
+import time
 
 from typer.testing import CliRunner
 
 from semplan.cli import app
 from semplan.experiment import stats
+from semplan.experiment.optimization import parse_space
 from semplan.traces.store import TraceStore
 
 runner = CliRunner()
@@ -60,3 +65,108 @@ def test_an_older_store_without_the_request_columns_reads_them_as_unknown(tmp_pa
     asked = runner.invoke(app, ["query", "--question", "cups-on-tray", "--db", db, "--json"])
     assert asked.exit_code == 0, asked.output
     assert [r["asked"] for r in json.loads(asked.stdout)] == [0]
+
+
+# -- semplan optimize --------------------------------------------------------------------------------
+
+# carries cup-1 to its goal place, then drives *k* more times: fewer than 2 fails, each one more drives
+# once more, so the best k is 2 (all runs succeed, the fewest navigations)
+K_PROGRAM = """(defvar *k* 0)
+(go-to (a location (near (an object (type cup) (name cup-1)))))
+(pick (an object (name cup-1)))
+(go-to (a location (near (a location (name cup-goal-1)))))
+(place (an object (name cup-1)) (a location (name cup-goal-1)))
+(dolist (i (list 1 2 3 4 5 6))
+  (when (<= i *k*)
+    (go-to (a location (near (an object (name (nth (mod i 2) (list 'source-table 'destination-table)))))))))
+(when (< *k* 2) (fail plan-failure 'too-few))
+"""
+
+
+def k_study(tmp_path, *extra: str) -> list[str]:
+    program = tmp_path / "k.lisp"
+    program.write_text(K_PROGRAM)
+    return ["optimize", "--program", str(program), "--scene-param", "cups=1", "--space", "k=0..4:int",
+            "--metric", "navigations", "--seeds", "2", "--db", f"sqlite:///{tmp_path / 'runs.sqlite'}",
+            "--save-params", str(tmp_path / "best.yaml"), *extra]
+
+
+def test_optimize_finds_the_known_best_and_a_resumed_study_goes_on(tmp_path):
+    result = runner.invoke(app, k_study(tmp_path, "--name", "k", "--trials", "10", "--confirm", "3", "--json"))
+    assert result.exit_code == 0, result.output
+    found = json.loads(result.stdout)
+    assert found["best"] == {"k": 2}
+    assert found["best_score"] == {"rate": 1.0, "mean": 4.0, "runs": 2}
+    assert found["trials"] == 10 == len([t for t in found["history"] if t["state"] in ("complete", "pruned")])
+    confirmation = found["confirmation"]
+    assert confirmation["seeds"] == [2, 4] and "p" in confirmation
+    assert confirmation["best"]["rate"] == 1.0 and confirmation["natural"]["rate"] == 0.0   # *k* 0 fails
+    assert "k" in found["importances"]
+    # the parameter file: what run reads with --params
+    assert "k: 2" in (tmp_path / "best.yaml").read_text()
+    run = runner.invoke(app, ["run", "--program", str(tmp_path / "k.lisp"), "--scene-param", "cups=1",
+                              "--params", str(tmp_path / "best.yaml")])
+    assert run.exit_code == 0 and "navigations 4" in run.stdout
+    # the trials' runs are stored as explorations
+    store = TraceStore(f"sqlite:///{tmp_path / 'runs.sqlite'}")
+    assert {e["name"] for e in store.explorations()} >= {"k#0", "k#best", "k#natural"}
+    store.close()
+    resumed = runner.invoke(app, ["optimize", "--resume", "k", "--trials", "12", "--confirm", "0", "--json",
+                                  "--db", f"sqlite:///{tmp_path / 'runs.sqlite'}",
+                                  "--save-params", str(tmp_path / "best.yaml")])
+    assert resumed.exit_code == 0, resumed.output
+    again = json.loads(resumed.stdout)
+    assert (again["trials"], again["ran"], again["best"]) == (12, 2, {"k": 2})
+    taken = runner.invoke(app, k_study(tmp_path, "--name", "k", "--trials", "1"))
+    assert taken.exit_code == 2 and "--resume k continues it" in taken.output
+
+
+def test_a_study_shared_by_two_processes(tmp_path):
+    args = [sys.executable, "-m", "semplan", *k_study(tmp_path, "--trials", "14", "--confirm", "0", "--json")]
+    env = {**os.environ, "COLUMNS": "200"}
+    first = subprocess.Popen([*args, "--name", "shared"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env,
+                             cwd=tmp_path)
+    try:
+        deadline = time.monotonic() + 60
+        while time.monotonic() < deadline:   # the second joins once the first has made the study
+            if (tmp_path / "runs.sqlite").exists():
+                with sqlite3.connect(tmp_path / "runs.sqlite", timeout=30) as conn:
+                    try:
+                        if conn.execute("SELECT 1 FROM studies WHERE study_name = 'shared'").fetchall():
+                            break
+                    except sqlite3.OperationalError:
+                        pass
+            time.sleep(0.2)
+        second = subprocess.run([sys.executable, "-m", "semplan", "optimize", "--resume", "shared", "--trials", "14",
+                                 "--confirm", "0", "--json", "--db", f"sqlite:///{tmp_path / 'runs.sqlite'}",
+                                 "--save-params", str(tmp_path / "best2.yaml")],
+                                capture_output=True, text=True, env=env, cwd=tmp_path, timeout=300)
+        out, errors = first.communicate(timeout=300)
+    finally:
+        if first.poll() is None:
+            first.kill()
+    assert first.returncode == 0, errors
+    assert second.returncode == 0, second.stderr
+    a, b = json.loads(out), json.loads(second.stdout)
+    # the two ran one study: its trials are both processes' (one more may finish while the other stops)
+    assert 14 <= max(a["trials"], b["trials"]) <= 15
+    assert a["ran"] + b["ran"] == max(a["trials"], b["trials"])
+    assert b["ran"] >= 1
+
+
+def test_bad_space_exits_2_naming_the_option(tmp_path):
+    for space, expected in (("k", "expected NAME=LOW..HIGH"), ("k=4..0", "LOW must be below HIGH"),
+                            ("k=1..2:weird", "expected :int, :float or :log"), ("k=1.5..3:int", "whole numbers"),
+                            ("nosuch=1..2", "the program reads *nosuch*")):
+        args = k_study(tmp_path, "--name", "bad", "--trials", "1")
+        args[args.index("k=0..4:int")] = space
+        result = runner.invoke(app, args)
+        assert result.exit_code == 2, (space, result.output)
+        assert "--space" in result.output and expected in result.output, (space, result.output)
+
+
+def test_parse_space_kinds():
+    assert parse_space("drive-weight=0..4").text == "drive-weight=0..4"
+    assert parse_space("base-candidates=1..30:int").kind == "int"
+    assert parse_space("max-tray-load=2,3,nil").choices == ("2", "3", "nil")
+    assert parse_space("*softness*=0.1..1:log").name == "softness"
