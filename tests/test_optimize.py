@@ -170,3 +170,31 @@ def test_parse_space_kinds():
     assert parse_space("base-candidates=1..30:int").kind == "int"
     assert parse_space("max-tray-load=2,3,nil").choices == ("2", "3", "nil")
     assert parse_space("*softness*=0.1..1:log").name == "softness"
+
+
+# -- the demo says how close it is ---------------------------------------------------------------------
+
+def test_paper_closeness_ratios_and_chi_square():
+    rows = ([{"goal_reached": True, "pattern": "2+2", "distance": 9.0}] * 211
+            + [{"goal_reached": True, "pattern": "3+1", "distance": 10.2}] * 41
+            + [{"goal_reached": True, "pattern": "2+1+1", "distance": 10.45}] * 88)
+    same = stats.paper_closeness(rows)   # the paper's frequencies at half its distances
+    assert same["ratios"] == {"3+1": 0.5, "2+2": 0.5, "2+1+1": 0.5}
+    assert abs(same["ratio"] - 0.5) < 1e-9 and same["p"] > 0.99
+    other = stats.paper_closeness([{"goal_reached": True, "pattern": "1+1+1+1", "distance": 30.0}] * 50)
+    assert other["ratios"] == {} and other["p"] < 1e-6
+    assert other["frequencies"][-1] == {"pattern": "1+1+1+1", "count": 50, "share": 1.0, "paper_count": 0,
+                                        "paper_share": 0.0}
+
+
+def test_the_demo_says_how_close_it_is_in_80_columns(tmp_path):
+    result = subprocess.run([sys.executable, "-m", "semplan", "demo", "--runs", "6", "--follow-up", "0",
+                             "--workers", "1", "--db", f"sqlite:///{tmp_path / 'd.sqlite'}",
+                             "--plot", str(tmp_path / "d.png"), "--report", str(tmp_path / "d.html")],
+                            capture_output=True, text=True, env={**os.environ, "COLUMNS": "80"}, timeout=300)
+    assert result.returncode == 0, result.stderr
+    assert max(len(line) for line in result.stdout.splitlines()) <= 80
+    text = " ".join(result.stdout.split())
+    assert "mean distance, semplan / the paper: " in text
+    assert "chi-square test of the frequencies against the paper's: chi2 = " in text
+    assert "The paper does not give its world's size" in text

@@ -99,54 +99,76 @@ def print_replication(found: Replication) -> None:
     """The replication's figures: Table 1 beside the paper's, the loads and go-arounds, 2+2 against 3+1
     with its test, the no-tray baseline, the follow-up's ways and the best of them, and the files."""
     runs, seed, db, rows = found.runs, found.seed, found.db, found.natural.rows
-    out.print(Rule(f'"{SENTENCE}": {runs} natural runs (seeds {seed}..{seed + runs - 1}, no max-tray-load)'))
+    out.print(Rule(f'{runs} natural runs of "{SENTENCE}"'))
+    out.print(f"seeds {seed}..{seed + runs - 1}, no max-tray-load", markup=False, soft_wrap=False)
     table_1(rows)
-    out.print(f"cups on one load: at most {found.max_load}; loads of four: {found.loads_of_four}", markup=False)
+    out.print(f"cups on one load: at most {found.max_load}; loads of four: {found.loads_of_four}", markup=False, soft_wrap=False)
     if found.go_arounds:
         out.print("times the base went around " + ", ".join(found.goal_tables) + ", per run: " +
-                  ", ".join(f"{p} {m:.2f}" for p, m in found.go_arounds.items()), markup=False)
+                  ", ".join(f"{p} {m:.2f}" for p, m in found.go_arounds.items()), markup=False, soft_wrap=False)
     out.print(Rule("the paper's comparison: 2+2 against 3+1"))
     c = found.contrast
     sa, sb, w = c["a_summary"], c["b_summary"], c["welch"]
     if sa["count"] and sb["count"]:
         out.print(f"2+2: {sa['mean']:.1f} m (n={sa['count']}), 3+1: {sb['mean']:.1f} m (n={sb['count']}); "
-                  f"3+1 - 2+2 = {c['difference']:+.1f} m (the paper: +2.4 m, 18.0 vs 20.4)", markup=False)
+                  f"3+1 - 2+2 = {c['difference']:+.1f} m (the paper: +2.4 m, 18.0 vs 20.4)", markup=False, soft_wrap=False)
         if w["p"] is not None:
             out.print(f"Welch's t-test: t = {w['t']:.2f}, p = {w['p']:.4f}. The paper's finding (two then two "
                       f"drives less than three then one) {'HOLDS' if found.holds else 'DOES NOT HOLD'} here at 5%.",
-                      markup=False)
+                      markup=False, soft_wrap=False)
         else:
-            out.print("too few runs of a pattern for a test: the finding is not decided", markup=False)
+            out.print("too few runs of a pattern for a test: the finding is not decided", markup=False, soft_wrap=False)
     else:
-        out.print("2+2 or 3+1 never happened: the paper's comparison cannot be made in this scene", markup=False)
-    out.print(Rule(f"the no-tray baseline: \"set the table for four\" over the same {runs} seeds"))
+        out.print("2+2 or 3+1 never happened: the paper's comparison cannot be made in this scene", markup=False, soft_wrap=False)
+    closeness(found.closeness)
+    out.print(Rule(f"the no-tray baseline over the same {runs} seeds"))
+    out.print('"set the table for four": one cup at a time', markup=False, soft_wrap=False)
     against = found.tray_against_plain
     if against is not None:
         p = f", Welch p = {against['p']:.4g}" if against["p"] is not None else ""
         out.print(f"with the tray {against['tray']:.1f} m, without {against['plain']:.1f} m{p}: the tray "
-                  f"{'beats' if against['better'] else 'does not beat'} carrying the cups one by one.", markup=False)
+                  f"{'beats' if against['better'] else 'does not beat'} carrying the cups one by one.", markup=False, soft_wrap=False)
     if found.follow_up > 0:
         out.print(Rule(f"follow-up (section 4.2): parameters explored to do better, {found.follow_up} runs each"))
         if found.stored is not None and found.stored_from is not None:
             run3 = found.stored_from
             out.print(f"stored on-tray poses of seed {run3['seed']} ({found.stored_poses} cups on one load, "
-                      f"{run3['distance']:.1f} m), tried first on every load:", markup=False)
+                      f"{run3['distance']:.1f} m), tried first on every load:", markup=False, soft_wrap=False)
             table_1(found.stored.rows, paper=False)
         else:
-            out.print("no natural run put three cups on one load: no three-cup poses to store", markup=False)
+            out.print("no natural run put three cups on one load: no three-cup poses to store", markup=False, soft_wrap=False)
         ways_table(found)
     out.print(f"wrote {found.plot}; every run's trace is in {db} (semplan query --db {db} --question failures "
-              f"--exploration {found.natural.key})", markup=False)
+              f"--exploration {found.natural.key})", markup=False, soft_wrap=False)
     if found.report is not None:
         out.print(f"wrote {found.report}: the natural runs as a web page (semplan report {found.natural.key} "
-                  f"--db {db})", markup=False)
+                  f"--db {db})", markup=False, soft_wrap=False)
+
+
+def closeness(c: dict) -> None:
+    """How far the figures are from the paper's: the ratio of mean distances, the pattern frequencies
+    against the paper's with a chi-square test, and why the distances differ."""
+    out.print(Rule("how close to the paper"))
+    if c["ratio"] is None:
+        out.print("no run reached the goal: nothing to compare", markup=False, soft_wrap=False)
+        return
+    per = ", ".join(f"{p} {r:.2f}" for p, r in c["ratios"].items())
+    out.print(f"mean distance, semplan / the paper: {c['ratio']:.2f} ({c['mean']:.1f} m against "
+              f"{c['paper_mean']:.1f} m over all patterns){'; by pattern: ' + per if per else ''}", markup=False, soft_wrap=False)
+    shares = ", ".join(f"{f['pattern']} {f['share']:.0%}|{f['paper_share']:.0%}" for f in c["frequencies"])
+    out.print(f"patterns, semplan|the paper: {shares}", markup=False, soft_wrap=False)
+    if c["p"] is not None:
+        out.print(f"chi-square test of the frequencies against the paper's: chi2 = {c['chi2']:.1f}, "
+                  f"p = {c['p']:.2g}: they {'differ' if c['p'] < 0.05 else 'do not differ'} at 5%.", markup=False, soft_wrap=False)
+    out.print("The paper does not give its world's size (the room, the tables, where cups and tray stand): "
+              "the kitchen is semplan's own, so its metres are on their own scale; what carries over is "
+              "the order of the patterns, not the distances.", markup=False, soft_wrap=False)
 
 
 def table_1(rows: list[dict], paper: bool = True) -> None:
     """Distance by tray-load pattern, semplan's runs beside the paper's Table 1."""
 
-    table = Table(title="Table 1: distance travelled by the robot base (m) vs. cups per tray transfer"
-                        + (" — semplan | the paper" if paper else ""))
+    table = Table(title="Table 1: base distance (m) by cups per tray trip" + (", semplan | the paper" if paper else ""))
     table.add_column("pattern", justify="right", no_wrap=True)
     for col in ("Avg", "SD", "Min", "Max", "n") + (("paper: Avg SD Min-Max n",) if paper else ()):
         table.add_column(col, justify="right", no_wrap=True)
@@ -167,7 +189,7 @@ def table_1(rows: list[dict], paper: bool = True) -> None:
         table.add_row(p, *mine, *(theirs if paper else []))
     out.print(table)
     failed = sum(1 for r in rows if not r.get("goal_reached"))
-    out.print(f"{len(rows)} runs, {len(rows) - failed} reached the goal, {failed} did not", markup=False)
+    out.print(f"{len(rows)} runs, {len(rows) - failed} reached the goal, {failed} did not", markup=False, soft_wrap=False)
 
 
 def ways_table(found: Replication) -> None:
@@ -182,4 +204,4 @@ def ways_table(found: Replication) -> None:
     out.print(table)
     if found.best is not None:
         mean, name = found.best
-        out.print(f"best found (goal in at least 90% of its runs, least driving): {name}, {mean:.1f} m", markup=False)
+        out.print(f"best found (goal in at least 90% of its runs, least driving): {name}, {mean:.1f} m", markup=False, soft_wrap=False)

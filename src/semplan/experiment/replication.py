@@ -66,6 +66,7 @@ class Replication:
     stored: Exploration | None = None
     capped: Exploration | None = None
     ways: list[Way] = field(default_factory=list)
+    closeness: dict[str, Any] = field(default_factory=dict)   # against the paper: stats.paper_closeness
     plot: str = ""
     report: Path | None = None
 
@@ -102,7 +103,8 @@ def replicate(options: ExploreOptions, *, scene: str = "kitchen", follow_up: int
                         go_arounds_by_pattern(options.db, natural.key, tables), stats.contrast(rows),
                         max(loads, default=0), loads.count(4), no_tray, _against(tray_d, plain_d), follow_up,
                         ways=[Way("the tray, natural", len(rows), tray_d),
-                              Way("no tray (one cup at a time)", len(no_tray.rows), plain_d)])
+                              Way("no tray (one cup at a time)", len(no_tray.rows), plain_d)],
+                        closeness=stats.paper_closeness(rows))
     if follow_up > 0:
         follow = replace(options, runs=follow_up)
         run3, poses = best_tray_poses(rows)

@@ -136,3 +136,32 @@ def compare(a: list[float], b: list[float], confidence: float = 0.95) -> dict[st
         half = float(stats.t.ppf(0.5 + confidence / 2, df)) * math.sqrt(va + vb)
         out["ci"] = [out["difference"] - half, out["difference"] + half]
     return out
+
+
+def paper_closeness(rows: list[dict[str, Any]]) -> dict[str, Any]:
+    """How close runs of the table-setting sentence come to the paper's Table 1: per pattern and over all
+    the runs that did what was asked, semplan's mean distance divided by the paper's (``ratio``); and the
+    pattern frequencies against the paper's, with a chi-square test of homogeneity (the paper's 340 runs
+    and these, over the patterns either has). The paper does not give its world's size, so the ratio
+    is a scale, not an error."""
+    table = {t["pattern"]: t for t in by_pattern(rows)}
+    ratios = {p: table[p]["mean"] / paper[0] for p, paper in PAPER_TABLE_1.items() if p in table}
+    paper_n = sum(v[4] for v in PAPER_TABLE_1.values())
+    paper_mean = sum(v[0] * v[4] for v in PAPER_TABLE_1.values()) / paper_n
+    done = [r["distance"] for r in rows if asked(r) and r.get("distance") is not None]
+    mean = statistics.fmean(done) if done else None
+    patterns = list(PAPER_TABLE_1) + sorted(p for p in table if p not in PAPER_TABLE_1)
+    mine = [table[p]["count"] if p in table else 0 for p in patterns]
+    theirs = [PAPER_TABLE_1[p][4] if p in PAPER_TABLE_1 else 0 for p in patterns]
+    chi2 = p_value = None
+    if sum(mine):
+        from scipy import stats  # noqa: PLC0415 - as in welch: only when a test is asked for
+
+        used = [i for i in range(len(patterns)) if mine[i] or theirs[i]]
+        found = stats.chi2_contingency([[mine[i] for i in used], [theirs[i] for i in used]])
+        chi2, p_value = float(found[0]), float(found[1])
+    return {"ratios": ratios, "mean": mean, "paper_mean": paper_mean,
+            "ratio": mean / paper_mean if mean is not None else None,
+            "frequencies": [{"pattern": p, "count": m, "share": m / sum(mine) if sum(mine) else None,
+                             "paper_count": t, "paper_share": t / paper_n} for p, m, t in zip(patterns, mine, theirs)],
+            "chi2": chi2, "p": p_value}
