@@ -227,6 +227,49 @@ def learn(choices: list[Choice]) -> dict[str, float]:
     return {rule: round(statistics.fmean(v), 4) for rule, v in sorted(adjustments.items())}
 
 
+def held_out(choices: list[Choice], world: World, seeds: int, first_seed: int) -> dict[str, Any]:
+    """Whether what was learned holds on other seeds: every candidate of each choice projected again
+    for ``seeds`` seeds from ``first_seed`` (disjoint from those it was learned on), ranked again, and
+    the learned choice (the candidate ranked first before) compared with the one ranked first now;
+    and the score adjustments learned again from those runs beside the first ones (same sign: holds)."""
+    learned = learn(choices)
+    again: list[Choice] = []
+    sentences = []
+    for choice in choices:
+        fresh = [Candidate(c.reading, c.semspec, c.program, list(c.rules_used), request=c.request,
+                           refusal=c.refusal, rejected=c.rejected if c.program is None else None)
+                 for c in choice.candidates]
+        built = [c for c in fresh if c.program is not None]
+        if len(built) > 1:
+            project_candidates(fresh, world, seeds, first_seed)
+        ranked = rank(fresh)
+        again.append(Choice(choice.sentence, ranked, None, ""))
+        before = choice.chosen
+        now = next((c for c in ranked if c.rejected is None), None)
+        entry: dict[str, Any] = {"sentence": choice.sentence, "candidates": len(built),
+                                 "learned": _name(before), "held_out": _name(now), "holds": None}
+        if len(built) > 1 and before is not None:
+            entry["holds"] = now is not None and _key(now) == _key(before)
+            entry["learned_score"] = {"score": before.score, "distance": before.mean_distance}
+            entry["held_out_scores"] = [{"candidate": _name(c), "score": c.score, "distance": c.mean_distance}
+                                        for c in ranked if c.program is not None]
+        sentences.append(entry)
+    relearned = learn(again)
+    rules = {rule: {"learned": v, "held_out": relearned.get(rule),
+                    "holds": relearned.get(rule) is not None and (v > 0) == (relearned[rule] > 0) if v else None}
+             for rule, v in learned.items()}
+    return {"seeds": [first_seed, first_seed + seeds - 1], "sentences": sentences, "rules": rules}
+
+
+def _key(c: Candidate) -> tuple:
+    return (c.reading, tuple(c.rules_used))
+
+
+def _name(c: Candidate | None) -> str | None:
+    """A candidate as a person reads it: its reading and its program's functions."""
+    return None if c is None else f"reading {c.reading}: {c.summary}"
+
+
 def save_scores(path: str | Path, scores: dict[str, float]) -> None:
     Path(path).write_text(yaml.safe_dump({"scores": scores}, sort_keys=True), encoding="utf-8")
 
