@@ -117,6 +117,11 @@ def test_optimize_finds_the_known_best_and_a_resumed_study_goes_on(tmp_path):
     assert resumed.exit_code == 0, resumed.output
     again = json.loads(resumed.stdout)
     assert (again["trials"], again["ran"], again["best"]) == (12, 2, {"k": 2})
+    page = runner.invoke(app, ["report", "--study", "k", "--db", f"sqlite:///{tmp_path / 'runs.sqlite'}",
+                               "-o", str(tmp_path / "study.html")])
+    assert page.exit_code == 0, page.output
+    html = (tmp_path / "study.html").read_text()
+    assert '"optimization":{"study":"k"' in html and '"importances":{"k":' in html and '"plot":"iVBOR' in html
     taken = runner.invoke(app, k_study(tmp_path, "--name", "k", "--trials", "1"))
     assert taken.exit_code == 2 and "--resume k continues it" in taken.output
 
@@ -198,3 +203,19 @@ def test_the_demo_says_how_close_it_is_in_80_columns(tmp_path):
     assert "mean distance, semplan / the paper: " in text
     assert "chi-square test of the frequencies against the paper's: chi2 = " in text
     assert "The paper does not give its world's size" in text
+
+
+# -- learning that is checked ------------------------------------------------------------------------
+
+def test_learn_holdout_checks_the_learned_choice_on_other_seeds(tmp_path):
+    result = runner.invoke(app, ["learn", "carry the cups to the table with the tray", "move the red cup to the "
+                                 "dining table", "--runs", "1", "--holdout", "2", "--json",
+                                 "--save-scores", str(tmp_path / "s.yaml")])
+    assert result.exit_code == 0, result.output
+    checked = json.loads(result.stdout)["holdout"]
+    assert checked["seeds"] == [1, 2]
+    carry, move = checked["sentences"]
+    assert carry["candidates"] == 2 and isinstance(carry["holds"], bool)
+    assert len(carry["held_out_scores"]) == 2
+    assert move["holds"] is None   # one candidate: nothing to check
+    assert set(checked["rules"]) == set(json.loads(result.stdout)["scores"])

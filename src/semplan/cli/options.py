@@ -35,7 +35,7 @@ ParamOption = Annotated[list[str] | None, typer.Option(
     "--param", help="Bind a dynamic variable the program reads: max-tray-load=2 sets *max-tray-load* "
                     "(repeatable).")]
 ParamsFileOption = Annotated[Path | None, typer.Option(
-    "--params", help="Parameters and on-tray poses saved by semplan explore --save-params.")]
+    "--params", help="Parameters and on-tray poses saved by semplan explore --save-params or semplan optimize.")]
 DbOption = Annotated[str, typer.Option(help="SQLAlchemy URL of the trace store.")]
 JsonOption = Annotated[bool, typer.Option("--json", help="Print the result as JSON.")]
 

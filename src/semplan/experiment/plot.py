@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Any
+from typing import IO, Any
 
 from semplan.experiment.stats import asked
 from semplan.world.views.render import pyplot
@@ -42,11 +42,11 @@ def plot_exploration(rows: list[dict[str, Any]], param: str | None, path: str | 
     if title:
         fig.suptitle(title)
     fig.tight_layout()
-    fig.savefig(str(path))
+    fig.savefig(path if not isinstance(path, str | Path) else str(path))
     plt.close(fig)
 
 
-def plot_study(history: list[dict[str, Any]], path: str | Path, *, title: str = "") -> None:
+def plot_study(history: list[dict[str, Any]], path: str | Path | IO[bytes], *, title: str = "") -> None:
     """A study's history: each finished trial's mean metric over the runs that did what was asked
     (pruned trials hollow) with the best so far, and the share of runs that did what was asked."""
     plt = pyplot()
@@ -75,5 +75,5 @@ def plot_study(history: list[dict[str, Any]], path: str | Path, *, title: str = 
     if title:
         fig.suptitle(title)
     fig.tight_layout()
-    fig.savefig(str(path))
+    fig.savefig(path if not isinstance(path, str | Path) else str(path))
     plt.close(fig)

@@ -139,14 +139,18 @@ def _asset(name: str) -> str:
     return (resources.files("semplan") / "data" / "report" / name).read_text(encoding="utf-8")
 
 
-def write_report(key: str, path: str | Path, *, db: str = DEFAULT_URL, title: str | None = None) -> Path:
-    """Write the page for exploration ``key`` of the store at ``db`` to ``path``."""
+def write_report(key: str, path: str | Path, *, db: str = DEFAULT_URL, title: str | None = None,
+                 optimization: dict[str, Any] | None = None) -> Path:
+    """Write the page for exploration ``key`` of the store at ``db`` to ``path`` (with ``optimization``,
+    a study's history, importances and history plot: shown above the exploration, its best values')."""
     try:
         store = TraceStore(db, readonly=True)
     except StoreError as e:
         raise ReportError(e.describe()) from None
     try:
         data = report_data(store, key)
+        if optimization is not None:
+            data["optimization"] = optimization
     finally:
         store.close()
     out = Path(path)

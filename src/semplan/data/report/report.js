@@ -186,3 +186,24 @@ if (location.hash === '#selftest') {
   const first = document.querySelector('#runs tbody tr');
   if (first) first.dispatchEvent(new MouseEvent('click', {bubbles: true}));
 }
+
+// a study's history and parameter importances (semplan report --study NAME)
+(function () {
+  const o = D.optimization;
+  if (!o) return;
+  const s = el('section', {id: 'optimization'});
+  s.appendChild(el('h2', {}, `study ${o.study}: ${o.trials} trials, ${o.metric}`));
+  s.appendChild(el('p', {}, 'space: ' + o.space.join(' ') + (o.best ? '; best: ' +
+    Object.entries(o.best).map(([k, v]) => `${k} = ${typeof v === 'number' ? +v.toFixed(3) : v}`).join(', ') : '')));
+  if (o.plot) s.appendChild(el('img', {src: 'data:image/png;base64,' + o.plot, alt: 'the optimization history',
+                                       style: 'max-width: 100%'}));
+  const t = el('table'), head = el('tr');
+  for (const h of ['parameter', 'importance']) head.appendChild(el('th', {}, h));
+  t.appendChild(head);
+  for (const [k, v] of Object.entries(o.importances || {})) {
+    const tr = el('tr'); tr.appendChild(el('td', {}, k)); tr.appendChild(el('td', {}, v.toFixed(3))); t.appendChild(tr);
+  }
+  s.appendChild(el('p', {}, 'parameter importances (Optuna, over the finished trials):'));
+  s.appendChild(t);
+  document.body.insertBefore(s, document.body.children[1] || null);
+})();
