@@ -193,9 +193,8 @@ def test_paper_closeness_ratios_and_chi_square():
 
 
 def test_the_demo_says_how_close_it_is_in_80_columns(tmp_path):
-    result = subprocess.run([sys.executable, "-m", "semplan", "demo", "--runs", "6", "--follow-up", "0",
-                             "--workers", "1", "--db", f"sqlite:///{tmp_path / 'd.sqlite'}",
-                             "--plot", str(tmp_path / "d.png"), "--report", str(tmp_path / "d.html")],
+    result = subprocess.run([sys.executable, "-m", "semplan", "demo", "--runs", "6", "--follow-up", "2",
+                             "--workers", "1"], cwd=tmp_path,   # the store, plot and page where a user's go
                             capture_output=True, text=True, env={**os.environ, "COLUMNS": "80"}, timeout=300)
     assert result.returncode == 0, result.stderr
     assert max(len(line) for line in result.stdout.splitlines()) <= 80
@@ -219,3 +218,17 @@ def test_learn_holdout_checks_the_learned_choice_on_other_seeds(tmp_path):
     assert len(carry["held_out_scores"]) == 2
     assert move["holds"] is None   # one candidate: nothing to check
     assert set(checked["rules"]) == set(json.loads(result.stdout)["scores"])
+
+
+def test_the_demo_takes_a_params_file(tmp_path):
+    (tmp_path / "best.yaml").write_text("params:\n  max-tray-load: 1\nscene_params:\n  tray-scale: 1.1\n")
+    result = runner.invoke(app, ["demo", "--runs", "2", "--follow-up", "0", "--workers", "1", "--params",
+                                 str(tmp_path / "best.yaml"), "--db", f"sqlite:///{tmp_path / 'd.sqlite'}",
+                                 "--plot", str(tmp_path / "d.png"), "--report", str(tmp_path / "d.html")])
+    assert result.exit_code == 0, result.output
+    assert "max-tray-load 1, tray-scale 1.1" in result.output and "seeds 0..1, max-tray-load 1" in result.output
+    store = TraceStore(f"sqlite:///{tmp_path / 'd.sqlite'}")
+    natural = min(store.explorations(), key=lambda e: e["created"])
+    assert json.loads(natural["params"]) == {"max-tray-load": "1"} and natural["scene"] == "kitchen"
+    assert {r["pattern"] for r in store.rows(natural["key"])} == {"1+1+1+1"}   # one cup per trip
+    store.close()

@@ -14,14 +14,15 @@ from rich.table import Table
 from semplan.cli.app import app
 from semplan.cli.common import bad_input, check_writable, out
 from semplan.cli.examples import plan_language_demo
-from semplan.cli.options import MAX_SEED, DbOption
+from semplan.cli.loading import run_parameters, scene_parameters
+from semplan.cli.options import MAX_SEED, DbOption, ParamsFileOption
 from semplan.cli.printing import explored, print_pictures, print_run
 from semplan.cli.store import check_store
 from semplan.experiment.exploration import Exploration, ExploreOptions
 from semplan.experiment.replication import SEMSPEC, SENTENCE, Replication, replicate
 from semplan.experiment.stats import PAPER_TABLE_1, by_pattern
 from semplan.experiment.worker import Spec
-from semplan.lisp.printer import pretty
+from semplan.lisp.printer import pretty, to_string
 from semplan.pipeline.settings import RunSettings
 from semplan.pipeline.single import prepare, project
 from semplan.pipeline.worlds import opened_world
@@ -49,6 +50,7 @@ def demo(
     render: Annotated[str, typer.Option(help="With --single: prefix of the three pictures.")] = "semplan-demo",
     plan_language: Annotated[bool, typer.Option("--plan-language",
                                                 help="Instead, run the plan language's example programs.")] = False,
+    params_file: ParamsFileOption = None,
 ) -> None:
     """The paper's experiment (section 4.2): RUNS natural runs of "set the table for four using the tray",
     Table 1 beside the paper's, 2+2 against 3+1 with its test, the no-tray baseline, and the follow-up."""
@@ -67,8 +69,16 @@ def demo(
             out.print(f"note: this machine has {cores} core(s): running {cores} worker(s), not {workers}", markup=False)
             workers = cores
         options = ExploreOptions(runs, seed, workers=workers, db=db)
+        fixed, preferred = run_parameters(params_file, None)
+        fixed = {k: v if isinstance(v, str) else to_string(v) for k, v in fixed.items()}
+        scene_params = scene_parameters(params_file, None)
+        if fixed or scene_params or preferred:
+            given = ", ".join(f"{k} {v}" for k, v in {**fixed, **scene_params}.items())
+            out.print(f"every run with the parameters of {params_file}: {given or 'its on-tray poses'}",
+                      markup=False, soft_wrap=False)
         print_replication(replicate(options, scene=scene, follow_up=follow_up, plot=plot, report=report,
-                                    explorer=_explorer))
+                                    explorer=_explorer, params=fixed, scene_params=scene_params,
+                                    preferred=preferred))
         return
     semspec = read_semspec(SEMSPEC)
     out.print(Rule(f'"{SENTENCE}"'))
@@ -100,7 +110,9 @@ def print_replication(found: Replication) -> None:
     with its test, the no-tray baseline, the follow-up's ways and the best of them, and the files."""
     runs, seed, db, rows = found.runs, found.seed, found.db, found.natural.rows
     out.print(Rule(f'{runs} natural runs of "{SENTENCE}"'))
-    out.print(f"seeds {seed}..{seed + runs - 1}, no max-tray-load", markup=False, soft_wrap=False)
+    cap = found.params.get("max-tray-load")
+    out.print(f"seeds {seed}..{seed + runs - 1}, " + (f"max-tray-load {cap}" if cap else "no max-tray-load"),
+              markup=False, soft_wrap=False)
     table_1(rows)
     out.print(f"cups on one load: at most {found.max_load}; loads of four: {found.loads_of_four}", markup=False, soft_wrap=False)
     if found.go_arounds:
@@ -138,11 +150,12 @@ def print_replication(found: Replication) -> None:
         else:
             out.print("no natural run put three cups on one load: no three-cup poses to store", markup=False, soft_wrap=False)
         ways_table(found)
-    out.print(f"wrote {found.plot}; every run's trace is in {db} (semplan query --db {db} --question failures "
-              f"--exploration {found.natural.key})", markup=False, soft_wrap=False)
+    store = "" if db == DEFAULT_URL else f" --db {db}"   # the commands below fit 80 columns with the default
+    out.print(f"wrote {found.plot}; every run's trace is in {db}:", markup=False)
+    out.print(f"  semplan query{store} --question failures --exploration {found.natural.key}", markup=False)
     if found.report is not None:
-        out.print(f"wrote {found.report}: the natural runs as a web page (semplan report {found.natural.key} "
-                  f"--db {db})", markup=False, soft_wrap=False)
+        out.print(f"wrote {found.report}: the natural runs as a web page:", markup=False)
+        out.print(f"  semplan report {found.natural.key}{store}", markup=False)
 
 
 def closeness(c: dict) -> None:

@@ -17,7 +17,7 @@ from semplan.experiment.exploration import Exploration, ExploreOptions
 from semplan.experiment.params import best_tray_poses
 from semplan.experiment.plot import plot_exploration
 from semplan.experiment.report import write_report
-from semplan.experiment.worker import SourceKind, Spec
+from semplan.experiment.worker import SourceKind, Spec, prepare_spec
 from semplan.traces.store import TraceStore
 from semplan.world import Scene, load_scene
 
@@ -67,6 +67,7 @@ class Replication:
     capped: Exploration | None = None
     ways: list[Way] = field(default_factory=list)
     closeness: dict[str, Any] = field(default_factory=dict)   # against the paper: stats.paper_closeness
+    params: dict[str, Any] = field(default_factory=dict)      # the program's parameters every run was given
     plot: str = ""
     report: Path | None = None
 
@@ -87,35 +88,46 @@ class Replication:
 
 
 def replicate(options: ExploreOptions, *, scene: str = "kitchen", follow_up: int = 100, plot: str,
-              report: str | None = None, explorer: Explorer | None = None) -> Replication:
+              report: str | None = None, explorer: Explorer | None = None, params: dict[str, Any] | None = None,
+              scene_params: dict[str, Any] | None = None, preferred: dict | None = None) -> Replication:
     """Section 4.2: ``options.runs`` natural runs of the tray program from ``options.seed``, the
     no-tray baseline over the same seeds, and (``follow_up`` > 0) that many runs of each follow-up plan;
     draws the natural runs' distributions to ``plot`` and writes their page to ``report``.
-    ``explorer`` makes each exploration (default: ``options.explore``; a caller may show progress)."""
+    ``explorer`` makes each exploration (default: ``options.explore``; a caller may show progress).
+    ``params`` (the program's, as text: ``{"drive-weight": "0.4"}``), ``scene_params`` and ``preferred``
+    on-tray poses (a ``--params`` file's) hold in every exploration, each program given those it reads."""
     make = explorer or (lambda _what, spec, o: o.explore(spec))
-    natural = make(f"{options.runs} natural runs", Spec(SEMSPEC, SourceKind.SEMSPEC, scene), options)
+    world = tuple(sorted((scene_params or {}).items()))
+    given_poses = tuple((k, tuple(tuple(p) for p in v)) for k, v in (preferred or {}).items())
+
+    def spec(source: str, extra: dict[str, Any] | None = None, tray: tuple = ()) -> Spec:
+        plain = Spec(source, SourceKind.SEMSPEC, scene, world)
+        reads = prepare_spec(plain, load_scene(scene, dict(world))).parameters if params or extra else set()
+        given = {k: v for k, v in {**(params or {}), **(extra or {})}.items() if k in reads}
+        return replace(plain, params=tuple(sorted(given.items())), preferred=tray or given_poses)
+
+    natural_spec = spec(SEMSPEC)
+    natural = make(f"{options.runs} natural runs", natural_spec, options)
     rows = natural.rows
-    tables = destination_tables(load_scene(scene))
+    tables = destination_tables(load_scene(scene, dict(world)))
     loads = [int(n) for r in rows if r.get("goal_reached") for n in (r.get("pattern") or "").split("+") if n]
-    no_tray = make("the no-tray baseline", Spec(NO_TRAY, SourceKind.SEMSPEC, scene), options)
+    no_tray = make("the no-tray baseline", spec(NO_TRAY), options)
     tray_d, plain_d = _ok(rows), _ok(no_tray.rows)
     found = Replication(options.runs, options.seed, scene, options.db, natural, tables,
                         go_arounds_by_pattern(options.db, natural.key, tables), stats.contrast(rows),
                         max(loads, default=0), loads.count(4), no_tray, _against(tray_d, plain_d), follow_up,
                         ways=[Way("the tray, natural", len(rows), tray_d),
                               Way("no tray (one cup at a time)", len(no_tray.rows), plain_d)],
-                        closeness=stats.paper_closeness(rows))
+                        closeness=stats.paper_closeness(rows), params=dict(natural_spec.params))
     if follow_up > 0:
         follow = replace(options, runs=follow_up)
         run3, poses = best_tray_poses(rows)
         if run3 is not None and len(poses) >= 3:
             found.stored_from, found.stored_poses = run3, len(poses)
-            preferred = (("tray", tuple(map(tuple, poses))),)
-            found.stored = make("stored on-tray poses", Spec(SEMSPEC, SourceKind.SEMSPEC, scene, preferred=preferred),
-                                follow)
+            stored = (("tray", tuple(map(tuple, poses))),)
+            found.stored = make("stored on-tray poses", spec(SEMSPEC, tray=stored), follow)
             found.ways.append(Way(f"the tray, seed {run3['seed']}'s on-tray poses", follow_up, _ok(found.stored.rows)))
-        found.capped = make("max-tray-load 2", Spec(SEMSPEC, SourceKind.SEMSPEC, scene,
-                                                    params=(("max-tray-load", "2"),)), follow)
+        found.capped = make("max-tray-load 2", spec(SEMSPEC, {"max-tray-load": "2"}), follow)
         found.ways.append(Way("the tray, max-tray-load 2", follow_up, _ok(found.capped.rows)))
     plot_exploration(rows, None, plot, title=f"{len(rows)} natural runs of \"{SENTENCE}\"", natural=rows)
     found.plot = plot
