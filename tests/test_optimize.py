@@ -36,6 +36,8 @@ def test_explore_counts_the_runs_that_did_what_the_sentence_asked(tmp_path):
     assert [r["asked"] for r in json.loads(asked.stdout)] == [1, 1]
     patterns = runner.invoke(app, ["query", "--question", "patterns", "--db", db, "--json"])
     assert json.loads(patterns.stdout)[0]["count"] == 2
+    exported = runner.invoke(app, ["export", summary["exploration"], "--format", "jsonl", "--db", db])
+    assert [json.loads(line)["request_met"] for line in exported.stdout.splitlines()] == [True, True]
     text = runner.invoke(app, ["explore", "move the red cup to the dining table", "--runs", "1", "--db", db])
     assert "1 runs, 1 did what was asked (0 reached the scene's goal), 0 errors" in text.stdout
 
@@ -168,6 +170,16 @@ def test_bad_space_exits_2_naming_the_option(tmp_path):
         result = runner.invoke(app, args)
         assert result.exit_code == 2, (space, result.output)
         assert "--space" in result.output and expected in result.output, (space, result.output)
+
+
+def test_bad_metric_sampler_and_resume_exit_2(tmp_path):
+    for extra, expected in ((["--metric", "speed"], "--metric speed: expected one of distance"),
+                            (["--sampler", "grid"], "--sampler grid: expected one of auto"),
+                            (["--space", "k=1..2", "--space", "k=0,1"], "each parameter once")):
+        result = runner.invoke(app, [*k_study(tmp_path, "--name", "bad", "--trials", "1"), *extra])
+        assert result.exit_code == 2 and expected in result.output, result.output
+    missing = runner.invoke(app, ["optimize", "--resume", "nope", "--db", f"sqlite:///{tmp_path / 'r.sqlite'}"])
+    assert missing.exit_code == 2 and "--resume nope: no study with this name" in missing.output
 
 
 def test_parse_space_kinds():
