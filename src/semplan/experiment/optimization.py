@@ -15,7 +15,8 @@ from __future__ import annotations
 
 import math
 import re
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 from typing import Any
@@ -246,20 +247,45 @@ def optimize(spec: Spec | None, space: list[Dimension] | None, options: Optimize
     if progress is not None:
         progress(_finished(study), options.trials, _best(study))
     left = options.trials - _finished(study)
-    try:
-        if left > 0:
-            study.optimize(objective, n_trials=left, callbacks=[stop, finished], catch=())
-    except KeyboardInterrupt:
-        found.interrupted = True
-    found.trials = _finished(study)
-    found.history = history(study)
-    best = _best(study)
-    if best is not None:
-        found.best, found.best_score, found.best_number = best["params"], best["score"], best["number"]
-        found.importances = importances(study)
-        if options.confirm and not found.interrupted:
-            found.confirmation = confirm(spec, found.best, scene_names, options, name)
+    with _one_ray(options):
+        try:
+            if left > 0:
+                study.optimize(objective, n_trials=left, callbacks=[stop, finished], catch=())
+        except KeyboardInterrupt:
+            found.interrupted = True
+        found.trials = _finished(study)
+        found.history = history(study)
+        best = _best(study)
+        if best is not None:
+            found.best, found.best_score, found.best_number = best["params"], best["score"], best["number"]
+            found.importances = importances(study)
+            if options.confirm and not found.interrupted:
+                found.confirmation = confirm(spec, found.best, scene_names, options, name)
     return found
+
+
+@contextmanager
+def _one_ray(options: OptimizeOptions) -> Iterator[None]:
+    """With the Ray executor, one Ray connection for the whole study (each exploration would otherwise
+    start and stop its own, some seconds every trial); the explorations find it started."""
+    if options.executor != Executor.RAY:
+        yield
+        return
+    try:
+        import ray  # noqa: PLC0415 - an optional dependency (semplan[ray]), as in the explorations
+    except ImportError:
+        raise OptimizeError("the ray executor needs Ray: pip install 'semplan[ray]'") from None
+    if ray.is_initialized():
+        yield
+        return
+    if options.ray_address:
+        ray.init(address=options.ray_address, log_to_driver=False)
+    else:
+        ray.init(num_cpus=max(1, options.workers), include_dashboard=False, log_to_driver=False)
+    try:
+        yield
+    finally:
+        ray.shutdown()
 
 
 def confirm(spec: Spec, best: dict[str, Any], scene_names: set[str], options: OptimizeOptions,
