@@ -280,7 +280,7 @@ def test_every_command_in_the_table_is_defined_by_its_module_and_none_is_missing
     assert group.get_command(None, "no-such-command") is None
 
 
-HEAVY = ("pybullet", "sqlalchemy", "matplotlib", "scipy", "pyarrow", "pydantic", "multiprocessing",
+HEAVY = ("pybullet", "sqlalchemy", "matplotlib", "scipy", "pyarrow", "pydantic", "multiprocessing", "optuna",
          "concurrent.futures")
 
 

@@ -161,6 +161,18 @@ def test_a_study_shared_by_two_processes(tmp_path):
     assert b["ran"] >= 1
 
 
+def test_the_same_seed_gives_the_same_study(tmp_path):
+    histories = []
+    for store in ("a", "b"):
+        (tmp_path / store).mkdir()
+        args = k_study(tmp_path / store, "--space", "tray-scale=0.8..1.2", "--name", "same", "--trials", "4",
+                       "--confirm", "0", "--json")
+        result = runner.invoke(app, args)
+        assert result.exit_code == 0, result.output
+        histories.append([(t["params"], t["state"], t["value"]) for t in json.loads(result.stdout)["history"]])
+    assert histories[0] == histories[1] and len(histories[0]) == 4
+
+
 def test_bad_space_exits_2_naming_the_option(tmp_path):
     for space, expected in (("k", "expected NAME=LOW..HIGH"), ("k=4..0", "LOW must be below HIGH"),
                             ("k=1..2:weird", "expected :int, :float or :log"), ("k=1.5..3:int", "whole numbers"),

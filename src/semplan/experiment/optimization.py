@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import math
 import re
+import warnings
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from dataclasses import asdict, dataclass, field, replace
@@ -318,7 +319,9 @@ def importances(study: optuna.Study) -> dict[str, float]:
     """How much each parameter's value explains of the value minimized, over the finished trials
     (Optuna's default evaluator); empty with too few trials to tell."""
     try:
-        return {k: float(v) for k, v in optuna.importance.get_param_importances(study).items()}
+        with warnings.catch_warnings():   # "importances will be equal" when the trials cannot tell: so they are
+            warnings.simplefilter("ignore", UserWarning)
+            return {k: float(v) for k, v in optuna.importance.get_param_importances(study).items()}
     except (RuntimeError, ValueError):   # fewer than two finished trials, or no parameter varied
         return {}
 
