@@ -14,7 +14,8 @@ from semplan.cli.common import bad_input, err, out, print_json
 from semplan.cli.options import DbOption
 from semplan.cli.printing import cell
 from semplan.cli.store import jsonable, natural_value, open_store_or_exit
-from semplan.traces.store import DEFAULT_URL, StoreError
+from semplan.traces.statement import StatementError
+from semplan.traces.store import DEFAULT_URL, QUERY_BYTES, StoreError
 
 QUESTIONS = {
     "cups-on-tray": ("How many cups each run put on the tray, per trip and in all",
@@ -46,7 +47,10 @@ def query_command(
                                                   ":exploration mean.")] = "latest",
     as_json: Annotated[bool, typer.Option("--json", help="Print rows as JSON.")] = False,
     limit: Annotated[int, typer.Option(min=1, help="At most this many rows (more are announced).")] = 1000,
-    timeout: Annotated[float, typer.Option(min=0.001, help="Stop the statement after this many seconds.")] = 30.0,
+    timeout: Annotated[float, typer.Option(min=0.001, max=86400, help="Stop the statement (and the reading of "
+                                                                   "its rows) after this many seconds.")] = 30.0,
+    max_bytes: Annotated[int, typer.Option(min=1, max=10**12, help="Stop when the rows hold more than this many "
+                                                                  "bytes.")] = QUERY_BYTES,
 ) -> None:
     """Ask the trace store (opened read-only): SQL, or a named question about one exploration."""
     if (sql is None) == (question is None):
@@ -60,7 +64,7 @@ def query_command(
         title = sql
         if not sql.lstrip().lower().startswith(("select", "with")):
             raise bad_input("only SELECT (or WITH ... SELECT) queries are allowed")
-    store = open_store_or_exit(db)
+    store = open_store_or_exit(db, wait=timeout)
     try:
         params: dict[str, Any] = {}
         if ":exploration" in sql or ":natural" in sql:
@@ -71,8 +75,8 @@ def query_command(
             if question is not None:
                 title = f"{title}: exploration {row['name'] or row['key']}"
         try:
-            columns, rows = store.query(sql, limit + 1, params, seconds=timeout)
-        except StoreError:
+            columns, rows = store.query(sql, limit + 1, params, seconds=timeout, max_bytes=max_bytes)
+        except (StoreError, StatementError):
             raise   # the app prints it
         except Exception as e:  # the database's own message names the problem (a write is refused here)
             raise bad_input(f"query failed: {str(getattr(e, 'orig', e)).splitlines()[0]}") from None

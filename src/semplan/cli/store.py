@@ -32,9 +32,10 @@ def check_store(db: str, name: str | None = None, overwrite: bool = False) -> No
         raise name_taken(name, found["key"])
 
 
-def open_store_or_exit(db: str) -> TraceStore:
-    """The trace store at ``db``, read-only (a ``StoreError`` when there is none: the app exits 2)."""
-    return TraceStore(db, readonly=True)
+def open_store_or_exit(db: str, wait: float = 60.0) -> TraceStore:
+    """The trace store at ``db``, read-only (a ``StoreError`` when there is none: the app exits 2);
+    ``wait``: how long to wait for another process's lock on it."""
+    return TraceStore(db, readonly=True, wait=wait)
 
 
 def jsonable(v: Any) -> Any:

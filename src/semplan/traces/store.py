@@ -14,6 +14,7 @@ import json
 import operator
 import os
 import sqlite3
+import threading
 import time
 import uuid
 from collections.abc import Iterable
@@ -42,15 +43,18 @@ from sqlalchemy import (
 )
 from sqlalchemy.engine import Connection, Engine, make_url
 from sqlalchemy.exc import ArgumentError, IntegrityError, SQLAlchemyError
+from sqlalchemy.pool import NullPool
 
 from semplan.errors import SemplanError
 from semplan.limits import deep_stack
 from semplan.lisp.printer import to_string
 from semplan.lisp.types import Designator
 from semplan.plan.tasks import TaskNode, to_data
+from semplan.traces.statement import single_statement
 
 DEFAULT_URL = "sqlite:///semplan-runs.sqlite"
 QUERY_SECONDS = 30.0   # the default statement time limit of a read-only query
+QUERY_BYTES = 10_000_000   # the default bound on the text and bytes of a query's rows
 
 
 class StoreError(SemplanError):
@@ -117,11 +121,12 @@ events = Table(
 class TraceStore:
     """One database of runs (``readonly``: for questions, never written)."""
 
-    def __init__(self, url: str = DEFAULT_URL, *, readonly: bool = False) -> None:
+    def __init__(self, url: str = DEFAULT_URL, *, readonly: bool = False, wait: float = 60.0) -> None:
+        """``wait``: how long a read-only store waits for another process's lock (SQLite)."""
         self.url = url
         self.readonly = readonly
         try:
-            self.engine: Engine = readonly_engine(url) if readonly else writable_engine(url)
+            self.engine: Engine = readonly_engine(url, wait) if readonly else writable_engine(url)
             if readonly:
                 if not inspect(self.engine).has_table("runs"):
                     raise StoreError(f"{url}: not a semplan trace store (it has no runs table)")
@@ -244,35 +249,91 @@ class TraceStore:
             return [dict(r._mapping) for r in result]
 
     def query(self, sql: str, limit: int | None = None, params: dict[str, Any] | None = None,
-              seconds: float = QUERY_SECONDS) -> tuple[list[str], list[tuple]]:
-        """Run one statement (read-only when the store is); the column names and at most ``limit``
-        rows. A statement running past ``seconds`` is stopped with a ``StoreError``."""
+              seconds: float = QUERY_SECONDS, max_bytes: int = QUERY_BYTES) -> tuple[list[str], list[tuple]]:
+        """Run one statement (a second one is a ``StatementError`` at its place; on a read-only store it
+        runs in a read-only transaction it cannot end or alter); the column names and at most ``limit``
+        rows. Past ``seconds`` (running, waiting for a lock, or while its rows are drawn), or once its
+        rows hold more than ``max_bytes``, it is stopped with a ``StoreError``."""
+        sql = single_statement(sql, self.engine.dialect.name)
         deadline = time.monotonic() + seconds
+        ms = str(max(1, int(seconds * 1000)))
         with self.engine.connect() as conn:
-            if conn.dialect.name == "postgresql":   # read-only transactions: see readonly_engine
+            dialect = conn.dialect.name
+            raw: Any = conn.connection.dbapi_connection
+            if dialect == "postgresql":   # read-only transactions: see readonly_engine
                 # SET LOCAL takes no bound parameter; set_config(..., true) is the same, bound
-                conn.execute(text("SELECT set_config('statement_timeout', :ms, true)"),
-                             {"ms": str(max(1, int(seconds * 1000)))})
-            elif conn.dialect.name == "sqlite":
-                raw: Any = conn.connection.dbapi_connection   # sqlite3's connection
+                conn.execute(text("SELECT set_config('statement_timeout', :ms, true), "
+                                  "set_config('lock_timeout', :ms, true)"), {"ms": ms})
+            elif dialect == "sqlite":
                 raw.set_progress_handler(lambda: 1 if time.monotonic() > deadline else 0, 20000)
+                raw.setlimit(sqlite3.SQLITE_LIMIT_LENGTH, max(1000, min(max_bytes, 1_000_000_000)))
+                raw.execute(f"PRAGMA busy_timeout = {int(ms)}")
+            # a statement can lower its own session's timeouts for the statements that draw its rows (set_config
+            # in a row): the client cancels it at the deadline whatever the session says
+            watchdog = threading.Timer(seconds, raw.cancel) if dialect == "postgresql" else None
+            if watchdog is not None:
+                watchdog.daemon = True
+                watchdog.start()
             try:
-                result = conn.execute(text(sql), params or {})
+                # a server-side cursor on PostgreSQL: DECLARE takes one SELECT, sent by the extended
+                # protocol (one statement), and the rows come in batches
+                result = conn.execution_options(stream_results=True, max_row_buffer=200).execute(
+                    text(sql), params or {})
                 columns = list(result.keys())
-                rows = [tuple(r) for r in (result.fetchmany(limit) if limit else result.fetchall())]
+                rows = _draw(result, limit, deadline, seconds, max_bytes)
+                if self.readonly and dialect == "postgresql":
+                    _check_read_only(conn)
             except SQLAlchemyError as e:
-                if time.monotonic() > deadline or "canceling statement due to statement timeout" in str(e):
+                message = str(e)
+                stopped = ("due to statement timeout", "due to lock timeout", "due to user request", "interrupted")
+                if time.monotonic() > deadline or any(m in message for m in stopped):
                     raise StoreError(f"the query ran past its time limit of {seconds:g} s "
                                      f"(--timeout raises it)") from None
+                if "string or blob too big" in message:
+                    raise _too_big(max_bytes) from None
                 raise
             finally:
-                if conn.dialect.name == "sqlite":
+                if watchdog is not None:
+                    watchdog.cancel()
+                if dialect == "sqlite":
                     raw.set_progress_handler(None, 0)
                 conn.rollback()
             return columns, rows
 
     def close(self) -> None:
         self.engine.dispose()
+
+
+def _draw(result: Any, limit: int | None, deadline: float, seconds: float, max_bytes: int) -> list[tuple]:
+    """The result's rows, at most ``limit``, counted against ``max_bytes`` and the deadline as they come."""
+    rows: list[tuple] = []
+    size = 0
+    while limit is None or len(rows) < limit:
+        batch = result.fetchmany(200 if limit is None else min(200, limit - len(rows)))
+        if not batch:
+            break
+        for r in batch:
+            size += sum(len(v) if isinstance(v, str | bytes) else 8 for v in r)
+            if size > max_bytes:
+                raise _too_big(max_bytes)
+            rows.append(tuple(r))
+        if time.monotonic() > deadline:
+            raise StoreError(f"the query ran past its time limit of {seconds:g} s while its rows were read "
+                             f"(--timeout raises it)")
+    return rows
+
+
+def _too_big(max_bytes: int) -> StoreError:
+    return StoreError(f"the query's rows hold more than {max_bytes} bytes (--max-bytes raises it; "
+                      f"semplan export writes whole explorations)")
+
+
+def _check_read_only(conn: Connection) -> None:
+    """The session is still read-only after the statement (it cannot be: this is the check)."""
+    found = conn.exec_driver_sql("SELECT current_setting('transaction_read_only'), "
+                                 "current_setting('default_transaction_read_only')").first()
+    if found is None or tuple(found) != ("on", "on"):
+        raise StoreError("the query left the read-only transaction: its rows are not shown")
 
 
 def _insert_rows(conn: Connection, table: Table, run_id: int, rows: list[dict[str, Any]]) -> None:
@@ -310,7 +371,7 @@ def writable_engine(url: str) -> Engine:
         raise StoreError(f"{url}: no driver for this database: {_first_line(e)}") from None
 
 
-def readonly_engine(url: str) -> Engine:
+def readonly_engine(url: str, wait: float = 60.0) -> Engine:
     """An engine that cannot write: SQLite opened with ``mode=ro`` (a missing file is an error, not a
     new store); other databases through read-only transactions (see ``TraceStore.query``)."""
     try:
@@ -319,9 +380,19 @@ def readonly_engine(url: str) -> Engine:
         raise StoreError(f"{url}: not a database URL the store understands: {_first_line(e)}") from None
     if parsed.get_backend_name() != "sqlite":
         try:
-            engine = create_engine(url)
+            engine = create_engine(url, poolclass=NullPool)   # a session is never reused by another query
         except ImportError as e:
             raise StoreError(f"{url}: no driver for this database: {_first_line(e)}") from None
+
+        @event.listens_for(engine, "connect")
+        def _read_only_session(dbapi_connection: Any, record: Any) -> None:
+            if engine.dialect.name == "postgresql":   # every transaction of the session read-only
+                with dbapi_connection.cursor() as cursor:
+                    cursor.execute("SET SESSION CHARACTERISTICS AS TRANSACTION READ ONLY")
+                    cursor.execute(f"SET statement_timeout = {int(QUERY_SECONDS * 1000)}")
+                    cursor.execute(f"SET lock_timeout = {int(QUERY_SECONDS * 1000)}")
+                    cursor.execute("SET idle_in_transaction_session_timeout = 60000")
+                dbapi_connection.commit()
 
         @event.listens_for(engine, "begin")
         def _read_only(conn: Any) -> None:
@@ -337,7 +408,7 @@ def readonly_engine(url: str) -> Engine:
     uri = f"{path.resolve().as_uri()}?mode=ro"
 
     def connect() -> sqlite3.Connection:
-        return sqlite3.connect(uri, uri=True, timeout=60, check_same_thread=False)
+        return sqlite3.connect(uri, uri=True, timeout=wait, check_same_thread=False)
     return create_engine("sqlite://", creator=connect)
 
 
