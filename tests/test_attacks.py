@@ -171,3 +171,174 @@ def test_query_results_are_bounded_in_bytes(store_url):
                   "SELECT a.id FROM runs a, runs b, runs c, runs d, runs e, runs f, runs g, runs h, runs i, "
                   "runs j, runs k, runs l, runs m, runs n, runs o")
     assert many.exit_code == 2 and "more than 100000 bytes" in many.stderr
+
+
+# -- 3. printing and every writer of values is bounded (--limit output) ---------------------------------
+
+SHARED = ("(defun dbl (x n) (if (= n 0) x (dbl (append x x) (- n 1)))) "
+          "(defun rep (x n acc) (if (= n 0) acc (rep x (- n 1) (cons x acc)))) "
+          "(defvar *big* (rep (dbl (list 1) 16) 64 nil))")   # 64 references to one 65,536-element list
+
+
+@pytest.mark.parametrize("args", [
+    ["eval", "-e", SHARED + " *big*"],                                     # the value printed
+    ["eval", "--json", "-e", SHARED + " (defun f (x) 1) (f *big*)"],       # a task argument in JSON
+    ["eval", "-e", SHARED + " (length (format nil \"~a ~s\" *big* *big*))"],   # format
+    ["eval", "-e", SHARED + " (print *big*)"],                             # print
+])
+def test_printing_shared_structure_is_bounded(args):
+    start = time.monotonic()
+    result = runner.invoke(app, ["--limit", "output=200000", *args])
+    assert result.exit_code in (1, 2) and "output-exhausted" in result.stdout + result.stderr
+    assert len(result.stdout) < 400_000
+    assert time.monotonic() - start < 30
+
+
+def test_an_exploration_does_not_store_a_giant_task_argument(tmp_path):
+    program = tmp_path / "big.lisp"
+    program.write_text(SHARED + " (defun f (x) 1) (f *big*)")
+    db = tmp_path / "big.sqlite"
+    result = runner.invoke(app, ["--limit", "output=200000", "explore", "--program", str(program), "--runs", "1",
+                                 "--db", f"sqlite:///{db}", "--json"])
+    assert result.exit_code == 0, result.stderr
+    store = TraceStore(f"sqlite:///{db}", readonly=True)
+    try:
+        rows = store.query("SELECT status, failure_type FROM runs")[1]
+    finally:
+        store.close()
+    assert rows == [("failed", "output-exhausted")]
+    assert db.stat().st_size < 1_000_000
+
+
+def test_the_output_limit_is_a_limit():
+    from semplan.limits import parse_limits
+
+    assert parse_limits(["output=1000"]).output == 1000
+    small = runner.invoke(app, ["--limit", "output=50", "eval", "-e", "(print \"0123456789012345678901234567890123456789xxxxxxxxxxxxxxx\")"])
+    assert small.exit_code == 1 and "output-exhausted" in small.stderr
+
+
+# -- 4. memory: a program that hoards ends with memory-exhausted --------------------------------------
+
+def test_a_hoarding_program_ends_with_memory_exhausted():
+    program = ("(defun dbl (x n) (if (= n 0) x (dbl (append x x) (- n 1)))) "
+               "(defun hoard (acc n) (if (= n 0) (length acc) (hoard (cons (dbl (list n) 19) acc) (- n 1)))) "
+               "(hoard nil 1000)")
+    start = time.monotonic()
+    result = runner.invoke(app, ["--limit", "memory=3e8", "eval", "-e", program])
+    assert result.exit_code in (1, 2) and "memory-exhausted" in result.stderr, result.stderr
+    assert time.monotonic() - start < 30
+
+
+def test_the_memory_bound_is_lifted_after_the_command():
+    import resource
+
+    before = resource.getrlimit(resource.RLIMIT_AS)
+    assert runner.invoke(app, ["--limit", "memory=3e8", "eval", "-e", "(+ 1 2)"]).exit_code == 0
+    assert resource.getrlimit(resource.RLIMIT_AS) == before
+
+
+# -- 8. raised limits the interpreter cannot honour are refused at start ---------------------------------
+
+@pytest.mark.parametrize("limit,name", [("depth=30000", "depth"), ("nesting=20010", "nesting")])
+def test_limits_past_the_stack_are_refused(limit, name):
+    result = runner.invoke(app, ["--limit", limit, "eval", "-e", "1"])
+    assert result.exit_code == 2
+    assert f"--limit {limit}: this process's stack" in result.stderr and f"at most {name}=" in result.stderr
+
+
+def test_the_deepest_allowed_recursion_through_mapcar_does_not_crash(tmp_path):
+    """At the largest depth the check allows, recursion through a builtin (a C frame per level) ends with
+    the failure stack-exhausted, in a process of its own (a crash would be exit -11)."""
+    import subprocess
+    import sys
+
+    from semplan.limits import DEFAULT_LIMITS, max_depth
+
+    deepest = max_depth(DEFAULT_LIMITS.nesting)
+    program = "(defun f (n) (if (= n 0) 0 (car (mapcar #'f (list (- n 1))))))" + f" (f {deepest + 5})"
+    done = subprocess.run([sys.executable, "-m", "semplan", "--limit", f"depth={deepest}", "--limit", "steps=1e8",
+                           "--limit", "seconds=25", "eval", "-e", program], capture_output=True, text=True, timeout=60)
+    assert done.returncode == 1 and "stack-exhausted" in done.stderr, (done.returncode, done.stderr[-300:])
+
+
+# -- 2. a worker that dies is counted, retried once (alone), recorded; the exploration ends ----------------
+
+def _killing_job(job):
+    """A pool job that kills its worker process for seed 2 (as a crashing interpreter would)."""
+    import signal
+
+    from semplan.experiment import exploration
+
+    if job.seed == 2:
+        os.kill(os.getpid(), signal.SIGKILL)
+    return exploration._WORKER.run(job)
+
+
+def test_an_exploration_ends_when_a_seed_kills_its_worker(tmp_path, monkeypatch):
+    from semplan.experiment import Spec, exploration, explore
+
+    monkeypatch.setattr(exploration, "_pool_job", _killing_job)   # the forked workers inherit it
+    start = time.monotonic()
+    done = explore(Spec("(+ 1 2)", "program"), 5, workers=2, db=f"sqlite:///{tmp_path / 'd.sqlite'}")
+    assert time.monotonic() - start < 120
+    by_seed = {r["seed"]: r for r in done.rows}
+    assert sorted(by_seed) == [0, 1, 2, 3, 4]
+    assert by_seed[2]["status"] == "error" and "died" in by_seed[2]["error"]
+    assert all(by_seed[s]["status"] == "ok" for s in (0, 1, 3, 4))   # the others ran again, alone, and held
+    assert any("seed 2" in e for e in done.errors)
+
+
+# -- 7. workers die with their parent --------------------------------------------------------------------
+
+PARENT = """
+import sys
+from semplan.experiment import Spec, explore
+from semplan.limits import Limits
+explore(Spec("(defun dbl (x n) (if (= n 0) x (dbl (append x x) (- n 1)))) (defvar *l* (dbl (list 1) 14)) "
+             "(dolist (a *l*) (dolist (b *l*) (+ a b)))", "program"), 8, workers=2,
+        db=sys.argv[1], force_workers=True, limits=Limits(steps=10**10, seconds=40))
+"""
+
+
+def _children(pid: int) -> list[int]:
+    found = []
+    for entry in Path("/proc").iterdir():
+        if entry.name.isdigit():
+            try:
+                fields = (entry / "stat").read_text().rsplit(")", 1)[1].split()
+            except OSError:
+                continue
+            if int(fields[1]) == pid:
+                found.append(int(entry.name))
+    return found
+
+
+@pytest.mark.skipif(not Path("/proc").is_dir(), reason="needs Linux's /proc")
+def test_workers_die_with_their_parent(tmp_path):
+    import signal
+    import subprocess
+    import sys
+
+    parent = subprocess.Popen([sys.executable, "-c", PARENT, f"sqlite:///{tmp_path / 'o.sqlite'}"],
+                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    try:
+        deadline = time.monotonic() + 60
+        workers: list[int] = []
+        while time.monotonic() < deadline and len(workers) < 2:
+            time.sleep(0.2)
+            workers = _children(parent.pid)
+        assert len(workers) >= 2, "the parent started no workers"
+        time.sleep(1.0)   # the workers are running their first seeds
+        os.kill(parent.pid, signal.SIGKILL)
+        parent.wait(timeout=10)
+        deadline = time.monotonic() + 10   # a run would go on for 40 s
+        alive = workers
+        while alive and time.monotonic() < deadline:
+            time.sleep(0.2)
+            alive = [w for w in workers if Path(f"/proc/{w}").exists()
+                     and "Z" not in (Path(f"/proc/{w}/stat").read_text().rsplit(")", 1)[1].split()[:1] or [""])]
+        assert not alive, f"workers {alive} outlived their parent"
+    finally:
+        if parent.poll() is None:
+            parent.kill()

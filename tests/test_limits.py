@@ -49,7 +49,7 @@ def semplan(*args: str, timeout: float = 60):
     ("(expt 10 (expt 10 10))", "resource-exhausted"),
     ("(defun sq (x) (sq (* x x))) (sq 3)", "resource-exhausted"),                   # integers past 4300 digits
     ("(defun dbl (x) (dbl (append x x))) (dbl '(1))", "resource-exhausted"),          # lists past a million
-    ("(defun s (x) (s (format nil \"~a~a\" x x))) (s \"ab\")", "resource-exhausted"),
+    ("(defun s (x) (s (format nil \"~a~a\" x x))) (s \"ab\")", "output-exhausted"),   # a resource-exhausted
     ("(defun p (n) (print n) (p (+ n 1))) (p 0)", "stack-exhausted"),
 ])
 def test_runaway_programs_end_with_a_named_failure(program, failure):

@@ -11,7 +11,7 @@ from typer.core import TyperCommand, TyperGroup
 
 from semplan.cli.common import bad_input, current_limits
 from semplan.errors import SemplanError
-from semplan.limits import limit_names, parse_limits
+from semplan.limits import bounded_memory, limit_names, memory_exhausted, parse_limits
 
 # name -> (the module that defines it, its one-line help for ``semplan --help``)
 COMMANDS: dict[str, tuple[str, str]] = {
@@ -71,6 +71,9 @@ class LazyCommands(TyperGroup):
             return super().invoke(ctx)
         except SemplanError as e:
             raise bad_input(e.describe()) from None
+        except MemoryError:   # past --limit memory, outside a run (which signals memory-exhausted itself)
+            limits = current_limits(ctx)
+            raise bad_input(memory_exhausted(limits.memory).describe()) from None
 
     def format_help(self, ctx: Any, formatter: Any) -> None:
         self.listing = True
@@ -109,6 +112,7 @@ def options(
         ctx.obj = parse_limits(limit or [])
     except ValueError as e:
         raise bad_input(str(e)) from None
+    ctx.with_resource(bounded_memory(ctx.obj.memory))   # the command, and the workers it forks
 
 
 __all__ = ["COMMANDS", "app", "current_limits"]

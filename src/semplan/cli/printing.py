@@ -64,7 +64,7 @@ def print_result(result: EvalResult, as_json: bool, streamed: bool, extra: dict 
         if not streamed and result.output:
             out.print(result.output, end="", markup=False)
         if result.failure is None:
-            out.print(to_string(result.value), markup=False)
+            out.print(to_string(result.value, limit=result.limit), markup=False)
         else:
             print_failure(result)
     if result.failure is not None:

@@ -6,12 +6,14 @@ the records do not depend on which worker ran which seed (local worker processes
 copy of the scene the parent loaded once). Every exploration is new in the store
 (an id, and a name if given); ``resume`` runs only the seeds missing from an earlier one; nothing
 deletes another exploration's runs except ``overwrite`` of a named one. A run that raises is
-recorded as an error, one past its time limit as a timeout; a worker process that dies is replaced;
+recorded as an error, one past its time limit as a timeout; a worker process that dies is replaced, the
+runs it had in flight run again, each alone, and one whose worker dies again is recorded as an error;
 Ctrl-C or SIGTERM stops the workers with what finished saved.
 """
 
 from __future__ import annotations
 
+import ctypes
 import gc
 import hashlib
 import json
@@ -31,7 +33,7 @@ from typing import Any
 from semplan.errors import SemplanError
 from semplan.experiment import stats
 from semplan.experiment.worker import Job, RunStatus, Spec, Worker, frozen_heap
-from semplan.limits import DEFAULT_LIMITS, Limits
+from semplan.limits import DEFAULT_LIMITS, Limits, unbounded_memory
 from semplan.traces.store import DEFAULT_URL, TraceStore
 
 Progress = Callable[[int, int], None]
@@ -259,10 +261,26 @@ _WORKER: Worker | None = None  # one per worker process (set by the pool's initi
 def _init_worker(spec: Spec, limits: Limits, loaded: Worker | None) -> None:
     """A pool process's start: its worker is ``loaded`` (the parent's, copied by fork), else made here."""
     global _WORKER
+    die_with_parent()
     signal.signal(signal.SIGINT, signal.SIG_IGN)    # the parent stops the workers; Ctrl-C reaches it alone
     signal.signal(signal.SIGTERM, signal.SIG_DFL)
     _WORKER = loaded if loaded is not None else Worker(spec, limits=limits)
     gc.freeze()   # a process that only makes runs: what they all reuse stays out of the collector's way
+
+
+PR_SET_PDEATHSIG = 1   # prctl(2)
+
+
+def die_with_parent() -> None:
+    """Have the kernel kill this process when its parent dies (Linux's parent-death signal), so that a
+    parent killed with ``kill -9`` leaves no worker behind blocked on a pipe; elsewhere nothing."""
+    if not sys.platform.startswith("linux"):
+        return
+    parent = os.getppid()
+    libc = ctypes.CDLL(None, use_errno=True)
+    libc.prctl(PR_SET_PDEATHSIG, signal.SIGKILL, 0, 0, 0)
+    if os.getppid() != parent:   # the parent died before the signal was asked for
+        os._exit(1)
 
 
 def _pool_job(job: Job) -> dict[str, Any]:
@@ -300,15 +318,20 @@ def _run_processes(spec: Spec, todo: list[Job], workers: int, finished: Callable
             # keep a few jobs per worker in flight, so a dying worker loses little
             while queue or futures:
                 while queue and len(futures) < workers * 2:
+                    if futures and deaths.get(queue[0]):
+                        break   # a job in flight when a worker died runs alone: a death is then its own
                     job = queue.pop(0)
                     futures[pool.submit(_pool_job, job)] = job
+                    if deaths.get(job):
+                        break
                 done, _ = wait(futures, timeout=watchdog, return_when=FIRST_COMPLETED)
                 if not done:   # no run finished for far longer than a run may take: a worker hangs
                     _stop(pool)
                     raise BrokenProcessPool("a worker stopped answering")
                 for f in done:
+                    record = f.result()   # BrokenProcessPool if its worker died: the job stays in flight
                     job = futures.pop(f)
-                    finished(f.result())
+                    finished(record)
                     pending.remove(job)
         except BrokenProcessPool:
             for job in list(futures.values()):  # in flight when a worker died: run again, once
@@ -363,10 +386,11 @@ def _run_ray(spec: Spec, todo: list[Job], workers: int, address: str | None,
         raise RuntimeError("the ray executor needs Ray: pip install 'semplan[ray]'") from None
     started_here = not ray.is_initialized()
     if started_here:
-        if address:
-            ray.init(address=address, log_to_driver=False)
-        else:
-            ray.init(num_cpus=max(1, workers), include_dashboard=False, log_to_driver=False)
+        with unbounded_memory():   # Ray's processes map large shared memory: not under the run's bound
+            if address:
+                ray.init(address=address, log_to_driver=False)
+            else:
+                ray.init(num_cpus=max(1, workers), include_dashboard=False, log_to_driver=False)
     try:
         actor_cls = ray.remote(num_cpus=1)(_RayWorker)
         actors = [actor_cls.remote(spec, limits) for _ in range(max(1, workers))]

@@ -17,7 +17,7 @@ from enum import StrEnum
 from pathlib import Path
 from typing import Any
 
-from semplan.limits import DEFAULT_LIMITS, Limits
+from semplan.limits import DEFAULT_LIMITS, Exhausted, Limits
 from semplan.lisp.printer import to_string
 from semplan.lisp.reader import read_all
 from semplan.pipeline import single
@@ -131,6 +131,12 @@ class Worker:
                     "error": f"{type(e).__name__}: {e}\n{traceback.format_exc(limit=3)}",
                     "duration_ms": (time.perf_counter() - start) * 1000, "tasks": [], "events": []}
         self.runs += 1
+        try:
+            rows = task_rows(result.result.tasks.root, self.limits.output)
+        except Exhausted as e:   # the run's values would print as more than --limit output: a failed run
+            return {**base, "status": RunStatus.FAILED, "success": False, "goal_reached": False,
+                    "failure_type": e.kind, "error": e.describe(),
+                    "duration_ms": (time.perf_counter() - start) * 1000, "tasks": [], "events": []}
         m = result.metrics
         failure = result.failure
         timed_out = failure is not None and failure.type.name == "resource-exhausted"
@@ -147,7 +153,7 @@ class Worker:
             "tray_poses": json.dumps(m.tray_poses),
             "program": result.extra.get("program"),
             "duration_ms": (time.perf_counter() - start) * 1000,
-            "tasks": task_rows(result.result.tasks.root),
+            "tasks": rows,
             "events": store_events(m.perceptions, m.grasps, m.tray_poses, m.go_arounds, m.path),
         }
 

@@ -11,7 +11,14 @@ from collections.abc import Callable
 from functools import reduce as _reduce
 from typing import Any
 
-from semplan.limits import INTEGER_BITS, INTEGER_DIGITS, LIST_LENGTH, OUTPUT_CHARS
+from semplan.limits import (
+    INTEGER_BITS,
+    INTEGER_DIGITS,
+    LIST_LENGTH,
+    OUTPUT_CHARS,
+    Exhausted,
+    output_exhausted,
+)
 from semplan.lisp.errors import failure
 from semplan.lisp.evaluator import Context
 from semplan.lisp.functions import Builtin, Function, is_function
@@ -72,10 +79,11 @@ def _check_length(out: Any, name: str) -> Any:
 
 
 def _write(ctx: Context, text: str) -> None:
-    """Print to the run's output, which holds at most ``OUTPUT_CHARS`` characters."""
+    """Print to the run's output, which holds at most ``limits.output`` characters."""
     ctx.printed += len(text)
-    if ctx.printed > OUTPUT_CHARS:
-        raise failure("resource-exhausted", message=f"the program printed more than {OUTPUT_CHARS} characters")
+    if ctx.printed > ctx.limits.output:
+        raise failure("output-exhausted", message=f"the program printed more than {ctx.limits.output} characters "
+                                                  f"(--limit output=N raises it)")
     ctx.output.write(text)
 
 
@@ -241,12 +249,12 @@ def _find_if(ctx: Context, f: Any, xs: Any) -> Any:
 
 
 def _print(ctx: Context, x: Any) -> Any:
-    _write(ctx, to_string(x) + "\n")
+    _write(ctx, to_string(x, limit=ctx.limits.output) + "\n")
     return x
 
 
 def _princ(ctx: Context, x: Any) -> Any:
-    _write(ctx, to_string(x, readably=False))
+    _write(ctx, to_string(x, readably=False, limit=ctx.limits.output))
     return x
 
 
@@ -255,9 +263,11 @@ def _terpri(ctx: Context) -> Any:
     return NIL
 
 
-def format_text(control: str, args: tuple) -> str:
-    """Common Lisp ``format`` with ``~a ~s ~d ~% ~~``."""
+def format_text(control: str, args: tuple, limit: int = OUTPUT_CHARS) -> str:
+    """Common Lisp ``format`` with ``~a ~s ~d ~% ~~``; a text past ``limit`` characters is the failure
+    ``output-exhausted``."""
     out: list[str] = []
+    size = 0
     it = iter(args)
     i = 0
     while i < len(control):
@@ -284,16 +294,21 @@ def format_text(control: str, args: tuple) -> str:
             raise failure("format-error", control, message="format: more directives than arguments") from None
         if d == "d" and type(arg) is not int:
             raise failure("format-error", arg, message=f"format: ~d expects an integer, got {to_string(arg)}")
-        out.append(to_string(arg, readably=(d == "s")))
+        try:
+            out.append(to_string(arg, readably=(d == "s"), limit=max(0, limit - size)))
+        except Exhausted:
+            raise output_exhausted(limit, "format: the text is") from None
+        size += len(out[-1])
     return "".join(out)
 
 
 def _format(ctx: Context, dest: Any, control: Any, *args: Any) -> Any:
     if type(control) is not str:
         raise failure("type-error", control, message="format: the control argument must be a string")
-    text = format_text(control, args)
-    if len(text) > OUTPUT_CHARS:
-        raise failure("resource-exhausted", message=f"format: a string longer than {OUTPUT_CHARS} characters")
+    text = format_text(control, args, ctx.limits.output)
+    if len(text) > ctx.limits.output:
+        raise failure("output-exhausted", message=f"format: a string longer than {ctx.limits.output} characters "
+                                                  f"(--limit output=N raises it)")
     if dest == NIL:
         return text
     if dest is T:

@@ -16,7 +16,7 @@ from dataclasses import dataclass, field
 from types import MappingProxyType
 from typing import Any, NoReturn, TextIO
 
-from semplan.limits import DEFAULT_LIMITS, Limits
+from semplan.limits import DEFAULT_LIMITS, Exhausted, Limits
 from semplan.lisp.errors import Failure, LispSignal, failure
 from semplan.lisp.functions import MISSING, Builtin, Env, Function, LambdaList, frames, is_function, lookup
 from semplan.lisp.printer import to_string
@@ -210,6 +210,10 @@ class Context:
             return thunk()
         except RecursionError:
             self.signal(failure("stack-exhausted", message="recursion too deep for Python's stack"))
+        except MemoryError:
+            self.signal(failure("memory-exhausted", message="out of memory (--limit memory=N bounds a run)"))
+        except Exhausted as e:
+            self.signal(failure(e.kind, message=e.message))
         finally:
             sys.setrecursionlimit(old)
 
@@ -454,6 +458,10 @@ def _as_failure(fn: Builtin, e: Exception) -> Failure:
     """A Python error inside a builtin (or in calling it) as the plan language's typed failure."""
     if isinstance(e, ZeroDivisionError):
         return failure("zero-division-error", message=f"{fn.name}: division by zero")
+    if isinstance(e, Exhausted):
+        return failure(e.kind, message=f"{fn.name}: {e.message}")
+    if isinstance(e, MemoryError):
+        return failure("memory-exhausted", message=f"{fn.name}: out of memory (--limit memory=N bounds a run)")
     if isinstance(e, TypeError):
         return failure("type-error", message=f"{fn.name}: {_clean(e)}")
     return failure("lisp-error", message=f"{fn.name}: {type(e).__name__}: {_clean(e)}")

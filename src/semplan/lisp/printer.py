@@ -13,7 +13,7 @@ from dataclasses import dataclass
 from types import MappingProxyType
 from typing import Any
 
-from semplan.limits import deep_stack
+from semplan.limits import OUTPUT_CHARS, deep_stack, output_exhausted
 from semplan.lisp.types import (
     FUNCTION,
     QUOTE,
@@ -56,28 +56,54 @@ def _symbol(sym: Symbol) -> str:
 PRINT_DEPTH = 1000   # deeper data prints as #<deeper> (the reader reads at most --limit nesting levels)
 
 
-def to_string(value: Any, readably: bool = True) -> str:
-    """One-line printed form; with ``readably=False`` strings print without quotes (``princ``)."""
+class _Out(list):
+    """The printed parts so far, and how many characters may still come (``left``, counted at least
+    once per atom and list element as they are written, so shared structure counts each time it prints)."""
+
+    __slots__ = ("left", "limit")
+
+    def __init__(self, limit: int) -> None:
+        super().__init__()
+        self.left = self.limit = limit
+
+
+def too_long(limit: int) -> Exception:
+    """The error for a value whose printed form would pass ``limit`` characters (in a run, the failure
+    ``output-exhausted``)."""
+    return output_exhausted(limit)
+
+
+def to_string(value: Any, readably: bool = True, limit: int = OUTPUT_CHARS) -> str:
+    """One-line printed form; with ``readably=False`` strings print without quotes (``princ``). Past
+    ``limit`` characters printing stops with ``Exhausted`` (in a run: the failure ``output-exhausted``) (shared structure, printed
+    again at every place it is, cannot make a small value print as gigabytes)."""
     t = type(value)
     if t is Symbol:   # the common atoms directly: printing is on the path of every recorded task
         return value.name
     if t is int or t is float:
         return _number(value)
     if t is str:
+        if len(value) > limit:
+            raise too_long(limit)
         return _string(value) if readably else value
-    parts: list[str] = []
+    parts = _Out(limit)
     with deep_stack(3 * PRINT_DEPTH + 3000):
         _write(value, readably, parts, 0)
+    if parts.left < 0:
+        raise too_long(limit)
     return "".join(parts)
 
 
-def _write(value: Any, readably: bool, out: list[str], depth: int) -> None:
+def _write(value: Any, readably: bool, out: _Out, depth: int) -> None:
     t = type(value)
     if t is Symbol:   # the commonest first
+        out.left -= len(value.name)
         out.append(value.name)
         return
     if t is float or t is int:
-        out.append(_number(value))
+        text = _number(value)
+        out.left -= len(text)
+        out.append(text)
         return
     if depth > PRINT_DEPTH and (t is tuple or t is DottedList or t is Bracket or t is Unquote):
         out.append("#<deeper>")
@@ -96,8 +122,11 @@ def _write(value: Any, readably: bool, out: list[str], depth: int) -> None:
             _write(value[1], readably, out, depth)
             return
         out.append("(")
+        out.left -= len(value) + 1
         params_at = _lambda_list_position(value)
         for i, item in enumerate(value):
+            if out.left < 0:
+                raise too_long(out.limit)
             if i:
                 out.append(" ")
             if i == params_at and item == ():
@@ -106,6 +135,9 @@ def _write(value: Any, readably: bool, out: list[str], depth: int) -> None:
                 _write(item, readably, out, depth)
         out.append(")")
     elif t is str:
+        out.left -= len(value) + 2
+        if out.left < 0:
+            raise too_long(out.limit)
         out.append(_string(value) if readably else value)
     elif t is bool:
         out.append("t" if value else "nil")
@@ -115,7 +147,10 @@ def _write(value: Any, readably: bool, out: list[str], depth: int) -> None:
         out.append(_symbol(value))
     elif t is DottedList:
         out.append("(")
+        out.left -= len(value.items) + 3
         for item in value.items:
+            if out.left < 0:
+                raise too_long(out.limit)
             _write(item, readably, out, depth)
             out.append(" ")
         out.append(". ")
@@ -123,7 +158,10 @@ def _write(value: Any, readably: bool, out: list[str], depth: int) -> None:
         out.append(")")
     elif t is Bracket:
         out.append("[")
+        out.left -= len(value.items) + 1
         for i, item in enumerate(value.items):
+            if out.left < 0:
+                raise too_long(out.limit)
             if i:
                 out.append(" ")
             _write(item, readably, out, depth)
@@ -136,8 +174,11 @@ def _write(value: Any, readably: bool, out: list[str], depth: int) -> None:
             out.append("#<deeper>")
             return
         out.append("(" + value.article + " ")
+        out.left -= len(value.properties) + 4
         _write(value.kind, readably, out, depth + 1)
         for prop in value.properties:
+            if out.left < 0:
+                raise too_long(out.limit)
             out.append(" ")
             _write(prop, readably, out, depth + 1)
         out.append(")")

@@ -46,6 +46,8 @@ DEFAULT_HIERARCHY: tuple[tuple[str, str | None], ...] = (
     ("stack-exhausted", "lisp-error"),
     # a bound of semplan.limits reached (evaluation steps, wall time, data sizes)
     ("resource-exhausted", "failure"),
+    ("output-exhausted", "resource-exhausted"),
+    ("memory-exhausted", "resource-exhausted"),
 )
 
 

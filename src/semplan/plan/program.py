@@ -8,6 +8,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from semplan.framestack import with_room
+from semplan.limits import OUTPUT_CHARS
 from semplan.lisp import core_language
 from semplan.lisp.errors import Failure, LispSignal, failure
 from semplan.lisp.evaluator import Language
@@ -36,6 +37,7 @@ class EvalResult:
     output: str
     failure: Failure | None
     tasks: TaskTree
+    limit: int = OUTPUT_CHARS   # characters its printed value and task tree may have (``--limit output``)
 
     @property
     def ok(self) -> bool:
@@ -43,10 +45,10 @@ class EvalResult:
 
     def to_json(self) -> dict[str, Any]:
         return {
-            "value": to_string(self.value) if self.failure is None else None,
+            "value": to_string(self.value, limit=self.limit) if self.failure is None else None,
             "output": self.output,
             "failure": self.failure.to_json() if self.failure is not None else None,
-            "tasks": self.tasks.root.to_json(),
+            "tasks": self.tasks.root.to_json(self.limit),
         }
 
 
@@ -73,7 +75,7 @@ def run_to_end(thunk: Callable[[], Any], ctx: PlanContext) -> EvalResult:
         escaped = failure("control-error", message=f"({s}) escaped its with-failure-handling form")
     ctx.tasks.finish(Status.FAILED if escaped else Status.SUCCEEDED, escaped, value)
     out = ctx.output.getvalue() if isinstance(ctx.output, io.StringIO) else ""
-    return EvalResult(value, out, escaped, ctx.tasks)
+    return EvalResult(value, out, escaped, ctx.tasks, ctx.limits.output)
 
 
 def evaluate(text: str, file: str = "<input>", ctx: PlanContext | None = None) -> EvalResult:

@@ -13,7 +13,7 @@ from collections.abc import Callable, Iterator
 from enum import StrEnum
 from typing import Any
 
-from semplan.limits import deep_stack
+from semplan.limits import OUTPUT_CHARS, deep_stack, output_exhausted
 from semplan.lisp.functions import Builtin, Function
 from semplan.lisp.printer import PRINT_DEPTH, to_string
 from semplan.lisp.types import Designator, DottedList, Keyword, Symbol, T
@@ -50,34 +50,54 @@ class Outcome(StrEnum):
     FALL_THROUGH = "fall-through"
 
 
-def to_data(value: Any, depth: int = 0) -> Any:
+def to_data(value: Any, limit: int = OUTPUT_CHARS) -> Any:
     """A value as plain JSON data, for tools that do not read Lisp: numbers, strings and booleans as
     they are, symbols as their names, ``nil`` as ``null``, lists as lists, designators as
-    ``{"designator": KIND, "properties": {KEY: VALUE}}``, function objects as ``{"function": NAME}``."""
+    ``{"designator": KIND, "properties": {KEY: VALUE}}``, function objects as ``{"function": NAME}``.
+    Data that would pass ``limit`` characters (shared structure counted at every place) is ``Exhausted``
+    (``output-exhausted``)."""
+    left = [limit, limit]   # what may still come, and the limit
+    out = _data(value, 0, left)
+    if left[0] < 0:
+        raise output_exhausted(limit, "a value's data is")
+    return out
+
+
+def _data(value: Any, depth: int, left: list[int]) -> Any:
     t = type(value)
     if depth > PRINT_DEPTH:
         return "#<deeper>"
     depth += 1
     if t is bool or t is int or t is float or t is str:
+        left[0] -= len(value) + 2 if t is str else 8
         return value
     if value is T:
         return True
+    if left[0] < 0:
+        raise output_exhausted(left[1], "a value's data is")
     if t is tuple:
-        return None if not value else [to_data(v, depth) for v in value]
+        left[0] -= len(value) + 2
+        return None if not value else [_data(v, depth, left) for v in value]
     if t is Symbol or t is Keyword:
+        left[0] -= len(value.name) + 3
         return value.name if t is Symbol else ":" + value.name
     if t is Designator:
         props: dict[str, Any] = {}
+        left[0] -= 30 + 4 * len(value.properties)
         for prop in value.properties:
-            props[prop[0].name] = to_data(prop[1], depth) if len(prop) == 2 else [to_data(v, depth) for v in prop[1:]]
+            props[prop[0].name] = (_data(prop[1], depth, left) if len(prop) == 2
+                                   else [_data(v, depth, left) for v in prop[1:]])
         return {"designator": value.kind.name, "properties": props}
     if t is Function or t is Builtin:
         return {"function": value.label if t is Function else value.name}
     if t is DottedList:
-        return [to_data(v, depth) for v in value.items] + [to_data(value.tail, depth)]
+        left[0] -= len(value.items) + 3
+        return [_data(v, depth, left) for v in value.items] + [_data(value.tail, depth, left)]
     if hasattr(value, "items") and callable(value.items):   # a semspec
-        return {":" + k.name: to_data(v, depth) for k, v in value.items()}
-    return to_string(value)
+        return {":" + k.name: _data(v, depth, left) for k, v in value.items()}
+    text = to_string(value, limit=max(0, left[0]))
+    left[0] -= len(text)
+    return text
 
 
 class TaskNode:
@@ -127,12 +147,13 @@ class TaskNode:
         """How many simulated steps the task took."""
         return max(0, self.steps_end - self.steps_start)
 
-    def to_json(self) -> dict[str, Any]:
+    def to_json(self, limit: int = OUTPUT_CHARS) -> dict[str, Any]:
         """The node and its subtree as plain JSON data: arguments and result printed (``args``,
         ``result``) and as data (``values``). A value passed down many calls (the list of cups a plan
-        works through) is printed once."""
+        works through) is printed once, and counted against ``limit`` at every place it is written
+        (more is ``Exhausted``, ``output-exhausted``)."""
         with deep_stack():
-            return self._json(_Printed())
+            return self._json(_Printed(limit))
 
     def _json(self, printed: _Printed) -> dict[str, Any]:
         out: dict[str, Any] = {
@@ -160,17 +181,22 @@ class _Printed:
     """The printed text and data of the values one tree holds, by identity: lists and designators
     are immutable, and the tree keeps them alive while it is written."""
 
-    __slots__ = ("texts", "datas")
+    __slots__ = ("texts", "datas", "left", "limit")
 
-    def __init__(self) -> None:
+    def __init__(self, limit: int = OUTPUT_CHARS) -> None:
         self.texts: dict[int, str] = {}
         self.datas: dict[int, Any] = {}
+        self.left = self.limit = limit   # the tree's written text may have (its data counted as much again)
 
     def text(self, value: Any) -> str:
-        return self._once(value, self.texts, to_string)
+        made = self._once(value, self.texts, lambda v: to_string(v, limit=self.limit))
+        self.left -= 2 * len(made)
+        if self.left < 0:
+            raise output_exhausted(self.limit, "the task tree's arguments and results are")
+        return made
 
     def data(self, value: Any) -> Any:
-        return self._once(value, self.datas, to_data)
+        return self._once(value, self.datas, lambda v: to_data(v, self.limit))
 
     @staticmethod
     def _once(value: Any, made: dict[int, Any], make: Callable[[Any], Any]) -> Any:

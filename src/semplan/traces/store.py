@@ -46,7 +46,7 @@ from sqlalchemy.exc import ArgumentError, IntegrityError, SQLAlchemyError
 from sqlalchemy.pool import NullPool
 
 from semplan.errors import SemplanError
-from semplan.limits import deep_stack
+from semplan.limits import OUTPUT_CHARS, deep_stack, output_exhausted
 from semplan.lisp.printer import to_string
 from semplan.lisp.types import Designator
 from semplan.plan.tasks import TaskNode, to_data
@@ -444,20 +444,34 @@ def _add_missing_columns(engine: Engine) -> None:
                     conn.execute(text(f'ALTER TABLE {table.name} ADD COLUMN "{column.name}" {kind}'))
 
 
-def task_rows(root: TaskNode) -> list[dict]:
+def task_rows(root: TaskNode, limit: int = OUTPUT_CHARS) -> list[dict]:
     """One row per node of a task tree (``tree_from_rows`` makes its JSON form of them again): its
     arguments printed and as JSON data; each list or designator the tree passes down many calls is
-    printed once."""
+    printed once, and counted against ``limit`` in every row it is stored in (more is ``Exhausted``,
+    the failure ``output-exhausted``: a run cannot store gigabytes of one shared list)."""
     texts: dict[int, str] = {}
     datas: dict[int, str] = {}
+    left = limit
 
     def once(value: Any, made: dict[int, str], make: Any) -> str:
+        nonlocal left
         if type(value) is not tuple and type(value) is not Designator:
-            return json.dumps(make(value))
-        key = id(value)   # lists and designators are immutable, and the tree keeps them alive
-        if key not in made:
-            made[key] = json.dumps(make(value))
-        return made[key]
+            text_ = json.dumps(make(value))
+        else:
+            key = id(value)   # lists and designators are immutable, and the tree keeps them alive
+            if key not in made:
+                made[key] = json.dumps(make(value))
+            text_ = made[key]
+        left -= len(text_)
+        if left < 0:
+            raise output_exhausted(limit, "the task tree's arguments are")
+        return text_
+
+    def printed(value: Any) -> str:
+        return to_string(value, limit=limit)
+
+    def data(value: Any) -> Any:
+        return to_data(value, limit)
 
     out = []
     with deep_stack():   # values as deeply nested as the printer allows
@@ -465,11 +479,11 @@ def task_rows(root: TaskNode) -> list[dict]:
             fail = node.failure.to_json() if node.failure is not None else None
             out.append({"node": node.id, "parent": node.parent.id if node.parent is not None else None,
                         "name": node.name, "kind": node.kind,
-                        "args": "[" + ", ".join(once(a, texts, to_string) for a in node.args) + "]",
+                        "args": "[" + ", ".join(once(a, texts, printed) for a in node.args) + "]",
                         "status": node.status, "failure": fail["type"] if fail else None,
                         "failure_args": json.dumps(fail["args"]) if fail else None,
                         "start": node.start, "end": node.end,
-                        "arg_values": "[" + ", ".join(once(a, datas, to_data) for a in node.args) + "]",
+                        "arg_values": "[" + ", ".join(once(a, datas, data) for a in node.args) + "]",
                         "outcome": node.outcome, "steps": node.steps})
     return out
 
