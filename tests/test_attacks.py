@@ -342,3 +342,72 @@ def test_workers_die_with_their_parent(tmp_path):
     finally:
         if parent.poll() is None:
             parent.kill()
+
+
+# -- 10. writers never destroy: a temporary file beside the target, renamed when whole -------------------
+
+@pytest.mark.skipif(not Path("/dev/full").exists(), reason="needs /dev/full")
+@pytest.mark.parametrize("fmt", ["csv", "jsonl", "parquet"])
+def test_export_to_a_full_device_is_exit_2_and_leaves_it(store_url, fmt):
+    import stat
+
+    result = runner.invoke(app, ["export", "first", "--db", store_url, "--format", fmt, "-o", "/dev/full"])
+    assert result.exit_code == 2 and "/dev/full: cannot be written" in result.stderr, result.stderr
+    assert stat.S_ISCHR(os.stat("/dev/full").st_mode)
+
+
+def test_a_failed_export_leaves_the_old_file(store_url, tmp_path, monkeypatch):
+    from semplan.traces import export
+
+    target = tmp_path / "mine.csv"
+    target.write_text("what the user had\n")
+
+    def half_then_full(records, fmt, handle):
+        handle.write("seed,distance\n")
+        raise OSError(28, "No space left on device")
+
+    monkeypatch.setattr(export, "_write_text", half_then_full)
+    result = runner.invoke(app, ["export", "first", "--db", store_url, "-o", str(target)])
+    assert result.exit_code == 2 and f"{target}: cannot be written: No space left on device" in result.stderr
+    assert target.read_text() == "what the user had\n"
+    assert [p.name for p in tmp_path.iterdir() if p.name != "runs.sqlite"] == ["mine.csv"]   # no temporary left
+
+
+def test_outputs_replace_whole_files_and_keep_their_mode(tmp_path):
+    from semplan.outputs import OutputError, open_output, write_text
+
+    target = tmp_path / "kept.txt"
+    target.write_text("old")
+    target.chmod(0o640)
+    write_text(target, "new")
+    assert target.read_text() == "new" and (target.stat().st_mode & 0o777) == 0o640
+    with pytest.raises(OutputError, match="kept.txt: cannot be written"):
+        with open_output(target) as handle:
+            handle.write("partial")
+            raise ValueError("the library broke")
+    assert target.read_text() == "new" and len(list(tmp_path.iterdir())) == 1
+    with pytest.raises(OutputError, match="cannot be written"):
+        write_text(tmp_path / "no-such-folder" / "x.txt", "x")
+
+
+@pytest.mark.parametrize("plot", ["x.txt", "noformat"])
+def test_an_unsupported_plot_format_is_refused_before_the_work(tmp_path, plot):
+    start = time.monotonic()
+    result = runner.invoke(app, ["explore", "-f", "examples/set-table-for-four-tray.semspec", "--runs", "1",
+                                 "--db", f"sqlite:///{tmp_path / 'p.sqlite'}", "--plot", str(tmp_path / plot)])
+    assert result.exit_code == 2 and "names no image format; expected one of .png" in result.stderr
+    assert time.monotonic() - start < 10 and not (tmp_path / "p.sqlite").exists()
+
+
+def test_a_plot_is_written_under_its_own_name(tmp_path):
+    from semplan.experiment.plot import plot_exploration
+
+    plot_exploration([{"goal_reached": True, "distance": 3.0, "pattern": "2+2"}], None, tmp_path / "d.svg")
+    assert (tmp_path / "d.svg").read_text().lstrip().startswith("<?xml") and len(list(tmp_path.iterdir())) == 1
+
+
+@pytest.mark.skipif(not Path("/dev/full").exists(), reason="needs /dev/full")
+def test_save_params_to_a_full_disk_is_exit_2(tmp_path):
+    result = runner.invoke(app, ["explore", "examples/set-table-for-four-tray.semspec", "--runs", "1",
+                                 "--db", f"sqlite:///{tmp_path / 's.sqlite'}", "--save-params", "/dev/full"])
+    assert result.exit_code == 2 and "/dev/full: cannot be written" in result.stderr, result.stderr

@@ -10,7 +10,7 @@ SRC = Path(semplan.__file__).parent
 
 # lowest first; a module may import its own layer and any layer before it
 LAYERS = [
-    {"errors", "inputs", "limits", "framestack", "lazy"},   # user errors; reading a file within bounds; the
+    {"errors", "inputs", "outputs", "limits", "framestack", "lazy"},   # user errors; reading and writing files; the
                                                     # bounds; room on Python's frame stack; lazy names
     {"lisp"},               # the plan language: reader, printer, evaluator, failures
     {"plan"},               # plans: failure handling, task tree, designators, the robot interface

@@ -17,6 +17,7 @@ from rich.text import Text
 
 from semplan.inputs import read_input
 from semplan.limits import DEFAULT_LIMITS, Limits, deep_stack
+from semplan.outputs import PLOT_FORMATS, plot_format
 
 out = Console(highlight=False, soft_wrap=True)
 err = Console(stderr=True, highlight=False, soft_wrap=True)
@@ -56,6 +57,14 @@ def check_writable(path: Path | None, option: str) -> None:
         raise bad_input(f"{option} {path}: the folder {folder} does not exist")
     if not os.access(folder, os.W_OK) or (path.exists() and not os.access(path, os.W_OK)):
         raise bad_input(f"{option} {path}: cannot be written (permission denied)")
+
+
+def check_plot(path: Path | None, option: str) -> None:
+    """``check_writable``, and exit 2 now if the file's suffix names no image format a plot can have."""
+    check_writable(path, option)
+    if path is not None and plot_format(path) is None:
+        raise bad_input(f"{option} {path}: {('the suffix ' + repr(path.suffix)) if path.suffix else 'no suffix'} "
+                        f"names no image format; expected one of {', '.join('.' + f for f in PLOT_FORMATS)}")
 
 
 def print_json(data: object) -> None:

@@ -12,7 +12,7 @@ from rich.rule import Rule
 from rich.table import Table
 
 from semplan.cli.app import app
-from semplan.cli.common import bad_input, check_writable, out
+from semplan.cli.common import bad_input, check_plot, check_writable, out
 from semplan.cli.examples import plan_language_demo
 from semplan.cli.options import MAX_SEED, DbOption
 from semplan.cli.printing import explored, print_pictures, print_run
@@ -61,7 +61,7 @@ def demo(
         load_scene(scene)
         check_writable(Path(report), "--report")
         check_store(db)
-        check_writable(Path(plot), "--plot")
+        check_plot(Path(plot), "--plot")
         cores = os.cpu_count() or 1
         if workers > cores:
             out.print(f"note: this machine has {cores} core(s): running {cores} worker(s), not {workers}", markup=False)

@@ -9,7 +9,7 @@ from typing import Annotated, Any
 import typer
 
 from semplan.cli.app import app, current_limits
-from semplan.cli.common import bad_input, check_writable, err, out, print_json, read_text
+from semplan.cli.common import bad_input, check_plot, check_writable, err, out, print_json, read_text
 from semplan.cli.loading import (
     Source,
     load_rule_base,
@@ -109,7 +109,7 @@ def explore_command(
         raise bad_input(f"--executor {executor}: expected local or ray")
     if seed + runs - 1 > MAX_SEED:
         raise bad_input(f"--seed {seed} --runs {runs}: the last seed would pass {MAX_SEED}")
-    check_writable(plot, "--plot")
+    check_plot(plot, "--plot")
     check_writable(save_params_file, "--save-params")
     check_store(db, name, overwrite)
     check_workers(workers, executor, force_workers)

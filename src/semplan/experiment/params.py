@@ -14,6 +14,7 @@ import yaml
 
 from semplan.errors import SemplanError
 from semplan.inputs import InputError, load_yaml, read_input
+from semplan.outputs import write_text
 
 
 class ParamsError(SemplanError, ValueError):
@@ -48,7 +49,7 @@ def save_params(path: str | Path, summary: dict[str, Any], rows: list[dict[str, 
         "from_run": {"seed": run["seed"], "value": run["value"], "distance": run["distance"],
                      "tray_loads": json.loads(run["tray_loads"])} if run else None,
     }
-    Path(path).write_text(yaml.safe_dump(data, sort_keys=False), encoding="utf-8")
+    write_text(path, yaml.safe_dump(data, sort_keys=False))
     return data
 
 

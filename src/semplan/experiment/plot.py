@@ -5,6 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
+from semplan.outputs import plot_format, replacing
 from semplan.world.views.render import pyplot
 
 
@@ -41,5 +42,8 @@ def plot_exploration(rows: list[dict[str, Any]], param: str | None, path: str | 
     if title:
         fig.suptitle(title)
     fig.tight_layout()
-    fig.savefig(str(path))
-    plt.close(fig)
+    try:
+        with replacing(path) as temporary:   # whole, or not at all
+            fig.savefig(str(temporary), format=plot_format(path) or "png")
+    finally:
+        plt.close(fig)

@@ -22,6 +22,7 @@ from typing import Any
 from semplan.errors import SemplanError
 from semplan.experiment import stats
 from semplan.experiment.exploration import Exploration
+from semplan.outputs import write_text
 from semplan.pipeline.worlds import opened_world
 from semplan.plan.tasks import Kind
 from semplan.traces.store import DEFAULT_URL, StoreError, TraceStore, tree_from_rows
@@ -148,7 +149,7 @@ def write_report(key: str, path: str | Path, *, db: str = DEFAULT_URL, title: st
     finally:
         store.close()
     out = Path(path)
-    out.write_text(render_report(data, title or f"semplan exploration {data['key']}"), encoding="utf-8")
+    write_text(out, render_report(data, title or f"semplan exploration {data['key']}"))
     return out
 
 

@@ -19,6 +19,7 @@ from semplan.inputs import InputError, load_yaml, read_input
 from semplan.language.lexicon import Lexicon
 from semplan.language.parser import parse
 from semplan.lisp.printer import to_string
+from semplan.outputs import write_text
 from semplan.pipeline.projecting import RunResult
 from semplan.pipeline.settings import RunSettings
 from semplan.pipeline.single import prepared_from, project
@@ -228,7 +229,7 @@ def learn(choices: list[Choice]) -> dict[str, float]:
 
 
 def save_scores(path: str | Path, scores: dict[str, float]) -> None:
-    Path(path).write_text(yaml.safe_dump({"scores": scores}, sort_keys=True), encoding="utf-8")
+    write_text(path, yaml.safe_dump({"scores": scores}, sort_keys=True))
 
 
 def load_scores(path: str | Path) -> dict[str, float]:

@@ -12,6 +12,7 @@ from pathlib import Path
 from typing import Any, TextIO
 
 from semplan.errors import SemplanError
+from semplan.outputs import open_output, replacing
 from semplan.traces.store import TraceStore
 
 FORMATS = ("csv", "jsonl", "parquet")
@@ -65,7 +66,7 @@ def write_export(records: list[dict[str, Any]], fmt: str, target: Path | TextIO)
         _write_parquet(records, target)
         return
     if isinstance(target, Path):
-        with target.open("w", encoding="utf-8", newline="") as handle:
+        with open_output(target, "w", encoding="utf-8", newline="") as handle:   # whole, or not at all
             _write_text(records, fmt, handle)
     else:
         _write_text(records, fmt, target)
@@ -109,7 +110,8 @@ def _write_parquet(records: list[dict[str, Any]], path: Path) -> None:
             arrays[c] = pa.array([None if v is None else json.dumps(v) for v in values], type=pa.string())
         if pa.types.is_struct(arrays[c].type):
             arrays[c] = pa.array([None if v is None else json.dumps(v) for v in values], type=pa.string())
-    pq.write_table(pa.table(arrays) if arrays else pa.table({}), path)
+    with replacing(path) as temporary:   # whole, or not at all
+        pq.write_table(pa.table(arrays) if arrays else pa.table({}), temporary)
 
 
 def iter_lines(records: list[dict[str, Any]], fmt: str) -> Iterator[str]:

@@ -10,6 +10,7 @@ from typing import Any
 
 import numpy as np
 
+from semplan.outputs import plot_format, replacing
 from semplan.world.simulation.bullet import pb
 from semplan.world.simulation.world import World
 from semplan.world.views.live import COLORS, color_objects
@@ -76,5 +77,8 @@ def top_map(world: World, base_path: list[tuple[float, float]], path: str | Path
     ax.set_ylim(y0 - 0.2, y1 + 0.2)
     ax.set_title(title)
     fig.tight_layout()
-    fig.savefig(str(path))
-    plt.close(fig)
+    try:
+        with replacing(path) as temporary:   # whole, or not at all
+            fig.savefig(str(temporary), format=plot_format(path) or "png")
+    finally:
+        plt.close(fig)
