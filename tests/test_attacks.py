@@ -411,3 +411,119 @@ def test_save_params_to_a_full_disk_is_exit_2(tmp_path):
     result = runner.invoke(app, ["explore", "examples/set-table-for-four-tray.semspec", "--runs", "1",
                                  "--db", f"sqlite:///{tmp_path / 's.sqlite'}", "--save-params", "/dev/full"])
     assert result.exit_code == 2 and "/dev/full: cannot be written" in result.stderr, result.stderr
+
+
+# -- 5, 9. loaders never fetch and never open what is not a regular file the user named ------------------
+
+@pytest.fixture
+def listener():
+    """A local HTTP server that counts the requests it gets (and answers none for 20 s: a hang)."""
+    import http.server
+    import threading
+
+    hits: list[str] = []
+
+    class Hang(http.server.BaseHTTPRequestHandler):
+        def do_GET(self):
+            hits.append(self.path)
+            time.sleep(20)
+
+        def log_message(self, *args):
+            pass
+
+    server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), Hang)
+    server.daemon_threads = True
+    thread = threading.Thread(target=server.serve_forever, daemon=True)
+    thread.start()
+    yield f"http://127.0.0.1:{server.server_address[1]}", hits
+    server.shutdown()
+    server.server_close()
+
+
+def _interpret_with(ontology: Path):
+    return runner.invoke(app, ["interpret", "-f", "examples/add.semspec", "-r", "examples/arithmetic.rules",
+                               "--ontology", str(ontology)])
+
+
+@pytest.mark.parametrize("body", [
+    '{{"@context": "{url}/context.jsonld", "@id": "http://x/A"}}',
+    '[{{"@context": ["{url}/c1", {{"a": "http://x/"}}], "@id": "http://x/A"}}]',
+    '{{"@context": {{"@import": "{url}/c2"}}, "@id": "http://x/A"}}',
+    '{{"@context": "file:///etc/hostname", "@id": "http://x/A"}}',
+])
+def test_a_json_ld_context_is_never_fetched(tmp_path, listener, body):
+    url, hits = listener
+    onto = tmp_path / "mine.jsonld"
+    onto.write_text(body.format(url=url))
+    start = time.monotonic()
+    result = _interpret_with(onto)
+    assert result.exit_code == 2 and "names a document to fetch" in result.stderr and "mine.jsonld:1:" in result.stderr
+    assert hits == [] and time.monotonic() - start < 10
+
+
+@pytest.mark.parametrize("body", [
+    '<?xml version="1.0"?>\n<!DOCTYPE rdf:RDF SYSTEM "{url}/owl.dtd">\n<rdf:RDF '
+    'xmlns:rdf="http://www.w3.org/1999/02/22-rdf-syntax-ns#"/>',
+    '<?xml version="1.0"?>\n<!DOCTYPE r [<!ENTITY e SYSTEM "{url}/e">]>\n<r>&e;</r>',
+])
+def test_xml_entities_and_external_dtds_are_refused(tmp_path, listener, body):
+    url, hits = listener
+    onto = tmp_path / "mine.owl"
+    onto.write_text(body.format(url=url))
+    result = _interpret_with(onto)
+    assert result.exit_code == 2 and "mine.owl:2:1" in result.stderr and hits == []
+
+
+def test_owl_imports_are_not_followed(tmp_path, listener):
+    url, hits = listener
+    onto = tmp_path / "mine.ttl"
+    onto.write_text(f"@prefix owl: <http://www.w3.org/2002/07/owl#> .\n@prefix rdfs: "
+                    f"<http://www.w3.org/2000/01/rdf-schema#> .\n<http://x/o> a owl:Ontology ; owl:imports <{url}/gum.owl> .\n"
+                    f"<http://x/Mine> rdfs:subClassOf <http://x/Thing> .\n")
+    start = time.monotonic()
+    result = _interpret_with(onto)
+    assert result.exit_code == 0, result.stderr
+    assert hits == [] and time.monotonic() - start < 15
+
+
+def _scene_with(tmp_path: Path, model: str, robot: str | None = None) -> Path:
+    text = (Path("src/semplan/data/scenes/kitchen.yaml").read_text()
+            .replace("model: models/serving-tray.urdf", f"model: {model}"))
+    if robot is not None:
+        text = text.replace("model: franka_panda/panda.urdf", f"model: {robot}")
+    scene = tmp_path / "scene.yaml"
+    scene.write_text(text)
+    return scene
+
+
+@pytest.mark.parametrize("model", ["{tmp}/folder.urdf", "models", "/dev/zero", "/dev/null"])
+def test_a_model_that_is_not_a_regular_file_is_a_located_error(tmp_path, model):
+    (tmp_path / "folder.urdf").mkdir()
+    (tmp_path / "models").mkdir()
+    scene = _scene_with(tmp_path, model.format(tmp=tmp_path))
+    result = runner.invoke(app, ["run", "--program", "examples/trips.lisp", "--scene", str(scene)])
+    assert result.exit_code == 2 and f"{scene}: object tray: the model" in result.stderr
+    assert "is not a regular file" in result.stderr
+
+
+@pytest.mark.parametrize("mesh,expected", [
+    ("/dev/zero", "outside the model's folder"),
+    ("../../../../etc/hostname", "outside the model's folder"),
+    ("http://127.0.0.1:9/m.obj", "is a URL"),
+    ("sub", "is not a regular file"),
+])
+def test_a_mesh_outside_the_models_folder_is_refused(tmp_path, mesh, expected):
+    (tmp_path / "sub").mkdir()
+    urdf = tmp_path / "tray.urdf"
+    urdf.write_text(Path("src/semplan/data/scenes/models/serving-tray.urdf").read_text().replace(
+        "<box size", f'<mesh filename="{mesh}"/><box size', 1))
+    scene = _scene_with(tmp_path, str(urdf))
+    result = runner.invoke(app, ["run", "--program", "examples/trips.lisp", "--scene", str(scene)])
+    assert result.exit_code == 2 and expected in result.stderr, result.stderr
+
+
+def test_a_robot_model_that_is_a_folder_is_refused(tmp_path):
+    (tmp_path / "arm").mkdir()
+    scene = _scene_with(tmp_path, "models/serving-tray.urdf", robot=str(tmp_path / "arm"))
+    result = runner.invoke(app, ["run", "--program", "examples/trips.lisp", "--scene", str(scene)])
+    assert result.exit_code == 2 and "robot.model: the model" in result.stderr

@@ -7,11 +7,13 @@ subPropertyOf links) with rdflib.
 
 from __future__ import annotations
 
+import json
 import re
 from collections.abc import Iterable
 from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
+from typing import Any
 
 from semplan.errors import SemplanError
 from semplan.inputs import InputError, load_yaml, read_input
@@ -102,6 +104,33 @@ def default_ontology() -> Ontology:
     return from_yaml(text, "gum.yaml")
 
 
+def _line_column(text: str, at: int) -> tuple[int, int]:
+    return text.count("\n", 0, at) + 1, at - (text.rfind("\n", 0, at) + 1) + 1
+
+
+def _check_contexts(text: str, path: str) -> None:
+    """A JSON-LD file whose ``@context`` (or ``@import``) names a document — a URL or a file — is refused
+    before rdflib sees it: rdflib would fetch it (and wait while a server does not answer)."""
+    try:
+        data = json.loads(text)
+    except ValueError as e:
+        raise OntologyError(f"{path}: not valid JSON-LD: {e}") from None
+    stack: list[Any] = [data]
+    while stack:
+        node = stack.pop()
+        if isinstance(node, dict):
+            for k, v in node.items():
+                if k in ("@context", "@import"):
+                    for ref in v if isinstance(v, list) else [v]:
+                        if isinstance(ref, str):
+                            line, column = _line_column(text, max(0, text.find(json.dumps(ref)[1:-1])))
+                            raise OntologyError(f"{path}:{line}:{column}: the JSON-LD {k} {ref!r} names a document "
+                                                f"to fetch; semplan fetches nothing: write the context inline")
+                stack.append(v)
+        elif isinstance(node, list):
+            stack.extend(node)
+
+
 class OntologyError(SemplanError, ValueError):
     """An OWL file semplan will not read (too large, not UTF-8, declaring XML entities)."""
 
@@ -118,14 +147,15 @@ def load_owl(path: str | Path, base: Ontology | None = None, max_bytes: int = DE
         text = read_input(path, max_bytes)
     except InputError as e:
         raise OntologyError(str(e)) from None
-    entity = re.search(r"<!ENTITY", text, re.IGNORECASE)
+    entity = re.search(r"<!ENTITY|<!DOCTYPE[^>\[]*\b(SYSTEM|PUBLIC)\b", text, re.IGNORECASE)
     if entity is not None:
-        line = text.count("\n", 0, entity.start()) + 1
-        column = entity.start() - (text.rfind("\n", 0, entity.start()) + 1) + 1
-        raise OntologyError(f"{path}:{line}:{column}: XML entity declarations are not allowed in an OWL file "
-                            f"(write the names out)")
+        line, column = _line_column(text, entity.start())
+        raise OntologyError(f"{path}:{line}:{column}: XML entity declarations and external DTDs are not allowed "
+                            f"in an OWL file (write the names out)")
     suffix = Path(path).suffix.lower()
-    fmt = {".ttl": "turtle", ".n3": "n3", ".nt": "nt", ".jsonld": "json-ld"}.get(suffix, "xml")
+    fmt = {".ttl": "turtle", ".n3": "n3", ".nt": "nt", ".jsonld": "json-ld", ".json": "json-ld"}.get(suffix, "xml")
+    if fmt == "json-ld":
+        _check_contexts(text, str(path))
     graph = rdflib.Graph()
     graph.parse(data=text, format=fmt, publicID=Path(path).resolve().as_uri())
     onto = Ontology(dict(base.parents), dict(base.kinds)) if base is not None else Ontology()

@@ -13,8 +13,9 @@ import math
 from pathlib import Path
 
 from semplan.world.scene import RobotSpec, SceneError
-from semplan.world.simulation.bullet import pb
+from semplan.world.simulation.bullet import pb, pybullet_data
 from semplan.world.simulation.contacts import first_contact
+from semplan.world.simulation.models import checked_model
 from semplan.world.spatial.reachability import (
     ArmModel,
     Reachability,
@@ -49,8 +50,9 @@ class RobotBody:
         visual = pb.createVisualShape(pb.GEOM_BOX, halfExtents=(hx, hy, h), rgbaColor=(0.3, 0.3, 0.35, 1),
                                       **cid) if visuals else -1
         self.base = pb.createMultiBody(0, shape, visual, (0, 0, h), **cid)
+        model = checked_model(spec.model, pybullet_data.getDataPath(), "robot.model", source)
         try:
-            self.arm = pb.loadURDF(spec.model, (0, 0, spec.arm_height), useFixedBase=True,
+            self.arm = pb.loadURDF(model, (0, 0, spec.arm_height), useFixedBase=True,
                                    flags=0 if visuals else pb.URDF_IGNORE_VISUAL_SHAPES, **cid)
         except pb.error:
             raise SceneError(f"{source}: robot.model: cannot load {spec.model!r} (a pybullet_data "

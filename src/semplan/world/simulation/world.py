@@ -19,6 +19,7 @@ from semplan.world.simulation.bullet import connect, pb, pybullet_data
 from semplan.world.simulation.calibration import rests
 from semplan.world.simulation.contacts import Box, aabb
 from semplan.world.simulation.display import DisplayError, display_problem
+from semplan.world.simulation.models import checked_model
 from semplan.world.spatial.navigation import (
     CornerGraph,
     DistanceTree,
@@ -180,8 +181,10 @@ class World:
 
     # -- building ---------------------------------------------------------------------------
     def _load(self, model: str, pos: tuple, yaw: float, scale: float, fixed: bool, what: str) -> int:
+        path = checked_model(self.scene.model_path(model), pybullet_data.getDataPath(), what, self.scene.source,
+                             self.scene.folder)
         try:
-            return pb.loadURDF(self.scene.model_path(model), pos, yaw_quat(yaw), useFixedBase=fixed,
+            return pb.loadURDF(path, pos, yaw_quat(yaw), useFixedBase=fixed,
                                globalScaling=scale, flags=0 if self.visuals else pb.URDF_IGNORE_VISUAL_SHAPES,
                                **self.cid)
         except pb.error:
