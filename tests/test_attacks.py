@@ -527,3 +527,87 @@ def test_a_robot_model_that_is_a_folder_is_refused(tmp_path):
     scene = _scene_with(tmp_path, "models/serving-tray.urdf", robot=str(tmp_path / "arm"))
     result = runner.invoke(app, ["run", "--program", "examples/trips.lisp", "--scene", str(scene)])
     assert result.exit_code == 2 and "robot.model: the model" in result.stderr
+
+
+# -- 8, 12. names and references: exact, printable, bounded; store rm and vacuum -------------------------
+
+def test_wildcards_in_a_reference_match_nothing(store_url):
+    for ref in ("%", "_", "%%", "f%", "_irst"):
+        result = runner.invoke(app, ["export", ref, "--db", store_url])
+        assert result.exit_code == 2 and "no such exploration" in result.stderr, ref
+    assert runner.invoke(app, ["export", "first", "--db", store_url]).exit_code == 0
+
+
+@pytest.mark.parametrize("name,expected", [
+    ("latest", "reserved"), ("LATEST", "reserved"), ("", "empty or blank"), ("   ", "empty or blank"),
+    ("a\x1b[2Jb", "control character U+001B"), ("two\nlines", "control character U+000A"),
+    ("x" * 201, "at most 200"),
+])
+def test_names_an_exploration_cannot_have(tmp_path, name, expected):
+    db = tmp_path / "n.sqlite"
+    result = runner.invoke(app, ["explore", "examples/set-table-for-four-tray.semspec", "--runs", "1",
+                                 "--db", f"sqlite:///{db}", "--name", name])
+    assert result.exit_code == 2 and expected in result.stderr
+    from semplan.traces.store import StoreError
+
+    store = TraceStore(f"sqlite:///{tmp_path / 'api.sqlite'}")
+    try:
+        with pytest.raises(StoreError, match=expected.split()[0]):
+            store.create_exploration("s", "(x)", "kitchen", {}, "null", 0, 1, name=name)
+    finally:
+        store.close()
+
+
+def test_control_characters_in_a_store_never_reach_the_terminal(store_url):
+    store = TraceStore(store_url)
+    try:
+        with store.engine.begin() as conn:
+            conn.exec_driver_sql("UPDATE explorations SET scene = 'k\x1b]0;owned\x07\x1b[2J'")
+    finally:
+        store.close()
+    result = _query(store_url, "SELECT scene FROM explorations")
+    assert result.exit_code == 0 and "\x1b" not in result.stdout and "\\x1b" in result.stdout
+
+
+def test_a_long_reference_is_an_error_not_a_crash(store_url):
+    result = runner.invoke(app, ["export", "a" * 60_000, "--db", store_url])
+    assert result.exit_code == 2 and "a reference of 60000 characters" in result.stderr
+    result = _query(store_url, "--exploration", "b" * 60_000, "SELECT * FROM runs WHERE exploration = :exploration")
+    assert result.exit_code == 2 and "at most 200" in result.stderr
+
+
+def test_a_run_id_past_the_integers_is_exit_2(store_url):
+    result = runner.invoke(app, ["show", "99999999999999999999", "--db", store_url])
+    assert result.exit_code == 2
+
+
+def test_store_rm_removes_one_exploration_only_with_yes(store_url):
+    store = TraceStore(store_url)
+    other = store.create_exploration("spec", "(y)", "kitchen", {}, "null", 0, 1, name="second")
+    store.save({**_record(0), "exploration": other})
+    store.close()
+    refused = runner.invoke(app, ["store", "rm", "first", "--db", store_url])
+    assert refused.exit_code == 2 and "add --yes" in refused.stderr and _runs(store_url) == 2
+    assert runner.invoke(app, ["store", "rm", "latest", "--yes", "--db", store_url]).exit_code == 2
+    assert runner.invoke(app, ["store", "rm", "%", "--yes", "--db", store_url]).exit_code == 2
+    done = runner.invoke(app, ["store", "rm", "first", "--yes", "--db", store_url])
+    assert done.exit_code == 0 and "removed exploration" in done.stdout and "2 runs" in done.stdout
+    listed = runner.invoke(app, ["store", "ls", "--json", "--db", store_url])
+    import json
+
+    assert [e["name"] for e in json.loads(listed.stdout)] == ["second"]
+    assert _query(store_url, "SELECT COUNT(*) AS n FROM runs", "--json").stdout.count('"n": 1') == 1
+    assert runner.invoke(app, ["store", "vacuum", "--db", store_url]).exit_code == 0
+
+
+def test_vacuum_gives_the_space_back(tmp_path):
+    url = f"sqlite:///{tmp_path / 'v.sqlite'}"
+    store = TraceStore(url)
+    key = store.create_exploration("spec", "(x)", "kitchen", {}, "null", 0, 1, name="big")
+    store.save({**_record(0), "exploration": key, "program": "x" * 3_000_000})
+    store.close()
+    before = (tmp_path / "v.sqlite").stat().st_size
+    assert runner.invoke(app, ["store", "rm", "big", "--yes", "--db", url]).exit_code == 0
+    result = runner.invoke(app, ["store", "vacuum", "--db", url])
+    assert result.exit_code == 0 and "bytes freed" in result.stdout
+    assert (tmp_path / "v.sqlite").stat().st_size < before / 4

@@ -37,6 +37,8 @@ COMMANDS: dict[str, tuple[str, str]] = {
                                       "adjustments from them."),
     "demo": ("semplan.cli.demo", "The paper's experiment (section 4.2): Table 1, the 2+2 against 3+1 test, "
                                  "the no-tray baseline and the follow-up."),
+    "store": ("semplan.cli.storage", "Look after the trace store: list explorations, remove one (rm NAME --yes), "
+                                     "vacuum."),
     "bench": ("semplan.cli.bench", "Measure the performance figures beside their targets (met / not met), "
                                      "with the PyBullet floor."),
 }

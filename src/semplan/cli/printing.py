@@ -182,7 +182,15 @@ def cell(v: Any, digits: int = 2) -> str:
         return "-"
     if isinstance(v, float):
         return f"{v:.{digits}f}"
-    return str(v)
+    return visible(str(v))
+
+
+def visible(text: str) -> str:
+    """``text`` with its control characters (ESC, newlines, ...) written as escapes: stored text never
+    reaches the terminal raw."""
+    if text.isprintable():
+        return text
+    return "".join(c if c.isprintable() else c.encode("unicode_escape").decode("ascii") for c in text)
 
 
 def explored(spec: Spec, options: ExploreOptions, quiet: bool = False) -> Exploration:

@@ -16,7 +16,7 @@ from semplan.traces.store import DEFAULT_URL, tree_from_rows
 
 @app.command("show")
 def show_command(
-    run_id: Annotated[int, typer.Argument(help="A run's id in the trace store (semplan query "
+    run_id: Annotated[int, typer.Argument(min=0, max=2**63 - 1, help="A run's id in the trace store (semplan query "
                                                 "\"SELECT id, seed, pattern FROM runs\").")],
     db: DbOption = DEFAULT_URL,
     as_json: Annotated[bool, typer.Option("--json", help="Print the task tree as JSON.")] = False,

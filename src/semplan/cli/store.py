@@ -9,7 +9,7 @@ from datetime import datetime
 from decimal import Decimal
 from typing import Any
 
-from semplan.traces.store import TraceStore, name_taken
+from semplan.traces.store import TraceStore, check_name, name_taken
 
 
 def natural_value(row: dict[str, Any]) -> str:
@@ -23,6 +23,8 @@ def natural_value(row: dict[str, Any]) -> str:
 def check_store(db: str, name: str | None = None, overwrite: bool = False) -> None:
     """Exit 2 now, before any work, if the trace store at ``db`` cannot be opened for writing, or
     already holds an exploration called ``name`` (and it is not to be overwritten)."""
+    if name is not None:
+        check_name(name)
     store = TraceStore(db)
     try:
         found = store.exploration_row(name) if name and not overwrite else None

@@ -9,7 +9,7 @@ import json
 from collections.abc import Iterator
 from datetime import datetime
 from pathlib import Path
-from typing import Any, TextIO
+from typing import IO, Any, TextIO
 
 from semplan.errors import SemplanError
 from semplan.outputs import open_output, replacing
@@ -72,7 +72,7 @@ def write_export(records: list[dict[str, Any]], fmt: str, target: Path | TextIO)
         _write_text(records, fmt, target)
 
 
-def _write_text(records: list[dict[str, Any]], fmt: str, handle: TextIO) -> None:
+def _write_text(records: list[dict[str, Any]], fmt: str, handle: TextIO | IO[Any]) -> None:
     if fmt == "jsonl":
         for record in records:
             handle.write(json.dumps(record, sort_keys=False) + "\n")

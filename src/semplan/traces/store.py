@@ -64,6 +64,32 @@ class StoreError(SemplanError):
         return str(self)
 
 
+RESERVED_NAMES = ("latest",)   # a reference that means something else: the newest exploration
+MAX_NAME = 200                 # the explorations.name column's width; longer references are refused
+
+
+def check_name(name: str) -> None:
+    """A ``StoreError`` for a name an exploration cannot have: empty or blank, reserved (``latest``),
+    longer than ``MAX_NAME`` or holding control characters (they would reach a terminal raw)."""
+    if not name.strip():
+        raise StoreError(f"--name {name!r}: an exploration's name cannot be empty or blank")
+    if name.strip().lower() in RESERVED_NAMES:
+        raise StoreError(f"--name {name}: reserved ({name.strip().lower()} means the newest exploration); "
+                         f"choose another name")
+    if len(name) > MAX_NAME:
+        raise StoreError(f"--name: {len(name)} characters; an exploration's name is at most {MAX_NAME}")
+    bad = next((c for c in name if not c.isprintable()), None)
+    if bad is not None:
+        raise StoreError(f"--name {name!r}: holds the control character U+{ord(bad):04X}; names are printable text")
+
+
+def check_reference(ref: str) -> None:
+    """A ``StoreError`` for a reference (id, id prefix, name, ``latest``) no exploration can have."""
+    if len(ref) > MAX_NAME:
+        raise StoreError(f"exploration {ref[:40]!r}...: a reference of {len(ref)} characters; an id, id prefix "
+                         f"or name is at most {MAX_NAME}")
+
+
 def name_taken(name: str, key: str) -> StoreError:
     """The error for a new exploration whose name exploration ``key`` already has."""
     return StoreError(f"an exploration named {name!r} exists ({key}): --resume {name} continues it, "
@@ -140,6 +166,8 @@ class TraceStore:
                            runs: int, name: str | None = None) -> str:
         """Register a new exploration and return its id; a ``name`` already taken is a ``StoreError``."""
         key = uuid.uuid4().hex[:12]
+        if name is not None:
+            check_name(name)
         try:
             with self.engine.begin() as conn:
                 if name is not None:
@@ -155,13 +183,29 @@ class TraceStore:
         return key
 
     def delete_exploration(self, key: str) -> None:
-        """Remove one exploration with its runs, tasks and events (only ``--overwrite`` asks for this)."""
+        """Remove one exploration with its runs, tasks and events (``--overwrite`` and ``semplan store rm``
+        ask for this; nothing else deletes)."""
         with self.engine.begin() as conn:
             ids = select(runs.c.id).where(runs.c.exploration == key)
             conn.execute(delete(tasks).where(tasks.c.run_id.in_(ids)))
             conn.execute(delete(events).where(events.c.run_id.in_(ids)))
             conn.execute(delete(runs).where(runs.c.exploration == key))
             conn.execute(delete(explorations).where(explorations.c.key == key))
+
+    def vacuum(self) -> int:
+        """Give the space of deleted rows back to the file system (SQLite's VACUUM, PostgreSQL's VACUUM);
+        the bytes the SQLite file shrank by (0 elsewhere)."""
+        size = self._file_size()
+        with self.engine.connect().execution_options(isolation_level="AUTOCOMMIT") as conn:
+            conn.exec_driver_sql("VACUUM")
+        return max(0, size - self._file_size())
+
+    def _file_size(self) -> int:
+        database = self.engine.url.database if self.engine.dialect.name == "sqlite" else None
+        try:
+            return os.path.getsize(database) if database and database != ":memory:" else 0
+        except OSError:
+            return 0
 
     def set_runs(self, key: str, runs_per_value: int) -> None:
         """Record that exploration ``key`` now asks for ``runs_per_value`` seeds (a resume may extend it)."""
@@ -201,8 +245,9 @@ class TraceStore:
             return dict(found._mapping) if found is not None else None
 
     def exploration_row(self, ref: str) -> dict[str, Any] | None:
-        """The exploration named ``ref``, or whose id is ``ref`` or starts with it (``latest``: the
-        newest); ``None`` if none or several match."""
+        """The exploration named ``ref`` exactly, or whose id is ``ref`` or starts with it (``latest``: the
+        newest); ``None`` if none or several match. ``%`` and ``_`` are themselves, never wildcards."""
+        check_reference(ref)
         with self.engine.connect() as conn:
             if ref == "latest":
                 query = select(explorations).order_by(explorations.c.created.desc()).limit(1)
@@ -210,7 +255,9 @@ class TraceStore:
                 named = conn.execute(select(explorations).where(explorations.c.name == ref)).first()
                 if named is not None:
                     return dict(named._mapping)
-                query = select(explorations).where(explorations.c.key.startswith(ref)).limit(2)
+                if not ref or not all(c in "0123456789abcdef" for c in ref):
+                    return None   # ids are lowercase hexadecimal
+                query = select(explorations).where(explorations.c.key.startswith(ref, autoescape=True)).limit(2)
             found = [dict(r._mapping) for r in conn.execute(query)]
             return found[0] if len(found) == 1 else None
 
