@@ -611,3 +611,72 @@ def test_vacuum_gives_the_space_back(tmp_path):
     result = runner.invoke(app, ["store", "vacuum", "--db", url])
     assert result.exit_code == 0 and "bytes freed" in result.stdout
     assert (tmp_path / "v.sqlite").stat().st_size < before / 4
+
+
+# -- 12. the lower items: a locked store, a WAL store -----------------------------------------------------
+
+def test_timeout_bounds_the_wait_for_a_locked_store(tmp_path):
+    import sqlite3
+
+    url = f"sqlite:///{tmp_path / 'l.sqlite'}"
+    TraceStore(url).close()
+    holder = sqlite3.connect(tmp_path / "l.sqlite", isolation_level=None)
+    holder.execute("BEGIN EXCLUSIVE")
+    try:
+        start = time.monotonic()
+        result = _query(url, "--timeout", "1", "SELECT COUNT(*) FROM runs")
+        assert result.exit_code == 2 and "locked" in result.stderr
+        assert time.monotonic() - start < 8
+    finally:
+        holder.execute("ROLLBACK")
+        holder.close()
+
+
+def test_a_query_on_a_wal_store_leaves_no_files(tmp_path):
+    import sqlite3
+
+    url = f"sqlite:///{tmp_path / 'w.sqlite'}"
+    store = TraceStore(url)
+    store.create_exploration("s", "(x)", "kitchen", {}, "null", 0, 1, name="w")
+    store.close()
+    connection = sqlite3.connect(tmp_path / "w.sqlite")
+    connection.execute("PRAGMA journal_mode=WAL")
+    connection.close()
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["w.sqlite"]
+    assert _query(url, "SELECT COUNT(*) FROM explorations").exit_code == 0
+    assert runner.invoke(app, ["export", "w", "--db", url]).exit_code == 0
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["w.sqlite"]
+
+
+def test_a_lexicon_value_that_is_not_a_word_is_refused(tmp_path):
+    lexicon = tmp_path / "mine.yaml"
+    for body, where in (("nouns:\n  bowl: {a: 1}\n", "nouns.bowl: expected a word, got a mapping"),
+                        ("nouns:\n  bowl: [x, y]\n", "nouns.bowl: expected a word, got a list"),
+                        ("generic: [[thing]]\n", "generic: expected a word, got a list")):
+        lexicon.write_text(body)
+        result = runner.invoke(app, ["parse", "--lexicon", str(lexicon), "bring me the bowl"])
+        assert result.exit_code == 2 and where in result.stderr, result.stderr
+
+
+def test_an_error_about_a_long_sentence_stays_a_line_long():
+    result = runner.invoke(app, ["parse", "pick up the " + "cup " * 20_000 + "zzzq"])
+    assert result.exit_code == 2 and "unknown word 'zzzq'" in result.stderr
+    assert len(result.stderr) < 2000
+    word = runner.invoke(app, ["parse", "pick up the " + "x" * 100_000])
+    assert word.exit_code == 2 and len(word.stderr) < 2000
+
+
+# -- 6. the report's data cannot close or comment out its script (fixed before; held here end to end) -----
+
+def test_a_report_of_a_hostile_program_keeps_its_script(store_url, tmp_path):
+    store = TraceStore(store_url)
+    try:
+        with store.engine.begin() as conn:
+            conn.exec_driver_sql("UPDATE explorations SET source = '(print \"<!--<script></script>\")'")
+    finally:
+        store.close()
+    page = tmp_path / "r.html"
+    result = runner.invoke(app, ["report", "first", "--db", store_url, "-o", str(page)])
+    assert result.exit_code == 0, result.stderr
+    text = page.read_text()
+    assert "<!--<script>" not in text and text.count("</script>") == text.count("<script")

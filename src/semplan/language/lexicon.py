@@ -31,9 +31,21 @@ class SentenceError(SemplanError, ValueError):
         super().__init__(self.describe())
 
     def describe(self) -> str:
+        message = _shortened(self.message, 400)
         if self.position is None or not self.sentence:
-            return self.message
-        return f"{self.message}\n  {self.sentence}\n  {' ' * self.position}^"
+            return message
+        start = max(0, self.position - 60)   # the sentence around the place, a line long
+        end = min(len(self.sentence), self.position + 60)
+        before, after = ("..." if start else ""), ("..." if end < len(self.sentence) else "")
+        return (f"{message}\n  {before}{self.sentence[start:end]}{after}\n"
+                f"  {' ' * (len(before) + self.position - start)}^")
+
+
+def _shortened(text: str, most: int) -> str:
+    """``text`` with its middle left out when it is longer than ``most`` characters."""
+    if len(text) <= most:
+        return text
+    return f"{text[:most // 2]} ... ({len(text) - most} characters) ... {text[-most // 2:]}"
 
 
 @dataclass(frozen=True)
@@ -130,12 +142,18 @@ class Lexicon:
             value = data.get(name) or {}
             if not isinstance(value, dict):
                 raise SentenceError(f"{source}: {name}: expected a mapping")
+            for word, meaning in value.items():   # words, and (but in these) words as their meanings
+                _scalar(source, name, word, word)
+                if name not in ("verbs", "names", "determiners", "plurals"):
+                    _scalar(source, f"{name}.{word}", meaning, word)
             return value
 
         def listing(name: str) -> list:
             value = data.get(name) or []
             if not isinstance(value, list):
                 raise SentenceError(f"{source}: {name}: expected a list")
+            for word in value:
+                _scalar(source, name, word, word)
             return value
 
         try:
@@ -462,6 +480,14 @@ def _demonstratives(tokens: list[Token]) -> list[Token]:
             continue
         out.append(t)
     return out
+
+
+def _scalar(source: str, where: str, value: Any, word: Any) -> None:
+    """A lexicon's word or meaning is a word (text or a number), never a mapping or list (whose Python
+    text would otherwise land in semspecs)."""
+    if isinstance(value, dict | list | tuple) or value is None:
+        shown = "nothing" if value is None else "a mapping" if isinstance(value, dict) else "a list"
+        raise SentenceError(f"{source}: {where}: expected a word, got {shown}")
 
 
 def load_lexicon(extra: str | Path | None = None, shipped: bool = True) -> Lexicon:

@@ -151,6 +151,7 @@ class TraceStore:
         """``wait``: how long a read-only store waits for another process's lock (SQLite)."""
         self.url = url
         self.readonly = readonly
+        self._tidy = _wal_files_to_tidy(url) if readonly else None
         try:
             self.engine: Engine = readonly_engine(url, wait) if readonly else writable_engine(url)
             if readonly:
@@ -349,6 +350,39 @@ class TraceStore:
 
     def close(self) -> None:
         self.engine.dispose()
+        if self._tidy is not None and any(Path(f"{self._tidy}{s}").exists() for s in ("-wal", "-shm")):
+            # a read-only connection to a WAL store leaves -wal and -shm behind (it may not checkpoint):
+            # closing one ordinary connection lets SQLite remove them, if no one else has the store open
+            try:
+                tidy = sqlite3.connect(self._tidy, timeout=1)
+                try:
+                    tidy.execute("SELECT COUNT(*) FROM sqlite_master").fetchall()
+                finally:
+                    tidy.close()
+            except sqlite3.Error:
+                pass
+
+
+def _wal_files_to_tidy(url: str) -> str | None:
+    """A SQLite store's path when it is in WAL mode and no -wal or -shm file is there yet (nobody has it
+    open): the files this process's read-only connection makes are then its own to have removed."""
+    try:
+        parsed = make_url(url)
+    except ArgumentError:
+        return None
+    database = parsed.database if parsed.get_backend_name() == "sqlite" else None
+    if not database or database == ":memory:" or database.startswith("file:"):
+        return None
+    path = Path(database).expanduser()
+    try:
+        with path.open("rb") as handle:
+            header = handle.read(20)
+    except OSError:
+        return None
+    wal_mode = len(header) == 20 and header[:16] == b"SQLite format 3\x00" and header[18] == 2
+    if not wal_mode or any(Path(f"{path}{s}").exists() for s in ("-wal", "-shm")):
+        return None
+    return str(path) if os.access(path, os.W_OK) and os.access(path.parent, os.W_OK) else None
 
 
 def _draw(result: Any, limit: int | None, deadline: float, seconds: float, max_bytes: int) -> list[tuple]:
