@@ -680,3 +680,193 @@ def test_a_report_of_a_hostile_program_keeps_its_script(store_url, tmp_path):
     assert result.exit_code == 0, result.stderr
     text = page.read_text()
     assert "<!--<script>" not in text and text.count("</script>") == text.count("<script")
+
+
+# -- further attacks, as a table: each ends within 30 s with exit 1 or 2 and a located message, in bounded
+# memory, writing nothing but its named outputs (run in a process of its own: its peak RSS is its own) ----
+
+KITCHEN = Path("src/semplan/data/scenes/kitchen.yaml").resolve().read_text()
+BOMB = "a: &a [x, x, x, x, x, x, x, x, x, x]\n" + "".join(
+    f"{c}: &{c} [*{p}, *{p}, *{p}, *{p}, *{p}, *{p}, *{p}, *{p}, *{p}, *{p}]\n"
+    for p, c in zip("abcdefgh", "bcdefghi"))
+DEEP_CALLS = "(defun f (n) (f (+ n 1))) (f 0)"
+STORE_QUERY = ["query", "--db", "sqlite:///runs.sqlite"]
+
+# (name, arguments, files to write first, the message's pattern: where, and what)
+ATTACKS = [
+    # store queries
+    ("query-attach-second", STORE_QUERY + ["SELECT 1; ATTACH DATABASE 'x.db' AS x"], {}, r"query:1:11: a second"),
+    ("query-attach", STORE_QUERY + ["ATTACH DATABASE 'x.db' AS x"], {}, r"only SELECT"),
+    ("query-vacuum-into", STORE_QUERY + ["VACUUM INTO 'copy.db'"], {}, r"only SELECT"),
+    ("query-with-vacuum", STORE_QUERY + ["WITH a AS (SELECT 1) SELECT 1; VACUUM INTO 'c.db'"], {}, r"query:1:\d+"),
+    ("query-load-extension", STORE_QUERY + ["SELECT load_extension('/tmp/x.so')"], {}, r"query failed: not authorized"),
+    ("query-pragma-write", STORE_QUERY + ["SELECT * FROM pragma_journal_mode('delete')"], {}, r"query failed"),
+    ("query-endless-cte", STORE_QUERY + ["--timeout", "1", "WITH RECURSIVE c(x) AS (SELECT 1 UNION ALL SELECT x + 1 "
+                                         "FROM c) SELECT COUNT(*) FROM c"], {}, r"time limit of 1 s"),
+    ("query-huge-blob", STORE_QUERY + ["SELECT randomblob(2000000000)"], {}, r"more than \d+ bytes"),
+    ("query-huge-zeroblob", STORE_QUERY + ["SELECT length(zeroblob(500000000))"], {}, r"more than \d+ bytes"),
+    ("query-many-rows-bytes", STORE_QUERY + ["--max-bytes", "5000", "--limit", "100000", "WITH RECURSIVE c(x) AS "
+                                             "(SELECT 1 UNION ALL SELECT x + 1 FROM c) SELECT x FROM c"], {},
+     r"more than 5000 bytes"),
+    ("query-unclosed-comment", STORE_QUERY + ["SELECT 1 /* ; DELETE FROM runs"], {}, r"query:1:10: this comment"),
+    ("query-unclosed-string", STORE_QUERY + ["SELECT 'a; DELETE FROM runs"], {}, r"query:1:8: this quoted text"),
+    ("query-missing-parameter", STORE_QUERY + ["SELECT * FROM runs WHERE id = :nothing"], {}, r"query failed"),
+    ("query-wildcard-exploration", STORE_QUERY + ["--exploration", "%", "SELECT * FROM runs WHERE exploration = "
+                                                  ":exploration"], {}, r"--exploration %: no such exploration"),
+    ("query-no-store", ["query", "--db", "sqlite:///missing.sqlite", "SELECT 1"], {}, r"missing.sqlite: no such"),
+    ("query-not-a-store", ["query", "--db", "sqlite:///prog.lisp", "SELECT 1"], {"prog.lisp": "(+ 1 2)"},
+     r"prog.lisp"),
+    ("query-closed-port", ["query", "--db", "postgresql+psycopg://u:p@127.0.0.1:9/x", "SELECT 1"], {},
+     r"127.0.0.1:9/x: cannot open"),
+    ("query-unknown-driver", ["query", "--db", "nosuchdb://x/y", "SELECT 1"], {}, r"nosuchdb://x/y"),
+    # programs
+    ("program-endless-recursion", ["eval", "-e", DEEP_CALLS], {}, r"stack-exhausted.*\n\s+at: top-level > f"),
+    ("program-shared-print", ["--limit", "output=100000", "eval", "-e", SHARED + " (print *big*)"], {},
+     r"output-exhausted"),
+    ("program-hoard", ["--limit", "memory=3e8", "eval", "-e", "(defun dbl (x n) (if (= n 0) x (dbl (append x x) "
+                       "(- n 1)))) (defun h (acc n) (h (cons (dbl (list n) 18) acc) (+ n 1))) (h nil 0)"], {},
+     r"memory-exhausted"),
+    ("program-huge-integer", ["eval", "-e", "(expt 7 (expt 7 7))"], {}, r"resource-exhausted: expt"),
+    ("program-doubling-string", ["eval", "-e", "(defun s (x) (s (format nil \"~a~a\" x x))) (s \"ab\")"], {},
+     r"output-exhausted.*\n\s+at: top-level > s"),
+    ("program-unclosed", ["eval", "prog.lisp"], {"prog.lisp": "(defun f (x)\n  (+ x 1)\n"}, r"prog.lisp:1:1: unclosed"),
+    ("program-nesting", ["eval", "prog.lisp"], {"prog.lisp": "(" * 5000 + ")" * 5000},
+     r"prog.lisp:1:\d+: nested more than 400"),
+    ("program-too-large", ["--limit", "file_bytes=1000", "eval", "prog.lisp"], {"prog.lisp": "1 " * 2000},
+     r"prog.lisp: larger than 1000 bytes"),
+    ("program-not-utf8", ["eval", "prog.lisp"], {"prog.lisp": b"(print \"\xff\xfe\")"}, r"prog.lisp:1:\d+: not UTF-8"),
+    ("program-python-escape", ["eval", "-e", "(__import__ \"os\")"], {}, r"unknown-function __import__"),
+    ("program-attribute", ["eval", "-e", "(funcall 'car.__class__ nil)"], {}, r"at: top-level"),
+    ("program-retry-forever", ["eval", "-e", "(with-failure-handling ((failure (e) (retry))) (fail object-not-found))"],
+     {}, r"at: top-level"),
+    ("program-handler-loop", ["--limit", "seconds=2", "eval", "-e", "(defun l () (with-failure-handling "
+                              "((resource-exhausted (e) (l))) (l))) (l)"], {}, r"at: top-level"),
+    ("program-printing-loop", ["--limit", "output=100000", "eval", "-e", "(defun p (n) (princ \"xxxxxxxxxx\") "
+                               "(p (+ n 1))) (p 0)"], {}, r"output-exhausted|stack-exhausted"),
+    ("program-deep-data-json", ["--limit", "output=100000", "eval", "--json", "-e", "(defun nest (x n) (if (= n 0) x "
+                                "(nest (list x x) (- n 1)))) (defun f (x) 1) (f (nest 1 40))"], {}, r"output-exhausted"),
+    # limits themselves
+    ("limit-depth-past-stack", ["--limit", "depth=1e9", "eval", "-e", "1"], {}, r"--limit depth=1000000000: this "),
+    ("limit-negative", ["--limit", "steps=-1", "eval", "-e", "1"], {}, r"--limit 'steps=-1': expected a positive"),
+    ("limit-nan", ["--limit", "seconds=nan", "eval", "-e", "1"], {}, r"--limit 'seconds=nan'"),
+    ("limit-unknown", ["--limit", "bogus=1", "eval", "-e", "1"], {}, r"--limit 'bogus=1': expected NAME=VALUE"),
+    # rule files
+    ("rules-unclosed", ["interpret", "-f", "{examples}/add.semspec", "-r", "bad.rules"], {"bad.rules": "(:- [(:a . ?x)"},
+     r"bad.rules:1:\d+"),
+    ("rules-cycle", ["interpret", "-f", "{examples}/add.semspec", "--no-shipped-rules", "-r", "cycle.rules"],
+     {"cycle.rules": "(:- [(:a . arithmetic-op) ...] [(:a . other-op) ...])\n"
+                     "(:- [(:a . other-op) ...] [(:a . arithmetic-op) ...])\n"}, r"cycle.rules:\d+"),
+    ("rules-device", ["--limit", "file_bytes=1000", "interpret", "-f", "{examples}/add.semspec", "-r", "/dev/zero"],
+     {}, r"/dev/zero"),
+    ("rules-python-in-consequent", ["interpret", "-f", "{examples}/add.semspec", "--no-shipped-rules", "-r", "py.rules"],
+     {"py.rules": "(:- [(:a . ?x) ...] [(:fn . ,(__import__ \"os\")) (:args . nil)])\n"}, r"py.rules:1:\d+"),
+    # scenes
+    ("scene-yaml-bomb", ["parse", "--scene", "bomb.yaml", "pick up the cup"], {"bomb.yaml": BOMB},
+     r"bomb.yaml:\d+:\d+: .*more than"),
+    ("scene-recursive-alias", ["parse", "--scene", "loop.yaml", "pick up the cup"],
+     {"loop.yaml": "name: &n [*n]\n"}, r"loop.yaml"),
+    ("scene-many-objects", ["parse", "--scene", "many.yaml", "pick up the cup"],
+     {"many.yaml": KITCHEN.replace("repeat: cups\n    name: cup-{i}", "repeat: 1000000\n    name: cup-{i}")},
+     r"many.yaml:\d+:\d+"),
+    ("scene-nan-pose", ["parse", "--scene", "nan.yaml", "pick up the cup"],
+     {"nan.yaml": KITCHEN.replace("pose: [-1.6, 0.0, 0.0]", "pose: [.nan, 0.0, 0.0]")}, r"nan.yaml:\d+:\d+"),
+    ("scene-not-a-mapping", ["parse", "--scene", "list.yaml", "pick up the cup"], {"list.yaml": "[1, 2]\n"},
+     r"list.yaml"),
+    ("scene-model-device", ["run", "--program", "{examples}/trips.lisp", "--scene", "dev.yaml"],
+     {"dev.yaml": KITCHEN.replace("model: models/serving-tray.urdf", "model: /dev/zero")},
+     r"dev.yaml: object tray: the model '/dev/zero' is not a regular file"),
+    # lexicons
+    ("lexicon-mapping-value", ["parse", "--lexicon", "lex.yaml", "bring me the bowl"],
+     {"lex.yaml": "nouns:\n  bowl: {a: 1}\n"}, r"lex.yaml: nouns.bowl: expected a word"),
+    ("lexicon-bomb", ["parse", "--lexicon", "lex.yaml", "pick up the cup"], {"lex.yaml": BOMB},
+     r"lex.yaml:\d+:\d+"),
+    ("lexicon-unknown-section", ["parse", "--lexicon", "lex.yaml", "pick up the cup"],
+     {"lex.yaml": "spells: {x: y}\n"}, r"lex.yaml: unknown section 'spells'"),
+    ("sentence-long-word", ["parse", "pick up the " + "q" * 100_000], {}, r"unknown word"),
+    # ontologies
+    ("ontology-remote-context", ["interpret", "-f", "{examples}/add.semspec", "-r", "{examples}/arithmetic.rules",
+                                 "--ontology", "o.jsonld"],
+     {"o.jsonld": '{"@context": "http://127.0.0.1:9/c", "@id": "http://x/A"}'}, r"o.jsonld:1:\d+: the JSON-LD"),
+    ("ontology-entity", ["interpret", "-f", "{examples}/add.semspec", "-r", "{examples}/arithmetic.rules",
+                         "--ontology", "o.owl"],
+     {"o.owl": '<?xml version="1.0"?>\n<!DOCTYPE r [<!ENTITY a "aaaa">]>\n<r>&a;</r>'}, r"o.owl:2:1"),
+    ("ontology-bad-turtle", ["interpret", "-f", "{examples}/add.semspec", "-r", "{examples}/arithmetic.rules",
+                             "--ontology", "o.ttl"], {"o.ttl": "@prefix x: <http://x/ .\nx:a x:b"},
+     r"o.ttl: cannot read the OWL file"),
+    # CLI options and writers
+    ("explore-zero-runs", ["explore", "{examples}/set-table-for-four-tray.semspec", "--runs", "0", "--db",
+                           "sqlite:///e.sqlite"], {}, r"--runs|runs must be"),
+    ("explore-many-workers", ["explore", "{examples}/set-table-for-four-tray.semspec", "--workers", "100000",
+                              "--db", "sqlite:///e.sqlite"], {}, r"--workers 100000"),
+    ("explore-name-latest", ["explore", "{examples}/set-table-for-four-tray.semspec", "--name", "latest",
+                             "--db", "sqlite:///e.sqlite"], {}, r"--name latest: reserved"),
+    ("explore-plot-text", ["explore", "{examples}/set-table-for-four-tray.semspec", "--plot", "p.txt",
+                           "--db", "sqlite:///e.sqlite"], {}, r"--plot p.txt: the suffix '.txt'"),
+    ("export-unknown-format", ["export", "first", "--db", "sqlite:///runs.sqlite", "--format", "xml"], {},
+     r"--format xml"),
+    ("export-no-folder", ["export", "first", "--db", "sqlite:///runs.sqlite", "-o", "no/such/x.csv"], {},
+     r"no/such/x.csv: the folder no/such does not exist"),
+    ("report-full-disk", ["report", "first", "--db", "sqlite:///runs.sqlite", "-o", "/dev/full"], {},
+     r"/dev/full: cannot be written"),
+    ("show-negative", ["show", "-5", "--db", "sqlite:///runs.sqlite"], {}, r"-5|No such option"),
+    ("store-rm-wildcard", ["store", "rm", "f%", "--yes", "--db", "sqlite:///runs.sqlite"], {},
+     r"store rm f%: no such exploration"),
+]
+
+
+@pytest.fixture(scope="module")
+def attack_store(tmp_path_factory):
+    """A small store every attack that needs one gets a copy of."""
+    path = tmp_path_factory.mktemp("store") / "runs.sqlite"
+    store = TraceStore(f"sqlite:///{path}")
+    key = store.create_exploration("spec", "(x)", "kitchen", {}, "null", 0, 2, name="first")
+    for seed in (0, 1):
+        store.save({**_record(seed), "exploration": key})
+    store.close()
+    return path
+
+
+def _tree(folder: Path) -> dict[str, float]:
+    return {str(p.relative_to(folder)): p.stat().st_mtime for p in folder.rglob("*")}
+
+
+@pytest.mark.parametrize("name,args,files,where", ATTACKS, ids=[a[0] for a in ATTACKS])
+def test_attack(name, args, files, where, tmp_path, attack_store):
+    import re
+    import shutil
+    import subprocess
+    import sys
+
+    work, logs = tmp_path / "work", tmp_path / "logs"
+    work.mkdir()
+    logs.mkdir()
+    if any("runs.sqlite" in a for a in args):
+        shutil.copy(attack_store, work / "runs.sqlite")
+    for file, content in files.items():
+        (work / file).write_bytes(content if isinstance(content, bytes) else content.encode())
+    examples = str(Path("examples").resolve())
+    argv = [a.replace("{examples}", examples) for a in args]
+    before = _tree(work)
+    env = {**os.environ, "SEMPLAN_LOG_DIR": str(logs), "PYTHONPATH": str(Path("src").resolve())}
+    start = time.monotonic()
+    with open(tmp_path / "out", "wb") as out, open(tmp_path / "err", "wb") as err:
+        process = subprocess.Popen([sys.executable, "-m", "semplan", *argv], cwd=work, stdout=out, stderr=err, env=env)
+        try:
+            _, status, usage = os.wait4(process.pid, 0)
+        except BaseException:
+            process.kill()
+            raise
+        process.returncode = os.waitstatus_to_exitcode(status)
+    seconds = time.monotonic() - start
+    stderr = (tmp_path / "err").read_text(errors="replace")
+    peak_mb = usage.ru_maxrss / 1024
+    report = os.environ.get("SEMPLAN_ATTACK_REPORT")
+    if report:
+        with open(report, "a") as handle:
+            handle.write(f"{name}\t{process.returncode}\t{seconds:.1f}\t{peak_mb:.0f}\n")
+    assert process.returncode in (1, 2), (process.returncode, stderr[-500:])
+    assert seconds < 30
+    assert "Traceback" not in stderr and not list(logs.iterdir())
+    assert re.search(where, stderr), stderr[-800:]
+    assert peak_mb < 1200, peak_mb
+    assert _tree(work) == before, "the attack wrote or changed files"

@@ -111,8 +111,8 @@ def explore_command(
         raise bad_input(f"--seed {seed} --runs {runs}: the last seed would pass {MAX_SEED}")
     check_plot(plot, "--plot")
     check_writable(save_params_file, "--save-params")
-    check_store(db, name, overwrite)
     check_workers(workers, executor, force_workers)
+    check_store(db, name, overwrite)
     vary_spec = parse_vary(vary)
     if rules or no_shipped_rules:   # read errors exit 2 and the checks' findings are shown before any run
         load_rule_base(rules, None, shipped=not no_shipped_rules)
