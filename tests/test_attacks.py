@@ -870,3 +870,40 @@ def test_attack(name, args, files, where, tmp_path, attack_store):
     assert re.search(where, stderr), stderr[-800:]
     assert peak_mb < 1200, peak_mb
     assert _tree(work) == before, "the attack wrote or changed files"
+
+
+@pytest.mark.parametrize("store_url", BACKENDS[1:], indirect=True)
+def test_the_documented_read_only_role_answers_and_cannot_write(store_url):
+    """docs/store.md's role, made for the test's schema: questions work, writes are refused by the server."""
+    from sqlalchemy import create_engine
+    from sqlalchemy.engine import make_url
+
+    schema = store_url.split("search_path%3D")[1]
+    role = f"reader_{uuid.uuid4().hex[:8]}"
+    admin = create_engine(POSTGRES)
+    database = make_url(POSTGRES).database
+    with admin.begin() as conn:
+        for sql in (f"CREATE ROLE {role} LOGIN PASSWORD 'pw'", f"GRANT CONNECT ON DATABASE {database} TO {role}",
+                    f"GRANT USAGE ON SCHEMA {schema} TO {role}",
+                    f"GRANT SELECT ON ALL TABLES IN SCHEMA {schema} TO {role}",
+                    f"ALTER ROLE {role} SET default_transaction_read_only = on",
+                    f"ALTER ROLE {role} SET statement_timeout = '60s'"):
+            conn.exec_driver_sql(sql)
+    try:
+        url = make_url(store_url).set(username=role, password="pw").render_as_string(hide_password=False)
+        asked = _query(url, "--json", "SELECT COUNT(*) AS n FROM runs")
+        assert asked.exit_code == 0 and '"n": 2' in asked.stdout, asked.stderr
+        store = TraceStore(url, readonly=True)
+        try:
+            with pytest.raises(Exception, match="permission denied|read-only"):
+                with store.engine.begin() as conn:
+                    conn.exec_driver_sql("SET TRANSACTION READ WRITE")
+                    conn.exec_driver_sql("DELETE FROM runs")
+        finally:
+            store.close()
+        assert _runs(store_url) == 2
+    finally:
+        with admin.begin() as conn:
+            conn.exec_driver_sql(f"DROP OWNED BY {role}")
+            conn.exec_driver_sql(f"DROP ROLE {role}")
+        admin.dispose()
