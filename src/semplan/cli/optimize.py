@@ -13,7 +13,7 @@ from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, T
 from rich.table import Table
 
 from semplan.cli.app import app, current_limits
-from semplan.cli.common import bad_input, check_writable, err, out, print_json
+from semplan.cli.common import bad_input, check_plot, check_writable, err, out, print_json
 from semplan.cli.loading import load_rule_base, run_parameters, scene_parameters, source_from
 from semplan.cli.options import (
     MAX_SEED,
@@ -101,7 +101,7 @@ def optimize_command(
     if seed + seeds + confirm - 1 > MAX_SEED:
         raise bad_input(f"--seed {seed}: the last seed would pass {MAX_SEED}")
     check_writable(save_params_file, "--save-params")
-    check_writable(plot, "--plot")
+    check_plot(plot, "--plot")
     check_store(db)
     check_workers(workers, executor, force_workers)
     spec = None

@@ -9,7 +9,7 @@ from datetime import datetime
 from decimal import Decimal
 from typing import Any
 
-from semplan.traces.store import TraceStore, name_taken
+from semplan.traces.store import TraceStore, check_name, name_taken
 
 
 def natural_value(row: dict[str, Any]) -> str:
@@ -23,6 +23,8 @@ def natural_value(row: dict[str, Any]) -> str:
 def check_store(db: str, name: str | None = None, overwrite: bool = False) -> None:
     """Exit 2 now, before any work, if the trace store at ``db`` cannot be opened for writing, or
     already holds an exploration called ``name`` (and it is not to be overwritten)."""
+    if name is not None:
+        check_name(name)
     store = TraceStore(db)
     try:
         found = store.exploration_row(name) if name and not overwrite else None
@@ -32,9 +34,10 @@ def check_store(db: str, name: str | None = None, overwrite: bool = False) -> No
         raise name_taken(name, found["key"])
 
 
-def open_store_or_exit(db: str) -> TraceStore:
-    """The trace store at ``db``, read-only (a ``StoreError`` when there is none: the app exits 2)."""
-    return TraceStore(db, readonly=True)
+def open_store_or_exit(db: str, wait: float = 60.0) -> TraceStore:
+    """The trace store at ``db``, read-only (a ``StoreError`` when there is none: the app exits 2);
+    ``wait``: how long to wait for another process's lock on it."""
+    return TraceStore(db, readonly=True, wait=wait)
 
 
 def jsonable(v: Any) -> Any:

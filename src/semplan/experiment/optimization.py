@@ -30,8 +30,9 @@ from semplan.experiment import stats
 from semplan.experiment.exploration import Executor, Exploration, check_workers, explore
 from semplan.experiment.worker import Spec, prepare_spec
 from semplan.limits import DEFAULT_LIMITS, Limits
+from semplan.outputs import write_text
 from semplan.pipeline.single import parameter_bindings
-from semplan.traces.store import DEFAULT_URL
+from semplan.traces.store import DEFAULT_URL, MAX_NAME, check_name
 from semplan.world import load_scene
 
 # what a run that did not do what was asked costs: more than any mean of the metric, so the share of
@@ -203,6 +204,9 @@ def optimize(spec: Spec | None, space: list[Dimension] | None, options: Optimize
         raise OptimizeError(f"--sampler {options.sampler}: expected one of {', '.join(SAMPLERS)}")
     if options.trials < 1 or options.seeds < 1 or options.confirm < 0 or options.batches < 1:
         raise OptimizeError("trials and seeds must be at least 1, confirm at least 0, batches at least 1")
+    check_name(name)   # the study's name heads its explorations' names (NAME#3, NAME#best)
+    if len(name) > MAX_NAME - 16:
+        raise OptimizeError(f"--name: {len(name)} characters; a study's name is at most {MAX_NAME - 16}")
     optuna.logging.set_verbosity(optuna.logging.WARNING)
     storage = _storage(options.db)
     if resume:
@@ -353,7 +357,7 @@ def write_best(path: str | Path, found: Optimization, scene_names: set[str] | No
             "scene_params": {k: _plain(v) for k, v in best.items() if k in scene_names},
             "tray_poses": [], "from_study": {"study": found.name, "metric": found.metric,
                                              "score": found.best_score, "trials": found.trials}}
-    Path(path).write_text(yaml.safe_dump(data, sort_keys=False), encoding="utf-8")
+    write_text(path, yaml.safe_dump(data, sort_keys=False))
     return data
 
 

@@ -6,6 +6,7 @@ from pathlib import Path
 from typing import IO, Any
 
 from semplan.experiment.stats import asked
+from semplan.outputs import plot_format, replacing
 from semplan.world.views.render import pyplot
 
 
@@ -42,8 +43,7 @@ def plot_exploration(rows: list[dict[str, Any]], param: str | None, path: str | 
     if title:
         fig.suptitle(title)
     fig.tight_layout()
-    fig.savefig(path if not isinstance(path, str | Path) else str(path))
-    plt.close(fig)
+    _save(plt, fig, path)
 
 
 def plot_study(history: list[dict[str, Any]], path: str | Path | IO[bytes], *, title: str = "") -> None:
@@ -75,5 +75,17 @@ def plot_study(history: list[dict[str, Any]], path: str | Path | IO[bytes], *, t
     if title:
         fig.suptitle(title)
     fig.tight_layout()
-    fig.savefig(path if not isinstance(path, str | Path) else str(path))
-    plt.close(fig)
+    _save(plt, fig, path)
+
+
+def _save(plt: Any, fig: Any, path: str | Path | IO[bytes]) -> None:
+    """Write the figure: to a file whole or not at all (its suffix names the format), or into a buffer
+    as PNG; the figure is closed either way."""
+    try:
+        if isinstance(path, str | Path):
+            with replacing(path) as temporary:   # whole, or not at all
+                fig.savefig(str(temporary), format=plot_format(path) or "png")
+        else:
+            fig.savefig(path, format="png")
+    finally:
+        plt.close(fig)
