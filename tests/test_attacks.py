@@ -907,3 +907,36 @@ def test_the_documented_read_only_role_answers_and_cannot_write(store_url):
             conn.exec_driver_sql(f"DROP OWNED BY {role}")
             conn.exec_driver_sql(f"DROP ROLE {role}")
         admin.dispose()
+
+
+# -- fuzz: the statement finder never crashes, and a second statement never slips through ----------------
+
+from hypothesis import given, settings  # noqa: E402 - the fuzz part of this file
+from hypothesis import strategies as st  # noqa: E402
+
+FRAGMENTS = st.sampled_from(["SELECT", " ", "1", "'a;b'", "'", '"x;y"', '"', "--c;\n", "\n", "/* ; */", "/*", "*/",
+                             "$$;$$", "$t$ ; $t$", "$", "E'\\';'", "[a;b]", "`q;`", "x", ",", "(", ")", "''"])
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.lists(FRAGMENTS, max_size=12), st.sampled_from(["sqlite", "postgresql"]))
+def test_the_statement_finder_takes_any_text(parts, dialect):
+    text = "".join(parts)
+    try:
+        kept = single_statement(text, dialect)
+    except StatementError as e:
+        assert e.line >= 1 and e.column >= 1
+        return
+    assert text.strip().startswith(kept) or kept == text.strip()
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.lists(FRAGMENTS, max_size=8), st.sampled_from(["sqlite", "postgresql"]))
+def test_a_second_statement_after_a_closed_first_is_always_found(parts, dialect):
+    first = "".join(parts)
+    try:
+        single_statement(first, dialect)
+    except StatementError:
+        return   # the first is not closed: nothing to add to
+    with pytest.raises(StatementError, match="a second statement|never closed"):
+        single_statement(first + "\n;DELETE FROM runs", dialect)
