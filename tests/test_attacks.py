@@ -826,6 +826,19 @@ def attack_store(tmp_path_factory):
     return path
 
 
+# runs ``python -m semplan ARGS`` and, as the process ends, writes its peak resident size (VmHWM, of this
+# process alone: a forked child's rusage would count the pytest process it was forked from) to $PEAK_FILE
+PEAK = """
+import atexit, os, runpy, sys
+def peak():
+    with open("/proc/self/status") as status, open(os.environ["PEAK_FILE"], "w") as out:
+        out.write(next((l.split()[1] for l in status if l.startswith("VmHWM")), "0"))
+atexit.register(peak)
+sys.argv = ["semplan"] + sys.argv[1:]
+runpy.run_module("semplan", run_name="__main__")
+"""
+
+
 def _tree(folder: Path) -> dict[str, float]:
     return {str(p.relative_to(folder)): p.stat().st_mtime for p in folder.rglob("*")}
 
@@ -847,19 +860,17 @@ def test_attack(name, args, files, where, tmp_path, attack_store):
     examples = str(Path("examples").resolve())
     argv = [a.replace("{examples}", examples) for a in args]
     before = _tree(work)
-    env = {**os.environ, "SEMPLAN_LOG_DIR": str(logs), "PYTHONPATH": str(Path("src").resolve())}
+    peak_file = tmp_path / "peak"
+    env = {**os.environ, "SEMPLAN_LOG_DIR": str(logs), "PYTHONPATH": str(Path("src").resolve()),
+           "PEAK_FILE": str(peak_file)}
     start = time.monotonic()
     with open(tmp_path / "out", "wb") as out, open(tmp_path / "err", "wb") as err:
-        process = subprocess.Popen([sys.executable, "-m", "semplan", *argv], cwd=work, stdout=out, stderr=err, env=env)
-        try:
-            _, status, usage = os.wait4(process.pid, 0)
-        except BaseException:
-            process.kill()
-            raise
-        process.returncode = os.waitstatus_to_exitcode(status)
+        done = subprocess.run([sys.executable, "-c", PEAK, *argv], cwd=work, stdout=out, stderr=err, env=env,
+                              timeout=60)
     seconds = time.monotonic() - start
     stderr = (tmp_path / "err").read_text(errors="replace")
-    peak_mb = usage.ru_maxrss / 1024
+    peak_mb = int(peak_file.read_text() or 0) / 1024 if peak_file.exists() else float("nan")
+    process = done
     report = os.environ.get("SEMPLAN_ATTACK_REPORT")
     if report:
         with open(report, "a") as handle:
@@ -868,7 +879,7 @@ def test_attack(name, args, files, where, tmp_path, attack_store):
     assert seconds < 30
     assert "Traceback" not in stderr and not list(logs.iterdir())
     assert re.search(where, stderr), stderr[-800:]
-    assert peak_mb < 1200, peak_mb
+    assert peak_mb < 1200, peak_mb   # (nan, no figure, fails too)
     assert _tree(work) == before, "the attack wrote or changed files"
 
 
