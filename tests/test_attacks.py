@@ -760,6 +760,13 @@ ATTACKS = [
      {}, r"/dev/zero"),
     ("rules-python-in-consequent", ["interpret", "-f", "{examples}/add.semspec", "--no-shipped-rules", "-r", "py.rules"],
      {"py.rules": "(:- [(:a . ?x) ...] [(:fn . ,(__import__ \"os\")) (:args . nil)])\n"}, r"py.rules:1:\d+"),
+    ("rules-huge-consequent", ["--limit", "output=100000", "interpret", "-f", "{examples}/add.semspec",
+                               "--no-shipped-rules", "-r", "k.lisp", "-r", "big.rules"],
+     {"k.lisp": "(defun dbl (x n) (if (= n 0) x (dbl (append x x) (- n 1))))\n"
+                "(defun rep (x n acc) (if (= n 0) acc (rep x (- n 1) (cons x acc))))\n",
+      "big.rules": "(:- [(:a . arithmetic-op) (:operands . ?args)]\n"
+                   "    [(:fn . list) (:args . ,(rep (dbl (list 1) 16) 64 nil))])\n(declare-keys :a :operands)\n"},
+     r"big.rules:1:1"),
     # scenes
     ("scene-yaml-bomb", ["parse", "--scene", "bomb.yaml", "pick up the cup"], {"bomb.yaml": BOMB},
      r"bomb.yaml:\d+:\d+: .*more than"),

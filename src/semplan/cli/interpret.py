@@ -18,6 +18,7 @@ from semplan.cli.options import (
     SemspecFileOption,
 )
 from semplan.cli.printing import print_trace
+from semplan.limits import output_exhausted
 from semplan.rules import interpret, print_listing
 from semplan.rules.check import check_rules
 from semplan.rules.interpreter import knowledge_context
@@ -46,16 +47,19 @@ def interpret_command(
     limits = current_limits(ctx)
     result = interpret(semspec, base, max_steps=max_steps, ctx=knowledge_context(base, limits=limits),
                        max_nodes=limits.semspec_nodes)
+    listing = print_listing(result.program, base.knowledge)
+    if len(listing) > limits.output:   # a consequent can build a value that prints long
+        raise output_exhausted(limits.output, "the program's listing is")
     if as_json:
         data = result.to_json()
-        data["listing"] = print_listing(result.program, base.knowledge)
+        data["listing"] = listing
         if trace:
             data["steps"] = [s.to_json(with_semspec=True) for s in result.steps]
         print_json(data)
         return
     if trace:
         print_trace(result.steps)
-    out.print(print_listing(result.program, base.knowledge), markup=False)
+    out.print(listing, markup=False)
 
 
 @rules_app.command("check")
