@@ -33,6 +33,7 @@ from semplan.cli.printing import explored, print_summary
 from semplan.cli.store import check_store
 from semplan.cli.words import load_words
 from semplan.experiment.exploration import Executor, ExploreOptions, check_workers
+from semplan.experiment.keeping import parse_keep_trees
 from semplan.experiment.params import save_params
 from semplan.experiment.plot import plot_exploration
 from semplan.experiment.worker import SourceKind, Spec, prepare_spec
@@ -102,6 +103,10 @@ def explore_command(
     no_shipped_lexicon: NoShippedLexiconOption = False,
     plot: Annotated[Path | None, typer.Option(help="Draw the distance distributions to this PNG.")] = None,
     as_json: Annotated[bool, typer.Option("--json", help="Print the summary as JSON.")] = False,
+    keep_trees: Annotated[str | None, typer.Option(
+        "--keep-trees", metavar="all|failed|sample:N",
+        help="Whose task trees to store: every run's (all, the default), the failed runs' (failed), or the "
+             "failed runs' and N others per value (sample:N). Runs and events are always stored.")] = None,
 ) -> None:
     """Project many seeded runs (and parameter values), store every trace, and summarize them."""
     source = source_from(sentence, file, program, files_as_sentence=True)
@@ -113,6 +118,7 @@ def explore_command(
     check_writable(save_params_file, "--save-params")
     check_store(db, name, overwrite)
     check_workers(workers, executor, force_workers)
+    parse_keep_trees(keep_trees)   # a bad choice exits 2 before any work
     vary_spec = parse_vary(vary)
     if rules or no_shipped_rules:   # read errors exit 2 and the checks' findings are shown before any run
         load_rule_base(rules, None, shipped=not no_shipped_rules)
@@ -132,7 +138,7 @@ def explore_command(
                      preferred=preferred)
     _check_start(spec, vary_spec)
     options = ExploreOptions(runs, seed, vary_spec, workers, Executor(executor), ray_address, db, name, resume,
-                             overwrite, force_workers, current_limits(ctx))
+                             overwrite, force_workers, current_limits(ctx), keep_trees)
     exploration = explored(spec, options, quiet=as_json)
     summary = exploration.summary()
     if save_params_file is not None:

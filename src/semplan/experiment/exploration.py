@@ -30,6 +30,7 @@ from typing import Any
 
 from semplan.errors import SemplanError
 from semplan.experiment import stats
+from semplan.experiment.keeping import KeepTrees, parse_keep_trees
 from semplan.experiment.worker import Job, RunStatus, Spec, Worker, frozen_heap
 from semplan.limits import DEFAULT_LIMITS, Limits
 from semplan.traces.store import DEFAULT_URL, TraceStore
@@ -119,10 +120,12 @@ def explore(spec: Spec, runs: int, *, seed: int = 0, vary: tuple[str, tuple[str,
             workers: int = 1, executor: Executor | str = Executor.LOCAL, ray_address: str | None = None, db: str = DEFAULT_URL,
             name: str | None = None, resume: str | None = None, overwrite: bool = False,
             limits: Limits | None = None, force_workers: bool = False,
-            progress: Progress | None = None) -> Exploration:
+            progress: Progress | None = None, keep_trees: str | None = None) -> Exploration:
     """Run ``runs`` seeds (for every ``vary`` value) as a new exploration and store each run; returns
     what the store holds for it. ``resume`` (an id or name) continues an earlier exploration of the
-    same spec instead; ``overwrite`` replaces the exploration called ``name``."""
+    same spec instead; ``overwrite`` replaces the exploration called ``name``. ``keep_trees`` (all,
+    failed, sample:N; default: all, or what the resumed exploration recorded) says whose task trees
+    are stored."""
     if runs < 1:
         raise ExploreError("runs must be at least 1")
     check_workers(workers, executor, force_workers)
@@ -131,9 +134,11 @@ def explore(spec: Spec, runs: int, *, seed: int = 0, vary: tuple[str, tuple[str,
     if resume and (name or overwrite):
         raise ExploreError("--resume continues an exploration; it takes no --name or --overwrite")
     limits = limits or DEFAULT_LIMITS
+    keep = parse_keep_trees(keep_trees)
     store = TraceStore(db)
     try:
-        key, name = _open(store, spec, runs, seed, vary, name, resume, overwrite)
+        key, name, keep = _open(store, spec, runs, seed, vary, name, resume, overwrite, keep,
+                                keep_trees is not None)
         done = store.done(key) if resume else set()
         todo = [j for j in jobs_for(runs, seed, vary) if (j.param, j.value, j.seed) not in done]
         exploration = Exploration(key, [], vary, name)
@@ -142,6 +147,8 @@ def explore(spec: Spec, runs: int, *, seed: int = 0, vary: tuple[str, tuple[str,
 
         def finished(record: dict[str, Any]) -> None:
             nonlocal count
+            if not keep.keeps(record, record["seed"] - seed, runs):
+                record = {**record, "tree": None, "tasks": None}
             store.save({**record, "exploration": key})
             count += 1
             if record.get("status") in (RunStatus.ERROR, RunStatus.TIMEOUT):
@@ -191,13 +198,14 @@ class ExploreOptions:
     overwrite: bool = False
     force_workers: bool = False
     limits: Limits = DEFAULT_LIMITS
+    keep_trees: str | None = None
 
     def explore(self, spec: Spec, progress: Progress | None = None) -> Exploration:
         """``explore`` of ``spec`` with these options (``progress(done, total)`` as runs finish)."""
         return explore(spec, self.runs, seed=self.seed, vary=self.vary, workers=self.workers,
                        executor=self.executor, ray_address=self.ray_address, db=self.db, name=self.name,
                        resume=self.resume, overwrite=self.overwrite, limits=self.limits,
-                       force_workers=self.force_workers, progress=progress)
+                       force_workers=self.force_workers, progress=progress, keep_trees=self.keep_trees)
 
 
 def check_workers(workers: int, executor: Executor | str = Executor.LOCAL, force: bool = False) -> None:
@@ -214,8 +222,10 @@ def check_workers(workers: int, executor: Executor | str = Executor.LOCAL, force
 
 
 def _open(store: TraceStore, spec: Spec, runs: int, seed: int, vary: tuple[str, tuple[str, ...]] | None,
-          name: str | None, resume: str | None, overwrite: bool) -> tuple[str, str | None]:
-    """The exploration's id and name: a new one, the resumed one, or a named one made anew."""
+          name: str | None, resume: str | None, overwrite: bool, keep: KeepTrees,
+          keep_given: bool) -> tuple[str, str | None, KeepTrees]:
+    """The exploration's id, name and whose trees it keeps: a new one, the resumed one (with its
+    recorded choice), or a named one made anew."""
     what = exploration_key(spec, vary)
     if resume:
         row = store.exploration_row(resume)
@@ -224,15 +234,19 @@ def _open(store: TraceStore, spec: Spec, runs: int, seed: int, vary: tuple[str, 
         if (row.get("spec") or row["key"]) != what:
             raise ExploreError(f"--resume {resume}: that exploration ran another source, scene, parameters or "
                                f"--vary; resume it with the command that started it")
+        recorded = parse_keep_trees(row.get("keep_trees"))
+        if keep_given and keep != recorded:
+            raise ExploreError(f"--resume {resume}: that exploration keeps trees {recorded}, not {keep}; "
+                               f"resume it without --keep-trees")
         store.set_runs(row["key"], max(runs, row.get("runs") or 0))
-        return row["key"], row.get("name")
+        return row["key"], row.get("name"), recorded
     if overwrite:
         old = store.exploration_row(name) if name else None
         if old is not None and old.get("name") == name:
             store.delete_exploration(old["key"])
     key = store.create_exploration(what, spec.source, spec.scene, dict(spec.params), json.dumps(vary), seed, runs,
-                                   name)
-    return key, name
+                                   name, keep_trees=str(keep))
+    return key, name, keep
 
 
 @contextmanager
@@ -316,7 +330,7 @@ def _run_processes(spec: Spec, todo: list[Job], workers: int, finished: Callable
                 if deaths[job] > 1:
                     finished({"seed": job.seed, "param": job.param, "value": job.value, "status": RunStatus.ERROR,
                               "success": False, "goal_reached": False, "params": "{}",
-                              "error": "the worker process running this seed died or hung twice", "tasks": [],
+                              "error": "the worker process running this seed died or hung twice", "tree": None,
                               "events": []})
                     pending.remove(job)
         except KeyboardInterrupt:

@@ -25,7 +25,8 @@ from semplan.pipeline.settings import RunSettings
 from semplan.pipeline.worlds import opened_world
 from semplan.rules import load_rules
 from semplan.semspec import read_semspec
-from semplan.traces.store import store_events, task_rows
+from semplan.traces.packing import pack_tree
+from semplan.traces.store import store_events
 from semplan.world import Scene
 
 
@@ -147,7 +148,7 @@ class Worker:
             "tray_poses": json.dumps(m.tray_poses),
             "program": result.extra.get("program"),
             "duration_ms": (time.perf_counter() - start) * 1000,
-            "tasks": task_rows(result.result.tasks.root),
+            "tree": pack_tree(result.result.tasks.root),
             "events": store_events(m.perceptions, m.grasps, m.tray_poses, m.go_arounds, m.path),
         }
 

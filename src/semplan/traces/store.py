@@ -1,6 +1,13 @@
 """The trace store: every run, its parameters, program, figures, whole task tree and events, in a
 database through SQLAlchemy (SQLite by default; any SQLAlchemy URL, e.g. PostgreSQL, works).
 
+A run's task tree is kept packed, one compressed document per run in ``trees`` (see
+``traces.packing``), and ``tasks`` is a view that shows every node as the row it always was, so SQL over
+``tasks`` keeps its answers: on SQLite the view unpacks through the function ``semplan_tree``, which
+every connection the store opens has (other SQLite programs see ``runs``, ``events`` and ``trees`` but
+cannot read the view); on PostgreSQL through its own JSON functions. A store made by an older semplan
+keeps its ``tasks`` table, and new runs in it are written there as before.
+
 Explorations are append-only: each gets its own id (and an optional unique name) and nothing ever
 deletes another's rows, except ``delete_exploration`` when a user asks to overwrite a named one.
 Runs are committed one by one as they finish, so an interrupted exploration loses only the runs in
@@ -16,7 +23,7 @@ import os
 import sqlite3
 import time
 import uuid
-from collections.abc import Iterable
+from collections.abc import Iterable, Iterator
 from datetime import UTC, datetime
 from pathlib import Path
 from typing import Any
@@ -28,6 +35,7 @@ from sqlalchemy import (
     Float,
     ForeignKey,
     Integer,
+    LargeBinary,
     MetaData,
     String,
     Table,
@@ -44,10 +52,8 @@ from sqlalchemy.engine import Connection, Engine, make_url
 from sqlalchemy.exc import ArgumentError, IntegrityError, SQLAlchemyError
 
 from semplan.errors import SemplanError
-from semplan.limits import deep_stack
-from semplan.lisp.printer import to_string
-from semplan.lisp.types import Designator
-from semplan.plan.tasks import TaskNode, to_data
+from semplan.plan.tasks import TaskNode
+from semplan.traces import packing
 
 DEFAULT_URL = "sqlite:///semplan-runs.sqlite"
 QUERY_SECONDS = 30.0   # the default statement time limit of a read-only query
@@ -75,6 +81,7 @@ explorations = Table(
     Column("spec", String(16), index=True),          # what runs: the hash of source, scene, params, vary
     Column("source", Text), Column("scene", String(200)), Column("params", Text),
     Column("vary", String(200)), Column("seed", Integer), Column("runs", Integer), Column("created", DateTime),
+    Column("keep_trees", String(40)),   # whose task trees are kept: all | failed | sample:N (empty: all)
 )
 
 runs = Table(
@@ -107,6 +114,22 @@ tasks = Table(
     Column("steps", Integer),        # simulated steps the task took
 )
 
+trees = Table(   # one packed task tree per run (see traces.packing); the view tasks shows its rows
+    "trees", metadata,
+    Column("run_id", Integer, ForeignKey("runs.id", ondelete="CASCADE"), primary_key=True, autoincrement=False),
+    Column("format", Integer, nullable=False),       # packing.ZLIB or packing.JSON_ROWS
+    Column("dict", Integer),                         # the tree_dicts row it was compressed against
+    Column("nodes", Integer),
+    Column("data", LargeBinary, nullable=False),
+)
+
+tree_dicts = Table(   # what an exploration's trees are compressed against: its first packed tree
+    "tree_dicts", metadata,
+    Column("id", Integer, primary_key=True, autoincrement=True),
+    Column("exploration", String(64), index=True),
+    Column("data", LargeBinary, nullable=False),
+)
+
 events = Table(
     "events", metadata,
     Column("run_id", Integer, ForeignKey("runs.id", ondelete="CASCADE"), index=True),
@@ -117,23 +140,36 @@ events = Table(
 class TraceStore:
     """One database of runs (``readonly``: for questions, never written)."""
 
-    def __init__(self, url: str = DEFAULT_URL, *, readonly: bool = False) -> None:
+    def __init__(self, url: str = DEFAULT_URL, *, readonly: bool = False, packed: bool | None = None) -> None:
+        """``packed``: how a new store keeps task trees (default: packed where the database can show
+        them as the ``tasks`` view, SQLite and PostgreSQL; ``False``: as rows, as older stores do)."""
         self.url = url
         self.readonly = readonly
+        self._dicts: dict[str, tuple[int, bytes]] = {}   # exploration -> its tree dictionary (writing)
         try:
             self.engine: Engine = readonly_engine(url) if readonly else writable_engine(url)
             if readonly:
-                if not inspect(self.engine).has_table("runs"):
+                names = set(inspect(self.engine).get_table_names())
+                if "runs" not in names:
                     raise StoreError(f"{url}: not a semplan trace store (it has no runs table)")
+                self.packed = "tasks" not in names and "trees" in names
             else:
-                _create_schema(self.engine)
+                self.packed = _create_schema(self.engine, packed)
+            found = inspect(self.engine)
+            self._have = {t: {c["name"] for c in found.get_columns(t)} for t in ("explorations", "runs")}
         except SQLAlchemyError as e:
             raise StoreError(f"{url}: cannot open the trace store: {_first_line(e)}") from None
 
+    def _select(self, table: Table) -> Any:
+        """A SELECT of ``table``'s columns this store has (one opened read-only may be older)."""
+        have = self._have.get(table.name)
+        return select(*[c for c in table.columns if have is None or c.name in have])
+
     # -- explorations ------------------------------------------------------------------------------
     def create_exploration(self, spec: str, source: str, scene: str, params: dict, vary: str, seed: int,
-                           runs: int, name: str | None = None) -> str:
-        """Register a new exploration and return its id; a ``name`` already taken is a ``StoreError``."""
+                           runs: int, name: str | None = None, keep_trees: str = "all") -> str:
+        """Register a new exploration and return its id; a ``name`` already taken is a ``StoreError``.
+        ``keep_trees`` records whose task trees it keeps (``all``, ``failed``, ``sample:N``)."""
         key = uuid.uuid4().hex[:12]
         try:
             with self.engine.begin() as conn:
@@ -144,7 +180,7 @@ class TraceStore:
                 conn.execute(explorations.insert().values(
                     key=key, name=name, spec=spec, source=source, scene=scene,
                     params=json.dumps(params, sort_keys=True), vary=vary, seed=seed, runs=runs,
-                    created=datetime.now(UTC)))
+                    created=datetime.now(UTC), keep_trees=keep_trees))
         except IntegrityError:
             raise StoreError(f"an exploration named {name!r} was just created by another process") from None
         return key
@@ -153,7 +189,11 @@ class TraceStore:
         """Remove one exploration with its runs, tasks and events (only ``--overwrite`` asks for this)."""
         with self.engine.begin() as conn:
             ids = select(runs.c.id).where(runs.c.exploration == key)
-            conn.execute(delete(tasks).where(tasks.c.run_id.in_(ids)))
+            if self.packed:
+                conn.execute(delete(trees).where(trees.c.run_id.in_(ids)))
+                conn.execute(delete(tree_dicts).where(tree_dicts.c.exploration == key))
+            else:
+                conn.execute(delete(tasks).where(tasks.c.run_id.in_(ids)))
             conn.execute(delete(events).where(events.c.run_id.in_(ids)))
             conn.execute(delete(runs).where(runs.c.exploration == key))
             conn.execute(delete(explorations).where(explorations.c.key == key))
@@ -164,18 +204,47 @@ class TraceStore:
             conn.execute(explorations.update().where(explorations.c.key == key).values(runs=runs_per_value))
 
     def save(self, record: dict[str, Any]) -> int:
-        """Commit one run record (as ``run_record`` makes it) with its task rows and events."""
-        row = {k: v for k, v in record.items() if k not in ("tasks", "events")}
+        """Commit one run record (as ``Worker.run`` makes it) with its task tree (``tree``, packed, or
+        ``tasks``, rows) and events."""
+        row = {k: v for k, v in record.items() if k not in ("tasks", "events", "tree")}
         row["finished"] = datetime.now(UTC)
+        tree, task_list = record.get("tree"), record.get("tasks")
         with self.engine.begin() as conn:
             inserted = conn.execute(runs.insert(), row).inserted_primary_key
             assert inserted is not None   # runs has an integer primary key
             run_id = inserted[0]
-            if record.get("tasks"):
-                _insert_rows(conn, tasks, run_id, record["tasks"])
+            if self.packed:
+                packed = tree if tree is not None else packing.pack_rows(task_list) if task_list else None
+                if packed is not None and packing.node_count(packed):
+                    conn.execute(trees.insert(), self._tree_row(conn, str(row.get("exploration")), run_id, packed))
+            else:
+                task_list = packing.rows(tree) if tree is not None else task_list
+                if task_list:
+                    _insert_rows(conn, tasks, run_id, task_list)
             if record.get("events"):
                 _insert_rows(conn, events, run_id, record["events"])
         return int(run_id)
+
+    def _tree_row(self, conn: Connection, exploration: str, run_id: int, packed: dict[str, Any]) -> dict[str, Any]:
+        """The ``trees`` row of one packed tree: on SQLite compressed against the exploration's
+        dictionary (made of this tree if it has none yet); elsewhere the rows as JSON."""
+        nodes = packing.node_count(packed)
+        if conn.dialect.name != "sqlite":
+            return {"run_id": run_id, "format": packing.JSON_ROWS, "dict": None, "nodes": nodes,
+                    "data": packing.json_rows(packed)}
+        if exploration not in self._dicts:
+            found = conn.execute(select(tree_dicts.c.id, tree_dicts.c.data)
+                                 .where(tree_dicts.c.exploration == exploration)
+                                 .order_by(tree_dicts.c.id).limit(1)).first()
+            if found is None:
+                zdict = packing.document(packed)
+                made = conn.execute(tree_dicts.insert().values(exploration=exploration, data=zdict))
+                assert made.inserted_primary_key is not None
+                found = (made.inserted_primary_key[0], zdict)
+            self._dicts[exploration] = (int(found[0]), bytes(found[1]))
+        zid, zdict = self._dicts[exploration]
+        return {"run_id": run_id, "format": packing.ZLIB, "dict": zid, "nodes": nodes,
+                "data": packing.compress(packed, zdict)}
 
     def done(self, key: str) -> set[tuple[str, str, int]]:
         """(param, value, seed) of the runs stored for exploration ``key``."""
@@ -185,14 +254,14 @@ class TraceStore:
 
     def rows(self, key: str) -> list[dict[str, Any]]:
         with self.engine.connect() as conn:
-            result = conn.execute(select(runs).where(runs.c.exploration == key).order_by(runs.c.param, runs.c.value,
+            result = conn.execute(self._select(runs).where(runs.c.exploration == key).order_by(runs.c.param, runs.c.value,
                                                                                        runs.c.seed))
             return [dict(r._mapping) for r in result]
 
     def run_row(self, run_id: int) -> dict[str, Any] | None:
         """One run's row, or ``None``."""
         with self.engine.connect() as conn:
-            found = conn.execute(select(runs).where(runs.c.id == run_id)).first()
+            found = conn.execute(self._select(runs).where(runs.c.id == run_id)).first()
             return dict(found._mapping) if found is not None else None
 
     def exploration_row(self, ref: str) -> dict[str, Any] | None:
@@ -200,30 +269,70 @@ class TraceStore:
         newest); ``None`` if none or several match."""
         with self.engine.connect() as conn:
             if ref == "latest":
-                query = select(explorations).order_by(explorations.c.created.desc()).limit(1)
+                query = self._select(explorations).order_by(explorations.c.created.desc()).limit(1)
             else:
-                named = conn.execute(select(explorations).where(explorations.c.name == ref)).first()
+                named = conn.execute(self._select(explorations).where(explorations.c.name == ref)).first()
                 if named is not None:
                     return dict(named._mapping)
-                query = select(explorations).where(explorations.c.key.startswith(ref)).limit(2)
+                query = self._select(explorations).where(explorations.c.key.startswith(ref)).limit(2)
             found = [dict(r._mapping) for r in conn.execute(query)]
             return found[0] if len(found) == 1 else None
 
     def explorations(self) -> list[dict[str, Any]]:
         """Every exploration, newest first."""
         with self.engine.connect() as conn:
-            return [dict(r._mapping) for r in conn.execute(select(explorations)
+            return [dict(r._mapping) for r in conn.execute(self._select(explorations)
                                                            .order_by(explorations.c.created.desc()))]
 
     def exploration_tasks(self, key: str) -> dict[int, list[dict[str, Any]]]:
-        """Every task row of an exploration's runs, by run id."""
-        ids = select(runs.c.id).where(runs.c.exploration == key)
-        out: dict[int, list[dict[str, Any]]] = {}
+        """Every task row of an exploration's runs, by run id (``iter_tasks`` streams them)."""
+        return dict(self.iter_tasks(key))
+
+    def iter_tasks(self, key: str, run_ids: Iterable[int] | None = None,
+                   batch: int = 200) -> Iterator[tuple[int, list[dict[str, Any]]]]:
+        """(run id, its task rows in node order) for each run of exploration ``key`` that has a tree
+        (only ``run_ids`` when given), in run id order, read ``batch`` runs at a time."""
+        ids: Any = select(runs.c.id).where(runs.c.exploration == key)
+        if run_ids is not None:
+            ids = sorted(set(run_ids))
+        if not self.packed:
+            yield from self._iter_task_rows(ids, batch)
+            return
+        zdicts: dict[int, bytes] = {}
+        query = (select(trees.c.run_id, trees.c.format, trees.c.dict, trees.c.data)
+                 .where(trees.c.run_id.in_(ids)).order_by(trees.c.run_id))
         with self.engine.connect() as conn:
-            for r in conn.execute(select(tasks).where(tasks.c.run_id.in_(ids)).order_by(tasks.c.run_id, tasks.c.node)):
+            result = conn.execution_options(stream_results=True, yield_per=batch).execute(query)
+            for run_id, fmt, zid, data in result:
+                if zid is not None and zid not in zdicts:
+                    zdicts[zid] = self._tree_dict(zid)
+                values = packing.unpack(data, fmt, zdicts.get(zid) if zid is not None else None)
+                found = [{"run_id": run_id, **dict(zip(packing.COLUMNS, v, strict=True))} for v in values]
+                yield run_id, sorted(found, key=operator.itemgetter("node"))
+
+    def _tree_dict(self, zid: int) -> bytes:
+        with self.engine.connect() as conn:
+            found = conn.execute(select(tree_dicts.c.data).where(tree_dicts.c.id == zid)).scalar()
+        if found is None:
+            raise StoreError(f"{self.url}: the dictionary {zid} of stored task trees is missing")
+        return bytes(found)
+
+    def _iter_task_rows(self, ids: Any, batch: int) -> Iterator[tuple[int, list[dict[str, Any]]]]:
+        """``iter_tasks`` of a store that keeps its trees as rows."""
+        query = select(tasks).where(tasks.c.run_id.in_(ids)).order_by(tasks.c.run_id, tasks.c.node)
+        with self.engine.connect() as conn:
+            result = conn.execution_options(stream_results=True, yield_per=batch * 100).execute(query)
+            current: int | None = None
+            group: list[dict[str, Any]] = []
+            for r in result:
                 row = dict(r._mapping)
-                out.setdefault(row["run_id"], []).append(row)
-        return out
+                if row["run_id"] != current:
+                    if group:
+                        yield current, group   # type: ignore[misc]  # current is set with group
+                    current, group = row["run_id"], []
+                group.append(row)
+            if group:
+                yield current, group   # type: ignore[misc]  # as above
 
     def exploration_events(self, key: str, kind: str | None = None) -> dict[int, list[dict[str, Any]]]:
         """An exploration's events (of one kind: ``path``, ``go-around``, ...), by run id."""
@@ -239,9 +348,14 @@ class TraceStore:
         return out
 
     def task_rows(self, run_id: int) -> list[dict[str, Any]]:
-        with self.engine.connect() as conn:
-            result = conn.execute(select(tasks).where(tasks.c.run_id == run_id).order_by(tasks.c.node))
-            return [dict(r._mapping) for r in result]
+        """One run's task rows in node order (none when its tree was not kept)."""
+        if not self.packed:
+            with self.engine.connect() as conn:
+                result = conn.execute(select(tasks).where(tasks.c.run_id == run_id).order_by(tasks.c.node))
+                return [dict(r._mapping) for r in result]
+        for _, found in self.iter_tasks("", run_ids=[run_id]):
+            return found
+        return []
 
     def query(self, sql: str, limit: int | None = None, params: dict[str, Any] | None = None,
               seconds: float = QUERY_SECONDS) -> tuple[list[str], list[tuple]]:
@@ -302,7 +416,9 @@ def writable_engine(url: str) -> Engine:
                     raise StoreError(f"{url}: the folder {path.parent} does not exist")
                 if not os.access(path if path.exists() else path.parent, os.W_OK):
                     raise StoreError(f"{url}: cannot be written (permission denied)")
-            return create_engine(url, connect_args={"timeout": 60})
+            engine = create_engine(url, connect_args={"timeout": 60})
+            event.listen(engine, "connect", _add_functions)
+            return engine
         return create_engine(url)
     except (ArgumentError, ValueError) as e:
         raise StoreError(f"{url}: not a database URL the store understands: {_first_line(e)}") from None
@@ -338,7 +454,9 @@ def readonly_engine(url: str) -> Engine:
 
     def connect() -> sqlite3.Connection:
         return sqlite3.connect(uri, uri=True, timeout=60, check_same_thread=False)
-    return create_engine("sqlite://", creator=connect)
+    engine = create_engine("sqlite://", creator=connect)
+    event.listen(engine, "connect", _add_functions)
+    return engine
 
 
 def _first_line(e: BaseException) -> str:
@@ -346,25 +464,37 @@ def _first_line(e: BaseException) -> str:
     return text_.splitlines()[0] if text_ else type(e).__name__
 
 
-def _create_schema(engine: Engine, attempts: int = 5) -> None:
-    """Create the tables a new store lacks. Two processes may open one new store at once: the one that
-    loses the race sees "already exists" and looks again."""
+def _create_schema(engine: Engine, packed: bool | None = None, attempts: int = 5) -> bool:
+    """Create the tables (and the ``tasks`` view) a new store lacks; whether its trees are packed.
+    Two processes may open one new store at once: the one that loses the race sees "already exists"
+    and looks again."""
     for attempt in range(attempts):
         try:
-            metadata.create_all(engine)
-            _add_missing_columns(engine)
-            return
+            names = set(inspect(engine).get_table_names())
+            if "tasks" in names or engine.dialect.name not in VIEWS:   # an older store, or no view here
+                packed = False
+            elif packed is None:
+                packed = "runs" not in names or "trees" in names
+            kept = [t for t in metadata.sorted_tables if t is not tasks] if packed else \
+                [t for t in metadata.sorted_tables if t not in (trees, tree_dicts)]
+            metadata.create_all(engine, tables=kept)
+            _add_missing_columns(engine, kept)
+            if packed:
+                with engine.begin() as conn:
+                    conn.execute(text(VIEWS[engine.dialect.name]))
+            return bool(packed)
         except SQLAlchemyError as e:
             racing = "already exists" in str(e) or "duplicate key" in str(e) or "duplicate column" in str(e)
             if not racing or attempt == attempts - 1:
                 raise
             time.sleep(0.05 * (attempt + 1))
+    raise AssertionError("unreachable")   # the last attempt returns or raises
 
 
-def _add_missing_columns(engine: Engine) -> None:
+def _add_missing_columns(engine: Engine, tables: list[Table]) -> None:
     """A store written by an older semplan gets the columns added since (they stay empty for old runs)."""
     found = inspect(engine)
-    for table in metadata.sorted_tables:
+    for table in tables:
         have = {c["name"] for c in found.get_columns(table.name)}
         for column in table.columns:
             if column.name not in have:
@@ -373,34 +503,47 @@ def _add_missing_columns(engine: Engine) -> None:
                     conn.execute(text(f'ALTER TABLE {table.name} ADD COLUMN "{column.name}" {kind}'))
 
 
+def _view_columns(extract: Any) -> str:
+    return ", ".join(f'{extract(i, c)} AS "{c}"' for i, c in enumerate(packing.COLUMNS))
+
+
+def _sqlite_value(i: int, column: str) -> str:
+    return f"json_extract(j.value, '$[{i}]')"
+
+
+def _postgres_value(i: int, column: str) -> str:
+    return f"(j.r->>{i})::integer" if column in INTEGER_COLUMNS else f"j.r->>{i}"
+
+
+INTEGER_COLUMNS = ("node", "parent", "start", "end", "steps")
+
+# the tasks view: every node of every kept tree as the row the tasks table held
+VIEWS = {
+    "sqlite": (f"CREATE VIEW IF NOT EXISTS tasks AS SELECT t.run_id AS run_id, {_view_columns(_sqlite_value)} "
+               f"FROM trees AS t JOIN json_each(semplan_tree(t.data, t.format, "
+               f"(SELECT d.data FROM tree_dicts AS d WHERE d.id = t.dict))) AS j"),
+    "postgresql": (f"CREATE OR REPLACE VIEW tasks AS SELECT t.run_id AS run_id, {_view_columns(_postgres_value)} "
+                   f"FROM trees AS t CROSS JOIN LATERAL json_array_elements(convert_from(t.data, 'UTF8')::json) "
+                   f"AS j(r) WHERE t.format = {packing.JSON_ROWS}"),
+}
+
+
+def _tree_json(data: bytes | None, fmt: int | None, zdict: bytes | None) -> str:
+    """``semplan_tree(data, format, dictionary)`` in SQLite: a stored tree's rows as a JSON array."""
+    if data is None or fmt is None:
+        return "[]"
+    return json.dumps(packing.unpack(data, fmt, zdict), separators=(",", ":"))
+
+
+def _add_functions(dbapi_connection: Any, record: Any) -> None:
+    """Every SQLite connection of a store can read the ``tasks`` view."""
+    dbapi_connection.create_function("semplan_tree", 3, _tree_json, deterministic=True)
+
+
 def task_rows(root: TaskNode) -> list[dict]:
-    """One row per node of a task tree (``tree_from_rows`` makes its JSON form of them again): its
-    arguments printed and as JSON data; each list or designator the tree passes down many calls is
-    printed once."""
-    texts: dict[int, str] = {}
-    datas: dict[int, str] = {}
-
-    def once(value: Any, made: dict[int, str], make: Any) -> str:
-        if type(value) is not tuple and type(value) is not Designator:
-            return json.dumps(make(value))
-        key = id(value)   # lists and designators are immutable, and the tree keeps them alive
-        if key not in made:
-            made[key] = json.dumps(make(value))
-        return made[key]
-
-    out = []
-    with deep_stack():   # values as deeply nested as the printer allows
-        for node in root.walk():
-            fail = node.failure.to_json() if node.failure is not None else None
-            out.append({"node": node.id, "parent": node.parent.id if node.parent is not None else None,
-                        "name": node.name, "kind": node.kind,
-                        "args": "[" + ", ".join(once(a, texts, to_string) for a in node.args) + "]",
-                        "status": node.status, "failure": fail["type"] if fail else None,
-                        "failure_args": json.dumps(fail["args"]) if fail else None,
-                        "start": node.start, "end": node.end,
-                        "arg_values": "[" + ", ".join(once(a, datas, to_data) for a in node.args) + "]",
-                        "outcome": node.outcome, "steps": node.steps})
-    return out
+    """One row per node of a task tree, as the ``tasks`` view shows them (``tree_from_rows`` makes
+    its JSON form of them again)."""
+    return packing.rows(packing.pack_tree(root))
 
 
 def store_events(perceptions: Iterable, grasps: Iterable, tray_poses: Iterable,
