@@ -18,7 +18,7 @@ from semplan.lisp import to_string
 from semplan.pipeline import single
 from semplan.pipeline.settings import RunSettings
 from semplan.plan.tasks import to_data
-from semplan.traces import TraceStore
+from semplan.traces import TraceStore, packing
 from semplan.traces.store import task_rows
 
 EXAMPLES = Path(__file__).parent.parent / "examples"
@@ -89,7 +89,7 @@ def test_task_rows_match_the_runs_task_tree(tmp_path):
     key = store.create_exploration("spec", TRAY, "kitchen", {}, "null", 0, 1)
     run_id = store.save({**record, "exploration": key})
     rows = store.task_rows(run_id)
-    assert len(rows) == len(record["tasks"]) > 50
+    assert len(rows) == len(packing.rows(record["tree"])) > 50
     by_node = {r["node"]: r for r in rows}
     assert by_node[0]["name"] == "top-level" and by_node[0]["parent"] is None
     handler = next(r for r in rows if r["name"] == "handle container-full" or r["kind"] == "handler")
@@ -103,7 +103,7 @@ def test_task_rows_match_the_runs_task_tree(tmp_path):
     # on SQLite the rows go straight through the driver: every column comes back as given
     for name in ("tasks", "events"):
         head, stored = store.query(f"SELECT * FROM {name} WHERE run_id = {run_id}")
-        given = record[name]
+        given = packing.rows(record["tree"]) if name == "tasks" else record[name]
         assert [{c: dict(zip(head, row, strict=True))[c] for c in given[0]} for row in stored] == given
     store.close()
 

@@ -3,16 +3,19 @@
 from __future__ import annotations
 
 import sys
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 from pathlib import Path
 from typing import Annotated
 
 import typer
+from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
 
 from semplan.cli.app import app
 from semplan.cli.common import bad_input, check_writable, err
 from semplan.cli.options import DbOption
 from semplan.cli.store import open_store_or_exit
-from semplan.traces.export import FORMATS, TABLES, exploration_records, write_export
+from semplan.traces.export import FORMATS, TABLES, count_records, iter_records, write_export
 from semplan.traces.store import DEFAULT_URL
 
 
@@ -40,15 +43,31 @@ def export_command(
         row = store.exploration_row(exploration)
         if row is None:
             raise bad_input(f"{exploration}: no such exploration in {db} (or several match)")
-        records = exploration_records(store, row["key"], table)
+        key = row["key"]
+        to_file = output is not None
+        with _progress(count_records(store, key, table) if to_file and err.is_terminal else None, table) as shown:
+            try:
+                written = write_export(lambda: iter_records(store, key, table), fmt,
+                                       output if output is not None else sys.stdout, shown)
+            except BrokenPipeError:
+                raise   # the reader of standard output went away (| head): the guard ends quietly
+            except OSError as e:   # the file system's message, with the path
+                raise bad_input(str(e)) from None
     finally:
         store.close()
-    try:
-        write_export(records, fmt, output if output is not None else sys.stdout)
-    except BrokenPipeError:
-        raise   # the reader of standard output went away (| head): the guard ends quietly
-    except OSError as e:   # the file system's message, with the path
-        raise bad_input(str(e)) from None
     if output is not None:
-        err.print(f"wrote {len(records)} {table} rows of exploration {row['name'] or row['key']} to {output}",
+        err.print(f"wrote {written} {table} rows of exploration {row['name'] or row['key']} to {output}",
                   markup=False)
+
+
+@contextmanager
+def _progress(total: int | None, table: str) -> Iterator[Callable[[int], None] | None]:
+    """A progress bar of the rows written, on a terminal (``total`` given); else no progress."""
+    if total is None:
+        yield None
+        return
+    columns = (TextColumn("[progress.description]{task.description}"), BarColumn(), MofNCompleteColumn(),
+               TimeRemainingColumn())
+    with Progress(*columns, console=err, transient=True) as bar:
+        task = bar.add_task(f"{table} rows", total=total)
+        yield lambda done: bar.update(task, completed=done)

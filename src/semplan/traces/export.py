@@ -1,21 +1,34 @@
 """Exporting an exploration: every row of its runs (or tasks, or events) with typed columns, as CSV,
-JSON lines or Parquet, for analysis outside semplan."""
+JSON lines or Parquet, for analysis outside semplan.
+
+Rows are read and written in batches, so memory stays flat however many there are: CSV and JSON
+lines are streamed; Parquet is written a record batch at a time, after a first pass over the rows
+that settles each column's type (as a whole-table conversion would). A file is written beside its
+target and renamed onto it when complete, so a failed export leaves no half-written file."""
 
 from __future__ import annotations
 
 import csv
 import io
 import json
-from collections.abc import Iterator
+import os
+import tempfile
+from collections.abc import Callable, Iterable, Iterator
+from contextlib import contextmanager
 from datetime import datetime
+from itertools import islice
 from pathlib import Path
 from typing import Any, TextIO
 
+from sqlalchemy import func, select
+
 from semplan.errors import SemplanError
-from semplan.traces.store import TraceStore
+from semplan.traces.store import TraceStore, events, runs, trees
 
 FORMATS = ("csv", "jsonl", "parquet")
 TABLES = ("runs", "tasks", "events")
+BATCH = 20_000   # rows per Parquet record batch
+Progress = Callable[[int], None]   # called with the number of rows written so far
 
 # columns stored as JSON text that are exported as the data they hold
 JSON_COLUMNS = {
@@ -30,15 +43,40 @@ class ExportError(SemplanError, ValueError):
 
 
 def exploration_records(store: TraceStore, key: str, table: str = "runs") -> list[dict[str, Any]]:
-    """Every row of ``table`` for exploration ``key``, JSON columns decoded, dates as ISO text."""
+    """Every row of ``table`` for exploration ``key``, JSON columns decoded, dates as ISO text
+    (``iter_records`` streams them)."""
+    return list(iter_records(store, key, table))
+
+
+def iter_records(store: TraceStore, key: str, table: str = "runs") -> Iterator[dict[str, Any]]:
+    """The rows of ``exploration_records``, read from the store in batches."""
     if table not in TABLES:
         raise ExportError(f"unknown table {table!r}: expected one of {', '.join(TABLES)}")
+    json_columns = JSON_COLUMNS[table]
     if table == "runs":
-        rows = store.rows(key)
+        rows: Iterable[dict[str, Any]] = store.iter_rows(key)
+    elif table == "tasks":
+        rows = (row for _, task_list in store.iter_tasks(key) for row in task_list)
     else:
-        by_run = store.exploration_tasks(key) if table == "tasks" else store.exploration_events(key)
-        rows = [row for run_id in sorted(by_run) for row in by_run[run_id]]
-    return [_typed(row, JSON_COLUMNS[table]) for row in rows]
+        rows = store.iter_events(key)
+    for row in rows:
+        yield _typed(row, json_columns)
+
+
+def count_records(store: TraceStore, key: str, table: str = "runs") -> int:
+    """How many rows ``iter_records`` gives (for progress)."""
+    ids = select(runs.c.id).where(runs.c.exploration == key)
+    if table == "runs":
+        query = select(func.count()).select_from(runs).where(runs.c.exploration == key)
+    elif table == "events":
+        query = select(func.count()).select_from(events).where(events.c.run_id.in_(ids))
+    elif store.packed:
+        query = select(func.coalesce(func.sum(trees.c.nodes), 0)).where(trees.c.run_id.in_(ids))
+    else:
+        from semplan.traces.store import tasks  # noqa: PLC0415 - the old table, only here
+        query = select(func.count()).select_from(tasks).where(tasks.c.run_id.in_(ids))
+    with store.engine.connect() as conn:
+        return int(conn.execute(query).scalar() or 0)
 
 
 def _typed(row: dict[str, Any], json_columns: tuple[str, ...]) -> dict[str, Any]:
@@ -55,32 +93,65 @@ def _typed(row: dict[str, Any], json_columns: tuple[str, ...]) -> dict[str, Any]
     return out
 
 
-def write_export(records: list[dict[str, Any]], fmt: str, target: Path | TextIO) -> None:
-    """Write ``records`` as ``fmt`` to a path or (csv, jsonl) an open text stream."""
+def write_export(records: Iterable[dict[str, Any]] | Callable[[], Iterable[dict[str, Any]]], fmt: str,
+                 target: Path | TextIO, progress: Progress | None = None) -> int:
+    """Write ``records`` as ``fmt`` to a path or (csv, jsonl) an open text stream; the number of rows.
+    Parquet reads the rows twice: give a function that returns them anew (a list also does)."""
     if fmt not in FORMATS:
         raise ExportError(f"unknown format {fmt!r}: expected one of {', '.join(FORMATS)}")
     if fmt == "parquet":
         if not isinstance(target, Path):
             raise ExportError("parquet is written to a file: give -o FILE.parquet")
-        _write_parquet(records, target)
-        return
+        again = records if callable(records) else (lambda: records)
+        with _replacing(target) as temporary:
+            return _write_parquet(again, temporary, progress)
+    rows = records() if callable(records) else records
     if isinstance(target, Path):
-        with target.open("w", encoding="utf-8", newline="") as handle:
-            _write_text(records, fmt, handle)
-    else:
-        _write_text(records, fmt, target)
+        with _replacing(target) as temporary, temporary.open("w", encoding="utf-8", newline="") as handle:
+            return _write_text(rows, fmt, handle, progress)
+    return _write_text(rows, fmt, target, progress)
 
 
-def _write_text(records: list[dict[str, Any]], fmt: str, handle: TextIO) -> None:
+@contextmanager
+def _replacing(target: Path) -> Iterator[Path]:
+    """A temporary file beside ``target`` that becomes ``target`` when the block ends without an error
+    (and is removed when it does not)."""
+    handle, name = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".part", dir=target.parent)
+    os.close(handle)
+    temporary = Path(name)
+    try:
+        yield temporary
+        os.replace(temporary, target)
+    finally:
+        temporary.unlink(missing_ok=True)
+
+
+def _write_text(records: Iterable[dict[str, Any]], fmt: str, handle: TextIO, progress: Progress | None = None) -> int:
+    count = 0
     if fmt == "jsonl":
         for record in records:
             handle.write(json.dumps(record, sort_keys=False) + "\n")
-        return
-    columns = list(records[0]) if records else []
+            count += 1
+            if progress is not None and count % 1000 == 0:
+                progress(count)
+        if progress is not None:
+            progress(count)
+        return count
     writer = csv.writer(handle)
-    writer.writerow(columns)
-    for record in records:   # lists and objects as JSON text in their cell; numbers as numbers
-        writer.writerow([_cell(record[c]) for c in columns])
+    columns: list[str] | None = None
+    for record in records:
+        if columns is None:
+            columns = list(record)
+            writer.writerow(columns)
+        writer.writerow([_cell(record[c]) for c in columns])   # lists and objects as JSON text; numbers as numbers
+        count += 1
+        if progress is not None and count % 1000 == 0:
+            progress(count)
+    if columns is None:
+        writer.writerow([])
+    if progress is not None:
+        progress(count)
+    return count
 
 
 def _cell(value: Any) -> Any:
@@ -91,28 +162,77 @@ def _cell(value: Any) -> Any:
     return value
 
 
-def _write_parquet(records: list[dict[str, Any]], path: Path) -> None:
-    """Parquet with lists as list columns; nested objects (task arguments, parameters) as JSON text."""
+def _batches(records: Iterable[dict[str, Any]], size: int) -> Iterator[list[dict[str, Any]]]:
+    it = iter(records)
+    while batch := list(islice(it, size)):
+        yield batch
+
+
+def _write_parquet(records: Callable[[], Iterable[dict[str, Any]]], path: Path, progress: Progress | None) -> int:
+    """Parquet with lists as list columns; nested objects (task arguments, parameters) and columns of
+    mixed shapes as JSON text. A first pass settles each column's type over every row, the second
+    writes the rows a record batch at a time with it."""
     import pyarrow as pa  # noqa: PLC0415 - large: loaded only for parquet
     import pyarrow.parquet as pq  # noqa: PLC0415 - as above
 
-    columns = list(records[0]) if records else []
-    data: dict[str, list] = {c: [] for c in columns}
-    for record in records:
+    columns: list[str] = []
+    types: dict[str, Any] = {}
+    as_text: set[str] = set()
+    for batch in _batches(records(), BATCH):
+        if not columns:
+            columns = list(batch[0])
         for c in columns:
-            data[c].append(record[c])
-    arrays = {}
-    for c, values in data.items():
-        try:
-            arrays[c] = pa.array(values)
-        except (pa.ArrowInvalid, pa.ArrowTypeError):   # mixed shapes: JSON text keeps them exact
-            arrays[c] = pa.array([None if v is None else json.dumps(v) for v in values], type=pa.string())
-        if pa.types.is_struct(arrays[c].type):
-            arrays[c] = pa.array([None if v is None else json.dumps(v) for v in values], type=pa.string())
-    pq.write_table(pa.table(arrays) if arrays else pa.table({}), path)
+            if c in as_text:
+                continue
+            found = _arrow_type(pa, [r[c] for r in batch])
+            known = types.get(c)
+            if found is None:
+                as_text.add(c)
+            elif pa.types.is_null(found):
+                types.setdefault(c, found)
+            elif known is None or pa.types.is_null(known):
+                types[c] = found
+            elif known != found:
+                try:
+                    types[c] = pa.unify_schemas([pa.schema([(c, known)]), pa.schema([(c, found)])],
+                                                promote_options="permissive").field(c).type
+                except (pa.ArrowInvalid, pa.ArrowTypeError):
+                    as_text.add(c)
+    if not columns:
+        pq.write_table(pa.table({}), path)
+        return 0
+    fields = [pa.field(c, pa.string() if c in as_text or types.get(c) is None else types[c]) for c in columns]
+    schema = pa.schema(fields)
+    count = 0
+    with pq.ParquetWriter(path, schema) as writer:
+        for batch in _batches(records(), BATCH):
+            arrays = []
+            for f in fields:
+                values = [r[f.name] for r in batch]
+                if f.name in as_text or types.get(f.name) is None:
+                    arrays.append(pa.array([None if v is None else json.dumps(v) for v in values], type=pa.string()))
+                else:
+                    arrays.append(pa.array(values, type=f.type))
+            writer.write_batch(pa.RecordBatch.from_arrays(arrays, schema=schema))
+            count += len(batch)
+            if progress is not None:
+                progress(count)
+    return count
 
 
-def iter_lines(records: list[dict[str, Any]], fmt: str) -> Iterator[str]:
+def _arrow_type(pa: Any, values: list[Any]) -> Any:
+    """The Arrow type ``pa.array`` gives ``values``; ``None`` for values only JSON text keeps exact
+    (mixed shapes, or objects)."""
+    try:
+        found = pa.array(values).type
+    except (pa.ArrowInvalid, pa.ArrowTypeError):
+        return None
+    if pa.types.is_struct(found):
+        return None
+    return found
+
+
+def iter_lines(records: Iterable[dict[str, Any]], fmt: str) -> Iterator[str]:
     """The export as text lines (csv, jsonl), for printing."""
     buffer = io.StringIO()
     _write_text(records, fmt, buffer)

@@ -258,6 +258,21 @@ class TraceStore:
                                                                                        runs.c.seed))
             return [dict(r._mapping) for r in result]
 
+    def iter_rows(self, key: str, batch: int = 1000) -> Iterator[dict[str, Any]]:
+        """The rows of ``rows``, read ``batch`` at a time."""
+        query = self._select(runs).where(runs.c.exploration == key).order_by(runs.c.param, runs.c.value, runs.c.seed)
+        with self.engine.connect() as conn:
+            for r in conn.execution_options(stream_results=True, yield_per=batch).execute(query):
+                yield dict(r._mapping)
+
+    def iter_events(self, key: str, batch: int = 5000) -> Iterator[dict[str, Any]]:
+        """An exploration's events in run and sequence order, read ``batch`` at a time."""
+        ids = select(runs.c.id).where(runs.c.exploration == key)
+        query = select(events).where(events.c.run_id.in_(ids)).order_by(events.c.run_id, events.c.seq)
+        with self.engine.connect() as conn:
+            for r in conn.execution_options(stream_results=True, yield_per=batch).execute(query):
+                yield dict(r._mapping)
+
     def run_row(self, run_id: int) -> dict[str, Any] | None:
         """One run's row, or ``None``."""
         with self.engine.connect() as conn:
