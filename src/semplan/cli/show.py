@@ -29,10 +29,14 @@ def show_command(
         if run is None:
             raise bad_input(f"run {run_id}: no such run in {db}")
         root = tree_from_rows(store.task_rows(run_id))
+        found = store.exploration_row(run["exploration"]) if root is None and run.get("exploration") else None
     finally:
         store.close()
     if root is None:
-        raise bad_input(f"run {run_id}: no task tree stored")
+        kept = (found or {}).get("keep_trees") or "all"
+        raise bad_input(f"run {run_id}: no task tree stored" +
+                        (f" (its exploration kept trees: {kept}; --keep-trees all keeps every run's)"
+                         if kept != "all" else ""))
     if as_json:
         print_json({"run": run_id, "seed": run["seed"], "tasks": root})
         return

@@ -209,6 +209,14 @@ class TraceStore:
         row = {k: v for k, v in record.items() if k not in ("tasks", "events", "tree")}
         row["finished"] = datetime.now(UTC)
         tree, task_list = record.get("tree"), record.get("tasks")
+        try:
+            return self._save(row, tree, task_list, record.get("events"))
+        except BaseException:
+            self._dicts.pop(str(row.get("exploration")), None)   # a dictionary made in the lost transaction
+            raise
+
+    def _save(self, row: dict[str, Any], tree: dict[str, Any] | None, task_list: list[dict[str, Any]] | None,
+              event_list: list[dict[str, Any]] | None) -> int:
         with self.engine.begin() as conn:
             inserted = conn.execute(runs.insert(), row).inserted_primary_key
             assert inserted is not None   # runs has an integer primary key
@@ -221,8 +229,8 @@ class TraceStore:
                 task_list = packing.rows(tree) if tree is not None else task_list
                 if task_list:
                     _insert_rows(conn, tasks, run_id, task_list)
-            if record.get("events"):
-                _insert_rows(conn, events, run_id, record["events"])
+            if event_list:
+                _insert_rows(conn, events, run_id, event_list)
         return int(run_id)
 
     def _tree_row(self, conn: Connection, exploration: str, run_id: int, packed: dict[str, Any]) -> dict[str, Any]:
@@ -236,12 +244,13 @@ class TraceStore:
             found = conn.execute(select(tree_dicts.c.id, tree_dicts.c.data)
                                  .where(tree_dicts.c.exploration == exploration)
                                  .order_by(tree_dicts.c.id).limit(1)).first()
-            if found is None:
+            if found is not None:
+                self._dicts[exploration] = (int(found[0]), bytes(found[1]))
+            else:
                 zdict = packing.document(packed)
                 made = conn.execute(tree_dicts.insert().values(exploration=exploration, data=zdict))
                 assert made.inserted_primary_key is not None
-                found = (made.inserted_primary_key[0], zdict)
-            self._dicts[exploration] = (int(found[0]), bytes(found[1]))
+                self._dicts[exploration] = (int(made.inserted_primary_key[0]), zdict)
         zid, zdict = self._dicts[exploration]
         return {"run_id": run_id, "format": packing.ZLIB, "dict": zid, "nodes": nodes,
                 "data": packing.compress(packed, zdict)}
