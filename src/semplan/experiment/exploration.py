@@ -148,7 +148,7 @@ def explore(spec: Spec, runs: int, *, seed: int = 0, vary: tuple[str, tuple[str,
         def finished(record: dict[str, Any]) -> None:
             nonlocal count
             if not keep.keeps(record, record["seed"] - seed, runs):
-                record = {**record, "tree": None, "tasks": None}
+                record = {**record, "keep_tree": False}
             store.save({**record, "exploration": key})
             count += 1
             if record.get("status") in (RunStatus.ERROR, RunStatus.TIMEOUT):

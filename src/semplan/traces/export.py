@@ -71,7 +71,8 @@ def count_records(store: TraceStore, key: str, table: str = "runs") -> int:
     elif table == "events":
         query = select(func.count()).select_from(events).where(events.c.run_id.in_(ids))
     elif store.packed:
-        query = select(func.coalesce(func.sum(trees.c.nodes), 0)).where(trees.c.run_id.in_(ids))
+        query = select(func.coalesce(func.sum(trees.c.nodes), 0)).where(trees.c.run_id.in_(ids),
+                                                                      trees.c.data.is_not(None))
     else:
         from semplan.traces.store import tasks  # noqa: PLC0415 - the old table, only here
         query = select(func.count()).select_from(tasks).where(tasks.c.run_id.in_(ids))

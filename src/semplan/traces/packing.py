@@ -179,6 +179,17 @@ def rows(packed: dict[str, Any]) -> list[dict[str, Any]]:
     return [dict(zip(COLUMNS, r, strict=True)) for r in row_values(packed)]
 
 
+def handled(packed: dict[str, Any]) -> dict[str, int]:
+    """How many failures the tree's handlers took, by type (a handler's first argument)."""
+    v = packed["v"]
+    out: dict[str, int] = {}
+    for kind, values in zip(packed["kind"], packed["arg_values"], strict=True):
+        if kind is not None and v[kind] == "handler":
+            first = json.loads(v[values[0]]) if values else None
+            out[str(first)] = out.get(str(first), 0) + 1
+    return out
+
+
 def node_count(packed: dict[str, Any]) -> int:
     return len(packed["node"])
 

@@ -120,7 +120,8 @@ trees = Table(   # one packed task tree per run (see traces.packing); the view t
     Column("format", Integer, nullable=False),       # packing.ZLIB or packing.JSON_ROWS
     Column("dict", Integer),                         # the tree_dicts row it was compressed against
     Column("nodes", Integer),
-    Column("data", LargeBinary, nullable=False),
+    Column("data", LargeBinary),                     # none when the exploration did not keep this tree
+    Column("handled", Text),                         # failures handlers took, by type: {"type": count}
 )
 
 tree_dicts = Table(   # what an exploration's trees are compressed against: its first packed tree
@@ -206,17 +207,21 @@ class TraceStore:
     def save(self, record: dict[str, Any]) -> int:
         """Commit one run record (as ``Worker.run`` makes it) with its task tree (``tree``, packed, or
         ``tasks``, rows) and events."""
-        row = {k: v for k, v in record.items() if k not in ("tasks", "events", "tree")}
+        row = {k: v for k, v in record.items() if k not in ("tasks", "events", "tree", "keep_tree")}
         row["finished"] = datetime.now(UTC)
         tree, task_list = record.get("tree"), record.get("tasks")
+        if not record.get("keep_tree", True):   # only its summary is kept (packed stores), or nothing
+            task_list = None
+            if not self.packed:
+                tree = None
         try:
-            return self._save(row, tree, task_list, record.get("events"))
+            return self._save(row, tree, task_list, record.get("events"), record.get("keep_tree", True))
         except BaseException:
             self._dicts.pop(str(row.get("exploration")), None)   # a dictionary made in the lost transaction
             raise
 
     def _save(self, row: dict[str, Any], tree: dict[str, Any] | None, task_list: list[dict[str, Any]] | None,
-              event_list: list[dict[str, Any]] | None) -> int:
+              event_list: list[dict[str, Any]] | None, keep: bool) -> int:
         with self.engine.begin() as conn:
             inserted = conn.execute(runs.insert(), row).inserted_primary_key
             assert inserted is not None   # runs has an integer primary key
@@ -224,7 +229,8 @@ class TraceStore:
             if self.packed:
                 packed = tree if tree is not None else packing.pack_rows(task_list) if task_list else None
                 if packed is not None and packing.node_count(packed):
-                    conn.execute(trees.insert(), self._tree_row(conn, str(row.get("exploration")), run_id, packed))
+                    conn.execute(trees.insert(), self._tree_row(conn, str(row.get("exploration")), run_id, packed,
+                                                                keep))
             else:
                 task_list = packing.rows(tree) if tree is not None else task_list
                 if task_list:
@@ -233,13 +239,17 @@ class TraceStore:
                 _insert_rows(conn, events, run_id, event_list)
         return int(run_id)
 
-    def _tree_row(self, conn: Connection, exploration: str, run_id: int, packed: dict[str, Any]) -> dict[str, Any]:
+    def _tree_row(self, conn: Connection, exploration: str, run_id: int, packed: dict[str, Any],
+                  keep: bool = True) -> dict[str, Any]:
         """The ``trees`` row of one packed tree: on SQLite compressed against the exploration's
-        dictionary (made of this tree if it has none yet); elsewhere the rows as JSON."""
-        nodes = packing.node_count(packed)
+        dictionary (made of this tree if it has none yet); elsewhere the rows as JSON. A tree not
+        kept leaves its size and what its handlers took."""
+        summary = {"run_id": run_id, "nodes": packing.node_count(packed),
+                   "handled": json.dumps(packing.handled(packed), sort_keys=True)}
+        if not keep:
+            return {**summary, "format": packing.ZLIB, "dict": None, "data": None}
         if conn.dialect.name != "sqlite":
-            return {"run_id": run_id, "format": packing.JSON_ROWS, "dict": None, "nodes": nodes,
-                    "data": packing.json_rows(packed)}
+            return {**summary, "format": packing.JSON_ROWS, "dict": None, "data": packing.json_rows(packed)}
         if exploration not in self._dicts:
             found = conn.execute(select(tree_dicts.c.id, tree_dicts.c.data)
                                  .where(tree_dicts.c.exploration == exploration)
@@ -252,8 +262,7 @@ class TraceStore:
                 assert made.inserted_primary_key is not None
                 self._dicts[exploration] = (int(made.inserted_primary_key[0]), zdict)
         zid, zdict = self._dicts[exploration]
-        return {"run_id": run_id, "format": packing.ZLIB, "dict": zid, "nodes": nodes,
-                "data": packing.compress(packed, zdict)}
+        return {**summary, "format": packing.ZLIB, "dict": zid, "data": packing.compress(packed, zdict)}
 
     def done(self, key: str) -> set[tuple[str, str, int]]:
         """(param, value, seed) of the runs stored for exploration ``key``."""
@@ -324,7 +333,7 @@ class TraceStore:
             return
         zdicts: dict[int, bytes] = {}
         query = (select(trees.c.run_id, trees.c.format, trees.c.dict, trees.c.data)
-                 .where(trees.c.run_id.in_(ids)).order_by(trees.c.run_id))
+                 .where(trees.c.run_id.in_(ids), trees.c.data.is_not(None)).order_by(trees.c.run_id))
         with self.engine.connect() as conn:
             result = conn.execution_options(stream_results=True, yield_per=batch).execute(query)
             for run_id, fmt, zid, data in result:
