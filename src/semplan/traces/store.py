@@ -56,7 +56,9 @@ from semplan.plan.tasks import TaskNode
 from semplan.traces import packing
 
 DEFAULT_URL = "sqlite:///semplan-runs.sqlite"
-QUERY_SECONDS = 30.0   # the default statement time limit of a read-only query
+QUERY_SECONDS = 30.0
+# a run's long texts, which summaries and statistics do not read
+LONG_COLUMNS = ("program", "tray_poses", "failure_args", "error")   # the default statement time limit of a read-only query
 
 
 class StoreError(SemplanError):
@@ -157,7 +159,8 @@ class TraceStore:
             else:
                 self.packed = _create_schema(self.engine, packed)
             found = inspect(self.engine)
-            self._have = {t: {c["name"] for c in found.get_columns(t)} for t in ("explorations", "runs")}
+            self._have = {t: {c["name"] for c in found.get_columns(t)} for t in ("explorations", "runs", "trees")
+                          if found.has_table(t)}
         except SQLAlchemyError as e:
             raise StoreError(f"{url}: cannot open the trace store: {_first_line(e)}") from None
 
@@ -283,6 +286,41 @@ class TraceStore:
             for r in conn.execution_options(stream_results=True, yield_per=batch).execute(query):
                 yield dict(r._mapping)
 
+    def summary_rows(self, key: str) -> list[dict[str, Any]]:
+        """Every run of exploration ``key`` without its long texts (``LONG_COLUMNS``: program, poses,
+        messages), in the order of ``rows``: what statistics read."""
+        have = self._have.get("runs")
+        chosen = [c for c in runs.columns if c.name not in LONG_COLUMNS and (have is None or c.name in have)]
+        query = select(*chosen).where(runs.c.exploration == key).order_by(runs.c.param, runs.c.value, runs.c.seed)
+        with self.engine.connect() as conn:
+            return [dict(r._mapping) for r in conn.execution_options(stream_results=True, yield_per=5000)
+                    .execute(query)]
+
+    def handled_counts(self, key: str) -> dict[str, int]:
+        """How many failures handlers took in exploration ``key``'s runs, by type: summed from each
+        run's tree summary (packed stores), or counted over the handler rows of ``tasks``."""
+        ids = select(runs.c.id).where(runs.c.exploration == key)
+        out: dict[str, int] = {}
+        if self.packed and "handled" not in self._have.get("trees", set()):   # an early packed store
+            for _, task_list in self.iter_tasks(key):
+                for t in task_list:
+                    if t["kind"] == "handler":
+                        first = (json.loads(t["arg_values"] or "[null]") or [None])[0]
+                        out[str(first)] = out.get(str(first), 0) + 1
+            return out
+        with self.engine.connect() as conn:
+            if self.packed:
+                for (found,) in conn.execution_options(stream_results=True, yield_per=5000).execute(
+                        select(trees.c.handled).where(trees.c.run_id.in_(ids))):
+                    for kind, count in json.loads(found or "{}").items():
+                        out[kind] = out.get(kind, 0) + int(count)
+            else:
+                for (values,) in conn.execution_options(stream_results=True, yield_per=5000).execute(
+                        select(tasks.c.arg_values).where(tasks.c.run_id.in_(ids), tasks.c.kind == "handler")):
+                    first = (json.loads(values or "[null]") or [None])[0]
+                    out[str(first)] = out.get(str(first), 0) + 1
+        return out
+
     def iter_events(self, key: str, batch: int = 5000) -> Iterator[dict[str, Any]]:
         """An exploration's events in run and sequence order, read ``batch`` at a time."""
         ids = select(runs.c.id).where(runs.c.exploration == key)
@@ -367,9 +405,11 @@ class TraceStore:
             if group:
                 yield current, group   # type: ignore[misc]  # as above
 
-    def exploration_events(self, key: str, kind: str | None = None) -> dict[int, list[dict[str, Any]]]:
-        """An exploration's events (of one kind: ``path``, ``go-around``, ...), by run id."""
-        ids = select(runs.c.id).where(runs.c.exploration == key)
+    def exploration_events(self, key: str, kind: str | None = None,
+                           run_ids: Iterable[int] | None = None) -> dict[int, list[dict[str, Any]]]:
+        """An exploration's events (of one kind: ``path``, ``go-around``, ...; of ``run_ids`` only
+        when given), by run id."""
+        ids: Any = select(runs.c.id).where(runs.c.exploration == key) if run_ids is None else sorted(set(run_ids))
         out: dict[int, list[dict[str, Any]]] = {}
         with self.engine.connect() as conn:
             query = select(events).where(events.c.run_id.in_(ids))

@@ -8,8 +8,9 @@ function fp(x) { return x === null || x === undefined ? '-' : Number(x).toPrecis
 function row(tbody, cells) { const tr = el('tr'); cells.forEach(c => tr.appendChild(el('td', {}, c))); tbody.appendChild(tr); return tr; }
 
 document.getElementById('meta').textContent = `exploration ${D.key}, created ${D.created}, scene ${D.scene}, ` +
-  `${D.runs.length} runs` + (D.vary ? `, varying ${D.vary[0]} over ${D.vary[1].join(', ')}` : '') +
-  (Object.keys(D.params).length ? `, parameters ${JSON.stringify(D.params)}` : '');
+  `${D.totals.runs} runs` + (D.vary ? `, varying ${D.vary[0]} over ${D.vary[1].join(', ')}` : '') +
+  (Object.keys(D.params).length ? `, parameters ${JSON.stringify(D.params)}` : '') +
+  (D.keep_trees !== 'all' ? `, task trees kept: ${D.keep_trees}` : '');
 document.getElementById('source').textContent = D.source;
 
 // Table 1 beside the paper's
@@ -29,8 +30,8 @@ document.getElementById('source').textContent = D.source;
 // statistics
 (function () {
   const s = document.getElementById('stats'), c = D.contrast;
-  const goal = D.runs.filter(r => r.goal).length;
-  s.appendChild(el('p', {}, `${goal} of ${D.runs.length} runs reached the goal.`));
+  const st = Object.entries(D.totals.status).map(([k, n]) => `${n} ${k}`).join(', ');
+  s.appendChild(el('p', {}, `${D.totals.reached} of ${D.totals.runs} runs reached the goal (${st}).`));
   if (c && c.a_summary && c.b_summary && c.welch && c.welch.p !== null && c.welch.p !== undefined) {
     s.appendChild(el('p', {id: 'contrast'}, `${c.b} − ${c.a} = ${c.difference >= 0 ? '+' : ''}${f1(c.difference)} m ` +
       `(${c.a}: ${f1(c.a_summary.mean)} m, n = ${c.a_summary.count}; ${c.b}: ${f1(c.b_summary.mean)} m, n = ${c.b_summary.count}). ` +
@@ -43,12 +44,12 @@ document.getElementById('source').textContent = D.source;
       'each value is compared with it by Welch\'s t-test.'));
 })();
 
-// strip charts: groups of runs by a label, distance up
-function strip(target, groups) {
+// distributions: every run's distances as a histogram per group (its width: how many runs), the mean
+// as a line, and the sampled runs as points (hover, click)
+function strip(target, hists, key) {
   const W = 760, H = 300, L = 50, B = 40, T = 10;
-  const all = groups.flatMap(g => g.runs.map(r => r.distance)).filter(x => x !== null);
-  if (!all.length) { target.textContent = 'no distances'; return; }
-  const lo = Math.floor(Math.min(...all)), hi = Math.ceil(Math.max(...all)) + 1;
+  if (!hists.length) { target.textContent = 'no distances'; return; }
+  const lo = hists[0].lo, width = hists[0].width, bins = hists[0].counts.length, hi = lo + width * bins;
   const y = v => T + (H - T - B) * (1 - (v - lo) / (hi - lo));
   const svg = sv('svg', {width: W, height: H, viewBox: `0 0 ${W} ${H}`});
   for (let k = 0; k <= 5; k++) {
@@ -57,40 +58,39 @@ function strip(target, groups) {
     const t = sv('text', {x: L - 6, y: y(v) + 4, 'text-anchor': 'end', 'font-size': 11}); t.textContent = v.toFixed(0); svg.appendChild(t);
   }
   const yl = sv('text', {x: 12, y: H / 2, 'font-size': 11, transform: `rotate(-90 12 ${H / 2})`, 'text-anchor': 'middle'}); yl.textContent = 'distance (m)'; svg.appendChild(yl);
-  const band = (W - L - 10) / Math.max(groups.length, 1);
-  groups.forEach((g, i) => {
+  const band = (W - L - 10) / Math.max(hists.length, 1);
+  const most = Math.max(1, ...hists.flatMap(h => h.counts));
+  const labels = new Set(hists.map(h => h.label));
+  hists.forEach((h, i) => {
     const cx = L + band * (i + 0.5);
-    const ds = g.runs.map(r => r.distance).filter(x => x !== null);
-    if (ds.length) {
-      const m = ds.reduce((a, b) => a + b, 0) / ds.length;
-      svg.appendChild(sv('line', {x1: cx - band * 0.35, x2: cx + band * 0.35, y1: y(m), y2: y(m), stroke: '#333', 'stroke-width': 2}));
-    }
-    g.runs.forEach((r, j) => {
-      if (r.distance === null) return;
+    h.counts.forEach((n, b) => {
+      if (!n) return;
+      const half = band * 0.4 * n / most, top = y(lo + width * (b + 1)), bottom = y(lo + width * b);
+      const r = sv('rect', {x: cx - half, y: top, width: 2 * half, height: Math.max(1, bottom - top), fill: '#9cb8dc', class: 'bin'});
+      const tt = sv('title'); tt.textContent = `${n} runs at ${(lo + width * b).toFixed(1)}–${(lo + width * (b + 1)).toFixed(1)} m`; r.appendChild(tt);
+      svg.appendChild(r);
+    });
+    svg.appendChild(sv('line', {x1: cx - band * 0.35, x2: cx + band * 0.35, y1: y(h.mean), y2: y(h.mean), stroke: '#333', 'stroke-width': 2}));
+    const shown = reached.filter(r => (r[key] || '-') === h.label || (h.label === 'other' && !labels.has(r[key] || '-')));
+    shown.forEach((r, j) => {
+      if (r.distance === null || (key === 'pattern' && D.vary && r.value !== D.natural)) return;
       const jitter = ((r.seed * 7919 + j * 104729) % 1000) / 1000 - 0.5;
       const c = sv('circle', {cx: cx + jitter * band * 0.6, cy: y(r.distance), r: 3.2, class: 'run', 'data-run': r.id,
-                                fill: r.goal ? '#3b73b9' : '#d9534f', 'fill-opacity': 0.6});
+                                fill: '#1f4f8f', 'fill-opacity': 0.8});
       const tt = sv('title'); tt.textContent = `run ${r.id}, seed ${r.seed}: ${r.distance.toFixed(2)} m, ${r.pattern || '-'}` +
-        (r.value ? `, ${D.vary ? D.vary[0] : ''}=${r.value}` : '') + (r.goal ? '' : ', goal not reached'); c.appendChild(tt);
+        (r.value ? `, ${D.vary ? D.vary[0] : ''}=${r.value}` : '') + ` (${r.role})`; c.appendChild(tt);
       c.addEventListener('click', () => choose(r.id));
       svg.appendChild(c);
     });
-    const t = sv('text', {x: cx, y: H - B + 16, 'text-anchor': 'middle', 'font-size': 12}); t.textContent = g.label; svg.appendChild(t);
-    const n = sv('text', {x: cx, y: H - B + 30, 'text-anchor': 'middle', 'font-size': 10, fill: '#666'}); n.textContent = `n=${g.runs.length}`; svg.appendChild(n);
+    const t = sv('text', {x: cx, y: H - B + 16, 'text-anchor': 'middle', 'font-size': 12}); t.textContent = h.label; svg.appendChild(t);
+    const n = sv('text', {x: cx, y: H - B + 30, 'text-anchor': 'middle', 'font-size': 10, fill: '#666'}); n.textContent = `n=${h.n}`; svg.appendChild(n);
   });
   target.appendChild(svg);
 }
-function grouped(runs, key, order) {
-  const m = new Map();
-  for (const r of runs) { const k = r[key] || '-'; if (!m.has(k)) m.set(k, []); m.get(k).push(r); }
-  const keys = order ? order.filter(k => m.has(k)) : [...m.keys()].sort((a, b) => m.get(b).length - m.get(a).length);
-  return keys.map(k => ({label: k, runs: m.get(k)}));
-}
-const reached = D.runs.filter(r => r.goal);   // as in Table 1: the runs that set the table
-const naturalRuns = D.vary ? reached.filter(r => r.value === D.natural) : reached;
-strip(document.getElementById('by-pattern'), grouped(naturalRuns, 'pattern'));
+const reached = D.runs.filter(r => r.goal);   // as in Table 1: the runs that set the table (of the sample)
+strip(document.getElementById('by-pattern'), D.hist.by_pattern, 'pattern');
 if (D.vary) {
-  strip(document.getElementById('by-param'), grouped(reached, 'value', D.vary[1]));
+  strip(document.getElementById('by-param'), D.hist.by_param, 'value');
   const tb = document.querySelector('#param-table tbody');
   const cbp = Object.fromEntries((D.contrast_by_param || []).map(c => [String(c.value), c]));
   for (const p of D.by_param) {
@@ -112,11 +112,11 @@ if (D.vary) {
   for (const [t, where, n] of rowsF) row(tb, [t, where, String(n)]);
 })();
 
-// every run
+// the runs in detail
 (function () {
   const tb = document.querySelector('#runs tbody');
   for (const r of D.runs) {
-    const tr = row(tb, [String(r.id), String(r.seed), r.value || '-', r.pattern || '-', r.distance === null ? '-' : r.distance.toFixed(2),
+    const tr = row(tb, [String(r.id), r.role, String(r.seed), r.value || '-', r.pattern || '-', r.distance === null ? '-' : r.distance.toFixed(2),
                         r.goal ? 'yes' : `${r.goal_satisfied}/${r.goal_total}`, r.failure || '']);
     tr.dataset.run = r.id;
     tr.addEventListener('click', () => choose(r.id));
