@@ -2,8 +2,8 @@
 JSON lines or Parquet, for analysis outside semplan.
 
 Rows are read and written in batches, so memory stays flat however many there are: CSV and JSON
-lines are streamed; Parquet is written a record batch at a time, after a first pass over the rows
-that settles each column's type (as a whole-table conversion would). A file is written beside its
+lines are streamed; Parquet is written a record batch at a time, each column of the type a
+whole-table conversion would give it (see ``_write_parquet``). A file is written beside its
 target and renamed onto it when complete, so a failed export leaves no half-written file."""
 
 from __future__ import annotations
@@ -59,8 +59,11 @@ def iter_records(store: TraceStore, key: str, table: str = "runs") -> Iterator[d
         rows = (row for _, task_list in store.iter_tasks(key) for row in task_list)
     else:
         rows = store.iter_events(key)
+    decoded: dict[str, Any] = {}   # a text many rows repeat (a run's arguments) is decoded once
     for row in rows:
-        yield _typed(row, json_columns)
+        if len(decoded) > 20_000:
+            decoded.clear()
+        yield _typed(row, json_columns, decoded)
 
 
 def count_records(store: TraceStore, key: str, table: str = "runs") -> int:
@@ -80,14 +83,22 @@ def count_records(store: TraceStore, key: str, table: str = "runs") -> int:
         return int(conn.execute(query).scalar() or 0)
 
 
-def _typed(row: dict[str, Any], json_columns: tuple[str, ...]) -> dict[str, Any]:
+def _typed(row: dict[str, Any], json_columns: tuple[str, ...], decoded: dict[str, Any] | None = None) -> dict[str, Any]:
+    """``row`` with its JSON columns decoded (through ``decoded``, texts already decoded: the values
+    are shared, and only read) and dates as ISO text."""
     out = {}
     for name, value in row.items():
         if name in json_columns and isinstance(value, str):
-            try:
-                value = json.loads(value)
-            except ValueError:
-                pass
+            if decoded is not None and value in decoded:
+                value = decoded[value]
+            else:
+                try:
+                    loaded = json.loads(value)
+                except ValueError:
+                    loaded = value
+                if decoded is not None:
+                    decoded[value] = loaded
+                value = loaded
         elif isinstance(value, datetime):
             value = value.isoformat()
         out[name] = value
@@ -97,7 +108,8 @@ def _typed(row: dict[str, Any], json_columns: tuple[str, ...]) -> dict[str, Any]
 def write_export(records: Iterable[dict[str, Any]] | Callable[[], Iterable[dict[str, Any]]], fmt: str,
                  target: Path | TextIO, progress: Progress | None = None) -> int:
     """Write ``records`` as ``fmt`` to a path or (csv, jsonl) an open text stream; the number of rows.
-    Parquet reads the rows twice: give a function that returns them anew (a list also does)."""
+    Parquet may read the rows again (see ``_write_parquet``): give a function that returns them anew
+    (a list also does)."""
     if fmt not in FORMATS:
         raise ExportError(f"unknown format {fmt!r}: expected one of {', '.join(FORMATS)}")
     if fmt == "parquet":
@@ -169,68 +181,93 @@ def _batches(records: Iterable[dict[str, Any]], size: int) -> Iterator[list[dict
         yield batch
 
 
+class _Wider(Exception):
+    """A batch whose values need a wider column type than the batches written before it."""
+
+
 def _write_parquet(records: Callable[[], Iterable[dict[str, Any]]], path: Path, progress: Progress | None) -> int:
     """Parquet with lists as list columns; nested objects (task arguments, parameters) and columns of
-    mixed shapes as JSON text. A first pass settles each column's type over every row, the second
-    writes the rows a record batch at a time with it."""
+    mixed shapes as JSON text, each column's type the one a conversion of all its values at once
+    gives. The rows are written a record batch at a time, each column typed as the batches so far
+    say; a batch that needs a wider type (a column empty so far, numbers that turn fractional, shapes
+    that turn mixed) starts the file again with it, so a few early passes may be cut short."""
     import pyarrow as pa  # noqa: PLC0415 - large: loaded only for parquet
-    import pyarrow.parquet as pq  # noqa: PLC0415 - as above
 
-    columns: list[str] = []
-    types: dict[str, Any] = {}
-    as_text: set[str] = set()
-    for batch in _batches(records(), BATCH):
-        if not columns:
-            columns = list(batch[0])
-        for c in columns:
-            if c in as_text:
-                continue
-            found = _arrow_type(pa, [r[c] for r in batch])
-            known = types.get(c)
-            if found is None:
-                as_text.add(c)
-            elif pa.types.is_null(found):
-                types.setdefault(c, found)
-            elif known is None or pa.types.is_null(known):
-                types[c] = found
-            elif known != found:
-                try:
-                    types[c] = pa.unify_schemas([pa.schema([(c, known)]), pa.schema([(c, found)])],
-                                                promote_options="permissive").field(c).type
-                except (pa.ArrowInvalid, pa.ArrowTypeError):
-                    as_text.add(c)
-    if not columns:
-        pq.write_table(pa.table({}), path)
-        return 0
-    fields = [pa.field(c, pa.string() if c in as_text or types.get(c) is None else types[c]) for c in columns]
-    schema = pa.schema(fields)
+    types: dict[str, Any] = {}     # column -> its Arrow type so far (None: JSON text)
+    while True:
+        try:
+            return _parquet_pass(pa, records(), path, types, progress)
+        except _Wider:
+            continue
+
+
+def _parquet_pass(pa: Any, records: Iterable[dict[str, Any]], path: Path, types: dict[str, Any],
+                  progress: Progress | None) -> int:
+    import pyarrow.parquet as pq  # noqa: PLC0415 - large: loaded only for parquet
+
+    writer: Any = None
     count = 0
-    with pq.ParquetWriter(path, schema) as writer:
-        for batch in _batches(records(), BATCH):
-            arrays = []
-            for f in fields:
-                values = [r[f.name] for r in batch]
-                if f.name in as_text or types.get(f.name) is None:
-                    arrays.append(pa.array([None if v is None else json.dumps(v) for v in values], type=pa.string()))
-                else:
-                    arrays.append(pa.array(values, type=f.type))
+    try:
+        for batch in _batches(records, BATCH):
+            columns = list(batch[0])
+            arrays = [_column(pa, c, [r[c] for r in batch], types, written=writer is not None) for c in columns]
+            schema = pa.schema([pa.field(c, a.type) for c, a in zip(columns, arrays, strict=True)])
+            if writer is None:
+                writer = pq.ParquetWriter(path, schema)
             writer.write_batch(pa.RecordBatch.from_arrays(arrays, schema=schema))
             count += len(batch)
             if progress is not None:
                 progress(count)
-    return count
+        if writer is None:
+            pq.write_table(pa.table({}), path)
+        return count
+    finally:
+        if writer is not None:
+            writer.close()
 
 
-def _arrow_type(pa: Any, values: list[Any]) -> Any:
-    """The Arrow type ``pa.array`` gives ``values``; ``None`` for values only JSON text keeps exact
-    (mixed shapes, or objects)."""
+def _column(pa: Any, name: str, values: list[Any], types: dict[str, Any], written: bool) -> Any:
+    """One batch's column as an Arrow array of the column's type so far, widening it (and raising
+    ``_Wider`` when batches of the narrower type were already written)."""
+    if name in types and types[name] is None:
+        return _json_texts(pa, values)
+    known = types.get(name)
+    array = _arrow_array(pa, values)
+    found = None if array is None else array.type
+    if found is not None and (found == known or (known is not None and pa.types.is_null(found))):
+        return array if found == known else pa.array(values, type=known)
+    if found is None:
+        wider = None
+    elif known is None or pa.types.is_null(known):
+        wider = found
+    else:
+        try:
+            wider = pa.unify_schemas([pa.schema([(name, known)]), pa.schema([(name, found)])],
+                                     promote_options="permissive").field(name).type
+        except (pa.ArrowInvalid, pa.ArrowTypeError):
+            wider = None
+    had = name in types
+    types[name] = wider
+    if had and written and wider != known:
+        raise _Wider(name)
+    if wider is None:
+        return _json_texts(pa, values)
+    return array if wider == found else pa.array(values, type=wider)
+
+
+def _json_texts(pa: Any, values: list[Any]) -> Any:
+    texts: dict[int, str] = {}   # a value many rows share is written once (all are alive here)
+    return pa.array([None if v is None else texts.get(id(v)) or texts.setdefault(id(v), json.dumps(v))
+                     for v in values], type=pa.string())
+
+
+def _arrow_array(pa: Any, values: list[Any]) -> Any:
+    """``pa.array(values)``; ``None`` for values only JSON text keeps exact (mixed shapes, or objects)."""
     try:
-        found = pa.array(values).type
-    except (pa.ArrowInvalid, pa.ArrowTypeError):
+        array = pa.array(values)
+    except (pa.ArrowInvalid, pa.ArrowTypeError, OverflowError):
         return None
-    if pa.types.is_struct(found):
-        return None
-    return found
+    return None if pa.types.is_struct(array.type) else array
 
 
 def iter_lines(records: Iterable[dict[str, Any]], fmt: str) -> Iterator[str]:

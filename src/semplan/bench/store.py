@@ -1,0 +1,149 @@
+"""The trace store against the search it keeps: one exploration of the tray semspec, then, on its runs,
+the store's bytes per run, the export of its tasks table to Parquet and the report, each timed and
+set against the exploration's own wall time measured in the same call. The memory (resident set) of
+the parent and of its worker processes is sampled throughout the exploration, to show it flat."""
+
+from __future__ import annotations
+
+import os
+import threading
+import time
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+from semplan.bench.figures import SEMSPEC
+from semplan.bench.targets import at_most, judge
+from semplan.experiment.exploration import explore
+from semplan.experiment.report import write_report
+from semplan.experiment.worker import Spec
+from semplan.traces.export import count_records, iter_records, write_export
+from semplan.traces.store import TraceStore
+
+TARGETS = {
+    "bytes_per_run": at_most("bytes_per_run", 5000, "<= 5 KB a run, every tree kept"),
+    "export_share": at_most("export_share", 0.10, "<= 10% of the exploration's wall time"),
+    "report_share": at_most("report_share", 0.05, "<= 5% of the exploration's wall time"),
+    "report_bytes": at_most("report_bytes", 2_000_000, "<= 2 MB"),
+}
+
+
+def rss_kb(pid: int) -> int | None:
+    """A process's resident set in KB (Linux ``/proc``), or ``None``."""
+    try:
+        for line in Path(f"/proc/{pid}/status").read_text().splitlines():
+            if line.startswith("VmRSS:"):
+                return int(line.split()[1])
+    except OSError:
+        return None
+    return None
+
+
+def children(pid: int) -> list[int]:
+    """The processes whose parent is ``pid`` (Linux ``/proc``)."""
+    out = []
+    for entry in os.listdir("/proc") if os.path.isdir("/proc") else ():
+        if entry.isdigit():
+            try:
+                fields = Path(f"/proc/{entry}/stat").read_text().rsplit(")", 1)[1].split()
+            except (OSError, IndexError):
+                continue
+            if fields and int(fields[1]) == pid:
+                out.append(int(entry))
+    return out
+
+
+class MemorySampler:
+    """Samples the resident set of this process and of its children every ``every`` seconds, with how
+    many runs were done at that moment (``done()``)."""
+
+    def __init__(self, done: Callable[[], int], every: float = 1.0) -> None:
+        self.done = done
+        self.every = every
+        self.samples: list[dict[str, Any]] = []
+        self._stop = threading.Event()
+        self._thread = threading.Thread(target=self._run, daemon=True)
+
+    def __enter__(self) -> MemorySampler:
+        self._thread.start()
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self._stop.set()
+        self._thread.join(timeout=10)
+
+    def _run(self) -> None:
+        me = os.getpid()
+        while not self._stop.wait(self.every):
+            workers = [kb for kb in (rss_kb(c) for c in children(me)) if kb is not None]
+            self.samples.append({"done": self.done(), "parent_kb": rss_kb(me),
+                                 "worker_max_kb": max(workers) if workers else None})
+
+
+def flatness(samples: list[dict[str, Any]], key: str) -> dict[str, Any]:
+    """The peak of ``key`` over the first and the second half of the runs, and their ratio (flat: ~1)."""
+    known = [s for s in samples if s.get(key) is not None]
+    if len(known) < 4:
+        return {"first_half_kb": None, "second_half_kb": None, "ratio": None}
+    last = max(s["done"] for s in known) or 1
+    first = max(s[key] for s in known if s["done"] <= last / 2) if any(s["done"] <= last / 2 for s in known) else None
+    second = max(s[key] for s in known if s["done"] > last / 2) if any(s["done"] > last / 2 for s in known) else None
+    ratio = second / first if first and second else None
+    return {"first_half_kb": first, "second_half_kb": second, "ratio": ratio}
+
+
+def bench_store(runs: int, folder: Path, workers: int = 2, report: bool = True,
+                export: bool = True, progress: Callable[[str], None] | None = None) -> dict[str, Any]:
+    """Explore ``runs`` seeds of the tray semspec on ``workers`` processes into a new SQLite store in
+    ``folder``; then export its tasks table to Parquet and write its report. Every figure is of this
+    one call."""
+    say = progress or (lambda text: None)
+    path = folder / "bench-store.sqlite"
+    path.unlink(missing_ok=True)
+    db = f"sqlite:///{path}"
+    done = [0]
+
+    def count(finished: int, total: int) -> None:
+        done[0] = finished
+
+    say(f"exploring {runs} runs on {workers} workers")
+    with MemorySampler(lambda: done[0]) as memory:
+        start = time.perf_counter()
+        exploration = explore(Spec(SEMSPEC, "semspec"), runs, workers=workers, db=db, progress=count)
+        wall = time.perf_counter() - start
+    size = path.stat().st_size
+    figures: dict[str, Any] = {
+        "runs": runs, "workers": workers, "explore_s": wall, "reached_goal": sum(1 for r in exploration.rows
+                                                                                 if r["goal_reached"]),
+        "store_bytes": size, "bytes_per_run": size / runs,
+        "memory": {"parent": flatness(memory.samples, "parent_kb"),
+                   "workers": flatness(memory.samples, "worker_max_kb"),
+                   "samples": len(memory.samples)},
+    }
+    store = TraceStore(db, readonly=True)
+    try:
+        if export:
+            say("exporting the tasks table to Parquet")
+            rows = count_records(store, exploration.key, "tasks")
+            start = time.perf_counter()
+            written = write_export(lambda: iter_records(store, exploration.key, "tasks"), "parquet",
+                                   folder / "bench-tasks.parquet")
+            export_s = time.perf_counter() - start
+            figures.update({"task_rows": rows, "export_rows": written, "export_s": export_s,
+                            "export_rows_per_s": written / export_s if export_s > 0 else None,
+                            "export_share": export_s / wall,
+                            "export_bytes": (folder / "bench-tasks.parquet").stat().st_size})
+    finally:
+        store.close()
+    if report:
+        say("writing the report")
+        page = folder / "bench-report.html"
+        start = time.perf_counter()
+        write_report(exploration.key, page, db=db)
+        report_s = time.perf_counter() - start
+        figures.update({"report_s": report_s, "report_share": report_s / wall, "report_bytes": page.stat().st_size})
+    figures["targets"] = judge(figures, {k: t for k, t in TARGETS.items() if t.figure in figures})
+    return figures
+
+
+__all__ = ["TARGETS", "MemorySampler", "bench_store", "children", "flatness", "rss_kb"]
