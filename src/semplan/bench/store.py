@@ -16,7 +16,7 @@ from semplan.bench.figures import SEMSPEC
 from semplan.bench.targets import at_most, judge
 from semplan.experiment.exploration import explore
 from semplan.experiment.report import write_report
-from semplan.experiment.worker import Spec
+from semplan.experiment.worker import SourceKind, Spec
 from semplan.traces.export import count_records, iter_records, write_export
 from semplan.traces.store import TraceStore
 
@@ -109,7 +109,7 @@ def bench_store(runs: int, folder: Path, workers: int = 2, report: bool = True,
     say(f"exploring {runs} runs on {workers} workers")
     with MemorySampler(lambda: done[0]) as memory:
         start = time.perf_counter()
-        exploration = explore(Spec(SEMSPEC, "semspec"), runs, workers=workers, db=db, progress=count)
+        exploration = explore(Spec(SEMSPEC, SourceKind.SEMSPEC), runs, workers=workers, db=db, progress=count)
         wall = time.perf_counter() - start
     size = path.stat().st_size
     figures: dict[str, Any] = {

@@ -19,6 +19,7 @@ import multiprocessing as mp
 import os
 import signal
 import sys
+import threading
 from collections.abc import Callable, Iterator
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
@@ -377,28 +378,65 @@ def _run_ray(spec: Spec, todo: list[Job], workers: int, address: str | None,
         raise RuntimeError("the ray executor needs Ray: pip install 'semplan[ray]'") from None
     started_here = not ray.is_initialized()
     if started_here:
+        ours = signal.getsignal(signal.SIGTERM)   # ray.init puts its own in, which ends the process at once
         if address:
             ray.init(address=address, log_to_driver=False)
         else:
             ray.init(num_cpus=max(1, workers), include_dashboard=False, log_to_driver=False)
+        if ours is not None and threading.current_thread() is threading.main_thread():
+            signal.signal(signal.SIGTERM, ours)   # SIGTERM stops the exploration as Ctrl-C does
     try:
         actor_cls = ray.remote(num_cpus=1)(_RayWorker)
-        actors = [actor_cls.remote(spec, limits) for _ in range(max(1, workers))]
-        queue = list(todo)
-        busy: dict[Any, Any] = {}
-        for actor in actors:
-            if queue:
-                busy[actor.run.remote(queue.pop(0))] = actor  # type: ignore[attr-defined]  # Ray's actor method
-        while busy:
-            ready, _ = ray.wait(list(busy), num_returns=1)
-            ref = ready[0]
-            actor = busy.pop(ref)
-            finished(ray.get(ref))
-            if queue:
-                busy[actor.run.remote(queue.pop(0))] = actor
+        # no more actors than the cluster has CPUs: one it cannot place would hold its job forever
+        # (a cluster that lost a node has fewer than it had)
+        cpus = int(ray.cluster_resources().get("CPU", 0))
+        actors = [actor_cls.remote(spec, limits) for _ in range(max(1, min(workers, cpus or workers)))]
+        _run_actors(ray, actors, list(todo), finished)
     finally:
         if started_here:
             ray.shutdown()
+
+
+def _run_actors(ray: Any, actors: list[Any], queue: list[Job], finished: Callable[[dict], None]) -> None:
+    """Run ``queue`` on Ray ``actors``, one job each at a time. An actor that is lost (its process or
+    its node died) is dropped and its job given to another, once; a job lost twice is recorded as an
+    error. When every actor is lost, an ``ExploreError`` says so: what finished is stored, and
+    ``--resume`` runs the rest."""
+    lost_errors = (ray.exceptions.RayActorError, ray.exceptions.WorkerCrashedError,
+                   ray.exceptions.NodeDiedError, ray.exceptions.ObjectLostError)
+    busy: dict[Any, tuple[Any, Job]] = {}
+    deaths: dict[Job, int] = {}
+    lost = 0
+
+    def dispatch() -> None:
+        working = {id(a) for a, _ in busy.values()}
+        for actor in actors:
+            if queue and id(actor) not in working:
+                job = queue.pop(0)
+                busy[actor.run.remote(job)] = (actor, job)   # Ray's actor method
+
+    dispatch()
+    while busy:
+        ready, _ = ray.wait(list(busy), num_returns=1)
+        actor, job = busy.pop(ready[0])
+        try:
+            record = ray.get(ready[0])
+        except lost_errors:
+            lost += 1
+            actors.remove(actor)
+            deaths[job] = deaths.get(job, 0) + 1
+            if deaths[job] > 1:
+                finished({"seed": job.seed, "param": job.param, "value": job.value, "status": RunStatus.ERROR,
+                          "success": False, "goal_reached": False, "params": "{}",
+                          "error": "the Ray worker running this seed was lost twice", "tree": None, "events": []})
+            else:
+                queue.insert(0, job)
+            if not actors:
+                raise ExploreError(f"every Ray worker was lost ({lost}: their processes or nodes died); the runs "
+                                   f"finished are stored, and --resume runs the rest") from None
+        else:
+            finished(record)
+        dispatch()
 
 
 class _RayWorker:
