@@ -1,0 +1,33 @@
+"""The store benchmark computes its figures from one call (small counts; no time is asserted)."""
+
+import subprocess
+import sys
+from pathlib import Path
+
+from semplan.bench.store import TARGETS, bench_store, flatness
+
+BENCHMARKS = Path(__file__).parent.parent / "benchmarks"
+
+
+def test_the_store_figures_are_of_one_exploration(tmp_path):
+    figures = bench_store(3, tmp_path, workers=1)
+    assert figures["runs"] == 3 and figures["explore_s"] > 0
+    assert figures["bytes_per_run"] == figures["store_bytes"] / 3
+    assert figures["export_rows"] == figures["task_rows"] > 100
+    assert figures["export_share"] == figures["export_s"] / figures["explore_s"]
+    assert figures["report_share"] == figures["report_s"] / figures["explore_s"] and figures["report_bytes"] > 10_000
+    assert set(figures["targets"]) == set(TARGETS) and all(isinstance(t["met"], bool)
+                                                           for t in figures["targets"].values())
+
+
+def test_flatness_compares_the_peaks_of_the_two_halves():
+    samples = [{"done": d, "rss": kb} for d, kb in ((1, 100), (2, 120), (3, 110), (4, 130), (5, 125), (6, 126))]
+    assert flatness(samples, "rss") == {"first_half_kb": 120, "second_half_kb": 130,
+                                        "ratio": 130 / 120}
+    assert flatness(samples[:2], "rss")["ratio"] is None
+
+
+def test_the_store_benchmark_refuses_a_bad_count():
+    done = subprocess.run([sys.executable, str(BENCHMARKS / "bench_store.py"), "--runs", "0"], capture_output=True,
+                          text=True, timeout=120)
+    assert done.returncode == 2 and "at least 1" in done.stderr
