@@ -4,25 +4,24 @@ JSON lines or Parquet, for analysis outside semplan.
 Rows are read and written in batches, so memory stays flat however many there are: CSV and JSON
 lines are streamed; Parquet is written a record batch at a time, each column of the type a
 whole-table conversion would give it (see ``_write_parquet``). A file is written beside its
-target and renamed onto it when complete, so a failed export leaves no half-written file."""
+target and renamed onto it when complete (``semplan.outputs``), so a failed export leaves the
+target as it was."""
 
 from __future__ import annotations
 
 import csv
 import io
 import json
-import os
-import tempfile
 from collections.abc import Callable, Iterable, Iterator
-from contextlib import contextmanager
 from datetime import datetime
 from itertools import islice
 from pathlib import Path
-from typing import Any, TextIO
+from typing import IO, Any, TextIO
 
 from sqlalchemy import func, select
 
 from semplan.errors import SemplanError
+from semplan.outputs import open_output, replacing
 from semplan.traces.store import TraceStore, events, runs, trees
 
 FORMATS = ("csv", "jsonl", "parquet")
@@ -116,30 +115,17 @@ def write_export(records: Iterable[dict[str, Any]] | Callable[[], Iterable[dict[
         if not isinstance(target, Path):
             raise ExportError("parquet is written to a file: give -o FILE.parquet")
         again = records if callable(records) else (lambda: records)
-        with _replacing(target) as temporary:
+        with replacing(target) as temporary:   # whole, or not at all
             return _write_parquet(again, temporary, progress)
     rows = records() if callable(records) else records
     if isinstance(target, Path):
-        with _replacing(target) as temporary, temporary.open("w", encoding="utf-8", newline="") as handle:
+        with open_output(target, "w", encoding="utf-8", newline="") as handle:   # whole, or not at all
             return _write_text(rows, fmt, handle, progress)
     return _write_text(rows, fmt, target, progress)
 
 
-@contextmanager
-def _replacing(target: Path) -> Iterator[Path]:
-    """A temporary file beside ``target`` that becomes ``target`` when the block ends without an error
-    (and is removed when it does not)."""
-    handle, name = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".part", dir=target.parent)
-    os.close(handle)
-    temporary = Path(name)
-    try:
-        yield temporary
-        os.replace(temporary, target)
-    finally:
-        temporary.unlink(missing_ok=True)
-
-
-def _write_text(records: Iterable[dict[str, Any]], fmt: str, handle: TextIO, progress: Progress | None = None) -> int:
+def _write_text(records: Iterable[dict[str, Any]], fmt: str, handle: TextIO | IO[Any],
+                progress: Progress | None = None) -> int:
     count = 0
     if fmt == "jsonl":
         for record in records:

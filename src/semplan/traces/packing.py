@@ -19,7 +19,7 @@ import json
 import zlib
 from typing import Any
 
-from semplan.limits import deep_stack
+from semplan.limits import OUTPUT_CHARS, deep_stack, output_exhausted
 from semplan.lisp.printer import to_string
 from semplan.lisp.types import Designator
 from semplan.plan.tasks import TaskNode, to_data
@@ -55,24 +55,36 @@ class _Texts:
         return found
 
 
-def pack_tree(root: TaskNode) -> dict[str, Any]:
+def pack_tree(root: TaskNode, limit: int = OUTPUT_CHARS) -> dict[str, Any]:
     """The packed form of ``root``'s tree (a JSON-able dict): the rows ``rows`` gives back, one per
-    node depth first. Each list or designator the tree passes down many calls is printed once."""
+    node depth first. Each list or designator the tree passes down many calls is printed once, and
+    counted against ``limit`` in every row it is shown in (more is ``Exhausted``, the failure
+    ``output-exhausted``: a run cannot store gigabytes of one shared list)."""
     texts = _Texts()
     printed: dict[int, int] = {}
     data: dict[int, int] = {}
+    left = limit
 
     def once(value: Any, made: dict[int, int], make: Any) -> int:
+        nonlocal left
         if type(value) is not tuple and type(value) is not Designator:
             found = texts(json.dumps(make(value)))
-            assert found is not None
-            return found
-        key = id(value)   # lists and designators are immutable, and the tree keeps them alive
-        if key not in made:
-            found = texts(json.dumps(make(value)))
-            assert found is not None
-            made[key] = found
-        return made[key]
+        else:
+            key = id(value)   # lists and designators are immutable, and the tree keeps them alive
+            if key not in made:
+                made[key] = texts(json.dumps(make(value)))   # type: ignore[assignment]  # never None here
+            found = made[key]
+        assert found is not None
+        left -= len(texts.v[found])
+        if left < 0:
+            raise output_exhausted(limit, "the task tree's arguments are")
+        return found
+
+    def show(value: Any) -> str:
+        return to_string(value, limit=limit)
+
+    def as_data(value: Any) -> Any:
+        return to_data(value, limit)
 
     cols: dict[str, list[Any]] = {c: [] for c in COLUMNS}
     with deep_stack():   # values as deeply nested as the printer allows
@@ -82,13 +94,13 @@ def pack_tree(root: TaskNode) -> dict[str, Any]:
             cols["parent"].append(node.parent.id if node.parent is not None else None)
             cols["name"].append(texts(node.name))
             cols["kind"].append(texts(str(node.kind)))
-            cols["args"].append([once(a, printed, to_string) for a in node.args])
+            cols["args"].append([once(a, printed, show) for a in node.args])
             cols["status"].append(texts(str(node.status)))
             cols["failure"].append(texts(fail["type"]) if fail else None)
             cols["failure_args"].append(texts(json.dumps(fail["args"])) if fail else None)
             cols["start"].append(node.start)
             cols["end"].append(node.end)
-            cols["arg_values"].append([once(a, data, to_data) for a in node.args])
+            cols["arg_values"].append([once(a, data, as_data) for a in node.args])
             cols["outcome"].append(texts(str(node.outcome)) if node.outcome is not None else None)
             cols["steps"].append(node.steps)
     return _deltas(texts.v, cols)
