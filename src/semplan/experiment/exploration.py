@@ -21,6 +21,7 @@ import multiprocessing as mp
 import os
 import signal
 import sys
+import threading
 from collections.abc import Callable, Iterator
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
@@ -32,6 +33,7 @@ from typing import Any
 
 from semplan.errors import SemplanError
 from semplan.experiment import stats
+from semplan.experiment.keeping import KeepTrees, parse_keep_trees
 from semplan.experiment.worker import Job, RunStatus, Spec, Worker, frozen_heap
 from semplan.limits import DEFAULT_LIMITS, Limits, unbounded_memory
 from semplan.traces.store import DEFAULT_URL, TraceStore
@@ -121,10 +123,12 @@ def explore(spec: Spec, runs: int, *, seed: int = 0, vary: tuple[str, tuple[str,
             workers: int = 1, executor: Executor | str = Executor.LOCAL, ray_address: str | None = None, db: str = DEFAULT_URL,
             name: str | None = None, resume: str | None = None, overwrite: bool = False,
             limits: Limits | None = None, force_workers: bool = False,
-            progress: Progress | None = None) -> Exploration:
+            progress: Progress | None = None, keep_trees: str | None = None) -> Exploration:
     """Run ``runs`` seeds (for every ``vary`` value) as a new exploration and store each run; returns
     what the store holds for it. ``resume`` (an id or name) continues an earlier exploration of the
-    same spec instead; ``overwrite`` replaces the exploration called ``name``."""
+    same spec instead; ``overwrite`` replaces the exploration called ``name``. ``keep_trees`` (all,
+    failed, sample:N; default: all, or what the resumed exploration recorded) says whose task trees
+    are stored."""
     if runs < 1:
         raise ExploreError("runs must be at least 1")
     check_workers(workers, executor, force_workers)
@@ -133,9 +137,11 @@ def explore(spec: Spec, runs: int, *, seed: int = 0, vary: tuple[str, tuple[str,
     if resume and (name or overwrite):
         raise ExploreError("--resume continues an exploration; it takes no --name or --overwrite")
     limits = limits or DEFAULT_LIMITS
+    keep = parse_keep_trees(keep_trees)
     store = TraceStore(db)
     try:
-        key, name = _open(store, spec, runs, seed, vary, name, resume, overwrite)
+        key, name, keep = _open(store, spec, runs, seed, vary, name, resume, overwrite, keep,
+                                keep_trees is not None)
         done = store.done(key) if resume else set()
         todo = [j for j in jobs_for(runs, seed, vary) if (j.param, j.value, j.seed) not in done]
         exploration = Exploration(key, [], vary, name)
@@ -144,6 +150,8 @@ def explore(spec: Spec, runs: int, *, seed: int = 0, vary: tuple[str, tuple[str,
 
         def finished(record: dict[str, Any]) -> None:
             nonlocal count
+            if not keep.keeps(record, record["seed"] - seed, runs):
+                record = {**record, "keep_tree": False}
             store.save({**record, "exploration": key})
             count += 1
             if record.get("status") in (RunStatus.ERROR, RunStatus.TIMEOUT):
@@ -193,13 +201,14 @@ class ExploreOptions:
     overwrite: bool = False
     force_workers: bool = False
     limits: Limits = DEFAULT_LIMITS
+    keep_trees: str | None = None
 
     def explore(self, spec: Spec, progress: Progress | None = None) -> Exploration:
         """``explore`` of ``spec`` with these options (``progress(done, total)`` as runs finish)."""
         return explore(spec, self.runs, seed=self.seed, vary=self.vary, workers=self.workers,
                        executor=self.executor, ray_address=self.ray_address, db=self.db, name=self.name,
                        resume=self.resume, overwrite=self.overwrite, limits=self.limits,
-                       force_workers=self.force_workers, progress=progress)
+                       force_workers=self.force_workers, progress=progress, keep_trees=self.keep_trees)
 
 
 def check_workers(workers: int, executor: Executor | str = Executor.LOCAL, force: bool = False) -> None:
@@ -216,8 +225,10 @@ def check_workers(workers: int, executor: Executor | str = Executor.LOCAL, force
 
 
 def _open(store: TraceStore, spec: Spec, runs: int, seed: int, vary: tuple[str, tuple[str, ...]] | None,
-          name: str | None, resume: str | None, overwrite: bool) -> tuple[str, str | None]:
-    """The exploration's id and name: a new one, the resumed one, or a named one made anew."""
+          name: str | None, resume: str | None, overwrite: bool, keep: KeepTrees,
+          keep_given: bool) -> tuple[str, str | None, KeepTrees]:
+    """The exploration's id, name and whose trees it keeps: a new one, the resumed one (with its
+    recorded choice), or a named one made anew."""
     what = exploration_key(spec, vary)
     if resume:
         row = store.exploration_row(resume)
@@ -226,15 +237,19 @@ def _open(store: TraceStore, spec: Spec, runs: int, seed: int, vary: tuple[str, 
         if (row.get("spec") or row["key"]) != what:
             raise ExploreError(f"--resume {resume}: that exploration ran another source, scene, parameters or "
                                f"--vary; resume it with the command that started it")
+        recorded = parse_keep_trees(row.get("keep_trees"))
+        if keep_given and keep != recorded:
+            raise ExploreError(f"--resume {resume}: that exploration keeps trees {recorded}, not {keep}; "
+                               f"resume it without --keep-trees")
         store.set_runs(row["key"], max(runs, row.get("runs") or 0))
-        return row["key"], row.get("name")
+        return row["key"], row.get("name"), recorded
     if overwrite:
         old = store.exploration_row(name) if name else None
         if old is not None and old.get("name") == name:
             store.delete_exploration(old["key"])
     key = store.create_exploration(what, spec.source, spec.scene, dict(spec.params), json.dumps(vary), seed, runs,
-                                   name)
-    return key, name
+                                   name, keep_trees=str(keep))
+    return key, name, keep
 
 
 @contextmanager
@@ -339,7 +354,7 @@ def _run_processes(spec: Spec, todo: list[Job], workers: int, finished: Callable
                 if deaths[job] > 1:
                     finished({"seed": job.seed, "param": job.param, "value": job.value, "status": RunStatus.ERROR,
                               "success": False, "goal_reached": False, "params": "{}",
-                              "error": "the worker process running this seed died or hung twice", "tasks": [],
+                              "error": "the worker process running this seed died or hung twice", "tree": None,
                               "events": []})
                     pending.remove(job)
         except KeyboardInterrupt:
@@ -386,29 +401,66 @@ def _run_ray(spec: Spec, todo: list[Job], workers: int, address: str | None,
         raise RuntimeError("the ray executor needs Ray: pip install 'semplan[ray]'") from None
     started_here = not ray.is_initialized()
     if started_here:
+        ours = signal.getsignal(signal.SIGTERM)   # ray.init puts its own in, which ends the process at once
         with unbounded_memory():   # Ray's processes map large shared memory: not under the run's bound
             if address:
                 ray.init(address=address, log_to_driver=False)
             else:
                 ray.init(num_cpus=max(1, workers), include_dashboard=False, log_to_driver=False)
+        if ours is not None and threading.current_thread() is threading.main_thread():
+            signal.signal(signal.SIGTERM, ours)   # SIGTERM stops the exploration as Ctrl-C does
     try:
         actor_cls = ray.remote(num_cpus=1)(_RayWorker)
-        actors = [actor_cls.remote(spec, limits) for _ in range(max(1, workers))]
-        queue = list(todo)
-        busy: dict[Any, Any] = {}
-        for actor in actors:
-            if queue:
-                busy[actor.run.remote(queue.pop(0))] = actor  # type: ignore[attr-defined]  # Ray's actor method
-        while busy:
-            ready, _ = ray.wait(list(busy), num_returns=1)
-            ref = ready[0]
-            actor = busy.pop(ref)
-            finished(ray.get(ref))
-            if queue:
-                busy[actor.run.remote(queue.pop(0))] = actor
+        # no more actors than the cluster has CPUs: one it cannot place would hold its job forever
+        # (a cluster that lost a node has fewer than it had)
+        cpus = int(ray.cluster_resources().get("CPU", 0))
+        actors = [actor_cls.remote(spec, limits) for _ in range(max(1, min(workers, cpus or workers)))]
+        _run_actors(ray, actors, list(todo), finished)
     finally:
         if started_here:
             ray.shutdown()
+
+
+def _run_actors(ray: Any, actors: list[Any], queue: list[Job], finished: Callable[[dict], None]) -> None:
+    """Run ``queue`` on Ray ``actors``, one job each at a time. An actor that is lost (its process or
+    its node died) is dropped and its job given to another, once; a job lost twice is recorded as an
+    error. When every actor is lost, an ``ExploreError`` says so: what finished is stored, and
+    ``--resume`` runs the rest."""
+    lost_errors = (ray.exceptions.RayActorError, ray.exceptions.WorkerCrashedError,
+                   ray.exceptions.NodeDiedError, ray.exceptions.ObjectLostError)
+    busy: dict[Any, tuple[Any, Job]] = {}
+    deaths: dict[Job, int] = {}
+    lost = 0
+
+    def dispatch() -> None:
+        working = {id(a) for a, _ in busy.values()}
+        for actor in actors:
+            if queue and id(actor) not in working:
+                job = queue.pop(0)
+                busy[actor.run.remote(job)] = (actor, job)   # Ray's actor method
+
+    dispatch()
+    while busy:
+        ready, _ = ray.wait(list(busy), num_returns=1)
+        actor, job = busy.pop(ready[0])
+        try:
+            record = ray.get(ready[0])
+        except lost_errors:
+            lost += 1
+            actors.remove(actor)
+            deaths[job] = deaths.get(job, 0) + 1
+            if deaths[job] > 1:
+                finished({"seed": job.seed, "param": job.param, "value": job.value, "status": RunStatus.ERROR,
+                          "success": False, "goal_reached": False, "params": "{}",
+                          "error": "the Ray worker running this seed was lost twice", "tree": None, "events": []})
+            else:
+                queue.insert(0, job)
+            if not actors:
+                raise ExploreError(f"every Ray worker was lost ({lost}: their processes or nodes died); the runs "
+                                   f"finished are stored, and --resume runs the rest") from None
+        else:
+            finished(record)
+        dispatch()
 
 
 class _RayWorker:

@@ -25,7 +25,8 @@ from semplan.pipeline.settings import RunSettings
 from semplan.pipeline.worlds import opened_world
 from semplan.rules import load_rules
 from semplan.semspec import read_semspec
-from semplan.traces.store import store_events, task_rows
+from semplan.traces.packing import pack_tree
+from semplan.traces.store import store_events
 from semplan.world import Scene
 
 
@@ -132,7 +133,7 @@ class Worker:
                     "duration_ms": (time.perf_counter() - start) * 1000, "tasks": [], "events": []}
         self.runs += 1
         try:
-            rows = task_rows(result.result.tasks.root, self.limits.output)
+            tree = pack_tree(result.result.tasks.root, self.limits.output)
         except Exhausted as e:   # the run's values would print as more than --limit output: a failed run
             return {**base, "status": RunStatus.FAILED, "success": False, "goal_reached": False,
                     "failure_type": e.kind, "error": e.describe(),
@@ -153,7 +154,7 @@ class Worker:
             "tray_poses": json.dumps(m.tray_poses),
             "program": result.extra.get("program"),
             "duration_ms": (time.perf_counter() - start) * 1000,
-            "tasks": rows,
+            "tree": tree,
             "events": store_events(m.perceptions, m.grasps, m.tray_poses, m.go_arounds, m.path),
         }
 
