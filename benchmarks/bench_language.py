@@ -5,7 +5,7 @@ whole --explain choice for "put the cup on the tray on the table": four readings
 whose chosen program does what they ask in each of 3 seeds, and of its impossible requests refused.
 
 With --commands [FILE] (default benchmarks/commands/heldout.yaml, the held-out split nobody improving
-the reader reads; benchmarks/commands/dev.yaml is the development split) it judges commands as people
+the reader reads; benchmarks/commands/dev.yaml and dev-2.yaml are the development splits) it judges commands as people
 say them by what holds in the world when the robot is done, not by how the sentence was read: a
 possible command is done when its chosen reading's program, projected for seeds 0-2, lets no failure
 escape and meets every ``expect`` in all three; an impossible one is refused when the reader refuses

@@ -133,7 +133,7 @@ def test_it_is_the_last_object_named():
 
 
 @pytest.mark.parametrize("sentence, words", [
-    ("set the tabel", "unknown word 'tabel' — did you mean 'table'"),
+    ("set the tabbel", "unknown word 'tabbel' — did you mean 'table'"),   # two edits: suggested, not guessed
     ("bring the cup to the kichn table", "unknown word 'kichn'"),   # two edits from "kitchen": not guessed
     ("set the table the", "unexpected 'the' here"),
     ("put the cup", "'put' needs a place"),

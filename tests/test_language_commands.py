@@ -46,7 +46,7 @@ def on(color, place="destination-table", **more):
     return {"on": {"object": {"type": "cup", "color": color}, "place": place, **more}}
 
 
-@pytest.mark.parametrize("name, at_least", [("dev.yaml", 70), ("heldout.yaml", 150)])
+@pytest.mark.parametrize("name, at_least", [("dev.yaml", 70), ("dev-2.yaml", 150)])
 def test_command_files_are_well_formed(bench, kitchen, name, at_least):
     entries = bench.load_commands(COMMANDS / name, kitchen)
     assert len(entries) >= at_least
@@ -64,9 +64,12 @@ def test_command_files_are_well_formed(bench, kitchen, name, at_least):
 
 
 def test_heldout_split_stays_apart():
-    dev = {e["say"].lower() for e in yaml.safe_load((COMMANDS / "dev.yaml").read_text())["commands"]}
-    heldout = {e["say"].lower() for e in yaml.safe_load((COMMANDS / "heldout.yaml").read_text())["commands"]}
-    assert not dev & heldout
+    def says(name):
+        return {e["say"].lower() for e in yaml.safe_load((COMMANDS / name).read_text())["commands"]}
+    dev, dev2 = says("dev.yaml"), says("dev-2.yaml")
+    assert not dev & dev2
+    if (COMMANDS / "heldout.yaml").exists():   # the lead's blind split, added at the end
+        assert not (dev | dev2) & says("heldout.yaml")
     here = Path(__file__).resolve()
     readers = [p for p in [*(ROOT / "tests").rglob("*.py"), *(ROOT / "src").rglob("*.py")] if p.resolve() != here]
     assert not [p for p in readers if "heldout.yaml" in p.read_text(encoding="utf-8")]

@@ -9,7 +9,7 @@ from typer.testing import CliRunner
 from semplan.cli import app
 from semplan.language import SentenceError, load_lexicon, parse
 from semplan.language.morphology import plurals, verb_forms
-from semplan.language.normalise import levenshtein, nearest
+from semplan.language.normalise import levenshtein, near_words, nearest
 from semplan.language.verbclasses import VerbTableError, senses_of_classes
 from semplan.lisp import to_string
 
@@ -73,11 +73,13 @@ def test_typos_are_corrected_where_one_word_is_nearest_and_the_reading_says_so(s
 
 def test_that_s_and_a_typo_two_edits_away_are_not_guessed():
     assert "note" not in parse("move the cup that's on the kitchen table to the tray", scene="kitchen")[0]   # no typo
-    with pytest.raises(SentenceError, match="unknown word 'purple'"):   # two edits from "people"
-        parse("pick up the purple cup", scene="kitchen")
-    assert levenshtein("fro", "from") == 1 and levenshtein("fro", "for") == 2
-    assert nearest("fro", ["from", "for", "four"]) == ("from", 1)
-    assert nearest("tabel", ["table"]) == (None, 0)
+    with pytest.raises(SentenceError, match="unknown word 'jellaw'"):   # two edits from "yellow"
+        parse("pick up the jellaw cup", scene="kitchen")
+    assert levenshtein("fro", "from") == 1 and levenshtein("fro", "for") == 1   # a swap is one edit
+    assert levenshtein("tabbel", "table") == 2
+    assert nearest("fro", ["from", "for", "four"]) == (None, 0)   # two as near: the sentence decides
+    assert near_words("fro", ["from", "for", "four"]) == ("for", "from")   # the swap first
+    assert nearest("tabel", ["table"]) == ("table", 1)
 
 
 def test_the_typo_note_reaches_the_parse_output_and_the_run_explains_it():

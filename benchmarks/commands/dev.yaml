@@ -1,6 +1,6 @@
 # Commands to a home robot in the kitchen scene, as different people would say them: the development
-# split. Whoever improves the English reader may read this file; benchmarks/commands/heldout.yaml is the
-# held-out split nobody improving the reader reads (benchmarks/bench_language.py --commands reports on it).
+# split. Whoever improves the English reader may read this file and dev-2.yaml; benchmarks/commands/heldout.yaml
+# is the held-out split nobody improving the reader reads (benchmarks/bench_language.py --commands reports on it).
 #
 # Each entry:
 #   say:      the command, as said or typed (disfluencies, typos and missing punctuation are on purpose)

@@ -15,7 +15,7 @@ from typing import Any
 from semplan.errors import SemplanError
 from semplan.inputs import InputError, load_yaml, read_input
 from semplan.language.morphology import plurals, verb_forms
-from semplan.language.normalise import Word, drop_vocative, expand, nearest, split_run_together, words_of
+from semplan.language.normalise import Word, drop_vocative, expand, near_words, split_run_together, words_of
 from semplan.language.scenewords import SceneFacts, scene_facts
 from semplan.language.verbclasses import VerbSense, VerbTableError, sense_of_entry, senses_of_classes
 from semplan.world.spatial.parts import PARTS
@@ -50,7 +50,7 @@ SECTIONS = ("verbs", "classes", "nouns", "plurals", "clients", "generic", "modif
             "names", "determiners", "numbers", "colours", "colors", "prepositions", "directions", "instruments",
             "manners", "pronouns", "sources", "people", "here", "partitives", "conjunctions", "times",
             "goal-verbs", "wishes", "assurances", "existentials", "copulas", "contractions", "ignored", "everything",
-            "exceptions", "needs", "there", "ordinals", "sides-after")
+            "exceptions", "needs", "there", "ordinals", "sides-after", "corrections", "relatives", "uses")
 PUNCTUATION = (",", ".", ";", "!", "?", ":")
 NP_WORDS = ("NOUN", "NAME", "COLOUR", "ADJ", "MOD", "NUM", "OF")   # what may follow a determiner in a noun phrase
 
@@ -64,6 +64,7 @@ class Reading:
     tokens: list[Token]
     notes: tuple[str, ...] = ()
     corrected: tuple[tuple[str, int], ...] = ()
+    choices: tuple[tuple[int, int], ...] = ()   # per misspelling corrected (its position): how many words were as near
 
 
 @dataclass
@@ -136,6 +137,10 @@ class Lexicon:
             value = data.get(name) or []
             if not isinstance(value, list):
                 raise SentenceError(f"{source}: {name}: expected a list")
+            for item in value:
+                if isinstance(item, bool) or item is None:
+                    raise SentenceError(f"{source}: {name}: {item!r} is how YAML reads an unquoted yes, no, on, "
+                                        f"off or an empty item: quote the word (\"no\")")
             return value
 
         try:
@@ -202,7 +207,8 @@ class Lexicon:
                                   ("pronouns", "PRON"), ("conjunctions", "AND"), ("goal-verbs", "GOES"),
                                   ("wishes", "WANT"), ("assurances", "ENSURE"), ("existentials", "EXIST"),
                                   ("copulas", "BE"), ("exceptions", "EXCEPT"), ("needs", "HAS"),
-                                  ("ignored", "IGNORED")):
+                                  ("ignored", "IGNORED"), ("corrections", "CORR"), ("relatives", "REL"),
+                                  ("uses", "USE")):
             meaning_of = {"FROM": lambda w: "on", "PERSON": str.lower, "HERE": lambda w: "me",
                           "PRON": str.lower}.get(category, lambda w: None)
             for word in listing(section):
@@ -266,13 +272,16 @@ class Lexicon:
         """Categorized tokens, longest phrase first; an unknown word is a ``SentenceError``."""
         return self.read(sentence).tokens
 
-    def read(self, sentence: str) -> Reading:
+    def read(self, sentence: str, choice: dict[int, int] | None = None) -> Reading:
         """The sentence as tokens (longest phrase first) after the normalising pass, with its notes: an
-        unknown content word is a ``SentenceError`` naming it."""
+        unknown content word is a ``SentenceError`` naming it. A misspelling as near to several words is
+        read as the likeliest (``choice``: the misspelling at that position as its n-th nearest word
+        instead, when the likeliest leaves no reading)."""
         words, notes = expand(words_of(sentence), self.contractions)
         words = drop_vocative(words, self._vocabulary())
         notes = list(notes)
         corrected: list[tuple[str, int]] = []
+        choices: list[tuple[int, int]] = []
         tokens: list[Token] = []
         longest = self.longest
         i = 0
@@ -307,30 +316,34 @@ class Lexicon:
                     del tokens[-2:]   # "find the cup in the kitchen": where everything is
                     i += 1
                     continue
-                fixed = self._correction(word)
-                if fixed is None:
+                options = self._corrections(word, words[i + 1].text if i + 1 < len(words) else "")
+                if not options:
                     raise SentenceError(self.unknown_words(words, i) + self._also_unknown(words, i), sentence, pos)
+                fixed = options[min((choice or {}).get(pos, 0), len(options) - 1)]
                 notes.append(f"read {words[i].typed!r} as {fixed!r}")
                 if " " not in fixed:
                     corrected.append((word, pos))
+                    choices.append((pos, len(options)))
                 words[i:i + 1] = [Word(part, part, pos) for part in fixed.split()]
         while tokens and tokens[-1].category == "AND" and tokens[-1].text in PUNCTUATION:
             tokens.pop()   # a final "?", or "..., please.": nothing follows
         while tokens and tokens[0].category == "AND":
             tokens.pop(0)  # "and then ..." after a dropped greeting
+        tokens = _relatives(_said_where(_repeats(_self_corrections(tokens))))
+        tokens = _telegraphic(_uses(_verb_gaps(tokens)))
         tokens = _demonstratives(_serial_verbs(_particles(_trailing_phrases(_sides_after(tokens)))))
         while tokens and tokens[0].category == "AND":
             tokens.pop(0)  # "first, ...": what the step word left
         if not tokens:
             raise SentenceError("empty instruction: say what to do, e.g. \"set the table\"", sentence, 0)
-        return Reading(tokens, tuple(dict.fromkeys(notes)), tuple(corrected))
+        return Reading(tokens, tuple(dict.fromkeys(notes)), tuple(corrected), tuple(choices))
 
     def unknown_words(self, words: list[Word], i: int) -> str:
         """Why the word at ``i`` is not understood; with the unknown words right after it, named
         together ("the living room", "the kitchen counter": the thing the lexicon lacks)."""
         j = i + 1
         while j < len(words) and j - i < 3 and words[j].text not in PUNCTUATION and words[j].text not in self.entries \
-                and self._correction(words[j].text) is None:
+                and self._correction(words[j].text, words[j + 1].text if j + 1 < len(words) else "") is None:
             j += 1
         if j == i + 1:
             return self._unknown(words[i].text)
@@ -342,27 +355,46 @@ class Lexicon:
         refusal names every thing the scene or the lexicon lacks, not only the first)."""
         vocabulary = self._vocabulary()
         first = {w.text for w in words[i:i + 3]}
-        rest = [w.text for w in words[i + 1:] if w.text not in vocabulary and w.text not in PUNCTUATION
-                and w.text not in first and not w.text.isdigit() and w.text not in self.contractions
-                and self._correction(w.text) is None]
+        rest = [w.text for k, w in enumerate(words[i + 1:], i + 1) if w.text not in vocabulary
+                and w.text not in PUNCTUATION and w.text not in first and not w.text.isdigit()
+                and w.text not in self.contractions
+                and self._correction(w.text, words[k + 1].text if k + 1 < len(words) else "") is None]
         rest = list(dict.fromkeys(rest))[:4]
         return f"; also unknown: {', '.join(repr(w) for w in rest)}" if rest else ""
 
     def _vocabulary(self) -> frozenset[str]:
         return self._index()[1]
 
-    def _correction(self, word: str) -> str | None:
-        """What a word not in the lexicon was meant to be, where that is clear: a known phrase run
-        together ("pickup"), or the one word one edit away ("fro" -> "from", "grren" -> "green"): a word of
-        its own or of a name ("dinning" -> "dining", of "dining table"), never a derived form."""
+    def _correction(self, word: str, after: str | None = None) -> str | None:
+        """What a word not in the lexicon was meant to be, where that is clear (the likeliest of
+        ``_corrections``)."""
+        options = self._corrections(word, after)
+        return options[0] if options else None
+
+    def _corrections(self, word: str, after: str | None = None) -> tuple[str, ...]:
+        """What a word not in the lexicon may have been meant to be, likeliest first: a known phrase
+        run together ("pickup"), or the words one edit away ("fro": "for" or "from"; "grren": "green"):
+        a word of its own or of a name ("dinning" -> "dining", of "dining table"), never a derived form.
+        A word is read as an adjective (a colour, a size) only before what may follow one (``after``,
+        the next word, "" at the end: "the grren cup"; "the sink" is not "the pink")."""
         _, vocabulary, targets, phrases = self._index()
         split = split_run_together(word, phrases)
         if split is not None:
-            return split
+            return (split,)
         if word in vocabulary:   # a word known only inside phrases ("dining"): not a typo
-            return None
-        best, _ = nearest(word, (t for t in targets if abs(len(t) - len(word)) <= 1))
-        return best
+            return ()
+        options = near_words(word, sorted(t for t in targets if abs(len(t) - len(word)) <= 1))
+        if after is None or self._may_follow_adjective(after):
+            return options
+        return tuple(o for o in options if self.entries.get(o, ("",))[0] not in ("COLOUR", "ADJ"))
+
+    def _may_follow_adjective(self, word: str) -> bool:
+        """Whether a word may follow an adjective in a noun phrase (a noun, another adjective, a name's
+        word), or is unknown itself (and may be a misspelt noun)."""
+        entry = self.entries.get(word)
+        if entry is None:
+            return word != "" and word not in PUNCTUATION and not any(p.split()[0] == word for p in self._index()[3])
+        return entry[0] in ("NOUN", "COLOUR", "ADJ", "MOD", "NAME", "NUM") or word == "one"
 
     def _unknown(self, word: str) -> str:
         """Why ``word`` is not understood: the phrases it belongs to when it is only part of some
@@ -383,6 +415,182 @@ class Lexicon:
         if close:
             return f"unknown word {word!r} — did you mean {' or '.join(repr(c) for c in close)}?"
         return f"unknown word {word!r} (not in the lexicon; add it with --lexicon FILE)"
+
+
+PLACE_WORDS = ("PREP", "ON", "PREP_DIR")
+NP_STARTS = ("DET", "NAME", "PRON", "NUM")
+SAME_KIND = {**{c: PLACE_WORDS for c in PLACE_WORDS}, **{c: NP_STARTS for c in NP_STARTS},
+             "COLOUR": ("COLOUR", "ADJ"), "ADJ": ("COLOUR", "ADJ"), "NOUN": ("NOUN",), "MOD": ("MOD",)}
+
+
+def _self_corrections(tokens: list[Token]) -> list[Token]:
+    """"the red, no, the blue cup", "on the tray, sorry, on the dining table": a correction word says
+    the words before it are taken back, from the last word of the same kind as the one after it (a noun
+    phrase's start, a place's preposition, a colour) up to it; with none such, only the word goes."""
+    out: list[Token] = []
+    i = 0
+    while i < len(tokens):
+        t = tokens[i]
+        if t.category != "CORR":
+            out.append(t)
+            i += 1
+            continue
+        j = i + 1
+        while j < len(tokens) and tokens[j].category in ("AND", "CORR"):
+            j += 1
+        kinds = SAME_KIND.get(tokens[j].category, ()) if j < len(tokens) else ()
+        back = next((k for k in range(len(out) - 1, -1, -1) if out[k].category in kinds), None)
+        while back is None and out and out[-1].category == "AND" and out[-1].text in PUNCTUATION:
+            out.pop()
+        if back is not None and not any(o.category.startswith("VERB_") or o.category == "TIME" for o in out[back:]):
+            del out[back:]
+        i = j
+    return out
+
+
+def _repeats(tokens: list[Token]) -> list[Token]:
+    """"take the uh the red cup": a word said twice in a row (a filler between them dropped) once."""
+    return [t for i, t in enumerate(tokens)
+            if not (i and t.category != "AND" and (t.category, t.text) == (tokens[i - 1].category, tokens[i - 1].text))]
+
+
+def _said_where(tokens: list[Token]) -> list[Token]:
+    """"grab the red cup, it's on the kitchen table": where the thing just named stands, said as a
+    clause of its own, describes it ("the red cup on the kitchen table")."""
+    out: list[Token] = []
+    i = 0
+    while i < len(tokens):
+        t = tokens[i]
+        if t.text in ("it", "its", "they") and out and i + 1 < len(tokens):
+            k = i + 1 + (tokens[i + 1].category == "BE")
+            before = out[-2] if out[-1].category == "AND" and len(out) > 1 else out[-1]
+            if (k > i + 1 or t.text == "its") and k < len(tokens) and tokens[k].category in ("PREP", "ON") \
+                    and before.category in ("NOUN", "NAME", "COLOUR"):
+                if out[-1].category == "AND":
+                    out.pop()
+                i = k
+                continue
+        out.append(t)
+        i += 1
+    return out
+
+
+def _relatives(tokens: list[Token]) -> list[Token]:
+    """"the cup that is red", "the cups which are small": a relative clause's adjectives describe the
+    noun before it, as if said before it; "the cup that is on the tray" is the cup on the tray."""
+    out: list[Token] = []
+    i = 0
+    while i < len(tokens):
+        t = tokens[i]
+        if t.category != "REL":
+            out.append(t)
+            i += 1
+            continue
+        j = i + 1
+        while j < len(tokens) and tokens[j].category in ("COLOUR", "ADJ"):
+            j += 1
+        noun = next((k for k in range(len(out) - 1, max(len(out) - 3, -1), -1) if out[k].category == "NOUN"), None)
+        if j > i + 1 and noun is not None and (j == len(tokens) or tokens[j].category not in NP_WORDS):
+            out[noun:noun] = tokens[i + 1:j]
+            i = j
+            continue
+        i += 1
+    return out
+
+
+def _verb_gaps(tokens: list[Token]) -> list[Token]:
+    """"put the yellow cup on the tray and the green cup on the dining table", "go to the kitchen table
+    then to the dining table": a command after "and" or "then" that says what and where (or only where)
+    but no verb has the verb of the one before."""
+    out: list[Token] = []
+    verb: Token | None = None
+    placed = False   # the command so far has said where
+    i = 0
+    while i < len(tokens):
+        t = tokens[i]
+        if t.category.startswith("VERB_"):
+            verb, placed = t, False
+        elif verb is not None and (t.category in PLACE_WORDS or (verb.category == "VERB_GO" and t.category != "AND")):
+            placed = True   # "go to the table": the going verb's own word says where
+        out.append(t)
+        i += 1
+        if t.category != "AND" or verb is None or not placed:
+            continue
+        j = i
+        while j < len(tokens) and tokens[j].category not in ("AND", "TIME") and not tokens[j].category.startswith("VERB_"):
+            j += 1
+        gap = tokens[i:j]
+        if not gap or (j < len(tokens) and tokens[j].category.startswith("VERB_")):
+            continue
+        where = next((k for k, g in enumerate(gap) if g.category in PLACE_WORDS), None)
+        said = gap[:where] if where is not None else gap
+        if where is None or (said and not all(g.category in (*NP_WORDS, "DET", "PRON", "ADJ") for g in said)):
+            continue
+        if not said and verb.category != "VERB_GO":
+            continue   # "put it on the tray and then on the table": what is put again is not said
+        if said or verb.category == "VERB_GO":
+            out.append(Token(verb.category, verb.text, verb.meaning, gap[0].position))
+            placed = False
+    return out
+
+
+COMMAND_WORDS = ("WANT", "ENSURE", "GOES", "HAS", "EXIST", "BE", "TIME", "FROM", "HERE", "THERE", "INSTR", *PLACE_WORDS)
+
+
+def _telegraphic(tokens: list[Token]) -> list[Token]:
+    """"red mug, dining table": two noun phrases and no verb, as a note says it, are the thing and
+    where it goes ("red mug to the dining table")."""
+    commas = [i for i, t in enumerate(tokens) if t.category == "AND"]
+    if len(commas) != 1 or tokens[commas[0]].text not in PUNCTUATION or any(
+            t.category.startswith("VERB_") or t.category in COMMAND_WORDS for t in tokens):
+        return tokens
+    i = commas[0]
+    if not (0 < i < len(tokens) - 1 and all(t.category in (*NP_WORDS, "DET", "ADJ") for t in tokens if t.category != "AND")):
+        return tokens
+    kinds = [{_kind(t) for t in part if t.category in ("NOUN", "NAME")} for part in (tokens[:i], tokens[i + 1:])]
+    if not kinds[1] or kinds[0] & kinds[1]:
+        return tokens   # "the red cup, the blue cup": two of a kind, not a thing and its place
+    return [*tokens[:i], Token("PREP_DIR", "to", "on", tokens[i].position), *tokens[i + 1:]]
+
+
+def _kind(t: Token) -> Any:
+    """The type a noun or a name names."""
+    return t.meaning[0] if isinstance(t.meaning, tuple) else t.meaning
+
+
+def _uses(tokens: list[Token]) -> list[Token]:
+    """"use the tray to bring the mugs ...", "... and use the tray": using a thing is the manner of the
+    command it goes with ("bring the mugs ... using the tray")."""
+    out = list(tokens)
+    for i in range(len(out) - 1, -1, -1):
+        t = out[i]
+        if t.category == "INSTR" and (i == 0 or out[i - 1].category == "AND"):
+            j = i + 1   # "with the help of the tray, move the cups ...": said before the command it goes with
+            while j < len(out) and out[j].category in (*NP_WORDS, "DET", "ADJ"):
+                j += 1
+            verb = j + (j < len(out) and out[j].category == "AND")
+            if j > i + 1 and verb < len(out) and out[verb].category.startswith("VERB_"):
+                end = verb + 1
+                while end < len(out) and not (out[end].category == "AND" and end + 1 < len(out)
+                                              and out[end + 1].category.startswith("VERB_")):
+                    end += 1
+                out[i:end] = [*out[verb:end], *out[i:j]]
+            continue
+        if t.category != "USE":
+            continue
+        j = i + 1
+        while j < len(out) and out[j].category in (*NP_WORDS, "DET", "ADJ"):
+            j += 1
+        using = [Token("INSTR", "using", "using", t.position), *out[i + 1:j]]
+        if j < len(out) and out[j].text in ("to", "and") and j + 1 < len(out) and out[j + 1].category.startswith("VERB_"):
+            end = j + 2
+            while end < len(out) and not (out[end].category == "AND" and end + 1 < len(out)
+                                          and out[end + 1].category.startswith("VERB_")):
+                end += 1
+            out[i:end] = [*out[j + 1:end], *using]   # "use the tray to bring the mugs": "bring the mugs using the tray"
+        elif i and out[i - 1].category == "AND" and (j == len(out) or out[j].category == "AND"):
+            out[i - 1:j] = using                   # "..., and use the tray": the command before uses it
+    return out
 
 
 def _sides_after(tokens: list[Token]) -> list[Token]:

@@ -79,40 +79,57 @@ def drop_vocative(words: list[Word], known: Iterable[str]) -> list[Word]:
 
 
 def levenshtein(a: str, b: str, bound: int = 3) -> int:
-    """The edit distance of two words (insertions, deletions, substitutions), or ``bound`` when it is
-    at least that."""
+    """The edit distance of two words (insertions, deletions, substitutions and swaps of two letters
+    side by side: "teh" is one edit from "the"), or ``bound`` when it is at least that."""
     if abs(len(a) - len(b)) >= bound:
         return bound
+    before: list[int] = []
     previous = list(range(len(b) + 1))
     for i, ca in enumerate(a, 1):
         current = [i]
         for j, cb in enumerate(b, 1):
-            current.append(min(previous[j] + 1, current[j - 1] + 1, previous[j - 1] + (ca != cb)))
+            d = min(previous[j] + 1, current[j - 1] + 1, previous[j - 1] + (ca != cb))
+            if i > 1 and j > 1 and ca == b[j - 2] and a[i - 2] == cb:
+                d = min(d, before[j - 2] + 1)
+            current.append(d)
         if min(current) >= bound:
             return bound
-        previous = current
+        before, previous = previous, current
     return min(previous[-1], bound)
+
+
+def swapped(a: str, b: str) -> bool:
+    """Whether ``b`` is ``a`` with two letters side by side swapped ("teh", "the"): every letter typed
+    is there, the likeliest slip of the fingers."""
+    if len(a) != len(b) or a == b:
+        return False
+    diff = [i for i in range(len(a)) if a[i] != b[i]]
+    return len(diff) == 2 and diff[1] == diff[0] + 1 and a[diff[0]] == b[diff[1]] and a[diff[1]] == b[diff[0]]
 
 
 def nearest(word: str, vocabulary: Iterable[str]) -> tuple[str | None, int]:
     """The one word one edit from ``word`` and its distance; ``None`` when none is that near or two
     are (a word two edits away is as likely another word: "purple" is not "people")."""
-    if len(word) < 3 or not word.isalpha():
-        return None, 0
-    bound = 2
-    best: list[str] = []
-    distance = bound
-    for v in vocabulary:
-        if v == word:
-            continue
-        d = levenshtein(word, v, distance + 1)
-        if d < distance:
-            best, distance = [v], d
-        elif d == distance and d < bound:
-            best.append(v)
-    if len(best) != 1 or distance >= bound:
-        return None, 0
-    return best[0], distance
+    found = near_words(word, vocabulary)
+    return (found[0], 1) if len(found) == 1 else (None, 0)
+
+
+MAX_NEAR = 3   # more words one edit away than this: the word could be anything
+
+
+def near_words(word: str, vocabulary: Iterable[str]) -> tuple[str, ...]:
+    """The words one edit from ``word``, likeliest first: a swap of two letters side by side ("teh":
+    "the" before "tea": every letter typed is there), then the others in the vocabulary's order; none
+    when more than ``MAX_NEAR`` are. A word of two letters is near only by such a swap ("ot": "to")."""
+    if len(word) < 2 or not word.isalpha():
+        return ()
+    if len(word) == 2:
+        return tuple(v for v in vocabulary if swapped(word, v))[:1]
+    found = [v for v in vocabulary if v != word and levenshtein(word, v, 2) == 1]
+    swaps = [v for v in found if swapped(word, v)]
+    if len(found) > MAX_NEAR:
+        return tuple(swaps) if len(swaps) == 1 else ()
+    return (*swaps, *(v for v in found if v not in swaps))
 
 
 def split_run_together(word: str, phrases: Iterable[str]) -> str | None:
@@ -121,4 +138,4 @@ def split_run_together(word: str, phrases: Iterable[str]) -> str | None:
     return found[0] if len(found) == 1 else None
 
 
-__all__ = ["Word", "drop_vocative", "expand", "levenshtein", "nearest", "split_run_together", "words_of"]
+__all__ = ["Word", "drop_vocative", "expand", "levenshtein", "near_words", "nearest", "split_run_together", "swapped", "words_of"]

@@ -259,15 +259,31 @@ def parse(sentence: str, lexicon: Lexicon | None = None, *, lexicon_file: str | 
         if isinstance(scene, str | Path):
             scene = _scene_words(str(scene), _stamp(scene))
         lexicon = lexicon.for_scene(scene)
-    reading = lexicon.read(sentence)
+    reading = first = lexicon.read(sentence)
+    for choice in _other_corrections(first):
+        try:
+            return _readings(sentence, reading, lexicon, max_readings)
+        except SentenceError:
+            if not reading.corrected:
+                raise
+        reading = lexicon.read(sentence, choice)
     try:
         return _readings(sentence, reading, lexicon, max_readings)
     except SentenceError:
-        if not reading.corrected:
+        if not first.corrected:
             raise
-        # a correction that leaves no reading was a guess: the word as typed is what is not understood
-        word, position = reading.corrected[0]
-        raise SentenceError(lexicon.unknown_words([Word(word, word, position)], 0), sentence, position) from None
+    # a correction that leaves no reading was a guess: the word as typed is what is not understood
+    word, position = first.corrected[0]
+    raise SentenceError(lexicon.unknown_words([Word(word, word, position)], 0), sentence, position) from None
+
+
+MAX_RETRIES = 4   # other corrections of a sentence's misspellings tried, when the likeliest leaves no reading
+
+
+def _other_corrections(reading: Reading) -> list[dict[int, int]]:
+    """The other ways to correct a reading's misspellings, one misspelling at a time ("fro" as "from"
+    when "for" leaves no reading), at most ``MAX_RETRIES``."""
+    return [{pos: n} for pos, count in reading.choices for n in range(1, count)][:MAX_RETRIES]
 
 
 def _readings(sentence: str, reading: Reading, lexicon: Lexicon, max_readings: int) -> list[Semspec]:

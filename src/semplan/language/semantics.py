@@ -174,6 +174,10 @@ def _command(tree: Tree, tokens: list[Token], m: Meaning) -> Semspec:
                                   is None and not _named_furniture(children[1], tokens, m)):
         pairs[0] = (K("affectingspatialaction"), Symbol("put"))   # "set the cup on the tray": put it there
         tree = Tree("move_vp", tree.children)
+    if sense.object_is_destination and head is not None:   # "fill the tray with two cups": put two cups on it
+        head, mods = _filled(verb, head, mods, tokens, m)
+        pairs.append((K("actee"), _np(head, tokens, m) if head.data == "np" else _nps(head, tokens, m)))
+        head = None
     if head is not None:
         if sense.object_is_source:
             pairs.extend(_everything_on(head, tokens, m))
@@ -259,6 +263,21 @@ def _command(tree: Tree, tokens: list[Token], m: Meaning) -> Semspec:
             raise SentenceError(f"{verb.text!r} ... on: where the thing is, not a manner", m.sentence)
         pairs[0] = (K(sense.alone[0]), Symbol(sense.alone[1]))   # "take the cup": what the verb means with no place
     return Semspec(_grasp_found(pairs))
+
+
+def _filled(verb: Token, head: Tree, mods: list[Tree], tokens: list[Token], m: Meaning) -> tuple[Tree, list[Tree]]:
+    """A filling verb's things (its "with" phrase) and its mods with the place filled in its stead
+    ("fill the tray with two cups": the cups, on the tray)."""
+    with_mod = next((mod for mod in mods if mod.children[0].data == "manner"
+                     and _tok(mod.children[0].children[0], tokens).text == "with"), None)
+    if head.data == "nps" and len(head.children) == 1:
+        head = head.children[0]
+    if with_mod is None or head.data != "np" or any(t.data == "np_mod" for t in head.iter_subtrees()):
+        raise SentenceError(f"{verb.text!r} needs what to put there: say \"{verb.text} the tray with the cups\"",
+                            m.sentence, verb.position)
+    place = Tree("mod", [Tree("place", [("ON", -1), head])])   # no word of its own: on it
+    things = with_mod.children[0].children[1]
+    return things, [place, *(mod for mod in mods if mod is not with_mod)]
 
 
 def _grasp_found(pairs: list[tuple[Keyword, Any]]) -> list[tuple[Keyword, Any]]:
@@ -543,6 +562,10 @@ def _np(tree: Tree, tokens: list[Token], m: Meaning, remember: bool = True, plac
         actee: Any = None) -> Any:
     """A noun phrase as an object designator: type, colour, name, quantity, and where it is. ``it`` is
     the last object named, or (as a place, ``place``) the last thing named that is not the actee."""
+    leaves = [c for c in tree.children if not isinstance(c, Tree)]
+    if leaves and all(c[0] in ("DET", "COLOUR", "ADJ") for c in leaves) and leaves[-1][1] + 1 < len(tokens) \
+            and tokens[leaves[-1][1] + 1].category in ("NOUN", "MOD"):
+        raise SentenceError("an adjective's noun is the one said right after it", m.sentence)   # not "the red" + "cup"
     props: list[tuple] = []
     quantity: Any = None
     located = None

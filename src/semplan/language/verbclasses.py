@@ -22,7 +22,8 @@ class VerbTableError(SemplanError, ValueError):
 class VerbSense:
     """What a verb means: its process type and value; ``alone``, the (process, value) it means with no
     place; ``directional``: only "to"-like phrases give it a place; ``object_is_source``: its object is
-    where things are taken from; ``refuse``: understood, but no plan does it (why); ``to_start``: the
+    where things are taken from; ``object_is_destination``: its object is where things go, its "with"
+phrase what goes there ("fill the tray with cups"); ``refuse``: understood, but no plan does it (why); ``to_start``: the
     destination is where the robot started ("come back")."""
 
     process: str
@@ -33,6 +34,7 @@ class VerbSense:
     refuse: str | None = None
     verb_class: str | None = None
     to_start: bool = False
+    object_is_destination: bool = False
 
     @property
     def category(self) -> str:
@@ -76,15 +78,15 @@ def senses_of_classes(classes: Any, source: str) -> dict[str, VerbSense]:
         if places not in ("any", "directional"):
             raise VerbTableError(f"{where}.places: expected any or directional, got {places!r}")
         obj = spec.get("object")
-        if obj not in (None, "source"):
-            raise VerbTableError(f"{where}.object: expected source, got {obj!r}")
+        if obj not in (None, "source", "destination"):
+            raise VerbTableError(f"{where}.object: expected source or destination, got {obj!r}")
         if spec.get("destination") not in (None, "start"):
             raise VerbTableError(f"{where}.destination: expected start, got {spec.get('destination')!r}")
         sense = VerbSense(str(spec["process"]), str(spec["value"]),
                           (str(alone[0]), str(alone[1])) if alone is not None else None,
                           places == "directional", obj == "source",
                           str(spec["refuse"]) if spec.get("refuse") is not None else None, str(name),
-                          spec.get("destination") == "start")
+                          spec.get("destination") == "start", obj == "destination")
         for member in members:
             word = " ".join(str(member).lower().split())
             if word in out:

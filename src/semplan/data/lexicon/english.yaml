@@ -79,7 +79,7 @@ numbers:
   ten: 10
   eleven: 11
   twelve: 12
-colours: [red, green, blue, yellow, white, black]
+colours: [red, green, blue, yellow, white, black, grey, gray, orange, purple, pink, brown, silver, gold]
 directions:                # where to: only the action's placement (not "the cups to the table")
   to: "on"                 # quoted: YAML would read a bare on as true
   over to: "on"
@@ -116,7 +116,7 @@ prepositions:              # where: a placement, or where a thing is ("the cup o
   on the right side of: rightof
   to the left side of: leftof
   to the right side of: rightof
-instruments: [using, with]   # "using the tray", "with the tray": a manner using it
+instruments: [using, with, with the help of, by using, by means of, making use of]   # "using the tray", "with the tray": a manner using it
 manners:                   # adverbs: the manner they give
   gently: gently
   carefully: gently
@@ -128,7 +128,7 @@ manners:                   # adverbs: the manner they give
   be careful: gently
   be gentle and: gently
   be gentle: gently
-pronouns: [it, them, that one, this one, the one, the ones, both of them, all of them]
+pronouns: [it, them, they, that one, this one, the one, the ones, both of them, all of them]
 sources: [from, "off", off of, out of]   # where a thing is taken from (GUM-Space's source); quoted: a bare off is false
 people: [me, us]           # who a thing is for: a recipient (the shipped scenes have nobody to give it to)
 here: [here, over here, right here, back here]   # where the speaker is: a recipient, as "to me"
@@ -149,7 +149,9 @@ needs:                     # a place that needs things: "the dining table needs 
   [needs, need, should have, must have, needs to have, has to have, wants, is missing, is waiting for]
 wishes: [i want, i need, i would like, we want, we need, we would like, i wish, i would love, i prefer,
          i would prefer, i am going to need, i will need, we will need, i would really like, i really want,
-         i really need, can i have, could i have, may i have, can i get, could i get, can we have, could we have]   # "I want the red cup on the dining table": a goal the speaker states
+         i really need, can i have, could i have, may i have, can i get, could i get, can we have, could we have,
+         i want to see, i would like to see, i need to see, i would love to see, we want to see, we would like to see,
+         i want to have, i would like to have, i would like there to be, i want there to be, i need there to be]   # "I want the red cup on the dining table": a goal the speaker states
 assurances: [make sure, make sure that, ensure, ensure that, see that, see to it that, can, could, let]   # "make sure the cup is on ..."
 existentials: [there is, there are, here is, here are, you will find, there should be]
 copulas: [is, are, is now, are now, is still, are still, be]   # "the cup is on the kitchen table": where it is
@@ -163,12 +165,16 @@ contractions:              # read before any word is looked up (an apostrophe-le
    "you've": you have, youve: you have, "i've": i have, ive: i have, "we'd": we would, "we're": we are,
    "they're": they are, "you'll": you will, "it'll": it will, "i'll": i will, "cup's": cup is,
    "mug's": mug is, "tray's": tray is, pickup: pick up, putdown: put down, u: you, ur: your, ya: you,
-   lets: let us, pleas: please, plse: please}
+   lets: let us, pleas: please, plse: please, "it'd": it would, itd: it would, "you'd": you would,
+   "we'll": we will, "they'll": they will, "there'll": there will, "isn't": is not, "aren't": are not,
+   "shouldn't": should not, "couldn't": could not, "wouldn't": would not, "needn't": need not,
+   "y'all": you all, dunno: do not know, kinda: kind of, sorta: sort of, "c'mon": come on,
+   cmon: come on, "ma'am": madam}
 ignored:                   # requests, greetings, hesitations and politeness carry no meaning for the plan
   [please, pls, plz, robot, could you, can you, would you, will you, could you please, can you please,
    would you please, would you kindly, i want you to, i would like you to, i would like for you to,
    i need you to, i would love for you to, i would love it if you could, kindly,
-   go ahead and, that is, which is, that are, which are, that is sitting, that are sitting, that sits,
+   go ahead and, that is sitting, that are sitting, that sits,
    sitting, standing, lying, which sits, you see, you can see, firstly,
    first of all, finally, lastly, up, down, back, over, away, again, as well, too, now, right now, just,
    quickly, real quick, hey, hi, hello, yo, ok, okay, alright, all right, so, okay so, ok so, um, umm,
@@ -185,4 +191,28 @@ ignored:                   # requests, greetings, hesitations and politeness car
    basically, like, i think, i guess, you know, in here, i am asking you to,
    it would be great if you could, would it be possible to, is it possible to, could i ask you to,
    can i ask you to, i would appreciate it if you could, the robot, your job is to, your task is to,
-   the task is to, we need you to, go and, come and]   # "pick it up": the particle after the object
+   the task is to, we need you to, go and, come and,
+   excuse me, pardon me, sorry to bother you, be a dear and, be a sweetheart and, be a love and,
+   be so kind as to, be kind and, if you would, if you would be so kind, time to, it is time to, now it is time to,
+   what i need you to do is, what i want you to do is, what you need to do is, what i would like you to do is,
+   all i need you to do is, all you need to do is, the thing is, here is the thing, i want you to go ahead and,
+   you are going to, you are gonna, you are to, you will need to, you will want to, you need to go ahead and,
+   i am going to need you to, i am gonna need you to, i will need you to, i would like it if you, could you possibly,
+   can you possibly, would you be able to, are you able to, will you be able to, could you go ahead and,
+   can you go ahead and, please go ahead and, i would be grateful if you could, i would appreciate it if you,
+   could i get you to, can i get you to, can you do me a favor and, can you do me a favour and, for me please,
+   on your way, while you are at it, when you get a minute, in a minute, at once, immediately, straight away,
+   right away, hurry up and, quick, quickly now, now then, um so, uh so, so um, so uh, ok um, okay um,
+   ok then, okay then, alright then, all right then, good, great, cool, nice, awesome, perfect, sure,
+   hm, mm, mhm, uh huh, ehm, eh, hmmm, umm so, yeah, "yes", yep, oh and, and um, and uh, er so,
+   kind of, sort of, like maybe, if that is ok, if that is okay, if that is alright, if you do not mind,
+   whenever you can, when you have a moment, no rush, no hurry, ok robot, okay robot, hey you,
+   stay there, wait there, wait over there, stay over there, and wait there, and stay there, stay put]
+corrections:               # words that take back what was just said: "the red, no, the blue cup"
+  ["no", sorry, i mean, i meant, no wait, wait no, oh wait, or rather, rather, make that, scratch that, oops,
+   whoops, correction, no no, no sorry, sorry i mean, i mean to say, not that, er i mean, uh i mean, um i mean]
+relatives:                 # a relative clause's start: "the cup that is red" is the red cup
+  [that is, which is, that are, which are, who is, that is colored, that is coloured, which is colored,
+   which is coloured, that are colored, that are coloured, that looks, that look, which looks]
+uses:                      # "use the tray to bring ...": the manner of the command it goes with
+  [use, make use of, take advantage of, employ, utilise, utilize]   # "pick it up": the particle after the object

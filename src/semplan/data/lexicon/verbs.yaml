@@ -4,7 +4,8 @@
 #   alone:   [process type, value] the verb means with no place ("take the cup": pick it up)
 #   places:  directional: only "to / onto / into / towards ..." give it a place ("take the cup on the
 #            table" is the cup that is on the table); any (the default): every spatial preposition
-#   object:  source: the verb's object is where things are taken from ("clear the table": all on it)
+#   object:  source: the verb's object is where things are taken from ("clear the table": all on it);
+#            destination: where things go, its "with" phrase what goes there ("fill the tray with cups")
 #   refuse:  the verb is understood but no plan does it: the refusal says why
 # A user lexicon may add a `classes` section of the same form, or single `verbs` entries.
 classes:
@@ -17,7 +18,7 @@ classes:
     value: put
     members: [put, put down, set down, lay down, sit, stand, leave, drop, drop off, rest, pop, stick, stash,
               store, stow, keep, deposit, dump, throw, toss, load, unload, return, put back, bring back,
-              take back]
+              take back, plonk, plonk down, plop, plop down, chuck, place down, settle]
   place-9.1:
     process: affectingspatialaction
     value: place
@@ -51,23 +52,31 @@ classes:
   pick-10.5:                     # picking a thing up (its own grasp, found in the scene first)
     process: dispositivematerialaction
     value: pick
-    members: [pick up, pick, lift, lift up, raise, take out, grab up, scoop up, pick out]
+    members: [pick up, pick, lift, lift up, raise, take out, grab up, scoop up, pick out, snag, nab, pluck, scoop,
+              snatch up, scoop out, fish out, take hold]
   hold-15.1:                     # getting hold of a thing
     process: dispositivematerialaction
     value: grasp
     members: [grasp, grab, take hold of, get hold of, hold, hold onto, hold on to, seize, grip, clutch,
-              catch, snatch, have]
+              catch, snatch, have, have got, keep hold of, hang on to, hang onto]
   clear-10.3:                    # taking everything off a place: its object is where they are
     process: affectingspatialaction
     value: move
     object: source
     members: [clear, clear off, empty, unload everything from]
+  fill-9.8:                      # filling a place with things: its object is where they go
+    process: affectingspatialaction
+    value: put
+    object: destination
+    members: [fill, fill up, stock, load up, cover, furnish, supply, populate]
   search-35.2:                   # looking for a thing: drive near it and perceive it
     process: dispositivematerialaction
     value: find
     members: [find, locate, look for, search for, look at, spot, seek, look around for, search around for,
               check on, inspect, detect, identify, scan for, look over, examine, hunt for, track down,
-              see, search, check, search around, look around, look through]
+              see, search, check, search around, look around, look through, have a look at, take a look at,
+              have a look for, take a look for, look out for, keep an eye out for, go find, go look for,
+              go and find, peek at, glance at, check out, have a look around for, figure out where]
   run-51.3.2:                    # going somewhere (the destination is near what is named)
     process: nonaffectingdirectedmotion
     value: go
@@ -89,7 +98,8 @@ classes:
     process: dispositivematerialaction
     value: unsupported
     refuse: "semplan's robot can move, bring, carry, pick up, find and go to things, not this"
-    members: [wash, clean, wipe, pour, fill, refill, restock, cook, heat, open, close, stack, throw away,
+    members: [wash, clean, wipe, pour, refill, restock, cook, heat, open, close, stack, throw away,
               dispose of, break, cut, drink, eat, fold, shake, stir, rinse, dry, empty out, spin, rotate,
               flip, turn over, tidy, tidy up, sort, count, wait, stop, follow, push over, knock over, turn on,
-              turn off, switch on, switch off, plug in, unplug, water, feed]
+              turn off, switch on, switch off, plug in, unplug, water, feed, make, brew, bake, boil, microwave,
+              fry, wash up, do the dishes, vacuum, sweep, mop, dust, iron, repair, fix, build, paint]

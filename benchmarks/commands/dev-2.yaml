@@ -1,7 +1,9 @@
-# Commands to a home robot in the kitchen scene, as different people would say them: the HELD-OUT split.
-# Nobody improving the English reader reads this file (the development split is dev.yaml); only
-# benchmarks/bench_language.py --commands does, to report how the reader fares on commands it was not
-# built for. The entries' format is described at the top of dev.yaml.
+# Commands to a home robot in the kitchen scene, as different people would say them: the second
+# development split. It was written as the held-out split (by someone who had not seen the grammar), but
+# once its misses had been listed (bench_language.py --list) it was no longer held out, so it became
+# development data that whoever improves the English reader may read, as dev.yaml. The held-out split is
+# benchmarks/commands/heldout.yaml, written blind and added by the lead; nobody improving the reader reads
+# it. The entries' format is described at the top of dev.yaml.
 commands:
   # -- template style, possible -----------------------------------------------------------------------
   - say: "move the blue cup to the dining table"
