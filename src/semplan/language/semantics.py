@@ -160,6 +160,10 @@ def _command(tree: Tree, tokens: list[Token], m: Meaning) -> Semspec:
         raise SentenceError(f"{verb.text!r}: {sense.refuse}", m.sentence, verb.position)
     pairs: list[tuple[Keyword, Any]] = [(K(sense.process), Symbol(sense.value))]
     rest = children[1:]
+    if tree.data == "dma_vp" and rest and not isinstance(rest[0], Tree) and rest[0][0] == "PERSON":
+        who = _tok(rest[0], tokens).meaning   # "find me": people are not things the robot's plans handle
+        raise SentenceError(f"nobody in the scene to {verb.text} ({who!r}): semplan's robot handles things, "
+                            f"not people", m.sentence, verb.position)
     mods = [c for c in rest if isinstance(c, Tree) and c.data == "mod"]
     early = fronted + [c for c in rest if isinstance(c, Tree) and c.data == "place"]   # the place before the object
     head = next((c for c in rest if isinstance(c, Tree) and c.data in ("np", "nps")), None)
@@ -179,8 +183,10 @@ def _command(tree: Tree, tokens: list[Token], m: Meaning) -> Semspec:
         pairs.append((K("actee"), _np(head, tokens, m) if head.data == "np" else _nps(head, tokens, m)))
         head = None
     if head is not None:
-        if sense.object_is_source:
-            pairs.extend(_everything_on(head, tokens, m))
+        if sense.object_is_source and not any(mod.children[0].data == "source" for mod in mods):
+            pairs.extend(_everything_on(head, tokens, m))   # "clear the table": all that is on it
+        elif sense.object_is_source:   # "clear the cups off the table": the object is what is taken
+            pairs.append((K("actee"), _np(head, tokens, m) if head.data == "np" else _nps(head, tokens, m)))
         elif tree.data == "set_vp":
             pairs.append((K("actee"), _set_object(head, tokens, m)))
         elif head.data == "np":
@@ -531,8 +537,9 @@ def _plain_noun(np: Tree, tokens: list[Token]) -> Symbol | None:
     """``the table`` / ``the tray`` as the paper writes them: just the noun's type."""
     leaves = [_tok(c, tokens) for c in np.children if not isinstance(c, Tree)]
     subtrees = [c for c in np.children if isinstance(c, Tree)]
-    if subtrees or any(t.category not in ("DET", "NOUN") for t in leaves):
-        return None
+    if subtrees or any(t.category not in ("DET", "NOUN", "MOD") for t in leaves):
+        return None   # a modifier tells nothing apart: "the serving tray" is the tray
+    leaves = [t for t in leaves if t.category != "MOD"]
     noun = leaves[-1]
     det = leaves[0].meaning if leaves[0].category == "DET" else None
     if noun.category != "NOUN" or noun.meaning[0] is None or noun.meaning[1] or det not in (None, "definite"):
@@ -609,6 +616,11 @@ def _np(tree: Tree, tokens: list[Token], m: Meaning, remember: bool = True, plac
             props.append((Symbol("color"), Symbol(t.meaning)))
         elif t.category == "ADJ":
             adjectives.append(t)
+        elif t.category == "MOD":
+            noun = next((_tok(c, tokens) for c in tree.children if not isinstance(c, Tree) and c[0] == "NOUN"), None)
+            if noun is not None and noun.meaning[0] in m.furniture:   # "the coffee table" is not a table of the scene's
+                raise SentenceError(f"the scene has no {t.text} {noun.text} (its {noun.meaning[0]}s are not told "
+                                    f"apart by {t.text!r})", m.sentence, t.position)
         elif t.category == "NOUN":
             kind, plural = t.meaning
             if kind is not None:

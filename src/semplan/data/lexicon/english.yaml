@@ -130,7 +130,11 @@ manners:                   # adverbs: the manner they give
   be gentle: gently
 pronouns: [it, them, they, that one, this one, the one, the ones, both of them, all of them]
 sources: [from, "off", off of, out of]   # where a thing is taken from (GUM-Space's source); quoted: a bare off is false
-people: [me, us]           # who a thing is for: a recipient (the shipped scenes have nobody to give it to)
+people:                    # who a thing is for: a recipient (the shipped scenes have nobody to give it to)
+  [me, us, the guest, the guests, a guest, our guest, our guests, my guest, the visitor, the visitors, the person,
+   the people, that person, this person, the man, the woman, the lady, the gentleman, the child, the kid,
+   the boy, the girl, the host, the customer, the user, the owner, the family, everyone, everybody, somebody,
+   someone]
 here: [here, over here, right here, back here]   # where the speaker is: a recipient, as "to me"
 there: [there, over there, right there, in there, on there, onto there]   # the place named last ("put it there")
 partitives: [of]           # "one of the cups", "all of the mugs"
