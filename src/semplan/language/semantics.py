@@ -281,7 +281,8 @@ def _filled(verb: Token, head: Tree, mods: list[Tree], tokens: list[Token], m: M
     if with_mod is None or head.data != "np" or any(t.data == "np_mod" for t in head.iter_subtrees()):
         raise SentenceError(f"{verb.text!r} needs what to put there: say \"{verb.text} the tray with the cups\"",
                             m.sentence, verb.position)
-    place = Tree("mod", [Tree("place", [("ON", -1), head])])   # no word of its own: on it
+    where: list[Any] = [("ON", -1), head]   # no word of its own: on it
+    place: Tree = Tree("mod", [Tree("place", where)])
     things = with_mod.children[0].children[1]
     return things, [place, *(mod for mod in mods if mod is not with_mod)]
 

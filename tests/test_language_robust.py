@@ -1,0 +1,135 @@
+"""Classes of phrasing people use with home robots, each read as its plain command: request frames and
+fillers, self-corrections and repeats, typos by a swap of letters (and by what the sentence allows),
+relative clauses, where a thing stands said as a clause, verb gaps, using a thing, filling verbs,
+goals said without a verb, and the refusals that must stay refusals. The examples are this file's own,
+not the benchmark's command files."""
+
+import pytest
+
+from semplan.language import SentenceError, load_lexicon, parse
+from semplan.language.normalise import near_words, swapped
+from semplan.lisp import to_string
+
+
+def read(sentence):
+    return [to_string(r.without("note") if "note" in r else r) for r in parse(sentence, scene="kitchen")]
+
+
+def same(sentence, plain):
+    assert read(sentence) == read(plain), sentence
+
+
+@pytest.mark.parametrize("sentence, plain", [
+    # request frames, vocatives, politeness, fillers, discourse markers
+    ("excuse me, could you possibly move the green cup to the tray", "move the green cup to the tray"),
+    ("what I want you to do is pick up the blue cup", "pick up the blue cup"),
+    ("alright then, be a dear and fetch the tray", "fetch the tray"),
+    ("it's time to set the table for three", "set the table for three"),
+    ("you're going to carry the yellow cup to the dining table", "carry the yellow cup to the dining table"),
+    ("would you be able to bring the red cup over to the dining table, if that's ok",
+     "bring the red cup to the dining table"),
+    ("yeah so um could you grab the blue cup", "grab the blue cup"),
+    # self-corrections and repeats
+    ("move the green, no, the yellow cup to the tray", "move the yellow cup to the tray"),
+    ("move the green cup, sorry, the yellow cup to the tray", "move the yellow cup to the tray"),
+    ("move the yellow cup to the tray, I mean to the dining table", "move the yellow cup to the dining table"),
+    ("pick up the blue no the red cup", "pick up the red cup"),
+    ("fetch the the tray", "fetch the tray"),
+    ("grab the uh the um blue cup", "grab the blue cup"),
+    # relative clauses
+    ("move the mug which is green to the tray", "move the green mug to the tray"),
+    ("pick up the cups that are yellow", "pick up the yellow cups"),
+    ("take the cup which is on the tray to the dining table", "take the cup on the tray to the dining table"),
+    # where the thing stands, said as a clause of its own
+    ("pick up the green cup, it is on the kitchen table", "pick up the green cup on the kitchen table"),
+    ("pick up the green cup its on the kitchen table", "pick up the green cup on the kitchen table"),
+    # using a thing
+    ("use the tray to carry the cups to the dining table", "carry the cups to the dining table using the tray"),
+    ("by using the tray, carry the cups to the dining table", "carry the cups to the dining table using the tray"),
+    ("carry the cups to the dining table and use the tray", "carry the cups to the dining table using the tray"),
+    # goals said without a verb, the place first
+    ("onto the dining table, the yellow cup", "put the yellow cup on the dining table"),
+    ("to the tray with the green cup please", "put the green cup on the tray"),
+    ("yellow cup, tray", "put the yellow cup on the tray"),
+    # filling verbs: the object is where things go
+    ("fill the tray with the blue cup", "put the blue cup on the tray"),
+    ("stock the dining table with three cups", "put three cups on the dining table"),
+    # verbs and frames
+    ("nab the yellow cup", "pick up the yellow cup"),
+    ("plop the blue cup on the tray", "put the blue cup on the tray"),
+    ("take a look at the green cup", "find the green cup"),
+    ("clear the cups off the kitchen table onto the tray", "move the cups from the kitchen table onto the tray"),
+])
+def test_a_phrasing_reads_as_its_plain_command(sentence, plain):
+    same(sentence, plain)
+
+
+@pytest.mark.parametrize("sentence, first, then", [
+    ("move the red cup to the tray and the blue cup to the dining table",
+     "move the red cup to the tray", "move the blue cup to the dining table"),
+    ("put the green cup on the dining table, the yellow cup on the tray",
+     "put the green cup on the dining table", "put the yellow cup on the tray"),
+    ("drive to the dining table and then to the kitchen table", "drive to the dining table",
+     "drive to the kitchen table"),
+])
+def test_a_second_command_without_its_verb_has_the_verb_before(sentence, first, then):
+    (reading,) = parse(sentence, scene="kitchen")
+    assert to_string(reading["first"]) == read(first)[0]
+    assert to_string(reading["then"]) == read(then)[0]
+
+
+def test_a_conjoined_object_is_not_a_gap():
+    (reading,) = parse("put the red cup and the blue cup on the tray", scene="kitchen")
+    assert "conjunction" not in reading
+    assert len(reading["actee"]) == 2
+
+
+@pytest.mark.parametrize("sentence, typed, meant", [
+    ("pick up teh blue cup", "teh", "the"),
+    ("move the gren cup to the tray", "gren", "green"),
+    ("put the yellow cpu on the tray", "cpu", "cup"),
+    ("move the red cup ot the tray", "ot", "to"),
+    ("carry the rde cup to the tray", "rde", "red"),
+    ("carry the red cup fro the kitchen table to the tray", "fro", "from"),   # "for" leaves no reading
+    ("set the table fro four", "fro", "for"),
+])
+def test_a_typo_is_read_as_the_word_a_swap_or_the_sentence_makes_clear(sentence, typed, meant):
+    (reading,) = parse(sentence, scene="kitchen")
+    assert reading["note"] == f"read {typed!r} as {meant!r}"
+
+
+def test_a_swap_of_letters_is_the_likeliest_of_several_near_words():
+    assert swapped("teh", "the") and not swapped("teh", "tea") and not swapped("the", "the")
+    assert near_words("teh", ["tea", "the", "ten"])[0] == "the"
+    assert near_words("ot", ["of", "on", "to"]) == ("to",)   # two letters: a swap only
+    assert near_words("xq", ["of", "on"]) == ()
+
+
+@pytest.mark.parametrize("sentence, message", [
+    ("put the blue cup in the sink", "unknown word 'sink'"),          # not "the pink": no noun follows
+    ("take the cup to the kitchen sink", "unknown words 'kitchen sink'"),
+    ("move the yellow cup to the coffee table", "the scene has no coffee table"),
+    ("please follow me", "'follow'"),
+    ("give the tray to the visitor", None),                           # read; the scene has nobody (the run refuses)
+    ("fill the tray", "'fill' needs what to put there"),
+    ("pick up the mauve cup", "unknown word 'mauve'"),
+])
+def test_what_the_kitchen_lacks_is_still_named(sentence, message):
+    if message is None:
+        (reading,) = parse(sentence, scene="kitchen")
+        assert reading.get("recipient").name == "the visitor"
+        return
+    with pytest.raises(SentenceError, match=message):
+        parse(sentence, scene="kitchen")
+
+
+def test_a_colour_the_scene_lacks_is_a_colour_not_an_unknown_word():
+    (reading,) = parse("pick up the purple cup", scene="kitchen")
+    assert "purple" in to_string(reading)
+
+
+def test_an_unquoted_yes_or_no_in_a_user_lexicon_is_named(tmp_path):
+    extra = tmp_path / "words.yaml"
+    extra.write_text("corrections: [no, oops]\n", encoding="utf-8")
+    with pytest.raises(SentenceError, match="corrections: False is how YAML reads an unquoted"):
+        load_lexicon(extra)
