@@ -51,6 +51,13 @@ def same(sentence, plain):
     ("onto the dining table, the yellow cup", "put the yellow cup on the dining table"),
     ("to the tray with the green cup please", "put the green cup on the tray"),
     ("yellow cup, tray", "put the yellow cup on the tray"),
+    # a thing named, then "it" as the subject of its goal
+    ("the yellow cup, it goes on the tray", "put the yellow cup on the tray"),
+    ("the cups, they need to go to the dining table", "put the cups on the dining table"),
+    # a pronoun before its noun
+    ("once you have it, move the green cup to the tray", "move the green cup to the tray"),
+    # a question as a command: with no place, bringing is to the speaker
+    ("can you bring the yellow cup?", "bring me the yellow cup"),
     # filling verbs: the object is where things go
     ("fill the tray with the blue cup", "put the blue cup on the tray"),
     ("stock the dining table with three cups", "put three cups on the dining table"),
@@ -133,3 +140,55 @@ def test_an_unquoted_yes_or_no_in_a_user_lexicon_is_named(tmp_path):
     extra.write_text("corrections: [no, oops]\n", encoding="utf-8")
     with pytest.raises(SentenceError, match="corrections: False is how YAML reads an unquoted"):
         load_lexicon(extra)
+
+
+OWNED = """name: owned
+room: {x: [-3.0, 3.0], y: [-3.0, 3.0]}
+speaker: Anna
+furniture:
+  - {name: source-table, type: table, model: table/table.urdf, pose: [-1.2, 0.0, 0.0], aliases: [the kitchen table]}
+  - {name: destination-table, type: table, model: table/table.urdf, pose: [1.2, 0.0, 0.0], aliases: [the dining table]}
+objects:
+  - {name: mug-anna, type: cup, model: objects/mug.urdf, color: red, owner: Anna, on: source-table,
+     region: [[-0.3, 0.3], [-0.3, 0.3]]}
+  - {name: mug-ben, type: cup, model: objects/mug.urdf, color: blue, owner: ben, on: source-table,
+     region: [[-0.3, 0.3], [-0.3, 0.3]]}
+  - {name: mug-robot, type: cup, model: objects/mug.urdf, color: green, owner: robot, on: source-table,
+     region: [[-0.3, 0.3], [-0.3, 0.3]]}
+  - {name: tray, type: tray, model: models/serving-tray.urdf, on: source-table, region: [[-0.3, 0.3], [-0.3, 0.3]]}
+robot: {model: franka_panda/panda.urdf, start: [-1.2, -1.2, 1.5708]}
+"""
+
+
+@pytest.fixture
+def owned(tmp_path):
+    path = tmp_path / "owned.yaml"
+    path.write_text(OWNED, encoding="utf-8")
+    return path
+
+
+def test_my_is_the_speakers_and_your_the_robots_where_the_scene_says_whose_things_are(owned):
+    (mine,) = parse("put my mug on the dining table", scene=owned)
+    assert to_string(mine["actee"]) == "(an object (type cup) (name mug-anna))"
+    (yours,) = parse("bring your cup to the dining table", scene=owned)
+    assert to_string(yours["actee"]) == "(an object (type cup) (name mug-robot))"
+    with pytest.raises(SentenceError, match="'my': none of the scene's trays is anna's"):
+        parse("fetch my tray", scene=owned)
+    with pytest.raises(SentenceError, match="'my': none of the scene's cups is anna's"):
+        parse("pick up my blue mug", scene=owned)   # the blue one is Ben's
+    (plain,) = parse("put my mug on the dining table", scene="kitchen")   # nobody owns anything: the mug
+    assert to_string(plain["actee"]) == "(an object (type cup))"
+
+
+def test_whose_things_are_without_who_speaks_is_named(owned):
+    owned.write_text(OWNED.replace("speaker: Anna\n", ""), encoding="utf-8")
+    with pytest.raises(SentenceError, match="not who is speaking"):
+        parse("put my mug on the tray", scene=owned)
+
+
+def test_an_owner_that_is_not_a_name_is_a_located_scene_error(owned):
+    from semplan.world.scene import SceneError, load_scene
+
+    owned.write_text(OWNED.replace("owner: ben", "owner: [ben]"), encoding="utf-8")
+    with pytest.raises(SceneError, match=r"objects\[1\]\.owner"):
+        load_scene(owned)

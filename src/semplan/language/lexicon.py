@@ -329,7 +329,7 @@ class Lexicon:
             tokens.pop()   # a final "?", or "..., please.": nothing follows
         while tokens and tokens[0].category == "AND":
             tokens.pop(0)  # "and then ..." after a dropped greeting
-        tokens = _relatives(_said_where(_repeats(_self_corrections(tokens))))
+        tokens = _relatives(_dislocations(_said_where(_repeats(_self_corrections(tokens)))))
         tokens = _telegraphic(_uses(_verb_gaps(tokens)))
         tokens = _demonstratives(_serial_verbs(_particles(_trailing_phrases(_sides_after(tokens)))))
         while tokens and tokens[0].category == "AND":
@@ -473,6 +473,20 @@ def _said_where(tokens: list[Token]) -> list[Token]:
         out.append(t)
         i += 1
     return out
+
+
+def _dislocations(tokens: list[Token]) -> list[Token]:
+    """"the green cup, it goes on the tray": a thing named, then "it" as the subject of a goal, is
+    that thing ("the green cup goes on the tray")."""
+    return [t for i, t in enumerate(tokens)
+            if not (0 < i < len(tokens) - 1 and t.category in ("PRON", "AND") and _dislocated(tokens, i - (t.category == "PRON")))]
+
+
+def _dislocated(tokens: list[Token], i: int) -> bool:
+    """Whether ``tokens[i]`` is the comma of "the green cup, it goes ...", "it" after it."""
+    return 0 < i < len(tokens) - 2 and tokens[i].category == "AND" and tokens[i].text in PUNCTUATION \
+        and tokens[i - 1].category in ("NOUN", "NAME", "COLOUR") and tokens[i + 1].category == "PRON" \
+        and tokens[i + 2].category in ("GOES", "BE", "HAS", "VERB_GO")
 
 
 def _relatives(tokens: list[Token]) -> list[Token]:

@@ -28,14 +28,32 @@ class Thing:
     model: str
     scale: float
     position: tuple[float, float] | None
+    owner: str | None = None
 
 
 @dataclass(frozen=True)
 class SceneFacts:
-    """The things of a scene and where the robot starts (x, y, yaw)."""
+    """The things of a scene, where the robot starts (x, y, yaw) and who speaks (whose "my" things are)."""
 
     things: tuple[Thing, ...]
     robot: tuple[float, float, float]
+    speaker: str | None = None
+
+    def owned(self, whose: str, word: str, kind: str | None, colour: str | None) -> tuple[Thing, ...] | None:
+        """The things of ``kind`` (and ``colour``) a possessive picks out: the speaker's ("my", "our") or
+        the robot's ("your"); ``None`` where the scene says nobody owns anything (then "my cup" is the
+        cup); an ``AdjectiveError`` where it says whose things are but none of these are theirs."""
+        if not any(t.owner for t in self.things):
+            return None
+        owner = "robot" if whose == "listener" else self.speaker
+        noun = (kind or "thing") + "s"
+        if owner is None:
+            raise AdjectiveError(f"{word!r}: the scene says whose things are but not who is speaking "
+                                 f"(its speaker field)")
+        things = tuple(t for t in self.candidates(kind, colour) if t.owner == owner)
+        if not things:
+            raise AdjectiveError(f"{word!r}: none of the scene's {noun} is {owner}'s")
+        return things
 
     def candidates(self, kind: str | None, colour: str | None) -> list[Thing]:
         return [t for t in self.things if (kind is None or t.type == kind) and (colour is None or t.color == colour)
@@ -101,8 +119,9 @@ class SceneFacts:
 def scene_facts(scene: Any) -> SceneFacts:
     """The facts adjectives need from a ``Scene``."""
     things = [Thing(f.name, f.type, None, True, f.model, f.scale, (f.pose[0], f.pose[1])) for f in scene.furniture]
-    things += [Thing(o.name, o.type, o.color, False, o.model, o.scale, None) for o in scene.objects]
-    return SceneFacts(tuple(things), tuple(scene.robot.start))
+    things += [Thing(o.name, o.type, o.color, False, o.model, o.scale, None, getattr(o, "owner", None))
+               for o in scene.objects]
+    return SceneFacts(tuple(things), tuple(scene.robot.start), getattr(scene, "speaker", None))
 
 
 __all__ = ["AdjectiveError", "SceneFacts", "Thing", "scene_facts"]

@@ -5,7 +5,7 @@ that state a goal, clauses of time and coordination.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 from lark import Tree
@@ -46,7 +46,43 @@ def _tok(leaf: Any, tokens: list[Token]) -> Token:
 
 def reading_semspec(tree: Tree, tokens: list[Token], meaning: Meaning, notes: tuple[str, ...] = ()) -> Semspec:
     """The semspec of one parse tree: its commands in the order they are to happen, joined by
-    ``:conjunction and``; the reader's notes ("read 'fro' as 'from'") under ``:note``."""
+    ``:conjunction and``; the reader's notes ("read 'fro' as 'from'") under ``:note``. A pronoun
+    before anything is named is the first thing named after it ("once you have it, put the red cup on
+    the tray")."""
+    start = replace(meaning, mentions=list(meaning.mentions), notes=list(meaning.notes))
+    try:
+        return _reading_semspec(tree, tokens, meaning, notes)
+    except _NothingBefore as e:
+        ahead = _named_after(tree, e.position, tokens, replace(start, mentions=[], notes=[]))
+        if ahead is None:
+            raise SentenceError(e.message, e.sentence, e.position) from None
+        return _reading_semspec(tree, tokens, replace(start, last_object=ahead), notes)
+
+
+class _NothingBefore(SentenceError):
+    """A pronoun that refers to nothing named before it."""
+
+
+def _named_after(tree: Tree, position: int | None, tokens: list[Token], m: Meaning) -> Any:
+    """The first thing a noun phrase after ``position`` names (not a place), if any."""
+    places = {id(t) for p in tree.iter_subtrees() if p.data in ("place", "source", "np_mod") for t in p.iter_subtrees()}
+    found = []
+    for np in tree.iter_subtrees():
+        leaves = [c for c in np.children if not isinstance(c, Tree)]
+        if np.data != "np" or id(np) in places or not leaves or leaves[0][1] < 0:
+            continue
+        first = _tok(leaves[0], tokens)
+        if position is not None and first.position > position and not any(c[0] == "PRON" for c in leaves):
+            found.append((first.position, np))
+    if not found:
+        return None
+    try:
+        return _np(min(found, key=lambda f: f[0])[1], tokens, m, remember=False)
+    except SentenceError:
+        return None
+
+
+def _reading_semspec(tree: Tree, tokens: list[Token], meaning: Meaning, notes: tuple[str, ...]) -> Semspec:
     steps: list[tuple[str | None, Semspec | None]] = []
     for clause in (c for c in tree.children if isinstance(c, Tree)):
         if clause.data == "timed":
@@ -261,6 +297,10 @@ def _command(tree: Tree, tokens: list[Token], m: Meaning) -> Semspec:
         keys.append(K("placement"))
     if len(set(keys)) != len(keys):
         raise SentenceError("a phrase of the same kind twice for one action", m.sentence)
+    if tree.data == "move_vp" and K("placement") not in keys and K("recipient") not in keys and sense.to_speaker \
+            and not on_manner:
+        pairs.append((K("recipient"), Symbol("me")))   # "can you bring the cup?": to the one who asks
+        keys.append(K("recipient"))
     if tree.data == "move_vp" and K("placement") not in keys and K("recipient") not in keys:
         if sense.alone is None:
             raise SentenceError(f"{verb.text!r} needs a place: say where to (\"{verb.text} ... on the tray\")",
@@ -582,6 +622,7 @@ def _np(tree: Tree, tokens: list[Token], m: Meaning, remember: bool = True, plac
     plural_number = None
     plural = False
     definite = False
+    owner: Token | None = None
     for c in tree.children:
         if isinstance(c, Tree):  # np_mod: the cup on the tray
             prep = _tok(c.children[0], tokens)
@@ -600,7 +641,9 @@ def _np(tree: Tree, tokens: list[Token], m: Meaning, remember: bool = True, plac
             # "one of them": that many of what was named
             props = [p for p in them.properties if p[0].name != "quantity"]
             return Designator(them.article, them.kind, (*props, (Symbol("quantity"), quantity)))
-        if t.category == "DET":
+        if t.category == "DET" and isinstance(t.meaning, tuple) and t.meaning[0] == "possessive":
+            definite, owner = True, t   # "my cup": the speaker's, where the scene says whose things are
+        elif t.category == "DET":
             det = t.meaning
             definite = det == "definite"
             if isinstance(det, tuple) and det[0] == "plural":   # "some of the cups": a few, not all
@@ -634,6 +677,8 @@ def _np(tree: Tree, tokens: list[Token], m: Meaning, remember: bool = True, plac
             props.append((Symbol("name"), Symbol(name)))
     if plural_number is not None and quantity is None and partitive:
         quantity = plural_number
+    if owner is not None:
+        props = _owned(owner, props, m)
     if adjectives:
         props = _by_adjectives(adjectives, props, plural or quantity is not None, m)
     if quantity is not None:
@@ -658,9 +703,30 @@ def _pronoun(t: Token, m: Meaning, place: bool, actee: Any) -> Any:
         for thing in reversed(m.mentions):
             if thing != actee:
                 return thing
-    if m.last_object is None:
-        raise SentenceError(f"{t.text!r} refers to nothing named before it", m.sentence, t.position)
+    if m.last_object is None:   # a thing may be named after it ("once you have it, ..."), a place not
+        error = SentenceError if place else _NothingBefore
+        raise error(f"{t.text!r} refers to nothing named before it", m.sentence, t.position)
     return m.last_object
+
+
+def _owned(owner: Token, props: list[tuple], m: Meaning) -> list[tuple]:
+    """A possessive resolved in the scene to the one thing it picks out (by name), or the properties
+    as they are where the scene says nobody owns anything."""
+    kind = next((p[1].name for p in props if p[0].name == "type"), None)
+    colour = next((p[1].name for p in props if p[0].name == "color"), None)
+    if any(p[0].name == "name" for p in props) or m.facts is None:
+        return props
+    try:
+        things = m.facts.owned(owner.meaning[1], owner.text, kind, colour)
+    except AdjectiveError as e:
+        raise SentenceError(str(e), m.sentence, owner.position) from None
+    if things is None:
+        return props
+    if len(things) > 1:
+        raise SentenceError(f"{owner.text!r} leaves {len(things)} {(kind or 'thing')}s: name the one meant",
+                            m.sentence, owner.position)
+    rest = [p for p in props if p[0].name != "type"]
+    return [(Symbol("type"), Symbol(things[0].type)), *rest, (Symbol("name"), Symbol(things[0].name))]
 
 
 def _by_adjectives(adjectives: list[Token], props: list[tuple], plural: bool, m: Meaning) -> list[tuple]:

@@ -35,6 +35,7 @@ phrase what goes there ("fill the tray with cups"); ``refuse``: understood, but 
     verb_class: str | None = None
     to_start: bool = False
     object_is_destination: bool = False
+    to_speaker: bool = False   # with no place, the thing goes to the speaker ("bring the cup")
 
     @property
     def category(self) -> str:
@@ -72,8 +73,10 @@ def senses_of_classes(classes: Any, source: str) -> dict[str, VerbSense]:
         if "process" not in spec or "value" not in spec or not isinstance(members, list) or not members:
             raise VerbTableError(f"{where}: needs process, value and a list of members")
         alone = spec.get("alone")
+        to_speaker = alone == "speaker"
+        alone = None if to_speaker else alone
         if alone is not None and not (isinstance(alone, list) and len(alone) == 2):
-            raise VerbTableError(f"{where}.alone: expected [process type, value]")
+            raise VerbTableError(f"{where}.alone: expected [process type, value] or speaker")
         places = spec.get("places", "any")
         if places not in ("any", "directional"):
             raise VerbTableError(f"{where}.places: expected any or directional, got {places!r}")
@@ -86,7 +89,7 @@ def senses_of_classes(classes: Any, source: str) -> dict[str, VerbSense]:
                           (str(alone[0]), str(alone[1])) if alone is not None else None,
                           places == "directional", obj == "source",
                           str(spec["refuse"]) if spec.get("refuse") is not None else None, str(name),
-                          spec.get("destination") == "start", obj == "destination")
+                          spec.get("destination") == "start", obj == "destination", to_speaker)
         for member in members:
             word = " ".join(str(member).lower().split())
             if word in out:

@@ -47,6 +47,7 @@ class SceneObject:
     scale: float = 1.0
     color: str | None = None
     aliases: tuple[str, ...] = ()
+    owner: str | None = None        # whose it is: "my mug" is the speaker's
 
 
 @dataclass(frozen=True)
@@ -98,6 +99,7 @@ class Scene:
     source: str = "<scene>"
     settings: dict[str, Any] = field(default_factory=dict)   # the program's parameters in this scene
     folder: str | None = None        # where relative model paths are looked up first
+    speaker: str | None = None       # who gives the instructions: whose "my" things are
 
     def model_path(self, model: str) -> str:
         """A model path as PyBullet should load it: next to the scene file, else among the shipped
@@ -150,10 +152,12 @@ def _compose(node: yaml.Node) -> _Node:
 
 
 # The fields each mapping of a scene file may have (docs/scenes.md: fields).
-TOP_FIELDS = ("name", "parameters", "settings", "room", "furniture", "objects", "robot", "locations", "goal")
+TOP_FIELDS = ("name", "parameters", "settings", "room", "furniture", "objects", "robot", "locations", "goal",
+              "speaker")
 ROOM_FIELDS = ("x", "y")
 FURNITURE_FIELDS = ("name", "type", "model", "pose", "yaw", "scale", "aliases", "repeat")
-OBJECT_FIELDS = ("name", "type", "model", "on", "region", "yaw", "scale", "color", "colors", "aliases", "repeat")
+OBJECT_FIELDS = ("name", "type", "model", "on", "region", "yaw", "scale", "color", "colors", "aliases", "repeat",
+                 "owner")
 ROBOT_FIELDS = ("model", "start", "footprint", "arm-height")
 ALONG_FIELDS = ("name", "along", "inset", "spacing", "repeat")
 PLACE_FIELDS = ("name", "pose", "support", "yaw", "repeat")
@@ -360,7 +364,8 @@ def parse_scene(text: str, source: str = "<scene>", *, overrides: dict[str, Any]
             on=on, region=region,
             yaw=r.range2(m["yaw"], f"{p}.yaw") if "yaw" in m else (0.0, 0.0),
             scale=r.positive(m["scale"], f"{p}.scale") if "scale" in m else 1.0,
-            color=color, aliases=r.aliases(m, p, i)))
+            color=color, aliases=r.aliases(m, p, i),
+            owner=r.text(m["owner"], f"{p}.owner").lower() if "owner" in m else None))
     _unique([o.name for o in objects] + list(names), "objects", source)
 
     robot_node = r.get(top, "robot", "", root)
@@ -396,7 +401,8 @@ def parse_scene(text: str, source: str = "<scene>", *, overrides: dict[str, Any]
             goal.append(GoalItem(obj, loc, tol))
     return Scene(name=str(top["name"].value) if "name" in top else Path(source).stem, room=room,
                  furniture=furniture, objects=objects, robot=robot, locations=locations, goal=goal,
-                 parameters=params, source=source, settings=_settings(r, top), folder=folder)
+                 parameters=params, source=source, settings=_settings(r, top), folder=folder,
+                 speaker=r.text(top["speaker"], "speaker").lower() if "speaker" in top else None)
 
 
 def _settings(r: _Reader, top: dict) -> dict[str, Any]:

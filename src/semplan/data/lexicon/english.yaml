@@ -58,9 +58,9 @@ determiners:               # word: definite | indefinite | all
   that: demonstrative
   these: demonstrative
   those: demonstrative
-  my: definite               # possessives: definite reference (the shipped scenes say nobody owns anything)
-  your: definite
-  our: definite
+  my: [possessive, speaker]  # possessives: the speaker's (the robot's: "your") where the scene says whose
+  your: [possessive, listener]   # things are (objects' owner:, the scene's speaker:); else definite reference
+  our: [possessive, speaker]
   his: definite
   her: definite
   their: definite

@@ -1,7 +1,8 @@
 # semplan's verbs by meaning (after VerbNet's classes): each class names the GUM process type and the
 # value its semspecs carry, and lists its members (base forms: "picks", "picked", "picking" are derived;
 # a member may be a phrase, "pick up"). Optional per class:
-#   alone:   [process type, value] the verb means with no place ("take the cup": pick it up)
+#   alone:   [process type, value] the verb means with no place ("take the cup": pick it up), or
+#            speaker: with no place the thing goes to the speaker ("bring the cup": to me)
 #   places:  directional: only "to / onto / into / towards ..." give it a place ("take the cup on the
 #            table" is the cup that is on the table); any (the default): every spatial preposition
 #   object:  source: the verb's object is where things are taken from ("clear the table": all on it);
@@ -30,6 +31,7 @@ classes:
   bring-11.3:                    # bringing a thing to a place or a person
     process: affectingspatialaction
     value: bring
+    alone: speaker
     places: directional
     members: [bring, deliver, give, hand, hand over, pass, serve, bring over]
   fetch-13.5.1:                  # getting a thing (and bringing it, when a place is said)
