@@ -193,6 +193,9 @@ def _run_sentence(sentence: str, rules: RuleBase, words: Lexicon, world: World, 
             raise bad_input(f"no reading of {sentence!r} could be made a program: {reasons}")
         err.print(f"every reading failed: {reasons}", markup=False)
         raise typer.Exit(1)
+    note = choice.chosen.semspec.get("note") if "note" in choice.chosen.semspec else None
+    if note is not None and not shown.as_json:   # what the reader did to the sentence ("read 'teh' as 'the'")
+        err.print(f"note: {note}", markup=False)
     projected = _project(world, choice.chosen.program, settings, shown, listing=not shown.explain)
     return projected, {"sentence": sentence, "choice": choice.to_json()}
 
