@@ -58,6 +58,12 @@ def same(sentence, plain):
     ("once you have it, move the green cup to the tray", "move the green cup to the tray"),
     # a question as a command: with no place, bringing is to the speaker
     ("can you bring the yellow cup?", "bring me the yellow cup"),
+    ("move the green cup to the tray when you have a minute", "move the green cup to the tray"),
+    # quantifiers, an exception said after the place, a perfect tense
+    ("move each mug to the tray", "move all the mugs to the tray"),
+    ("fetch every single cup from the kitchen table", "fetch all the cups from the kitchen table"),
+    ("carry the mugs onto the tray except the green one", "carry the mugs except the green one onto the tray"),
+    ("after you have lifted the red cup, put it on the tray", "after you lift the red cup, put it on the tray"),
     # filling verbs: the object is where things go
     ("fill the tray with the blue cup", "put the blue cup on the tray"),
     ("stock the dining table with three cups", "put three cups on the dining table"),
@@ -83,6 +89,13 @@ def test_a_second_command_without_its_verb_has_the_verb_before(sentence, first, 
     (reading,) = parse(sentence, scene="kitchen")
     assert to_string(reading["first"]) == read(first)[0]
     assert to_string(reading["then"]) == read(then)[0]
+
+
+@pytest.mark.parametrize("sentence", ["put the mugs on the tray and then carry it to the dining table",
+                                      "load the red and the green cup onto the tray, then take it to the dining table"])
+def test_it_after_several_things_is_the_one_thing_named_since(sentence):
+    (reading,) = parse(sentence, scene="kitchen")
+    assert to_string(reading["then"]["actee"]) == "(an object (type tray))"
 
 
 def test_a_conjoined_object_is_not_a_gap():

@@ -330,7 +330,7 @@ class Lexicon:
         while tokens and tokens[0].category == "AND":
             tokens.pop(0)  # "and then ..." after a dropped greeting
         tokens = _relatives(_dislocations(_said_where(_repeats(_self_corrections(tokens)))))
-        tokens = _telegraphic(_uses(_verb_gaps(tokens)))
+        tokens = _telegraphic(_uses(_verb_gaps(_late_exceptions(_perfects(tokens)))))
         tokens = _demonstratives(_serial_verbs(_particles(_trailing_phrases(_sides_after(tokens)))))
         while tokens and tokens[0].category == "AND":
             tokens.pop(0)  # "first, ...": what the step word left
@@ -570,6 +570,31 @@ def _telegraphic(tokens: list[Token]) -> list[Token]:
 def _kind(t: Token) -> Any:
     """The type a noun or a name names."""
     return t.meaning[0] if isinstance(t.meaning, tuple) else t.meaning
+
+
+def _perfects(tokens: list[Token]) -> list[Token]:
+    """"once you have picked up the cup": "have" before another verb only makes its tense."""
+    return [t for i, t in enumerate(tokens) if not (t.text in ("have", "has", "had") and t.category.startswith("VERB_")
+                                                    and i + 1 < len(tokens) and tokens[i + 1].category.startswith("VERB_"))]
+
+
+def _late_exceptions(tokens: list[Token]) -> list[Token]:
+    """"move the cups to the dining table except the red one": an exception said after the place
+    belongs to the things moved ("the cups except the red one to the dining table")."""
+    for e, t in enumerate(tokens):
+        if t.category != "EXCEPT" or not e:
+            continue
+        end = e + 1
+        while end < len(tokens) and tokens[end].category in (*NP_WORDS, "DET", "ADJ", "PRON"):
+            end += 1
+        if end == e + 1 or (end < len(tokens) and tokens[end].category != "AND"):
+            continue
+        verb = max((i for i in range(e) if tokens[i].category.startswith("VERB_")), default=None)
+        place = next((i for i in range(verb + 1, e) if tokens[i].category in PLACE_WORDS), None) if verb is not None else None
+        if place is None or place == verb + 1 or tokens[place - 1].category not in ("NOUN", "NAME", "COLOUR"):
+            continue
+        return [*tokens[:place], *tokens[e:end], *tokens[place:e], *tokens[end:]]
+    return tokens
 
 
 def _uses(tokens: list[Token]) -> list[Token]:

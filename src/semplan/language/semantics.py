@@ -698,7 +698,8 @@ def _np(tree: Tree, tokens: list[Token], m: Meaning, remember: bool = True, plac
 
 def _pronoun(t: Token, m: Meaning, place: bool, actee: Any) -> Any:
     """What "it" / "them" / "that" refers to: as a place, the last thing named other than what is being
-    moved ("go to the table and put the cup on it"); else the last object named."""
+    moved ("go to the table and put the cup on it"); else the last object named, or for "it" after
+    several things, the last one thing named since ("put the cups on the tray and carry it": the tray)."""
     if place:
         for thing in reversed(m.mentions):
             if thing != actee:
@@ -706,7 +707,22 @@ def _pronoun(t: Token, m: Meaning, place: bool, actee: Any) -> Any:
     if m.last_object is None:   # a thing may be named after it ("once you have it, ..."), a place not
         error = SentenceError if place else _NothingBefore
         raise error(f"{t.text!r} refers to nothing named before it", m.sentence, t.position)
+    anchor = m.last_object[-1] if isinstance(m.last_object, list | tuple) and m.last_object else m.last_object
+    if t.text == "it" and _several(m.last_object) and anchor in m.mentions:
+        since = m.mentions[len(m.mentions) - m.mentions[::-1].index(anchor):]
+        one = [thing for thing in since if isinstance(thing, Designator) and not _several(thing)
+               and _prop(thing, "type") is not None and _prop(thing, "type").name not in m.furniture]
+        if one:
+            return one[-1]
     return m.last_object
+
+
+def _several(thing: Any) -> bool:
+    """Whether a designator (or a list of them) is of more than one thing."""
+    if isinstance(thing, list | tuple):
+        return len(thing) > 1
+    quantity = _prop(thing, "quantity") if isinstance(thing, Designator) else None
+    return quantity is not None and (not isinstance(quantity, int) or quantity > 1)
 
 
 def _owned(owner: Token, props: list[tuple], m: Meaning) -> list[tuple]:

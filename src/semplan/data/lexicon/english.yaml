@@ -46,6 +46,12 @@ determiners:               # word: definite | indefinite | all
   all: all
   all the: all
   every: all
+  every single: all
+  each: all
+  each of the: all
+  each and every: all
+  every one of the: all
+  every last: all
   both: [all, 2]
   some of the: [plural, 2]   # a number only when the noun is plural ("some of the cups"; "some cup" is one)
   a few: [plural, 2]
@@ -210,7 +216,8 @@ ignored:                   # requests, greetings, hesitations and politeness car
    ok then, okay then, alright then, all right then, good, great, cool, nice, awesome, perfect, sure,
    hm, mm, mhm, uh huh, ehm, eh, hmmm, umm so, yeah, "yes", yep, oh and, and um, and uh, er so,
    kind of, sort of, like maybe, if that is ok, if that is okay, if that is alright, if you do not mind,
-   whenever you can, when you have a moment, no rush, no hurry, ok robot, okay robot, hey you,
+   whenever you can, when you have a moment, when you have time, when you get time, when you have a second,
+   when you have a minute, whenever you have time, in your own time, in a bit, in a sec, no rush, no hurry, ok robot, okay robot, hey you,
    stay there, wait there, wait over there, stay over there, and wait there, and stay there, stay put]
 corrections:               # words that take back what was just said: "the red, no, the blue cup"
   ["no", sorry, i mean, i meant, no wait, wait no, oh wait, or rather, rather, make that, scratch that, oops,
