@@ -64,6 +64,13 @@ def same(sentence, plain):
     ("fetch every single cup from the kitchen table", "fetch all the cups from the kitchen table"),
     ("carry the mugs onto the tray except the green one", "carry the mugs except the green one onto the tray"),
     ("after you have lifted the red cup, put it on the tray", "after you lift the red cup, put it on the tray"),
+    # appositives, dashes, colour words, hyphenated words
+    ("carry the mug, the green one, to the tray", "carry the green mug to the tray"),
+    ("fetch the yellow cup, the one on the kitchen table", "fetch the yellow cup on the kitchen table"),
+    ("alright robot - move the blue cup to the tray - cheers", "move the blue cup to the tray"),
+    ("move the blue coloured mug to the tray", "move the blue mug to the tray"),
+    ("move the yellow-coloured mug to the tray", "move the yellow mug to the tray"),
+    ("put the blue cup on the tray, but be careful", "gently put the blue cup on the tray"),
     # filling verbs: the object is where things go
     ("fill the tray with the blue cup", "put the blue cup on the tray"),
     ("stock the dining table with three cups", "put three cups on the dining table"),

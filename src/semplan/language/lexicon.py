@@ -329,7 +329,7 @@ class Lexicon:
             tokens.pop()   # a final "?", or "..., please.": nothing follows
         while tokens and tokens[0].category == "AND":
             tokens.pop(0)  # "and then ..." after a dropped greeting
-        tokens = _relatives(_dislocations(_said_where(_repeats(_self_corrections(tokens)))))
+        tokens = _appositives(_relatives(_dislocations(_said_where(_repeats(_self_corrections(tokens))))))
         tokens = _telegraphic(_uses(_verb_gaps(_late_exceptions(_perfects(tokens)))))
         tokens = _demonstratives(_serial_verbs(_particles(_trailing_phrases(_sides_after(tokens)))))
         while tokens and tokens[0].category == "AND":
@@ -381,6 +381,9 @@ class Lexicon:
         split = split_run_together(word, phrases)
         if split is not None:
             return (split,)
+        parts = word.split("-")
+        if len(parts) > 1 and all(p in vocabulary for p in parts):
+            return (" ".join(parts),)   # "red-coloured": its words
         if word in vocabulary:   # a word known only inside phrases ("dining"): not a typo
             return ()
         options = near_words(word, sorted(t for t in targets if abs(len(t) - len(word)) <= 1))
@@ -487,6 +490,35 @@ def _dislocated(tokens: list[Token], i: int) -> bool:
     return 0 < i < len(tokens) - 2 and tokens[i].category == "AND" and tokens[i].text in PUNCTUATION \
         and tokens[i - 1].category in ("NOUN", "NAME", "COLOUR") and tokens[i + 1].category == "PRON" \
         and tokens[i + 2].category in ("GOES", "BE", "HAS", "VERB_GO")
+
+
+ONES = ("one", "the one", "that one", "this one")
+
+
+def _appositives(tokens: list[Token]) -> list[Token]:
+    """"take the cup, the red one, to the dining table", "the red cup, the one on the kitchen table,
+    ...": a "one" phrase set off by commas after a noun says more of it ("the red cup", "the red cup
+    on the kitchen table")."""
+    out: list[Token] = []
+    i = 0
+    while i < len(tokens):
+        t = tokens[i]
+        if t.category == "AND" and t.text in PUNCTUATION and out and out[-1].category in ("NOUN", "NAME"):
+            j = next((k for k in range(i + 1, len(tokens)) if tokens[k].category == "AND"), len(tokens))
+            mid = tokens[i + 1:j]
+            after = tokens[j + 1] if j + 1 < len(tokens) else None
+            verb = max((k for k, o in enumerate(out) if o.category.startswith("VERB_")), default=-1)
+            placed = any(o.category in (*PLACE_WORDS, "FROM") for o in out[verb + 1:])   # the noun of a place: not the thing
+            if mid and not placed and any(m.text in ONES and m.category in ("NOUN", "PRON", "NUM") for m in mid) \
+                    and mid[0].category in ("DET", "PRON") and (after is None or after.category in PLACE_WORDS):
+                where = next((k for k, m in enumerate(mid) if m.category in ("PREP", "ON")), len(mid))
+                out[len(out) - 1:len(out) - 1] = [m for m in mid[:where] if m.category in ("COLOUR", "ADJ")]
+                out.extend(mid[where:])
+                i = j + 1
+                continue
+        out.append(t)
+        i += 1
+    return out
 
 
 def _relatives(tokens: list[Token]) -> list[Token]:

@@ -9,7 +9,8 @@ from collections.abc import Iterable
 from dataclasses import dataclass
 
 WORD = re.compile(r"[A-Za-z0-9'-]+|[^\sA-Za-z0-9'-]")
-APOSTROPHES = str.maketrans({"\u2019": "'", "\u2018": "'", "`": "'"})
+APOSTROPHES = str.maketrans({"\u2019": "'", "\u2018": "'", "`": "'", "\u2014": ",", "\u2013": ","})
+DASH = re.compile(r"-+")
 GREETINGS = ("hey", "hi", "hello", "yo", "ok", "okay", "dear", "thanks", "thank")
 PUNCTUATION = (",", ".", ";", "!", "?", ":")
 
@@ -24,9 +25,11 @@ class Word:
 
 
 def words_of(sentence: str) -> list[Word]:
-    """The sentence's words and punctuation marks, curly apostrophes made straight."""
+    """The sentence's words and punctuation marks, curly apostrophes made straight; a dash between
+    words ("... tray - thanks", "OK robot \u2014 move ...") is a comma."""
     plain = sentence.translate(APOSTROPHES)
-    return [Word(m.group(0).lower(), m.group(0), m.start()) for m in WORD.finditer(plain)]
+    return [Word("," if DASH.fullmatch(m.group(0)) else m.group(0).lower(), m.group(0), m.start())
+            for m in WORD.finditer(plain)]
 
 
 def expand(words: list[Word], contractions: dict[str, str]) -> tuple[list[Word], list[str]]:

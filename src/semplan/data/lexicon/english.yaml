@@ -134,6 +134,10 @@ manners:                   # adverbs: the manner they give
   be careful: gently
   be gentle and: gently
   be gentle: gently
+  but be careful: gently
+  and be careful: gently
+  but carefully: gently
+  but gently: gently
 pronouns: [it, them, they, that one, this one, the one, the ones, both of them, all of them]
 sources: [from, "off", off of, out of]   # where a thing is taken from (GUM-Space's source); quoted: a bare off is false
 people:                    # who a thing is for: a recipient (the shipped scenes have nobody to give it to)
@@ -216,6 +220,7 @@ ignored:                   # requests, greetings, hesitations and politeness car
    ok then, okay then, alright then, all right then, good, great, cool, nice, awesome, perfect, sure,
    hm, mm, mhm, uh huh, ehm, eh, hmmm, umm so, yeah, "yes", yep, oh and, and um, and uh, er so,
    kind of, sort of, like maybe, if that is ok, if that is okay, if that is alright, if you do not mind,
+   coloured, colored, in colour, in color,
    whenever you can, when you have a moment, when you have time, when you get time, when you have a second,
    when you have a minute, whenever you have time, in your own time, in a bit, in a sec, no rush, no hurry, ok robot, okay robot, hey you,
    stay there, wait there, wait over there, stay over there, and wait there, and stay there, stay put]
