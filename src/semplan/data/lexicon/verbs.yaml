@@ -70,7 +70,7 @@ classes:
     process: affectingspatialaction
     value: put
     object: destination
-    members: [fill, fill up, stock, load up, cover, furnish, supply, populate]
+    members: [fill, fill up, stock, load up]
   search-35.2:                   # looking for a thing: drive near it and perceive it
     process: dispositivematerialaction
     value: find
