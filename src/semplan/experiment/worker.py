@@ -17,7 +17,7 @@ from enum import StrEnum
 from pathlib import Path
 from typing import Any
 
-from semplan.limits import DEFAULT_LIMITS, Limits
+from semplan.limits import DEFAULT_LIMITS, Exhausted, Limits
 from semplan.lisp.printer import to_string
 from semplan.lisp.reader import read_all
 from semplan.pipeline import single
@@ -25,7 +25,8 @@ from semplan.pipeline.settings import RunSettings
 from semplan.pipeline.worlds import opened_world
 from semplan.rules import load_rules
 from semplan.semspec import read_semspec
-from semplan.traces.store import store_events, task_rows
+from semplan.traces.packing import pack_tree
+from semplan.traces.store import store_events
 from semplan.world import Scene
 
 
@@ -131,6 +132,12 @@ class Worker:
                     "error": f"{type(e).__name__}: {e}\n{traceback.format_exc(limit=3)}",
                     "duration_ms": (time.perf_counter() - start) * 1000, "tasks": [], "events": []}
         self.runs += 1
+        try:
+            tree = pack_tree(result.result.tasks.root, self.limits.output)
+        except Exhausted as e:   # the run's values would print as more than --limit output: a failed run
+            return {**base, "status": RunStatus.FAILED, "success": False, "goal_reached": False,
+                    "failure_type": e.kind, "error": e.describe(),
+                    "duration_ms": (time.perf_counter() - start) * 1000, "tasks": [], "events": []}
         m = result.metrics
         failure = result.failure
         timed_out = failure is not None and failure.type.name == "resource-exhausted"
@@ -147,7 +154,7 @@ class Worker:
             "tray_poses": json.dumps(m.tray_poses),
             "program": result.extra.get("program"),
             "duration_ms": (time.perf_counter() - start) * 1000,
-            "tasks": task_rows(result.result.tasks.root),
+            "tree": tree,
             "events": store_events(m.perceptions, m.grasps, m.tray_poses, m.go_arounds, m.path),
         }
 
