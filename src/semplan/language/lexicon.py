@@ -638,8 +638,8 @@ def _late_exceptions(tokens: list[Token]) -> list[Token]:
             end += 1
         if end == e + 1 or (end < len(tokens) and tokens[end].category != "AND"):
             continue
-        verb = max((i for i in range(e) if tokens[i].category.startswith("VERB_")), default=None)
-        place = next((i for i in range(verb + 1, e) if tokens[i].category in PLACE_WORDS), None) if verb is not None else None
+        verb = max((i for i in range(e) if tokens[i].category.startswith("VERB_")), default=-1)
+        place = next((i for i in range(verb + 1, e) if tokens[i].category in PLACE_WORDS), None) if verb >= 0 else None
         if place is None or place == verb + 1 or tokens[place - 1].category not in ("NOUN", "NAME", "COLOUR"):
             continue
         return [*tokens[:place], *tokens[e:end], *tokens[place:e], *tokens[end:]]
