@@ -5,7 +5,7 @@ that state a goal, clauses of time and coordination.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 from lark import Tree
@@ -46,7 +46,43 @@ def _tok(leaf: Any, tokens: list[Token]) -> Token:
 
 def reading_semspec(tree: Tree, tokens: list[Token], meaning: Meaning, notes: tuple[str, ...] = ()) -> Semspec:
     """The semspec of one parse tree: its commands in the order they are to happen, joined by
-    ``:conjunction and``; the reader's notes ("read 'fro' as 'from'") under ``:note``."""
+    ``:conjunction and``; the reader's notes ("read 'fro' as 'from'") under ``:note``. A pronoun
+    before anything is named is the first thing named after it ("once you have it, put the red cup on
+    the tray")."""
+    start = replace(meaning, mentions=list(meaning.mentions), notes=list(meaning.notes))
+    try:
+        return _reading_semspec(tree, tokens, meaning, notes)
+    except _NothingBefore as e:
+        ahead = _named_after(tree, e.position, tokens, replace(start, mentions=[], notes=[]))
+        if ahead is None:
+            raise SentenceError(e.message, e.sentence, e.position) from None
+        return _reading_semspec(tree, tokens, replace(start, last_object=ahead), notes)
+
+
+class _NothingBefore(SentenceError):
+    """A pronoun that refers to nothing named before it."""
+
+
+def _named_after(tree: Tree, position: int | None, tokens: list[Token], m: Meaning) -> Any:
+    """The first thing a noun phrase after ``position`` names (not a place), if any."""
+    places = {id(t) for p in tree.iter_subtrees() if p.data in ("place", "source", "np_mod") for t in p.iter_subtrees()}
+    found = []
+    for np in tree.iter_subtrees():
+        leaves = [c for c in np.children if not isinstance(c, Tree)]
+        if np.data != "np" or id(np) in places or not leaves or leaves[0][1] < 0:
+            continue
+        first = _tok(leaves[0], tokens)
+        if position is not None and first.position > position and not any(c[0] == "PRON" for c in leaves):
+            found.append((first.position, np))
+    if not found:
+        return None
+    try:
+        return _np(min(found, key=lambda f: f[0])[1], tokens, m, remember=False)
+    except SentenceError:
+        return None
+
+
+def _reading_semspec(tree: Tree, tokens: list[Token], meaning: Meaning, notes: tuple[str, ...]) -> Semspec:
     steps: list[tuple[str | None, Semspec | None]] = []
     for clause in (c for c in tree.children if isinstance(c, Tree)):
         if clause.data == "timed":
@@ -160,6 +196,10 @@ def _command(tree: Tree, tokens: list[Token], m: Meaning) -> Semspec:
         raise SentenceError(f"{verb.text!r}: {sense.refuse}", m.sentence, verb.position)
     pairs: list[tuple[Keyword, Any]] = [(K(sense.process), Symbol(sense.value))]
     rest = children[1:]
+    if tree.data == "dma_vp" and rest and not isinstance(rest[0], Tree) and rest[0][0] == "PERSON":
+        who = _tok(rest[0], tokens).meaning   # "find me": people are not things the robot's plans handle
+        raise SentenceError(f"nobody in the scene to {verb.text} ({who!r}): semplan's robot handles things, "
+                            f"not people", m.sentence, verb.position)
     mods = [c for c in rest if isinstance(c, Tree) and c.data == "mod"]
     early = fronted + [c for c in rest if isinstance(c, Tree) and c.data == "place"]   # the place before the object
     head = next((c for c in rest if isinstance(c, Tree) and c.data in ("np", "nps")), None)
@@ -174,9 +214,15 @@ def _command(tree: Tree, tokens: list[Token], m: Meaning) -> Semspec:
                                   is None and not _named_furniture(children[1], tokens, m)):
         pairs[0] = (K("affectingspatialaction"), Symbol("put"))   # "set the cup on the tray": put it there
         tree = Tree("move_vp", tree.children)
+    if sense.object_is_destination and head is not None:   # "fill the tray with two cups": put two cups on it
+        head, mods = _filled(verb, head, mods, tokens, m)
+        pairs.append((K("actee"), _np(head, tokens, m) if head.data == "np" else _nps(head, tokens, m)))
+        head = None
     if head is not None:
-        if sense.object_is_source:
-            pairs.extend(_everything_on(head, tokens, m))
+        if sense.object_is_source and not any(mod.children[0].data == "source" for mod in mods):
+            pairs.extend(_everything_on(head, tokens, m))   # "clear the table": all that is on it
+        elif sense.object_is_source:   # "clear the cups off the table": the object is what is taken
+            pairs.append((K("actee"), _np(head, tokens, m) if head.data == "np" else _nps(head, tokens, m)))
         elif tree.data == "set_vp":
             pairs.append((K("actee"), _set_object(head, tokens, m)))
         elif head.data == "np":
@@ -251,6 +297,10 @@ def _command(tree: Tree, tokens: list[Token], m: Meaning) -> Semspec:
         keys.append(K("placement"))
     if len(set(keys)) != len(keys):
         raise SentenceError("a phrase of the same kind twice for one action", m.sentence)
+    if tree.data == "move_vp" and K("placement") not in keys and K("recipient") not in keys and sense.to_speaker \
+            and not on_manner:
+        pairs.append((K("recipient"), Symbol("me")))   # "can you bring the cup?": to the one who asks
+        keys.append(K("recipient"))
     if tree.data == "move_vp" and K("placement") not in keys and K("recipient") not in keys:
         if sense.alone is None:
             raise SentenceError(f"{verb.text!r} needs a place: say where to (\"{verb.text} ... on the tray\")",
@@ -259,6 +309,22 @@ def _command(tree: Tree, tokens: list[Token], m: Meaning) -> Semspec:
             raise SentenceError(f"{verb.text!r} ... on: where the thing is, not a manner", m.sentence)
         pairs[0] = (K(sense.alone[0]), Symbol(sense.alone[1]))   # "take the cup": what the verb means with no place
     return Semspec(_grasp_found(pairs))
+
+
+def _filled(verb: Token, head: Tree, mods: list[Tree], tokens: list[Token], m: Meaning) -> tuple[Tree, list[Tree]]:
+    """A filling verb's things (its "with" phrase) and its mods with the place filled in its stead
+    ("fill the tray with two cups": the cups, on the tray)."""
+    with_mod = next((mod for mod in mods if mod.children[0].data == "manner"
+                     and _tok(mod.children[0].children[0], tokens).text == "with"), None)
+    if head.data == "nps" and len(head.children) == 1:
+        head = head.children[0]
+    if with_mod is None or head.data != "np" or any(t.data == "np_mod" for t in head.iter_subtrees()):
+        raise SentenceError(f"{verb.text!r} needs what to put there: say \"{verb.text} the tray with the cups\"",
+                            m.sentence, verb.position)
+    where: list[Any] = [("ON", -1), head]   # no word of its own: on it
+    place: Tree = Tree("mod", [Tree("place", where)])
+    things = with_mod.children[0].children[1]
+    return things, [place, *(mod for mod in mods if mod is not with_mod)]
 
 
 def _grasp_found(pairs: list[tuple[Keyword, Any]]) -> list[tuple[Keyword, Any]]:
@@ -512,8 +578,9 @@ def _plain_noun(np: Tree, tokens: list[Token]) -> Symbol | None:
     """``the table`` / ``the tray`` as the paper writes them: just the noun's type."""
     leaves = [_tok(c, tokens) for c in np.children if not isinstance(c, Tree)]
     subtrees = [c for c in np.children if isinstance(c, Tree)]
-    if subtrees or any(t.category not in ("DET", "NOUN") for t in leaves):
-        return None
+    if subtrees or any(t.category not in ("DET", "NOUN", "MOD") for t in leaves):
+        return None   # a modifier tells nothing apart: "the serving tray" is the tray
+    leaves = [t for t in leaves if t.category != "MOD"]
     noun = leaves[-1]
     det = leaves[0].meaning if leaves[0].category == "DET" else None
     if noun.category != "NOUN" or noun.meaning[0] is None or noun.meaning[1] or det not in (None, "definite"):
@@ -543,6 +610,10 @@ def _np(tree: Tree, tokens: list[Token], m: Meaning, remember: bool = True, plac
         actee: Any = None) -> Any:
     """A noun phrase as an object designator: type, colour, name, quantity, and where it is. ``it`` is
     the last object named, or (as a place, ``place``) the last thing named that is not the actee."""
+    leaves = [c for c in tree.children if not isinstance(c, Tree)]
+    if leaves and all(c[0] in ("DET", "COLOUR", "ADJ") for c in leaves) and leaves[-1][1] + 1 < len(tokens) \
+            and tokens[leaves[-1][1] + 1].category in ("NOUN", "MOD"):
+        raise SentenceError("an adjective's noun is the one said right after it", m.sentence)   # not "the red" + "cup"
     props: list[tuple] = []
     quantity: Any = None
     located = None
@@ -551,6 +622,7 @@ def _np(tree: Tree, tokens: list[Token], m: Meaning, remember: bool = True, plac
     plural_number = None
     plural = False
     definite = False
+    owner: Token | None = None
     for c in tree.children:
         if isinstance(c, Tree):  # np_mod: the cup on the tray
             prep = _tok(c.children[0], tokens)
@@ -569,7 +641,9 @@ def _np(tree: Tree, tokens: list[Token], m: Meaning, remember: bool = True, plac
             # "one of them": that many of what was named
             props = [p for p in them.properties if p[0].name != "quantity"]
             return Designator(them.article, them.kind, (*props, (Symbol("quantity"), quantity)))
-        if t.category == "DET":
+        if t.category == "DET" and isinstance(t.meaning, tuple) and t.meaning[0] == "possessive":
+            definite, owner = True, t   # "my cup": the speaker's, where the scene says whose things are
+        elif t.category == "DET":
             det = t.meaning
             definite = det == "definite"
             if isinstance(det, tuple) and det[0] == "plural":   # "some of the cups": a few, not all
@@ -586,6 +660,11 @@ def _np(tree: Tree, tokens: list[Token], m: Meaning, remember: bool = True, plac
             props.append((Symbol("color"), Symbol(t.meaning)))
         elif t.category == "ADJ":
             adjectives.append(t)
+        elif t.category == "MOD":
+            noun = next((_tok(c, tokens) for c in tree.children if not isinstance(c, Tree) and c[0] == "NOUN"), None)
+            if noun is not None and noun.meaning[0] in m.furniture:   # "the coffee table" is not a table of the scene's
+                raise SentenceError(f"the scene has no {t.text} {noun.text} (its {noun.meaning[0]}s are not told "
+                                    f"apart by {t.text!r})", m.sentence, t.position)
         elif t.category == "NOUN":
             kind, plural = t.meaning
             if kind is not None:
@@ -598,6 +677,8 @@ def _np(tree: Tree, tokens: list[Token], m: Meaning, remember: bool = True, plac
             props.append((Symbol("name"), Symbol(name)))
     if plural_number is not None and quantity is None and partitive:
         quantity = plural_number
+    if owner is not None:
+        props = _owned(owner, props, m)
     if adjectives:
         props = _by_adjectives(adjectives, props, plural or quantity is not None, m)
     if quantity is not None:
@@ -617,14 +698,51 @@ def _np(tree: Tree, tokens: list[Token], m: Meaning, remember: bool = True, plac
 
 def _pronoun(t: Token, m: Meaning, place: bool, actee: Any) -> Any:
     """What "it" / "them" / "that" refers to: as a place, the last thing named other than what is being
-    moved ("go to the table and put the cup on it"); else the last object named."""
+    moved ("go to the table and put the cup on it"); else the last object named, or for "it" after
+    several things, the last one thing named since ("put the cups on the tray and carry it": the tray)."""
     if place:
         for thing in reversed(m.mentions):
             if thing != actee:
                 return thing
-    if m.last_object is None:
-        raise SentenceError(f"{t.text!r} refers to nothing named before it", m.sentence, t.position)
+    if m.last_object is None:   # a thing may be named after it ("once you have it, ..."), a place not
+        error = SentenceError if place else _NothingBefore
+        raise error(f"{t.text!r} refers to nothing named before it", m.sentence, t.position)
+    anchor = m.last_object[-1] if isinstance(m.last_object, list | tuple) and m.last_object else m.last_object
+    if t.text == "it" and _several(m.last_object) and anchor in m.mentions:
+        since = m.mentions[len(m.mentions) - m.mentions[::-1].index(anchor):]
+        one = [thing for thing in since if isinstance(thing, Designator) and not _several(thing)
+               and _prop(thing, "type") is not None and _prop(thing, "type").name not in m.furniture]
+        if one:
+            return one[-1]
     return m.last_object
+
+
+def _several(thing: Any) -> bool:
+    """Whether a designator (or a list of them) is of more than one thing."""
+    if isinstance(thing, list | tuple):
+        return len(thing) > 1
+    quantity = _prop(thing, "quantity") if isinstance(thing, Designator) else None
+    return quantity is not None and (not isinstance(quantity, int) or quantity > 1)
+
+
+def _owned(owner: Token, props: list[tuple], m: Meaning) -> list[tuple]:
+    """A possessive resolved in the scene to the one thing it picks out (by name), or the properties
+    as they are where the scene says nobody owns anything."""
+    kind = next((p[1].name for p in props if p[0].name == "type"), None)
+    colour = next((p[1].name for p in props if p[0].name == "color"), None)
+    if any(p[0].name == "name" for p in props) or m.facts is None:
+        return props
+    try:
+        things = m.facts.owned(owner.meaning[1], owner.text, kind, colour)
+    except AdjectiveError as e:
+        raise SentenceError(str(e), m.sentence, owner.position) from None
+    if things is None:
+        return props
+    if len(things) > 1:
+        raise SentenceError(f"{owner.text!r} leaves {len(things)} {(kind or 'thing')}s: name the one meant",
+                            m.sentence, owner.position)
+    rest = [p for p in props if p[0].name != "type"]
+    return [(Symbol("type"), Symbol(things[0].type)), *rest, (Symbol("name"), Symbol(things[0].name))]
 
 
 def _by_adjectives(adjectives: list[Token], props: list[tuple], plural: bool, m: Meaning) -> list[tuple]:
