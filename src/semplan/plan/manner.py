@@ -90,6 +90,6 @@ def manner_of(ctx: Any) -> Manner:
 
 
 @functools.lru_cache(maxsize=64)
-def _manner(bound: tuple[tuple[type, Any], ...]) -> Manner:
+def _manner(bound: tuple[Any, ...]) -> Manner:
     return Manner.read({v: value for v, (_, value) in zip(_VARIABLES, bound, strict=True)
                         if value is not None})
