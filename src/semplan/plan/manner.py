@@ -81,7 +81,7 @@ def manner_of(ctx: Any) -> Manner:
     dynamic = getattr(ctx, "dynamic", None)
     if dynamic is None:
         return Manner()
-    key = tuple((type(v), v) for v in (dynamic.get(variable) for variable in _VARIABLES))
+    key: tuple[Any, ...] = tuple((type(v), v) for v in (dynamic.get(variable) for variable in _VARIABLES))
     try:
         hash(key)
     except TypeError:   # a value that cannot be a key (it is not a valid one either: read says why)
