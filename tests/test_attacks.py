@@ -362,7 +362,7 @@ def test_a_failed_export_leaves_the_old_file(store_url, tmp_path, monkeypatch):
     target = tmp_path / "mine.csv"
     target.write_text("what the user had\n")
 
-    def half_then_full(records, fmt, handle):
+    def half_then_full(records, fmt, handle, *rest):
         handle.write("seed,distance\n")
         raise OSError(28, "No space left on device")
 

@@ -22,7 +22,7 @@ from sqlalchemy import func, select
 
 from semplan.errors import SemplanError
 from semplan.outputs import open_output, replacing
-from semplan.traces.store import TraceStore, events, runs, trees
+from semplan.traces.store import TraceStore, events, runs, tasks, trees
 
 FORMATS = ("csv", "jsonl", "parquet")
 TABLES = ("runs", "tasks", "events")
@@ -76,7 +76,6 @@ def count_records(store: TraceStore, key: str, table: str = "runs") -> int:
         query = select(func.coalesce(func.sum(trees.c.nodes), 0)).where(trees.c.run_id.in_(ids),
                                                                       trees.c.data.is_not(None))
     else:
-        from semplan.traces.store import tasks  # noqa: PLC0415 - the old table, only here
         query = select(func.count()).select_from(tasks).where(tasks.c.run_id.in_(ids))
     with store.engine.connect() as conn:
         return int(conn.execute(query).scalar() or 0)

@@ -678,8 +678,9 @@ def readonly_engine(url: str, wait: float = 60.0) -> Engine:
 
         @event.listens_for(engine, "begin")
         def _read_only(conn: Any) -> None:
-            if conn.dialect.name == "postgresql":
-                conn.exec_driver_sql("SET TRANSACTION READ ONLY")
+            if conn.dialect.name == "postgresql":   # on the driver's cursor: a streaming connection's own
+                with conn.connection.dbapi_connection.cursor() as cursor:   # would DECLARE it
+                    cursor.execute("SET TRANSACTION READ ONLY")
         return engine
     database = parsed.database
     if not database or database == ":memory:":
