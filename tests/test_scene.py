@@ -37,7 +37,7 @@ def test_cups_parameter_scales_the_task(cups):
     ("start: [-1.6, -1.4, 1.5708]", "start: [-1.6, -1.4]", "robot.start: expected 3 numbers"),
     ("    location: cup-goal-{i}", "    location: cup-place-{i}", "goal[0].location: unknown location 'cup-place-1'"),
     ("  - repeat: cups\n    name: cup-{i}", "  - repeat: mugs\n    name: cup-{i}", "objects[1].repeat: expected a scene parameter"),
-    ("room:", "rooms:", "rooms: unknown field (did you mean 'room'?"),
+    ("room:", "rom:", "rom: unknown field (did you mean 'room'?"),
     ("arm-height: 0.45", "arm-hieght: 0.45", "robot.arm-hieght: unknown field (did you mean 'arm-height'?"),
     ("colors: [red", "colours: [red", "objects[1].colours: unknown field (did you mean 'colors'?"),
     ("    tolerance: 0.03", "    tolerence: 0.03", "goal[0].tolerence: unknown field (did you mean 'tolerance'?"),

@@ -1,4 +1,5 @@
-"""Scene files (YAML): room, furniture, objects, the robot, named locations, the goal, randomization.
+"""Scene files (YAML): room, rooms and doorways, furniture, objects, people, the robot, named locations,
+the goal, randomization.
 
 ``load_scene`` validates everything and names the field of a bad value with its file, line and column
 (``kitchen.yaml:21:11: objects[2].pose: expected 3 numbers``). Entries with ``repeat: PARAM`` expand
@@ -47,6 +48,51 @@ class SceneObject:
     scale: float = 1.0
     color: str | None = None
     aliases: tuple[str, ...] = ()
+    mass: float = 0.3         # kg
+    fragility: float = 0.0    # 0: unbreakable .. 1: breaks under the lightest grasp (docs/scenes.md)
+
+
+# What an object of a type weighs (kg) and how fragile it is when the scene does not say.
+TYPE_DEFAULTS: dict[str, tuple[float, float]] = {
+    "cup": (0.25, 0.6), "mug": (0.35, 0.5), "glass": (0.2, 0.8), "bowl": (0.4, 0.6), "plate": (0.45, 0.7),
+    "bottle": (0.9, 0.4), "box": (1.2, 0.0), "tray": (0.6, 0.0), "book": (0.8, 0.0), "can": (0.4, 0.0),
+    "vase": (1.5, 0.9), "jug": (2.5, 0.3),
+}
+DEFAULT_MASS, DEFAULT_FRAGILITY = 0.3, 0.0
+
+
+@dataclass(frozen=True)
+class Room:
+    """A named axis-aligned region of the floor; walls stand on its border except at doorways."""
+
+    name: str
+    x: tuple[float, float]
+    y: tuple[float, float]
+    aliases: tuple[str, ...] = ()
+
+    def contains(self, x: float, y: float) -> bool:
+        return self.x[0] <= x <= self.x[1] and self.y[0] <= y <= self.y[1]
+
+
+@dataclass(frozen=True)
+class Doorway:
+    """A gap of ``width`` metres in the wall between two rooms, centred at ``at``."""
+
+    between: tuple[str, str]
+    at: tuple[float, float]
+    width: float = 0.9
+
+
+@dataclass(frozen=True)
+class Person:
+    """Someone in the scene: where they stand (``pose``: x, y, yaw; with ``poses`` one of them, chosen per
+    seed), the room the instructions assume they are in (``room``; by default the room of the first pose)."""
+
+    name: str
+    poses: tuple[tuple[float, float, float], ...]
+    room: str | None = None
+    aliases: tuple[str, ...] = ()
+    model: str = "models/person.urdf"   # a simple shipped body; or pybullet_data's humanoid/humanoid.urdf
 
 
 @dataclass(frozen=True)
@@ -98,6 +144,26 @@ class Scene:
     source: str = "<scene>"
     settings: dict[str, Any] = field(default_factory=dict)   # the program's parameters in this scene
     folder: str | None = None        # where relative model paths are looked up first
+    rooms: list[Room] = field(default_factory=list)
+    doorways: list[Doorway] = field(default_factory=list)
+    people: list[Person] = field(default_factory=list)
+    speaker: str | None = None       # the person who gives the instructions ("me")
+
+    def room_at(self, x: float, y: float) -> Room | None:
+        """The room the floor point (x, y) lies in (the first declared, where rooms share a border)."""
+        return next((r for r in self.rooms if r.contains(x, y)), None)
+
+    def room_named(self, name: str) -> Room | None:
+        """A room by its name or one of its aliases (case-insensitive)."""
+        key = name.lower()
+        return next((r for r in self.rooms if r.name == name or key in r.aliases), None)
+
+    def person(self, name: str) -> Person | None:
+        """A person by name or alias (case-insensitive); ``me`` is the speaker."""
+        key = name.lower()
+        if key == "me" and self.speaker is not None:
+            key = self.speaker.lower()
+        return next((p for p in self.people if p.name.lower() == key or key in p.aliases), None)
 
     def model_path(self, model: str) -> str:
         """A model path as PyBullet should load it: next to the scene file, else among the shipped
@@ -150,10 +216,15 @@ def _compose(node: yaml.Node) -> _Node:
 
 
 # The fields each mapping of a scene file may have (docs/scenes.md: fields).
-TOP_FIELDS = ("name", "parameters", "settings", "room", "furniture", "objects", "robot", "locations", "goal")
+TOP_FIELDS = ("name", "parameters", "settings", "room", "rooms", "doorways", "furniture", "objects", "people",
+              "speaker", "robot", "locations", "goal")
 ROOM_FIELDS = ("x", "y")
+ROOMS_FIELDS = ("name", "aliases", "x", "y")
+DOORWAY_FIELDS = ("between", "at", "width")
+PERSON_FIELDS = ("name", "aliases", "pose", "poses", "room", "model")
 FURNITURE_FIELDS = ("name", "type", "model", "pose", "yaw", "scale", "aliases", "repeat")
-OBJECT_FIELDS = ("name", "type", "model", "on", "region", "yaw", "scale", "color", "colors", "aliases", "repeat")
+OBJECT_FIELDS = ("name", "type", "model", "on", "region", "yaw", "scale", "color", "colors", "aliases", "mass",
+                 "fragility", "repeat")
 ROBOT_FIELDS = ("model", "start", "footprint", "arm-height")
 ALONG_FIELDS = ("name", "along", "inset", "spacing", "repeat")
 PLACE_FIELDS = ("name", "pose", "support", "yaw", "repeat")
@@ -353,11 +424,21 @@ def parse_scene(text: str, source: str = "<scene>", *, overrides: dict[str, Any]
             color = r.text(colors.value[(max(i, 1) - 1) % len(colors.value)], f"{p}.colors")
         elif "color" in m:
             color = r.text(m["color"], f"{p}.color")
+        otype = r.text(r.get(m, "type", p, node), f"{p}.type")
+        mass, fragility = TYPE_DEFAULTS.get(otype, (DEFAULT_MASS, DEFAULT_FRAGILITY))
+        if "mass" in m:
+            mass = r.positive(m["mass"], f"{p}.mass")
+            if mass > 100:
+                raise r.fail(m["mass"], f"{p}.mass", f"expected a mass in kg (0-100), got {mass:g}")
+        if "fragility" in m:
+            fragility = r.number(m["fragility"], f"{p}.fragility")
+            if not 0 <= fragility <= 1:
+                raise r.fail(m["fragility"], f"{p}.fragility", f"expected a number from 0 to 1, got {fragility:g}")
         objects.append(SceneObject(
             name=_name(r.text(r.get(m, "name", p, node), f"{p}.name"), i),
-            type=r.text(r.get(m, "type", p, node), f"{p}.type"),
+            type=otype,
             model=r.text(r.get(m, "model", p, node), f"{p}.model"),
-            on=on, region=region,
+            on=on, region=region, mass=mass, fragility=fragility,
             yaw=r.range2(m["yaw"], f"{p}.yaw") if "yaw" in m else (0.0, 0.0),
             scale=r.positive(m["scale"], f"{p}.scale") if "scale" in m else 1.0,
             color=color, aliases=r.aliases(m, p, i)))
@@ -394,9 +475,114 @@ def parse_scene(text: str, source: str = "<scene>", *, overrides: dict[str, Any]
                 raise r.fail(m["location"], f"{p}.location", f"unknown location {loc!r}")
             tol = r.positive(m["tolerance"], f"{p}.tolerance") if "tolerance" in m else 0.03
             goal.append(GoalItem(obj, loc, tol))
+    rooms = _rooms(r, top, room)
+    doorways = _doorways(r, top, rooms)
+    people = _people(r, top, rooms)
+    _unique([x.name for x in rooms] + [x.name for x in people] + [o.name for o in objects] + list(names),
+            "rooms, people, objects and furniture", source)
+    speaker = None
+    if "speaker" in top:
+        speaker = r.text(top["speaker"], "speaker")
+        if speaker not in {x.name for x in people}:
+            known = ", ".join(x.name for x in people) or "none declared"
+            raise r.fail(top["speaker"], "speaker", f"unknown person {speaker!r} (people: {known})")
     return Scene(name=str(top["name"].value) if "name" in top else Path(source).stem, room=room,
                  furniture=furniture, objects=objects, robot=robot, locations=locations, goal=goal,
-                 parameters=params, source=source, settings=_settings(r, top), folder=folder)
+                 parameters=params, source=source, settings=_settings(r, top), folder=folder,
+                 rooms=rooms, doorways=doorways, people=people, speaker=speaker)
+
+
+Bounds = tuple[tuple[float, float], tuple[float, float]]
+
+
+def _rooms(r: _Reader, top: dict, room: Bounds) -> list[Room]:
+    """``rooms:``: named rectangles inside ``room``, not overlapping (they may share borders)."""
+    if "rooms" not in top:
+        return []
+    out: list[Room] = []
+    for p, m, i, node in r.expand(top["rooms"], "rooms"):
+        r.fields(node, ROOMS_FIELDS, p)
+        x = r.range2(r.get(m, "x", p, node), f"{p}.x", strict=True)
+        y = r.range2(r.get(m, "y", p, node), f"{p}.y", strict=True)
+        if x[0] < room[0][0] - 1e-9 or x[1] > room[0][1] + 1e-9 or y[0] < room[1][0] - 1e-9 \
+                or y[1] > room[1][1] + 1e-9:
+            raise r.fail(node, p, f"a room must lie within room: x {list(room[0])}, y {list(room[1])}")
+        new = Room(_name(r.text(r.get(m, "name", p, node), f"{p}.name"), i), x, y, r.aliases(m, p, i))
+        for old in out:
+            if min(x[1], old.x[1]) - max(x[0], old.x[0]) > 1e-6 and min(y[1], old.y[1]) - max(y[0], old.y[0]) > 1e-6:
+                raise r.fail(node, p, f"room {new.name!r} overlaps room {old.name!r}")
+        out.append(new)
+    return out
+
+
+def _doorways(r: _Reader, top: dict, rooms: list[Room]) -> list[Doorway]:
+    """``doorways:``: each on the border two rooms share, within that shared stretch."""
+    if "doorways" not in top:
+        return []
+    by_name = {x.name: x for x in rooms}
+    out = []
+    for p, m, _, node in r.expand(top["doorways"], "doorways"):
+        r.fields(node, DOORWAY_FIELDS, p)
+        between = r.get(m, "between", p, node)
+        if not isinstance(between.value, list) or len(between.value) != 2:
+            raise r.fail(between, f"{p}.between", "expected [room, room]")
+        a, b = (r.text(v, f"{p}.between") for v in between.value)
+        for name, v in zip((a, b), between.value, strict=True):
+            if name not in by_name:
+                raise r.fail(v, f"{p}.between", f"unknown room {name!r} (rooms: {', '.join(by_name) or 'none'})")
+        at_x, at_y = r.numbers(r.get(m, "at", p, node), f"{p}.at", 2)
+        width = r.positive(m["width"], f"{p}.width") if "width" in m else 0.9
+        if _shared_wall(by_name[a], by_name[b], (at_x, at_y), width) is None:
+            raise r.fail(m["at"], f"{p}.at", f"[{at_x:g}, {at_y:g}] with width {width:g} is not on the wall "
+                                              f"{a!r} and {b!r} share")
+        out.append(Doorway((a, b), (at_x, at_y), width))
+    return out
+
+
+def _shared_wall(a: Room, b: Room, at: tuple[float, float], width: float) -> str | None:
+    """``"x"`` (a wall at constant x) or ``"y"`` if a doorway of ``width`` at ``at`` fits in the border
+    rooms ``a`` and ``b`` share; else ``None``."""
+    eps = 1e-6
+    for ax, lo_a, hi_a, lo_b, hi_b, other_a, other_b, k in (
+            ("x", a.x[1], a.x[0], b.x[0], b.x[1], a.y, b.y, 0), ("y", a.y[1], a.y[0], b.y[0], b.y[1], a.x, b.x, 1)):
+        wall = lo_a if abs(lo_a - lo_b) < eps else hi_a if abs(hi_a - hi_b) < eps else None
+        if wall is None or abs(at[k] - wall) > eps:
+            continue
+        lo, hi = max(other_a[0], other_b[0]), min(other_a[1], other_b[1])
+        along = at[1 - k]
+        if lo - eps <= along - width / 2 and along + width / 2 <= hi + eps:
+            return ax
+    return None
+
+
+def _people(r: _Reader, top: dict, rooms: list[Room]) -> list[Person]:
+    if "people" not in top:
+        return []
+    by_name = {x.name: x for x in rooms}
+    out = []
+    for p, m, i, node in r.expand(top["people"], "people"):
+        r.fields(node, PERSON_FIELDS, p)
+        if "pose" in m and "poses" in m:
+            raise r.fail(m["poses"], f"{p}.poses", "give either pose or poses, not both")
+        if "poses" in m:
+            if not isinstance(m["poses"].value, list) or not m["poses"].value:
+                raise r.fail(m["poses"], f"{p}.poses", "expected a list of [x, y, yaw]")
+            raw = [r.numbers(v, f"{p}.poses[{k}]", 3) for k, v in enumerate(m["poses"].value)]
+        else:
+            raw = [r.numbers(r.get(m, "pose", p, node), f"{p}.pose", 3)]
+        poses = tuple((a, b, c) for a, b, c in raw)
+        room = None
+        if "room" in m:
+            room = r.text(m["room"], f"{p}.room")
+            if room not in by_name:
+                raise r.fail(m["room"], f"{p}.room", f"unknown room {room!r} (rooms: {', '.join(by_name) or 'none'})")
+        elif rooms:
+            first = next((x for x in rooms if x.contains(poses[0][0], poses[0][1])), None)
+            room = first.name if first is not None else None
+        model = r.text(m["model"], f"{p}.model") if "model" in m else "models/person.urdf"
+        out.append(Person(_name(r.text(r.get(m, "name", p, node), f"{p}.name"), i), poses, room,
+                          r.aliases(m, p, i), model))
+    return out
 
 
 def _settings(r: _Reader, top: dict) -> dict[str, Any]:
