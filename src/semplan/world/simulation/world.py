@@ -13,7 +13,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from semplan.world.scene import NamedLocation, PlacesAlong, Scene, SceneError, places_along
+from semplan.world.scene import NamedLocation, Person, PlacesAlong, Scene, SceneError, places_along
 from semplan.world.simulation.body import RobotBody
 from semplan.world.simulation.bullet import connect, pb, pybullet_data
 from semplan.world.simulation.calibration import rests
@@ -22,8 +22,10 @@ from semplan.world.simulation.display import DisplayError, display_problem
 from semplan.world.spatial.navigation import (
     CornerGraph,
     DistanceTree,
+    Obstacle,
     Point,
     Rect,
+    Turned,
     corner_graph,
     distance_tree,
     path_length,
@@ -32,10 +34,15 @@ from semplan.world.spatial.navigation import (
 )
 from semplan.world.spatial.reachability import Reachability
 from semplan.world.spatial.regions import Top, top_of
+from semplan.world.spatial.rooms import walls
 
 Pose = tuple[tuple[float, float, float], tuple[float, float, float, float]]
 
 NEAR = 0.05   # m: the objects whose boxes come this close to a settling one are simulated with it
+WALL_HEIGHT = 1.2   # m
+HANDOVER_REACH = 0.45    # m in front of a person where the robot's hand meets theirs
+HANDOVER_HEIGHT = 0.95   # m above the floor
+EYES = 1.1               # m: the height of the robot's camera
 
 
 @dataclass
@@ -61,6 +68,7 @@ class RunState:
     bindings: dict[int, tuple[object, str]] = field(default_factory=dict)   # id(designator) -> it, its object
     bound: set[str] = field(default_factory=set)   # the objects some designator is bound to
     taken_from: dict[str, frozenset[str]] = field(default_factory=dict)   # object -> what it stood on when picked
+    people: dict[str, tuple[float, float, float]] = field(default_factory=dict)   # person -> pose in this run
 
     def bind(self, desig: object, name: str) -> None:
         """``desig`` stands for the object ``name`` from now on (a binding is never undone in a run)."""
@@ -80,7 +88,7 @@ class DriveMap:
     """Where the base's centre may drive: the furniture grown by half the footprint's width, the room
     shrunk by it, and the corners' visibility among them (the furniture never moves: built once)."""
 
-    obstacles: list[Rect]
+    obstacles: list[Obstacle]
     bounds: Rect
     graph: CornerGraph
     trees: dict[Point, DistanceTree | None] = field(default_factory=dict, compare=False, repr=False)
@@ -109,7 +117,7 @@ class DriveMap:
         return lambda goal: None if tree is None else tree_distance(tree, goal, self.obstacles)
 
 
-def drive_map(obstacles: list[Rect], room: Rect, half_width: float) -> DriveMap:
+def drive_map(obstacles: list[Obstacle], room: Rect, half_width: float) -> DriveMap:
     grown = [o.grown(half_width) for o in obstacles]
     bounds = Rect(room.x0 + half_width, room.y0 + half_width, room.x1 - half_width, room.y1 - half_width)
     return DriveMap(grown, bounds, corner_graph(grown, bounds))
@@ -150,8 +158,12 @@ class World:
         for f in scene.furniture:
             bid = self._load(f.model, f.pose, f.yaw, f.scale, fixed=True, what=f"furniture {f.name}")
             self._register(Body(f.name, bid, f.type, False, model=f.model))
+        self.walls = walls(scene)
+        self.wall_ids = [self._wall(w) for w in self.walls]
         # furniture has a fixed base and nothing moves it: its boxes are read once
         self.fixed_boxes: dict[int, Box] = {b.id: aabb(b.id, self.cid) for b in self.bodies.values()}
+        # ... and their boxes in their own frames (a furniture may stand at any yaw)
+        self.frames: dict[str, Turned] = {f.name: self._own_box(self.bodies[f.name].id, f.yaw) for f in scene.furniture}
         # ... and their tops in their own frames, measured before anything stands on them (parts of places)
         self.tops: dict[str, Top] = {b.name: top_of(self, b) for b in self.bodies.values()}
         for o in scene.objects:
@@ -160,6 +172,10 @@ class World:
             start = ((lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, hi[2] + 0.2)
             bid = self._load(o.model, start, 0.0, o.scale, fixed=False, what=f"object {o.name}")
             self._register(Body(o.name, bid, o.type, True, o.color, o.on, o.model))
+        # people stand where a run puts them (``reset``); their bodies are not furniture or objects
+        self.people: dict[str, int] = {
+            p.name: self._load(p.model, (p.poses[0][0], p.poses[0][1], 0.0), p.poses[0][2], 1.0, fixed=True,
+                               what=f"person {p.name}") for p in scene.people}
         self.links = {b.id: pb.getNumJoints(b.id, **self.cid) for b in self.bodies.values()}  # besides the base
         self.dynamic_ids = [b.id for b in self.bodies.values()
                             if b.movable and pb.getDynamicsInfo(b.id, -1, **self.cid)[0] > 0]
@@ -169,10 +185,11 @@ class World:
         for loc in scene.locations:
             for named in self._expand_location(loc):
                 self.locations[named.name] = named
-        self.obstacles = [self.footprint(b.id) for b in self.bodies.values() if not b.movable]
+        self.fixed_obstacles = [self.floor_shape(b.name) for b in self.bodies.values() if not b.movable] + self.walls
         (x0, x1), (y0, y1) = scene.room
         self.room = Rect(x0, y0, x1, y1)
-        self.drive = drive_map(self.obstacles, self.room, min(scene.robot.footprint) / 2)
+        self._drives: dict[tuple[int, ...], tuple[list[Obstacle], DriveMap]] = {}
+        self.obstacles, self.drive = self._drive_for(tuple(0 for _ in scene.people))
         self.robot = RobotBody(self.cid, scene.robot, source=scene.source, reachability=reachability,
                                cache=reach_cache, visuals=visuals)
         self._calibrate(reach_cache)
@@ -188,6 +205,50 @@ class World:
             raise SceneError(f"{self.scene.source}: {what}: cannot load model {model!r} "
                              f"(a pybullet_data model or a URDF path)") from None
 
+    def _wall(self, r: Rect) -> int:
+        """A wall as a fixed box body (the camera and the base's collision checks see it)."""
+        half = ((r.x1 - r.x0) / 2, (r.y1 - r.y0) / 2, WALL_HEIGHT / 2)
+        shape = pb.createCollisionShape(pb.GEOM_BOX, halfExtents=half, **self.cid)
+        visual = pb.createVisualShape(pb.GEOM_BOX, halfExtents=half, rgbaColor=(0.8, 0.8, 0.78, 1), **self.cid) \
+            if self.visuals else -1
+        centre = ((r.x0 + r.x1) / 2, (r.y0 + r.y1) / 2, WALL_HEIGHT / 2)
+        return pb.createMultiBody(0, shape, visual, centre, **self.cid)
+
+    def _own_box(self, bid: int, yaw: float) -> Turned:
+        """The body's box in its own frame (its extents as it stands unturned), placed at its yaw."""
+        pos, orn = self.pose(bid)
+        pb.resetBasePositionAndOrientation(bid, pos, (0, 0, 0, 1), **self.cid)
+        lo, hi = aabb(bid, self.cid)
+        pb.resetBasePositionAndOrientation(bid, pos, orn, **self.cid)
+        du, dv = (lo[0] + hi[0]) / 2 - pos[0], (lo[1] + hi[1]) / 2 - pos[1]
+        c, s = math.cos(yaw), math.sin(yaw)
+        return Turned(pos[0] + c * du - s * dv, pos[1] + s * du + c * dv, yaw, (hi[0] - lo[0]) / 2,
+                      (hi[1] - lo[1]) / 2)
+
+    def turned(self, name: str) -> Turned | None:
+        """A furniture's own-frame box if it stands turned by other than a quarter turn (else its world
+        box is its box: ``None``)."""
+        frame = self.frames.get(name)
+        if frame is None or abs((frame.yaw + math.pi / 4) % (math.pi / 2) - math.pi / 4) < 1e-3:
+            return None
+        return frame
+
+    def floor_shape(self, name: str) -> Obstacle:
+        """The floor a body takes: its box, turned as the furniture is turned."""
+        frame = self.turned(name)
+        return frame if frame is not None else self.footprint(self.bodies[name].id)
+
+    def _drive_for(self, chosen: tuple[int, ...]) -> tuple[list[Obstacle], DriveMap]:
+        """The obstacles and drive map with each person at their pose ``chosen[k]`` (built once per
+        choice: a scene has few)."""
+        found = self._drives.get(chosen)
+        if found is None:
+            people = [_person_rect(p, p.poses[k]) for p, k in zip(self.scene.people, chosen, strict=True)]
+            obstacles = self.fixed_obstacles + people
+            found = self._drives[chosen] = (obstacles, drive_map(obstacles, self.room,
+                                                                 min(self.scene.robot.footprint) / 2))
+        return found
+
     def _register(self, body: Body) -> None:
         self.bodies[body.name] = body
         self.by_id[body.id] = body
@@ -197,6 +258,12 @@ class World:
             return [loc]
         table = self.bodies[loc.table]
         lo, hi = self.aabb(table.id)
+        frame = self.turned(table.name)
+        if frame is not None:   # in the table's own frame
+            half, yaw, centre = (frame.hu, frame.hv), frame.yaw, (frame.cx, frame.cy)
+            if half[1] > half[0]:
+                half, yaw = (half[1], half[0]), yaw + math.pi / 2
+            return places_along(loc, centre, half, hi[2], yaw)
         half = ((hi[0] - lo[0]) / 2, (hi[1] - lo[1]) / 2)
         yaw = 0.0
         if half[1] > half[0]:  # the long side runs along y
@@ -232,11 +299,17 @@ class World:
             cx, cy = (lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2
             radius = self.radius(body.id)
             others = placed.setdefault(o.on, [])
+            frame = self.turned(o.on)
             for _ in range(500):
-                x = cx + state.rng.uniform(*o.region[0])
-                y = cy + state.rng.uniform(*o.region[1])
-                if lo[0] + radius <= x <= hi[0] - radius and lo[1] + radius <= y <= hi[1] - radius and \
-                        all(math.dist((x, y), (px, py)) > radius + pr + 0.01 for px, py, pr in others):
+                if frame is not None:   # the region is in the support's own frame
+                    u, v = state.rng.uniform(*o.region[0]), state.rng.uniform(*o.region[1])
+                    x, y = frame.world(u, v)
+                    fits = frame.grown(-radius).contains((x, y), eps=0.0)
+                else:
+                    x = cx + state.rng.uniform(*o.region[0])
+                    y = cy + state.rng.uniform(*o.region[1])
+                    fits = lo[0] + radius <= x <= hi[0] - radius and lo[1] + radius <= y <= hi[1] - radius
+                if fits and all(math.dist((x, y), (px, py)) > radius + pr + 0.01 for px, py, pr in others):
                     break
             else:
                 raise SceneError(f"{self.scene.source}: objects: no room for {o.name} on {o.on}")
@@ -247,6 +320,14 @@ class World:
             surface = self.surface_z(table.id, x, y)
             z = (hi[2] if surface is None else surface) + self.rest_offset[body.name]
             self.set_pose(body.id, (x, y, z), yaw_quat(yaw))
+        if self.scene.people:   # where each person is in this run (a draw of its own: objects keep theirs)
+            pick = random.Random(f"people-{seed}")
+            chosen = tuple(pick.randrange(len(p.poses)) for p in self.scene.people)
+            for p, k in zip(self.scene.people, chosen, strict=True):
+                px, py, pyaw = p.poses[k]
+                state.people[p.name] = (px, py, pyaw)
+                self.set_pose(self.people[p.name], (px, py, 0.0), yaw_quat(pyaw))
+            self.obstacles, self.drive = self._drive_for(chosen)
         self.robot.reset()
         return state
 
@@ -378,9 +459,78 @@ class World:
                     todo.append(boxes.pop(other))
         return near
 
+    # -- rooms and people ---------------------------------------------------------------------------
+    def room_of(self, x: float, y: float) -> str | None:
+        """The name of the room the floor point (x, y) is in (``None``: in none, or no rooms)."""
+        room = self.scene.room_at(x, y)
+        return None if room is None else room.name
+
+    def room_of_body(self, name: str) -> str | None:
+        """The room an object or a furniture stands in now."""
+        (x, y, _), _ = self.pose(self.bodies[name].id)
+        return self.room_of(x, y)
+
+    def person(self, name: str) -> Person:
+        """The scene's person by name or alias (``me``: the speaker); ``KeyError`` if none."""
+        person = self.scene.person(name)
+        if person is None:
+            raise KeyError(name)
+        return person
+
+    def person_pose(self, state: RunState, name: str) -> tuple[float, float, float]:
+        """Where the person stands in this run (x, y, yaw)."""
+        person = self.person(name)
+        return state.people.get(person.name, person.poses[0])
+
+    def person_body_pose(self, name: str) -> tuple[float, float, float]:
+        """Where the person's body stands now (x, y, yaw), as the last reset put it."""
+        (x, y, _), (qx, qy, qz, qw) = self.pose(self.people[self.person(name).name])
+        return (x, y, math.atan2(2 * (qw * qz + qx * qy), 1 - 2 * (qy * qy + qz * qz)))
+
+    def person_room(self, state: RunState, name: str) -> str | None:
+        """The room the person is in, in this run."""
+        x, y, _ = self.person_pose(state, name)
+        return self.room_of(x, y)
+
+    def person_where_expected(self, state: RunState, name: str) -> bool:
+        """Is the person in the room the scene says the instructions assume (always, without one)?"""
+        person = self.person(name)
+        return person.room is None or self.person_room(state, name) == person.room
+
+    def handover_point(self, state: RunState, name: str) -> tuple[float, float, float]:
+        """Where an object is handed to the person: ``HANDOVER_REACH`` in front of them, at hand height."""
+        x, y, yaw = self.person_pose(state, name)
+        return (x + HANDOVER_REACH * math.cos(yaw), y + HANDOVER_REACH * math.sin(yaw), HANDOVER_HEIGHT)
+
+    def handover_reachable(self, state: RunState, name: str, base: tuple[float, float, float] | None = None) -> bool:
+        """Can the arm reach the person's hand-over point from ``base`` (default: where the robot stands)?"""
+        return self.robot.reachable_from(self.robot.pose if base is None else base, self.handover_point(state, name))
+
+    def person_visible(self, state: RunState, name: str, base: tuple[float, float, float] | None = None,
+                       fov: float = math.radians(60)) -> bool:
+        """Would the robot's camera see the person (their chest) from ``base`` (default: where it stands)?"""
+        person = self.person(name)
+        x, y, yaw = self.robot.pose if base is None else base
+        px, py, _ = self.person_pose(state, name)
+        bearing = math.atan2(py - y, px - x)
+        if abs((bearing - yaw + math.pi) % (2 * math.pi) - math.pi) > fov:
+            return False
+        bid = self.people[person.name]
+        lo, hi = aabb(bid, self.cid)
+        centre = ((lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, min(EYES, (lo[2] + hi[2]) / 2 + 0.3))
+        hit = pb.rayTest((x, y, EYES), centre, **self.cid)[0][0]
+        return hit in (bid, self.robot.arm, self.robot.base)
+
     def close(self) -> None:
         if pb.isConnected(self.client):
             pb.disconnect(self.client)
+
+
+def _person_rect(person: Person, pose: tuple[float, float, float]) -> Rect:
+    """The floor a person standing at ``pose`` takes (a circle's box: they may turn)."""
+    x, y, _ = pose
+    r = 0.3
+    return Rect(x - r, y - r, x + r, y + r)
 
 
 def _tilt(orn: tuple[float, float, float, float]) -> float:

@@ -145,11 +145,20 @@ def placement_generator(res: Resolution, desig: Designator, obj: Any, candidates
         (sx, sy, _), _ = world.pose(on_body.id)
         syaw = res.carrying.object_yaw(on_body)
 
+        frame = world.turned(on_body.name) if not on_body.movable else None
+        if frame is not None:   # a turned furniture: over its top in its own frame
+            margin = max(hx, hy)
+            u0, u1 = (-frame.hu + margin, frame.hu - margin) if frame.hu > margin else (0.0, 0.0)
+            v0, v1 = (-frame.hv + margin, frame.hv - margin) if frame.hv > margin else (0.0, 0.0)
+
         def propose_on() -> Sample:
             if preferred:  # poses a parameter store found good (section 4.2) come first
                 dx, dy, dyaw = preferred.pop(0)
                 c, s = math.cos(syaw), math.sin(syaw)
                 return on_surface(world, on_body.id, sx + c * dx - s * dy, sy + s * dx + c * dy, syaw + dyaw)
+            if frame is not None:
+                x, y = frame.world(rng.uniform(u0, u1), rng.uniform(v0, v1))
+                return on_surface(world, on_body.id, x, y, yaw)
             return on_surface(world, on_body.id, rng.uniform(x0, x1), rng.uniform(y0, y1), yaw)
 
         contacts = Contacts()   # within a run of rejected samples nothing moves: what they touched stays
@@ -272,6 +281,8 @@ def _rect_distance(px: float, py: float, x0: float, y0: float, x1: float, y1: fl
 
 def exit_distance(rect: Any, x: float, y: float, dx: float, dy: float) -> float:
     """How far from (x, y) along (dx, dy) a ray leaves ``rect`` (0 if (x, y) is outside it)."""
+    if hasattr(rect, "exit"):   # a turned rectangle (navigation.Turned)
+        return float(rect.exit(x, y, dx, dy))
     if not rect.contains((x, y), eps=0.0):
         return 0.0
     ts = []

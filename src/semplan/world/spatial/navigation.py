@@ -3,7 +3,8 @@
 The robot teleports, but the distance it would have driven is the length of the shortest path for its
 footprint around the furniture: obstacles are the furniture's floor rectangles grown by half the
 footprint's width, and the shortest path among such rectangles runs through their corners (a
-visibility graph searched with Dijkstra).
+visibility graph searched with Dijkstra). A furniture turned by a yaw that is not a quarter turn is a
+``Turned`` rectangle (its own frame's box), which answers the same questions.
 """
 
 from __future__ import annotations
@@ -64,7 +65,67 @@ class Rect:
         return t1 - t0 > 1e-9
 
 
-def _free(a: Point, b: Point, obstacles: list[Rect]) -> bool:
+class Turned:
+    """A rectangle turned by ``yaw`` about its centre (cx, cy), half sides ``hu`` (along yaw) and ``hv``;
+    ``x0``..``y1`` are its world box (the cheap test that rejects most segments first)."""
+
+    __slots__ = ("cx", "cy", "yaw", "hu", "hv", "_c", "_s", "x0", "y0", "x1", "y1")
+
+    def __init__(self, cx: float, cy: float, yaw: float, hu: float, hv: float) -> None:
+        self.cx, self.cy, self.yaw, self.hu, self.hv = cx, cy, yaw, hu, hv
+        self._c, self._s = math.cos(yaw), math.sin(yaw)
+        ex = abs(self._c) * hu + abs(self._s) * hv
+        ey = abs(self._s) * hu + abs(self._c) * hv
+        self.x0, self.y0, self.x1, self.y1 = cx - ex, cy - ey, cx + ex, cy + ey
+
+    def __repr__(self) -> str:
+        return f"Turned({self.cx:.3f}, {self.cy:.3f}, yaw={self.yaw:.3f}, {self.hu:.3f} x {self.hv:.3f})"
+
+    def __eq__(self, other: object) -> bool:
+        return isinstance(other, Turned) and (self.cx, self.cy, self.yaw, self.hu, self.hv) == \
+            (other.cx, other.cy, other.yaw, other.hu, other.hv)
+
+    def __hash__(self) -> int:
+        return hash((self.cx, self.cy, self.yaw, self.hu, self.hv))
+
+    def local(self, p: Point) -> Point:
+        dx, dy = p[0] - self.cx, p[1] - self.cy
+        return (self._c * dx + self._s * dy, -self._s * dx + self._c * dy)
+
+    def world(self, u: float, v: float) -> Point:
+        return (self.cx + self._c * u - self._s * v, self.cy + self._s * u + self._c * v)
+
+    def grown(self, r: float) -> Turned:
+        return Turned(self.cx, self.cy, self.yaw, self.hu + r, self.hv + r)
+
+    def contains(self, p: Point, eps: float = EPS) -> bool:
+        u, v = self.local(p)
+        return -self.hu + eps < u < self.hu - eps and -self.hv + eps < v < self.hv - eps
+
+    def corners(self, out: float = 1e-4) -> list[Point]:
+        u, v = self.hu + out, self.hv + out
+        return [self.world(-u, -v), self.world(u, -v), self.world(u, v), self.world(-u, v)]
+
+    def crosses(self, a: Point, b: Point) -> bool:
+        """Does segment a-b pass through the interior? (the box test in the rectangle's own frame)"""
+        return Rect(-self.hu, -self.hv, self.hu, self.hv).crosses(self.local(a), self.local(b))
+
+    def exit(self, x: float, y: float, dx: float, dy: float) -> float:
+        """How far from (x, y) along the unit direction (dx, dy) a ray leaves it (0 if outside)."""
+        if not self.contains((x, y), eps=0.0):
+            return 0.0
+        u, v = self.local((x, y))
+        du, dv = self._c * dx + self._s * dy, -self._s * dx + self._c * dy
+        ts = [(self.hu - u) / du if du > 1e-9 else (-self.hu - u) / du if du < -1e-9 else math.inf,
+              (self.hv - v) / dv if dv > 1e-9 else (-self.hv - v) / dv if dv < -1e-9 else math.inf]
+        t = min(ts)
+        return t + 0.01 if math.isfinite(t) else 0.0
+
+
+Obstacle = Rect | Turned
+
+
+def _free(a: Point, b: Point, obstacles: list[Obstacle]) -> bool:
     """Does segment a-b miss every obstacle's interior? (The segment's box is tested here, inline:
     most obstacles are rejected by it, and this runs for every candidate pose's distance.)"""
     ax, ay = a
@@ -89,7 +150,7 @@ class CornerGraph:
     edges: tuple[tuple[tuple[int, float], ...], ...]   # per corner: (corner it sees, distance), by index
 
 
-def corner_graph(obstacles: list[Rect], bounds: Rect | None = None) -> CornerGraph:
+def corner_graph(obstacles: list[Obstacle], bounds: Rect | None = None) -> CornerGraph:
     """The corners a path may turn at (outside every obstacle, inside ``bounds``) and their visibility."""
     corners = []
     for r in obstacles:
@@ -106,7 +167,7 @@ def corner_graph(obstacles: list[Rect], bounds: Rect | None = None) -> CornerGra
     return CornerGraph(tuple(corners), sees, edges)
 
 
-def shortest_path(start: Point, goal: Point, obstacles: list[Rect],
+def shortest_path(start: Point, goal: Point, obstacles: list[Obstacle],
                   bounds: Rect | None = None, graph: CornerGraph | None = None, *,
                   tree_of: Callable[[Point], DistanceTree | None] | None = None) -> list[Point] | None:
     """The shortest path from ``start`` to ``goal`` avoiding the rectangles' interiors, or ``None``;
@@ -135,7 +196,7 @@ class DistanceTree:
     order: tuple[int, ...]       # the corners nearest the start first (Dijkstra's order: ties by index)
 
 
-def distance_tree(start: Point, obstacles: list[Rect], graph: CornerGraph) -> DistanceTree | None:
+def distance_tree(start: Point, obstacles: list[Obstacle], graph: CornerGraph) -> DistanceTree | None:
     """The distances from ``start`` to the corners of ``graph``, or ``None`` if ``start`` is inside an
     obstacle."""
     if any(r.contains(start) for r in obstacles):
@@ -166,7 +227,7 @@ def distance_tree(start: Point, obstacles: list[Rect], graph: CornerGraph) -> Di
     return DistanceTree(start, corners, tuple(dist), tuple(prev), order)
 
 
-def _last_corner(tree: DistanceTree, goal: Point, obstacles: list[Rect]) -> tuple[int, float]:
+def _last_corner(tree: DistanceTree, goal: Point, obstacles: list[Obstacle]) -> tuple[int, float]:
     """The corner a shortest path to ``goal`` turns at last (-1: none reaches it) and the path's length;
     of equally short paths, the one through the corner nearest the start (as Dijkstra would find it)."""
     best, last = math.inf, -1
@@ -182,7 +243,7 @@ def _last_corner(tree: DistanceTree, goal: Point, obstacles: list[Rect]) -> tupl
     return last, best
 
 
-def tree_distance(tree: DistanceTree, goal: Point, obstacles: list[Rect]) -> float | None:
+def tree_distance(tree: DistanceTree, goal: Point, obstacles: list[Obstacle]) -> float | None:
     """The length of the shortest path from the tree's start to ``goal``, or ``None`` (summed as
     ``path_length`` sums it)."""
     if any(r.contains(goal) for r in obstacles):
@@ -193,7 +254,7 @@ def tree_distance(tree: DistanceTree, goal: Point, obstacles: list[Rect]) -> flo
     return None if last < 0 else length
 
 
-def tree_path(tree: DistanceTree, goal: Point, obstacles: list[Rect]) -> list[Point] | None:
+def tree_path(tree: DistanceTree, goal: Point, obstacles: list[Obstacle]) -> list[Point] | None:
     """The shortest path from the tree's start to ``goal`` (start, the corners it turns at, goal)."""
     if any(r.contains(goal) for r in obstacles):
         return None

@@ -44,7 +44,7 @@ def view(world: World, path: str | Path, width: int = 640, height: int = 480) ->
 def top_map(world: World, base_path: list[tuple[float, float]], path: str | Path, title: str = "") -> None:
     """A top-down map: furniture, objects, named places and the base's path."""
     plt = pyplot()
-    from matplotlib.patches import Rectangle  # noqa: PLC0415 - loaded with pyplot
+    from matplotlib.patches import Polygon, Rectangle  # noqa: PLC0415 - loaded with pyplot
 
     fig, ax = plt.subplots(figsize=(8, 6), dpi=100)
     (x0, x1), (y0, y1) = world.scene.room
@@ -52,8 +52,21 @@ def top_map(world: World, base_path: list[tuple[float, float]], path: str | Path
     for body in world.bodies.values():
         r = world.footprint(body.id)
         if not body.movable:
-            ax.add_patch(Rectangle((r.x0, r.y0), r.x1 - r.x0, r.y1 - r.y0, facecolor="#d9c7a7", edgecolor="#8b7355"))
+            turned = world.turned(body.name)
+            if turned is not None:   # drawn as it stands, in its own frame
+                ax.add_patch(Polygon(turned.corners(0.0), closed=True, facecolor="#d9c7a7", edgecolor="#8b7355"))
+            else:
+                ax.add_patch(Rectangle((r.x0, r.y0), r.x1 - r.x0, r.y1 - r.y0, facecolor="#d9c7a7",
+                                       edgecolor="#8b7355"))
             ax.text((r.x0 + r.x1) / 2, r.y1 + 0.05, body.name, ha="center", fontsize=8)
+    for w in world.walls:
+        ax.add_patch(Rectangle((w.x0, w.y0), w.x1 - w.x0, w.y1 - w.y0, facecolor="#555555", edgecolor="#555555"))
+    for room in world.scene.rooms:
+        ax.text((room.x[0] + room.x[1]) / 2, room.y[0] + 0.15, room.name, ha="center", fontsize=9, color="#777777")
+    for name in world.people:
+        px, py, pyaw = world.person_body_pose(name)
+        ax.plot(px, py, marker="^", color="tab:purple", markersize=9)
+        ax.text(px, py + 0.2, name, ha="center", fontsize=8, color="tab:purple")
     for loc in world.locations.values():
         ax.plot(loc.pose[0], loc.pose[1], marker="x", color="gray")
     for body in world.bodies.values():
