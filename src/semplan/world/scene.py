@@ -158,6 +158,13 @@ class Scene:
         key = name.lower()
         return next((r for r in self.rooms if r.name == name or key in r.aliases), None)
 
+    def room_of_thing(self, name: str) -> str | None:
+        """The room a furniture stands in, or an object at the start (the room of what it stands on)."""
+        on = next((o.on for o in self.objects if o.name == name), name)
+        f = next((f for f in self.furniture if f.name == on), None)
+        room = None if f is None else self.room_at(f.pose[0], f.pose[1])
+        return None if room is None else room.name
+
     def person(self, name: str) -> Person | None:
         """A person by name or alias (case-insensitive); ``me`` is the speaker."""
         key = name.lower()

@@ -32,6 +32,8 @@ from semplan.world.spatial.locations import (
     exit_distance,
     kind_of,
     part_boxes,
+    person_named,
+    room_named,
     support_body,
     target_point,
     xyz,
@@ -79,7 +81,9 @@ def targets_of(res: Resolution, value: Any) -> list[Target]:
     out = []
     for item in items:
         (tx, ty, tz), _ = target_point(res, item, "go-to")
-        if type(item) is Designator and item.kind.name == "object":
+        if person_named(res, item) is not None:   # the arm reaches the hand-over point
+            out.append(Target((tx, ty, tz)))
+        elif type(item) is Designator and item.kind.name == "object":
             # the arm reaches for a grasp at the object's top
             out.append(Target((tx, ty, tz - 0.01), res.resolve_object(item)))
         else:
@@ -141,10 +145,41 @@ def base_generator(res: Resolution, desig: Designator, costs: BaseCosts) -> Iter
         return fixed(sample, fits)
     if kind == "on":
         raise failure("designator-error", desig, message="go-to: the base cannot stand on something; use near")
+    if kind == "in":
+        return _in_room(res, room_named(res, value, "go-to"), costs, fits)
     part = part_of(desig)
     if part is not None:
         return _by_part(res, desig, value, part, costs, fits)
     return _ranked(res, targets_of(res, value), costs, fits)
+
+
+def _in_room(res: Resolution, room: Any, costs: BaseCosts, fits: Callable[[Sample], bool]) -> Iterator[Sample]:
+    """Base poses in a room (``(a location (in kitchen))``): uniform over its floor, where the base fits,
+    ranked by the distance driven from where the robot stands (where it stands, if in the room)."""
+    world, rng, robot = res.world, res.state.rng, res.world.robot
+    margin = min(world.scene.robot.footprint) / 2 + 0.05
+    x0, x1, y0, y1 = room.x[0] + margin, room.x[1] - margin, room.y[0] + margin, room.y[1] - margin
+    here = robot.pose
+    current = (here[0], here[1], 0.0, here[2])
+    if room.contains(here[0], here[1]) and fits(current):
+        yield current
+    drive_to = world.drive.distances(robot.pose[:2])
+    (cx, cy) = ((room.x[0] + room.x[1]) / 2, (room.y[0] + room.y[1]) / 2)
+    rejected, order = 0, 0
+    while rejected < res.max_rejections:
+        batch: list[Candidate] = []
+        while len(batch) < costs.candidates and rejected < res.max_rejections:
+            x, y = rng.uniform(x0, x1), rng.uniform(y0, y1)
+            s = (x, y, 0.0, math.atan2(cy - y, cx - x))   # facing into the room
+            drive = drive_to((x, y)) if x0 <= x1 and y0 <= y1 and fits(s) else None
+            if drive is None:
+                rejected += 1
+                continue
+            rejected = 0
+            order += 1
+            batch.append(Candidate(s, 0, costs.drive_weight * drive, order))
+        batch.sort(key=Candidate.key)
+        yield from (c.sample for c in batch)
 
 
 def _by_part(res: Resolution, desig: Designator, value: Any, part: str, costs: BaseCosts,

@@ -170,7 +170,10 @@ class Describing:
                     out.append((f.name, f.type, frozenset()))
         for relation in PLACES:
             where = _prop(desig, relation)
-            if isinstance(where, Designator):
+            room = self.room_meant(where) if relation == "in" else None
+            if room is not None:   # in the kitchen: what stands (or may stand by now) in that room
+                out = [t for t in out if any(self.scene.room_of_thing(s) == room for s in t[2] | {t[0]})]
+            elif isinstance(where, Designator):
                 if relation == "with":   # the table with the tray: what the tray stands on
                     holders = frozenset().union(*(t[2] for t in self.things(where)))
                     out = [t for t in out if t[0] in holders]
@@ -178,6 +181,16 @@ class Describing:
                     places = {t[0] for t in self.things(where)}
                     out = [t for t in out if t[2] & places]
         return out
+
+    def room_meant(self, where: Any) -> str | None:
+        """The scene's room a relation's value names (a room's name or alias, as a symbol, a string or
+        ``(a location (name ROOM))``), else ``None``."""
+        if isinstance(where, Designator) and where.kind.name in ("location", "room"):
+            where = _prop(where, "name")
+        if isinstance(where, Symbol | str):
+            room = self.scene.room_named(where.name if isinstance(where, Symbol) else where)
+            return None if room is None else room.name
+        return None
 
     def denoted(self, desig: Any, movable: bool = True) -> tuple[tuple[str, ...], int]:
         """The names of the scene things a phrase may mean and how many of them it asks for (``all``:

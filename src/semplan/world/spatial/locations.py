@@ -53,9 +53,9 @@ def kind_of(desig: Any, plan: str) -> tuple[str, Any]:
     if type(desig) is not Designator or desig.kind.name != "location":
         raise failure("designator-error", desig, message=f"{plan}: expected a location designator, "
                                                           f"got {to_string(desig)}")
-    relations = [p for p in desig.properties if p[0].name in ("on", "near", "name", "pose", *SIDES)]
+    relations = [p for p in desig.properties if p[0].name in ("on", "near", "in", "name", "pose", *SIDES)]
     if len(relations) != 1:
-        raise failure("designator-error", desig, message=f"{plan}: a location needs exactly one of on, near, "
+        raise failure("designator-error", desig, message=f"{plan}: a location needs exactly one of on, near, in, "
                                                           f"{', '.join(SIDES)}, name, pose: {to_string(desig)}")
     prop = relations[0]
     value = prop[1] if len(prop) == 2 else tuple(prop[1:])
@@ -82,6 +82,9 @@ def target_point(res: Resolution, target: Any, plan: str) -> tuple[tuple[float, 
             return loc.pose, loc.support
         if kind == "pose":
             return xyz(value, plan), None
+        if kind == "in":   # in a room: its middle
+            room = room_named(res, value, plan)
+            return ((room.x[0] + room.x[1]) / 2, (room.y[0] + room.y[1]) / 2, 0.0), None
         part = part_of(target)
         if part is not None:   # a part of X: the middle of the part nearest the robot
             return part_point(res, target, value, part, plan)
@@ -90,6 +93,9 @@ def target_point(res: Resolution, target: Any, plan: str) -> tuple[tuple[float, 
             ux, uy = side_vector(kind, res.world.scene.robot.start[2])
             return (x + SIDE_STEP * ux, y + SIDE_STEP * uy, z), support
         return (x, y, z), support
+    person = person_named(res, target)
+    if person is not None:   # a person: where an object is handed to them
+        return res.world.handover_point(res.state, person), None
     if isinstance(target, Symbol):
         if target.name in res.world.bodies:
             body = res.world.bodies[target.name]
@@ -99,6 +105,25 @@ def target_point(res: Resolution, target: Any, plan: str) -> tuple[tuple[float, 
             loc = res.world.locations[target.name]
             return loc.pose, loc.support
     raise failure("designator-error", target, message=f"{plan}: cannot locate {to_string(target)}")
+
+
+def person_named(res: Resolution, value: Any) -> str | None:
+    """The scene person a target names (``anna``, ``me``, or ``(a person (name anna))``), else ``None``."""
+    if type(value) is Designator and value.kind.name == "person":
+        value = value.get("name")
+    if isinstance(value, Symbol | str):
+        person = res.world.scene.person(value.name if isinstance(value, Symbol) else value)
+        return None if person is None else person.name
+    return None
+
+
+def room_named(res: Resolution, value: Any, plan: str) -> Any:
+    """The scene's room ``(in ROOM)`` names (a ``designator-error`` naming the rooms there are, if none)."""
+    room = res.world.scene.room_named(to_string(value, readably=False)) if isinstance(value, Symbol | str) else None
+    if room is None:
+        known = ", ".join(r.name for r in res.world.scene.rooms) or "the scene has none"
+        raise failure("designator-error", value, message=f"{plan}: in what room? {to_string(value)} (rooms: {known})")
+    return room
 
 
 def standing_on(res: Resolution, body: Any) -> str | None:
@@ -130,6 +155,8 @@ def placement_generator(res: Resolution, desig: Designator, obj: Any, candidates
     if kind == "pose":
         x, y, z = xyz(value, "place")
         return fixed((x, y, z, yaw), lambda s: res.placement_free(obj, s, None))
+    if kind == "in":
+        raise failure("designator-error", desig, message="place: in a room is no place to put a thing; say on what")
     part = part_of(desig)
     if kind == "on" and part is not None:
         return _on_part(res, obj, support_body(res, value), part, yaw)

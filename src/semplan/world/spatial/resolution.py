@@ -84,6 +84,10 @@ class Resolution:
                 b for b in self.world.bodies.values()
                 if all((b.name if k == "name" else b.type if k == "type" else b.color) == v for k, v in wanted.items())]
         for relation, value in where:
+            room = self.room_meant(value) if relation == "in" else None
+            if room is not None:   # in the kitchen: what is in that room now (held: where it was taken)
+                matches = [b for b in matches if self.room_of(b) == room]
+                continue
             places = {b.name for b in self._related(value, desig)}
             if relation == "with":   # the table with the tray: what the tray stands on
                 holders = set().union(*(self.world.resting_on(p) for p in places))
@@ -91,6 +95,24 @@ class Resolution:
             else:
                 matches = [b for b in matches if places & self._stood_on(b)]
         return matches
+
+    def room_meant(self, value: Any) -> str | None:
+        """The scene's room a relation's value names (a symbol or string, or ``(a location (name R))``)."""
+        if type(value) is Designator and value.kind.name in ("location", "room"):
+            value = value.get("name")
+        if isinstance(value, Symbol | str):
+            room = self.world.scene.room_named(value.name if isinstance(value, Symbol) else value)
+            return None if room is None else room.name
+        return None
+
+    def room_of(self, body: Body) -> str | None:
+        """The room ``body`` is in now; held, the room of what it was taken from."""
+        if body.name == self.state.held:
+            taken = [self.world.room_of_body(n) for n in self.state.taken_from.get(body.name, ())
+                     if not self.world.bodies[n].movable]
+            if taken:
+                return taken[0]
+        return self.world.room_of_body(body.name)
 
     def _stood_on(self, body: Body) -> frozenset[str]:
         """What ``body`` stands on now; held, what it stood on when the gripper took it."""
