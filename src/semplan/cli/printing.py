@@ -170,6 +170,11 @@ def print_summary(summary: dict[str, Any], param: str | None) -> None:
         out.print(table)
     out.print(f"{summary['runs']} runs, {summary['succeeded']} reached the goal, {summary['errors']} errors",
               markup=False)
+    c = summary.get("consequences") or {}
+    if c.get("broken") or c.get("dropped"):   # a manner's consequences (scene mass and fragility)
+        ended = ", ".join(f"{k} {n}" for k, n in c["failures"].items()) or "none"
+        out.print(f"grasps that broke an object {c['broken']}, that let one slip {c['dropped']}; "
+                  f"runs ended by: {ended}", markup=False)
     if summary.get("best"):
         b = summary["best"]
         out.print(f"best: {b['param']} = {b['value']} (mean distance {cell(b['mean'])} m over {b['succeeded']} runs)",

@@ -59,6 +59,18 @@ def exploration_key(spec: Spec, vary: tuple[str, tuple[str, ...]] | None) -> str
     return hashlib.sha1(json.dumps(data, sort_keys=True, default=str).encode()).hexdigest()[:16]
 
 
+def consequences(rows: list[dict[str, Any]], grasps: dict[str, int]) -> dict[str, Any]:
+    """What the grasps did over the runs (a manner's consequences): the runs that ended in each failure
+    type, and (``grasps``, the store's event counts) the grasps that broke an object or let one slip
+    while carried, handled or not."""
+    ended: dict[str, int] = {}
+    for r in rows:
+        if r.get("failure_type"):
+            ended[r["failure_type"]] = ended.get(r["failure_type"], 0) + 1
+    return {"failures": dict(sorted(ended.items(), key=lambda kv: (-kv[1], kv[0]))),
+            "broken": grasps.get("broken", 0), "dropped": grasps.get("dropped", 0)}
+
+
 @dataclass
 class Exploration:
     """An exploration's stored runs and what they show."""
@@ -70,6 +82,7 @@ class Exploration:
     interrupted: bool = False
     ran: int = 0
     errors: list[str] = field(default_factory=list)
+    grasps: dict[str, int] = field(default_factory=dict)   # events "broken" and "dropped": their counts
 
     def summary(self) -> dict[str, Any]:
         """``{"runs", "succeeded", "by_pattern", "by_param", "best"}`` (the ``--json`` output)."""
@@ -91,6 +104,7 @@ class Exploration:
             "best": best,
             "contrast": stats.contrast(natural),
             "contrast_by_param": contrasts,
+            "consequences": consequences(self.rows, self.grasps),
             "interrupted": self.interrupted,
         }
 
@@ -169,6 +183,7 @@ def explore(spec: Spec, runs: int, *, seed: int = 0, vary: tuple[str, tuple[str,
             exploration.interrupted = True
         exploration.ran = count
         exploration.rows = store.rows(key)
+        exploration.grasps = store.event_counts(key, ("broken", "dropped"))
     finally:
         store.close()
     return exploration

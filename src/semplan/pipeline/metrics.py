@@ -26,6 +26,8 @@ class Metrics:
     tray_poses: list[list[tuple[str, tuple[float, float, float]]]] = field(default_factory=list)  # per trip
     go_arounds: dict[str, int] = field(default_factory=dict)   # furniture -> times the base went around it
     loading: list[tuple[str, tuple[float, float, float]]] = field(default_factory=list, repr=False)
+    breakages: list[tuple[str, float]] = field(default_factory=list)    # (object, the grasp's force)
+    drops: list[tuple[str, float]] = field(default_factory=list)   # (object, the grasp's force)
 
     # -- world.events.RunObserver ---------------------------------------------------------------------
     def started(self, pose: tuple[float, float, float]) -> None:
@@ -42,6 +44,12 @@ class Metrics:
     def picked(self, name: str, manner: Manner) -> None:
         self.picks += 1
         self.grasps.append((name, manner.grasp_strength))
+
+    def broke(self, name: str, force: float) -> None:
+        self.breakages.append((name, round(force, 4)))
+
+    def dropped(self, name: str, force: float) -> None:
+        self.drops.append((name, round(force, 4)))
 
     def placed(self, name: str) -> None:
         self.places += 1

@@ -24,6 +24,8 @@ DEFAULT_HIERARCHY: tuple[tuple[str, str | None], ...] = (
     ("manipulation-pose-unreachable", "manipulation-failure"),
     ("gripping-failed", "manipulation-failure"),
     ("object-unstable", "manipulation-failure"),
+    ("object-dropped", "manipulation-failure"),    # a grasp too weak for the mass slipped while carried
+    ("object-broken", "manipulation-failure"),     # a grasp too strong for a fragile object broke it
     ("perception-failure", "low-level-failure"),
     ("perception-object-not-found", "perception-failure"),
     ("no-world", "low-level-failure"),

@@ -36,6 +36,7 @@ from sqlalchemy import (
     create_engine,
     delete,
     event,
+    func,
     inspect,
     select,
     text,
@@ -188,6 +189,15 @@ class TraceStore:
             result = conn.execute(select(runs).where(runs.c.exploration == key).order_by(runs.c.param, runs.c.value,
                                                                                        runs.c.seed))
             return [dict(r._mapping) for r in result]
+
+    def event_counts(self, key: str, kinds: tuple[str, ...]) -> dict[str, int]:
+        """How many events of each of ``kinds`` the exploration ``key``'s runs recorded."""
+        with self.engine.connect() as conn:
+            result = conn.execute(select(events.c.kind, func.count()).select_from(events.join(runs))
+                                  .where(runs.c.exploration == key, events.c.kind.in_(kinds))
+                                  .group_by(events.c.kind))
+            found = {str(k): int(n) for k, n in result}
+        return {k: found.get(k, 0) for k in kinds}
 
     def run_row(self, run_id: int) -> dict[str, Any] | None:
         """One run's row, or ``None``."""
@@ -404,14 +414,19 @@ def task_rows(root: TaskNode) -> list[dict]:
 
 
 def store_events(perceptions: Iterable, grasps: Iterable, tray_poses: Iterable,
-                 go_arounds: dict[str, int] | None = None, path: Iterable = ()) -> list[dict]:
+                 go_arounds: dict[str, int] | None = None, path: Iterable = (),
+                 broken: Iterable = (), dropped: Iterable = ()) -> list[dict]:
     """The run's perception, grasp and on-tray events as rows, how often the base went around each
-    piece of furniture ("go-around", detail: the count) and the base's path ("path", detail: JSON)."""
+    piece of furniture ("go-around", detail: the count), the base's path ("path", detail: JSON), and
+    what a grasp broke or let slip ("broken", "dropped", detail: the grasp's force)."""
     out: list[dict] = []
     for obj, desig in perceptions:
         out.append({"seq": len(out), "kind": "perceived", "object": obj, "detail": desig})
     for obj, strength in grasps:
         out.append({"seq": len(out), "kind": "grasped", "object": obj, "detail": json.dumps({"strength": strength})})
+    for kind, events in (("broken", broken), ("dropped", dropped)):
+        for obj, force in events:
+            out.append({"seq": len(out), "kind": kind, "object": obj, "detail": json.dumps({"force": force})})
     for trip, poses in enumerate(tray_poses):
         for obj, pose in poses:
             out.append({"seq": len(out), "kind": "on-tray", "object": obj,

@@ -56,7 +56,7 @@ class SceneObject:
 TYPE_DEFAULTS: dict[str, tuple[float, float]] = {
     "cup": (0.25, 0.6), "mug": (0.35, 0.5), "glass": (0.2, 0.8), "bowl": (0.4, 0.6), "plate": (0.45, 0.7),
     "bottle": (0.9, 0.4), "box": (1.2, 0.0), "tray": (0.6, 0.0), "book": (0.8, 0.0), "can": (0.4, 0.0),
-    "vase": (1.5, 0.9), "jug": (2.5, 0.3),
+    "vase": (0.6, 0.8), "jug": (2.5, 0.3),
 }
 DEFAULT_MASS, DEFAULT_FRAGILITY = 0.3, 0.0
 

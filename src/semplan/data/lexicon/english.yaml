@@ -128,6 +128,9 @@ manners:                   # adverbs: the manner they give
   be careful: gently
   be gentle and: gently
   be gentle: gently
+  firmly: firmly             # a firm grasp: holds what is heavy, may break what is fragile
+  tightly: firmly
+  with a firm grip: firmly
 pronouns: [it, them, that one, this one, the one, the ones, both of them, all of them]
 sources: [from, "off", off of, out of]   # where a thing is taken from (GUM-Space's source); quoted: a bare off is false
 people: [me, us]           # who a thing is for: a recipient (the shipped scenes have nobody to give it to)

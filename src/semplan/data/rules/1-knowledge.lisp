@@ -8,6 +8,7 @@
 (defvar *max-tray-load* nil)   ; stop loading the tray after this many objects, as if it were full
 (defvar *grasp-strength* 1.0)  ; the gripper's force, scaled by manners such as gently (section 3.4)
 (defvar *softness* 0.5)        ; how much gently scales it
+(defvar *firmness* 1.5)        ; how much firmly scales it
 
 ;; Where the base stands (a location (near T1 T2 ...)): valid poses ranked as CRAM's costmaps rank
 ;; them; the scene's `settings`, --param and explore --vary may set these (docs/scenes.md).

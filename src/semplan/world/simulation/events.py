@@ -26,6 +26,12 @@ class RunObserver(Protocol):
     def picked(self, name: str, manner: Manner) -> None:
         """The gripper took ``name``, in ``manner``."""
 
+    def broke(self, name: str, force: float) -> None:
+        """A grasp of ``force`` broke ``name`` (too strong for its fragility)."""
+
+    def dropped(self, name: str, force: float) -> None:
+        """``name`` slipped from a grasp of ``force`` while carried (too weak for the load)."""
+
     def placed(self, name: str) -> None:
         """The gripper put ``name`` down (it stood, or the run fails next)."""
 

@@ -10,6 +10,7 @@ gripper holds, and tells its observers (metrics) what it did.
 from __future__ import annotations
 
 import math
+import random
 from collections.abc import Sequence
 from typing import Any
 
@@ -20,6 +21,7 @@ from semplan.plan.robot import Acted
 from semplan.world.simulation.body import HOME
 from semplan.world.simulation.carrying import Carrying
 from semplan.world.simulation.events import RunObserver
+from semplan.world.simulation.grip import breaks, grip_force, slips
 from semplan.world.simulation.world import Body, RunState, World, yaw_quat
 from semplan.world.spatial.costmap import BaseCosts, base_generator
 from semplan.world.spatial.locations import kind_of, placement_generator
@@ -45,6 +47,7 @@ class Projection:
         self.resolution = Resolution(world, self.state, self.carrying, max_rejections, preferred)
         self.observers = tuple(observers)
         self.tray_picked_at: tuple[float, float] | None = None
+        self.grips = random.Random(f"grip-{seed}")   # each grasp's force: a stream of its own
         for o in self.observers:
             o.started(world.robot.pose)
 
@@ -62,6 +65,7 @@ class Projection:
         x, y, _, yaw = sample
         start = self.world.robot.pose
         if (x, y, yaw) != start:   # a location the robot already satisfies: it does not move
+            self._hold_on(location)
             path = self.world.drive.path(start[:2], (x, y))
             if path is None:
                 raise failure("navigation-pose-unreachable", location, message="go-to: no collision-free path")
@@ -97,7 +101,17 @@ class Projection:
         (ox, oy, _), _ = world.pose(body.id)
         if not robot.reach(world.grasp_point(body.id)):
             raise failure("manipulation-pose-unreachable", obj, message=f"pick: {body.name} is out of reach")
+        force = grip_force(manner.grasp_strength, self.grips)
+        if body.name in self.state.broken:
+            raise failure("object-broken", obj, message=f"pick: {body.name} is broken")
+        if breaks(force, body.fragility):
+            self.state.broken.add(body.name)
+            for o in self.observers:
+                o.broke(body.name, force)
+            raise failure("object-broken", obj, message=f"pick: a grasp of force {force:.2f} broke {body.name} "
+                                                        f"(fragility {body.fragility:g})")
         carrying.take(body)
+        self.state.grip = force
         if body.type == "tray":
             self.tray_picked_at = (ox, oy)
         before = carrying.moving(body.name) if self.view is not None else {}
@@ -110,6 +124,32 @@ class Projection:
             o.picked(body.name, manner)
         resolved = res.resolved_object(obj, body)
         return Acted(resolved, (resolved,))
+
+    def _hold_on(self, location: Designator) -> None:
+        """Before the base drives with something in the gripper: a grasp too weak for the load (what it
+        holds and what stands on that) lets it slip; it falls to the floor in front of the base."""
+        held = self.state.held
+        if held is None:
+            return
+        world = self.world
+        load = [held, *world.children(self.state, held)]
+        mass = sum(world.bodies[n].mass for n in load)
+        if not slips(self.state.grip, mass):
+            return
+        body = world.bodies[held]
+        x, y, yaw = world.robot.pose
+        ahead = max(world.scene.robot.footprint) / 2 + world.radius(body.id) + 0.05
+        spots = [(x + ahead * math.cos(yaw + turn), y + ahead * math.sin(yaw + turn))
+                 for turn in (0.0, math.pi / 2, -math.pi / 2, math.pi)]
+        fx, fy = next((p for p in spots if not any(o.contains(p, eps=0.0) for o in world.obstacles)), spots[0])
+        self.carrying.release(body, (fx, fy, world.rest_offset.get(held, 0.0)), self.carrying.object_yaw(body))
+        self.carrying.bring_children(held)
+        self.world.robot.set_joints(HOME)
+        for o in self.observers:
+            o.dropped(held, self.state.grip)
+        raise failure("object-dropped", Symbol(held),
+                      message=f"go-to: {held} ({mass:.2f} kg with its load) slipped from a grasp of force "
+                              f"{self.state.grip:.2f}")
 
     def place(self, obj: Designator, location: Designator, manner: Manner) -> Acted:
         res, carrying = self.resolution, self.carrying

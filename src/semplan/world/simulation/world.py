@@ -56,6 +56,8 @@ class Body:
     color: str | None = None
     support: str | None = None        # what it rests on (a furniture or object name)
     model: str = ""
+    mass: float = 0.0                 # kg (objects: the scene's, or their type's default)
+    fragility: float = 0.0            # 0: unbreakable .. 1
 
 
 @dataclass
@@ -69,6 +71,8 @@ class RunState:
     bound: set[str] = field(default_factory=set)   # the objects some designator is bound to
     taken_from: dict[str, frozenset[str]] = field(default_factory=dict)   # object -> what it stood on when picked
     people: dict[str, tuple[float, float, float]] = field(default_factory=dict)   # person -> pose in this run
+    grip: float = 0.0          # the force of the grasp holding ``held``
+    broken: set[str] = field(default_factory=set)   # objects a grasp broke
 
     def bind(self, desig: object, name: str) -> None:
         """``desig`` stands for the object ``name`` from now on (a binding is never undone in a run)."""
@@ -171,7 +175,7 @@ class World:
             lo, hi = self.aabb(table.id)
             start = ((lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, hi[2] + 0.2)
             bid = self._load(o.model, start, 0.0, o.scale, fixed=False, what=f"object {o.name}")
-            self._register(Body(o.name, bid, o.type, True, o.color, o.on, o.model))
+            self._register(Body(o.name, bid, o.type, True, o.color, o.on, o.model, o.mass, o.fragility))
         # people stand where a run puts them (``reset``); their bodies are not furniture or objects
         self.people: dict[str, int] = {
             p.name: self._load(p.model, (p.poses[0][0], p.poses[0][1], 0.0), p.poses[0][2], 1.0, fixed=True,
