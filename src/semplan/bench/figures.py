@@ -14,6 +14,7 @@ from typing import Any
 
 from semplan.bench.cups import compare_cups, cup_specs
 from semplan.bench.floor import floor
+from semplan.bench.home import compare_home, home_spec
 from semplan.bench.speedup import speedup_against_ceiling
 from semplan.bench.targets import Target, at_least, at_most, judge
 from semplan.experiment.exploration import explore
@@ -32,6 +33,7 @@ SPEEDUP_PAIRS = 2   # explorations on 1 and on 2 workers, in turn, for the speed
 CUP_SEEDS = 8       # the 4- and 16-cup kitchens' seeds, in turn (0..7)
 FLOOR_16_SEEDS = 4  # their floors' seeds (0..3)
 CORUNNING_SEEDS = 10  # the runs timed alone and in two processes at once, in turn (seeds 0..9)
+HOME_SEEDS = 8      # the apartment's and the kitchen's seeds, in turn (0..7)
 
 # the targets: name -> the figure it judges and its bound, as written
 TARGETS: dict[str, Target] = {
@@ -39,6 +41,7 @@ TARGETS: dict[str, Target] = {
     "wall_s_340_runs_2_workers": at_most("wall_s_340_runs_2_workers", 12.0, "<= 12 s"),
     "speedup_1_to_2": at_least("speedup_share_of_ceiling", 0.95, ">= 0.95 of the co-running ceiling"),
     "ratio_16_to_4": at_most("ratio_16_to_4", 4.4, "<= 4.4x, tables grown with the cups"),
+    "home_to_kitchen": at_most("home_to_kitchen_per_action", 1.5, "<= 1.5x the kitchen's, per basic action"),
     "parse_ms": at_most("parse_ms", 10.0, "<= 10 ms"),
     "db_write_share": at_most("db_write_share", 0.10, "<= 10% of a run"),
     "cli_help_s": at_most("cli_help_s", 0.3, "<= 0.3 s"),
@@ -85,6 +88,11 @@ def bench(*, runs: int = 340, single_runs: int = 60, workers: int = 2, progress:
                     prepare(read_semspec(SEMSPEC), worker.world.scene)
                     interp.append(time.perf_counter() - start)
                 sixteen = compare_cups(cups, list(range(CUP_SEEDS)), list(range(FLOOR_16_SEEDS)), progress)
+                home_worker = Worker(home_spec(spec))
+                try:
+                    home = compare_home(worker, home_worker, list(range(HOME_SEEDS)), progress)
+                finally:
+                    home_worker.close()
             for name in ("grown", "crowded"):
                 cups[name].close()
             say(f"{runs} runs on {workers} workers", 0, runs)
@@ -128,6 +136,12 @@ def bench(*, runs: int = 340, single_runs: int = 60, workers: int = 2, progress:
         "navigations_per_cup": {k: sixteen[f"{k}_navigations_per_cup"] for k in ("four", "grown", "crowded")},
         "reached_goal_cups": {k: sixteen[f"{k}_reached_goal"] for k in ("four", "grown", "crowded")},
         "cup_seeds": CUP_SEEDS,
+        "kitchen_action_ms": home["kitchen_action_ms"],
+        "home_action_ms": home["home_action_ms"],
+        "home_to_kitchen_per_action": home["home_to_kitchen_per_action"],
+        "home_run_ms": home["home_run_ms"],
+        "home_reached_goal": home["home_reached_goal"],
+        "home_seeds": HOME_SEEDS,
         "corunning_alone_ms": shared["alone_ms"],
         "corunning_together_ms": shared["together_ms"],
         "corunning_slowdown": shared["slowdown"],

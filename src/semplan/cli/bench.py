@@ -63,6 +63,9 @@ def bench_command(
          f"({figures['ratio_16_to_4_crowded']:.2f}x)", "", ""),
         ("the same, PyBullet floors only (seeds 0-3)", f"{figures['floor_16_cups_crowded_ms']:.0f} ms "
          f"({figures['floor_16_to_4_crowded']:.2f}x)", "", ""),
+        (f"per basic action: apartment / kitchen (seeds 0-{figures['home_seeds'] - 1})",
+         f"{figures['home_action_ms']:.1f} ms / {figures['kitchen_action_ms']:.1f} ms "
+         f"({figures['home_to_kitchen_per_action']:.2f}x)", *met("home_to_kitchen")),
         ("navigations per cup (4 / grown 16 / crowded 16)",
          " / ".join(f"{figures['navigations_per_cup'][k]:.2f}" for k in ("four", "grown", "crowded")), "", ""),
         ("two processes' runs at once, each (one alone)", f"{figures['corunning_together_ms']:.1f} ms "

@@ -219,11 +219,15 @@ def placement_generator(res: Resolution, desig: Designator, obj: Any, candidates
             x, y = rng.uniform(x0, x1), rng.uniform(y0, y1)
         return on_surface(world, support, x, y, yaw)
 
+    own_u, own_v = own_half_extents(world, obj) if reserved else (0.0, 0.0)
+
     def valid_near(s: Sample) -> bool:
         if side is not None and not on_side(side, s[0] - tx, s[1] - ty, viewer):
             return False
-        # keep room for an object (a cup with its handle, ~10 cm) at every free place on this support
-        if any(_rect_distance(px, py, s[0] - hx, s[1] - hy, s[0] + hx, s[1] + hy) < 0.1 for px, py in reserved):
+        # keep room for an object (a cup with its handle, ~10 cm) at every free place on this support,
+        # from the object's footprint as it would stand there (turned to the sample's yaw)
+        if any(_rect_distance(px, py, s[0] - hx, s[1] - hy, s[0] + hx, s[1] + hy) < 0.1 or
+               _turned_distance(px, py, s, own_u, own_v) < 0.1 for px, py in reserved):
             return False
         return res.placement_free(obj, s, support, contacts)
 
@@ -299,6 +303,25 @@ def ranked(samples: Iterator[Sample], k: int, key: Callable[[Sample], Any]) -> I
         if not batch:
             return
         yield from sorted(batch, key=key)
+
+
+def own_half_extents(world: Any, body: Any) -> tuple[float, float]:
+    """A body's half extents in its own frame (its box as it stands unturned)."""
+    pos, orn = world.pose(body.id)
+    world.set_pose(body.id, pos, (0.0, 0.0, 0.0, 1.0))
+    try:
+        lo, hi = world.aabb(body.id)
+    finally:
+        world.set_pose(body.id, pos, orn)
+    return (hi[0] - lo[0]) / 2, (hi[1] - lo[1]) / 2
+
+
+def _turned_distance(px: float, py: float, s: Sample, hu: float, hv: float) -> float:
+    """Distance from a point to a footprint of half extents (hu, hv) centred at sample ``s``, turned to its yaw."""
+    c, n = math.cos(s[3]), math.sin(s[3])
+    dx, dy = px - s[0], py - s[1]
+    u, v = c * dx + n * dy, -n * dx + c * dy
+    return math.hypot(max(abs(u) - hu, 0.0), max(abs(v) - hv, 0.0))
 
 
 def _rect_distance(px: float, py: float, x0: float, y0: float, x1: float, y1: float) -> float:
