@@ -10,7 +10,7 @@ from pathlib import Path
 
 import pytest
 
-from semplan.bench import cups, speedup, targets
+from semplan.bench import cups, home, speedup, targets
 from semplan.bench.figures import SEMSPEC, TARGETS
 from semplan.experiment.worker import Spec, Worker
 from semplan.world import World, load_scene
@@ -93,6 +93,15 @@ def _cup_area(scene) -> float:
     return (x1 - x0) * (y1 - y0)
 
 
+def test_the_apartment_is_judged_per_basic_action_on_the_kitchen_s_seeds():
+    result = home.measure_home(SEMSPEC, [0])
+    assert result["seeds"] == [0] and result["home_reached_goal"] in (0, 1)
+    assert result["home_to_kitchen_per_action"] == pytest.approx(result["home_action_ms"] / result["kitchen_action_ms"])
+    assert home.actions({"navigations": 2, "picks": 1, "places": 1, "events": [{"kind": "perceived"}]}) == 5
+    with pytest.raises(ValueError):
+        home.compare_home(None, None, [])
+
+
 def test_the_grown_kitchen_holds_16_cups_as_the_kitchen_holds_4():
     """Same spacing of goal places, same area of table per cup, the same table height; the kitchen
     with 16 cups is crowded by comparison."""
@@ -117,6 +126,7 @@ def test_the_grown_kitchen_holds_16_cups_as_the_kitchen_holds_4():
     ("bench_speedup.py", ["--runs", "1"]), ("bench_speedup.py", ["--pairs", "-2"]),
     ("bench_projection.py", ["--runs", "0"]), ("bench_corunning.py", ["--rounds", "1.5"]),
     ("bench_pipeline.py", ["--runs"]), ("bench_reach.py", ["--runs", "-1"]), ("bench_lisp.py", ["--seeds", "3"]),
+    ("bench_home.py", ["--seeds", "0"]),
 ])
 def test_a_benchmark_refuses_a_bad_count_with_exit_status_2(script, args):
     done = subprocess.run([sys.executable, str(BENCHMARKS / script), *args], capture_output=True, text=True,

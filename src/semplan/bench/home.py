@@ -55,3 +55,16 @@ def compare_home(kitchen: Worker, home: Worker, seeds: list[int], progress: Stag
             "kitchen_run_ms": statistics.median(per_run["kitchen"]) * 1000,
             "home_run_ms": statistics.median(per_run["home"]) * 1000,
             "kitchen_reached_goal": reached["kitchen"], "home_reached_goal": reached["home"]}
+
+
+def measure_home(semspec: str, seeds: list[int], progress: Stage | None = None) -> dict[str, Any]:
+    """``compare_home`` with its own two workers, loaded and warmed on a seed outside ``seeds``."""
+    kitchen = Worker(Spec(semspec, "semspec"))
+    home = Worker(home_spec(Spec(semspec, "semspec")))
+    try:
+        for worker in (kitchen, home):
+            worker.run(Job(max(seeds, default=0) + 1))
+        return compare_home(kitchen, home, seeds, progress)
+    finally:
+        kitchen.close()
+        home.close()
