@@ -204,3 +204,20 @@ def test_cli_runs_in_the_apartment_and_explores_the_pantry(tmp_path):
     assert r.exit_code == 0, r.output
     c = json.loads(r.output)["consequences"]
     assert c["broken"] + c["dropped"] == sum(c["failures"].values()) > 0
+
+
+# -- manners compose --------------------------------------------------------------------------------------------
+
+def test_an_adverb_and_an_instrument_compose_two_adverbs_do_not():
+    r = runner.invoke(app, ["parse", "gently carry the cups to the table using the tray"])
+    assert r.exit_code == 0 and "(:manner . (gently [(:affectingspatialaction . use) (:actee . tray)]))" in r.output
+    r = runner.invoke(app, ["parse", "gently set the table firmly"])
+    assert r.exit_code == 2 and "more than one manner for one action" in r.output
+
+
+def test_gently_using_the_tray_loads_the_tray_with_a_gentle_grip(tmp_path):
+    r = runner.invoke(app, ["run", "gently carry the cups to the table using the tray", "--seed", "3", "--json"])
+    assert r.exit_code == 0, r.output
+    run = json.loads(r.output[r.output.index("{"):])
+    assert run["success"] and run["goal"] == {"satisfied": 4, "total": 4} and run["tray_loads"]
+    assert {g["strength"] for g in run["grasps"]} >= {0.5}   # the gentle grip, on the tray's loads too

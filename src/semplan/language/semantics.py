@@ -233,10 +233,8 @@ def _command(tree: Tree, tokens: list[Token], m: Meaning) -> Semspec:
             if tree.data == "dma_vp" and on_manner:
                 raise SentenceError(f"{verb.text!r} ... on: a place, not a manner", m.sentence)
             manners.append(_manner(inner, tokens, m))
-    if len(manners) > 1:
-        raise SentenceError("more than one manner for one action", m.sentence)
     if manners:
-        pairs.append((K("manner"), manners[0]))
+        pairs.append((K("manner"), _composed(manners, m)))
     keys = [k for k, _ in pairs]
     if benefactive is not None and K("placement") not in keys and K("recipient") not in keys \
             and tree.data == "move_vp":
@@ -400,10 +398,8 @@ def _go(verb: Token, head: Tree | None, mods: list[Tree], lead: Tree | None, tok
             manners.append(_manner(inner, tokens, m))
         else:
             raise SentenceError(f"{verb.text!r} takes one place to go to", m.sentence)
-    if len(manners) > 1:
-        raise SentenceError("more than one manner for one action", m.sentence)
     if manners:
-        pairs.append((K("manner"), manners[0]))
+        pairs.append((K("manner"), _composed(manners, m)))
     return Semspec(pairs)
 
 
@@ -496,6 +492,17 @@ def _except(whole: Any, but: Any, m: Meaning) -> Any:
     out = named[0] if len(named) == 1 else named
     m.last_object = out
     return out
+
+
+def _composed(manners: list[Any], m: Meaning) -> Any:
+    """One manner, or an adverb with an instrument ("gently ... using the tray"): the list (ADVERB
+    INSTRUMENT), which the shipped rules compose; two adverbs or two instruments are refused."""
+    if len(manners) == 1:
+        return manners[0]
+    adverbs = [x for x in manners if isinstance(x, Symbol)]
+    if len(manners) == 2 and len(adverbs) == 1:
+        return (adverbs[0], next(x for x in manners if not isinstance(x, Symbol)))
+    raise SentenceError("more than one manner for one action", m.sentence)
 
 
 def _manner(tree: Tree, tokens: list[Token], m: Meaning) -> Any:
