@@ -219,15 +219,18 @@ def placement_generator(res: Resolution, desig: Designator, obj: Any, candidates
             x, y = rng.uniform(x0, x1), rng.uniform(y0, y1)
         return on_surface(world, support, x, y, yaw)
 
-    own_u, own_v = own_half_extents(world, obj) if reserved else (0.0, 0.0)
+    # on a turned furniture, the object's footprint as it would stand there (turned to the sample's
+    # yaw) keeps the room too: its box now, in the gripper, may be turned otherwise. (On furniture
+    # that is not turned the box alone is used, as it always was: the kitchen's figures stay.)
+    turned = reserved and world.turned(support_name) is not None
+    own_u, own_v = own_half_extents(world, obj) if turned else (0.0, 0.0)
 
     def valid_near(s: Sample) -> bool:
         if side is not None and not on_side(side, s[0] - tx, s[1] - ty, viewer):
             return False
-        # keep room for an object (a cup with its handle, ~10 cm) at every free place on this support,
-        # from the object's footprint as it would stand there (turned to the sample's yaw)
+        # keep room for an object (a cup with its handle, ~10 cm) at every free place on this support
         if any(_rect_distance(px, py, s[0] - hx, s[1] - hy, s[0] + hx, s[1] + hy) < 0.1 or
-               _turned_distance(px, py, s, own_u, own_v) < 0.1 for px, py in reserved):
+               (turned and _turned_distance(px, py, s, own_u, own_v) < 0.1) for px, py in reserved):
             return False
         return res.placement_free(obj, s, support, contacts)
 
