@@ -11,6 +11,7 @@ from typer.testing import CliRunner
 from semplan.bench.figures import SEMSPEC
 from semplan.cli import app
 from semplan.lisp import read_all
+from semplan.lisp.errors import Failure
 from semplan.lisp.types import Designator, Symbol
 from semplan.pipeline.projecting import project_forms
 from semplan.pipeline.settings import RunSettings
@@ -221,3 +222,22 @@ def test_gently_using_the_tray_loads_the_tray_with_a_gentle_grip(tmp_path):
     run = json.loads(r.output[r.output.index("{"):])
     assert run["success"] and run["goal"] == {"satisfied": 4, "total": 4} and run["tray_loads"]
     assert {g["strength"] for g in run["grasps"]} >= {0.5}   # the gentle grip, on the tray's loads too
+
+
+def test_the_robot_sees_a_person_and_hands_them_what_it_holds(apartment):
+    tour = (ROOT / "examples" / "apartment-tour.lisp").read_text()
+    result, projection = run(apartment, tour)
+    assert result.failure is None and projection.state.held == "bowl-2"
+    seen = projection.perceive_person(Symbol("anna")).value
+    assert seen.get("name") == Symbol("anna")
+    with pytest.raises(Failure) as info:
+        projection.perceive_person(Symbol("bob"))   # in another room
+    assert info.value.type.name == "person-not-found"
+    bowl = Designator("an", Symbol("object"), ((Symbol("name"), Symbol("bowl-2")),))
+    projection.hand_over(bowl, Symbol("me"))
+    assert projection.state.handed == {"bowl-2": "anna"} and projection.state.held is None
+    (x, y, _), _ = apartment.pose(apartment.bodies["bowl-2"].id)
+    assert math.dist((x, y), apartment.handover_point(projection.state, "anna")[:2]) < 0.01
+    with pytest.raises(Failure) as info:
+        projection.hand_over(bowl, Symbol("anna"))   # no longer held
+    assert info.value.type.name == "manipulation-failure"

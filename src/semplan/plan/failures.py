@@ -28,6 +28,7 @@ DEFAULT_HIERARCHY: tuple[tuple[str, str | None], ...] = (
     ("object-broken", "manipulation-failure"),     # a grasp too strong for a fragile object broke it
     ("perception-failure", "low-level-failure"),
     ("perception-object-not-found", "perception-failure"),
+    ("person-not-found", "perception-failure"),    # nobody of that name seen where the robot looked
     ("no-world", "low-level-failure"),
     # errors of the program itself (not of the robot)
     ("lisp-error", "failure"),

@@ -15,6 +15,7 @@ from collections.abc import Sequence
 from typing import Any
 
 from semplan.lisp.errors import failure
+from semplan.lisp.printer import to_string
 from semplan.lisp.types import Designator, Symbol
 from semplan.plan.manner import Manner
 from semplan.plan.robot import Acted
@@ -200,6 +201,49 @@ class Projection:
         (x, y, z), _ = world.pose(body.id)
         where = Designator("a", Symbol("location"), ((Symbol("pose"), (round(x, 3), round(y, 3), round(z, 3))),))
         return Acted(where, (res.resolved_object(obj, body), where))
+
+    # -- people (the world side of the plans that find people and hand things over) ----------------
+    def perceive_person(self, person: Any) -> Acted:
+        """See the person ``person`` names (a name, an alias, ``me``, or ``(a person (name N))``) from
+        where the robot stands: their pose, or ``person-not-found``."""
+        name = self._person(person)
+        if not self.world.person_visible(self.state, name):
+            raise failure("person-not-found", person, message=f"perceive: {name} is not in view here")
+        x, y, yaw = self.world.person_pose(self.state, name)
+        seen = Designator("a", Symbol("person"), ((Symbol("name"), Symbol(name)),
+                                                  (Symbol("pose"), (round(x, 3), round(y, 3), round(yaw, 3)))))
+        return Acted(seen, (seen,))
+
+    def hand_over(self, obj: Designator, person: Any) -> Acted:
+        """Give the held object to the person: they must be in view and their hand-over point within
+        the arm's reach from where the base stands (``go-to (a location (near PERSON))`` first)."""
+        res = self.resolution
+        body = res.resolve_object(obj)
+        name = self._person(person)
+        if self.state.held != body.name:
+            raise failure("manipulation-failure", obj, message=f"hand-over: not holding {body.name}")
+        if not self.world.person_visible(self.state, name):
+            raise failure("person-not-found", person, message=f"hand-over: {name} is not in view here")
+        point = self.world.handover_point(self.state, name)
+        if not self.world.robot.reach(point):
+            raise failure("manipulation-pose-unreachable", person,
+                          message=f"hand-over: {name}'s hand is out of reach from here")
+        self.carrying.follow()
+        pos = (point[0], point[1], point[2] - (self.world.top(body.id) - self.world.pose(body.id)[0][2]))
+        self.carrying.release(body, pos, self.carrying.object_yaw(body))
+        self.carrying.bring_children(body.name)
+        self.state.handed[body.name] = name
+        self.world.robot.set_joints(HOME)
+        resolved = res.resolved_object(obj, body)
+        return Acted(resolved, (resolved, Symbol(name)))
+
+    def _person(self, person: Any) -> str:
+        value = person.get("name") if type(person) is Designator else person
+        found = self.world.scene.person(value.name if isinstance(value, Symbol) else str(value))
+        if found is None:
+            known = ", ".join(p.name for p in self.world.scene.people) or "the scene has nobody"
+            raise failure("designator-error", person, message=f"no person {to_string(person)} (people: {known})")
+        return found.name
 
     def holding(self) -> Any:
         if self.state.held is None:

@@ -73,6 +73,7 @@ class RunState:
     people: dict[str, tuple[float, float, float]] = field(default_factory=dict)   # person -> pose in this run
     grip: float = 0.0          # the force of the grasp holding ``held``
     broken: set[str] = field(default_factory=set)   # objects a grasp broke
+    handed: dict[str, str] = field(default_factory=dict)   # object -> the person it was handed to
 
     def bind(self, desig: object, name: str) -> None:
         """``desig`` stands for the object ``name`` from now on (a binding is never undone in a run)."""
