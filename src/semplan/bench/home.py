@@ -13,7 +13,7 @@ import time
 from collections.abc import Callable
 from typing import Any
 
-from semplan.experiment.worker import Job, Spec, Worker
+from semplan.experiment.worker import Job, SourceKind, Spec, Worker
 
 HOME_SCENE = "apartment"
 Stage = Callable[[str, int, int], None]   # (what, done, total)
@@ -59,8 +59,8 @@ def compare_home(kitchen: Worker, home: Worker, seeds: list[int], progress: Stag
 
 def measure_home(semspec: str, seeds: list[int], progress: Stage | None = None) -> dict[str, Any]:
     """``compare_home`` with its own two workers, loaded and warmed on a seed outside ``seeds``."""
-    kitchen = Worker(Spec(semspec, "semspec"))
-    home = Worker(home_spec(Spec(semspec, "semspec")))
+    kitchen = Worker(Spec(semspec, SourceKind.SEMSPEC))
+    home = Worker(home_spec(Spec(semspec, SourceKind.SEMSPEC)))
     try:
         for worker in (kitchen, home):
             worker.run(Job(max(seeds, default=0) + 1))
