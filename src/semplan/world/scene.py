@@ -92,7 +92,7 @@ class Person:
     poses: tuple[tuple[float, float, float], ...]
     room: str | None = None
     aliases: tuple[str, ...] = ()
-    model: str = "models/person.urdf"   # a simple shipped body; or pybullet_data's humanoid/humanoid.urdf
+    model: str = "models/person.urdf"   # a simple shipped body; any URDF standing on its origin, z up
 
 
 @dataclass(frozen=True)

@@ -10,13 +10,18 @@
 #   people:     {name, aliases, pose: [x, y, yaw] | poses: [[x, y, yaw], ...], room, model}: `poses` lets
 #               each seed choose where the person is; `room` is the room the instructions assume them
 #               in (default: the room of the first pose); a person who is elsewhere in a run is not found
-#               there (`person-not-found`). `model`: a URDF (default models/person.urdf, a simple body)
-#               or pybullet_data's humanoid/humanoid.urdf.
+#               there (`person-not-found`). `model`: a URDF standing on its origin, z up (default
+#               models/person.urdf, a simple body; pybullet_data's humanoid is y-up and would lie down).
+#               People are bodies the base drives around and the camera sees, not objects or furniture.
 #   speaker:    the person who gives the instructions ("me").
 #   objects:    `mass` (kg) and `fragility` (0 unbreakable .. 1) besides the usual fields; left out,
 #               they come from the object's type (scene.TYPE_DEFAULTS: a cup 0.25 kg and 0.6, a bottle
 #               0.9 kg and 0.4, a box 1.2 kg and 0, ...). A grasp too weak for the mass slips while
 #               carried (object-dropped); one too strong for the fragility breaks it (object-broken).
+#   (The schema as first proposed, kept: rooms, doorways, people with pose and room, speaker; added:
+#   `poses` for a seeded choice of where a person is, and `model`.)
+# Language: the shipped lexicon reads "mug" as the type cup, so "the mug" denotes this scene's cups;
+# the mugs here are of type mug (a scene or lexicon that tells them apart names them so).
 name: apartment
 parameters:
   cups: 4
