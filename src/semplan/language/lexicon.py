@@ -95,6 +95,7 @@ class Lexicon:
     base_nouns: set[str] = field(default_factory=set)
     base_verbs: set[str] = field(default_factory=set)
     _cache: tuple[int, Any] | None = field(default=None, repr=False, compare=False)
+    _scene_cache: tuple[Any, int, Any] | None = field(default=None, repr=False, compare=False)
     scene_name: str = ""   # "the cup in the kitchen": the scene itself, no place within it
 
     def copy(self) -> Lexicon:
@@ -267,6 +268,15 @@ class Lexicon:
             if len(meant) == 1 and phrase not in out.entries:
                 out.entries[phrase] = ("NAME", next(iter(meant)))
         return out
+
+    def reading_scene(self, scene: Any) -> Lexicon:
+        """``for_scene(scene)``, kept while the scene is the same object and the entries keep their
+        number: reading many sentences for one scene builds its words (and their index) once. The
+        lexicon returned is for reading; extend a ``for_scene`` copy instead."""
+        cached = self._scene_cache
+        if cached is None or cached[0] is not scene or cached[1] != len(self.entries):
+            cached = self._scene_cache = (scene, len(self.entries), self.for_scene(scene))
+        return cached[2]
 
     @property
     def longest(self) -> int:

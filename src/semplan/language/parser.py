@@ -258,7 +258,7 @@ def parse(sentence: str, lexicon: Lexicon | None = None, *, lexicon_file: str | 
     if scene is not None:
         if isinstance(scene, str | Path):
             scene = _scene_words(str(scene), _stamp(scene))
-        lexicon = lexicon.for_scene(scene)
+        lexicon = lexicon.reading_scene(scene)
     reading = first = lexicon.read(sentence)
     for choice in _other_corrections(first):
         try:
