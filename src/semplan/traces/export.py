@@ -22,7 +22,7 @@ from sqlalchemy import func, select
 
 from semplan.errors import SemplanError
 from semplan.outputs import open_output, replacing
-from semplan.traces.store import TraceStore, events, runs, trees
+from semplan.traces.store import TraceStore, events, runs, tasks, trees
 
 FORMATS = ("csv", "jsonl", "parquet")
 TABLES = ("runs", "tasks", "events")
@@ -76,7 +76,6 @@ def count_records(store: TraceStore, key: str, table: str = "runs") -> int:
         query = select(func.coalesce(func.sum(trees.c.nodes), 0)).where(trees.c.run_id.in_(ids),
                                                                       trees.c.data.is_not(None))
     else:
-        from semplan.traces.store import tasks  # noqa: PLC0415 - the old table, only here
         query = select(func.count()).select_from(tasks).where(tasks.c.run_id.in_(ids))
     with store.engine.connect() as conn:
         return int(conn.execute(query).scalar() or 0)
@@ -117,25 +116,39 @@ def write_export(records: Iterable[dict[str, Any]] | Callable[[], Iterable[dict[
         again = records if callable(records) else (lambda: records)
         with replacing(target) as temporary:   # whole, or not at all
             return _write_parquet(again, temporary, progress)
-    rows = records() if callable(records) else records
+    rows = _Counted(records() if callable(records) else records, progress)
     if isinstance(target, Path):
         with open_output(target, "w", encoding="utf-8", newline="") as handle:   # whole, or not at all
-            return _write_text(rows, fmt, handle, progress)
-    return _write_text(rows, fmt, target, progress)
+            _write_text(rows, fmt, handle)
+    else:
+        _write_text(rows, fmt, target)
+    rows.told()
+    return rows.count
 
 
-def _write_text(records: Iterable[dict[str, Any]], fmt: str, handle: TextIO | IO[Any],
-                progress: Progress | None = None) -> int:
-    count = 0
+class _Counted:
+    """Rows passed through, counted, and told to ``progress`` every ``every`` rows."""
+
+    def __init__(self, rows: Iterable[dict[str, Any]], progress: Progress | None, every: int = 1000) -> None:
+        self.rows, self.progress, self.every, self.count = rows, progress, every, 0
+
+    def __iter__(self) -> Iterator[dict[str, Any]]:
+        for row in self.rows:
+            yield row
+            self.count += 1
+            if self.progress is not None and self.count % self.every == 0:
+                self.progress(self.count)
+
+    def told(self) -> None:
+        if self.progress is not None and self.count % self.every:
+            self.progress(self.count)
+
+
+def _write_text(records: Iterable[dict[str, Any]], fmt: str, handle: TextIO | IO[Any]) -> None:
     if fmt == "jsonl":
         for record in records:
             handle.write(json.dumps(record, sort_keys=False) + "\n")
-            count += 1
-            if progress is not None and count % 1000 == 0:
-                progress(count)
-        if progress is not None:
-            progress(count)
-        return count
+        return
     writer = csv.writer(handle)
     columns: list[str] | None = None
     for record in records:
@@ -143,14 +156,8 @@ def _write_text(records: Iterable[dict[str, Any]], fmt: str, handle: TextIO | IO
             columns = list(record)
             writer.writerow(columns)
         writer.writerow([_cell(record[c]) for c in columns])   # lists and objects as JSON text; numbers as numbers
-        count += 1
-        if progress is not None and count % 1000 == 0:
-            progress(count)
     if columns is None:
         writer.writerow([])
-    if progress is not None:
-        progress(count)
-    return count
 
 
 def _cell(value: Any) -> Any:

@@ -335,7 +335,7 @@ class TraceStore:
         """The rows of ``rows``, read ``batch`` at a time."""
         query = self._select(runs).where(runs.c.exploration == key).order_by(runs.c.param, runs.c.value, runs.c.seed)
         with self.engine.connect() as conn:
-            for r in conn.execution_options(stream_results=True, yield_per=batch).execute(query):
+            for r in conn.execute(query.execution_options(yield_per=batch)):
                 yield dict(r._mapping)
 
     def summary_rows(self, key: str) -> list[dict[str, Any]]:
@@ -345,8 +345,7 @@ class TraceStore:
         chosen = [c for c in runs.columns if c.name not in LONG_COLUMNS and (have is None or c.name in have)]
         query = select(*chosen).where(runs.c.exploration == key).order_by(runs.c.param, runs.c.value, runs.c.seed)
         with self.engine.connect() as conn:
-            return [dict(r._mapping) for r in conn.execution_options(stream_results=True, yield_per=5000)
-                    .execute(query)]
+            return [dict(r._mapping) for r in conn.execute(query.execution_options(yield_per=5000))]
 
     def handled_counts(self, key: str) -> dict[str, int]:
         """How many failures handlers took in exploration ``key``'s runs, by type: summed from each
@@ -362,13 +361,14 @@ class TraceStore:
             return out
         with self.engine.connect() as conn:
             if self.packed:
-                for (found,) in conn.execution_options(stream_results=True, yield_per=5000).execute(
-                        select(trees.c.handled).where(trees.c.run_id.in_(ids))):
+                for (found,) in conn.execute(select(trees.c.handled).where(trees.c.run_id.in_(ids))
+                                             .execution_options(yield_per=5000)):
                     for kind, count in json.loads(found or "{}").items():
                         out[kind] = out.get(kind, 0) + int(count)
             else:
-                for (values,) in conn.execution_options(stream_results=True, yield_per=5000).execute(
-                        select(tasks.c.arg_values).where(tasks.c.run_id.in_(ids), tasks.c.kind == "handler")):
+                for (values,) in conn.execute(select(tasks.c.arg_values)
+                                              .where(tasks.c.run_id.in_(ids), tasks.c.kind == "handler")
+                                              .execution_options(yield_per=5000)):
                     first = (json.loads(values or "[null]") or [None])[0]
                     out[str(first)] = out.get(str(first), 0) + 1
         return out
@@ -378,7 +378,7 @@ class TraceStore:
         ids = select(runs.c.id).where(runs.c.exploration == key)
         query = select(events).where(events.c.run_id.in_(ids)).order_by(events.c.run_id, events.c.seq)
         with self.engine.connect() as conn:
-            for r in conn.execution_options(stream_results=True, yield_per=batch).execute(query):
+            for r in conn.execute(query.execution_options(yield_per=batch)):
                 yield dict(r._mapping)
 
     def run_row(self, run_id: int) -> dict[str, Any] | None:
@@ -428,7 +428,7 @@ class TraceStore:
         query = (select(trees.c.run_id, trees.c.format, trees.c.dict, trees.c.data)
                  .where(trees.c.run_id.in_(ids), trees.c.data.is_not(None)).order_by(trees.c.run_id))
         with self.engine.connect() as conn:
-            result = conn.execution_options(stream_results=True, yield_per=batch).execute(query)
+            result = conn.execute(query.execution_options(yield_per=batch))
             for run_id, fmt, zid, data in result:
                 if zid is not None and zid not in zdicts:
                     zdicts[zid] = self._tree_dict(zid)
@@ -447,7 +447,7 @@ class TraceStore:
         """``iter_tasks`` of a store that keeps its trees as rows."""
         query = select(tasks).where(tasks.c.run_id.in_(ids)).order_by(tasks.c.run_id, tasks.c.node)
         with self.engine.connect() as conn:
-            result = conn.execution_options(stream_results=True, yield_per=batch * 100).execute(query)
+            result = conn.execute(query.execution_options(yield_per=batch * 100))
             current: int | None = None
             group: list[dict[str, Any]] = []
             for r in result:
