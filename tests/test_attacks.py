@@ -760,6 +760,13 @@ ATTACKS = [
      {}, r"/dev/zero"),
     ("rules-python-in-consequent", ["interpret", "-f", "{examples}/add.semspec", "--no-shipped-rules", "-r", "py.rules"],
      {"py.rules": "(:- [(:a . ?x) ...] [(:fn . ,(__import__ \"os\")) (:args . nil)])\n"}, r"py.rules:1:\d+"),
+    ("rules-huge-consequent", ["--limit", "output=100000", "interpret", "-f", "{examples}/add.semspec",
+                               "--no-shipped-rules", "-r", "k.lisp", "-r", "big.rules"],
+     {"k.lisp": "(defun dbl (x n) (if (= n 0) x (dbl (append x x) (- n 1))))\n"
+                "(defun rep (x n acc) (if (= n 0) acc (rep x (- n 1) (cons x acc))))\n",
+      "big.rules": "(:- [(:a . arithmetic-op) (:operands . ?args)]\n"
+                   "    [(:fn . list) (:args . ,(rep (dbl (list 1) 16) 64 nil))])\n(declare-keys :a :operands)\n"},
+     r"big.rules:1:1"),
     # scenes
     ("scene-yaml-bomb", ["parse", "--scene", "bomb.yaml", "pick up the cup"], {"bomb.yaml": BOMB},
      r"bomb.yaml:\d+:\d+: .*more than"),
@@ -826,6 +833,19 @@ def attack_store(tmp_path_factory):
     return path
 
 
+# runs ``python -m semplan ARGS`` and, as the process ends, writes its peak resident size (VmHWM, of this
+# process alone: a forked child's rusage would count the pytest process it was forked from) to $PEAK_FILE
+PEAK = """
+import atexit, os, runpy, sys
+def peak():
+    with open("/proc/self/status") as status, open(os.environ["PEAK_FILE"], "w") as out:
+        out.write(next((l.split()[1] for l in status if l.startswith("VmHWM")), "0"))
+atexit.register(peak)
+sys.argv = ["semplan"] + sys.argv[1:]
+runpy.run_module("semplan", run_name="__main__")
+"""
+
+
 def _tree(folder: Path) -> dict[str, float]:
     return {str(p.relative_to(folder)): p.stat().st_mtime for p in folder.rglob("*")}
 
@@ -847,19 +867,17 @@ def test_attack(name, args, files, where, tmp_path, attack_store):
     examples = str(Path("examples").resolve())
     argv = [a.replace("{examples}", examples) for a in args]
     before = _tree(work)
-    env = {**os.environ, "SEMPLAN_LOG_DIR": str(logs), "PYTHONPATH": str(Path("src").resolve())}
+    peak_file = tmp_path / "peak"
+    env = {**os.environ, "SEMPLAN_LOG_DIR": str(logs), "PYTHONPATH": str(Path("src").resolve()),
+           "PEAK_FILE": str(peak_file)}
     start = time.monotonic()
     with open(tmp_path / "out", "wb") as out, open(tmp_path / "err", "wb") as err:
-        process = subprocess.Popen([sys.executable, "-m", "semplan", *argv], cwd=work, stdout=out, stderr=err, env=env)
-        try:
-            _, status, usage = os.wait4(process.pid, 0)
-        except BaseException:
-            process.kill()
-            raise
-        process.returncode = os.waitstatus_to_exitcode(status)
+        done = subprocess.run([sys.executable, "-c", PEAK, *argv], cwd=work, stdout=out, stderr=err, env=env,
+                              timeout=60)
     seconds = time.monotonic() - start
     stderr = (tmp_path / "err").read_text(errors="replace")
-    peak_mb = usage.ru_maxrss / 1024
+    peak_mb = int(peak_file.read_text() or 0) / 1024 if peak_file.exists() else float("nan")
+    process = done
     report = os.environ.get("SEMPLAN_ATTACK_REPORT")
     if report:
         with open(report, "a") as handle:
@@ -868,7 +886,7 @@ def test_attack(name, args, files, where, tmp_path, attack_store):
     assert seconds < 30
     assert "Traceback" not in stderr and not list(logs.iterdir())
     assert re.search(where, stderr), stderr[-800:]
-    assert peak_mb < 1200, peak_mb
+    assert peak_mb < 1200, peak_mb   # (nan, no figure, fails too)
     assert _tree(work) == before, "the attack wrote or changed files"
 
 
@@ -907,3 +925,36 @@ def test_the_documented_read_only_role_answers_and_cannot_write(store_url):
             conn.exec_driver_sql(f"DROP OWNED BY {role}")
             conn.exec_driver_sql(f"DROP ROLE {role}")
         admin.dispose()
+
+
+# -- fuzz: the statement finder never crashes, and a second statement never slips through ----------------
+
+from hypothesis import given, settings  # noqa: E402 - the fuzz part of this file
+from hypothesis import strategies as st  # noqa: E402
+
+FRAGMENTS = st.sampled_from(["SELECT", " ", "1", "'a;b'", "'", '"x;y"', '"', "--c;\n", "\n", "/* ; */", "/*", "*/",
+                             "$$;$$", "$t$ ; $t$", "$", "E'\\';'", "[a;b]", "`q;`", "x", ",", "(", ")", "''"])
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.lists(FRAGMENTS, max_size=12), st.sampled_from(["sqlite", "postgresql"]))
+def test_the_statement_finder_takes_any_text(parts, dialect):
+    text = "".join(parts)
+    try:
+        kept = single_statement(text, dialect)
+    except StatementError as e:
+        assert e.line >= 1 and e.column >= 1
+        return
+    assert text.strip().startswith(kept) or kept == text.strip()
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.lists(FRAGMENTS, max_size=8), st.sampled_from(["sqlite", "postgresql"]))
+def test_a_second_statement_after_a_closed_first_is_always_found(parts, dialect):
+    first = "".join(parts)
+    try:
+        single_statement(first, dialect)
+    except StatementError:
+        return   # the first is not closed: nothing to add to
+    with pytest.raises(StatementError, match="a second statement|never closed"):
+        single_statement(first + "\n;DELETE FROM runs", dialect)

@@ -131,6 +131,8 @@ runs = Table(
     Column("distance", Float), Column("navigations", Integer), Column("picks", Integer), Column("places", Integer),
     Column("tray_loads", String(200)), Column("pattern", String(200)),
     Column("goal_satisfied", Integer), Column("goal_total", Integer),
+    # what the instruction itself asked (NULL: the source has no goal of its own, or an older store)
+    Column("request_met", Boolean), Column("request_satisfied", Integer), Column("request_total", Integer),
     Column("tray_poses", Text), Column("program", Text), Column("duration_ms", Float),
     Column("finished", DateTime),
     UniqueConstraint("exploration", "seed", "param", "value", name="one_run_per_seed"),
@@ -325,11 +327,19 @@ class TraceStore:
             rows = conn.execute(select(runs.c.param, runs.c.value, runs.c.seed).where(runs.c.exploration == key))
             return {(p, v, s) for p, v, s in rows}
 
+    def asked_sql(self) -> str:
+        """The SQL for "the run did what was asked": the instruction's own goal where the run has one,
+        else the scene's goal (an older store, without the column: the scene's goal)."""
+        if "request_met" in self._have.get("runs", set()):
+            return "COALESCE(request_met, goal_reached)"
+        return "goal_reached"
+
     def rows(self, key: str) -> list[dict[str, Any]]:
+        missing = dict.fromkeys(runs.columns.keys())   # columns an older store lacks read as unknown
         with self.engine.connect() as conn:
             result = conn.execute(self._select(runs).where(runs.c.exploration == key).order_by(runs.c.param, runs.c.value,
                                                                                        runs.c.seed))
-            return [dict(r._mapping) for r in result]
+            return [{**missing, **r._mapping} for r in result]
 
     def iter_rows(self, key: str, batch: int = 1000) -> Iterator[dict[str, Any]]:
         """The rows of ``rows``, read ``batch`` at a time."""
@@ -385,7 +395,7 @@ class TraceStore:
         """One run's row, or ``None``."""
         with self.engine.connect() as conn:
             found = conn.execute(self._select(runs).where(runs.c.id == run_id)).first()
-            return dict(found._mapping) if found is not None else None
+            return {**dict.fromkeys(runs.columns.keys()), **found._mapping} if found is not None else None
 
     def exploration_row(self, ref: str) -> dict[str, Any] | None:
         """The exploration named ``ref`` exactly, or whose id is ``ref`` or starts with it (``latest``: the
