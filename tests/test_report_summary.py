@@ -11,7 +11,7 @@ import pytest
 from typer.testing import CliRunner
 
 from semplan.cli import app
-from semplan.experiment import Spec
+from semplan.experiment import Spec, stats
 from semplan.experiment.report import SPREAD, render_report, report_data, sample_runs
 from semplan.experiment.worker import Job, Worker
 from semplan.traces import TraceStore
@@ -47,6 +47,8 @@ def fill(url: str, records: list[dict], count: int) -> None:
             record["failure_type"] = ["desig-not-resolved", "object-not-loaded", "object-dropped"][seed % 3]
         if seed == count - 1:
             record.update(status="error", goal_reached=False, success=False, error="RuntimeError: boom", tree=None)
+            if "request_met" in record:
+                record["request_met"] = False
         store.save({**record, "exploration": key})
     store.close()
 
@@ -61,9 +63,9 @@ def test_the_sample_holds_the_best_the_worst_and_each_failure(records, tmp_path)
     finally:
         store.close()
     assert data["totals"]["runs"] == 400 and data["totals"]["status"]["error"] == 1
-    assert data["totals"]["reached"] == sum(1 for r in rows if r["goal_reached"])
+    reached = [r for r in rows if stats.asked(r)]   # did what was asked (the request's goal, else the scene's)
+    assert data["totals"]["reached"] == len(reached) and 0 < len(reached) < 400
     roles = {r["role"]: r for r in data["runs"]}
-    reached = [r for r in rows if r["goal_reached"]]
     assert roles["best"]["distance"] == round(min(r["distance"] for r in reached), 3)
     assert roles["worst"]["distance"] == round(max(r["distance"] for r in reached), 3)
     assert {"desig-not-resolved", "object-not-loaded", "object-dropped", "error"} <= set(roles)
