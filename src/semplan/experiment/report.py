@@ -62,7 +62,7 @@ def report_data(store: TraceStore, key: str, spread: int = SPREAD) -> dict[str, 
     paths = {rid: json.loads(evs[0]["detail"]) for rid, evs in store.exploration_events(key, "path", ids).items()}
     totals = _totals(store, key)
     compact = {str(rid): _compact(tree_from_rows(task_rows)) for rid, task_rows in trees.items()}
-    reached = [r for r in exploration.natural_rows() if r.get("goal_reached") and r.get("distance") is not None]
+    reached = [r for r in exploration.natural_rows() if stats.asked(r) and r.get("distance") is not None]
     return {
         "key": key,
         "created": str(found["created"]),
@@ -81,7 +81,7 @@ def report_data(store: TraceStore, key: str, spread: int = SPREAD) -> dict[str, 
         "best": summary["best"],
         "contrast_by_param": summary["contrast_by_param"],
         "hist": {"by_pattern": histograms(reached, "pattern"),
-                 "by_param": histograms([r for r in rows if r.get("goal_reached") and r.get("distance") is not None],
+                 "by_param": histograms([r for r in rows if stats.asked(r) and r.get("distance") is not None],
                                         "value", list(vary[1]) if vary else None) if vary else []},
         "failures": {"escaped": totals.pop("escaped"), "handled": sorted(store.handled_counts(key).items(),
                                                                         key=lambda kv: (-kv[1], kv[0]))},
@@ -92,16 +92,22 @@ def report_data(store: TraceStore, key: str, spread: int = SPREAD) -> dict[str, 
 
 
 def _totals(store: TraceStore, key: str) -> dict[str, Any]:
-    """Counts over every run, by the database: runs, goal reached, by status, failures that ended runs."""
+    """Counts over every run, by the database: runs, those that did what was asked (``reached``: the
+    instruction's goal where it has one) and those that reached the scene's goal, by status, failures
+    that ended runs."""
     params = {"exploration": key}
-    _, counted = store.query("SELECT COUNT(*), SUM(CASE WHEN goal_reached THEN 1 ELSE 0 END) FROM runs "
+    asked = store.asked_sql()
+    judged = "SUM(CASE WHEN request_met IS NOT NULL THEN 1 ELSE 0 END)" if asked != "goal_reached" else "0"
+    _, counted = store.query(f"SELECT COUNT(*), SUM(CASE WHEN {asked} THEN 1 ELSE 0 END), "
+                             f"SUM(CASE WHEN goal_reached THEN 1 ELSE 0 END), {judged} FROM runs "
                              "WHERE exploration = :exploration", params=params)
     _, statuses = store.query("SELECT status, COUNT(*) FROM runs WHERE exploration = :exploration "
                               "GROUP BY status ORDER BY COUNT(*) DESC, status", params=params)
     _, escaped = store.query("SELECT failure_type, COUNT(*) FROM runs WHERE exploration = :exploration AND "
                              "failure_type IS NOT NULL GROUP BY failure_type ORDER BY COUNT(*) DESC, failure_type",
                              params=params)
-    return {"runs": int(counted[0][0]), "reached": int(counted[0][1] or 0),
+    return {"runs": int(counted[0][0]), "reached": int(counted[0][1] or 0), "scene_goal": int(counted[0][2] or 0),
+            "judged_by": "request" if int(counted[0][3] or 0) else "scene",
             "status": {str(s): int(n) for s, n in statuses}, "escaped": [[str(t), int(n)] for t, n in escaped]}
 
 
@@ -109,7 +115,7 @@ def sample_runs(rows: list[dict[str, Any]], spread: int = SPREAD) -> list[dict[s
     """The runs shown in detail, at most ``spread + 2 + KINDS``: the best (shortest distance to the
     goal) and the worst (longest) of those that reached it, the first of each failure type and
     status, and ``spread`` runs evenly spread over the rest, in the order of ``rows``."""
-    reached = [r for r in rows if r.get("goal_reached") and r.get("distance") is not None]
+    reached = [r for r in rows if stats.asked(r) and r.get("distance") is not None]
     picked: dict[int, dict[str, Any]] = {}
     if reached:
         for r in (min(reached, key=lambda r: r["distance"]), max(reached, key=lambda r: r["distance"])):
@@ -128,7 +134,7 @@ def sample_runs(rows: list[dict[str, Any]], spread: int = SPREAD) -> list[dict[s
 
 def _roles(chosen: list[dict[str, Any]], rows: list[dict[str, Any]]) -> list[str]:
     """Why each sampled run is shown: best, worst, its failure type or status, or sample."""
-    reached = [r for r in rows if r.get("goal_reached") and r.get("distance") is not None]
+    reached = [r for r in rows if stats.asked(r) and r.get("distance") is not None]
     best = min(reached, key=lambda r: r["distance"])["id"] if reached else None
     worst = max(reached, key=lambda r: r["distance"])["id"] if reached else None
     out = []
@@ -174,7 +180,9 @@ def histograms(rows: list[dict[str, Any]], key: str, order: list[str] | None = N
 
 def _run(r: dict[str, Any]) -> dict[str, Any]:
     return {"id": r["id"], "seed": r["seed"], "value": r["value"], "status": r["status"],
-            "goal": bool(r["goal_reached"]), "goal_satisfied": r["goal_satisfied"], "goal_total": r["goal_total"],
+            "goal": stats.asked(r), "scene_goal": bool(r["goal_reached"]),
+            "request_satisfied": r.get("request_satisfied"), "request_total": r.get("request_total"),
+            "goal_satisfied": r["goal_satisfied"], "goal_total": r["goal_total"],
             "distance": round(r["distance"], 3) if r["distance"] is not None else None,
             "pattern": r["pattern"] or "", "failure": r["failure_type"] or ""}
 
@@ -243,14 +251,18 @@ def _asset(name: str) -> str:
     return (resources.files("semplan") / "data" / "report" / name).read_text(encoding="utf-8")
 
 
-def write_report(key: str, path: str | Path, *, db: str = DEFAULT_URL, title: str | None = None) -> Path:
-    """Write the page for exploration ``key`` of the store at ``db`` to ``path``."""
+def write_report(key: str, path: str | Path, *, db: str = DEFAULT_URL, title: str | None = None,
+                 optimization: dict[str, Any] | None = None) -> Path:
+    """Write the page for exploration ``key`` of the store at ``db`` to ``path`` (with ``optimization``,
+    a study's history, importances and history plot: shown above the exploration, its best values')."""
     try:
         store = TraceStore(db, readonly=True)
     except StoreError as e:
         raise ReportError(e.describe()) from None
     try:
         data = report_data(store, key)
+        if optimization is not None:
+            data["optimization"] = optimization
     finally:
         store.close()
     out = Path(path)

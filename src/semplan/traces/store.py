@@ -131,6 +131,8 @@ runs = Table(
     Column("distance", Float), Column("navigations", Integer), Column("picks", Integer), Column("places", Integer),
     Column("tray_loads", String(200)), Column("pattern", String(200)),
     Column("goal_satisfied", Integer), Column("goal_total", Integer),
+    # what the instruction itself asked (NULL: the source has no goal of its own, or an older store)
+    Column("request_met", Boolean), Column("request_satisfied", Integer), Column("request_total", Integer),
     Column("tray_poses", Text), Column("program", Text), Column("duration_ms", Float),
     Column("finished", DateTime),
     UniqueConstraint("exploration", "seed", "param", "value", name="one_run_per_seed"),
@@ -325,17 +327,25 @@ class TraceStore:
             rows = conn.execute(select(runs.c.param, runs.c.value, runs.c.seed).where(runs.c.exploration == key))
             return {(p, v, s) for p, v, s in rows}
 
+    def asked_sql(self) -> str:
+        """The SQL for "the run did what was asked": the instruction's own goal where the run has one,
+        else the scene's goal (an older store, without the column: the scene's goal)."""
+        if "request_met" in self._have.get("runs", set()):
+            return "COALESCE(request_met, goal_reached)"
+        return "goal_reached"
+
     def rows(self, key: str) -> list[dict[str, Any]]:
+        missing = dict.fromkeys(runs.columns.keys())   # columns an older store lacks read as unknown
         with self.engine.connect() as conn:
             result = conn.execute(self._select(runs).where(runs.c.exploration == key).order_by(runs.c.param, runs.c.value,
                                                                                        runs.c.seed))
-            return [dict(r._mapping) for r in result]
+            return [{**missing, **r._mapping} for r in result]
 
     def iter_rows(self, key: str, batch: int = 1000) -> Iterator[dict[str, Any]]:
         """The rows of ``rows``, read ``batch`` at a time."""
         query = self._select(runs).where(runs.c.exploration == key).order_by(runs.c.param, runs.c.value, runs.c.seed)
         with self.engine.connect() as conn:
-            for r in conn.execution_options(stream_results=True, yield_per=batch).execute(query):
+            for r in conn.execute(query.execution_options(yield_per=batch)):
                 yield dict(r._mapping)
 
     def summary_rows(self, key: str) -> list[dict[str, Any]]:
@@ -345,8 +355,7 @@ class TraceStore:
         chosen = [c for c in runs.columns if c.name not in LONG_COLUMNS and (have is None or c.name in have)]
         query = select(*chosen).where(runs.c.exploration == key).order_by(runs.c.param, runs.c.value, runs.c.seed)
         with self.engine.connect() as conn:
-            return [dict(r._mapping) for r in conn.execution_options(stream_results=True, yield_per=5000)
-                    .execute(query)]
+            return [dict(r._mapping) for r in conn.execute(query.execution_options(yield_per=5000))]
 
     def handled_counts(self, key: str) -> dict[str, int]:
         """How many failures handlers took in exploration ``key``'s runs, by type: summed from each
@@ -362,13 +371,14 @@ class TraceStore:
             return out
         with self.engine.connect() as conn:
             if self.packed:
-                for (found,) in conn.execution_options(stream_results=True, yield_per=5000).execute(
-                        select(trees.c.handled).where(trees.c.run_id.in_(ids))):
+                for (found,) in conn.execute(select(trees.c.handled).where(trees.c.run_id.in_(ids))
+                                             .execution_options(yield_per=5000)):
                     for kind, count in json.loads(found or "{}").items():
                         out[kind] = out.get(kind, 0) + int(count)
             else:
-                for (values,) in conn.execution_options(stream_results=True, yield_per=5000).execute(
-                        select(tasks.c.arg_values).where(tasks.c.run_id.in_(ids), tasks.c.kind == "handler")):
+                for (values,) in conn.execute(select(tasks.c.arg_values)
+                                              .where(tasks.c.run_id.in_(ids), tasks.c.kind == "handler")
+                                              .execution_options(yield_per=5000)):
                     first = (json.loads(values or "[null]") or [None])[0]
                     out[str(first)] = out.get(str(first), 0) + 1
         return out
@@ -378,14 +388,14 @@ class TraceStore:
         ids = select(runs.c.id).where(runs.c.exploration == key)
         query = select(events).where(events.c.run_id.in_(ids)).order_by(events.c.run_id, events.c.seq)
         with self.engine.connect() as conn:
-            for r in conn.execution_options(stream_results=True, yield_per=batch).execute(query):
+            for r in conn.execute(query.execution_options(yield_per=batch)):
                 yield dict(r._mapping)
 
     def run_row(self, run_id: int) -> dict[str, Any] | None:
         """One run's row, or ``None``."""
         with self.engine.connect() as conn:
             found = conn.execute(self._select(runs).where(runs.c.id == run_id)).first()
-            return dict(found._mapping) if found is not None else None
+            return {**dict.fromkeys(runs.columns.keys()), **found._mapping} if found is not None else None
 
     def exploration_row(self, ref: str) -> dict[str, Any] | None:
         """The exploration named ``ref`` exactly, or whose id is ``ref`` or starts with it (``latest``: the
@@ -428,7 +438,7 @@ class TraceStore:
         query = (select(trees.c.run_id, trees.c.format, trees.c.dict, trees.c.data)
                  .where(trees.c.run_id.in_(ids), trees.c.data.is_not(None)).order_by(trees.c.run_id))
         with self.engine.connect() as conn:
-            result = conn.execution_options(stream_results=True, yield_per=batch).execute(query)
+            result = conn.execute(query.execution_options(yield_per=batch))
             for run_id, fmt, zid, data in result:
                 if zid is not None and zid not in zdicts:
                     zdicts[zid] = self._tree_dict(zid)
@@ -447,7 +457,7 @@ class TraceStore:
         """``iter_tasks`` of a store that keeps its trees as rows."""
         query = select(tasks).where(tasks.c.run_id.in_(ids)).order_by(tasks.c.run_id, tasks.c.node)
         with self.engine.connect() as conn:
-            result = conn.execution_options(stream_results=True, yield_per=batch * 100).execute(query)
+            result = conn.execute(query.execution_options(yield_per=batch * 100))
             current: int | None = None
             group: list[dict[str, Any]] = []
             for r in result:
