@@ -48,6 +48,7 @@ class SceneObject:
     scale: float = 1.0
     color: str | None = None
     aliases: tuple[str, ...] = ()
+    owner: str | None = None        # whose it is: "my mug" is the speaker's
     mass: float = 0.3         # kg
     fragility: float = 0.0    # 0: unbreakable .. 1: breaks under the lightest grasp (docs/scenes.md)
 
@@ -231,7 +232,7 @@ DOORWAY_FIELDS = ("between", "at", "width")
 PERSON_FIELDS = ("name", "aliases", "pose", "poses", "room", "model")
 FURNITURE_FIELDS = ("name", "type", "model", "pose", "yaw", "scale", "aliases", "repeat")
 OBJECT_FIELDS = ("name", "type", "model", "on", "region", "yaw", "scale", "color", "colors", "aliases", "mass",
-                 "fragility", "repeat")
+                 "fragility", "repeat", "owner")
 ROBOT_FIELDS = ("model", "start", "footprint", "arm-height")
 ALONG_FIELDS = ("name", "along", "inset", "spacing", "repeat")
 PLACE_FIELDS = ("name", "pose", "support", "yaw", "repeat")
@@ -448,7 +449,8 @@ def parse_scene(text: str, source: str = "<scene>", *, overrides: dict[str, Any]
             on=on, region=region, mass=mass, fragility=fragility,
             yaw=r.range2(m["yaw"], f"{p}.yaw") if "yaw" in m else (0.0, 0.0),
             scale=r.positive(m["scale"], f"{p}.scale") if "scale" in m else 1.0,
-            color=color, aliases=r.aliases(m, p, i)))
+            color=color, aliases=r.aliases(m, p, i),
+            owner=r.text(m["owner"], f"{p}.owner").lower() if "owner" in m else None))
     _unique([o.name for o in objects] + list(names), "objects", source)
 
     robot_node = r.get(top, "robot", "", root)
@@ -488,10 +490,10 @@ def parse_scene(text: str, source: str = "<scene>", *, overrides: dict[str, Any]
     _unique([x.name for x in rooms] + [x.name for x in people] + [o.name for o in objects] + list(names),
             "rooms, people, objects and furniture", source)
     speaker = None
-    if "speaker" in top:
-        speaker = r.text(top["speaker"], "speaker")
-        if speaker not in {x.name for x in people}:
-            known = ", ".join(x.name for x in people) or "none declared"
+    if "speaker" in top:   # a name (whose "my" things are); with people declared, one of them
+        speaker = r.text(top["speaker"], "speaker").lower()
+        if people and speaker not in {x.name.lower() for x in people}:
+            known = ", ".join(x.name for x in people)
             raise r.fail(top["speaker"], "speaker", f"unknown person {speaker!r} (people: {known})")
     return Scene(name=str(top["name"].value) if "name" in top else Path(source).stem, room=room,
                  furniture=furniture, objects=objects, robot=robot, locations=locations, goal=goal,
