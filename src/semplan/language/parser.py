@@ -22,6 +22,7 @@ from lark.parsers.earley_forest import ForestToParseTree, PackedNode, SymbolNode
 
 from semplan.language.lexicon import Lexicon, Reading, SentenceError, Token, load_lexicon
 from semplan.language.normalise import Word
+from semplan.language.robust import preferred_error, robust_readings
 from semplan.language.semantics import Meaning, reading_semspec
 from semplan.limits import DEFAULT_LIMITS, deep_stack
 from semplan.semspec.semspec import Semspec
@@ -259,6 +260,20 @@ def parse(sentence: str, lexicon: Lexicon | None = None, *, lexicon_file: str | 
         if isinstance(scene, str | Path):
             scene = _scene_words(str(scene), _stamp(scene))
         lexicon = lexicon.for_scene(scene)
+    try:
+        return _strict(sentence, lexicon, max_readings)
+    except SentenceError as strict:   # the robust reader takes over where the strict grammar fails
+        try:
+            found = robust_readings(sentence, lexicon, lambda r: _readings(sentence, r, lexicon, max_readings))
+        except SentenceError as robust:
+            raise preferred_error(strict, robust) from None
+        if not found:
+            raise
+        return found
+
+
+def _strict(sentence: str, lexicon: Lexicon, max_readings: int) -> list[Semspec]:
+    """The readings of the strict grammar (the lexicon's reading, its other corrections of misspellings)."""
     reading = first = lexicon.read(sentence)
     for choice in _other_corrections(first):
         try:

@@ -1,0 +1,41 @@
+# The robust reader's words (semplan/language/robust.py): what it may skip or rewrite when the strict
+# grammar finds no reading. It never skips a content word (a noun, verb, adjective or colour the lexicon
+# does not know): those stay refusals that name the word. Phrases are lower case, contractions expanded.
+fillers:                   # hedges, discourse markers and politeness the lexicon's own list lacks
+  [or something, or something like that, or whatever, or so, listen up, listen, yeah so, yeah,
+   okey dokey, okie dokie, okey, let me think, let me see, you know what, here is what i need, alright listen,
+   all right listen, if it is not too much trouble, if it is no trouble, if that is not too much trouble,
+   when you get a second, when you have a second, when you get a sec, when you have a minute, when you can,
+   when you are free, when you are ready, whenever you are ready, if you get a chance, if you have a moment,
+   for me, for us, real quick, right quick, go on and, no worries, no problem, thanks in advance, cheers mate,
+   be quick, quickly please, now please]
+tails:                     # words that end a command and add nothing there: "..., would you", "... then"
+  [then, would you, will you, could you, can you, ok, okay, alright, thanks, thank you, please, right, yeah,
+   if you would, for me, for me please, now, too, as well]
+function-words:            # closed-class words a request frame is made of ("I was hoping you could ...")
+  [i, we, you, me, us, it, that, if, to, so, what, would, could, should, will, can, may, might, must, shall,
+   do, does, did, am, is, are, was, were, be, been, being, have, has, had, really, just, very, too, much,
+   also, maybe, perhaps, kindly, please, not, all, there, here, and, now, then, still, like, ever, actually]
+frame-verbs:               # lemmas of verbs that frame a request before its action verb
+  [hope, wonder, want, need, like, love, wish, ask, think, guess, mind, appreciate, expect, request,
+   require, prefer, tell, let, help, say, mean, suppose, bet, care, figure, wait, try, plan, intend, trust]
+subordinators:             # a clause that begins so and names nothing the scene has is a condition of politeness
+  [if, when, whenever, unless, as long as, in case, provided]
+auxiliaries:               # before an action verb they add nothing: "after you have picked it up"
+  [have, has, had, did, do, does, been, already, just, finally]
+particles:                 # after a verb of motion and before a place: "go on over to the table"
+  ["on", along, ahead, right, straight]
+synonyms:                  # words said for a word the lexicon knows
+  {atop: on top of, upon: "on", unto: onto, till: until, thru: through, tho: though}
+digits:                    # texting: a digit before a determiner is the word it sounds like ("2 the table")
+  {"2": to, "4": for}
+corrections:               # words that take back the noun phrase before them: "the red cup, sorry I mean the blue cup"
+  [sorry i mean, sorry i meant, i mean, i meant, no wait, wait no, no sorry, actually make that, make that,
+   actually no, actually, or rather, rather, scratch that, oops, whoops, correction, no no, "no", sorry,
+   not that one, i said]
+clefts:                    # "what I want is the cup on the tray": a cleft's frame, read as its wish
+  [what i want is, what i need is, what i would like is, what we want is, what we need is,
+   what we would like is, all i want is, all i need is, what i would really like is, what i really want is, what i want you to do is, what i need you to do is]
+modals:                    # before a verb stating a goal: "the tray needs to end up on the table"
+  [needs to, need to, has to, have to, should, must, ought to, is to, are to, is going to, are going to,
+   will, would, gets to, get to, got to, is supposed to, are supposed to]

@@ -1,0 +1,421 @@
+"""The robust reader: where the strict grammar finds no reading, the sentence's words are rewritten by
+frames that carry no action meaning (request frames, hedges, conditions of politeness, clefts, a
+self-correction said after the phrase it takes back, texting digits) and read again by the same lexicon,
+grammar and semantics, so a robust reading means what a strict one would. A content word the lexicon
+does not know (a noun, verb, adjective or colour) is never skipped: it stays a refusal naming the word.
+The words it may skip are data (``data/lexicon/robust.yaml``)."""
+
+from __future__ import annotations
+
+import functools
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, replace
+from importlib import resources
+
+from semplan.inputs import load_yaml
+from semplan.language.lexicon import Lexicon, Reading, SentenceError
+from semplan.language.normalise import PUNCTUATION, Word, expand, words_of
+from semplan.semspec.semspec import Semspec
+
+Phrase = tuple[str, ...]
+CONTENT = ("NOUN", "NAME", "COLOUR", "ADJ", "MOD", "NUM", "PERSON", "PART")   # what a dropped frame never holds
+MAX_REPAIRS = 12   # unknown words repaired (a lemma, a bare adverb) before the reader gives up
+
+
+@dataclass(frozen=True)
+class RobustWords:
+    """What the robust reader may skip or rewrite, as word tuples (longest phrases first)."""
+
+    fillers: tuple[Phrase, ...]
+    tails: tuple[Phrase, ...]
+    function_words: frozenset[str]
+    frame_verbs: frozenset[str]
+    subordinators: tuple[Phrase, ...]
+    auxiliaries: frozenset[str]
+    particles: frozenset[str]
+    synonyms: dict[str, str]
+    digits: dict[str, str]
+    corrections: tuple[Phrase, ...]
+    clefts: tuple[Phrase, ...]
+    modals: tuple[Phrase, ...]
+
+
+def _phrases(items: Sequence[object]) -> tuple[Phrase, ...]:
+    return tuple(sorted({tuple(str(p).lower().split()) for p in items}, key=lambda p: -len(p)))
+
+
+@functools.lru_cache(maxsize=1)
+def robust_words() -> RobustWords:
+    """The shipped robust reader's words (``data/lexicon/robust.yaml``), read once."""
+    text = (resources.files("semplan") / "data" / "lexicon" / "robust.yaml").read_text(encoding="utf-8")
+    data = load_yaml(text, "robust.yaml") or {}
+    return RobustWords(
+        fillers=_phrases(data.get("fillers") or []), tails=_phrases(data.get("tails") or []),
+        function_words=frozenset(str(w) for w in data.get("function-words") or []),
+        frame_verbs=frozenset(str(w) for w in data.get("frame-verbs") or []),
+        subordinators=_phrases(data.get("subordinators") or []),
+        auxiliaries=frozenset(str(w) for w in data.get("auxiliaries") or []),
+        particles=frozenset(str(w) for w in data.get("particles") or []),
+        synonyms={str(k): str(v) for k, v in (data.get("synonyms") or {}).items()},
+        digits={str(k): str(v) for k, v in (data.get("digits") or {}).items()},
+        corrections=_phrases(data.get("corrections") or []), clefts=_phrases(data.get("clefts") or []),
+        modals=_phrases(data.get("modals") or []))
+
+
+@dataclass
+class Draft:
+    """The sentence's words as the robust reader rewrites them, with what it did ("skipped 'I was hoping
+    you could'")."""
+
+    words: list[Word]
+    notes: list[str]
+
+
+def _at(words: list[Word], i: int, phrase: Phrase) -> bool:
+    return tuple(w.text for w in words[i:i + len(phrase)]) == phrase
+
+
+def _match(words: list[Word], i: int, phrases: tuple[Phrase, ...]) -> Phrase | None:
+    return next((p for p in phrases if _at(words, i, p)), None)
+
+
+def _said(words: Sequence[Word]) -> str:
+    return " ".join(w.typed for w in words)
+
+
+def _entry(lexicon: Lexicon, words: list[Word], i: int) -> tuple[int, str | None]:
+    """The longest lexicon phrase starting at word ``i``: its length and category (0, None: none)."""
+    for n in range(min(lexicon.longest, len(words) - i), 0, -1):
+        entry = lexicon.entries.get(" ".join(w.text for w in words[i:i + n]))
+        if entry is not None:
+            return n, entry[0]
+    return 0, None
+
+
+def _is_verb(lexicon: Lexicon, words: list[Word], i: int) -> bool:
+    category = _entry(lexicon, words, i)[1]
+    return category is not None and category.startswith("VERB_")
+
+
+def _clause_starts(words: list[Word], lexicon: Lexicon) -> list[int]:
+    """Where clauses begin: the sentence's start and after punctuation or a joining word."""
+    starts = [0]
+    for i, w in enumerate(words):
+        if w.text in PUNCTUATION or lexicon.entries.get(w.text, ("",))[0] == "AND":
+            starts.append(i + 1)
+    return [s for s in dict.fromkeys(starts) if s < len(words)]
+
+
+def rewrite(words: list[Word], lexicon: Lexicon, data: RobustWords) -> Draft:
+    """The words with every frame that carries no action meaning taken out or rewritten, in order:
+    synonyms and texting digits, clefts, corrections said after their phrase, fillers and tails,
+    conditions of politeness, request frames before the action verb, auxiliaries and particles."""
+    draft = Draft(list(words), [])
+    for step in (_synonyms, _clefts, _corrections, _fillers, _conditions, _frames, _modals, _auxiliaries):
+        step(draft, lexicon, data)
+    return draft
+
+
+def _synonyms(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    out: list[Word] = []
+    for i, w in enumerate(draft.words):
+        nxt = draft.words[i + 1].text if i + 1 < len(draft.words) else ""
+        full = data.synonyms.get(w.text) if w.text not in lexicon.entries else None
+        if full is None and w.text in data.digits and out and lexicon.entries.get(nxt, ("",))[0] in ("DET", "NAME"):
+            full = data.digits[w.text]   # "move the cup 2 the table": no count stands before "the"
+        if full is None:
+            out.append(w)
+            continue
+        draft.notes.append(f"read {w.typed!r} as {full!r}")
+        out.extend(Word(part, part, w.position) for part in full.split())
+    draft.words = out
+
+
+def _clefts(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """"what I want is the cup on the tray" is "I want the cup on the tray"; "what I need you to do is
+    take ..." is "take ..."."""
+    words = draft.words
+    for start in range(len(words)):
+        cleft = _match(words, start, data.clefts)
+        if cleft is None:
+            continue
+        wish = [w for w in words[start:start + len(cleft)] if w.text not in ("what", "all", "is")]
+        rest = start + len(cleft)
+        if any(w.text == "do" for w in wish) or _is_verb(lexicon, words, rest):
+            wish = []   # "what I need you to do is take ...": the command itself
+        draft.notes.append(f"read {_said(words[start:rest])!r} as {_said(wish) or 'a request'!r}")
+        draft.words = words[:start] + wish + words[rest:]
+        return
+
+
+def _corrections(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """"move the blue cup, sorry I mean the yellow cup, to the table", "take the red cup there.
+    actually make that the blue cup": the phrase after a correction replaces the last phrase before it
+    with the same head noun ("one" stands for any)."""
+    words = draft.words
+    for m in range(len(words)):
+        marker = _match(words, m, data.corrections)
+        if marker is None or m == 0:
+            continue
+        lo = m + len(marker)
+        while lo < len(words) and words[lo].text in PUNCTUATION:
+            lo += 1
+        if lo >= len(words) or lexicon.entries.get(words[lo].text, ("",))[0] != "DET":
+            continue
+        hi = lo + 1
+        while hi < len(words) and words[hi].text not in PUNCTUATION and lexicon.entries.get(
+                words[hi].text, ("",))[0] in ("COLOUR", "ADJ", "MOD", "NUM"):
+            hi += 1
+        if hi >= len(words) or not _noun(lexicon, words[hi].text):
+            continue
+        head = words[hi]
+        target = _replaced(words[:m], head.text, lexicon)
+        if target is None:
+            continue
+        d, e = target
+        said = words[lo:hi + 1]
+        after = hi + 1
+        while after < len(words) and words[after].text in PUNCTUATION and after + 1 < len(words):
+            after += 1   # ", sorry I mean the yellow cup, to the table": the phrase's commas go with it
+        before = m
+        while before > e + 1 and words[before - 1].text in PUNCTUATION:
+            before -= 1
+        draft.notes.append(f"read {_said(words[d:e + 1])!r} as {_said(said)!r}, the correction said after it")
+        draft.words = words[:d] + said + words[e + 1:before] + words[after:] if after > hi + 1 or \
+            after == len(words) else words[:d] + said + words[e + 1:before] + words[hi + 1:]
+        return
+
+
+def _noun(lexicon: Lexicon, word: str) -> bool:
+    return lexicon.entries.get(word, ("",))[0] == "NOUN" or word in ("one", "ones")
+
+
+def _kind(lexicon: Lexicon, word: str) -> object:
+    meaning = lexicon.entries.get(word, ("", None))[1]
+    return meaning[0] if isinstance(meaning, tuple) else word
+
+
+def _replaced(words: list[Word], head: str, lexicon: Lexicon) -> tuple[int, int] | None:
+    """The last noun phrase of ``words`` (its determiner's and noun's indices) with the head ``head``."""
+    for e in range(len(words) - 1, -1, -1):
+        w = words[e].text
+        if not _noun(lexicon, w) or not (head in ("one", "ones") or w in ("one", "ones")
+                                          or _kind(lexicon, w) == _kind(lexicon, head)):
+            continue
+        d = e - 1
+        while d >= 0 and lexicon.entries.get(words[d].text, ("",))[0] in ("COLOUR", "ADJ", "MOD", "NUM"):
+            d -= 1
+        if d >= 0 and lexicon.entries.get(words[d].text, ("",))[0] == "DET":
+            return d, e
+        return None
+    return None
+
+
+def _fillers(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """Hedges and politeness anywhere (unless the lexicon reads the same words as more: "look for"),
+    and words that only end a command at a clause's end ("..., would you", "... then")."""
+    words = draft.words
+    out: list[Word] = []
+    skipped: list[str] = []
+    i = 0
+    while i < len(words):
+        filler = _match(words, i, data.fillers)
+        if filler is None:
+            tail = _match(words, i, data.tails)
+            end = i + len(tail) if tail else 0
+            if tail and out and (end == len(words) or all(w.text in PUNCTUATION for w in words[end:])
+                                 or words[end].text in PUNCTUATION):
+                filler = tail
+        if filler is not None and _entry(lexicon, words, i)[0] <= len(filler) and \
+                not _entry(lexicon, words, i)[1] in CONTENT:
+            skipped.append(_said(words[i:i + len(filler)]))
+            i += len(filler)
+            continue
+        out.append(words[i])
+        i += 1
+    if skipped:
+        draft.notes.append(f"skipped {', '.join(repr(s) for s in skipped)}")
+    draft.words = out
+
+
+def _conditions(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """A clause set off by commas that begins with "if" or "when" and holds only function words ("if
+    you would be so kind", "when you are ready") is politeness, not a condition on the task."""
+    words = draft.words
+    for start in _clause_starts(words, lexicon):
+        if _match(words, start, data.subordinators) is None:
+            continue
+        end = next((k for k in range(start, len(words)) if words[k].text in PUNCTUATION), len(words))
+        if end < len(words) or start > 0:
+            inner = words[start:end]
+            if all(_frame_word(w.text, data) for w in inner):
+                draft.notes.append(f"skipped {_said(inner)!r}")
+                draft.words = words[:start] + words[end + 1:]
+                return
+
+
+def _frame_word(word: str, data: RobustWords) -> bool:
+    return word in data.function_words or _lemma_in(word, data.frame_verbs)
+
+
+def _frames(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """"I was hoping you could find the cup", "I'd really appreciate it if the cup ended up on ...": the
+    words before a clause's action verb (or before "if"/"that" and a statement) that are only pronouns,
+    modals and verbs of wishing or asking are the request's frame."""
+    words = draft.words
+    for start in reversed(_clause_starts(words, lexicon)):
+        k = start
+        while k < len(words) and _frame_word(words[k].text, data) and not _is_verb(lexicon, words, k):
+            k += 1
+        if k == start or k >= len(words):
+            continue
+        frame = words[start:k]
+        wishing = any(_lemma_in(w.text, data.frame_verbs) for w in frame)
+        if _is_verb(lexicon, words, k) or _unknown_verb(lexicon, words[k].text) or \
+                (wishing and frame[-1].text in ("if", "that")):
+            if not wishing and all(lexicon.entries.get(w.text) for w in frame):
+                continue   # words the lexicon reads itself ("can you"): not the robust reader's to skip
+            draft.notes.append(f"skipped {_said(frame)!r}, the request's frame")
+            words = words[:start] + words[k:]
+    draft.words = words
+
+
+def _unknown_verb(lexicon: Lexicon, word: str) -> bool:
+    """Whether ``word`` is a verb the lexicon does not know ("wash"): the frame before it still goes,
+    so that the refusal names the verb."""
+    known = any(word in phrase.split() for phrase in lexicon.entries)
+    return not known and word.isalpha() and "VERB" in _lemmas(word)
+
+
+def _modals(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """"the tray needs to end up on the table": a modal before a verb stating a goal adds nothing."""
+    words = draft.words
+    for i in range(1, len(words)):
+        modal = _match(words, i, data.modals)
+        if modal and _entry(lexicon, words, i + len(modal))[1] == "GOES" and _entry(lexicon, words, i)[1] != "GOES":
+            draft.notes.append(f"skipped {_said(words[i:i + len(modal)])!r} before the goal")
+            draft.words = words[:i] + words[i + len(modal):]
+            return
+
+
+def _auxiliaries(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """"after you have picked it up": an auxiliary before an action verb; "go on over to the table": a
+    particle between a verb of going and a place."""
+    words = draft.words
+    out: list[Word] = []
+    for i, w in enumerate(words):
+        if 0 < i < len(words) - 1 and w.text in data.auxiliaries and _is_verb(lexicon, words, i + 1) and \
+                words[i - 1].text in data.function_words:   # "you have picked": a subject before it
+            draft.notes.append(f"skipped {w.typed!r} before the verb")
+            continue
+        if 0 < i < len(words) - 1 and w.text in data.particles and \
+                lexicon.entries.get(words[i - 1].text, ("",))[0] == "VERB_GO" and \
+                _entry(lexicon, words, i + 1)[1] in ("PREP", "PREP_DIR", "ON", "HERE", "THERE") and \
+                _entry(lexicon, words, i)[0] <= 1:
+            draft.notes.append(f"skipped {w.typed!r} between {words[i - 1].typed!r} and the place")
+            continue
+        out.append(w)
+    draft.words = out
+
+
+@functools.lru_cache(maxsize=4096)
+def _lemmas(word: str) -> dict[str, tuple[str, ...]]:
+    """The word's lemmas by word class (lemminflect's tables; imported only when a word is not known)."""
+    import lemminflect   # noqa: PLC0415 -- half a second to load: only when the robust reader needs it
+
+    return dict(lemminflect.getAllLemmas(word))
+
+
+def _lemma_in(word: str, lemmas: frozenset[str]) -> bool:
+    if word in lemmas:
+        return True
+    if not word.isalpha() or len(word) < 4:
+        return False
+    return any(lemma in lemmas for forms in _lemmas(word).values() for lemma in forms)
+
+
+def _repair(draft: Draft, index: int, lexicon: Lexicon) -> bool:
+    """Repair the unknown word at ``index``: its lemma where the lexicon knows that ("ended up" is "end
+    up"), or skip it where it is only an adverb ("gingerly"); never a noun, verb, adjective or colour."""
+    word = draft.words[index]
+    if not word.text.isalpha():
+        return False
+    classes = _lemmas(word.text)
+    vocabulary = {w for phrase in lexicon.entries for w in phrase.split()}
+    for kind in ("VERB", "NOUN"):
+        for lemma in classes.get(kind, ()):
+            if lemma != word.text and lemma in vocabulary:
+                draft.notes.append(f"read {word.typed!r} as {lemma!r}")
+                draft.words[index] = Word(lemma, lemma, word.position)
+                return True
+    if set(classes) == {"ADV"}:
+        draft.notes.append(f"skipped {word.typed!r} (an adverb semplan has no meaning for)")
+        del draft.words[index]
+        return True
+    return False
+
+
+def _text(words: list[Word]) -> tuple[str, list[tuple[int, int]]]:
+    """The words as a sentence, and for each word where it starts there and in the sentence as typed."""
+    parts: list[str] = []
+    where: list[tuple[int, int]] = []
+    pos = 0
+    for w in words:
+        where.append((pos, w.position))
+        parts.append(w.text)
+        pos += len(w.text) + 1
+    return " ".join(parts), where
+
+
+def _typed_position(where: list[tuple[int, int]], position: int | None) -> tuple[int | None, int | None]:
+    """A position in the rewritten text as the word index there and the position in the sentence as typed."""
+    if position is None:
+        return None, None
+    index = max((i for i, (at, _) in enumerate(where) if at <= position), default=None)
+    return index, (where[index][1] if index is not None else None)
+
+
+def robust_readings(sentence: str, lexicon: Lexicon, readings: Callable[[Reading], list[Semspec]]) -> list[Semspec]:
+    """The readings of ``sentence`` by the robust reader (``readings`` turns a sentence's tokens into
+    semspecs, as for the strict reader), or a ``SentenceError`` naming the word it could not read (an
+    unknown content word) or why its rewritten sentence has no reading. Nothing rewritten: no readings."""
+    data = robust_words()
+    words, _ = expand(words_of(sentence), lexicon.contractions)
+    draft = rewrite(words, lexicon, data)
+    changed = [w.text for w in draft.words] != [w.text for w in words]
+    for _ in range(MAX_REPAIRS):
+        text, where = _text(draft.words)
+        try:
+            reading = lexicon.read(text)
+        except SentenceError as e:
+            index, typed = _typed_position(where, e.position)
+            if index is not None and _repair(draft, index, lexicon):
+                changed = True
+                continue
+            raise SentenceError(e.message, sentence, typed) from None
+        if not changed:
+            return []
+        tokens = [replace(t, position=_typed_position(where, t.position)[1] or 0) for t in reading.tokens]
+        corrected = tuple((w, _typed_position(where, p)[1] or 0) for w, p in reading.corrected)
+        found = Reading(tokens, tuple(dict.fromkeys((*draft.notes, *reading.notes))), corrected)
+        return readings(found)   # its errors point into the sentence as typed: the tokens' positions do
+    raise SentenceError(f"too many unknown words to read (more than {MAX_REPAIRS})", sentence, 0)
+
+
+GRAMMAR_ERRORS = ("unexpected ", "the instruction ends too early", "is understood only as part of")
+
+
+def preferred_error(strict: SentenceError, robust: SentenceError) -> SentenceError:
+    """What the user sees when neither reader reads a sentence: the robust reader's error where the
+    strict one only says where the grammar stopped and the robust one says more (an unknown word, a verb
+    semplan cannot do, a scene's reason); else the strict one's."""
+    def grammar(e: SentenceError) -> bool:
+        return any(g in e.message for g in GRAMMAR_ERRORS)
+
+    unknown = "unknown word" in robust.message
+    if grammar(strict) and (unknown or not grammar(robust)):
+        return robust
+    return strict
+
+
+__all__ = ["RobustWords", "preferred_error", "robust_readings", "robust_words", "rewrite"]
