@@ -13,7 +13,7 @@ from dataclasses import dataclass, replace
 from importlib import resources
 
 from semplan.inputs import load_yaml
-from semplan.language.lexicon import Lexicon, Reading, SentenceError
+from semplan.language.lexicon import Lexicon, Reading, SentenceError, Token
 from semplan.language.normalise import PUNCTUATION, Word, expand, words_of
 from semplan.semspec.semspec import Semspec
 
@@ -111,7 +111,8 @@ def rewrite(words: list[Word], lexicon: Lexicon, data: RobustWords) -> Draft:
     synonyms and texting digits, clefts, corrections said after their phrase, fillers and tails,
     conditions of politeness, request frames before the action verb, auxiliaries and particles."""
     draft = Draft(list(words), [])
-    for step in (_synonyms, _clefts, _corrections, _fillers, _conditions, _frames, _modals, _auxiliaries):
+    for step in (_synonyms, _clefts, _corrections, _fillers, _conditions, _frames, _passives, _modals, _commas,
+                 _inner_words, _auxiliaries):
         step(draft, lexicon, data)
     return draft
 
@@ -227,7 +228,7 @@ def _fillers(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
                                  or words[end].text in PUNCTUATION):
                 filler = tail
         if filler is not None and _entry(lexicon, words, i)[0] <= len(filler) and \
-                not _entry(lexicon, words, i)[1] in CONTENT:
+                _entry(lexicon, words, i)[1] not in CONTENT:
             skipped.append(_said(words[i:i + len(filler)]))
             i += len(filler)
             continue
@@ -298,6 +299,68 @@ def _modals(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
             return
 
 
+PASSIVE_BEFORE = ("be", "been", "being", "get", "gets", "got", "needs", "need", "wants", "want")
+
+
+def _passives(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """"the cup should be moved to the table", "the cup needs moving to the table": a verb of placing
+    said of the thing placed states where it should end up, as "the cup should go to the table" does."""
+    words = draft.words
+    for i in range(2, len(words)):
+        n, category = _entry(lexicon, words, i)
+        if category not in ("VERB_MOVE", "VERB_GO") or words[i - 1].text not in PASSIVE_BEFORE or not _inflected(words[i].text):
+            continue
+        start = i - 1
+        while start > 0 and (words[start - 1].text in PASSIVE_BEFORE or _match(words, start - 1, data.modals)
+                             or words[start - 1].text in data.function_words - {"it", "that", "if", "what"}):
+            start -= 1
+        if start == 0 or _entry(lexicon, words, start - 1)[1] not in ("NOUN", "NAME", "PRON", "COLOUR"):
+            continue
+        # "moved to": the rest of the verb's phrase, its direction, is the place's
+        draft.notes.append(f"read {_said(words[start:i + 1])!r} as where the thing should end up")
+        draft.words = words[:start] + [Word("should", "should", words[start].position), Word("go", "go", words[start].position)] + words[i + 1:]
+        return
+
+
+def _inflected(word: str) -> bool:
+    return word.endswith(("ed", "ing", "en")) or word in ("put", "set", "brought", "taken", "held", "kept", "left")
+
+
+PLACE_STARTS = ("PREP", "PREP_DIR", "ON")
+
+
+def _commas(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """"the red cup, onto the tray", "move the cup, to the table": a comma before a place said after
+    its thing is a pause, not a new command."""
+    words = draft.words
+    out: list[Word] = []
+    for i, w in enumerate(words):
+        if w.text == "," and out and i + 1 < len(words) and _entry(lexicon, words, i + 1)[1] in PLACE_STARTS \
+                and _entry(lexicon, [out[-1]], 0)[1] in ("NOUN", "NAME", "PRON", "COLOUR"):
+            continue
+        out.append(w)
+    draft.words = out
+
+
+INNER = ("over", "on", "back", "up", "down", "right", "along", "ahead", "straight", "just", "now", "all")
+
+
+def _inner_words(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """"make your way over to the table": a particle inside a phrase the lexicon knows without it."""
+    words = draft.words
+    longest = lexicon.longest
+    for i in range(1, len(words) - 1):
+        if words[i].text not in INNER:
+            continue
+        for j in range(max(0, i - longest + 1), i):
+            for k in range(i + 2, min(len(words), j + longest + 1) + 1):
+                phrase = " ".join(w.text for w in (*words[j:i], *words[i + 1:k]))
+                if " " in phrase and phrase in lexicon.entries and _entry(lexicon, words, j)[0] < k - j:
+                    draft.notes.append(f"skipped {words[i].typed!r} inside {phrase!r}")
+                    draft.words = words[:i] + words[i + 1:]
+                    return
+
+
 def _auxiliaries(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
     """"after you have picked it up": an auxiliary before an action verb; "go on over to the table": a
     particle between a verb of going and a place."""
@@ -321,17 +384,25 @@ def _auxiliaries(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
 @functools.lru_cache(maxsize=4096)
 def _lemmas(word: str) -> dict[str, tuple[str, ...]]:
     """The word's lemmas by word class (lemminflect's tables; imported only when a word is not known)."""
-    import lemminflect   # noqa: PLC0415 -- half a second to load: only when the robust reader needs it
+    import lemminflect  # noqa: PLC0415 -- half a second to load: only when the robust reader needs it
 
     return dict(lemminflect.getAllLemmas(word))
 
 
 def _lemma_in(word: str, lemmas: frozenset[str]) -> bool:
+    """Whether ``word`` is a form of one of ``lemmas`` ("hoping" of "hope"), by regular endings (no
+    library needed), then by lemminflect for a word that ends so but is irregular."""
     if word in lemmas:
         return True
     if not word.isalpha() or len(word) < 4:
         return False
-    return any(lemma in lemmas for forms in _lemmas(word).values() for lemma in forms)
+    for ending in ("ing", "ed", "es", "s"):
+        if word.endswith(ending):
+            stem = word[:-len(ending)]
+            if {stem, stem + "e", stem[:-1]} & lemmas:
+                return True
+            return any(lemma in lemmas for forms in _lemmas(word).values() for lemma in forms)
+    return False
 
 
 def _repair(draft: Draft, index: int, lexicon: Lexicon) -> bool:
@@ -393,13 +464,30 @@ def robust_readings(sentence: str, lexicon: Lexicon, readings: Callable[[Reading
                 changed = True
                 continue
             raise SentenceError(e.message, sentence, typed) from None
-        if not changed:
-            return []
         tokens = [replace(t, position=_typed_position(where, t.position)[1] or 0) for t in reading.tokens]
+        if not changed:
+            _no_lone_modifier(tokens, sentence)
+            return []
         corrected = tuple((w, _typed_position(where, p)[1] or 0) for w, p in reading.corrected)
         found = Reading(tokens, tuple(dict.fromkeys((*draft.notes, *reading.notes))), corrected)
-        return readings(found)   # its errors point into the sentence as typed: the tokens' positions do
+        try:   # its errors point into the sentence as typed: the tokens' positions do
+            return readings(found)
+        except SentenceError:
+            _no_lone_modifier(tokens, sentence)
+            raise
     raise SentenceError(f"too many unknown words to read (more than {MAX_REPAIRS})", sentence, 0)
+
+
+NP_AFTER_MODIFIER = ("MOD", "NOUN", "COLOUR", "ADJ", "NAME")
+
+
+def _no_lone_modifier(tokens: list[Token], sentence: str) -> None:
+    """A word the lexicon knows only as a modifier of a noun ("coffee" of "coffee mug") said as a thing
+    of its own ("fill the cup with coffee") names nothing the scene has: a refusal naming it."""
+    for i, t in enumerate(tokens):
+        if t.category == "MOD" and (i + 1 == len(tokens) or tokens[i + 1].category not in NP_AFTER_MODIFIER):
+            raise SentenceError(f"nothing semplan knows is {t.text!r}: it is read only before a noun, as a kind "
+                                f"of that thing (\"{t.text} mug\")", sentence, t.position)
 
 
 GRAMMAR_ERRORS = ("unexpected ", "the instruction ends too early", "is understood only as part of")

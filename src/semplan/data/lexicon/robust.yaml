@@ -8,14 +8,16 @@ fillers:                   # hedges, discourse markers and politeness the lexico
    when you get a second, when you have a second, when you get a sec, when you have a minute, when you can,
    when you are free, when you are ready, whenever you are ready, if you get a chance, if you have a moment,
    for me, for us, real quick, right quick, go on and, no worries, no problem, thanks in advance, cheers mate,
-   be quick, quickly please, now please]
+   be quick, quickly please, now please, do something for me and, do me a favour, do me a favor, do me a solid and]
 tails:                     # words that end a command and add nothing there: "..., would you", "... then"
   [then, would you, will you, could you, can you, ok, okay, alright, thanks, thank you, please, right, yeah,
-   if you would, for me, for me please, now, too, as well]
+   if you would, for me, for me please, now, too, as well, and wait, and wait there, and wait here, then wait,
+   and stay, and stay there, and stay here]
 function-words:            # closed-class words a request frame is made of ("I was hoping you could ...")
   [i, we, you, me, us, it, that, if, to, so, what, would, could, should, will, can, may, might, must, shall,
    do, does, did, am, is, are, was, were, be, been, being, have, has, had, really, just, very, too, much,
-   also, maybe, perhaps, kindly, please, not, all, there, here, and, now, then, still, like, ever, actually]
+   also, maybe, perhaps, kindly, please, not, all, there, here, and, now, then, still, like, ever, actually,
+   for, as, possible, able, willing, happy, glad, kind, ok, okay, probably, ready, free, going]
 frame-verbs:               # lemmas of verbs that frame a request before its action verb
   [hope, wonder, want, need, like, love, wish, ask, think, guess, mind, appreciate, expect, request,
    require, prefer, tell, let, help, say, mean, suppose, bet, care, figure, wait, try, plan, intend, trust]
