@@ -38,6 +38,8 @@ class RobustWords:
     corrections: tuple[Phrase, ...]
     clefts: tuple[Phrase, ...]
     modals: tuple[Phrase, ...]
+    questions: dict[Phrase, str]
+    closeness: tuple[Phrase, ...]
 
 
 def _phrases(items: Sequence[object]) -> tuple[Phrase, ...]:
@@ -59,7 +61,9 @@ def robust_words() -> RobustWords:
         synonyms={str(k): str(v) for k, v in (data.get("synonyms") or {}).items()},
         digits={str(k): str(v) for k, v in (data.get("digits") or {}).items()},
         corrections=_phrases(data.get("corrections") or []), clefts=_phrases(data.get("clefts") or []),
-        modals=_phrases(data.get("modals") or []))
+        modals=_phrases(data.get("modals") or []),
+        questions={tuple(str(k).split()): str(v) for k, v in (data.get("questions") or {}).items()},
+        closeness=_phrases(data.get("closeness") or []))
 
 
 @dataclass
@@ -111,7 +115,7 @@ def rewrite(words: list[Word], lexicon: Lexicon, data: RobustWords) -> Draft:
     synonyms and texting digits, clefts, corrections said after their phrase, fillers and tails,
     conditions of politeness, request frames before the action verb, auxiliaries and particles."""
     draft = Draft(list(words), [])
-    for step in (_synonyms, _clefts, _corrections, _fillers, _conditions, _frames, _passives, _modals, _commas,
+    for step in (_synonyms, _questions, _closeness, _clefts, _corrections, _fillers, _conditions, _frames, _passives, _modals, _commas,
                  _inner_words, _auxiliaries):
         step(draft, lexicon, data)
     return draft
@@ -127,9 +131,15 @@ def _synonyms(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
         if full is None:
             out.append(w)
             continue
+        if w.text in ("whichever", "whatever") and i + 2 < len(draft.words) and \
+                draft.words[i + 2].text in ("is", "are") and _noun(lexicon, nxt):
+            draft.words[i + 2:i + 2] = [Word("that", "that", draft.words[i + 2].position)]   # "the cup that is red"
         draft.notes.append(f"read {w.typed!r} as {full!r}")
         out.extend(Word(part, part, w.position) for part in full.split())
     draft.words = out
+
+
+WISHING = ("i", "we", "want", "need", "would", "like", "really")   # what of a cleft's frame says the wish
 
 
 def _clefts(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
@@ -140,12 +150,43 @@ def _clefts(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
         cleft = _match(words, start, data.clefts)
         if cleft is None:
             continue
-        wish = [w for w in words[start:start + len(cleft)] if w.text not in ("what", "all", "is")]
+        wish = [w for w in words[start:start + len(cleft)] if w.text in WISHING]
         rest = start + len(cleft)
         if any(w.text == "do" for w in wish) or _is_verb(lexicon, words, rest):
             wish = []   # "what I need you to do is take ...": the command itself
         draft.notes.append(f"read {_said(words[start:rest])!r} as {_said(wish) or 'a request'!r}")
         draft.words = words[:start] + wish + words[rest:]
+        return
+
+
+def _questions(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """"where is the blue cup?", "can you see the red cup?": a question asking for a thing is a request
+    to find it."""
+    words = draft.words
+    asked = sorted(data.questions, key=lambda p: -len(p))
+    for start in _clause_starts(words, lexicon):
+        question = _match(words, start, tuple(asked))
+        if question is None:
+            continue
+        said = data.questions[question].split()
+        draft.notes.append(f"read {_said(words[start:start + len(question)])!r} as {' '.join(said)!r}")
+        draft.words = words[:start] + [Word(w, w, words[start].position) for w in said] + words[start + len(question):]
+        return
+
+
+def _closeness(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """"the cup closest to you", "whichever cup is red": a side said after its noun is an adjective
+    before it ("the closest cup"); a noun after "whichever" that "is" something is described by it."""
+    words = draft.words
+    for i in range(1, len(words) - 1):
+        entry = lexicon.entries.get(words[i].text)
+        if entry is None or entry[0] != "ADJ" or not _noun(lexicon, words[i - 1].text):
+            continue
+        near = _match(words, i + 1, data.closeness)
+        if near is None:
+            continue
+        draft.notes.append(f"read {_said(words[i - 1:i + 1 + len(near)])!r} as {words[i].typed + ' ' + words[i - 1].typed!r}")
+        draft.words = words[:i - 1] + [words[i], words[i - 1]] + words[i + 1 + len(near):]
         return
 
 

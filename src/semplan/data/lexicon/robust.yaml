@@ -8,7 +8,8 @@ fillers:                   # hedges, discourse markers and politeness the lexico
    when you get a second, when you have a second, when you get a sec, when you have a minute, when you can,
    when you are free, when you are ready, whenever you are ready, if you get a chance, if you have a moment,
    for me, for us, real quick, right quick, go on and, no worries, no problem, thanks in advance, cheers mate,
-   be quick, quickly please, now please, do something for me and, do me a favour, do me a favor, do me a solid and]
+   be quick, quickly please, now please, before you do anything else, before anything else, first things first,
+   first thing, to start, to start with, to begin with, start by, begin by, start off by, first off, for starters, do something for me and, do me a favour, do me a favor, do me a solid and]
 tails:                     # words that end a command and add nothing there: "..., would you", "... then"
   [then, would you, will you, could you, can you, ok, okay, alright, thanks, thank you, please, right, yeah,
    if you would, for me, for me please, now, too, as well, and wait, and wait there, and wait here, then wait,
@@ -28,7 +29,7 @@ auxiliaries:               # before an action verb they add nothing: "after you 
 particles:                 # after a verb of motion and before a place: "go on over to the table"
   ["on", along, ahead, right, straight]
 synonyms:                  # words said for a word the lexicon knows
-  {atop: on top of, upon: "on", unto: onto, till: until, thru: through, tho: though}
+  {atop: on top of, upon: "on", unto: onto, whichever: the, whatever: the}
 digits:                    # texting: a digit before a determiner is the word it sounds like ("2 the table")
   {"2": to, "4": for}
 corrections:               # words that take back the noun phrase before them: "the red cup, sorry I mean the blue cup"
@@ -37,7 +38,14 @@ corrections:               # words that take back the noun phrase before them: "
    not that one, i said]
 clefts:                    # "what I want is the cup on the tray": a cleft's frame, read as its wish
   [what i want is, what i need is, what i would like is, what we want is, what we need is,
-   what we would like is, all i want is, all i need is, what i would really like is, what i really want is, what i want you to do is, what i need you to do is]
+   what we would like is, all i want is, all i need is, what i would really like is, what i really want is, what i want you to do is, what i need you to do is,
+   the first thing i need is, the first thing i want is, the thing i need is, the thing i want is,
+   the first thing i need you to do is, the first thing i want you to do is, the one thing i need is]
 modals:                    # before a verb stating a goal: "the tray needs to end up on the table"
   [needs to, need to, has to, have to, should, must, ought to, is to, are to, is going to, are going to,
    will, would, gets to, get to, got to, is supposed to, are supposed to]
+questions:                 # a question that asks for a thing to be found: read as the request it makes
+  {where is: find, where are: find, where is my: find my, do you see: find, can you see: find,
+   could you see: find, can you spot: find, do you know where: find, where did i put: find, where did i leave: find}
+closeness:                 # "the cup closest to you": a side said after the noun, seen from the robot
+  [to you, to the robot, to yourself, from you, to me]
