@@ -515,7 +515,11 @@ def robust_readings(sentence: str, lexicon: Lexicon, readings: Callable[[Reading
             return readings(found)
         except SentenceError:
             _no_lone_modifier(tokens, sentence)
-            raise
+            if not corrected:
+                raise
+            # a misspelling's correction that leaves no reading was a guess: the word as typed is unknown
+            word, position = corrected[0]
+            raise SentenceError(lexicon.unknown_words([Word(word, word, position)], 0), sentence, position) from None
     raise SentenceError(f"too many unknown words to read (more than {MAX_REPAIRS})", sentence, 0)
 
 
@@ -535,16 +539,13 @@ GRAMMAR_ERRORS = ("unexpected ", "the instruction ends too early", "is understoo
 
 
 def preferred_error(strict: SentenceError, robust: SentenceError) -> SentenceError:
-    """What the user sees when neither reader reads a sentence: the robust reader's error where the
-    strict one only says where the grammar stopped and the robust one says more (an unknown word, a verb
-    semplan cannot do, a scene's reason); else the strict one's."""
+    """What the user sees when neither reader reads a sentence: the robust reader's error (it read past
+    the frames the strict one stopped at: what it names is a content word, a verb semplan cannot do or
+    a scene's reason), unless it only says where the grammar stopped and the strict one says more."""
     def grammar(e: SentenceError) -> bool:
-        return any(g in e.message for g in GRAMMAR_ERRORS)
+        return any(g in e.message for g in GRAMMAR_ERRORS) and "unknown word" not in e.message
 
-    unknown = "unknown word" in robust.message
-    if grammar(strict) and (unknown or not grammar(robust)):
-        return robust
-    return strict
+    return strict if grammar(robust) and not grammar(strict) else robust
 
 
 __all__ = ["RobustWords", "preferred_error", "robust_readings", "robust_words", "rewrite"]
