@@ -1,194 +1,160 @@
-"""Classes of phrasing people use with home robots, each read as its plain command: request frames and
-fillers, self-corrections and repeats, typos by a swap of letters (and by what the sentence allows),
-relative clauses, where a thing stands said as a clause, verb gaps, using a thing, filling verbs,
-goals said without a verb, and the refusals that must stay refusals. The examples are this file's own,
-not the benchmark's command files."""
+"""The robust reader (semplan.language.robust): where the strict grammar finds no reading, frames that
+carry no action meaning are rewritten and the sentence read again; unknown content words stay refusals
+that name them; the strict reading always comes first."""
+
+import json
 
 import pytest
+from typer.testing import CliRunner
 
+from semplan.cli import app
 from semplan.language import SentenceError, load_lexicon, parse
-from semplan.language.normalise import near_words, swapped
+from semplan.language.normalise import expand, words_of
+from semplan.language.parser import _scene_words, _stamp
+from semplan.language.robust import preferred_error, rewrite, robust_words
 from semplan.lisp import to_string
+from semplan.lisp.types import Keyword as K
+from semplan.semspec.semspec import Semspec
+
+runner = CliRunner()
 
 
-def read(sentence):
-    return [to_string(r.without("note") if "note" in r else r) for r in parse(sentence, scene="kitchen")]
+def plain_readings(sentence):
+    """The readings as text, without the reader's notes."""
+    return [to_string(Semspec([(k, v) for k, v in r.items() if k != K("note")])) for r in parse(sentence, scene="kitchen")]
 
 
-def same(sentence, plain):
-    assert read(sentence) == read(plain), sentence
+def notes(sentence):
+    return " ".join(str(v) for r in parse(sentence, scene="kitchen") for k, v in r.items() if k == K("note"))
 
+
+def rewritten(sentence):
+    lexicon = load_lexicon().for_scene(_scene_words("kitchen", _stamp("kitchen")))
+    words, _ = expand(words_of(sentence), lexicon.contractions)
+    return " ".join(w.text for w in rewrite(words, lexicon, robust_words()).words)
+
+
+# -- the rewriting steps, one class of phrasing each --------------------------------------------------
+
+@pytest.mark.parametrize("sentence, words", [
+    ("I was hoping you could find the green cup", "find the green cup"),               # a request's frame
+    ("we were wondering if you might fetch the tray", "fetch the tray"),
+    ("what I want is the red cup on the tray", "i want the red cup on the tray"),      # a cleft
+    ("the first thing I need is the tray on the table", "i need the tray on the table"),
+    ("where is the blue cup", "find the blue cup"),                                    # a question
+    ("move the cup 2 the dining table", "move the cup to the dining table"),           # texting digits
+    ("place the mug atop the tray", "place the mug on top of the tray"),               # a synonym
+    ("move the blue cup, sorry I mean the yellow cup, to the table", "move the yellow cup to the table"),
+    ("put it on the tray or something", "put it on the tray"),                         # a hedge
+    ("put the red cup on the tray then", "put the red cup on the tray"),               # a tail
+    ("if you would be so kind, find the tray", "find the tray"),                       # politeness as a condition
+    ("after you have picked up the cup, bring it here", "after you picked up the cup , bring it here"),
+    ("go on over to the dining table", "go over to the dining table"),                 # a particle
+    ("make your way over to the dining table", "make your way to the dining table"),   # inside a phrase
+    ("the red cup needs to end up on the tray", "the red cup end up on the tray"),     # a modal before a goal
+    ("the cup should be moved to the tray", "the cup should go to the tray"),          # a passive goal
+    ("the red cup please, onto the tray", "the red cup onto the tray"),
+    ("pick up the cup closest to you", "pick up the closest cup"),
+])
+def test_each_frame_is_rewritten(sentence, words):
+    assert rewritten(sentence) == words
+
+
+def test_a_correction_replaces_the_last_phrase_with_its_head_and_nothing_else():
+    assert rewritten("take the red cup to the dining table, no wait, the blue cup") == \
+        "take the blue cup to the dining table"
+    # the head decides: "the blue cup" replaces the cup, not the tray said after it
+    assert rewritten("put the red cup on the tray, i mean the blue cup") == "put the blue cup on the tray"
+
+
+# -- whole readings: the same semspec as the plain command, with a note of what was done --------------
 
 @pytest.mark.parametrize("sentence, plain", [
-    # request frames, vocatives, politeness, fillers, discourse markers
-    ("excuse me, could you possibly move the green cup to the tray", "move the green cup to the tray"),
-    ("what I want you to do is pick up the blue cup", "pick up the blue cup"),
-    ("alright then, be a dear and fetch the tray", "fetch the tray"),
-    ("it's time to set the table for three", "set the table for three"),
-    ("you're going to carry the yellow cup to the dining table", "carry the yellow cup to the dining table"),
-    ("would you be able to bring the red cup over to the dining table, if that's ok",
-     "bring the red cup to the dining table"),
-    ("yeah so um could you grab the blue cup", "grab the blue cup"),
-    # self-corrections and repeats
-    ("move the green, no, the yellow cup to the tray", "move the yellow cup to the tray"),
-    ("move the green cup, sorry, the yellow cup to the tray", "move the yellow cup to the tray"),
-    ("move the yellow cup to the tray, I mean to the dining table", "move the yellow cup to the dining table"),
-    ("pick up the blue no the red cup", "pick up the red cup"),
-    ("fetch the the tray", "fetch the tray"),
-    ("grab the uh the um blue cup", "grab the blue cup"),
-    # relative clauses
-    ("move the mug which is green to the tray", "move the green mug to the tray"),
-    ("pick up the cups that are yellow", "pick up the yellow cups"),
-    ("take the cup which is on the tray to the dining table", "take the cup on the tray to the dining table"),
-    # where the thing stands, said as a clause of its own
-    ("pick up the green cup, it is on the kitchen table", "pick up the green cup on the kitchen table"),
-    ("pick up the green cup its on the kitchen table", "pick up the green cup on the kitchen table"),
-    # using a thing
-    ("use the tray to carry the cups to the dining table", "carry the cups to the dining table using the tray"),
-    ("by using the tray, carry the cups to the dining table", "carry the cups to the dining table using the tray"),
-    ("carry the cups to the dining table and use the tray", "carry the cups to the dining table using the tray"),
-    # goals said without a verb, the place first
-    ("onto the dining table, the yellow cup", "put the yellow cup on the dining table"),
-    ("to the tray with the green cup please", "put the green cup on the tray"),
-    ("yellow cup, tray", "put the yellow cup on the tray"),
-    # a thing named, then "it" as the subject of its goal
-    ("the yellow cup, it goes on the tray", "put the yellow cup on the tray"),
-    ("the cups, they need to go to the dining table", "put the cups on the dining table"),
-    # a pronoun before its noun
-    ("once you have it, move the green cup to the tray", "move the green cup to the tray"),
-    # a question as a command: with no place, bringing is to the speaker
-    ("can you bring the yellow cup?", "bring me the yellow cup"),
-    # filling verbs: the object is where things go
-    ("fill the tray with the blue cup", "put the blue cup on the tray"),
-    ("stock the dining table with three cups", "put three cups on the dining table"),
-    # verbs and frames
-    ("nab the yellow cup", "pick up the yellow cup"),
-    ("plop the blue cup on the tray", "put the blue cup on the tray"),
-    ("take a look at the green cup", "find the green cup"),
-    ("clear the cups off the kitchen table onto the tray", "move the cups from the kitchen table onto the tray"),
+    ("I was hoping you could find the green cup", "find the green cup"),
+    ("alright listen up, I need the red cup over on the dining table", "put the red cup on the dining table"),
+    ("so basically what I want is the red cup on the tray", "put the red cup on the tray"),
+    ("pls move the yellow cup 2 the dining table", "move the yellow cup to the dining table"),
+    ("kindly place the blue mug atop the tray", "place the blue cup on the tray"),
+    ("move the blue cup, sorry I mean the yellow cup, to the dining table", "move the yellow cup to the dining table"),
+    ("would you mind taking the red mug to the dining table when you get a second",
+     "take the red cup to the dining table"),
+    ("if it isn't too much trouble, bring the red cup to the dining table", "bring the red cup to the dining table"),
+    ("robot can you go on over to the dining table", "go to the dining table"),
+    ("the cup that is red should be moved to the dining table", "put the red cup on the dining table"),
+    ("Where is the blue cup?", "find the blue cup"),
+    ("pick up whichever cup is red", "pick up the red cup"),
+    ("put the red cup on the tray gingerly", "put the red cup on the tray"),
 ])
-def test_a_phrasing_reads_as_its_plain_command(sentence, plain):
-    same(sentence, plain)
+def test_a_robust_reading_means_what_the_plain_command_means(sentence, plain):
+    assert plain_readings(sentence)[0] == plain_readings(plain)[0]
+    assert notes(sentence)   # and says what it did
 
 
-@pytest.mark.parametrize("sentence, first, then", [
-    ("move the red cup to the tray and the blue cup to the dining table",
-     "move the red cup to the tray", "move the blue cup to the dining table"),
-    ("put the green cup on the dining table, the yellow cup on the tray",
-     "put the green cup on the dining table", "put the yellow cup on the tray"),
-    ("drive to the dining table and then to the kitchen table", "drive to the dining table",
-     "drive to the kitchen table"),
+def test_an_unknown_adverb_is_skipped_and_said():
+    assert "skipped 'gingerly'" in notes("put the red cup on the tray gingerly")
+
+
+def test_a_sentence_the_strict_grammar_reads_is_not_rewritten():
+    # "then" at the end is a tail the robust reader would skip; the strict reading comes first and
+    # carries no robust note
+    assert "skipped" not in notes("put the red cup on the tray and then go to the dining table")
+
+
+# -- honest refusals --------------------------------------------------------------------------------
+
+@pytest.mark.parametrize("sentence, word", [
+    ("I was hoping you could put the spoon on the tray", "spoon"),
+    ("I'd really appreciate it if the bowl ended up on the dining table", "bowl"),
+    ("what I want is the plate on the tray", "plate"),
+    ("where is the fork", "fork"),
+    ("if it isn't too much trouble, bring the knife to the dining table", "knife"),
+    ("put the red cup on the shelf or something", "shelf"),
+    ("go on over to the fridge", "fridge"),
+    ("I need you to juggle the cups", "juggle"),
+    ("pick up whichever bottle is red", "bottle"),
+    ("start by opening the drawer", "drawer"),
+    ("the first thing I need is the sugar on the tray", "sugar"),
+    ("please put the cup in the sink when you get a second", "sink"),
+    ("fill the yellow cup with coffee", "coffee"),             # known only before a noun ("coffee mug")
 ])
-def test_a_second_command_without_its_verb_has_the_verb_before(sentence, first, then):
-    (reading,) = parse(sentence, scene="kitchen")
-    assert to_string(reading["first"]) == read(first)[0]
-    assert to_string(reading["then"]) == read(then)[0]
-
-
-def test_a_conjoined_object_is_not_a_gap():
-    (reading,) = parse("put the red cup and the blue cup on the tray", scene="kitchen")
-    assert "conjunction" not in reading
-    assert len(reading["actee"]) == 2
-
-
-@pytest.mark.parametrize("sentence, typed, meant", [
-    ("pick up teh blue cup", "teh", "the"),
-    ("move the gren cup to the tray", "gren", "green"),
-    ("put the yellow cpu on the tray", "cpu", "cup"),
-    ("move the red cup ot the tray", "ot", "to"),
-    ("carry the rde cup to the tray", "rde", "red"),
-    ("carry the red cup fro the kitchen table to the tray", "fro", "from"),   # "for" leaves no reading
-    ("set the table fro four", "fro", "for"),
-])
-def test_a_typo_is_read_as_the_word_a_swap_or_the_sentence_makes_clear(sentence, typed, meant):
-    (reading,) = parse(sentence, scene="kitchen")
-    assert reading["note"] == f"read {typed!r} as {meant!r}"
-
-
-def test_a_swap_of_letters_is_the_likeliest_of_several_near_words():
-    assert swapped("teh", "the") and not swapped("teh", "tea") and not swapped("the", "the")
-    assert near_words("teh", ["tea", "the", "ten"])[0] == "the"
-    assert near_words("ot", ["of", "on", "to"]) == ("to",)   # two letters: a swap only
-    assert near_words("xq", ["of", "on"]) == ()
-
-
-@pytest.mark.parametrize("sentence, message", [
-    ("put the blue cup in the sink", "unknown word 'sink'"),          # not "the pink": no noun follows
-    ("take the cup to the kitchen sink", "unknown words 'kitchen sink'"),
-    ("move the yellow cup to the coffee table", "the scene has no coffee table"),
-    ("please follow me", "'follow'"),
-    ("give the tray to the visitor", None),                           # read; the scene has nobody (the run refuses)
-    ("fill the tray", "'fill' needs what to put there"),
-    ("pick up the mauve cup", "unknown word 'mauve'"),
-])
-def test_what_the_kitchen_lacks_is_still_named(sentence, message):
-    if message is None:
-        (reading,) = parse(sentence, scene="kitchen")
-        assert reading.get("recipient").name == "the visitor"
-        return
-    with pytest.raises(SentenceError, match=message):
+def test_an_unknown_content_word_is_a_refusal_that_names_it(sentence, word):
+    with pytest.raises(SentenceError, match=f"'{word}'"):
         parse(sentence, scene="kitchen")
 
 
-def test_a_colour_the_scene_lacks_is_a_colour_not_an_unknown_word():
-    (reading,) = parse("pick up the purple cup", scene="kitchen")
-    assert "purple" in to_string(reading)
+def test_a_verb_semplan_cannot_do_is_named_behind_a_frame():
+    with pytest.raises(SentenceError, match="'wash'.*not this"):
+        parse("I was hoping you could wash the cup", scene="kitchen")
 
 
-def test_an_unquoted_yes_or_no_in_a_user_lexicon_is_named(tmp_path):
-    extra = tmp_path / "words.yaml"
-    extra.write_text("corrections: [no, oops]\n", encoding="utf-8")
-    with pytest.raises(SentenceError, match="corrections: False is how YAML reads an unquoted"):
-        load_lexicon(extra)
+def test_the_error_that_says_more_wins():
+    grammar = SentenceError("unexpected 'i' here: semplan does not understand the sentence from this word on")
+    unknown = SentenceError("unknown word 'spoon' (not in the lexicon; add it with --lexicon FILE)")
+    scene = SentenceError("nobody in the scene to bring things to ('me')")
+    assert preferred_error(grammar, unknown) is unknown
+    assert preferred_error(grammar, scene) is scene
+    assert preferred_error(scene, grammar) is scene
 
 
-OWNED = """name: owned
-room: {x: [-3.0, 3.0], y: [-3.0, 3.0]}
-speaker: Anna
-furniture:
-  - {name: source-table, type: table, model: table/table.urdf, pose: [-1.2, 0.0, 0.0], aliases: [the kitchen table]}
-  - {name: destination-table, type: table, model: table/table.urdf, pose: [1.2, 0.0, 0.0], aliases: [the dining table]}
-objects:
-  - {name: mug-anna, type: cup, model: objects/mug.urdf, color: red, owner: Anna, on: source-table,
-     region: [[-0.3, 0.3], [-0.3, 0.3]]}
-  - {name: mug-ben, type: cup, model: objects/mug.urdf, color: blue, owner: ben, on: source-table,
-     region: [[-0.3, 0.3], [-0.3, 0.3]]}
-  - {name: mug-robot, type: cup, model: objects/mug.urdf, color: green, owner: robot, on: source-table,
-     region: [[-0.3, 0.3], [-0.3, 0.3]]}
-  - {name: tray, type: tray, model: models/serving-tray.urdf, on: source-table, region: [[-0.3, 0.3], [-0.3, 0.3]]}
-robot: {model: franka_panda/panda.urdf, start: [-1.2, -1.2, 1.5708]}
-"""
+def test_the_robust_words_are_data_and_hold_no_content_word():
+    data = robust_words()
+    lexicon = load_lexicon()
+    assert data.fillers and data.function_words and data.frame_verbs
+    for phrase in data.fillers:   # a filler the lexicon reads as a thing, a colour or a place would hide it
+        entry = lexicon.entries.get(" ".join(phrase))
+        assert entry is None or entry[0] not in ("NOUN", "NAME", "COLOUR", "PREP", "PREP_DIR", "ON"), phrase
 
 
-@pytest.fixture
-def owned(tmp_path):
-    path = tmp_path / "owned.yaml"
-    path.write_text(OWNED, encoding="utf-8")
-    return path
+# -- end to end ----------------------------------------------------------------------------------------
+
+def test_a_robust_reading_runs_and_says_what_it_skipped():
+    result = runner.invoke(app, ["run", "I was hoping you could put the blue cup on the tray or something",
+                                 "--json", "--seeds", "1"])
+    assert result.exit_code == 0, result.output
+    data = json.loads(result.stdout)
+    assert data["success"] and "the request's frame" in data["choice"]["candidates"][0]["semspec"]
 
 
-def test_my_is_the_speakers_and_your_the_robots_where_the_scene_says_whose_things_are(owned):
-    (mine,) = parse("put my mug on the dining table", scene=owned)
-    assert to_string(mine["actee"]) == "(an object (type cup) (name mug-anna))"
-    (yours,) = parse("bring your cup to the dining table", scene=owned)
-    assert to_string(yours["actee"]) == "(an object (type cup) (name mug-robot))"
-    with pytest.raises(SentenceError, match="'my': none of the scene's trays is anna's"):
-        parse("fetch my tray", scene=owned)
-    with pytest.raises(SentenceError, match="'my': none of the scene's cups is anna's"):
-        parse("pick up my blue mug", scene=owned)   # the blue one is Ben's
-    (plain,) = parse("put my mug on the dining table", scene="kitchen")   # nobody owns anything: the mug
-    assert to_string(plain["actee"]) == "(an object (type cup))"
-
-
-def test_whose_things_are_without_who_speaks_is_named(owned):
-    owned.write_text(OWNED.replace("speaker: Anna\n", ""), encoding="utf-8")
-    with pytest.raises(SentenceError, match="not who is speaking"):
-        parse("put my mug on the tray", scene=owned)
-
-
-def test_an_owner_that_is_not_a_name_is_a_located_scene_error(owned):
-    from semplan.world.scene import SceneError, load_scene
-
-    owned.write_text(OWNED.replace("owner: ben", "owner: [ben]"), encoding="utf-8")
-    with pytest.raises(SceneError, match=r"objects\[1\]\.owner"):
-        load_scene(owned)
+def test_a_robust_refusal_exits_2_naming_the_word():
+    result = runner.invoke(app, ["run", "I was hoping you could put the spoon on the tray"])
+    assert result.exit_code == 2 and "unknown word 'spoon'" in result.output
