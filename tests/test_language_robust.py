@@ -55,6 +55,16 @@ def rewritten(sentence):
     ("the cup should be moved to the tray", "the cup should go to the tray"),          # a passive goal
     ("the red cup please, onto the tray", "the red cup onto the tray"),
     ("pick up the cup closest to you", "pick up the closest cup"),
+    ("Right, so, take the tray", "take the tray"),                                     # openers
+    ("move the cup - the red one - to the table", "move the red cup to the table"),    # an apposition
+    ("move the cup (the one on the tray) to the table", "move the cup on the tray to the table"),
+    ("um, put, uh, the green cup on the, um, tray", "um , put uh the green cup on the um tray"),   # pauses
+    ("I'd like the red cup to be on the tray", "i would like the red cup on the tray"),
+    ("move the red cup so that it is on the tray", "move the red cup on the tray"),
+    ("you are going to want to move the cup to the table", "move the cup to the table"),
+    ("it would be nice if the cup were on the tray", "the cup should be on the tray"),
+    ("move the red cup to the table and do the same with the blue cup",
+     "move the red cup to the table and move the blue cup to the table"),              # a repeat
 ])
 def test_each_frame_is_rewritten(sentence, words):
     assert rewritten(sentence) == words

@@ -40,6 +40,10 @@ class RobustWords:
     modals: tuple[Phrase, ...]
     questions: dict[Phrase, str]
     closeness: tuple[Phrase, ...]
+    openers: frozenset[str]
+    asides: frozenset[str]
+    infinitives: tuple[Phrase, ...]
+    repeats: tuple[Phrase, ...]
 
 
 def _phrases(items: Sequence[object]) -> tuple[Phrase, ...]:
@@ -63,7 +67,10 @@ def robust_words() -> RobustWords:
         corrections=_phrases(data.get("corrections") or []), clefts=_phrases(data.get("clefts") or []),
         modals=_phrases(data.get("modals") or []),
         questions={tuple(str(k).split()): str(v) for k, v in (data.get("questions") or {}).items()},
-        closeness=_phrases(data.get("closeness") or []))
+        closeness=_phrases(data.get("closeness") or []),
+        openers=frozenset(str(w) for w in data.get("openers") or []),
+        asides=frozenset(str(w) for w in data.get("asides") or []),
+        infinitives=_phrases(data.get("infinitives") or []), repeats=_phrases(data.get("repeats") or []))
 
 
 @dataclass
@@ -115,10 +122,109 @@ def rewrite(words: list[Word], lexicon: Lexicon, data: RobustWords) -> Draft:
     synonyms and texting digits, clefts, corrections said after their phrase, fillers and tails,
     conditions of politeness, request frames before the action verb, auxiliaries and particles."""
     draft = Draft(list(words), [])
-    for step in (_synonyms, _questions, _closeness, _clefts, _corrections, _fillers, _conditions, _frames, _passives, _modals, _commas,
-                 _inner_words, _auxiliaries):
+    for step in (_asides, _synonyms, _questions, _closeness, _clefts, _corrections, _fillers, _conditions,
+                 _appositions, _frames, _passives, _modals, _infinitives, _commas, _pauses, _inner_words,
+                 _auxiliaries, _repeats):
         step(draft, lexicon, data)
     return draft
+
+
+def _asides(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """Dashes and brackets set off an aside as commas do; "Right, so, take ...": words that only open
+    the sentence, each set off by a comma."""
+    out: list[Word] = []
+    for w in draft.words:
+        if w.text in data.asides:
+            w = Word(",", ",", w.position)
+        if w.text == "," and (not out or out[-1].text in PUNCTUATION):
+            continue
+        out.append(w)
+    while len(out) > 1 and out[0].text in data.openers and out[1].text == ",":
+        draft.notes.append(f"skipped {out[0].typed!r}")
+        out = out[2:]
+    draft.words = out
+
+
+def _appositions(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """"move the cup, the red one, to the table", "the red cup (the one on the kitchen table)": a
+    phrase in apposition to a noun describes it (its adjectives before the noun, its place after it)."""
+    words = draft.words
+    for h in range(1, len(words) - 3):
+        if lexicon.entries.get(words[h].text, ("",))[0] != "NOUN" or words[h + 1].text != "," or \
+                lexicon.entries.get(words[h + 2].text, ("",))[0] != "DET":
+            continue
+        j = h + 3
+        while j < len(words) and lexicon.entries.get(words[j].text, ("",))[0] in ("COLOUR", "ADJ", "MOD"):
+            j += 1
+        if j >= len(words) or words[j].text != "one":
+            continue
+        end = next((k for k in range(j + 1, len(words)) if words[k].text in PUNCTUATION), len(words))
+        place = words[j + 1:end]
+        if place and _entry(lexicon, words, j + 1)[1] not in ("PREP", "ON"):
+            continue
+        draft.notes.append(f"read {_said(words[h + 2:end])!r} as describing {words[h].typed!r}")
+        draft.words = words[:h] + words[h + 3:j] + [words[h]] + place + words[end + 1:]
+        return
+
+
+def _pauses(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """"Um, put, uh, the green cup on the, um, tray": a comma after a word that cannot end a phrase
+    (a determiner, a preposition, a verb that needs its object) is a pause, not a clause's end."""
+    open_ended = ("DET", "PREP", "PREP_DIR", "ON", "VERB_MOVE", "VERB_DMA", "VERB_SET", "COLOUR", "ADJ", "MOD",
+                  "FROM", "INSTR")
+    out: list[Word] = []
+    paused: list[str] = []
+    for w in draft.words:
+        if w.text == ",":
+            before = next((o for o in reversed(out) if lexicon.entries.get(o.text, ("",))[0] != "IGNORED"), None)
+            if before is not None and lexicon.entries.get(before.text, ("",))[0] in open_ended:
+                paused.append(before.typed)
+                continue
+        out.append(w)
+    if paused:
+        draft.notes.append(f"read the commas after {', '.join(repr(p) for p in dict.fromkeys(paused))} as pauses")
+    draft.words = out
+
+
+def _infinitives(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """"I'd like the red cup to be on the tray": an infinitive between a thing and its place adds nothing."""
+    words = draft.words
+    for i in range(1, len(words)):
+        phrase = _match(words, i, data.infinitives)
+        if phrase and _entry(lexicon, [words[i - 1]], 0)[1] in ("NOUN", "NAME", "PRON") and \
+                _entry(lexicon, words, i + len(phrase))[1] in PLACE_STARTS:
+            draft.notes.append(f"skipped {_said(words[i:i + len(phrase)])!r}")
+            draft.words = words[:i] + words[i + len(phrase):]
+            return
+
+
+def _repeats(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """"move the red cup to the table and do the same with the blue cup": the command before, again,
+    with the thing said after the repeat in place of its object."""
+    words = draft.words
+    for m in range(2, len(words)):
+        marker = _match(words, m, data.repeats)
+        if marker is None:
+            continue
+        lo = m + len(marker)
+        hi = next((k for k in range(lo, len(words)) if words[k].text in PUNCTUATION), len(words))
+        thing = words[lo:hi]
+        end = m
+        while end > 0 and (words[end - 1].text in PUNCTUATION or lexicon.entries.get(words[end - 1].text, ("",))[0]
+                           == "AND"):
+            end -= 1
+        verb = next((k for k in range(end - 1, -1, -1) if _is_verb(lexicon, words, k)), None)
+        if not thing or verb is None or lexicon.entries.get(thing[0].text, ("",))[0] not in ("DET", "NUM", "COLOUR"):
+            continue
+        obj = next((k for k in range(verb + 1, end) if lexicon.entries.get(words[k].text, ("",))[0] in ("DET", "PRON")), None)
+        head = next((k for k in range(obj, end) if _noun(lexicon, words[k].text)
+                     or lexicon.entries.get(words[k].text, ("",))[0] == "PRON"), None) if obj is not None else None
+        if head is None:
+            continue
+        again = words[verb:obj] + thing + words[head + 1:end]
+        draft.notes.append(f"read {_said(words[m:hi])!r} as {_said(again)!r}")
+        draft.words = words[:end] + [Word("and", "and", words[m].position)] + again + words[hi:]
+        return
 
 
 def _synonyms(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
@@ -300,6 +406,9 @@ def _frame_word(word: str, data: RobustWords) -> bool:
     return word in data.function_words or _lemma_in(word, data.frame_verbs)
 
 
+COPULAS = ("is", "are", "was", "were", "be")
+
+
 def _frames(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
     """"I was hoping you could find the cup", "I'd really appreciate it if the cup ended up on ...": the
     words before a clause's action verb (or before "if"/"that" and a statement) that are only pronouns,
@@ -307,19 +416,37 @@ def _frames(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
     words = draft.words
     for start in reversed(_clause_starts(words, lexicon)):
         k = start
-        while k < len(words) and _frame_word(words[k].text, data) and not _is_verb(lexicon, words, k):
+        while k < len(words) and (_frame_word(words[k].text, data) or _adverb(lexicon, words[k].text)) and \
+                (not _is_verb(lexicon, words, k) or _going(words, k, data)):
             k += 1
         if k == start or k >= len(words):
             continue
         frame = words[start:k]
-        wishing = any(_lemma_in(w.text, data.frame_verbs) for w in frame)
+        wishing = any(_lemma_in(w.text, data.frame_verbs) or w.text in ("would", "could") for w in frame)
         if _is_verb(lexicon, words, k) or _unknown_verb(lexicon, words[k].text) or \
                 (wishing and frame[-1].text in ("if", "that")):
             if not wishing and all(lexicon.entries.get(w.text) for w in frame):
                 continue   # words the lexicon reads itself ("can you"): not the robust reader's to skip
             draft.notes.append(f"skipped {_said(frame)!r}, the request's frame")
-            words = words[:start] + words[k:]
+            rest = words[k:]
+            if not _is_verb(lexicon, words, k):   # "... if the cup were on the tray": a wish, where it should be
+                copula = next((i for i, w in enumerate(rest) if w.text in COPULAS or w.text in PUNCTUATION), None)
+                if copula is not None and rest[copula].text in COPULAS:
+                    rest = rest[:copula] + [Word("should", "should", rest[copula].position),
+                                            Word("be", "be", rest[copula].position)] + rest[copula + 1:]
+            words = words[:start] + rest
     draft.words = words
+
+
+def _going(words: list[Word], k: int, data: RobustWords) -> bool:
+    """"you are going to want to move ...": "going to" before more of the frame is part of it."""
+    return words[k].text == "going" and k + 2 < len(words) and words[k + 1].text == "to" and \
+        _frame_word(words[k + 2].text, data)
+
+
+def _adverb(lexicon: Lexicon, word: str) -> bool:
+    """A word the lexicon does not know that is only an adverb ("nicely"): it carries no content."""
+    return word.isalpha() and word not in lexicon.entries and word.endswith("ly") and set(_lemmas(word)) == {"ADV"}
 
 
 def _unknown_verb(lexicon: Lexicon, word: str) -> bool:

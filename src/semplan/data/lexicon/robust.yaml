@@ -9,7 +9,9 @@ fillers:                   # hedges, discourse markers and politeness the lexico
    when you are free, when you are ready, whenever you are ready, if you get a chance, if you have a moment,
    for me, for us, real quick, right quick, go on and, no worries, no problem, thanks in advance, cheers mate,
    be quick, quickly please, now please, before you do anything else, before anything else, first things first,
-   first thing, to start, to start with, to begin with, start by, begin by, start off by, first off, for starters, do something for me and, do me a favour, do me a favor, do me a solid and]
+   first thing, to start, to start with, to begin with, start by, begin by, start off by, first off, for starters, do something for me and, do me a favour, do me a favor, do me a solid and,
+   i need a hand, give me a hand, lend me a hand, any chance you could, any chance, time for you to, is it ok if you,
+   i am asking you nicely, nicely]
 tails:                     # words that end a command and add nothing there: "..., would you", "... then"
   [then, would you, will you, could you, can you, ok, okay, alright, thanks, thank you, please, right, yeah,
    if you would, for me, for me please, now, too, as well, and wait, and wait there, and wait here, then wait,
@@ -18,7 +20,8 @@ function-words:            # closed-class words a request frame is made of ("I w
   [i, we, you, me, us, it, that, if, to, so, what, would, could, should, will, can, may, might, must, shall,
    do, does, did, am, is, are, was, were, be, been, being, have, has, had, really, just, very, too, much,
    also, maybe, perhaps, kindly, please, not, all, there, here, and, now, then, still, like, ever, actually,
-   for, as, possible, able, willing, happy, glad, kind, ok, okay, probably, ready, free, going]
+   for, as, possible, able, willing, happy, glad, kind, ok, okay, probably, ready, free, going, by, nice, great,
+   good, lovely, helpful, wonderful, awesome, grand, cool, brilliant, chance, some]
 frame-verbs:               # lemmas of verbs that frame a request before its action verb
   [hope, wonder, want, need, like, love, wish, ask, think, guess, mind, appreciate, expect, request,
    require, prefer, tell, let, help, say, mean, suppose, bet, care, figure, wait, try, plan, intend, trust]
@@ -29,7 +32,7 @@ auxiliaries:               # before an action verb they add nothing: "after you 
 particles:                 # after a verb of motion and before a place: "go on over to the table"
   ["on", along, ahead, right, straight]
 synonyms:                  # words said for a word the lexicon knows
-  {atop: on top of, upon: "on", unto: onto, whichever: the, whatever: the}
+  {atop: on top of, upon: "on", unto: onto, whichever: the, whatever: the, were: are, was: is}
 digits:                    # texting: a digit before a determiner is the word it sounds like ("2 the table")
   {"2": to, "4": for}
 corrections:               # words that take back the noun phrase before them: "the red cup, sorry I mean the blue cup"
@@ -49,3 +52,16 @@ questions:                 # a question that asks for a thing to be found: read 
    could you see: find, can you spot: find, do you know where: find, where did i put: find, where did i leave: find}
 closeness:                 # "the cup closest to you": a side said after the noun, seen from the robot
   [to you, to the robot, to yourself, from you, to me]
+openers:                   # a sentence's first word set off by a comma that only opens it: "Right, so, take ..."
+  [right, now, so, well, look, see, listen, alright, okay, ok, good, great, fine, then, and, also]
+asides:                    # marks that set off an aside as commas do: "the cup - the red one - ...", "(the one on X)"
+  ["-", "(", ")", "[", "]", "--", "\u2013", "\u2014"]
+infinitives:               # "I'd like the red cup to be on the tray", "move it so that it is on the tray": after the
+                           # thing, before its place, they add nothing
+  [to be, to go, to end up, to sit, to stand, to stay, so that it is, so that they are, so it is, so they are,
+   so that it ends up, so it ends up, so that they end up, so they end up, so that it sits, so it sits,
+   so that it will be, so it will be, so that they will be, so they will be, until it is, until they are]
+repeats:                   # "... and do the same with the blue cup": the command before, for another thing
+  [do the same with, do the same for, do the same to, the same with, the same for, same with, same for,
+   same goes for, same thing with, same thing for, same again with, followed by, repeat that with, repeat with,
+   repeat for, do that again with, do it again with, again with]
