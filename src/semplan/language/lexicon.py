@@ -329,8 +329,8 @@ class Lexicon:
             tokens.pop()   # a final "?", or "..., please.": nothing follows
         while tokens and tokens[0].category == "AND":
             tokens.pop(0)  # "and then ..." after a dropped greeting
-        tokens = _relatives(_dislocations(_said_where(_repeats(_self_corrections(tokens)))))
-        tokens = _telegraphic(_uses(_verb_gaps(tokens)))
+        tokens = _appositives(_relatives(_dislocations(_said_where(_repeats(_self_corrections(tokens))))))
+        tokens = _telegraphic(_uses(_verb_gaps(_late_exceptions(_perfects(tokens)))))
         tokens = _demonstratives(_serial_verbs(_particles(_trailing_phrases(_sides_after(tokens)))))
         while tokens and tokens[0].category == "AND":
             tokens.pop(0)  # "first, ...": what the step word left
@@ -381,6 +381,9 @@ class Lexicon:
         split = split_run_together(word, phrases)
         if split is not None:
             return (split,)
+        parts = word.split("-")
+        if len(parts) > 1 and all(p in vocabulary for p in parts):
+            return (" ".join(parts),)   # "red-coloured": its words
         if word in vocabulary:   # a word known only inside phrases ("dining"): not a typo
             return ()
         options = near_words(word, sorted(t for t in targets if abs(len(t) - len(word)) <= 1))
@@ -489,6 +492,35 @@ def _dislocated(tokens: list[Token], i: int) -> bool:
         and tokens[i + 2].category in ("GOES", "BE", "HAS", "VERB_GO")
 
 
+ONES = ("one", "the one", "that one", "this one")
+
+
+def _appositives(tokens: list[Token]) -> list[Token]:
+    """"take the cup, the red one, to the dining table", "the red cup, the one on the kitchen table,
+    ...": a "one" phrase set off by commas after a noun says more of it ("the red cup", "the red cup
+    on the kitchen table")."""
+    out: list[Token] = []
+    i = 0
+    while i < len(tokens):
+        t = tokens[i]
+        if t.category == "AND" and t.text in PUNCTUATION and out and out[-1].category in ("NOUN", "NAME"):
+            j = next((k for k in range(i + 1, len(tokens)) if tokens[k].category == "AND"), len(tokens))
+            mid = tokens[i + 1:j]
+            after = tokens[j + 1] if j + 1 < len(tokens) else None
+            verb = max((k for k, o in enumerate(out) if o.category.startswith("VERB_")), default=-1)
+            placed = any(o.category in (*PLACE_WORDS, "FROM") for o in out[verb + 1:])   # the noun of a place: not the thing
+            if mid and not placed and any(m.text in ONES and m.category in ("NOUN", "PRON", "NUM") for m in mid) \
+                    and mid[0].category in ("DET", "PRON") and (after is None or after.category in PLACE_WORDS):
+                where = next((k for k, m in enumerate(mid) if m.category in ("PREP", "ON")), len(mid))
+                out[len(out) - 1:len(out) - 1] = [m for m in mid[:where] if m.category in ("COLOUR", "ADJ")]
+                out.extend(mid[where:])
+                i = j + 1
+                continue
+        out.append(t)
+        i += 1
+    return out
+
+
 def _relatives(tokens: list[Token]) -> list[Token]:
     """"the cup that is red", "the cups which are small": a relative clause's adjectives describe the
     noun before it, as if said before it; "the cup that is on the tray" is the cup on the tray."""
@@ -570,6 +602,31 @@ def _telegraphic(tokens: list[Token]) -> list[Token]:
 def _kind(t: Token) -> Any:
     """The type a noun or a name names."""
     return t.meaning[0] if isinstance(t.meaning, tuple) else t.meaning
+
+
+def _perfects(tokens: list[Token]) -> list[Token]:
+    """"once you have picked up the cup": "have" before another verb only makes its tense."""
+    return [t for i, t in enumerate(tokens) if not (t.text in ("have", "has", "had") and t.category.startswith("VERB_")
+                                                    and i + 1 < len(tokens) and tokens[i + 1].category.startswith("VERB_"))]
+
+
+def _late_exceptions(tokens: list[Token]) -> list[Token]:
+    """"move the cups to the dining table except the red one": an exception said after the place
+    belongs to the things moved ("the cups except the red one to the dining table")."""
+    for e, t in enumerate(tokens):
+        if t.category != "EXCEPT" or not e:
+            continue
+        end = e + 1
+        while end < len(tokens) and tokens[end].category in (*NP_WORDS, "DET", "ADJ", "PRON"):
+            end += 1
+        if end == e + 1 or (end < len(tokens) and tokens[end].category != "AND"):
+            continue
+        verb = max((i for i in range(e) if tokens[i].category.startswith("VERB_")), default=None)
+        place = next((i for i in range(verb + 1, e) if tokens[i].category in PLACE_WORDS), None) if verb is not None else None
+        if place is None or place == verb + 1 or tokens[place - 1].category not in ("NOUN", "NAME", "COLOUR"):
+            continue
+        return [*tokens[:place], *tokens[e:end], *tokens[place:e], *tokens[end:]]
+    return tokens
 
 
 def _uses(tokens: list[Token]) -> list[Token]:
