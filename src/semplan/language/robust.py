@@ -416,8 +416,8 @@ def _frames(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
     words = draft.words
     for start in reversed(_clause_starts(words, lexicon)):
         k = start
-        while k < len(words) and (_frame_word(words[k].text, data) or _adverb(lexicon, words[k].text)) and \
-                (not _is_verb(lexicon, words, k) or _going(words, k, data)):
+        while k < len(words) and (not _is_verb(lexicon, words, k) or _going(words, k, data)) and \
+                (_frame_word(words[k].text, data) or _adverb(lexicon, words[k].text)):
             k += 1
         if k == start or k >= len(words):
             continue
@@ -573,14 +573,17 @@ def _lemma_in(word: str, lemmas: frozenset[str]) -> bool:
     return False
 
 
+INFLECTED = ("s", "ed", "ing", "ly")   # the endings of a form whose lemma may be known
+
+
 def _repair(draft: Draft, index: int, lexicon: Lexicon) -> bool:
     """Repair the unknown word at ``index``: its lemma where the lexicon knows that ("ended up" is "end
     up"), or skip it where it is only an adverb ("gingerly"); never a noun, verb, adjective or colour."""
     word = draft.words[index]
-    if not word.text.isalpha():
-        return False
+    if not word.text.isalpha() or not word.text.endswith(INFLECTED):
+        return False   # a bare word ("knife") is its own lemma and no adverb of ours: no library needed
     classes = _lemmas(word.text)
-    vocabulary = {w for phrase in lexicon.entries for w in phrase.split()}
+    vocabulary = lexicon._vocabulary()
     for kind in ("VERB", "NOUN"):
         for lemma in classes.get(kind, ()):
             if lemma != word.text and lemma in vocabulary:
