@@ -42,6 +42,8 @@ def rewritten(sentence):
     ("what I want is the red cup on the tray", "i want the red cup on the tray"),      # a cleft
     ("the first thing I need is the tray on the table", "i need the tray on the table"),
     ("where is the blue cup", "find the blue cup"),                                    # a question
+    ("check where the blue cup is", "find the blue cup"),
+    ("could you see if the cup is on the tray", "find the cup on the tray"),
     ("move the cup 2 the dining table", "move the cup to the dining table"),           # texting digits
     ("place the mug atop the tray", "place the mug on top of the tray"),               # a synonym
     ("move the blue cup, sorry I mean the yellow cup, to the table", "move the yellow cup to the table"),

@@ -271,12 +271,23 @@ def _questions(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
     words = draft.words
     asked = sorted(data.questions, key=lambda p: -len(p))
     for start in _clause_starts(words, lexicon):
+        while start < len(words) and _entry(lexicon, words, start)[1] == "IGNORED" and \
+                _match(words, start, tuple(asked)) is None:   # "could you see if ...": after the request
+            start += _entry(lexicon, words, start)[0]
         question = _match(words, start, tuple(asked))
         if question is None:
             continue
         said = data.questions[question].split()
+        rest = words[start + len(question):]
+        asked_if = question[-1] in ("where", "if", "whether")
+        if not asked_if and rest and rest[0].text in ("where", "if", "whether"):   # "could you see if ..."
+            rest, asked_if = rest[1:], True
+        if asked_if:   # "check where the cup is": the copula goes with it
+            copula = next((i for i, w in enumerate(rest) if w.text in COPULAS or w.text in PUNCTUATION), None)
+            if copula is not None and rest[copula].text in COPULAS:
+                rest = rest[:copula] + rest[copula + 1:]
         draft.notes.append(f"read {_said(words[start:start + len(question)])!r} as {' '.join(said)!r}")
-        draft.words = words[:start] + [Word(w, w, words[start].position) for w in said] + words[start + len(question):]
+        draft.words = words[:start] + [Word(w, w, words[start].position) for w in said] + rest
         return
 
 

@@ -47,9 +47,12 @@ clefts:                    # "what I want is the cup on the tray": a cleft's fra
 modals:                    # before a verb stating a goal: "the tray needs to end up on the table"
   [needs to, need to, has to, have to, should, must, ought to, is to, are to, is going to, are going to,
    will, would, gets to, get to, got to, is supposed to, are supposed to]
-questions:                 # a question that asks for a thing to be found: read as the request it makes
+questions:                 # a question that asks for a thing to be found: read as the request it makes (after
+                           # "where", "if", "whether" the copula after the thing goes: "check where the cup is")
   {where is: find, where are: find, where is my: find my, do you see: find, can you see: find,
-   could you see: find, can you spot: find, do you know where: find, where did i put: find, where did i leave: find}
+   could you see: find, can you spot: find, do you know where: find, where did i put: find, where did i leave: find,
+   check where: find, see where: find, find out where: find, look where: find, check if: find, see if: find,
+   check whether: find, see whether: find, find out if: find, find out whether: find, tell me where: find}
 closeness:                 # "the cup closest to you": a side said after the noun, seen from the robot
   [to you, to the robot, to yourself, from you, to me]
 openers:                   # a sentence's first word set off by a comma that only opens it: "Right, so, take ..."
