@@ -67,6 +67,16 @@ def rewritten(sentence):
     ("it would be nice if the cup were on the tray", "the cup should be on the tray"),
     ("move the red cup to the table and do the same with the blue cup",
      "move the red cup to the table and move the blue cup to the table"),              # a repeat
+    ("we are having guests soon, so please bring the cups", "please bring the cups"),  # a context
+    ("dinner is almost ready. set the table for two", "set the table for two"),
+    ("put the red cup on the tray so I can carry it later", "put the red cup on the tray"),   # a reason
+    ("step one, pick up the cup. step two, put it on the tray", "pick up the cup . put it on the tray"),
+    ("1. pick up the cup 2. put it on the tray", "pick up the cup . put it on the tray"),   # a list
+    ("task: find the tray", "find the tray"),
+    ("move the cup to the table, that would be great", "move the cup to the table"),   # a remark
+    ("pick up the cup with your gripper", "pick up the cup"),                          # the robot's own body
+    ("put the cup on the tray and when you are done take the tray to the table",
+     "put the cup on the tray and then take the tray to the table"),                   # a sequel
 ])
 def test_each_frame_is_rewritten(sentence, words):
     assert rewritten(sentence) == words
@@ -128,6 +138,10 @@ def test_a_sentence_the_strict_grammar_reads_is_not_rewritten():
     ("the first thing I need is the sugar on the tray", "sugar"),
     ("please put the cup in the sink when you get a second", "sink"),
     ("fill the yellow cup with coffee", "coffee"),             # known only before a noun ("coffee mug")
+    ("we are having guests soon, so please bring the forks", "forks"),   # a context dropped, the command not
+    ("put the red cup in the drawer so I can carry it later", "drawer"),
+    ("step one, open the cupboard", "cupboard"),
+    ("the fridge is empty, so put the cup in it", "fridge"),   # a context naming a thing is no context
 ])
 def test_an_unknown_content_word_is_a_refusal_that_names_it(sentence, word):
     with pytest.raises(SentenceError, match=f"'{word}'"):

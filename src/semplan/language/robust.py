@@ -44,6 +44,10 @@ class RobustWords:
     asides: frozenset[str]
     infinitives: tuple[Phrase, ...]
     repeats: tuple[Phrase, ...]
+    reasons: tuple[Phrase, ...]
+    sequels: tuple[Phrase, ...]
+    markers: tuple[Phrase, ...]
+    subjects: tuple[Phrase, ...]
 
 
 def _phrases(items: Sequence[object]) -> tuple[Phrase, ...]:
@@ -70,7 +74,9 @@ def robust_words() -> RobustWords:
         closeness=_phrases(data.get("closeness") or []),
         openers=frozenset(str(w) for w in data.get("openers") or []),
         asides=frozenset(str(w) for w in data.get("asides") or []),
-        infinitives=_phrases(data.get("infinitives") or []), repeats=_phrases(data.get("repeats") or []))
+        infinitives=_phrases(data.get("infinitives") or []), repeats=_phrases(data.get("repeats") or []),
+        reasons=_phrases(data.get("reasons") or []), sequels=_phrases(data.get("sequels") or []),
+        markers=_phrases(data.get("markers") or []), subjects=_phrases(data.get("subjects") or []))
 
 
 @dataclass
@@ -122,11 +128,114 @@ def rewrite(words: list[Word], lexicon: Lexicon, data: RobustWords) -> Draft:
     synonyms and texting digits, clefts, corrections said after their phrase, fillers and tails,
     conditions of politeness, request frames before the action verb, auxiliaries and particles."""
     draft = Draft(list(words), [])
-    for step in (_asides, _synonyms, _questions, _closeness, _clefts, _corrections, _fillers, _conditions,
+    for step in (_asides, _markers, _synonyms, _sequels, _reasons, _context, _remarks, _questions, _closeness, _clefts, _corrections, _fillers, _conditions,
                  _appositions, _frames, _passives, _modals, _infinitives, _commas, _pauses, _inner_words,
                  _auxiliaries, _repeats):
         step(draft, lexicon, data)
     return draft
+
+
+def _markers(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """"Step one, pick up the cup. Step two, ...", "Task: put ...", "1. pick up ... 2. put ...": a list's
+    marker before a step only says where the step begins."""
+    words = draft.words
+    out: list[Word] = []
+    i = 0
+    while i < len(words):
+        starts = not out or out[-1].text in PUNCTUATION
+        marker = _match(words, i, data.markers) if starts else None
+        after = i + len(marker) if marker else i + 1
+        if marker and after < len(words) and words[after].text in (":", ",", "."):
+            draft.notes.append(f"skipped {_said(words[i:after])!r}, a list's marker")
+            i = after + 1
+            continue
+        if words[i].text.isdigit() and i + 2 < len(words) and words[i + 1].text in (".", ")") and \
+                _is_verb(lexicon, words, i + 2):   # "1. pick up the cup 2. put it on the tray"
+            if out and out[-1].text not in PUNCTUATION:
+                out.append(Word(".", ".", words[i].position))
+            draft.notes.append(f"skipped {words[i].typed + words[i + 1].typed!r}, a list's marker")
+            i += 2
+            continue
+        out.append(words[i])
+        i += 1
+    draft.words = out
+
+
+def _to_clause_end(words: list[Word], i: int) -> int:
+    return next((k for k in range(i, len(words)) if words[k].text in PUNCTUATION), len(words))
+
+
+def _sequels(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """"when you're done with that, put ...": a clause saying the step before is done is "then"."""
+    words = draft.words
+    for i in range(len(words)):
+        sequel = _match(words, i, data.sequels)
+        if sequel is None:
+            continue
+        end = i + len(sequel)
+        while end < len(words) and words[end].text == ",":
+            end += 1
+        then = [Word("then", "then", words[i].position)] if i > 0 else []
+        said = _said(words[i:i + len(sequel)])
+        draft.notes.append(f"read {said!r} as 'then'" if then else f"skipped {said!r}")
+        draft.words = words[:i] + then + words[end:]
+        return
+
+
+def _reasons(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """"... so I can carry it later", "... because we are eating there": a reason or purpose said after
+    the command, to its clause's end, asks for nothing more."""
+    words = draft.words
+    for i in range(1, len(words)):
+        reason = _match(words, i, data.reasons)
+        if reason is None or _entry(lexicon, words, i)[0] > len(reason) or \
+                not any(_is_verb(lexicon, words, k) for k in range(i)):
+            continue
+        end = _to_clause_end(words, i)
+        draft.notes.append(f"skipped {_said(words[i:end])!r}, the reason given")
+        draft.words = words[:i] + words[end:]
+        return
+
+
+def _context(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """"We're having guests soon, so please bring the cups ...", "Dinner is almost ready. Could you set
+    the table?": a clause before the command that states a context (a subject, no imperative verb, no
+    thing of the scene) asks for nothing."""
+    words = draft.words
+    starts = _clause_starts(words, lexicon)
+    for start in starts[:-1]:
+        subject = _match(words, start, data.subjects)
+        end = _to_clause_end(words, start)
+        if subject is None or end >= len(words) or _is_verb(lexicon, words, start):
+            continue
+        inner = range(start, end)
+        if any(lexicon.entries.get(words[k].text, ("",))[0] in ("NOUN", "NAME", "COLOUR", "WANT", "GOES", "HAS")
+               for k in inner) or _is_verb(lexicon, words, start + len(subject)):
+            continue
+        if not any(_is_verb(lexicon, words, k) for k in range(end, len(words))):
+            continue
+        draft.notes.append(f"skipped {_said(words[start:end])!r}, a context that asks for nothing")
+        rest = end + 1
+        if rest < len(words) and words[rest].text == "so":   # ", so please bring ...": the context's "so"
+            rest += 1
+        draft.words = words[:start] + words[rest:]
+        return
+
+
+def _remarks(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """"..., that would be great", "..., if that's ok with you": a last clause of frame words only."""
+    words = draft.words
+    end = len(words)
+    while end and words[end - 1].text in PUNCTUATION:
+        end -= 1
+    comma = max((k for k in range(end) if words[k].text in PUNCTUATION), default=None)
+    if comma is None or comma == 0:
+        return
+    tail = words[comma + 1:end]
+    if tail and all(_frame_word(w.text, data) for w in tail) and not any(_is_verb(lexicon, words, k)
+                                                                        for k in range(comma + 1, end)):
+        draft.notes.append(f"skipped {_said(tail)!r}")
+        draft.words = words[:comma] + words[end:]
 
 
 def _asides(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:

@@ -11,7 +11,10 @@ fillers:                   # hedges, discourse markers and politeness the lexico
    be quick, quickly please, now please, before you do anything else, before anything else, first things first,
    first thing, to start, to start with, to begin with, start by, begin by, start off by, first off, for starters, do something for me and, do me a favour, do me a favor, do me a solid and,
    i need a hand, give me a hand, lend me a hand, any chance you could, any chance, time for you to, is it ok if you,
-   i am asking you nicely, nicely]
+   i am asking you nicely, nicely, do not forget, nice and, take care of, and that is it, that is it, that is all,
+   and that is all, that is all for now, i mean, with your gripper, with your hand, with your hands, with your arm,
+   using your arm, using your gripper, using your hand, by hand, with one hand, with the gripper, using the gripper,
+   with your robot arm, with your claw]
 tails:                     # words that end a command and add nothing there: "..., would you", "... then"
   [then, would you, will you, could you, can you, ok, okay, alright, thanks, thank you, please, right, yeah,
    if you would, for me, for me please, now, too, as well, and wait, and wait there, and wait here, then wait,
@@ -32,7 +35,8 @@ auxiliaries:               # before an action verb they add nothing: "after you 
 particles:                 # after a verb of motion and before a place: "go on over to the table"
   ["on", along, ahead, right, straight]
 synonyms:                  # words said for a word the lexicon knows
-  {atop: on top of, upon: "on", unto: onto, whichever: the, whatever: the, were: are, was: is}
+  {atop: on top of, upon: "on", unto: onto, whichever: the, whatever: the, were: are, was: is,
+   "that'd": that would, thatd: that would}
 digits:                    # texting: a digit before a determiner is the word it sounds like ("2 the table")
   {"2": to, "4": for}
 corrections:               # words that take back the noun phrase before them: "the red cup, sorry I mean the blue cup"
@@ -68,3 +72,17 @@ repeats:                   # "... and do the same with the blue cup": the comman
   [do the same with, do the same for, do the same to, the same with, the same for, same with, same for,
    same goes for, same thing with, same thing for, same again with, followed by, repeat that with, repeat with,
    repeat for, do that again with, do it again with, again with]
+reasons:                   # a clause giving the command's reason or purpose, after it (to the clause's end): nothing to do
+  [because, since, as we, as i, so i can, so that i can, so we can, so that we can, so i could, so that i could,
+   so they can, so that they can, so you can, so that you can, in order to, for when, so i will, so we will,
+   so it is ready, so that it is ready, for later, for dinner, for breakfast, for lunch]
+sequels:                   # a clause saying the step before is done: "when you're done with that, put ..." is "then put ..."
+  [when you are done with that, when you are done with it, when you are done, when you are finished with that,
+   when you are finished, once you are done with that, once you are done, once you are finished, once that is done,
+   after you are done, after that is done, when that is done, when done, once done, after that is finished]
+markers:                   # a list's markers before a step: "Step one, pick up ...", "Task: put ...", "1. pick up ..."
+  [your next task, your task, your first task, next task, first task, the task, task, step one, step two, step three,
+   step four, step 1, step 2, step 3, step 4, first step, next step, final step, last step, the first step,
+   the next step, the last step, number one, number two, part one, part two]
+subjects:                  # a clause that begins so and asks for nothing states a context: "We're having guests soon, ..."
+  [i, we, you, it, they, he, she, there, everyone, everybody, someone, dinner, lunch, breakfast, the food]
