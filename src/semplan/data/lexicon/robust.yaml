@@ -35,7 +35,7 @@ auxiliaries:               # before an action verb they add nothing: "after you 
 particles:                 # after a verb of motion and before a place: "go on over to the table"
   ["on", along, ahead, right, straight]
 synonyms:                  # words said for a word the lexicon knows
-  {atop: on top of, upon: "on", unto: onto, whichever: the, whatever: the, were: are, was: is,
+  {atop: on top of, upon: "on", unto: onto, whichever: the, whatever: the,
    "that'd": that would, thatd: that would}
 digits:                    # texting: a digit before a determiner is the word it sounds like ("2 the table")
   {"2": to, "4": for}
