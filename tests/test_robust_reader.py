@@ -77,6 +77,10 @@ def rewritten(sentence):
     ("pick up the cup with your gripper", "pick up the cup"),                          # the robot's own body
     ("put the cup on the tray and when you are done take the tray to the table",
      "put the cup on the tray and then take the tray to the table"),                   # a sequel
+    ("the cups all need to go on the tray", "all the cups need to go on the tray"),    # a floating quantifier
+    ("put a cup, doesn't matter which one, on the tray", "put a cup on the tray"),     # "n't", a remark
+    ("see if you can put the cup on the tray", "put the cup on the tray"),             # a frame, not a question
+    ("I said put the cup on the tray", "put the cup on the tray"),                     # an irregular frame verb
 ])
 def test_each_frame_is_rewritten(sentence, words):
     assert rewritten(sentence) == words

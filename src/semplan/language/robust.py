@@ -128,7 +128,7 @@ def rewrite(words: list[Word], lexicon: Lexicon, data: RobustWords) -> Draft:
     synonyms and texting digits, clefts, corrections said after their phrase, fillers and tails,
     conditions of politeness, request frames before the action verb, auxiliaries and particles."""
     draft = Draft(list(words), [])
-    for step in (_asides, _markers, _synonyms, _sequels, _reasons, _context, _remarks, _questions, _closeness, _clefts, _corrections, _fillers, _conditions,
+    for step in (_asides, _markers, _synonyms, _sequels, _reasons, _context, _remarks, _questions, _closeness, _floating, _clefts, _corrections, _fillers, _conditions,
                  _appositions, _frames, _passives, _modals, _infinitives, _commas, _pauses, _inner_words,
                  _auxiliaries, _repeats):
         step(draft, lexicon, data)
@@ -341,6 +341,8 @@ def _synonyms(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
     for i, w in enumerate(draft.words):
         nxt = draft.words[i + 1].text if i + 1 < len(draft.words) else ""
         full = data.synonyms.get(w.text) if w.text not in lexicon.entries else None
+        if full is None and w.text.endswith("n't") and len(w.text) > 4 and w.text not in lexicon.entries:
+            full = f"{w.text[:-3]} not"   # "doesn't", "hasn't": the contractions the lexicon does not list
         if full is None and w.text in data.digits and out and lexicon.entries.get(nxt, ("",))[0] in ("DET", "NAME"):
             full = data.digits[w.text]   # "move the cup 2 the table": no count stands before "the"
         if full is None:
@@ -384,8 +386,9 @@ def _questions(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
                 _match(words, start, tuple(asked)) is None:   # "could you see if ...": after the request
             start += _entry(lexicon, words, start)[0]
         question = _match(words, start, tuple(asked))
-        if question is None:
-            continue
+        filler = _match(words, start, data.fillers)
+        if question is None or (filler is not None and len(filler) > len(question)):
+            continue   # "see if you can put ...": a frame, not a question
         said = data.questions[question].split()
         rest = words[start + len(question):]
         asked_if = question[-1] in ("where", "if", "whether")
@@ -413,6 +416,28 @@ def _closeness(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
             continue
         draft.notes.append(f"read {_said(words[i - 1:i + 1 + len(near)])!r} as {words[i].typed + ' ' + words[i - 1].typed!r}")
         draft.words = words[:i - 1] + [words[i], words[i - 1]] + words[i + 1 + len(near):]
+        return
+
+
+FLOATING = ("all", "both", "each")
+
+
+def _floating(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """"the cups all need to go on the table": a quantifier after its noun is said before it."""
+    words = draft.words
+    for i in range(2, len(words)):
+        meaning = lexicon.entries.get(words[i - 1].text, ("", None))[1]
+        plural = lexicon.entries.get(words[i - 1].text, ("",))[0] == "NOUN" and isinstance(meaning, tuple) and meaning[1]
+        if words[i].text not in FLOATING or not plural or (i + 1 < len(words) and (
+                _noun(lexicon, words[i + 1].text) or lexicon.entries.get(words[i + 1].text, ("",))[0] in ("DET", "OF"))):
+            continue
+        d = i - 2
+        while d >= 0 and lexicon.entries.get(words[d].text, ("",))[0] in ("COLOUR", "ADJ", "MOD"):
+            d -= 1
+        if d < 0 or lexicon.entries.get(words[d].text, ("",))[0] != "DET":
+            continue
+        draft.notes.append(f"read {_said(words[d:i + 1])!r} as {words[i].typed + ' ' + _said(words[d:i])!r}")
+        draft.words = words[:d] + [words[i]] + words[d:i] + words[i + 1:]
         return
 
 
@@ -499,7 +524,8 @@ def _fillers(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
             skipped.append(_said(words[i:i + len(filler)]))
             i += len(filler)
             continue
-        out.append(words[i])
+        if not (words[i].text in PUNCTUATION and out and out[-1].text in PUNCTUATION):   # ", doesn't matter which,"
+            out.append(words[i])
         i += 1
     if skipped:
         draft.notes.append(f"skipped {', '.join(repr(s) for s in skipped)}")
@@ -689,8 +715,8 @@ def _lemma_in(word: str, lemmas: frozenset[str]) -> bool:
             stem = word[:-len(ending)]
             if {stem, stem + "e", stem[:-1]} & lemmas:
                 return True
-            return any(lemma in lemmas for forms in _lemmas(word).values() for lemma in forms)
-    return False
+            break
+    return any(lemma in lemmas for forms in _lemmas(word).values() for lemma in forms)   # "said": irregular
 
 
 INFLECTED = ("s", "ed", "ing", "ly")   # the endings of a form whose lemma may be known

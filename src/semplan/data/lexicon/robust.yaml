@@ -14,7 +14,9 @@ fillers:                   # hedges, discourse markers and politeness the lexico
    i am asking you nicely, nicely, do not forget, nice and, take care of, and that is it, that is it, that is all,
    and that is all, that is all for now, i mean, with your gripper, with your hand, with your hands, with your arm,
    using your arm, using your gripper, using your hand, by hand, with one hand, with the gripper, using the gripper,
-   with your robot arm, with your claw]
+   with your robot arm, with your claw, does not matter which, does not matter which one, it does not matter which,
+   it does not matter which one, no matter which, any one will do, any will do, whichever one, whichever you like,
+   whichever you want, your choice, your pick, see if you can, see whether you can, check if you can, try and]
 tails:                     # words that end a command and add nothing there: "..., would you", "... then"
   [then, would you, will you, could you, can you, ok, okay, alright, thanks, thank you, please, right, yeah,
    if you would, for me, for me please, now, too, as well, and wait, and wait there, and wait here, then wait,
@@ -27,7 +29,8 @@ function-words:            # closed-class words a request frame is made of ("I w
    good, lovely, helpful, wonderful, awesome, grand, cool, brilliant, chance, some]
 frame-verbs:               # lemmas of verbs that frame a request before its action verb
   [hope, wonder, want, need, like, love, wish, ask, think, guess, mind, appreciate, expect, request,
-   require, prefer, tell, let, help, say, mean, suppose, bet, care, figure, wait, try, plan, intend, trust]
+   require, prefer, tell, let, help, say, mean, suppose, bet, care, figure, wait, try, plan, intend, trust,
+   attempt, manage, remember, proceed, begin, start, continue, insist]
 subordinators:             # a clause that begins so and names nothing the scene has is a condition of politeness
   [if, when, whenever, unless, as long as, in case, provided]
 auxiliaries:               # before an action verb they add nothing: "after you have picked it up"
