@@ -81,6 +81,9 @@ def rewritten(sentence):
     ("put a cup, doesn't matter which one, on the tray", "put a cup on the tray"),     # "n't", a remark
     ("see if you can put the cup on the tray", "put the cup on the tray"),             # a frame, not a question
     ("I said put the cup on the tray", "put the cup on the tray"),                     # an irregular frame verb
+    ("I'm wondering whether you could put the cup on the tray", "put the cup on the tray"),
+    ("your job: get the cup onto the tray", "get the cup onto the tray"),
+    ("so what I need is for the cup to go on the tray", "so i need the cup on the tray"),
 ])
 def test_each_frame_is_rewritten(sentence, words):
     assert rewritten(sentence) == words

@@ -570,7 +570,7 @@ def _frames(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
         frame = words[start:k]
         wishing = any(_lemma_in(w.text, data.frame_verbs) or w.text in ("would", "could") for w in frame)
         if _is_verb(lexicon, words, k) or _unknown_verb(lexicon, words[k].text) or \
-                (wishing and frame[-1].text in ("if", "that")):
+                (wishing and frame[-1].text in ("if", "that", "whether")):
             if not wishing and all(lexicon.entries.get(w.text) for w in frame):
                 continue   # words the lexicon reads itself ("can you"): not the robust reader's to skip
             draft.notes.append(f"skipped {_said(frame)!r}, the request's frame")

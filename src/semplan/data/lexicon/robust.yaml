@@ -16,7 +16,9 @@ fillers:                   # hedges, discourse markers and politeness the lexico
    using your arm, using your gripper, using your hand, by hand, with one hand, with the gripper, using the gripper,
    with your robot arm, with your claw, does not matter which, does not matter which one, it does not matter which,
    it does not matter which one, no matter which, any one will do, any will do, whichever one, whichever you like,
-   whichever you want, your choice, your pick, see if you can, see whether you can, check if you can, try and]
+   whichever you want, your choice, your pick, see if you can, see whether you can, check if you can, try and,
+   be a star and, be a gem and, be an angel and, be a champ and, be a pal and, i reckon, i believe, i suppose,
+   i feel like, i figure, i would say]
 tails:                     # words that end a command and add nothing there: "..., would you", "... then"
   [then, would you, will you, could you, can you, ok, okay, alright, thanks, thank you, please, right, yeah,
    if you would, for me, for me please, now, too, as well, and wait, and wait there, and wait here, then wait,
@@ -26,11 +28,12 @@ function-words:            # closed-class words a request frame is made of ("I w
    do, does, did, am, is, are, was, were, be, been, being, have, has, had, really, just, very, too, much,
    also, maybe, perhaps, kindly, please, not, all, there, here, and, now, then, still, like, ever, actually,
    for, as, possible, able, willing, happy, glad, kind, ok, okay, probably, ready, free, going, by, nice, great,
-   good, lovely, helpful, wonderful, awesome, grand, cool, brilliant, chance, some]
+   good, lovely, helpful, wonderful, awesome, grand, cool, brilliant, chance, some, grateful, thankful, a, lot,
+   whether]
 frame-verbs:               # lemmas of verbs that frame a request before its action verb
   [hope, wonder, want, need, like, love, wish, ask, think, guess, mind, appreciate, expect, request,
    require, prefer, tell, let, help, say, mean, suppose, bet, care, figure, wait, try, plan, intend, trust,
-   attempt, manage, remember, proceed, begin, start, continue, insist]
+   attempt, manage, remember, proceed, begin, start, continue, insist, reckon, believe, feel]
 subordinators:             # a clause that begins so and names nothing the scene has is a condition of politeness
   [if, when, whenever, unless, as long as, in case, provided]
 auxiliaries:               # before an action verb they add nothing: "after you have picked it up"
@@ -50,7 +53,8 @@ clefts:                    # "what I want is the cup on the tray": a cleft's fra
   [what i want is, what i need is, what i would like is, what we want is, what we need is,
    what we would like is, all i want is, all i need is, what i would really like is, what i really want is, what i want you to do is, what i need you to do is,
    the first thing i need is, the first thing i want is, the thing i need is, the thing i want is,
-   the first thing i need you to do is, the first thing i want you to do is, the one thing i need is]
+   the first thing i need you to do is, the first thing i want you to do is, the one thing i need is,
+   what i need is for, what i want is for, what i would like is for, what we need is for]
 modals:                    # before a verb stating a goal: "the tray needs to end up on the table"
   [needs to, need to, has to, have to, should, must, ought to, is to, are to, is going to, are going to,
    will, would, gets to, get to, got to, is supposed to, are supposed to]
@@ -86,6 +90,7 @@ sequels:                   # a clause saying the step before is done: "when you'
 markers:                   # a list's markers before a step: "Step one, pick up ...", "Task: put ...", "1. pick up ..."
   [your next task, your task, your first task, next task, first task, the task, task, step one, step two, step three,
    step four, step 1, step 2, step 3, step 4, first step, next step, final step, last step, the first step,
-   the next step, the last step, number one, number two, part one, part two]
+   the next step, the last step, number one, number two, part one, part two, your job, the job, job, your chore,
+   chore, your mission, mission, the plan, plan, your orders, orders, request, the request]
 subjects:                  # a clause that begins so and asks for nothing states a context: "We're having guests soon, ..."
   [i, we, you, it, they, he, she, there, everyone, everybody, someone, dinner, lunch, breakfast, the food]
