@@ -149,6 +149,12 @@ def test_a_sentence_the_strict_grammar_reads_is_not_rewritten():
     ("put the red cup in the drawer so I can carry it later", "drawer"),
     ("step one, open the cupboard", "cupboard"),
     ("the fridge is empty, so put the cup in it", "fridge"),   # a context naming a thing is no context
+    ("I'm hungry, bring me a sandwich", "sandwich"),
+    ("the cups all need to go in the cupboard", "cupboard"),
+    ("put the red cup on the tray so the cat can't reach it", "cat"),
+    ("check where the keys are", "keys"),
+    ("could you see if the blue plate is on the kitchen table", "plate"),
+    ("I'd be grateful if you moved the chair to the dining table", "chair"),
 ])
 def test_an_unknown_content_word_is_a_refusal_that_names_it(sentence, word):
     with pytest.raises(SentenceError, match=f"'{word}'"):
