@@ -151,7 +151,7 @@ def test_a_sentence_the_strict_grammar_reads_is_not_rewritten():
     ("the fridge is empty, so put the cup in it", "fridge"),   # a context naming a thing is no context
     ("I'm hungry, bring me a sandwich", "sandwich"),
     ("the cups all need to go in the cupboard", "cupboard"),
-    ("put the red cup on the tray so the cat can't reach it", "cat"),
+    ("put the red cup on the tray so the cat can't reach it", "cat cannot"),   # unknown words said together
     ("check where the keys are", "keys"),
     ("could you see if the blue plate is on the kitchen table", "plate"),
     ("I'd be grateful if you moved the chair to the dining table", "chair"),

@@ -14,6 +14,7 @@ import json
 import operator
 import os
 import sqlite3
+import threading
 import time
 import uuid
 from collections.abc import Iterable
@@ -42,15 +43,18 @@ from sqlalchemy import (
 )
 from sqlalchemy.engine import Connection, Engine, make_url
 from sqlalchemy.exc import ArgumentError, IntegrityError, SQLAlchemyError
+from sqlalchemy.pool import NullPool
 
 from semplan.errors import SemplanError
-from semplan.limits import deep_stack
+from semplan.limits import OUTPUT_CHARS, deep_stack, output_exhausted
 from semplan.lisp.printer import to_string
 from semplan.lisp.types import Designator
 from semplan.plan.tasks import TaskNode, to_data
+from semplan.traces.statement import single_statement
 
 DEFAULT_URL = "sqlite:///semplan-runs.sqlite"
 QUERY_SECONDS = 30.0   # the default statement time limit of a read-only query
+QUERY_BYTES = 10_000_000   # the default bound on the text and bytes of a query's rows
 
 
 class StoreError(SemplanError):
@@ -58,6 +62,32 @@ class StoreError(SemplanError):
 
     def describe(self) -> str:
         return str(self)
+
+
+RESERVED_NAMES = ("latest",)   # a reference that means something else: the newest exploration
+MAX_NAME = 200                 # the explorations.name column's width; longer references are refused
+
+
+def check_name(name: str) -> None:
+    """A ``StoreError`` for a name an exploration cannot have: empty or blank, reserved (``latest``),
+    longer than ``MAX_NAME`` or holding control characters (they would reach a terminal raw)."""
+    if not name.strip():
+        raise StoreError(f"--name {name!r}: an exploration's name cannot be empty or blank")
+    if name.strip().lower() in RESERVED_NAMES:
+        raise StoreError(f"--name {name}: reserved ({name.strip().lower()} means the newest exploration); "
+                         f"choose another name")
+    if len(name) > MAX_NAME:
+        raise StoreError(f"--name: {len(name)} characters; an exploration's name is at most {MAX_NAME}")
+    bad = next((c for c in name if not c.isprintable()), None)
+    if bad is not None:
+        raise StoreError(f"--name {name!r}: holds the control character U+{ord(bad):04X}; names are printable text")
+
+
+def check_reference(ref: str) -> None:
+    """A ``StoreError`` for a reference (id, id prefix, name, ``latest``) no exploration can have."""
+    if len(ref) > MAX_NAME:
+        raise StoreError(f"exploration {ref[:40]!r}...: a reference of {len(ref)} characters; an id, id prefix "
+                         f"or name is at most {MAX_NAME}")
 
 
 def name_taken(name: str, key: str) -> StoreError:
@@ -117,11 +147,13 @@ events = Table(
 class TraceStore:
     """One database of runs (``readonly``: for questions, never written)."""
 
-    def __init__(self, url: str = DEFAULT_URL, *, readonly: bool = False) -> None:
+    def __init__(self, url: str = DEFAULT_URL, *, readonly: bool = False, wait: float = 60.0) -> None:
+        """``wait``: how long a read-only store waits for another process's lock (SQLite)."""
         self.url = url
         self.readonly = readonly
+        self._tidy = _wal_files_to_tidy(url) if readonly else None
         try:
-            self.engine: Engine = readonly_engine(url) if readonly else writable_engine(url)
+            self.engine: Engine = readonly_engine(url, wait) if readonly else writable_engine(url)
             if readonly:
                 if not inspect(self.engine).has_table("runs"):
                     raise StoreError(f"{url}: not a semplan trace store (it has no runs table)")
@@ -135,6 +167,8 @@ class TraceStore:
                            runs: int, name: str | None = None) -> str:
         """Register a new exploration and return its id; a ``name`` already taken is a ``StoreError``."""
         key = uuid.uuid4().hex[:12]
+        if name is not None:
+            check_name(name)
         try:
             with self.engine.begin() as conn:
                 if name is not None:
@@ -150,13 +184,29 @@ class TraceStore:
         return key
 
     def delete_exploration(self, key: str) -> None:
-        """Remove one exploration with its runs, tasks and events (only ``--overwrite`` asks for this)."""
+        """Remove one exploration with its runs, tasks and events (``--overwrite`` and ``semplan store rm``
+        ask for this; nothing else deletes)."""
         with self.engine.begin() as conn:
             ids = select(runs.c.id).where(runs.c.exploration == key)
             conn.execute(delete(tasks).where(tasks.c.run_id.in_(ids)))
             conn.execute(delete(events).where(events.c.run_id.in_(ids)))
             conn.execute(delete(runs).where(runs.c.exploration == key))
             conn.execute(delete(explorations).where(explorations.c.key == key))
+
+    def vacuum(self) -> int:
+        """Give the space of deleted rows back to the file system (SQLite's VACUUM, PostgreSQL's VACUUM);
+        the bytes the SQLite file shrank by (0 elsewhere)."""
+        size = self._file_size()
+        with self.engine.connect().execution_options(isolation_level="AUTOCOMMIT") as conn:
+            conn.exec_driver_sql("VACUUM")
+        return max(0, size - self._file_size())
+
+    def _file_size(self) -> int:
+        database = self.engine.url.database if self.engine.dialect.name == "sqlite" else None
+        try:
+            return os.path.getsize(database) if database and database != ":memory:" else 0
+        except OSError:
+            return 0
 
     def set_runs(self, key: str, runs_per_value: int) -> None:
         """Record that exploration ``key`` now asks for ``runs_per_value`` seeds (a resume may extend it)."""
@@ -196,8 +246,9 @@ class TraceStore:
             return dict(found._mapping) if found is not None else None
 
     def exploration_row(self, ref: str) -> dict[str, Any] | None:
-        """The exploration named ``ref``, or whose id is ``ref`` or starts with it (``latest``: the
-        newest); ``None`` if none or several match."""
+        """The exploration named ``ref`` exactly, or whose id is ``ref`` or starts with it (``latest``: the
+        newest); ``None`` if none or several match. ``%`` and ``_`` are themselves, never wildcards."""
+        check_reference(ref)
         with self.engine.connect() as conn:
             if ref == "latest":
                 query = select(explorations).order_by(explorations.c.created.desc()).limit(1)
@@ -205,7 +256,9 @@ class TraceStore:
                 named = conn.execute(select(explorations).where(explorations.c.name == ref)).first()
                 if named is not None:
                     return dict(named._mapping)
-                query = select(explorations).where(explorations.c.key.startswith(ref)).limit(2)
+                if not ref or not all(c in "0123456789abcdef" for c in ref):
+                    return None   # ids are lowercase hexadecimal
+                query = select(explorations).where(explorations.c.key.startswith(ref, autoescape=True)).limit(2)
             found = [dict(r._mapping) for r in conn.execute(query)]
             return found[0] if len(found) == 1 else None
 
@@ -244,35 +297,124 @@ class TraceStore:
             return [dict(r._mapping) for r in result]
 
     def query(self, sql: str, limit: int | None = None, params: dict[str, Any] | None = None,
-              seconds: float = QUERY_SECONDS) -> tuple[list[str], list[tuple]]:
-        """Run one statement (read-only when the store is); the column names and at most ``limit``
-        rows. A statement running past ``seconds`` is stopped with a ``StoreError``."""
+              seconds: float = QUERY_SECONDS, max_bytes: int = QUERY_BYTES) -> tuple[list[str], list[tuple]]:
+        """Run one statement (a second one is a ``StatementError`` at its place; on a read-only store it
+        runs in a read-only transaction it cannot end or alter); the column names and at most ``limit``
+        rows. Past ``seconds`` (running, waiting for a lock, or while its rows are drawn), or once its
+        rows hold more than ``max_bytes``, it is stopped with a ``StoreError``."""
+        sql = single_statement(sql, self.engine.dialect.name)
         deadline = time.monotonic() + seconds
+        ms = str(max(1, int(seconds * 1000)))
         with self.engine.connect() as conn:
-            if conn.dialect.name == "postgresql":   # read-only transactions: see readonly_engine
+            dialect = conn.dialect.name
+            raw: Any = conn.connection.dbapi_connection
+            if dialect == "postgresql":   # read-only transactions: see readonly_engine
                 # SET LOCAL takes no bound parameter; set_config(..., true) is the same, bound
-                conn.execute(text("SELECT set_config('statement_timeout', :ms, true)"),
-                             {"ms": str(max(1, int(seconds * 1000)))})
-            elif conn.dialect.name == "sqlite":
-                raw: Any = conn.connection.dbapi_connection   # sqlite3's connection
+                conn.execute(text("SELECT set_config('statement_timeout', :ms, true), "
+                                  "set_config('lock_timeout', :ms, true)"), {"ms": ms})
+            elif dialect == "sqlite":
                 raw.set_progress_handler(lambda: 1 if time.monotonic() > deadline else 0, 20000)
+                raw.setlimit(sqlite3.SQLITE_LIMIT_LENGTH, max(1000, min(max_bytes, 1_000_000_000)))
+                raw.execute(f"PRAGMA busy_timeout = {int(ms)}")
+            # a statement can lower its own session's timeouts for the statements that draw its rows (set_config
+            # in a row): the client cancels it at the deadline whatever the session says
+            watchdog = threading.Timer(seconds, raw.cancel) if dialect == "postgresql" else None
+            if watchdog is not None:
+                watchdog.daemon = True
+                watchdog.start()
             try:
-                result = conn.execute(text(sql), params or {})
+                # a server-side cursor on PostgreSQL: DECLARE takes one SELECT, sent by the extended
+                # protocol (one statement), and the rows come in batches
+                result = conn.execution_options(stream_results=True, max_row_buffer=200).execute(
+                    text(sql), params or {})
                 columns = list(result.keys())
-                rows = [tuple(r) for r in (result.fetchmany(limit) if limit else result.fetchall())]
+                rows = _draw(result, limit, deadline, seconds, max_bytes)
+                if self.readonly and dialect == "postgresql":
+                    _check_read_only(conn)
             except SQLAlchemyError as e:
-                if time.monotonic() > deadline or "canceling statement due to statement timeout" in str(e):
+                message = str(e)
+                stopped = ("due to statement timeout", "due to lock timeout", "due to user request", "interrupted")
+                if time.monotonic() > deadline or any(m in message for m in stopped):
                     raise StoreError(f"the query ran past its time limit of {seconds:g} s "
                                      f"(--timeout raises it)") from None
+                if "string or blob too big" in message:
+                    raise _too_big(max_bytes) from None
                 raise
             finally:
-                if conn.dialect.name == "sqlite":
+                if watchdog is not None:
+                    watchdog.cancel()
+                if dialect == "sqlite":
                     raw.set_progress_handler(None, 0)
                 conn.rollback()
             return columns, rows
 
     def close(self) -> None:
         self.engine.dispose()
+        if self._tidy is not None and any(Path(f"{self._tidy}{s}").exists() for s in ("-wal", "-shm")):
+            # a read-only connection to a WAL store leaves -wal and -shm behind (it may not checkpoint):
+            # closing one ordinary connection lets SQLite remove them, if no one else has the store open
+            try:
+                tidy = sqlite3.connect(self._tidy, timeout=1)
+                try:
+                    tidy.execute("SELECT COUNT(*) FROM sqlite_master").fetchall()
+                finally:
+                    tidy.close()
+            except sqlite3.Error:
+                pass
+
+
+def _wal_files_to_tidy(url: str) -> str | None:
+    """A SQLite store's path when it is in WAL mode and no -wal or -shm file is there yet (nobody has it
+    open): the files this process's read-only connection makes are then its own to have removed."""
+    try:
+        parsed = make_url(url)
+    except ArgumentError:
+        return None
+    database = parsed.database if parsed.get_backend_name() == "sqlite" else None
+    if not database or database == ":memory:" or database.startswith("file:"):
+        return None
+    path = Path(database).expanduser()
+    try:
+        with path.open("rb") as handle:
+            header = handle.read(20)
+    except OSError:
+        return None
+    wal_mode = len(header) == 20 and header[:16] == b"SQLite format 3\x00" and header[18] == 2
+    if not wal_mode or any(Path(f"{path}{s}").exists() for s in ("-wal", "-shm")):
+        return None
+    return str(path) if os.access(path, os.W_OK) and os.access(path.parent, os.W_OK) else None
+
+
+def _draw(result: Any, limit: int | None, deadline: float, seconds: float, max_bytes: int) -> list[tuple]:
+    """The result's rows, at most ``limit``, counted against ``max_bytes`` and the deadline as they come."""
+    rows: list[tuple] = []
+    size = 0
+    while limit is None or len(rows) < limit:
+        batch = result.fetchmany(200 if limit is None else min(200, limit - len(rows)))
+        if not batch:
+            break
+        for r in batch:
+            size += sum(len(v) if isinstance(v, str | bytes) else 8 for v in r)
+            if size > max_bytes:
+                raise _too_big(max_bytes)
+            rows.append(tuple(r))
+        if time.monotonic() > deadline:
+            raise StoreError(f"the query ran past its time limit of {seconds:g} s while its rows were read "
+                             f"(--timeout raises it)")
+    return rows
+
+
+def _too_big(max_bytes: int) -> StoreError:
+    return StoreError(f"the query's rows hold more than {max_bytes} bytes (--max-bytes raises it; "
+                      f"semplan export writes whole explorations)")
+
+
+def _check_read_only(conn: Connection) -> None:
+    """The session is still read-only after the statement (it cannot be: this is the check)."""
+    found = conn.exec_driver_sql("SELECT current_setting('transaction_read_only'), "
+                                 "current_setting('default_transaction_read_only')").first()
+    if found is None or tuple(found) != ("on", "on"):
+        raise StoreError("the query left the read-only transaction: its rows are not shown")
 
 
 def _insert_rows(conn: Connection, table: Table, run_id: int, rows: list[dict[str, Any]]) -> None:
@@ -310,7 +452,7 @@ def writable_engine(url: str) -> Engine:
         raise StoreError(f"{url}: no driver for this database: {_first_line(e)}") from None
 
 
-def readonly_engine(url: str) -> Engine:
+def readonly_engine(url: str, wait: float = 60.0) -> Engine:
     """An engine that cannot write: SQLite opened with ``mode=ro`` (a missing file is an error, not a
     new store); other databases through read-only transactions (see ``TraceStore.query``)."""
     try:
@@ -319,9 +461,19 @@ def readonly_engine(url: str) -> Engine:
         raise StoreError(f"{url}: not a database URL the store understands: {_first_line(e)}") from None
     if parsed.get_backend_name() != "sqlite":
         try:
-            engine = create_engine(url)
+            engine = create_engine(url, poolclass=NullPool)   # a session is never reused by another query
         except ImportError as e:
             raise StoreError(f"{url}: no driver for this database: {_first_line(e)}") from None
+
+        @event.listens_for(engine, "connect")
+        def _read_only_session(dbapi_connection: Any, record: Any) -> None:
+            if engine.dialect.name == "postgresql":   # every transaction of the session read-only
+                with dbapi_connection.cursor() as cursor:
+                    cursor.execute("SET SESSION CHARACTERISTICS AS TRANSACTION READ ONLY")
+                    cursor.execute(f"SET statement_timeout = {int(QUERY_SECONDS * 1000)}")
+                    cursor.execute(f"SET lock_timeout = {int(QUERY_SECONDS * 1000)}")
+                    cursor.execute("SET idle_in_transaction_session_timeout = 60000")
+                dbapi_connection.commit()
 
         @event.listens_for(engine, "begin")
         def _read_only(conn: Any) -> None:
@@ -337,7 +489,7 @@ def readonly_engine(url: str) -> Engine:
     uri = f"{path.resolve().as_uri()}?mode=ro"
 
     def connect() -> sqlite3.Connection:
-        return sqlite3.connect(uri, uri=True, timeout=60, check_same_thread=False)
+        return sqlite3.connect(uri, uri=True, timeout=wait, check_same_thread=False)
     return create_engine("sqlite://", creator=connect)
 
 
@@ -373,20 +525,34 @@ def _add_missing_columns(engine: Engine) -> None:
                     conn.execute(text(f'ALTER TABLE {table.name} ADD COLUMN "{column.name}" {kind}'))
 
 
-def task_rows(root: TaskNode) -> list[dict]:
+def task_rows(root: TaskNode, limit: int = OUTPUT_CHARS) -> list[dict]:
     """One row per node of a task tree (``tree_from_rows`` makes its JSON form of them again): its
     arguments printed and as JSON data; each list or designator the tree passes down many calls is
-    printed once."""
+    printed once, and counted against ``limit`` in every row it is stored in (more is ``Exhausted``,
+    the failure ``output-exhausted``: a run cannot store gigabytes of one shared list)."""
     texts: dict[int, str] = {}
     datas: dict[int, str] = {}
+    left = limit
 
     def once(value: Any, made: dict[int, str], make: Any) -> str:
+        nonlocal left
         if type(value) is not tuple and type(value) is not Designator:
-            return json.dumps(make(value))
-        key = id(value)   # lists and designators are immutable, and the tree keeps them alive
-        if key not in made:
-            made[key] = json.dumps(make(value))
-        return made[key]
+            text_ = json.dumps(make(value))
+        else:
+            key = id(value)   # lists and designators are immutable, and the tree keeps them alive
+            if key not in made:
+                made[key] = json.dumps(make(value))
+            text_ = made[key]
+        left -= len(text_)
+        if left < 0:
+            raise output_exhausted(limit, "the task tree's arguments are")
+        return text_
+
+    def printed(value: Any) -> str:
+        return to_string(value, limit=limit)
+
+    def data(value: Any) -> Any:
+        return to_data(value, limit)
 
     out = []
     with deep_stack():   # values as deeply nested as the printer allows
@@ -394,11 +560,11 @@ def task_rows(root: TaskNode) -> list[dict]:
             fail = node.failure.to_json() if node.failure is not None else None
             out.append({"node": node.id, "parent": node.parent.id if node.parent is not None else None,
                         "name": node.name, "kind": node.kind,
-                        "args": "[" + ", ".join(once(a, texts, to_string) for a in node.args) + "]",
+                        "args": "[" + ", ".join(once(a, texts, printed) for a in node.args) + "]",
                         "status": node.status, "failure": fail["type"] if fail else None,
                         "failure_args": json.dumps(fail["args"]) if fail else None,
                         "start": node.start, "end": node.end,
-                        "arg_values": "[" + ", ".join(once(a, datas, to_data) for a in node.args) + "]",
+                        "arg_values": "[" + ", ".join(once(a, datas, data) for a in node.args) + "]",
                         "outcome": node.outcome, "steps": node.steps})
     return out
 
