@@ -197,3 +197,9 @@ def test_a_robust_reading_runs_and_says_what_it_skipped():
 def test_a_robust_refusal_exits_2_naming_the_word():
     result = runner.invoke(app, ["run", "I was hoping you could put the spoon on the tray"])
     assert result.exit_code == 2 and "unknown word 'spoon'" in result.output
+
+
+def test_a_very_long_sentence_keeps_the_strict_refusal_of_its_length():
+    sentence = " ".join(["could you please put the red cup on the tray or something, thanks"] * 20)
+    with pytest.raises(SentenceError, match="semplan reads at most"):
+        parse(sentence, scene="kitchen")

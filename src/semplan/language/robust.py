@@ -20,6 +20,7 @@ from semplan.semspec.semspec import Semspec
 Phrase = tuple[str, ...]
 CONTENT = ("NOUN", "NAME", "COLOUR", "ADJ", "MOD", "NUM", "PERSON", "PART")   # what a dropped frame never holds
 MAX_REPAIRS = 12   # unknown words repaired (a lemma, a bare adverb) before the reader gives up
+MAX_WORDS = 160    # words (and marks) of a sentence the robust reader rewrites: its passes stay cheap
 
 
 @dataclass(frozen=True)
@@ -232,7 +233,7 @@ def _remarks(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
     if comma is None or comma == 0:
         return
     tail = words[comma + 1:end]
-    if tail and all(_frame_word(w.text, data) for w in tail) and not any(_is_verb(lexicon, words, k)
+    if tail and all(_frame_word(w.text, data, lexicon) for w in tail) and not any(_is_verb(lexicon, words, k)
                                                                         for k in range(comma + 1, end)):
         draft.notes.append(f"skipped {_said(tail)!r}")
         draft.words = words[:comma] + words[end:]
@@ -542,14 +543,14 @@ def _conditions(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
         end = next((k for k in range(start, len(words)) if words[k].text in PUNCTUATION), len(words))
         if end < len(words) or start > 0:
             inner = words[start:end]
-            if all(_frame_word(w.text, data) for w in inner):
+            if all(_frame_word(w.text, data, lexicon) for w in inner):
                 draft.notes.append(f"skipped {_said(inner)!r}")
                 draft.words = words[:start] + words[end + 1:]
                 return
 
 
-def _frame_word(word: str, data: RobustWords) -> bool:
-    return word in data.function_words or _lemma_in(word, data.frame_verbs)
+def _frame_word(word: str, data: RobustWords, lexicon: Lexicon) -> bool:
+    return word in data.function_words or _lemma_in(word, data.frame_verbs, lexicon)
 
 
 COPULAS = ("is", "are", "was", "were", "be")
@@ -562,13 +563,13 @@ def _frames(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
     words = draft.words
     for start in reversed(_clause_starts(words, lexicon)):
         k = start
-        while k < len(words) and (not _is_verb(lexicon, words, k) or _going(words, k, data)) and \
-                (_frame_word(words[k].text, data) or _adverb(lexicon, words[k].text)):
+        while k < len(words) and (not _is_verb(lexicon, words, k) or _going(words, k, data, lexicon)) and \
+                (_frame_word(words[k].text, data, lexicon) or _adverb(lexicon, words[k].text)):
             k += 1
         if k == start or k >= len(words):
             continue
         frame = words[start:k]
-        wishing = any(_lemma_in(w.text, data.frame_verbs) or w.text in ("would", "could") for w in frame)
+        wishing = any(_lemma_in(w.text, data.frame_verbs, lexicon) or w.text in ("would", "could") for w in frame)
         if _is_verb(lexicon, words, k) or _unknown_verb(lexicon, words[k].text) or \
                 (wishing and frame[-1].text in ("if", "that", "whether")):
             if not wishing and all(lexicon.entries.get(w.text) for w in frame):
@@ -584,10 +585,10 @@ def _frames(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
     draft.words = words
 
 
-def _going(words: list[Word], k: int, data: RobustWords) -> bool:
+def _going(words: list[Word], k: int, data: RobustWords, lexicon: Lexicon) -> bool:
     """"you are going to want to move ...": "going to" before more of the frame is part of it."""
     return words[k].text == "going" and k + 2 < len(words) and words[k + 1].text == "to" and \
-        _frame_word(words[k + 2].text, data)
+        _frame_word(words[k + 2].text, data, lexicon)
 
 
 def _adverb(lexicon: Lexicon, word: str) -> bool:
@@ -703,9 +704,9 @@ def _lemmas(word: str) -> dict[str, tuple[str, ...]]:
     return dict(lemminflect.getAllLemmas(word))
 
 
-def _lemma_in(word: str, lemmas: frozenset[str]) -> bool:
+def _lemma_in(word: str, lemmas: frozenset[str], lexicon: Lexicon) -> bool:
     """Whether ``word`` is a form of one of ``lemmas`` ("hoping" of "hope"), by regular endings (no
-    library needed), then by lemminflect for a word that ends so but is irregular."""
+    library needed), then, for a word the lexicon does not know, by lemminflect ("said" of "say")."""
     if word in lemmas:
         return True
     if not word.isalpha() or len(word) < 4:
@@ -716,6 +717,8 @@ def _lemma_in(word: str, lemmas: frozenset[str]) -> bool:
             if {stem, stem + "e", stem[:-1]} & lemmas:
                 return True
             break
+    if word in lexicon._vocabulary():   # a word the lexicon has ("thanks", "wants"): regular, or no frame verb
+        return False
     return any(lemma in lemmas for forms in _lemmas(word).values() for lemma in forms)   # "said": irregular
 
 
@@ -769,6 +772,8 @@ def robust_readings(sentence: str, lexicon: Lexicon, readings: Callable[[Reading
     unknown content word) or why its rewritten sentence has no reading. Nothing rewritten: no readings."""
     data = robust_words()
     words, _ = expand(words_of(sentence), lexicon.contractions)
+    if len(words) > MAX_WORDS:
+        return []   # the strict reader's refusal of a sentence this long stands
     draft = rewrite(words, lexicon, data)
     changed = [w.text for w in draft.words] != [w.text for w in words]
     for _ in range(MAX_REPAIRS):
