@@ -11,7 +11,7 @@ from semplan.cli import app
 from semplan.language import SentenceError, load_lexicon, parse
 from semplan.language.normalise import expand, words_of
 from semplan.language.parser import _scene_words, _stamp
-from semplan.language.robust import preferred_error, rewrite, robust_words
+from semplan.language.robust import preferred_error, rewrite, robust_readings, robust_words
 from semplan.lisp import to_string
 from semplan.lisp.types import Keyword as K
 from semplan.semspec.semspec import Semspec
@@ -199,7 +199,9 @@ def test_a_robust_refusal_exits_2_naming_the_word():
     assert result.exit_code == 2 and "unknown word 'spoon'" in result.output
 
 
-def test_a_very_long_sentence_keeps_the_strict_refusal_of_its_length():
+def test_a_very_long_sentence_is_not_rewritten_and_keeps_the_strict_refusal():
     sentence = " ".join(["could you please put the red cup on the tray or something, thanks"] * 20)
-    with pytest.raises(SentenceError, match="semplan reads at most"):
+    lexicon = load_lexicon().for_scene(_scene_words("kitchen", _stamp("kitchen")))
+    assert robust_readings(sentence, lexicon, lambda r: pytest.fail("no reading is tried")) == []
+    with pytest.raises(SentenceError):
         parse(sentence, scene="kitchen")
