@@ -153,11 +153,11 @@ class Lexicon:
             value = data.get(name) or []
             if not isinstance(value, list):
                 raise SentenceError(f"{source}: {name}: expected a list")
-            for item in value:
-                if isinstance(item, bool) or item is None:
-                    raise SentenceError(f"{source}: {name}: {item!r} is how YAML reads an unquoted yes, no, on, "
-                                        f"off or an empty item: quote the word (\"no\")")
-                _scalar(source, name, item, item)
+            for word in value:
+                _scalar(source, name, word, word)
+                if isinstance(word, bool):
+                    raise SentenceError(f"{source}: {name}: {word!r} is how YAML reads an unquoted yes, no, on or "
+                                        f"off: quote the word (\"no\")")
             return value
 
         try:
@@ -638,8 +638,8 @@ def _late_exceptions(tokens: list[Token]) -> list[Token]:
             end += 1
         if end == e + 1 or (end < len(tokens) and tokens[end].category != "AND"):
             continue
-        verb = max((i for i in range(e) if tokens[i].category.startswith("VERB_")), default=None)
-        place = next((i for i in range(verb + 1, e) if tokens[i].category in PLACE_WORDS), None) if verb is not None else None
+        verb = max((i for i in range(e) if tokens[i].category.startswith("VERB_")), default=-1)
+        place = next((i for i in range(verb + 1, e) if tokens[i].category in PLACE_WORDS), None) if verb >= 0 else None
         if place is None or place == verb + 1 or tokens[place - 1].category not in ("NOUN", "NAME", "COLOUR"):
             continue
         return [*tokens[:place], *tokens[e:end], *tokens[place:e], *tokens[end:]]

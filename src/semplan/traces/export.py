@@ -1,22 +1,33 @@
 """Exporting an exploration: every row of its runs (or tasks, or events) with typed columns, as CSV,
-JSON lines or Parquet, for analysis outside semplan."""
+JSON lines or Parquet, for analysis outside semplan.
+
+Rows are read and written in batches, so memory stays flat however many there are: CSV and JSON
+lines are streamed; Parquet is written a record batch at a time, each column of the type a
+whole-table conversion would give it (see ``_write_parquet``). A file is written beside its
+target and renamed onto it when complete (``semplan.outputs``), so a failed export leaves the
+target as it was."""
 
 from __future__ import annotations
 
 import csv
 import io
 import json
-from collections.abc import Iterator
+from collections.abc import Callable, Iterable, Iterator
 from datetime import datetime
+from itertools import islice
 from pathlib import Path
 from typing import IO, Any, TextIO
 
+from sqlalchemy import func, select
+
 from semplan.errors import SemplanError
 from semplan.outputs import open_output, replacing
-from semplan.traces.store import TraceStore
+from semplan.traces.store import TraceStore, events, runs, trees
 
 FORMATS = ("csv", "jsonl", "parquet")
 TABLES = ("runs", "tasks", "events")
+BATCH = 20_000   # rows per Parquet record batch
+Progress = Callable[[int], None]   # called with the number of rows written so far
 
 # columns stored as JSON text that are exported as the data they hold
 JSON_COLUMNS = {
@@ -31,57 +42,115 @@ class ExportError(SemplanError, ValueError):
 
 
 def exploration_records(store: TraceStore, key: str, table: str = "runs") -> list[dict[str, Any]]:
-    """Every row of ``table`` for exploration ``key``, JSON columns decoded, dates as ISO text."""
+    """Every row of ``table`` for exploration ``key``, JSON columns decoded, dates as ISO text
+    (``iter_records`` streams them)."""
+    return list(iter_records(store, key, table))
+
+
+def iter_records(store: TraceStore, key: str, table: str = "runs") -> Iterator[dict[str, Any]]:
+    """The rows of ``exploration_records``, read from the store in batches."""
     if table not in TABLES:
         raise ExportError(f"unknown table {table!r}: expected one of {', '.join(TABLES)}")
+    json_columns = JSON_COLUMNS[table]
     if table == "runs":
-        rows = store.rows(key)
+        rows: Iterable[dict[str, Any]] = store.iter_rows(key)
+    elif table == "tasks":
+        rows = (row for _, task_list in store.iter_tasks(key) for row in task_list)
     else:
-        by_run = store.exploration_tasks(key) if table == "tasks" else store.exploration_events(key)
-        rows = [row for run_id in sorted(by_run) for row in by_run[run_id]]
-    return [_typed(row, JSON_COLUMNS[table]) for row in rows]
+        rows = store.iter_events(key)
+    decoded: dict[str, Any] = {}   # a text many rows repeat (a run's arguments) is decoded once
+    for row in rows:
+        if len(decoded) > 20_000:
+            decoded.clear()
+        yield _typed(row, json_columns, decoded)
 
 
-def _typed(row: dict[str, Any], json_columns: tuple[str, ...]) -> dict[str, Any]:
+def count_records(store: TraceStore, key: str, table: str = "runs") -> int:
+    """How many rows ``iter_records`` gives (for progress)."""
+    ids = select(runs.c.id).where(runs.c.exploration == key)
+    if table == "runs":
+        query = select(func.count()).select_from(runs).where(runs.c.exploration == key)
+    elif table == "events":
+        query = select(func.count()).select_from(events).where(events.c.run_id.in_(ids))
+    elif store.packed:
+        query = select(func.coalesce(func.sum(trees.c.nodes), 0)).where(trees.c.run_id.in_(ids),
+                                                                      trees.c.data.is_not(None))
+    else:
+        from semplan.traces.store import tasks  # noqa: PLC0415 - the old table, only here
+        query = select(func.count()).select_from(tasks).where(tasks.c.run_id.in_(ids))
+    with store.engine.connect() as conn:
+        return int(conn.execute(query).scalar() or 0)
+
+
+def _typed(row: dict[str, Any], json_columns: tuple[str, ...], decoded: dict[str, Any] | None = None) -> dict[str, Any]:
+    """``row`` with its JSON columns decoded (through ``decoded``, texts already decoded: the values
+    are shared, and only read) and dates as ISO text."""
     out = {}
     for name, value in row.items():
         if name in json_columns and isinstance(value, str):
-            try:
-                value = json.loads(value)
-            except ValueError:
-                pass
+            if decoded is not None and value in decoded:
+                value = decoded[value]
+            else:
+                try:
+                    loaded = json.loads(value)
+                except ValueError:
+                    loaded = value
+                if decoded is not None:
+                    decoded[value] = loaded
+                value = loaded
         elif isinstance(value, datetime):
             value = value.isoformat()
         out[name] = value
     return out
 
 
-def write_export(records: list[dict[str, Any]], fmt: str, target: Path | TextIO) -> None:
-    """Write ``records`` as ``fmt`` to a path or (csv, jsonl) an open text stream."""
+def write_export(records: Iterable[dict[str, Any]] | Callable[[], Iterable[dict[str, Any]]], fmt: str,
+                 target: Path | TextIO, progress: Progress | None = None) -> int:
+    """Write ``records`` as ``fmt`` to a path or (csv, jsonl) an open text stream; the number of rows.
+    Parquet may read the rows again (see ``_write_parquet``): give a function that returns them anew
+    (a list also does)."""
     if fmt not in FORMATS:
         raise ExportError(f"unknown format {fmt!r}: expected one of {', '.join(FORMATS)}")
     if fmt == "parquet":
         if not isinstance(target, Path):
             raise ExportError("parquet is written to a file: give -o FILE.parquet")
-        _write_parquet(records, target)
-        return
+        again = records if callable(records) else (lambda: records)
+        with replacing(target) as temporary:   # whole, or not at all
+            return _write_parquet(again, temporary, progress)
+    rows = records() if callable(records) else records
     if isinstance(target, Path):
         with open_output(target, "w", encoding="utf-8", newline="") as handle:   # whole, or not at all
-            _write_text(records, fmt, handle)
-    else:
-        _write_text(records, fmt, target)
+            return _write_text(rows, fmt, handle, progress)
+    return _write_text(rows, fmt, target, progress)
 
 
-def _write_text(records: list[dict[str, Any]], fmt: str, handle: TextIO | IO[Any]) -> None:
+def _write_text(records: Iterable[dict[str, Any]], fmt: str, handle: TextIO | IO[Any],
+                progress: Progress | None = None) -> int:
+    count = 0
     if fmt == "jsonl":
         for record in records:
             handle.write(json.dumps(record, sort_keys=False) + "\n")
-        return
-    columns = list(records[0]) if records else []
+            count += 1
+            if progress is not None and count % 1000 == 0:
+                progress(count)
+        if progress is not None:
+            progress(count)
+        return count
     writer = csv.writer(handle)
-    writer.writerow(columns)
-    for record in records:   # lists and objects as JSON text in their cell; numbers as numbers
-        writer.writerow([_cell(record[c]) for c in columns])
+    columns: list[str] | None = None
+    for record in records:
+        if columns is None:
+            columns = list(record)
+            writer.writerow(columns)
+        writer.writerow([_cell(record[c]) for c in columns])   # lists and objects as JSON text; numbers as numbers
+        count += 1
+        if progress is not None and count % 1000 == 0:
+            progress(count)
+    if columns is None:
+        writer.writerow([])
+    if progress is not None:
+        progress(count)
+    return count
 
 
 def _cell(value: Any) -> Any:
@@ -92,29 +161,102 @@ def _cell(value: Any) -> Any:
     return value
 
 
-def _write_parquet(records: list[dict[str, Any]], path: Path) -> None:
-    """Parquet with lists as list columns; nested objects (task arguments, parameters) as JSON text."""
+def _batches(records: Iterable[dict[str, Any]], size: int) -> Iterator[list[dict[str, Any]]]:
+    it = iter(records)
+    while batch := list(islice(it, size)):
+        yield batch
+
+
+class _Wider(Exception):
+    """A batch whose values need a wider column type than the batches written before it."""
+
+
+def _write_parquet(records: Callable[[], Iterable[dict[str, Any]]], path: Path, progress: Progress | None) -> int:
+    """Parquet with lists as list columns; nested objects (task arguments, parameters) and columns of
+    mixed shapes as JSON text, each column's type the one a conversion of all its values at once
+    gives. The rows are written a record batch at a time, each column typed as the batches so far
+    say; a batch that needs a wider type (a column empty so far, numbers that turn fractional, shapes
+    that turn mixed) starts the file again with it, so a few early passes may be cut short."""
     import pyarrow as pa  # noqa: PLC0415 - large: loaded only for parquet
-    import pyarrow.parquet as pq  # noqa: PLC0415 - as above
 
-    columns = list(records[0]) if records else []
-    data: dict[str, list] = {c: [] for c in columns}
-    for record in records:
-        for c in columns:
-            data[c].append(record[c])
-    arrays = {}
-    for c, values in data.items():
+    types: dict[str, Any] = {}     # column -> its Arrow type so far (None: JSON text)
+    while True:
         try:
-            arrays[c] = pa.array(values)
-        except (pa.ArrowInvalid, pa.ArrowTypeError):   # mixed shapes: JSON text keeps them exact
-            arrays[c] = pa.array([None if v is None else json.dumps(v) for v in values], type=pa.string())
-        if pa.types.is_struct(arrays[c].type):
-            arrays[c] = pa.array([None if v is None else json.dumps(v) for v in values], type=pa.string())
-    with replacing(path) as temporary:   # whole, or not at all
-        pq.write_table(pa.table(arrays) if arrays else pa.table({}), temporary)
+            return _parquet_pass(pa, records(), path, types, progress)
+        except _Wider:
+            continue
 
 
-def iter_lines(records: list[dict[str, Any]], fmt: str) -> Iterator[str]:
+def _parquet_pass(pa: Any, records: Iterable[dict[str, Any]], path: Path, types: dict[str, Any],
+                  progress: Progress | None) -> int:
+    import pyarrow.parquet as pq  # noqa: PLC0415 - large: loaded only for parquet
+
+    writer: Any = None
+    count = 0
+    try:
+        for batch in _batches(records, BATCH):
+            columns = list(batch[0])
+            arrays = [_column(pa, c, [r[c] for r in batch], types, written=writer is not None) for c in columns]
+            schema = pa.schema([pa.field(c, a.type) for c, a in zip(columns, arrays, strict=True)])
+            if writer is None:
+                writer = pq.ParquetWriter(path, schema)
+            writer.write_batch(pa.RecordBatch.from_arrays(arrays, schema=schema))
+            count += len(batch)
+            if progress is not None:
+                progress(count)
+        if writer is None:
+            pq.write_table(pa.table({}), path)
+        return count
+    finally:
+        if writer is not None:
+            writer.close()
+
+
+def _column(pa: Any, name: str, values: list[Any], types: dict[str, Any], written: bool) -> Any:
+    """One batch's column as an Arrow array of the column's type so far, widening it (and raising
+    ``_Wider`` when batches of the narrower type were already written)."""
+    if name in types and types[name] is None:
+        return _json_texts(pa, values)
+    known = types.get(name)
+    array = _arrow_array(pa, values)
+    found = None if array is None else array.type
+    if found is not None and (found == known or (known is not None and pa.types.is_null(found))):
+        return array if found == known else pa.array(values, type=known)
+    if found is None:
+        wider = None
+    elif known is None or pa.types.is_null(known):
+        wider = found
+    else:
+        try:
+            wider = pa.unify_schemas([pa.schema([(name, known)]), pa.schema([(name, found)])],
+                                     promote_options="permissive").field(name).type
+        except (pa.ArrowInvalid, pa.ArrowTypeError):
+            wider = None
+    had = name in types
+    types[name] = wider
+    if had and written and wider != known:
+        raise _Wider(name)
+    if wider is None:
+        return _json_texts(pa, values)
+    return array if wider == found else pa.array(values, type=wider)
+
+
+def _json_texts(pa: Any, values: list[Any]) -> Any:
+    texts: dict[int, str] = {}   # a value many rows share is written once (all are alive here)
+    return pa.array([None if v is None else texts.get(id(v)) or texts.setdefault(id(v), json.dumps(v))
+                     for v in values], type=pa.string())
+
+
+def _arrow_array(pa: Any, values: list[Any]) -> Any:
+    """``pa.array(values)``; ``None`` for values only JSON text keeps exact (mixed shapes, or objects)."""
+    try:
+        array = pa.array(values)
+    except (pa.ArrowInvalid, pa.ArrowTypeError, OverflowError):
+        return None
+    return None if pa.types.is_struct(array.type) else array
+
+
+def iter_lines(records: Iterable[dict[str, Any]], fmt: str) -> Iterator[str]:
     """The export as text lines (csv, jsonl), for printing."""
     buffer = io.StringIO()
     _write_text(records, fmt, buffer)
