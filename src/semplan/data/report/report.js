@@ -30,8 +30,10 @@ document.getElementById('source').textContent = D.source;
 // statistics
 (function () {
   const s = document.getElementById('stats'), c = D.contrast;
-  const st = Object.entries(D.totals.status).map(([k, n]) => `${n} ${k}`).join(', ');
-  s.appendChild(el('p', {}, `${D.totals.reached} of ${D.totals.runs} runs reached the goal (${st}).`));
+  const st = Object.entries(D.totals.status).map(([k, n]) => `${n} ${k}`).join(', '), t = D.totals;
+  s.appendChild(el('p', {}, t.judged_by === 'request'
+    ? `${t.reached} of ${t.runs} runs did what was asked; ${t.scene_goal} reached the scene's goal (${st}).`
+    : `${t.reached} of ${t.runs} runs reached the goal (${st}).`));
   if (c && c.a_summary && c.b_summary && c.welch && c.welch.p !== null && c.welch.p !== undefined) {
     s.appendChild(el('p', {id: 'contrast'}, `${c.b} − ${c.a} = ${c.difference >= 0 ? '+' : ''}${f1(c.difference)} m ` +
       `(${c.a}: ${f1(c.a_summary.mean)} m, n = ${c.a_summary.count}; ${c.b}: ${f1(c.b_summary.mean)} m, n = ${c.b_summary.count}). ` +
@@ -171,7 +173,8 @@ async function choose(id) {
   document.querySelectorAll('#runs tr.chosen').forEach(tr => tr.classList.remove('chosen'));
   const tr = document.querySelector(`#runs tr[data-run="${id}"]`); if (tr) tr.classList.add('chosen');
   document.getElementById('run-title').textContent = `run ${run.id}, seed ${run.seed}: ${run.distance === null ? '-' : run.distance.toFixed(2) + ' m'}, ` +
-    `tray loads ${run.pattern || '-'}, goal ${run.goal_satisfied}/${run.goal_total}` + (run.failure ? `, failed: ${run.failure}` : '');
+    `tray loads ${run.pattern || '-'}, goal ${run.goal_satisfied}/${run.goal_total}` +
+    (run.request_total !== null && run.request_total !== undefined ? `, asked ${run.request_satisfied}/${run.request_total}` : '') + (run.failure ? `, failed: ${run.failure}` : '');
   drawMap(run);
   const box = document.getElementById('tree'); box.textContent = 'unpacking the task tree...';
   const t = (await trees())[String(id)];
@@ -183,3 +186,24 @@ if (location.hash === '#selftest') {
   const first = document.querySelector('#runs tbody tr');
   if (first) first.dispatchEvent(new MouseEvent('click', {bubbles: true}));
 }
+
+// a study's history and parameter importances (semplan report --study NAME)
+(function () {
+  const o = D.optimization;
+  if (!o) return;
+  const s = el('section', {id: 'optimization'});
+  s.appendChild(el('h2', {}, `study ${o.study}: ${o.trials} trials, ${o.metric}`));
+  s.appendChild(el('p', {}, 'space: ' + o.space.join(' ') + (o.best ? '; best: ' +
+    Object.entries(o.best).map(([k, v]) => `${k} = ${typeof v === 'number' ? +v.toFixed(3) : v}`).join(', ') : '')));
+  if (o.plot) s.appendChild(el('img', {src: 'data:image/png;base64,' + o.plot, alt: 'the optimization history',
+                                       style: 'max-width: 100%'}));
+  const t = el('table'), head = el('tr');
+  for (const h of ['parameter', 'importance']) head.appendChild(el('th', {}, h));
+  t.appendChild(head);
+  for (const [k, v] of Object.entries(o.importances || {})) {
+    const tr = el('tr'); tr.appendChild(el('td', {}, k)); tr.appendChild(el('td', {}, v.toFixed(3))); t.appendChild(tr);
+  }
+  s.appendChild(el('p', {}, 'parameter importances (Optuna, over the finished trials):'));
+  s.appendChild(t);
+  document.body.insertBefore(s, document.body.children[1] || null);
+})();
