@@ -706,7 +706,7 @@ def _lemmas(word: str) -> dict[str, tuple[str, ...]]:
 
 def _lemma_in(word: str, lemmas: frozenset[str], lexicon: Lexicon) -> bool:
     """Whether ``word`` is a form of one of ``lemmas`` ("hoping" of "hope"), by regular endings (no
-    library needed), then, for a word the lexicon does not know, by lemminflect ("said" of "say")."""
+    library needed: frames are read on every robust pass)."""
     if word in lemmas:
         return True
     if not word.isalpha() or len(word) < 4:
@@ -717,9 +717,7 @@ def _lemma_in(word: str, lemmas: frozenset[str], lexicon: Lexicon) -> bool:
             if {stem, stem + "e", stem[:-1]} & lemmas:
                 return True
             break
-    if word in lexicon._vocabulary():   # a word the lexicon has ("thanks", "wants"): regular, or no frame verb
-        return False
-    return any(lemma in lemmas for forms in _lemmas(word).values() for lemma in forms)   # "said": irregular
+    return False   # irregular forms ("said") are listed with the frame verbs: no library load for a frame
 
 
 INFLECTED = ("s", "ed", "ing", "ly")   # the endings of a form whose lemma may be known

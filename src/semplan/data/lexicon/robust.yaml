@@ -33,7 +33,8 @@ function-words:            # closed-class words a request frame is made of ("I w
 frame-verbs:               # lemmas of verbs that frame a request before its action verb
   [hope, wonder, want, need, like, love, wish, ask, think, guess, mind, appreciate, expect, request,
    require, prefer, tell, let, help, say, mean, suppose, bet, care, figure, wait, try, plan, intend, trust,
-   attempt, manage, remember, proceed, begin, start, continue, insist, reckon, believe, feel]
+   attempt, manage, remember, proceed, begin, start, continue, insist, reckon, believe, feel,
+   said, thought, meant, told, felt, figured, hoped, wanted, needed, asked, wondered, began, let]   # irregular and past forms: no library needed
 subordinators:             # a clause that begins so and names nothing the scene has is a condition of politeness
   [if, when, whenever, unless, as long as, in case, provided]
 auxiliaries:               # before an action verb they add nothing: "after you have picked it up"
