@@ -29,7 +29,7 @@ def notes(sentence):
 
 
 def rewritten(sentence):
-    lexicon = load_lexicon().for_scene(_scene_words("kitchen", _stamp("kitchen")))
+    lexicon = load_lexicon().reading_scene(_scene_words("kitchen", _stamp("kitchen")))
     words, _ = expand(words_of(sentence), lexicon.contractions)
     return " ".join(w.text for w in rewrite(words, lexicon, robust_words()).words)
 
@@ -201,7 +201,7 @@ def test_a_robust_refusal_exits_2_naming_the_word():
 
 def test_a_very_long_sentence_is_not_rewritten_and_keeps_the_strict_refusal():
     sentence = " ".join(["could you please put the red cup on the tray or something, thanks"] * 20)
-    lexicon = load_lexicon().for_scene(_scene_words("kitchen", _stamp("kitchen")))
+    lexicon = load_lexicon().reading_scene(_scene_words("kitchen", _stamp("kitchen")))
     assert robust_readings(sentence, lexicon, lambda r: pytest.fail("no reading is tried")) == []
     with pytest.raises(SentenceError):
         parse(sentence, scene="kitchen")

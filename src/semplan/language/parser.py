@@ -259,7 +259,7 @@ def parse(sentence: str, lexicon: Lexicon | None = None, *, lexicon_file: str | 
     if scene is not None:
         if isinstance(scene, str | Path):
             scene = _scene_words(str(scene), _stamp(scene))
-        lexicon = lexicon.for_scene(scene)
+        lexicon = lexicon.reading_scene(scene)
     try:
         return _strict(sentence, lexicon, max_readings)
     except SentenceError as strict:   # the robust reader takes over where the strict grammar fails
