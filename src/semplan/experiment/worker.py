@@ -156,7 +156,8 @@ class Worker:
             "program": result.extra.get("program"),
             "duration_ms": (time.perf_counter() - start) * 1000,
             "tree": tree,
-            "events": store_events(m.perceptions, m.grasps, m.tray_poses, m.go_arounds, m.path),
+            "events": store_events(m.perceptions, m.grasps, m.tray_poses, m.go_arounds, m.path,
+                                   m.breakages, m.drops),
         }
 
     def close(self) -> None:

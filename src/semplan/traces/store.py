@@ -45,6 +45,7 @@ from sqlalchemy import (
     create_engine,
     delete,
     event,
+    func,
     inspect,
     select,
     text,
@@ -345,7 +346,7 @@ class TraceStore:
         """The rows of ``rows``, read ``batch`` at a time."""
         query = self._select(runs).where(runs.c.exploration == key).order_by(runs.c.param, runs.c.value, runs.c.seed)
         with self.engine.connect() as conn:
-            for r in conn.execution_options(stream_results=True, yield_per=batch).execute(query):
+            for r in conn.execute(query.execution_options(yield_per=batch)):
                 yield dict(r._mapping)
 
     def summary_rows(self, key: str) -> list[dict[str, Any]]:
@@ -355,8 +356,7 @@ class TraceStore:
         chosen = [c for c in runs.columns if c.name not in LONG_COLUMNS and (have is None or c.name in have)]
         query = select(*chosen).where(runs.c.exploration == key).order_by(runs.c.param, runs.c.value, runs.c.seed)
         with self.engine.connect() as conn:
-            return [dict(r._mapping) for r in conn.execution_options(stream_results=True, yield_per=5000)
-                    .execute(query)]
+            return [dict(r._mapping) for r in conn.execute(query.execution_options(yield_per=5000))]
 
     def handled_counts(self, key: str) -> dict[str, int]:
         """How many failures handlers took in exploration ``key``'s runs, by type: summed from each
@@ -372,13 +372,14 @@ class TraceStore:
             return out
         with self.engine.connect() as conn:
             if self.packed:
-                for (found,) in conn.execution_options(stream_results=True, yield_per=5000).execute(
-                        select(trees.c.handled).where(trees.c.run_id.in_(ids))):
+                for (found,) in conn.execute(select(trees.c.handled).where(trees.c.run_id.in_(ids))
+                                             .execution_options(yield_per=5000)):
                     for kind, count in json.loads(found or "{}").items():
                         out[kind] = out.get(kind, 0) + int(count)
             else:
-                for (values,) in conn.execution_options(stream_results=True, yield_per=5000).execute(
-                        select(tasks.c.arg_values).where(tasks.c.run_id.in_(ids), tasks.c.kind == "handler")):
+                for (values,) in conn.execute(select(tasks.c.arg_values)
+                                              .where(tasks.c.run_id.in_(ids), tasks.c.kind == "handler")
+                                              .execution_options(yield_per=5000)):
                     first = (json.loads(values or "[null]") or [None])[0]
                     out[str(first)] = out.get(str(first), 0) + 1
         return out
@@ -388,8 +389,17 @@ class TraceStore:
         ids = select(runs.c.id).where(runs.c.exploration == key)
         query = select(events).where(events.c.run_id.in_(ids)).order_by(events.c.run_id, events.c.seq)
         with self.engine.connect() as conn:
-            for r in conn.execution_options(stream_results=True, yield_per=batch).execute(query):
+            for r in conn.execute(query.execution_options(yield_per=batch)):
                 yield dict(r._mapping)
+
+    def event_counts(self, key: str, kinds: tuple[str, ...]) -> dict[str, int]:
+        """How many events of each of ``kinds`` the exploration ``key``'s runs recorded."""
+        with self.engine.connect() as conn:
+            result = conn.execute(select(events.c.kind, func.count()).select_from(events.join(runs))
+                                  .where(runs.c.exploration == key, events.c.kind.in_(kinds))
+                                  .group_by(events.c.kind))
+            found = {str(k): int(n) for k, n in result}
+        return {k: found.get(k, 0) for k in kinds}
 
     def run_row(self, run_id: int) -> dict[str, Any] | None:
         """One run's row, or ``None``."""
@@ -438,7 +448,7 @@ class TraceStore:
         query = (select(trees.c.run_id, trees.c.format, trees.c.dict, trees.c.data)
                  .where(trees.c.run_id.in_(ids), trees.c.data.is_not(None)).order_by(trees.c.run_id))
         with self.engine.connect() as conn:
-            result = conn.execution_options(stream_results=True, yield_per=batch).execute(query)
+            result = conn.execute(query.execution_options(yield_per=batch))
             for run_id, fmt, zid, data in result:
                 if zid is not None and zid not in zdicts:
                     zdicts[zid] = self._tree_dict(zid)
@@ -457,7 +467,7 @@ class TraceStore:
         """``iter_tasks`` of a store that keeps its trees as rows."""
         query = select(tasks).where(tasks.c.run_id.in_(ids)).order_by(tasks.c.run_id, tasks.c.node)
         with self.engine.connect() as conn:
-            result = conn.execution_options(stream_results=True, yield_per=batch * 100).execute(query)
+            result = conn.execute(query.execution_options(yield_per=batch * 100))
             current: int | None = None
             group: list[dict[str, Any]] = []
             for r in result:
@@ -786,14 +796,19 @@ def task_rows(root: TaskNode, limit: int = OUTPUT_CHARS) -> list[dict]:
 
 
 def store_events(perceptions: Iterable, grasps: Iterable, tray_poses: Iterable,
-                 go_arounds: dict[str, int] | None = None, path: Iterable = ()) -> list[dict]:
+                 go_arounds: dict[str, int] | None = None, path: Iterable = (),
+                 broken: Iterable = (), dropped: Iterable = ()) -> list[dict]:
     """The run's perception, grasp and on-tray events as rows, how often the base went around each
-    piece of furniture ("go-around", detail: the count) and the base's path ("path", detail: JSON)."""
+    piece of furniture ("go-around", detail: the count), the base's path ("path", detail: JSON), and
+    what a grasp broke or let slip ("broken", "dropped", detail: the grasp's force)."""
     out: list[dict] = []
     for obj, desig in perceptions:
         out.append({"seq": len(out), "kind": "perceived", "object": obj, "detail": desig})
     for obj, strength in grasps:
         out.append({"seq": len(out), "kind": "grasped", "object": obj, "detail": json.dumps({"strength": strength})})
+    for kind, events in (("broken", broken), ("dropped", dropped)):
+        for obj, force in events:
+            out.append({"seq": len(out), "kind": kind, "object": obj, "detail": json.dumps({"force": force})})
     for trip, poses in enumerate(tray_poses):
         for obj, pose in poses:
             out.append({"seq": len(out), "kind": "on-tray", "object": obj,

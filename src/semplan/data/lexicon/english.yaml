@@ -138,6 +138,9 @@ manners:                   # adverbs: the manner they give
   and be careful: gently
   but carefully: gently
   but gently: gently
+  firmly: firmly             # a firm grasp: holds what is heavy, may break what is fragile
+  tightly: firmly
+  with a firm grip: firmly
 pronouns: [it, them, they, that one, this one, the one, the ones, both of them, all of them]
 sources: [from, "off", off of, out of]   # where a thing is taken from (GUM-Space's source); quoted: a bare off is false
 people:                    # who a thing is for: a recipient (the shipped scenes have nobody to give it to)

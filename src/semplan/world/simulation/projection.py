@@ -10,16 +10,19 @@ gripper holds, and tells its observers (metrics) what it did.
 from __future__ import annotations
 
 import math
+import random
 from collections.abc import Sequence
 from typing import Any
 
 from semplan.lisp.errors import failure
+from semplan.lisp.printer import to_string
 from semplan.lisp.types import Designator, Symbol
 from semplan.plan.manner import Manner
 from semplan.plan.robot import Acted
 from semplan.world.simulation.body import HOME
 from semplan.world.simulation.carrying import Carrying
 from semplan.world.simulation.events import RunObserver
+from semplan.world.simulation.grip import breaks, grip_force, slips
 from semplan.world.simulation.world import Body, RunState, World, yaw_quat
 from semplan.world.spatial.costmap import BaseCosts, base_generator
 from semplan.world.spatial.locations import kind_of, placement_generator
@@ -45,6 +48,7 @@ class Projection:
         self.resolution = Resolution(world, self.state, self.carrying, max_rejections, preferred)
         self.observers = tuple(observers)
         self.tray_picked_at: tuple[float, float] | None = None
+        self.grips = random.Random(f"grip-{seed}")   # each grasp's force: a stream of its own
         for o in self.observers:
             o.started(world.robot.pose)
 
@@ -62,6 +66,7 @@ class Projection:
         x, y, _, yaw = sample
         start = self.world.robot.pose
         if (x, y, yaw) != start:   # a location the robot already satisfies: it does not move
+            self._hold_on(location)
             path = self.world.drive.path(start[:2], (x, y))
             if path is None:
                 raise failure("navigation-pose-unreachable", location, message="go-to: no collision-free path")
@@ -97,7 +102,17 @@ class Projection:
         (ox, oy, _), _ = world.pose(body.id)
         if not robot.reach(world.grasp_point(body.id)):
             raise failure("manipulation-pose-unreachable", obj, message=f"pick: {body.name} is out of reach")
+        force = grip_force(manner.grasp_strength, self.grips)
+        if body.name in self.state.broken:
+            raise failure("object-broken", obj, message=f"pick: {body.name} is broken")
+        if breaks(force, body.fragility):
+            self.state.broken.add(body.name)
+            for o in self.observers:
+                o.broke(body.name, force)
+            raise failure("object-broken", obj, message=f"pick: a grasp of force {force:.2f} broke {body.name} "
+                                                        f"(fragility {body.fragility:g})")
         carrying.take(body)
+        self.state.grip = force
         if body.type == "tray":
             self.tray_picked_at = (ox, oy)
         before = carrying.moving(body.name) if self.view is not None else {}
@@ -110,6 +125,32 @@ class Projection:
             o.picked(body.name, manner)
         resolved = res.resolved_object(obj, body)
         return Acted(resolved, (resolved,))
+
+    def _hold_on(self, location: Designator) -> None:
+        """Before the base drives with something in the gripper: a grasp too weak for the load (what it
+        holds and what stands on that) lets it slip; it falls to the floor in front of the base."""
+        held = self.state.held
+        if held is None:
+            return
+        world = self.world
+        load = [held, *world.children(self.state, held)]
+        mass = sum(world.bodies[n].mass for n in load)
+        if not slips(self.state.grip, mass):
+            return
+        body = world.bodies[held]
+        x, y, yaw = world.robot.pose
+        ahead = max(world.scene.robot.footprint) / 2 + world.radius(body.id) + 0.05
+        spots = [(x + ahead * math.cos(yaw + turn), y + ahead * math.sin(yaw + turn))
+                 for turn in (0.0, math.pi / 2, -math.pi / 2, math.pi)]
+        fx, fy = next((p for p in spots if not any(o.contains(p, eps=0.0) for o in world.obstacles)), spots[0])
+        self.carrying.release(body, (fx, fy, world.rest_offset.get(held, 0.0)), self.carrying.object_yaw(body))
+        self.carrying.bring_children(held)
+        self.world.robot.set_joints(HOME)
+        for o in self.observers:
+            o.dropped(held, self.state.grip)
+        raise failure("object-dropped", Symbol(held),
+                      message=f"go-to: {held} ({mass:.2f} kg with its load) slipped from a grasp of force "
+                              f"{self.state.grip:.2f}")
 
     def place(self, obj: Designator, location: Designator, manner: Manner) -> Acted:
         res, carrying = self.resolution, self.carrying
@@ -160,6 +201,49 @@ class Projection:
         (x, y, z), _ = world.pose(body.id)
         where = Designator("a", Symbol("location"), ((Symbol("pose"), (round(x, 3), round(y, 3), round(z, 3))),))
         return Acted(where, (res.resolved_object(obj, body), where))
+
+    # -- people (the world side of the plans that find people and hand things over) ----------------
+    def perceive_person(self, person: Any) -> Acted:
+        """See the person ``person`` names (a name, an alias, ``me``, or ``(a person (name N))``) from
+        where the robot stands: their pose, or ``person-not-found``."""
+        name = self._person(person)
+        if not self.world.person_visible(self.state, name):
+            raise failure("person-not-found", person, message=f"perceive: {name} is not in view here")
+        x, y, yaw = self.world.person_pose(self.state, name)
+        seen = Designator("a", Symbol("person"), ((Symbol("name"), Symbol(name)),
+                                                  (Symbol("pose"), (round(x, 3), round(y, 3), round(yaw, 3)))))
+        return Acted(seen, (seen,))
+
+    def hand_over(self, obj: Designator, person: Any) -> Acted:
+        """Give the held object to the person: they must be in view and their hand-over point within
+        the arm's reach from where the base stands (``go-to (a location (near PERSON))`` first)."""
+        res = self.resolution
+        body = res.resolve_object(obj)
+        name = self._person(person)
+        if self.state.held != body.name:
+            raise failure("manipulation-failure", obj, message=f"hand-over: not holding {body.name}")
+        if not self.world.person_visible(self.state, name):
+            raise failure("person-not-found", person, message=f"hand-over: {name} is not in view here")
+        point = self.world.handover_point(self.state, name)
+        if not self.world.robot.reach(point):
+            raise failure("manipulation-pose-unreachable", person,
+                          message=f"hand-over: {name}'s hand is out of reach from here")
+        self.carrying.follow()
+        pos = (point[0], point[1], point[2] - (self.world.top(body.id) - self.world.pose(body.id)[0][2]))
+        self.carrying.release(body, pos, self.carrying.object_yaw(body))
+        self.carrying.bring_children(body.name)
+        self.state.handed[body.name] = name
+        self.world.robot.set_joints(HOME)
+        resolved = res.resolved_object(obj, body)
+        return Acted(resolved, (resolved, Symbol(name)))
+
+    def _person(self, person: Any) -> str:
+        value = person.get("name") if type(person) is Designator else person
+        found = self.world.scene.person(value.name if isinstance(value, Symbol) else str(value))
+        if found is None:
+            known = ", ".join(p.name for p in self.world.scene.people) or "the scene has nobody"
+            raise failure("designator-error", person, message=f"no person {to_string(person)} (people: {known})")
+        return found.name
 
     def holding(self) -> Any:
         if self.state.held is None:

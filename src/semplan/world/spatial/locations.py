@@ -53,9 +53,9 @@ def kind_of(desig: Any, plan: str) -> tuple[str, Any]:
     if type(desig) is not Designator or desig.kind.name != "location":
         raise failure("designator-error", desig, message=f"{plan}: expected a location designator, "
                                                           f"got {to_string(desig)}")
-    relations = [p for p in desig.properties if p[0].name in ("on", "near", "name", "pose", *SIDES)]
+    relations = [p for p in desig.properties if p[0].name in ("on", "near", "in", "name", "pose", *SIDES)]
     if len(relations) != 1:
-        raise failure("designator-error", desig, message=f"{plan}: a location needs exactly one of on, near, "
+        raise failure("designator-error", desig, message=f"{plan}: a location needs exactly one of on, near, in, "
                                                           f"{', '.join(SIDES)}, name, pose: {to_string(desig)}")
     prop = relations[0]
     value = prop[1] if len(prop) == 2 else tuple(prop[1:])
@@ -82,6 +82,9 @@ def target_point(res: Resolution, target: Any, plan: str) -> tuple[tuple[float, 
             return loc.pose, loc.support
         if kind == "pose":
             return xyz(value, plan), None
+        if kind == "in":   # in a room: its middle
+            room = room_named(res, value, plan)
+            return ((room.x[0] + room.x[1]) / 2, (room.y[0] + room.y[1]) / 2, 0.0), None
         part = part_of(target)
         if part is not None:   # a part of X: the middle of the part nearest the robot
             return part_point(res, target, value, part, plan)
@@ -90,6 +93,9 @@ def target_point(res: Resolution, target: Any, plan: str) -> tuple[tuple[float, 
             ux, uy = side_vector(kind, res.world.scene.robot.start[2])
             return (x + SIDE_STEP * ux, y + SIDE_STEP * uy, z), support
         return (x, y, z), support
+    person = person_named(res, target)
+    if person is not None:   # a person: where an object is handed to them
+        return res.world.handover_point(res.state, person), None
     if isinstance(target, Symbol):
         if target.name in res.world.bodies:
             body = res.world.bodies[target.name]
@@ -99,6 +105,25 @@ def target_point(res: Resolution, target: Any, plan: str) -> tuple[tuple[float, 
             loc = res.world.locations[target.name]
             return loc.pose, loc.support
     raise failure("designator-error", target, message=f"{plan}: cannot locate {to_string(target)}")
+
+
+def person_named(res: Resolution, value: Any) -> str | None:
+    """The scene person a target names (``anna``, ``me``, or ``(a person (name anna))``), else ``None``."""
+    if type(value) is Designator and value.kind.name == "person":
+        value = value.get("name")
+    if isinstance(value, Symbol | str):
+        person = res.world.scene.person(value.name if isinstance(value, Symbol) else value)
+        return None if person is None else person.name
+    return None
+
+
+def room_named(res: Resolution, value: Any, plan: str) -> Any:
+    """The scene's room ``(in ROOM)`` names (a ``designator-error`` naming the rooms there are, if none)."""
+    room = res.world.scene.room_named(to_string(value, readably=False)) if isinstance(value, Symbol | str) else None
+    if room is None:
+        known = ", ".join(r.name for r in res.world.scene.rooms) or "the scene has none"
+        raise failure("designator-error", value, message=f"{plan}: in what room? {to_string(value)} (rooms: {known})")
+    return room
 
 
 def standing_on(res: Resolution, body: Any) -> str | None:
@@ -130,6 +155,8 @@ def placement_generator(res: Resolution, desig: Designator, obj: Any, candidates
     if kind == "pose":
         x, y, z = xyz(value, "place")
         return fixed((x, y, z, yaw), lambda s: res.placement_free(obj, s, None))
+    if kind == "in":
+        raise failure("designator-error", desig, message="place: in a room is no place to put a thing; say on what")
     part = part_of(desig)
     if kind == "on" and part is not None:
         return _on_part(res, obj, support_body(res, value), part, yaw)
@@ -145,11 +172,20 @@ def placement_generator(res: Resolution, desig: Designator, obj: Any, candidates
         (sx, sy, _), _ = world.pose(on_body.id)
         syaw = res.carrying.object_yaw(on_body)
 
+        frame = world.turned(on_body.name) if not on_body.movable else None
+        if frame is not None:   # a turned furniture: over its top in its own frame
+            margin = max(hx, hy)
+            u0, u1 = (-frame.hu + margin, frame.hu - margin) if frame.hu > margin else (0.0, 0.0)
+            v0, v1 = (-frame.hv + margin, frame.hv - margin) if frame.hv > margin else (0.0, 0.0)
+
         def propose_on() -> Sample:
             if preferred:  # poses a parameter store found good (section 4.2) come first
                 dx, dy, dyaw = preferred.pop(0)
                 c, s = math.cos(syaw), math.sin(syaw)
                 return on_surface(world, on_body.id, sx + c * dx - s * dy, sy + s * dx + c * dy, syaw + dyaw)
+            if frame is not None:
+                x, y = frame.world(rng.uniform(u0, u1), rng.uniform(v0, v1))
+                return on_surface(world, on_body.id, x, y, yaw)
             return on_surface(world, on_body.id, rng.uniform(x0, x1), rng.uniform(y0, y1), yaw)
 
         contacts = Contacts()   # within a run of rejected samples nothing moves: what they touched stays
@@ -183,11 +219,18 @@ def placement_generator(res: Resolution, desig: Designator, obj: Any, candidates
             x, y = rng.uniform(x0, x1), rng.uniform(y0, y1)
         return on_surface(world, support, x, y, yaw)
 
+    # on a turned furniture, the object's footprint as it would stand there (turned to the sample's
+    # yaw) keeps the room too: its box now, in the gripper, may be turned otherwise. (On furniture
+    # that is not turned the box alone is used, as it always was: the kitchen's figures stay.)
+    turned = reserved and world.turned(support_name) is not None
+    own_u, own_v = own_half_extents(world, obj) if turned else (0.0, 0.0)
+
     def valid_near(s: Sample) -> bool:
         if side is not None and not on_side(side, s[0] - tx, s[1] - ty, viewer):
             return False
         # keep room for an object (a cup with its handle, ~10 cm) at every free place on this support
-        if any(_rect_distance(px, py, s[0] - hx, s[1] - hy, s[0] + hx, s[1] + hy) < 0.1 for px, py in reserved):
+        if any(_rect_distance(px, py, s[0] - hx, s[1] - hy, s[0] + hx, s[1] + hy) < 0.1 or
+               (turned and _turned_distance(px, py, s, own_u, own_v) < 0.1) for px, py in reserved):
             return False
         return res.placement_free(obj, s, support, contacts)
 
@@ -265,6 +308,25 @@ def ranked(samples: Iterator[Sample], k: int, key: Callable[[Sample], Any]) -> I
         yield from sorted(batch, key=key)
 
 
+def own_half_extents(world: Any, body: Any) -> tuple[float, float]:
+    """A body's half extents in its own frame (its box as it stands unturned)."""
+    pos, orn = world.pose(body.id)
+    world.set_pose(body.id, pos, (0.0, 0.0, 0.0, 1.0))
+    try:
+        lo, hi = world.aabb(body.id)
+    finally:
+        world.set_pose(body.id, pos, orn)
+    return (hi[0] - lo[0]) / 2, (hi[1] - lo[1]) / 2
+
+
+def _turned_distance(px: float, py: float, s: Sample, hu: float, hv: float) -> float:
+    """Distance from a point to a footprint of half extents (hu, hv) centred at sample ``s``, turned to its yaw."""
+    c, n = math.cos(s[3]), math.sin(s[3])
+    dx, dy = px - s[0], py - s[1]
+    u, v = c * dx + n * dy, -n * dx + c * dy
+    return math.hypot(max(abs(u) - hu, 0.0), max(abs(v) - hv, 0.0))
+
+
 def _rect_distance(px: float, py: float, x0: float, y0: float, x1: float, y1: float) -> float:
     """Distance from a point to a rectangle (0 inside)."""
     return math.hypot(max(x0 - px, 0.0, px - x1), max(y0 - py, 0.0, py - y1))
@@ -272,6 +334,8 @@ def _rect_distance(px: float, py: float, x0: float, y0: float, x1: float, y1: fl
 
 def exit_distance(rect: Any, x: float, y: float, dx: float, dy: float) -> float:
     """How far from (x, y) along (dx, dy) a ray leaves ``rect`` (0 if (x, y) is outside it)."""
+    if hasattr(rect, "exit"):   # a turned rectangle (navigation.Turned)
+        return float(rect.exit(x, y, dx, dy))
     if not rect.contains((x, y), eps=0.0):
         return 0.0
     ts = []
