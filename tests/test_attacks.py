@@ -230,6 +230,23 @@ def test_a_hoarding_program_ends_with_memory_exhausted():
     assert time.monotonic() - start < 30
 
 
+def test_a_hoarding_program_on_ray_ends_with_memory_exhausted(tmp_path):
+    """A Ray actor is not forked from the command, so it takes the bound itself."""
+    pytest.importorskip("ray")
+    from semplan.experiment import Spec, explore
+    from semplan.limits import Limits
+
+    program = ("(defun dbl (x n) (if (= n 0) x (dbl (append x x) (- n 1)))) "
+               "(defun hoard (acc n) (if (= n 0) (length acc) (hoard (cons (dbl (list n) 19) acc) (- n 1)))) "
+               "(hoard nil 1000)")
+    start = time.monotonic()
+    done = explore(Spec(program, "program"), 1, workers=1, executor="ray", limits=Limits(memory=300_000_000),
+                   db=f"sqlite:///{tmp_path / 'ray.sqlite'}")
+    row = done.rows[0]
+    assert row["status"] == "failed" and row["failure_type"] == "memory-exhausted", row
+    assert time.monotonic() - start < 60
+
+
 def test_the_memory_bound_is_lifted_after_the_command():
     import resource
 

@@ -172,18 +172,28 @@ def bounded_memory(limit: int) -> Iterator[None]:
     now (``RLIMIT_AS``): past it an allocation fails with ``MemoryError``, which the evaluator signals
     as the failure ``memory-exhausted``, instead of the machine swapping. The bound before is restored
     after (a tighter one already there is kept)."""
+    before = resource.getrlimit(resource.RLIMIT_AS)
+    if not bound_memory(limit):
+        yield
+        return
+    try:
+        yield
+    finally:
+        resource.setrlimit(resource.RLIMIT_AS, before)
+
+
+def bound_memory(limit: int) -> bool:
+    """Bound this process's address space to ``limit`` bytes more than it has now, for the rest of its
+    life (a Ray actor's worker, which no command's bound reaches); False when a tighter bound is
+    already there and is kept."""
     soft, hard = resource.getrlimit(resource.RLIMIT_AS)
     want = address_space() + limit
     if hard != resource.RLIM_INFINITY:
         want = min(want, hard)
     if soft != resource.RLIM_INFINITY and soft <= want:
-        yield
-        return
+        return False
     resource.setrlimit(resource.RLIMIT_AS, (want, hard))
-    try:
-        yield
-    finally:
-        resource.setrlimit(resource.RLIMIT_AS, (soft, hard))
+    return True
 
 
 @contextmanager

@@ -35,7 +35,7 @@ from semplan.errors import SemplanError
 from semplan.experiment import stats
 from semplan.experiment.keeping import KeepTrees, parse_keep_trees
 from semplan.experiment.worker import Job, RunStatus, Spec, Worker, frozen_heap
-from semplan.limits import DEFAULT_LIMITS, Limits, unbounded_memory
+from semplan.limits import DEFAULT_LIMITS, Limits, bound_memory, unbounded_memory
 from semplan.traces.store import DEFAULT_URL, TraceStore
 
 Progress = Callable[[int, int], None]
@@ -486,6 +486,7 @@ class _RayWorker:
     """A ``Worker`` living in a Ray actor."""
 
     def __init__(self, spec: Spec, limits: Limits) -> None:
+        bound_memory(limits.memory)   # an actor is not forked from the command: it gets the bound here
         self.worker = Worker(spec, limits=limits)
         gc.freeze()   # as in a pool worker
 

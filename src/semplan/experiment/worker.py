@@ -134,9 +134,11 @@ class Worker:
         self.runs += 1
         try:
             tree = pack_tree(result.result.tasks.root, self.limits.output)
-        except Exhausted as e:   # the run's values would print as more than --limit output: a failed run
+        except (Exhausted, MemoryError) as e:   # its values print past --limit output or memory: a failed run
+            kind, why = ((e.kind, e.describe()) if isinstance(e, Exhausted)
+                         else ("memory-exhausted", "the run's task tree does not fit in --limit memory"))
             return {**base, "status": RunStatus.FAILED, "success": False, "goal_reached": False,
-                    "failure_type": e.kind, "error": e.describe(),
+                    "failure_type": kind, "error": why,
                     "duration_ms": (time.perf_counter() - start) * 1000, "tasks": [], "events": []}
         m = result.metrics
         failure = result.failure
