@@ -50,7 +50,7 @@ SECTIONS = ("verbs", "classes", "nouns", "plurals", "clients", "generic", "modif
             "names", "determiners", "numbers", "colours", "colors", "prepositions", "directions", "instruments",
             "manners", "pronouns", "sources", "people", "here", "partitives", "conjunctions", "times",
             "goal-verbs", "wishes", "assurances", "existentials", "copulas", "contractions", "ignored", "everything",
-            "exceptions", "needs", "there", "ordinals", "sides-after")
+            "exceptions", "needs", "there", "ordinals", "sides-after", "persons", "questions", "sayings")
 PUNCTUATION = (",", ".", ";", "!", "?", ":")
 NP_WORDS = ("NOUN", "NAME", "COLOUR", "ADJ", "MOD", "NUM", "OF")   # what may follow a determiner in a noun phrase
 
@@ -83,12 +83,13 @@ class Lexicon:
     base_verbs: set[str] = field(default_factory=set)
     _cache: tuple[int, Any] | None = field(default=None, repr=False, compare=False)
     scene_name: str = ""   # "the cup in the kitchen": the scene itself, no place within it
+    sayings: set[str] = field(default_factory=set)   # what a saying verb may say ("say hello to Anna")
 
     def copy(self) -> Lexicon:
         """A copy to extend (the entries' meanings are immutable and shared)."""
         return Lexicon(dict(self.entries), dict(self.nouns), set(self.derived), dict(self.contractions),
                        {k: list(v) for k, v in self.irregular.items()}, self.furniture, self.facts,
-                       set(self.base_nouns), set(self.base_verbs))
+                       set(self.base_nouns), set(self.base_verbs), sayings=set(self.sayings))
 
     def put(self, phrase: str, category: str, meaning: Any, derived: bool = False) -> None:
         """Add a phrase; a derived form never replaces an entry of its own."""
@@ -207,6 +208,12 @@ class Lexicon:
                           "PRON": str.lower}.get(category, lambda w: None)
             for word in listing(section):
                 self.put(str(word), category, meaning_of(str(word)))
+        for word in listing("persons"):   # "a person in the bedroom", "someone" (semplan.language: who)
+            self.put_noun(str(word).lower(), "WHO", "person")
+        for phrase, query in mapping("questions").items():
+            self.put(str(phrase), "QUESTION", str(query))
+        for phrase in listing("sayings"):
+            self.sayings.add(" ".join(str(phrase).lower().split()))
         for word, full in mapping("contractions").items():
             self.contractions[str(word).lower()] = " ".join(str(full).lower().split())
         self.entries.setdefault("for", ("FOR", None))
@@ -234,6 +241,14 @@ class Lexicon:
             names = () if name.lower() in out.entries else (name.lower(), f"the {name.lower()}")
             for phrase in (*names, *aliases):
                 out.entries.setdefault(phrase, ("NAME", (type_, name)))
+        for room in getattr(scene, "rooms", ()):   # "go to the kitchen", "the cup in the living room"
+            for phrase in (room.name.lower(), room.name.lower().replace("-", " "), f"the {room.name.lower()}",
+                           f"the {room.name.lower().replace('-', ' ')}", *room.aliases):
+                out.entries.setdefault(phrase, ("NAME", ("room", room.name)))
+        for person in getattr(scene, "people", ()):   # "give it to Anna": a person, as "me" is
+            for phrase in (person.name.lower(), *person.aliases):
+                if out.entries.get(phrase, ("IGNORED",))[0] in ("IGNORED", "NAME") or phrase not in out.entries:
+                    out.entries[phrase] = ("PERSON", person.name)
         # "on dining table": an alias without its article, where only one thing has it
         bare: dict[str, set] = {}
         for name, type_, aliases in things:
@@ -283,6 +298,11 @@ class Lexicon:
                     tokens.append(Token("AND", word, None, pos))
                 i += 1
                 continue
+            said = self._saying(words, i, tokens)
+            if said:   # "say good morning to Anna": what is said, as said
+                tokens.append(Token("SAYING", " ".join(w.text for w in words[i:i + said]), None, pos))
+                i += said
+                continue
             for n in range(min(longest, len(words) - i), 0, -1):
                 phrase = " ".join(w.text for w in words[i:i + n])
                 entry = self.entries.get(phrase)
@@ -324,6 +344,17 @@ class Lexicon:
         if not tokens:
             raise SentenceError("empty instruction: say what to do, e.g. \"set the table\"", sentence, 0)
         return Reading(tokens, tuple(dict.fromkeys(notes)), tuple(corrected))
+
+    def _saying(self, words: list[Word], i: int, tokens: list[Token]) -> int:
+        """How many words from ``i`` are a saying said by the saying verb just before ("say hello",
+        "tell Bob good night"); 0 where none is (a greeting elsewhere is politeness, and dropped)."""
+        cats = [t.category for t in tokens[-2:]]
+        if not self.sayings or not cats or not (cats[-1] == "VERB_SAY" or cats == ["VERB_SAY", "PERSON"]):
+            return 0
+        for n in range(min(6, len(words) - i), 0, -1):
+            if " ".join(w.text for w in words[i:i + n]) in self.sayings:
+                return n
+        return 0
 
     def unknown_words(self, words: list[Word], i: int) -> str:
         """Why the word at ``i`` is not understood; with the unknown words right after it, named
@@ -485,4 +516,5 @@ def _shipped_lexicon() -> Lexicon:
     folder = resources.files("semplan") / "data" / "lexicon"
     lexicon.add_yaml((folder / "verbs.yaml").read_text(encoding="utf-8"), "verbs.yaml")
     lexicon.add_yaml((folder / "english.yaml").read_text(encoding="utf-8"), "english.yaml")
+    lexicon.add_yaml((folder / "home.yaml").read_text(encoding="utf-8"), "home.yaml")
     return lexicon

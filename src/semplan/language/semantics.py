@@ -149,6 +149,14 @@ def _exist(tree: Tree, tokens: list[Token], m: Meaning) -> None:
 def _command(tree: Tree, tokens: list[Token], m: Meaning) -> Semspec:
     if tree.data == "declare":
         return _declare(tree, tokens, m)
+    if tree.data == "say_vp":
+        return _say(tree, tokens, m)
+    if tree.data == "question":   # a question asked outright is told to the one who asks
+        return Semspec([(K("saying"), Symbol("say")), (K("addressee"), _who_me()),
+                        (K("verbiage"), _question(tree, tokens, m))])
+    whom = next((c for c in tree.children if isinstance(c, Tree) and c.data == "who"), None)
+    if whom is not None and tree.data in ("dma_vp", "go_vp"):
+        return _to_someone(tree, whom, tokens, m)
     children = [c for c in tree.children if isinstance(c, Tree) or c[0] != "AND"]
     fronted = []   # "on the dining table, put the blue cup": the place before the verb
     while isinstance(children[0], Tree) and children[0].data == "place":
@@ -708,3 +716,111 @@ def _described_part(tree: Tree, where: Any, tokens: list[Token], m: Meaning) -> 
     if leaf is not None:
         _part(leaf, where, tokens, m)
         m.notes.append(f"read {_tok(leaf, tokens).text!r} in where a thing stands as all of {_phrase(where)}")
+
+
+# -- the home: people, speech and questions (issue 31) ---------------------------------------------
+def _who_me() -> Designator:
+    return Designator("a", Symbol("person"), ((Symbol("name"), Symbol("me")),))
+
+
+def _who(tree: Tree, tokens: list[Token], m: Meaning) -> Designator:
+    """A person phrase as a person designator: ``(a person (name anna))`` ("Anna"; "me": the speaker,
+    whom the scene names), ``(a person (in ROOM))`` ("a person in the bedroom"), ``(a person)``."""
+    leaves = [c for c in tree.children if not isinstance(c, Tree)]
+    first = _tok(leaves[0], tokens)
+    if first.category == "PERSON":
+        return Designator("a", Symbol("person"), ((Symbol("name"), Symbol(str(first.meaning))),))
+    where = next((c for c in tree.children if isinstance(c, Tree)), None)
+    if where is None:
+        return Designator("a", Symbol("person"), ())
+    prep = _tok(where.children[0], tokens)
+    if prep.meaning not in ("in", "on", "at", "near"):
+        raise SentenceError(f"{prep.text!r}: a person is found in a room (\"a person in the bedroom\")", m.sentence,
+                            prep.position)
+    room = _np(where.children[-1], tokens, m, remember=False)
+    if _prop(room, "type") != Symbol("room"):
+        raise SentenceError(f"{prep.text!r}: a person is looked for in a room (\"a person in the bedroom\"), "
+                            f"not by {_phrase(room)}", m.sentence, prep.position)
+    return Designator("a", Symbol("person"), ((Symbol("in"), room),))
+
+
+def _to_someone(tree: Tree, whom: Tree, tokens: list[Token], m: Meaning) -> Semspec:
+    """"find Anna", "look for a person in the bedroom": finding a person; "go to Bob": going near them."""
+    verb = _tok(next(c for c in tree.children if not isinstance(c, Tree) and c[0].startswith("VERB_")), tokens)
+    sense: VerbSense = verb.meaning
+    if sense.refuse is not None:
+        raise SentenceError(f"{verb.text!r}: {sense.refuse}", m.sentence, verb.position)
+    person = _who(whom, tokens, m)
+    if any(isinstance(c, Tree) and c.data == "mod" for c in tree.children):
+        raise SentenceError(f"{verb.text!r} someone: semplan finds or goes to a person, without more",
+                            m.sentence, verb.position)
+    if tree.data == "go_vp":
+        return Semspec([(K(sense.process), Symbol(sense.value)),
+                        (K("destination"), Designator("a", Symbol("location"), ((Symbol("near"), person),)))])
+    if sense.value != "find":
+        raise SentenceError(f"{verb.text!r} someone: semplan can find a person, bring them things and speak "
+                            f"to them", m.sentence, verb.position)
+    return Semspec([(K(sense.process), Symbol(sense.value)), (K("actee"), person)])
+
+
+def _say(tree: Tree, tokens: list[Token], m: Meaning) -> Semspec:
+    """"say hello to Anna", "tell Bob good night", "tell me how many cups are on the table", "greet
+    Anna": GUM's saying, with its addressee (the speaker when none is said) and its verbiage (what is
+    said, or the question whose answer is said)."""
+    children = list(tree.children)
+    lead = children.pop(0) if isinstance(children[0], Tree) and children[0].data == "lead" else None
+    verb = _tok(children[0], tokens)
+    sense: VerbSense = verb.meaning
+    whom = next((c for c in children if isinstance(c, Tree) and c.data == "who"), None)
+    saying = next((_tok(c, tokens) for c in children if not isinstance(c, Tree) and c[0] == "SAYING"), None)
+    asked = next((c for c in children if isinstance(c, Tree) and c.data == "question"), None)
+    if any(isinstance(c, Tree) and c.data == "mod" for c in children):
+        raise SentenceError(f"{verb.text!r}: say what to whom, without more (\"say hello to Anna\")", m.sentence,
+                            verb.position)
+    addressee = _who(whom, tokens, m) if whom is not None else _who_me()
+    if asked is not None:
+        verbiage: Any = _question(asked, tokens, m)
+    elif saying is not None:
+        verbiage = saying.text
+    elif sense.value == "greet":
+        verbiage = None
+    else:
+        raise SentenceError(f"{verb.text!r} what? say what to say (\"say hello to Anna\"); semplan says "
+                            f"greetings and answers to questions", m.sentence, verb.position)
+    pairs: list[tuple[Keyword, Any]] = [(K(sense.process), Symbol(sense.value)), (K("addressee"), addressee)]
+    if verbiage is not None:
+        pairs.append((K("verbiage"), verbiage))
+    if lead is not None:
+        pairs.append((K("manner"), _manner(lead, tokens, m)))
+    return Semspec(pairs)
+
+
+def _question(tree: Tree, tokens: list[Token], m: Meaning) -> Semspec:
+    """"how many cups are on the dining table": ``[(:query . how-many) (:actee . (an object (type cup)
+    (quantity all) (on ...)))]``; "what is on the tray": the things on it. The robot answers from what it
+    sees there, so the phrase describes what to look at, not an answer."""
+    query = _tok(tree.children[0], tokens)
+    head = next((c for c in tree.children if isinstance(c, Tree) and c.data == "np"), None)
+    place = next((c for c in tree.children if isinstance(c, Tree) and c.data == "place"), None)
+    if head is not None:
+        if query.meaning != "how-many":
+            raise SentenceError(f"{query.text!r} ...: ask what is somewhere (\"what is on the tray\") or how "
+                                f"many things are (\"how many cups are on the table\")", m.sentence, query.position)
+        thing = _np(head, tokens, m, remember=False)
+        thing = Designator(thing.article, thing.kind, tuple(p for p in thing.properties if p[0].name != "quantity"))
+    else:
+        if query.meaning != "what":
+            raise SentenceError(f"{query.text!r} what? say of what (\"how many cups are on the table\")",
+                                m.sentence, query.position)
+        thing = Designator("an", Symbol("object"), ())
+    if place is not None:
+        relation, target = _place(place, tokens, m).properties[0]
+        if relation.name not in ("on", "in"):
+            raise SentenceError("a question asks what is on or in a place (\"what is on the tray\")", m.sentence,
+                                query.position)
+        thing = Designator(thing.article, thing.kind, (*thing.properties, (relation, target)))
+    if not any(p[0].name in ("on", "in") for p in thing.properties):
+        raise SentenceError(f"{query.text!r} ... where? say where to look (\"on the dining table\")", m.sentence,
+                            query.position)
+    props = (*thing.properties, (Symbol("quantity"), Symbol("all")))
+    return Semspec([(K("query"), Symbol(query.meaning)), (K("actee"), Designator("an", Symbol("object"), props))])

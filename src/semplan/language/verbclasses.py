@@ -10,7 +10,7 @@ from typing import Any
 from semplan.errors import SemplanError
 
 PROCESSES = {"dispositivematerialaction": "VERB_DMA", "affectingspatialaction": "VERB_MOVE",
-             "nonaffectingdirectedmotion": "VERB_GO"}
+             "nonaffectingdirectedmotion": "VERB_GO", "saying": "VERB_SAY"}
 CLASS_FIELDS = {"process", "value", "alone", "places", "object", "destination", "refuse", "members"}
 
 

@@ -23,6 +23,7 @@ concepts:
   mentalprocess: [configuration]
   perception: [mentalprocess]
   sayingandsensing: [configuration]
+  saying: [sayingandsensing]   # "say hello to Anna", "tell me how many cups ..." (semplan.language)
   beingandhaving: [configuration]
   spatiallocating: [beingandhaving]
   simplething: [element]
@@ -40,6 +41,8 @@ relations:
   actee: [participant]
   senser: [participant]
   phenomenon: [participant]
+  addressee: [participant]     # to whom a saying is said
+  verbiage: [participant]      # what is said (text, or the question whose answer is said)
   beneficiary: [participant]
   client: [beneficiary]
   recipient: [beneficiary]
@@ -76,3 +79,4 @@ program:
   conjunction: [thing]     # "do this and that": the two commands are :first and :then
   first: [thing]
   then: [thing]
+  query: [thing]           # a question the robot answers from what it sees: how-many, what
