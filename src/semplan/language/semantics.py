@@ -395,6 +395,8 @@ def _go(verb: Token, head: Tree | None, mods: list[Tree], lead: Tree | None, tok
     m.mention(target)
     m.destination = target
     where: tuple[tuple, ...] = ((Symbol("near"), target),)
+    if isinstance(target, Designator) and target.kind == Symbol("room"):   # "go to the kitchen": into it
+        where = ((Symbol("in"), target),)
     part = _part(part_leaf, target, tokens, m) if part_leaf is not None else None
     if part is None and head.data == "place":
         part = _side_part(_tok(head.children[0], tokens), target, m)
@@ -612,6 +614,8 @@ def _np(tree: Tree, tokens: list[Token], m: Meaning, remember: bool = True, plac
         props.append((Symbol("quantity"), quantity))
     if located is not None:
         props.append(located)
+    if props and props[0] == (Symbol("type"), Symbol("room")):   # "the kitchen": a room, where things are
+        return Designator("a", Symbol("room"), tuple(p for p in props if p[0].name == "name"))
     earlier = m.last_object
     if definite and len(props) == 1 and props[0][0].name == "type" and isinstance(earlier, Designator) \
             and _prop(earlier, "type") == props[0][1] and _prop(earlier, "quantity") is None:
@@ -738,7 +742,7 @@ def _who(tree: Tree, tokens: list[Token], m: Meaning) -> Designator:
         raise SentenceError(f"{prep.text!r}: a person is found in a room (\"a person in the bedroom\")", m.sentence,
                             prep.position)
     room = _np(where.children[-1], tokens, m, remember=False)
-    if _prop(room, "type") != Symbol("room"):
+    if not isinstance(room, Designator) or room.kind != Symbol("room"):
         raise SentenceError(f"{prep.text!r}: a person is looked for in a room (\"a person in the bedroom\"), "
                             f"not by {_phrase(room)}", m.sentence, prep.position)
     return Designator("a", Symbol("person"), ((Symbol("in"), room),))

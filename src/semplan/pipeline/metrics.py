@@ -26,6 +26,8 @@ class Metrics:
     tray_poses: list[list[tuple[str, tuple[float, float, float]]]] = field(default_factory=list)  # per trip
     go_arounds: dict[str, int] = field(default_factory=dict)   # furniture -> times the base went around it
     loading: list[tuple[str, tuple[float, float, float]]] = field(default_factory=list, repr=False)
+    speech: list[tuple[str, tuple[str, ...]]] = field(default_factory=list)   # (text said, the people who heard it)
+    handovers: list[tuple[str, str]] = field(default_factory=list)           # (object, the person given it)
 
     # -- world.events.RunObserver ---------------------------------------------------------------------
     def started(self, pose: tuple[float, float, float]) -> None:
@@ -53,3 +55,9 @@ class Metrics:
         self.tray_loads.append(len(load))
         self.tray_poses.append(self.loading)
         self.loading = []
+
+    def said(self, text: str, hearers: tuple[str, ...]) -> None:
+        self.speech.append((text, hearers))
+
+    def handed(self, name: str, person: str) -> None:
+        self.handovers.append((name, person))

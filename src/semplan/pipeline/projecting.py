@@ -69,6 +69,8 @@ class RunResult:
             "go_arounds": dict(m.go_arounds),
             "path": [[round(x, 3), round(y, 3)] for x, y in m.path],
             "grasps": [{"object": o, "strength": s} for o, s in m.grasps],
+            "said": [{"text": t, "heard_by": list(h)} for t, h in m.speech],
+            "handed": [{"object": o, "person": p} for o, p in m.handovers],
             "goal": {"satisfied": self.goal[0], "total": self.goal[1]},
             "instruction_goal": self.instruction.to_json() if self.instruction is not None else None,
             "seed": self.seed,

@@ -26,6 +26,7 @@ DEFAULT_HIERARCHY: tuple[tuple[str, str | None], ...] = (
     ("object-unstable", "manipulation-failure"),
     ("perception-failure", "low-level-failure"),
     ("perception-object-not-found", "perception-failure"),
+    ("person-not-found", "perception-failure"),   # a person not where the robot looked (issue 31)
     ("no-world", "low-level-failure"),
     # errors of the program itself (not of the robot)
     ("lisp-error", "failure"),

@@ -2,9 +2,11 @@
 
 ``Robot`` (CRAM's process modules): ``go-to``, ``perceive``, ``pick``, ``place``, ``holding`` and
 ``robot-pose`` are task-tree nodes that delegate to ``ctx.robot`` (the PyBullet projection, a real
-robot), and so do ``reference`` and ``next-solution`` (designator resolution). ``WorldKnowledge``: what
+robot), and so do ``reference`` and ``next-solution`` (designator resolution); a robot in a home
+(``HomeRobot``) adds ``say``, ``hand-over`` and ``perceive-all``. ``WorldKnowledge``: what
 the rules may ask about the scene (``scene-objects``, ``goal-objects``, ``goal-locations``,
-``support-of``, ``objects-for``, ``things-for``, ``places-for``), answered by ``ctx.knowledge`` (the scene's
+``support-of``, ``objects-for``, ``things-for``, ``places-for``; in a home ``person-for``, ``recipients-for``,
+``other-rooms``, ``place-of``, ``words-for``, ``count-words``, ``where-words``), answered by ``ctx.knowledge`` (the scene's
 description while interpreting; while a run is projected, that description with what an object
 stands on read from the world). Without them, they fail with ``no-world``.
 
@@ -55,6 +57,19 @@ class Robot(Protocol):
     def reference(self, location: Designator, obj: Designator | None, manner: Manner) -> Any: ...
 
     def next_solution(self, location: Designator) -> Designator: ...
+
+
+@runtime_checkable
+class HomeRobot(Protocol):
+    """What a robot in a home adds (issue 31): ``say`` a text (recorded where the run is kept),
+    ``hand_over`` the object it holds to a person it stands by, ``perceive_all`` the objects a
+    designator describes that the camera sees from here (a question's answer comes from them)."""
+
+    def say(self, text: str) -> Any: ...
+
+    def hand_over(self, obj: Designator, person: Designator, manner: Manner) -> Any: ...
+
+    def perceive_all(self, desig: Designator) -> Any: ...
 
 
 @runtime_checkable
@@ -134,6 +149,39 @@ def _next_solution(ctx: Any, desig: Any) -> Any:
     return robot.next_solution(_designator(desig, "next-solution", "location"))
 
 
+def _say(ctx: Any, text: Any) -> Any:
+    """Say ``text`` (a string) where the robot is: the robot's ``say`` records it (task tree, run)."""
+    if not isinstance(text, str):
+        raise failure("type-error", text, message="say: expected a string to say")
+    return _done(ctx, _home_robot(ctx, "say").say(text))
+
+
+def _hand_over(ctx: Any, obj: Any, person: Any) -> Any:
+    robot = _home_robot(ctx, "hand-over")
+    return _done(ctx, robot.hand_over(_designator(obj, "hand-over", "object"), _person(person, "hand-over"),
+                                      manner_of(ctx)))
+
+
+def _perceive_all(ctx: Any, desig: Any) -> Any:
+    robot = _home_robot(ctx, "perceive-all")
+    return _done(ctx, robot.perceive_all(_designator(desig, "perceive-all", "object")))
+
+
+def _person(value: Any, plan: str) -> Designator:
+    if type(value) is not Designator or value.kind != Symbol("person"):
+        raise failure("designator-error", value, message=f"{plan}: expected a person designator such as "
+                                                         f"(a person (name anna))")
+    return value
+
+
+def _home_robot(ctx: Any, plan: str) -> Any:
+    """A robot that speaks, hands things to people and looks at everything in a place (``HomeRobot``)."""
+    robot = _robot(ctx, plan)
+    if not isinstance(robot, HomeRobot):
+        raise failure("no-world", Symbol(plan), message=f"{plan}: this robot cannot {plan}")
+    return robot
+
+
 def _asking(method: str, name: str) -> Any:
     """The builtin ``name``: ``ctx.knowledge``'s answer to ``method``."""
     def call(ctx: Any, *args: Any) -> Any:
@@ -159,7 +207,8 @@ def _reference(ctx: Any, desig: Any, obj: Any = None) -> Any:
 def plan_builtins() -> dict[Symbol, Builtin]:
     """The basic plans (task-tree nodes), designator resolution, and the world's knowledge."""
     table: dict[str, Callable[..., Any]] = {"go-to": _go_to, "perceive": _perceive, "pick": _pick, "place": _place,
-             "holding": _holding, "robot-pose": _robot_pose}
+             "holding": _holding, "robot-pose": _robot_pose, "say": _say, "hand-over": _hand_over,
+             "perceive-all": _perceive_all}
     out = {Symbol(name): Builtin(name, fn, needs_context=True, task=True, simulator=True)
            for name, fn in table.items()}
     out[Symbol("next-solution")] = Builtin("next-solution", _next_solution, needs_context=True, simulator=True)
@@ -167,6 +216,9 @@ def plan_builtins() -> dict[Symbol, Builtin]:
     for name, method in (("scene-objects", "scene_objects"), ("goal-objects", "goal_objects"),
                          ("goal-locations", "goal_locations"), ("support-of", "support_of"),
                          ("objects-for", "objects_for"), ("things-for", "things_for"),
-                         ("places-for", "places_for")):
+                         ("places-for", "places_for"), ("person-for", "person_for"),
+                         ("recipients-for", "recipients_for"), ("other-rooms", "other_rooms"),
+                         ("place-of", "place_of"), ("words-for", "words_for"), ("count-words", "count_words"),
+                         ("where-words", "where_words")):
         out[Symbol(name)] = Builtin(name, _asking(method, name), needs_context=True, simulator=True)
     return out

@@ -1,5 +1,5 @@
 """What a projected run tells its observers as it goes: where the base drove, what was seen, picked up,
-put down and carried on the tray. Metrics (``semplan.pipeline.metrics``) are one observer."""
+put down and carried on the tray, what it said and handed to whom. Metrics (``semplan.pipeline.metrics``) are one observer."""
 
 from __future__ import annotations
 
@@ -34,3 +34,9 @@ class RunObserver(Protocol):
 
     def carried(self, tray: str, load: list[str]) -> None:
         """The tray ``tray`` was carried elsewhere (more than 0.5 m) with ``load`` on it."""
+
+    def said(self, text: str, hearers: tuple[str, ...]) -> None:
+        """The robot said ``text``; ``hearers`` are the people near enough to hear it."""
+
+    def handed(self, name: str, person: str) -> None:
+        """The gripper handed object ``name`` to ``person``."""

@@ -22,10 +22,11 @@ from semplan.world.simulation.carrying import Carrying
 from semplan.world.simulation.events import RunObserver
 from semplan.world.simulation.world import Body, RunState, World, yaw_quat
 from semplan.world.spatial.costmap import BaseCosts, base_generator
-from semplan.world.spatial.locations import kind_of, placement_generator
+from semplan.world.spatial.locations import kind_of, person_named, placement_generator
 from semplan.world.spatial.resolution import Resolution
 from semplan.world.views.live import LiveView
 
+HEARING = 3.0           # m: how near a person must be to hear what the robot says (in the same room)
 UNSTABLE_MOVE = 0.005   # m
 UNSTABLE_TILT = 0.15    # rad
 TRAY_TRIP = 0.5         # m a tray moves for a trip to count
@@ -45,12 +46,14 @@ class Projection:
         self.resolution = Resolution(world, self.state, self.carrying, max_rejections, preferred)
         self.observers = tuple(observers)
         self.tray_picked_at: tuple[float, float] | None = None
+        self.seen_people: set[str] = set()   # the people the camera has found in this run
         for o in self.observers:
             o.started(world.robot.pose)
 
     def go_to(self, location: Designator, manner: Manner) -> Acted:
         costs = BaseCosts.of(manner)
         res = self.resolution
+        self._expect_person(location, manner)
         sols, index = res.solutions_of(location, lambda: base_generator(res, location, costs))
         sample = sols.get(index)
         if sample is None:
@@ -74,6 +77,8 @@ class Projection:
         return Acted((Symbol("pose"), *pose), (Designator("a", Symbol("location"), ((Symbol("pose"), pose),)),))
 
     def perceive(self, obj: Designator) -> Acted:
+        if obj.kind == Symbol("person"):
+            return self._perceive_person(obj)
         res = self.resolution
         body = res.resolve_object(obj, visible_only=True)
         if not res.visible(body):
@@ -160,6 +165,94 @@ class Projection:
         (x, y, z), _ = world.pose(body.id)
         where = Designator("a", Symbol("location"), ((Symbol("pose"), (round(x, 3), round(y, 3), round(z, 3))),))
         return Acted(where, (res.resolved_object(obj, body), where))
+
+    # -- the home: people, speech and looking at a place (plan.robot.HomeRobot) -------------------------
+    def _expect_person(self, location: Designator, manner: Manner) -> None:
+        """Going near a person the camera has not found yet is going where the scene expects them: if they
+        are not in that room, the robot goes there, does not find them (``person-not-found``)."""
+        props = location.properties
+        if len(props) != 1 or props[0][0].name != "near":
+            return
+        name = person_named(self.resolution, props[0][1])
+        if name is None or name in self.seen_people or self.world.person_where_expected(self.state, name):
+            return
+        room = self.world.person(name).room
+        self.go_to(Designator("a", Symbol("location"), ((Symbol("in"), Symbol(str(room))),)), manner)
+        raise failure("person-not-found", props[0][1], message=f"go-to: {name} is not in the {room}")
+
+    def _perceive_person(self, who: Designator) -> Acted:
+        """Look around for a person: by name, or anyone in a room (``(a person (in ROOM))``); the first
+        one seen is the one a designator stands for from now on."""
+        world, state = self.world, self.state
+        bound = state.bindings.get(id(who))
+        name = bound[1] if bound is not None else person_named(self.resolution, who)
+        room = self.resolution.room_meant(who.get("in")) if who.get("in") is not None else None
+        if name is not None:
+            people = [name]
+        else:
+            people = [p.name for p in world.scene.people if room is None or world.person_room(state, p.name) == room]
+        seen = [p for p in people if world.person_visible(state, p, fov=math.pi)]
+        if not seen:
+            what = name or (f"anyone in the {room}" if room else "anyone")
+            raise failure("person-not-found", who, message=f"perceive: {what} not seen from here")
+        self.seen_people.add(seen[0])
+        state.bindings[id(who)] = (who, seen[0])
+        for o in self.observers:
+            o.perceived(seen[0], who)
+        x, y, yaw = world.person_pose(state, seen[0])
+        resolved = Designator("a", Symbol("person"), ((Symbol("name"), Symbol(seen[0])),
+                                                      (Symbol("pose"), (round(x, 3), round(y, 3), round(yaw, 3)))))
+        state.bindings[id(resolved)] = (resolved, seen[0])
+        return Acted(resolved, (resolved,))
+
+    def say(self, text: str) -> Acted:
+        """Say ``text``: heard by the people within ``HEARING`` of the robot, in its room."""
+        world, state = self.world, self.state
+        x, y, _ = world.robot.pose
+        here = world.room_of(x, y)
+        hearers = tuple(p.name for p in world.scene.people
+                        if math.dist(world.person_pose(state, p.name)[:2], (x, y)) <= HEARING
+                        and world.person_room(state, p.name) == here)
+        for o in self.observers:
+            o.said(text, hearers)
+        return Acted(text, (text,))
+
+    def hand_over(self, obj: Designator, person: Designator, manner: Manner) -> Acted:
+        """Hand the held object to ``person``: their hand-over point must be within the arm's reach from
+        where the base stands; the object is theirs then (held in front of them, out of the gripper)."""
+        res, world, state = self.resolution, self.world, self.state
+        body = res.resolve_object(obj)
+        bound = state.bindings.get(id(person))
+        name = bound[1] if bound is not None else person_named(res, person)
+        if name is None:
+            raise failure("person-not-found", person, message="hand-over: whom? no such person here")
+        if state.held != body.name:
+            raise failure("manipulation-failure", obj, message=f"hand-over: not holding {body.name}")
+        point = world.handover_point(state, name)
+        if not world.robot.reach(point):
+            raise failure("manipulation-pose-unreachable", person,
+                          message=f"hand-over: {name}'s hand is out of reach from here")
+        self.carrying.release(body, point, self.carrying.object_yaw(body))
+        world.robot.set_joints(HOME)
+        for o in self.observers:
+            o.handed(body.name, name)
+        who = Designator("a", Symbol("person"), ((Symbol("name"), Symbol(name)),))
+        return Acted(who, (res.resolved_object(obj, body), who))
+
+    def perceive_all(self, desig: Designator) -> Acted:
+        """The objects ``desig`` describes that the camera sees from here, each by type, colour and name
+        (what a question about a place is answered from)."""
+        res = self.resolution
+        described = Designator(desig.article, desig.kind, tuple(p for p in desig.properties if p[0].name != "quantity"))
+        seen = [b for b in res.matching(described) if b.movable and res.visible(b)]
+        out = []
+        for b in seen:
+            for o in self.observers:
+                o.perceived(b.name, desig)
+            props = ((Symbol("type"), Symbol(b.type)),) + (((Symbol("color"), Symbol(b.color)),) if b.color else ()) \
+                + ((Symbol("name"), Symbol(b.name)),)
+            out.append(Designator("an", Symbol("object"), props))
+        return Acted(tuple(out), (desig,))
 
     def holding(self) -> Any:
         if self.state.held is None:

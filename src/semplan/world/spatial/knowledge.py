@@ -14,6 +14,7 @@ from semplan.lisp.errors import failure
 from semplan.lisp.printer import to_string
 from semplan.lisp.types import Designator, Symbol
 from semplan.world.scene import Scene
+from semplan.world.spatial import words
 from semplan.world.spatial.locations import SIDES
 
 if TYPE_CHECKING:
@@ -60,6 +61,74 @@ class SceneKnowledge:
                 return Symbol(o.on)
         raise failure("designator-error", obj, message=f"support-of: {name} stands on nothing the scene knows")
 
+
+
+    # -- the home: people, rooms and things in words (issue 31) ------------------------------------------
+    def person_for(self, ctx: Any, who: Any) -> Designator:
+        """The person a phrase means: ``me`` (the speaker), a name, or ``(a person (name N))`` as
+        ``(a person (name N))`` by the scene's name; ``(a person (in ROOM))`` as it is (found there)."""
+        if isinstance(who, Designator) and who.kind.name == "person" and _prop(who, "name") is None:
+            room = _prop(who, "in")
+            if room is not None and self.describing.room_meant(room) is None:
+                return _fail(who, f"person-for: the scene has no room {to_string(room)}")
+            if not self.scene.people:
+                return _fail(who, "person-for: the scene has no people")
+            return who
+        name = _prop(who, "name") if isinstance(who, Designator) else who
+        said = to_string(name, readably=False)
+        person = self.scene.person(said)
+        if person is None:
+            known = ", ".join(p.name for p in self.scene.people)
+            if said == "me":
+                return _fail(who, "person-for: the scene does not say who 'me' is (it has no speaker)")
+            return _fail(who, f"person-for: the scene has no person {said!r}"
+                              f" (people: {known})" if known else f"person-for: the scene has no people ({said!r})")
+        return Designator("a", Symbol("person"), ((Symbol("name"), Symbol(person.name)),))
+
+    def recipients_for(self, ctx: Any, who: Any, what: Any) -> tuple:
+        """The person ``who`` means, once for each object ``what`` asks for (a transport's placements)."""
+        person = self.person_for(ctx, who)
+        return tuple(person for _ in self.objects_for(ctx, what))
+
+    def other_rooms(self, ctx: Any, who: Any) -> tuple:
+        """The rooms to search for a person who is not where the scene expects them: every room but that
+        one, nearest to it first (by their middles), as ``(a room (name R))``."""
+        person = self.person_for(ctx, who)
+        name = _prop(person, "name")
+        expected = self.scene.person(name.name) if isinstance(name, Symbol) else None
+        home = self.scene.room_named(expected.room) if expected is not None and expected.room else None
+        rooms = [r for r in self.scene.rooms if home is None or r.name != home.name]
+        if home is not None:
+            middle = ((home.x[0] + home.x[1]) / 2, (home.y[0] + home.y[1]) / 2)
+            rooms.sort(key=lambda r: (abs((r.x[0] + r.x[1]) / 2 - middle[0]) + abs((r.y[0] + r.y[1]) / 2 - middle[1])))
+        return tuple(Designator("a", Symbol("room"), ((Symbol("name"), Symbol(r.name)),)) for r in rooms)
+
+    def place_of(self, ctx: Any, desig: Any) -> Any:
+        """Where the base goes to see what a question's phrase describes: into the room it is in
+        (``(a location (in ROOM))``), else near the thing it is on."""
+        for relation in ("on", "in"):
+            where = _prop(desig, relation) if isinstance(desig, Designator) else None
+            if where is not None and self.describing.room_meant(where) is not None:
+                return Designator("a", Symbol("location"), ((Symbol("in"), where),))
+            if where is not None:
+                return Designator("a", Symbol("location"), ((Symbol("near"), where),))
+        return _fail(desig, f"place-of: {to_string(desig)} says no place (on or in something)")
+
+    def words_for(self, ctx: Any, things: Any) -> str:
+        """Things in words, as the robot says them (``words``): one thing, or a list of them."""
+        if type(things) is tuple:
+            return words.list_words(self.scene, things)
+        return words.thing_words(self.scene, things)
+
+    def count_words(self, ctx: Any, n: Any, desig: Any) -> str:
+        """"2 cups on the dining table" (``words``)."""
+        if type(n) is not int:
+            return _fail(n, f"count-words: expected a number, got {to_string(n)}")
+        return words.count_words(self.scene, n, desig)
+
+    def where_words(self, ctx: Any, desig: Any) -> str:
+        """"on the tray" (``words``)."""
+        return words.where_words(self.scene, desig)
 
 
 class ProjectedKnowledge(SceneKnowledge):

@@ -119,6 +119,8 @@ def person_named(res: Resolution, value: Any) -> str | None:
 
 def room_named(res: Resolution, value: Any, plan: str) -> Any:
     """The scene's room ``(in ROOM)`` names (a ``designator-error`` naming the rooms there are, if none)."""
+    if type(value) is Designator and value.kind.name in ("room", "location") and value.get("name") is not None:
+        value = value.get("name")   # (a room (name kitchen)), as the reader gives a room
     room = res.world.scene.room_named(to_string(value, readably=False)) if isinstance(value, Symbol | str) else None
     if room is None:
         known = ", ".join(r.name for r in res.world.scene.rooms) or "the scene has none"
