@@ -88,6 +88,11 @@ def print_run(run: RunResult, tree: bool = False) -> None:
     if asked is not None:
         line += f"  asked {asked['satisfied']}/{asked['total']}"
     out.print(Text(line, style="bold green" if run.success else "bold red"))
+    for said in data["said"]:   # what the robot said, and who heard it (the home's people)
+        heard = f"  (heard by {', '.join(said['heard_by'])})" if said["heard_by"] else "  (heard by nobody)"
+        out.print(f"said: {said['text']!r}{heard}", markup=False)
+    for given in data["handed"]:
+        out.print(f"handed: {given['object']} to {given['person']}", markup=False)
     if asked is not None and asked["unmet"]:
         err.print(f"not done of what was asked: {'; '.join(asked['unmet'])}", markup=False)
     print_failure(run.result)

@@ -21,6 +21,7 @@ from semplan.lisp.printer import to_string
 from semplan.lisp.types import Designator, Symbol
 from semplan.semspec.semspec import Semspec
 from semplan.world.simulation.world import RunState, World
+from semplan.world.spatial import words
 from semplan.world.spatial.knowledge import Describing, DescriptionError, phrase
 from semplan.world.spatial.locations import SIDES, on_side
 from semplan.world.spatial.navigation import Rect
@@ -50,18 +51,22 @@ class Condition:
     table with the tray", when an earlier step may have moved the tray): near any of them will do."""
 
     relation: str          # on in near leftof rightof infront behind at holds perceived robot-near at-a-time
+                           # handed seen-in robot-in robot-by-person said answered (the home's)
     candidates: tuple[str, ...]
     count: int
     target: str | int | None
     phrase: str
     step: int = 0          # which command of a chain asked for it (in the order said)
     part: str | None = None   # on (robot-near): in (by) that part of the target's top ("the end of the table")
+    query: Any = None      # answered: (how-many | what, the phrase asked about), answered from the world
 
     @property
     def slot(self) -> tuple:
         """What a later command about the same thing replaces ("pick up the cup, then put it ...")."""
-        if self.relation in ("holds", "robot-near", "at-a-time"):
-            return (self.relation,)
+        if self.relation in ("holds", "robot-near", "at-a-time", "robot-in", "robot-by-person"):
+            return ("robot-near",) if self.relation != "at-a-time" and self.relation != "holds" else (self.relation,)
+        if self.relation in ("said", "answered", "seen-in"):
+            return (self.relation, self.candidates, self.target, self.phrase)
         if self.relation == "perceived":
             return ("perceived", self.candidates)
         return ("where", self.candidates)
@@ -69,6 +74,8 @@ class Condition:
     def to_json(self) -> dict[str, Any]:
         out = {"relation": self.relation, "objects": list(self.candidates), "count": self.count,
                "target": self.target, "phrase": self.phrase}
+        if self.query is not None:
+            out["query"] = self.query[0]
         return out if self.part is None else {**out, "part": self.part}
 
 
@@ -183,14 +190,31 @@ def _replaces(later: Condition, earlier: Condition) -> bool:
 
 def _conditions(s: Semspec, world: World, describing: Describing) -> list[Condition] | None:
     """The conditions of one command."""
-    if s.get("recipient") is not None:
-        who = to_string(s.get("recipient"), readably=False)
-        raise RequestError(f"nobody in the scene to bring things to ({who!r}): the scene has no person; "
-                           f"say where to put it instead (\"... on the dining table\")")
     process = s.keys()[0].name if len(s) else ""
     verb = s.get(process)
     verb = verb.name if isinstance(verb, Symbol) else None
     actee, placement = s.get("actee"), s.get("placement")
+    if s.get("recipient") is not None:
+        if not world.scene.people:
+            who = to_string(s.get("recipient"), readably=False)
+            raise RequestError(f"nobody in the scene to bring things to ({who!r}): the scene has no person; "
+                               f"say where to put it instead (\"... on the dining table\")")
+        if process == "affectingspatialaction" and verb in MOVING and placement is None:
+            return [_handed(actee, s.get("recipient"), world, describing)]
+        return None
+    if process == "saying":
+        return _said(s, world, describing)
+    if process == "dispositivematerialaction" and verb == "find" and _is_person(actee):
+        return [_seen_person(actee, world)]
+    if process == "nonaffectingdirectedmotion" and verb == "go":
+        where = s.get("destination")
+        target = where.properties[0][1] if isinstance(where, Designator) and where.properties else None
+        if _is_person(target):
+            name = _person_name(target, world)
+            return [Condition("robot-by-person", (), 1, name, f"the robot by {_said_name(name)}")]
+        if isinstance(target, Designator) and target.kind.name == "room":
+            room = _room_name(target, world)
+            return [Condition("robot-in", (), 1, room, f"the robot in {words.name_words(world.scene, room)}")]
     if process == "affectingspatialaction" and verb in MOVING and placement is not None:
         _check_manner(s.get("manner"), world, describing)
         out = [_placed(actee, placement, world, describing)]
@@ -227,6 +251,110 @@ def _conditions(s: Semspec, world: World, describing: Describing) -> list[Condit
                                f"not for {n}")
         return [Condition("at", (g.object,), 1, g.location, f"{g.object} at {g.location}") for g in goal[:n]]
     return None
+
+
+# -- the home: people, speech, questions (issue 31) -----------------------------------------------
+def _is_person(value: Any) -> bool:
+    return isinstance(value, Designator) and value.kind.name == "person"
+
+
+def _person_name(who: Any, world: World) -> str:
+    """The scene's name of the person a recipient or person designator means; a refusal when none."""
+    said = who.get("name") if isinstance(who, Designator) else who
+    text = to_string(said, readably=False)
+    person = world.scene.person(text)
+    if person is None:
+        if text == "me":
+            raise RequestError("the scene does not say who 'me' is: it has no speaker")
+        known = ", ".join(p.name for p in world.scene.people) or "none"
+        raise RequestError(f"the scene has no person {text!r} (people: {known})")
+    return person.name
+
+
+def _said_name(name: str) -> str:
+    return name.capitalize()
+
+
+def _room_name(room: Any, world: World) -> str:
+    name = room.get("name") if isinstance(room, Designator) else room
+    found = world.scene.room_named(to_string(name, readably=False))
+    if found is None:
+        raise RequestError(f"the scene has no room {to_string(name, readably=False)!r}")
+    return found.name
+
+
+def _handed(actee: Any, recipient: Any, world: World, describing: Describing) -> Condition:
+    """"bring me the cup": the cup handed to the speaker."""
+    names, count = _denoted(actee, describing)
+    person = _person_name(recipient, world)
+    return Condition("handed", names, count, person, f"{phrase(actee)} handed to {_said_name(person)}")
+
+
+def _seen_person(who: Designator, world: World) -> Condition:
+    """"find Anna": Anna seen; "find a person in the bedroom": someone seen who is in the bedroom."""
+    if who.get("name") is not None:
+        name = _person_name(who, world)
+        return Condition("perceived", (name,), 1, None, f"{_said_name(name)} seen")
+    if not world.scene.people:
+        raise RequestError("the scene has no people to find")
+    room = _room_name(who.get("in"), world) if who.get("in") is not None else None
+    said = f"someone seen in {words.name_words(world.scene, room)}" if room else "someone seen"
+    return Condition("seen-in", tuple(p.name for p in world.scene.people), 1, room, said)
+
+
+def _said(s: Semspec, world: World, describing: Describing) -> list[Condition] | None:
+    """"say hello to Anna": Anna hears "hello"; "tell me how many cups ...": the speaker hears the answer
+    as what is really there gives it (``words``)."""
+    who = s.get("addressee")
+    if not _is_person(who) or who.get("name") is None:
+        return None
+    person = _person_name(who, world)
+    verbiage = s.get("verbiage")
+    if s.get("saying") == Symbol("greet") and verbiage is None:
+        verbiage = "hello"
+    if isinstance(verbiage, str):
+        return [Condition("said", (person,), 1, verbiage, f"{verbiage!r} said to {_said_name(person)}")]
+    if not isinstance(verbiage, Semspec) or not isinstance(verbiage.get("query"), Symbol):
+        return None
+    query, thing = verbiage.get("query").name, verbiage.get("actee")
+    where = next((p[1] for p in thing.properties if p[0].name in ("on", "in")), None) \
+        if isinstance(thing, Designator) else None
+    if where is None:
+        return None
+    room = describing.room_meant(where)
+    if room is None:
+        _denoted(where, describing, movable=False)   # a place the scene has
+    if query == "how-many":
+        kind = thing.get("type")
+        if kind is not None and not any(o.type == kind.name for o in world.scene.objects):
+            raise RequestError(f"the scene has no {kind.name}s to count")
+    asked = "how many" if query == "how-many" else "what"
+    said = f"{asked} {words.where_words(world.scene, thing)}, told to {_said_name(person)}"
+    return [Condition("answered", (person,), 1, None, said, query=(query, thing))]
+
+
+def true_answer(c: Condition, world: World, state: RunState) -> str:
+    """The words the answer to an ``answered`` condition's question must contain, as what is really
+    there now gives them (``words``: the same words the plans say what the robot saw with)."""
+    query, thing = c.query
+    kind, colour = thing.get("type"), thing.get("color")
+    where = next(p for p in thing.properties if p[0].name in ("on", "in"))
+    room = Describing(world.scene).room_meant(where[1])
+    if room is None:
+        places = set(Describing(world.scene).denoted(where[1], movable=False)[0])
+    there = []
+    for o in world.scene.objects:
+        body = world.bodies[o.name]
+        if state.held == o.name or (kind is not None and o.type != kind.name) or \
+                (colour is not None and o.color != colour.name):
+            continue
+        if (world.room_of_body(o.name) == room) if room is not None else bool(places & resting_on(world, o.name)):
+            there.append(Designator("an", Symbol("object"), ((Symbol("type"), Symbol(body.type)),
+                                                           *(((Symbol("color"), Symbol(o.color)),) if o.color else ()),
+                                                           (Symbol("name"), Symbol(o.name)))))
+    if query == "how-many":
+        return words.count_words(world.scene, len(there), thing)
+    return f"{words.list_words(world.scene, there)} {words.where_words(world.scene, thing)}"
 
 
 def _found(actee: Any, world: World, describing: Describing) -> list[Condition]:
@@ -312,14 +440,17 @@ def _area(world: World, name: str) -> float:
 
 # -- checking ---------------------------------------------------------------------------------
 def check_request(request: Request, world: World, state: RunState, *, perceived: Collection[str] = (),
-                  loads: Sequence[int] = (), ended: Mapping[int, int] | None = None) -> RequestCheck:
+                  loads: Sequence[int] = (), ended: Mapping[int, int] | None = None,
+                  said: Sequence[tuple[str, tuple[str, ...]]] = (), handed: Sequence[tuple[str, str]] = ()
+                  ) -> RequestCheck:
     """Which of ``request``'s conditions hold: ``ended`` maps a condition's index to how many of its
     objects held when its step ended (``steps.StepEnds``); the others are checked in ``world`` now
     (after the run): ``state`` says what the gripper holds, ``perceived`` names the objects the camera
     found, ``loads`` what each tray trip carried."""
     satisfied, unmet = 0, []
     for i, c in enumerate(request.conditions):
-        met = ended[i] if ended is not None and i in ended else condition_met(c, world, state, perceived, loads)
+        met = ended[i] if ended is not None and i in ended else condition_met(c, world, state, perceived, loads,
+                                                                              said=said, handed=handed)
         met = min(c.count, met)
         satisfied += met
         if met < c.count:
@@ -328,8 +459,27 @@ def check_request(request: Request, world: World, state: RunState, *, perceived:
 
 
 def condition_met(c: Condition, world: World, state: RunState, perceived: Collection[str],
-                  loads: Sequence[int]) -> int:
-    """How many of ``c``'s objects stand as it asks in ``world`` now (1 or 0 for the robot's own)."""
+                  loads: Sequence[int], *, said: Sequence[tuple[str, tuple[str, ...]]] = (),
+                  handed: Sequence[tuple[str, str]] = ()) -> int:
+    """How many of ``c``'s objects stand as it asks in ``world`` now (1 or 0 for the robot's own);
+    ``said``: what the robot said so far and who heard it, ``handed``: what it handed to whom."""
+    if c.relation == "handed":
+        return sum((n, str(c.target)) in handed and state.held != n for n in c.candidates)
+    if c.relation == "said":
+        return int(any(text == c.target and c.candidates[0] in heard for text, heard in said))
+    if c.relation == "answered":
+        answer = true_answer(c, world, state)
+        return int(any(answer in text and c.candidates[0] in heard for text, heard in said))
+    if c.relation == "seen-in":
+        return int(any(n in perceived and (c.target is None or world.person_room(state, n) == c.target)
+                       for n in c.candidates))
+    if c.relation == "robot-in":
+        x, y, _ = world.robot.pose
+        return int(world.room_of(x, y) == c.target)
+    if c.relation == "robot-by-person":
+        x, y, _ = world.robot.pose
+        px, py, _ = world.person_pose(state, str(c.target))
+        return int(math.dist((x, y), (px, py)) <= ROBOT_NEAR)
     if c.relation == "holds":
         return int(state.held in c.candidates)
     if c.relation == "perceived":

@@ -113,7 +113,7 @@ def project_forms(forms: list, world: World, settings: RunSettings, *, params: d
 
         def measure(c: Condition) -> int:
             return condition_met(c, world, projection.state, {name for name, _ in metrics.perceptions},
-                                 metrics.tray_loads)
+                                 metrics.tray_loads, said=metrics.speech, handed=metrics.handovers)
         steps = StepEnds(request, measure)
         ctx.tasks.on_close = steps.closed
     result = run_forms(forms, ctx)
@@ -121,7 +121,8 @@ def project_forms(forms: list, world: World, settings: RunSettings, *, params: d
                           for b in world.bodies.values() if not b.movable}
     checked = None if request is None else check_request(
         request, world, projection.state, perceived={name for name, _ in metrics.perceptions},
-        loads=metrics.tray_loads, ended=steps.met if steps is not None else None)
+        loads=metrics.tray_loads, ended=steps.met if steps is not None else None, said=metrics.speech,
+        handed=metrics.handovers)
     run = RunResult(seed, result, metrics, goal_count(world, projection.state), instruction=checked)
     if render:
         picture(world, f"{render}-end.png")
