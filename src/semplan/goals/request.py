@@ -413,6 +413,9 @@ def _placed(actee: Any, placement: Any, world: World, describing: Describing) ->
         raise RequestError(f"where to? {to_string(placement)} is not a place")
     relation = placement.properties[0][0].name
     target_desig = placement.properties[0][1]
+    if isinstance(target_desig, Designator) and target_desig.kind.name == "room":
+        raise RequestError(f"{words.thing_words(world.scene, target_desig)}: a room is no place to put a "
+                           f"thing; say on what (\"on the kitchen table\")")
     if relation not in PLACED:
         raise RequestError(f"semplan cannot put things {relation} something")
     targets, _ = _denoted(target_desig, describing, movable=False)

@@ -228,7 +228,12 @@ class Lexicon:
         out.facts = scene_facts(scene)
         things = [(f.name, f.type, f.aliases) for f in scene.furniture] + \
                  [(o.name, o.type, o.aliases) for o in scene.objects]
+        kinds = {type_.lower() for _, type_, _ in things}
         for _name, type_, _aliases in things:
+            if out.nouns.get(type_.lower()) not in (None, type_) and type_.lower() in kinds \
+                    and out.nouns[type_.lower()] in kinds:   # a scene with mugs and cups: "mug" is a mug
+                out.nouns[type_.lower()] = type_
+                out.put_noun(type_.lower(), "NOUN", type_)
             if type_.lower() not in out.nouns and (type_.lower() not in out.entries or type_.lower() in out.derived):
                 out.nouns[type_.lower()] = type_
                 out.put_noun(type_.lower(), "NOUN", type_)

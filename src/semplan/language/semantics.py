@@ -819,6 +819,8 @@ def _question(tree: Tree, tokens: list[Token], m: Meaning) -> Semspec:
         thing = Designator("an", Symbol("object"), ())
     if place is not None:
         relation, target = _place(place, tokens, m).properties[0]
+        if isinstance(target, Designator) and target.kind == Symbol("room"):
+            relation = Symbol("in")   # "in the bedroom": in the room, not on it
         if relation.name not in ("on", "in"):
             raise SentenceError("a question asks what is on or in a place (\"what is on the tray\")", m.sentence,
                                 query.position)

@@ -240,11 +240,13 @@ class Projection:
         return Acted(who, (res.resolved_object(obj, body), who))
 
     def perceive_all(self, desig: Designator) -> Acted:
-        """The objects ``desig`` describes that the camera sees from here, each by type, colour and name
-        (what a question about a place is answered from)."""
+        """The objects ``desig`` describes that the camera sees from here, looking around, each by type,
+        colour and name (what a question about a place is answered from)."""
         res = self.resolution
         described = Designator(desig.article, desig.kind, tuple(p for p in desig.properties if p[0].name != "quantity"))
-        seen = [b for b in res.matching(described) if b.movable and res.visible(b)]
+        x, y, yaw = self.world.robot.pose
+        around = [(x, y, yaw + k * math.pi / 3) for k in range(6)]   # it looks around, as in a room
+        seen = [b for b in res.matching(described) if b.movable and any(res.visible_from(a, b) for a in around)]
         out = []
         for b in seen:
             for o in self.observers:
