@@ -148,7 +148,8 @@ class Worker:
             "program": result.extra.get("program"),
             "duration_ms": (time.perf_counter() - start) * 1000,
             "tasks": task_rows(result.result.tasks.root),
-            "events": store_events(m.perceptions, m.grasps, m.tray_poses, m.go_arounds, m.path),
+            "events": store_events(m.perceptions, m.grasps, m.tray_poses, m.go_arounds, m.path, m.speech,
+                                   m.handovers),
         }
 
     def close(self) -> None:

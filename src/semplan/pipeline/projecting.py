@@ -69,6 +69,7 @@ class RunResult:
             "go_arounds": dict(m.go_arounds),
             "path": [[round(x, 3), round(y, 3)] for x, y in m.path],
             "grasps": [{"object": o, "strength": s} for o, s in m.grasps],
+            "perceived": sorted({name for name, _ in m.perceptions}),
             "said": [{"text": t, "heard_by": list(h)} for t, h in m.speech],
             "handed": [{"object": o, "person": p} for o, p in m.handovers],
             "goal": {"satisfied": self.goal[0], "total": self.goal[1]},

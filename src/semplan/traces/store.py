@@ -404,10 +404,16 @@ def task_rows(root: TaskNode) -> list[dict]:
 
 
 def store_events(perceptions: Iterable, grasps: Iterable, tray_poses: Iterable,
-                 go_arounds: dict[str, int] | None = None, path: Iterable = ()) -> list[dict]:
+                 go_arounds: dict[str, int] | None = None, path: Iterable = (), speech: Iterable = (),
+                 handovers: Iterable = ()) -> list[dict]:
     """The run's perception, grasp and on-tray events as rows, how often the base went around each
-    piece of furniture ("go-around", detail: the count) and the base's path ("path", detail: JSON)."""
+    piece of furniture ("go-around", detail: the count), the base's path ("path", detail: JSON), what
+    the robot said ("said": object, who heard it; detail, the text) and handed to whom ("handed")."""
     out: list[dict] = []
+    for said, heard in speech:
+        out.append({"seq": len(out), "kind": "said", "object": ",".join(heard), "detail": said})
+    for obj, person in handovers:
+        out.append({"seq": len(out), "kind": "handed", "object": obj, "detail": person})
     for obj, desig in perceptions:
         out.append({"seq": len(out), "kind": "perceived", "object": obj, "detail": desig})
     for obj, strength in grasps:
