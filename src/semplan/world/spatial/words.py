@@ -31,7 +31,7 @@ def name_words(scene: Scene, name: str) -> str:
     person = next((p for p in scene.people if p.name == name), None)
     if person is not None:
         return person.name.capitalize()
-    things = [*scene.furniture, *scene.objects, *scene.rooms]
+    things: list[Any] = [*scene.furniture, *scene.objects, *scene.rooms]
     thing = next((t for t in things if t.name == name), None)
     aliases = [a for a in getattr(thing, "aliases", ()) if a.startswith("the ")]
     return aliases[0] if aliases else "the " + name.replace("-", " ")
