@@ -28,6 +28,8 @@ class Metrics:
     loading: list[tuple[str, tuple[float, float, float]]] = field(default_factory=list, repr=False)
     speech: list[tuple[str, tuple[str, ...]]] = field(default_factory=list)   # (text said, the people who heard it)
     handovers: list[tuple[str, str]] = field(default_factory=list)           # (object, the person given it)
+    breakages: list[tuple[str, float]] = field(default_factory=list)    # (object, the grasp's force)
+    drops: list[tuple[str, float]] = field(default_factory=list)   # (object, the grasp's force)
 
     # -- world.events.RunObserver ---------------------------------------------------------------------
     def started(self, pose: tuple[float, float, float]) -> None:
@@ -44,6 +46,12 @@ class Metrics:
     def picked(self, name: str, manner: Manner) -> None:
         self.picks += 1
         self.grasps.append((name, manner.grasp_strength))
+
+    def broke(self, name: str, force: float) -> None:
+        self.breakages.append((name, round(force, 4)))
+
+    def dropped(self, name: str, force: float) -> None:
+        self.drops.append((name, round(force, 4)))
 
     def placed(self, name: str) -> None:
         self.places += 1

@@ -72,6 +72,8 @@ class RunResult:
             "perceived": sorted({name for name, _ in m.perceptions}),
             "said": [{"text": t, "heard_by": list(h)} for t, h in m.speech],
             "handed": [{"object": o, "person": p} for o, p in m.handovers],
+            "broken": [{"object": o, "force": f} for o, f in m.breakages],
+            "dropped": [{"object": o, "force": f} for o, f in m.drops],
             "goal": {"satisfied": self.goal[0], "total": self.goal[1]},
             "instruction_goal": self.instruction.to_json() if self.instruction is not None else None,
             "seed": self.seed,
