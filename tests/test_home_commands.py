@@ -51,7 +51,11 @@ def test_a_home_command_achieves_what_it_must(command, apartment):
     assert result.exit_code == 0, result.output
     assert run["success"], run["failure"]
     asked = run["instruction_goal"]
-    assert asked is not None and asked["satisfied"] == asked["total"], asked
+    assert asked is not None
+    if command.get("asked") == "unmet":   # a manner's consequence: the rules went on without it
+        assert asked["satisfied"] < asked["total"], asked
+    else:
+        assert asked["satisfied"] == asked["total"], asked
     for item in command.get("expect", []):
         ((kind, want),) = item.items()
         if kind == "robot-in":
@@ -59,6 +63,8 @@ def test_a_home_command_achieves_what_it_must(command, apartment):
             assert apartment.room_at(x, y).name == want
         elif kind == "handed":
             assert want in run["handed"]
+        elif kind == "broken":
+            assert want in [b["object"] for b in run["broken"]]
         elif kind == "seen":
             assert want in run["perceived"]
         elif kind == "said":

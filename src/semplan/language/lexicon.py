@@ -50,7 +50,7 @@ SECTIONS = ("verbs", "classes", "nouns", "plurals", "clients", "generic", "modif
             "names", "determiners", "numbers", "colours", "colors", "prepositions", "directions", "instruments",
             "manners", "pronouns", "sources", "people", "here", "partitives", "conjunctions", "times",
             "goal-verbs", "wishes", "assurances", "existentials", "copulas", "contractions", "ignored", "everything",
-            "exceptions", "needs", "there", "ordinals", "sides-after", "persons", "questions", "sayings")
+            "exceptions", "needs", "there", "ordinals", "sides-after", "persons", "questions", "sayings", "person-pronouns")
 PUNCTUATION = (",", ".", ";", "!", "?", ":")
 NP_WORDS = ("NOUN", "NAME", "COLOUR", "ADJ", "MOD", "NUM", "OF")   # what may follow a determiner in a noun phrase
 
@@ -84,12 +84,14 @@ class Lexicon:
     _cache: tuple[int, Any] | None = field(default=None, repr=False, compare=False)
     scene_name: str = ""   # "the cup in the kitchen": the scene itself, no place within it
     sayings: set[str] = field(default_factory=set)   # what a saying verb may say ("say hello to Anna")
+    person_pronouns: set[str] = field(default_factory=set)   # "him", "her": the person named last
 
     def copy(self) -> Lexicon:
         """A copy to extend (the entries' meanings are immutable and shared)."""
         return Lexicon(dict(self.entries), dict(self.nouns), set(self.derived), dict(self.contractions),
                        {k: list(v) for k, v in self.irregular.items()}, self.furniture, self.facts,
-                       set(self.base_nouns), set(self.base_verbs), sayings=set(self.sayings))
+                       set(self.base_nouns), set(self.base_verbs), sayings=set(self.sayings),
+                       person_pronouns=set(self.person_pronouns))
 
     def put(self, phrase: str, category: str, meaning: Any, derived: bool = False) -> None:
         """Add a phrase; a derived form never replaces an entry of its own."""
@@ -214,6 +216,10 @@ class Lexicon:
             self.put(str(phrase), "QUESTION", str(query))
         for phrase in listing("sayings"):
             self.sayings.add(" ".join(str(phrase).lower().split()))
+        for word in listing("person-pronouns"):   # "him"; "her" before no noun (_person_pronouns)
+            self.person_pronouns.add(str(word).lower())
+            if str(word).lower() not in self.entries:
+                self.put(str(word), "PERSON", str(word).lower())
         for word, full in mapping("contractions").items():
             self.contractions[str(word).lower()] = " ".join(str(full).lower().split())
         self.entries.setdefault("for", ("FOR", None))
@@ -344,6 +350,7 @@ class Lexicon:
         while tokens and tokens[0].category == "AND":
             tokens.pop(0)  # "and then ..." after a dropped greeting
         tokens = _demonstratives(_serial_verbs(_particles(_trailing_phrases(_sides_after(tokens)))))
+        tokens = _person_pronouns(tokens, self.person_pronouns)
         while tokens and tokens[0].category == "AND":
             tokens.pop(0)  # "first, ...": what the step word left
         if not tokens:
@@ -354,6 +361,8 @@ class Lexicon:
         """How many words from ``i`` are a saying said by the saying verb just before ("say hello",
         "tell Bob good night"); 0 where none is (a greeting elsewhere is politeness, and dropped)."""
         cats = [t.category for t in tokens[-2:]]
+        if len(tokens) >= 2 and cats == ["VERB_SAY", "DET"] and tokens[-1].text in self.person_pronouns:
+            cats = ["VERB_SAY", "PERSON"]   # "tell her good night"
         if not self.sayings or not cats or not (cats[-1] == "VERB_SAY" or cats == ["VERB_SAY", "PERSON"]):
             return 0
         for n in range(min(6, len(words) - i), 0, -1):
@@ -474,6 +483,16 @@ def _serial_verbs(tokens: list[Token]) -> list[Token]:
                 skip = 1
                 continue
         out.append(t)
+    return out
+
+
+def _person_pronouns(tokens: list[Token], pronouns: set[str]) -> list[Token]:
+    """"give her the cup", "tell her hello": a possessive that is not before a noun is the person."""
+    out = list(tokens)
+    for i, t in enumerate(tokens):
+        nxt = tokens[i + 1].category if i + 1 < len(tokens) else None
+        if t.category == "DET" and t.text in pronouns and nxt not in NP_WORDS and i > 0:
+            out[i] = Token("PERSON", t.text, t.text, t.position)
     return out
 
 

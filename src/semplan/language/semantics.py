@@ -34,6 +34,7 @@ class Meaning:
     mentions: list[Any] = field(default_factory=list)
     notes: list[str] = field(default_factory=list)
     destination: Any = None   # where the robot last went ("go to the table and put it down")
+    last_person: str | None = None   # the person named last ("find Anna and give her the cup")
 
     def mention(self, thing: Any) -> None:
         self.mentions.append(thing)
@@ -197,7 +198,7 @@ def _command(tree: Tree, tokens: list[Token], m: Meaning) -> Semspec:
     if recipient is not None and tree.data == "dma_vp":   # "find me the cup": done for the speaker
         recipient = None
     if recipient is not None:   # "bring me the cup": the person it is for (GUM's recipient)
-        pairs.append((K("recipient"), Symbol(_tok(recipient.children[0], tokens).meaning)))
+        pairs.append((K("recipient"), Symbol(_person_meant(_tok(recipient.children[0], tokens), m))))
     manners: list[Any] = [] if lead is None else [_manner(lead, tokens, m)]   # "gently move ..."
     on_manner = False
     benefactive = None
@@ -205,7 +206,7 @@ def _command(tree: Tree, tokens: list[Token], m: Meaning) -> Semspec:
         if inner.data == "place" and tree.data == "dma_vp":
             raise SentenceError(f"{verb.text!r} takes no place to put things", m.sentence)
         if inner.data == "place" and _to_person(inner):
-            pairs.append((K("recipient"), Symbol(_person(inner, tokens))))   # "... to me", "... here"
+            pairs.append((K("recipient"), Symbol(_person(inner, tokens, m))))   # "... to me", "... here"
         elif inner.data == "place":
             if any(k is K("placement") for k, _ in pairs):
                 raise SentenceError("two places for one action", m.sentence)
@@ -338,7 +339,7 @@ def _declare(tree: Tree, tokens: list[Token], m: Meaning) -> Semspec:
     if place is None:   # "I want the red cup": bring it to the speaker
         pairs.append((K("recipient"), Symbol("me")))
     elif _to_person(place):
-        pairs.append((K("recipient"), Symbol(_person(place, tokens))))
+        pairs.append((K("recipient"), Symbol(_person(place, tokens, m))))
     else:
         pairs.append((K("placement"), _place(place, tokens, m, actee)))
     for mod in mods:
@@ -383,7 +384,7 @@ def _go(verb: Token, head: Tree | None, mods: list[Tree], lead: Tree | None, tok
         raise SentenceError(f"{verb.text!r} where? say where to go (\"go to the kitchen table\")", m.sentence,
                             verb.position)
     if head.data == "place" and _to_person(head):
-        pairs.append((K("recipient"), Symbol(_person(head, tokens))))
+        pairs.append((K("recipient"), Symbol(_person(head, tokens, m))))
         return Semspec(pairs)
     if head.data == "place" and len(head.children) < 2:   # "go over there": the place named last
         target = _pronoun(_tok(head.children[0], tokens), m, True, None)
@@ -431,8 +432,22 @@ def _to_person(place: Tree) -> bool:
     return not isinstance(last, Tree) and last[0] in ("PERSON", "HERE")
 
 
-def _person(place: Tree, tokens: list[Token]) -> str:
-    return str(_tok(place.children[-1], tokens).meaning)
+def _person(place: Tree, tokens: list[Token], m: Meaning) -> str:
+    return _person_meant(_tok(place.children[-1], tokens), m)
+
+
+def _person_meant(t: Token, m: Meaning) -> str:
+    """The person a PERSON word means: "him" or "her" is the person named last; a name or "me" itself
+    (and the one "him" or "her" means from now on)."""
+    if t.category != "PERSON":
+        return str(t.meaning)
+    if t.meaning in ("him", "her"):
+        if m.last_person is None:
+            raise SentenceError(f"{t.text!r} refers to nobody named before it", m.sentence, t.position)
+        return m.last_person
+    if t.meaning not in ("me", "us"):
+        m.last_person = str(t.meaning)
+    return str(t.meaning)
 
 
 def _taken_from(pairs: list, relation: Symbol, where: Designator, m: Meaning) -> list:
@@ -733,7 +748,7 @@ def _who(tree: Tree, tokens: list[Token], m: Meaning) -> Designator:
     leaves = [c for c in tree.children if not isinstance(c, Tree)]
     first = _tok(leaves[0], tokens)
     if first.category == "PERSON":
-        return Designator("a", Symbol("person"), ((Symbol("name"), Symbol(str(first.meaning))),))
+        return Designator("a", Symbol("person"), ((Symbol("name"), Symbol(_person_meant(first, m))),))
     where = next((c for c in tree.children if isinstance(c, Tree)), None)
     if where is None:
         return Designator("a", Symbol("person"), ())

@@ -10,6 +10,7 @@ classes:
     process: saying
     value: greet
     members: [greet, welcome, salute]
+person-pronouns: [him, her]     # the person named last ("find Anna and give her the cup"); "her cup" stays a determiner
 persons: [person, someone, somebody, anyone, anybody, human, man, woman]   # a person, not one named
 questions:                       # what a question asks of what the robot sees there
   {how many: how-many, what is: what, what are: what, what can you see: what, what do you see: what,
