@@ -17,6 +17,7 @@ nav:
   - The plan language: plan-language.md
   - Rules: rules.md
   - Scenes: scenes.md
+  - The home: home.md
   - The trace store: store.md
   - Python API: api.md
   - Architecture: architecture.md
