@@ -51,7 +51,7 @@ class Condition:
     table with the tray", when an earlier step may have moved the tray): near any of them will do."""
 
     relation: str          # on in near leftof rightof infront behind at holds perceived robot-near at-a-time
-                           # handed seen-in robot-in robot-by-person said answered (the home's)
+                           # handed handed-in seen-in robot-in robot-by-person said answered (the home's)
     candidates: tuple[str, ...]
     count: int
     target: str | int | None
@@ -286,6 +286,10 @@ def _room_name(room: Any, world: World) -> str:
 def _handed(actee: Any, recipient: Any, world: World, describing: Describing) -> Condition:
     """"bring me the cup": the cup handed to the speaker."""
     names, count = _denoted(actee, describing)
+    if _is_person(recipient) and recipient.get("name") is None:   # "to the person in the bedroom"
+        room = _room_name(recipient.get("in"), world)
+        return Condition("handed-in", names, count, room,
+                         f"{phrase(actee)} handed to someone in {words.name_words(world.scene, room)}")
     person = _person_name(recipient, world)
     return Condition("handed", names, count, person, f"{phrase(actee)} handed to {_said_name(person)}")
 
@@ -468,6 +472,9 @@ def condition_met(c: Condition, world: World, state: RunState, perceived: Collec
     ``said``: what the robot said so far and who heard it, ``handed``: what it handed to whom."""
     if c.relation == "handed":
         return sum((n, str(c.target)) in handed and state.held != n for n in c.candidates)
+    if c.relation == "handed-in":   # to whoever was in that room when it was handed over
+        return sum(any(o == n and world.person_room(state, p) == c.target for o, p in handed)
+                   and state.held != n for n in c.candidates)
     if c.relation == "said":
         return int(any(text == c.target and c.candidates[0] in heard for text, heard in said))
     if c.relation == "answered":

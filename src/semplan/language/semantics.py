@@ -205,7 +205,9 @@ def _command(tree: Tree, tokens: list[Token], m: Meaning) -> Semspec:
     for inner in [*early, *(mod.children[0] for mod in mods)]:
         if inner.data == "place" and tree.data == "dma_vp":
             raise SentenceError(f"{verb.text!r} takes no place to put things", m.sentence)
-        if inner.data == "place" and _to_person(inner):
+        if inner.data == "place" and _to_someone_in(inner, tokens):   # "... to the person in the kitchen"
+            pairs.append((K("recipient"), _who(Tree("who", inner.children[1:]), tokens, m)))
+        elif inner.data == "place" and _to_person(inner):
             pairs.append((K("recipient"), Symbol(_person(inner, tokens, m))))   # "... to me", "... here"
         elif inner.data == "place":
             if any(k is K("placement") for k, _ in pairs):
@@ -421,6 +423,11 @@ def _everything_on(head: Tree, tokens: list[Token], m: Meaning) -> list[tuple[Ke
     m.last_object = actee
     m.mention(actee)
     return [(K("actee"), actee), (K("source"), Designator("a", Symbol("location"), ((Symbol("on"), where),)))]
+
+
+def _to_someone_in(place: Tree, tokens: list[Token]) -> bool:
+    """A place that is a person described by where they are ("to the person in the living room")."""
+    return any(not isinstance(c, Tree) and c[0] == "WHO" for c in place.children)
 
 
 def _to_person(place: Tree) -> bool:

@@ -213,7 +213,16 @@ class Projection:
         props = location.properties
         if len(props) != 1 or props[0][0].name != "near":
             return
-        name = person_named(self.resolution, props[0][1])
+        who = props[0][1]
+        if type(who) is Designator and who.kind == Symbol("person") and person_named(self.resolution, who) is None:
+            # "the person in the bedroom", not seen yet: go into that room and look for them there
+            room = who.get("in")
+            if room is None:
+                raise failure("person-not-found", who, message="go-to: near whom? no one has been seen yet")
+            self.go_to(Designator("a", Symbol("location"), ((Symbol("in"), room),)), manner)
+            self._perceive_person(who)
+            return
+        name = person_named(self.resolution, who)
         if name is None or name in self.seen_people or self.world.person_where_expected(self.state, name):
             return
         room = self.world.person(name).room

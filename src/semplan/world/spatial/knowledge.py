@@ -95,6 +95,8 @@ class SceneKnowledge:
         one, nearest to it first (by their middles), as ``(a room (name R))``."""
         person = self.person_for(ctx, who)
         name = _prop(person, "name")
+        if name is None and _prop(person, "in") is not None:
+            return ()   # "the person in the bedroom" is looked for there, and nowhere else
         expected = self.scene.person(name.name) if isinstance(name, Symbol) else None
         home = self.scene.room_named(expected.room) if expected is not None and expected.room else None
         rooms = [r for r in self.scene.rooms if home is None or r.name != home.name]

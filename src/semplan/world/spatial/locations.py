@@ -108,9 +108,11 @@ def target_point(res: Resolution, target: Any, plan: str) -> tuple[tuple[float, 
 
 
 def person_named(res: Resolution, value: Any) -> str | None:
-    """The scene person a target names (``anna``, ``me``, or ``(a person (name anna))``), else ``None``."""
+    """The scene person a target names (``anna``, ``me``, or ``(a person (name anna))``; a person
+    designator the camera has bound to someone, ``(a person (in bedroom))``), else ``None``."""
     if type(value) is Designator and value.kind.name == "person":
-        value = value.get("name")
+        bound = res.state.bindings.get(id(value))
+        value = bound[1] if bound is not None else value.get("name")
     if isinstance(value, Symbol | str):
         person = res.world.scene.person(value.name if isinstance(value, Symbol) else value)
         return None if person is None else person.name
