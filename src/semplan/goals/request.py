@@ -51,7 +51,7 @@ class Condition:
     table with the tray", when an earlier step may have moved the tray): near any of them will do."""
 
     relation: str          # on in near leftof rightof infront behind at holds perceived robot-near at-a-time
-                           # handed handed-in seen-in robot-in robot-by-person said answered (the home's)
+                           # handed handed-in in-room seen-in robot-in robot-by-person said answered (the home's)
     candidates: tuple[str, ...]
     count: int
     target: str | int | None
@@ -170,6 +170,8 @@ def _moved_by(conditions: list[Condition], world: World, describing: Describing)
             where = frozenset((str(c.target),))
         elif c.relation == "at":
             where = frozenset(s for s in (world.scene.location_support(str(c.target)),) if s)
+        elif c.relation == "in-room":
+            where = frozenset(s for s in (describing.surface_in(str(c.target)),) if s)
         elif c.relation in PLACED:    # near something, or beside it: on what that stands on
             where = describing.supports(str(c.target))
         else:
@@ -417,9 +419,11 @@ def _placed(actee: Any, placement: Any, world: World, describing: Describing) ->
         raise RequestError(f"where to? {to_string(placement)} is not a place")
     relation = placement.properties[0][0].name
     target_desig = placement.properties[0][1]
-    if isinstance(target_desig, Designator) and target_desig.kind.name == "room":
-        raise RequestError(f"{words.thing_words(world.scene, target_desig)}: a room is no place to put a "
-                           f"thing; say on what (\"on the kitchen table\")")
+    if isinstance(target_desig, Designator) and target_desig.kind.name == "room":   # "take it to the kitchen"
+        room = _room_name(target_desig, world)
+        if describing.surface_in(room) is None:
+            raise RequestError(f"{words.name_words(world.scene, room)} has nothing to put things on; say on what")
+        return Condition("in-room", names, count, room, f"{phrase(actee)} in {words.name_words(world.scene, room)}")
     if relation not in PLACED:
         raise RequestError(f"semplan cannot put things {relation} something")
     targets, _ = _denoted(target_desig, describing, movable=False)
@@ -472,6 +476,9 @@ def condition_met(c: Condition, world: World, state: RunState, perceived: Collec
     ``said``: what the robot said so far and who heard it, ``handed``: what it handed to whom."""
     if c.relation == "handed":
         return sum((n, str(c.target)) in handed and state.held != n for n in c.candidates)
+    if c.relation == "in-room":   # put down in that room (not in the gripper, not handed to someone)
+        given = {o for o, _ in handed}
+        return sum(state.held != n and n not in given and world.room_of_body(n) == c.target for n in c.candidates)
     if c.relation == "handed-in":   # to whoever was in that room when it was handed over
         return sum(any(o == n and world.person_room(state, p) == c.target for o, p in handed)
                    and state.held != n for n in c.candidates)

@@ -253,6 +253,16 @@ class Describing:
                     out = [t for t in out if t[2] & places]
         return out
 
+    def surface_in(self, room: str) -> str | None:
+        """The furniture of a room things are put on when only the room is said: its first table, else
+        its first counter, shelf or nightstand (``None``: it has none)."""
+        inside = [f for f in self.scene.furniture if self.scene.room_of_thing(f.name) == room]
+        for kinds in (("table",), ("counter", "shelf", "nightstand")):
+            found = next((f.name for f in inside if f.type in kinds), None)
+            if found is not None:
+                return found
+        return None
+
     def room_meant(self, where: Any) -> str | None:
         """The scene's room a relation's value names (a room's name or alias, as a symbol, a string or
         ``(a location (name ROOM))``), else ``None``."""
@@ -364,6 +374,12 @@ class Describing:
         relation, target = location.properties[0][0], location.properties[0][1]
         if not isinstance(target, Designator):
             return _fail(location, f"places-for: near what? {to_string(location)}")
+        room = self.room_meant(target) if target.kind.name == "room" else None
+        if room is not None:   # "take the cup to the kitchen": onto the room's table (or what it has)
+            surface = self.surface_in(room)
+            if surface is None:
+                return _fail(location, f"places-for: nothing in the {room} to put things on")
+            return tuple(Designator("a", Symbol("location"), ((Symbol("on"), Symbol(surface)),)) for _ in objects)
         things = self.things(target)
         furniture = {f.name for f in self.scene.furniture}
         tables = [t for t in things if t[0] in furniture]
