@@ -99,13 +99,13 @@ def _run(world, program, seed=0):
     return project_program(program, world, seed=seed)
 
 
-def test_hand_over_needs_the_object_in_the_gripper_and_the_hand_in_reach(apartment):
+def test_hand_over_needs_the_object_in_the_gripper_and_the_person_in_view(apartment):
     run = _run(apartment, "(hand-over (an object (name cup-1)) (a person (name anna)))")
     assert run.failure.type.name == "manipulation-failure" and "not holding" in run.failure.message
     far = ("(go-to (a location (near (an object (name cup-1))))) (pick (an object (name cup-1)))"
            "(hand-over (an object (name cup-1)) (a person (name anna)))")
     run = _run(apartment, far)
-    assert run.failure.type.name == "manipulation-pose-unreachable" and "out of reach" in run.failure.message
+    assert run.failure.type.name == "person-not-found" and "not in view" in run.failure.message   # from the kitchen
     assert run.metrics.handovers == []
 
 

@@ -15,6 +15,7 @@ from collections.abc import Sequence
 from typing import Any
 
 from semplan.lisp.errors import failure
+from semplan.lisp.printer import to_string
 from semplan.lisp.types import Designator, Symbol
 from semplan.plan.manner import Manner
 from semplan.plan.robot import Acted
@@ -82,7 +83,7 @@ class Projection:
 
     def perceive(self, obj: Designator) -> Acted:
         if obj.kind == Symbol("person"):
-            return self._perceive_person(obj)
+            return self.perceive_person(obj)
         res = self.resolution
         body = res.resolve_object(obj, visible_only=True)
         if not res.visible(body):
@@ -220,7 +221,7 @@ class Projection:
             if room is None:
                 raise failure("person-not-found", who, message="go-to: near whom? no one has been seen yet")
             self.go_to(Designator("a", Symbol("location"), ((Symbol("in"), room),)), manner)
-            self._perceive_person(who)
+            self.perceive_person(who)
             return
         name = person_named(self.resolution, who)
         if name is None or name in self.seen_people or self.world.person_where_expected(self.state, name):
@@ -229,25 +230,29 @@ class Projection:
         self.go_to(Designator("a", Symbol("location"), ((Symbol("in"), Symbol(str(room))),)), manner)
         raise failure("person-not-found", props[0][1], message=f"go-to: {name} is not in the {room}")
 
-    def _perceive_person(self, who: Designator) -> Acted:
-        """Look around for a person: by name, or anyone in a room (``(a person (in ROOM))``); the first
-        one seen is the one a designator stands for from now on."""
+    def perceive_person(self, who: Any) -> Acted:
+        """Look around for a person: by name (a name, an alias, ``me``, or ``(a person (name N))``), or
+        anyone in a room (``(a person (in ROOM))``); their pose, or ``person-not-found``. The first one
+        seen is the one a designator stands for from now on."""
         world, state = self.world, self.state
-        bound = state.bindings.get(id(who))
-        name = bound[1] if bound is not None else person_named(self.resolution, who)
-        room = self.resolution.room_meant(who.get("in")) if who.get("in") is not None else None
+        bound = state.bindings.get(id(who)) if type(who) is Designator else None
+        described = type(who) is Designator and who.get("name") is None
+        name = bound[1] if bound is not None else None if described else self._person(who)
+        where = who.get("in") if type(who) is Designator else None
+        room = self.resolution.room_meant(where) if where is not None else None
         if name is not None:
             people = [name]
         else:
             people = [p.name for p in world.scene.people if room is None or world.person_room(state, p.name) == room]
-        seen = [p for p in people if world.person_visible(state, p, fov=math.pi)]
+        seen = [p for p in people if world.person_visible(state, p, fov=math.pi)]   # it looks around
         if not seen:
             what = name or (f"anyone in the {room}" if room else "anyone")
             raise failure("person-not-found", who, message=f"perceive: {what} not seen from here")
         self.seen_people.add(seen[0])
-        state.bindings[id(who)] = (who, seen[0])
-        for o in self.observers:
-            o.perceived(seen[0], who)
+        if type(who) is Designator:
+            state.bindings[id(who)] = (who, seen[0])
+            for o in self.observers:
+                o.perceived(seen[0], who)
         x, y, yaw = world.person_pose(state, seen[0])
         resolved = Designator("a", Symbol("person"), ((Symbol("name"), Symbol(seen[0])),
                                                       (Symbol("pose"), (round(x, 3), round(y, 3), round(yaw, 3)))))
@@ -266,27 +271,32 @@ class Projection:
             o.said(text, hearers)
         return Acted(text, (text,))
 
-    def hand_over(self, obj: Designator, person: Designator, manner: Manner) -> Acted:
-        """Hand the held object to ``person``: their hand-over point must be within the arm's reach from
-        where the base stands; the object is theirs then (held in front of them, out of the gripper)."""
+    def hand_over(self, obj: Designator, person: Any, manner: Manner | None = None) -> Acted:
+        """Give the held object to the person: they must be in view and their hand-over point within
+        the arm's reach from where the base stands (``go-to (a location (near PERSON))`` first); the
+        object is theirs then (held at their hand-over point, out of the gripper)."""
         res, world, state = self.resolution, self.world, self.state
         body = res.resolve_object(obj)
-        bound = state.bindings.get(id(person))
-        name = bound[1] if bound is not None else person_named(res, person)
-        if name is None:
-            raise failure("person-not-found", person, message="hand-over: whom? no such person here")
+        bound = state.bindings.get(id(person)) if type(person) is Designator else None
+        name = bound[1] if bound is not None else self._person(person)
         if state.held != body.name:
             raise failure("manipulation-failure", obj, message=f"hand-over: not holding {body.name}")
+        if not world.person_visible(state, name):
+            raise failure("person-not-found", person, message=f"hand-over: {name} is not in view here")
         point = world.handover_point(state, name)
         if not world.robot.reach(point):
             raise failure("manipulation-pose-unreachable", person,
                           message=f"hand-over: {name}'s hand is out of reach from here")
-        self.carrying.release(body, point, self.carrying.object_yaw(body))
+        self.carrying.follow()
+        pos = (point[0], point[1], point[2] - (world.top(body.id) - world.pose(body.id)[0][2]))
+        self.carrying.release(body, pos, self.carrying.object_yaw(body))
+        self.carrying.bring_children(body.name)
+        state.handed[body.name] = name
         world.robot.set_joints(HOME)
         for o in self.observers:
             o.handed(body.name, name)
-        who = Designator("a", Symbol("person"), ((Symbol("name"), Symbol(name)),))
-        return Acted(who, (res.resolved_object(obj, body), who))
+        resolved = res.resolved_object(obj, body)
+        return Acted(resolved, (resolved, Symbol(name)))
 
     def perceive_all(self, desig: Designator) -> Acted:
         """The objects ``desig`` describes that the camera sees from here, looking around, each by type,
@@ -304,6 +314,14 @@ class Projection:
                 + ((Symbol("name"), Symbol(b.name)),)
             out.append(Designator("an", Symbol("object"), props))
         return Acted(tuple(out), (desig,))
+
+    def _person(self, person: Any) -> str:
+        value = person.get("name") if type(person) is Designator else person
+        found = self.world.scene.person(value.name if isinstance(value, Symbol) else str(value))
+        if found is None:
+            known = ", ".join(p.name for p in self.world.scene.people) or "the scene has nobody"
+            raise failure("designator-error", person, message=f"no person {to_string(person)} (people: {known})")
+        return found.name
 
     def holding(self) -> Any:
         if self.state.held is None:
