@@ -64,7 +64,7 @@ def print_result(result: EvalResult, as_json: bool, streamed: bool, extra: dict 
         if not streamed and result.output:
             out.print(result.output, end="", markup=False)
         if result.failure is None:
-            out.print(to_string(result.value), markup=False)
+            out.print(to_string(result.value, limit=result.limit), markup=False)
         else:
             print_failure(result)
     if result.failure is not None:
@@ -173,8 +173,7 @@ def print_summary(summary: dict[str, Any], param: str | None) -> None:
             table.add_row(str(c["value"]), cell(sa["mean"]), str(sa["count"]), cell(sb["mean"]), str(sb["count"]),
                           cell(c["difference"]), cell(w["t"]), cell(w["p"], 4))
         out.print(table)
-    out.print(f"{summary['runs']} runs, {summary['succeeded']} reached the goal, {summary['errors']} errors",
-              markup=False)
+    out.print(f"{summary['runs']} runs, {judged(summary)}, {summary['errors']} errors", markup=False)
     c = summary.get("consequences") or {}
     if c.get("broken") or c.get("dropped"):   # a manner's consequences (scene mass and fragility)
         ended = ", ".join(f"{k} {n}" for k, n in c["failures"].items()) or "none"
@@ -186,13 +185,29 @@ def print_summary(summary: dict[str, Any], param: str | None) -> None:
                   markup=False)
 
 
+def judged(summary: dict[str, Any]) -> str:
+    """How many runs did what was asked, and (judged by the instruction's own goal) how many reached the
+    scene's goal beside it."""
+    if summary.get("judged_by") == "request":
+        return f"{summary['succeeded']} did what was asked ({summary['scene_goal_reached']} reached the scene's goal)"
+    return f"{summary['succeeded']} reached the goal"
+
+
 def cell(v: Any, digits: int = 2) -> str:
     """A value as a table cell: ``-`` for none, floats to ``digits`` places."""
     if v is None:
         return "-"
     if isinstance(v, float):
         return f"{v:.{digits}f}"
-    return str(v)
+    return visible(str(v))
+
+
+def visible(text: str) -> str:
+    """``text`` with its control characters (ESC, newlines, ...) written as escapes: stored text never
+    reaches the terminal raw."""
+    if text.isprintable():
+        return text
+    return "".join(c if c.isprintable() else c.encode("unicode_escape").decode("ascii") for c in text)
 
 
 def explored(spec: Spec, options: ExploreOptions, quiet: bool = False) -> Exploration:

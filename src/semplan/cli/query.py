@@ -14,11 +14,13 @@ from semplan.cli.common import bad_input, err, out, print_json
 from semplan.cli.options import DbOption
 from semplan.cli.printing import cell
 from semplan.cli.store import jsonable, natural_value, open_store_or_exit
-from semplan.traces.store import DEFAULT_URL, StoreError
+from semplan.traces.statement import StatementError
+from semplan.traces.store import DEFAULT_URL, QUERY_BYTES, StoreError
 
 QUESTIONS = {
     "cups-on-tray": ("How many cups each run put on the tray, per trip and in all",
-                     "SELECT seed, param, value, tray_loads, pattern, goal_satisfied, goal_total FROM runs "
+                     "SELECT seed, param, value, tray_loads, pattern, {asked} AS asked, goal_satisfied, goal_total "
+                     "FROM runs "
                      "WHERE exploration = :exploration ORDER BY param, value, seed"),
     "failures": ("Failure types handled during the runs, by varied value and count",
                  "SELECT r.param, r.value, substr(t.name, 8) AS handled_failure, COUNT(*) AS handled, "
@@ -29,9 +31,9 @@ QUESTIONS = {
                 "SELECT param, value, failure_type, COUNT(*) AS runs FROM runs "
                 "WHERE failure_type IS NOT NULL AND exploration = :exploration "
                 "GROUP BY param, value, failure_type ORDER BY param, value, runs DESC"),
-    "patterns": ("Distance by tray-load pattern over the natural runs that reached the goal (the paper's Table 1)",
+    "patterns": ("Distance by tray-load pattern over the natural runs that did what was asked (the paper's Table 1)",
                  "SELECT pattern, COUNT(*) AS count, AVG(distance) AS avg, MIN(distance) AS min, "
-                 "MAX(distance) AS max FROM runs WHERE goal_reached AND exploration = :exploration "
+                 "MAX(distance) AS max FROM runs WHERE {asked} AND exploration = :exploration "
                  "AND value = :natural GROUP BY pattern ORDER BY count DESC"),
 }
 
@@ -46,7 +48,10 @@ def query_command(
                                                   ":exploration mean.")] = "latest",
     as_json: Annotated[bool, typer.Option("--json", help="Print rows as JSON.")] = False,
     limit: Annotated[int, typer.Option(min=1, help="At most this many rows (more are announced).")] = 1000,
-    timeout: Annotated[float, typer.Option(min=0.001, help="Stop the statement after this many seconds.")] = 30.0,
+    timeout: Annotated[float, typer.Option(min=0.001, max=86400, help="Stop the statement (and the reading of "
+                                                                   "its rows) after this many seconds.")] = 30.0,
+    max_bytes: Annotated[int, typer.Option(min=1, max=10**12, help="Stop when the rows hold more than this many "
+                                                                  "bytes.")] = QUERY_BYTES,
 ) -> None:
     """Ask the trace store (opened read-only): SQL, or a named question about one exploration."""
     if (sql is None) == (question is None):
@@ -60,8 +65,10 @@ def query_command(
         title = sql
         if not sql.lstrip().lower().startswith(("select", "with")):
             raise bad_input("only SELECT (or WITH ... SELECT) queries are allowed")
-    store = open_store_or_exit(db)
+    store = open_store_or_exit(db, wait=timeout)
     try:
+        if question is not None:   # did what was asked: the instruction's goal, else the scene's
+            sql = sql.replace("{asked}", store.asked_sql())
         params: dict[str, Any] = {}
         if ":exploration" in sql or ":natural" in sql:
             row = store.exploration_row(exploration)
@@ -71,8 +78,8 @@ def query_command(
             if question is not None:
                 title = f"{title}: exploration {row['name'] or row['key']}"
         try:
-            columns, rows = store.query(sql, limit + 1, params, seconds=timeout)
-        except StoreError:
+            columns, rows = store.query(sql, limit + 1, params, seconds=timeout, max_bytes=max_bytes)
+        except (StoreError, StatementError):
             raise   # the app prints it
         except Exception as e:  # the database's own message names the problem (a write is refused here)
             raise bad_input(f"query failed: {str(getattr(e, 'orig', e)).splitlines()[0]}") from None

@@ -17,7 +17,7 @@ from enum import StrEnum
 from pathlib import Path
 from typing import Any
 
-from semplan.limits import DEFAULT_LIMITS, Limits
+from semplan.limits import DEFAULT_LIMITS, Exhausted, Limits
 from semplan.lisp.printer import to_string
 from semplan.lisp.reader import read_all
 from semplan.pipeline import single
@@ -25,7 +25,8 @@ from semplan.pipeline.settings import RunSettings
 from semplan.pipeline.worlds import opened_world
 from semplan.rules import load_rules
 from semplan.semspec import read_semspec
-from semplan.traces.store import store_events, task_rows
+from semplan.traces.packing import pack_tree
+from semplan.traces.store import store_events
 from semplan.world import Scene
 
 
@@ -131,6 +132,12 @@ class Worker:
                     "error": f"{type(e).__name__}: {e}\n{traceback.format_exc(limit=3)}",
                     "duration_ms": (time.perf_counter() - start) * 1000, "tasks": [], "events": []}
         self.runs += 1
+        try:
+            tree = pack_tree(result.result.tasks.root, self.limits.output)
+        except Exhausted as e:   # the run's values would print as more than --limit output: a failed run
+            return {**base, "status": RunStatus.FAILED, "success": False, "goal_reached": False,
+                    "failure_type": e.kind, "error": e.describe(),
+                    "duration_ms": (time.perf_counter() - start) * 1000, "tasks": [], "events": []}
         m = result.metrics
         failure = result.failure
         timed_out = failure is not None and failure.type.name == "resource-exhausted"
@@ -144,10 +151,11 @@ class Worker:
             "distance": round(m.distance, 6), "navigations": m.navigations, "picks": m.picks, "places": m.places,
             "tray_loads": json.dumps(m.tray_loads), "pattern": "+".join(map(str, m.tray_loads)),
             "goal_satisfied": result.goal[0], "goal_total": result.goal[1],
+            **_asked(result),
             "tray_poses": json.dumps(m.tray_poses),
             "program": result.extra.get("program"),
             "duration_ms": (time.perf_counter() - start) * 1000,
-            "tasks": task_rows(result.result.tasks.root),
+            "tree": tree,
             "events": store_events(m.perceptions, m.grasps, m.tray_poses, m.go_arounds, m.path,
                                    m.breakages, m.drops, speech=m.speech, handovers=m.handovers),
         }
@@ -170,6 +178,16 @@ def frozen_heap() -> Iterator[None]:
         yield
     finally:
         gc.unfreeze()
+
+
+def _asked(result: Any) -> dict[str, Any]:
+    """What the instruction asked, as the record's columns: ``request_met`` (the plan succeeded and
+    everything asked holds), and how much of it held; all ``None`` when the source has no goal of its own."""
+    asked = result.instruction
+    if asked is None:
+        return {"request_met": None, "request_satisfied": None, "request_total": None}
+    return {"request_met": result.success and asked.met, "request_satisfied": asked.satisfied,
+            "request_total": asked.total}
 
 
 def _preferred(pairs: tuple) -> dict | None:

@@ -22,7 +22,8 @@ class VerbTableError(SemplanError, ValueError):
 class VerbSense:
     """What a verb means: its process type and value; ``alone``, the (process, value) it means with no
     place; ``directional``: only "to"-like phrases give it a place; ``object_is_source``: its object is
-    where things are taken from; ``refuse``: understood, but no plan does it (why); ``to_start``: the
+    where things are taken from; ``object_is_destination``: its object is where things go, its "with"
+phrase what goes there ("fill the tray with cups"); ``refuse``: understood, but no plan does it (why); ``to_start``: the
     destination is where the robot started ("come back")."""
 
     process: str
@@ -33,6 +34,8 @@ class VerbSense:
     refuse: str | None = None
     verb_class: str | None = None
     to_start: bool = False
+    object_is_destination: bool = False
+    to_speaker: bool = False   # with no place, the thing goes to the speaker ("bring the cup")
 
     @property
     def category(self) -> str:
@@ -70,21 +73,23 @@ def senses_of_classes(classes: Any, source: str) -> dict[str, VerbSense]:
         if "process" not in spec or "value" not in spec or not isinstance(members, list) or not members:
             raise VerbTableError(f"{where}: needs process, value and a list of members")
         alone = spec.get("alone")
+        to_speaker = alone == "speaker"
+        alone = None if to_speaker else alone
         if alone is not None and not (isinstance(alone, list) and len(alone) == 2):
-            raise VerbTableError(f"{where}.alone: expected [process type, value]")
+            raise VerbTableError(f"{where}.alone: expected [process type, value] or speaker")
         places = spec.get("places", "any")
         if places not in ("any", "directional"):
             raise VerbTableError(f"{where}.places: expected any or directional, got {places!r}")
         obj = spec.get("object")
-        if obj not in (None, "source"):
-            raise VerbTableError(f"{where}.object: expected source, got {obj!r}")
+        if obj not in (None, "source", "destination"):
+            raise VerbTableError(f"{where}.object: expected source or destination, got {obj!r}")
         if spec.get("destination") not in (None, "start"):
             raise VerbTableError(f"{where}.destination: expected start, got {spec.get('destination')!r}")
         sense = VerbSense(str(spec["process"]), str(spec["value"]),
                           (str(alone[0]), str(alone[1])) if alone is not None else None,
                           places == "directional", obj == "source",
                           str(spec["refuse"]) if spec.get("refuse") is not None else None, str(name),
-                          spec.get("destination") == "start")
+                          spec.get("destination") == "start", obj == "destination", to_speaker)
         for member in members:
             word = " ".join(str(member).lower().split())
             if word in out:

@@ -81,7 +81,7 @@ def manner_of(ctx: Any) -> Manner:
     dynamic = getattr(ctx, "dynamic", None)
     if dynamic is None:
         return Manner()
-    key = tuple((type(v), v) for v in (dynamic.get(variable) for variable in _VARIABLES))
+    key: tuple[Any, ...] = tuple((type(v), v) for v in (dynamic.get(variable) for variable in _VARIABLES))
     try:
         hash(key)
     except TypeError:   # a value that cannot be a key (it is not a valid one either: read says why)
@@ -90,6 +90,6 @@ def manner_of(ctx: Any) -> Manner:
 
 
 @functools.lru_cache(maxsize=64)
-def _manner(bound: tuple[tuple[type, Any], ...]) -> Manner:
+def _manner(bound: tuple[Any, ...]) -> Manner:
     return Manner.read({v: value for v, (_, value) in zip(_VARIABLES, bound, strict=True)
                         if value is not None})

@@ -19,4 +19,4 @@ questions:                       # what a question asks of what the robot sees t
 sayings:                         # what may be said (after a saying verb only: elsewhere a greeting is dropped)
   [hello, hi, hey, good morning, good afternoon, good evening, good night, goodbye, bye, thank you, thanks,
    welcome, sorry, dinner is ready, lunch is ready, breakfast is ready, come to the kitchen,
-   come to the dining room, the table is set, i am here, yes, no]
+   come to the dining room, the table is set, i am here, "yes", "no"]

@@ -1,0 +1,830 @@
+"""The robust reader: where the strict grammar finds no reading, the sentence's words are rewritten by
+frames that carry no action meaning (request frames, hedges, conditions of politeness, clefts, a
+self-correction said after the phrase it takes back, texting digits) and read again by the same lexicon,
+grammar and semantics, so a robust reading means what a strict one would. A content word the lexicon
+does not know (a noun, verb, adjective or colour) is never skipped: it stays a refusal naming the word.
+The words it may skip are data (``data/lexicon/robust.yaml``)."""
+
+from __future__ import annotations
+
+import functools
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, replace
+from importlib import resources
+
+from semplan.inputs import load_yaml
+from semplan.language.lexicon import Lexicon, Reading, SentenceError, Token
+from semplan.language.normalise import PUNCTUATION, Word, expand, words_of
+from semplan.semspec.semspec import Semspec
+
+Phrase = tuple[str, ...]
+CONTENT = ("NOUN", "NAME", "COLOUR", "ADJ", "MOD", "NUM", "PERSON", "PART")   # what a dropped frame never holds
+MAX_REPAIRS = 12   # unknown words repaired (a lemma, a bare adverb) before the reader gives up
+MAX_WORDS = 160    # words (and marks) of a sentence the robust reader rewrites: its passes stay cheap
+
+
+@dataclass(frozen=True)
+class RobustWords:
+    """What the robust reader may skip or rewrite, as word tuples (longest phrases first)."""
+
+    fillers: tuple[Phrase, ...]
+    tails: tuple[Phrase, ...]
+    function_words: frozenset[str]
+    frame_verbs: frozenset[str]
+    subordinators: tuple[Phrase, ...]
+    auxiliaries: frozenset[str]
+    particles: frozenset[str]
+    synonyms: dict[str, str]
+    digits: dict[str, str]
+    corrections: tuple[Phrase, ...]
+    clefts: tuple[Phrase, ...]
+    modals: tuple[Phrase, ...]
+    questions: dict[Phrase, str]
+    closeness: tuple[Phrase, ...]
+    openers: frozenset[str]
+    asides: frozenset[str]
+    infinitives: tuple[Phrase, ...]
+    repeats: tuple[Phrase, ...]
+    reasons: tuple[Phrase, ...]
+    sequels: tuple[Phrase, ...]
+    markers: tuple[Phrase, ...]
+    subjects: tuple[Phrase, ...]
+
+
+def _phrases(items: Sequence[object]) -> tuple[Phrase, ...]:
+    return tuple(sorted({tuple(str(p).lower().split()) for p in items}, key=lambda p: -len(p)))
+
+
+@functools.lru_cache(maxsize=1)
+def robust_words() -> RobustWords:
+    """The shipped robust reader's words (``data/lexicon/robust.yaml``), read once."""
+    text = (resources.files("semplan") / "data" / "lexicon" / "robust.yaml").read_text(encoding="utf-8")
+    data = load_yaml(text, "robust.yaml") or {}
+    return RobustWords(
+        fillers=_phrases(data.get("fillers") or []), tails=_phrases(data.get("tails") or []),
+        function_words=frozenset(str(w) for w in data.get("function-words") or []),
+        frame_verbs=frozenset(str(w) for w in data.get("frame-verbs") or []),
+        subordinators=_phrases(data.get("subordinators") or []),
+        auxiliaries=frozenset(str(w) for w in data.get("auxiliaries") or []),
+        particles=frozenset(str(w) for w in data.get("particles") or []),
+        synonyms={str(k): str(v) for k, v in (data.get("synonyms") or {}).items()},
+        digits={str(k): str(v) for k, v in (data.get("digits") or {}).items()},
+        corrections=_phrases(data.get("corrections") or []), clefts=_phrases(data.get("clefts") or []),
+        modals=_phrases(data.get("modals") or []),
+        questions={tuple(str(k).split()): str(v) for k, v in (data.get("questions") or {}).items()},
+        closeness=_phrases(data.get("closeness") or []),
+        openers=frozenset(str(w) for w in data.get("openers") or []),
+        asides=frozenset(str(w) for w in data.get("asides") or []),
+        infinitives=_phrases(data.get("infinitives") or []), repeats=_phrases(data.get("repeats") or []),
+        reasons=_phrases(data.get("reasons") or []), sequels=_phrases(data.get("sequels") or []),
+        markers=_phrases(data.get("markers") or []), subjects=_phrases(data.get("subjects") or []))
+
+
+@dataclass
+class Draft:
+    """The sentence's words as the robust reader rewrites them, with what it did ("skipped 'I was hoping
+    you could'")."""
+
+    words: list[Word]
+    notes: list[str]
+
+
+def _at(words: list[Word], i: int, phrase: Phrase) -> bool:
+    return tuple(w.text for w in words[i:i + len(phrase)]) == phrase
+
+
+def _match(words: list[Word], i: int, phrases: tuple[Phrase, ...]) -> Phrase | None:
+    return next((p for p in phrases if _at(words, i, p)), None)
+
+
+def _said(words: Sequence[Word]) -> str:
+    return " ".join(w.typed for w in words)
+
+
+def _entry(lexicon: Lexicon, words: list[Word], i: int) -> tuple[int, str | None]:
+    """The longest lexicon phrase starting at word ``i``: its length and category (0, None: none)."""
+    for n in range(min(lexicon.longest, len(words) - i), 0, -1):
+        entry = lexicon.entries.get(" ".join(w.text for w in words[i:i + n]))
+        if entry is not None:
+            return n, entry[0]
+    return 0, None
+
+
+def _is_verb(lexicon: Lexicon, words: list[Word], i: int) -> bool:
+    category = _entry(lexicon, words, i)[1]
+    return category is not None and category.startswith("VERB_")
+
+
+def _clause_starts(words: list[Word], lexicon: Lexicon) -> list[int]:
+    """Where clauses begin: the sentence's start and after punctuation or a joining word."""
+    starts = [0]
+    for i, w in enumerate(words):
+        if w.text in PUNCTUATION or lexicon.entries.get(w.text, ("",))[0] == "AND":
+            starts.append(i + 1)
+    return [s for s in dict.fromkeys(starts) if s < len(words)]
+
+
+def rewrite(words: list[Word], lexicon: Lexicon, data: RobustWords) -> Draft:
+    """The words with every frame that carries no action meaning taken out or rewritten, in order:
+    synonyms and texting digits, clefts, corrections said after their phrase, fillers and tails,
+    conditions of politeness, request frames before the action verb, auxiliaries and particles."""
+    draft = Draft(list(words), [])
+    for step in (_asides, _markers, _synonyms, _sequels, _reasons, _context, _remarks, _questions, _closeness, _floating, _clefts, _corrections, _fillers, _conditions,
+                 _appositions, _frames, _passives, _modals, _infinitives, _commas, _pauses, _inner_words,
+                 _auxiliaries, _repeats):
+        step(draft, lexicon, data)
+    return draft
+
+
+def _markers(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """"Step one, pick up the cup. Step two, ...", "Task: put ...", "1. pick up ... 2. put ...": a list's
+    marker before a step only says where the step begins."""
+    words = draft.words
+    out: list[Word] = []
+    i = 0
+    while i < len(words):
+        starts = not out or out[-1].text in PUNCTUATION
+        marker = _match(words, i, data.markers) if starts else None
+        after = i + len(marker) if marker else i + 1
+        if marker and after < len(words) and words[after].text in (":", ",", "."):
+            draft.notes.append(f"skipped {_said(words[i:after])!r}, a list's marker")
+            i = after + 1
+            continue
+        if words[i].text.isdigit() and i + 2 < len(words) and words[i + 1].text in (".", ")") and \
+                _is_verb(lexicon, words, i + 2):   # "1. pick up the cup 2. put it on the tray"
+            if out and out[-1].text not in PUNCTUATION:
+                out.append(Word(".", ".", words[i].position))
+            draft.notes.append(f"skipped {words[i].typed + words[i + 1].typed!r}, a list's marker")
+            i += 2
+            continue
+        out.append(words[i])
+        i += 1
+    draft.words = out
+
+
+def _to_clause_end(words: list[Word], i: int) -> int:
+    return next((k for k in range(i, len(words)) if words[k].text in PUNCTUATION), len(words))
+
+
+def _sequels(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """"when you're done with that, put ...": a clause saying the step before is done is "then"."""
+    words = draft.words
+    for i in range(len(words)):
+        sequel = _match(words, i, data.sequels)
+        if sequel is None:
+            continue
+        end = i + len(sequel)
+        while end < len(words) and words[end].text == ",":
+            end += 1
+        then = [Word("then", "then", words[i].position)] if i > 0 else []
+        said = _said(words[i:i + len(sequel)])
+        draft.notes.append(f"read {said!r} as 'then'" if then else f"skipped {said!r}")
+        draft.words = words[:i] + then + words[end:]
+        return
+
+
+def _reasons(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """"... so I can carry it later", "... because we are eating there": a reason or purpose said after
+    the command, to its clause's end, asks for nothing more."""
+    words = draft.words
+    for i in range(1, len(words)):
+        reason = _match(words, i, data.reasons)
+        if reason is None or _entry(lexicon, words, i)[0] > len(reason) or \
+                not any(_is_verb(lexicon, words, k) for k in range(i)):
+            continue
+        end = _to_clause_end(words, i)
+        draft.notes.append(f"skipped {_said(words[i:end])!r}, the reason given")
+        draft.words = words[:i] + words[end:]
+        return
+
+
+def _context(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """"We're having guests soon, so please bring the cups ...", "Dinner is almost ready. Could you set
+    the table?": a clause before the command that states a context (a subject, no imperative verb, no
+    thing of the scene) asks for nothing."""
+    words = draft.words
+    starts = _clause_starts(words, lexicon)
+    for start in starts[:-1]:
+        subject = _match(words, start, data.subjects)
+        end = _to_clause_end(words, start)
+        if subject is None or end >= len(words) or _is_verb(lexicon, words, start):
+            continue
+        inner = range(start, end)
+        if any(lexicon.entries.get(words[k].text, ("",))[0] in ("NOUN", "NAME", "COLOUR", "WANT", "GOES", "HAS")
+               for k in inner) or _is_verb(lexicon, words, start + len(subject)):
+            continue
+        if not any(_is_verb(lexicon, words, k) for k in range(end, len(words))):
+            continue
+        draft.notes.append(f"skipped {_said(words[start:end])!r}, a context that asks for nothing")
+        rest = end + 1
+        if rest < len(words) and words[rest].text == "so":   # ", so please bring ...": the context's "so"
+            rest += 1
+        draft.words = words[:start] + words[rest:]
+        return
+
+
+def _remarks(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """"..., that would be great", "..., if that's ok with you": a last clause of frame words only."""
+    words = draft.words
+    end = len(words)
+    while end and words[end - 1].text in PUNCTUATION:
+        end -= 1
+    comma = max((k for k in range(end) if words[k].text in PUNCTUATION), default=None)
+    if comma is None or comma == 0:
+        return
+    tail = words[comma + 1:end]
+    if tail and all(_frame_word(w.text, data, lexicon) for w in tail) and not any(_is_verb(lexicon, words, k)
+                                                                        for k in range(comma + 1, end)):
+        draft.notes.append(f"skipped {_said(tail)!r}")
+        draft.words = words[:comma] + words[end:]
+
+
+def _asides(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """Dashes and brackets set off an aside as commas do; "Right, so, take ...": words that only open
+    the sentence, each set off by a comma."""
+    out: list[Word] = []
+    for w in draft.words:
+        if w.text in data.asides:
+            w = Word(",", ",", w.position)
+        if w.text == "," and (not out or out[-1].text in PUNCTUATION):
+            continue
+        out.append(w)
+    while len(out) > 1 and out[0].text in data.openers and out[1].text == ",":
+        draft.notes.append(f"skipped {out[0].typed!r}")
+        out = out[2:]
+    draft.words = out
+
+
+def _appositions(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """"move the cup, the red one, to the table", "the red cup (the one on the kitchen table)": a
+    phrase in apposition to a noun describes it (its adjectives before the noun, its place after it)."""
+    words = draft.words
+    for h in range(1, len(words) - 3):
+        if lexicon.entries.get(words[h].text, ("",))[0] != "NOUN" or words[h + 1].text != "," or \
+                lexicon.entries.get(words[h + 2].text, ("",))[0] != "DET":
+            continue
+        j = h + 3
+        while j < len(words) and lexicon.entries.get(words[j].text, ("",))[0] in ("COLOUR", "ADJ", "MOD"):
+            j += 1
+        if j >= len(words) or words[j].text != "one":
+            continue
+        end = next((k for k in range(j + 1, len(words)) if words[k].text in PUNCTUATION), len(words))
+        place = words[j + 1:end]
+        if place and _entry(lexicon, words, j + 1)[1] not in ("PREP", "ON"):
+            continue
+        draft.notes.append(f"read {_said(words[h + 2:end])!r} as describing {words[h].typed!r}")
+        draft.words = words[:h] + words[h + 3:j] + [words[h]] + place + words[end + 1:]
+        return
+
+
+def _pauses(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """"Um, put, uh, the green cup on the, um, tray": a comma after a word that cannot end a phrase
+    (a determiner, a preposition, a verb that needs its object) is a pause, not a clause's end."""
+    open_ended = ("DET", "PREP", "PREP_DIR", "ON", "VERB_MOVE", "VERB_DMA", "VERB_SET", "COLOUR", "ADJ", "MOD",
+                  "FROM", "INSTR")
+    out: list[Word] = []
+    paused: list[str] = []
+    for w in draft.words:
+        if w.text == ",":
+            before = next((o for o in reversed(out) if lexicon.entries.get(o.text, ("",))[0] != "IGNORED"), None)
+            if before is not None and lexicon.entries.get(before.text, ("",))[0] in open_ended:
+                paused.append(before.typed)
+                continue
+        out.append(w)
+    if paused:
+        draft.notes.append(f"read the commas after {', '.join(repr(p) for p in dict.fromkeys(paused))} as pauses")
+    draft.words = out
+
+
+def _infinitives(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """"I'd like the red cup to be on the tray": an infinitive between a thing and its place adds nothing."""
+    words = draft.words
+    for i in range(1, len(words)):
+        phrase = _match(words, i, data.infinitives)
+        if phrase and _entry(lexicon, [words[i - 1]], 0)[1] in ("NOUN", "NAME", "PRON") and \
+                _entry(lexicon, words, i + len(phrase))[1] in PLACE_STARTS:
+            draft.notes.append(f"skipped {_said(words[i:i + len(phrase)])!r}")
+            draft.words = words[:i] + words[i + len(phrase):]
+            return
+
+
+def _repeats(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """"move the red cup to the table and do the same with the blue cup": the command before, again,
+    with the thing said after the repeat in place of its object."""
+    words = draft.words
+    for m in range(2, len(words)):
+        marker = _match(words, m, data.repeats)
+        if marker is None:
+            continue
+        lo = m + len(marker)
+        hi = next((k for k in range(lo, len(words)) if words[k].text in PUNCTUATION), len(words))
+        thing = words[lo:hi]
+        end = m
+        while end > 0 and (words[end - 1].text in PUNCTUATION or lexicon.entries.get(words[end - 1].text, ("",))[0]
+                           == "AND"):
+            end -= 1
+        verb = next((k for k in range(end - 1, -1, -1) if _is_verb(lexicon, words, k)), None)
+        if not thing or verb is None or lexicon.entries.get(thing[0].text, ("",))[0] not in ("DET", "NUM", "COLOUR"):
+            continue
+        obj = next((k for k in range(verb + 1, end) if lexicon.entries.get(words[k].text, ("",))[0] in ("DET", "PRON")), None)
+        head = next((k for k in range(obj, end) if _noun(lexicon, words[k].text)
+                     or lexicon.entries.get(words[k].text, ("",))[0] == "PRON"), None) if obj is not None else None
+        if head is None:
+            continue
+        again = words[verb:obj] + thing + words[head + 1:end]
+        draft.notes.append(f"read {_said(words[m:hi])!r} as {_said(again)!r}")
+        draft.words = words[:end] + [Word("and", "and", words[m].position)] + again + words[hi:]
+        return
+
+
+def _synonyms(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    out: list[Word] = []
+    for i, w in enumerate(draft.words):
+        nxt = draft.words[i + 1].text if i + 1 < len(draft.words) else ""
+        full = data.synonyms.get(w.text) if w.text not in lexicon.entries else None
+        if full is None and w.text.endswith("n't") and len(w.text) > 4 and w.text not in lexicon.entries:
+            full = f"{w.text[:-3]} not"   # "doesn't", "hasn't": the contractions the lexicon does not list
+        if full is None and w.text in data.digits and out and lexicon.entries.get(nxt, ("",))[0] in ("DET", "NAME"):
+            full = data.digits[w.text]   # "move the cup 2 the table": no count stands before "the"
+        if full is None:
+            out.append(w)
+            continue
+        if w.text in ("whichever", "whatever") and i + 2 < len(draft.words) and \
+                draft.words[i + 2].text in ("is", "are") and _noun(lexicon, nxt):
+            draft.words[i + 2:i + 2] = [Word("that", "that", draft.words[i + 2].position)]   # "the cup that is red"
+        draft.notes.append(f"read {w.typed!r} as {full!r}")
+        out.extend(Word(part, part, w.position) for part in full.split())
+    draft.words = out
+
+
+WISHING = ("i", "we", "want", "need", "would", "like", "really")   # what of a cleft's frame says the wish
+
+
+def _clefts(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """"what I want is the cup on the tray" is "I want the cup on the tray"; "what I need you to do is
+    take ..." is "take ..."."""
+    words = draft.words
+    for start in range(len(words)):
+        cleft = _match(words, start, data.clefts)
+        if cleft is None:
+            continue
+        wish = [w for w in words[start:start + len(cleft)] if w.text in WISHING]
+        rest = start + len(cleft)
+        if any(w.text == "do" for w in wish) or _is_verb(lexicon, words, rest):
+            wish = []   # "what I need you to do is take ...": the command itself
+        draft.notes.append(f"read {_said(words[start:rest])!r} as {_said(wish) or 'a request'!r}")
+        draft.words = words[:start] + wish + words[rest:]
+        return
+
+
+def _questions(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """"where is the blue cup?", "can you see the red cup?": a question asking for a thing is a request
+    to find it."""
+    words = draft.words
+    asked = sorted(data.questions, key=lambda p: -len(p))
+    for start in _clause_starts(words, lexicon):
+        while start < len(words) and _entry(lexicon, words, start)[1] == "IGNORED" and \
+                _match(words, start, tuple(asked)) is None:   # "could you see if ...": after the request
+            start += _entry(lexicon, words, start)[0]
+        question = _match(words, start, tuple(asked))
+        filler = _match(words, start, data.fillers)
+        if question is None or (filler is not None and len(filler) > len(question)):
+            continue   # "see if you can put ...": a frame, not a question
+        said = data.questions[question].split()
+        rest = words[start + len(question):]
+        asked_if = question[-1] in ("where", "if", "whether")
+        if not asked_if and rest and rest[0].text in ("where", "if", "whether"):   # "could you see if ..."
+            rest, asked_if = rest[1:], True
+        if asked_if:   # "check where the cup is": the copula goes with it
+            copula = next((i for i, w in enumerate(rest) if w.text in COPULAS or w.text in PUNCTUATION), None)
+            if copula is not None and rest[copula].text in COPULAS:
+                rest = rest[:copula] + rest[copula + 1:]
+        draft.notes.append(f"read {_said(words[start:start + len(question)])!r} as {' '.join(said)!r}")
+        draft.words = words[:start] + [Word(w, w, words[start].position) for w in said] + rest
+        return
+
+
+def _closeness(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """"the cup closest to you", "whichever cup is red": a side said after its noun is an adjective
+    before it ("the closest cup"); a noun after "whichever" that "is" something is described by it."""
+    words = draft.words
+    for i in range(1, len(words) - 1):
+        entry = lexicon.entries.get(words[i].text)
+        if entry is None or entry[0] != "ADJ" or not _noun(lexicon, words[i - 1].text):
+            continue
+        near = _match(words, i + 1, data.closeness)
+        if near is None:
+            continue
+        draft.notes.append(f"read {_said(words[i - 1:i + 1 + len(near)])!r} as {words[i].typed + ' ' + words[i - 1].typed!r}")
+        draft.words = words[:i - 1] + [words[i], words[i - 1]] + words[i + 1 + len(near):]
+        return
+
+
+FLOATING = ("all", "both", "each")
+
+
+def _floating(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """"the cups all need to go on the table": a quantifier after its noun is said before it."""
+    words = draft.words
+    for i in range(2, len(words)):
+        meaning = lexicon.entries.get(words[i - 1].text, ("", None))[1]
+        plural = lexicon.entries.get(words[i - 1].text, ("",))[0] == "NOUN" and isinstance(meaning, tuple) and meaning[1]
+        if words[i].text not in FLOATING or not plural or (i + 1 < len(words) and (
+                _noun(lexicon, words[i + 1].text) or lexicon.entries.get(words[i + 1].text, ("",))[0] in ("DET", "OF"))):
+            continue
+        d = i - 2
+        while d >= 0 and lexicon.entries.get(words[d].text, ("",))[0] in ("COLOUR", "ADJ", "MOD"):
+            d -= 1
+        if d < 0 or lexicon.entries.get(words[d].text, ("",))[0] != "DET":
+            continue
+        draft.notes.append(f"read {_said(words[d:i + 1])!r} as {words[i].typed + ' ' + _said(words[d:i])!r}")
+        draft.words = words[:d] + [words[i]] + words[d:i] + words[i + 1:]
+        return
+
+
+def _corrections(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """"move the blue cup, sorry I mean the yellow cup, to the table", "take the red cup there.
+    actually make that the blue cup": the phrase after a correction replaces the last phrase before it
+    with the same head noun ("one" stands for any)."""
+    words = draft.words
+    for m in range(len(words)):
+        marker = _match(words, m, data.corrections)
+        if marker is None or m == 0:
+            continue
+        lo = m + len(marker)
+        while lo < len(words) and words[lo].text in PUNCTUATION:
+            lo += 1
+        if lo >= len(words) or lexicon.entries.get(words[lo].text, ("",))[0] != "DET":
+            continue
+        hi = lo + 1
+        while hi < len(words) and words[hi].text not in PUNCTUATION and lexicon.entries.get(
+                words[hi].text, ("",))[0] in ("COLOUR", "ADJ", "MOD", "NUM"):
+            hi += 1
+        if hi >= len(words) or not _noun(lexicon, words[hi].text):
+            continue
+        head = words[hi]
+        target = _replaced(words[:m], head.text, lexicon)
+        if target is None:
+            continue
+        d, e = target
+        said = words[lo:hi + 1]
+        after = hi + 1
+        while after < len(words) and words[after].text in PUNCTUATION and after + 1 < len(words):
+            after += 1   # ", sorry I mean the yellow cup, to the table": the phrase's commas go with it
+        before = m
+        while before > e + 1 and words[before - 1].text in PUNCTUATION:
+            before -= 1
+        draft.notes.append(f"read {_said(words[d:e + 1])!r} as {_said(said)!r}, the correction said after it")
+        draft.words = words[:d] + said + words[e + 1:before] + words[after:] if after > hi + 1 or \
+            after == len(words) else words[:d] + said + words[e + 1:before] + words[hi + 1:]
+        return
+
+
+def _noun(lexicon: Lexicon, word: str) -> bool:
+    return lexicon.entries.get(word, ("",))[0] == "NOUN" or word in ("one", "ones")
+
+
+def _kind(lexicon: Lexicon, word: str) -> object:
+    meaning = lexicon.entries.get(word, ("", None))[1]
+    return meaning[0] if isinstance(meaning, tuple) else word
+
+
+def _replaced(words: list[Word], head: str, lexicon: Lexicon) -> tuple[int, int] | None:
+    """The last noun phrase of ``words`` (its determiner's and noun's indices) with the head ``head``."""
+    for e in range(len(words) - 1, -1, -1):
+        w = words[e].text
+        if not _noun(lexicon, w) or not (head in ("one", "ones") or w in ("one", "ones")
+                                          or _kind(lexicon, w) == _kind(lexicon, head)):
+            continue
+        d = e - 1
+        while d >= 0 and lexicon.entries.get(words[d].text, ("",))[0] in ("COLOUR", "ADJ", "MOD", "NUM"):
+            d -= 1
+        if d >= 0 and lexicon.entries.get(words[d].text, ("",))[0] == "DET":
+            return d, e
+        return None
+    return None
+
+
+def _fillers(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """Hedges and politeness anywhere (unless the lexicon reads the same words as more: "look for"),
+    and words that only end a command at a clause's end ("..., would you", "... then")."""
+    words = draft.words
+    out: list[Word] = []
+    skipped: list[str] = []
+    i = 0
+    while i < len(words):
+        filler = _match(words, i, data.fillers)
+        if filler is None:
+            tail = _match(words, i, data.tails)
+            end = i + len(tail) if tail else 0
+            if tail and out and (end == len(words) or all(w.text in PUNCTUATION for w in words[end:])
+                                 or words[end].text in PUNCTUATION):
+                filler = tail
+        if filler is not None and _entry(lexicon, words, i)[0] <= len(filler) and \
+                _entry(lexicon, words, i)[1] not in CONTENT:
+            skipped.append(_said(words[i:i + len(filler)]))
+            i += len(filler)
+            continue
+        if not (words[i].text in PUNCTUATION and out and out[-1].text in PUNCTUATION):   # ", doesn't matter which,"
+            out.append(words[i])
+        i += 1
+    if skipped:
+        draft.notes.append(f"skipped {', '.join(repr(s) for s in skipped)}")
+    draft.words = out
+
+
+def _conditions(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """A clause set off by commas that begins with "if" or "when" and holds only function words ("if
+    you would be so kind", "when you are ready") is politeness, not a condition on the task."""
+    words = draft.words
+    for start in _clause_starts(words, lexicon):
+        if _match(words, start, data.subordinators) is None:
+            continue
+        end = next((k for k in range(start, len(words)) if words[k].text in PUNCTUATION), len(words))
+        if end < len(words) or start > 0:
+            inner = words[start:end]
+            if all(_frame_word(w.text, data, lexicon) for w in inner):
+                draft.notes.append(f"skipped {_said(inner)!r}")
+                draft.words = words[:start] + words[end + 1:]
+                return
+
+
+def _frame_word(word: str, data: RobustWords, lexicon: Lexicon) -> bool:
+    return word in data.function_words or _lemma_in(word, data.frame_verbs, lexicon)
+
+
+COPULAS = ("is", "are", "was", "were", "be")
+
+
+def _frames(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """"I was hoping you could find the cup", "I'd really appreciate it if the cup ended up on ...": the
+    words before a clause's action verb (or before "if"/"that" and a statement) that are only pronouns,
+    modals and verbs of wishing or asking are the request's frame."""
+    words = draft.words
+    for start in reversed(_clause_starts(words, lexicon)):
+        k = start
+        while k < len(words) and (not _is_verb(lexicon, words, k) or _going(words, k, data, lexicon)) and \
+                (_frame_word(words[k].text, data, lexicon) or _adverb(lexicon, words[k].text)):
+            k += 1
+        if k == start or k >= len(words):
+            continue
+        frame = words[start:k]
+        wishing = any(_lemma_in(w.text, data.frame_verbs, lexicon) or w.text in ("would", "could") for w in frame)
+        if _is_verb(lexicon, words, k) or _unknown_verb(lexicon, words[k].text) or \
+                (wishing and frame[-1].text in ("if", "that", "whether")):
+            if not wishing and all(lexicon.entries.get(w.text) for w in frame):
+                continue   # words the lexicon reads itself ("can you"): not the robust reader's to skip
+            draft.notes.append(f"skipped {_said(frame)!r}, the request's frame")
+            rest = words[k:]
+            if not _is_verb(lexicon, words, k):   # "... if the cup were on the tray": a wish, where it should be
+                copula = next((i for i, w in enumerate(rest) if w.text in COPULAS or w.text in PUNCTUATION), None)
+                if copula is not None and rest[copula].text in COPULAS:
+                    rest = rest[:copula] + [Word("should", "should", rest[copula].position),
+                                            Word("be", "be", rest[copula].position)] + rest[copula + 1:]
+            words = words[:start] + rest
+    draft.words = words
+
+
+def _going(words: list[Word], k: int, data: RobustWords, lexicon: Lexicon) -> bool:
+    """"you are going to want to move ...": "going to" before more of the frame is part of it."""
+    return words[k].text == "going" and k + 2 < len(words) and words[k + 1].text == "to" and \
+        _frame_word(words[k + 2].text, data, lexicon)
+
+
+def _adverb(lexicon: Lexicon, word: str) -> bool:
+    """A word the lexicon does not know that is only an adverb ("nicely"): it carries no content."""
+    return word.isalpha() and word not in lexicon.entries and word.endswith("ly") and set(_lemmas(word)) == {"ADV"}
+
+
+def _unknown_verb(lexicon: Lexicon, word: str) -> bool:
+    """Whether ``word`` is a verb the lexicon does not know ("wash"): the frame before it still goes,
+    so that the refusal names the verb."""
+    known = any(word in phrase.split() for phrase in lexicon.entries)
+    return not known and word.isalpha() and "VERB" in _lemmas(word)
+
+
+def _modals(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """"the tray needs to end up on the table": a modal before a verb stating a goal adds nothing."""
+    words = draft.words
+    for i in range(1, len(words)):
+        modal = _match(words, i, data.modals)
+        if modal and _entry(lexicon, words, i + len(modal))[1] == "GOES" and _entry(lexicon, words, i)[1] != "GOES":
+            draft.notes.append(f"skipped {_said(words[i:i + len(modal)])!r} before the goal")
+            draft.words = words[:i] + words[i + len(modal):]
+            return
+
+
+PASSIVE_BEFORE = ("be", "been", "being", "get", "gets", "got", "needs", "need", "wants", "want")
+
+
+def _passives(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """"the cup should be moved to the table", "the cup needs moving to the table": a verb of placing
+    said of the thing placed states where it should end up, as "the cup should go to the table" does."""
+    words = draft.words
+    for i in range(2, len(words)):
+        n, category = _entry(lexicon, words, i)
+        if category not in ("VERB_MOVE", "VERB_GO") or words[i - 1].text not in PASSIVE_BEFORE or not _inflected(words[i].text):
+            continue
+        start = i - 1
+        while start > 0 and (words[start - 1].text in PASSIVE_BEFORE or _match(words, start - 1, data.modals)
+                             or words[start - 1].text in data.function_words - {"it", "that", "if", "what"}):
+            start -= 1
+        if start == 0 or _entry(lexicon, words, start - 1)[1] not in ("NOUN", "NAME", "PRON", "COLOUR"):
+            continue
+        # "moved to": the rest of the verb's phrase, its direction, is the place's
+        draft.notes.append(f"read {_said(words[start:i + 1])!r} as where the thing should end up")
+        draft.words = words[:start] + [Word("should", "should", words[start].position), Word("go", "go", words[start].position)] + words[i + 1:]
+        return
+
+
+def _inflected(word: str) -> bool:
+    return word.endswith(("ed", "ing", "en")) or word in ("put", "set", "brought", "taken", "held", "kept", "left")
+
+
+PLACE_STARTS = ("PREP", "PREP_DIR", "ON")
+
+
+def _commas(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """"the red cup, onto the tray", "move the cup, to the table": a comma before a place said after
+    its thing is a pause, not a new command."""
+    words = draft.words
+    out: list[Word] = []
+    for i, w in enumerate(words):
+        if w.text == "," and out and i + 1 < len(words) and _entry(lexicon, words, i + 1)[1] in PLACE_STARTS \
+                and _entry(lexicon, [out[-1]], 0)[1] in ("NOUN", "NAME", "PRON", "COLOUR"):
+            continue
+        out.append(w)
+    draft.words = out
+
+
+INNER = ("over", "on", "back", "up", "down", "right", "along", "ahead", "straight", "just", "now", "all")
+
+
+def _inner_words(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """"make your way over to the table": a particle inside a phrase the lexicon knows without it."""
+    words = draft.words
+    longest = lexicon.longest
+    for i in range(1, len(words) - 1):
+        if words[i].text not in INNER:
+            continue
+        for j in range(max(0, i - longest + 1), i):
+            for k in range(i + 2, min(len(words), j + longest + 1) + 1):
+                phrase = " ".join(w.text for w in (*words[j:i], *words[i + 1:k]))
+                if " " in phrase and phrase in lexicon.entries and _entry(lexicon, words, j)[0] < k - j:
+                    draft.notes.append(f"skipped {words[i].typed!r} inside {phrase!r}")
+                    draft.words = words[:i] + words[i + 1:]
+                    return
+
+
+def _auxiliaries(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """"after you have picked it up": an auxiliary before an action verb; "go on over to the table": a
+    particle between a verb of going and a place."""
+    words = draft.words
+    out: list[Word] = []
+    for i, w in enumerate(words):
+        if 0 < i < len(words) - 1 and w.text in data.auxiliaries and _is_verb(lexicon, words, i + 1) and \
+                words[i - 1].text in data.function_words:   # "you have picked": a subject before it
+            draft.notes.append(f"skipped {w.typed!r} before the verb")
+            continue
+        if 0 < i < len(words) - 1 and w.text in data.particles and \
+                lexicon.entries.get(words[i - 1].text, ("",))[0] == "VERB_GO" and \
+                _entry(lexicon, words, i + 1)[1] in ("PREP", "PREP_DIR", "ON", "HERE", "THERE") and \
+                _entry(lexicon, words, i)[0] <= 1:
+            draft.notes.append(f"skipped {w.typed!r} between {words[i - 1].typed!r} and the place")
+            continue
+        out.append(w)
+    draft.words = out
+
+
+@functools.lru_cache(maxsize=4096)
+def _lemmas(word: str) -> dict[str, tuple[str, ...]]:
+    """The word's lemmas by word class (lemminflect's tables; imported only when a word is not known)."""
+    import lemminflect  # noqa: PLC0415 -- half a second to load: only when the robust reader needs it
+
+    return dict(lemminflect.getAllLemmas(word))
+
+
+def _lemma_in(word: str, lemmas: frozenset[str], lexicon: Lexicon) -> bool:
+    """Whether ``word`` is a form of one of ``lemmas`` ("hoping" of "hope"), by regular endings (no
+    library needed: frames are read on every robust pass)."""
+    if word in lemmas:
+        return True
+    if not word.isalpha() or len(word) < 4:
+        return False
+    for ending in ("ing", "ed", "es", "s"):
+        if word.endswith(ending):
+            stem = word[:-len(ending)]
+            if {stem, stem + "e", stem[:-1]} & lemmas:
+                return True
+            break
+    return False   # irregular forms ("said") are listed with the frame verbs: no library load for a frame
+
+
+INFLECTED = ("s", "ed", "ing", "ly")   # the endings of a form whose lemma may be known
+
+
+def _repair(draft: Draft, index: int, lexicon: Lexicon) -> bool:
+    """Repair the unknown word at ``index``: its lemma where the lexicon knows that ("ended up" is "end
+    up"), or skip it where it is only an adverb ("gingerly"); never a noun, verb, adjective or colour."""
+    word = draft.words[index]
+    if not word.text.isalpha() or not word.text.endswith(INFLECTED):
+        return False   # a bare word ("knife") is its own lemma and no adverb of ours: no library needed
+    classes = _lemmas(word.text)
+    vocabulary = lexicon._vocabulary()
+    for kind in ("VERB", "NOUN"):
+        for lemma in classes.get(kind, ()):
+            if lemma != word.text and lemma in vocabulary:
+                draft.notes.append(f"read {word.typed!r} as {lemma!r}")
+                draft.words[index] = Word(lemma, lemma, word.position)
+                return True
+    if set(classes) == {"ADV"}:
+        draft.notes.append(f"skipped {word.typed!r} (an adverb semplan has no meaning for)")
+        del draft.words[index]
+        return True
+    return False
+
+
+def _text(words: list[Word]) -> tuple[str, list[tuple[int, int]]]:
+    """The words as a sentence, and for each word where it starts there and in the sentence as typed."""
+    parts: list[str] = []
+    where: list[tuple[int, int]] = []
+    pos = 0
+    for w in words:
+        where.append((pos, w.position))
+        parts.append(w.text)
+        pos += len(w.text) + 1
+    return " ".join(parts), where
+
+
+def _typed_position(where: list[tuple[int, int]], position: int | None) -> tuple[int | None, int | None]:
+    """A position in the rewritten text as the word index there and the position in the sentence as typed."""
+    if position is None:
+        return None, None
+    index = max((i for i, (at, _) in enumerate(where) if at <= position), default=None)
+    return index, (where[index][1] if index is not None else None)
+
+
+def robust_readings(sentence: str, lexicon: Lexicon, readings: Callable[[Reading], list[Semspec]]) -> list[Semspec]:
+    """The readings of ``sentence`` by the robust reader (``readings`` turns a sentence's tokens into
+    semspecs, as for the strict reader), or a ``SentenceError`` naming the word it could not read (an
+    unknown content word) or why its rewritten sentence has no reading. Nothing rewritten: no readings."""
+    data = robust_words()
+    words, _ = expand(words_of(sentence), lexicon.contractions)
+    if len(words) > MAX_WORDS:
+        return []   # the strict reader's refusal of a sentence this long stands
+    draft = rewrite(words, lexicon, data)
+    changed = [w.text for w in draft.words] != [w.text for w in words]
+    for _ in range(MAX_REPAIRS):
+        text, where = _text(draft.words)
+        try:
+            reading = lexicon.read(text)
+        except SentenceError as e:
+            index, typed = _typed_position(where, e.position)
+            if index is not None and _repair(draft, index, lexicon):
+                changed = True
+                continue
+            raise SentenceError(e.message, sentence, typed) from None
+        tokens = [replace(t, position=_typed_position(where, t.position)[1] or 0) for t in reading.tokens]
+        if not changed:
+            _no_lone_modifier(tokens, sentence)
+            return []
+        corrected = tuple((w, _typed_position(where, p)[1] or 0) for w, p in reading.corrected)
+        found = Reading(tokens, tuple(dict.fromkeys((*draft.notes, *reading.notes))), corrected)
+        try:   # its errors point into the sentence as typed: the tokens' positions do
+            return readings(found)
+        except SentenceError:
+            _no_lone_modifier(tokens, sentence)
+            if not corrected:
+                raise
+            # a misspelling's correction that leaves no reading was a guess: the word as typed is unknown
+            word, position = corrected[0]
+            raise SentenceError(lexicon.unknown_words([Word(word, word, position)], 0), sentence, position) from None
+    raise SentenceError(f"too many unknown words to read (more than {MAX_REPAIRS})", sentence, 0)
+
+
+NP_AFTER_MODIFIER = ("MOD", "NOUN", "COLOUR", "ADJ", "NAME")
+
+
+def _no_lone_modifier(tokens: list[Token], sentence: str) -> None:
+    """A word the lexicon knows only as a modifier of a noun ("coffee" of "coffee mug") said as a thing
+    of its own ("fill the cup with coffee") names nothing the scene has: a refusal naming it."""
+    for i, t in enumerate(tokens):
+        if t.category == "MOD" and (i + 1 == len(tokens) or tokens[i + 1].category not in NP_AFTER_MODIFIER):
+            raise SentenceError(f"nothing semplan knows is {t.text!r}: it is read only before a noun, as a kind "
+                                f"of that thing (\"{t.text} mug\")", sentence, t.position)
+
+
+GRAMMAR_ERRORS = ("unexpected ", "the instruction ends too early", "is understood only as part of")
+
+
+def preferred_error(strict: SentenceError, robust: SentenceError) -> SentenceError:
+    """What the user sees when neither reader reads a sentence: the robust reader's error (it read past
+    the frames the strict one stopped at: what it names is a content word, a verb semplan cannot do or
+    a scene's reason), unless it only says where the grammar stopped and the strict one says more."""
+    def grammar(e: SentenceError) -> bool:
+        return any(g in e.message for g in GRAMMAR_ERRORS) and "unknown word" not in e.message
+
+    return strict if grammar(robust) and not grammar(strict) else robust
+
+
+__all__ = ["RobustWords", "preferred_error", "robust_readings", "robust_words", "rewrite"]
