@@ -281,6 +281,12 @@ class Lexicon:
             for phrase in (room.name.lower(), room.name.lower().replace("-", " "), f"the {room.name.lower()}",
                            f"the {room.name.lower().replace('-', ' ')}", *room.aliases):
                 out.entries.setdefault(phrase, ("NAME", ("room", room.name)))
+        if getattr(scene, "people", ()):   # "the person in the bedroom": a person described, looked for there
+            for phrase, (category, _meaning) in list(out.entries.items()):
+                words = phrase.split()
+                if category == "PERSON" and len(words) == 2 and out.entries.get(words[0], ("",))[0] == "DET" \
+                        and out.entries.get(words[1], ("",))[0] == "WHO":
+                    del out.entries[phrase]
         for person in getattr(scene, "people", ()):   # "give it to Anna": a person, as "me" is
             for phrase in (person.name.lower(), *person.aliases):
                 if out.entries.get(phrase, ("IGNORED",))[0] in ("IGNORED", "NAME") or phrase not in out.entries:
