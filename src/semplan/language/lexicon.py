@@ -862,4 +862,7 @@ def _shipped_lexicon() -> Lexicon:
     lexicon.add_yaml((folder / "verbs.yaml").read_text(encoding="utf-8"), "verbs.yaml")
     lexicon.add_yaml((folder / "english.yaml").read_text(encoding="utf-8"), "english.yaml")
     lexicon.add_yaml((folder / "home.yaml").read_text(encoding="utf-8"), "home.yaml")
+    for phrase in [p for p in lexicon.derived if lexicon.entries[p][0] == "VERB_SAY"]:
+        del lexicon.entries[phrase]   # a command says "say"; "I said put ..." is a correction (robust.yaml)
+        lexicon.derived.discard(phrase)
     return lexicon
