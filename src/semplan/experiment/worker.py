@@ -159,7 +159,7 @@ class Worker:
             "duration_ms": (time.perf_counter() - start) * 1000,
             "tree": tree,
             "events": store_events(m.perceptions, m.grasps, m.tray_poses, m.go_arounds, m.path,
-                                   m.breakages, m.drops),
+                                   m.breakages, m.drops, speech=m.speech, handovers=m.handovers),
         }
 
     def close(self) -> None:

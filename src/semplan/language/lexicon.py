@@ -62,7 +62,8 @@ SECTIONS = ("verbs", "classes", "nouns", "plurals", "clients", "generic", "modif
             "names", "determiners", "numbers", "colours", "colors", "prepositions", "directions", "instruments",
             "manners", "pronouns", "sources", "people", "here", "partitives", "conjunctions", "times",
             "goal-verbs", "wishes", "assurances", "existentials", "copulas", "contractions", "ignored", "everything",
-            "exceptions", "needs", "there", "ordinals", "sides-after", "corrections", "relatives", "uses")
+            "exceptions", "needs", "there", "ordinals", "sides-after", "corrections", "relatives", "uses",
+            "persons", "questions", "sayings", "person-pronouns")
 PUNCTUATION = (",", ".", ";", "!", "?", ":")
 NP_WORDS = ("NOUN", "NAME", "COLOUR", "ADJ", "MOD", "NUM", "OF")   # what may follow a determiner in a noun phrase
 
@@ -97,12 +98,15 @@ class Lexicon:
     _cache: tuple[int, Any] | None = field(default=None, repr=False, compare=False)
     _scene_cache: tuple[Any, int, Any] | None = field(default=None, repr=False, compare=False)
     scene_name: str = ""   # "the cup in the kitchen": the scene itself, no place within it
+    sayings: set[str] = field(default_factory=set)   # what a saying verb may say ("say hello to Anna")
+    person_pronouns: set[str] = field(default_factory=set)   # "him", "her": the person named last
 
     def copy(self) -> Lexicon:
         """A copy to extend (the entries' meanings are immutable and shared)."""
         return Lexicon(dict(self.entries), dict(self.nouns), set(self.derived), dict(self.contractions),
                        {k: list(v) for k, v in self.irregular.items()}, self.furniture, self.facts,
-                       set(self.base_nouns), set(self.base_verbs))
+                       set(self.base_nouns), set(self.base_verbs), sayings=set(self.sayings),
+                       person_pronouns=set(self.person_pronouns))
 
     def put(self, phrase: str, category: str, meaning: Any, derived: bool = False) -> None:
         """Add a phrase; a derived form never replaces an entry of its own."""
@@ -231,6 +235,16 @@ class Lexicon:
                           "PRON": str.lower}.get(category, lambda w: None)
             for word in listing(section):
                 self.put(str(word), category, meaning_of(str(word)))
+        for word in listing("persons"):   # "a person in the bedroom", "someone" (semplan.language: who)
+            self.put_noun(str(word).lower(), "WHO", "person")
+        for phrase, query in mapping("questions").items():
+            self.put(str(phrase), "QUESTION", str(query))
+        for phrase in listing("sayings"):
+            self.sayings.add(" ".join(str(phrase).lower().split()))
+        for word in listing("person-pronouns"):   # "him"; "her" before no noun (_person_pronouns)
+            self.person_pronouns.add(str(word).lower())
+            if str(word).lower() not in self.entries:
+                self.put(str(word), "PERSON", str(word).lower())
         for word, full in mapping("contractions").items():
             self.contractions[str(word).lower()] = " ".join(str(full).lower().split())
         self.entries.setdefault("for", ("FOR", None))
@@ -245,7 +259,12 @@ class Lexicon:
         out.facts = scene_facts(scene)
         things = [(f.name, f.type, f.aliases) for f in scene.furniture] + \
                  [(o.name, o.type, o.aliases) for o in scene.objects]
+        kinds = {type_.lower() for _, type_, _ in things}
         for _name, type_, _aliases in things:
+            if out.nouns.get(type_.lower()) not in (None, type_) and type_.lower() in kinds \
+                    and out.nouns[type_.lower()] in kinds:   # a scene with mugs and cups: "mug" is a mug
+                out.nouns[type_.lower()] = type_
+                out.put_noun(type_.lower(), "NOUN", type_)
             if type_.lower() not in out.nouns and (type_.lower() not in out.entries or type_.lower() in out.derived):
                 out.nouns[type_.lower()] = type_
                 out.put_noun(type_.lower(), "NOUN", type_)
@@ -258,6 +277,20 @@ class Lexicon:
             names = () if name.lower() in out.entries else (name.lower(), f"the {name.lower()}")
             for phrase in (*names, *aliases):
                 out.entries.setdefault(phrase, ("NAME", (type_, name)))
+        for room in getattr(scene, "rooms", ()):   # "go to the kitchen", "the cup in the living room"
+            for phrase in (room.name.lower(), room.name.lower().replace("-", " "), f"the {room.name.lower()}",
+                           f"the {room.name.lower().replace('-', ' ')}", *room.aliases):
+                out.entries.setdefault(phrase, ("NAME", ("room", room.name)))
+        if getattr(scene, "people", ()):   # "the person in the bedroom": a person described, looked for there
+            for phrase, (category, _meaning) in list(out.entries.items()):
+                words = phrase.split()
+                if category == "PERSON" and len(words) == 2 and out.entries.get(words[0], ("",))[0] == "DET" \
+                        and out.entries.get(words[1], ("",))[0] == "WHO":
+                    del out.entries[phrase]
+        for person in getattr(scene, "people", ()):   # "give it to Anna": a person, as "me" is
+            for phrase in (person.name.lower(), *person.aliases):
+                if out.entries.get(phrase, ("IGNORED",))[0] in ("IGNORED", "NAME") or phrase not in out.entries:
+                    out.entries[phrase] = ("PERSON", person.name)
         # "on dining table": an alias without its article, where only one thing has it
         bare: dict[str, set] = {}
         for name, type_, aliases in things:
@@ -319,6 +352,11 @@ class Lexicon:
                     tokens.append(Token("AND", word, None, pos))
                 i += 1
                 continue
+            said = self._saying(words, i, tokens)
+            if said:   # "say good morning to Anna": what is said, as said
+                tokens.append(Token("SAYING", " ".join(w.text for w in words[i:i + said]), None, pos))
+                i += said
+                continue
             for n in range(min(longest, len(words) - i), 0, -1):
                 phrase = " ".join(w.text for w in words[i:i + n])
                 entry = self.entries.get(phrase)
@@ -359,11 +397,25 @@ class Lexicon:
         tokens = _appositives(_relatives(_dislocations(_said_where(_repeats(_self_corrections(tokens))))))
         tokens = _telegraphic(_uses(_verb_gaps(_late_exceptions(_perfects(tokens)))))
         tokens = _demonstratives(_serial_verbs(_particles(_trailing_phrases(_sides_after(tokens)))))
+        tokens = _person_pronouns(tokens, self.person_pronouns)
         while tokens and tokens[0].category == "AND":
             tokens.pop(0)  # "first, ...": what the step word left
         if not tokens:
             raise SentenceError("empty instruction: say what to do, e.g. \"set the table\"", sentence, 0)
         return Reading(tokens, tuple(dict.fromkeys(notes)), tuple(corrected), tuple(choices))
+
+    def _saying(self, words: list[Word], i: int, tokens: list[Token]) -> int:
+        """How many words from ``i`` are a saying said by the saying verb just before ("say hello",
+        "tell Bob good night"); 0 where none is (a greeting elsewhere is politeness, and dropped)."""
+        cats = [t.category for t in tokens[-2:]]
+        if len(tokens) >= 2 and cats == ["VERB_SAY", "DET"] and tokens[-1].text in self.person_pronouns:
+            cats = ["VERB_SAY", "PERSON"]   # "tell her good night"
+        if not self.sayings or not cats or not (cats[-1] == "VERB_SAY" or cats == ["VERB_SAY", "PERSON"]):
+            return 0
+        for n in range(min(6, len(words) - i), 0, -1):
+            if " ".join(w.text for w in words[i:i + n]) in self.sayings:
+                return n
+        return 0
 
     def unknown_words(self, words: list[Word], i: int) -> str:
         """Why the word at ``i`` is not understood; with the unknown words right after it, named
@@ -747,6 +799,16 @@ def _serial_verbs(tokens: list[Token]) -> list[Token]:
     return out
 
 
+def _person_pronouns(tokens: list[Token], pronouns: set[str]) -> list[Token]:
+    """"give her the cup", "tell her hello": a possessive that is not before a noun is the person."""
+    out = list(tokens)
+    for i, t in enumerate(tokens):
+        nxt = tokens[i + 1].category if i + 1 < len(tokens) else None
+        if t.category == "DET" and t.text in pronouns and nxt not in NP_WORDS and i > 0:
+            out[i] = Token("PERSON", t.text, t.text, t.position)
+    return out
+
+
 def _demonstratives(tokens: list[Token]) -> list[Token]:
     """"this cup" is the cup; "this" or "that" alone is what was named before ("put that on the tray")."""
     out: list[Token] = []
@@ -799,4 +861,8 @@ def _shipped_lexicon() -> Lexicon:
     folder = resources.files("semplan") / "data" / "lexicon"
     lexicon.add_yaml((folder / "verbs.yaml").read_text(encoding="utf-8"), "verbs.yaml")
     lexicon.add_yaml((folder / "english.yaml").read_text(encoding="utf-8"), "english.yaml")
+    lexicon.add_yaml((folder / "home.yaml").read_text(encoding="utf-8"), "home.yaml")
+    for phrase in [p for p in lexicon.derived if lexicon.entries[p][0] == "VERB_SAY"]:
+        del lexicon.entries[phrase]   # a command says "say"; "I said put ..." is a correction (robust.yaml)
+        lexicon.derived.discard(phrase)
     return lexicon

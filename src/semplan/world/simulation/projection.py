@@ -25,10 +25,11 @@ from semplan.world.simulation.events import RunObserver
 from semplan.world.simulation.grip import breaks, grip_force, slips
 from semplan.world.simulation.world import Body, RunState, World, yaw_quat
 from semplan.world.spatial.costmap import BaseCosts, base_generator
-from semplan.world.spatial.locations import kind_of, placement_generator
+from semplan.world.spatial.locations import kind_of, person_named, placement_generator
 from semplan.world.spatial.resolution import Resolution
 from semplan.world.views.live import LiveView
 
+HEARING = 3.0           # m: how near a person must be to hear what the robot says (in the same room)
 UNSTABLE_MOVE = 0.005   # m
 UNSTABLE_TILT = 0.15    # rad
 TRAY_TRIP = 0.5         # m a tray moves for a trip to count
@@ -48,6 +49,7 @@ class Projection:
         self.resolution = Resolution(world, self.state, self.carrying, max_rejections, preferred)
         self.observers = tuple(observers)
         self.tray_picked_at: tuple[float, float] | None = None
+        self.seen_people: set[str] = set()   # the people the camera has found in this run
         self.grips = random.Random(f"grip-{seed}")   # each grasp's force: a stream of its own
         for o in self.observers:
             o.started(world.robot.pose)
@@ -55,6 +57,7 @@ class Projection:
     def go_to(self, location: Designator, manner: Manner) -> Acted:
         costs = BaseCosts.of(manner)
         res = self.resolution
+        self._expect_person(location, manner)
         sols, index = res.solutions_of(location, lambda: base_generator(res, location, costs))
         sample = sols.get(index)
         if sample is None:
@@ -79,6 +82,8 @@ class Projection:
         return Acted((Symbol("pose"), *pose), (Designator("a", Symbol("location"), ((Symbol("pose"), pose),)),))
 
     def perceive(self, obj: Designator) -> Acted:
+        if obj.kind == Symbol("person"):
+            return self.perceive_person(obj)
         res = self.resolution
         body = res.resolve_object(obj, visible_only=True)
         if not res.visible(body):
@@ -202,40 +207,113 @@ class Projection:
         where = Designator("a", Symbol("location"), ((Symbol("pose"), (round(x, 3), round(y, 3), round(z, 3))),))
         return Acted(where, (res.resolved_object(obj, body), where))
 
-    # -- people (the world side of the plans that find people and hand things over) ----------------
-    def perceive_person(self, person: Any) -> Acted:
-        """See the person ``person`` names (a name, an alias, ``me``, or ``(a person (name N))``) from
-        where the robot stands: their pose, or ``person-not-found``."""
-        name = self._person(person)
-        if not self.world.person_visible(self.state, name):
-            raise failure("person-not-found", person, message=f"perceive: {name} is not in view here")
-        x, y, yaw = self.world.person_pose(self.state, name)
-        seen = Designator("a", Symbol("person"), ((Symbol("name"), Symbol(name)),
-                                                  (Symbol("pose"), (round(x, 3), round(y, 3), round(yaw, 3)))))
-        return Acted(seen, (seen,))
+    # -- the home: people, speech and looking at a place (plan.robot.HomeRobot) -------------------------
+    def _expect_person(self, location: Designator, manner: Manner) -> None:
+        """Going near a person the camera has not found yet is going where the scene expects them: if they
+        are not in that room, the robot goes there, does not find them (``person-not-found``)."""
+        props = location.properties
+        if len(props) != 1 or props[0][0].name != "near":
+            return
+        who = props[0][1]
+        if type(who) is Designator and who.kind == Symbol("person") and person_named(self.resolution, who) is None:
+            # "the person in the bedroom", not seen yet: go into that room and look for them there
+            room = who.get("in")
+            if room is None:
+                raise failure("person-not-found", who, message="go-to: near whom? no one has been seen yet")
+            self.go_to(Designator("a", Symbol("location"), ((Symbol("in"), room),)), manner)
+            self.perceive_person(who)
+            return
+        name = person_named(self.resolution, who)
+        if name is None or name in self.seen_people or self.world.person_where_expected(self.state, name):
+            return
+        room = self.world.person(name).room
+        self.go_to(Designator("a", Symbol("location"), ((Symbol("in"), Symbol(str(room))),)), manner)
+        raise failure("person-not-found", props[0][1], message=f"go-to: {name} is not in the {room}")
 
-    def hand_over(self, obj: Designator, person: Any) -> Acted:
+    def perceive_person(self, who: Any) -> Acted:
+        """Look around for a person: by name (a name, an alias, ``me``, or ``(a person (name N))``), or
+        anyone in a room (``(a person (in ROOM))``); their pose, or ``person-not-found``. The first one
+        seen is the one a designator stands for from now on."""
+        world, state = self.world, self.state
+        bound = state.bindings.get(id(who)) if type(who) is Designator else None
+        described = type(who) is Designator and who.get("name") is None
+        name = bound[1] if bound is not None else None if described else self._person(who)
+        where = who.get("in") if type(who) is Designator else None
+        room = self.resolution.room_meant(where) if where is not None else None
+        if name is not None:
+            people = [name]
+        else:
+            people = [p.name for p in world.scene.people if room is None or world.person_room(state, p.name) == room]
+        seen = [p for p in people if world.person_visible(state, p, fov=math.pi)]   # it looks around
+        if not seen:
+            what = name or (f"anyone in the {room}" if room else "anyone")
+            raise failure("person-not-found", who, message=f"perceive: {what} not seen from here")
+        self.seen_people.add(seen[0])
+        if type(who) is Designator:
+            state.bindings[id(who)] = (who, seen[0])
+            for o in self.observers:
+                o.perceived(seen[0], who)
+        x, y, yaw = world.person_pose(state, seen[0])
+        resolved = Designator("a", Symbol("person"), ((Symbol("name"), Symbol(seen[0])),
+                                                      (Symbol("pose"), (round(x, 3), round(y, 3), round(yaw, 3)))))
+        state.bindings[id(resolved)] = (resolved, seen[0])
+        return Acted(resolved, (resolved,))
+
+    def say(self, text: str) -> Acted:
+        """Say ``text``: heard by the people within ``HEARING`` of the robot, in its room."""
+        world, state = self.world, self.state
+        x, y, _ = world.robot.pose
+        here = world.room_of(x, y)
+        hearers = tuple(p.name for p in world.scene.people
+                        if math.dist(world.person_pose(state, p.name)[:2], (x, y)) <= HEARING
+                        and world.person_room(state, p.name) == here)
+        for o in self.observers:
+            o.said(text, hearers)
+        return Acted(text, (text,))
+
+    def hand_over(self, obj: Designator, person: Any, manner: Manner | None = None) -> Acted:
         """Give the held object to the person: they must be in view and their hand-over point within
-        the arm's reach from where the base stands (``go-to (a location (near PERSON))`` first)."""
-        res = self.resolution
+        the arm's reach from where the base stands (``go-to (a location (near PERSON))`` first); the
+        object is theirs then (held at their hand-over point, out of the gripper)."""
+        res, world, state = self.resolution, self.world, self.state
         body = res.resolve_object(obj)
-        name = self._person(person)
-        if self.state.held != body.name:
+        bound = state.bindings.get(id(person)) if type(person) is Designator else None
+        name = bound[1] if bound is not None else self._person(person)
+        if state.held != body.name:
             raise failure("manipulation-failure", obj, message=f"hand-over: not holding {body.name}")
-        if not self.world.person_visible(self.state, name):
+        if not world.person_visible(state, name):
             raise failure("person-not-found", person, message=f"hand-over: {name} is not in view here")
-        point = self.world.handover_point(self.state, name)
-        if not self.world.robot.reach(point):
+        point = world.handover_point(state, name)
+        if not world.robot.reach(point):
             raise failure("manipulation-pose-unreachable", person,
                           message=f"hand-over: {name}'s hand is out of reach from here")
         self.carrying.follow()
-        pos = (point[0], point[1], point[2] - (self.world.top(body.id) - self.world.pose(body.id)[0][2]))
+        pos = (point[0], point[1], point[2] - (world.top(body.id) - world.pose(body.id)[0][2]))
         self.carrying.release(body, pos, self.carrying.object_yaw(body))
         self.carrying.bring_children(body.name)
-        self.state.handed[body.name] = name
-        self.world.robot.set_joints(HOME)
+        state.handed[body.name] = name
+        world.robot.set_joints(HOME)
+        for o in self.observers:
+            o.handed(body.name, name)
         resolved = res.resolved_object(obj, body)
         return Acted(resolved, (resolved, Symbol(name)))
+
+    def perceive_all(self, desig: Designator) -> Acted:
+        """The objects ``desig`` describes that the camera sees from here, looking around, each by type,
+        colour and name (what a question about a place is answered from)."""
+        res = self.resolution
+        described = Designator(desig.article, desig.kind, tuple(p for p in desig.properties if p[0].name != "quantity"))
+        x, y, yaw = self.world.robot.pose
+        around = [(x, y, yaw + k * math.pi / 3) for k in range(6)]   # it looks around, as in a room
+        seen = [b for b in res.matching(described) if b.movable and any(res.visible_from(a, b) for a in around)]
+        out = []
+        for b in seen:
+            for o in self.observers:
+                o.perceived(b.name, desig)
+            props = ((Symbol("type"), Symbol(b.type)),) + (((Symbol("color"), Symbol(b.color)),) if b.color else ()) \
+                + ((Symbol("name"), Symbol(b.name)),)
+            out.append(Designator("an", Symbol("object"), props))
+        return Acted(tuple(out), (desig,))
 
     def _person(self, person: Any) -> str:
         value = person.get("name") if type(person) is Designator else person

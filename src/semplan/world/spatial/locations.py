@@ -108,9 +108,11 @@ def target_point(res: Resolution, target: Any, plan: str) -> tuple[tuple[float, 
 
 
 def person_named(res: Resolution, value: Any) -> str | None:
-    """The scene person a target names (``anna``, ``me``, or ``(a person (name anna))``), else ``None``."""
+    """The scene person a target names (``anna``, ``me``, or ``(a person (name anna))``; a person
+    designator the camera has bound to someone, ``(a person (in bedroom))``), else ``None``."""
     if type(value) is Designator and value.kind.name == "person":
-        value = value.get("name")
+        bound = res.state.bindings.get(id(value))
+        value = bound[1] if bound is not None else value.get("name")
     if isinstance(value, Symbol | str):
         person = res.world.scene.person(value.name if isinstance(value, Symbol) else value)
         return None if person is None else person.name
@@ -119,6 +121,8 @@ def person_named(res: Resolution, value: Any) -> str | None:
 
 def room_named(res: Resolution, value: Any, plan: str) -> Any:
     """The scene's room ``(in ROOM)`` names (a ``designator-error`` naming the rooms there are, if none)."""
+    if type(value) is Designator and value.kind.name in ("room", "location") and value.get("name") is not None:
+        value = value.get("name")   # (a room (name kitchen)), as the reader gives a room
     room = res.world.scene.room_named(to_string(value, readably=False)) if isinstance(value, Symbol | str) else None
     if room is None:
         known = ", ".join(r.name for r in res.world.scene.rooms) or "the scene has none"
