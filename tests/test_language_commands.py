@@ -63,13 +63,18 @@ def test_command_files_are_well_formed(bench, kitchen, name, at_least):
                 assert item["on"]["place"] in furniture | {"tray"}
 
 
+def test_the_heldout_split_is_well_formed(bench, kitchen):
+    entries = bench.load_commands(COMMANDS / "heldout.yaml", kitchen)
+    assert len(entries) >= 250 and sum(e["style"] == "human" and e["possible"] for e in entries) >= 150
+
+
 def test_heldout_split_stays_apart():
     def says(name):
         return {e["say"].lower() for e in yaml.safe_load((COMMANDS / name).read_text())["commands"]}
     dev, dev2 = says("dev.yaml"), says("dev-2.yaml")
     assert not dev & dev2
-    if (COMMANDS / "heldout.yaml").exists():   # the lead's blind split, added at the end
-        assert not (dev | dev2) & says("heldout.yaml")
+    assert (COMMANDS / "heldout.yaml").exists()   # the blind split: nothing in it is in a development split
+    assert not (dev | dev2 | says("dev-3.yaml")) & says("heldout.yaml")
     here = Path(__file__).resolve()
     readers = [p for p in [*(ROOT / "tests").rglob("*.py"), *(ROOT / "src").rglob("*.py")] if p.resolve() != here]
     assert not [p for p in readers if "heldout.yaml" in p.read_text(encoding="utf-8")]
