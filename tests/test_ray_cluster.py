@@ -23,7 +23,7 @@ EXAMPLES = Path(__file__).parent.parent / "examples"
 SEMSPEC = EXAMPLES / "set-table-for-four-tray.semspec"
 RAY = Path(sys.executable).parent / "ray"
 POSTGRES = os.environ.get("SEMPLAN_TEST_POSTGRES")
-RUNS = 24
+RUNS = 160   # enough that a quiet machine is still exploring when the second node is lost
 runner = CliRunner()
 
 pytestmark = [
@@ -131,7 +131,8 @@ def run_count(url: str) -> int:
 def wait_for_runs(url: str, count: int, process: subprocess.Popen, seconds: float = 240) -> None:
     deadline = time.monotonic() + seconds
     while run_count(url) < count:
-        assert process.poll() is None, process.stderr.read() if process.stderr else ""
+        # an exploration that ended between the count and this look has stored all it will
+        assert process.poll() is None or run_count(url) >= count, process.stderr.read() if process.stderr else ""
         assert time.monotonic() < deadline, "the exploration did not store its runs in time"
         time.sleep(0.5)
 

@@ -418,14 +418,22 @@ def _run_ray(spec: Spec, todo: list[Job], workers: int, address: str | None,
         import ray  # noqa: PLC0415 - an optional dependency (semplan[ray])
     except ImportError:
         raise RuntimeError("the ray executor needs Ray: pip install 'semplan[ray]'") from None
+    # Ray's driver maps large shared memory (and loads libraries while it runs): it is not under the
+    # command's address-space bound; the runs are, in the actors (``_RayWorker`` bounds itself)
+    with unbounded_memory():
+        _drive_ray(ray, spec, todo, workers, address, finished, limits)
+
+
+def _drive_ray(ray: Any, spec: Spec, todo: list[Job], workers: int, address: str | None,
+               finished: Callable[[dict], None], limits: Limits) -> None:
+    """Start (or join) Ray, run ``todo`` on its actors, and shut down what was started here."""
     started_here = not ray.is_initialized()
     if started_here:
         ours = signal.getsignal(signal.SIGTERM)   # ray.init puts its own in, which ends the process at once
-        with unbounded_memory():   # Ray's processes map large shared memory: not under the run's bound
-            if address:
-                ray.init(address=address, log_to_driver=False)
-            else:
-                ray.init(num_cpus=max(1, workers), include_dashboard=False, log_to_driver=False)
+        if address:
+            ray.init(address=address, log_to_driver=False)
+        else:
+            ray.init(num_cpus=max(1, workers), include_dashboard=False, log_to_driver=False)
         if ours is not None and threading.current_thread() is threading.main_thread():
             signal.signal(signal.SIGTERM, ours)   # SIGTERM stops the exploration as Ctrl-C does
     try:

@@ -174,7 +174,7 @@ def _batches(records: Iterable[dict[str, Any]], size: int) -> Iterator[list[dict
         yield batch
 
 
-class _Wider(Exception):
+class _Wider(SemplanError):
     """A batch whose values need a wider column type than the batches written before it."""
 
 
@@ -239,6 +239,11 @@ def _column(pa: Any, name: str, values: list[Any], types: dict[str, Any], writte
                                      promote_options="permissive").field(name).type
         except (pa.ArrowInvalid, pa.ArrowTypeError):
             wider = None
+    if wider is None and known is not None and not pa.types.is_null(known):
+        try:   # as a whole-column conversion does: values no common type holds go into the type the
+            return pa.array(values, type=known)   # first ones gave, where they fit (False into floats)
+        except (pa.ArrowInvalid, pa.ArrowTypeError, OverflowError):
+            pass
     had = name in types
     types[name] = wider
     if had and written and wider != known:

@@ -19,6 +19,7 @@ import json
 import zlib
 from typing import Any
 
+from semplan.errors import SemplanError
 from semplan.limits import OUTPUT_CHARS, deep_stack, output_exhausted
 from semplan.lisp.printer import to_string
 from semplan.lisp.types import Designator
@@ -34,7 +35,7 @@ JSON_ROWS = 2   # a data format: the rows as a JSON array of arrays (COLUMNS ord
 LEVEL = 6
 
 
-class PackError(ValueError):
+class PackError(SemplanError, ValueError):
     """A stored tree that cannot be unpacked (damaged, or written by a newer semplan)."""
 
 
