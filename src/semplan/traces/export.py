@@ -239,9 +239,10 @@ def _column(pa: Any, name: str, values: list[Any], types: dict[str, Any], writte
                                      promote_options="permissive").field(name).type
         except (pa.ArrowInvalid, pa.ArrowTypeError):
             wider = None
-    if wider is None and known is not None and not pa.types.is_null(known):
-        try:   # as a whole-column conversion does: values no common type holds go into the type the
-            return pa.array(values, type=known)   # first ones gave, where they fit (False into floats)
+    if (wider is None and known is not None and pa.types.is_floating(known)
+            and all(v is None or isinstance(v, bool | int | float) for v in values)):
+        try:   # a column of floats takes later booleans, as converting it whole does
+            return pa.array(values, type=known)
         except (pa.ArrowInvalid, pa.ArrowTypeError, OverflowError):
             pass
     had = name in types
