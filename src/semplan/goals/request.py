@@ -255,7 +255,7 @@ def _conditions(s: Semspec, world: World, describing: Describing) -> list[Condit
     return None
 
 
-# -- the home: people, speech, questions (issue 31) -----------------------------------------------
+# -- the home: people, speech, questions -----------------------------------------------
 def _is_person(value: Any) -> bool:
     return isinstance(value, Designator) and value.kind.name == "person"
 

@@ -869,7 +869,7 @@ def _described_part(tree: Tree, where: Any, tokens: list[Token], m: Meaning) -> 
         m.notes.append(f"read {_tok(leaf, tokens).text!r} in where a thing stands as all of {_phrase(where)}")
 
 
-# -- the home: people, speech and questions (issue 31) ---------------------------------------------
+# -- the home: people, speech and questions ---------------------------------------------
 def _who_me() -> Designator:
     return Designator("a", Symbol("person"), ((Symbol("name"), Symbol("me")),))
 

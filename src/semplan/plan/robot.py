@@ -61,7 +61,7 @@ class Robot(Protocol):
 
 @runtime_checkable
 class HomeRobot(Protocol):
-    """What a robot in a home adds (issue 31): ``say`` a text (recorded where the run is kept),
+    """What a robot in a home adds: ``say`` a text (recorded where the run is kept),
     ``hand_over`` the object it holds to a person it stands by, ``perceive_all`` the objects a
     designator describes that the camera sees from here (a question's answer comes from them)."""
 

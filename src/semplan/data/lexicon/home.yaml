@@ -1,4 +1,4 @@
-# semplan's words for a home (issue 31): speech, questions and people. Read after english.yaml; a scene
+# semplan's words for a home: speech, questions and people. Read after english.yaml; a scene
 # adds its rooms (as names of type room) and its people's names and aliases (as people) when an
 # instruction is read for it.
 classes:

@@ -1,4 +1,4 @@
-;;; Plans for a home with people (issue 31): finding a person where the scene expects them and, when
+;;; Plans for a home with people: finding a person where the scene expects them and, when
 ;;; they are not there, in the other rooms; handing things over; saying things; answering a question
 ;;; from what the robot sees once it has gone to look.
 

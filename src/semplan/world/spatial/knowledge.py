@@ -63,7 +63,7 @@ class SceneKnowledge:
 
 
 
-    # -- the home: people, rooms and things in words (issue 31) ------------------------------------------
+    # -- the home: people, rooms and things in words ------------------------------------------
     def person_for(self, ctx: Any, who: Any) -> Designator:
         """The person a phrase means: ``me`` (the speaker), a name, or ``(a person (name N))`` as
         ``(a person (name N))`` by the scene's name; ``(a person (in ROOM))`` as it is (found there)."""
