@@ -394,7 +394,7 @@ class Lexicon:
             tokens.pop()   # a final "?", or "..., please.": nothing follows
         while tokens and tokens[0].category == "AND":
             tokens.pop(0)  # "and then ..." after a dropped greeting
-        tokens = _appositives(_relatives(_dislocations(_said_where(_repeats(_self_corrections(tokens))))))
+        tokens = _appositives(_relatives(_dislocations(_said_where(_repeats(_self_corrections(tokens, self.facts))))))
         tokens = _telegraphic(_uses(_verb_gaps(_late_exceptions(_perfects(tokens)))))
         tokens = _demonstratives(_serial_verbs(_particles(_trailing_phrases(_sides_after(tokens)))))
         tokens = _person_pronouns(tokens, self.person_pronouns)
@@ -505,10 +505,12 @@ SAME_KIND = {**{c: PLACE_WORDS for c in PLACE_WORDS}, **{c: NP_STARTS for c in N
              "COLOUR": ("COLOUR", "ADJ"), "ADJ": ("COLOUR", "ADJ"), "NOUN": ("NOUN",), "MOD": ("MOD",)}
 
 
-def _self_corrections(tokens: list[Token]) -> list[Token]:
+def _self_corrections(tokens: list[Token], facts: SceneFacts | None = None) -> list[Token]:
     """"the red, no, the blue cup", "on the tray, sorry, on the dining table": a correction word says
     the words before it are taken back, from the last word of the same kind as the one after it (a noun
-    phrase's start, a place's preposition, a colour) up to it; with none such, only the word goes."""
+    phrase's start, a place's preposition, a colour) up to it; with none such, only the word goes. A
+    whole noun phrase said as the correction, at a clause's end, takes the place of the last phrase of
+    its kind (``_corrected_phrase``)."""
     out: list[Token] = []
     i = 0
     while i < len(tokens):
@@ -520,6 +522,10 @@ def _self_corrections(tokens: list[Token]) -> list[Token]:
         j = i + 1
         while j < len(tokens) and tokens[j].category in ("AND", "CORR"):
             j += 1
+        replaced = _corrected_phrase(out, tokens, j, facts)
+        if replaced is not None:   # "put the red cup on the tray. actually make that the blue cup"
+            out, i = replaced
+            continue
         kinds = SAME_KIND.get(tokens[j].category, ()) if j < len(tokens) else ()
         back = next((k for k in range(len(out) - 1, -1, -1) if out[k].category in kinds), None)
         while back is None and out and out[-1].category == "AND" and out[-1].text in PUNCTUATION:
@@ -528,6 +534,60 @@ def _self_corrections(tokens: list[Token]) -> list[Token]:
             del out[back:]
         i = j
     return out
+
+
+def _noun_phrases(tokens: list[Token]) -> list[tuple[int, int]]:
+    """The spans (start, end) of the noun phrases of ``tokens`` that end at a noun: a determiner or
+    number, its adjectives, its noun ("the red cup", "two mugs", "the blue one")."""
+    out = []
+    for end, t in enumerate(tokens):
+        if not (t.category == "NOUN" or (t.category == "NUM" and t.text == "one" and end
+                                         and tokens[end - 1].category in ("DET", "COLOUR", "ADJ", "MOD"))):
+            continue
+        start = end
+        while start > 0 and tokens[start - 1].category in ("COLOUR", "ADJ", "MOD"):
+            start -= 1
+        while start > 0 and tokens[start - 1].category in ("DET", "NUM"):
+            start -= 1
+        if start < end and tokens[start].category in ("DET", "NUM"):
+            out.append((start, end + 1))
+    return out
+
+
+def _corrected_phrase(out: list[Token], tokens: list[Token], j: int,
+                      facts: SceneFacts | None) -> tuple[list[Token], int] | None:
+    """"put the red cup on the tray. actually make that the blue cup", "..., no wait, the blue one": a
+    noun phrase said after a correction word at a clause's end replaces the last phrase before it whose
+    noun is of its type (a "one" with a colour: the last whose type has things of that colour, its noun
+    kept), not the last phrase said (the place). The words kept, and where reading goes on; None where
+    the correction is not such a phrase, or its phrase is the one right before it (then the plain rule
+    takes back the same words)."""
+    said = next((s for s in _noun_phrases(tokens[j:]) if s[0] == 0), None)
+    if said is None:
+        return None
+    end = j + said[1]
+    if end < len(tokens) and tokens[end].category != "AND":
+        return None
+    new = tokens[j:end]
+    head = new[-1]
+    colours = [t.meaning for t in new if t.category == "COLOUR"]
+    for start, stop in reversed(_noun_phrases(out)):
+        noun = out[stop - 1]
+        if head.category == "NOUN":
+            if noun.category != "NOUN" or _kind(noun) != _kind(head) or _kind(head) is None:
+                continue
+        elif noun.category != "NOUN" or _kind(noun) is None or (facts is not None and colours and not any(
+                facts.candidates(str(_kind(noun)), str(c)) for c in colours)):
+            continue
+        if all(t.category == "AND" for t in out[stop:]):
+            return None   # the phrase right before: the plain rule takes it back
+        if head.category != "NOUN":
+            new = [*new[:-1], noun]   # "the blue one": the blue cup
+        kept = [*out[:start], *new, *out[stop:]]
+        while kept and kept[-1].category == "AND":
+            kept.pop()
+        return kept, end
+    return None
 
 
 def _repeats(tokens: list[Token]) -> list[Token]:

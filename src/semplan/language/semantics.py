@@ -85,8 +85,15 @@ def _named_after(tree: Tree, position: int | None, tokens: list[Token], m: Meani
 
 def _reading_semspec(tree: Tree, tokens: list[Token], meaning: Meaning, notes: tuple[str, ...]) -> Semspec:
     steps: list[tuple[str | None, Semspec | None]] = []
+    gone: Token | None = None   # the going verb of the clause before ("go to the table and the counter")
     for clause in (c for c in tree.children if isinstance(c, Tree)):
-        if clause.data == "timed":
+        went, gone = gone, _going_verb(clause, tokens)
+        if clause.data == "topic" and went is not None:   # "go to the kitchen table and the dining table": there too
+            said = clause.children[-1]
+            for np in [said] if said.data == "np" else [c for c in said.children if isinstance(c, Tree)]:
+                steps.append((None, _go(went, np, [], None, tokens, meaning)))
+            gone = went
+        elif clause.data == "timed":
             when = _tok(clause.children[0], tokens).meaning
             steps.append((when, _command(clause.children[1], tokens, meaning)))
         elif clause.data == "topic" and steps and steps[-1][1] is not None and steps[-1][1].get("actee") is not None:
@@ -113,6 +120,14 @@ def _reading_semspec(tree: Tree, tokens: list[Token], meaning: Meaning, notes: t
     if notes:
         out = Semspec([*out.items(), (K("note"), "; ".join(dict.fromkeys(notes)))])
     return out
+
+
+def _going_verb(clause: Tree, tokens: list[Token]) -> Token | None:
+    """The verb of a clause of going somewhere ("go to the table"), if it is one."""
+    if clause.data != "go_vp":
+        return None
+    leaf = next((c for c in clause.children if not isinstance(c, Tree) and c[0] == "VERB_GO"), None)
+    return _tok(leaf, tokens) if leaf is not None else None
 
 
 def _in_time_order(steps: list[tuple[str | None, Semspec | None]]) -> list[Semspec | None]:
