@@ -2,10 +2,16 @@
 with a going verb, corrections that name a whole phrase after the command, going on to a second place
 with no verb. Each test's sentences are this file's own, not the benchmark's command files."""
 
+import math
+
 import pytest
 
 from semplan.language import SentenceError, parse
 from semplan.lisp import to_string
+from semplan.pipeline import choose
+from semplan.pipeline.settings import RunSettings
+from semplan.pipeline.single import project
+from semplan.world import World, load_scene
 
 
 def read(sentence):
@@ -57,3 +63,46 @@ def test_going_on_to_another_place_keeps_the_going_verb(sentence, plain):
 def test_an_unknown_word_in_a_correction_is_still_named():
     with pytest.raises(SentenceError, match="spoon"):
         parse("take the red cup to the tray. actually make that the spoon", scene="kitchen")
+
+
+@pytest.mark.parametrize("sentence, seen", [
+    ("lift the cup on the left", "(an object (type cup) (side left))"),
+    ("pick up the rightmost mug", "(an object (type cup) (side right))"),
+    ("grab the closest cup", "(an object (type cup) (side near))"),
+    ("pick up the mug beside the tray", "(an object (type cup) (near (an object (type tray))))"),
+    ("take the thing right of the tray to the dining table", "(an object (rightof (an object (type tray))))"),
+])
+def test_which_thing_a_side_or_a_neighbour_tells_is_left_to_when_the_robot_looks(sentence, seen):
+    assert seen in read(sentence)[0]
+
+
+def test_a_side_of_things_whose_places_the_scene_fixes_is_still_told_before():
+    assert read("go to the left table") == read("go to the kitchen table")
+    with pytest.raises(SentenceError, match="cannot tell which place is meant"):
+        parse("go to the table next to the tray", scene="kitchen")
+
+
+def _seen_from_start(world, name):
+    x0, y0, yaw = world.scene.robot.start
+    (x, y, _), _ = world.pose(world.bodies[name].id)
+    return -math.sin(yaw) * (x - x0) + math.cos(yaw) * (y - y0)
+
+
+def test_the_cup_on_the_left_is_the_one_leftmost_where_the_robot_started_and_beside_is_nearest():
+    world = World(load_scene("kitchen"), visuals=False)
+    try:
+        left = choose("lift the leftmost cup", world=world, seeds=1).chosen
+        beside = choose("pick up the cup next to the tray", world=world, seeds=1).chosen
+        assert left is not None and beside is not None
+        for seed in (0, 1):
+            world.reset(seed)
+            cups = [o.name for o in world.scene.objects if o.type == "cup"]
+            leftmost = max(cups, key=lambda n: _seen_from_start(world, n))
+            tray = world.pose(world.bodies["tray"].id)[0]
+            nearest = min(cups, key=lambda n: math.dist(world.pose(world.bodies[n].id)[0][:2], tray[:2]))
+            result = project(left.program, world, RunSettings(seed=seed))
+            assert result.success and result.metrics.grasps[-1][0] == leftmost
+            result = project(beside.program, world, RunSettings(seed=seed))
+            assert result.success and result.metrics.grasps[-1][0] == nearest
+    finally:
+        world.close()

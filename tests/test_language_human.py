@@ -177,8 +177,9 @@ def test_size_adjectives_that_do_not_tell_things_apart_are_refused():
 def test_left_and_right_are_seen_from_the_robot():
     assert read("go to the right table") == read("go to the dining table")   # the robot faces +y from x=-1.6
     assert read("go to the left table") == read("go to the kitchen table")
+    assert "(side left)" in read("pick up the left cup")[0]   # which cup: told once the robot looks
     with pytest.raises(SentenceError, match="'left' does not tell the cups apart"):
-        parse("pick up the left cup", scene="kitchen")
+        parse("pick up the left cups", scene="kitchen")
 
 
 def test_noun_modifiers_parts_of_places_and_generic_nouns():
@@ -301,9 +302,8 @@ def test_some_of_what_was_picked_up_is_moved_by_itself():
     assert to_string(reading["placement"]) == "(a location (on (an object (type tray))))"
 
 
-def test_a_thing_described_by_what_it_stands_beside_is_refused_not_guessed():
-    with pytest.raises(SentenceError, match="'next to' cannot tell which thing is meant"):
-        parse("pick up the cup next to the tray", scene="kitchen")
+def test_a_thing_described_by_what_it_stands_beside_is_found_when_the_robot_looks():
+    assert "(near (an object (type tray)))" in read("pick up the cup next to the tray")[0]
     assert "(near (an object (type tray)))" in read("put the cup next to the tray")[0]   # a place: fine
 
 

@@ -358,7 +358,8 @@ def _grasp_found(pairs: list[tuple[Keyword, Any]]) -> list[tuple[Keyword, Any]]:
         return pairs
     actee = _actee(pairs)
     if isinstance(actee, Designator) and (_prop(actee, "type") is None or
-                                          any(p[0].name in ("on", "in", "with") for p in actee.properties)):
+                                          any(p[0].name in ("on", "in", "with", "side", "near", "leftof", "rightof", "infront", "behind")
+                                              for p in actee.properties)):
         return [(K("dispositivematerialaction"), Symbol("pick")), *pairs[1:]]
     return pairs
 
@@ -681,9 +682,11 @@ def _np(tree: Tree, tokens: list[Token], m: Meaning, remember: bool = True, plac
         if isinstance(c, Tree):  # np_mod: the cup on the tray
             prep = _tok(c.children[0], tokens)
             relation = "with" if prep.category == "WITH" else prep.meaning
-            if relation not in ("on", "in", "at", "with"):   # the scene says what stands on what, not what is near
-                raise SentenceError(f"{prep.text!r} cannot tell which thing is meant: where things stand beside "
-                                    f"each other is known only once the robot looks", m.sentence, prep.position)
+            if relation not in ("on", "in", "at", "with") and (place or _part_leaf(c) is not None):
+                raise SentenceError(f"{prep.text!r} cannot tell which place is meant: say it by its name",
+                                    m.sentence, prep.position)
+            # "the cup next to the tray": which cup stands beside it is told once the robot looks (the plan
+            # resolves it then); the scene says what stands on what before
             located = (Symbol("on" if relation == "at" else relation), _np(c.children[-1], tokens, m, remember=False))
             _described_part(c, located[1], tokens, m)
             continue
@@ -808,6 +811,10 @@ def _by_adjectives(adjectives: list[Token], props: list[tuple], plural: bool, m:
     if any(p[0].name == "name" for p in props) or m.facts is None:
         return props
     for adjective in adjectives:
+        if adjective.meaning[0] == "side" and not plural and len(m.facts.candidates(kind, colour)) > 1 and \
+                any(t.position is None for t in m.facts.candidates(kind, colour)):
+            # "the cup on the left": where each cup stands is told once the robot looks (the plan resolves it)
+            return [*props, (Symbol("side"), Symbol(adjective.meaning[1]))]
         try:
             things = m.facts.pick(adjective.meaning, adjective.text, kind, colour, plural)
         except AdjectiveError as e:

@@ -151,6 +151,18 @@ class ProjectedKnowledge(SceneKnowledge):
         return Symbol(body.support) if body.support else super().support_of(ctx, obj)
 
 PLACES = ("on", "in", "with")   # where an object stands, as a phrase describes it
+SEEN = ("side", "near", *SIDES)   # told only once the robot looks ("the cup on the left", "... next to the tray")
+
+
+def seen_later(desig: Any, count: int) -> tuple:
+    """"The cup on the left", "the thing next to the tray": which object is meant is told only once the
+    robot looks (where each stands is random until then), so the object is described, not named, and
+    the plan resolves it where it sees it; ``count`` such designators, or none for a phrase the scene
+    tells before (by type, colour, name or where it stands)."""
+    if not isinstance(desig, Designator) or not any(_prop(desig, r) is not None for r in SEEN):
+        return ()
+    kept = tuple(p for p in desig.properties if p[0].name != "quantity")
+    return tuple(Designator(desig.article, desig.kind, kept) for _ in range(count))
 
 
 def _prop(desig: Designator, key: str) -> Any:
@@ -239,6 +251,10 @@ class Describing:
             for f in self.scene.furniture:
                 if (kind is None or f.type == kind.name) and (name is None or f.name == name.name):
                     out.append((f.name, f.type, frozenset()))
+        for relation in SIDES + ("near",):   # "the cup next to the tray": there must be a tray
+            where = _prop(desig, relation)
+            if isinstance(where, Designator) and not self.things(where):
+                return []
         for relation in PLACES:
             where = _prop(desig, relation)
             room = self.room_meant(where) if relation == "in" else None
@@ -318,6 +334,9 @@ class Describing:
             names, count = self.denoted(desig)
         except DescriptionError as e:
             return self.stood_later(desig) or _fail(desig, str(e))
+        seen = seen_later(desig, count)
+        if seen:
+            return seen
         types = {o.name: o.type for o in self.scene.objects}
         return tuple(object_designator(n, types[n]) for n in names[:count])
 
@@ -355,6 +374,9 @@ class Describing:
                 names, count = self.denoted(desig)
         except DescriptionError as e:
             return self.stood_later(desig) or _fail(desig, str(e))
+        seen = seen_later(desig, count)
+        if seen:
+            return seen
         types = {o.name: o.type for o in self.scene.objects} | {f.name: f.type for f in self.scene.furniture}
         return tuple(object_designator(n, types[n]) for n in names[:count])
 

@@ -22,6 +22,9 @@ from semplan.world.spatial.samples import Sample, Solutions
 
 CLEARANCE = 0.01        # m between placed objects
 RELATIONS = ("on", "in", "with")   # an object described by where it stands, or by what stands on it
+BESIDE = ("near", "leftof", "rightof", "infront", "behind")   # an object described by what it stands beside
+SEEN = ("side", *BESIDE)   # told only once the robot looks: which it is, as seen from where the robot started
+SAME = 0.01   # m: measures closer than this do not tell things apart
 FOV = math.radians(60)
 
 
@@ -65,15 +68,18 @@ class Resolution:
         it, or in the gripper, taken from there; ``(with X)``: what X stands on), as the world is at
         this moment. (The red cup taken from the tray is still "the red cup on the tray" a phrase
         said before: "take the red cup from the tray and put it on the table".)"""
-        wanted, where = {}, []
+        wanted, where, seen = {}, [], []
         for prop in desig.properties:
             key = prop[0].name
             if key in RELATIONS:
                 where.append((key, prop[1]))
                 continue
+            if key in SEEN:
+                seen.append((key, prop[1]))
+                continue
             if key not in ("type", "name", "color", "colour"):
-                raise failure("designator-error", desig, message=f"unknown object property {key} "
-                                                                 f"(known: type, name, color, {', '.join(RELATIONS)})")
+                raise failure("designator-error", desig, message=f"unknown object property {key} (known: type, "
+                                                                 f"name, color, {', '.join((*RELATIONS, *SEEN))})")
             value = prop[1]
             wanted["color" if key == "colour" else key] = value.name if type(value) is Symbol else \
                 to_string(value, readably=False)
@@ -94,7 +100,68 @@ class Resolution:
                 matches = [b for b in matches if b.name in holders]
             else:
                 matches = [b for b in matches if places & self._stood_on(b)]
+        for relation, value in seen:
+            if "type" not in wanted and "name" not in wanted:   # "the thing next to the tray": a movable thing
+                matches = [b for b in matches if b.movable]
+            matches = self._side_of(value, matches, desig) if relation == "side" else \
+                self._beside(relation, value, matches, desig)
         return matches
+
+    def _from_start(self, x: float, y: float) -> tuple[float, float]:
+        """A point as the robot saw it where it started: (to its left, ahead of it), in metres."""
+        x0, y0, yaw = self.world.scene.robot.start
+        dx, dy = x - x0, y - y0
+        return -math.sin(yaw) * dx + math.cos(yaw) * dy, math.cos(yaw) * dx + math.sin(yaw) * dy
+
+    def _side_of(self, pole: Any, matches: list[Body], desig: Designator) -> list[Body]:
+        """"the cup on the left", "the nearest cup": of the bodies described, the one farthest toward
+        that side as seen from where the robot started (every one as far, when several are)."""
+        side = pole.name if type(pole) is Symbol else str(pole)
+        if side not in ("left", "right", "near", "far", "front", "back"):
+            raise failure("designator-error", desig, message=f"side: expected left, right, near, far, front or "
+                                                             f"back, got {to_string(pole)}")
+
+        def toward(b: Body) -> float:
+            (x, y, _), _ = self.world.pose(b.id)
+            left, ahead = self._from_start(x, y)
+            distance = math.hypot(left, ahead)
+            return {"left": left, "right": -left, "far": distance, "near": -distance,
+                    "front": ahead / distance if distance else 1.0, "back": -ahead / distance if distance else -1.0}[side]
+
+        if not matches:
+            return matches
+        measures = [toward(b) for b in matches]
+        best = max(measures)
+        return [b for b, m in zip(matches, measures) if best - m < SAME]
+
+    def _beside(self, relation: str, value: Any, matches: list[Body], desig: Designator) -> list[Body]:
+        """"the cup next to the tray", "the cup left of the tray": of the bodies described, the nearest
+        to what the value names that stands on that side of it (as seen from where the robot started)."""
+        targets = self._related(value, desig)
+        boxes = [self.world.aabb(t.id) for t in targets]
+        names = {t.name for t in targets}
+        found = []
+        for b in matches:
+            if b.name in names:
+                continue
+            (x, y, _), _ = self.world.pose(b.id)
+            for (lo, hi), t in zip(boxes, targets):
+                (tx, ty, _), _ = self.world.pose(t.id)
+                left, ahead = self._from_start(x, y)
+                tleft, tahead = self._from_start(tx, ty)
+                if relation == "leftof" and left <= tleft or relation == "rightof" and left >= tleft or \
+                        relation == "infront" and ahead >= tahead or relation == "behind" and ahead <= tahead:
+                    continue
+                gap = math.hypot(max(lo[0] - x, 0.0, x - hi[0]), max(lo[1] - y, 0.0, y - hi[1]))
+                found.append((gap, b))
+        if not found:
+            return []
+        nearest = min(g for g, _ in found)
+        out: list[Body] = []
+        for g, b in found:
+            if g - nearest < SAME and b not in out:
+                out.append(b)
+        return out
 
     def room_meant(self, value: Any) -> str | None:
         """The scene's room a relation's value names (a symbol or string, or ``(a location (name R))``)."""
