@@ -46,7 +46,8 @@ def on(color, place="destination-table", **more):
     return {"on": {"object": {"type": "cup", "color": color}, "place": place, **more}}
 
 
-@pytest.mark.parametrize("name, at_least", [("dev.yaml", 70), ("dev-2.yaml", 150)])
+@pytest.mark.parametrize("name, at_least", [("dev.yaml", 70), ("dev-2.yaml", 150), ("dev-4.yaml", 250),
+                                             ("dev-5.yaml", 200)])
 def test_command_files_are_well_formed(bench, kitchen, name, at_least):
     entries = bench.load_commands(COMMANDS / name, kitchen)
     assert len(entries) >= at_least
@@ -74,7 +75,8 @@ def test_heldout_split_stays_apart():
     dev, dev2 = says("dev.yaml"), says("dev-2.yaml")
     assert not dev & dev2
     assert (COMMANDS / "heldout.yaml").exists()   # the blind split: nothing in it is in a development split
-    assert not (dev | dev2 | says("dev-3.yaml")) & says("heldout.yaml")
+    development = dev | dev2 | says("dev-3.yaml") | says("dev-4.yaml") | says("dev-5.yaml")
+    assert not development & says("heldout.yaml")
     here = Path(__file__).resolve()
     readers = [p for p in [*(ROOT / "tests").rglob("*.py"), *(ROOT / "src").rglob("*.py")] if p.resolve() != here]
     assert not [p for p in readers if "heldout.yaml" in p.read_text(encoding="utf-8")]
