@@ -104,7 +104,7 @@ def test_a_correction_replaces_the_last_phrase_with_its_head_and_nothing_else():
     ("so basically what I want is the red cup on the tray", "put the red cup on the tray"),
     ("pls move the yellow cup 2 the dining table", "move the yellow cup to the dining table"),
     ("kindly place the blue mug atop the tray", "place the blue cup on the tray"),
-    ("move the blue cup, sorry I mean the yellow cup, to the dining table", "move the yellow cup to the dining table"),
+    ("move the blue cup, sorry I mean the yellow cup to the dining table, please", "move the yellow cup to the dining table"),
     ("would you mind taking the red mug to the dining table when you get a second",
      "take the red cup to the dining table"),
     ("if it isn't too much trouble, bring the red cup to the dining table", "bring the red cup to the dining table"),

@@ -394,9 +394,9 @@ class Lexicon:
             tokens.pop()   # a final "?", or "..., please.": nothing follows
         while tokens and tokens[0].category == "AND":
             tokens.pop(0)  # "and then ..." after a dropped greeting
-        tokens = _appositives(_relatives(_dislocations(_said_where(_repeats(_self_corrections(tokens, self.facts))))))
+        tokens = _appositives(_relatives(_dislocations(_said_where(_repeats(_self_corrections(tokens, self.facts, notes))))))
         tokens = _telegraphic(_uses(_verb_gaps(_late_exceptions(_perfects(tokens)))))
-        tokens = _demonstratives(_serial_verbs(_particles(_trailing_phrases(_sides_after(tokens)))))
+        tokens = _demonstratives(_serial_verbs(_particles(_trailing_phrases(_sides_after(_there_then_place(tokens))))))
         tokens = _person_pronouns(tokens, self.person_pronouns)
         while tokens and tokens[0].category == "AND":
             tokens.pop(0)  # "first, ...": what the step word left
@@ -505,7 +505,8 @@ SAME_KIND = {**{c: PLACE_WORDS for c in PLACE_WORDS}, **{c: NP_STARTS for c in N
              "COLOUR": ("COLOUR", "ADJ"), "ADJ": ("COLOUR", "ADJ"), "NOUN": ("NOUN",), "MOD": ("MOD",)}
 
 
-def _self_corrections(tokens: list[Token], facts: SceneFacts | None = None) -> list[Token]:
+def _self_corrections(tokens: list[Token], facts: SceneFacts | None = None,
+                      notes: list[str] | None = None) -> list[Token]:
     """"the red, no, the blue cup", "on the tray, sorry, on the dining table": a correction word says
     the words before it are taken back, from the last word of the same kind as the one after it (a noun
     phrase's start, a place's preposition, a colour) up to it; with none such, only the word goes. A
@@ -525,15 +526,37 @@ def _self_corrections(tokens: list[Token], facts: SceneFacts | None = None) -> l
         replaced = _corrected_phrase(out, tokens, j, facts)
         if replaced is not None:   # "put the red cup on the tray. actually make that the blue cup"
             out, i = replaced
+            if notes is not None:
+                notes.append(f"read {t.text!r} as correcting what was said before")
             continue
         kinds = SAME_KIND.get(tokens[j].category, ()) if j < len(tokens) else ()
-        back = next((k for k in range(len(out) - 1, -1, -1) if out[k].category in kinds), None)
+        back = next((k for k in range(len(out) - 1, -1, -1) if out[k].category in kinds
+                     and not _noun_one(out, k)), None)   # "the yellow one, correction, the red one"
         while back is None and out and out[-1].category == "AND" and out[-1].text in PUNCTUATION:
             out.pop()
+        taken: list[Token] = []
         if back is not None and not any(o.category.startswith("VERB_") or o.category == "TIME" for o in out[back:]):
+            taken = out[back:]
             del out[back:]
+            if notes is not None and taken:
+                notes.append(f"read {t.text!r} as taking back {' '.join(o.text for o in taken if o.category != 'AND')!r}")
         i = j
+        said = next((s for s in _noun_phrases(tokens[j:]) if s[0] == 0), None)
+        end = j + said[1] if said is not None else j
+        noun = next((o for o in taken if o.category == "NOUN" and _kind(o) is not None), None)
+        if said is not None and noun is not None and tokens[end - 1].category == "NUM":
+            tokens = [*tokens[:end - 1], noun, *tokens[end:]]   # "the green mug, or rather the yellow one": a mug
+        if said is not None and end + 1 < len(tokens) and tokens[end].category == "AND" and \
+                tokens[end].text in PUNCTUATION and tokens[end + 1].category in PLACE_WORDS:
+            out.extend(tokens[j:end])   # "the green mug, or rather the yellow one, to the table": its commas go with it
+            i = end + 1
     return out
+
+
+def _noun_one(tokens: list[Token], k: int) -> bool:
+    """Whether ``tokens[k]`` is "one" as a noun ("the red one"), not a number starting a phrase."""
+    return tokens[k].category == "NUM" and tokens[k].text == "one" and k > 0 and \
+        tokens[k - 1].category in ("DET", "COLOUR", "ADJ", "MOD")
 
 
 def _noun_phrases(tokens: list[Token]) -> list[tuple[int, int]]:
@@ -801,6 +824,13 @@ def _uses(tokens: list[Token]) -> list[Token]:
         elif i and out[i - 1].category == "AND" and (j == len(out) or out[j].category == "AND"):
             out[i - 1:j] = using                   # "..., and use the tray": the command before uses it
     return out
+
+
+def _there_then_place(tokens: list[Token]) -> list[Token]:
+    """"move the cup over there to the dining table": "there" right before the place it points at says
+    nothing more."""
+    return [t for i, t in enumerate(tokens) if not (t.category == "THERE" and i + 1 < len(tokens)
+                                                    and tokens[i + 1].category in PLACE_WORDS)]
 
 
 def _sides_after(tokens: list[Token]) -> list[Token]:

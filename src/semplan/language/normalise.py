@@ -8,7 +8,8 @@ import re
 from collections.abc import Iterable
 from dataclasses import dataclass
 
-WORD = re.compile(r"[A-Za-z0-9'-]+|[^\sA-Za-z0-9'-]")
+WORD = re.compile(r"(?i:w/)(?![A-Za-z])|->|=>|[A-Za-z0-9'-]+|[^\sA-Za-z0-9'-]")
+SYMBOLS = {"w/": "with", "->": "to", "=>": "to", "&": "and", "+": "and"}   # notes' shorthand: "tray -> other table"
 APOSTROPHES = str.maketrans({"\u2019": "'", "\u2018": "'", "`": "'", "\u2014": ",", "\u2013": ","})
 DASH = re.compile(r"-+")
 GREETINGS = ("hey", "hi", "hello", "yo", "ok", "okay", "dear", "thanks", "thank")
@@ -26,10 +27,11 @@ class Word:
 
 def words_of(sentence: str) -> list[Word]:
     """The sentence's words and punctuation marks, curly apostrophes made straight; a dash between
-    words ("... tray - thanks", "OK robot \u2014 move ...") is a comma."""
+    words ("... tray - thanks", "OK robot \u2014 move ...") is a comma; a note's shorthand is its word
+    ("w/ the tray", "tray -> other table", "&")."""
     plain = sentence.translate(APOSTROPHES)
-    return [Word("," if DASH.fullmatch(m.group(0)) else m.group(0).lower(), m.group(0), m.start())
-            for m in WORD.finditer(plain)]
+    return [Word("," if DASH.fullmatch(m.group(0)) else SYMBOLS.get(m.group(0).lower(), m.group(0).lower()),
+                 m.group(0), m.start()) for m in WORD.finditer(plain)]
 
 
 def expand(words: list[Word], contractions: dict[str, str]) -> tuple[list[Word], list[str]]:

@@ -344,7 +344,7 @@ def _synonyms(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
         full = data.synonyms.get(w.text) if w.text not in lexicon.entries else None
         if full is None and w.text.endswith("n't") and len(w.text) > 4 and w.text not in lexicon.entries:
             full = f"{w.text[:-3]} not"   # "doesn't", "hasn't": the contractions the lexicon does not list
-        if full is None and w.text in data.digits and out and lexicon.entries.get(nxt, ("",))[0] in ("DET", "NAME"):
+        if full is None and w.text in data.digits and out and _entry(lexicon, draft.words, i + 1)[1] in ("DET", "NAME"):
             full = data.digits[w.text]   # "move the cup 2 the table": no count stands before "the"
         if full is None:
             out.append(w)

@@ -35,6 +35,12 @@ class Meaning:
     notes: list[str] = field(default_factory=list)
     destination: Any = None   # where the robot last went ("go to the table and put it down")
     last_person: str | None = None   # the person named last ("find Anna and give her the cup")
+    salient: list[Any] = field(default_factory=list)   # what commands so far moved or went to, in order
+
+    def attend(self, thing: Any) -> None:
+        """A command's own thing: what it moves, or where it goes ("it" as a place is the last of these)."""
+        if thing is not None:
+            self.salient.append(thing)
 
     def mention(self, thing: Any) -> None:
         self.mentions.append(thing)
@@ -234,8 +240,10 @@ def _command(tree: Tree, tokens: list[Token], m: Meaning) -> Semspec:
     if tree.data == "go_vp":
         part = next((c for c in rest if not isinstance(c, Tree) and c[0] == "PART"), None)
         return _go(verb, head, mods, lead, tokens, m, part)
-    if tree.data == "set_vp" and (any(c.children[0].data == "place" for c in mods) or _plain_noun(children[1], tokens)
-                                  is None and not _named_furniture(children[1], tokens, m)):
+    said = children[1] if tree.data != "set_vp" or children[1].data == "np" or len(children[1].children) > 1 \
+        else children[1].children[0]   # "set the cups on the tray": the things set (one phrase or several)
+    if tree.data == "set_vp" and (any(c.children[0].data == "place" for c in mods) or said.data != "np" or
+                                  _plain_noun(said, tokens) is None and not _named_furniture(said, tokens, m)):
         pairs[0] = (K("affectingspatialaction"), Symbol("put"))   # "set the cup on the tray": put it there
         tree = Tree("move_vp", tree.children)
     if sense.object_is_destination and head is not None:   # "fill the tray with two cups": put two cups on it
@@ -248,7 +256,7 @@ def _command(tree: Tree, tokens: list[Token], m: Meaning) -> Semspec:
         elif sense.object_is_source:   # "clear the cups off the table": the object is what is taken
             pairs.append((K("actee"), _np(head, tokens, m) if head.data == "np" else _nps(head, tokens, m)))
         elif tree.data == "set_vp":
-            pairs.append((K("actee"), _set_object(head, tokens, m)))
+            pairs.append((K("actee"), _set_object(said, tokens, m)))
         elif head.data == "np":
             pairs.append((K("actee"), _np(head, tokens, m)))
         else:
@@ -314,6 +322,7 @@ def _command(tree: Tree, tokens: list[Token], m: Meaning) -> Semspec:
         keys.append(K("recipient"))
     if tree.data == "move_vp" and K("placement") not in keys and K("recipient") not in keys \
             and sense.alone is None and m.destination is not None and not on_manner \
+            and not _part_of(m.destination, _actee(pairs)) \
             and not (head is not None and any(t.data == "np_mod" for t in head.iter_subtrees())):
         # "go to the table and put it down": no place said at all (not even one read as where the thing is)
         m.notes.append(f"read {verb.text!r} with no place as on {_phrase(m.destination)}, where the robot went")
@@ -332,6 +341,7 @@ def _command(tree: Tree, tokens: list[Token], m: Meaning) -> Semspec:
         if on_manner:
             raise SentenceError(f"{verb.text!r} ... on: where the thing is, not a manner", m.sentence)
         pairs[0] = (K(sense.alone[0]), Symbol(sense.alone[1]))   # "take the cup": what the verb means with no place
+    m.attend(_actee(pairs))
     return Semspec(_grasp_found(pairs))
 
 
@@ -476,6 +486,7 @@ def _go(verb: Token, head: Tree | None, mods: list[Tree], lead: Tree | None, tok
     else:
         target = _np(head, tokens, m, remember=False, place=True)
     m.mention(target)
+    m.attend(target)
     m.destination = target
     where: tuple[tuple, ...] = ((Symbol("near"), target),)
     if isinstance(target, Designator) and target.kind == Symbol("room"):   # "go to the kitchen": into it
@@ -759,9 +770,10 @@ def _pronoun(t: Token, m: Meaning, place: bool, actee: Any) -> Any:
     """What "it" / "them" / "that" refers to: as a place, the last thing named other than what is being
     moved ("go to the table and put the cup on it"); else the last object named, or for "it" after
     several things, the last one thing named since ("put the cups on the tray and carry it": the tray)."""
-    if place:
-        for thing in reversed(m.mentions):
-            if thing != actee:
+    if place:   # "take the tray to the table and put the cup on it": the thing moved before, not its place
+        # ("there" is the place named last)
+        for thing in (*(reversed(m.salient) if t.category != "THERE" else ()), *reversed(m.mentions)):
+            if not _part_of(thing, actee):
                 return thing
     if m.last_object is None:   # a thing may be named after it ("once you have it, ..."), a place not
         error = SentenceError if place else _NothingBefore
@@ -774,6 +786,14 @@ def _pronoun(t: Token, m: Meaning, place: bool, actee: Any) -> Any:
         if one:
             return one[-1]
     return m.last_object
+
+
+def _part_of(thing: Any, actee: Any) -> bool:
+    """Whether ``thing`` is what is being moved or one of those things ("put the red and blue cups on it")."""
+    if actee is None:
+        return False
+    members = actee if isinstance(actee, tuple) else (actee,)
+    return thing == actee or thing in members or (isinstance(thing, tuple) and any(t in members for t in thing))
 
 
 def _several(thing: Any) -> bool:

@@ -168,7 +168,9 @@ wishes: [i want, i need, i would like, we want, we need, we would like, i wish, 
          i would prefer, i am going to need, i will need, we will need, i would really like, i really want,
          i really need, can i have, could i have, may i have, can i get, could i get, can we have, could we have,
          i want to see, i would like to see, i need to see, i would love to see, we want to see, we would like to see,
-         i want to have, i would like to have, i would like there to be, i want there to be, i need there to be]   # "I want the red cup on the dining table": a goal the speaker states
+         i want to have, i would like to have, i would like there to be, i want there to be, i need there to be,
+         going to need, i am going to want, will need, i could use, i could really use, we could use,
+         it would be nice to have, it would be great to have, i would love to have, i would like to get]   # "I want the red cup on the dining table": a goal the speaker states
 assurances: [make sure, make sure that, ensure, ensure that, see that, see to it that, can, could, let]   # "make sure the cup is on ..."
 existentials: [there is, there are, here is, here are, you will find, there should be]
 copulas: [is, are, is now, are now, is still, are still, be]   # "the cup is on the kitchen table": where it is
@@ -186,7 +188,8 @@ contractions:              # read before any word is looked up (an apostrophe-le
    "we'll": we will, "they'll": they will, "there'll": there will, "isn't": is not, "aren't": are not,
    "shouldn't": should not, "couldn't": could not, "wouldn't": would not, "needn't": need not,
    "y'all": you all, dunno: do not know, kinda: kind of, sorta: sort of, "c'mon": come on,
-   cmon: come on, "ma'am": madam}
+   cmon: come on, "ma'am": madam, "where's": where is, wheres: where is, "doesn't": does not, doesnt: does not,
+   "that'd": that would, thatd: that would, "what'd": what would, "how's": how is, "who's": who is}
 ignored:                   # requests, greetings, hesitations and politeness carry no meaning for the plan
   [please, pls, plz, robot, could you, can you, would you, will you, could you please, can you please,
    would you please, would you kindly, i want you to, i would like you to, i would like for you to,
@@ -226,10 +229,15 @@ ignored:                   # requests, greetings, hesitations and politeness car
    coloured, colored, in colour, in color,
    whenever you can, when you have a moment, when you have time, when you get time, when you have a second,
    when you have a minute, whenever you have time, in your own time, in a bit, in a sec, no rush, no hurry, ok robot, okay robot, hey you,
-   stay there, wait there, wait over there, stay over there, and wait there, and stay there, stay put]
+   stay there, wait there, wait over there, stay over there, and wait there, and stay there, stay put,
+   if you want, if you like, if you want to, if you like to, thanks a bunch, thanks a million, ta, k, kk, k thanks, k thx,
+   ok thx, for a sec, for a bit, for a minute, for a while, what is up, whats up, sup, any two will do, any one will do,
+   any of them will do, either will do, either one will do, in one go, in one trip, all in one go, hang on, hold on a sec,
+   anywhere, somewhere, around here, in the kitchen somewhere]
 corrections:               # words that take back what was just said: "the red, no, the blue cup"
   ["no", sorry, i mean, i meant, no wait, wait no, oh wait, or rather, rather, make that, scratch that, oops,
-   whoops, correction, no no, no sorry, sorry i mean, i mean to say, not that, er i mean, uh i mean, um i mean]
+   whoops, correction, no no, no sorry, sorry i mean, i mean to say, not that, er i mean, uh i mean, um i mean, meant,
+   oops meant, sorry meant, hang on, hang on a sec, wait a sec, wait a second, on second thought, on second thoughts]
 relatives:                 # a relative clause's start: "the cup that is red" is the red cup
   [that is, which is, that are, which are, who is, that is colored, that is coloured, which is colored,
    which is coloured, that are colored, that are coloured, that looks, that look, which looks]

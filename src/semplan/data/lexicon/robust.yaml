@@ -22,7 +22,7 @@ fillers:                   # hedges, discourse markers and politeness the lexico
 tails:                     # words that end a command and add nothing there: "..., would you", "... then"
   [then, would you, will you, could you, can you, ok, okay, alright, thanks, thank you, please, right, yeah,
    if you would, for me, for me please, now, too, as well, and wait, and wait there, and wait here, then wait,
-   and stay, and stay there, and stay here]
+   and stay, and stay there, and stay here, at]
 function-words:            # closed-class words a request frame is made of ("I was hoping you could ...")
   [i, we, you, me, us, it, that, if, to, so, what, would, could, should, will, can, may, might, must, shall,
    do, does, did, am, is, are, was, were, be, been, being, have, has, had, really, just, very, too, much,
