@@ -106,3 +106,46 @@ def test_the_cup_on_the_left_is_the_one_leftmost_where_the_robot_started_and_bes
             assert result.success and result.metrics.grasps[-1][0] == nearest
     finally:
         world.close()
+
+
+@pytest.mark.parametrize("sentence, plain", [
+    # a part said after its place, or alone (of the place named last)
+    ("set the green cup on the kitchen table at the near end", "put the green cup on the near end of the kitchen table"),
+    ("put the yellow mug on the kitchen table, on the right side", "put the yellow mug on the right of the kitchen table"),
+    ("carry the red cup over to the kitchen table and put it down at the far corner",
+     "carry the red cup to the kitchen table and put it on the corner of the kitchen table"),
+    ("drive to the kitchen table and leave the blue mug on the edge",
+     "go to the kitchen table and put the blue mug on the edge of the kitchen table"),
+    ("put the green cup on the far end of the kitchen table and the red cup on the near end",
+     "put the green cup on the far end of the kitchen table and put the red cup on the near end of the kitchen table"),
+    ("put the red cup on the kitchen table in the centre of the long side",
+     "put the red cup on the side of the kitchen table"),
+    # "it" as a place: what was moved before; "there": the place named last
+    ("carry the tray over to the kitchen table, then set the green cup on it", "carry the tray to the kitchen table, "
+     "then put the green cup on the tray"),
+    ("lift the tray and put the blue and the yellow cup on it", "lift the tray and put the blue and the yellow cup on "
+     "the tray"),
+    ("take the green cup to the kitchen table, then bring the red cup there",
+     "take the green cup to the kitchen table, then bring the red cup to the kitchen table"),
+    # shorthand, contractions, fillers
+    ("yellow mug -> tray", "put the yellow mug on the tray"),
+    ("carry cups to the kitchen table w/ the tray", "carry the cups to the kitchen table with the tray"),
+    ("wheres the green mug", "find the green mug"),
+    ("move the red mug to the tray, either one will do", "move the red mug to the tray"),
+    ("could you move the yellow cup over there onto the tray", "move the yellow cup onto the tray"),
+    # corrections of a phrase by a phrase with "one"
+    ("carry the red mug, or rather the green one, to the tray", "carry the green mug to the tray"),
+    ("lift the blue one, correction, the yellow one", "lift the yellow one"),
+])
+def test_parts_pronouns_shorthand_and_corrections(sentence, plain):
+    same(sentence, plain)
+
+
+def test_a_part_with_no_place_named_before_is_still_refused():
+    with pytest.raises(SentenceError):
+        parse("put the red cup at the far end", scene="kitchen")
+
+
+def test_a_self_correction_says_what_it_took_back():
+    note = parse("lift the green, no, the yellow cup", scene="kitchen")[0]["note"]
+    assert "taking back 'the green'" in note

@@ -203,6 +203,11 @@ class Lexicon:
                                     f"got {part!r}")
             for phrase in (f"{word} of", f"the {word} of", f"a {word} of"):
                 self.put(phrase, "PART", str(part))
+            if str(part) != "whole" and self.entries.get(str(word), ("",))[0] != "ADJ":
+                # "at the far end", "on the near side": a part of the place named ("the right table" stays a side)
+                for phrase in (f"the {word}", f"a {word}", f"one {word}"):
+                    if phrase not in self.entries:
+                        self.put(phrase, "REGION", str(part))
         for phrase, meaning in mapping("names").items():
             if not (isinstance(meaning, list) and len(meaning) == 2):
                 raise SentenceError(f"{source}: names.{phrase}: expected [type, scene name]")
@@ -396,7 +401,8 @@ class Lexicon:
             tokens.pop(0)  # "and then ..." after a dropped greeting
         tokens = _appositives(_relatives(_dislocations(_said_where(_repeats(_self_corrections(tokens, self.facts, notes))))))
         tokens = _telegraphic(_uses(_verb_gaps(_late_exceptions(_perfects(tokens)))))
-        tokens = _demonstratives(_serial_verbs(_particles(_trailing_phrases(_sides_after(_there_then_place(tokens))))))
+        tokens = _regions(_there_then_place(tokens), self.furniture)
+        tokens = _demonstratives(_serial_verbs(_particles(_trailing_phrases(_sides_after(tokens)))))
         tokens = _person_pronouns(tokens, self.person_pronouns)
         while tokens and tokens[0].category == "AND":
             tokens.pop(0)  # "first, ...": what the step word left
@@ -826,6 +832,62 @@ def _uses(tokens: list[Token]) -> list[Token]:
     return out
 
 
+def _regions(tokens: list[Token], furniture: frozenset[str]) -> list[Token]:
+    """"put the cup on the dining table at the far end", "put it on the table, on the left side": a part
+    said after its place, or alone ("set it down near the end": of the place named last), is that part
+    of the place ("on the far end of the dining table"); a side said after furniture is its side."""
+    out = list(tokens)
+    i = 0
+    while i < len(out):
+        t = out[i]
+        nxt = out[i + 1] if i + 1 < len(out) else None
+        if t.category == "ADJ_AFTER" and t.meaning[1] in ("left", "right") and nxt is not None \
+                and nxt.category == "PART" and t.text.split()[0] in ("on", "to", "at"):
+            # "on the left end of the table": on its left part
+            out[i:i + 2] = [Token("ON", "on", "on", t.position), Token("PART", nxt.text, t.meaning[1], nxt.position)]
+            continue
+        if t.category == "PART" and nxt is not None and nxt.category == "REGION":
+            out[i:i + 2] = [Token("REGION", f"{t.text} {nxt.text}", nxt.meaning, t.position)]   # "the middle of the long side"
+            continue
+        before = i - 1 - (i > 1 and out[i - 1].category == "AND" and out[i - 1].text in PUNCTUATION)
+        side = t.category == "ADJ_AFTER" and t.meaning[1] in ("left", "right") and before >= 0 and \
+            out[before].category in ("NAME", "NOUN") and _kind(out[before]) in furniture
+        if t.category != "REGION" and not side:
+            i += 1
+            continue
+        part = Token("PART", t.text, t.meaning if t.category == "REGION" else t.meaning[1], t.position)
+        k = i - 1 if t.category == "REGION" and i and out[i - 1].category in (*PLACE_WORDS, "FROM") else i
+        lo = k - 1 if k and out[k - 1].category == "AND" and out[k - 1].text in PUNCTUATION else k
+        verb = max((j for j in range(lo) if out[j].category.startswith("VERB_") or out[j].category == "AND"
+                    and out[j].text not in PUNCTUATION), default=-1)
+        place = max((j for j in range(verb + 1, lo) if out[j].category in (*PLACE_WORDS, "FROM")), default=None)
+        if place is not None and all(o.category in (*NP_WORDS, "DET") for o in out[place + 1:lo]) and lo > place + 1:
+            out[lo:i + 1] = []   # said after its place: "on the dining table at the far end"
+            out.insert(place + 1, part)
+            i = place + 2
+            continue
+        said = _last_place(out[:lo])
+        if t.category == "REGION" and k < i and said:   # "near the end": of the place named last
+            out[i:i + 1] = [part, *said]
+            i += 1 + len(said)
+            continue
+        i += 1
+    return out
+
+
+def _last_place(tokens: list[Token]) -> list[Token]:
+    """The noun phrase of the last place said in ``tokens`` (after its preposition), or none."""
+    for p in range(len(tokens) - 1, -1, -1):
+        if tokens[p].category in (*PLACE_WORDS, "VERB_GO"):   # "walk to the table": the place of a going verb too
+            end = p + 1
+            while end < len(tokens) and tokens[end].category in ("PART", *NP_WORDS, "DET"):
+                end += 1
+            said = [o for o in tokens[p + 1:end] if o.category != "PART"]
+            if said and said[-1].category in ("NAME", "NOUN"):
+                return said
+    return []
+
+
 def _there_then_place(tokens: list[Token]) -> list[Token]:
     """"move the cup over there to the dining table": "there" right before the place it points at says
     nothing more."""
@@ -838,7 +900,11 @@ def _sides_after(tokens: list[Token]) -> list[Token]:
     table"); anywhere else it is an adjective the grammar will not take there (and says so)."""
     out: list[Token] = []
     for t in tokens:
-        if t.category == "ADJ_AFTER" and out and out[-1].category == "NOUN":
+        if t.category == "ADJ_AFTER" and out and out[-1].category == "PRON" and out[-1].text in ONES[1:]:
+            one = out.pop()   # "the one on the far left": the leftmost thing
+            out.extend([Token("DET", "the", "definite", one.position), Token("ADJ", t.text, t.meaning, t.position),
+                        Token("NOUN", "one", (None, False), one.position)])
+        elif t.category == "ADJ_AFTER" and out and out[-1].category == "NOUN":
             out.insert(len(out) - 1, Token("ADJ", t.text, t.meaning, t.position))
         elif t.category == "ADJ_AFTER":
             out.append(Token("ADJ", t.text, t.meaning, t.position))

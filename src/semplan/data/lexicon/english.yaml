@@ -29,12 +29,16 @@ ordinals:                  # "the second cup": the scene's things of a type in t
 sides-after:               # a side said after the noun: "the table on your right" is the right table
   {on your right: right, on the right: right, to your right: right, on your left: left, on the left: left,
    to your left: left, on the right-hand side: right, on the left-hand side: left, in front of you: front,
-   ahead of you: front, behind you: back}
+   ahead of you: front, behind you: back, on the left side: left, on the right side: right, to the left side: left,
+   to the right side: right, on the far left: left, on the far right: right, on your left-hand side: left,
+   on your right-hand side: right}
 parts:                     # parts of places, as location regions of a furniture's top (whole: the top itself)
   {side: side, end: end, head: end, foot: end, middle: middle, centre: middle, center: middle, edge: edge,
    corner: corner, far end: far-end, near end: near-end, other end: far-end, other side: far-side,
    far side: far-side, near side: near-side, left: left, right: right, left side: left, right side: right,
-   left-hand side: left, right-hand side: right, surface: whole, top: whole}
+   left-hand side: left, right-hand side: right, surface: whole, top: whole, long side: side, short side: end,
+   short end: end, left end: left, right end: right, far corner: corner, near corner: corner, long edge: edge,
+   far edge: edge, near edge: edge, far left: left, far right: right, very end: end, centre part: middle}
 names: {}                  # phrases naming one thing: [type, scene name]; a scene adds its own names
                            # and aliases ("the dining table") when an instruction is read for it
 determiners:               # word: definite | indefinite | all
