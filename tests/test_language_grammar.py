@@ -149,3 +149,28 @@ def test_a_part_with_no_place_named_before_is_still_refused():
 def test_a_self_correction_says_what_it_took_back():
     note = parse("lift the green, no, the yellow cup", scene="kitchen")[0]["note"]
     assert "taking back 'the green'" in note
+
+
+@pytest.mark.parametrize("sentence, plain", [
+    ("carry the green cup to the tray and leave the others where they are", "carry the green cup to the tray"),
+    ("move the yellow mug onto the tray; the rest can stay put", "move the yellow mug onto the tray"),
+    ("lift the red cup, keep the tray as it is", "lift the red cup"),
+    ("bring the tray over to the kitchen table, leaving the mugs alone", "bring the tray to the kitchen table"),
+    ("put one cup on the tray and leave the rest on the table", "put one cup on the tray"),
+    ("carry all the mugs to the tray, except keep the green and yellow ones",
+     "carry all the mugs except the green one and the yellow one to the tray"),
+])
+def test_a_clause_asking_things_to_stay_as_they_are_asks_nothing(sentence, plain):
+    same(sentence, plain)
+    assert "as leaving them as they are" in parse(sentence, scene="kitchen")[0].get("note", "") or "except" in sentence
+
+
+def test_leaving_a_thing_somewhere_is_still_putting_it_there():
+    same("leave the green mug on the kitchen table", "put the green mug on the kitchen table")
+    with pytest.raises(SentenceError):
+        parse("leave the others", scene="kitchen")   # nothing named before: no reading
+
+
+def test_several_exceptions_are_all_left_out():
+    reading = read("move all the cups except the red and the blue one to the tray")[0]
+    assert "cup-1" not in reading and "cup-3" not in reading and "cup-2" in reading and "cup-4" in reading

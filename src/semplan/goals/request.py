@@ -437,7 +437,7 @@ def _placed(actee: Any, placement: Any, world: World, describing: Describing) ->
         text = f"{phrase(actee)} on {part_words(part)} of {phrase(target_desig)}"
         return Condition("on", tuple(n for n in names if n != target), count, target, text, part=part)
     if relation in ("on", "in") and target in world.bodies and world.bodies[target].movable:
-        small = [n for n in names if _area(world, target) < HOLDS_AREA * _area(world, n)]
+        small = [n for n in names if n != target and _area(world, target) < HOLDS_AREA * _area(world, n)]
         if small:
             raise RequestError(f"{phrase(target_desig)} is too small to hold {phrase(actee)}")
     text = f"{phrase(actee)} {WORDS.get(relation, relation)} {phrase(target_desig)}"

@@ -63,7 +63,7 @@ SECTIONS = ("verbs", "classes", "nouns", "plurals", "clients", "generic", "modif
             "manners", "pronouns", "sources", "people", "here", "partitives", "conjunctions", "times",
             "goal-verbs", "wishes", "assurances", "existentials", "copulas", "contractions", "ignored", "everything",
             "exceptions", "needs", "there", "ordinals", "sides-after", "corrections", "relatives", "uses",
-            "persons", "questions", "sayings", "person-pronouns")
+            "persons", "questions", "sayings", "person-pronouns", "others", "stays")
 PUNCTUATION = (",", ".", ";", "!", "?", ":")
 NP_WORDS = ("NOUN", "NAME", "COLOUR", "ADJ", "MOD", "NUM", "OF")   # what may follow a determiner in a noun phrase
 
@@ -235,7 +235,7 @@ class Lexicon:
                                   ("wishes", "WANT"), ("assurances", "ENSURE"), ("existentials", "EXIST"),
                                   ("copulas", "BE"), ("exceptions", "EXCEPT"), ("needs", "HAS"),
                                   ("ignored", "IGNORED"), ("corrections", "CORR"), ("relatives", "REL"),
-                                  ("uses", "USE")):
+                                  ("uses", "USE"), ("others", "OTHERS"), ("stays", "STAY")):
             meaning_of = {"FROM": lambda w: "on", "PERSON": str.lower, "HERE": lambda w: "me",
                           "PRON": str.lower}.get(category, lambda w: None)
             for word in listing(section):
@@ -399,7 +399,7 @@ class Lexicon:
             tokens.pop()   # a final "?", or "..., please.": nothing follows
         while tokens and tokens[0].category == "AND":
             tokens.pop(0)  # "and then ..." after a dropped greeting
-        tokens = _appositives(_relatives(_dislocations(_said_where(_repeats(_self_corrections(tokens, self.facts, notes))))))
+        tokens = _appositives(_relatives(_dislocations(_said_where(_left_alone(_repeats(_self_corrections(tokens, self.facts, notes)), notes)))))
         tokens = _telegraphic(_uses(_verb_gaps(_late_exceptions(_perfects(tokens)))))
         tokens = _regions(_there_then_place(tokens), self.furniture)
         tokens = _demonstratives(_serial_verbs(_particles(_trailing_phrases(_sides_after(tokens)))))
@@ -785,10 +785,16 @@ def _late_exceptions(tokens: list[Token]) -> list[Token]:
         if t.category != "EXCEPT" or not e:
             continue
         end = e + 1
-        while end < len(tokens) and tokens[end].category in (*NP_WORDS, "DET", "ADJ", "PRON"):
+        while end < len(tokens) and (tokens[end].category in (*NP_WORDS, "DET", "ADJ", "PRON") or (
+                tokens[end].category == "AND" and tokens[end].text not in PUNCTUATION and end + 1 < len(tokens)
+                and tokens[end + 1].category in (*NP_WORDS, "DET", "ADJ"))):   # "except the red and blue ones"
             end += 1
         if end == e + 1 or (end < len(tokens) and tokens[end].category != "AND"):
             continue
+        if tokens[e - 1].category == "AND" and tokens[e - 1].text in PUNCTUATION:   # ", except the red one"
+            tokens = [*tokens[:e - 1], *tokens[e:]]
+            e -= 1
+            end -= 1
         verb = max((i for i in range(e) if tokens[i].category.startswith("VERB_")), default=-1)
         place = next((i for i in range(verb + 1, e) if tokens[i].category in PLACE_WORDS), None) if verb >= 0 else None
         if place is None or place == verb + 1 or tokens[place - 1].category not in ("NOUN", "NAME", "COLOUR"):
@@ -886,6 +892,51 @@ def _last_place(tokens: list[Token]) -> list[Token]:
             if said and said[-1].category in ("NAME", "NOUN"):
                 return said
     return []
+
+
+LEAVING = ("leave", "keep", "leaving", "keeping", "leaves", "keeps", "left", "kept")
+
+
+def _left_alone(tokens: list[Token], notes: list[str]) -> list[Token]:
+    """"..., and leave the others where they are", "the tray stays here", "but keep the rest": a clause
+    that asks for things to stay as they are asks nothing of the robot (it moves only what it is asked
+    to): it goes, and the reading says so. "except leave the red one" is "except the red one"."""
+    out: list[Token] = []
+    i = 0
+    while i < len(tokens):
+        t = tokens[i]
+        if t.category == "EXCEPT" and i + 1 < len(tokens) and tokens[i + 1].text in LEAVING:
+            out.append(t)
+            i += 2   # "move the cups, except leave the red one": except the red one
+            continue
+        starts = not out or out[-1].category in ("AND", "EXCEPT")
+        if not starts:
+            out.append(t)
+            i += 1
+            continue
+        j = i + (t.text in LEAVING and t.category.startswith("VERB_"))
+        k = j
+        while k < len(tokens) and tokens[k].category in (*NP_WORDS, "DET", "OTHERS", "PRON"):
+            k += 1
+        end = k
+        while end < len(tokens) and (tokens[end].category in ("STAY", "HERE", "THERE") or tokens[end].text in ("can", "could")):
+            end += 1   # "the rest can stay put"
+        others = any(o.category == "OTHERS" for o in tokens[j:k])
+        if others and j > i and end < len(tokens) and tokens[end].category in PLACE_WORDS:
+            end += 1   # "leave the other two on the table": where they are
+            while end < len(tokens) and tokens[end].category in (*NP_WORDS, "DET"):
+                end += 1
+        stays = any(o.category == "STAY" for o in tokens[k:end])
+        closed = end == len(tokens) or tokens[end].category == "AND"
+        if k > j and closed and (stays or (others and j > i)) and (j > i or stays) and (out or end < len(tokens)):
+            notes.append(f"read {' '.join(o.text for o in tokens[i:end])!r} as leaving them as they are")
+            while out and out[-1].category in ("AND", "EXCEPT"):
+                out.pop()
+            i = end
+            continue
+        out.append(t)
+        i += 1
+    return out
 
 
 def _there_then_place(tokens: list[Token]) -> list[Token]:

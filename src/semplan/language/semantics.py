@@ -568,7 +568,8 @@ def _nps(tree: Tree, tokens: list[Token], m: Meaning) -> Any:
     if len(phrases) == 1:
         return _np(phrases[0], tokens, m)
     if any(not isinstance(c, Tree) and c[0] == "EXCEPT" for c in tree.children):
-        return _except(_np(phrases[0], tokens, m, remember=False), _np(phrases[1], tokens, m, remember=False), m)
+        buts = [_np(p, tokens, m, remember=False) for p in phrases[1:]]
+        return _except(_np(phrases[0], tokens, m, remember=False), buts, m)
     designators = [_np(p, tokens, m) for p in phrases]
     kinds = [_prop(d, "type") for d in designators]
     shared = False
@@ -592,10 +593,10 @@ def _prop(d: Any, key: str) -> Any:
     return next((p[1] for p in d.properties if p[0].name == key), None)
 
 
-def _except(whole: Any, but: Any, m: Meaning) -> Any:
-    """"all the cups except the red one": the scene's things the first phrase names that the second does
-    not, by name (the scene says which they are)."""
-    if m.facts is None or not isinstance(whole, Designator) or not isinstance(but, Designator):
+def _except(whole: Any, buts: list[Any], m: Meaning) -> Any:
+    """"all the cups except the red one (and the blue one)": the scene's things the first phrase names
+    that the others do not, by name (the scene says which they are)."""
+    if m.facts is None or not isinstance(whole, Designator) or not all(isinstance(b, Designator) for b in buts):
         raise SentenceError("'except' needs the scene's things to tell which are meant", m.sentence)
     kind = _prop(whole, "type")
     kind_name = kind.name if isinstance(kind, Symbol) else None
@@ -607,8 +608,10 @@ def _except(whole: Any, but: Any, m: Meaning) -> Any:
                 if name is None or t.name == name.name]
 
     everything = matching(whole, kind_name)
-    but_kind = _prop(but, "type")
-    left_out = {t.name for t in matching(but, but_kind.name if isinstance(but_kind, Symbol) else kind_name)}
+    left_out = set()
+    for but in buts:
+        but_kind = _prop(but, "type")
+        left_out |= {t.name for t in matching(but, but_kind.name if isinstance(but_kind, Symbol) else kind_name)}
     kept = [t for t in everything if t.name not in left_out]
     if not kept:
         raise SentenceError("nothing is left once the exception is taken out", m.sentence)

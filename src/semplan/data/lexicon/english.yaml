@@ -11,7 +11,7 @@ nouns:                     # word: the object type it names (singular and plural
 plurals: {person: people}  # plurals the morphology library does not give (it gives the regular ones)
 clients: [person, guest, diner, visitor]   # whom a table is set for: "for two people" (their plurals derived)
 generic: [thing, object, item, something, anything]   # nouns that name any movable thing: "the thing on the tray"
-everything: [everything, all of it, all the things, all the stuff, all things]   # every movable thing
+everything: [everything, all of it, all the things, all the stuff, all things, ones]   # every movable thing
 exceptions: [except, except for, but, but not, other than, apart from, besides, excluding, not]   # "all the cups except the red one"
 modifiers:                 # nouns and adjectives before a noun that say nothing semplan can tell apart
   [coffee, tea, drinking, ceramic, porcelain, plastic, serving, little old]
@@ -237,7 +237,7 @@ ignored:                   # requests, greetings, hesitations and politeness car
    if you want, if you like, if you want to, if you like to, thanks a bunch, thanks a million, ta, k, kk, k thanks, k thx,
    ok thx, for a sec, for a bit, for a minute, for a while, what is up, whats up, sup, any two will do, any one will do,
    any of them will do, either will do, either one will do, in one go, in one trip, all in one go, hang on, hold on a sec,
-   anywhere, somewhere, around here, in the kitchen somewhere]
+   anywhere, somewhere, around here, in the kitchen somewhere, only, just the one]
 corrections:               # words that take back what was just said: "the red, no, the blue cup"
   ["no", sorry, i mean, i meant, no wait, wait no, oh wait, or rather, rather, make that, scratch that, oops,
    whoops, correction, no no, no sorry, sorry i mean, i mean to say, not that, er i mean, uh i mean, um i mean, meant,
@@ -247,3 +247,10 @@ relatives:                 # a relative clause's start: "the cup that is red" is
    which is coloured, that are colored, that are coloured, that looks, that look, which looks]
 uses:                      # "use the tray to bring ...": the manner of the command it goes with
   [use, make use of, take advantage of, employ, utilise, utilize]   # "pick it up": the particle after the object
+others:                    # the things not named before: "leave the others where they are"
+  [the rest, the others, the other ones, the other one, the rest of them, all the others, all the rest, the remaining ones,
+   the remaining, the other, the others too, everything else, anything else, all the other]
+stays:                     # staying as it is: "leave the tray where it is", "the tray stays here"
+  [where it is, where they are, where it was, where they were, where it stands, where they stand, as it is,
+   as they are, alone, in place, stay, stays, remain, remains, stay put, stays put,
+   untouched, as is]
