@@ -174,3 +174,23 @@ def test_leaving_a_thing_somewhere_is_still_putting_it_there():
 def test_several_exceptions_are_all_left_out():
     reading = read("move all the cups except the red and the blue one to the tray")[0]
     assert "cup-1" not in reading and "cup-3" not in reading and "cup-2" in reading and "cup-4" in reading
+
+
+@pytest.mark.parametrize("sentence, plain, note", [
+    ("carry the yellow cup to the kitchen tabel", "carry the yellow cup to the kitchen table",
+     "read 'kitchen tabel' as 'kitchen table'"),
+    ("put the blue cup on the dinning tbale", "put the blue cup on the dining table", "as 'dining table'"),
+    ("lift th red cup", "lift the red cup", "read 'th' as 'the'"),
+    ("grab the yelow mug", "grab the yellow mug", "read 'yelow' as 'yellow'"),
+    ("lift the grean cup", "lift the green cup", "read 'grean' as 'green'"),       # not 'great' (nothing)
+    ("lok for the yellow cup", "look for the yellow cup", "read 'lok' as 'look'"),  # a verb phrase's word
+    ("mov the blue cup to the tray", "move the blue cup to the tray", "read 'mov' as 'move'"),  # not 'mop'
+])
+def test_misspellings_inside_phrases_and_the_likelier_of_two_corrections(sentence, plain, note):
+    same(sentence, plain)
+    assert note in parse(sentence, scene="kitchen")[0]["note"]
+
+
+def test_a_word_two_edits_from_a_phrase_s_word_is_not_guessed():
+    with pytest.raises(SentenceError, match="dining"):
+        parse("put the cup on the dining tbl", scene="kitchen")

@@ -15,7 +15,15 @@ from typing import Any
 from semplan.errors import SemplanError
 from semplan.inputs import InputError, load_yaml, read_input
 from semplan.language.morphology import plurals, verb_forms
-from semplan.language.normalise import Word, drop_vocative, expand, near_words, split_run_together, words_of
+from semplan.language.normalise import (
+    Word,
+    drop_vocative,
+    expand,
+    levenshtein,
+    near_words,
+    split_run_together,
+    words_of,
+)
 from semplan.language.scenewords import SceneFacts, scene_facts
 from semplan.language.verbclasses import VerbSense, VerbTableError, sense_of_entry, senses_of_classes
 from semplan.world.spatial.parts import PARTS
@@ -328,6 +336,8 @@ class Lexicon:
             words = frozenset(w for phrase in self.entries for w in phrase.split())
             targets = {p for p in self.entries if " " not in p and p not in self.derived}
             targets |= {w for p, (category, _) in self.entries.items() if category == "NAME" for w in p.split()}
+            targets |= {p.split()[0] for p, (category, _) in self.entries.items()   # "lok for": "look for"
+                        if " " in p and category.startswith("VERB_") and p not in self.derived}
             phrases = tuple(p for p, (category, _) in self.entries.items() if " " in p and category != "NAME")
             longest = max((len(p.split()) for p in self.entries), default=1)
             self._cache = (len(self.entries), (longest, words, frozenset(targets), phrases))
@@ -385,6 +395,12 @@ class Lexicon:
                         and tokens[-2].category in ("PREP", "ON", "FROM"):
                     del tokens[-2:]   # "find the cup in the kitchen": where everything is
                     i += 1
+                    continue
+                repaired = self._phrase_repair(words, i)
+                if repaired is not None:   # "dining tabel": the phrase "dining table", one word misspelt
+                    n, phrase = repaired
+                    notes.append(f"read {' '.join(w.typed for w in words[i:i + n])!r} as {phrase!r}")
+                    words[i:i + n] = [Word(part, part, w.position) for part, w in zip(phrase.split(), words[i:i + n])]
                     continue
                 options = self._corrections(word, words[i + 1].text if i + 1 < len(words) else "")
                 if not options:
@@ -472,9 +488,34 @@ class Lexicon:
         if word in vocabulary:   # a word known only inside phrases ("dining"): not a typo
             return ()
         options = near_words(word, sorted(t for t in targets if abs(len(t) - len(word)) <= 1))
-        if after is None or self._may_follow_adjective(after):
-            return options
-        return tuple(o for o in options if self.entries.get(o, ("",))[0] not in ("COLOUR", "ADJ"))
+        if len(word) == 2 and word.isalpha() and not options:   # "th bkue mug": a determiner, a letter left out
+            options = tuple(t for t in targets if len(t) == 3 and self.entries.get(t, ("",))[0] == "DET"
+                            and levenshtein(word, t, 2) == 1)[:1]
+        if after is not None and not self._may_follow_adjective(after):
+            options = tuple(o for o in options if self.entries.get(o, ("",))[0] not in ("COLOUR", "ADJ"))
+        # a word that carries nothing ("great" for "grean") or a verb semplan refuses ("mop") is the last guess
+        return tuple(sorted(options, key=lambda o: self.entries.get(o, ("",))[0] == "IGNORED"
+                            or getattr(self.entries.get(o, ("", None))[1], "refuse", None) is not None))
+
+    def _phrase_repair(self, words: list[Word], i: int) -> tuple[int, str] | None:
+        """A phrase of the lexicon that the words from ``i`` (the first known only inside phrases) are, with
+        one of the others misspelt by one edit ("dining tabel", "dining tbale"): its length and text, when
+        one phrase is that near."""
+        first = words[i].text
+        found: set[str] = set()
+        for phrase in self.entries:
+            parts = phrase.split()
+            if parts[0] != first or len(parts) < 2 or i + len(parts) > len(words):
+                continue
+            said = [w.text for w in words[i:i + len(parts)]]
+            misses = [(a, b) for a, b in zip(said[1:], parts[1:]) if a != b]
+            if len(misses) == 1 and len(misses[0][0]) > 2 and misses[0][0] not in self.entries and \
+                    near_words(misses[0][0], [misses[0][1]]):
+                found.add(phrase)
+        if len(found) != 1:
+            return None
+        phrase = found.pop()
+        return len(phrase.split()), phrase
 
     def _may_follow_adjective(self, word: str) -> bool:
         """Whether a word may follow an adjective in a noun phrase (a noun, another adjective, a name's
