@@ -36,13 +36,22 @@ def main() -> None:
     c = found.confirmation or {}
     result = {"seconds": round(seconds, 1), "trials": found.trials,
               "pruned": sum(1 for t in found.history if t["state"] == "pruned"), "best": found.best,
+              "best_trial": found.best_number, "best_is_natural": found.best_natural, "best_score": found.best_score,
+              "natural_trial": next((t for t in found.history if t["natural"]), None),
               "importances": found.importances, "confirmation": c}
     if args.json:
         print(json.dumps(result, indent=2))
         return
     print(f"{found.trials} trials ({result['pruned']} pruned) of {args.seeds} seeds, then {args.confirm} fresh "
           f"seeds: {seconds:.1f} s with {args.workers} workers")
-    print("best: " + ", ".join(f"{k} {v:.3g}" if isinstance(v, float) else f"{k} {v}"
+    natural = result["natural_trial"]
+    if natural is not None:
+        print(f"trial #{natural['number']}, the natural plan: {natural['rate']:.0%} did what was asked, "
+              f"mean {natural['mean'] if natural['mean'] is None else round(natural['mean'], 2)} m")
+    if found.best_natural:
+        print(f"best: trial #{found.best_number}, the natural plan: no values tried did better")
+        return
+    print(f"best: trial #{found.best_number}, " + ", ".join(f"{k} {v:.3g}" if isinstance(v, float) else f"{k} {v}"
                                for k, v in (found.best or {}).items()))
     if c:
         b, n = c["best"], c["natural"]

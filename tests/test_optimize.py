@@ -128,6 +128,31 @@ def test_optimize_finds_the_known_best_and_a_resumed_study_goes_on(tmp_path):
     assert taken.exit_code == 2 and "--resume k continues it" in taken.output
 
 
+def test_the_first_trial_is_the_natural_plan_and_may_stay_the_best(tmp_path):
+    # *k* is 2 by default: the natural plan is the best, and 3..4 only add drives
+    args = [a if a != "k=0..4:int" else "k=3..4:int" for a in k_study(tmp_path, "--trials", "3", "--confirm", "2")]
+    (tmp_path / "k.lisp").write_text(K_PROGRAM.replace("(defvar *k* 0)", "(defvar *k* 2)"))
+    result = runner.invoke(app, [*args, "--name", "n", "--json"])
+    assert result.exit_code == 0, result.output
+    found = json.loads(result.stdout)
+    first = found["history"][0]
+    assert first["natural"] and first["params"] == {} and first["mean"] == 4.0
+    assert all(not t["natural"] and t["params"]["k"] in (3, 4) for t in found["history"][1:])
+    assert found["best_is_natural"] and found["best"] == {} and found["best_trial"] == 0
+    assert found["confirmation"] is None   # nothing to set, so nothing to confirm
+    text = runner.invoke(app, [*args, "--name", "n2"])
+    assert text.exit_code == 0, text.output
+    assert "the natural plan (the program's own values)" in text.stdout and "nothing to confirm" in text.stdout
+    page = runner.invoke(app, ["report", "--study", "n", "--db", f"sqlite:///{tmp_path / 'runs.sqlite'}",
+                               "-o", str(tmp_path / "n.html")])
+    assert page.exit_code == 0, page.output
+    without = runner.invoke(app, [*args, "--name", "n3", "--no-natural-first", "--json"])
+    assert without.exit_code == 0, without.output
+    found = json.loads(without.stdout)
+    assert not any(t["natural"] for t in found["history"])
+    assert found["best"] == {"k": min(t["params"]["k"] for t in found["history"])}
+
+
 def test_a_study_shared_by_two_processes(tmp_path):
     args = [sys.executable, "-m", "semplan", *k_study(tmp_path, "--trials", "14", "--confirm", "0", "--json")]
     env = {**os.environ, "COLUMNS": "200"}

@@ -68,6 +68,8 @@ def optimize_command(
     sampler: Annotated[str, typer.Option(help=f"{', '.join(SAMPLERS)} (auto: CMA-ES when every dimension is a "
                                               f"range, else TPE).")] = "auto",
     name: Annotated[str | None, typer.Option(help="The new study's name (unique in the store).")] = None,
+    natural_first: Annotated[bool, typer.Option("--natural-first/--no-natural-first", help=(
+        "A new study's first trial is the natural plan (the program's own values), the one to beat."))] = True,
     resume: Annotated[str | None, typer.Option("--resume", metavar="NAME",
                                                help="Continue that study up to --trials finished trials.")] = None,
     workers: Annotated[int, typer.Option(min=1, help="Worker processes (or Ray actors) per trial.")] = 1,
@@ -117,13 +119,13 @@ def optimize_command(
                            preferred=preferred)
     options = OptimizeOptions(trials, seeds, seed, confirm, metric, sampler, workers=workers,
                               executor=Executor(executor), ray_address=ray_address, db=db,
-                              force_workers=force_workers, limits=current_limits(ctx))
+                              force_workers=force_workers, limits=current_limits(ctx), natural_first=natural_first)
     study = resume or name or f"optimize-{time.strftime('%Y%m%d-%H%M%S')}"
     started = time.perf_counter()
     found = _optimized(spec, dimensions, options, study, bool(resume), quiet=as_json)
     seconds = time.perf_counter() - started
-    scene_names = set(load_scene(found.spec.scene, dict(found.spec.scene_params)).parameters) if found.best else set()
-    written = write_best(save_params_file, found, scene_names) if found.best else None
+    scene_names = set(load_scene(found.spec.scene, dict(found.spec.scene_params)).parameters) if found.best is not None else set()
+    written = write_best(save_params_file, found, scene_names) if found.best is not None else None
     if plot is not None:
         plot_study(found.history, plot, title=f"study {found.name}: {found.metric}")
     if as_json:
@@ -177,13 +179,19 @@ def _print(found: Optimization, seconds: float) -> None:
     if found.best is None:
         out.print("no trial finished: nothing to confirm", markup=False)
         return
+    s = found.best_score or {}
+    if found.best_natural:
+        out.print(f"best: trial #{found.best_number}, the natural plan (the program's own values): "
+                  f"{s.get('rate', 0):.0%} did what was asked, mean {found.metric} {cell(s.get('mean'))} "
+                  f"over {s.get('runs')} seeds; no values tried did better, so there is nothing to confirm",
+                  markup=False)
+        return
     table = Table(title=f"best values (trial #{found.best_number})")
     for col in ("parameter", "value", "importance"):
         table.add_column(col, justify="right")
     for k, v in found.best.items():
         table.add_row(k, cell(v), cell(found.importances.get(k)))
     out.print(table)
-    s = found.best_score or {}
     out.print(f"best: {s.get('rate', 0):.0%} did what was asked, mean {found.metric} {cell(s.get('mean'))} "
               f"over {s.get('runs')} seeds", markup=False)
     c = found.confirmation

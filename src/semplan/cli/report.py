@@ -40,8 +40,9 @@ def report_command(
         picture = io.BytesIO()
         plot_study(optimization["history"], picture, title=f"study {study}")
         optimization["plot"] = base64.b64encode(picture.getvalue()).decode()
-        if exploration == "latest":   # the best values' confirmation runs, else the last trial's
-            exploration = f"{study}#best"
+        if exploration == "latest":   # the best values' confirmation runs; the natural trial's when it was best
+            best_natural = optimization["best_natural"] and optimization["best_exploration"]
+            exploration = optimization["best_exploration"] if best_natural else f"{study}#best"
     try:
         written = write_report(exploration, output, db=db, optimization=optimization)
     except OSError as e:   # the file system's message, with the path

@@ -146,7 +146,9 @@ class OptimizeOptions:
     """How a study runs: ``trials`` finished trials in all (a resumed or shared study counts every
     process's), each of ``seeds`` seeds from ``seed`` (checked for pruning after each of ``batches``
     parts), the best confirmed on ``confirm`` fresh seeds; ``metric`` is what is minimized among the
-    runs that did what was asked; where the runs go and are kept as in ``ExploreOptions``."""
+    runs that did what was asked; where the runs go and are kept as in ``ExploreOptions``. A new study's
+    first trial is the natural plan (the program's own values) unless ``natural_first`` is off, so a
+    study's best is never worse on its seeds than leaving the program as it is."""
 
     trials: int = 20
     seeds: int = 10
@@ -161,13 +163,15 @@ class OptimizeOptions:
     db: str = DEFAULT_URL
     force_workers: bool = False
     limits: Limits = DEFAULT_LIMITS
+    natural_first: bool = True
 
 
 @dataclass
 class Optimization:
     """A study's outcome: the best values and what they scored, every trial, the parameter
     importances, the confirmation on fresh seeds (``None`` without a finished trial or with
-    ``confirm`` 0), and where the best values were written."""
+    ``confirm`` 0, or when the best trial is the natural plan: nothing to set), and where the best
+    values were written."""
 
     name: str
     spec: Spec
@@ -182,13 +186,14 @@ class Optimization:
     confirmation: dict[str, Any] | None = None
     ran: int = 0
     interrupted: bool = False
+    best_natural: bool = False
 
     def summary(self) -> dict[str, Any]:
         """The ``--json`` output: ``best`` (parameter name → value), ``confirmation`` (with ``p``),
         ``trials`` (the study's finished trials, resumed ones included)."""
         return {"study": self.name, "space": [d.text for d in self.space], "metric": self.metric,
                 "trials": self.trials, "ran": self.ran, "best": self.best, "best_trial": self.best_number,
-                "best_score": self.best_score,
+                "best_is_natural": self.best_natural, "best_score": self.best_score,
                 "importances": self.importances, "confirmation": self.confirmation, "history": self.history,
                 "interrupted": self.interrupted}
 
@@ -226,7 +231,8 @@ def optimize(spec: Spec | None, space: list[Dimension] | None, options: Optimize
                                                                   optuna.trial.TrialState.PRUNED))
 
     def objective(trial: optuna.Trial) -> float:
-        values = {d.name: d.suggest(trial) for d in space}
+        # the enqueued natural trial sets nothing: the program runs with its own values
+        values = {} if trial.user_attrs.get("natural") else {d.name: d.suggest(trial) for d in space}
         trial_spec = with_values(spec, values, scene_names)
         key = None
         for step, upto in enumerate(_batches(options.seeds, options.batches)):
@@ -263,8 +269,9 @@ def optimize(spec: Spec | None, space: list[Dimension] | None, options: Optimize
         best = _best(study)
         if best is not None:
             found.best, found.best_score, found.best_number = best["params"], best["score"], best["number"]
+            found.best_natural = best["natural"]
             found.importances = importances(study)
-            if options.confirm and not found.interrupted:
+            if options.confirm and not found.interrupted and not found.best_natural:
                 found.confirmation = confirm(spec, found.best, scene_names, options, name)
     return found
 
@@ -312,8 +319,10 @@ def confirm(spec: Spec, best: dict[str, Any], scene_names: set[str], options: Op
 
 
 def history(study: optuna.Study) -> list[dict[str, Any]]:
-    """Every trial: its number, state, values, value minimized and what its runs scored."""
-    return [{"number": t.number, "state": t.state.name.lower(), "params": dict(t.params), "value": t.value
+    """Every trial: its number, state, values (none for the natural plan's trial), value minimized and what
+    its runs scored."""
+    return [{"number": t.number, "state": t.state.name.lower(), "params": dict(t.params),
+             "natural": bool(t.user_attrs.get("natural")), "value": t.value
              if t.state == optuna.trial.TrialState.COMPLETE else _last(t), "rate": t.user_attrs.get("rate"),
              "mean": t.user_attrs.get("mean"), "runs": t.user_attrs.get("runs"),
              "exploration": t.user_attrs.get("exploration")} for t in study.get_trials(deepcopy=False)]
@@ -345,7 +354,8 @@ def study_data(db: str, name: str) -> dict[str, Any]:
     best = _best(study)
     return {"study": name, "space": attrs.get("space", []), "metric": attrs.get("metric"),
             "trials": _finished(study), "history": history(study), "importances": importances(study),
-            "best": best["params"] if best else None}
+            "best": best["params"] if best else None, "best_natural": bool(best and best["natural"]),
+            "best_exploration": best["exploration"] if best else None}
 
 
 def write_best(path: str | Path, found: Optimization, scene_names: set[str] | None = None) -> dict[str, Any]:
@@ -396,6 +406,8 @@ def _create(storage: optuna.storages.RDBStorage, name: str, spec: Spec, space: l
     study.set_user_attr("semplan", {"spec": asdict(spec), "space": [d.text for d in space], "seeds": options.seeds,
                                     "seed": options.seed, "metric": options.metric, "sampler": options.sampler,
                                     "batches": options.batches})
+    if options.natural_first:   # the first trial: the program as it is, to beat
+        study.enqueue_trial({}, user_attrs={"natural": True})
     return study
 
 
@@ -466,6 +478,7 @@ def _best(study: optuna.Study) -> dict[str, Any] | None:
         return None
     t = min(complete, key=lambda t: (t.value, t.number))
     return {"number": t.number, "params": dict(t.params), "value": t.value,
+            "natural": bool(t.user_attrs.get("natural")), "exploration": t.user_attrs.get("exploration"),
             "score": {"rate": t.user_attrs.get("rate"), "mean": t.user_attrs.get("mean"),
                       "runs": t.user_attrs.get("runs")}}
 
