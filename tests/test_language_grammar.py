@@ -194,3 +194,14 @@ def test_misspellings_inside_phrases_and_the_likelier_of_two_corrections(sentenc
 def test_a_word_two_edits_from_a_phrase_s_word_is_not_guessed():
     with pytest.raises(SentenceError, match="dining"):
         parse("put the cup on the dining tbl", scene="kitchen")
+
+
+@pytest.mark.parametrize("sentence, plain", [
+    ("kitchen table, the yellow mug", "put the yellow mug on the kitchen table"),
+    ("blue mug kitchen table", "put the blue mug on the kitchen table"),
+    ("yellow cup onto the tray, green cup onto the kitchen table",
+     "put the yellow cup onto the tray and put the green cup onto the kitchen table"),
+    ("the green mug, carry it, kitchen table", "carry the green mug to the kitchen table"),
+])
+def test_goals_said_without_a_verb_in_a_note_s_style(sentence, plain):
+    same(sentence, plain)

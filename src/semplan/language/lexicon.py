@@ -416,7 +416,9 @@ class Lexicon:
         while tokens and tokens[0].category == "AND":
             tokens.pop(0)  # "and then ..." after a dropped greeting
         tokens = _appositives(_relatives(_dislocations(_said_where(_left_alone(_repeats(_self_corrections(tokens, self.facts, notes)), notes)))))
-        tokens = _telegraphic(_uses(_verb_gaps(_late_exceptions(_perfects(tokens)))))
+        put = self.entries.get("put", ("", None))
+        tokens = _telegraphic(_uses(_verb_gaps(_late_exceptions(_perfects(tokens)))), self.furniture,
+                              put[1] if put[0] == "VERB_MOVE" else None)
         tokens = _regions(_there_then_place(tokens), self.furniture)
         tokens = _demonstratives(_serial_verbs(_particles(_trailing_phrases(_sides_after(tokens)))))
         tokens = _person_pronouns(tokens, self.person_pronouns)
@@ -792,20 +794,79 @@ def _verb_gaps(tokens: list[Token]) -> list[Token]:
 COMMAND_WORDS = ("WANT", "ENSURE", "GOES", "HAS", "EXIST", "BE", "TIME", "FROM", "HERE", "THERE", "INSTR", *PLACE_WORDS)
 
 
-def _telegraphic(tokens: list[Token]) -> list[Token]:
-    """"red mug, dining table": two noun phrases and no verb, as a note says it, are the thing and
-    where it goes ("red mug to the dining table")."""
+def _telegraphic(tokens: list[Token], furniture: frozenset[str] = frozenset(), put: Any = None) -> list[Token]:
+    """"red mug, dining table", "green cup other table": two noun phrases and no verb, as a note says it,
+    are the thing and where it goes ("red mug to the dining table"; furniture said first is still the
+    place: "dining table, blue mug"); "red mug on the tray, blue mug on the dining table": goals side by
+    side, each put there; "the red cup, take it, dining table": furniture said after a command with no
+    place is its place."""
+    if put is not None:
+        tokens = _goals_side_by_side(_place_said_last(tokens, furniture), put)
+    if any(t.category.startswith("VERB_") or t.category in COMMAND_WORDS for t in tokens):
+        return tokens
     commas = [i for i, t in enumerate(tokens) if t.category == "AND"]
-    if len(commas) != 1 or tokens[commas[0]].text not in PUNCTUATION or any(
-            t.category.startswith("VERB_") or t.category in COMMAND_WORDS for t in tokens):
+    if not commas:   # "green cup other table": a noun, then a name
+        commas = [i for i in range(1, len(tokens)) if tokens[i].category in ("NAME", "DET", "NUM")
+                  and tokens[i - 1].category in ("NOUN", "NAME")][:1]
+        if len(commas) != 1:
+            return tokens
+        tokens = [*tokens[:commas[0]], Token("AND", ",", None, tokens[commas[0]].position), *tokens[commas[0]:]]
+    if len(commas) != 1 or tokens[commas[0]].text not in PUNCTUATION:
         return tokens
     i = commas[0]
     if not (0 < i < len(tokens) - 1 and all(t.category in (*NP_WORDS, "DET", "ADJ") for t in tokens if t.category != "AND")):
         return tokens
-    kinds = [{_kind(t) for t in part if t.category in ("NOUN", "NAME")} for part in (tokens[:i], tokens[i + 1:])]
+    parts = [tokens[:i], tokens[i + 1:]]
+    kinds = [{_kind(t) for t in part if t.category in ("NOUN", "NAME")} for part in parts]
     if not kinds[1] or kinds[0] & kinds[1]:
         return tokens   # "the red cup, the blue cup": two of a kind, not a thing and its place
-    return [*tokens[:i], Token("PREP_DIR", "to", "on", tokens[i].position), *tokens[i + 1:]]
+    if kinds[0] and kinds[0] <= furniture and not kinds[1] <= furniture:
+        parts.reverse()   # "dining table, blue mug": the place said first
+    return [*parts[0], Token("PREP_DIR", "to", "on", tokens[i].position), *parts[1]]
+
+
+def _place_said_last(tokens: list[Token], furniture: frozenset[str]) -> list[Token]:
+    """"the red cup, take it, dining table": furniture said by itself after a moving command that says
+    no place is where the command takes its thing."""
+    if len(tokens) < 3 or tokens[-1].category not in ("NAME", "NOUN") or _kind(tokens[-1]) not in furniture:
+        return tokens
+    start = len(tokens) - 1
+    while start > 0 and tokens[start - 1].category in (*NP_WORDS, "DET"):
+        start -= 1
+    if tokens[start - 1].category != "AND" or tokens[start - 1].text not in PUNCTUATION:
+        return tokens
+    verb = max((k for k in range(start) if tokens[k].category.startswith("VERB_")), default=None)
+    if verb is None or tokens[verb].category != "VERB_MOVE" or any(
+            t.category in (*PLACE_WORDS, "HERE", "THERE") or t.category.startswith("VERB_") for t in tokens[verb + 1:start]):
+        return tokens
+    return [*tokens[:start - 1], Token("PREP_DIR", "to", "on", tokens[start - 1].position), *tokens[start:]]
+
+
+def _goals_side_by_side(tokens: list[Token], put: Any) -> list[Token]:
+    """"red mug on the tray, blue mug on the dining table": with no verb, goals said one after another
+    (each a thing and its place) are each a command to put it there."""
+    if any(t.category.startswith("VERB_") or t.category in COMMAND_WORDS and t.category not in PLACE_WORDS
+           for t in tokens):
+        return tokens
+    parts: list[list[Token]] = [[]]
+    for t in tokens:
+        if t.category == "AND":
+            parts.append([])
+        else:
+            parts[-1].append(t)
+    if len(parts) < 2:
+        return tokens
+    for part in parts:
+        places = [k for k, t in enumerate(part) if t.category in PLACE_WORDS]
+        if len(places) != 1 or places[0] == 0 or places[0] == len(part) - 1 or not all(
+                t.category in (*NP_WORDS, "DET", "ADJ", "PART") for k, t in enumerate(part) if k != places[0]):
+            return tokens
+    out: list[Token] = []
+    for part in parts:
+        if out:
+            out.append(Token("AND", "and", None, part[0].position))
+        out.extend([Token("VERB_MOVE", "put", put, part[0].position), *part])
+    return out
 
 
 def _kind(t: Token) -> Any:
