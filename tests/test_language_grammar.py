@@ -205,3 +205,18 @@ def test_a_word_two_edits_from_a_phrase_s_word_is_not_guessed():
 ])
 def test_goals_said_without_a_verb_in_a_note_s_style(sentence, plain):
     same(sentence, plain)
+
+
+@pytest.mark.parametrize("sentence, plain", [
+    ("bring the tray with the green cup on it to the kitchen table",
+     "put the green cup on the tray, then bring the tray to the kitchen table"),
+    ("the tray should go to the kitchen table, with three mugs on it",
+     "put three mugs on the tray, then put the tray on the kitchen table"),
+])
+def test_a_thing_with_things_on_it_that_are_not_there_yet_is_loaded_first(sentence, plain):
+    assert read(plain)[0] in read(sentence)
+
+
+def test_a_thing_with_things_on_it_is_still_also_a_description():
+    readings = read("carry the tray with the yellow cup on it to the kitchen table")
+    assert any("(with (an object (type cup) (color yellow)))" in r for r in readings)

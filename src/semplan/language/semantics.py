@@ -36,6 +36,7 @@ class Meaning:
     destination: Any = None   # where the robot last went ("go to the table and put it down")
     last_person: str | None = None   # the person named last ("find Anna and give her the cup")
     salient: list[Any] = field(default_factory=list)   # what commands so far moved or went to, in order
+    loads: list[tuple[Any, Any]] = field(default_factory=list)   # (thing, holder): "the tray with the cup on it"
 
     def attend(self, thing: Any) -> None:
         """A command's own thing: what it moves, or where it goes ("it" as a place is the last of these)."""
@@ -101,7 +102,9 @@ def _reading_semspec(tree: Tree, tokens: list[Token], meaning: Meaning, notes: t
             gone = went
         elif clause.data == "timed":
             when = _tok(clause.children[0], tokens).meaning
-            steps.append((when, _command(clause.children[1], tokens, meaning)))
+            command = _command(clause.children[1], tokens, meaning)
+            steps.extend((None, load) for load in _loading(meaning))
+            steps.append((when, command))
         elif clause.data == "topic" and steps and steps[-1][1] is not None and steps[-1][1].get("actee") is not None:
             # "put the red cup on the tray, then the blue cup": the same again, for this thing
             before = steps[-1][1]
@@ -112,7 +115,9 @@ def _reading_semspec(tree: Tree, tokens: list[Token], meaning: Meaning, notes: t
             steps.append((None, None))
         else:
             try:
-                steps.append((None, _command(clause, tokens, meaning)))
+                command = _command(clause, tokens, meaning)
+                steps.extend((None, load) for load in _loading(meaning))
+                steps.append((None, command))
             except _NoCommand:   # "the cup is on the kitchen table": it names the cup
                 steps.append((None, None))
     ordered = [s for s in _in_time_order(steps) if s is not None]
@@ -125,6 +130,34 @@ def _reading_semspec(tree: Tree, tokens: list[Token], meaning: Meaning, notes: t
     notes = (*notes, *meaning.notes)
     if notes:
         out = Semspec([*out.items(), (K("note"), "; ".join(dict.fromkeys(notes)))])
+    return out
+
+
+def _load_of(mod: Tree, tokens: list[Token]) -> Tree | None:
+    """The thing of "with X on it" ("the tray with two cups on it", "..., with the red cup on it"): X's
+    phrase without its "on it", where a with-phrase says so; else None."""
+    if not mod.children or isinstance(mod.children[0], Tree) or mod.children[0][0] != "WITH":
+        return None
+    np = mod.children[-1]
+    if not isinstance(np, Tree) or np.data != "np":
+        return None
+    inner = [c for c in np.children if isinstance(c, Tree)]
+    if len(inner) != 1 or inner[0].data != "np_mod":
+        return None
+    where = inner[0].children
+    target = where[-1]
+    if _tok(where[0], tokens).meaning not in ("on", "in") or not isinstance(target, Tree) or len(target.children) != 1 \
+            or isinstance(target.children[0], Tree) or target.children[0][0] != "PRON":
+        return None
+    return Tree("np", [c for c in np.children if not isinstance(c, Tree)])
+
+
+def _loading(m: Meaning) -> list[Semspec]:
+    """The commands "with X on it" asks for before the one it was said in: X put on its holder."""
+    out = [Semspec([(K("affectingspatialaction"), Symbol("put")), (K("actee"), thing),
+                    (K("placement"), Designator("a", Symbol("location"), ((Symbol("on"), holder),)))])
+           for thing, holder in m.loads]
+    m.loads.clear()
     return out
 
 
@@ -309,6 +342,11 @@ def _command(tree: Tree, tokens: list[Token], m: Meaning) -> Semspec:
             m.last_object = located_thing
             pairs = [(k, located_thing if k is K("actee") else v) for k, v in pairs]
         else:
+            loaded = _load_of(inner, tokens) if tree.data == "move_vp" else None
+            if loaded is not None and isinstance(_actee(pairs), Designator):
+                # "take the tray to the table, with the cups on it": the cups put on it first
+                m.loads.append((_np(loaded, tokens, m, remember=False), _actee(pairs)))
+                continue
             on_manner = on_manner or _tok(inner.children[0], tokens).category == "ON"
             if tree.data == "dma_vp" and on_manner:
                 raise SentenceError(f"{verb.text!r} ... on: a place, not a manner", m.sentence)
@@ -436,7 +474,10 @@ def _declare(tree: Tree, tokens: list[Token], m: Meaning) -> Semspec:
         pairs.append((K("placement"), _place(place, tokens, m, actee)))
     for mod in mods:
         inner = mod.children[0]
-        if inner.data == "manner":
+        loaded = _load_of(inner, tokens) if inner.data == "manner" else None
+        if loaded is not None and isinstance(actee, Designator):   # "..., with the red cup on it"
+            m.loads.append((_np(loaded, tokens, m, remember=False), actee))
+        elif inner.data == "manner":
             pairs.append((K("manner"), _manner(inner, tokens, m)))
         elif inner.data == "extent":
             pairs.append((K("extent"), Semspec([(K("quantity"), _tok(inner.children[0], tokens).meaning)])))
@@ -692,10 +733,15 @@ def _np(tree: Tree, tokens: list[Token], m: Meaning, remember: bool = True, plac
     plural = False
     definite = False
     owner: Token | None = None
+    future: list[Tree] = []
     for c in tree.children:
         if isinstance(c, Tree):  # np_mod: the cup on the tray
             prep = _tok(c.children[0], tokens)
             relation = "with" if prep.category == "WITH" else prep.meaning
+            loaded = _load_of(c, tokens) if relation == "with" else None
+            if loaded is not None:   # "the tray with two cups on it": the cups are to be put on it
+                future.append(loaded)
+                continue
             if relation not in ("on", "in", "at", "with") and (place or _part_leaf(c) is not None):
                 raise SentenceError(f"{prep.text!r} cannot tell which place is meant: say it by its name",
                                     m.sentence, prep.position)
@@ -766,6 +812,10 @@ def _np(tree: Tree, tokens: list[Token], m: Meaning, remember: bool = True, plac
     if remember:
         m.last_object = desig
     m.mention(desig)
+    for loaded in future:   # as a place ("the table with the cups on it"), the cups go on what is moved there
+        holder = actee if place and isinstance(actee, Designator) and _prop(actee, "type") is not None \
+            and _prop(actee, "type").name not in m.furniture else desig
+        m.loads.append((_np(loaded, tokens, m, remember=False), holder))
     return desig
 
 
