@@ -220,3 +220,20 @@ def test_a_thing_with_things_on_it_that_are_not_there_yet_is_loaded_first(senten
 def test_a_thing_with_things_on_it_is_still_also_a_description():
     readings = read("carry the tray with the yellow cup on it to the kitchen table")
     assert any("(with (an object (type cup) (color yellow)))" in r for r in readings)
+
+
+@pytest.mark.parametrize("sentence, plain", [
+    ("set three places at the dining table", "set the dining table for three"),
+    ("could you set 2 place settings", "set the table for 2"),
+    ("lay the dining table with the blue and the yellow mugs", "put the blue and the yellow mugs on the dining table"),
+    ("set the table with all the cups, please", "put all the cups on the table"),
+    ("make the kitchen table ready for two", "set the kitchen table for two"),
+    ("carry the green mug over to one of the places on the dining table", "carry the green mug to the dining table"),
+    ("put one mug at every place setting on the dining table", "put one mug on the dining table"),
+])
+def test_setting_a_table_as_people_say_it(sentence, plain):
+    same(sentence, plain)
+
+
+def test_setting_a_table_with_the_tray_still_uses_the_tray():
+    same("set the table with the tray", "set the table using the tray")

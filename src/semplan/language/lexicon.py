@@ -71,7 +71,7 @@ SECTIONS = ("verbs", "classes", "nouns", "plurals", "clients", "generic", "modif
             "manners", "pronouns", "sources", "people", "here", "partitives", "conjunctions", "times",
             "goal-verbs", "wishes", "assurances", "existentials", "copulas", "contractions", "ignored", "everything",
             "exceptions", "needs", "there", "ordinals", "sides-after", "corrections", "relatives", "uses",
-            "persons", "questions", "sayings", "person-pronouns", "others", "stays")
+            "persons", "questions", "sayings", "person-pronouns", "others", "stays", "settings")
 PUNCTUATION = (",", ".", ";", "!", "?", ":")
 NP_WORDS = ("NOUN", "NAME", "COLOUR", "ADJ", "MOD", "NUM", "OF")   # what may follow a determiner in a noun phrase
 
@@ -243,7 +243,7 @@ class Lexicon:
                                   ("wishes", "WANT"), ("assurances", "ENSURE"), ("existentials", "EXIST"),
                                   ("copulas", "BE"), ("exceptions", "EXCEPT"), ("needs", "HAS"),
                                   ("ignored", "IGNORED"), ("corrections", "CORR"), ("relatives", "REL"),
-                                  ("uses", "USE"), ("others", "OTHERS"), ("stays", "STAY")):
+                                  ("uses", "USE"), ("others", "OTHERS"), ("stays", "STAY"), ("settings", "PLACES")):
             meaning_of = {"FROM": lambda w: "on", "PERSON": str.lower, "HERE": lambda w: "me",
                           "PRON": str.lower}.get(category, lambda w: None)
             for word in listing(section):
@@ -417,8 +417,9 @@ class Lexicon:
             tokens.pop(0)  # "and then ..." after a dropped greeting
         tokens = _appositives(_relatives(_dislocations(_said_where(_left_alone(_repeats(_self_corrections(tokens, self.facts, notes)), notes)))))
         put = self.entries.get("put", ("", None))
-        tokens = _telegraphic(_uses(_verb_gaps(_late_exceptions(_perfects(tokens)))), self.furniture,
-                              put[1] if put[0] == "VERB_MOVE" else None)
+        put_sense = put[1] if put[0] == "VERB_MOVE" else None
+        tokens = _telegraphic(_uses(_verb_gaps(_late_exceptions(_perfects(_settings(tokens, put_sense, self.furniture))))),
+                              self.furniture, put_sense)
         tokens = _regions(_there_then_place(tokens), self.furniture)
         tokens = _demonstratives(_serial_verbs(_particles(_trailing_phrases(_sides_after(tokens)))))
         tokens = _person_pronouns(tokens, self.person_pronouns)
@@ -997,6 +998,79 @@ def _last_place(tokens: list[Token]) -> list[Token]:
 
 
 LEAVING = ("leave", "keep", "leaving", "keeping", "leaves", "keeps", "left", "kept")
+
+
+def _is_places(t: Token) -> bool:
+    """"places", "settings": the places a table is set with (the scene's goal places)."""
+    return t.category == "PLACES" or (t.category == "VERB_MOVE" and t.text in ("place", "places"))
+
+
+def _np_end(tokens: list[Token], i: int) -> int:
+    """Where the noun phrase starting at ``i`` ends (``i`` itself when none starts there)."""
+    while i < len(tokens) and tokens[i].category in (*NP_WORDS, "DET", "ADJ"):
+        i += 1
+    return i
+
+
+def _settings(tokens: list[Token], put: Any, furniture: frozenset[str]) -> list[Token]:
+    """Setting a table said as people say it: "set two places (at the dining table)" is setting it for
+    two; "set the table with the red and blue cups" puts those cups on it (each on its place there);
+    "make the dining table ready for four" sets it; "to one of the places on the dining table", "at
+    each place on it" is on the table."""
+    out = list(tokens)
+    i = 0
+    while i < len(out):
+        t = out[i]
+        end = _np_end(out, i + 1)
+        if t.category in ("VERB_DMA", "VERB_MOVE") and t.text in ("make", "get", "have", "got", "made") and end > i + 1 \
+                and end < len(out) and out[end].category == "VERB_SET":   # "make the dining table ready"
+            out[i:end + 1] = [out[end], *out[i + 1:end]]
+            continue
+        if t.category == "VERB_SET" and i + 1 < len(out):
+            k = i + 1 + (out[i + 1].category == "NUM")
+            if k < len(out) and _is_places(out[k]):   # "set two places (at the dining table)"
+                n = out[i + 1] if k > i + 1 else None
+                table: list[Token] = [Token("DET", "the", "definite", out[k].position),
+                                      Token("NOUN", "table", ("table", False), out[k].position)]
+                after = k + 1
+                if after < len(out) and out[after].category in ("PREP", "ON") and _np_end(out, after + 1) > after + 1:
+                    stop = _np_end(out, after + 1)
+                    table, after = out[after + 1:stop], stop
+                counted = [Token("FOR", "for", None, n.position), n] if n is not None else []
+                out[i + 1:after] = [*table, *counted]
+                continue
+            stop = _np_end(out, i + 1)
+            w = stop + 2 if stop + 1 < len(out) and out[stop].category == "FOR" and out[stop + 1].category == "NUM" else stop
+            w += w + 1 < len(out) and out[w].category == "AND" and out[w].text in PUNCTUATION   # ", using the cups"
+            kinds = {_kind(o) for o in out[i + 1:stop] if o.category in ("NOUN", "NAME")}
+            if put is not None and kinds and kinds <= furniture and w < len(out) and out[w].category == "INSTR":
+                things_end = w + 1
+                while things_end < len(out) and (out[things_end].category in (*NP_WORDS, "DET", "ADJ") or (
+                        out[things_end].category == "AND" and things_end + 1 < len(out)
+                        and out[things_end + 1].category in (*NP_WORDS, "DET", "ADJ"))):
+                    things_end += 1
+                things = out[w + 1:things_end]
+                plural = any(o.category == "NOUN" and isinstance(o.meaning, tuple) and o.meaning[1] for o in things)
+                if things and (plural or any(o.category == "COLOUR" for o in things)):
+                    # "set the table with the red and blue cups": those cups on it
+                    out[i:things_end] = [Token("VERB_MOVE", "put", put, t.position), *things,
+                                         Token("ON", "on", "on", out[w].position), *out[i + 1:stop]]
+                    continue
+        if t.category in PLACE_WORDS:   # "to one of the places on the dining table": on it
+            k = i + 1
+            while k < len(out) and out[k].category in ("NUM", "OF", "DET"):
+                k += 1
+            if k < len(out) and k > i + 1 and _is_places(out[k]) and k + 1 < len(out) and \
+                    out[k + 1].category in PLACE_WORDS:
+                out[i + 1:k + 2] = []
+                continue
+            if k < len(out) and k > i + 1 and _is_places(out[k]) and k + 1 < len(out) and \
+                    out[k + 1].category == "ADJ_AFTER" and out[k + 1].meaning[1] in ("left", "right"):
+                side = out[k + 1]   # "at one of the places on the left side": on the left part of the table
+                out[i + 1:k + 2] = [Token("REGION", side.text, side.meaning[1], side.position)]
+                continue
+        i += 1
+    return out
 
 
 def _left_alone(tokens: list[Token], notes: list[str]) -> list[Token]:

@@ -254,3 +254,5 @@ stays:                     # staying as it is: "leave the tray where it is", "th
   [where it is, where they are, where it was, where they were, where it stands, where they stand, as it is,
    as they are, alone, in place, stay, stays, remain, remains, stay put, stays put,
    untouched, as is]
+settings:                  # the places a table is set with: "set two places", "one of the settings on the table"
+  [settings, place settings, place setting, spots, seats, covers, table settings, table setting]
