@@ -237,3 +237,32 @@ def test_setting_a_table_as_people_say_it(sentence, plain):
 
 def test_setting_a_table_with_the_tray_still_uses_the_tray():
     same("set the table with the tray", "set the table using the tray")
+
+
+@pytest.mark.parametrize("sentence, seen", [
+    ("lift the green mug closest to the tray", "(an object (type cup) (color green) (near (an object (type tray))))"),
+    ("grab the one nearest the tray", "(an object (near (an object (type tray))))"),
+    ("put the three cups nearest you on the dining table", "(an object (type cup) (side near) (quantity 3))"),
+    ("pick up the mug farthest from you", "(an object (type cup) (side far))"),
+])
+def test_nearest_to_a_thing_or_to_the_robot_is_told_when_it_looks(sentence, seen):
+    assert seen in read(sentence)[0]
+
+
+def test_the_table_with_the_mugs_on_it_is_where_they_stand_when_going_there():
+    assert "(with (an object (type cup) (quantity all)))" in read("drive to the table with the mugs on it")[0]
+
+
+def test_the_n_nearest_cups_are_n_different_cups():
+    world = World(load_scene("kitchen"), visuals=False)
+    try:
+        chosen = choose("put the two cups nearest you on the dining table", world=world, seeds=1).chosen
+        assert chosen is not None
+        world.reset(0)
+        x0, y0, _ = world.scene.robot.start
+        cups = sorted((o.name for o in world.scene.objects if o.type == "cup"),
+                      key=lambda n: math.dist(world.pose(world.bodies[n].id)[0][:2], (x0, y0)))
+        result = project(chosen.program, world, RunSettings(seed=0))
+        assert result.success and sorted(g[0] for g in result.metrics.grasps) == sorted(cups[:2])
+    finally:
+        world.close()

@@ -415,7 +415,7 @@ class Lexicon:
             tokens.pop()   # a final "?", or "..., please.": nothing follows
         while tokens and tokens[0].category == "AND":
             tokens.pop(0)  # "and then ..." after a dropped greeting
-        tokens = _appositives(_relatives(_dislocations(_said_where(_left_alone(_repeats(_self_corrections(tokens, self.facts, notes)), notes)))))
+        tokens = _appositives(_relatives(_dislocations(_said_where(_left_alone(_nearest_to(_repeats(_self_corrections(tokens, self.facts, notes))), notes)))))
         put = self.entries.get("put", ("", None))
         put_sense = put[1] if put[0] == "VERB_MOVE" else None
         tokens = _telegraphic(_uses(_verb_gaps(_late_exceptions(_perfects(_settings(tokens, put_sense, self.furniture))))),
@@ -722,7 +722,7 @@ def _appositives(tokens: list[Token]) -> list[Token]:
             verb = max((k for k, o in enumerate(out) if o.category.startswith("VERB_")), default=-1)
             placed = any(o.category in (*PLACE_WORDS, "FROM") for o in out[verb + 1:])   # the noun of a place: not the thing
             if mid and not placed and any(m.text in ONES and m.category in ("NOUN", "PRON", "NUM") for m in mid) \
-                    and mid[0].category in ("DET", "PRON") and (after is None or after.category in PLACE_WORDS):
+                    and mid[0].category in ("DET", "PRON") and (after is None or after.category in (*PLACE_WORDS, "AND")):
                 where = next((k for k, m in enumerate(mid) if m.category in ("PREP", "ON")), len(mid))
                 out[len(out) - 1:len(out) - 1] = [m for m in mid[:where] if m.category in ("COLOUR", "ADJ")]
                 out.extend(mid[where:])
@@ -1120,6 +1120,31 @@ def _there_then_place(tokens: list[Token]) -> list[Token]:
     nothing more."""
     return [t for i, t in enumerate(tokens) if not (t.category == "THERE" and i + 1 < len(tokens)
                                                     and tokens[i + 1].category in PLACE_WORDS)]
+
+
+NEAREST = ("nearest", "closest", "nearer", "closer")
+
+
+def _nearest_to(tokens: list[Token]) -> list[Token]:
+    """"the red mug closest to the tray", "the one nearest the tray": nearest to a thing, said after a
+    noun, is where it stands beside that thing ("the red mug next to the tray")."""
+    out: list[Token] = []
+    i = 0
+    while i < len(tokens):
+        t = tokens[i]
+        k = i + 1 + (i + 1 < len(tokens) and tokens[i + 1].category == "PREP_DIR" and tokens[i + 1].text == "to")
+        if t.category == "ADJ" and t.text in NEAREST and out and k < len(tokens) and \
+                tokens[k].category in ("DET", "NAME", "NOUN") and (out[-1].category == "NOUN" or (
+                    out[-1].category == "PRON" and out[-1].text in ONES[1:])):
+            if out[-1].category == "PRON":   # "the one nearest the tray": the thing nearest it
+                one = out.pop()
+                out.extend([Token("DET", "the", "definite", one.position), Token("NOUN", "one", (None, False), one.position)])
+            out.append(Token("PREP", t.text, "near", t.position))
+            i = k
+            continue
+        out.append(t)
+        i += 1
+    return out
 
 
 def _sides_after(tokens: list[Token]) -> list[Token]:

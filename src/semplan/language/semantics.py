@@ -37,6 +37,7 @@ class Meaning:
     last_person: str | None = None   # the person named last ("find Anna and give her the cup")
     salient: list[Any] = field(default_factory=list)   # what commands so far moved or went to, in order
     loads: list[tuple[Any, Any]] = field(default_factory=list)   # (thing, holder): "the tray with the cup on it"
+    loading: bool = False   # reading what a command moves, or where: "with X on it" may be X to put on it
 
     def attend(self, thing: Any) -> None:
         """A command's own thing: what it moves, or where it goes ("it" as a place is the last of these)."""
@@ -283,6 +284,7 @@ def _command(tree: Tree, tokens: list[Token], m: Meaning) -> Semspec:
         head, mods = _filled(verb, head, mods, tokens, m)
         pairs.append((K("actee"), _np(head, tokens, m) if head.data == "np" else _nps(head, tokens, m)))
         head = None
+    m.loading = tree.data == "move_vp"
     if head is not None:
         if sense.object_is_source and not any(mod.children[0].data == "source" for mod in mods):
             pairs.extend(_everything_on(head, tokens, m))   # "clear the table": all that is on it
@@ -351,6 +353,7 @@ def _command(tree: Tree, tokens: list[Token], m: Meaning) -> Semspec:
             if tree.data == "dma_vp" and on_manner:
                 raise SentenceError(f"{verb.text!r} ... on: a place, not a manner", m.sentence)
             manners.append(_manner(inner, tokens, m))
+    m.loading = False
     if manners:
         pairs.append((K("manner"), _composed(manners, m)))
     keys = [k for k, _ in pairs]
@@ -464,6 +467,7 @@ def _declare(tree: Tree, tokens: list[Token], m: Meaning) -> Semspec:
             relation, target = _place(place, tokens, m, actee).properties[0]
             m.last_object = Designator(actee.article, actee.kind, (*actee.properties, (relation, target)))
         raise _NoCommand()
+    m.loading = True
     actee = _nps(head, tokens, m)
     pairs: list[tuple[Keyword, Any]] = [(K("affectingspatialaction"), Symbol("put")), (K("actee"), actee)]
     if place is None:   # "I want the red cup": bring it to the speaker
@@ -483,6 +487,7 @@ def _declare(tree: Tree, tokens: list[Token], m: Meaning) -> Semspec:
             pairs.append((K("extent"), Semspec([(K("quantity"), _tok(inner.children[0], tokens).meaning)])))
         else:
             raise SentenceError("a goal stated with more than one place", m.sentence)
+    m.loading = False
     keys = [k for k, _ in pairs]
     if len(set(keys)) != len(keys):
         raise SentenceError("a phrase of the same kind twice for one action", m.sentence)
@@ -739,8 +744,11 @@ def _np(tree: Tree, tokens: list[Token], m: Meaning, remember: bool = True, plac
             prep = _tok(c.children[0], tokens)
             relation = "with" if prep.category == "WITH" else prep.meaning
             loaded = _load_of(c, tokens) if relation == "with" else None
-            if loaded is not None:   # "the tray with two cups on it": the cups are to be put on it
+            if loaded is not None and m.loading:   # "the tray with two cups on it": the cups are to be put on it
                 future.append(loaded)
+                continue
+            if loaded is not None:   # "the table with the mugs on it": the table the mugs stand on
+                located = (Symbol("with"), _np(loaded, tokens, m, remember=False))
                 continue
             if relation not in ("on", "in", "at", "with") and (place or _part_leaf(c) is not None):
                 raise SentenceError(f"{prep.text!r} cannot tell which place is meant: say it by its name",
@@ -797,7 +805,7 @@ def _np(tree: Tree, tokens: list[Token], m: Meaning, remember: bool = True, plac
     if owner is not None:
         props = _owned(owner, props, m)
     if adjectives:
-        props = _by_adjectives(adjectives, props, plural or quantity is not None, m)
+        props = _by_adjectives(adjectives, props, plural or quantity is not None, m, isinstance(quantity, int))
     if quantity is not None:
         props.append((Symbol("quantity"), quantity))
     if located is not None:
@@ -877,14 +885,16 @@ def _owned(owner: Token, props: list[tuple], m: Meaning) -> list[tuple]:
     return [(Symbol("type"), Symbol(things[0].type)), *rest, (Symbol("name"), Symbol(things[0].name))]
 
 
-def _by_adjectives(adjectives: list[Token], props: list[tuple], plural: bool, m: Meaning) -> list[tuple]:
-    """Size and side adjectives, resolved in the scene to the things they pick out (by name)."""
+def _by_adjectives(adjectives: list[Token], props: list[tuple], plural: bool, m: Meaning,
+                   counted: bool = False) -> list[tuple]:
+    """Size and side adjectives, resolved in the scene to the things they pick out (by name); a side of
+    things whose places are random until the robot looks ("the two cups nearest you") is resolved then."""
     kind = next((p[1].name for p in props if p[0].name == "type"), None)
     colour = next((p[1].name for p in props if p[0].name == "color"), None)
     if any(p[0].name == "name" for p in props) or m.facts is None:
         return props
     for adjective in adjectives:
-        if adjective.meaning[0] == "side" and not plural and len(m.facts.candidates(kind, colour)) > 1 and \
+        if adjective.meaning[0] == "side" and (counted or not plural) and len(m.facts.candidates(kind, colour)) > 1 and \
                 any(t.position is None for t in m.facts.candidates(kind, colour)):
             # "the cup on the left": where each cup stands is told once the robot looks (the plan resolves it)
             return [*props, (Symbol("side"), Symbol(adjective.meaning[1]))]

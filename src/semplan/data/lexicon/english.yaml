@@ -31,7 +31,9 @@ sides-after:               # a side said after the noun: "the table on your righ
    to your left: left, on the right-hand side: right, on the left-hand side: left, in front of you: front,
    ahead of you: front, behind you: back, on the left side: left, on the right side: right, to the left side: left,
    to the right side: right, on the far left: left, on the far right: right, on your left-hand side: left,
-   on your right-hand side: right}
+   on your right-hand side: right, nearest you: near, nearest to you: near, closest to you: near, closest you: near,
+   nearer to you: near, closer to you: near, furthest from you: far, farthest from you: far, furthest away: far,
+   farthest away: far, furthest away from you: far, farthest away from you: far}
 parts:                     # parts of places, as location regions of a furniture's top (whole: the top itself)
   {side: side, end: end, head: end, foot: end, middle: middle, centre: middle, center: middle, edge: edge,
    corner: corner, far end: far-end, near end: near-end, other end: far-end, other side: far-side,

@@ -114,8 +114,8 @@ class Resolution:
         return -math.sin(yaw) * dx + math.cos(yaw) * dy, math.cos(yaw) * dx + math.sin(yaw) * dy
 
     def _side_of(self, pole: Any, matches: list[Body], desig: Designator) -> list[Body]:
-        """"the cup on the left", "the nearest cup": of the bodies described, the one farthest toward
-        that side as seen from where the robot started (every one as far, when several are)."""
+        """"the cup on the left", "the two cups nearest you": the bodies described, the one farthest toward
+        that side as seen from where the robot started first (a designator binds the first not taken)."""
         side = pole.name if type(pole) is Symbol else str(pole)
         if side not in ("left", "right", "near", "far", "front", "back"):
             raise failure("designator-error", desig, message=f"side: expected left, right, near, far, front or "
@@ -130,13 +130,12 @@ class Resolution:
 
         if not matches:
             return matches
-        measures = [toward(b) for b in matches]
-        best = max(measures)
-        return [b for b, m in zip(matches, measures) if best - m < SAME]
+        measures = {b.name: toward(b) for b in matches}
+        return sorted(matches, key=lambda b: -measures[b.name])
 
     def _beside(self, relation: str, value: Any, matches: list[Body], desig: Designator) -> list[Body]:
-        """"the cup next to the tray", "the cup left of the tray": of the bodies described, the nearest
-        to what the value names that stands on that side of it (as seen from where the robot started)."""
+        """"the cup next to the tray", "the cup left of the tray": the bodies described that stand on that
+        side of what the value names (as seen from where the robot started), the nearest to it first."""
         targets = self._related(value, desig)
         boxes = [self.world.aabb(t.id) for t in targets]
         names = {t.name for t in targets}
@@ -154,12 +153,9 @@ class Resolution:
                     continue
                 gap = math.hypot(max(lo[0] - x, 0.0, x - hi[0]), max(lo[1] - y, 0.0, y - hi[1]))
                 found.append((gap, b))
-        if not found:
-            return []
-        nearest = min(g for g, _ in found)
         out: list[Body] = []
-        for g, b in found:
-            if g - nearest < SAME and b not in out:
+        for _, b in sorted(found, key=lambda f: f[0]):
+            if b not in out:
                 out.append(b)
         return out
 
