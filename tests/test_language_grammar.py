@@ -266,3 +266,21 @@ def test_the_n_nearest_cups_are_n_different_cups():
         assert result.success and sorted(g[0] for g in result.metrics.grasps) == sorted(cups[:2])
     finally:
         world.close()
+
+
+@pytest.mark.parametrize("sentence, plain", [
+    ("walk the green cup over to the kitchen table", "carry the green cup to the kitchen table"),
+    ("put the yellow and green cups on the tray and roll it to the kitchen table",
+     "put the yellow and green cups on the tray and carry the tray to the kitchen table"),
+    ("observe the blue mug", "find the blue mug"),
+    ("Friday could you lift the yellow cup", "lift the yellow cup"),
+    ("go and stand in front of the dining table", "go to the dining table"),
+    ("take a look around the kitchen table for the red cup", "search the kitchen table for the red cup"),
+])
+def test_verbs_by_class_and_a_name_before_a_request(sentence, plain):
+    same(sentence, plain)
+
+
+def test_an_unknown_name_not_before_a_request_is_still_unknown():
+    with pytest.raises(SentenceError, match="unknown word 'friday'"):
+        parse("Friday lift the yellow cup", scene="kitchen")

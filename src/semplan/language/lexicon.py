@@ -421,7 +421,10 @@ class Lexicon:
         tokens = _telegraphic(_uses(_verb_gaps(_late_exceptions(_perfects(_settings(tokens, put_sense, self.furniture))))),
                               self.furniture, put_sense)
         tokens = _regions(_there_then_place(tokens), self.furniture)
-        tokens = _demonstratives(_serial_verbs(_particles(_trailing_phrases(_sides_after(tokens)))))
+        carry = self.entries.get("carry", ("", None))
+        tokens = _driven(_serial_verbs(_particles(_trailing_phrases(_sides_after(tokens)))),
+                         carry[1] if carry[0] == "VERB_MOVE" else None)
+        tokens = _demonstratives(tokens)
         tokens = _person_pronouns(tokens, self.person_pronouns)
         while tokens and tokens[0].category == "AND":
             tokens.pop(0)  # "first, ...": what the step word left
@@ -1186,6 +1189,23 @@ def _particles(tokens: list[Token]) -> list[Token]:
     ends = ("PREP", "PREP_DIR", "ON", "AND", "HERE")
     return [t for i, t in enumerate(tokens)
             if not (t.category == "FROM" and t.text == "off" and (i + 1 == len(tokens) or tokens[i + 1].category in ends))]
+
+
+def _driven(tokens: list[Token], carry: Any) -> list[Token]:
+    """"drive the tray over to the dining table", "walk it to the table": a verb of going with a thing
+    as its object, and a place, is carrying the thing there."""
+    out = list(tokens)
+    for i, t in enumerate(out):
+        if t.category != "VERB_GO" or carry is None or i + 1 >= len(out) or out[i + 1].category not in \
+                ("PRON", "DET", "NUM", "COLOUR", "NOUN") or (out[i + 1].category == "PRON" and out[i + 1].text not in
+                                                             ("it", "them", "that one", "this one")):
+            continue
+        end = i + 1
+        while end < len(out) and out[end].category in (*NP_WORDS, "DET", "PRON", "ADJ"):
+            end += 1
+        if end < len(out) and out[end].category in PLACE_WORDS and " " not in t.text:
+            out[i] = Token("VERB_MOVE", t.text, carry, t.position)
+    return out
 
 
 def _serial_verbs(tokens: list[Token]) -> list[Token]:

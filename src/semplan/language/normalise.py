@@ -14,6 +14,7 @@ APOSTROPHES = str.maketrans({"\u2019": "'", "\u2018": "'", "`": "'", "\u2014": "
 DASH = re.compile(r"-+")
 GREETINGS = ("hey", "hi", "hello", "yo", "ok", "okay", "dear", "thanks", "thank")
 PUNCTUATION = (",", ".", ";", "!", "?", ":")
+REQUESTS = ("could", "can", "would", "will", "please", "pls", "kindly")   # a request's first word, after a name
 
 
 @dataclass(frozen=True)
@@ -69,6 +70,9 @@ def drop_vocative(words: list[Word], known: Iterable[str]) -> list[Word]:
     # "hey Tiago bring ...": a greeting and the name after it
     if len(words) > 2 and words[0].text in GREETINGS[:5] and unknown(words[1]):
         words = words[2:]
+    # "Jarvis could you move ...": a capitalized name right before a request
+    if len(words) > 2 and unknown(words[0]) and words[0].typed[:1].isupper() and words[1].text in REQUESTS:
+        words = words[1:]
     # at the end: ", Tiago." or ", thanks Tiago"
     end = len(words)
     while end and words[end - 1].text in PUNCTUATION:

@@ -628,6 +628,8 @@ def _nps(tree: Tree, tokens: list[Token], m: Meaning) -> Any:
     if shared:   # "the red and the blue cups": one of each, the plural is the two together
         designators = [Designator(d.article, d.kind, tuple(p for p in d.properties if p != (Symbol("quantity"), Symbol("all"))))
                        if isinstance(d, Designator) else d for d in designators]
+        for d in designators:   # what "it" after them may mean is named after these ("... on the tray and carry it")
+            m.mention(d)
     out = tuple(designators)
     m.last_object = out
     return out

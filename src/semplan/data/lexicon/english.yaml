@@ -239,7 +239,8 @@ ignored:                   # requests, greetings, hesitations and politeness car
    if you want, if you like, if you want to, if you like to, thanks a bunch, thanks a million, ta, k, kk, k thanks, k thx,
    ok thx, for a sec, for a bit, for a minute, for a while, what is up, whats up, sup, any two will do, any one will do,
    any of them will do, either will do, either one will do, in one go, in one trip, all in one go, hang on, hold on a sec,
-   anywhere, somewhere, around here, in the kitchen somewhere, only, just the one]
+   anywhere, somewhere, around here, in the kitchen somewhere, only, just the one, itself, themselves, by itself,
+   by themselves, on its own, on their own, all by itself]
 corrections:               # words that take back what was just said: "the red, no, the blue cup"
   ["no", sorry, i mean, i meant, no wait, wait no, oh wait, or rather, rather, make that, scratch that, oops,
    whoops, correction, no no, no sorry, sorry i mean, i mean to say, not that, er i mean, uh i mean, um i mean, meant,

@@ -44,7 +44,7 @@ classes:
     process: affectingspatialaction
     value: carry
     places: directional
-    members: [carry, haul, lug, cart, ferry, convey]
+    members: [carry, haul, lug, cart, ferry, convey, wheel, tote, shuttle]
   take-11.3:
     process: affectingspatialaction
     value: take
@@ -78,7 +78,9 @@ classes:
               check on, inspect, detect, identify, scan for, look over, examine, hunt for, track down,
               see, search, check, search around, look around, look through, have a look at, take a look at,
               have a look for, take a look for, look out for, keep an eye out for, go find, go look for,
-              go and find, peek at, glance at, check out, have a look around for, figure out where]
+              go and find, peek at, glance at, check out, have a look around for, figure out where, perceive,
+              observe, notice, recognise, recognize, watch, view, have a look around, take a look around,
+              look around at, search through]
   run-51.3.2:                    # going somewhere (the destination is near what is named)
     process: nonaffectingdirectedmotion
     value: go
@@ -90,7 +92,8 @@ classes:
               come back to, head back to, stop at, stop by, stop near, wait at, wait by, wait near,
               position yourself near, position yourself at, get over to, get near, get close to, stand next to,
               stand near, stand by, stand at, stand beside, wait next to, go stand by, go stand next to,
-              move yourself to, get yourself to, take yourself to]
+              move yourself to, get yourself to, take yourself to, stand in front of, stand behind, wait in front of,
+              stop in front of, park in front of, go stand in front of, get in front of, go in front of]
   return-51.1:                   # going back to where the robot started (near the furniture nearest its start)
     process: nonaffectingdirectedmotion
     value: go
