@@ -284,3 +284,12 @@ def test_verbs_by_class_and_a_name_before_a_request(sentence, plain):
 def test_an_unknown_name_not_before_a_request_is_still_unknown():
     with pytest.raises(SentenceError, match="unknown word 'friday'"):
         parse("Friday lift the yellow cup", scene="kitchen")
+
+
+@pytest.mark.parametrize("sentence, plain", [
+    ("carry the red mug to the tray, no wait, carry the yellow one", "carry the yellow mug to the tray"),
+    ("move the green cup onto the tray, sorry, lift the blue cup", "lift the blue cup"),
+    ("put the blue cup on the tray, oops, put it on the kitchen table", "put the blue cup on the kitchen table"),
+])
+def test_a_correction_followed_by_a_command_takes_back_the_command_before(sentence, plain):
+    same(sentence, plain)

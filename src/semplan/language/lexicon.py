@@ -582,6 +582,31 @@ def _self_corrections(tokens: list[Token], facts: SceneFacts | None = None,
             if notes is not None:
                 notes.append(f"read {t.text!r} as correcting what was said before")
             continue
+        if j < len(tokens) and tokens[j].category.startswith("VERB_"):   # "take the blue mug there, no, take the green one"
+            back = max((k for k in range(len(out)) if out[k].category.startswith("VERB_")), default=None)
+            if back is not None:
+                old_place = _place_of(out[back:])
+                stop = next((k for k in range(j, len(tokens)) if tokens[k].category == "AND"), len(tokens))
+                if old_place and tokens[j].category == out[back].category == "VERB_MOVE" and \
+                        not any(o.category in (*PLACE_WORDS, "HERE", "THERE") for o in tokens[j:stop]):
+                    tokens = [*tokens[:stop], *old_place, *tokens[stop:]]   # the new command goes where the old one did
+                said = out[back + 1:next((k for k in range(back + 1, len(out)) if out[k].category in
+                                          (*PLACE_WORDS, "AND", "FROM")), len(out))]
+                if said and j + 1 < len(tokens) and tokens[j + 1].category == "PRON" and tokens[j + 1].text in ("it", "them"):
+                    tokens = [*tokens[:j + 1], *said, *tokens[j + 2:]]   # "..., oops, put it on the table": the same thing
+                    stop += len(said) - 1
+                noun = next((o for o in out[back:] if o.category == "NOUN" and _kind(o) is not None), None)
+                one = next((k for k in range(j, stop) if _noun_one(tokens, k)), None)
+                if noun is not None and one is not None:   # "..., no, take the green one": the green mug
+                    tokens = [*tokens[:one], noun, *tokens[one + 1:]]
+                if notes is not None:
+                    notes.append(f"read {t.text!r} as taking back "
+                                 f"{' '.join(o.text for o in out[back:] if o.category != 'AND')!r}")
+                del out[back:]
+                while out and out[-1].category == "AND":
+                    out.pop()
+                i = j
+                continue
         kinds = SAME_KIND.get(tokens[j].category, ()) if j < len(tokens) else ()
         back = next((k for k in range(len(out) - 1, -1, -1) if out[k].category in kinds
                      and not _noun_one(out, k)), None)   # "the yellow one, correction, the red one"
@@ -604,6 +629,18 @@ def _self_corrections(tokens: list[Token], facts: SceneFacts | None = None,
             out.extend(tokens[j:end])   # "the green mug, or rather the yellow one, to the table": its commas go with it
             i = end + 1
     return out
+
+
+def _place_of(tokens: list[Token]) -> list[Token]:
+    """A command's place phrase (its preposition and noun phrase), if it says one."""
+    for p, t in enumerate(tokens):
+        if t.category in PLACE_WORDS:
+            end = p + 1
+            while end < len(tokens) and tokens[end].category in ("PART", *NP_WORDS, "DET", "ADJ"):
+                end += 1
+            if end > p + 1:
+                return tokens[p:end]
+    return []
 
 
 def _noun_one(tokens: list[Token], k: int) -> bool:
