@@ -590,11 +590,11 @@ def _self_corrections(tokens: list[Token], facts: SceneFacts | None = None,
                 if old_place and tokens[j].category == out[back].category == "VERB_MOVE" and \
                         not any(o.category in (*PLACE_WORDS, "HERE", "THERE") for o in tokens[j:stop]):
                     tokens = [*tokens[:stop], *old_place, *tokens[stop:]]   # the new command goes where the old one did
-                said = out[back + 1:next((k for k in range(back + 1, len(out)) if out[k].category in
-                                          (*PLACE_WORDS, "AND", "FROM")), len(out))]
-                if said and j + 1 < len(tokens) and tokens[j + 1].category == "PRON" and tokens[j + 1].text in ("it", "them"):
-                    tokens = [*tokens[:j + 1], *said, *tokens[j + 2:]]   # "..., oops, put it on the table": the same thing
-                    stop += len(said) - 1
+                thing = out[back + 1:next((k for k in range(back + 1, len(out)) if out[k].category in
+                                           (*PLACE_WORDS, "AND", "FROM")), len(out))]
+                if thing and j + 1 < len(tokens) and tokens[j + 1].category == "PRON" and tokens[j + 1].text in ("it", "them"):
+                    tokens = [*tokens[:j + 1], *thing, *tokens[j + 2:]]   # "..., oops, put it on the table": the same thing
+                    stop += len(thing) - 1
                 noun = next((o for o in out[back:] if o.category == "NOUN" and _kind(o) is not None), None)
                 one = next((k for k in range(j, stop) if _noun_one(tokens, k)), None)
                 if noun is not None and one is not None:   # "..., no, take the green one": the green mug
