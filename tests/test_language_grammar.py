@@ -293,3 +293,11 @@ def test_an_unknown_name_not_before_a_request_is_still_unknown():
 ])
 def test_a_correction_followed_by_a_command_takes_back_the_command_before(sentence, plain):
     same(sentence, plain)
+
+
+@pytest.mark.parametrize("sentence, plain", [
+    ("I would like the kitchen table set for two", "set the kitchen table for two"),
+    ("what I want is the mugs on the tray except the green one", "put the mugs except the green one on the tray"),
+])
+def test_wishes_with_the_verb_after_the_thing_and_exceptions_after_the_place(sentence, plain):
+    assert read(sentence)[0] == read(plain)[0]   # the first reading (a wish has others: to the speaker)

@@ -418,7 +418,7 @@ class Lexicon:
         tokens = _appositives(_relatives(_dislocations(_said_where(_left_alone(_nearest_to(_repeats(_self_corrections(tokens, self.facts, notes))), notes)))))
         put = self.entries.get("put", ("", None))
         put_sense = put[1] if put[0] == "VERB_MOVE" else None
-        tokens = _telegraphic(_uses(_verb_gaps(_late_exceptions(_perfects(_settings(tokens, put_sense, self.furniture))))),
+        tokens = _telegraphic(_uses(_verb_gaps(_late_exceptions(_perfects(_settings(_wished_done(tokens), put_sense, self.furniture))))),
                               self.furniture, put_sense)
         tokens = _regions(_there_then_place(tokens), self.furniture)
         carry = self.entries.get("carry", ("", None))
@@ -938,7 +938,8 @@ def _late_exceptions(tokens: list[Token]) -> list[Token]:
             tokens = [*tokens[:e - 1], *tokens[e:]]
             e -= 1
             end -= 1
-        verb = max((i for i in range(e) if tokens[i].category.startswith("VERB_")), default=-1)
+        verb = max((i for i in range(e) if tokens[i].category.startswith("VERB_") or tokens[i].category in
+                    ("WANT", "ENSURE")), default=-1)   # "what I want is all the cups on the tray except the red one"
         place = next((i for i in range(verb + 1, e) if tokens[i].category in PLACE_WORDS), None) if verb >= 0 else None
         if place is None or place == verb + 1 or tokens[place - 1].category not in ("NOUN", "NAME", "COLOUR"):
             continue
@@ -1050,6 +1051,21 @@ def _np_end(tokens: list[Token], i: int) -> int:
     while i < len(tokens) and tokens[i].category in (*NP_WORDS, "DET", "ADJ"):
         i += 1
     return i
+
+
+def _wished_done(tokens: list[Token]) -> list[Token]:
+    """"I'd like the kitchen table cleared", "I want the table set for two": a wish for a thing with
+    the verb said after it, as a participle, is that command ("clear the kitchen table")."""
+    out = list(tokens)
+    for i, t in enumerate(out):
+        if t.category not in ("WANT", "ENSURE"):
+            continue
+        end = _np_end(out, i + 1)
+        if end > i + 1 and end < len(out) and out[end].category in ("VERB_MOVE", "VERB_SET", "VERB_DMA") and \
+                out[end].text.endswith(("ed", "set", "put")) and \
+                (end + 1 == len(out) or out[end + 1].category in ("AND", "FOR")):
+            return [*out[:i], out[end], *out[i + 1:end], *out[end + 1:]]
+    return out
 
 
 def _settings(tokens: list[Token], put: Any, furniture: frozenset[str]) -> list[Token]:
