@@ -229,10 +229,15 @@ def test_a_thing_with_things_on_it_is_still_also_a_description():
     ("set the table with all the cups, please", "put all the cups on the table"),
     ("make the kitchen table ready for two", "set the kitchen table for two"),
     ("carry the green mug over to one of the places on the dining table", "carry the green mug to the dining table"),
-    ("put one mug at every place setting on the dining table", "put one mug on the dining table"),
+    ("put one mug at a place setting on the dining table", "put one mug on the dining table"),
 ])
 def test_setting_a_table_as_people_say_it(sentence, plain):
     same(sentence, plain)
+
+
+def test_a_thing_at_each_place_is_not_read_as_one_thing():
+    with pytest.raises(SentenceError):
+        parse("put a mug at every place on the dining table", scene="kitchen")
 
 
 def test_setting_a_table_with_the_tray_still_uses_the_tray():
@@ -250,7 +255,7 @@ def test_nearest_to_a_thing_or_to_the_robot_is_told_when_it_looks(sentence, seen
 
 
 def test_the_table_with_the_mugs_on_it_is_where_they_stand_when_going_there():
-    assert "(with (an object (type cup) (quantity all)))" in read("drive to the table with the mugs on it")[0]
+    assert "(with (an object (type cup)))" in read("drive to the table with the mugs on it")[0]
 
 
 def test_the_n_nearest_cups_are_n_different_cups():
@@ -301,3 +306,14 @@ def test_a_correction_followed_by_a_command_takes_back_the_command_before(senten
 ])
 def test_wishes_with_the_verb_after_the_thing_and_exceptions_after_the_place(sentence, plain):
     assert read(sentence)[0] == read(plain)[0]   # the first reading (a wish has others: to the speaker)
+
+
+def test_the_table_with_the_mugs_on_it_is_a_place_the_robot_finds_and_the_cup_nearest_it_is_the_held_one():
+    world = World(load_scene("kitchen"), visuals=False)
+    try:
+        for sentence in ("drive to the table with the mugs on it", "lift the cup nearest you and put it on the tray"):
+            chosen = choose(sentence, world=world, seeds=1).chosen
+            assert chosen is not None
+            assert project(chosen.program, world, RunSettings(seed=0)).success, sentence
+    finally:
+        world.close()

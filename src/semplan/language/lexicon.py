@@ -1116,11 +1116,13 @@ def _settings(tokens: list[Token], put: Any, furniture: frozenset[str]) -> list[
             k = i + 1
             while k < len(out) and out[k].category in ("NUM", "OF", "DET"):
                 k += 1
-            if k < len(out) and k > i + 1 and _is_places(out[k]) and k + 1 < len(out) and \
+            one = all(o.category in ("NUM", "OF", "DET") and (o.category != "DET" or o.meaning in ("indefinite", "definite"))
+                      for o in out[i + 1:k])   # "one of the places", "a place": not "each place" (a thing for each)
+            if one and k < len(out) and k > i + 1 and _is_places(out[k]) and k + 1 < len(out) and \
                     out[k + 1].category in PLACE_WORDS:
                 out[i + 1:k + 2] = []
                 continue
-            if k < len(out) and k > i + 1 and _is_places(out[k]) and k + 1 < len(out) and \
+            if one and k < len(out) and k > i + 1 and _is_places(out[k]) and k + 1 < len(out) and \
                     out[k + 1].category == "ADJ_AFTER" and out[k + 1].meaning[1] in ("left", "right"):
                 side = out[k + 1]   # "at one of the places on the left side": on the left part of the table
                 out[i + 1:k + 2] = [Token("REGION", side.text, side.meaning[1], side.position)]

@@ -750,7 +750,7 @@ def _np(tree: Tree, tokens: list[Token], m: Meaning, remember: bool = True, plac
                 future.append(loaded)
                 continue
             if loaded is not None:   # "the table with the mugs on it": the table the mugs stand on
-                located = (Symbol("with"), _np(loaded, tokens, m, remember=False))
+                located = (Symbol("with"), _uncounted(_np(loaded, tokens, m, remember=False)))
                 continue
             if relation not in ("on", "in", "at", "with") and (place or _part_leaf(c) is not None):
                 raise SentenceError(f"{prep.text!r} cannot tell which place is meant: say it by its name",

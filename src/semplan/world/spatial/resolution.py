@@ -59,6 +59,9 @@ class Resolution:
                           message=f"no {'visible ' if visible_only else ''}object matches {to_string(desig)}")
         taken = self.state.bound
         body = next((b for b in matches if b.name not in taken), matches[0])
+        held = self.state.held
+        if held is not None and any(p[0].name in SEEN for p in desig.properties) and any(b.name == held for b in matches):
+            body = self.world.bodies[held]   # "take the cup nearest you and put it on the tray": the one in the hand
         self.state.bind(desig, body.name)
         return body
 
