@@ -317,3 +317,7 @@ def test_the_table_with_the_mugs_on_it_is_a_place_the_robot_finds_and_the_cup_ne
             assert project(chosen.program, world, RunSettings(seed=0)).success, sentence
     finally:
         world.close()
+
+
+def test_a_thing_named_then_a_request_with_no_comma_is_the_request_s_it():
+    same("the green mug can you lift it", "lift the green mug")
