@@ -23,6 +23,7 @@ from lark.parsers.earley_forest import ForestToParseTree, PackedNode, SymbolNode
 from semplan.language.lexicon import Lexicon, Reading, SentenceError, Token, load_lexicon
 from semplan.language.normalise import Word
 from semplan.language.robust import preferred_error, robust_readings
+from semplan.language.roles import NotByRoles, is_grammar_stop, role_readings
 from semplan.language.semantics import Meaning, reading_semspec
 from semplan.limits import DEFAULT_LIMITS, deep_stack
 from semplan.semspec.semspec import Semspec
@@ -265,13 +266,39 @@ def parse(sentence: str, lexicon: Lexicon | None = None, *, lexicon_file: str | 
     try:
         return _strict(sentence, lexicon, max_readings)
     except SentenceError as strict:   # the robust reader takes over where the strict grammar fails
+        rewritten: list[Reading] = []
+
+        def robust(r: Reading) -> list[Semspec]:
+            rewritten.append(r)
+            return _readings(sentence, r, lexicon, max_readings)
         try:
-            found = robust_readings(sentence, lexicon, lambda r: _readings(sentence, r, lexicon, max_readings))
-        except SentenceError as robust:
-            raise preferred_error(strict, robust) from None
-        if not found:
-            raise
-        return found
+            found = robust_readings(sentence, lexicon, robust)
+            error = strict
+        except SentenceError as e:
+            found, error = [], preferred_error(strict, e)
+        if found:
+            return found
+        if is_grammar_stop(error):   # both stopped at a word out of place: the reading by roles, last
+            found = _by_roles(sentence, lexicon, max_readings, rewritten)
+            if found:
+                return found
+        raise error from None
+
+
+def _by_roles(sentence: str, lexicon: Lexicon, max_readings: int, rewritten: list[Reading]) -> list[Semspec]:
+    """The reading by semantic roles of the robust reader's rewritten tokens, else of the sentence's
+    own; none where the sentence is not of a shape it takes (a ``SentenceError`` where it refuses)."""
+    candidates = list(rewritten)
+    try:
+        candidates.append(lexicon.read(sentence))
+    except SentenceError:
+        pass
+    for reading in candidates:
+        try:
+            return role_readings(sentence, reading, lexicon, lambda r: _readings(sentence, r, lexicon, max_readings))
+        except NotByRoles:
+            continue
+    return []
 
 
 def _strict(sentence: str, lexicon: Lexicon, max_readings: int) -> list[Semspec]:

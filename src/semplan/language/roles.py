@@ -1,0 +1,308 @@
+"""The reading by semantic roles: where neither the strict grammar nor the robust reader reads a
+sentence and the grammar stopped at a word it did not expect there, the sentence's tokens are taken as
+chunks (an action verb, noun phrases, prepositional phrases, adverbs), each clause's chunks are given
+their roles (the verb, its objects, its places, sources and instruments by their prepositions) and the
+clause is written as the canonical command the strict grammar reads ("from the kitchen table take the
+red cup to the tray" is "take the red cup to the tray from the kitchen table"), which the strict grammar
+and semantics then read: its semspec, rules and request goals are those of a plain command.
+
+Nothing is guessed: every content word is placed in a role or the reading refuses naming it; two
+candidates for one role (two objects with nothing joining them) are refused as ambiguous; the only
+words left out are function words (an article with no noun, a quantifier said again after its noun
+phrase, an intensifier before a preposition), and the reading's note names them."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+from semplan.language.lexicon import PUNCTUATION, Lexicon, Reading, SentenceError, Token
+from semplan.semspec.semspec import Semspec
+
+VERBS = ("VERB_SET", "VERB_MOVE", "VERB_DMA", "VERB_GO")   # the action verbs a clause is built on
+NP_WORDS = ("DET", "NUM", "OF", "COLOUR", "ADJ", "MOD", "NOUN", "NAME", "PRON", "PERSON", "WHO")
+HEADS = ("NOUN", "NAME", "PRON", "PERSON", "WHO")          # a noun phrase ends at its head
+PREPOSITIONS = {"PREP": "place", "ON": "place", "PREP_DIR": "goal", "FROM": "source", "INSTR": "instrument",
+                "WITH": "instrument", "FOR": "purpose"}   # a prepositional phrase's role, by its preposition
+ADVERBS = ("MANNER", "HERE", "THERE", "AT_A_TIME")
+JOINERS = ("AND", "TIME")                                  # where one verb's clause ends and the next begins
+INTENSIFIERS = frozenset({"right"})   # before a preposition, a degree and no side: "right on top of the tray"
+ALL = ("all", ("all", 2))             # a quantifier said again after a plural object: "the cups ... all"
+MAX_TOKENS = 80                       # the strict reader's own bound on an instruction
+
+
+class NotByRoles(Exception):
+    """The sentence has a shape the reading by roles does not take (a declarative, a question, a
+    saying): the earlier readers' error stands."""
+
+
+@dataclass
+class Chunk:
+    """A run of tokens with one role-bearing meaning: ``kind`` is verb, np, pp, adverb or joiner."""
+
+    kind: str
+    tokens: list[Token]
+    role: str = ""
+
+    @property
+    def said(self) -> str:
+        return " ".join(t.text for t in self.tokens)
+
+
+@dataclass
+class Clause:
+    """One action verb's chunks (in the order said) and what joins it to the clause before."""
+
+    joiner: list[Token] = field(default_factory=list)
+    chunks: list[Chunk] = field(default_factory=list)
+
+
+def role_readings(sentence: str, reading: Reading, lexicon: Lexicon,
+                  readings: Callable[[Reading], list[Semspec]]) -> list[Semspec]:
+    """The readings of ``sentence`` by roles, from its tokens as ``reading`` gives them (``readings``
+    reads a token list with the strict grammar and semantics). Raises ``NotByRoles`` where the
+    sentence's shape is not one of verbs, noun and prepositional phrases (the earlier error stands), and
+    a ``SentenceError`` naming the word where a content word has no role or a role two candidates."""
+    tokens = reading.tokens
+    if not tokens or len(tokens) > MAX_TOKENS:
+        raise NotByRoles("no words to read by roles")
+    skipped: list[Token] = []
+    chunks = _chunks(tokens, skipped, sentence)
+    clauses = _clauses(chunks, skipped, sentence)
+    canonical: list[Token] = []
+    for clause in clauses:
+        canonical.extend(clause.joiner)
+        canonical.extend(_canonical(clause, skipped, sentence, lexicon))
+    if [id(t) for t in canonical] == [id(t) for t in tokens]:
+        raise NotByRoles("the roles are in the grammar's own order")
+    said = _rendered(canonical)
+    notes = [f"read by roles as {said!r}"]
+    if skipped:
+        notes.append("skipped " + ", ".join(repr(t.text) for t in sorted(skipped, key=lambda t: t.position)))
+    try:
+        return readings(Reading(canonical, (*reading.notes, *notes), reading.corrected))
+    except SentenceError as e:
+        if is_grammar_stop(e):
+            raise NotByRoles(e.message) from None
+        raise SentenceError(f"{e.message} (read by roles as {said!r})", sentence, e.position) from None
+
+
+GRAMMAR_STOPS = ("unexpected ", "the instruction ends too early")
+
+
+def is_grammar_stop(error: SentenceError) -> bool:
+    """An error saying only where the grammar stopped (an unexpected or misplaced word), not an unknown
+    content word, a verb semplan cannot do or a scene's reason: where the reading by roles may try."""
+    return any(s in error.message for s in GRAMMAR_STOPS) and "unknown word" not in error.message
+
+
+def _chunks(tokens: list[Token], skipped: list[Token], sentence: str) -> list[Chunk]:
+    """The tokens as chunks, left to right, each token once: a verb, a noun phrase (to its head), a
+    preposition with its noun phrase, an adverb, a joiner. A function word that begins no chunk is
+    skipped (and noted); a content word that begins none is refused by name."""
+    out: list[Chunk] = []
+    i = 0
+    while i < len(tokens):
+        t = tokens[i]
+        c = t.category
+        if c in VERBS:
+            out.append(Chunk("verb", [t]))
+            i += 1
+        elif c in JOINERS:
+            out.append(Chunk("joiner", [t]))
+            i += 1
+        elif c in ADVERBS:
+            out.append(Chunk("adverb", [t]))
+            i += 1
+        elif c == "NUM" and i + 1 < len(tokens) and tokens[i + 1].category == "AT_A_TIME":
+            out.append(Chunk("adverb", tokens[i:i + 2]))   # "two at a time"
+            i += 2
+        elif c in PREPOSITIONS:
+            j = i + 1
+            if j < len(tokens) and tokens[j].category == "PART":
+                j += 1
+            end = _np_end(tokens, j)
+            if end == j:
+                raise NotByRoles(f"{t.text!r} with no noun phrase after it")
+            out.append(Chunk("pp", tokens[i:end], PREPOSITIONS[c]))
+            i = end
+        elif c == "ADJ" and t.text in INTENSIFIERS and i + 1 < len(tokens) and tokens[i + 1].category in PREPOSITIONS:
+            skipped.append(t)   # "right on top of the tray"
+            i += 1
+        elif c in NP_WORDS:
+            end = _np_end(tokens, i)
+            if end == i:   # a determiner or "of" before nothing a noun phrase holds
+                _floating(t, out, skipped, sentence)
+                i += 1
+                continue
+            out.append(Chunk("np", tokens[i:end], "object"))
+            i = end
+        else:
+            raise NotByRoles(f"{t.text!r} ({c}) takes no role here")
+    return out
+
+
+def _np_end(tokens: list[Token], i: int) -> int:
+    """Where the noun phrase beginning at ``i`` ends: after its head (a noun, name, pronoun or person),
+    or, headless ("the red ..."), after its adjectives; ``i`` when none begins there."""
+    j = i
+    while j < len(tokens) and tokens[j].category in ("DET", "NUM", "OF"):
+        j += 1
+    while j < len(tokens) and tokens[j].category in ("COLOUR", "ADJ", "MOD"):
+        j += 1
+    if j < len(tokens) and tokens[j].category in HEADS:
+        return j + 1
+    if j > i and tokens[j - 1].category in ("COLOUR", "ADJ"):
+        return j   # "the red one", "the red" before a noun said later: the grammar's headless phrase
+    if j > i and tokens[j - 1].category == "NUM":
+        return j   # "two", "for two": a number alone
+    return i
+
+
+def _floating(t: Token, chunks: list[Chunk], skipped: list[Token], sentence: str) -> None:
+    """A determiner with no noun of its own: a quantifier after a plural or joined object says it again
+    ("the red cup and the blue cup both") and is skipped; an article or "of" begins a phrase cut short
+    (the earlier error stands); any other quantifier is refused, as is a content word that begins no
+    noun phrase ("coffee" with no noun after it)."""
+    if t.category not in ("DET", "OF"):
+        raise SentenceError(f"{t.text!r} has no role here: it is read only before a noun (\"the {t.text} cup\")",
+                            sentence, t.position)
+    if t.category == "OF" or t.meaning in ("definite", "indefinite"):
+        raise NotByRoles(f"{t.text!r} begins a noun phrase that is not there")   # "set the table the": cut short
+    last = next((c for c in reversed(chunks) if c.kind in ("np", "verb", "pp")), None)
+    if t.meaning in ALL and last is not None and last.kind == "np" and _plural(last, chunks):
+        skipped.append(t)
+        return
+    raise SentenceError(f"{t.text!r} says how many, but of no noun phrase here: say it before the noun "
+                        f"(\"{t.text} the cups\")", sentence, t.position)
+
+
+def _plural(np: Chunk, chunks: list[Chunk]) -> bool:
+    """Whether a noun phrase names several things: a plural noun, or it is joined to another by "and"."""
+    head = np.tokens[-1]
+    if head.category == "NOUN" and isinstance(head.meaning, tuple) and head.meaning[1]:
+        return True
+    k = chunks.index(np)
+    return k >= 2 and chunks[k - 1].kind == "joiner" and chunks[k - 1].tokens[0].text not in PUNCTUATION \
+        and chunks[k - 2].kind == "np"
+
+
+def _clauses(chunks: list[Chunk], skipped: list[Token], sentence: str) -> list[Clause]:
+    """The chunks by verb: a clause per action verb. Between two verbs the next clause begins after the
+    last joiner ("and", "then", a comma, "after you"), or at the verb itself where none is; what comes
+    before the first verb is that verb's. A joiner between two noun phrases joins them, not clauses."""
+    verbs = [k for k, c in enumerate(chunks) if c.kind == "verb"]
+    if not verbs:
+        raise NotByRoles("no action verb")
+    starts = [0]
+    for a, b in zip(verbs, verbs[1:], strict=False):
+        joins = [k for k in range(a + 1, b) if chunks[k].kind == "joiner" and not _joins_nps(chunks, k)]
+        start = joins[-1] if joins else b
+        while joins and chunks[start - 1].kind == "joiner":
+            start -= 1   # "and after you ...": the joiners before the next clause, together
+        starts.append(start)
+    out: list[Clause] = []
+    for n, start in enumerate(starts):
+        end = starts[n + 1] if n + 1 < len(starts) else len(chunks)
+        clause = Clause()
+        part = chunks[start:end]
+        while n and part and part[0].kind == "joiner" and part[0].tokens[0].category == "AND":
+            clause.joiner.extend(part[0].tokens)   # "and", "then", ",": kept between the two commands
+            part = part[1:]
+        clause.chunks = part
+        out.append(clause)
+    return out
+
+
+def _joins_nps(chunks: list[Chunk], k: int) -> bool:
+    """Whether the joiner at ``k`` joins two noun phrases ("the red cup and the blue cup")."""
+    t = chunks[k].tokens[0]
+    return t.category == "AND" and 0 < k < len(chunks) - 1 and chunks[k - 1].kind == "np" \
+        and chunks[k + 1].kind == "np"
+
+
+def _split_verb(verb: Chunk, lexicon: Lexicon) -> tuple[Token, Token] | None:
+    """A verb of going said with its direction ("move to") as the verb of moving and the direction,
+    where the lexicon has both ("move" moves things, "to" says where to)."""
+    t = verb.tokens[0]
+    words = t.text.split()
+    if t.category != "VERB_GO" or len(words) < 2:
+        return None
+    head, last = lexicon.entries.get(" ".join(words[:-1])), lexicon.entries.get(words[-1])
+    if head is None or head[0] != "VERB_MOVE" or last is None or last[0] != "PREP_DIR":
+        return None
+    return (Token(head[0], " ".join(words[:-1]), head[1], t.position),
+            Token(last[0], words[-1], last[1], t.position + len(" ".join(words[:-1])) + 1))
+
+
+def _canonical(clause: Clause, skipped: list[Token], sentence: str, lexicon: Lexicon) -> list[Token]:
+    """The clause in the strict grammar's order: a time word, the verb, whom it is for, its objects
+    (joined as said), the places, sources and instruments said after the objects, then those said
+    before them, then its adverbs."""
+    time = [t for c in clause.chunks if c.kind == "joiner" and c.tokens[0].category == "TIME" for t in c.tokens]
+    verb = next(c for c in clause.chunks if c.kind == "verb")
+    groups = _object_groups(clause.chunks)
+    recipient: list[Token] = []
+    if len(groups) == 2 and verb.tokens[0].category in ("VERB_MOVE", "VERB_DMA") and _is_person(groups[0]):
+        recipient = [t for c in groups.pop(0) for t in c.tokens]   # "me the red cup": for whom, then what
+    split = _split_verb(verb, lexicon) if len(groups) > 1 and not recipient else None
+    if split is not None:   # "move to the table the red cup": "move to" goes only where nothing is moved
+        moved, direction = split
+        first = groups[0]
+        goal = Chunk("pp", [direction, *(t for c in first for t in c.tokens)], "goal")
+        chunks = [c for c in clause.chunks if not any(c is f for f in first)]
+        at = next(k for k, c in enumerate(chunks) if c is verb)
+        chunks[at:at + 1] = [Chunk("verb", [moved]), goal]
+        return _canonical(Clause(clause.joiner, chunks), skipped, sentence, lexicon)
+    if len(groups) > 1:
+        first, second = (" ".join(c.said for c in g) for g in groups[:2])
+        raise SentenceError(f"ambiguous: both {first!r} and {second!r} could be what {verb.said!r} acts on, and "
+                            f"nothing joins them (say \"... and ...\", or give the place a preposition)",
+                            sentence, groups[1][0].tokens[0].position)
+    objects = groups[0] if groups else []
+    first_object = clause.chunks.index(objects[0]) if objects else len(clause.chunks)
+    after = [c for c in clause.chunks[first_object:] if c.kind == "pp"]
+    before = [c for c in clause.chunks[:first_object] if c.kind == "pp"]
+    adverbs = [c for c in clause.chunks if c.kind == "adverb"]
+    out = [*time, *verb.tokens, *recipient]
+    for c in (*objects, *after, *before, *adverbs):
+        out.extend(c.tokens)
+    return out
+
+
+def _object_groups(chunks: list[Chunk]) -> list[list[Chunk]]:
+    """The clause's noun phrases outside its prepositional phrases, as groups: phrases joined by "and"
+    (or a comma) are one group, the joiners kept in it; a comma elsewhere in a clause only sets a
+    phrase off (it is left out), and any other joiner there joins nothing the reading takes."""
+    groups: list[list[Chunk]] = []
+    previous: Chunk | None = None
+    for k, c in enumerate(chunks):
+        if c.kind == "np":
+            if previous is not None and previous.kind == "joiner" and groups and k >= 2 and chunks[k - 2].kind == "np" \
+                    and groups[-1][-1] is chunks[k - 2]:
+                groups[-1].extend([previous, c])
+            else:
+                groups.append([c])
+        elif c.kind == "joiner" and c.tokens[0].category == "AND" and not _joins_nps(chunks, k):
+            if c.tokens[0].text not in PUNCTUATION:
+                raise NotByRoles(f"{c.tokens[0].text!r} joins no two commands or things here")
+        previous = c
+    return groups
+
+
+def _is_person(group: list[Chunk]) -> bool:
+    return len(group) == 1 and [t.category for t in group[0].tokens] == ["PERSON"]
+
+
+def _rendered(tokens: list[Token]) -> str:
+    """The canonical command as words ("move the red cup to the dining table")."""
+    out = ""
+    for t in tokens:
+        if t.category == "AND" and t.text in PUNCTUATION:
+            out += t.text
+        else:
+            out += (" " if out else "") + t.text
+    return out
+
+
+__all__ = ["NotByRoles", "is_grammar_stop", "role_readings"]
