@@ -67,16 +67,18 @@ def role_readings(sentence: str, reading: Reading, lexicon: Lexicon,
     if not tokens or len(tokens) > MAX_TOKENS:
         raise NotByRoles("no words to read by roles")
     skipped: list[Token] = []
-    chunks = _chunks(tokens, skipped, sentence)
+    moved: list[str] = []   # what was read in another place than said ("cup red"; a table as the goal)
+    chunks = _chunks(tokens, skipped, moved, sentence)
     clauses = _clauses(chunks, skipped, sentence)
     canonical: list[Token] = []
     for clause in clauses:
         canonical.extend(clause.joiner)
-        canonical.extend(_canonical(clause, skipped, sentence, lexicon))
+        canonical.extend(_canonical(clause, skipped, moved, sentence, lexicon))
     if [id(t) for t in canonical] == [id(t) for t in tokens]:
         raise NotByRoles("the roles are in the grammar's own order")
     said = _rendered(canonical)
     notes = [f"read by roles as {said!r}"]
+    notes.extend(moved)
     if skipped:
         notes.append("skipped " + ", ".join(repr(t.text) for t in sorted(skipped, key=lambda t: t.position)))
     try:
@@ -96,10 +98,11 @@ def is_grammar_stop(error: SentenceError) -> bool:
     return any(s in error.message for s in GRAMMAR_STOPS) and "unknown word" not in error.message
 
 
-def _chunks(tokens: list[Token], skipped: list[Token], sentence: str) -> list[Chunk]:
+def _chunks(tokens: list[Token], skipped: list[Token], moved: list[str], sentence: str) -> list[Chunk]:
     """The tokens as chunks, left to right, each token once: a verb, a noun phrase (to its head), a
     preposition with its noun phrase, an adverb, a joiner. A function word that begins no chunk is
-    skipped (and noted); a content word that begins none is refused by name."""
+    skipped (and noted); a content word that begins none is refused by name. A colour or adjective
+    right after a noun, with no noun of its own, is that noun's ("cup red": the red cup; ``moved``)."""
     out: list[Chunk] = []
     i = 0
     while i < len(tokens):
@@ -129,6 +132,14 @@ def _chunks(tokens: list[Token], skipped: list[Token], sentence: str) -> list[Ch
         elif c == "ADJ" and t.text in INTENSIFIERS and i + 1 < len(tokens) and tokens[i + 1].category in PREPOSITIONS:
             skipped.append(t)   # "right on top of the tray"
             i += 1
+        elif c in ("COLOUR", "ADJ") and _said_after(out, tokens, i):   # "cup red": a telegraphic red cup
+            k = i
+            while k < len(tokens) and tokens[k].category in ("COLOUR", "ADJ"):
+                k += 1
+            head = out[-1].tokens.pop()
+            out[-1].tokens.extend([*tokens[i:k], head])
+            moved.append(f"read {' '.join(x.text for x in tokens[i:k])!r} as said of {head.text!r}")
+            i = k
         elif c in NP_WORDS:
             end = _np_end(tokens, i)
             if end == i:   # a determiner or "of" before nothing a noun phrase holds
@@ -140,6 +151,18 @@ def _chunks(tokens: list[Token], skipped: list[Token], sentence: str) -> list[Ch
         else:
             raise NotByRoles(f"{t.text!r} ({c}) takes no role here")
     return out
+
+
+def _said_after(chunks: list[Chunk], tokens: list[Token], i: int) -> bool:
+    """Whether the colours or adjectives from ``i`` are said after the noun before them, as in a note
+    ("cup red, dining table"): the noun has no determiner, and no noun of their own follows them."""
+    if not chunks or chunks[-1].kind != "np" or chunks[-1].tokens[-1].category != "NOUN" or \
+            any(t.category == "DET" for t in chunks[-1].tokens):
+        return False
+    k = i
+    while k < len(tokens) and tokens[k].category in ("COLOUR", "ADJ"):
+        k += 1
+    return k == len(tokens) or tokens[k].category != "NOUN"
 
 
 def _np_end(tokens: list[Token], i: int) -> int:
@@ -192,8 +215,10 @@ def _clauses(chunks: list[Chunk], skipped: list[Token], sentence: str) -> list[C
     last joiner ("and", "then", a comma, "after you"), or at the verb itself where none is; what comes
     before the first verb is that verb's. A joiner between two noun phrases joins them, not clauses."""
     verbs = [k for k, c in enumerate(chunks) if c.kind == "verb"]
-    if not verbs:
-        raise NotByRoles("no action verb")
+    if not verbs:   # "green cup, other table": a thing and its place, said as a note says them
+        if any(c.kind == "joiner" and c.tokens[0].category == "TIME" for c in chunks):
+            raise NotByRoles("a time clause with no verb")
+        return [Clause([], chunks)]
     starts = [0]
     for a, b in zip(verbs, verbs[1:], strict=False):
         joins = [k for k in range(a + 1, b) if chunks[k].kind == "joiner" and not _joins_nps(chunks, k)]
@@ -235,13 +260,27 @@ def _split_verb(verb: Chunk, lexicon: Lexicon) -> tuple[Token, Token] | None:
             Token(last[0], words[-1], last[1], t.position + len(" ".join(words[:-1])) + 1))
 
 
-def _canonical(clause: Clause, skipped: list[Token], sentence: str, lexicon: Lexicon) -> list[Token]:
+def _canonical(clause: Clause, skipped: list[Token], moved: list[str], sentence: str,
+               lexicon: Lexicon) -> list[Token]:
     """The clause in the strict grammar's order: a time word, the verb, whom it is for, its objects
     (joined as said), the places, sources and instruments said after the objects, then those said
     before them, then its adverbs."""
     time = [t for c in clause.chunks if c.kind == "joiner" and c.tokens[0].category == "TIME" for t in c.tokens]
-    verb = next(c for c in clause.chunks if c.kind == "verb")
+    verb = next((c for c in clause.chunks if c.kind == "verb"), None)
     groups = _object_groups(clause.chunks)
+    places = [c for c in clause.chunks if c.kind == "pp" and c.role in ("place", "goal")]
+    if len(groups) == 2 and not places and (verb is None or verb.tokens[0].category == "VERB_MOVE"):
+        goal = _goal_by_type(groups, lexicon)
+        if goal is not None:   # "the red cup the dining table": furniture is not moved, it is where things go
+            chunks = list(clause.chunks)
+            at = next(k for k, c in enumerate(chunks) if c is goal[0])
+            to = Token("PREP_DIR", "to", "on", goal[0].tokens[0].position)
+            chunks[at:at + len(goal)] = [Chunk("pp", [to, *(t for c in goal for t in c.tokens)], "goal")]
+            moved.append(f"read {' '.join(c.said for c in goal)!r} as where it goes (furniture is not moved; "
+                         f"no preposition said)")
+            return _canonical(Clause(clause.joiner, chunks), skipped, moved, sentence, lexicon)
+    if verb is None:
+        return _verbless(clause, groups, places, sentence)
     recipient: list[Token] = []
     if len(groups) == 2 and verb.tokens[0].category in ("VERB_MOVE", "VERB_DMA") and _is_person(groups[0]):
         recipient = [t for c in groups.pop(0) for t in c.tokens]   # "me the red cup": for whom, then what
@@ -253,7 +292,7 @@ def _canonical(clause: Clause, skipped: list[Token], sentence: str, lexicon: Lex
         chunks = [c for c in clause.chunks if not any(c is f for f in first)]
         at = next(k for k, c in enumerate(chunks) if c is verb)
         chunks[at:at + 1] = [Chunk("verb", [moved]), goal]
-        return _canonical(Clause(clause.joiner, chunks), skipped, sentence, lexicon)
+        return _canonical(Clause(clause.joiner, chunks), skipped, moved, sentence, lexicon)
     if len(groups) > 1:
         first, second = (" ".join(c.said for c in g) for g in groups[:2])
         raise SentenceError(f"ambiguous: both {first!r} and {second!r} could be what {verb.said!r} acts on, and "
@@ -268,6 +307,46 @@ def _canonical(clause: Clause, skipped: list[Token], sentence: str, lexicon: Lex
     for c in (*objects, *after, *before, *adverbs):
         out.extend(c.tokens)
     return out
+
+
+def _goal_by_type(groups: list[list[Chunk]], lexicon: Lexicon) -> list[Chunk] | None:
+    """Of two noun phrase groups with no preposition, the one naming furniture where the other names
+    things that can be moved: furniture is where things go, never what is moved. None where both or
+    neither name furniture (the reading stays ambiguous)."""
+    kinds = [_kinds(g) for g in groups]
+    furniture = [bool(k) and k <= lexicon.furniture for k in kinds]
+    movable = [bool(k) and not k & lexicon.furniture or _pronoun(g) for k, g in zip(kinds, groups, strict=True)]
+    if furniture == [True, False] and movable[1]:
+        return groups[0]
+    if furniture == [False, True] and movable[0]:
+        return groups[1]
+    return None
+
+
+def _kinds(group: list[Chunk]) -> set[str]:
+    """The types a group's noun phrases name by their heads (a noun's type, a name's type)."""
+    out: set[str] = set()
+    for c in group:
+        head = c.tokens[-1]
+        if c.kind != "np" or head.category not in ("NOUN", "NAME") or not isinstance(head.meaning, tuple) \
+                or head.meaning[0] is None:
+            return set()
+        out.add(str(head.meaning[0]))
+    return out
+
+
+def _pronoun(group: list[Chunk]) -> bool:
+    return len(group) == 1 and [t.category for t in group[0].tokens] == ["PRON"]
+
+
+def _verbless(clause: Clause, groups: list[list[Chunk]], places: list[Chunk], sentence: str) -> list[Token]:
+    """A clause with no verb as the grammar's own declarative: the things, then where they go ("the red
+    cup to the dining table"); only with one group of things and one place, and nothing else."""
+    others = [c for c in clause.chunks if c.kind == "pp" and c not in places]
+    if len(groups) != 1 or len(places) != 1 or others:
+        raise NotByRoles("a clause with no verb, not a thing and its place")
+    adverbs = [c for c in clause.chunks if c.kind == "adverb"]
+    return [t for c in (*groups[0], places[0], *adverbs) for t in c.tokens]
 
 
 def _object_groups(chunks: list[Chunk]) -> list[list[Chunk]]:
