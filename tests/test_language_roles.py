@@ -52,6 +52,10 @@ def refusal(sentence):
     ("place the yellow cup right onto the tray", "place the yellow cup onto the tray"),     # an intensifier
     ("the blue cup pick up, then onto the tray put it",                                     # two clauses, each verb last
      "pick up the blue cup, then put it onto the tray"),
+    ("the yellow cup the dining table carry", "carry the yellow cup to the dining table"),  # furniture: the goal
+    ("carry the kitchen table the green cup", "carry the green cup to the kitchen table"),
+    ("yellow cup kitchen table", "yellow cup to the kitchen table"),                        # no verb: a thing, its place
+    ("cup blue kitchen table", "blue cup to the kitchen table"),                            # a colour after its noun
 ])
 def test_a_sentence_read_by_roles_means_its_canonical_command(sentence, canonical):
     assert plain(sentence) == plain(canonical)
@@ -75,6 +79,22 @@ def test_a_sentence_the_strict_grammar_reads_is_not_read_by_roles():
 def test_two_objects_with_nothing_joining_them_are_ambiguous_and_both_named():
     message = refusal("carry the green cup the tray")
     assert "ambiguous" in message and "'the green cup'" in message and "'the tray'" in message
+
+
+@pytest.mark.parametrize("sentence", [
+    "pick up the green cup the kitchen table",    # a verb that takes no goal: two objects
+    "the dining table the kitchen table put",     # both furniture
+    "the tray the blue cup",                      # both movable, no verb
+])
+def test_two_noun_phrases_are_a_thing_and_its_place_only_where_one_is_furniture(sentence):
+    message = refusal(sentence)
+    assert "ambiguous" in message or "unexpected" in message
+    assert "read by roles as" not in message
+
+
+def test_a_place_said_with_no_preposition_is_noted():
+    assert "read 'the dining table' as where it goes" in notes("the yellow cup the dining table carry")
+    assert "read 'blue' as said of 'cup'" in notes("cup blue kitchen table")
 
 
 def test_a_quantifier_with_no_noun_of_its_own_is_refused_by_name():
