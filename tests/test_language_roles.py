@@ -11,9 +11,11 @@ from hypothesis import strategies as st
 from typer.testing import CliRunner
 
 from semplan.cli import app
-from semplan.language import SentenceError, parse
+from semplan.language import SentenceError, load_lexicon, parse
 from semplan.language.lexicon import SentenceError as LexiconSentenceError
-from semplan.language.roles import is_grammar_stop
+from semplan.language.parser import _readings, _scene_words, _stamp
+from semplan.language.roles import NotByRoles, is_grammar_stop, role_readings
+from semplan.limits import DEFAULT_LIMITS
 from semplan.lisp import to_string
 from semplan.lisp.types import Keyword as K
 from semplan.semspec.semspec import Semspec
@@ -28,6 +30,14 @@ def plain(sentence):
 
 def notes(sentence):
     return " ".join(str(v) for r in parse(sentence, scene="kitchen") for k, v in r.items() if k == K("note"))
+
+
+def by_roles(sentence):
+    """The readings by roles of the sentence's tokens as the lexicon reads them, as text without notes."""
+    lexicon = load_lexicon().reading_scene(_scene_words("kitchen", _stamp("kitchen")))
+    readings = role_readings(sentence, lexicon.read(sentence), lexicon,
+                             lambda r: _readings(sentence, r, lexicon, DEFAULT_LIMITS.readings))
+    return [to_string(Semspec([(k, v) for k, v in r.items() if k != K("note")])) for r in readings]
 
 
 def refusal(sentence):
@@ -56,6 +66,9 @@ def refusal(sentence):
     ("carry the kitchen table the green cup", "carry the green cup to the kitchen table"),
     ("yellow cup kitchen table", "yellow cup to the kitchen table"),                        # no verb: a thing, its place
     ("cup blue kitchen table", "blue cup to the kitchen table"),                            # a colour after its noun
+    ("go to the dining table, the green cup find", "go to the dining table, find the green cup"),   # a clause per verb
+    ("grab the yellow cup and the green cup, then onto the tray put both",                 # a quantifier as the object
+     "grab the yellow cup and the green cup, then put them onto the tray"),
 ])
 def test_a_sentence_read_by_roles_means_its_canonical_command(sentence, canonical):
     assert plain(sentence) == plain(canonical)
@@ -102,6 +115,10 @@ def test_a_quantifier_with_no_noun_of_its_own_is_refused_by_name():
     assert "'some'" in message
 
 
+def test_a_quantifier_as_the_object_after_one_thing_is_refused():
+    assert "'both'" in refusal("grab the yellow cup, then onto the tray put both")
+
+
 def test_a_content_word_with_no_role_is_refused_by_name():
     message = refusal("the blue cup on the tray left put")
     assert "'left'" in message
@@ -145,7 +162,8 @@ FILLERS = ["please", ",", "now", "just", "um"]
        st.permutations(["V", "O", "P"]), st.lists(st.tuples(st.integers(0, 3), st.sampled_from(FILLERS)), max_size=2))
 def test_reordered_chunks_and_fillers_give_the_plain_command_or_nothing(verb, obj, place, order, fillers):
     """Shuffling a plain command's verb, object and place, and putting fillers between them, gives the
-    plain command's semspec, or no reading at all: never another meaning."""
+    plain command's semspec by roles, or no reading at all: never another meaning. (The reading by
+    roles itself, on the sentence's tokens: the readers before it are not what is tried here.)"""
     chunks = [{"V": verb, "O": obj, "P": place}[c] for c in order]
     for at, filler in sorted(fillers, reverse=True):
         chunks.insert(min(at, len(chunks)), filler)
@@ -155,8 +173,8 @@ def test_reordered_chunks_and_fillers_give_the_plain_command_or_nothing(verb, ob
     except SentenceError:   # "carry ... on the tray": the plain command itself has no reading
         return
     try:
-        got = plain(sentence)
-    except SentenceError:
+        got = by_roles(sentence)
+    except (SentenceError, NotByRoles):
         return
     assert got == expected, sentence
 

@@ -184,7 +184,8 @@ def _np_end(tokens: list[Token], i: int) -> int:
 
 def _floating(t: Token, chunks: list[Chunk], skipped: list[Token], sentence: str) -> None:
     """A determiner with no noun of its own: a quantifier after a plural or joined object says it again
-    ("the red cup and the blue cup both") and is skipped; an article or "of" begins a phrase cut short
+    ("the red cup and the blue cup both") and is skipped; one as a verb's object, after several things
+    were named, is them ("pick up the red cup and the blue cup and put both on the tray"); an article or "of" begins a phrase cut short
     (the earlier error stands); any other quantifier is refused, as is a content word that begins no
     noun phrase ("coffee" with no noun after it)."""
     if t.category not in ("DET", "OF"):
@@ -195,6 +196,10 @@ def _floating(t: Token, chunks: list[Chunk], skipped: list[Token], sentence: str
     last = next((c for c in reversed(chunks) if c.kind in ("np", "verb", "pp")), None)
     if t.meaning in ALL and last is not None and last.kind == "np" and _plural(last, chunks):
         skipped.append(t)
+        return
+    named = next((c for c in reversed(chunks) if c.kind == "np"), None)
+    if t.meaning in ALL and last is not None and last.kind == "verb" and named is not None and _plural(named, chunks):
+        chunks.append(Chunk("np", [Token("PRON", t.text, "them", t.position)], "object"))   # "put both on it"
         return
     raise SentenceError(f"{t.text!r} says how many, but of no noun phrase here: say it before the noun "
                         f"(\"{t.text} the cups\")", sentence, t.position)
@@ -213,7 +218,8 @@ def _plural(np: Chunk, chunks: list[Chunk]) -> bool:
 def _clauses(chunks: list[Chunk], skipped: list[Token], sentence: str) -> list[Clause]:
     """The chunks by verb: a clause per action verb. Between two verbs the next clause begins after the
     last joiner ("and", "then", a comma, "after you"), or at the verb itself where none is; what comes
-    before the first verb is that verb's. A joiner between two noun phrases joins them, not clauses."""
+    before the first verb is that verb's. A joiner between two noun phrases joins them, not clauses,
+    unless the next verb has no noun phrase after it (then the second phrase is that verb's object)."""
     verbs = [k for k, c in enumerate(chunks) if c.kind == "verb"]
     if not verbs:   # "green cup, other table": a thing and its place, said as a note says them
         if any(c.kind == "joiner" and c.tokens[0].category == "TIME" for c in chunks):
@@ -221,7 +227,9 @@ def _clauses(chunks: list[Chunk], skipped: list[Token], sentence: str) -> list[C
         return [Clause([], chunks)]
     starts = [0]
     for a, b in zip(verbs, verbs[1:], strict=False):
-        joins = [k for k in range(a + 1, b) if chunks[k].kind == "joiner" and not _joins_nps(chunks, k)]
+        takes_after = any(c.kind == "np" for c in _until_joiner(chunks, b + 1))
+        joins = [k for k in range(a + 1, b) if chunks[k].kind == "joiner"
+                 and not (takes_after and _joins_nps(chunks, k))]   # "go to the table, the cup pick up"
         start = joins[-1] if joins else b
         while joins and chunks[start - 1].kind == "joiner":
             start -= 1   # "and after you ...": the joiners before the next clause, together
@@ -236,6 +244,15 @@ def _clauses(chunks: list[Chunk], skipped: list[Token], sentence: str) -> list[C
             part = part[1:]
         clause.chunks = part
         out.append(clause)
+    return out
+
+
+def _until_joiner(chunks: list[Chunk], k: int) -> list[Chunk]:
+    """The chunks from ``k`` to the next joiner or verb."""
+    out = []
+    while k < len(chunks) and chunks[k].kind not in ("joiner", "verb"):
+        out.append(chunks[k])
+        k += 1
     return out
 
 
