@@ -115,6 +115,12 @@ def test_a_quantifier_with_no_noun_of_its_own_is_refused_by_name():
     assert "'some'" in message
 
 
+def test_and_between_where_from_and_where_to_is_one_motion():
+    said = notes("carry the green cup off the kitchen table and onto the tray")
+    assert "read by roles as 'carry the green cup off the kitchen table onto the tray'" in said
+    assert "skipped 'and'" in said
+
+
 def test_a_quantifier_as_the_object_after_one_thing_is_refused():
     assert "'both'" in refusal("grab the yellow cup, then onto the tray put both")
 
@@ -129,6 +135,7 @@ def test_a_content_word_with_no_role_is_refused_by_name():
     ("put the cup", "'put' needs a place"),                                   # the semantics' reason
     ("set the table the", "unexpected 'the' here"),                         # a phrase cut short
     ("green cup tray", "unexpected"),                                        # no verb: no roles to give
+    ("once at the kitchen table, find the green cup", "unexpected"),         # a time clause with no verb
     ("move the cup to the dining", "'dining' is understood only as part of"),
 ])
 def test_what_the_other_readers_refuse_for_a_reason_stays_refused_as_they_say(sentence, words):

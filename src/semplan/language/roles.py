@@ -283,8 +283,10 @@ def _canonical(clause: Clause, skipped: list[Token], moved: list[str], sentence:
     (joined as said), the places, sources and instruments said after the objects, then those said
     before them, then its adverbs."""
     time = [t for c in clause.chunks if c.kind == "joiner" and c.tokens[0].category == "TIME" for t in c.tokens]
+    if time and any(c.kind == "joiner" and c.tokens[0].text in PUNCTUATION for c in clause.chunks):
+        raise NotByRoles("a time clause with no verb of its own")   # "once at the table, pick up ..."
     verb = next((c for c in clause.chunks if c.kind == "verb"), None)
-    groups = _object_groups(clause.chunks)
+    groups = _object_groups(clause.chunks, skipped)
     places = [c for c in clause.chunks if c.kind == "pp" and c.role in ("place", "goal")]
     if len(groups) == 2 and not places and (verb is None or verb.tokens[0].category == "VERB_MOVE"):
         goal = _goal_by_type(groups, lexicon)
@@ -304,7 +306,10 @@ def _canonical(clause: Clause, skipped: list[Token], moved: list[str], sentence:
     split = _split_verb(verb, lexicon) if len(groups) > 1 and not recipient else None
     if split is not None:   # "move to the table the red cup": "move to" goes only where nothing is moved
         moved, direction = split
-        first = groups[0]
+        at = clause.chunks.index(verb)
+        first = next((g for g in groups if at + 1 < len(clause.chunks) and g[0] is clause.chunks[at + 1]), None)
+        if first is None:   # "move to" with no noun phrase right after it: it has no goal to split off
+            raise NotByRoles("'move to' with nothing after it")
         goal = Chunk("pp", [direction, *(t for c in first for t in c.tokens)], "goal")
         chunks = [c for c in clause.chunks if not any(c is f for f in first)]
         at = next(k for k, c in enumerate(chunks) if c is verb)
@@ -360,16 +365,24 @@ def _verbless(clause: Clause, groups: list[list[Chunk]], places: list[Chunk], se
     """A clause with no verb as the grammar's own declarative: the things, then where they go ("the red
     cup to the dining table"); only with one group of things and one place, and nothing else."""
     others = [c for c in clause.chunks if c.kind == "pp" and c not in places]
-    if len(groups) != 1 or len(places) != 1 or others:
+    if len(groups) != 1 or len(places) != 1 or others:   # a declarative's goal has one place, no source
         raise NotByRoles("a clause with no verb, not a thing and its place")
     adverbs = [c for c in clause.chunks if c.kind == "adverb"]
     return [t for c in (*groups[0], places[0], *adverbs) for t in c.tokens]
 
 
-def _object_groups(chunks: list[Chunk]) -> list[list[Chunk]]:
+def _source_and_goal(chunks: list[Chunk], k: int) -> bool:
+    """Whether the joiner at ``k`` stands between where a thing comes from and where it goes."""
+    roles = {chunks[k - 1].role, chunks[k + 1].role} if 0 < k < len(chunks) - 1 and \
+        chunks[k - 1].kind == chunks[k + 1].kind == "pp" else set()
+    return "source" in roles and bool(roles & {"goal", "place"})
+
+
+def _object_groups(chunks: list[Chunk], skipped: list[Token]) -> list[list[Chunk]]:
     """The clause's noun phrases outside its prepositional phrases, as groups: phrases joined by "and"
     (or a comma) are one group, the joiners kept in it; a comma elsewhere in a clause only sets a
-    phrase off (it is left out), and any other joiner there joins nothing the reading takes."""
+    phrase off (it is left out), as does "and" between a source and a goal (skipped); any other joiner
+    there joins nothing the reading takes."""
     groups: list[list[Chunk]] = []
     previous: Chunk | None = None
     for k, c in enumerate(chunks):
@@ -380,7 +393,9 @@ def _object_groups(chunks: list[Chunk]) -> list[list[Chunk]]:
             else:
                 groups.append([c])
         elif c.kind == "joiner" and c.tokens[0].category == "AND" and not _joins_nps(chunks, k):
-            if c.tokens[0].text not in PUNCTUATION:
+            if _source_and_goal(chunks, k):
+                skipped.append(c.tokens[0])   # "off the table and onto the tray": one motion, from and to
+            elif c.tokens[0].text not in PUNCTUATION:
                 raise NotByRoles(f"{c.tokens[0].text!r} joins no two commands or things here")
         previous = c
     return groups
