@@ -289,13 +289,13 @@ def _canonical(clause: Clause, skipped: list[Token], moved: list[str], sentence:
     groups = _object_groups(clause.chunks, skipped)
     places = [c for c in clause.chunks if c.kind == "pp" and c.role in ("place", "goal")]
     if len(groups) == 2 and not places and (verb is None or verb.tokens[0].category == "VERB_MOVE"):
-        goal = _goal_by_type(groups, lexicon)
-        if goal is not None:   # "the red cup the dining table": furniture is not moved, it is where things go
+        place = _goal_by_type(groups, lexicon)
+        if place is not None:   # "the red cup the dining table": furniture is not moved, it is where things go
             chunks = list(clause.chunks)
-            at = next(k for k, c in enumerate(chunks) if c is goal[0])
-            to = Token("PREP_DIR", "to", "on", goal[0].tokens[0].position)
-            chunks[at:at + len(goal)] = [Chunk("pp", [to, *(t for c in goal for t in c.tokens)], "goal")]
-            moved.append(f"read {' '.join(c.said for c in goal)!r} as where it goes (furniture is not moved; "
+            at = next(k for k, c in enumerate(chunks) if c is place[0])
+            to = Token("PREP_DIR", "to", "on", place[0].tokens[0].position)
+            chunks[at:at + len(place)] = [Chunk("pp", [to, *(t for c in place for t in c.tokens)], "goal")]
+            moved.append(f"read {' '.join(c.said for c in place)!r} as where it goes (furniture is not moved; "
                          f"no preposition said)")
             return _canonical(Clause(clause.joiner, chunks), skipped, moved, sentence, lexicon)
     if verb is None:
@@ -305,19 +305,20 @@ def _canonical(clause: Clause, skipped: list[Token], moved: list[str], sentence:
         recipient = [t for c in groups.pop(0) for t in c.tokens]   # "me the red cup": for whom, then what
     split = _split_verb(verb, lexicon) if len(groups) > 1 and not recipient else None
     if split is not None:   # "move to the table the red cup": "move to" goes only where nothing is moved
-        moved, direction = split
+        mover, direction = split
         at = clause.chunks.index(verb)
-        first = next((g for g in groups if at + 1 < len(clause.chunks) and g[0] is clause.chunks[at + 1]), None)
-        if first is None:   # "move to" with no noun phrase right after it: it has no goal to split off
+        after_verb = clause.chunks[at + 1] if at + 1 < len(clause.chunks) else None
+        target = next((g for g in groups if g[0] is after_verb), None)
+        if target is None:   # "move to" with no noun phrase right after it: it has no goal to split off
             raise NotByRoles("'move to' with nothing after it")
-        goal = Chunk("pp", [direction, *(t for c in first for t in c.tokens)], "goal")
-        chunks = [c for c in clause.chunks if not any(c is f for f in first)]
+        to_target = Chunk("pp", [direction, *(t for c in target for t in c.tokens)], "goal")
+        chunks = [c for c in clause.chunks if not any(c is f for f in target)]
         at = next(k for k, c in enumerate(chunks) if c is verb)
-        chunks[at:at + 1] = [Chunk("verb", [moved]), goal]
+        chunks[at:at + 1] = [Chunk("verb", [mover]), to_target]
         return _canonical(Clause(clause.joiner, chunks), skipped, moved, sentence, lexicon)
     if len(groups) > 1:
-        first, second = (" ".join(c.said for c in g) for g in groups[:2])
-        raise SentenceError(f"ambiguous: both {first!r} and {second!r} could be what {verb.said!r} acts on, and "
+        one, other = (" ".join(c.said for c in g) for g in groups[:2])
+        raise SentenceError(f"ambiguous: both {one!r} and {other!r} could be what {verb.said!r} acts on, and "
                             f"nothing joins them (say \"... and ...\", or give the place a preposition)",
                             sentence, groups[1][0].tokens[0].position)
     objects = groups[0] if groups else []
