@@ -69,6 +69,9 @@ def refusal(sentence):
     ("go to the dining table, the green cup find", "go to the dining table, find the green cup"),   # a clause per verb
     ("grab the yellow cup and the green cup, then onto the tray put both",                 # a quantifier as the object
      "grab the yellow cup and the green cup, then put them onto the tray"),
+    ("the yellow cup, carefully, to the dining table, carry it",                            # a topic, then "it"
+     "the yellow cup, carry it to the dining table carefully"),
+    ("the yellow cup, it to the dining table carry", "the yellow cup, carry it to the dining table"),
 ])
 def test_a_sentence_read_by_roles_means_its_canonical_command(sentence, canonical):
     assert plain(sentence) == plain(canonical)

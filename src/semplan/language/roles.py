@@ -257,10 +257,12 @@ def _until_joiner(chunks: list[Chunk], k: int) -> list[Chunk]:
 
 
 def _joins_nps(chunks: list[Chunk], k: int) -> bool:
-    """Whether the joiner at ``k`` joins two noun phrases ("the red cup and the blue cup")."""
+    """Whether the joiner at ``k`` joins two noun phrases ("the red cup and the blue cup"); a comma
+    before a pronoun does not ("the red cup, it ...": the pronoun says the thing again)."""
     t = chunks[k].tokens[0]
-    return t.category == "AND" and 0 < k < len(chunks) - 1 and chunks[k - 1].kind == "np" \
-        and chunks[k + 1].kind == "np"
+    if not (t.category == "AND" and 0 < k < len(chunks) - 1 and chunks[k - 1].kind == "np" and chunks[k + 1].kind == "np"):
+        return False
+    return not (t.text in PUNCTUATION and _pronoun([chunks[k + 1]]))   # "the cup, it ...": the same thing again
 
 
 def _split_verb(verb: Chunk, lexicon: Lexicon) -> tuple[Token, Token] | None:
@@ -316,6 +318,14 @@ def _canonical(clause: Clause, skipped: list[Token], moved: list[str], sentence:
         at = next(k for k, c in enumerate(chunks) if c is verb)
         chunks[at:at + 1] = [Chunk("verb", [mover]), to_target]
         return _canonical(Clause(clause.joiner, chunks), skipped, moved, sentence, lexicon)
+    if len(groups) == 2 and _pronoun(groups[1]) and not _pronoun(groups[0]) and \
+            clause.chunks.index(groups[0][-1]) < clause.chunks.index(verb):
+        # "the red cup, gently, onto the tray, put it": the thing named first, as the grammar's topic
+        topic = groups.pop(0)
+        rest = [c for c in clause.chunks if not any(c is t for t in topic)]
+        comma = Token("AND", ",", None, topic[-1].tokens[-1].position)
+        return [*(t for c in topic for t in c.tokens), comma,
+                *_canonical(Clause([], rest), skipped, moved, sentence, lexicon)]
     if len(groups) > 1:
         one, other = (" ".join(c.said for c in g) for g in groups[:2])
         raise SentenceError(f"ambiguous: both {one!r} and {other!r} could be what {verb.said!r} acts on, and "
@@ -388,7 +398,7 @@ def _object_groups(chunks: list[Chunk], skipped: list[Token]) -> list[list[Chunk
     previous: Chunk | None = None
     for k, c in enumerate(chunks):
         if c.kind == "np":
-            if previous is not None and previous.kind == "joiner" and groups and k >= 2 and chunks[k - 2].kind == "np" \
+            if previous is not None and previous.kind == "joiner" and groups and _joins_nps(chunks, k - 1) \
                     and groups[-1][-1] is chunks[k - 2]:
                 groups[-1].extend([previous, c])
             else:
