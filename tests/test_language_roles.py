@@ -210,3 +210,26 @@ def test_semplan_parse_prints_the_reading_by_roles():
     result = runner.invoke(app, ["parse", "the green cup on the tray place"])
     assert result.exit_code == 0, result.output
     assert "read by roles as 'place the green cup on the tray'" in result.output
+
+
+WORDS = ["put", "carry", "move to", "pick up", "find", "go to", "the", "a", "both", "all", "red", "blue", "cup",
+         "cups", "tray", "the dining table", "kitchen table", "it", "them", "on", "onto", "to", "from", "with",
+         "using", "and", "then", ",", "after you", "gently", "right", "two", "at a time", "for", "me", "there"]
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.lists(st.sampled_from(WORDS), min_size=1, max_size=12))
+def test_any_sequence_of_known_words_is_read_or_refused_never_a_crash(words):
+    """Whatever order known words come in, the readers (the reading by roles last) give readings or a
+    SentenceError, and a reading by roles keeps every content word the sentence said."""
+    sentence = " ".join(words)
+    try:
+        readings = parse(sentence, scene="kitchen")
+    except SentenceError:
+        return
+    for r in readings:
+        note = str(r.get("note")) if K("note") in r else ""
+        if "read by roles as" in note:
+            said = note.split("read by roles as '", 1)[1].split("'", 1)[0]
+            for content in ("red", "blue", "cup", "tray", "dining table", "kitchen table"):
+                assert (content in sentence) == (content in said), (sentence, said)
