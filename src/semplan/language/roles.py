@@ -8,8 +8,9 @@ and semantics then read: its semspec, rules and request goals are those of a pla
 
 Nothing is guessed: every content word is placed in a role or the reading refuses naming it; two
 candidates for one role (two objects with nothing joining them) are refused as ambiguous; the only
-words left out are function words (an article with no noun, a quantifier said again after its noun
-phrase, an intensifier before a preposition), and the reading's note names them."""
+words left out are function words (a quantifier said again after its noun phrase, "right" before a
+preposition, "and" between where from and where to, a comma setting a phrase off), and the reading's
+note names them (the commas aside)."""
 
 from __future__ import annotations
 
@@ -69,7 +70,7 @@ def role_readings(sentence: str, reading: Reading, lexicon: Lexicon,
     skipped: list[Token] = []
     moved: list[str] = []   # what was read in another place than said ("cup red"; a table as the goal)
     chunks = _chunks(tokens, skipped, moved, sentence)
-    clauses = _clauses(chunks, skipped, sentence)
+    clauses = _clauses(chunks)
     canonical: list[Token] = []
     for clause in clauses:
         canonical.extend(clause.joiner)
@@ -100,8 +101,8 @@ def is_grammar_stop(error: SentenceError) -> bool:
 
 def _chunks(tokens: list[Token], skipped: list[Token], moved: list[str], sentence: str) -> list[Chunk]:
     """The tokens as chunks, left to right, each token once: a verb, a noun phrase (to its head), a
-    preposition with its noun phrase, an adverb, a joiner. A function word that begins no chunk is
-    skipped (and noted); a content word that begins none is refused by name. A colour or adjective
+    preposition with its noun phrase, an adverb, a joiner. A determiner that begins no chunk is
+    read by ``_floating``; a content word that begins none is refused by name. A colour or adjective
     right after a noun, with no noun of its own, is that noun's ("cup red": the red cup; ``moved``)."""
     out: list[Chunk] = []
     i = 0
@@ -185,9 +186,9 @@ def _np_end(tokens: list[Token], i: int) -> int:
 def _floating(t: Token, chunks: list[Chunk], skipped: list[Token], sentence: str) -> None:
     """A determiner with no noun of its own: a quantifier after a plural or joined object says it again
     ("the red cup and the blue cup both") and is skipped; one as a verb's object, after several things
-    were named, is them ("pick up the red cup and the blue cup and put both on the tray"); an article or "of" begins a phrase cut short
-    (the earlier error stands); any other quantifier is refused, as is a content word that begins no
-    noun phrase ("coffee" with no noun after it)."""
+    were named, is them ("pick up the red cup and the blue cup and put both on the tray"); an article
+    or "of" begins a phrase cut short (the earlier error stands); any other quantifier is refused, as
+    is a content word that begins no noun phrase ("coffee" with no noun after it)."""
     if t.category not in ("DET", "OF"):
         raise SentenceError(f"{t.text!r} has no role here: it is read only before a noun (\"the {t.text} cup\")",
                             sentence, t.position)
@@ -215,7 +216,7 @@ def _plural(np: Chunk, chunks: list[Chunk]) -> bool:
         and chunks[k - 2].kind == "np"
 
 
-def _clauses(chunks: list[Chunk], skipped: list[Token], sentence: str) -> list[Clause]:
+def _clauses(chunks: list[Chunk]) -> list[Clause]:
     """The chunks by verb: a clause per action verb. Between two verbs the next clause begins after the
     last joiner ("and", "then", a comma, "after you"), or at the verb itself where none is; what comes
     before the first verb is that verb's. A joiner between two noun phrases joins them, not clauses,
