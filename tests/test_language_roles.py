@@ -72,6 +72,7 @@ def refusal(sentence):
     ("the yellow cup, carefully, to the dining table, carry it",                            # a topic, then "it"
      "the yellow cup, carry it to the dining table carefully"),
     ("the yellow cup, it to the dining table carry", "the yellow cup, carry it to the dining table"),
+    ("the green cup from the kitchen table fetch me", "fetch me the green cup from the kitchen table"),  # for whom
 ])
 def test_a_sentence_read_by_roles_means_its_canonical_command(sentence, canonical):
     assert plain(sentence) == plain(canonical)

@@ -17,6 +17,7 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
+from semplan.errors import SemplanError
 from semplan.language.lexicon import PUNCTUATION, Lexicon, Reading, SentenceError, Token
 from semplan.semspec.semspec import Semspec
 
@@ -32,9 +33,10 @@ ALL = ("all", ("all", 2))             # a quantifier said again after a plural o
 MAX_TOKENS = 80                       # the strict reader's own bound on an instruction
 
 
-class NotByRoles(Exception):
+class NotByRoles(SemplanError):
     """The sentence has a shape the reading by roles does not take (a declarative, a question, a
-    saying): the earlier readers' error stands."""
+    saying): the earlier readers' error stands (``parser.parse`` raises that one; this never reaches
+    the user)."""
 
 
 @dataclass
@@ -304,8 +306,10 @@ def _canonical(clause: Clause, skipped: list[Token], moved: list[str], sentence:
     if verb is None:
         return _verbless(clause, groups, places, sentence)
     recipient: list[Token] = []
-    if len(groups) == 2 and verb.tokens[0].category in ("VERB_MOVE", "VERB_DMA") and _is_person(groups[0]):
-        recipient = [t for c in groups.pop(0) for t in c.tokens]   # "me the red cup": for whom, then what
+    people = [g for g in groups if _is_person(g)]
+    if len(groups) == 2 and len(people) == 1 and verb.tokens[0].category in ("VERB_MOVE", "VERB_DMA"):
+        groups.remove(people[0])   # "me the red cup", "the red cup ... bring me": for whom, then what
+        recipient = [t for c in people[0] for t in c.tokens]
     split = _split_verb(verb, lexicon) if len(groups) > 1 and not recipient else None
     if split is not None:   # "move to the table the red cup": "move to" goes only where nothing is moved
         mover, direction = split
