@@ -16,10 +16,11 @@ from typer.testing import CliRunner
 
 from semplan.cli import app
 from semplan.cli.query import QUESTIONS
+from semplan.errors import SemplanError
 from semplan.experiment import Spec, explore
 from semplan.experiment.keeping import KeepTrees, KeepTreesError, parse_keep_trees
 from semplan.experiment.worker import Job, Worker
-from semplan.traces import TraceStore, packing
+from semplan.traces import TraceStore, columnar, export, packing
 
 EXAMPLES = Path(__file__).parent.parent / "examples"
 TRAY = (EXAMPLES / "set-table-for-four-tray.semspec").read_text()
@@ -240,3 +241,55 @@ def test_keep_trees_failed_stores_only_the_failed_runs_trees(tmp_path):
                                "--seed", "102", "--db", db, "--resume", "k", "--keep-trees", "all"]).exit_code == 2
     assert runner.invoke(app, ["explore", "-f", str(EXAMPLES / "set-table-for-four-tray.semspec"), "--runs", "1",
                                "--db", db, "--keep-trees", "most"]).exit_code == 2
+
+
+def test_the_columnar_parquet_export_equals_the_row_by_row_one(both_stores):
+    """The tasks of a packed store go to Parquet as columns from the packed trees; the file holds what
+    the row-by-row export writes (a failing run, a run that raised, several record batches)."""
+    (_, packed_url), folder = both_stores
+    store = TraceStore(packed_url, readonly=True)
+    old = export.BATCH
+    try:
+        key = store.exploration_row("same")["key"]
+        for batch in (old, 50):
+            export.BATCH = batch
+            fast, slow = folder / f"fast-{batch}.parquet", folder / f"slow-{batch}.parquet"
+            assert export.export_table(store, key, "tasks", "parquet", fast) == \
+                export.write_export(lambda: export.iter_records(store, key, "tasks"), "parquet", slow)
+            made = [pq.read_table(p) for p in (fast, slow)]
+            assert made[0].schema == made[1].schema and made[0].equals(made[1])
+            assert made[0].num_rows > 100 and made[0].column("failure").null_count < made[0].num_rows
+    finally:
+        export.BATCH = old
+        store.close()
+
+
+@settings(max_examples=40, deadline=None)
+@given(trees=st.lists(task_rows(), min_size=1, max_size=4), batch=st.integers(1, 30))
+def test_columnar_batches_give_the_row_by_row_parquet(trees, batch, tmp_path_factory):
+    """Arbitrary trees (arguments of mixed shapes, nulls, unsorted node ids): the columns made from
+    their packed forms are written as the rows are."""
+    folder = tmp_path_factory.mktemp("columnar")
+    documents = [(run_id, packing.pack_rows(rows)) for run_id, rows in enumerate(trees, 1)]
+    records = [export._typed({"run_id": run_id, **row}, export.JSON_COLUMNS["tasks"])
+               for run_id, packed in documents for row in sorted(packing.rows(packed), key=lambda r: r["node"])]
+    def fast(path: Path) -> None:
+        with export.replacing(path) as temporary:
+            export._write_parquet(lambda: columnar.task_batches(documents, batch), temporary, None)
+
+    def slow(path: Path) -> None:
+        export.write_export(records, "parquet", path)
+    made = []
+    old = export.BATCH
+    export.BATCH = batch
+    try:
+        for name, write in (("fast", fast), ("slow", slow)):
+            try:
+                write(folder / f"{name}.parquet")
+                table = pq.read_table(folder / f"{name}.parquet")
+                made.append((table.schema, table.to_pylist()))
+            except SemplanError as e:   # what Parquet cannot hold (a list of empty objects) fails alike
+                made.append(str(e).replace(str(folder / name), ""))
+    finally:
+        export.BATCH = old
+    assert made[0] == made[1]

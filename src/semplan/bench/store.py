@@ -17,7 +17,7 @@ from semplan.bench.targets import at_most, judge
 from semplan.experiment.exploration import explore
 from semplan.experiment.report import write_report
 from semplan.experiment.worker import SourceKind, Spec
-from semplan.traces.export import count_records, iter_records, write_export
+from semplan.traces.export import count_records, export_table
 from semplan.traces.store import TraceStore
 
 TARGETS = {
@@ -126,8 +126,7 @@ def bench_store(runs: int, folder: Path, workers: int = 2, report: bool = True,
             say("exporting the tasks table to Parquet")
             rows = count_records(store, exploration.key, "tasks")
             start = time.perf_counter()
-            written = write_export(lambda: iter_records(store, exploration.key, "tasks"), "parquet",
-                                   folder / "bench-tasks.parquet")
+            written = export_table(store, exploration.key, "tasks", "parquet", folder / "bench-tasks.parquet")
             export_s = time.perf_counter() - start
             figures.update({"task_rows": rows, "export_rows": written, "export_s": export_s,
                             "export_rows_per_s": written / export_s if export_s > 0 else None,

@@ -15,7 +15,7 @@ from semplan.cli.app import app
 from semplan.cli.common import bad_input, check_writable, err
 from semplan.cli.options import DbOption
 from semplan.cli.store import open_store_or_exit
-from semplan.traces.export import FORMATS, TABLES, count_records, iter_records, write_export
+from semplan.traces.export import FORMATS, TABLES, count_records, export_table
 from semplan.traces.store import DEFAULT_URL
 
 
@@ -47,8 +47,8 @@ def export_command(
         to_file = output is not None
         with _progress(count_records(store, key, table) if to_file and err.is_terminal else None, table) as shown:
             try:
-                written = write_export(lambda: iter_records(store, key, table), fmt,
-                                       output if output is not None else sys.stdout, shown)
+                written = export_table(store, key, table, fmt, output if output is not None else sys.stdout,
+                                       shown)
             except BrokenPipeError:
                 raise   # the reader of standard output went away (| head): the guard ends quietly
             except OSError as e:   # the file system's message, with the path

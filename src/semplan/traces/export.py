@@ -22,6 +22,7 @@ from sqlalchemy import func, select
 
 from semplan.errors import SemplanError
 from semplan.outputs import open_output, replacing
+from semplan.traces.columnar import Values, task_batches
 from semplan.traces.store import TraceStore, events, runs, tasks, trees
 
 FORMATS = ("csv", "jsonl", "parquet")
@@ -63,6 +64,17 @@ def iter_records(store: TraceStore, key: str, table: str = "runs") -> Iterator[d
         if len(decoded) > 20_000:
             decoded.clear()
         yield _typed(row, json_columns, decoded)
+
+
+def export_table(store: TraceStore, key: str, table: str, fmt: str, target: Path | TextIO,
+                 progress: Progress | None = None) -> int:
+    """Write exploration ``key``'s ``table`` as ``fmt`` (see ``write_export``); the number of rows. The
+    tasks of a packed store go to Parquet as columns straight from the packed trees
+    (``traces.columnar``), with the same contents as row by row."""
+    if table == "tasks" and fmt == "parquet" and store.packed and isinstance(target, Path):
+        with replacing(target) as temporary:   # whole, or not at all
+            return _write_parquet(lambda: task_batches(store.iter_documents(key), BATCH), temporary, progress)
+    return write_export(lambda: iter_records(store, key, table), fmt, target, progress)
 
 
 def count_records(store: TraceStore, key: str, table: str = "runs") -> int:
@@ -115,7 +127,7 @@ def write_export(records: Iterable[dict[str, Any]] | Callable[[], Iterable[dict[
             raise ExportError("parquet is written to a file: give -o FILE.parquet")
         again = records if callable(records) else (lambda: records)
         with replacing(target) as temporary:   # whole, or not at all
-            return _write_parquet(again, temporary, progress)
+            return _write_parquet(lambda: _batches(again(), BATCH), temporary, progress)
     rows = _Counted(records() if callable(records) else records, progress)
     if isinstance(target, Path):
         with open_output(target, "w", encoding="utf-8", newline="") as handle:   # whole, or not at all
@@ -168,17 +180,22 @@ def _cell(value: Any) -> Any:
     return value
 
 
-def _batches(records: Iterable[dict[str, Any]], size: int) -> Iterator[list[dict[str, Any]]]:
+def _batches(records: Iterable[dict[str, Any]], size: int) -> Iterator[tuple[list[str], list[Values]]]:
+    """Rows as batches of columns (each its list of values), ``size`` rows a batch."""
     it = iter(records)
     while batch := list(islice(it, size)):
-        yield batch
+        names = list(batch[0])
+        yield names, [Values([r[c] for r in batch]) for c in names]
 
 
 class _Wider(SemplanError):
     """A batch whose values need a wider column type than the batches written before it."""
 
 
-def _write_parquet(records: Callable[[], Iterable[dict[str, Any]]], path: Path, progress: Progress | None) -> int:
+Batches = Callable[[], Iterable[tuple[list[str], list[Values]]]]   # the batches of columns, read anew
+
+
+def _write_parquet(batches: Batches, path: Path, progress: Progress | None) -> int:
     """Parquet with lists as list columns; nested objects (task arguments, parameters) and columns of
     mixed shapes as JSON text, each column's type the one a conversion of all its values at once
     gives. The rows are written a record batch at a time, each column typed as the batches so far
@@ -189,26 +206,25 @@ def _write_parquet(records: Callable[[], Iterable[dict[str, Any]]], path: Path, 
     types: dict[str, Any] = {}     # column -> its Arrow type so far (None: JSON text)
     while True:
         try:
-            return _parquet_pass(pa, records(), path, types, progress)
+            return _parquet_pass(pa, batches(), path, types, progress)
         except _Wider:
             continue
 
 
-def _parquet_pass(pa: Any, records: Iterable[dict[str, Any]], path: Path, types: dict[str, Any],
+def _parquet_pass(pa: Any, batches: Iterable[tuple[list[str], list[Values]]], path: Path, types: dict[str, Any],
                   progress: Progress | None) -> int:
     import pyarrow.parquet as pq  # noqa: PLC0415 - large: loaded only for parquet
 
     writer: Any = None
     count = 0
     try:
-        for batch in _batches(records, BATCH):
-            columns = list(batch[0])
-            arrays = [_column(pa, c, [r[c] for r in batch], types, written=writer is not None) for c in columns]
+        for columns, sources in batches:
+            arrays = [_column(pa, c, v, types, written=writer is not None) for c, v in zip(columns, sources, strict=True)]
             schema = pa.schema([pa.field(c, a.type) for c, a in zip(columns, arrays, strict=True)])
             if writer is None:
                 writer = pq.ParquetWriter(path, schema)
             writer.write_batch(pa.RecordBatch.from_arrays(arrays, schema=schema))
-            count += len(batch)
+            count += len(sources[0])
             if progress is not None:
                 progress(count)
         if writer is None:
@@ -219,16 +235,16 @@ def _parquet_pass(pa: Any, records: Iterable[dict[str, Any]], path: Path, types:
             writer.close()
 
 
-def _column(pa: Any, name: str, values: list[Any], types: dict[str, Any], written: bool) -> Any:
+def _column(pa: Any, name: str, values: Values, types: dict[str, Any], written: bool) -> Any:
     """One batch's column as an Arrow array of the column's type so far, widening it (and raising
     ``_Wider`` when batches of the narrower type were already written)."""
     if name in types and types[name] is None:
-        return _json_texts(pa, values)
+        return values.json_texts(pa)
     known = types.get(name)
     array = _arrow_array(pa, values)
     found = None if array is None else array.type
     if found is not None and (found == known or (known is not None and pa.types.is_null(found))):
-        return array if found == known else pa.array(values, type=known)
+        return array if found == known else values.array(pa, known)
     if found is None:
         wider = None
     elif known is None or pa.types.is_null(known):
@@ -240,9 +256,9 @@ def _column(pa: Any, name: str, values: list[Any], types: dict[str, Any], writte
         except (pa.ArrowInvalid, pa.ArrowTypeError):
             wider = None
     if (wider is None and known is not None and pa.types.is_floating(known)
-            and all(v is None or isinstance(v, bool | int | float) for v in values)):
+            and all(v is None or isinstance(v, bool | int | float) for v in values.distinct())):
         try:   # a column of floats takes later booleans, as converting it whole does
-            return pa.array(values, type=known)
+            return values.array(pa, known)
         except (pa.ArrowInvalid, pa.ArrowTypeError, OverflowError):
             pass
     had = name in types
@@ -250,20 +266,14 @@ def _column(pa: Any, name: str, values: list[Any], types: dict[str, Any], writte
     if had and written and wider != known:
         raise _Wider(name)
     if wider is None:
-        return _json_texts(pa, values)
-    return array if wider == found else pa.array(values, type=wider)
+        return values.json_texts(pa)
+    return array if wider == found else values.array(pa, wider)
 
 
-def _json_texts(pa: Any, values: list[Any]) -> Any:
-    texts: dict[int, str] = {}   # a value many rows share is written once (all are alive here)
-    return pa.array([None if v is None else texts.get(id(v)) or texts.setdefault(id(v), json.dumps(v))
-                     for v in values], type=pa.string())
-
-
-def _arrow_array(pa: Any, values: list[Any]) -> Any:
-    """``pa.array(values)``; ``None`` for values only JSON text keeps exact (mixed shapes, or objects)."""
+def _arrow_array(pa: Any, values: Values) -> Any:
+    """``pa.array`` of the values; ``None`` for values only JSON text keeps exact (mixed shapes, or objects)."""
     try:
-        array = pa.array(values)
+        array = values.array(pa)
     except (pa.ArrowInvalid, pa.ArrowTypeError, OverflowError):
         return None
     return None if pa.types.is_struct(array.type) else array

@@ -223,6 +223,26 @@ def json_rows(packed: dict[str, Any]) -> bytes:
     return json.dumps(row_values(packed), separators=(",", ":")).encode()
 
 
+def unpack_document(data: bytes, fmt: int, zdict: bytes | None = None) -> dict[str, Any]:
+    """A stored tree's packed form (what ``pack_tree`` made) from its data in format ``fmt``: the
+    columns as they are stored, for readers that take them whole (the columnar export)."""
+    try:
+        if fmt == JSON_ROWS:
+            return pack_rows([dict(zip(COLUMNS, r, strict=True)) for r in unpack(data, fmt, zdict)])
+        if fmt != ZLIB:
+            raise PackError(f"a stored task tree in format {fmt}, which this semplan does not know "
+                            f"(written by a newer one?)")
+        unpacker = zlib.decompressobj(zdict=zdict) if zdict else zlib.decompressobj()
+        loaded = json.loads(unpacker.decompress(bytes(data)) + unpacker.flush())
+        if not isinstance(loaded, dict):
+            raise PackError("a stored task tree is not a packed document")
+        return loaded
+    except (zlib.error, ValueError, TypeError) as e:
+        if isinstance(e, PackError):
+            raise
+        raise PackError(f"a stored task tree cannot be unpacked: {e}") from None
+
+
 def unpack(data: bytes, fmt: int, zdict: bytes | None = None) -> list[list[Any]]:
     """A stored tree's rows (lists in ``COLUMNS`` order) from its data in format ``fmt``."""
     try:

@@ -456,6 +456,20 @@ class TraceStore:
                 found = [{"run_id": run_id, **dict(zip(packing.COLUMNS, v, strict=True))} for v in values]
                 yield run_id, sorted(found, key=operator.itemgetter("node"))
 
+    def iter_documents(self, key: str, batch: int = 200) -> Iterator[tuple[int, dict[str, Any]]]:
+        """(run id, its packed tree as ``packing.pack_tree`` made it) for each run of exploration
+        ``key`` whose tree is kept, in run id order (a packed store's; the columnar export reads them)."""
+        assert self.packed, "only a packed store holds packed trees"
+        ids = select(runs.c.id).where(runs.c.exploration == key)
+        zdicts: dict[int, bytes] = {}
+        query = (select(trees.c.run_id, trees.c.format, trees.c.dict, trees.c.data)
+                 .where(trees.c.run_id.in_(ids), trees.c.data.is_not(None)).order_by(trees.c.run_id))
+        with self.engine.connect() as conn:
+            for run_id, fmt, zid, data in conn.execute(query.execution_options(yield_per=batch)):
+                if zid is not None and zid not in zdicts:
+                    zdicts[zid] = self._tree_dict(zid)
+                yield run_id, packing.unpack_document(data, fmt, zdicts.get(zid) if zid is not None else None)
+
     def _tree_dict(self, zid: int) -> bytes:
         with self.engine.connect() as conn:
             found = conn.execute(select(tree_dicts.c.data).where(tree_dicts.c.id == zid)).scalar()
