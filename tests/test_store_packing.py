@@ -293,3 +293,25 @@ def test_columnar_batches_give_the_row_by_row_parquet(trees, batch, tmp_path_fac
     finally:
         export.BATCH = old
     assert made[0] == made[1]
+
+
+def test_the_failures_question_reads_the_trees_summaries_and_answers_as_the_rows(both_stores):
+    """A packed store answers --question failures from trees.handlers (no tree unpacked); an exploration
+    with a kept tree that has no summary (written before it) from the tasks rows, with the same answer."""
+    (rows_url, packed_url), folder = both_stores
+    asked = ["query", "--question", "failures", "--exploration", "same", "--json"]
+    expected = cli(*asked, "--db", rows_url)
+    assert json.loads(expected)
+    store = TraceStore(packed_url, readonly=True)
+    key = store.exploration_row("same")["key"]
+    assert "trees" in store.handler_nodes_sql(key) and "tasks" not in store.handler_nodes_sql(key)
+    store.close()
+    older = folder / "older.sqlite"
+    older.write_bytes(Path(packed_url.removeprefix("sqlite:///")).read_bytes())
+    with sqlite3.connect(older) as raw:
+        raw.execute("UPDATE trees SET handlers = NULL WHERE run_id = 1")
+    store = TraceStore(f"sqlite:///{older}", readonly=True)
+    assert "FROM tasks" in store.handler_nodes_sql(key)
+    store.close()
+    for url in (packed_url, f"sqlite:///{older}"):
+        assert cli(*asked, "--db", url) == expected

@@ -23,10 +23,10 @@ QUESTIONS = {
                      "FROM runs "
                      "WHERE exploration = :exploration ORDER BY param, value, seed"),
     "failures": ("Failure types handled during the runs, by varied value and count",
-                 "SELECT r.param, r.value, substr(t.name, 8) AS handled_failure, COUNT(*) AS handled, "
-                 "COUNT(DISTINCT t.run_id) AS runs FROM tasks t JOIN runs r ON r.id = t.run_id "
-                 "WHERE t.kind = 'handler' AND r.exploration = :exploration "
-                 "GROUP BY r.param, r.value, handled_failure ORDER BY r.param, r.value, handled DESC"),
+                 "SELECT r.param, r.value, substr(h.name, 8) AS handled_failure, SUM(h.n) AS handled, "
+                 "COUNT(DISTINCT h.run_id) AS runs FROM ({handlers}) h JOIN runs r ON r.id = h.run_id "
+                 "WHERE r.exploration = :exploration "
+                 "GROUP BY r.param, r.value, handled_failure ORDER BY r.param, r.value, handled DESC, handled_failure"),
     "escaped": ("Failures that ended runs, by varied value and type",
                 "SELECT param, value, failure_type, COUNT(*) AS runs FROM runs "
                 "WHERE failure_type IS NOT NULL AND exploration = :exploration "
@@ -77,6 +77,8 @@ def query_command(
             params = {"exploration": row["key"], "natural": natural_value(row)}
             if question is not None:
                 title = f"{title}: exploration {row['name'] or row['key']}"
+                # handler nodes from the trees' summaries where the exploration has them (no tree is read)
+                sql = sql.replace("{handlers}", store.handler_nodes_sql(row["key"]))
         try:
             columns, rows = store.query(sql, limit + 1, params, seconds=timeout, max_bytes=max_bytes)
         except (StoreError, StatementError):

@@ -203,6 +203,16 @@ def handled(packed: dict[str, Any]) -> dict[str, int]:
     return out
 
 
+def handlers(packed: dict[str, Any]) -> dict[str, int]:
+    """How many of the tree's nodes are handlers, by the handler's name (what ``tasks.name`` shows)."""
+    v = packed["v"]
+    out: dict[str, int] = {}
+    for kind, name in zip(packed["kind"], packed["name"], strict=True):
+        if kind is not None and v[kind] == "handler" and name is not None:
+            out[v[name]] = out.get(v[name], 0) + 1
+    return out
+
+
 def node_count(packed: dict[str, Any]) -> int:
     return len(packed["node"])
 

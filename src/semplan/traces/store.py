@@ -158,6 +158,7 @@ trees = Table(   # one packed task tree per run (see traces.packing); the view t
     Column("nodes", Integer),
     Column("data", LargeBinary),                     # none when the exploration did not keep this tree
     Column("handled", Text),                         # failures handlers took, by type: {"type": count}
+    Column("handlers", Text),                        # its handler nodes by name: {"name": count} (empty: older)
 )
 
 tree_dicts = Table(   # what an exploration's trees are compressed against: its first packed tree
@@ -303,7 +304,8 @@ class TraceStore:
         dictionary (made of this tree if it has none yet); elsewhere the rows as JSON. A tree not
         kept leaves its size and what its handlers took."""
         summary = {"run_id": run_id, "nodes": packing.node_count(packed),
-                   "handled": json.dumps(packing.handled(packed), sort_keys=True)}
+                   "handled": json.dumps(packing.handled(packed), sort_keys=True),
+                   "handlers": json.dumps(packing.handlers(packed), sort_keys=True)}
         if not keep:
             return {**summary, "format": packing.ZLIB, "dict": None, "data": None}
         if conn.dialect.name != "sqlite":
@@ -334,6 +336,21 @@ class TraceStore:
         if "request_met" in self._have.get("runs", set()):
             return "COALESCE(request_met, goal_reached)"
         return "goal_reached"
+
+    def handler_nodes_sql(self, key: str) -> str:
+        """SQL for the handler nodes of the kept trees, as (run_id, name, n): ``n`` nodes of that name in
+        the run. From each tree's summary (``trees.handlers``) when every kept tree of exploration
+        ``key`` has one, which reads no tree; else from the ``tasks`` rows (one each)."""
+        from_rows = "SELECT run_id, name, 1 AS n FROM tasks WHERE kind = 'handler'"
+        if not self.packed or "handlers" not in self._have.get("trees", set()):
+            return from_rows
+        with self.engine.connect() as conn:
+            older = conn.execute(select(trees.c.run_id).where(
+                trees.c.run_id.in_(select(runs.c.id).where(runs.c.exploration == key)),
+                trees.c.data.is_not(None), trees.c.handlers.is_(None)).limit(1)).first()
+        if older is not None or self.engine.dialect.name not in HANDLER_NODES:
+            return from_rows
+        return HANDLER_NODES[self.engine.dialect.name]
 
     def rows(self, key: str) -> list[dict[str, Any]]:
         missing = dict.fromkeys(runs.columns.keys())   # columns an older store lacks read as unknown
@@ -787,6 +804,15 @@ VIEWS = {
     "postgresql": (f"CREATE OR REPLACE VIEW tasks AS SELECT t.run_id AS run_id, {_view_columns(_postgres_value)} "
                    f"FROM trees AS t CROSS JOIN LATERAL json_array_elements(convert_from(t.data, 'UTF8')::json) "
                    f"AS j(r) WHERE t.format = {packing.JSON_ROWS}"),
+}
+
+
+# the handler nodes of every kept tree, from the trees' summaries (see TraceStore.handler_nodes_sql)
+HANDLER_NODES = {
+    "sqlite": "SELECT t.run_id AS run_id, j.key AS name, j.value AS n FROM trees AS t, json_each(t.handlers) AS j "
+              "WHERE t.data IS NOT NULL",
+    "postgresql": "SELECT t.run_id AS run_id, j.key AS name, j.value::integer AS n FROM trees AS t "
+                  "CROSS JOIN LATERAL json_each_text(t.handlers::json) AS j(key, value) WHERE t.data IS NOT NULL",
 }
 
 

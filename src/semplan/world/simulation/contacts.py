@@ -23,10 +23,16 @@ def first_contact(bid: int, cid: dict, ignore: frozenset[int] | set[int] = froze
     """The first body ``bid`` (with ``links`` links besides its base) touches (within ``margin``), else
     ``None``: AABB prefilter, then exact."""
     lo, hi = aabb(bid, cid, links)
-    overlapping = pb.getOverlappingObjects([v - margin for v in lo], [v + margin for v in hi], **cid) or []
-    for other, _ in overlapping:
+    for other in overlapping_bodies(lo, hi, cid):
         if other == bid or other in ignore:
             continue
         if pb.getClosestPoints(bid, other, margin, **cid):
             return other
     return None
+
+
+def overlapping_bodies(lo: tuple[float, ...] | list[float], hi: tuple[float, ...] | list[float], cid: dict) -> list[int]:
+    """The bodies whose boxes overlap the box from ``lo`` to ``hi``, each once, by id: Bullet lists them
+    in the order of its broadphase tree, which the runs its client made before shaped, and the first
+    one found decides what a check reports (so a run would depend on the runs before it)."""
+    return sorted({other for other, _ in pb.getOverlappingObjects(lo, hi, **cid) or []})

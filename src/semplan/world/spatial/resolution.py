@@ -17,6 +17,7 @@ from semplan.lisp.types import Designator, Symbol
 from semplan.world.scene import NamedLocation
 from semplan.world.simulation.bullet import pb
 from semplan.world.simulation.carrying import Carrying
+from semplan.world.simulation.contacts import overlapping_bodies
 from semplan.world.simulation.world import Body, RunState, World, yaw_quat
 from semplan.world.spatial.samples import Sample, Solutions
 
@@ -219,8 +220,7 @@ class Resolution:
         try:
             lo, hi = world.aabb(body.id)
             ignore = {world.robot.arm, world.robot.base} | (self.carrying.carried_ids() - {body.id})
-            for other, _ in pb.getOverlappingObjects([v - CLEARANCE for v in lo], [v + CLEARANCE for v in hi],
-                                                     **world.cid) or []:
+            for other in overlapping_bodies([v - CLEARANCE for v in lo], [v + CLEARANCE for v in hi], world.cid):
                 if other == body.id or other in ignore:
                     continue
                 if other == support:
