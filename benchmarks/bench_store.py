@@ -1,11 +1,12 @@
 """The trace store against the search: one exploration of the tray semspec on 2 workers (10^4 runs by
 default), then on its runs the store's bytes per run, the export of the tasks table to Parquet (rows a
 second) and the report (seconds, bytes), each against the exploration's wall time of the same call;
-the resident memory of the parent and the workers sampled throughout (peak over the first and the
-second half of the runs). Targets: <= 5 KB a run with every tree kept; the export <= 10% and the report
-<= 5% of the exploration's wall time; the report <= 2 MB.
+every query --question (failures and the slowest other against the same wall time); the resident
+memory of the parent and the workers sampled throughout (peak over the first and the second half of
+the runs). Targets: <= 5 KB a run with every tree kept; the export <= 10% and the report
+<= 5% of the exploration's wall time; the report <= 2 MB; every question <= 5 s.
 Run: .venv/bin/python benchmarks/bench_store.py [--json] [--runs N] [--workers N] [--flat-memory]
-(--flat-memory: 10^5 runs, exploration and memory only, unless --runs says otherwise).
+(--flat-memory: 10^5 runs, exploration, memory and the questions only, unless --runs says otherwise).
 """
 
 from __future__ import annotations
@@ -42,6 +43,10 @@ def main() -> None:
     t = result["targets"]
     print(f"store: {result['store_bytes'] / 1e6:.1f} MB, {result['bytes_per_run']:.0f} bytes a run "
           f"(target {TARGETS['bytes_per_run'].text}: {verdict(t['bytes_per_run']['met'])})")
+    print(f"query --question failures: {result['failures_s']:.2f} s, {100 * result['failures_share']:.2f}% of the "
+          f"exploration; the slowest other, {result['slowest_other_question']}: {result['slowest_other_s']:.2f} s "
+          f"({100 * result['slowest_other_share']:.2f}%) (target {TARGETS['question_s'].text}: "
+          f"{verdict(t['question_s']['met'])})")
     if "export_s" in result:
         print(f"export of {result['export_rows']} task rows to Parquet: {result['export_s']:.1f} s, "
               f"{result['export_rows_per_s']:.0f} rows/s, {100 * result['export_share']:.1f}% of the exploration "

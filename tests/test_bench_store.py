@@ -5,6 +5,7 @@ import sys
 from pathlib import Path
 
 from semplan.bench.store import TARGETS, bench_store, flatness
+from semplan.traces.questions import QUESTIONS
 
 BENCHMARKS = Path(__file__).parent.parent / "benchmarks"
 
@@ -16,6 +17,9 @@ def test_the_store_figures_are_of_one_exploration(tmp_path):
     assert figures["export_rows"] == figures["task_rows"] > 100
     assert figures["export_share"] == figures["export_s"] / figures["explore_s"]
     assert figures["report_share"] == figures["report_s"] / figures["explore_s"] and figures["report_bytes"] > 10_000
+    assert set(figures["questions_s"]) == set(QUESTIONS) and figures["questions_timed_out"] == []
+    assert figures["failures_share"] == figures["failures_s"] / figures["explore_s"]
+    assert figures["slowest_other_question"] != "failures" and figures["question_max_s"] == max(figures["questions_s"].values())
     assert set(figures["targets"]) == set(TARGETS) and all(isinstance(t["met"], bool)
                                                            for t in figures["targets"].values())
 

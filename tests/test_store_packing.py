@@ -77,7 +77,9 @@ def test_packed_rows_come_back_as_they_were(rows):
     zdict = packing.document(packing.pack_rows(rows[:1]))
     for data, fmt, dictionary in ((packing.compress(packed), packing.ZLIB, None),
                                   (packing.compress(packed, zdict), packing.ZLIB, zdict),
-                                  (packing.json_rows(packed), packing.JSON_ROWS, None)):
+                                  (packing.json_rows(packed), packing.JSON_ROWS, None),
+                                  (packing.compress(packed, fmt=packing.TEXTS), packing.TEXTS, None),
+                                  (packing.compress(packed, zdict, packing.TEXTS), packing.TEXTS, zdict)):
         assert [dict(zip(packing.COLUMNS, r, strict=True)) for r in packing.unpack(data, fmt, dictionary)] == rows
 
 

@@ -1,6 +1,6 @@
 """The trace store against the search it keeps: one exploration of the tray semspec, then, on its runs,
-the store's bytes per run, the export of its tasks table to Parquet and the report, each timed and
-set against the exploration's own wall time measured in the same call. The memory (resident set) of
+the store's bytes per run, every ``query --question``, the export of its tasks table to Parquet and
+the report, each timed and set against the exploration's own wall time measured in the same call. The memory (resident set) of
 the parent and of its worker processes is sampled throughout the exploration, to show it flat."""
 
 from __future__ import annotations
@@ -18,13 +18,16 @@ from semplan.experiment.exploration import explore
 from semplan.experiment.report import write_report
 from semplan.experiment.worker import SourceKind, Spec
 from semplan.traces.export import count_records, export_table
-from semplan.traces.store import TraceStore
+from semplan.traces.questions import QUESTIONS, question
+from semplan.traces.store import QUERY_SECONDS, StoreError, TraceStore
 
 TARGETS = {
     "bytes_per_run": at_most("bytes_per_run", 5000, "<= 5 KB a run, every tree kept"),
     "export_share": at_most("export_share", 0.10, "<= 10% of the exploration's wall time"),
     "report_share": at_most("report_share", 0.05, "<= 5% of the exploration's wall time"),
     "report_bytes": at_most("report_bytes", 2_000_000, "<= 2 MB"),
+    "question_s": at_most("question_max_s", QUERY_SECONDS / 6, f"every --question <= {QUERY_SECONDS / 6:g} s "
+                          f"(the default --timeout is {QUERY_SECONDS:g} s)"),
 }
 
 
@@ -122,6 +125,8 @@ def bench_store(runs: int, folder: Path, workers: int = 2, report: bool = True,
     }
     store = TraceStore(db, readonly=True)
     try:
+        say("asking every --question")
+        figures.update(time_questions(store, store.exploration_row(exploration.key) or {}, wall))
         if export:
             say("exporting the tasks table to Parquet")
             rows = count_records(store, exploration.key, "tasks")
@@ -145,4 +150,27 @@ def bench_store(runs: int, folder: Path, workers: int = 2, report: bool = True,
     return figures
 
 
-__all__ = ["TARGETS", "MemorySampler", "bench_store", "children", "flatness", "rss_kb"]
+def time_questions(store: TraceStore, exploration: dict[str, Any], wall: float) -> dict[str, Any]:
+    """Each ``query --question`` about ``exploration`` asked as the command asks it (read-only, its
+    default time limit and row count): seconds, and the share of the exploration's ``wall`` time, of
+    ``failures`` and of the slowest other question. A question stopped by its time limit counts as
+    the limit (and is named in ``questions_timed_out``)."""
+    took: dict[str, float] = {}
+    stopped = []
+    for name in QUESTIONS:
+        title, sql, params = question(store, name, exploration)
+        start = time.perf_counter()
+        try:
+            store.query(sql, 1001, params)
+        except StoreError:
+            stopped.append(name)
+        took[name] = time.perf_counter() - start
+    others = {k: v for k, v in took.items() if k != "failures"}
+    slowest = max(others, key=others.__getitem__)
+    return {"questions_s": took, "questions_timed_out": stopped, "question_max_s": max(took.values()),
+            "failures_s": took["failures"], "failures_share": took["failures"] / wall,
+            "slowest_other_question": slowest, "slowest_other_s": took[slowest],
+            "slowest_other_share": took[slowest] / wall}
+
+
+__all__ = ["TARGETS", "MemorySampler", "bench_store", "children", "flatness", "rss_kb", "time_questions"]

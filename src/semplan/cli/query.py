@@ -13,29 +13,11 @@ from semplan.cli.app import app
 from semplan.cli.common import bad_input, err, out, print_json
 from semplan.cli.options import DbOption
 from semplan.cli.printing import cell
-from semplan.cli.store import jsonable, natural_value, open_store_or_exit
+from semplan.cli.store import jsonable, open_store_or_exit
+from semplan.traces.questions import QUESTIONS, natural_value
+from semplan.traces.questions import question as asked
 from semplan.traces.statement import StatementError
 from semplan.traces.store import DEFAULT_URL, QUERY_BYTES, StoreError
-
-QUESTIONS = {
-    "cups-on-tray": ("How many cups each run put on the tray, per trip and in all",
-                     "SELECT seed, param, value, tray_loads, pattern, {asked} AS asked, goal_satisfied, goal_total "
-                     "FROM runs "
-                     "WHERE exploration = :exploration ORDER BY param, value, seed"),
-    "failures": ("Failure types handled during the runs, by varied value and count",
-                 "SELECT r.param, r.value, substr(h.name, 8) AS handled_failure, SUM(h.n) AS handled, "
-                 "COUNT(DISTINCT h.run_id) AS runs FROM ({handlers}) h JOIN runs r ON r.id = h.run_id "
-                 "WHERE r.exploration = :exploration "
-                 "GROUP BY r.param, r.value, handled_failure ORDER BY r.param, r.value, handled DESC, handled_failure"),
-    "escaped": ("Failures that ended runs, by varied value and type",
-                "SELECT param, value, failure_type, COUNT(*) AS runs FROM runs "
-                "WHERE failure_type IS NOT NULL AND exploration = :exploration "
-                "GROUP BY param, value, failure_type ORDER BY param, value, runs DESC"),
-    "patterns": ("Distance by tray-load pattern over the natural runs that did what was asked (the paper's Table 1)",
-                 "SELECT pattern, COUNT(*) AS count, AVG(distance) AS avg, MIN(distance) AS min, "
-                 "MAX(distance) AS max FROM runs WHERE {asked} AND exploration = :exploration "
-                 "AND value = :natural GROUP BY pattern ORDER BY count DESC"),
-}
 
 
 @app.command("query")
@@ -56,31 +38,23 @@ def query_command(
     """Ask the trace store (opened read-only): SQL, or a named question about one exploration."""
     if (sql is None) == (question is None):
         raise bad_input("give a SELECT statement or --question NAME")
-    if question is not None:
-        if question not in QUESTIONS:
-            raise bad_input(f"--question {question}: expected one of {', '.join(QUESTIONS)}")
-        title, sql = QUESTIONS[question]
-    else:
-        assert sql is not None   # one of the two is given (checked above)
-        title = sql
-        if not sql.lstrip().lower().startswith(("select", "with")):
-            raise bad_input("only SELECT (or WITH ... SELECT) queries are allowed")
+    if question is not None and question not in QUESTIONS:
+        raise bad_input(f"--question {question}: expected one of {', '.join(QUESTIONS)}")
+    if sql is not None and not sql.lstrip().lower().startswith(("select", "with")):
+        raise bad_input("only SELECT (or WITH ... SELECT) queries are allowed")
     store = open_store_or_exit(db, wait=timeout)
     try:
-        if question is not None:   # did what was asked: the instruction's goal, else the scene's
-            sql = sql.replace("{asked}", store.asked_sql())
         params: dict[str, Any] = {}
-        if ":exploration" in sql or ":natural" in sql:
+        title, statement = sql or "", sql or ""
+        if question is not None or ":exploration" in statement or ":natural" in statement:
             row = store.exploration_row(exploration)
             if row is None:
                 raise bad_input(f"--exploration {exploration}: no such exploration in {db} (or several match)")
             params = {"exploration": row["key"], "natural": natural_value(row)}
             if question is not None:
-                title = f"{title}: exploration {row['name'] or row['key']}"
-                # handler nodes from the trees' summaries where the exploration has them (no tree is read)
-                sql = sql.replace("{handlers}", store.handler_nodes_sql(row["key"]))
+                title, statement, params = asked(store, question, row)
         try:
-            columns, rows = store.query(sql, limit + 1, params, seconds=timeout, max_bytes=max_bytes)
+            columns, rows = store.query(statement, limit + 1, params, seconds=timeout, max_bytes=max_bytes)
         except (StoreError, StatementError):
             raise   # the app prints it
         except Exception as e:  # the database's own message names the problem (a write is refused here)

@@ -3,21 +3,12 @@ and its values as JSON."""
 
 from __future__ import annotations
 
-import json
 import math
 from datetime import datetime
 from decimal import Decimal
 from typing import Any
 
 from semplan.traces.store import TraceStore, check_name, name_taken
-
-
-def natural_value(row: dict[str, Any]) -> str:
-    """The varied value an exploration's Table 1 is made of ("" when nothing was varied)."""
-    vary = json.loads(row.get("vary") or "null")
-    if not vary:
-        return ""
-    return "nil" if "nil" in vary[1] else vary[1][-1]
 
 
 def check_store(db: str, name: str | None = None, overwrite: bool = False) -> None:

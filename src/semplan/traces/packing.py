@@ -32,6 +32,8 @@ TEXT_COLUMNS = ("name", "kind", "status", "failure", "failure_args", "outcome") 
 LIST_COLUMNS = ("args", "arg_values")                                           # a list of indices into v
 ZLIB = 1        # a data format: zlib-compressed packed JSON (with or without a dictionary)
 JSON_ROWS = 2   # a data format: the rows as a JSON array of arrays (COLUMNS order), uncompressed
+TEXTS = 3       # a data format: zlib-compressed, the packed JSON without its texts, a newline, then the
+                # texts one after another (their lengths in the JSON's "n"): no text is decoded from JSON
 LEVEL = 6
 
 
@@ -217,15 +219,39 @@ def node_count(packed: dict[str, Any]) -> int:
     return len(packed["node"])
 
 
-def document(packed: dict[str, Any]) -> bytes:
-    """The packed tree as compact JSON (what is compressed, and what serves as a dictionary)."""
+def document(packed: dict[str, Any], fmt: int = ZLIB) -> bytes:
+    """The packed tree as it is compressed (and serves as a dictionary): compact JSON (``ZLIB``), or
+    (``TEXTS``) that JSON without the texts, a newline and the texts."""
+    if fmt == TEXTS:
+        v = packed["v"]
+        head = {k: c for k, c in packed.items() if k != "v"}
+        head["n"] = [len(t) for t in v]
+        return json.dumps(head, separators=(",", ":")).encode() + b"\n" + "".join(v).encode("utf-8", "surrogatepass")
     return json.dumps(packed, separators=(",", ":")).encode()
 
 
-def compress(packed: dict[str, Any], zdict: bytes | None = None) -> bytes:
-    """The packed tree zlib-compressed, against ``zdict`` when given (the same one must unpack it)."""
+def compress(packed: dict[str, Any], zdict: bytes | None = None, fmt: int = ZLIB) -> bytes:
+    """The packed tree zlib-compressed in format ``fmt`` (``ZLIB`` or ``TEXTS``), against ``zdict``
+    when given (the same one must unpack it)."""
     packer = zlib.compressobj(LEVEL, zdict=zdict) if zdict else zlib.compressobj(LEVEL)
-    return packer.compress(document(packed)) + packer.flush()
+    return packer.compress(document(packed, fmt)) + packer.flush()
+
+
+def _loaded(text: bytes, fmt: int) -> Any:
+    """A packed tree from its uncompressed document in format ``fmt``."""
+    if fmt == ZLIB:
+        return json.loads(text)
+    cut = text.index(b"\n")   # JSON escapes every newline of its strings
+    packed = json.loads(text[:cut])
+    texts = text[cut + 1:].decode("utf-8", "surrogatepass")
+    v, at = [], 0
+    for n in packed.pop("n"):
+        v.append(texts[at:at + n])
+        at += n
+    if at != len(texts):
+        raise ValueError(f"{len(texts) - at} characters of texts are left over")
+    packed["v"] = v
+    return packed
 
 
 def json_rows(packed: dict[str, Any]) -> bytes:
@@ -239,15 +265,15 @@ def unpack_document(data: bytes, fmt: int, zdict: bytes | None = None) -> dict[s
     try:
         if fmt == JSON_ROWS:
             return pack_rows([dict(zip(COLUMNS, r, strict=True)) for r in unpack(data, fmt, zdict)])
-        if fmt != ZLIB:
+        if fmt not in (ZLIB, TEXTS):
             raise PackError(f"a stored task tree in format {fmt}, which this semplan does not know "
                             f"(written by a newer one?)")
         unpacker = zlib.decompressobj(zdict=zdict) if zdict else zlib.decompressobj()
-        loaded = json.loads(unpacker.decompress(bytes(data)) + unpacker.flush())
+        loaded = _loaded(unpacker.decompress(bytes(data)) + unpacker.flush(), fmt)
         if not isinstance(loaded, dict):
             raise PackError("a stored task tree is not a packed document")
         return loaded
-    except (zlib.error, ValueError, TypeError) as e:
+    except (zlib.error, ValueError, KeyError, TypeError, AttributeError) as e:
         if isinstance(e, PackError):
             raise
         raise PackError(f"a stored task tree cannot be unpacked: {e}") from None
@@ -261,13 +287,12 @@ def unpack(data: bytes, fmt: int, zdict: bytes | None = None) -> list[list[Any]]
             if not isinstance(loaded, list):
                 raise PackError("a stored task tree is not a list of rows")
             return loaded
-        if fmt != ZLIB:
+        if fmt not in (ZLIB, TEXTS):
             raise PackError(f"a stored task tree in format {fmt}, which this semplan does not know "
                             f"(written by a newer one?)")
         unpacker = zlib.decompressobj(zdict=zdict) if zdict else zlib.decompressobj()
-        text = unpacker.decompress(bytes(data)) + unpacker.flush()
-        return row_values(json.loads(text))
-    except (zlib.error, ValueError) as e:
+        return row_values(_loaded(unpacker.decompress(bytes(data)) + unpacker.flush(), fmt))
+    except (zlib.error, ValueError, KeyError, TypeError, AttributeError) as e:
         if isinstance(e, PackError):
             raise
         raise PackError(f"a stored task tree cannot be unpacked: {e}") from None

@@ -153,7 +153,7 @@ tasks = Table(
 trees = Table(   # one packed task tree per run (see traces.packing); the view tasks shows its rows
     "trees", metadata,
     Column("run_id", Integer, ForeignKey("runs.id", ondelete="CASCADE"), primary_key=True, autoincrement=False),
-    Column("format", Integer, nullable=False),       # packing.ZLIB or packing.JSON_ROWS
+    Column("format", Integer, nullable=False),       # packing.TEXTS (packing.ZLIB: older), packing.JSON_ROWS
     Column("dict", Integer),                         # the tree_dicts row it was compressed against
     Column("nodes", Integer),
     Column("data", LargeBinary),                     # none when the exploration did not keep this tree
@@ -317,12 +317,12 @@ class TraceStore:
             if found is not None:
                 self._dicts[exploration] = (int(found[0]), bytes(found[1]))
             else:
-                zdict = packing.document(packed)
+                zdict = packing.document(packed, packing.TEXTS)
                 made = conn.execute(tree_dicts.insert().values(exploration=exploration, data=zdict))
                 assert made.inserted_primary_key is not None
                 self._dicts[exploration] = (int(made.inserted_primary_key[0]), zdict)
         zid, zdict = self._dicts[exploration]
-        return {**summary, "format": packing.ZLIB, "dict": zid, "data": packing.compress(packed, zdict)}
+        return {**summary, "format": packing.TEXTS, "dict": zid, "data": packing.compress(packed, zdict, packing.TEXTS)}
 
     def done(self, key: str) -> set[tuple[str, str, int]]:
         """(param, value, seed) of the runs stored for exploration ``key``."""
