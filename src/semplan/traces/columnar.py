@@ -106,7 +106,10 @@ class _Decoded:
             pass
         if len(self.found) >= self.size:
             self.found.clear()
-        value = self.found[text] = json.loads(text)
+        if _plain_string(text):
+            value = self.found[text] = text[1:-1]
+        else:
+            value = self.found[text] = json.loads(text)
         return value
 
     def __call__(self, text: str) -> Any:
@@ -122,6 +125,13 @@ class _Decoded:
             return [self.strict(t) for t in texts]
         except ValueError:
             return self("[" + ", ".join(texts) + "]")
+
+
+def _plain_string(text: str) -> bool:
+    """Is ``text`` a JSON string with nothing escaped in it (printable ASCII between its quotes, none
+    of them a quote or a backslash)? Then it says what it holds between its quotes."""
+    return (len(text) >= 2 and text[0] == '"' and text[-1] == '"' and text.isascii() and text.isprintable()
+            and '"' not in text[1:-1] and "\\" not in text)
 
 
 class _Batch:
@@ -147,7 +157,7 @@ class _Batch:
             columns["end"] = [None if d is None or s is None else s + d
                               for s, d in zip(columns["start"], packed["end"], strict=True)]
             count = len(nodes)
-            order = None if all(a < b for a, b in zip(nodes, nodes[1:])) else \
+            order = None if nodes == sorted(nodes) else \
                 sorted(range(count), key=nodes.__getitem__)   # stable, as iter_tasks sorts
             for c in NUMBER_COLUMNS:
                 values = columns[c]

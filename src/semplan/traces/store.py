@@ -305,7 +305,7 @@ class TraceStore:
         kept leaves its size and what its handlers took."""
         summary = {"run_id": run_id, "nodes": packing.node_count(packed),
                    "handled": json.dumps(packing.handled(packed), sort_keys=True),
-                   "handlers": json.dumps(packing.handlers(packed), sort_keys=True)}
+                   "handlers": json.dumps(packing.handlers(packed), sort_keys=True, separators=(",", ":"))}
         if not keep:
             return {**summary, "format": packing.ZLIB, "dict": None, "data": None}
         if conn.dialect.name != "sqlite":
