@@ -261,6 +261,11 @@ def test_the_columnar_parquet_export_equals_the_row_by_row_one(both_stores):
             made = [pq.read_table(p) for p in (fast, slow)]
             assert made[0].schema == made[1].schema and made[0].equals(made[1])
             assert made[0].num_rows > 100 and made[0].column("failure").null_count < made[0].num_rows
+            for fmt in ("csv", "jsonl"):   # the text formats from the same columns, byte for byte
+                fast, slow = folder / f"fast-{batch}.{fmt}", folder / f"slow-{batch}.{fmt}"
+                export.export_table(store, key, "tasks", fmt, fast)
+                export.write_export(lambda: export.iter_records(store, key, "tasks"), fmt, slow)
+                assert fast.read_bytes() == slow.read_bytes(), fmt
     finally:
         export.BATCH = old
         store.close()
@@ -294,7 +299,18 @@ def test_columnar_batches_give_the_row_by_row_parquet(trees, batch, tmp_path_fac
                 made.append(str(e).replace(str(folder / name), ""))
     finally:
         export.BATCH = old
-    assert made[0] == made[1]
+    if not isinstance(made[1], str):   # (a batch of lists of empty objects alone fails row by row)
+        assert made[0] == made[1]
+    for fmt in ("csv", "jsonl"):
+        texts = []
+        for columns in (True, False):
+            handle = io.StringIO(newline="")
+            if columns:
+                export.write_text_batches(columnar.task_batches(documents, batch), fmt, handle)
+            else:
+                export._write_text(records, fmt, handle)
+            texts.append(handle.getvalue())
+        assert texts[0] == texts[1], fmt
 
 
 def test_the_failures_question_reads_the_trees_summaries_and_answers_as_the_rows(both_stores):

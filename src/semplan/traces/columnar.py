@@ -40,6 +40,11 @@ class Values:
         """The values (each at least once), for questions about all of them."""
         return self.values
 
+    def each(self, make: Callable[[Any], Any], text: Callable[[str], Any] | None = None) -> list[Any]:
+        """``make`` of every row's value (the text export's cells and JSON fragments; ``text``: see
+        ``Interned.each``)."""
+        return [make(v) for v in self.values]
+
     def json_texts(self, pa: Any) -> Any:
         """The values as JSON text (null stays null), a value many rows share written once."""
         texts: dict[int, str] = {}   # all are alive here: ids are not reused
@@ -52,8 +57,10 @@ class Interned(Values):
     Arrow infers a type from the set of values it sees, so the distinct values give the type all
     rows would, and converting them once and taking the rows by index gives the same array.
     ``decode`` makes a value of each stored form when the values are first asked for; ``text`` gives
-    a stored form's JSON text, which is the value's (``json.dumps`` of the decoded value gives the
-    text back: the packed trees hold texts ``json.dumps`` wrote)."""
+    a stored form's JSON text, which is the value's: a list column's row is ``[`` its elements' texts
+    ``]``, each written by ``json.dumps`` when the tree was packed, so ``json.dumps`` of the decoded
+    row gives the same text (a tree damaged so that an element is not JSON would be written as its
+    text where the row-by-row export quotes it)."""
 
     def __init__(self, stored: list[Any], index: np.ndarray, decode: Callable[[Any], Any] | None = None,
                  text: Callable[[Any], str] | None = None) -> None:
@@ -81,6 +88,17 @@ class Interned(Values):
         if not values:
             return pa.nulls(len(self.index), type=type or pa.null())
         return self._take(pa, pa.array(values) if type is None else pa.array(values, type=type))
+
+    def each(self, make: Callable[[Any], Any], text: Callable[[str], Any] | None = None) -> list[Any]:
+        """``make`` of every row's value, made once for each distinct value (a null row: ``make(None)``);
+        ``text``, when given and the values are not decoded, is made of the stored form's JSON text
+        instead (what ``make`` gives of a list is made of the list's JSON text)."""
+        if text is not None and self._text is not None and not self._decoded:
+            made = [text(self._text(v)) for v in self.values]
+        else:
+            made = [make(v) for v in self._values()]
+        made.append(make(None))   # index -1
+        return [made[i] for i in self.index.tolist()]
 
     def json_texts(self, pa: Any) -> Any:
         if self._text is not None and not self._decoded:
@@ -201,7 +219,7 @@ class _Batch:
                 used, inverse = used[1:], inverse - 1
             values = [texts[i] for i in used.tolist()]
             index = inverse.astype(np.int64).reshape(-1)
-            made[c] = Interned(values, index, decoded, str) if c in JSON_TEXT_COLUMNS else Interned(values, index)
+            made[c] = Interned(values, index, decoded) if c in JSON_TEXT_COLUMNS else Interned(values, index)
         for c, found in self.rows.items():
             rows = [[texts[i] for i in key] for key in self.keys[c]]
             made[c] = Interned(rows, np.asarray(found, dtype=np.int64), decoded.row, _list_text)

@@ -71,10 +71,49 @@ def export_table(store: TraceStore, key: str, table: str, fmt: str, target: Path
     """Write exploration ``key``'s ``table`` as ``fmt`` (see ``write_export``); the number of rows. The
     tasks of a packed store go to Parquet as columns straight from the packed trees
     (``traces.columnar``), with the same contents as row by row."""
-    if table == "tasks" and fmt == "parquet" and store.packed and isinstance(target, Path):
+    if fmt not in FORMATS:
+        raise ExportError(f"unknown format {fmt!r}: expected one of {', '.join(FORMATS)}")
+    if table != "tasks" or not store.packed:
+        return write_export(lambda: iter_records(store, key, table), fmt, target, progress)
+    if fmt == "parquet":
+        if not isinstance(target, Path):
+            raise ExportError("parquet is written to a file: give -o FILE.parquet")
         with replacing(target) as temporary:   # whole, or not at all
             return _write_parquet(lambda: task_batches(store.iter_documents(key), BATCH), temporary, progress)
-    return write_export(lambda: iter_records(store, key, table), fmt, target, progress)
+    batches = task_batches(store.iter_documents(key), BATCH)
+    if isinstance(target, Path):
+        with open_output(target, "w", encoding="utf-8", newline="") as handle:   # whole, or not at all
+            return write_text_batches(batches, fmt, handle, progress)
+    return write_text_batches(batches, fmt, target, progress)
+
+
+def write_text_batches(batches: Iterable[tuple[list[str], list[Values]]], fmt: str, handle: TextIO | IO[Any],
+                       progress: Progress | None = None) -> int:
+    """Batches of columns written as ``_write_text`` writes their rows (csv, jsonl): each distinct
+    value's cell or JSON made once, the rows joined from them; the number of rows."""
+    count = 0
+    writer = csv.writer(handle) if fmt == "csv" else None
+    for columns, sources in batches:
+        if writer is not None:
+            if not count:
+                writer.writerow(columns)
+            writer.writerows(zip(*[v.each(_cell, str) for v in sources], strict=True))
+        else:
+            keys = [json.dumps(c) + ": " for c in columns]
+            fragments = [v.each(_fragment, str) for v in sources]
+            handle.write("".join("{" + ", ".join([k + f for k, f in zip(keys, row, strict=True)]) + "}\n"
+                                 for row in zip(*fragments, strict=True)))
+        count += len(sources[0])
+        if progress is not None:
+            progress(count)
+    if writer is not None and not count:
+        writer.writerow([])
+    return count
+
+
+def _fragment(value: Any) -> str:
+    """``value`` as ``json.dumps`` writes it."""
+    return str(value) if type(value) is int else json.dumps(value)
 
 
 def count_records(store: TraceStore, key: str, table: str = "runs") -> int:
