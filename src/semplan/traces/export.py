@@ -69,11 +69,12 @@ def iter_records(store: TraceStore, key: str, table: str = "runs") -> Iterator[d
 def export_table(store: TraceStore, key: str, table: str, fmt: str, target: Path | TextIO,
                  progress: Progress | None = None) -> int:
     """Write exploration ``key``'s ``table`` as ``fmt`` (see ``write_export``); the number of rows. The
-    tasks of a packed store go to Parquet as columns straight from the packed trees
+    tasks of a packed SQLite store are written from columns made straight from the packed trees
     (``traces.columnar``), with the same contents as row by row."""
     if fmt not in FORMATS:
         raise ExportError(f"unknown format {fmt!r}: expected one of {', '.join(FORMATS)}")
-    if table != "tasks" or not store.packed:
+    if table != "tasks" or not store.packed or store.engine.dialect.name != "sqlite":
+        # (PostgreSQL's trees are rows of JSON: packing them again costs more than it saves)
         return write_export(lambda: iter_records(store, key, table), fmt, target, progress)
     if fmt == "parquet":
         if not isinstance(target, Path):
