@@ -153,11 +153,12 @@ tasks = Table(
 trees = Table(   # one packed task tree per run (see traces.packing); the view tasks shows its rows
     "trees", metadata,
     Column("run_id", Integer, ForeignKey("runs.id", ondelete="CASCADE"), primary_key=True, autoincrement=False),
-    Column("format", Integer, nullable=False),       # packing.ZLIB or packing.JSON_ROWS
+    Column("format", Integer, nullable=False),       # packing.TEXTS (packing.ZLIB: older), packing.JSON_ROWS
     Column("dict", Integer),                         # the tree_dicts row it was compressed against
     Column("nodes", Integer),
     Column("data", LargeBinary),                     # none when the exploration did not keep this tree
     Column("handled", Text),                         # failures handlers took, by type: {"type": count}
+    Column("handlers", Text),                        # its handler nodes by name: {"name": count} (empty: older)
 )
 
 tree_dicts = Table(   # what an exploration's trees are compressed against: its first packed tree
@@ -303,7 +304,8 @@ class TraceStore:
         dictionary (made of this tree if it has none yet); elsewhere the rows as JSON. A tree not
         kept leaves its size and what its handlers took."""
         summary = {"run_id": run_id, "nodes": packing.node_count(packed),
-                   "handled": json.dumps(packing.handled(packed), sort_keys=True)}
+                   "handled": json.dumps(packing.handled(packed), sort_keys=True),
+                   "handlers": json.dumps(packing.handlers(packed), sort_keys=True, separators=(",", ":"))}
         if not keep:
             return {**summary, "format": packing.ZLIB, "dict": None, "data": None}
         if conn.dialect.name != "sqlite":
@@ -315,12 +317,12 @@ class TraceStore:
             if found is not None:
                 self._dicts[exploration] = (int(found[0]), bytes(found[1]))
             else:
-                zdict = packing.document(packed)
+                zdict = packing.document(packed, packing.TEXTS)
                 made = conn.execute(tree_dicts.insert().values(exploration=exploration, data=zdict))
                 assert made.inserted_primary_key is not None
                 self._dicts[exploration] = (int(made.inserted_primary_key[0]), zdict)
         zid, zdict = self._dicts[exploration]
-        return {**summary, "format": packing.ZLIB, "dict": zid, "data": packing.compress(packed, zdict)}
+        return {**summary, "format": packing.TEXTS, "dict": zid, "data": packing.compress(packed, zdict, packing.TEXTS)}
 
     def done(self, key: str) -> set[tuple[str, str, int]]:
         """(param, value, seed) of the runs stored for exploration ``key``."""
@@ -334,6 +336,21 @@ class TraceStore:
         if "request_met" in self._have.get("runs", set()):
             return "COALESCE(request_met, goal_reached)"
         return "goal_reached"
+
+    def handler_nodes_sql(self, key: str) -> str:
+        """SQL for the handler nodes of the kept trees, as (run_id, name, n): ``n`` nodes of that name in
+        the run. From each tree's summary (``trees.handlers``) when every kept tree of exploration
+        ``key`` has one, which reads no tree; else from the ``tasks`` rows (one each)."""
+        from_rows = "SELECT run_id, name, 1 AS n FROM tasks WHERE kind = 'handler'"
+        if not self.packed or "handlers" not in self._have.get("trees", set()):
+            return from_rows
+        with self.engine.connect() as conn:
+            older = conn.execute(select(trees.c.run_id).where(
+                trees.c.run_id.in_(select(runs.c.id).where(runs.c.exploration == key)),
+                trees.c.data.is_not(None), trees.c.handlers.is_(None)).limit(1)).first()
+        if older is not None or self.engine.dialect.name not in HANDLER_NODES:
+            return from_rows
+        return HANDLER_NODES[self.engine.dialect.name]
 
     def rows(self, key: str) -> list[dict[str, Any]]:
         missing = dict.fromkeys(runs.columns.keys())   # columns an older store lacks read as unknown
@@ -455,6 +472,20 @@ class TraceStore:
                 values = packing.unpack(data, fmt, zdicts.get(zid) if zid is not None else None)
                 found = [{"run_id": run_id, **dict(zip(packing.COLUMNS, v, strict=True))} for v in values]
                 yield run_id, sorted(found, key=operator.itemgetter("node"))
+
+    def iter_documents(self, key: str, batch: int = 200) -> Iterator[tuple[int, dict[str, Any]]]:
+        """(run id, its packed tree as ``packing.pack_tree`` made it) for each run of exploration
+        ``key`` whose tree is kept, in run id order (a packed store's; the columnar export reads them)."""
+        assert self.packed, "only a packed store holds packed trees"
+        ids = select(runs.c.id).where(runs.c.exploration == key)
+        zdicts: dict[int, bytes] = {}
+        query = (select(trees.c.run_id, trees.c.format, trees.c.dict, trees.c.data)
+                 .where(trees.c.run_id.in_(ids), trees.c.data.is_not(None)).order_by(trees.c.run_id))
+        with self.engine.connect() as conn:
+            for run_id, fmt, zid, data in conn.execute(query.execution_options(yield_per=batch)):
+                if zid is not None and zid not in zdicts:
+                    zdicts[zid] = self._tree_dict(zid)
+                yield run_id, packing.unpack_document(data, fmt, zdicts.get(zid) if zid is not None else None)
 
     def _tree_dict(self, zid: int) -> bytes:
         with self.engine.connect() as conn:
@@ -773,6 +804,15 @@ VIEWS = {
     "postgresql": (f"CREATE OR REPLACE VIEW tasks AS SELECT t.run_id AS run_id, {_view_columns(_postgres_value)} "
                    f"FROM trees AS t CROSS JOIN LATERAL json_array_elements(convert_from(t.data, 'UTF8')::json) "
                    f"AS j(r) WHERE t.format = {packing.JSON_ROWS}"),
+}
+
+
+# the handler nodes of every kept tree, from the trees' summaries (see TraceStore.handler_nodes_sql)
+HANDLER_NODES = {
+    "sqlite": "SELECT t.run_id AS run_id, j.key AS name, j.value AS n FROM trees AS t, json_each(t.handlers) AS j "
+              "WHERE t.data IS NOT NULL",
+    "postgresql": "SELECT t.run_id AS run_id, j.key AS name, j.value::integer AS n FROM trees AS t "
+                  "CROSS JOIN LATERAL json_each_text(t.handlers::json) AS j(key, value) WHERE t.data IS NOT NULL",
 }
 
 
