@@ -198,7 +198,6 @@ def test_a_word_two_edits_from_a_phrase_s_word_is_not_guessed():
 
 @pytest.mark.parametrize("sentence, plain", [
     ("kitchen table, the yellow mug", "put the yellow mug on the kitchen table"),
-    ("blue mug kitchen table", "put the blue mug on the kitchen table"),
     ("yellow cup onto the tray, green cup onto the kitchen table",
      "put the yellow cup onto the tray and put the green cup onto the kitchen table"),
     ("the green mug, carry it, kitchen table", "carry the green mug to the kitchen table"),

@@ -836,7 +836,7 @@ COMMAND_WORDS = ("WANT", "ENSURE", "GOES", "HAS", "EXIST", "BE", "TIME", "FROM",
 
 
 def _telegraphic(tokens: list[Token], furniture: frozenset[str] = frozenset(), put: Any = None) -> list[Token]:
-    """"red mug, dining table", "green cup other table": two noun phrases and no verb, as a note says it,
+    """"red mug, dining table": two noun phrases and no verb, as a note says it,
     are the thing and where it goes ("red mug to the dining table"; furniture said first is still the
     place: "dining table, blue mug"); "red mug on the tray, blue mug on the dining table": goals side by
     side, each put there; "the red cup, take it, dining table": furniture said after a command with no
@@ -846,12 +846,6 @@ def _telegraphic(tokens: list[Token], furniture: frozenset[str] = frozenset(), p
     if any(t.category.startswith("VERB_") or t.category in COMMAND_WORDS for t in tokens):
         return tokens
     commas = [i for i, t in enumerate(tokens) if t.category == "AND"]
-    if not commas:   # "green cup other table": a noun, then a name
-        commas = [i for i in range(1, len(tokens)) if tokens[i].category in ("NAME", "DET", "NUM")
-                  and tokens[i - 1].category in ("NOUN", "NAME")][:1]
-        if len(commas) != 1:
-            return tokens
-        tokens = [*tokens[:commas[0]], Token("AND", ",", None, tokens[commas[0]].position), *tokens[commas[0]:]]
     if len(commas) != 1 or tokens[commas[0]].text not in PUNCTUATION:
         return tokens
     i = commas[0]
