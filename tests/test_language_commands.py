@@ -4,6 +4,7 @@ runs by what holds in the world at the end. No coverage figure is asserted here:
 benchmark's to report."""
 
 import importlib.util
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -64,8 +65,9 @@ def test_command_files_are_well_formed(bench, kitchen, name, at_least):
                 assert item["on"]["place"] in furniture | {"tray"}
 
 
-def test_the_heldout_split_is_well_formed(bench, kitchen):
-    entries = bench.load_commands(COMMANDS / "heldout.yaml", kitchen)
+@pytest.mark.parametrize("name", ["heldout.yaml", "heldout-3.yaml"])
+def test_the_heldout_splits_are_well_formed(bench, kitchen, name):
+    entries = bench.load_commands(COMMANDS / name, kitchen)
     assert len(entries) >= 250 and sum(e["style"] == "human" and e["possible"] for e in entries) >= 150
 
 
@@ -77,9 +79,11 @@ def test_heldout_split_stays_apart():
     assert (COMMANDS / "heldout.yaml").exists()   # the blind split: nothing in it is in a development split
     development = dev | dev2 | says("dev-3.yaml") | says("dev-4.yaml") | says("dev-5.yaml")
     assert not development & says("heldout.yaml")
+    assert not (development | says("heldout.yaml")) & says("heldout-3.yaml")
     here = Path(__file__).resolve()
     readers = [p for p in [*(ROOT / "tests").rglob("*.py"), *(ROOT / "src").rglob("*.py")] if p.resolve() != here]
-    assert not [p for p in readers if "heldout.yaml" in p.read_text(encoding="utf-8")]
+    assert not [p for p in readers if {"heldout.yaml", "heldout-3.yaml"} & set(re.findall(r"heldout[-\w]*\.yaml",
+                                                                                    p.read_text(encoding="utf-8")))]
 
 
 def test_malformed_entries_are_named(bench, kitchen):
