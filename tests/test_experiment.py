@@ -273,21 +273,26 @@ def test_resume_after_a_killed_exploration_gives_the_uninterrupted_results(tmp_p
 
 def test_ctrl_c_stops_cleanly_with_what_finished_saved(tmp_path):
     db = f"sqlite:///{tmp_path / 'c.sqlite'}"
-    proc = subprocess.Popen(_semplan("explore", str(EXAMPLES / "set-table-for-four-tray.semspec"), "--runs", "200",
+    # far more runs than can finish before the signal, however loaded the machine (a run takes ~0.1 s)
+    proc = subprocess.Popen(_semplan("explore", str(EXAMPLES / "set-table-for-four-tray.semspec"), "--runs", "5000",
                                      "--db", db, "--json"), stdout=subprocess.PIPE, stderr=subprocess.PIPE)
     deadline = time.time() + 120
     while time.time() < deadline:
         time.sleep(0.3)
         try:
-            if TraceStore(db).query("SELECT COUNT(*) FROM runs")[1][0][0] >= 2:
-                break
-        except Exception:
+            store = TraceStore(db, readonly=True)
+            try:
+                if store.query("SELECT COUNT(*) FROM runs")[1][0][0] >= 2:
+                    break
+            finally:
+                store.close()
+        except Exception:   # not made yet
             pass
     proc.send_signal(signal.SIGINT)
     out, err = proc.communicate(timeout=60)
     assert proc.returncode == 130, err
     data = json.loads(out)
-    assert data["interrupted"] is True and 2 <= data["runs"] < 200
+    assert data["interrupted"] is True and 2 <= data["runs"] < 5000
     assert f"--resume {data['exploration']} continues".encode() in err
 
 
