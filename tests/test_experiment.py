@@ -274,8 +274,11 @@ def test_resume_after_a_killed_exploration_gives_the_uninterrupted_results(tmp_p
 def test_ctrl_c_stops_cleanly_with_what_finished_saved(tmp_path):
     db = f"sqlite:///{tmp_path / 'c.sqlite'}"
     # far more runs than can finish before the signal, however loaded the machine (a run takes ~0.1 s)
+    # Ctrl-C as a terminal sends it: a suite started in the background (``cmd &`` with no job control)
+    # ignores SIGINT, and an ignored signal stays ignored in the processes it starts
     proc = subprocess.Popen(_semplan("explore", str(EXAMPLES / "set-table-for-four-tray.semspec"), "--runs", "5000",
-                                     "--db", db, "--json"), stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+                                     "--db", db, "--json"), stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     deadline = time.time() + 120
     while time.time() < deadline:
         time.sleep(0.3)
