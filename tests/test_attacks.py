@@ -1,4 +1,4 @@
-"""semplan under attack: what a hostile user tries (issue 33), each defect found on main with the test
+"""semplan under attack: what a hostile user tries, each defect found on main with the test
 that reproduced it, and a table of further attacks that must each end within 30 s with exit 1 or 2, a
 located message, bounded memory and nothing written outside the named outputs.
 

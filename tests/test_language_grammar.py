@@ -1,4 +1,4 @@
-"""Classes of phrasing the strict grammar reads (issue 30, the reader's misses by class): declaratives
+"""Classes of phrasing the strict grammar reads: declaratives
 with a going verb, corrections that name a whole phrase after the command, going on to a second place
 with no verb. Each test's sentences are this file's own, not the benchmark's command files."""
 

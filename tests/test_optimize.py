@@ -1,5 +1,5 @@
 """Experiments judged by the request, parameter search (``semplan optimize``), learning checked on
-held-out seeds, and how close the demo is to the paper (issue 32)."""
+held-out seeds, and how close the demo is to the paper."""
 
 import json
 import os

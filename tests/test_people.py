@@ -1,4 +1,4 @@
-"""People, speech and questions in a home (issue 31) below the CLI: the reader's semspecs and refusals,
+"""People, speech and questions in a home below the CLI: the reader's semspecs and refusals,
 the basic plans say, hand-over and perceive-all and their failures, the knowledge the rules ask, the
 words an answer is said in, and a wrong answer judged wrong."""
 
