@@ -46,8 +46,8 @@ def main() -> None:
           f"seeds: {seconds:.1f} s with {args.workers} workers")
     natural = result["natural_trial"]
     if natural is not None:
-        print(f"trial #{natural['number']}, the natural plan: {natural['rate']:.0%} did what was asked, "
-              f"mean {natural['mean'] if natural['mean'] is None else round(natural['mean'], 2)} m")
+        mean = "-" if natural["mean"] is None else f"{natural['mean']:.2f} m"
+        print(f"trial #{natural['number']}, the natural plan: {natural['rate']:.0%} did what was asked, mean {mean}")
     if found.best_natural:
         print(f"best: trial #{found.best_number}, the natural plan: no values tried did better")
         return
