@@ -157,7 +157,7 @@ def bench(*, runs: int = 340, single_runs: int = 60, workers: int = 2, progress:
         "first_run_saved_s_1_worker": scaling["first_run_saved_s_1_worker"],
         "first_run_saved_s_2_workers": scaling["first_run_saved_s_2_workers"],
         "wall_s_340_runs_2_workers": wall * 340 / runs,
-        "runs": runs, "reached_goal": sum(1 for r in exploration.rows if r["goal_reached"]),
+        "runs": runs, "reached_goal": exploration.summary()["scene_goal_reached"],
         "cli_help_s": _command_s(["--help"]),
         "cli_parse_s": _command_s(["parse", "set the table for four using the tray"]),
     }

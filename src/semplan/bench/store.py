@@ -116,8 +116,7 @@ def bench_store(runs: int, folder: Path, workers: int = 2, report: bool = True,
         wall = time.perf_counter() - start
     size = path.stat().st_size
     figures: dict[str, Any] = {
-        "runs": runs, "workers": workers, "explore_s": wall, "reached_goal": sum(1 for r in exploration.rows
-                                                                                 if r["goal_reached"]),
+        "runs": runs, "workers": workers, "explore_s": wall, "reached_goal": exploration.summary()["scene_goal_reached"],
         "store_bytes": size, "bytes_per_run": size / runs,
         "memory": {"parent": flatness(memory.samples, "parent_kb"),
                    "workers": flatness(memory.samples, "worker_max_kb"),

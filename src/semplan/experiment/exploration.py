@@ -32,8 +32,8 @@ from multiprocessing.context import BaseContext
 from typing import Any
 
 from semplan.errors import SemplanError
-from semplan.experiment import stats
 from semplan.experiment.keeping import KeepTrees, parse_keep_trees
+from semplan.experiment.tally import Tally, tally
 from semplan.experiment.worker import Job, RunStatus, Spec, Worker, frozen_heap
 from semplan.limits import DEFAULT_LIMITS, Limits, bound_memory, unbounded_memory
 from semplan.traces.store import DEFAULT_URL, TraceStore
@@ -63,58 +63,52 @@ def exploration_key(spec: Spec, vary: tuple[str, tuple[str, ...]] | None) -> str
     return hashlib.sha1(json.dumps(data, sort_keys=True, default=str).encode()).hexdigest()[:16]
 
 
-def consequences(rows: list[dict[str, Any]], grasps: dict[str, int]) -> dict[str, Any]:
+def consequences(ended: dict[str, int], grasps: dict[str, int]) -> dict[str, Any]:
     """What the grasps did over the runs (a manner's consequences): the runs that ended in each failure
-    type, and (``grasps``, the store's event counts) the grasps that broke an object or let one slip
-    while carried, handled or not."""
-    ended: dict[str, int] = {}
-    for r in rows:
-        if r.get("failure_type"):
-            ended[r["failure_type"]] = ended.get(r["failure_type"], 0) + 1
+    type (``ended``), and (``grasps``, the store's event counts) the grasps that broke an object or let
+    one slip while carried, handled or not."""
     return {"failures": dict(sorted(ended.items(), key=lambda kv: (-kv[1], kv[0]))),
             "broken": grasps.get("broken", 0), "dropped": grasps.get("dropped", 0)}
 
 
 @dataclass
 class Exploration:
-    """An exploration's stored runs and what they show."""
+    """An exploration's stored runs and what they show: the summary from a ``Tally`` made as the runs
+    were read, and the rows themselves read from the store when first asked for (``rows``), so that a
+    summary of 10^5 runs holds none of them."""
 
     key: str
-    rows: list[dict[str, Any]]
+    tally: Tally
     vary: tuple[str, tuple[str, ...]] | None = None
     name: str | None = None
     interrupted: bool = False
     ran: int = 0
     errors: list[str] = field(default_factory=list)
     grasps: dict[str, int] = field(default_factory=dict)   # events "broken" and "dropped": their counts
+    load: Callable[[], list[dict[str, Any]]] | None = None   # reads the rows (None: ``given`` holds them)
+    given: list[dict[str, Any]] | None = None
+
+    @classmethod
+    def of_rows(cls, key: str, rows: list[dict[str, Any]], vary: tuple[str, tuple[str, ...]] | None = None,
+                name: str | None = None) -> Exploration:
+        """An exploration of rows already read (the store's runs rows, in its order)."""
+        return cls(key, tally(rows), vary, name, given=rows)
+
+    @property
+    def rows(self) -> list[dict[str, Any]]:
+        """Every run's row, in the store's order (parameter, value, seed), read once when first asked for."""
+        if self.given is None:
+            self.given = self.load() if self.load is not None else []
+        return self.given
 
     def summary(self) -> dict[str, Any]:
         """``{"runs", "succeeded", "scene_goal_reached", "by_pattern", "by_param", "best", ...}`` (the
         ``--json`` output): ``succeeded`` counts the runs that did what was asked (the instruction's own
         goal where it has one, ``judged_by`` "request"; else the scene's, "scene")."""
-        if self.vary:
-            by_param, best = stats.by_param(self.rows, self.vary[0])
-            contrasts = stats.contrast_by_param(self.rows, self.vary[0])
-        else:
-            by_param, best, contrasts = [], None, []
-        natural = self.natural_rows()
-        return {
-            "exploration": self.key,
-            "name": self.name,
-            "runs": len(self.rows),
-            "succeeded": sum(1 for r in self.rows if stats.asked(r)),
-            "scene_goal_reached": sum(1 for r in self.rows if r.get("goal_reached")),
-            "judged_by": "request" if any(r.get("request_met") is not None for r in self.rows) else "scene",
-            "errors": sum(1 for r in self.rows if r.get("status") == RunStatus.ERROR),
-            "timeouts": sum(1 for r in self.rows if r.get("status") == RunStatus.TIMEOUT),
-            "by_pattern": stats.by_pattern(natural),
-            "by_param": by_param,
-            "best": best,
-            "contrast": stats.contrast(natural),
-            "contrast_by_param": contrasts,
-            "consequences": consequences(self.rows, self.grasps),
-            "interrupted": self.interrupted,
-        }
+        figures = self.tally.summary(self.vary, self.natural_value)
+        return {"exploration": self.key, "name": self.name, **figures,
+                "consequences": consequences(self.tally.ended, self.grasps),
+                "interrupted": self.interrupted}
 
     @property
     def natural_value(self) -> str | None:
@@ -162,7 +156,7 @@ def explore(spec: Spec, runs: int, *, seed: int = 0, vary: tuple[str, tuple[str,
                                 keep_trees is not None)
         done = store.done(key) if resume else set()
         todo = [j for j in jobs_for(runs, seed, vary) if (j.param, j.value, j.seed) not in done]
-        exploration = Exploration(key, [], vary, name)
+        exploration = Exploration(key, Tally(), vary, name)
         total = len(todo)
         count = 0
 
@@ -196,7 +190,10 @@ def explore(spec: Spec, runs: int, *, seed: int = 0, vary: tuple[str, tuple[str,
         except KeyboardInterrupt:
             exploration.interrupted = True
         exploration.ran = count
-        exploration.rows = store.rows(key)
+        exploration.tally = tally(store.iter_summary_rows(key))
+        exploration.load = _rows_of(db, key)
+        if _in_memory(db):   # the store goes with its connection: read the rows while it is open
+            exploration.given = store.rows(key)
         exploration.grasps = store.event_counts(key, ("broken", "dropped"))
     finally:
         store.close()
@@ -228,6 +225,21 @@ class ExploreOptions:
                        executor=self.executor, ray_address=self.ray_address, db=self.db, name=self.name,
                        resume=self.resume, overwrite=self.overwrite, limits=self.limits,
                        force_workers=self.force_workers, progress=progress, keep_trees=self.keep_trees)
+
+
+def _rows_of(db: str, key: str) -> Callable[[], list[dict[str, Any]]]:
+    """What reads exploration ``key``'s rows from the store at ``db`` when they are asked for."""
+    def load() -> list[dict[str, Any]]:
+        store = TraceStore(db, readonly=True)
+        try:
+            return store.rows(key)
+        finally:
+            store.close()
+    return load
+
+
+def _in_memory(db: str) -> bool:
+    return db.startswith("sqlite") and (db.rstrip("/") in ("sqlite:", "sqlite") or ":memory:" in db)
 
 
 def check_workers(workers: int, executor: Executor | str = Executor.LOCAL, force: bool = False) -> None:

@@ -54,7 +54,7 @@ def report_data(store: TraceStore, key: str, spread: int = SPREAD) -> dict[str, 
     rows = store.summary_rows(key)
     if not rows:
         raise ReportError(f"exploration {key} has no runs")
-    exploration = Exploration(key, rows, vary)
+    exploration = Exploration.of_rows(key, rows, vary)
     summary = exploration.summary()
     chosen = sample_runs(rows, spread)
     ids = [r["id"] for r in chosen]

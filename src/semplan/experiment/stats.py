@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import math
 import statistics
+from collections.abc import Mapping, Sequence
 from typing import Any
 
 # The paper's Table 1 (section 4.2, 340 runs): pattern -> (avg, stdev, min, max, count)
@@ -19,7 +20,7 @@ def asked(row: dict[str, Any]) -> bool:
     return bool(row.get("goal_reached") if met is None else met)
 
 
-def summary(distances: list[float]) -> dict[str, Any]:
+def summary(distances: Sequence[float]) -> dict[str, Any]:
     """Count, mean, sample standard deviation, min and max (None where undefined)."""
     n = len(distances)
     return {
@@ -38,11 +39,16 @@ def by_pattern(rows: list[dict[str, Any]]) -> list[dict[str, Any]]:
     for r in rows:
         if asked(r) and r.get("distance") is not None:
             groups.setdefault(r.get("pattern") or "-", []).append(r["distance"])
+    return pattern_table(groups)
+
+
+def pattern_table(groups: Mapping[str, Sequence[float]]) -> list[dict[str, Any]]:
+    """``by_pattern`` from the distances already grouped by pattern."""
     table = [{"pattern": p, **summary(d)} for p, d in groups.items()]
     return sorted(table, key=lambda t: (-t["count"], t["pattern"]))
 
 
-def welch(a: list[float], b: list[float]) -> dict[str, float | None]:
+def welch(a: Sequence[float], b: Sequence[float]) -> dict[str, float | None]:
     """Welch's t-test (unequal variances) of a against b: t and the two-sided p-value."""
     if len(a) < 2 or len(b) < 2:
         return {"t": None, "p": None}
@@ -62,11 +68,16 @@ def by_param(rows: list[dict[str, Any]], param: str) -> tuple[list[dict[str, Any
     for r in rows:
         if r.get("param") == param:
             values.setdefault(r["value"], []).append(r)
+    return param_table(param, {v: (len(rs), [r["distance"] for r in rs if asked(r)]) for v, rs in values.items()})
+
+
+def param_table(param: str, values: Mapping[str, tuple[int, Sequence[float]]]
+                ) -> tuple[list[dict[str, Any]], dict[str, Any] | None]:
+    """``by_param`` from each value's number of runs and the distances of those that did what was asked."""
     table = []
-    for value, rs in values.items():
-        ok = [r["distance"] for r in rs if asked(r)]
-        table.append({"param": param, "value": _number(value), "runs": len(rs), "succeeded": len(ok),
-                      "success_rate": len(ok) / len(rs) if rs else 0.0, **summary(ok), "_d": ok})
+    for value, (n, ok) in values.items():
+        table.append({"param": param, "value": _number(value), "runs": n, "succeeded": len(ok),
+                      "success_rate": len(ok) / n if n else 0.0, **summary(ok), "_d": ok})
     if not table:
         return [], None
     top_rate = max(t["success_rate"] for t in table)
@@ -96,6 +107,11 @@ def contrast(rows: list[dict[str, Any]], a: str = "2+2", b: str = "3+1") -> dict
     did what was asked): both summaries, the difference of means (b - a) and Welch's test."""
     da = [r["distance"] for r in rows if asked(r) and r.get("pattern") == a]
     db = [r["distance"] for r in rows if asked(r) and r.get("pattern") == b]
+    return contrast_of(da, db, a, b)
+
+
+def contrast_of(da: Sequence[float], db: Sequence[float], a: str = "2+2", b: str = "3+1") -> dict[str, Any]:
+    """``contrast`` from the two patterns' distances."""
     sa, sb = summary(da), summary(db)
     diff = sb["mean"] - sa["mean"] if sa["mean"] is not None and sb["mean"] is not None else None
     return {"a": a, "b": b, "a_summary": sa, "b_summary": sb, "difference": diff, "welch": welch(da, db)}
@@ -107,12 +123,17 @@ def contrast_by_param(rows: list[dict[str, Any]], param: str, a: str = "2+2", b:
     for r in rows:
         if r.get("param") == param:
             values.setdefault(r["value"], []).append(r)
-    table = [{"value": _number(v), **contrast(rs, a, b)} for v, rs in values.items()]
+    return contrast_table({v: contrast(rs, a, b) for v, rs in values.items()})
+
+
+def contrast_table(contrasts: dict[str, dict[str, Any]]) -> list[dict]:
+    """``contrast_by_param`` from each value's ``contrast``."""
+    table = [{"value": _number(v), **c} for v, c in contrasts.items()]
     return sorted(table, key=lambda t: (isinstance(t["value"], str), t["value"] if not isinstance(t["value"], str)
                                         else 0, str(t["value"])))
 
 
-def compare(a: list[float], b: list[float], confidence: float = 0.95) -> dict[str, Any]:
+def compare(a: Sequence[float], b: Sequence[float], confidence: float = 0.95) -> dict[str, Any]:
     """``a`` against ``b``: both summaries, the difference of means (a - b) with its ``confidence``
     interval (Welch-Satterthwaite degrees of freedom), Welch's t and p, and the effect size as Hedges' g
     (Cohen's d with the small-sample correction); ``None`` where there are too few values."""

@@ -369,11 +369,16 @@ class TraceStore:
     def summary_rows(self, key: str) -> list[dict[str, Any]]:
         """Every run of exploration ``key`` without its long texts (``LONG_COLUMNS``: program, poses,
         messages), in the order of ``rows``: what statistics read."""
+        return list(self.iter_summary_rows(key))
+
+    def iter_summary_rows(self, key: str, batch: int = 5000) -> Iterator[dict[str, Any]]:
+        """The rows of ``summary_rows``, read ``batch`` at a time."""
         have = self._have.get("runs")
         chosen = [c for c in runs.columns if c.name not in LONG_COLUMNS and (have is None or c.name in have)]
         query = select(*chosen).where(runs.c.exploration == key).order_by(runs.c.param, runs.c.value, runs.c.seed)
         with self.engine.connect() as conn:
-            return [dict(r._mapping) for r in conn.execute(query.execution_options(yield_per=5000))]
+            for r in conn.execute(query.execution_options(yield_per=batch)):
+                yield dict(r._mapping)
 
     def handled_counts(self, key: str) -> dict[str, int]:
         """How many failures handlers took in exploration ``key``'s runs, by type: summed from each
