@@ -1,7 +1,8 @@
 # Written blind on 2026-12-24 from the kitchen scene file and the command format only (no code, grammar, lexicon or tests seen).
 # Styles: about twenty imagined speakers (elderly, child, non-native, busy parent, terse engineer, chatty, voice dictation,
 # texting with typos, British, American, Australian, polite, annoyed, explaining, step-by-step, result-only, need-based) plus plain templates.
-# Nobody improving the reader read it before its figure was taken. The 26 commands that another split
+# Nobody improving the reader read it before its figure was taken (it was the held-out split heldout-3.yaml then;
+# since that figure it is a development split). The 26 commands that another split
 # (dev*.yaml, heldout.yaml) also holds, word for word, were taken out.
 commands:
   - say: "No, not that one. The green mug. Pick it up."
