@@ -7,6 +7,8 @@ from __future__ import annotations
 
 import difflib
 import functools
+import itertools
+import re
 from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
@@ -493,6 +495,9 @@ class Lexicon:
             return (" ".join(parts),)   # "red-coloured": its words
         if word in vocabulary:   # a word known only inside phrases ("dining"): not a typo
             return ()
+        stretched = _unstretched(word, vocabulary)
+        if stretched is not None:   # "pleeease", "sooo": a letter held, as in speech
+            return (stretched,)
         options = near_words(word, sorted(t for t in targets if abs(len(t) - len(word)) <= 1))
         if len(word) == 2 and word.isalpha() and not options:   # "th bkue mug": a determiner, a letter left out
             options = tuple(t for t in targets if len(t) == 3 and self.entries.get(t, ("",))[0] == "DET"
@@ -550,6 +555,23 @@ class Lexicon:
         if close:
             return f"unknown word {word!r} — did you mean {' or '.join(repr(c) for c in close)}?"
         return f"unknown word {word!r} (not in the lexicon; add it with --lexicon FILE)"
+
+
+def _unstretched(word: str, vocabulary: frozenset[str]) -> str | None:
+    """The known word a word is with its held letters (a letter said three times or more, "pleeease")
+    said once or twice; the shortest such word that the lexicon knows, else None."""
+    if not re.search(r"(.)\1\1", word):
+        return None
+    runs = [(m.group(1), len(m.group(0))) for m in re.finditer(r"(.)\1*", word)]
+    held = [k for k, (_, n) in enumerate(runs) if n >= 3]
+    if len(held) > 4:
+        return None
+    for lengths in itertools.product((1, 2), repeat=len(held)):
+        counts = {k: n for k, n in zip(held, lengths)}
+        candidate = "".join(c * counts.get(k, n) for k, (c, n) in enumerate(runs))
+        if candidate in vocabulary:
+            return candidate
+    return None
 
 
 PLACE_WORDS = ("PREP", "ON", "PREP_DIR")

@@ -41,7 +41,7 @@ class RobustWords:
     modals: tuple[Phrase, ...]
     questions: dict[Phrase, str]
     closeness: tuple[Phrase, ...]
-    openers: frozenset[str]
+    openers: tuple[Phrase, ...]
     asides: frozenset[str]
     infinitives: tuple[Phrase, ...]
     repeats: tuple[Phrase, ...]
@@ -73,7 +73,7 @@ def robust_words() -> RobustWords:
         modals=_phrases(data.get("modals") or []),
         questions={tuple(str(k).split()): str(v) for k, v in (data.get("questions") or {}).items()},
         closeness=_phrases(data.get("closeness") or []),
-        openers=frozenset(str(w) for w in data.get("openers") or []),
+        openers=_phrases(data.get("openers") or []),
         asides=frozenset(str(w) for w in data.get("asides") or []),
         infinitives=_phrases(data.get("infinitives") or []), repeats=_phrases(data.get("repeats") or []),
         reasons=_phrases(data.get("reasons") or []), sequels=_phrases(data.get("sequels") or []),
@@ -249,10 +249,30 @@ def _asides(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
         if w.text == "," and (not out or out[-1].text in PUNCTUATION):
             continue
         out.append(w)
-    while len(out) > 1 and out[0].text in data.openers and out[1].text == ",":
-        draft.notes.append(f"skipped {out[0].typed!r}")
-        out = out[2:]
-    draft.words = out
+    draft.words, skipped = _openers(out, data)
+    if skipped:
+        draft.notes.append(f"skipped {', '.join(repr(s) for s in skipped)}")
+
+
+SENTENCE_ENDS = (".", "!", "?", ";", ":")
+
+
+def _openers(words: list[Word], data: RobustWords) -> tuple[list[Word], list[str]]:
+    """"Right, so, take ...", "In the end, the cup should be on the tray": words that only open a
+    sentence (the first, or one after a full stop), each set off by a comma, go; the note names them."""
+    out: list[Word] = []
+    skipped: list[str] = []
+    i = 0
+    while i < len(words):
+        if not out or out[-1].text in SENTENCE_ENDS:
+            opener = _match(words, i, data.openers)
+            if opener is not None and i + len(opener) < len(words) - 1 and words[i + len(opener)].text == ",":
+                skipped.append(_said(words[i:i + len(opener)]))
+                i += len(opener) + 1
+                continue
+        out.append(words[i])
+        i += 1
+    return out, skipped
 
 
 def _appositions(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:

@@ -18,7 +18,21 @@ fillers:                   # hedges, discourse markers and politeness the lexico
    it does not matter which one, no matter which, any one will do, any will do, whichever one, whichever you like,
    whichever you want, your choice, your pick, see if you can, see whether you can, check if you can, try and,
    be a star and, be a gem and, be an angel and, be a champ and, be a pal and, i reckon, i believe, i suppose,
-   i feel like, i figure, i would say]
+   i feel like, i figure, i would say,
+   # hedges, intensifiers and swearing: nothing for the plan
+   instead, honestly, seriously, literally, obviously, of course, anyway, anyways, already, at least, at the very least,
+   lol, lmao, haha, hahaha, fr, for real, bro, bruh, dude, damn, darn, dang, bloody, freaking, frickin, flipping,
+   goddamn, friggin, for the second time, for the third time, for the last time, for the hundredth time,
+   for the umpteenth time, for the millionth time, for the fifth time, once again, yet again, one more time,
+   come on, instead of that, rather than that, no pressure, no biggie, if that is cool, if that works,
+   i suppose so, to be honest, tbh, ngl, imo, btw, by the way, just so you know, for the record,
+   # speed: no plan of semplan's goes faster or slower for it
+   fast, really fast, very fast, super fast, nice and fast, nice and quick, quick quick, swiftly, speedily, promptly,
+   pronto, on the double, in a jiffy, in a hurry, in a flash, at speed, hurriedly, rapidly,
+   # which one does not matter: any will do
+   which one is not important, which ones is not important, which ones are not important, which one does not matter,
+   which ones do not matter, which ones does not matter, i do not care which, i do not mind which,
+   i do not care which one, i do not mind which one, whichever you prefer, whichever is easiest]
 tails:                     # words that end a command and add nothing there: "..., would you", "... then"
   [then, would you, will you, could you, can you, ok, okay, alright, thanks, thank you, please, right, yeah,
    if you would, for me, for me please, now, too, as well, and wait, and wait there, and wait here, then wait,
@@ -64,11 +78,21 @@ questions:                 # a question that asks for a thing to be found: read 
   {where is: find, where are: find, where is my: find my, do you see: find, can you see: find,
    could you see: find, can you spot: find, do you know where: find, where did i put: find, where did i leave: find,
    check where: find, see where: find, find out where: find, look where: find, check if: find, see if: find,
-   check whether: find, see whether: find, find out if: find, find out whether: find, tell me where: find}
+   check whether: find, see whether: find, find out if: find, find out whether: find, tell me where: find,
+   whereabouts is: find, whereabouts are: find, whereabouts is my: find my, i cannot find: find, i cannot find my: find my,
+   i can not find: find, we cannot find: find, we cannot find my: find my, i cannot see: find, i cannot see my: find my,
+   have you seen: find, have you seen my: find my, i have lost: find, i have lost my: find my, i lost: find,
+   i lost my: find my, i am looking for: find, i am looking for my: find my, we are looking for: find,
+   any idea where: find, i do not know where: find, i wonder where: find,
+   i am trying to find: find, i am trying to find my: find my, help me find: find, help me find my: find my}
 closeness:                 # "the cup closest to you": a side said after the noun, seen from the robot
   [to you, to the robot, to yourself, from you, to me]
 openers:                   # a sentence's first word set off by a comma that only opens it: "Right, so, take ..."
-  [right, now, so, well, look, see, listen, alright, okay, ok, good, great, fine, then, and, also]
+  [right, now, so, well, look, see, listen, alright, okay, ok, good, great, fine, then, and, also, righto, right-o,
+   rightio, yup, yep, honestly, seriously, anyway, anyways, instead, come on, oh well, oh and, lol, bro, dude, man,
+   in the end, at the end, at the end of the day, in the end then, eventually, ultimately, by the end, when all is done,
+   at the end of it all, once you are finished, once and for all, for now, for the moment, this time, next,
+   first thing, first things first, to be honest, to be clear, just so you know, for the record, for real]
 asides:                    # marks that set off an aside as commas do: "the cup - the red one - ...", "(the one on X)"
   ["-", "(", ")", "[", "]", "--", "\u2013", "\u2014"]
 infinitives:               # "I'd like the red cup to be on the tray", "move it so that it is on the tray": after the

@@ -19,7 +19,8 @@ classes:
     value: put
     members: [put, put down, set down, lay down, sit, stand, leave, drop, drop off, rest, pop, stick, stash,
               store, stow, keep, deposit, dump, throw, toss, load, unload, return, put back, bring back,
-              take back, plonk, plonk down, plop, plop down, chuck, place down, settle]
+              take back, plonk, plonk down, plop, plop down, chuck, place down, settle, plunk, plunk down, bung, lob,
+              pile, heap, set out, put out, lay out, deposit down, park down, dump down, perch, nestle, tuck]
   place-9.1:
     process: affectingspatialaction
     value: place
@@ -27,7 +28,8 @@ classes:
   slide-11.2:                    # moving a thing to another place
     process: affectingspatialaction
     value: move
-    members: [move, transport, relocate, transfer, shift, slide, push, switch, swap, rearrange]
+    members: [move, transport, relocate, transfer, shift, slide, push, switch, swap, rearrange, shove, nudge, budge,
+              drag, pull, tug, scooch, scootch, inch, shunt, jostle, reposition, migrate, redistribute]
   bring-11.3:                    # bringing a thing to a place or a person
     process: affectingspatialaction
     value: bring
@@ -44,7 +46,7 @@ classes:
     process: affectingspatialaction
     value: carry
     places: directional
-    members: [carry, haul, lug, cart, ferry, convey, wheel, tote, shuttle]
+    members: [carry, haul, lug, cart, ferry, convey, wheel, tote, shuttle, schlep, shlep, truck, tow]
   take-11.3:
     process: affectingspatialaction
     value: take
@@ -80,7 +82,9 @@ classes:
               have a look for, take a look for, look out for, keep an eye out for, go find, go look for,
               go and find, peek at, glance at, check out, have a look around for, figure out where, perceive,
               observe, notice, recognise, recognize, watch, view, have a look around, take a look around,
-              look around at, search through]
+              look around at, search through, have a squiz for, have a squiz at, take a squiz at, have a gander for,
+              have a gander at, take a gander at, have a peek for, have a peek at, take a peek at, have a peep at,
+              eyeball, suss out, scout out, scout for, find out, look about for, poke around for, rummage for]
   run-51.3.2:                    # going somewhere (the destination is near what is named)
     process: nonaffectingdirectedmotion
     value: go
@@ -93,7 +97,15 @@ classes:
               position yourself near, position yourself at, get over to, get near, get close to, stand next to,
               stand near, stand by, stand at, stand beside, wait next to, go stand by, go stand next to,
               move yourself to, get yourself to, take yourself to, stand in front of, stand behind, wait in front of,
-              stop in front of, park in front of, go stand in front of, get in front of, go in front of]
+              stop in front of, park in front of, go stand in front of, get in front of, go in front of,
+              run, run to, run over to, hurry, hurry to, hurry over to, rush, rush to, rush over to, dash, dash to,
+              dash over to, scoot, scoot to, scoot over to, nip, nip to, nip over, nip over to, pop over, pop over to,
+              hop, hop over, hop over to, zip over, zip over to, jog, jog over to, stroll,
+              stroll over to, amble, amble over to, saunter, saunter over to, trot, trot over to, trundle, trundle over to,
+              mosey, mosey over to, scurry, scurry over to, scamper, scamper over to, dart, dart over to,
+              glide, glide over to, cruise, cruise over to, shoot over to, make tracks to, swing by, swing over to,
+              duck over to, wander over to, roll over to, drive over to, walk over to, step over to, pull up at,
+              pull up to, pull up next to, swing round to, come round to, go round to]
   return-51.1:                   # going back to where the robot started (near the furniture nearest its start)
     process: nonaffectingdirectedmotion
     value: go
