@@ -406,7 +406,15 @@ class Lexicon:
                     continue
                 options = self._corrections(word, words[i + 1].text if i + 1 < len(words) else "")
                 if not options:
-                    raise SentenceError(self.unknown_words(words, i) + self._also_unknown(words, i), sentence, pos)
+                    why = self.unknown_words(words, i)
+                    guessed = {p for _, p in corrected}
+                    refused = next((t for t in tokens if getattr(t.meaning, "refuse", None) is not None
+                                    and t.position not in guessed), None)
+                    if refused is not None and "only as part of" in why:
+                        # "vacuum around the table": what no plan does is the reason, not a word out of place
+                        raise SentenceError(f"{refused.text!r}: {refused.meaning.refuse}", sentence, refused.position)
+                    raise SentenceError(why + self._also_unknown(words, i, 3 if why.startswith("unknown words") else 1),
+                                        sentence, pos)
                 fixed = options[min((choice or {}).get(pos, 0), len(options) - 1)]
                 notes.append(f"read {words[i].typed!r} as {fixed!r}")
                 if " " not in fixed:
@@ -459,11 +467,12 @@ class Lexicon:
         span = " ".join(w.text for w in words[i:j])
         return f"unknown words {span!r} (not in the lexicon; add them with --lexicon FILE)"
 
-    def _also_unknown(self, words: list[Word], i: int) -> str:
+    def _also_unknown(self, words: list[Word], i: int, named: int = 3) -> str:
         """The other words of the sentence the lexicon lacks, after the first ("... a sponge": the
-        refusal names every thing the scene or the lexicon lacks, not only the first)."""
+        refusal names every thing the scene or the lexicon lacks, not only the first; ``named``: how
+        many words from ``i`` the refusal names already)."""
         vocabulary = self._vocabulary()
-        first = {w.text for w in words[i:i + 3]}
+        first = {w.text for w in words[i:i + named]}
         rest = [w.text for k, w in enumerate(words[i + 1:], i + 1) if w.text not in vocabulary
                 and w.text not in PUNCTUATION and w.text not in first and not w.text.isdigit()
                 and w.text not in self.contractions
@@ -640,6 +649,8 @@ def _self_corrections(tokens: list[Token], facts: SceneFacts | None = None,
             del out[back:]
             if notes is not None and taken:
                 notes.append(f"read {t.text!r} as taking back {' '.join(o.text for o in taken if o.category != 'AND')!r}")
+        elif notes is not None:   # "No, not that one. The green mug. ...": nothing said before it to take back
+            notes.append(f"skipped {t.text!r}: nothing said before it to take back")
         i = j
         said = next((s for s in _noun_phrases(tokens[j:]) if s[0] == 0), None)
         end = j + said[1] if said is not None else j

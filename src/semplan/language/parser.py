@@ -12,6 +12,7 @@ import copy
 import functools
 import itertools
 import os
+import re
 from importlib import resources
 from pathlib import Path
 from typing import Any
@@ -282,7 +283,29 @@ def parse(sentence: str, lexicon: Lexicon | None = None, *, lexicon_file: str | 
             found = _by_roles(sentence, lexicon, max_readings, rewritten)
             if found:
                 return found
-        raise error from None
+        raise _refused_action(sentence, lexicon, rewritten, error) or error from None
+
+
+def _refused_action(sentence: str, lexicon: Lexicon, rewritten: list[Reading],
+                    error: SentenceError) -> SentenceError | None:
+    """Where no reader reads a sentence that asks for an action no plan does ("stack the cups on top of
+    each other", "wash up the mugs after dinner"), that action is the reason to give, not the word the
+    grammar stopped at (an unknown word is named after it)."""
+    if "unknown word" not in error.message and not is_grammar_stop(error) and \
+            "only as part of" not in error.message:
+        return None
+    try:
+        candidates = [lexicon.read(sentence), *rewritten]
+    except SentenceError:
+        candidates = list(rewritten)
+    said = f" {' '.join(re.findall(r'[a-z]+', sentence.lower()))} "
+    for reading in candidates:
+        for t in reading.tokens:
+            why = getattr(t.meaning, "refuse", None)
+            if isinstance(why, str) and f" {t.text} " in said:   # as said, not a misspelling's guess ("bowl")
+                also = f"; {error.message.splitlines()[0]}" if "unknown word" in error.message else ""
+                return SentenceError(f"{t.text!r}: {why}{also}", sentence, t.position)
+    return None
 
 
 def _by_roles(sentence: str, lexicon: Lexicon, max_readings: int, rewritten: list[Reading]) -> list[Semspec]:

@@ -249,7 +249,10 @@ ignored:                   # requests, greetings, hesitations and politeness car
 corrections:               # words that take back what was just said: "the red, no, the blue cup"
   ["no", sorry, i mean, i meant, no wait, wait no, oh wait, or rather, rather, make that, scratch that, oops,
    whoops, correction, no no, no sorry, sorry i mean, i mean to say, not that, er i mean, uh i mean, um i mean, meant,
-   oops meant, sorry meant, hang on, hang on a sec, wait a sec, wait a second, on second thought, on second thoughts]
+   oops meant, sorry meant, hang on, hang on a sec, wait a sec, wait a second, on second thought, on second thoughts,
+   not that one, not this one, not that one please, not the one, not those, not those ones, not these, not these ones,
+   not them, not it, not that cup, not that mug, not this cup, not this mug, the wrong one, wrong one, that is the wrong one,
+   that is not the one, that is not it, that is not the right one, not the right one, nope, nah, no no no, uh uh]
 relatives:                 # a relative clause's start: "the cup that is red" is the red cup
   [that is, which is, that are, which are, who is, that is colored, that is coloured, which is colored,
    which is coloured, that are colored, that are coloured, that looks, that look, which looks]
