@@ -364,6 +364,9 @@ class Lexicon:
         i = 0
         while i < len(words):
             word, pos = words[i].text, words[i].position
+            if word == ":" and tokens and (tokens[-1].category.startswith("VERB_") or tokens[-1].category == "PREP_DIR"):
+                i += 1   # "Navigate: source table", "go to: the dining table": what follows is its object
+                continue
             if word in PUNCTUATION:   # a clause ends: the next command (or phrase) follows
                 if tokens and tokens[-1].category != "AND":
                     tokens.append(Token("AND", word, None, pos))
@@ -434,7 +437,7 @@ class Lexicon:
         carry = self.entries.get("carry", ("", None))
         tokens = _driven(_serial_verbs(_particles(_trailing_phrases(_sides_after(tokens)))),
                          carry[1] if carry[0] == "VERB_MOVE" else None)
-        tokens = _demonstratives(tokens)
+        tokens = _demonstratives(_set_sizes(tokens, notes))
         tokens = _person_pronouns(tokens, self.person_pronouns)
         while tokens and tokens[0].category == "AND":
             tokens.pop(0)  # "first, ...": what the step word left
@@ -564,6 +567,21 @@ class Lexicon:
         if close:
             return f"unknown word {word!r} — did you mean {' or '.join(repr(c) for c in close)}?"
         return f"unknown word {word!r} (not in the lexicon; add it with --lexicon FILE)"
+
+
+def _set_sizes(tokens: list[Token], notes: list[str]) -> list[Token]:
+    """"two of the three cups", "one of the four mugs": the number of the whole said after "of the" is
+    how many the speaker thinks there are, not which ones: the part is taken from all of them (noted)."""
+    out: list[Token] = []
+    for i, t in enumerate(tokens):
+        if t.category == "NUM" and i >= 3 and [x.category for x in tokens[i - 3:i]] == ["NUM", "OF", "DET"] \
+                and tokens[i - 1].meaning == "definite" and i + 1 < len(tokens) \
+                and tokens[i + 1].category in ("NOUN", "COLOUR", "ADJ", "MOD"):
+            notes.append(f"read {' '.join(x.text for x in tokens[i - 3:i + 2])!r} as "
+                         f"{' '.join(x.text for x in (*tokens[i - 3:i], tokens[i + 1]))!r}")
+            continue
+        out.append(t)
+    return out
 
 
 def _unstretched(word: str, vocabulary: frozenset[str]) -> str | None:

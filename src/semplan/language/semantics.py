@@ -323,13 +323,16 @@ def _command(tree: Tree, tokens: list[Token], m: Meaning) -> Semspec:
             pairs.append((K("placement"), placement))
             m.destination = placement.properties[0][1]   # where the robot is once it has put the thing there
         elif inner.data == "source":   # GUM-Space's source: where the thing is taken from
-            relation = Symbol(_tok(inner.children[0], tokens).meaning)   # from X: it is on X
+            said = [_tok(c, tokens) for c in inner.children[:2] if not isinstance(c, Tree)]
+            # from X: it is on X; "from beside X": near it
+            relation = Symbol(said[-1].meaning if said[-1].category in ("PREP", "ON") else said[0].meaning)
             where = _np(inner.children[-1], tokens, m, remember=False)
             _described_part(inner, where, tokens, m)
             pairs.append((K("source"), Designator("a", Symbol("location"), ((relation, where),))))
             pairs = _taken_from(pairs, relation, where, m)
         elif inner.data == "client":
-            pairs.append((K("client"), Semspec([(K("quantity"), _tok(inner.children[1], tokens).meaning)])))
+            count = next(t for t in (_tok(c, tokens) for c in inner.children) if t.category == "NUM")
+            pairs.append((K("client"), Semspec([(K("quantity"), count.meaning)])))
         elif inner.data == "extent":
             pairs, n = _extent(inner, pairs, tokens, m)
             pairs.append((K("extent"), Semspec([(K("quantity"), n)])))

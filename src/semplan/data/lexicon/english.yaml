@@ -14,7 +14,7 @@ generic: [thing, object, item, something, anything]   # nouns that name any mova
 everything: [everything, all of it, all the things, all the stuff, all things, ones]   # every movable thing
 exceptions: [except, except for, but, but not, other than, apart from, besides, excluding, not]   # "all the cups except the red one"
 modifiers:                 # nouns and adjectives before a noun that say nothing semplan can tell apart
-  [coffee, tea, drinking, ceramic, porcelain, plastic, serving, little old]
+  [coffee, tea, drinking, ceramic, porcelain, plastic, serving, little old, service, whole, entire]
 sizes:                     # size adjectives: measured from the models' sizes against others of their type
   {small: small, little: small, tiny: small, smaller: small, smallest: small, big: big, large: big,
    bigger: big, larger: big, biggest: big, largest: big, huge: big}
@@ -40,7 +40,8 @@ parts:                     # parts of places, as location regions of a furniture
    far side: far-side, near side: near-side, left: left, right: right, left side: left, right side: right,
    left-hand side: left, right-hand side: right, surface: whole, top: whole, long side: side, short side: end,
    short end: end, left end: left, right end: right, far corner: corner, near corner: corner, long edge: edge,
-   far edge: edge, near edge: edge, far left: left, far right: right, very end: end, centre part: middle}
+   far edge: edge, near edge: edge, far left: left, far right: right, very end: end, centre part: middle,
+   position: whole, location: whole, exact position: whole, exact location: whole}   # "the position of the cup": the cup
 names: {}                  # phrases naming one thing: [type, scene name]; a scene adds its own names
                            # and aliases ("the dining table") when an instruction is read for it
 determiners:               # word: definite | indefinite | all
@@ -99,6 +100,11 @@ directions:                # where to: only the action's placement (not "the cup
   toward: near
   onto: "on"
   into: in
+  through to: "on"         # "take the tray through to the dining table": to it
+  round to: "on"
+  around to: "on"
+  across to: "on"
+  on to: "on"
 prepositions:              # where: a placement, or where a thing is ("the cup on the tray")
   "on": "on"
   on top of: "on"
@@ -245,7 +251,7 @@ ignored:                   # requests, greetings, hesitations and politeness car
    ok thx, for a sec, for a bit, for a minute, for a while, what is up, whats up, sup, any two will do, any one will do,
    any of them will do, either will do, either one will do, in one go, in one trip, all in one go, hang on, hold on a sec,
    anywhere, somewhere, around here, in the kitchen somewhere, only, just the one, itself, themselves, by itself,
-   by themselves, on its own, on their own, all by itself]
+   by themselves, on its own, on their own, all by itself, out]   # "set two mugs out on the table"
 corrections:               # words that take back what was just said: "the red, no, the blue cup"
   ["no", sorry, i mean, i meant, no wait, wait no, oh wait, or rather, rather, make that, scratch that, oops,
    whoops, correction, no no, no sorry, sorry i mean, i mean to say, not that, er i mean, uh i mean, um i mean, meant,
