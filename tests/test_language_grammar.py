@@ -7,7 +7,7 @@ import math
 import pytest
 
 from semplan.language import SentenceError, parse
-from semplan.lisp import to_string
+from semplan.lisp import Symbol, to_string
 from semplan.pipeline import choose
 from semplan.pipeline.settings import RunSettings
 from semplan.pipeline.single import project
@@ -235,8 +235,12 @@ def test_setting_a_table_as_people_say_it(sentence, plain):
 
 
 def test_a_thing_at_each_place_is_not_read_as_one_thing():
-    with pytest.raises(SentenceError):
-        parse("put a mug at every place on the dining table", scene="kitchen")
+    # one thing at each place of a table is the table set (one at each place), never one mug; the note says so
+    readings = parse("put a mug at every place on the dining table", scene="kitchen")
+    assert readings[0].get("dispositivematerialaction") == Symbol("set")
+    assert "setting" in str(readings[0].get("note"))
+    with pytest.raises(SentenceError):   # one named thing cannot be at each place
+        parse("put the red mug at every place on the dining table", scene="kitchen")
 
 
 def test_setting_a_table_with_the_tray_still_uses_the_tray():

@@ -431,7 +431,9 @@ class Lexicon:
         tokens = _appositives(_relatives(_dislocations(_said_where(_left_alone(_nearest_to(_repeats(_self_corrections(tokens, self.facts, notes))), notes)))))
         put = self.entries.get("put", ("", None))
         put_sense = put[1] if put[0] == "VERB_MOVE" else None
-        tokens = _telegraphic(_uses(_verb_gaps(_late_exceptions(_perfects(_settings(_wished_done(tokens), put_sense, self.furniture))))),
+        set_entry = self.entries.get("set", ("", None))
+        set_sense = set_entry[1] if set_entry[0] == "VERB_SET" else None
+        tokens = _telegraphic(_uses(_verb_gaps(_late_exceptions(_perfects(_settings(_wished_done(tokens), put_sense, self.furniture, set_sense, notes))))),
                               self.furniture, put_sense)
         tokens = _regions(_there_then_place(tokens), self.furniture)
         carry = self.entries.get("carry", ("", None))
@@ -1113,12 +1115,14 @@ def _wished_done(tokens: list[Token]) -> list[Token]:
     return out
 
 
-def _settings(tokens: list[Token], put: Any, furniture: frozenset[str]) -> list[Token]:
+def _settings(tokens: list[Token], put: Any, furniture: frozenset[str], set_sense: Any = None,
+              notes: list[str] | None = None) -> list[Token]:
     """Setting a table said as people say it: "set two places (at the dining table)" is setting it for
     two; "set the table with the red and blue cups" puts those cups on it (each on its place there);
     "make the dining table ready for four" sets it; "to one of the places on the dining table", "at
     each place on it" is on the table."""
     out = list(tokens)
+    notes = notes if notes is not None else []
     i = 0
     while i < len(out):
         t = out[i]
@@ -1157,12 +1161,37 @@ def _settings(tokens: list[Token], put: Any, furniture: frozenset[str]) -> list[
                     out[i:things_end] = [Token("VERB_MOVE", "put", put, t.position), *things,
                                          Token("ON", "on", "on", out[w].position), *out[i + 1:stop]]
                     continue
-        if t.category in PLACE_WORDS:   # "to one of the places on the dining table": on it
+        if t.category in PLACE_WORDS or t.category == "FOR":   # "to one of the places on the dining table": on it
             k = i + 1
-            while k < len(out) and out[k].category in ("NUM", "OF", "DET"):
+            while k < len(out) and (out[k].category in ("NUM", "OF", "DET") or _ordinal(out[k])):
                 k += 1
-            one = all(o.category in ("NUM", "OF", "DET") and (o.category != "DET" or o.meaning in ("indefinite", "definite"))
+            one = all(o.category in ("NUM", "OF", "DET") and (o.category != "DET" or o.meaning in ("indefinite", "definite")
+                                                               or _possessive(o)) or _ordinal(o)
                       for o in out[i + 1:k])   # "one of the places", "a place": not "each place" (a thing for each)
+            each = k > i + 1 and any(o.category == "DET" and o.meaning == "all" for o in out[i + 1:k])
+            if each and k < len(out) and _is_places(out[k]) and set_sense is not None:
+                table = _each_place_table(out, i, k)
+                if table is not None:   # "put a cup at each place on the dining table": setting it
+                    start, stop, what = table
+                    notes.append(f"read {' '.join(o.text for o in out[start:stop])!r} as setting {what!r}")
+                    out[start:stop] = [Token("VERB_SET", "set", set_sense, out[start].position),
+                                       *_table_tokens(out, i, k, stop)]
+                    i = start + 1
+                    continue
+            if t.category == "FOR":
+                i += 1
+                continue
+            if one and k < len(out) and k > i + 1 and _is_places(out[k]) and (k + 1 == len(out) or (
+                    out[k + 1].category == "AND" and any(o.category in PLACE_WORDS for o in out[:i]))):
+                # "..., at their places.", "set it at one of the places": of the place named before
+                notes.append(f"read {' '.join(o.text for o in out[i:k + 1])!r} as on the place named before")
+                del out[i:k + 1]
+                if i < len(out) and i > 0 and out[i - 1].category == "AND" and out[i - 1].text in PUNCTUATION:
+                    del out[i - 1]
+                continue
+            if any(_ordinal(o) for o in out[i + 1:k]) and k < len(out) and _is_places(out[k]):
+                notes.append(f"read {' '.join(o.text for o in out[i + 1:k + 1])!r} as any place: places are not "
+                             f"told apart by their order")
             if one and k < len(out) and k > i + 1 and _is_places(out[k]) and k + 1 < len(out) and \
                     out[k + 1].category in PLACE_WORDS:
                 out[i + 1:k + 2] = []
@@ -1174,6 +1203,45 @@ def _settings(tokens: list[Token], put: Any, furniture: frozenset[str]) -> list[
                 continue
         i += 1
     return out
+
+
+def _ordinal(t: Token) -> bool:
+    return t.category == "ADJ" and isinstance(t.meaning, tuple) and t.meaning[0] == "ordinal"
+
+
+def _possessive(t: Token) -> bool:
+    return isinstance(t.meaning, tuple) and t.meaning[0] == "possessive"
+
+
+def _each_place_table(out: list[Token], i: int, k: int) -> tuple[int, int, str] | None:
+    """"put a cup at each place on the dining table", "I need a mug on the table for each of the
+    places": one thing at each place of a table is the table set. The command's span (from its verb or
+    wish to the places' end, its place after them) and the table's words; None where the thing is not one
+    thing said with "a" or "one", or the verb is not one of putting."""
+    start = next((j for j in range(i - 1, -1, -1) if out[j].category in ("VERB_MOVE", "WANT", "AND")), None)
+    if start is None or out[start].category == "AND":
+        return None
+    things = [o for o in out[start + 1:i] if o.category not in PLACE_WORDS]
+    one = bool(things) and things[0].category in ("DET", "NUM") and (
+        things[0].meaning == "indefinite" or things[0].meaning == 1)
+    if not one or not any(o.category == "NOUN" and not o.meaning[1] for o in things):
+        return None
+    stop = k + 1
+    if stop < len(out) and out[stop].category in PLACE_WORDS:
+        stop = _np_end(out, stop + 1)
+    words = _table_tokens(out, i, k, stop)
+    return start, stop, " ".join(o.text for o in words)
+
+
+def _table_tokens(out: list[Token], i: int, k: int, stop: int) -> list[Token]:
+    """The table whose places are meant: the one named after "places", else the place said before them
+    in the command, else the table."""
+    if stop > k + 1:
+        return out[k + 2:stop]
+    before = next((j for j in range(i - 1, -1, -1) if out[j].category in PLACE_WORDS), None)
+    if before is not None and _np_end(out, before + 1) > before + 1:
+        return out[before + 1:_np_end(out, before + 1)]
+    return [Token("DET", "the", "definite", out[k].position), Token("NOUN", "table", ("table", False), out[k].position)]
 
 
 def _left_alone(tokens: list[Token], notes: list[str]) -> list[Token]:
