@@ -4,7 +4,7 @@ import subprocess
 import sys
 from pathlib import Path
 
-from semplan.bench.store import TARGETS, bench_store, flatness
+from semplan.bench.store import TARGETS, bench_store, flatness, profile
 from semplan.traces.questions import QUESTIONS
 
 BENCHMARKS = Path(__file__).parent.parent / "benchmarks"
@@ -29,6 +29,12 @@ def test_flatness_compares_the_peaks_of_the_two_halves():
     assert flatness(samples, "rss") == {"first_half_kb": 120, "second_half_kb": 130,
                                         "ratio": 130 / 120}
     assert flatness(samples[:2], "rss")["ratio"] is None
+
+
+def test_profile_keeps_each_tenths_peak_and_the_end_apart():
+    samples = [{"done": d, "rss": kb} for d, kb in ((0, 90), (1, 100), (5, 120), (9, 110), (10, 300), (10, 310))]
+    assert profile(samples, "rss", 10) == [90, 100, None, None, None, 120, None, None, None, 110, 310]
+    assert profile([{"done": 3, "rss": None}], "rss", 10) == [None] * 11
 
 
 def test_the_store_benchmark_refuses_a_bad_count():

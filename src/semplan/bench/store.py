@@ -95,6 +95,18 @@ def flatness(samples: list[dict[str, Any]], key: str) -> dict[str, Any]:
     return {"first_half_kb": first, "second_half_kb": second, "ratio": ratio}
 
 
+def profile(samples: list[dict[str, Any]], key: str, runs: int, parts: int = 10) -> list[int | None]:
+    """The peak of ``key`` in each tenth (``parts``) of the runs, and last the peak once every run was done
+    (the summary at the end): what shows whether memory grows with the runs or once at the end."""
+    peaks: list[int | None] = [None] * (parts + 1)
+    for s in samples:
+        if s.get(key) is None:
+            continue
+        i = parts if s["done"] >= runs else min(parts - 1, s["done"] * parts // max(runs, 1))
+        peaks[i] = max(peaks[i] or 0, s[key])
+    return peaks
+
+
 def bench_store(runs: int, folder: Path, workers: int = 2, report: bool = True,
                 export: bool = True, progress: Callable[[str], None] | None = None) -> dict[str, Any]:
     """Explore ``runs`` seeds of the tray semspec on ``workers`` processes into a new SQLite store in
@@ -120,6 +132,8 @@ def bench_store(runs: int, folder: Path, workers: int = 2, report: bool = True,
         "store_bytes": size, "bytes_per_run": size / runs,
         "memory": {"parent": flatness(memory.samples, "parent_kb"),
                    "workers": flatness(memory.samples, "worker_max_kb"),
+                   "parent_by_tenth_kb": profile(memory.samples, "parent_kb", runs),
+                   "workers_by_tenth_kb": profile(memory.samples, "worker_max_kb", runs),
                    "samples": len(memory.samples)},
     }
     store = TraceStore(db, readonly=True)
