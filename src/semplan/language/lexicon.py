@@ -439,7 +439,7 @@ class Lexicon:
         carry = self.entries.get("carry", ("", None))
         tokens = _driven(_serial_verbs(_particles(_trailing_phrases(_sides_after(tokens)))),
                          carry[1] if carry[0] == "VERB_MOVE" else None)
-        tokens = _demonstratives(_set_sizes(tokens, notes))
+        tokens = _demonstratives(_others(_set_sizes(tokens, notes), notes))
         tokens = _person_pronouns(tokens, self.person_pronouns)
         while tokens and tokens[0].category == "AND":
             tokens.pop(0)  # "first, ...": what the step word left
@@ -1283,6 +1283,62 @@ def _left_alone(tokens: list[Token], notes: list[str]) -> list[Token]:
             continue
         out.append(t)
         i += 1
+    return out
+
+
+def _others(tokens: list[Token], notes: list[str]) -> list[Token]:
+    """"bring the rest of the cups", "put the other two on the tray", "the others go to the dining
+    table": the things not named before, as things to act on, are all of their type except those the
+    sentence named before it by colour or name ("all the cups except the red cup"; ``_except`` tells which
+    they are in the scene). Where nothing was named so, the words stay as they are (and are refused)."""
+    out = list(tokens)
+    i = 0
+    while i < len(out):
+        t = out[i]
+        if t.category != "OTHERS" or (i and out[i - 1].category in ("EXCEPT", "OTHERS")):
+            i += 1
+            continue
+        k = i + 1
+        if k < len(out) and out[k].category == "OF" and k + 1 < len(out) and out[k + 1].category == "DET":
+            k += 2   # "the rest of the cups"
+        number = out[k] if k < len(out) and out[k].category == "NUM" else None
+        k += number is not None
+        noun = out[k] if k < len(out) and out[k].category == "NOUN" and _kind(out[k]) is not None else None
+        if noun is None and number is not None and number.text == "one" and k > i + 1:
+            noun = None   # "the other one": its noun is the one named before
+        k += noun is not None
+        if k < len(out) and out[k].category in ("NOUN", "COLOUR", "ADJ", "NAME"):
+            i += 1
+            continue   # "the other red cups": not a phrase this reads
+        named = [(a, b) for a, b in _noun_phrases(out[:i])
+                 if any(o.category in ("COLOUR", "NAME") for o in out[a:b])]
+        kind = _kind(noun) if noun is not None else next(
+            (_kind(o) for a, b in reversed(named) for o in out[a:b] if o.category == "NOUN" and _kind(o) is not None), None)
+        if kind is None:
+            i += 1
+            continue
+        head = noun or next(o for a, b in reversed(named) for o in out[a:b] if o.category == "NOUN" and _kind(o) == kind)
+        plural = Token("NOUN", head.text, (kind, number is None or number.meaning != 1), head.position)
+        buts: list[Token] = []
+        for a, b in named:
+            if all(_kind(o) in (None, kind) for o in out[a:b] if o.category == "NOUN"):
+                phrase = [head if o.category == "NUM" and o.text == "one" and o is out[b - 1] else o for o in out[a:b]]
+                if not any(o.category == "NOUN" for o in phrase):
+                    phrase.append(Token("NOUN", head.text, (kind, False), head.position))
+                buts += [*([Token("AND", "and", None, t.position)] if buts else []), *phrase]
+        if not buts:
+            i += 1
+            continue
+        if number is None and t.text.endswith(" one"):   # "the other one": one of them
+            number = Token("NUM", "one", 1, t.position)
+            plural = Token("NOUN", head.text, (kind, False), head.position)
+        whole = [Token("DET", "all the", "all", t.position)] if number is None else \
+            [Token("DET", "the", "definite", t.position), number]
+        rewritten = [*whole, plural, Token("EXCEPT", "except", None, t.position), *buts]
+        notes.append(f"read {' '.join(o.text for o in out[i:k])!r} as "
+                     f"{' '.join(o.text for o in rewritten)!r}")
+        out[i:k] = rewritten
+        i += len(rewritten)
     return out
 
 

@@ -122,6 +122,9 @@ def parse_trees(tokens: list[Token], sentence: str, limit: int = 4 * DEFAULT_LIM
     return _trees(tokens, 0, len(tokens), sentence, limit)
 
 
+NP_TOKENS = ("DET", "NUM", "OF", "COLOUR", "ADJ", "MOD", "NOUN", "NAME", "PRON")
+
+
 def clauses(tokens: list[Token]) -> list[tuple[int, int]]:
     """Where the commands of a sentence begin and end (token index ranges, a joining "and" left out):
     a new command begins at a verb or a "when"-word that follows a command's words (not at the verb of
@@ -133,6 +136,12 @@ def clauses(tokens: list[Token]) -> list[tuple[int, int]]:
         begins = t.category.startswith("VERB_") or t.category == "TIME"
         if begins and i > start and has_verb:
             end = i
+            said = end
+            while said > start and tokens[said - 1].category in (*NP_TOKENS, "EXCEPT", "AND") and \
+                    tokens[said - 1].category != "AND":
+                said -= 1
+            if t.category == "VERB_GO" and said < end and said > start and tokens[said - 1].category == "AND":
+                end = said   # "... . the others go to the dining table": a declarative's thing goes with its verb
             while end > start and tokens[end - 1].category == "AND":
                 end -= 1
             lead = end > start and tokens[end - 1].category == "MANNER" and end - 1 > start and \

@@ -666,6 +666,10 @@ def _except(whole: Any, buts: list[Any], m: Meaning) -> Any:
     kept = [t for t in everything if t.name not in left_out]
     if not kept:
         raise SentenceError("nothing is left once the exception is taken out", m.sentence)
+    count = _prop(whole, "quantity")
+    if isinstance(count, int) and count != len(kept):   # "the other two" where three are left
+        raise SentenceError(f"{len(kept)} {kind_name or 'thing'}s are left once the exception is taken out, "
+                            f"not {count}: name the ones meant", m.sentence)
     named = tuple(Designator("an", Symbol("object"), ((Symbol("type"), Symbol(t.type)), (Symbol("name"), Symbol(t.name))))
                   for t in kept)
     out = named[0] if len(named) == 1 else named
