@@ -1310,8 +1310,8 @@ def _others(tokens: list[Token], notes: list[str]) -> list[Token]:
         if k < len(out) and out[k].category in ("NOUN", "COLOUR", "ADJ", "NAME"):
             i += 1
             continue   # "the other red cups": not a phrase this reads
-        named = [(a, b) for a, b in _noun_phrases(out[:i])
-                 if any(o.category in ("COLOUR", "NAME") for o in out[a:b])]
+        named = sorted([(a, b) for a, b in _noun_phrases(out[:i])
+                        if any(o.category in ("COLOUR", "NAME") for o in out[a:b])] + _colours_alone(out[:i]))
         kind = _kind(noun) if noun is not None else next(
             (_kind(o) for a, b in reversed(named) for o in out[a:b] if o.category == "NOUN" and _kind(o) is not None), None)
         if kind is None:
@@ -1339,6 +1339,18 @@ def _others(tokens: list[Token], notes: list[str]) -> list[Token]:
                      f"{' '.join(o.text for o in rewritten)!r}")
         out[i:k] = rewritten
         i += len(rewritten)
+    return out
+
+
+def _colours_alone(tokens: list[Token]) -> list[tuple[int, int]]:
+    """The spans of "the red" in "the red and the blue cup": a colour whose noun is the next phrase's."""
+    out = []
+    for a, t in enumerate(tokens):
+        b = a + 1
+        while b < len(tokens) and tokens[b].category == "COLOUR":
+            b += 1
+        if t.category == "DET" and b > a + 1 and b < len(tokens) and tokens[b].category == "AND":
+            out.append((a, b))
     return out
 
 

@@ -292,7 +292,8 @@ def parse(sentence: str, lexicon: Lexicon | None = None, *, lexicon_file: str | 
             found = _by_roles(sentence, lexicon, max_readings, rewritten)
             if found:
                 return found
-        raise _refused_action(sentence, lexicon, rewritten, error) or error from None
+        raise _refused_action(sentence, lexicon, rewritten, error) or _lacking_colour(sentence, lexicon, rewritten, error) \
+            or error from None
 
 
 def _refused_action(sentence: str, lexicon: Lexicon, rewritten: list[Reading],
@@ -314,6 +315,24 @@ def _refused_action(sentence: str, lexicon: Lexicon, rewritten: list[Reading],
             if isinstance(why, str) and f" {t.text} " in said:   # as said, not a misspelling's guess ("bowl")
                 also = f"; {error.message.splitlines()[0]}" if "unknown word" in error.message else ""
                 return SentenceError(f"{t.text!r}: {why}{also}", sentence, t.position)
+    return None
+
+
+def _lacking_colour(sentence: str, lexicon: Lexicon, rewritten: list[Reading],
+                    error: SentenceError) -> SentenceError | None:
+    """A sentence no reader reads that names a colour nothing in the scene has ("No! The orange mug, I
+    said. Move the orange one."): that the scene lacks it is said with why the sentence was not read."""
+    if lexicon.facts is None or "unknown word" in error.message:
+        return None
+    try:
+        tokens = lexicon.read(sentence).tokens
+    except SentenceError:
+        tokens = [t for r in rewritten for t in r.tokens]
+    said = f" {' '.join(re.findall(r'[a-z]+', sentence.lower()))} "
+    for t in tokens:
+        if t.category == "COLOUR" and f" {t.text} " in said and not lexicon.facts.candidates(None, t.meaning):
+            return SentenceError(f"the scene has nothing {t.meaning}; and {error.message.splitlines()[0]}",
+                                 sentence, t.position)
     return None
 
 
