@@ -1090,7 +1090,8 @@ LEAVING = ("leave", "keep", "leaving", "keeping", "leaves", "keeps", "left", "ke
 
 def _is_places(t: Token) -> bool:
     """"places", "settings": the places a table is set with (the scene's goal places)."""
-    return t.category == "PLACES" or (t.category == "VERB_MOVE" and t.text in ("place", "places"))
+    return t.category == "PLACES" or (t.category == "VERB_MOVE" and t.text in ("place", "places")) or (
+        t.category == "VERB_SET" and t.text == "setting")   # "at the first setting": the noun
 
 
 def _np_end(tokens: list[Token], i: int) -> int:

@@ -272,4 +272,4 @@ stays:                     # staying as it is: "leave the tray where it is", "th
    as they are, alone, in place, stay, stays, remain, remains, stay put, stays put,
    untouched, as is]
 settings:                  # the places a table is set with: "set two places", "one of the settings on the table"
-  [settings, place settings, place setting, spots, seats, covers, table settings, table setting, setting]
+  [settings, place settings, place setting, spots, seats, covers, table settings, table setting]
