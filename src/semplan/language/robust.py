@@ -49,6 +49,7 @@ class RobustWords:
     sequels: tuple[Phrase, ...]
     markers: tuple[Phrase, ...]
     subjects: tuple[Phrase, ...]
+    evaluations: dict[str, tuple[Phrase, ...]]
 
 
 def _phrases(items: Sequence[object]) -> tuple[Phrase, ...]:
@@ -77,7 +78,8 @@ def robust_words() -> RobustWords:
         asides=frozenset(str(w) for w in data.get("asides") or []),
         infinitives=_phrases(data.get("infinitives") or []), repeats=_phrases(data.get("repeats") or []),
         reasons=_phrases(data.get("reasons") or []), sequels=_phrases(data.get("sequels") or []),
-        markers=_phrases(data.get("markers") or []), subjects=_phrases(data.get("subjects") or []))
+        markers=_phrases(data.get("markers") or []), subjects=_phrases(data.get("subjects") or []),
+        evaluations={str(k): _phrases(v or []) for k, v in (data.get("evaluations") or {}).items()})
 
 
 @dataclass
@@ -129,7 +131,7 @@ def rewrite(words: list[Word], lexicon: Lexicon, data: RobustWords) -> Draft:
     synonyms and texting digits, clefts, corrections said after their phrase, fillers and tails,
     conditions of politeness, request frames before the action verb, auxiliaries and particles."""
     draft = Draft(list(words), [])
-    for step in (_asides, _markers, _synonyms, _sequels, _reasons, _context, _remarks, _questions, _closeness, _floating, _clefts, _corrections, _fillers, _conditions,
+    for step in (_asides, _markers, _synonyms, _sequels, _reasons, _context, _evaluations, _remarks, _questions, _closeness, _floating, _clefts, _corrections, _fillers, _conditions,
                  _appositions, _frames, _passives, _modals, _infinitives, _commas, _pauses, _inner_words,
                  _auxiliaries, _repeats):
         step(draft, lexicon, data)
@@ -220,6 +222,45 @@ def _context(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
         if rest < len(words) and words[rest].text == "so":   # ", so please bring ...": the context's "so"
             rest += 1
         draft.words = words[:start] + words[rest:]
+        return
+
+
+ASKING = ("GOES", "WANT", "HAS", "ENSURE")   # words of a clause that asks for a thing to be done or to hold
+EVALUATED = (None, "IGNORED", "ADJ", "MOD")   # what the word a remark says of a thing may be: not a thing, verb or place
+
+
+def _evaluations(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """"..., it looks so nice there", "it's not hard", "that would be lovely": a clause that only says
+    how a thing seems (a pronoun, a verb of being or seeming, degree words, one word of judgement) asks
+    for nothing; it goes, and the note says so. It never holds a thing, colour, verb or place of the
+    lexicon's, and another clause of the sentence has the verb that asks."""
+    words = draft.words
+    parts = data.evaluations
+    for start in _clause_starts(words, lexicon):
+        subject = _match(words, start, parts.get("subjects", ()))
+        if subject is None:
+            continue
+        k = start + len(subject)
+        verb = _match(words, k, parts.get("verbs", ()))
+        if verb is None:
+            continue
+        k += len(verb)
+        while (degree := _match(words, k, parts.get("degrees", ()))) is not None:
+            k += len(degree)
+        if k >= len(words) or words[k].text in PUNCTUATION or _entry(lexicon, words, k)[1] not in EVALUATED \
+                or _entry(lexicon, words, k)[0] > 1:
+            continue
+        k += 1
+        while (after := _match(words, k, parts.get("after", ()))) is not None:
+            k += len(after)
+        if k < len(words) and words[k].text not in PUNCTUATION:
+            continue
+        lo, hi = (start - 1, k) if start and words[start - 1].text in PUNCTUATION else (start, k + (k < len(words)))
+        if not any(_is_verb(lexicon, words, j) or _entry(lexicon, words, j)[1] in ASKING
+                   for j in (*range(0, lo), *range(hi, len(words)))):
+            continue   # the rest of the sentence asks for something
+        draft.notes.append(f"skipped {_said(words[start:k])!r}, a remark that asks for nothing")
+        draft.words = words[:lo] + words[hi:]
         return
 
 

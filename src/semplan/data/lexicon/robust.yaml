@@ -119,3 +119,12 @@ markers:                   # a list's markers before a step: "Step one, pick up 
    chore, your mission, mission, the plan, plan, your orders, orders, request, the request]
 subjects:                  # a clause that begins so and asks for nothing states a context: "We're having guests soon, ..."
   [i, we, you, it, they, he, she, there, everyone, everybody, someone, dinner, lunch, breakfast, the food]
+evaluations:               # "..., it looks so nice there", "it's not hard": a remark on how a thing seems asks for nothing
+  subjects: [it, that, this, they, these, those, it all, everything, the whole thing]
+  verbs: [is, are, was, were, looks, look, looked, seems, seem, seemed, feels, feel, would be, will be, would look,
+          will look, is going to be, is going to look, should be, should look, would seem, sounds, would sound, gets, is getting]
+  degrees: [so, very, really, too, not, much, more, a lot, kind of, sort of, pretty, quite, rather, super, a bit,
+            a little, just, all, nice and, not that, not very, not too, way, totally, absolutely, soooo, a lot more, much more,
+            more, less, even, still, actually, honestly, definitely, gonna be, going to be]
+  after: [there, here, now, then, too, as well, enough, today, like that, that way, with it, with them, to me,
+          for me, for us, you know, right, innit, though, anyway]
