@@ -439,7 +439,7 @@ class Lexicon:
         carry = self.entries.get("carry", ("", None))
         tokens = _driven(_serial_verbs(_particles(_trailing_phrases(_sides_after(tokens)))),
                          carry[1] if carry[0] == "VERB_MOVE" else None)
-        tokens = _demonstratives(_others(_set_sizes(tokens, notes), notes))
+        tokens = _demonstratives(_looked_at(_others(_set_sizes(tokens, notes), notes), notes))
         tokens = _person_pronouns(tokens, self.person_pronouns)
         while tokens and tokens[0].category == "AND":
             tokens.pop(0)  # "first, ...": what the step word left
@@ -1340,6 +1340,20 @@ def _others(tokens: list[Token], notes: list[str]) -> list[Token]:
                      f"{' '.join(o.text for o in rewritten)!r}")
         out[i:k] = rewritten
         i += len(rewritten)
+    return out
+
+
+def _looked_at(tokens: list[Token], notes: list[str]) -> list[Token]:
+    """"the green cup is on the kitchen table, can you check", "is the cup still there? have a look": a
+    verb of looking with nothing after it, at a clause's end, looks at the thing named last ("check it")."""
+    out: list[Token] = []
+    for i, t in enumerate(tokens):
+        out.append(t)
+        sense = t.meaning if t.category == "VERB_DMA" else None
+        if getattr(sense, "value", None) == "find" and (i + 1 == len(tokens) or tokens[i + 1].category == "AND") \
+                and i > 0 and tokens[i - 1].category == "AND" and any(o.category in ("NOUN", "NAME") for o in tokens[:i]):
+            out.append(Token("PRON", "it", "it", t.position))
+            notes.append(f"read {t.text!r} as {t.text + ' it'!r}: what was named before")
     return out
 
 

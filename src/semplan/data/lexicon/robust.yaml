@@ -26,6 +26,7 @@ fillers:                   # hedges, discourse markers and politeness the lexico
    for the umpteenth time, for the millionth time, for the fifth time, once again, yet again, one more time,
    come on, instead of that, rather than that, no pressure, no biggie, if that is cool, if that works,
    i suppose so, to be honest, tbh, ngl, imo, btw, by the way, just so you know, for the record,
+   still, yet, by now, at all,
    # speed: no plan of semplan's goes faster or slower for it
    fast, really fast, very fast, super fast, nice and fast, nice and quick, quick quick, swiftly, speedily, promptly,
    pronto, on the double, in a jiffy, in a hurry, in a flash, at speed, hurriedly, rapidly,
@@ -84,7 +85,9 @@ questions:                 # a question that asks for a thing to be found: read 
    have you seen: find, have you seen my: find my, i have lost: find, i have lost my: find my, i lost: find,
    i lost my: find my, i am looking for: find, i am looking for my: find my, we are looking for: find,
    any idea where: find, i do not know where: find, i wonder where: find,
-   i am trying to find: find, i am trying to find my: find my, help me find: find, help me find my: find my}
+   i am trying to find: find, i am trying to find my: find my, help me find: find, help me find my: find my,
+   is the: find the, are the: find the, is my: find my, are my: find my, is your: find your, are there any: find,
+   is there a: find a, is there any: find, are any of the: find any of the, is one of the: find one of the}   # "is the cup on the tray?": look
 closeness:                 # "the cup closest to you": a side said after the noun, seen from the robot
   [to you, to the robot, to yourself, from you, to me]
 openers:                   # a sentence's first word set off by a comma that only opens it: "Right, so, take ..."
