@@ -1219,7 +1219,7 @@ def _each_place_table(out: list[Token], i: int, k: int) -> tuple[int, int, str] 
     places": one thing at each place of a table is the table set. The command's span (from its verb or
     wish to the places' end, its place after them) and the table's words; None where the thing is not one
     thing said with "a" or "one", or the verb is not one of putting."""
-    start = next((j for j in range(i - 1, -1, -1) if out[j].category in ("VERB_MOVE", "WANT", "AND")), None)
+    start = next((j for j in range(i - 1, -1, -1) if out[j].category in ("VERB_MOVE", "VERB_SET", "WANT", "AND")), None)
     if start is None or out[start].category == "AND":
         return None
     things = [o for o in out[start + 1:i] if o.category not in PLACE_WORDS]

@@ -238,12 +238,10 @@ def _evaluations(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
     parts = data.evaluations
     for start in _clause_starts(words, lexicon):
         subject = _match(words, start, parts.get("subjects", ()))
-        if subject is None:
-            continue
-        k = start + len(subject)
-        verb = _match(words, k, parts.get("verbs", ()))
-        if verb is None:
-            continue
+        k = start + len(subject) if subject is not None else _thing_said(lexicon, words, start)
+        verb = _match(words, k, parts.get("verbs", ()) if subject is not None else parts.get("seeming", ()))
+        if k == start or verb is None:
+            continue   # "the table looks so bare": a thing only with a verb of seeming ("the cup is red" says which)
         k += len(verb)
         while (degree := _match(words, k, parts.get("degrees", ()))) is not None:
             k += len(degree)
@@ -262,6 +260,20 @@ def _evaluations(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
         draft.notes.append(f"skipped {_said(words[start:k])!r}, a remark that asks for nothing")
         draft.words = words[:lo] + words[hi:]
         return
+
+
+def _thing_said(lexicon: Lexicon, words: list[Word], start: int) -> int:
+    """Where a noun phrase the lexicon reads ("the dining table", "the red cup") that begins at ``start``
+    ends (``start`` where none does)."""
+    k = start
+    while k < len(words) and k - start < 6:
+        n, category = _entry(lexicon, words, k)
+        if category in ("NOUN", "NAME"):
+            return k + n
+        if category not in ("DET", "COLOUR", "ADJ", "MOD", "NUM") or (k == start and category not in ("DET", "NAME")):
+            return start
+        k += n
+    return start
 
 
 def _remarks(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:

@@ -126,6 +126,8 @@ evaluations:               # "..., it looks so nice there", "it's not hard": a r
   subjects: [it, that, this, they, these, those, it all, everything, the whole thing]
   verbs: [is, are, was, were, looks, look, looked, seems, seem, seemed, feels, feel, would be, will be, would look,
           will look, is going to be, is going to look, should be, should look, would seem, sounds, would sound, gets, is getting]
+  seeming: [looks, look, looked, seems, seem, seemed, feels, feel, would look, will look, is looking, are looking,
+            is getting, are getting, gets, get]   # after a thing named ("the table looks so bare")
   degrees: [so, very, really, too, not, much, more, a lot, kind of, sort of, pretty, quite, rather, super, a bit,
             a little, just, all, nice and, not that, not very, not too, way, totally, absolutely, soooo, a lot more, much more,
             more, less, even, still, actually, honestly, definitely, gonna be, going to be]
