@@ -205,3 +205,24 @@ def test_the_rest_of_the_cups_end_up_where_they_are_asked_to():
         assert {g[0] for g in result.metrics.grasps} >= on_table
     finally:
         world.close()
+
+
+@pytest.mark.parametrize("sentence, plain", [
+    ("kitchen table. head over.", "go to the kitchen table"),
+    ("the dining table, drive there", "drive to the dining table"),
+    ("lift the yellow mug and the green mug and carry 'em to the tray",
+     "lift the yellow mug and the green mug and carry them to the tray"),
+    ("dude where's the tray", "find the tray"),
+])
+def test_a_place_said_before_a_bare_going_verb_and_spoken_forms(sentence, plain):
+    same(sentence, plain)
+
+
+def test_a_thing_said_before_a_going_verb_with_its_own_place_is_not_its_goal():
+    assert "(name source-table)" in read("the tray. go to the kitchen table.")[0]
+
+
+def test_a_refused_verb_that_is_not_the_command_s_is_not_the_reason():
+    # "my uncle cooks ...": the verb of a context, not what is asked; the unknown word is named
+    with pytest.raises(SentenceError, match="uncle"):
+        parse("my uncle cooks with the red mug, so put it on the tray", scene="kitchen")

@@ -411,8 +411,9 @@ class Lexicon:
                 if not options:
                     why = self.unknown_words(words, i)
                     guessed = {p for _, p in corrected}
-                    refused = next((t for t in tokens if getattr(t.meaning, "refuse", None) is not None
-                                    and t.position not in guessed), None)
+                    refused = next((t for k, t in enumerate(tokens) if getattr(t.meaning, "refuse", None) is not None
+                                    and t.position not in guessed and t.text in self.base_verbs
+                                    and (k == 0 or tokens[k - 1].category == "AND")), None)
                     if refused is not None and "only as part of" in why:
                         # "vacuum around the table": what no plan does is the reason, not a word out of place
                         raise SentenceError(f"{refused.text!r}: {refused.meaning.refuse}", sentence, refused.position)
@@ -439,7 +440,7 @@ class Lexicon:
         carry = self.entries.get("carry", ("", None))
         tokens = _driven(_serial_verbs(_particles(_trailing_phrases(_sides_after(tokens)))),
                          carry[1] if carry[0] == "VERB_MOVE" else None)
-        tokens = _demonstratives(_looked_at(_others(_set_sizes(tokens, notes), notes), notes))
+        tokens = _demonstratives(_looked_at(_others(_set_sizes(_goal_said_first(tokens, notes), notes), notes), notes))
         tokens = _person_pronouns(tokens, self.person_pronouns)
         while tokens and tokens[0].category == "AND":
             tokens.pop(0)  # "first, ...": what the step word left
@@ -1340,6 +1341,26 @@ def _others(tokens: list[Token], notes: list[str]) -> list[Token]:
                      f"{' '.join(o.text for o in rewritten)!r}")
         out[i:k] = rewritten
         i += len(rewritten)
+    return out
+
+
+def _goal_said_first(tokens: list[Token], notes: list[str]) -> list[Token]:
+    """"Dining table. Go.", "the kitchen table, head there": a place said as a clause of its own and then
+    a going verb with no place of its own (or "there") is where to go."""
+    out = list(tokens)
+    for i, t in enumerate(out):
+        if t.category != "VERB_GO" or getattr(t.meaning, "to_start", False) or i < 2 or out[i - 1].category != "AND":
+            continue
+        end = i + 1 + (i + 1 < len(out) and out[i + 1].category == "THERE")
+        if end < len(out) and out[end].category != "AND":
+            continue
+        start = max((k + 1 for k in range(i - 1) if out[k].category == "AND"), default=0)
+        said = out[start:i - 1]
+        if not said or not all(o.category in ("DET", "NAME", "NOUN", "COLOUR", "ADJ") for o in said) or \
+                sum(o.category in ("NAME", "NOUN") for o in said) != 1:
+            continue
+        notes.append(f"read {' '.join(o.text for o in said)!r} as where {t.text!r} goes to")
+        return [*out[:start], t, *said, *out[end:]]
     return out
 
 

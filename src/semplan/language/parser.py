@@ -310,9 +310,11 @@ def _refused_action(sentence: str, lexicon: Lexicon, rewritten: list[Reading],
         candidates = list(rewritten)
     said = f" {' '.join(re.findall(r'[a-z]+', sentence.lower()))} "
     for reading in candidates:
-        for t in reading.tokens:
+        for k, t in enumerate(reading.tokens):
             why = getattr(t.meaning, "refuse", None)
-            if isinstance(why, str) and f" {t.text} " in said:   # as said, not a misspelling's guess ("bowl")
+            asked = t.text in lexicon.base_verbs and (k == 0 or reading.tokens[k - 1].category == "AND")
+            # as said (not a misspelling's guess, "bowl"), and asked: a command's verb, not "my father drinks"
+            if isinstance(why, str) and asked and f" {t.text} " in said:
                 also = f"; {error.message.splitlines()[0]}" if "unknown word" in error.message else ""
                 return SentenceError(f"{t.text!r}: {why}{also}", sentence, t.position)
     return None

@@ -456,9 +456,13 @@ def _questions(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
     words = draft.words
     asked = sorted(data.questions, key=lambda p: -len(p))
     for start in _clause_starts(words, lexicon):
-        while start < len(words) and _entry(lexicon, words, start)[1] == "IGNORED" and \
-                _match(words, start, tuple(asked)) is None:   # "could you see if ...": after the request
-            start += _entry(lexicon, words, start)[0]
+        while start < len(words) and _match(words, start, tuple(asked)) is None:
+            if _entry(lexicon, words, start)[1] == "IGNORED":   # "could you see if ...": after the request
+                start += _entry(lexicon, words, start)[0]
+            elif (filler := _match(words, start, data.fillers)) is not None and _entry(lexicon, words, start)[0] == 0:
+                start += len(filler)   # "bro where's the mug": a filler the lexicon does not know
+            else:
+                break
         question = _match(words, start, tuple(asked))
         filler = _match(words, start, data.fillers)
         if question is None or (filler is not None and len(filler) > len(question)):

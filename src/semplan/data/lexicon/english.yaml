@@ -201,7 +201,8 @@ contractions:              # read before any word is looked up (an apostrophe-le
    "shouldn't": should not, "couldn't": could not, "wouldn't": would not, "needn't": need not,
    "y'all": you all, dunno: do not know, kinda: kind of, sorta: sort of, "c'mon": come on,
    cmon: come on, "ma'am": madam, "where's": where is, wheres: where is, "doesn't": does not, doesnt: does not,
-   "that'd": that would, thatd: that would, "what'd": what would, "how's": how is, "who's": who is}
+   "that'd": that would, thatd: that would, "what'd": what would, "how's": how is, "who's": who is,
+   "'em": them, "'im": him, "'er": her}
 ignored:                   # requests, greetings, hesitations and politeness carry no meaning for the plan
   [please, pls, plz, robot, could you, can you, would you, will you, could you please, can you please,
    would you please, would you kindly, i want you to, i would like you to, i would like for you to,
@@ -219,7 +220,7 @@ ignored:                   # requests, greetings, hesitations and politeness car
    hey there, hi there, hello there, mind, do me a favor and, do me a favour and, could you do me a favor and,
    shall we, how about you, how about we, why do not you, why not, can we, could we, we should, you could,
    really, definitely, as quickly as possible, as fast as you can, asap, as soon as possible, one by one, one after another, one after the other,
-   perhaps, for a second, for a moment, buddy, pal, mate, friend, dear, sweetie, honey, actually,
+   perhaps, for a second, for a moment, buddy, pal, mate, friend, dear, dude, one after other, sweetie, honey, actually,
    basically, like, i think, i guess, you know, in here, i am asking you to,
    it would be great if you could, would it be possible to, is it possible to, could i ask you to,
    is there any way you could, is there a way you could, is there any way you can, is there any chance you could,
