@@ -469,7 +469,7 @@ def _questions(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
             continue   # "see if you can put ...": a frame, not a question
         said = data.questions[question].split()
         rest = words[start + len(question):]
-        asked_if = question[-1] in ("where", "if", "whether")
+        asked_if = question[-1] in ("where", "if", "whether", "that")
         if not asked_if and rest and rest[0].text in ("where", "if", "whether"):   # "could you see if ..."
             rest, asked_if = rest[1:], True
         if asked_if:   # "check where the cup is": the copula goes with it

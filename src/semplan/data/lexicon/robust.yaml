@@ -87,7 +87,8 @@ questions:                 # a question that asks for a thing to be found: read 
    any idea where: find, i do not know where: find, i wonder where: find,
    i am trying to find: find, i am trying to find my: find my, help me find: find, help me find my: find my,
    is the: find the, are the: find the, is my: find my, are my: find my, is your: find your, are there any: find,
-   is there a: find a, is there any: find, are any of the: find any of the, is one of the: find one of the}   # "is the cup on the tray?": look
+   is there a: find a, is there any: find, are any of the: find any of the, is one of the: find one of the,
+   check that: find, verify that: find, confirm that: find, double check that: find, make sure you know where: find}   # "is the cup on the tray?": look
 closeness:                 # "the cup closest to you": a side said after the noun, seen from the robot
   [to you, to the robot, to yourself, from you, to me]
 openers:                   # a sentence's first word set off by a comma that only opens it: "Right, so, take ..."
