@@ -226,3 +226,23 @@ def test_a_refused_verb_that_is_not_the_command_s_is_not_the_reason():
     # "my uncle cooks ...": the verb of a context, not what is asked; the unknown word is named
     with pytest.raises(SentenceError, match="uncle"):
         parse("my uncle cooks with the red mug, so put it on the tray", scene="kitchen")
+
+
+@pytest.mark.parametrize("sentence, plain", [
+    ("where did the yellow mug go?", "find the yellow mug"),
+    ("where have the cups ended up", "find the cups"),
+    ("check that the green cup is on the tray", "find the green cup on the tray"),
+    ("could you make it so the tray is on the kitchen table", "put the tray on the kitchen table"),
+    ("drive across the kitchen to the dining table", "drive to the dining table"),
+])
+def test_more_questions_frames_and_paths(sentence, plain):
+    same(sentence, plain)
+
+
+def test_keeping_one_thing_here_while_another_goes_asks_nothing_more():
+    same("carry the yellow cup to the tray but keep the green one here on the kitchen table",
+         "carry the yellow cup to the tray")
+    assert "leaving them as they are" in note("carry the yellow cup to the tray but keep the green one here")
+    # where all of them go, keeping one is its exception, never all moved: not read this way
+    with pytest.raises(SentenceError):
+        parse("carry all the cups to the tray but keep the green one here", scene="kitchen")

@@ -1087,6 +1087,7 @@ def _last_place(tokens: list[Token]) -> list[Token]:
 
 
 LEAVING = ("leave", "keep", "leaving", "keeping", "leaves", "keeps", "left", "kept")
+KEEPING = ("keep", "keeping", "keeps", "kept")   # "but keep the red one here (on the kitchen table)": it stays
 
 
 def _is_places(t: Token) -> bool:
@@ -1254,6 +1255,19 @@ def _left_alone(tokens: list[Token], notes: list[str]) -> list[Token]:
     i = 0
     while i < len(tokens):
         t = tokens[i]
+        if t.category == "EXCEPT" and i + 1 < len(tokens) and tokens[i + 1].text in KEEPING:
+            k = _np_end(tokens, i + 2)
+            end = k
+            while end < len(tokens) and tokens[end].category in ("STAY", "HERE", "THERE"):
+                end += 1
+            if end > k and end < len(tokens) and tokens[end].category in PLACE_WORDS:
+                end = _np_end(tokens, end + 1)   # "but keep the blue one here on the kitchen table"
+            several = any((o.category == "DET" and o.meaning == "all") or (o.category == "NOUN" and isinstance(
+                o.meaning, tuple) and o.meaning[1]) for o in out)   # "all the cups but keep the red one here": except it
+            if k > i + 2 and end > k and not several and (end == len(tokens) or tokens[end].category == "AND"):
+                notes.append(f"read {' '.join(o.text for o in tokens[i:end])!r} as leaving them as they are")
+                i = end
+                continue
         if t.category == "EXCEPT" and i + 1 < len(tokens) and tokens[i + 1].text in LEAVING:
             out.append(t)
             i += 2   # "move the cups, except leave the red one": except the red one
@@ -1271,13 +1285,14 @@ def _left_alone(tokens: list[Token], notes: list[str]) -> list[Token]:
         while end < len(tokens) and (tokens[end].category in ("STAY", "HERE", "THERE") or tokens[end].text in ("can", "could")):
             end += 1   # "the rest can stay put"
         others = any(o.category == "OTHERS" for o in tokens[j:k])
-        if others and j > i and end < len(tokens) and tokens[end].category in PLACE_WORDS:
+        kept_here = j > i and tokens[i].text in KEEPING and any(o.category in ("HERE", "THERE") for o in tokens[k:end])
+        if (others or kept_here) and j > i and end < len(tokens) and tokens[end].category in PLACE_WORDS:
             end += 1   # "leave the other two on the table": where they are
             while end < len(tokens) and tokens[end].category in (*NP_WORDS, "DET"):
                 end += 1
         stays = any(o.category == "STAY" for o in tokens[k:end])
         closed = end == len(tokens) or tokens[end].category == "AND"
-        if k > j and closed and (stays or (others and j > i)) and (j > i or stays) and (out or end < len(tokens)):
+        if k > j and closed and (stays or kept_here or (others and j > i)) and (j > i or stays) and (out or end < len(tokens)):
             notes.append(f"read {' '.join(o.text for o in tokens[i:end])!r} as leaving them as they are")
             while out and out[-1].category in ("AND", "EXCEPT"):
                 out.pop()

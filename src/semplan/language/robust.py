@@ -450,6 +450,11 @@ def _clefts(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
         return
 
 
+GONE = (("go",), ("gone",), ("end", "up"), ("ended", "up"), ("get", "to"), ("got", "to"), ("disappear", "to"),
+        ("disappeared", "to"), ("vanish", "to"), ("wander", "off", "to"), ("go", "to"), ("gone", "to"), ("disappear",),
+        ("disappeared",), ("go", "off", "to"))   # "where did the cup go", "where has my mug gone"
+
+
 def _questions(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
     """"where is the blue cup?", "can you see the red cup?": a question asking for a thing is a request
     to find it."""
@@ -476,6 +481,12 @@ def _questions(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
             copula = next((i for i, w in enumerate(rest) if w.text in COPULAS or w.text in PUNCTUATION), None)
             if copula is not None and rest[copula].text in COPULAS:
                 rest = rest[:copula] + rest[copula + 1:]
+        if question[-1] in ("did", "has", "have"):   # "where did the cup go": the verb after the thing goes
+            end = next((i for i, w in enumerate(rest) if w.text in PUNCTUATION), len(rest))
+            gone = next((p for p in GONE if tuple(w.text for w in rest[max(0, end - len(p)):end]) == p), None)
+            if gone is None:
+                continue
+            rest = rest[:end - len(gone)] + rest[end:]
         draft.notes.append(f"read {_said(words[start:start + len(question)])!r} as {' '.join(said)!r}")
         draft.words = words[:start] + [Word(w, w, words[start].position) for w in said] + rest
         return

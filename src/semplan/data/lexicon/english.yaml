@@ -183,7 +183,8 @@ wishes: [i want, i need, i would like, we want, we need, we would like, i wish, 
          i want to have, i would like to have, i would like there to be, i want there to be, i need there to be,
          going to need, i am going to want, will need, i could use, i could really use, we could use,
          it would be nice to have, it would be great to have, i would love to have, i would like to get]   # "I want the red cup on the dining table": a goal the speaker states
-assurances: [make sure, make sure that, ensure, ensure that, see that, see to it that, can, could, let]   # "make sure the cup is on ..."
+assurances: [make sure, make sure that, ensure, ensure that, see that, see to it that, can, could, let, make it so,
+             make it so that, see to it, arrange it so that, arrange things so that, fix it so that]   # "make sure the cup is on ..."
 existentials: [there is, there are, here is, here are, you will find, there should be]
 copulas: [is, are, is now, are now, is still, are still, be]   # "the cup is on the kitchen table": where it is
 contractions:              # read before any word is looked up (an apostrophe-less spelling too, where

@@ -26,7 +26,7 @@ fillers:                   # hedges, discourse markers and politeness the lexico
    for the umpteenth time, for the millionth time, for the fifth time, once again, yet again, one more time,
    come on, instead of that, rather than that, no pressure, no biggie, if that is cool, if that works,
    i suppose so, to be honest, tbh, ngl, imo, btw, by the way, just so you know, for the record,
-   still, yet, by now, at all,
+   still, yet, by now, at all, across the room, across the kitchen, through the kitchen, across the floor,
    # speed: no plan of semplan's goes faster or slower for it
    fast, really fast, very fast, super fast, nice and fast, nice and quick, quick quick, swiftly, speedily, promptly,
    pronto, on the double, in a jiffy, in a hurry, in a flash, at speed, hurriedly, rapidly,
@@ -88,7 +88,7 @@ questions:                 # a question that asks for a thing to be found: read 
    i am trying to find: find, i am trying to find my: find my, help me find: find, help me find my: find my,
    is the: find the, are the: find the, is my: find my, are my: find my, is your: find your, are there any: find,
    is there a: find a, is there any: find, are any of the: find any of the, is one of the: find one of the,
-   check that: find, verify that: find, confirm that: find, double check that: find, make sure you know where: find}   # "is the cup on the tray?": look
+   where did: find, where has: find, where have: find, check that: find, verify that: find, confirm that: find, double check that: find, make sure you know where: find}   # "is the cup on the tray?": look
 closeness:                 # "the cup closest to you": a side said after the noun, seen from the robot
   [to you, to the robot, to yourself, from you, to me]
 openers:                   # a sentence's first word set off by a comma that only opens it: "Right, so, take ..."
@@ -120,7 +120,8 @@ markers:                   # a list's markers before a step: "Step one, pick up 
   [your next task, your task, your first task, next task, first task, the task, task, step one, step two, step three,
    step four, step 1, step 2, step 3, step 4, first step, next step, final step, last step, the first step,
    the next step, the last step, number one, number two, part one, part two, your job, the job, job, your chore,
-   chore, your mission, mission, the plan, plan, your orders, orders, request, the request]
+   chore, your mission, mission, the plan, plan, your orders, orders, request, the request, the plan is, here is the plan,
+   so the plan is, the plan is that, my plan is, the idea is, here is the idea, the idea is that]
 subjects:                  # a clause that begins so and asks for nothing states a context: "We're having guests soon, ..."
   [i, we, you, it, they, he, she, there, everyone, everybody, someone, dinner, lunch, breakfast, the food]
 evaluations:               # "..., it looks so nice there", "it's not hard": a remark on how a thing seems asks for nothing
