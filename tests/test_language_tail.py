@@ -246,3 +246,25 @@ def test_keeping_one_thing_here_while_another_goes_asks_nothing_more():
     # where all of them go, keeping one is its exception, never all moved: not read this way
     with pytest.raises(SentenceError):
         parse("carry all the cups to the tray but keep the green one here", scene="kitchen")
+
+
+@pytest.mark.parametrize("sentence, plain", [
+    ("lay the kitchen table, three settings please", "lay the kitchen table for three"),
+    ("set a place for two at the kitchen table", "set the kitchen table for two"),
+    ("Right, mugs onto the tray", "put the mugs onto the tray"),
+    ("the blue mug would look better on the tray", "put the blue mug on the tray"),
+    ("the yellow cup wants to be on the kitchen table", "put the yellow cup on the kitchen table"),
+    ("what about carrying the tray to the kitchen table", "carry the tray to the kitchen table"),
+    ("quick question: can you lift the red cup", "lift the red cup"),
+])
+def test_settings_counted_after_openers_and_goals_said_as_wants(sentence, plain):
+    same(sentence, plain)
+
+
+def test_an_arrangement_semplan_does_not_make_is_said_in_the_note():
+    same("put the mugs on the kitchen table side by side", "put the mugs on the kitchen table")
+    assert "side by side" in note("put the mugs on the kitchen table side by side")
+
+
+def test_right_before_a_noun_is_still_a_side():
+    assert "(side right)" in read("lift the right cup")[0]

@@ -367,6 +367,11 @@ class Lexicon:
             if word == ":" and tokens and (tokens[-1].category.startswith("VERB_") or tokens[-1].category == "PREP_DIR"):
                 i += 1   # "Navigate: source table", "go to: the dining table": what follows is its object
                 continue
+            if word in OPENING and (not tokens or tokens[-1].category == "AND") and i + 1 < len(words) \
+                    and words[i + 1].text == ",":
+                notes.append(f"skipped {words[i].typed!r}")   # "Right, cups on the table": not the right cups
+                i += 2
+                continue
             if word in PUNCTUATION:   # a clause ends: the next command (or phrase) follows
                 if tokens and tokens[-1].category != "AND":
                     tokens.append(Token("AND", word, None, pos))
@@ -602,6 +607,9 @@ def _unstretched(word: str, vocabulary: frozenset[str]) -> str | None:
         if candidate in vocabulary:
             return candidate
     return None
+
+
+OPENING = ("right", "alright", "righty")   # a sentence's first word set off by a comma that only opens it
 
 
 PLACE_WORDS = ("PREP", "ON", "PREP_DIR")
@@ -1135,6 +1143,24 @@ def _settings(tokens: list[Token], put: Any, furniture: frozenset[str], set_sens
             out[i:end + 1] = [out[end], *out[i + 1:end]]
             continue
         if t.category == "VERB_SET" and i + 1 < len(out):
+            later = _places_said_after(out, i)
+            if later is not None:   # "set the table, four places please": for four
+                n_at, p_at = later
+                notes.append(f"read {out[n_at].text + ' ' + out[p_at].text!r} as for {out[n_at].text}")
+                count = out[n_at]
+                del out[n_at - 1:p_at + 1]
+                out[i + 1:i + 1] = []
+                stop = _np_end(out, i + 1)
+                out[stop:stop] = [Token("FOR", "for", None, count.position), count]
+                continue
+            one = out[i + 1].category == "DET" and out[i + 1].meaning == "indefinite" and i + 2 < len(out) \
+                and _is_places(out[i + 2])
+            if one:   # "set a place (for one) at the dining table": one place
+                count = Token("NUM", "one", 1, out[i + 1].position)
+                if i + 4 < len(out) and out[i + 3].category == "FOR" and out[i + 4].category == "NUM":
+                    count = out[i + 4]
+                    del out[i + 3:i + 5]
+                out[i + 1] = count
             k = i + 1 + (out[i + 1].category == "NUM")
             if k < len(out) and _is_places(out[k]):   # "set two places (at the dining table)"
                 n = out[i + 1] if k > i + 1 else None
@@ -1206,6 +1232,17 @@ def _settings(tokens: list[Token], put: Any, furniture: frozenset[str], set_sens
                 continue
         i += 1
     return out
+
+
+def _places_said_after(out: list[Token], i: int) -> tuple[int, int] | None:
+    """Where "NUM places" is said as a clause of its own after the setting verb's table ("set the
+    table, four places please"): the number's and the places' positions."""
+    stop = _np_end(out, i + 1)
+    if stop + 2 < len(out) + 0 and out[stop].category == "AND" and out[stop].text in PUNCTUATION and \
+            out[stop + 1].category == "NUM" and _is_places(out[stop + 2]) and \
+            (stop + 3 == len(out) or out[stop + 3].category == "AND"):
+        return stop + 1, stop + 2
+    return None
 
 
 def _ordinal(t: Token) -> bool:

@@ -173,7 +173,10 @@ goal-verbs:                # a declarative stating where a thing should end up: 
    needs to be, need to be, has to go, have to go, has to be, have to be, is to go, are to go,
    should end up, should stay, ends up, end up, will go, can go, gets to go, is going to go,
    would go, should sit, needs to sit, be moved, be put, be placed, be taken, be brought, be carried,
-   get moved, get put]
+   get moved, get put, made its way, makes its way, make its way, made their way, make their way, found its way,
+   finds its way, would be better, would look better, would be nicer, would be best, is best, would go better,
+   should really be, wants to go, want to go, wants to be, want to be, would like to be, would like to go,
+   would love to be, would be happier, belongs on]
 needs:                     # a place that needs things: "the dining table needs the red cup"
   [needs, need, should have, must have, needs to have, has to have, wants, is missing, is waiting for]
 wishes: [i want, i need, i would like, we want, we need, we would like, i wish, i would love, i prefer,
@@ -221,7 +224,9 @@ ignored:                   # requests, greetings, hesitations and politeness car
    hey there, hi there, hello there, mind, do me a favor and, do me a favour and, could you do me a favor and,
    shall we, how about you, how about we, why do not you, why not, can we, could we, we should, you could,
    really, definitely, as quickly as possible, as fast as you can, asap, as soon as possible, one by one, one after another, one after the other,
-   perhaps, for a second, for a moment, buddy, pal, mate, friend, dear, dude, one after other, sweetie, honey, actually,
+   perhaps, for a second, for a moment, buddy, pal, mate, friend, dear, dude, one after other, how about, what about,
+   any chance of, is there any chance of, oi, over yonder, yonder, quick one, quick question, one more thing,
+   one last thing, next up, another thing, darling, sweetie, honey, actually,
    basically, like, i think, i guess, you know, in here, i am asking you to,
    it would be great if you could, would it be possible to, is it possible to, could i ask you to,
    is there any way you could, is there a way you could, is there any way you can, is there any chance you could,
