@@ -268,3 +268,13 @@ def test_an_arrangement_semplan_does_not_make_is_said_in_the_note():
 
 def test_right_before_a_noun_is_still_a_side():
     assert "(side right)" in read("lift the right cup")[0]
+
+
+def test_a_contrast_says_which_thing_and_goes():
+    same("lift the green mug, not the yellow one, and carry it to the tray", "lift the green mug and carry it to the tray")
+    assert "saying which" in note("carry the blue cup, not the red one, to the tray")
+
+
+def test_one_thing_with_an_exception_that_leaves_several_is_refused_not_read_as_all():
+    with pytest.raises(SentenceError, match="name the one meant"):
+        parse("carry the mug to the tray except the green one", scene="kitchen")

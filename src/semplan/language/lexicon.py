@@ -434,7 +434,8 @@ class Lexicon:
             tokens.pop()   # a final "?", or "..., please.": nothing follows
         while tokens and tokens[0].category == "AND":
             tokens.pop(0)  # "and then ..." after a dropped greeting
-        tokens = _appositives(_relatives(_dislocations(_said_where(_left_alone(_nearest_to(_repeats(_self_corrections(tokens, self.facts, notes))), notes)))))
+        tokens = _appositives(_relatives(_dislocations(_said_where(_left_alone(_nearest_to(_repeats(_self_corrections(
+            _contrasts(tokens, notes), self.facts, notes))), notes)))))
         put = self.entries.get("put", ("", None))
         put_sense = put[1] if put[0] == "VERB_MOVE" else None
         set_entry = self.entries.get("set", ("", None))
@@ -1231,6 +1232,30 @@ def _settings(tokens: list[Token], put: Any, furniture: frozenset[str], set_sens
                 out[i + 1:k + 2] = [Token("REGION", side.text, side.meaning[1], side.position)]
                 continue
         i += 1
+    return out
+
+
+def _contrasts(tokens: list[Token], notes: list[str]) -> list[Token]:
+    """"put the red cup, not the blue one, on the tray", "the red one, not the blue one": a thing said
+    with a colour or name and then, set off by a comma, "not" another of its kind says which it is: the
+    contrast goes (noted). Not after a plural or "all" ("all the cups, not the red one" is an exception)."""
+    out = list(tokens)
+    for a, b in _noun_phrases(out):
+        if not (b + 2 < len(out) and out[b].category == "AND" and out[b].text == "," and out[b + 1].category == "EXCEPT"
+                and out[b + 1].text == "not"):
+            continue
+        said = out[a:b]
+        several = any((o.category == "DET" and o.meaning == "all") or (o.category == "NOUN" and isinstance(o.meaning, tuple)
+                      and o.meaning[1]) for o in said)
+        if several or not any(o.category in ("COLOUR", "NAME", "ADJ") for o in said):
+            continue
+        other = next(((c, d) for c, d in _noun_phrases(out) if c == b + 2), None)
+        if other is None or not (other[1] == len(out) or out[other[1]].category == "AND"):
+            continue
+        c, d = other
+        notes.append(f"read {' '.join(o.text for o in out[b + 1:d])!r} as saying which {' '.join(o.text for o in said)!r} is")
+        end = d + (d < len(out) and out[d].text == ",")
+        return _contrasts([*out[:b], *out[end:]], notes)
     return out
 
 

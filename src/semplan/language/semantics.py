@@ -667,6 +667,9 @@ def _except(whole: Any, buts: list[Any], m: Meaning) -> Any:
     if not kept:
         raise SentenceError("nothing is left once the exception is taken out", m.sentence)
     count = _prop(whole, "quantity")
+    if count is None and len(kept) > 1:   # "the cup except the blue one": one cup, but which
+        raise SentenceError(f"{len(kept)} {kind_name or 'thing'}s are left once the exception is taken out: "
+                            f"name the one meant", m.sentence)
     if isinstance(count, int) and count != len(kept):   # "the other two" where three are left
         raise SentenceError(f"{len(kept)} {kind_name or 'thing'}s are left once the exception is taken out, "
                             f"not {count}: name the ones meant", m.sentence)
