@@ -20,6 +20,7 @@ from lark import Lark, Tree
 from lark.exceptions import UnexpectedInput
 from lark.parsers.earley_forest import ForestToParseTree, PackedNode, SymbolNode
 
+from semplan.language.discourse import discourse_readings
 from semplan.language.lexicon import Lexicon, Reading, SentenceError, Token, load_lexicon
 from semplan.language.normalise import Word
 from semplan.language.robust import preferred_error, robust_readings
@@ -263,6 +264,19 @@ def parse(sentence: str, lexicon: Lexicon | None = None, *, lexicon_file: str | 
         if isinstance(scene, str | Path):
             scene = _scene_words(str(scene), _stamp(scene))
         lexicon = lexicon.reading_scene(scene)
+    try:
+        return _read(sentence, lexicon, max_readings)
+    except SentenceError as error:   # what is said around a request: the request read alone, last
+        found = discourse_readings(sentence, lexicon, lambda text: _read(text, lexicon, max_readings), error,
+                                   people=bool(getattr(scene, "people", ())))
+        if found:
+            return found
+        raise
+
+
+def _read(sentence: str, lexicon: Lexicon, max_readings: int) -> list[Semspec]:
+    """The readings of the strict reader, else of the robust one, else by roles (the error of the
+    reader that says most where none reads the sentence)."""
     try:
         return _strict(sentence, lexicon, max_readings)
     except SentenceError as strict:   # the robust reader takes over where the strict grammar fails

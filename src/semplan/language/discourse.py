@@ -1,0 +1,684 @@
+"""What people say around a request: where no reader reads a sentence, it is split into clauses (at
+punctuation, "so", "because", "since", "while", "and" before a new subject, ...) and each clause is told
+a request (an imperative, a request frame, a wish, a goal said of the scene's things) or context (a
+reason, a feeling, a plan, a time, a state of things said by a person). The requests alone are read
+again by the readers, with what the context said dropped and its note ("took 'My father always drinks
+from the red mug' as context"); "it", "them" and "there" in a request may mean a thing of the scene
+the context named. Context is told by word classes in data (``data/lexicon/discourse.yaml``: subject
+pronouns, person, time and event nouns, subordinators, wish verbs) and lemminflect's word classes, not
+by sentences; a clause they do not mark as context is a request, read or refused as it is said."""
+
+from __future__ import annotations
+
+import copy
+import functools
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from importlib import resources
+
+from semplan.inputs import load_yaml
+from semplan.language.lexicon import Lexicon, SentenceError
+from semplan.language.morphology import plurals
+from semplan.language.normalise import PUNCTUATION, Word, expand, words_of
+from semplan.semspec.semspec import Semspec
+
+Phrase = tuple[str, ...]
+MAX_CLAUSES = 12   # a sentence of more clauses is not split: what the readers said of it stands
+MAX_TRIES = 4      # readings of the request tried, a pronoun resolved between two
+MAX_WORDS = 160    # words (and marks) of a sentence the layer looks at
+
+PERSON, LISTENER, EXPLETIVE, THING = "person", "listener", "expletive", "thing"
+PLACE_WORDS = ("PREP", "ON", "PREP_DIR")
+GOAL_WORDS = ("GOES", "HAS", "WANT", "ENSURE", "EXIST")   # a goal said of the scene's things, or a wish
+MODALS = ("should", "must", "needs", "need", "ought")       # "the mugs need to be ...": a goal
+PRONOUNS = {"it": False, "them": True, "they": True, "this": False, "that": False, "this one": False,
+            "that one": False}   # what may name a thing of the context, and whether it is plural
+
+
+@dataclass(frozen=True)
+class DiscourseWords:
+    """The word classes that tell context from request (``data/lexicon/discourse.yaml``)."""
+
+    person_pronouns: frozenset[str]
+    listener: frozenset[str]
+    expletives: frozenset[str]
+    possessives: frozenset[str]
+    persons: frozenset[str]
+    events: frozenset[str]
+    time_words: frozenset[str]
+    time_nouns: frozenset[str]
+    time_heads: tuple[Phrase, ...]
+    time_fillers: frozenset[str]
+    reasons: tuple[Phrase, ...]
+    times: tuple[Phrase, ...]
+    purposes: tuple[Phrase, ...]
+    joiners: tuple[Phrase, ...]
+    interjections: frozenset[str]
+    copulas: frozenset[str]
+    auxiliaries: frozenset[str]
+    wishes: frozenset[str]
+    wish_after: frozenset[str]
+    rhetorical: tuple[Phrase, ...]
+    beneficiaries: tuple[Phrase, ...]
+
+
+def _phrases(items: Sequence[object]) -> tuple[Phrase, ...]:
+    return tuple(sorted({tuple(str(p).lower().split()) for p in items}, key=lambda p: -len(p)))
+
+
+def _words(items: Sequence[object]) -> frozenset[str]:
+    return frozenset(str(w).lower() for w in items)
+
+
+@functools.lru_cache(maxsize=1)
+def discourse_words() -> DiscourseWords:
+    """The shipped word classes, read once (person nouns with their plurals)."""
+    text = (resources.files("semplan") / "data" / "lexicon" / "discourse.yaml").read_text(encoding="utf-8")
+    data = load_yaml(text, "discourse.yaml") or {}
+
+    def get(name: str) -> list:
+        return list(data.get(name) or [])
+    persons = _words(get("persons"))
+    events = _words(get("events"))
+    return DiscourseWords(
+        person_pronouns=_words(get("person-pronouns")), listener=_words(get("listener")),
+        expletives=_words(get("expletives")), possessives=_words(get("possessives")),
+        persons=persons | {p for w in persons for p in plurals(w)},
+        events=events | {p for w in events for p in plurals(w)},
+        time_words=_words(get("time-words")),
+        time_nouns=(t := _words(get("time-nouns"))) | {p for w in t for p in plurals(w)},
+        time_heads=_phrases(get("time-heads")), time_fillers=_words(get("time-fillers")),
+        reasons=_phrases(get("reasons")), times=_phrases(get("times")), purposes=_phrases(get("purposes")),
+        joiners=_phrases(get("joiners")), interjections=_words(get("interjections")),
+        copulas=_words(get("copulas")), auxiliaries=_words(get("auxiliaries")), wishes=_words(get("wishes")),
+        wish_after=_words(get("wish-after")), rhetorical=_phrases(get("rhetorical")),
+        beneficiaries=_phrases(get("beneficiaries")))
+
+
+@dataclass(frozen=True)
+class Clause:
+    """A clause of the sentence, as word indexes: its lead (a joining or subordinating word, from
+    ``lo``), its body (from ``body``) to ``hi``; ``context`` when it asks for nothing."""
+
+    lo: int
+    body: int
+    hi: int
+    context: bool = False
+
+
+@dataclass(frozen=True)
+class Referent:
+    """A thing of the scene a context clause names ("the red mug"), as said."""
+
+    words: tuple[Word, ...]
+    plural: bool
+    furniture: bool
+    place: bool   # named as where something is or happens ("at the dining table")
+
+    @property
+    def text(self) -> str:
+        return " ".join(w.text for w in self.words)
+
+
+class _Sentence:
+    """A sentence's words with what the lexicon and the word classes say of them."""
+
+    def __init__(self, sentence: str, lexicon: Lexicon, data: DiscourseWords) -> None:
+        self.sentence = sentence
+        self.lexicon = lexicon
+        self.data = data
+        self.words, _ = expand(words_of(sentence), lexicon.contractions)
+        self.vocabulary = lexicon._vocabulary()
+        self.ends = {w.position: w.position + len(w.typed) for w in words_of(sentence)}
+
+    def over(self, words: list[Word]) -> _Sentence:
+        """The same sentence's reading over other words (a request's, rewritten)."""
+        view = copy.copy(self)
+        view.words = words
+        return view
+
+    def entry(self, i: int, hi: int | None = None) -> tuple[int, str | None, object]:
+        """The longest lexicon phrase at word ``i`` (before ``hi``): its length, category and meaning."""
+        return _entry(self.lexicon, self.words, i, hi)
+
+    def category(self, i: int) -> str | None:
+        return self.entry(i)[1] if i < len(self.words) else None
+
+    def text(self, i: int) -> str:
+        return self.words[i].text if i < len(self.words) else ""
+
+    def at(self, i: int, phrases: tuple[Phrase, ...]) -> Phrase | None:
+        return next((p for p in phrases if tuple(w.text for w in self.words[i:i + len(p)]) == p), None)
+
+    def known(self, i: int) -> bool:
+        text = self.words[i].text
+        return text in self.vocabulary or text.isdigit() or text in PUNCTUATION
+
+    def said(self, lo: int, hi: int) -> str:
+        """The words ``lo`` to ``hi`` as typed."""
+        start = self.words[lo].position
+        end = max(self.ends.get(w.position, w.position + len(w.typed)) for w in self.words[lo:hi])
+        return self.sentence[start:end]
+
+    def person_word(self, text: str) -> bool:
+        stem = text[:-2] if text.endswith("'s") else text
+        return stem in self.data.persons or stem in self.data.events
+
+
+def _entry(lexicon: Lexicon, words: list[Word], i: int, hi: int | None = None) -> tuple[int, str | None, object]:
+    """The longest lexicon phrase at ``words[i]`` (before ``hi``): its length, category and meaning."""
+    hi = len(words) if hi is None else hi
+    for n in range(min(lexicon.longest, hi - i), 0, -1):
+        found = lexicon.entries.get(" ".join(w.text for w in words[i:i + n]))
+        if found is not None:
+            return n, found[0], found[1]
+    return 0, None, None
+
+
+def _lemmas(word: str) -> dict[str, tuple[str, ...]]:
+    return dict(_all_lemmas(word)) if word.isalpha() else {}
+
+
+@functools.lru_cache(maxsize=4096)
+def _all_lemmas(word: str) -> tuple[tuple[str, tuple[str, ...]], ...]:
+    """The word's lemmas by word class (lemminflect's tables; loaded only when a sentence needs them)."""
+    import lemminflect  # noqa: PLC0415 -- half a second to load: only on a sentence no reader read
+
+    return tuple(lemminflect.getAllLemmas(word).items())
+
+
+# -- clauses ------------------------------------------------------------------------------------------
+
+def clauses(s: _Sentence) -> list[Clause]:
+    """The sentence's clauses (punctuation between them is in none), each told request or context."""
+    out: list[Clause] = []
+    lo = 0
+    for i, w in enumerate(s.words):
+        if w.text in PUNCTUATION:
+            if i > lo:
+                out.append(_clause(s, lo, i))
+            lo = i + 1
+        elif i > lo and _opens(s, i):
+            out.append(_clause(s, lo, i))
+            lo = i
+    if lo < len(s.words):
+        out.append(_clause(s, lo, len(s.words)))
+    return out
+
+
+def _lead(s: _Sentence, i: int) -> Phrase | None:
+    d = s.data
+    return s.at(i, d.reasons) or s.at(i, d.times) or s.at(i, d.purposes) or s.at(i, d.joiners)
+
+
+def _opens(s: _Sentence, i: int) -> bool:
+    """Whether a clause begins at word ``i``: a reason's or purpose's word, a time's word or a joining
+    word before a new subject (a person, or "it is ..."); "as" only before a person."""
+    d = s.data
+    lead = _lead(s, i)
+    if lead is None:
+        return False
+    after = i + len(lead)
+    kind = _subject(s, after, len(s.words))[0]
+    if lead == ("as",):
+        return kind == PERSON
+    if s.at(i, d.reasons) or s.at(i, d.purposes):
+        return True
+    if s.at(i, d.times):
+        return kind == PERSON
+    return kind in (PERSON, LISTENER) or (kind == EXPLETIVE and s.text(after + 1) in d.copulas)
+
+
+def _clause(s: _Sentence, lo: int, hi: int) -> Clause:
+    lead = _lead(s, lo)
+    body = lo + len(lead) if lead else lo
+    return Clause(lo, body, hi, _is_context(s, lead, body, hi))
+
+
+def _subject(s: _Sentence, j: int, hi: int) -> tuple[str | None, int]:
+    """What the clause from ``j`` begins with: a person (a pronoun, "my father", "the guests",
+    "dinner"), the robot ("you"), an expletive ("it is late", "there are four of us"), a thing (the
+    scene's "the dining table", "these mugs", or one it lacks, "my plate"); and where that ends."""
+    d = s.data
+    if j >= hi:
+        return None, j
+    text = s.text(j)
+    if text in d.person_pronouns:
+        return PERSON, j + 1
+    if text in d.listener:
+        return LISTENER, j + 1
+    if s.person_word(text):
+        return PERSON, j + 1
+    n, category, _ = s.entry(j, hi)
+    if category == "NAME":
+        return THING, j + n
+    if category == "PERSON" and text not in ("me", "us"):   # "the guests", "everyone"
+        return PERSON, j + n
+    if text in d.possessives or category == "DET":
+        k = j + 1
+        while k < hi and (s.category(k) in ("COLOUR", "ADJ", "MOD", "NUM") or
+                          (not s.known(k) and set(_lemmas(s.text(k))) == {"ADJ"})):
+            k += 1
+        if k < hi:
+            head = s.text(k)
+            if s.person_word(head):
+                return PERSON, k + 1
+            if s.category(k) == "NOUN":
+                return THING, k + s.entry(k, hi)[0]
+            if not s.known(k) and "NOUN" in _lemmas(head):
+                return THING, k + 1
+    if text in d.expletives:
+        return EXPLETIVE, j + 1
+    return None, j
+
+
+def _is_context(s: _Sentence, lead: Phrase | None, body: int, hi: int) -> bool:
+    """Whether the clause asks for nothing: a reason, a purpose or a time said of people; a person's
+    statement that is no wish ("I'm thirsty", "my father always drinks from the red mug"); what the
+    robot is told that names none of its actions; a state of things ("the dining table is empty",
+    "it's my favourite", "there are four of us"); a rhetorical question; a time alone."""
+    d = s.data
+    j = body
+    while j < hi - 1 and s.text(j) in d.interjections:
+        j += 1
+    if j >= hi:
+        return False
+    if lead is not None and lead in d.reasons:
+        return True
+    if _only_time(s, j, hi):
+        return True
+    kind, k = _subject(s, j, hi)
+    if lead is not None and lead in d.times:
+        return kind == PERSON
+    if lead is not None and lead in d.purposes:
+        return kind in (PERSON, LISTENER)
+    if s.at(j, d.rhetorical) and not _acts(s, j, hi):
+        return True
+    if kind == PERSON:
+        return not _wishes(s, j, hi)
+    if kind == LISTENER:
+        return not _acts(s, j, hi) and not _wishes(s, j, hi)
+    if kind == EXPLETIVE:   # "there is a cup on the tray" says where a thing is; "there are four of us" does not
+        return not (_acts(s, j, hi) or _goal(s, j, hi, exist=False) or _place(s, k, hi))
+    if kind == THING and k < hi:   # "the dining table is empty", "the table looks bare"
+        verb = s.text(k)
+        if _goal(s, k, hi) or s.text(k + 1) == "to":
+            return False
+        if verb in d.copulas:   # what follows a copula says how the thing is ("empty"), not what to do
+            return True
+        return verb in d.auxiliaries and not _acts(s, k, hi) or (not s.known(k) and "VERB" in _lemmas(verb))
+    return False
+
+
+def _only_time(s: _Sentence, j: int, hi: int) -> bool:
+    spans = _time_spans(s, j, hi)
+    return bool(spans) and spans[0][0] == j and sum(b - a for a, b in spans) == hi - j
+
+
+def _acts(s: _Sentence, lo: int, hi: int) -> bool:
+    """Whether the words name an action of the robot's (a verb of the lexicon)."""
+    i = lo
+    while i < hi:
+        n, category, _ = s.entry(i, hi)
+        if category is not None and category.startswith("VERB_"):
+            return True
+        i += max(n, 1)
+    return False
+
+
+def _goal(s: _Sentence, lo: int, hi: int, exist: bool = True) -> bool:
+    """Whether the words state a goal or a wish ("goes on", "should be", "needs", "I want"; ``exist``:
+    or that a thing is somewhere, "there is")."""
+    i = lo
+    while i < hi:
+        n, category, _ = s.entry(i, hi)
+        if (category in GOAL_WORDS and (exist or category != "EXIST")) or s.text(i) in MODALS:
+            return True
+        i += max(n, 1)
+    return False
+
+
+def _place(s: _Sentence, lo: int, hi: int) -> bool:
+    """Whether the words say where a thing of the scene is ("on the kitchen table")."""
+    return any(r.place for r in _referents(s, lo, hi)[0])
+
+
+def _wishes(s: _Sentence, lo: int, hi: int) -> bool:
+    """Whether a person's clause asks for something: the lexicon's wishes ("I would like"), or a verb of
+    wishing ("my son wants the blue one", "I need a plate"), unless what is wished is a plan of the
+    person's own ("I need to cook")."""
+    d = s.data
+    if _goal(s, lo, hi) and any(s.entry(i, hi)[1] == "WANT" for i in range(lo, hi)):
+        return True
+    for i in range(lo, hi):
+        lemma = _wish_lemma(s.text(i), d.wishes)
+        if lemma is None:
+            continue
+        if lemma in ("like", "love", "use") and (i == lo or s.text(i - 1) not in d.wish_after):
+            continue
+        if s.text(i + 1) == "to" and not (s.category(i + 2) or "").startswith("VERB_") and \
+                s.text(i + 2) not in ("have", "see", "get"):
+            return False   # "I need to cook": a plan of the person's own
+        return True
+    return False
+
+
+def _wish_lemma(word: str, wishes: frozenset[str]) -> str | None:
+    """The verb of wishing ``word`` is a form of ("wants", "needed", "preferred"), by regular endings."""
+    if word in wishes:
+        return word
+    for ending in ("ing", "ed", "es", "s", "d"):
+        if word.endswith(ending) and len(word) > len(ending) + 2:
+            stem = word[:-len(ending)]
+            return next((w for w in (stem, stem + "e", stem[:-1]) if w in wishes), None)
+    return None
+
+
+# -- phrases inside a request ---------------------------------------------------------------------------
+
+def _time_spans(s: _Sentence, lo: int, hi: int) -> list[tuple[int, int]]:
+    """The time phrases of the words ("tonight", "for a minute", "this afternoon", "before dinner"),
+    each with a word the lexicon does not know (what it reads, "later", stays)."""
+    d = s.data
+    out: list[tuple[int, int]] = []
+    i = lo
+    while i < hi:
+        end = None
+        if s.text(i) in d.time_words:
+            end = i + 1
+        head = s.at(i, d.time_heads)
+        if end is None and head is not None:
+            k = i + len(head)
+            while k < hi and (s.text(k) in d.time_fillers or s.category(k) == "NUM" or s.text(k).isdigit()):
+                k += 1
+            if k < hi and (s.text(k) in d.time_nouns or s.text(k) in d.events or s.text(k) in d.time_words):
+                end = k + 1
+        if end is not None:
+            while end < hi and (s.text(end) in d.time_nouns or s.text(end) in d.time_words):
+                end += 1   # "tomorrow morning", "tonight later"
+            if not all(s.known(k) for k in range(i, end)):
+                out.append((i, end))
+                i = end
+                continue
+        i += 1
+    return out
+
+
+def _beneficiary_spans(s: _Sentence, lo: int, hi: int) -> list[tuple[int, int]]:
+    """"for him", "for us", "for my son", "for the kids": who a thing is for (not "for four": how many)."""
+    d = s.data
+    out: list[tuple[int, int]] = []
+    for i in range(lo, hi - 1):
+        if s.text(i) != "for":
+            continue
+        who = s.at(i + 1, d.beneficiaries)
+        if who is not None:
+            out.append((i, i + 1 + len(who)))
+            continue
+        k = i + 1
+        if s.text(k) in d.possessives or s.category(k) == "DET":
+            k += 1
+        if k < hi and s.person_word(s.text(k)) and s.text(k) not in d.events:
+            out.append((i, k + 1))
+    return out
+
+
+# -- referents -------------------------------------------------------------------------------------------
+
+def _referents(s: _Sentence, lo: int, hi: int) -> tuple[list[Referent], list[int]]:
+    """The things of the scene the words name (a noun phrase of the lexicon's: "the red mug", "the dining
+    table"), and where they name a thing the lexicon lacks after a determiner ("the spoon")."""
+    out: list[Referent] = []
+    unknown: list[int] = []
+    furniture = s.lexicon.furniture
+    i = lo
+    while i < hi:
+        start = i
+        n, category, meaning = s.entry(i, hi)
+        place = i > lo and s.entry(i - 1, hi)[1] in PLACE_WORDS   # "at the dining table": where a thing is
+        if category == "DET" or s.text(i) in s.data.possessives:
+            i += max(n, 1)
+            while i < hi and s.category(i) in ("COLOUR", "ADJ", "MOD", "NUM"):
+                i += s.entry(i, hi)[0]
+            n, category, meaning = s.entry(i, hi) if i < hi else (0, None, None)
+            if i < hi and category is None and not s.known(i) and not s.person_word(s.text(i)) and \
+                    s.text(i) not in s.data.time_nouns and "NOUN" in _lemmas(s.text(i)):
+                unknown.append(i)
+        if category == "NAME" and isinstance(meaning, tuple):
+            kind = str(meaning[0])
+            out.append(Referent(tuple(s.words[start:i + n]), False, kind in furniture, place))
+        elif category == "NOUN" and isinstance(meaning, tuple) and meaning[0] is not None:
+            out.append(Referent(tuple(s.words[start:i + n]), bool(meaning[1]), str(meaning[0]) in furniture, place))
+        i += max(n, 1)
+    return out, unknown
+
+
+# -- reading -----------------------------------------------------------------------------------------------
+
+@dataclass
+class _Request:
+    """The request's words as they are read (the sentence's words, context dropped), and the notes."""
+
+    words: list[Word]
+    notes: list[str]
+
+
+def discourse_readings(sentence: str, lexicon: Lexicon, read: Callable[[str], list[Semspec]], error: SentenceError,
+                       people: bool = False) -> list[Semspec]:
+    """The readings of ``sentence``'s requests alone (``read`` reads a sentence as the readers do), with
+    what was taken as context in their note; none where nothing in it is context. A ``SentenceError``
+    where the requests say why they are not read (an unknown content word of theirs, a pronoun that
+    may mean two things the context named). ``people``: the scene has people a thing may be for."""
+    s = _Sentence(sentence, lexicon, discourse_words())
+    if not s.words or len(s.words) > MAX_WORDS:
+        return []
+    found = clauses(s)
+    if len(found) > MAX_CLAUSES:
+        return []
+    requests = [c for c in found if not c.context]
+    context = [c for c in found if c.context]
+    if not requests:
+        return []   # context alone asks for nothing: what the readers said stands
+    drop: set[int] = set()
+    notes: list[str] = []
+    _named_before_it(s, found, error)
+    if context:
+        said = [s.said(c.body if s.at(c.lo, s.data.joiners) else c.lo, c.hi) for c in context]
+        notes.append("took " + " and ".join(_quoted(x) for x in said) + " as context")
+        for c in context:
+            drop.update(range(c.lo, c.hi))
+    for c in requests:
+        for a, b in _time_spans(s, c.body, c.hi):
+            notes.append(f"took {_quoted(s.said(a, b))} as context (a time)")
+            drop.update(range(a, b))
+        if not people:
+            for a, b in _beneficiary_spans(s, c.body, c.hi):
+                notes.append(f"took {_quoted(s.said(a, b))} as context (the scene has no person it is for)")
+                drop.update(range(a, b))
+    if not drop:
+        return []
+    kept = _kept(s, found, drop)
+    if not kept or all(w.text in PUNCTUATION for w in kept):
+        return []
+    referents: list[Referent] = []
+    unknown: list[int] = []
+    for c in context:
+        r, u = _referents(s, c.body, c.hi)
+        referents += r
+        unknown += u
+    request = _Request(kept, notes)
+    _there(s, request, referents, unknown)
+    _place_pronoun(s, request, referents, unknown)
+    for _ in range(MAX_TRIES):
+        text, where = _text(request.words)
+        try:
+            readings = read(text)
+        except SentenceError as e:
+            index = _index(where, e.position)
+            if index is not None and "refers to nothing named before it" in e.message and \
+                    _resolve(s, request, index, referents, unknown):
+                continue
+            raise _in_sentence(s, e, where, error, drop) from None
+        return [_noted(r, request.notes) for r in readings]
+    return []
+
+
+def _quoted(text: str) -> str:
+    """Words as the notes quote them ('...', whatever they hold)."""
+    return f"'{text}'"
+
+
+def _named_before_it(s: _Sentence, found: list[Clause], error: SentenceError) -> None:
+    """"I need a plate, bring it over": where the readers found a pronoun that refers to nothing and a
+    clause before it names a thing the lexicon lacks ("a plate"), that thing is what the refusal names."""
+    if "refers to nothing named before it" not in error.message or error.position is None:
+        return
+    for c in found:
+        for i in _referents(s, c.body, c.hi)[1]:
+            if s.words[i].position < error.position:
+                w = s.words[i]
+                raise SentenceError(s.lexicon.unknown_words([w], 0), s.sentence, w.position)
+
+
+def _kept(s: _Sentence, found: list[Clause], drop: set[int]) -> list[Word]:
+    """The words not dropped; a request's leading joining word ("so", "and") goes with the context
+    before it, and a punctuation mark is kept only between two words kept."""
+    words = s.words
+    lead_of: set[int] = set()
+    previous_context = False
+    for c in found:
+        if c.context:
+            previous_context = True
+            continue
+        if previous_context:
+            joiner = s.at(c.lo, s.data.joiners)
+            if joiner is not None and c.lo + len(joiner) < c.hi:
+                lead_of.update(range(c.lo, c.lo + len(joiner)))
+        previous_context = False
+    out: list[Word] = []
+    for i, w in enumerate(words):
+        if i in drop or i in lead_of:
+            continue
+        if w.text in PUNCTUATION and (not out or out[-1].text in PUNCTUATION):
+            continue
+        out.append(w)
+    while out and out[-1].text in PUNCTUATION and out[-1].text == ",":
+        out.pop()
+    return out
+
+
+def _there(s: _Sentence, request: _Request, referents: list[Referent], unknown: list[int]) -> None:
+    """"there" in a request that names no place before it is the place the context named ("I'll be at
+    the dining table, put a cup there")."""
+    words = request.words
+    for i, w in enumerate(words):
+        if w.text != "there" or (i + 1 < len(words) and words[i + 1].text in s.data.copulas):
+            continue
+        preposition = i > 0 and _entry(s.lexicon, words, i - 1)[1] in PLACE_WORDS   # "in there", "on there"
+        if any(_entry(s.lexicon, words, k)[1] in PLACE_WORDS for k in range(i - preposition)):
+            return   # the request names its own place before: "there" is that one
+        places = [r for r in referents if r.place] or [r for r in referents if r.furniture] or referents
+        chosen = _one(places)
+        if chosen is None or unknown:
+            return
+        start = i - 1 if i > 0 and words[i - 1].text == "right" else i   # "right there": to it
+        to = [] if preposition and start == i else [Word("to", "to", w.position)]
+        request.words = words[:start] + to + [Word(x.text, x.text, w.position) for x in chosen.words] + words[i + 1:]
+        request.notes.append(f"read {_quoted(w.typed)} as {_quoted(chosen.text)}, named in the context")
+        return
+
+
+def _place_pronoun(s: _Sentence, request: _Request, referents: list[Referent], unknown: list[int]) -> None:
+    """"the tray is free now, put the cups on it": a pronoun as the place, where the request names before it
+    only what its own verb moves, is the one thing the context named (what is moved is not its own place)."""
+    words = request.words
+    for i in range(1, len(words)):
+        if words[i].text not in ("it", "them") or _entry(s.lexicon, words, i - 1)[1] not in PLACE_WORDS:
+            continue
+        verbs = [k for k in range(i) if (_entry(s.lexicon, words, k)[1] or "").startswith("VERB_")]
+        named = _referents(s.over(words), 0, i)[0]
+        if not verbs or any(r.place or words.index(r.words[0]) < verbs[-1] for r in named):
+            return   # "take the tray to the table and put the cup on it": the readers' own
+        chosen = _one([r for r in referents if r.plural == (words[i].text == "them")])
+        if chosen is None or unknown:
+            return
+        request.words = words[:i] + [Word(x.text, x.text, words[i].position) for x in chosen.words] + words[i + 1:]
+        request.notes.append(f"read {_quoted(words[i].typed)} as {_quoted(chosen.text)}, named in the context")
+        return
+
+
+def _one(referents: list[Referent]) -> Referent | None:
+    """The one thing the referents name (the same words said twice are one), or None."""
+    texts = list(dict.fromkeys(r.text for r in referents))
+    return next(r for r in referents if r.text == texts[0]) if len(texts) == 1 else None
+
+
+def _resolve(s: _Sentence, request: _Request, index: int, referents: list[Referent], unknown: list[int]) -> bool:
+    """Put in place of the pronoun at ``index`` (which the readers found refers to nothing) the thing of
+    the scene the context named, of its number and not furniture where it is what is moved; a
+    ``SentenceError`` where the context named a thing the lexicon lacks or two things it may mean."""
+    words = request.words
+    pronoun = words[index].text
+    if index + 1 < len(words) and f"{pronoun} {words[index + 1].text}" in PRONOUNS:
+        pronoun, width = f"{pronoun} {words[index + 1].text}", 2
+    else:
+        width = 1
+    if pronoun not in PRONOUNS:
+        return False
+    if unknown:   # "the spoon is on the tray, bring it here": it may be what semplan does not know
+        w = s.words[unknown[0]]
+        raise SentenceError(s.lexicon.unknown_words([w], 0), s.sentence, w.position)
+    plural = PRONOUNS[pronoun]
+    fits = [r for r in referents if r.plural == plural and not r.furniture]
+    if not fits:
+        return False
+    chosen = _one(fits)
+    if chosen is None:
+        named = list(dict.fromkeys(r.text for r in fits))
+        raise SentenceError(f"{pronoun!r} may mean {' or '.join(repr(n) for n in named)}, all named before the "
+                            f"request: say which", s.sentence, words[index].position)
+    at = words[index].position
+    request.words = words[:index] + [Word(x.text, x.text, at) for x in chosen.words] + words[index + width:]
+    said = words[index].typed if width == 1 else pronoun
+    request.notes.append(f"read {_quoted(said)} as {_quoted(chosen.text)}, named in the context")
+    return True
+
+
+def _text(words: list[Word]) -> tuple[str, list[tuple[int, int]]]:
+    """The words as a sentence (as typed where a word is as typed, so a name keeps its capital), and for
+    each word where it starts there and in the sentence as typed."""
+    parts: list[str] = []
+    where: list[tuple[int, int]] = []
+    pos = 0
+    for w in words:
+        part = w.typed if w.typed.lower() == w.text else w.text
+        where.append((pos, w.position))
+        parts.append(part)
+        pos += len(part) + 1
+    return " ".join(parts), where
+
+
+def _index(where: list[tuple[int, int]], position: int | None) -> int | None:
+    if position is None:
+        return None
+    return max((i for i, (at, _) in enumerate(where) if at <= position), default=None)
+
+
+def _in_sentence(s: _Sentence, e: SentenceError, where: list[tuple[int, int]], error: SentenceError,
+                 drop: set[int]) -> SentenceError:
+    """The error to show: the request's, pointing into the sentence as typed, where the readers' own
+    error was at a word taken as context; else theirs."""
+    dropped = {s.words[i].position for i in drop}
+    if error.position is not None and error.position not in dropped:
+        return error
+    index = _index(where, e.position)
+    return SentenceError(e.message, s.sentence, where[index][1] if index is not None else None)
+
+
+def _noted(semspec: Semspec, notes: list[str]) -> Semspec:
+    """The semspec with the layer's notes before the readers' own."""
+    before = semspec.get("note")
+    return semspec.set("note", "; ".join([*notes, *([str(before)] if before else [])]))
+
+
+__all__ = ["MAX_CLAUSES", "MAX_TRIES", "Clause", "DiscourseWords", "clauses", "discourse_readings", "discourse_words"]
