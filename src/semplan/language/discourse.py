@@ -198,12 +198,20 @@ def clauses(s: _Sentence) -> list[Clause]:
             if i > lo:
                 out.append(_clause(s, lo, i))
             lo = i + 1
-        elif i > lo and _opens(s, i):
+        elif i > lo and _opens(s, i) and not _only_subject(s, lo, i):
             out.append(_clause(s, lo, i))
             lo = i
     if lo < len(s.words):
         out.append(_clause(s, lo, len(s.words)))
     return out
+
+
+def _only_subject(s: _Sentence, lo: int, i: int) -> bool:
+    """Whether the words ``lo`` to ``i`` are only a subject, joined at ``i`` by "and" to more of it ("my
+    sister and I are ...")."""
+    lead = _lead(s, lo)
+    body = lo + len(lead) if lead else lo
+    return s.text(i) == "and" and body < i and _one_subject(s, body, i)[1] == i
 
 
 def _lead(s: _Sentence, i: int) -> Phrase | None:
@@ -236,6 +244,19 @@ def _clause(s: _Sentence, lo: int, hi: int) -> Clause:
 
 
 def _subject(s: _Sentence, j: int, hi: int) -> tuple[str | None, int]:
+    """What the clause from ``j`` begins with (see ``_one_subject``), subjects joined by "and" taken
+    together ("my sister and I": a person; "the red cup and the blue cup": things)."""
+    kind, k = _one_subject(s, j, hi)
+    while kind in (PERSON, THING) and s.text(k) == "and":
+        other, end = _one_subject(s, k + 1, hi)
+        if other not in (PERSON, THING):
+            break
+        kind = PERSON if PERSON in (kind, other) else THING
+        k = end
+    return kind, k
+
+
+def _one_subject(s: _Sentence, j: int, hi: int) -> tuple[str | None, int]:
     """What the clause from ``j`` begins with: a person (a pronoun, "my father", "the guests",
     "dinner"), the robot ("you"), an expletive ("it is late", "there are four of us"), a thing (the
     scene's "the dining table", "these mugs", or one it lacks, "my plate"); and where that ends."""
@@ -292,8 +313,11 @@ def _is_context(s: _Sentence, lead: Phrase | None, body: int, hi: int) -> bool:
         return kind == PERSON
     if lead is not None and lead in d.purposes:
         return kind in (PERSON, LISTENER)
-    if s.at(j, d.rhetorical) and not _acts(s, j, hi):
-        return True
+    asked = s.at(j, d.rhetorical)
+    if asked is not None:   # "why is the cup still here?" asks for nothing; "why don't you ..." asks
+        after = j + len(asked)
+        subject, end = _subject(s, after, hi)   # "how come the cup is ...": the copula after the subject
+        return s.text(after) in d.copulas or (subject is not None and s.text(end) in d.copulas)
     if kind == PERSON:
         return not _wishes(s, j, hi)
     if kind == LISTENER:
@@ -301,12 +325,12 @@ def _is_context(s: _Sentence, lead: Phrase | None, body: int, hi: int) -> bool:
     if kind == EXPLETIVE:   # "there is a cup on the tray" says where a thing is; "there are four of us" does not
         return not (_acts(s, j, hi) or _goal(s, j, hi, exist=False) or _place(s, k, hi))
     if kind == THING and k < hi:   # "the dining table is empty", "the table looks bare"
-        verb = s.text(k)
+        said = s.text(k)
         if _goal(s, k, hi) or s.text(k + 1) == "to":
             return False
-        if verb in d.copulas:   # what follows a copula says how the thing is ("empty"), not what to do
+        if said in d.copulas:   # what follows a copula says how the thing is ("empty"), not what to do
             return True
-        return verb in d.auxiliaries and not _acts(s, k, hi) or (not s.known(k) and "VERB" in _lemmas(verb))
+        return said in d.auxiliaries and not _acts(s, k, hi) or (s.category(k) is None and "VERB" in _lemmas(said))
     return False
 
 
@@ -495,6 +519,7 @@ def discourse_readings(sentence: str, lexicon: Lexicon, read: Callable[[str], li
             for a, b in _beneficiary_spans(s, c.body, c.hi):
                 notes.append(f"took {_quoted(s.said(a, b))} as context (the scene has no person it is for)")
                 drop.update(range(a, b))
+    _wished(s, found)
     if not drop:
         return []
     kept = _kept(s, found, drop)
@@ -538,6 +563,18 @@ def _named_before_it(s: _Sentence, found: list[Clause], error: SentenceError) ->
             if s.words[i].position < error.position:
                 w = s.words[i]
                 raise SentenceError(s.lexicon.unknown_words([w], 0), s.sentence, w.position)
+
+
+def _wished(s: _Sentence, found: list[Clause]) -> None:
+    """"my neighbour wants the kettle, ...": a person's wish for a thing the lexicon lacks is refused naming
+    that thing (what the scene lacks), not the words around it."""
+    for c in found:
+        if c.context or _subject(s, c.body, c.hi)[0] != PERSON or not _wishes(s, c.body, c.hi):
+            continue
+        unknown = _referents(s, c.body, c.hi)[1]
+        if unknown:
+            w = s.words[unknown[0]]
+            raise SentenceError(s.lexicon.unknown_words([w], 0), s.sentence, w.position)
 
 
 def _kept(s: _Sentence, found: list[Clause], drop: set[int]) -> list[Word]:
@@ -630,6 +667,10 @@ def _resolve(s: _Sentence, request: _Request, index: int, referents: list[Refere
         raise SentenceError(s.lexicon.unknown_words([w], 0), s.sentence, w.position)
     plural = PRONOUNS[pronoun]
     fits = [r for r in referents if r.plural == plural and not r.furniture]
+    ones = list({r.text: r for r in referents if not r.plural and not r.furniture}.values())
+    if plural and not fits and len(ones) > 1:   # "the red cup and the blue cup are dirty, put them ...": both
+        joined = [w for r in ones for w in (Word("and", "and", 0), *r.words)][1:]
+        fits = [Referent(tuple(joined), True, False, False)]
     if not fits:
         return False
     chosen = _one(fits)
