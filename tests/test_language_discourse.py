@@ -13,6 +13,7 @@ from typer.testing import CliRunner
 from semplan.cli import app
 from semplan.language import SentenceError, load_lexicon, parse
 from semplan.language.discourse import MAX_CLAUSES, _Sentence, clauses, discourse_words
+from semplan.language.parser import _scene_words, _stamp
 from semplan.lisp import to_string
 from semplan.lisp.types import Keyword as K
 from semplan.semspec.semspec import Semspec
@@ -37,7 +38,7 @@ def refusal(sentence):
 
 def told(sentence):
     """Each clause of the sentence as said, and whether it was told context."""
-    s = _Sentence(sentence, load_lexicon(), discourse_words())
+    s = _Sentence(sentence, load_lexicon().reading_scene(_scene_words("kitchen", _stamp("kitchen"))), discourse_words())
     return [(" ".join(w.text for w in s.words[c.lo:c.hi]), c.context) for c in clauses(s)]
 
 

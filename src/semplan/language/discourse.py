@@ -322,6 +322,8 @@ def _is_context(s: _Sentence, lead: Phrase | None, body: int, hi: int) -> bool:
         return not _wishes(s, j, hi)
     if kind == LISTENER:
         return not _acts(s, j, hi) and not _wishes(s, j, hi)
+    if kind in (EXPLETIVE, THING) and _addressed(s, k, hi):
+        return False   # "the plan is you grab the cup ...": the robot is told what to do
     if kind == EXPLETIVE:   # "there is a cup on the tray" says where a thing is; "there are four of us" does not
         return not (_acts(s, j, hi) or _goal(s, j, hi, exist=False) or _place(s, k, hi))
     if kind == THING and k < hi:   # "the dining table is empty", "the table looks bare"
@@ -332,6 +334,11 @@ def _is_context(s: _Sentence, lead: Phrase | None, body: int, hi: int) -> bool:
             return True
         return said in d.auxiliaries and not _acts(s, k, hi) or (s.category(k) is None and "VERB" in _lemmas(said))
     return False
+
+
+def _addressed(s: _Sentence, lo: int, hi: int) -> bool:
+    """Whether the words tell the robot an action of its own ("you grab the cup", "you can take it")."""
+    return any(s.text(i) in s.data.listener and _acts(s, i + 1, min(hi, i + 4)) for i in range(lo, hi))
 
 
 def _only_time(s: _Sentence, j: int, hi: int) -> bool:
@@ -612,7 +619,7 @@ def _there(s: _Sentence, request: _Request, referents: list[Referent], unknown: 
         if w.text != "there" or (i + 1 < len(words) and words[i + 1].text in s.data.copulas):
             continue
         preposition = i > 0 and _entry(s.lexicon, words, i - 1)[1] in PLACE_WORDS   # "in there", "on there"
-        if any(_entry(s.lexicon, words, k)[1] in PLACE_WORDS for k in range(i - preposition)):
+        if _names_place(s.lexicon, words, i - preposition):
             return   # the request names its own place before: "there" is that one
         places = [r for r in referents if r.place] or [r for r in referents if r.furniture] or referents
         chosen = _one(places)
@@ -623,6 +630,17 @@ def _there(s: _Sentence, request: _Request, referents: list[Referent], unknown: 
         request.words = words[:start] + to + [Word(x.text, x.text, w.position) for x in chosen.words] + words[i + 1:]
         request.notes.append(f"read {_quoted(w.typed)} as {_quoted(chosen.text)}, named in the context")
         return
+
+
+def _names_place(lexicon: Lexicon, words: list[Word], end: int) -> bool:
+    """Whether the words before ``end`` say where to ("to the table"; the "to" of "need to be" is no place)."""
+    k = 0
+    while k < end:
+        n, category, _ = _entry(lexicon, words, k, end)
+        if category in PLACE_WORDS:
+            return True
+        k += max(n, 1)
+    return False
 
 
 def _place_pronoun(s: _Sentence, request: _Request, referents: list[Referent], unknown: list[int]) -> None:

@@ -5,7 +5,7 @@
 # refused) as it is said.
 person-pronouns: [i, we, he, she]       # a clause whose subject is a person other than the robot
 listener: [you]                          # the robot: a clause of its own verbs is a request
-expletives: [it, this, that, there]      # "it is late", "this is a mess", "there are four of us"
+expletives: [it, this, that, there, here] # "it is late", "this is a mess", "there are four of us", "here is the plan"
 possessives: [my, our, his, her, their, your]
 persons:                                 # person nouns (their plurals are derived): "my father", "the kids"
   [father, mother, dad, daddy, mum, mummy, mom, mommy, mama, papa, son, daughter, kid, child, children, baby,
