@@ -139,6 +139,20 @@ def test_the_request_keeps_its_own_referents():
         plain("go to the kitchen table and put the red cup there")
 
 
+@pytest.mark.parametrize("sentence, command", [
+    ("five guests are coming tonight, set the table", "set the table for five"),
+    ("could you lay the dining table, it is only the three of us", "lay the dining table for three"),
+    ("get the table ready, two friends are dropping by", "get the table ready for two"),
+])
+def test_the_people_the_context_counts_are_whom_the_table_is_set_for(sentence, command):
+    assert plain(sentence) == plain(command)
+    assert "the people the context counts" in notes(sentence)
+
+
+def test_a_count_of_the_tables_own_stays():
+    assert plain("my parents are visiting with my sister, set the table for two") == plain("set the table for two")
+
+
 # -- honesty ------------------------------------------------------------------------------------------------
 
 @pytest.mark.parametrize("sentence, named", [

@@ -275,8 +275,8 @@ def _one_subject(s: _Sentence, j: int, hi: int) -> tuple[str | None, int]:
         return THING, j + n
     if category == "PERSON" and text not in ("me", "us"):   # "the guests", "everyone"
         return PERSON, j + n
-    if text in d.possessives or category == "DET":
-        k = j + 1
+    if text in d.possessives or category in ("DET", "NUM"):   # "my father", "the guests", "two friends"
+        k = j + max(n, 1)
         while k < hi and (s.category(k) in ("COLOUR", "ADJ", "MOD", "NUM") or
                           (not s.known(k) and set(_lemmas(s.text(k))) == {"ADJ"})):
             k += 1
@@ -539,6 +539,7 @@ def discourse_readings(sentence: str, lexicon: Lexicon, read: Callable[[str], li
         referents += r
         unknown += u
     request = _Request(kept, notes)
+    _party(s, request, context)
     _there(s, request, referents, unknown)
     _place_pronoun(s, request, referents, unknown)
     for _ in range(MAX_TRIES):
@@ -630,6 +631,39 @@ def _there(s: _Sentence, request: _Request, referents: list[Referent], unknown: 
         request.words = words[:start] + to + [Word(x.text, x.text, w.position) for x in chosen.words] + words[i + 1:]
         request.notes.append(f"read {_quoted(w.typed)} as {_quoted(chosen.text)}, named in the context")
         return
+
+
+def _party(s: _Sentence, request: _Request, context: list[Clause]) -> None:
+    """"set the table, there are four of us": how many people the context says there are is whom a table
+    set with no count of its own is set for ("for 4")."""
+    counts = [n for c in context for n in _people_counted(s, c.body, c.hi)]
+    if len(set(counts)) != 1:
+        return
+    words = request.words
+    view = s.over(words)
+    verb = next((i for i in range(len(words)) if view.category(i) == "VERB_SET"), None)
+    if verb is None or any(view.text(i) == "for" and view.category(i + 1) == "NUM" for i in range(len(words))):
+        return
+    end = verb + view.entry(verb)[0]
+    while end < len(words) and view.category(end) in ("DET", "NAME", "NOUN", "COLOUR", "ADJ"):
+        end += view.entry(end)[0]
+    at = words[end - 1].position
+    request.words = words[:end] + [Word("for", "for", at), Word(str(counts[0]), str(counts[0]), at)] + words[end:]
+    request.notes.append(f"read the table as set for {counts[0]}, the people the context counts")
+
+
+def _people_counted(s: _Sentence, lo: int, hi: int) -> list[int]:
+    """The numbers of people the words count ("four of us", "three guests", "we are six")."""
+    out: list[int] = []
+    for i in range(lo, hi):
+        n, category, meaning = s.entry(i, hi)
+        if category != "NUM" or not isinstance(meaning, int):
+            continue
+        after = s.text(i + n)
+        if (after == "of" and s.text(i + n + 1) in ("us", "them")) or s.person_word(after) or \
+                (i > lo and s.text(i - 1) in s.data.copulas and s.text(lo) in ("we", "they") and i + n >= hi):
+            out.append(meaning)
+    return out
 
 
 def _names_place(lexicon: Lexicon, words: list[Word], end: int) -> bool:
