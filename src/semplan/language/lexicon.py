@@ -1200,13 +1200,13 @@ def _settings(tokens: list[Token], put: Any, furniture: frozenset[str], set_sens
                       for o in out[i + 1:k])   # "one of the places", "a place": not "each place" (a thing for each)
             each = k > i + 1 and any(o.category == "DET" and o.meaning == "all" for o in out[i + 1:k])
             if each and k < len(out) and _is_places(out[k]) and set_sense is not None:
-                table = _each_place_table(out, i, k)
-                if table is not None:   # "put a cup at each place on the dining table": setting it
-                    start, stop, what = table
-                    notes.append(f"read {' '.join(o.text for o in out[start:stop])!r} as setting {what!r}")
-                    out[start:stop] = [Token("VERB_SET", "set", set_sense, out[start].position),
-                                       *_table_tokens(out, i, k, stop)]
-                    i = start + 1
+                setting = _each_place_table(out, i, k)
+                if setting is not None:   # "put a cup at each place on the dining table": setting it
+                    first, last, what = setting
+                    notes.append(f"read {' '.join(o.text for o in out[first:last])!r} as setting {what!r}")
+                    out[first:last] = [Token("VERB_SET", "set", set_sense, out[first].position),
+                                       *_table_tokens(out, i, k, last)]
+                    i = first + 1
                     continue
             if t.category == "FOR":
                 i += 1

@@ -230,13 +230,13 @@ EVALUATED = (None, "IGNORED", "ADJ", "MOD")   # what the word a remark says of a
 
 
 def _evaluations(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
-    """"..., it looks so nice there", "it's not hard", "that would be lovely": a clause that only says
-    how a thing seems (a pronoun, a verb of being or seeming, degree words, one word of judgement) asks
-    for nothing; it goes, and the note says so. It never holds a thing, colour, verb or place of the
+    """"..., it looks so nice there", "..., it's not hard", "..., that would be lovely": a clause after
+    the request that only says how a thing seems (a pronoun, a verb of being or seeming, degree words,
+    one word of judgement) asks for nothing; it goes, and the note says so. It never holds a thing, colour, verb or place of the
     lexicon's, and another clause of the sentence has the verb that asks."""
     words = draft.words
     parts = data.evaluations
-    for start in _clause_starts(words, lexicon):
+    for start in _clause_starts(words, lexicon)[1:]:   # after the request (a context before it is discourse's)
         subject = _match(words, start, parts.get("subjects", ()))
         k = start + len(subject) if subject is not None else _thing_said(lexicon, words, start)
         verb = _match(words, k, parts.get("verbs", ()) if subject is not None else parts.get("seeming", ()))

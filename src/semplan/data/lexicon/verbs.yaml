@@ -85,7 +85,7 @@ classes:
               look around at, search through, have a squiz for, have a squiz at, take a squiz at, have a gander for,
               have a gander at, take a gander at, have a peek for, have a peek at, take a peek at, have a peep at,
               eyeball, suss out, scout out, scout for, find out, look about for, poke around for, rummage for,
-              have a look, take a look, have a peek, take a peek, look, double check,
+              have a look, take a look, have a peek, take a peek, double check,
               verify, confirm]
   run-51.3.2:                    # going somewhere (the destination is near what is named)
     process: nonaffectingdirectedmotion
