@@ -440,8 +440,28 @@ def _placed(actee: Any, placement: Any, world: World, describing: Describing) ->
         small = [n for n in names if n != target and _area(world, target) < HOLDS_AREA * _area(world, n)]
         if small:
             raise RequestError(f"{phrase(target_desig)} is too small to hold {phrase(actee)}")
+        _check_capacity(tuple(n for n in names if n != target), count, target, target_desig, world)
     text = f"{phrase(actee)} {WORDS.get(relation, relation)} {phrase(target_desig)}"
     return Condition(relation, tuple(n for n in names if n != target), count, target, text)
+
+
+def _check_capacity(names: tuple[str, ...], count: int, target: str, target_desig: Any, world: World) -> None:
+    """A request for more things on ``target`` at once than the scene says fit on it (its ``holds``) is
+    refused before any run, naming how many fit. Things of several types are refused only when even the
+    type that fits most could not be that many."""
+    spec = next((o for o in world.scene.objects if o.name == target), None)
+    kinds = {world.bodies[n].type for n in names if n in world.bodies}
+    if spec is None or not kinds or count <= 0:
+        return
+    limits = [spec.capacity(k) for k in sorted(kinds)]
+    if any(n is None for n in limits):
+        return
+    most = max(n for n in limits if n is not None)
+    if count > most:
+        kind = sorted(kinds)[0] if len(kinds) == 1 else "things"
+        what = kind if most == 1 or kind == "things" else kind + "s"
+        raise RequestError(f"{phrase(target_desig)} holds at most {most} {what} at once, not {count}: "
+                           f"that many do not fit on it")
 
 
 def _area(world: World, name: str) -> float:

@@ -55,9 +55,11 @@ class StepEnds:
                 return None     # a task inside a step
             parts = list(_calls_under(outer))
             index = next((i for i, n in enumerate(parts) if n is inner), None)
-            if index is None or index > 1:
+            if index is None:
                 return None     # not the chain's shape
-            shape = shape[index]
+            # a call after the first is the rest of the chain: the rest again after a handler's
+            # own steps (a retry) is that step again, checked when it ends
+            shape = shape[min(index, 1)]
         return shape if isinstance(shape, int) else None
 
 

@@ -51,6 +51,11 @@ class SceneObject:
     owner: str | None = None        # whose it is: "my mug" is the speaker's
     mass: float = 0.3         # kg
     fragility: float = 0.0    # 0: unbreakable .. 1: breaks under the lightest grasp (docs/scenes.md)
+    holds: tuple[tuple[str, int], ...] = ()   # (type, n): at most n things of that type fit on it at once
+
+    def capacity(self, kind: str) -> int | None:
+        """How many things of type ``kind`` fit on this object at once, if the scene says."""
+        return next((n for t, n in self.holds if t == kind), None)
 
 
 # What an object of a type weighs (kg) and how fragile it is when the scene does not say.
@@ -232,11 +237,28 @@ DOORWAY_FIELDS = ("between", "at", "width")
 PERSON_FIELDS = ("name", "aliases", "pose", "poses", "room", "model")
 FURNITURE_FIELDS = ("name", "type", "model", "pose", "yaw", "scale", "aliases", "repeat")
 OBJECT_FIELDS = ("name", "type", "model", "on", "region", "yaw", "scale", "color", "colors", "aliases", "mass",
-                 "fragility", "repeat", "owner")
+                 "fragility", "repeat", "owner", "holds")
 ROBOT_FIELDS = ("model", "start", "footprint", "arm-height")
 ALONG_FIELDS = ("name", "along", "inset", "spacing", "repeat")
 PLACE_FIELDS = ("name", "pose", "support", "yaw", "repeat")
 GOAL_FIELDS = ("object", "location", "tolerance", "repeat")
+
+
+def _holds(r: _Reader, m: dict[str, _Node], path: str, scale: float) -> tuple[tuple[str, int], ...]:
+    """An object's ``holds`` ({type: n}: at most n things of that type fit on it at once). It is stated
+    for the model's own size: an object the scene scales (scale other than 1) has no stated capacity."""
+    node = m.get("holds")
+    if node is None:
+        return ()
+    if not isinstance(node.value, dict) or not node.value:
+        raise r.fail(node, f"{path}.holds", "expected a mapping of types to counts ({cup: 3})")
+    out = []
+    for kind, count in node.value.items():
+        n = count.value
+        if isinstance(n, bool) or not isinstance(n, int) or n < 0:
+            raise r.fail(count, f"{path}.holds.{kind}", f"expected a whole number >= 0, got {_plain(count)!r}")
+        out.append((str(kind), n))
+    return tuple(out) if scale == 1.0 else ()
 
 
 def _plain(value: Any) -> Any:
@@ -442,15 +464,17 @@ def parse_scene(text: str, source: str = "<scene>", *, overrides: dict[str, Any]
             fragility = r.number(m["fragility"], f"{p}.fragility")
             if not 0 <= fragility <= 1:
                 raise r.fail(m["fragility"], f"{p}.fragility", f"expected a number from 0 to 1, got {fragility:g}")
+        scale = r.positive(m["scale"], f"{p}.scale") if "scale" in m else 1.0
         objects.append(SceneObject(
             name=_name(r.text(r.get(m, "name", p, node), f"{p}.name"), i),
             type=otype,
             model=r.text(r.get(m, "model", p, node), f"{p}.model"),
             on=on, region=region, mass=mass, fragility=fragility,
             yaw=r.range2(m["yaw"], f"{p}.yaw") if "yaw" in m else (0.0, 0.0),
-            scale=r.positive(m["scale"], f"{p}.scale") if "scale" in m else 1.0,
+            scale=scale,
             color=color, aliases=r.aliases(m, p, i),
-            owner=r.text(m["owner"], f"{p}.owner").lower() if "owner" in m else None))
+            owner=r.text(m["owner"], f"{p}.owner").lower() if "owner" in m else None,
+            holds=_holds(r, m, p, scale)))
     _unique([o.name for o in objects] + list(names), "objects", source)
 
     robot_node = r.get(top, "robot", "", root)

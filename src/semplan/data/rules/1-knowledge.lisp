@@ -60,6 +60,14 @@
              (retry))))
       (pick obj))))
 
+(defun set-down-held ()
+  "Put down what the gripper holds near where it is (on what it was taken from), so that the gripper
+   is free for what comes next; true if there was something to put down."
+  (let ((held (holding)))
+    (when held
+      (pick-place held (a location (near held)))
+      t)))
+
 (defun tray ()
   (an object (type tray)))
 

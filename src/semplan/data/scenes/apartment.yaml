@@ -92,6 +92,7 @@ objects:
   - name: tray
     type: tray
     model: models/serving-tray.urdf
+    holds: {cup: 3, mug: 3}
     on: kitchen-table
     region: [[-0.5, 0.5], [-0.3, 0.3]]
   - repeat: cups

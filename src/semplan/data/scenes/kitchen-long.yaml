@@ -32,6 +32,7 @@ objects:
     type: tray
     model: models/serving-tray.urdf
     scale: tray-scale
+    holds: {cup: 3}
     on: source-table
     region: [[-2.2, 2.2], [-0.3, 0.3]]
   - repeat: cups

@@ -32,6 +32,7 @@ objects:
     type: tray
     model: models/serving-tray.urdf        # next to this file
     scale: tray-scale
+    holds: {cup: 3}                        # at most three cups fit on it (at tray-scale 1.0)
     on: source-table
     region: [[-0.55, 0.55], [-0.3, 0.3]]   # x and y ranges around the table's centre
   - repeat: cups
