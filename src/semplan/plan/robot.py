@@ -219,6 +219,6 @@ def plan_builtins() -> dict[Symbol, Builtin]:
                          ("places-for", "places_for"), ("person-for", "person_for"),
                          ("recipients-for", "recipients_for"), ("other-rooms", "other_rooms"),
                          ("place-of", "place_of"), ("words-for", "words_for"), ("count-words", "count_words"),
-                         ("where-words", "where_words")):
+                         ("where-words", "where_words"), ("holder-of", "holder_of"), ("things-on", "things_on")):
         out[Symbol(name)] = Builtin(name, _asking(method, name), needs_context=True, simulator=True)
     return out

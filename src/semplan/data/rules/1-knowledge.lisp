@@ -68,6 +68,48 @@
       (pick-place held (a location (near held)))
       t)))
 
+(defun pack-toward (o holder end)
+  "Put O, held, on HOLDER as near its END (near-end or far-end) as there is room: the best spot
+   first, then from where the arm reaches it (desig-not-resolved when there is no room)."
+  (let ((spot (a location (on holder) (part end))))
+    (reference spot o)
+    (go-to (a location (near spot)))
+    (pick-place o spot)))
+
+(defun end-or-aside (o holder end)
+  "Pack O, held, toward HOLDER's END; with no room there, put it beside HOLDER. True if on it."
+  (try-in-order
+    (progn (pack-toward o holder end) t)
+    (progn (pick-place o (a location (near holder))) nil)))
+
+(defun make-room (obj loc)
+  "LOC puts things on a movable thing (the tray) and had no free spot left for OBJ, which the robot
+   holds: where the things already there were put leaves no room between them. Put OBJ and them down
+   beside it; then each of them and OBJ in turn is packed against its near end, and what finds no
+   room there goes, last, against its far end, else to its middle, else anywhere on it.
+   True when that was done (a step that fails is the run's failure); nil when LOC is not on such a
+   thing or nothing stands on it."
+  (let ((holder (holder-of loc)))
+    (when holder
+      (let ((there (things-on holder)))
+        (when there
+          (pick-place obj (a location (near holder)))
+          (dolist (o there)
+            (fetch o)
+            (pick-place o (a location (near holder))))
+          (let ((left nil))
+            (dolist (o (append there (list obj)))
+              (fetch o)
+              (unless (end-or-aside o holder 'near-end)
+                (setf left (append left (list o)))))
+            (dolist (o left)
+              (fetch o)
+              (try-in-order
+                (pack-toward o holder 'far-end)
+                (pick-place o (a location (on holder) (part middle)))
+                (pick-place o (a location (on holder)))))
+            t))))))
+
 (defun tray ()
   (an object (type tray)))
 

@@ -183,6 +183,8 @@ class World:
             p.name: self._load(p.model, (p.poses[0][0], p.poses[0][1], 0.0), p.poses[0][2], 1.0, fixed=True,
                                what=f"person {p.name}") for p in scene.people}
         self.links = {b.id: pb.getNumJoints(b.id, **self.cid) for b in self.bodies.values()}  # besides the base
+        # a movable body's top in its own frame (a tray's ends and middle), measured with nothing near it
+        self.own_tops: dict[str, Top] = {b.name: self._own_top(b) for b in self.bodies.values() if b.movable}
         self.dynamic_ids = [b.id for b in self.bodies.values()
                             if b.movable and pb.getDynamicsInfo(b.id, -1, **self.cid)[0] > 0]
         self.rest_offset: dict[str, float] = {}   # a movable body's name -> how far above a surface it rests
@@ -402,6 +404,30 @@ class World:
                 out.append(child)
                 out.extend(self.children(state, child))
         return out
+
+    def _own_top(self, body: Body) -> Top:
+        """``body``'s top relative to its own pose (offsets in its frame), measured lifted clear of
+        everything and put back where it was."""
+        pos, orn = self.pose(body.id)
+        lifted = (pos[0], pos[1], pos[2] + 10.0)
+        self.set_pose(body.id, lifted, (0.0, 0.0, 0.0, 1.0))
+        try:
+            t = top_of(self, body)
+        finally:
+            self.set_pose(body.id, pos, orn)
+        return Top(t.x - lifted[0], t.y - lifted[1], t.yaw, t.half_u, t.half_v, t.z - lifted[2])
+
+    def top_now(self, name: str) -> Top:
+        """The top of ``name`` where it stands now: a furniture's as measured, a movable body's
+        (a tray's) moved with it."""
+        own = self.own_tops.get(name)
+        if own is None:
+            return self.tops[name]
+        (x, y, z), orn = self.pose(self.bodies[name].id)
+        yaw = pb.getEulerFromQuaternion(orn)[2]
+        c, s = math.cos(yaw), math.sin(yaw)
+        return Top(x + c * own.x - s * own.y, y + s * own.x + c * own.y, yaw + own.yaw, own.half_u, own.half_v,
+                   z + own.z)
 
     def resting_on(self, name: str) -> set[str]:
         """Everything ``name`` stands on now, directly or through what carries it (a cup on the tray on

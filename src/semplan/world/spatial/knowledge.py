@@ -116,6 +116,14 @@ class SceneKnowledge:
                 return Designator("a", Symbol("location"), ((Symbol("near"), where),))
         return _fail(desig, f"place-of: {to_string(desig)} says no place (on or in something)")
 
+    def holder_of(self, ctx: Any, location: Any) -> Any:
+        """The movable thing (a tray) a location ``(on X)`` puts things on, or nil: known during a run."""
+        return ()
+
+    def things_on(self, ctx: Any, holder: Any) -> tuple:
+        """The objects standing on ``holder`` now: known during a run."""
+        return _fail(holder, "things-on: what stands where is known during a run")
+
     def words_for(self, ctx: Any, things: Any) -> str:
         """Things in words, as the robot says them (``words``): one thing, or a list of them."""
         if type(things) is tuple:
@@ -139,6 +147,26 @@ class ProjectedKnowledge(SceneKnowledge):
     def __init__(self, resolution: Resolution) -> None:
         super().__init__(resolution.world.scene)
         self.resolution = resolution
+
+    def holder_of(self, ctx: Any, location: Any) -> Any:
+        """The movable thing a location ``(on X)`` (with no part) puts things on, by name, or nil when
+        it is on furniture or is another kind of location."""
+        if not isinstance(location, Designator) or location.kind.name != "location" or \
+                [p[0].name for p in location.properties] != ["on"]:
+            return ()
+        target = location.properties[0][1]
+        if not isinstance(target, Designator) or target.kind.name != "object":
+            return ()
+        body = self.resolution.resolve_object(target)
+        return object_designator(body.name, body.type) if body.movable else ()
+
+    def things_on(self, ctx: Any, holder: Any) -> tuple:
+        """Object designators, by name, for what stands on ``holder`` now (directly or on what it carries)."""
+        world = self.resolution.world
+        body = self.resolution.resolve_object(holder)
+        return tuple(object_designator(b.name, b.type) for b in world.bodies.values()
+                     if b.movable and b.name != body.name and b.name != self.resolution.state.held
+                     and body.name in world.resting_on(b.name))
 
     def support_of(self, ctx: Any, obj: Any) -> Symbol:
         """The furniture under the object now (else what the scene says it stands on)."""

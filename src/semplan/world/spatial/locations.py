@@ -31,6 +31,8 @@ from semplan.world.spatial.samples import Sample, fixed, sampler
 SIDES = ("leftof", "rightof", "infront", "behind")
 SIDE_STEP = 0.25   # m: where a base looks for "left of X" before the place is chosen
 SIDE_DRAWS = 64    # draws for a sample on the asked side of X, before the validators see one
+PACKING_DRAWS = 60  # valid poses ranked for one packed toward an end of a tray ...
+PACKING_TRIES = 300  # ... drawn until this many in a row were rejected (what is left free may be small)
 
 
 def on_side(side: str, dx: float, dy: float, yaw: float) -> bool:
@@ -163,7 +165,7 @@ def placement_generator(res: Resolution, desig: Designator, obj: Any, candidates
         raise failure("designator-error", desig, message="place: in a room is no place to put a thing; say on what")
     part = part_of(desig)
     if kind == "on" and part is not None:
-        return _on_part(res, obj, support_body(res, value), part, yaw)
+        return _on_part(res, obj, support_body(res, value), part, yaw, candidates)
     if kind == "on":
         on_body = support_body(res, value)
         lo, hi = world.aabb(on_body.id)
@@ -251,12 +253,9 @@ def placement_generator(res: Resolution, desig: Designator, obj: Any, candidates
 
 
 def part_boxes(res: Resolution, body: Any, part: str) -> tuple[Top, tuple[Box2, ...]]:
-    """The top of furniture ``body`` and the boxes of its ``part``, as the robot sees it from where it
-    started (a part of what is not furniture is a ``designator-error``)."""
-    if body.movable:
-        raise failure("designator-error", Symbol(body.name),
-                      message=f"a part ({part}) of {body.name}: only furniture has parts to put things on")
-    top = res.world.tops[body.name]
+    """The top of ``body`` (a furniture, or a movable thing such as a tray, where it stands now) and the
+    boxes of its ``part``, as the robot sees it from where it started."""
+    top = res.world.top_now(body.name)
     try:
         return top, regions(top, part, res.world.scene.robot.start)
     except ValueError as e:
@@ -275,13 +274,20 @@ def part_point(res: Resolution, desig: Any, value: Any, part: str, plan: str) ->
     return (x, y, top.z), str(body.name)
 
 
-def _on_part(res: Resolution, obj: Any, support_body: Any, part: str, yaw: float) -> Iterator[Sample]:
+def _on_part(res: Resolution, obj: Any, support_body: Any, part: str, yaw: float,
+             candidates: int = 10) -> Iterator[Sample]:
     """Object poses within a part of a furniture's top: uniform over the part's boxes (by area), in the
     furniture's own frame, the object's footprint kept on the top; validated as any place on it."""
     world, rng = res.world, res.state.rng
     top, boxes = part_boxes(res, support_body, part)
+    packing = support_body.movable and part in ("near-end", "far-end")
+    if packing:   # on a tray: anywhere on it, as near that end as there is room (below)
+        toward = 1.0 if boxes[0].centre[0] > 0 else -1.0
+        boxes = (top.whole,)
     olo, ohi = world.aabb(obj.id)
     margin = max(ohi[0] - olo[0], ohi[1] - olo[1]) / 2
+    if support_body.movable:   # a tray: its rims, which the contact check keeps things off, bound it
+        margin = min(own_half_extents(world, obj))
     kept = within(boxes, margin, top)
     total = sum(b.area for b in kept)
 
@@ -299,8 +305,26 @@ def _on_part(res: Resolution, obj: Any, support_body: Any, part: str, yaw: float
         return on_surface(world, support_body.id, x, y, yaw)
 
     contacts = Contacts()
-    return sampler(propose, lambda s: res.placement_free(obj, s, support_body.id, contacts), res.max_rejections,
-                   resumed=contacts.clear)
+    if not support_body.movable:
+        return sampler(propose, lambda s: res.placement_free(obj, s, support_body.id, contacts), res.max_rejections,
+                       resumed=contacts.clear)
+    samples = sampler(propose, lambda s: res.placement_free(obj, s, support_body.id, contacts) and
+                      res.clear_of_walls(obj, s, support_body.id),
+                      max(res.max_rejections, PACKING_TRIES) if packing else res.max_rejections, resumed=contacts.clear)
+    if not packing:
+        return samples
+
+    def to_end(s: Sample) -> float:
+        # things put toward one end of a tray pack against it and each other, leaving as much of the
+        # rest of its top free as they can: of the valid poses, the one nearest that end first
+        return top.half_u - toward * top.local(s[0], s[1])[0]
+
+    def packed() -> Iterator[Sample]:   # the one best: placed from where the arm reaches it, or not at all
+        batch = [s for _, s in zip(range(PACKING_DRAWS), samples)]
+        if batch:
+            yield min(batch, key=to_end)
+
+    return packed()
 
 
 def ranked(samples: Iterator[Sample], k: int, key: Callable[[Sample], Any]) -> Iterator[Sample]:

@@ -81,9 +81,11 @@ class Resolution:
             if key in SEEN:
                 seen.append((key, prop[1]))
                 continue
+            if key == "quantity":   # how many is the plan's to count ("the table with the cups"): any one matches
+                continue
             if key not in ("type", "name", "color", "colour"):
                 raise failure("designator-error", desig, message=f"unknown object property {key} (known: type, "
-                                                                 f"name, color, {', '.join((*RELATIONS, *SEEN))})")
+                                                                 f"name, color, quantity, {', '.join((*RELATIONS, *SEEN))})")
             value = prop[1]
             wanted["color" if key == "colour" else key] = value.name if type(value) is Symbol else \
                 to_string(value, readably=False)
@@ -303,6 +305,19 @@ class Resolution:
         finally:
             world.set_pose(body.id, *saved)
         return support is None or self._rests_flat(body, lo, hi, support, s)
+
+    def clear_of_walls(self, body: Body, s: Sample, support: int, gap: float = CLEARANCE / 2) -> bool:
+        """Would ``body`` at sample ``s`` keep ``gap`` from the walls of ``support`` (a tray's rims)? A
+        pose that touches one rests on it as much as on the floor, and may tip when let go."""
+        x, y, z, yaw = s
+        world = self.world
+        saved = world.pose(body.id)
+        world.set_pose(body.id, (x, y, z + world.rest_offset.get(body.name, 0.0)), yaw_quat(yaw))
+        try:
+            return not any(abs(p[7][2]) < 0.9 and p[8] < gap
+                           for p in pb.getClosestPoints(body.id, support, gap, **world.cid))
+        finally:
+            world.set_pose(body.id, *saved)
 
     def _rests_flat(self, body: Body, lo: tuple, hi: tuple, support: int, s: Sample) -> bool:
         """Does the object's sole (where it touches the ground, measured once per model) stand on
