@@ -82,13 +82,26 @@
     (progn (pack-toward o holder end) t)
     (progn (pick-place o (a location (near holder))) nil)))
 
+(defun pack-all (things holder first other)
+  "Take THINGS, which stand beside HOLDER, onto it packed against its FIRST end; what finds no room
+   there goes, last, against its OTHER end. True when all are on it; what is left stays beside it."
+  (let ((left nil) (still nil))
+    (dolist (o things)
+      (fetch o)
+      (unless (end-or-aside o holder first)
+        (setf left (append left (list o)))))
+    (dolist (o left)
+      (fetch o)
+      (unless (end-or-aside o holder other)
+        (setf still (append still (list o)))))
+    (null still)))
+
 (defun make-room (obj loc)
   "LOC puts things on a movable thing (the tray) and had no free spot left for OBJ, which the robot
    holds: where the things already there were put leaves no room between them. Put OBJ and them down
-   beside it; then each of them and OBJ in turn is packed against its near end, and what finds no
-   room there goes, last, against its far end, else to its middle, else anywhere on it.
-   True when that was done (a step that fails is the run's failure); nil when LOC is not on such a
-   thing or nothing stands on it."
+   beside it and pack them all onto it against its near end (pack-all); if one is still left, take
+   them off again and pack them against its far end. True when all are on it (else desig-not-resolved
+   for LOC: there is no room); nil when LOC is not on such a thing or nothing stands on it."
   (let ((holder (holder-of loc)))
     (when holder
       (let ((there (things-on holder)))
@@ -97,18 +110,14 @@
           (dolist (o there)
             (fetch o)
             (pick-place o (a location (near holder))))
-          (let ((left nil))
-            (dolist (o (append there (list obj)))
-              (fetch o)
-              (unless (end-or-aside o holder 'near-end)
-                (setf left (append left (list o)))))
-            (dolist (o left)
-              (fetch o)
-              (try-in-order
-                (pack-toward o holder 'far-end)
-                (pick-place o (a location (on holder) (part middle)))
-                (pick-place o (a location (on holder)))))
-            t))))))
+          (let ((all (append there (list obj))))
+            (unless (pack-all all holder 'near-end 'far-end)
+              (dolist (o (things-on holder))
+                (fetch o)
+                (pick-place o (a location (near holder))))
+              (unless (pack-all all holder 'far-end 'near-end)
+                (fail desig-not-resolved loc))))
+          t)))))
 
 (defun tray ()
   (an object (type tray)))

@@ -1,0 +1,54 @@
+"""The things an instruction has not named yet: "the rest of the cups", "the others", "the other two",
+"the remaining ones" are the scene's things of that type (said, or the type of what was moved before)
+that the commands before did not move, by name; a count that does not match what is left is refused."""
+
+import pytest
+
+from semplan.language import SentenceError, parse
+from semplan.lisp.types import Designator
+from semplan.world import load_scene
+
+KITCHEN = load_scene("kitchen")   # cups 1-4: red, green, blue, yellow
+
+
+def _names(value) -> list[str]:
+    things = value if type(value) is tuple else (value,)
+    return [d.get("name").name for d in things if isinstance(d, Designator)]
+
+
+def _last_actee(said: str):
+    s = parse(said, scene=KITCHEN)[0]
+    while s.get("then") is not None:
+        s = s.get("then")
+    return s.get("actee")
+
+
+@pytest.mark.parametrize(("said", "left"), [
+    ("carry the yellow cup to the dining table, then bring over the rest of the cups", ["cup-1", "cup-2", "cup-3"]),
+    ("put the red mug and the blue mug onto the tray, then take the other two to the dining table", ["cup-2", "cup-4"]),
+    ("move the green cup to the other table. then the remaining ones onto the tray", ["cup-1", "cup-3", "cup-4"]),
+    ("put the red cup on the tray, then move the other three to the dining table", ["cup-2", "cup-3", "cup-4"]),
+    ("take the red, green and blue cups to the dining table and afterwards the other one to the tray", ["cup-4"]),
+])
+def test_what_is_left_is_what_was_not_moved_before(said, left):
+    assert _names(_last_actee(said)) == left
+    notes = str(parse(said, scene=KITCHEN)[0].get("note"))
+    assert "not named before" in notes
+
+
+def test_a_count_that_does_not_match_what_is_left_is_refused():
+    with pytest.raises(SentenceError, match="3 cups are left, not 2"):
+        parse("put the blue cup on the tray, then the other two on the dining table", scene=KITCHEN)
+    with pytest.raises(SentenceError, match="3 cups are left, not 1"):
+        parse("bring the green cup to the dining table and then the other one too", scene=KITCHEN)
+
+
+def test_the_rest_of_nothing_named_is_refused_naming_it():
+    with pytest.raises(SentenceError, match="the rest of what"):
+        parse("put the rest onto the tray", scene=KITCHEN)
+
+
+def test_leaving_the_others_is_still_leaving_them():
+    (s, *_) = parse("take the red cup to the dining table and leave the others where they are", scene=KITCHEN)
+    assert s.get("then") is None and s.get("actee").get("color").name == "red"
+    assert "leaving them" in str(s.get("note"))
