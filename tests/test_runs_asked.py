@@ -108,3 +108,10 @@ def test_the_next_part_of_a_chain_puts_down_what_the_first_left_in_the_gripper()
 def test_a_place_described_by_how_many_things_stand_on_it_is_found():
     data = _run("drive to the table with the mugs", "--seed", "2")
     assert data["success"], data["failure"]
+
+
+def test_a_cup_that_tips_where_it_was_let_go_is_taken_again_to_the_next_spot():
+    # seed 3: the second cup tips against the first on the tray; it is taken again and put elsewhere
+    data = _run("place three of the cups onto the tray", "--seed", "3")
+    assert data["success"], data["failure"]
+    assert "handle object-unstable" in json.dumps(data["tasks"])

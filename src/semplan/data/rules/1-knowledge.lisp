@@ -100,7 +100,7 @@
   "LOC puts things on a movable thing (the tray) and had no free spot left for OBJ, which the robot
    holds: where the things already there were put leaves no room between them. Put OBJ and them down
    beside it and pack them all onto it against its near end (pack-all); if one is still left, take
-   them off again and pack them against its far end. True when all are on it (else desig-not-resolved
+   them off again and pack them in the other order (their handles fit otherwise). True when all are on it (else desig-not-resolved
    for LOC: there is no room); nil when LOC is not on such a thing or nothing stands on it."
   (let ((holder (holder-of loc)))
     (when holder
@@ -115,9 +115,24 @@
               (dolist (o (things-on holder))
                 (fetch o)
                 (pick-place o (a location (near holder))))
-              (unless (pack-all all holder 'far-end 'near-end)
+              (unless (pack-all (reverse all) holder 'near-end 'far-end)
                 (fail desig-not-resolved loc))))
           t)))))
+
+(defun place-or-make-room (o l)
+  "Place O at L (the default manner's follow-up). A place on the tray with no free spot left is made
+   room on (make-room); a thing that tips where it was let go is taken again to L's next spot."
+  (with-retry-counters ((tips 2))
+    (with-failure-handling
+        ((desig-not-resolved (e)
+           (when (make-room o l)
+             (return o)))
+         (object-unstable (e)
+           (do-retry tips
+             (fetch o)
+             (setf l (next-solution l))
+             (retry))))
+      (place o l))))
 
 (defun tray ()
   (an object (type tray)))
