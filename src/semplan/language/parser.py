@@ -12,6 +12,7 @@ import copy
 import functools
 import itertools
 import os
+import re
 from importlib import resources
 from pathlib import Path
 from typing import Any
@@ -20,6 +21,7 @@ from lark import Lark, Tree
 from lark.exceptions import UnexpectedInput
 from lark.parsers.earley_forest import ForestToParseTree, PackedNode, SymbolNode
 
+from semplan.language.discourse import discourse_readings
 from semplan.language.lexicon import Lexicon, Reading, SentenceError, Token, load_lexicon
 from semplan.language.normalise import Word
 from semplan.language.robust import preferred_error, robust_readings
@@ -121,6 +123,9 @@ def parse_trees(tokens: list[Token], sentence: str, limit: int = 4 * DEFAULT_LIM
     return _trees(tokens, 0, len(tokens), sentence, limit)
 
 
+NP_TOKENS = ("DET", "NUM", "OF", "COLOUR", "ADJ", "MOD", "NOUN", "NAME", "PRON")
+
+
 def clauses(tokens: list[Token]) -> list[tuple[int, int]]:
     """Where the commands of a sentence begin and end (token index ranges, a joining "and" left out):
     a new command begins at a verb or a "when"-word that follows a command's words (not at the verb of
@@ -132,6 +137,12 @@ def clauses(tokens: list[Token]) -> list[tuple[int, int]]:
         begins = t.category.startswith("VERB_") or t.category == "TIME"
         if begins and i > start and has_verb:
             end = i
+            said = end
+            while said > start and tokens[said - 1].category in (*NP_TOKENS, "EXCEPT", "AND") and \
+                    tokens[said - 1].category != "AND":
+                said -= 1
+            if t.category == "VERB_GO" and said < end and said > start and tokens[said - 1].category == "AND":
+                end = said   # "... . the others go to the dining table": a declarative's thing goes with its verb
             while end > start and tokens[end - 1].category == "AND":
                 end -= 1
             lead = end > start and tokens[end - 1].category == "MANNER" and end - 1 > start and \
@@ -264,6 +275,19 @@ def parse(sentence: str, lexicon: Lexicon | None = None, *, lexicon_file: str | 
             scene = _scene_words(str(scene), _stamp(scene))
         lexicon = lexicon.reading_scene(scene)
     try:
+        return _read(sentence, lexicon, max_readings)
+    except SentenceError as error:   # what is said around a request: the request read alone, last
+        found = discourse_readings(sentence, lexicon, lambda text: _read(text, lexicon, max_readings), error,
+                                   people=bool(getattr(scene, "people", ())))
+        if found:
+            return found
+        raise
+
+
+def _read(sentence: str, lexicon: Lexicon, max_readings: int) -> list[Semspec]:
+    """The readings of the strict reader, else of the robust one, else by roles (the error of the
+    reader that says most where none reads the sentence)."""
+    try:
         return _strict(sentence, lexicon, max_readings)
     except SentenceError as strict:   # the robust reader takes over where the strict grammar fails
         rewritten: list[Reading] = []
@@ -282,7 +306,48 @@ def parse(sentence: str, lexicon: Lexicon | None = None, *, lexicon_file: str | 
             found = _by_roles(sentence, lexicon, max_readings, rewritten)
             if found:
                 return found
-        raise error from None
+        raise _refused_action(sentence, lexicon, rewritten, error) or _lacking_colour(sentence, lexicon, rewritten, error) \
+            or error from None
+
+
+def _refused_action(sentence: str, lexicon: Lexicon, rewritten: list[Reading],
+                    error: SentenceError) -> SentenceError | None:
+    """Where no reader reads a sentence that asks for an action no plan does ("stack the cups on top of
+    each other", "wash up the mugs after dinner"), that action is the reason to give, not the word the
+    grammar stopped at (an unknown word is named after it)."""
+    if "unknown word" not in error.message and not is_grammar_stop(error) and \
+            "only as part of" not in error.message:
+        return None
+    try:
+        candidates = [lexicon.read(sentence), *rewritten]
+    except SentenceError:
+        candidates = list(rewritten)
+    said = f" {' '.join(re.findall(r'[a-z]+', sentence.lower()))} "
+    for reading in candidates:
+        for t in reading.tokens:
+            why = getattr(t.meaning, "refuse", None)
+            if isinstance(why, str) and f" {t.text} " in said:   # as said, not a misspelling's guess ("bowl")
+                also = f"; {error.message.splitlines()[0]}" if "unknown word" in error.message else ""
+                return SentenceError(f"{t.text!r}: {why}{also}", sentence, t.position)
+    return None
+
+
+def _lacking_colour(sentence: str, lexicon: Lexicon, rewritten: list[Reading],
+                    error: SentenceError) -> SentenceError | None:
+    """A sentence no reader reads that names a colour nothing in the scene has ("No! The orange mug, I
+    said. Move the orange one."): that the scene lacks it is said with why the sentence was not read."""
+    if lexicon.facts is None or "unknown word" in error.message:
+        return None
+    try:
+        tokens = lexicon.read(sentence).tokens
+    except SentenceError:
+        tokens = [t for r in rewritten for t in r.tokens]
+    said = f" {' '.join(re.findall(r'[a-z]+', sentence.lower()))} "
+    for t in tokens:
+        if t.category == "COLOUR" and f" {t.text} " in said and not lexicon.facts.candidates(None, t.meaning):
+            return SentenceError(f"the scene has nothing {t.meaning}; and {error.message.splitlines()[0]}",
+                                 sentence, t.position)
+    return None
 
 
 def _by_roles(sentence: str, lexicon: Lexicon, max_readings: int, rewritten: list[Reading]) -> list[Semspec]:
