@@ -34,14 +34,14 @@ from semplan.world.scene import Scene, load_scene
 CATEGORIES = ("VERB_SET", "VERB_MOVE", "VERB_DMA", "VERB_GO", "NOUN", "NAME", "DET", "NUM", "COLOUR", "ADJ", "MOD",
               "PREP", "PREP_DIR", "ON", "INSTR", "WITH", "MANNER", "PRON", "FOR", "AND", "AT_A_TIME", "FROM", "OF",
               "PERSON", "HERE", "TIME", "GOES", "WANT", "ENSURE", "EXIST", "BE", "HAS", "EXCEPT", "THERE", "PART",
-              "VERB_SAY", "SAYING", "WHO", "QUESTION", "OTHERS")
+              "VERB_SAY", "SAYING", "WHO", "QUESTION")
 
 
 # where a command may begin, by its first word: parsing from that rule alone predicts far less
 STARTS = {"start": (), "set_vp": ("VERB_SET",), "move_vp": ("VERB_MOVE", "PREP", "ON", "PREP_DIR"),
           "dma_vp": ("VERB_DMA",), "go_vp": ("VERB_GO",), "timed": ("TIME",), "exist": ("EXIST",),
           "say_vp": ("VERB_SAY",), "question": ("QUESTION",),
-          "declare": ("WANT", "ENSURE", "DET", "NUM", "NOUN", "NAME", "PRON", "COLOUR", "ADJ", "OTHERS")}
+          "declare": ("WANT", "ENSURE", "DET", "NUM", "NOUN", "NAME", "PRON", "COLOUR", "ADJ")}
 
 
 def grammar_text() -> str:

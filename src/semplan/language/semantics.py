@@ -677,49 +677,6 @@ def _except(whole: Any, buts: list[Any], m: Meaning) -> Any:
     return out
 
 
-def _others(leaves: list[Any], tokens: list[Token], m: Meaning) -> Any:
-    """"the rest of the cups", "the other two", "the remaining ones": the scene's things of that type
-    (said, or the type of what was moved before) that the instruction has not named yet, by name. A
-    phrase that asked for some of several ("two cups") took the first of them, as the plan takes them."""
-    said = " ".join(_tok(c, tokens).text for c in leaves)
-    if m.facts is None:
-        raise SentenceError(f"{said!r} needs the scene's things to tell which are left", m.sentence)
-    noun = next((_tok(c, tokens) for c in leaves if c[0] == "NOUN"), None)
-    number = next((_tok(c, tokens).meaning for c in leaves if c[0] == "NUM"), None)
-    if number is None and (not noun.meaning[1] if noun is not None else
-                           any(_tok(c, tokens).text in ("the other one", "the other") for c in leaves)):
-        number = 1   # "the other one", "the other cup": one thing is left
-    before = [d for thing in (*m.salient, m.last_object) for d in (thing if type(thing) is tuple else (thing,))
-              if isinstance(d, Designator) and d.kind.name == "object" and isinstance(_prop(d, "type"), Symbol)
-              and _prop(d, "type").name not in m.furniture]   # what was moved before, or named just now
-    kind = noun.meaning[0] if noun is not None else next((_prop(d, "type").name for d in reversed(before)), None)
-    if kind is None:
-        raise SentenceError(f"{said!r}: the rest of what? nothing was named before", m.sentence,
-                            _tok(leaves[0], tokens).position)
-    taken: set[str] = set()
-    for d in before:
-        d_kind, colour, name = _prop(d, "type"), _prop(d, "color"), _prop(d, "name")
-        if d_kind.name != kind:
-            continue
-        found = [t.name for t in m.facts.candidates(kind, colour.name if isinstance(colour, Symbol) else None)
-                 if name is None or t.name == name.name]
-        count = _prop(d, "quantity")
-        taken |= set(found if count == Symbol("all") or count is None and name is not None else
-                     found[:count if isinstance(count, int) else 1])
-    left = [t for t in m.facts.candidates(kind, None) if t.name not in taken]
-    if not left:
-        raise SentenceError(f"{said!r}: no {kind} is left once those named before are taken", m.sentence)
-    if isinstance(number, int) and number != len(left):
-        raise SentenceError(f"{said!r}: {len(left)} {kind}{'' if len(left) == 1 else 's'} are left, not {number}",
-                            m.sentence, _tok(leaves[0], tokens).position)
-    m.notes.append(f"read {said!r} as the {kind}s not named before")
-    named = tuple(Designator("an", Symbol("object"), ((Symbol("type"), Symbol(t.type)), (Symbol("name"), Symbol(t.name))))
-                  for t in left)
-    out = named[0] if len(named) == 1 else named
-    m.last_object = out
-    return out
-
-
 def _composed(manners: list[Any], m: Meaning) -> Any:
     """One manner, or an adverb with an instrument ("gently ... using the tray"): the list (ADVERB
     INSTRUMENT), which the shipped rules compose; two adverbs or two instruments are refused."""
@@ -778,8 +735,6 @@ def _np(tree: Tree, tokens: list[Token], m: Meaning, remember: bool = True, plac
     """A noun phrase as an object designator: type, colour, name, quantity, and where it is. ``it`` is
     the last object named, or (as a place, ``place``) the last thing named that is not the actee."""
     leaves = [c for c in tree.children if not isinstance(c, Tree)]
-    if any(c[0] == "OTHERS" for c in leaves):
-        return _others(leaves, tokens, m)
     if leaves and all(c[0] in ("DET", "COLOUR", "ADJ") for c in leaves) and leaves[-1][1] + 1 < len(tokens) \
             and tokens[leaves[-1][1] + 1].category in ("NOUN", "MOD"):
         raise SentenceError("an adjective's noun is the one said right after it", m.sentence)   # not "the red" + "cup"
