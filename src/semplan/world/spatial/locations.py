@@ -165,7 +165,7 @@ def placement_generator(res: Resolution, desig: Designator, obj: Any, candidates
         raise failure("designator-error", desig, message="place: in a room is no place to put a thing; say on what")
     part = part_of(desig)
     if kind == "on" and part is not None:
-        return _on_part(res, obj, support_body(res, value), part, yaw, candidates)
+        return _on_part(res, obj, support_body(res, value), part, yaw)
     if kind == "on":
         on_body = support_body(res, value)
         lo, hi = world.aabb(on_body.id)
@@ -274,10 +274,11 @@ def part_point(res: Resolution, desig: Any, value: Any, part: str, plan: str) ->
     return (x, y, top.z), str(body.name)
 
 
-def _on_part(res: Resolution, obj: Any, support_body: Any, part: str, yaw: float,
-             candidates: int = 10) -> Iterator[Sample]:
+def _on_part(res: Resolution, obj: Any, support_body: Any, part: str, yaw: float) -> Iterator[Sample]:
     """Object poses within a part of a furniture's top: uniform over the part's boxes (by area), in the
-    furniture's own frame, the object's footprint kept on the top; validated as any place on it."""
+    furniture's own frame, the object's footprint kept on the top; validated as any place on it. On a
+    movable thing's top (a tray's, which the plan packs when it makes room), poses also keep clear of
+    its rims, and its near or far end is the one pose nearest that end."""
     world, rng = res.world, res.state.rng
     top, boxes = part_boxes(res, support_body, part)
     packing = support_body.movable and part in ("near-end", "far-end")
