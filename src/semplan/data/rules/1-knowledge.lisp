@@ -60,6 +60,80 @@
              (retry))))
       (pick obj))))
 
+(defun set-down-held ()
+  "Put down what the gripper holds near where it is (on what it was taken from), so that the gripper
+   is free for what comes next; true if there was something to put down."
+  (let ((held (holding)))
+    (when held
+      (pick-place held (a location (near held)))
+      t)))
+
+(defun pack-toward (o holder end)
+  "Put O, held, on HOLDER as near its END (near-end or far-end) as there is room: the best spot
+   first, then from where the arm reaches it (desig-not-resolved when there is no room)."
+  (let ((spot (a location (on holder) (part end))))
+    (reference spot o)
+    (go-to (a location (near spot)))
+    (pick-place o spot)))
+
+(defun end-or-aside (o holder end)
+  "Pack O, held, toward HOLDER's END; with no room there, put it beside HOLDER. True if on it."
+  (try-in-order
+    (progn (pack-toward o holder end) t)
+    (progn (pick-place o (a location (near holder))) nil)))
+
+(defun pack-all (things holder first other)
+  "Take THINGS, which stand beside HOLDER, onto it packed against its FIRST end; what finds no room
+   there goes, last, against its OTHER end. True when all are on it; what is left stays beside it."
+  (let ((left nil) (still nil))
+    (dolist (o things)
+      (fetch o)
+      (unless (end-or-aside o holder first)
+        (setf left (append left (list o)))))
+    (dolist (o left)
+      (fetch o)
+      (unless (end-or-aside o holder other)
+        (setf still (append still (list o)))))
+    (null still)))
+
+(defun make-room (obj loc)
+  "LOC puts things on a movable thing (the tray) and had no free spot left for OBJ, which the robot
+   holds: where the things already there were put leaves no room between them. Put OBJ and them down
+   beside it and pack them all onto it against its near end (pack-all); if one is still left, take
+   them off again and pack them in the other order (their handles fit otherwise). True when all are on it (else desig-not-resolved
+   for LOC: there is no room); nil when LOC is not on such a thing or nothing stands on it."
+  (let ((holder (holder-of loc)))
+    (when holder
+      (let ((there (things-on holder)))
+        (when there
+          (pick-place obj (a location (near holder)))
+          (dolist (o there)
+            (fetch o)
+            (pick-place o (a location (near holder))))
+          (let ((all (append there (list obj))))
+            (unless (pack-all all holder 'near-end 'far-end)
+              (dolist (o (things-on holder))
+                (fetch o)
+                (pick-place o (a location (near holder))))
+              (unless (pack-all (reverse all) holder 'near-end 'far-end)
+                (fail desig-not-resolved loc))))
+          t)))))
+
+(defun place-or-make-room (o l)
+  "Place O at L (the default manner's follow-up). A place on the tray with no free spot left is made
+   room on (make-room); a thing that tips where it was let go is taken again to L's next spot."
+  (with-retry-counters ((tips 2))
+    (with-failure-handling
+        ((desig-not-resolved (e)
+           (when (make-room o l)
+             (return o)))
+         (object-unstable (e)
+           (do-retry tips
+             (fetch o)
+             (setf l (next-solution l))
+             (retry))))
+      (place o l))))
+
 (defun tray ()
   (an object (type tray)))
 
