@@ -66,6 +66,15 @@ def told(sentence):
     ("The kitchen table looks crowded, take the green mug to the dining table.",
      "take the green mug to the dining table", "'The kitchen table looks crowded'"),
     ("the tray is spotless now; go to the dining table", "go to the dining table", "'the tray is spotless now'"),
+    # "X's" before no noun is "X is"; a possessive's noun, whatever else it may be; a person's own verb
+    ("the tray's getting crowded, go to the dining table", "go to the dining table", "'the tray's getting crowded'"),
+    ("my arms are sore, could you carry the red mug to the dining table",
+     "carry the red mug to the dining table", "'my arms are sore'"),
+    ("put the blue mug on the tray, this is the one I drink from", "put the blue mug on the tray",
+     "'this is the one I drink from'"),
+    # how a thing should be, not where: the request sees to it
+    ("the tray has to be clear for the cups, so carry the green mug to the dining table",
+     "carry the green mug to the dining table", "'the tray has to be clear for the cups'"),
     # a rhetorical question
     ("how come the yellow mug is never clean? move the blue mug to the tray", "move the blue mug to the tray",
      "'how come the yellow mug is never clean'"),

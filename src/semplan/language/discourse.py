@@ -127,9 +127,23 @@ class _Sentence:
         self.sentence = sentence
         self.lexicon = lexicon
         self.data = data
-        self.words, _ = expand(words_of(sentence), lexicon.contractions)
         self.vocabulary = lexicon._vocabulary()
+        self.words = self._copulas(expand(words_of(sentence), lexicon.contractions)[0])
         self.ends = {w.position: w.position + len(w.typed) for w in words_of(sentence)}
+
+    def _copulas(self, words: list[Word]) -> list[Word]:
+        """"the dining table's looking bare", "dinner's at eight": a known word or a person's with "'s"
+        before no noun is that word and "is" ("my son's cup" stays a possessive)."""
+        out: list[Word] = []
+        for i, w in enumerate(words):
+            stem = w.text[:-2]
+            after = words[i + 1].text if i + 1 < len(words) else ""
+            if w.text.endswith("'s") and (stem in self.vocabulary or self.person_word(stem)) and \
+                    self.lexicon.entries.get(after, ("",))[0] not in ("NOUN", "COLOUR", "ADJ", "MOD", "NAME"):
+                out += [Word(stem, w.typed[:-2], w.position), Word("is", "is", w.position)]
+            else:
+                out.append(w)
+        return out
 
     def over(self, words: list[Word]) -> _Sentence:
         """The same sentence's reading over other words (a request's, rewritten)."""
@@ -286,8 +300,8 @@ def _one_subject(s: _Sentence, j: int, hi: int) -> tuple[str | None, int]:
                 return PERSON, k + 1
             if s.category(k) == "NOUN":
                 return THING, k + s.entry(k, hi)[0]
-            if not s.known(k) and "NOUN" in _lemmas(head):
-                return THING, k + 1
+            if (not s.known(k) or text in d.possessives) and "NOUN" in _lemmas(head):
+                return THING, k + 1   # "my hands are full": a possessive's noun, whatever else it may be
     if text in d.expletives:
         return EXPLETIVE, j + 1
     return None, j
@@ -311,8 +325,8 @@ def _is_context(s: _Sentence, lead: Phrase | None, body: int, hi: int) -> bool:
     kind, k = _subject(s, j, hi)
     if lead is not None and lead in d.times:
         return kind == PERSON
-    if lead is not None and lead in d.purposes:
-        return kind in (PERSON, LISTENER)
+    if lead is not None and lead in d.purposes and kind in (PERSON, LISTENER):
+        return True   # "so we can eat"; a sentence's first "so" may only open it: told as any clause
     asked = s.at(j, d.rhetorical)
     if asked is not None:   # "why is the cup still here?" asks for nothing; "why don't you ..." asks
         after = j + len(asked)
@@ -328,12 +342,25 @@ def _is_context(s: _Sentence, lead: Phrase | None, body: int, hi: int) -> bool:
         return not (_acts(s, j, hi) or _goal(s, j, hi, exist=False) or _place(s, k, hi))
     if kind == THING and k < hi:   # "the dining table is empty", "the table looks bare"
         said = s.text(k)
+        state = _state(s, k, hi)
+        if state:   # "the kitchen table needs to be free": how a thing should be, which the request sees to
+            return True
         if _goal(s, k, hi) or s.text(k + 1) == "to":
             return False
         if said in d.copulas:   # what follows a copula says how the thing is ("empty"), not what to do
             return True
         return said in d.auxiliaries and not _acts(s, k, hi) or (s.category(k) is None and "VERB" in _lemmas(said))
     return False
+
+
+def _state(s: _Sentence, lo: int, hi: int) -> bool:
+    """Whether the words from ``lo`` say how a thing should be, not where: a goal's phrase ("needs to be",
+    "should be") before an adjective, not a place ("free", "tidy")."""
+    n, category, _ = s.entry(lo, hi)
+    if category != "GOES" or not s.words[lo + n - 1].text == "be" or lo + n >= hi:
+        return False
+    k = lo + n
+    return s.category(k) not in (*PLACE_WORDS, "HERE", "THERE", "NAME", "DET") and "ADJ" in _lemmas(s.text(k))
 
 
 def _addressed(s: _Sentence, lo: int, hi: int) -> bool:
@@ -347,9 +374,12 @@ def _only_time(s: _Sentence, j: int, hi: int) -> bool:
 
 
 def _acts(s: _Sentence, lo: int, hi: int) -> bool:
-    """Whether the words name an action of the robot's (a verb of the lexicon)."""
+    """Whether the words name an action of the robot's (a verb of the lexicon not said of a person:
+    "that is where I sit" names what the speaker does)."""
     i = lo
     while i < hi:
+        if s.text(i) in s.data.person_pronouns:
+            return False
         n, category, _ = s.entry(i, hi)
         if category is not None and category.startswith("VERB_"):
             return True
@@ -718,7 +748,10 @@ def _resolve(s: _Sentence, request: _Request, index: int, referents: list[Refere
         w = s.words[unknown[0]]
         raise SentenceError(s.lexicon.unknown_words([w], 0), s.sentence, w.position)
     plural = PRONOUNS[pronoun]
-    fits = [r for r in referents if r.plural == plural and not r.furniture]
+    verb = next((_entry(s.lexicon, words, k)[1] for k in range(index - 1, -1, -1)
+                 if (_entry(s.lexicon, words, k)[1] or "").startswith("VERB_")), None)
+    furniture = verb in ("VERB_SET", "VERB_GO")   # "set it", "go to it": a table; what is moved is never one
+    fits = [r for r in referents if r.plural == plural and r.furniture == furniture]
     ones = list({r.text: r for r in referents if not r.plural and not r.furniture}.values())
     if plural and not fits and len(ones) > 1:   # "the red cup and the blue cup are dirty, put them ...": both
         joined = [w for r in ones for w in (Word("and", "and", 0), *r.words)][1:]

@@ -10,7 +10,7 @@ possessives: [my, our, his, her, their, your]
 persons:                                 # person nouns (their plurals are derived): "my father", "the kids"
   [father, mother, dad, daddy, mum, mummy, mom, mommy, mama, papa, son, daughter, kid, child, children, baby,
    wife, husband, partner, brother, sister, sibling, grandma, grandpa, granny, grandmother, grandfather,
-   grandparent, grandson, granddaughter, aunt, uncle, cousin, nephew, niece, parent, friend, buddy, mate,
+   grandparent, grandson, granddaughter, grandchild, grandkid, stepson, stepdaughter, stepmother, stepfather, aunt, uncle, cousin, nephew, niece, parent, friend, buddy, mate,
    guest, visitor, neighbour, neighbor, roommate, flatmate, housemate, colleague, boss, family, folks,
    boyfriend, girlfriend, fiance, fiancee, teenager, toddler, everyone, everybody, someone, somebody, nobody,
    people, person, man, woman, lady, gentleman, boy, girl, host, company, team, doctor, nurse, teacher]
