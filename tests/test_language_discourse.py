@@ -122,6 +122,8 @@ def test_clauses_are_told_by_word_classes():
      "put the red cup and the blue cup on the tray", "'them' as 'the red cup and the blue cup'"),
     ("My uncle is sitting at the dining table, please take the green cup there.",
      "take the green cup to the dining table", "'there' as 'the dining table'"),
+    ("my niece is reading at the dining table, bring the green mug over",
+     "bring the green mug over to the dining table", "'over' as 'over to the dining table'"),
     ("the tray is empty at last, put the yellow cup and the blue cup on it",
      "put the yellow cup and the blue cup on the tray", "'it' as 'the tray'"),
     # furniture is never what is moved: "it" is the thing, not the table it stands on

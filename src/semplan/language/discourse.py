@@ -658,9 +658,18 @@ def _kept(s: _Sentence, found: list[Clause], drop: set[int]) -> list[Word]:
 
 def _there(s: _Sentence, request: _Request, referents: list[Referent], unknown: list[int]) -> None:
     """"there" in a request that names no place before it is the place the context named ("I'll be at
-    the dining table, put a cup there")."""
+    the dining table, put a cup there"), and so is "over" said with no place ("..., take it over")."""
     words = request.words
     for i, w in enumerate(words):
+        after = _entry(s.lexicon, words, i + 1)[1] if i + 1 < len(words) else None
+        if w.text == "over" and i > 0 and after not in (*PLACE_WORDS, "THERE", "HERE") and \
+                _entry(s.lexicon, words, i)[0] == 1 and not _names_place(s.lexicon, words, i):
+            chosen = _one([r for r in referents if r.place] or [r for r in referents if r.furniture])
+            if chosen is not None and not unknown:   # "he sits at the dining table, take it over": over there
+                request.words = words[:i + 1] + [Word("to", "to", w.position)] + \
+                    [Word(x.text, x.text, w.position) for x in chosen.words] + words[i + 1:]
+                request.notes.append(f"read 'over' as {_quoted('over to ' + chosen.text)}, named in the context")
+            return
         if w.text != "there" or (i + 1 < len(words) and words[i + 1].text in s.data.copulas):
             continue
         preposition = i > 0 and _entry(s.lexicon, words, i - 1)[1] in PLACE_WORDS   # "in there", "on there"
