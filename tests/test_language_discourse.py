@@ -104,6 +104,9 @@ def test_clauses_are_told_by_word_classes():
     assert told("I want the red cup on the tray because it is my favourite") == [
         ("i want the red cup on the tray", False), ("because it is my favourite", True)]
     # a joining word splits only before a new subject: things joined by "and" are one clause
+    # "so" before an adjective is a degree, no clause's start
+    assert told("the kitchen table is so cluttered, move the red cup to the dining table")[0] == (
+        "the kitchen table is so cluttered", True)
     assert told("put the red cup and the blue cup on the tray") == [("put the red cup and the blue cup on the tray", False)]
     # "there is" saying where a thing of the scene is, and a goal said of a thing, are no context
     assert told("there is a cup on the tray, bring it here") == [("there is a cup on the tray", False),

@@ -244,6 +244,11 @@ def _opens(s: _Sentence, i: int) -> bool:
     kind = _subject(s, after, len(s.words))[0]
     if lead == ("as",):
         return kind == PERSON
+    if lead == ("so",) and kind is None and after < len(s.words) and s.entry(after)[0] <= 1 and \
+            not (s.category(after) or "").startswith("VERB_") and \
+            ("ADJ" in _lemmas(s.text(after)) or s.text(after).endswith("ed")) \
+            and not (s.category(after + 1) or "").startswith("VERB_"):
+        return False   # "it looks so nice", "it is so cluttered": a degree, no clause
     if s.at(i, d.reasons) or s.at(i, d.purposes):
         return True
     if s.at(i, d.times):
