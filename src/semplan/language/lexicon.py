@@ -7,6 +7,8 @@ from __future__ import annotations
 
 import difflib
 import functools
+import itertools
+import re
 from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
@@ -362,6 +364,9 @@ class Lexicon:
         i = 0
         while i < len(words):
             word, pos = words[i].text, words[i].position
+            if word == ":" and tokens and (tokens[-1].category.startswith("VERB_") or tokens[-1].category == "PREP_DIR"):
+                i += 1   # "Navigate: source table", "go to: the dining table": what follows is its object
+                continue
             if word in PUNCTUATION:   # a clause ends: the next command (or phrase) follows
                 if tokens and tokens[-1].category != "AND":
                     tokens.append(Token("AND", word, None, pos))
@@ -404,7 +409,15 @@ class Lexicon:
                     continue
                 options = self._corrections(word, words[i + 1].text if i + 1 < len(words) else "")
                 if not options:
-                    raise SentenceError(self.unknown_words(words, i) + self._also_unknown(words, i), sentence, pos)
+                    why = self.unknown_words(words, i)
+                    guessed = {p for _, p in corrected}
+                    refused = next((t for t in tokens if getattr(t.meaning, "refuse", None) is not None
+                                    and t.position not in guessed), None)
+                    if refused is not None and "only as part of" in why:
+                        # "vacuum around the table": what no plan does is the reason, not a word out of place
+                        raise SentenceError(f"{refused.text!r}: {refused.meaning.refuse}", sentence, refused.position)
+                    raise SentenceError(why + self._also_unknown(words, i, 3 if why.startswith("unknown words") else 1),
+                                        sentence, pos)
                 fixed = options[min((choice or {}).get(pos, 0), len(options) - 1)]
                 notes.append(f"read {words[i].typed!r} as {fixed!r}")
                 if " " not in fixed:
@@ -418,13 +431,15 @@ class Lexicon:
         tokens = _appositives(_relatives(_dislocations(_said_where(_left_alone(_nearest_to(_repeats(_self_corrections(tokens, self.facts, notes))), notes)))))
         put = self.entries.get("put", ("", None))
         put_sense = put[1] if put[0] == "VERB_MOVE" else None
-        tokens = _telegraphic(_uses(_verb_gaps(_late_exceptions(_perfects(_settings(_wished_done(tokens), put_sense, self.furniture))))),
+        set_entry = self.entries.get("set", ("", None))
+        set_sense = set_entry[1] if set_entry[0] == "VERB_SET" else None
+        tokens = _telegraphic(_uses(_verb_gaps(_late_exceptions(_perfects(_settings(_wished_done(tokens), put_sense, self.furniture, set_sense, notes))))),
                               self.furniture, put_sense)
         tokens = _regions(_there_then_place(tokens), self.furniture)
         carry = self.entries.get("carry", ("", None))
         tokens = _driven(_serial_verbs(_particles(_trailing_phrases(_sides_after(tokens)))),
                          carry[1] if carry[0] == "VERB_MOVE" else None)
-        tokens = _demonstratives(tokens)
+        tokens = _demonstratives(_others(_set_sizes(tokens, notes), notes))
         tokens = _person_pronouns(tokens, self.person_pronouns)
         while tokens and tokens[0].category == "AND":
             tokens.pop(0)  # "first, ...": what the step word left
@@ -457,11 +472,12 @@ class Lexicon:
         span = " ".join(w.text for w in words[i:j])
         return f"unknown words {span!r} (not in the lexicon; add them with --lexicon FILE)"
 
-    def _also_unknown(self, words: list[Word], i: int) -> str:
+    def _also_unknown(self, words: list[Word], i: int, named: int = 3) -> str:
         """The other words of the sentence the lexicon lacks, after the first ("... a sponge": the
-        refusal names every thing the scene or the lexicon lacks, not only the first)."""
+        refusal names every thing the scene or the lexicon lacks, not only the first; ``named``: how
+        many words from ``i`` the refusal names already)."""
         vocabulary = self._vocabulary()
-        first = {w.text for w in words[i:i + 3]}
+        first = {w.text for w in words[i:i + named]}
         rest = [w.text for k, w in enumerate(words[i + 1:], i + 1) if w.text not in vocabulary
                 and w.text not in PUNCTUATION and w.text not in first and not w.text.isdigit()
                 and w.text not in self.contractions
@@ -493,6 +509,9 @@ class Lexicon:
             return (" ".join(parts),)   # "red-coloured": its words
         if word in vocabulary:   # a word known only inside phrases ("dining"): not a typo
             return ()
+        stretched = _unstretched(word, vocabulary)
+        if stretched is not None:   # "pleeease", "sooo": a letter held, as in speech
+            return (stretched,)
         options = near_words(word, sorted(t for t in targets if abs(len(t) - len(word)) <= 1))
         if len(word) == 2 and word.isalpha() and not options:   # "th bkue mug": a determiner, a letter left out
             options = tuple(t for t in targets if len(t) == 3 and self.entries.get(t, ("",))[0] == "DET"
@@ -550,6 +569,38 @@ class Lexicon:
         if close:
             return f"unknown word {word!r} — did you mean {' or '.join(repr(c) for c in close)}?"
         return f"unknown word {word!r} (not in the lexicon; add it with --lexicon FILE)"
+
+
+def _set_sizes(tokens: list[Token], notes: list[str]) -> list[Token]:
+    """"two of the three cups", "one of the four mugs": the number of the whole said after "of the" is
+    how many the speaker thinks there are, not which ones: the part is taken from all of them (noted)."""
+    out: list[Token] = []
+    for i, t in enumerate(tokens):
+        if t.category == "NUM" and i >= 3 and [x.category for x in tokens[i - 3:i]] == ["NUM", "OF", "DET"] \
+                and tokens[i - 1].meaning == "definite" and i + 1 < len(tokens) \
+                and tokens[i + 1].category in ("NOUN", "COLOUR", "ADJ", "MOD"):
+            notes.append(f"read {' '.join(x.text for x in tokens[i - 3:i + 2])!r} as "
+                         f"{' '.join(x.text for x in (*tokens[i - 3:i], tokens[i + 1]))!r}")
+            continue
+        out.append(t)
+    return out
+
+
+def _unstretched(word: str, vocabulary: frozenset[str]) -> str | None:
+    """The known word a word is with its held letters (a letter said three times or more, "pleeease")
+    said once or twice; the shortest such word that the lexicon knows, else None."""
+    if not re.search(r"(.)\1\1", word):
+        return None
+    runs = [(m.group(1), len(m.group(0))) for m in re.finditer(r"(.)\1*", word)]
+    held = [k for k, (_, n) in enumerate(runs) if n >= 3]
+    if len(held) > 4:
+        return None
+    for lengths in itertools.product((1, 2), repeat=len(held)):
+        counts = {k: n for k, n in zip(held, lengths)}
+        candidate = "".join(c * counts.get(k, n) for k, (c, n) in enumerate(runs))
+        if candidate in vocabulary:
+            return candidate
+    return None
 
 
 PLACE_WORDS = ("PREP", "ON", "PREP_DIR")
@@ -618,6 +669,8 @@ def _self_corrections(tokens: list[Token], facts: SceneFacts | None = None,
             del out[back:]
             if notes is not None and taken:
                 notes.append(f"read {t.text!r} as taking back {' '.join(o.text for o in taken if o.category != 'AND')!r}")
+        elif notes is not None:   # "No, not that one. The green mug. ...": nothing said before it to take back
+            notes.append(f"skipped {t.text!r}: nothing said before it to take back")
         i = j
         said = next((s for s in _noun_phrases(tokens[j:]) if s[0] == 0), None)
         end = j + said[1] if said is not None else j
@@ -1037,7 +1090,8 @@ LEAVING = ("leave", "keep", "leaving", "keeping", "leaves", "keeps", "left", "ke
 
 def _is_places(t: Token) -> bool:
     """"places", "settings": the places a table is set with (the scene's goal places)."""
-    return t.category == "PLACES" or (t.category == "VERB_MOVE" and t.text in ("place", "places"))
+    return t.category == "PLACES" or (t.category == "VERB_MOVE" and t.text in ("place", "places")) or (
+        t.category == "VERB_SET" and t.text == "setting")   # "at the first setting": the noun
 
 
 def _np_end(tokens: list[Token], i: int) -> int:
@@ -1062,12 +1116,14 @@ def _wished_done(tokens: list[Token]) -> list[Token]:
     return out
 
 
-def _settings(tokens: list[Token], put: Any, furniture: frozenset[str]) -> list[Token]:
+def _settings(tokens: list[Token], put: Any, furniture: frozenset[str], set_sense: Any = None,
+              notes: list[str] | None = None) -> list[Token]:
     """Setting a table said as people say it: "set two places (at the dining table)" is setting it for
     two; "set the table with the red and blue cups" puts those cups on it (each on its place there);
     "make the dining table ready for four" sets it; "to one of the places on the dining table", "at
     each place on it" is on the table."""
     out = list(tokens)
+    notes = notes if notes is not None else []
     i = 0
     while i < len(out):
         t = out[i]
@@ -1106,12 +1162,37 @@ def _settings(tokens: list[Token], put: Any, furniture: frozenset[str]) -> list[
                     out[i:things_end] = [Token("VERB_MOVE", "put", put, t.position), *things,
                                          Token("ON", "on", "on", out[w].position), *out[i + 1:stop]]
                     continue
-        if t.category in PLACE_WORDS:   # "to one of the places on the dining table": on it
+        if t.category in PLACE_WORDS or t.category == "FOR":   # "to one of the places on the dining table": on it
             k = i + 1
-            while k < len(out) and out[k].category in ("NUM", "OF", "DET"):
+            while k < len(out) and (out[k].category in ("NUM", "OF", "DET") or _ordinal(out[k])):
                 k += 1
-            one = all(o.category in ("NUM", "OF", "DET") and (o.category != "DET" or o.meaning in ("indefinite", "definite"))
+            one = all(o.category in ("NUM", "OF", "DET") and (o.category != "DET" or o.meaning in ("indefinite", "definite")
+                                                               or _possessive(o)) or _ordinal(o)
                       for o in out[i + 1:k])   # "one of the places", "a place": not "each place" (a thing for each)
+            each = k > i + 1 and any(o.category == "DET" and o.meaning == "all" for o in out[i + 1:k])
+            if each and k < len(out) and _is_places(out[k]) and set_sense is not None:
+                table = _each_place_table(out, i, k)
+                if table is not None:   # "put a cup at each place on the dining table": setting it
+                    start, stop, what = table
+                    notes.append(f"read {' '.join(o.text for o in out[start:stop])!r} as setting {what!r}")
+                    out[start:stop] = [Token("VERB_SET", "set", set_sense, out[start].position),
+                                       *_table_tokens(out, i, k, stop)]
+                    i = start + 1
+                    continue
+            if t.category == "FOR":
+                i += 1
+                continue
+            if one and k < len(out) and k > i + 1 and _is_places(out[k]) and (k + 1 == len(out) or (
+                    out[k + 1].category == "AND" and any(o.category in PLACE_WORDS for o in out[:i]))):
+                # "..., at their places.", "set it at one of the places": of the place named before
+                notes.append(f"read {' '.join(o.text for o in out[i:k + 1])!r} as on the place named before")
+                del out[i:k + 1]
+                if i < len(out) and i > 0 and out[i - 1].category == "AND" and out[i - 1].text in PUNCTUATION:
+                    del out[i - 1]
+                continue
+            if any(_ordinal(o) for o in out[i + 1:k]) and k < len(out) and _is_places(out[k]):
+                notes.append(f"read {' '.join(o.text for o in out[i + 1:k + 1])!r} as any place: places are not "
+                             f"told apart by their order")
             if one and k < len(out) and k > i + 1 and _is_places(out[k]) and k + 1 < len(out) and \
                     out[k + 1].category in PLACE_WORDS:
                 out[i + 1:k + 2] = []
@@ -1123,6 +1204,45 @@ def _settings(tokens: list[Token], put: Any, furniture: frozenset[str]) -> list[
                 continue
         i += 1
     return out
+
+
+def _ordinal(t: Token) -> bool:
+    return t.category == "ADJ" and isinstance(t.meaning, tuple) and t.meaning[0] == "ordinal"
+
+
+def _possessive(t: Token) -> bool:
+    return isinstance(t.meaning, tuple) and t.meaning[0] == "possessive"
+
+
+def _each_place_table(out: list[Token], i: int, k: int) -> tuple[int, int, str] | None:
+    """"put a cup at each place on the dining table", "I need a mug on the table for each of the
+    places": one thing at each place of a table is the table set. The command's span (from its verb or
+    wish to the places' end, its place after them) and the table's words; None where the thing is not one
+    thing said with "a" or "one", or the verb is not one of putting."""
+    start = next((j for j in range(i - 1, -1, -1) if out[j].category in ("VERB_MOVE", "WANT", "AND")), None)
+    if start is None or out[start].category == "AND":
+        return None
+    things = [o for o in out[start + 1:i] if o.category not in PLACE_WORDS]
+    one = bool(things) and things[0].category in ("DET", "NUM") and (
+        things[0].meaning == "indefinite" or things[0].meaning == 1)
+    if not one or not any(o.category == "NOUN" and not o.meaning[1] for o in things):
+        return None
+    stop = k + 1
+    if stop < len(out) and out[stop].category in PLACE_WORDS:
+        stop = _np_end(out, stop + 1)
+    words = _table_tokens(out, i, k, stop)
+    return start, stop, " ".join(o.text for o in words)
+
+
+def _table_tokens(out: list[Token], i: int, k: int, stop: int) -> list[Token]:
+    """The table whose places are meant: the one named after "places", else the place said before them
+    in the command, else the table."""
+    if stop > k + 1:
+        return out[k + 2:stop]
+    before = next((j for j in range(i - 1, -1, -1) if out[j].category in PLACE_WORDS), None)
+    if before is not None and _np_end(out, before + 1) > before + 1:
+        return out[before + 1:_np_end(out, before + 1)]
+    return [Token("DET", "the", "definite", out[k].position), Token("NOUN", "table", ("table", False), out[k].position)]
 
 
 def _left_alone(tokens: list[Token], notes: list[str]) -> list[Token]:
@@ -1164,6 +1284,74 @@ def _left_alone(tokens: list[Token], notes: list[str]) -> list[Token]:
             continue
         out.append(t)
         i += 1
+    return out
+
+
+def _others(tokens: list[Token], notes: list[str]) -> list[Token]:
+    """"bring the rest of the cups", "put the other two on the tray", "the others go to the dining
+    table": the things not named before, as things to act on, are all of their type except those the
+    sentence named before it by colour or name ("all the cups except the red cup"; ``_except`` tells which
+    they are in the scene). Where nothing was named so, the words stay as they are (and are refused)."""
+    out = list(tokens)
+    i = 0
+    while i < len(out):
+        t = out[i]
+        if t.category != "OTHERS" or (i and out[i - 1].category in ("EXCEPT", "OTHERS")):
+            i += 1
+            continue
+        k = i + 1
+        if k < len(out) and out[k].category == "OF" and k + 1 < len(out) and out[k + 1].category == "DET":
+            k += 2   # "the rest of the cups"
+        number = out[k] if k < len(out) and out[k].category == "NUM" else None
+        k += number is not None
+        noun = out[k] if k < len(out) and out[k].category == "NOUN" and _kind(out[k]) is not None else None
+        if noun is None and number is not None and number.text == "one" and k > i + 1:
+            noun = None   # "the other one": its noun is the one named before
+        k += noun is not None
+        if k < len(out) and out[k].category in ("NOUN", "COLOUR", "ADJ", "NAME"):
+            i += 1
+            continue   # "the other red cups": not a phrase this reads
+        named = sorted([(a, b) for a, b in _noun_phrases(out[:i])
+                        if any(o.category in ("COLOUR", "NAME") for o in out[a:b])] + _colours_alone(out[:i]))
+        kind = _kind(noun) if noun is not None else next(
+            (_kind(o) for a, b in reversed(named) for o in out[a:b] if o.category == "NOUN" and _kind(o) is not None), None)
+        if kind is None:
+            i += 1
+            continue
+        head = noun or next(o for a, b in reversed(named) for o in out[a:b] if o.category == "NOUN" and _kind(o) == kind)
+        plural = Token("NOUN", head.text, (kind, number is None or number.meaning != 1), head.position)
+        buts: list[Token] = []
+        for a, b in named:
+            if all(_kind(o) in (None, kind) for o in out[a:b] if o.category == "NOUN"):
+                phrase = [head if o.category == "NUM" and o.text == "one" and o is out[b - 1] else o for o in out[a:b]]
+                if not any(o.category == "NOUN" for o in phrase):
+                    phrase.append(Token("NOUN", head.text, (kind, False), head.position))
+                buts += [*([Token("AND", "and", None, t.position)] if buts else []), *phrase]
+        if not buts:
+            i += 1
+            continue
+        if number is None and t.text.endswith(" one"):   # "the other one": one of them
+            number = Token("NUM", "one", 1, t.position)
+            plural = Token("NOUN", head.text, (kind, False), head.position)
+        whole = [Token("DET", "all the", "all", t.position)] if number is None else \
+            [Token("DET", "the", "definite", t.position), number]
+        rewritten = [*whole, plural, Token("EXCEPT", "except", None, t.position), *buts]
+        notes.append(f"read {' '.join(o.text for o in out[i:k])!r} as "
+                     f"{' '.join(o.text for o in rewritten)!r}")
+        out[i:k] = rewritten
+        i += len(rewritten)
+    return out
+
+
+def _colours_alone(tokens: list[Token]) -> list[tuple[int, int]]:
+    """The spans of "the red" in "the red and the blue cup": a colour whose noun is the next phrase's."""
+    out = []
+    for a, t in enumerate(tokens):
+        b = a + 1
+        while b < len(tokens) and tokens[b].category == "COLOUR":
+            b += 1
+        if t.category == "DET" and b > a + 1 and b < len(tokens) and tokens[b].category == "AND":
+            out.append((a, b))
     return out
 
 
