@@ -163,11 +163,6 @@ def test_the_people_the_context_counts_are_whom_the_table_is_set_for(sentence, c
     assert "the people the context counts" in notes(sentence)
 
 
-def test_whom_a_table_is_for_counted():
-    assert plain("please lay the table for the three of us") == plain("lay the table for three")
-    assert "read 'for the three of us' as 'for three'" in notes("please lay the table for the three of us")
-
-
 def test_a_count_of_the_tables_own_stays():
     assert plain("my parents are visiting with my sister, set the table for two") == plain("set the table for two")
 

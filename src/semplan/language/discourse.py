@@ -470,17 +470,6 @@ def _time_spans(s: _Sentence, lo: int, hi: int) -> list[tuple[int, int]]:
     return out
 
 
-def _counted_for(s: _Sentence, lo: int, hi: int) -> list[tuple[int, int, int]]:
-    """"for the four of us": whom a thing is for, counted ("for four"); each span and its number's index."""
-    out: list[tuple[int, int, int]] = []
-    for i in range(lo, hi - 3):
-        k = i + 1 + (s.text(i + 1) == "the")
-        if s.text(i) == "for" and (s.category(k) == "NUM" or s.text(k).isdigit()) and s.text(k + 1) == "of" and \
-                s.text(k + 2) in ("us", "them", "you"):
-            out.append((i, k + 3, k))
-    return out
-
-
 def _beneficiary_spans(s: _Sentence, lo: int, hi: int) -> list[tuple[int, int]]:
     """"for him", "for us", "for my son", "for the kids": who a thing is for (not "for four": how many)."""
     d = s.data
@@ -568,9 +557,6 @@ def discourse_readings(sentence: str, lexicon: Lexicon, read: Callable[[str], li
         for a, b in _time_spans(s, c.body, c.hi):
             notes.append(f"took {_quoted(s.said(a, b))} as context (a time)")
             drop.update(range(a, b))
-        for a, b, count in _counted_for(s, c.body, c.hi):
-            notes.append(f"read {_quoted(s.said(a, b))} as {_quoted('for ' + s.text(count))}")
-            drop.update(k for k in range(a + 1, b) if k != count)
         if not people:
             for a, b in _beneficiary_spans(s, c.body, c.hi):
                 notes.append(f"took {_quoted(s.said(a, b))} as context (the scene has no person it is for)")
