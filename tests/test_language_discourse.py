@@ -66,6 +66,15 @@ def told(sentence):
     ("The kitchen table looks crowded, take the green mug to the dining table.",
      "take the green mug to the dining table", "'The kitchen table looks crowded'"),
     ("the tray is spotless now; go to the dining table", "go to the dining table", "'the tray is spotless now'"),
+    # "X's" before no noun is "X is"; a possessive's noun, whatever else it may be; a person's own verb
+    ("the tray's getting crowded, go to the dining table", "go to the dining table", "'the tray's getting crowded'"),
+    ("my arms are sore, could you carry the red mug to the dining table",
+     "carry the red mug to the dining table", "'my arms are sore'"),
+    ("put the blue mug on the tray, this is the one I drink from", "put the blue mug on the tray",
+     "'this is the one I drink from'"),
+    # how a thing should be, not where: the request sees to it
+    ("the tray has to be clear for the cups, so carry the green mug to the dining table",
+     "carry the green mug to the dining table", "'the tray has to be clear for the cups'"),
     # a rhetorical question
     ("how come the yellow mug is never clean? move the blue mug to the tray", "move the blue mug to the tray",
      "'how come the yellow mug is never clean'"),
@@ -95,6 +104,9 @@ def test_clauses_are_told_by_word_classes():
     assert told("I want the red cup on the tray because it is my favourite") == [
         ("i want the red cup on the tray", False), ("because it is my favourite", True)]
     # a joining word splits only before a new subject: things joined by "and" are one clause
+    # "so" before an adjective is a degree, no clause's start
+    assert told("the kitchen table is so cluttered, move the red cup to the dining table")[0] == (
+        "the kitchen table is so cluttered", True)
     assert told("put the red cup and the blue cup on the tray") == [("put the red cup and the blue cup on the tray", False)]
     # "there is" saying where a thing of the scene is, and a goal said of a thing, are no context
     assert told("there is a cup on the tray, bring it here") == [("there is a cup on the tray", False),
@@ -113,6 +125,8 @@ def test_clauses_are_told_by_word_classes():
      "put the red cup and the blue cup on the tray", "'them' as 'the red cup and the blue cup'"),
     ("My uncle is sitting at the dining table, please take the green cup there.",
      "take the green cup to the dining table", "'there' as 'the dining table'"),
+    ("my niece is reading at the dining table, bring the green mug over",
+     "bring the green mug over to the dining table", "'over' as 'over to the dining table'"),
     ("the tray is empty at last, put the yellow cup and the blue cup on it",
      "put the yellow cup and the blue cup on the tray", "'it' as 'the tray'"),
     # furniture is never what is moved: "it" is the thing, not the table it stands on
