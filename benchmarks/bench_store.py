@@ -38,8 +38,9 @@ def main() -> None:
     if args.json:
         print(json.dumps(result, indent=2))
         return
-    print(f"exploration: {runs} runs on {args.workers} workers in {result['explore_s']:.1f} s "
-          f"({result['reached_goal']} reached the goal)")
+    stopped = f", interrupted after {result['runs']} of {runs}" if result["interrupted"] else ""
+    print(f"exploration: {result['runs']} runs on {args.workers} workers in {result['explore_s']:.1f} s "
+          f"({result['reached_goal']} reached the goal{stopped})")
     t = result["targets"]
     print(f"store: {result['store_bytes'] / 1e6:.1f} MB, {result['bytes_per_run']:.0f} bytes a run "
           f"(target {TARGETS['bytes_per_run'].text}: {verdict(t['bytes_per_run']['met'])})")

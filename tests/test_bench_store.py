@@ -12,7 +12,7 @@ BENCHMARKS = Path(__file__).parent.parent / "benchmarks"
 
 def test_the_store_figures_are_of_one_exploration(tmp_path):
     figures = bench_store(3, tmp_path, workers=1)
-    assert figures["runs"] == 3 and figures["explore_s"] > 0
+    assert figures["runs"] == figures["asked_runs"] == 3 and not figures["interrupted"] and figures["explore_s"] > 0
     assert figures["bytes_per_run"] == figures["store_bytes"] / 3
     assert figures["export_rows"] == figures["task_rows"] > 100
     assert figures["export_share"] == figures["export_s"] / figures["explore_s"]

@@ -127,9 +127,12 @@ def bench_store(runs: int, folder: Path, workers: int = 2, report: bool = True,
         exploration = explore(Spec(SEMSPEC, SourceKind.SEMSPEC), runs, workers=workers, db=db, progress=count)
         wall = time.perf_counter() - start
     size = path.stat().st_size
+    summary = exploration.summary()
+    stored = summary["runs"] or 1
     figures: dict[str, Any] = {
-        "runs": runs, "workers": workers, "explore_s": wall, "reached_goal": exploration.summary()["scene_goal_reached"],
-        "store_bytes": size, "bytes_per_run": size / runs,
+        "runs": summary["runs"], "asked_runs": runs, "interrupted": exploration.interrupted, "workers": workers,
+        "explore_s": wall, "reached_goal": summary["scene_goal_reached"],
+        "store_bytes": size, "bytes_per_run": size / stored,
         "memory": {"parent": flatness(memory.samples, "parent_kb"),
                    "workers": flatness(memory.samples, "worker_max_kb"),
                    "parent_by_tenth_kb": profile(memory.samples, "parent_kb", runs),
