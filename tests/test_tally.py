@@ -78,3 +78,10 @@ def test_an_exploration_reads_its_rows_only_when_asked(tmp_path) -> None:
     again = Exploration.of_rows(found.key, rows).summary()
     assert _close({k: v for k, v in again.items() if k != "consequences"},
                   {k: v for k, v in summary.items() if k != "consequences"})
+
+
+def test_the_rows_are_those_stored_when_the_exploration_ended(tmp_path) -> None:
+    db = f"sqlite:///{tmp_path / 'runs.sqlite'}"
+    first = explore(Spec(SEMSPEC, SourceKind.SEMSPEC), 2, seed=5, db=db)
+    resumed = explore(Spec(SEMSPEC, SourceKind.SEMSPEC), 3, seed=5, db=db, resume=first.key)
+    assert [r["seed"] for r in first.rows] == [5, 6] and [r["seed"] for r in resumed.rows] == [5, 6, 7]

@@ -190,8 +190,15 @@ def explore(spec: Spec, runs: int, *, seed: int = 0, vary: tuple[str, tuple[str,
         except KeyboardInterrupt:
             exploration.interrupted = True
         exploration.ran = count
-        exploration.tally = tally(store.iter_summary_rows(key))
-        exploration.load = _rows_of(db, key)
+        last = [0]
+
+        def seen(rows: Iterator[dict[str, Any]]) -> Iterator[dict[str, Any]]:
+            for r in rows:
+                last[0] = max(last[0], r["id"])
+                yield r
+
+        exploration.tally = tally(seen(store.iter_summary_rows(key)))
+        exploration.load = _rows_of(db, key, last[0])
         if _in_memory(db):   # the store goes with its connection: read the rows while it is open
             exploration.given = store.rows(key)
         exploration.grasps = store.event_counts(key, ("broken", "dropped"))
@@ -227,12 +234,13 @@ class ExploreOptions:
                        force_workers=self.force_workers, progress=progress, keep_trees=self.keep_trees)
 
 
-def _rows_of(db: str, key: str) -> Callable[[], list[dict[str, Any]]]:
-    """What reads exploration ``key``'s rows from the store at ``db`` when they are asked for."""
+def _rows_of(db: str, key: str, upto: int) -> Callable[[], list[dict[str, Any]]]:
+    """What reads exploration ``key``'s rows from the store at ``db`` when they are asked for: those
+    stored when it ended (ids up to ``upto``), not the runs a later ``--resume`` adds."""
     def load() -> list[dict[str, Any]]:
         store = TraceStore(db, readonly=True)
         try:
-            return store.rows(key)
+            return [r for r in store.rows(key) if r["id"] <= upto]
         finally:
             store.close()
     return load
