@@ -131,6 +131,12 @@ def test_a_place_by_its_order_is_any_place_and_said():
     assert "not told apart by their order" in note("put the green mug at the third place on the kitchen table")
 
 
+def test_a_place_by_an_order_past_the_scenes_places_is_refused_naming_it():
+    with pytest.raises(SentenceError, match="no seventh place: the scene has 4 places"):
+        parse("put the blue mug at the seventh place on the dining table", scene="kitchen")
+    same("put the blue mug at the fourth place on the dining table", "put the blue mug on the dining table")
+
+
 def test_places_said_last_are_those_of_the_place_named_before():
     same("the mugs on the kitchen table, at their places", "the mugs on the kitchen table")
 

@@ -110,13 +110,14 @@ class Lexicon:
     scene_name: str = ""   # "the cup in the kitchen": the scene itself, no place within it
     sayings: set[str] = field(default_factory=set)   # what a saying verb may say ("say hello to Anna")
     person_pronouns: set[str] = field(default_factory=set)   # "him", "her": the person named last
+    places: int = 0   # the scene's goal places ("the sixth place" where there are four is none)
 
     def copy(self) -> Lexicon:
         """A copy to extend (the entries' meanings are immutable and shared)."""
         return Lexicon(dict(self.entries), dict(self.nouns), set(self.derived), dict(self.contractions),
                        {k: list(v) for k, v in self.irregular.items()}, self.furniture, self.facts,
                        set(self.base_nouns), set(self.base_verbs), sayings=set(self.sayings),
-                       person_pronouns=set(self.person_pronouns))
+                       person_pronouns=set(self.person_pronouns), places=self.places)
 
     def put(self, phrase: str, category: str, meaning: Any, derived: bool = False) -> None:
         """Add a phrase; a derived form never replaces an entry of its own."""
@@ -272,6 +273,7 @@ class Lexicon:
         out = self.copy()
         out.furniture = frozenset(f.type for f in scene.furniture)
         out.facts = scene_facts(scene)
+        out.places = len(getattr(scene, "goal", ()) or ())
         things = [(f.name, f.type, f.aliases) for f in scene.furniture] + \
                  [(o.name, o.type, o.aliases) for o in scene.objects]
         kinds = {type_.lower() for _, type_, _ in things}
@@ -440,7 +442,7 @@ class Lexicon:
         put_sense = put[1] if put[0] == "VERB_MOVE" else None
         set_entry = self.entries.get("set", ("", None))
         set_sense = set_entry[1] if set_entry[0] == "VERB_SET" else None
-        tokens = _telegraphic(_uses(_verb_gaps(_late_exceptions(_perfects(_settings(_wished_done(tokens), put_sense, self.furniture, set_sense, notes))))),
+        tokens = _telegraphic(_uses(_verb_gaps(_late_exceptions(_perfects(_settings(_wished_done(tokens), put_sense, self.furniture, set_sense, notes, self.places))))),
                               self.furniture, put_sense)
         tokens = _regions(_there_then_place(tokens), self.furniture)
         carry = self.entries.get("carry", ("", None))
@@ -1128,7 +1130,7 @@ def _wished_done(tokens: list[Token]) -> list[Token]:
 
 
 def _settings(tokens: list[Token], put: Any, furniture: frozenset[str], set_sense: Any = None,
-              notes: list[str] | None = None) -> list[Token]:
+              notes: list[str] | None = None, places: int = 0) -> list[Token]:
     """Setting a table said as people say it: "set two places (at the dining table)" is setting it for
     two; "set the table with the red and blue cups" puts those cups on it (each on its place there);
     "make the dining table ready for four" sets it; "to one of the places on the dining table", "at
@@ -1220,6 +1222,10 @@ def _settings(tokens: list[Token], put: Any, furniture: frozenset[str], set_sens
                     del out[i - 1]
                 continue
             if any(_ordinal(o) for o in out[i + 1:k]) and k < len(out) and _is_places(out[k]):
+                beyond = [o for o in out[i + 1:k] if _ordinal(o) and places and o.meaning[1] > places]
+                if beyond:   # "the sixth place" where the scene has four
+                    raise SentenceError(f"there is no {beyond[0].text} place: the scene has {places} places",
+                                        position=beyond[0].position)
                 notes.append(f"read {' '.join(o.text for o in out[i + 1:k + 1])!r} as any place: places are not "
                              f"told apart by their order")
             if one and k < len(out) and k > i + 1 and _is_places(out[k]) and k + 1 < len(out) and \
