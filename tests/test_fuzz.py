@@ -133,7 +133,7 @@ def test_fuzz_sentences():
     check = _bounded(lambda s: parse(s, LEXICON, scene=None), SentenceError)
 
     @seed(13)
-    @settings(fuzz, max_examples=2 * EXAMPLES)   # as many as the other targets' two kinds together
+    @settings(fuzz, max_examples=EXAMPLES)   # as many as each other target (a sentence no reader reads is read again by clauses)
     @given(st.lists(st.sampled_from(WORDS), max_size=25).map(" ".join) | st.text(max_size=60))
     def run(sentence):
         check(sentence)
