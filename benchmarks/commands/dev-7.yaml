@@ -1,7 +1,8 @@
 # Written blind on 2026-12-24 from the kitchen scene file and this format only (no parser, grammar, lexicon or tests read).
 # Styles: situational human commands (laying the table, hosting, tidying, asking, teaching, correcting, long, goal-only,
 # back-reference, indirect, questions, voice transcripts, typos, non-native, terse), template imperatives, impossible requests.
-# Nobody improving the reader read it before its figure was taken.
+# Nobody improving the reader read it before its figure was taken (a held-out split at one stop; a development
+# split since).
 # The 38 commands that another split (dev*.yaml, heldout.yaml) also holds, word for word, were taken out.
 commands:
   - say: "let me teach you how we do it here: you take a cup, you put it on the tray, and when the tray has three cups you carry it to the dining table"
