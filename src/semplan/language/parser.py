@@ -13,6 +13,7 @@ import functools
 import itertools
 import os
 import re
+from dataclasses import dataclass, field, fields, replace
 from importlib import resources
 from pathlib import Path
 from typing import Any
@@ -274,6 +275,7 @@ def parse(sentence: str, lexicon: Lexicon | None = None, *, lexicon_file: str | 
         if isinstance(scene, str | Path):
             scene = _scene_words(str(scene), _stamp(scene))
         lexicon = lexicon.reading_scene(scene)
+    lexicon = _Utterance.of(lexicon)
     try:
         return _read(sentence, lexicon, max_readings)
     except SentenceError as error:   # what is said around a request: the request read alone, last
@@ -282,6 +284,38 @@ def parse(sentence: str, lexicon: Lexicon | None = None, *, lexicon_file: str | 
         if found:
             return found
         raise
+
+
+@dataclass
+class _Utterance(Lexicon):
+    """The lexicon while one utterance is parsed: each text it is asked to read (the sentence, a reader's
+    rewriting of it, a request of the discourse layer's) is read once, whichever reader asks again
+    (the strict one, the robust one, the refusals' reasons, the roles tier): a misspelling's corrections
+    and an unknown word's suggestions are the costly part of a sentence no reader reads. Kept for the one
+    call only, so a parse costs what it costs however often it is repeated."""
+
+    _reads: dict[tuple[str, tuple[tuple[int, int], ...]], Reading | SentenceError] = \
+        field(default_factory=dict, repr=False, compare=False)
+
+    @classmethod
+    def of(cls, lexicon: Lexicon) -> _Utterance:
+        """A view of ``lexicon`` (its entries shared, not copied, and its index built once, on it) for one
+        utterance."""
+        lexicon._index()
+        return cls(**{f.name: getattr(lexicon, f.name) for f in fields(Lexicon)})
+
+    def read(self, sentence: str, choice: dict[int, int] | None = None) -> Reading:
+        key = (sentence, tuple(sorted(choice.items())) if choice else ())
+        found = self._reads.get(key)
+        if found is None:
+            try:
+                found = super().read(sentence, choice)
+            except SentenceError as e:
+                found = e
+            self._reads[key] = found
+        if isinstance(found, SentenceError):
+            raise SentenceError(found.message, found.sentence, found.position)
+        return replace(found, tokens=list(found.tokens))   # a reader may change its list, not the one kept
 
 
 def _read(sentence: str, lexicon: Lexicon, max_readings: int) -> list[Semspec]:
