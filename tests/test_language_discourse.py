@@ -10,10 +10,11 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from typer.testing import CliRunner
 
+import semplan.language.discourse as discourse
 from semplan.cli import app
 from semplan.language import SentenceError, load_lexicon, parse
 from semplan.language.discourse import MAX_CLAUSES, _Sentence, clauses, discourse_words
-from semplan.language.parser import _scene_words, _stamp
+from semplan.language.parser import _scene_words, _stamp, _Utterance
 from semplan.lisp import to_string
 from semplan.lisp.types import Keyword as K
 from semplan.semspec.semspec import Semspec
@@ -246,3 +247,45 @@ def test_run_and_explain_print_the_note():
     explained = runner.invoke(app, ["run", SAID, "--seed", "0", "--seeds", "1", "--explain"])
     assert explained.exit_code == 0, explained.output
     assert "took 'My grandma is staying with us'" in explained.output
+
+
+# -- speed: what is known is not read again, and the outcome is the same -------------------------------------
+
+def outcome(sentence):
+    """The readings as text, or the refusal's message and where it points."""
+    try:
+        return [to_string(r) for r in parse(sentence, scene="kitchen")]
+    except SentenceError as e:
+        return (e.message, e.position)
+
+
+UNREAD = ["my uncle is visiting, so polish the zither on the tray", "we are late, bring the ocarina to me",
+          "since the kitchen table is crowded, put the red cup on the credenza",
+          "the guests arrive at six, so kindly put the green mug on the tray",
+          "my flatmate is asleep, quietly carry the red cup to the dining table",
+          "because it is late, fetch the spoons and carry them to the dining table",
+          "I am tired, so gently grab the blue cup", "my niece is here, bring the red cup over to the sofa"]
+
+
+@pytest.mark.parametrize("sentence", UNREAD)
+def test_a_request_that_keeps_an_unknown_word_is_refused_as_reading_it_would(sentence, monkeypatch):
+    fast = outcome(sentence)
+    monkeypatch.setattr(discourse, "_still_unknown", lambda words, error: False)
+    assert outcome(sentence) == fast
+
+
+def test_only_a_word_no_reader_may_rewrite_is_known_unread():
+    assert discourse._unread("zither")
+    assert not discourse._unread("kindly")      # a form a reader may skip or take the lemma of
+    assert not discourse._unread("actually")    # the robust reader's own
+
+
+def test_an_utterance_reads_each_text_once_and_its_readers_get_their_own_tokens():
+    lexicon = _Utterance.of(load_lexicon())
+    first = lexicon.read("put the red cup on the tray")
+    first.tokens.pop()
+    assert len(lexicon.read("put the red cup on the tray").tokens) == len(first.tokens) + 1
+    for _ in range(2):
+        with pytest.raises(SentenceError, match="zither"):
+            lexicon.read("put the zither on the tray")
+    assert len(lexicon._reads) == 2

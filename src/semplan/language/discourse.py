@@ -13,13 +13,14 @@ from __future__ import annotations
 import copy
 import functools
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 from importlib import resources
 
 from semplan.inputs import load_yaml
 from semplan.language.lexicon import Lexicon, SentenceError
 from semplan.language.morphology import plurals
 from semplan.language.normalise import PUNCTUATION, Word, expand, words_of
+from semplan.language.robust import INFLECTED, robust_words
 from semplan.semspec.semspec import Semspec
 
 Phrase = tuple[str, ...]
@@ -128,8 +129,11 @@ class _Sentence:
         self.lexicon = lexicon
         self.data = data
         self.vocabulary = lexicon._vocabulary()
-        self.words = self._copulas(expand(words_of(sentence), lexicon.contractions)[0])
-        self.ends = {w.position: w.position + len(w.typed) for w in words_of(sentence)}
+        typed = words_of(sentence)
+        self.words = self._copulas(expand(typed, lexicon.contractions)[0])
+        self.ends = {w.position: w.position + len(w.typed) for w in typed}
+        self._first: dict[int, dict[str, tuple[Phrase, ...]]] = {}   # a phrase table by first word
+        self._entries: dict[tuple[int, int | None], tuple[int, str | None, object]] = {}
 
     def _copulas(self, words: list[Word]) -> list[Word]:
         """"the dining table's looking bare", "dinner's at eight": a known word or a person's with "'s"
@@ -149,11 +153,16 @@ class _Sentence:
         """The same sentence's reading over other words (a request's, rewritten)."""
         view = copy.copy(self)
         view.words = words
+        view._entries = {}
         return view
 
     def entry(self, i: int, hi: int | None = None) -> tuple[int, str | None, object]:
         """The longest lexicon phrase at word ``i`` (before ``hi``): its length, category and meaning."""
-        return _entry(self.lexicon, self.words, i, hi)
+        key = (i, hi)
+        found = self._entries.get(key)
+        if found is None:
+            found = self._entries[key] = _entry(self.lexicon, self.words, i, hi)
+        return found
 
     def category(self, i: int) -> str | None:
         return self.entry(i)[1] if i < len(self.words) else None
@@ -162,7 +171,17 @@ class _Sentence:
         return self.words[i].text if i < len(self.words) else ""
 
     def at(self, i: int, phrases: tuple[Phrase, ...]) -> Phrase | None:
-        return next((p for p in phrases if tuple(w.text for w in self.words[i:i + len(p)]) == p), None)
+        """The longest of ``phrases`` said at word ``i`` (the table looked up by the word, not read whole)."""
+        if i >= len(self.words):
+            return None
+        table = self._first.get(id(phrases))
+        if table is None:
+            grouped: dict[str, list[Phrase]] = {}
+            for p in (p for p in phrases if p):   # longest first, as the table is
+                grouped.setdefault(p[0], []).append(p)
+            table = self._first[id(phrases)] = {k: tuple(v) for k, v in grouped.items()}
+        return next((p for p in table.get(self.words[i].text, ())
+                     if tuple(w.text for w in self.words[i:i + len(p)]) == p), None)
 
     def known(self, i: int) -> bool:
         text = self.words[i].text
@@ -577,6 +596,8 @@ def discourse_readings(sentence: str, lexicon: Lexicon, read: Callable[[str], li
     _party(s, request, context)
     _there(s, request, referents, unknown)
     _place_pronoun(s, request, referents, unknown)
+    if _still_unknown(request.words, error):
+        raise error   # what reading the request would end in: the readers' refusal of that word stands
     for _ in range(MAX_TRIES):
         text, where = _text(request.words)
         try:
@@ -589,6 +610,44 @@ def discourse_readings(sentence: str, lexicon: Lexicon, read: Callable[[str], li
             raise _in_sentence(s, e, where, error, drop) from None
         return [_noted(r, request.notes) for r in readings]
     return []
+
+
+def _still_unknown(words: list[Word], error: SentenceError) -> bool:
+    """Whether the readers' refusal names an unknown word the request keeps as it was said: reading the
+    request would stop at that same word (the refusal shown is theirs, as the word was not context),
+    so it is not read again."""
+    if not error.message.startswith("unknown word") or error.position is None:
+        return False
+    word = next((w for w in words if w.position == error.position), None)
+    return word is not None and _unread(word.text)
+
+
+@functools.lru_cache(maxsize=1024)
+def _unread(word: str) -> bool:
+    """Whether no reader reads ``word`` whatever is said around it: a bare word (no ending whose lemma a
+    reader may know: "s", "ed", "ing", "ly") that none of the robust reader's word tables holds."""
+    return word.isalpha() and not word.endswith(INFLECTED) and word not in _robust_vocabulary()
+
+
+@functools.lru_cache(maxsize=1)
+def _robust_vocabulary() -> frozenset[str]:
+    """Every word the robust reader's tables name (what it may skip or rewrite)."""
+    out: set[str] = set()
+
+    def add(item: object) -> None:
+        if isinstance(item, str):
+            out.update(item.split())
+        elif isinstance(item, dict):
+            for k, v in item.items():
+                add(k)
+                add(v)
+        elif isinstance(item, tuple | frozenset | list | set):
+            for x in item:
+                add(x)
+    data = robust_words()
+    for f in fields(data):
+        add(getattr(data, f.name))
+    return frozenset(out)
 
 
 def _quoted(text: str) -> str:
