@@ -289,3 +289,23 @@ def test_an_utterance_reads_each_text_once_and_its_readers_get_their_own_tokens(
         with pytest.raises(SentenceError, match="zither"):
             lexicon.read("put the zither on the tray")
     assert len(lexicon._reads) == 2
+
+
+# -- a request's referring word and the context's things ------------------------------------------------------
+
+@pytest.mark.parametrize("sentence, named", [
+    ("We have run out of coasters, so bring one over", "'coasters'"),
+    ("there are no more teaspoons, fetch some from the kitchen table", "'teaspoons'"),
+    ("my daughter dropped her spatula, could you pick it up", "'spatula'"),
+    ("I have no clean ladles, bring me one", "'ladles'"),
+])
+def test_a_referring_word_for_a_thing_the_lexicon_lacks_is_refused_naming_it(sentence, named):
+    assert named in refusal(sentence)
+
+
+def test_one_of_the_kind_the_context_named():
+    said = "my guests are thirsty and we have few cups left, please bring one to the dining table"
+    assert plain(said) == plain("bring a cup to the dining table")
+    assert "read 'one' as 'a cup'" in notes(said)
+    # a count or a pronoun of the readers' stays theirs
+    assert plain("I am thirsty, bring me one of the mugs") == plain("bring me one of the mugs")

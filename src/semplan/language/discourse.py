@@ -61,6 +61,8 @@ class DiscourseWords:
     wish_after: frozenset[str]
     rhetorical: tuple[Phrase, ...]
     beneficiaries: tuple[Phrase, ...]
+    thing_markers: frozenset[str]
+    referring: frozenset[str]
 
 
 def _phrases(items: Sequence[object]) -> tuple[Phrase, ...]:
@@ -93,7 +95,8 @@ def discourse_words() -> DiscourseWords:
         joiners=_phrases(get("joiners")), interjections=_words(get("interjections")),
         copulas=_words(get("copulas")), auxiliaries=_words(get("auxiliaries")), wishes=_words(get("wishes")),
         wish_after=_words(get("wish-after")), rhetorical=_phrases(get("rhetorical")),
-        beneficiaries=_phrases(get("beneficiaries")))
+        beneficiaries=_phrases(get("beneficiaries")), thing_markers=_words(get("thing-markers")),
+        referring=_words(get("referring")))
 
 
 @dataclass(frozen=True)
@@ -115,6 +118,7 @@ class Referent:
     plural: bool
     furniture: bool
     place: bool   # named as where something is or happens ("at the dining table")
+    kind: str = ""   # its type ("cup")
 
     @property
     def text(self) -> str:
@@ -529,11 +533,15 @@ def _referents(s: _Sentence, lo: int, hi: int) -> tuple[list[Referent], list[int
             if i < hi and category is None and not s.known(i) and not s.person_word(s.text(i)) and \
                     s.text(i) not in s.data.time_nouns and "NOUN" in _lemmas(s.text(i)):
                 unknown.append(i)
+        elif i > lo and s.text(i - 1) in s.data.thing_markers and category is None and not s.known(i) and \
+                not s.person_word(s.text(i)) and s.text(i) not in s.data.time_nouns and "NOUN" in _lemmas(s.text(i)):
+            unknown.append(i)   # "we are out of napkins", "there are no more spoons"
         if category == "NAME" and isinstance(meaning, tuple):
             kind = str(meaning[0])
-            out.append(Referent(tuple(s.words[start:i + n]), False, kind in furniture, place))
+            out.append(Referent(tuple(s.words[start:i + n]), False, kind in furniture, place, kind))
         elif category == "NOUN" and isinstance(meaning, tuple) and meaning[0] is not None:
-            out.append(Referent(tuple(s.words[start:i + n]), bool(meaning[1]), str(meaning[0]) in furniture, place))
+            out.append(Referent(tuple(s.words[start:i + n]), bool(meaning[1]), str(meaning[0]) in furniture, place,
+                                str(meaning[0])))
         i += max(n, 1)
     return out, unknown
 
@@ -593,6 +601,7 @@ def discourse_readings(sentence: str, lexicon: Lexicon, read: Callable[[str], li
         referents += r
         unknown += u
     request = _Request(kept, notes)
+    _referred(s, request, referents, unknown)
     _party(s, request, context)
     _there(s, request, referents, unknown)
     _place_pronoun(s, request, referents, unknown)
@@ -704,6 +713,39 @@ def _kept(s: _Sentence, found: list[Clause], drop: set[int]) -> list[Word]:
     while out and out[-1].text in PUNCTUATION and out[-1].text == ",":
         out.pop()
     return out
+
+
+def _referred(s: _Sentence, request: _Request, referents: list[Referent], unknown: list[int]) -> None:
+    """"we are out of napkins, so bring one over": a request that names its thing only by referring to one
+    said before ("one", "it", "some") and names no thing of its own before that word refers to the
+    context's; where the context named a thing the lexicon lacks, that is what the refusal names. "One"
+    of the one kind of thing the context named is one of that kind ("we are low on cups, bring one")."""
+    words = request.words
+    view = s.over(words)
+    at = next((i for i in range(len(words)) if _referring(view, i)), None)
+    if at is None or any(view.category(k) in ("NOUN", "NAME") for k in range(at)):
+        return
+    if unknown:
+        w = s.words[unknown[0]]
+        raise SentenceError(s.lexicon.unknown_words([w], 0), s.sentence, w.position)
+    if words[at].text != "one":
+        return
+    kinds = list(dict.fromkeys(r.kind for r in referents if not r.furniture and r.kind))
+    if len(kinds) == 1 and s.lexicon.entries.get(kinds[0], ("",))[0] == "NOUN":
+        pos = words[at].position
+        request.words = words[:at] + [Word("a", "a", pos), Word(kinds[0], kinds[0], pos)] + words[at + 1:]
+        request.notes.append(f"read 'one' as {_quoted('a ' + kinds[0])}, of the kind named in the context")
+
+
+def _referring(s: _Sentence, i: int) -> bool:
+    """Whether word ``i`` names a thing only as one said before: a referring word on its own ("bring one
+    over"), not a count or a determiner of a noun ("one cup", "one of the cups", "the red one")."""
+    if s.text(i) not in s.data.referring or (i > 0 and f"{s.text(i - 1)} {s.text(i)}" in PRONOUNS):
+        return False   # "that one": a pronoun the readers resolve
+    before = s.category(i - 1) if i > 0 else None
+    after = s.category(i + 1)
+    return before not in ("DET", "COLOUR", "ADJ", "MOD", "NUM") and \
+        after not in ("NOUN", "NAME", "COLOUR", "ADJ", "MOD", "OF", "NUM") and s.text(i + 1) != "of"
 
 
 def _there(s: _Sentence, request: _Request, referents: list[Referent], unknown: list[int]) -> None:

@@ -217,12 +217,30 @@ def _context(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
             continue
         if not any(_is_verb(lexicon, words, k) for k in range(end, len(words))):
             continue
+        vocabulary = lexicon._vocabulary()
+        if any(words[k].text.isalpha() and words[k].text not in vocabulary for k in inner) and \
+                _needs_referent(lexicon, words, end):
+            continue   # "we're out of napkins, so bring one over": "one" may be what semplan does not know (discourse's)
         draft.notes.append(f"skipped {_said(words[start:end])!r}, a context that asks for nothing")
         rest = end + 1
         if rest < len(words) and words[rest].text == "so":   # ", so please bring ...": the context's "so"
             rest += 1
         draft.words = words[:start] + words[rest:]
         return
+
+
+REFERRING = ("one", "it", "them", "some", "any", "those", "these")   # what may name a thing said before
+
+
+def _needs_referent(lexicon: Lexicon, words: list[Word], start: int) -> bool:
+    """Whether the words from ``start`` name a thing only by referring to one said before ("bring one
+    over", "fetch it"): a referring word before any noun or name of the lexicon."""
+    for k in range(start, len(words)):
+        if words[k].text in REFERRING:
+            return True
+        if lexicon.entries.get(words[k].text, ("",))[0] in ("NOUN", "NAME"):
+            return False
+    return False
 
 
 ASKING = ("GOES", "WANT", "HAS", "ENSURE")   # words of a clause that asks for a thing to be done or to hold

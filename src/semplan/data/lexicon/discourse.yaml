@@ -54,3 +54,7 @@ wish-after:                              # "like", "love", "use" ask only after 
 rhetorical: [why, how come]              # "why is the red cup still here?": a question that asks for nothing
 beneficiaries:                           # "for him", "for my son": who a thing is for, where the scene has no person
   [me, us, him, her, them, you, everyone, everybody, someone, somebody, the family, the kids, the guests]
+thing-markers:                           # before a noun the lexicon lacks, mark it a thing: "we are out of napkins"
+  [of, no, any, more, some, enough, spare, extra, clean, fresh, new, other, few, many, much]
+referring:                               # a request's words that name a thing only as one said before it
+  [one, it, them, some, any, those, these, ones]
