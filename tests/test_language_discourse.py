@@ -309,3 +309,25 @@ def test_one_of_the_kind_the_context_named():
     assert "read 'one' as 'a cup'" in notes(said)
     # a count or a pronoun of the readers' stays theirs
     assert plain("I am thirsty, bring me one of the mugs") == plain("bring me one of the mugs")
+
+
+# -- a clause that says how the request's thing looks says which thing ------------------------------------------
+
+@pytest.mark.parametrize("sentence, command", [
+    ("carry the mug to the dining table, it is yellow", "carry the yellow mug to the dining table"),
+    ("pick up the cup. It's the green one.", "pick up the green cup"),
+    ("move the cups onto the tray, they are the blue ones", "move the blue cups onto the tray"),
+    ("fetch the cup from the kitchen table; this one is red", "fetch the red cup from the kitchen table"),
+])
+def test_a_description_after_the_request_narrows_its_thing(sentence, command):
+    assert plain(sentence) == plain(command)
+    assert "as saying which" in notes(sentence)
+
+
+def test_a_description_that_contradicts_the_request_is_refused():
+    assert "say which one" in refusal("carry the green mug to the dining table, it is blue")
+
+
+def test_a_description_with_no_one_thing_to_narrow_stays_context():
+    said = "put the cup and the mug on the tray, it is red"
+    assert "as saying which" not in notes(said)

@@ -11,6 +11,7 @@ by sentences; a clause they do not mark as context is a request, read or refused
 from __future__ import annotations
 
 import copy
+import dataclasses
 import functools
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, fields
@@ -568,6 +569,9 @@ def discourse_readings(sentence: str, lexicon: Lexicon, read: Callable[[str], li
     found = clauses(s)
     if len(found) > MAX_CLAUSES:
         return []
+    described = {k: d for k, c in enumerate(found) if (d := _description(s, c, found)) is not None}
+    found = [dataclasses.replace(c, context=True) if k in described else c for k, c in enumerate(found)]
+    described = {id(found[k]): d for k, d in described.items()}
     requests = [c for c in found if not c.context]
     context = [c for c in found if c.context]
     if not requests:
@@ -576,8 +580,9 @@ def discourse_readings(sentence: str, lexicon: Lexicon, read: Callable[[str], li
     notes: list[str] = []
     _named_before_it(s, found, error)
     if context:
-        said = [s.said(c.body if s.at(c.lo, s.data.joiners) else c.lo, c.hi) for c in context]
-        notes.append("took " + " and ".join(_quoted(x) for x in said) + " as context")
+        said = [s.said(c.body if s.at(c.lo, s.data.joiners) else c.lo, c.hi) for c in context if id(c) not in described]
+        if said:
+            notes.append("took " + " and ".join(_quoted(x) for x in said) + " as context")
         for c in context:
             drop.update(range(c.lo, c.hi))
     for c in requests:
@@ -601,6 +606,9 @@ def discourse_readings(sentence: str, lexicon: Lexicon, read: Callable[[str], li
         referents += r
         unknown += u
     request = _Request(kept, notes)
+    for c in context:
+        if id(c) in described:
+            _narrow(s, request, c, described[id(c)])
     _referred(s, request, referents, unknown)
     _party(s, request, context)
     _there(s, request, referents, unknown)
@@ -713,6 +721,75 @@ def _kept(s: _Sentence, found: list[Clause], drop: set[int]) -> list[Word]:
     while out and out[-1].text in PUNCTUATION and out[-1].text == ",":
         out.pop()
     return out
+
+
+DESCRIBED = ("it", "they", "this", "that", "these", "those")   # what a clause describing the request's thing begins with
+
+
+def _description(s: _Sentence, c: Clause, found: list[Clause]) -> list[Word] | None:
+    """"..., it is red", "..., it's the blue one", "..., they are the green ones": a clause after a
+    request that only says how its thing looks (a pronoun, a copula, colours or adjectives of the
+    lexicon's, "one" at most): those words, which say which thing the request means."""
+    if not any(r.hi <= c.lo and not (r.context or _describes(s, r)) for r in found):
+        return None   # after a request
+    return _describes(s, c)
+
+
+def _describes(s: _Sentence, c: Clause) -> list[Word] | None:
+    """The colours and adjectives of a clause that only says how a thing looks ("it is red")."""
+    j = c.body
+    if s.text(j) not in DESCRIBED:
+        return None
+    k = j + 1 + (s.text(j + 1) in ("one", "ones"))   # "this one is red"
+    if s.text(k) not in s.data.copulas:
+        return None
+    k += 1
+    if s.category(k) == "DET" and s.entry(k)[0] == 1:
+        k += 1
+    start = k
+    while k < c.hi and s.category(k) in ("COLOUR", "ADJ") and s.entry(k)[0] == 1:
+        k += 1
+    if k < c.hi and s.text(k) in ("one", "ones"):
+        k += 1
+    return list(s.words[start:k]) if k == c.hi and k > start and s.category(start) in ("COLOUR", "ADJ") else None
+
+
+def _narrow(s: _Sentence, request: _Request, c: Clause, description: list[Word]) -> None:
+    """The request's one thing that is moved (a noun phrase that is not furniture) said with the
+    description's words ("put the cup on the tray, it is red": "put the red cup on the tray"); where
+    the request names no such thing, or several, or one said with a word of the same kind, the clause
+    stays context, as said."""
+    words = request.words
+    view = s.over(words)
+    kinds = [w for w in description if s.lexicon.entries.get(w.text, ("",))[0] in ("COLOUR", "ADJ")]
+    heads = []
+    for k in range(len(words)):   # the things the request's verbs act on (not where they go, come from, or with what)
+        n, category, meaning = view.entry(k)
+        if category == "NOUN" and isinstance(meaning, tuple) and str(meaning[0]) not in s.lexicon.furniture:
+            lead = k
+            while lead > 0 and view.category(lead - 1) in ("COLOUR", "ADJ", "MOD", "NUM", "DET", "OF"):
+                lead -= 1
+            if lead == 0 or view.category(lead - 1) not in (*PLACE_WORDS, "FROM", "INSTR", "WITH"):
+                heads.append(k)
+    said = s.said(c.body, c.hi)
+    if len(heads) != 1:
+        request.notes.append(f"took {_quoted(said)} as context")
+        return
+    head = heads[0]
+    start = head
+    while start > 0 and view.category(start - 1) in ("COLOUR", "ADJ", "MOD", "NUM"):
+        start -= 1
+    own = {view.category(k): view.text(k) for k in range(start, head)}
+    for w in kinds:
+        category = s.lexicon.entries.get(w.text, ("",))[0]
+        if category in own and own[category] != w.text:   # "put the red cup ..., it is blue"
+            raise SentenceError(f"{said!r} says the {own[category]} {words[head].text} is {w.text}: say which one",
+                                s.sentence, w.position)
+    kinds = [w for w in kinds if w.text not in own.values()]
+    at = words[head].position
+    request.words = words[:head] + [Word(w.text, w.text, at) for w in kinds] + words[head:]
+    phrase = " ".join(w.text for w in request.words[start:head + len(kinds) + 1])
+    request.notes.append(f"read {_quoted(said)} as saying which: {_quoted(phrase)}")
 
 
 def _referred(s: _Sentence, request: _Request, referents: list[Referent], unknown: list[int]) -> None:
