@@ -331,3 +331,17 @@ def test_a_description_that_contradicts_the_request_is_refused():
 def test_a_description_with_no_one_thing_to_narrow_stays_context():
     said = "put the cup and the mug on the tray, it is red"
     assert "as saying which" not in notes(said)
+
+
+# -- a thing said alone before a request ------------------------------------------------------------------------
+
+def test_a_thing_said_alone_before_a_request_that_leaves_it_is_noted_as_dropped():
+    said = "The green mug. Go to the kitchen table."
+    assert plain(said) == plain("go to the kitchen table")
+    assert "dropped 'The green mug'" in notes(said)
+
+
+@pytest.mark.parametrize("sentence", ["the yellow cup. carry it to the dining table",
+                                      "the dining table, go there", "the blue mug! pick up the blue mug"])
+def test_a_thing_the_request_refers_to_or_repeats_is_not_dropped(sentence):
+    assert "dropped" not in notes(sentence)

@@ -667,6 +667,36 @@ def _robust_vocabulary() -> frozenset[str]:
     return frozenset(out)
 
 
+FRAGMENT = ("DET", "COLOUR", "ADJ", "MOD", "NUM", "NOUN", "NAME", "OF")   # what a thing said alone is made of
+REFERS = ("PRON", "THERE", "HERE")   # a request's word that may name the thing said before it
+
+
+def fragment_noted(sentence: str, lexicon: Lexicon, readings: list[Semspec]) -> list[Semspec]:
+    """"the tray. go to the dining table.": a thing said alone before a request that does not refer to it
+    (no "it", "there") is not part of what the readers read; their readings say it was dropped."""
+    if not readings or not any(mark in sentence for mark in PUNCTUATION):
+        return readings
+    try:
+        tokens = lexicon.read(sentence).tokens
+    except SentenceError:
+        return readings
+    verb = next((k for k, t in enumerate(tokens) if t.category.startswith("VERB_")), None)
+    end = max((k for k, t in enumerate(tokens[:verb]) if t.category == "AND"), default=None) if verb else None
+    if not end or tokens[end].text not in PUNCTUATION or \
+            any(t.category not in (*FRAGMENT, "AND") for t in tokens[:end]):
+        return readings
+    things = {t.text for t in tokens[:end] if t.category == "NAME" or
+              (t.category == "NOUN" and isinstance(t.meaning, tuple) and t.meaning[0] is not None)}
+    rest = tokens[end + 1:]
+    if not things or any(t.category in REFERS for t in rest) or things & {t.text for t in rest}:
+        return readings   # "first thing, ...", "... it ...", "the yellow cup, put the yellow cup ...": not dropped
+    said = sentence[tokens[0].position:tokens[end].position].strip()
+    if any(said in str(r.get("note") or "") for r in readings):
+        return readings
+    note = f"dropped {_quoted(said)}, a thing said alone before the request (say what to do with it)"
+    return [_noted(r, [note]) for r in readings]
+
+
 def _quoted(text: str) -> str:
     """Words as the notes quote them ('...', whatever they hold)."""
     return f"'{text}'"
@@ -999,4 +1029,5 @@ def _noted(semspec: Semspec, notes: list[str]) -> Semspec:
     return semspec.set("note", "; ".join([*notes, *([str(before)] if before else [])]))
 
 
-__all__ = ["MAX_CLAUSES", "MAX_TRIES", "Clause", "DiscourseWords", "clauses", "discourse_readings", "discourse_words"]
+__all__ = ["MAX_CLAUSES", "MAX_TRIES", "Clause", "DiscourseWords", "clauses", "discourse_readings", "discourse_words",
+           "fragment_noted"]
