@@ -345,3 +345,30 @@ def test_a_thing_said_alone_before_a_request_that_leaves_it_is_noted_as_dropped(
                                       "the dining table, go there", "the blue mug! pick up the blue mug"])
 def test_a_thing_the_request_refers_to_or_repeats_is_not_dropped(sentence):
     assert "dropped" not in notes(sentence)
+
+
+# -- "you" telling the robot how a thing is done; a request's frame after a subordinate clause ---------------------
+
+@pytest.mark.parametrize("sentence, command", [
+    ("you grab the green mug, and then you carry it to the dining table",
+     "grab the green mug, and then carry it to the dining table"),
+    ("first you pick up the yellow cup, next you put it on the tray", "first pick up the yellow cup, next put it on the tray"),
+    ("after breakfast you take the blue mug to the kitchen table", "take the blue mug to the kitchen table"),
+])
+def test_you_before_a_verb_of_the_robots_asks(sentence, command):
+    assert plain(sentence) == plain(command)
+    assert "'you" in notes(sentence)   # the discourse layer's note, or the robust reader's where it reads it
+
+
+@pytest.mark.parametrize("sentence, command", [
+    ("as you are near the tray would you pick up the green cup", "pick up the green cup"),
+    ("since you are by the dining table can you take the red mug to the kitchen table",
+     "take the red mug to the kitchen table"),
+])
+def test_a_requests_frame_ends_the_subordinate_clause_before_it(sentence, command):
+    assert plain(sentence) == plain(command)
+    assert "as context" in notes(sentence)
+
+
+def test_you_in_a_statement_is_no_request():
+    assert "what you" not in notes("I know you are busy, so put the red cup on the tray")

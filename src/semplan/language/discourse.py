@@ -63,6 +63,8 @@ class DiscourseWords:
     rhetorical: tuple[Phrase, ...]
     beneficiaries: tuple[Phrase, ...]
     thing_markers: frozenset[str]
+    frames: frozenset[str]
+    sequence: frozenset[str]
     referring: frozenset[str]
 
 
@@ -97,7 +99,7 @@ def discourse_words() -> DiscourseWords:
         copulas=_words(get("copulas")), auxiliaries=_words(get("auxiliaries")), wishes=_words(get("wishes")),
         wish_after=_words(get("wish-after")), rhetorical=_phrases(get("rhetorical")),
         beneficiaries=_phrases(get("beneficiaries")), thing_markers=_words(get("thing-markers")),
-        referring=_words(get("referring")))
+        referring=_words(get("referring")), frames=_words(get("frames")), sequence=_words(get("sequence")))
 
 
 @dataclass(frozen=True)
@@ -239,9 +241,23 @@ def clauses(s: _Sentence) -> list[Clause]:
         elif i > lo and _opens(s, i) and not _only_subject(s, lo, i):
             out.append(_clause(s, lo, i))
             lo = i
+        elif i > lo + 1 and _asks(s, i) and _lead(s, lo) is not None and _lead(s, lo) not in s.data.joiners:
+            out.append(_clause(s, lo, i))   # "while you're at the table could you ...": the request begins at its frame
+            lo = i
     if lo < len(s.words):
         out.append(_clause(s, lo, len(s.words)))
     return out
+
+
+def _asks(s: _Sentence, i: int) -> bool:
+    """Whether a request's frame begins at word ``i`` ("could you", "can you", "would you", "please"
+    before a verb of the robot's)."""
+    if s.text(i) in s.data.frames and s.text(i + 1) in s.data.listener:
+        return True
+    if s.text(i) in s.data.listener and (s.category(i + 1) or "").startswith("VERB_") and \
+            s.text(i - 1) not in s.data.listener and _lead(s, i - 1) is None:
+        return True   # "after dinner you bring back the mugs": the robot told what to do, after the time
+    return s.text(i) == "please" and (s.category(i + 1) or "").startswith("VERB_")
 
 
 def _only_subject(s: _Sentence, lo: int, i: int) -> bool:
@@ -380,6 +396,17 @@ def _is_context(s: _Sentence, lead: Phrase | None, body: int, hi: int) -> bool:
             return True
         return said in d.auxiliaries and not _acts(s, k, hi) or (s.category(k) is None and "VERB" in _lemmas(said))
     return False
+
+
+def _addressee(s: _Sentence, c: Clause) -> int | None:
+    """Where a request clause says "you" before a verb of the robot's, as people tell how a thing is done
+    ("you take a cup, you put it on the tray", "then you carry it over"): that word, which asks."""
+    j = c.body
+    while j < c.hi and (s.text(j) in s.data.interjections or s.text(j) in s.data.sequence):
+        j += 1
+    if j + 1 < c.hi and s.text(j) in s.data.listener and (s.category(j + 1) or "").startswith("VERB_"):
+        return j
+    return None
 
 
 def _state(s: _Sentence, lo: int, hi: int) -> bool:
@@ -586,6 +613,10 @@ def discourse_readings(sentence: str, lexicon: Lexicon, read: Callable[[str], li
         for c in context:
             drop.update(range(c.lo, c.hi))
     for c in requests:
+        you = _addressee(s, c)
+        if you is not None:   # "first you put the cups on the tray, then you take ...": "you" asks
+            notes.append(f"read {_quoted(s.said(you, you + 2))} as asking to {_quoted(s.text(you + 1))}")
+            drop.add(you)
         for a, b in _time_spans(s, c.body, c.hi):
             notes.append(f"took {_quoted(s.said(a, b))} as context (a time)")
             drop.update(range(a, b))

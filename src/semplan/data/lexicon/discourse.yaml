@@ -58,3 +58,5 @@ thing-markers:                           # before a noun the lexicon lacks, mark
   [of, no, any, more, some, enough, spare, extra, clean, fresh, new, other, few, many, much]
 referring:                               # a request's words that name a thing only as one said before it
   [one, it, them, some, any, those, these, ones]
+frames: [could, can, would, will]       # before "you", the frame of a request: "while you're there could you ..."
+sequence: [first, then, next, now, and, after, afterwards, finally, lastly, so]   # before "you" in a step: "then you take ..."
