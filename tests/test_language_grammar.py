@@ -193,7 +193,7 @@ def test_misspellings_inside_phrases_and_the_likelier_of_two_corrections(sentenc
 
 def test_a_word_two_edits_from_a_phrase_s_word_is_not_guessed():
     with pytest.raises(SentenceError, match="dining"):
-        parse("put the cup on the dining tbl", scene="kitchen")
+        parse("put the cup on the dining tbel", scene="kitchen")
 
 
 @pytest.mark.parametrize("sentence, plain", [

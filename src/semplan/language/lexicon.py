@@ -19,6 +19,7 @@ from semplan.inputs import InputError, load_yaml, read_input
 from semplan.language.morphology import plurals, verb_forms
 from semplan.language.normalise import (
     Word,
+    abbreviated,
     drop_vocative,
     expand,
     levenshtein,
@@ -522,6 +523,9 @@ class Lexicon:
         if stretched is not None:   # "pleeease", "sooo": a letter held, as in speech
             return (stretched,)
         options = near_words(word, sorted(t for t in targets if abs(len(t) - len(word)) <= 1))
+        if not options:   # "tbl", "grn": typed without vowels, as in a text message
+            short = abbreviated(word, sorted(targets))
+            options = (short,) if short is not None else ()
         if len(word) == 2 and word.isalpha() and not options:   # "th bkue mug": a determiner, a letter left out
             options = tuple(t for t in targets if len(t) == 3 and self.entries.get(t, ("",))[0] == "DET"
                             and levenshtein(word, t, 2) == 1)[:1]
@@ -544,7 +548,7 @@ class Lexicon:
             said = [w.text for w in words[i:i + len(parts)]]
             misses = [(a, b) for a, b in zip(said[1:], parts[1:]) if a != b]
             if len(misses) == 1 and len(misses[0][0]) > 2 and misses[0][0] not in self.entries and \
-                    near_words(misses[0][0], [misses[0][1]]):
+                    (near_words(misses[0][0], [misses[0][1]]) or abbreviated(misses[0][0], [misses[0][1]])):
                 found.add(phrase)
         if len(found) != 1:
             return None

@@ -141,10 +141,31 @@ def near_words(word: str, vocabulary: Iterable[str]) -> tuple[str, ...]:
     return (*swaps, *(v for v in found if v not in swaps))
 
 
+VOWELS = frozenset("aeiou")
+
+
+def skeleton(word: str) -> str:
+    """A word's consonants in order, a letter doubled said once ("table": "tbl", "dinner": "dnr")."""
+    out = ""
+    for c in word:
+        if c not in VOWELS and not (out and out[-1] == c):
+            out += c
+    return out
+
+
+def abbreviated(word: str, vocabulary: Iterable[str]) -> str | None:
+    """The one word of ``vocabulary`` that ``word``, typed without its vowels, abbreviates ("tbl":
+    "table", "grn": "green", "cn": "can"); None when the word has a vowel or two words fit."""
+    if len(word) < 2 or not word.isalpha() or not word.isascii() or VOWELS & set(word) or "y" in word:
+        return None
+    found = [v for v in vocabulary if len(v) > len(word) and v[0] == word[0] and skeleton(v) == word]
+    return found[0] if len(found) == 1 else None
+
+
 def split_run_together(word: str, phrases: Iterable[str]) -> str | None:
     """A known phrase typed without its spaces ("pickup" -> "pick up"), when exactly one fits."""
     found = [p for p in phrases if " " in p and p.replace(" ", "") == word]
     return found[0] if len(found) == 1 else None
 
 
-__all__ = ["Word", "drop_vocative", "expand", "levenshtein", "near_words", "nearest", "split_run_together", "swapped", "words_of"]
+__all__ = ["Word", "abbreviated", "drop_vocative", "expand", "levenshtein", "near_words", "nearest", "skeleton", "split_run_together", "swapped", "words_of"]

@@ -50,6 +50,7 @@ class RobustWords:
     markers: tuple[Phrase, ...]
     subjects: tuple[Phrase, ...]
     evaluations: dict[str, tuple[Phrase, ...]]
+    listener: dict[str, tuple[Phrase, ...]]
 
 
 def _phrases(items: Sequence[object]) -> tuple[Phrase, ...]:
@@ -79,7 +80,8 @@ def robust_words() -> RobustWords:
         infinitives=_phrases(data.get("infinitives") or []), repeats=_phrases(data.get("repeats") or []),
         reasons=_phrases(data.get("reasons") or []), sequels=_phrases(data.get("sequels") or []),
         markers=_phrases(data.get("markers") or []), subjects=_phrases(data.get("subjects") or []),
-        evaluations={str(k): _phrases(v or []) for k, v in (data.get("evaluations") or {}).items()})
+        evaluations={str(k): _phrases(v or []) for k, v in (data.get("evaluations") or {}).items()},
+        listener={str(k): _phrases(v or []) for k, v in (data.get("listener") or {}).items()})
 
 
 @dataclass
@@ -131,8 +133,8 @@ def rewrite(words: list[Word], lexicon: Lexicon, data: RobustWords) -> Draft:
     synonyms and texting digits, clefts, corrections said after their phrase, fillers and tails,
     conditions of politeness, request frames before the action verb, auxiliaries and particles."""
     draft = Draft(list(words), [])
-    for step in (_asides, _markers, _synonyms, _sequels, _reasons, _context, _evaluations, _remarks, _questions, _closeness, _floating, _clefts, _corrections, _fillers, _conditions,
-                 _appositions, _frames, _passives, _modals, _infinitives, _commas, _pauses, _inner_words,
+    for step in (_asides, _prefaces, _markers, _synonyms, _sequels, _reasons, _context, _evaluations, _remarks, _questions, _closeness, _floating, _clefts, _corrections, _fillers, _restarts, _errands, _conditions,
+                 _appositions, _frames, _listener_subjects, _passives, _modals, _infinitives, _commas, _pauses, _inner_words,
                  _auxiliaries, _repeats):
         step(draft, lexicon, data)
     return draft
@@ -671,6 +673,147 @@ def _frames(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
                                             Word("be", "be", rest[copula].position)] + rest[copula + 1:]
             words = words[:start] + rest
     draft.words = words
+
+
+def _listener_subjects(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """"you take a cup, you put it on the tray", "first you go to the table, then you'll grab ...": the
+    listener named as the subject of an action verb, where a clause or a step begins, is the command
+    itself (not "the cup you moved", "when you get there": there a noun or a subordinator is before it)."""
+    words = draft.words
+    out: list[Word] = []
+    i = 0
+    while i < len(words):
+        w = words[i]
+        before = out[-1] if out else None
+        begins = before is None or before.text in PUNCTUATION or \
+            lexicon.entries.get(before.text, ("",))[0] == "AND" or \
+            any(len(p) <= len(out) and tuple(x.text for x in out[-len(p):]) == p for p in data.listener.get("after", ()))
+        if w.text == "you" and _entry(lexicon, words, i)[0] <= 1:
+            k = i + 1
+            while k < len(words) and (frame := _match(words, k, data.listener.get("before", ()))):
+                k += len(frame)
+            # after a noun ("... the cup you put it on the tray"): a new command only where its verb, as
+            # said, has its own object after it (not "the cup you moved", "the cup you put on the tray")
+            run_on = not begins and k == i + 1 and k + 1 < len(words) and words[k].text in lexicon.base_verbs and \
+                _entry(lexicon, words, k + _entry(lexicon, words, k)[0])[1] in ("DET", "PRON", "NUM", "COLOUR")
+            if k < len(words) and _is_verb(lexicon, words, k) and (begins or run_on):
+                draft.notes.append(f"read {_said(words[i:k + 1])!r} as the command {words[k].typed!r}")
+                i = k
+                continue
+        out.append(w)
+        i += 1
+    draft.words = out
+
+
+def _restarts(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """Speech repairs: words said twice in a row ("grab the grab the cup", "on the tray on the tray") are
+    read once, and a command begun and begun again ("put it put the blue cup on ...": a verb, only a
+    determiner or pronoun, then a verb again) is read as the second start."""
+    words = draft.words
+    i = 0
+    out: list[Word] = []
+    while i < len(words):
+        for n in range(min(5, (len(words) - i) // 2), 0, -1):
+            first = [w.text for w in words[i:i + n]]
+            if first == [w.text for w in words[i + n:i + 2 * n]] and all(t.isalpha() for t in first) and \
+                    (n > 1 or _entry(lexicon, words, i)[1] not in (None, "NUM", "IGNORED")):
+                draft.notes.append(f"read {_said(words[i:i + n])!r}, said twice, once")
+                i += n
+                break
+        else:
+            restated = _restated(words, i, lexicon)
+            if restated:   # "the red one the red mug": the thing said again, more fully
+                draft.notes.append(f"read {_said(words[i:restated])!r} as {_said(words[restated:_np_end(words, restated, lexicon)])!r}, said again")
+                i = restated
+                continue
+            if _is_verb(lexicon, words, i):
+                j = i + 1
+                while j < len(words) and j - i <= 2 and _entry(lexicon, words, j)[1] in ("DET", "PRON"):
+                    j += 1
+                if j > i + 1 and j < len(words) and _is_verb(lexicon, words, j) and \
+                        _entry(lexicon, words, j + 1)[1] in ("DET", "PRON", "NUM", "COLOUR", "NOUN"):
+                    draft.notes.append(f"skipped {_said(words[i:j])!r}, a command begun again")
+                    i = j
+                    continue
+            out.append(words[i])
+            i += 1
+    draft.words = out
+
+
+NP_WORDS = ("DET", "NUM", "COLOUR", "ADJ", "MOD", "NOUN", "NAME")
+
+
+def _np_end(words: list[Word], i: int, lexicon: Lexicon) -> int:
+    """Where a noun phrase's words from ``i`` end (determiners, numbers, colours, adjectives, nouns)."""
+    start = i
+    while i < len(words):
+        n, category = _entry(lexicon, words, i)
+        if (category not in NP_WORDS and words[i].text not in ("one", "ones")) or (category == "DET" and i > start):
+            break
+        i += max(n, 1)
+    return i
+
+
+def _restated(words: list[Word], i: int, lexicon: Lexicon) -> int:
+    """Where a thing said as "the red one" and said again at once as a noun phrase with a noun ("the red
+    one the red mug") begins again: 0 where the words from ``i`` are no such pair."""
+    if _entry(lexicon, words, i)[1] != "DET":
+        return 0
+    end = _np_end(words, i, lexicon)
+    if end >= len(words) or words[end - 1].text not in ("one", "ones") or _entry(lexicon, words, end)[1] != "DET":
+        return 0
+    second = _np_end(words, end, lexicon)
+    said = {w.text for w in words[end:second]}
+    colours = {words[k].text for k in range(i, end) if _entry(lexicon, words, k)[1] == "COLOUR"}
+    has_noun = any(_entry(lexicon, words, k)[1] == "NOUN" for k in range(end, second))
+    return end if has_noun and colours <= said else 0
+
+
+def _errands(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """"go back for the red cup", "come over for the tray": going somewhere for a thing is getting it."""
+    words = draft.words
+    for i in range(len(words) - 2):
+        n, category = _entry(lexicon, words, i)
+        if category != "VERB_GO":
+            continue
+        k = i + n
+        while k < len(words) and words[k].text in ("back", "over", "out", "again", "round", "around"):
+            k += 1
+        if k + 1 < len(words) and words[k].text == "for" and _entry(lexicon, words, k + 1)[1] in ("DET", "NUM", "COLOUR", "NOUN", "PRON") \
+                and words[k + 1].text not in lexicon.person_pronouns and _entry(lexicon, words, k + 1)[0] <= 1:
+            draft.notes.append(f"read {_said(words[i:k + 1])!r} as 'get'")
+            draft.words = words[:i] + [Word("get", "get", words[i].position)] + words[k + 1:]
+            return
+
+
+def _prefaces(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """"let me teach you how we do it here: you take ...", "next step is easy: just put ...": what a
+    speaker says before a colon at a sentence's start, naming nothing the scene has and asking for no
+    action of its own, only introduces the command after it."""
+    words = draft.words
+    start = 0
+    while start < len(words):
+        end = next((i for i in range(start, len(words)) if words[i].text in PUNCTUATION), len(words))
+        if end < len(words) - 1 and end > start and words[end].text == ":" and _preface(words, start, end, lexicon, data):
+            draft.notes.append(f"skipped {_said(words[start:end])!r}, what opens the command")
+            words = words[:start] + words[end + 1:]
+            continue
+        start = next((i + 1 for i in range(end, len(words)) if words[i].text in (".", "!", "?", ";")), len(words))
+    draft.words = words
+
+
+def _preface(words: list[Word], start: int, end: int, lexicon: Lexicon, data: RobustWords) -> bool:
+    first = words[start].text
+    opening = (first,) in data.listener.get("prefaces", ())
+    for k in range(start, end):
+        category = _entry(lexicon, words, k)[1]
+        if category in ("NOUN", "NAME", "COLOUR", "ADJ", "MOD", "PART") or \
+                (category == "PERSON" and words[k].text not in data.function_words) or \
+                (_is_verb(lexicon, words, k) and not (k == start and opening)):
+            return False
+    # "wash up: ...": an action of its own, refused naming it
+    return opening or first in data.function_words or _frame_word(first, data, lexicon) or \
+        not ("VERB" in _lemmas(first) or first in lexicon.base_verbs)
 
 
 def _going(words: list[Word], k: int, data: RobustWords, lexicon: Lexicon) -> bool:

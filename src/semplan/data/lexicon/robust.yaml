@@ -138,3 +138,9 @@ evaluations:               # "..., it looks so nice there", "it's not hard": a r
             more, less, even, still, actually, honestly, definitely, gonna be, going to be]
   after: [there, here, now, then, too, as well, enough, today, like that, that way, with it, with them, to me,
           for me, for us, you know, right, innit, though, anyway]
+listener:                  # "you take a cup, you put it on the tray": the listener as the subject of a command
+  before: [will, can, could, should, must, need to, have to, are going to, are to, just, then, first, now, also,
+           simply, then just, next, go and, want to, will then, will just, will need to, are gonna, shall, might, may]
+  after: [first, then, next, now, so, finally, afterwards, after that, and then, also, lastly, ok, okay, right,
+          alright, then after that, so then, and now, next up]
+  prefaces: [watch, listen, look, see, let, here, note, remember, okay, ok, so, next, lesson, goal, today]   # "watch how it is done: ..."

@@ -1,0 +1,102 @@
+"""How speech and texting shape a command: the listener named as the command's subject, words said
+twice or a command begun again, a preface before a colon, going somewhere for a thing, and words typed
+without their vowels. Each test's sentences are this file's own, not the benchmark's command files."""
+
+import pytest
+
+from semplan.language import SentenceError, parse
+from semplan.language.normalise import abbreviated, skeleton
+from semplan.lisp import to_string
+
+
+def read(sentence):
+    return [to_string(r.without("note") if "note" in r else r) for r in parse(sentence, scene="kitchen")]
+
+
+def note(sentence):
+    return str(parse(sentence, scene="kitchen")[0].get("note"))
+
+
+def same(sentence, plain):
+    assert read(sentence)[0] == read(plain)[0], sentence
+
+
+@pytest.mark.parametrize("sentence, plain", [
+    ("you carry the tray over to the kitchen table", "carry the tray over to the kitchen table"),
+    ("now you put the green mug on the tray, then you lift the tray", "now put the green mug on the tray, then lift the tray"),
+    ("first you lift the tray, next you put it on the dining table",
+     "first lift the tray, next put it on the dining table"),
+    ("you find the blue cup you bring it to the tray", "find the blue cup and bring it to the tray"),
+    ("ok you go to the dining table and you pick up the yellow mug",
+     "ok go to the dining table and pick up the yellow mug"),
+])
+def test_the_listener_as_the_subject_of_a_step_is_the_step(sentence, plain):
+    same(sentence, plain)
+    assert "'you" in note(sentence)
+
+
+def test_the_listener_inside_a_description_is_not_a_command():
+    with pytest.raises(SentenceError):
+        parse("bring the mug you lifted", scene="kitchen")
+
+
+@pytest.mark.parametrize("sentence, plain", [
+    ("pick up the pick up the green mug", "pick up the green mug"),
+    ("move the tray to the to the dining table", "move the tray to the dining table"),
+    ("carry it carry the yellow cup to the tray", "carry the yellow cup to the tray"),
+    ("find the green one the green cup", "find the green cup"),
+])
+def test_a_speech_repair_is_read_as_the_words_said_last(sentence, plain):
+    same(sentence, plain)
+
+
+def test_a_thing_said_again_with_another_colour_is_not_merged():
+    with pytest.raises(SentenceError):
+        parse("lift the green one the blue mug", scene="kitchen")
+
+
+@pytest.mark.parametrize("sentence, plain", [
+    ("here is how it works: carry the tray to the kitchen table", "carry the tray to the kitchen table"),
+    ("listen closely: find the yellow mug", "find the yellow mug"),
+    ("chapter one: lift the tray. chapter two: put it on the dining table",
+     "lift the tray. put it on the dining table"),
+])
+def test_a_preface_before_a_colon_only_opens_the_command(sentence, plain):
+    same(sentence, plain)
+    assert "what opens the command" in note(sentence)
+
+
+def test_a_preface_that_asks_for_an_action_of_its_own_is_refused():
+    with pytest.raises(SentenceError, match="polish"):
+        parse("polish it: move the cup to the tray", scene="kitchen")
+
+
+@pytest.mark.parametrize("sentence, plain", [
+    ("head back for the yellow mug", "get the yellow mug"),
+    ("then run over for the tray and carry it to the dining table",
+     "then get the tray and carry it to the dining table"),
+])
+def test_going_for_a_thing_is_getting_it(sentence, plain):
+    same(sentence, plain)
+
+
+def test_going_for_what_the_scene_lacks_is_refused():
+    with pytest.raises(SentenceError, match="walk"):
+        parse("go for a walk", scene="kitchen")
+
+
+@pytest.mark.parametrize("word, meant", [("tbl", "table"), ("grn", "green"), ("ktchn", "kitchen"), ("mg", "mug")])
+def test_a_word_typed_without_its_vowels_is_the_one_word_it_abbreviates(word, meant):
+    assert skeleton(meant) == word
+    assert abbreviated(word, ["table", "green", "kitchen", "mug", "tray"]) == meant
+
+
+def test_an_abbreviation_two_words_fit_is_no_word():
+    assert abbreviated("grn", ["green", "grain"]) is None
+    assert abbreviated("tray", ["tray"]) is None   # has a vowel: not an abbreviation
+
+
+def test_abbreviations_in_a_command_are_read_and_said():
+    same("lift the grn mg off the tray", "lift the green mug off the tray")
+    same("lift the green mug off the dining tbl", "lift the green mug off the dining table")
+    assert "read 'dining tbl' as 'dining table'" in note("lift the green mug off the dining tbl")
