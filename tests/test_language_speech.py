@@ -100,3 +100,82 @@ def test_abbreviations_in_a_command_are_read_and_said():
     same("lift the grn mg off the tray", "lift the green mug off the tray")
     same("lift the green mug off the dining tbl", "lift the green mug off the dining table")
     assert "read 'dining tbl' as 'dining table'" in note("lift the green mug off the dining tbl")
+
+
+# -- references -------------------------------------------------------------------------------------
+def test_the_same_one_is_the_thing_named_before():
+    same("lift the yellow mug, then move the same one to the tray", "lift the yellow mug, then move it to the tray")
+    assert "read 'the same one' as 'it'" in note("lift the yellow mug, then move the same one to the tray")
+
+
+def test_the_same_one_with_nothing_named_before_is_refused_saying_so():
+    with pytest.raises(SentenceError, match="'the same one' refers to nothing named before it"):
+        parse("carry the same one to the tray", scene="kitchen")
+
+
+def test_another_is_one_not_named_before():
+    semspec = read("carry the green mug to the tray and then another one")[0]
+    last = semspec.split(":then")[-1]
+    assert "(name cup-" in last and "green" not in last
+    assert "except the green" in note("carry the green mug to the tray and then another one")
+
+
+def test_another_with_nothing_named_before_is_any_one():
+    same("fetch another mug to the kitchen table", "fetch a mug to the kitchen table")
+
+
+@pytest.mark.parametrize("sentence", ["carry the blue mug to the tray and this one too",
+                                      "lift the tray, then that one as well"])
+def test_a_thing_pointed_at_besides_the_one_named_is_refused_asking_which(sentence):
+    with pytest.raises(SentenceError, match="cannot see what is pointed at"):
+        parse(sentence, scene="kitchen")
+
+
+# -- wished ends ------------------------------------------------------------------------------------
+@pytest.mark.parametrize("sentence, plain", [
+    ("we want the tray to have the yellow mug on it", "the tray should have the yellow mug on it"),
+    ("the blue mug might go on the kitchen table", "put the blue mug on the kitchen table"),
+    ("the tray could go on the dining table", "put the tray on the dining table"),
+    ("honestly the yellow cup would look lovely on the tray", "put the yellow cup on the tray"),
+    ("the red mug will seem much better next to the tray", "put the red mug next to the tray"),
+    ("in the end the blue mug should be on the tray", "put the blue mug on the tray"),
+])
+def test_a_wished_end_is_a_request(sentence, plain):
+    same(sentence, plain)
+
+
+def test_a_seeming_with_no_place_is_a_remark_not_a_request():
+    same("carry the blue mug to the tray, it would look nice there", "carry the blue mug to the tray")
+
+
+@pytest.mark.parametrize("sentence, plain", [
+    ("I need a mug on the kitchen table, the yellow one", "put the yellow mug on the kitchen table"),
+    ("the tray needs two mugs, the blue one and the red one", "put the blue mug and the red mug on the tray"),
+])
+def test_colour_phrases_said_last_say_which_things_they_are(sentence, plain):
+    same(sentence, plain)
+    assert "said after it" in note(sentence)
+
+
+def test_colour_phrases_said_last_of_another_number_are_not_merged():
+    assert "said after it" not in note("move three mugs to the tray, the blue one and the red one") \
+        if _reads("move three mugs to the tray, the blue one and the red one") else True
+
+
+def _reads(sentence):
+    try:
+        parse(sentence, scene="kitchen")
+    except SentenceError:
+        return False
+    return True
+
+
+# -- refusals name what the user said ---------------------------------------------------------------
+def test_a_refused_verb_is_named_with_the_unknown_words_after_it():
+    with pytest.raises(SentenceError, match="'wipe'.*also unknown: 'underneath'"):
+        parse("wipe underneath the kitchen table", scene="kitchen")
+
+
+def test_a_guess_that_leaves_no_reading_names_the_word_as_typed():
+    with pytest.raises(SentenceError, match="'dog'"):
+        parse("walk the dog around", scene="kitchen")

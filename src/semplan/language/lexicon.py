@@ -418,6 +418,10 @@ class Lexicon:
                 options = self._corrections(word, words[i + 1].text if i + 1 < len(words) else "")
                 if not options:
                     why = self.unknown_words(words, i)
+                    typed = next((w for w, p in corrected if p == pos), None)
+                    if typed is not None and ("only as part of" in why or why.startswith("unknown")):
+                        # "let the dog out": 'dog' read as 'do' leaves no reading; the word as typed is unknown
+                        why = self.unknown_words([Word(typed, typed, pos)], 0)
                     guessed = {p for _, p in corrected}
                     refused = next((t for k, t in enumerate(tokens) if getattr(t.meaning, "refuse", None) is not None
                                     and t.position not in guessed and t.text in self.base_verbs
@@ -425,6 +429,11 @@ class Lexicon:
                     if refused is not None and "only as part of" in why:
                         # "vacuum around the table": what no plan does is the reason, not a word out of place
                         raise SentenceError(f"{refused.text!r}: {refused.meaning.refuse}", sentence, refused.position)
+                    if refused is not None and why.startswith("unknown word"):   # "vacuum under the table"
+                        unknown = [w.typed for w in words[i:] if w.text not in self._vocabulary()
+                                   and w.text not in PUNCTUATION and not w.text.isdigit()][:3]
+                        raise SentenceError(f"{refused.text!r}: {refused.meaning.refuse}; also unknown: "
+                                            f"{', '.join(repr(u) for u in dict.fromkeys(unknown))}", sentence, refused.position)
                     raise SentenceError(why + self._also_unknown(words, i, 3 if why.startswith("unknown words") else 1),
                                         sentence, pos)
                 fixed = options[min((choice or {}).get(pos, 0), len(options) - 1)]
@@ -433,10 +442,12 @@ class Lexicon:
                     corrected.append((word, pos))
                     choices.append((pos, len(options)))
                 words[i:i + 1] = [Word(part, part, pos) for part in fixed.split()]
+        no_pointing(words, sentence)
         while tokens and tokens[-1].category == "AND" and tokens[-1].text in PUNCTUATION:
             tokens.pop()   # a final "?", or "..., please.": nothing follows
         while tokens and tokens[0].category == "AND":
             tokens.pop(0)  # "and then ..." after a dropped greeting
+        tokens = _members_said_after(tokens, notes)
         tokens = _appositives(_relatives(_dislocations(_said_where(_left_alone(_nearest_to(_repeats(_self_corrections(
             _contrasts(tokens, notes), self.facts, notes))), notes)))))
         put = self.entries.get("put", ("", None))
@@ -449,7 +460,8 @@ class Lexicon:
         carry = self.entries.get("carry", ("", None))
         tokens = _driven(_serial_verbs(_particles(_trailing_phrases(_sides_after(tokens)))),
                          carry[1] if carry[0] == "VERB_MOVE" else None)
-        tokens = _demonstratives(_looked_at(_others(_set_sizes(_goal_said_first(tokens, notes), notes), notes), notes))
+        tokens = _demonstratives(_looked_at(_others(_the_same(_set_sizes(_goal_said_first(tokens, notes), notes), notes),
+                                                    notes), notes))
         tokens = _person_pronouns(tokens, self.person_pronouns)
         while tokens and tokens[0].category == "AND":
             tokens.pop(0)  # "first, ...": what the step word left
@@ -840,6 +852,44 @@ def _appositives(tokens: list[Token]) -> list[Token]:
         out.append(t)
         i += 1
     return out
+
+
+def _members_said_after(tokens: list[Token], notes: list[str]) -> list[Token]:
+    """"we need a cup on the dining table, the green one", "the table needs two cups, the red one and the
+    yellow one": colour phrases said last, after a comma, are which of the things named before they are
+    (the thing acted on, never a place; their number must be the things' number)."""
+    comma = max((k for k, t in enumerate(tokens) if t.category == "AND" and t.text == ","), default=-1)
+    if comma < 2:
+        return tokens
+    items: list[list[Token]] = [[]]
+    for t in tokens[comma + 1:]:
+        if t.category == "AND" and t.text == "and":
+            items.append([])
+        else:
+            items[-1].append(t)
+    if not all(len(x) == 3 and x[0].category == "DET" and x[0].meaning == "definite" and x[1].category == "COLOUR"
+               and x[2].text == "one" for x in items):
+        return tokens
+    candidates = [(a, b) for a, b in _noun_phrases(tokens[:comma])
+                  if tokens[b - 1].category == "NOUN" and not any(t.category in ("COLOUR", "NAME") for t in tokens[a:b])
+                  and (a == 0 or tokens[a - 1].category not in (*PLACE_WORDS, "FROM", "OF", "EXCEPT"))
+                  and tokens[b].category != "HAS"]   # "the tray needs ...": the place, not the things
+    if len(candidates) != 1:
+        return tokens
+    a, b = candidates[0]
+    noun = tokens[b - 1]
+    number = next((t.meaning for t in tokens[a:b] if t.category == "NUM"), None)
+    plural = isinstance(noun.meaning, tuple) and len(noun.meaning) > 1 and bool(noun.meaning[1])
+    if (number if isinstance(number, int) else (2 if plural else 1)) != len(items) and not (plural and number is None):
+        return tokens
+    said: list[Token] = []
+    for x in items:
+        said += [*([Token("AND", "and", None, x[0].position)] if said else []), x[0], x[1],
+                 Token("NOUN", noun.text, (noun.meaning[0], False) if isinstance(noun.meaning, tuple) else noun.meaning,
+                       x[2].position)]
+    notes.append(f"read {' '.join(t.text for t in tokens[a:b])!r} as "
+                 f"{' and '.join(' '.join(t.text for t in x) for x in items)!r}, said after it")
+    return [*tokens[:a], *said, *tokens[b:comma]]
 
 
 def _relatives(tokens: list[Token]) -> list[Token]:
@@ -1403,6 +1453,11 @@ def _others(tokens: list[Token], notes: list[str]) -> list[Token]:
                         if any(o.category in ("COLOUR", "NAME") for o in out[a:b])] + _colours_alone(out[:i]))
         kind = _kind(noun) if noun is not None else next(
             (_kind(o) for a, b in reversed(named) for o in out[a:b] if o.category == "NOUN" and _kind(o) is not None), None)
+        if t.text == "another" and noun is not None and not any(o.category == "NOUN" and _kind(o) == _kind(noun) for o in out[:i]):
+            notes.append(f"read 'another {noun.text}' as 'a {noun.text}' (nothing named before says which it is not)")
+            out[i:k] = [Token("DET", "a", "indefinite", t.position), noun]
+            i += 2
+            continue
         if kind is None:
             i += 1
             continue
@@ -1418,16 +1473,55 @@ def _others(tokens: list[Token], notes: list[str]) -> list[Token]:
         if not buts:
             i += 1
             continue
-        if number is None and t.text.endswith(" one"):   # "the other one": one of them
+        if number is None and (t.text.endswith(" one") or t.text == "another"):   # "the other one": one of them
             number = Token("NUM", "one", 1, t.position)
             plural = Token("NOUN", head.text, (kind, False), head.position)
         whole = [Token("DET", "all the", "all", t.position)] if number is None else \
+            [Token("DET", "a", "indefinite", t.position)] if t.text.startswith("another") else \
             [Token("DET", "the", "definite", t.position), number]
         rewritten = [*whole, plural, Token("EXCEPT", "except", None, t.position), *buts]
         notes.append(f"read {' '.join(o.text for o in out[i:k])!r} as "
                      f"{' '.join(o.text for o in rewritten)!r}")
         out[i:k] = rewritten
         i += len(rewritten)
+    return out
+
+
+POINTED = ("that", "this", "those", "these")
+ALSO = (("too",), ("as", "well"), ("also",))
+
+
+def no_pointing(words: list[Word], sentence: str) -> None:
+    """"... and that one too", "this one as well": a thing pointed at besides the one named is one semplan
+    cannot see (it is not the one named before: that one is done already): a refusal asking which."""
+    for i, w in enumerate(words):
+        if w.text not in POINTED or (i and words[i - 1].text in ("the", "of", "like")):
+            continue
+        k = i + 1 + (i + 1 < len(words) and words[i + 1].text in ("one", "ones"))
+        also = next((a for a in ALSO if tuple(x.text for x in words[k:k + len(a)]) == a), None)
+        if also is not None and (k + len(also) == len(words) or words[k + len(also)].text in PUNCTUATION):
+            said = " ".join(x.typed for x in words[i:k + len(also)])
+            raise SentenceError(f"{said!r}: semplan cannot see what is pointed at; say which thing (its colour, or "
+                                f"where it is)", sentence, w.position)
+
+
+def _the_same(tokens: list[Token], notes: list[str]) -> list[Token]:
+    """"put the same one back", "the same ones go on the tray": the thing named before, as "it" ("them")
+    is (where nothing is named before, the refusal says so)."""
+    out: list[Token] = []
+    i = 0
+    while i < len(tokens):
+        t = tokens[i]
+        nxt = tokens[i + 1] if i + 1 < len(tokens) else None
+        if t.category == "DET" and t.text == "the same" and nxt is not None and nxt.text in ("one", "ones") and \
+                (i + 2 == len(tokens) or tokens[i + 2].category not in NP_WORDS):
+            said = f"{t.text} {nxt.text}"
+            out.append(Token("PRON", said, "them" if nxt.text == "ones" else "it", t.position))
+            notes.append(f"read {said!r} as {'them' if nxt.text == 'ones' else 'it'!r}")
+            i += 2
+            continue
+        out.append(t)
+        i += 1
     return out
 
 

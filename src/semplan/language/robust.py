@@ -13,7 +13,7 @@ from dataclasses import dataclass, replace
 from importlib import resources
 
 from semplan.inputs import load_yaml
-from semplan.language.lexicon import Lexicon, Reading, SentenceError, Token
+from semplan.language.lexicon import Lexicon, Reading, SentenceError, Token, no_pointing
 from semplan.language.normalise import PUNCTUATION, Word, expand, words_of
 from semplan.semspec.semspec import Semspec
 
@@ -51,6 +51,7 @@ class RobustWords:
     subjects: tuple[Phrase, ...]
     evaluations: dict[str, tuple[Phrase, ...]]
     listener: dict[str, tuple[Phrase, ...]]
+    seemings: tuple[Phrase, ...]
 
 
 def _phrases(items: Sequence[object]) -> tuple[Phrase, ...]:
@@ -81,7 +82,10 @@ def robust_words() -> RobustWords:
         reasons=_phrases(data.get("reasons") or []), sequels=_phrases(data.get("sequels") or []),
         markers=_phrases(data.get("markers") or []), subjects=_phrases(data.get("subjects") or []),
         evaluations={str(k): _phrases(v or []) for k, v in (data.get("evaluations") or {}).items()},
-        listener={str(k): _phrases(v or []) for k, v in (data.get("listener") or {}).items()})
+        listener={str(k): _phrases(v or []) for k, v in (data.get("listener") or {}).items()},
+        seemings=_phrases(f"{m} {v} {a}" for m in (data.get("seemings") or {}).get("modals") or []
+                          for v in (data.get("seemings") or {}).get("verbs") or []
+                          for a in (data.get("seemings") or {}).get("adjectives") or []))
 
 
 @dataclass
@@ -133,7 +137,7 @@ def rewrite(words: list[Word], lexicon: Lexicon, data: RobustWords) -> Draft:
     synonyms and texting digits, clefts, corrections said after their phrase, fillers and tails,
     conditions of politeness, request frames before the action verb, auxiliaries and particles."""
     draft = Draft(list(words), [])
-    for step in (_asides, _prefaces, _markers, _synonyms, _sequels, _reasons, _context, _evaluations, _remarks, _questions, _closeness, _floating, _clefts, _corrections, _fillers, _restarts, _errands, _conditions,
+    for step in (_asides, _prefaces, _markers, _synonyms, _sequels, _reasons, _context, _evaluations, _remarks, _questions, _closeness, _floating, _clefts, _corrections, _fillers, _restarts, _errands, _wished_havings, _seemings, _conditions,
                  _appositions, _frames, _listener_subjects, _passives, _modals, _infinitives, _commas, _pauses, _inner_words,
                  _auxiliaries, _repeats):
         step(draft, lexicon, data)
@@ -312,6 +316,9 @@ def _asides(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
 SENTENCE_ENDS = (".", "!", "?", ";", ":")
 
 
+UNSET_OFF = ("the", "a", "an", "all", "my", "your", "every", "both", "each", "put", "take", "bring", "move", "carry")
+
+
 def _openers(words: list[Word], data: RobustWords) -> tuple[list[Word], list[str]]:
     """"Right, so, take ...", "In the end, the cup should be on the tray": words that only open a
     sentence (the first, or one after a full stop), each set off by a comma, go; the note names them."""
@@ -324,6 +331,11 @@ def _openers(words: list[Word], data: RobustWords) -> tuple[list[Word], list[str
             if opener is not None and i + len(opener) < len(words) - 1 and words[i + len(opener)].text == ",":
                 skipped.append(_said(words[i:i + len(opener)]))
                 i += len(opener) + 1
+                continue
+            if opener is not None and len(opener) > 1 and i + len(opener) < len(words) - 2 and \
+                    words[i + len(opener)].text in UNSET_OFF:   # "at the end the cup should be on ...": no comma
+                skipped.append(_said(words[i:i + len(opener)]))
+                i += len(opener)
                 continue
         out.append(words[i])
         i += 1
@@ -769,6 +781,37 @@ def _restated(words: list[Word], i: int, lexicon: Lexicon) -> int:
     return end if has_noun and colours <= said else 0
 
 
+def _wished_havings(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """"I'd like the dining table to have the blue mug on it": a wish that a place have a thing on it is
+    the statement "the dining table should have the blue mug on it" (a goal the lexicon reads)."""
+    words = draft.words
+    for i in range(2, len(words) - 2):
+        if (words[i].text, words[i + 1].text) != ("to", "have") or _entry(lexicon, words, i - 1)[1] not in ("NOUN", "NAME") \
+                and words[i - 1].text not in lexicon.entries:
+            continue
+        start = max((s for s in _clause_starts(words, lexicon) if s < i), default=0)
+        n, category = _entry(lexicon, words, start)
+        if category != "WANT" or _entry(lexicon, words, start + n)[1] not in ("DET", "NAME"):
+            continue
+        draft.notes.append(f"read {_said(words[start:i + 2])!r} as {_said(words[start + n:i]) + ' should have'!r}")
+        draft.words = words[:start] + words[start + n:i] + [Word("should", "should", words[i].position),
+                                                            Word("have", "have", words[i + 1].position)] + words[i + 2:]
+        return
+
+
+def _seemings(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """"the green mug would look nice on the dining table": how a thing would seem at a place is a wish
+    that it be there ("should be"); with no place after it, it is a remark (``_evaluations``)."""
+    words = draft.words
+    for i in range(1, len(words) - 1):
+        seeming = _match(words, i, data.seemings)
+        if seeming and _entry(lexicon, words, i + len(seeming))[1] in ("PREP", "ON", "PREP_DIR"):
+            draft.notes.append(f"read {_said(words[i:i + len(seeming)])!r} as 'should be'")
+            draft.words = words[:i] + [Word("should", "should", words[i].position),
+                                       Word("be", "be", words[i].position)] + words[i + len(seeming):]
+            return
+
+
 def _errands(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
     """"go back for the red cup", "come over for the tray": going somewhere for a thing is getting it."""
     words = draft.words
@@ -1003,6 +1046,7 @@ def robust_readings(sentence: str, lexicon: Lexicon, readings: Callable[[Reading
     words, _ = expand(words_of(sentence), lexicon.contractions)
     if len(words) > MAX_WORDS:
         return []   # the strict reader's refusal of a sentence this long stands
+    no_pointing(words, sentence)   # "... and that one too": not the thing named before, whatever is skipped
     draft = rewrite(words, lexicon, data)
     changed = [w.text for w in draft.words] != [w.text for w in words]
     for _ in range(MAX_REPAIRS):

@@ -618,7 +618,9 @@ def _nps(tree: Tree, tokens: list[Token], m: Meaning) -> Any:
         return _np(phrases[0], tokens, m)
     if any(not isinstance(c, Tree) and c[0] == "EXCEPT" for c in tree.children):
         buts = [_np(p, tokens, m, remember=False) for p in phrases[1:]]
-        return _except(_np(phrases[0], tokens, m, remember=False), buts, m)
+        first = next((c for c in phrases[0].children if not isinstance(c, Tree)), None)
+        indefinite = first is not None and _tok(first, tokens).category == "DET" and _tok(first, tokens).meaning == "indefinite"
+        return _except(_np(phrases[0], tokens, m, remember=False), buts, m, any_one=indefinite)
     designators = [_np(p, tokens, m) for p in phrases]
     kinds = [_prop(d, "type") for d in designators]
     shared = False
@@ -644,9 +646,10 @@ def _prop(d: Any, key: str) -> Any:
     return next((p[1] for p in d.properties if p[0].name == key), None)
 
 
-def _except(whole: Any, buts: list[Any], m: Meaning) -> Any:
+def _except(whole: Any, buts: list[Any], m: Meaning, any_one: bool = False) -> Any:
     """"all the cups except the red one (and the blue one)": the scene's things the first phrase names
-    that the others do not, by name (the scene says which they are)."""
+    that the others do not, by name (the scene says which they are); ``any_one``: "a cup but the red one",
+    "another cup": one of them, any (the first in the scene's order)."""
     if m.facts is None or not isinstance(whole, Designator) or not all(isinstance(b, Designator) for b in buts):
         raise SentenceError("'except' needs the scene's things to tell which are meant", m.sentence)
     kind = _prop(whole, "type")
@@ -667,6 +670,8 @@ def _except(whole: Any, buts: list[Any], m: Meaning) -> Any:
     if not kept:
         raise SentenceError("nothing is left once the exception is taken out", m.sentence)
     count = _prop(whole, "quantity")
+    if any_one and count in (None, 1):   # "another cup", "a cup but the blue one": any of them
+        kept = kept[:1]
     if count is None and len(kept) > 1:   # "the cup except the blue one": one cup, but which
         raise SentenceError(f"{len(kept)} {kind_name or 'thing'}s are left once the exception is taken out: "
                             f"name the one meant", m.sentence)

@@ -176,7 +176,8 @@ goal-verbs:                # a declarative stating where a thing should end up: 
    get moved, get put, made its way, makes its way, make its way, made their way, make their way, found its way,
    finds its way, would be better, would look better, would be nicer, would be best, is best, would go better,
    should really be, wants to go, want to go, wants to be, want to be, would like to be, would like to go,
-   would love to be, would be happier, belongs on]
+   would love to be, would be happier, belongs on, could go, might go, may go, could really go, could maybe go,
+   might as well go, could sit, might sit]
 needs:                     # a place that needs things: "the dining table needs the red cup"
   [needs, need, should have, must have, needs to have, has to have, wants, is missing, is waiting for]
 wishes: [i want, i need, i would like, we want, we need, we would like, i wish, i would love, i prefer,
@@ -273,7 +274,7 @@ uses:                      # "use the tray to bring ...": the manner of the comm
   [use, make use of, take advantage of, employ, utilise, utilize]   # "pick it up": the particle after the object
 others:                    # the things not named before: "leave the others where they are"
   [the rest, the others, the other ones, the other one, the rest of them, all the others, all the rest, the remaining ones,
-   the remaining, the other, the others too, everything else, anything else, all the other]
+   the remaining, the other, the others too, everything else, anything else, all the other, another, another one]
 stays:                     # staying as it is: "leave the tray where it is", "the tray stays here"
   [where it is, where they are, where it was, where they were, where it stands, where they stand, as it is,
    as they are, alone, in place, stay, stays, remain, remains, stay put, stays put,

@@ -144,3 +144,8 @@ listener:                  # "you take a cup, you put it on the tray": the liste
   after: [first, then, next, now, so, finally, afterwards, after that, and then, also, lastly, ok, okay, right,
           alright, then after that, so then, and now, next up]
   prefaces: [watch, listen, look, see, let, here, note, remember, okay, ok, so, next, lesson, goal, today]   # "watch how it is done: ..."
+seemings:                  # "the mug would look nice on the table": before a place, a wish of where it should be
+  modals: [would, will, should, might, could, would really, would just, would probably]
+  verbs: [look, seem, appear]
+  adjectives: [nice, good, great, lovely, better, best, perfect, nicer, right, fine, cool, neat, pretty, prettier,
+               so nice, really nice, really good, much better, nice and neat, beautiful, wonderful, amazing]
