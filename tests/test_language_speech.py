@@ -179,3 +179,22 @@ def test_a_refused_verb_is_named_with_the_unknown_words_after_it():
 def test_a_guess_that_leaves_no_reading_names_the_word_as_typed():
     with pytest.raises(SentenceError, match="'dog'"):
         parse("walk the dog around", scene="kitchen")
+
+
+# -- holding, texting -------------------------------------------------------------------------------
+@pytest.mark.parametrize("sentence, plain", [
+    ("continue holding the green mug", "hold the green mug"),
+    ("lift the tray and keep it in your hands", "lift the tray and hold it"),
+    ("the red cup in the gripper, nothing more", "hold the red cup, nothing more"),
+    ("pick up the blue mug in your claw", "pick up the blue mug"),
+])
+def test_holding_a_thing_is_grasping_it(sentence, plain):
+    same(sentence, plain)
+
+
+@pytest.mark.parametrize("sentence, plain", [
+    ("lift the red mug n the tray", "lift the red mug and the tray"),
+    ("carry three mugs to the tray, any three, thx", "carry three mugs to the tray"),
+])
+def test_texting_forms_and_a_choice_left_open(sentence, plain):
+    same(sentence, plain)

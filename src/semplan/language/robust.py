@@ -52,6 +52,7 @@ class RobustWords:
     evaluations: dict[str, tuple[Phrase, ...]]
     listener: dict[str, tuple[Phrase, ...]]
     seemings: tuple[Phrase, ...]
+    holding: dict[str, tuple[Phrase, ...]]
 
 
 def _phrases(items: Sequence[object]) -> tuple[Phrase, ...]:
@@ -85,7 +86,8 @@ def robust_words() -> RobustWords:
         listener={str(k): _phrases(v or []) for k, v in (data.get("listener") or {}).items()},
         seemings=_phrases(f"{m} {v} {a}" for m in (data.get("seemings") or {}).get("modals") or []
                           for v in (data.get("seemings") or {}).get("verbs") or []
-                          for a in (data.get("seemings") or {}).get("adjectives") or []))
+                          for a in (data.get("seemings") or {}).get("adjectives") or []),
+        holding={str(k): _phrases(v or []) for k, v in (data.get("holding") or {}).items()})
 
 
 @dataclass
@@ -137,7 +139,7 @@ def rewrite(words: list[Word], lexicon: Lexicon, data: RobustWords) -> Draft:
     synonyms and texting digits, clefts, corrections said after their phrase, fillers and tails,
     conditions of politeness, request frames before the action verb, auxiliaries and particles."""
     draft = Draft(list(words), [])
-    for step in (_asides, _prefaces, _markers, _synonyms, _sequels, _reasons, _context, _evaluations, _remarks, _questions, _closeness, _floating, _clefts, _corrections, _fillers, _restarts, _errands, _wished_havings, _seemings, _conditions,
+    for step in (_asides, _prefaces, _markers, _synonyms, _sequels, _reasons, _context, _evaluations, _remarks, _questions, _closeness, _floating, _clefts, _corrections, _fillers, _restarts, _holding, _errands, _wished_havings, _seemings, _conditions,
                  _appositions, _frames, _listener_subjects, _passives, _modals, _infinitives, _commas, _pauses, _inner_words,
                  _auxiliaries, _repeats):
         step(draft, lexicon, data)
@@ -810,6 +812,40 @@ def _seemings(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
             draft.words = words[:i] + [Word("should", "should", words[i].position),
                                        Word("be", "be", words[i].position)] + words[i + len(seeming):]
             return
+
+
+def _holding(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """"keep holding it", "keep the cup in your gripper", "the yellow mug in your hand": holding a thing is
+    grasping it and keeping it (the plan's grasp ends holding it); "take it in your hand" is taking it."""
+    words = draft.words
+    i = 0
+    out: list[Word] = []
+    notes: list[str] = []
+    while i < len(words):
+        keep = _match(words, i, data.holding.get("keeps", ()))
+        if keep and i + len(keep) < len(words) and words[i + len(keep)].text in ("holding", "hold", "gripping"):
+            notes.append(f"read {_said(words[i:i + len(keep) + 1])!r} as 'hold'")
+            out.append(Word("hold", "hold", words[i].position))
+            i += len(keep) + 1
+            continue
+        hand = _match(words, i, data.holding.get("hands", ()))
+        end = i + len(hand) if hand else i
+        if hand and out and (end == len(words) or words[end].text in PUNCTUATION or _entry(lexicon, words, end)[1] == "AND"):
+            start = max((k + 1 for k, w in enumerate(out) if w.text in PUNCTUATION), default=0)
+            verb = next((k for k in reversed(range(start, len(out))) if _is_verb(lexicon, out, k) or (out[k].text,) in
+                         data.holding.get("keeps", ())), None)
+            if verb is None:   # "the yellow mug in your gripper": hold it
+                out.insert(start, Word("hold", "hold", out[start].position if start < len(out) else words[i].position))
+            elif (out[verb].text,) in data.holding.get("keeps", ()):   # "keep it in your hand"
+                out[verb] = Word("hold", "hold", out[verb].position)
+            notes.append(f"read {_said(words[i:end])!r} as holding it")
+            i = end
+            continue
+        out.append(words[i])
+        i += 1
+    if notes:
+        draft.notes.extend(notes)
+        draft.words = out
 
 
 def _errands(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:

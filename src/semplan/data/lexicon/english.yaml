@@ -207,7 +207,7 @@ contractions:              # read before any word is looked up (an apostrophe-le
    "y'all": you all, dunno: do not know, kinda: kind of, sorta: sort of, "c'mon": come on,
    cmon: come on, "ma'am": madam, "where's": where is, wheres: where is, "doesn't": does not, doesnt: does not,
    "that'd": that would, thatd: that would, "what'd": what would, "how's": how is, "who's": who is,
-   "'em": them, "'im": him, "'er": her}
+   "'em": them, "'im": him, "'er": her, n: and, thx: thanks, ty: thank you, tho: though, rn: right now}
 ignored:                   # requests, greetings, hesitations and politeness carry no meaning for the plan
   [please, pls, plz, robot, could you, can you, would you, will you, could you please, can you please,
    would you please, would you kindly, i want you to, i would like you to, i would like for you to,

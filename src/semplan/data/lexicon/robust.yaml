@@ -40,7 +40,9 @@ fillers:                   # hedges, discourse markers and politeness the lexico
 tails:                     # words that end a command and add nothing there: "..., would you", "... then"
   [then, would you, will you, could you, can you, ok, okay, alright, thanks, thank you, please, right, yeah,
    if you would, for me, for me please, now, too, as well, and wait, and wait there, and wait here, then wait,
-   and stay, and stay there, and stay here, at]
+   and stay, and stay there, and stay here, at,
+   any two, any three, any one, any of them, any ones, any of those, any two of them, any three of them,   # "..., any two,"
+   nothing else, nothing more, and nothing else, and nothing more, nothing further, that is everything, only that]
 function-words:            # closed-class words a request frame is made of ("I was hoping you could ...")
   [i, we, you, me, us, it, that, if, to, so, what, would, could, should, will, can, may, might, must, shall,
    do, does, did, am, is, are, was, were, be, been, being, have, has, had, really, just, very, too, much,
@@ -149,3 +151,7 @@ seemings:                  # "the mug would look nice on the table": before a pl
   verbs: [look, seem, appear]
   adjectives: [nice, good, great, lovely, better, best, perfect, nicer, right, fine, cool, neat, pretty, prettier,
                so nice, really nice, really good, much better, nice and neat, beautiful, wonderful, amazing]
+holding:                   # "keep holding it", "the cup in your gripper": grasping a thing and keeping it
+  keeps: [keep, keep on, continue, carry on, go on, just keep, stay]
+  hands: [in your hand, in your hands, in your gripper, in the gripper, in the hand, in hand, in your claw,
+          in your grip, in your grasp, in your arm, in your arms, in the claw, in its gripper, in your grabber]
