@@ -198,3 +198,48 @@ def test_holding_a_thing_is_grasping_it(sentence, plain):
 ])
 def test_texting_forms_and_a_choice_left_open(sentence, plain):
     same(sentence, plain)
+
+
+# -- chores said before their steps, steps not to take ----------------------------------------------
+@pytest.mark.parametrize("sentence, plain", [
+    ("declutter the kitchen table, the mugs go on the dining table", "the mugs go on the dining table"),
+    ("tidy up and carry the tray to the kitchen table", "carry the tray to the kitchen table"),
+    ("clear the mugs off the kitchen table and bring them to the tray",
+     "take the mugs off the kitchen table and bring them to the tray"),
+])
+def test_a_chore_said_before_its_steps_is_its_steps(sentence, plain):
+    same(sentence, plain)
+
+
+@pytest.mark.parametrize("sentence", ["tidy up the dining table", "clean the mugs and put them on the tray",
+                                      "tidy up, then go to the dining table"])
+def test_a_chore_with_no_steps_that_place_things_stays_refused(sentence):
+    with pytest.raises(SentenceError):
+        parse(sentence, scene="kitchen")
+
+
+@pytest.mark.parametrize("sentence, plain", [
+    ("lift the yellow mug and do not set it down", "lift the yellow mug"),
+    ("please don't leave the blue mug on the tray, move it to the kitchen table",
+     "move the blue mug to the kitchen table"),
+    ("you must not drop the tray, just carry it to the dining table", "just carry the tray to the dining table"),
+])
+def test_a_step_not_to_take_beside_what_to_do_instead_goes(sentence, plain):
+    same(sentence, plain)
+    assert "says what to do instead" in note(sentence)
+
+
+@pytest.mark.parametrize("sentence", ["don't move the blue mug to the tray", "never lift the tray",
+                                      "carry the mugs to the dining table but do not use the tray",
+                                      "you should not touch the green mug"])
+def test_a_step_not_to_take_is_never_read_as_one_to_take(sentence):
+    with pytest.raises(SentenceError):
+        parse(sentence, scene="kitchen")
+
+
+@pytest.mark.parametrize("sentence, plain", [
+    ("hang on, lift the yellow mug", "lift the yellow mug"),
+    ("we are still missing a mug on the tray, the red one", "put the red mug on the tray"),
+])
+def test_interjections_and_wants_said_as_lacks(sentence, plain):
+    same(sentence, plain)

@@ -53,6 +53,8 @@ class RobustWords:
     listener: dict[str, tuple[Phrase, ...]]
     seemings: tuple[Phrase, ...]
     holding: dict[str, tuple[Phrase, ...]]
+    summaries: dict[str, tuple[Phrase, ...]]
+    negations: dict[str, tuple[Phrase, ...]]
 
 
 def _phrases(items: Sequence[object]) -> tuple[Phrase, ...]:
@@ -87,7 +89,9 @@ def robust_words() -> RobustWords:
         seemings=_phrases(f"{m} {v} {a}" for m in (data.get("seemings") or {}).get("modals") or []
                           for v in (data.get("seemings") or {}).get("verbs") or []
                           for a in (data.get("seemings") or {}).get("adjectives") or []),
-        holding={str(k): _phrases(v or []) for k, v in (data.get("holding") or {}).items()})
+        holding={str(k): _phrases(v or []) for k, v in (data.get("holding") or {}).items()},
+        summaries={str(k): _phrases(v or []) for k, v in (data.get("summaries") or {}).items()},
+        negations={str(k): _phrases(v or []) for k, v in (data.get("negations") or {}).items()})
 
 
 @dataclass
@@ -139,7 +143,7 @@ def rewrite(words: list[Word], lexicon: Lexicon, data: RobustWords) -> Draft:
     synonyms and texting digits, clefts, corrections said after their phrase, fillers and tails,
     conditions of politeness, request frames before the action verb, auxiliaries and particles."""
     draft = Draft(list(words), [])
-    for step in (_asides, _prefaces, _markers, _synonyms, _sequels, _reasons, _context, _evaluations, _remarks, _questions, _closeness, _floating, _clefts, _corrections, _fillers, _restarts, _holding, _errands, _wished_havings, _seemings, _conditions,
+    for step in (_asides, _prefaces, _markers, _synonyms, _sequels, _reasons, _context, _evaluations, _remarks, _questions, _closeness, _floating, _clefts, _corrections, _fillers, _negations, _restarts, _holding, _summaries, _errands, _wished_havings, _seemings, _conditions,
                  _appositions, _frames, _listener_subjects, _passives, _modals, _infinitives, _commas, _pauses, _inner_words,
                  _auxiliaries, _repeats):
         step(draft, lexicon, data)
@@ -846,6 +850,94 @@ def _holding(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
     if notes:
         draft.notes.extend(notes)
         draft.words = out
+
+
+def _negations(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """"don't put it down, just hold it", "do not leave the tray there, put it back on ...": a step not to
+    take, said beside the steps to take, that only lets go of a thing (put down, leave, drop) goes: what is
+    asked says what to do instead (noted). Any other step not to take, or one said alone, is refused: a plan
+    does what it is asked, it cannot promise to leave a thing undone."""
+    words = draft.words
+    bounds = [k for k, w in enumerate(words) if w.text in PUNCTUATION or w.text in ("but", "and", "then")]
+    starts = [0, *(k + 1 for k in bounds)]
+    for start in starts:
+        k = start
+        while k < len(words) and words[k].text in ("just", "please", "and", "but", "then", "so", "also", "but"):
+            k += 1
+        negation = _match(words, k, data.negations.get("words", ()))
+        while negation is None and k < min(len(words), start + 6) and words[k].text not in PUNCTUATION and \
+                _frame_word(words[k].text, data, lexicon):   # "you should not put ...", "I'd rather you did not ..."
+            k += 1
+            negation = _match(words, k, data.negations.get("words", ()))
+        if negation is None or k + len(negation) >= len(words):
+            continue
+        verb = k + len(negation)
+        if (words[verb].text,) in data.negations.get("not-steps", ()):
+            continue   # "don't forget to ...", "never mind": no step not to take
+        if not (_is_verb(lexicon, words, verb) or _unknown_verb(lexicon, words[verb].text)
+                or _entry(lexicon, words, verb)[1] == "USE"):
+            continue
+        end = next((b for b in bounds if b > verb and words[b].text not in ("and",)), len(words))
+        clause = words[start:end]
+        joined = start > 0 and words[start - 1].text in ("but", "and", "then")
+        rest = words[:start - 1] + words[end:] if joined else words[:start] + words[end + 1:]
+        named = [w for w in words[verb + 1:end] if w.text not in PUNCTUATION]
+        thing = next((i for i, w in enumerate(named) if _entry(lexicon, named, i)[1] in ("PREP", "ON", "PREP_DIR", "HERE",
+                                                                                     "THERE")), len(named))
+        if thing and _entry(lexicon, named, 0)[1] in ("DET", "NAME", "COLOUR", "NUM"):
+            # "don't leave the tray there, put it back ...": "it" is the thing named in the step not taken
+            at = next((i for i in range(start if not joined else start - 1, len(rest)) if rest[i].text in ("it", "them")), None)
+            if at is not None:
+                rest = rest[:at] + named[:thing] + rest[at + 1:]
+        asked = any(_is_verb(lexicon, rest, i) for i in range(len(rest)))
+        letting_go = _match(words, verb, data.negations.get("letting-go", ())) is not None
+        if not (asked and letting_go):
+            said = _said(words[k:min(end, verb + 5)])
+            raise SentenceError(f"{said!r}: semplan does what it is asked and cannot promise to leave a thing "
+                                f"undone; say only what to do", _said(words), words[k].position)
+        draft.notes.append(f"skipped {_said(clause)!r}: what is asked says what to do instead")
+        draft.words = rest
+        return
+
+
+def _summaries(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """"tidy up, all the mugs go back to the kitchen table", "clean up the dining table, the cups belong on
+    ...": a chore said first and then the steps that are it (a later clause puts things at a place): the
+    steps say what to do. "clear the cups off the table and take them ...": taking them off is the start."""
+    words = draft.words
+    start = 0
+    while start < len(words):
+        while start < len(words) and _entry(lexicon, words, start)[1] == "IGNORED":   # "can you tidy up"
+            start += _entry(lexicon, words, start)[0]
+        chore = _match(words, start, data.summaries.get("places", ()))
+        end = next((k for k in range(start + 1, len(words)) if words[k].text in PUNCTUATION
+                    or lexicon.entries.get(words[k].text, ("",))[0] == "AND"), len(words))
+        if chore is not None and end < len(words) and _places_later(words, end, lexicon):
+            said = words[start + len(chore):end]
+            things = any(_entry(lexicon, said, k)[1] == "NOUN" and said[k].text not in ("table", "tables")
+                         for k in range(len(said)))
+            if things and _match(words, start, data.summaries.get("things", ())) == chore:
+                draft.notes.append(f"read {_said(words[start:start + len(chore)])!r} as 'take'")
+                words = words[:start] + [Word("take", "take", words[start].position)] + words[start + len(chore):]
+            elif not things:
+                draft.notes.append(f"skipped {_said(words[start:end])!r}: what follows says what to do")
+                words = words[:start] + words[end + 1:]
+                continue
+        start = end + 1
+    draft.words = words
+
+
+def _places_later(words: list[Word], end: int, lexicon: Lexicon) -> bool:
+    """Whether the words after ``end`` put things at a place (a verb of placing or a goal, then a place)."""
+    placing = False
+    for k in range(end, len(words)):
+        category = _entry(lexicon, words, k)[1]
+        said_of = k > 0 and _entry(lexicon, words, k - 1)[1] in ("NOUN", "COLOUR")   # "the mugs go back to ..."
+        if category in ("VERB_MOVE", "GOES") or (category == "VERB_GO" and said_of):
+            placing = True
+        elif placing and category in ("PREP", "ON", "PREP_DIR"):
+            return True
+    return False
 
 
 def _errands(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:

@@ -101,7 +101,8 @@ openers:                   # a sentence's first word set off by a comma that onl
    rightio, yup, yep, honestly, seriously, anyway, anyways, instead, come on, oh well, oh and, lol, bro, dude, man,
    in the end, at the end, at the end of the day, in the end then, eventually, ultimately, by the end, when all is done,
    at the end of it all, once you are finished, once and for all, for now, for the moment, this time, next,
-   first thing, first things first, to be honest, to be clear, just so you know, for the record, for real]
+   first thing, first things first, to be honest, to be clear, just so you know, for the record, for real,
+   hold on, hang on, wait, wait a second, wait a sec, wait a minute, one sec, one second, hold up, actually wait]
 asides:                    # marks that set off an aside as commas do: "the cup - the red one - ...", "(the one on X)"
   ["-", "(", ")", "[", "]", "--", "\u2013", "\u2014"]
 infinitives:               # "I'd like the red cup to be on the tray", "move it so that it is on the tray": after the
@@ -155,3 +156,13 @@ holding:                   # "keep holding it", "the cup in your gripper": grasp
   keeps: [keep, keep on, continue, carry on, go on, just keep, stay]
   hands: [in your hand, in your hands, in your gripper, in the gripper, in the hand, in hand, in your claw,
           in your grip, in your grasp, in your arm, in your arms, in the claw, in its gripper, in your grabber]
+summaries:                 # a chore said before the steps that are it: "tidy up, all the mugs go back to ..."
+  places: [tidy, tidy up, clean up, clear, clear up, clear off, declutter, sort out, straighten up, neaten up,
+           reset, clear away, tidy away]   # its object a place, or none: the steps after it say what to do
+  things: [clear, clear away, tidy away, clear off]   # "clear the cups off the table and take them ...": take them
+negations:                 # a step not to take: "don't put it down, just hold it"
+  words: [do not, does not, did not, never, not, do not ever, please do not, dont, do not you, do not you dare, no need to,
+          should not, must not, will not, shall not, would not, need not, ought not to]
+  letting-go: [put down, put it down, put them down, set down, set it down, let go, let go of, drop, leave, release,
+               put, place, set, let it go, lay down, put the, leave it, leave them]   # said beside what to do instead
+  not-steps: [forget, mind, worry, hesitate, bother, panic, fret, rush, hurry, stress, matter]   # "don't forget to ...": asks it
