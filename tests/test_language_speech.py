@@ -243,3 +243,20 @@ def test_a_step_not_to_take_is_never_read_as_one_to_take(sentence):
 ])
 def test_interjections_and_wants_said_as_lacks(sentence, plain):
     same(sentence, plain)
+
+
+# -- noun phrases said other ways -------------------------------------------------------------------
+@pytest.mark.parametrize("sentence, plain", [
+    ("lift the mug with a blue colour", "lift the blue mug"),
+    ("carry the cup of the green shade to the tray", "carry the green cup to the tray"),
+    ("lift the tray that is closest to the kitchen table", "lift the tray closest to the kitchen table"),
+    ("fetch the red mug and the blue mug and set them both on the tray",
+     "fetch the red mug and the blue mug and set them on the tray"),
+])
+def test_noun_phrases_said_other_ways(sentence, plain):
+    same(sentence, plain)
+
+
+def test_looking_for_a_thing_there_looks_where_the_robot_went():
+    same("walk over to the dining table and check if the blue mug is there",
+         "walk over to the dining table and find the blue mug")

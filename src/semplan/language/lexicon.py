@@ -460,7 +460,7 @@ class Lexicon:
         carry = self.entries.get("carry", ("", None))
         tokens = _driven(_serial_verbs(_particles(_trailing_phrases(_sides_after(tokens)))),
                          carry[1] if carry[0] == "VERB_MOVE" else None)
-        tokens = _demonstratives(_looked_at(_others(_the_same(_set_sizes(_goal_said_first(tokens, notes), notes), notes),
+        tokens = _demonstratives(_looked_at(_others(_the_same(_floating_quantifiers(_set_sizes(_goal_said_first(tokens, notes), notes)), notes),
                                                     notes), notes))
         tokens = _person_pronouns(tokens, self.person_pronouns)
         while tokens and tokens[0].category == "AND":
@@ -1505,6 +1505,14 @@ def no_pointing(words: list[Word], sentence: str) -> None:
                                 f"where it is)", sentence, w.position)
 
 
+def _floating_quantifiers(tokens: list[Token]) -> list[Token]:
+    """"put them both on the table", "take them all to the tray": a quantifier after "them" says only that
+    it is all of them."""
+    return [t for i, t in enumerate(tokens)
+            if not (i and t.category == "DET" and t.text in ("both", "all") and tokens[i - 1].category == "PRON"
+                    and tokens[i - 1].text in ("them", "they") and (i + 1 == len(tokens) or tokens[i + 1].category not in NP_WORDS))]
+
+
 def _the_same(tokens: list[Token], notes: list[str]) -> list[Token]:
     """"put the same one back", "the same ones go on the tray": the thing named before, as "it" ("them")
     is (where nothing is named before, the refusal says so)."""
@@ -1589,6 +1597,9 @@ def _nearest_to(tokens: list[Token]) -> list[Token]:
     while i < len(tokens):
         t = tokens[i]
         k = i + 1 + (i + 1 < len(tokens) and tokens[i + 1].category == "PREP_DIR" and tokens[i + 1].text == "to")
+        if t.category == "ADJ" and t.text in NEAREST and len(out) > 1 and out[-1].category == "REL" and \
+                out[-2].category == "NOUN" and k < len(tokens) and tokens[k].category in ("DET", "NAME", "NOUN"):
+            out.pop()   # "the mug that is nearest the tray": the relative's words say nothing more
         if t.category == "ADJ" and t.text in NEAREST and out and k < len(tokens) and \
                 tokens[k].category in ("DET", "NAME", "NOUN") and (out[-1].category == "NOUN" or (
                     out[-1].category == "PRON" and out[-1].text in ONES[1:])):

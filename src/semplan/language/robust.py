@@ -143,7 +143,7 @@ def rewrite(words: list[Word], lexicon: Lexicon, data: RobustWords) -> Draft:
     synonyms and texting digits, clefts, corrections said after their phrase, fillers and tails,
     conditions of politeness, request frames before the action verb, auxiliaries and particles."""
     draft = Draft(list(words), [])
-    for step in (_asides, _prefaces, _markers, _synonyms, _sequels, _reasons, _context, _evaluations, _remarks, _questions, _closeness, _floating, _clefts, _corrections, _fillers, _negations, _restarts, _holding, _summaries, _errands, _wished_havings, _seemings, _conditions,
+    for step in (_asides, _prefaces, _markers, _synonyms, _sequels, _reasons, _context, _evaluations, _remarks, _questions, _closeness, _floating, _clefts, _corrections, _fillers, _negations, _colour_phrases, _restarts, _holding, _summaries, _errands, _wished_havings, _seemings, _conditions,
                  _appositions, _frames, _listener_subjects, _passives, _modals, _infinitives, _commas, _pauses, _inner_words,
                  _auxiliaries, _repeats):
         step(draft, lexicon, data)
@@ -850,6 +850,27 @@ def _holding(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
     if notes:
         draft.notes.extend(notes)
         draft.words = out
+
+
+COLOUR_WORDS = ("colour", "color", "shade", "hue", "colours", "colors")
+
+
+def _colour_phrases(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """"the mug with the yellow colour", "the cup of a red colour", "the mug that is yellow in colour": a
+    colour said as a phrase after the noun is the colour of the noun's thing."""
+    words = draft.words
+    for i in range(1, len(words) - 1):
+        k = i + (words[i].text in ("with", "of", "in"))
+        k += k < len(words) and k > i and words[k].text in ("the", "a")
+        if k > i and k + 1 < len(words) and _entry(lexicon, words, k)[1] == "COLOUR" and words[k + 1].text in COLOUR_WORDS \
+                and _entry(lexicon, words, i - 1)[1] == "NOUN":
+            draft.notes.append(f"read {_said(words[i - 1:k + 2])!r} as {words[k].text + ' ' + words[i - 1].text!r}")
+            draft.words = words[:i - 1] + [words[k], words[i - 1]] + words[k + 2:]
+            return
+        if _entry(lexicon, words, i - 1)[1] == "COLOUR" and words[i].text == "in" and words[i + 1].text in COLOUR_WORDS:
+            draft.notes.append(f"skipped {_said(words[i:i + 2])!r}")   # "yellow in colour"
+            draft.words = words[:i] + words[i + 2:]
+            return
 
 
 def _negations(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:

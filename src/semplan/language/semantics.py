@@ -307,6 +307,10 @@ def _command(tree: Tree, tokens: list[Token], m: Meaning) -> Semspec:
     on_manner = False
     benefactive = None
     for inner in [*early, *(mod.children[0] for mod in mods)]:
+        if inner.data == "place" and tree.data == "dma_vp" and sense.value == "find" and len(inner.children) == 1 \
+                and not isinstance(inner.children[0], Tree) and _tok(inner.children[0], tokens).category in ("THERE", "HERE"):
+            m.notes.append(f"read {_tok(inner.children[0], tokens).text!r} as where to look")   # "see if it is there"
+            continue
         if inner.data == "place" and tree.data == "dma_vp":
             raise SentenceError(f"{verb.text!r} takes no place to put things", m.sentence)
         if inner.data == "place" and _to_someone_in(inner, tokens):   # "... to the person in the kitchen"
