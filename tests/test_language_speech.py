@@ -260,3 +260,18 @@ def test_noun_phrases_said_other_ways(sentence, plain):
 def test_looking_for_a_thing_there_looks_where_the_robot_went():
     same("walk over to the dining table and check if the blue mug is there",
          "walk over to the dining table and find the blue mug")
+
+
+def test_a_correction_after_a_phrase_begun_takes_the_phrase_back_too():
+    same("carry the green mug to the um no the blue mug to the kitchen table", "carry the blue mug to the kitchen table")
+
+
+def test_if_not_is_a_condition_not_a_step_not_to_take():
+    try:
+        parse("look for the green mug and if not there bring the tray", scene="kitchen")
+    except SentenceError as e:
+        assert "cannot promise" not in e.message
+
+
+def test_degree_words_carry_nothing_for_the_plan():
+    same("slide the tray entirely onto the kitchen table", "slide the tray onto the kitchen table")

@@ -550,6 +550,9 @@ def _floating(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
         return
 
 
+HESITATIONS = ("uh", "um", "er", "erm", "uhm", "hmm", "uhh", "umm", "ah", "eh")
+
+
 def _corrections(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
     """"move the blue cup, sorry I mean the yellow cup, to the table", "take the red cup there.
     actually make that the blue cup": the phrase after a correction replaces the last phrase before it
@@ -582,9 +585,13 @@ def _corrections(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
         before = m
         while before > e + 1 and words[before - 1].text in PUNCTUATION:
             before -= 1
+        between = words[e + 1:before]
+        if between and all(_entry(lexicon, between, k)[1] in ("PREP", "ON", "PREP_DIR", "DET", "IGNORED") or
+                           between[k].text in HESITATIONS for k in range(len(between))):
+            between = []   # "take the blue cup to the uh no the yellow cup to ...": the phrase begun is taken back too
         draft.notes.append(f"read {_said(words[d:e + 1])!r} as {_said(said)!r}, the correction said after it")
-        draft.words = words[:d] + said + words[e + 1:before] + words[after:] if after > hi + 1 or \
-            after == len(words) else words[:d] + said + words[e + 1:before] + words[hi + 1:]
+        draft.words = words[:d] + said + between + words[after:] if after > hi + 1 or \
+            after == len(words) else words[:d] + said + between + words[hi + 1:]
         return
 
 
@@ -892,6 +899,8 @@ def _negations(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
             negation = _match(words, k, data.negations.get("words", ()))
         if negation is None or k + len(negation) >= len(words):
             continue
+        if k and words[k - 1].text in ("if", "or", "whether"):
+            continue   # "and if not, take it over": a condition, not a step not to take
         verb = k + len(negation)
         if (words[verb].text,) in data.negations.get("not-steps", ()):
             continue   # "don't forget to ...", "never mind": no step not to take

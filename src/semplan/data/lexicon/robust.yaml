@@ -26,6 +26,8 @@ fillers:                   # hedges, discourse markers and politeness the lexico
    for the umpteenth time, for the millionth time, for the fifth time, once again, yet again, one more time,
    come on, instead of that, rather than that, no pressure, no biggie, if that is cool, if that works,
    i suppose so, to be honest, tbh, ngl, imo, btw, by the way, just so you know, for the record,
+   # degree: the plan does a thing or not, no more or less of it
+   completely, totally, entirely, fully, absolutely, perfectly, utterly, properly, thoroughly, wholly,
    # arrangements semplan's placing does not make: said in the note, the things are put there
    in a row, in a line, in a neat row, side by side, next to each other, neatly, tidily, evenly, evenly spaced,
    in a circle, in a nice row, all together, in order, nice and neat,
