@@ -176,10 +176,12 @@ goal-verbs:                # a declarative stating where a thing should end up: 
    get moved, get put, made its way, makes its way, make its way, made their way, make their way, found its way,
    finds its way, would be better, would look better, would be nicer, would be best, is best, would go better,
    should really be, wants to go, want to go, wants to be, want to be, would like to be, would like to go,
-   would love to be, would be happier, belongs on]
+   would love to be, would be happier, belongs on, could go, might go, may go, could really go, could maybe go,
+   might as well go, could sit, might sit]
 needs:                     # a place that needs things: "the dining table needs the red cup"
   [needs, need, should have, must have, needs to have, has to have, wants, is missing, is waiting for]
 wishes: [i want, i need, i would like, we want, we need, we would like, i wish, i would love, i prefer,
+         we are missing, i am missing, we are still missing, i am still missing, we still need, i still need,
          i would prefer, i am going to need, i will need, we will need, i would really like, i really want,
          i really need, can i have, could i have, may i have, can i get, could i get, can we have, could we have,
          i want to see, i would like to see, i need to see, i would love to see, we want to see, we would like to see,
@@ -206,7 +208,7 @@ contractions:              # read before any word is looked up (an apostrophe-le
    "y'all": you all, dunno: do not know, kinda: kind of, sorta: sort of, "c'mon": come on,
    cmon: come on, "ma'am": madam, "where's": where is, wheres: where is, "doesn't": does not, doesnt: does not,
    "that'd": that would, thatd: that would, "what'd": what would, "how's": how is, "who's": who is,
-   "'em": them, "'im": him, "'er": her}
+   "'em": them, "'im": him, "'er": her, n: and, thx: thanks, ty: thank you, tho: though, rn: right now}
 ignored:                   # requests, greetings, hesitations and politeness carry no meaning for the plan
   [please, pls, plz, robot, could you, can you, would you, will you, could you please, can you please,
    would you please, would you kindly, i want you to, i would like you to, i would like for you to,
@@ -273,7 +275,7 @@ uses:                      # "use the tray to bring ...": the manner of the comm
   [use, make use of, take advantage of, employ, utilise, utilize]   # "pick it up": the particle after the object
 others:                    # the things not named before: "leave the others where they are"
   [the rest, the others, the other ones, the other one, the rest of them, all the others, all the rest, the remaining ones,
-   the remaining, the other, the others too, everything else, anything else, all the other]
+   the remaining, the other, the others too, everything else, anything else, all the other, another, another one]
 stays:                     # staying as it is: "leave the tray where it is", "the tray stays here"
   [where it is, where they are, where it was, where they were, where it stands, where they stand, as it is,
    as they are, alone, in place, stay, stays, remain, remains, stay put, stays put,

@@ -26,6 +26,8 @@ fillers:                   # hedges, discourse markers and politeness the lexico
    for the umpteenth time, for the millionth time, for the fifth time, once again, yet again, one more time,
    come on, instead of that, rather than that, no pressure, no biggie, if that is cool, if that works,
    i suppose so, to be honest, tbh, ngl, imo, btw, by the way, just so you know, for the record,
+   # degree: the plan does a thing or not, no more or less of it
+   completely, totally, entirely, fully, absolutely, perfectly, utterly, properly, thoroughly, wholly,
    # arrangements semplan's placing does not make: said in the note, the things are put there
    in a row, in a line, in a neat row, side by side, next to each other, neatly, tidily, evenly, evenly spaced,
    in a circle, in a nice row, all together, in order, nice and neat,
@@ -40,7 +42,9 @@ fillers:                   # hedges, discourse markers and politeness the lexico
 tails:                     # words that end a command and add nothing there: "..., would you", "... then"
   [then, would you, will you, could you, can you, ok, okay, alright, thanks, thank you, please, right, yeah,
    if you would, for me, for me please, now, too, as well, and wait, and wait there, and wait here, then wait,
-   and stay, and stay there, and stay here, at]
+   and stay, and stay there, and stay here, at,
+   any two, any three, any one, any of them, any ones, any of those, any two of them, any three of them,   # "..., any two,"
+   nothing else, nothing more, and nothing else, and nothing more, nothing further, that is everything, only that]
 function-words:            # closed-class words a request frame is made of ("I was hoping you could ...")
   [i, we, you, me, us, it, that, if, to, so, what, would, could, should, will, can, may, might, must, shall,
    do, does, did, am, is, are, was, were, be, been, being, have, has, had, really, just, very, too, much,
@@ -99,7 +103,8 @@ openers:                   # a sentence's first word set off by a comma that onl
    rightio, yup, yep, honestly, seriously, anyway, anyways, instead, come on, oh well, oh and, lol, bro, dude, man,
    in the end, at the end, at the end of the day, in the end then, eventually, ultimately, by the end, when all is done,
    at the end of it all, once you are finished, once and for all, for now, for the moment, this time, next,
-   first thing, first things first, to be honest, to be clear, just so you know, for the record, for real]
+   first thing, first things first, to be honest, to be clear, just so you know, for the record, for real,
+   hold on, hang on, wait, wait a second, wait a sec, wait a minute, one sec, one second, hold up, actually wait]
 asides:                    # marks that set off an aside as commas do: "the cup - the red one - ...", "(the one on X)"
   ["-", "(", ")", "[", "]", "--", "\u2013", "\u2014"]
 infinitives:               # "I'd like the red cup to be on the tray", "move it so that it is on the tray": after the
@@ -138,3 +143,28 @@ evaluations:               # "..., it looks so nice there", "it's not hard": a r
             more, less, even, still, actually, honestly, definitely, gonna be, going to be]
   after: [there, here, now, then, too, as well, enough, today, like that, that way, with it, with them, to me,
           for me, for us, you know, right, innit, though, anyway]
+listener:                  # "you take a cup, you put it on the tray": the listener as the subject of a command
+  before: [will, can, could, should, must, need to, have to, are going to, are to, just, then, first, now, also,
+           simply, then just, next, go and, want to, will then, will just, will need to, are gonna, shall, might, may]
+  after: [first, then, next, now, so, finally, afterwards, after that, and then, also, lastly, ok, okay, right,
+          alright, then after that, so then, and now, next up]
+  prefaces: [watch, listen, look, see, let, here, note, remember, okay, ok, so, next, lesson, goal, today]   # "watch how it is done: ..."
+seemings:                  # "the mug would look nice on the table": before a place, a wish of where it should be
+  modals: [would, will, should, might, could, would really, would just, would probably]
+  verbs: [look, seem, appear]
+  adjectives: [nice, good, great, lovely, better, best, perfect, nicer, right, fine, cool, neat, pretty, prettier,
+               so nice, really nice, really good, much better, nice and neat, beautiful, wonderful, amazing]
+holding:                   # "keep holding it", "the cup in your gripper": grasping a thing and keeping it
+  keeps: [keep, keep on, continue, carry on, go on, just keep, stay]
+  hands: [in your hand, in your hands, in your gripper, in the gripper, in the hand, in hand, in your claw,
+          in your grip, in your grasp, in your arm, in your arms, in the claw, in its gripper, in your grabber]
+summaries:                 # a chore said before the steps that are it: "tidy up, all the mugs go back to ..."
+  places: [tidy, tidy up, clean up, clear, clear up, clear off, declutter, sort out, straighten up, neaten up,
+           reset, clear away, tidy away]   # its object a place, or none: the steps after it say what to do
+  things: [clear, clear away, tidy away, clear off]   # "clear the cups off the table and take them ...": take them
+negations:                 # a step not to take: "don't put it down, just hold it"
+  words: [do not, does not, did not, never, not, do not ever, please do not, dont, do not you, do not you dare, no need to,
+          should not, must not, will not, shall not, would not, need not, ought not to]
+  letting-go: [put down, put it down, put them down, set down, set it down, let go, let go of, drop, leave, release,
+               put, place, set, let it go, lay down, put the, leave it, leave them]   # said beside what to do instead
+  not-steps: [forget, mind, worry, hesitate, bother, panic, fret, rush, hurry, stress, matter]   # "don't forget to ...": asks it

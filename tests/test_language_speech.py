@@ -1,0 +1,277 @@
+"""How speech and texting shape a command: the listener named as the command's subject, words said
+twice or a command begun again, a preface before a colon, going somewhere for a thing, and words typed
+without their vowels. Each test's sentences are this file's own, not the benchmark's command files."""
+
+import pytest
+
+from semplan.language import SentenceError, parse
+from semplan.language.normalise import abbreviated, skeleton
+from semplan.lisp import to_string
+
+
+def read(sentence):
+    return [to_string(r.without("note") if "note" in r else r) for r in parse(sentence, scene="kitchen")]
+
+
+def note(sentence):
+    return str(parse(sentence, scene="kitchen")[0].get("note"))
+
+
+def same(sentence, plain):
+    assert read(sentence)[0] == read(plain)[0], sentence
+
+
+@pytest.mark.parametrize("sentence, plain", [
+    ("you carry the tray over to the kitchen table", "carry the tray over to the kitchen table"),
+    ("now you put the green mug on the tray, then you lift the tray", "now put the green mug on the tray, then lift the tray"),
+    ("first you lift the tray, next you put it on the dining table",
+     "first lift the tray, next put it on the dining table"),
+    ("you find the blue cup you bring it to the tray", "find the blue cup and bring it to the tray"),
+    ("ok you go to the dining table and you pick up the yellow mug",
+     "ok go to the dining table and pick up the yellow mug"),
+])
+def test_the_listener_as_the_subject_of_a_step_is_the_step(sentence, plain):
+    same(sentence, plain)
+    assert "'you" in note(sentence)
+
+
+def test_the_listener_inside_a_description_is_not_a_command():
+    with pytest.raises(SentenceError):
+        parse("bring the mug you lifted", scene="kitchen")
+
+
+@pytest.mark.parametrize("sentence, plain", [
+    ("pick up the pick up the green mug", "pick up the green mug"),
+    ("move the tray to the to the dining table", "move the tray to the dining table"),
+    ("carry it carry the yellow cup to the tray", "carry the yellow cup to the tray"),
+    ("find the green one the green cup", "find the green cup"),
+])
+def test_a_speech_repair_is_read_as_the_words_said_last(sentence, plain):
+    same(sentence, plain)
+
+
+def test_a_thing_said_again_with_another_colour_is_not_merged():
+    with pytest.raises(SentenceError):
+        parse("lift the green one the blue mug", scene="kitchen")
+
+
+@pytest.mark.parametrize("sentence, plain", [
+    ("here is how it works: carry the tray to the kitchen table", "carry the tray to the kitchen table"),
+    ("listen closely: find the yellow mug", "find the yellow mug"),
+    ("chapter one: lift the tray. chapter two: put it on the dining table",
+     "lift the tray. put it on the dining table"),
+])
+def test_a_preface_before_a_colon_only_opens_the_command(sentence, plain):
+    same(sentence, plain)
+    assert "what opens the command" in note(sentence)
+
+
+def test_a_preface_that_asks_for_an_action_of_its_own_is_refused():
+    with pytest.raises(SentenceError, match="polish"):
+        parse("polish it: move the cup to the tray", scene="kitchen")
+
+
+@pytest.mark.parametrize("sentence, plain", [
+    ("head back for the yellow mug", "get the yellow mug"),
+    ("then run over for the tray and carry it to the dining table",
+     "then get the tray and carry it to the dining table"),
+])
+def test_going_for_a_thing_is_getting_it(sentence, plain):
+    same(sentence, plain)
+
+
+def test_going_for_what_the_scene_lacks_is_refused():
+    with pytest.raises(SentenceError, match="walk"):
+        parse("go for a walk", scene="kitchen")
+
+
+@pytest.mark.parametrize("word, meant", [("tbl", "table"), ("grn", "green"), ("ktchn", "kitchen"), ("mg", "mug")])
+def test_a_word_typed_without_its_vowels_is_the_one_word_it_abbreviates(word, meant):
+    assert skeleton(meant) == word
+    assert abbreviated(word, ["table", "green", "kitchen", "mug", "tray"]) == meant
+
+
+def test_an_abbreviation_two_words_fit_is_no_word():
+    assert abbreviated("grn", ["green", "grain"]) is None
+    assert abbreviated("tray", ["tray"]) is None   # has a vowel: not an abbreviation
+
+
+def test_abbreviations_in_a_command_are_read_and_said():
+    same("lift the grn mg off the tray", "lift the green mug off the tray")
+    same("lift the green mug off the dining tbl", "lift the green mug off the dining table")
+    assert "read 'dining tbl' as 'dining table'" in note("lift the green mug off the dining tbl")
+
+
+# -- references -------------------------------------------------------------------------------------
+def test_the_same_one_is_the_thing_named_before():
+    same("lift the yellow mug, then move the same one to the tray", "lift the yellow mug, then move it to the tray")
+    assert "read 'the same one' as 'it'" in note("lift the yellow mug, then move the same one to the tray")
+
+
+def test_the_same_one_with_nothing_named_before_is_refused_saying_so():
+    with pytest.raises(SentenceError, match="'the same one' refers to nothing named before it"):
+        parse("carry the same one to the tray", scene="kitchen")
+
+
+def test_another_is_one_not_named_before():
+    semspec = read("carry the green mug to the tray and then another one")[0]
+    last = semspec.split(":then")[-1]
+    assert "(name cup-" in last and "green" not in last
+    assert "except the green" in note("carry the green mug to the tray and then another one")
+
+
+def test_another_with_nothing_named_before_is_any_one():
+    same("fetch another mug to the kitchen table", "fetch a mug to the kitchen table")
+
+
+@pytest.mark.parametrize("sentence", ["carry the blue mug to the tray and this one too",
+                                      "lift the tray, then that one as well"])
+def test_a_thing_pointed_at_besides_the_one_named_is_refused_asking_which(sentence):
+    with pytest.raises(SentenceError, match="cannot see what is pointed at"):
+        parse(sentence, scene="kitchen")
+
+
+# -- wished ends ------------------------------------------------------------------------------------
+@pytest.mark.parametrize("sentence, plain", [
+    ("we want the tray to have the yellow mug on it", "the tray should have the yellow mug on it"),
+    ("the blue mug might go on the kitchen table", "put the blue mug on the kitchen table"),
+    ("the tray could go on the dining table", "put the tray on the dining table"),
+    ("honestly the yellow cup would look lovely on the tray", "put the yellow cup on the tray"),
+    ("the red mug will seem much better next to the tray", "put the red mug next to the tray"),
+    ("in the end the blue mug should be on the tray", "put the blue mug on the tray"),
+])
+def test_a_wished_end_is_a_request(sentence, plain):
+    same(sentence, plain)
+
+
+def test_a_seeming_with_no_place_is_a_remark_not_a_request():
+    same("carry the blue mug to the tray, it would look nice there", "carry the blue mug to the tray")
+
+
+@pytest.mark.parametrize("sentence, plain", [
+    ("I need a mug on the kitchen table, the yellow one", "put the yellow mug on the kitchen table"),
+    ("the tray needs two mugs, the blue one and the red one", "put the blue mug and the red mug on the tray"),
+])
+def test_colour_phrases_said_last_say_which_things_they_are(sentence, plain):
+    same(sentence, plain)
+    assert "said after it" in note(sentence)
+
+
+def test_colour_phrases_said_last_of_another_number_are_not_merged():
+    assert "said after it" not in note("move three mugs to the tray, the blue one and the red one") \
+        if _reads("move three mugs to the tray, the blue one and the red one") else True
+
+
+def _reads(sentence):
+    try:
+        parse(sentence, scene="kitchen")
+    except SentenceError:
+        return False
+    return True
+
+
+# -- refusals name what the user said ---------------------------------------------------------------
+def test_a_refused_verb_is_named_with_the_unknown_words_after_it():
+    with pytest.raises(SentenceError, match="'wipe'.*also unknown: 'underneath'"):
+        parse("wipe underneath the kitchen table", scene="kitchen")
+
+
+def test_a_guess_that_leaves_no_reading_names_the_word_as_typed():
+    with pytest.raises(SentenceError, match="'dog'"):
+        parse("walk the dog around", scene="kitchen")
+
+
+# -- holding, texting -------------------------------------------------------------------------------
+@pytest.mark.parametrize("sentence, plain", [
+    ("continue holding the green mug", "hold the green mug"),
+    ("lift the tray and keep it in your hands", "lift the tray and hold it"),
+    ("the red cup in the gripper, nothing more", "hold the red cup, nothing more"),
+    ("pick up the blue mug in your claw", "pick up the blue mug"),
+])
+def test_holding_a_thing_is_grasping_it(sentence, plain):
+    same(sentence, plain)
+
+
+@pytest.mark.parametrize("sentence, plain", [
+    ("lift the red mug n the tray", "lift the red mug and the tray"),
+    ("carry three mugs to the tray, any three, thx", "carry three mugs to the tray"),
+])
+def test_texting_forms_and_a_choice_left_open(sentence, plain):
+    same(sentence, plain)
+
+
+# -- chores said before their steps, steps not to take ----------------------------------------------
+@pytest.mark.parametrize("sentence, plain", [
+    ("declutter the kitchen table, the mugs go on the dining table", "the mugs go on the dining table"),
+    ("tidy up and carry the tray to the kitchen table", "carry the tray to the kitchen table"),
+    ("clear the mugs off the kitchen table and bring them to the tray",
+     "take the mugs off the kitchen table and bring them to the tray"),
+])
+def test_a_chore_said_before_its_steps_is_its_steps(sentence, plain):
+    same(sentence, plain)
+
+
+@pytest.mark.parametrize("sentence", ["tidy up the dining table", "clean the mugs and put them on the tray",
+                                      "tidy up, then go to the dining table"])
+def test_a_chore_with_no_steps_that_place_things_stays_refused(sentence):
+    with pytest.raises(SentenceError):
+        parse(sentence, scene="kitchen")
+
+
+@pytest.mark.parametrize("sentence, plain", [
+    ("lift the yellow mug and do not set it down", "lift the yellow mug"),
+    ("please don't leave the blue mug on the tray, move it to the kitchen table",
+     "move the blue mug to the kitchen table"),
+    ("you must not drop the tray, just carry it to the dining table", "just carry the tray to the dining table"),
+])
+def test_a_step_not_to_take_beside_what_to_do_instead_goes(sentence, plain):
+    same(sentence, plain)
+    assert "says what to do instead" in note(sentence)
+
+
+@pytest.mark.parametrize("sentence", ["don't move the blue mug to the tray", "never lift the tray",
+                                      "carry the mugs to the dining table but do not use the tray",
+                                      "you should not touch the green mug"])
+def test_a_step_not_to_take_is_never_read_as_one_to_take(sentence):
+    with pytest.raises(SentenceError):
+        parse(sentence, scene="kitchen")
+
+
+@pytest.mark.parametrize("sentence, plain", [
+    ("hang on, lift the yellow mug", "lift the yellow mug"),
+    ("we are still missing a mug on the tray, the red one", "put the red mug on the tray"),
+])
+def test_interjections_and_wants_said_as_lacks(sentence, plain):
+    same(sentence, plain)
+
+
+# -- noun phrases said other ways -------------------------------------------------------------------
+@pytest.mark.parametrize("sentence, plain", [
+    ("lift the mug with a blue colour", "lift the blue mug"),
+    ("carry the cup of the green shade to the tray", "carry the green cup to the tray"),
+    ("lift the tray that is closest to the kitchen table", "lift the tray closest to the kitchen table"),
+    ("fetch the red mug and the blue mug and set them both on the tray",
+     "fetch the red mug and the blue mug and set them on the tray"),
+])
+def test_noun_phrases_said_other_ways(sentence, plain):
+    same(sentence, plain)
+
+
+def test_looking_for_a_thing_there_looks_where_the_robot_went():
+    same("walk over to the dining table and check if the blue mug is there",
+         "walk over to the dining table and find the blue mug")
+
+
+def test_a_correction_after_a_phrase_begun_takes_the_phrase_back_too():
+    same("carry the green mug to the um no the blue mug to the kitchen table", "carry the blue mug to the kitchen table")
+
+
+def test_if_not_is_a_condition_not_a_step_not_to_take():
+    try:
+        parse("look for the green mug and if not there bring the tray", scene="kitchen")
+    except SentenceError as e:
+        assert "cannot promise" not in e.message
+
+
+def test_degree_words_carry_nothing_for_the_plan():
+    same("slide the tray entirely onto the kitchen table", "slide the tray onto the kitchen table")
