@@ -281,8 +281,10 @@ def _command(tree: Tree, tokens: list[Token], m: Meaning) -> Semspec:
         pairs[0] = (K("affectingspatialaction"), Symbol("put"))   # "set the cup on the tray": put it there
         tree = Tree("move_vp", tree.children)
     if sense.object_is_destination and head is not None:   # "fill the tray with two cups": put two cups on it
+        filled = head
         head, mods = _filled(verb, head, mods, tokens, m)
-        pairs.append((K("actee"), _np(head, tokens, m) if head.data == "np" else _nps(head, tokens, m)))
+        things = _np(head, tokens, m) if head.data == "np" else _nps(head, tokens, m)
+        pairs.append((K("actee"), _as_many_as_fit(verb, things, filled, tokens, m)))
         head = None
     m.loading = tree.data == "move_vp"
     if head is not None:
@@ -403,6 +405,30 @@ def _filled(verb: Token, head: Tree, mods: list[Tree], tokens: list[Token], m: M
     place: Tree = Tree("mod", [Tree("place", where)])
     things = with_mod.children[0].children[1]
     return things, [place, *(mod for mod in mods if mod is not with_mod)]
+
+
+def _as_many_as_fit(verb: Token, things: Any, filled: Tree, tokens: list[Token], m: Meaning) -> Any:
+    """Filling a thing with all of a kind ("fill the tray with cups") is as many as the scene says fit
+    on it (its ``holds``), the rest left where they are; the reading's note says how many. A number
+    said ("with two cups"), several things named, or a scene that says nothing of it: as read."""
+    if m.facts is None or not isinstance(things, Designator) or _prop(things, "quantity") != Symbol("all"):
+        return things
+    kind, colour = _prop(things, "type"), _prop(things, "color")
+    if not isinstance(kind, Symbol) or any(p[0].name not in ("type", "color", "quantity") for p in things.properties):
+        return things
+    if filled.data == "nps" and len(filled.children) == 1:
+        filled = filled.children[0]
+    target = _np(filled, tokens, replace(m, notes=[], mentions=[], salient=[])) if filled.data == "np" else None
+    where = _prop(target, "type") if isinstance(target, Designator) else None
+    holders = [t for t in m.facts.candidates(where.name, None) if not t.furniture] if isinstance(where, Symbol) else []
+    most = {kind_: n for kind_, n in holders[0].holds}.get(kind.name) if len(holders) == 1 else None
+    count = len(m.facts.candidates(kind.name, colour.name if isinstance(colour, Symbol) else None))
+    if most is None or count <= most:
+        return things
+    m.notes.append(f"read {verb.text!r} as putting as many as fit: {most} of the {count} {kind.name}s "
+                   f"(the {where.name} holds {most}; the rest stay where they are)")  # type: ignore[union-attr]
+    props = tuple((Symbol("quantity"), most) if p[0].name == "quantity" else p for p in things.properties)
+    return Designator(things.article, things.kind, props)
 
 
 def _grasp_found(pairs: list[tuple[Keyword, Any]]) -> list[tuple[Keyword, Any]]:

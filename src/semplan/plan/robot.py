@@ -3,7 +3,8 @@
 ``Robot`` (CRAM's process modules): ``go-to``, ``perceive``, ``pick``, ``place``, ``holding`` and
 ``robot-pose`` are task-tree nodes that delegate to ``ctx.robot`` (the PyBullet projection, a real
 robot), and so do ``reference`` and ``next-solution`` (designator resolution); a robot in a home
-(``HomeRobot``) adds ``say``, ``hand-over`` and ``perceive-all``. ``WorldKnowledge``: what
+(``HomeRobot``) adds ``say``, ``hand-over`` and ``perceive-all``; a robot whose wrist turns what it
+holds has ``turn_held`` (the plan ``turn-held``). ``WorldKnowledge``: what
 the rules may ask about the scene (``scene-objects``, ``goal-objects``, ``goal-locations``,
 ``support-of``, ``objects-for``, ``things-for``, ``places-for``; in a home ``person-for``, ``recipients-for``,
 ``other-rooms``, ``place-of``, ``words-for``, ``count-words``, ``where-words``), answered by ``ctx.knowledge`` (the scene's
@@ -167,6 +168,16 @@ def _perceive_all(ctx: Any, desig: Any) -> Any:
     return _done(ctx, robot.perceive_all(_designator(desig, "perceive-all", "object")))
 
 
+def _turn_held(ctx: Any, obj: Any, across: Any) -> Any:
+    """Turn the held ``obj`` so that its longer side lies across ``across``'s (a robot whose wrist turns:
+    the projection's ``turn_held``)."""
+    robot = _robot(ctx, "turn-held")
+    turn = getattr(robot, "turn_held", None)
+    if turn is None:
+        raise failure("no-world", Symbol("turn-held"), message="turn-held: this robot cannot turn what it holds")
+    return _done(ctx, turn(_designator(obj, "turn-held", "object"), _designator(across, "turn-held", "object")))
+
+
 def _person(value: Any, plan: str) -> Designator:
     if type(value) is not Designator or value.kind != Symbol("person"):
         raise failure("designator-error", value, message=f"{plan}: expected a person designator such as "
@@ -208,7 +219,7 @@ def plan_builtins() -> dict[Symbol, Builtin]:
     """The basic plans (task-tree nodes), designator resolution, and the world's knowledge."""
     table: dict[str, Callable[..., Any]] = {"go-to": _go_to, "perceive": _perceive, "pick": _pick, "place": _place,
              "holding": _holding, "robot-pose": _robot_pose, "say": _say, "hand-over": _hand_over,
-             "perceive-all": _perceive_all}
+             "perceive-all": _perceive_all, "turn-held": _turn_held}
     out = {Symbol(name): Builtin(name, fn, needs_context=True, task=True, simulator=True)
            for name, fn in table.items()}
     out[Symbol("next-solution")] = Builtin("next-solution", _next_solution, needs_context=True, simulator=True)

@@ -82,16 +82,23 @@
     (progn (pack-toward o holder end) t)
     (progn (pick-place o (a location (near holder))) nil)))
 
+(defun fetch-turned (o holder)
+  "Pick O up and turn it in the gripper so that its longer side (a cup's handle) lies across HOLDER:
+   packed so, side by side, things take least of a narrow tray's length."
+  (fetch o)
+  (turn-held o holder))
+
 (defun pack-all (things holder first other)
-  "Take THINGS, which stand beside HOLDER, onto it packed against its FIRST end; what finds no room
-   there goes, last, against its OTHER end. True when all are on it; what is left stays beside it."
+  "Take THINGS, which stand beside HOLDER, onto it packed against its FIRST end, each turned across it
+   (fetch-turned); what finds no room there goes, last, against its OTHER end. True when all are on it;
+   what is left stays beside it."
   (let ((left nil) (still nil))
     (dolist (o things)
-      (fetch o)
+      (fetch-turned o holder)
       (unless (end-or-aside o holder first)
         (setf left (append left (list o)))))
     (dolist (o left)
-      (fetch o)
+      (fetch-turned o holder)
       (unless (end-or-aside o holder other)
         (setf still (append still (list o)))))
     (null still)))
@@ -99,8 +106,8 @@
 (defun make-room (obj loc)
   "LOC puts things on a movable thing (the tray) and had no free spot left for OBJ, which the robot
    holds: where the things already there were put leaves no room between them. Put OBJ and them down
-   beside it and pack them all onto it against its near end (pack-all); if one is still left, take
-   them off again and pack them in the other order (their handles fit otherwise). True when all are on it (else desig-not-resolved
+   beside it and pack them all onto it against its near end, each turned across it (pack-all); if
+   one is still left, take them off again and pack them in the other order. True when all are on it (else desig-not-resolved
    for LOC: there is no room); nil when LOC is not on such a thing or nothing stands on it."
   (let ((holder (holder-of loc)))
     (when holder

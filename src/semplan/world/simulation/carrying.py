@@ -39,6 +39,19 @@ class Carrying:
         _, (x, y, z, w) = self.world.pose(body.id)
         return math.atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
 
+    def turn_to(self, body: Body, yaw: float) -> None:
+        """Turn the held ``body`` about the vertical through it to heading ``yaw`` (the wrist turns): it
+        is put down facing that way from now on."""
+        world = self.world
+        gpos, gorn = world.robot.gripper()
+        pos, orn = world.pose(body.id)
+        turn = yaw_quat(yaw - self.object_yaw(body))
+        _, turned = pb.multiplyTransforms((0.0, 0.0, 0.0), turn, (0.0, 0.0, 0.0), orn)
+        inv = pb.invertTransform(gpos, gorn)
+        self.grasp = pb.multiplyTransforms(*inv, pos, turned)
+        self.picked_yaw[body.name] = yaw
+        self.follow()
+
     def take(self, body: Body) -> None:
         """The gripper, at ``body``'s grasp point now, holds it (and what rests on it comes along)."""
         world = self.world

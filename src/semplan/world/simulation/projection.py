@@ -25,7 +25,7 @@ from semplan.world.simulation.events import RunObserver
 from semplan.world.simulation.grip import breaks, grip_force, slips
 from semplan.world.simulation.world import Body, RunState, World, yaw_quat
 from semplan.world.spatial.costmap import BaseCosts, base_generator
-from semplan.world.spatial.locations import kind_of, person_named, placement_generator
+from semplan.world.spatial.locations import kind_of, own_half_extents, person_named, placement_generator
 from semplan.world.spatial.resolution import Resolution
 from semplan.world.views.live import LiveView
 
@@ -206,6 +206,25 @@ class Projection:
         (x, y, z), _ = world.pose(body.id)
         where = Designator("a", Symbol("location"), ((Symbol("pose"), (round(x, 3), round(y, 3), round(z, 3))),))
         return Acted(where, (res.resolved_object(obj, body), where))
+
+    def turn_held(self, obj: Designator, across: Designator) -> Acted:
+        """Turn the held ``obj`` about the vertical so that its longer side (a cup's handle) lies across
+        the longer side of ``across`` (the tray it is to be packed on), by the smaller of the two turns
+        that do it: things packed side by side along a narrow tray then take least of its length."""
+        res, world = self.resolution, self.world
+        body = res.resolve_object(obj)
+        if self.state.held != body.name:
+            raise failure("manipulation-failure", obj, message=f"turn-held: not holding {body.name}")
+        holder = res.resolve_object(across)
+        hu, hv = own_half_extents(world, holder)
+        long_axis = self.carrying.object_yaw(holder) + (0.0 if hu >= hv else math.pi / 2)
+        ou, ov = own_half_extents(world, body)
+        yaw = long_axis + math.pi / 2 - (0.0 if ou >= ov else math.pi / 2)
+        now = self.carrying.object_yaw(body)
+        yaw = min((yaw, yaw + math.pi), key=lambda y: abs(math.remainder(y - now, 2 * math.pi)))
+        self.carrying.turn_to(body, math.remainder(yaw, 2 * math.pi))
+        resolved = res.resolved_object(obj, body)
+        return Acted(resolved, (resolved, res.resolved_object(across, holder)))
 
     # -- the home: people, speech and looking at a place (plan.robot.HomeRobot) -------------------------
     def _expect_person(self, location: Designator, manner: Manner) -> None:
