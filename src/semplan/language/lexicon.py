@@ -394,6 +394,8 @@ class Lexicon:
                         pass   # "the top of the table": the table's top is where things are put on it
                     elif category != "IGNORED" and not repeated:   # ". Then ...": one step to the next command
                         tokens.append(Token(category, phrase, meaning, pos))
+                    elif phrase == "back":   # "bring it back": the clause's verb of moving, back where it was
+                        _moved_back(tokens)
                     i += n
                     break
             else:
@@ -1536,6 +1538,19 @@ def _trailing_phrases(tokens: list[Token]) -> list[Token]:
             continue
         out.append(t)
     return out
+
+
+def _moved_back(tokens: list[Token]) -> None:
+    """"bring it back", "put the cup back": the verb of moving of the clause so far is said with its
+    particle ("bring back"), which puts the thing where it was when no place is said."""
+    for k in range(len(tokens) - 1, -1, -1):
+        t = tokens[k]
+        if t.category == "AND" or t.category.startswith("VERB_") and t.category != "VERB_MOVE":
+            return
+        if t.category == "VERB_MOVE":
+            if not t.text.endswith(" back"):
+                tokens[k] = Token(t.category, t.text + " back", t.meaning, t.position)
+            return
 
 
 def _particles(tokens: list[Token]) -> list[Token]:

@@ -30,6 +30,7 @@ class Thing:
     position: tuple[float, float] | None
     owner: str | None = None
     holds: tuple[tuple[str, int], ...] = ()   # the scene's ``holds``: at most n things of a type fit on it
+    on: str | None = None                     # what an object stands on at the start
 
 
 @dataclass(frozen=True)
@@ -121,7 +122,7 @@ def scene_facts(scene: Any) -> SceneFacts:
     """The facts adjectives need from a ``Scene``."""
     things = [Thing(f.name, f.type, None, True, f.model, f.scale, (f.pose[0], f.pose[1])) for f in scene.furniture]
     things += [Thing(o.name, o.type, o.color, False, o.model, o.scale, None, getattr(o, "owner", None),
-                     tuple(getattr(o, "holds", ())))
+                     tuple(getattr(o, "holds", ())), getattr(o, "on", None))
                for o in scene.objects]
     return SceneFacts(tuple(things), tuple(scene.robot.start), getattr(scene, "speaker", None))
 

@@ -366,6 +366,13 @@ def _command(tree: Tree, tokens: list[Token], m: Meaning) -> Semspec:
             and tree.data == "move_vp":
         pairs.append((K("recipient"), benefactive))
         keys.append(K("recipient"))
+    back = _where_it_was(verb, _actee(pairs), m) if tree.data == "move_vp" and K("placement") not in keys \
+        and K("recipient") not in keys and not on_manner and _actee(pairs) in m.salient \
+        and (not sense.to_speaker or m.destination is not None) else None
+    if back is not None:   # "take the mug to the table and bring it back": where it stood before
+        m.notes.append(f"read {verb.text!r} with no place as on {_phrase(back)}, where it was")
+        pairs.append((K("placement"), Designator("a", Symbol("location"), ((Symbol("on"), back),))))
+        keys.append(K("placement"))
     if tree.data == "move_vp" and K("placement") not in keys and K("recipient") not in keys \
             and sense.alone is None and m.destination is not None and not on_manner \
             and not _part_of(m.destination, _actee(pairs)) \
@@ -407,6 +414,28 @@ def _filled(verb: Token, head: Tree, mods: list[Tree], tokens: list[Token], m: M
     return things, [place, *(mod for mod in mods if mod is not with_mod)]
 
 
+def _where_it_was(verb: Token, thing: Any, m: Meaning) -> Any:
+    """What the thing a verb of moving said with "back" ("bring it back", "put the cups back") stood on
+    at the start (where it is described as standing, else the one support the scene puts every such
+    thing on), or None: no "back", or the scene does not tell."""
+    if not verb.text.endswith(" back") or m.facts is None or not isinstance(thing, Designator):
+        return None
+    said = _prop(thing, "on")
+    if isinstance(said, Designator):
+        return said
+    name, kind, colour = _prop(thing, "name"), _prop(thing, "type"), _prop(thing, "color")
+    things = [t for t in m.facts.things if not t.furniture and
+              (t.name == name.name if isinstance(name, Symbol) else
+               (not isinstance(kind, Symbol) or t.type == kind.name) and
+               (not isinstance(colour, Symbol) or t.color == colour.name))]
+    supports = {t.on for t in things}
+    on = supports.pop() if len(supports) == 1 else None
+    support = next((t for t in m.facts.things if t.name == on), None) if on is not None else None
+    if on is None or support is None:
+        return None
+    return Designator("an", Symbol("object"), ((Symbol("type"), Symbol(support.type)), (Symbol("name"), Symbol(on))))
+
+
 def _as_many_as_fit(verb: Token, things: Any, filled: Tree, tokens: list[Token], m: Meaning) -> Any:
     """Filling a thing with all of a kind ("fill the tray with cups") is as many as the scene says fit
     on it (its ``holds``), the rest left where they are; the reading's note says how many. A number
@@ -432,11 +461,14 @@ def _as_many_as_fit(verb: Token, things: Any, filled: Tree, tokens: list[Token],
 
 
 def _grasp_found(pairs: list[tuple[Keyword, Any]]) -> list[tuple[Keyword, Any]]:
-    """A grasp of a thing described by where it is or by no type ("grab something from the table") is
-    picking it up: the plan finds the one thing meant in the scene first."""
+    """A grasp of a thing described by where it is or by no type ("grab something from the table"), or
+    said in several phrases, is picking it up: the plan finds the one thing meant in the scene first
+    (several things meant: the gripper holds one at a time)."""
     if pairs[0] != (K("dispositivematerialaction"), Symbol("grasp")):
         return pairs
     actee = _actee(pairs)
+    if isinstance(actee, tuple) and actee:   # "grab the green one, the green cup": the one thing they name
+        return [(K("dispositivematerialaction"), Symbol("pick")), *pairs[1:]]
     if isinstance(actee, Designator) and (_prop(actee, "type") is None or
                                           any(p[0].name in ("on", "in", "with", "side", "near", "leftof", "rightof", "infront", "behind")
                                               for p in actee.properties)):

@@ -126,6 +126,18 @@
                 (fail desig-not-resolved loc))))
           t)))))
 
+(defun place-reaching (o l)
+  "Place O at L; when every spot found there is out of reach from where the base stands, choose the
+   spot first (reference) and drive where the arm reaches it, then place O there, at most twice."
+  (with-retry-counters ((moves 2))
+    (with-failure-handling
+        ((manipulation-pose-unreachable (e)
+           (do-retry moves
+             (reference l o)
+             (go-to (a location (near l)))
+             (retry))))
+      (place o l))))
+
 (defun place-or-make-room (o l)
   "Place O at L (the default manner's follow-up). A place on the tray with no free spot left is made
    room on (make-room); a thing that tips where it was let go is taken again to L's next spot."

@@ -329,7 +329,7 @@ class Describing:
             raise DescriptionError(f"{to_string(desig)} is not a thing")
         things = self.things(desig)
         if not things:
-            raise DescriptionError(f"the scene has no {phrase(desig).removeprefix('the ')}"
+            raise DescriptionError(f"the scene has no {phrase(desig).removeprefix('all ').removeprefix('the ')}"
                                    f"{self._what_there_is(desig)}")
         if movable:
             furniture = {f.name for f in self.scene.furniture}
