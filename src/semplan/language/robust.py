@@ -8,7 +8,7 @@ The words it may skip are data (``data/lexicon/robust.yaml``)."""
 from __future__ import annotations
 
 import functools
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass, replace
 from importlib import resources
 
@@ -57,7 +57,7 @@ class RobustWords:
     negations: dict[str, tuple[Phrase, ...]]
 
 
-def _phrases(items: Sequence[object]) -> tuple[Phrase, ...]:
+def _phrases(items: Iterable[object]) -> tuple[Phrase, ...]:
     return tuple(sorted({tuple(str(p).lower().split()) for p in items}, key=lambda p: -len(p)))
 
 
