@@ -102,3 +102,11 @@ def test_a_thing_brought_back_stands_where_it_was_at_the_end():
     data = _runs("move the blue mug to the dining table and later bring it back", 1)
     assert data["success"], data["failure"]
     assert data["instruction_goal"]["unmet"] == []
+
+
+def test_a_thing_of_no_type_put_onto_something_is_not_that_thing_itself():
+    # seed 0: the movable thing farthest right is the tray; the one meant is the one right of the rest
+    data = _runs("move the one on the far right onto the tray", 0)
+    assert data["success"], data["failure"]
+    assert data["instruction_goal"]["unmet"] == []
+    assert "other-than" in json.dumps(data["tasks"])

@@ -33,8 +33,8 @@ class SceneKnowledge:
         self.scene = scene
         self.describing = Describing(scene)
 
-    def objects_for(self, ctx: Any, desig: Any) -> tuple:
-        return self.describing.objects_for(ctx, desig)
+    def objects_for(self, ctx: Any, desig: Any, onto: Any = None) -> tuple:
+        return self.describing.objects_for(ctx, desig, onto)
 
     def things_for(self, ctx: Any, desig: Any) -> tuple:
         return self.describing.things_for(ctx, desig)
@@ -191,6 +191,14 @@ def seen_later(desig: Any, count: int) -> tuple:
         return ()
     kept = tuple(p for p in desig.properties if p[0].name != "quantity")
     return tuple(Designator(desig.article, desig.kind, kept) for _ in range(count))
+
+
+def _onto(location: Any) -> Any:
+    """What a place ``(a location (on X) ...)`` puts things on (X), or None."""
+    if not isinstance(location, Designator) or location.kind.name != "location":
+        return None
+    target = _prop(location, "on")
+    return target if isinstance(target, Designator) and target.kind.name == "object" else None
 
 
 def _prop(desig: Designator, key: str) -> Any:
@@ -353,18 +361,31 @@ class Describing:
             return f" (its {kind.name if kind else 'thing'}s are {', '.join(colours)})"
         return ""
 
-    def objects_for(self, ctx: Any, desig: Any) -> tuple:
+    def objects_for(self, ctx: Any, desig: Any, onto: Any = None) -> tuple:
         """Object designators, by name, for what a phrase asks for (the first of those it may mean);
-        for an object described by where nothing like it stands yet, ``stood_later``."""
+        for an object described by where nothing like it stands yet, ``stood_later``. ``onto``: the
+        place they are to be put (``(a location (on X))``); a phrase of no type ("the one on the far
+        right onto the tray") does not mean X itself."""
         if not isinstance(desig, Designator) and not (type(desig) is tuple and desig):
             return _fail(desig, f"objects-for: expected an object designator, got {to_string(desig)}")
         try:
             names, count = self.denoted(desig)
         except DescriptionError as e:
             return self.stood_later(desig) or _fail(desig, str(e))
+        target = _onto(onto) if isinstance(desig, Designator) and _prop(desig, "type") is None \
+            and _prop(desig, "name") is None else None
         seen = seen_later(desig, count)
+        if seen and target is not None:
+            return tuple(Designator(d.article, d.kind, (*d.properties, (Symbol("other-than"), target))) for d in seen)
         if seen:
             return seen
+        if target is not None:
+            try:
+                itself = set(self.denoted(target, movable=False)[0])
+            except DescriptionError:
+                itself = set()
+            if len([n for n in names if n not in itself]) >= count:
+                names = tuple(n for n in names if n not in itself)
         types = {o.name: o.type for o in self.scene.objects}
         return tuple(object_designator(n, types[n]) for n in names[:count])
 

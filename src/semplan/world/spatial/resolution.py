@@ -83,9 +83,12 @@ class Resolution:
                 continue
             if key == "quantity":   # how many is the plan's to count ("the table with the cups"): any one matches
                 continue
+            if key == "other-than":   # "the one on the right onto the tray": not the tray itself
+                where.append((key, prop[1]))
+                continue
             if key not in ("type", "name", "color", "colour"):
                 raise failure("designator-error", desig, message=f"unknown object property {key} (known: type, "
-                                                                 f"name, color, quantity, {', '.join((*RELATIONS, *SEEN))})")
+                                                                 f"name, color, quantity, other-than, {', '.join((*RELATIONS, *SEEN))})")
             value = prop[1]
             wanted["color" if key == "colour" else key] = value.name if type(value) is Symbol else \
                 to_string(value, readably=False)
@@ -101,7 +104,9 @@ class Resolution:
                 matches = [b for b in matches if self.room_of(b) == room]
                 continue
             places = {b.name for b in self._related(value, desig)}
-            if relation == "with":   # the table with the tray: what the tray stands on
+            if relation == "other-than":
+                matches = [b for b in matches if b.name not in places]
+            elif relation == "with":   # the table with the tray: what the tray stands on
                 holders = set().union(*(self.world.resting_on(p) for p in places))
                 matches = [b for b in matches if b.name in holders]
             else:
