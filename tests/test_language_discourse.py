@@ -372,3 +372,19 @@ def test_a_requests_frame_ends_the_subordinate_clause_before_it(sentence, comman
 
 def test_you_in_a_statement_is_no_request():
     assert "what you" not in notes("I know you are busy, so put the red cup on the tray")
+
+
+# -- a question or a label before the request ------------------------------------------------------------------
+
+@pytest.mark.parametrize("sentence, command", [
+    ("are the cups dirty? take them to the kitchen table", "take the cups to the kitchen table"),
+    ("is the yellow cup clean? put it on the dining table", "put the yellow cup on the dining table"),
+    ("rule number one: carry the tray to the dining table", "carry the tray to the dining table"),
+])
+def test_a_question_or_a_label_before_the_request_is_context(sentence, command):
+    assert plain(sentence) == plain(command)
+    assert "as context" in notes(sentence)
+
+
+def test_a_label_that_names_a_thing_the_lexicon_lacks_is_what_one_refers_to():
+    assert "'teapot'" in refusal("teapot: fetch one from the kitchen table")

@@ -64,6 +64,7 @@ class DiscourseWords:
     beneficiaries: tuple[Phrase, ...]
     thing_markers: frozenset[str]
     frames: frozenset[str]
+    questions: frozenset[str]
     sequence: frozenset[str]
     referring: frozenset[str]
 
@@ -99,7 +100,7 @@ def discourse_words() -> DiscourseWords:
         copulas=_words(get("copulas")), auxiliaries=_words(get("auxiliaries")), wishes=_words(get("wishes")),
         wish_after=_words(get("wish-after")), rhetorical=_phrases(get("rhetorical")),
         beneficiaries=_phrases(get("beneficiaries")), thing_markers=_words(get("thing-markers")),
-        referring=_words(get("referring")), frames=_words(get("frames")), sequence=_words(get("sequence")))
+        referring=_words(get("referring")), frames=_words(get("frames")), questions=_words(get("questions")), sequence=_words(get("sequence")))
 
 
 @dataclass(frozen=True)
@@ -367,6 +368,8 @@ def _is_context(s: _Sentence, lead: Phrase | None, body: int, hi: int) -> bool:
         return True
     if _only_time(s, j, hi):
         return True
+    if lead is None and _asked_before(s, j, hi):
+        return True
     kind, k = _subject(s, j, hi)
     if lead is not None and lead in d.times:
         return kind == PERSON
@@ -396,6 +399,23 @@ def _is_context(s: _Sentence, lead: Phrase | None, body: int, hi: int) -> bool:
             return True
         return said in d.auxiliaries and not _acts(s, k, hi) or (s.category(k) is None and "VERB" in _lemmas(said))
     return False
+
+
+def _asked_before(s: _Sentence, j: int, hi: int) -> bool:
+    """A question before the request that asks it nothing ("which table is the red cup on? go find it",
+    "is the tray free? put the cups on it"): a question word of the speaker's, no verb of the robot's,
+    its "?" said; or talk about what follows ("let me show you how we do it here: ..."): no thing
+    of the scene and no verb of the robot's, before a colon. Its things may be what the request means."""
+    end = s.text(hi)
+    if end not in ("?", ":") or hi + 1 >= len(s.words):
+        return False
+    if end == "?" and s.text(j) in s.data.copulas:   # "is the tray empty?": what follows is how it is
+        return s.text(j) in s.data.questions
+    if _acts(s, j, hi):
+        return False
+    if end == "?":
+        return s.text(j) in s.data.questions
+    return not _referents(s, j, hi)[0] and not any(s.category(k) in ("NOUN", "NAME") for k in range(j, hi))
 
 
 def _addressee(s: _Sentence, c: Clause) -> int | None:
@@ -640,7 +660,7 @@ def discourse_readings(sentence: str, lexicon: Lexicon, read: Callable[[str], li
     for c in context:
         if id(c) in described:
             _narrow(s, request, c, described[id(c)])
-    _referred(s, request, referents, unknown)
+    _referred(s, request, referents, unknown + [k for c in context for k in range(c.body, c.hi) if _unknown_noun(s, k)])
     _party(s, request, context)
     _there(s, request, referents, unknown)
     _place_pronoun(s, request, referents, unknown)
@@ -863,8 +883,8 @@ def _referred(s: _Sentence, request: _Request, referents: list[Referent], unknow
     at = next((i for i in range(len(words)) if _referring(view, i)), None)
     if at is None or any(view.category(k) in ("NOUN", "NAME") for k in range(at)):
         return
-    if unknown:
-        w = s.words[unknown[0]]
+    if unknown and not any(not r.furniture for r in referents):   # no thing the scene has it may be
+        w = s.words[min(unknown)]
         raise SentenceError(s.lexicon.unknown_words([w], 0), s.sentence, w.position)
     if words[at].text != "one":
         return
@@ -875,6 +895,16 @@ def _referred(s: _Sentence, request: _Request, referents: list[Referent], unknow
         request.notes.append(f"read 'one' as {_quoted('a ' + kinds[0])}, of the kind named in the context")
 
 
+def _unknown_noun(s: _Sentence, k: int) -> bool:
+    """Whether word ``k`` may be a thing the lexicon lacks ("kettle: bring one over")."""
+    text = s.text(k)
+    d = s.data
+    if text in d.person_pronouns or text in d.listener or text in d.expletives or text in d.possessives:
+        return False
+    return not s.known(k) and not s.person_word(text) and text not in s.data.time_nouns and \
+        text not in s.data.time_words and set(_lemmas(text)) == {"NOUN"}
+
+
 def _referring(s: _Sentence, i: int) -> bool:
     """Whether word ``i`` names a thing only as one said before: a referring word on its own ("bring one
     over"), not a count or a determiner of a noun ("one cup", "one of the cups", "the red one")."""
@@ -883,7 +913,8 @@ def _referring(s: _Sentence, i: int) -> bool:
     before = s.category(i - 1) if i > 0 else None
     after = s.category(i + 1)
     return before not in ("DET", "COLOUR", "ADJ", "MOD", "NUM") and \
-        after not in ("NOUN", "NAME", "COLOUR", "ADJ", "MOD", "OF", "NUM") and s.text(i + 1) != "of"
+        after not in ("NOUN", "NAME", "COLOUR", "ADJ", "MOD", "OF", "NUM") and s.text(i + 1) != "of" and \
+        (i + 1 >= len(s.words) or s.known(i + 1))   # "some biscuits": a noun the lexicon lacks is its own
 
 
 def _there(s: _Sentence, request: _Request, referents: list[Referent], unknown: list[int]) -> None:

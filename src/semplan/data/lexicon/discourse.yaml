@@ -60,3 +60,5 @@ referring:                               # a request's words that name a thing o
   [one, it, them, some, any, those, these, ones]
 frames: [could, can, would, will]       # before "you", the frame of a request: "while you're there could you ..."
 sequence: [first, then, next, now, and, after, afterwards, finally, lastly, so]   # before "you" in a step: "then you take ..."
+questions:                               # a question of the speaker's they begin, before a request: "is the tray free? ..."
+  [which, where, what, who, whose, is, are, was, were, does, do, did, has, have, had, isn't, aren't]
