@@ -8,12 +8,12 @@ The words it may skip are data (``data/lexicon/robust.yaml``)."""
 from __future__ import annotations
 
 import functools
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass, replace
 from importlib import resources
 
 from semplan.inputs import load_yaml
-from semplan.language.lexicon import Lexicon, Reading, SentenceError, Token
+from semplan.language.lexicon import Lexicon, Reading, SentenceError, Token, no_pointing
 from semplan.language.normalise import PUNCTUATION, Word, expand, words_of
 from semplan.semspec.semspec import Semspec
 
@@ -50,9 +50,14 @@ class RobustWords:
     markers: tuple[Phrase, ...]
     subjects: tuple[Phrase, ...]
     evaluations: dict[str, tuple[Phrase, ...]]
+    listener: dict[str, tuple[Phrase, ...]]
+    seemings: tuple[Phrase, ...]
+    holding: dict[str, tuple[Phrase, ...]]
+    summaries: dict[str, tuple[Phrase, ...]]
+    negations: dict[str, tuple[Phrase, ...]]
 
 
-def _phrases(items: Sequence[object]) -> tuple[Phrase, ...]:
+def _phrases(items: Iterable[object]) -> tuple[Phrase, ...]:
     return tuple(sorted({tuple(str(p).lower().split()) for p in items}, key=lambda p: -len(p)))
 
 
@@ -79,7 +84,14 @@ def robust_words() -> RobustWords:
         infinitives=_phrases(data.get("infinitives") or []), repeats=_phrases(data.get("repeats") or []),
         reasons=_phrases(data.get("reasons") or []), sequels=_phrases(data.get("sequels") or []),
         markers=_phrases(data.get("markers") or []), subjects=_phrases(data.get("subjects") or []),
-        evaluations={str(k): _phrases(v or []) for k, v in (data.get("evaluations") or {}).items()})
+        evaluations={str(k): _phrases(v or []) for k, v in (data.get("evaluations") or {}).items()},
+        listener={str(k): _phrases(v or []) for k, v in (data.get("listener") or {}).items()},
+        seemings=_phrases(f"{m} {v} {a}" for m in (data.get("seemings") or {}).get("modals") or []
+                          for v in (data.get("seemings") or {}).get("verbs") or []
+                          for a in (data.get("seemings") or {}).get("adjectives") or []),
+        holding={str(k): _phrases(v or []) for k, v in (data.get("holding") or {}).items()},
+        summaries={str(k): _phrases(v or []) for k, v in (data.get("summaries") or {}).items()},
+        negations={str(k): _phrases(v or []) for k, v in (data.get("negations") or {}).items()})
 
 
 @dataclass
@@ -131,8 +143,8 @@ def rewrite(words: list[Word], lexicon: Lexicon, data: RobustWords) -> Draft:
     synonyms and texting digits, clefts, corrections said after their phrase, fillers and tails,
     conditions of politeness, request frames before the action verb, auxiliaries and particles."""
     draft = Draft(list(words), [])
-    for step in (_asides, _markers, _synonyms, _sequels, _reasons, _context, _evaluations, _remarks, _questions, _closeness, _floating, _clefts, _corrections, _fillers, _conditions,
-                 _appositions, _frames, _passives, _modals, _infinitives, _commas, _pauses, _inner_words,
+    for step in (_asides, _prefaces, _markers, _synonyms, _sequels, _reasons, _context, _evaluations, _remarks, _questions, _closeness, _floating, _clefts, _corrections, _fillers, _negations, _colour_phrases, _restarts, _holding, _summaries, _errands, _wished_havings, _seemings, _conditions,
+                 _appositions, _frames, _listener_subjects, _passives, _modals, _infinitives, _commas, _pauses, _inner_words,
                  _auxiliaries, _repeats):
         step(draft, lexicon, data)
     return draft
@@ -328,6 +340,9 @@ def _asides(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
 SENTENCE_ENDS = (".", "!", "?", ";", ":")
 
 
+UNSET_OFF = ("the", "a", "an", "all", "my", "your", "every", "both", "each", "put", "take", "bring", "move", "carry")
+
+
 def _openers(words: list[Word], data: RobustWords) -> tuple[list[Word], list[str]]:
     """"Right, so, take ...", "In the end, the cup should be on the tray": words that only open a
     sentence (the first, or one after a full stop), each set off by a comma, go; the note names them."""
@@ -340,6 +355,11 @@ def _openers(words: list[Word], data: RobustWords) -> tuple[list[Word], list[str
             if opener is not None and i + len(opener) < len(words) - 1 and words[i + len(opener)].text == ",":
                 skipped.append(_said(words[i:i + len(opener)]))
                 i += len(opener) + 1
+                continue
+            if opener is not None and len(opener) > 1 and i + len(opener) < len(words) - 2 and \
+                    words[i + len(opener)].text in UNSET_OFF:   # "at the end the cup should be on ...": no comma
+                skipped.append(_said(words[i:i + len(opener)]))
+                i += len(opener)
                 continue
         out.append(words[i])
         i += 1
@@ -548,6 +568,9 @@ def _floating(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
         return
 
 
+HESITATIONS = ("uh", "um", "er", "erm", "uhm", "hmm", "uhh", "umm", "ah", "eh")
+
+
 def _corrections(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
     """"move the blue cup, sorry I mean the yellow cup, to the table", "take the red cup there.
     actually make that the blue cup": the phrase after a correction replaces the last phrase before it
@@ -580,9 +603,13 @@ def _corrections(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
         before = m
         while before > e + 1 and words[before - 1].text in PUNCTUATION:
             before -= 1
+        between = words[e + 1:before]
+        if between and all(_entry(lexicon, between, k)[1] in ("PREP", "ON", "PREP_DIR", "DET", "IGNORED") or
+                           between[k].text in HESITATIONS for k in range(len(between))):
+            between = []   # "take the blue cup to the uh no the yellow cup to ...": the phrase begun is taken back too
         draft.notes.append(f"read {_said(words[d:e + 1])!r} as {_said(said)!r}, the correction said after it")
-        draft.words = words[:d] + said + words[e + 1:before] + words[after:] if after > hi + 1 or \
-            after == len(words) else words[:d] + said + words[e + 1:before] + words[hi + 1:]
+        draft.words = words[:d] + said + between + words[after:] if after > hi + 1 or \
+            after == len(words) else words[:d] + said + between + words[hi + 1:]
         return
 
 
@@ -689,6 +716,323 @@ def _frames(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
                                             Word("be", "be", rest[copula].position)] + rest[copula + 1:]
             words = words[:start] + rest
     draft.words = words
+
+
+def _listener_subjects(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """"you take a cup, you put it on the tray", "first you go to the table, then you'll grab ...": the
+    listener named as the subject of an action verb, where a clause or a step begins, is the command
+    itself (not "the cup you moved", "when you get there": there a noun or a subordinator is before it)."""
+    words = draft.words
+    out: list[Word] = []
+    i = 0
+    while i < len(words):
+        w = words[i]
+        before = out[-1] if out else None
+        begins = before is None or before.text in PUNCTUATION or \
+            lexicon.entries.get(before.text, ("",))[0] == "AND" or \
+            any(len(p) <= len(out) and tuple(x.text for x in out[-len(p):]) == p for p in data.listener.get("after", ()))
+        if w.text == "you" and _entry(lexicon, words, i)[0] <= 1:
+            k = i + 1
+            while k < len(words) and (frame := _match(words, k, data.listener.get("before", ()))):
+                k += len(frame)
+            # after a noun ("... the cup you put it on the tray"): a new command only where its verb, as
+            # said, has its own object after it (not "the cup you moved", "the cup you put on the tray")
+            run_on = not begins and k == i + 1 and k + 1 < len(words) and words[k].text in lexicon.base_verbs and \
+                _entry(lexicon, words, k + _entry(lexicon, words, k)[0])[1] in ("DET", "PRON", "NUM", "COLOUR")
+            if k < len(words) and _is_verb(lexicon, words, k) and (begins or run_on):
+                draft.notes.append(f"read {_said(words[i:k + 1])!r} as the command {words[k].typed!r}")
+                i = k
+                continue
+        out.append(w)
+        i += 1
+    draft.words = out
+
+
+def _restarts(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """Speech repairs: words said twice in a row ("grab the grab the cup", "on the tray on the tray") are
+    read once, and a command begun and begun again ("put it put the blue cup on ...": a verb, only a
+    determiner or pronoun, then a verb again) is read as the second start."""
+    words = draft.words
+    i = 0
+    out: list[Word] = []
+    while i < len(words):
+        for n in range(min(5, (len(words) - i) // 2), 0, -1):
+            first = [w.text for w in words[i:i + n]]
+            if first == [w.text for w in words[i + n:i + 2 * n]] and all(t.isalpha() for t in first) and \
+                    (n > 1 or _entry(lexicon, words, i)[1] not in (None, "NUM", "IGNORED")):
+                draft.notes.append(f"read {_said(words[i:i + n])!r}, said twice, once")
+                i += n
+                break
+        else:
+            restated = _restated(words, i, lexicon)
+            if restated:   # "the red one the red mug": the thing said again, more fully
+                draft.notes.append(f"read {_said(words[i:restated])!r} as {_said(words[restated:_np_end(words, restated, lexicon)])!r}, said again")
+                i = restated
+                continue
+            if _is_verb(lexicon, words, i):
+                j = i + 1
+                while j < len(words) and j - i <= 2 and _entry(lexicon, words, j)[1] in ("DET", "PRON"):
+                    j += 1
+                if j > i + 1 and j < len(words) and _is_verb(lexicon, words, j) and \
+                        _entry(lexicon, words, j + 1)[1] in ("DET", "PRON", "NUM", "COLOUR", "NOUN"):
+                    draft.notes.append(f"skipped {_said(words[i:j])!r}, a command begun again")
+                    i = j
+                    continue
+            out.append(words[i])
+            i += 1
+    draft.words = out
+
+
+NP_WORDS = ("DET", "NUM", "COLOUR", "ADJ", "MOD", "NOUN", "NAME")
+
+
+def _np_end(words: list[Word], i: int, lexicon: Lexicon) -> int:
+    """Where a noun phrase's words from ``i`` end (determiners, numbers, colours, adjectives, nouns)."""
+    start = i
+    while i < len(words):
+        n, category = _entry(lexicon, words, i)
+        if (category not in NP_WORDS and words[i].text not in ("one", "ones")) or (category == "DET" and i > start):
+            break
+        i += max(n, 1)
+    return i
+
+
+def _restated(words: list[Word], i: int, lexicon: Lexicon) -> int:
+    """Where a thing said as "the red one" and said again at once as a noun phrase with a noun ("the red
+    one the red mug") begins again: 0 where the words from ``i`` are no such pair."""
+    if _entry(lexicon, words, i)[1] != "DET":
+        return 0
+    end = _np_end(words, i, lexicon)
+    if end >= len(words) or words[end - 1].text not in ("one", "ones") or _entry(lexicon, words, end)[1] != "DET":
+        return 0
+    second = _np_end(words, end, lexicon)
+    said = {w.text for w in words[end:second]}
+    colours = {words[k].text for k in range(i, end) if _entry(lexicon, words, k)[1] == "COLOUR"}
+    has_noun = any(_entry(lexicon, words, k)[1] == "NOUN" for k in range(end, second))
+    return end if has_noun and colours <= said else 0
+
+
+def _wished_havings(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """"I'd like the dining table to have the blue mug on it": a wish that a place have a thing on it is
+    the statement "the dining table should have the blue mug on it" (a goal the lexicon reads)."""
+    words = draft.words
+    for i in range(2, len(words) - 2):
+        if (words[i].text, words[i + 1].text) != ("to", "have") or _entry(lexicon, words, i - 1)[1] not in ("NOUN", "NAME") \
+                and words[i - 1].text not in lexicon.entries:
+            continue
+        start = max((s for s in _clause_starts(words, lexicon) if s < i), default=0)
+        n, category = _entry(lexicon, words, start)
+        if category != "WANT" or _entry(lexicon, words, start + n)[1] not in ("DET", "NAME"):
+            continue
+        draft.notes.append(f"read {_said(words[start:i + 2])!r} as {_said(words[start + n:i]) + ' should have'!r}")
+        draft.words = words[:start] + words[start + n:i] + [Word("should", "should", words[i].position),
+                                                            Word("have", "have", words[i + 1].position)] + words[i + 2:]
+        return
+
+
+def _seemings(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """"the green mug would look nice on the dining table": how a thing would seem at a place is a wish
+    that it be there ("should be"); with no place after it, it is a remark (``_evaluations``)."""
+    words = draft.words
+    for i in range(1, len(words) - 1):
+        seeming = _match(words, i, data.seemings)
+        if seeming and _entry(lexicon, words, i + len(seeming))[1] in ("PREP", "ON", "PREP_DIR"):
+            draft.notes.append(f"read {_said(words[i:i + len(seeming)])!r} as 'should be'")
+            draft.words = words[:i] + [Word("should", "should", words[i].position),
+                                       Word("be", "be", words[i].position)] + words[i + len(seeming):]
+            return
+
+
+def _holding(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """"keep holding it", "keep the cup in your gripper", "the yellow mug in your hand": holding a thing is
+    grasping it and keeping it (the plan's grasp ends holding it); "take it in your hand" is taking it."""
+    words = draft.words
+    i = 0
+    out: list[Word] = []
+    notes: list[str] = []
+    while i < len(words):
+        keep = _match(words, i, data.holding.get("keeps", ()))
+        if keep and i + len(keep) < len(words) and words[i + len(keep)].text in ("holding", "hold", "gripping"):
+            notes.append(f"read {_said(words[i:i + len(keep) + 1])!r} as 'hold'")
+            out.append(Word("hold", "hold", words[i].position))
+            i += len(keep) + 1
+            continue
+        hand = _match(words, i, data.holding.get("hands", ()))
+        end = i + len(hand) if hand else i
+        if hand and out and (end == len(words) or words[end].text in PUNCTUATION or _entry(lexicon, words, end)[1] == "AND"):
+            start = max((k + 1 for k, w in enumerate(out) if w.text in PUNCTUATION), default=0)
+            verb = next((k for k in reversed(range(start, len(out))) if _is_verb(lexicon, out, k) or (out[k].text,) in
+                         data.holding.get("keeps", ())), None)
+            if verb is None:   # "the yellow mug in your gripper": hold it
+                out.insert(start, Word("hold", "hold", out[start].position if start < len(out) else words[i].position))
+            elif (out[verb].text,) in data.holding.get("keeps", ()):   # "keep it in your hand"
+                out[verb] = Word("hold", "hold", out[verb].position)
+            notes.append(f"read {_said(words[i:end])!r} as holding it")
+            i = end
+            continue
+        out.append(words[i])
+        i += 1
+    if notes:
+        draft.notes.extend(notes)
+        draft.words = out
+
+
+COLOUR_WORDS = ("colour", "color", "shade", "hue", "colours", "colors")
+
+
+def _colour_phrases(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """"the mug with the yellow colour", "the cup of a red colour", "the mug that is yellow in colour": a
+    colour said as a phrase after the noun is the colour of the noun's thing."""
+    words = draft.words
+    for i in range(1, len(words) - 1):
+        k = i + (words[i].text in ("with", "of", "in"))
+        k += k < len(words) and k > i and words[k].text in ("the", "a")
+        if k > i and k + 1 < len(words) and _entry(lexicon, words, k)[1] == "COLOUR" and words[k + 1].text in COLOUR_WORDS \
+                and _entry(lexicon, words, i - 1)[1] == "NOUN":
+            draft.notes.append(f"read {_said(words[i - 1:k + 2])!r} as {words[k].text + ' ' + words[i - 1].text!r}")
+            draft.words = words[:i - 1] + [words[k], words[i - 1]] + words[k + 2:]
+            return
+        if _entry(lexicon, words, i - 1)[1] == "COLOUR" and words[i].text == "in" and words[i + 1].text in COLOUR_WORDS:
+            draft.notes.append(f"skipped {_said(words[i:i + 2])!r}")   # "yellow in colour"
+            draft.words = words[:i] + words[i + 2:]
+            return
+
+
+def _negations(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """"don't put it down, just hold it", "do not leave the tray there, put it back on ...": a step not to
+    take, said beside the steps to take, that only lets go of a thing (put down, leave, drop) goes: what is
+    asked says what to do instead (noted). Any other step not to take, or one said alone, is refused: a plan
+    does what it is asked, it cannot promise to leave a thing undone."""
+    words = draft.words
+    bounds = [k for k, w in enumerate(words) if w.text in PUNCTUATION or w.text in ("but", "and", "then")]
+    starts = [0, *(k + 1 for k in bounds)]
+    for start in starts:
+        k = start
+        while k < len(words) and words[k].text in ("just", "please", "and", "but", "then", "so", "also", "but"):
+            k += 1
+        negation = _match(words, k, data.negations.get("words", ()))
+        while negation is None and k < min(len(words), start + 6) and words[k].text not in PUNCTUATION and \
+                _frame_word(words[k].text, data, lexicon):   # "you should not put ...", "I'd rather you did not ..."
+            k += 1
+            negation = _match(words, k, data.negations.get("words", ()))
+        if negation is None or k + len(negation) >= len(words):
+            continue
+        if k and words[k - 1].text in ("if", "or", "whether"):
+            continue   # "and if not, take it over": a condition, not a step not to take
+        verb = k + len(negation)
+        if (words[verb].text,) in data.negations.get("not-steps", ()):
+            continue   # "don't forget to ...", "never mind": no step not to take
+        if not (_is_verb(lexicon, words, verb) or _unknown_verb(lexicon, words[verb].text)
+                or _entry(lexicon, words, verb)[1] == "USE"):
+            continue
+        end = next((b for b in bounds if b > verb and words[b].text not in ("and",)), len(words))
+        clause = words[start:end]
+        joined = start > 0 and words[start - 1].text in ("but", "and", "then")
+        rest = words[:start - 1] + words[end:] if joined else words[:start] + words[end + 1:]
+        named = [w for w in words[verb + 1:end] if w.text not in PUNCTUATION]
+        thing = next((i for i, w in enumerate(named) if _entry(lexicon, named, i)[1] in ("PREP", "ON", "PREP_DIR", "HERE",
+                                                                                     "THERE")), len(named))
+        if thing and _entry(lexicon, named, 0)[1] in ("DET", "NAME", "COLOUR", "NUM"):
+            # "don't leave the tray there, put it back ...": "it" is the thing named in the step not taken
+            at = next((i for i in range(start if not joined else start - 1, len(rest)) if rest[i].text in ("it", "them")), None)
+            if at is not None:
+                rest = rest[:at] + named[:thing] + rest[at + 1:]
+        asked = any(_is_verb(lexicon, rest, i) for i in range(len(rest)))
+        letting_go = _match(words, verb, data.negations.get("letting-go", ())) is not None
+        if not (asked and letting_go):
+            said = _said(words[k:min(end, verb + 5)])
+            raise SentenceError(f"{said!r}: semplan does what it is asked and cannot promise to leave a thing "
+                                f"undone; say only what to do", _said(words), words[k].position)
+        draft.notes.append(f"skipped {_said(clause)!r}: what is asked says what to do instead")
+        draft.words = rest
+        return
+
+
+def _summaries(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """"tidy up, all the mugs go back to the kitchen table", "clean up the dining table, the cups belong on
+    ...": a chore said first and then the steps that are it (a later clause puts things at a place): the
+    steps say what to do. "clear the cups off the table and take them ...": taking them off is the start."""
+    words = draft.words
+    start = 0
+    while start < len(words):
+        while start < len(words) and _entry(lexicon, words, start)[1] == "IGNORED":   # "can you tidy up"
+            start += _entry(lexicon, words, start)[0]
+        chore = _match(words, start, data.summaries.get("places", ()))
+        end = next((k for k in range(start + 1, len(words)) if words[k].text in PUNCTUATION
+                    or lexicon.entries.get(words[k].text, ("",))[0] == "AND"), len(words))
+        if chore is not None and end < len(words) and _places_later(words, end, lexicon):
+            said = words[start + len(chore):end]
+            things = any(_entry(lexicon, said, k)[1] == "NOUN" and said[k].text not in ("table", "tables")
+                         for k in range(len(said)))
+            if things and _match(words, start, data.summaries.get("things", ())) == chore:
+                draft.notes.append(f"read {_said(words[start:start + len(chore)])!r} as 'take'")
+                words = words[:start] + [Word("take", "take", words[start].position)] + words[start + len(chore):]
+            elif not things:
+                draft.notes.append(f"skipped {_said(words[start:end])!r}: what follows says what to do")
+                words = words[:start] + words[end + 1:]
+                continue
+        start = end + 1
+    draft.words = words
+
+
+def _places_later(words: list[Word], end: int, lexicon: Lexicon) -> bool:
+    """Whether the words after ``end`` put things at a place (a verb of placing or a goal, then a place)."""
+    placing = False
+    for k in range(end, len(words)):
+        category = _entry(lexicon, words, k)[1]
+        said_of = k > 0 and _entry(lexicon, words, k - 1)[1] in ("NOUN", "COLOUR")   # "the mugs go back to ..."
+        if category in ("VERB_MOVE", "GOES") or (category == "VERB_GO" and said_of):
+            placing = True
+        elif placing and category in ("PREP", "ON", "PREP_DIR"):
+            return True
+    return False
+
+
+def _errands(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """"go back for the red cup", "come over for the tray": going somewhere for a thing is getting it."""
+    words = draft.words
+    for i in range(len(words) - 2):
+        n, category = _entry(lexicon, words, i)
+        if category != "VERB_GO":
+            continue
+        k = i + n
+        while k < len(words) and words[k].text in ("back", "over", "out", "again", "round", "around"):
+            k += 1
+        if k + 1 < len(words) and words[k].text == "for" and _entry(lexicon, words, k + 1)[1] in ("DET", "NUM", "COLOUR", "NOUN", "PRON") \
+                and words[k + 1].text not in lexicon.person_pronouns and _entry(lexicon, words, k + 1)[0] <= 1:
+            draft.notes.append(f"read {_said(words[i:k + 1])!r} as 'get'")
+            draft.words = words[:i] + [Word("get", "get", words[i].position)] + words[k + 1:]
+            return
+
+
+def _prefaces(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """"let me teach you how we do it here: you take ...", "next step is easy: just put ...": what a
+    speaker says before a colon at a sentence's start, naming nothing the scene has and asking for no
+    action of its own, only introduces the command after it."""
+    words = draft.words
+    start = 0
+    while start < len(words):
+        end = next((i for i in range(start, len(words)) if words[i].text in PUNCTUATION), len(words))
+        if end < len(words) - 1 and end > start and words[end].text == ":" and _preface(words, start, end, lexicon, data):
+            draft.notes.append(f"skipped {_said(words[start:end])!r}, what opens the command")
+            words = words[:start] + words[end + 1:]
+            continue
+        start = next((i + 1 for i in range(end, len(words)) if words[i].text in (".", "!", "?", ";")), len(words))
+    draft.words = words
+
+
+def _preface(words: list[Word], start: int, end: int, lexicon: Lexicon, data: RobustWords) -> bool:
+    first = words[start].text
+    opening = (first,) in data.listener.get("prefaces", ())
+    for k in range(start, end):
+        category = _entry(lexicon, words, k)[1]
+        if category in ("NOUN", "NAME", "COLOUR", "ADJ", "MOD", "PART") or \
+                (category == "PERSON" and words[k].text not in data.function_words) or \
+                (_is_verb(lexicon, words, k) and not (k == start and opening)):
+            return False
+    # "wash up: ...": an action of its own, refused naming it
+    return opening or first in data.function_words or _frame_word(first, data, lexicon) or \
+        not ("VERB" in _lemmas(first) or first in lexicon.base_verbs)
 
 
 def _going(words: list[Word], k: int, data: RobustWords, lexicon: Lexicon) -> bool:
@@ -878,6 +1222,7 @@ def robust_readings(sentence: str, lexicon: Lexicon, readings: Callable[[Reading
     words, _ = expand(words_of(sentence), lexicon.contractions)
     if len(words) > MAX_WORDS:
         return []   # the strict reader's refusal of a sentence this long stands
+    no_pointing(words, sentence)   # "... and that one too": not the thing named before, whatever is skipped
     draft = rewrite(words, lexicon, data)
     changed = [w.text for w in draft.words] != [w.text for w in words]
     for _ in range(MAX_REPAIRS):

@@ -281,8 +281,10 @@ def _command(tree: Tree, tokens: list[Token], m: Meaning) -> Semspec:
         pairs[0] = (K("affectingspatialaction"), Symbol("put"))   # "set the cup on the tray": put it there
         tree = Tree("move_vp", tree.children)
     if sense.object_is_destination and head is not None:   # "fill the tray with two cups": put two cups on it
+        filled = head
         head, mods = _filled(verb, head, mods, tokens, m)
-        pairs.append((K("actee"), _np(head, tokens, m) if head.data == "np" else _nps(head, tokens, m)))
+        things = _np(head, tokens, m) if head.data == "np" else _nps(head, tokens, m)
+        pairs.append((K("actee"), _as_many_as_fit(verb, things, filled, tokens, m)))
         head = None
     m.loading = tree.data == "move_vp"
     if head is not None:
@@ -307,6 +309,10 @@ def _command(tree: Tree, tokens: list[Token], m: Meaning) -> Semspec:
     on_manner = False
     benefactive = None
     for inner in [*early, *(mod.children[0] for mod in mods)]:
+        if inner.data == "place" and tree.data == "dma_vp" and sense.value == "find" and len(inner.children) == 1 \
+                and not isinstance(inner.children[0], Tree) and _tok(inner.children[0], tokens).category in ("THERE", "HERE"):
+            m.notes.append(f"read {_tok(inner.children[0], tokens).text!r} as where to look")   # "see if it is there"
+            continue
         if inner.data == "place" and tree.data == "dma_vp":
             raise SentenceError(f"{verb.text!r} takes no place to put things", m.sentence)
         if inner.data == "place" and _to_someone_in(inner, tokens):   # "... to the person in the kitchen"
@@ -364,6 +370,13 @@ def _command(tree: Tree, tokens: list[Token], m: Meaning) -> Semspec:
             and tree.data == "move_vp":
         pairs.append((K("recipient"), benefactive))
         keys.append(K("recipient"))
+    back = _where_it_was(verb, _actee(pairs), m) if tree.data == "move_vp" and K("placement") not in keys \
+        and K("recipient") not in keys and not on_manner and _actee(pairs) in m.salient \
+        and (not sense.to_speaker or m.destination is not None) else None
+    if back is not None:   # "take the mug to the table and bring it back": where it stood before
+        m.notes.append(f"read {verb.text!r} with no place as on {_phrase(back)}, where it was")
+        pairs.append((K("placement"), Designator("a", Symbol("location"), ((Symbol("on"), back),))))
+        keys.append(K("placement"))
     if tree.data == "move_vp" and K("placement") not in keys and K("recipient") not in keys \
             and sense.alone is None and m.destination is not None and not on_manner \
             and not _part_of(m.destination, _actee(pairs)) \
@@ -405,12 +418,61 @@ def _filled(verb: Token, head: Tree, mods: list[Tree], tokens: list[Token], m: M
     return things, [place, *(mod for mod in mods if mod is not with_mod)]
 
 
+def _where_it_was(verb: Token, thing: Any, m: Meaning) -> Any:
+    """What the thing a verb of moving said with "back" ("bring it back", "put the cups back") stood on
+    at the start (where it is described as standing, else the one support the scene puts every such
+    thing on), or None: no "back", or the scene does not tell."""
+    if not verb.text.endswith(" back") or m.facts is None or not isinstance(thing, Designator):
+        return None
+    said = _prop(thing, "on")
+    if isinstance(said, Designator):
+        return said
+    name, kind, colour = _prop(thing, "name"), _prop(thing, "type"), _prop(thing, "color")
+    things = [t for t in m.facts.things if not t.furniture and
+              (t.name == name.name if isinstance(name, Symbol) else
+               (not isinstance(kind, Symbol) or t.type == kind.name) and
+               (not isinstance(colour, Symbol) or t.color == colour.name))]
+    supports = {t.on for t in things}
+    on = supports.pop() if len(supports) == 1 else None
+    support = next((t for t in m.facts.things if t.name == on), None) if on is not None else None
+    if on is None or support is None:
+        return None
+    return Designator("an", Symbol("object"), ((Symbol("type"), Symbol(support.type)), (Symbol("name"), Symbol(on))))
+
+
+def _as_many_as_fit(verb: Token, things: Any, filled: Tree, tokens: list[Token], m: Meaning) -> Any:
+    """Filling a thing with all of a kind ("fill the tray with cups") is as many as the scene says fit
+    on it (its ``holds``), the rest left where they are; the reading's note says how many. A number
+    said ("with two cups"), several things named, or a scene that says nothing of it: as read."""
+    if m.facts is None or not isinstance(things, Designator) or _prop(things, "quantity") != Symbol("all"):
+        return things
+    kind, colour = _prop(things, "type"), _prop(things, "color")
+    if not isinstance(kind, Symbol) or any(p[0].name not in ("type", "color", "quantity") for p in things.properties):
+        return things
+    if filled.data == "nps" and len(filled.children) == 1:
+        filled = filled.children[0]
+    target = _np(filled, tokens, replace(m, notes=[], mentions=[], salient=[])) if filled.data == "np" else None
+    where = _prop(target, "type") if isinstance(target, Designator) else None
+    holders = [t for t in m.facts.candidates(where.name, None) if not t.furniture] if isinstance(where, Symbol) else []
+    most = {kind_: n for kind_, n in holders[0].holds}.get(kind.name) if len(holders) == 1 else None
+    count = len(m.facts.candidates(kind.name, colour.name if isinstance(colour, Symbol) else None))
+    if most is None or count <= most:
+        return things
+    m.notes.append(f"read {verb.text!r} as putting as many as fit: {most} of the {count} {kind.name}s "
+                   f"(the {where.name} holds {most}; the rest stay where they are)")  # type: ignore[union-attr]
+    props = tuple((Symbol("quantity"), most) if p[0].name == "quantity" else p for p in things.properties)
+    return Designator(things.article, things.kind, props)
+
+
 def _grasp_found(pairs: list[tuple[Keyword, Any]]) -> list[tuple[Keyword, Any]]:
-    """A grasp of a thing described by where it is or by no type ("grab something from the table") is
-    picking it up: the plan finds the one thing meant in the scene first."""
+    """A grasp of a thing described by where it is or by no type ("grab something from the table"), or
+    said in several phrases, is picking it up: the plan finds the one thing meant in the scene first
+    (several things meant: the gripper holds one at a time)."""
     if pairs[0] != (K("dispositivematerialaction"), Symbol("grasp")):
         return pairs
     actee = _actee(pairs)
+    if isinstance(actee, tuple) and actee:   # "grab the green one, the green cup": the one thing they name
+        return [(K("dispositivematerialaction"), Symbol("pick")), *pairs[1:]]
     if isinstance(actee, Designator) and (_prop(actee, "type") is None or
                                           any(p[0].name in ("on", "in", "with", "side", "near", "leftof", "rightof", "infront", "behind")
                                               for p in actee.properties)):
@@ -618,7 +680,9 @@ def _nps(tree: Tree, tokens: list[Token], m: Meaning) -> Any:
         return _np(phrases[0], tokens, m)
     if any(not isinstance(c, Tree) and c[0] == "EXCEPT" for c in tree.children):
         buts = [_np(p, tokens, m, remember=False) for p in phrases[1:]]
-        return _except(_np(phrases[0], tokens, m, remember=False), buts, m)
+        first = next((c for c in phrases[0].children if not isinstance(c, Tree)), None)
+        indefinite = first is not None and _tok(first, tokens).category == "DET" and _tok(first, tokens).meaning == "indefinite"
+        return _except(_np(phrases[0], tokens, m, remember=False), buts, m, any_one=indefinite)
     designators = [_np(p, tokens, m) for p in phrases]
     kinds = [_prop(d, "type") for d in designators]
     shared = False
@@ -644,9 +708,10 @@ def _prop(d: Any, key: str) -> Any:
     return next((p[1] for p in d.properties if p[0].name == key), None)
 
 
-def _except(whole: Any, buts: list[Any], m: Meaning) -> Any:
+def _except(whole: Any, buts: list[Any], m: Meaning, any_one: bool = False) -> Any:
     """"all the cups except the red one (and the blue one)": the scene's things the first phrase names
-    that the others do not, by name (the scene says which they are)."""
+    that the others do not, by name (the scene says which they are); ``any_one``: "a cup but the red one",
+    "another cup": one of them, any (the first in the scene's order)."""
     if m.facts is None or not isinstance(whole, Designator) or not all(isinstance(b, Designator) for b in buts):
         raise SentenceError("'except' needs the scene's things to tell which are meant", m.sentence)
     kind = _prop(whole, "type")
@@ -667,6 +732,8 @@ def _except(whole: Any, buts: list[Any], m: Meaning) -> Any:
     if not kept:
         raise SentenceError("nothing is left once the exception is taken out", m.sentence)
     count = _prop(whole, "quantity")
+    if any_one and count in (None, 1):   # "another cup", "a cup but the blue one": any of them
+        kept = kept[:1]
     if count is None and len(kept) > 1:   # "the cup except the blue one": one cup, but which
         raise SentenceError(f"{len(kept)} {kind_name or 'thing'}s are left once the exception is taken out: "
                             f"name the one meant", m.sentence)

@@ -82,16 +82,23 @@
     (progn (pack-toward o holder end) t)
     (progn (pick-place o (a location (near holder))) nil)))
 
+(defun fetch-turned (o holder)
+  "Pick O up and turn it in the gripper so that its longer side (a cup's handle) lies across HOLDER:
+   packed so, side by side, things take least of a narrow tray's length."
+  (fetch o)
+  (turn-held o holder))
+
 (defun pack-all (things holder first other)
-  "Take THINGS, which stand beside HOLDER, onto it packed against its FIRST end; what finds no room
-   there goes, last, against its OTHER end. True when all are on it; what is left stays beside it."
+  "Take THINGS, which stand beside HOLDER, onto it packed against its FIRST end, each turned across it
+   (fetch-turned); what finds no room there goes, last, against its OTHER end. True when all are on it;
+   what is left stays beside it."
   (let ((left nil) (still nil))
     (dolist (o things)
-      (fetch o)
+      (fetch-turned o holder)
       (unless (end-or-aside o holder first)
         (setf left (append left (list o)))))
     (dolist (o left)
-      (fetch o)
+      (fetch-turned o holder)
       (unless (end-or-aside o holder other)
         (setf still (append still (list o)))))
     (null still)))
@@ -99,8 +106,8 @@
 (defun make-room (obj loc)
   "LOC puts things on a movable thing (the tray) and had no free spot left for OBJ, which the robot
    holds: where the things already there were put leaves no room between them. Put OBJ and them down
-   beside it and pack them all onto it against its near end (pack-all); if one is still left, take
-   them off again and pack them in the other order (their handles fit otherwise). True when all are on it (else desig-not-resolved
+   beside it and pack them all onto it against its near end, each turned across it (pack-all); if
+   one is still left, take them off again and pack them in the other order. True when all are on it (else desig-not-resolved
    for LOC: there is no room); nil when LOC is not on such a thing or nothing stands on it."
   (let ((holder (holder-of loc)))
     (when holder
@@ -118,6 +125,18 @@
               (unless (pack-all (reverse all) holder 'near-end 'far-end)
                 (fail desig-not-resolved loc))))
           t)))))
+
+(defun place-reaching (o l)
+  "Place O at L; when every spot found there is out of reach from where the base stands, choose the
+   spot first (reference) and drive where the arm reaches it, then place O there, at most twice."
+  (with-retry-counters ((moves 2))
+    (with-failure-handling
+        ((manipulation-pose-unreachable (e)
+           (do-retry moves
+             (reference l o)
+             (go-to (a location (near l)))
+             (retry))))
+      (place o l))))
 
 (defun place-or-make-room (o l)
   "Place O at L (the default manner's follow-up). A place on the tray with no free spot left is made
