@@ -1013,7 +1013,10 @@ def _prefaces(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
     start = 0
     while start < len(words):
         end = next((i for i in range(start, len(words)) if words[i].text in PUNCTUATION), len(words))
-        if end < len(words) - 1 and end > start and words[end].text == ":" and _preface(words, start, end, lexicon, data):
+        vocabulary = lexicon._vocabulary()
+        unknown = any(w.text.isalpha() and w.text not in vocabulary for w in words[start:end])
+        if end < len(words) - 1 and end > start and words[end].text == ":" and _preface(words, start, end, lexicon, data) \
+                and not (unknown and _needs_referent(lexicon, words, end + 1)):   # "kettle: bring one": discourse's
             draft.notes.append(f"skipped {_said(words[start:end])!r}, what opens the command")
             words = words[:start] + words[end + 1:]
             continue
