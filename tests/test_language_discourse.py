@@ -388,3 +388,12 @@ def test_a_question_or_a_label_before_the_request_is_context(sentence, command):
 
 def test_a_label_that_names_a_thing_the_lexicon_lacks_is_what_one_refers_to():
     assert "'teapot'" in refusal("teapot: fetch one from the kitchen table")
+
+
+@pytest.mark.parametrize("sentence, command", [
+    ("once my brother arrives the blue cup should go on the dining table", "the blue cup should go on the dining table"),
+    ("three more visitors than planned, so move the tray to the dining table", "move the tray to the dining table"),
+])
+def test_a_subordinate_clause_ends_where_a_goal_begins_and_counts_of_people_are_context(sentence, command):
+    assert plain(sentence) == plain(command)
+    assert "as context" in notes(sentence)

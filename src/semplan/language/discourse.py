@@ -242,7 +242,8 @@ def clauses(s: _Sentence) -> list[Clause]:
         elif i > lo and _opens(s, i) and not _only_subject(s, lo, i):
             out.append(_clause(s, lo, i))
             lo = i
-        elif i > lo + 1 and _asks(s, i) and _lead(s, lo) is not None and _lead(s, lo) not in s.data.joiners:
+        elif i > lo + 1 and (_asks(s, i) or _goal_begins(s, lo, i)) and _lead(s, lo) is not None and \
+                _lead(s, lo) not in s.data.joiners:
             out.append(_clause(s, lo, i))   # "while you're at the table could you ...": the request begins at its frame
             lo = i
     if lo < len(s.words):
@@ -259,6 +260,18 @@ def _asks(s: _Sentence, i: int) -> bool:
             s.text(i - 1) not in s.data.listener and _lead(s, i - 1) is None:
         return True   # "after dinner you bring back the mugs": the robot told what to do, after the time
     return s.text(i) == "please" and (s.category(i + 1) or "").startswith("VERB_")
+
+
+def _goal_begins(s: _Sentence, lo: int, i: int) -> bool:
+    """Whether a goal said of the scene's things begins at word ``i``, after a subordinate clause with
+    a subject and a verb of its own ("by the time I get back the dining table should be set"): a thing
+    of the scene, then a modal or a goal's word."""
+    lead = _lead(s, lo)
+    body = lo + len(lead) if lead else lo
+    if lead is None or lead in s.data.purposes or _subject(s, body, i)[0] is None or i < body + 2:
+        return False
+    kind, k = _one_subject(s, i, len(s.words))
+    return kind == THING and k < len(s.words) and (s.text(k) in MODALS or s.category(k) in GOAL_WORDS)
 
 
 def _only_subject(s: _Sentence, lo: int, i: int) -> bool:
@@ -337,8 +350,8 @@ def _one_subject(s: _Sentence, j: int, hi: int) -> tuple[str | None, int]:
         return PERSON, j + n
     if text in d.possessives or category in ("DET", "NUM"):   # "my father", "the guests", "two friends"
         k = j + max(n, 1)
-        while k < hi and (s.category(k) in ("COLOUR", "ADJ", "MOD", "NUM") or
-                          (not s.known(k) and set(_lemmas(s.text(k))) == {"ADJ"})):
+        while k < hi and (s.category(k) in ("COLOUR", "ADJ", "MOD", "NUM") or s.text(k) in d.thing_markers or
+                          (not s.known(k) and set(_lemmas(s.text(k))) == {"ADJ"})):   # "one more guest"
             k += 1
         if k < hi:
             head = s.text(k)
