@@ -11,7 +11,7 @@ from typer.testing import CliRunner
 
 from semplan.cli import app
 from semplan.goals.request import RequestError, check_request, request_for
-from semplan.language import SentenceError, parse
+from semplan.language import SentenceError, load_lexicon, parse
 from semplan.lisp.printer import to_string
 from semplan.pipeline.choice import choose, learn
 from semplan.pipeline.single import prepare
@@ -67,7 +67,7 @@ def test_each_impossible_request_is_refused_naming_what_is_missing(entry, kitche
         with pytest.raises(RequestError) as info:
             request_for(r, kitchen)
         messages.append(str(info.value))
-    assert entry["refused"] in messages[0]
+    assert entry["refused"] in load_lexicon().numbers_as_said(messages[0], entry["say"])   # as the user sees it
 
 
 RUN = [e for e in INSTRUCTIONS if e.get("run")]

@@ -4,7 +4,7 @@ without their vowels. Each test's sentences are this file's own, not the benchma
 
 import pytest
 
-from semplan.language import SentenceError, parse
+from semplan.language import SentenceError, load_lexicon, parse
 from semplan.language.normalise import abbreviated, skeleton
 from semplan.lisp import to_string
 
@@ -275,3 +275,19 @@ def test_if_not_is_a_condition_not_a_step_not_to_take():
 
 def test_degree_words_carry_nothing_for_the_plan():
     same("slide the tray entirely onto the kitchen table", "slide the tray onto the kitchen table")
+
+
+# -- numbers in refusals as the user said them -------------------------------------------------------
+def test_a_refusal_says_a_number_as_the_user_said_it():
+    lexicon = load_lexicon()
+    assert lexicon.numbers_as_said("the scene has 4 mugs, not 7", "carry seven mugs") == "the scene has 4 mugs, not seven"
+    assert lexicon.numbers_as_said("the scene has 4 mugs, not 7", "carry 7 mugs") == "the scene has 4 mugs, not 7"
+    assert lexicon.numbers_as_said("cup-2 is not 2", "lift two mugs") == "cup-2 is not two"
+
+
+def test_a_refused_request_names_the_number_word_through_the_pipeline():
+    from semplan.pipeline import choose
+
+    choice = choose("lay the table for nine guests", seeds=1)
+    assert choice.chosen is None
+    assert any("nine" in (c.refusal or "") for c in choice.candidates)

@@ -469,6 +469,20 @@ class Lexicon:
             raise SentenceError("empty instruction: say what to do, e.g. \"set the table\"", sentence, 0)
         return Reading(tokens, tuple(dict.fromkeys(notes)), tuple(corrected), tuple(choices))
 
+    def numbers_as_said(self, text: str, sentence: str) -> str:
+        """``text`` (a refusal of ``sentence``) with each number the sentence spelled out as a word said
+        as that word ("not for 6" where the user said "six": "not for six"); numbers said as digits, and
+        numbers the sentence does not hold, stay as they are."""
+        said = [w.text for w in expand(words_of(sentence), self.contractions)[0]]
+        words: dict[int, str] = {}
+        for w in said:
+            entry = self.entries.get(w)
+            if entry is not None and entry[0] == "NUM" and isinstance(entry[1], int) and str(entry[1]) not in said:
+                words.setdefault(entry[1], w)
+        for n, w in words.items():
+            text = re.sub(rf"(?<![\w.-]){n}(?![\w.-])", w, text)
+        return text
+
     def _saying(self, words: list[Word], i: int, tokens: list[Token]) -> int:
         """How many words from ``i`` are a saying said by the saying verb just before ("say hello",
         "tell Bob good night"); 0 where none is (a greeting elsewhere is politeness, and dropped)."""

@@ -16,7 +16,7 @@ import yaml
 
 from semplan.goals.request import Request, RequestError, request_for
 from semplan.inputs import InputError, load_yaml, read_input
-from semplan.language.lexicon import Lexicon
+from semplan.language.lexicon import Lexicon, load_lexicon
 from semplan.language.parser import parse
 from semplan.lisp.printer import to_string
 from semplan.outputs import write_text
@@ -165,6 +165,10 @@ def choose(sentence: str, *, scene: str | Any = "kitchen", seeds: int = 5, rules
             return choose(sentence, seeds=seeds, rules=rules, lexicon=lexicon, world=own, first_seed=first_seed)
     readings = parse(sentence, lexicon=lexicon, scene=world.scene)
     candidates = candidates_for(readings, world, rules_or_shipped(rules))
+    for c in candidates:   # a refusal says a number as the user said it ("six", not "6")
+        if c.refusal is not None:
+            c.refusal = (lexicon or load_lexicon()).numbers_as_said(c.refusal, sentence)
+            c.rejected = f"refused: {c.refusal}"
     if len(candidates) > 1:
         project_candidates(candidates, world, seeds, first_seed)
     ranked = rank(candidates)
