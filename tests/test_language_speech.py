@@ -291,3 +291,8 @@ def test_a_refused_request_names_the_number_word_through_the_pipeline():
     choice = choose("lay the table for nine guests", seeds=1)
     assert choice.chosen is None
     assert any("nine" in (c.refusal or "") for c in choice.candidates)
+
+
+def test_a_thing_not_to_touch_beside_a_request_is_left_as_it_is():
+    same("do not touch the green mug, carry the blue mug to the tray", "carry the blue mug to the tray")
+    assert "leave the green mug alone" in note("do not touch the green mug, carry the blue mug to the tray")

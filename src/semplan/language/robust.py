@@ -921,6 +921,12 @@ def _negations(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
                 rest = rest[:at] + named[:thing] + rest[at + 1:]
         asked = any(_is_verb(lexicon, rest, i) for i in range(len(rest)))
         letting_go = _match(words, verb, data.negations.get("letting-go", ())) is not None
+        keeping = _match(words, verb, data.negations.get("keeping", ()))
+        if asked and keeping and thing and not letting_go:   # "don't touch the tray": leave it as it is
+            said = [Word("leave", "leave", words[verb].position), *named[:thing], Word("alone", "alone", words[end - 1].position)]
+            draft.notes.append(f"read {_said(words[k:end])!r} as {_said(said)!r}")
+            draft.words = [*words[:start], *said, *words[end:]]
+            return
         if not (asked and letting_go):
             said = _said(words[k:min(end, verb + 5)])
             raise SentenceError(f"{said!r}: semplan does what it is asked and cannot promise to leave a thing "

@@ -168,3 +168,4 @@ negations:                 # a step not to take: "don't put it down, just hold i
   letting-go: [put down, put it down, put them down, set down, set it down, let go, let go of, drop, leave, release,
                put, place, set, let it go, lay down, put the, leave it, leave them]   # said beside what to do instead
   not-steps: [forget, mind, worry, hesitate, bother, panic, fret, rush, hurry, stress, matter]   # "don't forget to ...": asks it
+  keeping: [move, touch, take, carry, pick up, lift, grab, disturb, shift, bring, fetch, handle, bother]   # "don't touch the tray": leave it as it is
