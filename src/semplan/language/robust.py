@@ -908,7 +908,6 @@ def _negations(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
                 or _entry(lexicon, words, verb)[1] == "USE"):
             continue
         end = next((b for b in bounds if b > verb and words[b].text not in ("and",)), len(words))
-        clause = words[start:end]
         joined = start > 0 and words[start - 1].text in ("but", "and", "then")
         rest = words[:start - 1] + words[end:] if joined else words[:start] + words[end + 1:]
         named = [w for w in words[verb + 1:end] if w.text not in PUNCTUATION]
@@ -928,10 +927,10 @@ def _negations(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
             draft.words = [*words[:start], *said, *words[end:]]
             return
         if not (asked and letting_go):
-            said = _said(words[k:min(end, verb + 5)])
+            said = _said([*words[k:verb + 1], *named[:min(thing, 5)]])
             raise SentenceError(f"{said!r}: semplan does what it is asked and cannot promise to leave a thing "
                                 f"undone; say only what to do", _said(words), words[k].position)
-        draft.notes.append(f"skipped {_said(clause)!r}: what is asked says what to do instead")
+        draft.notes.append(f"skipped {_said(words[k:end])!r}: what is asked says what to do instead")
         draft.words = rest
         return
 
@@ -1211,7 +1210,10 @@ def robust_readings(sentence: str, lexicon: Lexicon, readings: Callable[[Reading
     if len(words) > MAX_WORDS:
         return []   # the strict reader's refusal of a sentence this long stands
     no_pointing(words, sentence)   # "... and that one too": not the thing named before, whatever is skipped
-    draft = rewrite(words, lexicon, data)
+    try:
+        draft = rewrite(words, lexicon, data)
+    except SentenceError as e:   # a step not to take: pointed into the sentence as typed
+        raise SentenceError(e.message, sentence, e.position) from None
     changed = [w.text for w in draft.words] != [w.text for w in words]
     for _ in range(MAX_REPAIRS):
         text, where = _text(draft.words)

@@ -182,6 +182,7 @@ needs:                     # a place that needs things: "the dining table needs 
   [needs, need, should have, must have, needs to have, has to have, wants, is missing, is waiting for]
 wishes: [i want, i need, i would like, we want, we need, we would like, i wish, i would love, i prefer,
          we are missing, i am missing, we are still missing, i am still missing, we still need, i still need,
+         i would rather have, we would rather have, i would much rather have,
          i would prefer, i am going to need, i will need, we will need, i would really like, i really want,
          i really need, can i have, could i have, may i have, can i get, could i get, can we have, could we have,
          i want to see, i would like to see, i need to see, i would love to see, we want to see, we would like to see,

@@ -18,7 +18,8 @@ fillers:                   # hedges, discourse markers and politeness the lexico
    it does not matter which one, no matter which, any one will do, any will do, whichever one, whichever you like,
    whichever you want, your choice, your pick, see if you can, see whether you can, check if you can, try and,
    be a star and, be a gem and, be an angel and, be a champ and, be a pal and, i reckon, i believe, i suppose,
-   i feel like, i figure, i would say,
+   i feel like, i figure, i would say, i was thinking, i am thinking, i was thinking that, i think that, we were thinking,
+   we are thinking, i was wondering whether, my thinking is, my idea is, i thought maybe, i thought,
    # hedges, intensifiers and swearing: nothing for the plan
    instead, honestly, seriously, literally, obviously, of course, anyway, anyways, already, at least, at the very least,
    lol, lmao, haha, hahaha, fr, for real, bro, bruh, dude, damn, darn, dang, bloody, freaking, frickin, flipping,
