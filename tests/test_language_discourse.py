@@ -10,10 +10,11 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from typer.testing import CliRunner
 
+import semplan.language.discourse as discourse
 from semplan.cli import app
 from semplan.language import SentenceError, load_lexicon, parse
 from semplan.language.discourse import MAX_CLAUSES, _Sentence, clauses, discourse_words
-from semplan.language.parser import _scene_words, _stamp
+from semplan.language.parser import _scene_words, _stamp, _Utterance
 from semplan.lisp import to_string
 from semplan.lisp.types import Keyword as K
 from semplan.semspec.semspec import Semspec
@@ -246,3 +247,128 @@ def test_run_and_explain_print_the_note():
     explained = runner.invoke(app, ["run", SAID, "--seed", "0", "--seeds", "1", "--explain"])
     assert explained.exit_code == 0, explained.output
     assert "took 'My grandma is staying with us'" in explained.output
+
+
+# -- speed: what is known is not read again, and the outcome is the same -------------------------------------
+
+def outcome(sentence):
+    """The readings as text, or the refusal's message and where it points."""
+    try:
+        return [to_string(r) for r in parse(sentence, scene="kitchen")]
+    except SentenceError as e:
+        return (e.message, e.position)
+
+
+UNREAD = ["my uncle is visiting, so polish the zither on the tray", "we are late, bring the ocarina to me",
+          "since the kitchen table is crowded, put the red cup on the credenza",
+          "the guests arrive at six, so kindly put the green mug on the tray",
+          "my flatmate is asleep, quietly carry the red cup to the dining table",
+          "because it is late, fetch the spoons and carry them to the dining table",
+          "I am tired, so gently grab the blue cup", "my niece is here, bring the red cup over to the sofa"]
+
+
+@pytest.mark.parametrize("sentence", UNREAD)
+def test_a_request_that_keeps_an_unknown_word_is_refused_as_reading_it_would(sentence, monkeypatch):
+    fast = outcome(sentence)
+    monkeypatch.setattr(discourse, "_still_unknown", lambda words, error: False)
+    assert outcome(sentence) == fast
+
+
+def test_only_a_word_no_reader_may_rewrite_is_known_unread():
+    assert discourse._unread("zither")
+    assert not discourse._unread("kindly")      # a form a reader may skip or take the lemma of
+    assert not discourse._unread("actually")    # the robust reader's own
+
+
+def test_an_utterance_reads_each_text_once_and_its_readers_get_their_own_tokens():
+    lexicon = _Utterance.of(load_lexicon())
+    first = lexicon.read("put the red cup on the tray")
+    first.tokens.pop()
+    assert len(lexicon.read("put the red cup on the tray").tokens) == len(first.tokens) + 1
+    for _ in range(2):
+        with pytest.raises(SentenceError, match="zither"):
+            lexicon.read("put the zither on the tray")
+    assert len(lexicon._reads) == 2
+
+
+# -- a request's referring word and the context's things ------------------------------------------------------
+
+@pytest.mark.parametrize("sentence, named", [
+    ("We have run out of coasters, so bring one over", "'coasters'"),
+    ("there are no more teaspoons, fetch some from the kitchen table", "'teaspoons'"),
+    ("my daughter dropped her spatula, could you pick it up", "'spatula'"),
+    ("I have no clean ladles, bring me one", "'ladles'"),
+])
+def test_a_referring_word_for_a_thing_the_lexicon_lacks_is_refused_naming_it(sentence, named):
+    assert named in refusal(sentence)
+
+
+def test_one_of_the_kind_the_context_named():
+    said = "my guests are thirsty and we have few cups left, please bring one to the dining table"
+    assert plain(said) == plain("bring a cup to the dining table")
+    assert "read 'one' as 'a cup'" in notes(said)
+    # a count or a pronoun of the readers' stays theirs
+    assert plain("I am thirsty, bring me one of the mugs") == plain("bring me one of the mugs")
+
+
+# -- a clause that says how the request's thing looks says which thing ------------------------------------------
+
+@pytest.mark.parametrize("sentence, command", [
+    ("carry the mug to the dining table, it is yellow", "carry the yellow mug to the dining table"),
+    ("pick up the cup. It's the green one.", "pick up the green cup"),
+    ("move the cups onto the tray, they are the blue ones", "move the blue cups onto the tray"),
+    ("fetch the cup from the kitchen table; this one is red", "fetch the red cup from the kitchen table"),
+])
+def test_a_description_after_the_request_narrows_its_thing(sentence, command):
+    assert plain(sentence) == plain(command)
+    assert "as saying which" in notes(sentence)
+
+
+def test_a_description_that_contradicts_the_request_is_refused():
+    assert "say which one" in refusal("carry the green mug to the dining table, it is blue")
+
+
+def test_a_description_with_no_one_thing_to_narrow_stays_context():
+    said = "put the cup and the mug on the tray, it is red"
+    assert "as saying which" not in notes(said)
+
+
+# -- a thing said alone before a request ------------------------------------------------------------------------
+
+def test_a_thing_said_alone_before_a_request_that_leaves_it_is_noted_as_dropped():
+    said = "The green mug. Go to the kitchen table."
+    assert plain(said) == plain("go to the kitchen table")
+    assert "dropped 'The green mug'" in notes(said)
+
+
+@pytest.mark.parametrize("sentence", ["the yellow cup. carry it to the dining table",
+                                      "the dining table, go there", "the blue mug! pick up the blue mug"])
+def test_a_thing_the_request_refers_to_or_repeats_is_not_dropped(sentence):
+    assert "dropped" not in notes(sentence)
+
+
+# -- "you" telling the robot how a thing is done; a request's frame after a subordinate clause ---------------------
+
+@pytest.mark.parametrize("sentence, command", [
+    ("you grab the green mug, and then you carry it to the dining table",
+     "grab the green mug, and then carry it to the dining table"),
+    ("first you pick up the yellow cup, next you put it on the tray", "first pick up the yellow cup, next put it on the tray"),
+    ("after breakfast you take the blue mug to the kitchen table", "take the blue mug to the kitchen table"),
+])
+def test_you_before_a_verb_of_the_robots_asks(sentence, command):
+    assert plain(sentence) == plain(command)
+    assert "'you" in notes(sentence)   # the discourse layer's note, or the robust reader's where it reads it
+
+
+@pytest.mark.parametrize("sentence, command", [
+    ("as you are near the tray would you pick up the green cup", "pick up the green cup"),
+    ("since you are by the dining table can you take the red mug to the kitchen table",
+     "take the red mug to the kitchen table"),
+])
+def test_a_requests_frame_ends_the_subordinate_clause_before_it(sentence, command):
+    assert plain(sentence) == plain(command)
+    assert "as context" in notes(sentence)
+
+
+def test_you_in_a_statement_is_no_request():
+    assert "what you" not in notes("I know you are busy, so put the red cup on the tray")

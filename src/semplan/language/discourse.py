@@ -11,15 +11,17 @@ by sentences; a clause they do not mark as context is a request, read or refused
 from __future__ import annotations
 
 import copy
+import dataclasses
 import functools
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 from importlib import resources
 
 from semplan.inputs import load_yaml
 from semplan.language.lexicon import Lexicon, SentenceError
 from semplan.language.morphology import plurals
 from semplan.language.normalise import PUNCTUATION, Word, expand, words_of
+from semplan.language.robust import INFLECTED, robust_words
 from semplan.semspec.semspec import Semspec
 
 Phrase = tuple[str, ...]
@@ -60,6 +62,10 @@ class DiscourseWords:
     wish_after: frozenset[str]
     rhetorical: tuple[Phrase, ...]
     beneficiaries: tuple[Phrase, ...]
+    thing_markers: frozenset[str]
+    frames: frozenset[str]
+    sequence: frozenset[str]
+    referring: frozenset[str]
 
 
 def _phrases(items: Sequence[object]) -> tuple[Phrase, ...]:
@@ -92,7 +98,8 @@ def discourse_words() -> DiscourseWords:
         joiners=_phrases(get("joiners")), interjections=_words(get("interjections")),
         copulas=_words(get("copulas")), auxiliaries=_words(get("auxiliaries")), wishes=_words(get("wishes")),
         wish_after=_words(get("wish-after")), rhetorical=_phrases(get("rhetorical")),
-        beneficiaries=_phrases(get("beneficiaries")))
+        beneficiaries=_phrases(get("beneficiaries")), thing_markers=_words(get("thing-markers")),
+        referring=_words(get("referring")), frames=_words(get("frames")), sequence=_words(get("sequence")))
 
 
 @dataclass(frozen=True)
@@ -114,6 +121,7 @@ class Referent:
     plural: bool
     furniture: bool
     place: bool   # named as where something is or happens ("at the dining table")
+    kind: str = ""   # its type ("cup")
 
     @property
     def text(self) -> str:
@@ -128,8 +136,11 @@ class _Sentence:
         self.lexicon = lexicon
         self.data = data
         self.vocabulary = lexicon._vocabulary()
-        self.words = self._copulas(expand(words_of(sentence), lexicon.contractions)[0])
-        self.ends = {w.position: w.position + len(w.typed) for w in words_of(sentence)}
+        typed = words_of(sentence)
+        self.words = self._copulas(expand(typed, lexicon.contractions)[0])
+        self.ends = {w.position: w.position + len(w.typed) for w in typed}
+        self._first: dict[int, dict[str, tuple[Phrase, ...]]] = {}   # a phrase table by first word
+        self._entries: dict[tuple[int, int | None], tuple[int, str | None, object]] = {}
 
     def _copulas(self, words: list[Word]) -> list[Word]:
         """"the dining table's looking bare", "dinner's at eight": a known word or a person's with "'s"
@@ -149,11 +160,16 @@ class _Sentence:
         """The same sentence's reading over other words (a request's, rewritten)."""
         view = copy.copy(self)
         view.words = words
+        view._entries = {}
         return view
 
     def entry(self, i: int, hi: int | None = None) -> tuple[int, str | None, object]:
         """The longest lexicon phrase at word ``i`` (before ``hi``): its length, category and meaning."""
-        return _entry(self.lexicon, self.words, i, hi)
+        key = (i, hi)
+        found = self._entries.get(key)
+        if found is None:
+            found = self._entries[key] = _entry(self.lexicon, self.words, i, hi)
+        return found
 
     def category(self, i: int) -> str | None:
         return self.entry(i)[1] if i < len(self.words) else None
@@ -162,7 +178,17 @@ class _Sentence:
         return self.words[i].text if i < len(self.words) else ""
 
     def at(self, i: int, phrases: tuple[Phrase, ...]) -> Phrase | None:
-        return next((p for p in phrases if tuple(w.text for w in self.words[i:i + len(p)]) == p), None)
+        """The longest of ``phrases`` said at word ``i`` (the table looked up by the word, not read whole)."""
+        if i >= len(self.words):
+            return None
+        table = self._first.get(id(phrases))
+        if table is None:
+            grouped: dict[str, list[Phrase]] = {}
+            for p in (p for p in phrases if p):   # longest first, as the table is
+                grouped.setdefault(p[0], []).append(p)
+            table = self._first[id(phrases)] = {k: tuple(v) for k, v in grouped.items()}
+        return next((p for p in table.get(self.words[i].text, ())
+                     if tuple(w.text for w in self.words[i:i + len(p)]) == p), None)
 
     def known(self, i: int) -> bool:
         text = self.words[i].text
@@ -215,9 +241,23 @@ def clauses(s: _Sentence) -> list[Clause]:
         elif i > lo and _opens(s, i) and not _only_subject(s, lo, i):
             out.append(_clause(s, lo, i))
             lo = i
+        elif i > lo + 1 and _asks(s, i) and _lead(s, lo) is not None and _lead(s, lo) not in s.data.joiners:
+            out.append(_clause(s, lo, i))   # "while you're at the table could you ...": the request begins at its frame
+            lo = i
     if lo < len(s.words):
         out.append(_clause(s, lo, len(s.words)))
     return out
+
+
+def _asks(s: _Sentence, i: int) -> bool:
+    """Whether a request's frame begins at word ``i`` ("could you", "can you", "would you", "please"
+    before a verb of the robot's)."""
+    if s.text(i) in s.data.frames and s.text(i + 1) in s.data.listener:
+        return True
+    if s.text(i) in s.data.listener and (s.category(i + 1) or "").startswith("VERB_") and \
+            s.text(i - 1) not in s.data.listener and _lead(s, i - 1) is None:
+        return True   # "after dinner you bring back the mugs": the robot told what to do, after the time
+    return s.text(i) == "please" and (s.category(i + 1) or "").startswith("VERB_")
 
 
 def _only_subject(s: _Sentence, lo: int, i: int) -> bool:
@@ -356,6 +396,17 @@ def _is_context(s: _Sentence, lead: Phrase | None, body: int, hi: int) -> bool:
             return True
         return said in d.auxiliaries and not _acts(s, k, hi) or (s.category(k) is None and "VERB" in _lemmas(said))
     return False
+
+
+def _addressee(s: _Sentence, c: Clause) -> int | None:
+    """Where a request clause says "you" before a verb of the robot's, as people tell how a thing is done
+    ("you take a cup, you put it on the tray", "then you carry it over"): that word, which asks."""
+    j = c.body
+    while j < c.hi and (s.text(j) in s.data.interjections or s.text(j) in s.data.sequence):
+        j += 1
+    if j + 1 < c.hi and s.text(j) in s.data.listener and (s.category(j + 1) or "").startswith("VERB_"):
+        return j
+    return None
 
 
 def _state(s: _Sentence, lo: int, hi: int) -> bool:
@@ -510,11 +561,15 @@ def _referents(s: _Sentence, lo: int, hi: int) -> tuple[list[Referent], list[int
             if i < hi and category is None and not s.known(i) and not s.person_word(s.text(i)) and \
                     s.text(i) not in s.data.time_nouns and "NOUN" in _lemmas(s.text(i)):
                 unknown.append(i)
+        elif i > lo and s.text(i - 1) in s.data.thing_markers and category is None and not s.known(i) and \
+                not s.person_word(s.text(i)) and s.text(i) not in s.data.time_nouns and "NOUN" in _lemmas(s.text(i)):
+            unknown.append(i)   # "we are out of napkins", "there are no more spoons"
         if category == "NAME" and isinstance(meaning, tuple):
             kind = str(meaning[0])
-            out.append(Referent(tuple(s.words[start:i + n]), False, kind in furniture, place))
+            out.append(Referent(tuple(s.words[start:i + n]), False, kind in furniture, place, kind))
         elif category == "NOUN" and isinstance(meaning, tuple) and meaning[0] is not None:
-            out.append(Referent(tuple(s.words[start:i + n]), bool(meaning[1]), str(meaning[0]) in furniture, place))
+            out.append(Referent(tuple(s.words[start:i + n]), bool(meaning[1]), str(meaning[0]) in furniture, place,
+                                str(meaning[0])))
         i += max(n, 1)
     return out, unknown
 
@@ -541,6 +596,9 @@ def discourse_readings(sentence: str, lexicon: Lexicon, read: Callable[[str], li
     found = clauses(s)
     if len(found) > MAX_CLAUSES:
         return []
+    described = {k: d for k, c in enumerate(found) if (d := _description(s, c, found)) is not None}
+    found = [dataclasses.replace(c, context=True) if k in described else c for k, c in enumerate(found)]
+    described = {id(found[k]): d for k, d in described.items()}
     requests = [c for c in found if not c.context]
     context = [c for c in found if c.context]
     if not requests:
@@ -549,11 +607,16 @@ def discourse_readings(sentence: str, lexicon: Lexicon, read: Callable[[str], li
     notes: list[str] = []
     _named_before_it(s, found, error)
     if context:
-        said = [s.said(c.body if s.at(c.lo, s.data.joiners) else c.lo, c.hi) for c in context]
-        notes.append("took " + " and ".join(_quoted(x) for x in said) + " as context")
+        said = [s.said(c.body if s.at(c.lo, s.data.joiners) else c.lo, c.hi) for c in context if id(c) not in described]
+        if said:
+            notes.append("took " + " and ".join(_quoted(x) for x in said) + " as context")
         for c in context:
             drop.update(range(c.lo, c.hi))
     for c in requests:
+        you = _addressee(s, c)
+        if you is not None:   # "first you put the cups on the tray, then you take ...": "you" asks
+            notes.append(f"read {_quoted(s.said(you, you + 2))} as asking to {_quoted(s.text(you + 1))}")
+            drop.add(you)
         for a, b in _time_spans(s, c.body, c.hi):
             notes.append(f"took {_quoted(s.said(a, b))} as context (a time)")
             drop.update(range(a, b))
@@ -574,9 +637,15 @@ def discourse_readings(sentence: str, lexicon: Lexicon, read: Callable[[str], li
         referents += r
         unknown += u
     request = _Request(kept, notes)
+    for c in context:
+        if id(c) in described:
+            _narrow(s, request, c, described[id(c)])
+    _referred(s, request, referents, unknown)
     _party(s, request, context)
     _there(s, request, referents, unknown)
     _place_pronoun(s, request, referents, unknown)
+    if _still_unknown(request.words, error):
+        raise error   # what reading the request would end in: the readers' refusal of that word stands
     for _ in range(MAX_TRIES):
         text, where = _text(request.words)
         try:
@@ -589,6 +658,74 @@ def discourse_readings(sentence: str, lexicon: Lexicon, read: Callable[[str], li
             raise _in_sentence(s, e, where, error, drop) from None
         return [_noted(r, request.notes) for r in readings]
     return []
+
+
+def _still_unknown(words: list[Word], error: SentenceError) -> bool:
+    """Whether the readers' refusal names an unknown word the request keeps as it was said: reading the
+    request would stop at that same word (the refusal shown is theirs, as the word was not context),
+    so it is not read again."""
+    if not error.message.startswith("unknown word") or error.position is None:
+        return False
+    word = next((w for w in words if w.position == error.position), None)
+    return word is not None and _unread(word.text)
+
+
+@functools.lru_cache(maxsize=1024)
+def _unread(word: str) -> bool:
+    """Whether no reader reads ``word`` whatever is said around it: a bare word (no ending whose lemma a
+    reader may know: "s", "ed", "ing", "ly") that none of the robust reader's word tables holds."""
+    return word.isalpha() and not word.endswith(INFLECTED) and word not in _robust_vocabulary()
+
+
+@functools.lru_cache(maxsize=1)
+def _robust_vocabulary() -> frozenset[str]:
+    """Every word the robust reader's tables name (what it may skip or rewrite)."""
+    out: set[str] = set()
+
+    def add(item: object) -> None:
+        if isinstance(item, str):
+            out.update(item.split())
+        elif isinstance(item, dict):
+            for k, v in item.items():
+                add(k)
+                add(v)
+        elif isinstance(item, tuple | frozenset | list | set):
+            for x in item:
+                add(x)
+    data = robust_words()
+    for f in fields(data):
+        add(getattr(data, f.name))
+    return frozenset(out)
+
+
+FRAGMENT = ("DET", "COLOUR", "ADJ", "MOD", "NUM", "NOUN", "NAME", "OF")   # what a thing said alone is made of
+REFERS = ("PRON", "THERE", "HERE")   # a request's word that may name the thing said before it
+
+
+def fragment_noted(sentence: str, lexicon: Lexicon, readings: list[Semspec]) -> list[Semspec]:
+    """"the tray. go to the dining table.": a thing said alone before a request that does not refer to it
+    (no "it", "there") is not part of what the readers read; their readings say it was dropped."""
+    if not readings or not any(mark in sentence for mark in PUNCTUATION):
+        return readings
+    try:
+        tokens = lexicon.read(sentence).tokens
+    except SentenceError:
+        return readings
+    verb = next((k for k, t in enumerate(tokens) if t.category.startswith("VERB_")), None)
+    end = max((k for k, t in enumerate(tokens[:verb]) if t.category == "AND"), default=None) if verb else None
+    if not end or tokens[end].text not in PUNCTUATION or \
+            any(t.category not in (*FRAGMENT, "AND") for t in tokens[:end]):
+        return readings
+    things = {t.text for t in tokens[:end] if t.category == "NAME" or
+              (t.category == "NOUN" and isinstance(t.meaning, tuple) and t.meaning[0] is not None)}
+    rest = tokens[end + 1:]
+    if not things or any(t.category in REFERS for t in rest) or things & {t.text for t in rest}:
+        return readings   # "first thing, ...", "... it ...", "the yellow cup, put the yellow cup ...": not dropped
+    said = sentence[tokens[0].position:tokens[end].position].strip()
+    if any(said in str(r.get("note") or "") for r in readings):
+        return readings
+    note = f"dropped {_quoted(said)}, a thing said alone before the request (say what to do with it)"
+    return [_noted(r, [note]) for r in readings]
 
 
 def _quoted(text: str) -> str:
@@ -645,6 +782,108 @@ def _kept(s: _Sentence, found: list[Clause], drop: set[int]) -> list[Word]:
     while out and out[-1].text in PUNCTUATION and out[-1].text == ",":
         out.pop()
     return out
+
+
+DESCRIBED = ("it", "they", "this", "that", "these", "those")   # what a clause describing the request's thing begins with
+
+
+def _description(s: _Sentence, c: Clause, found: list[Clause]) -> list[Word] | None:
+    """"..., it is red", "..., it's the blue one", "..., they are the green ones": a clause after a
+    request that only says how its thing looks (a pronoun, a copula, colours or adjectives of the
+    lexicon's, "one" at most): those words, which say which thing the request means."""
+    if not any(r.hi <= c.lo and not (r.context or _describes(s, r)) for r in found):
+        return None   # after a request
+    return _describes(s, c)
+
+
+def _describes(s: _Sentence, c: Clause) -> list[Word] | None:
+    """The colours and adjectives of a clause that only says how a thing looks ("it is red")."""
+    j = c.body
+    if s.text(j) not in DESCRIBED:
+        return None
+    k = j + 1 + (s.text(j + 1) in ("one", "ones"))   # "this one is red"
+    if s.text(k) not in s.data.copulas:
+        return None
+    k += 1
+    if s.category(k) == "DET" and s.entry(k)[0] == 1:
+        k += 1
+    start = k
+    while k < c.hi and s.category(k) in ("COLOUR", "ADJ") and s.entry(k)[0] == 1:
+        k += 1
+    if k < c.hi and s.text(k) in ("one", "ones"):
+        k += 1
+    return list(s.words[start:k]) if k == c.hi and k > start and s.category(start) in ("COLOUR", "ADJ") else None
+
+
+def _narrow(s: _Sentence, request: _Request, c: Clause, description: list[Word]) -> None:
+    """The request's one thing that is moved (a noun phrase that is not furniture) said with the
+    description's words ("put the cup on the tray, it is red": "put the red cup on the tray"); where
+    the request names no such thing, or several, or one said with a word of the same kind, the clause
+    stays context, as said."""
+    words = request.words
+    view = s.over(words)
+    kinds = [w for w in description if s.lexicon.entries.get(w.text, ("",))[0] in ("COLOUR", "ADJ")]
+    heads = []
+    for k in range(len(words)):   # the things the request's verbs act on (not where they go, come from, or with what)
+        n, category, meaning = view.entry(k)
+        if category == "NOUN" and isinstance(meaning, tuple) and str(meaning[0]) not in s.lexicon.furniture:
+            lead = k
+            while lead > 0 and view.category(lead - 1) in ("COLOUR", "ADJ", "MOD", "NUM", "DET", "OF"):
+                lead -= 1
+            if lead == 0 or view.category(lead - 1) not in (*PLACE_WORDS, "FROM", "INSTR", "WITH"):
+                heads.append(k)
+    said = s.said(c.body, c.hi)
+    if len(heads) != 1:
+        request.notes.append(f"took {_quoted(said)} as context")
+        return
+    head = heads[0]
+    start = head
+    while start > 0 and view.category(start - 1) in ("COLOUR", "ADJ", "MOD", "NUM"):
+        start -= 1
+    own = {view.category(k): view.text(k) for k in range(start, head)}
+    for w in kinds:
+        category = s.lexicon.entries.get(w.text, ("",))[0]
+        if category in own and own[category] != w.text:   # "put the red cup ..., it is blue"
+            raise SentenceError(f"{said!r} says the {own[category]} {words[head].text} is {w.text}: say which one",
+                                s.sentence, w.position)
+    kinds = [w for w in kinds if w.text not in own.values()]
+    at = words[head].position
+    request.words = words[:head] + [Word(w.text, w.text, at) for w in kinds] + words[head:]
+    phrase = " ".join(w.text for w in request.words[start:head + len(kinds) + 1])
+    request.notes.append(f"read {_quoted(said)} as saying which: {_quoted(phrase)}")
+
+
+def _referred(s: _Sentence, request: _Request, referents: list[Referent], unknown: list[int]) -> None:
+    """"we are out of napkins, so bring one over": a request that names its thing only by referring to one
+    said before ("one", "it", "some") and names no thing of its own before that word refers to the
+    context's; where the context named a thing the lexicon lacks, that is what the refusal names. "One"
+    of the one kind of thing the context named is one of that kind ("we are low on cups, bring one")."""
+    words = request.words
+    view = s.over(words)
+    at = next((i for i in range(len(words)) if _referring(view, i)), None)
+    if at is None or any(view.category(k) in ("NOUN", "NAME") for k in range(at)):
+        return
+    if unknown:
+        w = s.words[unknown[0]]
+        raise SentenceError(s.lexicon.unknown_words([w], 0), s.sentence, w.position)
+    if words[at].text != "one":
+        return
+    kinds = list(dict.fromkeys(r.kind for r in referents if not r.furniture and r.kind))
+    if len(kinds) == 1 and s.lexicon.entries.get(kinds[0], ("",))[0] == "NOUN":
+        pos = words[at].position
+        request.words = words[:at] + [Word("a", "a", pos), Word(kinds[0], kinds[0], pos)] + words[at + 1:]
+        request.notes.append(f"read 'one' as {_quoted('a ' + kinds[0])}, of the kind named in the context")
+
+
+def _referring(s: _Sentence, i: int) -> bool:
+    """Whether word ``i`` names a thing only as one said before: a referring word on its own ("bring one
+    over"), not a count or a determiner of a noun ("one cup", "one of the cups", "the red one")."""
+    if s.text(i) not in s.data.referring or (i > 0 and f"{s.text(i - 1)} {s.text(i)}" in PRONOUNS):
+        return False   # "that one": a pronoun the readers resolve
+    before = s.category(i - 1) if i > 0 else None
+    after = s.category(i + 1)
+    return before not in ("DET", "COLOUR", "ADJ", "MOD", "NUM") and \
+        after not in ("NOUN", "NAME", "COLOUR", "ADJ", "MOD", "OF", "NUM") and s.text(i + 1) != "of"
 
 
 def _there(s: _Sentence, request: _Request, referents: list[Referent], unknown: list[int]) -> None:
@@ -821,4 +1060,5 @@ def _noted(semspec: Semspec, notes: list[str]) -> Semspec:
     return semspec.set("note", "; ".join([*notes, *([str(before)] if before else [])]))
 
 
-__all__ = ["MAX_CLAUSES", "MAX_TRIES", "Clause", "DiscourseWords", "clauses", "discourse_readings", "discourse_words"]
+__all__ = ["MAX_CLAUSES", "MAX_TRIES", "Clause", "DiscourseWords", "clauses", "discourse_readings", "discourse_words",
+           "fragment_noted"]
