@@ -266,7 +266,7 @@ def test_picking_up_resolves_the_object_before_the_plan_runs_and_several_are_ref
     from semplan.cli import app
 
     result = CliRunner().invoke(app, ["run", "pick up two cups", "--seeds", "1"])
-    assert result.exit_code == 2 and "the gripper holds one thing at a time, not 2" in result.stderr
+    assert result.exit_code == 2 and "the gripper holds one thing at a time, not two" in result.stderr   # as said
 
 
 def test_finding_drives_near_the_object_and_perceives_it():
