@@ -940,13 +940,13 @@ def _negations(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
         letting_go = _match(words, verb, data.negations.get("letting-go", ())) is not None
         keeping = _match(words, verb, data.negations.get("keeping", ()))
         if asked and keeping and thing and not letting_go:   # "don't touch the tray": leave it as it is
-            said = [Word("leave", "leave", words[verb].position), *named[:thing], Word("alone", "alone", words[end - 1].position)]
-            draft.notes.append(f"read {_said(words[k:end])!r} as {_said(said)!r}")
-            draft.words = [*words[:start], *said, *words[end:]]
+            left = [Word("leave", "leave", words[verb].position), *named[:thing], Word("alone", "alone", words[end - 1].position)]
+            draft.notes.append(f"read {_said(words[k:end])!r} as {_said(left)!r}")
+            draft.words = [*words[:start], *left, *words[end:]]
             return
         if not (asked and letting_go):
-            said = _said([*words[k:verb + 1], *named[:min(thing, 5)]])
-            raise SentenceError(f"{said!r}: semplan does what it is asked and cannot promise to leave a thing "
+            quoted = _said([*words[k:verb + 1], *named[:min(thing, 5)]])
+            raise SentenceError(f"{quoted!r}: semplan does what it is asked and cannot promise to leave a thing "
                                 f"undone; say only what to do", _said(words), words[k].position)
         draft.notes.append(f"skipped {_said(words[k:end])!r}: what is asked says what to do instead")
         draft.words = rest
