@@ -296,3 +296,19 @@ def test_a_refused_request_names_the_number_word_through_the_pipeline():
 def test_a_thing_not_to_touch_beside_a_request_is_left_as_it_is():
     same("do not touch the green mug, carry the blue mug to the tray", "carry the blue mug to the tray")
     assert "leave the green mug alone" in note("do not touch the green mug, carry the blue mug to the tray")
+
+
+# -- places and counts said other ways --------------------------------------------------------------
+@pytest.mark.parametrize("sentence, plain", [
+    ("lay the table for each of the two guests", "lay the table for two guests"),
+    ("lay all two places", "lay two places"),
+    ("carry the green mug to the kitchen table, where we eat", "carry the green mug to the kitchen table"),
+    ("move the yellow mug onto the tray where it belongs", "move the yellow mug onto the tray"),
+])
+def test_places_and_counts_said_other_ways(sentence, plain):
+    same(sentence, plain)
+
+
+def test_a_where_clause_that_names_a_thing_is_not_dropped():
+    with pytest.raises(SentenceError):
+        parse("carry the green mug to the kitchen table, where the spatula is", scene="kitchen")

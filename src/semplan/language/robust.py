@@ -143,7 +143,7 @@ def rewrite(words: list[Word], lexicon: Lexicon, data: RobustWords) -> Draft:
     synonyms and texting digits, clefts, corrections said after their phrase, fillers and tails,
     conditions of politeness, request frames before the action verb, auxiliaries and particles."""
     draft = Draft(list(words), [])
-    for step in (_asides, _prefaces, _markers, _synonyms, _sequels, _reasons, _context, _evaluations, _remarks, _questions, _closeness, _floating, _clefts, _corrections, _fillers, _negations, _colour_phrases, _restarts, _holding, _summaries, _errands, _wished_havings, _seemings, _conditions,
+    for step in (_asides, _prefaces, _markers, _synonyms, _sequels, _reasons, _context, _evaluations, _remarks, _questions, _closeness, _floating, _clefts, _corrections, _fillers, _negations, _colour_phrases, _place_relatives, _each_of, _restarts, _holding, _summaries, _errands, _wished_havings, _seemings, _conditions,
                  _appositions, _frames, _listener_subjects, _passives, _modals, _infinitives, _commas, _pauses, _inner_words,
                  _auxiliaries, _repeats):
         step(draft, lexicon, data)
@@ -895,6 +895,49 @@ def _colour_phrases(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
         if _entry(lexicon, words, i - 1)[1] == "COLOUR" and words[i].text == "in" and words[i + 1].text in COLOUR_WORDS:
             draft.notes.append(f"skipped {_said(words[i:i + 2])!r}")   # "yellow in colour"
             draft.words = words[:i] + words[i + 2:]
+            return
+
+
+def _place_relatives(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """"put the mug in the middle of the table, where everyone can reach it", "..., where it belongs": a
+    clause of "where" after the place a command names, naming nothing of the scene, says why there: the
+    place is said already (noted)."""
+    words = draft.words
+    for i in range(2, len(words) - 1):
+        comma = words[i - 1].text == ","
+        if words[i].text != "where" or not (comma or words[i + 1].text in ("it", "they") and i + 2 < len(words)
+                                            and words[i + 2].text in ("belongs", "belong")):
+            continue
+        before = i - 1 if comma else i
+        start = max((k + 1 for k in range(before) if words[k].text in PUNCTUATION), default=0)
+        if _entry(lexicon, words, before - 1)[1] not in ("NOUN", "NAME") and words[before - 1].text != "table" or \
+                not any(_entry(lexicon, words, k)[1] in ("PREP", "ON", "PREP_DIR") for k in range(start, before)):
+            continue
+        end = _to_clause_end(words, i)
+        subject = _entry(lexicon, words, i + 1)[1] in ("PERSON", "PRON") or (words[i + 1].text,) in data.subjects
+        vocabulary = lexicon._vocabulary()
+        if any(_entry(lexicon, words, k)[1] in ("NOUN", "NAME", "COLOUR") or (_is_verb(lexicon, words, k) and not subject)
+               or (words[k].text not in vocabulary and words[k].text not in data.function_words) for k in range(i + 1, end)):
+            continue   # "..., where the tray is", "..., where you put the cup": more than a reason
+        draft.notes.append(f"skipped {_said(words[i:end])!r}: the place is said before it")
+        draft.words = words[:before] + words[end:]
+        return
+
+
+def _each_of(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """"for each of the four guests": for four guests; "set all four places": four places."""
+    words = draft.words
+    for i in range(len(words) - 2):
+        if words[i].text == "for" and [w.text for w in words[i + 1:i + 4]] == ["each", "of", "the"] and \
+                i + 4 < len(words) and _entry(lexicon, words, i + 4)[1] == "NUM" and \
+                any(_entry(lexicon, words, k)[1] == "VERB_SET" for k in range(i)):   # setting a table for them
+            draft.notes.append(f"read {_said(words[i:i + 4])!r} as 'for'")
+            draft.words = words[:i + 1] + words[i + 4:]
+            return
+        if words[i].text == "all" and i and _entry(lexicon, words, i - 1)[1] == "VERB_SET" and \
+                _entry(lexicon, words, i + 1)[1] == "NUM" and words[i + 2].text in ("places", "settings", "seats", "spots"):
+            draft.notes.append(f"skipped {words[i].typed!r} before the places")
+            draft.words = words[:i] + words[i + 1:]
             return
 
 
