@@ -4,7 +4,7 @@ without their vowels. Each test's sentences are this file's own, not the benchma
 
 import pytest
 
-from semplan.language import SentenceError, parse
+from semplan.language import SentenceError, load_lexicon, parse
 from semplan.language.normalise import abbreviated, skeleton
 from semplan.lisp import to_string
 
@@ -275,3 +275,40 @@ def test_if_not_is_a_condition_not_a_step_not_to_take():
 
 def test_degree_words_carry_nothing_for_the_plan():
     same("slide the tray entirely onto the kitchen table", "slide the tray onto the kitchen table")
+
+
+# -- numbers in refusals as the user said them -------------------------------------------------------
+def test_a_refusal_says_a_number_as_the_user_said_it():
+    lexicon = load_lexicon()
+    assert lexicon.numbers_as_said("the scene has 4 mugs, not 7", "carry seven mugs") == "the scene has 4 mugs, not seven"
+    assert lexicon.numbers_as_said("the scene has 4 mugs, not 7", "carry 7 mugs") == "the scene has 4 mugs, not 7"
+    assert lexicon.numbers_as_said("cup-2 is not 2", "lift two mugs") == "cup-2 is not two"
+
+
+def test_a_refused_request_names_the_number_word_through_the_pipeline():
+    from semplan.pipeline import choose
+
+    choice = choose("lay the table for nine guests", seeds=1)
+    assert choice.chosen is None
+    assert any("nine" in (c.refusal or "") for c in choice.candidates)
+
+
+def test_a_thing_not_to_touch_beside_a_request_is_left_as_it_is():
+    same("do not touch the green mug, carry the blue mug to the tray", "carry the blue mug to the tray")
+    assert "leave the green mug alone" in note("do not touch the green mug, carry the blue mug to the tray")
+
+
+# -- places and counts said other ways --------------------------------------------------------------
+@pytest.mark.parametrize("sentence, plain", [
+    ("lay the table for each of the two guests", "lay the table for two guests"),
+    ("lay all two places", "lay two places"),
+    ("carry the green mug to the kitchen table, where we eat", "carry the green mug to the kitchen table"),
+    ("move the yellow mug onto the tray where it belongs", "move the yellow mug onto the tray"),
+])
+def test_places_and_counts_said_other_ways(sentence, plain):
+    same(sentence, plain)
+
+
+def test_a_where_clause_that_names_a_thing_is_not_dropped():
+    with pytest.raises(SentenceError):
+        parse("carry the green mug to the kitchen table, where the spatula is", scene="kitchen")

@@ -143,7 +143,7 @@ def rewrite(words: list[Word], lexicon: Lexicon, data: RobustWords) -> Draft:
     synonyms and texting digits, clefts, corrections said after their phrase, fillers and tails,
     conditions of politeness, request frames before the action verb, auxiliaries and particles."""
     draft = Draft(list(words), [])
-    for step in (_asides, _prefaces, _markers, _synonyms, _sequels, _reasons, _context, _evaluations, _remarks, _questions, _closeness, _floating, _clefts, _corrections, _fillers, _negations, _colour_phrases, _restarts, _holding, _summaries, _errands, _wished_havings, _seemings, _conditions,
+    for step in (_asides, _prefaces, _markers, _synonyms, _sequels, _reasons, _context, _evaluations, _remarks, _questions, _closeness, _floating, _clefts, _corrections, _fillers, _negations, _colour_phrases, _place_relatives, _each_of, _restarts, _holding, _summaries, _errands, _wished_havings, _seemings, _conditions,
                  _appositions, _frames, _listener_subjects, _passives, _modals, _infinitives, _commas, _pauses, _inner_words,
                  _auxiliaries, _repeats):
         step(draft, lexicon, data)
@@ -898,6 +898,49 @@ def _colour_phrases(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
             return
 
 
+def _place_relatives(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """"put the mug in the middle of the table, where everyone can reach it", "..., where it belongs": a
+    clause of "where" after the place a command names, naming nothing of the scene, says why there: the
+    place is said already (noted)."""
+    words = draft.words
+    for i in range(2, len(words) - 1):
+        comma = words[i - 1].text == ","
+        if words[i].text != "where" or not (comma or words[i + 1].text in ("it", "they") and i + 2 < len(words)
+                                            and words[i + 2].text in ("belongs", "belong")):
+            continue
+        before = i - 1 if comma else i
+        start = max((k + 1 for k in range(before) if words[k].text in PUNCTUATION), default=0)
+        if _entry(lexicon, words, before - 1)[1] not in ("NOUN", "NAME") and words[before - 1].text != "table" or \
+                not any(_entry(lexicon, words, k)[1] in ("PREP", "ON", "PREP_DIR") for k in range(start, before)):
+            continue
+        end = _to_clause_end(words, i)
+        subject = _entry(lexicon, words, i + 1)[1] in ("PERSON", "PRON") or (words[i + 1].text,) in data.subjects
+        vocabulary = lexicon._vocabulary()
+        if any(_entry(lexicon, words, k)[1] in ("NOUN", "NAME", "COLOUR") or (_is_verb(lexicon, words, k) and not subject)
+               or (words[k].text not in vocabulary and words[k].text not in data.function_words) for k in range(i + 1, end)):
+            continue   # "..., where the tray is", "..., where you put the cup": more than a reason
+        draft.notes.append(f"skipped {_said(words[i:end])!r}: the place is said before it")
+        draft.words = words[:before] + words[end:]
+        return
+
+
+def _each_of(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """"for each of the four guests": for four guests; "set all four places": four places."""
+    words = draft.words
+    for i in range(len(words) - 2):
+        if words[i].text == "for" and [w.text for w in words[i + 1:i + 4]] == ["each", "of", "the"] and \
+                i + 4 < len(words) and _entry(lexicon, words, i + 4)[1] == "NUM" and \
+                any(_entry(lexicon, words, k)[1] == "VERB_SET" for k in range(i)):   # setting a table for them
+            draft.notes.append(f"read {_said(words[i:i + 4])!r} as 'for'")
+            draft.words = words[:i + 1] + words[i + 4:]
+            return
+        if words[i].text == "all" and i and _entry(lexicon, words, i - 1)[1] == "VERB_SET" and \
+                _entry(lexicon, words, i + 1)[1] == "NUM" and words[i + 2].text in ("places", "settings", "seats", "spots"):
+            draft.notes.append(f"skipped {words[i].typed!r} before the places")
+            draft.words = words[:i] + words[i + 1:]
+            return
+
+
 def _negations(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
     """"don't put it down, just hold it", "do not leave the tray there, put it back on ...": a step not to
     take, said beside the steps to take, that only lets go of a thing (put down, leave, drop) goes: what is
@@ -926,7 +969,6 @@ def _negations(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
                 or _entry(lexicon, words, verb)[1] == "USE"):
             continue
         end = next((b for b in bounds if b > verb and words[b].text not in ("and",)), len(words))
-        clause = words[start:end]
         joined = start > 0 and words[start - 1].text in ("but", "and", "then")
         rest = words[:start - 1] + words[end:] if joined else words[:start] + words[end + 1:]
         named = [w for w in words[verb + 1:end] if w.text not in PUNCTUATION]
@@ -939,11 +981,17 @@ def _negations(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
                 rest = rest[:at] + named[:thing] + rest[at + 1:]
         asked = any(_is_verb(lexicon, rest, i) for i in range(len(rest)))
         letting_go = _match(words, verb, data.negations.get("letting-go", ())) is not None
+        keeping = _match(words, verb, data.negations.get("keeping", ()))
+        if asked and keeping and thing and not letting_go:   # "don't touch the tray": leave it as it is
+            left = [Word("leave", "leave", words[verb].position), *named[:thing], Word("alone", "alone", words[end - 1].position)]
+            draft.notes.append(f"read {_said(words[k:end])!r} as {_said(left)!r}")
+            draft.words = [*words[:start], *left, *words[end:]]
+            return
         if not (asked and letting_go):
-            said = _said(words[k:min(end, verb + 5)])
-            raise SentenceError(f"{said!r}: semplan does what it is asked and cannot promise to leave a thing "
+            quoted = _said([*words[k:verb + 1], *named[:min(thing, 5)]])
+            raise SentenceError(f"{quoted!r}: semplan does what it is asked and cannot promise to leave a thing "
                                 f"undone; say only what to do", _said(words), words[k].position)
-        draft.notes.append(f"skipped {_said(clause)!r}: what is asked says what to do instead")
+        draft.notes.append(f"skipped {_said(words[k:end])!r}: what is asked says what to do instead")
         draft.words = rest
         return
 
@@ -1226,7 +1274,10 @@ def robust_readings(sentence: str, lexicon: Lexicon, readings: Callable[[Reading
     if len(words) > MAX_WORDS:
         return []   # the strict reader's refusal of a sentence this long stands
     no_pointing(words, sentence)   # "... and that one too": not the thing named before, whatever is skipped
-    draft = rewrite(words, lexicon, data)
+    try:
+        draft = rewrite(words, lexicon, data)
+    except SentenceError as e:   # a step not to take: pointed into the sentence as typed
+        raise SentenceError(e.message, sentence, e.position) from None
     changed = [w.text for w in draft.words] != [w.text for w in words]
     for _ in range(MAX_REPAIRS):
         text, where = _text(draft.words)
