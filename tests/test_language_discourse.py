@@ -397,3 +397,12 @@ def test_a_label_that_names_a_thing_the_lexicon_lacks_is_what_one_refers_to():
 def test_a_subordinate_clause_ends_where_a_goal_begins_and_counts_of_people_are_context(sentence, command):
     assert plain(sentence) == plain(command)
     assert "as context" in notes(sentence)
+
+
+@pytest.mark.parametrize("sentence, word", [
+    ("scrub them: put the cups on the tray", "scrub"),
+    ("varnish the tray: then carry it to the dining table", "varnish"),
+])
+def test_an_unknown_action_said_before_a_colon_is_refused_not_taken_as_talk(sentence, word):
+    with pytest.raises(SentenceError, match=word):
+        parse(sentence, scene="kitchen")

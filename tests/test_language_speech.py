@@ -63,7 +63,9 @@ def test_a_thing_said_again_with_another_colour_is_not_merged():
 ])
 def test_a_preface_before_a_colon_only_opens_the_command(sentence, plain):
     same(sentence, plain)
-    assert "what opens the command" in note(sentence)
+    said = note(sentence)      # the robust reader's preface, or the discourse layer's context: each names what it drops
+    prefaces = [part.rsplit(". ", 1)[-1].split(":")[0] for part in sentence.split(": ")[:-1]]
+    assert all(f"'{p}'" in said for p in prefaces), said
 
 
 def test_a_preface_that_asks_for_an_action_of_its_own_is_refused():

@@ -428,6 +428,8 @@ def _asked_before(s: _Sentence, j: int, hi: int) -> bool:
         return False
     if end == "?":
         return s.text(j) in s.data.questions
+    if s.category(j) is None and "VERB" in _lemmas(s.text(j)) and s.category(j + 1) in ("PRON", "DET", "THERE"):
+        return False   # "polish it: ...": an action the robot does not know, asked first, is not talk
     return not _referents(s, j, hi)[0] and not any(s.category(k) in ("NOUN", "NAME") for k in range(j, hi))
 
 
