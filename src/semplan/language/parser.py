@@ -69,6 +69,70 @@ def _forest_parser() -> Any:
     return frontend
 
 
+Shape = tuple[frozenset[str], frozenset[str], frozenset[tuple[str, str]]]
+
+
+@functools.lru_cache(maxsize=1)
+def _shapes() -> dict[str, Shape]:
+    """What each start rule's commands look like at their edges: the categories one may begin with, end
+    with, and the pairs of categories that may stand side by side in it (read from the grammar's rules;
+    a category string outside these is one the rule cannot parse, whatever the rest of it)."""
+    rules = _grammar().rules
+    nullable: set[str] = set()
+    first: dict[str, set[str]] = {}
+    last: dict[str, set[str]] = {}
+
+    def edge(symbol: Any, table: dict[str, set[str]]) -> set[str]:
+        return {symbol.name} if symbol.is_term else table.setdefault(symbol.name, set())
+
+    changed = True
+    while changed:   # the fixpoint of what may be empty, begin and end each rule
+        changed = False
+        for r in rules:
+            origin = r.origin.name
+            before = (origin in nullable, len(first.get(origin, ())), len(last.get(origin, ())))
+            if all(not x.is_term and x.name in nullable for x in r.expansion):
+                nullable.add(origin)
+            for table, order in ((first, r.expansion), (last, list(reversed(r.expansion)))):
+                for x in order:
+                    table.setdefault(origin, set()).update(edge(x, table))
+                    if x.is_term or x.name not in nullable:
+                        break
+            if before != (origin in nullable, len(first.get(origin, ())), len(last.get(origin, ()))):
+                changed = True
+    out: dict[str, Shape] = {}
+    for start in STARTS:
+        reachable, todo = {start}, [start]
+        while todo:
+            name = todo.pop()
+            for r in rules:
+                if r.origin.name == name:
+                    for x in r.expansion:
+                        if not x.is_term and x.name not in reachable:
+                            reachable.add(x.name)
+                            todo.append(x.name)
+        pairs: set[tuple[str, str]] = set()
+        for r in rules:
+            if r.origin.name in reachable:
+                for i, x in enumerate(r.expansion):
+                    for y in r.expansion[i + 1:]:
+                        pairs.update((a, b) for a in edge(x, last) for b in edge(y, first))
+                        if y.is_term or y.name not in nullable:
+                            break
+        out[start] = (frozenset(first.get(start, ())), frozenset(last.get(start, ())), frozenset(pairs))
+    return out
+
+
+def may_parse(categories: list[str], rule: str = "start") -> bool:
+    """Whether the grammar's ``rule`` may parse the category string (False: it cannot, so the Earley
+    parse is not run for nothing; True: only a parse says whether it does)."""
+    if not categories:
+        return True
+    begins, ends, pairs = _shapes()[rule]
+    return categories[0] in begins and categories[-1] in ends and \
+        all(pair in pairs for pair in zip(categories, categories[1:]))
+
+
 def count_trees(forest: Any) -> int:
     """How many parse trees a shared forest holds, counted without unfolding it (each node once)."""
     memo: dict[int, int] = {}
@@ -112,7 +176,9 @@ def parse_trees(tokens: list[Token], sentence: str, limit: int = 4 * DEFAULT_LIM
         return _trees(tokens, 0, len(tokens), sentence, limit, specific=False)
     pieces = clauses(tokens)
     if len(pieces) > 1:
-        try:
+        try:   # a command the grammar cannot parse is known without parsing the others before it
+            if not all(_may_be_command(tokens[lo:hi]) for lo, hi in pieces):
+                raise SentenceError("a command the grammar does not take", sentence)
             per_piece = [_trees(tokens, lo, hi, sentence, limit) for lo, hi in pieces]
         except SentenceError:
             per_piece = []
@@ -172,6 +238,20 @@ def _forest_trees(forest: Any, resolve: bool) -> Any:
     return ForestToParseTree(Tree, earley.callbacks, visitor, resolve, not resolve).transform(forest)
 
 
+def _own_rule(categories: list[str]) -> str | None:
+    """The start rule a command is parsed from first, by its first word (None: the whole grammar's)."""
+    first = next((c for c in categories if c != "MANNER"), None)
+    return next((r for r, firsts in STARTS.items() if first in firsts), None)
+
+
+def _may_be_command(tokens: list[Token]) -> bool:
+    """Whether ``_trees`` may find a parse of the tokens (False: neither its own rule nor the whole
+    grammar's can parse them)."""
+    cats = [_category_of(t) for t in tokens]
+    rule = _own_rule(cats)
+    return may_parse(cats, "start") or (rule is not None and may_parse(cats, rule))
+
+
 def _trees(tokens: list[Token], lo: int, hi: int, sentence: str, limit: int, specific: bool = True) -> list[Tree]:
     """The parse trees of ``tokens[lo:hi]``, at most ``limit`` of them. The shared forest's trees are
     counted first: past ``limit`` the parser's preferred tree alone is taken, so a very ambiguous
@@ -183,9 +263,8 @@ def _trees(tokens: list[Token], lo: int, hi: int, sentence: str, limit: int, spe
     for i, c in enumerate(cats):
         offsets[pos] = lo + i
         pos += len(c) + 1
-    first = next((c for c in cats if c != "MANNER"), None)
-    rule = next((r for r, firsts in STARTS.items() if first in firsts), None)
-    if rule is not None and specific:   # one command: parsed from its own rule (else, or if that fails, the whole grammar)
+    rule = _own_rule(cats)
+    if rule is not None and specific and may_parse(cats, rule):   # one command: parsed from its own rule (else, or if that fails, the whole grammar)
         try:
             forest = _forest_parser().parse(text, rule)
             tree = _forest_trees(forest, resolve=count_trees(forest) > limit)

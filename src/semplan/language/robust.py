@@ -107,8 +107,25 @@ def _at(words: list[Word], i: int, phrase: Phrase) -> bool:
     return tuple(w.text for w in words[i:i + len(phrase)]) == phrase
 
 
+@functools.lru_cache(maxsize=256)
+def _by_first_word(phrases: tuple[Phrase, ...]) -> tuple[dict[str, tuple[Phrase, ...]], tuple[Phrase, ...]]:
+    """A phrase table indexed by its phrases' first words (each word's phrases in the table's order), and
+    its empty phrases: a match at a word looks only at the phrases that begin with it."""
+    index: dict[str, list[Phrase]] = {}
+    for p in phrases:
+        if p:
+            index.setdefault(p[0], []).append(p)
+    return {w: tuple(ps) for w, ps in index.items()}, tuple(p for p in phrases if not p)
+
+
 def _match(words: list[Word], i: int, phrases: tuple[Phrase, ...]) -> Phrase | None:
-    return next((p for p in phrases if _at(words, i, p)), None)
+    """The table's first phrase said at word ``i`` (None: none is)."""
+    index, empty = _by_first_word(phrases)
+    if empty or i < 0:   # an empty phrase matches anywhere (the table's order decides); a slice from the end
+        return next((p for p in phrases if _at(words, i, p)), None)
+    if i >= len(words):
+        return None
+    return next((p for p in index.get(words[i].text, ()) if _at(words, i, p)), None)
 
 
 def _said(words: Sequence[Word]) -> str:
