@@ -164,22 +164,23 @@ MAX_WORDS = 80   # a longer instruction is refused before parsing
 
 
 def parse_trees(tokens: list[Token], sentence: str, limit: int = 4 * DEFAULT_LIMITS.readings,
-                whole: bool = False) -> list[Tree]:
+                whole: bool = False, memo: dict | None = None) -> list[Tree]:
     """The parse trees of the tokens, at most ``limit`` of them (the leaves' values index the tokens).
     A sentence of several commands is parsed command by command (each begins at its verb), which is
     much cheaper than one Earley parse of the whole; where that split does not parse, the whole is
-    (``whole``: at once, from the grammar's start alone)."""
+    (``whole``: at once, from the grammar's start alone). ``memo`` keeps the parses of category strings
+    for one utterance (its readers parse the same strings again)."""
     if len(tokens) > MAX_WORDS:
         raise SentenceError(f"the instruction has {len(tokens)} words; semplan reads at most {MAX_WORDS} "
                             f"(split it into several)", sentence, tokens[MAX_WORDS].position)
     if whole:
-        return _trees(tokens, 0, len(tokens), sentence, limit, specific=False)
+        return _trees(tokens, 0, len(tokens), sentence, limit, specific=False, memo=memo)
     pieces = clauses(tokens)
     if len(pieces) > 1:
         try:   # a command the grammar cannot parse is known without parsing the others before it
             if not all(_may_be_command(tokens[lo:hi]) for lo, hi in pieces):
                 raise SentenceError("a command the grammar does not take", sentence)
-            per_piece = [_trees(tokens, lo, hi, sentence, limit) for lo, hi in pieces]
+            per_piece = [_trees(tokens, lo, hi, sentence, limit, memo=memo) for lo, hi in pieces]
         except SentenceError:
             per_piece = []
         if per_piece:
@@ -187,7 +188,7 @@ def parse_trees(tokens: list[Token], sentence: str, limit: int = 4 * DEFAULT_LIM
             for combination in itertools.islice(itertools.product(*per_piece), limit):
                 out.append(Tree("start", [c for t in combination for c in t.children]))
             return out
-    return _trees(tokens, 0, len(tokens), sentence, limit)
+    return _trees(tokens, 0, len(tokens), sentence, limit, memo=memo)
 
 
 NP_TOKENS = ("DET", "NUM", "OF", "COLOUR", "ADJ", "MOD", "NOUN", "NAME", "PRON")
@@ -252,7 +253,26 @@ def _may_be_command(tokens: list[Token]) -> bool:
     return may_parse(cats, "start") or (rule is not None and may_parse(cats, rule))
 
 
-def _trees(tokens: list[Token], lo: int, hi: int, sentence: str, limit: int, specific: bool = True) -> list[Tree]:
+def _earley(text: str, rule: str, limit: int, memo: dict | None) -> list:
+    """The unfolded trees of a category string parsed from ``rule`` (at most ``limit``), or its
+    ``UnexpectedInput`` raised; kept in ``memo`` where one is given."""
+    key = (text, rule, limit)
+    found = memo.get(key) if memo is not None else None
+    if found is None:
+        try:
+            forest = _forest_parser().parse(text, rule)
+            found = unfold(_forest_trees(forest, resolve=count_trees(forest) > limit), limit)
+        except UnexpectedInput as e:
+            found = e
+        if memo is not None:
+            memo[key] = found
+    if isinstance(found, UnexpectedInput):
+        raise found
+    return found
+
+
+def _trees(tokens: list[Token], lo: int, hi: int, sentence: str, limit: int, specific: bool = True,
+           memo: dict | None = None) -> list[Tree]:
     """The parse trees of ``tokens[lo:hi]``, at most ``limit`` of them. The shared forest's trees are
     counted first: past ``limit`` the parser's preferred tree alone is taken, so a very ambiguous
     sentence never costs all its (exponentially many) trees."""
@@ -266,13 +286,11 @@ def _trees(tokens: list[Token], lo: int, hi: int, sentence: str, limit: int, spe
     rule = _own_rule(cats)
     if rule is not None and specific and may_parse(cats, rule):   # one command: parsed from its own rule (else, or if that fails, the whole grammar)
         try:
-            forest = _forest_parser().parse(text, rule)
-            tree = _forest_trees(forest, resolve=count_trees(forest) > limit)
-            return _unique([Tree("start", [t]) for t in unfold(tree, limit)], offsets)
+            return _unique([Tree("start", [t]) for t in _earley(text, rule, limit, memo)], offsets)
         except UnexpectedInput:
             pass
     try:
-        forest = _forest_parser().parse(text, "start")
+        trees = _earley(text, "start", limit, memo)
     except UnexpectedInput as e:
         index = offsets.get(e.pos_in_stream, None) if e.pos_in_stream is not None else None
         if index is None:
@@ -284,7 +302,7 @@ def _trees(tokens: list[Token], lo: int, hi: int, sentence: str, limit: int, spe
         tok = tokens[index]
         raise SentenceError(f"unexpected {tok.text!r} here: semplan does not understand the sentence from "
                             f"this word on", sentence, tok.position) from None
-    return _unique(unfold(_forest_trees(forest, resolve=count_trees(forest) > limit), limit), offsets)
+    return _unique(trees, offsets)
 
 
 def _unique(trees: list, offsets: dict[int, int]) -> list[Tree]:
@@ -375,6 +393,7 @@ class _Utterance(Lexicon):
 
     _reads: dict[tuple[str, tuple[tuple[int, int], ...]], Reading | SentenceError] = \
         field(default_factory=dict, repr=False, compare=False)
+    _forests: dict = field(default_factory=dict, repr=False, compare=False)   # parse_trees' memo
 
     @classmethod
     def of(cls, lexicon: Lexicon) -> _Utterance:
@@ -515,7 +534,8 @@ def _readings(sentence: str, reading: Reading, lexicon: Lexicon, max_readings: i
     readings: list[Semspec] = []
     problems: list[SentenceError] = []
     for whole in (False, True):   # the fast way first; if its trees make no reading, the whole grammar's
-        for tree in parse_trees(tokens, sentence, 4 * max_readings, whole=whole):
+        for tree in parse_trees(tokens, sentence, 4 * max_readings, whole=whole,
+                                memo=getattr(lexicon, "_forests", None)):
             if len(readings) >= max_readings:
                 break
             try:  # a tree the semantics rejects (two places for one action) is not a reading
