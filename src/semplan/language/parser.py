@@ -394,6 +394,7 @@ class _Utterance(Lexicon):
     _reads: dict[tuple[str, tuple[tuple[int, int], ...]], Reading | SentenceError] = \
         field(default_factory=dict, repr=False, compare=False)
     _forests: dict = field(default_factory=dict, repr=False, compare=False)   # parse_trees' memo
+    _guesses: dict[tuple, Any] = field(default_factory=dict, repr=False, compare=False)
 
     @classmethod
     def of(cls, lexicon: Lexicon) -> _Utterance:
@@ -414,6 +415,20 @@ class _Utterance(Lexicon):
         if isinstance(found, SentenceError):
             raise SentenceError(found.message, found.sentence, found.position)
         return replace(found, tokens=list(found.tokens))   # a reader may change its list, not the one kept
+
+    def _corrections(self, word: str, after: str | None = None) -> tuple[str, ...]:
+        """A word's corrections, worked out once per utterance (its readers read it again and again)."""
+        key = ("corrections", word, after, len(self.entries))
+        if key not in self._guesses:
+            self._guesses[key] = super()._corrections(word, after)
+        return self._guesses[key]
+
+    def _unknown(self, word: str) -> str:
+        """Why a word is not understood, worked out once per utterance."""
+        key = ("unknown", word, len(self.entries))
+        if key not in self._guesses:
+            self._guesses[key] = super()._unknown(word)
+        return self._guesses[key]
 
 
 def _read(sentence: str, lexicon: Lexicon, max_readings: int) -> list[Semspec]:
