@@ -314,3 +314,40 @@ def test_places_and_counts_said_other_ways(sentence, plain):
 def test_a_where_clause_that_names_a_thing_is_not_dropped():
     with pytest.raises(SentenceError):
         parse("carry the green mug to the kitchen table, where the spatula is", scene="kitchen")
+
+
+@pytest.mark.parametrize("sentence, condition", [
+    ("look in the cupboard for the blue cup and if not there fetch the tray instead", "if not"),
+    ("grab the yellow mug; otherwise take the tray to the kitchen table", "otherwise"),
+    ("if you can't find the green cup, bring me the tray", "if you can"),
+    ("go to the kitchen table and if the tray isn't on it come back", "if the tray is"),
+    ("see whether the red mug is on the tray, and if so carry the tray over to the dining table", "if so"),
+    ("take the blue cup to the tray or else bring it to me", "or else"),
+])
+def test_a_step_that_hangs_on_another_s_outcome_is_refused_naming_the_condition(sentence, condition):
+    # neither both steps done nor the condition dropped: a refusal that names it
+    with pytest.raises(SentenceError) as caught:
+        parse(sentence, scene="kitchen")
+    assert caught.value.message.startswith("'" + condition)
+    assert "hang on" in caught.value.message
+
+
+@pytest.mark.parametrize("sentence", [
+    "if you don't mind, take the green cup to the tray",
+    "if it's no bother, bring me the red mug",
+    "when you have a minute, carry the tray to the dining table",
+])
+def test_politeness_with_a_negation_is_no_condition(sentence):
+    assert parse(sentence, scene="kitchen")
+
+
+@pytest.mark.parametrize("sentence, plain", [
+    ("carry the green cup and the yellow cup to the tray in two trips", "carry the green cup and the yellow cup to the tray"),
+    ("take both mugs over to the dining table at the same time", "take both mugs over to the dining table"),
+    ("move the blue cup to the kitchen table separately", "move the blue cup to the kitchen table"),
+    ("set the red cup on the tray, out of the way", "set the red cup on the tray"),
+    ("bring the cups to the dining table in three goes to save time", "bring the cups to the dining table"),
+])
+def test_how_many_trips_or_at_once_is_said_in_the_note_and_the_things_end_where_asked(sentence, plain):
+    same(sentence, plain)
+    assert "skipped" in note(sentence)

@@ -143,7 +143,7 @@ def rewrite(words: list[Word], lexicon: Lexicon, data: RobustWords) -> Draft:
     synonyms and texting digits, clefts, corrections said after their phrase, fillers and tails,
     conditions of politeness, request frames before the action verb, auxiliaries and particles."""
     draft = Draft(list(words), [])
-    for step in (_asides, _prefaces, _markers, _synonyms, _sequels, _reasons, _context, _evaluations, _remarks, _questions, _closeness, _floating, _clefts, _corrections, _fillers, _negations, _colour_phrases, _place_relatives, _each_of, _restarts, _holding, _summaries, _errands, _wished_havings, _seemings, _conditions,
+    for step in (_asides, _prefaces, _markers, _synonyms, _sequels, _reasons, _context, _evaluations, _remarks, _questions, _closeness, _floating, _clefts, _corrections, _fillers, _contingencies, _negations, _colour_phrases, _place_relatives, _each_of, _restarts, _holding, _summaries, _errands, _wished_havings, _seemings, _conditions,
                  _appositions, _frames, _listener_subjects, _passives, _modals, _infinitives, _commas, _pauses, _inner_words,
                  _auxiliaries, _repeats):
         step(draft, lexicon, data)
@@ -676,7 +676,8 @@ def _conditions(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
         end = next((k for k in range(start, len(words)) if words[k].text in PUNCTUATION), len(words))
         if end < len(words) or start > 0:
             inner = words[start:end]
-            if all(_frame_word(w.text, data, lexicon) for w in inner):
+            polite = {"no", *(p[0] for p in data.negations.get("politeness", ()))}
+            if all(_frame_word(w.text, data, lexicon) or w.text in polite for w in inner):   # "if it's no bother"
                 draft.notes.append(f"skipped {_said(inner)!r}")
                 draft.words = words[:start] + words[end + 1:]
                 return
@@ -939,6 +940,36 @@ def _each_of(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
             draft.notes.append(f"skipped {words[i].typed!r} before the places")
             draft.words = words[:i] + words[i + 1:]
             return
+
+
+def _contingencies(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """"..., and if not, take it over", "look for the mug, otherwise bring the tray", "if you can't find it,
+    ...": a step that hangs on how another turned out. semplan does each step it is asked; doing both steps
+    or dropping the condition would not be what was asked, so it is refused, naming the condition. A
+    condition of politeness ("if you don't mind") is not one."""
+    words = draft.words
+    said = data.negations.get("contingent", ())
+    polite = {p[0] for p in data.negations.get("politeness", ())}
+    negation = data.negations.get("words", ()) + data.negations.get("failing", ())
+    for i in range(len(words)):
+        found = _match(words, i, said)
+        subordinator = _match(words, i, data.subordinators)
+        if found is None and subordinator is None:
+            continue
+        end = next((k for k in range(i, len(words)) if words[k].text in PUNCTUATION), len(words))
+        if any(w.text in polite for w in words[i:end]):
+            continue
+        if found is None and subordinator is not None:
+            k = i + len(subordinator)
+            while k < min(end, i + 7) and _match(words, k, negation) is None and \
+                    (words[k].text in data.function_words or not _is_verb(lexicon, words, k)):
+                k += 1   # "if it is not there", "if you cannot find it", "if the cup is not on the tray"
+            if k < end and _match(words, k, negation) is not None:
+                found = tuple(w.text for w in words[i:k + len(_match(words, k, negation) or ())])
+        if found is not None:
+            quoted = " ".join(w.typed for w in words[i:i + len(found)])
+            raise SentenceError(f"{quoted!r}: semplan does each step it is asked and cannot make a step hang on "
+                                f"how another turned out; say the steps to take", _said(words), words[i].position)
 
 
 def _negations(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:

@@ -33,6 +33,11 @@ fillers:                   # hedges, discourse markers and politeness the lexico
    in a row, in a line, in a neat row, side by side, next to each other, neatly, tidily, evenly, evenly spaced,
    in a circle, in a nice row, all together, in order, nice and neat,
    still, yet, by now, at all, across the room, across the kitchen, through the kitchen, across the floor,
+   # how many trips or hands: semplan's plan chooses its own trips (said in the note), the things end where asked
+   in one go, in a single go, in one trip, in a single trip, in one run, in one journey, in one load, all in one go,
+   in two trips, in three trips, in four trips, in two goes, in three goes, in two runs, in two loads, at the same time,
+   all at the same time, both at once, all at once, at once, separately, individually, on its own, on their own,
+   to save trips, to save a trip, to save time, to save steps, out of the way, thank you in advance,
    # speed: no plan of semplan's goes faster or slower for it
    fast, really fast, very fast, super fast, nice and fast, nice and quick, quick quick, swiftly, speedily, promptly,
    pronto, on the double, in a jiffy, in a hurry, in a flash, at speed, hurriedly, rapidly,
@@ -169,4 +174,8 @@ negations:                 # a step not to take: "don't put it down, just hold i
   letting-go: [put down, put it down, put them down, set down, set it down, let go, let go of, drop, leave, release,
                put, place, set, let it go, lay down, put the, leave it, leave them]   # said beside what to do instead
   not-steps: [forget, mind, worry, hesitate, bother, panic, fret, rush, hurry, stress, matter]   # "don't forget to ...": asks it
+  contingent: [otherwise, or else, failing that, if so, if yes, if that fails, if it fails, if that does not work,   # a step that hangs on
+               if it does not work, if that does not, in that case, if not]                              # how another turned out: refused
+  failing: [no, none, nothing, nowhere, fails, failed, missing, gone, cannot, can not, could not, empty]
+  politeness: [mind, trouble, bother, problem, busy, hassle, much, inconvenient]   # "if you don't mind": no condition
   keeping: [move, touch, take, carry, pick up, lift, grab, disturb, shift, bring, fetch, handle, bother]   # "don't touch the tray": leave it as it is
