@@ -351,3 +351,19 @@ def test_politeness_with_a_negation_is_no_condition(sentence):
 def test_how_many_trips_or_at_once_is_said_in_the_note_and_the_things_end_where_asked(sentence, plain):
     same(sentence, plain)
     assert "skipped" in note(sentence)
+
+
+@pytest.mark.parametrize("sentence, plain", [
+    ("could I bother you to find the green mug", "find the green mug"),
+    ("would it trouble you too much to carry the tray to the dining table", "carry the tray to the dining table"),
+    ("I'd be ever so pleased if you put the yellow cup on the tray", "put the yellow cup on the tray"),
+    ("we would be most obliged if you carried the red mug to the kitchen table", "carry the red mug to the kitchen table"),
+])
+def test_a_frame_of_gratitude_or_imposition_is_the_request_s_frame(sentence, plain):
+    same(sentence, plain)
+    assert "frame" in note(sentence)
+
+
+def test_a_verb_of_imposition_is_no_action_of_its_own():
+    with pytest.raises(SentenceError, match="cat"):
+        parse("could you trouble the cat", scene="kitchen")

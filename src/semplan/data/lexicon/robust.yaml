@@ -57,11 +57,11 @@ function-words:            # closed-class words a request frame is made of ("I w
    also, maybe, perhaps, kindly, please, not, all, there, here, and, now, then, still, like, ever, actually,
    for, as, possible, able, willing, happy, glad, kind, ok, okay, probably, ready, free, going, by, nice, great,
    good, lovely, helpful, wonderful, awesome, grand, cool, brilliant, chance, some, grateful, thankful, a, lot,
-   whether]
+   whether, most, ever, so, obliged, indebted, appreciative, pleased, delighted]   # "I'd be most obliged if you ..."
 frame-verbs:               # lemmas of verbs that frame a request before its action verb
   [hope, wonder, want, need, like, love, wish, ask, think, guess, mind, appreciate, expect, request,
    require, prefer, tell, let, help, say, mean, suppose, bet, care, figure, wait, try, plan, intend, trust,
-   attempt, manage, remember, proceed, begin, start, continue, insist, reckon, believe, feel,
+   attempt, manage, remember, proceed, begin, start, continue, insist, reckon, believe, feel, trouble, bother, oblige,
    said, thought, meant, told, felt, figured, hoped, wanted, needed, asked, wondered, began, let]   # irregular and past forms: no library needed
 subordinators:             # a clause that begins so and names nothing the scene has is a condition of politeness
   [if, when, whenever, unless, as long as, in case, provided]
