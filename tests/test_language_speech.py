@@ -367,3 +367,19 @@ def test_a_frame_of_gratitude_or_imposition_is_the_request_s_frame(sentence, pla
 def test_a_verb_of_imposition_is_no_action_of_its_own():
     with pytest.raises(SentenceError, match="cat"):
         parse("could you trouble the cat", scene="kitchen")
+
+
+@pytest.mark.parametrize("sentence, plain", [
+    ("bring the tray back where it was, on the dining table", "bring the tray onto the dining table"),
+    ("put the yellow cup back where it was: the tray", "put the yellow cup onto the tray"),
+    ("return the red cup to where it came from, the dining table", "return the red cup to the dining table"),
+])
+def test_where_a_thing_came_from_is_the_place_said_after_it(sentence, plain):
+    same(sentence, plain)
+    assert "read 'where" in note(sentence)
+
+
+@pytest.mark.parametrize("sentence", ["put the cups back where you found them", "carry the blue mug back where it was before"])
+def test_where_a_thing_came_from_with_no_place_said_is_refused_saying_why(sentence):
+    with pytest.raises(SentenceError, match="does not know where a thing was before"):
+        parse(sentence, scene="kitchen")

@@ -143,7 +143,7 @@ def rewrite(words: list[Word], lexicon: Lexicon, data: RobustWords) -> Draft:
     synonyms and texting digits, clefts, corrections said after their phrase, fillers and tails,
     conditions of politeness, request frames before the action verb, auxiliaries and particles."""
     draft = Draft(list(words), [])
-    for step in (_asides, _prefaces, _markers, _synonyms, _sequels, _reasons, _context, _evaluations, _remarks, _questions, _closeness, _floating, _clefts, _corrections, _fillers, _contingencies, _negations, _colour_phrases, _place_relatives, _each_of, _restarts, _holding, _summaries, _errands, _wished_havings, _seemings, _conditions,
+    for step in (_asides, _prefaces, _markers, _synonyms, _sequels, _reasons, _context, _evaluations, _remarks, _questions, _closeness, _floating, _clefts, _corrections, _fillers, _contingencies, _negations, _colour_phrases, _origins, _place_relatives, _each_of, _restarts, _holding, _summaries, _errands, _wished_havings, _seemings, _conditions,
                  _appositions, _frames, _listener_subjects, _passives, _modals, _infinitives, _commas, _pauses, _inner_words,
                  _auxiliaries, _repeats):
         step(draft, lexicon, data)
@@ -897,6 +897,31 @@ def _colour_phrases(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
             draft.notes.append(f"skipped {_said(words[i:i + 2])!r}")   # "yellow in colour"
             draft.words = words[:i] + words[i + 2:]
             return
+
+
+def _origins(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """"take the mug back where it came from, the kitchen table": where a thing was before is said by the
+    place after it (read as going back to that place, noted); with no place said, semplan does not know
+    where a thing was before this command, and the refusal says so."""
+    words = draft.words
+    for i in range(1, len(words)):
+        origin = _match(words, i, data.negations.get("origins", ()))
+        if origin is None or words[i - 1].text not in ("back", "to", "return", "returned"):
+            continue
+        end = i + len(origin)
+        k = end + (end < len(words) and words[end].text in (",", ":"))
+        preposition = k < len(words) and _entry(lexicon, words, k)[1] in ("ON", "PREP", "PREP_DIR")
+        place = k + preposition
+        stop = _np_end(words, place, lexicon)
+        if k > end and stop > place and _entry(lexicon, words, stop - 1)[1] in ("NOUN", "NAME"):
+            to = words[k] if preposition and _entry(lexicon, words, k)[1] == "PREP_DIR" else \
+                Word("onto", "onto", words[i].position)   # "..., on the table": where it goes, not which one
+            draft.notes.append(f"read {_said(words[i:stop])!r} as {_said([to, *words[place:stop]])!r}")
+            draft.words = [*words[:i], *([] if words[i - 1].text == "to" else [to]), *words[place:]]
+            return
+        raise SentenceError(f"{' '.join(w.typed for w in words[i:end])!r}: semplan does not know where a thing was "
+                            f"before this command; say where to (\"back on the kitchen table\")", _said(words),
+                            words[i].position)
 
 
 def _place_relatives(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:

@@ -177,5 +177,8 @@ negations:                 # a step not to take: "don't put it down, just hold i
   contingent: [otherwise, or else, failing that, if so, if yes, if that fails, if it fails, if that does not work,   # a step that hangs on
                if it does not work, if that does not, in that case, if not]                              # how another turned out: refused
   failing: [no, none, nothing, nowhere, fails, failed, missing, gone, cannot, can not, could not, empty]
+  origins: [where it came from, where they came from, where it was, where they were, where it was before,   # "back where it came from": a place
+            where they were before, where you found it, where you found them, where it lives, where they live,   # only when said after it
+            where you got it, where you got them, where it started, where they started, from where it came]
   politeness: [mind, trouble, bother, problem, busy, hassle, much, inconvenient]   # "if you don't mind": no condition
   keeping: [move, touch, take, carry, pick up, lift, grab, disturb, shift, bring, fetch, handle, bother]   # "don't touch the tray": leave it as it is
