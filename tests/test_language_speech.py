@@ -383,3 +383,13 @@ def test_where_a_thing_came_from_is_the_place_said_after_it(sentence, plain):
 def test_where_a_thing_came_from_with_no_place_said_is_refused_saying_why(sentence):
     with pytest.raises(SentenceError, match="does not know where a thing was before"):
         parse(sentence, scene="kitchen")
+
+
+@pytest.mark.parametrize("sentence, plain", [
+    ("which table is the blue mug on", "find the blue mug"),
+    ("what is the tray sitting on?", "find the tray"),
+    ("hey, which table are the cups on", "hey, find the cups"),
+])
+def test_a_question_of_what_a_thing_is_on_asks_to_find_it(sentence, plain):
+    same(sentence, plain)
+    assert "as 'find" in note(sentence)

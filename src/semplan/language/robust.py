@@ -143,7 +143,7 @@ def rewrite(words: list[Word], lexicon: Lexicon, data: RobustWords) -> Draft:
     synonyms and texting digits, clefts, corrections said after their phrase, fillers and tails,
     conditions of politeness, request frames before the action verb, auxiliaries and particles."""
     draft = Draft(list(words), [])
-    for step in (_asides, _prefaces, _markers, _synonyms, _sequels, _reasons, _context, _evaluations, _remarks, _questions, _closeness, _floating, _clefts, _corrections, _fillers, _contingencies, _negations, _colour_phrases, _origins, _place_relatives, _each_of, _restarts, _holding, _summaries, _errands, _wished_havings, _seemings, _conditions,
+    for step in (_asides, _prefaces, _markers, _synonyms, _sequels, _reasons, _context, _evaluations, _remarks, _which_places, _questions, _closeness, _floating, _clefts, _corrections, _fillers, _contingencies, _negations, _colour_phrases, _origins, _place_relatives, _each_of, _restarts, _holding, _summaries, _errands, _wished_havings, _seemings, _conditions,
                  _appositions, _frames, _listener_subjects, _passives, _modals, _infinitives, _commas, _pauses, _inner_words,
                  _auxiliaries, _repeats):
         step(draft, lexicon, data)
@@ -491,6 +491,31 @@ def _clefts(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
 GONE = (("go",), ("gone",), ("end", "up"), ("ended", "up"), ("get", "to"), ("got", "to"), ("disappear", "to"),
         ("disappeared", "to"), ("vanish", "to"), ("wander", "off", "to"), ("go", "to"), ("gone", "to"), ("disappear",),
         ("disappeared",), ("go", "off", "to"))   # "where did the cup go", "where has my mug gone"
+
+
+def _which_places(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """"which table is the red cup on?", "what is the tray sitting on?": a question asking what a thing is
+    on or in asks where it is: a request to find the thing (noted)."""
+    words = draft.words
+    for start in _clause_starts(words, lexicon):
+        if start >= len(words) or words[start].text not in ("which", "what"):
+            continue
+        j = _np_end(words, start + 1, lexicon)   # "which table", "what": the place asked for
+        if j >= len(words) or words[j].text not in COPULAS:
+            continue
+        end = _np_end(words, j + 1, lexicon)
+        while end < len(words) and words[end].text in ("sitting", "standing", "lying", "kept", "put", "left", "now"):
+            end += 1
+        if end == j + 1 or end >= len(words) or _entry(lexicon, words, end)[1] not in ("ON", "PREP") or \
+                not (end + 1 == len(words) or words[end + 1].text in PUNCTUATION):
+            continue
+        thing = words[j + 1:end]
+        while thing and thing[-1].text in ("sitting", "standing", "lying", "kept", "put", "left", "now"):
+            thing = thing[:-1]
+        find = Word("find", "find", words[start].position)
+        draft.notes.append(f"read {_said(words[start:end + 1])!r} as {_said([find, *thing])!r}")
+        draft.words = [*words[:start], find, *thing, *words[end + 1:]]
+        return
 
 
 def _questions(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
