@@ -393,3 +393,11 @@ def test_where_a_thing_came_from_with_no_place_said_is_refused_saying_why(senten
 def test_a_question_of_what_a_thing_is_on_asks_to_find_it(sentence, plain):
     same(sentence, plain)
     assert "as 'find" in note(sentence)
+
+
+@pytest.mark.parametrize("sentence, said", [
+    ("grab the cups and carry it all to the dining table", "all of them"),
+    ("move it all onto the kitchen table", "all of it"),
+])
+def test_it_all_is_all_of_what_was_named_or_everything(sentence, said):
+    assert f"as '{said}'" in note(sentence)

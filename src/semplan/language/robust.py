@@ -143,7 +143,7 @@ def rewrite(words: list[Word], lexicon: Lexicon, data: RobustWords) -> Draft:
     synonyms and texting digits, clefts, corrections said after their phrase, fillers and tails,
     conditions of politeness, request frames before the action verb, auxiliaries and particles."""
     draft = Draft(list(words), [])
-    for step in (_asides, _prefaces, _markers, _synonyms, _sequels, _reasons, _context, _evaluations, _remarks, _which_places, _questions, _closeness, _floating, _clefts, _corrections, _fillers, _contingencies, _negations, _colour_phrases, _origins, _place_relatives, _each_of, _restarts, _holding, _summaries, _errands, _wished_havings, _seemings, _conditions,
+    for step in (_asides, _prefaces, _markers, _synonyms, _sequels, _reasons, _context, _evaluations, _remarks, _which_places, _questions, _closeness, _floating, _clefts, _corrections, _fillers, _contingencies, _negations, _colour_phrases, _it_all, _origins, _place_relatives, _each_of, _restarts, _holding, _summaries, _errands, _wished_havings, _seemings, _conditions,
                  _appositions, _frames, _listener_subjects, _passives, _modals, _infinitives, _commas, _pauses, _inner_words,
                  _auxiliaries, _repeats):
         step(draft, lexicon, data)
@@ -922,6 +922,22 @@ def _colour_phrases(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
             draft.notes.append(f"skipped {_said(words[i:i + 2])!r}")   # "yellow in colour"
             draft.words = words[:i] + words[i + 2:]
             return
+
+
+def _it_all(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """"pick up the cups and put it all on the tray", "clear it all off the table": "it all" is all of the
+    things named before it (all of them) or, with none named, everything (noted)."""
+    words = draft.words
+    for i in range(len(words) - 1):
+        if words[i].text != "it" or words[i + 1].text != "all" or \
+                (i + 2 < len(words) and _entry(lexicon, words, i + 2)[1] in NP_WORDS):
+            continue
+        plural = any(entry[0] == "NOUN" and isinstance(entry[1], tuple) and entry[1][-1] is True
+                     for entry in (lexicon.entries.get(w.text, ("", None)) for w in words[:i]))
+        said = ["all", "of", "them"] if plural else ["all", "of", "it"]
+        draft.notes.append(f"read 'it all' as {' '.join(said)!r}")
+        draft.words = [*words[:i], *(Word(w, w, words[i].position) for w in said), *words[i + 2:]]
+        return
 
 
 def _origins(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
