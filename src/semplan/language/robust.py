@@ -1019,7 +1019,7 @@ def _contingencies(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
     negation = data.negations.get("words", ()) + data.negations.get("failing", ())
     for i in range(len(words)):
         found = _match(words, i, said)
-        subordinator = _match(words, i, data.subordinators)
+        subordinator = _match(words, i, (("if",), ("in", "case")))   # not "when", "as long as": a time, a caution
         if found is None and subordinator is None:
             continue
         end = next((k for k in range(i, len(words)) if words[k].text in PUNCTUATION), len(words))

@@ -175,7 +175,7 @@ negations:                 # a step not to take: "don't put it down, just hold i
                put, place, set, let it go, lay down, put the, leave it, leave them]   # said beside what to do instead
   not-steps: [forget, mind, worry, hesitate, bother, panic, fret, rush, hurry, stress, matter]   # "don't forget to ...": asks it
   contingent: [otherwise, or else, failing that, if so, if yes, if that fails, if it fails, if that does not work,   # a step that hangs on
-               if it does not work, if that does not, in that case, if not]                              # how another turned out: refused
+               if it does not work, if that does not, if not]                              # how another turned out: refused
   failing: [no, none, nothing, nowhere, fails, failed, missing, gone, cannot, can not, could not, empty]
   origins: [where it came from, where they came from, where it was, where they were, where it was before,   # "back where it came from": a place
             where they were before, where you found it, where you found them, where it lives, where they live,   # only when said after it
