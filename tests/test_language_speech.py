@@ -342,15 +342,27 @@ def test_politeness_with_a_negation_is_no_condition(sentence):
 
 
 @pytest.mark.parametrize("sentence, plain", [
-    ("carry the green cup and the yellow cup to the tray in two trips", "carry the green cup and the yellow cup to the tray"),
-    ("take both mugs over to the dining table at the same time", "take both mugs over to the dining table"),
     ("move the blue cup to the kitchen table separately", "move the blue cup to the kitchen table"),
     ("set the red cup on the tray, out of the way", "set the red cup on the tray"),
-    ("bring the cups to the dining table in three goes to save time", "bring the cups to the dining table"),
+    ("bring the cups to the dining table individually to save time", "bring the cups to the dining table"),
 ])
-def test_how_many_trips_or_at_once_is_said_in_the_note_and_the_things_end_where_asked(sentence, plain):
+def test_a_way_of_going_that_sets_no_limit_is_said_in_the_note_and_the_things_end_where_asked(sentence, plain):
     same(sentence, plain)
     assert "skipped" in note(sentence)
+
+
+@pytest.mark.parametrize("sentence, limit", [
+    ("take both mugs to the tray at once", "at once"),
+    ("carry the green mug and the blue mug to the tray at the same time", "at the same time"),
+    ("bring the cups over to the dining table in two trips", "in two trips"),
+])
+def test_a_limit_on_trips_or_hands_is_not_skipped(sentence, limit):
+    # "at once" may be what the gripper cannot do: skipping it would hide the refusal's reason
+    try:
+        readings = parse(sentence, scene="kitchen")
+    except SentenceError:
+        return
+    assert all(f"skipped '{limit}'" not in str(r.get("note")) for r in readings)
 
 
 @pytest.mark.parametrize("sentence, plain", [

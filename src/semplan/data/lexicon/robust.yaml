@@ -33,11 +33,9 @@ fillers:                   # hedges, discourse markers and politeness the lexico
    in a row, in a line, in a neat row, side by side, next to each other, neatly, tidily, evenly, evenly spaced,
    in a circle, in a nice row, all together, in order, nice and neat,
    still, yet, by now, at all, across the room, across the kitchen, through the kitchen, across the floor,
-   # how many trips or hands: semplan's plan chooses its own trips (said in the note), the things end where asked
-   in one go, in a single go, in one trip, in a single trip, in one run, in one journey, in one load, all in one go,
-   in two trips, in three trips, in four trips, in two goes, in three goes, in two runs, in two loads, at the same time,
-   all at the same time, both at once, all at once, at once, separately, individually, on its own, on their own,
-   to save trips, to save a trip, to save time, to save steps, out of the way, thank you in advance,
+   # ways of going that set no limit the plan could miss (trips and "at once" do: they stay read or refused)
+   separately, individually, to save trips, to save a trip, to save time, to save steps, out of the way,
+   thank you in advance,
    # speed: no plan of semplan's goes faster or slower for it
    fast, really fast, very fast, super fast, nice and fast, nice and quick, quick quick, swiftly, speedily, promptly,
    pronto, on the double, in a jiffy, in a hurry, in a flash, at speed, hurriedly, rapidly,
