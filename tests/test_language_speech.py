@@ -413,3 +413,17 @@ def test_a_question_of_what_a_thing_is_on_asks_to_find_it(sentence, plain):
 ])
 def test_it_all_is_all_of_what_was_named_or_everything(sentence, said):
     assert f"as '{said}'" in note(sentence)
+
+
+@pytest.mark.parametrize("sentence, plain", [
+    ("put the red cup on the tray if it's not already there", "put the red cup on the tray"),
+    ("if they aren't there yet, carry the cups to the dining table", "carry the cups to the dining table"),
+])
+def test_a_condition_the_one_step_makes_so_either_way_is_said_in_the_note(sentence, plain):
+    same(sentence, plain)
+    assert "either way" in note(sentence)
+
+
+def test_a_condition_beside_two_steps_stays_refused():
+    with pytest.raises(SentenceError, match="hang on"):
+        parse("take the tray to the dining table if it is not there and bring me the red cup", scene="kitchen")

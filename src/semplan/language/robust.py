@@ -1032,10 +1032,25 @@ def _contingencies(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
                 k += 1   # "if it is not there", "if you cannot find it", "if the cup is not on the tray"
             if k < end and _match(words, k, negation) is not None:
                 found = tuple(w.text for w in words[i:k + len(_match(words, k, negation) or ())])
+        if found is not None and subordinator is not None and _makes_it_so(words, i, end, lexicon, data):
+            draft.notes.append(f"skipped {_said(words[i:end])!r}: the step leaves it so either way")
+            draft.words = words[:i] + words[end + (end < len(words) and i == 0):]
+            return
         if found is not None:
             quoted = " ".join(w.typed for w in words[i:i + len(found)])
             raise SentenceError(f"{quoted!r}: semplan does each step it is asked and cannot make a step hang on "
                                 f"how another turned out; say the steps to take", _said(words), words[i].position)
+
+
+def _makes_it_so(words: list[Word], i: int, end: int, lexicon: Lexicon, data: RobustWords) -> bool:
+    """"put the cup on the tray if it's not already there": a condition that only asks whether the one
+    step asked is done already; the step, done, leaves things so either way."""
+    clause = [w.text for w in words[i:end]]
+    rest = [w for k, w in enumerate(words) if not i <= k < end and w.text not in PUNCTUATION]
+    steps = sum(_is_verb(lexicon, rest, k) for k in range(len(rest)))
+    joined = any(w.text in ("and", "then", "otherwise") for w in rest)
+    return steps == 1 and not joined and clause[-1] in ("there", "here", "yet", "already") and \
+        all(w in data.function_words or w in COPULAS or w in ("already", "yet", "they", "them") for w in clause)
 
 
 def _negations(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
