@@ -314,3 +314,116 @@ def test_places_and_counts_said_other_ways(sentence, plain):
 def test_a_where_clause_that_names_a_thing_is_not_dropped():
     with pytest.raises(SentenceError):
         parse("carry the green mug to the kitchen table, where the spatula is", scene="kitchen")
+
+
+@pytest.mark.parametrize("sentence, condition", [
+    ("look in the cupboard for the blue cup and if not there fetch the tray instead", "if not"),
+    ("grab the yellow mug; otherwise take the tray to the kitchen table", "otherwise"),
+    ("if you can't find the green cup, bring me the tray", "if you can"),
+    ("go to the kitchen table and if the tray isn't on it come back", "if the tray is"),
+    ("see whether the red mug is on the tray, and if so carry the tray over to the dining table", "if so"),
+    ("take the blue cup to the tray or else bring it to me", "or else"),
+])
+def test_a_step_that_hangs_on_another_s_outcome_is_refused_naming_the_condition(sentence, condition):
+    # neither both steps done nor the condition dropped: a refusal that names it
+    with pytest.raises(SentenceError) as caught:
+        parse(sentence, scene="kitchen")
+    assert caught.value.message.startswith("'" + condition)
+    assert "hang on" in caught.value.message
+
+
+@pytest.mark.parametrize("sentence", [
+    "if you don't mind, take the green cup to the tray",
+    "if it's no bother, bring me the red mug",
+    "when you have a minute, carry the tray to the dining table",
+])
+def test_politeness_with_a_negation_is_no_condition(sentence):
+    assert parse(sentence, scene="kitchen")
+
+
+@pytest.mark.parametrize("sentence, plain", [
+    ("move the blue cup to the kitchen table separately", "move the blue cup to the kitchen table"),
+    ("set the red cup on the tray, out of the way", "set the red cup on the tray"),
+    ("bring the cups to the dining table individually to save time", "bring the cups to the dining table"),
+])
+def test_a_way_of_going_that_sets_no_limit_is_said_in_the_note_and_the_things_end_where_asked(sentence, plain):
+    same(sentence, plain)
+    assert "skipped" in note(sentence)
+
+
+@pytest.mark.parametrize("sentence, limit", [
+    ("take both mugs to the tray at once", "at once"),
+    ("carry the green mug and the blue mug to the tray at the same time", "at the same time"),
+    ("bring the cups over to the dining table in two trips", "in two trips"),
+])
+def test_a_limit_on_trips_or_hands_is_not_skipped(sentence, limit):
+    # "at once" may be what the gripper cannot do: skipping it would hide the refusal's reason
+    try:
+        readings = parse(sentence, scene="kitchen")
+    except SentenceError:
+        return
+    assert all(f"skipped '{limit}'" not in str(r.get("note")) for r in readings)
+
+
+@pytest.mark.parametrize("sentence, plain", [
+    ("could I bother you to find the green mug", "find the green mug"),
+    ("would it trouble you too much to carry the tray to the dining table", "carry the tray to the dining table"),
+    ("I'd be ever so pleased if you put the yellow cup on the tray", "put the yellow cup on the tray"),
+    ("we would be most obliged if you carried the red mug to the kitchen table", "carry the red mug to the kitchen table"),
+])
+def test_a_frame_of_gratitude_or_imposition_is_the_request_s_frame(sentence, plain):
+    same(sentence, plain)
+    assert "frame" in note(sentence)
+
+
+def test_a_verb_of_imposition_is_no_action_of_its_own():
+    with pytest.raises(SentenceError, match="cat"):
+        parse("could you trouble the cat", scene="kitchen")
+
+
+@pytest.mark.parametrize("sentence, plain", [
+    ("bring the tray back where it was, on the dining table", "bring the tray onto the dining table"),
+    ("put the yellow cup back where it was: the tray", "put the yellow cup onto the tray"),
+    ("return the red cup to where it came from, the dining table", "return the red cup to the dining table"),
+])
+def test_where_a_thing_came_from_is_the_place_said_after_it(sentence, plain):
+    same(sentence, plain)
+    assert "read 'where" in note(sentence)
+
+
+@pytest.mark.parametrize("sentence", ["put the cups back where you found them", "carry the blue mug back where it was before"])
+def test_where_a_thing_came_from_with_no_place_said_is_refused_saying_why(sentence):
+    with pytest.raises(SentenceError, match="does not know where a thing was before"):
+        parse(sentence, scene="kitchen")
+
+
+@pytest.mark.parametrize("sentence, plain", [
+    ("which table is the blue mug on", "find the blue mug"),
+    ("what is the tray sitting on?", "find the tray"),
+    ("hey, which table are the cups on", "hey, find the cups"),
+])
+def test_a_question_of_what_a_thing_is_on_asks_to_find_it(sentence, plain):
+    same(sentence, plain)
+    assert "as 'find" in note(sentence)
+
+
+@pytest.mark.parametrize("sentence, said", [
+    ("grab the cups and carry it all to the dining table", "all of them"),
+    ("move it all onto the kitchen table", "all of it"),
+])
+def test_it_all_is_all_of_what_was_named_or_everything(sentence, said):
+    assert f"as '{said}'" in note(sentence)
+
+
+@pytest.mark.parametrize("sentence, plain", [
+    ("put the red cup on the tray if it's not already there", "put the red cup on the tray"),
+    ("if they aren't there yet, carry the cups to the dining table", "carry the cups to the dining table"),
+])
+def test_a_condition_the_one_step_makes_so_either_way_is_said_in_the_note(sentence, plain):
+    same(sentence, plain)
+    assert "either way" in note(sentence)
+
+
+def test_a_condition_beside_two_steps_stays_refused():
+    with pytest.raises(SentenceError, match="hang on"):
+        parse("take the tray to the dining table if it is not there and bring me the red cup", scene="kitchen")

@@ -160,7 +160,7 @@ def rewrite(words: list[Word], lexicon: Lexicon, data: RobustWords) -> Draft:
     synonyms and texting digits, clefts, corrections said after their phrase, fillers and tails,
     conditions of politeness, request frames before the action verb, auxiliaries and particles."""
     draft = Draft(list(words), [])
-    for step in (_asides, _prefaces, _markers, _synonyms, _sequels, _reasons, _context, _evaluations, _remarks, _questions, _closeness, _floating, _clefts, _corrections, _fillers, _negations, _colour_phrases, _place_relatives, _each_of, _restarts, _holding, _summaries, _errands, _wished_havings, _seemings, _conditions,
+    for step in (_asides, _prefaces, _markers, _synonyms, _sequels, _reasons, _context, _evaluations, _remarks, _which_places, _questions, _closeness, _floating, _clefts, _corrections, _fillers, _contingencies, _negations, _colour_phrases, _it_all, _origins, _place_relatives, _each_of, _restarts, _holding, _summaries, _errands, _wished_havings, _seemings, _conditions,
                  _appositions, _frames, _listener_subjects, _passives, _modals, _infinitives, _commas, _pauses, _inner_words,
                  _auxiliaries, _repeats):
         step(draft, lexicon, data)
@@ -510,6 +510,31 @@ GONE = (("go",), ("gone",), ("end", "up"), ("ended", "up"), ("get", "to"), ("got
         ("disappeared",), ("go", "off", "to"))   # "where did the cup go", "where has my mug gone"
 
 
+def _which_places(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """"which table is the red cup on?", "what is the tray sitting on?": a question asking what a thing is
+    on or in asks where it is: a request to find the thing (noted)."""
+    words = draft.words
+    for start in _clause_starts(words, lexicon):
+        if start >= len(words) or words[start].text not in ("which", "what"):
+            continue
+        j = _np_end(words, start + 1, lexicon)   # "which table", "what": the place asked for
+        if j >= len(words) or words[j].text not in COPULAS:
+            continue
+        end = _np_end(words, j + 1, lexicon)
+        while end < len(words) and words[end].text in ("sitting", "standing", "lying", "kept", "put", "left", "now"):
+            end += 1
+        if end == j + 1 or end >= len(words) or _entry(lexicon, words, end)[1] not in ("ON", "PREP") or \
+                not (end + 1 == len(words) or words[end + 1].text in PUNCTUATION):
+            continue
+        thing = words[j + 1:end]
+        while thing and thing[-1].text in ("sitting", "standing", "lying", "kept", "put", "left", "now"):
+            thing = thing[:-1]
+        find = Word("find", "find", words[start].position)
+        draft.notes.append(f"read {_said(words[start:end + 1])!r} as {_said([find, *thing])!r}")
+        draft.words = [*words[:start], find, *thing, *words[end + 1:]]
+        return
+
+
 def _questions(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
     """"where is the blue cup?", "can you see the red cup?": a question asking for a thing is a request
     to find it."""
@@ -693,7 +718,8 @@ def _conditions(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
         end = next((k for k in range(start, len(words)) if words[k].text in PUNCTUATION), len(words))
         if end < len(words) or start > 0:
             inner = words[start:end]
-            if all(_frame_word(w.text, data, lexicon) for w in inner):
+            polite = {"no", *(p[0] for p in data.negations.get("politeness", ()))}
+            if all(_frame_word(w.text, data, lexicon) or w.text in polite for w in inner):   # "if it's no bother"
                 draft.notes.append(f"skipped {_said(inner)!r}")
                 draft.words = words[:start] + words[end + 1:]
                 return
@@ -915,6 +941,47 @@ def _colour_phrases(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
             return
 
 
+def _it_all(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """"pick up the cups and put it all on the tray", "clear it all off the table": "it all" is all of the
+    things named before it (all of them) or, with none named, everything (noted)."""
+    words = draft.words
+    for i in range(len(words) - 1):
+        if words[i].text != "it" or words[i + 1].text != "all" or \
+                (i + 2 < len(words) and _entry(lexicon, words, i + 2)[1] in NP_WORDS):
+            continue
+        plural = any(entry[0] == "NOUN" and isinstance(entry[1], tuple) and entry[1][-1] is True
+                     for entry in (lexicon.entries.get(w.text, ("", None)) for w in words[:i]))
+        said = ["all", "of", "them"] if plural else ["all", "of", "it"]
+        draft.notes.append(f"read 'it all' as {' '.join(said)!r}")
+        draft.words = [*words[:i], *(Word(w, w, words[i].position) for w in said), *words[i + 2:]]
+        return
+
+
+def _origins(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """"take the mug back where it came from, the kitchen table": where a thing was before is said by the
+    place after it (read as going back to that place, noted); with no place said, semplan does not know
+    where a thing was before this command, and the refusal says so."""
+    words = draft.words
+    for i in range(1, len(words)):
+        origin = _match(words, i, data.negations.get("origins", ()))
+        if origin is None or words[i - 1].text not in ("back", "to", "return", "returned"):
+            continue
+        end = i + len(origin)
+        k = end + (end < len(words) and words[end].text in (",", ":"))
+        preposition = k < len(words) and _entry(lexicon, words, k)[1] in ("ON", "PREP", "PREP_DIR")
+        place = k + preposition
+        stop = _np_end(words, place, lexicon)
+        if k > end and stop > place and _entry(lexicon, words, stop - 1)[1] in ("NOUN", "NAME"):
+            to = words[k] if preposition and _entry(lexicon, words, k)[1] == "PREP_DIR" else \
+                Word("onto", "onto", words[i].position)   # "..., on the table": where it goes, not which one
+            draft.notes.append(f"read {_said(words[i:stop])!r} as {_said([to, *words[place:stop]])!r}")
+            draft.words = [*words[:i], *([] if words[i - 1].text == "to" else [to]), *words[place:]]
+            return
+        raise SentenceError(f"{' '.join(w.typed for w in words[i:end])!r}: semplan does not know where a thing was "
+                            f"before this command; say where to (\"back on the kitchen table\")", _said(words),
+                            words[i].position)
+
+
 def _place_relatives(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
     """"put the mug in the middle of the table, where everyone can reach it", "..., where it belongs": a
     clause of "where" after the place a command names, naming nothing of the scene, says why there: the
@@ -956,6 +1023,51 @@ def _each_of(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
             draft.notes.append(f"skipped {words[i].typed!r} before the places")
             draft.words = words[:i] + words[i + 1:]
             return
+
+
+def _contingencies(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """"..., and if not, take it over", "look for the mug, otherwise bring the tray", "if you can't find it,
+    ...": a step that hangs on how another turned out. semplan does each step it is asked; doing both steps
+    or dropping the condition would not be what was asked, so it is refused, naming the condition. A
+    condition of politeness ("if you don't mind") is not one."""
+    words = draft.words
+    said = data.negations.get("contingent", ())
+    polite = {p[0] for p in data.negations.get("politeness", ())}
+    negation = data.negations.get("words", ()) + data.negations.get("failing", ())
+    for i in range(len(words)):
+        found = _match(words, i, said)
+        subordinator = _match(words, i, (("if",), ("in", "case")))   # not "when", "as long as": a time, a caution
+        if found is None and subordinator is None:
+            continue
+        end = next((k for k in range(i, len(words)) if words[k].text in PUNCTUATION), len(words))
+        if any(w.text in polite for w in words[i:end]):
+            continue
+        if found is None and subordinator is not None:
+            k = i + len(subordinator)
+            while k < min(end, i + 7) and _match(words, k, negation) is None and \
+                    (words[k].text in data.function_words or not _is_verb(lexicon, words, k)):
+                k += 1   # "if it is not there", "if you cannot find it", "if the cup is not on the tray"
+            if k < end and _match(words, k, negation) is not None:
+                found = tuple(w.text for w in words[i:k + len(_match(words, k, negation) or ())])
+        if found is not None and subordinator is not None and _makes_it_so(words, i, end, lexicon, data):
+            draft.notes.append(f"skipped {_said(words[i:end])!r}: the step leaves it so either way")
+            draft.words = words[:i] + words[end + (end < len(words) and i == 0):]
+            return
+        if found is not None:
+            quoted = " ".join(w.typed for w in words[i:i + len(found)])
+            raise SentenceError(f"{quoted!r}: semplan does each step it is asked and cannot make a step hang on "
+                                f"how another turned out; say the steps to take", _said(words), words[i].position)
+
+
+def _makes_it_so(words: list[Word], i: int, end: int, lexicon: Lexicon, data: RobustWords) -> bool:
+    """"put the cup on the tray if it's not already there": a condition that only asks whether the one
+    step asked is done already; the step, done, leaves things so either way."""
+    clause = [w.text for w in words[i:end]]
+    rest = [w for k, w in enumerate(words) if not i <= k < end and w.text not in PUNCTUATION]
+    steps = sum(_is_verb(lexicon, rest, k) for k in range(len(rest)))
+    joined = any(w.text in ("and", "then", "otherwise") for w in rest)
+    return steps == 1 and not joined and clause[-1] in ("there", "here", "yet", "already") and \
+        all(w in data.function_words or w in COPULAS or w in ("already", "yet", "they", "them") for w in clause)
 
 
 def _negations(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:

@@ -33,6 +33,9 @@ fillers:                   # hedges, discourse markers and politeness the lexico
    in a row, in a line, in a neat row, side by side, next to each other, neatly, tidily, evenly, evenly spaced,
    in a circle, in a nice row, all together, in order, nice and neat,
    still, yet, by now, at all, across the room, across the kitchen, through the kitchen, across the floor,
+   # ways of going that set no limit the plan could miss (trips and "at once" do: they stay read or refused)
+   separately, individually, to save trips, to save a trip, to save time, to save steps, out of the way,
+   thank you in advance,
    # speed: no plan of semplan's goes faster or slower for it
    fast, really fast, very fast, super fast, nice and fast, nice and quick, quick quick, swiftly, speedily, promptly,
    pronto, on the double, in a jiffy, in a hurry, in a flash, at speed, hurriedly, rapidly,
@@ -52,11 +55,11 @@ function-words:            # closed-class words a request frame is made of ("I w
    also, maybe, perhaps, kindly, please, not, all, there, here, and, now, then, still, like, ever, actually,
    for, as, possible, able, willing, happy, glad, kind, ok, okay, probably, ready, free, going, by, nice, great,
    good, lovely, helpful, wonderful, awesome, grand, cool, brilliant, chance, some, grateful, thankful, a, lot,
-   whether]
+   whether, most, ever, so, obliged, indebted, appreciative, pleased, delighted]   # "I'd be most obliged if you ..."
 frame-verbs:               # lemmas of verbs that frame a request before its action verb
   [hope, wonder, want, need, like, love, wish, ask, think, guess, mind, appreciate, expect, request,
    require, prefer, tell, let, help, say, mean, suppose, bet, care, figure, wait, try, plan, intend, trust,
-   attempt, manage, remember, proceed, begin, start, continue, insist, reckon, believe, feel,
+   attempt, manage, remember, proceed, begin, start, continue, insist, reckon, believe, feel, trouble, bother, oblige,
    said, thought, meant, told, felt, figured, hoped, wanted, needed, asked, wondered, began, let]   # irregular and past forms: no library needed
 subordinators:             # a clause that begins so and names nothing the scene has is a condition of politeness
   [if, when, whenever, unless, as long as, in case, provided]
@@ -169,4 +172,11 @@ negations:                 # a step not to take: "don't put it down, just hold i
   letting-go: [put down, put it down, put them down, set down, set it down, let go, let go of, drop, leave, release,
                put, place, set, let it go, lay down, put the, leave it, leave them]   # said beside what to do instead
   not-steps: [forget, mind, worry, hesitate, bother, panic, fret, rush, hurry, stress, matter]   # "don't forget to ...": asks it
+  contingent: [otherwise, or else, failing that, if so, if yes, if that fails, if it fails, if that does not work,   # a step that hangs on
+               if it does not work, if that does not, if not]                              # how another turned out: refused
+  failing: [no, none, nothing, nowhere, fails, failed, missing, gone, cannot, can not, could not, empty]
+  origins: [where it came from, where they came from, where it was, where they were, where it was before,   # "back where it came from": a place
+            where they were before, where you found it, where you found them, where it lives, where they live,   # only when said after it
+            where you got it, where you got them, where it started, where they started, from where it came]
+  politeness: [mind, trouble, bother, problem, busy, hassle, much, inconvenient]   # "if you don't mind": no condition
   keeping: [move, touch, take, carry, pick up, lift, grab, disturb, shift, bring, fetch, handle, bother]   # "don't touch the tray": leave it as it is
