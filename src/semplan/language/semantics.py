@@ -972,6 +972,8 @@ def _by_adjectives(adjectives: list[Token], props: list[tuple], plural: bool, m:
     colour = next((p[1].name for p in props if p[0].name == "color"), None)
     if any(p[0].name == "name" for p in props) or m.facts is None:
         return props
+    if kind is None and any(a.meaning[0] == "ordinal" for a in adjectives):
+        kind = _ordinal_kind(adjectives, m)
     for adjective in adjectives:
         if adjective.meaning[0] == "side" and (counted or not plural) and len(m.facts.candidates(kind, colour)) > 1 and \
                 any(t.position is None for t in m.facts.candidates(kind, colour)):
@@ -986,6 +988,18 @@ def _by_adjectives(adjectives: list[Token], props: list[tuple], plural: bool, m:
             rest = [p for p in props if p[0].name != "type"]
             return [(Symbol("type"), Symbol(kind)), *rest, (Symbol("name"), Symbol(things[0].name))]
     return props
+
+
+def _ordinal_kind(adjectives: list[Token], m: Meaning) -> str | None:
+    """"The fourth one" after "three of the four cups": an ordinal counts things of the kind named last
+    (not every movable thing, the tray among them); the note says so."""
+    earlier = m.last_object
+    kind = _prop(earlier, "type") if isinstance(earlier, Designator) else None
+    if not isinstance(kind, Symbol) or kind.name in m.furniture:
+        return None
+    word = next(a.text for a in adjectives if a.meaning[0] == "ordinal")
+    m.notes.append(f"read 'the {word} one' as the {word} {kind.name} (the kind named before it)")
+    return kind.name
 
 
 def _place(tree: Tree, tokens: list[Token], m: Meaning, actee: Any = None) -> Designator:
