@@ -110,3 +110,26 @@ def test_a_thing_of_no_type_put_onto_something_is_not_that_thing_itself():
     assert data["success"], data["failure"]
     assert data["instruction_goal"]["unmet"] == []
     assert "other-than" in json.dumps(data["tasks"])
+
+
+def _named(semspec):
+    actee = semspec.get("actee")
+    return dict((p[0].name, p[1]) for p in actee.properties).get("name")
+
+
+@pytest.mark.parametrize("said, step, name", [
+    ("grab the blue cup, then move the third one to the dining table", "then", "cup-3"),
+    ("carry two of the four mugs over to the dining table and put the fourth one on the tray", "then", "cup-4"),
+    ("set the first cup onto the tray and the second one onto the dining table", "then", "cup-2"),
+])
+def test_an_ordinal_one_counts_things_of_the_kind_named_before_it(kitchen, said, step, name):
+    (s, *_) = parse(said, scene=kitchen.scene)
+    assert _named(s.get(step)) == Symbol(name)   # not counting the tray among the things
+    assert "as the" in str(s.get("note")) and "the kind named before it" in str(s.get("note"))
+
+
+def test_an_ordinal_one_after_furniture_or_with_its_noun_is_as_before(kitchen):
+    (s, *_) = parse("go to the dining table and bring me the second cup", scene=kitchen.scene)
+    assert "kind named before" not in str(s.get("note"))
+    (s, *_) = parse("put the third mug on the tray", scene=kitchen.scene)
+    assert _named(s) == Symbol("cup-3") and "kind named before" not in str(s.get("note"))
