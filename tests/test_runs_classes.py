@@ -133,3 +133,14 @@ def test_an_ordinal_one_after_furniture_or_with_its_noun_is_as_before(kitchen):
     assert "kind named before" not in str(s.get("note"))
     (s, *_) = parse("put the third mug on the tray", scene=kitchen.scene)
     assert _named(s) == Symbol("cup-3") and "kind named before" not in str(s.get("note"))
+
+
+def test_a_later_command_about_some_of_the_things_leaves_the_rest_asked(kitchen):
+    (s, *_) = parse("move the red and the blue mugs onto the dining table, then put the blue one on the tray",
+                    scene=kitchen.scene)
+    request = request_for(s, kitchen)
+    placed = {(c.relation, c.candidates, c.count, c.target) for c in request.conditions}
+    assert placed == {("on", ("cup-1",), 1, "destination-table"), ("on", ("cup-3",), 1, "tray")}
+    (s, *_) = parse("carry two of the mugs to the dining table, then put the yellow one on the tray",
+                    scene=kitchen.scene)   # a choice: which two is open, the earlier is replaced as before
+    assert [c.target for c in request_for(s, kitchen).conditions] == ["tray"]

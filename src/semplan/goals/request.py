@@ -132,9 +132,22 @@ def request_for(semspec: Any, world: World) -> Request | None:
     conditions, shape = found
     kept: list[Condition] = []
     for c in conditions:   # a later command about the same thing replaces the earlier one
-        kept = [k for k in kept if not _replaces(c, k)]
+        kept = [r for k in kept for r in ((k,) if not _replaces(c, k) else _rest(k, c))]
         kept.append(c)
     return Request(tuple(kept), shape)
+
+
+def _rest(earlier: Condition, later: Condition) -> tuple[Condition, ...]:
+    """What of ``earlier`` still holds once ``later`` says what becomes of some of its things: "put the
+    cups on the tray, then put the red one on the table" still asks the other cups on the tray. Only
+    where ``earlier`` asks for all its things and ``later`` names exactly its own (a choice, "two of
+    the cups", leaves it open which of them the later command is about: the earlier is replaced)."""
+    rest = tuple(n for n in earlier.candidates if n not in later.candidates)
+    if earlier.relation not in PLACED or not rest or len(rest) == len(earlier.candidates) or \
+            earlier.count != len(earlier.candidates) or later.count != len(later.candidates):
+        return ()
+    return (replace(earlier, candidates=rest, count=len(rest),
+                    phrase=f"{earlier.phrase} (but not {', '.join(later.candidates)})"),)
 
 
 def _count_steps(shape: Shape) -> int:
