@@ -12,6 +12,7 @@ from semplan.cli import app
 from semplan.goals.request import RequestError, request_for
 from semplan.language import SentenceError, parse
 from semplan.lisp.types import Symbol
+from semplan.pipeline.projecting import project_program
 from semplan.world import World, load_scene
 
 runner = CliRunner()
@@ -144,3 +145,12 @@ def test_a_later_command_about_some_of_the_things_leaves_the_rest_asked(kitchen)
     (s, *_) = parse("carry two of the mugs to the dining table, then put the yellow one on the tray",
                     scene=kitchen.scene)   # a choice: which two is open, the earlier is replaced as before
     assert [c.target for c in request_for(s, kitchen).conditions] == ["tray"]
+
+
+@pytest.mark.parametrize("program, kind, words", [
+    ("(turn-held (an object (name cup-1)) (an object (type tray)))", "manipulation-failure", "not holding"),
+    ("(turn-held 3 (an object (type tray)))", "designator-error", "turn-held"),
+])
+def test_turn_held_on_bad_input_is_a_failure_in_the_run_not_a_crash(kitchen, program, kind, words):
+    run = project_program(program, kitchen, seed=0)
+    assert run.failure is not None and run.failure.type.name == kind and words in run.failure.message
