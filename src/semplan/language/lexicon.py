@@ -16,6 +16,7 @@ from typing import Any
 
 from semplan.errors import SemplanError
 from semplan.inputs import InputError, load_yaml, read_input
+from semplan.language.colournames import LONGEST, colour_phrase
 from semplan.language.morphology import plurals, verb_forms
 from semplan.language.normalise import (
     Word,
@@ -27,6 +28,7 @@ from semplan.language.normalise import (
     split_run_together,
     words_of,
 )
+from semplan.language.realwords import is_english
 from semplan.language.scenewords import SceneFacts, scene_facts
 from semplan.language.verbclasses import VerbSense, VerbTableError, sense_of_entry, senses_of_classes
 from semplan.world.spatial.parts import PARTS
@@ -411,6 +413,13 @@ class Lexicon:
                     del tokens[-2:]   # "find the cup in the kitchen": where everything is
                     i += 1
                     continue
+                coloured = self._colour_name(words, i, tokens, sentence)
+                if coloured is not None:   # "the crimson cup", "a sky-blue mug": a basic colour's shade
+                    n, colour = coloured
+                    notes.append(f"read {' '.join(w.typed for w in words[i:i + n])!r} as {colour!r}")
+                    tokens.append(Token("COLOUR", colour, colour, pos))
+                    i += n
+                    continue
                 repaired = self._phrase_repair(words, i)
                 if repaired is not None:   # "dining tabel": the phrase "dining table", one word misspelt
                     n, phrase = repaired
@@ -550,6 +559,12 @@ class Lexicon:
         stretched = _unstretched(word, vocabulary)
         if stretched is not None:   # "pleeease", "sooo": a letter held, as in speech
             return (stretched,)
+        if is_english(word):
+            # "light" is not a typo of "eight": a real word is never made another, but where the words
+            # after it make a phrase of the nearer word ("dinning table": "dining table")
+            return tuple(t for t in sorted(targets) if _same_word(word, t))[:1] or \
+                tuple(t for t in near_words(word, sorted(t for t in targets if abs(len(t) - len(word)) <= 1))
+                      if after and any(f" {t} {after} " in f" {p} " for p in self.entries if " " in p))[:1]
         options = near_words(word, sorted(t for t in targets if abs(len(t) - len(word)) <= 1))
         if not options:   # "tbl", "grn": typed without vowels, as in a text message
             short = abbreviated(word, sorted(targets))
@@ -562,6 +577,34 @@ class Lexicon:
         # a word that carries nothing ("great" for "grean") or a verb semplan refuses ("mop") is the last guess
         return tuple(sorted(options, key=lambda o: self.entries.get(o, ("",))[0] == "IGNORED"
                             or getattr(self.entries.get(o, ("", None))[1], "refuse", None) is not None))
+
+    def _colour_name(self, words: list[Word], i: int, tokens: list[Token], sentence: str) -> tuple[int, str] | None:
+        """The colour a colour name the lexicon lacks names, said where an adjective may stand (before a
+        noun, "one" or another adjective, or after "is"): how many words it takes and the lexicon's colour
+        word for its basic term ("crimson": red; ``semplan.language.colournames``). A term the scene has
+        no thing of, or a name between two terms ("turquoise"), is a ``SentenceError`` naming the word."""
+        found = colour_phrase([w.text for w in words[i:i + LONGEST]])
+        if found is None:
+            return None
+        n, terms = found
+        after = words[i + n].text if i + n < len(words) else ""
+        if not (after and self._may_follow_adjective(after)) and not (tokens and tokens[-1].category in ("BE", "REL")):
+            return None   # "the lemon on the tray": a thing, not a colour
+        said = " ".join(w.typed for w in words[i:i + n])
+        own = {str(m) for c, m in self.entries.values() if c == "COLOUR"}
+        scene = sorted({str(t.color) for t in self.facts.things if t.color}) if self.facts is not None else None
+        words_for = [next((w for w in (t, "gray", "silver") if w in (scene or own)), t) if t == "grey" else t
+                     for t in terms]
+        if len(terms) > 1:
+            raise SentenceError(f"{said!r} is a colour between {' and '.join(words_for)}: say which", sentence,
+                                words[i].position)
+        colour = words_for[0]
+        if scene is not None and colour not in scene:
+            raise SentenceError(f"{said!r} (read as {colour}): the scene has no {colour} thing; its colours are "
+                                f"{', '.join(scene) or 'none'}", sentence, words[i].position)
+        if scene is None and colour not in own:
+            return None
+        return n, colour
 
     def _phrase_repair(self, words: list[Word], i: int) -> tuple[int, str] | None:
         """A phrase of the lexicon that the words from ``i`` (the first known only inside phrases) are, with
@@ -625,6 +668,17 @@ def _set_sizes(tokens: list[Token], notes: list[str]) -> list[Token]:
             continue
         out.append(t)
     return out
+
+
+INFLECTIONS = ("s", "es", "d", "ed", "ing")   # the endings a real word may differ from its lexicon form by
+
+
+def _same_word(word: str, target: str) -> bool:
+    """Whether a real word the lexicon lacks is a lexicon word of four letters or more with an
+    inflection's ending more or less ("announced": "announce", "afterward": "afterwards"): the same
+    word, not another."""
+    short, long = sorted((word, target), key=len)
+    return len(short) >= 4 and any(long == short + e for e in INFLECTIONS)
 
 
 def _unstretched(word: str, vocabulary: frozenset[str]) -> str | None:

@@ -1,0 +1,105 @@
+"""Words inside noun phrases: real words are never "corrected" into other words, colour names beyond
+the scene's own words (a shade of a basic colour, or refused naming the word), from shipped tables."""
+
+import gzip
+from importlib import resources
+
+import pytest
+
+from semplan.language import SentenceError, parse
+from semplan.language.colournames import colour_phrase, ish
+from semplan.language.colourtable import table_text
+from semplan.language.realwords import is_english, words_text
+from semplan.lisp import to_string
+
+
+def read(sentence):
+    return [to_string(r) for r in parse(sentence, scene="kitchen")]
+
+
+def refusal(sentence):
+    with pytest.raises(SentenceError) as error:
+        parse(sentence, scene="kitchen")
+    return error.value.message
+
+
+# -- real words stay what they are ------------------------------------------------------------------
+
+def test_real_words_are_english_and_typos_are_not():
+    assert all(is_english(w) for w in ("light", "form", "tale", "bowl", "flat"))
+    assert not any(is_english(w) for w in ("grren", "teh", "tabel", "bloo", "cuup", "l1ght"))
+
+
+@pytest.mark.parametrize("sentence, word", [
+    ("put the light cup on the tray", "light"),       # not "eight"
+    ("bring the hot cup to the tray", "hot"),         # not "hoy"/"to"-like neighbours
+    ("fetch the cap from the tray", "cap"),           # a real word one edit from "cup"
+    ("move the pink mat to the tray", "mat"),
+])
+def test_a_real_word_is_not_made_another(sentence, word):
+    assert repr(word) in refusal(sentence)
+
+
+def test_a_typo_that_is_no_word_is_still_corrected():
+    (reading,) = read("plaec the grren cup on teh tray")
+    assert "(color green)" in reading and "read 'grren' as 'green'" in reading
+
+
+def test_a_real_word_completing_a_phrase_is_read_as_its_word():
+    (reading,) = read("take the blue cup to the dinning table")   # "dinning" is a form of "din"
+    assert "destination-table" in reading and "read 'dinning' as 'dining'" in reading
+
+
+def test_the_words_table_is_what_lemminflect_gives():
+    shipped = (resources.files("semplan") / "data" / "lexicon" / "words.txt.gz").read_bytes()
+    assert gzip.decompress(shipped).decode("ascii") == words_text(), "run: python -m semplan.language.realwords"
+
+
+# -- colour names -----------------------------------------------------------------------------------
+
+def test_the_colour_table_is_what_the_script_makes():
+    shipped = (resources.files("semplan") / "data" / "lexicon" / "colours.tsv").read_text(encoding="utf-8")
+    assert shipped == table_text(), "run: python -m semplan.language.colourtable"
+
+
+@pytest.mark.parametrize("words, terms", [
+    (["crimson"], ("red",)), (["navy"], ("blue",)), (["emerald"], ("green",)), (["mustard"], ("yellow",)),
+    (["sky", "blue"], ("blue",)), (["grass-green"], ("green",)), (["golden-yellow"], ("yellow",)),
+    (["pale", "blue"], ("blue",)), (["deep", "red"], ("red",)), (["bluish"], ("blue",)),
+    (["reddish"], ("red",)), (["yellowish", "green"], ("green",)), (["blue-green"], ("blue", "green")),
+])
+def test_colour_phrases_name_basic_terms(words, terms):
+    assert colour_phrase([*words, "mug"]) == (len(words), terms)
+
+
+def test_words_that_are_no_colour_name_none():
+    assert colour_phrase(["light", "mug"]) is None and colour_phrase(["tray"]) is None
+    assert ish("fish") is None and ish("greenish") == "green" and ish("orangey") == "orange"
+
+
+@pytest.mark.parametrize("sentence, colour, said", [
+    ("set the scarlet mug on the tray", "red", "scarlet"),
+    ("carry the dark-blue cup over to the tray", "blue", "dark-blue"),
+    ("could you move the pale yellow cup onto the tray", "yellow", "pale yellow"),
+    ("pick up the greenish one", "green", "greenish"),
+    ("put the mug that is ruby on the tray", "red", "ruby"),
+])
+def test_a_colour_name_is_read_as_its_scene_colour_with_a_note(sentence, colour, said):
+    (reading,) = read(sentence)
+    assert f"(color {colour})" in reading and f"read {said!r} as {colour!r}" in reading
+
+
+@pytest.mark.parametrize("sentence, said, term", [
+    ("put the violet cup on the tray", "violet", "purple"),
+    ("bring me the chocolate mug", "chocolate", "brown"),
+    ("put the lilac cup on the tray", "lilac", None),      # between blue and purple
+    ("take the teal cup to the dining table", "teal", None),
+])
+def test_a_colour_the_scene_lacks_or_between_two_is_refused_naming_the_word(sentence, said, term):
+    message = refusal(sentence)
+    assert repr(said) in message
+    assert (f"no {term} thing" in message) if term else ("between" in message)
+
+
+def test_a_colour_name_standing_as_a_noun_is_a_thing_not_a_colour():
+    assert "'lemon'" in refusal("put the lemon on the tray")
