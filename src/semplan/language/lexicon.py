@@ -427,6 +427,9 @@ class Lexicon:
                     words[i:i + n] = [Word(part, part, w.position) for part, w in zip(phrase.split(), words[i:i + n])]
                     continue
                 options = self._corrections(word, words[i + 1].text if i + 1 < len(words) else "")
+                if options and is_english(word) and self.entries.get(options[0], ("",))[0] in LINKS \
+                        and not (tokens and tokens[-1].category in ("NOUN", "NAME", "PRON", "COLOUR")):
+                    options = ()   # a real word read as a preposition only right after a noun phrase
                 if not options:
                     why = self.unknown_words(words, i)
                     typed = next((w for w, p in corrected if p == pos), None)
@@ -562,9 +565,13 @@ class Lexicon:
         if is_english(word):
             # "light" is not a typo of "eight": a real word is never made another, but where the words
             # after it make a phrase of the nearer word ("dinning table": "dining table")
+            # after it make a phrase of the nearer word ("dinning table": "dining table"), or it stands
+            # between a noun phrase and a determiner, where only a preposition can ("the cup fro the table")
+            near = near_words(word, sorted(t for t in targets if abs(len(t) - len(word)) <= 1))
+            between = self.entries.get(after or "", ("",))[0] in ("DET", "NUM")
             return tuple(t for t in sorted(targets) if _same_word(word, t))[:1] or \
-                tuple(t for t in near_words(word, sorted(t for t in targets if abs(len(t) - len(word)) <= 1))
-                      if after and any(f" {t} {after} " in f" {p} " for p in self.entries if " " in p))[:1]
+                tuple(t for t in near if after and self._begins_phrase(t, after))[:1] or \
+                tuple(t for t in near if between and self.entries.get(t, ("",))[0] in LINKS)
         options = near_words(word, sorted(t for t in targets if abs(len(t) - len(word)) <= 1))
         if not options:   # "tbl", "grn": typed without vowels, as in a text message
             short = abbreviated(word, sorted(targets))
@@ -605,6 +612,16 @@ class Lexicon:
         if scene is None and colour not in own:
             return None
         return n, colour
+
+    def _begins_phrase(self, word: str, after: str) -> bool:
+        """Whether a phrase of the lexicon has ``word`` followed by ``after`` or a word one edit from it
+        ("dining tbale" of "the dining table")."""
+        for p in self.entries:
+            parts = p.split()
+            for a, b in zip(parts, parts[1:]):
+                if a == word and (b == after or (len(after) > 2 and levenshtein(after, b, 2) == 1)):
+                    return True
+        return False
 
     def _phrase_repair(self, words: list[Word], i: int) -> tuple[int, str] | None:
         """A phrase of the lexicon that the words from ``i`` (the first known only inside phrases) are, with
@@ -668,6 +685,9 @@ def _set_sizes(tokens: list[Token], notes: list[str]) -> list[Token]:
             continue
         out.append(t)
     return out
+
+
+LINKS = ("PREP", "ON", "PREP_DIR", "FROM", "FOR")   # what a real word may be read as between two noun phrases
 
 
 INFLECTIONS = ("s", "es", "d", "ed", "ing")   # the endings a real word may differ from its lexicon form by
