@@ -133,7 +133,8 @@ def test_it_is_the_last_object_named():
 
 
 @pytest.mark.parametrize("sentence, words", [
-    ("set the tabbel", "unknown word 'tabbel' — did you mean 'table'"),   # two edits: suggested, not guessed
+    ("set the tabbek", "unknown word 'tabbek' — did you mean 'table'"),   # two edits: suggested, not guessed
+    # ("tabbel", two edits but said as "table", is read as it: tests/test_language_npwords.py)
     ("bring the cup to the kichn table", "unknown word 'kichn'"),   # two edits from "kitchen": not guessed
     ("set the table the", "unexpected 'the' here"),
     ("put the cup", "'put' needs a place"),

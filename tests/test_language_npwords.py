@@ -9,6 +9,7 @@ import pytest
 from semplan.language import SentenceError, parse
 from semplan.language.colournames import colour_phrase, ish
 from semplan.language.colourtable import table_text
+from semplan.language.normalise import sound_key, sounds_like
 from semplan.language.realwords import is_english, words_text
 from semplan.lisp import to_string
 
@@ -103,3 +104,34 @@ def test_a_colour_the_scene_lacks_or_between_two_is_refused_naming_the_word(sent
 
 def test_a_colour_name_standing_as_a_noun_is_a_thing_not_a_colour():
     assert "'lemon'" in refusal("put the lemon on the tray")
+
+
+# -- sound-alike misspellings -----------------------------------------------------------------------
+
+@pytest.mark.parametrize("a, b", [("bloo", "blue"), ("grean", "green"), ("yello", "yellow"), ("trey", "tray"),
+                                  ("kup", "cup"), ("tabbel", "table"), ("oranj", "orange"), ("purpel", "purple")])
+def test_sound_alike_spellings_share_a_key(a, b):
+    assert sound_key(a) == sound_key(b)
+
+
+def test_the_sound_alike_is_the_one_nearest():
+    assert sounds_like("bloo", ["blue", "block", "bowl"]) == "blue"
+    assert sounds_like("kup", ["cup", "keep"]) == "cup"          # one edit before two
+    assert sounds_like("kop", ["cup", "cap"]) is None             # two as near: none
+    assert sounds_like("zzz", ["cup"]) is None
+
+
+@pytest.mark.parametrize("sentence, note", [
+    ("please grab the bloo mug and set it on the tray", "read 'bloo' as 'blue', as it sounds"),
+    ("take the yello cup to the dining tabbel", "read 'dining tabbel' as 'dining table'"),
+])
+def test_a_sound_alike_misspelling_is_read_as_its_word_and_noted(sentence, note):
+    (reading,) = read(sentence)
+    assert note in reading
+
+
+def test_a_real_word_homophone_is_read_only_between_determiner_and_noun():
+    (reading,) = read("carry the blew mug to the tray")
+    assert "(color blue)" in reading and "read 'blew' as 'blue', as it sounds" in reading
+    assert "'read'" in refusal("read the tray")          # a verb's place: never
+    assert "'blew'" in refusal("put the cup that blew on the tray")

@@ -25,6 +25,8 @@ from semplan.language.normalise import (
     expand,
     levenshtein,
     near_words,
+    sound_key,
+    sounds_like,
     split_run_together,
     words_of,
 )
@@ -430,6 +432,14 @@ class Lexicon:
                 if options and is_english(word) and self.entries.get(options[0], ("",))[0] in LINKS \
                         and not (tokens and tokens[-1].category in ("NOUN", "NAME", "PRON", "COLOUR")):
                     options = ()   # a real word read as a preposition only right after a noun phrase
+                heard = self._homophone(words, i, tokens) if not options else None
+                if heard is not None:   # "the blew cup": between a determiner and its noun, only a colour can stand
+                    notes.append(f"read {words[i].typed!r} as {heard!r}, as it sounds (the word itself cannot stand "
+                                 f"before a noun)")
+                    words[i:i + 1] = [Word(heard, heard, pos)]
+                    corrected.append((word, pos))
+                    choices.append((pos, 1))
+                    continue
                 if not options:
                     why = self.unknown_words(words, i)
                     typed = next((w for w, p in corrected if p == pos), None)
@@ -451,7 +461,8 @@ class Lexicon:
                     raise SentenceError(why + self._also_unknown(words, i, 3 if why.startswith("unknown words") else 1),
                                         sentence, pos)
                 fixed = options[min((choice or {}).get(pos, 0), len(options) - 1)]
-                notes.append(f"read {words[i].typed!r} as {fixed!r}")
+                heard_so = " " not in fixed and levenshtein(word, fixed, 3) > 1 and sound_key(word) == sound_key(fixed)
+                notes.append(f"read {words[i].typed!r} as {fixed!r}" + (", as it sounds" if heard_so else ""))
                 if " " not in fixed:
                     corrected.append((word, pos))
                     choices.append((pos, len(options)))
@@ -576,6 +587,12 @@ class Lexicon:
         if not options:   # "tbl", "grn": typed without vowels, as in a text message
             short = abbreviated(word, sorted(targets))
             options = (short,) if short is not None else ()
+        if not options:   # "bloo", "yello", "trey": spelt as it sounds
+            heard = sounds_like(word, sorted(targets))
+            options = (heard,) if heard is not None else ()
+        elif len(options) > 1:   # of words as near, one that sounds like it first ("grean": "green")
+            key = sound_key(word)
+            options = tuple(sorted(options, key=lambda o: sound_key(o) != key))
         if len(word) == 2 and word.isalpha() and not options:   # "th bkue mug": a determiner, a letter left out
             options = tuple(t for t in targets if len(t) == 3 and self.entries.get(t, ("",))[0] == "DET"
                             and levenshtein(word, t, 2) == 1)[:1]
@@ -613,6 +630,18 @@ class Lexicon:
             return None
         return n, colour
 
+    def _homophone(self, words: list[Word], i: int, tokens: list[Token]) -> str | None:
+        """The colour or adjective a real word the lexicon lacks sounds like ("blew": "blue", "read":
+        "red"), where it stands between a determiner (and adjectives) and a noun of the lexicon: there
+        only a word of the noun phrase can stand, and the word itself is none (never a verb)."""
+        word = words[i].text
+        after = words[i + 1].text if i + 1 < len(words) else ""
+        if not is_english(word) or not tokens or tokens[-1].category not in ("DET", "NUM", "COLOUR", "ADJ") \
+                or self.entries.get(after, ("",))[0] != "NOUN":
+            return None
+        targets = sorted(t for t in self._index()[2] if self.entries.get(t, ("",))[0] in ("COLOUR", "ADJ"))
+        return sounds_like(word, targets)
+
     def _begins_phrase(self, word: str, after: str) -> bool:
         """Whether a phrase of the lexicon has ``word`` followed by ``after`` or a word one edit from it
         ("dining tbale" of "the dining table")."""
@@ -636,7 +665,8 @@ class Lexicon:
             said = [w.text for w in words[i:i + len(parts)]]
             misses = [(a, b) for a, b in zip(said[1:], parts[1:]) if a != b]
             if len(misses) == 1 and len(misses[0][0]) > 2 and misses[0][0] not in self.entries and \
-                    (near_words(misses[0][0], [misses[0][1]]) or abbreviated(misses[0][0], [misses[0][1]])):
+                    (near_words(misses[0][0], [misses[0][1]]) or abbreviated(misses[0][0], [misses[0][1]])
+                     or sounds_like(misses[0][0], [misses[0][1]])):
                 found.add(phrase)
         if len(found) != 1:
             return None

@@ -4,6 +4,7 @@ A normalising pass over words is much cheaper than a bigger Earley grammar."""
 
 from __future__ import annotations
 
+import functools
 import re
 from collections.abc import Iterable
 from dataclasses import dataclass
@@ -162,10 +163,47 @@ def abbreviated(word: str, vocabulary: Iterable[str]) -> str | None:
     return found[0] if len(found) == 1 else None
 
 
+SOUNDS = (("tch", "ch"), ("ph", "f"), ("gh", ""), ("ck", "k"), ("qu", "kw"), ("wh", "w"), ("wr", "r"),
+          ("kn", "n"), ("x", "ks"), ("q", "k"), ("z", "s"))   # spellings of one sound, in that order
+
+
+@functools.lru_cache(maxsize=65536)
+def sound_key(word: str) -> str:
+    """A rough key of how a word sounds, so that misspellings said as the word ("bloo": "blue", "grean":
+    "green", "yello": "yellow", "trey": "tray", "kup": "cup") share it: spellings of one sound made one,
+    "c" as "k" or "s", "g" as "j" before "e" or "i", a final "le" as "el", "y" and "w" after a vowel as vowels, each run of vowels one "a", doubled letters
+    once, a final silent "e" dropped."""
+    w = word.lower()
+    for spelt, sound in SOUNDS:
+        w = w.replace(spelt, sound)
+    w = re.sub(r"c(?=[eiy])", "s", w).replace("c", "k").replace("dg", "j")
+    w = re.sub(r"g(?=[ei])", "j", w)
+    w = re.sub(r"(?<=[^aeiou])le$", "al", w)   # "table" as "tabel"
+    if len(w) > 2 and w.endswith("e") and w[-2] not in VOWELS:
+        w = w[:-1]   # "cube", "plate"
+    w = re.sub(r"(?<=[aeiou])[yw]|(?<=[^aeiou])y", "a", w)
+    w = re.sub(r"[aeiou]+", "a", w)
+    return re.sub(r"(.)\1+", r"\1", w)
+
+
+def sounds_like(word: str, vocabulary: Iterable[str]) -> str | None:
+    """The one word of ``vocabulary`` that sounds like ``word`` (the same ``sound_key``) and is within
+    two edits of it, nearer than any other that does; None when none or two are as near."""
+    if len(word) < 3 or not word.isalpha():
+        return None
+    key = sound_key(word)
+    found = sorted((levenshtein(word, v, 3), v) for v in vocabulary if v != word and v[:1].isalpha()
+                   and abs(len(v) - len(word)) <= 2 and sound_key(v) == key)
+    found = [(d, v) for d, v in found if d <= 2]
+    if not found or (len(found) > 1 and found[1][0] == found[0][0]):
+        return None
+    return found[0][1]
+
+
 def split_run_together(word: str, phrases: Iterable[str]) -> str | None:
     """A known phrase typed without its spaces ("pickup" -> "pick up"), when exactly one fits."""
     found = [p for p in phrases if " " in p and p.replace(" ", "") == word]
     return found[0] if len(found) == 1 else None
 
 
-__all__ = ["Word", "abbreviated", "drop_vocative", "expand", "levenshtein", "near_words", "nearest", "skeleton", "split_run_together", "swapped", "words_of"]
+__all__ = ["Word", "abbreviated", "drop_vocative", "expand", "levenshtein", "near_words", "nearest", "skeleton", "sound_key", "sounds_like", "split_run_together", "swapped", "words_of"]
