@@ -9,6 +9,7 @@ import pytest
 from semplan.language import SentenceError, parse
 from semplan.language.colournames import colour_phrase, ish
 from semplan.language.colourtable import table_text
+from semplan.language.modelshapes import model_extent
 from semplan.language.normalise import sound_key, sounds_like
 from semplan.language.realwords import is_english, words_text
 from semplan.lisp import to_string
@@ -135,3 +136,29 @@ def test_a_real_word_homophone_is_read_only_between_determiner_and_noun():
     assert "(color blue)" in reading and "read 'blew' as 'blue', as it sounds" in reading
     assert "'read'" in refusal("read the tray")          # a verb's place: never
     assert "'blew'" in refusal("put the cup that blew on the tray")
+
+
+# -- shape adjectives measured from the models ------------------------------------------------------
+
+def test_a_model_is_measured_from_its_urdf():
+    x, y, z = model_extent(str(resources.files("semplan") / "data" / "scenes" / "models" / "serving-tray.urdf"))
+    assert (round(x, 3), round(y, 3), round(z, 3)) == (0.35, 0.17, 0.04)
+    assert model_extent("no/such/model.urdf") is None
+
+
+@pytest.mark.parametrize("sentence, scene, name", [
+    ("put the big flat thing on the dining table", "kitchen", "tray"),    # of different models: their boxes
+    ("set the flattest object on the sofa", "apartment", "tray"),
+    ("walk over to the low table", "apartment", "coffee-table"),
+])
+def test_shape_adjectives_pick_the_thing_measured_most_so(sentence, scene, name):
+    (reading,) = parse(sentence, scene=scene)
+    assert f"(name {name})" in to_string(reading)
+
+
+@pytest.mark.parametrize("sentence, message", [
+    ("put the flat cup on the tray", "does not tell the cups apart"),     # one model, one scale
+    ("take the tall thing to the tray", "leaves 4 things"),              # the cups, alike
+])
+def test_shape_adjectives_that_tell_nothing_apart_are_refused(sentence, message):
+    assert message in refusal(sentence)

@@ -73,7 +73,7 @@ class Token:
     position: int
 
 
-SECTIONS = ("verbs", "classes", "nouns", "plurals", "clients", "generic", "modifiers", "sizes", "sides", "parts",
+SECTIONS = ("verbs", "classes", "nouns", "plurals", "clients", "generic", "modifiers", "sizes", "shapes", "sides", "parts",
             "names", "determiners", "numbers", "colours", "colors", "prepositions", "directions", "instruments",
             "manners", "pronouns", "sources", "people", "here", "partitives", "conjunctions", "times",
             "goal-verbs", "wishes", "assurances", "existentials", "copulas", "contractions", "ignored", "everything",
@@ -203,7 +203,7 @@ class Lexicon:
             self.put_noun(str(word).lower(), "IGNORED", None)
         for word in listing("modifiers"):
             self.put(str(word), "MOD", None)
-        for section, dimension in (("sizes", "size"), ("sides", "side")):
+        for section, dimension in (("sizes", "size"), ("shapes", "shape"), ("sides", "side")):
             for word, pole in mapping(section).items():
                 self.put(str(word), "ADJ", (dimension, str(pole)))
         for phrase, pole in mapping("sides-after").items():

@@ -1,16 +1,27 @@
 """What a scene lets adjectives mean before anything runs: sizes measured from the models (the same model
-at a larger scale is bigger), and left/right/near/far seen from where the robot starts, for things whose
+at a larger scale is bigger; of different models, the larger box), shapes from the models' boxes ("flat",
+"tall", "long", "wide"), and left/right/near/far seen from where the robot starts, for things whose
 place the scene fixes (furniture; an object's place is random until the robot looks)."""
 
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
 from semplan.errors import SemplanError
+from semplan.language.modelshapes import model_extent
 
 SAME = 0.01   # m (or scale): measures closer than this do not tell things apart
+
+
+SHAPE_APART = 0.1   # a thing is the most so of a shape when the next is at least 10% less so
+SHAPES: dict[str, Callable[[tuple[float, float, float]], float]] = {   # larger: more so (a box's x, y, z)
+    "big": lambda e: e[0] * e[1] * e[2], "small": lambda e: -e[0] * e[1] * e[2],
+    "flat": lambda e: -e[2] / max(e[0], e[1], 1e-9), "tall": lambda e: e[2], "low": lambda e: -e[2],
+    "long": lambda e: max(e[0], e[1]), "wide": lambda e: min(e[0], e[1]), "narrow": lambda e: -min(e[0], e[1]),
+}
 
 
 class AdjectiveError(SemplanError, ValueError):
@@ -31,6 +42,12 @@ class Thing:
     owner: str | None = None
     holds: tuple[tuple[str, int], ...] = ()   # the scene's ``holds``: at most n things of a type fit on it
     on: str | None = None                     # what an object stands on at the start
+    model_file: str | None = None             # the model as found (next to the scene, or pybullet_data's)
+
+    def extent(self) -> tuple[float, float, float] | None:
+        """Its bounding box's lengths (x, y, z in metres, scaled), measured from its model; None if unknown."""
+        box = model_extent(self.model_file or self.model)
+        return None if box is None else (box[0] * self.scale, box[1] * self.scale, box[2] * self.scale)
 
 
 @dataclass(frozen=True)
@@ -75,15 +92,13 @@ class SceneFacts:
             if n > len(things):
                 raise AdjectiveError(f"{word!r}: the scene has {len(things)} {noun}, not {n}")
             return (things[n - 1 if n > 0 else -1],)
-        if dimension == "size":
-            models = {t.model for t in things}
-            if len(models) > 1:
-                raise AdjectiveError(f"{word!r}: the {noun} are of different models, whose sizes semplan "
-                                     f"does not compare; name the one meant")
+        if dimension == "size" and len({t.model for t in things}) == 1:
             measures = [t.scale for t in things]
             if max(measures) - min(measures) < SAME:
                 raise AdjectiveError(f"{word!r} does not tell the {noun} apart: they are all the same size")
             best = min(measures) if pole == "small" else max(measures)
+        elif dimension in ("size", "shape"):   # of different models, or a shape: their measured boxes
+            return self._by_shape(things, pole, word, noun, plural)
         else:
             if any(t.position is None for t in things):
                 raise AdjectiveError(f"{word!r} does not tell the {noun} apart: where each stands is known "
@@ -93,6 +108,23 @@ class SceneFacts:
                 raise AdjectiveError(f"{word!r} does not tell the {noun} apart from where the robot starts")
             best = max(measures)
         chosen = tuple(t for t, m in zip(things, measures) if abs(m - best) < SAME)
+        if not plural and len(chosen) > 1:
+            raise AdjectiveError(f"{word!r} leaves {len(chosen)} {noun}: name the one meant")
+        return chosen
+
+    def _by_shape(self, things: list[Thing], pole: str, word: str, noun: str, plural: bool) -> tuple[Thing, ...]:
+        """The things a size or shape adjective picks out by their models' measured boxes ("the flat
+        thing", "the tall table", "the big thing" of a tray and cups): the most so, where that stands
+        apart from the others by ``SHAPE_APART`` of its measure."""
+        extents = [t.extent() for t in things]
+        if any(e is None for e in extents):
+            raise AdjectiveError(f"{word!r}: semplan cannot measure the {noun}' models; name the one meant")
+        measures = [SHAPES[pole](e) for e in extents if e is not None]
+        ranked = sorted(measures, reverse=True)
+        best = ranked[0]
+        chosen = tuple(t for t, m in zip(things, measures) if best - m <= SHAPE_APART * abs(best))
+        if len(chosen) == len(things):
+            raise AdjectiveError(f"{word!r} does not tell the {noun} apart: their shapes are alike in that")
         if not plural and len(chosen) > 1:
             raise AdjectiveError(f"{word!r} leaves {len(chosen)} {noun}: name the one meant")
         return chosen
@@ -120,9 +152,11 @@ class SceneFacts:
 
 def scene_facts(scene: Any) -> SceneFacts:
     """The facts adjectives need from a ``Scene``."""
-    things = [Thing(f.name, f.type, None, True, f.model, f.scale, (f.pose[0], f.pose[1])) for f in scene.furniture]
+    found = getattr(scene, "model_path", lambda model: model)
+    things = [Thing(f.name, f.type, None, True, f.model, f.scale, (f.pose[0], f.pose[1]), model_file=found(f.model))
+              for f in scene.furniture]
     things += [Thing(o.name, o.type, o.color, False, o.model, o.scale, None, getattr(o, "owner", None),
-                     tuple(getattr(o, "holds", ())), getattr(o, "on", None))
+                     tuple(getattr(o, "holds", ())), getattr(o, "on", None), found(o.model))
                for o in scene.objects]
     return SceneFacts(tuple(things), tuple(scene.robot.start), getattr(scene, "speaker", None))
 

@@ -18,6 +18,10 @@ modifiers:                 # nouns and adjectives before a noun that say nothing
 sizes:                     # size adjectives: measured from the models' sizes against others of their type
   {small: small, little: small, tiny: small, smaller: small, smallest: small, big: big, large: big,
    bigger: big, larger: big, biggest: big, largest: big, huge: big}
+shapes:                    # shape adjectives: measured from the models' boxes against the other things meant
+  {flat: flat, flatter: flat, flattest: flat, tall: tall, taller: tall, tallest: tall, low: low, lower: low,
+   lowest: low, long: long, longer: long, longest: long, wide: wide, wider: wide, widest: wide, broad: wide,
+   narrow: narrow, narrower: narrow, narrowest: narrow, thin: narrow}
 sides:                     # where a thing is seen from the robot: "the right table", "the far table"
   {left: left, leftmost: left, left-hand: left, right: right, rightmost: right, right-hand: right,
    far: far, farther: far, farthest: far, further: far, furthest: far, nearest: near, closest: near,
