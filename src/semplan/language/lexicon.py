@@ -461,7 +461,8 @@ class Lexicon:
                     raise SentenceError(why + self._also_unknown(words, i, 3 if why.startswith("unknown words") else 1),
                                         sentence, pos)
                 fixed = options[min((choice or {}).get(pos, 0), len(options) - 1)]
-                heard_so = " " not in fixed and levenshtein(word, fixed, 3) > 1 and sound_key(word) == sound_key(fixed)
+                heard_so = " " not in fixed and levenshtein(word, fixed, 3) > 1 and sound_key(word) == sound_key(fixed) \
+                    and _unstretched(word, frozenset((fixed,))) is None
                 notes.append(f"read {words[i].typed!r} as {fixed!r}" + (", as it sounds" if heard_so else ""))
                 if " " not in fixed:
                     corrected.append((word, pos))
