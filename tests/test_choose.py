@@ -92,7 +92,7 @@ def test_parse_cli():
     result = runner.invoke(app, ["parse", "carry the cups to the table with the tray", "--json"])
     assert result.exit_code == 0
     assert len(json.loads(result.stdout)) == 2
-    result = runner.invoke(app, ["parse", "set the tabbel"])
+    result = runner.invoke(app, ["parse", "set the tabbek"])   # two edits, and not how "table" sounds
     assert result.exit_code == 2 and "did you mean 'table'" in result.stderr
 
 

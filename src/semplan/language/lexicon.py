@@ -645,11 +645,12 @@ class Lexicon:
 
     def _begins_phrase(self, word: str, after: str) -> bool:
         """Whether a phrase of the lexicon has ``word`` followed by ``after`` or a word one edit from it
-        ("dining tbale" of "the dining table")."""
+        ("dining tbale" of "the dining table"; the nearby word only where ``after`` is no word of the lexicon)."""
+        misspelt = after not in self._vocabulary()
         for p in self.entries:
             parts = p.split()
             for a, b in zip(parts, parts[1:]):
-                if a == word and (b == after or (len(after) > 2 and levenshtein(after, b, 2) == 1)):
+                if a == word and (b == after or (misspelt and len(after) > 2 and levenshtein(after, b, 2) == 1)):
                     return True
         return False
 
