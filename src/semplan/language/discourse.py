@@ -67,6 +67,11 @@ class DiscourseWords:
     questions: frozenset[str]
     sequence: frozenset[str]
     referring: frozenset[str]
+    greetings: frozenset[str] = frozenset()
+    social_verbs: frozenset[str] = frozenset()
+    address: frozenset[str] = frozenset()
+    speech_verbs: frozenset[str] = frozenset()
+    dictated: dict[Phrase, str] = dataclasses.field(default_factory=dict)
 
 
 def _phrases(items: Sequence[object]) -> tuple[Phrase, ...]:
@@ -100,7 +105,11 @@ def discourse_words() -> DiscourseWords:
         copulas=_words(get("copulas")), auxiliaries=_words(get("auxiliaries")), wishes=_words(get("wishes")),
         wish_after=_words(get("wish-after")), rhetorical=_phrases(get("rhetorical")),
         beneficiaries=_phrases(get("beneficiaries")), thing_markers=_words(get("thing-markers")),
-        referring=_words(get("referring")), frames=_words(get("frames")), questions=_words(get("questions")), sequence=_words(get("sequence")))
+        referring=_words(get("referring")), frames=_words(get("frames")), questions=_words(get("questions")), sequence=_words(get("sequence")),
+        greetings=_words(get("greetings")), social_verbs=_words(get("social-verbs")),
+        address=(a := _words(get("address"))) | {p for w in a for p in plurals(w)},
+        speech_verbs=_words(get("speech-verbs")),
+        dictated={tuple(str(k).lower().split()): str(v) for k, v in (data.get("dictated") or {}).items()})
 
 
 @dataclass(frozen=True)
@@ -112,6 +121,7 @@ class Clause:
     body: int
     hi: int
     context: bool = False
+    aside: bool = False   # context that holds no request at all (a greeting, an address, filler words)
 
 
 @dataclass(frozen=True)
@@ -138,7 +148,8 @@ class _Sentence:
         self.data = data
         self.vocabulary = lexicon._vocabulary()
         typed = words_of(sentence)
-        self.words = self._copulas(expand(typed, lexicon.contractions)[0])
+        self.dictated: list[str] = []   # the notes of punctuation said aloud
+        self.words = self._marks(self._copulas(expand(typed, lexicon.contractions)[0]))
         self.ends = {w.position: w.position + len(w.typed) for w in typed}
         self._first: dict[int, dict[str, tuple[Phrase, ...]]] = {}   # a phrase table by first word
         self._entries: dict[tuple[int, int | None], tuple[int, str | None, object]] = {}
@@ -155,6 +166,34 @@ class _Sentence:
                 out += [Word(stem, w.typed[:-2], w.position), Word("is", "is", w.position)]
             else:
                 out.append(w)
+        return out
+
+    def _marks(self, words: list[Word]) -> list[Word]:
+        """"put the cup on the tray comma then ...": punctuation said aloud (``dictated``: "comma", "full
+        stop", "question mark") is that mark, where it is no word of the lexicon's and ends a phrase (not
+        after a determiner, an adjective or a number: "the period" is a word)."""
+        table = self.data.dictated
+        if not table or not any(w.text in {p[0] for p in table} for w in words):
+            return words
+        out: list[Word] = []
+        i = 0
+        while i < len(words):
+            said = next((p for p in sorted(table, key=len, reverse=True)
+                         if tuple(w.text for w in words[i:i + len(p)]) == p), None)
+            before = self.lexicon.entries.get(out[-1].text, ("",))[0] if out else ""
+            if said is None or not out or before in ("DET", "COLOUR", "ADJ", "NUM", "MOD") or \
+                    out[-1].text in self.data.possessives or \
+                    (len(said) == 1 and said[0] in self.lexicon.entries):
+                out.append(words[i])
+                i += 1
+                continue
+            mark = table[said]
+            if out[-1].text in PUNCTUATION:
+                out.pop()
+            out.append(Word(mark, mark, words[i].position))
+            self.dictated.append(f"read {_quoted(' '.join(w.typed for w in words[i:i + len(said)]))} as "
+                                 f"{_quoted(mark)}, punctuation said aloud")
+            i += len(said)
         return out
 
     def over(self, words: list[Word]) -> _Sentence:
@@ -313,7 +352,76 @@ def _opens(s: _Sentence, i: int) -> bool:
 def _clause(s: _Sentence, lo: int, hi: int) -> Clause:
     lead = _lead(s, lo)
     body = lo + len(lead) if lead else lo
-    return Clause(lo, body, hi, _is_context(s, lead, body, hi))
+    if _is_context(s, lead, body, hi):
+        return Clause(lo, body, hi, True)
+    aside = _holds_no_request(s, body, hi)
+    return Clause(lo, body, hi, aside, aside)
+
+
+CONTENT = ("NOUN", "NAME", "COLOUR", "NUM", "PRON", "HERE", "THERE", *GOAL_WORDS)   # what a request is about
+
+
+def _holds_no_request(s: _Sentence, lo: int, hi: int) -> bool:
+    """Whether the segment holds no request: no action verb, thing or place of the lexicon's, no wish,
+    no thing the lexicon lacks said as one ("a coffee", "my glasses"), and it is shaped as talk around a
+    request: greetings, thanks and fillers alone ("good evening", "cheers"); a social verb's phrase
+    ("excuse my english", "thank you", "sorry to bother you"); an address ("young man", "love"); a
+    remark on what is said ("how you say"); words no dictionary of English holds ("je voudrais",
+    "Alexa"). A segment led by a verb of another kind ("pour me a coffee") is a request."""
+    d = s.data
+    if hi <= lo or hi - lo > 8:
+        return False
+    for i in range(lo, hi):
+        category = s.category(i)
+        if category is not None and (category.startswith("VERB_") or category in CONTENT) and \
+                s.text(i) not in d.greetings:
+            return False
+    texts = [s.text(i) for i in range(lo, hi) if s.text(i) not in PUNCTUATION]
+    if not texts or _wishes(s, lo, hi):
+        return False
+    lemmas = [_lemmas(w) for w in texts]
+    social = [w in d.social_verbs or any(x in d.social_verbs for ls in ls_.values() for x in ls)
+              for w, ls_ in zip(texts, lemmas, strict=True)]
+    if social[0] and "VERB" in lemmas[0]:
+        return True   # "excuse my english", "thank you for the help": said to a person, of no thing to act on
+    if _things_said(s, lo, hi):
+        return False
+    talk = [w in d.greetings or w in d.interjections or w in d.time_nouns for w in texts]
+    adjective = ["ADJ" in ls for ls in lemmas]
+    if (any(talk) and all(t or a for t, a in zip(talk, adjective, strict=True))) or \
+            (any(social) and (social[0] or talk[0] or adjective[0] or texts[0] in d.possessives)):
+        return True   # "good evening", "cheers", "excuse my english", "sorry to bother you", "thank you"
+    head = [w in d.address or w in d.persons for w in texts]
+    if head[-1] and all(h or "ADJ" in ls or t for h, ls, t in zip(head, lemmas, talk, strict=True)):
+        return True   # "young man", "love", "my dear", "old chap"
+    speech = any(x in d.speech_verbs for ls in lemmas for x in ls.get("VERB", ()))
+    if speech and texts[0] in ("how", "what", "as", "like") and len(texts) <= 5:
+        return True   # "how you say", "what is it called", "as I said"
+    at = [i for i in range(lo, hi) if s.text(i) not in PUNCTUATION]
+    if any(ls or s.known(i) for i, ls in zip(at, lemmas, strict=True)):
+        return False
+    guessed = sum(bool(s.lexicon._corrections(s.text(i))) for i in at)
+    return 2 * guessed < len(at)   # words no dictionary holds, most of them near no word of the lexicon's either
+
+
+def _things_said(s: _Sentence, lo: int, hi: int) -> bool:
+    """Whether the words name a thing the lexicon lacks as a thing ("a coffee", "my glasses", "some
+    biscuits"): a determiner or possessive, then a noun that is no person, time or address."""
+    d = s.data
+    for i in range(lo, hi - 1):
+        if s.category(i) != "DET" and s.text(i) not in d.possessives and s.text(i) not in d.thing_markers:
+            continue
+        k = i + 1
+        while k < hi and "ADJ" in _lemmas(s.text(k)) and "NOUN" not in _lemmas(s.text(k)):
+            k += 1
+        if k >= hi:
+            continue
+        text = s.text(k)
+        if s.known(k) or text in d.time_nouns or text in d.address or s.person_word(text) or text in d.greetings:
+            continue
+        if "NOUN" in _lemmas(text) and not any(x in d.social_verbs for ls in _lemmas(text).values() for x in ls):
+            return True
+    return False
 
 
 def _subject(s: _Sentence, j: int, hi: int) -> tuple[str | None, int]:
@@ -353,6 +461,8 @@ def _one_subject(s: _Sentence, j: int, hi: int) -> tuple[str | None, int]:
         while k < hi and (s.category(k) in ("COLOUR", "ADJ", "MOD", "NUM") or s.text(k) in d.thing_markers or
                           (not s.known(k) and set(_lemmas(s.text(k))) == {"ADJ"})):   # "one more guest"
             k += 1
+        if k > j + 1 and s.text(k - 1) in ("one", "ones") and s.category(k - 2) in ("COLOUR", "ADJ"):
+            return THING, k   # "the red one is fine": a thing said by how it looks
         if k < hi:
             head = s.text(k)
             if s.person_word(head):
@@ -593,6 +703,9 @@ def _referents(s: _Sentence, lo: int, hi: int) -> tuple[list[Referent], list[int
             while i < hi and s.category(i) in ("COLOUR", "ADJ", "MOD", "NUM"):
                 i += s.entry(i, hi)[0]
             n, category, meaning = s.entry(i, hi) if i < hi else (0, None, None)
+            if i - 1 > start and s.text(i - 1) in ("one", "ones") and s.category(i - 2) in ("COLOUR", "ADJ"):
+                out.append(Referent(tuple(s.words[start:i]), s.text(i - 1) == "ones", False, place))
+                continue   # "the green one": a thing of the scene said by how it looks
             if i < hi and category is None and not s.known(i) and not s.person_word(s.text(i)) and \
                     s.text(i) not in s.data.time_nouns and "NOUN" in _lemmas(s.text(i)):
                 unknown.append(i)
@@ -637,14 +750,19 @@ def discourse_readings(sentence: str, lexicon: Lexicon, read: Callable[[str], li
     requests = [c for c in found if not c.context]
     context = [c for c in found if c.context]
     if not requests:
+        _only_aside(s, found)
         return []   # context alone asks for nothing: what the readers said stands
     drop: set[int] = set()
-    notes: list[str] = []
+    notes: list[str] = list(s.dictated)
     _named_before_it(s, found, error)
     if context:
-        said = [s.said(c.body if s.at(c.lo, s.data.joiners) else c.lo, c.hi) for c in context if id(c) not in described]
+        said = [s.said(c.body if s.at(c.lo, s.data.joiners) else c.lo, c.hi) for c in context
+                if id(c) not in described and not c.aside]
         if said:
             notes.append("took " + " and ".join(_quoted(x) for x in said) + " as context")
+        aside = [s.said(c.body if s.at(c.lo, s.data.joiners) else c.lo, c.hi) for c in context if c.aside]
+        if aside:
+            notes.append("set aside " + " and ".join(_quoted(x) for x in aside) + " (holds no request)")
         for c in context:
             drop.update(range(c.lo, c.hi))
     for c in requests:
@@ -660,7 +778,7 @@ def discourse_readings(sentence: str, lexicon: Lexicon, read: Callable[[str], li
                 notes.append(f"took {_quoted(s.said(a, b))} as context (the scene has no person it is for)")
                 drop.update(range(a, b))
     _wished(s, found)
-    if not drop:
+    if not drop and not s.dictated:
         return []
     kept = _kept(s, found, drop)
     if not kept or all(w.text in PUNCTUATION for w in kept):
@@ -693,6 +811,16 @@ def discourse_readings(sentence: str, lexicon: Lexicon, read: Callable[[str], li
             raise _in_sentence(s, e, where, error, drop) from None
         return [_noted(r, request.notes) for r in readings]
     return []
+
+
+def _only_aside(s: _Sentence, found: list[Clause]) -> None:
+    """"good evening": where every segment holds no request and some were set aside, the refusal names
+    those words (what the readers said of a word in them would name no reason)."""
+    aside = [c for c in found if c.aside]
+    if aside and all(c.aside or c.context for c in found):
+        said = " and ".join(_quoted(s.said(c.body, c.hi)) for c in aside)
+        raise SentenceError(f"{said} holds no request: say what the robot should do", s.sentence,
+                            s.words[aside[0].body].position)
 
 
 def _still_unknown(words: list[Word], error: SentenceError) -> bool:

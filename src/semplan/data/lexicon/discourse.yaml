@@ -62,3 +62,21 @@ frames: [could, can, would, will]       # before "you", the frame of a request: 
 sequence: [first, then, next, now, and, after, afterwards, finally, lastly, so]   # before "you" in a step: "then you take ..."
 questions:                               # a question of the speaker's they begin, before a request: "is the tray free? ..."
   [which, where, what, who, whose, is, are, was, were, does, do, did, has, have, had, isn't, aren't]
+# Segments that hold no request (set aside, and said so in the note): a segment with no action verb,
+# thing or place of the lexicon's, shaped as social talk, an address, foreign or filler words.
+greetings:                               # what greets, takes leave or thanks, alone: "good evening, ..."
+  [hello, hi, hiya, howdy, hey, yo, bye, goodbye, cheers, cheerio, thanks, ta, greetings, welcome, sorry,
+   please, pls, plz, kindly, ok, okay, alright, evening, morning, afternoon, night, day, again]
+social-verbs:                            # verbs (lemmas) whose object is the speaker or the listener, never a thing
+  [excuse, pardon, forgive, thank, bless, apologise, apologize, apology, greet, mind, bother, trouble,
+   disturb, interrupt]
+address:                                 # what a person is called by, to their face: "young man, ...", "..., love"
+  [love, dear, darling, honey, hon, sweetie, sweetheart, sweetpea, babe, baby, pal, sir, madam, "ma'am", miss,
+   chief, boss, buddy, bud, mate, dude, bro, chap, fellow, fella, lad, lass, kiddo, champ, friend, gov, guv,
+   folks, guys, man, robot, machine, computer, assistant, helper]
+speech-verbs:                            # verbs (lemmas) of saying and thinking: "how you say", "I mean"
+  [say, mean, call, tell, think, guess, suppose, reckon, know, remember, forget, wonder, ask, repeat]
+dictated:                                # punctuation said aloud, and the mark it is
+  {comma: ",", period: ".", full stop: ".", question mark: "?", exclamation mark: "!",
+   exclamation point: "!", colon: ":", semicolon: ";", semi colon: ";", new line: ".", new paragraph: ".",
+   next line: "."}
