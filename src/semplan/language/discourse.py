@@ -33,6 +33,7 @@ PERSON, LISTENER, EXPLETIVE, THING = "person", "listener", "expletive", "thing"
 PLACE_WORDS = ("PREP", "ON", "PREP_DIR")
 GOAL_WORDS = ("GOES", "HAS", "WANT", "ENSURE", "EXIST")   # a goal said of the scene's things, or a wish
 MODALS = ("should", "must", "needs", "need", "ought")       # "the mugs need to be ...": a goal
+SEMI_MODALS = ("ought", "supposed", "meant", "got", "gotta", "better", "has", "have", "had", "to", "is", "are")
 PRONOUNS = {"it": False, "them": True, "they": True, "this": False, "that": False, "this one": False,
             "that one": False}   # what may name a thing of the context, and whether it is plural
 
@@ -196,6 +197,10 @@ class _Sentence:
             i += len(said)
         return out
 
+    def said_words(self, words: list[Word]) -> str:
+        """The words as typed, one after another."""
+        return " ".join(w.typed for w in words)
+
     def over(self, words: list[Word]) -> _Sentence:
         """The same sentence's reading over other words (a request's, rewritten)."""
         view = copy.copy(self)
@@ -278,7 +283,7 @@ def clauses(s: _Sentence) -> list[Clause]:
             if i > lo:
                 out.append(_clause(s, lo, i))
             lo = i + 1
-        elif i > lo and _opens(s, i) and not _only_subject(s, lo, i):
+        elif i > lo and ((_opens(s, i) and not _only_subject(s, lo, i)) or _aside_begins(s, lo, i)):
             out.append(_clause(s, lo, i))
             lo = i
         elif i > lo + 1 and (_asks(s, i) or _goal_begins(s, lo, i)) and _lead(s, lo) is not None and \
@@ -288,6 +293,23 @@ def clauses(s: _Sentence) -> list[Clause]:
     if lo < len(s.words):
         out.append(_clause(s, lo, len(s.words)))
     return out
+
+
+def _aside_begins(s: _Sentence, lo: int, i: int) -> bool:
+    """Where a segment that holds no request begins or ends with no mark between: after a name said
+    first, before a filler or an address ("Siri um robot, ..."); at "and" or "but" before words that hold
+    no request, after a verb of the robot's ("... please and thank you"); before an address said last,
+    after a request's tag ("... would you love", "... please mate")."""
+    d = s.data
+    text = s.text(i)
+    if i == lo + 1 and (text in d.interjections or text in d.address) and not s.known(lo) and \
+            not _lemmas(s.text(lo)) and not s.lexicon._corrections(s.text(lo)):
+        return True
+    end = next((k for k in range(i, len(s.words)) if s.text(k) in PUNCTUATION), len(s.words))
+    if text in ("and", "but") and end > i + 1 and _acts(s, lo, i) and _holds_no_request(s, i + 1, end):
+        return True
+    return text in d.address and end == i + 1 and i > lo + 1 and \
+        (s.text(i - 1) in d.listener or s.text(i - 1) in d.greetings) and _acts(s, lo, i)
 
 
 def _asks(s: _Sentence, i: int) -> bool:
@@ -371,6 +393,10 @@ def _holds_no_request(s: _Sentence, lo: int, hi: int) -> bool:
     d = s.data
     if hi <= lo or hi - lo > 8:
         return False
+    if s.text(lo) in ("how", "what", "as", "like") and hi - lo <= 5 and \
+            any(x in d.speech_verbs for i in range(lo, hi) for x in _lemmas(s.text(i)).get("VERB", ())) and \
+            not any(s.category(i) in ("NOUN", "NAME", "COLOUR") for i in range(lo, hi)):
+        return True   # "how you say", "what do you call it", "as I said": a remark on what is said
     for i in range(lo, hi):
         category = s.category(i)
         if category is not None and (category.startswith("VERB_") or category in CONTENT) and \
@@ -394,9 +420,6 @@ def _holds_no_request(s: _Sentence, lo: int, hi: int) -> bool:
     head = [w in d.address or w in d.persons for w in texts]
     if head[-1] and all(h or "ADJ" in ls or t for h, ls, t in zip(head, lemmas, talk, strict=True)):
         return True   # "young man", "love", "my dear", "old chap"
-    speech = any(x in d.speech_verbs for ls in lemmas for x in ls.get("VERB", ()))
-    if speech and texts[0] in ("how", "what", "as", "like") and len(texts) <= 5:
-        return True   # "how you say", "what is it called", "as I said"
     at = [i for i in range(lo, hi) if s.text(i) not in PUNCTUATION]
     if any(ls or s.known(i) for i, ls in zip(at, lemmas, strict=True)):
         return False
@@ -496,7 +519,7 @@ def _is_context(s: _Sentence, lead: Phrase | None, body: int, hi: int) -> bool:
     kind, k = _subject(s, j, hi)
     if lead is not None and lead in d.times:
         return kind == PERSON
-    if lead is not None and lead in d.purposes and kind in (PERSON, LISTENER):
+    if lead is not None and lead in d.purposes and kind in (PERSON, LISTENER) and not _wishes(s, j, hi):
         return True   # "so we can eat"; a sentence's first "so" may only open it: told as any clause
     asked = s.at(j, d.rhetorical)
     if asked is not None:   # "why is the cup still here?" asks for nothing; "why don't you ..." asks
@@ -504,7 +527,7 @@ def _is_context(s: _Sentence, lead: Phrase | None, body: int, hi: int) -> bool:
         subject, end = _subject(s, after, hi)   # "how come the cup is ...": the copula after the subject
         return s.text(after) in d.copulas or (subject is not None and s.text(end) in d.copulas)
     if kind == PERSON:
-        return not _wishes(s, j, hi)
+        return not _wishes(s, j, hi) and not _asks_if(s, j, hi)
     if kind == LISTENER:
         return not _acts(s, j, hi) and not _wishes(s, j, hi)
     if kind in (EXPLETIVE, THING) and _addressed(s, k, hi):
@@ -522,6 +545,13 @@ def _is_context(s: _Sentence, lead: Phrase | None, body: int, hi: int) -> bool:
             return True
         return said in d.auxiliaries and not _acts(s, k, hi) or (s.category(k) is None and "VERB" in _lemmas(said))
     return False
+
+
+def _asks_if(s: _Sentence, lo: int, hi: int) -> bool:
+    """"I should be grateful if you would place the cup ...", "I'd be glad if you could ...": a person's
+    clause that puts an action of the robot's after "if" or "that" and "you" asks for it."""
+    return any(s.text(i) in ("if", "that", "whether") and s.text(i + 1) in s.data.listener and
+               _acts(s, i + 2, hi) for i in range(lo, hi - 2))
 
 
 def _asked_before(s: _Sentence, j: int, hi: int) -> bool:
@@ -666,6 +696,28 @@ def _time_spans(s: _Sentence, lo: int, hi: int) -> list[tuple[int, int]]:
     return out
 
 
+def _purpose_spans(s: _Sentence, lo: int, hi: int) -> list[tuple[int, int]]:
+    """"... for me to use", "... for the kids to drink from": who will do what with the thing, to the clause's
+    end, after a verb of the robot's: no more to do."""
+    d = s.data
+    for i in range(lo + 1, hi - 2):
+        if s.text(i) != "for" or not _acts(s, lo, i):
+            continue
+        k = i + 1
+        who = s.at(k, d.beneficiaries)
+        if who is not None:
+            k += len(who)
+        else:
+            if s.text(k) in d.possessives or s.category(k) == "DET":
+                k += 1
+            if not (k < hi and s.person_word(s.text(k))):
+                continue
+            k += 1
+        if s.text(k) == "to" and k + 1 < hi and "VERB" in _lemmas(s.text(k + 1)):
+            return [(i, hi)]
+    return []
+
+
 def _beneficiary_spans(s: _Sentence, lo: int, hi: int) -> list[tuple[int, int]]:
     """"for him", "for us", "for my son", "for the kids": who a thing is for (not "for four": how many)."""
     d = s.data
@@ -773,14 +825,19 @@ def discourse_readings(sentence: str, lexicon: Lexicon, read: Callable[[str], li
         for a, b in _time_spans(s, c.body, c.hi):
             notes.append(f"took {_quoted(s.said(a, b))} as context (a time)")
             drop.update(range(a, b))
+        for a, b in _purpose_spans(s, c.body, c.hi):
+            notes.append(f"took {_quoted(s.said(a, b))} as context (what it is for)")
+            drop.update(range(a, b))
         if not people:
-            for a, b in _beneficiary_spans(s, c.body, c.hi):
+            for a, b in (span for span in _beneficiary_spans(s, c.body, c.hi) if span[0] not in drop):
                 notes.append(f"took {_quoted(s.said(a, b))} as context (the scene has no person it is for)")
                 drop.update(range(a, b))
     _wished(s, found)
-    if not drop and not s.dictated:
-        return []
     kept = _kept(s, found, drop)
+    framed = _framed(s, kept, notes)
+    if not drop and not s.dictated and framed is kept:
+        return []
+    kept = framed
     if not kept or all(w.text in PUNCTUATION for w in kept):
         return []
     referents: list[Referent] = []
@@ -811,6 +868,53 @@ def discourse_readings(sentence: str, lexicon: Lexicon, read: Callable[[str], li
             raise _in_sentence(s, e, where, error, drop) from None
         return [_noted(r, request.notes) for r in readings]
     return []
+
+
+WISH_AS = {"need": "i need", "require": "i need", "want": "i want", "fancy": "i want", "wish": "i want",
+           "like": "i would like", "love": "i would like", "prefer": "i would prefer"}   # the lexicon's wish
+GOAL_VERBS = ("be", "go", "sit", "stay", "end")   # after a thing's modal: where it should be
+
+
+def _framed(s: _Sentence, words: list[Word], notes: list[str]) -> list[Word]:
+    """The request's wishes and goals said in a frame the lexicon lacks, in one it has, by structure: a
+    person's subject, auxiliaries and a verb of wishing before a thing ("we'll want the tray on ...",
+    "the guests are going to need two cups ...": "i want ...", "i need ..."); a thing, a modal's
+    words and a verb of being somewhere ("the tray ought to be on ...", "the cup is supposed to go
+    ..."): "should". The words as they were where no clause is so framed (the same list)."""
+    view = s.over(words)
+    d = s.data
+    out = words
+    for start in [0, *(i + 1 for i, w in enumerate(words) if w.text in PUNCTUATION or (w.text,) in d.joiners)]:
+        if start >= len(words) or out is not words:
+            continue
+        kind, k = _one_subject(view, start, len(words))
+        if kind is None and view.text(start) == "they":
+            kind, k = PERSON, start + 1
+        if kind not in (PERSON, THING) or view.category(start) == "WANT":
+            continue
+        aux = k
+        while aux < len(words) and view.text(aux) not in GOAL_VERBS and \
+                not (kind == PERSON and _wish_lemma(view.text(aux), d.wishes) in WISH_AS) and \
+                (view.text(aux) in d.auxiliaries or view.text(aux) in d.copulas or view.text(aux) in MODALS or
+                 view.text(aux) in SEMI_MODALS):
+            aux += 1
+        if aux >= len(words):
+            continue
+        verb = view.text(aux)
+        if kind == PERSON:
+            lemma = _wish_lemma(verb, d.wishes)
+            after = view.category(aux + 1)
+            if lemma not in WISH_AS or after not in ("DET", "NUM", "COLOUR", "NOUN", "NAME", "ADJ"):
+                continue   # "we are going to need to cook": a plan; "we will want it": no thing said
+            said = s.said_words(words[start:aux + 1])
+            frame = [Word(x, x, words[start].position) for x in WISH_AS[lemma].split()]
+            out = words[:start] + frame + words[aux + 1:]
+            notes.append(f"read {_quoted(said)} as a wish, {_quoted(WISH_AS[lemma])}")
+        elif verb in GOAL_VERBS and any(view.text(x) in SEMI_MODALS for x in range(k, aux)):
+            said = s.said_words(words[k:aux])
+            out = words[:k] + [Word("should", "should", words[k].position)] + words[aux:]
+            notes.append(f"read {_quoted(said)} as 'should', where the thing is to be")
+    return out
 
 
 def _only_aside(s: _Sentence, found: list[Clause]) -> None:

@@ -223,10 +223,21 @@ def _reasons(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
         if reason is None or _entry(lexicon, words, i)[0] > len(reason) or \
                 not any(_is_verb(lexicon, words, k) for k in range(i)):
             continue
-        end = _to_clause_end(words, i)
+        end = _reason_end(lexicon, words, i + len(reason))
         draft.notes.append(f"skipped {_said(words[i:end])!r}, the reason given")
         draft.words = words[:i] + words[end:]
         return
+
+
+REQUEST_JOINERS = ("so", "and", "then", "but")   # "... for lunch so put the cup ...": the request goes on after
+
+
+def _reason_end(lexicon: Lexicon, words: list[Word], i: int) -> int:
+    """Where a reason begun before ``i`` ends: its clause's end, or a joining word before a verb of the
+    robot's ("I'm laying the table for lunch so put the cup ...": the request after it is no reason)."""
+    end = _to_clause_end(words, i)
+    return next((k for k in range(i, end - 1) if words[k].text in REQUEST_JOINERS and _is_verb(lexicon, words, k + 1)),
+                end)
 
 
 def _context(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
@@ -750,6 +761,9 @@ def _frames(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
                 (wishing and frame[-1].text in ("if", "that", "whether")):
             if not wishing and all(lexicon.entries.get(w.text) for w in frame):
                 continue   # words the lexicon reads itself ("can you"): not the robust reader's to skip
+            if not wishing and frame[0].text in ("i", "we") and frame[-1].text in ("am", "are", "was", "were") and \
+                    words[k].text.endswith("ing"):
+                continue   # "I'm laying the table for lunch, ...": what the speaker does, no request's frame
             draft.notes.append(f"skipped {_said(frame)!r}, the request's frame")
             rest = words[k:]
             if not _is_verb(lexicon, words, k):   # "... if the cup were on the tray": a wish, where it should be
