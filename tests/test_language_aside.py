@@ -73,9 +73,68 @@ def test_a_request_for_what_the_kitchen_lacks_is_never_set_aside(sentence, named
 @pytest.mark.parametrize("sentence", ["good afternoon", "hiya, sweetheart", "pardon my spelling. cheers"])
 def test_nothing_but_segments_without_a_request_is_refused_naming_them(sentence):
     message = refusal(sentence)
-    assert "holds no request" in message and sentence.split(",")[0].split(".")[0] in message
+    assert "no request: say what the robot should do" in message and sentence.split(",")[0].split(".")[0] in message
 
 
 def test_an_evaluation_of_a_thing_said_by_its_look_is_context():
     said, note = reading("the yellow one looks great. take it to the dining table")
     assert "took 'the yellow one looks great' as context" in note or "yellow" in said
+
+
+@pytest.mark.parametrize(("sentence", "segment"), [
+    ("Siri um robot take the green cup to the tray", "Siri"),
+    ("bring the yellow cup to the dining table please and thanks a lot", "thanks a lot"),
+    ("take the blue cup, what do you call it, to the tray", "what do you call it"),
+])
+def test_a_segment_with_no_request_is_found_without_a_mark(sentence, segment):
+    assert f"set aside '{segment}'" in reading(sentence)[1]
+
+
+@pytest.mark.parametrize(("sentence", "command"), [
+    ("we are going to need the blue cup on the tray", "put the blue cup on the tray"),
+    ("my nephew will want the red cup on the dining table", "put the red cup on the dining table"),
+    ("we require the tray on the dining table", "put the tray on the dining table"),
+    ("the tray ought to be on the dining table", "put the tray on the dining table"),
+    ("the yellow cup is supposed to go on the tray", "put the yellow cup on the tray"),
+    ("Good afternoon. I would be ever so glad if you could carry the green cup to the dining table.",
+     "carry the green cup to the dining table"),
+    ("we are tidying up, so we'll want the tray on the dining table", "put the tray on the dining table"),
+])
+def test_a_wish_or_goal_is_read_by_its_structure(sentence, command):
+    assert reading(sentence)[0] == reading(command)[0]
+
+
+@pytest.mark.parametrize(("sentence", "named"), [
+    ("we are going to need a kettle on the dining table", "kettle"),
+    ("the guests will want some biscuits on the tray", "biscuits"),
+])
+def test_a_wish_for_what_the_kitchen_lacks_is_refused_naming_it(sentence, named):
+    assert named in refusal(sentence)
+
+
+def test_the_speakers_own_doing_and_a_purpose_are_context():
+    said, note = reading("I am clearing up for breakfast so carry the red cup to the dining table")
+    assert said == reading("carry the red cup to the dining table")[0] and "as context" in note
+    said, note = reading("bring the green cup to the dining table for my niece to drink from")
+    assert said == reading("bring the green cup to the dining table")[0] and "(what it is for)" in note
+
+
+@pytest.mark.parametrize(("sentence", "command"), [
+    ("put the red cup on the tray, then do that again for the yellow cup",
+     "put the red cup on the tray, then put the yellow cup on the tray"),
+    ("move the blue cup to the dining table, now do exactly the same thing to the green cup",
+     "move the blue cup to the dining table, then move the green cup to the dining table"),
+    ("take the red cup to the tray. repeat it for the blue cup", "take the red cup to the tray and take the blue cup to the tray"),
+])
+def test_do_as_a_pro_verb_stands_for_the_command_before(sentence, command):
+    assert reading(sentence)[0] == reading(command)[0]
+
+
+@pytest.mark.parametrize("sentence", ["the dining table seems rather bare", "the tray is empty"])
+def test_a_statement_of_how_things_are_is_refused_saying_what_to_ask(sentence):
+    assert "says how things are, not what to do: say what the robot should do" in refusal(sentence)
+
+
+def test_a_state_before_a_request_is_context():
+    said, note = reading("the tray looks empty, so put the red cup on it")
+    assert said == reading("put the red cup on the tray")[0] and "as context" in note

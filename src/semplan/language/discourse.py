@@ -541,6 +541,9 @@ def _is_context(s: _Sentence, lead: Phrase | None, body: int, hi: int) -> bool:
             return True
         if _goal(s, k, hi) or s.text(k + 1) == "to":
             return False
+        if said in d.copulas and s.text(k + 1) in ("supposed", "meant", "to") and \
+                any(s.text(x) in GOAL_VERBS for x in range(k + 2, min(hi, k + 4))):
+            return False   # "the cup is supposed to go on the tray": where it should be
         if said in d.copulas:   # what follows a copula says how the thing is ("empty"), not what to do
             return True
         return said in d.auxiliaries and not _acts(s, k, hi) or (s.category(k) is None and "VERB" in _lemmas(said))
@@ -801,6 +804,10 @@ def discourse_readings(sentence: str, lexicon: Lexicon, read: Callable[[str], li
     described = {id(found[k]): d for k, d in described.items()}
     requests = [c for c in found if not c.context]
     context = [c for c in found if c.context]
+    if all(c.context or _a_state(s, c) for c in found) and any(_a_state(s, c) for c in found):
+        c = next(c for c in found if _a_state(s, c))
+        raise SentenceError(f"{_quoted(s.said(c.body, c.hi))} says how things are, not what to do: say what the robot "
+                            f"should do (\"put two cups on the dining table\")", s.sentence, s.words[c.body].position)
     if not requests:
         _only_aside(s, found)
         return []   # context alone asks for nothing: what the readers said stands
@@ -917,13 +924,32 @@ def _framed(s: _Sentence, words: list[Word], notes: list[str]) -> list[Word]:
     return out
 
 
+LINKING = ("look", "seem", "appear", "feel", "get", "remain", "stay")   # verbs (lemmas) that say how a thing is
+
+
+def _a_state(s: _Sentence, c: Clause) -> bool:
+    """"the dining table looks empty", "the tray is bare": a clause that only says how a thing of the scene
+    is (its subject, a copula or a linking verb, adverbs, an adjective to the end): a lack it may imply
+    is not guessed into a command."""
+    kind, k = _one_subject(s, c.body, c.hi)
+    things, unknown = _referents(s, c.body, k)
+    if kind != THING or not things or unknown or k >= c.hi - 1:
+        return False
+    verb = s.text(k)
+    if verb not in s.data.copulas and not any(x in LINKING for x in _lemmas(verb).get("VERB", ())):
+        return False
+    rest = [s.text(i) for i in range(k + 1, c.hi)]
+    return bool(rest) and all("ADJ" in _lemmas(w) or "ADV" in _lemmas(w) for w in rest) and "ADJ" in _lemmas(rest[-1])
+
+
 def _only_aside(s: _Sentence, found: list[Clause]) -> None:
     """"good evening": where every segment holds no request and some were set aside, the refusal names
     those words (what the readers said of a word in them would name no reason)."""
     aside = [c for c in found if c.aside]
     if aside and all(c.aside or c.context for c in found):
         said = " and ".join(_quoted(s.said(c.body, c.hi)) for c in aside)
-        raise SentenceError(f"{said} holds no request: say what the robot should do", s.sentence,
+        verb = "holds" if len(aside) == 1 else "hold"
+        raise SentenceError(f"{said} {verb} no request: say what the robot should do", s.sentence,
                             s.words[aside[0].body].position)
 
 

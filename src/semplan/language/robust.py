@@ -447,20 +447,40 @@ def _infinitives(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
             return
 
 
+PRO_VERBS = ("do", "did", "repeat", "redo")   # a verb that stands for the command before
+PRO_OBJECTS = ("the", "same", "thing", "that", "it", "this", "so", "again", "too", "also", "now", "please", "exactly",
+               "likewise", "then")
+PRO_TO = ("with", "for", "to")
+
+
+def _pro_verb(words: list[Word], m: int) -> Phrase | None:
+    """"do that again for the yellow one", "now do exactly the same thing to the blue cup", "repeat it for
+    ...": "do" (or "repeat") as the verb of the command before, by its shape (the pro-verb, words that
+    refer back to that command, then the preposition of its new thing), not a list of phrases."""
+    if words[m].text not in PRO_VERBS:
+        return None
+    k = m + 1
+    while k < len(words) and k - m <= 5 and words[k].text in PRO_OBJECTS:
+        k += 1
+    if k == m + 1 or k >= len(words) or words[k].text not in PRO_TO:
+        return None
+    return tuple(w.text for w in words[m:k + 1])
+
+
 def _repeats(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
     """"move the red cup to the table and do the same with the blue cup": the command before, again,
     with the thing said after the repeat in place of its object."""
     words = draft.words
     for m in range(2, len(words)):
-        marker = _match(words, m, data.repeats)
+        marker = _match(words, m, data.repeats) or _pro_verb(words, m)
         if marker is None:
             continue
         lo = m + len(marker)
         hi = next((k for k in range(lo, len(words)) if words[k].text in PUNCTUATION), len(words))
         thing = words[lo:hi]
         end = m
-        while end > 0 and (words[end - 1].text in PUNCTUATION or lexicon.entries.get(words[end - 1].text, ("",))[0]
-                           == "AND"):
+        while end > 0 and (words[end - 1].text in PUNCTUATION or words[end - 1].text in ("now", "next", "then") or
+                           lexicon.entries.get(words[end - 1].text, ("",))[0] == "AND"):
             end -= 1
         verb = next((k for k in range(end - 1, -1, -1) if _is_verb(lexicon, words, k)), None)
         if not thing or verb is None or lexicon.entries.get(thing[0].text, ("",))[0] not in ("DET", "NUM", "COLOUR"):
