@@ -138,3 +138,17 @@ def test_a_statement_of_how_things_are_is_refused_saying_what_to_ask(sentence):
 def test_a_state_before_a_request_is_context():
     said, note = reading("the tray looks empty, so put the red cup on it")
     assert said == reading("put the red cup on the tray")[0] and "as context" in note
+
+
+@pytest.mark.parametrize("sentence", ["bye for now. carry the green cup to the tray",
+                                      "apologies for the confusion, carry the green cup to the tray",
+                                      "oops my bad, carry the green cup to the tray"])
+def test_talk_about_what_thanks_or_an_apology_is_for_is_set_aside(sentence):
+    said, note = reading(sentence)
+    assert said == reading("carry the green cup to the tray")[0] and "(holds no request)" in note
+
+
+@pytest.mark.parametrize(("sentence", "named"), [("hiya a kettle please", "kettle"),
+                                                 ("many thanks, the biscuits please", "biscuits")])
+def test_talk_that_asks_for_a_thing_is_a_request(sentence, named):
+    assert named in refusal(sentence)

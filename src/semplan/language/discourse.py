@@ -410,10 +410,14 @@ def _holds_no_request(s: _Sentence, lo: int, hi: int) -> bool:
               for w, ls_ in zip(texts, lemmas, strict=True)]
     if social[0] and "VERB" in lemmas[0]:
         return True   # "excuse my english", "thank you for the help": said to a person, of no thing to act on
-    if _things_said(s, lo, hi):
-        return False
     talk = [w in d.greetings or w in d.interjections or w in d.time_nouns for w in texts]
     adjective = ["ADJ" in ls for ls in lemmas]
+    first = next((k for k, a in enumerate(adjective) if not a or talk[k] or social[k]), 0)
+    led = talk[first] or social[first]   # "many thanks ...", "oops ...", "apologies ...": led by talk
+    if _things_said(s, lo, hi, about=led):
+        return False
+    if led and not any(w in ("please", "pls", "plz", "kindly") for w in texts[first + 1:]):
+        return True   # "bye for now", "many thanks in advance", "apologies for the confusion"
     if (any(talk) and all(t or a for t, a in zip(talk, adjective, strict=True))) or \
             (any(social) and (social[0] or talk[0] or adjective[0] or texts[0] in d.possessives)):
         return True   # "good evening", "cheers", "excuse my english", "sorry to bother you", "thank you"
@@ -427,13 +431,15 @@ def _holds_no_request(s: _Sentence, lo: int, hi: int) -> bool:
     return 2 * guessed < len(at)   # words no dictionary holds, most of them near no word of the lexicon's either
 
 
-def _things_said(s: _Sentence, lo: int, hi: int) -> bool:
+def _things_said(s: _Sentence, lo: int, hi: int, about: bool = False) -> bool:
     """Whether the words name a thing the lexicon lacks as a thing ("a coffee", "my glasses", "some
     biscuits"): a determiner or possessive, then a noun that is no person, time or address."""
     d = s.data
     for i in range(lo, hi - 1):
         if s.category(i) != "DET" and s.text(i) not in d.possessives and s.text(i) not in d.thing_markers:
             continue
+        if about and i > lo and s.text(i - 1) in ("for", "about", "of", "in"):
+            continue   # ``about``: what thanks or an apology is for ("sorry about the mess") is no thing asked for
         k = i + 1
         while k < hi and "ADJ" in _lemmas(s.text(k)) and "NOUN" not in _lemmas(s.text(k)):
             k += 1
@@ -442,7 +448,8 @@ def _things_said(s: _Sentence, lo: int, hi: int) -> bool:
         text = s.text(k)
         if s.known(k) or text in d.time_nouns or text in d.address or s.person_word(text) or text in d.greetings:
             continue
-        if "NOUN" in _lemmas(text) and not any(x in d.social_verbs for ls in _lemmas(text).values() for x in ls):
+        if "NOUN" in _lemmas(text) and "ADJ" not in _lemmas(text) and \
+                not any(x in d.social_verbs for ls in _lemmas(text).values() for x in ls):
             return True
     return False
 

@@ -66,7 +66,7 @@ questions:                               # a question of the speaker's they begi
 # thing or place of the lexicon's, shaped as social talk, an address, foreign or filler words.
 greetings:                               # what greets, takes leave or thanks, alone: "good evening, ..."
   [hello, hi, hiya, howdy, hey, yo, bye, goodbye, cheers, cheerio, thanks, ta, greetings, welcome, sorry,
-   please, pls, plz, kindly, ok, okay, alright, evening, morning, afternoon, night, day, again]
+   please, pls, plz, kindly, ok, okay, alright, evening, morning, afternoon, night, day, again, all]
 social-verbs:                            # verbs (lemmas) whose object is the speaker or the listener, never a thing
   [excuse, pardon, forgive, thank, bless, apologise, apologize, apology, greet, mind, bother, trouble,
    disturb, interrupt]
