@@ -148,7 +148,7 @@ def test_talk_about_what_thanks_or_an_apology_is_for_is_set_aside(sentence):
     assert said == reading("carry the green cup to the tray")[0] and "(holds no request)" in note
 
 
-@pytest.mark.parametrize(("sentence", "named"), [("hiya a kettle please", "kettle"),
+@pytest.mark.parametrize(("sentence", "named"), [("hiya, a kettle please", "kettle"),
                                                  ("many thanks, the biscuits please", "biscuits")])
 def test_talk_that_asks_for_a_thing_is_a_request(sentence, named):
     assert named in refusal(sentence)
