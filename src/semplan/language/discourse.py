@@ -33,6 +33,7 @@ PERSON, LISTENER, EXPLETIVE, THING = "person", "listener", "expletive", "thing"
 PLACE_WORDS = ("PREP", "ON", "PREP_DIR")
 GOAL_WORDS = ("GOES", "HAS", "WANT", "ENSURE", "EXIST")   # a goal said of the scene's things, or a wish
 MODALS = ("should", "must", "needs", "need", "ought")       # "the mugs need to be ...": a goal
+SEMI_MODALS = ("ought", "supposed", "meant", "got", "gotta", "better", "has", "have", "had", "to", "is", "are")
 PRONOUNS = {"it": False, "them": True, "they": True, "this": False, "that": False, "this one": False,
             "that one": False}   # what may name a thing of the context, and whether it is plural
 
@@ -67,6 +68,11 @@ class DiscourseWords:
     questions: frozenset[str]
     sequence: frozenset[str]
     referring: frozenset[str]
+    greetings: frozenset[str] = frozenset()
+    social_verbs: frozenset[str] = frozenset()
+    address: frozenset[str] = frozenset()
+    speech_verbs: frozenset[str] = frozenset()
+    dictated: dict[Phrase, str] = dataclasses.field(default_factory=dict)
 
 
 def _phrases(items: Sequence[object]) -> tuple[Phrase, ...]:
@@ -100,7 +106,11 @@ def discourse_words() -> DiscourseWords:
         copulas=_words(get("copulas")), auxiliaries=_words(get("auxiliaries")), wishes=_words(get("wishes")),
         wish_after=_words(get("wish-after")), rhetorical=_phrases(get("rhetorical")),
         beneficiaries=_phrases(get("beneficiaries")), thing_markers=_words(get("thing-markers")),
-        referring=_words(get("referring")), frames=_words(get("frames")), questions=_words(get("questions")), sequence=_words(get("sequence")))
+        referring=_words(get("referring")), frames=_words(get("frames")), questions=_words(get("questions")), sequence=_words(get("sequence")),
+        greetings=_words(get("greetings")), social_verbs=_words(get("social-verbs")),
+        address=(a := _words(get("address"))) | {p for w in a for p in plurals(w)},
+        speech_verbs=_words(get("speech-verbs")),
+        dictated={tuple(str(k).lower().split()): str(v) for k, v in (data.get("dictated") or {}).items()})
 
 
 @dataclass(frozen=True)
@@ -112,6 +122,7 @@ class Clause:
     body: int
     hi: int
     context: bool = False
+    aside: bool = False   # context that holds no request at all (a greeting, an address, filler words)
 
 
 @dataclass(frozen=True)
@@ -138,7 +149,8 @@ class _Sentence:
         self.data = data
         self.vocabulary = lexicon._vocabulary()
         typed = words_of(sentence)
-        self.words = self._copulas(expand(typed, lexicon.contractions)[0])
+        self.dictated: list[str] = []   # the notes of punctuation said aloud
+        self.words = self._marks(self._copulas(expand(typed, lexicon.contractions)[0]))
         self.ends = {w.position: w.position + len(w.typed) for w in typed}
         self._first: dict[int, dict[str, tuple[Phrase, ...]]] = {}   # a phrase table by first word
         self._entries: dict[tuple[int, int | None], tuple[int, str | None, object]] = {}
@@ -156,6 +168,38 @@ class _Sentence:
             else:
                 out.append(w)
         return out
+
+    def _marks(self, words: list[Word]) -> list[Word]:
+        """"put the cup on the tray comma then ...": punctuation said aloud (``dictated``: "comma", "full
+        stop", "question mark") is that mark, where it is no word of the lexicon's and ends a phrase (not
+        after a determiner, an adjective or a number: "the period" is a word)."""
+        table = self.data.dictated
+        if not table or not any(w.text in {p[0] for p in table} for w in words):
+            return words
+        out: list[Word] = []
+        i = 0
+        while i < len(words):
+            said = next((p for p in sorted(table, key=len, reverse=True)
+                         if tuple(w.text for w in words[i:i + len(p)]) == p), None)
+            before = self.lexicon.entries.get(out[-1].text, ("",))[0] if out else ""
+            if said is None or not out or before in ("DET", "COLOUR", "ADJ", "NUM", "MOD") or \
+                    out[-1].text in self.data.possessives or \
+                    (len(said) == 1 and said[0] in self.lexicon.entries):
+                out.append(words[i])
+                i += 1
+                continue
+            mark = table[said]
+            if out[-1].text in PUNCTUATION:
+                out.pop()
+            out.append(Word(mark, mark, words[i].position))
+            self.dictated.append(f"read {_quoted(' '.join(w.typed for w in words[i:i + len(said)]))} as "
+                                 f"{_quoted(mark)}, punctuation said aloud")
+            i += len(said)
+        return out
+
+    def said_words(self, words: list[Word]) -> str:
+        """The words as typed, one after another."""
+        return " ".join(w.typed for w in words)
 
     def over(self, words: list[Word]) -> _Sentence:
         """The same sentence's reading over other words (a request's, rewritten)."""
@@ -239,7 +283,7 @@ def clauses(s: _Sentence) -> list[Clause]:
             if i > lo:
                 out.append(_clause(s, lo, i))
             lo = i + 1
-        elif i > lo and _opens(s, i) and not _only_subject(s, lo, i):
+        elif i > lo and ((_opens(s, i) and not _only_subject(s, lo, i)) or _aside_begins(s, lo, i)):
             out.append(_clause(s, lo, i))
             lo = i
         elif i > lo + 1 and (_asks(s, i) or _goal_begins(s, lo, i)) and _lead(s, lo) is not None and \
@@ -249,6 +293,23 @@ def clauses(s: _Sentence) -> list[Clause]:
     if lo < len(s.words):
         out.append(_clause(s, lo, len(s.words)))
     return out
+
+
+def _aside_begins(s: _Sentence, lo: int, i: int) -> bool:
+    """Where a segment that holds no request begins or ends with no mark between: after a name said
+    first, before a filler or an address ("Siri um robot, ..."); at "and" or "but" before words that hold
+    no request, after a verb of the robot's ("... please and thank you"); before an address said last,
+    after a request's tag ("... would you love", "... please mate")."""
+    d = s.data
+    text = s.text(i)
+    if i == lo + 1 and (text in d.interjections or text in d.address) and not s.known(lo) and \
+            not _lemmas(s.text(lo)) and not s.lexicon._corrections(s.text(lo)):
+        return True
+    end = next((k for k in range(i, len(s.words)) if s.text(k) in PUNCTUATION), len(s.words))
+    if text in ("and", "but") and end > i + 1 and _acts(s, lo, i) and _holds_no_request(s, i + 1, end):
+        return True
+    return text in d.address and end == i + 1 and i > lo + 1 and \
+        (s.text(i - 1) in d.listener or s.text(i - 1) in d.greetings) and _acts(s, lo, i)
 
 
 def _asks(s: _Sentence, i: int) -> bool:
@@ -313,7 +374,84 @@ def _opens(s: _Sentence, i: int) -> bool:
 def _clause(s: _Sentence, lo: int, hi: int) -> Clause:
     lead = _lead(s, lo)
     body = lo + len(lead) if lead else lo
-    return Clause(lo, body, hi, _is_context(s, lead, body, hi))
+    if _is_context(s, lead, body, hi):
+        return Clause(lo, body, hi, True)
+    aside = _holds_no_request(s, body, hi)
+    return Clause(lo, body, hi, aside, aside)
+
+
+CONTENT = ("NOUN", "NAME", "COLOUR", "NUM", "PRON", "HERE", "THERE", *GOAL_WORDS)   # what a request is about
+
+
+def _holds_no_request(s: _Sentence, lo: int, hi: int) -> bool:
+    """Whether the segment holds no request: no action verb, thing or place of the lexicon's, no wish,
+    no thing the lexicon lacks said as one ("a coffee", "my glasses"), and it is shaped as talk around a
+    request: greetings, thanks and fillers alone ("good evening", "cheers"); a social verb's phrase
+    ("excuse my english", "thank you", "sorry to bother you"); an address ("young man", "love"); a
+    remark on what is said ("how you say"); words no dictionary of English holds ("je voudrais",
+    "Alexa"). A segment led by a verb of another kind ("pour me a coffee") is a request."""
+    d = s.data
+    if hi <= lo or hi - lo > 8:
+        return False
+    if s.text(lo) in ("how", "what", "as", "like") and hi - lo <= 5 and \
+            any(x in d.speech_verbs for i in range(lo, hi) for x in _lemmas(s.text(i)).get("VERB", ())) and \
+            not any(s.category(i) in ("NOUN", "NAME", "COLOUR") for i in range(lo, hi)):
+        return True   # "how you say", "what do you call it", "as I said": a remark on what is said
+    for i in range(lo, hi):
+        category = s.category(i)
+        if category is not None and (category.startswith("VERB_") or category in CONTENT) and \
+                s.text(i) not in d.greetings:
+            return False
+    texts = [s.text(i) for i in range(lo, hi) if s.text(i) not in PUNCTUATION]
+    if not texts or _wishes(s, lo, hi):
+        return False
+    lemmas = [_lemmas(w) for w in texts]
+    social = [w in d.social_verbs or any(x in d.social_verbs for ls in ls_.values() for x in ls)
+              for w, ls_ in zip(texts, lemmas, strict=True)]
+    if social[0] and "VERB" in lemmas[0]:
+        return True   # "excuse my english", "thank you for the help": said to a person, of no thing to act on
+    talk = [w in d.greetings or w in d.interjections or w in d.time_nouns for w in texts]
+    adjective = ["ADJ" in ls for ls in lemmas]
+    first = next((k for k, a in enumerate(adjective) if not a or talk[k] or social[k]), 0)
+    led = talk[first] or social[first]   # "many thanks ...", "oops ...", "apologies ...": led by talk
+    if _things_said(s, lo, hi, about=led):
+        return False
+    if led and not any(w in ("please", "pls", "plz", "kindly") for w in texts[first + 1:]):
+        return True   # "bye for now", "many thanks in advance", "apologies for the confusion"
+    if (any(talk) and all(t or a for t, a in zip(talk, adjective, strict=True))) or \
+            (any(social) and (social[0] or talk[0] or adjective[0] or texts[0] in d.possessives)):
+        return True   # "good evening", "cheers", "excuse my english", "sorry to bother you", "thank you"
+    head = [w in d.address or w in d.persons for w in texts]
+    if head[-1] and all(h or "ADJ" in ls or t for h, ls, t in zip(head, lemmas, talk, strict=True)):
+        return True   # "young man", "love", "my dear", "old chap"
+    at = [i for i in range(lo, hi) if s.text(i) not in PUNCTUATION]
+    if any(ls or s.known(i) for i, ls in zip(at, lemmas, strict=True)):
+        return False
+    guessed = sum(bool(s.lexicon._corrections(s.text(i))) for i in at)
+    return 2 * guessed < len(at)   # words no dictionary holds, most of them near no word of the lexicon's either
+
+
+def _things_said(s: _Sentence, lo: int, hi: int, about: bool = False) -> bool:
+    """Whether the words name a thing the lexicon lacks as a thing ("a coffee", "my glasses", "some
+    biscuits"): a determiner or possessive, then a noun that is no person, time or address."""
+    d = s.data
+    for i in range(lo, hi - 1):
+        if s.category(i) != "DET" and s.text(i) not in d.possessives and s.text(i) not in d.thing_markers:
+            continue
+        if about and i > lo and s.text(i - 1) in ("for", "about", "of", "in"):
+            continue   # ``about``: what thanks or an apology is for ("sorry about the mess") is no thing asked for
+        k = i + 1
+        while k < hi and "ADJ" in _lemmas(s.text(k)) and "NOUN" not in _lemmas(s.text(k)):
+            k += 1
+        if k >= hi:
+            continue
+        text = s.text(k)
+        if s.known(k) or text in d.time_nouns or text in d.address or s.person_word(text) or text in d.greetings:
+            continue
+        if "NOUN" in _lemmas(text) and "ADJ" not in _lemmas(text) and \
+                not any(x in d.social_verbs for ls in _lemmas(text).values() for x in ls):
+            return True
+    return False
 
 
 def _subject(s: _Sentence, j: int, hi: int) -> tuple[str | None, int]:
@@ -353,6 +491,8 @@ def _one_subject(s: _Sentence, j: int, hi: int) -> tuple[str | None, int]:
         while k < hi and (s.category(k) in ("COLOUR", "ADJ", "MOD", "NUM") or s.text(k) in d.thing_markers or
                           (not s.known(k) and set(_lemmas(s.text(k))) == {"ADJ"})):   # "one more guest"
             k += 1
+        if k > j + 1 and s.text(k - 1) in ("one", "ones") and s.category(k - 2) in ("COLOUR", "ADJ"):
+            return THING, k   # "the red one is fine": a thing said by how it looks
         if k < hi:
             head = s.text(k)
             if s.person_word(head):
@@ -386,7 +526,7 @@ def _is_context(s: _Sentence, lead: Phrase | None, body: int, hi: int) -> bool:
     kind, k = _subject(s, j, hi)
     if lead is not None and lead in d.times:
         return kind == PERSON
-    if lead is not None and lead in d.purposes and kind in (PERSON, LISTENER):
+    if lead is not None and lead in d.purposes and kind in (PERSON, LISTENER) and not _wishes(s, j, hi):
         return True   # "so we can eat"; a sentence's first "so" may only open it: told as any clause
     asked = s.at(j, d.rhetorical)
     if asked is not None:   # "why is the cup still here?" asks for nothing; "why don't you ..." asks
@@ -394,7 +534,7 @@ def _is_context(s: _Sentence, lead: Phrase | None, body: int, hi: int) -> bool:
         subject, end = _subject(s, after, hi)   # "how come the cup is ...": the copula after the subject
         return s.text(after) in d.copulas or (subject is not None and s.text(end) in d.copulas)
     if kind == PERSON:
-        return not _wishes(s, j, hi)
+        return not _wishes(s, j, hi) and not _asks_if(s, j, hi)
     if kind == LISTENER:
         return not _acts(s, j, hi) and not _wishes(s, j, hi)
     if kind in (EXPLETIVE, THING) and _addressed(s, k, hi):
@@ -408,10 +548,20 @@ def _is_context(s: _Sentence, lead: Phrase | None, body: int, hi: int) -> bool:
             return True
         if _goal(s, k, hi) or s.text(k + 1) == "to":
             return False
+        if said in d.copulas and s.text(k + 1) in ("supposed", "meant", "to") and \
+                any(s.text(x) in GOAL_VERBS for x in range(k + 2, min(hi, k + 4))):
+            return False   # "the cup is supposed to go on the tray": where it should be
         if said in d.copulas:   # what follows a copula says how the thing is ("empty"), not what to do
             return True
         return said in d.auxiliaries and not _acts(s, k, hi) or (s.category(k) is None and "VERB" in _lemmas(said))
     return False
+
+
+def _asks_if(s: _Sentence, lo: int, hi: int) -> bool:
+    """"I should be grateful if you would place the cup ...", "I'd be glad if you could ...": a person's
+    clause that puts an action of the robot's after "if" or "that" and "you" asks for it."""
+    return any(s.text(i) in ("if", "that", "whether") and s.text(i + 1) in s.data.listener and
+               _acts(s, i + 2, hi) for i in range(lo, hi - 2))
 
 
 def _asked_before(s: _Sentence, j: int, hi: int) -> bool:
@@ -556,6 +706,28 @@ def _time_spans(s: _Sentence, lo: int, hi: int) -> list[tuple[int, int]]:
     return out
 
 
+def _purpose_spans(s: _Sentence, lo: int, hi: int) -> list[tuple[int, int]]:
+    """"... for me to use", "... for the kids to drink from": who will do what with the thing, to the clause's
+    end, after a verb of the robot's: no more to do."""
+    d = s.data
+    for i in range(lo + 1, hi - 2):
+        if s.text(i) != "for" or not _acts(s, lo, i):
+            continue
+        k = i + 1
+        who = s.at(k, d.beneficiaries)
+        if who is not None:
+            k += len(who)
+        else:
+            if s.text(k) in d.possessives or s.category(k) == "DET":
+                k += 1
+            if not (k < hi and s.person_word(s.text(k))):
+                continue
+            k += 1
+        if s.text(k) == "to" and k + 1 < hi and "VERB" in _lemmas(s.text(k + 1)):
+            return [(i, hi)]
+    return []
+
+
 def _beneficiary_spans(s: _Sentence, lo: int, hi: int) -> list[tuple[int, int]]:
     """"for him", "for us", "for my son", "for the kids": who a thing is for (not "for four": how many)."""
     d = s.data
@@ -593,6 +765,9 @@ def _referents(s: _Sentence, lo: int, hi: int) -> tuple[list[Referent], list[int
             while i < hi and s.category(i) in ("COLOUR", "ADJ", "MOD", "NUM"):
                 i += s.entry(i, hi)[0]
             n, category, meaning = s.entry(i, hi) if i < hi else (0, None, None)
+            if i - 1 > start and s.text(i - 1) in ("one", "ones") and s.category(i - 2) in ("COLOUR", "ADJ"):
+                out.append(Referent(tuple(s.words[start:i]), s.text(i - 1) == "ones", False, place))
+                continue   # "the green one": a thing of the scene said by how it looks
             if i < hi and category is None and not s.known(i) and not s.person_word(s.text(i)) and \
                     s.text(i) not in s.data.time_nouns and "NOUN" in _lemmas(s.text(i)):
                 unknown.append(i)
@@ -636,15 +811,24 @@ def discourse_readings(sentence: str, lexicon: Lexicon, read: Callable[[str], li
     described = {id(found[k]): d for k, d in described.items()}
     requests = [c for c in found if not c.context]
     context = [c for c in found if c.context]
+    if all(c.context or _a_state(s, c) for c in found) and any(_a_state(s, c) for c in found):
+        c = next(c for c in found if _a_state(s, c))
+        raise SentenceError(f"{_quoted(s.said(c.body, c.hi))} says how things are, not what to do: say what the robot "
+                            f"should do (\"put two cups on the dining table\")", s.sentence, s.words[c.body].position)
     if not requests:
+        _only_aside(s, found)
         return []   # context alone asks for nothing: what the readers said stands
     drop: set[int] = set()
-    notes: list[str] = []
+    notes: list[str] = list(s.dictated)
     _named_before_it(s, found, error)
     if context:
-        said = [s.said(c.body if s.at(c.lo, s.data.joiners) else c.lo, c.hi) for c in context if id(c) not in described]
+        said = [s.said(c.body if s.at(c.lo, s.data.joiners) else c.lo, c.hi) for c in context
+                if id(c) not in described and not c.aside]
         if said:
             notes.append("took " + " and ".join(_quoted(x) for x in said) + " as context")
+        aside = [s.said(c.body if s.at(c.lo, s.data.joiners) else c.lo, c.hi) for c in context if c.aside]
+        if aside:
+            notes.append("set aside " + " and ".join(_quoted(x) for x in aside) + " (holds no request)")
         for c in context:
             drop.update(range(c.lo, c.hi))
     for c in requests:
@@ -655,14 +839,19 @@ def discourse_readings(sentence: str, lexicon: Lexicon, read: Callable[[str], li
         for a, b in _time_spans(s, c.body, c.hi):
             notes.append(f"took {_quoted(s.said(a, b))} as context (a time)")
             drop.update(range(a, b))
+        for a, b in _purpose_spans(s, c.body, c.hi):
+            notes.append(f"took {_quoted(s.said(a, b))} as context (what it is for)")
+            drop.update(range(a, b))
         if not people:
-            for a, b in _beneficiary_spans(s, c.body, c.hi):
+            for a, b in (span for span in _beneficiary_spans(s, c.body, c.hi) if span[0] not in drop):
                 notes.append(f"took {_quoted(s.said(a, b))} as context (the scene has no person it is for)")
                 drop.update(range(a, b))
     _wished(s, found)
-    if not drop:
-        return []
     kept = _kept(s, found, drop)
+    framed = _framed(s, kept, notes)
+    if not drop and not s.dictated and framed is kept:
+        return []
+    kept = framed
     if not kept or all(w.text in PUNCTUATION for w in kept):
         return []
     referents: list[Referent] = []
@@ -693,6 +882,82 @@ def discourse_readings(sentence: str, lexicon: Lexicon, read: Callable[[str], li
             raise _in_sentence(s, e, where, error, drop) from None
         return [_noted(r, request.notes) for r in readings]
     return []
+
+
+WISH_AS = {"need": "i need", "require": "i need", "want": "i want", "fancy": "i want", "wish": "i want",
+           "like": "i would like", "love": "i would like", "prefer": "i would prefer"}   # the lexicon's wish
+GOAL_VERBS = ("be", "go", "sit", "stay", "end")   # after a thing's modal: where it should be
+
+
+def _framed(s: _Sentence, words: list[Word], notes: list[str]) -> list[Word]:
+    """The request's wishes and goals said in a frame the lexicon lacks, in one it has, by structure: a
+    person's subject, auxiliaries and a verb of wishing before a thing ("we'll want the tray on ...",
+    "the guests are going to need two cups ...": "i want ...", "i need ..."); a thing, a modal's
+    words and a verb of being somewhere ("the tray ought to be on ...", "the cup is supposed to go
+    ..."): "should". The words as they were where no clause is so framed (the same list)."""
+    view = s.over(words)
+    d = s.data
+    out = words
+    for start in [0, *(i + 1 for i, w in enumerate(words) if w.text in PUNCTUATION or (w.text,) in d.joiners)]:
+        if start >= len(words) or out is not words:
+            continue
+        kind, k = _one_subject(view, start, len(words))
+        if kind is None and view.text(start) == "they":
+            kind, k = PERSON, start + 1
+        if kind not in (PERSON, THING) or view.category(start) == "WANT":
+            continue
+        aux = k
+        while aux < len(words) and view.text(aux) not in GOAL_VERBS and \
+                not (kind == PERSON and _wish_lemma(view.text(aux), d.wishes) in WISH_AS) and \
+                (view.text(aux) in d.auxiliaries or view.text(aux) in d.copulas or view.text(aux) in MODALS or
+                 view.text(aux) in SEMI_MODALS):
+            aux += 1
+        if aux >= len(words):
+            continue
+        verb = view.text(aux)
+        if kind == PERSON:
+            lemma = _wish_lemma(verb, d.wishes)
+            after = view.category(aux + 1)
+            if lemma not in WISH_AS or after not in ("DET", "NUM", "COLOUR", "NOUN", "NAME", "ADJ"):
+                continue   # "we are going to need to cook": a plan; "we will want it": no thing said
+            said = s.said_words(words[start:aux + 1])
+            frame = [Word(x, x, words[start].position) for x in WISH_AS[lemma].split()]
+            out = words[:start] + frame + words[aux + 1:]
+            notes.append(f"read {_quoted(said)} as a wish, {_quoted(WISH_AS[lemma])}")
+        elif verb in GOAL_VERBS and any(view.text(x) in SEMI_MODALS for x in range(k, aux)):
+            said = s.said_words(words[k:aux])
+            out = words[:k] + [Word("should", "should", words[k].position)] + words[aux:]
+            notes.append(f"read {_quoted(said)} as 'should', where the thing is to be")
+    return out
+
+
+LINKING = ("look", "seem", "appear", "feel", "get", "remain", "stay")   # verbs (lemmas) that say how a thing is
+
+
+def _a_state(s: _Sentence, c: Clause) -> bool:
+    """"the dining table looks empty", "the tray is bare": a clause that only says how a thing of the scene
+    is (its subject, a copula or a linking verb, adverbs, an adjective to the end): a lack it may imply
+    is not guessed into a command."""
+    kind, k = _one_subject(s, c.body, c.hi)
+    things, unknown = _referents(s, c.body, k)
+    if kind != THING or not things or unknown or k >= c.hi - 1:
+        return False
+    verb = s.text(k)
+    if verb not in s.data.copulas and not any(x in LINKING for x in _lemmas(verb).get("VERB", ())):
+        return False
+    rest = [s.text(i) for i in range(k + 1, c.hi)]
+    return bool(rest) and all("ADJ" in _lemmas(w) or "ADV" in _lemmas(w) for w in rest) and "ADJ" in _lemmas(rest[-1])
+
+
+def _only_aside(s: _Sentence, found: list[Clause]) -> None:
+    """"good evening": where every segment holds no request and some were set aside, the refusal names
+    those words (what the readers said of a word in them would name no reason)."""
+    aside = [c for c in found if c.aside]
+    if aside and all(c.aside or c.context for c in found):
+        said = " and ".join(_quoted(s.said(c.body, c.hi)) for c in aside)
+        verb = "holds" if len(aside) == 1 else "hold"
+        raise SentenceError(f"{said} {verb} no request: say what the robot should do", s.sentence,
+                            s.words[aside[0].body].position)
 
 
 def _still_unknown(words: list[Word], error: SentenceError) -> bool:

@@ -223,10 +223,21 @@ def _reasons(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
         if reason is None or _entry(lexicon, words, i)[0] > len(reason) or \
                 not any(_is_verb(lexicon, words, k) for k in range(i)):
             continue
-        end = _to_clause_end(words, i)
+        end = _reason_end(lexicon, words, i + len(reason))
         draft.notes.append(f"skipped {_said(words[i:end])!r}, the reason given")
         draft.words = words[:i] + words[end:]
         return
+
+
+REQUEST_JOINERS = ("so", "and", "then", "but")   # "... for lunch so put the cup ...": the request goes on after
+
+
+def _reason_end(lexicon: Lexicon, words: list[Word], i: int) -> int:
+    """Where a reason begun before ``i`` ends: its clause's end, or a joining word before a verb of the
+    robot's ("I'm laying the table for lunch so put the cup ...": the request after it is no reason)."""
+    end = _to_clause_end(words, i)
+    return next((k for k in range(i, end - 1) if words[k].text in REQUEST_JOINERS and _is_verb(lexicon, words, k + 1)),
+                end)
 
 
 def _context(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
@@ -436,20 +447,40 @@ def _infinitives(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
             return
 
 
+PRO_VERBS = ("do", "did", "repeat", "redo")   # a verb that stands for the command before
+PRO_OBJECTS = ("the", "same", "thing", "that", "it", "this", "so", "again", "too", "also", "now", "please", "exactly",
+               "likewise", "then")
+PRO_TO = ("with", "for", "to")
+
+
+def _pro_verb(words: list[Word], m: int) -> Phrase | None:
+    """"do that again for the yellow one", "now do exactly the same thing to the blue cup", "repeat it for
+    ...": "do" (or "repeat") as the verb of the command before, by its shape (the pro-verb, words that
+    refer back to that command, then the preposition of its new thing), not a list of phrases."""
+    if words[m].text not in PRO_VERBS:
+        return None
+    k = m + 1
+    while k < len(words) and k - m <= 5 and words[k].text in PRO_OBJECTS:
+        k += 1
+    if k == m + 1 or k >= len(words) or words[k].text not in PRO_TO:
+        return None
+    return tuple(w.text for w in words[m:k + 1])
+
+
 def _repeats(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
     """"move the red cup to the table and do the same with the blue cup": the command before, again,
     with the thing said after the repeat in place of its object."""
     words = draft.words
     for m in range(2, len(words)):
-        marker = _match(words, m, data.repeats)
+        marker = _match(words, m, data.repeats) or _pro_verb(words, m)
         if marker is None:
             continue
         lo = m + len(marker)
         hi = next((k for k in range(lo, len(words)) if words[k].text in PUNCTUATION), len(words))
         thing = words[lo:hi]
         end = m
-        while end > 0 and (words[end - 1].text in PUNCTUATION or lexicon.entries.get(words[end - 1].text, ("",))[0]
-                           == "AND"):
+        while end > 0 and (words[end - 1].text in PUNCTUATION or words[end - 1].text in ("now", "next", "then") or
+                           lexicon.entries.get(words[end - 1].text, ("",))[0] == "AND"):
             end -= 1
         verb = next((k for k in range(end - 1, -1, -1) if _is_verb(lexicon, words, k)), None)
         if not thing or verb is None or lexicon.entries.get(thing[0].text, ("",))[0] not in ("DET", "NUM", "COLOUR"):
@@ -750,6 +781,9 @@ def _frames(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
                 (wishing and frame[-1].text in ("if", "that", "whether")):
             if not wishing and all(lexicon.entries.get(w.text) for w in frame):
                 continue   # words the lexicon reads itself ("can you"): not the robust reader's to skip
+            if not wishing and frame[0].text in ("i", "we") and frame[-1].text in ("am", "are", "was", "were") and \
+                    words[k].text.endswith("ing"):
+                continue   # "I'm laying the table for lunch, ...": what the speaker does, no request's frame
             draft.notes.append(f"skipped {_said(frame)!r}, the request's frame")
             rest = words[k:]
             if not _is_verb(lexicon, words, k):   # "... if the cup were on the tray": a wish, where it should be
