@@ -23,6 +23,7 @@ nouns:
   visitor: [visitors]
   woman: [women]
 verbs:
+  add: [adds, added, adding]
   amble: [ambles, ambled, ambling]
   announce: [announces, announced, announcing]
   approach: [approaches, approached, approaching]

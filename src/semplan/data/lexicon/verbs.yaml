@@ -20,7 +20,7 @@ classes:
     members: [put, put down, set down, lay down, sit, stand, leave, drop, drop off, rest, pop, stick, stash,
               store, stow, keep, deposit, dump, throw, toss, load, unload, return, put back, bring back,
               take back, plonk, plonk down, plop, plop down, chuck, place down, settle, plunk, plunk down, bung, lob,
-              pile, heap, set out, put out, lay out, deposit down, park down, dump down, perch, nestle, tuck]
+              pile, heap, set out, put out, lay out, deposit down, park down, dump down, perch, nestle, tuck, add]
   place-9.1:
     process: affectingspatialaction
     value: place
