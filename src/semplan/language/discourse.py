@@ -305,6 +305,8 @@ def _aside_begins(s: _Sentence, lo: int, i: int) -> bool:
     if i == lo + 1 and (text in d.interjections or text in d.address) and not s.known(lo) and \
             not _lemmas(s.text(lo)) and not s.lexicon._corrections(s.text(lo)):
         return True
+    if text not in ("and", "but") and text not in d.address:
+        return False
     end = next((k for k in range(i, len(s.words)) if s.text(k) in PUNCTUATION), len(s.words))
     if text in ("and", "but") and end > i + 1 and _acts(s, lo, i) and _holds_no_request(s, i + 1, end):
         return True
