@@ -152,3 +152,8 @@ def test_talk_about_what_thanks_or_an_apology_is_for_is_set_aside(sentence):
                                                  ("many thanks, the biscuits please", "biscuits")])
 def test_talk_that_asks_for_a_thing_is_a_request(sentence, named):
     assert named in refusal(sentence)
+
+
+def test_any_of_them_after_a_request_is_set_aside():
+    said, note = reading("2 of the cups on the dining table pls, any 2")
+    assert said == reading("put 2 of the cups on the dining table")[0] and "set aside 'any 2'" in note

@@ -399,6 +399,8 @@ def _holds_no_request(s: _Sentence, lo: int, hi: int) -> bool:
             any(x in d.speech_verbs for i in range(lo, hi) for x in _lemmas(s.text(i)).get("VERB", ())) and \
             not any(s.category(i) in ("NOUN", "NAME", "COLOUR") for i in range(lo, hi)):
         return True   # "how you say", "what do you call it", "as I said": a remark on what is said
+    if _any_will_do(s, lo, hi):
+        return True
     for i in range(lo, hi):
         category = s.category(i)
         if category is not None and (category.startswith("VERB_") or category in CONTENT) and \
@@ -431,6 +433,20 @@ def _holds_no_request(s: _Sentence, lo: int, hi: int) -> bool:
         return False
     guessed = sum(bool(s.lexicon._corrections(s.text(i))) for i in at)
     return 2 * guessed < len(at)   # words no dictionary holds, most of them near no word of the lexicon's either
+
+
+ANY = ("any", "whichever", "either")   # "..., any three", "... any cup": which of them does not matter
+
+
+def _any_will_do(s: _Sentence, lo: int, hi: int) -> bool:
+    """"put 3 of the cups on the tray, any 3", "I need a cup on the table. any cup.": after a request, a
+    segment that only says any of the things will do (what the request's reading already means)."""
+    if s.text(lo) not in ANY or hi - lo > 4 or \
+            not any((s.category(i) or "").startswith("VERB_") or s.category(i) in ("WANT", "NOUN") for i in range(lo)):
+        return False
+    rest = [k for k in range(lo + 1, hi) if s.text(k) not in PUNCTUATION]
+    return all(s.category(k) in ("NUM", "NOUN") or s.text(k).isdigit() or s.text(k) in ("one", "ones", "of", "them", "will", "do")
+               for k in rest)
 
 
 def _things_said(s: _Sentence, lo: int, hi: int, about: bool = False) -> bool:
