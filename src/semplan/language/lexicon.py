@@ -16,6 +16,7 @@ from typing import Any
 
 from semplan.errors import SemplanError
 from semplan.inputs import InputError, load_yaml, read_input
+from semplan.language.colournames import LONGEST, colour_phrase
 from semplan.language.morphology import plurals, verb_forms
 from semplan.language.normalise import (
     Word,
@@ -24,9 +25,12 @@ from semplan.language.normalise import (
     expand,
     levenshtein,
     near_words,
+    sound_key,
+    sounds_like,
     split_run_together,
     words_of,
 )
+from semplan.language.realwords import is_english
 from semplan.language.scenewords import SceneFacts, scene_facts
 from semplan.language.verbclasses import VerbSense, VerbTableError, sense_of_entry, senses_of_classes
 from semplan.world.spatial.parts import PARTS
@@ -69,7 +73,7 @@ class Token:
     position: int
 
 
-SECTIONS = ("verbs", "classes", "nouns", "plurals", "clients", "generic", "modifiers", "sizes", "sides", "parts",
+SECTIONS = ("verbs", "classes", "nouns", "plurals", "clients", "generic", "modifiers", "sizes", "shapes", "sides", "parts",
             "names", "determiners", "numbers", "colours", "colors", "prepositions", "directions", "instruments",
             "manners", "pronouns", "sources", "people", "here", "partitives", "conjunctions", "times",
             "goal-verbs", "wishes", "assurances", "existentials", "copulas", "contractions", "ignored", "everything",
@@ -199,7 +203,7 @@ class Lexicon:
             self.put_noun(str(word).lower(), "IGNORED", None)
         for word in listing("modifiers"):
             self.put(str(word), "MOD", None)
-        for section, dimension in (("sizes", "size"), ("sides", "side")):
+        for section, dimension in (("sizes", "size"), ("shapes", "shape"), ("sides", "side")):
             for word, pole in mapping(section).items():
                 self.put(str(word), "ADJ", (dimension, str(pole)))
         for phrase, pole in mapping("sides-after").items():
@@ -411,6 +415,13 @@ class Lexicon:
                     del tokens[-2:]   # "find the cup in the kitchen": where everything is
                     i += 1
                     continue
+                coloured = self._colour_name(words, i, tokens, sentence)
+                if coloured is not None:   # "the crimson cup", "a sky-blue mug": a basic colour's shade
+                    n, colour = coloured
+                    notes.append(f"read {' '.join(w.typed for w in words[i:i + n])!r} as {colour!r}")
+                    tokens.append(Token("COLOUR", colour, colour, pos))
+                    i += n
+                    continue
                 repaired = self._phrase_repair(words, i)
                 if repaired is not None:   # "dining tabel": the phrase "dining table", one word misspelt
                     n, phrase = repaired
@@ -418,6 +429,17 @@ class Lexicon:
                     words[i:i + n] = [Word(part, part, w.position) for part, w in zip(phrase.split(), words[i:i + n])]
                     continue
                 options = self._corrections(word, words[i + 1].text if i + 1 < len(words) else "")
+                if options and is_english(word) and self.entries.get(options[0], ("",))[0] in LINKS \
+                        and not (tokens and tokens[-1].category in ("NOUN", "NAME", "PRON", "COLOUR")):
+                    options = ()   # a real word read as a preposition only right after a noun phrase
+                heard = self._homophone(words, i, tokens) if not options else None
+                if heard is not None:   # "the blew cup": between a determiner and its noun, only a colour can stand
+                    notes.append(f"read {words[i].typed!r} as {heard!r}, as it sounds (the word itself cannot stand "
+                                 f"before a noun)")
+                    words[i:i + 1] = [Word(heard, heard, pos)]
+                    corrected.append((word, pos))
+                    choices.append((pos, 1))
+                    continue
                 if not options:
                     why = self.unknown_words(words, i)
                     typed = next((w for w, p in corrected if p == pos), None)
@@ -439,7 +461,8 @@ class Lexicon:
                     raise SentenceError(why + self._also_unknown(words, i, 3 if why.startswith("unknown words") else 1),
                                         sentence, pos)
                 fixed = options[min((choice or {}).get(pos, 0), len(options) - 1)]
-                notes.append(f"read {words[i].typed!r} as {fixed!r}")
+                heard_so = " " not in fixed and levenshtein(word, fixed, 3) > 1 and sound_key(word) == sound_key(fixed)
+                notes.append(f"read {words[i].typed!r} as {fixed!r}" + (", as it sounds" if heard_so else ""))
                 if " " not in fixed:
                     corrected.append((word, pos))
                     choices.append((pos, len(options)))
@@ -550,10 +573,26 @@ class Lexicon:
         stretched = _unstretched(word, vocabulary)
         if stretched is not None:   # "pleeease", "sooo": a letter held, as in speech
             return (stretched,)
+        if is_english(word):
+            # "light" is not a typo of "eight": a real word is never made another, but where the words
+            # after it make a phrase of the nearer word ("dinning table": "dining table")
+            # after it make a phrase of the nearer word ("dinning table": "dining table"), or it stands
+            # between a noun phrase and a determiner, where only a preposition can ("the cup fro the table")
+            near = near_words(word, sorted(t for t in targets if abs(len(t) - len(word)) <= 1))
+            between = self.entries.get(after or "", ("",))[0] in ("DET", "NUM")
+            return tuple(t for t in sorted(targets) if _same_word(word, t))[:1] or \
+                tuple(t for t in near if after and self._begins_phrase(t, after))[:1] or \
+                tuple(t for t in near if between and self.entries.get(t, ("",))[0] in LINKS)
         options = near_words(word, sorted(t for t in targets if abs(len(t) - len(word)) <= 1))
         if not options:   # "tbl", "grn": typed without vowels, as in a text message
             short = abbreviated(word, sorted(targets))
             options = (short,) if short is not None else ()
+        if not options:   # "bloo", "yello", "trey": spelt as it sounds
+            heard = sounds_like(word, sorted(targets))
+            options = (heard,) if heard is not None else ()
+        elif len(options) > 1:   # of words as near, one that sounds like it first ("grean": "green")
+            key = sound_key(word)
+            options = tuple(sorted(options, key=lambda o: sound_key(o) != key))
         if len(word) == 2 and word.isalpha() and not options:   # "th bkue mug": a determiner, a letter left out
             options = tuple(t for t in targets if len(t) == 3 and self.entries.get(t, ("",))[0] == "DET"
                             and levenshtein(word, t, 2) == 1)[:1]
@@ -562,6 +601,56 @@ class Lexicon:
         # a word that carries nothing ("great" for "grean") or a verb semplan refuses ("mop") is the last guess
         return tuple(sorted(options, key=lambda o: self.entries.get(o, ("",))[0] == "IGNORED"
                             or getattr(self.entries.get(o, ("", None))[1], "refuse", None) is not None))
+
+    def _colour_name(self, words: list[Word], i: int, tokens: list[Token], sentence: str) -> tuple[int, str] | None:
+        """The colour a colour name the lexicon lacks names, said where an adjective may stand (before a
+        noun, "one" or another adjective, or after "is"): how many words it takes and the lexicon's colour
+        word for its basic term ("crimson": red; ``semplan.language.colournames``). A term the scene has
+        no thing of, or a name between two terms ("turquoise"), is a ``SentenceError`` naming the word."""
+        found = colour_phrase([w.text for w in words[i:i + LONGEST]])
+        if found is None:
+            return None
+        n, terms = found
+        after = words[i + n].text if i + n < len(words) else ""
+        if not (after and self._may_follow_adjective(after)) and not (tokens and tokens[-1].category in ("BE", "REL")):
+            return None   # "the lemon on the tray": a thing, not a colour
+        said = " ".join(w.typed for w in words[i:i + n])
+        own = {str(m) for c, m in self.entries.values() if c == "COLOUR"}
+        scene = sorted({str(t.color) for t in self.facts.things if t.color}) if self.facts is not None else None
+        words_for = [next((w for w in (t, "gray", "silver") if w in (scene or own)), t) if t == "grey" else t
+                     for t in terms]
+        if len(terms) > 1:
+            raise SentenceError(f"{said!r} is a colour between {' and '.join(words_for)}: say which", sentence,
+                                words[i].position)
+        colour = words_for[0]
+        if scene is not None and colour not in scene:
+            raise SentenceError(f"{said!r} (read as {colour}): the scene has no {colour} thing; its colours are "
+                                f"{', '.join(scene) or 'none'}", sentence, words[i].position)
+        if scene is None and colour not in own:
+            return None
+        return n, colour
+
+    def _homophone(self, words: list[Word], i: int, tokens: list[Token]) -> str | None:
+        """The colour or adjective a real word the lexicon lacks sounds like ("blew": "blue", "read":
+        "red"), where it stands between a determiner (and adjectives) and a noun of the lexicon: there
+        only a word of the noun phrase can stand, and the word itself is none (never a verb)."""
+        word = words[i].text
+        after = words[i + 1].text if i + 1 < len(words) else ""
+        if not is_english(word) or not tokens or tokens[-1].category not in ("DET", "NUM", "COLOUR", "ADJ") \
+                or self.entries.get(after, ("",))[0] != "NOUN":
+            return None
+        targets = sorted(t for t in self._index()[2] if self.entries.get(t, ("",))[0] in ("COLOUR", "ADJ"))
+        return sounds_like(word, targets)
+
+    def _begins_phrase(self, word: str, after: str) -> bool:
+        """Whether a phrase of the lexicon has ``word`` followed by ``after`` or a word one edit from it
+        ("dining tbale" of "the dining table")."""
+        for p in self.entries:
+            parts = p.split()
+            for a, b in zip(parts, parts[1:]):
+                if a == word and (b == after or (len(after) > 2 and levenshtein(after, b, 2) == 1)):
+                    return True
+        return False
 
     def _phrase_repair(self, words: list[Word], i: int) -> tuple[int, str] | None:
         """A phrase of the lexicon that the words from ``i`` (the first known only inside phrases) are, with
@@ -576,7 +665,8 @@ class Lexicon:
             said = [w.text for w in words[i:i + len(parts)]]
             misses = [(a, b) for a, b in zip(said[1:], parts[1:]) if a != b]
             if len(misses) == 1 and len(misses[0][0]) > 2 and misses[0][0] not in self.entries and \
-                    (near_words(misses[0][0], [misses[0][1]]) or abbreviated(misses[0][0], [misses[0][1]])):
+                    (near_words(misses[0][0], [misses[0][1]]) or abbreviated(misses[0][0], [misses[0][1]])
+                     or sounds_like(misses[0][0], [misses[0][1]])):
                 found.add(phrase)
         if len(found) != 1:
             return None
@@ -625,6 +715,20 @@ def _set_sizes(tokens: list[Token], notes: list[str]) -> list[Token]:
             continue
         out.append(t)
     return out
+
+
+LINKS = ("PREP", "ON", "PREP_DIR", "FROM", "FOR")   # what a real word may be read as between two noun phrases
+
+
+INFLECTIONS = ("s", "es", "d", "ed", "ing")   # the endings a real word may differ from its lexicon form by
+
+
+def _same_word(word: str, target: str) -> bool:
+    """Whether a real word the lexicon lacks is a lexicon word of four letters or more with an
+    inflection's ending more or less ("announced": "announce", "afterward": "afterwards"): the same
+    word, not another."""
+    short, long = sorted((word, target), key=len)
+    return len(short) >= 4 and any(long == short + e for e in INFLECTIONS)
 
 
 def _unstretched(word: str, vocabulary: frozenset[str]) -> str | None:
