@@ -17,13 +17,14 @@ runner = CliRunner()
 
 # "set the table for four using the tray" (the paper's natural plan) as main projected it before the
 # tray's recovery existed: distance, tray loads, picks, places and the first places' poses. The
-# recovery acts only in the default manner's failure path, so these runs stay exactly as they were.
+# recovery acts only in the default manner's failure path, so these runs stay exactly as they were
+# (but for the tenths of a millimetre a held tray kept level, not tipped by the arm's IK, moved them).
 NATURAL = {
-    0: (15.1341, [2, 2], 12, 12, ["(a location (pose (-1.989 -0.016 0.628)))",
+    0: (15.134, [2, 2], 12, 12, ["(a location (pose (-1.989 -0.016 0.628)))",
                                   "(a location (pose (-2.026 -0.003 0.639)))",
                                   "(a location (pose (-1.897 -0.023 0.639)))"]),
-    1: (13.8218, [2, 2], 12, 12, None),
-    2: (23.5581, [2, 2], 12, 12, None),
+    1: (13.8214, [2, 2], 12, 12, None),
+    2: (23.558, [2, 2], 12, 12, None),
 }
 
 

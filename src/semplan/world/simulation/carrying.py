@@ -1,7 +1,9 @@
 """Carrying: what the gripper holds, what rests on what, and moving it all with the robot.
 
 The gripper keeps the grasp (the object's pose in the gripper's frame) from the moment of the pick;
-what stands on a carried object (cups on the tray) keeps its pose relative to what carries it. Objects
+what stands on a carried object (cups on the tray) keeps its pose relative to what carries it. A held
+object is kept as level as it stood when picked (it turns with the wrist about the vertical only: the
+arm's IK, ~1 cm and a few degrees off, must not tip a carried tray and what stands on it). Objects
 are put down the way they were picked up.
 """
 
@@ -23,6 +25,7 @@ class Carrying:
         self.grasp: tuple[Any, Any] | None = None          # the held object's pose in the gripper's frame
         self.relative: dict[str, tuple[Any, Any]] = {}     # a carried child's pose in its parent's frame
         self.picked_yaw: dict[str, float] = {}
+        self.upright: dict[str, Any] = {}   # a held object's orientation when picked, its heading taken out
 
     def carried_ids(self) -> set[int]:
         """The bodies the gripper moves: what it holds and what rests on that."""
@@ -36,8 +39,7 @@ class Carrying:
         """``body``'s heading (while held: the heading it had when picked up)."""
         if body.name in self.picked_yaw and self.state.held == body.name:
             return self.picked_yaw[body.name]
-        _, (x, y, z, w) = self.world.pose(body.id)
-        return math.atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
+        return _yaw(self.world.pose(body.id)[1])
 
     def turn_to(self, body: Body, yaw: float) -> None:
         """Turn the held ``body`` about the vertical through it to heading ``yaw`` (the wrist turns): it
@@ -59,6 +61,8 @@ class Carrying:
         inv = pb.invertTransform(gpos, gorn)
         self.grasp = pb.multiplyTransforms(*inv, *world.pose(body.id))
         self.picked_yaw[body.name] = self.object_yaw(body)
+        _, orn = world.pose(body.id)
+        self.upright[body.name] = pb.multiplyTransforms((0.0, 0.0, 0.0), yaw_quat(-_yaw(orn)), (0.0, 0.0, 0.0), orn)[1]
         self.state.taken_from[body.name] = frozenset(world.resting_on(body.name))
         self.state.attached.pop(body.name, None)
         self.remember_children(body.name)
@@ -104,6 +108,9 @@ class Carrying:
         world = self.world
         gpos, gorn = world.robot.gripper()
         pos, orn = pb.multiplyTransforms(gpos, gorn, *self.grasp)
+        upright = self.upright.get(held)
+        if upright is not None:   # level as when picked: only the heading follows the gripper
+            orn = pb.multiplyTransforms((0.0, 0.0, 0.0), yaw_quat(_yaw(orn)), (0.0, 0.0, 0.0), upright)[1]
         world.set_pose(world.bodies[held].id, pos, orn)
         self.bring_children(held)
 
@@ -147,3 +154,9 @@ class Carrying:
             if other is not None and other.movable and other.name != body.name:
                 return other.name
         return None
+
+
+def _yaw(orn: Any) -> float:
+    """The heading (rotation about the vertical) of orientation ``orn``."""
+    x, y, z, w = orn
+    return math.atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
