@@ -961,10 +961,26 @@ def _verb_gaps(tokens: list[Token]) -> list[Token]:
             continue
         if not said and verb.category != "VERB_GO":
             continue   # "put it on the tray and then on the table": what is put again is not said
+        if _with_list(out, gap):
+            continue   # "..., with the red, green and blue cups on it": the with-phrase's list goes on
         if said or verb.category == "VERB_GO":
             out.append(Token(verb.category, verb.text, verb.meaning, gap[0].position))
             placed = False
     return out
+
+
+def _with_list(before: list[Token], gap: list[Token]) -> bool:
+    """Whether ``gap``, said after "and", ends a list begun by "with" before it that ends "on it" ("...
+    with the red, green and blue cups on it": what the moved thing holds, not a new command)."""
+    if len(gap) < 2 or gap[-1].category != "PRON" or gap[-2].category not in PLACE_WORDS \
+            or any(g.category in PLACE_WORDS for g in gap[:-2]):
+        return False
+    for t in reversed(before[:-1]):
+        if t.text == "with" and t.category in ("WITH", "INSTR"):
+            return True
+        if t.category not in (*NP_WORDS, "DET", "ADJ", "AND"):
+            return False
+    return False
 
 
 COMMAND_WORDS = ("WANT", "ENSURE", "GOES", "HAS", "EXIST", "BE", "TIME", "FROM", "HERE", "THERE", "INSTR", *PLACE_WORDS)

@@ -135,8 +135,9 @@ def _reading_semspec(tree: Tree, tokens: list[Token], meaning: Meaning, notes: t
 
 
 def _load_of(mod: Tree, tokens: list[Token]) -> Tree | None:
-    """The thing of "with X on it" ("the tray with two cups on it", "..., with the red cup on it"): X's
-    phrase without its "on it", where a with-phrase says so; else None."""
+    """The thing of "with X on it" ("the tray with two cups on it", "..., with the red cup on it",
+    "..., with the red, green and blue cups on it"): X's phrase (an ``nps`` for a list) without its "on
+    it", where a with-phrase says so; else None."""
     if not mod.children or isinstance(mod.children[0], Tree) or mod.children[0][0] != "WITH":
         return None
     np = mod.children[-1]
@@ -150,7 +151,15 @@ def _load_of(mod: Tree, tokens: list[Token]) -> Tree | None:
     if _tok(where[0], tokens).meaning not in ("on", "in") or not isinstance(target, Tree) or len(target.children) != 1 \
             or isinstance(target.children[0], Tree) or target.children[0][0] != "PRON":
         return None
-    return Tree("np", [c for c in np.children if not isinstance(c, Tree)])
+    last = Tree("np", [c for c in np.children if not isinstance(c, Tree)])
+    if mod.data != "loaded":
+        return last
+    return Tree("nps", [*mod.children[1:-1], last])   # the list: "the red, green and blue cups"
+
+
+def _load_thing(loaded: Tree, tokens: list[Token], m: Meaning) -> Any:
+    """What "with X on it" puts on its holder: one designator, or a tuple of them for a list."""
+    return _nps(loaded, tokens, m) if loaded.data == "nps" else _np(loaded, tokens, m, remember=False)
 
 
 def _loading(m: Meaning) -> list[Semspec]:
@@ -356,7 +365,7 @@ def _command(tree: Tree, tokens: list[Token], m: Meaning) -> Semspec:
             loaded = _load_of(inner, tokens) if tree.data == "move_vp" else None
             if loaded is not None and isinstance(_actee(pairs), Designator):
                 # "take the tray to the table, with the cups on it": the cups put on it first
-                m.loads.append((_np(loaded, tokens, m, remember=False), _actee(pairs)))
+                m.loads.append((_load_thing(loaded, tokens, m), _actee(pairs)))
                 continue
             on_manner = on_manner or _tok(inner.children[0], tokens).category == "ON"
             if tree.data == "dma_vp" and on_manner:
@@ -543,9 +552,9 @@ def _declare(tree: Tree, tokens: list[Token], m: Meaning) -> Semspec:
         pairs.append((K("placement"), _place(place, tokens, m, actee)))
     for mod in mods:
         inner = mod.children[0]
-        loaded = _load_of(inner, tokens) if inner.data == "manner" else None
+        loaded = _load_of(inner, tokens) if inner.data in ("manner", "loaded") else None
         if loaded is not None and isinstance(actee, Designator):   # "..., with the red cup on it"
-            m.loads.append((_np(loaded, tokens, m, remember=False), actee))
+            m.loads.append((_load_thing(loaded, tokens, m), actee))
         elif inner.data == "manner":
             pairs.append((K("manner"), _manner(inner, tokens, m)))
         elif inner.data == "extent":
@@ -678,7 +687,10 @@ def _nps(tree: Tree, tokens: list[Token], m: Meaning) -> Any:
     phrases = [c for c in tree.children if isinstance(c, Tree)]
     if len(phrases) == 1:
         return _np(phrases[0], tokens, m)
-    if any(not isinstance(c, Tree) and c[0] == "EXCEPT" for c in tree.children):
+    cut = next((i for i, c in enumerate(tree.children) if not isinstance(c, Tree) and c[0] == "EXCEPT"), None)
+    if cut is not None and sum(isinstance(c, Tree) for c in tree.children[:cut]) > 1:
+        return _listed_except(tree.children[:cut], tree.children[cut:], tokens, m)
+    if cut is not None:
         buts = [_np(p, tokens, m, remember=False) for p in phrases[1:]]
         first = next((c for c in phrases[0].children if not isinstance(c, Tree)), None)
         indefinite = first is not None and _tok(first, tokens).category == "DET" and _tok(first, tokens).meaning == "indefinite"
@@ -708,6 +720,50 @@ def _prop(d: Any, key: str) -> Any:
     return next((p[1] for p in d.properties if p[0].name == key), None)
 
 
+def _listed_except(listed: list[Any], said: list[Any], tokens: list[Token], m: Meaning) -> Any:
+    """"the red cup and the blue cup but not the green one": the things listed, less those the exception
+    names; an exception that names none of them only says what is not moved (the note says so), and one
+    that names nothing in the scene is refused, naming it."""
+    things = _nps(Tree("nps", listed), tokens, m)
+    buts = [_np(p, tokens, m, remember=False) for p in said if isinstance(p, Tree)]   # said[0]: "but not"
+    if m.facts is None or not all(isinstance(b, Designator) for b in buts):
+        raise SentenceError("'except' needs the scene's things to tell which are meant", m.sentence)
+    left_out: set[str] = set()
+    for but in buts:
+        left_out |= {t.name for t in _described(but, m, _prop(things[0], "type"))}
+    kept = tuple(d for d in things if not {t.name for t in _described(d, m, None)} <= left_out)
+    if not kept:
+        raise SentenceError("nothing is left once the exception is taken out", m.sentence)
+    if len(kept) == len(things):
+        m.notes.append(f"read {_said(said, tokens)!r} as saying what is left as it is: none of the things named")
+    out = kept[0] if len(kept) == 1 else kept
+    m.last_object = out
+    return out
+
+
+def _said(leaves: list[Any], tokens: list[Token]) -> str:
+    """The words of a phrase's leaves and subtrees, as said."""
+    out: list[str] = []
+    for c in leaves:
+        out.extend(_tok(x, tokens).text for x in (c.scan_values(lambda v: isinstance(v, tuple)) if isinstance(c, Tree) else [c]))
+    return " ".join(out)
+
+
+def _described(d: Designator, m: Meaning, kind: Any) -> list:
+    """The scene's things designator ``d`` describes by type (else ``kind``), colour and name; none is
+    refused, naming what the scene lacks ("all the cups except the purple one": no purple cup)."""
+    own = _prop(d, "type")
+    kind_name = own.name if isinstance(own, Symbol) else kind.name if isinstance(kind, Symbol) else None
+    c = _prop(d, "color")
+    name = _prop(d, "name")
+    found = [t for t in m.facts.candidates(kind_name, c.name if isinstance(c, Symbol) else None)  # type: ignore[union-attr]
+             if name is None or t.name == name.name]
+    if not found:
+        what = " ".join(x for x in (c.name if isinstance(c, Symbol) else None, kind_name or "thing") if x)
+        raise SentenceError(f"the scene has no {what} to leave out", m.sentence)
+    return found
+
+
 def _except(whole: Any, buts: list[Any], m: Meaning, any_one: bool = False) -> Any:
     """"all the cups except the red one (and the blue one)": the scene's things the first phrase names
     that the others do not, by name (the scene says which they are); ``any_one``: "a cup but the red one",
@@ -726,8 +782,7 @@ def _except(whole: Any, buts: list[Any], m: Meaning, any_one: bool = False) -> A
     everything = matching(whole, kind_name)
     left_out = set()
     for but in buts:
-        but_kind = _prop(but, "type")
-        left_out |= {t.name for t in matching(but, but_kind.name if isinstance(but_kind, Symbol) else kind_name)}
+        left_out |= {t.name for t in _described(but, m, kind)}
     kept = [t for t in everything if t.name not in left_out]
     if not kept:
         raise SentenceError("nothing is left once the exception is taken out", m.sentence)
@@ -760,6 +815,9 @@ def _composed(manners: list[Any], m: Meaning) -> Any:
 
 def _manner(tree: Tree, tokens: list[Token], m: Meaning) -> Any:
     first = _tok(tree.children[0], tokens)
+    if tree.data == "loaded":   # "with the red and blue cups" not on what is moved: no one thing to use
+        raise SentenceError(f"{first.text!r} and several things: only what the moved thing holds (\"with X and Y on it\")",
+                            m.sentence, first.position)
     if first.category == "MANNER":
         return Symbol(first.meaning)
     np = tree.children[1]
