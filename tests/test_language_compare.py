@@ -41,3 +41,58 @@ def test_an_exception_of_a_whole_kind_still_keeps_the_others():
     actee = s.get("actee")
     assert isinstance(actee, tuple) and len(actee) == 2
     assert all(isinstance(d, Designator) and d.get("name") in (Symbol("cup-1"), Symbol("cup-2")) for d in actee)
+
+
+def _props(d) -> dict:
+    return {p[0].name: p[1] for p in d.properties}
+
+
+@pytest.mark.parametrize("said, key, target", [
+    ("lift whichever mug is closest to the tray", "nearest", "tray"),
+    ("grab the one nearer to the tray", "nearest", "tray"),
+    ("take the cup that's furthest away from the tray over to the dining table", "farthest", "tray"),
+    ("hand me the mug farthest from the tray", "farthest", "tray"),
+])
+def test_a_superlative_of_distance_after_its_noun_is_an_order_not_a_place(said, key, target):
+    (s, *_) = parse(said, scene=KITCHEN)
+    actee = s.get("actee")
+    assert _props(_props(actee)[key])["type"] == Symbol(target)
+    assert "near" not in _props(actee)
+
+
+@pytest.mark.parametrize("said, pole, rank", [
+    ("grab the third mug from the right", "right", 3),
+    ("pick the first cup from the left up", "left", 1),
+    ("set the mug nearest the edge down on the tray", "edge", None),
+    ("lift the cup closest to the edge of the kitchen table", "edge", None),
+])
+def test_orders_the_run_measures_are_a_side_and_a_rank(said, pole, rank):
+    (s, *_) = parse(said, scene=KITCHEN)
+    props = _props(s.get("actee"))
+    assert props["side"] == Symbol(pole) and props.get("rank") == rank
+
+
+@pytest.mark.parametrize("said, word", [
+    ("grab the sixth mug from the left", "sixth"),
+    ("bring the middle mug to the dining table", "middle"),
+])
+def test_an_order_that_picks_no_one_thing_is_refused_saying_why(said, word):
+    with pytest.raises(SentenceError, match=word):
+        parse(said, scene=KITCHEN)
+
+
+def test_a_superlative_is_never_where_a_thing_goes():
+    with pytest.raises(SentenceError, match="which thing"):
+        parse("move the mug closest to the tray", scene=KITCHEN)
+
+
+def test_an_order_among_one_thing_is_that_thing_and_the_note_says_so():
+    (s, *_) = parse("lift the tray closest to the edge", scene=KITCHEN)
+    assert _props(s.get("actee"))["name"] == Symbol("tray")
+    assert "one tray" in str(s.get("note"))
+
+
+def test_the_others_after_a_step_stay_a_step_of_their_own():
+    (s, *_) = parse("set the yellow mug onto the tray and the others onto the dining table", scene=KITCHEN)
+    assert _colours(s.get("first").get("actee")) == ["yellow"]
+    assert len(s.get("then").get("actee")) == 3

@@ -28,6 +28,7 @@ from semplan.language.normalise import (
     words_of,
 )
 from semplan.language.scenewords import SceneFacts, scene_facts
+from semplan.language.superlatives import superlatives
 from semplan.language.verbclasses import VerbSense, VerbTableError, sense_of_entry, senses_of_classes
 from semplan.world.spatial.parts import PARTS
 
@@ -450,8 +451,8 @@ class Lexicon:
         while tokens and tokens[0].category == "AND":
             tokens.pop(0)  # "and then ..." after a dropped greeting
         tokens = _members_said_after(tokens, notes)
-        tokens = _appositives(_relatives(_dislocations(_said_where(_left_alone(_nearest_to(_repeats(_self_corrections(
-            _contrasts(tokens, notes), self.facts, notes))), notes)))))
+        tokens = _appositives(_relatives(_dislocations(_said_where(_left_alone(_nearest_to(superlatives(_repeats(_self_corrections(
+            _contrasts(tokens, notes), self.facts, notes)))), notes)))))
         put = self.entries.get("put", ("", None))
         put_sense = put[1] if put[0] == "VERB_MOVE" else None
         set_entry = self.entries.get("set", ("", None))
@@ -1638,7 +1639,7 @@ def _nearest_to(tokens: list[Token]) -> list[Token]:
             if out[-1].category == "PRON":   # "the one nearest the tray": the thing nearest it
                 one = out.pop()
                 out.extend([Token("DET", "the", "definite", one.position), Token("NOUN", "one", (None, False), one.position)])
-            out.append(Token("PREP", t.text, "near", t.position))
+            out.append(Token("PREP", t.text, "nearest", t.position))   # the nearest to it: (nearest X)
             i = k
             continue
         out.append(t)

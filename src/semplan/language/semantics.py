@@ -726,6 +726,9 @@ def _listed_except(listed: list[Any], said: list[Any], tokens: list[Token], m: M
     that names nothing in the scene is refused, naming it."""
     things = _nps(Tree("nps", listed), tokens, m)
     buts = [_np(p, tokens, m, remember=False) for p in said if isinstance(p, Tree)]   # said[0]: "but not"
+    if any(_prop(d, "quantity") is not None for d in things):   # "..., the other one": "the one cup except the
+        _except(things[-1], buts, m)                            # green cup" is the kind's own (its refusal)
+        raise SentenceError("an exception after a whole kind is that kind's, not the list's", m.sentence)
     if m.facts is None or not all(isinstance(b, Designator) for b in buts):
         raise SentenceError("'except' needs the scene's things to tell which are meant", m.sentence)
     left_out: set[str] = set()
@@ -1032,6 +1035,9 @@ def _by_adjectives(adjectives: list[Token], props: list[tuple], plural: bool, m:
         return props
     if kind is None and any(a.meaning[0] == "ordinal" for a in adjectives):
         kind = _ordinal_kind(adjectives, m)
+    ordered = _ordered(adjectives, kind, colour, m)
+    if ordered is not None:
+        return [*props, *ordered]
     for adjective in adjectives:
         if adjective.meaning[0] == "side" and (counted or not plural) and len(m.facts.candidates(kind, colour)) > 1 and \
                 any(t.position is None for t in m.facts.candidates(kind, colour)):
@@ -1046,6 +1052,33 @@ def _by_adjectives(adjectives: list[Token], props: list[tuple], plural: bool, m:
             rest = [p for p in props if p[0].name != "type"]
             return [(Symbol("type"), Symbol(kind)), *rest, (Symbol("name"), Symbol(things[0].name))]
     return props
+
+
+LATER_POLES = ("edge", "middle")   # sides only the run measures: "the cup closest to the edge", "the middle one"
+
+
+def _ordered(adjectives: list[Token], kind: str | None, colour: str | None, m: Meaning) -> list[tuple] | None:
+    """"the second cup from the left", "the middle cup", "the cup closest to the edge": an order the
+    robot sees only once it looks (``(side P)``, with ``(rank N)`` for the N-th in it), resolved by the
+    plan then; refused where it cannot pick one thing (a rank past the things there are, the middle of
+    an even number), and noted where there is one thing to pick from. None: no such adjective."""
+    rank = next((a for a in adjectives if a.meaning[0] == "rank"), None)
+    side = next((a for a in adjectives if a.meaning[0] == "side"), None)
+    if rank is None and (side is None or side.meaning[1] not in LATER_POLES):
+        return None
+    assert m.facts is not None and side is not None
+    things = m.facts.candidates(kind, colour)
+    noun = kind or "thing"
+    if rank is not None and rank.meaning[1] > len(things):
+        raise SentenceError(f"{rank.text!r}: the scene has {len(things)} {noun}s, not {rank.meaning[1]}",
+                            m.sentence, rank.position)
+    if side.meaning[1] == "middle" and len(things) > 1 and len(things) % 2 == 0:
+        raise SentenceError(f"{side.text!r}: of {len(things)} {noun}s none is in the middle; name the one meant",
+                            m.sentence, side.position)
+    if len(things) == 1:
+        m.notes.append(f"read {side.text!r} as {things[0].name}: the scene has one {noun}")
+        return [(Symbol("name"), Symbol(things[0].name))]
+    return [(Symbol("side"), Symbol(side.meaning[1])), *([(Symbol("rank"), rank.meaning[1])] if rank is not None else [])]
 
 
 def _ordinal_kind(adjectives: list[Token], m: Meaning) -> str | None:
@@ -1068,6 +1101,9 @@ def _place(tree: Tree, tokens: list[Token], m: Meaning, actee: Any = None) -> De
     said = leaf[1] >= 0   # a place whose "to" a verb took along has none of its own
     relation = _tok(tree.children[0], tokens).meaning if said else "on"
     target = _np(tree.children[-1], tokens, m, remember=False, place=True, actee=actee)
+    if relation in ("nearest", "farthest"):   # "the cup nearest the tray" says which thing, not where to
+        raise SentenceError(f"{_tok(leaf, tokens).text!r} says which thing is meant, not where it goes",
+                            m.sentence, _tok(leaf, tokens).position)
     modality = "on" if relation in ("to", "in", "at") else relation  # into a tray is onto it, here
     part_leaf = _part_leaf(tree)
     part = _part(part_leaf, target, tokens, m) if part_leaf is not None else None

@@ -179,7 +179,7 @@ class ProjectedKnowledge(SceneKnowledge):
         return Symbol(body.support) if body.support else super().support_of(ctx, obj)
 
 PLACES = ("on", "in", "with")   # where an object stands, as a phrase describes it
-SEEN = ("side", "near", *SIDES)   # told only once the robot looks ("the cup on the left", "... next to the tray")
+SEEN = ("side", "near", "nearest", "farthest", *SIDES)   # told only once the robot looks ("the cup on the left", "... next to the tray")
 
 
 def seen_later(desig: Any, count: int) -> tuple:
@@ -233,10 +233,10 @@ def phrase(desig: Any) -> str:
         plural = quantity == Symbol("all") or (isinstance(quantity, int) and quantity != 1)
         words = [det, *([to_string(colour, readably=False)] if colour is not None else []),
                  noun + ("s" if plural else "")]
-    for relation in ("on", "in", "with"):
+    for relation in ("on", "in", "with", "nearest", "farthest"):
         where = _prop(desig, relation)
         if isinstance(where, Designator):
-            words += [relation, phrase(where)]
+            words += [{"farthest": "farthest from"}.get(relation, relation), phrase(where)]
     return " ".join(words)
 
 
@@ -287,7 +287,7 @@ class Describing:
             for f in self.scene.furniture:
                 if (kind is None or f.type == kind.name) and (name is None or f.name == name.name):
                     out.append((f.name, f.type, frozenset()))
-        for relation in SIDES + ("near",):   # "the cup next to the tray": there must be a tray
+        for relation in SIDES + ("near", "nearest", "farthest"):   # "the cup next to the tray": there must be a tray
             where = _prop(desig, relation)
             if isinstance(where, Designator) and not self.things(where):
                 return []

@@ -19,12 +19,15 @@ from semplan.world.simulation.bullet import pb
 from semplan.world.simulation.carrying import Carrying
 from semplan.world.simulation.contacts import overlapping_bodies
 from semplan.world.simulation.world import Body, RunState, World, yaw_quat
+from semplan.world.spatial.regions import top_of
 from semplan.world.spatial.samples import Sample, Solutions
 
 CLEARANCE = 0.01        # m between placed objects
 RELATIONS = ("on", "in", "with")   # an object described by where it stands, or by what stands on it
 BESIDE = ("near", "leftof", "rightof", "infront", "behind")   # an object described by what it stands beside
-SEEN = ("side", *BESIDE)   # told only once the robot looks: which it is, as seen from where the robot started
+ORDERS = ("nearest", "farthest")   # superlatives of distance: "the cup nearest the tray", "... furthest from it"
+SEEN = ("side", *ORDERS, *BESIDE)   # told only once the robot looks: which it is, as seen from where the robot started
+POLES = ("left", "right", "near", "far", "front", "back", "edge", "middle")   # what ``(side P)`` orders by
 SAME = 0.01   # m: measures closer than this do not tell things apart
 FOV = math.radians(60)
 
@@ -73,8 +76,12 @@ class Resolution:
         this moment. (The red cup taken from the tray is still "the red cup on the tray" a phrase
         said before: "take the red cup from the tray and put it on the table".)"""
         wanted, where, seen = {}, [], []
+        rank = None
         for prop in desig.properties:
             key = prop[0].name
+            if key == "rank":   # "the second cup from the left": the n-th in the order the other words give
+                rank = prop[1]
+                continue
             if key in RELATIONS:
                 where.append((key, prop[1]))
                 continue
@@ -88,7 +95,7 @@ class Resolution:
                 continue
             if key not in ("type", "name", "color", "colour"):
                 raise failure("designator-error", desig, message=f"unknown object property {key} (known: type, "
-                                                                 f"name, color, quantity, other-than, {', '.join((*RELATIONS, *SEEN))})")
+                                                                 f"name, color, quantity, other-than, rank, {', '.join((*RELATIONS, *SEEN))})")
             value = prop[1]
             wanted["color" if key == "colour" else key] = value.name if type(value) is Symbol else \
                 to_string(value, readably=False)
@@ -115,8 +122,49 @@ class Resolution:
             if "type" not in wanted and "name" not in wanted:   # "the thing next to the tray": a movable thing
                 matches = [b for b in matches if b.movable]
             matches = self._side_of(value, matches, desig) if relation == "side" else \
+                self._by_distance(relation, value, matches, desig) if relation in ORDERS else \
                 self._beside(relation, value, matches, desig)
+        if rank is not None:
+            matches = self._ranked(rank, matches, desig)
         return matches
+
+    def _ranked(self, rank: Any, matches: list[Body], desig: Designator) -> list[Body]:
+        """``(rank N)``: the N-th of the bodies in the order the designator's other properties give
+        (first); a rank past their number is a failure that says how many there are."""
+        if type(rank) is not int or rank < 1:
+            raise failure("designator-error", desig, message=f"rank: expected a whole number from 1, got {to_string(rank)}")
+        if rank > len(matches):
+            raise failure("designator-error", desig, message=f"rank {rank}: only {len(matches)} things match "
+                                                             f"{to_string(desig)}")
+        return [matches[rank - 1], *matches[:rank - 1], *matches[rank:]]
+
+    def _by_distance(self, order: str, value: Any, matches: list[Body], desig: Designator) -> list[Body]:
+        """``(nearest X)``, ``(farthest X)``: the bodies described, the nearest to (farthest from) what X
+        names first, by the gap between a body's middle and X's box; X itself is not among them."""
+        targets = self._related(value, desig)
+        if not targets:
+            return []
+        boxes = [self.world.aabb(t.id) for t in targets]
+        names = {t.name for t in targets}
+
+        def gap(b: Body) -> float:
+            (x, y, _), _ = self.world.pose(b.id)
+            return min(math.hypot(max(lo[0] - x, 0.0, x - hi[0]), max(lo[1] - y, 0.0, y - hi[1])) for lo, hi in boxes)
+
+        found = [b for b in matches if b.name not in names]
+        gaps = {b.name: gap(b) for b in found}
+        return sorted(found, key=lambda b: gaps[b.name] if order == "nearest" else -gaps[b.name])
+
+    def _to_edge(self, body: Body) -> float:
+        """How far ``body``'s middle is from the nearest edge of the top of the furniture it stands on
+        (held: what it was taken from), in that furniture's own frame; no furniture: 0."""
+        under = [self.world.bodies[n] for n in self._stood_on(body) if not self.world.bodies[n].movable]
+        if not under:
+            return 0.0
+        top = top_of(self.world, under[0])
+        (x, y, _), _ = self.world.pose(body.id)
+        u, v = top.local(x, y)
+        return min(top.half_u - abs(u), top.half_v - abs(v))
 
     def _from_start(self, x: float, y: float) -> tuple[float, float]:
         """A point as the robot saw it where it started: (to its left, ahead of it), in metres."""
@@ -128,19 +176,25 @@ class Resolution:
         """"the cup on the left", "the two cups nearest you": the bodies described, the one farthest toward
         that side as seen from where the robot started first (a designator binds the first not taken)."""
         side = pole.name if type(pole) is Symbol else str(pole)
-        if side not in ("left", "right", "near", "far", "front", "back"):
-            raise failure("designator-error", desig, message=f"side: expected left, right, near, far, front or "
-                                                             f"back, got {to_string(pole)}")
+        if side not in POLES:
+            raise failure("designator-error", desig, message=f"side: expected {', '.join(POLES[:-1])} or "
+                                                             f"{POLES[-1]}, got {to_string(pole)}")
+        if not matches:
+            return matches
+        lefts = sorted(self._from_start(*self.world.pose(b.id)[0][:2])[0] for b in matches)
+        middle = (lefts[(len(lefts) - 1) // 2] + lefts[len(lefts) // 2]) / 2   # "the middle one", left to right
 
         def toward(b: Body) -> float:
+            if side == "edge":   # "the cup closest to the edge": of the table it stands on
+                return -self._to_edge(b)
             (x, y, _), _ = self.world.pose(b.id)
             left, ahead = self._from_start(x, y)
             distance = math.hypot(left, ahead)
+            if side == "middle":
+                return -abs(left - middle)
             return {"left": left, "right": -left, "far": distance, "near": -distance,
                     "front": ahead / distance if distance else 1.0, "back": -ahead / distance if distance else -1.0}[side]
 
-        if not matches:
-            return matches
         measures = {b.name: toward(b) for b in matches}
         return sorted(matches, key=lambda b: -measures[b.name])
 
