@@ -96,3 +96,14 @@ def test_the_others_after_a_step_stay_a_step_of_their_own():
     (s, *_) = parse("set the yellow mug onto the tray and the others onto the dining table", scene=KITCHEN)
     assert _colours(s.get("first").get("actee")) == ["yellow"]
     assert len(s.get("then").get("actee")) == 3
+
+
+@pytest.mark.parametrize("said, kept", [
+    ("carry the mugs, all but the yellow one, over to the dining table", 3),
+    ("move the cups, except for the red one and the green one, onto the dining table", 2),
+    ("shift the mugs, but not the blue one, to the dining table", 3),
+])
+def test_an_exception_set_off_in_commas_after_a_plural_takes_its_things_out(said, kept):
+    (s, *_) = parse(said, scene=KITCHEN)
+    actee = s.get("actee")
+    assert isinstance(actee, tuple) and len(actee) == kept

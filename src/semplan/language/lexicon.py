@@ -28,6 +28,7 @@ from semplan.language.normalise import (
     words_of,
 )
 from semplan.language.scenewords import SceneFacts, scene_facts
+from semplan.language.exclusions import set_off_exceptions
 from semplan.language.superlatives import superlatives
 from semplan.language.verbclasses import VerbSense, VerbTableError, sense_of_entry, senses_of_classes
 from semplan.world.spatial.parts import PARTS
@@ -452,7 +453,7 @@ class Lexicon:
             tokens.pop(0)  # "and then ..." after a dropped greeting
         tokens = _members_said_after(tokens, notes)
         tokens = _appositives(_relatives(_dislocations(_said_where(_left_alone(_nearest_to(superlatives(_repeats(_self_corrections(
-            _contrasts(tokens, notes), self.facts, notes)))), notes)))))
+            _contrasts(set_off_exceptions(tokens), notes), self.facts, notes)))), notes)))))
         put = self.entries.get("put", ("", None))
         put_sense = put[1] if put[0] == "VERB_MOVE" else None
         set_entry = self.entries.get("set", ("", None))
