@@ -16,6 +16,7 @@ from typing import Any
 
 from semplan.errors import SemplanError
 from semplan.inputs import InputError, load_yaml, read_input
+from semplan.language.exclusions import set_off_exceptions
 from semplan.language.morphology import plurals, verb_forms
 from semplan.language.normalise import (
     Word,
@@ -28,7 +29,6 @@ from semplan.language.normalise import (
     words_of,
 )
 from semplan.language.scenewords import SceneFacts, scene_facts
-from semplan.language.exclusions import set_off_exceptions
 from semplan.language.superlatives import superlatives
 from semplan.language.verbclasses import VerbSense, VerbTableError, sense_of_entry, senses_of_classes
 from semplan.world.spatial.parts import PARTS
