@@ -55,3 +55,9 @@ def test_a_list_on_it_with_no_with_before_is_still_a_second_command(kitchen):
     (s, *_) = parse("put the red cup on the tray and the blue cup on it", scene=kitchen.scene)
     assert s.get("then").get("affectingspatialaction") is not None
     assert "blue" in str(s.get("then").get("actee"))
+
+
+def test_filling_with_a_list_puts_each_of_them_there(kitchen):
+    (s, *rest) = parse("stock the tray with the yellow, the blue and the green mug", scene=kitchen.scene)
+    assert not rest and s.get("affectingspatialaction") == Symbol("put") and len(s.get("actee")) == 3
+    assert "tray" in str(s.get("placement"))

@@ -414,7 +414,7 @@ def _command(tree: Tree, tokens: list[Token], m: Meaning) -> Semspec:
 def _filled(verb: Token, head: Tree, mods: list[Tree], tokens: list[Token], m: Meaning) -> tuple[Tree, list[Tree]]:
     """A filling verb's things (its "with" phrase) and its mods with the place filled in its stead
     ("fill the tray with two cups": the cups, on the tray)."""
-    with_mod = next((mod for mod in mods if mod.children[0].data == "manner"
+    with_mod = next((mod for mod in mods if mod.children[0].data in ("manner", "loaded")
                      and _tok(mod.children[0].children[0], tokens).text == "with"), None)
     if head.data == "nps" and len(head.children) == 1:
         head = head.children[0]
@@ -423,7 +423,8 @@ def _filled(verb: Token, head: Tree, mods: list[Tree], tokens: list[Token], m: M
                             m.sentence, verb.position)
     where: list[Any] = [("ON", -1), head]   # no word of its own: on it
     place: Tree = Tree("mod", [Tree("place", where)])
-    things = with_mod.children[0].children[1]
+    said = with_mod.children[0]   # "fill the tray with the red, green and blue cups": the list
+    things = said.children[1] if said.data == "manner" else Tree("nps", said.children[1:])
     return things, [place, *(mod for mod in mods if mod is not with_mod)]
 
 
