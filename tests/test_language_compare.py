@@ -107,3 +107,14 @@ def test_an_exception_set_off_in_commas_after_a_plural_takes_its_things_out(said
     (s, *_) = parse(said, scene=KITCHEN)
     actee = s.get("actee")
     assert isinstance(actee, tuple) and len(actee) == kept
+
+
+@pytest.mark.parametrize("said, kept", [
+    ("the mug that isn't blue, isn't red and isn't green: carry it over to the dining table", 1),
+    ("move the cups that are not yellow and not green onto the dining table", 2),
+    ("take the mugs which are not red, not blue over to the dining table", 2),
+])
+def test_an_exception_said_again_leaves_out_one_more(said, kept):
+    (s, *_) = parse(said, scene=KITCHEN)
+    actee = s.get("actee")
+    assert len(actee) == kept if isinstance(actee, tuple) else kept == 1

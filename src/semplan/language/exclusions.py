@@ -1,9 +1,11 @@
 """Exceptions set off in commas, rewritten into the words the grammar reads: "the cups, except the
 red one, to the table" and "the mugs, all but the green one, ..." are "the cups except the red one
-to the table" (the commas only set the exception off; "all but" is "but" after a plural)."""
+to the table" (the commas only set the exception off; "all but" is "but" after a plural); "the mug
+that is not red, not blue, not yellow": an exception said again is one more thing it leaves out."""
 
 from __future__ import annotations
 
+from dataclasses import replace
 from typing import Any
 
 PHRASE = ("DET", "NUM", "COLOUR", "ADJ", "MOD", "NOUN", "NAME", "OF")   # words of the exception's phrases
@@ -31,9 +33,35 @@ def set_off_exceptions(tokens: list[Any]) -> list[Any]:
                 closes = end < len(tokens) and tokens[end].category == "AND" and tokens[end].text == ","
                 i = end + closes
                 continue
+        if t.category == "BE" and _next_is(tokens, i + 1, "EXCEPT") and _in_exception(out):
+            i += 1   # "isn't blue, isn't red": the verb said again says nothing more
+            continue
+        if t.category == "EXCEPT" and _in_exception(out):   # "not red, not blue": "not red and blue"
+            if out[-1].category == "AND":
+                out.pop()
+            out.append(replace(t, category="AND", text="and", meaning=None))
+            i += 1
+            continue
         out.append(t)
         i += 1
     return out
+
+
+def _next_is(tokens: list[Any], k: int, category: str) -> bool:
+    """Whether token ``k`` is of ``category``."""
+    return k < len(tokens) and tokens[k].category == category
+
+
+def _in_exception(out: list[Any]) -> bool:
+    """Whether the words so far end in an exception's phrase (and perhaps a comma after it)."""
+    k = len(out) - 1
+    if k >= 0 and out[k].category == "AND" and out[k].text in (",", "and", "or"):
+        k -= 1   # "not red, not blue", "not red and not blue"
+    if k < 0 or out[k].category not in PHRASE:
+        return False
+    while k >= 0 and (out[k].category in PHRASE or (out[k].category == "AND" and out[k].text == "and")):
+        k -= 1   # "not red and blue, not ...": the exception's phrases so far
+    return k >= 0 and out[k].category == "EXCEPT"
 
 
 __all__ = ["set_off_exceptions"]
