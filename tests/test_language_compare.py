@@ -118,3 +118,8 @@ def test_an_exception_said_again_leaves_out_one_more(said, kept):
     (s, *_) = parse(said, scene=KITCHEN)
     actee = s.get("actee")
     assert len(actee) == kept if isinstance(actee, tuple) else kept == 1
+
+
+def test_a_superlative_of_distance_among_one_thing_is_that_thing_noted():
+    (s, *_) = parse("lift the tray nearest the red cup", scene=KITCHEN)
+    assert _props(s.get("actee"))["name"] == Symbol("tray") and "one tray" in str(s.get("note"))

@@ -949,6 +949,9 @@ def _np(tree: Tree, tokens: list[Token], m: Meaning, remember: bool = True, plac
         props = _by_adjectives(adjectives, props, plural or quantity is not None, m, isinstance(quantity, int))
     if quantity is not None:
         props.append((Symbol("quantity"), quantity))
+    if located is not None and located[0].name in ("nearest", "farthest") and quantity is None:
+        props = _only_one(props, located, m)
+        located = None if any(p[0].name == "name" for p in props) else located
     if located is not None:
         props.append(located)
     if props and props[0] == (Symbol("type"), Symbol("room")):   # "the kitchen": a room, where things are
@@ -1080,6 +1083,20 @@ def _ordered(adjectives: list[Token], kind: str | None, colour: str | None, m: M
         m.notes.append(f"read {side.text!r} as {things[0].name}: the scene has one {noun}")
         return [(Symbol("name"), Symbol(things[0].name))]
     return [(Symbol("side"), Symbol(side.meaning[1])), *([(Symbol("rank"), rank.meaning[1])] if rank is not None else [])]
+
+
+def _only_one(props: list[tuple], located: tuple, m: Meaning) -> list[tuple]:
+    """"the tray nearest the cup" where the scene has one tray: that one (a superlative among one thing
+    picks nothing out; the note says so); else ``props`` as they are."""
+    kind = next((p[1].name for p in props if p[0].name == "type"), None)
+    colour = next((p[1].name for p in props if p[0].name == "color"), None)
+    if m.facts is None or any(p[0].name == "name" for p in props) or kind is None:
+        return props
+    things = m.facts.candidates(kind, colour)
+    if len(things) != 1:
+        return props
+    m.notes.append(f"read '{located[0].name}' as {things[0].name}: the scene has one {kind}")
+    return [*props, (Symbol("name"), Symbol(things[0].name))]
 
 
 def _ordinal_kind(adjectives: list[Token], m: Meaning) -> str | None:
