@@ -106,3 +106,13 @@ def test_the_middle_one_is_the_middle_of_them_from_left_to_right(kitchen):
     order = _order(kitchen, 2, "(an object (type cup) (other-than (an object (color red))) (side middle))")
     three = sorted((b for b in _cups(kitchen) if b.color != "red"), key=lambda b: _left(kitchen, b))
     assert order[0] == three[1].name
+
+
+def test_sides_are_seen_from_the_start_wherever_the_robot_stands_when_it_looks(kitchen):
+    text = "(an object (type cup) (side left) (rank 2))"
+    state = kitchen.reset(6)
+    before = [b.name for b in Resolution(kitchen, state, Carrying(kitchen, state)).matching(read(text))]
+    x, y, yaw = kitchen.scene.robot.start
+    kitchen.robot.teleport((x + 1.5, y - 1.0, yaw + math.pi))   # turned round, elsewhere
+    after = [b.name for b in Resolution(kitchen, state, Carrying(kitchen, state)).matching(read(text))]
+    assert after == before

@@ -821,7 +821,7 @@ def _manner(tree: Tree, tokens: list[Token], m: Meaning) -> Any:
     first = _tok(tree.children[0], tokens)
     if tree.data == "loaded":   # "with the red and blue cups" not on what is moved: no one thing to use
         raise SentenceError(f"{first.text!r} and several things: only what the moved thing holds (\"with X and Y on it\")",
-                            m.sentence, first.position)
+                            m.sentence)   # no word of its own: a reading's problem at a word says more
     if first.category == "MANNER":
         return Symbol(first.meaning)
     np = tree.children[1]
