@@ -248,7 +248,8 @@ def test_setting_a_table_with_the_tray_still_uses_the_tray():
 
 
 @pytest.mark.parametrize("sentence, seen", [
-    ("lift the green mug closest to the tray", "(an object (type cup) (color green) (nearest (an object (type tray))))"),
+    ("lift the mug closest to the tray", "(an object (type cup) (nearest (an object (type tray))))"),
+    ("lift the green mug closest to the tray", "(an object (type cup) (color green) (name cup-2))"),   # the one green mug
     ("grab the one nearest the tray", "(an object (nearest (an object (type tray))))"),
     ("put the three cups nearest you on the dining table", "(an object (type cup) (side near) (quantity 3))"),
     ("pick up the mug farthest from you", "(an object (type cup) (side far))"),
