@@ -17,6 +17,7 @@ from typing import Any
 from semplan.errors import SemplanError
 from semplan.inputs import InputError, load_yaml, read_input
 from semplan.language.colournames import LONGEST, colour_phrase
+from semplan.language.exclusions import set_off_exceptions
 from semplan.language.morphology import plurals, verb_forms
 from semplan.language.normalise import (
     Word,
@@ -32,6 +33,7 @@ from semplan.language.normalise import (
 )
 from semplan.language.realwords import is_english
 from semplan.language.scenewords import SceneFacts, scene_facts
+from semplan.language.superlatives import superlatives
 from semplan.language.verbclasses import VerbSense, VerbTableError, sense_of_entry, senses_of_classes
 from semplan.world.spatial.parts import PARTS
 
@@ -474,8 +476,8 @@ class Lexicon:
         while tokens and tokens[0].category == "AND":
             tokens.pop(0)  # "and then ..." after a dropped greeting
         tokens = _members_said_after(tokens, notes)
-        tokens = _appositives(_relatives(_dislocations(_said_where(_left_alone(_nearest_to(_repeats(_self_corrections(
-            _contrasts(tokens, notes), self.facts, notes))), notes)))))
+        tokens = _appositives(_relatives(_dislocations(_said_where(_left_alone(_nearest_to(superlatives(_repeats(_self_corrections(
+            _contrasts(set_off_exceptions(tokens), notes), self.facts, notes)))), notes)))))
         put = self.entries.get("put", ("", None))
         put_sense = put[1] if put[0] == "VERB_MOVE" else None
         set_entry = self.entries.get("set", ("", None))
@@ -1067,10 +1069,26 @@ def _verb_gaps(tokens: list[Token]) -> list[Token]:
             continue
         if not said and verb.category != "VERB_GO":
             continue   # "put it on the tray and then on the table": what is put again is not said
+        if _with_list(out, gap):
+            continue   # "..., with the red, green and blue cups on it": the with-phrase's list goes on
         if said or verb.category == "VERB_GO":
             out.append(Token(verb.category, verb.text, verb.meaning, gap[0].position))
             placed = False
     return out
+
+
+def _with_list(before: list[Token], gap: list[Token]) -> bool:
+    """Whether ``gap``, said after "and", ends a list begun by "with" before it that ends "on it" ("...
+    with the red, green and blue cups on it": what the moved thing holds, not a new command)."""
+    if len(gap) < 2 or gap[-1].category != "PRON" or gap[-2].category not in PLACE_WORDS \
+            or any(g.category in PLACE_WORDS for g in gap[:-2]):
+        return False
+    for t in reversed(before[:-1]):
+        if t.text == "with" and t.category in ("WITH", "INSTR"):
+            return True
+        if t.category not in (*NP_WORDS, "DET", "ADJ", "AND"):
+            return False
+    return False
 
 
 COMMAND_WORDS = ("WANT", "ENSURE", "GOES", "HAS", "EXIST", "BE", "TIME", "FROM", "HERE", "THERE", "INSTR", *PLACE_WORDS)
@@ -1728,7 +1746,7 @@ def _nearest_to(tokens: list[Token]) -> list[Token]:
             if out[-1].category == "PRON":   # "the one nearest the tray": the thing nearest it
                 one = out.pop()
                 out.extend([Token("DET", "the", "definite", one.position), Token("NOUN", "one", (None, False), one.position)])
-            out.append(Token("PREP", t.text, "near", t.position))
+            out.append(Token("PREP", t.text, "nearest", t.position))   # the nearest to it: (nearest X)
             i = k
             continue
         out.append(t)
