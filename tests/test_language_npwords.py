@@ -100,7 +100,7 @@ def test_a_colour_name_is_read_as_its_scene_colour_with_a_note(sentence, colour,
 def test_a_colour_the_scene_lacks_or_between_two_is_refused_naming_the_word(sentence, said, term):
     message = refusal(sentence)
     assert repr(said) in message
-    assert (f"no {term} thing" in message) if term else ("between" in message)
+    assert (f"no {term} cup" in message or f"no {term} mug" in message) if term else ("between" in message)
 
 
 def test_a_colour_name_standing_as_a_noun_is_a_thing_not_a_colour():
@@ -162,3 +162,41 @@ def test_shape_adjectives_pick_the_thing_measured_most_so(sentence, scene, name)
 ])
 def test_shape_adjectives_that_tell_nothing_apart_are_refused(sentence, message):
     assert message in refusal(sentence)
+
+
+# -- a refusal blames the right word ------------------------------------------------------------------
+
+@pytest.mark.parametrize("sentence, starts, note", [
+    ("set the grean mug on the large table", "'large' does not tell the tables apart", "read 'grean' as 'green'"),
+    ("put the bloo cup on the flattest table", "'flattest' does not tell the tables apart", "read 'bloo' as 'blue'"),
+    ("put the yello cup on the second tray", "'second': the scene has 1 trays", "read 'yello' as 'yellow'"),
+    ("rinse the yello cup", "'rinse': semplan's robot can", "read 'yello' as 'yellow'"),
+    ("put the tall kup on the tray", "'tall' does not tell the cups apart", "read 'kup' as 'cup'"),
+])
+def test_a_corrected_sentence_that_fails_elsewhere_says_why_with_the_correction(sentence, starts, note):
+    message = refusal(sentence)
+    assert message.startswith(starts) and note in message and "unknown word" not in message
+
+
+@pytest.mark.parametrize("sentence, word", [
+    ("carry the bloo cup onto the blorf", "blorf"),     # an unknown word elsewhere is named
+    ("put the blue cup fro the table", "fro"),          # the failure is at the correction ('put' ... for)
+    ("put the bloo cup fro the table", "fro"),          # of two corrections, the one it fails at
+])
+def test_a_corrected_sentence_that_fails_at_a_word_names_that_word(sentence, word):
+    assert refusal(sentence).startswith(f"unknown word {word!r}")
+
+
+@pytest.mark.parametrize("sentence, lacking", [
+    ("hand me the violet mug", "'violet' (read as purple): the scene has no purple mug;"),
+    ("put the cup on the mauve tray", "'mauve' (read as pink): the scene has no pink tray;"),
+    ("put the violet tall cups on the tray", "the scene has no purple cups;"),     # past its adjectives
+    ("put the cup on the violet dining table", "the scene has no purple dining table;"),   # a thing's name
+    ("move the violet one to the tray", "the scene has no purple thing;"),        # no noun said
+])
+def test_a_colour_the_scene_lacks_is_refused_naming_the_word_and_the_thing(sentence, lacking):
+    assert lacking in refusal(sentence)
+
+
+def test_a_lacking_colour_of_an_unread_sentence_names_the_noun_said():
+    assert refusal("No! The orange mug, I said. Move the orange one.").startswith("the scene has no orange mug;")

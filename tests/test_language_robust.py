@@ -139,7 +139,7 @@ def test_a_swap_of_letters_is_the_likeliest_of_several_near_words():
     ("please follow me", "'follow'"),
     ("give the tray to the visitor", None),                           # read; the scene has nobody (the run refuses)
     ("fill the tray", "'fill' needs what to put there"),
-    ("pick up the mauve cup", r"'mauve' \(read as pink\): the scene has no pink thing"),
+    ("pick up the mauve cup", r"'mauve' \(read as pink\): the scene has no pink cup"),
 ])
 def test_what_the_kitchen_lacks_is_still_named(sentence, message):
     if message is None:

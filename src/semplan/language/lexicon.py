@@ -627,11 +627,27 @@ class Lexicon:
                                 words[i].position)
         colour = words_for[0]
         if scene is not None and colour not in scene:
-            raise SentenceError(f"{said!r} (read as {colour}): the scene has no {colour} thing; its colours are "
+            raise SentenceError(f"{said!r} (read as {colour}): the scene has no {colour} "
+                                f"{self._head_noun(words, i + n) or 'thing'}; its colours are "
                                 f"{', '.join(scene) or 'none'}", sentence, words[i].position)
         if scene is None and colour not in own:
             return None
         return n, colour
+
+    def _head_noun(self, words: list[Word], j: int) -> str | None:
+        """The noun of the lexicon (or a thing's name), as said, that heads the noun phrase going on at
+        ``words[j]`` past its adjectives and colours ("tall cup", "dining table", "cups"); None where
+        none follows."""
+        while j < len(words):
+            for n in (3, 2, 1):   # a noun, or a thing's name ("the dining table") said with a colour inside
+                phrase = " ".join(w.text for w in words[j:j + n])
+                if len(words[j:j + n]) == n and (self.entries.get(phrase, ("",))[0] == "NOUN"
+                                                 or self.entries.get(f"the {phrase}", ("",))[0] == "NAME"):
+                    return " ".join(w.typed for w in words[j:j + n])
+            if self.entries.get(words[j].text, ("",))[0] not in ("ADJ", "COLOUR"):
+                return None
+            j += 1
+        return None
 
     def _homophone(self, words: list[Word], i: int, tokens: list[Token]) -> str | None:
         """The colour or adjective a real word the lexicon lacks sounds like ("blew": "blue", "read":

@@ -492,9 +492,12 @@ def _lacking_colour(sentence: str, lexicon: Lexicon, rewritten: list[Reading],
     except SentenceError:
         tokens = [t for r in rewritten for t in r.tokens]
     said = f" {' '.join(re.findall(r'[a-z]+', sentence.lower()))} "
-    for t in tokens:
+    for k, t in enumerate(tokens):
         if t.category == "COLOUR" and f" {t.text} " in said and not lexicon.facts.candidates(None, t.meaning):
-            return SentenceError(f"the scene has nothing {t.meaning}; and {error.message.splitlines()[0]}",
+            head = next((u for u in tokens[k + 1:] if u.category not in ("ADJ", "COLOUR")), None)
+            lacking = f"no {t.meaning} {head.text}" if head is not None and head.category == "NOUN" \
+                and head.text not in ("one", "ones") else f"nothing {t.meaning}"
+            return SentenceError(f"the scene has {lacking}; and {error.message.splitlines()[0]}",
                                  sentence, t.position)
     return None
 
@@ -518,21 +521,46 @@ def _by_roles(sentence: str, lexicon: Lexicon, max_readings: int, rewritten: lis
 def _strict(sentence: str, lexicon: Lexicon, max_readings: int) -> list[Semspec]:
     """The readings of the strict grammar (the lexicon's reading, its other corrections of misspellings)."""
     reading = first = lexicon.read(sentence)
-    for choice in _other_corrections(first):
+    reason: SentenceError | None = None   # why the likeliest correction leaves no reading
+    for choice in [*_other_corrections(first), None]:
         try:
             return _readings(sentence, reading, lexicon, max_readings)
-        except SentenceError:
+        except SentenceError as e:
             if not reading.corrected:
                 raise
-        reading = lexicon.read(sentence, choice)
-    try:
-        return _readings(sentence, reading, lexicon, max_readings)
-    except SentenceError:
-        if not first.corrected:
-            raise
+            reason = reason or e
+        if choice is not None:
+            reading = lexicon.read(sentence, choice)
+    assert reason is not None
+    blamed = _blamed_correction(reason, first)
+    if blamed is None:   # it fails for a reason elsewhere: that reason, with the correction said
+        notes = "; ".join(n for n in first.notes if n.startswith("read "))
+        raise SentenceError(f"{reason.message} ({notes})" if notes else reason.message, sentence,
+                            reason.position) from None
     # a correction that leaves no reading was a guess: the word as typed is what is not understood
-    word, position = first.corrected[0]
+    word, position = blamed
     raise SentenceError(lexicon.unknown_words([Word(word, word, position)], 0), sentence, position) from None
+
+
+def _blamed_correction(error: SentenceError, reading: Reading) -> tuple[str, int] | None:
+    """The corrected word (as typed, its position) a corrected sentence's failure is at: the one the
+    error points at or names as read ("'put' ... for", "fro" read as "for"), else the first where the
+    grammar stopped (a corrected word may be what does not fit). None where the error names another
+    word or a scene fact ("'big' does not tell the tables apart"): that is the sentence's own."""
+    def span(word: str, position: int) -> range:
+        return range(position, position + max(len(word), 1))
+
+    said = set(re.findall(r"[a-z]+", error.message.lower()))
+    for word, position in reading.corrected:
+        where = span(word, position)
+        if error.position in where:
+            return word, position
+        read_as = [t.text.lower().split() for t in reading.tokens if t.position in where]
+        if any(text and set(text) <= said for text in read_as):
+            return word, position
+    if is_grammar_stop(error) or error.position is None:
+        return reading.corrected[0]
+    return None
 
 
 MAX_RETRIES = 4   # other corrections of a sentence's misspellings tried, when the likeliest leaves no reading
