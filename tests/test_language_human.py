@@ -345,7 +345,7 @@ def test_spoken_frames_and_phrases_set_off_by_commas(sentence, plain):
 def test_sides_said_after_the_noun_and_there_with_nothing_named():
     assert read("go to the table on your right") == read("go to the dining table")
     assert read("go to the table in front of you") == read("go to the kitchen table")   # straight ahead at the start
-    with pytest.raises(SentenceError, match="'over there' refers to nothing named before it"):
+    with pytest.raises(SentenceError, match="'over there' refers to no place named before it: say which place"):
         parse("go over there and get the red cup", scene="kitchen")
     (reading,) = parse("take the green cup and carry it over to the other table, then put it down", scene="kitchen")
     assert "(on (an object (type table) (name destination-table)))" in to_string(reading["then"]["then"])

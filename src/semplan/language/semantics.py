@@ -38,6 +38,7 @@ class Meaning:
     salient: list[Any] = field(default_factory=list)   # what commands so far moved or went to, in order
     loads: list[tuple[Any, Any]] = field(default_factory=list)   # (thing, holder): "the tray with the cup on it"
     loading: bool = False   # reading what a command moves, or where: "with X on it" may be X to put on it
+    places: list[Any] = field(default_factory=list)   # what was said as a place, in order ("there" is one of these)
 
     def attend(self, thing: Any) -> None:
         """A command's own thing: what it moves, or where it goes ("it" as a place is the last of these)."""
@@ -58,7 +59,7 @@ def reading_semspec(tree: Tree, tokens: list[Token], meaning: Meaning, notes: tu
     ``:conjunction and``; the reader's notes ("read 'fro' as 'from'") under ``:note``. A pronoun
     before anything is named is the first thing named after it ("once you have it, put the red cup on
     the tray")."""
-    start = replace(meaning, mentions=list(meaning.mentions), notes=list(meaning.notes))
+    start = replace(meaning, mentions=list(meaning.mentions), notes=list(meaning.notes), places=list(meaning.places))
     try:
         return _reading_semspec(tree, tokens, meaning, notes)
     except _NothingBefore as e:
@@ -342,6 +343,7 @@ def _command(tree: Tree, tokens: list[Token], m: Meaning) -> Semspec:
             # from X: it is on X; "from beside X": near it
             relation = Symbol(said[-1].meaning if said[-1].category in ("PREP", "ON") else said[0].meaning)
             where = _np(inner.children[-1], tokens, m, remember=False)
+            m.places.append(where)   # "take the cup off the tray and put it back there"
             _described_part(inner, where, tokens, m)
             pairs.append((K("source"), Designator("a", Symbol("location"), ((relation, where),))))
             pairs = _taken_from(pairs, relation, where, m)
@@ -608,6 +610,7 @@ def _go(verb: Token, head: Tree | None, mods: list[Tree], lead: Tree | None, tok
         target = _np(head, tokens, m, remember=False, place=True)
     m.mention(target)
     m.attend(target)
+    m.places.append(target)
     m.destination = target
     where: tuple[tuple, ...] = ((Symbol("near"), target),)
     if isinstance(target, Designator) and target.kind == Symbol("room"):   # "go to the kitchen": into it
@@ -975,9 +978,10 @@ def _pronoun(t: Token, m: Meaning, place: bool, actee: Any) -> Any:
     """What "it" / "them" / "that" refers to: as a place, the last thing named other than what is being
     moved ("go to the table and put the cup on it"); else the last object named, or for "it" after
     several things, the last one thing named since ("put the cups on the tray and carry it": the tray)."""
+    if place and t.category in ("THERE", "HERE"):
+        return _pointed_place(t, m, actee)
     if place:   # "take the tray to the table and put the cup on it": the thing moved before, not its place
-        # ("there" is the place named last)
-        for thing in (*(reversed(m.salient) if t.category != "THERE" else ()), *reversed(m.mentions)):
+        for thing in (*reversed(m.salient), *reversed(m.mentions)):
             if not _part_of(thing, actee):
                 return thing
     if m.last_object is None:   # a thing may be named after it ("once you have it, ..."), a place not
@@ -991,6 +995,34 @@ def _pronoun(t: Token, m: Meaning, place: bool, actee: Any) -> Any:
         if one:
             return one[-1]
     return m.last_object
+
+
+def _pointed_place(t: Token, m: Meaning, actee: Any) -> Any:
+    """What "there" / "over there" points at: the place said last before it ("go to the dining table and
+    put the cup there"), else the last furniture or thing that holds others named before it ("pick up the
+    tray, ... put the cup over there"); never what is being moved or a thing like it. Said with no place
+    before, it is refused, asking which place (the context's place is put in before, by the discourse
+    layer)."""
+    for thing in reversed(m.places):
+        if not _part_of(thing, actee) and not _like(thing, actee):
+            return thing
+    holders = {x.type for x in m.facts.things if x.furniture or x.holds} if m.facts is not None else set()
+    for thing in reversed(m.mentions):
+        kind = _prop(thing, "type") if isinstance(thing, Designator) else None
+        if isinstance(kind, Symbol) and (kind.name in m.furniture or kind.name in holders) \
+                and not _part_of(thing, actee) and not _like(thing, actee):
+            return thing
+    example = next((x.type for x in m.facts.things if x.furniture), None) if m.facts is not None else None
+    hint = f", e.g. 'on the {example}'" if example else ""
+    raise SentenceError(f"{t.text!r} refers to no place named before it: say which place{hint}", m.sentence,
+                        t.position)
+
+
+def _like(thing: Any, actee: Any) -> bool:
+    """Whether ``thing`` is of the kind being moved ("put the red cup over there": not on a cup)."""
+    members = actee if isinstance(actee, tuple | list) else (actee,)
+    kinds = {_prop(a, "type") for a in members if isinstance(a, Designator)} - {None}
+    return isinstance(thing, Designator) and _prop(thing, "type") in kinds and _prop(thing, "type") is not None
 
 
 def _part_of(thing: Any, actee: Any) -> bool:
@@ -1119,6 +1151,7 @@ def _place(tree: Tree, tokens: list[Token], m: Meaning, actee: Any = None) -> De
     said = leaf[1] >= 0   # a place whose "to" a verb took along has none of its own
     relation = _tok(tree.children[0], tokens).meaning if said else "on"
     target = _np(tree.children[-1], tokens, m, remember=False, place=True, actee=actee)
+    m.places.append(target)
     if relation in ("nearest", "farthest"):   # "the cup nearest the tray" says which thing, not where to
         raise SentenceError(f"{_tok(leaf, tokens).text!r} says which thing is meant, not where it goes",
                             m.sentence, _tok(leaf, tokens).position)
