@@ -123,3 +123,19 @@ def test_an_exception_said_again_leaves_out_one_more(said, kept):
 def test_a_superlative_of_distance_among_one_thing_is_that_thing_noted():
     (s, *_) = parse("lift the tray nearest the red cup", scene=KITCHEN)
     assert _props(s.get("actee"))["name"] == Symbol("tray") and "one tray" in str(s.get("note"))
+
+
+@pytest.mark.parametrize("said, kept", [
+    ("shift the mugs onto the tray but keep the yellow one over here", "yellow"),
+    ("carry all the mugs to the dining table, but leave the green one right there on the kitchen table", "green"),
+    ("place every cup on the tray but keep the red one where it is", "red"),
+])
+def test_a_thing_kept_where_it_is_after_a_plural_is_left_out_not_a_place(said, kept):
+    (s, *_) = parse(said, scene=KITCHEN)
+    assert s.get("recipient") is None   # "here" is where the kept one stays, not "to me"
+    colour = {o.name: o.color for o in KITCHEN.objects}
+    left = [colour[dict((p[0].name, p[1]) for p in d.properties)["name"].name] for d in s.get("actee")]
+    assert kept not in left and len(left) == 3
+    assert "stays" in str(s.get("note"))
+    (relation, target), *_ = s.get("placement").properties
+    assert dict((p[0].name, p[1]) for p in target.properties)["type"].name in ("tray", "table")

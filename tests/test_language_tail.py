@@ -252,9 +252,8 @@ def test_keeping_one_thing_here_while_another_goes_asks_nothing_more():
     same("carry the yellow cup to the tray but keep the green one here on the kitchen table",
          "carry the yellow cup to the tray")
     assert "leaving them as they are" in note("carry the yellow cup to the tray but keep the green one here")
-    # where all of them go, keeping one is its exception, never all moved: not read this way
-    with pytest.raises(SentenceError):
-        parse("carry all the cups to the tray but keep the green one here", scene="kitchen")
+    # where all of them go, keeping one is its exception, never all moved; "here" is where it stays
+    same("carry all the cups to the tray but keep the green one here", "carry all the cups except the green one to the tray")
 
 
 @pytest.mark.parametrize("sentence, plain", [

@@ -1531,8 +1531,22 @@ def _left_alone(tokens: list[Token], notes: list[str]) -> list[Token]:
                 i = end
                 continue
         if t.category == "EXCEPT" and i + 1 < len(tokens) and tokens[i + 1].text in LEAVING:
-            out.append(t)
-            i += 2   # "move the cups, except leave the red one": except the red one
+            out.append(t)   # "move the cups, except leave the red one": except the red one
+            k = _np_end(tokens, i + 2)
+            end = k
+            while end < len(tokens) and tokens[end].category in ("STAY", "HERE", "THERE"):
+                end += 1   # "but keep the blue one here": where it stays, not where the others go
+            if end > k and end < len(tokens) and tokens[end].category in PLACE_WORDS and \
+                    _np_end(tokens, end + 1) > end + 1 and (_np_end(tokens, end + 1) == len(tokens) or
+                                                            tokens[_np_end(tokens, end + 1)].category == "AND"):
+                end = _np_end(tokens, end + 1)   # "... but keep the blue one here on the kitchen table"
+            if end > k > i + 2:
+                out.extend(tokens[i + 2:k])
+                notes.append(f"read {' '.join(o.text for o in tokens[k:end])!r} as where "
+                             f"{' '.join(o.text for o in tokens[i + 2:k])} stays")
+                i = end
+                continue
+            i += 2
             continue
         starts = not out or out[-1].category in ("AND", "EXCEPT")
         if not starts:
