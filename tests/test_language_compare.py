@@ -139,3 +139,16 @@ def test_a_thing_kept_where_it_is_after_a_plural_is_left_out_not_a_place(said, k
     assert "stays" in str(s.get("note"))
     (relation, target), *_ = s.get("placement").properties
     assert dict((p[0].name, p[1]) for p in target.properties)["type"].name in ("tray", "table")
+
+
+@pytest.mark.parametrize("said, left", [
+    ("set the ones that aren't yellow on the tray", {"red", "green", "blue"}),
+    ("hand me those which are not green and not blue", {"red", "yellow"}),
+    ("put the ones apart from the red one onto the dining table", {"green", "blue", "yellow"}),
+])
+def test_the_ones_with_nothing_named_before_are_every_thing_of_the_kind_less_the_exception(said, left):
+    (s, *_) = parse(said, scene=KITCHEN)
+    colour = {o.name: o.color for o in KITCHEN.objects}
+    names = [dict((p[0].name, p[1]) for p in d.properties)["name"].name for d in s.get("actee")]
+    assert {colour[n] for n in names} == left and "tray" not in names
+    assert "as every cup" in str(s.get("note"))

@@ -698,7 +698,7 @@ def _nps(tree: Tree, tokens: list[Token], m: Meaning) -> Any:
         buts = [_np(p, tokens, m, remember=False) for p in phrases[1:]]
         first = next((c for c in phrases[0].children if not isinstance(c, Tree)), None)
         indefinite = first is not None and _tok(first, tokens).category == "DET" and _tok(first, tokens).meaning == "indefinite"
-        return _except(_np(phrases[0], tokens, m, remember=False), buts, m, any_one=indefinite)
+        return _except(_whole(phrases[0], buts, tokens, m), buts, m, any_one=indefinite)
     designators = [_np(p, tokens, m) for p in phrases]
     kinds = [_prop(d, "type") for d in designators]
     shared = False
@@ -716,6 +716,25 @@ def _nps(tree: Tree, tokens: list[Token], m: Meaning) -> Any:
     out = tuple(designators)
     m.last_object = out
     return out
+
+
+def _whole(phrase: Tree, buts: list[Any], tokens: list[Token], m: Meaning) -> Any:
+    """What an exception is taken from: the phrase's things; "the ones" / "those" with nothing named
+    before it but the exception ("put the ones that are not red on the tray") is every thing that can be
+    moved (noted)."""
+    said = [_tok(c, tokens) for c in phrase.scan_values(lambda v: isinstance(v, tuple) and len(v) == 2)]
+    earlier = None if m.last_object in buts else m.last_object
+    if not any(t.category == "PRON" for t in said) or any(t.category in ("NOUN", "NAME") for t in said) \
+            or _several(earlier) or m.facts is None or not all(isinstance(b, Designator) for b in buts):
+        return _np(phrase, tokens, m, remember=False)
+    # "the ones" after one thing, or after nothing: things of its kind, or of the kind the exception names
+    kinds = {_prop(earlier, "type")} if isinstance(earlier, Designator) and _prop(earlier, "type") is not None \
+        else {Symbol(t.type) for b in buts for t in _described(b, m, None)}
+    kind = next(iter(kinds)) if len(kinds) == 1 else None
+    words = " ".join(t.text for t in said)
+    m.notes.append(f"read {words!r} as every {kind.name if kind is not None else 'thing'}")
+    return Designator("an", Symbol("object"), (*(((Symbol("type"), kind),) if kind is not None else ()),
+                                                (Symbol("quantity"), Symbol("all"))))
 
 
 def _prop(d: Any, key: str) -> Any:
