@@ -152,3 +152,22 @@ def test_the_ones_with_nothing_named_before_are_every_thing_of_the_kind_less_the
     names = [dict((p[0].name, p[1]) for p in d.properties)["name"].name for d in s.get("actee")]
     assert {colour[n] for n in names} == left and "tray" not in names
     assert "as every cup" in str(s.get("note"))
+
+
+@pytest.mark.parametrize("said", [
+    "carry the remaining mugs over to the dining table",
+    "now put the rest of the cups onto the tray please",
+])
+def test_the_rest_with_nothing_named_before_is_all_of_them_noted(said):
+    (s, *_) = parse(said, scene=KITCHEN)
+    assert dict((p[0].name, p[1]) for p in s.get("actee").properties)["quantity"] == Symbol("all")
+    assert "nothing named before is left out" in str(s.get("note"))
+
+
+@pytest.mark.parametrize("said", [
+    "set the other mugs on the tray",          # "other" says some were meant before: none was
+    "grab a mug and then put the rest of the mugs on the tray",   # which mug is not told: not all of them
+])
+def test_the_rest_after_a_thing_not_told_apart_stays_refused(said):
+    with pytest.raises(SentenceError):
+        parse(said, scene=KITCHEN)

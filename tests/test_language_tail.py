@@ -163,8 +163,10 @@ def test_the_other_one_where_several_are_left_is_refused_by_count():
 
 
 def test_others_with_nothing_named_before_stay_unread():
-    with pytest.raises(SentenceError):
-        parse("take the rest of the cups to the tray", scene="kitchen")
+    with pytest.raises(SentenceError):   # no kind said: which are "the others" is not told
+        parse("take the others to the tray", scene="kitchen")
+    # a kind said ("the rest of the cups") with nothing named before: all of them, noted
+    same("take the rest of the cups to the tray", "take all the cups to the tray")
 
 
 @pytest.mark.parametrize("sentence, plain", [

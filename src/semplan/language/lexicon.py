@@ -1624,6 +1624,15 @@ def _others(tokens: list[Token], notes: list[str]) -> list[Token]:
                 if not any(o.category == "NOUN" for o in phrase):
                     phrase.append(Token("NOUN", head.text, (kind, False), head.position))
                 buts += [*([Token("AND", "and", None, t.position)] if buts else []), *phrase]
+        if not buts and noun is not None and number is None and not t.text.endswith((" one", "other")) \
+                and not any(o.category == "NOUN" and _kind(o) == kind for o in out[:i]):
+            # "put the rest of the cups on the tray" with no cup named before: all of them
+            rewritten = [Token("DET", "all the", "all", t.position), Token("NOUN", noun.text, (kind, True), noun.position)]
+            notes.append(f"read {' '.join(o.text for o in out[i:k])!r} as 'all the {noun.text}' "
+                         f"(nothing named before is left out)")
+            out[i:k] = rewritten
+            i += len(rewritten)
+            continue
         if not buts:
             i += 1
             continue
