@@ -171,3 +171,19 @@ def test_the_rest_with_nothing_named_before_is_all_of_them_noted(said):
 def test_the_rest_after_a_thing_not_told_apart_stays_refused(said):
     with pytest.raises(SentenceError):
         parse(said, scene=KITCHEN)
+
+
+@pytest.mark.parametrize("said, side", [
+    ("grab the last mug from the left", "right"),
+    ("hand me the last one from the right", "left"),
+])
+def test_the_last_from_a_side_is_the_first_from_the_other(said, side):
+    (s, *_) = parse(said, scene=KITCHEN)
+    props = dict((p[0].name, p[1]) for p in s.get("actee").properties)
+    assert props["side"] == Symbol(side) and props["rank"] == 1
+
+
+def test_an_order_from_a_side_said_with_one_is_an_order_not_a_place():
+    (s, *_) = parse("set the third one from the left on the tray", scene=KITCHEN)
+    props = dict((p[0].name, p[1]) for p in s.get("actee").properties)
+    assert props["side"] == Symbol("left") and props["rank"] == 3 and "on" not in props

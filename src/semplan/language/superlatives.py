@@ -15,6 +15,7 @@ FARTHEST = ("furthest", "farthest", "further", "farther", "furthest away", "fart
 NEAREST = ("nearest", "closest", "nearer", "closer")
 ONES = ("one", "the one", "that one", "this one")
 BY_SIDE = ("left", "right")   # "the second cup from the left"
+OPPOSITE = {"left": "right", "right": "left"}   # "the last cup from the left" is the first from the right
 
 
 def _noun_before(out: list[Any]) -> bool:
@@ -96,15 +97,21 @@ def superlatives(tokens: list[Any]) -> list[Any]:
             i += 1
             continue
         # "the second cup from the left": the n-th from that side
-        if t.category == "FROM" and len(out) >= 2 and out[-1].category == "NOUN" and out[-2].category == "ADJ" \
-                and isinstance(out[-2].meaning, tuple) and out[-2].meaning[0] == "ordinal" and out[-2].meaning[1] > 0:
+        if t.category == "FROM" and len(out) >= 2 and (out[-1].category == "NOUN" or out[-1].text in ONES) \
+                and out[-2].category == "ADJ" \
+                and isinstance(out[-2].meaning, tuple) and out[-2].meaning[0] == "ordinal" and out[-2].meaning[1] != 0:
             k = i + 1 + (nxt is not None and nxt.category == "DET")
             side = tokens[k] if k < len(tokens) else None
             if side is not None and ((side.category == "ADJ" and side.meaning in (("side", "left"), ("side", "right")))
                                      or (side.category in ("PART", "REGION") and side.meaning in BY_SIDE)):
                 pole = side.meaning[1] if side.category == "ADJ" else side.meaning
                 noun, ordinal = out.pop(), out.pop()
-                out.extend([replace(ordinal, meaning=("rank", ordinal.meaning[1])), _side(side, pole), noun])
+                if noun.category != "NOUN":   # "the second one from the left": one of the kind said
+                    noun = replace(noun, category="NOUN", text="one", meaning=(None, False))
+                rank = ordinal.meaning[1]
+                if rank < 0:   # "the last cup from the left": the first from the right
+                    pole, rank = OPPOSITE[pole], 1
+                out.extend([replace(ordinal, meaning=("rank", rank)), _side(side, pole), noun])
                 i = k + 1
                 continue
         out.append(t)
