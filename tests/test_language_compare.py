@@ -123,3 +123,67 @@ def test_an_exception_said_again_leaves_out_one_more(said, kept):
 def test_a_superlative_of_distance_among_one_thing_is_that_thing_noted():
     (s, *_) = parse("lift the tray nearest the red cup", scene=KITCHEN)
     assert _props(s.get("actee"))["name"] == Symbol("tray") and "one tray" in str(s.get("note"))
+
+
+@pytest.mark.parametrize("said, kept", [
+    ("shift the mugs onto the tray but keep the yellow one over here", "yellow"),
+    ("carry all the mugs to the dining table, but leave the green one right there on the kitchen table", "green"),
+    ("place every cup on the tray but keep the red one where it is", "red"),
+])
+def test_a_thing_kept_where_it_is_after_a_plural_is_left_out_not_a_place(said, kept):
+    (s, *_) = parse(said, scene=KITCHEN)
+    assert s.get("recipient") is None   # "here" is where the kept one stays, not "to me"
+    colour = {o.name: o.color for o in KITCHEN.objects}
+    left = [colour[dict((p[0].name, p[1]) for p in d.properties)["name"].name] for d in s.get("actee")]
+    assert kept not in left and len(left) == 3
+    assert "stays" in str(s.get("note"))
+    (relation, target), *_ = s.get("placement").properties
+    assert dict((p[0].name, p[1]) for p in target.properties)["type"].name in ("tray", "table")
+
+
+@pytest.mark.parametrize("said, left", [
+    ("set the ones that aren't yellow on the tray", {"red", "green", "blue"}),
+    ("hand me those which are not green and not blue", {"red", "yellow"}),
+    ("put the ones apart from the red one onto the dining table", {"green", "blue", "yellow"}),
+])
+def test_the_ones_with_nothing_named_before_are_every_thing_of_the_kind_less_the_exception(said, left):
+    (s, *_) = parse(said, scene=KITCHEN)
+    colour = {o.name: o.color for o in KITCHEN.objects}
+    names = [dict((p[0].name, p[1]) for p in d.properties)["name"].name for d in s.get("actee")]
+    assert {colour[n] for n in names} == left and "tray" not in names
+    assert "as every cup" in str(s.get("note"))
+
+
+@pytest.mark.parametrize("said", [
+    "carry the remaining mugs over to the dining table",
+    "now put the rest of the cups onto the tray please",
+])
+def test_the_rest_with_nothing_named_before_is_all_of_them_noted(said):
+    (s, *_) = parse(said, scene=KITCHEN)
+    assert dict((p[0].name, p[1]) for p in s.get("actee").properties)["quantity"] == Symbol("all")
+    assert "nothing named before is left out" in str(s.get("note"))
+
+
+@pytest.mark.parametrize("said", [
+    "set the other mugs on the tray",          # "other" says some were meant before: none was
+    "grab a mug and then put the rest of the mugs on the tray",   # which mug is not told: not all of them
+])
+def test_the_rest_after_a_thing_not_told_apart_stays_refused(said):
+    with pytest.raises(SentenceError):
+        parse(said, scene=KITCHEN)
+
+
+@pytest.mark.parametrize("said, side", [
+    ("grab the last mug from the left", "right"),
+    ("hand me the last one from the right", "left"),
+])
+def test_the_last_from_a_side_is_the_first_from_the_other(said, side):
+    (s, *_) = parse(said, scene=KITCHEN)
+    props = dict((p[0].name, p[1]) for p in s.get("actee").properties)
+    assert props["side"] == Symbol(side) and props["rank"] == 1
+
+
+def test_an_order_from_a_side_said_with_one_is_an_order_not_a_place():
+    (s, *_) = parse("set the third one from the left on the tray", scene=KITCHEN)
+    props = dict((p[0].name, p[1]) for p in s.get("actee").properties)
+    assert props["side"] == Symbol("left") and props["rank"] == 3 and "on" not in props

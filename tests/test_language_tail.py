@@ -163,8 +163,10 @@ def test_the_other_one_where_several_are_left_is_refused_by_count():
 
 
 def test_others_with_nothing_named_before_stay_unread():
-    with pytest.raises(SentenceError):
-        parse("take the rest of the cups to the tray", scene="kitchen")
+    with pytest.raises(SentenceError):   # no kind said: which are "the others" is not told
+        parse("take the others to the tray", scene="kitchen")
+    # a kind said ("the rest of the cups") with nothing named before: all of them, noted
+    same("take the rest of the cups to the tray", "take all the cups to the tray")
 
 
 @pytest.mark.parametrize("sentence, plain", [
@@ -252,9 +254,8 @@ def test_keeping_one_thing_here_while_another_goes_asks_nothing_more():
     same("carry the yellow cup to the tray but keep the green one here on the kitchen table",
          "carry the yellow cup to the tray")
     assert "leaving them as they are" in note("carry the yellow cup to the tray but keep the green one here")
-    # where all of them go, keeping one is its exception, never all moved: not read this way
-    with pytest.raises(SentenceError):
-        parse("carry all the cups to the tray but keep the green one here", scene="kitchen")
+    # where all of them go, keeping one is its exception, never all moved; "here" is where it stays
+    same("carry all the cups to the tray but keep the green one here", "carry all the cups except the green one to the tray")
 
 
 @pytest.mark.parametrize("sentence, plain", [

@@ -1547,8 +1547,22 @@ def _left_alone(tokens: list[Token], notes: list[str]) -> list[Token]:
                 i = end
                 continue
         if t.category == "EXCEPT" and i + 1 < len(tokens) and tokens[i + 1].text in LEAVING:
-            out.append(t)
-            i += 2   # "move the cups, except leave the red one": except the red one
+            out.append(t)   # "move the cups, except leave the red one": except the red one
+            k = _np_end(tokens, i + 2)
+            end = k
+            while end < len(tokens) and tokens[end].category in ("STAY", "HERE", "THERE"):
+                end += 1   # "but keep the blue one here": where it stays, not where the others go
+            if end > k and end < len(tokens) and tokens[end].category in PLACE_WORDS and \
+                    _np_end(tokens, end + 1) > end + 1 and (_np_end(tokens, end + 1) == len(tokens) or
+                                                            tokens[_np_end(tokens, end + 1)].category == "AND"):
+                end = _np_end(tokens, end + 1)   # "... but keep the blue one here on the kitchen table"
+            if end > k > i + 2:
+                out.extend(tokens[i + 2:k])
+                notes.append(f"read {' '.join(o.text for o in tokens[k:end])!r} as where "
+                             f"{' '.join(o.text for o in tokens[i + 2:k])} stays")
+                i = end
+                continue
+            i += 2
             continue
         starts = not out or out[-1].category in ("AND", "EXCEPT")
         if not starts:
@@ -1626,6 +1640,15 @@ def _others(tokens: list[Token], notes: list[str]) -> list[Token]:
                 if not any(o.category == "NOUN" for o in phrase):
                     phrase.append(Token("NOUN", head.text, (kind, False), head.position))
                 buts += [*([Token("AND", "and", None, t.position)] if buts else []), *phrase]
+        if not buts and noun is not None and number is None and not t.text.endswith((" one", "other")) \
+                and not any(o.category == "NOUN" and _kind(o) == kind for o in out[:i]):
+            # "put the rest of the cups on the tray" with no cup named before: all of them
+            rewritten = [Token("DET", "all the", "all", t.position), Token("NOUN", noun.text, (kind, True), noun.position)]
+            notes.append(f"read {' '.join(o.text for o in out[i:k])!r} as 'all the {noun.text}' "
+                         f"(nothing named before is left out)")
+            out[i:k] = rewritten
+            i += len(rewritten)
+            continue
         if not buts:
             i += 1
             continue
