@@ -154,6 +154,40 @@ def test_talk_that_asks_for_a_thing_is_a_request(sentence, named):
     assert named in refusal(sentence)
 
 
-def test_any_of_them_after_a_request_is_set_aside():
+def test_any_of_them_after_a_request_says_which_does_not_matter():
     said, note = reading("2 of the cups on the dining table pls, any 2")
-    assert said == reading("put 2 of the cups on the dining table")[0] and "set aside 'any 2'" in note
+    assert said == reading("put 2 of the cups on the dining table")[0]
+    assert "read 'any 2' as saying which does not matter" in note
+
+
+@pytest.mark.parametrize(("sentence", "command"), [
+    ("we want a mug on the tray. any mug.", "we want a mug on the tray"),
+    ("carry a cup over to the dining table; whichever one you like", "carry a cup over to the dining table"),
+    ("fetch me a cup - it really doesn't matter which", "fetch me a cup"),
+    ("take two cups to the other table, any two will do", "take two cups to the other table"),
+    ("bring a mug to the tray, either is fine", "bring a mug to the tray"),
+    ("set a cup on the dining table. I don't mind which one", "set a cup on the dining table"),
+    ("put a cup on the tray: any of those is ok", "put a cup on the tray"),
+])
+def test_a_fragment_freeing_the_choice_adds_no_second_thing(sentence, command):
+    said, note = reading(sentence)
+    assert said == reading(command)[0]
+    assert "as saying which does not matter" in note and "set aside" not in note
+
+
+@pytest.mark.parametrize(("sentence", "command"), [
+    ("we need a cup on the tray. any blue one.", "we need a blue cup on the tray"),
+    ("move a mug onto the dining table, any green mug", "move a green mug onto the dining table"),
+])
+def test_a_fragment_narrowing_the_choice_says_which(sentence, command):
+    said, note = reading(sentence)
+    assert said == reading(command)[0] and "as saying which:" in note
+
+
+def test_a_choice_of_another_thing_is_not_read_as_the_same_thing():
+    said, _ = reading("put a cup on the tray, any table")
+    assert "table" in said   # a thing the request did not name: not taken as which cup
+
+
+def test_a_choice_fragment_keeps_a_refusal():
+    assert "kettle" in refusal("bring me a kettle, any kettle")

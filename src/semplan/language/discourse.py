@@ -72,6 +72,9 @@ class DiscourseWords:
     social_verbs: frozenset[str] = frozenset()
     address: frozenset[str] = frozenset()
     speech_verbs: frozenset[str] = frozenset()
+    choice_leads: frozenset[str] = frozenset()
+    choice_words: frozenset[str] = frozenset()
+    choice_verbs: frozenset[str] = frozenset()
     dictated: dict[Phrase, str] = dataclasses.field(default_factory=dict)
 
 
@@ -110,6 +113,8 @@ def discourse_words() -> DiscourseWords:
         greetings=_words(get("greetings")), social_verbs=_words(get("social-verbs")),
         address=(a := _words(get("address"))) | {p for w in a for p in plurals(w)},
         speech_verbs=_words(get("speech-verbs")),
+        choice_leads=_words(get("choice-leads")), choice_words=_words(get("choice-words")),
+        choice_verbs=_words(get("choice-verbs")),
         dictated={tuple(str(k).lower().split()): str(v) for k, v in (data.get("dictated") or {}).items()})
 
 
@@ -445,7 +450,7 @@ def _any_will_do(s: _Sentence, lo: int, hi: int) -> bool:
             not any((s.category(i) or "").startswith("VERB_") or s.category(i) in ("WANT", "NOUN") for i in range(lo)):
         return False
     rest = [k for k in range(lo + 1, hi) if s.text(k) not in PUNCTUATION]
-    return all(s.category(k) in ("NUM", "NOUN") or s.text(k).isdigit() or s.text(k) in ("one", "ones", "of", "them", "will", "do")
+    return all(s.category(k) == "NUM" or s.text(k).isdigit() or s.text(k) in ("one", "ones", "of", "them", "will", "do")
                for k in rest)
 
 
@@ -844,7 +849,8 @@ def discourse_readings(sentence: str, lexicon: Lexicon, read: Callable[[str], li
                 if id(c) not in described and not c.aside]
         if said:
             notes.append("took " + " and ".join(_quoted(x) for x in said) + " as context")
-        aside = [s.said(c.body if s.at(c.lo, s.data.joiners) else c.lo, c.hi) for c in context if c.aside]
+        aside = [s.said(c.body if s.at(c.lo, s.data.joiners) else c.lo, c.hi) for c in context
+                 if c.aside and id(c) not in described]
         if aside:
             notes.append("set aside " + " and ".join(_quoted(x) for x in aside) + " (holds no request)")
         for c in context:
@@ -1111,7 +1117,38 @@ def _description(s: _Sentence, c: Clause, found: list[Clause]) -> list[Word] | N
     lexicon's, "one" at most): those words, which say which thing the request means."""
     if not any(r.hi <= c.lo and not (r.context or _describes(s, r)) for r in found):
         return None   # after a request
-    return _describes(s, c)
+    described = _describes(s, c)
+    return described if described is not None else _choice(s, c)
+
+
+def _choice(s: _Sentence, c: Clause) -> list[Word] | None:
+    """"..., any cup", "..., any red one", "whichever you like", "it doesn't matter which": a clause after a
+    request that only says which of its things will do: any of them (no words), or any that look so (its
+    colours and adjectives). A noun in it is one the request named ("any plate" after "a cup" is not)."""
+    d = s.data
+    at = [i for i in range(c.body, c.hi) if s.text(i) not in PUNCTUATION]
+    texts = {s.text(i) for i in at}
+    if not at or len(at) > 8 or not (texts & d.choice_leads or ("which" in texts and texts & d.choice_verbs)):
+        return None
+    named = [s.entry(k)[2] for k in range(c.lo) if s.category(k) == "NOUN"]
+    kinds: list[Word] = []
+    for i in at:
+        text, category = s.text(i), s.category(i)
+        if category in ("COLOUR", "ADJ") and s.entry(i)[0] == 1:
+            kinds.append(s.words[i])
+        elif not (text in d.choice_leads or text in d.choice_words or category == "NUM" or text.isdigit() or
+                  (category == "NOUN" and s.entry(i)[2] in named)):
+            return None
+    return kinds
+
+
+def choice_said(sentence: str) -> bool:
+    """Whether a word that may say which thing will do ("any", "whichever") follows a mark: where the
+    readers would read "..., any cup" as a second thing, the discourse layer reads the sentence first."""
+    d = discourse_words()
+    words = words_of(sentence)
+    mark = next((k for k, w in enumerate(words) if w.text in PUNCTUATION), None)
+    return mark is not None and any(w.text in d.choice_leads or w.text in d.choice_verbs for w in words[mark + 1:])
 
 
 def _describes(s: _Sentence, c: Clause) -> list[Word] | None:
@@ -1151,6 +1188,9 @@ def _narrow(s: _Sentence, request: _Request, c: Clause, description: list[Word])
             if lead == 0 or view.category(lead - 1) not in (*PLACE_WORDS, "FROM", "INSTR", "WITH"):
                 heads.append(k)
     said = s.said(c.body, c.hi)
+    if not description:
+        request.notes.append(f"read {_quoted(said)} as saying which does not matter")
+        return
     if len(heads) != 1:
         request.notes.append(f"took {_quoted(said)} as context")
         return
@@ -1389,5 +1429,6 @@ def _noted(semspec: Semspec, notes: list[str]) -> Semspec:
     return semspec.set("note", "; ".join([*notes, *([str(before)] if before else [])]))
 
 
-__all__ = ["MAX_CLAUSES", "MAX_TRIES", "Clause", "DiscourseWords", "clauses", "discourse_readings", "discourse_words",
+__all__ = ["MAX_CLAUSES", "MAX_TRIES", "Clause", "DiscourseWords", "choice_said", "clauses", "discourse_readings",
+           "discourse_words",
            "fragment_noted"]

@@ -22,7 +22,7 @@ from lark import Lark, Tree
 from lark.exceptions import UnexpectedInput
 from lark.parsers.earley_forest import ForestToParseTree, PackedNode, SymbolNode
 
-from semplan.language.discourse import discourse_readings, fragment_noted
+from semplan.language.discourse import choice_said, discourse_readings, fragment_noted
 from semplan.language.lexicon import Lexicon, Reading, SentenceError, Token, load_lexicon
 from semplan.language.normalise import Word
 from semplan.language.robust import preferred_error, robust_readings
@@ -373,11 +373,20 @@ def parse(sentence: str, lexicon: Lexicon | None = None, *, lexicon_file: str | 
             scene = _scene_words(str(scene), _stamp(scene))
         lexicon = lexicon.reading_scene(scene)
     lexicon = _Utterance.of(lexicon)
+    people = bool(getattr(scene, "people", ()))
+    if choice_said(sentence):   # "..., any cup": which thing will do, read before the readers take it as a second
+        try:
+            found = discourse_readings(sentence, lexicon, lambda text: _read(text, lexicon, max_readings),
+                                       SentenceError("", sentence), people=people)
+        except SentenceError:
+            found = []
+        if found:
+            return found
     try:
         return fragment_noted(sentence, lexicon, _read(sentence, lexicon, max_readings))
     except SentenceError as error:   # what is said around a request: the request read alone, last
         found = discourse_readings(sentence, lexicon, lambda text: _read(text, lexicon, max_readings), error,
-                                   people=bool(getattr(scene, "people", ())))
+                                   people=people)
         if found:
             return found
         raise

@@ -76,6 +76,13 @@ address:                                 # what a person is called by, to their 
    folks, guys, man, robot, machine, computer, assistant, helper]
 speech-verbs:                            # verbs (lemmas) of saying and thinking: "how you say", "I mean"
   [say, mean, call, tell, think, guess, suppose, reckon, know, remember, forget, wonder, ask, repeat]
+choice-leads:                            # what says which of the things asked for does not matter: "..., any cup"
+  [any, whichever, either, whatever]
+choice-verbs: [matter, mind]             # with "which": "it doesn't matter which", "I don't mind which one"
+choice-words:                            # what else such a fragment holds: "any one will do", "doesn't matter which"
+  [one, ones, of, them, those, these, will, would, do, does, did, is, are, be, fine, ok, okay, good, great, works,
+   work, you, like, want, prefer, choose, pick, please, it, not, no, which, really, just, i, we, all, right,
+   really, as, long, so, the, a, matter, mind, really, really]
 dictated:                                # punctuation said aloud, and the mark it is
   {comma: ",", period: ".", full stop: ".", question mark: "?", exclamation mark: "!",
    exclamation point: "!", colon: ":", semicolon: ";", semi colon: ";", new line: ".", new paragraph: ".",
