@@ -191,3 +191,41 @@ def test_a_choice_of_another_thing_is_not_read_as_the_same_thing():
 
 def test_a_choice_fragment_keeps_a_refusal():
     assert "kettle" in refusal("bring me a kettle, any kettle")
+
+
+@pytest.mark.parametrize(("sentence", "command"), [
+    ("green cup, the other table", "put the green cup on the other table"),
+    ("the blue mug onto the tray pls", "put the blue mug onto the tray"),
+])
+def test_a_verbless_step_with_nothing_before_it_is_put_and_said(sentence, command):
+    said, note = reading(sentence)
+    assert said == reading(command)[0] and "no verb: read as 'put'" in note
+
+
+@pytest.mark.parametrize(("sentence", "place"), [
+    ("over to the kitchen table please", "over to the kitchen table"),
+    ("the other table!", "the other table"),
+])
+def test_a_place_alone_is_where_to_go(sentence, place):
+    said, note = reading(sentence)
+    assert said == reading("go to " + place.removeprefix("over to "))[0]
+    assert f"no verb: read '{place}' as where to go" in note
+
+
+def test_a_thing_alone_is_not_a_place_to_go():
+    assert "asks for nothing" in refusal("the yellow cup")
+
+
+@pytest.mark.parametrize(("sentence", "signal", "command"), [
+    ("Yellow cup. Dining table. Go!", "Go", "put the yellow cup on the dining table"),
+    ("the tray -> kitchen table, now", "now", "put the tray on the kitchen table"),
+    ("red mug, tray. go ahead", "go ahead", "put the red mug on the tray"),
+])
+def test_go_after_a_chain_of_fragments_is_the_signal_to_start(sentence, signal, command):
+    said, note = reading(sentence)
+    assert said == reading(command)[0] and f"read '{signal}' as the signal to start" in note
+
+
+def test_go_after_a_command_is_not_a_signal():
+    said, note = reading("put the red cup on the tray. now go to the dining table")
+    assert "signal" not in note and "go" in said

@@ -75,6 +75,8 @@ class DiscourseWords:
     choice_leads: frozenset[str] = frozenset()
     choice_words: frozenset[str] = frozenset()
     choice_verbs: frozenset[str] = frozenset()
+    start_leads: frozenset[str] = frozenset()
+    start_words: frozenset[str] = frozenset()
     dictated: dict[Phrase, str] = dataclasses.field(default_factory=dict)
 
 
@@ -115,6 +117,7 @@ def discourse_words() -> DiscourseWords:
         speech_verbs=_words(get("speech-verbs")),
         choice_leads=_words(get("choice-leads")), choice_words=_words(get("choice-words")),
         choice_verbs=_words(get("choice-verbs")),
+        start_leads=_words(get("start-leads")), start_words=_words(get("start-words")),
         dictated={tuple(str(k).lower().split()): str(v) for k, v in (data.get("dictated") or {}).items()})
 
 
@@ -1142,6 +1145,28 @@ def _choice(s: _Sentence, c: Clause) -> list[Word] | None:
     return kinds
 
 
+def start_signal(sentence: str, lexicon: Lexicon) -> tuple[str, str] | None:
+    """"Hey. Tray. Other table. Go.": a last segment of start words ("go", "now", "go ahead") after a chain
+    of fragments that name a thing and hold no verb is the signal to start, not a step of its own: the
+    text before it, and the note that says so. None where the sentence is not so."""
+    d = discourse_words()
+    words = words_of(sentence)
+    if not words or not any(w.text in d.start_leads for w in words[-3:]):
+        return None
+    end = len(words) - (words[-1].text in PUNCTUATION)
+    mark = max((k for k in range(end) if words[k].text in PUNCTUATION), default=None)
+    if mark is None or mark == 0 or not all(w.text in d.start_leads or w.text in d.start_words
+                                            for w in words[mark + 1:end]):
+        return None
+    s = _Sentence(sentence[:words[mark].position], lexicon, d)
+    categories = [s.category(i) for i in range(len(s.words))]
+    if any((c or "").startswith("VERB_") or c in ("WANT", "ENSURE") for c in categories) or \
+            not any(c in ("NOUN", "NAME") for c in categories):
+        return None
+    said = sentence[words[mark + 1].position:words[end - 1].position + len(words[end - 1].typed)]
+    return sentence[:words[mark].position], f"read {_quoted(said)} as the signal to start, not a step of its own"
+
+
 def choice_said(sentence: str) -> bool:
     """Whether a word that may say which thing will do ("any", "whichever") follows a mark: where the
     readers would read "..., any cup" as a second thing, the discourse layer reads the sentence first."""
@@ -1430,5 +1455,4 @@ def _noted(semspec: Semspec, notes: list[str]) -> Semspec:
 
 
 __all__ = ["MAX_CLAUSES", "MAX_TRIES", "Clause", "DiscourseWords", "choice_said", "clauses", "discourse_readings",
-           "discourse_words",
-           "fragment_noted"]
+           "discourse_words", "fragment_noted", "start_signal"]

@@ -22,7 +22,7 @@ from lark import Lark, Tree
 from lark.exceptions import UnexpectedInput
 from lark.parsers.earley_forest import ForestToParseTree, PackedNode, SymbolNode
 
-from semplan.language.discourse import choice_said, discourse_readings, fragment_noted
+from semplan.language.discourse import choice_said, discourse_readings, fragment_noted, start_signal
 from semplan.language.lexicon import Lexicon, Reading, SentenceError, Token, load_lexicon
 from semplan.language.normalise import Word
 from semplan.language.robust import preferred_error, robust_readings
@@ -382,6 +382,13 @@ def parse(sentence: str, lexicon: Lexicon | None = None, *, lexicon_file: str | 
             found = []
         if found:
             return found
+    signal = start_signal(sentence, lexicon)
+    if signal is not None:   # "Tray. Other table. Go.": the steps said before the signal to start
+        try:
+            return [r.set("note", "; ".join([signal[1], *([str(r.get("note"))] if r.get("note") else [])]))
+                    for r in fragment_noted(signal[0], lexicon, _read(signal[0], lexicon, max_readings))]
+        except SentenceError:
+            pass
     try:
         return fragment_noted(sentence, lexicon, _read(sentence, lexicon, max_readings))
     except SentenceError as error:   # what is said around a request: the request read alone, last

@@ -162,7 +162,7 @@ def rewrite(words: list[Word], lexicon: Lexicon, data: RobustWords) -> Draft:
     draft = Draft(list(words), [])
     for step in (_asides, _prefaces, _markers, _synonyms, _sequels, _reasons, _context, _evaluations, _remarks, _which_places, _questions, _closeness, _floating, _clefts, _corrections, _fillers, _contingencies, _negations, _colour_phrases, _it_all, _origins, _place_relatives, _each_of, _restarts, _holding, _summaries, _errands, _wished_havings, _seemings, _conditions,
                  _appositions, _frames, _listener_subjects, _passives, _modals, _infinitives, _commas, _pauses, _inner_words,
-                 _auxiliaries, _repeats):
+                 _auxiliaries, _repeats, _lone_place):
         step(draft, lexicon, data)
     return draft
 
@@ -191,6 +191,35 @@ def _markers(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
         out.append(words[i])
         i += 1
     draft.words = out
+
+
+LONE_PLACE = 6   # words at most of a place said alone ("over to the other table please")
+
+
+def _lone_place(draft: Draft, lexicon: Lexicon, data: RobustWords) -> None:
+    """"to the dining table", "the other table!": a place said alone, with no verb and no thing to move (a
+    place word or none, then furniture of the scene's; "please" aside) is where to go; the note says so."""
+    words = draft.words
+    at = [k for k, w in enumerate(words) if w.text not in PUNCTUATION and _entry(lexicon, words, k)[1] != "IGNORED"]
+    if not at or len(at) > LONE_PLACE or at[-1] - at[0] + 1 != len(at):
+        return
+    first, last = at[0], at[-1]
+    n, category = _entry(lexicon, words, first)
+    lead = n if category == "PREP_DIR" else 0
+    kinds = []
+    k = first + lead
+    while k <= last:
+        n, category = _entry(lexicon, words, k)
+        if not n or category not in ("DET", "OTHERS", "NOUN", "NAME", "COLOUR", "ADJ", "MOD"):
+            return
+        if category in ("NOUN", "NAME"):
+            kinds.append(lexicon.entries[" ".join(w.text for w in words[k:k + n])][1])
+        k += n
+    if len(kinds) != 1 or not (isinstance(kinds[0], tuple) and kinds[0][0] in lexicon.furniture):
+        return
+    go = [Word("go", "go", words[first].position)] + ([] if lead else [Word("to", "to", words[first].position)])
+    draft.words = words[:first] + go + words[first:]
+    draft.notes.append(f"no verb: read {_said(words[first:last + 1])!r} as where to go")
 
 
 def _to_clause_end(words: list[Word], i: int) -> int:

@@ -545,6 +545,9 @@ def _declare(tree: Tree, tokens: list[Token], m: Meaning) -> Semspec:
     m.loading = True
     actee = _nps(head, tokens, m)
     pairs: list[tuple[Keyword, Any]] = [(K("affectingspatialaction"), Symbol("put")), (K("actee"), actee)]
+    if opener is None and place is not None and \
+            not any(t.category.startswith("VERB_") or t.category == "GOES" for t in (_tok(c, tokens) for c in leaves)):
+        m.notes.append("no verb: read as 'put' (a thing and where it goes)")   # "red cup, dining table"
     if place is None:   # "I want the red cup": bring it to the speaker
         pairs.append((K("recipient"), Symbol("me")))
     elif _to_person(place):

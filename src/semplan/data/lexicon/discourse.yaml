@@ -83,6 +83,8 @@ choice-words:                            # what else such a fragment holds: "any
   [one, ones, of, them, those, these, will, would, do, does, did, is, are, be, fine, ok, okay, good, great, works,
    work, you, like, want, prefer, choose, pick, please, it, not, no, which, really, just, i, we, all, right,
    really, as, long, so, the, a, matter, mind, really, really]
+start-leads: [go, start, begin, now, execute, engage, action]   # a last segment of these after fragments: the signal to start
+start-words: [go, now, ahead, off, you, do, it, please, "let's", lets, ok, okay, right, and, then, so, on, three, two, one]
 dictated:                                # punctuation said aloud, and the mark it is
   {comma: ",", period: ".", full stop: ".", question mark: "?", exclamation mark: "!",
    exclamation point: "!", colon: ":", semicolon: ";", semi colon: ";", new line: ".", new paragraph: ".",
