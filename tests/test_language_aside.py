@@ -229,3 +229,17 @@ def test_go_after_a_chain_of_fragments_is_the_signal_to_start(sentence, signal, 
 def test_go_after_a_command_is_not_a_signal():
     said, note = reading("put the red cup on the tray. now go to the dining table")
     assert "signal" not in note and "go" in said
+
+
+@pytest.mark.parametrize(("sentence", "wish"), [
+    ("they'd like the blue cup on the dining table", "they would like"),
+    ("my aunt'll want the green mug on the tray", "my aunt will want"),
+    ("she's going to need the red cup on the other table", "she is going to need"),
+])
+def test_a_contraction_of_any_subject_frames_a_wish(sentence, wish):
+    said, note = reading(sentence)
+    assert f"read '{wish}' as a wish" in note and "set aside" not in note
+
+
+def test_a_contracted_wish_for_what_the_kitchen_lacks_is_refused():
+    assert "kettle" in refusal("they'd like a kettle on the tray")

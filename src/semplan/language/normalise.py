@@ -42,7 +42,7 @@ def expand(words: list[Word], contractions: dict[str, str]) -> tuple[list[Word],
     out: list[Word] = []
     notes: list[str] = []
     for w in words:
-        full = contractions.get(w.text)
+        full = contractions.get(w.text) or _subject_contraction(w.text)
         if full is None:
             out.append(w)
             continue
@@ -50,6 +50,22 @@ def expand(words: list[Word], contractions: dict[str, str]) -> tuple[list[Word],
             notes.append(f"read {w.typed!r} as {full!r}")
         out.extend(Word(part, part, w.position) for part in full.split())
     return out, notes
+
+
+SUBJECT_CONTRACTIONS = {"'d": "would", "'ll": "will"}   # after any subject: "they'd", "the guests'll"
+PRONOUN_IS = ("he", "she")   # "'s" is "is" only after these ("the cup's handle" is a possessive)
+
+
+def _subject_contraction(word: str) -> str | None:
+    """"they'd" -> "they would", "the guests'll" -> "... guests will", "she's" -> "she is": a contraction
+    of a subject the contractions table does not list; None for any other word."""
+    stem, mark, tail = word.rpartition("'")
+    if not stem.isalpha() or not mark:
+        return None
+    verb = SUBJECT_CONTRACTIONS.get("'" + tail)
+    if verb is not None:
+        return f"{stem} {verb}"
+    return f"{stem} is" if tail == "s" and stem in PRONOUN_IS else None
 
 
 def drop_vocative(words: list[Word], known: Iterable[str]) -> list[Word]:
