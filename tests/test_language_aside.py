@@ -154,6 +154,92 @@ def test_talk_that_asks_for_a_thing_is_a_request(sentence, named):
     assert named in refusal(sentence)
 
 
-def test_any_of_them_after_a_request_is_set_aside():
+def test_any_of_them_after_a_request_says_which_does_not_matter():
     said, note = reading("2 of the cups on the dining table pls, any 2")
-    assert said == reading("put 2 of the cups on the dining table")[0] and "set aside 'any 2'" in note
+    assert said == reading("put 2 of the cups on the dining table")[0]
+    assert "read 'any 2' as saying which does not matter" in note
+
+
+@pytest.mark.parametrize(("sentence", "command"), [
+    ("we want a mug on the tray. any mug.", "we want a mug on the tray"),
+    ("carry a cup over to the dining table; whichever one you like", "carry a cup over to the dining table"),
+    ("fetch me a cup - it really doesn't matter which", "fetch me a cup"),
+    ("take two cups to the other table, any two will do", "take two cups to the other table"),
+    ("bring a mug to the tray, either is fine", "bring a mug to the tray"),
+    ("set a cup on the dining table. I don't mind which one", "set a cup on the dining table"),
+    ("put a cup on the tray: any of those is ok", "put a cup on the tray"),
+])
+def test_a_fragment_freeing_the_choice_adds_no_second_thing(sentence, command):
+    said, note = reading(sentence)
+    assert said == reading(command)[0]
+    assert "as saying which does not matter" in note and "set aside" not in note
+
+
+@pytest.mark.parametrize(("sentence", "command"), [
+    ("we need a cup on the tray. any blue one.", "we need a blue cup on the tray"),
+    ("move a mug onto the dining table, any green mug", "move a green mug onto the dining table"),
+])
+def test_a_fragment_narrowing_the_choice_says_which(sentence, command):
+    said, note = reading(sentence)
+    assert said == reading(command)[0] and "as saying which:" in note
+
+
+def test_a_choice_of_another_thing_is_not_read_as_the_same_thing():
+    said, _ = reading("put a cup on the tray, any table")
+    assert "table" in said   # a thing the request did not name: not taken as which cup
+
+
+def test_a_choice_fragment_keeps_a_refusal():
+    assert "kettle" in refusal("bring me a kettle, any kettle")
+
+
+@pytest.mark.parametrize(("sentence", "command"), [
+    ("green cup, the other table", "put the green cup on the other table"),
+    ("the blue mug onto the tray pls", "put the blue mug onto the tray"),
+])
+def test_a_verbless_step_with_nothing_before_it_is_put_and_said(sentence, command):
+    said, note = reading(sentence)
+    assert said == reading(command)[0] and "no verb: read as 'put'" in note
+
+
+@pytest.mark.parametrize(("sentence", "place"), [
+    ("over to the kitchen table please", "over to the kitchen table"),
+    ("the other table!", "the other table"),
+])
+def test_a_place_alone_is_where_to_go(sentence, place):
+    said, note = reading(sentence)
+    assert said == reading("go to " + place.removeprefix("over to "))[0]
+    assert f"no verb: read '{place}' as where to go" in note
+
+
+def test_a_thing_alone_is_not_a_place_to_go():
+    assert "asks for nothing" in refusal("the yellow cup")
+
+
+@pytest.mark.parametrize(("sentence", "signal", "command"), [
+    ("Yellow cup. Dining table. Go!", "Go", "put the yellow cup on the dining table"),
+    ("the tray -> kitchen table, now", "now", "put the tray on the kitchen table"),
+    ("red mug, tray. go ahead", "go ahead", "put the red mug on the tray"),
+])
+def test_go_after_a_chain_of_fragments_is_the_signal_to_start(sentence, signal, command):
+    said, note = reading(sentence)
+    assert said == reading(command)[0] and f"read '{signal}' as the signal to start" in note
+
+
+def test_go_after_a_command_is_not_a_signal():
+    said, note = reading("put the red cup on the tray. now go to the dining table")
+    assert "signal" not in note and "go" in said
+
+
+@pytest.mark.parametrize(("sentence", "wish"), [
+    ("they'd like the blue cup on the dining table", "they would like"),
+    ("my aunt'll want the green mug on the tray", "my aunt will want"),
+    ("she's going to need the red cup on the other table", "she is going to need"),
+])
+def test_a_contraction_of_any_subject_frames_a_wish(sentence, wish):
+    said, note = reading(sentence)
+    assert f"read '{wish}' as a wish" in note and "set aside" not in note
+
+
+def test_a_contracted_wish_for_what_the_kitchen_lacks_is_refused():
+    assert "kettle" in refusal("they'd like a kettle on the tray")
