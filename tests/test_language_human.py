@@ -57,6 +57,13 @@ def test_an_unknown_content_word_is_still_a_refusal_that_names_it():
         parse("bring me a fork", scene="kitchen")
 
 
+@pytest.mark.parametrize("sentence, word", [("teapot, tray", "teapot"), ("lamp, the dining table. go", "lamp"),
+                                            ("spoon, put the red cup on the tray", "spoon")])
+def test_an_english_word_before_a_comma_is_no_name_addressing_the_robot(sentence, word):
+    with pytest.raises(SentenceError, match=f"unknown word '{word}'"):
+        parse(sentence, scene="kitchen")
+
+
 @pytest.mark.parametrize("sentence, plain, note", [
     ("take the red cup fro the kitchen table", "take the red cup from the kitchen table", "read 'fro' as 'from'"),
     ("goto the dining table", "go to the dining table", "read 'goto' as 'go to'"),

@@ -9,6 +9,8 @@ import re
 from collections.abc import Iterable
 from dataclasses import dataclass
 
+from semplan.language.realwords import is_english
+
 WORD = re.compile(r"(?i:w/)(?![A-Za-z])|->|=>|[A-Za-z0-9'-]+|[^\sA-Za-z0-9'-]")
 SYMBOLS = {"w/": "with", "->": "to", "=>": "to", "&": "and", "+": "and"}   # notes' shorthand: "tray -> other table"
 APOSTROPHES = str.maketrans({"\u2019": "'", "\u2018": "'", "`": "'", "\u2014": ",", "\u2013": ","})
@@ -74,8 +76,8 @@ def drop_vocative(words: list[Word], known: Iterable[str]) -> list[Word]:
     sentence it must be capitalized or greeted)."""
     vocab = set(known)
 
-    def unknown(w: Word) -> bool:
-        return w.text not in vocab and w.text not in PUNCTUATION and not w.text.isdigit()
+    def unknown(w: Word) -> bool:   # a name is no English word: "toaster, tray" keeps 'toaster' to refuse
+        return w.text not in vocab and w.text not in PUNCTUATION and not w.text.isdigit() and not is_english(w.text)
 
     words = list(words)
     # at the start: up to two words before a comma, all unknown or greetings
