@@ -65,7 +65,7 @@ def test_command_files_are_well_formed(bench, kitchen, name, at_least):
                 assert item["on"]["place"] in furniture | {"tray"}
 
 
-@pytest.mark.parametrize("name", ["heldout.yaml", "dev-8.yaml"])
+@pytest.mark.parametrize("name", ["heldout.yaml", "dev-8.yaml", "heldout-6.yaml"])
 def test_the_heldout_splits_are_well_formed(bench, kitchen, name):
     entries = bench.load_commands(COMMANDS / name, kitchen)
     assert len(entries) >= 250 and sum(e["style"] == "human" and e["possible"] for e in entries) >= 150
@@ -82,9 +82,11 @@ def test_heldout_split_stays_apart():
     assert not (development | says("heldout.yaml")) & says("dev-6.yaml")
     assert not (development | says("dev-6.yaml") | says("heldout.yaml")) & says("dev-7.yaml")
     assert not (development | says("dev-6.yaml") | says("dev-7.yaml") | says("heldout.yaml")) & says("dev-8.yaml")
+    later = development | says("dev-6.yaml") | says("dev-7.yaml") | says("dev-8.yaml") | says("heldout.yaml")
+    assert not later & says("heldout-6.yaml")
     here = Path(__file__).resolve()
     readers = [p for p in [*(ROOT / "tests").rglob("*.py"), *(ROOT / "src").rglob("*.py")] if p.resolve() != here]
-    assert not [p for p in readers if {"heldout.yaml"} & set(re.findall(r"heldout[-\w]*\.yaml",
+    assert not [p for p in readers if {"heldout.yaml", "heldout-6.yaml"} & set(re.findall(r"heldout[-\w]*\.yaml",
                                                                                     p.read_text(encoding="utf-8")))]
 
 
