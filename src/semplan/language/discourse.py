@@ -1149,14 +1149,16 @@ def start_signal(sentence: str, lexicon: Lexicon) -> tuple[str, str] | None:
     """"Hey. Tray. Other table. Go.": a last segment of start words ("go", "now", "go ahead") after a chain
     of fragments that name a thing and hold no verb is the signal to start, not a step of its own: the
     text before it, and the note that says so. None where the sentence is not so."""
-    d = discourse_words()
     words = words_of(sentence)
-    if not words or not any(w.text in d.start_leads for w in words[-3:]):
+    if not words:
         return None
     end = len(words) - (words[-1].text in PUNCTUATION)
     mark = max((k for k in range(end) if words[k].text in PUNCTUATION), default=None)
-    if mark is None or mark == 0 or not all(w.text in d.start_leads or w.text in d.start_words
-                                            for w in words[mark + 1:end]):
+    if mark is None or mark == 0:   # the word classes are read only where a segment ends before the last
+        return None
+    d = discourse_words()
+    if not any(w.text in d.start_leads for w in words[-3:]) or \
+            not all(w.text in d.start_leads or w.text in d.start_words for w in words[mark + 1:end]):
         return None
     s = _Sentence(sentence[:words[mark].position], lexicon, d)
     categories = [s.category(i) for i in range(len(s.words))]
@@ -1170,10 +1172,12 @@ def start_signal(sentence: str, lexicon: Lexicon) -> tuple[str, str] | None:
 def choice_said(sentence: str) -> bool:
     """Whether a word that may say which thing will do ("any", "whichever") follows a mark: where the
     readers would read "..., any cup" as a second thing, the discourse layer reads the sentence first."""
-    d = discourse_words()
     words = words_of(sentence)
     mark = next((k for k, w in enumerate(words) if w.text in PUNCTUATION), None)
-    return mark is not None and any(w.text in d.choice_leads or w.text in d.choice_verbs for w in words[mark + 1:])
+    if mark is None:   # the word classes (and lemminflect, for their plurals) are read only past a mark
+        return False
+    d = discourse_words()
+    return any(w.text in d.choice_leads or w.text in d.choice_verbs for w in words[mark + 1:])
 
 
 def _describes(s: _Sentence, c: Clause) -> list[Word] | None:
