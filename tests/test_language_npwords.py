@@ -146,6 +146,15 @@ def test_a_model_is_measured_from_its_urdf():
     assert model_extent("no/such/model.urdf") is None
 
 
+def test_a_model_that_cannot_be_measured_has_no_extent(tmp_path):
+    (tmp_path / "broken.urdf").write_text("<robot name='x'><link name='a'><visual>", encoding="utf-8")
+    (tmp_path / "empty.urdf").write_text("<robot name='x'><link name='a'/></robot>", encoding="utf-8")
+    (tmp_path / "odd.urdf").write_text("<robot name='x'><link name='a'><visual><geometry><box size='nan 1'/>"
+                                       "</geometry></visual></link></robot>", encoding="utf-8")
+    for name in ("broken.urdf", "empty.urdf", "odd.urdf"):
+        assert model_extent(str(tmp_path / name)) is None, name
+
+
 @pytest.mark.parametrize("sentence, scene, name", [
     ("put the big flat thing on the dining table", "kitchen", "tray"),    # of different models: their boxes
     ("set the flattest object on the sofa", "apartment", "tray"),

@@ -27,7 +27,7 @@ def data_folder() -> str:
 @functools.lru_cache(maxsize=256)
 def model_extent(path: str, folder: str | None = None) -> tuple[float, float, float] | None:
     """The model's bounding box (x, y, z lengths in metres, at scale 1), or None where the file cannot
-    be measured (not a URDF, a model that fails its checks, no geometry)."""
+    be measured (not a URDF, a model that fails its checks, no geometry of any size)."""
     search = data_folder()
     try:
         checked_model(path, search, "model", "the scene", folder)
@@ -50,7 +50,8 @@ def model_extent(path: str, folder: str | None = None) -> tuple[float, float, fl
         return None
     lo = tuple(min(b[0][k] for b in boxes) for k in range(3))
     hi = tuple(max(b[1][k] for b in boxes) for k in range(3))
-    return (hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2])
+    extent = (hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2])
+    return extent if min(extent) > 0 else None   # a box of no size (a size not given right) measures nothing
 
 
 def _numbers(text: str | None, default: tuple[float, ...]) -> tuple[float, ...]:
